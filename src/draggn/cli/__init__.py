@@ -1,0 +1,1 @@
+"""The ``draggn`` command line."""

@@ -1,0 +1,1 @@
+"""The Grounding Module: lifted goals plus the current world to grounded goals."""

@@ -1,0 +1,1 @@
+"""Language: the label schema, data readers, tokenisation and the synthetic corpus."""

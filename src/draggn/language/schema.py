@@ -1,0 +1,298 @@
+"""The semantic representation: callable units with typed binding-argument slots (paper Table 1).
+
+A *task* is a sequence of *steps*; a step is one callable unit with its binding arguments.
+Most commands are one step; compound commands ("go down two then left three") are several.
+
+Representation of the agent+block conjunction that the data contains
+(``agentInRegion roomIsGreen blockInRegion roomIsBlue``): a compound goal unit
+``agentInRoom&blockInRoom`` with **two slots**, ``agent_room`` and ``block_room``. Every slot
+has its own value space, and models have one Binding Argument Network per slot, so the
+conjunction is one unit with two arguments rather than two units.
+
+Dataset labels convert both ways without loss (:func:`parse_label`, :func:`format_label`):
+
+==============================================  ===============================================
+label                                           step
+==============================================  ===============================================
+``Up 3``                                        goUp(steps=3)
+``agentInRegion roomIsRed``                     agentInRoom(agent_room=roomIsRed)
+``blockInRegion roomIsGreen``                   blockInRoom(block_room=roomIsGreen)
+``agentInRegion roomIsGreen blockInRegion       agentInRoom&blockInRoom(agent_room=roomIsGreen,
+roomIsBlue``                                    block_room=roomIsBlue)
+``Down 2 | Left 3``                             two steps
+==============================================  ===============================================
+
+Labels outside the schema go through :data:`LABEL_ALIASES` (documented there) or are
+rejected with a :class:`~draggn.errors.DataError`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import Enum, StrEnum
+
+from draggn.constants import Action, Color
+from draggn.errors import DataError
+
+#: the largest step count a movement unit accepts (the data uses 1-5)
+MAX_STEPS = 10
+
+COMPOUND_SEPARATOR = " | "
+
+
+class Slot(StrEnum):
+    """A binding-argument slot; each has its own value space (and its own network)."""
+
+    STEPS = "steps"
+    AGENT_ROOM = "agent_room"
+    BLOCK_ROOM = "block_room"
+
+    @property
+    def values(self) -> tuple[str, ...]:
+        """Every value the slot can take, known a priori (not learned)."""
+        return SLOT_VALUES[self]
+
+
+def room_descriptor(color: Color) -> str:
+    """The binding argument naming a room by colour: ``roomIsRed``."""
+    return f"roomIs{color.value.capitalize()}"
+
+
+ROOM_DESCRIPTORS: tuple[str, ...] = tuple(room_descriptor(c) for c in Color)
+DESCRIPTOR_COLOR: dict[str, Color] = {room_descriptor(c): c for c in Color}
+
+SLOT_VALUES: dict[Slot, tuple[str, ...]] = {
+    Slot.STEPS: tuple(str(n) for n in range(1, MAX_STEPS + 1)),
+    Slot.AGENT_ROOM: ROOM_DESCRIPTORS,
+    Slot.BLOCK_ROOM: ROOM_DESCRIPTORS,
+}
+
+
+class UnitKind(Enum):
+    ACTION = "action"
+    GOAL = "goal"
+
+
+class CallableUnit(StrEnum):
+    """Callable units of Cleanup World: four movement units and three lifted goals."""
+
+    GO_UP = "goUp"
+    GO_DOWN = "goDown"
+    GO_LEFT = "goLeft"
+    GO_RIGHT = "goRight"
+    AGENT_IN_ROOM = "agentInRoom"
+    BLOCK_IN_ROOM = "blockInRoom"
+    AGENT_AND_BLOCK_IN_ROOM = "agentInRoom&blockInRoom"
+
+    @property
+    def kind(self) -> UnitKind:
+        return UnitKind.ACTION if self in MOVEMENT_ACTION else UnitKind.GOAL
+
+    @property
+    def slots(self) -> tuple[Slot, ...]:
+        return UNIT_SLOTS[self]
+
+    @property
+    def primitive(self) -> Action:
+        """The primitive action a movement unit repeats; ``ValueError`` for goal units."""
+        if self not in MOVEMENT_ACTION:
+            raise ValueError(f"{self.value} is a goal unit, not a movement")
+        return MOVEMENT_ACTION[self]
+
+
+MOVEMENT_ACTION: dict[CallableUnit, Action] = {
+    CallableUnit.GO_UP: Action.NORTH,
+    CallableUnit.GO_DOWN: Action.SOUTH,
+    CallableUnit.GO_LEFT: Action.WEST,
+    CallableUnit.GO_RIGHT: Action.EAST,
+}
+
+UNIT_SLOTS: dict[CallableUnit, tuple[Slot, ...]] = {
+    **{unit: (Slot.STEPS,) for unit in MOVEMENT_ACTION},
+    CallableUnit.AGENT_IN_ROOM: (Slot.AGENT_ROOM,),
+    CallableUnit.BLOCK_IN_ROOM: (Slot.BLOCK_ROOM,),
+    CallableUnit.AGENT_AND_BLOCK_IN_ROOM: (Slot.AGENT_ROOM, Slot.BLOCK_ROOM),
+}
+
+#: which slots are used by at least one unit, in a fixed order (one network each)
+ALL_SLOTS: tuple[Slot, ...] = tuple(Slot)
+
+# dataset label words <-> units
+DIRECTION_WORD: dict[CallableUnit, str] = {
+    CallableUnit.GO_UP: "Up",
+    CallableUnit.GO_DOWN: "Down",
+    CallableUnit.GO_LEFT: "Left",
+    CallableUnit.GO_RIGHT: "Right",
+}
+WORD_DIRECTION: dict[str, CallableUnit] = {word: unit for unit, word in DIRECTION_WORD.items()}
+AGENT_REGION = "agentInRegion"
+BLOCK_REGION = "blockInRegion"
+
+#: Labels outside the schema that the data is known to contain, and what they mean. Every
+#: entry is deliberate: ``West 3`` is one train row of the standard and unseen splits that
+#: uses a compass word where every other row uses ``Left``; ``West`` is west, i.e. ``Left``.
+LABEL_ALIASES: dict[str, str] = {
+    "West": "Left",
+    "East": "Right",
+    "North": "Up",
+    "South": "Down",
+}
+
+
+@dataclass(frozen=True, slots=True)
+class Step:
+    """One callable unit with its binding arguments, aligned with ``unit.slots``."""
+
+    unit: CallableUnit
+    arguments: tuple[str, ...]
+
+    def __post_init__(self) -> None:
+        slots = self.unit.slots
+        if len(self.arguments) != len(slots):
+            raise ValueError(
+                f"{self.unit.value} takes {len(slots)} argument(s) "
+                f"({', '.join(slots)}), got {len(self.arguments)}"
+            )
+        for slot, value in zip(slots, self.arguments, strict=True):
+            if value not in slot.values:
+                raise ValueError(
+                    f"{value!r} is not a valid {slot.value} for {self.unit.value}; "
+                    f"allowed: {', '.join(slot.values)}"
+                )
+
+    @property
+    def kind(self) -> UnitKind:
+        return self.unit.kind
+
+    def argument(self, slot: Slot) -> str:
+        return self.arguments[self.unit.slots.index(slot)]
+
+    @property
+    def steps(self) -> int:
+        """The repetition count of a movement unit."""
+        return int(self.argument(Slot.STEPS))
+
+    def primitive_actions(self) -> tuple[Action, ...]:
+        """The primitive-action expansion of a movement unit (goUp 3 -> north x 3)."""
+        return (self.unit.primitive,) * self.steps
+
+    def label(self) -> str:
+        """The dataset's label syntax for this step."""
+        if self.unit in DIRECTION_WORD:
+            return f"{DIRECTION_WORD[self.unit]} {self.steps}"
+        parts = []
+        if Slot.AGENT_ROOM in self.unit.slots:
+            parts += [AGENT_REGION, self.argument(Slot.AGENT_ROOM)]
+        if Slot.BLOCK_ROOM in self.unit.slots:
+            parts += [BLOCK_REGION, self.argument(Slot.BLOCK_ROOM)]
+        return " ".join(parts)
+
+    def __str__(self) -> str:
+        return f"{self.unit.value}({', '.join(self.arguments)})"
+
+
+@dataclass(frozen=True, slots=True)
+class Task:
+    """A grounded-in-language task: one step, or several for a compound command."""
+
+    steps: tuple[Step, ...]
+
+    def __post_init__(self) -> None:
+        if not self.steps:
+            raise ValueError("a task needs at least one step")
+
+    @property
+    def is_compound(self) -> bool:
+        return len(self.steps) > 1
+
+    @property
+    def kinds(self) -> frozenset[UnitKind]:
+        return frozenset(step.kind for step in self.steps)
+
+    def label(self) -> str:
+        return COMPOUND_SEPARATOR.join(step.label() for step in self.steps)
+
+    def primitive_actions(self) -> tuple[Action, ...] | None:
+        """The whole expansion when every step is a movement, else ``None``."""
+        if UnitKind.GOAL in self.kinds:
+            return None
+        return tuple(a for step in self.steps for a in step.primitive_actions())
+
+    def __str__(self) -> str:
+        return " ; ".join(str(step) for step in self.steps)
+
+
+def parse_step_label(text: str, *, aliases: dict[str, str] | None = None) -> Step:
+    """Read one label (no ``|``) such as ``Up 3`` or ``agentInRegion roomIsRed``.
+
+    Raises ``ValueError`` with a message saying what was wrong and what is allowed.
+    """
+    table = LABEL_ALIASES if aliases is None else aliases
+    tokens = text.split()
+    if not tokens:
+        raise ValueError("empty label")
+    head = table.get(tokens[0], tokens[0])
+    if head in WORD_DIRECTION:
+        if len(tokens) != 2 or not tokens[1].isdigit():
+            raise ValueError(f"movement label {text!r} must be '<Direction> <N>', e.g. 'Up 3'")
+        return Step(WORD_DIRECTION[head], (str(int(tokens[1])),))
+    return _parse_goal_step(text, tokens)
+
+
+def _parse_goal_step(text: str, tokens: list[str]) -> Step:
+    if len(tokens) % 2 or len(tokens) > 4:
+        raise ValueError(_unknown_label_message(text))
+    rooms: dict[str, str] = {}
+    for predicate, descriptor in zip(tokens[::2], tokens[1::2], strict=True):
+        if predicate not in (AGENT_REGION, BLOCK_REGION) or predicate in rooms:
+            raise ValueError(_unknown_label_message(text))
+        if descriptor not in ROOM_DESCRIPTORS:
+            raise ValueError(
+                f"unknown room descriptor {descriptor!r} in label {text!r}; "
+                f"allowed: {', '.join(ROOM_DESCRIPTORS)}"
+            )
+        rooms[predicate] = descriptor
+    if AGENT_REGION in rooms and BLOCK_REGION in rooms:
+        return Step(
+            CallableUnit.AGENT_AND_BLOCK_IN_ROOM, (rooms[AGENT_REGION], rooms[BLOCK_REGION])
+        )
+    if AGENT_REGION in rooms:
+        return Step(CallableUnit.AGENT_IN_ROOM, (rooms[AGENT_REGION],))
+    return Step(CallableUnit.BLOCK_IN_ROOM, (rooms[BLOCK_REGION],))
+
+
+def _unknown_label_message(text: str) -> str:
+    directions = ", ".join(WORD_DIRECTION)
+    return (
+        f"label {text!r} is outside the schema; expected '<Direction> <N>' ({directions}), "
+        f"'{AGENT_REGION} <room>', '{BLOCK_REGION} <room>', or both goal parts"
+    )
+
+
+def parse_label(text: str, *, aliases: dict[str, str] | None = None) -> Task:
+    """Read a whole label, compound parts joined by ``|``: ``Down 2 | Left 3``."""
+    parts = [part.strip() for part in text.split("|")]
+    return Task(tuple(parse_step_label(part, aliases=aliases) for part in parts))
+
+
+def format_label(task: Task) -> str:
+    return task.label()
+
+
+def parse_label_at(text: str, source: str, line: int) -> Task:
+    """:func:`parse_label` for file readers: errors become ``DataError`` naming file and line."""
+    try:
+        return parse_label(text)
+    except ValueError as error:
+        raise DataError(f"{source}:{line}: {error}") from None
+
+
+def all_steps() -> list[Step]:
+    """Every valid step of the schema, for exhaustive tests and output spaces."""
+    steps: list[Step] = []
+    for unit in CallableUnit:
+        combos: list[tuple[str, ...]] = [()]
+        for slot in unit.slots:
+            combos = [(*c, v) for c in combos for v in slot.values]
+        steps += [Step(unit, combo) for combo in combos]
+    return steps

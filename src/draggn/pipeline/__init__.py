@@ -1,0 +1,1 @@
+"""The predictor: text + world to grounded, planned and executed behaviour."""

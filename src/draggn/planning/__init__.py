@@ -1,0 +1,1 @@
+"""Planning: grounded goals to plans and policies, and closed-loop execution."""
