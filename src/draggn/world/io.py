@@ -1,0 +1,454 @@
+"""Layout files: Cleanup World as JSON, validated so that every mistake names its object.
+
+A world file is one JSON object::
+
+    {"name": "classic", "width": 9, "height": 9,
+     "rooms": [{"name": "room0", "top": 4, "left": 0, "bottom": 0, "right": 8, "color": "red"}],
+     "doors": [{"name": "door0", "top": 4, "left": 6, "bottom": 4, "right": 6}],
+     "agent": {"x": 6, "y": 6, "direction": "south"},
+     "blocks": [{"name": "block0", "x": 2, "y": 2, "color": "red", "shape": "basket"}]}
+
+``width``/``height`` default to the bounding box of the rooms. ``lockable_doors: true``
+starts every door's lock unknown (BURLAP's lockable doors); ``door_locks`` (door name to
+``"unknown"``/``"unlocked"``/``"locked"``) records locks already resolved, so a mid-episode
+state round-trips too. Unknown fields are errors rather than silently ignored, so a typo
+(``"colour"``) cannot turn into a default.
+
+Every problem raises :class:`~draggn.errors.LayoutError` whose message starts with the source
+(file name or ``<dict>``) and the offending object, e.g.
+``layout.json: rooms[1] 'room1': field "color": unknown colour "purple"; allowed: ...``.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+from draggn.constants import Color, Direction, DoorLock, Shape
+from draggn.errors import LayoutError
+from draggn.world.classic import CLASSIC_NAME, classic_state
+from draggn.world.layout import Layout
+from draggn.world.objects import Agent, Block, Cell, Door, Region, Room
+from draggn.world.state import State
+
+#: built-in worlds that :func:`load_world` accepts by name instead of a path
+BUILTIN_WORLDS: tuple[str, ...] = (CLASSIC_NAME,)
+
+TOP_FIELDS = ("name", "width", "height", "rooms", "doors", "agent", "blocks")
+OPTIONAL_TOP_FIELDS = ("width", "height", "doors", "blocks", "lockable_doors", "door_locks")
+ROOM_FIELDS = ("name", "top", "left", "bottom", "right", "color")
+DOOR_FIELDS = ("name", "top", "left", "bottom", "right")
+AGENT_FIELDS = ("x", "y", "direction")
+OPTIONAL_AGENT_FIELDS = ("name",)
+BLOCK_FIELDS = ("name", "x", "y", "color", "shape")
+DEFAULT_AGENT_NAME = Agent(0, 0).name
+
+
+# -- public API ---------------------------------------------------------------------------------
+
+
+def load_world(spec: str | Path) -> State:
+    """The world named by ``spec``: a built-in name (``"classic"``) or a JSON file's path."""
+    if isinstance(spec, str) and spec == CLASSIC_NAME:
+        return classic_state()
+    path = Path(spec)
+    if not path.is_file():
+        builtins = ", ".join(repr(name) for name in BUILTIN_WORLDS)
+        raise LayoutError(
+            f"{spec}: no such layout file (built-in layouts: {builtins}; or a path to a .json file)"
+        )
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as error:
+        raise LayoutError(f"{path}: cannot read layout file: {error}") from None
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as error:
+        raise LayoutError(
+            f"{path}: invalid JSON at line {error.lineno}, column {error.colno}: {error.msg}"
+        ) from None
+    return world_from_dict(data, source=str(path))
+
+
+def world_from_dict(d: Any, source: str = "<dict>") -> State:
+    """Validate a parsed world file and build its initial state."""
+    return _Reader(source).world(d)
+
+
+def world_to_dict(state: State) -> dict[str, Any]:
+    """The JSON form of ``state`` and its layout; :func:`world_from_dict` inverts it exactly."""
+    layout = state.layout
+    data: dict[str, Any] = {
+        "name": layout.name,
+        "width": layout.width,
+        "height": layout.height,
+        "rooms": [{**_region_dict(room), "color": room.color.value} for room in layout.rooms],
+        "doors": [_region_dict(door) for door in layout.doors],
+        "agent": {
+            "x": state.agent.x,
+            "y": state.agent.y,
+            "direction": state.agent.direction.name.lower(),
+        },
+        "blocks": state.to_dict()["blocks"],
+    }
+    if state.agent.name != DEFAULT_AGENT_NAME:
+        data["agent"]["name"] = state.agent.name
+    if state.locks:
+        data["lockable_doors"] = True
+        resolved = {
+            door.name: lock.name.lower()
+            for door, lock in zip(layout.doors, state.locks, strict=True)
+            if lock is not DoorLock.UNKNOWN
+        }
+        if resolved:
+            data["door_locks"] = resolved
+    return data
+
+
+def save_world(state: State, path: str | Path) -> Path:
+    """Write ``state`` as a world file atomically (temp file in the same directory, then
+    ``os.replace``), so a crash never leaves a half-written layout behind."""
+    target = Path(path)
+    text = json.dumps(world_to_dict(state), indent=2) + "\n"
+    write_text_atomic(target, text)
+    return target
+
+
+def write_text_atomic(target: Path, text: str) -> None:
+    """Write ``text`` to ``target`` through a temporary sibling and ``os.replace``."""
+    directory = target.parent if str(target.parent) else Path(".")
+    handle, temp_name = tempfile.mkstemp(prefix=f".{target.name}.", dir=directory)
+    try:
+        with os.fdopen(handle, "w", encoding="utf-8") as stream:
+            stream.write(text)
+        os.replace(temp_name, target)
+    except BaseException:
+        Path(temp_name).unlink(missing_ok=True)
+        raise
+
+
+def validate_state(state: State, source: str = "<state>") -> None:
+    """Raise :class:`LayoutError` if ``state`` would not pass :func:`world_from_dict`.
+
+    Generators and editors call this so that every world they hand out is loadable.
+    """
+    world_from_dict(world_to_dict(state), source=source)
+
+
+# -- reading ---------------------------------------------------------------------------------
+
+
+def _region_dict(region: Region) -> dict[str, Any]:
+    return {
+        "name": region.name,
+        "top": region.top,
+        "left": region.left,
+        "bottom": region.bottom,
+        "right": region.right,
+    }
+
+
+class _Reader:
+    """Checks one world dictionary; every error message starts with ``source``."""
+
+    def __init__(self, source: str) -> None:
+        self.source = source
+
+    def fail(self, where: str, message: str) -> LayoutError:
+        prefix = f"{self.source}: {where}: " if where else f"{self.source}: "
+        return LayoutError(prefix + message)
+
+    # -- top level ------------------------------------------------------------------------
+
+    def world(self, d: Any) -> State:
+        if not isinstance(d, Mapping):
+            raise self.fail("", f"a world must be a JSON object, got {_type_name(d)}")
+        self.check_fields(
+            "", d, required=_required(TOP_FIELDS, OPTIONAL_TOP_FIELDS), optional=OPTIONAL_TOP_FIELDS
+        )
+        name = self.string("", d, "name", word=False)
+        rooms = [self.room(i, item) for i, item in enumerate(self.array("", d, "rooms"))]
+        doors = [self.door(i, item) for i, item in enumerate(self.array("", d, "doors", True))]
+        width, height = self.grid_size(d, rooms)
+        lockable = self.boolean("", d, "lockable_doors") if "lockable_doors" in d else False
+        layout_where = {room.name: f"rooms[{i}] {room.name!r}" for i, room in enumerate(rooms)}
+        layout_where |= {door.name: f"doors[{i}] {door.name!r}" for i, door in enumerate(doors)}
+        self.check_regions(rooms, doors, width, height, layout_where)
+        layout = Layout(name, width=width, height=height, rooms=tuple(rooms), doors=tuple(doors))
+        agent = self.agent(d.get("agent"))
+        blocks = [self.block(i, item) for i, item in enumerate(self.array("", d, "blocks", True))]
+        self.check_movers(layout, agent, blocks)
+        self.check_unique_names(rooms, doors, agent, blocks)
+        locks = self.locks(d, layout, lockable)
+        return State(layout, agent, tuple(blocks), locks)
+
+    def grid_size(self, d: Mapping[str, Any], rooms: list[Room]) -> tuple[int, int]:
+        sizes = []
+        for key, extent in (("width", "right"), ("height", "top")):
+            if key in d:
+                value = self.integer("", d, key)
+                if value < 1:
+                    raise self.fail("", f'field "{key}": must be at least 1, got {value}')
+            elif rooms:
+                value = max(getattr(room, extent) for room in rooms) + 1
+            else:
+                raise self.fail("", f'field "{key}": required when there are no rooms')
+            sizes.append(value)
+        return sizes[0], sizes[1]
+
+    def locks(self, d: Mapping[str, Any], layout: Layout, lockable: bool) -> tuple[DoorLock, ...]:
+        if "door_locks" not in d:
+            return tuple(DoorLock.UNKNOWN for _ in layout.doors) if lockable else ()
+        if not lockable:
+            raise self.fail("", 'field "door_locks": only allowed with "lockable_doors": true')
+        table = d["door_locks"]
+        if not isinstance(table, Mapping):
+            raise self.fail("", f'field "door_locks": expected an object, got {_type_name(table)}')
+        names = [door.name for door in layout.doors]
+        allowed = ", ".join(lock.name.lower() for lock in DoorLock)
+        locks = [DoorLock.UNKNOWN] * len(names)
+        for door_name, value in table.items():
+            where = f'field "door_locks": door {door_name!r}'
+            if door_name not in names:
+                raise self.fail("", f"{where}: no such door; doors: {', '.join(names) or 'none'}")
+            if not isinstance(value, str) or value.upper() not in DoorLock.__members__:
+                raise self.fail(
+                    "", f"{where}: unknown lock state {json.dumps(value)}; allowed: {allowed}"
+                )
+            locks[names.index(door_name)] = DoorLock[value.upper()]
+        return tuple(locks)
+
+    # -- objects -------------------------------------------------------------------------
+
+    def room(self, index: int, item: Any) -> Room:
+        where = self.object_where("rooms", index, item)
+        self.check_fields(where, item, required=ROOM_FIELDS)
+        bounds = self.bounds(where, item)
+        color = self.enum(where, item, "color", Color, "colour")
+        room = Room(self.string(where, item, "name"), *bounds, color=color)
+        if room.top - room.bottom < 2 or room.right - room.left < 2:
+            raise self.fail(
+                where,
+                "a room needs at least one interior cell (top - bottom >= 2 and right - left >= 2)",
+            )
+        return room
+
+    def door(self, index: int, item: Any) -> Door:
+        where = self.object_where("doors", index, item)
+        self.check_fields(where, item, required=DOOR_FIELDS)
+        bounds = self.bounds(where, item)
+        return Door(self.string(where, item, "name"), *bounds)
+
+    def agent(self, item: Any) -> Agent:
+        where = "agent"
+        if not isinstance(item, Mapping):
+            raise self.fail(where, f"expected an object, got {_type_name(item)}")
+        self.check_fields(where, item, required=AGENT_FIELDS, optional=OPTIONAL_AGENT_FIELDS)
+        x, y = self.integer(where, item, "x"), self.integer(where, item, "y")
+        direction_text = self.string(where, item, "direction")
+        if direction_text not in {d.name.lower() for d in Direction}:
+            allowed = ", ".join(d.name.lower() for d in Direction)
+            raise self.fail(
+                where,
+                f'field "direction": unknown direction '
+                f"{json.dumps(direction_text)}; allowed: {allowed}",
+            )
+        name = self.string(where, item, "name") if "name" in item else DEFAULT_AGENT_NAME
+        return Agent(x, y, Direction[direction_text.upper()], name=name)
+
+    def block(self, index: int, item: Any) -> Block:
+        where = self.object_where("blocks", index, item)
+        self.check_fields(where, item, required=BLOCK_FIELDS)
+        x, y = self.integer(where, item, "x"), self.integer(where, item, "y")
+        color = self.enum(where, item, "color", Color, "colour")
+        shape = self.enum(where, item, "shape", Shape, "shape")
+        return Block(self.string(where, item, "name"), x, y, color, shape)
+
+    def bounds(self, where: str, item: Mapping[str, Any]) -> tuple[int, int, int, int]:
+        top, left, bottom, right = (self.integer(where, item, k) for k in DOOR_FIELDS[1:])
+        if top < bottom:
+            raise self.fail(where, f'field "top": {top} is below "bottom" {bottom} (y grows north)')
+        if right < left:
+            raise self.fail(where, f'field "right": {right} is left of "left" {left}')
+        return top, left, bottom, right
+
+    # -- cross-object checks -------------------------------------------------------------
+
+    def check_regions(
+        self,
+        rooms: list[Room],
+        doors: list[Door],
+        width: int,
+        height: int,
+        where: dict[str, str],
+    ) -> None:
+        for region in [*rooms, *doors]:
+            outside = [c for c in region.cells() if not (0 <= c[0] < width and 0 <= c[1] < height)]
+            if outside:
+                raise self.fail(
+                    where[region.name],
+                    f"cell {_cell(outside[0])} lies outside the {width} x {height} grid",
+                )
+        for i, room in enumerate(rooms):
+            inside = set(room.interior_cells())
+            for other in rooms[i + 1 :]:
+                shared = inside & set(other.interior_cells())
+                if shared:
+                    raise self.fail(
+                        where[other.name],
+                        f"interior overlaps {room.name}'s interior "
+                        f"at {_cell(min(shared))} (rooms may only share walls)",
+                    )
+            for other in rooms:
+                crossing = inside & set(other.boundary_cells()) if other is not room else set()
+                if crossing:
+                    raise self.fail(
+                        where[other.name],
+                        f"wall runs through {room.name}'s interior at {_cell(min(crossing))}",
+                    )
+        wall_cells = {cell for room in rooms for cell in room.boundary_cells()}
+        seen: dict[Cell, str] = {}
+        for door in doors:
+            cells = door.cells()
+            if not wall_cells.intersection(cells):
+                raise self.fail(
+                    where[door.name],
+                    "pierces no wall (a door must cover at least one boundary cell of a room)",
+                )
+            for cell in cells:
+                if cell in seen:
+                    raise self.fail(where[door.name], f"overlaps {seen[cell]} at {_cell(cell)}")
+                seen[cell] = door.name
+
+    def check_movers(self, layout: Layout, agent: Agent, blocks: list[Block]) -> None:
+        movers: list[tuple[str, Cell]] = [("agent", agent.cell)]
+        movers += [(f"blocks[{i}] {b.name!r}", b.cell) for i, b in enumerate(blocks)]
+        occupant: dict[Cell, str] = {}
+        for where, cell in movers:
+            if not layout.in_grid(*cell):
+                raise self.fail(
+                    where,
+                    f"position {_cell(cell)} lies outside the "
+                    f"{layout.width} x {layout.height} grid",
+                )
+            if layout.is_wall(*cell):
+                raise self.fail(where, f"position {_cell(cell)} is inside a wall")
+            if cell in occupant:
+                raise self.fail(
+                    where, f"position {_cell(cell)} is already taken by {occupant[cell]}"
+                )
+            occupant[cell] = where
+
+    def check_unique_names(
+        self, rooms: list[Room], doors: list[Door], agent: Agent, blocks: list[Block]
+    ) -> None:
+        named: list[tuple[str, str]] = [("agent", agent.name)]
+        named += [(f"rooms[{i}]", r.name) for i, r in enumerate(rooms)]
+        named += [(f"doors[{i}]", d.name) for i, d in enumerate(doors)]
+        named += [(f"blocks[{i}]", b.name) for i, b in enumerate(blocks)]
+        first: dict[str, str] = {}
+        for where, name in named:
+            if name in first:
+                raise self.fail(
+                    f"{where} {name!r}",
+                    f'field "name": duplicate name, already used by {first[name]}',
+                )
+            first[name] = where
+
+    # -- fields --------------------------------------------------------------------------
+
+    def object_where(self, array: str, index: int, item: Any) -> str:
+        where = f"{array}[{index}]"
+        if not isinstance(item, Mapping):
+            raise self.fail(where, f"expected an object, got {_type_name(item)}")
+        name = item.get("name")
+        return f"{where} {name!r}" if isinstance(name, str) else where
+
+    def check_fields(
+        self,
+        where: str,
+        item: Mapping[str, Any],
+        required: tuple[str, ...],
+        optional: tuple[str, ...] = (),
+    ) -> None:
+        for key in required:
+            if key not in item:
+                raise self.fail(where, f'field "{key}": missing')
+        allowed = (*required, *optional)
+        for key in item:
+            if key not in allowed:
+                raise self.fail(
+                    where, f"unknown field {json.dumps(key)}; allowed: {', '.join(allowed)}"
+                )
+
+    def array(self, where: str, item: Mapping[str, Any], key: str, optional: bool = False) -> list:
+        if optional and key not in item:
+            return []
+        value = item[key]
+        if not isinstance(value, list):
+            raise self.fail(where, f'field "{key}": expected an array, got {_type_name(value)}')
+        return value
+
+    def string(self, where: str, item: Mapping[str, Any], key: str, word: bool = True) -> str:
+        """A string field; object names must be single words, as goals are space-separated."""
+        value = item[key]
+        if not isinstance(value, str):
+            raise self.fail(where, f'field "{key}": expected a string, got {_type_name(value)}')
+        if not value.strip():
+            raise self.fail(where, f'field "{key}": must not be empty')
+        if word and (value != value.strip() or any(ch.isspace() for ch in value)):
+            raise self.fail(
+                where, f'field "{key}": {json.dumps(value)} must be one word without spaces'
+            )
+        return value
+
+    def integer(self, where: str, item: Mapping[str, Any], key: str) -> int:
+        value = item[key]
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise self.fail(where, f'field "{key}": expected an integer, got {_type_name(value)}')
+        return value
+
+    def boolean(self, where: str, item: Mapping[str, Any], key: str) -> bool:
+        value = item[key]
+        if not isinstance(value, bool):
+            raise self.fail(
+                where, f'field "{key}": expected true or false, got {_type_name(value)}'
+            )
+        return value
+
+    def enum(self, where: str, item: Mapping[str, Any], key: str, kind: Any, noun: str) -> Any:
+        value = item[key]
+        allowed = ", ".join(member.value for member in kind)
+        if not isinstance(value, str) or value not in {member.value for member in kind}:
+            shown = json.dumps(value) if isinstance(value, str) else _type_name(value)
+            raise self.fail(where, f'field "{key}": unknown {noun} {shown}; allowed: {allowed}')
+        return kind(value)
+
+
+def _required(fields: tuple[str, ...], optional: tuple[str, ...]) -> tuple[str, ...]:
+    return tuple(field for field in fields if field not in optional)
+
+
+def _cell(cell: Cell) -> str:
+    return f"({cell[0]}, {cell[1]})"
+
+
+def _type_name(value: Any) -> str:
+    """The JSON name of a value's type, for messages (``a number``, ``null``, ...)."""
+    if value is None:
+        return "null"
+    if isinstance(value, bool):
+        return f"a boolean ({json.dumps(value)})"
+    if isinstance(value, int | float):
+        return f"a number ({value!r})"
+    if isinstance(value, str):
+        return f"a string ({json.dumps(value)})"
+    if isinstance(value, list):
+        return "an array"
+    if isinstance(value, Mapping):
+        return "an object"
+    return type(value).__name__
