@@ -131,11 +131,15 @@ BLOCK_REGION = "blockInRegion"
 #: Labels outside the schema that the data is known to contain, and what they mean. Every
 #: entry is deliberate: ``West 3`` is one train row of the standard and unseen splits that
 #: uses a compass word where every other row uses ``Left``; ``West`` is west, i.e. ``Left``.
+#: The compound data also uses compass words and lower/upper-case direction words.
 LABEL_ALIASES: dict[str, str] = {
     "West": "Left",
     "East": "Right",
     "North": "Up",
     "South": "Down",
+    # the compound data writes a few direction words in other cases ("DOWN 1", "down 1")
+    **{word.lower(): word for word in ("Up", "Down", "Left", "Right")},
+    **{word.upper(): word for word in ("Up", "Down", "Left", "Right")},
 }
 
 
