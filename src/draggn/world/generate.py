@@ -94,7 +94,7 @@ def _partition(
             return None
         largest = max(r.area for r, _ in options)
         rect, cuts = rng.choice([option for option in options if option[0].area == largest])
-        axis, position = rng.choice(cuts)
+        axis, position = rng.choice(_balanced(rect, cuts))
         first, second, door = _split(rng, rect, axis, position)
         rects.remove(rect)
         rects += [first, second]
@@ -112,6 +112,25 @@ def _cuts(rect: _Rect, doors: list[Cell]) -> list[tuple[str, int]]:
         if not any(dy == y and dx in (rect.left, rect.right) for dx, dy in doors):
             cuts.append(("y", y))
     return cuts
+
+
+def _balanced(rect: _Rect, cuts: list[tuple[str, int]]) -> list[tuple[str, int]]:
+    """The cuts across the longer side that leave neither half under half the best balance.
+
+    Without this preference a partition is mostly one-cell slivers; with it, rooms look like
+    rooms while positions stay random.
+    """
+    width, height = rect.right - rect.left, rect.top - rect.bottom
+    preferred = "x" if width >= height else "y"
+    same_axis = [cut for cut in cuts if cut[0] == preferred] or cuts
+
+    def balance(cut: tuple[str, int]) -> int:
+        axis, position = cut
+        low, high = (rect.left, rect.right) if axis == "x" else (rect.bottom, rect.top)
+        return min(position - low, high - position)
+
+    best = max(balance(cut) for cut in same_axis)
+    return [cut for cut in same_axis if 2 * balance(cut) >= best]
 
 
 def _split(rng: random.Random, rect: _Rect, axis: str, position: int) -> tuple[_Rect, _Rect, Cell]:
@@ -134,16 +153,23 @@ def _layout(
 ) -> Layout:
     # Rooms read in rows from the north-west, as a person scanning the picture would name them.
     ordered = sorted(rects, key=lambda r: (-r.top, r.left))
-    colors = list(Color)
+    colors = _room_colors(rng, len(ordered))
     rooms = tuple(
-        Room(f"room{i}", r.top, r.left, r.bottom, r.right, color=rng.choice(colors))
-        for i, r in enumerate(ordered)
+        Room(f"room{i}", r.top, r.left, r.bottom, r.right, color=color)
+        for i, (r, color) in enumerate(zip(ordered, colors, strict=True))
     )
     doors = tuple(
         Door(f"door{i}", y, x, y, x) for i, (x, y) in enumerate(sorted(door_cells, key=_row_key))
     )
     name = f"random-{n_rooms}rooms-{n_blocks}blocks-{side}"
     return Layout(name, width=side, height=side, rooms=rooms, doors=doors)
+
+
+def _room_colors(rng: random.Random, n_rooms: int) -> list[Color]:
+    """Distinct colours while they last, so "the red room" names one room in small worlds."""
+    palette = list(Color)
+    distinct = rng.sample(palette, min(n_rooms, len(palette)))
+    return distinct + [rng.choice(palette) for _ in range(n_rooms - len(distinct))]
 
 
 def _row_key(cell: Cell) -> tuple[int, int]:

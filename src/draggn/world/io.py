@@ -113,9 +113,23 @@ def save_world(state: State, path: str | Path) -> Path:
     """Write ``state`` as a world file atomically (temp file in the same directory, then
     ``os.replace``), so a crash never leaves a half-written layout behind."""
     target = Path(path)
-    text = json.dumps(world_to_dict(state), indent=2) + "\n"
-    write_text_atomic(target, text)
+    write_text_atomic(target, format_world(world_to_dict(state)))
     return target
+
+
+def format_world(data: dict[str, Any]) -> str:
+    """JSON text with one object per line: short enough to read, easy to edit by hand."""
+    lines = ["{"]
+    items = list(data.items())
+    for position, (key, value) in enumerate(items):
+        comma = "," if position < len(items) - 1 else ""
+        if isinstance(value, list) and value:
+            inner = ",\n".join(f"    {json.dumps(element)}" for element in value)
+            lines.append(f"  {json.dumps(key)}: [\n{inner}\n  ]{comma}")
+        else:
+            lines.append(f"  {json.dumps(key)}: {json.dumps(value)}{comma}")
+    lines.append("}")
+    return "\n".join(lines) + "\n"
 
 
 def write_text_atomic(target: Path, text: str) -> None:
