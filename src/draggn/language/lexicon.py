@@ -1,0 +1,275 @@
+"""Word banks of the synthetic corpus: how people say directions, counts, rooms and objects.
+
+The choices follow what Mechanical Turk workers actually wrote for Cleanup World (words and
+their rough frequencies, learned from the vocabulary of the real *train* split; no sentence
+of the data is reproduced). Weighted banks are ``(word, weight)`` pairs.
+"""
+
+from __future__ import annotations
+
+from draggn.constants import Color, Shape
+from draggn.language.schema import CallableUnit
+
+Bank = tuple[tuple[str, float], ...]
+
+MOVE_VERBS: Bank = (
+    ("go", 8.0),
+    ("move", 5.0),
+    ("", 4.0),
+    ("walk", 1.0),
+    ("head", 0.6),
+    ("travel", 0.5),
+    ("step", 0.4),
+    ("proceed", 0.3),
+    ("run", 0.2),
+    ("slide", 0.2),
+    ("advance", 0.2),
+    ("go straight", 0.3),
+    ("move yourself", 0.1),
+    ("make your way", 0.1),
+)
+
+#: direction words per movement unit; compass words are as common as relative ones
+DIRECTION_WORDS: dict[CallableUnit, Bank] = {
+    CallableUnit.GO_UP: (
+        ("up", 6.0),
+        ("north", 3.0),
+        ("upward", 0.3),
+        ("upwards", 0.3),
+        ("northward", 0.1),
+    ),
+    CallableUnit.GO_DOWN: (
+        ("down", 6.0),
+        ("south", 3.0),
+        ("downward", 0.3),
+        ("downwards", 0.3),
+        ("southward", 0.1),
+    ),
+    CallableUnit.GO_LEFT: (("left", 6.0), ("west", 3.0), ("westward", 0.1)),
+    CallableUnit.GO_RIGHT: (("right", 6.0), ("east", 3.0), ("eastward", 0.1)),
+}
+
+#: phrases that name a direction with a preposition ("to the left", "towards the north")
+DIRECTION_PHRASES: dict[CallableUnit, tuple[str, ...]] = {
+    CallableUnit.GO_UP: ("to the north", "towards the north", "up the grid", "to the top"),
+    CallableUnit.GO_DOWN: ("to the south", "towards the south", "to the bottom", "downwards"),
+    CallableUnit.GO_LEFT: ("to the left", "to your left", "to the west", "towards the west"),
+    CallableUnit.GO_RIGHT: ("to the right", "to your right", "to the east", "towards the east"),
+}
+
+STEP_NOUNS: Bank = (
+    ("steps", 5.0),
+    ("times", 4.0),
+    ("spaces", 3.0),
+    ("space", 0.5),
+    ("moves", 0.6),
+    ("units", 0.5),
+    ("paces", 0.4),
+    ("squares", 0.4),
+    ("spots", 0.3),
+    ("cells", 0.2),
+    ("tiles", 0.2),
+    ("blocks", 0.1),
+)
+SINGULAR_NOUN: dict[str, str] = {
+    "steps": "step",
+    "times": "time",
+    "spaces": "space",
+    "space": "space",
+    "moves": "move",
+    "units": "unit",
+    "paces": "pace",
+    "squares": "square",
+    "spots": "spot",
+    "cells": "cell",
+    "tiles": "tile",
+    "blocks": "block",
+}
+
+NUMBER_NAMES: tuple[str, ...] = (
+    "zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
+)  # fmt: skip
+MULTIPLIERS: dict[int, tuple[str, ...]] = {1: ("once",), 2: ("twice",), 3: ("thrice",)}
+
+#: words that join the segments of a compound command, and open a segment cut out of one
+CONNECTORS: Bank = (
+    ("then", 5.0),
+    (", then", 4.0),
+    ("and", 3.0),
+    ("and then", 3.0),
+    (",", 3.0),
+    (", and then", 1.0),
+    (", and", 1.0),
+    (". then", 0.5),
+    (".", 0.5),
+    ("after that", 0.4),
+    ("next", 0.3),
+    ("now", 0.3),
+    ("then you", 0.2),
+    ("and also", 0.1),
+    ("followed by", 0.1),
+)
+LAST_CONNECTORS: Bank = (
+    ("finally", 1.0),
+    ("lastly", 0.6),
+    ("and finally", 0.6),
+    (", finally", 0.4),
+)
+
+OPENERS: Bank = (
+    ("", 40.0),
+    ("please", 1.0),
+    ("now", 0.6),
+    ("robot ,", 0.3),
+    ("i want you to", 0.3),
+    ("can you", 0.3),
+    ("first", 0.4),
+    ("first ,", 0.2),
+    ("ok", 0.1),
+)
+CLOSERS: Bank = (
+    ("", 40.0),
+    ("please", 0.6),
+    ("again", 0.3),
+    ("more", 0.2),
+    ("and stop", 0.4),
+    ("and wait", 0.1),
+    ("and face the wall", 0.1),
+    ("now", 0.2),
+)
+
+# -- goals ---------------------------------------------------------------------------------
+
+GO_TO: Bank = (
+    ("go to", 10.0),
+    ("move to", 5.0),
+    ("go into", 2.0),
+    ("enter", 1.5),
+    ("walk to", 1.0),
+    ("move into", 1.0),
+    ("walk into", 0.6),
+    ("head to", 0.5),
+    ("get to", 0.4),
+    ("go in", 0.3),
+    ("travel to", 0.3),
+    ("proceed to", 0.2),
+    ("make your way to", 0.2),
+    ("navigate to", 0.2),
+    ("head into", 0.2),
+    ("go inside", 0.2),
+    ("go over to", 0.1),
+    ("goto", 0.1),
+    ("reach", 0.1),
+    ("stand in", 0.1),
+    ("go", 0.3),
+)
+RETURN_TO: Bank = (
+    ("return to", 3.0),
+    ("go back to", 3.0),
+    ("come back to", 1.0),
+    ("move back to", 1.0),
+    ("go back into", 0.5),
+    ("head back to", 0.3),
+    ("then go to", 1.0),
+    ("go to", 2.0),
+    ("move to", 1.0),
+    ("walk back to", 0.3),
+    ("return back to", 0.1),
+    ("go back in", 0.2),
+    ("back to", 0.3),
+)
+LEAVE: Bank = (("leave", 2.0), ("exit", 1.0), ("go out of", 0.5), ("get out of", 0.3))
+PUSH: Bank = (
+    ("push", 6.0),
+    ("move", 4.0),
+    ("take", 3.0),
+    ("bring", 2.0),
+    ("put", 1.0),
+    ("carry", 0.5),
+    ("drag", 0.4),
+    ("slide", 0.3),
+    ("place", 0.3),
+    ("get", 0.5),
+    ("return", 0.2),
+    ("deliver", 0.2),
+    ("pull", 0.3),
+)
+INTO: Bank = (
+    ("into", 5.0),
+    ("to", 5.0),
+    ("in", 1.0),
+    ("in to", 0.2),
+    ("inside", 0.2),
+    ("towards", 0.2),
+)
+FETCH: Bank = (
+    ("get", 2.0),
+    ("grab", 1.0),
+    ("pick up", 1.0),
+    ("go to", 1.5),
+    ("go behind", 1.0),
+    ("find", 0.4),
+    ("locate", 0.4),
+    ("collect", 0.2),
+    ("retrieve", 0.3),
+    ("move to", 0.5),
+    ("go get", 0.3),
+    ("go under", 0.2),
+    ("get behind", 0.2),
+)
+ROOM_NOUNS: Bank = (("room", 30.0), ("area", 0.5), ("region", 0.3), ("space", 0.1), ("zone", 0.1))
+
+#: generic words for "the block", whatever it looks like
+GENERIC_OBJECTS: Bank = (
+    ("object", 4.0),
+    ("item", 2.0),
+    ("thing", 1.5),
+    ("block", 1.0),
+    ("box", 0.8),
+    ("toy", 0.3),
+)
+SHAPE_WORDS: dict[Shape, Bank] = {
+    Shape.BASKET: (
+        ("basket", 4.0),
+        ("bin", 1.0),
+        ("trash can", 0.5),
+        ("trash", 0.4),
+        ("wastebasket", 0.3),
+        ("bucket", 0.3),
+        ("container", 0.4),
+        ("trashcan", 0.2),
+        ("laundry basket", 0.1),
+    ),
+    Shape.CHAIR: (("chair", 5.0), ("seat", 0.3), ("stool", 0.2)),
+    Shape.BAG: (("bag", 3.0), ("sack", 0.3), ("purse", 0.2)),
+    Shape.BACKPACK: (("backpack", 3.0), ("bag", 1.0), ("pack", 0.3)),
+}
+
+#: what people call each colour: the colour's own word first, then words they also used
+COLOR_WORDS: dict[Color, Bank] = {
+    Color.RED: (("red", 10.0), ("pink", 2.5), ("orange", 0.3), ("peach", 0.1), ("maroon", 0.05)),
+    Color.GREEN: (("green", 10.0), ("lime", 0.05), ("light green", 0.05)),
+    Color.BLUE: (("blue", 10.0), ("purple", 1.5), ("violet", 0.2), ("navy", 0.05)),
+    Color.MAGENTA: (("magenta", 10.0), ("pink", 2.0), ("purple", 2.0), ("violet", 0.3)),
+    Color.YELLOW: (("yellow", 10.0), ("gold", 0.3), ("orange", 0.3), ("golden", 0.1)),
+}
+
+#: short noise phrases workers put into long goal descriptions without changing the goal
+DETOURS: tuple[str, ...] = (
+    "go through the door",
+    "go through the doorway",
+    "go down",
+    "go up",
+    "go left",
+    "go right",
+    "go around the {obj}",
+    "go behind the {obj}",
+    "walk past the {obj}",
+    "go to the door",
+    "stop",
+    "turn around",
+    "go down the hall",
+    "go south",
+    "go north",
+    "follow the wall",
+)

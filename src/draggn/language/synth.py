@@ -1,0 +1,482 @@
+"""A seeded synthetic command corpus for any Cleanup World layout.
+
+It is the embedded default training data: a model trained on it alone should understand
+real workers' commands. So it produces the constructions they use (learned from the word
+statistics of the real train split, never its sentences), with wide variety:
+
+- action segments: "go up three steps", "move north 3 times", "head left twice", "two steps
+  down", "then turn right" (segments often start with a connector, as cut-out segments do);
+- agent goals: "go to the red room", worker-style paths "go to the red room then the blue
+  room" whose label is the *final* room;
+- block goals: "take the basket to the green room", "go to the red room and push the chair
+  into the blue room";
+- both: "push the basket into the green room and go to the blue room";
+- compound commands with their segment boundaries: "go down two , then left three";
+- mixtures of goal and action parts: "walk two steps west then go to the blue room".
+
+Room words come from the colours of the rooms in the given state's layout (with the synonyms
+people use, such as "pink" for red, dropped when they would be ambiguous in that layout);
+object words from its blocks. Typos are seeded character noise at a low rate.
+"""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Callable
+from dataclasses import dataclass, fields
+
+from draggn.constants import Color
+from draggn.language import lexicon as lx
+from draggn.language.readers import Example
+from draggn.language.schema import (
+    MAX_STEPS,
+    MOVEMENT_ACTION,
+    CallableUnit,
+    Step,
+    Task,
+    room_descriptor,
+)
+from draggn.world import State, classic_state
+
+SOURCE = "synthetic"
+
+
+@dataclass(frozen=True)
+class Mix:
+    """Relative weights of the kinds of command the corpus contains (they need not sum to 1)."""
+
+    action: float = 0.50
+    agent_goal: float = 0.14
+    block_goal: float = 0.12
+    both_goal: float = 0.12
+    compound: float = 0.07
+    mixed: float = 0.05
+
+    def __post_init__(self) -> None:
+        for item in fields(self):
+            if getattr(self, item.name) < 0:
+                raise ValueError(f"mix weight {item.name} must be >= 0")
+        if sum(getattr(self, item.name) for item in fields(self)) <= 0:
+            raise ValueError("at least one mix weight must be positive")
+
+
+DEFAULT_MIX = Mix()
+#: single-step commands only, for models that ground one callable unit per command
+SINGLE_STEP_MIX = Mix(compound=0.0, mixed=0.0)
+
+#: how often a count is each value: people mostly say one step, and never more than five
+#: in the data, but every value of the schema appears so every argument is learnable
+STEP_WEIGHTS: dict[int, float] = {
+    n: w
+    for n, w in zip(range(1, MAX_STEPS + 1), (8, 4, 4, 4, 4, 0.4, 0.3, 0.3, 0.2, 0.2), strict=True)
+}
+
+
+@dataclass(frozen=True)
+class _Scene:
+    """What the generator may talk about in one world."""
+
+    colors: tuple[Color, ...]
+    color_words: dict[Color, lx.Bank]
+    object_banks: tuple[lx.Bank, ...]
+    block_colors: tuple[Color, ...]
+
+
+# -- entry point ---------------------------------------------------------------------------
+
+
+def generate_corpus(
+    n: int,
+    seed: int,
+    state: State | None = None,
+    *,
+    mix: Mix = DEFAULT_MIX,
+    typo_rate: float = 0.015,
+) -> list[Example]:
+    """``n`` synthetic examples; the same arguments always give the same corpus."""
+    if n < 0:
+        raise ValueError(f"n must be >= 0, got {n}")
+    if not 0.0 <= typo_rate <= 1.0:
+        raise ValueError(f"typo_rate must be within [0, 1], got {typo_rate}")
+    scene = _scene_of(state if state is not None else classic_state())
+    rng = random.Random(seed)
+    makers = _makers(scene, mix)
+    names = list(makers)
+    weights = [getattr(mix, name) for name in names]
+    examples = []
+    for index in range(n):
+        name = rng.choices(names, weights)[0]
+        segments, steps = makers[name](rng, scene)
+        segments = _surface(rng, [_noisy(rng, segment, typo_rate) for segment in segments])
+        text = " ".join(segments)
+        task = Task(tuple(steps))
+        kept = tuple(segments) if task.is_compound else ()
+        examples.append(Example(text, task, SOURCE, index + 1, segments=kept))
+    return examples
+
+
+def _makers(scene: _Scene, mix: Mix) -> dict[str, Callable[[random.Random, _Scene], Generated]]:
+    """The generator of each mix entry that this world can support (rooms, blocks)."""
+    makers: dict[str, Callable[[random.Random, _Scene], Generated]] = {
+        "action": _single_action,
+        "compound": _compound_actions,
+    }
+    if scene.colors:
+        makers["agent_goal"] = _agent_goal
+        makers["mixed"] = _mixed
+        if scene.object_banks:
+            makers["block_goal"] = _block_goal
+            makers["both_goal"] = _both_goal
+    usable = {name: maker for name, maker in makers.items() if getattr(mix, name) > 0}
+    if not usable:
+        raise ValueError("this world supports none of the command kinds the mix asks for")
+    return usable
+
+
+Generated = tuple[list[str], list[Step]]
+
+
+def _scene_of(state: State) -> _Scene:
+    colors = tuple(dict.fromkeys(room.color for room in state.layout.rooms))
+    color_words = {color: _unambiguous_words(color, colors) for color in colors}
+    shapes = tuple(dict.fromkeys(block.shape for block in state.blocks))
+    object_banks = tuple(lx.SHAPE_WORDS[shape] for shape in shapes)
+    if state.blocks:
+        object_banks = (*object_banks, lx.GENERIC_OBJECTS)
+    block_colors = tuple(dict.fromkeys(block.color for block in state.blocks))
+    return _Scene(colors, color_words, object_banks, block_colors)
+
+
+def _unambiguous_words(color: Color, present: tuple[Color, ...]) -> lx.Bank:
+    """The colour's words minus those people also use for another colour in the layout."""
+    others = {word for other in present if other != color for word, _ in lx.COLOR_WORDS[other]}
+    bank = tuple((word, w) for word, w in lx.COLOR_WORDS[color] if word not in others)
+    return bank or ((color.value, 1.0),)
+
+
+# -- small helpers -------------------------------------------------------------------------
+
+
+def _pick(rng: random.Random, bank: lx.Bank) -> str:
+    return rng.choices([word for word, _ in bank], [weight for _, weight in bank])[0]
+
+
+def _join(*parts: str) -> str:
+    return " ".join(part for part in parts if part)
+
+
+def _chance(rng: random.Random, p: float) -> bool:
+    return rng.random() < p
+
+
+def _steps(rng: random.Random) -> int:
+    return rng.choices(list(STEP_WEIGHTS), list(STEP_WEIGHTS.values()))[0]
+
+
+def _number(rng: random.Random, n: int) -> str:
+    """A count as people write it: mostly words, often digits."""
+    if n == 1 and _chance(rng, 0.15):
+        return "a"
+    if _chance(rng, 0.3) or n >= len(lx.NUMBER_NAMES):
+        return str(n)
+    return lx.NUMBER_NAMES[n]
+
+
+def _noun(rng: random.Random, n: int) -> str:
+    noun = _pick(rng, lx.STEP_NOUNS)
+    return lx.SINGULAR_NOUN[noun] if n == 1 else noun
+
+
+# -- action segments -----------------------------------------------------------------------
+
+
+def _action_phrase(rng: random.Random, unit: CallableUnit, n: int) -> str:
+    """One movement command: ``unit`` repeated ``n`` times, in one of many word orders."""
+    verb = _pick(rng, lx.MOVE_VERBS)
+    direction = _pick(rng, lx.DIRECTION_WORDS[unit])
+    if _chance(rng, 0.08):
+        direction = rng.choice(lx.DIRECTION_PHRASES[unit])
+    if n == 1 and _chance(rng, 0.55):
+        return _implicit_one(rng, verb, direction)
+    count, noun = _number(rng, n), _noun(rng, n)
+    templates = [
+        (6.0, lambda: _join(verb, direction, count, noun)),
+        (3.0, lambda: _join(verb, direction, count)),
+        (3.0, lambda: _join(verb, count, noun, direction)),
+        (1.5, lambda: _join(count, noun, direction)),
+        (1.0, lambda: _join(direction, count, noun)),
+        (1.5, lambda: _join(direction, count)),
+        (0.8, lambda: _join("take", count, noun, direction)),
+        (0.5, lambda: _join("turn", direction, "and", verb or "go", "forward", count, noun)),
+        (0.5, lambda: _join(verb or "go", direction, _times(rng, n))),
+        (0.3, lambda: _join(verb or "go", count, noun, "in the", direction, "direction")),
+        (0.2, lambda: _join(verb or "go", direction, "for", count, noun)),
+    ]
+    return rng.choices([t for _, t in templates], [w for w, _ in templates])[0]()
+
+
+def _implicit_one(rng: random.Random, verb: str, direction: str) -> str:
+    templates = [
+        (8.0, lambda: _join(verb, direction)),
+        (1.5, lambda: _join("turn", direction)),
+        (0.5, lambda: _join("turn", direction, "and", rng.choice(["take a step", "move forward"]))),
+        (0.4, lambda: _join(verb or "go", direction, "once")),
+        (0.3, lambda: _join(verb or "go", direction, "until you hit the wall")),
+        (0.3, lambda: _join("take a step", direction)),
+        (0.2, lambda: _join("face", direction)),
+        (0.2, lambda: _join(verb or "move", direction, "a little")),
+    ]
+    return rng.choices([t for _, t in templates], [w for w, _ in templates])[0]()
+
+
+def _times(rng: random.Random, n: int) -> str:
+    choices = [f"{_number(rng, n)} times", f"x{n}", f"{n}x"]
+    choices += list(lx.MULTIPLIERS.get(n, ()))
+    return rng.choice(choices)
+
+
+def _random_movement(rng: random.Random) -> Step:
+    unit = rng.choice(list(MOVEMENT_ACTION))
+    return Step(unit, (str(_steps(rng)),))
+
+
+def _single_action(rng: random.Random, scene: _Scene) -> Generated:
+    step = _random_movement(rng)
+    phrase = _action_phrase(rng, step.unit, step.steps)
+    if _chance(rng, 0.3):  # a segment cut out of a longer command keeps its connector
+        phrase = _join(_pick(rng, lx.CONNECTORS + lx.LAST_CONNECTORS), phrase)
+    else:
+        phrase = _join(_pick(rng, lx.OPENERS), phrase)
+    return [_join(phrase, _pick(rng, lx.CLOSERS))], [step]
+
+
+def _compound_actions(rng: random.Random, scene: _Scene) -> Generated:
+    count = rng.choices([2, 3, 4, 5], [5, 4, 2, 1])[0]
+    steps = [_random_movement(rng) for _ in range(count)]
+    segments = [_action_phrase(rng, step.unit, step.steps) for step in steps]
+    return _connect(rng, segments), steps
+
+
+def _connect(rng: random.Random, segments: list[str]) -> list[str]:
+    """Segments as they appear in one command: later ones open with a connector."""
+    joined = [_join(_pick(rng, lx.OPENERS), segments[0])]
+    for position, segment in enumerate(segments[1:], start=2):
+        last = position == len(segments)
+        bank = lx.LAST_CONNECTORS if last and _chance(rng, 0.2) else lx.CONNECTORS
+        connector = "" if _chance(rng, 0.08) else _pick(rng, bank)
+        joined.append(_join(connector, segment))
+    return joined
+
+
+# -- goals ---------------------------------------------------------------------------------
+
+
+def _color_word(rng: random.Random, scene: _Scene, color: Color) -> str:
+    return _pick(rng, scene.color_words[color])
+
+
+def _room(rng: random.Random, scene: _Scene, color: Color, *, final: bool = False) -> str:
+    """A room named by colour: "the red room", "red room", "the pink area", "the red"."""
+    word = _color_word(rng, scene, color)
+    noun = _pick(rng, lx.ROOM_NOUNS)
+    roll = rng.random()
+    if final and roll < 0.04:
+        return _join("the", word)
+    if roll < 0.07:
+        return f"the room that is {word}"
+    if roll < 0.3:
+        return _join(word, noun)
+    if roll < 0.33:
+        return _join("the", word, "colored", noun)
+    return _join("the", word, noun)
+
+
+def _other_color(rng: random.Random, scene: _Scene, avoid: Color) -> Color:
+    others = [color for color in scene.colors if color != avoid]
+    return rng.choice(others) if others else avoid
+
+
+def _path(rng: random.Random, scene: _Scene, final: Color, length: int) -> list[Color]:
+    """Rooms visited on the way to ``final``: consecutive rooms differ where possible."""
+    rooms = [final]
+    for _ in range(length - 1):
+        rooms.insert(0, _other_color(rng, scene, rooms[0]))
+    return rooms
+
+
+def _object(rng: random.Random, scene: _Scene) -> str:
+    """The block as people call it: "the basket", "the red chair", "the object"."""
+    noun = _pick(rng, rng.choice(scene.object_banks))
+    if _chance(rng, 0.2):
+        color = rng.choice(scene.block_colors or (Color.RED,))
+        noun = _join(_pick(rng, lx.COLOR_WORDS[color][:1]), noun)
+    return noun if _chance(rng, 0.1) else _join("the", noun)
+
+
+def _detour(rng: random.Random, scene: _Scene) -> str:
+    template = rng.choice(lx.DETOURS)
+    if "{obj}" in template:
+        noun = _object(rng, scene).removeprefix("the ")
+        return template.format(obj=noun)
+    return template
+
+
+def _agent_phrase(rng: random.Random, scene: _Scene, final: Color) -> str:
+    """Words that leave the agent in the ``final`` room; paths end there."""
+    length = rng.choices([1, 2, 3, 4], [10, 6, 2, 0.5])[0]
+    rooms = _path(rng, scene, final, length)
+    roll = rng.random()
+    if length > 1 and roll < 0.12:
+        parts = ["the " + _color_word(rng, scene, color) + " room" for color in rooms]
+        return _join("go from", parts[0], *(f"to {part}" for part in parts[1:]))
+    if length > 1 and roll < 0.18:
+        return _join(
+            _pick(rng, lx.LEAVE), _room(rng, scene, rooms[-2]), "and",
+            _pick(rng, lx.GO_TO), _room(rng, scene, final, final=True),
+        )  # fmt: skip
+    phrases = []
+    for position, color in enumerate(rooms):
+        is_last = position == len(rooms) - 1
+        verb = _pick(rng, lx.GO_TO)
+        if position and _chance(rng, 0.25):
+            verb = "then" if _chance(rng, 0.5) else ""  # "..., then the green room"
+        phrase = _join(verb, _room(rng, scene, color, final=is_last))
+        if position and _chance(rng, 0.12):
+            phrase = _join(_detour(rng, scene), _pick(rng, lx.CONNECTORS), phrase)
+        phrases.append(phrase)
+    return _chain(rng, phrases)
+
+
+def _chain(rng: random.Random, phrases: list[str]) -> str:
+    if len(phrases) == 1:
+        return phrases[0]
+    words = [phrases[0]]
+    for phrase in phrases[1:]:
+        connector = _pick(rng, lx.CONNECTORS) if _chance(rng, 0.9) else ""
+        if phrase.startswith("then") and connector.endswith("then"):
+            connector = connector.removesuffix("then").strip() or ","
+        words.append(_join(connector, phrase))
+    return " ".join(words)
+
+
+def _block_phrase(rng: random.Random, scene: _Scene, target: Color) -> str:
+    """Words that end with the block in the ``target`` room."""
+    thing = _object(rng, scene)
+    room = _room(rng, scene, target, final=True)
+    into = _pick(rng, lx.INTO)
+    source_room = _room(rng, scene, _other_color(rng, scene, target))
+    roll = rng.random()
+    if roll < 0.35:
+        core = _join(_pick(rng, lx.PUSH), thing, into, room)
+    elif roll < 0.55:
+        it = "it" if _chance(rng, 0.7) else thing
+        core = _join(
+            _pick(rng, lx.FETCH), thing, rng.choice(["and", ",", "then", "and then"]),
+            rng.choice(["push", "take", "move", "bring", "carry"]), it, into, room,
+        )  # fmt: skip
+    elif roll < 0.65:
+        core = _join(_pick(rng, lx.PUSH), thing, "from", source_room, into, room)
+    elif roll < 0.75:
+        core = _join(
+            rng.choice(["take", "get", "grab", "pick up"]), thing, "and",
+            rng.choice(["go", "move", "walk", "head"]), into, room,
+        )  # fmt: skip
+    else:
+        core = _join(_pick(rng, lx.PUSH), thing, into, room)
+    if _chance(rng, 0.55):  # "go to the red room and ..." (where the block starts)
+        lead = _join(_pick(rng, lx.GO_TO), source_room)
+        core = _join(lead, rng.choice(["and", ",", "then", "and then", ", then", ""]), core)
+    return core
+
+
+def _agent_goal(rng: random.Random, scene: _Scene) -> Generated:
+    final = rng.choice(scene.colors)
+    text = _join(_pick(rng, lx.OPENERS), _agent_phrase(rng, scene, final))
+    return [text], [Step(CallableUnit.AGENT_IN_ROOM, (room_descriptor(final),))]
+
+
+def _block_goal(rng: random.Random, scene: _Scene) -> Generated:
+    target = rng.choice(scene.colors)
+    text = _join(_pick(rng, lx.OPENERS), _block_phrase(rng, scene, target))
+    return [text], [Step(CallableUnit.BLOCK_IN_ROOM, (room_descriptor(target),))]
+
+
+def _both_goal(rng: random.Random, scene: _Scene) -> Generated:
+    block_room = rng.choice(scene.colors)
+    agent_room = _other_color(rng, scene, block_room)
+    block_part = _block_phrase(rng, scene, block_room)
+    agent_verb = _pick(rng, lx.RETURN_TO)
+    agent_part = _join(agent_verb, _room(rng, scene, agent_room, final=True))
+    if _chance(rng, 0.3):  # a worker-style detour before the final room
+        middle = _room(rng, scene, _other_color(rng, scene, agent_room))
+        agent_part = _join(_pick(rng, lx.RETURN_TO), middle, _pick(rng, lx.CONNECTORS), agent_part)
+    if _chance(rng, 0.15):
+        agent_part = _join(rng.choice(["leave it there", "leave it", "let go"]), "and", agent_part)
+    text = _join(_pick(rng, lx.OPENERS), block_part, _pick(rng, lx.CONNECTORS), agent_part)
+    step = Step(
+        CallableUnit.AGENT_AND_BLOCK_IN_ROOM,
+        (room_descriptor(agent_room), room_descriptor(block_room)),
+    )
+    return [text], [step]
+
+
+def _mixed(rng: random.Random, scene: _Scene) -> Generated:
+    """Action segments and one goal segment, in either order."""
+    actions = [_random_movement(rng) for _ in range(rng.choice([1, 1, 2]))]
+    final = rng.choice(scene.colors)
+    goal = Step(CallableUnit.AGENT_IN_ROOM, (room_descriptor(final),))
+    goal_text = _agent_phrase(rng, scene, final) if _chance(rng, 0.3) else _join(
+        _pick(rng, lx.GO_TO), _room(rng, scene, final, final=True)
+    )  # fmt: skip
+    pieces = [(_action_phrase(rng, s.unit, s.steps), s) for s in actions]
+    if _chance(rng, 0.5):
+        pieces.append((goal_text, goal))
+    else:
+        pieces.insert(0, (goal_text, goal))
+    return _connect(rng, [text for text, _ in pieces]), [step for _, step in pieces]
+
+
+# -- surface noise -------------------------------------------------------------------------
+
+_KEYBOARD_NEIGHBOURS = {
+    "a": "qs", "b": "vn", "c": "xv", "d": "sf", "e": "wr", "f": "dg", "g": "fh", "h": "gj",
+    "i": "uo", "j": "hk", "k": "jl", "l": "k", "m": "n", "n": "bm", "o": "ip", "p": "o",
+    "q": "w", "r": "et", "s": "ad", "t": "ry", "u": "yi", "v": "cb", "w": "qe", "x": "zc",
+    "y": "tu", "z": "x",
+}  # fmt: skip
+
+
+def _typo(rng: random.Random, word: str) -> str:
+    """One character-level slip: a dropped, doubled, swapped or neighbouring key."""
+    position = rng.randrange(len(word))
+    kind = rng.randrange(4)
+    if kind == 0:
+        return word[:position] + word[position + 1 :]
+    if kind == 1:
+        return word[:position] + word[position] + word[position:]
+    if kind == 2 and position < len(word) - 1:
+        return word[:position] + word[position + 1] + word[position] + word[position + 2 :]
+    neighbours = _KEYBOARD_NEIGHBOURS.get(word[position], "")
+    if not neighbours:
+        return word
+    return word[:position] + rng.choice(neighbours) + word[position + 1 :]
+
+
+def _noisy(rng: random.Random, text: str, rate: float) -> str:
+    if rate <= 0:
+        return text
+    words = text.split(" ")
+    return " ".join(
+        _typo(rng, word) if len(word) > 3 and word.isalpha() and _chance(rng, rate) else word
+        for word in words
+    )
+
+
+def _surface(rng: random.Random, segments: list[str]) -> list[str]:
+    """Capitals and final punctuation, as some people type them (segments stay aligned)."""
+    result = list(segments)
+    if _chance(rng, 0.15):
+        result[0] = result[0][:1].upper() + result[0][1:]
+    if _chance(rng, 0.1):
+        result[-1] += "."
+    return result
