@@ -133,12 +133,22 @@ def format_world(data: dict[str, Any]) -> str:
 
 
 def write_text_atomic(target: Path, text: str) -> None:
-    """Write ``text`` to ``target`` through a temporary sibling and ``os.replace``."""
-    directory = target.parent if str(target.parent) else Path(".")
+    """Write ``text`` (UTF-8) to ``target`` through a temporary sibling and ``os.replace``."""
+    write_bytes_atomic(target, text.encode("utf-8"))
+
+
+def write_bytes_atomic(target: Path, data: bytes) -> None:
+    """Write ``data`` to ``target`` through a temporary sibling and ``os.replace``.
+
+    Readers see either the old file or the new one, never a partial write.
+    """
+    directory = target.parent
+    if not directory.is_dir():
+        raise LayoutError(f"{target}: cannot write: directory {directory} does not exist")
     handle, temp_name = tempfile.mkstemp(prefix=f".{target.name}.", dir=directory)
     try:
-        with os.fdopen(handle, "w", encoding="utf-8") as stream:
-            stream.write(text)
+        with os.fdopen(handle, "wb") as stream:
+            stream.write(data)
         os.replace(temp_name, target)
     except BaseException:
         Path(temp_name).unlink(missing_ok=True)
