@@ -30,6 +30,7 @@ from typing import Any, Literal
 
 from draggn.errors import DataError
 from draggn.language.schema import COMPOUND_SEPARATOR, LABEL_ALIASES, Task, UnitKind, parse_label
+from draggn.language.tokenize import write_text_atomic
 
 PathLike = str | os.PathLike[str]
 
@@ -423,3 +424,52 @@ def explode_segments(examples: list[Example]) -> list[Example]:
         for segment, step in zip(example.segments, example.task.steps, strict=True):
             result.append(Example(segment, Task((step,)), example.source, example.line))
     return result
+
+
+# -- writing -------------------------------------------------------------------------------
+
+
+def format_tsv(examples: list[Example], *, segmented: bool = False) -> str:
+    """Examples as TSV text in the dataset syntax, header included.
+
+    Plain (``text``, ``label``) by default; with ``segmented`` the compound header, so that
+    segment boundaries survive a round trip through :func:`read_tsv`.
+    """
+    rows = ["\t".join(COMPOUND_HEADER if segmented else SIMPLE_HEADER)]
+    for number, example in enumerate(examples, start=1):
+        if not segmented:
+            _check_cell(example.text, number, forbidden="\t\n\r")
+            rows.append(f"{example.text}\t{example.label}")
+            continue
+        segments = example.segments or (() if example.task.is_compound else (example.text,))
+        if not segments:
+            raise DataError(
+                f"example {number}: a compound command without segment boundaries "
+                "cannot be written segmented"
+            )
+        for segment in segments:
+            _check_cell(segment, number, forbidden="\t\n\r|")
+        cells = (" | ".join(segments), example.label, example.reward_function or "")
+        rows.append("\t".join(cells))
+    return "\n".join(rows) + "\n"
+
+
+def _check_cell(text: str, number: int, *, forbidden: str) -> None:
+    bad = sorted({char for char in text if char in forbidden})
+    if bad:
+        raise DataError(
+            f"example {number}: text {text!r} contains {', '.join(map(repr, bad))}, "
+            "which this TSV format cannot hold"
+        )
+
+
+def write_tsv(examples: list[Example], path: PathLike, *, segmented: bool = False) -> Path:
+    """Write examples as TSV atomically (temporary file beside ``path``, then rename)."""
+    target = Path(path)
+    text = format_tsv(examples, segmented=segmented)
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+        write_text_atomic(target, text)
+    except OSError as error:
+        raise DataError(f"{target}: cannot write: {error.strerror or error}") from None
+    return target
