@@ -1,0 +1,290 @@
+"""A layout compiled into integer tables, so planners can expand states fast.
+
+The reference dynamics (:mod:`draggn.world.dynamics`) work on frozen dataclasses, which is
+clear but slow for search. Here a cell is one int (``y * width + x``), a neighbour is a table
+look-up (``-1`` for a wall or the grid edge) and a search state is a small tuple
+``(agent_cell, agent_direction, block0_cell, block1_cell, ...)``. Stochastic solvers add the
+door locks at the end: ``(..., lock0, lock1, ...)`` as :class:`DoorLock` ints.
+
+Every transition here must equal the reference one; ``tests/planning`` property-tests that.
+Semantics follow :func:`draggn.world.dynamics.transitions` (a locked door turns a move back).
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field, replace
+from functools import lru_cache
+
+from draggn.constants import Action, Direction, DoorLock
+from draggn.world.dynamics import PERPENDICULAR, Dynamics
+from draggn.world.layout import Layout
+from draggn.world.objects import Agent, Cell
+from draggn.world.state import State
+
+#: distance of an unreachable cell in the BFS tables
+INF = 1 << 30
+
+#: ``OPPOSITE[d]`` for directions numbered as :class:`Direction`
+OPPOSITE: tuple[int, ...] = tuple(int(Direction(d).opposite) for d in range(4))
+PULL = int(Action.PULL)
+_UNKNOWN, _UNLOCKED, _LOCKED = int(DoorLock.UNKNOWN), int(DoorLock.UNLOCKED), int(DoorLock.LOCKED)
+
+SearchState = tuple[int, ...]
+Successors = Callable[[SearchState], list[tuple[int, SearchState]]]
+
+
+@dataclass(frozen=True, eq=False)
+class CompiledLayout:
+    """Static tables of one layout: free cells, neighbours, door membership."""
+
+    layout: Layout
+    width: int
+    height: int
+    #: ``neighbour[d][c]``: the cell one step from ``c`` in direction ``d``, or -1 (wall/edge)
+    neighbour: tuple[tuple[int, ...], ...]
+    #: door index of each cell (boundary included), or -1
+    door_of: tuple[int, ...]
+    _distance_cache: dict[tuple[frozenset[int], frozenset[int]], tuple[int, ...]] = field(
+        default_factory=dict, repr=False
+    )
+
+    @property
+    def n_cells(self) -> int:
+        return self.width * self.height
+
+    def index(self, cell: Cell) -> int:
+        return cell[1] * self.width + cell[0]
+
+    def cell(self, index: int) -> Cell:
+        return (index % self.width, index // self.width)
+
+    def free(self, index: int) -> bool:
+        x, y = self.cell(index)
+        return not self.layout.is_wall(x, y)
+
+    def region_indices(self, cells: Iterable[Cell]) -> frozenset[int]:
+        """The free cells among ``cells``, as indices (cells off the grid are dropped)."""
+        return frozenset(self.index(c) for c in cells if not self.layout.is_wall(c[0], c[1]))
+
+    def locked_cells(self, locks: tuple[int, ...] | tuple[DoorLock, ...]) -> frozenset[int]:
+        """Cells of the doors whose lock is ``LOCKED``."""
+        if not locks:
+            return frozenset()
+        locked_doors = {i for i, lock in enumerate(locks) if int(lock) == _LOCKED}
+        return frozenset(c for c, door in enumerate(self.door_of) if door in locked_doors)
+
+    def distances(self, sources: frozenset[int], blocked: frozenset[int]) -> tuple[int, ...]:
+        """Moves from every cell to the nearest of ``sources`` (multi-source BFS, cached).
+
+        ``blocked`` cells (locked doors) are treated as walls. Unreachable cells get :data:`INF`.
+        """
+        key = (sources, blocked)
+        cached = self._distance_cache.get(key)
+        if cached is not None:
+            return cached
+        dist = [INF] * self.n_cells
+        queue: deque[int] = deque()
+        for source in sources:
+            if source not in blocked:
+                dist[source] = 0
+                queue.append(source)
+        neighbour = self.neighbour
+        while queue:
+            cell = queue.popleft()
+            next_distance = dist[cell] + 1
+            for table in neighbour:
+                other = table[cell]
+                if other >= 0 and dist[other] == INF and other not in blocked:
+                    dist[other] = next_distance
+                    queue.append(other)
+        result = tuple(dist)
+        if len(self._distance_cache) > 4096:
+            self._distance_cache.clear()
+        self._distance_cache[key] = result
+        return result
+
+    # -- state conversion ---------------------------------------------------------------------
+
+    def encode(self, state: State) -> SearchState:
+        """Positions only: ``(agent, direction, block cells...)``."""
+        agent = state.agent
+        return (
+            agent.y * self.width + agent.x,
+            int(agent.direction),
+            *(b.y * self.width + b.x for b in state.blocks),
+        )
+
+    def encode_full(self, state: State) -> SearchState:
+        """Positions and door locks (one int per door; ``UNLOCKED`` when doors cannot lock)."""
+        locks = state.locks or tuple(DoorLock.UNLOCKED for _ in self.layout.doors)
+        return (*self.encode(state), *(int(lock) for lock in locks))
+
+    def decode(self, template: State, key: SearchState) -> State:
+        """The :class:`State` with ``key``'s positions (and locks, for a full key)."""
+        n_blocks = len(template.blocks)
+        agent_cell = self.cell(key[0])
+        agent = Agent(agent_cell[0], agent_cell[1], Direction(key[1]), name=template.agent.name)
+        blocks = tuple(
+            block.moved_to(self.cell(key[2 + i])) for i, block in enumerate(template.blocks)
+        )
+        locks = template.locks
+        if len(key) > 2 + n_blocks and template.locks:
+            locks = tuple(DoorLock(v) for v in key[2 + n_blocks :])
+        return replace(template, agent=agent, blocks=blocks, locks=locks)
+
+
+@lru_cache(maxsize=64)
+def compile_layout(layout: Layout) -> CompiledLayout:
+    """Tables for ``layout`` (cached: layouts hash by content)."""
+    width, height = layout.width, layout.height
+    neighbour: list[tuple[int, ...]] = []
+    for direction in Direction:
+        dx, dy = direction.delta
+        row = []
+        for y in range(height):
+            for x in range(width):
+                nx, ny = x + dx, y + dy
+                ok = not layout.is_wall(x, y) and not layout.is_wall(nx, ny)
+                row.append(ny * width + nx if ok else -1)
+        neighbour.append(tuple(row))
+    door_of = []
+    door_index = {door.name: i for i, door in enumerate(layout.doors)}
+    for y in range(height):
+        for x in range(width):
+            door = layout.door_at(x, y)
+            door_of.append(-1 if door is None else door_index[door.name])
+    return CompiledLayout(layout, width, height, tuple(neighbour), tuple(door_of))
+
+
+def deterministic_successors(compiled: CompiledLayout, locked: frozenset[int]) -> Successors:
+    """The successor function of the deterministic world with ``locked`` door cells.
+
+    Returns ``(action, successor)`` pairs; actions that change nothing are left out. A move
+    into (or pushing a block into) a locked cell changes nothing, as in the reference.
+    """
+    north, south, east, west = compiled.neighbour
+    tables = ((0, north), (1, south), (2, east), (3, west))
+    neighbour = compiled.neighbour
+    opposite = OPPOSITE
+
+    def successors(s: SearchState) -> list[tuple[int, SearchState]]:
+        a = s[0]
+        d = s[1]
+        blocks = s[2:]
+        out: list[tuple[int, SearchState]] = []
+        for act, table in tables:
+            n = table[a]
+            if n < 0:
+                if d != act:
+                    out.append((act, (a, act, *blocks)))
+            elif n in blocks:
+                nn = table[n]
+                if nn >= 0 and nn not in blocks:
+                    if n in locked or nn in locked:
+                        continue
+                    i = blocks.index(n)
+                    out.append((act, (n, act, *blocks[:i], nn, *blocks[i + 1 :])))
+                elif d != act:
+                    out.append((act, (a, act, *blocks)))
+            elif n not in locked:
+                out.append((act, (n, act, *blocks)))
+        f = neighbour[d][a]
+        if f >= 0 and f in blocks:
+            i = blocks.index(f)
+            out.append((PULL, (f, opposite[d], *blocks[:i], a, *blocks[i + 1 :])))
+        return out
+
+    return successors
+
+
+# -- stochastic transitions over full keys (positions + locks) --------------------------------
+
+
+@dataclass(frozen=True)
+class StochasticModel:
+    """Transitions of the world under :class:`Dynamics`, on full keys (positions + locks)."""
+
+    compiled: CompiledLayout
+    n_blocks: int
+    dynamics: Dynamics
+
+    def transitions(self, s: SearchState, action: int) -> list[tuple[float, SearchState]]:
+        """Outcome distribution, merged per successor, in the reference's order."""
+        if action == PULL:
+            return [(1.0, self._pull(s))]
+        slip = self.dynamics.slip_probability
+        weighted = [(1.0 - slip, action)]
+        if slip > 0.0:
+            weighted += [(slip / 2.0, int(side)) for side in PERPENDICULAR[Direction(action)]]
+        merged: dict[SearchState, float] = {}
+        for weight, actual in weighted:
+            if weight <= 0.0:
+                continue
+            for probability, successor in self._move_outcomes(s, actual):
+                merged[successor] = merged.get(successor, 0.0) + weight * probability
+        return [(p, succ) for succ, p in merged.items() if p > 0.0]
+
+    def _pull(self, s: SearchState) -> SearchState:
+        a, d = s[0], s[1]
+        nb = self.n_blocks
+        blocks = s[2 : 2 + nb]
+        f = self.compiled.neighbour[d][a]
+        if f < 0 or f not in blocks:
+            return s
+        i = blocks.index(f)
+        return (f, OPPOSITE[d], *blocks[:i], a, *blocks[i + 1 :], *s[2 + nb :])
+
+    def _move(self, s: SearchState, d: int) -> tuple[SearchState, list[int]]:
+        nb = self.n_blocks
+        a = s[0]
+        blocks = s[2 : 2 + nb]
+        locks = s[2 + nb :]
+        table = self.compiled.neighbour[d]
+        n = table[a]
+        entered: list[int] = []
+        moved = False
+        if n >= 0 and n in blocks:
+            nn = table[n]
+            if nn >= 0 and nn not in blocks:
+                i = blocks.index(n)
+                blocks = (*blocks[:i], nn, *blocks[i + 1 :])
+                entered.append(nn)
+                moved = True
+        elif n >= 0:
+            moved = True
+        if moved:
+            entered.append(n)
+            agent = n
+        else:
+            agent = a
+        door_indices: list[int] = []
+        if locks and moved:
+            for cell in entered:
+                door = self.compiled.door_of[cell]
+                if door >= 0 and locks[door] != _UNLOCKED and door not in door_indices:
+                    door_indices.append(door)
+            if door_indices:
+                new_locks = list(locks)
+                for door in door_indices:
+                    if new_locks[door] == _UNKNOWN:
+                        new_locks[door] = _UNLOCKED
+                locks = tuple(new_locks)
+        return (agent, d, *blocks, *locks), door_indices
+
+    def _move_outcomes(self, s: SearchState, d: int) -> list[tuple[float, SearchState]]:
+        moved, door_indices = self._move(s, d)
+        if not door_indices:
+            return [(1.0, moved)]
+        base = 2 + self.n_blocks
+        if any(s[base + i] == _LOCKED for i in door_indices):
+            return [(1.0, s)]
+        p_open = (1.0 - self.dynamics.lock_probability) ** len(door_indices)
+        outcomes = [(p_open, moved)] if p_open > 0.0 else []
+        if p_open < 1.0:
+            locked = list(s)
+            for i in door_indices:
+                locked[base + i] = _LOCKED
+            outcomes.append((1.0 - p_open, tuple(locked)))
+        return outcomes

@@ -1,0 +1,155 @@
+"""A grounded goal compiled against a state: target cells per object, a test and a heuristic.
+
+A goal is a conjunction, so every proposition about the same object narrows the set of cells
+that object may end in (``blockInRoom b r`` and ``blockInDoor b d`` intersect). Attribute
+tests (``roomIsRed room1``) do not depend on the state at all and are decided once.
+
+The heuristic is admissible and consistent. Every action moves the agent at most one cell and
+at most one block one cell, through free cells (a pull can take a block anywhere a push
+cannot, so the free-cell graph is exact for blocks too). Hence, for the blocks that are not
+yet in their target cells, the plan needs at least the sum of their BFS distances to their
+targets of block-moving actions, plus, before the first of them, the agent's walk to a cell
+next to one of those blocks. When the agent has a target too, the last of those block moves
+leaves the agent next to some block's target cell, from where it still has to walk to its
+own target: the least such walk over the constrained blocks is added (a constant, which keeps
+``h`` consistent). The agent's own distance to its target gives a second bound; ``h`` is the
+larger of the two.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from draggn.constants import ObjectKind
+from draggn.planning.compiled import INF, CompiledLayout, SearchState
+from draggn.world.goals import ATTRIBUTE_TESTS, RELATION_SIGNATURE, Goal, Relation
+from draggn.world.state import State
+
+Heuristic = Callable[[SearchState], int]
+
+
+@dataclass(frozen=True)
+class GoalModel:
+    """Target cells of the agent (``None``: unconstrained) and of each constrained block."""
+
+    agent_target: frozenset[int] | None
+    block_targets: tuple[tuple[int, frozenset[int]], ...]
+    #: why the goal cannot hold whatever the agent does, or ``None``
+    impossible: str | None
+
+    def is_goal(self, s: SearchState) -> bool:
+        if self.agent_target is not None and s[0] not in self.agent_target:
+            return False
+        return all(s[2 + i] in cells for i, cells in self.block_targets)
+
+    def goal_test(self) -> Callable[[SearchState], bool]:
+        """A fast closure equivalent to :meth:`is_goal`."""
+        agent_target = self.agent_target
+        targets = tuple((2 + i, cells) for i, cells in self.block_targets)
+        if agent_target is None:
+            return lambda s: all(s[k] in cells for k, cells in targets)
+        if not targets:
+            return lambda s: s[0] in agent_target
+        return lambda s: s[0] in agent_target and all(s[k] in cells for k, cells in targets)
+
+
+def compile_goal(goal: Goal, state: State, compiled: CompiledLayout) -> GoalModel:
+    """Target cell sets for ``goal`` in ``state``'s world (objects must have been checked)."""
+    layout = state.layout
+    block_index = {b.name: i for i, b in enumerate(state.blocks)}
+    agent_target: frozenset[int] | None = None
+    block_sets: dict[int, frozenset[int]] = {}
+    impossible: str | None = None
+    for proposition in goal:
+        if proposition.predicate in ATTRIBUTE_TESTS:
+            if not proposition.holds(state) and impossible is None:
+                impossible = f"{proposition} is false (attributes never change)"
+            continue
+        relation = Relation(proposition.predicate)
+        subject, region_name = proposition.args
+        if RELATION_SIGNATURE[relation][1] is ObjectKind.ROOM:
+            cells = compiled.region_indices(layout.room(region_name).interior_cells())
+        else:
+            cells = compiled.region_indices(layout.door(region_name).cells())
+        if relation in (Relation.AGENT_IN_ROOM, Relation.AGENT_IN_DOOR):
+            agent_target = cells if agent_target is None else agent_target & cells
+            if not agent_target and impossible is None:
+                impossible = f"no free cell satisfies every condition on {subject}"
+        else:
+            index = block_index[subject]
+            current = block_sets.get(index)
+            block_sets[index] = cells if current is None else current & cells
+            if not block_sets[index] and impossible is None:
+                impossible = f"no free cell satisfies every condition on {subject}"
+    if impossible is None:
+        impossible = _crowded(agent_target, block_sets, state)
+    return GoalModel(agent_target, tuple(sorted(block_sets.items())), impossible)
+
+
+def _crowded(
+    agent_target: frozenset[int] | None, block_sets: dict[int, frozenset[int]], state: State
+) -> str | None:
+    """Pigeonhole: more objects must share one target set than it has cells."""
+    demand: Counter[frozenset[int]] = Counter(block_sets.values())
+    if agent_target is not None:
+        demand[agent_target] += 1
+    for cells, count in demand.items():
+        if count > len(cells):
+            return f"{count} objects must fit in a region of {len(cells)} free cell(s)"
+    return None
+
+
+def make_heuristic(
+    model: GoalModel, compiled: CompiledLayout, blocked: frozenset[int]
+) -> Heuristic:
+    """The admissible heuristic of the module docstring; :data:`INF` marks dead states.
+
+    ``blocked`` cells (locked doors) count as walls in the distance tables: nothing can
+    enter them, provided no object stands in one to begin with (callers pass an empty set
+    then).
+    """
+    agent_dist = (
+        None if model.agent_target is None else compiled.distances(model.agent_target, blocked)
+    )
+    block_dists = tuple(
+        (2 + i, compiled.distances(cells, blocked)) for i, cells in model.block_targets
+    )
+    finish = 0
+    if agent_dist is not None and model.block_targets:
+        finish = min(
+            max(0, min((agent_dist[c] for c in cells), default=INF) - 1)
+            for _, cells in model.block_targets
+        )
+    from_cell: dict[int, tuple[int, ...]] = {}
+
+    def distances_from(cell: int) -> tuple[int, ...]:
+        table = from_cell.get(cell)
+        if table is None:
+            table = compiled.distances(frozenset((cell,)), blocked)
+            from_cell[cell] = table
+        return table
+
+    def heuristic(s: SearchState) -> int:
+        a = s[0]
+        h_agent = 0 if agent_dist is None else agent_dist[a]
+        h_blocks = 0
+        approach = INF
+        for k, table in block_dists:
+            b = s[k]
+            d = table[b]
+            if d:
+                if d >= INF:
+                    return INF
+                h_blocks += d
+                walk = distances_from(b)[a] - 1
+                if walk < approach:
+                    approach = walk
+        if h_blocks:
+            if approach >= INF - 1:
+                return INF
+            h_blocks += approach + finish
+        return h_agent if h_agent > h_blocks else h_blocks
+
+    return heuristic

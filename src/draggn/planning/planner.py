@@ -1,0 +1,186 @@
+"""The planner API: a state and a grounded goal in, a :class:`PlanResult` out.
+
+Deterministic dynamics: unknown door locks count as open, locked doors as closed (as
+:func:`draggn.world.dynamics.transitions` treats them). The plan is a shortest one.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from enum import StrEnum
+from typing import Any
+
+from draggn.constants import Action, PlanStatus
+from draggn.errors import DraggnError
+from draggn.planning.compiled import (
+    CompiledLayout,
+    SearchState,
+    Successors,
+    compile_layout,
+    deterministic_successors,
+)
+from draggn.planning.goal_model import GoalModel, Heuristic, compile_goal, make_heuristic
+from draggn.planning.search import Budget, BudgetExceeded, astar, bfs
+from draggn.world.dynamics import transitions
+from draggn.world.goals import Goal
+from draggn.world.state import State
+
+
+class PlannerName(StrEnum):
+    """Search algorithms :func:`plan` offers."""
+
+    ASTAR = "astar"
+    BFS = "bfs"
+
+
+@dataclass(frozen=True)
+class PlanResult:
+    """What a planner call found, and what it cost.
+
+    ``actions`` is empty and ``length`` is ``None`` unless ``status`` is ``SOLVED``;
+    ``reason`` explains an unsatisfiable or over-budget answer in words.
+    """
+
+    goal: Goal
+    status: PlanStatus
+    actions: tuple[Action, ...]
+    expanded: int
+    seconds: float
+    planner: PlannerName
+    reason: str = ""
+    start: State | None = field(default=None, compare=False, repr=False)
+
+    @property
+    def solved(self) -> bool:
+        return self.status is PlanStatus.SOLVED
+
+    @property
+    def plan(self) -> tuple[Action, ...]:
+        return self.actions
+
+    @property
+    def length(self) -> int | None:
+        return len(self.actions) if self.solved else None
+
+    def states(self) -> list[State]:
+        """The predicted trajectory: the start state and one state per action."""
+        if self.start is None:
+            return []
+        return replay_deterministic(self.start, self.actions)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON form printed by ``draggn plan --json``."""
+        return {
+            "goal": str(self.goal),
+            "status": self.status.value,
+            "actions": [a.label for a in self.actions],
+            "length": self.length,
+            "expanded": self.expanded,
+            "seconds": self.seconds,
+            "planner": self.planner.value,
+            "reason": self.reason,
+        }
+
+
+@dataclass(frozen=True)
+class Problem:
+    """A goal compiled for one state: what search needs, prepared once."""
+
+    compiled: CompiledLayout
+    start: SearchState
+    model: GoalModel
+    successors: Successors
+    heuristic: Heuristic
+
+
+def prepare(state: State, goal: Goal) -> Problem:
+    """Check the goal's objects (:class:`GoalError` naming any unknown one) and compile."""
+    goal.check_objects(state)
+    compiled = compile_layout(state.layout)
+    start = compiled.encode(state)
+    locked = compiled.locked_cells(state.locks)
+    model = compile_goal(goal, state, compiled)
+    occupied = {start[0], *start[2:]}
+    # Nothing can enter a locked door, so distances may treat it as a wall, unless something
+    # already stands in one (then the plain free-cell distances keep the bound admissible).
+    blocked = frozenset() if occupied & locked else locked
+    heuristic = make_heuristic(model, compiled, blocked)
+    return Problem(compiled, start, model, deterministic_successors(compiled, locked), heuristic)
+
+
+def parse_planner(name: str | PlannerName) -> PlannerName:
+    try:
+        return PlannerName(str(name).strip().lower())
+    except ValueError:
+        allowed = ", ".join(p.value for p in PlannerName)
+        raise DraggnError(f"unknown planner {name!r}; allowed: {allowed}") from None
+
+
+def plan(
+    state: State,
+    goal: Goal,
+    *,
+    planner: str | PlannerName = PlannerName.ASTAR,
+    max_nodes: int | None = None,
+    timeout: float | None = None,
+) -> PlanResult:
+    """A shortest plan from ``state`` to ``goal`` under deterministic dynamics.
+
+    ``max_nodes`` caps expanded nodes and ``timeout`` wall-clock seconds; either ending the
+    search gives ``BUDGET_EXCEEDED``. Exhausting the reachable states gives
+    ``UNSATISFIABLE``. A goal naming an unknown object raises :class:`GoalError`.
+    """
+    name = parse_planner(planner)
+    if max_nodes is not None and max_nodes < 0:
+        raise DraggnError(f"max_nodes must be at least 0, got {max_nodes}")
+    if timeout is not None and timeout <= 0:
+        raise DraggnError(f"timeout must be positive seconds, got {timeout}")
+    started = time.perf_counter()
+    problem = prepare(state, goal)
+
+    def result(
+        status: PlanStatus, actions: tuple[int, ...], expanded: int, reason: str
+    ) -> PlanResult:
+        return PlanResult(
+            goal,
+            status,
+            tuple(Action(a) for a in actions),
+            expanded,
+            time.perf_counter() - started,
+            name,
+            reason,
+            state,
+        )
+
+    if problem.model.impossible is not None:
+        return result(PlanStatus.UNSATISFIABLE, (), 0, problem.model.impossible)
+    budget = Budget(max_nodes, timeout)
+    is_goal = problem.model.goal_test()
+    try:
+        if name is PlannerName.BFS:
+            outcome = bfs(problem.start, problem.successors, is_goal, budget)
+        else:
+            outcome = astar(problem.start, problem.successors, is_goal, problem.heuristic, budget)
+    except BudgetExceeded as stop:
+        return result(PlanStatus.BUDGET_EXCEEDED, (), stop.expanded, stop.reason)
+    if outcome.actions is None:
+        return result(
+            PlanStatus.UNSATISFIABLE,
+            (),
+            outcome.expanded,
+            f"no reachable state satisfies the goal ({outcome.expanded} states expanded)",
+        )
+    return result(PlanStatus.SOLVED, outcome.actions, outcome.expanded, "")
+
+
+def replay_deterministic(state: State, actions: tuple[Action, ...] | list[Action]) -> list[State]:
+    """The trajectory of ``actions`` under the reference deterministic dynamics.
+
+    Uses :func:`transitions` (not :func:`step`) so that locked doors stop moves.
+    """
+    trajectory = [state]
+    for action in actions:
+        (outcome,) = transitions(trajectory[-1], action)
+        trajectory.append(outcome.state)
+    return trajectory

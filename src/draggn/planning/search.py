@@ -1,0 +1,144 @@
+"""Shortest-plan search on compiled states: A* with the goal heuristic, and plain BFS.
+
+Both share one contract: given a start key, a successor function and a goal test, return the
+action sequence of a shortest plan, ``None`` when the reachable space is exhausted, or raise
+:class:`BudgetExceeded` when the caller's node or time budget runs out. Both count expanded
+nodes (states whose successors were generated).
+"""
+
+from __future__ import annotations
+
+import heapq
+import time
+from collections import deque
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from draggn.planning.compiled import INF, SearchState, Successors
+
+#: how many expansions pass between two looks at the clock
+CLOCK_EVERY = 256
+
+
+@dataclass(frozen=True)
+class Budget:
+    """Limits of one search: expanded nodes and wall-clock seconds (``None``: unlimited)."""
+
+    max_nodes: int | None = None
+    timeout: float | None = None
+
+    def deadline(self) -> float | None:
+        return None if self.timeout is None else time.perf_counter() + self.timeout
+
+
+class BudgetExceeded(Exception):
+    """The search stopped on its budget; carries how many nodes it expanded."""
+
+    def __init__(self, expanded: int, reason: str) -> None:
+        super().__init__(reason)
+        self.expanded = expanded
+        self.reason = reason
+
+
+@dataclass(frozen=True)
+class SearchOutcome:
+    actions: tuple[int, ...] | None
+    expanded: int
+
+
+def _check(expanded: int, budget: Budget, deadline: float | None) -> None:
+    if budget.max_nodes is not None and expanded >= budget.max_nodes:
+        raise BudgetExceeded(expanded, f"node budget of {budget.max_nodes} expanded nodes spent")
+    if deadline is not None and expanded % CLOCK_EVERY == 0 and time.perf_counter() > deadline:
+        raise BudgetExceeded(expanded, f"time budget of {budget.timeout} s spent")
+
+
+def _path(
+    parents: dict[SearchState, tuple[SearchState, int] | None], end: SearchState
+) -> tuple[int, ...]:
+    actions: list[int] = []
+    link = parents[end]
+    while link is not None:
+        previous, action = link
+        actions.append(action)
+        link = parents[previous]
+    actions.reverse()
+    return tuple(actions)
+
+
+def bfs(
+    start: SearchState,
+    successors: Successors,
+    is_goal: Callable[[SearchState], bool],
+    budget: Budget = Budget(),
+) -> SearchOutcome:
+    """Breadth-first search: the reference for plan length (goal tested on generation)."""
+    if is_goal(start):
+        return SearchOutcome((), 0)
+    deadline = budget.deadline()
+    parents: dict[SearchState, tuple[SearchState, int] | None] = {start: None}
+    frontier: deque[SearchState] = deque((start,))
+    expanded = 0
+    while frontier:
+        _check(expanded, budget, deadline)
+        s = frontier.popleft()
+        expanded += 1
+        for action, successor in successors(s):
+            if successor in parents:
+                continue
+            parents[successor] = (s, action)
+            if is_goal(successor):
+                return SearchOutcome(_path(parents, successor), expanded)
+            frontier.append(successor)
+    return SearchOutcome(None, expanded)
+
+
+def astar(
+    start: SearchState,
+    successors: Successors,
+    is_goal: Callable[[SearchState], bool],
+    heuristic: Callable[[SearchState], int],
+    budget: Budget = Budget(),
+) -> SearchOutcome:
+    """A* with an admissible heuristic; states with heuristic :data:`INF` are dead and pruned.
+
+    Ties on ``f`` go to the smaller ``h`` (the deeper node), then to insertion order, so the
+    result is deterministic. A state reached again more cheaply is re-opened, so plans stay
+    shortest even where the heuristic is admissible but not consistent.
+    """
+    h0 = heuristic(start)
+    if h0 >= INF:
+        return SearchOutcome(None, 0)
+    deadline = budget.deadline()
+    parents: dict[SearchState, tuple[SearchState, int] | None] = {start: None}
+    g_of: dict[SearchState, int] = {start: 0}
+    h_of: dict[SearchState, int] = {start: h0}
+    counter = 0
+    heap: list[tuple[int, int, int, int, SearchState]] = [(h0, h0, 0, 0, start)]
+    expanded = 0
+    push = heapq.heappush
+    pop = heapq.heappop
+    while heap:
+        _f, _h, _order, g, s = pop(heap)
+        if g > g_of[s]:
+            continue  # a stale entry: s was reached more cheaply since
+        if is_goal(s):
+            return SearchOutcome(_path(parents, s), expanded)
+        _check(expanded, budget, deadline)
+        expanded += 1
+        g += 1
+        for action, successor in successors(s):
+            known = g_of.get(successor)
+            if known is not None and known <= g:
+                continue
+            h = h_of.get(successor)
+            if h is None:
+                h = heuristic(successor)
+                h_of[successor] = h
+            if h >= INF:
+                continue
+            g_of[successor] = g
+            parents[successor] = (s, action)
+            counter += 1
+            push(heap, (g + h, h, counter, g, successor))
+    return SearchOutcome(None, expanded)
