@@ -115,7 +115,7 @@ def _cuts(rect: _Rect, doors: list[Cell]) -> list[tuple[str, int]]:
 
 
 def _balanced(rect: _Rect, cuts: list[tuple[str, int]]) -> list[tuple[str, int]]:
-    """The cuts across the longer side that leave neither half under half the best balance.
+    """The cuts across the longer side that keep at least 2/3 of the best balance.
 
     Without this preference a partition is mostly one-cell slivers; with it, rooms look like
     rooms while positions stay random.
@@ -130,7 +130,7 @@ def _balanced(rect: _Rect, cuts: list[tuple[str, int]]) -> list[tuple[str, int]]
         return min(position - low, high - position)
 
     best = max(balance(cut) for cut in same_axis)
-    return [cut for cut in same_axis if 2 * balance(cut) >= best]
+    return [cut for cut in same_axis if 3 * balance(cut) >= 2 * best]
 
 
 def _split(rng: random.Random, rect: _Rect, axis: str, position: int) -> tuple[_Rect, _Rect, Cell]:

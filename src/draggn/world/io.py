@@ -29,7 +29,7 @@ from pathlib import Path
 from typing import Any
 
 from draggn.constants import Color, Direction, DoorLock, Shape
-from draggn.errors import LayoutError
+from draggn.errors import DraggnError, LayoutError
 from draggn.world.classic import CLASSIC_NAME, classic_state
 from draggn.world.layout import Layout
 from draggn.world.objects import Agent, Block, Cell, Door, Region, Room
@@ -144,12 +144,18 @@ def write_bytes_atomic(target: Path, data: bytes) -> None:
     """
     directory = target.parent
     if not directory.is_dir():
-        raise LayoutError(f"{target}: cannot write: directory {directory} does not exist")
-    handle, temp_name = tempfile.mkstemp(prefix=f".{target.name}.", dir=directory)
+        raise DraggnError(f"{target}: cannot write: directory {directory} does not exist")
+    try:
+        handle, temp_name = tempfile.mkstemp(prefix=f".{target.name}.", dir=directory)
+    except OSError as error:
+        raise DraggnError(f"{target}: cannot write: {error.strerror}") from None
     try:
         with os.fdopen(handle, "wb") as stream:
             stream.write(data)
         os.replace(temp_name, target)
+    except OSError as error:
+        Path(temp_name).unlink(missing_ok=True)
+        raise DraggnError(f"{target}: cannot write: {error.strerror}") from None
     except BaseException:
         Path(temp_name).unlink(missing_ok=True)
         raise

@@ -1,0 +1,260 @@
+"""World commands: run primitive actions, look at a world, make a random one.
+
+- ``draggn execute --layout classic|PATH --actions "south,west,pull" [--json] [--gif OUT]``:
+  apply the actions (deterministic unless ``--slip``/``--lock`` are given) and print the
+  final world and the propositions that hold in it.
+- ``draggn show --layout classic|PATH [--png OUT] [--json]``: the world as ASCII (or its
+  layout file as JSON), optionally drawn as a PNG.
+- ``draggn random-world --seed S --rooms N --blocks K [--side SIDE] [--out FILE] [--png OUT]``:
+  a seeded random layout, printed and optionally saved as a layout file.
+"""
+
+from __future__ import annotations
+
+import argparse
+import random
+import sys
+from pathlib import Path
+
+from draggn.cli.output import add_json_flag, print_json
+from draggn.constants import Action
+from draggn.errors import ActionError, DraggnError
+from draggn.world import (
+    Dynamics,
+    State,
+    load_world,
+    random_world,
+    sample,
+    save_world,
+    true_propositions,
+    world_to_dict,
+)
+from draggn.world.ascii import render_ascii
+from draggn.world.render import DEFAULT_CELL, render_png, save_gif
+
+
+def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    _register_execute(subparsers)
+    _register_show(subparsers)
+    _register_random_world(subparsers)
+
+
+def _register_execute(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    parser = subparsers.add_parser(
+        "execute",
+        help="run primitive actions in a world and show where everything ends up",
+        description=(
+            "Apply a comma-separated list of primitive actions (north, south, east, west, "
+            "pull) to a world's initial state and print the final world and the true "
+            "propositions. Dynamics are deterministic unless --slip or --lock is given."
+        ),
+    )
+    _add_layout_flag(parser)
+    parser.add_argument(
+        "--actions", required=True, metavar="A,B,...", help='e.g. "south,south,west,pull"'
+    )
+    parser.add_argument("--gif", type=Path, metavar="OUT", help="also write the run as a GIF")
+    parser.add_argument(
+        "--ms-per-frame", type=int, default=400, metavar="MS", help="GIF frame time (400)"
+    )
+    parser.add_argument(
+        "--slip", type=_probability, default=0.0, metavar="P", help="action slip probability"
+    )
+    parser.add_argument(
+        "--lock", type=_probability, default=0.0, metavar="P", help="door lock probability"
+    )
+    parser.add_argument("--seed", type=int, default=0, help="seed for stochastic dynamics (0)")
+    _add_cell_flag(parser)
+    add_json_flag(parser)
+    parser.set_defaults(handler=run_execute)
+
+
+def _register_show(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    parser = subparsers.add_parser(
+        "show",
+        help="print a world (ASCII, or its layout JSON) and optionally draw it as PNG",
+        description=(
+            "Print a world's initial state as ASCII with its true propositions; --json prints "
+            "the layout file (loadable with --layout) plus the true propositions."
+        ),
+    )
+    _add_layout_flag(parser)
+    parser.add_argument("--png", type=Path, metavar="OUT", help="also draw the world as a PNG")
+    parser.add_argument("--title", help="title over the PNG (default: the layout's name)")
+    _add_cell_flag(parser)
+    add_json_flag(parser)
+    parser.set_defaults(handler=run_show)
+
+
+def _register_random_world(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    parser = subparsers.add_parser(
+        "random-world",
+        help="make a seeded random layout (rooms tiling a square grid, doors, blocks)",
+        description=(
+            "Generate a random valid world: N rooms tiling a SIDE x SIDE grid, doors so "
+            "every room is reachable, K blocks of random colour and shape. The same seed "
+            "gives the same world."
+        ),
+    )
+    parser.add_argument("--seed", type=int, required=True, help="random seed")
+    parser.add_argument("--rooms", type=_positive_int, required=True, metavar="N")
+    parser.add_argument("--blocks", type=_non_negative_int, default=1, metavar="K")
+    parser.add_argument("--side", type=_positive_int, metavar="SIDE", help="grid side")
+    parser.add_argument("--out", type=Path, metavar="FILE", help="save as a layout JSON file")
+    parser.add_argument("--png", type=Path, metavar="OUT", help="also draw the world as a PNG")
+    _add_cell_flag(parser)
+    add_json_flag(parser)
+    parser.set_defaults(handler=run_random_world)
+
+
+# -- handlers -----------------------------------------------------------------------------------
+
+
+def run_execute(args: argparse.Namespace) -> int:
+    state = load_world(args.layout)
+    try:
+        actions = Action.parse_sequence(args.actions)
+    except ValueError as error:
+        raise ActionError(f"--actions: {error}") from None
+    dynamics = Dynamics(lock_probability=args.lock, slip_probability=args.slip)
+    trajectory = _run(state, actions, dynamics, args.seed)
+    final = trajectory[-1]
+    if args.gif is not None:
+        if args.ms_per_frame < 10:
+            raise DraggnError(f"--ms-per-frame must be at least 10, got {args.ms_per_frame}")
+        captions = ["start"] + [
+            f"{i}/{len(actions)}: {action.label}" for i, action in enumerate(actions, start=1)
+        ]
+        save_gif(
+            trajectory,
+            args.gif,
+            captions=captions,
+            ms_per_frame=args.ms_per_frame,
+            cell=args.cell,
+            title=state.layout.name,
+        )
+    if args.json:
+        print_json(
+            {
+                "actions": [action.label for action in actions],
+                "final_state": final.to_dict(),
+                "true_propositions": true_propositions(final),
+            }
+        )
+    else:
+        listed = ", ".join(action.label for action in actions) or "(none)"
+        print(f"{state.layout.name}: {len(actions)} action(s): {listed}")
+        print(render_ascii(final))
+        _print_propositions(final)
+    if args.gif is not None:
+        print(f"wrote {args.gif} ({len(trajectory)} frames)", file=sys.stderr)
+    return 0
+
+
+def run_show(args: argparse.Namespace) -> int:
+    state = load_world(args.layout)
+    if args.png is not None:
+        title = args.title if args.title is not None else state.layout.name
+        render_png(state, args.png, cell=args.cell, title=title)
+    if args.json:
+        print_json({"world": world_to_dict(state), "true_propositions": true_propositions(state)})
+    else:
+        layout = state.layout
+        print(
+            f"{layout.name}: {layout.width} x {layout.height}, {len(layout.rooms)} room(s), "
+            f"{len(layout.doors)} door(s), {len(state.blocks)} block(s)"
+        )
+        for room in layout.rooms:
+            print(
+                f"  {room.name} ({room.color.value}): top {room.top}, left {room.left}, "
+                f"bottom {room.bottom}, right {room.right}"
+            )
+        print(render_ascii(state))
+        _print_propositions(state)
+    if args.png is not None:
+        print(f"wrote {args.png}", file=sys.stderr)
+    return 0
+
+
+def run_random_world(args: argparse.Namespace) -> int:
+    state = random_world(random.Random(args.seed), args.rooms, args.blocks, args.side)
+    if args.out is not None:
+        save_world(state, args.out)
+    if args.png is not None:
+        render_png(state, args.png, cell=args.cell, title=state.layout.name)
+    if args.json:
+        print_json(world_to_dict(state))
+    else:
+        print(render_ascii(state))
+    for path in (args.out, args.png):
+        if path is not None:
+            print(f"wrote {path}", file=sys.stderr)
+    return 0
+
+
+# -- helpers ----------------------------------------------------------------------------------
+
+
+def _run(state: State, actions: tuple[Action, ...], dynamics: Dynamics, seed: int) -> list[State]:
+    if dynamics.deterministic:
+        return state.run(actions)
+    if dynamics.lock_probability > 0.0 and not state.locks:
+        state = state.with_lockable_doors()
+    rng = random.Random(seed)
+    trajectory = [state]
+    for action in actions:
+        trajectory.append(sample(trajectory[-1], action, rng, dynamics))
+    return trajectory
+
+
+def _print_propositions(state: State) -> None:
+    print("true propositions:")
+    for proposition in true_propositions(state):
+        print(f"  {proposition}")
+
+
+def _add_layout_flag(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--layout",
+        default="classic",
+        metavar="classic|PATH",
+        help="the built-in classic world (default) or a layout JSON file",
+    )
+
+
+def _add_cell_flag(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--cell",
+        type=_cell_size,
+        default=DEFAULT_CELL,
+        metavar="PX",
+        help=f"pixels per grid cell in pictures ({DEFAULT_CELL})",
+    )
+
+
+def _positive_int(text: str) -> int:
+    value = int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, got {value}")
+    return value
+
+
+def _non_negative_int(text: str) -> int:
+    value = int(text)
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must be at least 0, got {value}")
+    return value
+
+
+def _cell_size(text: str) -> int:
+    value = int(text)
+    if not 4 <= value <= 256:
+        raise argparse.ArgumentTypeError(f"must be within 4..256 pixels, got {value}")
+    return value
+
+
+def _probability(text: str) -> float:
+    value = float(text)
+    if not 0.0 <= value <= 1.0:
+        raise argparse.ArgumentTypeError(f"must be within [0, 1], got {value}")
+    return value
