@@ -233,7 +233,7 @@ def _compound_row(cells: list[str], source: str, line: int) -> Example:
         COMPOUND_SEPARATOR.join(label_parts),
         source,
         line,
-        segments=tuple(segments),
+        segments=tuple(segments) if len(segments) > 1 else (),
         reward_function=reward_function,
     )
 

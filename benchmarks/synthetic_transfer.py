@@ -1,0 +1,106 @@
+"""Synthetic-to-real transfer: train on the synthetic corpus only, test on real commands.
+
+Trains a grounding model (I-DRAGGN by default) on ``--n`` synthetic commands of the classic
+layout and evaluates exact-match accuracy on the real standard test split (and, for
+reference, the unseen split's action test), printing one row per model seed and the mean.
+
+    .venv/bin/python benchmarks/synthetic_transfer.py --n 8000 --epochs 40 --seeds 0 1 2
+
+The real data is read from ``--data`` (default ``../shared/data/draggn2017``); only its test
+files are used: no real command is ever trained on.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+from collections import Counter
+from pathlib import Path
+
+from draggn.language.readers import Example, load_split
+from draggn.language.synth import DEFAULT_MIX, SINGLE_STEP_MIX, generate_corpus
+from draggn.models.config import Architecture, default_config
+from draggn.models.training import TrainingConfig, train_model
+
+DEFAULT_DATA = Path(__file__).resolve().parents[2] / "shared" / "data" / "draggn2017"
+
+
+def accuracy(model, examples: list[Example]) -> tuple[float, list[tuple[Example, str]]]:
+    predictions = model.predict([e.text for e in examples])
+    wrong = [
+        (e, p.task.label()) for e, p in zip(examples, predictions, strict=True) if p.task != e.task
+    ]
+    return 1.0 - len(wrong) / max(len(examples), 1), wrong
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--n", type=int, default=8000, help="synthetic training commands")
+    parser.add_argument("--corpus-seed", type=int, default=0)
+    parser.add_argument("--seeds", type=int, nargs="+", default=[0], help="model seeds")
+    parser.add_argument("--arch", default="i-draggn")
+    parser.add_argument("--epochs", type=int, default=40)
+    parser.add_argument("--lr", type=float, default=1e-3)
+    parser.add_argument("--batch-size", type=int, default=32)
+    parser.add_argument("--normalize-numbers", action="store_true")
+    parser.add_argument("--mix", choices=("default", "single"), default="default")
+    parser.add_argument("--data", type=Path, default=DEFAULT_DATA)
+    parser.add_argument("--errors", type=int, default=0, help="print this many goal errors")
+    args = parser.parse_args()
+
+    arch = Architecture.parse(args.arch)
+    mix = DEFAULT_MIX if args.mix == "default" else SINGLE_STEP_MIX
+    corpus = generate_corpus(args.n, args.corpus_seed, mix=mix)
+    standard = load_split(args.data, "standard")
+    unseen = load_split(args.data, "unseen")
+    config = type(default_config(arch))(normalize_numbers=args.normalize_numbers)
+    training = TrainingConfig(epochs=args.epochs, batch_size=args.batch_size, learning_rate=args.lr)
+    print(
+        f"{arch.value}: {args.n} synthetic commands (corpus seed {args.corpus_seed}, mix "
+        f"{args.mix}), {args.epochs} epochs, lr {args.lr}, batch {args.batch_size}, "
+        f"normalize_numbers={args.normalize_numbers}"
+    )
+    header = f"{'seed':>4} {'action':>7} {'goal':>7} {'overall':>8} {'unseen-act':>10} {'time':>6}"
+    print(header)
+    rows = []
+    for seed in args.seeds:
+        start = time.perf_counter()
+        model = train_model(
+            arch,
+            corpus,
+            seed=seed,
+            config=config,
+            training=training,
+            progress=False,
+            description=f"synthetic n={args.n}",
+        )
+        action, _ = accuracy(model, standard.test_actions)
+        goal, goal_wrong = accuracy(model, standard.test_goals)
+        unseen_action, _ = accuracy(model, unseen.test_actions)
+        n_a, n_g = len(standard.test_actions), len(standard.test_goals)
+        overall = (action * n_a + goal * n_g) / (n_a + n_g)
+        elapsed = time.perf_counter() - start
+        rows.append((action, goal, overall, unseen_action))
+        print(
+            f"{seed:>4} {action:>7.1%} {goal:>7.1%} {overall:>8.1%} {unseen_action:>10.1%} "
+            f"{elapsed:>5.0f}s",
+            flush=True,
+        )
+        if args.errors:
+            confusions = Counter((e.label, predicted) for e, predicted in goal_wrong)
+            for (gold, predicted), count in confusions.most_common(args.errors):
+                print(f"     {count:>3} x  gold {gold!r:<52} predicted {predicted!r}")
+            _, action_wrong = accuracy(model, standard.test_actions)
+            for e, predicted in action_wrong[: args.errors]:
+                print(f"     action {e.text!r}: gold {e.label!r} predicted {predicted!r}")
+    if len(rows) > 1:
+        means = [statistics.mean(column) for column in zip(*rows, strict=True)]
+        stds = [statistics.stdev(column) for column in zip(*rows, strict=True)]
+        print(
+            f"{'mean':>4} " + " ".join(f"{m:.1%}±{s:.1%}" for m, s in zip(means, stds, strict=True))
+        )
+
+
+if __name__ == "__main__":
+    main()
