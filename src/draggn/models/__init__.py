@@ -1,1 +1,62 @@
-"""Grounding models: Single-RNN, J-DRAGGN and I-DRAGGN, their training and model directories."""
+"""Grounding models: Single-RNN, J-DRAGGN and I-DRAGGN, their training and model directories.
+
+Typical use::
+
+    from draggn.models import train_model, load_model
+    model = train_model("i-draggn", split.train, seed=0)
+    model.save("models/i-draggn")
+    model = load_model("models/i-draggn")
+    [prediction] = model.predict(["go up three steps"])
+    prediction.task, prediction.confidence
+"""
+
+from draggn.models.config import (
+    Architecture,
+    GroundingConfig,
+    IDraggnConfig,
+    JDraggnConfig,
+    SingleRNNConfig,
+    default_config,
+)
+from draggn.models.evaluation import (
+    SPLIT_COLUMNS,
+    ColumnScore,
+    EvaluationError,
+    EvaluationReport,
+    GroundedCommand,
+    evaluate,
+    evaluate_split,
+    ground_command,
+    same_execution,
+)
+from draggn.models.grounding_model import GroundingModel
+from draggn.models.outputs import Allowed, Prediction
+from draggn.models.segmenter import segment
+from draggn.models.storage import load_model, save_model
+from draggn.models.training import TrainingConfig, train_model
+
+__all__ = [
+    "SPLIT_COLUMNS",
+    "Allowed",
+    "Architecture",
+    "ColumnScore",
+    "EvaluationError",
+    "EvaluationReport",
+    "GroundedCommand",
+    "GroundingConfig",
+    "GroundingModel",
+    "IDraggnConfig",
+    "JDraggnConfig",
+    "Prediction",
+    "SingleRNNConfig",
+    "TrainingConfig",
+    "default_config",
+    "evaluate",
+    "evaluate_split",
+    "ground_command",
+    "load_model",
+    "same_execution",
+    "save_model",
+    "segment",
+    "train_model",
+]

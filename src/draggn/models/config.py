@@ -1,0 +1,96 @@
+"""Hyper-parameters of the grounding networks: one frozen config dataclass per architecture.
+
+Defaults are the sizes of the authors' released code (embedding 30, GRU 30, feed-forward
+hidden 32, dropout 0.5). The tokeniser setting lives here too, so that a loaded model
+tokenises text exactly as it was trained.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, fields
+from enum import StrEnum
+from typing import Any
+
+from draggn.errors import ModelError
+
+
+class Architecture(StrEnum):
+    """The three grounding models of the paper (names as on the command line)."""
+
+    SINGLE_RNN = "single-rnn"
+    J_DRAGGN = "j-draggn"
+    I_DRAGGN = "i-draggn"
+
+    @classmethod
+    def parse(cls, text: str) -> Architecture:
+        try:
+            return cls(text.strip().lower())
+        except ValueError:
+            allowed = ", ".join(a.value for a in cls)
+            raise ModelError(f"unknown architecture {text!r}; allowed: {allowed}") from None
+
+
+@dataclass(frozen=True)
+class GroundingConfig:
+    """Sizes shared by every architecture; subclasses exist so each model has its own type."""
+
+    embedding_size: int = 30
+    hidden_size: int = 30
+    head_hidden_size: int = 32
+    dropout: float = 0.5
+    normalize_numbers: bool = False
+
+    def __post_init__(self) -> None:
+        for name in ("embedding_size", "hidden_size", "head_hidden_size"):
+            value = getattr(self, name)
+            if not isinstance(value, int) or isinstance(value, bool) or value < 1:
+                raise ModelError(f"config {name} must be a positive integer, got {value!r}")
+        if not isinstance(self.dropout, int | float) or not 0.0 <= self.dropout < 1.0:
+            raise ModelError(f"config dropout must be in [0, 1), got {self.dropout!r}")
+        if not isinstance(self.normalize_numbers, bool):
+            raise ModelError(
+                f"config normalize_numbers must be true or false, got {self.normalize_numbers!r}"
+            )
+
+    def to_json(self) -> dict[str, Any]:
+        return asdict(self)
+
+    @classmethod
+    def from_json(cls, data: Any) -> GroundingConfig:
+        """Rebuild a config, refusing unknown or missing fields with a clear message."""
+        if not isinstance(data, dict):
+            raise ModelError(f"model config must be a JSON object, got {type(data).__name__}")
+        known = {f.name for f in fields(cls)}
+        unknown = sorted(set(data) - known)
+        if unknown:
+            raise ModelError(
+                f"unknown model config field(s) {', '.join(unknown)}; "
+                f"allowed: {', '.join(sorted(known))}"
+            )
+        return cls(**data)
+
+
+@dataclass(frozen=True)
+class SingleRNNConfig(GroundingConfig):
+    """Single-RNN (Arumugam et al. 2017): one GRU, one softmax over seen unit-argument pairs."""
+
+
+@dataclass(frozen=True)
+class JDraggnConfig(GroundingConfig):
+    """J-DRAGGN: one shared embedding + GRU core feeding unit and per-slot argument heads."""
+
+
+@dataclass(frozen=True)
+class IDraggnConfig(GroundingConfig):
+    """I-DRAGGN: a unit encoder and an argument encoder (shared by the slot heads)."""
+
+
+CONFIG_CLASSES: dict[Architecture, type[GroundingConfig]] = {
+    Architecture.SINGLE_RNN: SingleRNNConfig,
+    Architecture.J_DRAGGN: JDraggnConfig,
+    Architecture.I_DRAGGN: IDraggnConfig,
+}
+
+
+def default_config(arch: Architecture) -> GroundingConfig:
+    return CONFIG_CLASSES[arch]()

@@ -1,0 +1,191 @@
+"""Evaluation: exact-match accuracy per column, as the paper's Table 3, plus execution-level
+("primitive") accuracy for files of commands.
+
+* :func:`evaluate_split` scores a split's two test sets: columns ``action`` and ``goal`` for
+  the standard split, ``unseen`` (action-oriented) and ``unseen_goal`` for the unseen split.
+* :func:`evaluate` scores any list of examples: ``exact`` (every unit and argument equal, in
+  order) and ``primitive`` (the expanded primitive-action sequence equal for action labels;
+  the grounded goal in the classic world equal for goal labels).
+
+Compound commands are grounded by :func:`ground_command`: the whole text is grounded first;
+if that is a goal unit it stands (goal commands in this data describe one goal, and their
+"go to the red room and then..." would be mangled by cutting); otherwise the text is cut by
+:func:`~draggn.models.segmenter.segment` and every segment becomes one step.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from draggn.errors import GroundingError
+from draggn.language.readers import Example, Split
+from draggn.language.schema import Task, UnitKind
+from draggn.models.grounding_model import GroundingModel
+from draggn.models.outputs import Allowed, Prediction
+from draggn.models.segmenter import segment
+
+SPLIT_COLUMNS: dict[str, tuple[str, str]] = {
+    "standard": ("action", "goal"),
+    "unseen": ("unseen", "unseen_goal"),
+}
+
+
+@dataclass(frozen=True)
+class ColumnScore:
+    correct: int
+    total: int
+
+    @property
+    def accuracy(self) -> float:
+        return self.correct / self.total if self.total else 0.0
+
+    def to_json(self) -> dict[str, Any]:
+        return {"correct": self.correct, "total": self.total, "accuracy": self.accuracy}
+
+
+@dataclass(frozen=True)
+class EvaluationError:
+    """One command the model got wrong (on the first column it was scored on)."""
+
+    text: str
+    expected: str
+    predicted: str
+
+    def to_json(self) -> dict[str, str]:
+        return {"text": self.text, "expected": self.expected, "predicted": self.predicted}
+
+
+@dataclass
+class EvaluationReport:
+    columns: dict[str, ColumnScore] = field(default_factory=dict)
+    errors: list[EvaluationError] = field(default_factory=list)
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "columns": {name: score.to_json() for name, score in self.columns.items()},
+            "errors": [error.to_json() for error in self.errors],
+        }
+
+    def merge(self, other: EvaluationReport) -> EvaluationReport:
+        return EvaluationReport({**self.columns, **other.columns}, self.errors + other.errors)
+
+
+@dataclass(frozen=True)
+class GroundedCommand:
+    """A whole command grounded to a task, one prediction per segment."""
+
+    task: Task
+    segments: tuple[str, ...]
+    predictions: tuple[Prediction, ...]
+
+    @property
+    def confidence(self) -> float:
+        product = 1.0
+        for prediction in self.predictions:
+            product *= prediction.confidence
+        return product
+
+
+Segmenter = Callable[[str], list[str]]
+
+
+def ground_command(
+    model: GroundingModel,
+    texts: Sequence[str],
+    *,
+    allowed: Allowed | None = None,
+    segmenter: Segmenter | None = segment,
+) -> list[GroundedCommand]:
+    """Ground whole commands, cutting action commands into segments (see module docs).
+
+    ``segmenter=None`` grounds every text as one step.
+    """
+    whole = model.predict(list(texts), allowed=allowed)
+    results: list[GroundedCommand | None] = [None] * len(texts)
+    to_cut: list[tuple[int, list[str]]] = []
+    for i, (text, prediction) in enumerate(zip(texts, whole, strict=True)):
+        pieces = segmenter(text) if segmenter is not None else [text]
+        if prediction.task.steps[0].kind is UnitKind.GOAL or len(pieces) <= 1:
+            results[i] = GroundedCommand(prediction.task, (text,), (prediction,))
+        else:
+            to_cut.append((i, pieces))
+    flat = [piece for _, pieces in to_cut for piece in pieces]
+    piece_predictions = iter(model.predict(flat, allowed=allowed) if flat else [])
+    for i, pieces in to_cut:
+        predictions = tuple(next(piece_predictions) for _ in pieces)
+        task = Task(tuple(p.task.steps[0] for p in predictions))
+        results[i] = GroundedCommand(task, tuple(pieces), predictions)
+    return [r for r in results if r is not None]
+
+
+def _score(
+    name: str, examples: Sequence[Example], predicted: Sequence[Task], equal: Callable
+) -> tuple[ColumnScore, list[EvaluationError]]:
+    correct, errors = 0, []
+    for example, task in zip(examples, predicted, strict=True):
+        if equal(example.task, task):
+            correct += 1
+        else:
+            errors.append(EvaluationError(example.text, example.label, task.label()))
+    return ColumnScore(correct, len(examples)), errors
+
+
+def evaluate(
+    model: GroundingModel,
+    examples: Sequence[Example],
+    *,
+    allowed: Allowed | None = None,
+    segmenter: Segmenter | None = segment,
+) -> EvaluationReport:
+    """Columns ``exact`` and ``primitive`` over ``examples`` (compound ones are segmented)."""
+    texts = [e.text for e in examples]
+    grounded = ground_command(model, texts, allowed=allowed, segmenter=segmenter)
+    tasks = [g.task for g in grounded]
+    exact, errors = _score("exact", examples, tasks, lambda a, b: a == b)
+    primitive, _ = _score("primitive", examples, tasks, same_execution)
+    return EvaluationReport({"exact": exact, "primitive": primitive}, errors)
+
+
+def evaluate_split(model: GroundingModel, split: Split) -> EvaluationReport:
+    """The paper's exact-match columns on a split's action and goal test sets.
+
+    As in the paper, every test text is grounded as one step (the test sets are segments).
+    """
+    action_column, goal_column = SPLIT_COLUMNS[split.name]
+    report = EvaluationReport()
+    for column, examples in ((action_column, split.test_actions), (goal_column, split.test_goals)):
+        predictions = model.predict([e.text for e in examples]) if examples else []
+        tasks = [p.task for p in predictions]
+        score, errors = _score(column, examples, tasks, lambda a, b: a == b)
+        report = report.merge(EvaluationReport({column: score}, errors))
+    return report
+
+
+def same_execution(expected: Task, predicted: Task) -> bool:
+    """Same behaviour: equal primitive-action expansion, or equal grounded goals."""
+    wanted = _execution_signature(expected)
+    return wanted is not None and wanted == _execution_signature(predicted)
+
+
+def _execution_signature(task: Task) -> tuple[Any, ...] | None:
+    """Runs of movement steps become their primitive actions; goal steps their grounded goal."""
+    from draggn.grounding import ground_step
+    from draggn.world import classic_state
+
+    state = classic_state()
+    signature: list[Any] = []
+    for step in task.steps:
+        if step.kind is UnitKind.ACTION:
+            if signature and isinstance(signature[-1], list):
+                signature[-1].extend(step.primitive_actions())
+            else:
+                signature.append(list(step.primitive_actions()))
+        else:
+            try:
+                goal = ground_step(step, state)
+            except (GroundingError, ValueError):
+                return None
+            signature.append(frozenset(goal.propositions))
+    return tuple(tuple(s) if isinstance(s, list) else s for s in signature)

@@ -1,0 +1,85 @@
+"""A trained grounding model: architecture, config, vocabulary, output space and weights.
+
+This is the object the rest of draggn uses: :meth:`GroundingModel.predict` turns command
+texts into :class:`~draggn.models.outputs.Prediction` values, :meth:`save` writes a model
+directory and :func:`draggn.models.storage.load_model` reads one back.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+from typing import Any
+
+import torch
+from torch import nn
+
+from draggn.errors import GroundingError
+from draggn.language.tokenize import Vocabulary, tokenize
+from draggn.models.config import Architecture, GroundingConfig
+from draggn.models.network import build_network, pad_batch
+from draggn.models.outputs import NO_LIMIT, Allowed, OutputSpace, Prediction
+
+#: texts per forward pass when predicting (bounds memory on long inputs)
+PREDICT_BATCH = 512
+
+
+class GroundingModel:
+    """Everything needed to ground text: built by training or by loading a directory."""
+
+    def __init__(
+        self,
+        arch: Architecture,
+        config: GroundingConfig,
+        vocabulary: Vocabulary,
+        space: OutputSpace,
+        network: nn.Module | None = None,
+        metrics: dict[str, Any] | None = None,
+    ):
+        self.arch = arch
+        self.config = config
+        self.vocabulary = vocabulary
+        self.space = space
+        self.network = network or build_network(arch, config, len(vocabulary), space.head_sizes)
+        self.metrics: dict[str, Any] = metrics if metrics is not None else {}
+
+    def __repr__(self) -> str:
+        return f"GroundingModel({self.arch.value}, vocabulary={len(self.vocabulary)})"
+
+    def tokens(self, text: str) -> list[str]:
+        """The tokens the model reads, tokenised as it was trained."""
+        return tokenize(text, normalize_numbers=self.config.normalize_numbers)
+
+    def encode(self, texts: Sequence[str]) -> list[list[int]]:
+        return [self.vocabulary.encode(self.tokens(text)) for text in texts]
+
+    def predict(self, texts: Sequence[str], *, allowed: Allowed | None = None) -> list[Prediction]:
+        """Ground each text to one step: the most probable unit, then its best valid arguments.
+
+        ``allowed`` restricts units and slot values (e.g. :meth:`Allowed.for_state`); an empty
+        text is a :class:`~draggn.errors.GroundingError`.
+        """
+        if isinstance(texts, str):
+            raise TypeError("predict() takes a list of texts, not one string")
+        ids = self.encode(texts)
+        for position, (text, row) in enumerate(zip(texts, ids, strict=True)):
+            if not row:
+                raise GroundingError(f"command {position + 1} ({text!r}) has no words to ground")
+        limit = allowed or NO_LIMIT
+        order = sorted(range(len(ids)), key=lambda i: len(ids[i]))  # similar lengths together
+        results: list[Prediction | None] = [None] * len(ids)
+        self.network.eval()
+        with torch.inference_mode():
+            for start in range(0, len(order), PREDICT_BATCH):
+                chunk = order[start : start + PREDICT_BATCH]
+                tokens, lengths = pad_batch([ids[i] for i in chunk])
+                logits, _ = self.network(tokens, lengths)
+                for i, prediction in zip(chunk, self.space.decode(logits, limit), strict=True):
+                    results[i] = prediction
+        return [r for r in results if r is not None]
+
+    def save(self, directory: str | os.PathLike[str]) -> None:
+        """Write the model directory atomically (see :mod:`draggn.models.storage`)."""
+        from draggn.models.storage import save_model
+
+        save_model(self, directory)

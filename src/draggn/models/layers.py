@@ -1,0 +1,62 @@
+"""Building blocks shared by the three grounding networks.
+
+Every network reads word ids through an :class:`Encoder` (embedding, dropout, GRU) and ends in
+:class:`FeedForward` heads; :func:`summed_cross_entropy` is the training objective of all of
+them (the paper's summed cross-entropy over heads).
+"""
+
+from __future__ import annotations
+
+import torch
+from torch import Tensor, nn
+from torch.nn import functional as F
+
+#: target value meaning "this head has no label for this example" (a slot the unit lacks)
+IGNORE = -100
+
+
+class Encoder(nn.Module):
+    """Embedding + GRU; the GRU state after the last real token represents the text.
+
+    Padding is at the end (id 0), so the GRU output at position ``length - 1`` never saw a pad:
+    gathering it is exact and cheaper than packing for these short sequences.
+    """
+
+    def __init__(self, vocab_size: int, embedding_size: int, hidden_size: int, dropout: float):
+        super().__init__()
+        self.embedding = nn.Embedding(vocab_size, embedding_size, padding_idx=0)
+        self.dropout = nn.Dropout(dropout)
+        self.gru = nn.GRU(embedding_size, hidden_size, batch_first=True)
+
+    def forward(self, tokens: Tensor, lengths: Tensor) -> Tensor:
+        x = self.dropout(self.embedding(tokens))  # (B, T, E)
+        out, _ = self.gru(x)  # (B, T, H)
+        last = (lengths - 1).clamp(min=0)  # (B,)
+        return out[torch.arange(out.shape[0]), last]  # (B, H)
+
+
+class FeedForward(nn.Module):
+    """The paper's two-layer ReLU network ending in logits (softmax is applied by the loss)."""
+
+    def __init__(self, in_size: int, hidden_size: int, out_size: int, dropout: float):
+        super().__init__()
+        self.hidden = nn.Linear(in_size, hidden_size)
+        self.dropout = nn.Dropout(dropout)
+        self.out = nn.Linear(hidden_size, out_size)
+
+    def forward(self, x: Tensor) -> Tensor:
+        return self.out(self.dropout(F.relu(self.hidden(x))))  # (B, out_size)
+
+
+def summed_cross_entropy(logits: list[Tensor], targets: Tensor) -> Tensor:
+    """Sum over heads of the mean cross-entropy over the examples that head has a label for.
+
+    ``targets`` is (B, heads); :data:`IGNORE` marks a head without a label (a slot the gold
+    unit does not use). A head with no labelled example in the batch contributes 0, not NaN.
+    """
+    total = logits[0].new_zeros(())
+    for head, head_logits in enumerate(logits):
+        column = targets[:, head]  # (B,)
+        summed = F.cross_entropy(head_logits, column, ignore_index=IGNORE, reduction="sum")
+        total = total + summed / (column != IGNORE).sum().clamp(min=1)
+    return total

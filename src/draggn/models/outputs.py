@@ -1,0 +1,230 @@
+"""Output spaces: how tasks become target indices for training and logits become predictions.
+
+Two spaces exist. The *factored* space (J-DRAGGN, I-DRAGGN) has one head for the callable
+unit and one per binding-argument slot, with every value the schema allows a priori. The
+*pair* space (Single-RNN) has one head over the unit-argument pairs seen in training.
+
+Decoding picks the most probable allowed unit, then the most probable *valid* value of each
+slot that unit takes; a slot only ever holds values of its own kind (numbers for ``steps``,
+room descriptors for rooms), so a movement unit can never receive a room. :class:`Allowed`
+narrows this further, e.g. to the room colours present in the current world.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import torch
+from torch import Tensor
+
+from draggn.errors import DataError, GroundingError, ModelError
+from draggn.language.schema import (
+    ALL_SLOTS,
+    ROOM_DESCRIPTORS,
+    CallableUnit,
+    Slot,
+    Step,
+    Task,
+    parse_label,
+    room_descriptor,
+)
+from draggn.models.layers import IGNORE
+
+
+@dataclass(frozen=True)
+class Prediction:
+    """One grounded command: the task, and how sure the model is of each part.
+
+    ``confidence`` is the probability of the whole decoded step: for the factored models the
+    product of the unit probability and every argument probability; for Single-RNN the
+    probability of the chosen pair (equal to the same product of its marginals).
+    """
+
+    task: Task
+    confidence: float
+    unit_probability: float
+    argument_probabilities: tuple[float, ...]
+
+    def to_json(self) -> dict[str, Any]:
+        step = self.task.steps[0]
+        return {
+            "label": self.task.label(),
+            "unit": step.unit.value,
+            "arguments": list(step.arguments),
+            "confidence": self.confidence,
+            "unit_probability": self.unit_probability,
+            "argument_probabilities": list(self.argument_probabilities),
+        }
+
+
+@dataclass(frozen=True)
+class Allowed:
+    """What decoding may output; ``None`` means "no restriction" for that part."""
+
+    units: frozenset[CallableUnit] | None = None
+    rooms: frozenset[str] | None = None
+    steps: frozenset[str] | None = None
+
+    def __post_init__(self) -> None:
+        for value in self.rooms or ():
+            if value not in ROOM_DESCRIPTORS:
+                raise GroundingError(
+                    f"unknown room descriptor {value!r}; allowed: {', '.join(ROOM_DESCRIPTORS)}"
+                )
+        for value in self.steps or ():
+            if value not in Slot.STEPS.values:
+                raise GroundingError(
+                    f"invalid step count {value!r}; allowed: {', '.join(Slot.STEPS.values)}"
+                )
+
+    @classmethod
+    def for_state(cls, state: Any) -> Allowed:
+        """Only the room colours present in ``state``'s layout (a :class:`~draggn.world.State`)."""
+        return cls(rooms=frozenset(room_descriptor(room.color) for room in state.layout.rooms))
+
+    def values(self, slot: Slot) -> tuple[str, ...]:
+        limit = self.steps if slot is Slot.STEPS else self.rooms
+        return tuple(v for v in slot.values if limit is None or v in limit)
+
+    def permits(self, step: Step) -> bool:
+        if self.units is not None and step.unit not in self.units:
+            return False
+        return all(
+            value in self.values(slot)
+            for slot, value in zip(step.unit.slots, step.arguments, strict=True)
+        )
+
+
+NO_LIMIT = Allowed()
+
+
+class FactoredSpace:
+    """Unit head + one head per slot in :data:`ALL_SLOTS`; sizes fixed by the schema."""
+
+    units: tuple[CallableUnit, ...] = tuple(CallableUnit)
+    slots: tuple[Slot, ...] = ALL_SLOTS
+
+    @property
+    def head_sizes(self) -> tuple[int, ...]:
+        return (len(self.units), *(len(slot.values) for slot in self.slots))
+
+    def encode(self, step: Step) -> list[int]:
+        row = [self.units.index(step.unit)]
+        for slot in self.slots:
+            row.append(
+                slot.values.index(step.argument(slot)) if slot in step.unit.slots else IGNORE
+            )
+        return row
+
+    def to_json(self) -> dict[str, Any]:
+        return {"kind": "factored"}
+
+    def decode(self, logits: Sequence[Tensor], allowed: Allowed) -> list[Prediction]:
+        unit_mask = torch.tensor([self._unit_permitted(u, allowed) for u in self.units])
+        if not bool(unit_mask.any()):
+            raise GroundingError("no callable unit is allowed, so nothing can be predicted")
+        unit_probs = _masked_softmax(logits[0], unit_mask)  # (B, U)
+        unit_best = unit_probs.argmax(dim=1)  # (B,)
+        slot_probs, slot_best = [], []
+        for slot, slot_logits in zip(self.slots, logits[1:], strict=True):
+            allowed_values = allowed.values(slot)
+            mask = torch.tensor([v in allowed_values for v in slot.values])
+            probs = _masked_softmax(slot_logits, mask) if bool(mask.any()) else slot_logits
+            slot_probs.append(probs)
+            slot_best.append(probs.argmax(dim=1))
+        predictions = []
+        for row, unit_index in enumerate(unit_best.tolist()):
+            unit = self.units[unit_index]
+            arguments, argument_probs = [], []
+            for slot in unit.slots:
+                s = self.slots.index(slot)
+                value_index = int(slot_best[s][row])
+                arguments.append(slot.values[value_index])
+                argument_probs.append(float(slot_probs[s][row, value_index]))
+            unit_p = float(unit_probs[row, unit_index])
+            confidence = unit_p
+            for p in argument_probs:
+                confidence *= p
+            step = Step(unit, tuple(arguments))
+            predictions.append(Prediction(Task((step,)), confidence, unit_p, tuple(argument_probs)))
+        return predictions
+
+    @staticmethod
+    def _unit_permitted(unit: CallableUnit, allowed: Allowed) -> bool:
+        if allowed.units is not None and unit not in allowed.units:
+            return False
+        return all(allowed.values(slot) for slot in unit.slots)
+
+
+class PairSpace:
+    """One head over the steps (unit-argument pairs) seen in training, in a fixed order."""
+
+    def __init__(self, pairs: Sequence[Step]):
+        if not pairs:
+            raise ModelError("a Single-RNN needs at least one unit-argument pair to predict")
+        self.pairs: tuple[Step, ...] = tuple(pairs)
+        self._index = {step: i for i, step in enumerate(self.pairs)}
+        if len(self._index) != len(self.pairs):
+            raise ModelError("the Single-RNN pair list contains duplicates")
+
+    @classmethod
+    def from_steps(cls, steps: Iterable[Step]) -> PairSpace:
+        return cls(sorted(set(steps), key=lambda s: (s.unit.value, s.arguments)))
+
+    @property
+    def head_sizes(self) -> tuple[int, ...]:
+        return (len(self.pairs),)
+
+    def encode(self, step: Step) -> list[int]:
+        try:
+            return [self._index[step]]
+        except KeyError:
+            raise DataError(f"{step} is not among the Single-RNN's training pairs") from None
+
+    def to_json(self) -> dict[str, Any]:
+        return {"kind": "pairs", "pairs": [step.label() for step in self.pairs]}
+
+    @classmethod
+    def from_json(cls, data: dict[str, Any]) -> PairSpace:
+        pairs = data.get("pairs")
+        if not isinstance(pairs, list) or not all(isinstance(p, str) for p in pairs):
+            raise ModelError("model config 'outputs.pairs' must be a list of label strings")
+        steps = []
+        for label in pairs:
+            try:
+                task = parse_label(label)
+            except ValueError as error:
+                raise ModelError(f"model config pair {label!r}: {error}") from None
+            if task.is_compound:
+                raise ModelError(f"model config pair {label!r} is compound; pairs are one step")
+            steps.append(task.steps[0])
+        return cls(steps)
+
+    def decode(self, logits: Sequence[Tensor], allowed: Allowed) -> list[Prediction]:
+        mask = torch.tensor([allowed.permits(step) for step in self.pairs])
+        if not bool(mask.any()):
+            raise GroundingError("no unit-argument pair the model knows is allowed here")
+        probs = _masked_softmax(logits[0], mask)  # (B, P)
+        best = probs.argmax(dim=1)  # (B,)
+        predictions = []
+        for row, index in enumerate(best.tolist()):
+            step = self.pairs[index]
+            joint = float(probs[row, index])
+            same_unit = [i for i, s in enumerate(self.pairs) if s.unit is step.unit]
+            unit_p = float(probs[row, same_unit].sum())
+            argument_probs = []
+            for slot, value in zip(step.unit.slots, step.arguments, strict=True):
+                with_value = [i for i in same_unit if self.pairs[i].argument(slot) == value]
+                argument_probs.append(float(probs[row, with_value].sum()) / max(unit_p, 1e-30))
+            predictions.append(Prediction(Task((step,)), joint, unit_p, tuple(argument_probs)))
+        return predictions
+
+
+OutputSpace = FactoredSpace | PairSpace
+
+
+def _masked_softmax(logits: Tensor, mask: Tensor) -> Tensor:
+    """Softmax over the allowed entries only (disallowed ones get probability 0)."""
+    return torch.softmax(logits.masked_fill(~mask, float("-inf")), dim=1)

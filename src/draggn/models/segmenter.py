@@ -1,0 +1,89 @@
+"""A rule-based segmenter for compound action commands ("go down four, then left five").
+
+The grounding models ground ONE step per text, so a compound command is cut into segments
+first and each segment is grounded on its own. The rules, in order:
+
+1. Tokenise (lower case, punctuation split off).
+2. Cut before every *boundary*: punctuation (``, ; .``) and the connectives ``then``,
+   ``and``, ``next``, ``finally``, ``after that``. The connective stays at the start of the
+   following segment, as in the training segments (", left three", "and up five").
+3. Inside a piece, cut again before a movement verb (``go``, ``move``, ``walk`` ...) or a
+   direction word when the piece already holds a direction word ("go down left up" ->
+   "go down" | "left" | "up").
+4. A piece with no direction word ("then go forward one spot") cannot be a movement of its
+   own: it joins the piece before it (or, at the start, the one after).
+
+It is deliberately simple and transparent; its numbers on the released compound file are in
+the reproduction notes (``draggn evaluate --file .../segmented_commands.tsv``).
+"""
+
+from __future__ import annotations
+
+from draggn.language.tokenize import tokenize
+
+DIRECTION_WORDS = frozenset(
+    {
+        *("up", "down", "left", "right", "north", "south", "east", "west"),
+        *("upward", "upwards", "downward", "downwards"),
+        *("northward", "southward", "eastward", "westward"),
+    }
+)
+MOVEMENT_VERBS = frozenset(("go", "move", "walk", "head", "step", "travel", "proceed", "turn"))
+PUNCTUATION = frozenset(",;.")
+CONNECTIVES = frozenset(("then", "and", "next", "finally"))
+
+
+def segment(text: str) -> list[str]:
+    """Cut ``text`` into the segments of a compound command (one segment if it is simple)."""
+    tokens = tokenize(text)
+    if not tokens:
+        return []
+    pieces = _split_on_boundaries(tokens)
+    pieces = [sub for piece in pieces for sub in _split_on_directions(piece)]
+    merged = _merge_directionless(pieces)
+    return [" ".join(piece) for piece in merged]
+
+
+def _split_on_boundaries(tokens: list[str]) -> list[list[str]]:
+    pieces: list[list[str]] = [[]]
+    for position, token in enumerate(tokens):
+        after_that = token == "after" and tokens[position + 1 : position + 2] == ["that"]
+        is_boundary = token in PUNCTUATION or token in CONNECTIVES or after_that
+        previous = pieces[-1]
+        # a run of boundary tokens (", and then") starts one segment, not several
+        previous_is_boundary_only = bool(previous) and all(_is_boundary_word(t) for t in previous)
+        if is_boundary and previous and not previous_is_boundary_only:
+            pieces.append([])
+        pieces[-1].append(token)
+    return [piece for piece in pieces if piece]
+
+
+def _is_boundary_word(token: str) -> bool:
+    return token in PUNCTUATION or token in CONNECTIVES or token in ("after", "that")
+
+
+def _split_on_directions(piece: list[str]) -> list[list[str]]:
+    parts: list[list[str]] = [[]]
+    for token in piece:
+        starts_movement = token in DIRECTION_WORDS or token in MOVEMENT_VERBS
+        current = parts[-1]
+        if starts_movement and any(t in DIRECTION_WORDS for t in current):
+            parts.append([])
+        parts[-1].append(token)
+    return [part for part in parts if part]
+
+
+def _merge_directionless(pieces: list[list[str]]) -> list[list[str]]:
+    merged: list[list[str]] = []
+    pending: list[str] = []  # direction-less words seen before the first direction
+    for piece in pieces:
+        if any(t in DIRECTION_WORDS for t in piece):
+            merged.append(pending + piece)
+            pending = []
+        elif merged:
+            merged[-1] = merged[-1] + piece
+        else:
+            pending += piece
+    if pending:  # no piece had a direction word: the whole text is one segment
+        merged.append(pending)
+    return merged

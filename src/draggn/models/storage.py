@@ -1,0 +1,182 @@
+"""Model directories: self-describing, validated on load, written atomically.
+
+A model directory holds four files::
+
+    config.json          {"format": "draggn-model", "format_version": 1, "arch": ...,
+                          "config": {sizes, tokeniser}, "outputs": {output space},
+                          "vocabulary_size": N}
+    vocabulary.json      the word vocabulary (draggn.language.tokenize.Vocabulary)
+    weights.safetensors  every tensor of the network, float32
+    metrics.json         training history: loss/accuracy per epoch, seconds, seed, data
+
+Loading rebuilds the config first, builds the network from it and then checks every weight
+name and shape against that network. Weights are read with safetensors, which parses a JSON
+header and raw numbers: nothing in a model directory is ever executed (no pickle, no
+``torch.load``). Every problem is a :class:`~draggn.errors.ModelError` naming the file.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import tempfile
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import torch
+from safetensors import SafetensorError
+from safetensors.torch import load_file, save_file
+
+from draggn.errors import DraggnError, ModelError
+from draggn.language.tokenize import Vocabulary
+from draggn.models.config import CONFIG_CLASSES, Architecture
+from draggn.models.outputs import FactoredSpace, OutputSpace, PairSpace
+
+if TYPE_CHECKING:
+    from draggn.models.grounding_model import GroundingModel
+
+FORMAT = "draggn-model"
+FORMAT_VERSION = 1
+CONFIG_FILE = "config.json"
+VOCABULARY_FILE = "vocabulary.json"
+WEIGHTS_FILE = "weights.safetensors"
+METRICS_FILE = "metrics.json"
+MODEL_FILES = (CONFIG_FILE, VOCABULARY_FILE, WEIGHTS_FILE, METRICS_FILE)
+
+
+def save_model(model: GroundingModel, directory: str | os.PathLike[str]) -> None:
+    """Write all four files into a temporary sibling directory, then move it into place.
+
+    A crash at any point leaves either the old directory or the new one, never a mixture.
+    """
+    target = Path(directory)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    staging = Path(tempfile.mkdtemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp"))
+    try:
+        staging.chmod(0o755)  # mkdtemp makes it private; a model directory is ordinary data
+        _write_json(staging / CONFIG_FILE, _config_json(model))
+        _write_json(staging / VOCABULARY_FILE, model.vocabulary.to_json())
+        state = {k: v.detach().contiguous().clone() for k, v in model.network.state_dict().items()}
+        save_file(state, str(staging / WEIGHTS_FILE), metadata={"format": FORMAT})
+        _write_json(staging / METRICS_FILE, model.metrics)
+        (staging / WEIGHTS_FILE).chmod(0o644)
+        _swap_into_place(staging, target)
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
+
+
+def _config_json(model: GroundingModel) -> dict[str, Any]:
+    return {
+        "format": FORMAT,
+        "format_version": FORMAT_VERSION,
+        "arch": model.arch.value,
+        "config": model.config.to_json(),
+        "outputs": model.space.to_json(),
+        "vocabulary_size": len(model.vocabulary),
+    }
+
+
+def _write_json(path: Path, payload: Any) -> None:
+    path.write_text(json.dumps(payload, indent=2, ensure_ascii=False) + "\n", encoding="utf-8")
+
+
+def _swap_into_place(staging: Path, target: Path) -> None:
+    if target.exists() and not target.is_dir():
+        raise ModelError(f"{target}: exists and is not a directory; refusing to overwrite it")
+    if not target.exists():
+        os.replace(staging, target)
+        return
+    old = Path(tempfile.mkdtemp(dir=target.parent, prefix=f".{target.name}.", suffix=".old"))
+    os.rmdir(old)
+    os.replace(target, old)
+    os.replace(staging, target)
+    shutil.rmtree(old, ignore_errors=True)
+
+
+def load_model(directory: str | os.PathLike[str]) -> GroundingModel:
+    """Read and validate a model directory; any problem is a clear :class:`ModelError`."""
+    from draggn.models.grounding_model import GroundingModel
+
+    root = Path(directory)
+    if not root.is_dir():
+        raise ModelError(f"{root}: model directory not found")
+    for name in MODEL_FILES:
+        if not (root / name).is_file():
+            raise ModelError(f"{root}: not a model directory: {name} is missing")
+    header = _read_json(root / CONFIG_FILE)
+    arch, config, space = _parse_config(header, root / CONFIG_FILE)
+    vocabulary = Vocabulary.load(root / VOCABULARY_FILE)
+    if header.get("vocabulary_size") != len(vocabulary):
+        raise ModelError(
+            f"{root / VOCABULARY_FILE}: has {len(vocabulary)} tokens but the config says "
+            f"{header.get('vocabulary_size')!r}"
+        )
+    metrics = _read_json(root / METRICS_FILE)
+    if not isinstance(metrics, dict):
+        raise ModelError(f"{root / METRICS_FILE}: must hold a JSON object")
+    model = GroundingModel(arch, config, vocabulary, space, metrics=metrics)
+    _load_weights(model, root / WEIGHTS_FILE)
+    model.network.eval()
+    return model
+
+
+def _read_json(path: Path) -> Any:
+    try:
+        return json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
+        raise ModelError(f"{path}: not valid JSON: {error}") from None
+
+
+def _parse_config(header: Any, path: Path) -> tuple[Architecture, Any, OutputSpace]:
+    if not isinstance(header, dict) or header.get("format") != FORMAT:
+        found = header.get("format") if isinstance(header, dict) else type(header).__name__
+        raise ModelError(f"{path}: not a draggn model config (format {found!r}, not {FORMAT!r})")
+    version = header.get("format_version")
+    if version != FORMAT_VERSION:
+        raise ModelError(
+            f"{path}: unsupported model format version {version!r}; "
+            f"this draggn reads version {FORMAT_VERSION}"
+        )
+    try:
+        arch = Architecture.parse(str(header.get("arch")))
+        config = CONFIG_CLASSES[arch].from_json(header.get("config"))
+        space = _parse_outputs(arch, header.get("outputs"))
+    except (DraggnError, TypeError) as error:
+        raise ModelError(f"{path}: {error}") from None
+    return arch, config, space
+
+
+def _parse_outputs(arch: Architecture, data: Any) -> OutputSpace:
+    expected = "pairs" if arch is Architecture.SINGLE_RNN else "factored"
+    if not isinstance(data, dict) or data.get("kind") != expected:
+        raise ModelError(f"'outputs' must be an object of kind {expected!r} for {arch.value}")
+    return PairSpace.from_json(data) if expected == "pairs" else FactoredSpace()
+
+
+def _load_weights(model: GroundingModel, path: Path) -> None:
+    try:
+        tensors = load_file(str(path))
+    except (SafetensorError, OSError, ValueError, RuntimeError) as error:
+        raise ModelError(f"{path}: not a readable safetensors file: {error}") from None
+    expected = model.network.state_dict()
+    missing = sorted(set(expected) - set(tensors))
+    unexpected = sorted(set(tensors) - set(expected))
+    if missing or unexpected:
+        raise ModelError(
+            f"{path}: weights do not fit a {model.arch.value} network "
+            f"(missing: {', '.join(missing) or 'none'}; "
+            f"unexpected: {', '.join(unexpected) or 'none'})"
+        )
+    for name, tensor in tensors.items():
+        if tensor.shape != expected[name].shape:
+            raise ModelError(
+                f"{path}: weight {name} has shape {tuple(tensor.shape)}, "
+                f"the config implies {tuple(expected[name].shape)}"
+            )
+        if tensor.dtype != torch.float32:
+            raise ModelError(f"{path}: weight {name} is {tensor.dtype}, expected float32")
+        if not torch.isfinite(tensor).all():
+            raise ModelError(f"{path}: weight {name} contains NaN or infinite values")
+    model.network.load_state_dict(tensors)
