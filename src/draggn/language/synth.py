@@ -306,7 +306,7 @@ def _path(rng: random.Random, scene: _Scene, final: Color, length: int) -> list[
 
 def _object(rng: random.Random, scene: _Scene) -> str:
     """The block as people call it: "the basket", "the red chair", "the object"."""
-    noun = _pick(rng, rng.choice(scene.object_banks))
+    noun = _pick(rng, rng.choice(scene.object_banks or (lx.GENERIC_OBJECTS,)))
     if _chance(rng, 0.2):
         color = rng.choice(scene.block_colors or (Color.RED,))
         noun = _join(_pick(rng, lx.COLOR_WORDS[color][:1]), noun)
