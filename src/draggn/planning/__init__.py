@@ -1,5 +1,37 @@
-"""Planning: grounded goals to plans and policies, and closed-loop execution."""
+"""Planning: grounded goals to plans and policies, and closed-loop execution.
 
+* :func:`plan` — shortest plans (A* or BFS) under deterministic dynamics, with budgets;
+* :func:`solve_mdp` — policies for stochastic worlds (value iteration or RTDP);
+* :func:`execute` — closed-loop execution that re-plans when the world diverges, and
+  :func:`replay`, its open-loop counterpart;
+* :mod:`draggn.planning.pddl` — the world and a goal as PDDL, for external planners.
+"""
+
+from draggn.planning.execute import (
+    Disturbance,
+    ExecutionResult,
+    ExecutionStatus,
+    ExecutionStep,
+    execute,
+    replay,
+)
+from draggn.planning.mdp import MdpMethod, Policy, rtdp, solve_mdp, value_iteration
 from draggn.planning.planner import PlannerName, PlanResult, plan, replay_deterministic
 
-__all__ = ["PlanResult", "PlannerName", "plan", "replay_deterministic"]
+__all__ = [
+    "Disturbance",
+    "ExecutionResult",
+    "ExecutionStatus",
+    "ExecutionStep",
+    "MdpMethod",
+    "PlanResult",
+    "PlannerName",
+    "Policy",
+    "execute",
+    "plan",
+    "replay",
+    "replay_deterministic",
+    "rtdp",
+    "solve_mdp",
+    "value_iteration",
+]

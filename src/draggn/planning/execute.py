@@ -1,0 +1,274 @@
+"""Closed-loop execution: act, watch what really happened, re-plan when the world diverges.
+
+The executor plans with the deterministic planner (unknown doors assumed open, locked doors
+closed), then runs the plan one action at a time through the reference dynamics
+(:func:`draggn.world.dynamics.sample`, with the caller's seeded generator). After every step
+it compares the real state with the plan's prediction; a locked door, a slip, or an external
+disturbance (something moved a block: the paper's "wind") makes them differ, and it plans
+again from where the world really is. With a :class:`~draggn.planning.mdp.Policy` it follows
+the policy instead and re-plans only in states the policy never valued.
+
+:func:`replay` runs a fixed action list open-loop under the same conditions, which is what
+the executor is measured against.
+"""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from enum import StrEnum
+from typing import Any
+
+from draggn.constants import Action, PlanStatus
+from draggn.errors import DraggnError
+from draggn.planning.compiled import compile_layout
+from draggn.planning.mdp import Policy
+from draggn.planning.planner import PlannerName, plan
+from draggn.world.dynamics import DETERMINISTIC, Dynamics, sample, transitions
+from draggn.world.goals import Goal
+from draggn.world.objects import Cell
+from draggn.world.state import State
+
+#: a callback disturbance: ``(step_index, state) -> new state or None`` before each step
+DisturbanceCallback = Callable[[int, State], State | None]
+
+
+@dataclass(frozen=True, slots=True)
+class Disturbance:
+    """Move block ``block`` to ``cell`` just before action number ``before_step`` (0-based).
+
+    ``before_step=0`` disturbs the world before the first action.
+    """
+
+    before_step: int
+    block: str
+    cell: Cell
+
+    def apply(self, state: State) -> State:
+        """The disturbed state; :class:`LayoutError` if the cell is a wall or taken."""
+        return state.with_block_at(self.block, self.cell[0], self.cell[1])
+
+
+class ExecutionStatus(StrEnum):
+    """Why an execution stopped."""
+
+    REACHED = "reached"
+    UNSATISFIABLE = "unsatisfiable"
+    BUDGET_EXCEEDED = "budget_exceeded"
+    MAX_STEPS = "max_steps"
+    PLAN_ENDED = "plan_ended"
+
+
+@dataclass(frozen=True, slots=True)
+class ExecutionStep:
+    """One executed action and the state it led to, with what happened just before it."""
+
+    action: Action
+    state: State
+    disturbed: bool = False
+    replanned: bool = False
+
+
+@dataclass(frozen=True)
+class ExecutionResult:
+    """The trace of an execution: start state, every step, and how it ended."""
+
+    goal: Goal
+    initial: State
+    steps: tuple[ExecutionStep, ...]
+    success: bool
+    status: ExecutionStatus
+    replans: int
+    plans: tuple[tuple[Action, ...], ...] = field(default=(), repr=False)
+
+    @property
+    def actions(self) -> tuple[Action, ...]:
+        return tuple(step.action for step in self.steps)
+
+    @property
+    def states(self) -> tuple[State, ...]:
+        """The start state and the state after every action."""
+        return (self.initial, *(step.state for step in self.steps))
+
+    @property
+    def trace(self) -> tuple[tuple[Action, State], ...]:
+        """``(action, resulting state)`` pairs in order."""
+        return tuple((step.action, step.state) for step in self.steps)
+
+    @property
+    def final_state(self) -> State:
+        return self.steps[-1].state if self.steps else self.initial
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "goal": str(self.goal),
+            "success": self.success,
+            "status": self.status.value,
+            "actions": [a.label for a in self.actions],
+            "length": len(self.steps),
+            "replans": self.replans,
+            "disturbed_at": [i for i, step in enumerate(self.steps) if step.disturbed],
+            "replanned_at": [i for i, step in enumerate(self.steps) if step.replanned],
+            "final_state": self.final_state.to_dict(),
+        }
+
+
+def _disturber(
+    disturbances: Sequence[Disturbance] | DisturbanceCallback | None,
+) -> DisturbanceCallback:
+    if disturbances is None:
+        return lambda _index, _state: None
+    if callable(disturbances):
+        return disturbances
+    schedule: dict[int, list[Disturbance]] = {}
+    for disturbance in disturbances:
+        if disturbance.before_step < 0:
+            raise DraggnError(f"disturbance step must be >= 0, got {disturbance.before_step}")
+        schedule.setdefault(disturbance.before_step, []).append(disturbance)
+
+    def apply(index: int, state: State) -> State | None:
+        due = schedule.get(index)
+        if not due:
+            return None
+        for disturbance in due:
+            state = disturbance.apply(state)
+        return state
+
+    return apply
+
+
+def _positions(state: State) -> tuple[int, ...]:
+    return compile_layout(state.layout).encode(state)
+
+
+def _predict(state: State, action: Action) -> State:
+    (outcome,) = transitions(state, action)
+    return outcome.state
+
+
+def execute(
+    state: State,
+    goal: Goal,
+    *,
+    dynamics: Dynamics = DETERMINISTIC,
+    rng: random.Random | None = None,
+    disturbances: Sequence[Disturbance] | DisturbanceCallback | None = None,
+    max_steps: int | None = None,
+    max_replans: int = 100,
+    policy: Policy | None = None,
+    planner: str | PlannerName = PlannerName.ASTAR,
+    max_nodes: int | None = 500_000,
+    timeout: float | None = None,
+) -> ExecutionResult:
+    """Drive the world from ``state`` to ``goal``, re-planning whenever it diverges.
+
+    ``rng`` draws stochastic outcomes (default ``random.Random(0)``); ``max_steps`` caps
+    executed actions (default: ten times the grid's cell count); ``max_replans`` caps
+    re-plans; ``max_nodes``/``timeout`` bound each planner call. A goal naming an unknown
+    object raises :class:`GoalError` before anything moves.
+    """
+    goal.check_objects(state)
+    generator = rng or random.Random(0)
+    disturb = _disturber(disturbances)
+    cap = max_steps if max_steps is not None else 10 * state.layout.width * state.layout.height
+    steps: list[ExecutionStep] = []
+    plans: list[tuple[Action, ...]] = []
+    replans = 0
+    current = state
+    queue: list[Action] = []
+    need_plan = policy is None
+    status: ExecutionStatus | None = None
+    while status is None:
+        disturbed_state = disturb(len(steps), current)
+        disturbed = disturbed_state is not None and disturbed_state != current
+        if disturbed_state is not None:
+            current = disturbed_state
+            # a policy knows what to do in every state it valued, so only plans need redoing
+            need_plan = need_plan or (disturbed and policy is None)
+        if goal.holds(current):
+            status = ExecutionStatus.REACHED
+            break
+        if len(steps) >= cap:
+            status = ExecutionStatus.MAX_STEPS
+            break
+        action: Action | None = None
+        replanned = False
+        if policy is not None and not need_plan:
+            action = policy.action(current)
+        if action is None:
+            if need_plan or not queue:
+                if plans or policy is not None:
+                    if replans >= max_replans:
+                        status = ExecutionStatus.BUDGET_EXCEEDED
+                        break
+                    replans += 1
+                    replanned = True
+                result = plan(current, goal, planner=planner, max_nodes=max_nodes, timeout=timeout)
+                if result.status is not PlanStatus.SOLVED:
+                    status = (
+                        ExecutionStatus.UNSATISFIABLE
+                        if result.status is PlanStatus.UNSATISFIABLE
+                        else ExecutionStatus.BUDGET_EXCEEDED
+                    )
+                    break
+                plans.append(result.actions)
+                queue = list(result.actions)
+                need_plan = False
+                if not queue:  # the planner found the goal true: cannot happen past the check
+                    status = ExecutionStatus.REACHED
+                    break
+            action = queue.pop(0)
+        predicted = _predict(current, action)
+        actual = sample(current, action, generator, dynamics)
+        steps.append(ExecutionStep(action, actual, disturbed, replanned))
+        if policy is None and _positions(actual) != _positions(predicted):
+            need_plan = True
+        elif policy is not None:
+            need_plan = not policy.covers(actual)
+            if need_plan:
+                queue = []
+        current = actual
+    return ExecutionResult(
+        goal,
+        state,
+        tuple(steps),
+        status is ExecutionStatus.REACHED,
+        status,
+        replans,
+        tuple(plans),
+    )
+
+
+def replay(
+    state: State,
+    goal: Goal,
+    actions: Sequence[Action],
+    *,
+    dynamics: Dynamics = DETERMINISTIC,
+    rng: random.Random | None = None,
+    disturbances: Sequence[Disturbance] | DisturbanceCallback | None = None,
+) -> ExecutionResult:
+    """Run ``actions`` open-loop (no watching, no re-planning) under the same conditions."""
+    goal.check_objects(state)
+    generator = rng or random.Random(0)
+    disturb = _disturber(disturbances)
+    current = state
+    steps: list[ExecutionStep] = []
+    for index, action in enumerate(actions):
+        disturbed_state = disturb(index, current)
+        disturbed = disturbed_state is not None and disturbed_state != current
+        if disturbed_state is not None:
+            current = disturbed_state
+        current = sample(current, action, generator, dynamics)
+        steps.append(ExecutionStep(action, current, disturbed))
+    success = goal.holds(current)
+    return ExecutionResult(
+        goal,
+        state,
+        tuple(steps),
+        success,
+        ExecutionStatus.REACHED if success else ExecutionStatus.PLAN_ENDED,
+        0,
+        (tuple(actions),),
+    )
