@@ -16,7 +16,11 @@ from draggn import __version__
 from draggn.errors import DraggnError
 
 #: modules that contribute sub-commands, in the order ``draggn --help`` lists them
-COMMAND_MODULES: tuple[str, ...] = ("draggn.cli.world_commands", "draggn.cli.data_commands")
+COMMAND_MODULES: tuple[str, ...] = (
+    "draggn.cli.world_commands",
+    "draggn.cli.data_commands",
+    "draggn.cli.plan_command",
+)
 
 
 def build_parser() -> argparse.ArgumentParser:

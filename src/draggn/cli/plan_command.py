@@ -1,0 +1,122 @@
+"""``draggn plan``: a shortest plan from a world's initial state to a grounded goal.
+
+``draggn plan --layout classic|PATH --goal "blockInRoom block0 room1" [--json] [--gif OUT]
+[--planner astar|bfs] [--max-nodes N] [--timeout S]``
+
+An unsatisfiable goal, or one the budget stopped, is an answer (exit code 0) reported in the
+``status`` field; a goal that names an unknown object is an error (exit code 2).
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from draggn.cli.output import add_json_flag, print_json
+from draggn.errors import DraggnError
+from draggn.planning import PlannerName, PlanResult, plan
+from draggn.world import Goal, load_world, true_propositions
+from draggn.world.ascii import render_ascii
+
+
+def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    parser = subparsers.add_parser(
+        "plan",
+        help="find a shortest plan from a world's initial state to a grounded goal",
+        description=(
+            "Plan a shortest sequence of primitive actions that makes a grounded goal true "
+            "(deterministic dynamics). Prints the status, the plan and the final world; "
+            "--json prints {goal, status, actions, length, expanded, seconds}."
+        ),
+    )
+    parser.add_argument(
+        "--layout", default="classic", metavar="classic|PATH", help="world (default classic)"
+    )
+    parser.add_argument(
+        "--goal",
+        required=True,
+        metavar="GOAL",
+        help='grounded goal, e.g. "agentInRoom agent0 room1 blockInRoom block0 room2"',
+    )
+    parser.add_argument(
+        "--planner",
+        choices=[p.value for p in PlannerName],
+        default=PlannerName.ASTAR.value,
+        help="search algorithm (default astar)",
+    )
+    parser.add_argument(
+        "--max-nodes", type=_positive_int, metavar="N", help="stop after N expanded nodes"
+    )
+    parser.add_argument("--timeout", type=_positive_float, metavar="S", help="stop after S seconds")
+    parser.add_argument("--gif", type=Path, metavar="OUT", help="also write the plan as a GIF")
+    add_json_flag(parser)
+    parser.set_defaults(handler=run_plan)
+
+
+def run_plan(args: argparse.Namespace) -> int:
+    state = load_world(args.layout)
+    goal = Goal.parse(args.goal)
+    result = plan(state, goal, planner=args.planner, max_nodes=args.max_nodes, timeout=args.timeout)
+    gif_path = _write_gif(result, args.gif) if args.gif is not None and result.solved else None
+    if args.json:
+        payload = result.to_dict()
+        if gif_path is not None:
+            payload["gif"] = str(gif_path)
+        print_json(payload)
+        return 0
+    print(_human(result))
+    if gif_path is not None:
+        print(f"gif: {gif_path}")
+    elif args.gif is not None:
+        print("gif: not written (no plan)")
+    return 0
+
+
+def _human(result: PlanResult) -> str:
+    lines = [
+        f"goal: {result.goal}",
+        f"status: {result.status.value}" + (f" ({result.reason})" if result.reason else ""),
+    ]
+    if result.solved:
+        actions = ", ".join(a.label for a in result.actions) or "(none: the goal already holds)"
+        lines.append(f"plan ({result.length} actions): {actions}")
+    lines.append(
+        f"planner: {result.planner.value}, {result.expanded} nodes expanded, "
+        f"{result.seconds * 1000:.2f} ms"
+    )
+    states = result.states()
+    if states:
+        final = states[-1]
+        lines += ["", render_ascii(final), "true: " + ", ".join(true_propositions(final))]
+    return "\n".join(lines)
+
+
+def _write_gif(result: PlanResult, path: Path) -> Path:
+    from draggn.world.render import save_gif
+
+    states = result.states()
+    captions = ["start", *(a.label for a in result.actions)]
+    try:
+        return save_gif(states, path, captions=captions)
+    except OSError as error:
+        raise DraggnError(f"cannot write GIF {path}: {error.strerror or error}") from None
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, got {value}")
+    return value
+
+
+def _positive_float(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected seconds, got {text!r}") from None
+    if not value > 0:
+        raise argparse.ArgumentTypeError(f"must be positive, got {text}")
+    return value
