@@ -19,6 +19,7 @@ from draggn.errors import DraggnError
 COMMAND_MODULES: tuple[str, ...] = (
     "draggn.cli.world_commands",
     "draggn.cli.data_commands",
+    "draggn.cli.model_commands",
     "draggn.cli.plan_command",
 )
 

@@ -1,0 +1,241 @@
+"""Model commands: train a grounding model, evaluate one, reproduce the paper's Table 3.
+
+- ``draggn train --arch A (--data DIR --split S | --synthetic N) --seed N --out MODEL_DIR``
+  (``--epochs``, ``--validation FRACTION``, ``--patience``, ``--normalize-numbers``,
+  ``--quiet``). Ctrl-C stops training, saves the model trained so far and exits with 130.
+- ``draggn evaluate --model MODEL_DIR (--data DIR --split S | --file FILE) [--json]``.
+- ``draggn reproduce --data DIR [--seeds 0,1,2] [--jobs N] [--epochs 125] --out DIR``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from typing import Any
+
+from draggn.cli.output import add_json_flag, print_json
+from draggn.errors import DataError
+from draggn.language.readers import SPLIT_NAMES, Example, load_split, read_tsv
+from draggn.language.synth import generate_corpus
+from draggn.models import (
+    Architecture,
+    EvaluationReport,
+    TrainingConfig,
+    default_config,
+    evaluate,
+    evaluate_split,
+    load_model,
+    train_model,
+)
+from draggn.models.reproduce import DEFAULT_CURVE_SIZES, reproduce
+
+#: how many wrong commands the human-readable evaluation lists
+SHOWN_ERRORS = 10
+
+
+def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    _register_train(subparsers)
+    _register_evaluate(subparsers)
+    _register_reproduce(subparsers)
+
+
+# -- train ---------------------------------------------------------------------------------
+
+
+def _register_train(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    parser = subparsers.add_parser(
+        "train", help="train a grounding model (Single-RNN, J-DRAGGN or I-DRAGGN)"
+    )
+    parser.add_argument("--arch", required=True, choices=[a.value for a in Architecture])
+    source = parser.add_mutually_exclusive_group(required=True)
+    source.add_argument("--data", metavar="DIR", help="DRAGGN data directory")
+    source.add_argument(
+        "--synthetic", type=int, metavar="N", help="train on N synthetic commands instead"
+    )
+    parser.add_argument("--split", choices=SPLIT_NAMES, default="standard")
+    parser.add_argument("--seed", type=int, required=True)
+    parser.add_argument("--epochs", type=int, default=125)
+    parser.add_argument(
+        "--validation", type=float, default=0.0, metavar="FRACTION",
+        help="hold out this fraction of the training data to pick the best epoch",
+    )  # fmt: skip
+    parser.add_argument(
+        "--patience", type=int, default=None, metavar="EPOCHS",
+        help="stop after this many epochs without validation improvement",
+    )  # fmt: skip
+    parser.add_argument(
+        "--normalize-numbers", action="store_true",
+        help="read number words and digits alike ('three' = '3')",
+    )  # fmt: skip
+    parser.add_argument("--quiet", action="store_true", help="no progress bar")
+    parser.add_argument("--out", required=True, metavar="MODEL_DIR")
+    add_json_flag(parser)
+    parser.set_defaults(handler=_train)
+
+
+def _train(args: argparse.Namespace) -> int:
+    arch = Architecture.parse(args.arch)
+    if args.synthetic is not None:
+        if args.synthetic < 1:
+            raise DataError(f"--synthetic needs a positive count, got {args.synthetic}")
+        examples = generate_corpus(args.synthetic, args.seed)
+        description = f"synthetic corpus: {args.synthetic} commands, seed {args.seed}"
+    else:
+        examples = load_split(args.data, args.split).train
+        description = f"{args.data} {args.split} split, train"
+    config = default_config(arch)
+    if args.normalize_numbers:
+        config = type(config)(**{**config.to_json(), "normalize_numbers": True})
+    training = TrainingConfig(
+        epochs=args.epochs, validation_fraction=args.validation, patience=args.patience
+    )
+    model = train_model(
+        arch, examples, seed=args.seed, config=config, training=training,
+        progress=not args.quiet, description=description,
+    )  # fmt: skip
+    model.save(args.out)
+    metrics = model.metrics
+    epochs_done = len(metrics["epochs"])
+    last = metrics["epochs"][-1] if epochs_done else {}
+    if args.json:
+        print_json(
+            {
+                "model": args.out,
+                "arch": arch.value,
+                "epochs": epochs_done,
+                "interrupted": metrics["interrupted"],
+                "stopped_early": metrics["stopped_early"],
+                "seconds": metrics["seconds"],
+                "final": last,
+            }
+        )
+    else:
+        state = "interrupted" if metrics["interrupted"] else "trained"
+        print(
+            f"{state} {arch.value} for {epochs_done} epoch(s) in {metrics['seconds']:.1f}s "
+            f"on {metrics['data']['train']} examples; saved to {args.out}"
+        )
+        if last:
+            print(f"final loss {last['loss']:.4f}, train accuracy {last['train_accuracy']:.3f}")
+        if "best_epoch" in metrics:
+            print(
+                f"best validation accuracy {metrics['best_validation_accuracy']:.3f} "
+                f"at epoch {metrics['best_epoch']} (weights of that epoch kept)"
+            )
+    return 130 if metrics["interrupted"] else 0
+
+
+# -- evaluate ------------------------------------------------------------------------------
+
+
+def _register_evaluate(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    parser = subparsers.add_parser("evaluate", help="score a model on a split or a file")
+    parser.add_argument("--model", required=True, metavar="MODEL_DIR")
+    source = parser.add_mutually_exclusive_group(required=True)
+    source.add_argument("--data", metavar="DIR", help="DRAGGN data directory (with --split)")
+    source.add_argument("--file", metavar="FILE", help="a TSV of commands and labels")
+    parser.add_argument("--split", choices=SPLIT_NAMES, default=None)
+    parser.add_argument(
+        "--segments", choices=("rules", "annotated", "none"), default="rules",
+        help="how --file commands are cut into steps: the rule-based segmenter (default), "
+        "the file's own segment annotation, or not at all",
+    )  # fmt: skip
+    add_json_flag(parser)
+    parser.set_defaults(handler=_evaluate)
+
+
+def _evaluate(args: argparse.Namespace) -> int:
+    model = load_model(args.model)
+    if args.data is not None:
+        if args.split is None:
+            raise DataError("--data needs --split standard or --split unseen")
+        report = evaluate_split(model, load_split(args.data, args.split))
+    else:
+        if args.split is not None:
+            raise DataError("--split goes with --data, not with --file")
+        skipped: list[DataError] = []
+        examples = read_tsv(args.file, skipped=skipped)
+        for problem in skipped:
+            print(f"warning: skipped {problem}", file=sys.stderr)
+        if not examples:
+            raise DataError(f"{args.file}: no usable commands to evaluate")
+        report = _evaluate_file(model, examples, args.segments)
+    if args.json:
+        print_json(report.to_json())
+    else:
+        _print_report(report)
+    return 0
+
+
+def _evaluate_file(model: Any, examples: list[Example], mode: str) -> EvaluationReport:
+    if mode != "annotated":
+        return evaluate(model, examples, segmenter=None if mode == "none" else _default_segmenter())
+    segments = {e.text: list(e.segments) or [e.text] for e in examples}
+    return evaluate(model, examples, segmenter=lambda text: segments[text])
+
+
+def _default_segmenter() -> Any:
+    from draggn.models import segment
+
+    return segment
+
+
+def _print_report(report: EvaluationReport) -> None:
+    width = max(len(name) for name in report.columns)
+    for name, score in report.columns.items():
+        print(f"{name:<{width}}  {100 * score.accuracy:5.1f}%  ({score.correct}/{score.total})")
+    if report.errors:
+        print(f"\n{len(report.errors)} wrong; the first {min(SHOWN_ERRORS, len(report.errors))}:")
+        for error in report.errors[:SHOWN_ERRORS]:
+            print(f"  {error.text!r}\n    expected {error.expected}; predicted {error.predicted}")
+
+
+# -- reproduce -----------------------------------------------------------------------------
+
+
+def _register_reproduce(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    parser = subparsers.add_parser(
+        "reproduce", help="train every model x split x seed and write the paper's Table 3"
+    )
+    parser.add_argument("--data", required=True, metavar="DIR")
+    parser.add_argument("--seeds", default="0,1,2", help="comma-separated seeds (default 0,1,2)")
+    parser.add_argument("--jobs", type=int, default=1, help="parallel training processes")
+    parser.add_argument("--epochs", type=int, default=125)
+    parser.add_argument(
+        "--curve-sizes", default=",".join(map(str, DEFAULT_CURVE_SIZES)),
+        help="training-set sizes of the learning curve (first seed; empty for none)",
+    )  # fmt: skip
+    parser.add_argument("--quiet", action="store_true", help="no progress bar")
+    parser.add_argument("--out", required=True, metavar="DIR")
+    add_json_flag(parser)
+    parser.set_defaults(handler=_reproduce)
+
+
+def _int_list(text: str, option: str) -> list[int]:
+    try:
+        return [int(part) for part in text.split(",") if part.strip()]
+    except ValueError:
+        raise DataError(f"{option} must be comma-separated integers, got {text!r}") from None
+
+
+def _reproduce(args: argparse.Namespace) -> int:
+    seeds = _int_list(args.seeds, "--seeds")
+    sizes = _int_list(args.curve_sizes, "--curve-sizes")
+    if args.epochs < 1:
+        raise DataError(f"--epochs must be at least 1, got {args.epochs}")
+    summary = reproduce(
+        args.data, args.out, seeds=seeds, jobs=args.jobs, epochs=args.epochs,
+        curve_sizes=sizes, progress=not args.quiet,
+        log=None if args.json else lambda m: print(m, file=sys.stderr),
+    )  # fmt: skip
+    if args.json:
+        print_json(summary)
+    else:
+        from draggn.models.reproduce import render_markdown
+
+        print(render_markdown(summary), end="")
+        print(
+            f"\nwrote {args.out}/table3.md, table3.json, learning_curve.png "
+            f"({summary['seconds_this_invocation']:.0f}s)"
+        )
+    return 0

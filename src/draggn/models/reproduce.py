@@ -1,0 +1,361 @@
+"""Reproduce the paper's Table 3: every model x split x seed, resumable and parallel.
+
+Layout of the output directory::
+
+    OUT/runs/<arch>/<split>/seed<N>/result.json     one finished run (written last, atomically)
+    OUT/runs/<arch>/<split>/seed<N>/model/          its model directory
+    OUT/runs/<arch>/curve/n<size>-seed<N>/...       learning-curve runs (standard split subsets)
+    OUT/table3.md, OUT/table3.json, OUT/learning_curve.png
+
+A run counts as finished when its ``result.json`` exists, so a rerun after an interruption
+(Ctrl-C, a crash, a killed machine) trains only what is missing. Runs are independent
+processes (``jobs`` at a time, one torch thread each), longest first.
+
+Columns follow the paper: ``action`` and ``goal`` are the standard split's test sets,
+``unseen`` the unseen split's action test set; ``overall`` is the mean weighted by test
+counts over those three, per seed. ``unseen_goal`` is reported too (the paper does not).
+Mean ± std over seeds; std is the sample standard deviation (n - 1).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import sys
+import time
+from collections.abc import Callable, Sequence
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from dataclasses import asdict, dataclass
+from multiprocessing import get_context
+from pathlib import Path
+from typing import Any
+
+import torch
+from tqdm import tqdm
+
+from draggn.errors import DataError
+from draggn.language.readers import load_split
+from draggn.language.tokenize import write_text_atomic
+from draggn.models.config import Architecture
+from draggn.models.evaluation import evaluate_split
+from draggn.models.training import train_model
+
+#: the paper's Table 3 (mean, std) in percent; ``None`` std where the paper gives none
+PAPER_TABLE3: dict[Architecture, dict[str, tuple[float, float | None]]] = {
+    Architecture.SINGLE_RNN: {
+        "action": (95.8, 0.1), "goal": (87.2, 0.9), "unseen": (0.0, None), "overall": (80.0, 0.2),
+    },
+    Architecture.J_DRAGGN: {
+        "action": (96.6, 0.2), "goal": (87.9, 1.9), "unseen": (20.2, 20.4),
+        "overall": (83.7, 2.8),
+    },
+    Architecture.I_DRAGGN: {
+        "action": (97.0, 0.2), "goal": (84.9, 1.8), "unseen": (97.0, None),
+        "overall": (94.7, 0.5),
+    },
+}  # fmt: skip
+TABLE_COLUMNS = ("action", "goal", "unseen", "overall")
+SPLITS = ("standard", "unseen")
+#: learning-curve subset sizes (standard split), as the authors' curve (every 400 examples)
+DEFAULT_CURVE_SIZES = (400, 800, 1600)
+#: relative cost of one epoch per architecture, to start the longest runs first
+_ARCH_COST = {Architecture.I_DRAGGN: 2.0, Architecture.J_DRAGGN: 1.1, Architecture.SINGLE_RNN: 1.0}
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    """One training run; ``train_size`` None means the whole training set."""
+
+    arch: str
+    split: str
+    seed: int
+    epochs: int
+    train_size: int | None = None
+
+    def directory(self, out: Path) -> Path:
+        base = out / "runs" / self.arch
+        if self.train_size is None:
+            return base / self.split / f"seed{self.seed}"
+        return base / "curve" / f"n{self.train_size}-seed{self.seed}"
+
+
+def plan_runs(seeds: Sequence[int], epochs: int, curve_sizes: Sequence[int]) -> list[RunSpec]:
+    """Every model x split x seed, plus learning-curve subsets (first seed), longest first."""
+    runs = [
+        RunSpec(arch.value, split, seed, epochs)
+        for arch in Architecture
+        for split in SPLITS
+        for seed in seeds
+    ]
+    runs += [
+        RunSpec(arch.value, "standard", seeds[0], epochs, size)
+        for arch in Architecture
+        for size in curve_sizes
+    ]
+    return sorted(runs, key=lambda r: -_ARCH_COST[Architecture(r.arch)] * (r.train_size or 4000))
+
+
+def execute_run(spec: RunSpec, data_dir: str, out: str) -> dict[str, Any]:
+    """Train, evaluate and save one run; returns its result (also written to result.json).
+
+    An interrupted training is not a finished run: it raises ``KeyboardInterrupt`` and
+    leaves no ``result.json``, so the rerun trains it again.
+    """
+    torch.set_num_threads(1)
+    split = load_split(data_dir, spec.split)
+    train = split.train
+    if spec.train_size is not None:
+        order = torch.randperm(len(train), generator=torch.Generator().manual_seed(spec.seed))
+        train = [train[i] for i in order[: spec.train_size].tolist()]
+    started = time.perf_counter()
+    model = train_model(
+        spec.arch, train, seed=spec.seed, epochs=spec.epochs, progress=False,
+        description=f"{data_dir} {spec.split} train ({len(train)} examples)",
+    )  # fmt: skip
+    if model.metrics.get("interrupted"):
+        raise KeyboardInterrupt
+    report = evaluate_split(model, split)
+    run_dir = spec.directory(Path(out))
+    model.save(run_dir / "model")
+    result = {
+        "spec": asdict(spec),
+        "train_examples": len(train),
+        "seconds": time.perf_counter() - started,
+        "columns": {name: score.to_json() for name, score in report.columns.items()},
+    }
+    write_text_atomic(run_dir / "result.json", json.dumps(result, indent=2) + "\n")
+    return result
+
+
+def load_result(spec: RunSpec, out: Path) -> dict[str, Any] | None:
+    path = spec.directory(out) / "result.json"
+    if not path.is_file():
+        return None
+    try:
+        result = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, json.JSONDecodeError):
+        return None  # unreadable: treat as unfinished and train again
+    return result if result.get("spec") == asdict(spec) else None
+
+
+def reproduce(
+    data_dir: str | os.PathLike[str],
+    out: str | os.PathLike[str],
+    *,
+    seeds: Sequence[int] = (0, 1, 2),
+    jobs: int = 1,
+    epochs: int = 125,
+    curve_sizes: Sequence[int] = DEFAULT_CURVE_SIZES,
+    progress: bool = True,
+    log: Callable[[str], None] | None = None,
+) -> dict[str, Any]:
+    """Run (or resume) the whole reproduction and write table3.md/.json and the curve plot."""
+    if not seeds:
+        raise DataError("reproduce needs at least one seed")
+    if jobs < 1:
+        raise DataError(f"jobs must be at least 1, got {jobs}")
+    for split in SPLITS:
+        load_split(data_dir, split)  # fail fast on a bad data directory
+    out_dir = Path(out)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    specs = plan_runs(seeds, epochs, curve_sizes)
+    results = {spec: load_result(spec, out_dir) for spec in specs}
+    todo = [spec for spec in specs if results[spec] is None]
+    if log:
+        log(f"{len(specs) - len(todo)} of {len(specs)} runs already finished; {len(todo)} to go")
+    started = time.perf_counter()
+    _run_all(todo, str(data_dir), str(out_dir), jobs, progress, results)
+    finished = {spec: r for spec, r in results.items() if r is not None}
+    summary = summarise(finished, seeds, epochs, curve_sizes)
+    summary["seconds_this_invocation"] = time.perf_counter() - started
+    summary["jobs"] = jobs
+    summary["epochs"] = epochs
+    write_text_atomic(out_dir / "table3.json", json.dumps(summary, indent=2) + "\n")
+    write_text_atomic(out_dir / "table3.md", render_markdown(summary))
+    plot_learning_curve(summary, out_dir / "learning_curve.png")
+    return summary
+
+
+def _run_all(
+    todo: list[RunSpec],
+    data_dir: str,
+    out: str,
+    jobs: int,
+    progress: bool,
+    results: dict[RunSpec, dict[str, Any] | None],
+) -> None:
+    bar = tqdm(total=len(todo), desc="runs", unit="run", file=sys.stderr, disable=not progress)
+    if jobs == 1:
+        try:
+            for spec in todo:
+                results[spec] = execute_run(spec, data_dir, out)
+                bar.update()
+        finally:
+            bar.close()
+        return
+    executor = ProcessPoolExecutor(max_workers=jobs, mp_context=get_context("spawn"))
+    try:
+        pending: dict[Future[dict[str, Any]], RunSpec] = {
+            executor.submit(execute_run, spec, data_dir, out): spec for spec in todo
+        }
+        while pending:
+            done, _ = wait(pending, return_when=FIRST_COMPLETED)
+            for future in done:
+                spec = pending.pop(future)
+                results[spec] = future.result()
+                bar.update()
+    finally:
+        executor.shutdown(wait=True, cancel_futures=True)
+        bar.close()
+
+
+def _mean_std(values: list[float]) -> dict[str, float]:
+    mean = sum(values) / len(values)
+    var = sum((v - mean) ** 2 for v in values) / (len(values) - 1) if len(values) > 1 else 0.0
+    return {"mean": mean, "std": math.sqrt(var), "n": len(values)}
+
+
+def summarise(
+    results: dict[RunSpec, dict[str, Any]],
+    seeds: Sequence[int],
+    epochs: int,
+    curve_sizes: Sequence[int],
+) -> dict[str, Any]:
+    """Per architecture: each column's per-seed accuracy (percent), mean and std."""
+    table: dict[str, Any] = {}
+    for arch in Architecture:
+        per_seed: dict[str, list[float]] = {c: [] for c in (*TABLE_COLUMNS, "unseen_goal")}
+        seconds = []
+        for seed in seeds:
+            standard = results.get(RunSpec(arch.value, "standard", seed, epochs))
+            unseen = results.get(RunSpec(arch.value, "unseen", seed, epochs))
+            if standard is None or unseen is None:
+                continue
+            cols = {**standard["columns"], **unseen["columns"]}
+            for name in ("action", "goal", "unseen", "unseen_goal"):
+                per_seed[name].append(100.0 * cols[name]["accuracy"])
+            counted = [cols[name] for name in ("action", "goal", "unseen")]
+            overall = sum(c["correct"] for c in counted) / sum(c["total"] for c in counted)
+            per_seed["overall"].append(100.0 * overall)
+            seconds += [standard["seconds"], unseen["seconds"]]
+        table[arch.value] = {
+            "per_seed": per_seed,
+            "columns": {c: _mean_std(v) for c, v in per_seed.items() if v},
+            "paper": {c: {"mean": m, "std": s} for c, (m, s) in PAPER_TABLE3[arch].items()},
+            "within_target": _within_target(arch, per_seed),
+            "train_seconds": sum(seconds),
+        }
+    totals = _test_totals(results)
+    return {"table": table, "test_counts": totals, "curve": _curve(results, curve_sizes)}
+
+
+def _within_target(arch: Architecture, per_seed: dict[str, list[float]]) -> dict[str, bool]:
+    """Is our mean within the paper's mean ± max(2 std, 2 points)?"""
+    verdict = {}
+    for column, (mean, std) in PAPER_TABLE3[arch].items():
+        values = per_seed[column]
+        if values:
+            tolerance = max(2 * (std or 0.0), 2.0)
+            verdict[column] = abs(sum(values) / len(values) - mean) <= tolerance
+    return verdict
+
+
+def _test_totals(results: dict[RunSpec, dict[str, Any]]) -> dict[str, int]:
+    totals: dict[str, int] = {}
+    for spec, result in results.items():
+        if spec.train_size is None:
+            for name, column in result["columns"].items():
+                totals[name] = column["total"]
+    return totals
+
+
+def _curve(
+    results: dict[RunSpec, dict[str, Any]], curve_sizes: Sequence[int]
+) -> dict[str, list[dict[str, float]]]:
+    """Per architecture, (training examples, action accuracy, goal accuracy) points."""
+    curve: dict[str, list[dict[str, float]]] = {}
+    for arch in Architecture:
+        points = []
+        for spec, result in results.items():
+            if spec.arch != arch.value or spec.split != "standard":
+                continue
+            if spec.train_size is not None and spec.train_size not in curve_sizes:
+                continue
+            points.append(
+                {
+                    "examples": result["train_examples"],
+                    "seed": spec.seed,
+                    "action": 100.0 * result["columns"]["action"]["accuracy"],
+                    "goal": 100.0 * result["columns"]["goal"]["accuracy"],
+                }
+            )
+        curve[arch.value] = sorted(points, key=lambda p: (p["examples"], p["seed"]))
+    return curve
+
+
+def _cell(stats: dict[str, float] | None) -> str:
+    if not stats:
+        return "—"
+    return f"{stats['mean']:.1f} ± {stats['std']:.1f}"
+
+
+def _paper_cell(stats: dict[str, Any]) -> str:
+    std = stats["std"]
+    return f"{stats['mean']:.1f}" + ("" if std is None else f" ± {std:.1f}")
+
+
+def render_markdown(summary: dict[str, Any]) -> str:
+    counts = summary.get("test_counts", {})
+    lines = [
+        "# Table 3 reproduction",
+        "",
+        "Exact-match accuracy (%), mean ± sample std over seeds; the paper's number in",
+        "brackets; ✓ = within the paper's mean ± max(2 std, 2 points). Overall is the mean",
+        f"weighted by test counts (action {counts.get('action', '?')}, goal "
+        f"{counts.get('goal', '?')}, unseen {counts.get('unseen', '?')}).",
+        "",
+        "| model | action | goal | action (unseen) | overall | unseen goal |",
+        "|---|---|---|---|---|---|",
+    ]
+    for arch, row in summary["table"].items():
+        cells = []
+        for column in TABLE_COLUMNS:
+            ok = row["within_target"].get(column)
+            mark = "" if ok is None else (" ✓" if ok else " ✗")
+            ours = _cell(row["columns"].get(column))
+            cells.append(f"{ours} ({_paper_cell(row['paper'][column])}){mark}")
+        cells.append(_cell(row["columns"].get("unseen_goal")))
+        lines.append(f"| {arch} | " + " | ".join(cells) + " |")
+    lines += ["", "Per-seed values and timings: table3.json. Learning curve: learning_curve.png."]
+    return "\n".join(lines) + "\n"
+
+
+def plot_learning_curve(summary: dict[str, Any], path: Path) -> None:
+    """Action and goal test accuracy against the number of training examples (Agg backend)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from matplotlib import pyplot as plt
+
+    figure, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
+    for arch, points in summary["curve"].items():
+        for axis, column in zip(axes, ("action", "goal"), strict=True):
+            by_size: dict[int, list[float]] = {}
+            for point in points:
+                by_size.setdefault(int(point["examples"]), []).append(point[column])
+            sizes = sorted(by_size)
+            means = [sum(by_size[s]) / len(by_size[s]) for s in sizes]
+            axis.plot([0, *sizes], [0.0, *means], marker="o", label=arch)
+    for axis, column in zip(axes, ("action", "goal"), strict=True):
+        axis.set_title(f"{column.capitalize()}-oriented test accuracy")
+        axis.set_xlabel("training examples (actions + goals)")
+        axis.set_ylim(0, 100)
+        axis.grid(alpha=0.3)
+    axes[0].set_ylabel("exact-match accuracy (%)")
+    axes[1].legend(loc="lower right")
+    figure.tight_layout()
+    temp = path.with_name(f".{path.name}.tmp.png")
+    figure.savefig(temp, dpi=110)
+    plt.close(figure)
+    os.replace(temp, path)
