@@ -20,6 +20,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "draggn.cli.world_commands",
     "draggn.cli.data_commands",
     "draggn.cli.model_commands",
+    "draggn.cli.run_command",
     "draggn.cli.plan_command",
 )
 

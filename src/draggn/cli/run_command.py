@@ -1,0 +1,61 @@
+"""``draggn run "TEXT"``: understand a command, plan, execute, and show what happened."""
+
+from __future__ import annotations
+
+import argparse
+from typing import TYPE_CHECKING
+
+from draggn.cli.output import add_json_flag, print_json
+
+if TYPE_CHECKING:
+    from draggn.pipeline import CommandResult
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    parser = subparsers.add_parser(
+        "run",
+        help="ground a command in plain English and execute it",
+        description=(
+            "Ground TEXT to callable units, plan goal units, execute everything in the world "
+            "and print the interpretation, the actions and the final world. Without --model "
+            "the embedded default model is used (trained on first use, then cached)."
+        ),
+    )
+    parser.add_argument("text", help='the command, e.g. "take the basket to the green room"')
+    parser.add_argument("--model", metavar="DIR", help="a model directory (draggn train --out)")
+    parser.add_argument(
+        "--layout", default="classic", metavar="classic|PATH", help="world to act in"
+    )
+    parser.add_argument("--gif", metavar="OUT", help="write an animated GIF of the execution")
+    parser.add_argument(
+        "--quiet", action="store_true", help="no progress bar when the default model trains"
+    )
+    add_json_flag(parser)
+    parser.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    # imported here so that `draggn --help` and the other commands never pay for torch
+    from draggn.pipeline import Predictor, describe_result
+    from draggn.world.io import load_world
+
+    state = load_world(args.layout)
+    if args.model:
+        predictor = Predictor.from_directory(args.model)
+    else:
+        predictor = Predictor.default(progress=not (args.quiet or args.json))
+    result = predictor.run(args.text, state)
+    if args.gif:
+        _write_gif(result, args.gif)
+    if args.json:
+        print_json(result.to_dict())
+    else:
+        print(describe_result(result))
+    return 0 if result.success else 1
+
+
+def _write_gif(result: CommandResult, path: str) -> None:
+    from draggn.world.render import save_gif
+
+    captions = ["start", *(a.label for a in result.actions)]
+    save_gif(list(result.trace), path, captions=captions[: len(result.trace)])

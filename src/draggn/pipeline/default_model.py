@@ -1,0 +1,138 @@
+"""The embedded default model: trained on the synthetic corpus on first use, then cached.
+
+draggn ships no weights; it ships the recipe. The first ``draggn run`` without ``--model``
+trains an I-DRAGGN on the seeded synthetic corpus (about half a minute on two cores, with a
+progress bar) and stores it under the user cache directory, or under ``$DRAGGN_HOME`` when
+that is set. The directory name carries a fingerprint of the recipe, so a new release with a
+different recipe trains a fresh model instead of reusing a stale one.
+
+Two processes starting at once do not both train: a lock file serialises them, and the model
+directory appears atomically (it is written elsewhere and renamed into place).
+"""
+
+from __future__ import annotations
+
+import fcntl
+import hashlib
+import json
+import os
+import random
+import sys
+from dataclasses import asdict, dataclass, replace
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from platformdirs import user_cache_dir
+
+from draggn import __version__
+from draggn.errors import ModelError
+
+if TYPE_CHECKING:
+    from draggn.language.readers import Example
+
+HOME_VARIABLE = "DRAGGN_HOME"
+
+
+@dataclass(frozen=True)
+class DefaultRecipe:
+    """How the default model is made. Faster than the paper's schedule (it is not a
+    reproduction): a larger learning rate and batch reach the same accuracy in 15 epochs.
+    """
+
+    arch: str = "i-draggn"
+    corpus_size: int = 6000
+    corpus_seed: int = 0
+    #: extra random worlds (3-5 rooms, 1-3 blocks) so every colour, shape and several-block
+    #: descriptions are seen too, not only the classic world's three rooms and one basket
+    extra_worlds: int = 6
+    extra_per_world: int = 600
+    train_seed: int = 0
+    epochs: int = 15
+    learning_rate: float = 1e-3
+    batch_size: int = 32
+    normalize_numbers: bool = True
+
+    def fingerprint(self) -> str:
+        payload = json.dumps({**asdict(self), "version": __version__}, sort_keys=True)
+        return hashlib.sha256(payload.encode()).hexdigest()[:12]
+
+
+DEFAULT_RECIPE = DefaultRecipe()
+
+
+def draggn_home() -> Path:
+    """Where draggn keeps what it builds: ``$DRAGGN_HOME`` or the user cache directory."""
+    override = os.environ.get(HOME_VARIABLE)
+    return Path(override).expanduser() if override else Path(user_cache_dir("draggn"))
+
+
+def default_model_dir(recipe: DefaultRecipe = DEFAULT_RECIPE) -> Path:
+    return draggn_home() / "models" / f"default-{recipe.fingerprint()}"
+
+
+def ensure_default_model(recipe: DefaultRecipe = DEFAULT_RECIPE, *, progress: bool = True) -> Path:
+    """The default model's directory, training the model first if it is not cached yet."""
+    target = default_model_dir(recipe)
+    if _is_complete(target):
+        return target
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise ModelError(
+            f"cannot create the model cache {target.parent}: {error.strerror}; "
+            f"set {HOME_VARIABLE} to a writable directory"
+        ) from None
+    lock_path = target.parent / f".{target.name}.lock"
+    with open(lock_path, "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not _is_complete(target):
+            _train_default(recipe, target, progress=progress)
+    return target
+
+
+def _is_complete(directory: Path) -> bool:
+    return (directory / "config.json").is_file() and (directory / "weights.safetensors").is_file()
+
+
+def default_corpus(recipe: DefaultRecipe = DEFAULT_RECIPE) -> list[Example]:
+    """The default model's training data: the classic world plus a few random worlds."""
+    from draggn.language.synth import generate_corpus
+    from draggn.world.generate import random_world
+
+    rng = random.Random(recipe.corpus_seed)
+    examples = generate_corpus(recipe.corpus_size, recipe.corpus_seed)
+    for index in range(recipe.extra_worlds):
+        world = random_world(rng, n_rooms=rng.randint(3, 5), n_blocks=rng.randint(1, 3))
+        examples += generate_corpus(recipe.extra_per_world, recipe.corpus_seed + 1 + index, world)
+    return examples
+
+
+def _train_default(recipe: DefaultRecipe, target: Path, *, progress: bool) -> None:
+    from draggn.models import TrainingConfig, default_config, train_model
+    from draggn.models.config import Architecture
+
+    if progress:
+        print(
+            f"draggn: training the default model on {recipe.corpus_size} synthetic commands "
+            f"(first use only; cached in {target.parent})",
+            file=sys.stderr,
+        )
+    arch = Architecture.parse(recipe.arch)
+    config = replace(default_config(arch), normalize_numbers=recipe.normalize_numbers)
+    training = TrainingConfig(
+        epochs=recipe.epochs, learning_rate=recipe.learning_rate, batch_size=recipe.batch_size
+    )
+    examples = default_corpus(recipe)
+    model = train_model(
+        arch,
+        examples,
+        seed=recipe.train_seed,
+        config=config,
+        training=training,
+        progress=progress,
+        description=f"default model: synthetic corpus of {len(examples)} commands "
+        f"(classic world + {recipe.extra_worlds} random worlds, seed {recipe.corpus_seed})",
+    )
+    if model.metrics.get("interrupted"):
+        raise ModelError("training of the default model was interrupted; nothing was cached")
+    model.save(target)

@@ -1,0 +1,40 @@
+"""The human-readable account of a command result, as ``draggn run`` prints it."""
+
+from __future__ import annotations
+
+from draggn.language.schema import UnitKind
+from draggn.pipeline.result import CommandResult, GroundedStep
+from draggn.world.ascii import render_ascii
+
+
+def describe_step(index: int, step: GroundedStep) -> list[str]:
+    kind = "goal" if step.kind is UnitKind.GOAL else "action"
+    lines = [f'  {index}. "{step.text}" -> {step.step}  [{kind}, confidence {step.confidence:.2f}]']
+    if step.goal is not None:
+        lines.append(f"     grounded goal: {step.goal}")
+    if step.actions:
+        shown = ", ".join(a.label for a in step.actions)
+        lines.append(f"     actions ({len(step.actions)}): {shown}")
+    if step.message:
+        lines.append(f"     {step.message}")
+    return lines
+
+
+def describe_result(result: CommandResult) -> str:
+    lines = [f'command: "{result.text}"']
+    if result.kind is not None:
+        article = "an" if result.kind.value[0] in "aeiou" else "a"
+        lines.append(f"understood as {article} {result.kind.value} command:")
+    for index, step in enumerate(result.steps, start=1):
+        lines += describe_step(index, step)
+    if result.success:
+        moved = len(result.actions)
+        replans = f", {result.replans} re-plan(s)" if result.replans else ""
+        lines.append(f"result: done ({moved} action(s){replans})")
+    else:
+        shown_above = any(step.message == result.message for step in result.steps)
+        reason = "" if shown_above else f" - {result.message or 'the command failed'}"
+        lines.append(f"result: FAILED{reason}")
+    lines.append("")
+    lines.append(render_ascii(result.final_state))
+    return "\n".join(lines)

@@ -1,0 +1,100 @@
+"""What the predictor returns: the interpretation of a command and what executing it did."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from draggn.constants import Action, CommandKind
+from draggn.language.schema import Step, UnitKind
+from draggn.world.goals import Goal
+from draggn.world.state import State
+
+
+@dataclass(frozen=True)
+class GroundedStep:
+    """One segment of the command: its callable unit, arguments, confidence and outcome.
+
+    ``goal`` is the grounded goal of a goal unit (``None`` for movements and for goal units
+    that could not be grounded); ``actions`` are the primitive actions this step executed.
+    """
+
+    text: str
+    step: Step
+    confidence: float
+    goal: Goal | None = None
+    actions: tuple[Action, ...] = ()
+    success: bool = True
+    message: str | None = None
+
+    @property
+    def kind(self) -> UnitKind:
+        return self.step.kind
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "text": self.text,
+            "callable_unit": self.step.unit.value,
+            "arguments": list(self.step.arguments),
+            "confidence": round(self.confidence, 6),
+            "lifted_goal": self.step.label() if self.kind is UnitKind.GOAL else None,
+            "grounded_goal": str(self.goal) if self.goal is not None else None,
+            "actions": [a.label for a in self.actions],
+            "success": self.success,
+            "message": self.message,
+        }
+
+
+@dataclass(frozen=True)
+class CommandResult:
+    """A command, how it was understood, and the behaviour it produced.
+
+    ``trace`` starts with the initial state and has one more state per executed action.
+    ``kind`` is ``None`` when nothing could be interpreted (empty command, no known words).
+    """
+
+    text: str
+    kind: CommandKind | None
+    steps: tuple[GroundedStep, ...]
+    trace: tuple[State, ...]
+    success: bool
+    message: str | None = None
+    replans: int = 0
+    extras: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def actions(self) -> tuple[Action, ...]:
+        return tuple(a for step in self.steps for a in step.actions)
+
+    @property
+    def initial_state(self) -> State:
+        return self.trace[0]
+
+    @property
+    def final_state(self) -> State:
+        return self.trace[-1]
+
+    @property
+    def lifted_goal(self) -> str | None:
+        goals = [s.step.label() for s in self.steps if s.kind is UnitKind.GOAL]
+        return " | ".join(goals) if goals else None
+
+    @property
+    def grounded_goal(self) -> str | None:
+        goals = [str(s.goal) for s in self.steps if s.goal is not None]
+        return " | ".join(goals) if goals else None
+
+    def to_dict(self) -> dict[str, Any]:
+        """The ``draggn run --json`` payload."""
+        return {
+            "text": self.text,
+            "kind": self.kind.value if self.kind is not None else None,
+            "steps": [s.to_dict() for s in self.steps],
+            "lifted_goal": self.lifted_goal,
+            "grounded_goal": self.grounded_goal,
+            "actions": [a.label for a in self.actions],
+            "success": self.success,
+            "message": self.message,
+            "replans": self.replans,
+            "final_state": self.final_state.to_dict(),
+        }

@@ -1,0 +1,88 @@
+"""Cutting a whole command into the parts the grounding models read one at a time.
+
+The models ground one callable unit per text, as in the paper, so "walk two steps west then
+go to the blue room" must reach them as two texts. The rules:
+
+1. Split into clauses at punctuation and connectives (``then``, ``and``, ``after that`` ...).
+2. A clause that talks about rooms or objects is *goal-like*; consecutive goal-like clauses
+   form one goal segment, because people describe one goal as a path ("go to the red room
+   then to the green room" means: end in the green room), and the models are trained on
+   exactly such descriptions.
+3. Runs of the other clauses are movement instructions, cut by the movement segmenter of
+   :mod:`draggn.models.segmenter` ("down four left five" -> "down four" | "left five").
+"""
+
+from __future__ import annotations
+
+from draggn.language.tokenize import tokenize
+from draggn.models.segmenter import segment as segment_movements
+
+GOAL_WORDS = frozenset(
+    [
+        "room",
+        "rooms",
+        "area",
+        "region",
+        "space",
+        "zone",
+        "block",
+        "object",
+        "item",
+        "thing",
+        "box",
+        "basket",
+        "chair",
+        "bag",
+        "backpack",
+        "red",
+        "green",
+        "blue",
+        "yellow",
+        "magenta",
+        "pink",
+        "purple",
+        "violet",
+        "orange",
+        "doorway",
+    ]
+)
+BOUNDARY_TOKENS = frozenset(",;.!")
+CONNECTIVES = frozenset({"then", "and", "next", "finally", "afterwards"})
+
+
+def segment_command(text: str) -> list[str]:
+    """The segments of ``text``: one for a simple command, several for a compound one."""
+    tokens = tokenize(text)
+    segments: list[str] = []
+    movement_run: list[str] = []
+    goal_run: list[str] = []
+    for clause in _clauses(tokens):
+        if any(token in GOAL_WORDS for token in clause):
+            if movement_run:
+                segments += segment_movements(" ".join(movement_run))
+                movement_run = []
+            goal_run += clause
+        else:
+            if goal_run:
+                segments.append(" ".join(goal_run))
+                goal_run = []
+            movement_run += clause
+    if movement_run:
+        segments += segment_movements(" ".join(movement_run))
+    if goal_run:
+        segments.append(" ".join(goal_run))
+    return [s for s in segments if s.strip()]
+
+
+def _clauses(tokens: list[str]) -> list[list[str]]:
+    """Split before each boundary token or connective; a run of them opens one clause."""
+    clauses: list[list[str]] = [[]]
+    for position, token in enumerate(tokens):
+        after_that = token == "after" and tokens[position + 1 : position + 2] == ["that"]
+        boundary = token in BOUNDARY_TOKENS or token in CONNECTIVES or after_that
+        current = clauses[-1]
+        only_boundaries = all(t in BOUNDARY_TOKENS or t in CONNECTIVES for t in current)
+        if boundary and current and not only_boundaries:
+            clauses.append([])
+        clauses[-1].append(token)
+    return [clause for clause in clauses if clause]
