@@ -15,7 +15,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from draggn.constants import Action, Color, Direction, Shape
+from draggn.constants import Action, Color, Direction, DoorLock, Shape
 from draggn.world import (
     Agent,
     Block,
@@ -141,6 +141,19 @@ def test_slip_and_locks_give_the_hand_computed_distribution() -> None:
     assert table[(5, 5, FACE_W)] == pytest.approx(0.2)
 
 
+def test_a_locked_door_stops_step_as_it_stops_transitions() -> None:
+    locked = replace(classic_with((6, 5, FACE_N)), locks=(DoorLock.LOCKED, DoorLock.UNKNOWN))
+    assert step(locked, S) == locked  # the whole move is turned back, direction included
+    assert [o.state for o in transitions(locked, S)] == [locked]
+    # Pushing a block into the locked door is stopped too.
+    pushing = replace(classic_with((6, 6, FACE_S), (6, 5)), locks=locked.locks)
+    assert step(pushing, S) == pushing
+    # The unknown door1 opens under deterministic dynamics and is then marked unlocked.
+    at_door1 = replace(classic_with((2, 5, FACE_S)), locks=locked.locks)
+    opened = step(at_door1, S)
+    assert opened.agent.cell == (2, 4) and opened.locks == (DoorLock.LOCKED, DoorLock.UNLOCKED)
+
+
 # -- properties over random worlds -------------------------------------------------------------
 
 worlds = st.builds(
@@ -234,9 +247,14 @@ def test_transitions_are_distributions_and_sample_draws_from_them(
 
 
 @settings(max_examples=40)
-@given(worlds, action_lists)
-def test_deterministic_transitions_agree_with_step(world: State, actions: list[Action]) -> None:
+@given(worlds, action_lists, st.lists(st.sampled_from(list(DoorLock)), max_size=12))
+def test_deterministic_transitions_agree_with_step(
+    world: State, actions: list[Action], locks: list[DoorLock]
+) -> None:
+    doors = len(world.layout.doors)
     state = world
+    if locks:  # some runs with lockable doors in arbitrary lock states
+        state = replace(world, locks=tuple((locks * doors)[:doors]))
     for action in actions:
         outcomes = transitions(state, action)
         assert [o.state for o in outcomes] == [step(state, action)]

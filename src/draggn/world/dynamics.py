@@ -63,10 +63,15 @@ class Outcome:
 
 
 def step(state: State, action: Action) -> State:
-    """The successor under deterministic dynamics (unknown doors open, moves never slip)."""
+    """The successor under deterministic dynamics (unknown doors open, moves never slip).
+
+    A door already locked still stops the move, exactly as :func:`transitions` has it.
+    """
     if action is Action.PULL:
         return _pull(state)
-    moved, _ = _move(state, action.direction)  # type: ignore[arg-type]
+    moved, door_indices = _move(state, action.direction)  # type: ignore[arg-type]
+    if door_indices and any(state.locks[i] is DoorLock.LOCKED for i in door_indices):
+        return state
     return moved
 
 
