@@ -24,10 +24,10 @@ import os
 import random
 from dataclasses import dataclass
 
-from draggn.constants import Action, CommandKind
+from draggn.constants import CommandKind
 from draggn.errors import DraggnError, GroundingError
 from draggn.grounding import describe_block, ground_step
-from draggn.language.schema import Step, UnitKind
+from draggn.language.schema import Step, Task, UnitKind
 from draggn.language.tokenize import Vocabulary
 from draggn.models import GroundingModel, load_model
 from draggn.pipeline.execution import execute_actions, execute_goal
@@ -103,22 +103,45 @@ class Predictor:
             predictions = self.model.predict(segments)
         except GroundingError as error:
             return CommandResult(text, None, (), (state,), False, str(error))
+        steps = [
+            (segment, prediction.task.steps[0], prediction.confidence)
+            for segment, prediction in zip(segments, predictions, strict=True)
+        ]
+        return self._execute(text, steps, state, execute=execute)
+
+    def execute_task(self, task: Task, state: State | None = None) -> CommandResult:
+        """Execute an already-grounded task (e.g. a dataset label) with full confidence.
+
+        This is the behaviour half of :meth:`run` on its own: it measures execution success
+        of a label, independent of any model.
+        """
+        state = state if state is not None else classic_state()
+        steps = [(step.label(), step, 1.0) for step in task.steps]
+        return self._execute(task.label(), steps, state, execute=True)
+
+    def _execute(
+        self,
+        text: str,
+        steps: list[tuple[str, Step, float]],
+        state: State,
+        *,
+        execute: bool,
+    ) -> CommandResult:
         rng = random.Random(self.settings.seed)
         trace: list[State] = [state]
         grounded: list[GroundedStep] = []
         replans = 0
         message: str | None = None
-        for segment, prediction in zip(segments, predictions, strict=True):
-            step = prediction.task.steps[0]
-            outcome = self._run_step(segment, step, prediction.confidence, trace, rng, execute)
+        for segment, step, confidence in steps:
+            outcome = self._run_step(segment, step, confidence, trace, rng, execute)
             grounded.append(outcome.step)
             replans += outcome.replans
             if not outcome.step.success:
                 message = outcome.step.message
                 break
         kinds = {g.kind for g in grounded}
-        kind = CommandKind.COMPOUND if len(segments) > 1 else _kind_of(kinds)
-        success = all(g.success for g in grounded) and len(grounded) == len(segments)
+        kind = CommandKind.COMPOUND if len(steps) > 1 else _kind_of(kinds)
+        success = all(g.success for g in grounded) and len(grounded) == len(steps)
         return CommandResult(text, kind, tuple(grounded), tuple(trace), success, message, replans)
 
     # -- internals ------------------------------------------------------------------------
@@ -210,7 +233,3 @@ def _kind_of(kinds: set[UnitKind]) -> CommandKind | None:
     if kinds == {UnitKind.GOAL}:
         return CommandKind.GOAL
     return CommandKind.COMPOUND
-
-
-def actions_text(actions: tuple[Action, ...]) -> str:
-    return ", ".join(a.label for a in actions) if actions else "(none)"

@@ -1,0 +1,112 @@
+"""The Grounding Module resolves binding arguments by attributes, in any layout."""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from draggn.constants import Color, Shape
+from draggn.errors import GroundingError
+from draggn.grounding import (
+    BlockDescription,
+    describe_block,
+    ground_step,
+    resolve_block,
+    resolve_room,
+)
+from draggn.language.schema import CallableUnit, Step, room_descriptor
+from draggn.world import Goal, State, classic_state
+from draggn.world.generate import random_world
+
+worlds = st.builds(
+    lambda seed, rooms, blocks: random_world(random.Random(seed), rooms, blocks),
+    st.integers(0, 10_000),
+    st.integers(2, 5),
+    st.integers(1, 3),
+)
+
+
+@settings(max_examples=40)
+@given(worlds)
+def test_every_room_colour_resolves_to_its_room(state: State) -> None:
+    for room in state.layout.rooms:
+        same = state.layout.rooms_with_color(room.color)
+        descriptor = room_descriptor(room.color)
+        if len(same) == 1:
+            assert resolve_room(descriptor, state) == room
+        else:
+            with pytest.raises(GroundingError, match="does not say which"):
+                resolve_room(descriptor, state)
+
+
+@settings(max_examples=40)
+@given(worlds)
+def test_absent_colour_lists_the_rooms(state: State) -> None:
+    present = {room.color for room in state.layout.rooms}
+    for color in set(Color) - present:
+        with pytest.raises(GroundingError) as error:
+            resolve_room(room_descriptor(color), state)
+        for room in state.layout.rooms:
+            assert room.name in str(error.value)
+
+
+@settings(max_examples=40)
+@given(worlds)
+def test_block_goal_names_the_described_block(state: State) -> None:
+    for block in state.blocks:
+        description = BlockDescription(colors=frozenset({block.color}), shape=block.shape)
+        twins = [b for b in state.blocks if description.matches(b)]
+        room = state.layout.rooms[0]
+        step = Step(CallableUnit.BLOCK_IN_ROOM, (room_descriptor(room.color),))
+        if len(twins) == 1 and len(state.layout.rooms_with_color(room.color)) == 1:
+            goal = ground_step(step, state, description)
+            assert str(goal) == f"blockInRoom {block.name} {room.name}"
+        elif len(twins) > 1:
+            with pytest.raises(GroundingError, match="several blocks"):
+                resolve_block(description, state)
+
+
+def test_no_matching_block_lists_candidates() -> None:
+    state = random_world(random.Random(3), 3, 2)
+    used_shapes = {b.shape for b in state.blocks}
+    missing = next(s for s in Shape if s not in used_shapes)
+    with pytest.raises(GroundingError) as error:
+        resolve_block(BlockDescription(shape=missing), state)
+    for block in state.blocks:
+        assert block.name in str(error.value)
+
+
+def test_single_block_world_takes_the_only_block_whatever_its_name() -> None:
+    state = classic_state()
+    chair = BlockDescription(colors=frozenset({Color.YELLOW}), shape=Shape.CHAIR)
+    assert resolve_block(chair, state).name == "block0"
+
+
+def test_conjunction_grounds_both_parts() -> None:
+    step = Step(CallableUnit.AGENT_AND_BLOCK_IN_ROOM, ("roomIsGreen", "roomIsBlue"))
+    goal = ground_step(step, classic_state())
+    assert goal == Goal.parse("agentInRoom agent0 room1 blockInRoom block0 room2")
+
+
+def test_movement_units_are_not_grounded() -> None:
+    with pytest.raises(ValueError, match="action unit"):
+        ground_step(Step(CallableUnit.GO_UP, ("3",)), classic_state())
+
+
+@pytest.mark.parametrize(
+    ("text", "colors", "shape"),
+    [
+        ("put the yellow chair in the blue room", {Color.YELLOW}, Shape.CHAIR),
+        ("take the basket to the green room", set(), Shape.BASKET),
+        ("move the red object into the blue room", {Color.RED}, None),
+        ("go to the red room", set(), None),
+        ("bring the pink bag to the yellow room", {Color.RED, Color.MAGENTA}, Shape.BAG),
+    ],
+)
+def test_describe_block(text: str, colors: set, shape: Shape | None) -> None:
+    description = describe_block(text.split())
+    assert description.colors == frozenset(colors)
+    assert description.shape is shape
