@@ -1,0 +1,133 @@
+"""The closed-loop executor re-plans under disturbances and locked doors; open loop fails."""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+
+from draggn.constants import Action, Color, DoorLock
+from draggn.errors import GoalError, LayoutError
+from draggn.planning import (
+    Disturbance,
+    ExecutionStatus,
+    execute,
+    plan,
+    replay,
+    solve_mdp,
+)
+from draggn.world import Agent, Door, Dynamics, Goal, Layout, Room, State
+
+GREEN_ROOM = Goal.parse("blockInRoom block0 room1")
+
+
+def _two_doors(locks: tuple[DoorLock, ...]) -> State:
+    rooms = (
+        Room("room0", top=6, left=0, bottom=0, right=4, color=Color.RED),
+        Room("room1", top=6, left=4, bottom=0, right=8, color=Color.BLUE),
+    )
+    doors = (Door("door0", 1, 4, 1, 4), Door("door1", 5, 4, 5, 4))
+    return State(Layout("two-doors", 9, 7, rooms, doors), Agent(2, 1), (), locks)
+
+
+def test_plan_executes_without_replanning_in_a_static_world(classic: State) -> None:
+    result = execute(classic, GREEN_ROOM)
+    assert result.success and result.status is ExecutionStatus.REACHED
+    assert result.replans == 0
+    assert result.actions == plan(classic, GREEN_ROOM).actions
+    assert len(result.states) == len(result.actions) + 1
+    assert [s for _, s in result.trace] == list(result.states[1:])
+
+
+@pytest.mark.parametrize("before_step", [0, 5, 8, 11])
+def test_block_moved_mid_execution_closed_loop_succeeds_open_loop_fails(
+    classic: State, before_step: int
+) -> None:
+    # The wind carries the basket to the far east of the red room part-way through.
+    wind = [Disturbance(before_step, "block0", (7, 1))]
+    planned = plan(classic, GREEN_ROOM)
+    open_loop = replay(classic, GREEN_ROOM, planned.actions, disturbances=wind)
+    closed = execute(classic, GREEN_ROOM, disturbances=wind)
+    assert not open_loop.success, str(open_loop.final_state)
+    assert closed.success, str(closed.final_state)
+    assert closed.replans == (0 if before_step == 0 else 1)
+    assert closed.steps[before_step].disturbed
+    assert GREEN_ROOM.holds(closed.final_state)
+
+
+def test_disturbance_callback_is_called_before_every_step(classic: State) -> None:
+    seen: list[int] = []
+
+    def gust(index: int, state: State) -> State | None:
+        seen.append(index)
+        return state.with_block_at("block0", 1, 1) if index == 3 else None
+
+    result = execute(classic, GREEN_ROOM, disturbances=gust)
+    assert result.success
+    assert seen[: len(result.steps)] == list(range(len(result.steps)))
+    assert result.replans == 1
+
+
+def test_locked_door_triggers_a_replan_through_the_other_door() -> None:
+    state = _two_doors((DoorLock.UNKNOWN, DoorLock.UNLOCKED))
+    goal = Goal.parse("agentInRoom agent0 room1")
+    result = execute(state, goal, dynamics=Dynamics(lock_probability=1.0))
+    assert result.success
+    assert result.replans == 1
+    assert result.final_state.lock_of("door0") is DoorLock.LOCKED
+    # the first plan headed for door0, the second one goes around through door1
+    assert len(result.plans) == 2 and len(result.plans[1]) > len(result.plans[0])
+
+
+def test_all_doors_locked_ends_unsatisfiable() -> None:
+    state = _two_doors((DoorLock.UNKNOWN, DoorLock.UNKNOWN))
+    result = execute(
+        state, Goal.parse("agentInRoom agent0 room1"), dynamics=Dynamics(lock_probability=1.0)
+    )
+    assert not result.success
+    assert result.status is ExecutionStatus.UNSATISFIABLE
+    assert result.replans == 2
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_slip_is_absorbed_by_replanning(classic: State, seed: int) -> None:
+    dynamics = Dynamics(slip_probability=0.3)
+    result = execute(classic, GREEN_ROOM, dynamics=dynamics, rng=random.Random(seed))
+    again = execute(classic, GREEN_ROOM, dynamics=dynamics, rng=random.Random(seed))
+    assert result.success
+    assert result.actions == again.actions  # same seed, same run
+
+
+def test_policy_execution_under_slip_and_wind(classic: State) -> None:
+    dynamics = Dynamics(slip_probability=0.3)
+    policy = solve_mdp(classic, GREEN_ROOM, dynamics=dynamics, method="vi")
+    wind = [Disturbance(6, "block0", (7, 1))]
+    result = execute(
+        classic,
+        GREEN_ROOM,
+        dynamics=dynamics,
+        rng=random.Random(1),
+        policy=policy,
+        disturbances=wind,
+    )
+    assert result.success
+    assert result.replans == 0  # the policy covers every reachable state, wind included
+
+
+def test_step_cap_and_errors(classic: State) -> None:
+    capped = execute(classic, GREEN_ROOM, max_steps=3)
+    assert not capped.success and capped.status is ExecutionStatus.MAX_STEPS
+    assert len(capped.steps) == 3
+    with pytest.raises(GoalError, match="block9"):
+        execute(classic, Goal.parse("blockInRoom block9 room1"))
+    with pytest.raises(LayoutError, match="wall"):
+        execute(classic, GREEN_ROOM, disturbances=[Disturbance(1, "block0", (0, 0))])
+
+
+def test_to_dict_reports_the_run(classic: State) -> None:
+    wind = [Disturbance(5, "block0", (7, 1))]
+    payload = execute(classic, GREEN_ROOM, disturbances=wind).to_dict()
+    assert payload["success"] is True
+    assert payload["replans"] == 1
+    assert payload["disturbed_at"] == [5]
+    assert all(a in {x.label for x in Action} for a in payload["actions"])
