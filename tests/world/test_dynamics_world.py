@@ -130,6 +130,20 @@ def test_classic_walk_through_door1_into_the_green_room() -> None:
     assert true_propositions(final)[0] == "agentInRoom agent0 room1"
 
 
+def test_push_the_basket_through_door1_into_the_green_room() -> None:
+    # The README demo: round the basket at (2, 2) to stand below it at (2, 1), push north x3.
+    route = [S, S, S, W, W, W, S, S, W]  # (6, 3) -> (3, 3) -> (3, 1) -> (2, 1)
+    below = classic_state().run(route)[-1]
+    assert positions(below) == ((2, 1, FACE_W), [(2, 2)])
+    pushes = below.run([N, N, N])
+    assert [positions(s) for s in pushes[1:]] == [
+        ((2, 2, FACE_N), [(2, 3)]),
+        ((2, 3, FACE_N), [(2, 4)]),  # the basket stands in door1
+        ((2, 4, FACE_N), [(2, 5)]),
+    ]
+    assert true_propositions(pushes[-1]) == ["agentInDoor agent0 door1", "blockInRoom block0 room1"]
+
+
 def test_slip_and_locks_give_the_hand_computed_distribution() -> None:
     state = classic_with((6, 5, FACE_S)).with_lockable_doors()
     # South into the unknown door0: 0.6 no slip x (0.5 locks / 0.5 opens); 0.2 each way sideways.
