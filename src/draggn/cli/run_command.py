@@ -3,12 +3,8 @@
 from __future__ import annotations
 
 import argparse
-from typing import TYPE_CHECKING
 
 from draggn.cli.output import add_json_flag, print_json
-
-if TYPE_CHECKING:
-    from draggn.pipeline import CommandResult
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -46,16 +42,9 @@ def run(args: argparse.Namespace) -> int:
         predictor = Predictor.default(progress=not (args.quiet or args.json))
     result = predictor.run(args.text, state)
     if args.gif:
-        _write_gif(result, args.gif)
+        result.save_gif(args.gif)
     if args.json:
         print_json(result.to_dict())
     else:
         print(describe_result(result))
     return 0 if result.success else 1
-
-
-def _write_gif(result: CommandResult, path: str) -> None:
-    from draggn.world.render import save_gif
-
-    captions = ["start", *(a.label for a in result.actions)]
-    save_gif(list(result.trace), path, captions=captions[: len(result.trace)])

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -83,6 +84,13 @@ class CommandResult:
     def grounded_goal(self) -> str | None:
         goals = [str(s.goal) for s in self.steps if s.goal is not None]
         return " | ".join(goals) if goals else None
+
+    def save_gif(self, path: str | os.PathLike[str]) -> None:
+        """An animated GIF of the execution, each frame captioned with its action."""
+        from draggn.world.render import save_gif
+
+        captions = ["start", *(a.label for a in self.actions)]
+        save_gif(list(self.trace), path, captions=captions[: len(self.trace)])
 
     def to_dict(self) -> dict[str, Any]:
         """The ``draggn run --json`` payload."""

@@ -1,0 +1,52 @@
+"""``make demo``: a handful of commands end to end in the classic world, with GIFs.
+
+Run as ``python -m draggn.pipeline.demo [--out DIR]``. It uses the embedded default model
+(trained on first use), prints what each command was understood as and what the robot did,
+and writes one animated GIF per command.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from draggn.errors import DraggnError
+from draggn.pipeline.predictor import Predictor
+from draggn.pipeline.report import describe_result
+from draggn.world.classic import classic_state
+
+DEMO_COMMANDS: tuple[str, ...] = (
+    "go to the red room",
+    "take the basket to the green room",
+    "go up three steps",
+    "walk two steps west then go to the blue room",
+    "take the chair to the green room and go to the blue room",
+    "go to the yellow room",
+)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", default="out/demo", help="folder for the GIFs")
+    args = parser.parse_args(argv)
+    out = Path(args.out)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        predictor = Predictor.default()
+        for number, text in enumerate(DEMO_COMMANDS, start=1):
+            result = predictor.run(text, classic_state())
+            print(f"\n=== {number}. {text}")
+            print(describe_result(result))
+            gif = out / f"{number:02d}.gif"
+            result.save_gif(gif)
+            print(f"animation: {gif}")
+    except DraggnError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    print(f"\nGIFs of every run are in {out}/")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
