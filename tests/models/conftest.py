@@ -35,9 +35,11 @@ def _corpus() -> list[tuple[str, str]]:
         rows.append((f"push the basket into the {color} room", f"blockInRegion {room}"))
     for (c1, r1), (c2, r2) in itertools.permutations(COLORS.items(), 2):
         rows.append(
-            (f"go to the {c1} room and the basket to the {c2} room",
-             f"agentInRegion {r1} blockInRegion {r2}")
-        )  # fmt: skip
+            (
+                f"go to the {c1} room and the basket to the {c2} room",
+                f"agentInRegion {r1} blockInRegion {r2}",
+            )
+        )
     return rows
 
 
@@ -113,8 +115,12 @@ def trained(train_examples: list[Example]) -> dict:
 
     return {
         arch: train_model(
-            arch, train_examples, seed=3, config=_tiny_config(arch),
-            training=FAST, progress=False,
+            arch,
+            train_examples,
+            seed=3,
+            config=_tiny_config(arch),
+            training=FAST,
+            progress=False,
         )
         for arch in ("single-rnn", "j-draggn", "i-draggn")
-    }  # fmt: skip
+    }

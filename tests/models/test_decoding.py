@@ -59,9 +59,10 @@ def test_restrictions_are_honoured_and_probabilities_multiply(seed, units, rooms
         (step,) = prediction.task.steps
         assert step.unit in units
         assert all(
-            value in rooms for slot, value in zip(step.unit.slots, step.arguments, strict=True)
+            value in rooms
+            for slot, value in zip(step.unit.slots, step.arguments, strict=True)
             if slot is not Slot.STEPS
-        )  # fmt: skip
+        )
         product = prediction.unit_probability * math.prod(prediction.argument_probabilities)
         assert math.isclose(prediction.confidence, product, rel_tol=1e-6)
         assert 0 < prediction.confidence <= 1
@@ -110,8 +111,11 @@ def test_pair_space_only_ever_emits_its_pairs(seed, chosen):
         assert 0 < prediction.confidence <= prediction.unit_probability + 1e-9
 
 
-@given(seed=seeds, chosen=st.sets(st.sampled_from(all_steps()), min_size=1, max_size=30),
-       units=unit_sets)  # fmt: skip
+@given(
+    seed=seeds,
+    chosen=st.sets(st.sampled_from(all_steps()), min_size=1, max_size=30),
+    units=unit_sets,
+)
 def test_pair_space_restricted_to_allowed_units(seed, chosen, units):
     space = PairSpace.from_steps(chosen)
     if not any(step.unit in units for step in chosen):

@@ -13,8 +13,9 @@ ARCHS = ("single-rnn", "j-draggn", "i-draggn")
 
 
 @pytest.mark.parametrize("arch", ARCHS)
-def test_save_load_gives_identical_predictions(arch, trained, train_examples, held_out_examples,
-                                               tmp_path):  # fmt: skip
+def test_save_load_gives_identical_predictions(
+    arch, trained, train_examples, held_out_examples, tmp_path
+):
     model = trained[arch]
     texts = [e.text for e in train_examples + held_out_examples] + ["go sideways fast", "?"]
     model.save(tmp_path / "model")
@@ -38,8 +39,9 @@ def test_same_seed_same_weights_and_other_seed_differs(arch, train_examples, tin
     config = replace(tiny_config(arch), dropout=0.5)  # dropout draws random numbers too
 
     def weights(seed: int) -> dict[str, torch.Tensor]:
-        model = train_model(arch, train_examples, seed=seed, config=config, epochs=2,
-                            training=fast, progress=False)  # fmt: skip
+        model = train_model(
+            arch, train_examples, seed=seed, config=config, epochs=2, training=fast, progress=False
+        )
         return model.network.state_dict()
 
     first, again, other = weights(11), weights(11), weights(12)
