@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import os
 import random
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from draggn.constants import CommandKind
@@ -30,9 +31,11 @@ from draggn.grounding import describe_block, ground_step
 from draggn.language.schema import Step, Task, UnitKind
 from draggn.language.tokenize import Vocabulary
 from draggn.models import GroundingModel, load_model
-from draggn.pipeline.execution import execute_actions, execute_goal
+from draggn.pipeline.execution import Schedule, execute_actions, execute_goal
 from draggn.pipeline.result import CommandResult, GroundedStep
 from draggn.pipeline.segmentation import segment_command
+from draggn.planning import Disturbance
+from draggn.planning.execute import DisturbanceCallback
 from draggn.world.classic import classic_state
 from draggn.world.dynamics import DETERMINISTIC, Dynamics
 from draggn.world.state import State
@@ -89,8 +92,19 @@ class Predictor:
         """Ground ``text`` without executing it (the trace holds only the current state)."""
         return self.run(text, state, execute=False)
 
-    def run(self, text: str, state: State | None = None, *, execute: bool = True) -> CommandResult:
-        """Ground, plan and execute one command in ``state`` (the classic world by default)."""
+    def run(
+        self,
+        text: str,
+        state: State | None = None,
+        *,
+        execute: bool = True,
+        disturbances: Sequence[Disturbance] = (),
+    ) -> CommandResult:
+        """Ground, plan and execute one command in ``state`` (the classic world by default).
+
+        ``disturbances`` move blocks behind the robot's back before given actions (numbered
+        over the whole command): goal units re-plan around them, movement units cannot.
+        """
         state = state if state is not None else classic_state()
         problem = self._check_text(text)
         if problem is not None:
@@ -107,9 +121,15 @@ class Predictor:
             (segment, prediction.task.steps[0], prediction.confidence)
             for segment, prediction in zip(segments, predictions, strict=True)
         ]
-        return self._execute(text, steps, state, execute=execute)
+        return self._execute(text, steps, state, execute=execute, schedule=Schedule(disturbances))
 
-    def execute_task(self, task: Task, state: State | None = None) -> CommandResult:
+    def execute_task(
+        self,
+        task: Task,
+        state: State | None = None,
+        *,
+        disturbances: Sequence[Disturbance] = (),
+    ) -> CommandResult:
         """Execute an already-grounded task (e.g. a dataset label) with full confidence.
 
         This is the behaviour half of :meth:`run` on its own: it measures execution success
@@ -117,7 +137,9 @@ class Predictor:
         """
         state = state if state is not None else classic_state()
         steps = [(step.label(), step, 1.0) for step in task.steps]
-        return self._execute(task.label(), steps, state, execute=True)
+        return self._execute(
+            task.label(), steps, state, execute=True, schedule=Schedule(disturbances)
+        )
 
     def _execute(
         self,
@@ -126,6 +148,7 @@ class Predictor:
         state: State,
         *,
         execute: bool,
+        schedule: Schedule,
     ) -> CommandResult:
         rng = random.Random(self.settings.seed)
         trace: list[State] = [state]
@@ -133,7 +156,8 @@ class Predictor:
         replans = 0
         message: str | None = None
         for segment, step, confidence in steps:
-            outcome = self._run_step(segment, step, confidence, trace, rng, execute)
+            disturb = schedule.shifted(len(trace) - 1)
+            outcome = self._run_step(segment, step, confidence, trace, rng, execute, disturb)
             grounded.append(outcome.step)
             replans += outcome.replans
             if not outcome.step.success:
@@ -177,6 +201,7 @@ class Predictor:
         trace: list[State],
         rng: random.Random,
         execute: bool,
+        disturb: DisturbanceCallback,
     ) -> _StepOutcome:
         settings = self.settings
         if confidence < settings.min_confidence:
@@ -189,7 +214,7 @@ class Predictor:
         if step.kind is UnitKind.ACTION:
             actions = step.primitive_actions()
             if execute:
-                trace += execute_actions(current, actions, settings.dynamics, rng)
+                trace += execute_actions(current, actions, settings, rng, disturb)
             return _StepOutcome(GroundedStep(text, step, confidence, actions=actions))
         tokens = self.model.tokens(text)
         try:
@@ -200,7 +225,7 @@ class Predictor:
         if not execute:
             return _StepOutcome(GroundedStep(text, step, confidence, goal=goal))
         try:
-            run = execute_goal(current, goal, settings, rng)
+            run = execute_goal(current, goal, settings, rng, disturb)
         except DraggnError as error:
             note = f"cannot reach {goal}: {error}"
             return _StepOutcome(
