@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 
 from draggn.cli.output import add_json_flag, print_json
+from draggn.errors import DraggnError
+from draggn.planning.execute import Disturbance
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -24,6 +26,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     parser.add_argument("--gif", metavar="OUT", help="write an animated GIF of the execution")
     parser.add_argument(
+        "--disturb",
+        action="append",
+        default=[],
+        metavar="STEP:BLOCK:X,Y",
+        help="move BLOCK to (X, Y) before action number STEP (0-based), like a gust of wind; "
+        "repeatable",
+    )
+    parser.add_argument(
         "--quiet", action="store_true", help="no progress bar when the default model trains"
     )
     add_json_flag(parser)
@@ -40,7 +50,7 @@ def run(args: argparse.Namespace) -> int:
         predictor = Predictor.from_directory(args.model)
     else:
         predictor = Predictor.default(progress=not (args.quiet or args.json))
-    result = predictor.run(args.text, state)
+    result = predictor.run(args.text, state, disturbances=parse_disturbances(args.disturb))
     if args.gif:
         result.save_gif(args.gif)
     if args.json:
@@ -48,3 +58,18 @@ def run(args: argparse.Namespace) -> int:
     else:
         print(describe_result(result))
     return 0 if result.success else 1
+
+
+def parse_disturbances(specs: list[str]) -> list[Disturbance]:
+    """Read ``--disturb STEP:BLOCK:X,Y`` options."""
+    disturbances = []
+    for spec in specs:
+        try:
+            step_text, block, cell_text = spec.split(":")
+            x_text, y_text = cell_text.split(",")
+            disturbances.append(Disturbance(int(step_text), block, (int(x_text), int(y_text))))
+        except ValueError:
+            raise DraggnError(
+                f"--disturb {spec!r}: expected STEP:BLOCK:X,Y, e.g. 6:block0:6,1"
+            ) from None
+    return disturbances

@@ -14,7 +14,9 @@ from pathlib import Path
 from draggn.errors import DraggnError
 from draggn.pipeline.predictor import Predictor
 from draggn.pipeline.report import describe_result
+from draggn.planning import Disturbance, replay
 from draggn.world.classic import classic_state
+from draggn.world.goals import Goal
 
 DEMO_COMMANDS: tuple[str, ...] = (
     "go to the red room",
@@ -24,6 +26,26 @@ DEMO_COMMANDS: tuple[str, ...] = (
     "take the chair to the green room and go to the blue room",
     "go to the yellow room",
 )
+
+
+def _wind_demo(predictor: Predictor, out: Path) -> None:
+    """The paper's argument: wind moves the basket; the goal-based robot re-plans."""
+    text = "take the basket to the green room"
+    calm = predictor.run(text, classic_state())
+    wind = [Disturbance(before_step=6, block="block0", cell=(7, 3))]
+    windy = predictor.run(text, classic_state(), disturbances=wind)
+    blind = replay(
+        classic_state(), Goal.parse("blockInRoom block0 room1"), calm.actions, disturbances=wind
+    )
+    print(f"\n=== wind: {text!r}, the basket blown to (7, 3) before action 7")
+    print(describe_result(windy))
+    print(f"re-planned {windy.replans} time(s) and succeeded: {windy.success}")
+    print(
+        f"the calm run's {len(calm.actions)} actions replayed blindly: "
+        f"{'succeeded' if blind.success else 'failed'}"
+    )
+    windy.save_gif(out / "wind.gif")
+    print(f"animation: {out / 'wind.gif'}")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -41,6 +63,7 @@ def main(argv: list[str] | None = None) -> int:
             gif = out / f"{number:02d}.gif"
             result.save_gif(gif)
             print(f"animation: {gif}")
+        _wind_demo(predictor, out)
     except DraggnError as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
