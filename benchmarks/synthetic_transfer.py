@@ -6,8 +6,9 @@ reference, the unseen split's action test), printing one row per model seed and 
 
     .venv/bin/python benchmarks/synthetic_transfer.py --n 8000 --epochs 40 --seeds 0 1 2
 
-The real data is read from ``--data`` (default ``../shared/data/draggn2017``); only its test
-files are used: no real command is ever trained on.
+The real data is read from ``--data`` (default ``../shared/data/draggn2017``); no real
+command is ever trained on. ``--eval dev`` scores the real *train* split instead and may print
+errors: that is what the generator is tuned against; test sentences are never printed.
 """
 
 from __future__ import annotations
@@ -17,6 +18,8 @@ import statistics
 import time
 from collections import Counter
 from pathlib import Path
+
+import torch
 
 from draggn.language.readers import Example, load_split
 from draggn.language.synth import DEFAULT_MIX, SINGLE_STEP_MIX, generate_corpus
@@ -46,8 +49,24 @@ def main() -> None:
     parser.add_argument("--normalize-numbers", action="store_true")
     parser.add_argument("--mix", choices=("default", "single"), default="default")
     parser.add_argument("--data", type=Path, default=DEFAULT_DATA)
-    parser.add_argument("--errors", type=int, default=0, help="print this many goal errors")
+    parser.add_argument(
+        "--errors",
+        type=int,
+        default=0,
+        help="print this many errors (with --eval dev only: never tune on test sentences)",
+    )
+    parser.add_argument(
+        "--eval",
+        choices=("test", "dev"),
+        default="test",
+        help="test: the real standard test split; dev: the real standard TRAIN split, which "
+        "the synthetic model never sees, for error analysis while improving the generator",
+    )
+    parser.add_argument("--threads", type=int, default=1, help="torch CPU threads")
     args = parser.parse_args()
+    if args.errors and args.eval != "dev":
+        parser.error("--errors needs --eval dev: test sentences must not guide the generator")
+    torch.set_num_threads(args.threads)
 
     arch = Architecture.parse(args.arch)
     mix = DEFAULT_MIX if args.mix == "default" else SINGLE_STEP_MIX
@@ -56,6 +75,9 @@ def main() -> None:
     unseen = load_split(args.data, "unseen")
     config = type(default_config(arch))(normalize_numbers=args.normalize_numbers)
     training = TrainingConfig(epochs=args.epochs, batch_size=args.batch_size, learning_rate=args.lr)
+    print(
+        f"evaluated on the real standard {'TRAIN split (dev)' if args.eval == 'dev' else 'test split'}"
+    )
     print(
         f"{arch.value}: {args.n} synthetic commands (corpus seed {args.corpus_seed}, mix "
         f"{args.mix}), {args.epochs} epochs, lr {args.lr}, batch {args.batch_size}, "
@@ -75,10 +97,14 @@ def main() -> None:
             progress=False,
             description=f"synthetic n={args.n}",
         )
-        action, _ = accuracy(model, standard.test_actions)
-        goal, goal_wrong = accuracy(model, standard.test_goals)
+        if args.eval == "dev":
+            actions, goals = standard.train_actions, standard.train_goals
+        else:
+            actions, goals = standard.test_actions, standard.test_goals
+        action, action_wrong = accuracy(model, actions)
+        goal, goal_wrong = accuracy(model, goals)
         unseen_action, _ = accuracy(model, unseen.test_actions)
-        n_a, n_g = len(standard.test_actions), len(standard.test_goals)
+        n_a, n_g = len(actions), len(goals)
         overall = (action * n_a + goal * n_g) / (n_a + n_g)
         elapsed = time.perf_counter() - start
         rows.append((action, goal, overall, unseen_action))
@@ -91,7 +117,8 @@ def main() -> None:
             confusions = Counter((e.label, predicted) for e, predicted in goal_wrong)
             for (gold, predicted), count in confusions.most_common(args.errors):
                 print(f"     {count:>3} x  gold {gold!r:<52} predicted {predicted!r}")
-            _, action_wrong = accuracy(model, standard.test_actions)
+            for e, predicted in goal_wrong[: args.errors]:
+                print(f"     goal {e.text!r}: gold {e.label!r} predicted {predicted!r}")
             for e, predicted in action_wrong[: args.errors]:
                 print(f"     action {e.text!r}: gold {e.label!r} predicted {predicted!r}")
     if len(rows) > 1:
