@@ -75,9 +75,8 @@ def main() -> None:
     unseen = load_split(args.data, "unseen")
     config = type(default_config(arch))(normalize_numbers=args.normalize_numbers)
     training = TrainingConfig(epochs=args.epochs, batch_size=args.batch_size, learning_rate=args.lr)
-    print(
-        f"evaluated on the real standard {'TRAIN split (dev)' if args.eval == 'dev' else 'test split'}"
-    )
+    target = "TRAIN split (dev)" if args.eval == "dev" else "test split"
+    print(f"evaluated on the real standard {target}")
     print(
         f"{arch.value}: {args.n} synthetic commands (corpus seed {args.corpus_seed}, mix "
         f"{args.mix}), {args.epochs} epochs, lr {args.lr}, batch {args.batch_size}, "
