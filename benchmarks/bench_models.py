@@ -1,0 +1,82 @@
+"""Speed of the grounding models: single-command latency, batch throughput, training epoch.
+
+    .venv/bin/python benchmarks/bench_models.py [--data ../shared/data/draggn2017] [--repeats N]
+
+Prints one table row per architecture. Latency is the median wall time of
+``model.predict([text])`` for one command (tokenising, forward pass, decoding); throughput is
+commands per second through ``model.predict`` in one call of 512 commands; the training column
+is the seconds of one epoch (Adam, batch 16) on the standard split's training set when
+``--data`` is given, else on a synthetic corpus of the same size. One torch thread throughout,
+as in training. Numbers depend on the machine and its load; nothing here asserts on them.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+
+import torch
+
+from draggn.language.readers import load_split
+from draggn.language.synth import generate_corpus
+from draggn.models import Architecture, train_model
+
+COMMANDS = [
+    "go up three steps",
+    "take the basket to the green room",
+    "move two spaces to the left and then stop",
+    "go to the red room, push the chair into the blue room and come back to the green room",
+]
+
+
+def measure(arch: Architecture, train, repeats: int) -> dict[str, float]:
+    model = train_model(arch, train, seed=0, epochs=1, progress=False)
+    epoch_seconds = model.metrics["seconds"]
+    latencies = []
+    for i in range(repeats):
+        text = COMMANDS[i % len(COMMANDS)]
+        start = time.perf_counter()
+        model.predict([text])
+        latencies.append(time.perf_counter() - start)
+    batch = [COMMANDS[i % len(COMMANDS)] for i in range(512)]
+    model.predict(batch)  # warm up
+    start = time.perf_counter()
+    rounds = max(1, repeats // 100)
+    for _ in range(rounds):
+        model.predict(batch)
+    throughput = rounds * len(batch) / (time.perf_counter() - start)
+    return {
+        "latency_ms": 1000 * statistics.median(latencies),
+        "p90_ms": 1000 * statistics.quantiles(latencies, n=10)[-1],
+        "throughput": throughput,
+        "epoch_s": epoch_seconds,
+    }
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--data", help="DRAGGN data directory (standard split trains)")
+    parser.add_argument("--repeats", type=int, default=300)
+    args = parser.parse_args()
+    torch.set_num_threads(1)
+    if args.data:
+        train = load_split(args.data, "standard").train
+        source = f"{args.data} standard train ({len(train)})"
+    else:
+        train = generate_corpus(3677, seed=0)
+        source = "synthetic corpus (3677)"
+    print(f"training data for the epoch column: {source}; torch threads: 1")
+    print(
+        f"{'model':<11} {'latency ms':>10} {'p90 ms':>8} {'cmds/s (batch 512)':>19} {'epoch s':>8}"
+    )
+    for arch in Architecture:
+        row = measure(arch, train, args.repeats)
+        print(
+            f"{arch.value:<11} {row['latency_ms']:>10.2f} {row['p90_ms']:>8.2f} "
+            f"{row['throughput']:>19.0f} {row['epoch_s']:>8.2f}"
+        )
+
+
+if __name__ == "__main__":
+    main()
