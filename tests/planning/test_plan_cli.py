@@ -15,7 +15,7 @@ from draggn.world import Goal, save_world
 @pytest.fixture(autouse=True)
 def _only_plan_command(monkeypatch: pytest.MonkeyPatch) -> None:
     """Run the real entry point with just this command (others are tested elsewhere)."""
-    monkeypatch.setattr(cli, "COMMAND_MODULES", ("draggn.cli.plan_command",))
+    monkeypatch.setattr(cli, "COMMAND_MODULES", {"plan": "draggn.cli.plan_command"})
 
 
 def _run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:

@@ -16,6 +16,7 @@ from collections import deque
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field, replace
 from functools import lru_cache
+from typing import Any
 
 from draggn.constants import Action, Direction, DoorLock
 from draggn.world.dynamics import PERPENDICULAR, Dynamics
@@ -49,6 +50,8 @@ class CompiledLayout:
     _distance_cache: dict[tuple[frozenset[int], frozenset[int]], tuple[int, ...]] = field(
         default_factory=dict, repr=False
     )
+    #: per-layout caches of derived tables, by the module that owns them
+    caches: dict[str, dict[Any, Any]] = field(default_factory=dict, repr=False)
 
     @property
     def n_cells(self) -> int:

@@ -21,13 +21,18 @@ from __future__ import annotations
 from collections import Counter
 from collections.abc import Callable
 from dataclasses import dataclass
+from itertools import pairwise, permutations
 
 from draggn.constants import ObjectKind
+from draggn.planning.abstraction import delivery_values
 from draggn.planning.compiled import INF, CompiledLayout, SearchState
 from draggn.world.goals import ATTRIBUTE_TESTS, RELATION_SIGNATURE, Goal, Relation
 from draggn.world.state import State
 
 Heuristic = Callable[[SearchState], int]
+
+#: the tour bound tries every order of the unplaced blocks, so only for a few of them
+MAX_TOUR_BLOCKS = 4
 
 
 @dataclass(frozen=True)
@@ -102,19 +107,28 @@ def _crowded(
 
 
 def make_heuristic(
-    model: GoalModel, compiled: CompiledLayout, blocked: frozenset[int]
+    model: GoalModel, compiled: CompiledLayout, blocked: frozenset[int], *, strong: bool = True
 ) -> Heuristic:
     """The admissible heuristic of the module docstring; :data:`INF` marks dead states.
 
     ``blocked`` cells (locked doors) count as walls in the distance tables: nothing can
     enter them, provided no object stands in one to begin with (callers pass an empty set
-    then).
+    then). ``strong`` adds the one-block abstraction (:mod:`draggn.planning.abstraction`)
+    and the tour bound; without it only the counting bounds are used.
     """
     agent_dist = (
         None if model.agent_target is None else compiled.distances(model.agent_target, blocked)
     )
     block_dists = tuple(
         (2 + i, compiled.distances(cells, blocked)) for i, cells in model.block_targets
+    )
+    deliveries = (
+        tuple(
+            delivery_values(compiled, cells, model.agent_target, blocked)
+            for _, cells in model.block_targets
+        )
+        if strong
+        else ()
     )
     finish = 0
     if agent_dist is not None and model.block_targets:
@@ -123,6 +137,7 @@ def make_heuristic(
             for _, cells in model.block_targets
         )
     from_cell: dict[int, tuple[int, ...]] = {}
+    neighbour = compiled.neighbour
 
     def distances_from(cell: int) -> tuple[int, ...]:
         table = from_cell.get(cell)
@@ -131,12 +146,42 @@ def make_heuristic(
             from_cell[cell] = table
         return table
 
+    def delivery(values: dict[tuple[int, int], int], a: int, b: int) -> int:
+        """Least over the block's sides of walking there plus the abstract delivery."""
+        best = INF
+        for table in neighbour:
+            side = table[b]
+            if side < 0:
+                continue
+            value = values.get((b, side))
+            if value is not None:
+                total = value + distances_from(side)[a]
+                if total < best:
+                    best = total
+        return best
+
+    def tour(a: int, pending: list[tuple[int, int]]) -> int:
+        """First-touch tour: reach every pending block's side in some order, then push."""
+        best = INF
+        for order in permutations(pending):
+            first = order[0][0]
+            total = distances_from(first)[a] - 1
+            for (b, _), (c, _) in pairwise(order):
+                gap = distances_from(b)[c] - 2
+                if gap > 0:
+                    total += gap
+            total += order[-1][1]
+            if total < best:
+                best = total
+        return best
+
     def heuristic(s: SearchState) -> int:
         a = s[0]
-        h_agent = 0 if agent_dist is None else agent_dist[a]
+        h = 0 if agent_dist is None else agent_dist[a]
         h_blocks = 0
         approach = INF
-        for k, table in block_dists:
+        pending: list[tuple[int, int]] = []
+        for n, (k, table) in enumerate(block_dists):
             b = s[k]
             d = table[b]
             if d:
@@ -146,10 +191,23 @@ def make_heuristic(
                 walk = distances_from(b)[a] - 1
                 if walk < approach:
                     approach = walk
+                if deliveries:
+                    single = delivery(deliveries[n], a, b)
+                    if single >= INF:
+                        return INF
+                    if single > h:
+                        h = single
+                    pending.append((b, d))
         if h_blocks:
             if approach >= INF - 1:
                 return INF
             h_blocks += approach + finish
-        return h_agent if h_agent > h_blocks else h_blocks
+            if h_blocks > h:
+                h = h_blocks
+            if 1 < len(pending) <= MAX_TOUR_BLOCKS:
+                touring = tour(a, pending)
+                if touring > h:
+                    h = touring
+        return h
 
     return heuristic
