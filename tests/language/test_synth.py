@@ -111,12 +111,17 @@ def test_synonyms_dropped_when_ambiguous() -> None:
 
 def test_goal_texts_name_their_target_colour() -> None:
     """With no typos, every goal sentence mentions a word of each target room's colour."""
-    from draggn.language.lexicon import COLOR_WORDS
+    from draggn.language.lexicon import BACK_TO_START, COLOR_WORDS
 
     for example in generate_corpus(1500, seed=6, typo_rate=0):
         tokens = set(tokenize(example.text))
         for step in example.task.steps:
-            for argument in step.arguments if step.kind is UnitKind.GOAL else ():
+            arguments = step.arguments if step.kind is UnitKind.GOAL else ()
+            if any(phrase in example.text for phrase in BACK_TO_START):
+                # "return to where you started" names the start room (blue) without colour
+                assert step.argument(Slot.AGENT_ROOM) == "roomIsBlue"
+                arguments = (step.argument(Slot.BLOCK_ROOM),)
+            for argument in arguments:
                 colour = next(c for c in Color if room_descriptor(c) == argument)
                 assert tokens & {w.split()[-1] for w, _ in COLOR_WORDS[colour]}, example
 

@@ -162,6 +162,8 @@ GO_TO: Bank = (
     ("reach", 0.1),
     ("stand in", 0.1),
     ("go", 0.3),
+    ("pass through", 0.1),
+    ("go across", 0.1),
 )
 RETURN_TO: Bank = (
     ("return to", 3.0),
@@ -193,6 +195,8 @@ PUSH: Bank = (
     ("return", 0.2),
     ("deliver", 0.2),
     ("pull", 0.3),
+    ("drop", 0.2),
+    ("pushing", 0.1),
 )
 INTO: Bank = (
     ("into", 5.0),
@@ -216,6 +220,11 @@ FETCH: Bank = (
     ("go get", 0.3),
     ("go under", 0.2),
     ("get behind", 0.2),
+    ("pick", 0.3),
+    ("pickup", 0.1),
+    ("go below", 0.1),
+    ("go underneath", 0.1),
+    ("grasp", 0.1),
 )
 ROOM_NOUNS: Bank = (("room", 30.0), ("area", 0.5), ("region", 0.3), ("space", 0.1), ("zone", 0.1))
 
@@ -227,6 +236,9 @@ GENERIC_OBJECTS: Bank = (
     ("block", 1.0),
     ("box", 0.8),
     ("toy", 0.3),
+    ("dog", 0.1),
+    ("table", 0.1),
+    ("trolley", 0.05),
 )
 SHAPE_WORDS: dict[Shape, Bank] = {
     Shape.BASKET: (
@@ -258,18 +270,51 @@ COLOR_WORDS: dict[Color, Bank] = {
 DETOURS: tuple[str, ...] = (
     "go through the door",
     "go through the doorway",
+    "pass through the door",
     "go down",
     "go up",
     "go left",
     "go right",
-    "go around the {obj}",
-    "go behind the {obj}",
-    "walk past the {obj}",
     "go to the door",
+    "go to the entrance",
     "stop",
     "turn around",
     "go down the hall",
     "go south",
     "go north",
     "follow the wall",
+    "take the shortest path",
+    "go via the door",
+    "stop before the door",
+)
+#: detours that mention the block: only in commands that move it (people who mention the
+#: block almost always want it moved)
+OBJECT_DETOURS: tuple[str, ...] = (
+    "go around the {obj}",
+    "go behind the {obj}",
+    "get behind the {obj}",
+    "go below the {obj}",
+    "go above the {obj}",
+    "go underneath the {obj}",
+    "go to the other side of the {obj}",
+    "stand next to the {obj}",
+)
+CARRY: Bank = (
+    ("push", 4.0),
+    ("take", 2.0),
+    ("move", 2.0),
+    ("bring", 1.5),
+    ("carry", 1.0),
+    ("drag", 0.3),
+    ("slide", 0.2),
+    ("put", 0.3),
+)
+LET_GO: tuple[str, ...] = ("leave it there", "leave it", "let go", "drop it", "release it")
+BACK_TO_START: tuple[str, ...] = (
+    "return to where you started",
+    "go back to where you started",
+    "go back to your starting point",
+    "return to the starting room",
+    "go back to the original room",
+    "come back to the room you started in",
 )

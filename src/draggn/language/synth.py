@@ -80,6 +80,7 @@ class _Scene:
     color_words: dict[Color, lx.Bank]
     object_banks: tuple[lx.Bank, ...]
     block_colors: tuple[Color, ...]
+    start_color: Color | None
 
 
 # -- entry point ---------------------------------------------------------------------------
@@ -144,7 +145,9 @@ def _scene_of(state: State) -> _Scene:
     if state.blocks:
         object_banks = (*object_banks, lx.GENERIC_OBJECTS)
     block_colors = tuple(dict.fromkeys(block.color for block in state.blocks))
-    return _Scene(colors, color_words, object_banks, block_colors)
+    start_room = state.layout.room_at(state.agent.x, state.agent.y)
+    start_color = start_room.color if start_room is not None else None
+    return _Scene(colors, color_words, object_banks, block_colors, start_color)
 
 
 def _unambiguous_words(color: Color, present: tuple[Color, ...]) -> lx.Bank:
@@ -305,23 +308,36 @@ def _path(rng: random.Random, scene: _Scene, final: Color, length: int) -> list[
 
 
 def _object(rng: random.Random, scene: _Scene) -> str:
-    """The block as people call it: "the basket", "the red chair", "the object"."""
-    noun = _pick(rng, rng.choice(scene.object_banks or (lx.GENERIC_OBJECTS,)))
-    if _chance(rng, 0.2):
-        color = rng.choice(scene.block_colors or (Color.RED,))
-        noun = _join(_pick(rng, lx.COLOR_WORDS[color][:1]), noun)
+    """The block as people call it: "the basket", "the yellow chair", "the object".
+
+    People often name the block by what they think it looks like rather than by its real
+    shape, so any shape's words appear, the world's own shapes more often.
+    """
+    roll = rng.random()
+    if roll < 0.35 and scene.object_banks:
+        bank = rng.choice(scene.object_banks)
+    elif roll < 0.7:
+        bank = lx.GENERIC_OBJECTS
+    else:
+        bank = lx.SHAPE_WORDS[rng.choice(list(lx.SHAPE_WORDS))]
+    noun = _pick(rng, bank)
+    if _chance(rng, 0.25):
+        own = scene.block_colors and _chance(rng, 0.5)
+        color = rng.choice(scene.block_colors) if own else rng.choice(list(Color))
+        noun = _join(color.value, noun)
     return noun if _chance(rng, 0.1) else _join("the", noun)
 
 
-def _detour(rng: random.Random, scene: _Scene) -> str:
-    template = rng.choice(lx.DETOURS)
-    if "{obj}" in template:
-        noun = _object(rng, scene).removeprefix("the ")
-        return template.format(obj=noun)
-    return template
+def _detour(rng: random.Random, *, thing: str | None = None) -> str:
+    """A phrase that does not change the goal; object detours only where a block is involved."""
+    templates = lx.DETOURS + (lx.OBJECT_DETOURS if thing else ())
+    template = rng.choice(templates)
+    return template.format(obj=(thing or "").removeprefix("the ")) if thing else template
 
 
-def _agent_phrase(rng: random.Random, scene: _Scene, final: Color) -> str:
+def _agent_phrase(
+    rng: random.Random, scene: _Scene, final: Color, *, verbs: lx.Bank = lx.GO_TO
+) -> str:
     """Words that leave the agent in the ``final`` room; paths end there."""
     length = rng.choices([1, 2, 3, 4], [10, 6, 2, 0.5])[0]
     rooms = _path(rng, scene, final, length)
@@ -332,17 +348,17 @@ def _agent_phrase(rng: random.Random, scene: _Scene, final: Color) -> str:
     if length > 1 and roll < 0.18:
         return _join(
             _pick(rng, lx.LEAVE), _room(rng, scene, rooms[-2]), "and",
-            _pick(rng, lx.GO_TO), _room(rng, scene, final, final=True),
+            _pick(rng, verbs), _room(rng, scene, final, final=True),
         )  # fmt: skip
     phrases = []
     for position, color in enumerate(rooms):
         is_last = position == len(rooms) - 1
-        verb = _pick(rng, lx.GO_TO)
+        verb = _pick(rng, verbs if is_last else lx.GO_TO)
         if position and _chance(rng, 0.25):
             verb = "then" if _chance(rng, 0.5) else ""  # "..., then the green room"
         phrase = _join(verb, _room(rng, scene, color, final=is_last))
         if position and _chance(rng, 0.12):
-            phrase = _join(_detour(rng, scene), _pick(rng, lx.CONNECTORS), phrase)
+            phrase = _join(_detour(rng), _pick(rng, lx.CONNECTORS), phrase)
         phrases.append(phrase)
     return _chain(rng, phrases)
 
@@ -359,33 +375,51 @@ def _chain(rng: random.Random, phrases: list[str]) -> str:
     return " ".join(words)
 
 
+def _preamble(rng: random.Random, scene: _Scene, target: Color) -> str:
+    """Rooms visited before reaching the block: the last is where it stands (not ``target``);
+    earlier ones may be any room, the target included."""
+    start = _other_color(rng, scene, target)
+    length = rng.choices([1, 2, 3], [8, 3, 1])[0]
+    rooms = _path(rng, scene, start, length)
+    return _chain(rng, [_join(_pick(rng, lx.GO_TO), _room(rng, scene, color)) for color in rooms])
+
+
 def _block_phrase(rng: random.Random, scene: _Scene, target: Color) -> str:
     """Words that end with the block in the ``target`` room."""
     thing = _object(rng, scene)
     room = _room(rng, scene, target, final=True)
     into = _pick(rng, lx.INTO)
-    source_room = _room(rng, scene, _other_color(rng, scene, target))
-    roll = rng.random()
-    if roll < 0.35:
-        core = _join(_pick(rng, lx.PUSH), thing, into, room)
-    elif roll < 0.55:
-        it = "it" if _chance(rng, 0.7) else thing
-        core = _join(
+    it = "it" if _chance(rng, 0.7) else thing
+    templates = [
+        (3.5, lambda: _join(_pick(rng, lx.PUSH), thing, into, room)),
+        (2.0, lambda: _join(
             _pick(rng, lx.FETCH), thing, rng.choice(["and", ",", "then", "and then"]),
-            rng.choice(["push", "take", "move", "bring", "carry"]), it, into, room,
-        )  # fmt: skip
-    elif roll < 0.65:
-        core = _join(_pick(rng, lx.PUSH), thing, "from", source_room, into, room)
-    elif roll < 0.75:
-        core = _join(
-            rng.choice(["take", "get", "grab", "pick up"]), thing, "and",
-            rng.choice(["go", "move", "walk", "head"]), into, room,
-        )  # fmt: skip
-    else:
-        core = _join(_pick(rng, lx.PUSH), thing, into, room)
+            _pick(rng, lx.CARRY), it, into, room,
+        )),
+        (1.0, lambda: _join(
+            _pick(rng, lx.PUSH), thing, "from", _room(rng, scene, _other_color(rng, scene, target)),
+            into, room,
+        )),
+        (1.0, lambda: _join(
+            rng.choice(["take", "get", "grab", "pick up", "pick", "collect"]), thing,
+            rng.choice(["and", ",", "then", "and then"]), _pick(rng, lx.GO_TO), room,
+        )),
+        (0.6, lambda: _join(
+            rng.choice(["get", "grab", "take", "pick up"]), thing, "and",
+            _pick(rng, lx.RETURN_TO), room,
+        )),
+        (0.4, lambda: _join(_pick(rng, lx.GO_TO), room, "with", thing)),
+        (0.3, lambda: _join("take", thing, "with you to", room)),
+        (0.3, lambda: _join(
+            _pick(rng, lx.FETCH), thing, ",", _detour(rng, thing=thing), ",",
+            _pick(rng, lx.CARRY), it, into, room,
+        )),
+        (0.2, lambda: _join(rng.choice(["drop", "leave", "release"]), thing, "in", room)),
+    ]  # fmt: skip
+    core = rng.choices([t for _, t in templates], [w for w, _ in templates])[0]()
     if _chance(rng, 0.55):  # "go to the red room and ..." (where the block starts)
-        lead = _join(_pick(rng, lx.GO_TO), source_room)
-        core = _join(lead, rng.choice(["and", ",", "then", "and then", ", then", ""]), core)
+        joiner = rng.choice(["and", ",", "then", "and then", ", then", ""])
+        core = _join(_preamble(rng, scene, target), joiner, core)
     return core
 
 
@@ -405,13 +439,12 @@ def _both_goal(rng: random.Random, scene: _Scene) -> Generated:
     block_room = rng.choice(scene.colors)
     agent_room = _other_color(rng, scene, block_room)
     block_part = _block_phrase(rng, scene, block_room)
-    agent_verb = _pick(rng, lx.RETURN_TO)
-    agent_part = _join(agent_verb, _room(rng, scene, agent_room, final=True))
-    if _chance(rng, 0.3):  # a worker-style detour before the final room
-        middle = _room(rng, scene, _other_color(rng, scene, agent_room))
-        agent_part = _join(_pick(rng, lx.RETURN_TO), middle, _pick(rng, lx.CONNECTORS), agent_part)
+    if agent_room == scene.start_color and _chance(rng, 0.15):
+        agent_part = rng.choice(lx.BACK_TO_START)
+    else:
+        agent_part = _agent_phrase(rng, scene, agent_room, verbs=lx.RETURN_TO)
     if _chance(rng, 0.15):
-        agent_part = _join(rng.choice(["leave it there", "leave it", "let go"]), "and", agent_part)
+        agent_part = _join(rng.choice(lx.LET_GO), "and", agent_part)
     text = _join(_pick(rng, lx.OPENERS), block_part, _pick(rng, lx.CONNECTORS), agent_part)
     step = Step(
         CallableUnit.AGENT_AND_BLOCK_IN_ROOM,
