@@ -45,10 +45,10 @@ SOURCE = "synthetic"
 class Mix:
     """Relative weights of the kinds of command the corpus contains (they need not sum to 1)."""
 
-    action: float = 0.50
-    agent_goal: float = 0.14
-    block_goal: float = 0.12
-    both_goal: float = 0.12
+    action: float = 0.42
+    agent_goal: float = 0.13
+    block_goal: float = 0.15
+    both_goal: float = 0.18
     compound: float = 0.07
     mixed: float = 0.05
 
@@ -400,8 +400,8 @@ def _block_phrase(rng: random.Random, scene: _Scene, target: Color) -> str:
             _pick(rng, lx.PUSH), thing, "from", _room(rng, scene, _other_color(rng, scene, target)),
             into, room,
         )),
-        (1.0, lambda: _join(
-            rng.choice(["take", "get", "grab", "pick up", "pick", "collect"]), thing,
+        (1.2, lambda: _join(
+            _pick(rng, lx.FETCH), thing,
             rng.choice(["and", ",", "then", "and then"]), _pick(rng, lx.GO_TO), room,
         )),
         (0.6, lambda: _join(
@@ -442,7 +442,8 @@ def _both_goal(rng: random.Random, scene: _Scene) -> Generated:
     if agent_room == scene.start_color and _chance(rng, 0.15):
         agent_part = rng.choice(lx.BACK_TO_START)
     else:
-        agent_part = _agent_phrase(rng, scene, agent_room, verbs=lx.RETURN_TO)
+        verbs = lx.RETURN_TO if _chance(rng, 0.5) else lx.GO_TO
+        agent_part = _agent_phrase(rng, scene, agent_room, verbs=verbs)
     if _chance(rng, 0.15):
         agent_part = _join(rng.choice(lx.LET_GO), "and", agent_part)
     text = _join(_pick(rng, lx.OPENERS), block_part, _pick(rng, lx.CONNECTORS), agent_part)
