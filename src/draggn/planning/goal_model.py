@@ -14,6 +14,12 @@ leaves the agent next to some block's target cell, from where it still has to wa
 own target: the least such walk over the constrained blocks is added (a constant, which keeps
 ``h`` consistent). The agent's own distance to its target gives a second bound; ``h`` is the
 larger of the two.
+
+Two more bounds sharpen it (``strong=True``): for each block alone, the exact cost of the
+one-block abstraction of :mod:`draggn.planning.abstraction` (walks around the block to
+push it round corners included), and, with several blocks to move, a first-touch tour: the
+agent must reach every such block in some order and then move the last one all the way.
+Each is a lower bound on its own; ``h`` is the largest.
 """
 
 from __future__ import annotations
@@ -32,7 +38,7 @@ from draggn.world.state import State
 Heuristic = Callable[[SearchState], int]
 
 #: the tour bound tries every order of the unplaced blocks, so only for a few of them
-MAX_TOUR_BLOCKS = 4
+MAX_TOUR_BLOCKS = 3
 
 
 @dataclass(frozen=True)
@@ -197,7 +203,7 @@ def make_heuristic(
                         return INF
                     if single > h:
                         h = single
-                    pending.append((b, d))
+                    pending.append((b, n))
         if h_blocks:
             if approach >= INF - 1:
                 return INF
@@ -205,7 +211,7 @@ def make_heuristic(
             if h_blocks > h:
                 h = h_blocks
             if 1 < len(pending) <= MAX_TOUR_BLOCKS:
-                touring = tour(a, pending)
+                touring = tour(a, [(b, block_dists[n][1][b]) for b, n in pending])
                 if touring > h:
                     h = touring
         return h
