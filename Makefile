@@ -7,7 +7,7 @@ STAMP := $(VENV)/.installed
 # pip from pulling a multi-GB CUDA build for the range in pyproject.toml.
 TORCH := torch==2.13.0
 
-.PHONY: venv demo test lint format bench clean
+.PHONY: venv browser demo test lint format bench clean
 
 venv: $(STAMP)
 
@@ -16,13 +16,21 @@ $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet $(TORCH)
-	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	$(BIN)/python -m pip install --quiet -e '.[dev,web,planning-pddl]'
 	touch $(STAMP)
+
+# The web page's tests drive a headless Chromium from Debian's packages.
+browser:
+	@command -v chromium >/dev/null 2>&1 || { \
+	  if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then \
+	    echo "installing chromium for the browser tests"; \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null; \
+	  else echo "note: chromium is missing and cannot be installed here; browser tests will skip"; fi; }
 
 demo: $(STAMP)
 	$(BIN)/python -m draggn.pipeline.demo
 
-test: $(STAMP)
+test: $(STAMP) browser
 	$(BIN)/ruff check src tests benchmarks
 	$(BIN)/python -m pytest -n 2 --dist loadgroup
 

@@ -23,6 +23,7 @@ COMMAND_MODULES: dict[str, str] = {
     "random-world": "draggn.cli.world_commands",
     "plan": "draggn.cli.plan_command",
     "run": "draggn.cli.run_command",
+    "serve": "draggn.cli.serve_command",
     "data": "draggn.cli.data_commands",
     "train": "draggn.cli.model_commands",
     "evaluate": "draggn.cli.model_commands",
