@@ -167,7 +167,7 @@ def test_reproduce_writes_tables_and_resumes(capsys, tiny_data_dir, tmp_path):
     ]
     code, stdout, err = run(capsys, *argv)
     assert code == 0
-    assert "0 of 15 runs already finished" in err
+    assert "0 of 15 runs already finished; 15 to go in 9 job(s)" in err
     for name in ("table3.md", "table3.json", "learning_curve.png"):
         assert (out / name).is_file()
     assert (out / "learning_curve.png").read_bytes()[:4] == b"\x89PNG"

@@ -28,6 +28,7 @@ from draggn.models import (
     train_model,
 )
 from draggn.models.reproduce import DEFAULT_CURVE_SIZES, reproduce
+from draggn.models.training import PAPER_LEARNING_RATE, RELEASED_CODE_LEARNING_RATE
 
 #: how many wrong commands the human-readable evaluation lists
 SHOWN_ERRORS = 10
@@ -55,6 +56,10 @@ def _register_train(subparsers: argparse._SubParsersAction[argparse.ArgumentPars
     parser.add_argument("--split", choices=SPLIT_NAMES, default="standard")
     parser.add_argument("--seed", type=int, required=True)
     parser.add_argument("--epochs", type=int, default=125)
+    parser.add_argument(
+        "--learning-rate", type=float, default=PAPER_LEARNING_RATE,
+        help="Adam learning rate (default 1e-4 as the paper states; its released code used 1e-3)",
+    )  # fmt: skip
     parser.add_argument(
         "--validation", type=float, default=0.0, metavar="FRACTION",
         help="hold out this fraction of the training data to pick the best epoch",
@@ -87,8 +92,9 @@ def _train(args: argparse.Namespace) -> int:
     if args.normalize_numbers:
         config = type(config)(**{**config.to_json(), "normalize_numbers": True})
     training = TrainingConfig(
-        epochs=args.epochs, validation_fraction=args.validation, patience=args.patience
-    )
+        epochs=args.epochs, learning_rate=args.learning_rate,
+        validation_fraction=args.validation, patience=args.patience,
+    )  # fmt: skip
     model = train_model(
         arch, examples, seed=args.seed, config=config, training=training,
         progress=not args.quiet, description=description,
@@ -202,6 +208,10 @@ def _register_reproduce(subparsers: argparse._SubParsersAction[argparse.Argument
     parser.add_argument("--jobs", type=int, default=1, help="parallel training processes")
     parser.add_argument("--epochs", type=int, default=125)
     parser.add_argument(
+        "--learning-rate", type=float, default=RELEASED_CODE_LEARNING_RATE,
+        help="Adam learning rate (default 1e-3, the released code's; the paper states 1e-4)",
+    )  # fmt: skip
+    parser.add_argument(
         "--curve-sizes", default=",".join(map(str, DEFAULT_CURVE_SIZES)),
         help="training-set sizes of the learning curve (first seed; empty for none)",
     )  # fmt: skip
@@ -223,9 +233,11 @@ def _reproduce(args: argparse.Namespace) -> int:
     sizes = _int_list(args.curve_sizes, "--curve-sizes")
     if args.epochs < 1:
         raise DataError(f"--epochs must be at least 1, got {args.epochs}")
+    if not args.learning_rate > 0:
+        raise DataError(f"--learning-rate must be positive, got {args.learning_rate}")
     summary = reproduce(
         args.data, args.out, seeds=seeds, jobs=args.jobs, epochs=args.epochs,
-        curve_sizes=sizes, progress=not args.quiet,
+        learning_rate=args.learning_rate, curve_sizes=sizes, progress=not args.quiet,
         log=None if args.json else lambda m: print(m, file=sys.stderr),
     )  # fmt: skip
     if args.json:

@@ -13,7 +13,7 @@ from __future__ import annotations
 from torch import Tensor, nn
 
 from draggn.models.config import IDraggnConfig
-from draggn.models.layers import Encoder, FeedForward, summed_cross_entropy
+from draggn.models.layers import Encoder, FeedForward, Layout, summed_cross_entropy
 
 
 class IDraggn(nn.Module):
@@ -28,6 +28,10 @@ class IDraggn(nn.Module):
         self.argument_encoder = Encoder(vocab_size, c.embedding_size, c.hidden_size, c.dropout)
         self.argument_heads = nn.ModuleList(
             FeedForward(c.hidden_size, c.head_hidden_size, size, c.dropout) for size in slot_sizes
+        )
+        slot_heads = tuple((f"argument_heads.{i}", 1) for i in range(len(slot_sizes)))
+        self.layout = Layout(
+            encoders=("unit_encoder", "argument_encoder"), heads=(("unit_head", 0), *slot_heads)
         )
 
     def forward(

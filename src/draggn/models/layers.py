@@ -7,12 +7,27 @@ them (the paper's summed cross-entropy over heads).
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import torch
 from torch import Tensor, nn
 from torch.nn import functional as F
 
 #: target value meaning "this head has no label for this example" (a slot the unit lacks)
 IGNORE = -100
+
+
+@dataclass(frozen=True)
+class Layout:
+    """Which submodules a network is made of, for the stacked trainer (``ensemble.py``).
+
+    ``encoders`` are the attribute paths of its :class:`Encoder` modules; ``heads`` the paths
+    of its :class:`FeedForward` heads, in output order, each with the index of the encoder
+    it reads.
+    """
+
+    encoders: tuple[str, ...]
+    heads: tuple[tuple[str, int], ...]
 
 
 class Encoder(nn.Module):

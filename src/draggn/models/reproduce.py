@@ -39,7 +39,7 @@ from draggn.language.readers import load_split
 from draggn.language.tokenize import write_text_atomic
 from draggn.models.config import Architecture
 from draggn.models.evaluation import evaluate_split
-from draggn.models.training import train_model
+from draggn.models.training import RELEASED_CODE_LEARNING_RATE, TrainingConfig, train_models
 
 #: the paper's Table 3 (mean, std) in percent; ``None`` std where the paper gives none
 PAPER_TABLE3: dict[Architecture, dict[str, tuple[float, float | None]]] = {
@@ -65,12 +65,13 @@ _ARCH_COST = {Architecture.I_DRAGGN: 2.0, Architecture.J_DRAGGN: 1.1, Architectu
 
 @dataclass(frozen=True)
 class RunSpec:
-    """One training run; ``train_size`` None means the whole training set."""
+    """One trained model; ``train_size`` None means the whole training set."""
 
     arch: str
     split: str
     seed: int
     epochs: int
+    learning_rate: float
     train_size: int | None = None
 
     def directory(self, out: Path) -> Path:
@@ -80,52 +81,84 @@ class RunSpec:
         return base / "curve" / f"n{self.train_size}-seed{self.seed}"
 
 
-def plan_runs(seeds: Sequence[int], epochs: int, curve_sizes: Sequence[int]) -> list[RunSpec]:
-    """Every model x split x seed, plus learning-curve subsets (first seed), longest first."""
+@dataclass(frozen=True)
+class Job:
+    """Runs that differ only in seed, trained together as one batched ensemble."""
+
+    runs: tuple[RunSpec, ...]
+
+    @property
+    def cost(self) -> float:
+        first = self.runs[0]
+        return _ARCH_COST[Architecture(first.arch)] * (first.train_size or 4000) * len(self.runs)
+
+
+def plan_runs(
+    seeds: Sequence[int], epochs: int, curve_sizes: Sequence[int], learning_rate: float
+) -> list[RunSpec]:
+    """Every model x split x seed, plus learning-curve subsets (first seed only)."""
     runs = [
-        RunSpec(arch.value, split, seed, epochs)
+        RunSpec(arch.value, split, seed, epochs, learning_rate)
         for arch in Architecture
         for split in SPLITS
         for seed in seeds
     ]
     runs += [
-        RunSpec(arch.value, "standard", seeds[0], epochs, size)
+        RunSpec(arch.value, "standard", seeds[0], epochs, learning_rate, size)
         for arch in Architecture
         for size in curve_sizes
     ]
-    return sorted(runs, key=lambda r: -_ARCH_COST[Architecture(r.arch)] * (r.train_size or 4000))
+    return runs
 
 
-def execute_run(spec: RunSpec, data_dir: str, out: str) -> dict[str, Any]:
-    """Train, evaluate and save one run; returns its result (also written to result.json).
+def plan_jobs(runs: Sequence[RunSpec]) -> list[Job]:
+    """Group unfinished runs by everything but the seed; longest jobs first."""
+    groups: dict[tuple[Any, ...], list[RunSpec]] = {}
+    for run in runs:
+        key = (run.arch, run.split, run.epochs, run.learning_rate, run.train_size)
+        groups.setdefault(key, []).append(run)
+    jobs = [Job(tuple(group)) for group in groups.values()]
+    return sorted(jobs, key=lambda job: -job.cost)
 
-    An interrupted training is not a finished run: it raises ``KeyboardInterrupt`` and
-    leaves no ``result.json``, so the rerun trains it again.
+
+def execute_job(job: Job, data_dir: str, out: str) -> list[dict[str, Any]]:
+    """Train, evaluate and save every run of a job; each run's result.json is written last.
+
+    An interrupted training is not finished: it raises ``KeyboardInterrupt`` and leaves no
+    ``result.json``, so the rerun trains it again.
     """
     torch.set_num_threads(1)
-    split = load_split(data_dir, spec.split)
+    first = job.runs[0]
+    split = load_split(data_dir, first.split)
     train = split.train
-    if spec.train_size is not None:
-        order = torch.randperm(len(train), generator=torch.Generator().manual_seed(spec.seed))
-        train = [train[i] for i in order[: spec.train_size].tolist()]
+    if first.train_size is not None:
+        # the subset depends on the split only, so every seed sees the same examples
+        order = torch.randperm(len(train), generator=torch.Generator().manual_seed(0))
+        train = [train[i] for i in order[: first.train_size].tolist()]
     started = time.perf_counter()
-    model = train_model(
-        spec.arch, train, seed=spec.seed, epochs=spec.epochs, progress=False,
-        description=f"{data_dir} {spec.split} train ({len(train)} examples)",
+    models = train_models(
+        first.arch, train, seeds=[run.seed for run in job.runs], epochs=first.epochs,
+        training=TrainingConfig(learning_rate=first.learning_rate), progress=False,
+        description=f"{data_dir} {first.split} train ({len(train)} examples)",
     )  # fmt: skip
-    if model.metrics.get("interrupted"):
+    if any(model.metrics.get("interrupted") for model in models):
         raise KeyboardInterrupt
-    report = evaluate_split(model, split)
-    run_dir = spec.directory(Path(out))
-    model.save(run_dir / "model")
-    result = {
-        "spec": asdict(spec),
-        "train_examples": len(train),
-        "seconds": time.perf_counter() - started,
-        "columns": {name: score.to_json() for name, score in report.columns.items()},
-    }
-    write_text_atomic(run_dir / "result.json", json.dumps(result, indent=2) + "\n")
-    return result
+    seconds = time.perf_counter() - started
+    results = []
+    for run, model in zip(job.runs, models, strict=True):
+        report = evaluate_split(model, split)
+        run_dir = run.directory(Path(out))
+        model.save(run_dir / "model")
+        result = {
+            "spec": asdict(run),
+            "train_examples": len(train),
+            "seconds": seconds,
+            "ensemble_size": len(job.runs),
+            "columns": {name: score.to_json() for name, score in report.columns.items()},
+        }
+        write_text_atomic(run_dir / "result.json", json.dumps(result, indent=2) + "\n")
+        results.append(result)
+    return results
 
 
 def load_result(spec: RunSpec, out: Path) -> dict[str, Any] | None:
@@ -146,6 +179,7 @@ def reproduce(
     seeds: Sequence[int] = (0, 1, 2),
     jobs: int = 1,
     epochs: int = 125,
+    learning_rate: float = RELEASED_CODE_LEARNING_RATE,
     curve_sizes: Sequence[int] = DEFAULT_CURVE_SIZES,
     progress: bool = True,
     log: Callable[[str], None] | None = None,
@@ -153,24 +187,29 @@ def reproduce(
     """Run (or resume) the whole reproduction and write table3.md/.json and the curve plot."""
     if not seeds:
         raise DataError("reproduce needs at least one seed")
+    if len(set(seeds)) != len(seeds):
+        raise DataError(f"seeds must be distinct, got {list(seeds)}")
     if jobs < 1:
         raise DataError(f"jobs must be at least 1, got {jobs}")
     for split in SPLITS:
         load_split(data_dir, split)  # fail fast on a bad data directory
     out_dir = Path(out)
     out_dir.mkdir(parents=True, exist_ok=True)
-    specs = plan_runs(seeds, epochs, curve_sizes)
+    specs = plan_runs(seeds, epochs, curve_sizes, learning_rate)
     results = {spec: load_result(spec, out_dir) for spec in specs}
-    todo = [spec for spec in specs if results[spec] is None]
+    todo = plan_jobs([spec for spec in specs if results[spec] is None])
     if log:
-        log(f"{len(specs) - len(todo)} of {len(specs)} runs already finished; {len(todo)} to go")
+        missing = sum(len(job.runs) for job in todo)
+        log(
+            f"{len(specs) - missing} of {len(specs)} runs already finished; {missing} to go "
+            f"in {len(todo)} job(s), {jobs} at a time"
+        )
     started = time.perf_counter()
     _run_all(todo, str(data_dir), str(out_dir), jobs, progress, results)
     finished = {spec: r for spec, r in results.items() if r is not None}
-    summary = summarise(finished, seeds, epochs, curve_sizes)
+    summary = summarise(finished, seeds, epochs, learning_rate, curve_sizes)
     summary["seconds_this_invocation"] = time.perf_counter() - started
     summary["jobs"] = jobs
-    summary["epochs"] = epochs
     write_text_atomic(out_dir / "table3.json", json.dumps(summary, indent=2) + "\n")
     write_text_atomic(out_dir / "table3.md", render_markdown(summary))
     plot_learning_curve(summary, out_dir / "learning_curve.png")
@@ -178,33 +217,37 @@ def reproduce(
 
 
 def _run_all(
-    todo: list[RunSpec],
+    todo: list[Job],
     data_dir: str,
     out: str,
     jobs: int,
     progress: bool,
     results: dict[RunSpec, dict[str, Any] | None],
 ) -> None:
-    bar = tqdm(total=len(todo), desc="runs", unit="run", file=sys.stderr, disable=not progress)
+    total = sum(len(job.runs) for job in todo)
+    bar = tqdm(total=total, desc="runs", unit="run", file=sys.stderr, disable=not progress)
+
+    def finished(job: Job, job_results: list[dict[str, Any]]) -> None:
+        for run, result in zip(job.runs, job_results, strict=True):
+            results[run] = result
+        bar.update(len(job.runs))
+
     if jobs == 1:
         try:
-            for spec in todo:
-                results[spec] = execute_run(spec, data_dir, out)
-                bar.update()
+            for job in todo:
+                finished(job, execute_job(job, data_dir, out))
         finally:
             bar.close()
         return
     executor = ProcessPoolExecutor(max_workers=jobs, mp_context=get_context("spawn"))
     try:
-        pending: dict[Future[dict[str, Any]], RunSpec] = {
-            executor.submit(execute_run, spec, data_dir, out): spec for spec in todo
+        pending: dict[Future[list[dict[str, Any]]], Job] = {
+            executor.submit(execute_job, job, data_dir, out): job for job in todo
         }
         while pending:
             done, _ = wait(pending, return_when=FIRST_COMPLETED)
             for future in done:
-                spec = pending.pop(future)
-                results[spec] = future.result()
-                bar.update()
+                finished(pending.pop(future), future.result())
     finally:
         executor.shutdown(wait=True, cancel_futures=True)
         bar.close()
@@ -220,16 +263,17 @@ def summarise(
     results: dict[RunSpec, dict[str, Any]],
     seeds: Sequence[int],
     epochs: int,
+    learning_rate: float,
     curve_sizes: Sequence[int],
 ) -> dict[str, Any]:
     """Per architecture: each column's per-seed accuracy (percent), mean and std."""
     table: dict[str, Any] = {}
     for arch in Architecture:
         per_seed: dict[str, list[float]] = {c: [] for c in (*TABLE_COLUMNS, "unseen_goal")}
-        seconds = []
+        seconds: list[float] = []
         for seed in seeds:
-            standard = results.get(RunSpec(arch.value, "standard", seed, epochs))
-            unseen = results.get(RunSpec(arch.value, "unseen", seed, epochs))
+            standard = results.get(RunSpec(arch.value, "standard", seed, epochs, learning_rate))
+            unseen = results.get(RunSpec(arch.value, "unseen", seed, epochs, learning_rate))
             if standard is None or unseen is None:
                 continue
             cols = {**standard["columns"], **unseen["columns"]}
@@ -238,7 +282,8 @@ def summarise(
             counted = [cols[name] for name in ("action", "goal", "unseen")]
             overall = sum(c["correct"] for c in counted) / sum(c["total"] for c in counted)
             per_seed["overall"].append(100.0 * overall)
-            seconds += [standard["seconds"], unseen["seconds"]]
+            if not seconds:  # the seeds of one split train together: one time per split
+                seconds = [standard["seconds"], unseen["seconds"]]
         table[arch.value] = {
             "per_seed": per_seed,
             "columns": {c: _mean_std(v) for c, v in per_seed.items() if v},
@@ -247,7 +292,15 @@ def summarise(
             "train_seconds": sum(seconds),
         }
     totals = _test_totals(results)
-    return {"table": table, "test_counts": totals, "curve": _curve(results, curve_sizes)}
+    return {
+        "table": table,
+        "test_counts": totals,
+        "curve": _curve(results, curve_sizes),
+        "seeds": list(seeds),
+        "epochs": epochs,
+        "learning_rate": learning_rate,
+        "batch_size": TrainingConfig().batch_size,
+    }
 
 
 def _within_target(arch: Architecture, per_seed: dict[str, list[float]]) -> dict[str, bool]:
@@ -314,6 +367,13 @@ def render_markdown(summary: dict[str, Any]) -> str:
         "brackets; ✓ = within the paper's mean ± max(2 std, 2 points). Overall is the mean",
         f"weighted by test counts (action {counts.get('action', '?')}, goal "
         f"{counts.get('goal', '?')}, unseen {counts.get('unseen', '?')}).",
+        "",
+        f"Training: Adam, batch {summary.get('batch_size')}, learning rate "
+        f"{summary.get('learning_rate')}, {summary.get('epochs')} epochs, seeds "
+        f"{', '.join(map(str, summary.get('seeds', [])))}. The paper states a learning rate of",
+        "1e-4; the authors' released code trains with TensorFlow's Adam default, 1e-3, and that",
+        "is the rate that reproduces the published numbers (1e-4 leaves goal accuracy ~25",
+        "points short after 125 epochs). `--learning-rate 1e-4` runs the paper's stated rate.",
         "",
         "| model | action | goal | action (unseen) | overall | unseen goal |",
         "|---|---|---|---|---|---|",

@@ -1,16 +1,21 @@
-"""Training: Adam, batch 16, 125 epochs, learning rate 1e-4 (the paper), seeded and deterministic.
+"""Training: Adam, batch 16, 125 epochs (the paper), seeded and deterministic on CPU.
 
-Same seed, same data, same config -> bit-identical weights on CPU. Initialisation and dropout
-draw from torch's default generator, so training runs inside ``torch.random.fork_rng`` seeded
-with ``seed`` (the caller's global state is untouched); batch order comes from a separate
-``torch.Generator`` seeded with the same seed.
+Same seed, same data, same config -> bit-identical weights. Initialisation draws from torch's
+default generator inside ``torch.random.fork_rng`` seeded with the seed (the caller's global
+state is untouched); batch order and dropout masks come from two ``torch.Generator`` objects
+seeded from it.
 
-Speed matters (the Table 3 reproduction trains 18 models): sequences are padded once into
-one tensor, batches are *length-bucketed* (shuffle, cut into pools of 32 batches, sort each
-pool by length, cut into batches of 16, shuffle the batches) so little time goes into pads,
-and no per-step ``.item()`` synchronisation happens; metrics are summed as tensors.
+Several seeds train together (:func:`train_models`) as one batched computation
+(:mod:`draggn.models.stacked`); each member follows exactly the trajectory it would alone, so
+``train_models(arch, data, seeds=[0, 1, 2])[1]`` is ``train_model(arch, data, seed=1)``.
+That is how the Table 3 reproduction fits its time budget.
 
-Ctrl-C during training stops after the current batch and returns the model trained so far
+Speed: sequences are padded once into one tensor; batches are *length-bucketed* (shuffle,
+cut into pools of 32 batches, sort each pool by length, cut into batches, shuffle the
+batches), so little time goes into padding; a short batch is filled up with label-less rows
+that the loss ignores; metrics are summed as tensors, without a per-step ``.item()``.
+
+Ctrl-C during training stops after the current batch and returns the models trained so far
 (``metrics["interrupted"]`` is true), so the caller can still save a usable checkpoint.
 """
 
@@ -23,7 +28,7 @@ from dataclasses import asdict, dataclass
 from typing import Any
 
 import torch
-from torch import Tensor, nn
+from torch import Tensor
 from tqdm import tqdm
 
 from draggn.errors import DataError, ModelError
@@ -33,11 +38,20 @@ from draggn.language.tokenize import Vocabulary, tokenize
 from draggn.models.config import Architecture, GroundingConfig, default_config
 from draggn.models.grounding_model import GroundingModel
 from draggn.models.layers import IGNORE
-from draggn.models.network import pad_batch
+from draggn.models.network import build_network, pad_batch
 from draggn.models.outputs import FactoredSpace, OutputSpace, PairSpace
+from draggn.models.stacked import StackedNetwork, stacked_exact_matches, stacked_loss
 
 #: how many batches are sorted together by length (bucketing keeps order random across pools)
 POOL_BATCHES = 32
+#: the learning rate the paper states; see :data:`RELEASED_CODE_LEARNING_RATE`
+PAPER_LEARNING_RATE = 1e-4
+#: the rate the authors' released code actually trained with: it builds
+#: ``tf.train.AdamOptimizer()`` without arguments, whose default is 1e-3
+RELEASED_CODE_LEARNING_RATE = 1e-3
+#: offsets that derive the dropout and validation generators' seeds from the run's seed
+_DROPOUT_SEED_OFFSET = 1_000_003
+_VALIDATION_SEED_OFFSET = 7_919
 
 
 @dataclass(frozen=True)
@@ -46,7 +60,7 @@ class TrainingConfig:
 
     epochs: int = 125
     batch_size: int = 16
-    learning_rate: float = 1e-4
+    learning_rate: float = PAPER_LEARNING_RATE
     validation_fraction: float = 0.0
     patience: int | None = None
     bucket_by_length: bool = True
@@ -94,7 +108,31 @@ def train_model(
     (restored afterwards; ``None`` leaves it alone): these networks are so small that one
     thread is fastest, and several threads on a busy machine are many times slower.
     """
+    (model,) = train_models(
+        arch, train_examples, seeds=[seed], config=config, epochs=epochs, training=training,
+        progress=progress, description=description, threads=threads,
+    )  # fmt: skip
+    return model
+
+
+def train_models(
+    arch: Architecture | str,
+    train_examples: Sequence[Example],
+    *,
+    seeds: Sequence[int],
+    config: GroundingConfig | None = None,
+    epochs: int | None = None,
+    training: TrainingConfig | None = None,
+    progress: bool = True,
+    description: str = "",
+    threads: int | None = 1,
+) -> list[GroundingModel]:
+    """Train one model per seed in one batched run; each equals its :func:`train_model`."""
     arch = Architecture.parse(arch) if isinstance(arch, str) else arch
+    if not seeds:
+        raise ModelError("train_models needs at least one seed")
+    if len(set(seeds)) != len(seeds):
+        raise ModelError(f"seeds must be distinct, got {list(seeds)}")
     config = config or default_config(arch)
     training = training or TrainingConfig()
     if epochs is not None:
@@ -107,30 +145,37 @@ def train_model(
         PairSpace.from_steps(steps) if arch is Architecture.SINGLE_RNN else FactoredSpace()
     )
     data = _tensors([vocabulary.encode(t) for t in token_lists], steps, space)
-    train_part, validation_part = _carve_validation(data, training.validation_fraction, seed)
+    parts = [_carve_validation(data, training.validation_fraction, seed) for seed in seeds]
     previous_threads = torch.get_num_threads()
     try:
         if threads is not None:
             torch.set_num_threads(threads)
-        with torch.random.fork_rng(devices=[]):
-            torch.manual_seed(seed)
-            model = GroundingModel(arch, config, vocabulary, space)
-            history = _fit(model.network, train_part, validation_part, training, seed, progress)
+        networks = []
+        for seed in seeds:
+            with torch.random.fork_rng(devices=[]):
+                torch.manual_seed(seed)
+                networks.append(build_network(arch, config, len(vocabulary), space.head_sizes))
+        histories = _fit(networks, parts, training, seeds, config.dropout, progress)
     finally:
         torch.set_num_threads(previous_threads)
-    history.update(
-        arch=arch.value,
-        seed=seed,
-        data={
-            "description": description,
-            "examples": len(examples),
-            "train": int(train_part.tokens.shape[0]),
-            "validation": 0 if validation_part is None else int(validation_part.tokens.shape[0]),
-        },
-        training=asdict(training),
-    )
-    model.metrics = history
-    return model
+    models = []
+    for seed, network, history, (train_part, validation_part) in zip(
+        seeds, networks, histories, parts, strict=True
+    ):
+        held = 0 if validation_part is None else int(validation_part.tokens.shape[0])
+        history.update(
+            arch=arch.value,
+            seed=seed,
+            data={
+                "description": description,
+                "examples": len(examples),
+                "train": int(train_part.tokens.shape[0]),
+                "validation": held,
+            },
+            training=asdict(training),
+        )
+        models.append(GroundingModel(arch, config, vocabulary, space, network, history))
+    return models
 
 
 def _single_step_examples(examples: Sequence[Example]) -> list[Example]:
@@ -170,7 +215,8 @@ def _carve_validation(
             f"validation fraction {fraction} of {count} examples leaves no validation or no "
             "training examples"
         )
-    order = torch.randperm(count, generator=torch.Generator().manual_seed(seed + 7919))
+    generator = torch.Generator().manual_seed(seed + _VALIDATION_SEED_OFFSET)
+    order = torch.randperm(count, generator=generator)
     return _subset(data, order[held:]), _subset(data, order[:held])
 
 
@@ -192,91 +238,171 @@ def epoch_batches(
     return [batches[i] for i in shuffle]
 
 
-def _fit(
-    network: nn.Module,
-    train: _Tensors,
-    validation: _Tensors | None,
-    training: TrainingConfig,
-    seed: int,
-    progress: bool,
-) -> dict[str, Any]:
-    optimizer = torch.optim.Adam(network.parameters(), lr=training.learning_rate, fused=True)
-    generator = torch.Generator().manual_seed(seed)
-    lengths_list = train.lengths.tolist()
-    history: dict[str, Any] = {"epochs": [], "interrupted": False, "stopped_early": False}
+def _with_blank_row(data: _Tensors) -> _Tensors:
+    """Append one label-less row (a single pad token) used to fill up short batches."""
+    blank_targets = torch.full((1, data.targets.shape[1]), IGNORE, dtype=torch.long)
+    return _Tensors(
+        torch.cat([data.tokens, data.tokens.new_zeros(1, data.tokens.shape[1])]),
+        torch.cat([data.lengths, data.lengths.new_ones(1)]),
+        torch.cat([data.targets, blank_targets]),
+    )
+
+
+@dataclass
+class _Epoch:
+    """One epoch of every member's batches, stacked: index [step, member, row]."""
+
+    tokens: Tensor  # (S, E, B, T)
+    lengths: Tensor  # (S, E, B)
+    targets: Tensor  # (S, E, B, heads)
+    member_widths: list[list[int]]  # [S][E] widest real row of each member's batch
+    rows: Tensor  # (S, E) real rows per batch
+
+
+def _stack_epoch(
+    members: Sequence[_Tensors], generators: Sequence[torch.Generator], training: TrainingConfig
+) -> _Epoch:
+    size = training.batch_size
+    tokens, lengths, targets, rows = [], [], [], []
+    for data, generator in zip(members, generators, strict=True):
+        real = data.tokens.shape[0] - 1  # the last row is the blank filler
+        batches = epoch_batches(data.lengths[:real], size, generator, training.bucket_by_length)
+        index = torch.full((len(batches), size), real, dtype=torch.long)
+        for step, batch in enumerate(batches):
+            index[step, : batch.shape[0]] = batch
+        tokens.append(data.tokens[index])  # (S, B, T)
+        lengths.append(data.lengths[index])
+        targets.append(data.targets[index])
+        rows.append(torch.tensor([b.shape[0] for b in batches]))
+    stacked_lengths = torch.stack(lengths, dim=1)  # (S, E, B)
+    widths = stacked_lengths.amax(dim=2).tolist()  # (S, E)
+    return _Epoch(
+        torch.stack(tokens, dim=1), stacked_lengths, torch.stack(targets, dim=1), widths,
+        torch.stack(rows, dim=1),
+    )  # fmt: skip
+
+
+@dataclass
+class _MemberState:
+    history: dict[str, Any]
     best: tuple[float, int, dict[str, Tensor]] | None = None
+    stopped: bool = False
+
+
+def _fit(
+    networks: list[torch.nn.Module],
+    parts: list[tuple[_Tensors, _Tensors | None]],
+    training: TrainingConfig,
+    seeds: Sequence[int],
+    dropout: float,
+    progress: bool,
+) -> list[dict[str, Any]]:
+    stacked = StackedNetwork(networks, dropout)
+    optimizer = torch.optim.Adam(stacked.parameters(), lr=training.learning_rate, fused=True)
+    order_generators = [torch.Generator().manual_seed(seed) for seed in seeds]
+    dropout_generators = [
+        torch.Generator().manual_seed(seed + _DROPOUT_SEED_OFFSET) for seed in seeds
+    ]
+    train_parts = [_with_blank_row(train) for train, _ in parts]
+    sizes = torch.tensor([train.tokens.shape[0] for train, _ in parts], dtype=torch.float)
+    validation = _stack_validation([v for _, v in parts])
+    states = [
+        _MemberState({"epochs": [], "interrupted": False, "stopped_early": False}) for _ in seeds
+    ]
     started = time.perf_counter()
     bar = tqdm(
-        range(training.epochs),
-        desc="training",
-        unit="epoch",
-        file=sys.stderr,
-        disable=not progress,
-        leave=False,
-    )
+        range(training.epochs), desc="training", unit="epoch", file=sys.stderr,
+        disable=not progress, leave=False,
+    )  # fmt: skip
     try:
         for epoch in bar:
-            network.train()
-            loss_sum = torch.zeros(())
-            correct = torch.zeros((), dtype=torch.long)
-            for index in epoch_batches(
-                train.lengths, training.batch_size, generator, training.bucket_by_length
-            ):
-                width = max(lengths_list[i] for i in index.tolist())
-                targets = train.targets[index]
-                logits, loss = network(train.tokens[index, :width], train.lengths[index], targets)
+            stacked.train()
+            batches = _stack_epoch(train_parts, order_generators, training)
+            loss_sum = torch.zeros(len(seeds))
+            correct = torch.zeros(len(seeds), dtype=torch.long)
+            for step in range(batches.tokens.shape[0]):
+                own = batches.member_widths[step]
+                width = max(own)
+                masks = stacked.draw_masks(dropout_generators, training.batch_size, own, width)
+                targets = batches.targets[step]
+                logits = stacked(batches.tokens[step, :, :, :width], batches.lengths[step], masks)
+                member_loss = stacked_loss(logits, targets)
                 optimizer.zero_grad(set_to_none=True)
-                loss.backward()
+                member_loss.sum().backward()
                 optimizer.step()
-                loss_sum += loss.detach() * index.shape[0]
-                correct += _exact_matches(logits, targets)
-            record: dict[str, Any] = {
-                "epoch": epoch + 1,
-                "loss": float(loss_sum) / train.tokens.shape[0],
-                "train_accuracy": int(correct) / train.tokens.shape[0],
-            }
-            if validation is not None:
-                record["validation_accuracy"] = _accuracy(network, validation)
-            history["epochs"].append(record)
-            bar.set_postfix(loss=f"{record['loss']:.3f}", acc=f"{record['train_accuracy']:.3f}")
-            if validation is not None:
-                score = record["validation_accuracy"]
-                if best is None or score > best[0]:
-                    best = (score, epoch + 1, _copy_state(network))
-                elif training.patience is not None and epoch + 1 - best[1] >= training.patience:
-                    history["stopped_early"] = True
-                    break
+                loss_sum += member_loss.detach() * batches.rows[step]
+                correct += stacked_exact_matches(logits, targets)
+            _record_epoch(stacked, states, epoch, loss_sum / sizes, correct / sizes, validation,
+                          training)  # fmt: skip
+            bar.set_postfix(loss=f"{float((loss_sum / sizes).mean()):.3f}")
+            if all(state.stopped for state in states):
+                break
     except KeyboardInterrupt:
-        history["interrupted"] = True
+        for state in states:
+            state.history["interrupted"] = True
     finally:
         bar.close()
-    if best is not None:
-        network.load_state_dict(best[2])
-        history["best_epoch"] = best[1]
-        history["best_validation_accuracy"] = best[0]
-    network.eval()
-    history["seconds"] = time.perf_counter() - started
-    return history
+    seconds = time.perf_counter() - started
+    for member, (network, state) in enumerate(zip(networks, states, strict=True)):
+        if state.best is not None:
+            network.load_state_dict(state.best[2])
+            state.history["best_epoch"] = state.best[1]
+            state.history["best_validation_accuracy"] = state.best[0]
+        else:
+            network.load_state_dict(stacked.member_state(member))
+        network.eval()
+        state.history["seconds"] = seconds
+        state.history["ensemble_size"] = len(seeds)
+    return [state.history for state in states]
 
 
-def _exact_matches(logits: list[Tensor], targets: Tensor) -> Tensor:
-    """How many rows have every labelled head's argmax right (unlabelled heads count as right)."""
-    ok = torch.ones(targets.shape[0], dtype=torch.bool)
-    for head, head_logits in enumerate(logits):
-        column = targets[:, head]
-        ok &= (head_logits.argmax(dim=1) == column) | (column == IGNORE)
-    return ok.sum()
+def _record_epoch(
+    stacked: StackedNetwork,
+    states: list[_MemberState],
+    epoch: int,
+    losses: Tensor,
+    accuracies: Tensor,
+    validation: _Tensors | None,
+    training: TrainingConfig,
+) -> None:
+    scores = None if validation is None else _validation_accuracy(stacked, validation)
+    for member, state in enumerate(states):
+        if state.stopped:
+            continue
+        record: dict[str, Any] = {
+            "epoch": epoch + 1,
+            "loss": float(losses[member]),
+            "train_accuracy": float(accuracies[member]),
+        }
+        state.history["epochs"].append(record)
+        if scores is None:
+            continue
+        score = record["validation_accuracy"] = scores[member]
+        if state.best is None or score > state.best[0]:
+            state.best = (score, epoch + 1, stacked.member_state(member))
+        elif training.patience is not None and epoch + 1 - state.best[1] >= training.patience:
+            state.stopped = True
+            state.history["stopped_early"] = True
 
 
-def _accuracy(network: nn.Module, data: _Tensors) -> float:
-    """Exact head-wise accuracy without dropout (decoding masks are not needed: gold is valid)."""
-    network.eval()
+def _stack_validation(parts: list[_Tensors | None]) -> _Tensors | None:
+    if parts[0] is None:
+        return None
+    present = [p for p in parts if p is not None]
+    width = max(p.tokens.shape[1] for p in present)
+    tokens = [torch.nn.functional.pad(p.tokens, (0, width - p.tokens.shape[1])) for p in present]
+    return _Tensors(
+        torch.stack(tokens),
+        torch.stack([p.lengths for p in present]),
+        torch.stack([p.targets for p in present]),
+    )
+
+
+def _validation_accuracy(stacked: StackedNetwork, validation: _Tensors) -> list[float]:
+    """Per member, exact head-wise accuracy on its validation rows, without dropout."""
+    stacked.eval()
     with torch.inference_mode():
-        logits, _ = network(data.tokens, data.lengths)
-        correct = int(_exact_matches(logits, data.targets))
-    network.train()
-    return correct / data.tokens.shape[0]
-
-
-def _copy_state(network: nn.Module) -> dict[str, Tensor]:
-    return {k: v.detach().clone() for k, v in network.state_dict().items()}
+        logits = stacked(validation.tokens, validation.lengths, None)
+        correct = stacked_exact_matches(logits, validation.targets)
+    stacked.train()
+    return (correct.float() / validation.tokens.shape[1]).tolist()

@@ -1,0 +1,172 @@
+"""Several independent copies of one architecture trained as one batched computation.
+
+The networks are tiny, so a training step costs Python and dispatch overhead far more than
+arithmetic. :class:`StackedNetwork` holds the weights of ``E`` networks of one architecture
+stacked on a leading *member* axis and runs them together with batched matrix products
+(``baddbmm``), so one step trains all ``E`` for little more than the price of one. I-DRAGGN's
+two encoders are stacked the same way, as ``2E`` members of one recurrence.
+
+Each member is exactly the network of ``network.py`` (same parameter names and shapes, GRU
+equations as ``torch.nn.GRU``): members never share a number, Adam is element-wise, and the
+loss is a sum of per-member losses, so member ``e`` follows the same trajectory as training
+it alone. Dropout masks come from each member's own generator, drawn at shapes that depend
+only on that member's batch; a run of one member uses this same code, which makes
+"seed s alone" and "seed s inside an ensemble" the same computation.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import torch
+from torch import Tensor, nn
+from torch.nn import functional as F
+
+from draggn.models.layers import IGNORE, Encoder, FeedForward
+
+
+@dataclass
+class Masks:
+    """Dropout masks (already divided by the keep probability) for one batched step."""
+
+    embedding: Tensor  # (K*E, B, T, D), encoder-major like the stacked encoders
+    heads: list[Tensor]  # per head (E, B, hidden)
+
+
+class StackedNetwork(nn.Module):
+    """``E`` networks of one architecture with their weights stacked on dimension 0."""
+
+    def __init__(self, members: Sequence[nn.Module], dropout: float):
+        super().__init__()
+        first = members[0]
+        self.layout = first.layout
+        self.count = len(members)
+        self.keep = 1.0 - dropout
+        self.names = list(first.state_dict())
+        states = [m.state_dict() for m in members]
+        self.weights = nn.ParameterList(
+            nn.Parameter(torch.stack([s[name].detach() for s in states])) for name in self.names
+        )
+        self._index = {name: i for i, name in enumerate(self.names)}
+        encoder = first.get_submodule(self.layout.encoders[0])
+        assert isinstance(encoder, Encoder)
+        self.vocab_size, self.embedding_size = encoder.embedding.weight.shape
+        self.hidden_size = encoder.gru.hidden_size
+        heads = [first.get_submodule(path) for path, _ in self.layout.heads]
+        assert all(isinstance(h, FeedForward) for h in heads)
+        self.head_sizes = [h.hidden.out_features for h in heads]  # type: ignore[union-attr]
+
+    def weight(self, name: str) -> Tensor:
+        return self.weights[self._index[name]]
+
+    def member_state(self, member: int) -> dict[str, Tensor]:
+        """Member ``member``'s weights under the single network's parameter names."""
+        return {
+            name: w[member].detach().clone()
+            for name, w in zip(self.names, self.weights, strict=True)
+        }
+
+    def _encoder_weight(self, suffix: str) -> Tensor:
+        parts = [self.weight(f"{path}.{suffix}") for path in self.layout.encoders]
+        return parts[0] if len(parts) == 1 else torch.cat(parts)  # (K*E, ...)
+
+    def forward(self, tokens: Tensor, lengths: Tensor, masks: Masks | None) -> list[Tensor]:
+        # tokens (E, B, T), lengths (E, B) -> per head logits (E, B, V_head)
+        members, batch, _ = tokens.shape
+        encoders = len(self.layout.encoders)
+        stacked = encoders * members
+        vocab, dim = self.vocab_size, self.embedding_size
+        table = self._encoder_weight("embedding.weight").reshape(stacked * vocab, dim)
+        offsets = (torch.arange(stacked) * vocab).view(stacked, 1, 1)
+        ids = (tokens.repeat(encoders, 1, 1) if encoders > 1 else tokens) + offsets
+        x = F.embedding(ids, table)  # (K*E, B, T, D)
+        if masks is not None:
+            x = x * masks.embedding
+        state = self._gru(x, lengths.repeat(encoders, 1) if encoders > 1 else lengths)
+        state = state.view(encoders, members, batch, self.hidden_size)  # (K, E, B, H)
+        logits = []
+        for i, (path, source) in enumerate(self.layout.heads):
+            w1 = self.weight(f"{path}.hidden.weight").transpose(1, 2)  # (E, H, hidden)
+            b1 = self.weight(f"{path}.hidden.bias").unsqueeze(1)  # (E, 1, hidden)
+            hidden = torch.relu(torch.baddbmm(b1, state[source], w1))  # (E, B, hidden)
+            if masks is not None:
+                hidden = hidden * masks.heads[i]
+            w2 = self.weight(f"{path}.out.weight").transpose(1, 2)  # (E, hidden, V)
+            b2 = self.weight(f"{path}.out.bias").unsqueeze(1)
+            logits.append(torch.baddbmm(b2, hidden, w2))  # (E, B, V)
+        return logits
+
+    def _gru(self, x: Tensor, lengths: Tensor) -> Tensor:
+        """``torch.nn.GRU`` equations (gates r, z, n), batched over stacked members."""
+        stacked, batch, width, dim = x.shape
+        hidden = self.hidden_size
+        w_ih = self._encoder_weight("gru.weight_ih_l0").transpose(1, 2)  # (S, D, 3H)
+        w_hh = self._encoder_weight("gru.weight_hh_l0").transpose(1, 2)  # (S, H, 3H)
+        b_ih = self._encoder_weight("gru.bias_ih_l0").unsqueeze(1)  # (S, 1, 3H)
+        b_hh = self._encoder_weight("gru.bias_hh_l0").unsqueeze(1)
+        gi = torch.baddbmm(b_ih, x.reshape(stacked, batch * width, dim), w_ih)  # (S, B*T, 3H)
+        gi = gi.view(stacked, batch, width, 3 * hidden).permute(2, 0, 1, 3)  # (T, S, B, 3H)
+        # unbind once: indexing gi[t] per step would cost a full-size gradient buffer each
+        gi_rz = gi[..., : 2 * hidden].unbind(0)  # T x (S, B, 2H)
+        gi_n = gi[..., 2 * hidden :].unbind(0)  # T x (S, B, H)
+        h = x.new_zeros(stacked, batch, hidden)
+        splits = [2 * hidden, hidden]
+        outputs = []
+        for t in range(width):
+            gh_rz, gh_n = torch.baddbmm(b_hh, h, w_hh).split(splits, dim=-1)  # (S, B, 2H | H)
+            r, z = torch.sigmoid(gi_rz[t] + gh_rz).chunk(2, dim=-1)
+            n = torch.tanh(gi_n[t] + r * gh_n)
+            h = n + z * (h - n)  # = (1 - z) * n + z * h
+            outputs.append(h)
+        out = torch.stack(outputs, dim=2)  # (S, B, T, H)
+        last = (lengths - 1).clamp(min=0).view(stacked, batch, 1, 1).expand(-1, -1, 1, hidden)
+        return out.gather(2, last).squeeze(2)  # (S, B, H)
+
+    def draw_masks(
+        self, generators: Sequence[torch.Generator], batch: int, widths: Sequence[int], width: int
+    ) -> Masks | None:
+        """One draw per member, shaped by that member's own batch width only."""
+        if self.keep >= 1.0:
+            return None
+        encoders, dim = len(self.layout.encoders), self.embedding_size
+        head_total = sum(self.head_sizes)
+        embeddings, heads = [], []
+        for generator, own in zip(generators, widths, strict=True):
+            n_embedding = encoders * batch * own * dim
+            # uniform < keep: the same Bernoulli draw, several times faster than bernoulli_
+            flat = torch.rand(n_embedding + batch * head_total, generator=generator) < self.keep
+            embedding = flat[:n_embedding].view(encoders, batch, own, dim)
+            embeddings.append(F.pad(embedding, (0, 0, 0, width - own)))
+            heads.append(flat[n_embedding:].view(batch, head_total))
+        scale = 1.0 / self.keep
+        embedding_mask = torch.stack(embeddings, dim=1).view(-1, batch, width, dim) * scale
+        head_mask = torch.stack(heads) * scale  # (E, B, sum hidden)
+        return Masks(embedding_mask, list(head_mask.split(self.head_sizes, dim=-1)))
+
+
+def stacked_loss(logits: list[Tensor], targets: Tensor) -> Tensor:
+    """Per-member summed cross-entropy (E,), each head averaged over its labelled rows.
+
+    Equal, member by member, to :func:`~draggn.models.layers.summed_cross_entropy`.
+    """
+    members, batch = targets.shape[:2]
+    total = logits[0].new_zeros(members)
+    for head, head_logits in enumerate(logits):
+        column = targets[..., head]  # (E, B)
+        flat = F.cross_entropy(
+            head_logits.reshape(members * batch, -1), column.reshape(-1),
+            ignore_index=IGNORE, reduction="none",
+        ).view(members, batch)  # fmt: skip
+        total = total + flat.sum(dim=1) / (column != IGNORE).sum(dim=1).clamp(min=1)
+    return total
+
+
+def stacked_exact_matches(logits: list[Tensor], targets: Tensor) -> Tensor:
+    """Per member, how many real rows have every labelled head right (E,)."""
+    real = targets[..., 0] != IGNORE  # padding rows have no label at all
+    ok = real.clone()
+    for head, head_logits in enumerate(logits):
+        column = targets[..., head]
+        ok &= (head_logits.argmax(dim=-1) == column) | (column == IGNORE)
+    return ok.sum(dim=1)
