@@ -87,7 +87,9 @@ def _human(result: PlanResult) -> str:
     states = result.states()
     if states:
         final = states[-1]
-        lines += ["", render_ascii(final), "true: " + ", ".join(true_propositions(final))]
+        heading = "final world:" if result.solved else "world (nothing was executed):"
+        lines += ["", heading, render_ascii(final)]
+        lines.append("true: " + ", ".join(true_propositions(final)))
     return "\n".join(lines)
 
 
