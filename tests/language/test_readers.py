@@ -215,7 +215,7 @@ def _hostile_pickles(marker: Path) -> dict[str, bytes]:
         "stack-global": pickle.dumps(Reduce(), protocol=4),
         "global-eval": b"cbuiltins\neval\n(V" + code + b"\ntR.",
         "global-exec": b"c__builtin__\nexec\n(V" + code + b"\ntR.",
-        "inst-subprocess": b"(S'sh'\nS'-c'\nS'" + command + b"'\nisubprocess\ncall\n.",
+        "reduce-subprocess": b"csubprocess\ncall\n((S'sh'\nS'-c'\nS'" + command + b"'\nltR.",
         "inst-os-system": b"(S'" + command + b"'\nios\nsystem\n.",
         "obj": b"\x80\x02(cos\nsystem\nV" + command + b"\no.",
         "newobj": b"\x80\x02cbuiltins\nobject\n)\x81.",
