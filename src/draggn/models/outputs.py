@@ -39,7 +39,9 @@ class Prediction:
 
     ``confidence`` is the probability of the whole decoded step: for the factored models the
     product of the unit probability and every argument probability; for Single-RNN the
-    probability of the chosen pair (equal to the same product of its marginals).
+    probability of the chosen pair, whose ``unit_probability`` is the unit's marginal and whose
+    ``argument_probabilities`` are each value's probability given the unit (for one-slot
+    units their product is again the pair's probability).
     """
 
     task: Task
