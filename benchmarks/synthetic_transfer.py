@@ -3,6 +3,8 @@
 Trains a grounding model (I-DRAGGN by default) on ``--n`` synthetic commands of the classic
 layout and evaluates exact-match accuracy on the real standard test split (and, for
 reference, the unseen split's action test), printing one row per model seed and the mean.
+``overall`` is the standard test split (actions and goals weighted by count);
+``paper-ovr`` adds the unseen action column, as the paper's Table 3 "overall" does.
 
     .venv/bin/python benchmarks/synthetic_transfer.py --n 8000 --epochs 40 --seeds 0 1 2
 
@@ -82,7 +84,10 @@ def main() -> None:
         f"{args.mix}), {args.epochs} epochs, lr {args.lr}, batch {args.batch_size}, "
         f"normalize_numbers={args.normalize_numbers}"
     )
-    header = f"{'seed':>4} {'action':>7} {'goal':>7} {'overall':>8} {'unseen-act':>10} {'time':>6}"
+    header = (
+        f"{'seed':>4} {'action':>7} {'goal':>7} {'overall':>8} {'unseen-act':>10} "
+        f"{'paper-ovr':>9} {'time':>6}"
+    )
     print(header)
     rows = []
     for seed in args.seeds:
@@ -106,9 +111,12 @@ def main() -> None:
         n_a, n_g = len(actions), len(goals)
         overall = (action * n_a + goal * n_g) / (n_a + n_g)
         elapsed = time.perf_counter() - start
-        rows.append((action, goal, overall, unseen_action))
+        n_u = len(unseen.test_actions)
+        paper_overall = (overall * (n_a + n_g) + unseen_action * n_u) / (n_a + n_g + n_u)
+        rows.append((action, goal, overall, unseen_action, paper_overall))
         print(
             f"{seed:>4} {action:>7.1%} {goal:>7.1%} {overall:>8.1%} {unseen_action:>10.1%} "
+            f"{paper_overall:>9.1%} "
             f"{elapsed:>5.0f}s",
             flush=True,
         )
