@@ -4,7 +4,9 @@
    agent + block conjunction. A* (median of warm calls, and the first, cold call that also
    builds the cached tables) against plain BFS, and Fast Downward's optimal configuration
    through unified-planning (one call each, including its start-up).
-2. Scaling over seeded random layouts (rooms 3 -> 9, blocks 1 -> 3, side 9 -> 25): per
+2. Stochastic classic world: value iteration and RTDP under slip and lockable doors, and
+   the closed-loop executor against open-loop replay when wind moves the block.
+3. Scaling over seeded random layouts (rooms 3 -> 9, blocks 1 -> 3, side 9 -> 25): per
    layout a one-block goal, an agent + block goal and an all-blocks goal, A* and BFS with the
    same node and time budgets (a budget stop is reported as such), Fast Downward beside them.
 
@@ -24,9 +26,10 @@ from dataclasses import dataclass
 
 from tqdm import tqdm
 
-from draggn.planning import PlanResult, plan
+from draggn.planning import Disturbance, PlanResult, execute, plan, replay, solve_mdp
+from draggn.planning.mdp import DEFAULT_DEAD_END_COST
 from draggn.planning.pddl import ExternalPlan, fast_downward_available, solve_with_fast_downward
-from draggn.world import Goal, State, classic_state, random_world
+from draggn.world import Dynamics, Goal, State, classic_state, random_world
 
 #: (rooms, blocks, side) of the scaling layouts
 SCALING = [(3, 1, 9), (4, 1, 13), (4, 2, 13), (6, 2, 17), (6, 3, 25), (9, 3, 25)]
@@ -203,6 +206,62 @@ def summary(rows: list[Row], fd: bool) -> None:
         print(f"plan length mismatches A* vs Fast Downward: {len(mismatched)}")
 
 
+def stochastic_table(reps: int) -> None:
+    """Value iteration and RTDP on the classic goals under slip and lockable doors."""
+    print("\n## Classic world, stochastic: value iteration vs RTDP (one call each)\n")
+    print(
+        "-V(s0): expected steps to the goal, plus the dead-end penalty "
+        f"({DEFAULT_DEAD_END_COST:.0f}) times the chance of being locked out\n"
+    )
+    header = (
+        f"{'goal':<28} {'dynamics':<18} {'method':<6} {'status':<16} {'-V(s0)':>9} "
+        f"{'states':>7} {'iters':>6} {'seconds':>8}"
+    )
+    print(header)
+    print("-" * len(header))
+    settings = [
+        ("slip 0.1", Dynamics(slip_probability=0.1), False),
+        ("lock 0.1", Dynamics(lock_probability=0.1), True),
+        ("slip 0.1 lock 0.1", Dynamics(0.1, 0.1), True),
+    ]
+    for text in ("agentInRoom agent0 room1", "blockInRoom block0 room1"):
+        goal = Goal.parse(text)
+        for label, dynamics, lockable in settings:
+            state = classic_state().with_lockable_doors() if lockable else classic_state()
+            for method in ("vi", "rtdp"):
+                policy = solve_mdp(state, goal, dynamics=dynamics, method=method)
+                print(
+                    f"{text:<28} {label:<18} {method:<6} {policy.status.value:<16} "
+                    f"{policy.expected_steps:>9.2f} {policy.n_states:>7} "
+                    f"{policy.iterations:>6} {policy.seconds:>8.3f}"
+                )
+
+
+def wind_table(trials: int) -> None:
+    """Closed loop vs open loop when wind moves the block to a random free cell mid-plan."""
+    print("\n## Wind: block moved to a random free cell before a random step (classic)\n")
+    state = classic_state()
+    goal = Goal.parse("blockInRoom block0 room1")
+    planned = plan(state, goal).actions
+    rng = random.Random(0)
+    free = [c for c in state.layout.free_cells() if state.layout.room_at(*c) is not None]
+    closed_ok = open_ok = replans = 0
+    for _ in range(trials):
+        step = rng.randrange(1, len(planned))
+        before = replay(state, goal, planned[:step]).final_state
+        cells = [c for c in free if c != before.agent.cell]
+        wind = [Disturbance(step, "block0", rng.choice(cells))]
+        closed = execute(state, goal, disturbances=wind)
+        blind = replay(state, goal, planned, disturbances=wind)
+        closed_ok += closed.success
+        open_ok += blind.success
+        replans += closed.replans
+    print(
+        f"{trials} gusts: closed loop reached the goal {closed_ok}/{trials} "
+        f"({replans} re-plans); open loop {open_ok}/{trials}"
+    )
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer repetitions and layouts")
@@ -230,6 +289,8 @@ def main(argv: list[str] | None = None) -> int:
     ]
     print_table("Classic world (every single goal and agent+block conjunction)", classic_rows, fd)
     summary(classic_rows, fd)
+    stochastic_table(reps)
+    wind_table(20 if args.quick else 200)
     scaling_rows = [
         _measure(name, state, goal, max(1, reps // 5), args.max_nodes, args.timeout, fd)
         for name, state, goal in tqdm(scaling_problems(seeds), desc="scaling", leave=False)
