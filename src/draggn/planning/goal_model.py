@@ -181,6 +181,10 @@ def make_heuristic(
                 best = total
         return best
 
+    # delivery() depends on the agent and that one block only: memoise it per block
+    delivered: list[dict[int, int]] = [{} for _ in deliveries]
+    n_cells = compiled.n_cells
+
     def heuristic(s: SearchState) -> int:
         a = s[0]
         h = 0 if agent_dist is None else agent_dist[a]
@@ -198,7 +202,10 @@ def make_heuristic(
                 if walk < approach:
                     approach = walk
                 if deliveries:
-                    single = delivery(deliveries[n], a, b)
+                    memo = delivered[n]
+                    single = memo.get(a * n_cells + b)
+                    if single is None:
+                        single = memo[a * n_cells + b] = delivery(deliveries[n], a, b)
                     if single >= INF:
                         return INF
                     if single > h:
