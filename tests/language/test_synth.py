@@ -197,6 +197,24 @@ def test_mix_validation() -> None:
     assert sum(vars(DEFAULT_MIX).values()) > 0
 
 
+@settings(max_examples=15)
+@given(st.integers(min_value=0, max_value=10_000))
+def test_random_worlds_give_valid_examples_about_their_rooms(seed: int) -> None:
+    import random
+
+    from draggn.world.generate import random_world
+
+    rng = random.Random(seed)
+    state = random_world(rng, n_rooms=rng.randint(1, 5), n_blocks=rng.randint(0, 3))
+    allowed = {room_descriptor(color) for color in room_colours(state)}
+    for example in generate_corpus(60, seed, state):
+        for step in example.task.steps:
+            if step.kind is UnitKind.GOAL:
+                assert set(step.arguments) <= allowed
+                if not state.blocks:
+                    assert step.unit is CallableUnit.AGENT_IN_ROOM
+
+
 @settings(max_examples=25)
 @given(st.integers(min_value=0, max_value=2**32), st.integers(min_value=0, max_value=40))
 def test_any_seed_gives_valid_examples(seed: int, n: int) -> None:

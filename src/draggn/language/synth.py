@@ -78,9 +78,10 @@ class _Scene:
 
     colors: tuple[Color, ...]
     color_words: dict[Color, lx.Bank]
-    object_banks: tuple[lx.Bank, ...]
+    object_banks: tuple[lx.Bank, ...]  # words of the shapes of the world's blocks
     block_colors: tuple[Color, ...]
-    start_color: Color | None
+    start_color: Color | None  # colour of the room the agent starts in
+    has_blocks: bool
 
 
 # -- entry point ---------------------------------------------------------------------------
@@ -125,7 +126,7 @@ def _makers(scene: _Scene, mix: Mix) -> dict[str, Callable[[random.Random, _Scen
     if scene.colors:
         makers["agent_goal"] = _agent_goal
         makers["mixed"] = _mixed
-        if scene.object_banks:
+        if scene.has_blocks:
             makers["block_goal"] = _block_goal
             makers["both_goal"] = _both_goal
     usable = {name: maker for name, maker in makers.items() if getattr(mix, name) > 0}
@@ -142,12 +143,10 @@ def _scene_of(state: State) -> _Scene:
     color_words = {color: _unambiguous_words(color, colors) for color in colors}
     shapes = tuple(dict.fromkeys(block.shape for block in state.blocks))
     object_banks = tuple(lx.SHAPE_WORDS[shape] for shape in shapes)
-    if state.blocks:
-        object_banks = (*object_banks, lx.GENERIC_OBJECTS)
     block_colors = tuple(dict.fromkeys(block.color for block in state.blocks))
     start_room = state.layout.room_at(state.agent.x, state.agent.y)
     start_color = start_room.color if start_room is not None else None
-    return _Scene(colors, color_words, object_banks, block_colors, start_color)
+    return _Scene(colors, color_words, object_banks, block_colors, start_color, bool(state.blocks))
 
 
 def _unambiguous_words(color: Color, present: tuple[Color, ...]) -> lx.Bank:
