@@ -228,8 +228,10 @@ def solve_with_fast_downward(
     """Plan with Fast Downward through unified-planning; the time includes its start-up.
 
     ``optimal`` selects unified-planning's ``fast-downward-opt`` engine, otherwise
-    ``fast-downward``. Raises :class:`DraggnError` when the packages are missing.
+    ``fast-downward``. Raises :class:`DraggnError` when the packages are missing. The call
+    changes the process's working directory while the planner runs (not thread-safe).
     """
+    import contextlib
     import tempfile
     import time
     from pathlib import Path
@@ -250,7 +252,9 @@ def solve_with_fast_downward(
         domain_path.write_text(task.domain, encoding="utf-8")
         problem_path.write_text(task.problem, encoding="utf-8")
         problem = PDDLReader().parse_problem(str(domain_path), str(problem_path))
-        with OneshotPlanner(name=engine) as planner:
+        # Fast Downward's driver writes its translation (output.sas) to the working
+        # directory: run it in the private folder so concurrent runs cannot clobber it.
+        with contextlib.chdir(folder), OneshotPlanner(name=engine) as planner:
             result = planner.solve(problem, timeout=timeout)
     seconds = time.perf_counter() - started
     actions = None
