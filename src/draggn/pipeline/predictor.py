@@ -34,6 +34,7 @@ from draggn.models import GroundingModel, load_model
 from draggn.pipeline.execution import Schedule, execute_actions, execute_goal
 from draggn.pipeline.result import CommandResult, GroundedStep
 from draggn.pipeline.segmentation import segment_command
+from draggn.pipeline.understanding import names_something
 from draggn.planning import Disturbance
 from draggn.planning.execute import DisturbanceCallback
 from draggn.world.classic import classic_state
@@ -110,7 +111,7 @@ class Predictor:
         if problem is not None:
             return CommandResult(text, None, (), (state,), False, problem)
         segments = segment_command(text)[:MAX_SEGMENTS]
-        unknown = self._unknown_words_message(segments)
+        unknown = self._unknown_words_message(segments) or self._vague_message(segments)
         if unknown is not None:
             return CommandResult(text, None, (), (state,), False, unknown)
         try:
@@ -191,6 +192,16 @@ class Predictor:
         if not any(any(ch.isalnum() for ch in t) for t in known):
             shown = ", ".join(repr(t) for t in tokens[:8]) or "(none)"
             return f"not understood: none of the words of the command are known ({shown})"
+        return None
+
+    def _vague_message(self, segments: list[str]) -> str | None:
+        """Refuse the whole command if any part names nothing groundable (nothing moves)."""
+        for segment in segments:
+            if not names_something(self.model.tokens(segment)):
+                return (
+                    f"not understood: '{segment}' names no direction, room or object "
+                    "(try e.g. 'go up two steps' or 'go to the red room')"
+                )
         return None
 
     def _run_step(

@@ -1,0 +1,57 @@
+"""Knowing when a command is not understood, before the robot does something with it.
+
+The grounding models always answer: "the quick brown fox" comes out as ``goLeft(1)`` with high
+confidence, because softmax confidence says nothing about text unlike anything seen in
+training. Every command the models can ground names a direction, a room, a colour or an
+object (in the released data, 3676 of the 3677 training commands and all test commands do),
+so a segment naming none of them is reported as not understood instead of being executed.
+Typos one edit away from such a word ("rigth", "grean") still count.
+"""
+
+from __future__ import annotations
+
+from draggn.models.segmenter import DIRECTION_WORDS
+from draggn.pipeline.segmentation import GOAL_WORDS
+
+ANCHOR_WORDS: frozenset[str] = frozenset(
+    {
+        *DIRECTION_WORDS,
+        *GOAL_WORDS,
+        *("forward", "forwards", "back", "backward", "backwards", "straight", "ahead"),
+        *("upstairs", "downstairs", "north", "south", "east", "west"),
+    }
+)
+
+#: shortest word that may be matched with one typo (shorter ones match too many words)
+MIN_FUZZY_LENGTH = 4
+
+
+def one_edit_apart(a: str, b: str) -> bool:
+    """Whether ``a`` becomes ``b`` by one insertion, deletion, substitution or swap."""
+    if a == b:
+        return True
+    if abs(len(a) - len(b)) > 1:
+        return False
+    if len(a) == len(b):
+        diffs = [i for i, (x, y) in enumerate(zip(a, b, strict=True)) if x != y]
+        if len(diffs) == 1:
+            return True
+        i = diffs[0]
+        return len(diffs) == 2 and diffs[1] == i + 1 and a[i] == b[i + 1] and a[i + 1] == b[i]
+    shorter, longer = (a, b) if len(a) < len(b) else (b, a)
+    return any(longer[:i] + longer[i + 1 :] == shorter for i in range(len(longer)))
+
+
+def is_anchor(token: str) -> bool:
+    if token in ANCHOR_WORDS:
+        return True
+    if len(token) < MIN_FUZZY_LENGTH:
+        return False
+    return any(
+        len(word) >= MIN_FUZZY_LENGTH and one_edit_apart(token, word) for word in ANCHOR_WORDS
+    )
+
+
+def names_something(tokens: list[str]) -> bool:
+    """Whether the tokens name a direction, room, colour or object the models can ground."""
+    return any(is_anchor(token) for token in tokens)
