@@ -249,7 +249,22 @@ def _single_action(rng: random.Random, scene: _Scene) -> Generated:
         phrase = _join(_pick(rng, lx.CONNECTORS + lx.LAST_CONNECTORS), phrase)
     else:
         phrase = _join(_pick(rng, lx.OPENERS), phrase)
-    return [_join(phrase, _pick(rng, lx.CLOSERS))], [step]
+    if _chance(rng, 0.04):  # "go up two steps into the green room": the count still rules
+        closer = _join(rng.choice(["into", "to", "towards", "through"]), _place(rng, scene))
+    else:
+        closer = _pick(rng, lx.CLOSERS)
+    if _chance(rng, 0.02) and scene.has_blocks:
+        phrase = _join(
+            rng.choice(["grab the", "get the", "push the"]), _object_noun(rng, scene), phrase
+        )
+    return [_join(phrase, closer)], [step]
+
+
+def _place(rng: random.Random, scene: _Scene) -> str:
+    """Where a movement goes, named in passing: a room, a door, the other room."""
+    if scene.colors and _chance(rng, 0.6):
+        return _room(rng, scene, rng.choice(scene.colors))
+    return rng.choice(["the door", "the other room", "the wall", "the doorway"])
 
 
 def _compound_actions(rng: random.Random, scene: _Scene) -> Generated:
@@ -327,8 +342,20 @@ def _object(rng: random.Random, scene: _Scene) -> str:
     return noun if _chance(rng, 0.1) else _join("the", noun)
 
 
+def _object_noun(rng: random.Random, scene: _Scene) -> str:
+    return _object(rng, scene).removeprefix("the ")
+
+
 def _detour(rng: random.Random, *, thing: str | None = None) -> str:
-    """A phrase that does not change the goal; object detours only where a block is involved."""
+    """A phrase that does not change the goal; object detours only where a block is involved.
+
+    Workers often spell out part of the route ("down two left five up one"), so a third of
+    the detours are movement phrases.
+    """
+    if _chance(rng, 0.35):
+        moves = [_random_movement(rng) for _ in range(rng.choice([1, 1, 2, 3, 4]))]
+        phrases = [_action_phrase(rng, step.unit, step.steps) for step in moves]
+        return rng.choice([" ", " , ", " then "]).join(phrases)
     templates = lx.DETOURS + (lx.OBJECT_DETOURS if thing else ())
     template = rng.choice(templates)
     return template.format(obj=(thing or "").removeprefix("the ")) if thing else template
@@ -389,6 +416,7 @@ def _block_phrase(rng: random.Random, scene: _Scene, target: Color) -> str:
     room = _room(rng, scene, target, final=True)
     into = _pick(rng, lx.INTO)
     it = "it" if _chance(rng, 0.7) else thing
+    source = _room(rng, scene, _other_color(rng, scene, target))
     templates = [
         (3.5, lambda: _join(_pick(rng, lx.PUSH), thing, into, room)),
         (2.0, lambda: _join(
@@ -414,6 +442,14 @@ def _block_phrase(rng: random.Random, scene: _Scene, target: Color) -> str:
             _pick(rng, lx.CARRY), it, into, room,
         )),
         (0.2, lambda: _join(rng.choice(["drop", "leave", "release"]), thing, "in", room)),
+        (0.4, lambda: _join(
+            _pick(rng, lx.FETCH), thing, "in", source, "and", _pick(rng, lx.CARRY), it, into,
+            room,
+        )),
+        (0.3, lambda: _join(
+            _pick(rng, lx.CARRY), thing, "across", source, rng.choice([",", "and", "then"]),
+            _pick(rng, lx.CARRY), "it", into, room,
+        )),
     ]  # fmt: skip
     core = rng.choices([t for _, t in templates], [w for w, _ in templates])[0]()
     if _chance(rng, 0.55):  # "go to the red room and ..." (where the block starts)
