@@ -131,3 +131,14 @@ def test_to_dict_reports_the_run(classic: State) -> None:
     assert payload["replans"] == 1
     assert payload["disturbed_at"] == [5]
     assert all(a in {x.label for x in Action} for a in payload["actions"])
+
+
+def test_wind_that_finishes_the_job_ends_the_run(classic: State) -> None:
+    # a gust that drops the basket in the green room before step 2: nothing left to do
+    wind = [Disturbance(2, "block0", (1, 6))]
+    result = execute(classic, GREEN_ROOM, disturbances=wind)
+    assert result.success and len(result.steps) == 2
+    assert GREEN_ROOM.holds(result.final_state)
+    assert not GREEN_ROOM.holds(result.steps[-1].state)
+    late = replay(classic, GREEN_ROOM, plan(classic, GREEN_ROOM).actions[:2], disturbances=wind)
+    assert late.success and late.final_state == result.final_state

@@ -81,6 +81,8 @@ class ExecutionResult:
     status: ExecutionStatus
     replans: int
     plans: tuple[tuple[Action, ...], ...] = field(default=(), repr=False)
+    #: the world at the end, after any disturbance that came after the last action
+    final: State | None = field(default=None, repr=False)
 
     @property
     def actions(self) -> tuple[Action, ...]:
@@ -98,6 +100,8 @@ class ExecutionResult:
 
     @property
     def final_state(self) -> State:
+        if self.final is not None:
+            return self.final
         return self.steps[-1].state if self.steps else self.initial
 
     def to_dict(self) -> dict[str, Any]:
@@ -237,6 +241,7 @@ def execute(
         status,
         replans,
         tuple(plans),
+        current,
     )
 
 
@@ -262,6 +267,8 @@ def replay(
             current = disturbed_state
         current = sample(current, action, generator, dynamics)
         steps.append(ExecutionStep(action, current, disturbed))
+    # as in execute(): a disturbance due "before" the step after the last one still happens
+    current = disturb(len(steps), current) or current
     success = goal.holds(current)
     return ExecutionResult(
         goal,
@@ -271,4 +278,5 @@ def replay(
         ExecutionStatus.REACHED if success else ExecutionStatus.PLAN_ENDED,
         0,
         (tuple(actions),),
+        current,
     )
