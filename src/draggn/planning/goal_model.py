@@ -4,22 +4,23 @@ A goal is a conjunction, so every proposition about the same object narrows the 
 that object may end in (``blockInRoom b r`` and ``blockInDoor b d`` intersect). Attribute
 tests (``roomIsRed room1``) do not depend on the state at all and are decided once.
 
-The heuristic is admissible and consistent. Every action moves the agent at most one cell and
-at most one block one cell, through free cells (a pull can take a block anywhere a push
-cannot, so the free-cell graph is exact for blocks too). Hence, for the blocks that are not
-yet in their target cells, the plan needs at least the sum of their BFS distances to their
-targets of block-moving actions, plus, before the first of them, the agent's walk to a cell
-next to one of those blocks. When the agent has a target too, the last of those block moves
-leaves the agent next to some block's target cell, from where it still has to walk to its
-own target: the least such walk over the constrained blocks is added (a constant, which keeps
-``h`` consistent). The agent's own distance to its target gives a second bound; ``h`` is the
-larger of the two.
+The heuristic is admissible: never above the true plan length. Every action moves the agent
+at most one cell and at most one block one cell, through free cells (a pull can take a block
+anywhere a push cannot, so the free-cell graph is exact for blocks too). Hence, for the
+blocks not yet in their target cells, the plan needs at least the sum of their BFS distances
+to their targets of block-moving actions, plus, before the first of them, the agent's walk
+to a cell next to one of those blocks. When the agent has a target too, the last of those
+block moves leaves the agent next to some block's target cell, from where it still has to
+walk to its own target: the least such walk over the constrained blocks is added. The
+agent's own distance to its target gives a second bound; ``h`` is the larger of the two.
 
 Two more bounds sharpen it (``strong=True``): for each block alone, the exact cost of the
 one-block abstraction of :mod:`draggn.planning.abstraction` (walks around the block to
 push it round corners included), and, with several blocks to move, a first-touch tour: the
 agent must reach every such block in some order and then move the last one all the way.
-Each is a lower bound on its own; ``h`` is the largest.
+Each is a lower bound on its own; ``h`` is the largest. The counting bounds are also
+consistent; the sharper ones need not be, which is why A* re-opens states it reaches again
+more cheaply (:func:`draggn.planning.search.astar`).
 """
 
 from __future__ import annotations
