@@ -131,6 +131,8 @@ def test_room_without_door_is_unreachable() -> None:
         for planner in ("astar", "bfs"):
             result = plan(state, Goal.parse(goal_text), planner=planner)
             assert result.status is PlanStatus.UNSATISFIABLE, (goal_text, planner)
+            if planner == "astar":  # the heuristic proves it before any search
+                assert result.expanded == 0 and "cannot" in result.reason
 
 
 def test_locked_door_makes_the_other_room_unreachable() -> None:

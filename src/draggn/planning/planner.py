@@ -14,6 +14,7 @@ from typing import Any
 from draggn.constants import Action, PlanStatus
 from draggn.errors import DraggnError
 from draggn.planning.compiled import (
+    INF,
     CompiledLayout,
     SearchState,
     Successors,
@@ -155,6 +156,8 @@ def plan(
 
     if problem.model.impossible is not None:
         return result(PlanStatus.UNSATISFIABLE, (), 0, problem.model.impossible)
+    if name is PlannerName.ASTAR and problem.heuristic(problem.start) >= INF:
+        return result(PlanStatus.UNSATISFIABLE, (), 0, _stranded(problem, state))
     budget = Budget(max_nodes, timeout)
     is_goal = problem.model.goal_test()
     try:
@@ -172,6 +175,26 @@ def plan(
             f"no reachable state satisfies the goal ({outcome.expanded} states expanded)",
         )
     return result(PlanStatus.SOLVED, outcome.actions, outcome.expanded, "")
+
+
+def _stranded(problem: Problem, state: State) -> str:
+    """Which object cannot get where the goal wants it (the heuristic said: nowhere)."""
+    compiled, start, model = problem.compiled, problem.start, problem.model
+    locked = compiled.locked_cells(state.locks)
+    walls = frozenset() if {start[0], *start[2:]} & locked else locked
+    agent_target = model.agent_target
+    if agent_target is not None and compiled.distances(agent_target, walls)[start[0]] >= INF:
+        return f"{state.agent.name} cannot reach its target region from where it stands"
+    for index, cells in model.block_targets:
+        name = state.blocks[index].name
+        cell = start[2 + index]
+        if cell in cells:
+            continue
+        if compiled.distances(cells, walls)[cell] >= INF:
+            return f"{name} cannot be moved into its target region from where it is"
+        if compiled.distances(frozenset((cell,)), walls)[start[0]] >= INF:
+            return f"{state.agent.name} cannot get next to {name} to move it"
+    return "the goal cannot be reached from this state (static check)"
 
 
 def replay_deterministic(state: State, actions: tuple[Action, ...] | list[Action]) -> list[State]:
