@@ -11,6 +11,11 @@ reference, the unseen split's action test), printing one row per model seed and 
 The real data is read from ``--data`` (default ``../shared/data/draggn2017``); no real
 command is ever trained on. ``--eval dev`` scores the real *train* split instead and may print
 errors: that is what the generator is tuned against; test sentences are never printed.
+
+Last measured (2 shared cores, ~60 s per seed):
+
+    seed  action    goal  overall unseen-act paper-ovr
+    mean 96.9%±0.6% 78.1%±0.9% 91.7%±0.2% 96.5%±0.9% 92.4%±0.3%
 """
 
 from __future__ import annotations
