@@ -7,6 +7,8 @@ import pickletools
 from pathlib import Path
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from draggn.errors import DataError
 from draggn.language.readers import (
@@ -360,3 +362,36 @@ def test_write_refuses_tabs(tmp_path: Path) -> None:
         format_tsv([Example("go\tup", parse_label("Up 1"))])
     with pytest.raises(DataError, match="without segment"):
         format_tsv([Example("a b", parse_label("Up 1 | Up 1"))], segmented=True)
+
+
+# -- fuzzing: bad bytes are DataError, never another exception ---------------------------
+
+TSV_PIECES = st.sampled_from(
+    ["text\tlabel\n", "segmented_text\tsegment_labels\treward_function\n", "go up", "\t", "\n",
+     "Up 3", "West 2", " | ", "agentInRegion roomIsRed", "\xff", "\r\n", "", "DELETED", "|"]
+)  # fmt: skip
+
+
+@settings(max_examples=150, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.lists(TSV_PIECES, max_size=20).map("".join), st.binary(max_size=8))
+def test_any_tsv_bytes_read_or_fail_cleanly(tmp_path: Path, text: str, noise: bytes) -> None:
+    path = tmp_path / "fuzz.tsv"
+    path.write_bytes(text.encode("utf-8", "surrogateescape") + noise)
+    try:
+        examples = read_tsv(path)
+    except DataError as error:
+        assert str(path) in str(error)
+        return
+    for example in examples:
+        assert example.text and parse_label(example.label) == example.task
+
+
+@settings(max_examples=150, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.binary(max_size=64))
+def test_any_pickle_bytes_read_or_fail_cleanly(tmp_path: Path, payload: bytes) -> None:
+    path = tmp_path / "fuzz.pik"
+    path.write_bytes(payload)
+    try:
+        read_pickle(path)
+    except DataError as error:
+        assert str(path) in str(error)
