@@ -10,6 +10,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -182,7 +183,12 @@ def _notes(stats: dict[str, Any]) -> list[str]:
 def run_synth(args: argparse.Namespace) -> int:
     state = load_world(args.layout)
     examples = generate_corpus(
-        args.n, args.seed, state, mix=MIXES[args.mix], typo_rate=args.typo_rate
+        args.n,
+        args.seed,
+        state,
+        mix=MIXES[args.mix],
+        typo_rate=args.typo_rate,
+        progress=args.n >= 50_000 and sys.stderr.isatty(),
     )
     path = write_tsv(examples, args.out, segmented=args.segmented)
     summary = {

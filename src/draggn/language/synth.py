@@ -25,6 +25,8 @@ import random
 from collections.abc import Callable
 from dataclasses import dataclass, fields
 
+from tqdm import tqdm
+
 from draggn.constants import Color
 from draggn.language import lexicon as lx
 from draggn.language.readers import Example
@@ -94,8 +96,12 @@ def generate_corpus(
     *,
     mix: Mix = DEFAULT_MIX,
     typo_rate: float = 0.015,
+    progress: bool = False,
 ) -> list[Example]:
-    """``n`` synthetic examples; the same arguments always give the same corpus."""
+    """``n`` synthetic examples; the same arguments always give the same corpus.
+
+    ``progress`` shows a progress bar (for very large corpora; 100 000 take a few seconds).
+    """
     if n < 0:
         raise ValueError(f"n must be >= 0, got {n}")
     if not 0.0 <= typo_rate <= 1.0:
@@ -106,7 +112,7 @@ def generate_corpus(
     names = list(makers)
     weights = [getattr(mix, name) for name in names]
     examples = []
-    for index in range(n):
+    for index in tqdm(range(n), desc="synthetic commands", disable=not progress, unit="cmd"):
         name = rng.choices(names, weights)[0]
         segments, steps = makers[name](rng, scene)
         segments = _surface(rng, [_noisy(rng, segment, typo_rate) for segment in segments])
