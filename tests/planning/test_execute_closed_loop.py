@@ -16,7 +16,7 @@ from draggn.planning import (
     replay,
     solve_mdp,
 )
-from draggn.world import Agent, Door, Dynamics, Goal, Layout, Room, State
+from draggn.world import Agent, Door, Dynamics, Goal, Layout, Room, State, random_world
 
 GREEN_ROOM = Goal.parse("blockInRoom block0 room1")
 
@@ -142,3 +142,15 @@ def test_wind_that_finishes_the_job_ends_the_run(classic: State) -> None:
     assert not GREEN_ROOM.holds(result.steps[-1].state)
     late = replay(classic, GREEN_ROOM, plan(classic, GREEN_ROOM).actions[:2], disturbances=wind)
     assert late.success and late.final_state == result.final_state
+
+
+def test_budget_stop_falls_back_to_weighted_astar() -> None:
+    rng = random.Random(0)
+    state = random_world(rng, 6, 3, 25)
+    rooms = [room.name for room in state.layout.rooms]
+    goal = Goal.parse(" ".join(f"blockInRoom {b.name} {rng.choice(rooms)}" for b in state.blocks))
+    strict = execute(state, goal, max_nodes=5_000, fallback=False)
+    assert strict.status is ExecutionStatus.BUDGET_EXCEEDED
+    relaxed = execute(state, goal, max_nodes=5_000)
+    assert relaxed.success, relaxed.status
+    assert goal.holds(relaxed.final_state)

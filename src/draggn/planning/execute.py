@@ -24,7 +24,7 @@ from draggn.constants import Action, PlanStatus
 from draggn.errors import DraggnError
 from draggn.planning.compiled import compile_layout
 from draggn.planning.mdp import Policy
-from draggn.planning.planner import PlannerName, plan
+from draggn.planning.planner import PlannerName, PlanResult, plan
 from draggn.world.dynamics import DETERMINISTIC, Dynamics, sample, transitions
 from draggn.world.goals import Goal
 from draggn.world.objects import Cell
@@ -164,13 +164,16 @@ def execute(
     planner: str | PlannerName = PlannerName.ASTAR,
     max_nodes: int | None = 500_000,
     timeout: float | None = None,
+    fallback: bool = True,
 ) -> ExecutionResult:
     """Drive the world from ``state`` to ``goal``, re-planning whenever it diverges.
 
     ``rng`` draws stochastic outcomes (default ``random.Random(0)``); ``max_steps`` caps
     executed actions (default: ten times the grid's cell count); ``max_replans`` caps
-    re-plans; ``max_nodes``/``timeout`` bound each planner call. A goal naming an unknown
-    object raises :class:`GoalError` before anything moves.
+    re-plans; ``max_nodes``/``timeout`` bound each planner call. With ``fallback``, a
+    planner call that runs out of budget is retried once with weighted A* (``wastar``,
+    same budget), so hard multi-block goals still get a (near-shortest) plan. A goal naming
+    an unknown object raises :class:`GoalError` before anything moves.
     """
     goal.check_objects(state)
     generator = rng or random.Random(0)
@@ -208,7 +211,7 @@ def execute(
                         break
                     replans += 1
                     replanned = True
-                result = plan(current, goal, planner=planner, max_nodes=max_nodes, timeout=timeout)
+                result = _plan_with_fallback(current, goal, planner, max_nodes, timeout, fallback)
                 if result.status is not PlanStatus.SOLVED:
                     status = (
                         ExecutionStatus.UNSATISFIABLE
@@ -243,6 +246,22 @@ def execute(
         tuple(plans),
         current,
     )
+
+
+def _plan_with_fallback(
+    state: State,
+    goal: Goal,
+    planner: str | PlannerName,
+    max_nodes: int | None,
+    timeout: float | None,
+    fallback: bool,
+) -> PlanResult:
+    result = plan(state, goal, planner=planner, max_nodes=max_nodes, timeout=timeout)
+    if fallback and result.status is PlanStatus.BUDGET_EXCEEDED:
+        quick = plan(state, goal, planner=PlannerName.WASTAR, max_nodes=max_nodes, timeout=timeout)
+        if quick.status is not PlanStatus.BUDGET_EXCEEDED:
+            return quick
+    return result
 
 
 def replay(

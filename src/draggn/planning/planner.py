@@ -29,10 +29,20 @@ from draggn.world.state import State
 
 
 class PlannerName(StrEnum):
-    """Search algorithms :func:`plan` offers."""
+    """Search algorithms :func:`plan` offers.
+
+    ``astar`` and ``bfs`` return shortest plans; ``wastar`` (weighted A*, weight
+    :data:`WASTAR_WEIGHT`) trades that for speed on hard multi-block goals: its plans are at
+    most that many times longer than the shortest.
+    """
 
     ASTAR = "astar"
     BFS = "bfs"
+    WASTAR = "wastar"
+
+
+#: heuristic weight of ``wastar``: plans at most this many times the shortest length
+WASTAR_WEIGHT = 2.0
 
 
 @dataclass(frozen=True)
@@ -128,6 +138,8 @@ def plan(
 ) -> PlanResult:
     """A shortest plan from ``state`` to ``goal`` under deterministic dynamics.
 
+    (``planner="wastar"``: a plan at most :data:`WASTAR_WEIGHT` times the shortest.)
+
     ``max_nodes`` caps expanded nodes and ``timeout`` wall-clock seconds; either ending the
     search gives ``BUDGET_EXCEEDED``. Exhausting the reachable states gives
     ``UNSATISFIABLE``. A goal naming an unknown object raises :class:`GoalError`.
@@ -156,7 +168,7 @@ def plan(
 
     if problem.model.impossible is not None:
         return result(PlanStatus.UNSATISFIABLE, (), 0, problem.model.impossible)
-    if name is PlannerName.ASTAR and problem.heuristic(problem.start) >= INF:
+    if name is not PlannerName.BFS and problem.heuristic(problem.start) >= INF:
         return result(PlanStatus.UNSATISFIABLE, (), 0, _stranded(problem, state))
     budget = Budget(max_nodes, timeout)
     is_goal = problem.model.goal_test()
@@ -164,7 +176,10 @@ def plan(
         if name is PlannerName.BFS:
             outcome = bfs(problem.start, problem.successors, is_goal, budget)
         else:
-            outcome = astar(problem.start, problem.successors, is_goal, problem.heuristic, budget)
+            weight = WASTAR_WEIGHT if name is PlannerName.WASTAR else 1.0
+            outcome = astar(
+                problem.start, problem.successors, is_goal, problem.heuristic, budget, weight
+            )
     except BudgetExceeded as stop:
         return result(PlanStatus.BUDGET_EXCEEDED, (), stop.expanded, stop.reason)
     if outcome.actions is None:

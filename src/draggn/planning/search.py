@@ -99,8 +99,12 @@ def astar(
     is_goal: Callable[[SearchState], bool],
     heuristic: Callable[[SearchState], int],
     budget: Budget = Budget(),
+    weight: float = 1.0,
 ) -> SearchOutcome:
     """A* with an admissible heuristic; states with heuristic :data:`INF` are dead and pruned.
+
+    ``weight`` > 1 makes it weighted A* (``f = g + weight * h``): much faster on hard
+    problems, and its plans are at most ``weight`` times longer than the shortest.
 
     Ties on ``f`` go to the smaller ``h`` (the deeper node), then to insertion order, so the
     result is deterministic. A state reached again more cheaply is re-opened, so plans stay
@@ -114,7 +118,7 @@ def astar(
     g_of: dict[SearchState, int] = {start: 0}
     h_of: dict[SearchState, int] = {start: h0}
     counter = 0
-    heap: list[tuple[int, int, int, int, SearchState]] = [(h0, h0, 0, 0, start)]
+    heap: list[tuple[float, int, int, int, SearchState]] = [(weight * h0, h0, 0, 0, start)]
     expanded = 0
     push = heapq.heappush
     pop = heapq.heappop
@@ -140,5 +144,5 @@ def astar(
             g_of[successor] = g
             parents[successor] = (s, action)
             counter += 1
-            push(heap, (g + h, h, counter, g, successor))
+            push(heap, (g + weight * h, h, counter, g, successor))
     return SearchOutcome(None, expanded)
