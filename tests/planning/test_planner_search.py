@@ -11,6 +11,7 @@ from strategies_planning import world_and_goal
 from draggn.constants import Color, Direction, DoorLock, PlanStatus
 from draggn.errors import DraggnError, GoalError
 from draggn.planning import plan, replay_deterministic
+from draggn.planning.planner import WASTAR_WEIGHT
 from draggn.world import Agent, Block, Door, Goal, Layout, Room, State, classic_state
 
 BFS_BUDGET = 200_000
@@ -210,3 +211,16 @@ def test_to_dict_has_the_cli_contract(classic: State) -> None:
     assert payload["actions"] == ["south", "south", "south"]
     assert payload["status"] == "solved"
     assert classic_state() == classic  # planning never mutates the input
+
+
+@settings(max_examples=25)
+@given(problem=world_and_goal(max_blocks=2))
+def test_weighted_astar_is_within_its_bound(problem: tuple[State, Goal]) -> None:
+    state, goal = problem
+    optimal = plan(state, goal, max_nodes=50_000)
+    quick = plan(state, goal, planner="wastar", max_nodes=50_000)
+    if optimal.solved and quick.solved:
+        assert goal.holds(replay_deterministic(state, quick.actions)[-1])
+        assert optimal.length <= quick.length <= WASTAR_WEIGHT * optimal.length
+    if optimal.status is PlanStatus.UNSATISFIABLE:
+        assert quick.status is PlanStatus.UNSATISFIABLE
