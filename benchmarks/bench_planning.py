@@ -8,7 +8,8 @@
    the closed-loop executor against open-loop replay when wind moves the block.
 3. Scaling over seeded random layouts (rooms 3 -> 9, blocks 1 -> 3, side 9 -> 25): per
    layout a one-block goal, an agent + block goal and an all-blocks goal, A* and BFS with the
-   same node and time budgets (a budget stop is reported as such), Fast Downward beside them.
+   same node and time budgets (a budget stop is reported as such), weighted A* (``wastar``,
+   plans at most twice the shortest) and Fast Downward beside them.
 
 Run: ``.venv/bin/python benchmarks/bench_planning.py`` (``--quick`` for a short run,
 ``--no-fd`` to leave Fast Downward out).
@@ -47,6 +48,8 @@ class Row:
     bfs_ms: float
     bfs_nodes: int
     bfs_status: str
+    wastar_ms: float = 0.0
+    wastar_length: int | None = None
     fd_ms: float | None = None
     fd_status: str = ""
     fd_length: int | None = None
@@ -96,6 +99,11 @@ def _measure(
         bfs.expanded,
         bfs.status.value,
     )
+    wastar_ms, _, wastar = _timed(
+        lambda: plan(state, goal, planner="wastar", max_nodes=max_nodes, timeout=timeout), reps
+    )
+    row.wastar_ms = wastar_ms if wastar.solved else float("nan")
+    row.wastar_length = wastar.length
     if fd:
         external: ExternalPlan = solve_with_fast_downward(state, goal, timeout=timeout)
         row.fd_ms = external.seconds * 1000
@@ -150,7 +158,7 @@ def print_table(title: str, rows: list[Row], fd: bool) -> None:
     print(f"\n## {title}\n")
     header = (
         f"{'problem':<14} {'goal':<{GOAL_WIDTH}} {'len':>4} {'A* ms':>9} {'cold ms':>8} "
-        f"{'A* nodes':>9} {'BFS ms':>9} {'BFS nodes':>9}"
+        f"{'A* nodes':>9} {'BFS ms':>9} {'BFS nodes':>9} {'wA* ms':>8} {'wA* len':>7}"
     )
     if fd:
         header += f" {'FD ms':>8} {'FD len':>6} {'FD/A*':>8}"
@@ -163,7 +171,8 @@ def print_table(title: str, rows: list[Row], fd: bool) -> None:
         line = (
             f"{row.problem:<14} {row.goal:<{GOAL_WIDTH}} {length:>4} "
             f"{astar:>9} {_fmt(row.astar_cold_ms, 3):>8} {row.astar_nodes:>9} "
-            f"{bfs:>9} {row.bfs_nodes:>9}"
+            f"{bfs:>9} {row.bfs_nodes:>9} {_fmt(row.wastar_ms, 2):>8} "
+            f"{row.wastar_length if row.wastar_length is not None else '-':>7}"
         )
         if fd:
             ratio = (
@@ -183,6 +192,13 @@ def summary(rows: list[Row], fd: bool) -> None:
         f"\nA*: {len(solved)}/{len(rows)} solved within budget; median of medians "
         f"{statistics.median(r.astar_ms for r in solved) if solved else float('nan'):.3f} ms; "
         f"max {max((r.astar_ms for r in solved), default=float('nan')):.3f} ms"
+    )
+    quick = [r for r in rows if r.wastar_length is not None]
+    print(
+        f"weighted A* (w=2): {len(quick)}/{len(rows)} solved; "
+        f"max {max((r.wastar_ms for r in quick), default=float('nan')):.1f} ms; "
+        "length over A*'s where both solved: "
+        f"max {max((r.wastar_length / r.length for r in quick if r.length), default=1.0):.2f}x"
     )
     bfs_stopped = sum(r.bfs_status == "budget_exceeded" for r in rows)
     print(f"BFS: {bfs_stopped}/{len(rows)} stopped by the budget")
