@@ -11,6 +11,11 @@ A run counts as finished when its ``result.json`` exists, so a rerun after an in
 (Ctrl-C, a crash, a killed machine) trains only what is missing. Runs are independent
 processes (``jobs`` at a time, one torch thread each), longest first.
 
+Training rows whose label only parses through the alias table (the released data's one
+``West 3`` row) are left out: in the authors' code ``West`` was a unit of its own that no test
+label uses, whereas mapped to ``Left 3`` it would put one of the unseen split's held-out
+pairs into training (and Single-RNN could then emit it).
+
 Columns follow the paper: ``action`` and ``goal`` are the standard split's test sets,
 ``unseen`` the unseen split's action test set; ``overall`` is the mean weighted by test
 counts over those three, per seed. ``unseen_goal`` is reported too (the paper does not).
@@ -130,7 +135,8 @@ def execute_job(job: Job, data_dir: str, out: str) -> list[dict[str, Any]]:
     torch.set_num_threads(1)
     first = job.runs[0]
     split = load_split(data_dir, first.split)
-    train = split.train
+    train = [example for example in split.train if example.aliased_from is None]
+    dropped = len(split.train) - len(train)
     if first.train_size is not None:
         # the subset depends on the split only, so every seed sees the same examples
         order = torch.randperm(len(train), generator=torch.Generator().manual_seed(0))
@@ -152,6 +158,7 @@ def execute_job(job: Job, data_dir: str, out: str) -> list[dict[str, Any]]:
         result = {
             "spec": asdict(run),
             "train_examples": len(train),
+            "dropped_aliased_rows": dropped,
             "seconds": seconds,
             "ensemble_size": len(job.runs),
             "columns": {name: score.to_json() for name, score in report.columns.items()},
@@ -374,6 +381,8 @@ def render_markdown(summary: dict[str, Any]) -> str:
         "1e-4; the authors' released code trains with TensorFlow's Adam default, 1e-3, and that",
         "is the rate that reproduces the published numbers (1e-4 leaves goal accuracy ~25",
         "points short after 125 epochs). `--learning-rate 1e-4` runs the paper's stated rate.",
+        "The one training row labelled `West 3` is left out, as the authors' code kept `West`",
+        "as a unit of its own (mapped to `Left 3` it would leak an unseen pair into training).",
         "",
         "| model | action | goal | action (unseen) | overall | unseen goal |",
         "|---|---|---|---|---|---|",
@@ -406,7 +415,7 @@ def plot_learning_curve(summary: dict[str, Any], path: Path) -> None:
                 by_size.setdefault(int(point["examples"]), []).append(point[column])
             sizes = sorted(by_size)
             means = [sum(by_size[s]) / len(by_size[s]) for s in sizes]
-            axis.plot([0, *sizes], [0.0, *means], marker="o", label=arch)
+            axis.plot(sizes, means, marker="o", label=arch)
     for axis, column in zip(axes, ("action", "goal"), strict=True):
         axis.set_title(f"{column.capitalize()}-oriented test accuracy")
         axis.set_xlabel("training examples (actions + goals)")

@@ -45,11 +45,29 @@ class StackedNetwork(nn.Module):
         self.keep = 1.0 - dropout
         self.names = list(first.state_dict())
         states = [m.state_dict() for m in members]
-        self.weights = nn.ParameterList(
-            nn.Parameter(torch.stack([s[name].detach() for s in states])) for name in self.names
-        )
-        self._index = {name: i for i, name in enumerate(self.names)}
-        encoder = first.get_submodule(self.layout.encoders[0])
+        # One flat parameter holds everything (one tensor for Adam and zero_grad). It is cut
+        # into *blocks*: for each encoder weight, the K encoders' stacks side by side, so a
+        # block is directly the (K*E, ...) tensor of the stacked recurrence; for each head
+        # weight, its (E, ...) stack.
+        prefixes = self.layout.encoders
+        suffixes = [
+            n[len(prefixes[0]) + 1 :] for n in self.names if n.startswith(prefixes[0] + ".")
+        ]
+        self.block_names: list[tuple[str, ...]] = [
+            tuple(f"{prefix}.{suffix}" for prefix in prefixes) for suffix in suffixes
+        ]
+        in_blocks = {name for block in self.block_names for name in block}
+        self.block_names += [(name,) for name in self.names if name not in in_blocks]
+        blocks = [
+            torch.cat([torch.stack([state[n].detach() for state in states]) for n in block])
+            for block in self.block_names
+        ]
+        self.block_shapes = [tuple(b.shape) for b in blocks]
+        self.block_sizes = [b.numel() for b in blocks]
+        self.flat = nn.Parameter(torch.cat([b.reshape(-1) for b in blocks]))
+        self._block_of = {block[0]: i for i, block in enumerate(self.block_names)}
+        self._blocks: list[Tensor] = []
+        encoder = first.get_submodule(prefixes[0])
         assert isinstance(encoder, Encoder)
         self.vocab_size, self.embedding_size = encoder.embedding.weight.shape
         self.hidden_size = encoder.gru.hidden_size
@@ -57,22 +75,36 @@ class StackedNetwork(nn.Module):
         assert all(isinstance(h, FeedForward) for h in heads)
         self.head_sizes = [h.hidden.out_features for h in heads]  # type: ignore[union-attr]
 
+    def _cut(self) -> None:
+        """Views of the flat parameter, one per block (one split: one gradient ``cat``)."""
+        pieces = self.flat.split(self.block_sizes)
+        self._blocks = [p.view(shape) for p, shape in zip(pieces, self.block_shapes, strict=True)]
+
     def weight(self, name: str) -> Tensor:
-        return self.weights[self._index[name]]
+        """A head weight's (E, ...) stack."""
+        return self._blocks[self._block_of[name]]
+
+    def _encoder_weight(self, suffix: str) -> Tensor:
+        """An encoder weight of all K encoders: (K*E, ...), encoder-major."""
+        return self._blocks[self._block_of[f"{self.layout.encoders[0]}.{suffix}"]]
 
     def member_state(self, member: int) -> dict[str, Tensor]:
         """Member ``member``'s weights under the single network's parameter names."""
-        return {
-            name: w[member].detach().clone()
-            for name, w in zip(self.names, self.weights, strict=True)
-        }
-
-    def _encoder_weight(self, suffix: str) -> Tensor:
-        parts = [self.weight(f"{path}.{suffix}") for path in self.layout.encoders]
-        return parts[0] if len(parts) == 1 else torch.cat(parts)  # (K*E, ...)
+        flat = self.flat.detach()
+        state: dict[str, Tensor] = {}
+        offset = 0
+        for block, shape, size in zip(
+            self.block_names, self.block_shapes, self.block_sizes, strict=True
+        ):
+            stacked = flat[offset : offset + size].view(len(block), self.count, *shape[1:])
+            for k, name in enumerate(block):
+                state[name] = stacked[k, member].clone()
+            offset += size
+        return state
 
     def forward(self, tokens: Tensor, lengths: Tensor, masks: Masks | None) -> list[Tensor]:
         # tokens (E, B, T), lengths (E, B) -> per head logits (E, B, V_head)
+        self._cut()
         members, batch, _ = tokens.shape
         encoders = len(self.layout.encoders)
         stacked = encoders * members
@@ -116,8 +148,8 @@ class StackedNetwork(nn.Module):
         for t in range(width):
             gh_rz, gh_n = torch.baddbmm(b_hh, h, w_hh).split(splits, dim=-1)  # (S, B, 2H | H)
             r, z = torch.sigmoid(gi_rz[t] + gh_rz).chunk(2, dim=-1)
-            n = torch.tanh(gi_n[t] + r * gh_n)
-            h = n + z * (h - n)  # = (1 - z) * n + z * h
+            n = torch.tanh(torch.addcmul(gi_n[t], r, gh_n))  # tanh(gi_n + r * gh_n)
+            h = torch.lerp(n, h, z)  # n + z * (h - n) = (1 - z) * n + z * h
             outputs.append(h)
         out = torch.stack(outputs, dim=2)  # (S, B, T, H)
         last = (lengths - 1).clamp(min=0).view(stacked, batch, 1, 1).expand(-1, -1, 1, hidden)
