@@ -464,15 +464,28 @@ def _block_phrase(rng: random.Random, scene: _Scene, target: Color) -> str:
     return core
 
 
+def _with_route(rng: random.Random, text: str, *, rate: float = 0.15) -> str:
+    """Sometimes spell out part of the route first ("go down go west , enter the green
+    room"): a goal stays a goal however many movement words come with it."""
+    if not _chance(rng, rate):
+        return text
+    count = rng.choices([1, 2, 3, 4, 6, 8], [3, 3, 2, 2, 1, 1])[0]
+    moves = [_random_movement(rng) for _ in range(count)]
+    route = rng.choice([" ", " , ", " then ", " and "]).join(
+        _action_phrase(rng, step.unit, step.steps) for step in moves
+    )
+    return _join(route, rng.choice(["", ",", "then", "and", "and then"]), text)
+
+
 def _agent_goal(rng: random.Random, scene: _Scene) -> Generated:
     final = rng.choice(scene.colors)
-    text = _join(_pick(rng, lx.OPENERS), _agent_phrase(rng, scene, final))
+    text = _join(_pick(rng, lx.OPENERS), _with_route(rng, _agent_phrase(rng, scene, final)))
     return [text], [Step(CallableUnit.AGENT_IN_ROOM, (room_descriptor(final),))]
 
 
 def _block_goal(rng: random.Random, scene: _Scene) -> Generated:
     target = rng.choice(scene.colors)
-    text = _join(_pick(rng, lx.OPENERS), _block_phrase(rng, scene, target))
+    text = _join(_pick(rng, lx.OPENERS), _with_route(rng, _block_phrase(rng, scene, target)))
     return [text], [Step(CallableUnit.BLOCK_IN_ROOM, (room_descriptor(target),))]
 
 
@@ -487,7 +500,12 @@ def _both_goal(rng: random.Random, scene: _Scene) -> Generated:
         agent_part = _agent_phrase(rng, scene, agent_room, verbs=verbs)
     if _chance(rng, 0.15):
         agent_part = _join(rng.choice(lx.LET_GO), "and", agent_part)
-    text = _join(_pick(rng, lx.OPENERS), block_part, _pick(rng, lx.CONNECTORS), agent_part)
+    text = _join(
+        _pick(rng, lx.OPENERS),
+        _with_route(rng, block_part),
+        _pick(rng, lx.CONNECTORS),
+        _with_route(rng, agent_part, rate=0.1),
+    )
     step = Step(
         CallableUnit.AGENT_AND_BLOCK_IN_ROOM,
         (room_descriptor(agent_room), room_descriptor(block_room)),
