@@ -151,7 +151,11 @@ def test_read_parallel_line_count_mismatch_names_both(tmp_path: Path) -> None:
 def test_read_parallel_bad_label_line(tmp_path: Path) -> None:
     en = write(tmp_path / "x.en", "go up\ngo down\n")
     write(tmp_path / "x.ml", "Up 1\nDown x\n")
-    with pytest.raises(DataError, match=r"x\.en:2:"):
+    with pytest.raises(DataError, match=r"x\.ml:2:"):
+        read_parallel(en)
+    write(tmp_path / "x.ml", "Up 1\nDown 1\n")
+    write(tmp_path / "x.en", "go up\n \n")
+    with pytest.raises(DataError, match=r"x\.en:2: empty command text"):
         read_parallel(en)
 
 

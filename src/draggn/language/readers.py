@@ -124,12 +124,15 @@ def parse_label_with_alias(label: str, where: str) -> tuple[Task, str | None]:
             raise DataError(f"{where}: {strict_error}") from None
 
 
-def _make_example(text: str, label: str, source: str, line: int, **extra: Any) -> Example:
+def _make_example(
+    text: str, label: str, source: str, line: int, *, label_source: str | None = None, **extra: Any
+) -> Example:
+    """An example from raw cells; ``label_source`` names the label's file when it differs."""
     where = f"{source}:{line}"
     text = collapse_space(text)
     if not text:
         raise DataError(f"{where}: empty command text")
-    task, aliased_from = parse_label_with_alias(label, where)
+    task, aliased_from = parse_label_with_alias(label, f"{label_source or source}:{line}")
     return Example(text, task, source, line, aliased_from=aliased_from, **extra)
 
 
@@ -327,7 +330,7 @@ def read_parallel(en_path: PathLike, ml_path: PathLike | None = None) -> list[Ex
     for number, (text, label) in enumerate(zip(texts, labels, strict=True), start=1):
         if not text.strip() and not label.strip():
             continue
-        examples.append(_make_example(text, label, str(en), number))
+        examples.append(_make_example(text, label, str(en), number, label_source=str(ml)))
     return examples
 
 
