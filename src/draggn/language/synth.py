@@ -29,6 +29,7 @@ from tqdm import tqdm
 
 from draggn.constants import Color
 from draggn.language import lexicon as lx
+from draggn.language.noise import add_typos, surface
 from draggn.language.readers import Example
 from draggn.language.schema import (
     MAX_STEPS,
@@ -115,7 +116,7 @@ def generate_corpus(
     for index in tqdm(range(n), desc="synthetic commands", disable=not progress, unit="cmd"):
         name = rng.choices(names, weights)[0]
         segments, steps = makers[name](rng, scene)
-        segments = _surface(rng, [_noisy(rng, segment, typo_rate) for segment in segments])
+        segments = surface(rng, [add_typos(rng, segment, typo_rate) for segment in segments])
         text = " ".join(segments)
         task = Task(tuple(steps))
         kept = tuple(segments) if task.is_compound else ()
@@ -527,49 +528,3 @@ def _mixed(rng: random.Random, scene: _Scene) -> Generated:
     else:
         pieces.insert(0, (goal_text, goal))
     return _connect(rng, [text for text, _ in pieces]), [step for _, step in pieces]
-
-
-# -- surface noise -------------------------------------------------------------------------
-
-_KEYBOARD_NEIGHBOURS = {
-    "a": "qs", "b": "vn", "c": "xv", "d": "sf", "e": "wr", "f": "dg", "g": "fh", "h": "gj",
-    "i": "uo", "j": "hk", "k": "jl", "l": "k", "m": "n", "n": "bm", "o": "ip", "p": "o",
-    "q": "w", "r": "et", "s": "ad", "t": "ry", "u": "yi", "v": "cb", "w": "qe", "x": "zc",
-    "y": "tu", "z": "x",
-}  # fmt: skip
-
-
-def _typo(rng: random.Random, word: str) -> str:
-    """One character-level slip: a dropped, doubled, swapped or neighbouring key."""
-    position = rng.randrange(len(word))
-    kind = rng.randrange(4)
-    if kind == 0:
-        return word[:position] + word[position + 1 :]
-    if kind == 1:
-        return word[:position] + word[position] + word[position:]
-    if kind == 2 and position < len(word) - 1:
-        return word[:position] + word[position + 1] + word[position] + word[position + 2 :]
-    neighbours = _KEYBOARD_NEIGHBOURS.get(word[position], "")
-    if not neighbours:
-        return word
-    return word[:position] + rng.choice(neighbours) + word[position + 1 :]
-
-
-def _noisy(rng: random.Random, text: str, rate: float) -> str:
-    if rate <= 0:
-        return text
-    words = text.split(" ")
-    return " ".join(
-        _typo(rng, word) if len(word) > 3 and word.isalpha() and _chance(rng, rate) else word
-        for word in words
-    )
-
-
-def _surface(rng: random.Random, segments: list[str]) -> list[str]:
-    """Capitals and final punctuation, as some people type them (segments stay aligned)."""
-    result = list(segments)
-    if _chance(rng, 0.15):
-        result[0] = result[0][:1].upper() + result[0][1:]
-    if _chance(rng, 0.1):
-        result[-1] += "."
-    return result
