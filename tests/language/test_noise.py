@@ -9,6 +9,16 @@ from hypothesis import strategies as st
 
 from draggn.language.noise import MIN_TYPO_LENGTH, add_typos, surface, typo
 
+
+def edit_distance(a: str, b: str) -> int:
+    row = list(range(len(b) + 1))
+    for i, ca in enumerate(a, start=1):
+        previous, row[0] = row[0], i
+        for j, cb in enumerate(b, start=1):
+            previous, row[j] = row[j], min(row[j] + 1, row[j - 1] + 1, previous + (ca != cb))
+    return row[-1]
+
+
 words = st.text(alphabet="abcdefghijklmnopqrstuvwxyz", min_size=1, max_size=12)
 
 
@@ -16,7 +26,7 @@ words = st.text(alphabet="abcdefghijklmnopqrstuvwxyz", min_size=1, max_size=12)
 def test_typo_is_one_small_edit(word: str, seed: int) -> None:
     slipped = typo(random.Random(seed), word)
     assert abs(len(slipped) - len(word)) <= 1
-    assert sum(a != b for a, b in zip(slipped, word, strict=False)) <= len(word)
+    assert edit_distance(slipped, word) <= 2  # a swap counts as two edits
     assert typo(random.Random(seed), word) == slipped  # same seed, same slip
 
 
