@@ -182,7 +182,10 @@ def print_table(title: str, rows: list[Row], fd: bool) -> None:
             )
             fd_ms = _fmt(row.fd_ms, 0) if row.fd_ms is not None else "-"
             fd_len = row.fd_length if row.fd_length is not None else row.fd_status[:6]
-            line += f" {fd_ms:>8} {fd_len!s:>6} {_fmt(ratio, 0):>8}"
+            shown = _fmt(ratio, 0)
+            if ratio is not None and row.fd_length is None:
+                shown = ">" + shown  # Fast Downward gave up: its time is only a lower bound
+            line += f" {fd_ms:>8} {fd_len!s:>6} {shown:>8}"
         print(line)
 
 
@@ -214,6 +217,10 @@ def summary(rows: list[Row], fd: bool) -> None:
                 f"median {statistics.median(ratios):.0f}x, min {min(ratios):.1f}x "
                 f"over {len(ratios)} problems both solved"
             )
+        stopped = [r for r in rows if r.fd_length is None and r.fd_status != "unsolvable_proven"]
+        print(
+            f"Fast Downward stopped without a plan (timeout or error): {len(stopped)}/{len(rows)}"
+        )
         mismatched = [
             r
             for r in rows
