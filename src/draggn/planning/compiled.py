@@ -27,6 +27,10 @@ from draggn.world.state import State
 #: distance of an unreachable cell in the BFS tables
 INF = 1 << 30
 
+#: BFS tables kept per layout (one per source set: each is a tuple of width * height ints,
+#: so this bounds a 25 x 25 layout's cache at about 5 MB)
+MAX_DISTANCE_TABLES = 1024
+
 #: ``OPPOSITE[d]`` for directions numbered as :class:`Direction`
 OPPOSITE: tuple[int, ...] = tuple(int(Direction(d).opposite) for d in range(4))
 PULL = int(Action.PULL)
@@ -103,7 +107,7 @@ class CompiledLayout:
                     dist[other] = next_distance
                     queue.append(other)
         result = tuple(dist)
-        if len(self._distance_cache) > 4096:
+        if len(self._distance_cache) > MAX_DISTANCE_TABLES:
             self._distance_cache.clear()
         self._distance_cache[key] = result
         return result
@@ -138,7 +142,7 @@ class CompiledLayout:
         return replace(template, agent=agent, blocks=blocks, locks=locks)
 
 
-@lru_cache(maxsize=64)
+@lru_cache(maxsize=16)
 def compile_layout(layout: Layout) -> CompiledLayout:
     """Tables for ``layout`` (cached: layouts hash by content)."""
     width, height = layout.width, layout.height
