@@ -149,8 +149,14 @@ def test_budget_stop_falls_back_to_weighted_astar() -> None:
     state = random_world(rng, 6, 3, 25)
     rooms = [room.name for room in state.layout.rooms]
     goal = Goal.parse(" ".join(f"blockInRoom {b.name} {rng.choice(rooms)}" for b in state.blocks))
-    strict = execute(state, goal, max_nodes=5_000, fallback=False)
+    quick = plan(state, goal, planner="wastar", max_nodes=50_000)
+    assert quick.solved
+    budget = quick.expanded + 1  # enough for weighted A*, not for the optimal search
+    if plan(state, goal, max_nodes=budget).solved:
+        pytest.skip("this world's goal is easy enough for optimal A* within the budget")
+    strict = execute(state, goal, max_nodes=budget, fallback=False)
     assert strict.status is ExecutionStatus.BUDGET_EXCEEDED
-    relaxed = execute(state, goal, max_nodes=5_000)
+    relaxed = execute(state, goal, max_nodes=budget)
     assert relaxed.success, relaxed.status
     assert goal.holds(relaxed.final_state)
+    assert len(relaxed.actions) == quick.length
