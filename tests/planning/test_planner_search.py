@@ -81,25 +81,17 @@ def test_classic_block_to_green_room_is_solved_and_shortest(classic: State) -> N
     assert goal.holds(astar.states()[-1])
 
 
-def test_pull_gives_shorter_plans_than_pushing_alone() -> None:
-    # Block against the east wall with the agent west of it: to get it into the west part of
-    # the room, pulling it is the only way (pushing needs a cell east of the block).
-    layout = Layout("box", 7, 5, (Room("room0", 4, 0, 0, 6, Color.RED),))
+def test_pull_brings_a_block_off_a_wall_towards_the_agent() -> None:
+    # The block stands against the east wall (x = 6) with the agent just west of it: no push
+    # can move it west, but pull swaps them and one push west then puts it in door0 (3, 2).
+    rooms = (Room("room0", 4, 0, 0, 6, Color.RED), Room("room1", 4, 0, 0, 3, Color.BLUE))
+    layout = Layout("box", 7, 5, rooms, (Door("door0", 2, 3, 2, 3),))
     state = State(layout, Agent(4, 2, Direction.EAST), (Block("block0", 5, 2),))
-    narrow = Layout(
-        "box",
-        7,
-        5,
-        (Room("room0", 4, 0, 0, 6, Color.RED), Room("room1", 4, 0, 0, 3, Color.BLUE)),
-        (Door("door0", 2, 3, 2, 3),),
-    )
-    narrow_state = State(narrow, state.agent, state.blocks)
-    result = plan(narrow_state, Goal.parse("blockInDoor block0 door0"))
-    assert result.solved
-    # pull moves the block one cell west and the agent east; then walk around and push
-    assert result.actions[0].label == "pull"
-    assert Goal.parse("blockInDoor block0 door0").holds(result.states()[-1])
-    assert plan(state, Goal.parse("agentInRoom agent0 room0")).length == 0
+    goal = Goal.parse("blockInDoor block0 door0")
+    result = plan(state, goal)
+    assert [a.label for a in result.actions] == ["pull", "west"]
+    assert plan(state, goal, planner="bfs").length == 2
+    assert goal.holds(result.states()[-1])
 
 
 @pytest.mark.parametrize(
