@@ -5,6 +5,15 @@
 * :func:`execute` — closed-loop execution that re-plans when the world diverges, and
   :func:`replay`, its open-loop counterpart;
 * :mod:`draggn.planning.pddl` — the world and a goal as PDDL, for external planners.
+
+>>> from draggn.world import Goal, classic_state
+>>> result = plan(classic_state(), Goal.parse("blockInRoom block0 room1"))
+>>> result.status.value, result.length
+('solved', 12)
+>>> wind = [Disturbance(before_step=5, block="block0", cell=(7, 1))]
+>>> run = execute(classic_state(), Goal.parse("blockInRoom block0 room1"), disturbances=wind)
+>>> run.success, run.replans
+(True, 1)
 """
 
 from draggn.planning.execute import (
