@@ -116,12 +116,26 @@ def generate_corpus(
     for index in tqdm(range(n), desc="synthetic commands", disable=not progress, unit="cmd"):
         name = rng.choices(names, weights)[0]
         segments, steps = makers[name](rng, scene)
+        segments = [_tidy(segment) for segment in segments]
         segments = surface(rng, [add_typos(rng, segment, typo_rate) for segment in segments])
         text = " ".join(segments)
         task = Task(tuple(steps))
         kept = tuple(segments) if task.is_compound else ()
         examples.append(Example(text, task, SOURCE, index + 1, segments=kept))
     return examples
+
+
+_JOINERS = frozenset({"then", "and", ",", "."})
+
+
+def _tidy(text: str) -> str:
+    """Drop a joining word that templates put twice in a row ("and then then go")."""
+    words: list[str] = []
+    for word in text.split():
+        if words and word == words[-1] and word in _JOINERS:
+            continue
+        words.append(word)
+    return " ".join(words)
 
 
 def _makers(scene: _Scene, mix: Mix) -> dict[str, Callable[[random.Random, _Scene], Generated]]:
@@ -208,13 +222,14 @@ def _action_phrase(rng: random.Random, unit: CallableUnit, n: int) -> str:
     if n == 1 and _chance(rng, 0.55):
         return _implicit_one(rng, verb, direction)
     count, noun = _number(rng, n), _noun(rng, n)
+    bare = "one" if count == "a" else count  # "a" only before a noun: "a step", not "up a"
     templates = [
         (6.0, lambda: _join(verb, direction, count, noun)),
-        (3.0, lambda: _join(verb, direction, count)),
+        (3.0, lambda: _join(verb, direction, bare)),
         (3.0, lambda: _join(verb, count, noun, direction)),
         (1.5, lambda: _join(count, noun, direction)),
         (1.0, lambda: _join(direction, count, noun)),
-        (1.5, lambda: _join(direction, count)),
+        (1.5, lambda: _join(direction, bare)),
         (0.8, lambda: _join("take", count, noun, direction)),
         (0.5, lambda: _join("turn", direction, "and", verb or "go", "forward", count, noun)),
         (0.5, lambda: _join(verb or "go", direction, _times(rng, n))),
@@ -239,7 +254,8 @@ def _implicit_one(rng: random.Random, verb: str, direction: str) -> str:
 
 
 def _times(rng: random.Random, n: int) -> str:
-    choices = [f"{_number(rng, n)} times", f"x{n}", f"{n}x"]
+    count = _number(rng, n)
+    choices = [f"{'one' if count == 'a' else count} times", f"x{n}", f"{n}x"]
     choices += list(lx.MULTIPLIERS.get(n, ()))
     return rng.choice(choices)
 
