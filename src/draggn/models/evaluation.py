@@ -7,10 +7,11 @@
   order) and ``primitive`` (the expanded primitive-action sequence equal for action labels;
   the grounded goal in the classic world equal for goal labels).
 
-Compound commands are grounded by :func:`ground_command`: the whole text is grounded first;
-if that is a goal unit it stands (goal commands in this data describe one goal, and their
-"go to the red room and then..." would be mangled by cutting); otherwise the text is cut by
-:func:`~draggn.models.segmenter.segment` and every segment becomes one step.
+Compound commands are grounded by :func:`ground_command`: the text is cut by
+:func:`~draggn.models.segmenter.segment` and every segment grounded; if every segment is an
+action unit, the command is that sequence of steps. Otherwise the whole text is grounded as
+one step: goal commands in this data describe one goal, and their route descriptions ("go
+to the red room and then to the green room") are not a sequence of goals.
 """
 
 from __future__ import annotations
@@ -102,22 +103,24 @@ def ground_command(
 
     ``segmenter=None`` grounds every text as one step.
     """
-    whole = model.predict(list(texts), allowed=allowed)
-    results: list[GroundedCommand | None] = [None] * len(texts)
-    to_cut: list[tuple[int, list[str]]] = []
-    for i, (text, prediction) in enumerate(zip(texts, whole, strict=True)):
-        pieces = segmenter(text) if segmenter is not None else [text]
-        if prediction.task.steps[0].kind is UnitKind.GOAL or len(pieces) <= 1:
-            results[i] = GroundedCommand(prediction.task, (text,), (prediction,))
-        else:
-            to_cut.append((i, pieces))
-    flat = [piece for _, pieces in to_cut for piece in pieces]
+    texts = list(texts)
+    whole = model.predict(texts, allowed=allowed)
+    cuts = [segmenter(text) if segmenter is not None else [text] for text in texts]
+    multi = [i for i, pieces in enumerate(cuts) if len(pieces) > 1]
+    flat = [piece for i in multi for piece in cuts[i]]
     piece_predictions = iter(model.predict(flat, allowed=allowed) if flat else [])
-    for i, pieces in to_cut:
-        predictions = tuple(next(piece_predictions) for _ in pieces)
-        task = Task(tuple(p.task.steps[0] for p in predictions))
-        results[i] = GroundedCommand(task, tuple(pieces), predictions)
-    return [r for r in results if r is not None]
+    per_text: dict[int, tuple[Prediction, ...]] = {
+        i: tuple(next(piece_predictions) for _ in cuts[i]) for i in multi
+    }
+    results = []
+    for i, (text, prediction) in enumerate(zip(texts, whole, strict=True)):
+        pieces = per_text.get(i)
+        if pieces and all(p.task.steps[0].kind is UnitKind.ACTION for p in pieces):
+            task = Task(tuple(p.task.steps[0] for p in pieces))
+            results.append(GroundedCommand(task, tuple(cuts[i]), pieces))
+        else:
+            results.append(GroundedCommand(prediction.task, (text,), (prediction,)))
+    return results
 
 
 def _score(
