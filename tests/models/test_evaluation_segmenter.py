@@ -92,3 +92,13 @@ def test_compound_commands_are_grounded_step_by_step(trained):
     assert grounded.confidence == pytest.approx(
         grounded.predictions[0].confidence * grounded.predictions[1].confidence
     )
+
+
+def test_a_goal_command_with_a_route_stays_one_goal(trained):
+    model = trained["i-draggn"]
+    text = "go to the red room then walk into the blue room"
+    (grounded,) = ground_command(model, [text])
+    pieces = model.predict(segment(text))
+    assert len(pieces) == 2 and all(p.task.steps[0].kind.value == "goal" for p in pieces)
+    assert len(grounded.task.steps) == 1
+    assert grounded.task == model.predict([text])[0].task
