@@ -97,8 +97,12 @@ def test_compound_commands_are_grounded_step_by_step(trained):
 def test_a_goal_command_with_a_route_stays_one_goal(trained):
     model = trained["i-draggn"]
     text = "go to the red room then walk into the blue room"
-    (grounded,) = ground_command(model, [text])
-    pieces = model.predict(segment(text))
+
+    def cut_at_then(command: str) -> list[str]:
+        return command.split(" then ")
+
+    (grounded,) = ground_command(model, [text], segmenter=cut_at_then)
+    pieces = model.predict(cut_at_then(text))
     assert len(pieces) == 2 and all(p.task.steps[0].kind.value == "goal" for p in pieces)
     assert len(grounded.task.steps) == 1
     assert grounded.task == model.predict([text])[0].task
