@@ -139,11 +139,13 @@ class StackedNetwork(nn.Module):
         b_hh = self._encoder_weight("gru.bias_hh_l0").unsqueeze(1)
         gi = torch.baddbmm(b_ih, x.reshape(stacked, batch * width, dim), w_ih)  # (S, B*T, 3H)
         gi = gi.view(stacked, batch, width, 3 * hidden).permute(2, 0, 1, 3)  # (T, S, B, 3H)
-        # unbind once: indexing gi[t] per step would cost a full-size gradient buffer each
-        gi_rz = gi[..., : 2 * hidden].unbind(0)  # T x (S, B, 2H)
-        gi_n = gi[..., 2 * hidden :].unbind(0)  # T x (S, B, H)
-        h = x.new_zeros(stacked, batch, hidden)
+        # split and unbind once (each has one cheap backward); indexing gi[t] or slicing per
+        # step would allocate a full-size gradient buffer every time
         splits = [2 * hidden, hidden]
+        gi_rz_all, gi_n_all = gi.split(splits, dim=-1)
+        gi_rz = gi_rz_all.unbind(0)  # T x (S, B, 2H)
+        gi_n = gi_n_all.unbind(0)  # T x (S, B, H)
+        h = x.new_zeros(stacked, batch, hidden)
         outputs = []
         for t in range(width):
             gh_rz, gh_n = torch.baddbmm(b_hh, h, w_hh).split(splits, dim=-1)  # (S, B, 2H | H)
