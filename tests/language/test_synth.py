@@ -111,7 +111,7 @@ def test_synonyms_dropped_when_ambiguous() -> None:
 
 def test_goal_texts_name_their_target_colour() -> None:
     """With no typos, every goal sentence mentions a word of each target room's colour."""
-    from draggn.language.lexicon import BACK_TO_START, COLOR_WORDS
+    from draggn.language.lexicon import BACK_TO_START, COLOR_WORDS, START_ROOM_NAMES
 
     for example in generate_corpus(1500, seed=6, typo_rate=0):
         tokens = set(tokenize(example.text))
@@ -121,6 +121,9 @@ def test_goal_texts_name_their_target_colour() -> None:
                 # "return to where you started" names the start room (blue) without colour
                 assert step.argument(Slot.AGENT_ROOM) == "roomIsBlue"
                 arguments = (step.argument(Slot.BLOCK_ROOM),)
+            if any(name in example.text for name in START_ROOM_NAMES):
+                assert "roomIsBlue" in arguments  # "this room": where the agent starts
+                arguments = tuple(a for a in arguments if a != "roomIsBlue")
             for argument in arguments:
                 colour = next(c for c in Color if room_descriptor(c) == argument)
                 assert tokens & {w.split()[-1] for w, _ in COLOR_WORDS[colour]}, example

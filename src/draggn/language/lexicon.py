@@ -318,3 +318,10 @@ BACK_TO_START: tuple[str, ...] = (
     "go back to the original room",
     "come back to the room you started in",
 )
+#: the room the agent starts in, named without its colour
+START_ROOM_NAMES: tuple[str, ...] = (
+    "this room",
+    "the room you are in",
+    "your starting room",
+    "your start room",
+)

@@ -437,6 +437,8 @@ def _block_phrase(rng: random.Random, scene: _Scene, target: Color) -> str:
     """Words that end with the block in the ``target`` room."""
     thing = _object(rng, scene)
     room = _room(rng, scene, target, final=True)
+    if target == scene.start_color and _chance(rng, 0.08):
+        room = rng.choice(lx.START_ROOM_NAMES)  # "bring the chair back to this room"
     into = _pick(rng, lx.INTO)
     it = "it" if _chance(rng, 0.7) else thing
     source = _room(rng, scene, _other_color(rng, scene, target))
