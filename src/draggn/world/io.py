@@ -22,14 +22,13 @@ Every problem raises :class:`~draggn.errors.LayoutError` whose message starts wi
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
 from draggn.constants import Color, Direction, DoorLock, Shape
-from draggn.errors import DraggnError, LayoutError
+from draggn.errors import LayoutError
+from draggn.fileio import write_text_atomic
 from draggn.world.classic import CLASSIC_NAME, classic_state
 from draggn.world.layout import Layout
 from draggn.world.objects import Agent, Block, Cell, Door, Region, Room
@@ -130,35 +129,6 @@ def format_world(data: dict[str, Any]) -> str:
             lines.append(f"  {json.dumps(key)}: {json.dumps(value)}{comma}")
     lines.append("}")
     return "\n".join(lines) + "\n"
-
-
-def write_text_atomic(target: Path, text: str) -> None:
-    """Write ``text`` (UTF-8) to ``target`` through a temporary sibling and ``os.replace``."""
-    write_bytes_atomic(target, text.encode("utf-8"))
-
-
-def write_bytes_atomic(target: Path, data: bytes) -> None:
-    """Write ``data`` to ``target`` through a temporary sibling and ``os.replace``.
-
-    Readers see either the old file or the new one, never a partial write.
-    """
-    directory = target.parent
-    if not directory.is_dir():
-        raise DraggnError(f"{target}: cannot write: directory {directory} does not exist")
-    try:
-        handle, temp_name = tempfile.mkstemp(prefix=f".{target.name}.", dir=directory)
-    except OSError as error:
-        raise DraggnError(f"{target}: cannot write: {error.strerror}") from None
-    try:
-        with os.fdopen(handle, "wb") as stream:
-            stream.write(data)
-        os.replace(temp_name, target)
-    except OSError as error:
-        Path(temp_name).unlink(missing_ok=True)
-        raise DraggnError(f"{target}: cannot write: {error.strerror}") from None
-    except BaseException:
-        Path(temp_name).unlink(missing_ok=True)
-        raise
 
 
 def validate_state(state: State, source: str = "<state>") -> None:

@@ -23,7 +23,7 @@ import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
 from draggn.constants import COLOR_RGB, Color, Direction, DoorLock, Shape
-from draggn.world.io import write_bytes_atomic
+from draggn.fileio import write_bytes_atomic
 
 if TYPE_CHECKING:
     from draggn.world.layout import Layout
