@@ -358,8 +358,11 @@ def _object(rng: random.Random, scene: _Scene) -> str:
     else:
         bank = lx.SHAPE_WORDS[rng.choice(list(lx.SHAPE_WORDS))]
     noun = _pick(rng, bank)
-    if _chance(rng, 0.25):
-        own = scene.block_colors and _chance(rng, 0.5)
+    if _chance(rng, 0.2):
+        # mostly the block's own colour: other colours' words make the room harder to pick
+        # out (measured on the real train split: with half of the adjectives in any colour,
+        # a 15-epoch default model lost about 6 goal points)
+        own = scene.block_colors and _chance(rng, 0.75)
         color = rng.choice(scene.block_colors) if own else rng.choice(list(Color))
         noun = _join(color.value, noun)
     return noun if _chance(rng, 0.1) else _join("the", noun)
