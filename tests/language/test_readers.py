@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import pickle
 import pickletools
 from pathlib import Path
@@ -359,6 +360,9 @@ def test_write_and_read_back(tmp_path: Path) -> None:
     segmented = write_tsv(examples, tmp_path / "seg.tsv", segmented=True)
     assert read_tsv(segmented) == examples
     assert sorted(p.name for p in tmp_path.iterdir()) == ["plain.tsv", "seg.tsv"]
+    umask = os.umask(0)
+    os.umask(umask)
+    assert plain.stat().st_mode & 0o777 == 0o666 & ~umask  # not a temp file's private 0600
 
 
 def test_write_refuses_tabs(tmp_path: Path) -> None:

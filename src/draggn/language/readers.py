@@ -29,8 +29,8 @@ from pathlib import Path
 from typing import Any, Literal
 
 from draggn.errors import DataError
+from draggn.fileio import write_text_atomic
 from draggn.language.schema import COMPOUND_SEPARATOR, LABEL_ALIASES, Task, UnitKind, parse_label
-from draggn.language.tokenize import write_text_atomic
 
 PathLike = str | os.PathLike[str]
 
@@ -472,7 +472,7 @@ def write_tsv(examples: list[Example], path: PathLike, *, segmented: bool = Fals
     text = format_tsv(examples, segmented=segmented)
     try:
         target.parent.mkdir(parents=True, exist_ok=True)
-        write_text_atomic(target, text)
     except OSError as error:
-        raise DataError(f"{target}: cannot write: {error.strerror or error}") from None
+        raise DataError(f"{target}: cannot create its folder: {error.strerror}") from None
+    write_text_atomic(target, text)
     return target

@@ -14,13 +14,13 @@ from __future__ import annotations
 import json
 import os
 import re
-import tempfile
 from collections import Counter
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import Any
 
 from draggn.errors import ModelError
+from draggn.fileio import write_text_atomic
 
 #: number words and their canonical digit form (the data uses one to five; we cover more)
 _NUMBER_WORD_LIST = (
@@ -183,15 +183,3 @@ class Vocabulary:
             return cls.from_json(data)
         except ModelError as error:
             raise ModelError(f"{source}: {error}") from None
-
-
-def write_text_atomic(path: Path, text: str) -> None:
-    """Write ``text`` to a temporary file beside ``path``, then rename it into place."""
-    handle, temp_name = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(handle, "w", encoding="utf-8", newline="") as stream:
-            stream.write(text)
-        os.replace(temp_name, path)
-    except BaseException:
-        Path(temp_name).unlink(missing_ok=True)
-        raise
