@@ -160,3 +160,23 @@ def test_budget_stop_falls_back_to_weighted_astar() -> None:
     assert relaxed.success, relaxed.status
     assert goal.holds(relaxed.final_state)
     assert len(relaxed.actions) == quick.length
+
+
+def test_policy_gaps_are_filled_by_planning(classic: State) -> None:
+    # RTDP values only the states its trials visit; after the wind the basket is somewhere
+    # the policy never saw, so the executor plans from there (and follows the policy again
+    # once it is back in states the policy knows).
+    dynamics = Dynamics(slip_probability=0.2)
+    policy = solve_mdp(classic, GREEN_ROOM, dynamics=dynamics, method="rtdp")
+    far = [Disturbance(3, "block0", (7, 1))]
+    assert not policy.covers(classic.with_block_at("block0", 7, 1))
+    result = execute(
+        classic,
+        GREEN_ROOM,
+        dynamics=dynamics,
+        rng=random.Random(2),
+        policy=policy,
+        disturbances=far,
+    )
+    assert result.success
+    assert result.replans >= 1

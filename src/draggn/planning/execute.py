@@ -184,25 +184,24 @@ def execute(
     replans = 0
     current = state
     queue: list[Action] = []
-    need_plan = policy is None
+    need_plan = True
     status: ExecutionStatus | None = None
     while status is None:
         disturbed_state = disturb(len(steps), current)
         disturbed = disturbed_state is not None and disturbed_state != current
         if disturbed_state is not None:
             current = disturbed_state
-            # a policy knows what to do in every state it valued, so only plans need redoing
-            need_plan = need_plan or (disturbed and policy is None)
+            need_plan = need_plan or disturbed
         if goal.holds(current):
             status = ExecutionStatus.REACHED
             break
         if len(steps) >= cap:
             status = ExecutionStatus.MAX_STEPS
             break
-        action: Action | None = None
         replanned = False
-        if policy is not None and not need_plan:
-            action = policy.action(current)
+        # a policy knows what to do in every state it valued, disturbed or not
+        action = None if policy is None else policy.action(current)
+        from_policy = action is not None
         if action is None:
             if need_plan or not queue:
                 if plans or policy is not None:
@@ -229,12 +228,10 @@ def execute(
         predicted = _predict(current, action)
         actual = sample(current, action, generator, dynamics)
         steps.append(ExecutionStep(action, actual, disturbed, replanned))
-        if policy is None and _positions(actual) != _positions(predicted):
-            need_plan = True
-        elif policy is not None:
-            need_plan = not policy.covers(actual)
-            if need_plan:
-                queue = []
+        if from_policy:
+            queue, need_plan = [], False  # any fallback plan is stale once the policy acts
+        else:
+            need_plan = _positions(actual) != _positions(predicted)
         current = actual
     return ExecutionResult(
         goal,
