@@ -77,7 +77,9 @@ def test_slip_makes_the_expected_cost_higher(classic: State) -> None:
     assert slippery.status is PlanStatus.SOLVED
     assert slippery.expected_steps > exact.expected_steps
     approx = solve_mdp(classic, goal, method="rtdp", dynamics=Dynamics(slip_probability=0.2))
-    assert approx.start_value == pytest.approx(slippery.start_value, abs=0.05)
+    assert approx.converged
+    assert approx.start_value == pytest.approx(slippery.start_value, abs=1e-3)
+    assert approx.n_states < slippery.n_states  # RTDP only values the states that matter
 
 
 def test_lock_risk_is_priced_as_a_dead_end_penalty() -> None:

@@ -304,13 +304,16 @@ def rtdp(
     max_trials: int = 2_000,
     max_depth: int | None = None,
     tolerance: float = 1e-4,
-    converged_trials: int = 20,
     dead_end_cost: float = DEFAULT_DEAD_END_COST,
 ) -> Policy:
-    """Trial-based RTDP from ``state`` with values initialised to minus the A* heuristic.
+    """Labeled RTDP (Bonet and Geffner 2003) from ``state``, values starting at minus the A*
+    heuristic.
 
-    Stops after ``converged_trials`` consecutive trials whose Bellman residuals all stayed
-    under ``tolerance`` (reported as converged), or after ``max_trials``.
+    Trials follow the greedy policy from the start, backing values up; after each trial the
+    states it visited are labeled solved, from the end back, once every state their greedy
+    policy can reach has a Bellman residual under ``tolerance``. It stops when the start is
+    solved (converged: the policy is then defined on every state it can lead to) or after
+    ``max_trials``.
     """
     started = time.perf_counter()
     problem = prepare(state, goal)
@@ -358,33 +361,65 @@ def rtdp(
             result.append(-1.0 + sum(p * value(t) for p, t in distribution))
         return result
 
+    def greedy(s: SearchState) -> tuple[int, float]:
+        qs = q_values(s)
+        best = max(range(N_ACTIONS), key=qs.__getitem__)
+        return best, max(qs[best], -dead_end_cost)
+
+    def terminal(s: SearchState) -> bool:
+        return is_goal(s) or value(s) <= -dead_end_cost
+
+    solved: set[SearchState] = set()
+
+    def check_solved(root: SearchState) -> bool:
+        """Labeling: mark root's greedy envelope solved if every residual is small."""
+        consistent = True
+        pending = [root]
+        seen = {root}
+        closed: list[SearchState] = []
+        while pending:
+            s = pending.pop()
+            closed.append(s)
+            if terminal(s):
+                continue
+            best, new_value = greedy(s)
+            if abs(new_value - values[s]) > tolerance:
+                consistent = False
+                continue
+            for _, successor in outcomes[(s, best)]:
+                if successor not in solved and successor not in seen:
+                    seen.add(successor)
+                    pending.append(successor)
+        if consistent:
+            solved.update(closed)
+        else:
+            for s in reversed(closed):
+                if not terminal(s):
+                    values[s] = greedy(s)[1]
+        return consistent
+
     impossible = problem.model.impossible is not None or value(start) <= -dead_end_cost
-    calm = 0
     trials = 0
-    while not impossible and trials < max_trials and calm < converged_trials:
+    while not impossible and start not in solved and trials < max_trials:
         trials += 1
         s = start
-        residual = 0.0
         visited: list[SearchState] = []
         for _ in range(depth_cap):
-            if is_goal(s) or values[s] <= -dead_end_cost:
+            if s in solved:
                 break
-            qs = q_values(s)
-            best = max(range(N_ACTIONS), key=qs.__getitem__)
-            new_value = max(qs[best], -dead_end_cost)
-            residual = max(residual, abs(new_value - values[s]))
-            values[s] = new_value
             visited.append(s)
+            if terminal(s):
+                break
+            best, values[s] = greedy(s)
             s = _draw(outcomes[(s, best)], rng)
-        for s in reversed(visited):  # back up the trial's end first: values flow back faster
-            values[s] = max(max(q_values(s)), -dead_end_cost)
-        calm = calm + 1 if residual < tolerance else 0
+        while visited and check_solved(visited.pop()):
+            pass
     actions: dict[SearchState, int] = {}
     for s in {key for key, _ in outcomes}:
         if not is_goal(s) and values[s] > -dead_end_cost:
             qs = q_values(s)
             actions[s] = max(range(N_ACTIONS), key=qs.__getitem__)
-    converged = calm >= converged_trials
+    converged = start in solved
     if impossible:
         status = PlanStatus.UNSATISFIABLE
     else:
