@@ -323,10 +323,14 @@ def rtdp(
     base = 2 + len(state.blocks)
     heuristics: dict[tuple[tuple[int, ...], bool], Heuristic] = {}
 
+    locked_of: dict[tuple[int, ...], frozenset[int]] = {}
+
     def heuristic(s: SearchState) -> int:
         """The A* heuristic with the key's own locked doors as walls (so dead ends show)."""
         locks = s[base:]
-        locked = compiled.locked_cells(locks)
+        locked = locked_of.get(locks)
+        if locked is None:
+            locked = locked_of[locks] = compiled.locked_cells(locks)
         inside = bool(locked & {s[0], *s[2:base]})
         h = heuristics.get((locks, inside))
         if h is None:
@@ -337,7 +341,8 @@ def rtdp(
     start = compiled.encode_full(state)
     depth_cap = max_depth or 10 * problem.compiled.n_cells
     values: dict[SearchState, float] = {}
-    outcomes: dict[tuple[SearchState, int], list[tuple[float, SearchState]]] = {}
+    #: the outcome distribution of each action, for every state backed up so far
+    successors_of: dict[SearchState, list[list[tuple[float, SearchState]]]] = {}
 
     def value(s: SearchState) -> float:
         v = values.get(s)
@@ -351,14 +356,17 @@ def rtdp(
         return v
 
     def q_values(s: SearchState) -> list[float]:
+        distributions = successors_of.get(s)
+        if distributions is None:
+            distributions = [model.transitions(s, action) for action in range(N_ACTIONS)]
+            successors_of[s] = distributions
         result = []
-        for action in range(N_ACTIONS):
-            key = (s, action)
-            distribution = outcomes.get(key)
-            if distribution is None:
-                distribution = model.transitions(s, action)
-                outcomes[key] = distribution
-            result.append(-1.0 + sum(p * value(t) for p, t in distribution))
+        for distribution in distributions:
+            total = -1.0
+            for p, successor in distribution:
+                v = values.get(successor)
+                total += p * (value(successor) if v is None else v)
+            result.append(total)
         return result
 
     def greedy(s: SearchState) -> tuple[int, float]:
@@ -386,7 +394,7 @@ def rtdp(
             if abs(new_value - values[s]) > tolerance:
                 consistent = False
                 continue
-            for _, successor in outcomes[(s, best)]:
+            for _, successor in successors_of[s][best]:
                 if successor not in solved and successor not in seen:
                     seen.add(successor)
                     pending.append(successor)
@@ -411,11 +419,11 @@ def rtdp(
             if terminal(s):
                 break
             best, values[s] = greedy(s)
-            s = _draw(outcomes[(s, best)], rng)
+            s = _draw(successors_of[s][best], rng)
         while visited and check_solved(visited.pop()):
             pass
     actions: dict[SearchState, int] = {}
-    for s in {key for key, _ in outcomes}:
+    for s in list(successors_of):
         if not is_goal(s) and values[s] > -dead_end_cost:
             qs = q_values(s)
             actions[s] = max(range(N_ACTIONS), key=qs.__getitem__)
