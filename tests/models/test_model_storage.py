@@ -148,3 +148,10 @@ def test_saving_over_a_file_is_refused(trained, tmp_path):
     with pytest.raises(ModelError, match="not a directory"):
         trained["j-draggn"].save(target)
     assert target.read_text() == "keep me"
+
+
+def test_unwritable_target_is_a_model_error(trained, tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("a file, not a directory")
+    with pytest.raises(ModelError, match="cannot write the model directory"):
+        trained["j-draggn"].save(blocker / "inside" / "model")

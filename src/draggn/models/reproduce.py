@@ -163,7 +163,10 @@ def execute_job(job: Job, data_dir: str, out: str) -> list[dict[str, Any]]:
             "ensemble_size": len(job.runs),
             "columns": {name: score.to_json() for name, score in report.columns.items()},
         }
-        write_text_atomic(run_dir / "result.json", json.dumps(result, indent=2) + "\n")
+        try:
+            write_text_atomic(run_dir / "result.json", json.dumps(result, indent=2) + "\n")
+        except OSError as error:
+            raise DataError(f"{run_dir}: cannot write the run result: {error}") from None
         results.append(result)
     return results
 
@@ -201,7 +204,10 @@ def reproduce(
     for split in SPLITS:
         load_split(data_dir, split)  # fail fast on a bad data directory
     out_dir = Path(out)
-    out_dir.mkdir(parents=True, exist_ok=True)
+    try:
+        out_dir.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise DataError(f"{out_dir}: cannot create the output directory: {error}") from None
     specs = plan_runs(seeds, epochs, curve_sizes, learning_rate)
     results = {spec: load_result(spec, out_dir) for spec in specs}
     todo = plan_jobs([spec for spec in specs if results[spec] is None])
@@ -217,9 +223,12 @@ def reproduce(
     summary = summarise(finished, seeds, epochs, learning_rate, curve_sizes)
     summary["seconds_this_invocation"] = time.perf_counter() - started
     summary["jobs"] = jobs
-    write_text_atomic(out_dir / "table3.json", json.dumps(summary, indent=2) + "\n")
-    write_text_atomic(out_dir / "table3.md", render_markdown(summary))
-    plot_learning_curve(summary, out_dir / "learning_curve.png")
+    try:
+        write_text_atomic(out_dir / "table3.json", json.dumps(summary, indent=2) + "\n")
+        write_text_atomic(out_dir / "table3.md", render_markdown(summary))
+        plot_learning_curve(summary, out_dir / "learning_curve.png")
+    except OSError as error:
+        raise DataError(f"{out_dir}: cannot write the reproduction tables: {error}") from None
     return summary
 
 

@@ -51,6 +51,13 @@ def save_model(model: GroundingModel, directory: str | os.PathLike[str]) -> None
     A crash at any point leaves either the old directory or the new one, never a mixture.
     """
     target = Path(directory)
+    try:
+        _save_into(model, target)
+    except OSError as error:
+        raise ModelError(f"{target}: cannot write the model directory: {error}") from None
+
+
+def _save_into(model: GroundingModel, target: Path) -> None:
     target.parent.mkdir(parents=True, exist_ok=True)
     staging = Path(tempfile.mkdtemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp"))
     try:
