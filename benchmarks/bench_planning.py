@@ -230,14 +230,14 @@ def summary(rows: list[Row], fd: bool) -> None:
 
 
 def stochastic_table(reps: int) -> None:
-    """Value iteration and RTDP on the classic goals under slip and lockable doors."""
-    print("\n## Classic world, stochastic: value iteration vs RTDP (one call each)\n")
+    """Value iteration and RTDP under slip and lockable doors, classic and a larger world."""
+    print("\n## Stochastic worlds: value iteration vs labeled RTDP (one call each)\n")
     print(
         "-V(s0): expected steps to the goal, plus the dead-end penalty "
         f"({DEFAULT_DEAD_END_COST:.0f}) times the chance of being locked out\n"
     )
     header = (
-        f"{'goal':<28} {'dynamics':<18} {'method':<6} {'status':<16} {'-V(s0)':>9} "
+        f"{'world':<10} {'goal':<28} {'dynamics':<18} {'method':<6} {'status':<16} {'-V(s0)':>9} "
         f"{'states':>7} {'iters':>6} {'seconds':>8}"
     )
     print(header)
@@ -247,14 +247,20 @@ def stochastic_table(reps: int) -> None:
         ("lock 0.1", Dynamics(lock_probability=0.1), True),
         ("slip 0.1 lock 0.1", Dynamics(0.1, 0.1), True),
     ]
-    for text in ("agentInRoom agent0 room1", "blockInRoom block0 room1"):
+    larger = random_world(random.Random(3), 6, 1, 17)
+    cases = [
+        ("classic", classic_state(), "agentInRoom agent0 room1"),
+        ("classic", classic_state(), "blockInRoom block0 room1"),
+        ("6r1b17 s3", larger, "blockInRoom block0 room0"),
+    ]
+    for world, start, text in cases:
         goal = Goal.parse(text)
         for label, dynamics, lockable in settings:
-            state = classic_state().with_lockable_doors() if lockable else classic_state()
+            state = start.with_lockable_doors() if lockable else start
             for method in ("vi", "rtdp"):
                 policy = solve_mdp(state, goal, dynamics=dynamics, method=method)
                 print(
-                    f"{text:<28} {label:<18} {method:<6} {policy.status.value:<16} "
+                    f"{world:<10} {text:<28} {label:<18} {method:<6} {policy.status.value:<16} "
                     f"{policy.expected_steps:>9.2f} {policy.n_states:>7} "
                     f"{policy.iterations:>6} {policy.seconds:>8.3f}"
                 )
