@@ -10,7 +10,13 @@ from hypothesis import strategies as st
 from strategies_planning import small_worlds
 
 from draggn.constants import Action, DoorLock
-from draggn.planning.compiled import StochasticModel, compile_layout, deterministic_successors
+from draggn.planning.compiled import (
+    StochasticModel,
+    canonical,
+    canonical_successors,
+    compile_layout,
+    deterministic_successors,
+)
 from draggn.world import DETERMINISTIC, Dynamics, State, classic_state, sample, transitions
 
 
@@ -86,3 +92,29 @@ def test_encode_decode_round_trip(classic: State) -> None:
     compiled = compile_layout(classic.layout)
     for state in _walk(classic.with_lockable_doors(), random.Random(3), 40, Dynamics(0.5, 0.1)):
         assert compiled.decode(state, compiled.encode_full(state)) == state
+
+
+@settings(max_examples=30)
+@given(world=small_worlds(max_blocks=3), seed=st.integers(0, 1000))
+def test_canonical_successors_are_the_canonical_reference_successors(
+    world: State, seed: int
+) -> None:
+    compiled = compile_layout(world.layout)
+    successors = canonical_successors(compiled, frozenset())
+    for state in _walk(world, random.Random(seed), 30, DETERMINISTIC):
+        key = canonical(compiled, compiled.encode(state))
+        got = dict(successors(key))
+        # the same successors, action by action, whichever way the agent actually faces
+        expected = {}
+        for action in Action:
+            (outcome,) = transitions(compiled.decode(state, key), action)
+            successor = canonical(compiled, compiled.encode(outcome.state))
+            if successor != key:
+                expected[action] = successor
+        assert got == expected, str(state)
+        for action in Action:  # forgetting the facing never changes where an action leads
+            (real,) = transitions(state, action)
+            (canon,) = transitions(compiled.decode(state, key), action)
+            assert canonical(compiled, compiled.encode(real.state)) == canonical(
+                compiled, compiled.encode(canon.state)
+            ), f"{action} from\n{state}"

@@ -295,3 +295,49 @@ class StochasticModel:
                 locked[base + i] = _LOCKED
             outcomes.append((1.0 - p_open, tuple(locked)))
         return outcomes
+
+
+#: the direction canonical states use when the agent's facing cannot matter
+CANONICAL_DIRECTION = 0
+
+
+def canonical(compiled: CompiledLayout, s: SearchState) -> SearchState:
+    """``s`` with the agent's direction forgotten when no block is next to the agent.
+
+    Facing only matters for ``pull``, which needs a block in the faced cell; with no block
+    adjacent, every action's outcome is the same whatever the agent faces (a move sets the
+    facing anew, a pull does nothing), and a block cannot come next to the agent without the
+    agent moving. States that differ only there are interchangeable for planning, so search
+    keeps one of them: up to four times fewer states.
+    """
+    if s[1] == CANONICAL_DIRECTION:
+        return s
+    a = s[0]
+    blocks = s[2:]
+    for table in compiled.neighbour:
+        if table[a] >= 0 and table[a] in blocks:
+            return s
+    return (a, CANONICAL_DIRECTION, *blocks)
+
+
+def canonical_successors(compiled: CompiledLayout, locked: frozenset[int]) -> Successors:
+    """:func:`deterministic_successors` on canonical states (see :func:`canonical`).
+
+    Successors are canonical too; a successor equal to its state (turning in place where
+    facing does not matter) is left out.
+    """
+    exact = deterministic_successors(compiled, locked)
+    near: list[frozenset[int]] = [
+        frozenset(t[c] for t in compiled.neighbour if t[c] >= 0) for c in range(compiled.n_cells)
+    ]
+
+    def successors(s: SearchState) -> list[tuple[int, SearchState]]:
+        out = []
+        for action, t in exact(s):
+            if t[1] != CANONICAL_DIRECTION and near[t[0]].isdisjoint(t[2:]):
+                t = (t[0], CANONICAL_DIRECTION, *t[2:])
+            if t != s:
+                out.append((action, t))
+        return out
+
+    return successors

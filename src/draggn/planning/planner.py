@@ -18,8 +18,9 @@ from draggn.planning.compiled import (
     CompiledLayout,
     SearchState,
     Successors,
+    canonical,
+    canonical_successors,
     compile_layout,
-    deterministic_successors,
 )
 from draggn.planning.goal_model import GoalModel, Heuristic, compile_goal, make_heuristic
 from draggn.planning.search import Budget, BudgetExceeded, astar, bfs
@@ -109,7 +110,7 @@ def prepare(state: State, goal: Goal) -> Problem:
     """Check the goal's objects (:class:`GoalError` naming any unknown one) and compile."""
     goal.check_objects(state)
     compiled = compile_layout(state.layout)
-    start = compiled.encode(state)
+    start = canonical(compiled, compiled.encode(state))
     locked = compiled.locked_cells(state.locks)
     model = compile_goal(goal, state, compiled)
     occupied = {start[0], *start[2:]}
@@ -117,7 +118,7 @@ def prepare(state: State, goal: Goal) -> Problem:
     # already stands in one (then the plain free-cell distances keep the bound admissible).
     blocked = frozenset() if occupied & locked else locked
     heuristic = make_heuristic(model, compiled, blocked)
-    return Problem(compiled, start, model, deterministic_successors(compiled, locked), heuristic)
+    return Problem(compiled, start, model, canonical_successors(compiled, locked), heuristic)
 
 
 def parse_planner(name: str | PlannerName) -> PlannerName:
