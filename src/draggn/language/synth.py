@@ -46,14 +46,19 @@ SOURCE = "synthetic"
 
 @dataclass(frozen=True)
 class Mix:
-    """Relative weights of the kinds of command the corpus contains (they need not sum to 1)."""
+    """Relative weights of the kinds of command the corpus contains (they need not sum to 1).
 
-    action: float = 0.42
-    agent_goal: float = 0.13
-    block_goal: float = 0.15
-    both_goal: float = 0.18
-    compound: float = 0.07
-    mixed: float = 0.05
+    Goal commands are the harder half, so they get more than half of the default weight:
+    movement accuracy does not suffer (compound commands add movement segments too), and a
+    short 15-epoch training run reaches about 4 more goal points on the real train split.
+    """
+
+    action: float = 0.30
+    agent_goal: float = 0.15
+    block_goal: float = 0.18
+    both_goal: float = 0.22
+    compound: float = 0.08
+    mixed: float = 0.07
 
     def __post_init__(self) -> None:
         for item in fields(self):
