@@ -170,3 +170,20 @@ def test_predict_refuses_a_bare_string_and_empty_commands(trained):
             pass
         else:
             raise AssertionError(f"expected {error.__name__} for {bad!r}")
+
+
+@given(seed=seeds, chosen=st.sets(st.sampled_from(all_steps()), min_size=1, max_size=30))
+def test_pair_space_marginals_match_brute_force(seed, chosen):
+    space = PairSpace.from_steps(chosen)
+    logits = random_logits(seed, space.head_sizes)
+    probs = torch.softmax(logits[0], dim=1)
+    for row, prediction in enumerate(space.decode(logits, Allowed())):
+        (step,) = prediction.task.steps
+        same_unit = [i for i, s in enumerate(space.pairs) if s.unit is step.unit]
+        unit_p = float(probs[row, same_unit].sum())
+        assert math.isclose(prediction.unit_probability, unit_p, rel_tol=1e-5)
+        assert math.isclose(prediction.confidence, float(probs[row].max()), rel_tol=1e-5)
+        for k, value in enumerate(step.arguments):
+            with_value = [i for i in same_unit if space.pairs[i].arguments[k] == value]
+            expected = float(probs[row, with_value].sum()) / unit_p
+            assert math.isclose(prediction.argument_probabilities[k], expected, rel_tol=1e-4)

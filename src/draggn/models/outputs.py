@@ -12,7 +12,7 @@ narrows this further, e.g. to the room colours present in the current world.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -170,6 +170,14 @@ class PairSpace:
         self._index = {step: i for i, step in enumerate(self.pairs)}
         if len(self._index) != len(self.pairs):
             raise ModelError("the Single-RNN pair list contains duplicates")
+        # for each pair: the pairs with its unit, and per argument position the pairs with its
+        # unit and value (0/1 matrices: a whole batch's marginals are one product each)
+        self._same_unit = _pair_matrix(self.pairs, lambda a, b: a.unit is b.unit)  # (P, P)
+        positions = max(len(step.arguments) for step in self.pairs)
+        self._same_value = [
+            _pair_matrix(self.pairs, lambda a, b, k=k: _same_argument(a, b, k))
+            for k in range(positions)
+        ]
 
     @classmethod
     def from_steps(cls, steps: Iterable[Step]) -> PairSpace:
@@ -210,21 +218,36 @@ class PairSpace:
             raise GroundingError("no unit-argument pair the model knows is allowed here")
         probs = _masked_softmax(logits[0], mask)  # (B, P)
         best = probs.argmax(dim=1)  # (B,)
+        rows = torch.arange(probs.shape[0])
+        joint = probs[rows, best]  # (B,)
+        unit_marginal = (probs @ self._same_unit.T)[rows, best]  # P(unit of best) (B,)
+        # per argument position: P(unit and value of best) (B,)
+        value_marginals = [(probs @ same.T)[rows, best] for same in self._same_value]
         predictions = []
         for row, index in enumerate(best.tolist()):
             step = self.pairs[index]
-            joint = float(probs[row, index])
-            same_unit = [i for i, s in enumerate(self.pairs) if s.unit is step.unit]
-            unit_p = float(probs[row, same_unit].sum())
-            argument_probs = []
-            for slot, value in zip(step.unit.slots, step.arguments, strict=True):
-                with_value = [i for i in same_unit if self.pairs[i].argument(slot) == value]
-                argument_probs.append(float(probs[row, with_value].sum()) / max(unit_p, 1e-30))
-            predictions.append(Prediction(Task((step,)), joint, unit_p, tuple(argument_probs)))
+            unit_p = float(unit_marginal[row])
+            argument_probs = tuple(
+                float(value_marginals[k][row]) / max(unit_p, 1e-30)
+                for k in range(len(step.arguments))
+            )
+            predictions.append(Prediction(Task((step,)), float(joint[row]), unit_p, argument_probs))
         return predictions
 
 
 OutputSpace = FactoredSpace | PairSpace
+
+
+def _same_argument(a: Step, b: Step, position: int) -> bool:
+    return (
+        a.unit is b.unit
+        and len(a.arguments) > position
+        and a.arguments[position] == b.arguments[position]
+    )
+
+
+def _pair_matrix(pairs: Sequence[Step], related: Callable[[Step, Step], bool]) -> Tensor:
+    return torch.tensor([[float(related(a, b)) for b in pairs] for a in pairs])
 
 
 def _masked_softmax(logits: Tensor, mask: Tensor) -> Tensor:
