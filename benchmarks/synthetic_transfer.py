@@ -15,7 +15,7 @@ errors: that is what the generator is tuned against; test sentences are never pr
 Last measured (2 shared cores, ~60 s per seed):
 
     seed  action    goal  overall unseen-act paper-ovr
-    mean 96.6%±0.3% 78.4%±0.5% 91.5%±0.3% 96.0%±0.9% 92.1%±0.3%
+    mean 97.2%±0.5% 78.9%±1.8% 92.1%±0.7% 97.0%±0.0% 92.8%±0.6%
 """
 
 from __future__ import annotations
