@@ -1,7 +1,7 @@
 """The embedded default model: trained on the synthetic corpus on first use, then cached.
 
 draggn ships no weights; it ships the recipe. The first ``draggn run`` without ``--model``
-trains an I-DRAGGN on the seeded synthetic corpus (about half a minute on two cores, with a
+trains an I-DRAGGN on the seeded synthetic corpus (under a minute on two cores, with a
 progress bar) and stores it under the user cache directory, or under ``$DRAGGN_HOME`` when
 that is set. The directory name carries a fingerprint of the recipe, so a new release with a
 different recipe trains a fresh model instead of reusing a stale one.
@@ -36,7 +36,9 @@ HOME_VARIABLE = "DRAGGN_HOME"
 @dataclass(frozen=True)
 class DefaultRecipe:
     """How the default model is made. Faster than the paper's schedule (it is not a
-    reproduction): a larger learning rate and batch reach the same accuracy in 15 epochs.
+    reproduction): a larger learning rate and batch need 30 epochs, not 125. Measured on the
+    real standard test split (never trained on): action 97.3%, goal 78.9%; at 15 epochs goal
+    accuracy was 61-67% and varied by seed.
     """
 
     arch: str = "i-draggn"
@@ -47,7 +49,7 @@ class DefaultRecipe:
     extra_worlds: int = 6
     extra_per_world: int = 600
     train_seed: int = 0
-    epochs: int = 15
+    epochs: int = 30
     learning_rate: float = 1e-3
     batch_size: int = 32
     normalize_numbers: bool = True
