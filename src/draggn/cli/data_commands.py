@@ -14,6 +14,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from draggn.cli.arguments import positive_int, probability
 from draggn.cli.output import add_json_flag, print_json
 from draggn.language.readers import write_tsv
 from draggn.language.stats import dataset_stats, file_stats, kind_counts
@@ -53,7 +54,7 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
         help="write a seeded synthetic command corpus as TSV",
         description="Generate N synthetic commands for a layout and write them as TSV.",
     )
-    synth.add_argument("--n", type=_positive_int, required=True, help="number of commands")
+    synth.add_argument("--n", type=positive_int, required=True, help="number of commands")
     synth.add_argument("--seed", type=int, required=True, help="random seed")
     synth.add_argument(
         "--layout",
@@ -70,7 +71,7 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     )
     synth.add_argument(
         "--typo-rate",
-        type=_rate,
+        type=probability,
         default=0.015,
         help="probability that a word gets a typo (default: 0.015)",
     )
@@ -82,29 +83,6 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     )
     add_json_flag(synth)
     synth.set_defaults(handler=run_synth)
-
-
-def _positive_int(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be at least 1, got {value}")
-    return value
-
-
-def _rate(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
-    if not 0.0 <= value <= 1.0:
-        raise argparse.ArgumentTypeError(f"must be between 0 and 1, got {value}")
-    return value
-
-
-# -- stats ---------------------------------------------------------------------------------
 
 
 def run_stats(args: argparse.Namespace) -> int:

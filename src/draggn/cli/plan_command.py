@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from draggn.cli.arguments import positive_float, positive_int
 from draggn.cli.output import add_json_flag, print_json
 from draggn.errors import DraggnError
 from draggn.planning import PlannerName, PlanResult, plan
@@ -45,9 +46,9 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
         help="search algorithm (default astar)",
     )
     parser.add_argument(
-        "--max-nodes", type=_positive_int, metavar="N", help="stop after N expanded nodes"
+        "--max-nodes", type=positive_int, metavar="N", help="stop after N expanded nodes"
     )
-    parser.add_argument("--timeout", type=_positive_float, metavar="S", help="stop after S seconds")
+    parser.add_argument("--timeout", type=positive_float, metavar="S", help="stop after S seconds")
     parser.add_argument("--gif", type=Path, metavar="OUT", help="also write the plan as a GIF")
     add_json_flag(parser)
     parser.set_defaults(handler=run_plan)
@@ -102,23 +103,3 @@ def _write_gif(result: PlanResult, path: Path) -> Path:
         return save_gif(states, path, captions=captions)
     except OSError as error:
         raise DraggnError(f"cannot write GIF {path}: {error.strerror or error}") from None
-
-
-def _positive_int(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be at least 1, got {value}")
-    return value
-
-
-def _positive_float(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected seconds, got {text!r}") from None
-    if not value > 0:
-        raise argparse.ArgumentTypeError(f"must be positive, got {text}")
-    return value

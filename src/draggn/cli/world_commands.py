@@ -16,6 +16,7 @@ import random
 import sys
 from pathlib import Path
 
+from draggn.cli.arguments import int_within, non_negative_int, positive_int, probability
 from draggn.cli.output import add_json_flag, print_json
 from draggn.constants import Action
 from draggn.errors import ActionError, DraggnError
@@ -31,6 +32,8 @@ from draggn.world import (
 )
 from draggn.world.ascii import render_ascii
 from draggn.world.render import DEFAULT_CELL, render_png, save_gif
+
+CELL_SIZE = int_within(4, 256, "pixels")
 
 
 def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -58,10 +61,10 @@ def _register_execute(subparsers: argparse._SubParsersAction[argparse.ArgumentPa
         "--ms-per-frame", type=int, default=400, metavar="MS", help="GIF frame time (400)"
     )
     parser.add_argument(
-        "--slip", type=_probability, default=0.0, metavar="P", help="action slip probability"
+        "--slip", type=probability, default=0.0, metavar="P", help="action slip probability"
     )
     parser.add_argument(
-        "--lock", type=_probability, default=0.0, metavar="P", help="door lock probability"
+        "--lock", type=probability, default=0.0, metavar="P", help="door lock probability"
     )
     parser.add_argument("--seed", type=int, default=0, help="seed for stochastic dynamics (0)")
     _add_cell_flag(parser)
@@ -97,9 +100,9 @@ def _register_random_world(subparsers: argparse._SubParsersAction[argparse.Argum
         ),
     )
     parser.add_argument("--seed", type=int, required=True, help="random seed")
-    parser.add_argument("--rooms", type=_positive_int, required=True, metavar="N")
-    parser.add_argument("--blocks", type=_non_negative_int, default=1, metavar="K")
-    parser.add_argument("--side", type=_positive_int, metavar="SIDE", help="grid side")
+    parser.add_argument("--rooms", type=positive_int, required=True, metavar="N")
+    parser.add_argument("--blocks", type=non_negative_int, default=1, metavar="K")
+    parser.add_argument("--side", type=positive_int, metavar="SIDE", help="grid side")
     parser.add_argument("--out", type=Path, metavar="FILE", help="save as a layout JSON file")
     parser.add_argument("--png", type=Path, metavar="OUT", help="also draw the world as a PNG")
     _add_cell_flag(parser)
@@ -225,36 +228,8 @@ def _add_layout_flag(parser: argparse.ArgumentParser) -> None:
 def _add_cell_flag(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--cell",
-        type=_cell_size,
+        type=CELL_SIZE,
         default=DEFAULT_CELL,
         metavar="PX",
         help=f"pixels per grid cell in pictures ({DEFAULT_CELL})",
     )
-
-
-def _positive_int(text: str) -> int:
-    value = int(text)
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be at least 1, got {value}")
-    return value
-
-
-def _non_negative_int(text: str) -> int:
-    value = int(text)
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"must be at least 0, got {value}")
-    return value
-
-
-def _cell_size(text: str) -> int:
-    value = int(text)
-    if not 4 <= value <= 256:
-        raise argparse.ArgumentTypeError(f"must be within 4..256 pixels, got {value}")
-    return value
-
-
-def _probability(text: str) -> float:
-    value = float(text)
-    if not 0.0 <= value <= 1.0:
-        raise argparse.ArgumentTypeError(f"must be within [0, 1], got {value}")
-    return value

@@ -19,8 +19,8 @@ Optional stochasticity (off by default, :class:`Dynamics`):
 
 from __future__ import annotations
 
-import random
 from dataclasses import dataclass, replace
+from typing import Protocol
 
 from draggn.constants import Action, Direction, DoorLock
 from draggn.world.state import State
@@ -94,14 +94,20 @@ def transitions(state: State, action: Action, dynamics: Dynamics = DETERMINISTIC
     return [Outcome(p, s) for s, p in merged.items() if p > 0.0]
 
 
+class UniformSource(Protocol):
+    """Anything with ``random() -> float`` in [0, 1): ``random.Random`` or a NumPy Generator."""
+
+    def random(self) -> float: ...
+
+
 def sample(
-    state: State, action: Action, rng: random.Random, dynamics: Dynamics = DETERMINISTIC
+    state: State, action: Action, rng: UniformSource, dynamics: Dynamics = DETERMINISTIC
 ) -> State:
     """Draw one successor from :func:`transitions` with the caller's generator."""
     outcomes = transitions(state, action, dynamics)
     if len(outcomes) == 1:
         return outcomes[0].state
-    roll = rng.random()
+    roll = float(rng.random())
     cumulative = 0.0
     for outcome in outcomes:
         cumulative += outcome.probability

@@ -31,7 +31,7 @@ from gymnasium import spaces
 from draggn.constants import Action, Direction, DoorLock
 from draggn.errors import GoalError
 from draggn.world.ascii import render_ascii
-from draggn.world.dynamics import DETERMINISTIC, Dynamics, transitions
+from draggn.world.dynamics import DETERMINISTIC, Dynamics, sample
 from draggn.world.goals import Goal, true_propositions
 from draggn.world.io import load_world
 from draggn.world.state import State
@@ -133,16 +133,7 @@ class CleanupWorldEnv(gym.Env[np.ndarray, np.int64]):
     def _successor(self, action: Action) -> State:
         if self.dynamics.deterministic and not self.state.locks:
             return self.state.step(action)
-        outcomes = transitions(self.state, action, self.dynamics)
-        if len(outcomes) == 1:
-            return outcomes[0].state
-        roll = float(self.np_random.random())
-        cumulative = 0.0
-        for outcome in outcomes:
-            cumulative += outcome.probability
-            if roll < cumulative:
-                return outcome.state
-        return outcomes[-1].state
+        return sample(self.state, action, self.np_random, self.dynamics)
 
     def _bind_goal(self, goal: str | Goal | None) -> Goal | None:
         if goal is None:
