@@ -4,7 +4,7 @@ The models ground one callable unit per text, as in the paper, so "walk two step
 go to the blue room" must reach them as two texts. The rules:
 
 1. Split into clauses at punctuation and connectives (``then``, ``and``, ``after that`` ...).
-2. A clause that talks about rooms or objects is *goal-like*; consecutive goal-like clauses
+2. A clause that talks about a room is *goal-like*; consecutive goal-like clauses
    form one goal segment, because people describe one goal as a path ("go to the red room
    then to the green room" means: end in the green room), and the models are trained on
    exactly such descriptions.
@@ -17,34 +17,17 @@ from __future__ import annotations
 from draggn.language.tokenize import tokenize
 from draggn.models.segmenter import segment as segment_movements
 
-GOAL_WORDS = frozenset(
-    [
-        "room",
-        "rooms",
-        "area",
-        "region",
-        "space",
-        "zone",
-        "block",
-        "object",
-        "item",
-        "thing",
-        "box",
-        "basket",
-        "chair",
-        "bag",
-        "backpack",
-        "red",
-        "green",
-        "blue",
-        "yellow",
-        "magenta",
-        "pink",
-        "purple",
-        "violet",
-        "orange",
-        "doorway",
-    ]
+#: words that name a room; a colour names a room too unless a door follows it ("blue door")
+ROOM_WORDS = frozenset({"room", "rooms", "area", "region", "zone"})
+COLOR_WORDS = frozenset(
+    {"red", "green", "blue", "yellow", "magenta", "pink", "purple", "violet", "orange"}
+)
+DOOR_WORDS = frozenset({"door", "doors", "doorway", "entrance", "exit"})
+#: every word that can anchor a goal (rooms, colours, objects), for the not-understood check
+GOAL_WORDS = (
+    ROOM_WORDS
+    | COLOR_WORDS
+    | frozenset({"block", "object", "item", "thing", "box", "basket", "chair", "bag", "backpack"})
 )
 BOUNDARY_TOKENS = frozenset(",;.!")
 CONNECTIVES = frozenset({"then", "and", "next", "finally", "afterwards"})
@@ -57,7 +40,7 @@ def segment_command(text: str) -> list[str]:
     movement_run: list[str] = []
     goal_run: list[str] = []
     for clause in _clauses(tokens):
-        if any(token in GOAL_WORDS for token in clause):
+        if names_a_room(clause):
             if movement_run:
                 segments += segment_movements(" ".join(movement_run))
                 movement_run = []
@@ -72,6 +55,21 @@ def segment_command(text: str) -> list[str]:
     if goal_run:
         segments.append(" ".join(goal_run))
     return [s for s in segments if s.strip()]
+
+
+def names_a_room(tokens: list[str]) -> bool:
+    """Whether a clause talks about a room: goal language, not a movement instruction.
+
+    Objects alone do not count ("go right pushing the chair" is a movement), and neither does
+    a coloured door ("three steps down through the blue door").
+    """
+    for index, token in enumerate(tokens):
+        if token in ROOM_WORDS:
+            return True
+        following = tokens[index + 1] if index + 1 < len(tokens) else ""
+        if token in COLOR_WORDS and following not in DOOR_WORDS:
+            return True
+    return False
 
 
 def _clauses(tokens: list[str]) -> list[list[str]]:
