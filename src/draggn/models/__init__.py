@@ -10,6 +10,7 @@ Typical use::
     prediction.task, prediction.confidence
 """
 
+from draggn.language.segmentation import segment_command as segment
 from draggn.models.config import (
     Architecture,
     GroundingConfig,
@@ -31,7 +32,6 @@ from draggn.models.evaluation import (
 )
 from draggn.models.grounding_model import GroundingModel
 from draggn.models.outputs import Allowed, Prediction
-from draggn.models.segmenter import segment
 from draggn.models.storage import load_model, save_model
 from draggn.models.training import TrainingConfig, train_model
 

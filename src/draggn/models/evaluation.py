@@ -8,10 +8,11 @@
   the grounded goal in the classic world equal for goal labels).
 
 Compound commands are grounded by :func:`ground_command`: the text is cut by
-:func:`~draggn.models.segmenter.segment` and every segment grounded; if every segment is an
-action unit, the command is that sequence of steps. Otherwise the whole text is grounded as
-one step: goal commands in this data describe one goal, and their route descriptions ("go
-to the red room and then to the green room") are not a sequence of goals.
+:func:`~draggn.language.segmentation.segment_command` (the predictor's segmenter) and every
+segment grounded; if any segment is an action unit, the command is that sequence of steps
+(movements, or movements mixed with goals). If every segment is a goal, the whole text is
+grounded as one step: goal commands in this data describe one goal, and their route
+descriptions ("go to the red room and then to the green room") are not a sequence of goals.
 """
 
 from __future__ import annotations
@@ -23,9 +24,9 @@ from typing import Any
 from draggn.errors import GroundingError
 from draggn.language.readers import Example, Split
 from draggn.language.schema import Task, UnitKind
+from draggn.language.segmentation import segment_command as segment
 from draggn.models.grounding_model import GroundingModel
 from draggn.models.outputs import Allowed, Prediction
-from draggn.models.segmenter import segment
 
 SPLIT_COLUMNS: dict[str, tuple[str, str]] = {
     "standard": ("action", "goal"),
@@ -115,7 +116,8 @@ def ground_command(
     results = []
     for i, (text, prediction) in enumerate(zip(texts, whole, strict=True)):
         pieces = per_text.get(i)
-        if pieces and all(p.task.steps[0].kind is UnitKind.ACTION for p in pieces):
+        # a run of goal pieces is one goal described as a route: ground the whole text
+        if pieces and any(p.task.steps[0].kind is UnitKind.ACTION for p in pieces):
             task = Task(tuple(p.task.steps[0] for p in pieces))
             results.append(GroundedCommand(task, tuple(cuts[i]), pieces))
         else:

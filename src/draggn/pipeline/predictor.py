@@ -9,7 +9,7 @@ This is draggn's public entry point; the CLI, the HTTP API and the tests all go 
     result.success, result.grounded_goal, [a.label for a in result.actions]
 
 Pipeline per command (spec §1): cut the text into segments
-(:func:`~draggn.pipeline.segmentation.segment_command`); ground each segment with the model
+(:func:`~draggn.language.segmentation.segment_command`); ground each segment with the model
 to a callable unit and its binding arguments; execute movement units as their primitive
 actions; resolve goal units with the Grounding Module against the *current* world, plan, and
 execute with re-planning. Segments run in order, each from the state the previous left.
@@ -29,11 +29,11 @@ from draggn.constants import CommandKind
 from draggn.errors import DraggnError, GroundingError
 from draggn.grounding import describe_block, ground_step
 from draggn.language.schema import Step, Task, UnitKind
+from draggn.language.segmentation import segment_command
 from draggn.language.tokenize import Vocabulary
 from draggn.models import GroundingModel, load_model
 from draggn.pipeline.execution import Schedule, execute_actions, execute_goal
 from draggn.pipeline.result import CommandResult, GroundedStep
-from draggn.pipeline.segmentation import segment_command
 from draggn.pipeline.understanding import names_something
 from draggn.planning import Disturbance
 from draggn.planning.execute import DisturbanceCallback

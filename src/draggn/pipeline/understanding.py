@@ -10,8 +10,8 @@ Typos one edit away from such a word ("rigth", "grean") still count.
 
 from __future__ import annotations
 
-from draggn.models.segmenter import DIRECTION_WORDS
-from draggn.pipeline.segmentation import GOAL_WORDS
+from draggn.language.movements import DIRECTION_WORDS
+from draggn.language.segmentation import GOAL_WORDS
 
 ANCHOR_WORDS: frozenset[str] = frozenset(
     {

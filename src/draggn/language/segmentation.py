@@ -9,13 +9,13 @@ go to the blue room" must reach them as two texts. The rules:
    then to the green room" means: end in the green room), and the models are trained on
    exactly such descriptions.
 3. Runs of the other clauses are movement instructions, cut by the movement segmenter of
-   :mod:`draggn.models.segmenter` ("down four left five" -> "down four" | "left five").
+   :mod:`draggn.language.movements` ("down four left five" -> "down four" | "left five").
 """
 
 from __future__ import annotations
 
+from draggn.language.movements import segment_movements, split_on_boundaries
 from draggn.language.tokenize import tokenize
-from draggn.models.segmenter import segment as segment_movements
 
 #: words that name a room; a colour names a room too unless a door follows it ("blue door")
 ROOM_WORDS = frozenset({"room", "rooms", "area", "region", "zone"})
@@ -29,8 +29,6 @@ GOAL_WORDS = (
     | COLOR_WORDS
     | frozenset({"block", "object", "item", "thing", "box", "basket", "chair", "bag", "backpack"})
 )
-BOUNDARY_TOKENS = frozenset(",;.!")
-CONNECTIVES = frozenset({"then", "and", "next", "finally", "afterwards"})
 
 
 def segment_command(text: str) -> list[str]:
@@ -39,7 +37,7 @@ def segment_command(text: str) -> list[str]:
     segments: list[str] = []
     movement_run: list[str] = []
     goal_run: list[str] = []
-    for clause in _clauses(tokens):
+    for clause in split_on_boundaries(tokens):
         if names_a_room(clause):
             if movement_run:
                 segments += segment_movements(" ".join(movement_run))
@@ -70,17 +68,3 @@ def names_a_room(tokens: list[str]) -> bool:
         if token in COLOR_WORDS and following not in DOOR_WORDS:
             return True
     return False
-
-
-def _clauses(tokens: list[str]) -> list[list[str]]:
-    """Split before each boundary token or connective; a run of them opens one clause."""
-    clauses: list[list[str]] = [[]]
-    for position, token in enumerate(tokens):
-        after_that = token == "after" and tokens[position + 1 : position + 2] == ["that"]
-        boundary = token in BOUNDARY_TOKENS or token in CONNECTIVES or after_that
-        current = clauses[-1]
-        only_boundaries = all(t in BOUNDARY_TOKENS or t in CONNECTIVES for t in current)
-        if boundary and current and not only_boundaries:
-            clauses.append([])
-        clauses[-1].append(token)
-    return [clause for clause in clauses if clause]

@@ -1,4 +1,4 @@
-"""A rule-based segmenter for compound action commands ("go down four, then left five").
+"""Cutting compound movement instructions: "go down four, then left five" -> two segments.
 
 The grounding models ground ONE step per text, so a compound command is cut into segments
 first and each segment is grounded on its own. The rules, in order:
@@ -33,18 +33,19 @@ PUNCTUATION = frozenset(",;.")
 CONNECTIVES = frozenset(("then", "and", "next", "finally"))
 
 
-def segment(text: str) -> list[str]:
+def segment_movements(text: str) -> list[str]:
     """Cut ``text`` into the segments of a compound command (one segment if it is simple)."""
     tokens = tokenize(text)
     if not tokens:
         return []
-    pieces = _split_on_boundaries(tokens)
+    pieces = split_on_boundaries(tokens)
     pieces = [sub for piece in pieces for sub in _split_on_directions(piece)]
     merged = _merge_directionless(pieces)
     return [" ".join(piece) for piece in merged]
 
 
-def _split_on_boundaries(tokens: list[str]) -> list[list[str]]:
+def split_on_boundaries(tokens: list[str]) -> list[list[str]]:
+    """Cut before punctuation and connectives; a run of them (", and then") opens one piece."""
     pieces: list[list[str]] = [[]]
     for position, token in enumerate(tokens):
         after_that = token == "after" and tokens[position + 1 : position + 2] == ["that"]

@@ -1,0 +1,63 @@
+"""Command segmentation: movements cut one per movement, goal language kept whole."""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from draggn.language.segmentation import names_a_room, segment_command
+from draggn.language.tokenize import tokenize
+
+
+@pytest.mark.parametrize(
+    ("text", "segments"),
+    [
+        ("go up three steps", ["go up three steps"]),
+        ("go down four left five up two", ["go down four", "left five", "up two"]),
+        (
+            "walk two steps west then go to the blue room",
+            ["walk two steps west", "then go to the blue room"],
+        ),
+        (
+            "go to the red room then go to the green room",
+            ["go to the red room then go to the green room"],
+        ),
+        (
+            "go up two steps, take the basket to the green room and then go left",
+            ["go up two steps", ", take the basket to the green room", "and then go left"],
+        ),
+        (
+            "three steps down through blue door four steps to the right",
+            ["three steps down through blue door four steps to the", "right"],
+        ),
+        ("go right pushing the chair then up", ["go right pushing the chair", "then up"]),
+    ],
+)
+def test_examples(text: str, segments: list[str]) -> None:
+    assert segment_command(text) == segments
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("go to the red room", True),
+        ("push it into the green", True),
+        ("walk through the blue door", False),
+        ("push the chair up", False),
+        ("go left two spaces", False),
+    ],
+)
+def test_names_a_room(text: str, expected: bool) -> None:
+    assert names_a_room(tokenize(text)) is expected
+
+
+WORDS = ["go", "up", "down", "left", "two", "then", "and", ",", "the", "red", "room", "chair"]
+
+
+@given(st.lists(st.sampled_from(WORDS), max_size=30))
+def test_segments_keep_every_token_in_order(words: list[str]) -> None:
+    text = " ".join(words)
+    pieces = segment_command(text)
+    assert [t for piece in pieces for t in tokenize(piece)] == tokenize(text)
+    assert all(piece.strip() for piece in pieces)
