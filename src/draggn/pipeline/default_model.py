@@ -55,8 +55,23 @@ class DefaultRecipe:
     normalize_numbers: bool = True
 
     def fingerprint(self) -> str:
+        """Identifies the recipe *and* the code that carries it out (corpus generator,
+        tokeniser, models, training), so that changed code never reuses a stale model."""
+        digest = hashlib.sha256()
         payload = json.dumps({**asdict(self), "version": __version__}, sort_keys=True)
-        return hashlib.sha256(payload.encode()).hexdigest()[:12]
+        digest.update(payload.encode())
+        for source in _recipe_sources():
+            digest.update(source.name.encode())
+            digest.update(source.read_bytes())
+        return digest.hexdigest()[:12]
+
+
+def _recipe_sources() -> list[Path]:
+    package = Path(__file__).resolve().parent.parent
+    return sorted(
+        [*(package / "language").glob("*.py"), *(package / "models").glob("*.py")],
+        key=lambda path: path.as_posix(),
+    )
 
 
 DEFAULT_RECIPE = DefaultRecipe()
