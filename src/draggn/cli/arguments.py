@@ -53,3 +53,11 @@ positive_int = int_within(1)
 non_negative_int = int_within(0)
 probability = float_within(0.0, 1.0)
 positive_float = float_within(0.0, low_inclusive=False)
+
+
+def add_layout_flag(
+    parser: argparse.ArgumentParser,
+    help: str = "the built-in classic world (default) or a layout JSON file",
+) -> None:
+    """``--layout classic|PATH``, the same on every command that acts in a world."""
+    parser.add_argument("--layout", default="classic", metavar="classic|PATH", help=help)

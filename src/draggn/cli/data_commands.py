@@ -14,7 +14,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from draggn.cli.arguments import positive_int, probability
+from draggn.cli.arguments import add_layout_flag, positive_int, probability
 from draggn.cli.output import add_json_flag, print_json
 from draggn.language.readers import write_tsv
 from draggn.language.stats import dataset_stats, file_stats, kind_counts
@@ -56,11 +56,8 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     )
     synth.add_argument("--n", type=positive_int, required=True, help="number of commands")
     synth.add_argument("--seed", type=int, required=True, help="random seed")
-    synth.add_argument(
-        "--layout",
-        default="classic",
-        metavar="classic|PATH",
-        help="the world whose rooms and blocks the commands talk about (default: classic)",
+    add_layout_flag(
+        synth, help="the world whose rooms and blocks the commands talk about (default: classic)"
     )
     synth.add_argument("--out", type=Path, required=True, metavar="FILE.tsv", help="output file")
     synth.add_argument(

@@ -12,7 +12,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from draggn.cli.arguments import positive_float, positive_int
+from draggn.cli.arguments import add_layout_flag, positive_float, positive_int
 from draggn.cli.output import add_json_flag, print_json
 from draggn.errors import DraggnError
 from draggn.planning import PlannerName, PlanResult, plan
@@ -30,9 +30,7 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
             "--json prints {goal, status, actions, length, expanded, seconds}."
         ),
     )
-    parser.add_argument(
-        "--layout", default="classic", metavar="classic|PATH", help="world (default classic)"
-    )
+    add_layout_flag(parser)
     parser.add_argument(
         "--goal",
         required=True,

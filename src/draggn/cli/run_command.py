@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 
+from draggn.cli.arguments import add_layout_flag
 from draggn.cli.output import add_json_flag, print_json
 from draggn.errors import DraggnError
 from draggn.planning.execute import Disturbance
@@ -21,9 +22,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     parser.add_argument("text", help='the command, e.g. "take the basket to the green room"')
     parser.add_argument("--model", metavar="DIR", help="a model directory (draggn train --out)")
-    parser.add_argument(
-        "--layout", default="classic", metavar="classic|PATH", help="world to act in"
-    )
+    add_layout_flag(parser)
     parser.add_argument("--gif", metavar="OUT", help="write an animated GIF of the execution")
     parser.add_argument(
         "--disturb",

@@ -16,7 +16,13 @@ import random
 import sys
 from pathlib import Path
 
-from draggn.cli.arguments import int_within, non_negative_int, positive_int, probability
+from draggn.cli.arguments import (
+    add_layout_flag,
+    int_within,
+    non_negative_int,
+    positive_int,
+    probability,
+)
 from draggn.cli.output import add_json_flag, print_json
 from draggn.constants import Action
 from draggn.errors import ActionError, DraggnError
@@ -52,7 +58,7 @@ def _register_execute(subparsers: argparse._SubParsersAction[argparse.ArgumentPa
             "propositions. Dynamics are deterministic unless --slip or --lock is given."
         ),
     )
-    _add_layout_flag(parser)
+    add_layout_flag(parser)
     parser.add_argument(
         "--actions", required=True, metavar="A,B,...", help='e.g. "south,south,west,pull"'
     )
@@ -81,7 +87,7 @@ def _register_show(subparsers: argparse._SubParsersAction[argparse.ArgumentParse
             "the layout file (loadable with --layout) plus the true propositions."
         ),
     )
-    _add_layout_flag(parser)
+    add_layout_flag(parser)
     parser.add_argument("--png", type=Path, metavar="OUT", help="also draw the world as a PNG")
     parser.add_argument("--title", help="title over the PNG (default: the layout's name)")
     _add_cell_flag(parser)
@@ -214,15 +220,6 @@ def _print_propositions(state: State) -> None:
     print("true propositions:")
     for proposition in true_propositions(state):
         print(f"  {proposition}")
-
-
-def _add_layout_flag(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument(
-        "--layout",
-        default="classic",
-        metavar="classic|PATH",
-        help="the built-in classic world (default) or a layout JSON file",
-    )
 
 
 def _add_cell_flag(parser: argparse.ArgumentParser) -> None:
