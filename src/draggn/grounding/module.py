@@ -47,10 +47,6 @@ class BlockDescription:
             words.append(self.name)
         return " ".join(words)
 
-    @property
-    def is_empty(self) -> bool:
-        return not self.colors and self.shape is None and self.name is None
-
 
 ANY_BLOCK = BlockDescription()
 

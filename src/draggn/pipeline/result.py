@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 from draggn.constants import Action, CommandKind
@@ -61,7 +61,6 @@ class CommandResult:
     success: bool
     message: str | None = None
     replans: int = 0
-    extras: dict[str, Any] = field(default_factory=dict)
 
     @property
     def actions(self) -> tuple[Action, ...]:
