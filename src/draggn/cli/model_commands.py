@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import argparse
 import sys
-from typing import Any
+from dataclasses import replace
 
 from draggn.cli.output import add_json_flag, print_json
 from draggn.errors import DataError
@@ -20,6 +20,7 @@ from draggn.language.synth import generate_corpus
 from draggn.models import (
     Architecture,
     EvaluationReport,
+    GroundingModel,
     TrainingConfig,
     default_config,
     evaluate,
@@ -27,7 +28,7 @@ from draggn.models import (
     load_model,
     train_model,
 )
-from draggn.models.reproduce import DEFAULT_CURVE_SIZES, reproduce
+from draggn.models.reproduce import DEFAULT_CURVE_SIZES, render_markdown, reproduce
 from draggn.models.training import PAPER_LEARNING_RATE, RELEASED_CODE_LEARNING_RATE
 
 #: how many wrong commands the human-readable evaluation lists
@@ -90,7 +91,7 @@ def _train(args: argparse.Namespace) -> int:
         description = f"{args.data} {args.split} split, train"
     config = default_config(arch)
     if args.normalize_numbers:
-        config = type(config)(**{**config.to_json(), "normalize_numbers": True})
+        config = replace(config, normalize_numbers=True)
     training = TrainingConfig(
         epochs=args.epochs, learning_rate=args.learning_rate,
         validation_fraction=args.validation, patience=args.patience,
@@ -173,17 +174,13 @@ def _evaluate(args: argparse.Namespace) -> int:
     return 0
 
 
-def _evaluate_file(model: Any, examples: list[Example], mode: str) -> EvaluationReport:
-    if mode != "annotated":
-        return evaluate(model, examples, segmenter=None if mode == "none" else _default_segmenter())
+def _evaluate_file(model: GroundingModel, examples: list[Example], mode: str) -> EvaluationReport:
+    if mode == "rules":
+        return evaluate(model, examples)  # evaluate's default segmenter is the rule-based one
+    if mode == "none":
+        return evaluate(model, examples, segmenter=None)
     segments = {e.text: list(e.segments) or [e.text] for e in examples}
     return evaluate(model, examples, segmenter=lambda text: segments[text])
-
-
-def _default_segmenter() -> Any:
-    from draggn.models import segment
-
-    return segment
 
 
 def _print_report(report: EvaluationReport) -> None:
@@ -243,8 +240,6 @@ def _reproduce(args: argparse.Namespace) -> int:
     if args.json:
         print_json(summary)
     else:
-        from draggn.models.reproduce import render_markdown
-
         print(render_markdown(summary), end="")
         print(
             f"\nwrote {args.out}/table3.md, table3.json, learning_curve.png "
