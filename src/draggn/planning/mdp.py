@@ -31,7 +31,7 @@ from draggn.constants import Action, PlanStatus
 from draggn.errors import DraggnError
 from draggn.planning.compiled import INF, SearchState, StochasticModel
 from draggn.planning.goal_model import Heuristic, make_heuristic
-from draggn.planning.planner import prepare
+from draggn.planning.planner import heuristic_walls, prepare
 from draggn.world.dynamics import DETERMINISTIC, Dynamics
 from draggn.world.goals import Goal
 from draggn.world.state import State
@@ -321,7 +321,7 @@ def rtdp(
     is_goal = problem.model.goal_test()
     compiled = problem.compiled
     base = 2 + len(state.blocks)
-    heuristics: dict[tuple[tuple[int, ...], bool], Heuristic] = {}
+    heuristics: dict[frozenset[int], Heuristic] = {}
 
     locked_of: dict[tuple[int, ...], frozenset[int]] = {}
 
@@ -331,11 +331,10 @@ def rtdp(
         locked = locked_of.get(locks)
         if locked is None:
             locked = locked_of[locks] = compiled.locked_cells(locks)
-        inside = bool(locked & {s[0], *s[2:base]})
-        h = heuristics.get((locks, inside))
+        walls = heuristic_walls(locked, s[:1] + s[2:base])
+        h = heuristics.get(walls)
         if h is None:
-            h = make_heuristic(problem.model, compiled, frozenset() if inside else locked)
-            heuristics[(locks, inside)] = h
+            h = heuristics[walls] = make_heuristic(problem.model, compiled, walls)
         return h(s)
 
     start = compiled.encode_full(state)

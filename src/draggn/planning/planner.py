@@ -7,6 +7,7 @@ Deterministic dynamics: unknown door locks count as open, locked doors as closed
 from __future__ import annotations
 
 import time
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from enum import StrEnum
 from typing import Any
@@ -104,6 +105,17 @@ class Problem:
     model: GoalModel
     successors: Successors
     heuristic: Heuristic
+    #: cells the heuristic's distance tables treat as walls (see :func:`heuristic_walls`)
+    blocked: frozenset[int]
+
+
+def heuristic_walls(locked: frozenset[int], occupied: Iterable[int]) -> frozenset[int]:
+    """The locked door cells distance tables may treat as walls, given the occupied cells.
+
+    Nothing can enter a locked door, so distances may treat it as a wall, unless something
+    already stands in one (then the plain free-cell distances keep the bound admissible).
+    """
+    return frozenset() if locked.intersection(occupied) else locked
 
 
 def prepare(state: State, goal: Goal) -> Problem:
@@ -113,12 +125,11 @@ def prepare(state: State, goal: Goal) -> Problem:
     start = canonical(compiled, compiled.encode(state))
     locked = compiled.locked_cells(state.locks)
     model = compile_goal(goal, state, compiled)
-    occupied = {start[0], *start[2:]}
-    # Nothing can enter a locked door, so distances may treat it as a wall, unless something
-    # already stands in one (then the plain free-cell distances keep the bound admissible).
-    blocked = frozenset() if occupied & locked else locked
+    blocked = heuristic_walls(locked, (start[0], *start[2:]))
     heuristic = make_heuristic(model, compiled, blocked)
-    return Problem(compiled, start, model, canonical_successors(compiled, locked), heuristic)
+    return Problem(
+        compiled, start, model, canonical_successors(compiled, locked), heuristic, blocked
+    )
 
 
 def parse_planner(name: str | PlannerName) -> PlannerName:
@@ -195,9 +206,7 @@ def plan(
 
 def _stranded(problem: Problem, state: State) -> str:
     """Which object cannot get where the goal wants it (the heuristic said: nowhere)."""
-    compiled, start, model = problem.compiled, problem.start, problem.model
-    locked = compiled.locked_cells(state.locks)
-    walls = frozenset() if {start[0], *start[2:]} & locked else locked
+    compiled, start, model, walls = problem.compiled, problem.start, problem.model, problem.blocked
     agent_target = model.agent_target
     if agent_target is not None and compiled.distances(agent_target, walls)[start[0]] >= INF:
         return f"{state.agent.name} cannot reach its target region from where it stands"
