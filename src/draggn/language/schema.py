@@ -32,7 +32,6 @@ from dataclasses import dataclass
 from enum import Enum, StrEnum
 
 from draggn.constants import Action, Color
-from draggn.errors import DataError
 
 #: the largest step count a movement unit accepts (the data uses 1-5)
 MAX_STEPS = 10
@@ -281,14 +280,6 @@ def parse_label(text: str, *, aliases: dict[str, str] | None = None) -> Task:
 
 def format_label(task: Task) -> str:
     return task.label()
-
-
-def parse_label_at(text: str, source: str, line: int) -> Task:
-    """:func:`parse_label` for file readers: errors become ``DataError`` naming file and line."""
-    try:
-        return parse_label(text)
-    except ValueError as error:
-        raise DataError(f"{source}:{line}: {error}") from None
 
 
 def all_steps() -> list[Step]:

@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Any
 from draggn.constants import Action, DoorLock
 from draggn.errors import LayoutError
 from draggn.world.layout import Layout
-from draggn.world.objects import Agent, Block, Cell
+from draggn.world.objects import Agent, Block
 
 if TYPE_CHECKING:
     from draggn.world.goals import Goal
@@ -61,17 +61,6 @@ class State:
         if not self.locks:
             return DoorLock.UNLOCKED
         return self.locks[self.layout.door_index(door_name)]
-
-    @property
-    def object_names(self) -> tuple[str, ...]:
-        """Names of every object a goal may mention, agent first."""
-        layout = self.layout
-        return (
-            self.agent.name,
-            *(b.name for b in self.blocks),
-            *(r.name for r in layout.rooms),
-            *(d.name for d in layout.doors),
-        )
 
     # -- transitions ----------------------------------------------------------------------
 
@@ -145,8 +134,3 @@ class State:
         from draggn.world.ascii import render_ascii
 
         return render_ascii(self)
-
-
-def cells_of(state: State) -> tuple[Cell, tuple[Cell, ...]]:
-    """The agent's cell and the block cells: the positional core of a state."""
-    return state.agent.cell, tuple(b.cell for b in state.blocks)
