@@ -207,10 +207,8 @@ def run_random_world(args: argparse.Namespace) -> int:
 def _run(state: State, actions: tuple[Action, ...], dynamics: Dynamics, seed: int) -> list[State]:
     if dynamics.deterministic:
         return state.run(actions)
-    if dynamics.lock_probability > 0.0 and not state.locks:
-        state = state.with_lockable_doors()
     rng = random.Random(seed)
-    trajectory = [state]
+    trajectory = [dynamics.prepare(state)]
     for action in actions:
         trajectory.append(sample(trajectory[-1], action, rng, dynamics))
     return trajectory

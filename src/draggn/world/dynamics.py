@@ -50,6 +50,12 @@ class Dynamics:
     def deterministic(self) -> bool:
         return self.lock_probability == 0.0 and self.slip_probability == 0.0
 
+    def prepare(self, state: State) -> State:
+        """``state`` ready for these dynamics: its doors' locks unknown if doors can lock."""
+        if self.lock_probability > 0.0 and not state.locks:
+            return state.with_lockable_doors()
+        return state
+
 
 DETERMINISTIC = Dynamics()
 

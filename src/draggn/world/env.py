@@ -61,9 +61,7 @@ class CleanupWorldEnv(gym.Env[np.ndarray, np.int64]):
             raise ValueError(f"unknown render_mode {render_mode!r}; allowed: {allowed}")
         if max_episode_steps is not None and max_episode_steps < 1:
             raise ValueError(f"max_episode_steps must be at least 1, got {max_episode_steps}")
-        initial = layout if isinstance(layout, State) else load_world(layout)
-        if dynamics.lock_probability > 0.0 and not initial.locks:
-            initial = initial.with_lockable_doors()
+        initial = dynamics.prepare(layout if isinstance(layout, State) else load_world(layout))
         self.initial_state = initial
         self.dynamics = dynamics
         self.render_mode = render_mode
