@@ -14,7 +14,7 @@ block moves leaves the agent next to some block's target cell, from where it sti
 walk to its own target: the least such walk over the constrained blocks is added. The
 agent's own distance to its target gives a second bound; ``h`` is the larger of the two.
 
-Two more bounds sharpen it (``strong=True``): for each block alone, the exact cost of the
+Two more bounds sharpen it: for each block alone, the exact cost of the
 one-block abstraction of :mod:`draggn.planning.abstraction` (walks around the block to
 push it round corners included), and, with several blocks to move, a first-touch tour: the
 agent must reach every such block in some order and then move the last one all the way.
@@ -51,13 +51,8 @@ class GoalModel:
     #: why the goal cannot hold whatever the agent does, or ``None``
     impossible: str | None
 
-    def is_goal(self, s: SearchState) -> bool:
-        if self.agent_target is not None and s[0] not in self.agent_target:
-            return False
-        return all(s[2 + i] in cells for i, cells in self.block_targets)
-
     def goal_test(self) -> Callable[[SearchState], bool]:
-        """A fast closure equivalent to :meth:`is_goal`."""
+        """Whether a key has the agent and every constrained block in their targets (fast)."""
         agent_target = self.agent_target
         targets = tuple((2 + i, cells) for i, cells in self.block_targets)
         if agent_target is None:
@@ -114,14 +109,13 @@ def _crowded(
 
 
 def make_heuristic(
-    model: GoalModel, compiled: CompiledLayout, blocked: frozenset[int], *, strong: bool = True
+    model: GoalModel, compiled: CompiledLayout, blocked: frozenset[int]
 ) -> Heuristic:
     """The admissible heuristic of the module docstring; :data:`INF` marks dead states.
 
     ``blocked`` cells (locked doors) count as walls in the distance tables: nothing can
     enter them, provided no object stands in one to begin with (callers pass an empty set
-    then). ``strong`` adds the one-block abstraction (:mod:`draggn.planning.abstraction`)
-    and the tour bound; without it only the counting bounds are used.
+    then).
     """
     agent_dist = (
         None if model.agent_target is None else compiled.distances(model.agent_target, blocked)
@@ -129,13 +123,9 @@ def make_heuristic(
     block_dists = tuple(
         (2 + i, compiled.distances(cells, blocked)) for i, cells in model.block_targets
     )
-    deliveries = (
-        tuple(
-            delivery_values(compiled, cells, model.agent_target, blocked)
-            for _, cells in model.block_targets
-        )
-        if strong
-        else ()
+    deliveries = tuple(
+        delivery_values(compiled, cells, model.agent_target, blocked)
+        for _, cells in model.block_targets
     )
     finish = 0
     if agent_dist is not None and model.block_targets:
@@ -202,16 +192,15 @@ def make_heuristic(
                 walk = distances_from(b)[a] - 1
                 if walk < approach:
                     approach = walk
-                if deliveries:
-                    memo = delivered[n]
-                    single = memo.get(a * n_cells + b)
-                    if single is None:
-                        single = memo[a * n_cells + b] = delivery(deliveries[n], a, b)
-                    if single >= INF:
-                        return INF
-                    if single > h:
-                        h = single
-                    pending.append((b, n))
+                memo = delivered[n]
+                single = memo.get(a * n_cells + b)
+                if single is None:
+                    single = memo[a * n_cells + b] = delivery(deliveries[n], a, b)
+                if single >= INF:
+                    return INF
+                if single > h:
+                    h = single
+                pending.append((b, n))
         if h_blocks:
             if approach >= INF - 1:
                 return INF
