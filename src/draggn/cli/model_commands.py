@@ -41,6 +41,17 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
     _register_reproduce(subparsers)
 
 
+def _add_optimiser_flags(
+    parser: argparse.ArgumentParser, learning_rate: float, rate_note: str
+) -> None:
+    """``--epochs`` and ``--learning-rate``, shared by train and reproduce (defaults differ)."""
+    parser.add_argument("--epochs", type=int, default=TrainingConfig.epochs)
+    parser.add_argument(
+        "--learning-rate", type=float, default=learning_rate,
+        help=f"Adam learning rate ({rate_note})",
+    )  # fmt: skip
+
+
 # -- train ---------------------------------------------------------------------------------
 
 
@@ -56,10 +67,9 @@ def _register_train(subparsers: argparse._SubParsersAction[argparse.ArgumentPars
     )
     parser.add_argument("--split", choices=SPLIT_NAMES, default="standard")
     parser.add_argument("--seed", type=int, required=True)
-    parser.add_argument("--epochs", type=int, default=125)
-    parser.add_argument(
-        "--learning-rate", type=float, default=PAPER_LEARNING_RATE,
-        help="Adam learning rate (default 1e-4 as the paper states; its released code used 1e-3)",
+    _add_optimiser_flags(
+        parser, PAPER_LEARNING_RATE,
+        "default 1e-4 as the paper states; its released code used 1e-3",
     )  # fmt: skip
     parser.add_argument(
         "--validation", type=float, default=0.0, metavar="FRACTION",
@@ -203,10 +213,9 @@ def _register_reproduce(subparsers: argparse._SubParsersAction[argparse.Argument
     parser.add_argument("--data", required=True, metavar="DIR")
     parser.add_argument("--seeds", default="0,1,2", help="comma-separated seeds (default 0,1,2)")
     parser.add_argument("--jobs", type=int, default=1, help="parallel training processes")
-    parser.add_argument("--epochs", type=int, default=125)
-    parser.add_argument(
-        "--learning-rate", type=float, default=RELEASED_CODE_LEARNING_RATE,
-        help="Adam learning rate (default 1e-3, the released code's; the paper states 1e-4)",
+    _add_optimiser_flags(
+        parser, RELEASED_CODE_LEARNING_RATE,
+        "default 1e-3, the released code's; the paper states 1e-4",
     )  # fmt: skip
     parser.add_argument(
         "--curve-sizes", default=",".join(map(str, DEFAULT_CURVE_SIZES)),
