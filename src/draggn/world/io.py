@@ -87,12 +87,7 @@ def world_to_dict(state: State) -> dict[str, Any]:
         "height": layout.height,
         "rooms": [{**_region_dict(room), "color": room.color.value} for room in layout.rooms],
         "doors": [_region_dict(door) for door in layout.doors],
-        "agent": {
-            "x": state.agent.x,
-            "y": state.agent.y,
-            "direction": state.agent.direction.name.lower(),
-        },
-        "blocks": state.to_dict()["blocks"],
+        **state.to_dict(),  # "agent" and "blocks"
     }
     if state.agent.name != DEFAULT_AGENT_NAME:
         data["agent"]["name"] = state.agent.name
