@@ -15,7 +15,7 @@ from __future__ import annotations
 from collections import deque
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field, replace
-from functools import lru_cache
+from functools import cached_property, lru_cache
 from typing import Any
 
 from draggn.constants import Action, Direction, DoorLock
@@ -56,6 +56,12 @@ class CompiledLayout:
     )
     #: per-layout caches of derived tables, by the module that owns them
     caches: dict[str, dict[Any, Any]] = field(default_factory=dict, repr=False)
+
+    @cached_property
+    def near(self) -> tuple[frozenset[int], ...]:
+        """``near[c]``: the free neighbours of cell ``c``."""
+        neighbour = self.neighbour
+        return tuple(frozenset(t[c] for t in neighbour if t[c] >= 0) for c in range(self.n_cells))
 
     @property
     def n_cells(self) -> int:
@@ -310,14 +316,9 @@ def canonical(compiled: CompiledLayout, s: SearchState) -> SearchState:
     agent moving. States that differ only there are interchangeable for planning, so search
     keeps one of them: up to four times fewer states.
     """
-    if s[1] == CANONICAL_DIRECTION:
+    if s[1] == CANONICAL_DIRECTION or not compiled.near[s[0]].isdisjoint(s[2:]):
         return s
-    a = s[0]
-    blocks = s[2:]
-    for table in compiled.neighbour:
-        if table[a] >= 0 and table[a] in blocks:
-            return s
-    return (a, CANONICAL_DIRECTION, *blocks)
+    return (s[0], CANONICAL_DIRECTION, *s[2:])
 
 
 def canonical_successors(compiled: CompiledLayout, locked: frozenset[int]) -> Successors:
@@ -327,9 +328,7 @@ def canonical_successors(compiled: CompiledLayout, locked: frozenset[int]) -> Su
     facing does not matter) is left out.
     """
     exact = deterministic_successors(compiled, locked)
-    near: list[frozenset[int]] = [
-        frozenset(t[c] for t in compiled.neighbour if t[c] >= 0) for c in range(compiled.n_cells)
-    ]
+    near = compiled.near
 
     def successors(s: SearchState) -> list[tuple[int, SearchState]]:
         out = []
