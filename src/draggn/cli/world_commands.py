@@ -25,7 +25,7 @@ from draggn.cli.arguments import (
 )
 from draggn.cli.output import add_json_flag, print_json
 from draggn.constants import Action
-from draggn.errors import ActionError, DraggnError
+from draggn.errors import ActionError
 from draggn.world import (
     Dynamics,
     State,
@@ -40,6 +40,7 @@ from draggn.world.ascii import render_ascii
 from draggn.world.render import DEFAULT_CELL, render_png, save_gif
 
 CELL_SIZE = int_within(4, 256, "pixels")
+FRAME_TIME = int_within(10, unit="ms")  # the shortest frame save_gif accepts
 
 
 def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -64,7 +65,7 @@ def _register_execute(subparsers: argparse._SubParsersAction[argparse.ArgumentPa
     )
     parser.add_argument("--gif", type=Path, metavar="OUT", help="also write the run as a GIF")
     parser.add_argument(
-        "--ms-per-frame", type=int, default=400, metavar="MS", help="GIF frame time (400)"
+        "--ms-per-frame", type=FRAME_TIME, default=400, metavar="MS", help="GIF frame time (400)"
     )
     parser.add_argument(
         "--slip", type=probability, default=0.0, metavar="P", help="action slip probability"
@@ -129,8 +130,6 @@ def run_execute(args: argparse.Namespace) -> int:
     trajectory = _run(state, actions, dynamics, args.seed)
     final = trajectory[-1]
     if args.gif is not None:
-        if args.ms_per_frame < 10:
-            raise DraggnError(f"--ms-per-frame must be at least 10, got {args.ms_per_frame}")
         captions = ["start"] + [
             f"{i}/{len(actions)}: {action.label}" for i, action in enumerate(actions, start=1)
         ]
