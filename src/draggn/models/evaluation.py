@@ -17,6 +17,7 @@ descriptions ("go to the red room and then to the green room") are not a sequenc
 
 from __future__ import annotations
 
+import operator
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -69,9 +70,6 @@ class EvaluationReport:
             "columns": {name: score.to_json() for name, score in self.columns.items()},
             "errors": [error.to_json() for error in self.errors],
         }
-
-    def merge(self, other: EvaluationReport) -> EvaluationReport:
-        return EvaluationReport({**self.columns, **other.columns}, self.errors + other.errors)
 
 
 @dataclass(frozen=True)
@@ -126,7 +124,7 @@ def ground_command(
 
 
 def _score(
-    name: str, examples: Sequence[Example], predicted: Sequence[Task], equal: Callable
+    examples: Sequence[Example], predicted: Sequence[Task], equal: Callable = operator.eq
 ) -> tuple[ColumnScore, list[EvaluationError]]:
     correct, errors = 0, []
     for example, task in zip(examples, predicted, strict=True):
@@ -148,8 +146,8 @@ def evaluate(
     texts = [e.text for e in examples]
     grounded = ground_command(model, texts, allowed=allowed, segmenter=segmenter)
     tasks = [g.task for g in grounded]
-    exact, errors = _score("exact", examples, tasks, lambda a, b: a == b)
-    primitive, _ = _score("primitive", examples, tasks, same_execution)
+    exact, errors = _score(examples, tasks)
+    primitive, _ = _score(examples, tasks, same_execution)
     return EvaluationReport({"exact": exact, "primitive": primitive}, errors)
 
 
@@ -162,9 +160,8 @@ def evaluate_split(model: GroundingModel, split: Split) -> EvaluationReport:
     report = EvaluationReport()
     for column, examples in ((action_column, split.test_actions), (goal_column, split.test_goals)):
         predictions = model.predict([e.text for e in examples]) if examples else []
-        tasks = [p.task for p in predictions]
-        score, errors = _score(column, examples, tasks, lambda a, b: a == b)
-        report = report.merge(EvaluationReport({column: score}, errors))
+        report.columns[column], errors = _score(examples, [p.task for p in predictions])
+        report.errors += errors
     return report
 
 
