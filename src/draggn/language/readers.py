@@ -365,12 +365,15 @@ def split_files(data_dir: PathLike, split: str) -> dict[str, Path]:
     return {part: root / folder / f"{prefix}{part}.pik" for part in SPLIT_PARTS}
 
 
-def read_file(path: PathLike) -> list[Example]:
-    """Read one data file, choosing the reader by extension (``.tsv``, ``.pik``, ``.en``)."""
+def read_file(path: PathLike, *, skipped: list[DataError] | None = None) -> list[Example]:
+    """Read one data file, choosing the reader by extension (``.tsv``, ``.pik``, ``.en``).
+
+    ``skipped`` collects the bad rows of a TSV file instead of stopping (see :func:`read_tsv`).
+    """
     source = Path(path)
     suffix = source.suffix.lower()
     if suffix == ".tsv":
-        return read_tsv(source)
+        return read_tsv(source, skipped=skipped)
     if suffix in (".pik", ".pkl", ".pickle"):
         return read_pickle(source)
     if suffix == ".en":

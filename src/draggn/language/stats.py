@@ -9,7 +9,7 @@ Vocabulary sizes count distinct word types (the two special tokens of a
 from __future__ import annotations
 
 from collections import Counter
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
@@ -126,10 +126,7 @@ def file_stats(path: PathLike, *, normalize_numbers: bool = False) -> dict[str, 
     """Statistics of one ``.tsv``, ``.pik`` or ``.en`` file; unusable TSV rows are listed."""
     source = Path(path)
     skipped: list[DataError] = []
-    if source.suffix.lower() == ".tsv":
-        examples: Sequence[Example] = read_tsv(source, skipped=skipped)
-    else:
-        examples = read_file(source)
+    examples = read_file(source, skipped=skipped)
     return {
         "file": str(source),
         "examples": len(examples),
