@@ -16,7 +16,7 @@ from draggn.cli.arguments import add_layout_flag, positive_float, positive_int
 from draggn.cli.output import add_json_flag, print_json
 from draggn.errors import DraggnError
 from draggn.planning import PlannerName, PlanResult, plan
-from draggn.world import Goal, load_world, true_propositions
+from draggn.world import Goal, State, load_world, true_propositions
 from draggn.world.ascii import render_ascii
 
 
@@ -56,14 +56,18 @@ def run_plan(args: argparse.Namespace) -> int:
     state = load_world(args.layout)
     goal = Goal.parse(args.goal)
     result = plan(state, goal, planner=args.planner, max_nodes=args.max_nodes, timeout=args.timeout)
-    gif_path = _write_gif(result, args.gif) if args.gif is not None and result.solved else None
+    # the predicted trajectory, replayed once for both the GIF and the printed final world
+    states = result.states() if args.gif is not None or not args.json else []
+    gif_path = None
+    if args.gif is not None and result.solved:
+        gif_path = _write_gif(result, states, args.gif)
     if args.json:
         payload = result.to_dict()
         if gif_path is not None:
             payload["gif"] = str(gif_path)
         print_json(payload)
         return 0
-    print(_human(result))
+    print(_human(result, states))
     if gif_path is not None:
         print(f"gif: {gif_path}")
     elif args.gif is not None:
@@ -71,7 +75,7 @@ def run_plan(args: argparse.Namespace) -> int:
     return 0
 
 
-def _human(result: PlanResult) -> str:
+def _human(result: PlanResult, states: list[State]) -> str:
     lines = [
         f"goal: {result.goal}",
         f"status: {result.status.value}" + (f" ({result.reason})" if result.reason else ""),
@@ -83,7 +87,6 @@ def _human(result: PlanResult) -> str:
         f"planner: {result.planner.value}, {result.expanded} nodes expanded, "
         f"{result.seconds * 1000:.2f} ms"
     )
-    states = result.states()
     if states:
         final = states[-1]
         heading = "final world:" if result.solved else "world (nothing was executed):"
@@ -92,10 +95,9 @@ def _human(result: PlanResult) -> str:
     return "\n".join(lines)
 
 
-def _write_gif(result: PlanResult, path: Path) -> Path:
+def _write_gif(result: PlanResult, states: list[State], path: Path) -> Path:
     from draggn.world.render import save_gif
 
-    states = result.states()
     captions = ["start", *(a.label for a in result.actions)]
     try:
         return save_gif(states, path, captions=captions)
