@@ -139,16 +139,21 @@ def _make_example(
 # -- TSV -----------------------------------------------------------------------------------
 
 
-def _read_text_lines(path: Path) -> list[str]:
-    """The file's lines, decoded as UTF-8; a bad byte is reported with its line number."""
+def _read_bytes(path: Path) -> bytes:
+    """The file's bytes; a missing or unreadable file is a ``DataError`` naming it."""
     try:
-        raw = path.read_bytes()
+        return path.read_bytes()
     except FileNotFoundError:
         raise DataError(f"{path}: file not found") from None
     except IsADirectoryError:
         raise DataError(f"{path}: is a directory, expected a file") from None
     except OSError as error:
         raise DataError(f"{path}: cannot read: {error.strerror}") from None
+
+
+def _read_text_lines(path: Path) -> list[str]:
+    """The file's lines, decoded as UTF-8; a bad byte is reported with its line number."""
+    raw = _read_bytes(path)
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as error:
@@ -262,12 +267,7 @@ class _RestrictedUnpickler(pickle.Unpickler):
 def load_plain_pickle(path: PathLike) -> Any:
     """Unpickle ``path`` admitting only plain data; Python 2 strings decode as latin-1."""
     source = Path(path)
-    try:
-        raw = source.read_bytes()
-    except FileNotFoundError:
-        raise DataError(f"{source}: file not found") from None
-    except OSError as error:
-        raise DataError(f"{source}: cannot read: {error.strerror}") from None
+    raw = _read_bytes(source)
     try:
         return _RestrictedUnpickler(io.BytesIO(raw), encoding="latin1").load()
     except DataError as error:
