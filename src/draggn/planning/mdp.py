@@ -29,7 +29,7 @@ import numpy as np
 
 from draggn.constants import Action, PlanStatus
 from draggn.errors import DraggnError
-from draggn.planning.compiled import INF, SearchState, StochasticModel
+from draggn.planning.compiled import INF, SearchState, StochasticModel, compile_layout
 from draggn.planning.goal_model import Heuristic, make_heuristic
 from draggn.planning.planner import heuristic_walls, prepare
 from draggn.world.dynamics import DETERMINISTIC, Dynamics
@@ -70,8 +70,6 @@ class Policy:
     _values: dict[SearchState, float] = field(repr=False, default_factory=dict)
 
     def _key(self, state: State) -> SearchState:
-        from draggn.planning.compiled import compile_layout
-
         return compile_layout(state.layout).encode_full(state)
 
     def action(self, state: State) -> Action | None:
