@@ -24,7 +24,7 @@ from __future__ import annotations
 import sys
 import time
 from collections.abc import Sequence
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from typing import Any
 
 import torch
@@ -136,7 +136,7 @@ def train_models(
     config = config or default_config(arch)
     training = training or TrainingConfig()
     if epochs is not None:
-        training = TrainingConfig(**{**asdict(training), "epochs": epochs})
+        training = replace(training, epochs=epochs)
     examples = _single_step_examples(train_examples)
     token_lists = [tokenize(e.text, normalize_numbers=config.normalize_numbers) for e in examples]
     vocabulary = Vocabulary.build(token_lists)
@@ -332,9 +332,9 @@ def _fit(
                 optimizer.step()
                 loss_sum += member_loss.detach() * batches.rows[step]
                 correct += stacked_exact_matches(logits, targets)
-            _record_epoch(stacked, states, epoch, loss_sum / sizes, correct / sizes, validation,
-                          training)  # fmt: skip
-            bar.set_postfix(loss=f"{float((loss_sum / sizes).mean()):.3f}")
+            losses = loss_sum / sizes
+            _record_epoch(stacked, states, epoch, losses, correct / sizes, validation, training)
+            bar.set_postfix(loss=f"{float(losses.mean()):.3f}")
             if all(state.stopped for state in states):
                 break
     except KeyboardInterrupt:
