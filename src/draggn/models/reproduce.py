@@ -40,8 +40,8 @@ import torch
 from tqdm import tqdm
 
 from draggn.errors import DataError
+from draggn.fileio import write_text_atomic
 from draggn.language.readers import load_split
-from draggn.language.tokenize import write_text_atomic
 from draggn.models.config import Architecture
 from draggn.models.evaluation import evaluate_split
 from draggn.models.training import RELEASED_CODE_LEARNING_RATE, TrainingConfig, train_models
