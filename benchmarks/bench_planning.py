@@ -229,7 +229,7 @@ def summary(rows: list[Row], fd: bool) -> None:
         print(f"plan length mismatches A* vs Fast Downward: {len(mismatched)}")
 
 
-def stochastic_table(reps: int) -> None:
+def stochastic_table() -> None:
     """Value iteration and RTDP under slip and lockable doors, classic and a larger world."""
     print("\n## Stochastic worlds: value iteration vs labeled RTDP (one call each)\n")
     print(
@@ -318,7 +318,7 @@ def main(argv: list[str] | None = None) -> int:
     ]
     print_table("Classic world (every single goal and agent+block conjunction)", classic_rows, fd)
     summary(classic_rows, fd)
-    stochastic_table(reps)
+    stochastic_table()
     wind_table(20 if args.quick else 200)
     scaling_rows = [
         _measure(name, state, goal, max(1, reps // 5), args.max_nodes, args.timeout, fd)
