@@ -142,6 +142,14 @@ def _disturber(
     return apply
 
 
+def _disturbed(disturb: DisturbanceCallback, index: int, state: State) -> tuple[State, bool]:
+    """The world after the disturbances due before step ``index``, and whether it changed."""
+    after = disturb(index, state)
+    if after is None:
+        return state, False
+    return after, after != state
+
+
 def _positions(state: State) -> tuple[int, ...]:
     return compile_layout(state.layout).encode(state)
 
@@ -187,11 +195,8 @@ def execute(
     need_plan = True
     status: ExecutionStatus | None = None
     while status is None:
-        disturbed_state = disturb(len(steps), current)
-        disturbed = disturbed_state is not None and disturbed_state != current
-        if disturbed_state is not None:
-            current = disturbed_state
-            need_plan = need_plan or disturbed
+        current, disturbed = _disturbed(disturb, len(steps), current)
+        need_plan = need_plan or disturbed
         if goal.holds(current):
             status = ExecutionStatus.REACHED
             break
@@ -277,14 +282,11 @@ def replay(
     current = state
     steps: list[ExecutionStep] = []
     for index, action in enumerate(actions):
-        disturbed_state = disturb(index, current)
-        disturbed = disturbed_state is not None and disturbed_state != current
-        if disturbed_state is not None:
-            current = disturbed_state
+        current, disturbed = _disturbed(disturb, index, current)
         current = sample(current, action, generator, dynamics)
         steps.append(ExecutionStep(action, current, disturbed))
     # as in execute(): a disturbance due "before" the step after the last one still happens
-    current = disturb(len(steps), current) or current
+    current, _ = _disturbed(disturb, len(steps), current)
     success = goal.holds(current)
     return ExecutionResult(
         goal,
