@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
-import pickle
+from collections.abc import Callable
 from pathlib import Path
 
 import pytest
@@ -28,42 +28,30 @@ def run(argv: list[str], capsys: pytest.CaptureFixture[str]) -> tuple[int, str, 
     return code, captured.out, captured.err
 
 
-def make_release(root: Path) -> None:
-    parts = {
-        "train_actions": [("go up three", "Up 3"), ("west three", "West 3")],
-        "train_goals": [(["go", "to", "the", "pink", "room"], "agentInRegion  roomIsRed")],
-        "test_actions": [("go down", "Down 1"), ("go sideways", "Left 1")],
-        "test_goals": [(["go", "to", "green"], "agentInRegion roomIsGreen")],
-    }
-    for split, (folder, prefix) in {
-        "standard": ("vanilla", ""),
-        "unseen": ("unseen", "unseen_"),
-    }.items():
-        (root / "tsv" / split).mkdir(parents=True)
-        (root / "original" / folder).mkdir(parents=True, exist_ok=True)
-        for part, rows in parts.items():
-            lines = ["text\tlabel"] + [
-                f"{' '.join(t) if isinstance(t, list) else t}\t{' '.join(label.split())}"
-                for t, label in rows
-            ]
-            (root / "tsv" / split / f"{part}.tsv").write_text(
-                "\n".join(lines) + "\n", encoding="utf-8"
-            )
-            (root / "original" / folder / f"{prefix}{part}.pik").write_bytes(
-                pickle.dumps(rows, protocol=0)
-            )
-    (root / "tsv" / "compound").mkdir()
-    (root / "tsv" / "compound" / "segmented_commands.tsv").write_text(
+RELEASE_PARTS = {
+    "train_actions": [("go up three", "Up 3"), ("west three", "West 3")],
+    "train_goals": [(["go", "to", "the", "pink", "room"], "agentInRegion  roomIsRed")],
+    "test_actions": [("go down", "Down 1"), ("go sideways", "Left 1")],
+    "test_goals": [(["go", "to", "green"], "agentInRegion roomIsGreen")],
+}
+
+
+@pytest.fixture()
+def release(tmp_path: Path, write_release: Callable[..., None]) -> Path:
+    """A tiny release in both layouts under the returned folder, with a compound file."""
+    write_release(tmp_path, RELEASE_PARTS)
+    (tmp_path / "tsv" / "compound").mkdir()
+    (tmp_path / "tsv" / "compound" / "segmented_commands.tsv").write_text(
         "segmented_text\tsegment_labels\treward_function\n"
         "go down | left two\tDown 1 | Left 2\tagentInRoom agent0 room1\n"
         "oops\tDELETED\tagentInRoom agent0 room1\n",
         encoding="utf-8",
     )
+    return tmp_path
 
 
-def test_stats_json_shape_and_counts(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    make_release(tmp_path)
-    code, out, _ = run(["data", "stats", "--data", str(tmp_path / "tsv"), "--json"], capsys)
+def test_stats_json_shape_and_counts(release: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, _ = run(["data", "stats", "--data", str(release / "tsv"), "--json"], capsys)
     assert code == 0
     stats = json.loads(out)
     assert stats["splits"]["standard"] == {
@@ -80,11 +68,10 @@ def test_stats_json_shape_and_counts(tmp_path: Path, capsys: pytest.CaptureFixtu
     assert len(stats["skipped"]) == 1 and "segmented_commands.tsv:3" in stats["skipped"][0]
 
 
-def test_both_layouts_same_counts(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    make_release(tmp_path)
+def test_both_layouts_same_counts(release: Path, capsys: pytest.CaptureFixture[str]) -> None:
     results = {}
     for layout in ("tsv", "original"):
-        _, out, _ = run(["data", "stats", "--data", str(tmp_path / layout), "--json"], capsys)
+        _, out, _ = run(["data", "stats", "--data", str(release / layout), "--json"], capsys)
         results[layout] = json.loads(out)
     assert results["original"]["splits"]["compound"] is None
     for key in ("vocabulary", "oov_rate", "labels"):
@@ -93,16 +80,14 @@ def test_both_layouts_same_counts(tmp_path: Path, capsys: pytest.CaptureFixture[
         assert results["tsv"]["splits"][split] == results["original"]["splits"][split]
 
 
-def test_stats_human_table(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    make_release(tmp_path)
-    code, out, _ = run(["data", "stats", "--data", str(tmp_path / "original")], capsys)
+def test_stats_human_table(release: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, _ = run(["data", "stats", "--data", str(release / "original")], capsys)
     assert code == 0
     assert "standard" in out and "none in this layout" in out and "West 3" in out
 
 
-def test_stats_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    make_release(tmp_path)
-    pik = tmp_path / "original" / "vanilla" / "train_actions.pik"
+def test_stats_file(release: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    pik = release / "original" / "vanilla" / "train_actions.pik"
     code, out, _ = run(["data", "stats", "--file", str(pik), "--json"], capsys)
     stats = json.loads(out)
     assert code == 0 and stats["examples"] == 2 and stats["kinds"]["action"] == 2

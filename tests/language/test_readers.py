@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import pickle
 import pickletools
+from collections.abc import Callable
 from pathlib import Path
 
 import pytest
@@ -254,32 +255,19 @@ def test_refusal_names_the_global(tmp_path: Path) -> None:
 # -- whole releases ----------------------------------------------------------------------
 
 
-def _fake_release(root: Path) -> None:
-    """A tiny release in both layouts: TSV folders and original pickles."""
-    rows = {
-        "train_actions": [("go up three", "Up 3"), ("west three", "West 3")],
-        "train_goals": [(["go", "to", "the", "pink", "room"], "agentInRegion  roomIsRed")],
-        "test_actions": [("down", "Down 1")],
-        "test_goals": [(["push", "it", "to", "green"], "blockInRegion roomIsGreen")],
-    }
-    for split, (folder, prefix) in {
-        "standard": ("vanilla", ""),
-        "unseen": ("unseen", "unseen_"),
-    }.items():
-        (root / "tsv" / split).mkdir(parents=True)
-        (root / "original" / folder).mkdir(parents=True, exist_ok=True)
-        for part, records in rows.items():
-            lines = ["text\tlabel"] + [
-                f"{' '.join(t) if isinstance(t, list) else t}\t{' '.join(label.split())}"
-                for t, label in records
-            ]
-            write(root / "tsv" / split / f"{part}.tsv", "\n".join(lines) + "\n")
-            pik = root / "original" / folder / f"{prefix}{part}.pik"
-            pik.write_bytes(pickle.dumps(records, protocol=0))
+#: a tiny release, written in both layouts by the ``write_release`` fixture
+RELEASE_PARTS = {
+    "train_actions": [("go up three", "Up 3"), ("west three", "West 3")],
+    "train_goals": [(["go", "to", "the", "pink", "room"], "agentInRegion  roomIsRed")],
+    "test_actions": [("down", "Down 1")],
+    "test_goals": [(["push", "it", "to", "green"], "blockInRegion roomIsGreen")],
+}
 
 
-def test_both_layouts_give_identical_examples(tmp_path: Path) -> None:
-    _fake_release(tmp_path)
+def test_both_layouts_give_identical_examples(
+    tmp_path: Path, write_release: Callable[..., None]
+) -> None:
+    write_release(tmp_path, RELEASE_PARTS)
     assert detect_layout(tmp_path / "tsv") == "tsv"
     assert detect_layout(tmp_path / "original") == "original"
     for split in ("standard", "unseen"):
@@ -298,8 +286,10 @@ def test_not_a_data_directory(tmp_path: Path) -> None:
         load_split(tmp_path, "vanilla")
 
 
-def test_original_layout_has_no_compound(tmp_path: Path) -> None:
-    _fake_release(tmp_path)
+def test_original_layout_has_no_compound(
+    tmp_path: Path, write_release: Callable[..., None]
+) -> None:
+    write_release(tmp_path, RELEASE_PARTS)
     with pytest.raises(DataError, match="no compound commands"):
         read_compound(tmp_path / "original")
 
