@@ -24,6 +24,7 @@ Mean ± std over seeds; std is the sample standard deviation (n - 1).
 
 from __future__ import annotations
 
+import io
 import json
 import math
 import os
@@ -40,7 +41,7 @@ import torch
 from tqdm import tqdm
 
 from draggn.errors import DataError
-from draggn.fileio import write_text_atomic
+from draggn.fileio import write_bytes_atomic, write_text_atomic
 from draggn.language.readers import load_split
 from draggn.models.config import Architecture
 from draggn.models.evaluation import evaluate_split
@@ -163,10 +164,7 @@ def execute_job(job: Job, data_dir: str, out: str) -> list[dict[str, Any]]:
             "ensemble_size": len(job.runs),
             "columns": {name: score.to_json() for name, score in report.columns.items()},
         }
-        try:
-            write_text_atomic(run_dir / "result.json", json.dumps(result, indent=2) + "\n")
-        except OSError as error:
-            raise DataError(f"{run_dir}: cannot write the run result: {error}") from None
+        write_text_atomic(run_dir / "result.json", json.dumps(result, indent=2) + "\n")
         results.append(result)
     return results
 
@@ -223,12 +221,10 @@ def reproduce(
     summary = summarise(finished, seeds, epochs, learning_rate, curve_sizes)
     summary["seconds_this_invocation"] = time.perf_counter() - started
     summary["jobs"] = jobs
-    try:
-        write_text_atomic(out_dir / "table3.json", json.dumps(summary, indent=2) + "\n")
-        write_text_atomic(out_dir / "table3.md", render_markdown(summary))
-        plot_learning_curve(summary, out_dir / "learning_curve.png")
-    except OSError as error:
-        raise DataError(f"{out_dir}: cannot write the reproduction tables: {error}") from None
+    # the atomic writes report any OSError as a DraggnError naming the file
+    write_text_atomic(out_dir / "table3.json", json.dumps(summary, indent=2) + "\n")
+    write_text_atomic(out_dir / "table3.md", render_markdown(summary))
+    plot_learning_curve(summary, out_dir / "learning_curve.png")
     return summary
 
 
@@ -433,7 +429,7 @@ def plot_learning_curve(summary: dict[str, Any], path: Path) -> None:
     axes[0].set_ylabel("exact-match accuracy (%)")
     axes[1].legend(loc="lower right")
     figure.tight_layout()
-    temp = path.with_name(f".{path.name}.tmp.png")
-    figure.savefig(temp, dpi=110)
+    image = io.BytesIO()
+    figure.savefig(image, format="png", dpi=110)
     plt.close(figure)
-    os.replace(temp, path)
+    write_bytes_atomic(path, image.getvalue())
