@@ -29,7 +29,7 @@ from pathlib import Path
 import torch
 
 from draggn.language.readers import Example, load_split
-from draggn.language.synth import DEFAULT_MIX, SINGLE_STEP_MIX, generate_corpus
+from draggn.language.synth import MIXES, generate_corpus
 from draggn.models.config import Architecture, default_config
 from draggn.models.training import TrainingConfig, train_model
 
@@ -54,7 +54,7 @@ def main() -> None:
     parser.add_argument("--lr", type=float, default=1e-3)
     parser.add_argument("--batch-size", type=int, default=32)
     parser.add_argument("--normalize-numbers", action="store_true")
-    parser.add_argument("--mix", choices=("default", "single"), default="default")
+    parser.add_argument("--mix", choices=sorted(MIXES), default="default")
     parser.add_argument("--data", type=Path, default=DEFAULT_DATA)
     parser.add_argument(
         "--errors",
@@ -76,8 +76,7 @@ def main() -> None:
     torch.set_num_threads(args.threads)
 
     arch = Architecture.parse(args.arch)
-    mix = DEFAULT_MIX if args.mix == "default" else SINGLE_STEP_MIX
-    corpus = generate_corpus(args.n, args.corpus_seed, mix=mix)
+    corpus = generate_corpus(args.n, args.corpus_seed, mix=MIXES[args.mix])
     standard = load_split(args.data, "standard")
     unseen = load_split(args.data, "unseen")
     config = type(default_config(arch))(normalize_numbers=args.normalize_numbers)

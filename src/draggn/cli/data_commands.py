@@ -18,10 +18,8 @@ from draggn.cli.arguments import add_layout_flag, positive_int, probability
 from draggn.cli.output import add_json_flag, print_json
 from draggn.language.readers import write_tsv
 from draggn.language.stats import dataset_stats, file_stats, kind_counts
-from draggn.language.synth import DEFAULT_MIX, SINGLE_STEP_MIX, generate_corpus
+from draggn.language.synth import MIXES, generate_corpus
 from draggn.world.io import load_world
-
-MIXES = {"default": DEFAULT_MIX, "single": SINGLE_STEP_MIX}
 
 
 def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:

@@ -71,6 +71,8 @@ class Mix:
 DEFAULT_MIX = Mix()
 #: single-step commands only, for models that ground one callable unit per command
 SINGLE_STEP_MIX = Mix(compound=0.0, mixed=0.0)
+#: the mixes by the names ``draggn data synth --mix`` and the benchmarks know them
+MIXES: dict[str, Mix] = {"default": DEFAULT_MIX, "single": SINGLE_STEP_MIX}
 
 #: how often a count is each value: people mostly say one step, and never more than five
 #: in the data, but every value of the schema appears so every argument is learnable
