@@ -19,7 +19,7 @@ IGNORE = -100
 
 @dataclass(frozen=True)
 class Layout:
-    """Which submodules a network is made of, for the stacked trainer (``ensemble.py``).
+    """Which submodules a network is made of, for the stacked trainer (``stacked.py``).
 
     ``encoders`` are the attribute paths of its :class:`Encoder` modules; ``heads`` the paths
     of its :class:`FeedForward` heads, in output order, each with the index of the encoder
