@@ -1,4 +1,5 @@
-"""Hypothesis strategies shared by the planning tests: small seeded worlds and goals."""
+"""Shared by the planning tests: Hypothesis strategies (small seeded worlds and goals) and
+the hand-built two-room world."""
 
 from __future__ import annotations
 
@@ -6,7 +7,8 @@ import random
 
 from hypothesis import strategies as st
 
-from draggn.world import Goal, State, random_world
+from draggn.constants import Color, DoorLock
+from draggn.world import Agent, Door, Goal, Layout, Room, State, random_world
 
 
 @st.composite
@@ -38,3 +40,18 @@ def goals_for(draw: st.DrawFn, state: State) -> Goal:
 def world_and_goal(draw: st.DrawFn, max_blocks: int = 1) -> tuple[State, Goal]:
     state = draw(small_worlds(max_blocks=max_blocks))
     return state, draw(goals_for(state))
+
+
+def two_rooms(doors: tuple[Door, ...]) -> Layout:
+    """West and east rooms sharing the wall x = 4 of a 9 x 7 grid."""
+    rooms = (
+        Room("room0", top=6, left=0, bottom=0, right=4, color=Color.RED),
+        Room("room1", top=6, left=4, bottom=0, right=8, color=Color.BLUE),
+    )
+    return Layout("two-rooms", width=9, height=7, rooms=rooms, doors=doors)
+
+
+def two_doors(locks: tuple[DoorLock, ...] = ()) -> State:
+    """:func:`two_rooms` joined by two doors, (4, 1) near the agent at (2, 1) and (4, 5) far."""
+    doors = (Door("door0", 1, 4, 1, 4), Door("door1", 5, 4, 5, 4))
+    return State(two_rooms(doors), Agent(2, 1), (), locks)

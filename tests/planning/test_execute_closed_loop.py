@@ -5,8 +5,9 @@ from __future__ import annotations
 import random
 
 import pytest
+from strategies_planning import two_doors
 
-from draggn.constants import Action, Color, DoorLock
+from draggn.constants import Action, DoorLock
 from draggn.errors import GoalError, LayoutError
 from draggn.planning import (
     Disturbance,
@@ -16,18 +17,9 @@ from draggn.planning import (
     replay,
     solve_mdp,
 )
-from draggn.world import Agent, Door, Dynamics, Goal, Layout, Room, State, random_world
+from draggn.world import Dynamics, Goal, State, random_world
 
 GREEN_ROOM = Goal.parse("blockInRoom block0 room1")
-
-
-def _two_doors(locks: tuple[DoorLock, ...]) -> State:
-    rooms = (
-        Room("room0", top=6, left=0, bottom=0, right=4, color=Color.RED),
-        Room("room1", top=6, left=4, bottom=0, right=8, color=Color.BLUE),
-    )
-    doors = (Door("door0", 1, 4, 1, 4), Door("door1", 5, 4, 5, 4))
-    return State(Layout("two-doors", 9, 7, rooms, doors), Agent(2, 1), (), locks)
 
 
 def test_plan_executes_without_replanning_in_a_static_world(classic: State) -> None:
@@ -69,7 +61,7 @@ def test_disturbance_callback_is_called_before_every_step(classic: State) -> Non
 
 
 def test_locked_door_triggers_a_replan_through_the_other_door() -> None:
-    state = _two_doors((DoorLock.UNKNOWN, DoorLock.UNLOCKED))
+    state = two_doors((DoorLock.UNKNOWN, DoorLock.UNLOCKED))
     goal = Goal.parse("agentInRoom agent0 room1")
     result = execute(state, goal, dynamics=Dynamics(lock_probability=1.0))
     assert result.success
@@ -80,7 +72,7 @@ def test_locked_door_triggers_a_replan_through_the_other_door() -> None:
 
 
 def test_all_doors_locked_ends_unsatisfiable() -> None:
-    state = _two_doors((DoorLock.UNKNOWN, DoorLock.UNKNOWN))
+    state = two_doors((DoorLock.UNKNOWN, DoorLock.UNKNOWN))
     result = execute(
         state, Goal.parse("agentInRoom agent0 room1"), dynamics=Dynamics(lock_probability=1.0)
     )

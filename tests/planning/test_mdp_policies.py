@@ -6,31 +6,17 @@ import random
 
 import pytest
 from hypothesis import given, settings
-from strategies_planning import world_and_goal
+from strategies_planning import two_doors, world_and_goal
 
-from draggn.constants import Color, DoorLock, PlanStatus
+from draggn.constants import DoorLock, PlanStatus
 from draggn.errors import DraggnError
 from draggn.planning import plan, rtdp, solve_mdp, value_iteration
 from draggn.world import (
-    Agent,
-    Door,
     Dynamics,
     Goal,
-    Layout,
-    Room,
     State,
     sample,
 )
-
-
-def _two_doors() -> State:
-    """West and east rooms joined by two doors, (4, 1) near the agent and (4, 5) far."""
-    rooms = (
-        Room("room0", top=6, left=0, bottom=0, right=4, color=Color.RED),
-        Room("room1", top=6, left=4, bottom=0, right=8, color=Color.BLUE),
-    )
-    doors = (Door("door0", 1, 4, 1, 4), Door("door1", 5, 4, 5, 4))
-    return State(Layout("two-doors", 9, 7, rooms, doors), Agent(2, 1))
 
 
 @settings(max_examples=15)
@@ -85,7 +71,7 @@ def test_slip_makes_the_expected_cost_higher(classic: State) -> None:
 def test_lock_risk_is_priced_as_a_dead_end_penalty() -> None:
     # With both doors unknown and p = 0.5, the single attempt at a door succeeds half the
     # time; if it locks the agent tries the other door. Fail both (p = 1/4) and it is stuck.
-    state = _two_doors().with_lockable_doors()
+    state = two_doors().with_lockable_doors()
     goal = Goal.parse("agentInRoom agent0 room1")
     policy = solve_mdp(state, goal, method="vi", dynamics=Dynamics(lock_probability=0.5))
     assert policy.status is PlanStatus.SOLVED
@@ -94,7 +80,7 @@ def test_lock_risk_is_priced_as_a_dead_end_penalty() -> None:
 
 
 def test_a_locked_only_door_is_a_dead_end() -> None:
-    state = _two_doors()
+    state = two_doors()
     locked = State(state.layout, state.agent, (), (DoorLock.LOCKED, DoorLock.LOCKED))
     policy = solve_mdp(locked, Goal.parse("agentInRoom agent0 room1"), method="vi")
     assert policy.status is PlanStatus.UNSATISFIABLE

@@ -6,7 +6,7 @@ from dataclasses import replace
 
 import pytest
 from hypothesis import given, settings
-from strategies_planning import world_and_goal
+from strategies_planning import two_rooms, world_and_goal
 
 from draggn.constants import Color, Direction, DoorLock, PlanStatus
 from draggn.errors import DraggnError, GoalError
@@ -15,15 +15,6 @@ from draggn.planning.planner import WASTAR_WEIGHT
 from draggn.world import Agent, Block, Door, Goal, Layout, Room, State, classic_state
 
 BFS_BUDGET = 200_000
-
-
-def _two_rooms(doors: tuple[Door, ...]) -> Layout:
-    """West and east rooms sharing the wall x = 4 of a 9 x 7 grid."""
-    rooms = (
-        Room("room0", top=6, left=0, bottom=0, right=4, color=Color.RED),
-        Room("room1", top=6, left=4, bottom=0, right=8, color=Color.BLUE),
-    )
-    return Layout("two-rooms", width=9, height=7, rooms=rooms, doors=doors)
 
 
 @settings(max_examples=60)
@@ -118,7 +109,7 @@ def test_true_attribute_is_ignored(classic: State) -> None:
 
 
 def test_room_without_door_is_unreachable() -> None:
-    layout = _two_rooms(())
+    layout = two_rooms(())
     state = State(layout, Agent(2, 3), (Block("block0", 2, 2),))
     for goal_text in ("agentInRoom agent0 room1", "blockInRoom block0 room1"):
         for planner in ("astar", "bfs"):
@@ -129,7 +120,7 @@ def test_room_without_door_is_unreachable() -> None:
 
 
 def test_locked_door_makes_the_other_room_unreachable() -> None:
-    layout = _two_rooms((Door("door0", 3, 4, 3, 4),))
+    layout = two_rooms((Door("door0", 3, 4, 3, 4),))
     state = State(layout, Agent(2, 3), (), (DoorLock.LOCKED,))
     assert plan(state, Goal.parse("agentInRoom agent0 room1")).status is PlanStatus.UNSATISFIABLE
     unknown = replace(state, locks=(DoorLock.UNKNOWN,))
