@@ -7,19 +7,19 @@ action-oriented command means — so a disturbance can make them miss, which is 
 argument for goal-based commands.
 
 Disturbances are scheduled over the whole command: ``before_step=k`` means before the k-th
-primitive action the command executes, whichever segment it belongs to.
+primitive action the command executes, whichever segment it belongs to; :func:`shifted`
+renumbers them for a segment.
 """
 
 from __future__ import annotations
 
 import random
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import replace
 from typing import TYPE_CHECKING
 
 from draggn.constants import Action
-from draggn.planning import Disturbance, ExecutionStatus, execute
-from draggn.planning.execute import DisturbanceCallback
+from draggn.planning import Disturbance, ExecutionResult, ExecutionStatus, execute
 from draggn.world.dynamics import sample
 from draggn.world.goals import Goal
 from draggn.world.state import State
@@ -35,36 +35,13 @@ FAILURE_MESSAGES: dict[ExecutionStatus, str] = {
 }
 
 
-@dataclass(frozen=True)
-class GoalRun:
-    """The executed trajectory of one goal: states (start first), actions, outcome."""
-
-    states: tuple[State, ...]
-    actions: tuple[Action, ...]
-    success: bool
-    replans: int
-    message: str | None
-
-
-class Schedule:
-    """Disturbances over a whole command, handed to each segment with the right offset."""
-
-    def __init__(self, disturbances: Sequence[Disturbance] = ()):
-        self._by_step: dict[int, list[Disturbance]] = {}
-        for disturbance in disturbances:
-            self._by_step.setdefault(disturbance.before_step, []).append(disturbance)
-
-    def apply(self, index: int, state: State) -> State | None:
-        due = self._by_step.get(index)
-        if not due:
-            return None
-        for disturbance in due:
-            state = disturbance.apply(state)
-        return state
-
-    def shifted(self, offset: int) -> DisturbanceCallback:
-        """The schedule as seen by a segment that starts after ``offset`` actions."""
-        return lambda index, state: self.apply(index + offset, state)
+def shifted(disturbances: Sequence[Disturbance], offset: int) -> tuple[Disturbance, ...]:
+    """The disturbances still to come for a segment that starts after ``offset`` actions."""
+    return tuple(
+        replace(d, before_step=d.before_step - offset)
+        for d in disturbances
+        if d.before_step >= offset
+    )
 
 
 def execute_actions(
@@ -72,13 +49,15 @@ def execute_actions(
     actions: tuple[Action, ...],
     settings: PredictorSettings,
     rng: random.Random,
-    disturb: DisturbanceCallback,
+    disturbances: Sequence[Disturbance] = (),
 ) -> list[State]:
     """The states after each action (the start state excluded), disturbances applied."""
     states: list[State] = []
     current = state
     for index, action in enumerate(actions):
-        current = disturb(index, current) or current
+        for disturbance in disturbances:
+            if disturbance.before_step == index:
+                current = disturbance.apply(current)
         current = sample(current, action, rng, settings.dynamics)
         states.append(current)
     return states
@@ -89,21 +68,24 @@ def execute_goal(
     goal: Goal,
     settings: PredictorSettings,
     rng: random.Random,
-    disturb: DisturbanceCallback,
-) -> GoalRun:
+    disturbances: Sequence[Disturbance] = (),
+) -> ExecutionResult:
     """Plan to ``goal`` and follow the plan, re-planning whenever the world diverges."""
-    result = execute(
+    return execute(
         state,
         goal,
         dynamics=settings.dynamics,
         rng=rng,
-        disturbances=disturb,
+        disturbances=disturbances,
         max_steps=settings.max_steps,
         max_nodes=settings.plan_max_nodes,
         timeout=settings.plan_timeout,
     )
-    message = None
-    if not result.success:
-        template = FAILURE_MESSAGES.get(result.status, "{goal} was not reached")
-        message = template.format(goal=goal, steps=len(result.steps))
-    return GoalRun(result.states, result.actions, result.success, result.replans, message)
+
+
+def failure_message(result: ExecutionResult) -> str | None:
+    """Why an execution did not reach its goal, in words (``None`` if it did)."""
+    if result.success:
+        return None
+    template = FAILURE_MESSAGES.get(result.status, "{goal} was not reached")
+    return template.format(goal=result.goal, steps=len(result.steps))

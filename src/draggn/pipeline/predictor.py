@@ -32,11 +32,10 @@ from draggn.language.schema import Step, Task, UnitKind
 from draggn.language.segmentation import segment_command
 from draggn.language.tokenize import Vocabulary
 from draggn.models import GroundingModel, load_model
-from draggn.pipeline.execution import Schedule, execute_actions, execute_goal
+from draggn.pipeline.execution import execute_actions, execute_goal, failure_message, shifted
 from draggn.pipeline.result import CommandResult, GroundedStep
 from draggn.pipeline.understanding import names_something
 from draggn.planning import Disturbance
-from draggn.planning.execute import DisturbanceCallback
 from draggn.world.classic import classic_state
 from draggn.world.dynamics import DETERMINISTIC, Dynamics
 from draggn.world.state import State
@@ -111,7 +110,8 @@ class Predictor:
         if problem is not None:
             return CommandResult(text, None, (), (state,), False, problem)
         segments = segment_command(text)[:MAX_SEGMENTS]
-        unknown = self._unknown_words_message(segments) or self._vague_message(segments)
+        tokens = [self.model.tokens(segment) for segment in segments]
+        unknown = self._unknown_words_message(tokens) or self._vague_message(segments, tokens)
         if unknown is not None:
             return CommandResult(text, None, (), (state,), False, unknown)
         try:
@@ -119,10 +119,10 @@ class Predictor:
         except GroundingError as error:
             return CommandResult(text, None, (), (state,), False, str(error))
         steps = [
-            (segment, prediction.task.steps[0], prediction.confidence)
-            for segment, prediction in zip(segments, predictions, strict=True)
+            _Segment(segment, words, prediction.task.steps[0], prediction.confidence)
+            for segment, words, prediction in zip(segments, tokens, predictions, strict=True)
         ]
-        return self._execute(text, steps, state, execute=execute, schedule=Schedule(disturbances))
+        return self._execute(text, steps, state, execute=execute, disturbances=disturbances)
 
     def execute_task(
         self,
@@ -137,37 +137,33 @@ class Predictor:
         of a label, independent of any model.
         """
         state = state if state is not None else classic_state()
-        steps = [(step.label(), step, 1.0) for step in task.steps]
-        return self._execute(
-            task.label(), steps, state, execute=True, schedule=Schedule(disturbances)
-        )
+        steps = [_Segment(step.label(), [], step, 1.0) for step in task.steps]
+        return self._execute(task.label(), steps, state, execute=True, disturbances=disturbances)
 
     def _execute(
         self,
         text: str,
-        steps: list[tuple[str, Step, float]],
+        steps: list[_Segment],
         state: State,
         *,
         execute: bool,
-        schedule: Schedule,
+        disturbances: Sequence[Disturbance],
     ) -> CommandResult:
         rng = random.Random(self.settings.seed)
         trace: list[State] = [state]
         grounded: list[GroundedStep] = []
-        replans = 0
         message: str | None = None
-        for segment, step, confidence in steps:
-            disturb = schedule.shifted(len(trace) - 1)
-            outcome = self._run_step(segment, step, confidence, trace, rng, execute, disturb)
-            grounded.append(outcome.step)
-            replans += outcome.replans
-            if not outcome.step.success:
-                message = outcome.step.message
+        for segment in steps:
+            coming = shifted(disturbances, len(trace) - 1)
+            outcome = self._run_step(segment, trace, rng, execute, coming)
+            grounded.append(outcome)
+            if not outcome.success:
+                message = outcome.message
                 break
         kinds = {g.kind for g in grounded}
         kind = CommandKind.COMPOUND if len(steps) > 1 else _kind_of(kinds)
         success = all(g.success for g in grounded) and len(grounded) == len(steps)
-        return CommandResult(text, kind, tuple(grounded), tuple(trace), success, message, replans)
+        return CommandResult(text, kind, tuple(grounded), tuple(trace), success, message)
 
     # -- internals ------------------------------------------------------------------------
 
@@ -183,21 +179,21 @@ class Predictor:
             )
         return None
 
-    def _unknown_words_message(self, segments: list[str]) -> str | None:
-        if not segments:
+    def _unknown_words_message(self, segment_tokens: list[list[str]]) -> str | None:
+        if not segment_tokens:
             return "no words to ground in the command"
         vocabulary: Vocabulary = self.model.vocabulary
-        tokens = [t for segment in segments for t in self.model.tokens(segment)]
+        tokens = [t for words in segment_tokens for t in words]
         known = [t for t in tokens if t in vocabulary]
         if not any(any(ch.isalnum() for ch in t) for t in known):
             shown = ", ".join(repr(t) for t in tokens[:8]) or "(none)"
             return f"not understood: none of the words of the command are known ({shown})"
         return None
 
-    def _vague_message(self, segments: list[str]) -> str | None:
+    def _vague_message(self, segments: list[str], tokens: list[list[str]]) -> str | None:
         """Refuse the whole command if any part names nothing groundable (nothing moves)."""
-        for segment in segments:
-            if not names_something(self.model.tokens(segment)):
+        for segment, words in zip(segments, tokens, strict=True):
+            if not names_something(words):
                 return (
                     f"not understood: '{segment}' names no direction, room or object "
                     "(try e.g. 'go up two steps' or 'go to the red room')"
@@ -206,59 +202,60 @@ class Predictor:
 
     def _run_step(
         self,
-        text: str,
-        step: Step,
-        confidence: float,
+        segment: _Segment,
         trace: list[State],
         rng: random.Random,
         execute: bool,
-        disturb: DisturbanceCallback,
-    ) -> _StepOutcome:
+        disturbances: Sequence[Disturbance],
+    ) -> GroundedStep:
+        """Carry out one segment from ``trace[-1]``, extending ``trace`` with what happened."""
         settings = self.settings
+        text, step, confidence = segment.text, segment.step, segment.confidence
         if confidence < settings.min_confidence:
             note = (
                 f"not understood: '{text}' grounds to {step} with confidence {confidence:.2f}, "
                 f"below the threshold {settings.min_confidence:.2f}"
             )
-            return _StepOutcome(GroundedStep(text, step, confidence, success=False, message=note))
+            return GroundedStep(text, step, confidence, success=False, message=note)
         current = trace[-1]
         if step.kind is UnitKind.ACTION:
             actions = step.primitive_actions()
             if execute:
-                trace += execute_actions(current, actions, settings, rng, disturb)
-            return _StepOutcome(GroundedStep(text, step, confidence, actions=actions))
-        tokens = self.model.tokens(text)
+                trace += execute_actions(current, actions, settings, rng, disturbances)
+            return GroundedStep(text, step, confidence, actions=actions)
         try:
-            goal = ground_step(step, current, describe_block(tokens))
+            goal = ground_step(step, current, describe_block(segment.tokens))
         except GroundingError as error:
             note = f"cannot ground '{text}' ({step}) in this world: {error}"
-            return _StepOutcome(GroundedStep(text, step, confidence, success=False, message=note))
+            return GroundedStep(text, step, confidence, success=False, message=note)
         if not execute:
-            return _StepOutcome(GroundedStep(text, step, confidence, goal=goal))
+            return GroundedStep(text, step, confidence, goal=goal)
         try:
-            run = execute_goal(current, goal, settings, rng, disturb)
+            run = execute_goal(current, goal, settings, rng, disturbances)
         except DraggnError as error:
             note = f"cannot reach {goal}: {error}"
-            return _StepOutcome(
-                GroundedStep(text, step, confidence, goal=goal, success=False, message=note)
-            )
+            return GroundedStep(text, step, confidence, goal=goal, success=False, message=note)
         trace += run.states[1:]
-        grounded = GroundedStep(
+        return GroundedStep(
             text,
             step,
             confidence,
             goal=goal,
             actions=run.actions,
             success=run.success,
-            message=run.message,
+            message=failure_message(run),
+            replans=run.replans,
         )
-        return _StepOutcome(grounded, run.replans)
 
 
 @dataclass(frozen=True)
-class _StepOutcome:
-    step: GroundedStep
-    replans: int = 0
+class _Segment:
+    """One piece of a command on its way to execution: its words and what they ground to."""
+
+    text: str
+    tokens: list[str]
+    step: Step
+    confidence: float
 
 
 def _kind_of(kinds: set[UnitKind]) -> CommandKind | None:

@@ -17,7 +17,8 @@ class GroundedStep:
     """One segment of the command: its callable unit, arguments, confidence and outcome.
 
     ``goal`` is the grounded goal of a goal unit (``None`` for movements and for goal units
-    that could not be grounded); ``actions`` are the primitive actions this step executed.
+    that could not be grounded); ``actions`` are the primitive actions this step executed;
+    ``replans`` how often its goal was planned again after the world diverged.
     """
 
     text: str
@@ -27,6 +28,7 @@ class GroundedStep:
     actions: tuple[Action, ...] = ()
     success: bool = True
     message: str | None = None
+    replans: int = 0
 
     @property
     def kind(self) -> UnitKind:
@@ -60,7 +62,10 @@ class CommandResult:
     trace: tuple[State, ...]
     success: bool
     message: str | None = None
-    replans: int = 0
+
+    @property
+    def replans(self) -> int:
+        return sum(step.replans for step in self.steps)
 
     @property
     def actions(self) -> tuple[Action, ...]:
