@@ -93,21 +93,21 @@ class CleanupWorldEnv(gym.Env[np.ndarray, np.int64]):
         self.goal = self._bind_goal(options["goal"]) if "goal" in options else self.default_goal
         self.state = self.initial_state
         self.steps = 0
-        return self.observe(self.state), self._info()
+        return self.observe(self.state), self._info(self._reached())
 
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         if not self.action_space.contains(action):
             raise ValueError(f"action {action!r} is not in {self.action_space}")
         self.state = self._successor(Action(int(action)))
         self.steps += 1
-        reached = self.goal is not None and self.goal.holds(self.state)
+        reached = self._reached()
         reward = 1.0 if reached else -self.step_cost
         truncated = (
             not reached
             and self.max_episode_steps is not None
             and self.steps >= self.max_episode_steps
         )
-        return self.observe(self.state), reward, reached, truncated, self._info()
+        return self.observe(self.state), reward, reached, truncated, self._info(reached)
 
     def render(self) -> str | np.ndarray | None:
         if self.render_mode == "ansi":
@@ -142,10 +142,13 @@ class CleanupWorldEnv(gym.Env[np.ndarray, np.int64]):
             raise GoalError(f"goal must be a Goal or its text form, got {type(goal).__name__}")
         return goal.bound(self.initial_state)
 
-    def _info(self) -> dict[str, Any]:
+    def _reached(self) -> bool:
+        return self.goal is not None and self.goal.holds(self.state)
+
+    def _info(self, reached: bool) -> dict[str, Any]:
         return {
             "state": self.state,
             "goal": None if self.goal is None else str(self.goal),
             "true_propositions": true_propositions(self.state),
-            "is_success": self.goal is not None and self.goal.holds(self.state),
+            "is_success": reached,
         }
