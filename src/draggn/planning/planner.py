@@ -69,10 +69,6 @@ class PlanResult:
         return self.status is PlanStatus.SOLVED
 
     @property
-    def plan(self) -> tuple[Action, ...]:
-        return self.actions
-
-    @property
     def length(self) -> int | None:
         return len(self.actions) if self.solved else None
 
