@@ -16,6 +16,10 @@ def run(capsys, *argv: str) -> tuple[int, str, str]:
     return code, captured.out, captured.err
 
 
+def run_evaluate(capsys, model, *argv: str) -> tuple[int, str, str]:
+    return run(capsys, "evaluate", "--model", str(model), *argv)
+
+
 @pytest.fixture(scope="module")
 def cli_model(tiny_data_dir, tmp_path_factory):
     out = tmp_path_factory.mktemp("cli") / "model"
@@ -73,16 +77,8 @@ def test_train_on_synthetic_commands_json(capsys, tmp_path):
 
 
 def test_evaluate_split_json_contract(capsys, cli_model, tiny_data_dir):
-    code, stdout, _ = run(
-        capsys,
-        "evaluate",
-        "--model",
-        str(cli_model),
-        "--data",
-        str(tiny_data_dir),
-        "--split",
-        "unseen",
-        "--json",
+    code, stdout, _ = run_evaluate(
+        capsys, cli_model, "--data", str(tiny_data_dir), "--split", "unseen", "--json"
     )
     assert code == 0
     payload = json.loads(stdout)
@@ -101,16 +97,8 @@ def test_evaluate_file_of_segmented_commands(capsys, cli_model, tmp_path):
         encoding="utf-8",
     )
     for mode in ("rules", "annotated", "none"):
-        code, stdout, _ = run(
-            capsys,
-            "evaluate",
-            "--model",
-            str(cli_model),
-            "--file",
-            str(path),
-            "--segments",
-            mode,
-            "--json",
+        code, stdout, _ = run_evaluate(
+            capsys, cli_model, "--file", str(path), "--segments", mode, "--json"
         )
         assert code == 0
         columns = json.loads(stdout)["columns"]
@@ -119,15 +107,8 @@ def test_evaluate_file_of_segmented_commands(capsys, cli_model, tmp_path):
 
 
 def test_evaluate_human_output(capsys, cli_model, tiny_data_dir):
-    code, stdout, _ = run(
-        capsys,
-        "evaluate",
-        "--model",
-        str(cli_model),
-        "--data",
-        str(tiny_data_dir),
-        "--split",
-        "standard",
+    code, stdout, _ = run_evaluate(
+        capsys, cli_model, "--data", str(tiny_data_dir), "--split", "standard"
     )
     assert code == 0
     assert stdout.splitlines()[0].startswith("action")
@@ -144,7 +125,7 @@ def test_evaluate_argument_errors(capsys, cli_model, tiny_data_dir, tmp_path, ar
     argv = [a.replace("{data}", str(tiny_data_dir)) for a in argv]
     if "--data" not in argv:
         argv += ["--file", str(tmp_path / "x.tsv")]
-    code, _, err = run(capsys, "evaluate", "--model", str(cli_model), *argv)
+    code, _, err = run_evaluate(capsys, cli_model, *argv)
     assert code == 2
     assert message in err
 
