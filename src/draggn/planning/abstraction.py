@@ -87,6 +87,7 @@ def delivery_values(
     if cached is not None:
         return cached
     neighbour = compiled.neighbour
+    near = compiled.near  # free neighbours: also guards ``behind`` against row wrap-around
     agent_dist = None if agent_target is None else compiled.distances(agent_target, blocked)
     values: AbstractValues = {}
     heap: list[tuple[int, int, int]] = []
@@ -112,11 +113,7 @@ def delivery_values(
             heapq.heappush(heap, (step, agent, block))
         # a push from (agent, agent - d) where d = block - agent moved the block here
         behind = 2 * agent - block
-        if (
-            _adjacent(agent, behind, neighbour)
-            and behind not in blocked
-            and (agent, behind) not in values
-        ):
+        if behind in near[agent] and behind not in blocked and (agent, behind) not in values:
             heapq.heappush(heap, (step, agent, behind))
         # a walk around the block from another side
         for (start, end), walk in side_walks(compiled, block, blocked).items():
@@ -126,8 +123,3 @@ def delivery_values(
         cache.clear()
     cache[key] = values
     return values
-
-
-def _adjacent(cell: int, other: int, neighbour: tuple[tuple[int, ...], ...]) -> bool:
-    """Whether ``other`` is a free neighbour of ``cell`` (guards against row wrap-around)."""
-    return other >= 0 and any(table[cell] == other for table in neighbour)
