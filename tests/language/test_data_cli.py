@@ -2,28 +2,19 @@
 
 from __future__ import annotations
 
-import argparse
 import json
 from collections.abc import Callable
 from pathlib import Path
 
 import pytest
 
-from draggn.cli import data_commands
-from draggn.errors import DraggnError
+from draggn.cli.main import main
 from draggn.language.readers import read_tsv
 
 
 def run(argv: list[str], capsys: pytest.CaptureFixture[str]) -> tuple[int, str, str]:
-    """Run a ``data`` sub-command as ``draggn`` would, errors printed on one line."""
-    parser = argparse.ArgumentParser(prog="draggn")
-    data_commands.register(parser.add_subparsers(dest="command", required=True))
-    args = parser.parse_args(argv)
-    try:
-        code = args.handler(args)
-    except DraggnError as error:
-        print(f"error: {error}", file=__import__("sys").stderr)
-        code = 2
+    """Run a ``data`` sub-command through ``draggn``'s entry point."""
+    code = main(argv)
     captured = capsys.readouterr()
     return code, captured.out, captured.err
 
@@ -190,10 +181,8 @@ def test_synth_bad_layout(tmp_path: Path, capsys: pytest.CaptureFixture[str]) ->
 
 @pytest.mark.parametrize("argv", [["--n", "0"], ["--n", "x"], ["--n", "5", "--typo-rate", "3"]])
 def test_synth_argument_errors(tmp_path: Path, argv: list[str]) -> None:
-    parser = argparse.ArgumentParser(prog="draggn")
-    data_commands.register(parser.add_subparsers(dest="command", required=True))
     with pytest.raises(SystemExit):
-        parser.parse_args(["data", "synth", "--seed", "1", "--out", str(tmp_path / "a.tsv"), *argv])
+        main(["data", "synth", "--seed", "1", "--out", str(tmp_path / "a.tsv"), *argv])
 
 
 def test_real_stats_both_layouts(real_data_dir: Path, capsys: pytest.CaptureFixture[str]) -> None:
