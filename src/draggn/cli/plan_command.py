@@ -1,7 +1,7 @@
 """``draggn plan``: a shortest plan from a world's initial state to a grounded goal.
 
 ``draggn plan --layout classic|PATH --goal "blockInRoom block0 room1" [--json] [--gif OUT]
-[--planner astar|bfs] [--max-nodes N] [--timeout S]``
+[--planner astar|bfs|wastar] [--max-nodes N] [--timeout S]``
 
 An unsatisfiable goal, or one the budget stopped, is an answer (exit code 0) reported in the
 ``status`` field; a goal that names an unknown object is an error (exit code 2).
