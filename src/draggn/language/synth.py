@@ -91,7 +91,10 @@ class _Scene:
     object_banks: tuple[lx.Bank, ...]  # words of the shapes of the world's blocks
     block_colors: tuple[Color, ...]
     start_color: Color | None  # colour of the room the agent starts in
-    has_blocks: bool
+
+    @property
+    def has_blocks(self) -> bool:
+        return bool(self.object_banks)
 
 
 # -- entry point ---------------------------------------------------------------------------
@@ -174,7 +177,7 @@ def _scene_of(state: State) -> _Scene:
     block_colors = tuple(dict.fromkeys(block.color for block in state.blocks))
     start_room = state.layout.room_at(state.agent.x, state.agent.y)
     start_color = start_room.color if start_room is not None else None
-    return _Scene(colors, color_words, object_banks, block_colors, start_color, bool(state.blocks))
+    return _Scene(colors, color_words, object_banks, block_colors, start_color)
 
 
 def _unambiguous_words(color: Color, present: tuple[Color, ...]) -> lx.Bank:
