@@ -39,23 +39,24 @@ def kind_counts(examples: Iterable[Example]) -> dict[str, int]:
     return {**base, **dict(sorted(counts.items()))}
 
 
-def vocabulary_of(examples: Iterable[Example], *, normalize_numbers: bool = False) -> set[str]:
-    return {
+def _tokens(examples: Iterable[Example], normalize_numbers: bool) -> list[str]:
+    """Every token of every example's text, in order."""
+    return [
         token
         for example in examples
         for token in tokenize(example.text, normalize_numbers=normalize_numbers)
-    }
+    ]
+
+
+def vocabulary_of(examples: Iterable[Example], *, normalize_numbers: bool = False) -> set[str]:
+    return set(_tokens(examples, normalize_numbers))
 
 
 def oov_rate(
     vocabulary: set[str], examples: Iterable[Example], *, normalize_numbers: bool = False
 ) -> float:
     """Fraction of the tokens of ``examples`` that are not in ``vocabulary`` (0 when empty)."""
-    tokens = [
-        token
-        for example in examples
-        for token in tokenize(example.text, normalize_numbers=normalize_numbers)
-    ]
+    tokens = _tokens(examples, normalize_numbers)
     if not tokens:
         return 0.0
     return sum(token not in vocabulary for token in tokens) / len(tokens)
