@@ -27,7 +27,7 @@ from draggn.fileio import write_bytes_atomic
 
 if TYPE_CHECKING:
     from draggn.world.layout import Layout
-    from draggn.world.objects import Block
+    from draggn.world.objects import Block, Door
     from draggn.world.state import State
 
 RGB = tuple[int, int, int]
@@ -297,10 +297,10 @@ SHAPE_DRAWERS = {
 # -- helpers -----------------------------------------------------------------------------------
 
 
-def _door_locks(state: State) -> list[tuple[object, DoorLock]]:
+def _door_locks(state: State) -> list[tuple[Door, DoorLock]]:
     if not state.locks:
         return []
-    return list(zip(state.layout.doors, state.locks, strict=True))  # type: ignore[arg-type]
+    return list(zip(state.layout.doors, state.locks, strict=True))
 
 
 def _box(x: int, y: int, grid_height: int, scale: int) -> Box:
