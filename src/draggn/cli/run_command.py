@@ -45,10 +45,7 @@ def run(args: argparse.Namespace) -> int:
     from draggn.world.io import load_world
 
     state = load_world(args.layout)
-    if args.model:
-        predictor = Predictor.from_directory(args.model)
-    else:
-        predictor = Predictor.default(progress=not (args.quiet or args.json))
+    predictor = Predictor.load(args.model, progress=not (args.quiet or args.json))
     result = predictor.run(args.text, state, disturbances=parse_disturbances(args.disturb))
     if args.gif:
         result.save_gif(args.gif)

@@ -34,12 +34,9 @@ def serve(args: argparse.Namespace) -> int:
         ) from None
     from draggn.pipeline import Predictor
 
-    if args.model:
-        predictor = Predictor.from_directory(args.model)
-        app = create_app(lambda: predictor)
-    else:
-        Predictor.default()  # train (or find) the default model before accepting requests
-        app = create_app()
+    # load (or train) the model once, before accepting requests
+    predictor = Predictor.load(args.model)
+    app = create_app(lambda: predictor)
     print(f"draggn: serving on http://{args.host}:{args.port}/ (Ctrl-C to stop)")
     uvicorn.run(app, host=args.host, port=args.port, log_level="warning")
     return 0

@@ -86,6 +86,19 @@ class Predictor:
 
         return cls.from_directory(ensure_default_model(progress=progress), settings)
 
+    @classmethod
+    def load(
+        cls,
+        model_dir: str | os.PathLike[str] | None = None,
+        settings: PredictorSettings | None = None,
+        *,
+        progress: bool = True,
+    ) -> Predictor:
+        """The model at ``model_dir``, or the embedded default model when it is ``None``."""
+        if model_dir:
+            return cls.from_directory(model_dir, settings)
+        return cls.default(settings, progress=progress)
+
     # -- interpretation ---------------------------------------------------------------------
 
     def interpret(self, text: str, state: State | None = None) -> CommandResult:
