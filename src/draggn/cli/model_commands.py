@@ -22,11 +22,16 @@ from draggn.models import (
     EvaluationReport,
     GroundingModel,
     TrainingConfig,
-    default_config,
     evaluate,
     evaluate_split,
     load_model,
     train_model,
+)
+from draggn.models.config import (
+    ACTION_TEXT_CHARACTERS,
+    ACTION_TEXT_WORDS,
+    ACTION_TEXTS,
+    config_for_action_text,
 )
 from draggn.models.reproduce import DEFAULT_CURVE_SIZES, render_markdown, reproduce
 from draggn.models.training import PAPER_LEARNING_RATE, RELEASED_CODE_LEARNING_RATE
@@ -49,6 +54,17 @@ def _add_optimiser_flags(
     parser.add_argument(
         "--learning-rate", type=float, default=learning_rate,
         help=f"Adam learning rate ({rate_note})",
+    )  # fmt: skip
+
+
+def _add_action_text_flag(parser: argparse.ArgumentParser, default: str) -> None:
+    """``--action-text``, shared by train and reproduce (defaults differ)."""
+    parser.add_argument(
+        "--action-text", choices=ACTION_TEXTS, default=default,
+        help=(
+            f"read action-oriented commands as words, or as characters as the authors' "
+            f"released code did (such a model grounds only split test sets; default {default})"
+        ),
     )  # fmt: skip
 
 
@@ -83,6 +99,7 @@ def _register_train(subparsers: argparse._SubParsersAction[argparse.ArgumentPars
         "--normalize-numbers", action="store_true",
         help="read number words and digits alike ('three' = '3')",
     )  # fmt: skip
+    _add_action_text_flag(parser, default=ACTION_TEXT_WORDS)
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
     parser.add_argument("--out", required=True, metavar="MODEL_DIR")
     add_json_flag(parser)
@@ -99,7 +116,7 @@ def _train(args: argparse.Namespace) -> int:
     else:
         examples = load_split(args.data, args.split).train
         description = f"{args.data} {args.split} split, train"
-    config = default_config(arch)
+    config = config_for_action_text(arch, args.action_text)
     if args.normalize_numbers:
         config = replace(config, normalize_numbers=True)
     training = TrainingConfig(
@@ -221,6 +238,7 @@ def _register_reproduce(subparsers: argparse._SubParsersAction[argparse.Argument
         "--curve-sizes", default=",".join(map(str, DEFAULT_CURVE_SIZES)),
         help="training-set sizes of the learning curve (first seed; empty for none)",
     )  # fmt: skip
+    _add_action_text_flag(parser, default=ACTION_TEXT_CHARACTERS)
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
     parser.add_argument("--out", required=True, metavar="DIR")
     add_json_flag(parser)
@@ -244,6 +262,7 @@ def _reproduce(args: argparse.Namespace) -> int:
     summary = reproduce(
         args.data, args.out, seeds=seeds, jobs=args.jobs, epochs=args.epochs,
         learning_rate=args.learning_rate, curve_sizes=sizes, progress=not args.quiet,
+        action_text=args.action_text,
         log=None if args.json else lambda m: print(m, file=sys.stderr),
     )  # fmt: skip
     if args.json:

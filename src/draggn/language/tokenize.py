@@ -62,6 +62,19 @@ def tokenize(text: str, *, normalize_numbers: bool = False) -> list[str]:
     return tokens
 
 
+def characters(text: str) -> list[str]:
+    """Every character of ``text`` as typed, one space between words kept as a token.
+
+    This is how the authors' released code read action-oriented segments: they were stored
+    as strings and its encoder iterated over them, so the "words" were characters (goal
+    sentences were stored as word lists). :attr:`GroundingConfig.action_characters` opts in.
+
+    >>> characters("Go  up 3")
+    ['G', 'o', ' ', 'u', 'p', ' ', '3']
+    """
+    return list(" ".join(text.split()))
+
+
 class Vocabulary:
     """Maps tokens to integer ids; id 0 is padding and id 1 the unknown token."""
 

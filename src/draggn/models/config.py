@@ -1,17 +1,27 @@
 """Hyper-parameters of the grounding networks: one frozen config dataclass per architecture.
 
 Defaults are the sizes of the authors' released code (embedding 30, GRU 30, feed-forward
-hidden 32, dropout 0.5). The tokeniser setting lives here too, so that a loaded model
-tokenises text exactly as it was trained.
+hidden 32, dropout 0.5). The tokeniser settings live here too, so that a loaded model
+tokenises text exactly as it was trained (:meth:`GroundingConfig.tokens`).
 """
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass, fields, replace
 from enum import StrEnum
 from typing import Any
 
 from draggn.errors import ModelError
+from draggn.language.schema import UnitKind
+from draggn.language.tokenize import characters, tokenize
+
+#: why a model reading action commands as characters cannot ground text of unknown kind
+NEEDS_KIND = (
+    "this model reads action-oriented commands character by character (action_characters, "
+    "the released code's input treatment used to reproduce Table 3), so it can only ground "
+    "texts whose kind is known in advance, as in a split's separate action and goal test "
+    "sets (draggn evaluate --data DIR --split S); train a model without it to ground free text"
+)
 
 
 class Architecture(StrEnum):
@@ -39,6 +49,9 @@ class GroundingConfig:
     head_hidden_size: int = 32
     dropout: float = 0.5
     normalize_numbers: bool = False
+    #: read action-oriented texts as characters, goal-oriented ones as words: what the
+    #: authors' released code did (see :func:`~draggn.language.tokenize.characters`)
+    action_characters: bool = False
 
     def __post_init__(self) -> None:
         for name in ("embedding_size", "hidden_size", "head_hidden_size"):
@@ -47,10 +60,23 @@ class GroundingConfig:
                 raise ModelError(f"config {name} must be a positive integer, got {value!r}")
         if not isinstance(self.dropout, int | float) or not 0.0 <= self.dropout < 1.0:
             raise ModelError(f"config dropout must be in [0, 1), got {self.dropout!r}")
-        if not isinstance(self.normalize_numbers, bool):
-            raise ModelError(
-                f"config normalize_numbers must be true or false, got {self.normalize_numbers!r}"
-            )
+        for name in ("normalize_numbers", "action_characters"):
+            value = getattr(self, name)
+            if not isinstance(value, bool):
+                raise ModelError(f"config {name} must be true or false, got {value!r}")
+
+    def tokens(self, text: str, kind: UnitKind | None = None) -> list[str]:
+        """The tokens a model with this config reads for ``text`` of the given unit kind.
+
+        ``kind`` matters only with :attr:`action_characters`; there ``None`` (free text of
+        unknown kind) is a :class:`~draggn.errors.ModelError`.
+        """
+        if self.action_characters:
+            if kind is None:
+                raise ModelError(NEEDS_KIND)
+            if kind is UnitKind.ACTION:
+                return characters(text)
+        return tokenize(text, normalize_numbers=self.normalize_numbers)
 
     def to_json(self) -> dict[str, Any]:
         return asdict(self)
@@ -94,3 +120,18 @@ CONFIG_CLASSES: dict[Architecture, type[GroundingConfig]] = {
 
 def default_config(arch: Architecture) -> GroundingConfig:
     return CONFIG_CLASSES[arch]()
+
+
+#: how a model reads action-oriented commands (the ``--action-text`` choices)
+ACTION_TEXT_WORDS = "words"
+ACTION_TEXT_CHARACTERS = "characters"
+ACTION_TEXTS = (ACTION_TEXT_WORDS, ACTION_TEXT_CHARACTERS)
+
+
+def config_for_action_text(arch: Architecture, action_text: str) -> GroundingConfig:
+    """The default config of ``arch`` reading action commands as ``action_text`` says."""
+    if action_text not in ACTION_TEXTS:
+        raise ModelError(
+            f"unknown action text reading {action_text!r}; allowed: {', '.join(ACTION_TEXTS)}"
+        )
+    return replace(default_config(arch), action_characters=action_text == ACTION_TEXT_CHARACTERS)

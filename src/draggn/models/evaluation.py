@@ -158,8 +158,12 @@ def evaluate_split(model: GroundingModel, split: Split) -> EvaluationReport:
     """
     action_column, goal_column = SPLIT_COLUMNS[split.name]
     report = EvaluationReport()
-    for column, examples in ((action_column, split.test_actions), (goal_column, split.test_goals)):
-        predictions = model.predict([e.text for e in examples]) if examples else []
+    parts = (
+        (action_column, split.test_actions, UnitKind.ACTION),
+        (goal_column, split.test_goals, UnitKind.GOAL),
+    )
+    for column, examples, kind in parts:
+        predictions = model.predict([e.text for e in examples], kind=kind) if examples else []
         report.columns[column], errors = _score(examples, [p.task for p in predictions])
         report.errors += errors
     return report

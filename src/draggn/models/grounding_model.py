@@ -15,7 +15,8 @@ import torch
 from torch import nn
 
 from draggn.errors import GroundingError
-from draggn.language.tokenize import Vocabulary, tokenize
+from draggn.language.schema import UnitKind
+from draggn.language.tokenize import Vocabulary
 from draggn.models.config import Architecture, GroundingConfig
 from draggn.models.network import build_network, pad_batch
 from draggn.models.outputs import NO_LIMIT, Allowed, OutputSpace, Prediction
@@ -46,22 +47,35 @@ class GroundingModel:
     def __repr__(self) -> str:
         return f"GroundingModel({self.arch.value}, vocabulary={len(self.vocabulary)})"
 
-    def tokens(self, text: str) -> list[str]:
+    @property
+    def needs_kind(self) -> bool:
+        """Whether :meth:`predict` must be told the unit kind of its texts (action or goal)."""
+        return self.config.action_characters
+
+    def tokens(self, text: str, kind: UnitKind | None = None) -> list[str]:
         """The tokens the model reads, tokenised as it was trained."""
-        return tokenize(text, normalize_numbers=self.config.normalize_numbers)
+        return self.config.tokens(text, kind)
 
-    def encode(self, texts: Sequence[str]) -> list[list[int]]:
-        return [self.vocabulary.encode(self.tokens(text)) for text in texts]
+    def encode(self, texts: Sequence[str], kind: UnitKind | None = None) -> list[list[int]]:
+        return [self.vocabulary.encode(self.tokens(text, kind)) for text in texts]
 
-    def predict(self, texts: Sequence[str], *, allowed: Allowed | None = None) -> list[Prediction]:
+    def predict(
+        self,
+        texts: Sequence[str],
+        *,
+        allowed: Allowed | None = None,
+        kind: UnitKind | None = None,
+    ) -> list[Prediction]:
         """Ground each text to one step: the most probable unit, then its best valid arguments.
 
         ``allowed`` restricts units and slot values (e.g. :meth:`Allowed.for_state`); an empty
-        text is a :class:`~draggn.errors.GroundingError`.
+        text is a :class:`~draggn.errors.GroundingError`. ``kind`` says that every text is
+        action- or goal-oriented; only a model that :attr:`needs_kind` reads it, and for such
+        a model it is required.
         """
         if isinstance(texts, str):
             raise TypeError("predict() takes a list of texts, not one string")
-        ids = self.encode(texts)
+        ids = self.encode(texts, kind)
         for position, (text, row) in enumerate(zip(texts, ids, strict=True)):
             if not row:
                 raise GroundingError(f"command {position + 1} ({text!r}) has no words to ground")

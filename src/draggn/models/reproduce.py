@@ -43,7 +43,7 @@ from tqdm import tqdm
 from draggn.errors import DataError
 from draggn.fileio import write_bytes_atomic, write_text_atomic
 from draggn.language.readers import load_split
-from draggn.models.config import Architecture
+from draggn.models.config import ACTION_TEXT_CHARACTERS, Architecture, config_for_action_text
 from draggn.models.evaluation import evaluate_split
 from draggn.models.training import RELEASED_CODE_LEARNING_RATE, TrainingConfig, train_models
 
@@ -79,6 +79,7 @@ class RunSpec:
     epochs: int
     learning_rate: float
     train_size: int | None = None
+    action_text: str = ACTION_TEXT_CHARACTERS
 
     def directory(self, out: Path) -> Path:
         base = out / "runs" / self.arch
@@ -100,17 +101,21 @@ class Job:
 
 
 def plan_runs(
-    seeds: Sequence[int], epochs: int, curve_sizes: Sequence[int], learning_rate: float
+    seeds: Sequence[int],
+    epochs: int,
+    curve_sizes: Sequence[int],
+    learning_rate: float,
+    action_text: str = ACTION_TEXT_CHARACTERS,
 ) -> list[RunSpec]:
     """Every model x split x seed, plus learning-curve subsets (first seed only)."""
     runs = [
-        RunSpec(arch.value, split, seed, epochs, learning_rate)
+        RunSpec(arch.value, split, seed, epochs, learning_rate, None, action_text)
         for arch in Architecture
         for split in SPLITS
         for seed in seeds
     ]
     runs += [
-        RunSpec(arch.value, "standard", seeds[0], epochs, learning_rate, size)
+        RunSpec(arch.value, "standard", seeds[0], epochs, learning_rate, size, action_text)
         for arch in Architecture
         for size in curve_sizes
     ]
@@ -121,7 +126,7 @@ def plan_jobs(runs: Sequence[RunSpec]) -> list[Job]:
     """Group unfinished runs by everything but the seed; longest jobs first."""
     groups: dict[tuple[Any, ...], list[RunSpec]] = {}
     for run in runs:
-        key = (run.arch, run.split, run.epochs, run.learning_rate, run.train_size)
+        key = (run.arch, run.split, run.epochs, run.learning_rate, run.train_size, run.action_text)
         groups.setdefault(key, []).append(run)
     jobs = [Job(tuple(group)) for group in groups.values()]
     return sorted(jobs, key=lambda job: -job.cost)
@@ -143,8 +148,10 @@ def execute_job(job: Job, data_dir: str, out: str) -> list[dict[str, Any]]:
         order = torch.randperm(len(train), generator=torch.Generator().manual_seed(0))
         train = [train[i] for i in order[: first.train_size].tolist()]
     started = time.perf_counter()
+    arch = Architecture(first.arch)
     models = train_models(
-        first.arch, train, seeds=[run.seed for run in job.runs], epochs=first.epochs,
+        arch, train, seeds=[run.seed for run in job.runs], epochs=first.epochs,
+        config=config_for_action_text(arch, first.action_text),
         training=TrainingConfig(learning_rate=first.learning_rate), progress=False,
         description=f"{data_dir} {first.split} train ({len(train)} examples)",
     )  # fmt: skip
@@ -191,8 +198,13 @@ def reproduce(
     curve_sizes: Sequence[int] = DEFAULT_CURVE_SIZES,
     progress: bool = True,
     log: Callable[[str], None] | None = None,
+    action_text: str = ACTION_TEXT_CHARACTERS,
 ) -> dict[str, Any]:
-    """Run (or resume) the whole reproduction and write table3.md/.json and the curve plot."""
+    """Run (or resume) the whole reproduction and write table3.md/.json and the curve plot.
+
+    ``action_text`` is how the models read action-oriented commands: ``"characters"``, as
+    the authors' released code did and as the published numbers were made, or ``"words"``.
+    """
     if not seeds:
         raise DataError("reproduce needs at least one seed")
     if len(set(seeds)) != len(seeds):
@@ -206,7 +218,8 @@ def reproduce(
         out_dir.mkdir(parents=True, exist_ok=True)
     except OSError as error:
         raise DataError(f"{out_dir}: cannot create the output directory: {error}") from None
-    specs = plan_runs(seeds, epochs, curve_sizes, learning_rate)
+    config_for_action_text(Architecture.I_DRAGGN, action_text)  # fail fast on a bad value
+    specs = plan_runs(seeds, epochs, curve_sizes, learning_rate, action_text)
     results = {spec: load_result(spec, out_dir) for spec in specs}
     todo = plan_jobs([spec for spec in specs if results[spec] is None])
     if log:
@@ -218,7 +231,7 @@ def reproduce(
     started = time.perf_counter()
     _run_all(todo, str(data_dir), str(out_dir), jobs, progress, results)
     finished = {spec: r for spec, r in results.items() if r is not None}
-    summary = summarise(finished, seeds, epochs, learning_rate, curve_sizes)
+    summary = summarise(finished, seeds, epochs, learning_rate, curve_sizes, action_text)
     summary["seconds_this_invocation"] = time.perf_counter() - started
     summary["jobs"] = jobs
     # the atomic writes report any OSError as a DraggnError naming the file
@@ -277,15 +290,19 @@ def summarise(
     epochs: int,
     learning_rate: float,
     curve_sizes: Sequence[int],
+    action_text: str = ACTION_TEXT_CHARACTERS,
 ) -> dict[str, Any]:
     """Per architecture: each column's per-seed accuracy (percent), mean and std."""
+    text = action_text
     table: dict[str, Any] = {}
     for arch in Architecture:
         per_seed: dict[str, list[float]] = {c: [] for c in (*TABLE_COLUMNS, "unseen_goal")}
         seconds: list[float] = []
         for seed in seeds:
-            standard = results.get(RunSpec(arch.value, "standard", seed, epochs, learning_rate))
-            unseen = results.get(RunSpec(arch.value, "unseen", seed, epochs, learning_rate))
+            standard, unseen = (
+                results.get(RunSpec(arch.value, split, seed, epochs, learning_rate, None, text))
+                for split in SPLITS
+            )
             if standard is None or unseen is None:
                 continue
             cols = {**standard["columns"], **unseen["columns"]}
@@ -312,6 +329,7 @@ def summarise(
         "epochs": epochs,
         "learning_rate": learning_rate,
         "batch_size": TrainingConfig().batch_size,
+        "action_text": action_text,
     }
 
 
@@ -370,6 +388,21 @@ def _paper_cell(stats: dict[str, Any]) -> str:
     return f"{stats['mean']:.1f}" + ("" if std is None else f" ± {std:.1f}")
 
 
+def _action_text_note(action_text: str) -> list[str]:
+    if action_text == ACTION_TEXT_CHARACTERS:
+        return [
+            "Action-oriented commands are read character by character and goal sentences word",
+            "by word, as in the authors' released code (its action segments were stored as",
+            "strings and its encoder iterated over them; goal sentences were word lists). That",
+            "input is what makes J-DRAGGN's shared encoder fail on unseen unit-argument pairs;",
+            "`--action-text words` reads both as words (J-DRAGGN then generalises far better).",
+        ]
+    return [
+        "Action-oriented commands are read as words (`--action-text words`); the authors'",
+        "released code read them character by character (the default `characters`).",
+    ]
+
+
 def render_markdown(summary: dict[str, Any]) -> str:
     counts = summary.get("test_counts", {})
     lines = [
@@ -388,6 +421,8 @@ def render_markdown(summary: dict[str, Any]) -> str:
         "points short after 125 epochs). `--learning-rate 1e-4` runs the paper's stated rate.",
         "The one training row labelled `West 3` is left out, as the authors' code kept `West`",
         "as a unit of its own (mapped to `Left 3` it would leak an unseen pair into training).",
+        "",
+        *_action_text_note(summary.get("action_text", ACTION_TEXT_CHARACTERS)),
         "",
         "| model | action | goal | action (unseen) | overall | unseen goal |",
         "|---|---|---|---|---|---|",

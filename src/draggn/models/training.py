@@ -34,7 +34,7 @@ from tqdm import tqdm
 from draggn.errors import DataError, ModelError
 from draggn.language.readers import Example, explode_segments
 from draggn.language.schema import Step
-from draggn.language.tokenize import Vocabulary, tokenize
+from draggn.language.tokenize import Vocabulary
 from draggn.models.config import Architecture, GroundingConfig, default_config
 from draggn.models.grounding_model import GroundingModel
 from draggn.models.layers import IGNORE
@@ -138,7 +138,7 @@ def train_models(
     if epochs is not None:
         training = replace(training, epochs=epochs)
     examples = _single_step_examples(train_examples)
-    token_lists = [tokenize(e.text, normalize_numbers=config.normalize_numbers) for e in examples]
+    token_lists = [config.tokens(e.text, e.task.steps[0].kind) for e in examples]
     vocabulary = Vocabulary.build(token_lists)
     steps = [e.task.steps[0] for e in examples]
     space: OutputSpace = (

@@ -26,12 +26,13 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from draggn.constants import CommandKind
-from draggn.errors import DraggnError, GroundingError
+from draggn.errors import DraggnError, GroundingError, ModelError
 from draggn.grounding import describe_block, ground_step
 from draggn.language.schema import Step, Task, UnitKind
 from draggn.language.segmentation import segment_command
 from draggn.language.tokenize import Vocabulary
 from draggn.models import GroundingModel, load_model
+from draggn.models.config import NEEDS_KIND
 from draggn.pipeline.execution import execute_actions, execute_goal, failure_message, shifted
 from draggn.pipeline.result import CommandResult, GroundedStep
 from draggn.pipeline.understanding import names_something
@@ -67,6 +68,8 @@ class Predictor:
     """A grounding model plus the settings that turn its output into behaviour."""
 
     def __init__(self, model: GroundingModel, settings: PredictorSettings | None = None):
+        if model.needs_kind:  # it cannot read free text, whose kind nobody knows in advance
+            raise ModelError(NEEDS_KIND)
         self.model = model
         self.settings = settings or PredictorSettings()
 
