@@ -149,9 +149,10 @@ def test_reproduce_writes_tables_and_resumes(capsys, tiny_data_dir, tmp_path):
     code, stdout, err = run(capsys, *argv)
     assert code == 0
     assert "0 of 15 runs already finished; 15 to go in 9 job(s)" in err
-    for name in ("table3.md", "table3.json", "learning_curve.png"):
+    for name in ("table3.md", "table3.json"):
         assert (out / name).is_file()
-    assert (out / "learning_curve.png").read_bytes()[:4] == b"\x89PNG"
+    for name in ("table3.png", "learning_curve.png"):
+        assert (out / name).read_bytes()[:4] == b"\x89PNG"
     summary = json.loads((out / "table3.json").read_text())
     for arch in ("single-rnn", "j-draggn", "i-draggn"):
         row = summary["table"][arch]

@@ -33,7 +33,8 @@ from draggn.models.config import (
     ACTION_TEXTS,
     config_for_action_text,
 )
-from draggn.models.reproduce import DEFAULT_CURVE_SIZES, render_markdown, reproduce
+from draggn.models.reproduce import DEFAULT_CURVE_SIZES, reproduce
+from draggn.models.table3 import render_markdown
 from draggn.models.training import PAPER_LEARNING_RATE, RELEASED_CODE_LEARNING_RATE
 
 #: how many wrong commands the human-readable evaluation lists
@@ -270,7 +271,7 @@ def _reproduce(args: argparse.Namespace) -> int:
     else:
         print(render_markdown(summary), end="")
         print(
-            f"\nwrote {args.out}/table3.md, table3.json, learning_curve.png "
+            f"\nwrote {args.out}/table3.md, table3.json, table3.png, learning_curve.png "
             f"({summary['seconds_this_invocation']:.0f}s)"
         )
     return 0

@@ -5,7 +5,7 @@ Layout of the output directory::
     OUT/runs/<arch>/<split>/seed<N>/result.json     one finished run (written last, atomically)
     OUT/runs/<arch>/<split>/seed<N>/model/          its model directory
     OUT/runs/<arch>/curve/n<size>-seed<N>/...       learning-curve runs (standard split subsets)
-    OUT/table3.md, OUT/table3.json, OUT/learning_curve.png
+    OUT/table3.md, OUT/table3.json, OUT/table3.png, OUT/learning_curve.png
 
 A run counts as finished when its ``result.json`` exists, so a rerun after an interruption
 (Ctrl-C, a crash, a killed machine) trains only what is missing. Runs are independent
@@ -24,7 +24,6 @@ Mean ± std over seeds; std is the sample standard deviation (n - 1).
 
 from __future__ import annotations
 
-import io
 import json
 import math
 import os
@@ -41,27 +40,20 @@ import torch
 from tqdm import tqdm
 
 from draggn.errors import DataError
-from draggn.fileio import write_bytes_atomic, write_text_atomic
+from draggn.fileio import write_text_atomic
 from draggn.language.readers import load_split
 from draggn.models.config import ACTION_TEXT_CHARACTERS, Architecture, config_for_action_text
 from draggn.models.evaluation import evaluate_split
+from draggn.models.table3 import (
+    PAPER_TABLE3,
+    TABLE_COLUMNS,
+    plot_learning_curve,
+    plot_table3,
+    render_markdown,
+    within_target,
+)
 from draggn.models.training import RELEASED_CODE_LEARNING_RATE, TrainingConfig, train_models
 
-#: the paper's Table 3 (mean, std) in percent; ``None`` std where the paper gives none
-PAPER_TABLE3: dict[Architecture, dict[str, tuple[float, float | None]]] = {
-    Architecture.SINGLE_RNN: {
-        "action": (95.8, 0.1), "goal": (87.2, 0.9), "unseen": (0.0, None), "overall": (80.0, 0.2),
-    },
-    Architecture.J_DRAGGN: {
-        "action": (96.6, 0.2), "goal": (87.9, 1.9), "unseen": (20.2, 20.4),
-        "overall": (83.7, 2.8),
-    },
-    Architecture.I_DRAGGN: {
-        "action": (97.0, 0.2), "goal": (84.9, 1.8), "unseen": (97.0, None),
-        "overall": (94.7, 0.5),
-    },
-}  # fmt: skip
-TABLE_COLUMNS = ("action", "goal", "unseen", "overall")
 SPLITS = ("standard", "unseen")
 #: learning-curve subset sizes (standard split), as the authors' curve (every 400 examples)
 DEFAULT_CURVE_SIZES = (400, 800, 1600)
@@ -238,6 +230,7 @@ def reproduce(
     write_text_atomic(out_dir / "table3.json", json.dumps(summary, indent=2) + "\n")
     write_text_atomic(out_dir / "table3.md", render_markdown(summary))
     plot_learning_curve(summary, out_dir / "learning_curve.png")
+    plot_table3(summary, out_dir / "table3.png")
     return summary
 
 
@@ -317,7 +310,7 @@ def summarise(
             "per_seed": per_seed,
             "columns": {c: _mean_std(v) for c, v in per_seed.items() if v},
             "paper": {c: {"mean": m, "std": s} for c, (m, s) in PAPER_TABLE3[arch].items()},
-            "within_target": _within_target(arch, per_seed),
+            "within_target": within_target(arch, per_seed),
             "train_seconds": sum(seconds),
         }
     totals = _test_totals(results)
@@ -331,17 +324,6 @@ def summarise(
         "batch_size": TrainingConfig().batch_size,
         "action_text": action_text,
     }
-
-
-def _within_target(arch: Architecture, per_seed: dict[str, list[float]]) -> dict[str, bool]:
-    """Is our mean within the paper's mean ± max(2 std, 2 points)?"""
-    verdict = {}
-    for column, (mean, std) in PAPER_TABLE3[arch].items():
-        values = per_seed[column]
-        if values:
-            tolerance = max(2 * (std or 0.0), 2.0)
-            verdict[column] = abs(sum(values) / len(values) - mean) <= tolerance
-    return verdict
 
 
 def _test_totals(results: dict[RunSpec, dict[str, Any]]) -> dict[str, int]:
@@ -375,96 +357,3 @@ def _curve(
             )
         curve[arch.value] = sorted(points, key=lambda p: (p["examples"], p["seed"]))
     return curve
-
-
-def _cell(stats: dict[str, float] | None) -> str:
-    if not stats:
-        return "—"
-    return f"{stats['mean']:.1f} ± {stats['std']:.1f}"
-
-
-def _paper_cell(stats: dict[str, Any]) -> str:
-    std = stats["std"]
-    return f"{stats['mean']:.1f}" + ("" if std is None else f" ± {std:.1f}")
-
-
-def _action_text_note(action_text: str) -> list[str]:
-    if action_text == ACTION_TEXT_CHARACTERS:
-        return [
-            "Action-oriented commands are read character by character and goal sentences word",
-            "by word, as in the authors' released code (its action segments were stored as",
-            "strings and its encoder iterated over them; goal sentences were word lists). That",
-            "input is what makes J-DRAGGN's shared encoder fail on unseen unit-argument pairs;",
-            "`--action-text words` reads both as words (J-DRAGGN then generalises far better).",
-        ]
-    return [
-        "Action-oriented commands are read as words (`--action-text words`); the authors'",
-        "released code read them character by character (the default `characters`).",
-    ]
-
-
-def render_markdown(summary: dict[str, Any]) -> str:
-    counts = summary.get("test_counts", {})
-    lines = [
-        "# Table 3 reproduction",
-        "",
-        "Exact-match accuracy (%), mean ± sample std over seeds; the paper's number in",
-        "brackets; ✓ = within the paper's mean ± max(2 std, 2 points). Overall is the mean",
-        f"weighted by test counts (action {counts.get('action', '?')}, goal "
-        f"{counts.get('goal', '?')}, unseen {counts.get('unseen', '?')}).",
-        "",
-        f"Training: Adam, batch {summary.get('batch_size')}, learning rate "
-        f"{summary.get('learning_rate')}, {summary.get('epochs')} epochs, seeds "
-        f"{', '.join(map(str, summary.get('seeds', [])))}. The paper states a learning rate of",
-        "1e-4; the authors' released code trains with TensorFlow's Adam default, 1e-3, and that",
-        "is the rate that reproduces the published numbers (1e-4 leaves goal accuracy ~25",
-        "points short after 125 epochs). `--learning-rate 1e-4` runs the paper's stated rate.",
-        "The one training row labelled `West 3` is left out, as the authors' code kept `West`",
-        "as a unit of its own (mapped to `Left 3` it would leak an unseen pair into training).",
-        "",
-        *_action_text_note(summary.get("action_text", ACTION_TEXT_CHARACTERS)),
-        "",
-        "| model | action | goal | action (unseen) | overall | unseen goal |",
-        "|---|---|---|---|---|---|",
-    ]
-    for arch, row in summary["table"].items():
-        cells = []
-        for column in TABLE_COLUMNS:
-            ok = row["within_target"].get(column)
-            mark = "" if ok is None else (" ✓" if ok else " ✗")
-            ours = _cell(row["columns"].get(column))
-            cells.append(f"{ours} ({_paper_cell(row['paper'][column])}){mark}")
-        cells.append(_cell(row["columns"].get("unseen_goal")))
-        lines.append(f"| {arch} | " + " | ".join(cells) + " |")
-    lines += ["", "Per-seed values and timings: table3.json. Learning curve: learning_curve.png."]
-    return "\n".join(lines) + "\n"
-
-
-def plot_learning_curve(summary: dict[str, Any], path: Path) -> None:
-    """Action and goal test accuracy against the number of training examples (Agg backend)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    from matplotlib import pyplot as plt
-
-    figure, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
-    for arch, points in summary["curve"].items():
-        for axis, column in zip(axes, ("action", "goal"), strict=True):
-            by_size: dict[int, list[float]] = {}
-            for point in points:
-                by_size.setdefault(int(point["examples"]), []).append(point[column])
-            sizes = sorted(by_size)
-            means = [sum(by_size[s]) / len(by_size[s]) for s in sizes]
-            axis.plot(sizes, means, marker="o", label=arch)
-    for axis, column in zip(axes, ("action", "goal"), strict=True):
-        axis.set_title(f"{column.capitalize()}-oriented test accuracy")
-        axis.set_xlabel("training examples (actions + goals)")
-        axis.set_ylim(0, 100)
-        axis.grid(alpha=0.3)
-    axes[0].set_ylabel("exact-match accuracy (%)")
-    axes[1].legend(loc="lower right")
-    figure.tight_layout()
-    image = io.BytesIO()
-    figure.savefig(image, format="png", dpi=110)
-    plt.close(figure)
-    write_bytes_atomic(path, image.getvalue())
