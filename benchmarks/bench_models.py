@@ -1,13 +1,16 @@
 """Speed of the grounding models: single-command latency, batch throughput, training epoch.
 
     .venv/bin/python benchmarks/bench_models.py [--data ../shared/data/draggn2017] [--repeats N]
+        [--action-text words|characters]
 
 Prints one table row per architecture. Latency is the median wall time of
 ``model.predict([text])`` for one command (tokenising, forward pass, decoding); throughput is
 commands per second through ``model.predict`` in one call of 512 commands; the training column
 is the seconds of one epoch (Adam, batch 16) on the standard split's training set when
 ``--data`` is given, else on a synthetic corpus of the same size. One torch thread throughout,
-as in training. Numbers depend on the machine and its load; nothing here asserts on them.
+as in training. ``--action-text characters`` measures models that read action commands as
+characters, as ``draggn reproduce`` trains them (the commands are then timed as actions).
+Numbers depend on the machine and its load; nothing here asserts on them.
 """
 
 from __future__ import annotations
@@ -19,8 +22,10 @@ import time
 import torch
 
 from draggn.language.readers import load_split
+from draggn.language.schema import UnitKind
 from draggn.language.synth import generate_corpus
 from draggn.models import Architecture, train_model
+from draggn.models.config import ACTION_TEXT_WORDS, ACTION_TEXTS, config_for_action_text
 
 COMMANDS = [
     "go up three steps",
@@ -30,21 +35,23 @@ COMMANDS = [
 ]
 
 
-def measure(arch: Architecture, train, repeats: int) -> dict[str, float]:
-    model = train_model(arch, train, seed=0, epochs=1, progress=False)
+def measure(arch: Architecture, train, repeats: int, action_text: str) -> dict[str, float]:
+    config = config_for_action_text(arch, action_text)
+    model = train_model(arch, train, seed=0, config=config, epochs=1, progress=False)
     epoch_seconds = model.metrics["seconds"]
+    kind = UnitKind.ACTION  # read only by models that read actions as characters
     latencies = []
     for i in range(repeats):
         text = COMMANDS[i % len(COMMANDS)]
         start = time.perf_counter()
-        model.predict([text])
+        model.predict([text], kind=kind)
         latencies.append(time.perf_counter() - start)
     batch = [COMMANDS[i % len(COMMANDS)] for i in range(512)]
-    model.predict(batch)  # warm up
+    model.predict(batch, kind=kind)  # warm up
     start = time.perf_counter()
     rounds = max(1, repeats // 100)
     for _ in range(rounds):
-        model.predict(batch)
+        model.predict(batch, kind=kind)
     throughput = rounds * len(batch) / (time.perf_counter() - start)
     return {
         "latency_ms": 1000 * statistics.median(latencies),
@@ -58,6 +65,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--data", help="DRAGGN data directory (standard split trains)")
     parser.add_argument("--repeats", type=int, default=300)
+    parser.add_argument("--action-text", choices=ACTION_TEXTS, default=ACTION_TEXT_WORDS)
     args = parser.parse_args()
     torch.set_num_threads(1)
     if args.data:
@@ -66,12 +74,15 @@ def main() -> None:
     else:
         train = generate_corpus(3677, seed=0)
         source = "synthetic corpus (3677)"
-    print(f"training data for the epoch column: {source}; torch threads: 1")
+    print(
+        f"training data for the epoch column: {source}; torch threads: 1; "
+        f"action commands read as {args.action_text}"
+    )
     print(
         f"{'model':<11} {'latency ms':>10} {'p90 ms':>8} {'cmds/s (batch 512)':>19} {'epoch s':>8}"
     )
     for arch in Architecture:
-        row = measure(arch, train, args.repeats)
+        row = measure(arch, train, args.repeats, args.action_text)
         print(
             f"{arch.value:<11} {row['latency_ms']:>10.2f} {row['p90_ms']:>8.2f} "
             f"{row['throughput']:>19.0f} {row['epoch_s']:>8.2f}"
