@@ -32,6 +32,14 @@ from draggn.language.tokenize import tokenize
             ["three steps down through blue door four steps to the", "right"],
         ),
         ("go right pushing the chair then up", ["go right pushing the chair", "then up"]),
+        ("go to the red room.", ["go to the red room ."]),
+        (
+            "From the green room, go south to the red room, then go north into the blue room.",
+            ["from the green room , go south to the red room , then go north into the blue room ."],
+        ),
+        ("go up three steps. then left.", ["go up three steps", ". then left ."]),
+        ("... go up", [". . . go up"]),
+        ("?!", ["? !"]),
     ],
 )
 def test_examples(text: str, segments: list[str]) -> None:
@@ -52,7 +60,7 @@ def test_names_a_room(text: str, expected: bool) -> None:
     assert names_a_room(tokenize(text)) is expected
 
 
-WORDS = ["go", "up", "down", "left", "two", "then", "and", ",", "the", "red", "room", "chair"]
+WORDS = ["go", "up", "down", "left", "two", "then", "and", ",", ".", "the", "red", "room", "chair"]
 
 
 @given(st.lists(st.sampled_from(WORDS), max_size=30))
@@ -61,3 +69,5 @@ def test_segments_keep_every_token_in_order(words: list[str]) -> None:
     pieces = segment_command(text)
     assert [t for piece in pieces for t in tokenize(piece)] == tokenize(text)
     assert all(piece.strip() for piece in pieces)
+    if any(word.isalnum() for word in words):  # no piece is punctuation alone
+        assert all(any(c.isalnum() for c in piece) for piece in pieces)

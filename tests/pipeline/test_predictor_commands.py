@@ -21,6 +21,8 @@ N, S, E, W = Action.NORTH, Action.SOUTH, Action.EAST, Action.WEST
         ("take the basket to the green room", "blockInRoom block0 room1"),
         ("walk into the green room", "agentInRoom agent0 room1"),
         ("move the basket to the blue room", "blockInRoom block0 room2"),
+        ("Go to the red room.", "agentInRoom agent0 room0"),
+        ("take the basket to the green room!", "blockInRoom block0 room1"),
     ],
 )
 def test_common_goal_commands(predictor: Predictor, text: str, goal: str) -> None:
@@ -38,6 +40,7 @@ def test_common_goal_commands(predictor: Predictor, text: str, goal: str) -> Non
         ("move south two times", (S, S)),
         ("go left", (W,)),
         ("take four steps east", (E, E, E, E)),
+        ("go up three steps.", (N, N, N)),
     ],
 )
 def test_common_action_commands(predictor: Predictor, text: str, actions: tuple) -> None:
