@@ -3,7 +3,8 @@
 - ``draggn train --arch A (--data DIR --split S | --synthetic N) --seed N --out MODEL_DIR``
   (``--epochs``, ``--validation FRACTION``, ``--patience``, ``--normalize-numbers``,
   ``--quiet``). Ctrl-C stops training, saves the model trained so far and exits with 130.
-- ``draggn evaluate --model MODEL_DIR (--data DIR --split S | --file FILE) [--json]``.
+- ``draggn evaluate [--model MODEL_DIR] (--data DIR --split S | --file FILE) [--execute]
+  [--layout L] [--json]``; without ``--model`` the embedded default model.
 - ``draggn reproduce --data DIR [--seeds 0,1,2] [--jobs N] [--epochs 125] --out DIR``.
 """
 
@@ -12,13 +13,17 @@ from __future__ import annotations
 import argparse
 import sys
 from dataclasses import replace
+from typing import TYPE_CHECKING
 
+from draggn.cli.arguments import add_layout_flag
 from draggn.cli.output import add_json_flag, print_json
 from draggn.errors import DataError
 from draggn.language.readers import SPLIT_NAMES, Example, load_split, read_tsv
 from draggn.language.synth import generate_corpus
 from draggn.models import (
+    SPLIT_COLUMNS,
     Architecture,
+    ColumnScore,
     EvaluationReport,
     GroundingModel,
     TrainingConfig,
@@ -36,6 +41,9 @@ from draggn.models.config import (
 from draggn.models.reproduce import DEFAULT_CURVE_SIZES, reproduce
 from draggn.models.table3 import render_markdown
 from draggn.models.training import PAPER_LEARNING_RATE, RELEASED_CODE_LEARNING_RATE
+
+if TYPE_CHECKING:
+    from draggn.pipeline.success import ExecutionReport
 
 #: how many wrong commands the human-readable evaluation lists
 SHOWN_ERRORS = 10
@@ -165,7 +173,9 @@ def _train(args: argparse.Namespace) -> int:
 
 def _register_evaluate(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     parser = subparsers.add_parser("evaluate", help="score a model on a split or a file")
-    parser.add_argument("--model", required=True, metavar="MODEL_DIR")
+    parser.add_argument(
+        "--model", metavar="MODEL_DIR", help="the model directory (default: the embedded model)"
+    )
     source = parser.add_mutually_exclusive_group(required=True)
     source.add_argument("--data", metavar="DIR", help="DRAGGN data directory (with --split)")
     source.add_argument("--file", metavar="FILE", help="a TSV of commands and labels")
@@ -175,16 +185,25 @@ def _register_evaluate(subparsers: argparse._SubParsersAction[argparse.ArgumentP
         help="how --file commands are cut into steps: the rule-based segmenter (default), "
         "the file's own segment annotation, or not at all",
     )  # fmt: skip
+    parser.add_argument(
+        "--execute", action="store_true",
+        help="also run every command through the whole pipeline in the world and score "
+        "execution success (columns executed and label_executed; per test set for a split)",
+    )  # fmt: skip
+    add_layout_flag(parser, help="the world --execute runs in: classic (default) or a layout file")
     add_json_flag(parser)
     parser.set_defaults(handler=_evaluate)
 
 
 def _evaluate(args: argparse.Namespace) -> int:
-    model = load_model(args.model)
+    model = load_model(args.model) if args.model else _default_model()
     if args.data is not None:
         if args.split is None:
             raise DataError("--data needs --split standard or --split unseen")
-        report = evaluate_split(model, load_split(args.data, args.split))
+        split = load_split(args.data, args.split)
+        action_column, goal_column = SPLIT_COLUMNS[split.name]
+        parts = [(action_column, split.test_actions), (goal_column, split.test_goals)]
+        report = evaluate_split(model, split)
     else:
         if args.split is not None:
             raise DataError("--split goes with --data, not with --file")
@@ -195,11 +214,40 @@ def _evaluate(args: argparse.Namespace) -> int:
         if not examples:
             raise DataError(f"{args.file}: no usable commands to evaluate")
         report = _evaluate_file(model, examples, args.segments)
+        parts = [("", examples)]
+    executions = _execution(model, parts, args.layout) if args.execute else []
     if args.json:
-        print_json(report.to_json())
+        payload = report.to_json()
+        if executions:
+            for execution in executions:
+                payload["columns"].update(execution.to_json()["columns"])
+            payload["execution_failures"] = [
+                failure.to_json() for execution in executions for failure in execution.failures
+            ]
+        print_json(payload)
     else:
         _print_report(report)
+        if executions:
+            _print_execution(executions)
     return 0
+
+
+def _default_model() -> GroundingModel:
+    from draggn.pipeline import Predictor
+
+    return Predictor.default().model
+
+
+def _execution(
+    model: GroundingModel, parts: list[tuple[str, list[Example]]], layout: str
+) -> list[ExecutionReport]:
+    """Execution success of each named part of the examples (a split's two test sets)."""
+    from draggn.pipeline import Predictor
+    from draggn.pipeline.success import execution_success
+    from draggn.world import load_world
+
+    predictor, world = Predictor(model), load_world(layout)
+    return [execution_success(predictor, part, world, name=name) for name, part in parts]
 
 
 def _evaluate_file(model: GroundingModel, examples: list[Example], mode: str) -> EvaluationReport:
@@ -211,14 +259,29 @@ def _evaluate_file(model: GroundingModel, examples: list[Example], mode: str) ->
     return evaluate(model, examples, segmenter=lambda text: segments[text])
 
 
-def _print_report(report: EvaluationReport) -> None:
-    width = max(len(name) for name in report.columns)
-    for name, score in report.columns.items():
+def _print_columns(columns: dict[str, ColumnScore]) -> None:
+    width = max(len(name) for name in columns)
+    for name, score in columns.items():
         print(f"{name:<{width}}  {100 * score.accuracy:5.1f}%  ({score.correct}/{score.total})")
+
+
+def _print_report(report: EvaluationReport) -> None:
+    _print_columns(report.columns)
     if report.errors:
         print(f"\n{len(report.errors)} wrong; the first {min(SHOWN_ERRORS, len(report.errors))}:")
         for error in report.errors[:SHOWN_ERRORS]:
             print(f"  {error.text!r}\n    expected {error.expected}; predicted {error.predicted}")
+
+
+def _print_execution(executions: list[ExecutionReport]) -> None:
+    print()
+    _print_columns({k: v for execution in executions for k, v in execution.columns.items()})
+    failures = [failure for execution in executions for failure in execution.failures]
+    if failures:
+        shown = min(SHOWN_ERRORS, len(failures))
+        print(f"\n{len(failures)} not executed as meant; the first {shown}:")
+        for failure in failures[:SHOWN_ERRORS]:
+            print(f"  {failure.text!r}\n    expected {failure.expected}\n    {failure.happened}")
 
 
 # -- reproduce -----------------------------------------------------------------------------

@@ -1,0 +1,150 @@
+"""Execution success: does the robot's behaviour do what the labelled command meant?
+
+Label accuracy asks whether the model's words are right. This asks whether the robot ends
+up doing the right thing through the whole pipeline: segmenter, "not understood" gate,
+model, Grounding Module, planner and executor. The label sets the reference:
+
+* a goal label: its grounded goal (the Grounding Module applied to the world) must hold when
+  the robot stops, whatever route it took;
+* an action label (or a sequence with movements): the robot must execute exactly the
+  primitive actions that executing the label gives.
+
+A run that fails or is refused never counts, even where the goal already held at the start.
+Column ``label_executed`` applies the same test to the executed labels themselves: below
+100% only where a label cannot be carried out in the world (a room colour it lacks, a goal
+out of reach), which makes those examples unfair to any model.
+
+The compound file's ``reward_function`` (the goal its demonstration reached) is not used: the
+demonstrations started from positions the file does not record, and from the classic start
+only 317 of its 622 labels reach that goal (measured), so it says nothing about the robot
+here.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from draggn.constants import Action
+from draggn.errors import DraggnError
+from draggn.grounding import ANY_BLOCK, describe_block, ground_step
+from draggn.language.readers import Example
+from draggn.language.schema import UnitKind
+from draggn.language.tokenize import tokenize
+from draggn.models import ColumnScore
+from draggn.pipeline.predictor import Predictor
+from draggn.pipeline.result import CommandResult
+from draggn.world.classic import classic_state
+from draggn.world.goals import Goal, true_propositions
+from draggn.world.state import State
+
+
+@dataclass(frozen=True)
+class Unreachable:
+    """A goal label this world cannot ground (a room colour it lacks): nothing can meet it."""
+
+    why: str
+
+
+Reference = Goal | tuple[Action, ...] | Unreachable
+
+
+@dataclass(frozen=True)
+class ExecutionFailure:
+    """One command whose execution missed its reference: what was wanted, what happened."""
+
+    text: str
+    expected: str
+    happened: str
+
+    def to_json(self) -> dict[str, str]:
+        return {"text": self.text, "expected": self.expected, "happened": self.happened}
+
+
+@dataclass(frozen=True)
+class ExecutionReport:
+    """Columns ``executed`` (the robot's behaviour) and ``label_executed`` (the labels').
+
+    With a ``name`` (a test set's column, e.g. ``goal``) they are ``goal_executed`` and
+    ``goal_label_executed``, so that several reports sit side by side.
+    """
+
+    executed: ColumnScore
+    label_executed: ColumnScore
+    failures: tuple[ExecutionFailure, ...]
+    name: str = ""
+
+    @property
+    def columns(self) -> dict[str, ColumnScore]:
+        prefix = f"{self.name}_" if self.name else ""
+        return {f"{prefix}executed": self.executed, f"{prefix}label_executed": self.label_executed}
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "columns": {name: score.to_json() for name, score in self.columns.items()},
+            "failures": [failure.to_json() for failure in self.failures],
+        }
+
+
+def execution_success(
+    predictor: Predictor,
+    examples: Sequence[Example],
+    state: State | None = None,
+    *,
+    name: str = "",
+) -> ExecutionReport:
+    """Run every example's text and its label in ``state`` (the classic world by default)."""
+    start = state if state is not None else classic_state()
+    executed = label_executed = 0
+    failures: list[ExecutionFailure] = []
+    for example in examples:
+        label_run = predictor.execute_task(example.task, start)
+        reference = _reference(example, label_run, start)
+        run = predictor.run(example.text, start)
+        if _meets(run, reference):
+            executed += 1
+        else:
+            failures.append(ExecutionFailure(example.text, _describe(reference), _happened(run)))
+        label_executed += _meets(label_run, reference)
+    total = len(examples)
+    return ExecutionReport(
+        ColumnScore(executed, total), ColumnScore(label_executed, total), tuple(failures), name
+    )
+
+
+def _reference(example: Example, label_run: CommandResult, state: State) -> Reference:
+    steps = example.task.steps
+    if len(steps) == 1 and steps[0].kind is UnitKind.GOAL:
+        for block in (describe_block(tokenize(example.text)), ANY_BLOCK):
+            try:
+                return ground_step(steps[0], state, block)
+            except DraggnError:
+                continue  # the text names no block of this world; then the world lacks the room
+        reason = label_run.message or "it cannot be grounded"
+        return Unreachable(f"{example.label}, which this world cannot carry out: {reason}")
+    return label_run.actions
+
+
+def _meets(run: CommandResult, reference: Reference) -> bool:
+    if not run.success or isinstance(reference, Unreachable):
+        return False
+    if isinstance(reference, Goal):
+        return reference.holds(run.final_state)
+    return run.actions == reference
+
+
+def _describe(reference: Reference) -> str:
+    if isinstance(reference, Goal):
+        return str(reference)
+    if isinstance(reference, Unreachable):
+        return reference.why
+    return "actions: " + (", ".join(a.label for a in reference) or "none")
+
+
+def _happened(run: CommandResult) -> str:
+    if not run.success:
+        return f"failed: {run.message}"
+    where = [p for p in true_propositions(run.final_state) if "InRoom " in p]
+    actions = ", ".join(a.label for a in run.actions) or "none"
+    return f"actions: {actions}; ended with {' and '.join(where) or 'nothing in a room'}"
