@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import sys
 from dataclasses import replace
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 from draggn.cli.arguments import add_layout_flag
@@ -32,6 +33,7 @@ from draggn.models import (
     load_model,
     train_model,
 )
+from draggn.models.calibration import plot_reliability
 from draggn.models.config import (
     ACTION_TEXT_CHARACTERS,
     ACTION_TEXT_WORDS,
@@ -191,6 +193,10 @@ def _register_evaluate(subparsers: argparse._SubParsersAction[argparse.ArgumentP
         "execution success (columns executed and label_executed; per test set for a split)",
     )  # fmt: skip
     add_layout_flag(parser, help="the world --execute runs in: classic (default) or a layout file")
+    parser.add_argument(
+        "--reliability", metavar="PNG",
+        help="draw the reliability diagram (confidence against exact-match accuracy)",
+    )  # fmt: skip
     add_json_flag(parser)
     parser.set_defaults(handler=_evaluate)
 
@@ -216,6 +222,8 @@ def _evaluate(args: argparse.Namespace) -> int:
         report = _evaluate_file(model, examples, args.segments)
         parts = [("", examples)]
     executions = _execution(model, parts, args.layout) if args.execute else []
+    if args.reliability and report.calibration is not None:
+        plot_reliability(report.calibration, Path(args.reliability))
     if args.json:
         payload = report.to_json()
         if executions:
@@ -267,6 +275,8 @@ def _print_columns(columns: dict[str, ColumnScore]) -> None:
 
 def _print_report(report: EvaluationReport) -> None:
     _print_columns(report.columns)
+    if report.calibration is not None:
+        print(report.calibration.summary())
     if report.errors:
         print(f"\n{len(report.errors)} wrong; the first {min(SHOWN_ERRORS, len(report.errors))}:")
         for error in report.errors[:SHOWN_ERRORS]:

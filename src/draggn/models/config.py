@@ -7,6 +7,7 @@ tokenises text exactly as it was trained (:meth:`GroundingConfig.tokens`).
 
 from __future__ import annotations
 
+import math
 from dataclasses import asdict, dataclass, fields, replace
 from enum import StrEnum
 from typing import Any
@@ -52,6 +53,9 @@ class GroundingConfig:
     #: read action-oriented texts as characters, goal-oriented ones as words: what the
     #: authors' released code did (see :func:`~draggn.language.tokenize.characters`)
     action_characters: bool = False
+    #: softmax temperature of every head when decoding: confidences only, never the argmax;
+    #: fitted on the validation split when training has one (see ``calibration.py``)
+    temperature: float = 1.0
 
     def __post_init__(self) -> None:
         for name in ("embedding_size", "hidden_size", "head_hidden_size"):
@@ -60,6 +64,14 @@ class GroundingConfig:
                 raise ModelError(f"config {name} must be a positive integer, got {value!r}")
         if not isinstance(self.dropout, int | float) or not 0.0 <= self.dropout < 1.0:
             raise ModelError(f"config dropout must be in [0, 1), got {self.dropout!r}")
+        temperature = self.temperature
+        if (
+            not isinstance(temperature, int | float)
+            or isinstance(temperature, bool)
+            or not math.isfinite(temperature)
+            or temperature <= 0
+        ):
+            raise ModelError(f"config temperature must be a positive number, got {temperature!r}")
         for name in ("normalize_numbers", "action_characters"):
             value = getattr(self, name)
             if not isinstance(value, bool):

@@ -26,6 +26,7 @@ from draggn.errors import GroundingError
 from draggn.language.readers import Example, Split
 from draggn.language.schema import Task, UnitKind
 from draggn.language.segmentation import segment_command as segment
+from draggn.models.calibration import Reliability, reliability
 from draggn.models.grounding_model import GroundingModel
 from draggn.models.outputs import Allowed, Prediction
 
@@ -62,14 +63,20 @@ class EvaluationError:
 
 @dataclass
 class EvaluationReport:
+    """Scores per column, the commands got wrong, and how well confidence tracks exactness."""
+
     columns: dict[str, ColumnScore] = field(default_factory=dict)
     errors: list[EvaluationError] = field(default_factory=list)
+    calibration: Reliability | None = None
 
     def to_json(self) -> dict[str, Any]:
-        return {
+        payload: dict[str, Any] = {
             "columns": {name: score.to_json() for name, score in self.columns.items()},
             "errors": [error.to_json() for error in self.errors],
         }
+        if self.calibration is not None:
+            payload["calibration"] = self.calibration.to_json()
+        return payload
 
 
 @dataclass(frozen=True)
@@ -148,7 +155,9 @@ def evaluate(
     tasks = [g.task for g in grounded]
     exact, errors = _score(examples, tasks)
     primitive, _ = _score(examples, tasks, same_execution)
-    return EvaluationReport({"exact": exact, "primitive": primitive}, errors)
+    right = [example.task == task for example, task in zip(examples, tasks, strict=True)]
+    calibration = reliability([g.confidence for g in grounded], right)
+    return EvaluationReport({"exact": exact, "primitive": primitive}, errors, calibration)
 
 
 def evaluate_split(model: GroundingModel, split: Split) -> EvaluationReport:
@@ -158,6 +167,8 @@ def evaluate_split(model: GroundingModel, split: Split) -> EvaluationReport:
     """
     action_column, goal_column = SPLIT_COLUMNS[split.name]
     report = EvaluationReport()
+    confidences: list[float] = []
+    correct: list[bool] = []
     parts = (
         (action_column, split.test_actions, UnitKind.ACTION),
         (goal_column, split.test_goals, UnitKind.GOAL),
@@ -166,6 +177,9 @@ def evaluate_split(model: GroundingModel, split: Split) -> EvaluationReport:
         predictions = model.predict([e.text for e in examples], kind=kind) if examples else []
         report.columns[column], errors = _score(examples, [p.task for p in predictions])
         report.errors += errors
+        confidences += [p.confidence for p in predictions]
+        correct += [p.task == e.task for p, e in zip(predictions, examples, strict=True)]
+    report.calibration = reliability(confidences, correct)
     return report
 
 

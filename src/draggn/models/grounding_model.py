@@ -88,6 +88,8 @@ class GroundingModel:
                 chunk = order[start : start + PREDICT_BATCH]
                 tokens, lengths = pad_batch([ids[i] for i in chunk])
                 logits, _ = self.network(tokens, lengths)
+                if self.config.temperature != 1.0:
+                    logits = [head / self.config.temperature for head in logits]
                 for i, prediction in zip(chunk, self.space.decode(logits, limit), strict=True):
                     results[i] = prediction
         return [r for r in results if r is not None]

@@ -7,12 +7,11 @@ rendered again from a saved summary without training anything.
 
 from __future__ import annotations
 
-import io
 from pathlib import Path
 from typing import Any
 
-from draggn.fileio import write_bytes_atomic
 from draggn.models.config import ACTION_TEXT_CHARACTERS, Architecture
+from draggn.models.figures import pyplot_agg, save_figure
 
 #: the paper's Table 3 (mean, std) in percent; ``None`` std where the paper gives none
 PAPER_TABLE3: dict[Architecture, dict[str, tuple[float, float | None]]] = {
@@ -110,7 +109,7 @@ def render_markdown(summary: dict[str, Any]) -> str:
 
 def plot_learning_curve(summary: dict[str, Any], path: Path) -> None:
     """Action and goal test accuracy against the number of training examples (Agg backend)."""
-    plt = _pyplot()
+    plt = pyplot_agg()
     figure, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
     for arch, points in summary["curve"].items():
         for axis, column in zip(axes, ("action", "goal"), strict=True):
@@ -128,12 +127,12 @@ def plot_learning_curve(summary: dict[str, Any], path: Path) -> None:
     axes[0].set_ylabel("exact-match accuracy (%)")
     axes[1].legend(loc="lower right")
     figure.tight_layout()
-    _save(figure, path)
+    save_figure(figure, path)
 
 
 def plot_table3(summary: dict[str, Any], path: Path) -> None:
     """Grouped bars of our mean ± std per column and model, the paper's numbers as diamonds."""
-    plt = _pyplot()
+    plt = pyplot_agg()
     rows = summary["table"]
     figure, axis = plt.subplots(figsize=(11, 4.2))
     width = 0.8 / max(len(rows), 1)
@@ -162,7 +161,7 @@ def plot_table3(summary: dict[str, Any], path: Path) -> None:
     axis.grid(axis="y", alpha=0.3)
     axis.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
     figure.tight_layout()
-    _save(figure, path)
+    save_figure(figure, path)
 
 
 def _label_bar(axis: Any, bar: Any, value: float) -> None:
@@ -174,20 +173,3 @@ def _label_bar(axis: Any, bar: Any, value: float) -> None:
         va="center" if inside else "bottom", fontsize=7, rotation=90,
         color="white" if inside else "black",
     )  # fmt: skip
-
-
-def _pyplot() -> Any:
-    """matplotlib's pyplot on the Agg backend (no display; imported only when plotting)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    from matplotlib import pyplot
-
-    return pyplot
-
-
-def _save(figure: Any, path: Path) -> None:
-    image = io.BytesIO()
-    figure.savefig(image, format="png", dpi=110)
-    _pyplot().close(figure)
-    write_bytes_atomic(path, image.getvalue())

@@ -35,6 +35,7 @@ from draggn.errors import DataError, ModelError
 from draggn.language.readers import Example, explode_segments
 from draggn.language.schema import Step
 from draggn.language.tokenize import Vocabulary
+from draggn.models.calibration import fit_temperature, network_logits
 from draggn.models.config import Architecture, GroundingConfig, default_config
 from draggn.models.grounding_model import GroundingModel
 from draggn.models.layers import IGNORE
@@ -174,7 +175,13 @@ def train_models(
             },
             training=asdict(training),
         )
-        models.append(GroundingModel(arch, config, vocabulary, space, network, history))
+        member_config = config
+        if validation_part is not None:  # calibrate confidences on data training never saw
+            logits = network_logits(network, validation_part.tokens, validation_part.lengths)
+            temperature = fit_temperature(logits, validation_part.targets)
+            member_config = replace(config, temperature=temperature)
+            history["temperature"] = temperature
+        models.append(GroundingModel(arch, member_config, vocabulary, space, network, history))
     return models
 
 

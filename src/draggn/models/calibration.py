@@ -1,0 +1,180 @@
+"""Calibration: is a prediction's confidence the chance that it is right?
+
+A robot that says "confidence 0.99" should be wrong about once in a hundred such commands,
+or the "not understood" threshold (:attr:`PredictorSettings.min_confidence`) means nothing.
+Two tools:
+
+* :func:`reliability` bins predictions by confidence and compares each bin's mean confidence
+  with its accuracy; the *expected calibration error* (ECE) is the count-weighted mean gap.
+  :func:`plot_reliability` draws the diagram.
+* :func:`fit_temperature` finds the one softmax temperature that maximises the likelihood of
+  held-out labels (temperature scaling, Guo et al. 2017). Training fits it on the validation
+  split when there is one; it changes confidences only, never which task is predicted.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import torch
+from torch import Tensor
+from torch.nn import functional as F
+
+from draggn.errors import ModelError
+from draggn.models.figures import pyplot_agg, save_figure
+from draggn.models.layers import IGNORE
+
+#: temperatures searched by :func:`fit_temperature` (log-uniform bounds)
+MIN_TEMPERATURE, MAX_TEMPERATURE = 0.05, 20.0
+_SEARCH_STEPS = 60
+_GOLDEN = (math.sqrt(5) - 1) / 2
+
+
+@dataclass(frozen=True)
+class ConfidenceBin:
+    """Predictions with confidence in ``(lower, upper]`` (the first bin includes 0)."""
+
+    lower: float
+    upper: float
+    count: int
+    confidence: float
+    accuracy: float
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "lower": self.lower, "upper": self.upper, "count": self.count,
+            "confidence": self.confidence, "accuracy": self.accuracy,
+        }  # fmt: skip
+
+
+@dataclass(frozen=True)
+class Reliability:
+    """Confidence against accuracy over a set of predictions."""
+
+    bins: tuple[ConfidenceBin, ...]
+    count: int
+    confidence: float
+    accuracy: float
+
+    @property
+    def ece(self) -> float:
+        """Expected calibration error: mean |confidence - accuracy| over bins, by count."""
+        if not self.count:
+            return 0.0
+        return sum(b.count * abs(b.confidence - b.accuracy) for b in self.bins) / self.count
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "ece": self.ece, "count": self.count, "confidence": self.confidence,
+            "accuracy": self.accuracy, "bins": [b.to_json() for b in self.bins if b.count],
+        }  # fmt: skip
+
+    def summary(self) -> str:
+        return (
+            f"calibration: ECE {100 * self.ece:.1f}% over {self.count} commands "
+            f"(mean confidence {100 * self.confidence:.1f}%, accuracy {100 * self.accuracy:.1f}%)"
+        )
+
+
+def reliability(
+    confidences: Sequence[float], correct: Sequence[bool], bins: int = 10
+) -> Reliability:
+    """Bin ``confidences`` into ``bins`` equal-width bins and compare with ``correct``."""
+    if len(confidences) != len(correct):
+        raise ModelError(f"{len(confidences)} confidences but {len(correct)} correctness flags")
+    if bins < 1:
+        raise ModelError(f"reliability needs at least one bin, got {bins}")
+    members: list[list[int]] = [[] for _ in range(bins)]
+    for index, confidence in enumerate(confidences):
+        if not 0.0 <= confidence <= 1.0:
+            raise ModelError(f"confidence {confidence!r} is not a probability")
+        members[max(0, math.ceil(confidence * bins) - 1)].append(index)
+    table = []
+    for number, indices in enumerate(members):
+        confidence = _mean([confidences[i] for i in indices])
+        accuracy = _mean([float(correct[i]) for i in indices])
+        table.append(
+            ConfidenceBin(number / bins, (number + 1) / bins, len(indices), confidence, accuracy)
+        )
+    return Reliability(
+        tuple(table), len(confidences), _mean(list(confidences)), _mean([float(c) for c in correct])
+    )
+
+
+def _mean(values: list[float]) -> float:
+    return sum(values) / len(values) if values else 0.0
+
+
+def fit_temperature(logits: Sequence[Tensor], targets: Tensor) -> float:
+    """The temperature minimising the summed cross-entropy of ``targets`` under ``logits / T``.
+
+    ``logits`` are the heads' (N, V) outputs, ``targets`` (N, heads) with :data:`IGNORE` for a
+    head without a label. The loss is unimodal in log T in practice; a golden-section search
+    over [:data:`MIN_TEMPERATURE`, :data:`MAX_TEMPERATURE`] finds it deterministically.
+    """
+    if not (targets != IGNORE).any():
+        raise ModelError("fitting a temperature needs at least one labelled example")
+
+    def loss(log_temperature: float) -> float:
+        scale = math.exp(-log_temperature)
+        total = 0.0
+        for head, head_logits in enumerate(logits):
+            column = targets[:, head]
+            if (column != IGNORE).any():
+                total += float(F.cross_entropy(head_logits * scale, column, ignore_index=IGNORE))
+        return total
+
+    low, high = math.log(MIN_TEMPERATURE), math.log(MAX_TEMPERATURE)
+    inner_low, inner_high = high - _GOLDEN * (high - low), low + _GOLDEN * (high - low)
+    loss_low, loss_high = loss(inner_low), loss(inner_high)
+    for _ in range(_SEARCH_STEPS):
+        if loss_low <= loss_high:
+            high, inner_high, loss_high = inner_high, inner_low, loss_low
+            inner_low = high - _GOLDEN * (high - low)
+            loss_low = loss(inner_low)
+        else:
+            low, inner_low, loss_low = inner_low, inner_high, loss_high
+            inner_high = low + _GOLDEN * (high - low)
+            loss_high = loss(inner_high)
+    return math.exp((low + high) / 2)
+
+
+def network_logits(network: torch.nn.Module, tokens: Tensor, lengths: Tensor) -> list[Tensor]:
+    """Every head's logits for padded ``tokens``, without dropout or gradients."""
+    network.eval()
+    with torch.inference_mode():
+        logits, _ = network(tokens, lengths)
+    return list(logits)
+
+
+def plot_reliability(report: Reliability, path: Path, title: str = "") -> None:
+    """A reliability diagram: accuracy per confidence bin against the diagonal (Agg backend)."""
+    plt = pyplot_agg()
+    figure, axis = plt.subplots(figsize=(5.5, 5.8))
+    used = [b for b in report.bins if b.count]
+    width = 1.0 / max(len(report.bins), 1)
+    axis.bar(
+        [b.lower for b in used], [b.accuracy for b in used], width=width, align="edge",
+        edgecolor="black", alpha=0.8, label="accuracy",
+    )  # fmt: skip
+    axis.plot([0, 1], [0, 1], linestyle="--", color="grey", label="perfect calibration")
+    axis.scatter(
+        [b.lower + width / 2 for b in used], [b.confidence for b in used], color="crimson",
+        marker="_", s=300, linewidths=2, label="mean confidence in the bin", zorder=3,
+    )  # fmt: skip
+    for b in used:  # how many predictions each bin holds
+        axis.annotate(
+            str(b.count), (b.lower + width / 2, b.accuracy + 0.01), ha="center", fontsize=7
+        )
+    axis.set_xlim(0, 1)
+    axis.set_ylim(0, 1.05)
+    axis.set_xlabel("confidence")
+    axis.set_ylabel("accuracy")
+    axis.set_title(title or f"ECE {100 * report.ece:.1f}% over {report.count} commands")
+    axis.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncols=3, fontsize=7)
+    figure.tight_layout()
+    save_figure(figure, path)

@@ -1,0 +1,139 @@
+"""Calibration: reliability binning, the ECE, temperature scaling fitted on validation data."""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import replace
+
+import pytest
+import torch
+from hypothesis import given
+from hypothesis import strategies as st
+
+from draggn.cli.main import main
+from draggn.errors import ModelError
+from draggn.models import GroundingConfig, load_model, train_model
+from draggn.models.calibration import fit_temperature, reliability
+from draggn.models.layers import IGNORE
+
+probability = st.floats(min_value=0.0, max_value=1.0, allow_nan=False)
+
+
+@given(st.lists(st.tuples(probability, st.booleans()), max_size=60), st.integers(1, 20))
+def test_bins_partition_the_predictions(pairs, bins):
+    confidences = [c for c, _ in pairs]
+    correct = [k for _, k in pairs]
+    report = reliability(confidences, correct, bins)
+    assert sum(b.count for b in report.bins) == len(pairs) == report.count
+    assert 0.0 <= report.ece <= 1.0
+    for b in report.bins:
+        inside = [c for c in confidences if b.lower < c <= b.upper or (b.lower == 0 and c == 0)]
+        assert b.count == len(inside)
+    # the ECE is at least the gap between overall confidence and accuracy
+    assert report.ece >= abs(report.confidence - report.accuracy) - 1e-9
+
+
+@pytest.mark.parametrize(
+    "confidences, correct, ece",
+    [
+        ([1.0, 1.0, 1.0], [True, True, True], 0.0),
+        ([1.0, 1.0], [False, False], 1.0),
+        ([0.75, 0.75, 0.75, 0.75], [True, True, True, False], 0.0),
+        ([0.95, 0.95], [True, False], 0.45),
+        ([], [], 0.0),
+    ],
+)
+def test_ece_of_known_cases(confidences, correct, ece):
+    assert reliability(confidences, correct).ece == pytest.approx(ece)
+
+
+@pytest.mark.parametrize(
+    "confidences, correct, bins, message",
+    [
+        ([0.5], [True, False], 10, "1 confidences but 2"),
+        ([1.5], [True], 10, "not a probability"),
+        ([0.5], [True], 0, "at least one bin"),
+    ],
+)
+def test_bad_reliability_input_is_refused(confidences, correct, bins, message):
+    with pytest.raises(ModelError, match=message):
+        reliability(confidences, correct, bins)
+
+
+@pytest.mark.parametrize("true_temperature", [0.5, 1.0, 2.5])
+def test_fit_temperature_recovers_the_temperature_labels_were_drawn_at(true_temperature):
+    generator = torch.Generator().manual_seed(7)
+    logits = torch.randn(4000, 6, generator=generator) * 3
+    labels = torch.multinomial(torch.softmax(logits / true_temperature, 1), 1, generator=generator)
+    fitted = fit_temperature([logits], labels)
+    assert fitted == pytest.approx(true_temperature, rel=0.1)
+
+
+def test_fit_temperature_ignores_heads_without_labels():
+    generator = torch.Generator().manual_seed(3)
+    logits = torch.randn(500, 4, generator=generator)
+    labels = torch.multinomial(torch.softmax(logits / 2.0, 1), 1, generator=generator)
+    unlabelled = torch.full((500, 1), IGNORE)
+    noise = torch.randn(500, 9, generator=generator) * 50  # must not matter
+    both = fit_temperature([logits, noise], torch.cat([labels, unlabelled], 1))
+    assert both == pytest.approx(fit_temperature([logits], labels))
+    with pytest.raises(ModelError, match="at least one labelled example"):
+        fit_temperature([logits], torch.full((500, 1), IGNORE))
+
+
+@pytest.mark.parametrize("value", [0, -1.0, math.nan, math.inf, "2", True])
+def test_temperature_must_be_a_positive_number(value):
+    with pytest.raises(ModelError, match="temperature must be a positive number"):
+        GroundingConfig(temperature=value)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("arch", ["single-rnn", "j-draggn", "i-draggn"])
+def test_temperature_changes_confidence_never_the_prediction(arch, trained, train_examples):
+    model = trained[arch]
+    texts = [e.text for e in train_examples]
+    hot = with_temperature(model, 4.0)
+    before, after = model.predict(texts), hot.predict(texts)
+    assert [p.task for p in before] == [p.task for p in after]
+    assert sum(p.confidence for p in after) < sum(p.confidence for p in before)
+
+
+def with_temperature(model, temperature):
+    from draggn.models.grounding_model import GroundingModel
+
+    config = replace(model.config, temperature=temperature)
+    return GroundingModel(model.arch, config, model.vocabulary, model.space, model.network)
+
+
+@pytest.mark.parametrize("arch", ["single-rnn", "i-draggn"])
+def test_training_with_validation_fits_and_saves_a_temperature(
+    arch, train_examples, tiny_config, fast, tmp_path
+):
+    training = replace(fast, validation_fraction=0.25)
+    model = train_model(
+        arch, train_examples, seed=1, config=tiny_config(arch), training=training, progress=False
+    )
+    assert model.config.temperature != 1.0
+    assert model.metrics["temperature"] == model.config.temperature
+    model.save(tmp_path / "m")
+    assert load_model(tmp_path / "m").config.temperature == model.config.temperature
+
+
+def test_training_without_validation_keeps_temperature_one(trained):
+    assert all(model.config.temperature == 1.0 for model in trained.values())
+    assert all("temperature" not in model.metrics for model in trained.values())
+
+
+def test_evaluate_reports_calibration_and_draws_the_diagram(
+    capsys, trained, tiny_data_dir, tmp_path
+):
+    trained["i-draggn"].save(tmp_path / "model")
+    png = tmp_path / "reliability.png"
+    argv = ["evaluate", "--model", str(tmp_path / "model"), "--data", str(tiny_data_dir),
+            "--split", "standard", "--reliability", str(png)]  # fmt: skip
+    assert main([*argv, "--json"]) == 0
+    calibration = json.loads(capsys.readouterr().out)["calibration"]
+    assert set(calibration) == {"ece", "count", "confidence", "accuracy", "bins"}
+    assert png.read_bytes()[:4] == b"\x89PNG"
+    assert main(argv) == 0
+    assert "calibration: ECE " in capsys.readouterr().out
