@@ -130,10 +130,14 @@ def test_evaluate_reports_calibration_and_draws_the_diagram(
     trained["i-draggn"].save(tmp_path / "model")
     png = tmp_path / "reliability.png"
     argv = ["evaluate", "--model", str(tmp_path / "model"), "--data", str(tiny_data_dir),
-            "--split", "standard", "--reliability", str(png)]  # fmt: skip
+            "--split", "standard"]  # fmt: skip
     assert main([*argv, "--json"]) == 0
+    assert "calibration" not in json.loads(capsys.readouterr().out)  # the contract's two keys
+    assert main([*argv, "--calibration", str(png), "--json"]) == 0
     calibration = json.loads(capsys.readouterr().out)["calibration"]
     assert set(calibration) == {"ece", "count", "confidence", "accuracy", "bins"}
     assert png.read_bytes()[:4] == b"\x89PNG"
-    assert main(argv) == 0
+    assert main([*argv, "--calibration"]) == 0
     assert "calibration: ECE " in capsys.readouterr().out
+    assert main(argv) == 0
+    assert "calibration" not in capsys.readouterr().out

@@ -194,8 +194,9 @@ def _register_evaluate(subparsers: argparse._SubParsersAction[argparse.ArgumentP
     )  # fmt: skip
     add_layout_flag(parser, help="the world --execute runs in: classic (default) or a layout file")
     parser.add_argument(
-        "--reliability", metavar="PNG",
-        help="draw the reliability diagram (confidence against exact-match accuracy)",
+        "--calibration", nargs="?", const="", default=None, metavar="PNG",
+        help="also report how well confidence tracks exact-match accuracy (ECE, bins); "
+        "with PNG, draw the reliability diagram there",
     )  # fmt: skip
     add_json_flag(parser)
     parser.set_defaults(handler=_evaluate)
@@ -222,10 +223,11 @@ def _evaluate(args: argparse.Namespace) -> int:
         report = _evaluate_file(model, examples, args.segments)
         parts = [("", examples)]
     executions = _execution(model, parts, args.layout) if args.execute else []
-    if args.reliability and report.calibration is not None:
-        plot_reliability(report.calibration, Path(args.reliability))
+    calibration = args.calibration is not None
+    if args.calibration and report.calibration is not None:
+        plot_reliability(report.calibration, Path(args.calibration))
     if args.json:
-        payload = report.to_json()
+        payload = report.to_json(with_calibration=calibration)
         if executions:
             for execution in executions:
                 payload["columns"].update(execution.to_json()["columns"])
@@ -234,7 +236,7 @@ def _evaluate(args: argparse.Namespace) -> int:
             ]
         print_json(payload)
     else:
-        _print_report(report)
+        _print_report(report, calibration)
         if executions:
             _print_execution(executions)
     return 0
@@ -273,9 +275,9 @@ def _print_columns(columns: dict[str, ColumnScore]) -> None:
         print(f"{name:<{width}}  {100 * score.accuracy:5.1f}%  ({score.correct}/{score.total})")
 
 
-def _print_report(report: EvaluationReport) -> None:
+def _print_report(report: EvaluationReport, calibration: bool) -> None:
     _print_columns(report.columns)
-    if report.calibration is not None:
+    if calibration and report.calibration is not None:
         print(report.calibration.summary())
     if report.errors:
         print(f"\n{len(report.errors)} wrong; the first {min(SHOWN_ERRORS, len(report.errors))}:")

@@ -69,12 +69,13 @@ class EvaluationReport:
     errors: list[EvaluationError] = field(default_factory=list)
     calibration: Reliability | None = None
 
-    def to_json(self) -> dict[str, Any]:
+    def to_json(self, *, with_calibration: bool = False) -> dict[str, Any]:
+        """``{"columns", "errors"}``; ``with_calibration`` adds ``"calibration"`` (if known)."""
         payload: dict[str, Any] = {
             "columns": {name: score.to_json() for name, score in self.columns.items()},
             "errors": [error.to_json() for error in self.errors],
         }
-        if self.calibration is not None:
+        if with_calibration and self.calibration is not None:
             payload["calibration"] = self.calibration.to_json()
         return payload
 
