@@ -141,3 +141,14 @@ def test_evaluate_reports_calibration_and_draws_the_diagram(
     assert "calibration: ECE " in capsys.readouterr().out
     assert main(argv) == 0
     assert "calibration" not in capsys.readouterr().out
+
+
+def test_train_cli_reports_the_fitted_temperature(capsys, tiny_data_dir, tmp_path):
+    argv = ["train", "--arch", "j-draggn", "--data", str(tiny_data_dir), "--seed", "0",
+            "--epochs", "3", "--validation", "0.25", "--quiet"]  # fmt: skip
+    assert main([*argv, "--out", str(tmp_path / "a"), "--json"]) == 0
+    temperature = json.loads(capsys.readouterr().out)["temperature"]
+    assert temperature != 1.0
+    assert load_model(tmp_path / "a").config.temperature == temperature
+    assert main([*argv, "--out", str(tmp_path / "b")]) == 0
+    assert f"confidence temperature {temperature:.3f}" in capsys.readouterr().out

@@ -152,6 +152,7 @@ def _train(args: argparse.Namespace) -> int:
                 "stopped_early": metrics["stopped_early"],
                 "seconds": metrics["seconds"],
                 "final": last,
+                "temperature": model.config.temperature,
             }
         )
     else:
@@ -167,6 +168,9 @@ def _train(args: argparse.Namespace) -> int:
                 f"best validation accuracy {metrics['best_validation_accuracy']:.3f} "
                 f"at epoch {metrics['best_epoch']} (weights of that epoch kept)"
             )
+        if "temperature" in metrics:
+            temperature = metrics["temperature"]
+            print(f"confidence temperature {temperature:.3f}, fitted on the validation split")
     return 130 if metrics["interrupted"] else 0
 
 
