@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import operator
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 from typing import Any
 
 from draggn.errors import GroundingError
@@ -58,7 +58,7 @@ class EvaluationError:
     predicted: str
 
     def to_json(self) -> dict[str, str]:
-        return {"text": self.text, "expected": self.expected, "predicted": self.predicted}
+        return asdict(self)
 
 
 @dataclass

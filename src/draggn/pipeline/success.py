@@ -23,7 +23,7 @@ here.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from typing import Any
 
 from draggn.constants import Action
@@ -59,7 +59,7 @@ class ExecutionFailure:
     happened: str
 
     def to_json(self) -> dict[str, str]:
-        return {"text": self.text, "expected": self.expected, "happened": self.happened}
+        return asdict(self)
 
 
 @dataclass(frozen=True)
