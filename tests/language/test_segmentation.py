@@ -40,6 +40,18 @@ from draggn.language.tokenize import tokenize
         ("go up three steps. then left.", ["go up three steps", ". then left ."]),
         ("... go up", [". . . go up"]),
         ("?!", ["? !"]),
+        (
+            "go to the red room, leave it, then go up two steps",
+            ["go to the red room , leave it", ", then go up two steps"],
+        ),
+        (
+            "robot c, move to the red room and then move to the green room",
+            ["robot c , move to the red room and then move to the green room"],
+        ),
+        (
+            "move to the purple room and go to the laundry bin",
+            ["move to the purple room and go to the laundry bin"],
+        ),
     ],
 )
 def test_examples(text: str, segments: list[str]) -> None:

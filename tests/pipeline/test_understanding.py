@@ -8,10 +8,10 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+from draggn.language.anchors import names_something, one_edit_apart
 from draggn.language.readers import load_split
 from draggn.language.tokenize import tokenize
 from draggn.pipeline import Predictor
-from draggn.pipeline.understanding import names_something, one_edit_apart
 from draggn.world import classic_state
 
 words = st.text(alphabet="abcdefghij", min_size=1, max_size=8)

@@ -10,25 +10,17 @@ go to the blue room" must reach them as two texts. The rules:
    exactly such descriptions.
 3. Runs of the other clauses are movement instructions, cut by the movement segmenter of
    :mod:`draggn.language.movements` ("down four left five" -> "down four" | "left five").
+4. A clause that names nothing at all (no direction, room, colour or object: "leave it
+   there", "robot c") joins the goal description it follows or precedes; goal sentences in
+   the data are full of such asides. Among movements it stays in the movement run, where
+   the movement segmenter decides.
 """
 
 from __future__ import annotations
 
+from draggn.language.anchors import COLOR_WORDS, DOOR_WORDS, ROOM_WORDS, names_something
 from draggn.language.movements import segment_movements, split_on_boundaries
 from draggn.language.tokenize import tokenize
-
-#: words that name a room; a colour names a room too unless a door follows it ("blue door")
-ROOM_WORDS = frozenset({"room", "rooms", "area", "region", "zone"})
-COLOR_WORDS = frozenset(
-    {"red", "green", "blue", "yellow", "magenta", "pink", "purple", "violet", "orange"}
-)
-DOOR_WORDS = frozenset({"door", "doors", "doorway", "entrance", "exit"})
-#: every word that can anchor a goal (rooms, colours, objects), for the not-understood check
-GOAL_WORDS = (
-    ROOM_WORDS
-    | COLOR_WORDS
-    | frozenset({"block", "object", "item", "thing", "box", "basket", "chair", "bag", "backpack"})
-)
 
 
 def segment_command(text: str) -> list[str]:
@@ -37,17 +29,26 @@ def segment_command(text: str) -> list[str]:
     segments: list[str] = []
     movement_run: list[str] = []
     goal_run: list[str] = []
+    undecided: list[str] = []  # clauses naming nothing, not yet known to belong to a goal
     for clause in split_on_boundaries(tokens):
         if names_a_room(clause):
             if movement_run:
                 segments += segment_movements(" ".join(movement_run))
                 movement_run = []
-            goal_run += clause
+            goal_run += undecided + clause
+            undecided = []
+        elif not names_something(clause):
+            if goal_run:
+                goal_run += clause  # "..., leave it there": part of the goal it follows
+            else:
+                undecided += clause
         else:
             if goal_run:
                 segments.append(" ".join(goal_run))
                 goal_run = []
-            movement_run += clause
+            movement_run += undecided + clause
+            undecided = []
+    movement_run += undecided  # no goal followed: it stays with the movements
     if movement_run:
         segments += segment_movements(" ".join(movement_run))
     if goal_run:

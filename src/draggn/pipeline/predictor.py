@@ -28,6 +28,7 @@ from dataclasses import dataclass
 from draggn.constants import CommandKind
 from draggn.errors import DraggnError, GroundingError, ModelError
 from draggn.grounding import describe_block, ground_step
+from draggn.language.anchors import names_something
 from draggn.language.schema import Step, Task, UnitKind
 from draggn.language.segmentation import segment_command
 from draggn.language.tokenize import Vocabulary
@@ -35,7 +36,6 @@ from draggn.models import GroundingModel, load_model
 from draggn.models.config import NEEDS_KIND
 from draggn.pipeline.execution import execute_actions, execute_goal, failure_message, shifted
 from draggn.pipeline.result import CommandResult, GroundedStep
-from draggn.pipeline.understanding import names_something
 from draggn.planning import Disturbance
 from draggn.world.classic import classic_state
 from draggn.world.dynamics import DETERMINISTIC, Dynamics

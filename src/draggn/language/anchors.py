@@ -1,17 +1,30 @@
-"""Knowing when a command is not understood, before the robot does something with it.
+"""Anchor words: what a command must name for the models to ground it.
 
 The grounding models always answer: "the quick brown fox" comes out as ``goLeft(1)`` with high
 confidence, because softmax confidence says nothing about text unlike anything seen in
 training. Every command the models can ground names a direction, a room, a colour or an
-object (in the released data, 3676 of the 3677 training commands and all test commands do),
-so a segment naming none of them is reported as not understood instead of being executed.
+object (in the released data, 3676 of the 3677 training commands and all test commands do).
+The predictor reports a segment naming none of them as not understood instead of executing
+it, and the segmenter joins such a clause to the goal it belongs to ("..., leave it there").
 Typos one edit away from such a word ("rigth", "grean") still count.
 """
 
 from __future__ import annotations
 
 from draggn.language.movements import DIRECTION_WORDS
-from draggn.language.segmentation import GOAL_WORDS
+
+#: words that name a room; a colour names a room too unless a door follows it ("blue door")
+ROOM_WORDS = frozenset({"room", "rooms", "area", "region", "zone"})
+COLOR_WORDS = frozenset(
+    {"red", "green", "blue", "yellow", "magenta", "pink", "purple", "violet", "orange"}
+)
+DOOR_WORDS = frozenset({"door", "doors", "doorway", "entrance", "exit"})
+#: every word that can anchor a goal (rooms, colours, objects)
+GOAL_WORDS = (
+    ROOM_WORDS
+    | COLOR_WORDS
+    | frozenset({"block", "object", "item", "thing", "box", "basket", "chair", "bag", "backpack"})
+)
 
 ANCHOR_WORDS: frozenset[str] = frozenset(
     {
