@@ -52,6 +52,11 @@ from draggn.language.tokenize import tokenize
             "move to the purple room and go to the laundry bin",
             ["move to the purple room and go to the laundry bin"],
         ),
+        (
+            "go into the red room, get behind the object and push it",
+            ["go into the red room , get behind the object and push it"],
+        ),
+        ("take the basket, then go up two", ["take the basket , then go up two"]),
     ],
 )
 def test_examples(text: str, segments: list[str]) -> None:

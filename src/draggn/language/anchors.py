@@ -26,14 +26,15 @@ GOAL_WORDS = (
     | frozenset({"block", "object", "item", "thing", "box", "basket", "chair", "bag", "backpack"})
 )
 
-ANCHOR_WORDS: frozenset[str] = frozenset(
+#: every word that says which way to move
+DIRECTION_ANCHORS: frozenset[str] = frozenset(
     {
         *DIRECTION_WORDS,
-        *GOAL_WORDS,
         *("forward", "forwards", "back", "backward", "backwards", "straight", "ahead"),
-        *("upstairs", "downstairs", "north", "south", "east", "west"),
+        *("upstairs", "downstairs"),
     }
 )
+ANCHOR_WORDS: frozenset[str] = DIRECTION_ANCHORS | GOAL_WORDS
 
 #: shortest word that may be matched with one typo (shorter ones match too many words)
 MIN_FUZZY_LENGTH = 4
@@ -55,16 +56,24 @@ def one_edit_apart(a: str, b: str) -> bool:
     return any(longer[:i] + longer[i + 1 :] == shorter for i in range(len(longer)))
 
 
-def is_anchor(token: str) -> bool:
-    if token in ANCHOR_WORDS:
+def _matches(token: str, words: frozenset[str]) -> bool:
+    """``token`` is one of ``words``, or one typo away from a long enough one."""
+    if token in words:
         return True
     if len(token) < MIN_FUZZY_LENGTH:
         return False
-    return any(
-        len(word) >= MIN_FUZZY_LENGTH and one_edit_apart(token, word) for word in ANCHOR_WORDS
-    )
+    return any(len(word) >= MIN_FUZZY_LENGTH and one_edit_apart(token, word) for word in words)
+
+
+def is_anchor(token: str) -> bool:
+    return _matches(token, ANCHOR_WORDS)
 
 
 def names_something(tokens: list[str]) -> bool:
     """Whether the tokens name a direction, room, colour or object the models can ground."""
     return any(is_anchor(token) for token in tokens)
+
+
+def names_a_direction(tokens: list[str]) -> bool:
+    """Whether the tokens say which way to move (what every movement instruction does)."""
+    return any(_matches(token, DIRECTION_ANCHORS) for token in tokens)

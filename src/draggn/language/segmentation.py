@@ -10,15 +10,15 @@ go to the blue room" must reach them as two texts. The rules:
    exactly such descriptions.
 3. Runs of the other clauses are movement instructions, cut by the movement segmenter of
    :mod:`draggn.language.movements` ("down four left five" -> "down four" | "left five").
-4. A clause that names nothing at all (no direction, room, colour or object: "leave it
-   there", "robot c") joins the goal description it follows or precedes; goal sentences in
-   the data are full of such asides. Among movements it stays in the movement run, where
-   the movement segmenter decides.
+4. A clause that names no room and no direction ("leave it there", "take the basket",
+   "robot c") joins the goal description it follows or precedes: goal sentences in the data
+   are full of such steps and asides, while every movement instruction says which way.
+   Among movements it stays in the movement run, where the movement segmenter decides.
 """
 
 from __future__ import annotations
 
-from draggn.language.anchors import COLOR_WORDS, DOOR_WORDS, ROOM_WORDS, names_something
+from draggn.language.anchors import COLOR_WORDS, DOOR_WORDS, ROOM_WORDS, names_a_direction
 from draggn.language.movements import segment_movements, split_on_boundaries
 from draggn.language.tokenize import tokenize
 
@@ -29,7 +29,7 @@ def segment_command(text: str) -> list[str]:
     segments: list[str] = []
     movement_run: list[str] = []
     goal_run: list[str] = []
-    undecided: list[str] = []  # clauses naming nothing, not yet known to belong to a goal
+    undecided: list[str] = []  # direction-less clauses, not yet known to belong to a goal
     for clause in split_on_boundaries(tokens):
         if names_a_room(clause):
             if movement_run:
@@ -37,9 +37,9 @@ def segment_command(text: str) -> list[str]:
                 movement_run = []
             goal_run += undecided + clause
             undecided = []
-        elif not names_something(clause):
+        elif not names_a_direction(clause):
             if goal_run:
-                goal_run += clause  # "..., leave it there": part of the goal it follows
+                goal_run += clause  # "..., take the basket": part of the goal it follows
             else:
                 undecided += clause
         else:
