@@ -74,10 +74,29 @@ def test_counts_add_up(predictor: Predictor, names: list[str]) -> None:
     assert len(report.failures) == len(names) - report.executed.correct
 
 
+FIVE_ROOMS = Path(__file__).parents[2] / "examples/layouts/five_rooms.json"
+
+
 def test_another_world_is_used_when_given(predictor: Predictor) -> None:
-    five_rooms = load_world(str(Path(__file__).parents[2] / "examples/layouts/five_rooms.json"))
-    report = execution_success(predictor, [example("actions right")], five_rooms)
+    report = execution_success(predictor, [example("actions right")], load_world(str(FIVE_ROOMS)))
     assert report.executed.correct == 1  # the label's actions, executed in that world
+
+
+@pytest.mark.parametrize(
+    "text, label_executes",
+    [
+        ("take the yellow chair to the green room", True),  # the text says which block
+        ("take the block to the green room", False),  # four blocks: the label alone is vague
+    ],
+)
+def test_labels_use_their_text_to_pick_a_block(
+    predictor: Predictor, text: str, label_executes: bool
+) -> None:
+    labelled = Example(text, parse_label("blockInRegion roomIsGreen"), "t", 1)
+    report = execution_success(predictor, [labelled], load_world(str(FIVE_ROOMS)))
+    assert report.label_executed.correct == label_executes
+    if not label_executes:
+        assert "several blocks match" in report.failures[0].expected
 
 
 def _write_tsv(path: Path, names: list[str]) -> Path:

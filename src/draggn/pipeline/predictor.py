@@ -31,7 +31,7 @@ from draggn.grounding import describe_block, ground_step
 from draggn.language.anchors import names_something
 from draggn.language.schema import Step, Task, UnitKind
 from draggn.language.segmentation import segment_command
-from draggn.language.tokenize import Vocabulary
+from draggn.language.tokenize import Vocabulary, tokenize
 from draggn.models import GroundingModel, load_model
 from draggn.models.config import NEEDS_KIND
 from draggn.pipeline.execution import execute_actions, execute_goal, failure_message, shifted
@@ -146,14 +146,17 @@ class Predictor:
         state: State | None = None,
         *,
         disturbances: Sequence[Disturbance] = (),
+        text: str = "",
     ) -> CommandResult:
         """Execute an already-grounded task (e.g. a dataset label) with full confidence.
 
         This is the behaviour half of :meth:`run` on its own: it measures execution success
-        of a label, independent of any model.
+        of a label, independent of any model. ``text``, the command the task labels, tells
+        the Grounding Module which block a goal means in a world with several.
         """
         state = state if state is not None else classic_state()
-        steps = [_Segment(step.label(), [], step, 1.0) for step in task.steps]
+        words = tokenize(text) if text else []
+        steps = [_Segment(step.label(), words, step, 1.0) for step in task.steps]
         return self._execute(task.label(), steps, state, execute=True, disturbances=disturbances)
 
     def _execute(

@@ -99,7 +99,7 @@ def execution_success(
     executed = label_executed = 0
     failures: list[ExecutionFailure] = []
     for example in examples:
-        label_run = predictor.execute_task(example.task, start)
+        label_run = predictor.execute_task(example.task, start, text=example.text)
         reference = _reference(example, label_run, start)
         run = predictor.run(example.text, start)
         if _meets(run, reference):
