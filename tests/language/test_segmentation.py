@@ -29,8 +29,25 @@ from draggn.language.tokenize import tokenize
         ),
         (
             "three steps down through blue door four steps to the right",
-            ["three steps down through blue door four steps to the", "right"],
+            ["three steps down through blue door", "four steps to the right"],
         ),
+        # counts first: a count after the piece's direction opens the next movement
+        (
+            "go three steps down four to the right and then two up",
+            ["go three steps down", "four to the right", "and then two up"],
+        ),
+        ("three down one down one up", ["three down", "one down", "one up"]),
+        ("move 3 steps up 2 steps left", ["move 3 steps up", "2 steps left"]),
+        (
+            "take three steps south another step west",
+            ["take three steps south", "another step west"],
+        ),
+        # directions first: unchanged
+        ("south five west five north one", ["south five", "west five", "north one"]),
+        ("go up two steps, then left three", ["go up two steps", ", then left three"]),
+        # a direction restating the heading after "to" continues the movement
+        ("go down to south turn west", ["go down to south", "turn west"]),
+        ("down down down", ["down", "down", "down"]),
         ("go right pushing the chair then up", ["go right pushing the chair", "then up"]),
         ("go to the red room.", ["go to the red room ."]),
         (

@@ -9,8 +9,13 @@ first and each segment is grounded on its own. The rules, in order:
    following segment, as in the training segments (", left three", "and up five").
 3. Inside a piece, cut again before a movement verb (``go``, ``move``, ``walk`` ...) or a
    direction word when the piece already holds a direction word ("go down left up" ->
-   "go down" | "left" | "up").
-4. A piece with no direction word ("then go forward one spot") cannot be a movement of its
+   "go down" | "left" | "up"), except before a direction that only restates the piece's
+   heading after "to" ("go down to south").
+4. People put the count before the direction ("three steps down four to the right") or
+   after it ("south five west five"). When the first movement of a run has its count first,
+   the run is read that way: a count after the piece's direction starts the next movement
+   ("three steps down" | "four to the right").
+5. A piece with no direction word ("then go forward one spot") cannot be a movement of its
    own: it joins the piece before it (or, at the start, the one after).
 
 It is deliberately simple and transparent; its numbers on the released compound file are in
@@ -19,7 +24,7 @@ the reproduction notes (``draggn evaluate --file .../segmented_commands.tsv``).
 
 from __future__ import annotations
 
-from draggn.language.tokenize import tokenize
+from draggn.language.tokenize import NUMBER_WORDS, tokenize
 
 DIRECTION_WORDS = frozenset(
     {
@@ -28,7 +33,18 @@ DIRECTION_WORDS = frozenset(
         *("northward", "southward", "eastward", "westward"),
     }
 )
+#: the compass heading of every direction word, to tell a restatement from a new direction
+HEADING = {
+    **dict.fromkeys(("up", "north", "upward", "upwards", "northward"), "north"),
+    **dict.fromkeys(("down", "south", "downward", "downwards", "southward"), "south"),
+    **dict.fromkeys(("left", "west", "westward"), "west"),
+    **dict.fromkeys(("right", "east", "eastward"), "east"),
+}
 MOVEMENT_VERBS = frozenset(("go", "move", "walk", "head", "step", "travel", "proceed", "turn"))
+#: words that say how many steps and can open a movement ("another step south")
+COUNT_WORDS = frozenset({*NUMBER_WORDS, "another"})
+#: prepositions after which a direction restating the heading continues the movement
+TOWARDS = frozenset(("to", "towards", "toward"))
 PUNCTUATION = frozenset(",;.")
 CONNECTIVES = frozenset(("then", "and", "next", "finally"))
 
@@ -39,7 +55,8 @@ def segment_movements(text: str) -> list[str]:
     if not tokens:
         return []
     pieces = split_on_boundaries(tokens)
-    pieces = [sub for piece in pieces for sub in _split_on_directions(piece)]
+    counts_first = _counts_come_first(tokens)
+    pieces = [sub for piece in pieces for sub in _split_on_directions(piece, counts_first)]
     merged = _merge_directionless(pieces)
     return [" ".join(piece) for piece in merged]
 
@@ -63,15 +80,41 @@ def _is_boundary_word(token: str) -> bool:
     return token in PUNCTUATION or token in CONNECTIVES or token in ("after", "that")
 
 
-def _split_on_directions(piece: list[str]) -> list[list[str]]:
+def _is_count(token: str) -> bool:
+    return token in COUNT_WORDS or (token.isdecimal() and token.isascii())
+
+
+def _counts_come_first(tokens: list[str]) -> bool:
+    """Whether the run's first movement says its count before its direction."""
+    for token in tokens:
+        if token in DIRECTION_WORDS:
+            return False
+        if _is_count(token):
+            return True
+    return False
+
+
+def _split_on_directions(piece: list[str], counts_first: bool) -> list[list[str]]:
     parts: list[list[str]] = [[]]
-    for token in piece:
-        starts_movement = token in DIRECTION_WORDS or token in MOVEMENT_VERBS
+    for position, token in enumerate(piece):
         current = parts[-1]
-        if starts_movement and any(t in DIRECTION_WORDS for t in current):
+        heading = next((HEADING[t] for t in reversed(current) if t in DIRECTION_WORDS), None)
+        if heading is not None and (
+            _starts_movement(token, piece[position - 1], heading)
+            or (counts_first and _is_count(token))  # "three steps down | four to the right"
+        ):
             parts.append([])
         parts[-1].append(token)
     return [part for part in parts if part]
+
+
+def _starts_movement(token: str, previous: str, heading: str) -> bool:
+    """Whether ``token`` opens a new movement in a piece that already has ``heading``."""
+    if token in MOVEMENT_VERBS:
+        return True
+    if token not in DIRECTION_WORDS:
+        return False
+    return not (previous in TOWARDS and HEADING[token] == heading)  # "go down to south"
 
 
 def _merge_directionless(pieces: list[list[str]]) -> list[list[str]]:
