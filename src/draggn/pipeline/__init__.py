@@ -3,5 +3,14 @@
 from draggn.pipeline.predictor import Predictor, PredictorSettings
 from draggn.pipeline.report import describe_result
 from draggn.pipeline.result import CommandResult, GroundedStep
+from draggn.pipeline.success import ExecutionReport, execution_success
 
-__all__ = ["CommandResult", "GroundedStep", "Predictor", "PredictorSettings", "describe_result"]
+__all__ = [
+    "CommandResult",
+    "ExecutionReport",
+    "GroundedStep",
+    "Predictor",
+    "PredictorSettings",
+    "describe_result",
+    "execution_success",
+]
