@@ -138,3 +138,15 @@ def test_cli_execute_scores_each_test_set_of_a_split(default_model_dir, real_dat
         assert columns[f"{part}_executed"]["total"] == columns[part]["total"]
         assert columns[f"{part}_label_executed"]["accuracy"] == 1.0  # the classic world's labels
     assert columns["unseen_executed"]["accuracy"] >= 0.8  # measured 97.0%
+
+
+def test_cli_draws_the_missed_executions(default_model_dir, tmp_path, capsys) -> None:
+    tsv = _write_tsv(tmp_path / "cmds.tsv", ["goal wrong", "goal right", "actions wrong"])
+    gifs = tmp_path / "gifs"
+    argv = ["evaluate", "--model", str(default_model_dir), "--file", str(tsv)]
+    assert main([*argv, "--execute", "--failure-gifs", str(gifs)]) == 0
+    assert sorted(p.name for p in gifs.iterdir()) == ["missed-01.gif", "missed-02.gif"]
+    assert all(p.read_bytes()[:6] == b"GIF89a" for p in gifs.iterdir())
+    assert f"{gifs / 'missed-01.gif'}: 'go to the red room'" in capsys.readouterr().err
+    assert main([*argv, "--failure-gifs", str(gifs)]) == 2
+    assert "--failure-gifs needs --execute" in capsys.readouterr().err

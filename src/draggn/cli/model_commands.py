@@ -47,6 +47,8 @@ from draggn.models.training import PAPER_LEARNING_RATE, RELEASED_CODE_LEARNING_R
 if TYPE_CHECKING:
     from draggn.pipeline.success import ExecutionReport
 
+#: how many missed executions --failure-gifs draws
+MAX_FAILURE_GIFS = 20
 #: how many wrong commands the human-readable evaluation lists
 SHOWN_ERRORS = 10
 
@@ -198,6 +200,10 @@ def _register_evaluate(subparsers: argparse._SubParsersAction[argparse.ArgumentP
     )  # fmt: skip
     add_layout_flag(parser, help="the world --execute runs in: classic (default) or a layout file")
     parser.add_argument(
+        "--failure-gifs", metavar="DIR",
+        help=f"with --execute, write GIFs of the first {MAX_FAILURE_GIFS} runs that missed",
+    )  # fmt: skip
+    parser.add_argument(
         "--calibration", nargs="?", const="", default=None, metavar="PNG",
         help="also report how well confidence tracks exact-match accuracy (ECE, bins); "
         "with PNG, draw the reliability diagram there",
@@ -226,7 +232,11 @@ def _evaluate(args: argparse.Namespace) -> int:
             raise DataError(f"{args.file}: no usable commands to evaluate")
         report = _evaluate_file(model, examples, args.segments)
         parts = [("", examples)]
+    if args.failure_gifs and not args.execute:
+        raise DataError("--failure-gifs needs --execute")
     executions = _execution(model, parts, args.layout) if args.execute else []
+    if args.failure_gifs:
+        _write_failure_gifs(executions, Path(args.failure_gifs))
     calibration = args.calibration is not None
     if args.calibration and report.calibration is not None:
         plot_reliability(report.calibration, Path(args.calibration))
@@ -287,6 +297,19 @@ def _print_report(report: EvaluationReport, calibration: bool) -> None:
         print(f"\n{len(report.errors)} wrong; the first {min(SHOWN_ERRORS, len(report.errors))}:")
         for error in report.errors[:SHOWN_ERRORS]:
             print(f"  {error.text!r}\n    expected {error.expected}; predicted {error.predicted}")
+
+
+def _write_failure_gifs(executions: list[ExecutionReport], directory: Path) -> None:
+    runs = [f for execution in executions for f in execution.failures if f.run is not None]
+    try:
+        directory.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise DataError(f"{directory}: cannot create the GIF directory: {error.strerror}") from None
+    for number, failure in enumerate(runs[:MAX_FAILURE_GIFS], start=1):
+        assert failure.run is not None
+        path = directory / f"missed-{number:02d}.gif"
+        failure.run.save_gif(path)
+        print(f"{path}: {failure.text!r}", file=sys.stderr)
 
 
 def _print_execution(executions: list[ExecutionReport]) -> None:

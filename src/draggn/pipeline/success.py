@@ -23,7 +23,7 @@ here.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 from draggn.constants import Action
@@ -57,9 +57,11 @@ class ExecutionFailure:
     text: str
     expected: str
     happened: str
+    #: the run itself, to look at (``run.save_gif(path)``)
+    run: CommandResult | None = field(default=None, compare=False, repr=False)
 
     def to_json(self) -> dict[str, str]:
-        return asdict(self)
+        return {"text": self.text, "expected": self.expected, "happened": self.happened}
 
 
 @dataclass(frozen=True)
@@ -105,7 +107,8 @@ def execution_success(
         if _meets(run, reference):
             executed += 1
         else:
-            failures.append(ExecutionFailure(example.text, _describe(reference), _happened(run)))
+            failure = ExecutionFailure(example.text, _describe(reference), _happened(run), run)
+            failures.append(failure)
         label_executed += _meets(label_run, reference)
     total = len(examples)
     return ExecutionReport(
