@@ -48,6 +48,8 @@ from draggn.language.tokenize import tokenize
         # a direction restating the heading after "to" continues the movement
         ("go down to south turn west", ["go down to south", "turn west"]),
         ("down down down", ["down", "down", "down"]),
+        # "up" after "pick" is a particle, not a direction
+        ("go west pick up chair go east", ["go west pick up chair", "go east"]),
         ("go right pushing the chair then up", ["go right pushing the chair", "then up"]),
         ("go to the red room.", ["go to the red room ."]),
         (

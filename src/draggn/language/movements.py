@@ -43,6 +43,8 @@ HEADING = {
 MOVEMENT_VERBS = frozenset(("go", "move", "walk", "head", "step", "travel", "proceed", "turn"))
 #: words that say how many steps and can open a movement ("another step south")
 COUNT_WORDS = frozenset({*NUMBER_WORDS, "another"})
+#: verbs whose "up" is a particle, not a direction ("pick up the chair")
+PARTICLE_VERBS = frozenset(("pick", "picks", "picking", "lift", "lifts", "lifting"))
 #: prepositions after which a direction restating the heading continues the movement
 TOWARDS = frozenset(("to", "towards", "toward"))
 PUNCTUATION = frozenset(",;.")
@@ -86,42 +88,55 @@ def _is_count(token: str) -> bool:
 
 def _counts_come_first(tokens: list[str]) -> bool:
     """Whether the run's first movement says its count before its direction."""
-    for token in tokens:
-        if token in DIRECTION_WORDS:
+    for position, token in enumerate(tokens):
+        if _is_direction(token, tokens[position - 1] if position else ""):
             return False
         if _is_count(token):
             return True
     return False
 
 
+def _is_direction(token: str, previous: str) -> bool:
+    """A direction word, unless it is the particle of a verb ("pick up the chair")."""
+    return token in DIRECTION_WORDS and not (token == "up" and previous in PARTICLE_VERBS)
+
+
 def _split_on_directions(piece: list[str], counts_first: bool) -> list[list[str]]:
     parts: list[list[str]] = [[]]
+    heading: str | None = None  # the current part's latest direction
     for position, token in enumerate(piece):
-        current = parts[-1]
-        heading = next((HEADING[t] for t in reversed(current) if t in DIRECTION_WORDS), None)
+        previous = piece[position - 1] if position else ""
+        direction = _is_direction(token, previous)
         if heading is not None and (
-            _starts_movement(token, piece[position - 1], heading)
+            _starts_movement(token, previous, direction, heading)
             or (counts_first and _is_count(token))  # "three steps down | four to the right"
         ):
             parts.append([])
+            heading = None
         parts[-1].append(token)
+        if direction:
+            heading = HEADING[token]
     return [part for part in parts if part]
 
 
-def _starts_movement(token: str, previous: str, heading: str) -> bool:
-    """Whether ``token`` opens a new movement in a piece that already has ``heading``."""
+def _starts_movement(token: str, previous: str, direction: bool, heading: str) -> bool:
+    """Whether ``token`` opens a new movement in a part that already has ``heading``."""
     if token in MOVEMENT_VERBS:
         return True
-    if token not in DIRECTION_WORDS:
+    if not direction:
         return False
     return not (previous in TOWARDS and HEADING[token] == heading)  # "go down to south"
+
+
+def _has_direction(piece: list[str]) -> bool:
+    return any(_is_direction(t, piece[i - 1] if i else "") for i, t in enumerate(piece))
 
 
 def _merge_directionless(pieces: list[list[str]]) -> list[list[str]]:
     merged: list[list[str]] = []
     pending: list[str] = []  # direction-less words seen before the first direction
     for piece in pieces:
-        if any(t in DIRECTION_WORDS for t in piece):
+        if _has_direction(piece):
             merged.append(pending + piece)
             pending = []
         elif merged:
