@@ -27,11 +27,8 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from draggn.constants import Action
-from draggn.errors import DraggnError
-from draggn.grounding import ANY_BLOCK, describe_block, ground_step
 from draggn.language.readers import Example
 from draggn.language.schema import UnitKind
-from draggn.language.tokenize import tokenize
 from draggn.models import ColumnScore
 from draggn.pipeline.predictor import Predictor
 from draggn.pipeline.result import CommandResult
@@ -102,7 +99,7 @@ def execution_success(
     failures: list[ExecutionFailure] = []
     for example in examples:
         label_run = predictor.execute_task(example.task, start, text=example.text)
-        reference = _reference(example, label_run, start)
+        reference = _reference(example, label_run)
         run = predictor.run(example.text, start)
         if _meets(run, reference):
             executed += 1
@@ -116,16 +113,15 @@ def execution_success(
     )
 
 
-def _reference(example: Example, label_run: CommandResult, state: State) -> Reference:
+def _reference(example: Example, label_run: CommandResult) -> Reference:
+    """A goal label: the goal its own run grounded (with the command's block words)."""
     steps = example.task.steps
     if len(steps) == 1 and steps[0].kind is UnitKind.GOAL:
-        for block in (describe_block(tokenize(example.text)), ANY_BLOCK):
-            try:
-                return ground_step(steps[0], state, block)
-            except DraggnError:
-                continue  # the text names no block of this world; then the world lacks the room
-        reason = label_run.message or "it cannot be grounded"
-        return Unreachable(f"{example.label}, which this world cannot carry out: {reason}")
+        goal = label_run.steps[0].goal
+        if goal is None:
+            reason = label_run.message or "it cannot be grounded"
+            return Unreachable(f"{example.label}, which this world cannot carry out: {reason}")
+        return goal
     return label_run.actions
 
 
