@@ -88,25 +88,28 @@ def _is_count(token: str) -> bool:
 
 def _counts_come_first(tokens: list[str]) -> bool:
     """Whether the run's first movement says its count before its direction."""
-    for position, token in enumerate(tokens):
-        if _is_direction(token, tokens[position - 1] if position else ""):
+    for token, direction in zip(tokens, _directions(tokens), strict=True):
+        if direction:
             return False
         if _is_count(token):
             return True
     return False
 
 
-def _is_direction(token: str, previous: str) -> bool:
-    """A direction word, unless it is the particle of a verb ("pick up the chair")."""
-    return token in DIRECTION_WORDS and not (token == "up" and previous in PARTICLE_VERBS)
+def _directions(tokens: list[str]) -> list[bool]:
+    """Which tokens are direction words; the particle of a verb ("pick up") is not one."""
+    previous = ["", *tokens[:-1]]
+    return [
+        token in DIRECTION_WORDS and not (token == "up" and before in PARTICLE_VERBS)
+        for token, before in zip(tokens, previous, strict=True)
+    ]
 
 
 def _split_on_directions(piece: list[str], counts_first: bool) -> list[list[str]]:
     parts: list[list[str]] = [[]]
     heading: str | None = None  # the current part's latest direction
-    for position, token in enumerate(piece):
+    for position, (token, direction) in enumerate(zip(piece, _directions(piece), strict=True)):
         previous = piece[position - 1] if position else ""
-        direction = _is_direction(token, previous)
         if heading is not None and (
             _starts_movement(token, previous, direction, heading)
             or (counts_first and _is_count(token))  # "three steps down | four to the right"
@@ -128,15 +131,11 @@ def _starts_movement(token: str, previous: str, direction: bool, heading: str) -
     return not (previous in TOWARDS and HEADING[token] == heading)  # "go down to south"
 
 
-def _has_direction(piece: list[str]) -> bool:
-    return any(_is_direction(t, piece[i - 1] if i else "") for i, t in enumerate(piece))
-
-
 def _merge_directionless(pieces: list[list[str]]) -> list[list[str]]:
     merged: list[list[str]] = []
     pending: list[str] = []  # direction-less words seen before the first direction
     for piece in pieces:
-        if _has_direction(piece):
+        if any(_directions(piece)):
             merged.append(pending + piece)
             pending = []
         elif merged:
