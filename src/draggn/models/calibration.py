@@ -22,11 +22,10 @@ from typing import Any
 
 import torch
 from torch import Tensor
-from torch.nn import functional as F
 
 from draggn.errors import ModelError
 from draggn.models.figures import pyplot_agg, save_figure
-from draggn.models.layers import IGNORE
+from draggn.models.layers import IGNORE, summed_cross_entropy
 
 #: temperatures searched by :func:`fit_temperature` (log-uniform bounds)
 MIN_TEMPERATURE, MAX_TEMPERATURE = 0.05, 20.0
@@ -121,12 +120,7 @@ def fit_temperature(logits: Sequence[Tensor], targets: Tensor) -> float:
 
     def loss(log_temperature: float) -> float:
         scale = math.exp(-log_temperature)
-        total = 0.0
-        for head, head_logits in enumerate(logits):
-            column = targets[:, head]
-            if (column != IGNORE).any():
-                total += float(F.cross_entropy(head_logits * scale, column, ignore_index=IGNORE))
-        return total
+        return float(summed_cross_entropy([head * scale for head in logits], targets))
 
     low, high = math.log(MIN_TEMPERATURE), math.log(MAX_TEMPERATURE)
     inner_low, inner_high = high - _GOLDEN * (high - low), low + _GOLDEN * (high - low)
