@@ -65,17 +65,22 @@ class GroundingModel:
         *,
         allowed: Allowed | None = None,
         kind: UnitKind | None = None,
+        tokens: Sequence[list[str]] | None = None,
     ) -> list[Prediction]:
         """Ground each text to one step: the most probable unit, then its best valid arguments.
 
         ``allowed`` restricts units and slot values (e.g. :meth:`Allowed.for_state`); an empty
         text is a :class:`~draggn.errors.GroundingError`. ``kind`` says that every text is
         action- or goal-oriented; only a model that :attr:`needs_kind` reads it, and for such
-        a model it is required.
+        a model it is required. ``tokens``, the texts already tokenised by :meth:`tokens`,
+        saves a caller that needed them anyway from tokenising twice.
         """
         if isinstance(texts, str):
             raise TypeError("predict() takes a list of texts, not one string")
-        ids = self.encode(texts, kind)
+        if tokens is None:
+            ids = self.encode(texts, kind)
+        else:
+            ids = [self.vocabulary.encode(words) for words in tokens]
         for position, (text, row) in enumerate(zip(texts, ids, strict=True)):
             if not row:
                 raise GroundingError(f"command {position + 1} ({text!r}) has no words to ground")

@@ -131,7 +131,7 @@ class Predictor:
         if unknown is not None:
             return CommandResult(text, None, (), (state,), False, unknown)
         try:
-            predictions = self.model.predict(segments)
+            predictions = self.model.predict(segments, tokens=tokens)
         except GroundingError as error:
             return CommandResult(text, None, (), (state,), False, str(error))
         steps = [
