@@ -22,7 +22,6 @@ from draggn.errors import DataError
 from draggn.language.readers import SPLIT_NAMES, Example, load_split, read_tsv
 from draggn.language.synth import generate_corpus
 from draggn.models import (
-    SPLIT_COLUMNS,
     Architecture,
     ColumnScore,
     EvaluationReport,
@@ -40,6 +39,7 @@ from draggn.models.config import (
     ACTION_TEXTS,
     config_for_action_text,
 )
+from draggn.models.evaluation import split_test_sets
 from draggn.models.reproduce import DEFAULT_CURVE_SIZES, reproduce
 from draggn.models.table3 import render_markdown
 from draggn.models.training import PAPER_LEARNING_RATE, RELEASED_CODE_LEARNING_RATE
@@ -213,13 +213,14 @@ def _register_evaluate(subparsers: argparse._SubParsersAction[argparse.ArgumentP
 
 
 def _evaluate(args: argparse.Namespace) -> int:
+    if args.failure_gifs and not args.execute:
+        raise DataError("--failure-gifs needs --execute")
     model = load_model(args.model) if args.model else _default_model()
     if args.data is not None:
         if args.split is None:
             raise DataError("--data needs --split standard or --split unseen")
         split = load_split(args.data, args.split)
-        action_column, goal_column = SPLIT_COLUMNS[split.name]
-        parts = [(action_column, split.test_actions), (goal_column, split.test_goals)]
+        parts = [(column, examples) for column, examples, _ in split_test_sets(split)]
         report = evaluate_split(model, split)
     else:
         if args.split is not None:
@@ -232,8 +233,6 @@ def _evaluate(args: argparse.Namespace) -> int:
             raise DataError(f"{args.file}: no usable commands to evaluate")
         report = _evaluate_file(model, examples, args.segments)
         parts = [("", examples)]
-    if args.failure_gifs and not args.execute:
-        raise DataError("--failure-gifs needs --execute")
     executions = _execution(model, parts, args.layout) if args.execute else []
     if args.failure_gifs:
         _write_failure_gifs(executions, Path(args.failure_gifs))

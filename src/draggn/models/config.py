@@ -140,10 +140,15 @@ ACTION_TEXT_CHARACTERS = "characters"
 ACTION_TEXTS = (ACTION_TEXT_WORDS, ACTION_TEXT_CHARACTERS)
 
 
-def config_for_action_text(arch: Architecture, action_text: str) -> GroundingConfig:
-    """The default config of ``arch`` reading action commands as ``action_text`` says."""
+def reads_characters(action_text: str) -> bool:
+    """Whether an ``--action-text`` choice means reading action commands as characters."""
     if action_text not in ACTION_TEXTS:
         raise ModelError(
             f"unknown action text reading {action_text!r}; allowed: {', '.join(ACTION_TEXTS)}"
         )
-    return replace(default_config(arch), action_characters=action_text == ACTION_TEXT_CHARACTERS)
+    return action_text == ACTION_TEXT_CHARACTERS
+
+
+def config_for_action_text(arch: Architecture, action_text: str) -> GroundingConfig:
+    """The default config of ``arch`` reading action commands as ``action_text`` says."""
+    return replace(default_config(arch), action_characters=reads_characters(action_text))

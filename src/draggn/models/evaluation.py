@@ -161,20 +161,24 @@ def evaluate(
     return EvaluationReport({"exact": exact, "primitive": primitive}, errors, calibration)
 
 
+def split_test_sets(split: Split) -> list[tuple[str, list[Example], UnitKind]]:
+    """A split's two test sets, each with its column name and the kind of its commands."""
+    action_column, goal_column = SPLIT_COLUMNS[split.name]
+    return [
+        (action_column, split.test_actions, UnitKind.ACTION),
+        (goal_column, split.test_goals, UnitKind.GOAL),
+    ]
+
+
 def evaluate_split(model: GroundingModel, split: Split) -> EvaluationReport:
     """The paper's exact-match columns on a split's action and goal test sets.
 
     As in the paper, every test text is grounded as one step (the test sets are segments).
     """
-    action_column, goal_column = SPLIT_COLUMNS[split.name]
     report = EvaluationReport()
     confidences: list[float] = []
     correct: list[bool] = []
-    parts = (
-        (action_column, split.test_actions, UnitKind.ACTION),
-        (goal_column, split.test_goals, UnitKind.GOAL),
-    )
-    for column, examples, kind in parts:
+    for column, examples, kind in split_test_sets(split):
         predictions = model.predict([e.text for e in examples], kind=kind) if examples else []
         report.columns[column], errors = _score(examples, [p.task for p in predictions])
         report.errors += errors

@@ -31,7 +31,7 @@ import sys
 import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from multiprocessing import get_context
 from pathlib import Path
 from typing import Any
@@ -42,7 +42,12 @@ from tqdm import tqdm
 from draggn.errors import DataError
 from draggn.fileio import write_text_atomic
 from draggn.language.readers import load_split
-from draggn.models.config import ACTION_TEXT_CHARACTERS, Architecture, config_for_action_text
+from draggn.models.config import (
+    ACTION_TEXT_CHARACTERS,
+    Architecture,
+    config_for_action_text,
+    reads_characters,
+)
 from draggn.models.evaluation import evaluate_split
 from draggn.models.table3 import (
     PAPER_TABLE3,
@@ -116,10 +121,9 @@ def plan_runs(
 
 def plan_jobs(runs: Sequence[RunSpec]) -> list[Job]:
     """Group unfinished runs by everything but the seed; longest jobs first."""
-    groups: dict[tuple[Any, ...], list[RunSpec]] = {}
+    groups: dict[RunSpec, list[RunSpec]] = {}
     for run in runs:
-        key = (run.arch, run.split, run.epochs, run.learning_rate, run.train_size, run.action_text)
-        groups.setdefault(key, []).append(run)
+        groups.setdefault(replace(run, seed=0), []).append(run)
     jobs = [Job(tuple(group)) for group in groups.values()]
     return sorted(jobs, key=lambda job: -job.cost)
 
@@ -210,7 +214,7 @@ def reproduce(
         out_dir.mkdir(parents=True, exist_ok=True)
     except OSError as error:
         raise DataError(f"{out_dir}: cannot create the output directory: {error}") from None
-    config_for_action_text(Architecture.I_DRAGGN, action_text)  # fail fast on a bad value
+    reads_characters(action_text)  # fail fast on a bad value
     specs = plan_runs(seeds, epochs, curve_sizes, learning_rate, action_text)
     results = {spec: load_result(spec, out_dir) for spec in specs}
     todo = plan_jobs([spec for spec in specs if results[spec] is None])

@@ -139,7 +139,7 @@ def train_models(
     if epochs is not None:
         training = replace(training, epochs=epochs)
     examples = _single_step_examples(train_examples)
-    token_lists = [config.tokens(e.text, e.task.steps[0].kind) for e in examples]
+    token_lists = [config.tokens(e.text, e.kind) for e in examples]
     vocabulary = Vocabulary.build(token_lists)
     steps = [e.task.steps[0] for e in examples]
     space: OutputSpace = (
