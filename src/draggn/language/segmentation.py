@@ -53,28 +53,7 @@ def segment_command(text: str) -> list[str]:
         segments += segment_movements(" ".join(movement_run))
     if goal_run:
         segments.append(" ".join(goal_run))
-    return _attach_punctuation([s for s in segments if s.strip()])
-
-
-def _attach_punctuation(segments: list[str]) -> list[str]:
-    """Join punctuation-only pieces ("." after "go to the red room.") to a neighbour.
-
-    Alone they would be a segment that says nothing, and the predictor would refuse the
-    whole command as not understood; joined, every token stays in order.
-    """
-    merged: list[str] = []
-    leading = ""
-    for segment in segments:
-        if any(character.isalnum() for character in segment):
-            merged.append(f"{leading} {segment}".strip())
-            leading = ""
-        elif merged:
-            merged[-1] = f"{merged[-1]} {segment}"
-        else:
-            leading = f"{leading} {segment}".strip()
-    if leading:  # nothing but punctuation: keep it, so the caller can say so
-        merged.append(leading)
-    return merged
+    return [s for s in segments if s.strip()]
 
 
 def names_a_room(tokens: list[str]) -> bool:
