@@ -104,9 +104,11 @@ def create_app(factory: Callable[[], Predictor] | None = None) -> FastAPI:
         ]
         return JSONResponse({"error": "; ".join(problems)}, status_code=422)
 
+    html = files("draggn.server").joinpath("page.html").read_text(encoding="utf-8")
+
     @app.get("/", response_class=HTMLResponse)
     def page() -> str:
-        return files("draggn.server").joinpath("page.html").read_text(encoding="utf-8")
+        return html  # read once, when the app is made
 
     @app.get("/api/health")
     def health() -> dict[str, Any]:
