@@ -111,23 +111,28 @@ def ground_command(
     ``segmenter=None`` grounds every text as one step.
     """
     texts = list(texts)
-    whole = model.predict(texts, allowed=allowed)
     cuts = [segmenter(text) if segmenter is not None else [text] for text in texts]
     multi = [i for i, pieces in enumerate(cuts) if len(pieces) > 1]
     flat = [piece for i in multi for piece in cuts[i]]
     piece_predictions = iter(model.predict(flat, allowed=allowed) if flat else [])
-    per_text: dict[int, tuple[Prediction, ...]] = {
-        i: tuple(next(piece_predictions) for _ in cuts[i]) for i in multi
+    per_text = {i: tuple(next(piece_predictions) for _ in cuts[i]) for i in multi}
+    # a run of goal pieces is one goal described as a route: those texts are grounded whole
+    sequences = {
+        i: pieces
+        for i, pieces in per_text.items()
+        if any(p.task.steps[0].kind is UnitKind.ACTION for p in pieces)
     }
+    single = [i for i in range(len(texts)) if i not in sequences]
+    predicted = model.predict([texts[i] for i in single], allowed=allowed) if single else []
+    whole = dict(zip(single, predicted, strict=True))
     results = []
-    for i, (text, prediction) in enumerate(zip(texts, whole, strict=True)):
-        pieces = per_text.get(i)
-        # a run of goal pieces is one goal described as a route: ground the whole text
-        if pieces and any(p.task.steps[0].kind is UnitKind.ACTION for p in pieces):
+    for i, text in enumerate(texts):
+        pieces = sequences.get(i)
+        if pieces is not None:
             task = Task(tuple(p.task.steps[0] for p in pieces))
             results.append(GroundedCommand(task, tuple(cuts[i]), pieces))
         else:
-            results.append(GroundedCommand(prediction.task, (text,), (prediction,)))
+            results.append(GroundedCommand(whole[i].task, (text,), (whole[i],)))
     return results
 
 
