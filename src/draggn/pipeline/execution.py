@@ -19,8 +19,7 @@ from dataclasses import replace
 from typing import TYPE_CHECKING
 
 from draggn.constants import Action
-from draggn.planning import Disturbance, ExecutionResult, ExecutionStatus, execute
-from draggn.world.dynamics import sample
+from draggn.planning import Disturbance, ExecutionResult, ExecutionStatus, execute, run_actions
 from draggn.world.goals import Goal
 from draggn.world.state import State
 
@@ -52,15 +51,10 @@ def execute_actions(
     disturbances: Sequence[Disturbance] = (),
 ) -> list[State]:
     """The states after each action (the start state excluded), disturbances applied."""
-    states: list[State] = []
-    current = state
-    for index, action in enumerate(actions):
-        for disturbance in disturbances:
-            if disturbance.before_step == index:
-                current = disturbance.apply(current)
-        current = sample(current, action, rng, settings.dynamics)
-        states.append(current)
-    return states
+    steps = run_actions(
+        state, actions, dynamics=settings.dynamics, rng=rng, disturbances=disturbances
+    )
+    return [step.state for step in steps]
 
 
 def execute_goal(

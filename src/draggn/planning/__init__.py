@@ -23,6 +23,7 @@ from draggn.planning.execute import (
     ExecutionStep,
     execute,
     replay,
+    run_actions,
 )
 from draggn.planning.mdp import MdpMethod, Policy, rtdp, solve_mdp, value_iteration
 from draggn.planning.planner import PlannerName, PlanResult, plan, replay_deterministic
@@ -41,6 +42,7 @@ __all__ = [
     "replay",
     "replay_deterministic",
     "rtdp",
+    "run_actions",
     "solve_mdp",
     "value_iteration",
 ]

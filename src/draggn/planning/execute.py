@@ -266,6 +266,26 @@ def _plan_with_fallback(
     return result
 
 
+def run_actions(
+    state: State,
+    actions: Sequence[Action],
+    *,
+    dynamics: Dynamics = DETERMINISTIC,
+    rng: random.Random | None = None,
+    disturbances: Sequence[Disturbance] | DisturbanceCallback | None = None,
+) -> list[ExecutionStep]:
+    """Carry out ``actions`` blindly, each disturbance just before its step (no goal)."""
+    generator = rng or random.Random(0)
+    disturb = _disturber(disturbances)
+    current = state
+    steps: list[ExecutionStep] = []
+    for index, action in enumerate(actions):
+        current, disturbed = _disturbed(disturb, index, current)
+        current = sample(current, action, generator, dynamics)
+        steps.append(ExecutionStep(action, current, disturbed))
+    return steps
+
+
 def replay(
     state: State,
     goal: Goal,
@@ -277,16 +297,10 @@ def replay(
 ) -> ExecutionResult:
     """Run ``actions`` open-loop (no watching, no re-planning) under the same conditions."""
     goal.check_objects(state)
-    generator = rng or random.Random(0)
     disturb = _disturber(disturbances)
-    current = state
-    steps: list[ExecutionStep] = []
-    for index, action in enumerate(actions):
-        current, disturbed = _disturbed(disturb, index, current)
-        current = sample(current, action, generator, dynamics)
-        steps.append(ExecutionStep(action, current, disturbed))
+    steps = run_actions(state, actions, dynamics=dynamics, rng=rng, disturbances=disturb)
     # as in execute(): a disturbance due "before" the step after the last one still happens
-    current, _ = _disturbed(disturb, len(steps), current)
+    current, _ = _disturbed(disturb, len(steps), steps[-1].state if steps else state)
     success = goal.holds(current)
     return ExecutionResult(
         goal,
