@@ -14,7 +14,6 @@ from pathlib import Path
 
 from draggn.cli.arguments import add_layout_flag, positive_float, positive_int
 from draggn.cli.output import add_json_flag, print_json
-from draggn.errors import DraggnError
 from draggn.planning import PlannerName, PlanResult, plan
 from draggn.world import Goal, State, load_world, true_propositions
 from draggn.world.ascii import render_ascii
@@ -99,7 +98,4 @@ def _write_gif(result: PlanResult, states: list[State], path: Path) -> Path:
     from draggn.world.render import save_gif
 
     captions = ["start", *(a.label for a in result.actions)]
-    try:
-        return save_gif(states, path, captions=captions)
-    except OSError as error:
-        raise DraggnError(f"cannot write GIF {path}: {error.strerror or error}") from None
+    return save_gif(states, path, captions=captions)  # write errors are DraggnErrors already
