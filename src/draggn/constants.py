@@ -163,6 +163,24 @@ class CommandKind(Enum):
     COMPOUND = "compound"
 
 
+class Outcome(StrEnum):
+    """How a command ended, as a person would want it told (the page's colours follow it).
+
+    ``DONE``: the robot did what it understood. ``CUT_SHORT``: it did, but a wall or a block
+    stopped some moves. ``ALREADY_TRUE``: the goal held before it moved, so nothing was done.
+    ``UNSURE``: it was not sure enough of its reading to act, and asks. ``REFUSED``: it did not
+    understand the command, or the world has no such thing. ``FAILED``: it understood, but could
+    not carry it out (an unreachable goal).
+    """
+
+    DONE = "done"
+    CUT_SHORT = "cut_short"
+    ALREADY_TRUE = "already_true"
+    UNSURE = "unsure"
+    REFUSED = "refused"
+    FAILED = "failed"
+
+
 #: RGB triples used by the PNG/GIF renderer, chosen to match the paper's figure.
 COLOR_RGB: dict[Color, tuple[int, int, int]] = {
     Color.BLUE: (96, 140, 230),

@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 from draggn.language.readers import load_split
 from draggn.language.schema import parse_label
 from draggn.language.tokenize import tokenize
-from draggn.models import evaluate, evaluate_split, ground_command, same_execution, segment
+from draggn.models import evaluate, evaluate_split, same_execution, segment, understand
 
 
 @pytest.mark.parametrize(
@@ -86,23 +86,33 @@ def test_evaluate_counts_agree_with_predictions(trained, train_examples):
 
 def test_compound_commands_are_grounded_step_by_step(trained):
     model = trained["i-draggn"]
-    (grounded,) = ground_command(model, ["go up two steps then move three down"])
-    assert len(grounded.segments) == 2
-    assert len(grounded.task.steps) == 2
-    assert grounded.confidence == pytest.approx(
-        grounded.predictions[0].confidence * grounded.predictions[1].confidence
+    (understood,) = understand(model, ["go up two steps then move three down"])
+    assert len(understood.segments) == 2
+    assert understood.task is not None and len(understood.task.steps) == 2
+    assert understood.confidence == pytest.approx(
+        understood.segments[0].confidence * understood.segments[1].confidence
     )
 
 
-def test_a_goal_command_with_a_route_stays_one_goal(trained):
+COMMANDS = [
+    "go to the red room then walk into the blue room",
+    "walk two steps west then go to the blue room",
+    "Go Up Three Steps!!!",
+    "take the basket to the green room",
+    "the quick brown fox",
+    "",
+]
+
+
+@pytest.mark.parametrize("text", COMMANDS)
+def test_evaluation_scores_what_the_predictor_runs(trained, text):
+    """One grounding path: the task evaluation scores is the task the predictor executes."""
+    from draggn.pipeline import Predictor
+
     model = trained["i-draggn"]
-    text = "go to the red room then walk into the blue room"
-
-    def cut_at_then(command: str) -> list[str]:
-        return command.split(" then ")
-
-    (grounded,) = ground_command(model, [text], segmenter=cut_at_then)
-    pieces = model.predict(cut_at_then(text))
-    assert len(pieces) == 2 and all(p.task.steps[0].kind.value == "goal" for p in pieces)
-    assert len(grounded.task.steps) == 1
-    assert grounded.task == model.predict([text])[0].task
+    (understood,) = understand(model, [text])
+    result = Predictor(model).interpret(text)
+    if understood.task is None:
+        assert not result.success and not result.steps
+    else:
+        assert tuple(s.step for s in result.steps) == understood.task.steps

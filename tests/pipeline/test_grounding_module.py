@@ -57,7 +57,9 @@ def test_absent_colour_lists_the_rooms(state: State) -> None:
 @given(worlds)
 def test_block_goal_names_the_described_block(state: State) -> None:
     for block in state.blocks:
-        description = BlockDescription(colors=frozenset({block.color}), shape=block.shape)
+        description = BlockDescription(
+            colors=frozenset({block.color}), shapes=frozenset({block.shape})
+        )
         twins = [b for b in state.blocks if description.matches(b)]
         room = state.layout.rooms[0]
         step = Step(CallableUnit.BLOCK_IN_ROOM, (room_descriptor(room.color),))
@@ -74,15 +76,43 @@ def test_no_matching_block_lists_candidates() -> None:
     used_shapes = {b.shape for b in state.blocks}
     missing = next(s for s in Shape if s not in used_shapes)
     with pytest.raises(GroundingError) as error:
-        resolve_block(BlockDescription(shape=missing), state)
+        resolve_block(BlockDescription(shapes=frozenset({missing})), state)
+    assert f"there is no {missing.value} here" in str(error.value)
     for block in state.blocks:
         assert block.name in str(error.value)
 
 
-def test_single_block_world_takes_the_only_block_whatever_its_name() -> None:
+@pytest.mark.parametrize(
+    ("colors", "shapes", "said"),
+    [
+        ({Color.YELLOW}, {Shape.CHAIR}, "yellow chair"),
+        (set(), {Shape.CHAIR}, "chair"),
+        ({Color.BLUE}, set(), "blue block"),
+    ],
+)
+def test_a_block_the_world_lacks_is_refused_even_when_it_has_one(colors, shapes, said) -> None:
+    description = BlockDescription(colors=frozenset(colors), shapes=frozenset(shapes))
+    with pytest.raises(GroundingError) as error:
+        resolve_block(description, classic_state())
+    assert str(error.value) == f"there is no {said} here; the only block is a red basket"
+
+
+def test_lenient_single_block_world_takes_the_only_block_whatever_its_name() -> None:
     state = classic_state()
-    chair = BlockDescription(colors=frozenset({Color.YELLOW}), shape=Shape.CHAIR)
-    assert resolve_block(chair, state).name == "block0"
+    chair = BlockDescription(colors=frozenset({Color.YELLOW}), shapes=frozenset({Shape.CHAIR}))
+    assert resolve_block(chair, state, lenient=True).name == "block0"
+
+
+@pytest.mark.parametrize(
+    "description",
+    [
+        BlockDescription(),
+        BlockDescription(shapes=frozenset({Shape.BASKET})),
+        BlockDescription(colors=frozenset({Color.RED, Color.MAGENTA})),
+    ],
+)
+def test_what_the_only_block_is_called_finds_it(description: BlockDescription) -> None:
+    assert resolve_block(description, classic_state()).name == "block0"
 
 
 def test_conjunction_grounds_both_parts() -> None:
@@ -97,16 +127,16 @@ def test_movement_units_are_not_grounded() -> None:
 
 
 @pytest.mark.parametrize(
-    ("text", "colors", "shape"),
+    ("text", "colors", "shapes"),
     [
-        ("put the yellow chair in the blue room", {Color.YELLOW}, Shape.CHAIR),
-        ("take the basket to the green room", set(), Shape.BASKET),
-        ("move the red object into the blue room", {Color.RED}, None),
-        ("go to the red room", set(), None),
-        ("bring the pink bag to the yellow room", {Color.RED, Color.MAGENTA}, Shape.BAG),
+        ("put the yellow chair in the blue room", {Color.YELLOW}, {Shape.CHAIR}),
+        ("take the basket to the green room", set(), {Shape.BASKET}),
+        ("move the red object into the blue room", {Color.RED}, set()),
+        ("go to the red room", set(), set()),
+        ("bring the pink bag to the yellow room", {Color.RED, Color.MAGENTA}, {Shape.BAG, Shape.BACKPACK}),
     ],
 )
-def test_describe_block(text: str, colors: set, shape: Shape | None) -> None:
+def test_describe_block(text: str, colors: set, shapes: set) -> None:
     description = describe_block(text.split())
     assert description.colors == frozenset(colors)
-    assert description.shape is shape
+    assert description.shapes == frozenset(shapes)

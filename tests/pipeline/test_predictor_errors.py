@@ -7,7 +7,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from draggn.pipeline import Predictor
-from draggn.pipeline.predictor import MAX_COMMAND_CHARACTERS
+from draggn.models.understanding import MAX_COMMAND_CHARACTERS
 from draggn.world import classic_state
 
 pytestmark = pytest.mark.xdist_group("default_model")

@@ -265,20 +265,26 @@ def _execution(
     model: GroundingModel, parts: list[tuple[str, list[Example]]], layout: str
 ) -> list[ExecutionReport]:
     """Execution success of each named part of the examples (a split's two test sets)."""
-    from draggn.pipeline import Predictor
+    from draggn.pipeline import Predictor, PredictorSettings
     from draggn.pipeline.success import execution_success
     from draggn.world import load_world
 
-    predictor, world = Predictor(model), load_world(layout)
+    # lenient blocks: the paper's workers called its one block a chair, a basket or a box
+    # alike, so a label's block is the world's only block whatever the command calls it
+    predictor = Predictor(model, PredictorSettings(lenient_blocks=True))
+    world = load_world(layout)
     return [execution_success(predictor, part, world, name=name) for name, part in parts]
 
 
 def _evaluate_file(model: GroundingModel, examples: list[Example], mode: str) -> EvaluationReport:
+    from draggn.models.understanding import read
+
     if mode == "rules":
         return evaluate(model, examples)  # evaluate's default segmenter is the rule-based one
     if mode == "none":
         return evaluate(model, examples, segmenter=None)
-    segments = {e.text: list(e.segments) or [e.text] for e in examples}
+    # the segmenter sees each command's read text (normalised, spelling corrected)
+    segments = {read(model, e.text).text: list(e.segments) or [e.text] for e in examples}
     return evaluate(model, examples, segmenter=lambda text: segments[text])
 
 

@@ -1,6 +1,6 @@
 """The Grounding Module: lifted goals plus the current world to grounded goals."""
 
-from draggn.grounding.mentions import describe_block
+from draggn.grounding.mentions import describe_block, world_words
 from draggn.grounding.module import (
     ANY_BLOCK,
     BlockDescription,
@@ -16,4 +16,5 @@ __all__ = [
     "ground_step",
     "resolve_block",
     "resolve_room",
+    "world_words",
 ]

@@ -2,57 +2,43 @@
 
 The grounding models predict the goal unit and the room arguments; in a world with several
 blocks the command must also say *which* block ("put the yellow chair in the blue room").
-This reads that description from the text: a shape word names the shape (with synonyms), and a
-colour word directly before a shape or object word names the block's colour — a colour before
-"room" names a room, not a block. Nothing is guessed: an empty description matches every
-block, and the Grounding Module reports an ambiguity if that is more than one.
+This reads that description from the text: a shape word names the shapes people mean by it
+("bag": a bag or a backpack), and a colour word directly before a shape or object word names
+the block's colours — a colour before "room" names a room, not a block. The words are the
+lexicon's (:mod:`draggn.language.lexicon`). Nothing is guessed: an empty description matches
+every block, and the Grounding Module reports an ambiguity if that is more than one.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 from draggn.constants import Color, Shape
 from draggn.grounding.module import BlockDescription
-
-SHAPE_WORDS: dict[str, Shape] = {
-    "chair": Shape.CHAIR,
-    "chairs": Shape.CHAIR,
-    "seat": Shape.CHAIR,
-    "stool": Shape.CHAIR,
-    "bag": Shape.BAG,
-    "bags": Shape.BAG,
-    "sack": Shape.BAG,
-    "backpack": Shape.BACKPACK,
-    "backpacks": Shape.BACKPACK,
-    "rucksack": Shape.BACKPACK,
-    "knapsack": Shape.BACKPACK,
-    "basket": Shape.BASKET,
-    "baskets": Shape.BASKET,
-    "hamper": Shape.BASKET,
-}
-
-#: words that stand for "a block" without saying its shape
-OBJECT_WORDS: frozenset[str] = frozenset(
-    {"block", "object", "item", "thing", "box", "one", "toy", "cube"}
-)
-
-COLOR_WORDS: dict[str, frozenset[Color]] = {
-    **{color.value: frozenset({color}) for color in Color},
-    "pink": frozenset({Color.MAGENTA, Color.RED}),
-    "purple": frozenset({Color.MAGENTA, Color.RED}),
-    "violet": frozenset({Color.MAGENTA}),
-    "orange": frozenset({Color.RED, Color.YELLOW}),
-}
+from draggn.language.lexicon import COLOR_NAMES, OBJECT_NAMES, SHAPE_NAMES
+from draggn.world.state import State
 
 
-def describe_block(tokens: list[str]) -> BlockDescription:
+def describe_block(tokens: Sequence[str]) -> BlockDescription:
     """The block description in a tokenised, lower-cased command."""
-    shape: Shape | None = None
+    shapes: frozenset[Shape] = frozenset()
     colors: frozenset[Color] = frozenset()
     for index, token in enumerate(tokens):
-        if token in SHAPE_WORDS and shape is None:
-            shape = SHAPE_WORDS[token]
-        if token in COLOR_WORDS and not colors:
+        if token in SHAPE_NAMES and not shapes:
+            shapes = SHAPE_NAMES[token]
+        if token in COLOR_NAMES and not colors:
             following = tokens[index + 1] if index + 1 < len(tokens) else ""
-            if following in SHAPE_WORDS or following in OBJECT_WORDS:
-                colors = COLOR_WORDS[token]
-    return BlockDescription(colors=colors, shape=shape)
+            if following in SHAPE_NAMES or following in OBJECT_NAMES:
+                colors = COLOR_NAMES[token]
+    return BlockDescription(colors=colors, shapes=shapes)
+
+
+def world_words(state: State) -> tuple[str, ...]:
+    """The words that name this world's rooms and blocks: its colours and shapes.
+
+    The spelling corrector prefers them, so "yelow" in a world with a yellow room is yellow.
+    """
+    colors = [room.color.value for room in state.layout.rooms]
+    colors += [block.color.value for block in state.blocks]
+    shapes = [block.shape.value for block in state.blocks]
+    return tuple(dict.fromkeys([*colors, *shapes]))

@@ -24,25 +24,30 @@ from draggn.world.state import State
 class BlockDescription:
     """What a command says about the block to move; every field is optional.
 
-    ``colors`` is a set because people's colour words are loose: the workers of the paper's
-    data call a red object "pink" as often as a magenta one. An empty description matches
-    every block ("take the object to the green room").
+    ``colors`` and ``shapes`` are sets because people's words are loose: the workers of the
+    paper's data call a red object "pink" as often as a magenta one, and "bag" means a bag or
+    a backpack. An empty description matches every block ("take the object to the green
+    room").
     """
 
     colors: frozenset[Color] = frozenset()
-    shape: Shape | None = None
+    shapes: frozenset[Shape] = frozenset()
     name: str | None = None
+
+    @property
+    def is_empty(self) -> bool:
+        return not (self.colors or self.shapes or self.name)
 
     def matches(self, block: Block) -> bool:
         return (
             (not self.colors or block.color in self.colors)
-            and (self.shape is None or block.shape is self.shape)
+            and (not self.shapes or block.shape in self.shapes)
             and (self.name is None or block.name == self.name)
         )
 
     def __str__(self) -> str:
         words = ["/".join(sorted(c.value for c in self.colors))] if self.colors else []
-        words.append(self.shape.value if self.shape is not None else "block")
+        words.append("/".join(sorted(s.value for s in self.shapes)) if self.shapes else "block")
         if self.name:
             words.append(self.name)
         return " ".join(words)
@@ -68,27 +73,46 @@ def resolve_room(descriptor: str, state: State) -> Room:
     )
 
 
-def resolve_block(description: BlockDescription, state: State) -> Block:
+def resolve_block(
+    description: BlockDescription, state: State, *, lenient: bool = False
+) -> Block:
     """The one block of ``state`` that ``description`` matches.
 
-    In a world with a single block that block is the answer whatever the description says:
-    that is the paper's setting, where people call the one red basket a "chair", an "object"
-    or "the yellow thing" and mean it all the same.
+    A description no block matches is an error even when the world has one block: asked for
+    "the chair" in a world whose only block is a basket, the robot says so instead of moving
+    the basket. ``lenient`` takes the only block whatever the description says: the paper's
+    data was written about a world whose one block its workers called a "chair", a "basket",
+    an "object" or "the yellow thing" alike, so scoring that data uses it.
     """
-    if len(state.blocks) == 1:
+    if lenient and len(state.blocks) == 1:
         return state.blocks[0]
     matches = [b for b in state.blocks if description.matches(b)]
     if len(matches) == 1:
         return matches[0]
-    candidates = ", ".join(f"{b.name} ({b.describe()})" for b in state.blocks) or "none"
+    if not state.blocks:
+        raise GroundingError("there is no block in this world to move")
     if not matches:
-        raise GroundingError(f"no block matches '{description}'; blocks: {candidates}")
+        raise GroundingError(_no_such_block(description, state.blocks))
     names = ", ".join(f"{b.name} ({b.describe()})" for b in matches)
     raise GroundingError(f"several blocks match '{description}': {names}; say which one")
 
 
-def ground_step(step: Step, state: State, block: BlockDescription = ANY_BLOCK) -> Goal:
-    """The grounded goal of a goal unit in ``state`` (``ValueError`` for a movement unit)."""
+def _no_such_block(description: BlockDescription, blocks: tuple[Block, ...]) -> str:
+    """ "there is no chair here; the only block is a red basket" """
+    wanted = str(description).replace("/", " or ")
+    if len(blocks) == 1:
+        return f"there is no {wanted} here; the only block is a {blocks[0].describe()}"
+    listed = ", ".join(f"a {b.describe()} ({b.name})" for b in blocks)
+    return f"there is no {wanted} here; the blocks are {listed}"
+
+
+def ground_step(
+    step: Step, state: State, block: BlockDescription = ANY_BLOCK, *, lenient: bool = False
+) -> Goal:
+    """The grounded goal of a goal unit in ``state`` (``ValueError`` for a movement unit).
+
+    ``lenient`` is :func:`resolve_block`'s.
+    """
     if step.kind is not UnitKind.GOAL:
         raise ValueError(f"{step.unit.value} is an action unit; only goal units are grounded")
     agent = state.agent.name
@@ -98,6 +122,6 @@ def ground_step(step: Step, state: State, block: BlockDescription = ANY_BLOCK) -
         propositions.append(Proposition(Relation.AGENT_IN_ROOM.value, (agent, room.name)))
     if Slot.BLOCK_ROOM in step.unit.slots:
         room = resolve_room(step.argument(Slot.BLOCK_ROOM), state)
-        target = resolve_block(block, state)
+        target = resolve_block(block, state, lenient=lenient)
         propositions.append(Proposition(Relation.BLOCK_IN_ROOM.value, (target.name, room.name)))
     return Goal(tuple(propositions))

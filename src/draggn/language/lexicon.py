@@ -1,16 +1,26 @@
-"""Word banks of the synthetic corpus: how people say directions, counts, rooms and objects.
+"""The lexicon: how people say directions, counts, rooms, colours and objects.
+
+This is the one home of those words. The synthetic corpus draws from the weighted banks
+(``(word, weight)`` pairs); the readers of commands (segmenter, "not understood" gate,
+spelling corrector, block descriptions) use the recognition tables at the end of this module,
+which are derived from the same banks. A weight of 0 marks a word that is recognised but
+never generated ("knapsack").
 
 The choices follow what Mechanical Turk workers actually wrote for Cleanup World (words and
 their rough frequencies, learned from the vocabulary of the real *train* split; no sentence
-of the data is reproduced). Weighted banks are ``(word, weight)`` pairs.
+of the data is reproduced).
 """
 
 from __future__ import annotations
 
-from draggn.constants import Color, Shape
-from draggn.language.schema import CallableUnit
+from collections.abc import Iterable, Mapping
+from typing import TypeVar
+
+from draggn.constants import Action, Color, Shape
+from draggn.language.schema import MOVEMENT_ACTION, CallableUnit
 
 Bank = tuple[tuple[str, float], ...]
+K = TypeVar("K")
 
 MOVE_VERBS: Bank = (
     ("go", 8.0),
@@ -239,6 +249,7 @@ GENERIC_OBJECTS: Bank = (
     ("dog", 0.1),
     ("table", 0.1),
     ("trolley", 0.05),
+    ("cube", 0.0),
 )
 SHAPE_WORDS: dict[Shape, Bank] = {
     Shape.BASKET: (
@@ -251,10 +262,19 @@ SHAPE_WORDS: dict[Shape, Bank] = {
         ("container", 0.4),
         ("trashcan", 0.2),
         ("laundry basket", 0.1),
+        ("baskets", 0.0),
+        ("hamper", 0.0),
     ),
-    Shape.CHAIR: (("chair", 5.0), ("seat", 0.3), ("stool", 0.2)),
-    Shape.BAG: (("bag", 3.0), ("sack", 0.3), ("purse", 0.2)),
-    Shape.BACKPACK: (("backpack", 3.0), ("bag", 1.0), ("pack", 0.3)),
+    Shape.CHAIR: (("chair", 5.0), ("seat", 0.3), ("stool", 0.2), ("chairs", 0.0)),
+    Shape.BAG: (("bag", 3.0), ("sack", 0.3), ("purse", 0.2), ("bags", 0.0)),
+    Shape.BACKPACK: (
+        ("backpack", 3.0),
+        ("bag", 1.0),
+        ("pack", 0.3),
+        ("backpacks", 0.0),
+        ("rucksack", 0.0),
+        ("knapsack", 0.0),
+    ),
 }
 
 #: what people call each colour: the colour's own word first, then words they also used
@@ -324,4 +344,59 @@ START_ROOM_NAMES: tuple[str, ...] = (
     "the room you are in",
     "your starting room",
     "your start room",
+)
+
+
+# -- recognition: the words that carry a command's meaning --------------------------------
+
+
+def _single_words(banks: Iterable[Bank]) -> frozenset[str]:
+    """The one-word entries of some banks ("trash can" names no single word)."""
+    return frozenset(word for bank in banks for word, _ in bank if " " not in word)
+
+
+def _inverted(banks: Mapping[K, Bank]) -> dict[str, frozenset[K]]:
+    """For each one-word entry, every key whose bank holds it ("pink": red and magenta)."""
+    table: dict[str, set[K]] = {}
+    for key, bank in banks.items():
+        for word in _single_words([bank]):
+            table.setdefault(word, set()).add(key)
+    return {word: frozenset(keys) for word, keys in sorted(table.items())}
+
+
+#: colour word -> the colours people mean by it
+COLOR_NAMES: dict[str, frozenset[Color]] = _inverted(COLOR_WORDS)
+#: shape word -> the shapes people mean by it ("bag": a bag or a backpack)
+SHAPE_NAMES: dict[str, frozenset[Shape]] = _inverted(SHAPE_WORDS)
+#: words for "a block" that say nothing about its shape ("the red one")
+OBJECT_NAMES: frozenset[str] = _single_words([GENERIC_OBJECTS]) | {"one", "objects", "items"}
+#: words that name a room ("space" is left out: "three spaces" are steps)
+ROOM_NAMES: frozenset[str] = (_single_words([ROOM_NOUNS]) - {"space"}) | {"rooms"}
+DOOR_NAMES: frozenset[str] = frozenset({"door", "doors", "doorway", "entrance", "exit"})
+#: compass heading of every one-word direction ("up", "northward" -> north)
+HEADING: dict[str, Action] = {
+    word: MOVEMENT_ACTION[unit]
+    for unit, bank in DIRECTION_WORDS.items()
+    for word in _single_words([bank])
+}
+#: words that say which way without a compass direction ("go forward", "step back")
+RELATIVE_DIRECTIONS: frozenset[str] = frozenset(
+    {"forward", "forwards", "back", "backward", "backwards", "straight", "ahead"}
+    | {"upstairs", "downstairs"}
+)
+#: every word the readers treat as meaning-bearing, the spelling corrector's keywords, in the
+#: order it prefers them when a typo is as close to several ("too": "two" before "toy")
+KEYWORDS: tuple[str, ...] = tuple(
+    dict.fromkeys(
+        [
+            *COLOR_NAMES,
+            *sorted(HEADING),
+            *NUMBER_NAMES,
+            *sorted(ROOM_NAMES),
+            *sorted(RELATIVE_DIRECTIONS),
+            *sorted(DOOR_NAMES),
+            *SHAPE_NAMES,
+            *sorted(OBJECT_NAMES),
+        ]
+    )
 )

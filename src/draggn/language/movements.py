@@ -24,22 +24,13 @@ the reproduction notes (``draggn evaluate --file .../segmented_commands.tsv``).
 
 from __future__ import annotations
 
+from draggn.language import lexicon as lx
 from draggn.language.tokenize import NUMBER_WORDS, tokenize
 
-DIRECTION_WORDS = frozenset(
-    {
-        *("up", "down", "left", "right", "north", "south", "east", "west"),
-        *("upward", "upwards", "downward", "downwards"),
-        *("northward", "southward", "eastward", "westward"),
-    }
-)
-#: the compass heading of every direction word, to tell a restatement from a new direction
-HEADING = {
-    **dict.fromkeys(("up", "north", "upward", "upwards", "northward"), "north"),
-    **dict.fromkeys(("down", "south", "downward", "downwards", "southward"), "south"),
-    **dict.fromkeys(("left", "west", "westward"), "west"),
-    **dict.fromkeys(("right", "east", "eastward"), "east"),
-}
+#: every one-word direction, and the compass heading of each (to tell a restatement of the
+#: heading from a new direction); both from the lexicon
+HEADING = lx.HEADING
+DIRECTION_WORDS = frozenset(HEADING)
 MOVEMENT_VERBS = frozenset(("go", "move", "walk", "head", "step", "travel", "proceed", "turn"))
 #: words that say how many steps and can open a movement ("another step south")
 COUNT_WORDS = frozenset({*NUMBER_WORDS, "another"})

@@ -37,7 +37,7 @@ NUMBER_WORDS: dict[str, str] = {
 _TOKEN = re.compile(r"\d+|[^\W\d_]+(?:'[^\W\d_]+)*|[^\s]", re.UNICODE)
 
 
-def _canonical_number(token: str) -> str:
+def canonical_number(token: str) -> str:
     """The digit form of a number word or digit string, else the token unchanged."""
     if token in NUMBER_WORDS:
         return NUMBER_WORDS[token]
@@ -58,7 +58,7 @@ def tokenize(text: str, *, normalize_numbers: bool = False) -> list[str]:
     # lower() can change length or produce combining marks; keep only non-blank pieces
     tokens = [token for token in tokens if token.strip()]
     if normalize_numbers:
-        tokens = [_canonical_number(token) for token in tokens]
+        tokens = [canonical_number(token) for token in tokens]
     return tokens
 
 

@@ -24,16 +24,15 @@ from draggn.models.evaluation import (
     ColumnScore,
     EvaluationError,
     EvaluationReport,
-    GroundedCommand,
     evaluate,
     evaluate_split,
-    ground_command,
     same_execution,
 )
 from draggn.models.grounding_model import GroundingModel
 from draggn.models.outputs import Allowed, Prediction
 from draggn.models.storage import load_model, save_model
 from draggn.models.training import TrainingConfig, train_model
+from draggn.models.understanding import Understanding, understand
 
 __all__ = [
     "SPLIT_COLUMNS",
@@ -42,7 +41,6 @@ __all__ = [
     "ColumnScore",
     "EvaluationError",
     "EvaluationReport",
-    "GroundedCommand",
     "GroundingConfig",
     "GroundingModel",
     "IDraggnConfig",
@@ -50,13 +48,14 @@ __all__ = [
     "Prediction",
     "SingleRNNConfig",
     "TrainingConfig",
+    "Understanding",
     "default_config",
     "evaluate",
     "evaluate_split",
-    "ground_command",
     "load_model",
     "same_execution",
     "save_model",
     "segment",
     "train_model",
+    "understand",
 ]

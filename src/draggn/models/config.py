@@ -14,6 +14,7 @@ from typing import Any
 
 from draggn.errors import ModelError
 from draggn.language.schema import UnitKind
+from draggn.language.normalize import normalize_text as normalized
 from draggn.language.tokenize import characters, tokenize
 
 #: why a model reading action commands as characters cannot ground text of unknown kind
@@ -56,9 +57,19 @@ class GroundingConfig:
     #: softmax temperature of every head when decoding: confidences only, never the argmax;
     #: fitted on the validation split when training has one (see ``calibration.py``)
     temperature: float = 1.0
+    #: read text after :func:`~draggn.language.normalize.normalize_text` (Unicode, case,
+    #: punctuation runs, emoji) with number words as digits, in training and at inference
+    normalize_text: bool = False
+    #: words seen fewer times in training are left out of the vocabulary (read as unknown):
+    #: with typo noise in a corpus, 1 keeps every slip as a "known" word the spelling
+    #: corrector would then never correct
+    min_word_count: int = 1
+    #: read unknown words through the spelling corrector, in training and at inference
+    #: (see :mod:`draggn.models.reading`)
+    correct_spelling: bool = False
 
     def __post_init__(self) -> None:
-        for name in ("embedding_size", "hidden_size", "head_hidden_size"):
+        for name in ("embedding_size", "hidden_size", "head_hidden_size", "min_word_count"):
             value = getattr(self, name)
             if not isinstance(value, int) or isinstance(value, bool) or value < 1:
                 raise ModelError(f"config {name} must be a positive integer, got {value!r}")
@@ -72,7 +83,7 @@ class GroundingConfig:
             or temperature <= 0
         ):
             raise ModelError(f"config temperature must be a positive number, got {temperature!r}")
-        for name in ("normalize_numbers", "action_characters"):
+        for name in ("normalize_numbers", "action_characters", "normalize_text", "correct_spelling"):
             value = getattr(self, name)
             if not isinstance(value, bool):
                 raise ModelError(f"config {name} must be true or false, got {value!r}")
@@ -88,6 +99,8 @@ class GroundingConfig:
                 raise ModelError(NEEDS_KIND)
             if kind is UnitKind.ACTION:
                 return characters(text)
+        if self.normalize_text:
+            return tokenize(normalized(text), normalize_numbers=True)
         return tokenize(text, normalize_numbers=self.normalize_numbers)
 
     def to_json(self) -> dict[str, Any]:

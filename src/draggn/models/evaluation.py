@@ -7,12 +7,11 @@
   order) and ``primitive`` (the expanded primitive-action sequence equal for action labels;
   the grounded goal in the classic world equal for goal labels).
 
-Compound commands are grounded by :func:`ground_command`: the text is cut by
-:func:`~draggn.language.segmentation.segment_command` (the predictor's segmenter) and every
-segment grounded; if any segment is an action unit, the command is that sequence of steps
-(movements, or movements mixed with goals). If every segment is a goal, the whole text is
-grounded as one step: goal commands in this data describe one goal, and their route
-descriptions ("go to the red room and then to the green room") are not a sequence of goals.
+Commands of a file are understood by :func:`~draggn.models.understanding.understand`, the
+grounding path ``Predictor.run`` uses (reading with spelling correction, segmenter, "not
+understood" gates, one step per segment), so what is scored is what users run; a refused
+command is wrong. The paper's split test sets are segments: each is read the same way and
+grounded as one step, as in the paper.
 """
 
 from __future__ import annotations
@@ -28,7 +27,9 @@ from draggn.language.schema import Task, UnitKind
 from draggn.language.segmentation import segment_command as segment
 from draggn.models.calibration import Reliability, reliability
 from draggn.models.grounding_model import GroundingModel
-from draggn.models.outputs import Allowed, Prediction
+from draggn.models.outputs import Allowed
+from draggn.models.reading import read_tokens
+from draggn.models.understanding import understand
 
 SPLIT_COLUMNS: dict[str, tuple[str, str]] = {
     "standard": ("action", "goal"),
@@ -80,71 +81,20 @@ class EvaluationReport:
         return payload
 
 
-@dataclass(frozen=True)
-class GroundedCommand:
-    """A whole command grounded to a task, one prediction per segment."""
-
-    task: Task
-    segments: tuple[str, ...]
-    predictions: tuple[Prediction, ...]
-
-    @property
-    def confidence(self) -> float:
-        product = 1.0
-        for prediction in self.predictions:
-            product *= prediction.confidence
-        return product
-
-
 Segmenter = Callable[[str], list[str]]
 
 
-def ground_command(
-    model: GroundingModel,
-    texts: Sequence[str],
-    *,
-    allowed: Allowed | None = None,
-    segmenter: Segmenter | None = segment,
-) -> list[GroundedCommand]:
-    """Ground whole commands, cutting action commands into segments (see module docs).
-
-    ``segmenter=None`` grounds every text as one step.
-    """
-    texts = list(texts)
-    cuts = [segmenter(text) if segmenter is not None else [text] for text in texts]
-    multi = [i for i, pieces in enumerate(cuts) if len(pieces) > 1]
-    flat = [piece for i in multi for piece in cuts[i]]
-    piece_predictions = iter(model.predict(flat, allowed=allowed) if flat else [])
-    per_text = {i: tuple(next(piece_predictions) for _ in cuts[i]) for i in multi}
-    # a run of goal pieces is one goal described as a route: those texts are grounded whole
-    sequences = {
-        i: pieces
-        for i, pieces in per_text.items()
-        if any(p.task.steps[0].kind is UnitKind.ACTION for p in pieces)
-    }
-    single = [i for i in range(len(texts)) if i not in sequences]
-    predicted = model.predict([texts[i] for i in single], allowed=allowed) if single else []
-    whole = dict(zip(single, predicted, strict=True))
-    results = []
-    for i, text in enumerate(texts):
-        pieces = sequences.get(i)
-        if pieces is not None:
-            task = Task(tuple(p.task.steps[0] for p in pieces))
-            results.append(GroundedCommand(task, tuple(cuts[i]), pieces))
-        else:
-            results.append(GroundedCommand(whole[i].task, (text,), (whole[i],)))
-    return results
-
-
 def _score(
-    examples: Sequence[Example], predicted: Sequence[Task], equal: Callable = operator.eq
+    examples: Sequence[Example], predicted: Sequence[Task | None], equal: Callable = operator.eq
 ) -> tuple[ColumnScore, list[EvaluationError]]:
+    """A refused command (``None``) is never right."""
     correct, errors = 0, []
     for example, task in zip(examples, predicted, strict=True):
-        if equal(example.task, task):
+        if task is not None and equal(example.task, task):
             correct += 1
         else:
-            errors.append(EvaluationError(example.text, example.label, task.label()))
+            shown = task.label() if task is not None else "(refused)"
+            errors.append(EvaluationError(example.text, example.label, shown))
     return ColumnScore(correct, len(examples)), errors
 
 
@@ -155,14 +105,17 @@ def evaluate(
     allowed: Allowed | None = None,
     segmenter: Segmenter | None = segment,
 ) -> EvaluationReport:
-    """Columns ``exact`` and ``primitive`` over ``examples`` (compound ones are segmented)."""
-    texts = [e.text for e in examples]
-    grounded = ground_command(model, texts, allowed=allowed, segmenter=segmenter)
-    tasks = [g.task for g in grounded]
+    """Columns ``exact`` and ``primitive`` over ``examples``, understood as users' commands.
+
+    ``segmenter`` cuts each command's read text into steps (the rule-based segmenter by
+    default; ``None`` grounds every command as one step).
+    """
+    understood = understand(model, [e.text for e in examples], allowed=allowed, segmenter=segmenter)
+    tasks = [u.task for u in understood]
     exact, errors = _score(examples, tasks)
     primitive, _ = _score(examples, tasks, same_execution)
     right = [example.task == task for example, task in zip(examples, tasks, strict=True)]
-    calibration = reliability([g.confidence for g in grounded], right)
+    calibration = reliability([u.confidence for u in understood], right)
     return EvaluationReport({"exact": exact, "primitive": primitive}, errors, calibration)
 
 
@@ -184,7 +137,11 @@ def evaluate_split(model: GroundingModel, split: Split) -> EvaluationReport:
     confidences: list[float] = []
     correct: list[bool] = []
     for column, examples, kind in split_test_sets(split):
-        predictions = model.predict([e.text for e in examples], kind=kind) if examples else []
+        tokens = [
+            list(read_tokens(model.config, model.vocabulary, e.text, kind).tokens) for e in examples
+        ]
+        texts = [e.text for e in examples]
+        predictions = model.predict(texts, kind=kind, tokens=tokens) if examples else []
         report.columns[column], errors = _score(examples, [p.task for p in predictions])
         report.errors += errors
         confidences += [p.confidence for p in predictions]

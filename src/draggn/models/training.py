@@ -34,13 +34,13 @@ from tqdm import tqdm
 from draggn.errors import DataError, ModelError
 from draggn.language.readers import Example, explode_segments
 from draggn.language.schema import Step
-from draggn.language.tokenize import Vocabulary
 from draggn.models.calibration import fit_temperature, network_logits
 from draggn.models.config import Architecture, GroundingConfig, default_config
 from draggn.models.grounding_model import GroundingModel
 from draggn.models.layers import IGNORE
 from draggn.models.network import build_network, pad_batch
 from draggn.models.outputs import FactoredSpace, OutputSpace, PairSpace
+from draggn.models.reading import training_vocabulary
 from draggn.models.stacked import StackedNetwork, stacked_exact_matches, stacked_loss
 
 #: how many batches are sorted together by length (bucketing keeps order random across pools)
@@ -139,8 +139,8 @@ def train_models(
     if epochs is not None:
         training = replace(training, epochs=epochs)
     examples = _single_step_examples(train_examples)
-    token_lists = [config.tokens(e.text, e.kind) for e in examples]
-    vocabulary = Vocabulary.build(token_lists)
+    typed = [config.tokens(e.text, e.kind) for e in examples]
+    vocabulary, token_lists = training_vocabulary(config, typed)
     steps = [e.task.steps[0] for e in examples]
     space: OutputSpace = (
         PairSpace.from_steps(steps) if arch is Architecture.SINGLE_RNN else FactoredSpace()

@@ -53,6 +53,13 @@ class DefaultRecipe:
     learning_rate: float = 1e-3
     batch_size: int = 32
     normalize_numbers: bool = True
+    #: one normalisation of text (Unicode, case, punctuation runs, emoji) in training and use
+    normalize_text: bool = True
+    #: the corpus's seeded typos stay out of the vocabulary, so the spelling corrector fixes
+    #: them at inference instead of the model knowing "gren" as a word of its own
+    min_word_count: int = 3
+    #: spelling correction against the vocabulary, in training and at inference
+    correct_spelling: bool = True
 
     def fingerprint(self) -> str:
         """Identifies the recipe *and* the code that carries it out (corpus generator,
@@ -69,7 +76,11 @@ class DefaultRecipe:
 def _recipe_sources() -> list[Path]:
     package = Path(__file__).resolve().parent.parent
     return sorted(
-        [*(package / "language").glob("*.py"), *(package / "models").glob("*.py")],
+        [
+            *(package / "language").glob("*.py"),
+            *(package / "models").glob("*.py"),
+            package / "world" / "generate.py",
+        ],
         key=lambda path: path.as_posix(),
     )
 
@@ -135,7 +146,13 @@ def _train_default(recipe: DefaultRecipe, target: Path, *, progress: bool) -> No
             file=sys.stderr,
         )
     arch = Architecture.parse(recipe.arch)
-    config = replace(default_config(arch), normalize_numbers=recipe.normalize_numbers)
+    config = replace(
+        default_config(arch),
+        normalize_numbers=recipe.normalize_numbers,
+        normalize_text=recipe.normalize_text,
+        min_word_count=recipe.min_word_count,
+        correct_spelling=recipe.correct_spelling,
+    )
     training = TrainingConfig(
         epochs=recipe.epochs, learning_rate=recipe.learning_rate, batch_size=recipe.batch_size
     )

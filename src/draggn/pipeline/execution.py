@@ -18,7 +18,7 @@ from collections.abc import Sequence
 from dataclasses import replace
 from typing import TYPE_CHECKING
 
-from draggn.constants import Action
+from draggn.constants import DIRECTION_DELTAS, Action
 from draggn.planning import Disturbance, ExecutionResult, ExecutionStatus, execute, run_actions
 from draggn.world.goals import Goal
 from draggn.world.state import State
@@ -75,6 +75,39 @@ def execute_goal(
         max_nodes=settings.plan_max_nodes,
         timeout=settings.plan_timeout,
     )
+
+
+def movement_message(start: State, states: Sequence[State]) -> str | None:
+    """ "moved 1 of 3 steps: blocked by the wall" when some moves went nowhere, else ``None``.
+
+    A move goes nowhere when the agent stays in its cell: a wall is ahead, or a block that
+    cannot be pushed further.
+    """
+    before = start
+    moved, blocker = 0, None
+    for after in states:
+        if (after.agent.x, after.agent.y) != (before.agent.x, before.agent.y):
+            moved += 1
+        elif blocker is None:
+            blocker = _what_blocks(before, after)
+        before = after
+    if moved == len(states):
+        return None
+    return f"moved {moved} of {len(states)} step(s): blocked by {blocker}"
+
+
+def _what_blocks(before: State, after: State) -> str:
+    """What stands in the cell the agent faces after a move that went nowhere."""
+    dx, dy = DIRECTION_DELTAS[after.agent.direction]
+    x, y = after.agent.x + dx, after.agent.y + dy
+    block = before.block_at(x, y)
+    if block is not None:
+        return f"the {block.describe()}, which cannot be pushed further"
+    return "the wall"
+
+
+def already_true_message(goal: Goal) -> str:
+    return f"already true: {goal} holds, so there is nothing to do"
 
 
 def failure_message(result: ExecutionResult) -> str | None:

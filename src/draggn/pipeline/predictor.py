@@ -23,28 +23,30 @@ from __future__ import annotations
 import os
 import random
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
-from draggn.constants import CommandKind
+from draggn.constants import CommandKind, Outcome
 from draggn.errors import DraggnError, GroundingError, ModelError
-from draggn.grounding import describe_block, ground_step
-from draggn.language.anchors import names_something
+from draggn.grounding import describe_block, ground_step, world_words
 from draggn.language.schema import Step, Task, UnitKind
-from draggn.language.segmentation import segment_command
-from draggn.language.tokenize import Vocabulary, tokenize
+from draggn.language.tokenize import tokenize
 from draggn.models import GroundingModel, load_model
 from draggn.models.config import NEEDS_KIND
-from draggn.pipeline.execution import execute_actions, execute_goal, failure_message, shifted
+from draggn.models.understanding import Understanding, understand
+from draggn.pipeline.execution import (
+    already_true_message,
+    execute_actions,
+    execute_goal,
+    failure_message,
+    movement_message,
+    shifted,
+)
 from draggn.pipeline.result import CommandResult, GroundedStep
 from draggn.planning import Disturbance
 from draggn.world.classic import classic_state
 from draggn.world.dynamics import DETERMINISTIC, Dynamics
+from draggn.world.goals import Goal
 from draggn.world.state import State
-
-#: commands longer than this are refused rather than read (no command needs a page of text)
-MAX_COMMAND_CHARACTERS = 2000
-#: at most this many segments per command (bounds execution time on pathological input)
-MAX_SEGMENTS = 20
 
 
 @dataclass(frozen=True)
@@ -54,11 +56,15 @@ class PredictorSettings:
     ``min_confidence``: a segment grounded with lower confidence is reported as not
     understood instead of being executed. ``plan_max_nodes``/``plan_timeout`` bound every
     planner call, so an unreachable goal ends with a message instead of a hang.
+    ``lenient_blocks``: in a world with one block, a goal means that block whatever the
+    command calls it (see :func:`~draggn.grounding.resolve_block`); scoring the paper's data
+    needs it, people using the robot do not.
     """
 
     dynamics: Dynamics = DETERMINISTIC
     seed: int = 0
     min_confidence: float = 0.0
+    lenient_blocks: bool = False
     plan_max_nodes: int = 2_000_000
     plan_timeout: float = 20.0
     max_steps: int = 500
@@ -122,23 +128,43 @@ class Predictor:
         over the whole command): goal units re-plan around them, movement units cannot.
         """
         state = state if state is not None else classic_state()
-        problem = self._check_text(text)
-        if problem is not None:
-            return CommandResult(text, None, (), (state,), False, problem)
-        segments = segment_command(text)[:MAX_SEGMENTS]
-        tokens = [self.model.tokens(segment) for segment in segments]
-        unknown = self._unknown_words_message(tokens) or self._vague_message(segments, tokens)
-        if unknown is not None:
-            return CommandResult(text, None, (), (state,), False, unknown)
-        try:
-            predictions = self.model.predict(segments, tokens=tokens)
-        except GroundingError as error:
-            return CommandResult(text, None, (), (state,), False, str(error))
+        [understanding] = understand(self.model, [text], words=world_words(state))
+        return self.carry_out(understanding, state, execute=execute, disturbances=disturbances)
+
+    def carry_out(
+        self,
+        understanding: Understanding,
+        state: State,
+        *,
+        execute: bool = True,
+        disturbances: Sequence[Disturbance] = (),
+    ) -> CommandResult:
+        """Execute what :func:`~draggn.models.understanding.understand` made of a command.
+
+        Every step is checked before the robot moves (confidence, and whether the world has
+        the rooms and blocks its goals name), so a command that is partly not understood
+        never moves the robot halfway.
+        """
+        reading = understanding.reading
+        notes = {"corrections": reading.corrections, "ignored": reading.ignored}
+        if understanding.refusal is not None:
+            return CommandResult(
+                understanding.text, None, (), (state,), False, understanding.refusal, **notes
+            )
         steps = [
-            _Segment(segment, words, prediction.task.steps[0], prediction.confidence)
-            for segment, words, prediction in zip(segments, tokens, predictions, strict=True)
+            _Segment(s.text, list(s.tokens), s.prediction.task.steps[0], s.confidence)
+            for s in understanding.segments
         ]
-        return self._execute(text, steps, state, execute=execute, disturbances=disturbances)
+        refused = self._refusal(steps, state)
+        if refused is not None:
+            kind = _kind_of({s.step.kind for s in steps}, len(steps))
+            return CommandResult(
+                understanding.text, kind, (refused,), (state,), False, refused.message, **notes
+            )
+        result = self._execute(
+            understanding.text, steps, state, execute=execute, disturbances=disturbances
+        )
+        return replace(result, **notes)
 
     def execute_task(
         self,
@@ -179,45 +205,42 @@ class Predictor:
             if not outcome.success:
                 message = outcome.message
                 break
-        kinds = {g.kind for g in grounded}
-        kind = CommandKind.COMPOUND if len(steps) > 1 else _kind_of(kinds)
+        kind = _kind_of({g.kind for g in grounded}, len(steps))
         success = all(g.success for g in grounded) and len(grounded) == len(steps)
         return CommandResult(text, kind, tuple(grounded), tuple(trace), success, message)
 
     # -- internals ------------------------------------------------------------------------
 
-    def _check_text(self, text: str) -> str | None:
-        if not isinstance(text, str):
-            return f"a command must be text, got {type(text).__name__}"
-        if not text.strip():
-            return "empty command: say what the robot should do, e.g. 'go to the red room'"
-        if len(text) > MAX_COMMAND_CHARACTERS:
-            return (
-                f"command too long ({len(text)} characters; at most {MAX_COMMAND_CHARACTERS}): "
-                "give one instruction at a time"
-            )
-        return None
-
-    def _unknown_words_message(self, segment_tokens: list[list[str]]) -> str | None:
-        if not segment_tokens:
-            return "no words to ground in the command"
-        vocabulary: Vocabulary = self.model.vocabulary
-        tokens = [t for words in segment_tokens for t in words]
-        known = [t for t in tokens if t in vocabulary]
-        if not any(any(ch.isalnum() for ch in t) for t in known):
-            shown = ", ".join(repr(t) for t in tokens[:8]) or "(none)"
-            return f"not understood: none of the words of the command are known ({shown})"
-        return None
-
-    def _vague_message(self, segments: list[str], tokens: list[list[str]]) -> str | None:
-        """Refuse the whole command if any part names nothing groundable (nothing moves)."""
-        for segment, words in zip(segments, tokens, strict=True):
-            if not names_something(words):
-                return (
-                    f"not understood: '{segment}' names no direction, room or object "
-                    "(try e.g. 'go up two steps' or 'go to the red room')"
+    def _refusal(self, steps: list[_Segment], state: State) -> GroundedStep | None:
+        """The first step that must not run: too unsure, or naming what the world lacks."""
+        for segment in steps:
+            text, step, confidence = segment.text, segment.step, segment.confidence
+            if confidence < self.settings.min_confidence:
+                note = (
+                    f"not understood: '{text}' grounds to {step} with confidence "
+                    f"{confidence:.2f}, below the threshold {self.settings.min_confidence:.2f}"
                 )
+                return GroundedStep(
+                    text, step, confidence, success=False, message=note, outcome=Outcome.UNSURE
+                )
+            if step.kind is UnitKind.GOAL:
+                try:
+                    self._ground(segment, state)
+                except GroundingError as error:
+                    note = f"cannot ground '{text}' ({step}) in this world: {error}"
+                    return GroundedStep(
+                        text, step, confidence, success=False, message=note,
+                        outcome=Outcome.REFUSED,
+                    )  # fmt: skip
         return None
+
+    def _ground(self, segment: _Segment, state: State) -> Goal:
+        return ground_step(
+            segment.step,
+            state,
+            describe_block(segment.tokens),
+            lenient=self.settings.lenient_blocks,
+        )
 
     def _run_step(
         self,
@@ -230,30 +253,40 @@ class Predictor:
         """Carry out one segment from ``trace[-1]``, extending ``trace`` with what happened."""
         settings = self.settings
         text, step, confidence = segment.text, segment.step, segment.confidence
-        if confidence < settings.min_confidence:
-            note = (
-                f"not understood: '{text}' grounds to {step} with confidence {confidence:.2f}, "
-                f"below the threshold {settings.min_confidence:.2f}"
-            )
-            return GroundedStep(text, step, confidence, success=False, message=note)
         current = trace[-1]
         if step.kind is UnitKind.ACTION:
             actions = step.primitive_actions()
-            if execute:
-                trace += execute_actions(current, actions, settings, rng, disturbances)
-            return GroundedStep(text, step, confidence, actions=actions)
+            if not execute:
+                return GroundedStep(text, step, confidence, actions=actions)
+            states = execute_actions(current, actions, settings, rng, disturbances)
+            trace += states
+            note = movement_message(current, states)
+            outcome = Outcome.DONE if note is None else Outcome.CUT_SHORT
+            return GroundedStep(
+                text, step, confidence, actions=actions, message=note, outcome=outcome
+            )
         try:
-            goal = ground_step(step, current, describe_block(segment.tokens))
+            goal = self._ground(segment, current)
         except GroundingError as error:
             note = f"cannot ground '{text}' ({step}) in this world: {error}"
-            return GroundedStep(text, step, confidence, success=False, message=note)
+            return GroundedStep(
+                text, step, confidence, success=False, message=note, outcome=Outcome.REFUSED
+            )
         if not execute:
             return GroundedStep(text, step, confidence, goal=goal)
+        if goal.holds(current):
+            return GroundedStep(
+                text, step, confidence, goal=goal, message=already_true_message(goal),
+                outcome=Outcome.ALREADY_TRUE,
+            )  # fmt: skip
         try:
             run = execute_goal(current, goal, settings, rng, disturbances)
         except DraggnError as error:
             note = f"cannot reach {goal}: {error}"
-            return GroundedStep(text, step, confidence, goal=goal, success=False, message=note)
+            return GroundedStep(
+                text, step, confidence, goal=goal, success=False, message=note,
+                outcome=Outcome.FAILED,
+            )  # fmt: skip
         trace += run.states[1:]
         return GroundedStep(
             text,
@@ -264,6 +297,7 @@ class Predictor:
             success=run.success,
             message=failure_message(run),
             replans=run.replans,
+            outcome=Outcome.DONE if run.success else Outcome.FAILED,
         )
 
 
@@ -277,7 +311,9 @@ class _Segment:
     confidence: float
 
 
-def _kind_of(kinds: set[UnitKind]) -> CommandKind | None:
+def _kind_of(kinds: set[UnitKind], steps: int) -> CommandKind | None:
+    if steps > 1:
+        return CommandKind.COMPOUND
     if not kinds:
         return None
     if kinds == {UnitKind.ACTION}:

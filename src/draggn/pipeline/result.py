@@ -6,8 +6,9 @@ import os
 from dataclasses import dataclass
 from typing import Any
 
-from draggn.constants import Action, CommandKind
+from draggn.constants import Action, CommandKind, Outcome
 from draggn.language.schema import Step, UnitKind
+from draggn.language.spelling import Correction
 from draggn.world.goals import Goal
 from draggn.world.state import State
 
@@ -18,7 +19,9 @@ class GroundedStep:
 
     ``goal`` is the grounded goal of a goal unit (``None`` for movements and for goal units
     that could not be grounded); ``actions`` are the primitive actions this step executed;
-    ``replans`` how often its goal was planned again after the world diverged.
+    ``replans`` how often its goal was planned again after the world diverged. ``outcome``
+    says how it ended and ``message`` why, in words ("moved 1 of 3 steps: blocked by the
+    wall", "already true: nothing to do").
     """
 
     text: str
@@ -29,6 +32,7 @@ class GroundedStep:
     success: bool = True
     message: str | None = None
     replans: int = 0
+    outcome: Outcome = Outcome.DONE
 
     @property
     def kind(self) -> UnitKind:
@@ -44,6 +48,7 @@ class GroundedStep:
             "grounded_goal": str(self.goal) if self.goal is not None else None,
             "actions": [a.label for a in self.actions],
             "success": self.success,
+            "outcome": self.outcome.value,
             "message": self.message,
         }
 
@@ -54,6 +59,8 @@ class CommandResult:
 
     ``trace`` starts with the initial state and has one more state per executed action.
     ``kind`` is ``None`` when nothing could be interpreted (empty command, no known words).
+    ``corrections`` are the words read differently from how they were typed, ``ignored`` the
+    words the model does not know (they played no part).
     """
 
     text: str
@@ -62,6 +69,19 @@ class CommandResult:
     trace: tuple[State, ...]
     success: bool
     message: str | None = None
+    corrections: tuple[Correction, ...] = ()
+    ignored: tuple[str, ...] = ()
+
+    @property
+    def outcome(self) -> Outcome:
+        """How the whole command ended: the gravest of its steps' outcomes."""
+        if not self.steps:
+            return Outcome.REFUSED
+        outcomes = {step.outcome for step in self.steps}
+        for grave in (Outcome.REFUSED, Outcome.UNSURE, Outcome.FAILED, Outcome.CUT_SHORT):
+            if grave in outcomes:
+                return grave
+        return Outcome.ALREADY_TRUE if outcomes == {Outcome.ALREADY_TRUE} else Outcome.DONE
 
     @property
     def replans(self) -> int:
@@ -106,7 +126,10 @@ class CommandResult:
             "grounded_goal": self.grounded_goal,
             "actions": [a.label for a in self.actions],
             "success": self.success,
+            "outcome": self.outcome.value,
             "message": self.message,
+            "corrections": [c.to_json() for c in self.corrections],
+            "ignored": list(self.ignored),
             "replans": self.replans,
             "final_state": self.final_state.to_dict(),
         }

@@ -28,7 +28,7 @@ from pydantic import BaseModel, Field
 
 from draggn.errors import DraggnError
 from draggn.pipeline import Predictor
-from draggn.pipeline.predictor import MAX_COMMAND_CHARACTERS
+from draggn.models.understanding import MAX_COMMAND_CHARACTERS
 from draggn.planning.execute import Disturbance
 from draggn.world.goals import true_propositions
 from draggn.world.io import load_world, world_from_dict, world_to_dict

@@ -1,0 +1,90 @@
+"""One normalisation of command text, shared by training and inference.
+
+People type "Go To The Red Room!!!", "go to the red room ??", "go ➡️ north 3 steps 🙂",
+"ｇｏ ｕｐ" or "go to the red room ... then left". To a model that reads its GRU's state
+after the last token, a trailing "! ! !" is three more words: it changes the answer. So every
+model whose config asks for it (:attr:`GroundingConfig.normalize_text`) reads the text after
+this function, in training and at inference alike:
+
+1. Unicode NFKC (full-width letters, ligatures, compatibility digits become plain ones) and
+   lower case.
+2. Emoji, pictographs, control and format characters (zero-width joiners, variation
+   selectors), and symbols of every kind are dropped; ``&`` and ``+`` between words read as
+   "and".
+3. Punctuation that ends or joins clauses (``, ; : . ! ?`` and runs of them, "...", "?!")
+   becomes one boundary mark: ``.`` where the run holds a sentence end, else ``,``. Any
+   other punctuation (quotes, brackets, dashes, slashes, ``*``, ``#``) becomes a space;
+   apostrophes inside words stay ("don't").
+4. Boundary marks at the start or end of the text carry no meaning and are removed.
+
+Number words become digits in the tokeniser (``normalize_numbers``), which normalised models
+always use. The function is idempotent: normalising normalised text changes nothing.
+"""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+
+#: clause punctuation that ends a sentence (kept as ".") or only joins clauses (kept as ",")
+SENTENCE_ENDS = frozenset(".!?")
+CLAUSE_MARKS = frozenset(",;:") | SENTENCE_ENDS
+#: symbols that stand for "and" between words
+AND_SYMBOLS = frozenset("&+")
+#: Unicode categories dropped outright: symbols (emoji, arrows, math, currency, modifiers),
+#: control, format, private-use and unassigned characters
+_DROPPED_CATEGORIES = frozenset({"So", "Sm", "Sc", "Sk", "Cc", "Cf", "Co", "Cn", "Cs"})
+_APOSTROPHES = frozenset("'’`´")
+
+_BOUNDARY_RUN = re.compile(r"[,.](?:\s*[,.])*")
+_SPACES = re.compile(r"\s+")
+
+
+def normalize_text(text: str) -> str:
+    """The normalised form of ``text`` (see the module docs).
+
+    >>> normalize_text("Go To The Red Room!!!")
+    'go to the red room'
+    >>> normalize_text("go up 3 steps , , then LEFT two?! 🙂")
+    'go up 3 steps , then left two'
+    """
+    text = unicodedata.normalize("NFKC", text).lower()
+    characters = [_replacement(text, i) for i in range(len(text))]
+    text = "".join(characters)
+    text = _BOUNDARY_RUN.sub(_one_mark, text)
+    text = _SPACES.sub(" ", text).strip()
+    return _strip_edge_marks(text)
+
+
+def _replacement(text: str, index: int) -> str:
+    """What one character becomes: itself, a space, a boundary mark, or " and "."""
+    character = text[index]
+    if character.isalnum() or character.isspace():
+        return character
+    if character in _APOSTROPHES:
+        inside_word = 0 < index < len(text) - 1 and (
+            text[index - 1].isalpha() and text[index + 1].isalpha()
+        )
+        return "'" if inside_word else " "
+    if character in AND_SYMBOLS:
+        return " and "
+    if character in CLAUSE_MARKS:
+        return " . " if character in SENTENCE_ENDS else " , "
+    category = unicodedata.category(character)
+    if category in _DROPPED_CATEGORIES or category.startswith("M"):
+        return ""  # emoji, symbols, combining marks left over after NFKC
+    return " "  # any other punctuation: quotes, brackets, dashes, slashes
+
+
+def _one_mark(match: re.Match[str]) -> str:
+    """A run of boundary marks becomes one: a sentence end if the run holds one."""
+    return " . " if "." in match.group(0) else " , "
+
+
+def _strip_edge_marks(text: str) -> str:
+    words = text.split(" ")
+    while words and words[0] in (",", "."):
+        words.pop(0)
+    while words and words[-1] in (",", "."):
+        words.pop()
+    return " ".join(words)

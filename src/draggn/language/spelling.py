@@ -1,0 +1,137 @@
+"""Spelling correction of the words a model does not know: "gren" -> "green", "redroom" ->
+"red room".
+
+A model maps every word outside its vocabulary to one unknown token, so "go to the gren room"
+loses the only word that says which room. Before grounding, each unknown word is compared
+with the words the reader knows: the model's vocabulary, the lexicon's colour, shape,
+direction and room words, and the current world's words. Rules, in order:
+
+1. A known word, a number, or a word shorter than :data:`MIN_LENGTH` is never changed.
+2. The closest known word within the allowed edits (optimal string alignment distance:
+   insertions, deletions, substitutions and swaps of neighbours) replaces it: one edit for
+   words of up to seven letters, two for longer ones. A three-letter word may only become a
+   lexicon word with two of its letters swapped ("rde" -> "red", but "fox" stays a fox, not
+   a box). Ties go to lexicon words in the lexicon's order, then to the more frequent word
+   of the vocabulary (its ids are in order of frequency).
+3. Otherwise, a word that is two or three known words glued together is split
+   ("redroom" -> "red room", "gotothe" -> "go to the").
+4. Otherwise it stays as typed and the model reads it as unknown.
+
+Every change is reported as a :class:`Correction`, so the user sees how the robot read them.
+The fuzzy search is rapidfuzz's (``process.extract`` with ``OSA.distance``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+
+from rapidfuzz import process
+from rapidfuzz.distance import OSA
+
+#: shorter words are left alone: one edit turns them into too many other words
+MIN_LENGTH = 3
+#: words at least this long may be two edits away from what was meant
+TWO_EDIT_LENGTH = 8
+#: the most pieces a glued word is split into, and the shortest piece
+MAX_PIECES = 3
+MIN_PIECE = 2
+
+
+@dataclass(frozen=True)
+class Correction:
+    """One word read differently from how it was typed."""
+
+    typed: str
+    read_as: str
+
+    def __str__(self) -> str:
+        return f"read '{self.typed}' as '{self.read_as}'"
+
+    def to_json(self) -> dict[str, str]:
+        return {"typed": self.typed, "read_as": self.read_as}
+
+
+class SpellingCorrector:
+    """Corrects unknown words against ``vocabulary`` (most frequent first) and ``keywords``.
+
+    ``keywords`` are the words that carry a command's meaning (colours, shapes, directions,
+    rooms), most important first: they are always known, and win ties in that order.
+    """
+
+    def __init__(self, vocabulary: Sequence[str], keywords: Iterable[str]):
+        ranked = list(dict.fromkeys(keywords))
+        self.keywords = frozenset(ranked)
+        words = [w for w in vocabulary if w.isalpha() and len(w) >= MIN_PIECE]
+        ordered = list(dict.fromkeys([*ranked, *words]))
+        self._rank = {word: rank for rank, word in enumerate(ordered)}
+        self._choices = ordered
+        self.known = frozenset(vocabulary) | self.keywords
+
+    def with_words(self, first: Iterable[str]) -> SpellingCorrector:
+        """The same corrector with ``first`` (a world's own words) as its preferred keywords:
+        in a world with a yellow room, "yelow" is yellow before anything else."""
+        preferred = list(dict.fromkeys(first))
+        if not preferred:
+            return self
+        keywords = [w for w in self._choices if w in self.keywords]
+        vocabulary = [w for w in self._choices if w not in self.keywords]
+        return SpellingCorrector(vocabulary, [*preferred, *keywords])
+
+    def correct(self, tokens: Sequence[str]) -> tuple[list[str], list[Correction]]:
+        """The tokens with unknown words corrected, and the corrections made."""
+        result: list[str] = []
+        corrections: list[Correction] = []
+        for token in tokens:
+            replacement = self.correct_word(token)
+            if replacement is None:
+                result.append(token)
+                continue
+            result += replacement.split(" ")
+            corrections.append(Correction(token, replacement))
+        return result, corrections
+
+    def correct_word(self, word: str) -> str | None:
+        """What an unknown ``word`` should be read as, or ``None`` to leave it as it is."""
+        if word in self.known or not word.isalpha() or len(word) < MIN_LENGTH:
+            return None
+        return self._closest(word) or self._split(word)
+
+    def _closest(self, word: str) -> str | None:
+        edits = 2 if len(word) >= TWO_EDIT_LENGTH else 1
+        found = process.extract(
+            word, self._choices, scorer=OSA.distance, score_cutoff=edits, limit=None
+        )
+        if len(word) == MIN_LENGTH:  # "rde" -> "red", but never "fox" -> "box"
+            found = [f for f in found if f[0] in self.keywords and _swapped(word, f[0])]
+        if not found:
+            return None
+        best = min(distance for _, distance, _ in found)
+        tied = [choice for choice, distance, _ in found if distance == best]
+        return min(tied, key=lambda choice: (choice not in self.keywords, self._rank[choice]))
+
+    def _split(self, word: str) -> str | None:
+        pieces = _split_into(word, self.known, MAX_PIECES)
+        return " ".join(pieces) if pieces else None
+
+
+def _swapped(typed: str, word: str) -> bool:
+    """Whether ``typed`` is ``word`` with two neighbouring letters swapped."""
+    return len(typed) == len(word) and typed != word and sorted(typed) == sorted(word)
+
+
+def _split_into(word: str, known: frozenset[str], limit: int) -> list[str] | None:
+    """The fewest known pieces (each at least :data:`MIN_PIECE` long) that make ``word``."""
+    if limit == 0:
+        return None
+    if word in known and limit < MAX_PIECES:
+        return [word]
+    best: list[str] | None = None
+    for cut in range(MIN_PIECE, len(word) - MIN_PIECE + 1):
+        head = word[:cut]
+        if head not in known:
+            continue
+        rest = _split_into(word[cut:], known, limit - 1)
+        if rest is not None and (best is None or 1 + len(rest) < len(best)):
+            best = [head, *rest]
+    return best

@@ -1,0 +1,110 @@
+"""How a model reads text: its tokens, with misspelt words corrected, the same in training and
+at inference.
+
+A model's config says how text becomes tokens (:meth:`GroundingConfig.tokens`: raw, or
+normalised). With :attr:`GroundingConfig.correct_spelling` the tokens then go through the
+spelling corrector (:mod:`draggn.language.spelling`) against the model's vocabulary and the
+lexicon, both when the model trains and when it reads a command. For that to work the
+vocabulary must not itself contain the slips: in a corpus with typos, "gren" occurs a dozen
+times beside thousands of "green", and a vocabulary of every word seen three times would
+know "gren" as a word of its own. So :func:`training_vocabulary` leaves out every word that
+is one edit away from a word at least :data:`TYPO_RATIO` times as frequent (and never a
+lexicon word), and training reads its texts through the corrector built on that vocabulary.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import lru_cache
+
+from rapidfuzz import process
+from rapidfuzz.distance import OSA
+
+from draggn.language import lexicon as lx
+from draggn.language.schema import UnitKind
+from draggn.language.spelling import MIN_LENGTH, Correction, SpellingCorrector
+from draggn.language.tokenize import Vocabulary, canonical_number
+from draggn.models.config import GroundingConfig
+
+#: a word this many times rarer than a word one edit away is taken for a slip of it
+TYPO_RATIO = 20
+
+
+@dataclass(frozen=True)
+class Reading:
+    """A command's tokens as the model reads them, and how they differ from what was typed."""
+
+    tokens: tuple[str, ...]
+    corrections: tuple[Correction, ...] = ()
+    #: words the model does not know even after correction: they carry no meaning for it
+    ignored: tuple[str, ...] = ()
+
+    @property
+    def text(self) -> str:
+        return " ".join(self.tokens)
+
+
+@lru_cache(maxsize=32)
+def corrector_for(vocabulary: Vocabulary, world: tuple[str, ...] = ()) -> SpellingCorrector:
+    """The spelling corrector of a vocabulary (and a world's words, preferred), cached."""
+    corrector = SpellingCorrector(vocabulary.tokens[2:], lx.KEYWORDS)
+    return corrector.with_words(world)
+
+
+def read_tokens(
+    config: GroundingConfig,
+    vocabulary: Vocabulary,
+    text: str,
+    kind: UnitKind | None = None,
+    world: Sequence[str] = (),
+) -> Reading:
+    """``text`` as a model with ``config`` and ``vocabulary`` reads it."""
+    tokens = config.tokens(text, kind)
+    if not config.correct_spelling or (config.action_characters and kind is UnitKind.ACTION):
+        return Reading(tuple(tokens), (), _ignored(tokens, vocabulary))
+    corrected, corrections = corrector_for(vocabulary, tuple(world)).correct(tokens)
+    if config.normalize_text or config.normalize_numbers:
+        corrected = [canonical_number(token) for token in corrected]
+    return Reading(tuple(corrected), tuple(corrections), _ignored(corrected, vocabulary))
+
+
+def _ignored(tokens: Sequence[str], vocabulary: Vocabulary) -> tuple[str, ...]:
+    return tuple(dict.fromkeys(t for t in tokens if t.isalpha() and t not in vocabulary))
+
+
+def training_vocabulary(
+    config: GroundingConfig, token_lists: Sequence[Sequence[str]]
+) -> tuple[Vocabulary, list[list[str]]]:
+    """The vocabulary of training texts and the tokens training reads (see module docs)."""
+    if not config.correct_spelling:
+        return Vocabulary.build(token_lists, config.min_word_count), [list(t) for t in token_lists]
+    counts: Counter[str] = Counter(token for tokens in token_lists for token in tokens)
+    slips = likely_typos(counts)
+    clean = [[t for t in tokens if t not in slips] for tokens in token_lists]
+    first = Vocabulary.build(clean, config.min_word_count)
+    corrector = SpellingCorrector(first.tokens[2:], lx.KEYWORDS)
+    read: list[list[str]] = []
+    for tokens in token_lists:
+        corrected, _ = corrector.correct(tokens)
+        if config.normalize_text or config.normalize_numbers:
+            corrected = [canonical_number(token) for token in corrected]
+        read.append(corrected)
+    return Vocabulary.build(read, config.min_word_count), read
+
+
+def likely_typos(counts: Counter[str], ratio: int = TYPO_RATIO) -> frozenset[str]:
+    """Words one edit away from a word at least ``ratio`` times as frequent (slips of it)."""
+    keywords = frozenset(lx.KEYWORDS)
+    words = [w for w in counts if w.isalpha() and len(w) >= MIN_LENGTH and w not in keywords]
+    frequent = [w for w in counts if w.isalpha() and len(w) >= MIN_LENGTH - 1]
+    if not words or not frequent:
+        return frozenset()
+    distances = process.cdist(words, frequent, scorer=OSA.distance, score_cutoff=1, workers=1)
+    slips = set()
+    for row, column in zip(*(distances == 1).nonzero(), strict=True):
+        word, other = words[row], frequent[column]
+        if counts[other] >= ratio * counts[word] and (len(word) > MIN_LENGTH or other in keywords):
+            slips.add(word)
+    return frozenset(slips)

@@ -1,0 +1,213 @@
+"""From a command as typed to grounded steps: the one grounding path.
+
+``Predictor.run`` (and so ``draggn run``, the HTTP API and the web page) and ``draggn evaluate
+--file`` both ground text here, so what is scored is what users run. For each command:
+
+1. **Check** it: not text, empty, or longer than :data:`MAX_COMMAND_CHARACTERS` is refused.
+2. **Read** it (:func:`read`): the model's own tokenisation (normalised text for models
+   trained that way), then spelling correction of the words the model does not know, against
+   its vocabulary, the lexicon and the current world's words. Corrections are kept to be
+   reported; words that stay unknown are listed as ignored.
+3. **Segment** it (:func:`~draggn.language.segmentation.segment_command`): one segment per
+   callable unit.
+4. **Gate** it: a command none of whose words the model knows, or with a segment that names no
+   direction, room or object, is refused as not understood; so is a movement whose count is
+   more than a movement unit takes ("go north twenty steps").
+5. **Ground** every segment with the model (batched over all commands).
+
+Nothing here moves a robot: :class:`Understanding` is what the predictor executes and what
+evaluation scores.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
+
+from draggn.language import lexicon as lx
+from draggn.language.anchors import names_something
+from draggn.language.schema import MAX_STEPS, Task, UnitKind
+from draggn.language.segmentation import segment_command
+from draggn.language.tokenize import Vocabulary
+from draggn.models.grounding_model import GroundingModel
+from draggn.models.outputs import Allowed, Prediction
+from draggn.models.reading import Reading, read_tokens
+
+#: commands longer than this are refused rather than read (no command needs a page of text)
+MAX_COMMAND_CHARACTERS = 2000
+#: at most this many segments per command (bounds execution time on pathological input)
+MAX_SEGMENTS = 20
+
+Segmenter = Callable[[str], list[str]]
+
+
+@dataclass(frozen=True)
+class SegmentReading:
+    """One segment and the step the model grounded it to."""
+
+    text: str
+    tokens: tuple[str, ...]
+    prediction: Prediction
+
+    @property
+    def confidence(self) -> float:
+        return self.prediction.confidence
+
+
+@dataclass(frozen=True)
+class Understanding:
+    """How a command was understood: its reading, its grounded segments, or why not.
+
+    ``refusal`` says why the command is not grounded at all (then ``segments`` is empty).
+    """
+
+    text: str
+    reading: Reading
+    segments: tuple[SegmentReading, ...] = ()
+    refusal: str | None = None
+
+    @property
+    def task(self) -> Task | None:
+        if self.refusal is not None or not self.segments:
+            return None
+        return Task(tuple(s.prediction.task.steps[0] for s in self.segments))
+
+    @property
+    def confidence(self) -> float:
+        """The probability of the whole reading: the product over segments (0 if refused)."""
+        if self.task is None:
+            return 0.0
+        product = 1.0
+        for segment in self.segments:
+            product *= segment.confidence
+        return product
+
+
+def read(model: GroundingModel, text: str, words: Iterable[str] = ()) -> Reading:
+    """The model's tokens for ``text``, unknown words corrected (``words``: the world's)."""
+    return read_tokens(model.config, model.vocabulary, text, world=tuple(words))
+
+
+# -- gates ----------------------------------------------------------------------------------
+
+
+def text_problem(text: object) -> str | None:
+    """Why ``text`` cannot be a command at all, or ``None``."""
+    if not isinstance(text, str):
+        return f"a command must be text, got {type(text).__name__}"
+    if not text.strip():
+        return "empty command: say what the robot should do, e.g. 'go to the red room'"
+    if len(text) > MAX_COMMAND_CHARACTERS:
+        return (
+            f"command too long ({len(text)} characters; at most {MAX_COMMAND_CHARACTERS}): "
+            "give one instruction at a time"
+        )
+    return None
+
+
+def _unknown_words_problem(reading: Reading, vocabulary: Vocabulary) -> str | None:
+    if not any(any(ch.isalnum() for ch in t) for t in reading.tokens if t in vocabulary):
+        shown = ", ".join(repr(t) for t in reading.tokens[:8]) or "(none)"
+        return f"not understood: none of the words of the command are known ({shown})"
+    return None
+
+
+def _segments_problem(segments: list[str], tokens: list[list[str]]) -> str | None:
+    if not segments:
+        return "no words to ground in the command"
+    if len(segments) > MAX_SEGMENTS:
+        return (
+            f"command has too many parts ({len(segments)}; at most {MAX_SEGMENTS}): "
+            "give fewer instructions at a time"
+        )
+    for segment, words in zip(segments, tokens, strict=True):
+        if not names_something(words):
+            return (
+                f"not understood: '{segment}' names no direction, room or object "
+                "(try e.g. 'go up two steps' or 'go to the red room')"
+            )
+    return None
+
+
+def _count_problem(segment: SegmentReading) -> str | None:
+    """A movement whose words ask for more steps than a movement unit takes."""
+    if segment.prediction.task.steps[0].kind is not UnitKind.ACTION:
+        return None
+    counts = [int(t) for t in segment.tokens if t.isdecimal() and t.isascii()]
+    too_many = [n for n in counts if n > MAX_STEPS]
+    if not too_many:
+        return None
+    unit = segment.prediction.task.steps[0].unit
+    typed = [t for t in segment.tokens if lx.HEADING.get(t) is unit.primitive]
+    way = typed[0] if typed else lx.DIRECTION_WORDS[unit][0][0]
+    return (
+        f"not understood: '{segment.text}' asks for {too_many[0]} steps; one movement takes "
+        f"1 to {MAX_STEPS} (split it, e.g. 'go {way} {MAX_STEPS} steps then {way} "
+        f"{min(too_many[0] - MAX_STEPS, MAX_STEPS)} steps')"
+    )
+
+
+# -- understanding --------------------------------------------------------------------------
+
+
+@dataclass
+class _Pending:
+    """A command read and segmented, waiting for its segments' predictions."""
+
+    text: str
+    reading: Reading
+    segments: list[str]
+    tokens: list[list[str]]
+
+
+def understand(
+    model: GroundingModel,
+    texts: Sequence[str],
+    *,
+    words: Iterable[str] = (),
+    allowed: Allowed | None = None,
+    segmenter: Segmenter | None = segment_command,
+) -> list[Understanding]:
+    """Understand each command (see the module docs); one batched model call for all.
+
+    ``words`` are the current world's words, for spelling correction. ``segmenter=None``
+    grounds every command as one step (as the paper's test sets are); any other segmenter
+    gets the command's read text.
+    """
+    world_words = tuple(words)
+    results: list[Understanding | None] = []
+    pending: list[tuple[int, _Pending]] = []
+    for text in texts:
+        problem = text_problem(text)
+        if problem is not None:
+            results.append(Understanding(str(text), Reading(()), refusal=problem))
+            continue
+        reading = read(model, text, world_words)
+        problem = _unknown_words_problem(reading, model.vocabulary)
+        segments = _segments_of(reading, segmenter) if problem is None else []
+        tokens = [list(read(model, segment, world_words).tokens) for segment in segments]
+        problem = problem or _segments_problem(segments, tokens)
+        if problem is not None:
+            results.append(Understanding(text, reading, refusal=problem))
+            continue
+        pending.append((len(results), _Pending(text, reading, segments, tokens)))
+        results.append(None)
+    flat_texts = [s for _, p in pending for s in p.segments]
+    flat_tokens = [t for _, p in pending for t in p.tokens]
+    predictions = iter(
+        model.predict(flat_texts, allowed=allowed, tokens=flat_tokens) if flat_texts else []
+    )
+    for index, item in pending:
+        segments = tuple(
+            SegmentReading(segment, tuple(words_), next(predictions))
+            for segment, words_ in zip(item.segments, item.tokens, strict=True)
+        )
+        problem = next((p for p in map(_count_problem, segments) if p), None)
+        results[index] = Understanding(item.text, item.reading, segments, problem)
+    return [r for r in results if r is not None]
+
+
+def _segments_of(reading: Reading, segmenter: Segmenter | None) -> list[str]:
+    if segmenter is None:
+        return [reading.text] if reading.tokens else []
+    return [s for s in segmenter(reading.text) if s.strip()]

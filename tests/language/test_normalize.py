@@ -1,0 +1,64 @@
+"""One normalisation of text: what it removes, what it keeps, and that it is idempotent."""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from draggn.language.normalize import normalize_text
+from draggn.language.tokenize import tokenize
+
+COMMAND = st.text(
+    alphabet=st.sampled_from(list("go up left to the red room 3 ,.!?;:-'\"()&+ÄéＧ🙂➡️\u200d\t")),
+    max_size=60,
+)
+
+
+@given(st.text(max_size=80))
+def test_normalising_twice_changes_nothing(text: str) -> None:
+    once = normalize_text(text)
+    assert normalize_text(once) == once
+
+
+@given(st.text(max_size=80))
+def test_normal_text_has_no_symbols_and_no_edge_marks(text: str) -> None:
+    normal = normalize_text(text)
+    assert normal == normal.strip()
+    assert "  " not in normal
+    assert not normal.startswith((",", ".")) and not normal.endswith((",", "."))
+    for character in normal:
+        assert character.isalnum() or character in " ,.'", (text, normal)
+
+
+@given(COMMAND)
+def test_tokens_of_normal_text_survive_a_round_trip(text: str) -> None:
+    """The segmenter joins tokens with spaces and tokenises again: nothing may change."""
+    tokens = tokenize(normalize_text(text))
+    assert tokenize(" ".join(tokens)) == tokens
+
+
+@pytest.mark.parametrize(
+    ("typed", "normal"),
+    [
+        ("Go To The Red Room!!!", "go to the red room"),
+        ("go to the red room ??", "go to the red room"),
+        ("GO UP 3 STEPS.", "go up 3 steps"),
+        ("go up 3 steps,, then left", "go up 3 steps , then left"),
+        ("go up... then left?!", "go up . then left"),
+        ("ｇｏ ｕｐ ３", "go up 3"),
+        ("go ➡️ north 🙂", "go north"),
+        ("don't go 'left'", "don't go left"),
+        ("push the chair & go back", "push the chair and go back"),
+        ('go to the "red" room (please)', "go to the red room please"),
+        ("go\u200b up\ttwo", "go up two"),
+    ],
+)
+def test_examples(typed: str, normal: str) -> None:
+    assert normalize_text(typed) == normal
+
+
+@given(st.sampled_from(["go to the red room", "take the basket to the green room"]),
+       st.lists(st.sampled_from(["!", "?", ".", "!!!", " ?", "🙂", "..."]), max_size=4))
+def test_trailing_punctuation_never_changes_the_text(command: str, tail: list[str]) -> None:
+    assert normalize_text(command + "".join(tail)) == command

@@ -1,0 +1,87 @@
+"""Spelling correction of unknown words: known words stay, slips become the word meant."""
+
+from __future__ import annotations
+
+from collections import Counter
+
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from draggn.language.lexicon import KEYWORDS
+from draggn.language.noise import typo
+from draggn.language.spelling import Correction, SpellingCorrector
+from draggn.models.reading import likely_typos
+
+VOCABULARY = ["the", "go", "to", "room", "take", "push", "into", "steps", "then", "goto", "it"]
+CORRECTOR = SpellingCorrector(VOCABULARY, KEYWORDS)
+KNOWN = sorted(CORRECTOR.known)
+
+
+@given(st.lists(st.sampled_from(KNOWN), max_size=12))
+def test_known_words_are_never_changed(tokens: list[str]) -> None:
+    corrected, corrections = CORRECTOR.correct(tokens)
+    assert corrected == tokens
+    assert corrections == []
+
+
+@given(st.lists(st.text(alphabet="abcdefghijklmnopqrstuvwxyz0123456789,", max_size=10)))
+def test_corrections_only_touch_unknown_words(tokens: list[str]) -> None:
+    corrected, corrections = CORRECTOR.correct(tokens)
+    assert {c.typed for c in corrections} <= set(tokens) - CORRECTOR.known
+    for correction in corrections:
+        assert all(piece in CORRECTOR.known for piece in correction.read_as.split(" "))
+    unchanged = [t for t in tokens if t not in {c.typed for c in corrections}]
+    assert all(t in corrected for t in unchanged)
+
+
+@given(
+    st.sampled_from(["green", "yellow", "basket", "chair", "right", "north", "magenta"]),
+    st.randoms(use_true_random=False),
+)
+def test_one_slip_of_a_long_keyword_is_read_as_a_keyword_one_edit_away(word, rng) -> None:
+    slipped = typo(rng, word)
+    read = CORRECTOR.correct_word(slipped)
+    if slipped == word or slipped in CORRECTOR.known:
+        assert read is None
+    else:
+        assert read is not None and read in CORRECTOR.keywords
+
+
+@pytest.mark.parametrize(
+    ("typed", "read"),
+    [
+        ("gren", "green"),
+        ("rigth", "right"),
+        ("rde", "red"),
+        ("baskte", "basket"),
+        ("gotoo", "goto"),
+        ("redroom", "red room"),
+        ("gotothe", "goto the"),  # the fewest known pieces
+        ("intothe", "into the"),
+    ],
+)
+def test_examples(typed: str, read: str) -> None:
+    assert CORRECTOR.correct_word(typed) == read
+
+
+@pytest.mark.parametrize("typed", ["xyzzy", "qqqq", "ab", "3", "2x", "fox", "too"])
+def test_words_far_from_anything_stay_as_typed(typed: str) -> None:
+    assert CORRECTOR.correct_word(typed) is None
+
+
+def test_the_world_words_win_ties() -> None:
+    assert CORRECTOR.with_words(["yellow"]).correct_word("yelow") == "yellow"
+    assert CORRECTOR.with_words(["yellow"]).keywords >= {"yellow"}
+
+
+def test_corrections_say_what_was_read() -> None:
+    _, corrections = CORRECTOR.correct(["go", "to", "the", "gren", "room"])
+    assert corrections == [Correction("gren", "green")]
+    assert str(corrections[0]) == "read 'gren' as 'green'"
+    assert corrections[0].to_json() == {"typed": "gren", "read_as": "green"}
+
+
+def test_slips_of_frequent_words_are_found_and_rare_real_words_kept() -> None:
+    counts = Counter({"green": 500, "gren": 4, "room": 800, "rooom": 2, "zone": 3, "bin": 5})
+    assert likely_typos(counts) == {"gren", "rooom"}
