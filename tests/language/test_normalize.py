@@ -58,7 +58,9 @@ def test_examples(typed: str, normal: str) -> None:
     assert normalize_text(typed) == normal
 
 
-@given(st.sampled_from(["go to the red room", "take the basket to the green room"]),
-       st.lists(st.sampled_from(["!", "?", ".", "!!!", " ?", "🙂", "..."]), max_size=4))
+@given(
+    st.sampled_from(["go to the red room", "take the basket to the green room"]),
+    st.lists(st.sampled_from(["!", "?", ".", "!!!", " ?", "🙂", "..."]), max_size=4),
+)
 def test_trailing_punctuation_never_changes_the_text(command: str, tail: list[str]) -> None:
     assert normalize_text(command + "".join(tail)) == command

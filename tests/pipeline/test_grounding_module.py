@@ -133,7 +133,11 @@ def test_movement_units_are_not_grounded() -> None:
         ("take the basket to the green room", set(), {Shape.BASKET}),
         ("move the red object into the blue room", {Color.RED}, set()),
         ("go to the red room", set(), set()),
-        ("bring the pink bag to the yellow room", {Color.RED, Color.MAGENTA}, {Shape.BAG, Shape.BACKPACK}),
+        (
+            "bring the pink bag to the yellow room",
+            {Color.RED, Color.MAGENTA},
+            {Shape.BAG, Shape.BACKPACK},
+        ),
     ],
 )
 def test_describe_block(text: str, colors: set, shapes: set) -> None:

@@ -6,8 +6,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from draggn.pipeline import Predictor
 from draggn.models.understanding import MAX_COMMAND_CHARACTERS
+from draggn.pipeline import Predictor
 from draggn.world import classic_state
 
 pytestmark = pytest.mark.xdist_group("default_model")

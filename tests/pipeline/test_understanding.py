@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+
 from draggn.language.anchors import names_something
 from draggn.language.lexicon import KEYWORDS
 from draggn.language.readers import load_split
@@ -12,6 +13,7 @@ from draggn.language.spelling import SpellingCorrector
 from draggn.language.tokenize import tokenize
 from draggn.pipeline import Predictor
 from draggn.world import classic_state
+
 
 def test_real_commands_name_something(real_data_dir: Path) -> None:
     """Every real command names something once its typos are read as the words meant."""

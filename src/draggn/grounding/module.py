@@ -73,9 +73,7 @@ def resolve_room(descriptor: str, state: State) -> Room:
     )
 
 
-def resolve_block(
-    description: BlockDescription, state: State, *, lenient: bool = False
-) -> Block:
+def resolve_block(description: BlockDescription, state: State, *, lenient: bool = False) -> Block:
     """The one block of ``state`` that ``description`` matches.
 
     A description no block matches is an error even when the world has one block: asked for

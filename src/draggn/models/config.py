@@ -13,8 +13,8 @@ from enum import StrEnum
 from typing import Any
 
 from draggn.errors import ModelError
-from draggn.language.schema import UnitKind
 from draggn.language.normalize import normalize_text as normalized
+from draggn.language.schema import UnitKind
 from draggn.language.tokenize import characters, tokenize
 
 #: why a model reading action commands as characters cannot ground text of unknown kind
@@ -83,7 +83,8 @@ class GroundingConfig:
             or temperature <= 0
         ):
             raise ModelError(f"config temperature must be a positive number, got {temperature!r}")
-        for name in ("normalize_numbers", "action_characters", "normalize_text", "correct_spelling"):
+        flags = ("normalize_numbers", "action_characters", "normalize_text", "correct_spelling")
+        for name in flags:
             value = getattr(self, name)
             if not isinstance(value, bool):
                 raise ModelError(f"config {name} must be true or false, got {value!r}")

@@ -27,8 +27,8 @@ from fastapi.responses import HTMLResponse, JSONResponse
 from pydantic import BaseModel, Field
 
 from draggn.errors import DraggnError
-from draggn.pipeline import Predictor
 from draggn.models.understanding import MAX_COMMAND_CHARACTERS
+from draggn.pipeline import Predictor
 from draggn.planning.execute import Disturbance
 from draggn.world.goals import true_propositions
 from draggn.world.io import load_world, world_from_dict, world_to_dict
