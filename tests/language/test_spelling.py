@@ -8,13 +8,13 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from draggn.language.lexicon import KEYWORDS
+from draggn.language.lexicon import KEYWORD_SENSES, KEYWORDS
 from draggn.language.noise import typo
 from draggn.language.spelling import Correction, SpellingCorrector
 from draggn.models.reading import likely_typos
 
 VOCABULARY = ["the", "go", "to", "room", "take", "push", "into", "steps", "then", "goto", "it"]
-CORRECTOR = SpellingCorrector(VOCABULARY, KEYWORDS)
+CORRECTOR = SpellingCorrector(VOCABULARY, KEYWORDS, KEYWORD_SENSES)
 KNOWN = sorted(CORRECTOR.known)
 
 
@@ -59,15 +59,34 @@ def test_one_slip_of_a_long_keyword_is_read_as_a_keyword_one_edit_away(word, rng
         ("redroom", "red room"),
         ("gotothe", "goto the"),  # the fewest known pieces
         ("intothe", "into the"),
+        ("lft", "left"),
+        ("dwn", "down"),
+        ("ewst", "west"),  # a swap beats a changed letter ("east")
+        ("chairr", "chair"),  # chair or chairs: the same thing
+        ("tight", "right"),  # right or eight: of different kinds, the lexicon's order
     ],
 )
 def test_examples(typed: str, read: str) -> None:
     assert CORRECTOR.correct_word(typed) == read
 
 
-@pytest.mark.parametrize("typed", ["xyzzy", "qqqq", "ab", "3", "2x", "fox", "too"])
+@pytest.mark.parametrize("typed", ["xyzzy", "qqqq", "ab", "3", "2x", "fox", "too", "est", "eest"])
 def test_words_far_from_anything_stay_as_typed(typed: str) -> None:
     assert CORRECTOR.correct_word(typed) is None
+
+
+@pytest.mark.parametrize(
+    ("typed", "read"),
+    [("rd", "red"), ("ref", "red"), ("eed", "red"), ("bleu", "blue"), ("gren", "green")],
+)
+def test_before_room_a_short_slip_is_read_as_its_colour(typed: str, read: str) -> None:
+    corrected, _ = CORRECTOR.correct(["go", "to", "the", typed, "room"])
+    assert corrected == ["go", "to", "the", read, "room"]
+
+
+@pytest.mark.parametrize("typed", ["rd", "ref", "eed"])
+def test_elsewhere_a_short_slip_is_left_alone(typed: str) -> None:
+    assert CORRECTOR.correct(["go", typed, "now"])[0] == ["go", typed, "now"]
 
 
 def test_the_world_words_win_ties() -> None:

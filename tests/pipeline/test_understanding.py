@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from draggn.language.anchors import names_something
-from draggn.language.lexicon import KEYWORDS
+from draggn.language.lexicon import KEYWORD_SENSES, KEYWORDS
 from draggn.language.readers import load_split
 from draggn.language.spelling import SpellingCorrector
 from draggn.language.tokenize import tokenize
@@ -20,7 +20,7 @@ def test_real_commands_name_something(real_data_dir: Path) -> None:
     split = load_split(real_data_dir, "standard")
     examples = split.train + split.test
     known = sorted({t for e in split.train for t in tokenize(e.text)})
-    corrector = SpellingCorrector(known, KEYWORDS)
+    corrector = SpellingCorrector(known, KEYWORDS, KEYWORD_SENSES)
     missing = [
         e.text for e in examples if not names_something(corrector.correct(tokenize(e.text))[0])
     ]

@@ -400,3 +400,20 @@ KEYWORDS: tuple[str, ...] = tuple(
         ]
     )
 )
+
+
+def _senses() -> dict[str, tuple[str, object]]:
+    """What each keyword means, by kind: two slips' readings are at odds only when they are
+    of one kind with different meanings ("est": east or west), not "chairr": chair or chairs.
+    """
+    senses: dict[str, tuple[str, object]] = {}
+    senses.update({word: ("color", colors) for word, colors in COLOR_NAMES.items()})
+    senses.update({word: ("shape", shapes) for word, shapes in SHAPE_NAMES.items()})
+    senses.update({word: ("heading", heading) for word, heading in HEADING.items()})
+    senses.update({word: ("number", n) for n, word in enumerate(NUMBER_NAMES)})
+    senses.update({word: ("room", "room") for word in ROOM_NAMES})
+    return senses
+
+
+#: keyword -> (kind, meaning), for the spelling corrector's ties
+KEYWORD_SENSES: dict[str, tuple[str, object]] = _senses()

@@ -1,12 +1,16 @@
-"""Seeded surface noise for synthetic commands: typos, capitals and full stops.
+"""Seeded surface noise: typos, capitals, punctuation, fillers and prefixes.
 
 People type fast: a few words come out misspelt ("chiir", "baske"), some commands start with
-a capital or end with a full stop. The same generator state always gives the same noise.
+a capital or end with "!!!", some begin with "robot," or "please". The synthetic corpus adds
+such noise to its commands, and the robustness benchmark (``benchmarks/robustness.py``)
+applies each kind of :data:`PERTURBATIONS` to real test commands. The same generator state
+always gives the same noise.
 """
 
 from __future__ import annotations
 
 import random
+from collections.abc import Callable
 
 _KEYBOARD_NEIGHBOURS = {
     "a": "qs", "b": "vn", "c": "xv", "d": "sf", "e": "wr", "f": "dg", "g": "fh", "h": "gj",
@@ -55,3 +59,66 @@ def surface(rng: random.Random, segments: list[str]) -> list[str]:
     if rng.random() < 0.1:
         result[-1] += "."
     return result
+
+
+# -- perturbations of whole commands (the robustness benchmark, and typing noise) ------------
+
+#: shortest key word (colour, direction) a typo is put into: "up" has no unambiguous slip
+MIN_KEY_TYPO_LENGTH = 3
+
+
+def _typo_in_one(rng: random.Random, text: str, eligible: Callable[[str], bool]) -> str:
+    """``text`` with one typo in one randomly chosen eligible word (unchanged if none)."""
+    words = text.split(" ")
+    positions = [i for i, word in enumerate(words) if word.isalpha() and eligible(word)]
+    if not positions:
+        return text
+    position = rng.choice(positions)
+    for _ in range(8):  # a slip that leaves the word as it was is no slip: try again
+        slipped = typo(rng, words[position])
+        if slipped != words[position]:
+            break
+    words[position] = slipped
+    return " ".join(words)
+
+
+def typo_in_key_word(rng: random.Random, text: str) -> str:
+    """One typo in one colour or direction word ("go to the gren room")."""
+    from draggn.language.lexicon import COLOR_NAMES, HEADING
+
+    keys = set(COLOR_NAMES) | set(HEADING)
+    return _typo_in_one(rng, text, lambda w: w.lower() in keys and len(w) >= MIN_KEY_TYPO_LENGTH)
+
+
+def typo_in_other_word(rng: random.Random, text: str) -> str:
+    """One typo in one word that is not a key word ("go to the red rom")."""
+    from draggn.language.lexicon import COLOR_NAMES, HEADING
+
+    keys = set(COLOR_NAMES) | set(HEADING)
+    return _typo_in_one(rng, text, lambda w: w.lower() not in keys and len(w) >= MIN_TYPO_LENGTH)
+
+
+def _fixed(change: Callable[[str], str]) -> Perturbation:
+    return lambda rng, text: change(text)
+
+
+Perturbation = Callable[[random.Random, str], str]
+
+#: how people type a command differently, by name: typos, casing, punctuation, fillers,
+#: prefixes; each keeps the command's meaning
+PERTURBATIONS: dict[str, Perturbation] = {
+    "clean": _fixed(lambda text: text),
+    "typo in a key word": typo_in_key_word,
+    "typo in another word": typo_in_other_word,
+    "UPPER CASE": _fixed(str.upper),
+    "Title Case": _fixed(str.title),
+    "ends in '!!!'": _fixed(lambda text: text + "!!!"),
+    "ends in ' ??'": _fixed(lambda text: text + " ??"),
+    "ends in '.'": _fixed(lambda text: text + "."),
+    "ends in an emoji": _fixed(lambda text: text + " 🙂"),
+    "'please' at the end": _fixed(lambda text: text + " please"),
+    "'um' in front": _fixed(lambda text: "um " + text),
+    "'robot,' in front": _fixed(lambda text: "robot, " + text),
+    "'please' in front": _fixed(lambda text: "please " + text),
+    "'can you ...?'": _fixed(lambda text: "can you " + text + "?"),
+}

@@ -10,12 +10,18 @@ direction and room words, and the current world's words. Rules, in order:
 2. The closest known word within the allowed edits (optimal string alignment distance:
    insertions, deletions, substitutions and swaps of neighbours) replaces it: one edit for
    words of up to seven letters, two for longer ones. A three-letter word may only become a
-   lexicon word with two of its letters swapped ("rde" -> "red", but "fox" stays a fox, not
-   a box). Ties go to lexicon words in the lexicon's order, then to the more frequent word
-   of the vocabulary (its ids are in order of frequency).
+   lexicon word with two of its letters swapped or one letter put back ("rde" -> "red",
+   "lft" -> "left"; "fox" stays a fox, not a box). Among equally close words a swap of
+   neighbours wins (the commonest slip); two lexicon words still tied ("est": east or west)
+   leave the word alone; otherwise lexicon words win, in the lexicon's order, then the more
+   frequent word of the vocabulary (its ids are in order of frequency).
 3. Otherwise, a word that is two or three known words glued together is split
    ("redroom" -> "red room", "gotothe" -> "go to the").
 4. Otherwise it stays as typed and the model reads it as unknown.
+
+One rule looks at the next word: before "room" a word is almost surely a colour, so even a
+two- or three-letter slip ("the rd room", "the ref room") is read as the colour it is one
+edit from, when that colour is the only one.
 
 Every change is reported as a :class:`Correction`, so the user sees how the robot read them.
 The fuzzy search is rapidfuzz's (``process.extract`` with ``OSA.distance``).
@@ -23,7 +29,7 @@ The fuzzy search is rapidfuzz's (``process.extract`` with ``OSA.distance``).
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
 from rapidfuzz import process
@@ -33,6 +39,9 @@ from rapidfuzz.distance import OSA
 MIN_LENGTH = 3
 #: words at least this long may be two edits away from what was meant
 TWO_EDIT_LENGTH = 8
+#: the kinds of :attr:`SpellingCorrector.senses` the corrector itself looks at
+COLOR_SENSE = "color"
+ROOM_SENSE = "room"
 #: the most pieces a glued word is split into, and the shortest piece
 MAX_PIECES = 3
 MIN_PIECE = 2
@@ -57,9 +66,17 @@ class SpellingCorrector:
 
     ``keywords`` are the words that carry a command's meaning (colours, shapes, directions,
     rooms), most important first: they are always known, and win ties in that order.
+    ``senses`` gives keywords a (kind, meaning): a tie between keywords of one kind with
+    different meanings is left uncorrected (see :data:`~draggn.language.lexicon.KEYWORD_SENSES`).
     """
 
-    def __init__(self, vocabulary: Sequence[str], keywords: Iterable[str]):
+    def __init__(
+        self,
+        vocabulary: Sequence[str],
+        keywords: Iterable[str],
+        senses: Mapping[str, tuple[str, object]] | None = None,
+    ):
+        self.senses = dict(senses or {})
         ranked = list(dict.fromkeys(keywords))
         self.keywords = frozenset(ranked)
         words = [w for w in vocabulary if w.isalpha() and len(w) >= MIN_PIECE]
@@ -76,14 +93,16 @@ class SpellingCorrector:
             return self
         keywords = [w for w in self._choices if w in self.keywords]
         vocabulary = [w for w in self._choices if w not in self.keywords]
-        return SpellingCorrector(vocabulary, [*preferred, *keywords])
+        return SpellingCorrector(vocabulary, [*preferred, *keywords], self.senses)
 
     def correct(self, tokens: Sequence[str]) -> tuple[list[str], list[Correction]]:
         """The tokens with unknown words corrected, and the corrections made."""
         result: list[str] = []
         corrections: list[Correction] = []
-        for token in tokens:
-            replacement = self.correct_word(token)
+        for index, token in enumerate(tokens):
+            following = tokens[index + 1] if index + 1 < len(tokens) else ""
+            before_room = self.senses.get(following, ("", None))[0] == ROOM_SENSE
+            replacement = self.correct_word(token, before_room=before_room)
             if replacement is None:
                 result.append(token)
                 continue
@@ -91,28 +110,67 @@ class SpellingCorrector:
             corrections.append(Correction(token, replacement))
         return result, corrections
 
-    def correct_word(self, word: str) -> str | None:
-        """What an unknown ``word`` should be read as, or ``None`` to leave it as it is."""
-        if word in self.known or not word.isalpha() or len(word) < MIN_LENGTH:
+    def correct_word(self, word: str, *, before_room: bool = False) -> str | None:
+        """What an unknown ``word`` should be read as, or ``None`` to leave it as it is.
+
+        ``before_room``: the next word is "room" (or "area"...), so the word is almost surely
+        a colour: then even a short one ("rd", "ref", "eed") is read as the one colour it is
+        a slip of, if there is exactly one.
+        """
+        if word in self.known or not word.isalpha():
+            return None
+        if before_room and len(word) >= MIN_PIECE:
+            colour = self._colour(word)
+            if colour is not None:
+                return colour
+        if len(word) < MIN_LENGTH:
             return None
         return self._closest(word) or self._split(word)
+
+    def _colour(self, word: str) -> str | None:
+        colours = [w for w in self._choices if self.senses.get(w, ("", None))[0] == COLOR_SENSE]
+        found = process.extract(word, colours, scorer=OSA.distance, score_cutoff=1, limit=None)
+        tied = [choice for choice, _, _ in found]
+        if not tied or self._at_odds(tied):
+            return None
+        return min(tied, key=lambda choice: self._rank[choice])
 
     def _closest(self, word: str) -> str | None:
         edits = 2 if len(word) >= TWO_EDIT_LENGTH else 1
         found = process.extract(
             word, self._choices, scorer=OSA.distance, score_cutoff=edits, limit=None
         )
-        if len(word) == MIN_LENGTH:  # "rde" -> "red", but never "fox" -> "box"
-            found = [f for f in found if f[0] in self.keywords and _swapped(word, f[0])]
+        if len(word) == MIN_LENGTH:  # "rde" -> "red", "lft" -> "left", never "fox" -> "box"
+            found = [f for f in found if f[0] in self.keywords and _short_slip(word, f[0])]
         if not found:
             return None
         best = min(distance for _, distance, _ in found)
         tied = [choice for choice, distance, _ in found if distance == best]
+        if any(_swapped(word, choice) for choice in tied):  # the commonest slip wins a tie
+            tied = [choice for choice in tied if _swapped(word, choice)]
+        if self._at_odds([choice for choice in tied if choice in self.keywords]):
+            return None  # "est": east or west? a guess would be a coin toss
         return min(tied, key=lambda choice: (choice not in self.keywords, self._rank[choice]))
+
+    def _at_odds(self, keywords: list[str]) -> bool:
+        """Whether some of these keywords are of one kind and mean different things."""
+        meanings: dict[str, set[object]] = {}
+        for word in keywords:
+            kind, meaning = self.senses.get(word, (word, word))
+            meanings.setdefault(kind, set()).add(meaning)
+        return any(len(values) > 1 for values in meanings.values())
 
     def _split(self, word: str) -> str | None:
         pieces = _split_into(word, self.known, MAX_PIECES)
         return " ".join(pieces) if pieces else None
+
+
+def _short_slip(typed: str, word: str) -> bool:
+    """A slip a three-letter word can be trusted to be: two letters swapped, or one letter
+    of a four-letter word dropped ("lft" for "left"); a changed letter ("fox") is not."""
+    if len(word) == len(typed) + 1:
+        return any(word[:i] + word[i + 1 :] == typed for i in range(len(word)))
+    return _swapped(typed, word)
 
 
 def _swapped(typed: str, word: str) -> bool:

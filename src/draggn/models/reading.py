@@ -10,6 +10,10 @@ times beside thousands of "green", and a vocabulary of every word seen three tim
 know "gren" as a word of its own. So :func:`training_vocabulary` leaves out every word that
 is one edit away from a word at least :data:`TYPO_RATIO` times as frequent (and never a
 lexicon word), and training reads its texts through the corrector built on that vocabulary.
+
+Words that stay unknown after correction are dropped from what the model reads, in training
+and at inference alike, and reported as ignored: an unknown-word token carries no meaning,
+yet at the end of a command ("..., please") it changes the state a GRU ends in.
 """
 
 from __future__ import annotations
@@ -49,8 +53,11 @@ class Reading:
 @lru_cache(maxsize=32)
 def corrector_for(vocabulary: Vocabulary, world: tuple[str, ...] = ()) -> SpellingCorrector:
     """The spelling corrector of a vocabulary (and a world's words, preferred), cached."""
-    corrector = SpellingCorrector(vocabulary.tokens[2:], lx.KEYWORDS)
-    return corrector.with_words(world)
+    return _corrector(vocabulary.tokens[2:]).with_words(world)
+
+
+def _corrector(words: Sequence[str]) -> SpellingCorrector:
+    return SpellingCorrector(words, lx.KEYWORDS, lx.KEYWORD_SENSES)
 
 
 def read_tokens(
@@ -67,7 +74,8 @@ def read_tokens(
     corrected, corrections = corrector_for(vocabulary, tuple(world)).correct(tokens)
     if config.normalize_text or config.normalize_numbers:
         corrected = [canonical_number(token) for token in corrected]
-    return Reading(tuple(corrected), tuple(corrections), _ignored(corrected, vocabulary))
+    ignored = _ignored(corrected, vocabulary)
+    return Reading(tuple(_known(corrected, vocabulary)), tuple(corrections), ignored)
 
 
 def _ignored(tokens: Sequence[str], vocabulary: Vocabulary) -> tuple[str, ...]:
@@ -84,14 +92,21 @@ def training_vocabulary(
     slips = likely_typos(counts)
     clean = [[t for t in tokens if t not in slips] for tokens in token_lists]
     first = Vocabulary.build(clean, config.min_word_count)
-    corrector = SpellingCorrector(first.tokens[2:], lx.KEYWORDS)
+    corrector = _corrector(first.tokens[2:])
     read: list[list[str]] = []
     for tokens in token_lists:
         corrected, _ = corrector.correct(tokens)
         if config.normalize_text or config.normalize_numbers:
             corrected = [canonical_number(token) for token in corrected]
         read.append(corrected)
-    return Vocabulary.build(read, config.min_word_count), read
+    vocabulary = Vocabulary.build(read, config.min_word_count)
+    return vocabulary, [_known(tokens, vocabulary) for tokens in read]
+
+
+def _known(tokens: Sequence[str], vocabulary: Vocabulary) -> list[str]:
+    """The tokens without the words the vocabulary lacks: they would only be unknown-word
+    tokens whose presence, not meaning, sways the encoder ("go to the red room please")."""
+    return [t for t in tokens if t in vocabulary or not t.isalpha()]
 
 
 def likely_typos(counts: Counter[str], ratio: int = TYPO_RATIO) -> frozenset[str]:

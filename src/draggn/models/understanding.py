@@ -107,7 +107,8 @@ def text_problem(text: object) -> str | None:
 
 def _unknown_words_problem(reading: Reading, vocabulary: Vocabulary) -> str | None:
     if not any(any(ch.isalnum() for ch in t) for t in reading.tokens if t in vocabulary):
-        shown = ", ".join(repr(t) for t in reading.tokens[:8]) or "(none)"
+        typed = reading.tokens + tuple(w for w in reading.ignored if w not in reading.tokens)
+        shown = ", ".join(repr(t) for t in typed[:8]) or "(none)"
         return f"not understood: none of the words of the command are known ({shown})"
     return None
 
