@@ -1,7 +1,7 @@
 """Speed of the grounding models: single-command latency, batch throughput, training epoch.
 
     .venv/bin/python benchmarks/bench_models.py [--data ../shared/data/draggn2017] [--repeats N]
-        [--action-text words|characters]
+        [--action-text words|characters] [--archs i-draggn,h-draggn]
 
 Prints one table row per architecture. Latency is the median wall time of
 ``model.predict([text])`` for one command (tokenising, forward pass, decoding); throughput is
@@ -66,6 +66,10 @@ def main() -> None:
     parser.add_argument("--data", help="DRAGGN data directory (standard split trains)")
     parser.add_argument("--repeats", type=int, default=300)
     parser.add_argument("--action-text", choices=ACTION_TEXTS, default=ACTION_TEXT_WORDS)
+    parser.add_argument(
+        "--archs", default=",".join(a.value for a in Architecture),
+        help="comma-separated architectures to measure (default all, H-DRAGGN included)",
+    )  # fmt: skip
     args = parser.parse_args()
     torch.set_num_threads(1)
     if args.data:
@@ -81,7 +85,7 @@ def main() -> None:
     print(
         f"{'model':<11} {'latency ms':>10} {'p90 ms':>8} {'cmds/s (batch 512)':>19} {'epoch s':>8}"
     )
-    for arch in Architecture:
+    for arch in (Architecture.parse(name) for name in args.archs.split(",")):
         row = measure(arch, train, args.repeats, args.action_text)
         print(
             f"{arch.value:<11} {row['latency_ms']:>10.2f} {row['p90_ms']:>8.2f} "

@@ -5,7 +5,8 @@
   ``--quiet``). Ctrl-C stops training, saves the model trained so far and exits with 130.
 - ``draggn evaluate [--model MODEL_DIR] (--data DIR --split S | --file FILE) [--execute]
   [--layout L] [--json]``; without ``--model`` the embedded default model.
-- ``draggn reproduce --data DIR [--seeds 0,1,2] [--jobs N] [--epochs 125] --out DIR``.
+- ``draggn reproduce --data DIR [--seeds 0,1,2] [--archs A,B] [--jobs N] [--epochs 125]
+  --out DIR``; ``--archs`` defaults to the paper's three (``h-draggn`` has no paper numbers).
 """
 
 from __future__ import annotations
@@ -41,7 +42,7 @@ from draggn.models.config import (
 )
 from draggn.models.evaluation import split_test_sets
 from draggn.models.reproduce import DEFAULT_CURVE_SIZES, reproduce
-from draggn.models.table3 import render_markdown
+from draggn.models.table3 import PAPER_ARCHITECTURES, render_markdown
 from draggn.models.training import PAPER_LEARNING_RATE, RELEASED_CODE_LEARNING_RATE
 
 if TYPE_CHECKING:
@@ -86,7 +87,7 @@ def _add_action_text_flag(parser: argparse.ArgumentParser, default: str) -> None
 
 def _register_train(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     parser = subparsers.add_parser(
-        "train", help="train a grounding model (Single-RNN, J-DRAGGN or I-DRAGGN)"
+        "train", help="train a grounding model (Single-RNN, J-, I- or H-DRAGGN)"
     )
     parser.add_argument("--arch", required=True, choices=[a.value for a in Architecture])
     source = parser.add_mutually_exclusive_group(required=True)
@@ -337,6 +338,11 @@ def _register_reproduce(subparsers: argparse._SubParsersAction[argparse.Argument
     )
     parser.add_argument("--data", required=True, metavar="DIR")
     parser.add_argument("--seeds", default="0,1,2", help="comma-separated seeds (default 0,1,2)")
+    parser.add_argument(
+        "--archs", default=",".join(a.value for a in PAPER_ARCHITECTURES),
+        help="comma-separated architectures, the table's rows (default the paper's three; "
+        f"allowed: {', '.join(a.value for a in Architecture)})",
+    )  # fmt: skip
     parser.add_argument("--jobs", type=int, default=1, help="parallel training processes")
     _add_optimiser_flags(
         parser, RELEASED_CODE_LEARNING_RATE,
@@ -360,8 +366,16 @@ def _int_list(text: str, option: str) -> list[int]:
         raise DataError(f"{option} must be comma-separated integers, got {text!r}") from None
 
 
+def _arch_list(text: str) -> list[Architecture]:
+    archs = [Architecture.parse(part) for part in text.split(",") if part.strip()]
+    if not archs:
+        raise DataError(f"--archs needs at least one architecture, got {text!r}")
+    return archs
+
+
 def _reproduce(args: argparse.Namespace) -> int:
     seeds = _int_list(args.seeds, "--seeds")
+    archs = _arch_list(args.archs)
     sizes = _int_list(args.curve_sizes, "--curve-sizes")
     if args.epochs < 1:
         raise DataError(f"--epochs must be at least 1, got {args.epochs}")
@@ -370,7 +384,7 @@ def _reproduce(args: argparse.Namespace) -> int:
     summary = reproduce(
         args.data, args.out, seeds=seeds, jobs=args.jobs, epochs=args.epochs,
         learning_rate=args.learning_rate, curve_sizes=sizes, progress=not args.quiet,
-        action_text=args.action_text,
+        action_text=args.action_text, archs=archs,
         log=None if args.json else lambda m: print(m, file=sys.stderr),
     )  # fmt: skip
     if args.json:

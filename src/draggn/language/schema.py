@@ -190,8 +190,27 @@ class Step:
             parts += [BLOCK_REGION, self.argument(Slot.BLOCK_ROOM)]
         return " ".join(parts)
 
+    def surface(self) -> str:
+        """The step said plainly, as the robot asks "did you mean ...?": "go up 3 steps",
+        "take the block to the green room"."""
+        if self.unit in DIRECTION_WORD:
+            noun = "step" if self.steps == 1 else "steps"
+            return f"go {DIRECTION_WORD[self.unit].lower()} {self.steps} {noun}"
+        parts = []
+        if Slot.BLOCK_ROOM in self.unit.slots:
+            parts.append(
+                f"take the block to the {_color_word(self.argument(Slot.BLOCK_ROOM))} room"
+            )
+        if Slot.AGENT_ROOM in self.unit.slots:
+            parts.append(f"go to the {_color_word(self.argument(Slot.AGENT_ROOM))} room")
+        return " and ".join(parts)
+
     def __str__(self) -> str:
         return f"{self.unit.value}({', '.join(self.arguments)})"
+
+
+def _color_word(descriptor: str) -> str:
+    return DESCRIPTOR_COLOR[descriptor].value
 
 
 @dataclass(frozen=True, slots=True)

@@ -24,8 +24,10 @@ import torch
 from torch import Tensor
 
 from draggn.errors import ModelError
+from draggn.models.config import GroundingConfig
 from draggn.models.figures import pyplot_agg, save_figure
 from draggn.models.layers import IGNORE, summed_cross_entropy
+from draggn.models.network import NetworkInput, run_network
 
 #: temperatures searched by :func:`fit_temperature` (log-uniform bounds)
 MIN_TEMPERATURE, MAX_TEMPERATURE = 0.05, 20.0
@@ -172,3 +174,53 @@ def plot_reliability(report: Reliability, path: Path, title: str = "") -> None:
     axis.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncols=3, fontsize=7)
     figure.tight_layout()
     save_figure(figure, path)
+
+
+#: the seed of the dropout masks that Monte Carlo dropout draws: the same text always gets
+#: the same confidence
+MC_DROPOUT_SEED = 0
+
+
+def decoding_logits(
+    network: torch.nn.Module, inputs: NetworkInput, config: GroundingConfig
+) -> list[Tensor]:
+    """The per-head scores decoding reads: logits over the temperature, or, with
+    ``config.mc_samples``, the log of the softmax averaged over that many dropout masks
+    (Monte Carlo dropout, Gal and Ghahramani 2016) of the tempered logits.
+
+    Each text gets its own seeded masks (:data:`MC_DROPOUT_SEED`), drawn as if it were alone,
+    so a text's confidence does not depend on the batch it came in; the caller's random state
+    is kept.
+    """
+    if not config.mc_samples:
+        network.eval()
+        logits, _ = run_network(network, inputs)
+        if config.temperature != 1.0:
+            logits = [head / config.temperature for head in logits]
+        return logits
+    rows = [_mc_row(network, inputs, row, config) for row in range(inputs.tokens.shape[0])]
+    return [torch.cat(heads) for heads in zip(*rows, strict=True)]
+
+
+def _mc_row(
+    network: torch.nn.Module, inputs: NetworkInput, row: int, config: GroundingConfig
+) -> list[Tensor]:
+    """One text's Monte Carlo dropout scores: [(1, V)] per head."""
+    samples, width = config.mc_samples, int(inputs.lengths[row])
+    alone = NetworkInput(
+        inputs.tokens[row : row + 1, :width].repeat(samples, 1),
+        inputs.lengths[row : row + 1].repeat(samples),
+        None if inputs.chars is None else inputs.chars[row : row + 1, :width].repeat(samples, 1, 1),
+    )
+    network.train()  # dropout on
+    try:
+        with torch.random.fork_rng(devices=[]):
+            torch.manual_seed(MC_DROPOUT_SEED)
+            logits, _ = run_network(network, alone)
+    finally:
+        network.eval()
+    averaged = []
+    for head in logits:  # (S, V)
+        mean = torch.softmax(head / config.temperature, dim=-1).mean(dim=0, keepdim=True)
+        averaged.append(torch.log(mean.clamp_min(1e-30)))  # (1, V)
+    return averaged

@@ -27,11 +27,13 @@ NEEDS_KIND = (
 
 
 class Architecture(StrEnum):
-    """The three grounding models of the paper (names as on the command line)."""
+    """The paper's three grounding models and H-DRAGGN (names as on the command line)."""
 
     SINGLE_RNN = "single-rnn"
     J_DRAGGN = "j-draggn"
     I_DRAGGN = "i-draggn"
+    #: hybrid DRAGGN (not in the paper): word + character features, attention per head
+    H_DRAGGN = "h-draggn"
 
     @classmethod
     def parse(cls, text: str) -> Architecture:
@@ -67,12 +69,18 @@ class GroundingConfig:
     #: read unknown words through the spelling corrector, in training and at inference
     #: (see :mod:`draggn.models.reading`)
     correct_spelling: bool = False
+    #: confidence by Monte Carlo dropout: the softmax averaged over this many seeded dropout
+    #: masks (0: the plain softmax); see :func:`~draggn.models.calibration.decoding_logits`
+    mc_samples: int = 0
 
     def __post_init__(self) -> None:
         for name in ("embedding_size", "hidden_size", "head_hidden_size", "min_word_count"):
             value = getattr(self, name)
             if not isinstance(value, int) or isinstance(value, bool) or value < 1:
                 raise ModelError(f"config {name} must be a positive integer, got {value!r}")
+        samples = self.mc_samples
+        if not isinstance(samples, int) or isinstance(samples, bool) or not 0 <= samples <= 256:
+            raise ModelError(f"config mc_samples must be an integer in 0..256, got {samples!r}")
         if not isinstance(self.dropout, int | float) or not 0.0 <= self.dropout < 1.0:
             raise ModelError(f"config dropout must be in [0, 1), got {self.dropout!r}")
         temperature = self.temperature
@@ -137,10 +145,51 @@ class IDraggnConfig(GroundingConfig):
     """I-DRAGGN: a unit encoder and an argument encoder (shared by the slot heads)."""
 
 
+@dataclass(frozen=True)
+class HDraggnConfig(GroundingConfig):
+    """H-DRAGGN (``h_draggn.py``): word + character features, bidirectional GRU encoders and
+    attention pooling per head. Wider than the paper's models (64, not 30); dropout stays
+    0.5: on a development split carved from the training data, 0.3 lost 4 points on goals.
+    """
+
+    embedding_size: int = 64
+    hidden_size: int = 64
+    head_hidden_size: int = 64
+    dropout: float = 0.5
+    #: size of each character's embedding
+    char_embedding_size: int = 16
+    #: character features per token (filters of the character CNN)
+    char_features: int = 32
+    #: characters the CNN filters span (odd, so a filter is centred on a character)
+    char_kernel: int = 3
+    #: size of the attention scoring layer of each head's pooling
+    attention_size: int = 32
+    #: one encoder for the unit and the arguments (J-DRAGGN-like) instead of two
+    shared_encoder: bool = False
+    #: heads attend over each token's own features as well as its encoder state, meant to let
+    #: a word read the same in a context never seen in training; off: no clear gain measured
+    pool_features: bool = False
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        for name in ("char_embedding_size", "char_features", "char_kernel", "attention_size"):
+            value = getattr(self, name)
+            if not isinstance(value, int) or isinstance(value, bool) or value < 1:
+                raise ModelError(f"config {name} must be a positive integer, got {value!r}")
+        if self.char_kernel % 2 == 0:
+            raise ModelError(f"config char_kernel must be odd, got {self.char_kernel}")
+        for name in ("shared_encoder", "pool_features"):
+            if not isinstance(getattr(self, name), bool):
+                raise ModelError(
+                    f"config {name} must be true or false, got {getattr(self, name)!r}"
+                )
+
+
 CONFIG_CLASSES: dict[Architecture, type[GroundingConfig]] = {
     Architecture.SINGLE_RNN: SingleRNNConfig,
     Architecture.J_DRAGGN: JDraggnConfig,
     Architecture.I_DRAGGN: IDraggnConfig,
+    Architecture.H_DRAGGN: HDraggnConfig,
 }
 
 

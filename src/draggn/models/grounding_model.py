@@ -17,8 +17,9 @@ from torch import nn
 from draggn.errors import GroundingError
 from draggn.language.schema import UnitKind
 from draggn.language.tokenize import Vocabulary
+from draggn.models.calibration import decoding_logits
 from draggn.models.config import Architecture, GroundingConfig
-from draggn.models.network import build_network, pad_batch
+from draggn.models.network import NetworkInput, build_network, network_input
 from draggn.models.outputs import NO_LIMIT, Allowed, OutputSpace, Prediction
 
 #: texts per forward pass when predicting (bounds memory on long inputs)
@@ -59,6 +60,13 @@ class GroundingModel:
     def encode(self, texts: Sequence[str], kind: UnitKind | None = None) -> list[list[int]]:
         return [self.vocabulary.encode(self.tokens(text, kind)) for text in texts]
 
+    def network_input(self, token_lists: Sequence[Sequence[str]]) -> NetworkInput:
+        """The padded batch the network reads for tokenised texts (word ids, and characters
+        for a network that reads them: those come from the strings, so an unknown word keeps
+        its characters)."""
+        ids = [self.vocabulary.encode(tokens) for tokens in token_lists]
+        return network_input(self.arch, ids, token_lists)
+
     def predict(
         self,
         texts: Sequence[str],
@@ -77,24 +85,20 @@ class GroundingModel:
         """
         if isinstance(texts, str):
             raise TypeError("predict() takes a list of texts, not one string")
-        if tokens is None:
-            ids = self.encode(texts, kind)
-        else:
-            ids = [self.vocabulary.encode(words) for words in tokens]
-        for position, (text, row) in enumerate(zip(texts, ids, strict=True)):
+        token_lists = [self.tokens(text, kind) for text in texts] if tokens is None else tokens
+        for position, (text, row) in enumerate(zip(texts, token_lists, strict=True)):
             if not row:
                 raise GroundingError(f"command {position + 1} ({text!r}) has no words to ground")
         limit = allowed or NO_LIMIT
-        order = sorted(range(len(ids)), key=lambda i: len(ids[i]))  # similar lengths together
-        results: list[Prediction | None] = [None] * len(ids)
+        # similar lengths together
+        order = sorted(range(len(token_lists)), key=lambda i: len(token_lists[i]))
+        results: list[Prediction | None] = [None] * len(token_lists)
         self.network.eval()
         with torch.inference_mode():
             for start in range(0, len(order), PREDICT_BATCH):
                 chunk = order[start : start + PREDICT_BATCH]
-                tokens, lengths = pad_batch([ids[i] for i in chunk])
-                logits, _ = self.network(tokens, lengths)
-                if self.config.temperature != 1.0:
-                    logits = [head / self.config.temperature for head in logits]
+                inputs = self.network_input([token_lists[i] for i in chunk])
+                logits = decoding_logits(self.network, inputs, self.config)
                 for i, prediction in zip(chunk, self.space.decode(logits, limit), strict=True):
                     results[i] = prediction
         return [r for r in results if r is not None]

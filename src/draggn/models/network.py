@@ -1,17 +1,22 @@
 """Which network class each architecture uses, and the tensors they read.
 
 Text becomes ``(tokens, lengths)``: ids padded at the end with :attr:`Vocabulary.PAD`, as
-every network's encoder expects.
+every network's encoder expects. A network whose class sets ``reads_token_characters``
+(H-DRAGGN) also reads the characters of each token, ``chars (B, T, C)``, built from the
+token strings; :class:`NetworkInput` carries both and :func:`run_network` passes on what the
+network reads, so callers need not know which kind they hold.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 import torch
 from torch import Tensor, nn
 
 from draggn.models.config import Architecture, GroundingConfig
+from draggn.models.h_draggn import HDraggn, pad_characters
 from draggn.models.i_draggn import IDraggn
 from draggn.models.j_draggn import JDraggn
 from draggn.models.single_rnn import SingleRNN
@@ -20,6 +25,7 @@ NETWORK_CLASSES: dict[Architecture, type[nn.Module]] = {
     Architecture.SINGLE_RNN: SingleRNN,
     Architecture.J_DRAGGN: JDraggn,
     Architecture.I_DRAGGN: IDraggn,
+    Architecture.H_DRAGGN: HDraggn,
 }
 
 
@@ -29,9 +35,42 @@ def build_network(
     return NETWORK_CLASSES[arch](config, vocab_size, head_sizes)
 
 
+def reads_token_characters(arch: Architecture) -> bool:
+    """Whether ``arch``'s network needs the characters of each token besides the word ids."""
+    return bool(getattr(NETWORK_CLASSES[arch], "reads_token_characters", False))
+
+
 def pad_batch(id_lists: Sequence[Sequence[int]]) -> tuple[Tensor, Tensor]:
     """Pad id lists into ``(tokens (B, T), lengths (B,))``; an empty list reads one pad."""
     lengths = [max(1, len(ids)) for ids in id_lists]
     width = max(lengths, default=1)
     rows = [list(ids) + [0] * (width - len(ids)) for ids in id_lists]
     return torch.tensor(rows, dtype=torch.long), torch.tensor(lengths, dtype=torch.long)
+
+
+@dataclass(frozen=True)
+class NetworkInput:
+    """A padded batch; ``chars`` only for networks that read token characters."""
+
+    tokens: Tensor  # (B, T) word ids
+    lengths: Tensor  # (B,)
+    chars: Tensor | None = None  # (B, T, C) character ids
+
+
+def network_input(
+    arch: Architecture, id_lists: Sequence[Sequence[int]], token_lists: Sequence[Sequence[str]]
+) -> NetworkInput:
+    """The padded batch ``arch``'s network reads for these texts (ids and their tokens)."""
+    tokens, lengths = pad_batch(id_lists)
+    if not reads_token_characters(arch):
+        return NetworkInput(tokens, lengths)
+    return NetworkInput(tokens, lengths, pad_characters(token_lists, tokens.shape[1]))
+
+
+def run_network(
+    network: nn.Module, inputs: NetworkInput, targets: Tensor | None = None
+) -> tuple[list[Tensor], Tensor | None]:
+    """``network(tokens, lengths, targets)``, plus ``chars=`` for a character-reading one."""
+    if inputs.chars is None:
+        return network(inputs.tokens, inputs.lengths, targets)
+    return network(inputs.tokens, inputs.lengths, targets, chars=inputs.chars)

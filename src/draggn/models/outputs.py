@@ -32,6 +32,30 @@ from draggn.language.schema import (
 )
 from draggn.models.layers import IGNORE
 
+#: how many other readings a prediction keeps
+ALTERNATIVES = 2
+
+
+@dataclass(frozen=True)
+class Alternative:
+    """Another reading of a command and its probability."""
+
+    task: Task
+    confidence: float
+
+    @property
+    def step(self) -> Step:
+        return self.task.steps[0]
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "label": self.task.label(),
+            "callable_unit": self.step.unit.value,
+            "arguments": list(self.step.arguments),
+            "says": self.step.surface(),
+            "confidence": round(self.confidence, 6),
+        }
+
 
 @dataclass(frozen=True)
 class Prediction:
@@ -48,6 +72,9 @@ class Prediction:
     confidence: float
     unit_probability: float
     argument_probabilities: tuple[float, ...]
+    #: the next most probable readings, most probable first: what the robot asks about
+    #: ("did you mean ...?") when it is unsure of ``task``
+    alternatives: tuple[Alternative, ...] = ()
 
     def to_json(self) -> dict[str, Any]:
         step = self.task.steps[0]
@@ -150,8 +177,56 @@ class FactoredSpace:
             for p in argument_probs:
                 confidence *= p
             step = Step(unit, tuple(arguments))
-            predictions.append(Prediction(Task((step,)), confidence, unit_p, tuple(argument_probs)))
+            others = self._alternatives(row, step, unit_probs, slot_probs, slot_best)
+            predictions.append(
+                Prediction(Task((step,)), confidence, unit_p, tuple(argument_probs), others)
+            )
         return predictions
+
+    def _alternatives(
+        self,
+        row: int,
+        chosen: Step,
+        unit_probs: Tensor,
+        slot_probs: list[Tensor],
+        slot_best: list[Tensor],
+    ) -> tuple[Alternative, ...]:
+        """The best readings other than ``chosen``: each runner-up unit with its best values,
+        and ``chosen``'s unit with one slot at its second-best value."""
+        candidates: dict[Step, float] = {}
+        top_units = torch.topk(unit_probs[row], min(ALTERNATIVES + 1, len(self.units))).indices
+        for unit_index in top_units.tolist():
+            unit = self.units[unit_index]
+            values = [int(slot_best[self.slots.index(slot)][row]) for slot in unit.slots]
+            candidates[self._step(unit, values)] = self._joint(
+                row, unit, values, unit_probs, slot_probs
+            )
+        chosen_values = [int(slot_best[self.slots.index(slot)][row]) for slot in chosen.unit.slots]
+        for position, slot in enumerate(chosen.unit.slots):
+            ranked = torch.topk(slot_probs[self.slots.index(slot)][row], 2).indices.tolist()
+            values = list(chosen_values)
+            values[position] = ranked[1] if ranked[0] == chosen_values[position] else ranked[0]
+            step = self._step(chosen.unit, values)
+            candidates[step] = self._joint(row, chosen.unit, values, unit_probs, slot_probs)
+        candidates.pop(chosen, None)
+        ranked_steps = sorted(candidates.items(), key=lambda item: -item[1])[:ALTERNATIVES]
+        return tuple(Alternative(Task((step,)), p) for step, p in ranked_steps if p > 0)
+
+    def _step(self, unit: CallableUnit, values: list[int]) -> Step:
+        return Step(unit, tuple(slot.values[v] for slot, v in zip(unit.slots, values, strict=True)))
+
+    def _joint(
+        self,
+        row: int,
+        unit: CallableUnit,
+        values: list[int],
+        unit_probs: Tensor,
+        slot_probs: list[Tensor],
+    ) -> float:
+        p = float(unit_probs[row, self.units.index(unit)])
+        for slot, value in zip(unit.slots, values, strict=True):
+            p *= float(slot_probs[self.slots.index(slot)][row, value])
+        return p
 
     @staticmethod
     def _unit_permitted(unit: CallableUnit, allowed: Allowed) -> bool:
@@ -231,7 +306,17 @@ class PairSpace:
                 float(value_marginals[k][row]) / max(unit_p, 1e-30)
                 for k in range(len(step.arguments))
             )
-            predictions.append(Prediction(Task((step,)), float(joint[row]), unit_p, argument_probs))
+            runners_up = torch.topk(probs[row], min(ALTERNATIVES + 1, len(self.pairs)))
+            others = tuple(
+                Alternative(Task((self.pairs[i],)), float(p))
+                for p, i in zip(
+                    runners_up.values.tolist(), runners_up.indices.tolist(), strict=True
+                )
+                if i != index and p > 0
+            )[:ALTERNATIVES]
+            predictions.append(
+                Prediction(Task((step,)), float(joint[row]), unit_p, argument_probs, others)
+            )
         return predictions
 
 

@@ -50,6 +50,7 @@ from draggn.models.config import (
 )
 from draggn.models.evaluation import evaluate_split
 from draggn.models.table3 import (
+    PAPER_ARCHITECTURES,
     PAPER_TABLE3,
     TABLE_COLUMNS,
     plot_learning_curve,
@@ -63,7 +64,13 @@ SPLITS = ("standard", "unseen")
 #: learning-curve subset sizes (standard split), as the authors' curve (every 400 examples)
 DEFAULT_CURVE_SIZES = (400, 800, 1600)
 #: relative cost of one epoch per architecture, to start the longest runs first
-_ARCH_COST = {Architecture.I_DRAGGN: 2.0, Architecture.J_DRAGGN: 1.1, Architecture.SINGLE_RNN: 1.0}
+#: (H-DRAGGN: a seed's epoch costs ~2.8 I-DRAGGN ones, and its seeds train one after another)
+_ARCH_COST = {
+    Architecture.H_DRAGGN: 6.0,
+    Architecture.I_DRAGGN: 2.0,
+    Architecture.J_DRAGGN: 1.1,
+    Architecture.SINGLE_RNN: 1.0,
+}
 
 
 @dataclass(frozen=True)
@@ -103,17 +110,18 @@ def plan_runs(
     curve_sizes: Sequence[int],
     learning_rate: float,
     action_text: str = ACTION_TEXT_CHARACTERS,
+    archs: Sequence[Architecture] = PAPER_ARCHITECTURES,
 ) -> list[RunSpec]:
     """Every model x split x seed, plus learning-curve subsets (first seed only)."""
     runs = [
         RunSpec(arch.value, split, seed, epochs, learning_rate, None, action_text)
-        for arch in Architecture
+        for arch in archs
         for split in SPLITS
         for seed in seeds
     ]
     runs += [
         RunSpec(arch.value, "standard", seeds[0], epochs, learning_rate, size, action_text)
-        for arch in Architecture
+        for arch in archs
         for size in curve_sizes
     ]
     return runs
@@ -195,11 +203,14 @@ def reproduce(
     progress: bool = True,
     log: Callable[[str], None] | None = None,
     action_text: str = ACTION_TEXT_CHARACTERS,
+    archs: Sequence[Architecture] = PAPER_ARCHITECTURES,
 ) -> dict[str, Any]:
     """Run (or resume) the whole reproduction and write table3.md/.json and the curve plot.
 
     ``action_text`` is how the models read action-oriented commands: ``"characters"``, as
     the authors' released code did and as the published numbers were made, or ``"words"``.
+    ``archs`` are the table's rows (default the paper's three; an architecture the paper
+    does not have, such as H-DRAGGN, gets its numbers without paper values or verdicts).
     """
     if not seeds:
         raise DataError("reproduce needs at least one seed")
@@ -207,6 +218,10 @@ def reproduce(
         raise DataError(f"seeds must be distinct, got {list(seeds)}")
     if jobs < 1:
         raise DataError(f"jobs must be at least 1, got {jobs}")
+    if not archs:
+        raise DataError("reproduce needs at least one architecture")
+    if len(set(archs)) != len(archs):
+        raise DataError(f"architectures must be distinct, got {[a.value for a in archs]}")
     for split in SPLITS:
         load_split(data_dir, split)  # fail fast on a bad data directory
     out_dir = Path(out)
@@ -215,7 +230,7 @@ def reproduce(
     except OSError as error:
         raise DataError(f"{out_dir}: cannot create the output directory: {error}") from None
     reads_characters(action_text)  # fail fast on a bad value
-    specs = plan_runs(seeds, epochs, curve_sizes, learning_rate, action_text)
+    specs = plan_runs(seeds, epochs, curve_sizes, learning_rate, action_text, archs)
     results = {spec: load_result(spec, out_dir) for spec in specs}
     todo = plan_jobs([spec for spec in specs if results[spec] is None])
     if log:
@@ -227,7 +242,7 @@ def reproduce(
     started = time.perf_counter()
     _run_all(todo, str(data_dir), str(out_dir), jobs, progress, results)
     finished = {spec: r for spec, r in results.items() if r is not None}
-    summary = summarise(finished, seeds, epochs, learning_rate, curve_sizes, action_text)
+    summary = summarise(finished, seeds, epochs, learning_rate, curve_sizes, action_text, archs)
     summary["seconds_this_invocation"] = time.perf_counter() - started
     summary["jobs"] = jobs
     # the atomic writes report any OSError as a DraggnError naming the file
@@ -288,11 +303,12 @@ def summarise(
     learning_rate: float,
     curve_sizes: Sequence[int],
     action_text: str = ACTION_TEXT_CHARACTERS,
+    archs: Sequence[Architecture] = PAPER_ARCHITECTURES,
 ) -> dict[str, Any]:
     """Per architecture: each column's per-seed accuracy (percent), mean and std."""
     text = action_text
     table: dict[str, Any] = {}
-    for arch in Architecture:
+    for arch in archs:
         per_seed: dict[str, list[float]] = {c: [] for c in (*TABLE_COLUMNS, "unseen_goal")}
         seconds: list[float] = []
         for seed in seeds:
@@ -313,7 +329,7 @@ def summarise(
         table[arch.value] = {
             "per_seed": per_seed,
             "columns": {c: _mean_std(v) for c, v in per_seed.items() if v},
-            "paper": {c: {"mean": m, "std": s} for c, (m, s) in PAPER_TABLE3[arch].items()},
+            "paper": {c: {"mean": m, "std": s} for c, (m, s) in PAPER_TABLE3.get(arch, {}).items()},
             "within_target": within_target(arch, per_seed),
             "train_seconds": sum(seconds),
         }
@@ -321,7 +337,7 @@ def summarise(
     return {
         "table": table,
         "test_counts": totals,
-        "curve": _curve(results, curve_sizes),
+        "curve": _curve(results, curve_sizes, archs),
         "seeds": list(seeds),
         "epochs": epochs,
         "learning_rate": learning_rate,
@@ -340,11 +356,13 @@ def _test_totals(results: dict[RunSpec, dict[str, Any]]) -> dict[str, int]:
 
 
 def _curve(
-    results: dict[RunSpec, dict[str, Any]], curve_sizes: Sequence[int]
+    results: dict[RunSpec, dict[str, Any]],
+    curve_sizes: Sequence[int],
+    archs: Sequence[Architecture] = PAPER_ARCHITECTURES,
 ) -> dict[str, list[dict[str, float]]]:
     """Per architecture, (training examples, action accuracy, goal accuracy) points."""
     curve: dict[str, list[dict[str, float]]] = {}
-    for arch in Architecture:
+    for arch in archs:
         points = []
         for spec, result in results.items():
             if spec.arch != arch.value or spec.split != "standard":

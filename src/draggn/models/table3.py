@@ -28,12 +28,15 @@ PAPER_TABLE3: dict[Architecture, dict[str, tuple[float, float | None]]] = {
     },
 }  # fmt: skip
 TABLE_COLUMNS = ("action", "goal", "unseen", "overall")
+#: the architectures the paper reports, in its order: what ``draggn reproduce`` trains by default
+PAPER_ARCHITECTURES: tuple[Architecture, ...] = tuple(PAPER_TABLE3)
 
 
 def within_target(arch: Architecture, per_seed: dict[str, list[float]]) -> dict[str, bool]:
-    """Is our mean within the paper's mean ± max(2 std, 2 points)?"""
+    """Is our mean within the paper's mean ± max(2 std, 2 points)? No verdict (an empty dict)
+    for an architecture the paper does not have (H-DRAGGN)."""
     verdict = {}
-    for column, (mean, std) in PAPER_TABLE3[arch].items():
+    for column, (mean, std) in PAPER_TABLE3.get(arch, {}).items():
         values = per_seed[column]
         if values:
             tolerance = max(2 * (std or 0.0), 2.0)
@@ -47,9 +50,12 @@ def _cell(stats: dict[str, float] | None) -> str:
     return f"{stats['mean']:.1f} ± {stats['std']:.1f}"
 
 
-def _paper_cell(stats: dict[str, Any]) -> str:
+def _paper_cell(stats: dict[str, Any] | None) -> str:
+    """The paper's number in brackets, or nothing for a model the paper does not have."""
+    if stats is None:
+        return ""
     std = stats["std"]
-    return f"{stats['mean']:.1f}" + ("" if std is None else f" ± {std:.1f}")
+    return f" ({stats['mean']:.1f}" + ("" if std is None else f" ± {std:.1f}") + ")"
 
 
 def _action_text_note(action_text: str) -> list[str]:
@@ -97,9 +103,15 @@ def render_markdown(summary: dict[str, Any]) -> str:
             ok = row["within_target"].get(column)
             mark = "" if ok is None else (" ✓" if ok else " ✗")
             ours = _cell(row["columns"].get(column))
-            cells.append(f"{ours} ({_paper_cell(row['paper'][column])}){mark}")
+            cells.append(f"{ours}{_paper_cell(row['paper'].get(column))}{mark}")
         cells.append(_cell(row["columns"].get("unseen_goal")))
         lines.append(f"| {arch} | " + " | ".join(cells) + " |")
+    missing = [arch for arch, row in summary["table"].items() if not row["paper"]]
+    if missing:
+        lines += [
+            "",
+            f"Not in the paper (no bracket, no verdict): {', '.join(missing)}.",
+        ]
     lines += [
         "",
         "Per-seed values and timings: table3.json. Figures: table3.png, learning_curve.png.",
@@ -136,6 +148,7 @@ def plot_table3(summary: dict[str, Any], path: Path) -> None:
     rows = summary["table"]
     figure, axis = plt.subplots(figsize=(11, 4.2))
     width = 0.8 / max(len(rows), 1)
+    paper_labelled = False
     for index, (arch, row) in enumerate(rows.items()):
         offsets = [c + (index - (len(rows) - 1) / 2) * width for c in range(len(TABLE_COLUMNS))]
         ours = [row["columns"].get(column, {}) for column in TABLE_COLUMNS]
@@ -143,12 +156,14 @@ def plot_table3(summary: dict[str, Any], path: Path) -> None:
             offsets, [s.get("mean", 0.0) for s in ours], width * 0.9,
             yerr=[s.get("std", 0.0) for s in ours], capsize=3, label=arch, alpha=0.85,
         )  # fmt: skip
-        paper = [row["paper"][column] for column in TABLE_COLUMNS]
-        axis.errorbar(
-            offsets, [p["mean"] for p in paper], yerr=[p["std"] or 0.0 for p in paper],
-            fmt="D", color="black", markersize=4, capsize=2, linewidth=1,
-            label="paper" if index == 0 else None,
-        )  # fmt: skip
+        if row["paper"]:  # a model the paper does not have gets bars only
+            paper = [row["paper"][column] for column in TABLE_COLUMNS]
+            axis.errorbar(
+                offsets, [p["mean"] for p in paper], yerr=[p["std"] or 0.0 for p in paper],
+                fmt="D", color="black", markersize=4, capsize=2, linewidth=1,
+                label="paper" if not paper_labelled else None,
+            )  # fmt: skip
+            paper_labelled = True
         for bar, stats in zip(bars, ours, strict=True):
             if stats:
                 _label_bar(axis, bar, stats["mean"])

@@ -17,14 +17,21 @@ that the loss ignores; metrics are summed as tensors, without a per-step ``.item
 
 Ctrl-C during training stops after the current batch and returns the models trained so far
 (``metrics["interrupted"]`` is true), so the caller can still save a usable checkpoint.
+
+Networks without a stacked layout (H-DRAGGN: bidirectional GRUs, attention, characters) take
+the *plain path* (:func:`_fit_plain`): the network module itself runs its own ``forward`` and
+loss, one seed after another, with the same guarantees (seeded and deterministic, the same
+length-bucketed batches, validation, patience, temperature, Ctrl-C, progress bar, history).
+Dropout there draws from torch's default generator, seeded per run inside ``fork_rng``.
 """
 
 from __future__ import annotations
 
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, replace
+from functools import partial
 from typing import Any
 
 import torch
@@ -34,11 +41,18 @@ from tqdm import tqdm
 from draggn.errors import DataError, ModelError
 from draggn.language.readers import Example, explode_segments
 from draggn.language.schema import Step
-from draggn.models.calibration import fit_temperature, network_logits
+from draggn.models.calibration import fit_temperature
 from draggn.models.config import Architecture, GroundingConfig, default_config
 from draggn.models.grounding_model import GroundingModel
+from draggn.models.h_draggn import pad_characters
 from draggn.models.layers import IGNORE
-from draggn.models.network import build_network, pad_batch
+from draggn.models.network import (
+    NetworkInput,
+    build_network,
+    pad_batch,
+    reads_token_characters,
+    run_network,
+)
 from draggn.models.outputs import FactoredSpace, OutputSpace, PairSpace
 from draggn.models.reading import training_vocabulary
 from draggn.models.stacked import StackedNetwork, stacked_exact_matches, stacked_loss
@@ -88,6 +102,11 @@ class _Tensors:
     tokens: Tensor  # (N, T) padded ids
     lengths: Tensor  # (N,)
     targets: Tensor  # (N, heads)
+    chars: Tensor | None = None  # (N, T, C) character ids, for networks that read them
+
+    @property
+    def inputs(self) -> NetworkInput:
+        return NetworkInput(self.tokens, self.lengths, self.chars)
 
 
 def train_model(
@@ -128,7 +147,10 @@ def train_models(
     description: str = "",
     threads: int | None = 1,
 ) -> list[GroundingModel]:
-    """Train one model per seed in one batched run; each equals its :func:`train_model`."""
+    """Train one model per seed in one batched run; each equals its :func:`train_model`.
+
+    An architecture without a stacked layout trains its seeds one after another instead.
+    """
     arch = Architecture.parse(arch) if isinstance(arch, str) else arch
     if not seeds:
         raise ModelError("train_models needs at least one seed")
@@ -145,7 +167,8 @@ def train_models(
     space: OutputSpace = (
         PairSpace.from_steps(steps) if arch is Architecture.SINGLE_RNN else FactoredSpace()
     )
-    data = _tensors([vocabulary.encode(t) for t in token_lists], steps, space)
+    chars = _characters(token_lists) if reads_token_characters(arch) else None
+    data = _tensors([vocabulary.encode(t) for t in token_lists], steps, space, chars)
     parts = [_carve_validation(data, training.validation_fraction, seed) for seed in seeds]
     previous_threads = torch.get_num_threads()
     try:
@@ -156,7 +179,13 @@ def train_models(
             with torch.random.fork_rng(devices=[]):
                 torch.manual_seed(seed)
                 networks.append(build_network(arch, config, len(vocabulary), space.head_sizes))
-        histories = _fit(networks, parts, training, seeds, config.dropout, progress)
+        if all(hasattr(network, "layout") for network in networks):
+            histories = _fit(networks, parts, training, seeds, config.dropout, progress)
+        else:
+            histories = [
+                _fit_plain(network, part, training, seed, progress)
+                for network, part, seed in zip(networks, parts, seeds, strict=True)
+            ]
     finally:
         torch.set_num_threads(previous_threads)
     models = []
@@ -177,7 +206,7 @@ def train_models(
         )
         member_config = config
         if validation_part is not None:  # calibrate confidences on data training never saw
-            logits = network_logits(network, validation_part.tokens, validation_part.lengths)
+            logits = _network_logits(network, validation_part)
             temperature = fit_temperature(logits, validation_part.targets)
             member_config = replace(config, temperature=temperature)
             history["temperature"] = temperature
@@ -198,16 +227,30 @@ def _single_step_examples(examples: Sequence[Example]) -> list[Example]:
     return flat
 
 
-def _tensors(ids: list[list[int]], steps: list[Step], space: OutputSpace) -> _Tensors:
+def _characters(token_lists: list[list[str]]) -> Tensor:
+    """Character ids (N, T, C) of every example's tokens, T as :func:`pad_batch` pads."""
+    width = max((max(1, len(tokens)) for tokens in token_lists), default=1)
+    return pad_characters(token_lists, width)
+
+
+def _tensors(
+    ids: list[list[int]], steps: list[Step], space: OutputSpace, chars: Tensor | None = None
+) -> _Tensors:
     tokens, lengths = pad_batch(ids)
     targets = torch.tensor([space.encode(step) for step in steps], dtype=torch.long)
-    return _Tensors(tokens, lengths, targets)
+    return _Tensors(tokens, lengths, targets, chars)
 
 
 def _subset(data: _Tensors, index: Tensor) -> _Tensors:
+    """Rows ``index``, cut to their widest text (and, for characters, their longest token)."""
     lengths = data.lengths[index]
     width = int(lengths.max())
-    return _Tensors(data.tokens[index, :width], lengths, data.targets[index])
+    chars = None
+    if data.chars is not None:
+        chars = data.chars[index, :width]
+        longest = max(1, int((chars != 0).sum(dim=2).max()))
+        chars = chars[:, :, :longest]
+    return _Tensors(data.tokens[index, :width], lengths, data.targets[index], chars)
 
 
 def _carve_validation(
@@ -376,20 +419,33 @@ def _record_epoch(
     for member, state in enumerate(states):
         if state.stopped:
             continue
-        record: dict[str, Any] = {
-            "epoch": epoch + 1,
-            "loss": float(losses[member]),
-            "train_accuracy": float(accuracies[member]),
-        }
-        state.history["epochs"].append(record)
-        if scores is None:
-            continue
-        score = record["validation_accuracy"] = scores[member]
-        if state.best is None or score > state.best[0]:
-            state.best = (score, epoch + 1, stacked.member_state(member))
-        elif training.patience is not None and epoch + 1 - state.best[1] >= training.patience:
-            state.stopped = True
-            state.history["stopped_early"] = True
+        score = None if scores is None else scores[member]
+        _record_member_epoch(
+            state, epoch, float(losses[member]), float(accuracies[member]), score, training,
+            lambda member=member: stacked.member_state(member),
+        )  # fmt: skip
+
+
+def _record_member_epoch(
+    state: _MemberState,
+    epoch: int,
+    loss: float,
+    accuracy: float,
+    score: float | None,
+    training: TrainingConfig,
+    snapshot: Callable[[], dict[str, Tensor]],
+) -> None:
+    """Append one epoch to the history; keep the best epoch's weights; stop on patience."""
+    record: dict[str, Any] = {"epoch": epoch + 1, "loss": loss, "train_accuracy": accuracy}
+    state.history["epochs"].append(record)
+    if score is None:
+        return
+    record["validation_accuracy"] = score
+    if state.best is None or score > state.best[0]:
+        state.best = (score, epoch + 1, snapshot())
+    elif training.patience is not None and epoch + 1 - state.best[1] >= training.patience:
+        state.stopped = True
+        state.history["stopped_early"] = True
 
 
 def _stack_validation(parts: list[_Tensors | None]) -> _Tensors | None:
@@ -413,3 +469,105 @@ def _validation_accuracy(stacked: StackedNetwork, validation: _Tensors) -> list[
         correct = stacked_exact_matches(logits, validation.targets)
     stacked.train()
     return (correct.float() / validation.tokens.shape[1]).tolist()
+
+
+# -- the plain path: one network module, its own forward and loss ---------------------------
+
+
+def _fit_plain(
+    network: torch.nn.Module,
+    part: tuple[_Tensors, _Tensors | None],
+    training: TrainingConfig,
+    seed: int,
+    progress: bool,
+) -> dict[str, Any]:
+    """Train one network as written (no stacked layout); the history :func:`_fit` gives.
+
+    Batches are :func:`epoch_batches` from a generator seeded with ``seed``, as on the
+    stacked path; dropout draws from torch's default generator, seeded with the run's dropout
+    seed inside ``fork_rng`` so the caller's random state is untouched.
+    """
+    train, validation = part
+    optimizer = torch.optim.Adam(network.parameters(), lr=training.learning_rate, fused=True)
+    order_generator = torch.Generator().manual_seed(seed)
+    state = _MemberState({"epochs": [], "interrupted": False, "stopped_early": False})
+    snapshot = partial(_copy_state, network)
+    started = time.perf_counter()
+    bar = tqdm(
+        range(training.epochs), desc="training", unit="epoch", file=sys.stderr,
+        disable=not progress, leave=False,
+    )  # fmt: skip
+    try:
+        with torch.random.fork_rng(devices=[]):
+            torch.manual_seed(seed + _DROPOUT_SEED_OFFSET)
+            for epoch in bar:
+                loss, accuracy = _plain_epoch(network, optimizer, train, training, order_generator)
+                score = None if validation is None else _plain_accuracy(network, validation)
+                _record_member_epoch(state, epoch, loss, accuracy, score, training, snapshot)
+                bar.set_postfix(loss=f"{loss:.3f}")
+                if state.stopped:
+                    break
+    except KeyboardInterrupt:
+        state.history["interrupted"] = True
+    finally:
+        bar.close()
+    if state.best is not None:
+        network.load_state_dict(state.best[2])
+        state.history["best_epoch"] = state.best[1]
+        state.history["best_validation_accuracy"] = state.best[0]
+    network.eval()
+    state.history["seconds"] = time.perf_counter() - started
+    state.history["ensemble_size"] = 1
+    return state.history
+
+
+def _plain_epoch(
+    network: torch.nn.Module,
+    optimizer: torch.optim.Optimizer,
+    train: _Tensors,
+    training: TrainingConfig,
+    generator: torch.Generator,
+) -> tuple[float, float]:
+    """One pass over the length-bucketed batches; (mean loss, exact-match accuracy)."""
+    network.train()
+    loss_sum = torch.zeros(())
+    correct = torch.zeros((), dtype=torch.long)
+    size, bucket = training.batch_size, training.bucket_by_length
+    for index in epoch_batches(train.lengths, size, generator, bucket):
+        batch = _subset(train, index)
+        logits, loss = run_network(network, batch.inputs, batch.targets)
+        assert loss is not None
+        optimizer.zero_grad(set_to_none=True)
+        loss.backward()
+        optimizer.step()
+        loss_sum += loss.detach() * index.shape[0]
+        correct += _exact_matches([head.detach() for head in logits], batch.targets)
+    count = train.tokens.shape[0]
+    return float(loss_sum / count), float(correct) / count
+
+
+def _copy_state(network: torch.nn.Module) -> dict[str, Tensor]:
+    return {name: value.detach().clone() for name, value in network.state_dict().items()}
+
+
+def _exact_matches(logits: list[Tensor], targets: Tensor) -> Tensor:
+    """How many rows have every labelled head right (a 0-dim tensor: no ``.item()``)."""
+    ok = targets[:, 0] != IGNORE
+    for head, head_logits in enumerate(logits):
+        column = targets[:, head]
+        ok &= (head_logits.argmax(dim=-1) == column) | (column == IGNORE)
+    return ok.sum()
+
+
+def _network_logits(network: torch.nn.Module, data: _Tensors) -> list[Tensor]:
+    """Every head's logits for ``data``, without dropout or gradients (any network kind)."""
+    network.eval()
+    with torch.inference_mode():
+        logits, _ = run_network(network, data.inputs)
+    return list(logits)
+
+
+def _plain_accuracy(network: torch.nn.Module, validation: _Tensors) -> float:
+    """Exact head-wise accuracy on the validation rows, without dropout."""
+    logits = _network_logits(network, validation)
+    return float(_exact_matches(logits, validation.targets)) / validation.tokens.shape[0]

@@ -10,9 +10,10 @@
    reported; words that stay unknown are listed as ignored.
 3. **Segment** it (:func:`~draggn.language.segmentation.segment_command`): one segment per
    callable unit.
-4. **Gate** it: a command none of whose words the model knows, or with a segment that names no
-   direction, room or object, is refused as not understood; so is a movement whose count is
-   more than a movement unit takes ("go north twenty steps").
+4. **Gate** it: a command none of whose words the model knows, most of whose words it does
+   not know, or with a segment that names no direction, room or object, is refused as not
+   understood; so is a movement whose count is more than a movement unit takes ("go north
+   twenty steps").
 5. **Ground** every segment with the model (batched over all commands).
 
 Nothing here moves a robot: :class:`Understanding` is what the predictor executes and what
@@ -113,6 +114,19 @@ def _unknown_words_problem(reading: Reading, vocabulary: Vocabulary) -> str | No
     return None
 
 
+def _mostly_unknown_problem(reading: Reading) -> str | None:
+    """More words the model does not know than words it does: whatever it made of the rest
+    would be a guess ("the quick brown fox jumps left")."""
+    known = [t for t in reading.tokens if t.isalpha()]
+    if len(reading.ignored) <= max(1, len(known) // 2):
+        return None
+    shown = ", ".join(f"'{w}'" for w in reading.ignored[:6])
+    return (
+        f"not understood: most of its words are unknown to the model ({shown}); "
+        "try e.g. 'go up two steps' or 'go to the red room'"
+    )
+
+
 def _segments_problem(segments: list[str], tokens: list[list[str]]) -> str | None:
     if not segments:
         return "no words to ground in the command"
@@ -184,7 +198,9 @@ def understand(
             results.append(Understanding(str(text), Reading(()), refusal=problem))
             continue
         reading = read(model, text, world_words)
-        problem = _unknown_words_problem(reading, model.vocabulary)
+        problem = _unknown_words_problem(reading, model.vocabulary) or _mostly_unknown_problem(
+            reading
+        )
         segments = _segments_of(reading, segmenter) if problem is None else []
         tokens = [list(read(model, segment, world_words).tokens) for segment in segments]
         problem = problem or _segments_problem(segments, tokens)

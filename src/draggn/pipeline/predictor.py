@@ -32,6 +32,7 @@ from draggn.language.schema import Step, Task, UnitKind
 from draggn.language.tokenize import tokenize
 from draggn.models import GroundingModel, load_model
 from draggn.models.config import NEEDS_KIND
+from draggn.models.outputs import Allowed, Alternative
 from draggn.models.understanding import Understanding, understand
 from draggn.pipeline.execution import (
     already_true_message,
@@ -48,6 +49,12 @@ from draggn.world.dynamics import DETERMINISTIC, Dynamics
 from draggn.world.goals import Goal
 from draggn.world.state import State
 
+#: how many readings an unsure robot offers ("did you mean ...?")
+READINGS = 3
+#: the default confidence below which the robot asks instead of acting; chosen on the real
+#: train split (never trained on by the default model), see docs/language.md
+DEFAULT_MIN_CONFIDENCE = 0.8
+
 
 @dataclass(frozen=True)
 class PredictorSettings:
@@ -63,7 +70,7 @@ class PredictorSettings:
 
     dynamics: Dynamics = DETERMINISTIC
     seed: int = 0
-    min_confidence: float = 0.0
+    min_confidence: float = DEFAULT_MIN_CONFIDENCE
     lenient_blocks: bool = False
     plan_max_nodes: int = 2_000_000
     plan_timeout: float = 20.0
@@ -152,7 +159,13 @@ class Predictor:
                 understanding.text, None, (), (state,), False, understanding.refusal, **notes
             )
         steps = [
-            _Segment(s.text, list(s.tokens), s.prediction.task.steps[0], s.confidence)
+            _Segment(
+                s.text,
+                list(s.tokens),
+                s.prediction.task.steps[0],
+                s.confidence,
+                tuple((a.task.steps[0], a.confidence) for a in s.prediction.alternatives),
+            )
             for s in understanding.segments
         ]
         refused = self._refusal(steps, state)
@@ -216,13 +229,12 @@ class Predictor:
         for segment in steps:
             text, step, confidence = segment.text, segment.step, segment.confidence
             if confidence < self.settings.min_confidence:
-                note = (
-                    f"not understood: '{text}' grounds to {step} with confidence "
-                    f"{confidence:.2f}, below the threshold {self.settings.min_confidence:.2f}"
-                )
+                readings = self._readings(segment, state)
                 return GroundedStep(
-                    text, step, confidence, success=False, message=note, outcome=Outcome.UNSURE
-                )
+                    text, step, confidence, success=False, message=_unsure_message(segment,
+                    readings, self.settings.min_confidence), outcome=Outcome.UNSURE,
+                    alternatives=readings,
+                )  # fmt: skip
             if step.kind is UnitKind.GOAL:
                 try:
                     self._ground(segment, state)
@@ -233,6 +245,32 @@ class Predictor:
                         outcome=Outcome.REFUSED,
                     )  # fmt: skip
         return None
+
+    def _readings(self, segment: _Segment, state: State) -> tuple[Alternative, ...]:
+        """The best readings of an unsure segment that this world can carry out (at most
+        :data:`READINGS`), the model's own first; readings naming rooms the world lacks are
+        replaced by the best ones among its rooms."""
+        candidates = [(segment.step, segment.confidence), *segment.alternatives]
+        [within] = self.model.predict(
+            [segment.text], allowed=Allowed.for_state(state), tokens=[segment.tokens]
+        )
+        candidates.append((within.task.steps[0], within.confidence))
+        candidates += [(a.task.steps[0], a.confidence) for a in within.alternatives]
+        readings: dict[Step, float] = {}
+        for step, confidence in candidates:
+            if step not in readings and self._feasible(segment, step, state):
+                readings[step] = confidence
+        ranked = sorted(readings.items(), key=lambda item: -item[1])[:READINGS]
+        return tuple(Alternative(Task((step,)), confidence) for step, confidence in ranked)
+
+    def _feasible(self, segment: _Segment, step: Step, state: State) -> bool:
+        if step.kind is UnitKind.ACTION:
+            return True
+        try:
+            self._ground(replace(segment, step=step), state)
+        except GroundingError:
+            return False
+        return True
 
     def _ground(self, segment: _Segment, state: State) -> Goal:
         return ground_step(
@@ -309,6 +347,20 @@ class _Segment:
     tokens: list[str]
     step: Step
     confidence: float
+    #: the model's next readings with their probabilities
+    alternatives: tuple[tuple[Step, float], ...] = ()
+
+
+def _unsure_message(segment: _Segment, readings: tuple[Alternative, ...], threshold: float) -> str:
+    """ "not sure what 'X' means (...): did you mean 'go to the green room' (0.42) or ...?" """
+    head = (
+        f"not sure what '{segment.text}' means: its best reading, {segment.step} "
+        f"({segment.confidence:.2f}), is below the confidence threshold {threshold:.2f}"
+    )
+    if not readings:
+        return f"{head}; nothing this world can do fits it"
+    asked = " or ".join(f"'{r.step.surface()}' ({r.confidence:.2f})" for r in readings)
+    return f"{head}. Did you mean {asked}?"
 
 
 def _kind_of(kinds: set[UnitKind], steps: int) -> CommandKind | None:

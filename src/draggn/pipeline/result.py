@@ -9,6 +9,7 @@ from typing import Any
 from draggn.constants import Action, CommandKind, Outcome
 from draggn.language.schema import Step, UnitKind
 from draggn.language.spelling import Correction
+from draggn.models.outputs import Alternative
 from draggn.world.goals import Goal
 from draggn.world.state import State
 
@@ -33,6 +34,8 @@ class GroundedStep:
     message: str | None = None
     replans: int = 0
     outcome: Outcome = Outcome.DONE
+    #: an unsure step's best readings that the world can carry out ("did you mean ...?")
+    alternatives: tuple[Alternative, ...] = ()
 
     @property
     def kind(self) -> UnitKind:
@@ -50,6 +53,7 @@ class GroundedStep:
             "success": self.success,
             "outcome": self.outcome.value,
             "message": self.message,
+            "alternatives": [reading.to_json() for reading in self.alternatives],
         }
 
 
@@ -82,6 +86,11 @@ class CommandResult:
             if grave in outcomes:
                 return grave
         return Outcome.ALREADY_TRUE if outcomes == {Outcome.ALREADY_TRUE} else Outcome.DONE
+
+    @property
+    def alternatives(self) -> tuple[Alternative, ...]:
+        """What the robot asks about when unsure: the unsure step's readings."""
+        return tuple(reading for step in self.steps for reading in step.alternatives)
 
     @property
     def replans(self) -> int:
@@ -128,6 +137,7 @@ class CommandResult:
             "success": self.success,
             "outcome": self.outcome.value,
             "message": self.message,
+            "alternatives": [reading.to_json() for reading in self.alternatives],
             "corrections": [c.to_json() for c in self.corrections],
             "ignored": list(self.ignored),
             "replans": self.replans,
