@@ -135,7 +135,11 @@ def test_evaluate_reports_calibration_and_draws_the_diagram(
     assert "calibration" not in json.loads(capsys.readouterr().out)  # the contract's two keys
     assert main([*argv, "--calibration", str(png), "--json"]) == 0
     calibration = json.loads(capsys.readouterr().out)["calibration"]
-    assert set(calibration) == {"ece", "count", "confidence", "accuracy", "bins"}
+    assert set(calibration) == {"ece", "count", "confidence", "accuracy", "bins", "risk_coverage"}
+    thresholds = [point["threshold"] for point in calibration["risk_coverage"]]
+    assert thresholds == sorted(thresholds) and 0.8 in thresholds
+    coverages = [point["coverage"] for point in calibration["risk_coverage"]]
+    assert coverages == sorted(coverages, reverse=True) and coverages[0] == 1.0
     assert png.read_bytes()[:4] == b"\x89PNG"
     assert main([*argv, "--calibration"]) == 0
     assert "calibration: ECE " in capsys.readouterr().out
@@ -152,3 +156,19 @@ def test_train_cli_reports_the_fitted_temperature(capsys, tiny_data_dir, tmp_pat
     assert load_model(tmp_path / "a").config.temperature == temperature
     assert main([*argv, "--out", str(tmp_path / "b")]) == 0
     assert f"confidence temperature {temperature:.3f}" in capsys.readouterr().out
+
+
+@given(
+    st.lists(st.tuples(st.floats(0.0, 1.0), st.booleans()), min_size=1, max_size=60),
+    st.lists(st.floats(0.0, 1.0), min_size=1, max_size=8),
+)
+def test_risk_and_coverage_match_a_count(pairs, thresholds) -> None:
+    from draggn.models.calibration import risk_coverage
+
+    confidences = [c for c, _ in pairs]
+    right = [r for _, r in pairs]
+    for point in risk_coverage(confidences, right, thresholds):
+        acted = [r for c, r in pairs if c >= point.threshold]
+        assert point.coverage == pytest.approx(len(acted) / len(pairs))
+        wrong = acted.count(False)
+        assert point.risk == pytest.approx(wrong / len(acted) if acted else 0.0)

@@ -52,14 +52,39 @@ class ConfidenceBin:
         }  # fmt: skip
 
 
+#: the confidence below which the predictor asks instead of acting, by default. Chosen on
+#: the real train split, which the default model never trains on (Monte Carlo dropout, 16
+#: masks): acting above it covers 91% of those commands, of which 4.1% are wrong, and most of
+#: those are commands whose words contradict their label (see docs/language.md)
+DEFAULT_MIN_CONFIDENCE = 0.8
+#: thresholds at which :func:`reliability` reports risk and coverage
+RISK_THRESHOLDS = (0.0, 0.3, 0.5, 0.6, 0.7, DEFAULT_MIN_CONFIDENCE, 0.9, 0.95, 0.99)
+
+
+@dataclass(frozen=True)
+class RiskPoint:
+    """Acting only above ``threshold``: on what share of commands, and how many are wrong."""
+
+    threshold: float
+    coverage: float
+    risk: float
+
+    def to_json(self) -> dict[str, float]:
+        return {"threshold": self.threshold, "coverage": self.coverage, "risk": self.risk}
+
+
 @dataclass(frozen=True)
 class Reliability:
-    """Confidence against accuracy over a set of predictions."""
+    """Confidence against accuracy over a set of predictions, and the risk-coverage trade."""
 
     bins: tuple[ConfidenceBin, ...]
     count: int
     confidence: float
     accuracy: float
+    risk_coverage: tuple[RiskPoint, ...] = ()
+
+    def at(self, threshold: float) -> RiskPoint | None:
+        return next((p for p in self.risk_coverage if p.threshold == threshold), None)
 
     @property
     def ece(self) -> float:
@@ -72,13 +97,21 @@ class Reliability:
         return {
             "ece": self.ece, "count": self.count, "confidence": self.confidence,
             "accuracy": self.accuracy, "bins": [b.to_json() for b in self.bins if b.count],
+            "risk_coverage": [p.to_json() for p in self.risk_coverage],
         }  # fmt: skip
 
     def summary(self) -> str:
-        return (
+        line = (
             f"calibration: ECE {100 * self.ece:.1f}% over {self.count} commands "
             f"(mean confidence {100 * self.confidence:.1f}%, accuracy {100 * self.accuracy:.1f}%)"
         )
+        point = self.at(DEFAULT_MIN_CONFIDENCE)
+        if point is not None:
+            line += (
+                f"; acting only at confidence >= {point.threshold:.2f} (the default): on "
+                f"{100 * point.coverage:.1f}% of them, {100 * point.risk:.1f}% of those wrong"
+            )
+        return line
 
 
 def reliability(
@@ -102,8 +135,30 @@ def reliability(
             ConfidenceBin(number / bins, (number + 1) / bins, len(indices), confidence, accuracy)
         )
     return Reliability(
-        tuple(table), len(confidences), _mean(list(confidences)), _mean([float(c) for c in correct])
+        tuple(table),
+        len(confidences),
+        _mean(list(confidences)),
+        _mean([float(c) for c in correct]),
+        risk_coverage(confidences, correct),
     )
+
+
+def risk_coverage(
+    confidences: Sequence[float],
+    correct: Sequence[bool],
+    thresholds: Sequence[float] = RISK_THRESHOLDS,
+) -> tuple[RiskPoint, ...]:
+    """For each threshold: the share of predictions at or above it (coverage) and the share
+    of those that are wrong (risk). A robot that acts only above the threshold is wrong on
+    ``risk * coverage`` of all commands and asks on the rest."""
+    points = []
+    total = len(confidences)
+    for threshold in thresholds:
+        acted = [right for c, right in zip(confidences, correct, strict=True) if c >= threshold]
+        coverage = len(acted) / total if total else 0.0
+        risk = 1.0 - sum(acted) / len(acted) if acted else 0.0
+        points.append(RiskPoint(threshold, coverage, risk))
+    return tuple(points)
 
 
 def _mean(values: list[float]) -> float:
@@ -150,7 +205,7 @@ def network_logits(network: torch.nn.Module, tokens: Tensor, lengths: Tensor) ->
 def plot_reliability(report: Reliability, path: Path, title: str = "") -> None:
     """A reliability diagram: accuracy per confidence bin against the diagonal (Agg backend)."""
     plt = pyplot_agg()
-    figure, axis = plt.subplots(figsize=(5.5, 5.8))
+    figure, (axis, trade) = plt.subplots(1, 2, figsize=(10.5, 5.8))
     used = [b for b in report.bins if b.count]
     width = 1.0 / max(len(report.bins), 1)
     axis.bar(
@@ -172,8 +227,27 @@ def plot_reliability(report: Reliability, path: Path, title: str = "") -> None:
     axis.set_ylabel("accuracy")
     axis.set_title(title or f"ECE {100 * report.ece:.1f}% over {report.count} commands")
     axis.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncols=3, fontsize=7)
+    _plot_risk_coverage(trade, report)
     figure.tight_layout()
     save_figure(figure, path)
+
+
+def _plot_risk_coverage(axis: Any, report: Reliability) -> None:
+    """Risk against coverage, one point per threshold, the default one marked."""
+    points = report.risk_coverage
+    axis.plot([p.coverage for p in points], [p.risk for p in points], marker="o")
+    for point in points:
+        marked = point.threshold == DEFAULT_MIN_CONFIDENCE
+        axis.annotate(
+            f"{point.threshold:.2f}" + (" (default)" if marked else ""),
+            (point.coverage, point.risk), fontsize=7, xytext=(4, 4), textcoords="offset points",
+            weight="bold" if marked else "normal",
+        )  # fmt: skip
+    axis.set_xlim(0, 1.05)
+    axis.set_ylim(0, max([p.risk for p in points] + [0.05]) * 1.2)
+    axis.set_xlabel("coverage (share of commands acted on)")
+    axis.set_ylabel("risk (share of those that are wrong)")
+    axis.set_title("acting only above a confidence threshold")
 
 
 #: the seed of the dropout masks that Monte Carlo dropout draws: the same text always gets

@@ -31,6 +31,7 @@ from draggn.grounding import describe_block, ground_step, world_words
 from draggn.language.schema import Step, Task, UnitKind
 from draggn.language.tokenize import tokenize
 from draggn.models import GroundingModel, load_model
+from draggn.models.calibration import DEFAULT_MIN_CONFIDENCE
 from draggn.models.config import NEEDS_KIND
 from draggn.models.outputs import Allowed, Alternative
 from draggn.models.understanding import Understanding, understand
@@ -51,9 +52,6 @@ from draggn.world.state import State
 
 #: how many readings an unsure robot offers ("did you mean ...?")
 READINGS = 3
-#: the default confidence below which the robot asks instead of acting; chosen on the real
-#: train split (never trained on by the default model), see docs/language.md
-DEFAULT_MIN_CONFIDENCE = 0.8
 
 
 @dataclass(frozen=True)
