@@ -111,7 +111,12 @@ def test_synonyms_dropped_when_ambiguous() -> None:
 
 def test_goal_texts_name_their_target_colour() -> None:
     """With no typos, every goal sentence mentions a word of each target room's colour."""
-    from draggn.language.lexicon import BACK_TO_START, COLOR_WORDS, START_ROOM_NAMES
+    from draggn.language.lexicon import (
+        BACK_TO_START,
+        COLOR_WORDS,
+        COME_BACK,
+        START_ROOM_NAMES,
+    )
 
     for example in generate_corpus(1500, seed=6, typo_rate=0):
         tokens = set(tokenize(example.text))
@@ -124,6 +129,11 @@ def test_goal_texts_name_their_target_colour() -> None:
             if any(name in example.text for name in START_ROOM_NAMES):
                 assert "roomIsBlue" in arguments  # "this room": where the agent starts
                 arguments = tuple(a for a in arguments if a != "roomIsBlue")
+            if step.unit is CallableUnit.AGENT_IN_ROOM and any(
+                example.text.rstrip(".").endswith(phrase) for phrase in COME_BACK
+            ):
+                assert arguments == ("roomIsBlue",)  # "... and come back": to the start
+                arguments = ()
             for argument in arguments:
                 colour = next(c for c in Color if room_descriptor(c) == argument)
                 assert tokens & {w.split()[-1] for w, _ in COLOR_WORDS[colour]}, example
@@ -196,7 +206,7 @@ def test_mix_validation() -> None:
     with pytest.raises(ValueError, match=">= 0"):
         Mix(action=-1)
     with pytest.raises(ValueError, match="positive"):
-        Mix(0, 0, 0, 0, 0, 0)
+        Mix(0, 0, 0, 0, 0, 0, 0)
     assert sum(vars(DEFAULT_MIX).values()) > 0
 
 

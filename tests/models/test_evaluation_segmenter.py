@@ -89,9 +89,7 @@ def test_compound_commands_are_grounded_step_by_step(trained):
     (understood,) = understand(model, ["go up two steps then move three down"])
     assert len(understood.segments) == 2
     assert understood.task is not None and len(understood.task.steps) == 2
-    assert understood.confidence == pytest.approx(
-        understood.segments[0].confidence * understood.segments[1].confidence
-    )
+    assert understood.confidence == min(s.confidence for s in understood.segments)
 
 
 COMMANDS = [

@@ -89,3 +89,15 @@ def test_page_reports_a_command_it_cannot_ground(server_url: str, tmp_path: Path
     dom = _dom(f"{server_url}?command={quote('go to the yellow room')}", tmp_path)
     assert 'data-state="failed"' in dom
     assert "no yellow room" in dom
+
+
+def test_page_shows_a_move_cut_short_in_amber(server_url: str, tmp_path: Path) -> None:
+    dom = _dom(f"{server_url}?command={quote('go up three steps')}", tmp_path)
+    assert 'data-outcome="cut_short"' in dom
+    assert 'class="warn"' in dom
+    assert "moved 1 of 3 step(s): blocked by the wall" in dom
+
+
+def test_page_shows_corrections(server_url: str, tmp_path: Path) -> None:
+    dom = _dom(f"{server_url}?command={quote('go to the gren room')}", tmp_path)
+    assert "read “gren” as “green”" in dom

@@ -44,6 +44,7 @@ from draggn.models.evaluation import split_test_sets
 from draggn.models.reproduce import DEFAULT_CURVE_SIZES, reproduce
 from draggn.models.table3 import PAPER_ARCHITECTURES, render_markdown
 from draggn.models.training import PAPER_LEARNING_RATE, RELEASED_CODE_LEARNING_RATE
+from draggn.world import State, load_world
 
 if TYPE_CHECKING:
     from draggn.pipeline.success import ExecutionReport
@@ -232,7 +233,7 @@ def _evaluate(args: argparse.Namespace) -> int:
             print(f"warning: skipped {problem}", file=sys.stderr)
         if not examples:
             raise DataError(f"{args.file}: no usable commands to evaluate")
-        report = _evaluate_file(model, examples, args.segments)
+        report = _evaluate_file(model, examples, args.segments, load_world(args.layout))
         parts = [("", examples)]
     executions = _execution(model, parts, args.layout) if args.execute else []
     if args.failure_gifs:
@@ -268,7 +269,6 @@ def _execution(
     """Execution success of each named part of the examples (a split's two test sets)."""
     from draggn.pipeline import Predictor, PredictorSettings
     from draggn.pipeline.success import execution_success
-    from draggn.world import load_world
 
     # lenient blocks: the paper's workers called its one block a chair, a basket or a box
     # alike, so a label's block is the world's only block whatever the command calls it
@@ -277,16 +277,19 @@ def _execution(
     return [execution_success(predictor, part, world, name=name) for name, part in parts]
 
 
-def _evaluate_file(model: GroundingModel, examples: list[Example], mode: str) -> EvaluationReport:
+def _evaluate_file(
+    model: GroundingModel, examples: list[Example], mode: str, state: State
+) -> EvaluationReport:
+    """Score a file's commands as they are read in ``state`` (the ``--layout`` world)."""
     from draggn.models.understanding import read
 
-    if mode == "rules":
-        return evaluate(model, examples)  # evaluate's default segmenter is the rule-based one
+    if mode == "rules":  # evaluate's default segmenter is the rule-based one
+        return evaluate(model, examples, state=state)
     if mode == "none":
-        return evaluate(model, examples, segmenter=None)
+        return evaluate(model, examples, segmenter=None, state=state)
     # the segmenter sees each command's read text (normalised, spelling corrected)
     segments = {read(model, e.text).text: list(e.segments) or [e.text] for e in examples}
-    return evaluate(model, examples, segmenter=lambda text: segments[text])
+    return evaluate(model, examples, segmenter=lambda text: segments[text], state=state)
 
 
 def _print_columns(columns: dict[str, ColumnScore]) -> None:

@@ -37,5 +37,17 @@ def names_something(tokens: list[str]) -> bool:
 
 
 def names_a_direction(tokens: list[str]) -> bool:
-    """Whether the tokens say which way to move (what every movement instruction does)."""
-    return any(token in DIRECTION_ANCHORS for token in tokens)
+    """Whether the tokens say which way to move (what every movement instruction does).
+
+    A compass or grid direction always does ("left", "north"); a relative one ("back",
+    "forward") only with a count ("step back two"), since "and come back" or "bring the chair
+    back" say where to end up, not how to move.
+    """
+    if any(token in lx.HEADING for token in tokens):
+        return True
+    relative = any(token in lx.RELATIVE_DIRECTIONS for token in tokens)
+    return relative and any(_is_count(token) for token in tokens)
+
+
+def _is_count(token: str) -> bool:
+    return (token.isdecimal() and token.isascii()) or token in lx.NUMBER_NAMES

@@ -417,3 +417,67 @@ def _senses() -> dict[str, tuple[str, object]]:
 
 #: keyword -> (kind, meaning), for the spelling corrector's ties
 KEYWORD_SENSES: dict[str, tuple[str, object]] = _senses()
+
+
+# -- everyday goal phrasings ---------------------------------------------------------------
+
+#: words after a goal that keep the robot where the goal left it ("... and stay there")
+STAY_THERE: tuple[str, ...] = (
+    "and stay there",
+    "and wait there",
+    "and stay",
+    "and remain there",
+    "and stop there",
+    "and wait",
+    "then stay there",
+    "and stay in it",
+    "and wait for me there",
+    "and stay put",
+    "and stay inside",
+)
+#: words after a goal that bring the robot back to where it started
+COME_BACK: tuple[str, ...] = (
+    "and come back",
+    "then come back",
+    "and then come back here",
+    "and return",
+    "then return",
+    "and come back to me",
+    "and then return here",
+    "and come back here",
+)
+#: a room named by how it looks ("{c}": a colour word)
+ROOM_LOOKS: tuple[str, ...] = (
+    "the room with the {c} floor",
+    "the room with a {c} floor",
+    "the {c}-floored room",
+    "the room that has a {c} floor",
+    "the room whose floor is {c}",
+    "the {c} painted room",
+    "the {c} one",
+    "the room colored {c}",
+)
+#: a room named by the block in it ("{obj}": how the block is called)
+ROOM_WITH_BLOCK: tuple[str, ...] = (
+    "the room with the {obj}",
+    "the room the {obj} is in",
+    "the room where the {obj} is",
+    "the room that has the {obj}",
+    "the room with the {obj} in it",
+)
+#: leaving one room for another ("{a}" the room left, "{b}" the room entered)
+OUT_AND_INTO: tuple[str, ...] = (
+    "go out of the {a} room and into the {b} one",
+    "leave the {a} room and go into the {b} one",
+    "get out of the {a} room and into the {b} room",
+    "go from the {a} room into the {b} room",
+    "exit the {a} room and enter the {b} room",
+    "move out of the {a} room and into the {b} room",
+)
+#: moving a block from one room to another
+BLOCK_OUT_AND_INTO: tuple[str, ...] = (
+    "take the {obj} out of the {a} room and into the {b} one",
+    "move the {obj} out of the {a} room into the {b} room",
+    "get the {obj} out of the {a} room and put it in the {b} room",
+    "push the {obj} from the {a} room into the {b} one",
+)

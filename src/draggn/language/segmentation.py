@@ -10,6 +10,8 @@ go to the blue room" must reach them as two texts. The rules:
    exactly such descriptions.
 3. Runs of the other clauses are movement instructions, cut by the movement segmenter of
    :mod:`draggn.language.movements` ("down four left five" -> "down four" | "left five").
+   A goal-like clause that sends a block of another shape to a room starts a new goal
+   segment: "put the chair in the blue room and the basket in the green room" is two goals.
 4. A clause that names no room and no direction ("leave it there", "take the basket",
    "robot c") joins the goal description it follows or precedes: goal sentences in the data
    are full of such steps and asides, while every movement instruction says which way.
@@ -18,7 +20,9 @@ go to the blue room" must reach them as two texts. The rules:
 
 from __future__ import annotations
 
+from draggn.constants import Shape
 from draggn.language.anchors import COLOR_WORDS, DOOR_WORDS, ROOM_WORDS, names_a_direction
+from draggn.language.lexicon import SHAPE_NAMES
 from draggn.language.movements import segment_movements, split_on_boundaries
 from draggn.language.tokenize import tokenize
 
@@ -35,10 +39,16 @@ def segment_command(text: str) -> list[str]:
             if movement_run:
                 segments += segment_movements(" ".join(movement_run))
                 movement_run = []
+            if goal_run and _moves_another_block(goal_run, undecided + clause):
+                segments.append(" ".join(goal_run))  # "... and the basket in the green room"
+                goal_run = []
             goal_run += undecided + clause
             undecided = []
         elif not names_a_direction(clause):
-            if goal_run:
+            if goal_run and _moves_another_block(goal_run, clause):
+                segments.append(" ".join(goal_run))  # "..., then get the bag and ..."
+                goal_run = list(clause)
+            elif goal_run:
                 goal_run += clause  # "..., take the basket": part of the goal it follows
             else:
                 undecided += clause
@@ -54,6 +64,26 @@ def segment_command(text: str) -> list[str]:
     if goal_run:
         segments.append(" ".join(goal_run))
     return [s for s in segments if s.strip()]
+
+
+def _moves_another_block(goal: list[str], clause: list[str]) -> bool:
+    """Whether ``clause`` sends a block other than the one ``goal`` already sent to a room:
+    "put the chair in the blue room | and the basket in the green room" are two goals.
+
+    Blocks are told apart by shape words only ("it", "the object" could be either).
+    """
+    placed = _shapes_sent_to_a_room(goal)
+    named = {shape for token in clause for shape in SHAPE_NAMES.get(token, ())}
+    return bool(placed) and bool(named) and not named & placed
+
+
+def _shapes_sent_to_a_room(tokens: list[str]) -> set[Shape]:
+    """The shapes named before a room word in ``tokens``."""
+    shapes: set[Shape] = set()
+    for index, token in enumerate(tokens):
+        if token in SHAPE_NAMES and names_a_room(tokens[index + 1 :]):
+            shapes |= SHAPE_NAMES[token]
+    return shapes
 
 
 def names_a_room(tokens: list[str]) -> bool:

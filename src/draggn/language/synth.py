@@ -59,6 +59,8 @@ class Mix:
     both_goal: float = 0.22
     compound: float = 0.08
     mixed: float = 0.07
+    #: two blocks sent to rooms in one sentence (worlds with blocks of two shapes only)
+    two_blocks: float = 0.05
 
     def __post_init__(self) -> None:
         for item in fields(self):
@@ -70,7 +72,7 @@ class Mix:
 
 DEFAULT_MIX = Mix()
 #: single-step commands only, for models that ground one callable unit per command
-SINGLE_STEP_MIX = Mix(compound=0.0, mixed=0.0)
+SINGLE_STEP_MIX = Mix(compound=0.0, mixed=0.0, two_blocks=0.0)
 #: the mixes by the names ``draggn data synth --mix`` and the benchmarks know them
 MIXES: dict[str, Mix] = {"default": DEFAULT_MIX, "single": SINGLE_STEP_MIX}
 
@@ -160,6 +162,8 @@ def _makers(scene: _Scene, mix: Mix) -> dict[str, Callable[[random.Random, _Scen
         if scene.has_blocks:
             makers["block_goal"] = _block_goal
             makers["both_goal"] = _both_goal
+        if len(scene.object_banks) > 1:
+            makers["two_blocks"] = _two_blocks
     usable = {name: maker for name, maker in makers.items() if getattr(mix, name) > 0}
     if not usable:
         raise ValueError("this world supports none of the command kinds the mix asks for")
@@ -332,6 +336,8 @@ def _room(rng: random.Random, scene: _Scene, color: Color, *, final: bool = Fals
     roll = rng.random()
     if final and roll < 0.04:
         return _join("the", word)
+    if roll < 0.055:  # "the room with the green floor"
+        return rng.choice(lx.ROOM_LOOKS).format(c=word)
     if roll < 0.07:
         return f"the room that is {word}"
     if roll < 0.3:
@@ -489,6 +495,13 @@ def _block_phrase(rng: random.Random, scene: _Scene, target: Color) -> str:
             _pick(rng, lx.CARRY), "it", into, room,
         )),
     ]  # fmt: skip
+    if len(scene.colors) > 1 and _chance(rng, 0.05):  # "out of the red room and into the green"
+        source_color = _other_color(rng, scene, target)
+        return rng.choice(lx.BLOCK_OUT_AND_INTO).format(
+            obj=thing.removeprefix("the "),
+            a=_color_word(rng, scene, source_color),
+            b=_color_word(rng, scene, target),
+        )
     core = rng.choices([t for _, t in templates], [w for w, _ in templates])[0]()
     if _chance(rng, 0.55):  # "go to the red room and ..." (where the block starts)
         joiner = rng.choice(["and", ",", "then", "and then", ", then", ""])
@@ -510,8 +523,26 @@ def _with_route(rng: random.Random, text: str, *, rate: float = 0.15) -> str:
 
 
 def _agent_goal(rng: random.Random, scene: _Scene) -> Generated:
-    final = rng.choice(scene.colors)
-    text = _join(_pick(rng, lx.OPENERS), _with_route(rng, _agent_phrase(rng, scene, final)))
+    # a room named by the block in it ("the room the basket is in") is not generated: which
+    # room that is depends on where the block stands now, so the reader resolves it against
+    # the world (draggn.grounding.references); taught here, it would tie "basket" to a colour
+    roll = rng.random()
+    if roll < 0.06 and len(scene.colors) > 1:  # "go out of the red room and into the blue one"
+        final = rng.choice(scene.colors)
+        left = _other_color(rng, scene, final)
+        phrase = rng.choice(lx.OUT_AND_INTO).format(
+            a=_color_word(rng, scene, left), b=_color_word(rng, scene, final)
+        )
+    elif roll < 0.11 and scene.start_color is not None and len(scene.colors) > 1:
+        final = scene.start_color  # "go to the red room and come back": back where it was
+        away = _other_color(rng, scene, final)
+        phrase = _join(_agent_phrase(rng, scene, away), rng.choice(lx.COME_BACK))
+    else:
+        final = rng.choice(scene.colors)
+        phrase = _agent_phrase(rng, scene, final)
+        if _chance(rng, 0.12):  # "... and stay there"
+            phrase = _join(phrase, rng.choice(lx.STAY_THERE))
+    text = _join(_pick(rng, lx.OPENERS), _with_route(rng, phrase))
     return [text], [Step(CallableUnit.AGENT_IN_ROOM, (room_descriptor(final),))]
 
 
@@ -559,3 +590,23 @@ def _mixed(rng: random.Random, scene: _Scene) -> Generated:
     else:
         pieces.insert(0, (goal_text, goal))
     return _connect(rng, [text for text, _ in pieces]), [step for _, step in pieces]
+
+
+def _two_blocks(rng: random.Random, scene: _Scene) -> Generated:
+    """Two blocks, each to a room, in one sentence: "put the chair in the blue room and the
+    basket in the green room" (two goal segments, the second often without its verb)."""
+    first_bank, second_bank = rng.sample(scene.object_banks, 2)
+    targets = [rng.choice(scene.colors), rng.choice(scene.colors)]
+    nouns = [_pick(rng, first_bank), _pick(rng, second_bank)]
+    first = _join(
+        _pick(rng, lx.PUSH), "the", nouns[0], _pick(rng, lx.INTO),
+        _room(rng, scene, targets[0], final=True),
+    )  # fmt: skip
+    place = _room(rng, scene, targets[1], final=True)
+    if _chance(rng, 0.5):
+        second = _join("and the", nouns[1], _pick(rng, lx.INTO), place)
+    else:
+        connector = rng.choice(["and", ", then", "then", "and then", ","])
+        second = _join(connector, _pick(rng, lx.PUSH), "the", nouns[1], _pick(rng, lx.INTO), place)
+    steps = [Step(CallableUnit.BLOCK_IN_ROOM, (room_descriptor(t),)) for t in targets]
+    return [_join(_pick(rng, lx.OPENERS), first), second], steps

@@ -1,4 +1,4 @@
-"""Grounding models: Single-RNN, J-DRAGGN and I-DRAGGN, their training and model directories.
+"""Grounding models: Single-RNN, J-, I- and H-DRAGGN, their training and model directories.
 
 Typical use::
 
@@ -14,6 +14,7 @@ from draggn.language.segmentation import segment_command as segment
 from draggn.models.config import (
     Architecture,
     GroundingConfig,
+    HDraggnConfig,
     IDraggnConfig,
     JDraggnConfig,
     SingleRNNConfig,
@@ -43,6 +44,7 @@ __all__ = [
     "EvaluationReport",
     "GroundingConfig",
     "GroundingModel",
+    "HDraggnConfig",
     "IDraggnConfig",
     "JDraggnConfig",
     "Prediction",

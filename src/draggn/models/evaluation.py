@@ -30,6 +30,7 @@ from draggn.models.grounding_model import GroundingModel
 from draggn.models.outputs import Allowed
 from draggn.models.reading import read_tokens
 from draggn.models.understanding import understand
+from draggn.world.state import State
 
 SPLIT_COLUMNS: dict[str, tuple[str, str]] = {
     "standard": ("action", "goal"),
@@ -104,13 +105,16 @@ def evaluate(
     *,
     allowed: Allowed | None = None,
     segmenter: Segmenter | None = segment,
+    state: State | None = None,
 ) -> EvaluationReport:
     """Columns ``exact`` and ``primitive`` over ``examples``, understood as users' commands.
 
     ``segmenter`` cuts each command's read text into steps (the rule-based segmenter by
-    default; ``None`` grounds every command as one step).
+    default; ``None`` grounds every command as one step). ``state`` is the world they are
+    read for, as the predictor reads them (see :func:`understand`).
     """
-    understood = understand(model, [e.text for e in examples], allowed=allowed, segmenter=segmenter)
+    texts = [e.text for e in examples]
+    understood = understand(model, texts, allowed=allowed, segmenter=segmenter, state=state)
     tasks = [u.task for u in understood]
     exact, errors = _score(examples, tasks)
     primitive, _ = _score(examples, tasks, same_execution)

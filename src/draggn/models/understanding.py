@@ -7,7 +7,9 @@
 2. **Read** it (:func:`read`): the model's own tokenisation (normalised text for models
    trained that way), then spelling correction of the words the model does not know, against
    its vocabulary, the lexicon and the current world's words. Corrections are kept to be
-   reported; words that stay unknown are listed as ignored.
+   reported; words that stay unknown are listed as ignored. Rooms named by their looks or
+   contents ("the room the basket is in") are resolved against the world
+   (:mod:`draggn.grounding.references`) and reported the same way.
 3. **Segment** it (:func:`~draggn.language.segmentation.segment_command`): one segment per
    callable unit.
 4. **Gate** it: a command none of whose words the model knows, most of whose words it does
@@ -23,8 +25,10 @@ evaluation scores.
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
+from draggn.grounding.mentions import world_words
+from draggn.grounding.references import resolve_references
 from draggn.language import lexicon as lx
 from draggn.language.anchors import names_something
 from draggn.language.schema import MAX_STEPS, Task, UnitKind
@@ -33,11 +37,13 @@ from draggn.language.tokenize import Vocabulary
 from draggn.models.grounding_model import GroundingModel
 from draggn.models.outputs import Allowed, Prediction
 from draggn.models.reading import Reading, read_tokens
+from draggn.world.state import State
 
 #: commands longer than this are refused rather than read (no command needs a page of text)
 MAX_COMMAND_CHARACTERS = 2000
-#: at most this many segments per command (bounds execution time on pathological input)
-MAX_SEGMENTS = 20
+#: at most this many segments per command (bounds execution time on pathological input;
+#: the paper's workers wrote commands of up to 27 steps)
+MAX_SEGMENTS = 50
 
 Segmenter = Callable[[str], list[str]]
 
@@ -75,13 +81,14 @@ class Understanding:
 
     @property
     def confidence(self) -> float:
-        """The probability of the whole reading: the product over segments (0 if refused)."""
+        """How sure the reading is: its least sure segment's confidence (0 if refused).
+
+        The predictor acts on a command only when every segment clears the threshold, so this
+        is the number its threshold compares, and the one calibration should judge.
+        """
         if self.task is None:
             return 0.0
-        product = 1.0
-        for segment in self.segments:
-            product *= segment.confidence
-        return product
+        return min(segment.confidence for segment in self.segments)
 
 
 def read(model: GroundingModel, text: str, words: Iterable[str] = ()) -> Reading:
@@ -179,17 +186,18 @@ def understand(
     model: GroundingModel,
     texts: Sequence[str],
     *,
-    words: Iterable[str] = (),
+    state: State | None = None,
     allowed: Allowed | None = None,
     segmenter: Segmenter | None = segment_command,
 ) -> list[Understanding]:
     """Understand each command (see the module docs); one batched model call for all.
 
-    ``words`` are the current world's words, for spelling correction. ``segmenter=None``
+    ``state``, the world the commands are for, lends its words to spelling correction and
+    resolves rooms named by their contents ("the room the basket is in"). ``segmenter=None``
     grounds every command as one step (as the paper's test sets are); any other segmenter
     gets the command's read text.
     """
-    world_words = tuple(words)
+    world = tuple(world_words(state)) if state is not None else ()
     results: list[Understanding | None] = []
     pending: list[tuple[int, _Pending]] = []
     for text in texts:
@@ -197,12 +205,14 @@ def understand(
         if problem is not None:
             results.append(Understanding(str(text), Reading(()), refusal=problem))
             continue
-        reading = read(model, text, world_words)
+        reading = read(model, text, world)
+        if state is not None:
+            reading = _with_references(reading, state)
         problem = _unknown_words_problem(reading, model.vocabulary) or _mostly_unknown_problem(
             reading
         )
         segments = _segments_of(reading, segmenter) if problem is None else []
-        tokens = [list(read(model, segment, world_words).tokens) for segment in segments]
+        tokens = [list(read(model, segment, world).tokens) for segment in segments]
         problem = problem or _segments_problem(segments, tokens)
         if problem is not None:
             results.append(Understanding(text, reading, refusal=problem))
@@ -222,6 +232,13 @@ def understand(
         problem = next((p for p in map(_count_problem, segments) if p), None)
         results[index] = Understanding(item.text, item.reading, segments, problem)
     return [r for r in results if r is not None]
+
+
+def _with_references(reading: Reading, state: State) -> Reading:
+    tokens, rewrites = resolve_references(reading.tokens, state)
+    if not rewrites:
+        return reading
+    return replace(reading, tokens=tuple(tokens), corrections=reading.corrections + tuple(rewrites))
 
 
 def _segments_of(reading: Reading, segmenter: Segmenter | None) -> list[str]:

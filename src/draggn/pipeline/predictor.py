@@ -27,7 +27,7 @@ from dataclasses import dataclass, replace
 
 from draggn.constants import CommandKind, Outcome
 from draggn.errors import DraggnError, GroundingError, ModelError
-from draggn.grounding import describe_block, ground_step, world_words
+from draggn.grounding import describe_block, ground_step
 from draggn.language.schema import Step, Task, UnitKind
 from draggn.language.tokenize import tokenize
 from draggn.models import GroundingModel, load_model
@@ -47,9 +47,10 @@ from draggn.pipeline.result import CommandResult, GroundedStep
 from draggn.planning import Disturbance
 from draggn.world.classic import classic_state
 from draggn.world.dynamics import DETERMINISTIC, Dynamics
-from draggn.world.goals import Goal
+from draggn.world.goals import Goal, Proposition, Relation
 from draggn.world.state import State
 
+BLOCK_IN_ROOM = Relation.BLOCK_IN_ROOM.value
 #: how many readings an unsure robot offers ("did you mean ...?")
 READINGS = 3
 
@@ -133,7 +134,7 @@ class Predictor:
         over the whole command): goal units re-plan around them, movement units cannot.
         """
         state = state if state is not None else classic_state()
-        [understanding] = understand(self.model, [text], words=world_words(state))
+        [understanding] = understand(self.model, [text], state=state)
         return self.carry_out(understanding, state, execute=execute, disturbances=disturbances)
 
     def carry_out(
@@ -209,13 +210,16 @@ class Predictor:
         trace: list[State] = [state]
         grounded: list[GroundedStep] = []
         message: str | None = None
+        placed: list[Proposition] = []  # blocks earlier goal steps put in rooms stay there
         for segment in steps:
             coming = shifted(disturbances, len(trace) - 1)
-            outcome = self._run_step(segment, trace, rng, execute, coming)
+            outcome = self._run_step(segment, trace, rng, execute, coming, tuple(placed))
             grounded.append(outcome)
             if not outcome.success:
                 message = outcome.message
                 break
+            if outcome.goal is not None:
+                placed = [p for p in outcome.goal.propositions if p.predicate == BLOCK_IN_ROOM]
         kind = _kind_of({g.kind for g in grounded}, len(steps))
         success = all(g.success for g in grounded) and len(grounded) == len(steps)
         return CommandResult(text, kind, tuple(grounded), tuple(trace), success, message)
@@ -285,8 +289,14 @@ class Predictor:
         rng: random.Random,
         execute: bool,
         disturbances: Sequence[Disturbance],
+        placed: tuple[Proposition, ...] = (),
     ) -> GroundedStep:
-        """Carry out one segment from ``trace[-1]``, extending ``trace`` with what happened."""
+        """Carry out one segment from ``trace[-1]``, extending ``trace`` with what happened.
+
+        ``placed``: blocks that earlier goals of the command put in rooms. A goal step keeps
+        them there unless it moves that block itself, so "put the chair in the blue room and
+        the basket in the green room" ends with both where they were sent.
+        """
         settings = self.settings
         text, step, confidence = segment.text, segment.step, segment.confidence
         current = trace[-1]
@@ -302,7 +312,7 @@ class Predictor:
                 text, step, confidence, actions=actions, message=note, outcome=outcome
             )
         try:
-            goal = self._ground(segment, current)
+            goal = _keeping(self._ground(segment, current), placed)
         except GroundingError as error:
             note = f"cannot ground '{text}' ({step}) in this world: {error}"
             return GroundedStep(
@@ -347,6 +357,13 @@ class _Segment:
     confidence: float
     #: the model's next readings with their probabilities
     alternatives: tuple[tuple[Step, float], ...] = ()
+
+
+def _keeping(goal: Goal, placed: tuple[Proposition, ...]) -> Goal:
+    """``goal`` and the earlier block placements it does not overrule."""
+    moved = {p.args[0] for p in goal.propositions if p.predicate == BLOCK_IN_ROOM}
+    kept = tuple(p for p in placed if p.args[0] not in moved)
+    return Goal(kept + goal.propositions) if kept else goal
 
 
 def _unsure_message(segment: _Segment, readings: tuple[Alternative, ...], threshold: float) -> str:

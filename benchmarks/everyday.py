@@ -1,0 +1,83 @@
+"""Everyday commands: carried out as meant, and never a wrong move.
+
+``benchmarks/data/everyday_commands.tsv`` holds commands written for this benchmark (not
+taken from any data set or issue) in the classic world, the four-room world and the
+five-room world (``examples/layouts``), each with what it means: a goal that must hold when
+the robot stops, the primitive actions it must take, or ``refuse`` (the command asks for
+something the world lacks, or means nothing: the robot must not move). Every command runs
+through ``Predictor.run`` with the default settings. Printed: the share carried out as
+meant, per world, and how many commands whose meaning was missed still moved the robot
+(the target is none).
+
+    .venv/bin/python benchmarks/everyday.py [--model DIR] [--show-misses]
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+from collections import defaultdict
+from pathlib import Path
+
+from draggn.pipeline import Predictor, describe_result
+from draggn.pipeline.result import CommandResult
+from draggn.world import Goal, State, classic_state, load_world
+
+HERE = Path(__file__).resolve().parent
+COMMANDS = HERE / "data" / "everyday_commands.tsv"
+LAYOUTS = HERE.parent / "examples" / "layouts"
+WORLDS = {
+    "classic": "classic",
+    "four": LAYOUTS / "four_rooms.json",
+    "five": LAYOUTS / "five_rooms.json",
+}
+
+
+def world(name: str) -> State:
+    where = WORLDS[name]
+    return classic_state() if where == "classic" else load_world(str(where))
+
+
+def meant(result: CommandResult, expect: str) -> bool:
+    """Whether the run did what the command means."""
+    moved = len(result.trace) > 1
+    if expect == "refuse":
+        return not moved and not result.success
+    if not result.success:
+        return False
+    kind, _, value = expect.partition(":")
+    if kind == "goal":
+        return Goal.parse(value).holds(result.final_state)
+    return [a.label for a in result.actions] == value.split(",")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--model", help="a model directory (default: the embedded model)")
+    parser.add_argument("--show-misses", action="store_true")
+    args = parser.parse_args()
+    predictor = Predictor.load(args.model, progress=False)
+    with COMMANDS.open(encoding="utf-8") as handle:
+        rows = list(csv.DictReader(handle, delimiter="\t"))
+    right: dict[str, list[bool]] = defaultdict(list)
+    wrong_moves = 0
+    for row in rows:
+        result = predictor.run(row["text"], world(row["layout"]))
+        ok = meant(result, row["expect"])
+        right[row["layout"]].append(ok)
+        if not ok and len(result.trace) > 1:
+            wrong_moves += 1
+        if not ok and args.show_misses:
+            print(f"MISSED [{row['layout']}] {row['text']!r} (expected {row['expect']})")
+            print("    " + describe_result(result).split("\n\n")[0].replace("\n", "\n    "))
+    total = [ok for oks in right.values() for ok in oks]
+    for name, oks in right.items():
+        print(
+            f"{name:<8} {100 * sum(oks) / len(oks):5.1f}% carried out as meant ({sum(oks)}/{len(oks)})"
+        )
+    print(f"{'all':<8} {100 * sum(total) / len(total):5.1f}% ({sum(total)}/{len(total)})")
+    print(f"missed commands that still moved the robot: {wrong_moves}")
+
+
+if __name__ == "__main__":
+    main()

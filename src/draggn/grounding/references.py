@@ -1,0 +1,80 @@
+"""Rooms named by what they look like or what is in them, resolved against the world.
+
+"The room with the green floor" is the green room in any world, but "the room the basket is
+in" is whichever room the basket stands in *now*: no model trained on sentences can know
+that, and one taught it in one world ties "basket" to a colour. So before grounding, the
+reader rewrites such phrases into the colour words the models know, using the current state,
+and reports each rewrite like a spelling correction:
+
+* looks: "the room with the/a X floor", "the room that has a X floor", "the room whose floor
+  is X", "the X floored / painted / colored room", "the room colored X" -> "the X room";
+* contents: "the room with the OBJ (in it)", "the room that has the OBJ", "the room where
+  the OBJ is", "the room the OBJ is in" -> "the C room", where C is the colour of the room
+  the one block matching OBJ ("basket", "yellow chair", "object") stands in. A description
+  that matches no block, or several, or a block between rooms, is left as it is (the
+  Grounding Module or the model then says what is wrong).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+
+from draggn.errors import GroundingError
+from draggn.grounding.mentions import describe_block
+from draggn.grounding.module import resolve_block
+from draggn.language.lexicon import COLOR_NAMES, OBJECT_NAMES, SHAPE_NAMES
+from draggn.language.spelling import Correction
+from draggn.world.state import State
+
+_COLOR = r"(?P<color>[a-z]+)"
+_LOOKS = [
+    re.compile(rf"\bthe room (?:with|that has) (?:the|a) {_COLOR} floor\b"),
+    re.compile(rf"\bthe room whose floor is {_COLOR}\b"),
+    re.compile(rf"\bthe {_COLOR} (?:floored|painted|colored|coloured) room\b"),
+    re.compile(rf"\bthe room colou?red {_COLOR}\b"),
+]
+_OBJECT = r"(?P<object>(?:[a-z]+ )?[a-z]+)"
+_CONTENTS = [
+    re.compile(rf"\bthe room with the {_OBJECT} in it\b"),
+    re.compile(rf"\bthe room (?:with|that has) the {_OBJECT}\b"),
+    re.compile(rf"\bthe room where the {_OBJECT} is\b"),
+    re.compile(rf"\bthe room the {_OBJECT} is in\b"),
+]
+
+
+def resolve_references(tokens: Sequence[str], state: State) -> tuple[list[str], list[Correction]]:
+    """``tokens`` with rooms named by looks or contents rewritten as "the C room"."""
+    text = " ".join(tokens)
+    rewrites: list[Correction] = []
+    for pattern in _LOOKS:
+        text = pattern.sub(lambda m: _by_looks(m, rewrites), text)
+    for pattern in _CONTENTS:
+        text = pattern.sub(lambda m: _by_contents(m, state, rewrites), text)
+    return (text.split(" ") if text else []), rewrites
+
+
+def _by_looks(match: re.Match[str], rewrites: list[Correction]) -> str:
+    color = match.group("color")
+    if color not in COLOR_NAMES:
+        return match.group(0)
+    return _rewrite(match, f"the {color} room", rewrites)
+
+
+def _by_contents(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
+    words = match.group("object").split(" ")
+    if words[-1] not in SHAPE_NAMES and words[-1] not in OBJECT_NAMES:
+        return match.group(0)
+    try:
+        block = resolve_block(describe_block(words), state)
+    except GroundingError:
+        return match.group(0)
+    room = state.layout.room_at(block.x, block.y)
+    if room is None or len(state.layout.rooms_with_color(room.color)) != 1:
+        return match.group(0)
+    return _rewrite(match, f"the {room.color.value} room", rewrites)
+
+
+def _rewrite(match: re.Match[str], replacement: str, rewrites: list[Correction]) -> str:
+    rewrites.append(Correction(match.group(0), replacement))
+    return replacement

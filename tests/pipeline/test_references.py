@@ -1,0 +1,60 @@
+"""Rooms named by their looks or their contents are resolved against the world."""
+
+from __future__ import annotations
+
+import pytest
+
+from draggn.grounding.references import resolve_references
+from draggn.world import classic_state, load_world
+
+FIVE_ROOMS = "examples/layouts/five_rooms.json"
+
+
+@pytest.mark.parametrize(
+    ("text", "read"),
+    [
+        ("go to the room with the green floor", "go to the green room"),
+        ("go to the room whose floor is blue", "go to the blue room"),
+        ("go into the red painted room", "go into the red room"),
+        ("go to the room the basket is in", "go to the red room"),
+        ("go to the room where the basket is", "go to the red room"),
+        ("take the basket to the room with a green floor", "take the basket to the green room"),
+    ],
+)
+def test_classic_world(text: str, read: str) -> None:
+    tokens, rewrites = resolve_references(text.split(), classic_state())
+    assert " ".join(tokens) == read
+    assert len(rewrites) == 1 and rewrites[0].read_as in read
+
+
+@pytest.mark.parametrize(
+    ("text", "read"),
+    [
+        ("go to the room the yellow chair is in", "go to the yellow room"),
+        ("go to the room with the backpack", "go to the green room"),
+        ("go to the room that has the bag", "go to the room that has the bag"),  # bag/backpack
+        ("go to the room with the object", "go to the room with the object"),  # four blocks
+    ],
+)
+def test_contents_resolve_only_to_one_block(text: str, read: str) -> None:
+    tokens, _ = resolve_references(text.split(), load_world(FIVE_ROOMS))
+    assert " ".join(tokens) == read
+
+
+def test_the_room_follows_the_block_when_it_moves() -> None:
+    moved = classic_state().with_block_at("block0", 2, 6)  # into the green room
+    tokens, _ = resolve_references("go to the room the basket is in".split(), moved)
+    assert tokens == "go to the green room".split()
+
+
+def test_words_that_name_no_colour_or_block_are_left_alone() -> None:
+    text = "go to the room with the dog floor".split()
+    assert resolve_references(text, classic_state()) == (text, [])
+
+
+@pytest.mark.xdist_group("default_model")
+def test_the_predictor_goes_where_the_block_is(predictor) -> None:
+    result = predictor.run("go to the room the basket is in", classic_state())
+    assert result.success, result.message
+    assert result.grounded_goal == "agentInRoom agent0 room0"
+    assert any(c.read_as == "the red room" for c in result.corrections)
