@@ -72,9 +72,8 @@ def main() -> None:
             print("    " + describe_result(result).split("\n\n")[0].replace("\n", "\n    "))
     total = [ok for oks in right.values() for ok in oks]
     for name, oks in right.items():
-        print(
-            f"{name:<8} {100 * sum(oks) / len(oks):5.1f}% carried out as meant ({sum(oks)}/{len(oks)})"
-        )
+        share = 100 * sum(oks) / len(oks)
+        print(f"{name:<8} {share:5.1f}% carried out as meant ({sum(oks)}/{len(oks)})")
     print(f"{'all':<8} {100 * sum(total) / len(total):5.1f}% ({sum(total)}/{len(total)})")
     print(f"missed commands that still moved the robot: {wrong_moves}")
 

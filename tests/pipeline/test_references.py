@@ -43,12 +43,12 @@ def test_contents_resolve_only_to_one_block(text: str, read: str) -> None:
 
 def test_the_room_follows_the_block_when_it_moves() -> None:
     moved = classic_state().with_block_at("block0", 2, 6)  # into the green room
-    tokens, _ = resolve_references("go to the room the basket is in".split(), moved)
-    assert tokens == "go to the green room".split()
+    tokens, _ = resolve_references(["go", "to", "the", "room", "the", "basket", "is", "in"], moved)
+    assert tokens == ["go", "to", "the", "green", "room"]
 
 
 def test_words_that_name_no_colour_or_block_are_left_alone() -> None:
-    text = "go to the room with the dog floor".split()
+    text = ["go", "to", "the", "room", "with", "the", "dog", "floor"]
     assert resolve_references(text, classic_state()) == (text, [])
 
 
