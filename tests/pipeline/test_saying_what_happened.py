@@ -14,7 +14,7 @@ from draggn.cli.main import main
 from draggn.constants import MOVE_ACTIONS, Action, Outcome
 from draggn.pipeline import Predictor, describe_result
 from draggn.pipeline.execution import movement_message
-from draggn.world import Goal, classic_state
+from draggn.world import Goal, classic_state, load_world
 
 pytestmark = pytest.mark.xdist_group("default_model")
 
@@ -116,3 +116,26 @@ def test_movement_message_counts_the_moves_that_went_somewhere(actions: list[Act
         assert message is None
     else:
         assert message is not None and message.startswith(f"moved {moved} of {len(actions)}")
+
+
+@pytest.mark.parametrize(
+    ("text", "goal"),
+    [
+        (
+            "put the chair in the blue room and the basket in the green room",
+            "blockInRoom block1 room3 blockInRoom block0 room2",
+        ),
+        (
+            "take the yellow chair to the red room, then push the blue backpack into the "
+            "magenta room",
+            "blockInRoom block1 room0 blockInRoom block3 room4",
+        ),
+    ],
+)
+def test_two_blocks_in_one_sentence_both_end_where_they_were_sent(predictor, text, goal) -> None:
+    world = load_world("examples/layouts/five_rooms.json")
+    result = predictor.run(text, world)
+    assert result.success, describe_result(result)
+    assert len(result.steps) == 2
+    assert result.steps[-1].goal == Goal.parse(goal)  # the second goal keeps the first block
+    assert Goal.parse(goal).holds(result.final_state)
