@@ -286,13 +286,17 @@ def _mc_row(
         inputs.lengths[row : row + 1].repeat(samples),
         None if inputs.chars is None else inputs.chars[row : row + 1, :width].repeat(samples, 1, 1),
     )
-    network.train()  # dropout on
+    dropouts = [m for m in network.modules() if isinstance(m, torch.nn.Dropout)]
+    saved = torch.get_rng_state()
     try:
-        with torch.random.fork_rng(devices=[]):
-            torch.manual_seed(MC_DROPOUT_SEED)
-            logits, _ = run_network(network, alone)
+        for module in dropouts:  # only dropout on: cheaper than network.train()
+            module.train()
+        torch.default_generator.manual_seed(MC_DROPOUT_SEED)
+        logits, _ = run_network(network, alone)
     finally:
-        network.eval()
+        for module in dropouts:
+            module.eval()
+        torch.set_rng_state(saved)
     averaged = []
     for head in logits:  # (S, V)
         mean = torch.softmax(head / config.temperature, dim=-1).mean(dim=0, keepdim=True)

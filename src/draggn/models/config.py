@@ -169,6 +169,10 @@ class HDraggnConfig(GroundingConfig):
     #: heads attend over each token's own features as well as its encoder state, meant to let
     #: a word read the same in a context never seen in training; off: no clear gain measured
     pool_features: bool = False
+    #: slot heads read the token features (word + characters) where their attention points,
+    #: not the encoder states: the encoder decides where to look, the word what is read, so
+    #: a count reads the same after any direction
+    arguments_read_features: bool = False
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -178,7 +182,7 @@ class HDraggnConfig(GroundingConfig):
                 raise ModelError(f"config {name} must be a positive integer, got {value!r}")
         if self.char_kernel % 2 == 0:
             raise ModelError(f"config char_kernel must be odd, got {self.char_kernel}")
-        for name in ("shared_encoder", "pool_features"):
+        for name in ("shared_encoder", "pool_features", "arguments_read_features"):
             if not isinstance(getattr(self, name), bool):
                 raise ModelError(
                     f"config {name} must be true or false, got {getattr(self, name)!r}"

@@ -152,11 +152,13 @@ class AttentionPool(nn.Module):
         self.key = nn.Linear(state_size, attention_size)
         self.query = nn.Parameter(torch.randn(attention_size) / attention_size**0.5)
 
-    def forward(self, states: Tensor, mask: Tensor) -> Tensor:
-        # states (B, T, S), mask (B, T) true at real tokens
+    def forward(self, states: Tensor, mask: Tensor, values: Tensor | None = None) -> Tensor:
+        # states (B, T, S) scored, mask (B, T) true at real tokens, values (B, T, V) averaged
+        # (default: the states themselves)
         scores = torch.tanh(self.key(states)) @ self.query  # (B, T)
         weights = torch.softmax(scores.masked_fill(~mask, float("-inf")), dim=1)  # (B, T)
-        return (weights.unsqueeze(1) @ states).squeeze(1)  # (B, S)
+        read = states if values is None else values
+        return (weights.unsqueeze(1) @ read).squeeze(1)  # (B, S or V)
 
 
 # -- the network ---------------------------------------------------------------------------
@@ -187,8 +189,10 @@ class HDraggn(nn.Module):
         self.argument_pools = nn.ModuleList(
             AttentionPool(state, c.attention_size) for _ in slot_sizes
         )
+        self.arguments_read_features = c.arguments_read_features
+        read = features if c.arguments_read_features else state
         self.argument_heads = nn.ModuleList(
-            FeedForward(state, c.head_hidden_size, size, c.dropout) for size in slot_sizes
+            FeedForward(read, c.head_hidden_size, size, c.dropout) for size in slot_sizes
         )
 
     def forward(
@@ -212,7 +216,8 @@ class HDraggn(nn.Module):
             unit_states = torch.cat([unit_states, x], dim=-1)
             argument_states = torch.cat([argument_states, x], dim=-1)
         logits = [self.unit_head(self.unit_pool(unit_states, mask))]  # [(B, U)]
+        values = x if self.arguments_read_features else None  # (B, T, E + F) or the states
         for pool, head in zip(self.argument_pools, self.argument_heads, strict=True):
-            logits.append(head(pool(argument_states, mask)))  # + (B, V_slot)
+            logits.append(head(pool(argument_states, mask, values)))  # + (B, V_slot)
         loss = None if targets is None else summed_cross_entropy(logits, targets)
         return logits, loss
