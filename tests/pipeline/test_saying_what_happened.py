@@ -139,3 +139,22 @@ def test_two_blocks_in_one_sentence_both_end_where_they_were_sent(predictor, tex
     assert len(result.steps) == 2
     assert result.steps[-1].goal == Goal.parse(goal)  # the second goal keeps the first block
     assert Goal.parse(goal).holds(result.final_state)
+
+
+def test_an_unsure_robot_asks_with_readings_the_world_can_carry_out(default_model_dir) -> None:
+    from draggn.pipeline import PredictorSettings
+
+    unsure = Predictor.from_directory(default_model_dir, PredictorSettings(min_confidence=1.01))
+    result = unsure.run("go to the green room", classic_state())
+    assert result.outcome is Outcome.UNSURE
+    assert result.trace == (classic_state(),)
+    assert 1 <= len(result.alternatives) <= 3
+    rooms = {"roomIsRed", "roomIsGreen", "roomIsBlue"}
+    for reading in result.alternatives:
+        step = reading.task.steps[0]
+        assert step.kind.value == "action" or set(step.arguments) <= rooms
+    assert result.alternatives[0].step.surface() == "go to the green room"
+    payload = result.to_dict()
+    assert payload["outcome"] == "unsure"
+    assert payload["alternatives"][0]["says"] == "go to the green room"
+    assert "Did you mean 'go to the green room'" in (result.message or "")

@@ -32,6 +32,8 @@ from draggn.language.spelling import MIN_LENGTH, Correction, SpellingCorrector
 from draggn.language.tokenize import Vocabulary, canonical_number
 from draggn.models.config import GroundingConfig
 
+#: the clause marks normalised text keeps (see :mod:`draggn.language.normalize`)
+CLAUSE_MARKS = frozenset({",", "."})
 #: a word this many times rarer than a word one edit away is taken for a slip of it
 TYPO_RATIO = 20
 
@@ -105,8 +107,17 @@ def training_vocabulary(
 
 def _known(tokens: Sequence[str], vocabulary: Vocabulary) -> list[str]:
     """The tokens without the words the vocabulary lacks: they would only be unknown-word
-    tokens whose presence, not meaning, sways the encoder ("go to the red room please")."""
-    return [t for t in tokens if t in vocabulary or not t.isalpha()]
+    tokens whose presence, not meaning, sways the encoder ("go to the red room please").
+    Clause marks left at an end or doubled by a dropped word go too ("steps . xyzzy")."""
+    kept = [t for t in tokens if t in vocabulary or not t.isalpha()]
+    tidy: list[str] = []
+    for token in kept:
+        if token in CLAUSE_MARKS and (not tidy or tidy[-1] in CLAUSE_MARKS):
+            continue
+        tidy.append(token)
+    while tidy and tidy[-1] in CLAUSE_MARKS:
+        tidy.pop()
+    return tidy
 
 
 def likely_typos(counts: Counter[str], ratio: int = TYPO_RATIO) -> frozenset[str]:

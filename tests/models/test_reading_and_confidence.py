@@ -1,0 +1,125 @@
+"""How models read text and how sure they are: normalisation and spelling in training and at
+inference, Monte Carlo dropout confidence, alternatives, and the understanding gates."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import pytest
+import torch
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from draggn.errors import ModelError
+from draggn.language.schema import all_steps
+from draggn.models import GroundingConfig, train_model, understand
+from draggn.models.reading import read_tokens, training_vocabulary
+from draggn.models.understanding import MAX_SEGMENTS
+
+READING = {"normalize_text": True, "correct_spelling": True, "min_word_count": 1}
+
+
+@pytest.fixture(scope="module")
+def reader(train_examples, tiny_config, fast):
+    """A small I-DRAGGN that normalises, corrects spelling and uses MC dropout."""
+    config = replace(tiny_config("i-draggn"), **READING, mc_samples=8)
+    return train_model("i-draggn", train_examples, seed=1, config=config, training=fast,
+                       progress=False)  # fmt: skip
+
+
+def test_training_reads_through_the_corrector() -> None:
+    config = GroundingConfig(**READING)
+    typed = [["go", "to", "the", "green", "room"]] * 40 + [["go", "to", "the", "gren", "room"]]
+    vocabulary, read = training_vocabulary(config, typed)
+    assert "gren" not in vocabulary
+    assert read[-1] == ["go", "to", "the", "green", "room"]
+
+
+def test_inference_reads_as_training_did(reader) -> None:
+    reading = read_tokens(reader.config, reader.vocabulary, "Go UP three steps!!! xyzzy")
+    assert reading.tokens == ("go", "up", "3", "steps")
+    assert reading.ignored == ("xyzzy",)
+
+
+@pytest.mark.parametrize("field", ["normalize_text", "correct_spelling"])
+def test_reading_flags_must_be_booleans(field: str) -> None:
+    with pytest.raises(ModelError, match=field):
+        GroundingConfig(**{field: "yes"})
+
+
+@pytest.mark.parametrize("samples", [-1, 257, 1.5, True])
+def test_mc_samples_must_be_a_small_count(samples) -> None:
+    with pytest.raises(ModelError, match="mc_samples"):
+        GroundingConfig(mc_samples=samples)
+
+
+@settings(max_examples=15)
+@given(
+    st.lists(
+        st.sampled_from(
+            [
+                "go up two steps",
+                "go to the red room",
+                "move left three",
+                "take the block to the green room",
+            ]
+        ),
+        min_size=1,
+        max_size=6,
+    )
+)
+def test_a_texts_confidence_does_not_depend_on_its_batch(reader, texts) -> None:
+    alone = [reader.predict([text])[0].confidence for text in texts]
+    together = [p.confidence for p in reader.predict(texts)]
+    assert together == pytest.approx(alone, abs=1e-6)
+
+
+def test_mc_dropout_keeps_the_callers_random_state(reader) -> None:
+    torch.manual_seed(123)
+    expected = torch.rand(3)
+    torch.manual_seed(123)
+    reader.predict(["go up two steps"])
+    assert torch.equal(torch.rand(3), expected)
+
+
+def test_mc_dropout_is_a_probability_and_repeatable(reader) -> None:
+    first = reader.predict(["go up two steps", "go to the red room"])
+    second = reader.predict(["go up two steps", "go to the red room"])
+    assert [p.confidence for p in first] == [p.confidence for p in second]
+    assert all(0.0 < p.confidence <= 1.0 for p in first)
+
+
+def test_alternatives_are_other_valid_readings_in_order(trained) -> None:
+    valid = set(all_steps())
+    for arch in ("single-rnn", "j-draggn", "i-draggn"):
+        (prediction,) = trained[arch].predict(["go up two steps"])
+        steps = [a.task.steps[0] for a in prediction.alternatives]
+        assert prediction.task.steps[0] not in steps
+        assert len(steps) == len(set(steps)) and set(steps) <= valid
+        confidences = [a.confidence for a in prediction.alternatives]
+        assert confidences == sorted(confidences, reverse=True)
+        assert all(c <= prediction.confidence + 1e-9 for c in confidences)
+
+
+def test_a_command_of_mostly_unknown_words_is_refused(reader) -> None:
+    (understood,) = understand(reader, ["the quick brown fox jumps left"])
+    assert understood.task is None
+    assert "most of its words are unknown" in (understood.refusal or "")
+
+
+def test_a_command_of_too_many_parts_is_refused(reader) -> None:
+    text = ", then ".join(["go up one step"] * (MAX_SEGMENTS + 1))
+    (understood,) = understand(reader, [text])
+    assert understood.task is None
+    assert f"at most {MAX_SEGMENTS}" in (understood.refusal or "")
+
+
+@given(
+    st.sampled_from(["go up two steps", "go to the red room"]),
+    st.lists(st.sampled_from(["!", "?", "...", " 🙂", ",", "!!!", " ?!"]), max_size=3),
+)
+@settings(max_examples=20)
+def test_punctuation_that_means_nothing_never_changes_the_answer(reader, text, tail) -> None:
+    clean, noisy = understand(reader, [text, text.upper() + "".join(tail)])
+    assert noisy.task == clean.task
+    assert noisy.confidence == pytest.approx(clean.confidence)
