@@ -15,7 +15,8 @@ Two tools:
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -266,14 +267,34 @@ def decoding_logits(
     so a text's confidence does not depend on the batch it came in; the caller's random state
     is kept.
     """
-    if not config.mc_samples:
-        network.eval()
-        logits, _ = run_network(network, inputs)
-        if config.temperature != 1.0:
-            logits = [head / config.temperature for head in logits]
-        return logits
-    rows = [_mc_row(network, inputs, row, config) for row in range(inputs.tokens.shape[0])]
-    return [torch.cat(heads) for heads in zip(*rows, strict=True)]
+    with one_thread():
+        if not config.mc_samples:
+            network.eval()
+            logits, _ = run_network(network, inputs)
+            if config.temperature != 1.0:
+                logits = [head / config.temperature for head in logits]
+            return logits
+        rows = [_mc_row(network, inputs, row, config) for row in range(inputs.tokens.shape[0])]
+        return [torch.cat(heads) for heads in zip(*rows, strict=True)]
+
+
+@contextmanager
+def one_thread() -> Iterator[None]:
+    """Run torch on one intra-op thread, restoring the caller's count afterwards.
+
+    These networks are tiny: on two cores, waking a second thread for every small matrix
+    product made Monte Carlo dropout 50 times slower (90 ms instead of 1.4 ms per command,
+    measured with ``benchmarks/bench_pipeline.py``).
+    """
+    previous = torch.get_num_threads()
+    if previous == 1:
+        yield
+        return
+    torch.set_num_threads(1)
+    try:
+        yield
+    finally:
+        torch.set_num_threads(previous)
 
 
 def _mc_row(

@@ -17,7 +17,7 @@ from torch import nn
 from draggn.errors import GroundingError
 from draggn.language.schema import UnitKind
 from draggn.language.tokenize import Vocabulary
-from draggn.models.calibration import decoding_logits
+from draggn.models.calibration import decoding_logits, one_thread
 from draggn.models.config import Architecture, GroundingConfig
 from draggn.models.network import NetworkInput, build_network, network_input
 from draggn.models.outputs import NO_LIMIT, Allowed, OutputSpace, Prediction
@@ -94,7 +94,7 @@ class GroundingModel:
         order = sorted(range(len(token_lists)), key=lambda i: len(token_lists[i]))
         results: list[Prediction | None] = [None] * len(token_lists)
         self.network.eval()
-        with torch.inference_mode():
+        with torch.inference_mode(), one_thread():  # tiny networks: one thread is fastest
             for start in range(0, len(order), PREDICT_BATCH):
                 chunk = order[start : start + PREDICT_BATCH]
                 inputs = self.network_input([token_lists[i] for i in chunk])
