@@ -51,8 +51,13 @@ def _inputs(token_lists: list[list[str]], vocab: int = 20):
     return network_input(Architecture.H_DRAGGN, ids, token_lists)
 
 
-def test_forward_shapes_and_loss():
-    network = _network()
+@pytest.mark.parametrize(
+    "variant",
+    [{}, {"shared_encoder": True}, {"pool_features": True}, {"arguments_read_features": True}],
+)
+def test_forward_shapes_and_loss(variant):
+    torch.manual_seed(0)
+    network = HDraggn(replace(TINY, **variant), 20, HEADS).eval()
     inputs = _inputs([["go", "up", "three"], ["go", "to", "the", "green", "room"]])
     assert inputs.tokens.shape == (2, 5) and inputs.chars is not None
     assert inputs.chars.shape == (2, 5, 5)  # the longest token: "three", "green"
