@@ -14,7 +14,7 @@ from hypothesis import strategies as st
 from draggn.cli.main import main
 from draggn.errors import ModelError
 from draggn.models import GroundingConfig, load_model, train_model
-from draggn.models.calibration import fit_temperature, reliability
+from draggn.models.calibration import DEFAULT_MIN_CONFIDENCE, fit_temperature, reliability
 from draggn.models.layers import IGNORE
 
 probability = st.floats(min_value=0.0, max_value=1.0, allow_nan=False)
@@ -137,7 +137,7 @@ def test_evaluate_reports_calibration_and_draws_the_diagram(
     calibration = json.loads(capsys.readouterr().out)["calibration"]
     assert set(calibration) == {"ece", "count", "confidence", "accuracy", "bins", "risk_coverage"}
     thresholds = [point["threshold"] for point in calibration["risk_coverage"]]
-    assert thresholds == sorted(thresholds) and 0.8 in thresholds
+    assert thresholds == sorted(set(thresholds)) and DEFAULT_MIN_CONFIDENCE in thresholds
     coverages = [point["coverage"] for point in calibration["risk_coverage"]]
     assert coverages == sorted(coverages, reverse=True) and coverages[0] == 1.0
     assert png.read_bytes()[:4] == b"\x89PNG"

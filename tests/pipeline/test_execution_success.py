@@ -131,8 +131,8 @@ def test_cli_execute_scores_each_test_set_of_a_split(default_model_dir, real_dat
     assert main([*argv, "--split", "unseen", "--execute", "--json"]) == 0
     columns = json.loads(capsys.readouterr().out)["columns"]
     assert set(columns) == {
-        "unseen", "unseen_goal", "unseen_executed", "unseen_label_executed",
-        "unseen_goal_executed", "unseen_goal_label_executed",
+        "unseen", "unseen_goal", "unseen_executed", "unseen_label_executed", "unseen_asked",
+        "unseen_goal_executed", "unseen_goal_label_executed", "unseen_goal_asked",
     }  # fmt: skip
     for part in ("unseen", "unseen_goal"):
         assert columns[f"{part}_executed"]["total"] == columns[part]["total"]

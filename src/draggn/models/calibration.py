@@ -53,13 +53,17 @@ class ConfidenceBin:
         }  # fmt: skip
 
 
-#: the confidence below which the predictor asks instead of acting, by default. Chosen on
+#: the confidence below which the predictor asks instead of acting, by default: with
+#: calibrated confidence, act when the reading is more likely right than wrong. Chosen on
 #: the real train split, which the default model never trains on (Monte Carlo dropout, 16
-#: masks): acting above it covers 91% of those commands, of which 4.1% are wrong, and most of
-#: those are commands whose words contradict their label (see docs/language.md)
-DEFAULT_MIN_CONFIDENCE = 0.8
+#: masks): above 0.5 the robot acts on 97% of those commands, 5.5% of them wrong (mostly
+#: commands whose words contradict their label); 0.8 would cut that to 4.1% but make it ask
+#: about a third of the goal commands, most of which it reads right (docs/language.md)
+DEFAULT_MIN_CONFIDENCE = 0.5
 #: thresholds at which :func:`reliability` reports risk and coverage
-RISK_THRESHOLDS = (0.0, 0.3, 0.5, 0.6, 0.7, DEFAULT_MIN_CONFIDENCE, 0.9, 0.95, 0.99)
+RISK_THRESHOLDS = tuple(
+    sorted({0.0, 0.3, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 0.99, DEFAULT_MIN_CONFIDENCE})
+)
 
 
 @dataclass(frozen=True)

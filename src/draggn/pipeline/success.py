@@ -10,7 +10,9 @@ model, Grounding Module, planner and executor. The label sets the reference:
   primitive actions that executing the label gives.
 
 A run that fails or is refused never counts, even where the goal already held at the start.
-Column ``label_executed`` applies the same test to the executed labels themselves: below
+Column ``asked`` counts the commands the robot did not act on because it was unsure of its
+reading (it asks "did you mean ...?" instead); they count as not executed. Column
+``label_executed`` applies the same test to the executed labels themselves: below
 100% only where a label cannot be carried out in the world (a room colour it lacks, a goal
 out of reach), which makes those examples unfair to any model.
 
@@ -26,7 +28,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from draggn.constants import Action
+from draggn.constants import Action, Outcome
 from draggn.language.readers import Example
 from draggn.language.schema import UnitKind
 from draggn.models import ColumnScore
@@ -73,11 +75,19 @@ class ExecutionReport:
     label_executed: ColumnScore
     failures: tuple[ExecutionFailure, ...]
     name: str = ""
+    #: commands the robot did not act on because it was unsure (it asked instead)
+    asked: ColumnScore | None = None
 
     @property
     def columns(self) -> dict[str, ColumnScore]:
         prefix = f"{self.name}_" if self.name else ""
-        return {f"{prefix}executed": self.executed, f"{prefix}label_executed": self.label_executed}
+        columns = {
+            f"{prefix}executed": self.executed,
+            f"{prefix}label_executed": self.label_executed,
+        }
+        if self.asked is not None:
+            columns[f"{prefix}asked"] = self.asked
+        return columns
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -95,7 +105,7 @@ def execution_success(
 ) -> ExecutionReport:
     """Run every example's text and its label in ``state`` (the classic world by default)."""
     start = state if state is not None else classic_state()
-    executed = label_executed = 0
+    executed = label_executed = asked = 0
     failures: list[ExecutionFailure] = []
     for example in examples:
         label_run = predictor.execute_task(example.task, start, text=example.text)
@@ -107,9 +117,14 @@ def execution_success(
             failure = ExecutionFailure(example.text, _describe(reference), _happened(run), run)
             failures.append(failure)
         label_executed += _meets(label_run, reference)
+        asked += run.outcome is Outcome.UNSURE
     total = len(examples)
     return ExecutionReport(
-        ColumnScore(executed, total), ColumnScore(label_executed, total), tuple(failures), name
+        ColumnScore(executed, total),
+        ColumnScore(label_executed, total),
+        tuple(failures),
+        name,
+        ColumnScore(asked, total),
     )
 
 
