@@ -23,7 +23,9 @@ DEMO_COMMANDS: tuple[str, ...] = (
     "take the basket to the green room",
     "go up three steps",
     "walk two steps west then go to the blue room",
-    "take the chair to the green room and go to the blue room",
+    "take the basket to the green room and go to the blue room",
+    "tkae the baskte to the gren room!!",
+    "bring the chair to the red room",
     "go to the yellow room",
 )
 
