@@ -44,15 +44,8 @@ from draggn.language.schema import Step
 from draggn.models.calibration import fit_temperature
 from draggn.models.config import Architecture, GroundingConfig, default_config
 from draggn.models.grounding_model import GroundingModel
-from draggn.models.h_draggn import pad_characters
 from draggn.models.layers import IGNORE
-from draggn.models.network import (
-    NetworkInput,
-    build_network,
-    pad_batch,
-    reads_token_characters,
-    run_network,
-)
+from draggn.models.network import NetworkInput, build_network, network_input, run_network
 from draggn.models.outputs import FactoredSpace, OutputSpace, PairSpace
 from draggn.models.reading import training_vocabulary
 from draggn.models.stacked import StackedNetwork, stacked_exact_matches, stacked_loss
@@ -167,8 +160,8 @@ def train_models(
     space: OutputSpace = (
         PairSpace.from_steps(steps) if arch is Architecture.SINGLE_RNN else FactoredSpace()
     )
-    chars = _characters(token_lists) if reads_token_characters(arch) else None
-    data = _tensors([vocabulary.encode(t) for t in token_lists], steps, space, chars)
+    ids = [vocabulary.encode(t) for t in token_lists]
+    data = _tensors(network_input(arch, ids, token_lists), steps, space)
     parts = [_carve_validation(data, training.validation_fraction, seed) for seed in seeds]
     previous_threads = torch.get_num_threads()
     try:
@@ -227,18 +220,9 @@ def _single_step_examples(examples: Sequence[Example]) -> list[Example]:
     return flat
 
 
-def _characters(token_lists: list[list[str]]) -> Tensor:
-    """Character ids (N, T, C) of every example's tokens, T as :func:`pad_batch` pads."""
-    width = max((max(1, len(tokens)) for tokens in token_lists), default=1)
-    return pad_characters(token_lists, width)
-
-
-def _tensors(
-    ids: list[list[int]], steps: list[Step], space: OutputSpace, chars: Tensor | None = None
-) -> _Tensors:
-    tokens, lengths = pad_batch(ids)
+def _tensors(inputs: NetworkInput, steps: list[Step], space: OutputSpace) -> _Tensors:
     targets = torch.tensor([space.encode(step) for step in steps], dtype=torch.long)
-    return _Tensors(tokens, lengths, targets, chars)
+    return _Tensors(inputs.tokens, inputs.lengths, targets, inputs.chars)
 
 
 def _subset(data: _Tensors, index: Tensor) -> _Tensors:
@@ -360,10 +344,7 @@ def _fit(
         _MemberState({"epochs": [], "interrupted": False, "stopped_early": False}) for _ in seeds
     ]
     started = time.perf_counter()
-    bar = tqdm(
-        range(training.epochs), desc="training", unit="epoch", file=sys.stderr,
-        disable=not progress, leave=False,
-    )  # fmt: skip
+    bar = _epoch_bar(training, progress)
     try:
         for epoch in bar:
             stacked.train()
@@ -394,16 +375,35 @@ def _fit(
         bar.close()
     seconds = time.perf_counter() - started
     for member, (network, state) in enumerate(zip(networks, states, strict=True)):
-        if state.best is not None:
-            network.load_state_dict(state.best[2])
-            state.history["best_epoch"] = state.best[1]
-            state.history["best_validation_accuracy"] = state.best[0]
-        else:
-            network.load_state_dict(stacked.member_state(member))
-        network.eval()
-        state.history["seconds"] = seconds
-        state.history["ensemble_size"] = len(seeds)
+        _finish(network, state, seconds, len(seeds), last=stacked.member_state(member))
     return [state.history for state in states]
+
+
+def _epoch_bar(training: TrainingConfig, progress: bool) -> tqdm:
+    return tqdm(
+        range(training.epochs), desc="training", unit="epoch", file=sys.stderr,
+        disable=not progress, leave=False,
+    )  # fmt: skip
+
+
+def _finish(
+    network: torch.nn.Module,
+    state: _MemberState,
+    seconds: float,
+    ensemble: int,
+    last: dict[str, Tensor] | None = None,
+) -> None:
+    """Load the best epoch's weights (else ``last``, the final ones if given) and record how
+    the run went."""
+    if state.best is not None:
+        network.load_state_dict(state.best[2])
+        state.history["best_epoch"] = state.best[1]
+        state.history["best_validation_accuracy"] = state.best[0]
+    elif last is not None:
+        network.load_state_dict(last)
+    network.eval()
+    state.history["seconds"] = seconds
+    state.history["ensemble_size"] = ensemble
 
 
 def _record_epoch(
@@ -493,10 +493,7 @@ def _fit_plain(
     state = _MemberState({"epochs": [], "interrupted": False, "stopped_early": False})
     snapshot = partial(_copy_state, network)
     started = time.perf_counter()
-    bar = tqdm(
-        range(training.epochs), desc="training", unit="epoch", file=sys.stderr,
-        disable=not progress, leave=False,
-    )  # fmt: skip
+    bar = _epoch_bar(training, progress)
     try:
         with torch.random.fork_rng(devices=[]):
             torch.manual_seed(seed + _DROPOUT_SEED_OFFSET)
@@ -511,13 +508,7 @@ def _fit_plain(
         state.history["interrupted"] = True
     finally:
         bar.close()
-    if state.best is not None:
-        network.load_state_dict(state.best[2])
-        state.history["best_epoch"] = state.best[1]
-        state.history["best_validation_accuracy"] = state.best[0]
-    network.eval()
-    state.history["seconds"] = time.perf_counter() - started
-    state.history["ensemble_size"] = 1
+    _finish(network, state, time.perf_counter() - started, 1)
     return state.history
 
 
@@ -551,12 +542,9 @@ def _copy_state(network: torch.nn.Module) -> dict[str, Tensor]:
 
 
 def _exact_matches(logits: list[Tensor], targets: Tensor) -> Tensor:
-    """How many rows have every labelled head right (a 0-dim tensor: no ``.item()``)."""
-    ok = targets[:, 0] != IGNORE
-    for head, head_logits in enumerate(logits):
-        column = targets[:, head]
-        ok &= (head_logits.argmax(dim=-1) == column) | (column == IGNORE)
-    return ok.sum()
+    """How many rows have every labelled head right (a 0-dim tensor: no ``.item()``): the
+    stacked count of a one-member stack."""
+    return stacked_exact_matches([h.unsqueeze(0) for h in logits], targets.unsqueeze(0))[0]
 
 
 def _network_logits(network: torch.nn.Module, data: _Tensors) -> list[Tensor]:
