@@ -34,10 +34,6 @@ class BlockDescription:
     shapes: frozenset[Shape] = frozenset()
     name: str | None = None
 
-    @property
-    def is_empty(self) -> bool:
-        return not (self.colors or self.shapes or self.name)
-
     def matches(self, block: Block) -> bool:
         return (
             (not self.colors or block.color in self.colors)

@@ -457,14 +457,6 @@ ROOM_LOOKS: tuple[str, ...] = (
     "the {c} one",
     "the room colored {c}",
 )
-#: a room named by the block in it ("{obj}": how the block is called)
-ROOM_WITH_BLOCK: tuple[str, ...] = (
-    "the room with the {obj}",
-    "the room the {obj} is in",
-    "the room where the {obj} is",
-    "the room that has the {obj}",
-    "the room with the {obj} in it",
-)
 #: leaving one room for another ("{a}" the room left, "{b}" the room entered)
 OUT_AND_INTO: tuple[str, ...] = (
     "go out of the {a} room and into the {b} one",

@@ -12,6 +12,8 @@ from __future__ import annotations
 import random
 from collections.abc import Callable
 
+from draggn.language.lexicon import COLOR_NAMES, HEADING
+
 _KEYBOARD_NEIGHBOURS = {
     "a": "qs", "b": "vn", "c": "xv", "d": "sf", "e": "wr", "f": "dg", "g": "fh", "h": "gj",
     "i": "uo", "j": "hk", "k": "jl", "l": "k", "m": "n", "n": "bm", "o": "ip", "p": "o",
@@ -65,6 +67,8 @@ def surface(rng: random.Random, segments: list[str]) -> list[str]:
 
 #: shortest key word (colour, direction) a typo is put into: "up" has no unambiguous slip
 MIN_KEY_TYPO_LENGTH = 3
+#: the words whose typos the benchmark counts apart: colours and directions
+KEY_WORDS: frozenset[str] = frozenset(COLOR_NAMES) | frozenset(HEADING)
 
 
 def _typo_in_one(rng: random.Random, text: str, eligible: Callable[[str], bool]) -> str:
@@ -84,18 +88,16 @@ def _typo_in_one(rng: random.Random, text: str, eligible: Callable[[str], bool])
 
 def typo_in_key_word(rng: random.Random, text: str) -> str:
     """One typo in one colour or direction word ("go to the gren room")."""
-    from draggn.language.lexicon import COLOR_NAMES, HEADING
-
-    keys = set(COLOR_NAMES) | set(HEADING)
-    return _typo_in_one(rng, text, lambda w: w.lower() in keys and len(w) >= MIN_KEY_TYPO_LENGTH)
+    return _typo_in_one(
+        rng, text, lambda w: w.lower() in KEY_WORDS and len(w) >= MIN_KEY_TYPO_LENGTH
+    )
 
 
 def typo_in_other_word(rng: random.Random, text: str) -> str:
     """One typo in one word that is not a key word ("go to the red rom")."""
-    from draggn.language.lexicon import COLOR_NAMES, HEADING
-
-    keys = set(COLOR_NAMES) | set(HEADING)
-    return _typo_in_one(rng, text, lambda w: w.lower() not in keys and len(w) >= MIN_TYPO_LENGTH)
+    return _typo_in_one(
+        rng, text, lambda w: w.lower() not in KEY_WORDS and len(w) >= MIN_TYPO_LENGTH
+    )
 
 
 def _fixed(change: Callable[[str], str]) -> Perturbation:

@@ -83,6 +83,7 @@ class SpellingCorrector:
         ordered = list(dict.fromkeys([*ranked, *words]))
         self._rank = {word: rank for rank, word in enumerate(ordered)}
         self._choices = ordered
+        self._colours = [w for w in ordered if self.senses.get(w, ("", None))[0] == COLOR_SENSE]
         self.known = frozenset(vocabulary) | self.keywords
 
     def with_words(self, first: Iterable[str]) -> SpellingCorrector:
@@ -128,8 +129,9 @@ class SpellingCorrector:
         return self._closest(word) or self._split(word)
 
     def _colour(self, word: str) -> str | None:
-        colours = [w for w in self._choices if self.senses.get(w, ("", None))[0] == COLOR_SENSE]
-        found = process.extract(word, colours, scorer=OSA.distance, score_cutoff=1, limit=None)
+        found = process.extract(
+            word, self._colours, scorer=OSA.distance, score_cutoff=1, limit=None
+        )
         tied = [choice for choice, _, _ in found]
         if not tied or self._at_odds(tied):
             return None

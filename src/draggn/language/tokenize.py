@@ -87,7 +87,10 @@ class Vocabulary:
 
     def __init__(self, tokens: Sequence[str]) -> None:
         """``tokens`` are the ordinary tokens, in id order starting at 2."""
-        self._tokens: list[str] = [self.PAD_TOKEN, self.UNK_TOKEN, *tokens]
+        self._tokens: tuple[str, ...] = (self.PAD_TOKEN, self.UNK_TOKEN, *tokens)
+        #: hashed once: readers look a model's spelling corrector up by its vocabulary on
+        #: every command
+        self._hash = hash(self._tokens)
         self._index: dict[str, int] = {}
         for position, token in enumerate(self._tokens):
             if token in self._index:
@@ -137,7 +140,7 @@ class Vocabulary:
         return isinstance(other, Vocabulary) and self._tokens == other._tokens
 
     def __hash__(self) -> int:
-        return hash(tuple(self._tokens))
+        return self._hash
 
     def __repr__(self) -> str:
         return f"Vocabulary({len(self)} tokens)"
@@ -145,7 +148,7 @@ class Vocabulary:
     @property
     def tokens(self) -> tuple[str, ...]:
         """Every token in id order, the two special tokens first."""
-        return tuple(self._tokens)
+        return self._tokens
 
     # -- persistence -----------------------------------------------------------------------
 

@@ -269,17 +269,17 @@ def decoding_logits(
 
     Each text gets its own seeded masks (:data:`MC_DROPOUT_SEED`), drawn as if it were alone,
     so a text's confidence does not depend on the batch it came in; the caller's random state
-    is kept.
+    is kept. Run it on one thread (:func:`one_thread`), as ``GroundingModel.predict`` does.
     """
-    with one_thread():
-        if not config.mc_samples:
-            network.eval()
-            logits, _ = run_network(network, inputs)
-            if config.temperature != 1.0:
-                logits = [head / config.temperature for head in logits]
-            return logits
+    if not config.mc_samples:
+        network.eval()
+        logits, _ = run_network(network, inputs)
+        if config.temperature != 1.0:
+            logits = [head / config.temperature for head in logits]
+        return logits
+    with _dropout_only(network):
         rows = [_mc_row(network, inputs, row, config) for row in range(inputs.tokens.shape[0])]
-        return [torch.cat(heads) for heads in zip(*rows, strict=True)]
+    return [torch.cat(heads) for heads in zip(*rows, strict=True)]
 
 
 @contextmanager
@@ -287,8 +287,8 @@ def one_thread() -> Iterator[None]:
     """Run torch on one intra-op thread, restoring the caller's count afterwards.
 
     These networks are tiny: on two cores, waking a second thread for every small matrix
-    product made Monte Carlo dropout 50 times slower (90 ms instead of 1.4 ms per command,
-    measured with ``benchmarks/bench_pipeline.py``).
+    product made Monte Carlo dropout and decoding 30-50 times slower (90 ms instead of 1.4 ms
+    per command, measured with ``benchmarks/bench_pipeline.py``).
     """
     previous = torch.get_num_threads()
     if previous == 1:
@@ -301,6 +301,22 @@ def one_thread() -> Iterator[None]:
         torch.set_num_threads(previous)
 
 
+@contextmanager
+def _dropout_only(network: torch.nn.Module) -> Iterator[None]:
+    """Dropout modules on (cheaper than ``network.train()`` and all that a network in eval
+    mode needs for Monte Carlo dropout), and the default generator's state restored after."""
+    dropouts = [m for m in network.modules() if isinstance(m, torch.nn.Dropout)]
+    saved = torch.get_rng_state()
+    try:
+        for module in dropouts:
+            module.train()
+        yield
+    finally:
+        for module in dropouts:
+            module.eval()
+        torch.set_rng_state(saved)
+
+
 def _mc_row(
     network: torch.nn.Module, inputs: NetworkInput, row: int, config: GroundingConfig
 ) -> list[Tensor]:
@@ -311,17 +327,8 @@ def _mc_row(
         inputs.lengths[row : row + 1].repeat(samples),
         None if inputs.chars is None else inputs.chars[row : row + 1, :width].repeat(samples, 1, 1),
     )
-    dropouts = [m for m in network.modules() if isinstance(m, torch.nn.Dropout)]
-    saved = torch.get_rng_state()
-    try:
-        for module in dropouts:  # only dropout on: cheaper than network.train()
-            module.train()
-        torch.default_generator.manual_seed(MC_DROPOUT_SEED)
-        logits, _ = run_network(network, alone)
-    finally:
-        for module in dropouts:
-            module.eval()
-        torch.set_rng_state(saved)
+    torch.default_generator.manual_seed(MC_DROPOUT_SEED)
+    logits, _ = run_network(network, alone)
     averaged = []
     for head in logits:  # (S, V)
         mean = torch.softmax(head / config.temperature, dim=-1).mean(dim=0, keepdim=True)

@@ -74,10 +74,9 @@ class GroundingConfig:
     mc_samples: int = 0
 
     def __post_init__(self) -> None:
-        for name in ("embedding_size", "hidden_size", "head_hidden_size", "min_word_count"):
-            value = getattr(self, name)
-            if not isinstance(value, int) or isinstance(value, bool) or value < 1:
-                raise ModelError(f"config {name} must be a positive integer, got {value!r}")
+        _check_positive_ints(
+            self, ("embedding_size", "hidden_size", "head_hidden_size", "min_word_count")
+        )
         samples = self.mc_samples
         if not isinstance(samples, int) or isinstance(samples, bool) or not 0 <= samples <= 256:
             raise ModelError(f"config mc_samples must be an integer in 0..256, got {samples!r}")
@@ -91,11 +90,9 @@ class GroundingConfig:
             or temperature <= 0
         ):
             raise ModelError(f"config temperature must be a positive number, got {temperature!r}")
-        flags = ("normalize_numbers", "action_characters", "normalize_text", "correct_spelling")
-        for name in flags:
-            value = getattr(self, name)
-            if not isinstance(value, bool):
-                raise ModelError(f"config {name} must be true or false, got {value!r}")
+        _check_flags(
+            self, ("normalize_numbers", "action_characters", "normalize_text", "correct_spelling")
+        )
 
     def tokens(self, text: str, kind: UnitKind | None = None) -> list[str]:
         """The tokens a model with this config reads for ``text`` of the given unit kind.
@@ -176,17 +173,26 @@ class HDraggnConfig(GroundingConfig):
 
     def __post_init__(self) -> None:
         super().__post_init__()
-        for name in ("char_embedding_size", "char_features", "char_kernel", "attention_size"):
-            value = getattr(self, name)
-            if not isinstance(value, int) or isinstance(value, bool) or value < 1:
-                raise ModelError(f"config {name} must be a positive integer, got {value!r}")
+        _check_positive_ints(
+            self, ("char_embedding_size", "char_features", "char_kernel", "attention_size")
+        )
         if self.char_kernel % 2 == 0:
             raise ModelError(f"config char_kernel must be odd, got {self.char_kernel}")
-        for name in ("shared_encoder", "pool_features", "arguments_read_features"):
-            if not isinstance(getattr(self, name), bool):
-                raise ModelError(
-                    f"config {name} must be true or false, got {getattr(self, name)!r}"
-                )
+        _check_flags(self, ("shared_encoder", "pool_features", "arguments_read_features"))
+
+
+def _check_positive_ints(config: GroundingConfig, names: tuple[str, ...]) -> None:
+    for name in names:
+        value = getattr(config, name)
+        if not isinstance(value, int) or isinstance(value, bool) or value < 1:
+            raise ModelError(f"config {name} must be a positive integer, got {value!r}")
+
+
+def _check_flags(config: GroundingConfig, names: tuple[str, ...]) -> None:
+    for name in names:
+        value = getattr(config, name)
+        if not isinstance(value, bool):
+            raise ModelError(f"config {name} must be true or false, got {value!r}")
 
 
 CONFIG_CLASSES: dict[Architecture, type[GroundingConfig]] = {

@@ -73,11 +73,20 @@ def read_tokens(
     tokens = config.tokens(text, kind)
     if not config.correct_spelling or (config.action_characters and kind is UnitKind.ACTION):
         return Reading(tuple(tokens), (), _ignored(tokens, vocabulary))
-    corrected, corrections = corrector_for(vocabulary, tuple(world)).correct(tokens)
-    if config.normalize_text or config.normalize_numbers:
-        corrected = [canonical_number(token) for token in corrected]
+    corrected, corrections = _corrected(config, corrector_for(vocabulary, tuple(world)), tokens)
     ignored = _ignored(corrected, vocabulary)
     return Reading(tuple(_known(corrected, vocabulary)), tuple(corrections), ignored)
+
+
+def _corrected(
+    config: GroundingConfig, corrector: SpellingCorrector, tokens: Sequence[str]
+) -> tuple[list[str], list[Correction]]:
+    """Spelling corrected, and number words that corrections brought back made digits again
+    for a model that reads numbers as digits ("thre" -> "three" -> "3")."""
+    corrected, corrections = corrector.correct(tokens)
+    if config.normalize_text or config.normalize_numbers:
+        corrected = [canonical_number(token) for token in corrected]
+    return corrected, corrections
 
 
 def _ignored(tokens: Sequence[str], vocabulary: Vocabulary) -> tuple[str, ...]:
@@ -95,12 +104,7 @@ def training_vocabulary(
     clean = [[t for t in tokens if t not in slips] for tokens in token_lists]
     first = Vocabulary.build(clean, config.min_word_count)
     corrector = _corrector(first.tokens[2:])
-    read: list[list[str]] = []
-    for tokens in token_lists:
-        corrected, _ = corrector.correct(tokens)
-        if config.normalize_text or config.normalize_numbers:
-            corrected = [canonical_number(token) for token in corrected]
-        read.append(corrected)
+    read = [_corrected(config, corrector, tokens)[0] for tokens in token_lists]
     vocabulary = Vocabulary.build(read, config.min_word_count)
     return vocabulary, [_known(tokens, vocabulary) for tokens in read]
 

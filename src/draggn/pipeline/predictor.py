@@ -50,7 +50,6 @@ from draggn.world.dynamics import DETERMINISTIC, Dynamics
 from draggn.world.goals import Goal, Proposition, Relation
 from draggn.world.state import State
 
-BLOCK_IN_ROOM = Relation.BLOCK_IN_ROOM.value
 #: how many readings an unsure robot offers ("did you mean ...?")
 READINGS = 3
 
@@ -163,7 +162,7 @@ class Predictor:
                 list(s.tokens),
                 s.prediction.task.steps[0],
                 s.confidence,
-                tuple((a.task.steps[0], a.confidence) for a in s.prediction.alternatives),
+                s.prediction.alternatives,
             )
             for s in understanding.segments
         ]
@@ -219,7 +218,9 @@ class Predictor:
                 message = outcome.message
                 break
             if outcome.goal is not None:
-                placed = [p for p in outcome.goal.propositions if p.predicate == BLOCK_IN_ROOM]
+                placed = [
+                    p for p in outcome.goal.propositions if p.predicate == Relation.BLOCK_IN_ROOM
+                ]
         kind = _kind_of({g.kind for g in grounded}, len(steps))
         success = all(g.success for g in grounded) and len(grounded) == len(steps)
         return CommandResult(text, kind, tuple(grounded), tuple(trace), success, message)
@@ -241,29 +242,28 @@ class Predictor:
                 try:
                     self._ground(segment, state)
                 except GroundingError as error:
-                    note = f"cannot ground '{text}' ({step}) in this world: {error}"
-                    return GroundedStep(
-                        text, step, confidence, success=False, message=note,
-                        outcome=Outcome.REFUSED,
-                    )  # fmt: skip
+                    return _cannot_ground(segment, error)
         return None
 
     def _readings(self, segment: _Segment, state: State) -> tuple[Alternative, ...]:
         """The best readings of an unsure segment that this world can carry out (at most
         :data:`READINGS`), the model's own first; readings naming rooms the world lacks are
         replaced by the best ones among its rooms."""
-        candidates = [(segment.step, segment.confidence), *segment.alternatives]
         [within] = self.model.predict(
             [segment.text], allowed=Allowed.for_state(state), tokens=[segment.tokens]
         )
-        candidates.append((within.task.steps[0], within.confidence))
-        candidates += [(a.task.steps[0], a.confidence) for a in within.alternatives]
-        readings: dict[Step, float] = {}
-        for step, confidence in candidates:
-            if step not in readings and self._feasible(segment, step, state):
-                readings[step] = confidence
-        ranked = sorted(readings.items(), key=lambda item: -item[1])[:READINGS]
-        return tuple(Alternative(Task((step,)), confidence) for step, confidence in ranked)
+        candidates = [
+            Alternative(Task((segment.step,)), segment.confidence),
+            *segment.alternatives,
+            Alternative(within.task, within.confidence),
+            *within.alternatives,
+        ]
+        readings: dict[Step, Alternative] = {}
+        for reading in candidates:
+            if reading.step not in readings and self._feasible(segment, reading.step, state):
+                readings[reading.step] = reading
+        ranked = sorted(readings.values(), key=lambda reading: -reading.confidence)
+        return tuple(ranked[:READINGS])
 
     def _feasible(self, segment: _Segment, step: Step, state: State) -> bool:
         if step.kind is UnitKind.ACTION:
@@ -314,10 +314,7 @@ class Predictor:
         try:
             goal = _keeping(self._ground(segment, current), placed)
         except GroundingError as error:
-            note = f"cannot ground '{text}' ({step}) in this world: {error}"
-            return GroundedStep(
-                text, step, confidence, success=False, message=note, outcome=Outcome.REFUSED
-            )
+            return _cannot_ground(segment, error)
         if not execute:
             return GroundedStep(text, step, confidence, goal=goal)
         if goal.holds(current):
@@ -356,12 +353,21 @@ class _Segment:
     step: Step
     confidence: float
     #: the model's next readings with their probabilities
-    alternatives: tuple[tuple[Step, float], ...] = ()
+    alternatives: tuple[Alternative, ...] = ()
+
+
+def _cannot_ground(segment: _Segment, error: GroundingError) -> GroundedStep:
+    """A goal step refused because the world lacks what it names."""
+    note = f"cannot ground '{segment.text}' ({segment.step}) in this world: {error}"
+    return GroundedStep(
+        segment.text, segment.step, segment.confidence, success=False, message=note,
+        outcome=Outcome.REFUSED,
+    )  # fmt: skip
 
 
 def _keeping(goal: Goal, placed: tuple[Proposition, ...]) -> Goal:
     """``goal`` and the earlier block placements it does not overrule."""
-    moved = {p.args[0] for p in goal.propositions if p.predicate == BLOCK_IN_ROOM}
+    moved = {p.args[0] for p in goal.propositions if p.predicate == Relation.BLOCK_IN_ROOM}
     kept = tuple(p for p in placed if p.args[0] not in moved)
     return Goal(kept + goal.propositions) if kept else goal
 
