@@ -124,3 +124,20 @@ def trained(train_examples: list[Example]) -> dict:
         )
         for arch in ("single-rnn", "j-draggn", "i-draggn")
     }
+
+
+@pytest.fixture()
+def ctrl_c_at_fifth_step(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Ctrl-C arrives during the fifth optimiser step of whatever trains next."""
+    import torch
+
+    calls = {"n": 0}
+    original = torch.optim.Adam.step
+
+    def step_then_interrupt(self, *args, **kwargs):
+        calls["n"] += 1
+        if calls["n"] == 5:
+            raise KeyboardInterrupt
+        return original(self, *args, **kwargs)
+
+    monkeypatch.setattr(torch.optim.Adam, "step", step_then_interrupt)

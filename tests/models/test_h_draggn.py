@@ -170,17 +170,7 @@ def test_validation_patience_and_temperature(train_examples, fast):
     assert trained.config.temperature == metrics["temperature"] > 0
 
 
-def test_ctrl_c_returns_a_usable_model(train_examples, fast, monkeypatch):
-    calls = {"n": 0}
-    original = torch.optim.Adam.step
-
-    def step_then_interrupt(self, *args, **kwargs):
-        calls["n"] += 1
-        if calls["n"] == 5:
-            raise KeyboardInterrupt
-        return original(self, *args, **kwargs)
-
-    monkeypatch.setattr(torch.optim.Adam, "step", step_then_interrupt)
+def test_ctrl_c_returns_a_usable_model(train_examples, fast, ctrl_c_at_fifth_step):
     trained = train_model("h-draggn", train_examples, seed=0, config=TINY, training=fast,
                           progress=False)  # fmt: skip
     assert trained.metrics["interrupted"] is True

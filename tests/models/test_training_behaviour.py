@@ -38,17 +38,7 @@ def test_validation_split_and_early_stopping(train_examples, tiny_config, fast):
     assert scores.index(max(scores)) + 1 == metrics["best_epoch"]
 
 
-def test_ctrl_c_returns_a_usable_model(train_examples, tiny_config, monkeypatch):
-    calls = {"n": 0}
-    original = torch.optim.Adam.step
-
-    def step_then_interrupt(self, *args, **kwargs):
-        calls["n"] += 1
-        if calls["n"] == 5:
-            raise KeyboardInterrupt
-        return original(self, *args, **kwargs)
-
-    monkeypatch.setattr(torch.optim.Adam, "step", step_then_interrupt)
+def test_ctrl_c_returns_a_usable_model(train_examples, tiny_config, ctrl_c_at_fifth_step):
     model = train_model(
         "i-draggn",
         train_examples,
