@@ -58,3 +58,20 @@ def test_the_predictor_goes_where_the_block_is(predictor) -> None:
     assert result.success, result.message
     assert result.grounded_goal == "agentInRoom agent0 room0"
     assert any(c.read_as == "the red room" for c in result.corrections)
+
+
+@pytest.mark.xdist_group("default_model")
+def test_annotated_segments_of_a_command_naming_a_room_by_contents(default_model_dir, tmp_path):
+    """The annotated segmenter is looked up by the text as understand reads it, references
+    resolved: it used to be looked up by the text before resolution, and failed."""
+    from draggn.cli.main import main
+
+    tsv = tmp_path / "annotated.tsv"
+    tsv.write_text(
+        "segmented_text\tsegment_labels\treward_function\n"
+        "go to the room the basket is in | then go up two steps\t"
+        "agentInRegion roomIsRed | Up 2\tagentInRoom agent0 room0\n",
+        encoding="utf-8",
+    )
+    argv = ["evaluate", "--model", str(default_model_dir), "--file", str(tsv)]
+    assert main([*argv, "--segments", "annotated", "--json"]) == 0

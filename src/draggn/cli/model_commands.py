@@ -281,14 +281,16 @@ def _evaluate_file(
     model: GroundingModel, examples: list[Example], mode: str, state: State
 ) -> EvaluationReport:
     """Score a file's commands as they are read in ``state`` (the ``--layout`` world)."""
-    from draggn.models.understanding import read
+    from draggn.models.understanding import read_command
 
     if mode == "rules":  # evaluate's default segmenter is the rule-based one
         return evaluate(model, examples, state=state)
     if mode == "none":
         return evaluate(model, examples, segmenter=None, state=state)
-    # the segmenter sees each command's read text (normalised, spelling corrected)
-    segments = {read(model, e.text).text: list(e.segments) or [e.text] for e in examples}
+    # the segmenter sees each command's read text (normalised, corrected, rooms resolved)
+    segments = {
+        read_command(model, e.text, state).text: list(e.segments) or [e.text] for e in examples
+    }
     return evaluate(model, examples, segmenter=lambda text: segments[text], state=state)
 
 

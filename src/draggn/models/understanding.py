@@ -96,6 +96,18 @@ def read(model: GroundingModel, text: str, words: Iterable[str] = ()) -> Reading
     return read_tokens(model.config, model.vocabulary, text, world=tuple(words))
 
 
+def read_command(model: GroundingModel, text: str, state: State | None = None) -> Reading:
+    """A whole command as :func:`understand` reads it before segmenting: :func:`read` with
+    ``state``'s words, then rooms named by looks or contents resolved in ``state``."""
+    if state is None:
+        return read(model, text)
+    reading = read(model, text, world_words(state))
+    tokens, rewrites = resolve_references(reading.tokens, state)
+    if not rewrites:
+        return reading
+    return replace(reading, tokens=tuple(tokens), corrections=reading.corrections + tuple(rewrites))
+
+
 # -- gates ----------------------------------------------------------------------------------
 
 
@@ -205,9 +217,7 @@ def understand(
         if problem is not None:
             results.append(Understanding(str(text), Reading(()), refusal=problem))
             continue
-        reading = read(model, text, world)
-        if state is not None:
-            reading = _with_references(reading, state)
+        reading = read_command(model, text, state)
         problem = _unknown_words_problem(reading, model.vocabulary) or _mostly_unknown_problem(
             reading
         )
@@ -232,13 +242,6 @@ def understand(
         problem = next((p for p in map(_count_problem, segments) if p), None)
         results[index] = Understanding(item.text, item.reading, segments, problem)
     return [r for r in results if r is not None]
-
-
-def _with_references(reading: Reading, state: State) -> Reading:
-    tokens, rewrites = resolve_references(reading.tokens, state)
-    if not rewrites:
-        return reading
-    return replace(reading, tokens=tuple(tokens), corrections=reading.corrections + tuple(rewrites))
 
 
 def _segments_of(reading: Reading, segmenter: Segmenter | None) -> list[str]:
