@@ -248,6 +248,18 @@ def parse_atom(token: str) -> RoomAtom:
     return RoomAtom(color, subject)
 
 
+#: the tokens a formula in prefix syntax can start with (besides an atom)
+PREFIX_OPERATORS = frozenset({"!", "&", "|", "F", "G"})
+
+
+def parse_prefix_tokens(tokens: Sequence[str], start: int = 0) -> tuple[Formula, int]:
+    """The one prefix formula that starts at ``tokens[start]``, and where it ends: a label
+    can hold a formula and more (``Left 2 | F & B F C``)."""
+    parser = _PrefixParser(" ".join(tokens[start:]))
+    formula = parser.formula()
+    return formula, start + parser.position
+
+
 class _PrefixParser:
     """Polish notation, one token per symbol, as the data writes formulas."""
 
