@@ -57,7 +57,7 @@ positive_float = float_within(0.0, low_inclusive=False)
 
 def add_layout_flag(
     parser: argparse.ArgumentParser,
-    help: str = "the built-in classic world (default) or a layout JSON file",
+    help: str = "a built-in world (classic, the default, or four-rooms) or a layout JSON file",
 ) -> None:
-    """``--layout classic|PATH``, the same on every command that acts in a world."""
-    parser.add_argument("--layout", default="classic", metavar="classic|PATH", help=help)
+    """``--layout classic|four-rooms|PATH``, the same on every command that acts in a world."""
+    parser.add_argument("--layout", default="classic", metavar="classic|four-rooms|PATH", help=help)

@@ -31,7 +31,7 @@ from draggn.models.understanding import MAX_COMMAND_CHARACTERS
 from draggn.pipeline import Predictor
 from draggn.planning.execute import Disturbance
 from draggn.world.goals import true_propositions
-from draggn.world.io import load_world, world_from_dict, world_to_dict
+from draggn.world.io import BUILTIN_WORLDS, load_world, world_from_dict, world_to_dict
 from draggn.world.state import State
 
 #: a layout is the name of a built-in world or a layout document
@@ -56,12 +56,13 @@ class RunRequest(BaseModel):
 
 
 def resolve_world(layout: LayoutSpec) -> State:
-    """A built-in world by name (only ``classic``; no file paths from the network)."""
+    """A built-in world by name (``classic``, ``four-rooms``; no file paths from the network)."""
     if isinstance(layout, dict):
         return world_from_dict(layout, source="request layout")
-    if layout != "classic":
-        raise DraggnError(f"unknown built-in layout {layout!r}; send 'classic' or a layout JSON")
-    return load_world("classic")
+    if layout not in BUILTIN_WORLDS:
+        names = " or ".join(repr(name) for name in BUILTIN_WORLDS)
+        raise DraggnError(f"unknown built-in layout {layout!r}; send {names} or a layout JSON")
+    return load_world(layout)
 
 
 def world_payload(state: State) -> dict[str, Any]:

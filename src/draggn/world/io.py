@@ -22,7 +22,7 @@ Every problem raises :class:`~draggn.errors.LayoutError` whose message starts wi
 from __future__ import annotations
 
 import json
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -30,12 +30,17 @@ from draggn.constants import Color, Direction, DoorLock, Shape
 from draggn.errors import LayoutError
 from draggn.fileio import write_text_atomic
 from draggn.world.classic import CLASSIC_NAME, classic_state
+from draggn.world.four_rooms import FOUR_ROOMS_NAME, four_rooms_state
 from draggn.world.layout import Layout
 from draggn.world.objects import Agent, Block, Cell, Door, Region, Room
 from draggn.world.state import State
 
-#: built-in worlds that :func:`load_world` accepts by name instead of a path
-BUILTIN_WORLDS: tuple[str, ...] = (CLASSIC_NAME,)
+#: built-in worlds that :func:`load_world` accepts by name instead of a path, and their makers
+BUILTIN_STATES: dict[str, Callable[[], State]] = {
+    CLASSIC_NAME: classic_state,
+    FOUR_ROOMS_NAME: four_rooms_state,
+}
+BUILTIN_WORLDS: tuple[str, ...] = tuple(BUILTIN_STATES)
 
 TOP_FIELDS = ("name", "width", "height", "rooms", "doors", "agent", "blocks")
 OPTIONAL_TOP_FIELDS = ("width", "height", "doors", "blocks", "lockable_doors", "door_locks")
@@ -51,9 +56,10 @@ DEFAULT_AGENT_NAME = Agent(0, 0).name
 
 
 def load_world(spec: str | Path) -> State:
-    """The world named by ``spec``: a built-in name (``"classic"``) or a JSON file's path."""
-    if isinstance(spec, str) and spec == CLASSIC_NAME:
-        return classic_state()
+    """The world named by ``spec``: a built-in name (``"classic"``, ``"four-rooms"``) or a
+    JSON file's path."""
+    if isinstance(spec, str) and spec in BUILTIN_STATES:
+        return BUILTIN_STATES[spec]()
     path = Path(spec)
     if not path.is_file():
         builtins = ", ".join(repr(name) for name in BUILTIN_WORLDS)
