@@ -88,7 +88,7 @@ def test_stats_bad_input_is_one_line_error(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     code, _, err = run(["data", "stats", "--data", str(tmp_path)], capsys)
-    assert code == 2 and err.count("\n") == 1 and "not a DRAGGN data directory" in err
+    assert code == 2 and err.count("\n") == 1 and "not a command data directory" in err
     bad = tmp_path / "bad.tsv"
     bad.write_text("nope\n", encoding="utf-8")
     code, _, err = run(["data", "stats", "--file", str(bad)], capsys)

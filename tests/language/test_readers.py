@@ -280,7 +280,7 @@ def test_both_layouts_give_identical_examples(
 
 
 def test_not_a_data_directory(tmp_path: Path) -> None:
-    with pytest.raises(DataError, match="not a DRAGGN data directory"):
+    with pytest.raises(DataError, match="not a command data directory"):
         load_split(tmp_path, "standard")
     with pytest.raises(DataError, match="unknown split"):
         load_split(tmp_path, "vanilla")
@@ -393,3 +393,32 @@ def test_any_pickle_bytes_read_or_fail_cleanly(tmp_path: Path, payload: bytes) -
         read_pickle(path)
     except DataError as error:
         assert str(path) in str(error)
+
+
+def test_temporal_directory_reads_formulas_as_callable_units(tmp_path: Path) -> None:
+    rows = [
+        ("go to the green room but avoid the red room", "& F C G ! R"),
+        ("go through the red or yellow room to the green room", "F & | R Y F C"),
+        ("go to the blue room", "F B"),
+    ]
+    body = "".join(f"{text}\t{ltl}\n" for text, ltl in rows)
+    (tmp_path / "train.tsv").write_text("text\tltl\n" + body, encoding="utf-8")
+    assert detect_layout(tmp_path) == "temporal"
+    split = load_split(tmp_path, "standard")
+    assert split.test == [] and split.train_actions == []
+    units = [example.task.steps[0].unit.value for example in split.train]
+    assert units == ["reachAvoiding", "reachThroughEither", "agentInRoom"]
+    # the label is the formula back in the data's syntax (or, for F a, the paper's goal)
+    assert [example.label for example in split.train][:2] == ["& F C G ! R", "F & | R Y F C"]
+
+
+@pytest.mark.parametrize(
+    ("ltl", "message"),
+    [("G ! R", "has no callable unit"), ("F & B", "ends early"), ("F Q", "unknown proposition")],
+)
+def test_temporal_rows_with_bad_formulas_name_their_line(
+    tmp_path: Path, ltl: str, message: str
+) -> None:
+    (tmp_path / "train.tsv").write_text(f"text\tltl\ngo\tF C\ngo\t{ltl}\n", encoding="utf-8")
+    with pytest.raises(DataError, match=rf"train.tsv:3: .*{message}"):
+        load_split(tmp_path, "standard")

@@ -67,7 +67,9 @@ def test_covers_every_unit_and_argument(name: str) -> None:
     state = STATES[name]()
     corpus = generate_corpus(4000, seed=1, state=state)
     steps = [step for example in corpus for step in example.task.steps]
-    assert {step.unit for step in steps} == set(CallableUnit)
+    # deliverVia is learned from the temporal data alone: its sentences ("go to the red room
+    # and push the chair into the blue room") are the paper's block goals, labelled blockInRoom
+    assert {step.unit for step in steps} == set(CallableUnit) - {CallableUnit.DELIVER_VIA}
     descriptors = {room_descriptor(color) for color in room_colours(state)}
     for slot in Slot:
         seen = {step.argument(slot) for step in steps if slot in step.unit.slots}
@@ -206,7 +208,7 @@ def test_mix_validation() -> None:
     with pytest.raises(ValueError, match=">= 0"):
         Mix(action=-1)
     with pytest.raises(ValueError, match="positive"):
-        Mix(0, 0, 0, 0, 0, 0, 0)
+        Mix(0, 0, 0, 0, 0, 0, 0, 0)
     assert sum(vars(DEFAULT_MIX).values()) > 0
 
 
@@ -225,7 +227,7 @@ def test_random_worlds_give_valid_examples_about_their_rooms(seed: int) -> None:
             if step.kind is UnitKind.GOAL:
                 assert set(step.arguments) <= allowed
                 if not state.blocks:
-                    assert step.unit is CallableUnit.AGENT_IN_ROOM
+                    assert Slot.BLOCK_ROOM not in step.unit.slots
 
 
 @settings(max_examples=25)

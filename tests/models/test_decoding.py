@@ -6,19 +6,31 @@ unit and slot without training anything.
 
 from __future__ import annotations
 
+import itertools
 import math
 
+import pytest
 import torch
 from hypothesis import given
 from hypothesis import strategies as st
 
-from draggn.errors import GroundingError
-from draggn.language.schema import ROOM_DESCRIPTORS, CallableUnit, Slot, UnitKind, all_steps
+from draggn.errors import DataError, GroundingError, ModelError
+from draggn.language.schema import (
+    ALL_SLOTS,
+    PAPER_SLOTS,
+    PAPER_UNITS,
+    ROOM_DESCRIPTORS,
+    CallableUnit,
+    Slot,
+    UnitKind,
+    all_steps,
+)
 from draggn.models import Allowed
 from draggn.models.outputs import FactoredSpace, PairSpace
 from draggn.world import classic_state
 
-SPACE = FactoredSpace()
+#: every unit (the paper's space is a part of it: see test_output_spaces_round_trip)
+SPACE = FactoredSpace(tuple(CallableUnit), ALL_SLOTS)
 seeds = st.integers(min_value=0, max_value=2**31 - 1)
 unit_sets = st.frozensets(st.sampled_from(list(CallableUnit)), min_size=1)
 room_sets = st.frozensets(st.sampled_from(ROOM_DESCRIPTORS), min_size=1)
@@ -47,14 +59,41 @@ def test_factored_decoding_picks_the_best_unit_then_best_valid_value(seed):
     for row, prediction in enumerate(SPACE.decode(logits, Allowed())):
         (step,) = prediction.task.steps
         assert SPACE.units[int(logits[0][row].argmax())] is step.unit
-        for slot, value in zip(step.unit.slots, step.arguments, strict=True):
-            head = logits[1 + SPACE.slots.index(slot)][row]
-            assert slot.values[int(head.argmax())] == value
+        heads = [logits[1 + SPACE.slots.index(slot)][row] for slot in step.unit.slots]
+        assert [
+            s.values.index(v) for s, v in zip(step.unit.slots, step.arguments, strict=True)
+        ] == (best_assignment(step.unit, heads))
+        if step.unit.is_temporal:
+            assert len(set(step.arguments)) == len(step.arguments)
+
+
+def best_assignment(unit: CallableUnit, heads: list[torch.Tensor]) -> list[int]:
+    """Reference: each head's argmax, or for a temporal unit the most probable assignment of
+    distinct rooms, by brute force over every assignment."""
+    if not unit.is_temporal:
+        return [int(head.argmax()) for head in heads]
+    tables = [torch.softmax(head, dim=0) for head in heads]
+    candidates = [
+        values
+        for values in itertools.product(*(range(len(t)) for t in tables))
+        if len(set(values)) == len(values)
+    ]
+    return list(
+        max(
+            candidates,
+            key=lambda vs: math.prod(float(t[v]) for t, v in zip(tables, vs, strict=True)),
+        )
+    )
 
 
 @given(seed=seeds, units=unit_sets, rooms=room_sets)
 def test_restrictions_are_honoured_and_probabilities_multiply(seed, units, rooms):
     allowed = Allowed(units=units, rooms=rooms)
+    if all(unit.is_temporal and len(rooms) < len(unit.slots) for unit in units):
+        # a temporal unit's rooms differ, so too few rooms leave nothing to predict
+        with pytest.raises(GroundingError, match="no callable unit is allowed"):
+            SPACE.decode(random_logits(seed, SPACE.head_sizes), allowed)
+        return
     for prediction in SPACE.decode(random_logits(seed, SPACE.head_sizes), allowed):
         (step,) = prediction.task.steps
         assert step.unit in units
@@ -187,3 +226,37 @@ def test_pair_space_marginals_match_brute_force(seed, chosen):
             with_value = [i for i in same_unit if space.pairs[i].arguments[k] == value]
             expected = float(probs[row, with_value].sum()) / unit_p
             assert math.isclose(prediction.argument_probabilities[k], expected, rel_tol=1e-4)
+
+
+@pytest.mark.parametrize(
+    "space",
+    [FactoredSpace(), SPACE, FactoredSpace((CallableUnit.REACH_AVOIDING,), ALL_SLOTS)],
+    ids=["paper", "every-unit", "one-unit"],
+)
+def test_output_spaces_round_trip(space: FactoredSpace) -> None:
+    """A model's output space is saved with it; the paper's is the default of older models."""
+    again = FactoredSpace.from_json(space.to_json())
+    assert (again.units, again.slots, again.head_sizes) == (
+        space.units,
+        space.slots,
+        space.head_sizes,
+    )
+    assert FactoredSpace.from_json({"kind": "factored"}).units == PAPER_UNITS
+
+
+def test_paper_space_is_the_papers_and_temporal_steps_widen_it() -> None:
+    paper = FactoredSpace.for_steps(step for step in all_steps() if not step.unit.is_temporal)
+    assert (paper.units, paper.slots) == (PAPER_UNITS, PAPER_SLOTS)
+    assert FactoredSpace.for_steps(all_steps()).units == tuple(CallableUnit)
+    temporal = next(step for step in all_steps() if step.unit.is_temporal)
+    with pytest.raises(DataError, match="outside this model's output space"):
+        paper.encode(temporal)
+
+
+def test_space_without_the_slots_its_units_take_is_refused() -> None:
+    with pytest.raises(ModelError, match="lacks the slots"):
+        FactoredSpace((CallableUnit.REACH_THROUGH_EITHER,), PAPER_SLOTS)
+    with pytest.raises(ModelError, match=r"outputs\.units"):
+        FactoredSpace.from_json({"kind": "factored", "units": "goUp", "slots": ["steps"]})
+    with pytest.raises(ModelError, match="outputs"):
+        FactoredSpace.from_json({"kind": "factored", "units": ["flyAway"], "slots": ["steps"]})

@@ -473,3 +473,123 @@ BLOCK_OUT_AND_INTO: tuple[str, ...] = (
     "get the {obj} out of the {a} room and put it in the {b} room",
     "push the {obj} from the {a} room into the {b} one",
 )
+
+# -- temporal goals: constraints on the way ------------------------------------------------
+# Placeholders: "{go}" a verb of GO_TO, "{a}" the room to reach, "{b}" the room to keep out
+# of, "{v}" / "{w}" rooms to pass through first (phrases such as "the green room"), "{cv}" /
+# "{cw}" their colour words, "{avoid}" a verb of AVOID, "{entering}" a word of ENTERING.
+# Routes are said with route words ("through", "via"); "go to the red room then the blue
+# room" stays a plain goal for its last room, as the paper's data labels it.
+
+#: keeping out of a room
+AVOID: Bank = (
+    ("avoid", 6.0),
+    ("stay out of", 2.0),
+    ("do not enter", 2.0),
+    ("don't enter", 1.5),
+    ("keep out of", 1.0),
+    ("do not go into", 1.0),
+    ("never enter", 1.0),
+    ("do not go through", 1.0),
+    ("stay away from", 1.0),
+    ("do not pass through", 0.8),
+    ("avoid entering", 0.6),
+    ("avoid going into", 0.5),
+    ("don't go in", 0.4),
+    ("steer clear of", 0.3),
+    ("do not step into", 0.2),
+)
+#: entering a room, after "without" or "never"
+ENTERING: Bank = (
+    ("entering", 3.0),
+    ("going into", 2.0),
+    ("going through", 2.0),
+    ("passing through", 1.5),
+    ("visiting", 0.5),
+    ("stepping into", 0.3),
+    ("crossing", 0.3),
+    ("going in", 0.3),
+    ("touching", 0.2),
+    ("using", 0.3),
+)
+#: reach a room, never entering another
+REACH_AVOIDING: tuple[str, ...] = (
+    "{go} {a} but {avoid} {b}",
+    "{go} {a} but {avoid} {b}",
+    "{go} {a} without {entering} {b}",
+    "{go} {a} without {entering} {b}",
+    "{go} {a} while avoiding {b}",
+    "{go} {a} and {avoid} {b}",
+    "{go} {a} , {avoid} {b}",
+    "{avoid} {b} and {go} {a}",
+    "{avoid} {b} , {go} {a}",
+    "{avoid} {b} while you {go} {a}",
+    "while avoiding {b} , {go} {a}",
+    "{go} {a} but not through {b}",
+    "{go} {a} , never {entering} {b}",
+    "{go} {a} but make sure you {avoid} {b}",
+    "{go} {a} by avoiding {b}",
+    "{go} {a} staying away from {b}",
+    "{go} {a} but do not go anywhere near {b}",
+    "{avoid} {b} on your way to {a}",
+    "without {entering} {b} , {go} {a}",
+    "{go} {a} and {avoid} {b} on the way",
+)
+#: pass through one room, then reach another
+REACH_THROUGH: tuple[str, ...] = (
+    "{go} {a} through {v}",
+    "{go} {a} via {v}",
+    "go through {v} to {a}",
+    "go through {v} into {a}",
+    "go through {v} and into {a}",
+    "go through {v} to get to {a}",
+    "pass through {v} to reach {a}",
+    "pass through {v} on the way to {a}",
+    "{go} {a} by way of {v}",
+    "enter {a} through {v}",
+    "{go} {a} passing through {v}",
+    "{go} {a} , going through {v}",
+    "travel through {v} into {a}",
+    "move through {v} to {a}",
+    "head through {v} to {a}",
+    "make your way through {v} to {a}",
+    "visit {v} on the way to {a}",
+    "stop by {v} on your way to {a}",
+    "use {v} to get to {a}",
+    "cross {v} to reach {a}",
+    "{go} {a} but pass through {v} first",
+    "{go} {v} and carry on to {a}",
+    "{go} {v} first and from there on to {a}",
+    "after passing through {v} , {go} {a}",
+)
+#: pass through one of two rooms, then reach another
+REACH_THROUGH_EITHER: tuple[str, ...] = (
+    "go through {v} or {w} to {a}",
+    "go through the {cv} or {cw} room to {a}",
+    "go through the {cv} or the {cw} room to get to {a}",
+    "{go} {a} through either {v} or {w}",
+    "{go} {a} via {v} or {w}",
+    "{go} {a} via the {cv} or {cw} room",
+    "pass through {v} or {w} to reach {a}",
+    "go through either {v} or {w} and into {a}",
+    "enter {a} through {v} or {w}",
+    "{go} {a} by way of {v} or {w}",
+    "{go} {a} , passing through {v} or {w}",
+    "use {v} or {w} to get to {a}",
+    "{go} {a} going through the {cv} or the {cw} room",
+)
+#: visit a room, then get the block into another: the Gopalan et al. data's ``F & a F X``
+#: ("{obj}" the block, "{push}", "{fetch}", "{carry}", "{into}" words of those banks). The
+#: paper's data labels such sentences with the block goal alone, so only corpora in the
+#: temporal data's convention say them (``Mix.deliver``).
+DELIVER_VIA: tuple[str, ...] = (
+    "{go} {v} and {push} {obj} {into} {a}",
+    "{go} {v} , {push} {obj} {into} {a}",
+    "{go} {v} then {push} {obj} {into} {a}",
+    "{go} {v} and {fetch} {obj} , then {carry} it {into} {a}",
+    "{go} {v} , get {obj} and bring it {into} {a}",
+    "{push} {obj} from {v} {into} {a}",
+    "{go} {v} and move {obj} {into} {a}",
+    "go into {v} , find {obj} and {push} it {into} {a}",
+    "{go} {v} {fetch} {obj} {carry} it {into} {a}",
+)

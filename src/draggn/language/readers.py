@@ -30,11 +30,15 @@ from typing import Any, Literal
 
 from draggn.errors import DataError
 from draggn.fileio import write_text_atomic
-from draggn.language.schema import COMPOUND_SEPARATOR, LABEL_ALIASES, Task, UnitKind, parse_label
+from draggn.language.schema import LABEL_ALIASES, Task, UnitKind, parse_label
 
 PathLike = str | os.PathLike[str]
 
 SIMPLE_HEADER = ("text", "label")
+#: commands labelled with temporal formulas (the Gopalan et al. 2018 data): ``& F C G ! R``
+LTL_HEADER = ("text", "ltl")
+#: the one file of a temporal data directory
+TEMPORAL_FILE = "train.tsv"
 COMPOUND_HEADER = ("segmented_text", "segment_labels", "reward_function")
 SPLIT_NAMES = ("standard", "unseen")
 SPLIT_PARTS = ("train_actions", "train_goals", "test_actions", "test_goals")
@@ -179,14 +183,15 @@ def read_tsv(path: PathLike, *, skipped: list[DataError] | None = None) -> list[
     if not lines:
         raise DataError(f"{source}:1: empty file, expected a header row")
     header = tuple(cell.strip() for cell in lines[0].split("\t"))
-    if header == SIMPLE_HEADER:
+    if header in (SIMPLE_HEADER, LTL_HEADER):
         parse_row = _simple_row
     elif header == COMPOUND_HEADER:
         parse_row = _compound_row
     else:
         raise DataError(
             f"{source}:1: unexpected header {lines[0]!r}; expected "
-            f"{chr(9).join(SIMPLE_HEADER)!r} or {chr(9).join(COMPOUND_HEADER)!r} (tab-separated)"
+            f"{chr(9).join(SIMPLE_HEADER)!r}, {chr(9).join(LTL_HEADER)!r} or "
+            f"{chr(9).join(COMPOUND_HEADER)!r} (tab-separated)"
         )
     examples = []
     for number, row in enumerate(lines[1:], start=2):
@@ -226,24 +231,26 @@ def _compound_row(cells: list[str], source: str, line: int) -> Example:
     segmented, labels, reward = cells
     where = f"{source}:{line}"
     segments = [collapse_space(part) for part in segmented.split("|")]
-    label_parts = [part.strip() for part in labels.split("|")]
-    if len(segments) > 1 and not segments[-1] and not label_parts[-1]:
-        segments, label_parts = segments[:-1], label_parts[:-1]  # a trailing "|" on both
+    label_text = collapse_space(labels)
+    if len(segments) > 1 and not segments[-1] and label_text.endswith("|"):
+        segments, label_text = segments[:-1], label_text[:-1].strip()  # a trailing "|" on both
     if not all(segments):
         raise DataError(f"{where}: empty segment in {segmented!r}")
-    if len(label_parts) != len(segments):
-        raise DataError(
-            f"{where}: {len(segments)} text segment(s) but {len(label_parts)} segment label(s)"
-        )
-    reward_function = collapse_space(reward) or None
-    return _make_example(
+    # the labels are parsed before they are counted: a formula's "|" (or) separates nothing
+    example = _make_example(
         " ".join(segments),
-        COMPOUND_SEPARATOR.join(label_parts),
+        label_text,
         source,
         line,
         segments=tuple(segments) if len(segments) > 1 else (),
-        reward_function=reward_function,
+        reward_function=collapse_space(reward) or None,
     )
+    if len(example.task.steps) != len(segments):
+        raise DataError(
+            f"{where}: {len(segments)} text segment(s) but "
+            f"{len(example.task.steps)} segment label(s)"
+        )
+    return example
 
 
 # -- original release pickles --------------------------------------------------------------
@@ -336,11 +343,12 @@ def read_parallel(en_path: PathLike, ml_path: PathLike | None = None) -> list[Ex
 
 # -- whole releases ------------------------------------------------------------------------
 
-Layout = Literal["tsv", "original"]
+Layout = Literal["tsv", "original", "temporal"]
 
 
 def detect_layout(data_dir: PathLike) -> Layout:
-    """``"tsv"`` for ``standard/ unseen/ compound/`` folders, ``"original"`` for ``vanilla/``."""
+    """``"tsv"`` for ``standard/ unseen/ compound/`` folders, ``"original"`` for ``vanilla/``,
+    ``"temporal"`` for one ``train.tsv`` of ``text<TAB>ltl`` rows (Gopalan et al. 2018)."""
     root = Path(data_dir)
     if not root.is_dir():
         raise DataError(f"{root}: data directory not found")
@@ -348,9 +356,12 @@ def detect_layout(data_dir: PathLike) -> Layout:
         return "tsv"
     if (root / "vanilla").is_dir():
         return "original"
+    if (root / TEMPORAL_FILE).is_file() and not (root / "unseen").is_dir():
+        return "temporal"
     raise DataError(
-        f"{root}: not a DRAGGN data directory; expected either TSV folders "
-        f"(standard/, unseen/, compound/) or the original release (vanilla/, unseen/ with .pik)"
+        f"{root}: not a command data directory; expected TSV folders (standard/, unseen/, "
+        f"compound/), the original release (vanilla/, unseen/ with .pik), or a temporal "
+        f"{TEMPORAL_FILE} (text<TAB>ltl)"
     )
 
 
@@ -382,7 +393,17 @@ def read_file(path: PathLike, *, skipped: list[DataError] | None = None) -> list
 
 
 def load_split(data_dir: PathLike, split: str) -> Split:
-    """Load the ``standard`` or ``unseen`` split from a TSV or original-release directory."""
+    """Load the ``standard`` or ``unseen`` split from a TSV or original-release directory.
+
+    A temporal directory has one file and no test part (its test sentences are held back):
+    every row is a training goal, whichever split is asked for; a row whose formula has no
+    callable unit stops the reader with the line that holds it.
+    """
+    if split not in SPLIT_NAMES:
+        raise DataError(f"unknown split {split!r}; allowed: {', '.join(SPLIT_NAMES)}")
+    if detect_layout(data_dir) == "temporal":
+        rows = read_tsv(Path(data_dir) / TEMPORAL_FILE)
+        return Split(split, [], rows, [], [])
     files = split_files(data_dir, split)
     return Split(split, **{part: read_file(path) for part, path in files.items()})
 

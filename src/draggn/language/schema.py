@@ -32,6 +32,8 @@ from dataclasses import dataclass
 from enum import Enum, StrEnum
 
 from draggn.constants import Action, Color
+from draggn.errors import GoalError
+from draggn.world import ltl
 
 #: the largest step count a movement unit accepts (the data uses 1-5)
 MAX_STEPS = 10
@@ -45,6 +47,12 @@ class Slot(StrEnum):
     STEPS = "steps"
     AGENT_ROOM = "agent_room"
     BLOCK_ROOM = "block_room"
+    #: the room a temporal goal keeps out of ("... but avoid the red room")
+    AVOID_ROOM = "avoid_room"
+    #: the room a temporal goal passes through first ("through the blue room to ...")
+    VIA_ROOM = "via_room"
+    #: the second choice of a route through one of two rooms ("through the red or yellow")
+    OR_VIA_ROOM = "or_via_room"
 
     @property
     def values(self) -> tuple[str, ...]:
@@ -62,8 +70,7 @@ DESCRIPTOR_COLOR: dict[str, Color] = {room_descriptor(c): c for c in Color}
 
 SLOT_VALUES: dict[Slot, tuple[str, ...]] = {
     Slot.STEPS: tuple(str(n) for n in range(1, MAX_STEPS + 1)),
-    Slot.AGENT_ROOM: ROOM_DESCRIPTORS,
-    Slot.BLOCK_ROOM: ROOM_DESCRIPTORS,
+    **{slot: ROOM_DESCRIPTORS for slot in Slot if slot is not Slot.STEPS},
 }
 
 
@@ -73,7 +80,8 @@ class UnitKind(Enum):
 
 
 class CallableUnit(StrEnum):
-    """Callable units of Cleanup World: four movement units and three lifted goals."""
+    """Callable units of Cleanup World: four movement units, three lifted goals of the paper,
+    and four temporal goals, one per shape of formula in the Gopalan et al. (2018) data."""
 
     GO_UP = "goUp"
     GO_DOWN = "goDown"
@@ -82,6 +90,14 @@ class CallableUnit(StrEnum):
     AGENT_IN_ROOM = "agentInRoom"
     BLOCK_IN_ROOM = "blockInRoom"
     AGENT_AND_BLOCK_IN_ROOM = "agentInRoom&blockInRoom"
+    #: ``& F a G ! b``: reach a, never entering b
+    REACH_AVOIDING = "reachAvoiding"
+    #: ``F & v F a``: v, and later a (a route through v, or a sequence)
+    REACH_THROUGH = "reachThrough"
+    #: ``F & | v w F a``: v or w, and later a
+    REACH_THROUGH_EITHER = "reachThroughEither"
+    #: ``F & v F X``: v, and later the block in the block room
+    DELIVER_VIA = "deliverVia"
 
     @property
     def kind(self) -> UnitKind:
@@ -90,6 +106,11 @@ class CallableUnit(StrEnum):
     @property
     def slots(self) -> tuple[Slot, ...]:
         return UNIT_SLOTS[self]
+
+    @property
+    def is_temporal(self) -> bool:
+        """Whether the unit constrains the way, not only where things end up."""
+        return self in TEMPORAL_UNITS
 
     @property
     def primitive(self) -> Action:
@@ -111,10 +132,26 @@ UNIT_SLOTS: dict[CallableUnit, tuple[Slot, ...]] = {
     CallableUnit.AGENT_IN_ROOM: (Slot.AGENT_ROOM,),
     CallableUnit.BLOCK_IN_ROOM: (Slot.BLOCK_ROOM,),
     CallableUnit.AGENT_AND_BLOCK_IN_ROOM: (Slot.AGENT_ROOM, Slot.BLOCK_ROOM),
+    CallableUnit.REACH_AVOIDING: (Slot.AGENT_ROOM, Slot.AVOID_ROOM),
+    CallableUnit.REACH_THROUGH: (Slot.VIA_ROOM, Slot.AGENT_ROOM),
+    CallableUnit.REACH_THROUGH_EITHER: (Slot.VIA_ROOM, Slot.OR_VIA_ROOM, Slot.AGENT_ROOM),
+    CallableUnit.DELIVER_VIA: (Slot.VIA_ROOM, Slot.BLOCK_ROOM),
 }
+
+TEMPORAL_UNITS: frozenset[CallableUnit] = frozenset(
+    {
+        CallableUnit.REACH_AVOIDING,
+        CallableUnit.REACH_THROUGH,
+        CallableUnit.REACH_THROUGH_EITHER,
+        CallableUnit.DELIVER_VIA,
+    }
+)
 
 #: which slots are used by at least one unit, in a fixed order (one network each)
 ALL_SLOTS: tuple[Slot, ...] = tuple(Slot)
+#: the paper's output space: what models trained on its data alone predict
+PAPER_UNITS: tuple[CallableUnit, ...] = tuple(u for u in CallableUnit if not u.is_temporal)
+PAPER_SLOTS: tuple[Slot, ...] = (Slot.STEPS, Slot.AGENT_ROOM, Slot.BLOCK_ROOM)
 
 # dataset label words <-> units
 DIRECTION_WORD: dict[CallableUnit, str] = {
@@ -180,9 +217,12 @@ class Step:
         return (self.unit.primitive,) * self.steps
 
     def label(self) -> str:
-        """The dataset's label syntax for this step."""
+        """The dataset's label syntax for this step (a temporal unit's: its formula, in the
+        prefix syntax of the Gopalan et al. data)."""
         if self.unit in DIRECTION_WORD:
             return f"{DIRECTION_WORD[self.unit]} {self.steps}"
+        if self.unit.is_temporal:
+            return self.formula().prefix()
         parts = []
         if Slot.AGENT_ROOM in self.unit.slots:
             parts += [AGENT_REGION, self.argument(Slot.AGENT_ROOM)]
@@ -196,6 +236,8 @@ class Step:
         if self.unit in DIRECTION_WORD:
             noun = "step" if self.steps == 1 else "steps"
             return f"go {DIRECTION_WORD[self.unit].lower()} {self.steps} {noun}"
+        if self.unit.is_temporal:
+            return ltl.say(self.formula())
         parts = []
         if Slot.BLOCK_ROOM in self.unit.slots:
             parts.append(
@@ -205,8 +247,123 @@ class Step:
             parts.append(f"go to the {_color_word(self.argument(Slot.AGENT_ROOM))} room")
         return " and ".join(parts)
 
+    def formula(self) -> ltl.Formula:
+        """The goal unit's meaning as a temporal formula (lifted: rooms by colour, "the
+        block"); the paper's goals are reach-goals, ``agentInRoom(a)`` is ``F a``."""
+        if self.kind is not UnitKind.GOAL:
+            raise ValueError(f"{self.unit.value} is a movement unit, not a goal")
+        place = {slot: ltl.atom(_room_atom(self.argument(slot), slot)) for slot in self.unit.slots}
+        unit = self.unit
+        if unit is CallableUnit.AGENT_AND_BLOCK_IN_ROOM:
+            return ltl.eventually(ltl.conj(place[Slot.AGENT_ROOM], place[Slot.BLOCK_ROOM]))
+        if unit is CallableUnit.REACH_AVOIDING:
+            reach = ltl.eventually(place[Slot.AGENT_ROOM])
+            return ltl.conj(reach, ltl.always(ltl.neg(place[Slot.AVOID_ROOM])))
+        if unit is CallableUnit.REACH_THROUGH:
+            return _then(place[Slot.VIA_ROOM], place[Slot.AGENT_ROOM])
+        if unit is CallableUnit.REACH_THROUGH_EITHER:
+            either = ltl.disj(place[Slot.VIA_ROOM], place[Slot.OR_VIA_ROOM])
+            return _then(either, place[Slot.AGENT_ROOM])
+        if unit is CallableUnit.DELIVER_VIA:
+            return _then(place[Slot.VIA_ROOM], place[Slot.BLOCK_ROOM])
+        (only,) = place.values()
+        return ltl.eventually(only)
+
     def __str__(self) -> str:
         return f"{self.unit.value}({', '.join(self.arguments)})"
+
+
+def _room_atom(descriptor: str, slot: Slot) -> ltl.RoomAtom:
+    subject = ltl.THE_BLOCK if slot is Slot.BLOCK_ROOM else ltl.ROBOT
+    return ltl.RoomAtom(DESCRIPTOR_COLOR[descriptor], subject)
+
+
+def _then(first: ltl.Formula, second: ltl.Formula) -> ltl.Formula:
+    """``F (first & F second)``: first, and later second."""
+    return ltl.eventually(ltl.conj(first, ltl.eventually(second)))
+
+
+def step_for_formula(formula: ltl.Formula) -> Step:
+    """The callable unit and binding arguments of a formula of one of the units' shapes.
+
+    Operands of ``&`` match in either order (``& G ! R F C`` is ``reachAvoiding``); those of
+    ``|`` keep theirs, as they fill two slots. A formula of no unit's shape is a
+    ``ValueError`` naming the shapes there are.
+    """
+    step = _match_formula(formula)
+    if step is None:
+        raise ValueError(
+            f"formula {formula.prefix()!r} has no callable unit; the shapes are F a, "
+            "F X (block), F (a & X), & F a G ! b, F & a F b, F & | a b F c, F & a F X"
+        )
+    return step
+
+
+def _match_formula(formula: ltl.Formula) -> Step | None:
+    if formula.op is ltl.Op.AND:
+        for reach, keep_out in _orders(formula):
+            target, avoided = _reach_target(reach), _avoided(keep_out)
+            if target is not None and target.is_robot and avoided is not None:
+                return _step(CallableUnit.REACH_AVOIDING, target, avoided)
+        return None
+    if formula.op is not ltl.Op.EVENTUALLY:
+        return None
+    inner = formula.args[0]
+    if inner.op is ltl.Op.ATOM and inner.atom is not None:
+        unit = CallableUnit.AGENT_IN_ROOM if inner.atom.is_robot else CallableUnit.BLOCK_IN_ROOM
+        return _step(unit, inner.atom)
+    if inner.op is not ltl.Op.AND:
+        return None
+    for now, later in _orders(inner):
+        step = _match_sequence(now, later)
+        if step is not None:
+            return step
+    return None
+
+
+def _match_sequence(now: ltl.Formula, later: ltl.Formula) -> Step | None:
+    """``now & F later`` (a route or a sequence), or ``a & X`` (both at once)."""
+    target = _reach_target(later)
+    if now.op is ltl.Op.ATOM and now.atom is not None and now.atom.is_robot:
+        if target is not None:
+            unit = CallableUnit.REACH_THROUGH if target.is_robot else CallableUnit.DELIVER_VIA
+            return _step(unit, now.atom, target)
+        if later.op is ltl.Op.ATOM and later.atom is not None and not later.atom.is_robot:
+            return _step(CallableUnit.AGENT_AND_BLOCK_IN_ROOM, now.atom, later.atom)
+    if now.op is ltl.Op.OR and target is not None and target.is_robot:
+        choices = [arg.atom for arg in now.args]
+        if len(choices) == 2 and all(c is not None and c.is_robot for c in choices):
+            first, second = (c for c in choices if c is not None)
+            return _step(CallableUnit.REACH_THROUGH_EITHER, first, second, target)
+    return None
+
+
+def _orders(formula: ltl.Formula) -> list[tuple[ltl.Formula, ltl.Formula]]:
+    if len(formula.args) != 2:
+        return []
+    first, second = formula.args
+    return [(first, second), (second, first)]
+
+
+def _reach_target(formula: ltl.Formula) -> ltl.RoomAtom | None:
+    if formula.op is ltl.Op.EVENTUALLY and formula.args[0].op is ltl.Op.ATOM:
+        return formula.args[0].atom
+    return None
+
+
+def _avoided(formula: ltl.Formula) -> ltl.RoomAtom | None:
+    if formula.op is not ltl.Op.ALWAYS or formula.args[0].op is not ltl.Op.NOT:
+        return None
+    inner = formula.args[0].args[0]
+    if inner.op is ltl.Op.ATOM and inner.atom is not None and inner.atom.is_robot:
+        return inner.atom
+    return None
+
+
+def _step(unit: CallableUnit, *atoms: ltl.RoomAtom) -> Step | None:
+    if any(item.subject not in (ltl.ROBOT, ltl.THE_BLOCK) for item in atoms):
+        return None
+    return Step(unit, tuple(room_descriptor(item.color) for item in atoms))
 
 
 def _color_word(descriptor: str) -> str:
@@ -292,9 +449,32 @@ def _unknown_label_message(text: str) -> str:
 
 
 def parse_label(text: str, *, aliases: dict[str, str] | None = None) -> Task:
-    """Read a whole label, compound parts joined by ``|``: ``Down 2 | Left 3``."""
-    parts = [part.strip() for part in text.split("|")]
-    return Task(tuple(parse_step_label(part, aliases=aliases) for part in parts))
+    """Read a whole label, compound parts joined by ``|``: ``Down 2 | Left 3``.
+
+    A part that starts with a temporal connective is a formula in prefix syntax
+    (``& F C G ! R``); it ends where the formula does, so its own ``|`` (or) is no separator.
+    """
+    tokens = text.split()
+    steps: list[Step] = []
+    position = 0
+    while True:
+        if position < len(tokens) and tokens[position] in ltl.PREFIX_OPERATORS:
+            try:
+                formula, position = ltl.parse_prefix_tokens(tokens, position)
+            except GoalError as error:
+                raise ValueError(f"label {text!r}: {error}") from None
+            steps.append(step_for_formula(formula))
+            if position < len(tokens) and tokens[position] != "|":
+                raise ValueError(
+                    f"label {text!r}: the formula ends before {' '.join(tokens[position:])!r}"
+                )
+        else:
+            end = tokens.index("|", position) if "|" in tokens[position:] else len(tokens)
+            steps.append(parse_step_label(" ".join(tokens[position:end]), aliases=aliases))
+            position = end
+        if position >= len(tokens):
+            return Task(tuple(steps))
+        position += 1  # the separator
 
 
 def format_label(task: Task) -> str:

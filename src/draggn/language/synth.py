@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import random
 from collections.abc import Callable
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 
 from tqdm import tqdm
 
@@ -61,6 +61,12 @@ class Mix:
     mixed: float = 0.07
     #: two blocks sent to rooms in one sentence (worlds with blocks of two shapes only)
     two_blocks: float = 0.05
+    #: goals with a constraint on the way: avoid a room, go through one (or one of two)
+    temporal: float = 0.10
+    #: a room visited, then the block moved ("go to the red room and push the chair into
+    #: the blue room" as ``deliverVia``): the temporal data's reading of what the paper's
+    #: data calls a block goal, so off by default
+    deliver: float = 0.0
 
     def __post_init__(self) -> None:
         for item in fields(self):
@@ -73,8 +79,10 @@ class Mix:
 DEFAULT_MIX = Mix()
 #: single-step commands only, for models that ground one callable unit per command
 SINGLE_STEP_MIX = Mix(compound=0.0, mixed=0.0, two_blocks=0.0)
+#: the paper's commands only (no temporal goals), for models of the paper's output space
+PAPER_MIX = Mix(temporal=0.0)
 #: the mixes by the names ``draggn data synth --mix`` and the benchmarks know them
-MIXES: dict[str, Mix] = {"default": DEFAULT_MIX, "single": SINGLE_STEP_MIX}
+MIXES: dict[str, Mix] = {"default": DEFAULT_MIX, "single": SINGLE_STEP_MIX, "paper": PAPER_MIX}
 
 #: how often a count is each value: people mostly say one step, and never more than five
 #: in the data, but every value of the schema appears so every argument is learnable
@@ -93,6 +101,7 @@ class _Scene:
     object_banks: tuple[lx.Bank, ...]  # words of the shapes of the world's blocks
     block_colors: tuple[Color, ...]
     start_color: Color | None  # colour of the room the agent starts in
+    routes: bool = False  # label two-room walks as routes (see generate_corpus)
 
     @property
     def has_blocks(self) -> bool:
@@ -110,16 +119,19 @@ def generate_corpus(
     mix: Mix = DEFAULT_MIX,
     typo_rate: float = 0.015,
     progress: bool = False,
+    routes: bool = False,
 ) -> list[Example]:
     """``n`` synthetic examples; the same arguments always give the same corpus.
 
     ``progress`` shows a progress bar (for very large corpora; 100 000 take a few seconds).
+    ``routes`` labels a walk through two rooms ("go to the red room then the blue room") as
+    the temporal data does, ``reachThrough``, instead of by its last room as the paper's.
     """
     if n < 0:
         raise ValueError(f"n must be >= 0, got {n}")
     if not 0.0 <= typo_rate <= 1.0:
         raise ValueError(f"typo_rate must be within [0, 1], got {typo_rate}")
-    scene = _scene_of(state if state is not None else classic_state())
+    scene = replace(_scene_of(state if state is not None else classic_state()), routes=routes)
     rng = random.Random(seed)
     makers = _makers(scene, mix)
     names = list(makers)
@@ -164,6 +176,10 @@ def _makers(scene: _Scene, mix: Mix) -> dict[str, Callable[[random.Random, _Scen
             makers["both_goal"] = _both_goal
         if len(scene.object_banks) > 1:
             makers["two_blocks"] = _two_blocks
+        if len(scene.colors) > 1:
+            makers["temporal"] = _temporal
+            if scene.has_blocks:
+                makers["deliver"] = _deliver_via
     usable = {name: maker for name, maker in makers.items() if getattr(mix, name) > 0}
     if not usable:
         raise ValueError("this world supports none of the command kinds the mix asks for")
@@ -404,11 +420,19 @@ def _detour(rng: random.Random, *, thing: str | None = None) -> str:
 
 
 def _agent_phrase(
-    rng: random.Random, scene: _Scene, final: Color, *, verbs: lx.Bank = lx.GO_TO
+    rng: random.Random,
+    scene: _Scene,
+    final: Color,
+    *,
+    verbs: lx.Bank = lx.GO_TO,
+    rooms: list[Color] | None = None,
 ) -> str:
-    """Words that leave the agent in the ``final`` room; paths end there."""
-    length = rng.choices([1, 2, 3, 4], [10, 6, 2, 0.5])[0]
-    rooms = _path(rng, scene, final, length)
+    """Words that leave the agent in the ``final`` room; paths end there (``rooms``: the
+    walk to say, ``final`` last; by default a random one)."""
+    if rooms is None:
+        length = rng.choices([1, 2, 3, 4], [10, 6, 2, 0.5])[0]
+        rooms = _path(rng, scene, final, length)
+    length = len(rooms)
     roll = rng.random()
     if length > 1 and roll < 0.12:
         parts = ["the " + _color_word(rng, scene, color) + " room" for color in rooms]
@@ -537,6 +561,8 @@ def _agent_goal(rng: random.Random, scene: _Scene) -> Generated:
         final = scene.start_color  # "go to the red room and come back": back where it was
         away = _other_color(rng, scene, final)
         phrase = _join(_agent_phrase(rng, scene, away), rng.choice(lx.COME_BACK))
+    elif scene.routes and len(scene.colors) > 1:
+        return _route_goal(rng, scene)
     else:
         final = rng.choice(scene.colors)
         phrase = _agent_phrase(rng, scene, final)
@@ -544,6 +570,17 @@ def _agent_goal(rng: random.Random, scene: _Scene) -> Generated:
             phrase = _join(phrase, rng.choice(lx.STAY_THERE))
     text = _join(_pick(rng, lx.OPENERS), _with_route(rng, phrase))
     return [text], [Step(CallableUnit.AGENT_IN_ROOM, (room_descriptor(final),))]
+
+
+def _route_goal(rng: random.Random, scene: _Scene) -> Generated:
+    """A room goal as the temporal data labels it: a walk through two rooms is a route."""
+    final = rng.choice(scene.colors)
+    rooms = [final] if _chance(rng, 0.6) else [_other_color(rng, scene, final), final]
+    phrase = _agent_phrase(rng, scene, final, rooms=rooms)
+    text = _join(_pick(rng, lx.OPENERS), phrase)
+    if len(rooms) == 1:
+        return [text], [Step(CallableUnit.AGENT_IN_ROOM, (room_descriptor(final),))]
+    return [text], [Step(CallableUnit.REACH_THROUGH, _descriptors(*rooms))]
 
 
 def _block_goal(rng: random.Random, scene: _Scene) -> Generated:
@@ -610,3 +647,70 @@ def _two_blocks(rng: random.Random, scene: _Scene) -> Generated:
         second = _join(connector, _pick(rng, lx.PUSH), "the", nouns[1], _pick(rng, lx.INTO), place)
     steps = [Step(CallableUnit.BLOCK_IN_ROOM, (room_descriptor(t),)) for t in targets]
     return [_join(_pick(rng, lx.OPENERS), first), second], steps
+
+
+# -- temporal goals ------------------------------------------------------------------------
+
+
+def _temporal(rng: random.Random, scene: _Scene) -> Generated:
+    """A goal with a constraint on the way: "go to the green room but avoid the red room",
+    "go through the blue room to the green room", "... through the red or yellow room"."""
+    shapes = [(0.5, _reach_avoiding), (0.38, _reach_through)]
+    if len(scene.colors) > 2:
+        shapes.append((0.12, _reach_through_either))
+    maker = rng.choices([m for _, m in shapes], [w for w, _ in shapes])[0]
+    text, step = maker(rng, scene)
+    return [_join(_pick(rng, lx.OPENERS), text)], [step]
+
+
+def _temporal_text(rng: random.Random, scene: _Scene, template: str, **rooms: Color) -> str:
+    """``template`` with its room placeholders filled (phrases and colour words)."""
+    words = {name: _room(rng, scene, color) for name, color in rooms.items()}
+    words |= {f"c{name}": _color_word(rng, scene, color) for name, color in rooms.items()}
+    words |= {
+        "go": _pick(rng, lx.GO_TO),
+        "avoid": _pick(rng, lx.AVOID),
+        "entering": _pick(rng, lx.ENTERING),
+    }
+    return template.format(**words)
+
+
+def _reach_avoiding(rng: random.Random, scene: _Scene) -> tuple[str, Step]:
+    goal, avoided = rng.sample(scene.colors, 2)
+    text = _temporal_text(rng, scene, rng.choice(lx.REACH_AVOIDING), a=goal, b=avoided)
+    return text, Step(CallableUnit.REACH_AVOIDING, _descriptors(goal, avoided))
+
+
+def _reach_through(rng: random.Random, scene: _Scene) -> tuple[str, Step]:
+    via, goal = rng.sample(scene.colors, 2)
+    text = _temporal_text(rng, scene, rng.choice(lx.REACH_THROUGH), v=via, a=goal)
+    return text, Step(CallableUnit.REACH_THROUGH, _descriptors(via, goal))
+
+
+def _reach_through_either(rng: random.Random, scene: _Scene) -> tuple[str, Step]:
+    via, other, goal = rng.sample(scene.colors, 3)
+    template = rng.choice(lx.REACH_THROUGH_EITHER)
+    text = _temporal_text(rng, scene, template, v=via, w=other, a=goal)
+    return text, Step(CallableUnit.REACH_THROUGH_EITHER, _descriptors(via, other, goal))
+
+
+def _deliver_via(rng: random.Random, scene: _Scene) -> Generated:
+    """A room visited, then the block moved to another (the temporal data's ``F & a F X``)."""
+    via, target = rng.sample(scene.colors, 2)
+    words = {
+        "v": _room(rng, scene, via),
+        "a": _room(rng, scene, target, final=True),
+        "obj": _object(rng, scene),
+        "go": _pick(rng, lx.GO_TO),
+        "push": _pick(rng, lx.PUSH),
+        "fetch": _pick(rng, lx.FETCH),
+        "carry": _pick(rng, lx.CARRY),
+        "into": _pick(rng, lx.INTO),
+    }
+    text = rng.choice(lx.DELIVER_VIA).format(**words)
+    step = Step(CallableUnit.DELIVER_VIA, _descriptors(via, target))
+    return [_join(_pick(rng, lx.OPENERS), text)], [step]
+
+
+def _descriptors(*colors: Color) -> tuple[str, ...]:
+    return tuple(room_descriptor(color) for color in colors)

@@ -12,6 +12,8 @@ narrows this further, e.g. to the room colours present in the current world.
 
 from __future__ import annotations
 
+import itertools
+import math
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -22,6 +24,8 @@ from torch import Tensor
 from draggn.errors import DataError, GroundingError, ModelError
 from draggn.language.schema import (
     ALL_SLOTS,
+    PAPER_SLOTS,
+    PAPER_UNITS,
     ROOM_DESCRIPTORS,
     CallableUnit,
     Slot,
@@ -130,16 +134,52 @@ NO_LIMIT = Allowed()
 
 
 class FactoredSpace:
-    """Unit head + one head per slot in :data:`ALL_SLOTS`; sizes fixed by the schema."""
+    """Unit head + one head per slot; sizes fixed by the schema, not learned.
 
-    units: tuple[CallableUnit, ...] = tuple(CallableUnit)
-    slots: tuple[Slot, ...] = ALL_SLOTS
+    A model trained on the paper's data predicts the paper's units and slots
+    (:data:`PAPER_UNITS`, :data:`PAPER_SLOTS`), so its networks are the paper's; one whose
+    data has temporal commands predicts every unit (:meth:`for_steps`).
+    """
+
+    def __init__(
+        self,
+        units: Sequence[CallableUnit] = PAPER_UNITS,
+        slots: Sequence[Slot] = PAPER_SLOTS,
+    ) -> None:
+        self.units: tuple[CallableUnit, ...] = tuple(units)
+        self.slots: tuple[Slot, ...] = tuple(slots)
+        missing = {slot for unit in self.units for slot in unit.slots} - set(self.slots)
+        if missing:
+            raise ModelError(f"output space lacks the slots {sorted(missing)} its units take")
+
+    @classmethod
+    def for_steps(cls, steps: Iterable[Step]) -> FactoredSpace:
+        """The paper's space, or every unit when some training step is temporal."""
+        if any(step.unit.is_temporal for step in steps):
+            return cls(tuple(CallableUnit), ALL_SLOTS)
+        return cls()
+
+    @classmethod
+    def from_json(cls, data: dict[str, Any]) -> FactoredSpace:
+        """Read :meth:`to_json`; a config without ``units`` (older models) is the paper's."""
+        if "units" not in data and "slots" not in data:
+            return cls()
+        units, slots = data.get("units"), data.get("slots")
+        try:
+            return cls(
+                tuple(CallableUnit(u) for u in _strings(units, "units")),
+                tuple(Slot(s) for s in _strings(slots, "slots")),
+            )
+        except ValueError as error:
+            raise ModelError(f"model config 'outputs': {error}") from None
 
     @property
     def head_sizes(self) -> tuple[int, ...]:
         return (len(self.units), *(len(slot.values) for slot in self.slots))
 
     def encode(self, step: Step) -> list[int]:
+        if step.unit not in self.units:
+            raise DataError(f"{step} is outside this model's output space")
         row = [self.units.index(step.unit)]
         for slot in self.slots:
             row.append(
@@ -148,7 +188,13 @@ class FactoredSpace:
         return row
 
     def to_json(self) -> dict[str, Any]:
-        return {"kind": "factored"}
+        if self.units == PAPER_UNITS and self.slots == PAPER_SLOTS:
+            return {"kind": "factored"}
+        return {
+            "kind": "factored",
+            "units": [unit.value for unit in self.units],
+            "slots": [slot.value for slot in self.slots],
+        }
 
     def decode(self, logits: Sequence[Tensor], allowed: Allowed) -> list[Prediction]:
         unit_mask = torch.tensor([self._unit_permitted(u, allowed) for u in self.units])
@@ -167,11 +213,10 @@ class FactoredSpace:
         for row, unit_index in enumerate(unit_best.tolist()):
             unit = self.units[unit_index]
             arguments, argument_probs = [], []
-            for slot in unit.slots:
-                s = self.slots.index(slot)
-                value_index = int(slot_best[s][row])
+            values = self._best_values(row, unit, slot_probs, slot_best)
+            for slot, value_index in zip(unit.slots, values, strict=True):
                 arguments.append(slot.values[value_index])
-                argument_probs.append(float(slot_probs[s][row, value_index]))
+                argument_probs.append(float(slot_probs[self.slots.index(slot)][row, value_index]))
             unit_p = float(unit_probs[row, unit_index])
             confidence = unit_p
             for p in argument_probs:
@@ -197,20 +242,48 @@ class FactoredSpace:
         top_units = torch.topk(unit_probs[row], min(ALTERNATIVES + 1, len(self.units))).indices
         for unit_index in top_units.tolist():
             unit = self.units[unit_index]
-            values = [int(slot_best[self.slots.index(slot)][row]) for slot in unit.slots]
+            values = self._best_values(row, unit, slot_probs, slot_best)
             candidates[self._step(unit, values)] = self._joint(
                 row, unit, values, unit_probs, slot_probs
             )
-        chosen_values = [int(slot_best[self.slots.index(slot)][row]) for slot in chosen.unit.slots]
+        chosen_values = [
+            chosen.unit.slots[k].values.index(value) for k, value in enumerate(chosen.arguments)
+        ]
         for position, slot in enumerate(chosen.unit.slots):
-            ranked = torch.topk(slot_probs[self.slots.index(slot)][row], 2).indices.tolist()
-            values = list(chosen_values)
-            values[position] = ranked[1] if ranked[0] == chosen_values[position] else ranked[0]
-            step = self._step(chosen.unit, values)
-            candidates[step] = self._joint(row, chosen.unit, values, unit_probs, slot_probs)
+            ranked = torch.topk(slot_probs[self.slots.index(slot)][row], 3).indices.tolist()
+            for runner_up in (v for v in ranked if v != chosen_values[position]):
+                values = list(chosen_values)
+                values[position] = runner_up
+                if _distinct_rooms(chosen.unit, values):
+                    step = self._step(chosen.unit, values)
+                    candidates[step] = self._joint(row, chosen.unit, values, unit_probs, slot_probs)
+                    break
         candidates.pop(chosen, None)
         ranked_steps = sorted(candidates.items(), key=lambda item: -item[1])[:ALTERNATIVES]
         return tuple(Alternative(Task((step,)), p) for step, p in ranked_steps if p > 0)
+
+    def _best_values(
+        self,
+        row: int,
+        unit: CallableUnit,
+        slot_probs: list[Tensor],
+        slot_best: list[Tensor],
+    ) -> list[int]:
+        """The most probable value of each of ``unit``'s slots; for a temporal unit the most
+        probable assignment whose rooms all differ ("reach the green room, never entering
+        the green room" means nothing), found jointly over the allowed values."""
+        independent = [int(slot_best[self.slots.index(slot)][row]) for slot in unit.slots]
+        if _distinct_rooms(unit, independent):
+            return independent
+        tables = [slot_probs[self.slots.index(slot)][row] for slot in unit.slots]
+        best, best_p = independent, -1.0
+        for values in itertools.product(*(range(len(table)) for table in tables)):
+            if len(set(values)) < len(values):
+                continue
+            p = math.prod(float(table[v]) for table, v in zip(tables, values, strict=True))
+            if p > best_p:
+                best, best_p = list(values), p
+        return best
 
     def _step(self, unit: CallableUnit, values: list[int]) -> Step:
         return Step(unit, tuple(slot.values[v] for slot, v in zip(unit.slots, values, strict=True)))
@@ -232,6 +305,8 @@ class FactoredSpace:
     def _unit_permitted(unit: CallableUnit, allowed: Allowed) -> bool:
         if allowed.units is not None and unit not in allowed.units:
             return False
+        if unit.is_temporal:  # its rooms differ, so the world needs as many
+            return all(len(allowed.values(slot)) >= len(unit.slots) for slot in unit.slots)
         return all(allowed.values(slot) for slot in unit.slots)
 
 
@@ -321,6 +396,17 @@ class PairSpace:
 
 
 OutputSpace = FactoredSpace | PairSpace
+
+
+def _strings(value: Any, key: str) -> list[str]:
+    if not isinstance(value, list) or not value or not all(isinstance(v, str) for v in value):
+        raise ModelError(f"model config 'outputs.{key}' must be a non-empty list of names")
+    return value
+
+
+def _distinct_rooms(unit: CallableUnit, values: Sequence[int]) -> bool:
+    """Whether a temporal unit's rooms all differ (other units may repeat a room)."""
+    return not unit.is_temporal or len(set(values)) == len(values)
 
 
 def _same_argument(a: Step, b: Step, position: int) -> bool:

@@ -159,7 +159,7 @@ def _parse_outputs(arch: Architecture, data: Any) -> OutputSpace:
     expected = "pairs" if arch is Architecture.SINGLE_RNN else "factored"
     if not isinstance(data, dict) or data.get("kind") != expected:
         raise ModelError(f"'outputs' must be an object of kind {expected!r} for {arch.value}")
-    return PairSpace.from_json(data) if expected == "pairs" else FactoredSpace()
+    return PairSpace.from_json(data) if expected == "pairs" else FactoredSpace.from_json(data)
 
 
 def _load_weights(model: GroundingModel, path: Path) -> None:

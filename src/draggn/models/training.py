@@ -158,7 +158,9 @@ def train_models(
     vocabulary, token_lists = training_vocabulary(config, typed)
     steps = [e.task.steps[0] for e in examples]
     space: OutputSpace = (
-        PairSpace.from_steps(steps) if arch is Architecture.SINGLE_RNN else FactoredSpace()
+        PairSpace.from_steps(steps)
+        if arch is Architecture.SINGLE_RNN
+        else FactoredSpace.for_steps(steps)
     )
     ids = [vocabulary.encode(t) for t in token_lists]
     data = _tensors(network_input(arch, ids, token_lists), steps, space)
