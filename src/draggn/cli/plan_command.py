@@ -1,10 +1,15 @@
 """``draggn plan``: a shortest plan from a world's initial state to a grounded goal.
 
-``draggn plan --layout classic|PATH --goal "blockInRoom block0 room1" [--json] [--gif OUT]
-[--planner astar|bfs|wastar] [--max-nodes N] [--timeout S]``
+``draggn plan --layout classic|four-rooms|PATH --goal "blockInRoom block0 room1" [--json]
+[--gif OUT] [--planner astar|bfs|wastar] [--max-nodes N] [--timeout S]``
+
+``--ltl "& F C G ! R"`` instead of ``--goal`` plans for a temporal formula (the data's prefix
+syntax or the readable ``F green & G !red``), bound to the world: colours name its rooms,
+``X``/``Z``/``block:<colour>`` its block. The run, start state included, must satisfy it.
 
 An unsatisfiable goal, or one the budget stopped, is an answer (exit code 0) reported in the
-``status`` field; a goal that names an unknown object is an error (exit code 2).
+``status`` field; a goal that names an unknown object, a formula that does not parse or
+names a colour no room has, is an error (exit code 2).
 """
 
 from __future__ import annotations
@@ -14,9 +19,11 @@ from pathlib import Path
 
 from draggn.cli.arguments import add_layout_flag, positive_float, positive_int
 from draggn.cli.output import add_json_flag, print_json
+from draggn.grounding.temporal import bind_formula
 from draggn.planning import PlannerName, PlanResult, plan
 from draggn.world import Goal, State, load_world, true_propositions
 from draggn.world.ascii import render_ascii
+from draggn.world.ltl import Formula, parse_formula, say
 
 
 def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -25,16 +32,25 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
         help="find a shortest plan from a world's initial state to a grounded goal",
         description=(
             "Plan a shortest sequence of primitive actions that makes a grounded goal true "
-            "(deterministic dynamics). Prints the status, the plan and the final world; "
-            "--json prints {goal, status, actions, length, expanded, seconds}."
+            "(deterministic dynamics), or whose whole run satisfies a temporal formula "
+            "(--ltl). Prints the status, the plan and the final world; --json prints "
+            "{goal, status, actions, length, expanded, seconds} (and ltl for a formula)."
         ),
     )
     add_layout_flag(parser)
-    parser.add_argument(
+    target = parser.add_mutually_exclusive_group(required=True)
+    target.add_argument(
         "--goal",
-        required=True,
         metavar="GOAL",
         help='grounded goal, e.g. "agentInRoom agent0 room1 blockInRoom block0 room2"',
+    )
+    target.add_argument(
+        "--ltl",
+        metavar="FORMULA",
+        help=(
+            'temporal goal instead of --goal, e.g. "& F C G ! R" or "F green & G !red" '
+            "(reach the green room, never entering the red room)"
+        ),
     )
     parser.add_argument(
         "--planner",
@@ -53,7 +69,11 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
 
 def run_plan(args: argparse.Namespace) -> int:
     state = load_world(args.layout)
-    goal = Goal.parse(args.goal)
+    goal: Goal | Formula
+    if args.ltl is not None:
+        goal = bind_formula(parse_formula(args.ltl), state)
+    else:
+        goal = Goal.parse(args.goal)
     result = plan(state, goal, planner=args.planner, max_nodes=args.max_nodes, timeout=args.timeout)
     # the predicted trajectory, replayed once for both the GIF and the printed final world
     states = result.states() if args.gif is not None or not args.json else []
@@ -75,12 +95,18 @@ def run_plan(args: argparse.Namespace) -> int:
 
 
 def _human(result: PlanResult, states: list[State]) -> str:
-    lines = [
-        f"goal: {result.goal}",
+    goal = result.goal
+    if isinstance(goal, Formula):
+        lines = [f"formula: {goal.prefix()}  ({goal.readable()})", f"in words: {say(goal)}"]
+    else:
+        lines = [f"goal: {goal}"]
+    lines += [
         f"status: {result.status.value}" + (f" ({result.reason})" if result.reason else ""),
     ]
     if result.solved:
-        actions = ", ".join(a.label for a in result.actions) or "(none: the goal already holds)"
+        already = "the start state satisfies the formula" if isinstance(goal, Formula) else ""
+        already = already or "the goal already holds"
+        actions = ", ".join(a.label for a in result.actions) or f"(none: {already})"
         lines.append(f"plan ({result.length} actions): {actions}")
     lines.append(
         f"planner: {result.planner.value}, {result.expanded} nodes expanded, "

@@ -1,6 +1,9 @@
 """Planning: grounded goals to plans and policies, and closed-loop execution.
 
 * :func:`plan` — shortest plans (A* or BFS) under deterministic dynamics, with budgets;
+* :func:`plan_formula` — shortest plans whose run satisfies a temporal formula ("reach the
+  green room, never entering the red room"), which :func:`plan` and :func:`execute` accept
+  as a goal too;
 * :func:`solve_mdp` — policies for stochastic worlds (value iteration or RTDP);
 * :func:`execute` — closed-loop execution that re-plans when the world diverges, and
   :func:`replay`, its open-loop counterpart;
@@ -27,6 +30,7 @@ from draggn.planning.execute import (
 )
 from draggn.planning.mdp import MdpMethod, Policy, rtdp, solve_mdp, value_iteration
 from draggn.planning.planner import PlannerName, PlanResult, plan, replay_deterministic
+from draggn.planning.temporal import plan_formula
 
 __all__ = [
     "Disturbance",
@@ -39,6 +43,7 @@ __all__ = [
     "Policy",
     "execute",
     "plan",
+    "plan_formula",
     "replay",
     "replay_deterministic",
     "rtdp",

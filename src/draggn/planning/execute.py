@@ -10,13 +10,22 @@ the policy instead and re-plans only in states the policy never valued.
 
 :func:`replay` runs a fixed action list open-loop under the same conditions, which is what
 the executor is measured against.
+
+The goal may be a bound temporal formula (:class:`~draggn.world.ltl.Formula`, "reach the
+green room, never entering the red room"). Then the executor carries the formula's residual
+through the states the run really visits -- the start state, the state after every action,
+and a state a disturbance made before a step -- stops ``REACHED`` as soon as the run so far
+satisfies the formula, gives up ``UNSATISFIABLE`` when the run has broken it (a slip into
+an avoided room), and re-plans from the residual, so a new plan never undoes what the run
+has done nor cuts through an avoided room. ``success`` means the formula held on the run
+(:attr:`ExecutionResult.run`).
 """
 
 from __future__ import annotations
 
 import random
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from enum import StrEnum
 from typing import Any
 
@@ -24,9 +33,19 @@ from draggn.constants import Action, PlanStatus
 from draggn.errors import DraggnError
 from draggn.planning.compiled import compile_layout
 from draggn.planning.mdp import Policy
-from draggn.planning.planner import PlannerName, PlanResult, plan
+from draggn.planning.planner import PlannerName, PlanResult, formula_fields, plan
+from draggn.planning.temporal import check_bound, plan_formula
 from draggn.world.dynamics import DETERMINISTIC, Dynamics, sample, transitions
 from draggn.world.goals import Goal
+from draggn.world.ltl import (
+    Formula,
+    Op,
+    accepts_empty,
+    holds_on_run,
+    progress,
+    simplify,
+    true_atoms,
+)
 from draggn.world.objects import Cell
 from draggn.world.state import State
 
@@ -62,19 +81,24 @@ class ExecutionStatus(StrEnum):
 
 @dataclass(frozen=True, slots=True)
 class ExecutionStep:
-    """One executed action and the state it led to, with what happened just before it."""
+    """One executed action and the state it led to, with what happened just before it.
+
+    ``before`` is the state the action started from when a disturbance had just changed the
+    world (``disturbed``), else ``None``.
+    """
 
     action: Action
     state: State
     disturbed: bool = False
     replanned: bool = False
+    before: State | None = None
 
 
 @dataclass(frozen=True)
 class ExecutionResult:
     """The trace of an execution: start state, every step, and how it ended."""
 
-    goal: Goal
+    goal: Goal | Formula
     initial: State
     steps: tuple[ExecutionStep, ...]
     success: bool
@@ -94,6 +118,19 @@ class ExecutionResult:
         return (self.initial, *(step.state for step in self.steps))
 
     @property
+    def run(self) -> tuple[State, ...]:
+        """Every state the world was in, in order: :attr:`states` with the states that
+        disturbances made (before a step, or after the last one) where they happened."""
+        visited = [self.initial]
+        for step in self.steps:
+            if step.before is not None and step.before != visited[-1]:
+                visited.append(step.before)
+            visited.append(step.state)
+        if self.final is not None and self.final != visited[-1]:
+            visited.append(self.final)
+        return tuple(visited)
+
+    @property
     def trace(self) -> tuple[tuple[Action, State], ...]:
         """``(action, resulting state)`` pairs in order."""
         return tuple((step.action, step.state) for step in self.steps)
@@ -105,7 +142,7 @@ class ExecutionResult:
         return self.steps[-1].state if self.steps else self.initial
 
     def to_dict(self) -> dict[str, Any]:
-        return {
+        data: dict[str, Any] = {
             "goal": str(self.goal),
             "success": self.success,
             "status": self.status.value,
@@ -116,6 +153,9 @@ class ExecutionResult:
             "replanned_at": [i for i, step in enumerate(self.steps) if step.replanned],
             "final_state": self.final_state.to_dict(),
         }
+        if isinstance(self.goal, Formula):
+            data |= formula_fields(self.goal)
+        return data
 
 
 def _disturber(
@@ -159,9 +199,81 @@ def _predict(state: State, action: Action) -> State:
     return outcome.state
 
 
+class _Tracker:
+    """What the executor needs of a goal: is it met, is it lost, and a plan from here.
+
+    A :class:`Goal` is about the current state only; :class:`_FormulaTracker` remembers the
+    run so far through its residual.
+    """
+
+    def __init__(self, goal: Goal) -> None:
+        self.goal = goal
+
+    def visit(self, state: State) -> None:
+        """The world is now in ``state`` (nothing to remember for a plain goal)."""
+
+    def reached(self, state: State) -> bool:
+        return self.goal.holds(state)
+
+    def broken(self) -> bool:
+        return False
+
+    def plan(
+        self, state: State, planner: str | PlannerName, max_nodes: int | None, timeout: float | None
+    ) -> PlanResult:
+        return plan(state, self.goal, planner=planner, max_nodes=max_nodes, timeout=timeout)
+
+
+class _FormulaTracker(_Tracker):
+    """A temporal goal: the residual after the states visited so far (the start included)."""
+
+    def __init__(self, formula: Formula, start: State) -> None:
+        self.formula = formula
+        self.atoms = formula.atoms()
+        self.residual = simplify(formula)
+        self.visit(start)
+
+    def visit(self, state: State) -> None:
+        self.residual = progress(self.residual, true_atoms(state, self.atoms))
+
+    def reached(self, state: State) -> bool:
+        return accepts_empty(self.residual)
+
+    def broken(self) -> bool:
+        return self.residual.op is Op.FALSE
+
+    def plan(
+        self, state: State, planner: str | PlannerName, max_nodes: int | None, timeout: float | None
+    ) -> PlanResult:
+        return plan_formula(
+            state,
+            self.formula,
+            planner=planner,
+            max_nodes=max_nodes,
+            timeout=timeout,
+            residual=self.residual,
+        )
+
+
+def _tracker(goal: Goal | Formula, state: State) -> _Tracker:
+    """Check the goal's objects against ``state`` (:class:`GoalError`) and track it."""
+    if isinstance(goal, Formula):
+        check_bound(goal, state)
+        return _FormulaTracker(goal, state)
+    goal.check_objects(state)
+    return _Tracker(goal)
+
+
+def _succeeded(goal: Goal | Formula, run: Sequence[State], reached: bool) -> bool:
+    """A goal succeeds when reached; a formula when it held on the whole run."""
+    if isinstance(goal, Formula):
+        return holds_on_run(goal, run)
+    return reached
+
+
 def execute(
     state: State,
-    goal: Goal,
+    goal: Goal | Formula,
     *,
     dynamics: Dynamics = DETERMINISTIC,
     rng: random.Random | None = None,
@@ -181,9 +293,12 @@ def execute(
     re-plans; ``max_nodes``/``timeout`` bound each planner call. With ``fallback``, a
     planner call that runs out of budget is retried once with weighted A* (``wastar``,
     same budget), so hard multi-block goals still get a (near-shortest) plan. A goal naming
-    an unknown object raises :class:`GoalError` before anything moves.
+    an unknown object raises :class:`GoalError` before anything moves. ``goal`` may be a
+    bound temporal formula (see the module docstring); a ``policy`` is for goals only.
     """
-    goal.check_objects(state)
+    if policy is not None and isinstance(goal, Formula):
+        raise DraggnError("a policy is made for a goal, not for a temporal formula")
+    tracker = _tracker(goal, state)
     generator = rng or random.Random(0)
     disturb = _disturber(disturbances)
     cap = max_steps if max_steps is not None else 10 * state.layout.width * state.layout.height
@@ -196,8 +311,13 @@ def execute(
     status: ExecutionStatus | None = None
     while status is None:
         current, disturbed = _disturbed(disturb, len(steps), current)
+        if disturbed:
+            tracker.visit(current)
         need_plan = need_plan or disturbed
-        if goal.holds(current):
+        if tracker.broken():
+            status = ExecutionStatus.UNSATISFIABLE
+            break
+        if tracker.reached(current):
             status = ExecutionStatus.REACHED
             break
         if len(steps) >= cap:
@@ -215,7 +335,9 @@ def execute(
                         break
                     replans += 1
                     replanned = True
-                result = _plan_with_fallback(current, goal, planner, max_nodes, timeout, fallback)
+                result = _plan_with_fallback(
+                    tracker, current, planner, max_nodes, timeout, fallback
+                )
                 if result.status is not PlanStatus.SOLVED:
                     status = (
                         ExecutionStatus.UNSATISFIABLE
@@ -232,35 +354,33 @@ def execute(
             action = queue.pop(0)
         predicted = _predict(current, action)
         actual = sample(current, action, generator, dynamics)
-        steps.append(ExecutionStep(action, actual, disturbed, replanned))
+        steps.append(
+            ExecutionStep(action, actual, disturbed, replanned, current if disturbed else None)
+        )
+        tracker.visit(actual)
         if from_policy:
             queue, need_plan = [], False  # any fallback plan is stale once the policy acts
         else:
             need_plan = _positions(actual) != _positions(predicted)
         current = actual
-    return ExecutionResult(
-        goal,
-        state,
-        tuple(steps),
-        status is ExecutionStatus.REACHED,
-        status,
-        replans,
-        tuple(plans),
-        current,
+    trace = ExecutionResult(
+        goal, state, tuple(steps), False, status, replans, tuple(plans), current
     )
+    success = _succeeded(goal, trace.run, status is ExecutionStatus.REACHED)
+    return replace(trace, success=success)
 
 
 def _plan_with_fallback(
+    tracker: _Tracker,
     state: State,
-    goal: Goal,
     planner: str | PlannerName,
     max_nodes: int | None,
     timeout: float | None,
     fallback: bool,
 ) -> PlanResult:
-    result = plan(state, goal, planner=planner, max_nodes=max_nodes, timeout=timeout)
+    result = tracker.plan(state, planner, max_nodes, timeout)
     if fallback and result.status is PlanStatus.BUDGET_EXCEEDED:
-        quick = plan(state, goal, planner=PlannerName.WASTAR, max_nodes=max_nodes, timeout=timeout)
+        quick = tracker.plan(state, PlannerName.WASTAR, max_nodes, timeout)
         if quick.status is not PlanStatus.BUDGET_EXCEEDED:
             return quick
     return result
@@ -280,35 +400,34 @@ def run_actions(
     current = state
     steps: list[ExecutionStep] = []
     for index, action in enumerate(actions):
-        current, disturbed = _disturbed(disturb, index, current)
-        current = sample(current, action, generator, dynamics)
-        steps.append(ExecutionStep(action, current, disturbed))
+        before, disturbed = _disturbed(disturb, index, current)
+        current = sample(before, action, generator, dynamics)
+        started_from = before if disturbed else None
+        steps.append(ExecutionStep(action, current, disturbed, before=started_from))
     return steps
 
 
 def replay(
     state: State,
-    goal: Goal,
+    goal: Goal | Formula,
     actions: Sequence[Action],
     *,
     dynamics: Dynamics = DETERMINISTIC,
     rng: random.Random | None = None,
     disturbances: Sequence[Disturbance] | DisturbanceCallback | None = None,
 ) -> ExecutionResult:
-    """Run ``actions`` open-loop (no watching, no re-planning) under the same conditions."""
-    goal.check_objects(state)
+    """Run ``actions`` open-loop (no watching, no re-planning) under the same conditions.
+
+    A goal succeeds when it holds at the end, a temporal formula when it held on the run.
+    """
+    _tracker(goal, state)
     disturb = _disturber(disturbances)
     steps = run_actions(state, actions, dynamics=dynamics, rng=rng, disturbances=disturb)
     # as in execute(): a disturbance due "before" the step after the last one still happens
     current, _ = _disturbed(disturb, len(steps), steps[-1].state if steps else state)
-    success = goal.holds(current)
-    return ExecutionResult(
-        goal,
-        state,
-        tuple(steps),
-        success,
-        ExecutionStatus.REACHED if success else ExecutionStatus.PLAN_ENDED,
-        0,
-        (tuple(actions),),
-        current,
+    trace = ExecutionResult(
+        goal, state, tuple(steps), False, ExecutionStatus.PLAN_ENDED, 0, (tuple(actions),), current
     )
+    success = _succeeded(goal, trace.run, isinstance(goal, Goal) and goal.holds(current))
+    status = ExecutionStatus.REACHED if success else ExecutionStatus.PLAN_ENDED
+    return replace(trace, success=success, status=status)

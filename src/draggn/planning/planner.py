@@ -1,7 +1,9 @@
 """The planner API: a state and a grounded goal in, a :class:`PlanResult` out.
 
 Deterministic dynamics: unknown door locks count as open, locked doors as closed (as
-:func:`draggn.world.dynamics.transitions` treats them). The plan is a shortest one.
+:func:`draggn.world.dynamics.transitions` treats them). The plan is a shortest one. A goal
+may also be a bound temporal formula (:class:`~draggn.world.ltl.Formula`), which
+:func:`draggn.planning.temporal.plan_formula` plans for.
 """
 
 from __future__ import annotations
@@ -27,6 +29,7 @@ from draggn.planning.goal_model import GoalModel, Heuristic, compile_goal, make_
 from draggn.planning.search import Budget, BudgetExceeded, astar, bfs
 from draggn.world.dynamics import transitions
 from draggn.world.goals import Goal
+from draggn.world.ltl import Formula, say
 from draggn.world.state import State
 
 
@@ -52,10 +55,12 @@ class PlanResult:
     """What a planner call found, and what it cost.
 
     ``actions`` is empty and ``length`` is ``None`` unless ``status`` is ``SOLVED``;
-    ``reason`` explains an unsatisfiable or over-budget answer in words.
+    ``reason`` explains an unsatisfiable or over-budget answer in words. ``goal`` is a
+    temporal formula when the plan was made for one (:meth:`to_dict` then says it as
+    ``ltl``, ``ltl_readable`` and ``ltl_words``).
     """
 
-    goal: Goal
+    goal: Goal | Formula
     status: PlanStatus
     actions: tuple[Action, ...]
     expanded: int
@@ -80,7 +85,7 @@ class PlanResult:
 
     def to_dict(self) -> dict[str, Any]:
         """The JSON form printed by ``draggn plan --json``."""
-        return {
+        data: dict[str, Any] = {
             "goal": str(self.goal),
             "status": self.status.value,
             "actions": [a.label for a in self.actions],
@@ -90,6 +95,14 @@ class PlanResult:
             "planner": self.planner.value,
             "reason": self.reason,
         }
+        if isinstance(self.goal, Formula):
+            data |= formula_fields(self.goal)
+        return data
+
+
+def formula_fields(formula: Formula) -> dict[str, str]:
+    """How results say a temporal goal in JSON: the data's prefix syntax, infix, words."""
+    return {"ltl": formula.prefix(), "ltl_readable": formula.readable(), "ltl_words": say(formula)}
 
 
 @dataclass(frozen=True)
@@ -136,9 +149,17 @@ def parse_planner(name: str | PlannerName) -> PlannerName:
         raise DraggnError(f"unknown planner {name!r}; allowed: {allowed}") from None
 
 
+def check_budget(max_nodes: int | None, timeout: float | None) -> None:
+    """Raise :class:`DraggnError` for a negative node budget or a non-positive timeout."""
+    if max_nodes is not None and max_nodes < 0:
+        raise DraggnError(f"max_nodes must be at least 0, got {max_nodes}")
+    if timeout is not None and timeout <= 0:
+        raise DraggnError(f"timeout must be positive seconds, got {timeout}")
+
+
 def plan(
     state: State,
-    goal: Goal,
+    goal: Goal | Formula,
     *,
     planner: str | PlannerName = PlannerName.ASTAR,
     max_nodes: int | None = None,
@@ -150,13 +171,15 @@ def plan(
 
     ``max_nodes`` caps expanded nodes and ``timeout`` wall-clock seconds; either ending the
     search gives ``BUDGET_EXCEEDED``. Exhausting the reachable states gives
-    ``UNSATISFIABLE``. A goal naming an unknown object raises :class:`GoalError`.
+    ``UNSATISFIABLE``. A goal naming an unknown object raises :class:`GoalError`. A bound
+    temporal formula is planned for by :func:`draggn.planning.temporal.plan_formula`.
     """
+    if isinstance(goal, Formula):
+        from draggn.planning.temporal import plan_formula  # it builds on this module
+
+        return plan_formula(state, goal, planner=planner, max_nodes=max_nodes, timeout=timeout)
     name = parse_planner(planner)
-    if max_nodes is not None and max_nodes < 0:
-        raise DraggnError(f"max_nodes must be at least 0, got {max_nodes}")
-    if timeout is not None and timeout <= 0:
-        raise DraggnError(f"timeout must be positive seconds, got {timeout}")
+    check_budget(max_nodes, timeout)
     started = time.perf_counter()
     problem = prepare(state, goal)
 
