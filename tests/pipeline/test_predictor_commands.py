@@ -5,9 +5,11 @@ from __future__ import annotations
 import pytest
 
 from draggn.constants import Action, CommandKind
-from draggn.language.schema import Task, UnitKind, all_steps, parse_label
+from draggn.language.schema import CallableUnit, Step, Task, UnitKind, all_steps, parse_label
 from draggn.pipeline import Predictor
 from draggn.world import Goal, State, classic_state
+from draggn.world.four_rooms import four_rooms_state
+from draggn.world.ltl import Formula, holds_on_run
 
 pytestmark = pytest.mark.xdist_group("default_model")
 
@@ -71,6 +73,8 @@ def _label_tasks() -> list[Task]:
     classic_colors = {"roomIsRed", "roomIsGreen", "roomIsBlue"}
     tasks = []
     for step in all_steps():
+        if step.unit.is_temporal:
+            continue  # test_every_temporal_unit_executes_in_four_rooms
         if step.kind is UnitKind.GOAL and not set(step.arguments) <= classic_colors:
             continue
         if step.kind is UnitKind.ACTION and step.steps > 5:
@@ -91,6 +95,34 @@ def test_every_callable_unit_executes(predictor: Predictor, task: Task) -> None:
         goal = Goal.parse(result.grounded_goal or "")
         assert goal.holds(result.final_state), str(result.final_state)
         assert not goal.holds(state) or result.actions == ()
+
+
+@pytest.mark.parametrize(
+    "step",
+    [
+        step
+        for step in all_steps()
+        if step.unit.is_temporal and "roomIsMagenta" not in step.arguments
+    ],
+    ids=str,
+)
+def test_every_temporal_unit_executes_in_four_rooms(predictor: Predictor, step: Step) -> None:
+    """Every temporal unit-argument pair runs in the crowd's world: the run satisfies the
+    formula, except where the robot starts in the room it must avoid (nothing can help)."""
+    state = four_rooms_state()
+    result = predictor.execute_task(Task((step,)), state)
+    formula = result.steps[0].goal
+    assert isinstance(formula, Formula)
+    starts_in_avoided = step.unit is CallableUnit.REACH_AVOIDING and step.arguments[1] == (
+        "roomIsBlue"  # the four-room world's agent starts in the blue room
+    )
+    if starts_in_avoided:
+        assert not result.success and not result.actions
+        assert "cannot" in (result.message or "")
+    else:
+        assert result.success, result.message
+        assert holds_on_run(formula, result.trace)
+        assert result.to_dict()["steps"][0]["ltl"] == step.formula().prefix()
 
 
 def test_compound_label_executes_each_part_in_order(predictor: Predictor) -> None:

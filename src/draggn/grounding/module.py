@@ -109,6 +109,11 @@ def ground_step(
     """
     if step.kind is not UnitKind.GOAL:
         raise ValueError(f"{step.unit.value} is an action unit; only goal units are grounded")
+    if step.unit.is_temporal:
+        raise ValueError(
+            f"{step.unit.value} constrains the way, so it grounds to a formula "
+            "(draggn.grounding.temporal.bind_formula), not to an end state"
+        )
     agent = state.agent.name
     propositions: list[Proposition] = []
     if Slot.AGENT_ROOM in step.unit.slots:

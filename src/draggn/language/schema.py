@@ -199,6 +199,11 @@ class Step:
                     f"{value!r} is not a valid {slot.value} for {self.unit.value}; "
                     f"allowed: {', '.join(slot.values)}"
                 )
+        if self.unit.is_temporal and len(set(self.arguments)) < len(self.arguments):
+            raise ValueError(
+                f"{self.unit.value} names the rooms of its slots ({', '.join(slots)}) once each; "
+                f"got {', '.join(self.arguments)}"
+            )
 
     @property
     def kind(self) -> UnitKind:
@@ -488,5 +493,7 @@ def all_steps() -> list[Step]:
         combos: list[tuple[str, ...]] = [()]
         for slot in unit.slots:
             combos = [(*c, v) for c in combos for v in slot.values]
+        if unit.is_temporal:  # its rooms differ
+            combos = [combo for combo in combos if len(set(combo)) == len(combo)]
         steps += [Step(unit, combo) for combo in combos]
     return steps

@@ -62,7 +62,7 @@ class Mix:
     #: two blocks sent to rooms in one sentence (worlds with blocks of two shapes only)
     two_blocks: float = 0.05
     #: goals with a constraint on the way: avoid a room, go through one (or one of two)
-    temporal: float = 0.10
+    temporal: float = 0.18
     #: a room visited, then the block moved ("go to the red room and push the chair into
     #: the blue room" as ``deliverVia``): the temporal data's reading of what the paper's
     #: data calls a block goal, so off by default
@@ -621,6 +621,9 @@ def _mixed(rng: random.Random, scene: _Scene) -> Generated:
     goal_text = _agent_phrase(rng, scene, final) if _chance(rng, 0.3) else _join(
         _pick(rng, lx.GO_TO), _room(rng, scene, final, final=True)
     )  # fmt: skip
+    if len(scene.colors) > 1 and _chance(rng, 0.2):  # "..., then go to the blue room but
+        maker = _reach_avoiding if _chance(rng, 0.6) else _reach_through  # avoid the red"
+        goal_text, goal = maker(rng, scene)
     pieces = [(_action_phrase(rng, s.unit, s.steps), s) for s in actions]
     if _chance(rng, 0.5):
         pieces.append((goal_text, goal))

@@ -5,7 +5,9 @@
   the standard split, ``unseen`` (action-oriented) and ``unseen_goal`` for the unseen split.
 * :func:`evaluate` scores any list of examples: ``exact`` (every unit and argument equal, in
   order) and ``primitive`` (the expanded primitive-action sequence equal for action labels;
-  the grounded goal in the classic world equal for goal labels).
+  the grounded goal in the classic world equal for goal labels); for a file with temporal
+  labels (``text<TAB>ltl``) also ``formula``: every goal step's formula equivalent to the
+  label's (``F & | R Y F C`` is ``F & | Y R F C``), movements equal.
 
 Commands of a file are understood by :func:`~draggn.models.understanding.understand`, the
 grounding path ``Predictor.run`` uses (reading with spelling correction, segmenter, "not
@@ -30,6 +32,7 @@ from draggn.models.grounding_model import GroundingModel
 from draggn.models.outputs import Allowed
 from draggn.models.reading import read_tokens
 from draggn.models.understanding import understand
+from draggn.world.ltl import equivalent, simplify
 from draggn.world.state import State
 
 SPLIT_COLUMNS: dict[str, tuple[str, str]] = {
@@ -118,9 +121,26 @@ def evaluate(
     tasks = [u.task for u in understood]
     exact, errors = _score(examples, tasks)
     primitive, _ = _score(examples, tasks, same_execution)
+    columns = {"exact": exact, "primitive": primitive}
+    if any(step.unit.is_temporal for example in examples for step in example.task.steps):
+        columns["formula"], _ = _score(examples, tasks, same_formula)
     right = [example.task == task for example, task in zip(examples, tasks, strict=True)]
     calibration = reliability([u.confidence for u in understood], right)
-    return EvaluationReport({"exact": exact, "primitive": primitive}, errors, calibration)
+    return EvaluationReport(columns, errors, calibration)
+
+
+def same_formula(expected: Task, predicted: Task) -> bool:
+    """Step by step: equal movements, and goals whose formulas are equivalent."""
+    if len(expected.steps) != len(predicted.steps):
+        return False
+    for wanted, said in zip(expected.steps, predicted.steps, strict=True):
+        if wanted.kind is not said.kind:
+            return False
+        if wanted.kind is UnitKind.ACTION and wanted != said:
+            return False
+        if wanted.kind is UnitKind.GOAL and not equivalent(wanted.formula(), said.formula()):
+            return False
+    return True
 
 
 def split_test_sets(split: Split) -> list[tuple[str, list[Example], UnitKind]]:
@@ -173,6 +193,8 @@ def _execution_signature(task: Task) -> tuple[Any, ...] | None:
                 signature[-1].extend(step.primitive_actions())
             else:
                 signature.append(list(step.primitive_actions()))
+        elif step.unit.is_temporal:  # a constraint on the way: its meaning, not an end state
+            signature.append(simplify(step.formula()).key)
         else:
             try:
                 goal = ground_step(step, state)

@@ -48,6 +48,9 @@ class DefaultRecipe:
     #: descriptions are seen too, not only the classic world's three rooms and one basket
     extra_worlds: int = 6
     extra_per_world: int = 600
+    #: the crowd's world of the temporal data (four rooms, several doors), where avoiding a
+    #: room or passing through one changes the way
+    four_rooms: int = 2000
     train_seed: int = 0
     epochs: int = 30
     learning_rate: float = 1e-3
@@ -83,6 +86,7 @@ def _recipe_sources() -> list[Path]:
             *(package / "language").glob("*.py"),
             *(package / "models").glob("*.py"),
             package / "world" / "generate.py",
+            package / "world" / "four_rooms.py",
         ],
         key=lambda path: path.as_posix(),
     )
@@ -126,8 +130,10 @@ def _is_complete(directory: Path) -> bool:
 
 
 def default_corpus(recipe: DefaultRecipe = DEFAULT_RECIPE) -> list[Example]:
-    """The default model's training data: the classic world plus a few random worlds."""
+    """The default model's training data: the classic world, a few random worlds and the
+    four-room world."""
     from draggn.language.synth import generate_corpus
+    from draggn.world.four_rooms import four_rooms_state
     from draggn.world.generate import random_world
 
     rng = random.Random(recipe.corpus_seed)
@@ -135,7 +141,8 @@ def default_corpus(recipe: DefaultRecipe = DEFAULT_RECIPE) -> list[Example]:
     for index in range(recipe.extra_worlds):
         world = random_world(rng, n_rooms=rng.randint(3, 5), n_blocks=rng.randint(1, 3))
         examples += generate_corpus(recipe.extra_per_world, recipe.corpus_seed + 1 + index, world)
-    return examples
+    seed = recipe.corpus_seed + 1 + recipe.extra_worlds
+    return examples + generate_corpus(recipe.four_rooms, seed, four_rooms_state())
 
 
 def _train_default(recipe: DefaultRecipe, target: Path, *, progress: bool) -> None:
@@ -169,7 +176,8 @@ def _train_default(recipe: DefaultRecipe, target: Path, *, progress: bool) -> No
         training=training,
         progress=progress,
         description=f"default model: synthetic corpus of {len(examples)} commands "
-        f"(classic world + {recipe.extra_worlds} random worlds, seed {recipe.corpus_seed})",
+        f"(classic world + {recipe.extra_worlds} random worlds + four rooms, "
+        f"seed {recipe.corpus_seed})",
     )
     if model.metrics.get("interrupted"):
         raise ModelError("training of the default model was interrupted; nothing was cached")

@@ -21,6 +21,7 @@ from typing import TYPE_CHECKING
 from draggn.constants import DIRECTION_DELTAS, Action
 from draggn.planning import Disturbance, ExecutionResult, ExecutionStatus, execute, run_actions
 from draggn.world.goals import Goal
+from draggn.world.ltl import Formula, say
 from draggn.world.state import State
 
 if TYPE_CHECKING:
@@ -59,7 +60,7 @@ def execute_actions(
 
 def execute_goal(
     state: State,
-    goal: Goal,
+    goal: Goal | Formula,
     settings: PredictorSettings,
     rng: random.Random,
     disturbances: Sequence[Disturbance] = (),
@@ -106,8 +107,15 @@ def _what_blocks(before: State, after: State) -> str:
     return "the wall"
 
 
-def already_true_message(goal: Goal) -> str:
-    return f"already true: {goal} holds, so there is nothing to do"
+def describe_goal(goal: Goal | Formula) -> str:
+    """A grounded goal as messages name it: the propositions, or a formula in words."""
+    if isinstance(goal, Goal):
+        return str(goal)
+    return f"'{say(goal)}' ({goal.readable()})"
+
+
+def already_true_message(goal: Goal | Formula) -> str:
+    return f"already true: {describe_goal(goal)} holds, so there is nothing to do"
 
 
 def failure_message(result: ExecutionResult) -> str | None:
@@ -115,4 +123,4 @@ def failure_message(result: ExecutionResult) -> str | None:
     if result.success:
         return None
     template = FAILURE_MESSAGES.get(result.status, "{goal} was not reached")
-    return template.format(goal=result.goal, steps=len(result.steps))
+    return template.format(goal=describe_goal(result.goal), steps=len(result.steps))

@@ -28,6 +28,7 @@ from dataclasses import dataclass, replace
 from draggn.constants import CommandKind, Outcome
 from draggn.errors import DraggnError, GroundingError, ModelError
 from draggn.grounding import describe_block, ground_step
+from draggn.grounding.temporal import bind_formula
 from draggn.language.schema import Step, Task, UnitKind
 from draggn.language.tokenize import tokenize
 from draggn.models import GroundingModel, load_model
@@ -48,7 +49,12 @@ from draggn.planning import Disturbance
 from draggn.world.classic import classic_state
 from draggn.world.dynamics import DETERMINISTIC, Dynamics
 from draggn.world.goals import Goal, Proposition, Relation
+from draggn.world.ltl import Formula, holds_on_run
 from draggn.world.state import State
+
+#: what a goal unit grounds to: a conjunction for the paper's units, a bound formula for
+#: the temporal ones (which constrain the way, so they are checked on the run)
+GroundedGoal = Goal | Formula
 
 #: how many readings an unsure robot offers ("did you mean ...?")
 READINGS = 3
@@ -217,7 +223,7 @@ class Predictor:
             if not outcome.success:
                 message = outcome.message
                 break
-            if outcome.goal is not None:
+            if isinstance(outcome.goal, Goal):
                 placed = [
                     p for p in outcome.goal.propositions if p.predicate == Relation.BLOCK_IN_ROOM
                 ]
@@ -274,13 +280,11 @@ class Predictor:
             return False
         return True
 
-    def _ground(self, segment: _Segment, state: State) -> Goal:
-        return ground_step(
-            segment.step,
-            state,
-            describe_block(segment.tokens),
-            lenient=self.settings.lenient_blocks,
-        )
+    def _ground(self, segment: _Segment, state: State) -> GroundedGoal:
+        block, lenient = describe_block(segment.tokens), self.settings.lenient_blocks
+        if segment.step.unit.is_temporal:
+            return bind_formula(segment.step.formula(), state, block, lenient=lenient)
+        return ground_step(segment.step, state, block, lenient=lenient)
 
     def _run_step(
         self,
@@ -312,12 +316,14 @@ class Predictor:
                 text, step, confidence, actions=actions, message=note, outcome=outcome
             )
         try:
-            goal = _keeping(self._ground(segment, current), placed)
+            goal = self._ground(segment, current)
         except GroundingError as error:
             return _cannot_ground(segment, error)
+        if isinstance(goal, Goal):
+            goal = _keeping(goal, placed)
         if not execute:
             return GroundedStep(text, step, confidence, goal=goal)
-        if goal.holds(current):
+        if _holds_now(goal, current):
             return GroundedStep(
                 text, step, confidence, goal=goal, message=already_true_message(goal),
                 outcome=Outcome.ALREADY_TRUE,
@@ -363,6 +369,11 @@ def _cannot_ground(segment: _Segment, error: GroundingError) -> GroundedStep:
         segment.text, segment.step, segment.confidence, success=False, message=note,
         outcome=Outcome.REFUSED,
     )  # fmt: skip
+
+
+def _holds_now(goal: GroundedGoal, state: State) -> bool:
+    """Whether ``goal`` is met by staying put: a formula on the run of ``state`` alone."""
+    return goal.holds(state) if isinstance(goal, Goal) else holds_on_run(goal, [state])
 
 
 def _keeping(goal: Goal, placed: tuple[Proposition, ...]) -> Goal:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from draggn.constants import Outcome
 from draggn.language.schema import UnitKind
+from draggn.pipeline.execution import describe_goal
 from draggn.pipeline.result import CommandResult, GroundedStep
 from draggn.world.ascii import render_ascii
 
@@ -11,8 +12,10 @@ from draggn.world.ascii import render_ascii
 def describe_step(index: int, step: GroundedStep) -> list[str]:
     kind = "goal" if step.kind is UnitKind.GOAL else "action"
     lines = [f'  {index}. "{step.text}" -> {step.step}  [{kind}, confidence {step.confidence:.2f}]']
+    if step.step.unit.is_temporal:
+        lines.append(f"     meaning: {step.step.surface()}")
     if step.goal is not None:
-        lines.append(f"     grounded goal: {step.goal}")
+        lines.append(f"     grounded goal: {describe_goal(step.goal)}")
     if step.actions:
         shown = ", ".join(a.label for a in step.actions)
         lines.append(f"     actions ({len(step.actions)}): {shown}")

@@ -11,6 +11,7 @@ from draggn.language.schema import Step, UnitKind
 from draggn.language.spelling import Correction
 from draggn.models.outputs import Alternative
 from draggn.world.goals import Goal
+from draggn.world.ltl import Formula
 from draggn.world.state import State
 
 
@@ -28,7 +29,8 @@ class GroundedStep:
     text: str
     step: Step
     confidence: float
-    goal: Goal | None = None
+    #: a bound formula for a temporal unit
+    goal: Goal | Formula | None = None
     actions: tuple[Action, ...] = ()
     success: bool = True
     message: str | None = None
@@ -41,6 +43,12 @@ class GroundedStep:
     def kind(self) -> UnitKind:
         return self.step.kind
 
+    @property
+    def ltl(self) -> str | None:
+        """A goal step's meaning as a formula in the temporal data's prefix syntax (every
+        goal is one: ``agentInRoom(roomIsGreen)`` is ``F C``)."""
+        return self.step.formula().prefix() if self.kind is UnitKind.GOAL else None
+
     def to_dict(self) -> dict[str, Any]:
         return {
             "text": self.text,
@@ -48,7 +56,9 @@ class GroundedStep:
             "arguments": list(self.step.arguments),
             "confidence": round(self.confidence, 6),
             "lifted_goal": self.step.label() if self.kind is UnitKind.GOAL else None,
-            "grounded_goal": str(self.goal) if self.goal is not None else None,
+            "grounded_goal": _goal_text(self.goal),
+            "ltl": self.ltl,
+            "says": self.step.surface(),
             "actions": [a.label for a in self.actions],
             "success": self.success,
             "outcome": self.outcome.value,
@@ -115,8 +125,14 @@ class CommandResult:
 
     @property
     def grounded_goal(self) -> str | None:
-        goals = [str(s.goal) for s in self.steps if s.goal is not None]
-        return " | ".join(goals) if goals else None
+        goals = [_goal_text(s.goal) for s in self.steps if s.goal is not None]
+        return " | ".join(g for g in goals if g) if goals else None
+
+    @property
+    def ltl(self) -> str | None:
+        """The goal steps' formulas (prefix syntax), joined as :attr:`lifted_goal` is."""
+        formulas = [s.ltl for s in self.steps if s.ltl is not None]
+        return " ; ".join(formulas) if formulas else None
 
     def save_gif(self, path: str | os.PathLike[str]) -> None:
         """An animated GIF of the execution, each frame captioned with its action."""
@@ -133,6 +149,7 @@ class CommandResult:
             "steps": [s.to_dict() for s in self.steps],
             "lifted_goal": self.lifted_goal,
             "grounded_goal": self.grounded_goal,
+            "ltl": self.ltl,
             "actions": [a.label for a in self.actions],
             "success": self.success,
             "outcome": self.outcome.value,
@@ -143,3 +160,10 @@ class CommandResult:
             "replans": self.replans,
             "final_state": self.final_state.to_dict(),
         }
+
+
+def _goal_text(goal: Goal | Formula | None) -> str | None:
+    """A grounded goal as JSON shows it: propositions, or a bound formula's readable form."""
+    if goal is None:
+        return None
+    return goal.readable() if isinstance(goal, Formula) else str(goal)

@@ -6,6 +6,9 @@ model, Grounding Module, planner and executor. The label sets the reference:
 
 * a goal label: its grounded goal (the Grounding Module applied to the world) must hold when
   the robot stops, whatever route it took;
+* a temporal goal label (``& F C G ! R``): its bound formula must hold on the whole run the
+  robot made, from the start state on (it reached the green room *and* never entered the
+  red one);
 * an action label (or a sequence with movements): the robot must execute exactly the
   primitive actions that executing the label gives.
 
@@ -36,6 +39,7 @@ from draggn.pipeline.predictor import Predictor
 from draggn.pipeline.result import CommandResult
 from draggn.world.classic import classic_state
 from draggn.world.goals import Goal, true_propositions
+from draggn.world.ltl import Formula, holds_on_run, say
 from draggn.world.state import State
 
 
@@ -46,7 +50,7 @@ class Unreachable:
     why: str
 
 
-Reference = Goal | tuple[Action, ...] | Unreachable
+Reference = Goal | Formula | tuple[Action, ...] | Unreachable
 
 
 @dataclass(frozen=True)
@@ -145,12 +149,16 @@ def _meets(run: CommandResult, reference: Reference) -> bool:
         return False
     if isinstance(reference, Goal):
         return reference.holds(run.final_state)
+    if isinstance(reference, Formula):
+        return holds_on_run(reference, run.trace)
     return run.actions == reference
 
 
 def _describe(reference: Reference) -> str:
     if isinstance(reference, Goal):
         return str(reference)
+    if isinstance(reference, Formula):
+        return f"a run on which {reference.readable()} holds ({say(reference)})"
     if isinstance(reference, Unreachable):
         return reference.why
     return "actions: " + (", ".join(a.label for a in reference) or "none")
