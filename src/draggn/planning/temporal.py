@@ -48,6 +48,7 @@ from draggn.planning.search import Budget, BudgetExceeded, SearchOutcome, astar,
 from draggn.planning.temporal_bounds import Bound, ResidualBounds
 from draggn.world.ltl import (
     FALSE,
+    ROBOT,
     THE_BLOCK,
     Formula,
     Op,
@@ -105,7 +106,7 @@ class Labels:
             for c in range(compiled.n_cells):
                 room = room_at(*compiled.cell(c))
                 codes.append(colors.index(room.color) + 1 if room and room.color in colors else 0)
-            self.positions.append(0 if subject == "robot" else 2 + block_index[subject])
+            self.positions.append(0 if subject == ROBOT else 2 + block_index[subject])
             self.codes.append(tuple(codes))
             self.choices.append(items)
         self.size = 1
