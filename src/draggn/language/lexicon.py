@@ -511,6 +511,8 @@ ENTERING: Bank = (
     ("going in", 0.3),
     ("touching", 0.2),
     ("using", 0.3),
+    ("going thru", 0.3),
+    ("passing thru", 0.2),
 )
 #: reach a room, never entering another
 REACH_AVOIDING: tuple[str, ...] = (
@@ -534,6 +536,16 @@ REACH_AVOIDING: tuple[str, ...] = (
     "{avoid} {b} on your way to {a}",
     "without {entering} {b} , {go} {a}",
     "{go} {a} and {avoid} {b} on the way",
+    "{go} {a} without going into {b}",
+    "{go} {a} not using {b}",
+    "{go} {a} but never through {b}",
+    "{go} {a} but do not use {b}",
+    "{go} {a} while staying out of {b}",
+    "{go} {a} and keep away from {b}",
+    "{avoid} {b} . {go} {a}",
+    "{go} {a} , but {avoid} {b}",
+    "{go} {a} and do not go in {b} at all",
+    "reach {a} but {avoid} {b}",
 )
 #: pass through one room, then reach another
 REACH_THROUGH: tuple[str, ...] = (
@@ -561,6 +573,19 @@ REACH_THROUGH: tuple[str, ...] = (
     "{go} {v} and carry on to {a}",
     "{go} {v} first and from there on to {a}",
     "after passing through {v} , {go} {a}",
+    "{go} {a} by going through {v}",
+    "{go} {a} by passing through {v}",
+    "{go} {a} by first entering {v}",
+    "get to {a} by way of {v}",
+    "go thru {v} to {a}",
+    "{go} {a} thru {v}",
+    "reach {a} going through {v}",
+    "go through {v} and then into {a}",
+    "go into {v} and from there into {a}",
+    "{go} {a} , but go through {v} first",
+    "first go through {v} , then {go} {a}",
+    "travel to {a} through {v}",
+    "{go} {a} by way of the {cv} room",
 )
 #: pass through one of two rooms, then reach another
 REACH_THROUGH_EITHER: tuple[str, ...] = (
@@ -577,6 +602,12 @@ REACH_THROUGH_EITHER: tuple[str, ...] = (
     "{go} {a} , passing through {v} or {w}",
     "use {v} or {w} to get to {a}",
     "{go} {a} going through the {cv} or the {cw} room",
+    "go thru {v} or {w} to {a}",
+    "go through {v} or through {w} to {a}",
+    "{go} {a} either through {v} or through {w}",
+    "go via {v} or {w} to {a}",
+    "{go} {a} , going through either the {cv} or the {cw} room",
+    "pass through either the {cv} or the {cw} room to get to {a}",
 )
 #: visit a room, then get the block into another: the Gopalan et al. data's ``F & a F X``
 #: ("{obj}" the block, "{push}", "{fetch}", "{carry}", "{into}" words of those banks). The

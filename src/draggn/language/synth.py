@@ -668,7 +668,7 @@ def _temporal(rng: random.Random, scene: _Scene) -> Generated:
 
 def _temporal_text(rng: random.Random, scene: _Scene, template: str, **rooms: Color) -> str:
     """``template`` with its room placeholders filled (phrases and colour words)."""
-    words = {name: _room(rng, scene, color) for name, color in rooms.items()}
+    words = {name: _temporal_room(rng, scene, color) for name, color in rooms.items()}
     words |= {f"c{name}": _color_word(rng, scene, color) for name, color in rooms.items()}
     words |= {
         "go": _pick(rng, lx.GO_TO),
@@ -676,6 +676,17 @@ def _temporal_text(rng: random.Random, scene: _Scene, template: str, **rooms: Co
         "entering": _pick(rng, lx.ENTERING),
     }
     return template.format(**words)
+
+
+def _temporal_room(rng: random.Random, scene: _Scene, color: Color) -> str:
+    """A room as route phrases name it; often by its colour alone ("go to green without
+    going through yellow")."""
+    roll = rng.random()
+    if roll < 0.06:
+        return _color_word(rng, scene, color)
+    if roll < 0.12:
+        return _join("the", _color_word(rng, scene, color))
+    return _room(rng, scene, color)
 
 
 def _reach_avoiding(rng: random.Random, scene: _Scene) -> tuple[str, Step]:
