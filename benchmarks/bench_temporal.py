@@ -22,7 +22,12 @@ it plus a synthetic corpus of temporal and plain goal commands in the crowd's fo
 default model's way (normalised, spelling corrected).
 
     .venv/bin/python benchmarks/bench_temporal.py [--data ../shared/data/gopalan2018]
-        [--archs i-draggn,h-draggn] [--epochs 30] [--seed 0] [--noise] [--json OUT.json]
+        [--archs i-draggn,h-draggn] [--epochs 30] [--seed 0] [--noise] [--planning]
+        [--json OUT.json]
+
+``--planning`` also prints the planning half (``benchmarks/bench_temporal_planning.py``): ms
+per plan of A* over the product of world and formula against plain BFS over it, for every
+formula shape and room binding in the classic and four-room worlds.
 """
 
 from __future__ import annotations
@@ -206,6 +211,7 @@ def main() -> None:
     parser.add_argument("--synthetic", type=int, default=3000, help="synthetic commands added")
     parser.add_argument("--held-formulas", default=",".join(HELD_FORMULAS))
     parser.add_argument("--noise", action="store_true", help="also score perturbed sentences")
+    parser.add_argument("--planning", action="store_true", help="also time the planner")
     parser.add_argument("--json", type=Path, help="also write the results as JSON here")
     args = parser.parse_args()
     torch.set_num_threads(1)
@@ -214,6 +220,10 @@ def main() -> None:
     results = measure(args)
     if args.json:
         args.json.write_text(json.dumps(results, indent=2) + "\n", encoding="utf-8")
+    if args.planning:
+        from bench_temporal_planning import main as planning_main  # this script's folder
+
+        planning_main([])
 
 
 if __name__ == "__main__":

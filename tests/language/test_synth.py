@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections import Counter
+from dataclasses import fields
 
 import pytest
 from hypothesis import given, settings
@@ -208,7 +209,7 @@ def test_mix_validation() -> None:
     with pytest.raises(ValueError, match=">= 0"):
         Mix(action=-1)
     with pytest.raises(ValueError, match="positive"):
-        Mix(0, 0, 0, 0, 0, 0, 0, 0)
+        Mix(**{item.name: 0.0 for item in fields(Mix)})
     assert sum(vars(DEFAULT_MIX).values()) > 0
 
 

@@ -63,6 +63,9 @@ class Mix:
     two_blocks: float = 0.05
     #: goals with a constraint on the way: avoid a room, go through one (or one of two)
     temporal: float = 0.18
+    #: movements, then such a goal ("walk two steps west, then go to the blue room without
+    #: entering the red room")
+    temporal_mixed: float = 0.02
     #: a room visited, then the block moved ("go to the red room and push the chair into
     #: the blue room" as ``deliverVia``): the temporal data's reading of what the paper's
     #: data calls a block goal, so off by default
@@ -78,11 +81,29 @@ class Mix:
 
 DEFAULT_MIX = Mix()
 #: single-step commands only, for models that ground one callable unit per command
-SINGLE_STEP_MIX = Mix(compound=0.0, mixed=0.0, two_blocks=0.0)
+SINGLE_STEP_MIX = Mix(compound=0.0, mixed=0.0, two_blocks=0.0, temporal_mixed=0.0)
 #: the paper's commands only (no temporal goals), for models of the paper's output space
-PAPER_MIX = Mix(temporal=0.0)
+PAPER_MIX = Mix(temporal=0.0, temporal_mixed=0.0)
+#: temporal commands only: the default model draws them in a stream of their own, so that
+#: its corpus of the paper's kinds of command stays what it was before they came
+TEMPORAL_ONLY_MIX = Mix(
+    action=0.0,
+    agent_goal=0.0,
+    block_goal=0.0,
+    both_goal=0.0,
+    compound=0.0,
+    mixed=0.0,
+    two_blocks=0.0,
+    temporal=0.85,
+    temporal_mixed=0.15,
+)
 #: the mixes by the names ``draggn data synth --mix`` and the benchmarks know them
-MIXES: dict[str, Mix] = {"default": DEFAULT_MIX, "single": SINGLE_STEP_MIX, "paper": PAPER_MIX}
+MIXES: dict[str, Mix] = {
+    "default": DEFAULT_MIX,
+    "single": SINGLE_STEP_MIX,
+    "paper": PAPER_MIX,
+    "temporal": TEMPORAL_ONLY_MIX,
+}
 
 #: how often a count is each value: people mostly say one step, and never more than five
 #: in the data, but every value of the schema appears so every argument is learnable
@@ -178,6 +199,7 @@ def _makers(scene: _Scene, mix: Mix) -> dict[str, Callable[[random.Random, _Scen
             makers["two_blocks"] = _two_blocks
         if len(scene.colors) > 1:
             makers["temporal"] = _temporal
+            makers["temporal_mixed"] = _temporal_mixed
             if scene.has_blocks:
                 makers["deliver"] = _deliver_via
     usable = {name: maker for name, maker in makers.items() if getattr(mix, name) > 0}
@@ -621,9 +643,20 @@ def _mixed(rng: random.Random, scene: _Scene) -> Generated:
     goal_text = _agent_phrase(rng, scene, final) if _chance(rng, 0.3) else _join(
         _pick(rng, lx.GO_TO), _room(rng, scene, final, final=True)
     )  # fmt: skip
-    if len(scene.colors) > 1 and _chance(rng, 0.2):  # "..., then go to the blue room but
-        maker = _reach_avoiding if _chance(rng, 0.6) else _reach_through  # avoid the red"
-        goal_text, goal = maker(rng, scene)
+    return _with_movements(rng, actions, goal_text, goal)
+
+
+def _temporal_mixed(rng: random.Random, scene: _Scene) -> Generated:
+    """Action segments and a goal with a constraint on the way, in either order."""
+    actions = [_random_movement(rng) for _ in range(rng.choice([1, 1, 2]))]
+    maker = _reach_avoiding if _chance(rng, 0.6) else _reach_through
+    goal_text, goal = maker(rng, scene)
+    return _with_movements(rng, actions, goal_text, goal)
+
+
+def _with_movements(
+    rng: random.Random, actions: list[Step], goal_text: str, goal: Step
+) -> Generated:
     pieces = [(_action_phrase(rng, s.unit, s.steps), s) for s in actions]
     if _chance(rng, 0.5):
         pieces.append((goal_text, goal))

@@ -48,9 +48,13 @@ class DefaultRecipe:
     #: descriptions are seen too, not only the classic world's three rooms and one basket
     extra_worlds: int = 6
     extra_per_world: int = 600
-    #: the crowd's world of the temporal data (four rooms, several doors), where avoiding a
-    #: room or passing through one changes the way
-    four_rooms: int = 2000
+    #: temporal commands ("... but avoid the red room", "through the blue room to ..."),
+    #: drawn in a stream of their own so that the corpus of the paper's kinds of command is
+    #: exactly what it was before they came: in the classic world, in each random world, and
+    #: (with the paper's kinds too) in the crowd's four-room world of the temporal data
+    temporal_size: int = 1200
+    temporal_per_world: int = 150
+    four_rooms: int = 1500
     train_seed: int = 0
     epochs: int = 30
     learning_rate: float = 1e-3
@@ -132,17 +136,24 @@ def _is_complete(directory: Path) -> bool:
 def default_corpus(recipe: DefaultRecipe = DEFAULT_RECIPE) -> list[Example]:
     """The default model's training data: the classic world, a few random worlds and the
     four-room world."""
-    from draggn.language.synth import generate_corpus
+    from draggn.language.synth import PAPER_MIX, TEMPORAL_ONLY_MIX, generate_corpus
+    from draggn.world.classic import classic_state
     from draggn.world.four_rooms import four_rooms_state
     from draggn.world.generate import random_world
 
     rng = random.Random(recipe.corpus_seed)
-    examples = generate_corpus(recipe.corpus_size, recipe.corpus_seed)
+    seed = recipe.corpus_seed
+    examples = generate_corpus(recipe.corpus_size, seed, mix=PAPER_MIX)
+    worlds = [classic_state()]
     for index in range(recipe.extra_worlds):
         world = random_world(rng, n_rooms=rng.randint(3, 5), n_blocks=rng.randint(1, 3))
-        examples += generate_corpus(recipe.extra_per_world, recipe.corpus_seed + 1 + index, world)
-    seed = recipe.corpus_seed + 1 + recipe.extra_worlds
-    return examples + generate_corpus(recipe.four_rooms, seed, four_rooms_state())
+        examples += generate_corpus(recipe.extra_per_world, seed + 1 + index, world, mix=PAPER_MIX)
+        worlds.append(world)
+    temporal = TEMPORAL_ONLY_MIX
+    sizes = [recipe.temporal_size] + [recipe.temporal_per_world] * recipe.extra_worlds
+    for index, (world, size) in enumerate(zip(worlds, sizes, strict=True)):
+        examples += generate_corpus(size, seed + 1000 + index, world, mix=temporal)
+    return examples + generate_corpus(recipe.four_rooms, seed + 2000, four_rooms_state())
 
 
 def _train_default(recipe: DefaultRecipe, target: Path, *, progress: bool) -> None:
