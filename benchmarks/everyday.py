@@ -3,8 +3,10 @@
 ``benchmarks/data/everyday_commands.tsv`` holds commands written for this benchmark (not
 taken from any data set or issue) in the classic world, the four-room world and the
 five-room world (``examples/layouts``), each with what it means: a goal that must hold when
-the robot stops, the primitive actions it must take, or ``refuse`` (the command asks for
-something the world lacks, or means nothing: the robot must not move). Every command runs
+the robot stops, the primitive actions it must take, a temporal formula that must hold on
+the whole run (``ltl:F red & G !green``: it reached the red room and never entered the
+green one), or ``refuse`` (the command asks for something the world lacks, something
+impossible, or means nothing: the robot must not move). Every command runs
 through ``Predictor.run`` with the default settings. Printed: the share carried out as
 meant, per world, and how many commands whose meaning was missed still moved the robot
 (the target is none).
@@ -22,6 +24,7 @@ from pathlib import Path
 from draggn.pipeline import Predictor, describe_result
 from draggn.pipeline.result import CommandResult
 from draggn.world import Goal, State, classic_state, load_world
+from draggn.world.ltl import holds_on_run, parse_formula
 
 HERE = Path(__file__).resolve().parent
 COMMANDS = HERE / "data" / "everyday_commands.tsv"
@@ -48,6 +51,8 @@ def meant(result: CommandResult, expect: str) -> bool:
     kind, _, value = expect.partition(":")
     if kind == "goal":
         return Goal.parse(value).holds(result.final_state)
+    if kind == "ltl":
+        return holds_on_run(parse_formula(value), result.trace)
     return [a.label for a in result.actions] == value.split(",")
 
 

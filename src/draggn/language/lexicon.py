@@ -546,6 +546,16 @@ REACH_AVOIDING: tuple[str, ...] = (
     "{go} {a} , but {avoid} {b}",
     "{go} {a} and do not go in {b} at all",
     "reach {a} but {avoid} {b}",
+    # the way named by what it is not: "through the room that is not red"
+    "{go} {a} through the room that is not {cb}",
+    "{go} {a} through the room that isn't {cb}",
+    "{go} {a} through any room except {b}",
+    "go through any room but {b} to {a}",
+    "pass through the non {cb} room to reach {a}",
+    "enter the room that is not {cb} and then {go} {a}",
+    "take any way to {a} except through {b}",
+    "{go} {a} using any room other than {b}",
+    "{go} {a} , any way but through {b}",
 )
 #: pass through one room, then reach another
 REACH_THROUGH: tuple[str, ...] = (
@@ -586,6 +596,10 @@ REACH_THROUGH: tuple[str, ...] = (
     "first go through {v} , then {go} {a}",
     "travel to {a} through {v}",
     "{go} {a} by way of the {cv} room",
+    "go through {v} while moving to {a}",
+    "{go} {a} but only via {v}",
+    "{go} {a} only through {v}",
+    "{go} {a} , taking the way through {v}",
 )
 #: pass through one of two rooms, then reach another
 REACH_THROUGH_EITHER: tuple[str, ...] = (

@@ -37,7 +37,8 @@ HOME_VARIABLE = "DRAGGN_HOME"
 class DefaultRecipe:
     """How the default model is made. Faster than the paper's schedule (it is not a
     reproduction): a larger learning rate and batch need 30 epochs, not 125. Measured on the
-    real standard test split (never trained on): action 97.3%, goal 78.9%; at 15 epochs goal
+    real standard test split (never trained on): action 97.3%, goal 79.8%; on the temporal
+    data's 2,572 commands (never trained on either) 79.2% of the formulas; at 15 epochs goal
     accuracy was 61-67% and varied by seed.
     """
 
@@ -57,6 +58,12 @@ class DefaultRecipe:
     four_rooms: int = 1500
     train_seed: int = 0
     epochs: int = 30
+    #: network sizes (I-DRAGGN's defaults are 30 / 30 / 32): eleven callable units and six
+    #: slots since temporal commands came, and at the old sizes the paper's goals of the real
+    #: train split (never trained on) lost 1.5-2.5 points; at these they lose 0.3-1.2
+    embedding_size: int = 40
+    hidden_size: int = 48
+    head_hidden_size: int = 48
     learning_rate: float = 1e-3
     batch_size: int = 32
     normalize_numbers: bool = True
@@ -174,6 +181,9 @@ def _train_default(recipe: DefaultRecipe, target: Path, *, progress: bool) -> No
         min_word_count=recipe.min_word_count,
         correct_spelling=recipe.correct_spelling,
         mc_samples=recipe.mc_samples,
+        embedding_size=recipe.embedding_size,
+        hidden_size=recipe.hidden_size,
+        head_hidden_size=recipe.head_hidden_size,
     )
     training = TrainingConfig(
         epochs=recipe.epochs, learning_rate=recipe.learning_rate, batch_size=recipe.batch_size
