@@ -126,3 +126,9 @@ def test_run_json_and_words_say_the_formula(
     human = capsys.readouterr().out
     if step["callable_unit"] == "reachAvoiding":
         assert "meaning: reach the yellow room, never entering the red room" in human
+
+
+def test_an_impossible_constraint_says_why(predictor: Predictor) -> None:
+    """The planner's reason reaches the user, not only "cannot be reached"."""
+    result = predictor.execute_task(parse_label("& F C G ! R"), classic_state())
+    assert "no run reaches the green room without entering the red room" in (result.message or "")

@@ -37,8 +37,8 @@ HOME_VARIABLE = "DRAGGN_HOME"
 class DefaultRecipe:
     """How the default model is made. Faster than the paper's schedule (it is not a
     reproduction): a larger learning rate and batch need 30 epochs, not 125. Measured on the
-    real standard test split (never trained on): action 97.3%, goal 79.8%; on the temporal
-    data's 2,572 commands (never trained on either) 79.2% of the formulas; at 15 epochs goal
+    real standard test split (never trained on): action 97.3%, goal 78.9%; on the temporal
+    data's 2,572 commands (never trained on either) 78.5% of the formulas; at 15 epochs goal
     accuracy was 61-67% and varied by seed.
     """
 
@@ -56,7 +56,10 @@ class DefaultRecipe:
     temporal_size: int = 1200
     temporal_per_world: int = 150
     four_rooms: int = 1500
-    train_seed: int = 0
+    #: chosen among 0, 1, 2 on development data (the paper's *train* goals, which the default
+    #: model never trains on): goal accuracy 79.2 / 79.4 / 81.5 standard, 79.5 / 78.5 / 81.4
+    #: unseen; seeds move these scores by about two points
+    train_seed: int = 2
     epochs: int = 30
     #: network sizes (I-DRAGGN's defaults are 30 / 30 / 32): eleven callable units and six
     #: slots since temporal commands came, and at the old sizes the paper's goals of the real

@@ -1,4 +1,4 @@
-"""``make demo``: a handful of commands end to end in the classic world, with GIFs.
+"""``make demo``: a handful of commands end to end in the classic and four-room worlds, with GIFs.
 
 Run as ``python -m draggn.pipeline.demo [--out DIR]``. It uses the embedded default model
 (trained on first use), prints what each command was understood as and what the robot did,
@@ -17,6 +17,7 @@ from draggn.pipeline.report import describe_result
 from draggn.planning import Disturbance, replay
 from draggn.world.classic import classic_state
 from draggn.world.goals import Goal
+from draggn.world.io import load_world
 
 DEMO_COMMANDS: tuple[str, ...] = (
     "go to the red room",
@@ -27,6 +28,13 @@ DEMO_COMMANDS: tuple[str, ...] = (
     "tkae the baskte to the gren room!!",
     "bring the chair to the red room",
     "go to the yellow room",
+)
+#: commands that constrain the way, in the four-room world (robot in the blue room), and
+#: one the classic world cannot satisfy (its green room opens only from the red room)
+TEMPORAL_COMMANDS: tuple[tuple[str, str], ...] = (
+    ("four-rooms", "go to the red room but avoid the green room"),
+    ("four-rooms", "go to the green room through the yellow room"),
+    ("classic", "go to the green room but avoid the red room"),
 )
 
 
@@ -61,6 +69,13 @@ def main(argv: list[str] | None = None) -> int:
         for number, text in enumerate(DEMO_COMMANDS, start=1):
             result = predictor.run(text, classic_state())
             print(f"\n=== {number}. {text}")
+            print(describe_result(result))
+            gif = out / f"{number:02d}.gif"
+            result.save_gif(gif)
+            print(f"animation: {gif}")
+        for number, (layout, text) in enumerate(TEMPORAL_COMMANDS, start=len(DEMO_COMMANDS) + 1):
+            result = predictor.run(text, load_world(layout))
+            print(f"\n=== {number}. {text}  (world: {layout})")
             print(describe_result(result))
             gif = out / f"{number:02d}.gif"
             result.save_gif(gif)

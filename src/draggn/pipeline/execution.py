@@ -123,4 +123,5 @@ def failure_message(result: ExecutionResult) -> str | None:
     if result.success:
         return None
     template = FAILURE_MESSAGES.get(result.status, "{goal} was not reached")
-    return template.format(goal=describe_goal(result.goal), steps=len(result.steps))
+    message = template.format(goal=describe_goal(result.goal), steps=len(result.steps))
+    return f"{message}: {result.reason}" if result.reason else message

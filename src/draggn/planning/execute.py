@@ -107,6 +107,8 @@ class ExecutionResult:
     plans: tuple[tuple[Action, ...], ...] = field(default=(), repr=False)
     #: the world at the end, after any disturbance that came after the last action
     final: State | None = field(default=None, repr=False)
+    #: why the planner gave up, in its words, when it did ("no run reaches ...")
+    reason: str = ""
 
     @property
     def actions(self) -> tuple[Action, ...]:
@@ -146,6 +148,7 @@ class ExecutionResult:
             "goal": str(self.goal),
             "success": self.success,
             "status": self.status.value,
+            "reason": self.reason,
             "actions": [a.label for a in self.actions],
             "length": len(self.steps),
             "replans": self.replans,
@@ -309,6 +312,7 @@ def execute(
     queue: list[Action] = []
     need_plan = True
     status: ExecutionStatus | None = None
+    reason = ""
     while status is None:
         current, disturbed = _disturbed(disturb, len(steps), current)
         if disturbed:
@@ -344,6 +348,7 @@ def execute(
                         if result.status is PlanStatus.UNSATISFIABLE
                         else ExecutionStatus.BUDGET_EXCEEDED
                     )
+                    reason = result.reason
                     break
                 plans.append(result.actions)
                 queue = list(result.actions)
@@ -364,7 +369,7 @@ def execute(
             need_plan = _positions(actual) != _positions(predicted)
         current = actual
     trace = ExecutionResult(
-        goal, state, tuple(steps), False, status, replans, tuple(plans), current
+        goal, state, tuple(steps), False, status, replans, tuple(plans), current, reason
     )
     success = _succeeded(goal, trace.run, status is ExecutionStatus.REACHED)
     return replace(trace, success=success)
