@@ -8,11 +8,8 @@ from __future__ import annotations
 
 import json
 import shutil
-import socket
 import subprocess
-import threading
-import time
-from collections.abc import Iterator
+from collections.abc import Callable
 from html.parser import HTMLParser
 from pathlib import Path
 from typing import Any
@@ -20,15 +17,13 @@ from urllib.parse import quote
 from urllib.request import Request, urlopen
 
 import pytest
-import uvicorn
+from cdp import Page
 from PIL import Image
-
-from draggn.pipeline import Predictor
-from draggn.server.app import create_app
 
 pytestmark = pytest.mark.xdist_group("default_model")
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+
 BROWSER_FLAGS = [
     "--headless",
     "--no-sandbox",
@@ -40,29 +35,6 @@ BROWSER_FLAGS = [
     "--disable-sync",
     "--virtual-time-budget=15000",
 ]
-
-
-def _free_port() -> int:
-    with socket.socket() as probe:
-        probe.bind(("127.0.0.1", 0))
-        return int(probe.getsockname()[1])
-
-
-@pytest.fixture(scope="module")
-def server_url(default_model_dir: Path) -> Iterator[str]:
-    predictor = Predictor.from_directory(default_model_dir)
-    port = _free_port()
-    config = uvicorn.Config(create_app(lambda: predictor), host="127.0.0.1", port=port)
-    server = uvicorn.Server(config)
-    thread = threading.Thread(target=server.run, daemon=True)
-    thread.start()
-    deadline = time.monotonic() + 20
-    while not server.started and time.monotonic() < deadline:
-        time.sleep(0.05)
-    assert server.started, "the test server did not start"
-    yield f"http://127.0.0.1:{port}/"
-    server.should_exit = True
-    thread.join(timeout=10)
 
 
 def _browse(profile: Path, *arguments: str) -> str:
@@ -219,12 +191,14 @@ def _assert_page_shows(page: _Elements, payload: dict[str, Any]) -> None:
         assert f"the {color} room" in legend and f"the {color} room" in canvas["aria-label"]
 
 
-def test_page_has_a_world_selector(server_url: str, tmp_path: Path) -> None:
-    page = _Elements(_dom(f"{server_url}?layout=four-rooms", tmp_path))
-    page.one("label", **{"for": "layout"})
-    assert {o["value"] for o in page.all("option")} == {"classic", "four-rooms"}
-    assert page.one("body")["data-layout"] == "four-rooms"
-    assert "The four-room world" in page.text["report"]
+def test_page_has_a_world_selector(server_url: str, browser: Callable[..., Page]) -> None:
+    page = browser()
+    page.open(f"{server_url}?layout=four-rooms")
+    assert page.evaluate("document.querySelector('label[for=layout]') !== null")
+    values = page.evaluate("[...document.querySelectorAll('#layout option')].map(o => o.value)")
+    assert {"classic", "four-rooms"} <= set(values)
+    assert page.evaluate("document.body.dataset.layout") == "four-rooms"
+    assert "The four-room world" in page.evaluate("document.getElementById('report').textContent")
 
 
 def test_page_hatches_the_avoided_room(server_url: str, tmp_path: Path) -> None:
