@@ -9,6 +9,8 @@ from __future__ import annotations
 import argparse
 from collections.abc import Callable
 
+from draggn.world.io import MAX_CELLS, MAX_OBJECTS, LayoutLimits
+
 
 def int_within(low: int, high: int | None = None, unit: str = "") -> Callable[[str], int]:
     """A parser of whole numbers from ``low`` to ``high`` (inclusive; no upper bound if None)."""
@@ -59,5 +61,30 @@ def add_layout_flag(
     parser: argparse.ArgumentParser,
     help: str = "a built-in world (classic, the default, or four-rooms) or a layout JSON file",
 ) -> None:
-    """``--layout classic|four-rooms|PATH``, the same on every command that acts in a world."""
+    """``--layout classic|four-rooms|PATH``, the same on every command that acts in a world,
+    with the size limits that layout must keep (:func:`add_limit_flags`)."""
     parser.add_argument("--layout", default="classic", metavar="classic|four-rooms|PATH", help=help)
+    add_limit_flags(parser)
+
+
+def add_limit_flags(parser: argparse.ArgumentParser) -> None:
+    """``--max-cells`` and ``--max-objects``: the layout size limits, raised on purpose only."""
+    parser.add_argument(
+        "--max-cells",
+        type=positive_int,
+        default=MAX_CELLS,
+        metavar="N",
+        help=f"refuse layouts of more than N grid cells, width x height ({MAX_CELLS})",
+    )
+    parser.add_argument(
+        "--max-objects",
+        type=positive_int,
+        default=MAX_OBJECTS,
+        metavar="N",
+        help=f"refuse layouts of more than N rooms, doors and blocks together ({MAX_OBJECTS})",
+    )
+
+
+def layout_limits(args: argparse.Namespace) -> LayoutLimits:
+    """The limits :func:`add_limit_flags` parsed into ``args``."""
+    return LayoutLimits(max_cells=args.max_cells, max_objects=args.max_objects)

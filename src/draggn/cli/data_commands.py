@@ -14,7 +14,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from draggn.cli.arguments import add_layout_flag, positive_int, probability
+from draggn.cli.arguments import add_layout_flag, layout_limits, positive_int, probability
 from draggn.cli.output import add_json_flag, print_json
 from draggn.language.readers import write_tsv
 from draggn.language.stats import dataset_stats, file_stats, kind_counts
@@ -154,7 +154,7 @@ def _notes(stats: dict[str, Any]) -> list[str]:
 
 
 def run_synth(args: argparse.Namespace) -> int:
-    state = load_world(args.layout)
+    state = load_world(args.layout, layout_limits(args))
     examples = generate_corpus(
         args.n,
         args.seed,

@@ -17,7 +17,7 @@ from dataclasses import replace
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from draggn.cli.arguments import add_layout_flag
+from draggn.cli.arguments import add_layout_flag, layout_limits
 from draggn.cli.output import add_json_flag, print_json
 from draggn.errors import DataError
 from draggn.language.readers import SPLIT_NAMES, Example, load_split, read_tsv
@@ -45,6 +45,7 @@ from draggn.models.reproduce import DEFAULT_CURVE_SIZES, reproduce
 from draggn.models.table3 import PAPER_ARCHITECTURES, render_markdown
 from draggn.models.training import PAPER_LEARNING_RATE, RELEASED_CODE_LEARNING_RATE
 from draggn.world import State, load_world
+from draggn.world.io import LayoutLimits
 
 if TYPE_CHECKING:
     from draggn.pipeline.success import ExecutionReport
@@ -233,9 +234,11 @@ def _evaluate(args: argparse.Namespace) -> int:
             print(f"warning: skipped {problem}", file=sys.stderr)
         if not examples:
             raise DataError(f"{args.file}: no usable commands to evaluate")
-        report = _evaluate_file(model, examples, args.segments, load_world(args.layout))
+        report = _evaluate_file(
+            model, examples, args.segments, load_world(args.layout, layout_limits(args))
+        )
         parts = [("", examples)]
-    executions = _execution(model, parts, args.layout) if args.execute else []
+    executions = _execution(model, parts, args.layout, layout_limits(args)) if args.execute else []
     if args.failure_gifs:
         _write_failure_gifs(executions, Path(args.failure_gifs))
     calibration = args.calibration is not None
@@ -264,7 +267,10 @@ def _default_model() -> GroundingModel:
 
 
 def _execution(
-    model: GroundingModel, parts: list[tuple[str, list[Example]]], layout: str
+    model: GroundingModel,
+    parts: list[tuple[str, list[Example]]],
+    layout: str,
+    limits: LayoutLimits,
 ) -> list[ExecutionReport]:
     """Execution success of each named part of the examples (a split's two test sets)."""
     from draggn.pipeline import Predictor, PredictorSettings
@@ -273,7 +279,7 @@ def _execution(
     # lenient blocks: the paper's workers called its one block a chair, a basket or a box
     # alike, so a label's block is the world's only block whatever the command calls it
     predictor = Predictor(model, PredictorSettings(lenient_blocks=True))
-    world = load_world(layout)
+    world = load_world(layout, limits)
     return [execution_success(predictor, part, world, name=name) for name, part in parts]
 
 

@@ -17,7 +17,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from draggn.cli.arguments import add_layout_flag, positive_float, positive_int
+from draggn.cli.arguments import add_layout_flag, layout_limits, positive_float, positive_int
 from draggn.cli.output import add_json_flag, print_json
 from draggn.grounding.temporal import bind_formula
 from draggn.planning import PlannerName, PlanResult, plan
@@ -68,7 +68,7 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
 
 
 def run_plan(args: argparse.Namespace) -> int:
-    state = load_world(args.layout)
+    state = load_world(args.layout, layout_limits(args))
     goal: Goal | Formula
     if args.ltl is not None:
         goal = bind_formula(parse_formula(args.ltl), state)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from draggn.cli.arguments import add_layout_flag
+from draggn.cli.arguments import add_layout_flag, layout_limits
 from draggn.cli.output import add_json_flag, print_json
 from draggn.errors import DraggnError
 from draggn.planning.execute import Disturbance
@@ -44,7 +44,7 @@ def run(args: argparse.Namespace) -> int:
     from draggn.pipeline import Predictor, describe_result
     from draggn.world.io import load_world
 
-    state = load_world(args.layout)
+    state = load_world(args.layout, layout_limits(args))
     predictor = Predictor.load(args.model, progress=not (args.quiet or args.json))
     result = predictor.run(args.text, state, disturbances=parse_disturbances(args.disturb))
     if args.gif:

@@ -18,7 +18,9 @@ from pathlib import Path
 
 from draggn.cli.arguments import (
     add_layout_flag,
+    add_limit_flags,
     int_within,
+    layout_limits,
     non_negative_int,
     positive_int,
     probability,
@@ -112,6 +114,7 @@ def _register_random_world(subparsers: argparse._SubParsersAction[argparse.Argum
     parser.add_argument("--side", type=positive_int, metavar="SIDE", help="grid side")
     parser.add_argument("--out", type=Path, metavar="FILE", help="save as a layout JSON file")
     parser.add_argument("--png", type=Path, metavar="OUT", help="also draw the world as a PNG")
+    add_limit_flags(parser)
     _add_cell_flag(parser)
     add_json_flag(parser)
     parser.set_defaults(handler=run_random_world)
@@ -121,7 +124,7 @@ def _register_random_world(subparsers: argparse._SubParsersAction[argparse.Argum
 
 
 def run_execute(args: argparse.Namespace) -> int:
-    state = load_world(args.layout)
+    state = load_world(args.layout, layout_limits(args))
     try:
         actions = Action.parse_sequence(args.actions)
     except ValueError as error:
@@ -160,7 +163,7 @@ def run_execute(args: argparse.Namespace) -> int:
 
 
 def run_show(args: argparse.Namespace) -> int:
-    state = load_world(args.layout)
+    state = load_world(args.layout, layout_limits(args))
     if args.png is not None:
         title = args.title if args.title is not None else state.layout.name
         render_png(state, args.png, cell=args.cell, title=title)
@@ -185,7 +188,9 @@ def run_show(args: argparse.Namespace) -> int:
 
 
 def run_random_world(args: argparse.Namespace) -> int:
-    state = random_world(random.Random(args.seed), args.rooms, args.blocks, args.side)
+    state = random_world(
+        random.Random(args.seed), args.rooms, args.blocks, args.side, layout_limits(args)
+    )
     if args.out is not None:
         save_world(state, args.out)
     if args.png is not None:

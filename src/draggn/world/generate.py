@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 from draggn.constants import Color, Direction, Shape
 from draggn.errors import LayoutError
-from draggn.world.io import validate_state
+from draggn.world.io import DEFAULT_LIMITS, LayoutLimits, validate_state
 from draggn.world.layout import Layout
 from draggn.world.objects import Agent, Block, Cell, Door, Room
 from draggn.world.state import State
@@ -49,11 +49,18 @@ def default_side(n_rooms: int) -> int:
     return max(9, 4 * math.ceil(math.sqrt(max(n_rooms, 1))) + 1)
 
 
-def random_world(rng: random.Random, n_rooms: int, n_blocks: int, side: int | None = None) -> State:
+def random_world(
+    rng: random.Random,
+    n_rooms: int,
+    n_blocks: int,
+    side: int | None = None,
+    limits: LayoutLimits = DEFAULT_LIMITS,
+) -> State:
     """A random valid world of ``n_rooms`` rooms tiling a ``side`` x ``side`` grid.
 
     Raises :class:`LayoutError` when the request is impossible (too many rooms or blocks for
-    the grid) after :data:`MAX_ATTEMPTS` partitions.
+    the grid) after :data:`MAX_ATTEMPTS` partitions, or over ``limits`` (checked first, from
+    the numbers alone: ``--side 100000`` must not start cutting a ten-billion-cell grid).
     """
     if n_rooms < 1:
         raise LayoutError(f"random world: n_rooms must be at least 1, got {n_rooms}")
@@ -62,6 +69,9 @@ def random_world(rng: random.Random, n_rooms: int, n_blocks: int, side: int | No
     side = default_side(n_rooms) if side is None else side
     if side < MIN_SIDE:
         raise LayoutError(f"random world: side must be at least {MIN_SIDE}, got {side}")
+    limits.check_cells("random world", side, side)
+    # n_rooms - 1 doors: one per cut
+    limits.check_objects("random world", n_rooms, n_rooms - 1, n_blocks)
     for _ in range(MAX_ATTEMPTS):
         partition = _partition(rng, n_rooms, side)
         if partition is None:
@@ -71,7 +81,7 @@ def random_world(rng: random.Random, n_rooms: int, n_blocks: int, side: int | No
         state = _populate(rng, layout, n_blocks)
         if state is None:
             continue
-        validate_state(state, source=f"random world {layout.name}")
+        validate_state(state, source=f"random world {layout.name}", limits=limits)
         return state
     raise LayoutError(
         f"random world: could not fit {n_rooms} room(s) and {n_blocks} block(s) in a "

@@ -17,12 +17,20 @@ state round-trips too. Unknown fields are errors rather than silently ignored, s
 Every problem raises :class:`~draggn.errors.LayoutError` whose message starts with the source
 (file name or ``<dict>``) and the offending object, e.g.
 ``layout.json: rooms[1] 'room1': field "color": unknown colour "purple"; allowed: ...``.
+
+Size limits hold before any work: a layout of more than :data:`MAX_CELLS` grid cells or more
+than :data:`MAX_OBJECTS` rooms, doors and blocks together is refused from its numbers alone,
+before a single per-cell structure (cell lists, wall sets, compiled grids) is built, so a
+400-byte file cannot ask for ten billion cells. The region checks are arithmetic on the
+rectangles' bounds for the same reason. Callers that need bigger worlds pass their own
+:class:`LayoutLimits` (the CLI's ``--max-cells``/``--max-objects``).
 """
 
 from __future__ import annotations
 
 import json
 from collections.abc import Callable, Mapping
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -51,13 +59,50 @@ OPTIONAL_AGENT_FIELDS = ("name",)
 BLOCK_FIELDS = ("name", "x", "y", "color", "shape")
 DEFAULT_AGENT_NAME = Agent(0, 0).name
 
+#: most grid cells (width x height) a layout may have: 200 x 200, twenty times the largest
+#: world the benchmarks plan in, still validated and compiled in well under a second
+MAX_CELLS = 40_000
+#: most rooms, doors and blocks together: validation compares rooms pairwise, and every block
+#: multiplies the planner's state space
+MAX_OBJECTS = 200
+
+
+@dataclass(frozen=True, slots=True)
+class LayoutLimits:
+    """How big a layout may be; checked before any per-cell structure is built."""
+
+    max_cells: int = MAX_CELLS
+    max_objects: int = MAX_OBJECTS
+
+    def check_cells(self, source: str, width: int, height: int) -> None:
+        """Refuse a ``width`` x ``height`` grid over :attr:`max_cells`, by arithmetic only."""
+        cells = width * height
+        if cells > self.max_cells:
+            raise LayoutError(
+                f"{source}: grid {width} x {height} has {cells} cells; at most "
+                f"{self.max_cells} allowed (--max-cells raises the limit on the command line)"
+            )
+
+    def check_objects(self, source: str, rooms: int, doors: int, blocks: int) -> None:
+        """Refuse more than :attr:`max_objects` rooms, doors and blocks together."""
+        total = rooms + doors + blocks
+        if total > self.max_objects:
+            raise LayoutError(
+                f"{source}: {rooms} room(s), {doors} door(s) and {blocks} block(s) make "
+                f"{total} objects; at most {self.max_objects} allowed "
+                "(--max-objects raises the limit on the command line)"
+            )
+
+
+DEFAULT_LIMITS = LayoutLimits()
+
 
 # -- public API ---------------------------------------------------------------------------------
 
 
-def load_world(spec: str | Path) -> State:
+def load_world(spec: str | Path, limits: LayoutLimits = DEFAULT_LIMITS) -> State:
     """The world named by ``spec``: a built-in name (``"classic"``, ``"four-rooms"``) or a
-    JSON file's path."""
+    JSON file's path, no bigger than ``limits``."""
     if isinstance(spec, str) and spec in BUILTIN_STATES:
         return BUILTIN_STATES[spec]()
     path = Path(spec)
@@ -76,12 +121,13 @@ def load_world(spec: str | Path) -> State:
         raise LayoutError(
             f"{path}: invalid JSON at line {error.lineno}, column {error.colno}: {error.msg}"
         ) from None
-    return world_from_dict(data, source=str(path))
+    return world_from_dict(data, source=str(path), limits=limits)
 
 
-def world_from_dict(d: Any, source: str = "<dict>") -> State:
-    """Validate a parsed world file and build its initial state."""
-    return _Reader(source).world(d)
+def world_from_dict(d: Any, source: str = "<dict>", limits: LayoutLimits = DEFAULT_LIMITS) -> State:
+    """Validate a parsed world file and build its initial state, refusing one over ``limits``
+    before any per-cell work."""
+    return _Reader(source, limits).world(d)
 
 
 def world_to_dict(state: State) -> dict[str, Any]:
@@ -132,12 +178,14 @@ def format_world(data: dict[str, Any]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def validate_state(state: State, source: str = "<state>") -> None:
+def validate_state(
+    state: State, source: str = "<state>", limits: LayoutLimits = DEFAULT_LIMITS
+) -> None:
     """Raise :class:`LayoutError` if ``state`` would not pass :func:`world_from_dict`.
 
     Generators and editors call this so that every world they hand out is loadable.
     """
-    world_from_dict(world_to_dict(state), source=source)
+    world_from_dict(world_to_dict(state), source=source, limits=limits)
 
 
 # -- reading ---------------------------------------------------------------------------------
@@ -156,8 +204,9 @@ def _region_dict(region: Region) -> dict[str, Any]:
 class _Reader:
     """Checks one world dictionary; every error message starts with ``source``."""
 
-    def __init__(self, source: str) -> None:
+    def __init__(self, source: str, limits: LayoutLimits = DEFAULT_LIMITS) -> None:
         self.source = source
+        self.limits = limits
 
     def fail(self, where: str, message: str) -> LayoutError:
         prefix = f"{self.source}: {where}: " if where else f"{self.source}: "
@@ -172,16 +221,20 @@ class _Reader:
             "", d, required=_required(TOP_FIELDS, OPTIONAL_TOP_FIELDS), optional=OPTIONAL_TOP_FIELDS
         )
         name = self.string("", d, "name", word=False)
-        rooms = [self.room(i, item) for i, item in enumerate(self.array("", d, "rooms"))]
-        doors = [self.door(i, item) for i, item in enumerate(self.array("", d, "doors", True))]
+        room_items, door_items = self.array("", d, "rooms"), self.array("", d, "doors", True)
+        block_items = self.array("", d, "blocks", True)
+        self.limits.check_objects(self.source, len(room_items), len(door_items), len(block_items))
+        rooms = [self.room(i, item) for i, item in enumerate(room_items)]
+        doors = [self.door(i, item) for i, item in enumerate(door_items)]
         width, height = self.grid_size(d, rooms)
+        self.limits.check_cells(self.source, width, height)
         lockable = self.boolean("", d, "lockable_doors") if "lockable_doors" in d else False
         layout_where = {room.name: f"rooms[{i}] {room.name!r}" for i, room in enumerate(rooms)}
         layout_where |= {door.name: f"doors[{i}] {door.name!r}" for i, door in enumerate(doors)}
         self.check_regions(rooms, doors, width, height, layout_where)
         layout = Layout(name, width=width, height=height, rooms=tuple(rooms), doors=tuple(doors))
         agent = self.agent(d.get("agent"))
-        blocks = [self.block(i, item) for i, item in enumerate(self.array("", d, "blocks", True))]
+        blocks = [self.block(i, item) for i, item in enumerate(block_items)]
         self.check_movers(layout, agent, blocks)
         self.check_unique_names(rooms, doors, agent, blocks)
         locks = self.locks(d, layout, lockable)
@@ -288,28 +341,30 @@ class _Reader:
         where: dict[str, str],
     ) -> None:
         for region in [*rooms, *doors]:
-            outside = [c for c in region.cells() if not (0 <= c[0] < width and 0 <= c[1] < height)]
-            if outside:
+            outside = _first_outside(region, width, height)
+            if outside is not None:
                 raise self.fail(
                     where[region.name],
-                    f"cell {_cell(outside[0])} lies outside the {width} x {height} grid",
+                    f"cell {_cell(outside)} lies outside the {width} x {height} grid",
                 )
         for i, room in enumerate(rooms):
-            inside = set(room.interior_cells())
+            inside = _interior(room)
             for other in rooms[i + 1 :]:
-                shared = inside & set(other.interior_cells())
-                if shared:
+                shared = _intersection(inside, _interior(other))
+                if shared is not None:
                     raise self.fail(
                         where[other.name],
                         f"interior overlaps {room.name}'s interior "
-                        f"at {_cell(min(shared))} (rooms may only share walls)",
+                        f"at {_cell(shared)} (rooms may only share walls)",
                     )
             for other in rooms:
-                crossing = inside & set(other.boundary_cells()) if other is not room else set()
-                if crossing:
+                # interiors are disjoint by now, so any overlap with the other's rectangle
+                # lies on its walls
+                crossing = _intersection(inside, _rectangle(other)) if other is not room else None
+                if crossing is not None:
                     raise self.fail(
                         where[other.name],
-                        f"wall runs through {room.name}'s interior at {_cell(min(crossing))}",
+                        f"wall runs through {room.name}'s interior at {_cell(crossing)}",
                     )
         wall_cells = {cell for room in rooms for cell in room.boundary_cells()}
         seen: dict[Cell, str] = {}
@@ -432,6 +487,39 @@ class _Reader:
 
 def _required(fields: tuple[str, ...], optional: tuple[str, ...]) -> tuple[str, ...]:
     return tuple(field for field in fields if field not in optional)
+
+
+#: a rectangle of cells as inclusive bounds (left, bottom, right, top); may be empty
+_Rectangle = tuple[int, int, int, int]
+
+
+def _rectangle(region: Region) -> _Rectangle:
+    return (region.left, region.bottom, region.right, region.top)
+
+
+def _interior(region: Region) -> _Rectangle:
+    return (region.left + 1, region.bottom + 1, region.right - 1, region.top - 1)
+
+
+def _intersection(a: _Rectangle, b: _Rectangle) -> Cell | None:
+    """The smallest cell (as ``min`` orders them) that both rectangles hold, or None.
+
+    Arithmetic on the bounds: comparing rooms never enumerates their cells.
+    """
+    left, bottom = max(a[0], b[0]), max(a[1], b[1])
+    right, top = min(a[2], b[2]), min(a[3], b[3])
+    return (left, bottom) if left <= right and bottom <= top else None
+
+
+def _first_outside(region: Region, width: int, height: int) -> Cell | None:
+    """The first cell of ``region.cells()`` outside the grid, found without listing them."""
+    if region.left < 0 or region.bottom < 0 or region.bottom >= height:
+        return (region.left, region.bottom)
+    if region.right >= width:
+        return (max(region.left, width), region.bottom)
+    if region.top >= height:
+        return (region.left, height)
+    return None
 
 
 def _cell(cell: Cell) -> str:
