@@ -171,9 +171,11 @@ def _train_default(recipe: DefaultRecipe, target: Path, *, progress: bool) -> No
     from draggn.models.config import Architecture
 
     if progress:
+        size = recipe.corpus_size + recipe.extra_worlds * recipe.extra_per_world
+        size += recipe.temporal_size + recipe.extra_worlds * recipe.temporal_per_world
         print(
-            f"draggn: training the default model on {recipe.corpus_size} synthetic commands "
-            f"(first use only; cached in {target.parent})",
+            f"draggn: training the default model on {size + recipe.four_rooms} synthetic "
+            f"commands (first use only; cached in {target.parent})",
             file=sys.stderr,
         )
     arch = Architecture.parse(recipe.arch)
