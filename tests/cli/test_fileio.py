@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import stat
 from pathlib import Path
@@ -11,7 +12,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from draggn.errors import DraggnError
-from draggn.fileio import write_bytes_atomic, write_text_atomic
+from draggn.fileio import MAX_JSON_DEPTH, parse_json, write_bytes_atomic, write_text_atomic
 
 
 @settings(max_examples=30)
@@ -45,3 +46,34 @@ def test_missing_directory_is_a_clear_error(tmp_path: Path) -> None:
 def test_text_is_utf8(tmp_path: Path) -> None:
     write_text_atomic(tmp_path / "t.txt", "café → room\n")
     assert (tmp_path / "t.txt").read_bytes() == "café → room\n".encode()
+
+
+# -- bounded JSON reads ---------------------------------------------------------------------
+
+
+@given(depth=st.integers(MAX_JSON_DEPTH + 1, 20_000), opener=st.sampled_from(["[", '{"a":']))
+def test_json_nested_too_deep_is_a_decode_error_not_recursion(depth: int, opener: str) -> None:
+    closer = "]" if opener == "[" else "}"
+    text = opener * depth + "1" + closer * depth
+    with pytest.raises(json.JSONDecodeError, match=f"nested deeper than {MAX_JSON_DEPTH}"):
+        parse_json(text)
+
+
+@given(depth=st.integers(1, MAX_JSON_DEPTH))
+def test_json_within_the_depth_limit_parses(depth: int) -> None:
+    assert parse_json("[" * depth + "]" * depth) is not None
+
+
+def test_brackets_inside_strings_do_not_count() -> None:
+    text = json.dumps({"text": "[" * 5000, "quote": '\\"[{'})
+    assert parse_json(text)["text"] == "[" * 5000
+
+
+@pytest.mark.parametrize(
+    ("text", "line", "column"),
+    [('{"a": 1, "a": 2}', 1, 10), ('{\n "x": {"b": 1,\n  "b": 2}}', 3, 3)],
+)
+def test_duplicate_keys_are_refused_where_they_repeat(text: str, line: int, column: int) -> None:
+    with pytest.raises(json.JSONDecodeError, match="duplicate key") as caught:
+        parse_json(text)
+    assert (caught.value.lineno, caught.value.colno) == (line, column)

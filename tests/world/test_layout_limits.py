@@ -162,3 +162,21 @@ def test_cli_layout_file_over_the_limit(tmp_path: Path, capsys: pytest.CaptureFi
     )
     assert main(["show", "--layout", str(path), "--max-cells", "90000", "--json"]) == 0
     assert load_world(path, LayoutLimits(max_cells=90_000)).layout.height == 300
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ('{"name": ' + "[" * 3000 + "]" * 3000 + "}", "nested deeper than 64 levels"),
+        ('{"name": "a", "name": "b"}', 'duplicate key "name"'),
+    ],
+)
+def test_layout_json_too_deep_or_with_a_repeated_key(
+    tmp_path: Path, text: str, expected: str
+) -> None:
+    path = tmp_path / "deep.json"
+    path.write_text(text, encoding="utf-8")
+    with pytest.raises(LayoutError, match=f"{re.escape(str(path))}: invalid JSON at line 1"):
+        load_world(path)
+    with pytest.raises(LayoutError, match=expected):
+        load_world(path)

@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from draggn.errors import ModelError
-from draggn.fileio import write_text_atomic
+from draggn.fileio import parse_json, write_text_atomic
 
 #: number words and their canonical digit form (the data uses one to five; we cover more)
 _NUMBER_WORD_LIST = (
@@ -190,7 +190,7 @@ class Vocabulary:
     def load(cls, path: str | os.PathLike[str]) -> Vocabulary:
         source = Path(path)
         try:
-            data = json.loads(source.read_text(encoding="utf-8"))
+            data = parse_json(source.read_text(encoding="utf-8"))
         except FileNotFoundError:
             raise ModelError(f"{source}: vocabulary file not found") from None
         except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:

@@ -40,7 +40,7 @@ import torch
 from tqdm import tqdm
 
 from draggn.errors import DataError
-from draggn.fileio import write_text_atomic
+from draggn.fileio import parse_json, write_text_atomic
 from draggn.language.readers import load_split
 from draggn.models.config import (
     ACTION_TEXT_CHARACTERS,
@@ -185,10 +185,10 @@ def load_result(spec: RunSpec, out: Path) -> dict[str, Any] | None:
     if not path.is_file():
         return None
     try:
-        result = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, json.JSONDecodeError):
+        result = parse_json(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError):
         return None  # unreadable: treat as unfinished and train again
-    return result if result.get("spec") == asdict(spec) else None
+    return result if isinstance(result, dict) and result.get("spec") == asdict(spec) else None
 
 
 def reproduce(

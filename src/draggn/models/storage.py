@@ -29,6 +29,7 @@ from safetensors import SafetensorError
 from safetensors.torch import load_file, save_file
 
 from draggn.errors import DraggnError, ModelError
+from draggn.fileio import parse_json
 from draggn.language.tokenize import Vocabulary
 from draggn.models.config import CONFIG_CLASSES, Architecture
 from draggn.models.outputs import FactoredSpace, OutputSpace, PairSpace
@@ -131,7 +132,7 @@ def load_model(directory: str | os.PathLike[str]) -> GroundingModel:
 
 def _read_json(path: Path) -> Any:
     try:
-        return json.loads(path.read_text(encoding="utf-8"))
+        return parse_json(path.read_text(encoding="utf-8"))
     except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
         raise ModelError(f"{path}: not valid JSON: {error}") from None
 

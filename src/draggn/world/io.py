@@ -36,7 +36,7 @@ from typing import Any
 
 from draggn.constants import Color, Direction, DoorLock, Shape
 from draggn.errors import LayoutError
-from draggn.fileio import write_text_atomic
+from draggn.fileio import parse_json, write_text_atomic
 from draggn.world.classic import CLASSIC_NAME, classic_state
 from draggn.world.four_rooms import FOUR_ROOMS_NAME, four_rooms_state
 from draggn.world.layout import Layout
@@ -116,7 +116,7 @@ def load_world(spec: str | Path, limits: LayoutLimits = DEFAULT_LIMITS) -> State
     except (OSError, UnicodeDecodeError) as error:
         raise LayoutError(f"{path}: cannot read layout file: {error}") from None
     try:
-        data = json.loads(text)
+        data = parse_json(text)
     except json.JSONDecodeError as error:
         raise LayoutError(
             f"{path}: invalid JSON at line {error.lineno}, column {error.colno}: {error.msg}"
