@@ -26,6 +26,11 @@ NEEDS_KIND = (
 )
 
 
+#: largest width any layer may have (embedding, GRU, head, character and attention sizes): the
+#: default model uses 48; a bound keeps a mistyped or hostile config from asking for terabytes
+MAX_LAYER_SIZE = 4096
+
+
 class Architecture(StrEnum):
     """The paper's three grounding models and H-DRAGGN (names as on the command line)."""
 
@@ -77,6 +82,7 @@ class GroundingConfig:
         _check_positive_ints(
             self, ("embedding_size", "hidden_size", "head_hidden_size", "min_word_count")
         )
+        _check_layer_sizes(self, ("embedding_size", "hidden_size", "head_hidden_size"))
         samples = self.mc_samples
         if not isinstance(samples, int) or isinstance(samples, bool) or not 0 <= samples <= 256:
             raise ModelError(f"config mc_samples must be an integer in 0..256, got {samples!r}")
@@ -173,9 +179,9 @@ class HDraggnConfig(GroundingConfig):
 
     def __post_init__(self) -> None:
         super().__post_init__()
-        _check_positive_ints(
-            self, ("char_embedding_size", "char_features", "char_kernel", "attention_size")
-        )
+        sizes = ("char_embedding_size", "char_features", "char_kernel", "attention_size")
+        _check_positive_ints(self, sizes)
+        _check_layer_sizes(self, sizes)
         if self.char_kernel % 2 == 0:
             raise ModelError(f"config char_kernel must be odd, got {self.char_kernel}")
         _check_flags(self, ("shared_encoder", "pool_features", "arguments_read_features"))
@@ -186,6 +192,14 @@ def _check_positive_ints(config: GroundingConfig, names: tuple[str, ...]) -> Non
         value = getattr(config, name)
         if not isinstance(value, int) or isinstance(value, bool) or value < 1:
             raise ModelError(f"config {name} must be a positive integer, got {value!r}")
+
+
+def _check_layer_sizes(config: GroundingConfig, names: tuple[str, ...]) -> None:
+    """Refuse layer widths over :data:`MAX_LAYER_SIZE` (run after the positive-int check)."""
+    for name in names:
+        value = getattr(config, name)
+        if value > MAX_LAYER_SIZE:
+            raise ModelError(f"config {name} must be at most {MAX_LAYER_SIZE}, got {value}")
 
 
 def _check_flags(config: GroundingConfig, names: tuple[str, ...]) -> None:

@@ -9,10 +9,15 @@ A model directory holds four files::
     weights.safetensors  every tensor of the network, float32
     metrics.json         training history: loss/accuracy per epoch, seconds, seed, data
 
-Loading rebuilds the config first, builds the network from it and then checks every weight
-name and shape against that network. Weights are read with safetensors, which parses a JSON
-header and raw numbers: nothing in a model directory is ever executed (no pickle, no
-``torch.load``). Every problem is a :class:`~draggn.errors.ModelError` naming the file.
+Loading rebuilds the config first (every size within
+:data:`~draggn.models.config.MAX_LAYER_SIZE`), then checks every weight name, shape and dtype
+in the safetensors *header* against a shapes-only copy of the network the config describes
+(built on PyTorch's ``meta`` device, which allocates nothing), and only then builds the real
+network and reads the numbers. So a config that asks for ``embedding_size: 1000000000``, or
+sizes that do not fit the weights, fails in milliseconds instead of allocating terabytes.
+Weights are read with safetensors, which parses a JSON header and raw numbers: nothing in a
+model directory is ever executed (no pickle, no ``torch.load``). Every problem is a
+:class:`~draggn.errors.ModelError` naming the file.
 """
 
 from __future__ import annotations
@@ -25,13 +30,14 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import torch
-from safetensors import SafetensorError
+from safetensors import SafetensorError, safe_open
 from safetensors.torch import load_file, save_file
 
 from draggn.errors import DraggnError, ModelError
 from draggn.fileio import parse_json
 from draggn.language.tokenize import Vocabulary
 from draggn.models.config import CONFIG_CLASSES, Architecture
+from draggn.models.network import build_network
 from draggn.models.outputs import FactoredSpace, OutputSpace, PairSpace
 
 if TYPE_CHECKING:
@@ -44,6 +50,8 @@ VOCABULARY_FILE = "vocabulary.json"
 WEIGHTS_FILE = "weights.safetensors"
 METRICS_FILE = "metrics.json"
 MODEL_FILES = (CONFIG_FILE, VOCABULARY_FILE, WEIGHTS_FILE, METRICS_FILE)
+#: the fields of config.json; anything else is a typo or another program's file
+HEADER_FIELDS = ("format", "format_version", "arch", "config", "outputs", "vocabulary_size")
 
 
 def save_model(model: GroundingModel, directory: str | os.PathLike[str]) -> None:
@@ -124,6 +132,8 @@ def load_model(directory: str | os.PathLike[str]) -> GroundingModel:
     metrics = _read_json(root / METRICS_FILE)
     if not isinstance(metrics, dict):
         raise ModelError(f"{root / METRICS_FILE}: must hold a JSON object")
+    expected = _expected_shapes(arch, config, len(vocabulary), space)
+    _check_weights_header(root / WEIGHTS_FILE, expected, arch)
     model = GroundingModel(arch, config, vocabulary, space, metrics=metrics)
     _load_weights(model, root / WEIGHTS_FILE)
     model.network.eval()
@@ -147,6 +157,12 @@ def _parse_config(header: Any, path: Path) -> tuple[Architecture, Any, OutputSpa
             f"{path}: unsupported model format version {version!r}; "
             f"this draggn reads version {FORMAT_VERSION}"
         )
+    unknown = sorted(set(header) - set(HEADER_FIELDS))
+    if unknown:
+        raise ModelError(
+            f"{path}: unknown field(s) {', '.join(map(repr, unknown))}; "
+            f"allowed: {', '.join(HEADER_FIELDS)}"
+        )
     try:
         arch = Architecture.parse(str(header.get("arch")))
         config = CONFIG_CLASSES[arch].from_json(header.get("config"))
@@ -161,6 +177,46 @@ def _parse_outputs(arch: Architecture, data: Any) -> OutputSpace:
     if not isinstance(data, dict) or data.get("kind") != expected:
         raise ModelError(f"'outputs' must be an object of kind {expected!r} for {arch.value}")
     return PairSpace.from_json(data) if expected == "pairs" else FactoredSpace.from_json(data)
+
+
+def _expected_shapes(
+    arch: Architecture, config: Any, vocabulary_size: int, space: OutputSpace
+) -> dict[str, tuple[int, ...]]:
+    """Every weight's shape in the network ``config`` describes, allocating nothing: the
+    network is built on the ``meta`` device, whose tensors have shapes but no storage."""
+    with torch.device("meta"):
+        network = build_network(arch, config, vocabulary_size, space.head_sizes)
+    return {name: tuple(tensor.shape) for name, tensor in network.state_dict().items()}
+
+
+def _check_weights_header(
+    path: Path, expected: dict[str, tuple[int, ...]], arch: Architecture
+) -> None:
+    """Compare names, shapes and dtypes in the safetensors header with ``expected`` before
+    any tensor is read or the real network allocated."""
+    try:
+        with safe_open(str(path), framework="pt") as weights:
+            slices = {name: weights.get_slice(name) for name in weights.keys()}  # noqa: SIM118
+            found = {
+                name: (tuple(part.get_shape()), part.get_dtype()) for name, part in slices.items()
+            }
+    except (SafetensorError, OSError, ValueError, RuntimeError) as error:
+        raise ModelError(f"{path}: not a readable safetensors file: {error}") from None
+    missing = sorted(set(expected) - set(found))
+    unexpected = sorted(set(found) - set(expected))
+    if missing or unexpected:
+        raise ModelError(
+            f"{path}: weights do not fit a {arch.value} network "
+            f"(missing: {', '.join(missing) or 'none'}; "
+            f"unexpected: {', '.join(unexpected) or 'none'})"
+        )
+    for name, (shape, dtype) in sorted(found.items()):
+        if shape != expected[name]:
+            raise ModelError(
+                f"{path}: weight {name} has shape {shape}, the config implies {expected[name]}"
+            )
+        if dtype != "F32":
+            raise ModelError(f"{path}: weight {name} is {dtype}, expected float32 (F32)")
 
 
 def _load_weights(model: GroundingModel, path: Path) -> None:
