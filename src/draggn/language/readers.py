@@ -16,6 +16,13 @@ are parsed into :class:`~draggn.language.schema.Task` values; a label outside th
 mapped through :data:`~draggn.language.schema.LABEL_ALIASES` and the example records the
 original (``aliased_from``), or the reader stops with a :class:`~draggn.errors.DataError`
 naming file and line.
+
+Readers bound their work by the file, not by what it claims: a text file over
+:data:`MAX_TEXT_FILE_BYTES` or a pickle over :data:`MAX_PICKLE_BYTES` is refused before it is
+read whole, and the texts and labels a pickle yields may total at most
+:data:`MAX_PICKLE_CHARACTERS` characters, counted before any token list is joined (a pickle
+can reference one long string thousands of times at a few bytes each, so its size alone
+does not bound the text it spells out).
 """
 
 from __future__ import annotations
@@ -23,6 +30,7 @@ from __future__ import annotations
 import io
 import os
 import pickle
+import reprlib
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -43,6 +51,13 @@ COMPOUND_HEADER = ("segmented_text", "segment_labels", "reward_function")
 SPLIT_NAMES = ("standard", "unseen")
 SPLIT_PARTS = ("train_actions", "train_goals", "test_actions", "test_goals")
 COMPOUND_FILE = "segmented_commands.tsv"
+
+#: largest TSV or .en/.ml file read: 64 MiB, about a million commands (the release is 0.3 MB)
+MAX_TEXT_FILE_BYTES = 64 * 1024 * 1024
+#: largest release pickle read: 16 MiB (the release's largest is well under 1 MB)
+MAX_PICKLE_BYTES = 16 * 1024 * 1024
+#: most characters of text and labels one pickle may spell out, shared references included
+MAX_PICKLE_CHARACTERS = 32 * 1024 * 1024
 
 #: folder and file-name prefix of each split in the original release layout
 ORIGINAL_FOLDERS: dict[str, tuple[str, str]] = {
@@ -143,21 +158,26 @@ def _make_example(
 # -- TSV -----------------------------------------------------------------------------------
 
 
-def _read_bytes(path: Path) -> bytes:
-    """The file's bytes; a missing or unreadable file is a ``DataError`` naming it."""
+def _read_bytes(path: Path, limit: int, what: str) -> bytes:
+    """The file's bytes; a missing, unreadable or over-``limit`` file is a ``DataError``
+    naming it. At most ``limit + 1`` bytes are read, so even an endless file costs little."""
     try:
-        return path.read_bytes()
+        with path.open("rb") as stream:
+            raw = stream.read(limit + 1)
     except FileNotFoundError:
         raise DataError(f"{path}: file not found") from None
     except IsADirectoryError:
         raise DataError(f"{path}: is a directory, expected a file") from None
     except OSError as error:
         raise DataError(f"{path}: cannot read: {error.strerror}") from None
+    if len(raw) > limit:
+        raise DataError(f"{path}: larger than {limit} bytes, the most allowed for {what}")
+    return raw
 
 
 def _read_text_lines(path: Path) -> list[str]:
     """The file's lines, decoded as UTF-8; a bad byte is reported with its line number."""
-    raw = _read_bytes(path)
+    raw = _read_bytes(path, MAX_TEXT_FILE_BYTES, "a text data file")
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as error:
@@ -274,7 +294,7 @@ class _RestrictedUnpickler(pickle.Unpickler):
 def load_plain_pickle(path: PathLike) -> Any:
     """Unpickle ``path`` admitting only plain data; Python 2 strings decode as latin-1."""
     source = Path(path)
-    raw = _read_bytes(source)
+    raw = _read_bytes(source, MAX_PICKLE_BYTES, "a pickle")
     try:
         return _RestrictedUnpickler(io.BytesIO(raw), encoding="latin1").load()
     except DataError as error:
@@ -283,19 +303,41 @@ def load_plain_pickle(path: PathLike) -> Any:
         raise DataError(f"{source}: not a readable pickle: {error}") from None
 
 
-def _as_text(value: Any, where: str, what: str) -> str:
-    if isinstance(value, bytes):
-        try:
-            return value.decode("utf-8")
-        except UnicodeDecodeError:
-            return value.decode("latin1")
-    if isinstance(value, str):
-        return value
+class _CharacterBudget:
+    """Characters a pickle may still spell out; charged before any text is built."""
+
+    def __init__(self, limit: int) -> None:
+        self.limit = limit
+        self.left = limit
+
+    def charge(self, where: str, characters: int) -> None:
+        self.left -= characters
+        if self.left < 0:
+            raise DataError(
+                f"{where}: the texts and labels add up to more than {self.limit} characters, "
+                "the most one pickle may hold (is one string referenced over and over?)"
+            )
+
+
+def _as_text(value: Any, where: str, what: str, budget: _CharacterBudget) -> str:
+    if isinstance(value, bytes | str):
+        budget.charge(where, len(value))
+        return _decoded(value)
     if isinstance(value, list | tuple) and all(isinstance(v, str | bytes) for v in value):
-        return " ".join(_as_text(v, where, what) for v in value)
+        budget.charge(where, sum(len(v) + 1 for v in value))
+        return " ".join(_decoded(v) for v in value)
     raise DataError(
         f"{where}: {what} must be a string or a list of tokens, got {type(value).__name__}"
     )
+
+
+def _decoded(value: str | bytes) -> str:
+    if isinstance(value, str):
+        return value
+    try:
+        return value.decode("utf-8")
+    except UnicodeDecodeError:
+        return value.decode("latin1")
 
 
 def read_pickle(path: PathLike) -> list[Example]:
@@ -309,15 +351,24 @@ def read_pickle(path: PathLike) -> list[Example]:
         raise DataError(
             f"{source}: expected a list of (text, label) pairs, got {type(data).__name__}"
         )
+    budget = _CharacterBudget(MAX_PICKLE_CHARACTERS)
     examples = []
     for number, record in enumerate(data, start=1):
         where = f"{source}:{number}"
         if not isinstance(record, list | tuple) or len(record) != 2:
-            raise DataError(f"{where}: expected a (text, label) pair, got {record!r:.80}")
-        text = _as_text(record[0], where, "text")
-        label = _as_text(record[1], where, "label")
+            raise DataError(f"{where}: expected a (text, label) pair, got {_short(record)}")
+        text = _as_text(record[0], where, "text", budget)
+        label = _as_text(record[1], where, "label", budget)
         examples.append(_make_example(text, label, source, number))
     return examples
+
+
+def _short(value: Any) -> str:
+    """At most 80 characters of ``repr(value)``, without building the whole repr of a huge
+    or deeply nested value."""
+    if isinstance(value, list | tuple | dict | set):
+        return f"a {type(value).__name__} of {len(value)} item(s)"
+    return f"{reprlib.repr(value):.80}"
 
 
 # -- line-aligned .en/.ml ------------------------------------------------------------------
