@@ -33,3 +33,13 @@ class ModelError(DraggnError):
 
 class GroundingError(DraggnError):
     """A command's binding arguments match no object, or several, in the current world."""
+
+
+class DraggnWarning(UserWarning):
+    """Something the user should know that does not stop the work; the CLI prints it as one
+    ``warning:`` line."""
+
+
+class ModelWarning(DraggnWarning):
+    """A model loaded, but its training did not finish (interrupted, or fewer epochs than
+    asked): its groundings may be guesses."""

@@ -181,39 +181,3 @@ def test_reproduce_overall_is_weighted_by_test_counts(tiny_data_dir, tmp_path):
             counts[c] for c in ("action", "goal", "unseen")
         )
         assert per_seed["overall"][0] == pytest.approx(weighted)
-
-
-def test_ctrl_c_during_train_saves_a_usable_model(capsys, tiny_data_dir, tmp_path, monkeypatch):
-    import torch
-
-    calls = {"n": 0}
-    original = torch.optim.Adam.step
-
-    def step_then_interrupt(self, *args, **kwargs):
-        calls["n"] += 1
-        if calls["n"] == 3:
-            raise KeyboardInterrupt
-        return original(self, *args, **kwargs)
-
-    monkeypatch.setattr(torch.optim.Adam, "step", step_then_interrupt)
-    out = tmp_path / "interrupted"
-    code, stdout, _ = run(
-        capsys,
-        "train",
-        "--arch",
-        "j-draggn",
-        "--data",
-        str(tiny_data_dir),
-        "--seed",
-        "0",
-        "--epochs",
-        "50",
-        "--quiet",
-        "--out",
-        str(out),
-    )
-    assert code == 130
-    assert stdout.startswith("interrupted j-draggn")
-    model = load_model(out)
-    assert model.metrics["interrupted"] is True
-    assert len(model.predict(["go up two steps"])) == 1

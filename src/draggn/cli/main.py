@@ -10,10 +10,12 @@ from __future__ import annotations
 import argparse
 import importlib
 import sys
+import warnings
 from collections.abc import Sequence
+from typing import TextIO
 
 from draggn import __version__
-from draggn.errors import DraggnError
+from draggn.errors import DraggnError, DraggnWarning
 
 #: module of each sub-command, in the order ``draggn --help`` lists them. Only the module of
 #: the command being run is imported, so ``draggn execute`` never pays for loading torch.
@@ -52,7 +54,22 @@ def build_parser(argv: Sequence[str] = ()) -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    arguments = list(sys.argv[1:] if argv is None else argv)
+    """Run one command; every way it can end is an exit code and at most one line on stderr.
+
+    Ctrl-C is caught around everything, parsing and the imports it triggers included (the
+    first import of torch takes seconds), so it never prints a traceback.
+    """
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("always", DraggnWarning)
+            warnings.showwarning = _show_warning
+            return _run(list(sys.argv[1:] if argv is None else argv))
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
+
+
+def _run(arguments: list[str]) -> int:
     parser = build_parser(arguments)
     args = parser.parse_args(arguments)
     try:
@@ -60,11 +77,26 @@ def main(argv: Sequence[str] | None = None) -> int:
     except DraggnError as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
-        print("interrupted", file=sys.stderr)
-        return 130
     except BrokenPipeError:
         return 0
+
+
+_default_showwarning = warnings.showwarning
+
+
+def _show_warning(
+    message: Warning | str,
+    category: type[Warning],
+    filename: str,
+    lineno: int,
+    file: TextIO | None = None,
+    line: str | None = None,
+) -> None:
+    """draggn's own warnings as one ``warning:`` line; any other as Python shows it."""
+    if issubclass(category, DraggnWarning):
+        print(f"warning: {message}", file=sys.stderr)
+    else:
+        _default_showwarning(message, category, filename, lineno, file, line)
 
 
 if __name__ == "__main__":

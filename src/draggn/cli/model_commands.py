@@ -2,7 +2,10 @@
 
 - ``draggn train --arch A (--data DIR --split S | --synthetic N) --seed N --out MODEL_DIR``
   (``--epochs``, ``--validation FRACTION``, ``--patience``, ``--normalize-numbers``,
-  ``--quiet``). Ctrl-C stops training, saves the model trained so far and exits with 130.
+  ``--quiet``). Ctrl-C stops training and exits with 130, keeping the last completed epoch:
+  saved to MODEL_DIR if that holds no model yet, else beside it in ``MODEL_DIR.interrupted``
+  (an existing model is never replaced by an unfinished one); interrupted before the first
+  epoch completed, nothing is saved.
 - ``draggn evaluate [--model MODEL_DIR] (--data DIR --split S | --file FILE) [--execute]
   [--layout L] [--json]``; without ``--model`` the embedded default model.
 - ``draggn reproduce --data DIR [--seeds 0,1,2] [--archs A,B] [--jobs N] [--epochs 125]
@@ -42,6 +45,7 @@ from draggn.models.config import (
 )
 from draggn.models.evaluation import split_test_sets
 from draggn.models.reproduce import DEFAULT_CURVE_SIZES, reproduce
+from draggn.models.storage import holds_model
 from draggn.models.table3 import PAPER_ARCHITECTURES, render_markdown
 from draggn.models.training import PAPER_LEARNING_RATE, RELEASED_CODE_LEARNING_RATE
 from draggn.world import State, load_world
@@ -143,14 +147,22 @@ def _train(args: argparse.Namespace) -> int:
         arch, examples, seed=args.seed, config=config, training=training,
         progress=not args.quiet, description=description,
     )  # fmt: skip
-    model.save(args.out)
     metrics = model.metrics
     epochs_done = len(metrics["epochs"])
+    if metrics["interrupted"] and epochs_done == 0:
+        print(
+            f"interrupted before the first epoch completed; nothing saved ({args.out} "
+            "left as it was)",
+            file=sys.stderr,
+        )
+        return 130
+    target = _checkpoint_target(Path(args.out), interrupted=metrics["interrupted"])
+    model.save(target)
     last = metrics["epochs"][-1] if epochs_done else {}
     if args.json:
         print_json(
             {
-                "model": args.out,
+                "model": str(target),
                 "arch": arch.value,
                 "epochs": epochs_done,
                 "interrupted": metrics["interrupted"],
@@ -162,9 +174,14 @@ def _train(args: argparse.Namespace) -> int:
         )
     else:
         state = "interrupted" if metrics["interrupted"] else "trained"
+        kept = (
+            f" ({args.out} holds a model and was left as it was)"
+            if target != Path(args.out)
+            else ""
+        )
         print(
             f"{state} {arch.value} for {epochs_done} epoch(s) in {metrics['seconds']:.1f}s "
-            f"on {metrics['data']['train']} examples; saved to {args.out}"
+            f"on {metrics['data']['train']} examples; saved to {target}{kept}"
         )
         if last:
             print(f"final loss {last['loss']:.4f}, train accuracy {last['train_accuracy']:.3f}")
@@ -177,6 +194,15 @@ def _train(args: argparse.Namespace) -> int:
             temperature = metrics["temperature"]
             print(f"confidence temperature {temperature:.3f}, fitted on the validation split")
     return 130 if metrics["interrupted"] else 0
+
+
+def _checkpoint_target(out: Path, *, interrupted: bool) -> Path:
+    """Where a trained model goes: ``out``, unless the run was interrupted and ``out``
+    already holds a model, which an unfinished one must not replace; then the sibling
+    ``out.interrupted`` (replaced by the next interrupted run)."""
+    if interrupted and holds_model(out):
+        return out.with_name(out.name + ".interrupted")
+    return out
 
 
 # -- evaluate ------------------------------------------------------------------------------

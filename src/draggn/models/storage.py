@@ -25,7 +25,12 @@ from __future__ import annotations
 import json
 import os
 import shutil
+import signal
 import tempfile
+import threading
+import warnings
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -33,7 +38,7 @@ import torch
 from safetensors import SafetensorError, safe_open
 from safetensors.torch import load_file, save_file
 
-from draggn.errors import DraggnError, ModelError
+from draggn.errors import DraggnError, ModelError, ModelWarning
 from draggn.fileio import parse_json
 from draggn.language.tokenize import Vocabulary
 from draggn.models.config import CONFIG_CLASSES, Architecture
@@ -57,11 +62,15 @@ HEADER_FIELDS = ("format", "format_version", "arch", "config", "outputs", "vocab
 def save_model(model: GroundingModel, directory: str | os.PathLike[str]) -> None:
     """Write all four files into a temporary sibling directory, then move it into place.
 
-    A crash at any point leaves either the old directory or the new one, never a mixture.
+    A crash at any point leaves either the old directory or the new one, never a mixture;
+    Ctrl-C while saving is held back until the save is complete (it takes well under a
+    second), so an interrupt cannot land between moving the old directory out and the new
+    one in.
     """
     target = Path(directory)
     try:
-        _save_into(model, target)
+        with _interrupts_deferred():
+            _save_into(model, target)
     except OSError as error:
         raise ModelError(f"{target}: cannot write the model directory: {error}") from None
 
@@ -81,6 +90,48 @@ def _save_into(model: GroundingModel, target: Path) -> None:
     except BaseException:
         shutil.rmtree(staging, ignore_errors=True)
         raise
+
+
+@contextmanager
+def _interrupts_deferred() -> Iterator[None]:
+    """Hold SIGINT until the block ends, then raise the KeyboardInterrupt it asked for.
+
+    Outside the main thread (where handlers cannot be installed) the block just runs.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    received: list[int] = []
+    previous = signal.signal(signal.SIGINT, lambda number, _frame: received.append(number))
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    if received:
+        raise KeyboardInterrupt
+
+
+def training_shortfall(metrics: dict[str, Any]) -> str | None:
+    """Why a model's training did not finish, from its metrics, or None if it did.
+
+    Interrupted, or fewer epochs than its training config asked without stopping early on
+    patience: such a model works but may ground commands on guesses.
+    """
+    epochs = metrics.get("epochs")
+    done = len(epochs) if isinstance(epochs, list) else 0
+    training = metrics.get("training")
+    asked = training.get("epochs") if isinstance(training, dict) else None
+    of_asked = f" of {asked}" if isinstance(asked, int) else ""
+    if metrics.get("interrupted"):
+        return f"its training was interrupted after {done}{of_asked} epoch(s)"
+    if isinstance(asked, int) and done < asked and not metrics.get("stopped_early"):
+        return f"it was trained for only {done} of {asked} epoch(s)"
+    return None
+
+
+def holds_model(directory: str | os.PathLike[str]) -> bool:
+    """Whether ``directory`` looks like a model directory (its config file is there)."""
+    return (Path(directory) / CONFIG_FILE).is_file()
 
 
 def _config_json(model: GroundingModel) -> dict[str, Any]:
@@ -107,7 +158,11 @@ def _swap_into_place(staging: Path, target: Path) -> None:
     old = Path(tempfile.mkdtemp(dir=target.parent, prefix=f".{target.name}.", suffix=".old"))
     os.rmdir(old)
     os.replace(target, old)
-    os.replace(staging, target)
+    try:
+        os.replace(staging, target)
+    except BaseException:
+        os.replace(old, target)  # put the old model back rather than leave nothing
+        raise
     shutil.rmtree(old, ignore_errors=True)
 
 
@@ -137,6 +192,13 @@ def load_model(directory: str | os.PathLike[str]) -> GroundingModel:
     model = GroundingModel(arch, config, vocabulary, space, metrics=metrics)
     _load_weights(model, root / WEIGHTS_FILE)
     model.network.eval()
+    shortfall = training_shortfall(metrics)
+    if shortfall is not None:
+        warnings.warn(
+            f"model {root}: {shortfall}; its groundings may be guesses",
+            ModelWarning,
+            stacklevel=2,
+        )
     return model
 
 

@@ -15,8 +15,11 @@ cut into pools of 32 batches, sort each pool by length, cut into batches, shuffl
 batches), so little time goes into padding; a short batch is filled up with label-less rows
 that the loss ignores; metrics are summed as tensors, without a per-step ``.item()``.
 
-Ctrl-C during training stops after the current batch and returns the models trained so far
-(``metrics["interrupted"]`` is true), so the caller can still save a usable checkpoint.
+Ctrl-C during training stops and returns the models as they were at the end of the last
+*completed* epoch (or at their best validation epoch), never the half-updated weights of the
+batch it interrupted: each epoch's end is snapshotted, and the history is cut back to it.
+``metrics["interrupted"]`` is then true, and ``metrics["epochs"]`` says how far it got; with
+no completed epoch it is empty and the caller should not save the model at all.
 
 Networks without a stacked layout (H-DRAGGN: bidirectional GRUs, attention, characters) take
 the *plain path* (:func:`_fit_plain`): the network module itself runs its own ``forward`` and
@@ -323,6 +326,21 @@ class _MemberState:
     history: dict[str, Any]
     best: tuple[float, int, dict[str, Tensor]] | None = None
     stopped: bool = False
+    #: (epochs completed, weights at the end of the last of them): what an interrupt keeps
+    last_good: tuple[int, dict[str, Tensor]] | None = None
+
+    def remember_epoch(self, weights: dict[str, Tensor]) -> None:
+        self.last_good = (len(self.history["epochs"]), weights)
+
+    def rewind(self) -> dict[str, Tensor] | None:
+        """Mark the run interrupted and cut it back to the last completed epoch; that
+        epoch's weights (None when no epoch completed)."""
+        self.history["interrupted"] = True
+        kept = self.last_good[0] if self.last_good is not None else 0
+        del self.history["epochs"][kept:]
+        if self.best is not None and self.best[1] > kept:
+            self.best = None  # interrupted between recording the best and keeping it
+        return self.last_good[1] if self.last_good is not None else None
 
 
 def _fit(
@@ -367,17 +385,21 @@ def _fit(
                 correct += stacked_exact_matches(logits, targets)
             losses = loss_sum / sizes
             _record_epoch(stacked, states, epoch, losses, correct / sizes, validation, training)
+            for member, state in enumerate(states):
+                state.remember_epoch(stacked.member_state(member))
             bar.set_postfix(loss=f"{float(losses.mean()):.3f}")
             if all(state.stopped for state in states):
                 break
     except KeyboardInterrupt:
-        for state in states:
-            state.history["interrupted"] = True
+        kept = [state.rewind() for state in states]
+    else:
+        kept = [None for _ in states]
     finally:
         bar.close()
     seconds = time.perf_counter() - started
     for member, (network, state) in enumerate(zip(networks, states, strict=True)):
-        _finish(network, state, seconds, len(seeds), last=stacked.member_state(member))
+        last = kept[member] if kept[member] is not None else stacked.member_state(member)
+        _finish(network, state, seconds, len(seeds), last=last)
     return [state.history for state in states]
 
 
@@ -503,14 +525,17 @@ def _fit_plain(
                 loss, accuracy = _plain_epoch(network, optimizer, train, training, order_generator)
                 score = None if validation is None else _plain_accuracy(network, validation)
                 _record_member_epoch(state, epoch, loss, accuracy, score, training, snapshot)
+                state.remember_epoch(snapshot())
                 bar.set_postfix(loss=f"{loss:.3f}")
                 if state.stopped:
                     break
     except KeyboardInterrupt:
-        state.history["interrupted"] = True
+        kept = state.rewind()
+    else:
+        kept = None
     finally:
         bar.close()
-    _finish(network, state, time.perf_counter() - started, 1)
+    _finish(network, state, time.perf_counter() - started, 1, last=kept)
     return state.history
 
 
