@@ -87,3 +87,11 @@ def test_ungroundable_command_is_an_answer(client: TestClient) -> None:
     payload = client.post("/api/run", json={"text": "go to the yellow room"}).json()
     assert payload["success"] is False
     assert "yellow" in payload["message"]
+
+
+@pytest.mark.parametrize("path", ["/favicon.svg", "/favicon.ico"])
+def test_favicon_is_served(client: TestClient, path: str) -> None:
+    response = client.get(path)
+    assert response.status_code == 200
+    assert response.headers["content-type"].startswith("image/svg+xml")
+    assert response.text.startswith("<svg")

@@ -23,7 +23,7 @@ from typing import Any
 
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
-from fastapi.responses import HTMLResponse, JSONResponse
+from fastapi.responses import HTMLResponse, JSONResponse, Response
 from pydantic import BaseModel, Field
 
 from draggn.errors import DraggnError
@@ -33,6 +33,13 @@ from draggn.planning.execute import Disturbance
 from draggn.world.goals import true_propositions
 from draggn.world.io import BUILTIN_WORLDS, load_world, world_from_dict, world_to_dict
 from draggn.world.state import State
+
+#: the page's icon: the robot (a black triangle) on a blue room's floor
+FAVICON = (
+    '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 32 32">'
+    '<rect width="32" height="32" rx="6" fill="#c3d3f7"/>'
+    '<path d="M16 4 L27 27 L16 21 L5 27 Z" fill="#111"/></svg>'
+)
 
 #: a layout is the name of a built-in world or a layout document
 LayoutSpec = str | dict[str, Any]
@@ -110,6 +117,11 @@ def create_app(factory: Callable[[], Predictor] | None = None) -> FastAPI:
     @app.get("/", response_class=HTMLResponse)
     def page() -> str:
         return html  # read once, when the app is made
+
+    @app.get("/favicon.svg", include_in_schema=False)
+    @app.get("/favicon.ico", include_in_schema=False)
+    def favicon() -> Response:
+        return Response(FAVICON, media_type="image/svg+xml")
 
     @app.get("/api/health")
     def health() -> dict[str, Any]:
