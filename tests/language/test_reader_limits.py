@@ -92,3 +92,13 @@ def test_a_deeply_nested_record_is_described_without_recursing(tmp_path: Path) -
         DataError, match=r"deep\.pik:1: expected a \(text, label\) pair, got a list"
     ):
         read_pickle(path)
+
+
+def test_an_overlong_label_is_refused_without_quoting_it(tmp_path: Path) -> None:
+    path = tmp_path / "label.pik"
+    path.write_bytes(pickle.dumps([("go up", MEGABYTE_STRING)], protocol=2))
+    with pytest.raises(DataError) as caught:
+        read_pickle(path)
+    message = str(caught.value)
+    assert "label.pik:1: label is 1000000 characters long; at most 1000 allowed" in message
+    assert len(message) < 500

@@ -58,6 +58,9 @@ MAX_TEXT_FILE_BYTES = 64 * 1024 * 1024
 MAX_PICKLE_BYTES = 16 * 1024 * 1024
 #: most characters of text and labels one pickle may spell out, shared references included
 MAX_PICKLE_CHARACTERS = 32 * 1024 * 1024
+#: longest label read (the longest compound label of the release is under 200): a longer one
+#: is refused before parsing, so its error message does not quote a megabyte
+MAX_LABEL_CHARACTERS = 1000
 
 #: folder and file-name prefix of each split in the original release layout
 ORIGINAL_FOLDERS: dict[str, tuple[str, str]] = {
@@ -133,6 +136,11 @@ def collapse_space(text: str) -> str:
 
 def parse_label_with_alias(label: str, where: str) -> tuple[Task, str | None]:
     """Parse a label; if only the alias table makes it valid, also return the original."""
+    if len(label) > MAX_LABEL_CHARACTERS:
+        raise DataError(
+            f"{where}: label is {len(label)} characters long; at most {MAX_LABEL_CHARACTERS} "
+            "allowed (a label is a unit and its arguments)"
+        )
     label = collapse_space(label)
     try:
         return parse_label(label, aliases={}), None
