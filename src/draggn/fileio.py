@@ -67,8 +67,11 @@ def write_text_atomic(target: str | os.PathLike[str], text: str) -> None:
 #: deepest nesting of arrays and objects a JSON file may have; draggn's own files need 5
 MAX_JSON_DEPTH = 64
 
-# a JSON string (skipped whole, so brackets inside it do not count) or a bracket
-_STRING_OR_BRACKET = re.compile(r'"(?:[^"\\]|\\.)*"|[\[\]{}]')
+# a JSON string (skipped whole, so brackets inside it do not count) or a bracket. The
+# possessive ``*+`` and the optional closing quote make an unterminated string match to where
+# it stops instead of failing: failing would make the scan retry from every later quote,
+# quadratic in a text of many unclosed quotes.
+_STRING_OR_BRACKET = re.compile(r'"(?:[^"\\]|\\.)*+"?|[\[\]{}]')
 
 
 def parse_json(text: str, max_depth: int = MAX_JSON_DEPTH) -> Any:

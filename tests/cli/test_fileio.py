@@ -77,3 +77,11 @@ def test_duplicate_keys_are_refused_where_they_repeat(text: str, line: int, colu
     with pytest.raises(json.JSONDecodeError, match="duplicate key") as caught:
         parse_json(text)
     assert (caught.value.lineno, caught.value.colno) == (line, column)
+
+
+@pytest.mark.parametrize("text", ['"\\' * 200_000, '"' + "a" * 1_000_000, '["\\"' * 100_000])
+def test_unterminated_strings_are_scanned_once(text: str) -> None:
+    """Each unclosed quote is scanned to its end once, not again from every later quote (a
+    regular expression that backtracked there took hours on these)."""
+    with pytest.raises(json.JSONDecodeError):
+        parse_json(text)
