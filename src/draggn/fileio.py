@@ -67,6 +67,26 @@ def write_text_atomic(target: str | os.PathLike[str], text: str) -> None:
 #: deepest nesting of arrays and objects a JSON file may have; draggn's own files need 5
 MAX_JSON_DEPTH = 64
 
+
+class FileTooLargeError(OSError):
+    """A file over the size its reader allows; an ``OSError`` so that every reader's
+    "cannot read" handling reports it with the file's name."""
+
+
+def read_text_bounded(path: str | os.PathLike[str], max_bytes: int, what: str) -> str:
+    """The UTF-8 text of ``path``, refusing a file over ``max_bytes`` after reading at most
+    one byte more (a huge or endless file costs no more than the limit).
+
+    Raises :class:`FileTooLargeError` naming ``what`` the file is, :class:`OSError` if it
+    cannot be read and :class:`UnicodeDecodeError` if it is not UTF-8.
+    """
+    with open(path, "rb") as stream:
+        raw = stream.read(max_bytes + 1)
+    if len(raw) > max_bytes:
+        raise FileTooLargeError(f"larger than {max_bytes} bytes, the most allowed for {what}")
+    return raw.decode("utf-8")
+
+
 # a JSON string (skipped whole, so brackets inside it do not count) or a bracket. The
 # possessive ``*+`` and the optional closing quote make an unterminated string match to where
 # it stops instead of failing: failing would make the scan retry from every later quote,

@@ -110,3 +110,20 @@ def test_an_intact_model_still_loads(saved: Path, trained) -> None:
     original = trained["j-draggn"].network.state_dict()
     for key, value in model.network.state_dict().items():
         assert torch.equal(value, original[key])
+
+
+@pytest.mark.parametrize(
+    ("name", "constant"),
+    [
+        ("config.json", "draggn.models.storage.MAX_JSON_FILE_BYTES"),
+        ("metrics.json", "draggn.models.storage.MAX_JSON_FILE_BYTES"),
+        ("vocabulary.json", "draggn.language.tokenize.MAX_VOCABULARY_BYTES"),
+    ],
+)
+def test_an_oversize_model_json_file_is_refused_unread(
+    saved: Path, monkeypatch: pytest.MonkeyPatch, name: str, constant: str
+) -> None:
+    size = (saved / name).stat().st_size
+    monkeypatch.setattr(constant, size - 1)
+    with pytest.raises(ModelError, match=f"{name}: .*larger than {size - 1} bytes"):
+        load_model(saved)

@@ -180,3 +180,13 @@ def test_layout_json_too_deep_or_with_a_repeated_key(
         load_world(path)
     with pytest.raises(LayoutError, match=expected):
         load_world(path)
+
+
+def test_an_oversize_layout_file_is_refused_unread(tmp_path: Path) -> None:
+    from draggn.world.io import MAX_LAYOUT_BYTES
+
+    path = tmp_path / "huge.json"
+    with path.open("wb") as stream:
+        stream.truncate(MAX_LAYOUT_BYTES + 1)  # sparse: nothing written
+    with pytest.raises(LayoutError, match=f"larger than {MAX_LAYOUT_BYTES} bytes"):
+        load_world(path)

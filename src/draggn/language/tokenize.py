@@ -20,7 +20,10 @@ from pathlib import Path
 from typing import Any
 
 from draggn.errors import ModelError
-from draggn.fileio import parse_json, write_text_atomic
+from draggn.fileio import parse_json, read_text_bounded, write_text_atomic
+
+#: largest vocabulary.json read: 64 MiB, millions of words (the default model's is 20 kB)
+MAX_VOCABULARY_BYTES = 64 * 1024 * 1024
 
 #: number words and their canonical digit form (the data uses one to five; we cover more)
 _NUMBER_WORD_LIST = (
@@ -190,7 +193,8 @@ class Vocabulary:
     def load(cls, path: str | os.PathLike[str]) -> Vocabulary:
         source = Path(path)
         try:
-            data = parse_json(source.read_text(encoding="utf-8"))
+            text = read_text_bounded(source, MAX_VOCABULARY_BYTES, "a vocabulary file")
+            data = parse_json(text)
         except FileNotFoundError:
             raise ModelError(f"{source}: vocabulary file not found") from None
         except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:

@@ -39,7 +39,7 @@ from safetensors import SafetensorError, safe_open
 from safetensors.torch import load_file, save_file
 
 from draggn.errors import DraggnError, ModelError, ModelWarning
-from draggn.fileio import parse_json
+from draggn.fileio import parse_json, read_text_bounded
 from draggn.language.tokenize import Vocabulary
 from draggn.models.config import CONFIG_CLASSES, Architecture
 from draggn.models.network import build_network
@@ -55,6 +55,8 @@ VOCABULARY_FILE = "vocabulary.json"
 WEIGHTS_FILE = "weights.safetensors"
 METRICS_FILE = "metrics.json"
 MODEL_FILES = (CONFIG_FILE, VOCABULARY_FILE, WEIGHTS_FILE, METRICS_FILE)
+#: largest config.json or metrics.json read (both are a few kilobytes)
+MAX_JSON_FILE_BYTES = 16 * 1024 * 1024
 #: the fields of config.json; anything else is a typo or another program's file
 HEADER_FIELDS = ("format", "format_version", "arch", "config", "outputs", "vocabulary_size")
 
@@ -204,7 +206,7 @@ def load_model(directory: str | os.PathLike[str]) -> GroundingModel:
 
 def _read_json(path: Path) -> Any:
     try:
-        return parse_json(path.read_text(encoding="utf-8"))
+        return parse_json(read_text_bounded(path, MAX_JSON_FILE_BYTES, "a model JSON file"))
     except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
         raise ModelError(f"{path}: not valid JSON: {error}") from None
 

@@ -36,7 +36,7 @@ from typing import Any
 
 from draggn.constants import Color, Direction, DoorLock, Shape
 from draggn.errors import LayoutError
-from draggn.fileio import parse_json, write_text_atomic
+from draggn.fileio import parse_json, read_text_bounded, write_text_atomic
 from draggn.world.classic import CLASSIC_NAME, classic_state
 from draggn.world.four_rooms import FOUR_ROOMS_NAME, four_rooms_state
 from draggn.world.layout import Layout
@@ -65,6 +65,8 @@ MAX_CELLS = 40_000
 #: most rooms, doors and blocks together: validation compares rooms pairwise, and every block
 #: multiplies the planner's state space
 MAX_OBJECTS = 200
+#: largest layout file read: a world at both limits above is under 50 kB as JSON
+MAX_LAYOUT_BYTES = 4 * 1024 * 1024
 
 
 @dataclass(frozen=True, slots=True)
@@ -112,7 +114,7 @@ def load_world(spec: str | Path, limits: LayoutLimits = DEFAULT_LIMITS) -> State
             f"{spec}: no such layout file (built-in layouts: {builtins}; or a path to a .json file)"
         )
     try:
-        text = path.read_text(encoding="utf-8")
+        text = read_text_bounded(path, MAX_LAYOUT_BYTES, "a layout file")
     except (OSError, UnicodeDecodeError) as error:
         raise LayoutError(f"{path}: cannot read layout file: {error}") from None
     try:
