@@ -3,33 +3,53 @@
 Endpoints (all JSON unless noted):
 
 * ``GET /`` — the page (HTML, no external assets);
-* ``GET /api/health`` — ``{"status": "ok", "model": ...}``;
+* ``GET /api/health`` — ``{"status": "ok", "model": {"directory", "default", "loaded",
+  "metrics"}, "limits": {...}}``: the model directory the server answers with and a summary
+  of its ``metrics.json`` (see :class:`Health`);
 * ``POST /api/world`` — ``{"layout": "classic" | <layout JSON>}`` → the world, its picture
   data and true propositions;
 * ``POST /api/run`` — ``{"text", "layout"?, "disturbances"?}`` → the ``draggn run --json``
-  payload plus ``trace`` (every state, for animation) and ``world`` (the layout).
+  payload plus ``trace`` (every state, for animation) and ``world`` (the layout);
+* ``GET /docs``, ``GET /redoc`` — the API's documentation, from Swagger UI and ReDoc assets
+  installed with the ``fastapi-offline`` package (nothing is loaded from elsewhere); when
+  that package is missing they say so and point to ``GET /openapi.json``.
 
-Requests go through the same :class:`~draggn.pipeline.Predictor` as the CLI. User mistakes
-(bad layout, malformed request) answer 400 or 422 with ``{"error": message}``; nothing a
-client sends produces a traceback.
+Requests go through the same :class:`~draggn.pipeline.Predictor` as the CLI. Every error is
+``{"error": message}``, never a traceback, with one status per kind of mistake:
+
+* 400 — the body is not a JSON document (empty, not UTF-8, malformed, nested deeper than
+  :data:`~draggn.server.guard.MAX_JSON_DEPTH`), or the world cannot take the request (an
+  unknown built-in layout, a layout JSON with a mistake, the CLI's messages);
+* 404 — no such path; 405 — the path does not take that method;
+* 413 — the body is larger than :data:`~draggn.server.guard.MAX_BODY_BYTES` (refused while
+  it arrives, never read whole);
+* 415 — the body is declared as something other than JSON;
+* 422 — JSON of the wrong shape (a field missing, of the wrong type or out of range);
+* 500 — a fault of the server (``{"error": "internal error: ..."}``).
 """
 
 from __future__ import annotations
 
+import json
+import os
 import threading
 from collections.abc import Callable
 from importlib.resources import files
-from typing import Any
+from pathlib import Path
+from typing import Any, Literal
 
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import HTMLResponse, JSONResponse, Response
 from pydantic import BaseModel, Field
+from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from draggn.errors import DraggnError
+from draggn.models.storage import training_shortfall
 from draggn.models.understanding import MAX_COMMAND_CHARACTERS
 from draggn.pipeline import Predictor
 from draggn.planning.execute import Disturbance
+from draggn.server.guard import MAX_BODY_BYTES, MAX_JSON_DEPTH, BodyGuard
 from draggn.world.goals import true_propositions
 from draggn.world.io import BUILTIN_WORLDS, load_world, world_from_dict, world_to_dict
 from draggn.world.state import State
@@ -39,6 +59,16 @@ FAVICON = (
     '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 32 32">'
     '<rect width="32" height="32" rx="6" fill="#c3d3f7"/>'
     '<path d="M16 4 L27 27 L16 21 L5 27 Z" fill="#111"/></svg>'
+)
+
+#: images the bundled ReDoc would fetch from elsewhere (replaced by the page's icon)
+OUTSIDE_IMAGES = (b"https://cdn.redoc.ly/redoc/logo-mini.svg",)
+
+#: what the page and the documentation may load: only this server (inline code is theirs)
+CONTENT_SECURITY_POLICY = (
+    "default-src 'self'; script-src 'self' 'unsafe-inline'; style-src 'self' 'unsafe-inline'; "
+    "img-src 'self' data: blob:; font-src 'self' data:; worker-src 'self' blob:; "
+    "connect-src 'self'; frame-ancestors 'none'; base-uri 'self'; form-action 'self'"
 )
 
 #: a layout is the name of a built-in world or a layout document
@@ -60,6 +90,76 @@ class RunRequest(BaseModel):
     text: str = Field(max_length=MAX_COMMAND_CHARACTERS)
     layout: LayoutSpec = "classic"
     disturbances: list[DisturbanceRequest] = Field(default_factory=list, max_length=50)
+
+
+class ModelInfo(BaseModel):
+    directory: str | None = Field(
+        description="the model directory the server answers with (null: the app was given "
+        "a predictor without saying where its model came from)"
+    )
+    default: bool = Field(description="whether it is the embedded default model")
+    loaded: bool = Field(
+        description="whether the predictor is built yet (the default model is trained on "
+        "first use, which can take a minute)"
+    )
+    metrics: dict[str, Any] | None = Field(
+        description="a summary of the directory's metrics.json: arch, seed, epochs_trained, "
+        "last_epoch (loss, train_accuracy, ...), seconds, data, training, shortfall (why "
+        "training did not finish, or null); null when there is no metrics file yet"
+    )
+    metrics_error: str | None = Field(
+        default=None, description="why metrics.json could not be read, if it could not"
+    )
+
+
+class Limits(BaseModel):
+    max_body_bytes: int = MAX_BODY_BYTES
+    max_json_depth: int = MAX_JSON_DEPTH
+    max_command_characters: int = MAX_COMMAND_CHARACTERS
+
+
+class Health(BaseModel):
+    status: Literal["ok"] = "ok"
+    model: ModelInfo
+    limits: Limits = Field(default_factory=Limits)
+
+
+class ErrorMessage(BaseModel):
+    error: str
+
+
+#: what every endpoint may answer besides its result
+ERRORS: dict[int | str, dict[str, Any]] = {
+    code: {"model": ErrorMessage, "description": text}
+    for code, text in {
+        400: "not a JSON document, or a request the world cannot take",
+        413: f"body larger than {MAX_BODY_BYTES} bytes",
+        415: "body not declared as JSON",
+        422: "JSON of the wrong shape",
+    }.items()
+}
+
+
+def metrics_summary(directory: Path) -> tuple[dict[str, Any] | None, str | None]:
+    """A model directory's metrics.json without the per-epoch list, and an error if any."""
+    path = directory / "metrics.json"
+    if not path.is_file():
+        return None, None
+    try:
+        if path.stat().st_size > 4 * 1024 * 1024:
+            return None, f"{path.name} is larger than 4 MiB"
+        metrics = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
+        return None, f"{path.name} cannot be read: {error}"
+    if not isinstance(metrics, dict):
+        return None, f"{path.name} is not a JSON object"
+    summary = {key: value for key, value in metrics.items() if key != "epochs"}
+    epochs = metrics.get("epochs")
+    if isinstance(epochs, list):
+        summary["epochs_trained"] = len(epochs)
+        summary["last_epoch"] = epochs[-1] if epochs else None
+    summary["shortfall"] = training_shortfall(metrics)
+    return summary, None
 
 
 def resolve_world(layout: LayoutSpec) -> State:
@@ -88,6 +188,10 @@ class PredictorHolder:
         self._predictor: Predictor | None = None
         self._lock = threading.Lock()
 
+    @property
+    def loaded(self) -> bool:
+        return self._predictor is not None
+
     def get(self) -> Predictor:
         with self._lock:
             if self._predictor is None:
@@ -95,10 +199,104 @@ class PredictorHolder:
             return self._predictor
 
 
-def create_app(factory: Callable[[], Predictor] | None = None) -> FastAPI:
-    """The application; ``factory`` makes the predictor (default: the embedded model)."""
+def _documentation(app: FastAPI) -> None:
+    """``/docs`` and ``/redoc`` from assets installed with fastapi-offline, or a pointer."""
+    from fastapi.openapi.docs import get_redoc_html, get_swagger_ui_html
+
+    try:
+        import fastapi_offline
+    except ImportError:
+        fastapi_offline = None
+    if fastapi_offline is None:
+        note = (
+            "<!doctype html><title>draggn API</title><p>The interactive API documentation "
+            "needs the <code>fastapi-offline</code> package (<code>pip install "
+            "'draggn[web]'</code>); the API's description is at "
+            '<a href="/openapi.json">/openapi.json</a>.</p>'
+        )
+
+        @app.get("/docs", include_in_schema=False)
+        @app.get("/redoc", include_in_schema=False)
+        def no_docs() -> HTMLResponse:
+            return HTMLResponse(note)
+
+        return
+    from fastapi.staticfiles import StaticFiles
+
+    assets = Path(fastapi_offline.__file__).parent / "static"
+    redoc_js: list[bytes] = []
+
+    @app.get("/docs-assets/redoc.js", include_in_schema=False)
+    def redoc_script() -> Response:
+        """ReDoc, its one image from a CDN (the sidebar's logo) replaced by the page's icon."""
+        if not redoc_js:
+            text = (assets / "redoc.standalone.js").read_bytes()
+            for url in OUTSIDE_IMAGES:
+                text = text.replace(url, b"/favicon.svg")
+            redoc_js.append(text)
+        return Response(
+            redoc_js[0],
+            media_type="text/javascript",
+            headers={"Cache-Control": "public, max-age=3600"},
+        )
+
+    app.mount("/docs-assets", StaticFiles(directory=assets), name="docs-assets")
+
+    @app.get("/docs", include_in_schema=False)
+    def swagger() -> HTMLResponse:
+        return get_swagger_ui_html(
+            openapi_url="/openapi.json",
+            title="draggn API — Swagger UI",
+            swagger_js_url="/docs-assets/swagger-ui-bundle.js",
+            swagger_css_url="/docs-assets/swagger-ui.css",
+            swagger_favicon_url="/favicon.svg",
+            swagger_ui_parameters={"validatorUrl": None},  # no badge from a validator site
+        )
+
+    @app.get("/redoc", include_in_schema=False)
+    def redoc() -> HTMLResponse:
+        return get_redoc_html(
+            openapi_url="/openapi.json",
+            title="draggn API — ReDoc",
+            redoc_js_url="/docs-assets/redoc.js",
+            redoc_favicon_url="/favicon.svg",
+            with_google_fonts=False,
+        )
+
+
+def create_app(
+    factory: Callable[[], Predictor] | None = None,
+    *,
+    model_directory: str | os.PathLike[str] | None = None,
+) -> FastAPI:
+    """The application; ``factory`` makes the predictor (default: the embedded model).
+
+    ``model_directory`` is where the factory's model comes from, for ``/api/health``; without
+    a factory it is the embedded default model's directory.
+    """
+    default = factory is None
+    if default:
+        from draggn.pipeline.default_model import default_model_dir
+
+        model_directory = default_model_dir()
     holder = PredictorHolder(factory or (lambda: Predictor.default(progress=False)))
-    app = FastAPI(title="draggn", summary="Command a robot in plain English (DRAGGN).")
+    app = FastAPI(
+        title="draggn",
+        summary="Command a robot in plain English (DRAGGN).",
+        docs_url=None,
+        redoc_url=None,
+        responses=ERRORS,
+    )
+    app.add_middleware(BodyGuard)
+
+    @app.middleware("http")
+    async def only_this_server(request: Request, call_next: Callable) -> Response:
+        response = await call_next(request)
+        if response.headers.get("content-type", "").startswith("text/html"):
+            response.headers["Content-Security-Policy"] = CONTENT_SECURITY_POLICY
+        return response
+
+    _documentation(app)
 
     @app.exception_handler(DraggnError)
     async def user_error(_request: Request, error: DraggnError) -> JSONResponse:
@@ -106,11 +304,33 @@ def create_app(factory: Callable[[], Predictor] | None = None) -> FastAPI:
 
     @app.exception_handler(RequestValidationError)
     async def bad_request(_request: Request, error: RequestValidationError) -> JSONResponse:
+        issues = error.errors()
+        if any(issue.get("type") == "json_invalid" for issue in issues):  # the guard checks
+            return JSONResponse({"error": "the request body is not valid JSON"}, 400)
         problems = [
             f"{'.'.join(str(p) for p in issue['loc'][1:]) or 'body'}: {issue['msg']}"
-            for issue in error.errors()
+            for issue in issues
         ]
         return JSONResponse({"error": "; ".join(problems)}, status_code=422)
+
+    @app.exception_handler(StarletteHTTPException)
+    async def http_error(request: Request, error: StarletteHTTPException) -> JSONResponse:
+        if error.status_code == 404:
+            message = f"no such path: {request.url.path}"
+        elif error.status_code == 405:
+            allowed = (error.headers or {}).get("Allow") or (error.headers or {}).get("allow")
+            message = f"{request.url.path} does not take {request.method}" + (
+                f"; use {allowed}" if allowed else ""
+            )
+        else:
+            message = str(error.detail)
+        return JSONResponse(
+            {"error": message}, status_code=error.status_code, headers=error.headers
+        )
+
+    @app.exception_handler(Exception)
+    async def server_fault(_request: Request, error: Exception) -> JSONResponse:
+        return JSONResponse({"error": f"internal error: {type(error).__name__}"}, status_code=500)
 
     html = files("draggn.server").joinpath("page.html").read_text(encoding="utf-8")
 
@@ -124,8 +344,18 @@ def create_app(factory: Callable[[], Predictor] | None = None) -> FastAPI:
         return Response(FAVICON, media_type="image/svg+xml")
 
     @app.get("/api/health")
-    def health() -> dict[str, Any]:
-        return {"status": "ok"}
+    def health() -> Health:
+        directory = Path(model_directory) if model_directory is not None else None
+        metrics, problem = metrics_summary(directory) if directory else (None, None)
+        return Health(
+            model=ModelInfo(
+                directory=str(directory) if directory else None,
+                default=default,
+                loaded=holder.loaded,
+                metrics=metrics,
+                metrics_error=problem,
+            )
+        )
 
     @app.post("/api/world")
     def world(request: WorldRequest) -> dict[str, Any]:
