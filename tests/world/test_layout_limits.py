@@ -71,7 +71,7 @@ def test_an_oversize_grid_is_refused_before_any_cell_is_listed(width: int, heigh
     assert f"at most {MAX_CELLS} allowed" in message and "\n" not in message
 
 
-@given(right=st.integers(200, 10**9), top=st.integers(200, 10**9))
+@given(right=st.integers(100, 10**9), top=st.integers(100, 10**9))
 def test_a_grid_inferred_from_a_huge_room_is_refused_before_any_cell_is_listed(
     right: int, top: int
 ) -> None:
@@ -79,7 +79,7 @@ def test_a_grid_inferred_from_a_huge_room_is_refused_before_any_cell_is_listed(
     world["rooms"].append(
         {"name": "huge", "top": top, "left": 0, "bottom": 8, "right": right, "color": "yellow"}
     )
-    with no_per_cell_work(), pytest.raises(LayoutError, match=r"cells; at most 40000 allowed"):
+    with no_per_cell_work(), pytest.raises(LayoutError, match=r"cells; at most 10000 allowed"):
         world_from_dict(world)
 
 
@@ -97,15 +97,15 @@ def test_too_many_objects_are_refused_before_any_is_read(kind: str, extra: int) 
 
 
 def test_a_grid_exactly_at_the_limit_loads() -> None:
-    state = world_from_dict(classic_dict(width=200, height=200))
+    state = world_from_dict(classic_dict(width=100, height=100))
     assert state.layout.width * state.layout.height == MAX_CELLS
 
 
 def test_own_limits_lift_or_tighten_the_defaults() -> None:
-    world = classic_dict(width=201, height=200)
-    with pytest.raises(LayoutError, match="at most 40000"):
+    world = classic_dict(width=101, height=100)
+    with pytest.raises(LayoutError, match="at most 10000"):
         world_from_dict(world)
-    assert world_from_dict(world, limits=LayoutLimits(max_cells=201 * 200)).layout.width == 201
+    assert world_from_dict(world, limits=LayoutLimits(max_cells=101 * 100)).layout.width == 101
     with pytest.raises(LayoutError, match="5 objects; at most 4 allowed"):
         world_from_dict(classic_dict(), limits=LayoutLimits(max_objects=4))
 
@@ -145,23 +145,23 @@ def test_cli_random_world_side_is_one_line_and_overridable(
 ) -> None:
     assert main(["random-world", "--seed", "1", "--rooms", "2", "--side", "100000"]) == 2
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and "at most 40000 allowed" in err and "--max-cells" in err
-    argv = ["random-world", "--seed", "1", "--rooms", "2", "--side", "201", "--json"]
-    assert main([*argv, "--max-cells", str(201 * 201)]) == 0
-    assert json.loads(capsys.readouterr().out)["width"] == 201
+    assert err.count("\n") == 1 and "at most 10000 allowed" in err and "--max-cells" in err
+    argv = ["random-world", "--seed", "1", "--rooms", "2", "--side", "101", "--json"]
+    assert main([*argv, "--max-cells", str(101 * 101)]) == 0
+    assert json.loads(capsys.readouterr().out)["width"] == 101
 
 
 def test_cli_layout_file_over_the_limit(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     path = tmp_path / "big.json"
-    path.write_text(json.dumps(classic_dict(width=300, height=300)), encoding="utf-8")
+    path.write_text(json.dumps(classic_dict(width=150, height=150)), encoding="utf-8")
     assert main(["show", "--layout", str(path)]) == 2
     err = capsys.readouterr().err
     assert err == (
-        f"error: {path}: grid 300 x 300 has 90000 cells; at most 40000 allowed "
+        f"error: {path}: grid 150 x 150 has 22500 cells; at most 10000 allowed "
         "(--max-cells raises the limit on the command line)\n"
     )
-    assert main(["show", "--layout", str(path), "--max-cells", "90000", "--json"]) == 0
-    assert load_world(path, LayoutLimits(max_cells=90_000)).layout.height == 300
+    assert main(["show", "--layout", str(path), "--max-cells", "22500", "--json"]) == 0
+    assert load_world(path, LayoutLimits(max_cells=22_500)).layout.height == 150
 
 
 @pytest.mark.parametrize(

@@ -59,9 +59,11 @@ OPTIONAL_AGENT_FIELDS = ("name",)
 BLOCK_FIELDS = ("name", "x", "y", "color", "shape")
 DEFAULT_AGENT_NAME = Agent(0, 0).name
 
-#: most grid cells (width x height) a layout may have: 200 x 200, twenty times the largest
-#: world the benchmarks plan in, still validated and compiled in well under a second
-MAX_CELLS = 40_000
+#: most grid cells (width x height) a layout may have: 100 x 100, sixteen times the largest
+#: world the benchmarks plan in. Measured on the 2-core machine: a 100 x 100 world with 199
+#: objects loads in 0.1 s and ``draggn plan --timeout 2`` ends in about 3 s under 350 MB; at
+#: 200 x 200 the planner's heuristic set-up alone took 10 s, before its timeout applies
+MAX_CELLS = 10_000
 #: most rooms, doors and blocks together: validation compares rooms pairwise, and every block
 #: multiplies the planner's state space
 MAX_OBJECTS = 200
