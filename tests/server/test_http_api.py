@@ -257,3 +257,56 @@ def test_docs_use_only_local_assets(client: TestClient, path: str, assets: list[
         served = client.get(asset)
         assert served.status_code == 200
         assert b"cdn.redoc.ly" not in served.content
+
+
+# -- layouts: examples, random worlds, pasted text ------------------------------------------
+
+
+def test_layouts_lists_the_examples(client: TestClient) -> None:
+    listing = client.get("/api/layouts").json()
+    assert listing["builtin"] == ["classic", "four-rooms"]
+    ids = {example["id"] for example in listing["examples"]}
+    assert "example:five_rooms" in ids
+    five = client.post("/api/world", json={"layout": "example:five_rooms"}).json()
+    assert five["world"]["name"] == "five_rooms"
+
+
+@pytest.mark.parametrize(
+    ("layout", "fragment"),
+    [
+        ("example:../../etc/passwd", "unknown example layout"),
+        ("example:nothing", "unknown example layout"),
+        ("random:1:9:1", "1 to 8 rooms"),
+        ("random:1:3:9", "0 to 6 blocks"),
+        ("random:x", "unknown built-in layout"),
+    ],
+)
+def test_bad_layout_names(client: TestClient, layout: str, fragment: str) -> None:
+    response = client.post("/api/world", json={"layout": layout})
+    assert response.status_code == 400
+    assert fragment in response.json()["error"]
+
+
+def test_random_worlds_are_seeded(client: TestClient) -> None:
+    one = client.post("/api/world", json={"layout": "random:3"}).json()
+    again = client.post("/api/world", json={"layout": "random:3:3:1"}).json()
+    other = client.post("/api/world", json={"layout": "random:4"}).json()
+    assert one == again
+    assert one["world"] != other["world"]
+
+
+def test_layout_text_is_read_like_a_file(client: TestClient) -> None:
+    text = json.dumps(world_to_dict(classic_state()))
+    assert client.post("/api/world", json={"layout_text": text}).json()["world"]["name"]
+    response = client.post("/api/world", json={"layout_text": '{"a": 1, "a": 2}'})
+    assert response.status_code == 400
+    assert response.json()["error"].startswith("pasted layout: invalid JSON at line 1")
+
+
+def test_run_answers_its_final_world(client: TestClient) -> None:
+    first = client.post("/api/run", json={"text": "go to the red room"}).json()
+    assert first["final_world"]["agent"] == {k: v for k, v in first["final_state"]["agent"].items()}
+    again = client.post(
+        "/api/run", json={"text": "go to the red room", "layout": first["final_world"]}
+    ).json()
+    assert again["trace"][0] == first["final_state"]

@@ -57,8 +57,8 @@ def test_controls_are_labelled(server_url: str, browser: Callable[..., Page]) ->
     page.open(server_url)
     unnamed = page.evaluate(
         """[...document.querySelectorAll('button, input, select')].filter(e => {
-             const label = e.id && document.querySelector(`label[for="${e.id}"]`);
-             return !(e.getAttribute('aria-label') || label || e.textContent.trim());
+             const labelled = e.labels && [...e.labels].some(l => l.textContent.trim());
+             return !(e.getAttribute('aria-label') || labelled || e.textContent.trim());
            }).map(e => e.outerHTML)"""
     )
     assert unnamed == []

@@ -50,8 +50,9 @@ from draggn.models.understanding import MAX_COMMAND_CHARACTERS
 from draggn.pipeline import Predictor
 from draggn.planning.execute import Disturbance
 from draggn.server.guard import MAX_BODY_BYTES, MAX_JSON_DEPTH, BodyGuard
+from draggn.server.layouts import EXAMPLES_DIR, layout_listing, resolve_world, world_from_text
 from draggn.world.goals import true_propositions
-from draggn.world.io import BUILTIN_WORLDS, load_world, world_from_dict, world_to_dict
+from draggn.world.io import world_to_dict
 from draggn.world.state import State
 
 #: the page's icon: the robot (a black triangle) on a blue room's floor
@@ -83,12 +84,25 @@ class DisturbanceRequest(BaseModel):
 
 
 class WorldRequest(BaseModel):
-    layout: LayoutSpec = "classic"
+    layout: LayoutSpec = Field(
+        default="classic",
+        description="a built-in name, 'example:NAME' (GET /api/layouts), "
+        "'random:SEED[:ROOMS:BLOCKS]' or a layout document",
+    )
+    layout_text: str | None = Field(
+        default=None,
+        max_length=MAX_BODY_BYTES,
+        description="a layout JSON as text (pasted or uploaded): read and checked as "
+        "`draggn` reads a layout file, with the same messages; overrides `layout`",
+    )
 
 
 class RunRequest(BaseModel):
     text: str = Field(max_length=MAX_COMMAND_CHARACTERS)
-    layout: LayoutSpec = "classic"
+    layout: LayoutSpec = Field(
+        default="classic",
+        description="as in /api/world; send a run's `final_world` to continue from its end",
+    )
     disturbances: list[DisturbanceRequest] = Field(default_factory=list, max_length=50)
 
 
@@ -160,16 +174,6 @@ def metrics_summary(directory: Path) -> tuple[dict[str, Any] | None, str | None]
         summary["last_epoch"] = epochs[-1] if epochs else None
     summary["shortfall"] = training_shortfall(metrics)
     return summary, None
-
-
-def resolve_world(layout: LayoutSpec) -> State:
-    """A built-in world by name (``classic``, ``four-rooms``; no file paths from the network)."""
-    if isinstance(layout, dict):
-        return world_from_dict(layout, source="request layout")
-    if layout not in BUILTIN_WORLDS:
-        names = " or ".join(repr(name) for name in BUILTIN_WORLDS)
-        raise DraggnError(f"unknown built-in layout {layout!r}; send {names} or a layout JSON")
-    return load_world(layout)
 
 
 def world_payload(state: State) -> dict[str, Any]:
@@ -268,6 +272,7 @@ def create_app(
     factory: Callable[[], Predictor] | None = None,
     *,
     model_directory: str | os.PathLike[str] | None = None,
+    layouts_directory: str | os.PathLike[str] | None = EXAMPLES_DIR,
 ) -> FastAPI:
     """The application; ``factory`` makes the predictor (default: the embedded model).
 
@@ -275,6 +280,7 @@ def create_app(
     a factory it is the embedded default model's directory.
     """
     default = factory is None
+    examples = Path(layouts_directory) if layouts_directory is not None else None
     if default:
         from draggn.pipeline.default_model import default_model_dir
 
@@ -357,13 +363,20 @@ def create_app(
             )
         )
 
+    @app.get("/api/layouts")
+    def layouts() -> dict[str, Any]:
+        """The layouts a request may name: built-ins, example files, random worlds."""
+        return layout_listing(examples)
+
     @app.post("/api/world")
     def world(request: WorldRequest) -> dict[str, Any]:
-        return world_payload(resolve_world(request.layout))
+        if request.layout_text is not None:
+            return world_payload(world_from_text(request.layout_text))
+        return world_payload(resolve_world(request.layout, examples))
 
     @app.post("/api/run")
     def run(request: RunRequest) -> dict[str, Any]:
-        state = resolve_world(request.layout)
+        state = resolve_world(request.layout, examples)
         disturbances = [
             Disturbance(d.before_step, d.block, (d.x, d.y)) for d in request.disturbances
         ]
@@ -371,6 +384,7 @@ def create_app(
         payload = result.to_dict()
         payload["trace"] = [s.to_dict() for s in result.trace]
         payload["world"] = world_to_dict(state)
+        payload["final_world"] = world_to_dict(result.final_state)
         return payload
 
     return app

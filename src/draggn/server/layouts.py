@@ -1,0 +1,115 @@
+"""The worlds the page offers: built-ins, the example layout files, seeded random worlds,
+and pasted layout JSON (read and validated exactly as the CLI reads a layout file)."""
+
+from __future__ import annotations
+
+import json
+import random
+import re
+from pathlib import Path
+from typing import Any
+
+from draggn.errors import DraggnError, LayoutError
+from draggn.fileio import parse_json
+from draggn.world.generate import random_world
+from draggn.world.io import (
+    BUILTIN_WORLDS,
+    MAX_LAYOUT_BYTES,
+    load_world,
+    world_from_dict,
+)
+from draggn.world.state import State
+
+#: the example layouts of a source checkout (absent from an installed wheel: none offered)
+EXAMPLES_DIR = Path(__file__).resolve().parents[3] / "examples" / "layouts"
+#: ``random:SEED`` or ``random:SEED:ROOMS:BLOCKS``
+RANDOM = re.compile(r"random:(\d{1,9})(?::(\d{1,2}):(\d{1,2}))?")
+RANDOM_ROOMS = (1, 8)
+RANDOM_BLOCKS = (0, 6)
+DEFAULT_RANDOM = (3, 1)  # rooms, blocks
+EXAMPLE_NAME = re.compile(r"[A-Za-z0-9_-]{1,64}")
+
+
+def example_layouts(directory: Path | None) -> dict[str, Path]:
+    """The ``*.json`` files of ``directory`` by name (``five_rooms``), sorted."""
+    if directory is None or not directory.is_dir():
+        return {}
+    return {
+        path.stem: path
+        for path in sorted(directory.glob("*.json"))
+        if path.is_file() and EXAMPLE_NAME.fullmatch(path.stem)
+    }
+
+
+def layout_listing(directory: Path | None) -> dict[str, Any]:
+    """What ``GET /api/layouts`` answers: the names a request's ``layout`` may take."""
+    examples = []
+    for name, path in example_layouts(directory).items():
+        try:
+            state = load_world(path)
+        except DraggnError as error:  # listed, with why it cannot be used
+            examples.append({"id": f"example:{name}", "file": path.name, "error": str(error)})
+            continue
+        examples.append(
+            {
+                "id": f"example:{name}",
+                "file": path.name,
+                "rooms": [room.color.value for room in state.layout.rooms],
+                "blocks": len(state.blocks),
+                "size": [state.layout.width, state.layout.height],
+            }
+        )
+    return {
+        "builtin": list(BUILTIN_WORLDS),
+        "examples": examples,
+        "random": {
+            "form": "random:SEED or random:SEED:ROOMS:BLOCKS",
+            "rooms": list(RANDOM_ROOMS),
+            "blocks": list(RANDOM_BLOCKS),
+            "default": {"rooms": DEFAULT_RANDOM[0], "blocks": DEFAULT_RANDOM[1]},
+        },
+    }
+
+
+def resolve_world(layout: str | dict[str, Any], directory: Path | None) -> State:
+    """A world from a request's ``layout``: a built-in name, ``example:NAME``,
+    ``random:SEED[:ROOMS:BLOCKS]`` or a layout document (no file paths from the network)."""
+    if isinstance(layout, dict):
+        return world_from_dict(layout, source="request layout")
+    if layout in BUILTIN_WORLDS:
+        return load_world(layout)
+    if layout.startswith("example:"):
+        examples = example_layouts(directory)
+        name = layout.removeprefix("example:")
+        if name not in examples:
+            known = ", ".join(f"example:{n}" for n in examples) or "none here"
+            raise DraggnError(f"unknown example layout {layout!r} (there are: {known})")
+        return load_world(examples[name])
+    match = RANDOM.fullmatch(layout)
+    if match:
+        seed = int(match.group(1))
+        rooms = int(match.group(2)) if match.group(2) else DEFAULT_RANDOM[0]
+        blocks = int(match.group(3)) if match.group(3) else DEFAULT_RANDOM[1]
+        if not RANDOM_ROOMS[0] <= rooms <= RANDOM_ROOMS[1]:
+            raise DraggnError(f"a random world has {RANDOM_ROOMS[0]} to {RANDOM_ROOMS[1]} rooms")
+        if not RANDOM_BLOCKS[0] <= blocks <= RANDOM_BLOCKS[1]:
+            raise DraggnError(f"a random world has {RANDOM_BLOCKS[0]} to {RANDOM_BLOCKS[1]} blocks")
+        return random_world(random.Random(seed), rooms, blocks)
+    names = " or ".join(repr(name) for name in BUILTIN_WORLDS)
+    raise DraggnError(
+        f"unknown built-in layout {layout!r}; send {names}, 'example:NAME', "
+        "'random:SEED' or a layout JSON"
+    )
+
+
+def world_from_text(text: str, source: str = "pasted layout") -> State:
+    """A layout JSON's text read as ``draggn`` reads a layout file, with the same messages."""
+    if len(text.encode("utf-8")) > MAX_LAYOUT_BYTES:
+        raise LayoutError(f"{source}: larger than {MAX_LAYOUT_BYTES} bytes")
+    try:
+        data = parse_json(text)
+    except json.JSONDecodeError as error:
+        raise LayoutError(
+            f"{source}: invalid JSON at line {error.lineno}, column {error.colno}: {error.msg}"
+        ) from None
+    return world_from_dict(data, source=source)
