@@ -310,3 +310,22 @@ def test_run_answers_its_final_world(client: TestClient) -> None:
         "/api/run", json={"text": "go to the red room", "layout": first["final_world"]}
     ).json()
     assert again["trace"][0] == first["final_state"]
+
+
+def test_run_as_a_gif(client: TestClient) -> None:
+    import io
+
+    from PIL import Image
+
+    body = {"text": "go to the red room"}
+    response = client.post("/api/run.gif", json=body)
+    assert response.status_code == 200
+    assert response.headers["content-type"] == "image/gif"
+    trace = client.post("/api/run", json=body).json()["trace"]
+    with Image.open(io.BytesIO(response.content)) as gif:
+        assert gif.n_frames == len(trace)
+    assert (
+        client.post("/api/run.gif", json={"text": "x", "layout": "nowhere"})
+        .json()["error"]
+        .startswith("unknown built-in layout")
+    )

@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import json
 import os
+import tempfile
 import threading
 from collections.abc import Callable
 from importlib.resources import files
@@ -374,13 +375,34 @@ def create_app(
             return world_payload(world_from_text(request.layout_text))
         return world_payload(resolve_world(request.layout, examples))
 
-    @app.post("/api/run")
-    def run(request: RunRequest) -> dict[str, Any]:
+    def execute(request: RunRequest) -> tuple[State, Any]:
         state = resolve_world(request.layout, examples)
         disturbances = [
             Disturbance(d.before_step, d.block, (d.x, d.y)) for d in request.disturbances
         ]
-        result = holder.get().run(request.text, state, disturbances=disturbances)
+        return state, holder.get().run(request.text, state, disturbances=disturbances)
+
+    @app.post(
+        "/api/run.gif",
+        response_class=Response,
+        responses={200: {"content": {"image/gif": {}}, "description": "the run as a GIF"}},
+    )
+    def run_gif(request: RunRequest) -> Response:
+        """The same run as ``/api/run``, as the animated GIF ``draggn run --gif`` writes."""
+        _, result = execute(request)
+        with tempfile.TemporaryDirectory() as scratch:
+            path = Path(scratch) / "run.gif"
+            result.save_gif(path)
+            data = path.read_bytes()
+        return Response(
+            data,
+            media_type="image/gif",
+            headers={"Content-Disposition": 'attachment; filename="draggn-run.gif"'},
+        )
+
+    @app.post("/api/run")
+    def run(request: RunRequest) -> dict[str, Any]:
+        state, result = execute(request)
         payload = result.to_dict()
         payload["trace"] = [s.to_dict() for s in result.trace]
         payload["world"] = world_to_dict(state)
