@@ -33,10 +33,11 @@ def serve(args: argparse.Namespace) -> int:
             f"draggn serve needs the web extra ({error.name} is missing): pip install 'draggn[web]'"
         ) from None
     from draggn.pipeline import Predictor
+    from draggn.pipeline.default_model import default_model_dir
 
     # load (or train) the model once, before accepting requests
     predictor = Predictor.load(args.model)
-    app = create_app(lambda: predictor)
+    app = create_app(lambda: predictor, model_directory=args.model or default_model_dir())
     print(f"draggn: serving on http://{args.host}:{args.port}/ (Ctrl-C to stop)")
     uvicorn.run(app, host=args.host, port=args.port, log_level="warning")
     return 0
