@@ -1,7 +1,7 @@
 """The embedded default model: trained on the synthetic corpus on first use, then cached.
 
 draggn ships no weights; it ships the recipe. The first ``draggn run`` without ``--model``
-trains an I-DRAGGN on the seeded synthetic corpus (under a minute on two cores, with a
+trains an I-DRAGGN on the seeded synthetic corpus (about a minute and a half on two cores, with a
 progress bar) and stores it under the user cache directory, or under ``$DRAGGN_HOME`` when
 that is set. The directory name carries a fingerprint of the recipe, so a new release with a
 different recipe trains a fresh model instead of reusing a stale one.
