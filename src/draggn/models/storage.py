@@ -284,27 +284,13 @@ def _check_weights_header(
 
 
 def _load_weights(model: GroundingModel, path: Path) -> None:
+    """Read the tensors into the network. Names, shapes and dtypes were checked against the
+    file's header by :func:`_check_weights_header`; only the values are new here."""
     try:
         tensors = load_file(str(path))
     except (SafetensorError, OSError, ValueError, RuntimeError) as error:
         raise ModelError(f"{path}: not a readable safetensors file: {error}") from None
-    expected = model.network.state_dict()
-    missing = sorted(set(expected) - set(tensors))
-    unexpected = sorted(set(tensors) - set(expected))
-    if missing or unexpected:
-        raise ModelError(
-            f"{path}: weights do not fit a {model.arch.value} network "
-            f"(missing: {', '.join(missing) or 'none'}; "
-            f"unexpected: {', '.join(unexpected) or 'none'})"
-        )
     for name, tensor in tensors.items():
-        if tensor.shape != expected[name].shape:
-            raise ModelError(
-                f"{path}: weight {name} has shape {tuple(tensor.shape)}, "
-                f"the config implies {tuple(expected[name].shape)}"
-            )
-        if tensor.dtype != torch.float32:
-            raise ModelError(f"{path}: weight {name} is {tensor.dtype}, expected float32")
         if not torch.isfinite(tensor).all():
             raise ModelError(f"{path}: weight {name} contains NaN or infinite values")
     model.network.load_state_dict(tensors)
