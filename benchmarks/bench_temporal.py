@@ -43,15 +43,15 @@ from typing import Any
 
 import torch
 
-from draggn.language.noise import PERTURBATIONS
 from draggn.language.readers import Example, load_split
-from draggn.language.schema import Task, UnitKind
 from draggn.language.synth import Mix, generate_corpus
 from draggn.models import GroundingModel, TrainingConfig, train_model, understand
 from draggn.models.config import Architecture, default_config
+from draggn.models.evaluation import same_formula
 from draggn.pipeline.default_model import DEFAULT_RECIPE
 from draggn.world import load_world
 from draggn.world.ltl import equivalent, parse_formula
+from robustness import perturbed_texts  # this script's folder: the same perturbations
 
 ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_DATA = ROOT.parent / "shared" / "data" / "gopalan2018"
@@ -103,27 +103,20 @@ def formula_split(
     return [r for r in rows if not held(r) and _key(r.text) not in texts], test
 
 
-def formula_accuracy(model: GroundingModel, rows: list[Example], texts: list[str]) -> float:
+def score(
+    model: GroundingModel, rows: list[Example], texts: list[str]
+) -> tuple[float, Counter[str]]:
+    """Formula accuracy (%) of ``texts`` (``rows``' commands, maybe perturbed) and the
+    mistakes as ``label -> reading`` counts, from one pass of :func:`understand`. A refusal
+    or a movement is wrong; a reading is right when its formula is equivalent to the label's
+    (:func:`draggn.models.evaluation.same_formula`)."""
     understood = understand(model, texts, segmenter=None)
-    right = sum(_right(reading.task, row) for reading, row in zip(understood, rows, strict=True))
-    return 100.0 * right / len(rows)
-
-
-def _right(task: Task | None, row: Example) -> bool:
-    """Whether ``task`` means the label's formula (a refusal or a movement does not)."""
-    if task is None or task.is_compound or task.steps[0].kind is not UnitKind.GOAL:
-        return False
-    return equivalent(task.steps[0].formula(), row.task.steps[0].formula())
-
-
-def mistakes(model: GroundingModel, rows: list[Example], top: int = 6) -> list[str]:
-    understood = understand(model, [r.text for r in rows], segmenter=None)
     wrong: Counter[str] = Counter()
     for reading, row in zip(understood, rows, strict=True):
-        if not _right(reading.task, row):
+        if reading.task is None or not same_formula(row.task, reading.task):
             said = reading.task.label() if reading.task is not None else "(refused)"
             wrong[f"{row.label} -> {said}"] += 1
-    return [f"{pair} ({count})" for pair, count in wrong.most_common(top)]
+    return 100.0 * (len(rows) - wrong.total()) / len(rows), wrong
 
 
 def train(arch: Architecture, examples: list[Example], seed: int, epochs: int) -> GroundingModel:
@@ -142,14 +135,6 @@ def synthetic(size: int, seed: int) -> list[Example]:
     return generate_corpus(size, seed, load_world(FOUR_ROOMS), mix=TEMPORAL_MIX, routes=True)
 
 
-def perturbed(rows: list[Example], seed: int) -> dict[str, list[str]]:
-    texts = {"clean": [row.text for row in rows]}
-    for index, (name, perturb) in enumerate(PERTURBATIONS.items()):
-        rng = random.Random(seed * 1000 + index)
-        texts[name] = [perturb(rng, row.text) for row in rows]
-    return texts
-
-
 def measure(args: argparse.Namespace) -> list[dict[str, Any]]:
     rows = load_split(args.data, "standard").train
     splits = {
@@ -166,11 +151,11 @@ def measure(args: argparse.Namespace) -> list[dict[str, Any]]:
                     examples += synthetic(args.synthetic, args.seed)
                 started = time.perf_counter()
                 model = train(arch, examples, args.seed, args.epochs)
-                texts = perturbed(test_rows, args.seed) if args.noise else None
-                scores = {
-                    name: formula_accuracy(model, test_rows, variant)
-                    for name, variant in (texts or {"clean": [r.text for r in test_rows]}).items()
-                }
+                clean = {"clean": [r.text for r in test_rows]}
+                texts = perturbed_texts(test_rows, args.seed) if args.noise else clean
+                results_by_text = {name: score(model, test_rows, t) for name, t in texts.items()}
+                scores = {name: accuracy for name, (accuracy, _) in results_by_text.items()}
+                wrong = results_by_text["clean"][1]
                 row = {
                     "split": split_name,
                     "arch": arch.value,
@@ -179,7 +164,7 @@ def measure(args: argparse.Namespace) -> list[dict[str, Any]]:
                     "test": len(test_rows),
                     "accuracy": round(scores["clean"], 1),
                     "seconds": round(time.perf_counter() - started, 1),
-                    "mistakes": mistakes(model, test_rows),
+                    "mistakes": [f"{pair} ({n})" for pair, n in wrong.most_common(6)],
                 }
                 if args.noise:
                     costs = {k: scores["clean"] - v for k, v in scores.items() if k != "clean"}
