@@ -10,12 +10,16 @@ from __future__ import annotations
 import contextlib
 import json
 import os
+import shutil
 import subprocess
 import time
 from pathlib import Path
 from typing import Any
 
-FLAGS = [
+#: the browser the tests drive (``make test`` installs Debian's chromium)
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+#: the headless, offline Chromium every browser test runs
+HEADLESS = [
     "--headless",
     "--no-sandbox",
     "--disable-gpu",
@@ -24,8 +28,8 @@ FLAGS = [
     "--disable-background-networking",
     "--disable-component-update",
     "--disable-sync",
-    "--remote-debugging-pipe",
 ]
+FLAGS = [*HEADLESS, "--remote-debugging-pipe"]
 
 
 class BrowserError(RuntimeError):

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import shutil
 import socket
 import sys
 import threading
@@ -17,9 +16,7 @@ from draggn.pipeline import Predictor
 from draggn.server.app import create_app
 
 sys.path.insert(0, str(Path(__file__).parent))
-from cdp import Page
-
-CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+from cdp import CHROMIUM, Page
 
 
 def _free_port() -> int:

@@ -7,7 +7,6 @@ the document after the page's requests have been answered, ``--screenshot`` what
 from __future__ import annotations
 
 import json
-import shutil
 import subprocess
 from collections.abc import Callable
 from html.parser import HTMLParser
@@ -17,24 +16,13 @@ from urllib.parse import quote
 from urllib.request import Request, urlopen
 
 import pytest
-from cdp import Page
+from cdp import CHROMIUM, HEADLESS, Page
 from PIL import Image
 
 pytestmark = pytest.mark.xdist_group("default_model")
 
-CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 
-BROWSER_FLAGS = [
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-quic",
-    "--no-first-run",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--virtual-time-budget=15000",
-]
+BROWSER_FLAGS = [*HEADLESS, "--virtual-time-budget=15000"]
 
 
 def _browse(profile: Path, *arguments: str) -> str:
