@@ -170,12 +170,11 @@ def _train_default(recipe: DefaultRecipe, target: Path, *, progress: bool) -> No
     from draggn.models import TrainingConfig, default_config, train_model
     from draggn.models.config import Architecture
 
+    examples = default_corpus(recipe)
     if progress:
-        size = recipe.corpus_size + recipe.extra_worlds * recipe.extra_per_world
-        size += recipe.temporal_size + recipe.extra_worlds * recipe.temporal_per_world
         print(
-            f"draggn: training the default model on {size + recipe.four_rooms} synthetic "
-            f"commands (first use only; cached in {target.parent})",
+            f"draggn: training the default model on {len(examples)} synthetic commands "
+            f"(first use only; cached in {target.parent})",
             file=sys.stderr,
         )
     arch = Architecture.parse(recipe.arch)
@@ -193,7 +192,6 @@ def _train_default(recipe: DefaultRecipe, target: Path, *, progress: bool) -> No
     training = TrainingConfig(
         epochs=recipe.epochs, learning_rate=recipe.learning_rate, batch_size=recipe.batch_size
     )
-    examples = default_corpus(recipe)
     model = train_model(
         arch,
         examples,
