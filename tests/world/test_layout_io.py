@@ -267,6 +267,26 @@ BROKEN: list[tuple[str, Mutation, list[str]]] = [
         _set(("width",), 0),
         ['field "width"', "at least 1"],
     ),
+    (
+        "null width",
+        _set(("width",), None),
+        ['field "width"', "expected an integer, got null"],
+    ),
+    (
+        "direction as a number",
+        _set(("agent", "direction"), 0),
+        ["agent", 'field "direction"', "a number (0)", "allowed: north, south, east, west"],
+    ),
+    (
+        "unknown lock state",
+        lambda d: d.update(lockable_doors=True, door_locks={"door1": "ajar"}),
+        ["field \"door_locks\": door 'door1'", 'unknown lock state "ajar"', "allowed: unknown"],
+    ),
+    (
+        "agent not an object",
+        _set(("agent",), None),
+        ["agent: expected an object, got null"],
+    ),
 ]
 
 
@@ -291,6 +311,11 @@ def test_unknown_door_lock_names_the_door() -> None:
     d = valid() | {"lockable_doors": True, "door_locks": {"door9": "locked"}}
     with pytest.raises(LayoutError, match=r"door 'door9': no such door; doors: door0, door1"):
         world_from_dict(d)
+
+
+def test_lock_states_are_read_in_any_case() -> None:
+    d = valid() | {"lockable_doors": True, "door_locks": {"door1": "Locked"}}
+    assert world_from_dict(d).locks == (DoorLock.UNKNOWN, DoorLock.LOCKED)
 
 
 def test_non_object_world_is_rejected() -> None:

@@ -51,9 +51,15 @@ from draggn.models.understanding import MAX_COMMAND_CHARACTERS
 from draggn.pipeline import Predictor
 from draggn.planning.execute import Disturbance
 from draggn.server.guard import MAX_BODY_BYTES, MAX_JSON_DEPTH, BodyGuard
-from draggn.server.layouts import EXAMPLES_DIR, layout_listing, resolve_world, world_from_text
+from draggn.server.layouts import (
+    EXAMPLES_DIR,
+    LayoutSpec,
+    layout_listing,
+    resolve_world,
+    world_from_text,
+)
 from draggn.world.goals import true_propositions
-from draggn.world.io import world_to_dict
+from draggn.world.io import LayoutDocument, world_to_dict
 from draggn.world.state import State
 
 #: the page's icon: the robot (a black triangle) on a blue room's floor
@@ -72,9 +78,6 @@ CONTENT_SECURITY_POLICY = (
     "img-src 'self' data: blob:; font-src 'self' data:; worker-src 'self' blob:; "
     "connect-src 'self'; frame-ancestors 'none'; base-uri 'self'; form-action 'self'"
 )
-
-#: a layout is the name of a built-in world or a layout document
-LayoutSpec = str | dict[str, Any]
 
 
 class DisturbanceRequest(BaseModel):
@@ -141,6 +144,14 @@ class Health(BaseModel):
 
 class ErrorMessage(BaseModel):
     error: str
+
+
+class WorldAnswer(BaseModel):
+    """What ``POST /api/world`` answers (documentation only: the payload is built as a dict)."""
+
+    world: LayoutDocument = Field(description="the layout and start state, as a layout file")
+    state: dict[str, Any] = Field(description="the agent and blocks, as in a run's trace")
+    true_propositions: list[str] = Field(description="the propositions true in this state")
 
 
 #: what every endpoint may answer besides its result
@@ -369,7 +380,7 @@ def create_app(
         """The layouts a request may name: built-ins, example files, random worlds."""
         return layout_listing(examples)
 
-    @app.post("/api/world")
+    @app.post("/api/world", responses={200: {"model": WorldAnswer}})
     def world(request: WorldRequest) -> dict[str, Any]:
         if request.layout_text is not None:
             return world_payload(world_from_text(request.layout_text))

@@ -1,5 +1,12 @@
 """The worlds the page offers: built-ins, the example layout files, seeded random worlds,
-and pasted layout JSON (read and validated exactly as the CLI reads a layout file)."""
+and pasted layout JSON (read and validated exactly as the CLI reads a layout file).
+
+:data:`LayoutSpec` is a request's ``layout``: the OpenAPI schema says it is a name or a
+:class:`~draggn.world.io.LayoutDocument`, while the request itself keeps the object as sent, so
+that :func:`resolve_world` checks it with :func:`~draggn.world.io.world_from_dict` and a bad
+layout gets the CLI's message (``request layout: rooms[1] 'room1': field "color": ...``), not a
+second wording of the same mistake.
+"""
 
 from __future__ import annotations
 
@@ -7,7 +14,10 @@ import json
 import random
 import re
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any
+
+from pydantic import PlainValidator
+from pydantic_core import PydanticCustomError
 
 from draggn.errors import DraggnError, LayoutError
 from draggn.fileio import parse_json
@@ -15,6 +25,7 @@ from draggn.world.generate import random_world
 from draggn.world.io import (
     BUILTIN_WORLDS,
     MAX_LAYOUT_BYTES,
+    LayoutDocument,
     load_world,
     world_from_dict,
 )
@@ -28,6 +39,23 @@ RANDOM_ROOMS = (1, 8)
 RANDOM_BLOCKS = (0, 6)
 DEFAULT_RANDOM = (3, 1)  # rooms, blocks
 EXAMPLE_NAME = re.compile(r"[A-Za-z0-9_-]{1,64}")
+
+
+def _name_or_document(value: Any) -> str | dict[str, Any]:
+    """A layout as sent: its checks are :func:`resolve_world`'s, which are the CLI's."""
+    if isinstance(value, str | dict):
+        return value
+    raise PydanticCustomError(
+        "layout_type",
+        "expected a layout name (a string) or a layout document (an object)",
+    )
+
+
+#: a request's layout: a name (built-in, ``example:NAME``, ``random:SEED``) or a document
+LayoutSpec = Annotated[
+    str | dict[str, Any],
+    PlainValidator(_name_or_document, json_schema_input_type=str | LayoutDocument),
+]
 
 
 def example_layouts(directory: Path | None) -> dict[str, Path]:

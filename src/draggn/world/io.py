@@ -14,6 +14,13 @@ starts every door's lock unknown (BURLAP's lockable doors); ``door_locks`` (door
 state round-trips too. Unknown fields are errors rather than silently ignored, so a typo
 (``"colour"``) cannot turn into a default.
 
+The document's shape is the pydantic model :class:`LayoutDocument` (rooms, doors, agent,
+blocks), which the HTTP API publishes in its OpenAPI schema: the field checks (required and
+unknown fields, JSON types, colours, shapes, directions, one-word names, a region's bounds)
+are pydantic's, read strictly (``"2"`` is not an integer, ``true`` not a number). The checks
+that need the whole world (regions inside the grid, overlaps, doors through walls, free cells,
+unique names, door locks) follow in :class:`_Reader`.
+
 Every problem raises :class:`~draggn.errors.LayoutError` whose message starts with the source
 (file name or ``<dict>``) and the offending object, e.g.
 ``layout.json: rooms[1] 'room1': field "color": unknown colour "purple"; allowed: ...``.
@@ -31,8 +38,25 @@ from __future__ import annotations
 import json
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from enum import StrEnum
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any, Self
+
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    BeforeValidator,
+    ConfigDict,
+    Field,
+    StrictBool,
+    StrictInt,
+    StrictStr,
+    ValidationError,
+    WithJsonSchema,
+    field_validator,
+    model_validator,
+)
+from pydantic_core import ErrorDetails, PydanticCustomError
 
 from draggn.constants import Color, Direction, DoorLock, Shape
 from draggn.errors import LayoutError
@@ -50,13 +74,6 @@ BUILTIN_STATES: dict[str, Callable[[], State]] = {
 }
 BUILTIN_WORLDS: tuple[str, ...] = tuple(BUILTIN_STATES)
 
-TOP_FIELDS = ("name", "width", "height", "rooms", "doors", "agent", "blocks")
-OPTIONAL_TOP_FIELDS = ("width", "height", "doors", "blocks", "lockable_doors", "door_locks")
-ROOM_FIELDS = ("name", "top", "left", "bottom", "right", "color")
-DOOR_FIELDS = ("name", "top", "left", "bottom", "right")
-AGENT_FIELDS = ("x", "y", "direction")
-OPTIONAL_AGENT_FIELDS = ("name",)
-BLOCK_FIELDS = ("name", "x", "y", "color", "shape")
 DEFAULT_AGENT_NAME = Agent(0, 0).name
 
 #: most grid cells (width x height) a layout may have: 100 x 100, sixteen times the largest
@@ -205,6 +222,218 @@ def _region_dict(region: Region) -> dict[str, Any]:
     }
 
 
+# -- the schema: what a layout document is ------------------------------------------------------
+#
+# The field checks (required and unknown fields, JSON types, colours, shapes, directions, names,
+# a region's bounds) are pydantic's; ``_Reader`` turns its first error into a message in the
+# form every other layout error has, then runs the checks that need the whole world.
+
+
+class Facing(StrEnum):
+    """The direction the robot faces, as a layout spells it (:class:`Direction` by name)."""
+
+    NORTH = "north"
+    SOUTH = "south"
+    EAST = "east"
+    WEST = "west"
+
+
+class LockState(StrEnum):
+    """A lockable door's lock, as a layout spells it (:class:`DoorLock` by name)."""
+
+    UNKNOWN = "unknown"
+    UNLOCKED = "unlocked"
+    LOCKED = "locked"
+
+
+def _invalid(message: str) -> PydanticCustomError:
+    """A schema error whose text is ``message`` verbatim (braces in it are not a template)."""
+    return PydanticCustomError("layout", "{message}", {"message": message})
+
+
+def _any_case(value: Any) -> Any:
+    """Lock states are read in any case (``"LOCKED"``), as they always were."""
+    if isinstance(value, str) and value.lower() in LockState.__members__.values():
+        return value.lower()
+    return value
+
+
+def _nonempty(value: str) -> str:
+    if not value.strip():
+        raise _invalid("must not be empty")
+    return value
+
+
+def _one_word(value: str) -> str:
+    """Object names are single words: goals such as ``blockInRoom block0 room1`` are split on
+    spaces, so a name with a space could never be grounded."""
+    _nonempty(value)
+    if value != value.strip() or any(ch.isspace() for ch in value):
+        raise _invalid(f"{json.dumps(value)} must be one word without spaces")
+    return value
+
+
+ObjectName = Annotated[
+    StrictStr,
+    AfterValidator(_one_word),
+    Field(
+        description="one word, unique among the rooms, doors, blocks and agent",
+        json_schema_extra={"pattern": r"^\S+$"},
+    ),
+]
+Coordinate = Annotated[StrictInt, Field(description="a cell coordinate; x grows east, y north")]
+#: a grid's width or height: when given, an integer of at least 1 (null is not "absent")
+GridSize = Annotated[
+    StrictInt | None, Field(ge=1), WithJsonSchema({"type": "integer", "minimum": 1})
+]
+
+_FORBID = ConfigDict(extra="forbid")
+
+
+def _no_default(schema: dict[str, Any]) -> None:
+    """A left-out size is computed, not null: the schema shows no default."""
+    schema.pop("default", None)
+
+
+class _Region(BaseModel):
+    """A rectangle of cells given by inclusive bounds; y grows north, so ``top >= bottom``."""
+
+    model_config = _FORBID
+
+    name: ObjectName
+    top: StrictInt = Field(description="the northmost row (largest y)")
+    left: StrictInt = Field(description="the westmost column (smallest x)")
+    bottom: StrictInt = Field(description="the southmost row (smallest y)")
+    right: StrictInt = Field(description="the eastmost column (largest x)")
+
+    @model_validator(mode="after")
+    def _ordered(self) -> Self:
+        if self.top < self.bottom:
+            raise _invalid(
+                f'field "top": {self.top} is below "bottom" {self.bottom} (y grows north)'
+            )
+        if self.right < self.left:
+            raise _invalid(f'field "right": {self.right} is left of "left" {self.left}')
+        return self
+
+
+class RoomSpec(_Region):
+    """A room: its walls are the rectangle's border, its floor the cells inside."""
+
+    model_config = ConfigDict(title="Room", extra="forbid")
+
+    color: Color = Field(description="the floor's colour, by which commands name the room")
+
+    @model_validator(mode="after")
+    def _has_interior(self) -> Self:
+        if self.top - self.bottom < 2 or self.right - self.left < 2:
+            raise _invalid(
+                "a room needs at least one interior cell (top - bottom >= 2 and right - left >= 2)"
+            )
+        return self
+
+
+class DoorSpec(_Region):
+    """A door: an opening through the wall cells it covers (at least one room wall cell)."""
+
+    model_config = ConfigDict(title="Door", extra="forbid")
+
+
+class AgentSpec(BaseModel):
+    """The robot: where it stands and which way it faces."""
+
+    model_config = ConfigDict(title="Agent", extra="forbid")
+
+    x: Coordinate
+    y: Coordinate
+    direction: Facing
+    name: ObjectName = DEFAULT_AGENT_NAME
+
+
+class BlockSpec(BaseModel):
+    """A block the robot can push and pull, named in commands by colour and shape."""
+
+    model_config = ConfigDict(title="Block", extra="forbid")
+
+    name: ObjectName
+    x: Coordinate
+    y: Coordinate
+    color: Color
+    shape: Shape
+
+
+class LayoutDocument(BaseModel):
+    """A Cleanup World layout and its start state: the JSON of a layout file, of
+    ``draggn random-world --out`` and of the HTTP API's ``world`` and ``final_world``.
+
+    Besides its fields, a layout is checked as a whole: every region lies in the grid, room
+    interiors do not overlap and no wall runs through one, every door pierces a wall and
+    doors do not overlap, the agent and blocks stand on free floor or door cells, one object
+    per cell, and names are unique.
+    """
+
+    model_config = ConfigDict(title="Layout", extra="forbid")
+
+    name: Annotated[StrictStr, AfterValidator(_nonempty)] = Field(
+        description="the layout's name (any non-empty text)"
+    )
+    width: GridSize = Field(
+        default=None,
+        description="columns of the grid; default: the rooms' bounding box",
+        json_schema_extra=_no_default,
+    )
+    height: GridSize = Field(
+        default=None,
+        description="rows of the grid; default: the rooms' bounding box",
+        json_schema_extra=_no_default,
+    )
+    rooms: list[RoomSpec]
+    doors: list[DoorSpec] = Field(default_factory=list)
+    agent: AgentSpec
+    blocks: list[BlockSpec] = Field(default_factory=list)
+    lockable_doors: StrictBool = Field(
+        default=False, description="every door's lock starts unknown (BURLAP's lockable doors)"
+    )
+    door_locks: dict[str, Annotated[LockState, BeforeValidator(_any_case)]] = Field(
+        default_factory=dict,
+        description="locks already resolved, by door name; only with lockable_doors",
+    )
+
+    @field_validator("width", "height", mode="before")
+    @classmethod
+    def _given(cls, value: Any) -> Any:
+        """Left out, a size defaults to the rooms' bounding box; null is a mistake, not that."""
+        if value is None:
+            raise _invalid("expected an integer, got null")
+        return value
+
+
+#: the model of each kind of object, for the fields a message lists as allowed
+_MODELS: dict[str, type[BaseModel]] = {
+    "rooms": RoomSpec,
+    "doors": DoorSpec,
+    "agent": AgentSpec,
+    "blocks": BlockSpec,
+}
+#: what a message calls a value of each enumerated field
+_ENUM_NOUNS: dict[str, tuple[str, type[StrEnum]]] = {
+    "color": ("colour", Color),
+    "shape": ("shape", Shape),
+    "direction": ("direction", Facing),
+    "door_locks": ("lock state", LockState),
+}
+#: pydantic's type errors, as the JSON type they expected
+_EXPECTED = {
+    "int_type": "an integer",
+    "string_type": "a string",
+    "bool_type": "true or false",
+    "list_type": "an array",
+    "dict_type": "an object",
+    "model_type": "an object",
+    "model_attributes_type": "an object",
+}
+
+
 class _Reader:
     """Checks one world dictionary; every error message starts with ``source``."""
 
@@ -221,118 +450,76 @@ class _Reader:
     def world(self, d: Any) -> State:
         if not isinstance(d, Mapping):
             raise self.fail("", f"a world must be a JSON object, got {_type_name(d)}")
-        self.check_fields(
-            "", d, required=_required(TOP_FIELDS, OPTIONAL_TOP_FIELDS), optional=OPTIONAL_TOP_FIELDS
-        )
-        name = self.string("", d, "name", word=False)
-        room_items, door_items = self.array("", d, "rooms"), self.array("", d, "doors", True)
-        block_items = self.array("", d, "blocks", True)
-        self.limits.check_objects(self.source, len(room_items), len(door_items), len(block_items))
-        rooms = [self.room(i, item) for i, item in enumerate(room_items)]
-        doors = [self.door(i, item) for i, item in enumerate(door_items)]
-        width, height = self.grid_size(d, rooms)
+        self.check_counts(d)
+        try:
+            document = LayoutDocument.model_validate(dict(d))
+        except ValidationError as error:
+            raise self.schema_error(error.errors(include_url=False)[0], d) from None
+        rooms = [
+            Room(r.name, r.top, r.left, r.bottom, r.right, color=r.color) for r in document.rooms
+        ]
+        doors = [Door(r.name, r.top, r.left, r.bottom, r.right) for r in document.doors]
+        width, height = self.grid_size(document, rooms)
         self.limits.check_cells(self.source, width, height)
-        lockable = self.boolean("", d, "lockable_doors") if "lockable_doors" in d else False
         layout_where = {room.name: f"rooms[{i}] {room.name!r}" for i, room in enumerate(rooms)}
         layout_where |= {door.name: f"doors[{i}] {door.name!r}" for i, door in enumerate(doors)}
         self.check_regions(rooms, doors, width, height, layout_where)
-        layout = Layout(name, width=width, height=height, rooms=tuple(rooms), doors=tuple(doors))
-        agent = self.agent(d.get("agent"))
-        blocks = [self.block(i, item) for i, item in enumerate(block_items)]
+        layout = Layout(
+            document.name, width=width, height=height, rooms=tuple(rooms), doors=tuple(doors)
+        )
+        spec = document.agent
+        agent = Agent(spec.x, spec.y, Direction[spec.direction.name], name=spec.name)
+        blocks = [Block(b.name, b.x, b.y, b.color, b.shape) for b in document.blocks]
         self.check_movers(layout, agent, blocks)
         self.check_unique_names(rooms, doors, agent, blocks)
-        locks = self.locks(d, layout, lockable)
-        return State(layout, agent, tuple(blocks), locks)
+        return State(layout, agent, tuple(blocks), self.locks(document, layout))
 
-    def grid_size(self, d: Mapping[str, Any], rooms: list[Room]) -> tuple[int, int]:
+    def check_counts(self, d: Mapping[str, Any]) -> None:
+        """The object limit, from the arrays' lengths before any object in them is read."""
+        counts = [d.get(key) for key in ("rooms", "doors", "blocks")]
+        rooms, doors, blocks = (len(v) if isinstance(v, list) else 0 for v in counts)
+        self.limits.check_objects(self.source, rooms, doors, blocks)
+
+    def grid_size(self, document: LayoutDocument, rooms: list[Room]) -> tuple[int, int]:
         sizes = []
         for key, extent in (("width", "right"), ("height", "top")):
-            if key in d:
-                value = self.integer("", d, key)
-                if value < 1:
-                    raise self.fail("", f'field "{key}": must be at least 1, got {value}')
-            elif rooms:
+            value = getattr(document, key)
+            if value is None and rooms:
                 value = max(getattr(room, extent) for room in rooms) + 1
-            else:
+            elif value is None:
                 raise self.fail("", f'field "{key}": required when there are no rooms')
             sizes.append(value)
         return sizes[0], sizes[1]
 
-    def locks(self, d: Mapping[str, Any], layout: Layout, lockable: bool) -> tuple[DoorLock, ...]:
-        if "door_locks" not in d:
-            return tuple(DoorLock.UNKNOWN for _ in layout.doors) if lockable else ()
-        if not lockable:
+    def locks(self, document: LayoutDocument, layout: Layout) -> tuple[DoorLock, ...]:
+        if "door_locks" not in document.model_fields_set:
+            return tuple(DoorLock.UNKNOWN for _ in layout.doors) if document.lockable_doors else ()
+        if not document.lockable_doors:
             raise self.fail("", 'field "door_locks": only allowed with "lockable_doors": true')
-        table = d["door_locks"]
-        if not isinstance(table, Mapping):
-            raise self.fail("", f'field "door_locks": expected an object, got {_type_name(table)}')
         names = [door.name for door in layout.doors]
-        allowed = ", ".join(lock.name.lower() for lock in DoorLock)
         locks = [DoorLock.UNKNOWN] * len(names)
-        for door_name, value in table.items():
-            where = f'field "door_locks": door {door_name!r}'
+        for door_name, state in document.door_locks.items():
             if door_name not in names:
-                raise self.fail("", f"{where}: no such door; doors: {', '.join(names) or 'none'}")
-            if not isinstance(value, str) or value.upper() not in DoorLock.__members__:
                 raise self.fail(
-                    "", f"{where}: unknown lock state {json.dumps(value)}; allowed: {allowed}"
+                    "",
+                    f'field "door_locks": door {door_name!r}: no such door; '
+                    f"doors: {', '.join(names) or 'none'}",
                 )
-            locks[names.index(door_name)] = DoorLock[value.upper()]
+            locks[names.index(door_name)] = DoorLock[state.name]
         return tuple(locks)
 
-    # -- objects -------------------------------------------------------------------------
+    # -- the schema's errors, in the form of the others ---------------------------------
 
-    def room(self, index: int, item: Any) -> Room:
-        where = self.object_where("rooms", index, item)
-        self.check_fields(where, item, required=ROOM_FIELDS)
-        bounds = self.bounds(where, item)
-        color = self.enum(where, item, "color", Color, "colour")
-        room = Room(self.string(where, item, "name"), *bounds, color=color)
-        if room.top - room.bottom < 2 or room.right - room.left < 2:
-            raise self.fail(
-                where,
-                "a room needs at least one interior cell (top - bottom >= 2 and right - left >= 2)",
-            )
-        return room
-
-    def door(self, index: int, item: Any) -> Door:
-        where = self.object_where("doors", index, item)
-        self.check_fields(where, item, required=DOOR_FIELDS)
-        bounds = self.bounds(where, item)
-        return Door(self.string(where, item, "name"), *bounds)
-
-    def agent(self, item: Any) -> Agent:
-        where = "agent"
-        if not isinstance(item, Mapping):
-            raise self.fail(where, f"expected an object, got {_type_name(item)}")
-        self.check_fields(where, item, required=AGENT_FIELDS, optional=OPTIONAL_AGENT_FIELDS)
-        x, y = self.integer(where, item, "x"), self.integer(where, item, "y")
-        direction_text = self.string(where, item, "direction")
-        if direction_text not in {d.name.lower() for d in Direction}:
-            allowed = ", ".join(d.name.lower() for d in Direction)
-            raise self.fail(
-                where,
-                f'field "direction": unknown direction '
-                f"{json.dumps(direction_text)}; allowed: {allowed}",
-            )
-        name = self.string(where, item, "name") if "name" in item else DEFAULT_AGENT_NAME
-        return Agent(x, y, Direction[direction_text.upper()], name=name)
-
-    def block(self, index: int, item: Any) -> Block:
-        where = self.object_where("blocks", index, item)
-        self.check_fields(where, item, required=BLOCK_FIELDS)
-        x, y = self.integer(where, item, "x"), self.integer(where, item, "y")
-        color = self.enum(where, item, "color", Color, "colour")
-        shape = self.enum(where, item, "shape", Shape, "shape")
-        return Block(self.string(where, item, "name"), x, y, color, shape)
-
-    def bounds(self, where: str, item: Mapping[str, Any]) -> tuple[int, int, int, int]:
-        top, left, bottom, right = (self.integer(where, item, k) for k in DOOR_FIELDS[1:])
-        if top < bottom:
-            raise self.fail(where, f'field "top": {top} is below "bottom" {bottom} (y grows north)')
-        if right < left:
-            raise self.fail(where, f'field "right": {right} is left of "left" {left}')
-        return top, left, bottom, right
+    def schema_error(self, error: ErrorDetails, d: Mapping[str, Any]) -> LayoutError:
+        """``error`` (pydantic's) as ``source: object: field "key": what is wrong``."""
+        loc = error["loc"]
+        where, rest = "", loc
+        if loc[0] in ("rooms", "doors", "blocks") and len(loc) > 1:
+            where, rest = _object_where(loc[0], int(loc[1]), d[loc[0]][loc[1]]), loc[2:]
+        elif loc[0] == "agent" and (len(loc) > 1 or error["type"] in _EXPECTED):
+            where, rest = "agent", loc[1:]
+        prefix = "" if error["type"] == "extra_forbidden" else _field_prefix(rest)
+        return self.fail(where, prefix + _describe(error, loc, rest))
 
     # -- cross-object checks -------------------------------------------------------------
 
@@ -419,78 +606,41 @@ class _Reader:
                 )
             first[name] = where
 
-    # -- fields --------------------------------------------------------------------------
 
-    def object_where(self, array: str, index: int, item: Any) -> str:
-        where = f"{array}[{index}]"
-        if not isinstance(item, Mapping):
-            raise self.fail(where, f"expected an object, got {_type_name(item)}")
-        name = item.get("name")
-        return f"{where} {name!r}" if isinstance(name, str) else where
-
-    def check_fields(
-        self,
-        where: str,
-        item: Mapping[str, Any],
-        required: tuple[str, ...],
-        optional: tuple[str, ...] = (),
-    ) -> None:
-        for key in required:
-            if key not in item:
-                raise self.fail(where, f'field "{key}": missing')
-        allowed = (*required, *optional)
-        for key in item:
-            if key not in allowed:
-                raise self.fail(
-                    where, f"unknown field {json.dumps(key)}; allowed: {', '.join(allowed)}"
-                )
-
-    def array(self, where: str, item: Mapping[str, Any], key: str, optional: bool = False) -> list:
-        if optional and key not in item:
-            return []
-        value = item[key]
-        if not isinstance(value, list):
-            raise self.fail(where, f'field "{key}": expected an array, got {_type_name(value)}')
-        return value
-
-    def string(self, where: str, item: Mapping[str, Any], key: str, word: bool = True) -> str:
-        """A string field; object names must be single words, as goals are space-separated."""
-        value = item[key]
-        if not isinstance(value, str):
-            raise self.fail(where, f'field "{key}": expected a string, got {_type_name(value)}')
-        if not value.strip():
-            raise self.fail(where, f'field "{key}": must not be empty')
-        if word and (value != value.strip() or any(ch.isspace() for ch in value)):
-            raise self.fail(
-                where, f'field "{key}": {json.dumps(value)} must be one word without spaces'
-            )
-        return value
-
-    def integer(self, where: str, item: Mapping[str, Any], key: str) -> int:
-        value = item[key]
-        if isinstance(value, bool) or not isinstance(value, int):
-            raise self.fail(where, f'field "{key}": expected an integer, got {_type_name(value)}')
-        return value
-
-    def boolean(self, where: str, item: Mapping[str, Any], key: str) -> bool:
-        value = item[key]
-        if not isinstance(value, bool):
-            raise self.fail(
-                where, f'field "{key}": expected true or false, got {_type_name(value)}'
-            )
-        return value
-
-    def enum(self, where: str, item: Mapping[str, Any], key: str, kind: Any, noun: str) -> Any:
-        value = item[key]
-        allowed = ", ".join(member.value for member in kind)
-        if not isinstance(value, str) or value not in {member.value for member in kind}:
-            shown = json.dumps(value) if isinstance(value, str) else _type_name(value)
-            raise self.fail(where, f'field "{key}": unknown {noun} {shown}; allowed: {allowed}')
-        return kind(value)
+def _object_where(array: str, index: int, item: Any) -> str:
+    """``rooms[1] 'room1'``: the object's place and, when it has one, its name."""
+    where = f"{array}[{index}]"
+    name = item.get("name") if isinstance(item, Mapping) else None
+    return f"{where} {name!r}" if isinstance(name, str) else where
 
 
-def _required(fields: tuple[str, ...], optional: tuple[str, ...]) -> tuple[str, ...]:
-    return tuple(field for field in fields if field not in optional)
+def _field_prefix(rest: tuple[int | str, ...]) -> str:
+    """``field "color": `` for an error inside an object's field, nothing for the object."""
+    if not rest:
+        return ""
+    if rest[0] == "door_locks" and len(rest) > 1:
+        return f'field "door_locks": door {rest[1]!r}: '
+    return f'field "{rest[0]}": '
+
+
+def _describe(error: ErrorDetails, loc: tuple[int | str, ...], rest: tuple[int | str, ...]) -> str:
+    """What is wrong, saying what was found and what is allowed."""
+    kind, value = error["type"], error.get("input")
+    if kind == "missing":
+        return "missing"
+    if kind == "extra_forbidden":
+        model = _MODELS.get(str(loc[0]), LayoutDocument) if len(loc) > 1 else LayoutDocument
+        return f"unknown field {json.dumps(rest[-1])}; allowed: {', '.join(model.model_fields)}"
+    if kind in _EXPECTED:
+        return f"expected {_EXPECTED[kind]}, got {_type_name(value)}"
+    if kind == "enum" and rest:
+        noun, values = _ENUM_NOUNS[str(rest[0])]
+        shown = json.dumps(value) if isinstance(value, str) else _type_name(value)
+        return f"unknown {noun} {shown}; allowed: {', '.join(member.value for member in values)}"
+    if kind == "greater_than_equal":
+        return f"must be at least {(error.get('ctx') or {}).get('ge')}, got {value!r}"
+    message = error["msg"]
+    return message if kind == "layout" else message[:1].lower() + message[1:]
 
 
 #: a rectangle of cells as inclusive bounds (left, bottom, right, top); may be empty
