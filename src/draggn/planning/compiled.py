@@ -13,12 +13,14 @@ Semantics follow :func:`draggn.world.dynamics.transitions` (a locked door turns 
 from __future__ import annotations
 
 from collections import deque
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Hashable, Iterable
 from dataclasses import dataclass, field, replace
-from functools import cached_property, lru_cache
+from functools import cached_property
 from typing import Any
 
 from draggn.constants import Action, Direction, DoorLock
+from draggn.planning.limits import check_deadline
+from draggn.planning.memory import ByteBudgetCache, tuple_bytes
 from draggn.world.dynamics import PERPENDICULAR, Dynamics
 from draggn.world.layout import Layout
 from draggn.world.objects import Agent, Cell
@@ -27,9 +29,15 @@ from draggn.world.state import State
 #: distance of an unreachable cell in the BFS tables
 INF = 1 << 30
 
-#: BFS tables kept per layout (one per source set: each is a tuple of width * height ints,
-#: so this bounds a 25 x 25 layout's cache at about 5 MB)
-MAX_DISTANCE_TABLES = 1024
+#: bytes of derived tables (distances, the abstraction's values, temporal bounds) one
+#: compiled layout keeps; a distance table of a 100 x 100 layout is 80-400 KB
+MAX_TABLE_BYTES = 64 * 1024 * 1024
+#: bytes all cached compiled layouts keep together, their tables included: past it the least
+#: recently planned-for layouts are dropped (see :mod:`draggn.planning.memory`)
+MAX_CACHE_BYTES = 160 * 1024 * 1024
+#: estimated bytes per grid cell of a compiled layout's own tables and of its Layout's
+#: look-ups (neighbours, ``near`` sets, door and wall maps), measured with tracemalloc
+BYTES_PER_CELL = 900
 
 #: ``OPPOSITE[d]`` for directions numbered as :class:`Direction`
 OPPOSITE: tuple[int, ...] = tuple(int(Direction(d).opposite) for d in range(4))
@@ -51,11 +59,16 @@ class CompiledLayout:
     neighbour: tuple[tuple[int, ...], ...]
     #: door index of each cell (boundary included), or -1
     door_of: tuple[int, ...]
-    _distance_cache: dict[tuple[frozenset[int], frozenset[int]], tuple[int, ...]] = field(
-        default_factory=dict, repr=False
+    #: derived tables of this layout, keyed ``(owner, ...)`` by the module that owns them,
+    #: within :data:`MAX_TABLE_BYTES`
+    tables: ByteBudgetCache[Hashable, Any] = field(
+        default_factory=lambda: ByteBudgetCache(MAX_TABLE_BYTES), repr=False
     )
-    #: per-layout caches of derived tables, by the module that owns them
-    caches: dict[str, dict[Any, Any]] = field(default_factory=dict, repr=False)
+
+    @property
+    def nbytes(self) -> int:
+        """Estimated bytes this compiled layout holds, its cached tables included."""
+        return BYTES_PER_CELL * self.n_cells + self.tables.nbytes
 
     @cached_property
     def near(self) -> tuple[frozenset[int], ...]:
@@ -93,30 +106,37 @@ class CompiledLayout:
 
         ``blocked`` cells (locked doors) are treated as walls. Unreachable cells get :data:`INF`.
         """
-        key = (sources, blocked)
-        cached = self._distance_cache.get(key)
+        key = ("distances", sources, blocked)
+        cached = self.tables.get(key)
         if cached is not None:
-            return cached
+            return cached  # type: ignore[no-any-return]
+        check_deadline("computing distance tables")
         dist = [INF] * self.n_cells
         queue: deque[int] = deque()
         for source in sources:
             if source not in blocked:
                 dist[source] = 0
                 queue.append(source)
-        neighbour = self.neighbour
+        near = self.near
+        popleft, append = queue.popleft, queue.append
+        boxed = 0  # distances above 256 are ints of their own (for the size estimate)
         while queue:
-            cell = queue.popleft()
+            cell = popleft()
             next_distance = dist[cell] + 1
-            for table in neighbour:
-                other = table[cell]
-                if other >= 0 and dist[other] == INF and other not in blocked:
+            for other in near[cell]:
+                if dist[other] == INF and other not in blocked:
                     dist[other] = next_distance
-                    queue.append(other)
+                    append(other)
+                    if next_distance > 256:
+                        boxed += 1
         result = tuple(dist)
-        if len(self._distance_cache) > MAX_DISTANCE_TABLES:
-            self._distance_cache.clear()
-        self._distance_cache[key] = result
+        self.tables.put(key, result, tuple_bytes(len(result), boxed))
         return result
+
+    def distances_from(self, source: int, blocked: frozenset[int]) -> LazyDistances:
+        """Moves between ``source`` and other cells, searched only as far as asked (see
+        :class:`LazyDistances`); not cached here, callers keep the ones they reuse."""
+        return LazyDistances(self.near, source, blocked)
 
     # -- state conversion ---------------------------------------------------------------------
 
@@ -148,9 +168,78 @@ class CompiledLayout:
         return replace(template, agent=agent, blocks=blocks, locks=locks)
 
 
-@lru_cache(maxsize=16)
+class LazyDistances:
+    """Moves from one cell to others, found by a breadth-first search that goes only as far
+    as the farthest cell asked about so far.
+
+    The heuristic asks how far the agent is from a block (or a side of it), and the agent
+    is usually a step or two away: a whole table per block cell cost a search of the whole
+    world (15-20 ms at 100 x 100) where a few cells would do. Moves are reversible, so the
+    distance from ``source`` to a cell is also the distance back.
+    """
+
+    __slots__ = ("_blocked", "_dist", "_near", "_queue")
+
+    def __init__(self, near: tuple[frozenset[int], ...], source: int, blocked: frozenset[int]):
+        self._near = near
+        self._blocked = blocked
+        self._dist: dict[int, int] = {}
+        self._queue: deque[int] = deque()
+        if source not in blocked:
+            self._dist[source] = 0
+            self._queue.append(source)
+
+    def __len__(self) -> int:
+        """How many cells have been reached so far."""
+        return len(self._dist)
+
+    def __getitem__(self, cell: int) -> int:
+        dist = self._dist
+        known = dist.get(cell)
+        if known is not None:
+            return known
+        queue, near, blocked = self._queue, self._near, self._blocked
+        while queue:
+            here = queue.popleft()
+            step = dist[here] + 1
+            for other in near[here]:
+                if other not in dist and other not in blocked:
+                    dist[other] = step
+                    queue.append(other)
+            if cell in dist:
+                return dist[cell]
+        return INF
+
+
+#: compiled layouts by layout (layouts hash by content), within :data:`MAX_CACHE_BYTES`
+_COMPILED: ByteBudgetCache[Layout, CompiledLayout] = ByteBudgetCache(MAX_CACHE_BYTES)
+
+
 def compile_layout(layout: Layout) -> CompiledLayout:
-    """Tables for ``layout`` (cached: layouts hash by content)."""
+    """Tables for ``layout``, cached within :data:`MAX_CACHE_BYTES` (see :func:`cached_bytes`).
+
+    Every call re-charges the layout for the tables it has gathered since, so the cache
+    drops the least recently used layouts as soon as the total passes its budget.
+    """
+    compiled = _COMPILED.get(layout)
+    if compiled is None:
+        check_deadline("compiling the layout")
+        compiled = _compile(layout)
+    _COMPILED.put(layout, compiled, compiled.nbytes)
+    return compiled
+
+
+def cached_bytes() -> int:
+    """Estimated bytes the compiled-layout cache holds, tables included, as last charged."""
+    return _COMPILED.nbytes
+
+
+def clear_cache() -> None:
+    """Forget every compiled layout (tests and benchmarks that measure cold calls)."""
+    _COMPILED.clear()
+
+
+def _compile(layout: Layout) -> CompiledLayout:
     width, height = layout.width, layout.height
     neighbour: list[tuple[int, ...]] = []
     for direction in Direction:

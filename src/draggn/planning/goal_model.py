@@ -31,8 +31,9 @@ from dataclasses import dataclass
 from itertools import pairwise, permutations
 
 from draggn.constants import ObjectKind
-from draggn.planning.abstraction import delivery_values
-from draggn.planning.compiled import INF, CompiledLayout, SearchState
+from draggn.planning.abstraction import Delivery, delivery_values
+from draggn.planning.compiled import INF, CompiledLayout, LazyDistances, SearchState
+from draggn.planning.memory import BOXED_INT_BYTES, SLOT_BYTES
 from draggn.world.goals import ATTRIBUTE_TESTS, RELATION_SIGNATURE, Goal, Relation
 from draggn.world.state import State
 
@@ -40,6 +41,18 @@ Heuristic = Callable[[SearchState], int]
 
 #: the tour bound tries every order of the unplaced blocks, so only for a few of them
 MAX_TOUR_BLOCKS = 3
+#: distance tables from block cells one heuristic keeps at hand before it starts again:
+#: a cached heuristic must not hold unbounded memory
+MAX_LOCAL_TABLES = 64
+#: memoised one-block bounds per block before the memo starts again
+MAX_MEMO = 1 << 16
+
+
+def heuristic_bytes(compiled: CompiledLayout, n_blocks: int) -> int:
+    """At most what one heuristic of :func:`make_heuristic` holds besides shared tables."""
+    n_cells = compiled.n_cells
+    tables = min(MAX_LOCAL_TABLES, n_cells) * n_cells * (SLOT_BYTES + 2 * BOXED_INT_BYTES)
+    return tables + n_blocks * min(MAX_MEMO, n_cells * n_cells) * (SLOT_BYTES + 64)
 
 
 @dataclass(frozen=True)
@@ -109,13 +122,18 @@ def _crowded(
 
 
 def make_heuristic(
-    model: GoalModel, compiled: CompiledLayout, blocked: frozenset[int]
+    model: GoalModel,
+    compiled: CompiledLayout,
+    blocked: frozenset[int],
+    max_states: int | None = None,
 ) -> Heuristic:
     """The admissible heuristic of the module docstring; :data:`INF` marks dead states.
 
     ``blocked`` cells (locked doors) count as walls in the distance tables: nothing can
     enter them, provided no object stands in one to begin with (callers pass an empty set
-    then).
+    then). ``max_states`` caps the work of the one-block abstraction per block (a caller's
+    node budget: the set-up must not outlast the search it serves); past it that bound is
+    weaker but still admissible.
     """
     agent_dist = (
         None if model.agent_target is None else compiled.distances(model.agent_target, blocked)
@@ -123,8 +141,8 @@ def make_heuristic(
     block_dists = tuple(
         (2 + i, compiled.distances(cells, blocked)) for i, cells in model.block_targets
     )
-    deliveries = tuple(
-        delivery_values(compiled, cells, model.agent_target, blocked)
+    deliveries: tuple[Delivery, ...] = tuple(
+        delivery_values(compiled, cells, model.agent_target, blocked, max_states)
         for _, cells in model.block_targets
     )
     finish = 0
@@ -133,25 +151,27 @@ def make_heuristic(
             max(0, min((agent_dist[c] for c in cells), default=INF) - 1)
             for _, cells in model.block_targets
         )
-    from_cell: dict[int, tuple[int, ...]] = {}
+    from_cell: dict[int, LazyDistances] = {}
     neighbour = compiled.neighbour
 
-    def distances_from(cell: int) -> tuple[int, ...]:
+    def distances_from(cell: int) -> LazyDistances:
         table = from_cell.get(cell)
         if table is None:
-            table = compiled.distances(frozenset((cell,)), blocked)
-            from_cell[cell] = table
+            if len(from_cell) >= MAX_LOCAL_TABLES:
+                from_cell.clear()
+            table = from_cell[cell] = compiled.distances_from(cell, blocked)
         return table
 
-    def delivery(values: dict[tuple[int, int], int], a: int, b: int) -> int:
+    def delivery(found: Delivery, a: int, b: int) -> int:
         """Least over the block's sides of walking there plus the abstract delivery."""
+        values, floor = found.values, found.floor
         best = INF
         for table in neighbour:
             side = table[b]
             if side < 0:
                 continue
-            value = values.get((b, side))
-            if value is not None:
+            value = values.get((b, side), floor)
+            if value < INF:
                 total = value + distances_from(side)[a]
                 if total < best:
                     best = total
@@ -195,6 +215,8 @@ def make_heuristic(
                 memo = delivered[n]
                 single = memo.get(a * n_cells + b)
                 if single is None:
+                    if len(memo) >= MAX_MEMO:
+                        memo.clear()
                     single = memo[a * n_cells + b] = delivery(deliveries[n], a, b)
                 if single >= INF:
                     return INF

@@ -26,6 +26,7 @@ from draggn.planning.compiled import (
     compile_layout,
 )
 from draggn.planning.goal_model import GoalModel, Heuristic, compile_goal, make_heuristic
+from draggn.planning.limits import time_limit
 from draggn.planning.search import Budget, BudgetExceeded, astar, bfs
 from draggn.world.dynamics import transitions
 from draggn.world.goals import Goal
@@ -127,15 +128,20 @@ def heuristic_walls(locked: frozenset[int], occupied: Iterable[int]) -> frozense
     return frozenset() if locked.intersection(occupied) else locked
 
 
-def prepare(state: State, goal: Goal) -> Problem:
-    """Check the goal's objects (:class:`GoalError` naming any unknown one) and compile."""
+def prepare(state: State, goal: Goal, max_nodes: int | None = None) -> Problem:
+    """Check the goal's objects (:class:`GoalError` naming any unknown one) and compile.
+
+    ``max_nodes`` (the search's node budget) also caps the heuristic's set-up work, so a
+    small budget on a large world is not spent before the search starts; the deadline of a
+    :func:`~draggn.planning.limits.time_limit` is checked throughout.
+    """
     goal.check_objects(state)
     compiled = compile_layout(state.layout)
     start = canonical(compiled, compiled.encode(state))
     locked = compiled.locked_cells(state.locks)
     model = compile_goal(goal, state, compiled)
     blocked = heuristic_walls(locked, (start[0], *start[2:]))
-    heuristic = make_heuristic(model, compiled, blocked)
+    heuristic = make_heuristic(model, compiled, blocked, max_nodes)
     return Problem(
         compiled, start, model, canonical_successors(compiled, locked), heuristic, blocked
     )
@@ -169,10 +175,12 @@ def plan(
 
     (``planner="wastar"``: a plan at most :data:`WASTAR_WEIGHT` times the shortest.)
 
-    ``max_nodes`` caps expanded nodes and ``timeout`` wall-clock seconds; either ending the
-    search gives ``BUDGET_EXCEEDED``. Exhausting the reachable states gives
-    ``UNSATISFIABLE``. A goal naming an unknown object raises :class:`GoalError`. A bound
-    temporal formula is planned for by :func:`draggn.planning.temporal.plan_formula`.
+    ``max_nodes`` caps expanded nodes (and the heuristic's set-up, see :func:`prepare`) and
+    ``timeout`` the wall-clock seconds of the whole call, compiling the layout and building
+    the heuristic included; either running out gives ``BUDGET_EXCEEDED``. Exhausting the
+    reachable states gives ``UNSATISFIABLE``. A goal naming an unknown object raises
+    :class:`GoalError`. A bound temporal formula is planned for by
+    :func:`draggn.planning.temporal.plan_formula`.
     """
     if isinstance(goal, Formula):
         from draggn.planning.temporal import plan_formula  # it builds on this module
@@ -181,7 +189,19 @@ def plan(
     name = parse_planner(planner)
     check_budget(max_nodes, timeout)
     started = time.perf_counter()
-    problem = prepare(state, goal)
+    with time_limit(timeout):
+        return _plan_goal(state, goal, name, max_nodes, timeout, started)
+
+
+def _plan_goal(
+    state: State,
+    goal: Goal,
+    name: PlannerName,
+    max_nodes: int | None,
+    timeout: float | None,
+    started: float,
+) -> PlanResult:
+    """:func:`plan` for a conjunctive goal, inside the call's time limit."""
 
     def result(
         status: PlanStatus, actions: tuple[int, ...], expanded: int, reason: str
@@ -197,13 +217,14 @@ def plan(
             state,
         )
 
-    if problem.model.impossible is not None:
-        return result(PlanStatus.UNSATISFIABLE, (), 0, problem.model.impossible)
-    if name is not PlannerName.BFS and problem.heuristic(problem.start) >= INF:
-        return result(PlanStatus.UNSATISFIABLE, (), 0, _stranded(problem, state))
-    budget = Budget(max_nodes, timeout)
-    is_goal = problem.model.goal_test()
     try:
+        problem = prepare(state, goal, max_nodes)
+        if problem.model.impossible is not None:
+            return result(PlanStatus.UNSATISFIABLE, (), 0, problem.model.impossible)
+        if name is not PlannerName.BFS and problem.heuristic(problem.start) >= INF:
+            return result(PlanStatus.UNSATISFIABLE, (), 0, _stranded(problem, state))
+        budget = Budget(max_nodes, timeout)
+        is_goal = problem.model.goal_test()
         if name is PlannerName.BFS:
             outcome = bfs(problem.start, problem.successors, is_goal, budget)
         else:

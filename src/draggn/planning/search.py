@@ -4,6 +4,10 @@ Both share one contract: given a start key, a successor function and a goal test
 action sequence of a shortest plan, ``None`` when the reachable space is exhausted, or raise
 :class:`BudgetExceeded` when the caller's node or time budget runs out. Both count expanded
 nodes (states whose successors were generated).
+
+A time budget covers the whole planner call, not only the search (see
+:mod:`draggn.planning.limits`): the searches here stop at the earlier of their own timeout
+and the call's :func:`time_limit`.
 """
 
 from __future__ import annotations
@@ -11,13 +15,15 @@ from __future__ import annotations
 import heapq
 import time
 from collections import deque
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 from draggn.planning.compiled import INF, SearchState, Successors
+from draggn.planning.limits import BudgetExceeded, current_limit
 
 #: how many expansions pass between two looks at the clock
-CLOCK_EVERY = 256
+CLOCK_EVERY = 64
 
 
 @dataclass(frozen=True)
@@ -28,16 +34,12 @@ class Budget:
     timeout: float | None = None
 
     def deadline(self) -> float | None:
-        return None if self.timeout is None else time.perf_counter() + self.timeout
-
-
-class BudgetExceeded(Exception):
-    """The search stopped on its budget; carries how many nodes it expanded."""
-
-    def __init__(self, expanded: int, reason: str) -> None:
-        super().__init__(reason)
-        self.expanded = expanded
-        self.reason = reason
+        """When the search must stop: its own timeout or the call's :func:`time_limit`."""
+        own = None if self.timeout is None else time.perf_counter() + self.timeout
+        limit = current_limit()
+        if limit is None:
+            return own
+        return limit[0] if own is None else min(own, limit[0])
 
 
 @dataclass(frozen=True)
@@ -50,7 +52,20 @@ def _check(expanded: int, budget: Budget, deadline: float | None) -> None:
     if budget.max_nodes is not None and expanded >= budget.max_nodes:
         raise BudgetExceeded(expanded, f"node budget of {budget.max_nodes} expanded nodes spent")
     if deadline is not None and expanded % CLOCK_EVERY == 0 and time.perf_counter() > deadline:
-        raise BudgetExceeded(expanded, f"time budget of {budget.timeout} s spent")
+        limit = current_limit()
+        seconds = budget.timeout if limit is None else limit[1]
+        raise BudgetExceeded(expanded, f"time budget of {seconds} s spent")
+
+
+@contextmanager
+def _counting(expanded: Callable[[], int]) -> Iterator[None]:
+    """Give a deadline hit inside a successor or heuristic call the search's node count."""
+    try:
+        yield
+    except BudgetExceeded as stop:
+        if stop.expanded:
+            raise
+        raise BudgetExceeded(expanded(), stop.reason) from None
 
 
 def _path(
@@ -79,17 +94,18 @@ def bfs(
     parents: dict[SearchState, tuple[SearchState, int] | None] = {start: None}
     frontier: deque[SearchState] = deque((start,))
     expanded = 0
-    while frontier:
-        _check(expanded, budget, deadline)
-        s = frontier.popleft()
-        expanded += 1
-        for action, successor in successors(s):
-            if successor in parents:
-                continue
-            parents[successor] = (s, action)
-            if is_goal(successor):
-                return SearchOutcome(_path(parents, successor), expanded)
-            frontier.append(successor)
+    with _counting(lambda: expanded):
+        while frontier:
+            _check(expanded, budget, deadline)
+            s = frontier.popleft()
+            expanded += 1
+            for action, successor in successors(s):
+                if successor in parents:
+                    continue
+                parents[successor] = (s, action)
+                if is_goal(successor):
+                    return SearchOutcome(_path(parents, successor), expanded)
+                frontier.append(successor)
     return SearchOutcome(None, expanded)
 
 
@@ -122,27 +138,28 @@ def astar(
     expanded = 0
     push = heapq.heappush
     pop = heapq.heappop
-    while heap:
-        _f, _h, _order, g, s = pop(heap)
-        if g > g_of[s]:
-            continue  # a stale entry: s was reached more cheaply since
-        if is_goal(s):
-            return SearchOutcome(_path(parents, s), expanded)
-        _check(expanded, budget, deadline)
-        expanded += 1
-        g += 1
-        for action, successor in successors(s):
-            known = g_of.get(successor)
-            if known is not None and known <= g:
-                continue
-            h = h_of.get(successor)
-            if h is None:
-                h = heuristic(successor)
-                h_of[successor] = h
-            if h >= INF:
-                continue
-            g_of[successor] = g
-            parents[successor] = (s, action)
-            counter += 1
-            push(heap, (g + weight * h, h, counter, g, successor))
+    with _counting(lambda: expanded):
+        while heap:
+            _f, _h, _order, g, s = pop(heap)
+            if g > g_of[s]:
+                continue  # a stale entry: s was reached more cheaply since
+            if is_goal(s):
+                return SearchOutcome(_path(parents, s), expanded)
+            _check(expanded, budget, deadline)
+            expanded += 1
+            g += 1
+            for action, successor in successors(s):
+                known = g_of.get(successor)
+                if known is not None and known <= g:
+                    continue
+                h = h_of.get(successor)
+                if h is None:
+                    h = heuristic(successor)
+                    h_of[successor] = h
+                if h >= INF:
+                    continue
+                g_of[successor] = g
+                parents[successor] = (s, action)
+                counter += 1
+                push(heap, (g + weight * h, h, counter, g, successor))
     return SearchOutcome(None, expanded)

@@ -36,6 +36,7 @@ from draggn.planning.compiled import (
     canonical_successors,
     compile_layout,
 )
+from draggn.planning.limits import time_limit
 from draggn.planning.planner import (
     WASTAR_WEIGHT,
     PlannerName,
@@ -263,6 +264,20 @@ def plan_formula(
     check_budget(max_nodes, timeout)
     check_bound(formula, state)
     started = time.perf_counter()
+    with time_limit(timeout):
+        return _plan_formula(state, formula, name, max_nodes, timeout, residual, started)
+
+
+def _plan_formula(
+    state: State,
+    formula: Formula,
+    name: PlannerName,
+    max_nodes: int | None,
+    timeout: float | None,
+    residual: Formula | None,
+    started: float,
+) -> PlanResult:
+    """:func:`plan_formula` inside the call's time limit (set-up included)."""
     remaining = start_residual(formula, state) if residual is None else simplify(residual)
 
     def result(status: PlanStatus, outcome: SearchOutcome, reason: str = "") -> PlanResult:
@@ -279,13 +294,13 @@ def plan_formula(
         )
     if accepts_empty(remaining):
         return result(PlanStatus.SOLVED, SearchOutcome((), 0))
-    product = build_product(state, formula, remaining)
-    heuristic = product.heuristic()
-    if name is not PlannerName.BFS and heuristic(product.start) >= INF:
-        reason = _why_unreachable(product, remaining, formula)
-        return result(PlanStatus.UNSATISFIABLE, SearchOutcome(None, 0), reason)
-    budget = Budget(max_nodes, timeout)
     try:
+        product = build_product(state, formula, remaining)
+        heuristic = product.heuristic()
+        if name is not PlannerName.BFS and heuristic(product.start) >= INF:
+            reason = _why_unreachable(product, remaining, formula)
+            return result(PlanStatus.UNSATISFIABLE, SearchOutcome(None, 0), reason)
+        budget = Budget(max_nodes, timeout)
         if name is PlannerName.BFS:
             outcome = bfs(product.start, product.successors, product.is_goal(), budget)
         else:

@@ -32,15 +32,13 @@ import heapq
 from collections.abc import Callable, Sequence
 
 from draggn.planning.compiled import INF, CompiledLayout, SearchState
-from draggn.planning.goal_model import GoalModel, make_heuristic
+from draggn.planning.goal_model import GoalModel, heuristic_bytes, make_heuristic
+from draggn.planning.limits import check_deadline
 from draggn.world.ltl import Formula, Op, RoomAtom, accepts_empty
 from draggn.world.state import State
 
 Bound = Callable[[SearchState], int]
 Table = tuple[int, ...]
-
-#: distance tables kept per layout by this module, before its cache is cleared
-MAX_CACHED_TABLES = 4096
 
 
 def _zero(_s: SearchState) -> int:
@@ -79,14 +77,11 @@ class CellTables:
         self.free = frozenset(
             c for c in range(compiled.n_cells) if compiled.free(c) and c not in blocked
         )
-        self.cache: dict[tuple[object, ...], object] = compiled.caches.setdefault("temporal", {})
-        if len(self.cache) > MAX_CACHED_TABLES:
-            self.cache.clear()
 
     def room_cells(self, item: RoomAtom) -> frozenset[int]:
         """Free interior cells of the rooms of the atom's colour (doorways are in none)."""
-        key = ("room", item.color)
-        cells = self.cache.get(key)
+        key = ("temporal", "room", item.color)
+        cells = self.compiled.tables.get(key)
         if cells is None:
             layout = self.compiled.layout
             cells = frozenset().union(
@@ -95,7 +90,7 @@ class CellTables:
                     for room in layout.rooms_with_color(item.color)
                 )
             )
-            self.cache[key] = cells
+            self.compiled.tables.put(key, cells)
         assert isinstance(cells, frozenset)
         return cells & self.free
 
@@ -118,11 +113,11 @@ class CellTables:
 
     def need(self, formula: Formula, allowed: frozenset[int]) -> Table:
         """``need(formula, allowed)`` of the module docstring, for a robot-only formula."""
-        key = ("need", self.blocked, formula.key, allowed)
-        table = self.cache.get(key)
+        key = ("temporal", "need", self.blocked, formula.key, allowed)
+        table = self.compiled.tables.get(key)
         if table is None:
-            table = self._need(formula, allowed)
-            self.cache[key] = table
+            check_deadline("building the temporal bounds")
+            table = self.compiled.tables.put(key, self._need(formula, allowed))
         return table  # type: ignore[return-value]
 
     def _need(self, formula: Formula, allowed: frozenset[int]) -> Table:
@@ -150,6 +145,7 @@ class CellTables:
     def spread(self, costs: Sequence[int], allowed: frozenset[int]) -> Table:
         """``min over c' of d(c, c') + costs[c']``, walking only through ``allowed`` cells
         (Dijkstra from every finite entry at once)."""
+        check_deadline("building the temporal bounds")
         dist = [cost if c in allowed else INF for c, cost in enumerate(costs)]
         heap = [(d, c) for c, d in enumerate(dist) if d < INF]
         heapq.heapify(heap)
@@ -167,11 +163,11 @@ class CellTables:
 
     def residual(self, formula: Formula) -> Table:
         """The bound on further actions for a robot-only residual, per current agent cell."""
-        key = ("residual", self.blocked, formula.key)
-        table = self.cache.get(key)
+        key = ("temporal", "residual", self.blocked, formula.key)
+        table = self.compiled.tables.get(key)
         if table is None:
-            table = self._residual(formula)
-            self.cache[key] = table
+            check_deadline("building the temporal bounds")
+            table = self.compiled.tables.put(key, self._residual(formula))
         return table  # type: ignore[return-value]
 
     def _residual(self, formula: Formula) -> Table:
@@ -242,10 +238,11 @@ class ResidualBounds:
         cells = self.tables.room_cells(item)
         if not cells:
             return _infinite
-        cache = self.tables.cache
-        key = ("block", self.blocked, index, cells)
-        bound = cache.get(key)
+        tables = self.compiled.tables
+        key = ("temporal", "block", self.blocked, index, cells)
+        bound = tables.get(key)
         if bound is None:
             model = GoalModel(None, ((index, cells),), None)
-            bound = cache[key] = make_heuristic(model, self.compiled, self.blocked)
-        return bound  # type: ignore[return-value]
+            bound = make_heuristic(model, self.compiled, self.blocked)
+            tables.put(key, bound, heuristic_bytes(self.compiled, 1))
+        return bound  # type: ignore[no-any-return]
