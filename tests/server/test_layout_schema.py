@@ -129,3 +129,18 @@ def test_a_layout_that_is_neither_a_name_nor_an_object(client: TestClient, layou
 def test_a_good_layout_object_still_round_trips(client: TestClient) -> None:
     world = world_to_dict(classic_state())
     assert client.post("/api/world", json={"layout": world}).json()["world"] == world
+
+
+def test_the_examples_come_with_the_package(client: TestClient) -> None:
+    from importlib.resources import files
+
+    from draggn.server.layouts import EXAMPLES_DIR, example_layouts
+
+    package = Path(str(files("draggn")))
+    assert Path(str(EXAMPLES_DIR)).resolve().is_relative_to(package.resolve())
+    assert list(example_layouts(EXAMPLES_DIR)) == ["classic", "five_rooms", "four_rooms"]
+    checkout = Path(__file__).resolve().parents[2] / "examples" / "layouts"
+    assert checkout.resolve() == Path(str(EXAMPLES_DIR)).resolve()  # one copy, linked
+    listing = client.get("/api/layouts").json()["examples"]
+    assert [e["file"] for e in listing] == ["classic.json", "five_rooms.json", "four_rooms.json"]
+    assert all("error" not in e for e in listing)

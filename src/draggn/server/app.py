@@ -36,6 +36,7 @@ import tempfile
 import threading
 from collections.abc import Callable
 from importlib.resources import files
+from importlib.resources.abc import Traversable
 from pathlib import Path
 from typing import Any, Literal
 
@@ -284,7 +285,7 @@ def create_app(
     factory: Callable[[], Predictor] | None = None,
     *,
     model_directory: str | os.PathLike[str] | None = None,
-    layouts_directory: str | os.PathLike[str] | None = EXAMPLES_DIR,
+    layouts_directory: Traversable | str | os.PathLike[str] | None = EXAMPLES_DIR,
 ) -> FastAPI:
     """The application; ``factory`` makes the predictor (default: the embedded model).
 
@@ -292,7 +293,11 @@ def create_app(
     a factory it is the embedded default model's directory.
     """
     default = factory is None
-    examples = Path(layouts_directory) if layouts_directory is not None else None
+    examples = (
+        Path(layouts_directory)
+        if isinstance(layouts_directory, str | os.PathLike)
+        else layouts_directory
+    )
     if default:
         from draggn.pipeline.default_model import default_model_dir
 

@@ -13,7 +13,8 @@ from __future__ import annotations
 import json
 import random
 import re
-from pathlib import Path
+from importlib.resources import files
+from importlib.resources.abc import Traversable
 from typing import Annotated, Any
 
 from pydantic import PlainValidator
@@ -31,8 +32,9 @@ from draggn.world.io import (
 )
 from draggn.world.state import State
 
-#: the example layouts of a source checkout (absent from an installed wheel: none offered)
-EXAMPLES_DIR = Path(__file__).resolve().parents[3] / "examples" / "layouts"
+#: the example layouts, installed with the package (``examples/layouts`` of a source checkout
+#: links to the same directory)
+EXAMPLES_DIR: Traversable = files("draggn.world").joinpath("examples")
 #: ``random:SEED`` or ``random:SEED:ROOMS:BLOCKS``
 RANDOM = re.compile(r"random:(\d{1,9})(?::(\d{1,2}):(\d{1,2}))?")
 RANDOM_ROOMS = (1, 8)
@@ -58,23 +60,29 @@ LayoutSpec = Annotated[
 ]
 
 
-def example_layouts(directory: Path | None) -> dict[str, Path]:
+def example_layouts(directory: Traversable | None) -> dict[str, Traversable]:
     """The ``*.json`` files of ``directory`` by name (``five_rooms``), sorted."""
     if directory is None or not directory.is_dir():
         return {}
-    return {
-        path.stem: path
-        for path in sorted(directory.glob("*.json"))
-        if path.is_file() and EXAMPLE_NAME.fullmatch(path.stem)
+    found = {
+        entry.name.removesuffix(".json"): entry
+        for entry in directory.iterdir()
+        if entry.name.endswith(".json") and entry.is_file()
     }
+    return {name: found[name] for name in sorted(found) if EXAMPLE_NAME.fullmatch(name)}
 
 
-def layout_listing(directory: Path | None) -> dict[str, Any]:
+def load_example(entry: Traversable) -> State:
+    """An example layout, read from the package as ``draggn`` reads a layout file."""
+    return world_from_text(entry.read_text(encoding="utf-8"), source=entry.name)
+
+
+def layout_listing(directory: Traversable | None) -> dict[str, Any]:
     """What ``GET /api/layouts`` answers: the names a request's ``layout`` may take."""
     examples = []
     for name, path in example_layouts(directory).items():
         try:
-            state = load_world(path)
+            state = load_example(path)
         except DraggnError as error:  # listed, with why it cannot be used
             examples.append({"id": f"example:{name}", "file": path.name, "error": str(error)})
             continue
@@ -99,7 +107,7 @@ def layout_listing(directory: Path | None) -> dict[str, Any]:
     }
 
 
-def resolve_world(layout: str | dict[str, Any], directory: Path | None) -> State:
+def resolve_world(layout: str | dict[str, Any], directory: Traversable | None) -> State:
     """A world from a request's ``layout``: a built-in name, ``example:NAME``,
     ``random:SEED[:ROOMS:BLOCKS]`` or a layout document (no file paths from the network)."""
     if isinstance(layout, dict):
@@ -112,7 +120,7 @@ def resolve_world(layout: str | dict[str, Any], directory: Path | None) -> State
         if name not in examples:
             known = ", ".join(f"example:{n}" for n in examples) or "none here"
             raise DraggnError(f"unknown example layout {layout!r} (there are: {known})")
-        return load_world(examples[name])
+        return load_example(examples[name])
     match = RANDOM.fullmatch(layout)
     if match:
         seed = int(match.group(1))
