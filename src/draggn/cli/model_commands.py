@@ -1,11 +1,13 @@
 """Model commands: train a grounding model, evaluate one, reproduce the paper's Table 3.
 
-- ``draggn train --arch A (--data DIR --split S | --synthetic N) --seed N --out MODEL_DIR``
-  (``--epochs``, ``--validation FRACTION``, ``--patience``, ``--normalize-numbers``,
-  ``--quiet``). Ctrl-C stops training and exits with 130, keeping the last completed epoch:
-  saved to MODEL_DIR if that holds no model yet, else beside it in ``MODEL_DIR.interrupted``
-  (an existing model is never replaced by an unfinished one); interrupted before the first
-  epoch completed, nothing is saved.
+- ``draggn train --arch A (--data DIR --split S | --synthetic N) [--seed N] --out MODEL_DIR``
+  (``--epochs``, ``--learning-rate``, ``--validation FRACTION``, ``--patience``,
+  ``--normalize-numbers``, ``--stacked``, ``--quiet``). Defaults are the reproduction's
+  recipe (:data:`TRAIN_RECIPE`); training rows whose label was read through an alias are
+  left out, with a message. Ctrl-C stops training and exits with 130, keeping the last
+  completed epoch: saved to MODEL_DIR if that holds no model yet, else beside it in
+  ``MODEL_DIR.interrupted`` (an existing model is never replaced by an unfinished one);
+  interrupted before the first epoch completed, nothing is saved.
 - ``draggn evaluate [--model MODEL_DIR] (--data DIR --split S | --file FILE) [--execute]
   [--layout L] [--json]``; without ``--model`` the embedded default model.
 - ``draggn reproduce --data DIR [--seeds 0,1,2] [--archs A,B] [--jobs N] [--epochs 125]
@@ -47,7 +49,11 @@ from draggn.models.evaluation import split_test_sets
 from draggn.models.reproduce import DEFAULT_CURVE_SIZES, reproduce
 from draggn.models.storage import holds_model
 from draggn.models.table3 import PAPER_ARCHITECTURES, render_markdown
-from draggn.models.training import PAPER_LEARNING_RATE, RELEASED_CODE_LEARNING_RATE
+from draggn.models.training import (
+    PAPER_LEARNING_RATE,
+    RELEASED_CODE_LEARNING_RATE,
+    drop_aliased_rows,
+)
 from draggn.world import State, load_world
 from draggn.world.io import LayoutLimits
 
@@ -91,10 +97,24 @@ def _add_action_text_flag(parser: argparse.ArgumentParser, default: str) -> None
 # -- train ---------------------------------------------------------------------------------
 
 
+#: what ``draggn train --help`` says about its defaults
+TRAIN_RECIPE = (
+    "Defaults are the recipe draggn reproduce trains with: 125 epochs, batch 16, Adam at "
+    "learning rate 1e-3 (the rate of the authors' released code; the paper states 1e-4, "
+    "which underfits goal commands in 125 epochs: pass --learning-rate 1e-4 for it), and "
+    "training rows whose label was read through an alias are left out (the one 'West 3' "
+    "row, read as 'Left 3', would put a held-out pair of the unseen split into training). "
+    "Unlike reproduce, action commands are read as words by default, since a model that "
+    "reads them as characters grounds only split test sets (draggn run refuses it): pass "
+    "--action-text characters for the reproduction's reading."
+)
+
+
 def _register_train(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
     parser = subparsers.add_parser(
-        "train", help="train a grounding model (Single-RNN, J-, I- or H-DRAGGN)"
-    )
+        "train", help="train a grounding model (Single-RNN, J-, I- or H-DRAGGN)",
+        description=f"Train one grounding model. {TRAIN_RECIPE}",
+    )  # fmt: skip
     parser.add_argument("--arch", required=True, choices=[a.value for a in Architecture])
     source = parser.add_mutually_exclusive_group(required=True)
     source.add_argument("--data", metavar="DIR", help="DRAGGN data directory")
@@ -102,10 +122,11 @@ def _register_train(subparsers: argparse._SubParsersAction[argparse.ArgumentPars
         "--synthetic", type=int, metavar="N", help="train on N synthetic commands instead"
     )
     parser.add_argument("--split", choices=SPLIT_NAMES, default="standard")
-    parser.add_argument("--seed", type=int, required=True)
+    parser.add_argument("--seed", type=int, default=0, help="the training seed (default 0)")
     _add_optimiser_flags(
-        parser, PAPER_LEARNING_RATE,
-        "default 1e-4 as the paper states; its released code used 1e-3",
+        parser, RELEASED_CODE_LEARNING_RATE,
+        f"default {RELEASED_CODE_LEARNING_RATE:g} as draggn reproduce and the authors' released "
+        f"code; --learning-rate {PAPER_LEARNING_RATE:g} is the rate the paper states",
     )  # fmt: skip
     parser.add_argument(
         "--validation", type=float, default=0.0, metavar="FRACTION",
@@ -120,6 +141,11 @@ def _register_train(subparsers: argparse._SubParsersAction[argparse.ArgumentPars
         help="read number words and digits alike ('three' = '3')",
     )  # fmt: skip
     _add_action_text_flag(parser, default=ACTION_TEXT_WORDS)
+    parser.add_argument(
+        "--stacked", action="store_true",
+        help="train on the stacked (batched) path instead of the network as written: the "
+        "same model to float precision, for Single-RNN, J- and I-DRAGGN",
+    )  # fmt: skip
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
     parser.add_argument("--out", required=True, metavar="MODEL_DIR")
     add_json_flag(parser)
@@ -134,14 +160,14 @@ def _train(args: argparse.Namespace) -> int:
         examples = generate_corpus(args.synthetic, args.seed)
         description = f"synthetic corpus: {args.synthetic} commands, seed {args.seed}"
     else:
-        examples = load_split(args.data, args.split).train
+        examples = _without_aliased_rows(load_split(args.data, args.split).train)
         description = f"{args.data} {args.split} split, train"
     config = config_for_action_text(arch, args.action_text)
     if args.normalize_numbers:
         config = replace(config, normalize_numbers=True)
     training = TrainingConfig(
         epochs=args.epochs, learning_rate=args.learning_rate,
-        validation_fraction=args.validation, patience=args.patience,
+        validation_fraction=args.validation, patience=args.patience, stack_seeds=args.stacked,
     )  # fmt: skip
     model = train_model(
         arch, examples, seed=args.seed, config=config, training=training,
@@ -194,6 +220,25 @@ def _train(args: argparse.Namespace) -> int:
             temperature = metrics["temperature"]
             print(f"confidence temperature {temperature:.3f}, fitted on the validation split")
     return 130 if metrics["interrupted"] else 0
+
+
+def _without_aliased_rows(examples: list[Example]) -> list[Example]:
+    """The training rows whose label was read as written, saying which were left out.
+
+    An aliased row (``Example.aliased_from``) is one whose label the reader mapped through
+    the alias table: the one ``West 3`` training row, read as ``Left 3``, is a pair the
+    unseen split holds out of training, so keeping it would let Single-RNN produce an
+    "unseen" pair. ``draggn reproduce`` leaves these rows out too.
+    """
+    kept, dropped = drop_aliased_rows(examples)
+    for example in dropped:
+        print(
+            f"note: left out training row {example.where} (label {example.aliased_from!r} "
+            f"read as {example.label!r}): an aliased label may put a held-out pair into "
+            "training",
+            file=sys.stderr,
+        )
+    return kept
 
 
 def _checkpoint_target(out: Path, *, interrupted: bool) -> Path:

@@ -30,6 +30,27 @@ class Layout:
     heads: tuple[tuple[str, int], ...]
 
 
+class Dropout(nn.Dropout):
+    """``nn.Dropout``, except that a trainer may hand it the mask to use for one step.
+
+    The trainer of :mod:`draggn.models.training` draws every dropout mask of a training step
+    itself, from the run's own generator and in the layout the stacked trainer draws them
+    (``stacked.draw_member_masks``), so that training the network as written and training it
+    stacked are the same computation. Without a mask (inference, Monte Carlo dropout, a
+    network the trainer has no layout for) this is plain ``nn.Dropout``. A mask is drawn for
+    a full batch; a shorter batch uses its first rows.
+    """
+
+    def __init__(self, p: float):
+        super().__init__(p)
+        self.mask: Tensor | None = None
+
+    def forward(self, x: Tensor) -> Tensor:
+        if self.training and self.mask is not None:
+            return x * self.mask[: x.shape[0]]
+        return super().forward(x)
+
+
 class Encoder(nn.Module):
     """Embedding + GRU; the GRU state after the last real token represents the text.
 
@@ -40,7 +61,7 @@ class Encoder(nn.Module):
     def __init__(self, vocab_size: int, embedding_size: int, hidden_size: int, dropout: float):
         super().__init__()
         self.embedding = nn.Embedding(vocab_size, embedding_size, padding_idx=0)
-        self.dropout = nn.Dropout(dropout)
+        self.dropout = Dropout(dropout)
         self.gru = nn.GRU(embedding_size, hidden_size, batch_first=True)
 
     def forward(self, tokens: Tensor, lengths: Tensor) -> Tensor:
@@ -56,7 +77,7 @@ class FeedForward(nn.Module):
     def __init__(self, in_size: int, hidden_size: int, out_size: int, dropout: float):
         super().__init__()
         self.hidden = nn.Linear(in_size, hidden_size)
-        self.dropout = nn.Dropout(dropout)
+        self.dropout = Dropout(dropout)
         self.out = nn.Linear(hidden_size, out_size)
 
     def forward(self, x: Tensor) -> Tensor:

@@ -23,7 +23,10 @@ import torch
 from torch import Tensor, nn
 from torch.nn import functional as F
 
+from draggn.models.i_draggn import IDraggn
+from draggn.models.j_draggn import JDraggn
 from draggn.models.layers import IGNORE, Encoder, FeedForward
+from draggn.models.single_rnn import SingleRNN
 
 
 @dataclass
@@ -163,20 +166,46 @@ class StackedNetwork(nn.Module):
         """One draw per member, shaped by that member's own batch width only."""
         if self.keep >= 1.0:
             return None
-        encoders, dim = len(self.layout.encoders), self.embedding_size
-        head_total = sum(self.head_sizes)
+        shape = MaskShape(len(self.layout.encoders), batch, self.embedding_size, self.head_sizes)
         embeddings, heads = [], []
         for generator, own in zip(generators, widths, strict=True):
-            n_embedding = encoders * batch * own * dim
-            # uniform < keep: the same Bernoulli draw, several times faster than bernoulli_
-            flat = torch.rand(n_embedding + batch * head_total, generator=generator) < self.keep
-            embedding = flat[:n_embedding].view(encoders, batch, own, dim)
+            embedding, head = draw_member_masks(generator, self.keep, shape, own)
             embeddings.append(F.pad(embedding, (0, 0, 0, width - own)))
-            heads.append(flat[n_embedding:].view(batch, head_total))
+            heads.append(head)
         scale = 1.0 / self.keep
-        embedding_mask = torch.stack(embeddings, dim=1).view(-1, batch, width, dim) * scale
+        stacked = torch.stack(embeddings, dim=1)  # (K, E, B, T, D), encoder-major
+        embedding_mask = stacked.view(-1, batch, width, self.embedding_size) * scale
         head_mask = torch.stack(heads) * scale  # (E, B, sum hidden)
         return Masks(embedding_mask, list(head_mask.split(self.head_sizes, dim=-1)))
+
+
+@dataclass(frozen=True)
+class MaskShape:
+    """What one member's dropout masks of a step cover: ``encoders`` embedding outputs of
+    ``(batch, width, embedding_size)`` and the hidden layers of heads of ``head_sizes``."""
+
+    encoders: int
+    batch: int
+    embedding_size: int
+    head_sizes: list[int]
+
+
+def draw_member_masks(
+    generator: torch.Generator, keep: float, shape: MaskShape, width: int
+) -> tuple[Tensor, Tensor]:
+    """One member's boolean keep-masks for one step, drawn from its own generator.
+
+    ``(embedding (encoders, batch, width, dim), heads (batch, sum of head sizes))``, in one
+    uniform draw (uniform < keep is the Bernoulli draw, several times faster than
+    ``bernoulli_``). The stacked trainer and the plain one both draw through here, which is
+    what makes the two paths see the same masks; their shapes depend on this member's batch
+    width only, never on the other members'.
+    """
+    n_embedding = shape.encoders * shape.batch * width * shape.embedding_size
+    n_heads = shape.batch * sum(shape.head_sizes)
+    flat = torch.rand(n_embedding + n_heads, generator=generator) < keep
+    embedding = flat[:n_embedding].view(shape.encoders, shape.batch, width, shape.embedding_size)
+    return embedding, flat[n_embedding:].view(shape.batch, -1)
 
 
 def stacked_loss(logits: list[Tensor], targets: Tensor) -> Tensor:
@@ -204,3 +233,13 @@ def stacked_exact_matches(logits: list[Tensor], targets: Tensor) -> Tensor:
         column = targets[..., head]
         ok &= (head_logits.argmax(dim=-1) == column) | (column == IGNORE)
     return ok.sum(dim=1)
+
+
+def can_stack(network: nn.Module) -> bool:
+    """Whether ``network`` is exactly a class whose forward pass :class:`StackedNetwork`
+    reproduces. A subclass may have changed ``forward``, and H-DRAGGN has no stacked layout:
+    both train on the plain path."""
+    return type(network) in _STACKABLE
+
+
+_STACKABLE: tuple[type[nn.Module], ...] = (SingleRNN, JDraggn, IDraggn)

@@ -5,10 +5,22 @@ default generator inside ``torch.random.fork_rng`` seeded with the seed (the cal
 state is untouched); batch order and dropout masks come from two ``torch.Generator`` objects
 seeded from it.
 
-Several seeds train together (:func:`train_models`) as one batched computation
-(:mod:`draggn.models.stacked`); each member follows exactly the trajectory it would alone, so
-``train_models(arch, data, seeds=[0, 1, 2])[1]`` is ``train_model(arch, data, seed=1)``.
-That is how the Table 3 reproduction fits its time budget.
+**The plain path** (the default, every architecture, :func:`_fit_plain`) trains the network
+module itself: its own ``forward`` and loss, its own parameters, seeds one after another. An
+edit to a network's ``forward`` is what training runs. For networks with a
+:class:`~draggn.models.layers.Layout` (Single-RNN, J-, I-DRAGGN) the trainer draws each
+step's dropout masks itself (:func:`~draggn.models.stacked.draw_member_masks`) and hands them
+to the layout's :class:`~draggn.models.layers.Dropout` modules; any other dropout draws from
+torch's default generator, seeded per run inside ``fork_rng``.
+
+**The stacked path** (opt-in, ``TrainingConfig(stack_seeds=True)``, :func:`_fit`) trains
+several seeds of Single-RNN, J- or I-DRAGGN as one batched computation
+(:mod:`draggn.models.stacked`): the same batches, the same masks, the same loss and Adam, so
+member *s* follows the trajectory of seed *s* on the plain path; the hand-written batched
+GRU rounds differently from ``torch.nn.GRU`` (about 1e-7 per step), so the two agree to float
+precision, not bit for bit (tested). It exists for speed: three seeds cost about one. A
+network of another class (H-DRAGGN, or any subclass, whose ``forward`` the stacked layout
+cannot know) trains on the plain path even when stacking is asked for.
 
 Speed: sequences are padded once into one tensor; batches are *length-bucketed* (shuffle,
 cut into pools of 32 batches, sort each pool by length, cut into batches, shuffle the
@@ -21,11 +33,9 @@ batch it interrupted: each epoch's end is snapshotted, and the history is cut ba
 ``metrics["interrupted"]`` is then true, and ``metrics["epochs"]`` says how far it got; with
 no completed epoch it is empty and the caller should not save the model at all.
 
-Networks without a stacked layout (H-DRAGGN: bidirectional GRUs, attention, characters) take
-the *plain path* (:func:`_fit_plain`): the network module itself runs its own ``forward`` and
-loss, one seed after another, with the same guarantees (seeded and deterministic, the same
-length-bucketed batches, validation, patience, temperature, Ctrl-C, progress bar, history).
-Dropout there draws from torch's default generator, seeded per run inside ``fork_rng``.
+Both paths give the same guarantees: seeded and deterministic, the same length-bucketed
+batches, validation, patience, temperature, Ctrl-C, progress bar, history (whose ``path``
+says which ran).
 """
 
 from __future__ import annotations
@@ -47,11 +57,18 @@ from draggn.language.schema import Step
 from draggn.models.calibration import fit_temperature
 from draggn.models.config import Architecture, GroundingConfig, default_config
 from draggn.models.grounding_model import GroundingModel
-from draggn.models.layers import IGNORE
+from draggn.models.layers import IGNORE, Dropout, Encoder, FeedForward
 from draggn.models.network import NetworkInput, build_network, network_input, run_network
 from draggn.models.outputs import FactoredSpace, OutputSpace, PairSpace
 from draggn.models.reading import training_vocabulary
-from draggn.models.stacked import StackedNetwork, stacked_exact_matches, stacked_loss
+from draggn.models.stacked import (
+    MaskShape,
+    StackedNetwork,
+    can_stack,
+    draw_member_masks,
+    stacked_exact_matches,
+    stacked_loss,
+)
 
 #: how many batches are sorted together by length (bucketing keeps order random across pools)
 POOL_BATCHES = 32
@@ -67,14 +84,22 @@ _VALIDATION_SEED_OFFSET = 7_919
 
 @dataclass(frozen=True)
 class TrainingConfig:
-    """Optimisation settings; defaults are the paper's."""
+    """Optimisation settings; defaults are the reproduction's recipe.
+
+    The paper's epochs and batch; the learning rate its authors' released code trained with
+    (1e-3, :data:`RELEASED_CODE_LEARNING_RATE`), as ``draggn reproduce`` uses: at the paper's
+    stated 1e-4 (:data:`PAPER_LEARNING_RATE`) 125 epochs underfit goal commands.
+    ``stack_seeds`` trains several seeds as one batched network (``stacked.py``): an opt-in
+    speed-up, equal to the plain path to float precision (see the module docstring).
+    """
 
     epochs: int = 125
     batch_size: int = 16
-    learning_rate: float = PAPER_LEARNING_RATE
+    learning_rate: float = RELEASED_CODE_LEARNING_RATE
     validation_fraction: float = 0.0
     patience: int | None = None
     bucket_by_length: bool = True
+    stack_seeds: bool = False
 
     def __post_init__(self) -> None:
         if self.epochs < 1:
@@ -143,9 +168,11 @@ def train_models(
     description: str = "",
     threads: int | None = 1,
 ) -> list[GroundingModel]:
-    """Train one model per seed in one batched run; each equals its :func:`train_model`.
+    """Train one model per seed; each equals its :func:`train_model`.
 
-    An architecture without a stacked layout trains its seeds one after another instead.
+    Seeds train one after another on the plain path, or as one batched network when
+    ``training.stack_seeds`` is set and the networks are of a class the stacked layout
+    knows (:func:`~draggn.models.stacked.can_stack`).
     """
     arch = Architecture.parse(arch) if isinstance(arch, str) else arch
     if not seeds:
@@ -177,11 +204,11 @@ def train_models(
             with torch.random.fork_rng(devices=[]):
                 torch.manual_seed(seed)
                 networks.append(build_network(arch, config, len(vocabulary), space.head_sizes))
-        if all(hasattr(network, "layout") for network in networks):
+        if training.stack_seeds and all(can_stack(network) for network in networks):
             histories = _fit(networks, parts, training, seeds, config.dropout, progress)
         else:
             histories = [
-                _fit_plain(network, part, training, seed, progress)
+                _fit_plain(network, part, training, seed, config.dropout, progress)
                 for network, part, seed in zip(networks, parts, seeds, strict=True)
             ]
     finally:
@@ -210,6 +237,19 @@ def train_models(
             history["temperature"] = temperature
         models.append(GroundingModel(arch, member_config, vocabulary, space, network, history))
     return models
+
+
+def drop_aliased_rows(examples: Sequence[Example]) -> tuple[list[Example], list[Example]]:
+    """``(kept, dropped)``: the rows whose label was read as written, and those the reader
+    mapped through the alias table (``Example.aliased_from``).
+
+    Every command that trains on the real data leaves the aliased rows out: the one such
+    training row, ``West 3`` read as ``Left 3``, is a pair the unseen split holds out of
+    training (kept, Single-RNN scores 9.1% on unseen pairs instead of 0).
+    """
+    kept = [example for example in examples if example.aliased_from is None]
+    dropped = [example for example in examples if example.aliased_from is not None]
+    return kept, dropped
 
 
 def _single_step_examples(examples: Sequence[Example]) -> list[Example]:
@@ -360,9 +400,7 @@ def _fit(
     train_parts = [_with_blank_row(train) for train, _ in parts]
     sizes = torch.tensor([train.tokens.shape[0] for train, _ in parts], dtype=torch.float)
     validation = _stack_validation([v for _, v in parts])
-    states = [
-        _MemberState({"epochs": [], "interrupted": False, "stopped_early": False}) for _ in seeds
-    ]
+    states = [_MemberState(_new_history("stacked")) for _ in seeds]
     started = time.perf_counter()
     bar = _epoch_bar(training, progress)
     try:
@@ -401,6 +439,10 @@ def _fit(
         last = kept[member] if kept[member] is not None else stacked.member_state(member)
         _finish(network, state, seconds, len(seeds), last=last)
     return [state.history for state in states]
+
+
+def _new_history(path: str) -> dict[str, Any]:
+    return {"epochs": [], "interrupted": False, "stopped_early": False, "path": path}
 
 
 def _epoch_bar(training: TrainingConfig, progress: bool) -> tqdm:
@@ -503,18 +545,22 @@ def _fit_plain(
     part: tuple[_Tensors, _Tensors | None],
     training: TrainingConfig,
     seed: int,
+    dropout: float,
     progress: bool,
 ) -> dict[str, Any]:
-    """Train one network as written (no stacked layout); the history :func:`_fit` gives.
+    """Train one network as written; the history :func:`_fit` gives.
 
-    Batches are :func:`epoch_batches` from a generator seeded with ``seed``, as on the
-    stacked path; dropout draws from torch's default generator, seeded with the run's dropout
-    seed inside ``fork_rng`` so the caller's random state is untouched.
+    Batches are :func:`epoch_batches` from a generator seeded with ``seed``, dropout masks of
+    the layout's modules come from a generator seeded with the run's dropout seed (both as on
+    the stacked path, see :class:`_LayoutMasks`); any other dropout draws from torch's default
+    generator, seeded with the dropout seed inside ``fork_rng`` so the caller's random state
+    is untouched.
     """
     train, validation = part
     optimizer = torch.optim.Adam(network.parameters(), lr=training.learning_rate, fused=True)
     order_generator = torch.Generator().manual_seed(seed)
-    state = _MemberState({"epochs": [], "interrupted": False, "stopped_early": False})
+    masks = _LayoutMasks.for_network(network, dropout, training.batch_size, seed)
+    state = _MemberState(_new_history("plain"))
     snapshot = partial(_copy_state, network)
     started = time.perf_counter()
     bar = _epoch_bar(training, progress)
@@ -522,7 +568,9 @@ def _fit_plain(
         with torch.random.fork_rng(devices=[]):
             torch.manual_seed(seed + _DROPOUT_SEED_OFFSET)
             for epoch in bar:
-                loss, accuracy = _plain_epoch(network, optimizer, train, training, order_generator)
+                loss, accuracy = _plain_epoch(
+                    network, optimizer, train, training, order_generator, masks
+                )
                 score = None if validation is None else _plain_accuracy(network, validation)
                 _record_member_epoch(state, epoch, loss, accuracy, score, training, snapshot)
                 state.remember_epoch(snapshot())
@@ -535,8 +583,68 @@ def _fit_plain(
         kept = None
     finally:
         bar.close()
+        if masks is not None:
+            masks.clear()
     _finish(network, state, time.perf_counter() - started, 1, last=kept)
     return state.history
+
+
+@dataclass
+class _LayoutMasks:
+    """The dropout masks of one plain run, drawn as the stacked path draws them.
+
+    For a network with a :class:`~draggn.models.layers.Layout`, each step's masks come in one
+    draw from the run's own generator (:func:`~draggn.models.stacked.draw_member_masks`, the
+    stacked path's draw for one member) and are handed to the layout's
+    :class:`~draggn.models.layers.Dropout` modules: each encoder's embedding dropout, each
+    head's hidden-layer dropout. That makes the plain and the stacked path see the same
+    masks. The forward pass stays the network's own; the masks only say which units drop.
+    """
+
+    generator: torch.Generator
+    keep: float
+    shape: MaskShape
+    encoders: list[Dropout]
+    heads: list[Dropout]
+
+    @classmethod
+    def for_network(
+        cls, network: torch.nn.Module, dropout: float, batch: int, seed: int
+    ) -> _LayoutMasks | None:
+        """None when there is nothing to draw (no dropout) or no layout to draw it for."""
+        layout = getattr(network, "layout", None)
+        if dropout == 0.0 or layout is None:
+            return None
+        encoders = [network.get_submodule(path) for path in layout.encoders]
+        heads = [network.get_submodule(path) for path, _ in layout.heads]
+        if not all(isinstance(e, Encoder) and isinstance(e.dropout, Dropout) for e in encoders):
+            return None
+        if not all(isinstance(h, FeedForward) and isinstance(h.dropout, Dropout) for h in heads):
+            return None
+        head_sizes = [h.hidden.out_features for h in heads]  # type: ignore[union-attr]
+        dim = encoders[0].embedding.embedding_dim  # type: ignore[union-attr]
+        return cls(
+            torch.Generator().manual_seed(seed + _DROPOUT_SEED_OFFSET),
+            1.0 - dropout,
+            MaskShape(len(encoders), batch, dim, head_sizes),
+            [e.dropout for e in encoders],  # type: ignore[misc]
+            [h.dropout for h in heads],  # type: ignore[misc]
+        )
+
+    def draw(self, width: int) -> None:
+        """This step's masks, for a batch whose widest text has ``width`` tokens."""
+        embedding, heads = draw_member_masks(self.generator, self.keep, self.shape, width)
+        scale = 1.0 / self.keep
+        for module, mask in zip(self.encoders, embedding, strict=True):
+            module.mask = mask * scale
+        head_masks = (heads * scale).split(self.shape.head_sizes, dim=-1)
+        for module, mask in zip(self.heads, head_masks, strict=True):
+            module.mask = mask
+
+    def clear(self) -> None:
+        """Back to plain ``nn.Dropout`` (inference, Monte Carlo dropout)."""
+        for module in (*self.encoders, *self.heads):
+            module.mask = None
 
 
 def _plain_epoch(
@@ -545,6 +653,7 @@ def _plain_epoch(
     train: _Tensors,
     training: TrainingConfig,
     generator: torch.Generator,
+    masks: _LayoutMasks | None,
 ) -> tuple[float, float]:
     """One pass over the length-bucketed batches; (mean loss, exact-match accuracy)."""
     network.train()
@@ -553,6 +662,8 @@ def _plain_epoch(
     size, bucket = training.batch_size, training.bucket_by_length
     for index in epoch_batches(train.lengths, size, generator, bucket):
         batch = _subset(train, index)
+        if masks is not None:
+            masks.draw(batch.tokens.shape[1])
         logits, loss = run_network(network, batch.inputs, batch.targets)
         assert loss is not None
         optimizer.zero_grad(set_to_none=True)

@@ -12,6 +12,7 @@ directory appears atomically (it is written elsewhere and renamed into place).
 
 from __future__ import annotations
 
+import ast
 import fcntl
 import hashlib
 import json
@@ -80,30 +81,83 @@ class DefaultRecipe:
     #: confidence by Monte Carlo dropout over this many seeded masks: on the real train split
     #: (never trained on) its ECE is 1.3% where the plain softmax's is 6.0%
     mc_samples: int = 16
+    #: trained on the stacked path (``TrainingConfig.stack_seeds``), as every default model
+    #: measured in the docs was: the plain path agrees with it only to float precision, and
+    #: 30 epochs of that drift would move the documented numbers
+    stack_seeds: bool = True
 
     def fingerprint(self) -> str:
-        """Identifies the recipe *and* the code that carries it out (corpus generator,
-        tokeniser, models, training), so that changed code never reuses a stale model."""
+        """Identifies the recipe *and* the code that carries it out (corpus generator, the
+        worlds it describes, tokeniser, models, training: :func:`recipe_sources`), so that
+        changed code never reuses a stale model."""
         digest = hashlib.sha256()
         payload = json.dumps({**asdict(self), "version": __version__}, sort_keys=True)
         digest.update(payload.encode())
-        for source in _recipe_sources():
-            digest.update(source.name.encode())
+        package = Path(__file__).resolve().parent.parent
+        for source in recipe_sources():
+            digest.update(source.relative_to(package).as_posix().encode())
             digest.update(source.read_bytes())
         return digest.hexdigest()[:12]
 
 
-def _recipe_sources() -> list[Path]:
+#: the modules whose code makes the default model: :func:`default_corpus` and
+#: :func:`_train_default` import them (and, through them, everything :func:`recipe_sources`
+#: finds)
+RECIPE_MODULES = (
+    "draggn.pipeline.default_model",
+    "draggn.language.synth",
+    "draggn.world.classic",
+    "draggn.world.four_rooms",
+    "draggn.world.generate",
+    "draggn.models.config",
+    "draggn.models.training",
+)
+
+
+def recipe_sources() -> list[Path]:
+    """Every source file the default model's making can run: :data:`RECIPE_MODULES` and,
+    transitively, every ``draggn`` module they import (at the top or inside a function).
+
+    Found by reading the imports (``ast``), not by importing, so the answer depends on the
+    code only; the package ``__init__`` of a module imported as ``draggn.a.b`` is included
+    only when it is imported by name (``from draggn.world import State`` reads
+    ``world/__init__.py``). Over-approximating costs a retraining; missing a module would
+    reuse a stale model.
+    """
     package = Path(__file__).resolve().parent.parent
-    return sorted(
-        [
-            *(package / "language").glob("*.py"),
-            *(package / "models").glob("*.py"),
-            package / "world" / "generate.py",
-            package / "world" / "four_rooms.py",
-        ],
-        key=lambda path: path.as_posix(),
-    )
+    seen: set[Path] = set()
+    pending = [_module_file(package, name) for name in RECIPE_MODULES]
+    while pending:
+        path = pending.pop()
+        if path is None or path in seen:
+            continue
+        seen.add(path)
+        pending += [_module_file(package, name) for name in _imported_modules(path)]
+    return sorted(seen, key=lambda path: path.as_posix())
+
+
+def _module_file(package: Path, name: str) -> Path | None:
+    """The file of module ``draggn.x.y`` (``x/y.py`` or ``x/y/__init__.py``); None for a
+    name that is not a module (an attribute: ``from draggn.world import State``)."""
+    parts = name.split(".")[1:]
+    base = package.joinpath(*parts)
+    for candidate in (base.with_suffix(".py"), base / "__init__.py"):
+        if parts and candidate.is_file():
+            return candidate
+    return package / "__init__.py" if not parts else None
+
+
+def _imported_modules(path: Path) -> list[str]:
+    """Every ``draggn`` module ``path`` imports; for ``from M import a, b``, M and M.a, M.b
+    (whichever of those are modules is decided by :func:`_module_file`)."""
+    names: list[str] = []
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            names += [alias.name for alias in node.names]
+        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            names.append(node.module)
+            names += [f"{node.module}.{alias.name}" for alias in node.names]
+    return [name for name in names if name == "draggn" or name.startswith("draggn.")]
 
 
 DEFAULT_RECIPE = DefaultRecipe()
@@ -167,8 +221,8 @@ def default_corpus(recipe: DefaultRecipe = DEFAULT_RECIPE) -> list[Example]:
 
 
 def _train_default(recipe: DefaultRecipe, target: Path, *, progress: bool) -> None:
-    from draggn.models import TrainingConfig, default_config, train_model
-    from draggn.models.config import Architecture
+    from draggn.models.config import Architecture, default_config
+    from draggn.models.training import TrainingConfig, train_model
 
     examples = default_corpus(recipe)
     if progress:
@@ -190,7 +244,10 @@ def _train_default(recipe: DefaultRecipe, target: Path, *, progress: bool) -> No
         head_hidden_size=recipe.head_hidden_size,
     )
     training = TrainingConfig(
-        epochs=recipe.epochs, learning_rate=recipe.learning_rate, batch_size=recipe.batch_size
+        epochs=recipe.epochs,
+        learning_rate=recipe.learning_rate,
+        batch_size=recipe.batch_size,
+        stack_seeds=recipe.stack_seeds,
     )
     model = train_model(
         arch,
