@@ -30,6 +30,7 @@ COMMAND_MODULES: dict[str, str] = {
     "train": "draggn.cli.model_commands",
     "evaluate": "draggn.cli.model_commands",
     "reproduce": "draggn.cli.model_commands",
+    "sweep": "draggn.cli.sweep_command",
 }
 
 

@@ -25,30 +25,27 @@ Mean ± std over seeds; std is the sample standard deviation (n - 1).
 from __future__ import annotations
 
 import json
-import math
 import os
-import sys
 import time
 from collections.abc import Callable, Sequence
-from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
-from dataclasses import asdict, dataclass, replace
-from multiprocessing import get_context
-from pathlib import Path
+from pathlib import Path, PurePosixPath
 from typing import Any
 
-import torch
-from tqdm import tqdm
-
 from draggn.errors import DataError
-from draggn.fileio import parse_json, write_text_atomic
-from draggn.language.readers import load_split
-from draggn.models.config import (
-    ACTION_TEXT_CHARACTERS,
-    Architecture,
-    config_for_action_text,
-    reads_characters,
+from draggn.fileio import write_text_atomic
+from draggn.models.config import ACTION_TEXT_CHARACTERS, Architecture
+from draggn.models.sweep import (
+    SPLITS,
+    Backend,
+    Grid,
+    Job,
+    RunSpec,
+    mean_std,
+    plan_jobs,
+    plan_specs,
+    run_specs,
+    write_sweep_report,
 )
-from draggn.models.evaluation import evaluate_split
 from draggn.models.table3 import (
     PAPER_ARCHITECTURES,
     PAPER_TABLE3,
@@ -58,50 +55,40 @@ from draggn.models.table3 import (
     render_markdown,
     within_target,
 )
-from draggn.models.training import RELEASED_CODE_LEARNING_RATE, TrainingConfig, train_models
+from draggn.models.training import RELEASED_CODE_LEARNING_RATE, TrainingConfig
 
-SPLITS = ("standard", "unseen")
+__all__ = ["DEFAULT_CURVE_SIZES", "SPLITS", "Job", "RunSpec", "plan_jobs", "reproduce"]
+
 #: learning-curve subset sizes (standard split), as the authors' curve (every 400 examples)
 DEFAULT_CURVE_SIZES = (400, 800, 1600)
-#: relative cost of one epoch per architecture, to start the longest runs first
-#: (H-DRAGGN: a seed's epoch costs ~2.8 I-DRAGGN ones, and its seeds train one after another)
-_ARCH_COST = {
-    Architecture.H_DRAGGN: 6.0,
-    Architecture.I_DRAGGN: 2.0,
-    Architecture.J_DRAGGN: 1.1,
-    Architecture.SINGLE_RNN: 1.0,
-}
 
 
-@dataclass(frozen=True)
-class RunSpec:
-    """One trained model; ``train_size`` None means the whole training set."""
-
-    arch: str
-    split: str
-    seed: int
-    epochs: int
-    learning_rate: float
-    train_size: int | None = None
-    action_text: str = ACTION_TEXT_CHARACTERS
-
-    def directory(self, out: Path) -> Path:
-        base = out / "runs" / self.arch
-        if self.train_size is None:
-            return base / self.split / f"seed{self.seed}"
-        return base / "curve" / f"n{self.train_size}-seed{self.seed}"
+def table3_layout(spec: RunSpec) -> PurePosixPath:
+    """``runs/<arch>/<split>/seed<N>`` and ``runs/<arch>/curve/n<size>-seed<N>``, as always."""
+    base = PurePosixPath("runs", spec.arch)
+    if spec.train_size is None:
+        return base / spec.split / f"seed{spec.seed}"
+    return base / "curve" / f"n{spec.train_size}-seed{spec.seed}"
 
 
-@dataclass(frozen=True)
-class Job:
-    """Runs that differ only in seed, trained together as one batched ensemble."""
-
-    runs: tuple[RunSpec, ...]
-
-    @property
-    def cost(self) -> float:
-        first = self.runs[0]
-        return _ARCH_COST[Architecture(first.arch)] * (first.train_size or 4000) * len(self.runs)
+def table3_grids(
+    seeds: Sequence[int],
+    epochs: int,
+    curve_sizes: Sequence[int],
+    learning_rate: float,
+    action_text: str = ACTION_TEXT_CHARACTERS,
+    archs: Sequence[Architecture] = PAPER_ARCHITECTURES,
+) -> list[Grid]:
+    """Table 3 as a sweep: every model x split x seed on all the data, plus the learning
+    curve's subsets of the standard split (first seed only)."""
+    common: dict[str, Any] = {
+        "archs": tuple(archs), "action_texts": (action_text,), "epochs": epochs,
+        "learning_rate": learning_rate,
+    }  # fmt: skip
+    grids = [Grid(splits=SPLITS, seeds=tuple(seeds), **common)]
+    if curve_sizes:
+        grids.append(Grid(seeds=(seeds[0],), data=(), sizes=tuple(curve_sizes), **common))
+    return grids
 
 
 def plan_runs(
@@ -113,82 +100,8 @@ def plan_runs(
     archs: Sequence[Architecture] = PAPER_ARCHITECTURES,
 ) -> list[RunSpec]:
     """Every model x split x seed, plus learning-curve subsets (first seed only)."""
-    runs = [
-        RunSpec(arch.value, split, seed, epochs, learning_rate, None, action_text)
-        for arch in archs
-        for split in SPLITS
-        for seed in seeds
-    ]
-    runs += [
-        RunSpec(arch.value, "standard", seeds[0], epochs, learning_rate, size, action_text)
-        for arch in archs
-        for size in curve_sizes
-    ]
-    return runs
-
-
-def plan_jobs(runs: Sequence[RunSpec]) -> list[Job]:
-    """Group unfinished runs by everything but the seed; longest jobs first."""
-    groups: dict[RunSpec, list[RunSpec]] = {}
-    for run in runs:
-        groups.setdefault(replace(run, seed=0), []).append(run)
-    jobs = [Job(tuple(group)) for group in groups.values()]
-    return sorted(jobs, key=lambda job: -job.cost)
-
-
-def execute_job(job: Job, data_dir: str, out: str) -> list[dict[str, Any]]:
-    """Train, evaluate and save every run of a job; each run's result.json is written last.
-
-    An interrupted training is not finished: it raises ``KeyboardInterrupt`` and leaves no
-    ``result.json``, so the rerun trains it again.
-    """
-    torch.set_num_threads(1)
-    first = job.runs[0]
-    split = load_split(data_dir, first.split)
-    train = [example for example in split.train if example.aliased_from is None]
-    dropped = len(split.train) - len(train)
-    if first.train_size is not None:
-        # the subset depends on the split only, so every seed sees the same examples
-        order = torch.randperm(len(train), generator=torch.Generator().manual_seed(0))
-        train = [train[i] for i in order[: first.train_size].tolist()]
-    started = time.perf_counter()
-    arch = Architecture(first.arch)
-    models = train_models(
-        arch, train, seeds=[run.seed for run in job.runs], epochs=first.epochs,
-        config=config_for_action_text(arch, first.action_text),
-        training=TrainingConfig(learning_rate=first.learning_rate), progress=False,
-        description=f"{data_dir} {first.split} train ({len(train)} examples)",
-    )  # fmt: skip
-    if any(model.metrics.get("interrupted") for model in models):
-        raise KeyboardInterrupt
-    seconds = time.perf_counter() - started
-    results = []
-    for run, model in zip(job.runs, models, strict=True):
-        report = evaluate_split(model, split)
-        run_dir = run.directory(Path(out))
-        model.save(run_dir / "model")
-        result = {
-            "spec": asdict(run),
-            "train_examples": len(train),
-            "dropped_aliased_rows": dropped,
-            "seconds": seconds,
-            "ensemble_size": len(job.runs),
-            "columns": {name: score.to_json() for name, score in report.columns.items()},
-        }
-        write_text_atomic(run_dir / "result.json", json.dumps(result, indent=2) + "\n")
-        results.append(result)
-    return results
-
-
-def load_result(spec: RunSpec, out: Path) -> dict[str, Any] | None:
-    path = spec.directory(out) / "result.json"
-    if not path.is_file():
-        return None
-    try:
-        result = parse_json(path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError):
-        return None  # unreadable: treat as unfinished and train again
-    return result if isinstance(result, dict) and result.get("spec") == asdict(spec) else None
+    grids = table3_grids(seeds, epochs, curve_sizes, learning_rate, action_text, archs)
+    return plan_specs(grids)
 
 
 def reproduce(
@@ -204,6 +117,8 @@ def reproduce(
     log: Callable[[str], None] | None = None,
     action_text: str = ACTION_TEXT_CHARACTERS,
     archs: Sequence[Architecture] = PAPER_ARCHITECTURES,
+    backend: Backend | None = None,
+    sweep_report: bool = False,
 ) -> dict[str, Any]:
     """Run (or resume) the whole reproduction and write table3.md/.json and the curve plot.
 
@@ -211,7 +126,13 @@ def reproduce(
     the authors' released code did and as the published numbers were made, or ``"words"``.
     ``archs`` are the table's rows (default the paper's three; an architecture the paper
     does not have, such as H-DRAGGN, gets its numbers without paper values or verdicts).
+    ``backend`` runs the jobs (default the process pool of ``jobs`` processes; see
+    :mod:`draggn.models.backends`); ``sweep_report`` also writes the sweep's own report
+    (sweep.json, sweep.md, data_efficiency.png, learning_curves.png), as ``draggn sweep
+    --preset table3`` does.
     """
+    from draggn.models.backends import ProcessPoolBackend
+
     if not seeds:
         raise DataError("reproduce needs at least one seed")
     if len(set(seeds)) != len(seeds):
@@ -222,26 +143,14 @@ def reproduce(
         raise DataError("reproduce needs at least one architecture")
     if len(set(archs)) != len(archs):
         raise DataError(f"architectures must be distinct, got {[a.value for a in archs]}")
-    for split in SPLITS:
-        load_split(data_dir, split)  # fail fast on a bad data directory
+    grids = table3_grids(seeds, epochs, curve_sizes, learning_rate, action_text, archs)
+    backend = backend or ProcessPoolBackend(jobs)
     out_dir = Path(out)
-    try:
-        out_dir.mkdir(parents=True, exist_ok=True)
-    except OSError as error:
-        raise DataError(f"{out_dir}: cannot create the output directory: {error}") from None
-    reads_characters(action_text)  # fail fast on a bad value
-    specs = plan_runs(seeds, epochs, curve_sizes, learning_rate, action_text, archs)
-    results = {spec: load_result(spec, out_dir) for spec in specs}
-    todo = plan_jobs([spec for spec in specs if results[spec] is None])
-    if log:
-        missing = sum(len(job.runs) for job in todo)
-        log(
-            f"{len(specs) - missing} of {len(specs)} runs already finished; {missing} to go "
-            f"in {len(todo)} job(s), {jobs} at a time"
-        )
     started = time.perf_counter()
-    _run_all(todo, str(data_dir), str(out_dir), jobs, progress, results)
-    finished = {spec: r for spec, r in results.items() if r is not None}
+    finished = run_specs(
+        plan_specs(grids), data_dir, out_dir, backend=backend, layout=table3_layout,
+        progress=progress, log=log,
+    )  # fmt: skip
     summary = summarise(finished, seeds, epochs, learning_rate, curve_sizes, action_text, archs)
     summary["seconds_this_invocation"] = time.perf_counter() - started
     summary["jobs"] = jobs
@@ -250,50 +159,15 @@ def reproduce(
     write_text_atomic(out_dir / "table3.md", render_markdown(summary))
     plot_learning_curve(summary, out_dir / "learning_curve.png")
     plot_table3(summary, out_dir / "table3.png")
-    return summary
-
-
-def _run_all(
-    todo: list[Job],
-    data_dir: str,
-    out: str,
-    jobs: int,
-    progress: bool,
-    results: dict[RunSpec, dict[str, Any] | None],
-) -> None:
-    total = sum(len(job.runs) for job in todo)
-    bar = tqdm(total=total, desc="runs", unit="run", file=sys.stderr, disable=not progress)
-
-    def finished(job: Job, job_results: list[dict[str, Any]]) -> None:
-        for run, result in zip(job.runs, job_results, strict=True):
-            results[run] = result
-        bar.update(len(job.runs))
-
-    if jobs == 1:
-        try:
-            for job in todo:
-                finished(job, execute_job(job, data_dir, out))
-        finally:
-            bar.close()
-        return
-    executor = ProcessPoolExecutor(max_workers=jobs, mp_context=get_context("spawn"))
-    try:
-        pending: dict[Future[list[dict[str, Any]]], Job] = {
-            executor.submit(execute_job, job, data_dir, out): job for job in todo
+    if sweep_report:
+        extra = {
+            "preset": "table3",
+            "grids": [grid.to_json() for grid in grids],
+            "backend": backend.describe(),
+            "seconds_this_invocation": summary["seconds_this_invocation"],
         }
-        while pending:
-            done, _ = wait(pending, return_when=FIRST_COMPLETED)
-            for future in done:
-                finished(pending.pop(future), future.result())
-    finally:
-        executor.shutdown(wait=True, cancel_futures=True)
-        bar.close()
-
-
-def _mean_std(values: list[float]) -> dict[str, float]:
-    mean = sum(values) / len(values)
-    var = sum((v - mean) ** 2 for v in values) / (len(values) - 1) if len(values) > 1 else 0.0
-    return {"mean": mean, "std": math.sqrt(var), "n": len(values)}
+        write_sweep_report(finished, out_dir, layout=table3_layout, extra=extra)
+    return summary
 
 
 def summarise(
@@ -328,7 +202,7 @@ def summarise(
                 seconds = [standard["seconds"], unseen["seconds"]]
         table[arch.value] = {
             "per_seed": per_seed,
-            "columns": {c: _mean_std(v) for c, v in per_seed.items() if v},
+            "columns": {c: mean_std(v) for c, v in per_seed.items() if v},
             "paper": {c: {"mean": m, "std": s} for c, (m, s) in PAPER_TABLE3.get(arch, {}).items()},
             "within_target": within_target(arch, per_seed),
             "train_seconds": sum(seconds),
