@@ -16,7 +16,7 @@ $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet $(TORCH)
-	$(BIN)/python -m pip install --quiet -e '.[dev,web,planning-pddl]'
+	$(BIN)/python -m pip install --quiet -e '.[dev,web,planning-pddl,ray]'
 	touch $(STAMP)
 
 # The web page's tests drive a headless Chromium from Debian's packages.
