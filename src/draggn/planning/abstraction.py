@@ -39,6 +39,8 @@ AbstractValues = dict[tuple[int, int], int]
 #: ``MAX_WALK + 1``, a lower bound on it, so a block in a doorway of a large world does not
 #: cost a search of the whole world per cell
 MAX_WALK = 32
+#: estimated bytes of one block cell's side walks (up to 12 entries of int pairs)
+WALKS_BYTES = 1200
 #: abstract states settled between two looks at the clock
 CLOCK_EVERY = 2048
 
@@ -93,8 +95,7 @@ def side_walks(
 ) -> dict[tuple[int, int], int]:
     """Shortest walks between the free sides of ``block`` that avoid the block's cell.
 
-    Not cached on the layout: with the corner walks read off the tables they are cheap, and
-    kept for every cell they would outweigh the values they help compute.
+    :func:`delivery_values` keeps them per layout, with its values.
     """
     sides = [
         (d, t[block])
@@ -183,7 +184,8 @@ def delivery_values(
                 heap.append((cost, block, side))
     heapq.heapify(heap)
     limit = INF if max_states is None else max_states
-    walks_of: dict[int, dict[tuple[int, int], int]] = {}
+    walks_key = ("side_walks", blocked)
+    walks_of: dict[int, dict[tuple[int, int], int]] = compiled.tables.get(walks_key) or {}
     while heap:
         if len(values) >= limit:
             return Delivery(values, heap[0][0])  # partial: not cached
@@ -210,4 +212,5 @@ def delivery_values(
                 heapq.heappush(heap, (cost + walk, block, start))
     result = Delivery(values)
     compiled.tables.put(key, result, result.nbytes())
+    compiled.tables.put(walks_key, walks_of, 232 + len(walks_of) * WALKS_BYTES)
     return result

@@ -178,37 +178,42 @@ class LazyDistances:
     distance from ``source`` to a cell is also the distance back.
     """
 
-    __slots__ = ("_blocked", "_dist", "_near", "_queue")
+    __slots__ = ("_blocked", "_dist", "_near", "_queue", "reached")
 
     def __init__(self, near: tuple[frozenset[int], ...], source: int, blocked: frozenset[int]):
         self._near = near
         self._blocked = blocked
-        self._dist: dict[int, int] = {}
+        self._dist = [INF] * len(near)
         self._queue: deque[int] = deque()
+        #: cells whose distance is known so far
+        self.reached = 0
         if source not in blocked:
             self._dist[source] = 0
             self._queue.append(source)
+            self.reached = 1
 
-    def __len__(self) -> int:
-        """How many cells have been reached so far."""
-        return len(self._dist)
+    def nbytes(self) -> int:
+        return tuple_bytes(len(self._dist), self.reached)
 
     def __getitem__(self, cell: int) -> int:
         dist = self._dist
-        known = dist.get(cell)
-        if known is not None:
+        known = dist[cell]
+        if known < INF or not self._queue:
             return known
         queue, near, blocked = self._queue, self._near, self._blocked
+        reached = self.reached
         while queue:
             here = queue.popleft()
             step = dist[here] + 1
             for other in near[here]:
-                if other not in dist and other not in blocked:
+                if dist[other] == INF and other not in blocked:
                     dist[other] = step
                     queue.append(other)
-            if cell in dist:
-                return dist[cell]
-        return INF
+                    reached += 1
+            if dist[cell] < INF:
+                break
+        self.reached = reached
+        return dist[cell]
 
 
 #: compiled layouts by layout (layouts hash by content), within :data:`MAX_CACHE_BYTES`

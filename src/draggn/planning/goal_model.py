@@ -33,7 +33,7 @@ from itertools import pairwise, permutations
 from draggn.constants import ObjectKind
 from draggn.planning.abstraction import Delivery, delivery_values
 from draggn.planning.compiled import INF, CompiledLayout, LazyDistances, SearchState
-from draggn.planning.memory import BOXED_INT_BYTES, SLOT_BYTES
+from draggn.planning.memory import SLOT_BYTES, tuple_bytes
 from draggn.world.goals import ATTRIBUTE_TESTS, RELATION_SIGNATURE, Goal, Relation
 from draggn.world.state import State
 
@@ -41,9 +41,9 @@ Heuristic = Callable[[SearchState], int]
 
 #: the tour bound tries every order of the unplaced blocks, so only for a few of them
 MAX_TOUR_BLOCKS = 3
-#: distance tables from block cells one heuristic keeps at hand before it starts again:
-#: a cached heuristic must not hold unbounded memory
-MAX_LOCAL_TABLES = 64
+#: bytes of distance tables from block cells one heuristic keeps at hand (the oldest go
+#: first): a cached heuristic must not hold unbounded memory
+MAX_LOCAL_BYTES = 24 * 1024 * 1024
 #: memoised one-block bounds per block before the memo starts again
 MAX_MEMO = 1 << 16
 
@@ -51,7 +51,7 @@ MAX_MEMO = 1 << 16
 def heuristic_bytes(compiled: CompiledLayout, n_blocks: int) -> int:
     """At most what one heuristic of :func:`make_heuristic` holds besides shared tables."""
     n_cells = compiled.n_cells
-    tables = min(MAX_LOCAL_TABLES, n_cells) * n_cells * (SLOT_BYTES + 2 * BOXED_INT_BYTES)
+    tables = min(MAX_LOCAL_BYTES, n_cells * tuple_bytes(n_cells, n_cells))
     return tables + n_blocks * min(MAX_MEMO, n_cells * n_cells) * (SLOT_BYTES + 64)
 
 
@@ -152,13 +152,14 @@ def make_heuristic(
             for _, cells in model.block_targets
         )
     from_cell: dict[int, LazyDistances] = {}
+    local_tables = max(16, MAX_LOCAL_BYTES // tuple_bytes(compiled.n_cells, compiled.n_cells))
     neighbour = compiled.neighbour
 
     def distances_from(cell: int) -> LazyDistances:
         table = from_cell.get(cell)
         if table is None:
-            if len(from_cell) >= MAX_LOCAL_TABLES:
-                from_cell.clear()
+            if len(from_cell) >= local_tables:
+                del from_cell[next(iter(from_cell))]  # the oldest goes
             table = from_cell[cell] = compiled.distances_from(cell, blocked)
         return table
 

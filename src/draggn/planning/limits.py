@@ -16,7 +16,26 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from contextvars import ContextVar
 
-__all__ = ["BudgetExceeded", "check_deadline", "current_limit", "time_limit"]
+__all__ = [
+    "MAX_SEARCH_BYTES",
+    "BudgetExceeded",
+    "check_deadline",
+    "current_limit",
+    "search_state_limit",
+    "time_limit",
+]
+
+#: bytes the states one search holds may take (its open list, parents and costs): a search
+#: over 197 blocks held 3.6 GB after 500 000 expansions, so a node budget alone is no bound
+MAX_SEARCH_BYTES = 160 * 1024 * 1024
+#: what one stored search state costs besides its key's ints: dict slots in the parent,
+#: cost and heuristic maps, the parent link, a heap entry (measured: 450-550 bytes)
+STATE_OVERHEAD_BYTES = 520
+
+
+def search_state_limit(key_length: int, max_bytes: int = MAX_SEARCH_BYTES) -> int:
+    """How many states of ``key_length`` ints a search may hold within ``max_bytes``."""
+    return max(1, max_bytes // (STATE_OVERHEAD_BYTES + 8 * key_length))
 
 
 class BudgetExceeded(Exception):

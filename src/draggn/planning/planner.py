@@ -26,7 +26,7 @@ from draggn.planning.compiled import (
     compile_layout,
 )
 from draggn.planning.goal_model import GoalModel, Heuristic, compile_goal, make_heuristic
-from draggn.planning.limits import time_limit
+from draggn.planning.limits import search_state_limit, time_limit
 from draggn.planning.search import Budget, BudgetExceeded, astar, bfs
 from draggn.world.dynamics import transitions
 from draggn.world.goals import Goal
@@ -223,7 +223,7 @@ def _plan_goal(
             return result(PlanStatus.UNSATISFIABLE, (), 0, problem.model.impossible)
         if name is not PlannerName.BFS and problem.heuristic(problem.start) >= INF:
             return result(PlanStatus.UNSATISFIABLE, (), 0, _stranded(problem, state))
-        budget = Budget(max_nodes, timeout)
+        budget = Budget(max_nodes, timeout, search_state_limit(len(problem.start)))
         is_goal = problem.model.goal_test()
         if name is PlannerName.BFS:
             outcome = bfs(problem.start, problem.successors, is_goal, budget)

@@ -28,10 +28,12 @@ CLOCK_EVERY = 64
 
 @dataclass(frozen=True)
 class Budget:
-    """Limits of one search: expanded nodes and wall-clock seconds (``None``: unlimited)."""
+    """Limits of one search: expanded nodes, wall-clock seconds and states held at once
+    (``None``: unlimited; see :func:`~draggn.planning.limits.search_state_limit`)."""
 
     max_nodes: int | None = None
     timeout: float | None = None
+    max_states: int | None = None
 
     def deadline(self) -> float | None:
         """When the search must stop: its own timeout or the call's :func:`time_limit`."""
@@ -48,9 +50,13 @@ class SearchOutcome:
     expanded: int
 
 
-def _check(expanded: int, budget: Budget, deadline: float | None) -> None:
+def _check(expanded: int, budget: Budget, deadline: float | None, held: int = 0) -> None:
     if budget.max_nodes is not None and expanded >= budget.max_nodes:
         raise BudgetExceeded(expanded, f"node budget of {budget.max_nodes} expanded nodes spent")
+    if budget.max_states is not None and held >= budget.max_states:
+        raise BudgetExceeded(
+            expanded, f"memory budget of {budget.max_states} search states held at once spent"
+        )
     if deadline is not None and expanded % CLOCK_EVERY == 0 and time.perf_counter() > deadline:
         limit = current_limit()
         seconds = budget.timeout if limit is None else limit[1]
@@ -96,7 +102,7 @@ def bfs(
     expanded = 0
     with _counting(lambda: expanded):
         while frontier:
-            _check(expanded, budget, deadline)
+            _check(expanded, budget, deadline, len(parents))
             s = frontier.popleft()
             expanded += 1
             for action, successor in successors(s):
@@ -145,7 +151,7 @@ def astar(
                 continue  # a stale entry: s was reached more cheaply since
             if is_goal(s):
                 return SearchOutcome(_path(parents, s), expanded)
-            _check(expanded, budget, deadline)
+            _check(expanded, budget, deadline, len(g_of))
             expanded += 1
             g += 1
             for action, successor in successors(s):

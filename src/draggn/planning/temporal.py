@@ -36,7 +36,7 @@ from draggn.planning.compiled import (
     canonical_successors,
     compile_layout,
 )
-from draggn.planning.limits import time_limit
+from draggn.planning.limits import search_state_limit, time_limit
 from draggn.planning.planner import (
     WASTAR_WEIGHT,
     PlannerName,
@@ -300,7 +300,7 @@ def _plan_formula(
         if name is not PlannerName.BFS and heuristic(product.start) >= INF:
             reason = _why_unreachable(product, remaining, formula)
             return result(PlanStatus.UNSATISFIABLE, SearchOutcome(None, 0), reason)
-        budget = Budget(max_nodes, timeout)
+        budget = Budget(max_nodes, timeout, search_state_limit(len(product.start)))
         if name is PlannerName.BFS:
             outcome = bfs(product.start, product.successors, product.is_goal(), budget)
         else:
