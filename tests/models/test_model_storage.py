@@ -155,3 +155,24 @@ def test_unwritable_target_is_a_model_error(trained, tmp_path):
     blocker.write_text("a file, not a directory")
     with pytest.raises(ModelError, match="cannot write the model directory"):
         trained["j-draggn"].save(blocker / "inside" / "model")
+
+
+@pytest.mark.parametrize("arch", ["single-rnn", "j-draggn", "i-draggn"])
+def test_loading_a_model_leaves_torch_dynamo_unimported(trained, tmp_path, arch) -> None:
+    """The shape check builds the network on the meta device; random initialisation there
+    would import torch._dynamo, which costs more than the rest of a warm ``draggn run``."""
+    import subprocess
+    import sys
+
+    directory = tmp_path / "model"
+    trained[arch].save(directory)
+    script = (
+        "import sys\n"
+        "from draggn.models import load_model\n"
+        f"model = load_model({str(directory)!r})\n"
+        "model.predict(['go up three steps'])\n"
+        "print('torch._dynamo' in sys.modules)\n"
+    )
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == "False"
