@@ -5,9 +5,12 @@
 
 Prints one table row per architecture. Latency is the median wall time of
 ``model.predict([text])`` for one command (tokenising, forward pass, decoding); throughput is
-commands per second through ``model.predict`` in one call of 512 commands; the training column
-is the seconds of one epoch (Adam, batch 16) on the standard split's training set when
-``--data`` is given, else on a synthetic corpus of the same size. One torch thread throughout,
+commands per second through ``model.predict`` in one call of 512 commands; the training columns
+are the seconds of one epoch (Adam, batch 16) on the standard split's training set when
+``--data`` is given, else on a synthetic corpus of the same size: one seed on the plain path
+(the network as written, the default) and on the stacked path (``stack_seeds``), then three
+seeds each way (plain: one after another; stacked: one batched network; H-DRAGGN has no
+stacked path and shows the plain time in both). One torch thread throughout,
 as in training. ``--action-text characters`` measures models that read action commands as
 characters, as ``draggn reproduce`` trains them (the commands are then timed as actions).
 Numbers depend on the machine and its load; nothing here asserts on them.
@@ -24,8 +27,9 @@ import torch
 from draggn.language.readers import load_split
 from draggn.language.schema import UnitKind
 from draggn.language.synth import generate_corpus
-from draggn.models import Architecture, train_model
+from draggn.models import Architecture, TrainingConfig, train_model
 from draggn.models.config import ACTION_TEXT_WORDS, ACTION_TEXTS, config_for_action_text
+from draggn.models.training import train_models
 
 COMMANDS = [
     "go up three steps",
@@ -35,10 +39,25 @@ COMMANDS = [
 ]
 
 
+def epoch_seconds(arch: Architecture, train, config, seeds: int, stacked: bool) -> float:
+    """Seconds of one training epoch of ``seeds`` seeds on the plain or the stacked path."""
+    training = TrainingConfig(epochs=1, stack_seeds=stacked)
+    models = train_models(
+        arch, train, seeds=list(range(seeds)), config=config, training=training, progress=False
+    )
+    if stacked:  # one batched run: every member reports the run's time
+        return models[0].metrics["seconds"]
+    return sum(model.metrics["seconds"] for model in models)
+
+
 def measure(arch: Architecture, train, repeats: int, action_text: str) -> dict[str, float]:
     config = config_for_action_text(arch, action_text)
     model = train_model(arch, train, seed=0, config=config, epochs=1, progress=False)
-    epoch_seconds = model.metrics["seconds"]
+    timings = {
+        f"{way}_{seeds}": epoch_seconds(arch, train, config, seeds, way == "stacked")
+        for seeds in (1, 3)
+        for way in ("plain", "stacked")
+    }
     kind = UnitKind.ACTION  # read only by models that read actions as characters
     latencies = []
     for i in range(repeats):
@@ -57,7 +76,7 @@ def measure(arch: Architecture, train, repeats: int, action_text: str) -> dict[s
         "latency_ms": 1000 * statistics.median(latencies),
         "p90_ms": 1000 * statistics.quantiles(latencies, n=10)[-1],
         "throughput": throughput,
-        "epoch_s": epoch_seconds,
+        **timings,
     }
 
 
@@ -83,13 +102,15 @@ def main() -> None:
         f"action commands read as {args.action_text}"
     )
     print(
-        f"{'model':<11} {'latency ms':>10} {'p90 ms':>8} {'cmds/s (batch 512)':>19} {'epoch s':>8}"
+        f"{'model':<11} {'latency ms':>10} {'p90 ms':>8} {'cmds/s (batch 512)':>19} "
+        f"{'epoch s: plain':>14} {'stacked':>8} {'3 seeds plain':>14} {'stacked':>8}"
     )
     for arch in (Architecture.parse(name) for name in args.archs.split(",")):
         row = measure(arch, train, args.repeats, args.action_text)
         print(
             f"{arch.value:<11} {row['latency_ms']:>10.2f} {row['p90_ms']:>8.2f} "
-            f"{row['throughput']:>19.0f} {row['epoch_s']:>8.2f}"
+            f"{row['throughput']:>19.0f} {row['plain_1']:>14.2f} {row['stacked_1']:>8.2f} "
+            f"{row['plain_3']:>14.2f} {row['stacked_3']:>8.2f}"
         )
 
 

@@ -2,14 +2,19 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import pytest
 import torch
 
 from draggn.errors import DataError, ModelError
-from draggn.language.readers import Example
+from draggn.language.readers import Example, parse_label_with_alias
 from draggn.language.schema import parse_label
-from draggn.models import TrainingConfig, train_model
-from draggn.models.training import epoch_batches
+from draggn.models import Architecture, GroundingModel, TrainingConfig, train_model
+from draggn.models.j_draggn import JDraggn
+from draggn.models.layers import summed_cross_entropy
+from draggn.models.network import NETWORK_CLASSES
+from draggn.models.training import RELEASED_CODE_LEARNING_RATE, drop_aliased_rows, epoch_batches
 
 
 def test_validation_split_and_early_stopping(train_examples, tiny_config, fast):
@@ -119,3 +124,58 @@ def test_bucketing_reduces_padding():
         return sum(int(lengths[b].max()) * len(b) for b in batches)
 
     assert padded(True) < padded(False)
+
+
+class _DoubledCore(JDraggn):
+    """J-DRAGGN with one edit to ``forward``: the heads read twice the core's state."""
+
+    def forward(self, tokens, lengths, targets=None):
+        core = 2.0 * self.core(tokens, lengths)
+        logits = [self.unit_head(core), *(head(core) for head in self.argument_heads)]
+        loss = None if targets is None else summed_cross_entropy(logits, targets)
+        return logits, loss
+
+
+@pytest.mark.parametrize("stack_seeds", [False, True])
+def test_an_edit_to_forward_is_what_training_runs(
+    stack_seeds, monkeypatch, train_examples, tiny_config, fast
+):
+    """Training runs the network class's own forward; asked to stack, a class the stacked
+    layout does not know (here a subclass) still trains as written, on the plain path."""
+    config = replace(tiny_config("j-draggn"), dropout=0.3)
+    training = replace(fast, epochs=3, stack_seeds=stack_seeds)
+
+    def run() -> GroundingModel:
+        return train_model(
+            "j-draggn", train_examples, seed=2, config=config, training=training, progress=False
+        )
+
+    original = run()
+    monkeypatch.setitem(NETWORK_CLASSES, Architecture.J_DRAGGN, _DoubledCore)
+    edited = run()
+    assert isinstance(edited.network, _DoubledCore)
+    assert edited.metrics["path"] == "plain"
+    before, after = original.network.state_dict(), edited.network.state_dict()
+    assert max(float((before[n] - after[n]).abs().max()) for n in before) > 1e-3
+    # the edit, not chance: the same edited run again is the same model bit for bit
+    again = run().network.state_dict()
+    assert all(torch.equal(again[n], after[n]) for n in after)
+
+
+def test_defaults_are_the_reproduction_recipe():
+    training = TrainingConfig()
+    assert training.learning_rate == RELEASED_CODE_LEARNING_RATE == 1e-3
+    assert (training.epochs, training.batch_size, training.stack_seeds) == (125, 16, False)
+
+
+def test_aliased_rows_are_dropped():
+    """A row whose label went through the alias table (``West 3`` read as ``Left 3``) is left
+    out; the same label written as ``Left 3`` stays."""
+    rows = []
+    for line, (text, label) in enumerate([("go west three", "West 3"), ("go left 3", "Left 3")]):
+        task, aliased_from = parse_label_with_alias(label, f"t.tsv:{line}")
+        rows.append(Example(text, task, "t.tsv", line, aliased_from=aliased_from))
+    kept, dropped = drop_aliased_rows(rows)
+    assert [e.text for e in kept] == ["go left 3"]
+    assert [(e.text, e.aliased_from) for e in dropped] == [("go west three", "West 3")]
+    assert kept[0].task == dropped[0].task
