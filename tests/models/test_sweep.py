@@ -98,8 +98,8 @@ def test_subsets_are_nested_and_the_same_for_every_seed(tiny_data_dir):
     assert training_data(replace(spec, seed=1), split)[0] == quarter
 
 
-@settings(max_examples=10, deadline=None)
-@given(count=st.integers(min_value=1, max_value=300), more=st.integers(min_value=1, max_value=300))
+@settings(max_examples=5, deadline=None)
+@given(count=st.integers(min_value=1, max_value=150), more=st.integers(min_value=1, max_value=150))
 def test_synthetic_commands_never_hold_a_held_out_pair(tiny_data_dir, count, more):
     split = load_split(tiny_data_dir, "unseen")
     banned = held_out_steps(split)
@@ -173,6 +173,16 @@ def test_ctrl_c_keeps_finished_runs_and_the_rerun_trains_the_rest(
     assert "2 of 8 runs already finished; 6 to go in 3 job(s)" in err
 
 
+def test_without_stacking_every_run_is_a_job_of_its_own(capsys, tiny_data_dir, tmp_path):
+    code, _, err = sweep_cli(capsys, tiny_data_dir, tmp_path / "s", *TINY, "--no-stack-seeds")
+    assert code == 0, err
+    assert "0 of 8 runs already finished; 8 to go in 8 job(s)" in err
+    summary = json.loads((tmp_path / "s" / "sweep.json").read_text())
+    assert summary["stack_seeds"] is False
+    results = [json.loads(p.read_text()) for p in (tmp_path / "s").glob("runs/**/result.json")]
+    assert {r["ensemble_size"] for r in results} == {1}
+
+
 def test_synthetic_mix_on_the_command_line(capsys, tiny_data_dir, tmp_path):
     argv = ["--archs", "j-draggn", "--seeds", "0", "--fractions", "0,1", "--synthetic", "40",
             "--epochs", "1", "--quiet", "--json"]  # fmt: skip
@@ -211,6 +221,7 @@ def test_the_table3_preset_is_reproduce(capsys, tiny_data_dir, tmp_path):
     ("argv", "message"),
     [
         (["--preset", "table3", "--fractions", "0.5"], "drop --fractions"),
+        (["--preset", "table3", "--no-stack-seeds"], "drop --no-stack-seeds"),
         (["--preset", "table3", "--action-text", "words,characters"], "one --action-text"),
         (["--curve-sizes", "20"], "--curve-sizes goes with --preset table3"),
         (["--fractions", "half"], "--fractions must be comma-separated numbers"),

@@ -39,7 +39,7 @@ from draggn.models.training import RELEASED_CODE_LEARNING_RATE
 
 PRESETS = ("data-efficiency", "table3")
 #: axes that the table3 preset fixes (it is the paper's table, not a grid of choice)
-_TABLE3_FIXED = ("splits", "fractions", "synthetic")
+_TABLE3_FIXED = ("splits", "fractions", "synthetic")  # and stacking: reproduce stacks seeds
 
 
 def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -92,6 +92,12 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
         "--ray-retries", type=int, default=DEFAULT_RAY_RETRIES,
         help=f"times a Ray task is retried after its worker died (default {DEFAULT_RAY_RETRIES})",
     )  # fmt: skip
+    parser.add_argument(
+        "--no-stack-seeds", dest="stack_seeds", action="store_false",
+        help="train every run alone on the plain path, one task each (most tasks for a "
+        "cluster); by default the seeds of a setting train as one batched network, as "
+        "draggn reproduce does (equal to float precision)",
+    )  # fmt: skip
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
     add_json_flag(parser)
     parser.set_defaults(handler=run_sweep)
@@ -106,7 +112,7 @@ def run_sweep(args: argparse.Namespace) -> int:
         else:
             summary = sweep(
                 args.data, args.out, [grid_of(args)], backend=backend, preset=args.preset,
-                progress=not args.quiet, log=log,
+                progress=not args.quiet, log=log, stack_seeds=args.stack_seeds,
             )  # fmt: skip
     except SweepInterrupted as interrupted:
         print(
@@ -168,9 +174,11 @@ def grid_of(args: argparse.Namespace) -> Grid:
 
 def _table3(args: argparse.Namespace, backend: Backend, log: Any) -> dict[str, Any]:
     fixed = [name for name in _TABLE3_FIXED if getattr(args, name) is not None]
+    if not args.stack_seeds:
+        fixed.append("no-stack-seeds")
     if fixed:
         flags = ", ".join(f"--{name}" for name in fixed)
-        raise DataError(f"--preset table3 fixes the splits and data; drop {flags}")
+        raise DataError(f"--preset table3 fixes the splits, data and stacking; drop {flags}")
     texts = _words(args.action_text or ACTION_TEXT_CHARACTERS, "--action-text")
     if len(texts) != 1:
         raise DataError("--preset table3 takes one --action-text reading")

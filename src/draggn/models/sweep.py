@@ -230,9 +230,15 @@ def data_efficiency_grid(**overrides: Any) -> Grid:
 
 @dataclass(frozen=True)
 class Job:
-    """Runs that differ only in seed, trained together in one ``train_models`` call."""
+    """Runs that differ only in seed, trained together in one ``train_models`` call.
+
+    ``stacked``: the seeds train as one batched network (``TrainingConfig.stack_seeds``),
+    the speed-up ``reproduce`` has always used; equal to training them one by one to float
+    precision, not bit for bit, so whether a sweep stacks is part of how its numbers came about.
+    """
 
     runs: tuple[RunSpec, ...]
+    stacked: bool = True
 
     @property
     def split(self) -> str:
@@ -243,12 +249,19 @@ class Job:
         return self.runs[0].cost * len(self.runs)
 
 
-def plan_jobs(runs: Sequence[RunSpec]) -> list[Job]:
-    """Group runs by everything but the seed; longest jobs first (ties keep their order)."""
-    groups: dict[RunSpec, list[RunSpec]] = {}
-    for run in runs:
-        groups.setdefault(replace(run, seed=0), []).append(run)
-    jobs = [Job(tuple(group)) for group in groups.values()]
+def plan_jobs(runs: Sequence[RunSpec], stack_seeds: bool = True) -> list[Job]:
+    """Longest jobs first (ties keep their order).
+
+    Stacked, runs that differ only in seed make one job; otherwise every run is a job of its
+    own (on the plain path), which gives a cluster the most tasks to spread.
+    """
+    if not stack_seeds:
+        jobs = [Job((run,), stacked=False) for run in runs]
+    else:
+        groups: dict[RunSpec, list[RunSpec]] = {}
+        for run in runs:
+            groups.setdefault(replace(run, seed=0), []).append(run)
+        jobs = [Job(tuple(group)) for group in groups.values()]
     return sorted(jobs, key=lambda job: -job.cost)
 
 
@@ -340,7 +353,8 @@ def execute_job(job: Job, split: Split, source: str = "") -> list[RunOutput]:
     models = train_models(
         arch, train, seeds=[run.seed for run in job.runs], epochs=first.epochs,
         config=config_for_action_text(arch, first.action_text),
-        training=TrainingConfig(learning_rate=first.learning_rate), progress=False,
+        training=TrainingConfig(learning_rate=first.learning_rate, stack_seeds=job.stacked),
+        progress=False,
         description=what if not synthetic else f"{what}, {synthetic} of them synthetic",
     )  # fmt: skip
     if any(model.metrics.get("interrupted") for model in models):
@@ -431,6 +445,7 @@ def run_specs(
     layout: Layout = sweep_layout,
     progress: bool = True,
     log: Callable[[str], None] | None = None,
+    stack_seeds: bool = True,
 ) -> dict[RunSpec, dict[str, Any]]:
     """Run every spec not finished in ``out`` on ``backend``; every spec's result, in order."""
     splits = {
@@ -441,7 +456,7 @@ def run_specs(
     except OSError as error:
         raise DataError(f"{out}: cannot create the output directory: {error}") from None
     results = {spec: load_result(spec, out / layout(spec)) for spec in specs}
-    todo = plan_jobs([spec for spec in specs if results[spec] is None])
+    todo = plan_jobs([spec for spec in specs if results[spec] is None], stack_seeds)
     missing = sum(len(job.runs) for job in todo)
     if log:
         log(
@@ -702,20 +717,27 @@ def sweep(
     preset: str = "custom",
     progress: bool = True,
     log: Callable[[str], None] | None = None,
+    stack_seeds: bool = True,
 ) -> dict[str, Any]:
-    """Run (or resume) every grid's runs and write the report; the summary."""
+    """Run (or resume) every grid's runs and write the report; the summary.
+
+    ``stack_seeds`` trains the seeds of a setting together (see :class:`Job`); off, each run
+    is a task of its own on the plain path.
+    """
     if not grids:
         raise DataError("a sweep needs at least one grid")
     out_dir = Path(out)
     specs = plan_specs(grids)
     started = time.perf_counter()
     results = run_specs(
-        specs, data_dir, out_dir, backend=backend, progress=progress, log=log
+        specs, data_dir, out_dir, backend=backend, progress=progress, log=log,
+        stack_seeds=stack_seeds,
     )  # fmt: skip
     extra = {
         "preset": preset,
         "grids": [grid.to_json() for grid in grids],
         "backend": backend.describe(),
+        "stack_seeds": stack_seeds,
         "seconds_this_invocation": time.perf_counter() - started,
     }
     return write_sweep_report(results, out_dir, extra=extra)
