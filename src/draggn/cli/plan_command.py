@@ -7,6 +7,10 @@
 syntax or the readable ``F green & G !red``), bound to the world: colours name its rooms,
 ``X``/``Z``/``block:<colour>`` its block. The run, start state included, must satisfy it.
 
+``--timeout`` bounds the whole command from the moment the layout is read: reading and
+validating it, compiling it and the planner's set-up count. Names in the human output are
+printed with control characters escaped (:func:`draggn.cli.output.terminal_text`).
+
 An unsatisfiable goal, or one the budget stopped, is an answer (exit code 0) reported in the
 ``status`` field; a goal that names an unknown object, a formula that does not parse or
 names a colour no room has, is an error (exit code 2).
@@ -15,10 +19,11 @@ names a colour no room has, is an error (exit code 2).
 from __future__ import annotations
 
 import argparse
+import time
 from pathlib import Path
 
 from draggn.cli.arguments import add_layout_flag, layout_limits, positive_float, positive_int
-from draggn.cli.output import add_json_flag, print_json
+from draggn.cli.output import add_json_flag, print_json, print_text
 from draggn.grounding.temporal import bind_formula
 from draggn.planning import PlannerName, PlanResult, plan
 from draggn.world import Goal, State, load_world, true_propositions
@@ -68,13 +73,15 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
 
 
 def run_plan(args: argparse.Namespace) -> int:
+    started = time.perf_counter()  # --timeout covers reading the layout too
     state = load_world(args.layout, layout_limits(args))
     goal: Goal | Formula
     if args.ltl is not None:
         goal = bind_formula(parse_formula(args.ltl), state)
     else:
         goal = Goal.parse(args.goal)
-    result = plan(state, goal, planner=args.planner, max_nodes=args.max_nodes, timeout=args.timeout)
+    timeout = _remaining(args.timeout, started)
+    result = plan(state, goal, planner=args.planner, max_nodes=args.max_nodes, timeout=timeout)
     # the predicted trajectory, replayed once for both the GIF and the printed final world
     states = result.states() if args.gif is not None or not args.json else []
     gif_path = None
@@ -86,12 +93,24 @@ def run_plan(args: argparse.Namespace) -> int:
             payload["gif"] = str(gif_path)
         print_json(payload)
         return 0
-    print(_human(result, states))
+    print_text(_human(result, states))
     if gif_path is not None:
-        print(f"gif: {gif_path}")
+        print_text(f"gif: {gif_path}")
     elif args.gif is not None:
         print("gif: not written (no plan)")
     return 0
+
+
+#: the least time handed to the planner when reading the layout used up the budget: it
+#: then stops at its first look at the clock, with BUDGET_EXCEEDED and the reason
+LEAST_TIMEOUT = 1e-6
+
+
+def _remaining(timeout: float | None, started: float) -> float | None:
+    """What is left of ``--timeout`` after reading the layout and the goal."""
+    if timeout is None:
+        return None
+    return max(LEAST_TIMEOUT, timeout - (time.perf_counter() - started))
 
 
 def _human(result: PlanResult, states: list[State]) -> str:

@@ -74,6 +74,11 @@ class ByteBudgetCache(Generic[K, V]):
     def __len__(self) -> int:
         return len(self._entries)
 
+    def keys(self) -> list[K]:
+        """The keys held, least recently used first (a copy)."""
+        with self._lock:
+            return list(self._entries)
+
     def get(self, key: K) -> V | None:
         """The value for ``key`` (now the most recently used), or ``None``."""
         with self._lock:
