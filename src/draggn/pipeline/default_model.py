@@ -12,12 +12,12 @@ directory appears atomically (it is written elsewhere and renamed into place).
 
 from __future__ import annotations
 
-import ast
 import fcntl
 import hashlib
 import json
 import os
 import random
+import re
 import sys
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
@@ -118,7 +118,7 @@ def recipe_sources() -> list[Path]:
     """Every source file the default model's making can run: :data:`RECIPE_MODULES` and,
     transitively, every ``draggn`` module they import (at the top or inside a function).
 
-    Found by reading the imports (``ast``), not by importing, so the answer depends on the
+    Found by reading the import statements, not by importing, so the answer depends on the
     code only; the package ``__init__`` of a module imported as ``draggn.a.b`` is included
     only when it is imported by name (``from draggn.world import State`` reads
     ``world/__init__.py``). Over-approximating costs a retraining; missing a module would
@@ -147,17 +147,35 @@ def _module_file(package: Path, name: str) -> Path | None:
     return package / "__init__.py" if not parts else None
 
 
+#: ``import draggn.x`` and ``from draggn.x import a, b`` (parenthesised over several lines
+#: too), at any indentation: imports inside functions count as much as those at the top
+_IMPORT = re.compile(
+    r"^[ \t]*(?:import[ \t]+(draggn[\w.]*)|from[ \t]+(draggn[\w.]*)[ \t]+import[ \t]+"
+    r"(\([^)]*\)|[^\n]*))",
+    re.MULTILINE,
+)
+
+
 def _imported_modules(path: Path) -> list[str]:
     """Every ``draggn`` module ``path`` imports; for ``from M import a, b``, M and M.a, M.b
-    (whichever of those are modules is decided by :func:`_module_file`)."""
+    (whichever of those are modules is decided by :func:`_module_file`).
+
+    A regular expression, not ``ast``: parsing the forty-odd files took seconds, and this
+    runs at every start of ``draggn run``. It may also match an import written in a
+    docstring, which only over-approximates.
+    """
     names: list[str] = []
-    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
-        if isinstance(node, ast.Import):
-            names += [alias.name for alias in node.names]
-        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
-            names.append(node.module)
-            names += [f"{node.module}.{alias.name}" for alias in node.names]
-    return [name for name in names if name == "draggn" or name.startswith("draggn.")]
+    for match in _IMPORT.finditer(path.read_text(encoding="utf-8")):
+        imported, module, listed = match.groups()
+        if imported:
+            names.append(imported)
+            continue
+        names.append(module)
+        for item in listed.strip("()").split(","):
+            name = item.split("#")[0].split(" as ")[0].strip()
+            if name.isidentifier():
+                names.append(f"{module}.{name}")
+    return names
 
 
 DEFAULT_RECIPE = DefaultRecipe()
