@@ -133,7 +133,7 @@ def test_the_timeout_covers_the_heuristic_set_up() -> None:
     assert result.status is PlanStatus.BUDGET_EXCEEDED
     assert result.expanded == 0
     assert "building the heuristic" in result.reason
-    kept = compile_layout(state.layout).tables.keys()
+    kept = compile_layout(state.layout).tables.held()
     assert not any(isinstance(key, tuple) and key[0] == "delivery_values" for key in kept)
 
 

@@ -223,20 +223,29 @@ _COMPILED: ByteBudgetCache[Layout, CompiledLayout] = ByteBudgetCache(MAX_CACHE_B
 def compile_layout(layout: Layout) -> CompiledLayout:
     """Tables for ``layout``, cached within :data:`MAX_CACHE_BYTES` (see :func:`cached_bytes`).
 
-    Every call re-charges the layout for the tables it has gathered since, so the cache
-    drops the least recently used layouts as soon as the total passes its budget.
+    A layout is charged for its own tables and for every derived table it gathers later,
+    as it gathers them, so the cache drops the least recently used layouts as soon as the
+    total passes its budget.
     """
     compiled = _COMPILED.get(layout)
     if compiled is None:
         check_deadline("compiling the layout")
         compiled = _compile(layout)
-    _COMPILED.put(layout, compiled, compiled.nbytes)
+        _COMPILED.put(layout, compiled, compiled.nbytes)
+        # tables gathered later re-charge the layout, and may push older layouts out
+        compiled.tables.on_change = lambda delta: _COMPILED.adjust(layout, delta)
     return compiled
 
 
 def cached_bytes() -> int:
-    """Estimated bytes the compiled-layout cache holds, tables included, as last charged."""
+    """Estimated bytes the compiled-layout cache holds, tables included."""
     return _COMPILED.nbytes
+
+
+def set_cache_budget(max_bytes: int = MAX_CACHE_BYTES) -> None:
+    """Bound the compiled-layout cache, tables included, at ``max_bytes`` from now on (a
+    server with less memory to spare; tests). Layouts over it are dropped at once."""
+    _COMPILED.resize(max_bytes)
 
 
 def clear_cache() -> None:
@@ -262,7 +271,11 @@ def _compile(layout: Layout) -> CompiledLayout:
         for x in range(width):
             door = layout.door_at(x, y)
             door_of.append(-1 if door is None else door_index[door.name])
-    return CompiledLayout(layout, width, height, tuple(neighbour), tuple(door_of))
+    # at most half the whole cache's budget, so one layout's tables never push it out
+    tables: ByteBudgetCache[Hashable, Any] = ByteBudgetCache(
+        min(MAX_TABLE_BYTES, _COMPILED.max_bytes // 2)
+    )
+    return CompiledLayout(layout, width, height, tuple(neighbour), tuple(door_of), tables)
 
 
 def deterministic_successors(compiled: CompiledLayout, locked: frozenset[int]) -> Successors:

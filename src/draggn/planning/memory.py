@@ -17,7 +17,7 @@ from __future__ import annotations
 import sys
 import threading
 from collections import OrderedDict
-from collections.abc import Hashable
+from collections.abc import Callable, Hashable
 from typing import Generic, TypeVar
 
 K = TypeVar("K", bound=Hashable)
@@ -58,10 +58,13 @@ class ByteBudgetCache(Generic[K, V]):
     than the whole budget is not kept at all: computing it again is the price of a bound.
     """
 
-    def __init__(self, max_bytes: int) -> None:
+    def __init__(self, max_bytes: int, on_change: Callable[[int], None] | None = None) -> None:
+        """``on_change(delta)`` hears of every change of :attr:`nbytes` (a cache that holds
+        this one as part of an entry re-charges that entry)."""
         if max_bytes < 0:
             raise ValueError(f"max_bytes must be at least 0, got {max_bytes}")
         self.max_bytes = max_bytes
+        self.on_change = on_change
         self._entries: OrderedDict[K, tuple[V, int]] = OrderedDict()
         self._bytes = 0
         self._lock = threading.Lock()
@@ -74,7 +77,7 @@ class ByteBudgetCache(Generic[K, V]):
     def __len__(self) -> int:
         return len(self._entries)
 
-    def keys(self) -> list[K]:
+    def held(self) -> list[K]:
         """The keys held, least recently used first (a copy)."""
         with self._lock:
             return list(self._entries)
@@ -96,19 +99,63 @@ class ByteBudgetCache(Generic[K, V]):
         """
         size = estimate_bytes(value) if nbytes is None else nbytes
         with self._lock:
+            before = self._bytes
             old = self._entries.pop(key, None)
             if old is not None:
                 self._bytes -= old[1]
-            if size > self.max_bytes:
-                return value
-            self._entries[key] = (value, size)
-            self._bytes += size
-            while self._bytes > self.max_bytes and len(self._entries) > 1:
+            if size <= self.max_bytes:
+                self._entries[key] = (value, size)
+                self._bytes += size
+                self._evict(keep=key)
+            delta = self._bytes - before
+        if delta and self.on_change is not None:
+            self.on_change(delta)
+        return value
+
+    def adjust(self, key: K, delta: int) -> None:
+        """Add ``delta`` to the charge of ``key``'s entry (it grew); others go if need be.
+
+        An entry that alone outgrows the budget goes too.
+        """
+        with self._lock:
+            entry = self._entries.get(key)
+            if entry is None:
+                return
+            self._entries[key] = (entry[0], entry[1] + delta)
+            self._bytes += delta
+            self._evict(keep=key)
+            if self._bytes > self.max_bytes:
+                _, freed = self._entries.pop(key)
+                self._bytes -= freed
+
+    def _evict(self, keep: K) -> None:
+        """Drop least recently used entries other than ``keep`` until the total fits."""
+        while self._bytes > self.max_bytes and len(self._entries) > 1:
+            oldest = next(iter(self._entries))
+            if oldest == keep:
+                self._entries.move_to_end(keep)
+                oldest = next(iter(self._entries))
+            _, freed = self._entries.pop(oldest)
+            self._bytes -= freed
+
+    def resize(self, max_bytes: int) -> None:
+        """A new budget; least recently used entries go until the total fits it."""
+        if max_bytes < 0:
+            raise ValueError(f"max_bytes must be at least 0, got {max_bytes}")
+        with self._lock:
+            self.max_bytes = max_bytes
+            before = self._bytes
+            while self._bytes > max_bytes and self._entries:
                 _, (_, freed) = self._entries.popitem(last=False)
                 self._bytes -= freed
-        return value
+            delta = self._bytes - before
+        if delta and self.on_change is not None:
+            self.on_change(delta)
 
     def clear(self) -> None:
         with self._lock:
+            delta = -self._bytes
             self._entries.clear()
             self._bytes = 0
+        if delta and self.on_change is not None:
+            self.on_change(delta)
