@@ -17,11 +17,13 @@ import re
 import sys
 from typing import Any, TextIO
 
-#: characters never written raw: C0 controls but line feed and tab, DEL, C1 controls, and
-#: the invisible marks that reorder or hide text (bidi embeddings, overrides and isolates,
-#: directional marks, the zero-width and BOM characters)
+#: characters never written raw: C0 controls but line feed and tab, DEL, C1 controls, the
+#: invisible marks that reorder or hide text (bidi embeddings, overrides and isolates,
+#: directional marks, the zero-width and BOM characters), and lone surrogates (bytes that
+#: were not UTF-8 on the command line, which would end the output in UnicodeEncodeError)
 UNSAFE = re.compile(
-    "[\x00-\x08\x0b-\x1f\x7f-\x9f\u061c\u200b\u200e\u200f\u2028\u2029\u202a-\u202e\u2066-\u2069\ufeff]"
+    "[\x00-\x08\x0b-\x1f\x7f-\x9f\u061c\u200b\u200e\u200f\u2028\u2029\u202a-\u202e"
+    "\u2066-\u2069\ufeff\ud800-\udfff]"
 )
 
 
