@@ -7,7 +7,7 @@ STAMP := $(VENV)/.installed
 # pip from pulling a multi-GB CUDA build for the range in pyproject.toml.
 TORCH := torch==2.13.0
 
-.PHONY: venv browser demo test lint format bench clean
+.PHONY: venv browser demo test lint format bench screenshots clean
 
 venv: $(STAMP)
 
@@ -44,6 +44,10 @@ format: $(STAMP)
 
 bench: $(STAMP)
 	for b in benchmarks/bench_*.py; do $(BIN)/python $$b || exit 1; done
+
+# Pictures of the web page in each state, shown in docs/web.md (needs chromium: make browser)
+screenshots: $(STAMP) browser
+	$(BIN)/python -m draggn.server.screenshots --out docs/page
 
 clean:
 	rm -rf $(VENV) build dist src/*.egg-info .pytest_cache .ruff_cache .hypothesis

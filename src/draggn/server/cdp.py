@@ -1,4 +1,5 @@
-"""A tiny Chrome DevTools Protocol driver over ``--remote-debugging-pipe`` (no dependencies).
+"""A tiny Chrome DevTools Protocol driver over ``--remote-debugging-pipe`` (no dependencies),
+for the browser tests and the screenshots of the page (:mod:`draggn.server.screenshots`).
 
 Chromium reads commands from its file descriptor 3 and writes answers and events to 4, each
 message JSON ended by a NUL byte. Enough to open a page at a given window size, evaluate
