@@ -84,6 +84,27 @@ class FeedForward(nn.Module):
         return self.out(self.dropout(F.relu(self.hidden(x))))  # (B, out_size)
 
 
+def layout_of(network: nn.Module) -> Layout | None:
+    """``network.layout`` if it has one (Single-RNN, J-, I-DRAGGN), else None (H-DRAGGN)."""
+    layout = getattr(network, "layout", None)
+    return layout if isinstance(layout, Layout) else None
+
+
+def layout_modules(network: nn.Module) -> tuple[list[Encoder], list[FeedForward]] | None:
+    """The encoders and heads ``network``'s layout names, in its order; None without a
+    layout or when a named module is not an :class:`Encoder` / :class:`FeedForward`."""
+    layout = layout_of(network)
+    if layout is None:
+        return None
+    encoders = [network.get_submodule(path) for path in layout.encoders]
+    heads = [network.get_submodule(path) for path, _ in layout.heads]
+    typed_encoders = [e for e in encoders if isinstance(e, Encoder)]
+    typed_heads = [h for h in heads if isinstance(h, FeedForward)]
+    if len(typed_encoders) != len(encoders) or len(typed_heads) != len(heads):
+        return None
+    return typed_encoders, typed_heads
+
+
 def summed_cross_entropy(logits: list[Tensor], targets: Tensor) -> Tensor:
     """Sum over heads of the mean cross-entropy over the examples that head has a label for.
 

@@ -23,9 +23,10 @@ import torch
 from torch import Tensor, nn
 from torch.nn import functional as F
 
+from draggn.errors import ModelError
 from draggn.models.i_draggn import IDraggn
 from draggn.models.j_draggn import JDraggn
-from draggn.models.layers import IGNORE, Encoder, FeedForward
+from draggn.models.layers import IGNORE, Layout, layout_modules, layout_of
 from draggn.models.single_rnn import SingleRNN
 
 
@@ -43,7 +44,10 @@ class StackedNetwork(nn.Module):
     def __init__(self, members: Sequence[nn.Module], dropout: float):
         super().__init__()
         first = members[0]
-        self.layout = first.layout
+        layout, modules = layout_of(first), layout_modules(first)
+        if layout is None or modules is None:
+            raise ModelError(f"{type(first).__name__} has no stacked layout")
+        self.layout: Layout = layout
         self.count = len(members)
         self.keep = 1.0 - dropout
         self.names = list(first.state_dict())
@@ -70,13 +74,10 @@ class StackedNetwork(nn.Module):
         self.flat = nn.Parameter(torch.cat([b.reshape(-1) for b in blocks]))
         self._block_of = {block[0]: i for i, block in enumerate(self.block_names)}
         self._blocks: list[Tensor] = []
-        encoder = first.get_submodule(prefixes[0])
-        assert isinstance(encoder, Encoder)
-        self.vocab_size, self.embedding_size = encoder.embedding.weight.shape
-        self.hidden_size = encoder.gru.hidden_size
-        heads = [first.get_submodule(path) for path, _ in self.layout.heads]
-        assert all(isinstance(h, FeedForward) for h in heads)
-        self.head_sizes = [h.hidden.out_features for h in heads]  # type: ignore[union-attr]
+        encoders, heads = modules
+        self.vocab_size, self.embedding_size = encoders[0].embedding.weight.shape
+        self.hidden_size = encoders[0].gru.hidden_size
+        self.head_sizes = [h.hidden.out_features for h in heads]
 
     def _cut(self) -> None:
         """Views of the flat parameter, one per block (one split: one gradient ``cat``)."""

@@ -57,7 +57,7 @@ from draggn.language.schema import Step
 from draggn.models.calibration import fit_temperature
 from draggn.models.config import Architecture, GroundingConfig, default_config
 from draggn.models.grounding_model import GroundingModel
-from draggn.models.layers import IGNORE, Dropout, Encoder, FeedForward
+from draggn.models.layers import IGNORE, Dropout, layout_modules
 from draggn.models.network import NetworkInput, build_network, network_input, run_network
 from draggn.models.outputs import FactoredSpace, OutputSpace, PairSpace
 from draggn.models.reading import training_vocabulary
@@ -184,7 +184,7 @@ def train_models(
     if epochs is not None:
         training = replace(training, epochs=epochs)
     examples = _single_step_examples(train_examples)
-    typed = [config.tokens(e.text, e.kind) for e in examples]
+    typed = [config.tokens(e.text, e.task.steps[0].kind) for e in examples]
     vocabulary, token_lists = training_vocabulary(config, typed)
     steps = [e.task.steps[0] for e in examples]
     space: OutputSpace = (
@@ -488,7 +488,7 @@ def _record_epoch(
         score = None if scores is None else scores[member]
         _record_member_epoch(
             state, epoch, float(losses[member]), float(accuracies[member]), score, training,
-            lambda member=member: stacked.member_state(member),
+            partial(stacked.member_state, member),
         )  # fmt: skip
 
 
@@ -612,23 +612,18 @@ class _LayoutMasks:
         cls, network: torch.nn.Module, dropout: float, batch: int, seed: int
     ) -> _LayoutMasks | None:
         """None when there is nothing to draw (no dropout) or no layout to draw it for."""
-        layout = getattr(network, "layout", None)
-        if dropout == 0.0 or layout is None:
+        modules = layout_modules(network)
+        if dropout == 0.0 or modules is None:
             return None
-        encoders = [network.get_submodule(path) for path in layout.encoders]
-        heads = [network.get_submodule(path) for path, _ in layout.heads]
-        if not all(isinstance(e, Encoder) and isinstance(e.dropout, Dropout) for e in encoders):
-            return None
-        if not all(isinstance(h, FeedForward) and isinstance(h.dropout, Dropout) for h in heads):
-            return None
-        head_sizes = [h.hidden.out_features for h in heads]  # type: ignore[union-attr]
-        dim = encoders[0].embedding.embedding_dim  # type: ignore[union-attr]
+        encoders, heads = modules
+        head_sizes = [h.hidden.out_features for h in heads]
+        dim = encoders[0].embedding.embedding_dim
         return cls(
             torch.Generator().manual_seed(seed + _DROPOUT_SEED_OFFSET),
             1.0 - dropout,
             MaskShape(len(encoders), batch, dim, head_sizes),
-            [e.dropout for e in encoders],  # type: ignore[misc]
-            [h.dropout for h in heads],  # type: ignore[misc]
+            [e.dropout for e in encoders],
+            [h.dropout for h in heads],
         )
 
     def draw(self, width: int) -> None:
