@@ -170,3 +170,21 @@ def test_plain_seeds_train_one_after_another_bit_for_bit(train_examples, tiny_co
 def test_ensemble_seeds_must_be_distinct(train_examples):
     with pytest.raises(ModelError, match="distinct"):
         train_models("j-draggn", train_examples, seeds=[1, 1], epochs=1, progress=False)
+
+
+@pytest.mark.parametrize(
+    ("rows", "width", "uses_mask"), [(4, 3, True), (2, 3, True), (2, 5, False), (5, 3, False)]
+)
+def test_a_given_mask_is_used_where_it_fits(rows, width, uses_mask):
+    """A training Dropout uses the trainer's mask (its first rows for a shorter batch); an
+    input the mask does not fit gets ordinary dropout, at the module's own rate."""
+    module = Dropout(0.5).train()
+    module.mask = torch.tensor([[2.0, 0.0, 2.0]] * 4)
+    x = torch.ones(rows, width)
+    out = module(x)
+    if uses_mask:
+        assert torch.equal(out, module.mask[:rows])
+    else:
+        assert set(out.unique().tolist()) <= {0.0, 2.0}
+    module.mask = None
+    assert torch.equal(module.eval()(x), x)

@@ -38,7 +38,8 @@ class Dropout(nn.Dropout):
     (``stacked.draw_member_masks``), so that training the network as written and training it
     stacked are the same computation. Without a mask (inference, Monte Carlo dropout, a
     network the trainer has no layout for) this is plain ``nn.Dropout``. A mask is drawn for
-    a full batch; a shorter batch uses its first rows.
+    a full batch; a shorter batch uses its first rows. An input the mask does not fit (an
+    edited ``forward`` that feeds this module something else) gets plain ``nn.Dropout``.
     """
 
     def __init__(self, p: float):
@@ -46,9 +47,14 @@ class Dropout(nn.Dropout):
         self.mask: Tensor | None = None
 
     def forward(self, x: Tensor) -> Tensor:
-        if self.training and self.mask is not None:
-            return x * self.mask[: x.shape[0]]
+        mask = self.mask
+        if self.training and mask is not None and _fits(mask, x):
+            return x * mask[: x.shape[0]]
         return super().forward(x)
+
+
+def _fits(mask: Tensor, x: Tensor) -> bool:
+    return mask.shape[1:] == x.shape[1:] and x.shape[0] <= mask.shape[0]
 
 
 class Encoder(nn.Module):
