@@ -76,6 +76,10 @@ from draggn.language.tokenize import tokenize
             ["go into the red room , get behind the object and push it"],
         ),
         ("take the basket, then go up two", ["take the basket , then go up two"]),
+        (
+            "move the bag to the red room and the backpack to the yellow room",
+            ["move the bag to the red room", "and the backpack to the yellow room"],
+        ),
     ],
 )
 def test_examples(text: str, segments: list[str]) -> None:

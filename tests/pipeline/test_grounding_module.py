@@ -144,3 +144,36 @@ def test_describe_block(text: str, colors: set, shapes: set) -> None:
     description = describe_block(text.split())
     assert description.colors == frozenset(colors)
     assert description.shapes == frozenset(shapes)
+
+
+def _bag_and_backpack_world() -> State:
+    """A world with a green bag and a blue backpack, blocks "bag" could both mean."""
+    from pathlib import Path
+
+    from draggn.world import load_world
+
+    layout = Path(__file__).resolve().parents[2] / "examples" / "layouts" / "five_rooms.json"
+    return load_world(str(layout))
+
+
+@pytest.mark.parametrize(
+    ("words", "expected"),
+    [
+        ("take the bag to the red room", "block2"),
+        ("take the backpack to the red room", "block3"),
+        ("take the green bag to the red room", "block2"),
+        ("take the sack to the red room", "block2"),
+        ("take the pack to the red room", "block3"),
+    ],
+)
+def test_a_shape_called_by_its_own_name_wins_over_a_loose_match(words, expected) -> None:
+    assert resolve_block(describe_block(words.split()), _bag_and_backpack_world()).name == expected
+
+
+def test_a_loose_shape_word_still_finds_the_only_block_it_may_mean() -> None:
+    from dataclasses import replace
+
+    state = _bag_and_backpack_world()
+    no_bag = replace(state, blocks=tuple(b for b in state.blocks if b.shape is not Shape.BAG))
+    found = resolve_block(describe_block(["take", "the", "bag"]), no_bag)
+    assert found.shape is Shape.BACKPACK

@@ -32,7 +32,7 @@ def test_classic_world(text: str, read: str) -> None:
     [
         ("go to the room the yellow chair is in", "go to the yellow room"),
         ("go to the room with the backpack", "go to the green room"),
-        ("go to the room that has the bag", "go to the room that has the bag"),  # bag/backpack
+        ("go to the room that has the bag", "go to the magenta room"),  # the bag, not the backpack
         ("go to the room with the object", "go to the room with the object"),  # four blocks
     ],
 )

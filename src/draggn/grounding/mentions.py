@@ -15,22 +15,23 @@ from collections.abc import Sequence
 
 from draggn.constants import Color, Shape
 from draggn.grounding.module import BlockDescription
-from draggn.language.lexicon import COLOR_NAMES, OBJECT_NAMES, SHAPE_NAMES
+from draggn.language.lexicon import COLOR_NAMES, OBJECT_NAMES, SHAPE_NAMES, SHAPE_OWN_NAMES
 from draggn.world.state import State
 
 
 def describe_block(tokens: Sequence[str]) -> BlockDescription:
     """The block description in a tokenised, lower-cased command."""
     shapes: frozenset[Shape] = frozenset()
+    named: Shape | None = None
     colors: frozenset[Color] = frozenset()
     for index, token in enumerate(tokens):
         if token in SHAPE_NAMES and not shapes:
-            shapes = SHAPE_NAMES[token]
+            shapes, named = SHAPE_NAMES[token], SHAPE_OWN_NAMES.get(token)
         if token in COLOR_NAMES and not colors:
             following = tokens[index + 1] if index + 1 < len(tokens) else ""
             if following in SHAPE_NAMES or following in OBJECT_NAMES:
                 colors = COLOR_NAMES[token]
-    return BlockDescription(colors=colors, shapes=shapes)
+    return BlockDescription(colors=colors, shapes=shapes, named_shape=named)
 
 
 def world_words(state: State) -> tuple[str, ...]:

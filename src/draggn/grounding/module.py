@@ -33,6 +33,9 @@ class BlockDescription:
     colors: frozenset[Color] = frozenset()
     shapes: frozenset[Shape] = frozenset()
     name: str | None = None
+    #: the shape the command calls by its very name ("bag"), if any: among several blocks
+    #: that match, a bag beside a backpack, the one of this shape is meant
+    named_shape: Shape | None = None
 
     def matches(self, block: Block) -> bool:
         return (
@@ -81,6 +84,9 @@ def resolve_block(description: BlockDescription, state: State, *, lenient: bool 
     if lenient and len(state.blocks) == 1:
         return state.blocks[0]
     matches = [b for b in state.blocks if description.matches(b)]
+    if len(matches) > 1 and description.named_shape is not None:
+        exact = [b for b in matches if b.shape is description.named_shape]
+        matches = exact or matches
     if len(matches) == 1:
         return matches[0]
     if not state.blocks:

@@ -368,6 +368,9 @@ def _inverted(banks: Mapping[K, Bank]) -> dict[str, frozenset[K]]:
 COLOR_NAMES: dict[str, frozenset[Color]] = _inverted(COLOR_WORDS)
 #: shape word -> the shapes people mean by it ("bag": a bag or a backpack)
 SHAPE_NAMES: dict[str, frozenset[Shape]] = _inverted(SHAPE_WORDS)
+#: shape word -> the shape it is the very name of ("bag": the bag, though it may mean a
+#: backpack): where the world has blocks of both shapes, the one named exactly is meant
+SHAPE_OWN_NAMES: dict[str, Shape] = {shape.value: shape for shape in SHAPE_WORDS}
 #: words for "a block" that say nothing about its shape ("the red one")
 OBJECT_NAMES: frozenset[str] = _single_words([GENERIC_OBJECTS]) | {"one", "objects", "items"}
 #: words that name a room ("space" is left out: "three spaces" are steps)

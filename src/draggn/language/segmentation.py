@@ -22,7 +22,7 @@ from __future__ import annotations
 
 from draggn.constants import Shape
 from draggn.language.anchors import COLOR_WORDS, DOOR_WORDS, ROOM_WORDS, names_a_direction
-from draggn.language.lexicon import SHAPE_NAMES
+from draggn.language.lexicon import SHAPE_NAMES, SHAPE_OWN_NAMES
 from draggn.language.movements import segment_movements, split_on_boundaries
 from draggn.language.tokenize import tokenize
 
@@ -70,11 +70,18 @@ def _moves_another_block(goal: list[str], clause: list[str]) -> bool:
     """Whether ``clause`` sends a block other than the one ``goal`` already sent to a room:
     "put the chair in the blue room | and the basket in the green room" are two goals.
 
-    Blocks are told apart by shape words only ("it", "the object" could be either).
+    Blocks are told apart by shape words only ("it", "the object" could be either); a
+    shape's very name means that shape ("the bag ... and the backpack ..." are two blocks).
     """
     placed = _shapes_sent_to_a_room(goal)
-    named = {shape for token in clause for shape in SHAPE_NAMES.get(token, ())}
+    named = {shape for token in clause for shape in _shapes_meant(token)}
     return bool(placed) and bool(named) and not named & placed
+
+
+def _shapes_meant(token: str) -> frozenset[Shape]:
+    """The shapes a word names: its own shape for a shape's name, else all it may mean."""
+    own = SHAPE_OWN_NAMES.get(token)
+    return frozenset({own}) if own is not None else SHAPE_NAMES.get(token, frozenset())
 
 
 def _shapes_sent_to_a_room(tokens: list[str]) -> set[Shape]:
@@ -82,7 +89,7 @@ def _shapes_sent_to_a_room(tokens: list[str]) -> set[Shape]:
     shapes: set[Shape] = set()
     for index, token in enumerate(tokens):
         if token in SHAPE_NAMES and names_a_room(tokens[index + 1 :]):
-            shapes |= SHAPE_NAMES[token]
+            shapes |= _shapes_meant(token)
     return shapes
 
 
