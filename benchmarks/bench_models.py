@@ -6,7 +6,7 @@
 Prints one table row per architecture. Latency is the median wall time of
 ``model.predict([text])`` for one command (tokenising, forward pass, decoding); throughput is
 commands per second through ``model.predict`` in one call of 512 commands; the training columns
-are the seconds of one epoch (Adam, batch 16) on the standard split's training set when
+are the CPU seconds of one epoch (Adam, batch 16) on the standard split's training set when
 ``--data`` is given, else on a synthetic corpus of the same size: one seed on the plain path
 (the network as written, the default) and on the stacked path (``stack_seeds``), then three
 seeds each way (plain: one after another; stacked: one batched network; H-DRAGGN has no
@@ -40,14 +40,19 @@ COMMANDS = [
 
 
 def epoch_seconds(arch: Architecture, train, config, seeds: int, stacked: bool) -> float:
-    """Seconds of one training epoch of ``seeds`` seeds on the plain or the stacked path."""
+    """CPU seconds of one training epoch of ``seeds`` seeds on the plain or the stacked path.
+
+    Process CPU time, not wall time: on a shared machine the wall time mostly measures the
+    other processes (one torch thread, so CPU time is this run's work). It includes the
+    set-up (vocabulary, tensors, networks), the same for both paths and small beside an
+    epoch.
+    """
     training = TrainingConfig(epochs=1, stack_seeds=stacked)
-    models = train_models(
+    started = time.process_time()
+    train_models(
         arch, train, seeds=list(range(seeds)), config=config, training=training, progress=False
     )
-    if stacked:  # one batched run: every member reports the run's time
-        return models[0].metrics["seconds"]
-    return sum(model.metrics["seconds"] for model in models)
+    return time.process_time() - started
 
 
 def measure(arch: Architecture, train, repeats: int, action_text: str) -> dict[str, float]:
@@ -103,13 +108,13 @@ def main() -> None:
     )
     print(
         f"{'model':<11} {'latency ms':>10} {'p90 ms':>8} {'cmds/s (batch 512)':>19} "
-        f"{'epoch s: plain':>14} {'stacked':>8} {'3 seeds plain':>14} {'stacked':>8}"
+        f"{'epoch CPU s: plain':>18} {'stacked':>8} {'3 seeds plain':>14} {'stacked':>8}"
     )
     for arch in (Architecture.parse(name) for name in args.archs.split(",")):
         row = measure(arch, train, args.repeats, args.action_text)
         print(
             f"{arch.value:<11} {row['latency_ms']:>10.2f} {row['p90_ms']:>8.2f} "
-            f"{row['throughput']:>19.0f} {row['plain_1']:>14.2f} {row['stacked_1']:>8.2f} "
+            f"{row['throughput']:>19.0f} {row['plain_1']:>18.2f} {row['stacked_1']:>8.2f} "
             f"{row['plain_3']:>14.2f} {row['stacked_3']:>8.2f}"
         )
 
