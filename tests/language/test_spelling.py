@@ -104,3 +104,21 @@ def test_corrections_say_what_was_read() -> None:
 def test_slips_of_frequent_words_are_found_and_rare_real_words_kept() -> None:
     counts = Counter({"green": 500, "gren": 4, "room": 800, "rooom": 2, "zone": 3, "bin": 5})
     assert likely_typos(counts) == {"gren", "rooom"}
+
+
+@pytest.mark.parametrize(
+    ("typed", "read"), [("dont", "don't"), ("isnt", "isn't"), ("cant", "can't")]
+)
+def test_a_known_word_typed_without_its_apostrophe_is_that_word(typed: str, read: str) -> None:
+    """Dropping "dont" as unknown would turn "don't go into the green room" into its opposite."""
+    vocabulary = [*VOCABULARY, "don't", "isn't", "can't"]
+    for corrector in (
+        SpellingCorrector(vocabulary, KEYWORDS, KEYWORD_SENSES),
+        SpellingCorrector(vocabulary, KEYWORDS, KEYWORD_SENSES).with_words(["green"]),
+    ):
+        corrected = corrector.correct(["go", typed, "go"])
+        assert corrected == (["go", read, "go"], [Correction(typed, read)])
+
+
+def test_without_the_apostrophe_word_in_the_vocabulary_nothing_is_invented() -> None:
+    assert CORRECTOR.correct_word("dont") != "don't"

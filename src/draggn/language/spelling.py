@@ -77,6 +77,7 @@ class SpellingCorrector:
         senses: Mapping[str, tuple[str, object]] | None = None,
     ):
         self.senses = dict(senses or {})
+        self._vocabulary = list(vocabulary)
         ranked = list(dict.fromkeys(keywords))
         self.keywords = frozenset(ranked)
         words = [w for w in vocabulary if w.isalpha() and len(w) >= MIN_PIECE]
@@ -85,6 +86,11 @@ class SpellingCorrector:
         self._choices = ordered
         self._colours = [w for w in ordered if self.senses.get(w, ("", None))[0] == COLOR_SENSE]
         self.known = frozenset(vocabulary) | self.keywords
+        #: known words with an apostrophe, by their letters: "dont" is "don't" typed without
+        #: it, a slip that must not drop the word (and with it a negation)
+        self._unapostrophed = {
+            w.replace("'", ""): w for w in vocabulary if "'" in w and w.replace("'", "").isalpha()
+        }
 
     def with_words(self, first: Iterable[str]) -> SpellingCorrector:
         """The same corrector with ``first`` (a world's own words) as its preferred keywords:
@@ -93,8 +99,7 @@ class SpellingCorrector:
         if not preferred:
             return self
         keywords = [w for w in self._choices if w in self.keywords]
-        vocabulary = [w for w in self._choices if w not in self.keywords]
-        return SpellingCorrector(vocabulary, [*preferred, *keywords], self.senses)
+        return SpellingCorrector(self._vocabulary, [*preferred, *keywords], self.senses)
 
     def correct(self, tokens: Sequence[str]) -> tuple[list[str], list[Correction]]:
         """The tokens with unknown words corrected, and the corrections made."""
@@ -120,6 +125,8 @@ class SpellingCorrector:
         """
         if word in self.known or not word.isalpha():
             return None
+        if word in self._unapostrophed:
+            return self._unapostrophed[word]
         if before_room and len(word) >= MIN_PIECE:
             colour = self._colour(word)
             if colour is not None:
