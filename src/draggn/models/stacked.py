@@ -1,5 +1,12 @@
 """Several independent copies of one architecture trained as one batched computation.
 
+An opt-in speed-up (``TrainingConfig(stack_seeds=True)``): training runs the networks as
+written by default (the plain path of :mod:`draggn.models.training`), and this module must
+reproduce them, which ``tests/models/test_stacked_training.py`` checks (same weights to float
+precision, same predictions). An edit to ``SingleRNN``, ``JDraggn`` or ``IDraggn``'s forward
+pass has to be made here too, or those tests fail; a subclass never stacks
+(:func:`can_stack`).
+
 The networks are tiny, so a training step costs Python and dispatch overhead far more than
 arithmetic. :class:`StackedNetwork` holds the weights of ``E`` networks of one architecture
 stacked on a leading *member* axis and runs them together with batched matrix products
