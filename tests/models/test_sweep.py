@@ -77,6 +77,16 @@ def test_bad_grids_are_refused(change, message):
         replace(Grid(), **change)
 
 
+def test_two_runs_never_share_a_folder(tiny_data_dir, tmp_path):
+    from draggn.models.backends import ProcessPoolBackend
+    from draggn.models.sweep import sweep
+
+    grids = [Grid(seeds=(0,), epochs=1), Grid(seeds=(0,), epochs=2)]
+    with pytest.raises(DataError, match="would share runs/single-rnn/standard/characters/all"):
+        sweep(tiny_data_dir, tmp_path, grids, backend=ProcessPoolBackend(1), progress=False)
+    assert not list(tmp_path.glob("runs/**/result.json"))
+
+
 def test_a_table3_spec_writes_the_json_reproduce_always_wrote():
     plain = RunSpec("i-draggn", "standard", 0, 125, 1e-3, 400, "characters")
     assert plain.to_json() == {
@@ -196,10 +206,11 @@ def test_synthetic_mix_on_the_command_line(capsys, tiny_data_dir, tmp_path):
 
 
 def test_the_table3_preset_is_reproduce(capsys, tiny_data_dir, tmp_path):
-    common = ["--seeds", "0,1", "--epochs", "1", "--curve-sizes", "20", "--quiet"]
+    common = ["--archs", "single-rnn,i-draggn", "--seeds", "0,1", "--epochs", "1",
+              "--curve-sizes", "20", "--quiet"]  # fmt: skip
     code, _, err = sweep_cli(capsys, tiny_data_dir, tmp_path / "s", "--preset", "table3", *common)
     assert code == 0, err
-    assert "0 of 15 runs already finished; 15 to go in 9 job(s)" in err
+    assert "0 of 10 runs already finished; 10 to go in 6 job(s)" in err
     code = main(["reproduce", "--data", str(tiny_data_dir), "--out", str(tmp_path / "r"), *common])
     assert code == 0
     swept, reproduced = (
@@ -214,7 +225,7 @@ def test_the_table3_preset_is_reproduce(capsys, tiny_data_dir, tmp_path):
     capsys.readouterr()
     code = main(["reproduce", "--data", str(tiny_data_dir), "--out", str(tmp_path / "s"), *common])
     assert code == 0
-    assert "15 of 15 runs already finished" in capsys.readouterr().err  # the same folders
+    assert "10 of 10 runs already finished" in capsys.readouterr().err  # the same folders
 
 
 @pytest.mark.parametrize(

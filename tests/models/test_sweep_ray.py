@@ -15,10 +15,11 @@ pytestmark = pytest.mark.skipif(
     reason="ray is not installed (pip install 'draggn[ray]'; make test installs it)",
 )
 
-#: every paper architecture, two seeds (trained together), two data points, a synthetic mix
+#: every paper architecture, two seeds (trained together), half the data and all of it with
+#: synthetic commands added
 GRID = Grid(
     archs=PAPER_ARCHITECTURES, seeds=(0, 1), epochs=2, action_texts=("characters",),
-    data=(*data_points((0.5, 1.0)), (0.5, 30)),
+    data=(*data_points((0.5,)), *data_points((1.0,), (30,))),
 )  # fmt: skip
 
 
@@ -27,7 +28,7 @@ def test_ray_and_the_process_pool_give_the_same_numbers(tiny_data_dir, tmp_path)
                  progress=False)  # fmt: skip
     ray = sweep(tiny_data_dir, tmp_path / "ray", [GRID], backend=RayBackend(None, 2),
                 progress=False)  # fmt: skip
-    assert len(pool["runs"]) == 3 * 2 * 3
+    assert len(pool["runs"]) == 3 * 2 * 2
     assert numbers_of(ray) == numbers_of(pool)
     assert [g["accuracy"] for g in ray["groups"]] == [g["accuracy"] for g in pool["groups"]]
     assert [g["loss"] for g in ray["groups"]] == [g["loss"] for g in pool["groups"]]

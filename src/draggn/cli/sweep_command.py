@@ -7,8 +7,8 @@
 - Axes: ``--archs``, ``--splits``, ``--seeds``, ``--fractions`` (of the real train split),
   ``--synthetic`` (synthetic commands added; with ``--fractions 0`` synthetic only),
   ``--action-text words,characters``; flags given replace the preset's value of that axis.
-- Backend: ``--jobs N`` local processes (default), ``--ray`` a local Ray of ``--jobs`` CPUs,
-  ``--ray ADDRESS`` a Ray cluster (``auto``, ``HOST:6379`` or ``ray://HOST:10001``).
+- Backend: ``--jobs N`` local processes (default 1), ``--ray`` a local Ray of ``--jobs`` CPUs
+  (default all), ``--ray ADDRESS`` a Ray cluster (``auto``, ``HOST:6379``, ``ray://HOST:10001``).
 
 Ctrl-C stops the sweep: every run finished so far is on disk, and the same command resumes.
 """
@@ -80,8 +80,8 @@ def register(subparsers: argparse._SubParsersAction[argparse.ArgumentParser]) ->
         help="Adam's learning rate (default 1e-3, the released code's; the paper states 1e-4)",
     )  # fmt: skip
     parser.add_argument(
-        "--jobs", type=int, default=1,
-        help="parallel training processes, or CPUs of a local Ray (default 1)",
+        "--jobs", type=int, default=None,
+        help="parallel training processes (default 1), or CPUs of a local Ray (default all)",
     )  # fmt: skip
     parser.add_argument(
         "--ray", nargs="?", const="local", default=None, metavar="ADDRESS",
@@ -142,10 +142,10 @@ def _log(message: str) -> None:
 
 
 def backend_of(args: argparse.Namespace) -> Backend:
-    if args.jobs < 1:
+    if args.jobs is not None and args.jobs < 1:
         raise DataError(f"--jobs must be at least 1, got {args.jobs}")
     if args.ray is None:
-        return ProcessPoolBackend(args.jobs)
+        return ProcessPoolBackend(args.jobs or 1)
     if args.ray_retries < 0:
         raise DataError(f"--ray-retries must be at least 0, got {args.ray_retries}")
     address = None if args.ray == "local" else args.ray
@@ -190,7 +190,7 @@ def _table3(args: argparse.Namespace, backend: Backend, log: Any) -> dict[str, A
     return reproduce(
         args.data, args.out,
         seeds=_numbers(args.seeds or "0,1,2", "--seeds", int),
-        jobs=args.jobs, epochs=args.epochs, learning_rate=args.learning_rate,
+        jobs=args.jobs or 1, epochs=args.epochs, learning_rate=args.learning_rate,
         curve_sizes=_numbers(sizes, "--curve-sizes", int) if isinstance(sizes, str) else sizes,
         progress=not args.quiet, log=log, action_text=texts[0],
         archs=_archs(args.archs) if args.archs else PAPER_ARCHITECTURES,

@@ -85,7 +85,8 @@ class ProcessPoolBackend:
 
 @dataclass(frozen=True)
 class RayBackend:
-    """Ray tasks of one CPU each: a local Ray (``address`` None, ``cpus`` of them) or a cluster.
+    """Ray tasks of one CPU each: a local Ray (``address`` None; ``cpus`` of them, None for
+    every CPU of the machine) or a cluster.
 
     ``address`` is what ``ray.init`` takes: ``"auto"`` (the cluster this machine belongs to),
     ``"HOST:6379"``, or ``"ray://HOST:10001"`` (Ray Client). A Ray that is already initialised
@@ -98,7 +99,9 @@ class RayBackend:
 
     def describe(self) -> str:
         where = "local" if self.address is None else self.address
-        cpus = f", {self.cpus} CPUs" if self.cpus and self.address is None else ""
+        cpus = ""
+        if self.address is None:
+            cpus = f", {self.cpus} CPUs" if self.cpus else ", all CPUs"
         return f"on Ray ({where}{cpus}, {self.max_retries} retries per task)"
 
     def run(self, jobs: Sequence[Job], data: JobData, finished: Finished) -> None:
@@ -145,13 +148,10 @@ def import_ray() -> Any:
 
 def _init_ray(ray: Any, address: str | None, cpus: int | None) -> None:
     """Start a local Ray of ``cpus`` CPUs, or connect to the cluster at ``address``."""
-    options: dict[str, Any] = {
-        "include_dashboard": False,
-        "log_to_driver": False,
-        "configure_logging": False,
-    }
+    # a cluster takes its CPUs and dashboard from `ray start`; only a local Ray is configured
+    options: dict[str, Any] = {"log_to_driver": False}
     if address is None:
-        options["num_cpus"] = cpus
+        options.update(num_cpus=cpus, include_dashboard=False, configure_logging=False)
     try:
         ray.init(address=address, **options)
     except (ConnectionError, ValueError, RuntimeError) as error:

@@ -436,6 +436,18 @@ class SweepInterrupted(KeyboardInterrupt):
         self.total = total
 
 
+def _check_layout(specs: Sequence[RunSpec], layout: Layout) -> None:
+    """Two runs of one sweep must not share a folder (each would overwrite the other)."""
+    seen: dict[PurePosixPath, RunSpec] = {}
+    for spec in specs:
+        other = seen.setdefault(layout(spec), spec)
+        if other != spec:
+            raise DataError(
+                f"two runs of this sweep would share {layout(spec)} ({other} and {spec}); "
+                "sweep them into separate output folders"
+            )
+
+
 def run_specs(
     specs: Sequence[RunSpec],
     data_dir: str | os.PathLike[str],
@@ -455,6 +467,7 @@ def run_specs(
         out.mkdir(parents=True, exist_ok=True)
     except OSError as error:
         raise DataError(f"{out}: cannot create the output directory: {error}") from None
+    _check_layout(specs, layout)
     results = {spec: load_result(spec, out / layout(spec)) for spec in specs}
     todo = plan_jobs([spec for spec in specs if results[spec] is None], stack_seeds)
     missing = sum(len(job.runs) for job in todo)
