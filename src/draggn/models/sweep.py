@@ -656,7 +656,7 @@ def plot_data_efficiency(summary: Mapping[str, Any], path: Path) -> None:
                 low = [m - s for m, s in zip(mean, std, strict=True)]
                 high = [m + s for m, s in zip(mean, std, strict=True)]
                 axis.fill_between(x, low, high, alpha=0.15)
-            axis.set_xscale("log")
+            _command_ticks(axis, sorted({g["train_commands"] for g in groups}))
             axis.set_title(f"{split}: {name}")
             axis.set_xlabel("training commands")
             axis.set_ylim(0, 100)
@@ -666,6 +666,14 @@ def plot_data_efficiency(summary: Mapping[str, Any], path: Path) -> None:
     figure.suptitle("Data efficiency: mean ± std over seeds")
     figure.tight_layout()
     save_figure(figure, path)
+
+
+def _command_ticks(axis: Any, counts: Sequence[int]) -> None:
+    """A log axis ticked at the sweep's own training-set sizes, written as plain numbers."""
+    axis.set_xscale("log")
+    axis.minorticks_off()
+    axis.set_xticks(list(counts))
+    axis.set_xticklabels([str(count) for count in counts], rotation=45, fontsize=8)
 
 
 def plot_learning_curves(summary: Mapping[str, Any], path: Path) -> None:
@@ -681,7 +689,8 @@ def plot_learning_curves(summary: Mapping[str, Any], path: Path) -> None:
     figure, axes = plt.subplots(
         rows, columns, figsize=(3.6 * columns, 3.0 * rows), squeeze=False, sharey=True
     )
-    for index, ((split, text, data), groups) in enumerate(sorted(panels.items())):
+    order = sorted(panels.items(), key=lambda item: (item[0][:2], item[1][0]["train_commands"]))
+    for index, ((split, text, data), groups) in enumerate(order):
         axis = axes[index // columns][index % columns]
         for group in groups:
             epochs = range(1, len(group["loss"]) + 1)
