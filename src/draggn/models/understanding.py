@@ -29,6 +29,7 @@ from dataclasses import dataclass, replace
 
 from draggn.grounding.mentions import world_words
 from draggn.grounding.references import resolve_references
+from draggn.grounding.returns import Return, come_back_step, split_return
 from draggn.language import lexicon as lx
 from draggn.language.anchors import names_something
 from draggn.language.schema import MAX_STEPS, Task, UnitKind
@@ -192,6 +193,8 @@ class _Pending:
     reading: Reading
     segments: list[str]
     tokens: list[list[str]]
+    #: "... and come back", taken off before segmenting; added back as a step after grounding
+    comes_back: Return | None = None
 
 
 def understand(
@@ -221,13 +224,14 @@ def understand(
         problem = _unknown_words_problem(reading, model.vocabulary) or _mostly_unknown_problem(
             reading
         )
+        reading, comes_back = _without_return(reading, state, segmenter)
         segments = _segments_of(reading, segmenter) if problem is None else []
         tokens = [list(read(model, segment, world).tokens) for segment in segments]
         problem = problem or _segments_problem(segments, tokens)
         if problem is not None:
             results.append(Understanding(text, reading, refusal=problem))
             continue
-        pending.append((len(results), _Pending(text, reading, segments, tokens)))
+        pending.append((len(results), _Pending(text, reading, segments, tokens, comes_back)))
         results.append(None)
     flat_texts = [s for _, p in pending for s in p.segments]
     flat_tokens = [t for _, p in pending for t in p.tokens]
@@ -240,8 +244,50 @@ def understand(
             for segment, words_ in zip(item.segments, item.tokens, strict=True)
         )
         problem = next((p for p in map(_count_problem, segments) if p), None)
-        results[index] = Understanding(item.text, item.reading, segments, problem)
+        reading = item.reading
+        if item.comes_back is not None and (back := _with_return(segments, item.comes_back)):
+            segments = back
+            corrections = (*reading.corrections, item.comes_back.correction())
+            reading = replace(reading, corrections=corrections)
+        results[index] = Understanding(item.text, reading, segments, problem)
     return [r for r in results if r is not None]
+
+
+def _without_return(
+    reading: Reading, state: State | None, segmenter: Segmenter | None
+) -> tuple[Reading, Return | None]:
+    """The reading without a bare "... and come back" ending (see
+    :mod:`draggn.grounding.returns`); only for commands read in a world and segmented, as
+    users' are."""
+    if state is None or segmenter is None:
+        return reading, None
+    split = split_return(reading.tokens, state)
+    if split is None:
+        return reading, None
+    tokens, comes_back = split
+    return replace(reading, tokens=tuple(tokens)), comes_back
+
+
+def _with_return(
+    segments: tuple[SegmentReading, ...], comes_back: Return
+) -> tuple[SegmentReading, ...]:
+    """``segments`` and, after a goal, the step back to the start room, as sure as the goal
+    (reported as a correction); empty after a movement, where the return does not apply."""
+    last = segments[-1]
+    step = come_back_step(last.prediction.task.steps[0], comes_back.start)
+    if step is None:
+        return ()
+    prediction = replace(
+        last.prediction,
+        task=Task((step,)),
+        unit_probability=1.0,
+        argument_probabilities=(1.0,),
+        alternatives=(),
+    )
+    return (
+        *segments,
+        SegmentReading(comes_back.typed, tuple(comes_back.typed.split()), prediction),
+    )
 
 
 def _segments_of(reading: Reading, segmenter: Segmenter | None) -> list[str]:

@@ -1,0 +1,84 @@
+""" "... and come back": a visit, then back to where the robot started.
+
+"Go to the red room and come back" names one room, but means two: the red room, then the
+room the robot is in *now*. A model trained on sentences cannot know which room that is
+(it depends on the world's current state), and one taught "and come back" as "the start
+room" learns the colour of the start room of the worlds it was taught in, then reports
+"already true: nothing to do". So, like rooms named by their contents
+(:mod:`draggn.grounding.references`), the reader takes such an ending off the command
+before grounding, and :func:`come_back_step` adds the return afterwards as a step of its
+own, ``agentInRoom(start)``, after the goal: the robot reaches the red room, then the start
+room, with any model (a paper-space one has no temporal units).
+
+An ending names no room of its own ("and come back", "then return here", "and go back to
+where you started"); "... and come back to the green room" names one and is left to the
+model, as the paper's data labels it. Movements are left alone too: "go up two steps and
+come back" means the start cell, not the start room.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from draggn.constants import Color
+from draggn.language import lexicon as lx
+from draggn.language.schema import CallableUnit, Step, UnitKind, room_descriptor
+from draggn.language.spelling import Correction
+from draggn.world.state import State
+
+#: words that may join a return to what comes before ("..., and then come back")
+_CONNECTORS = (("and",), ("then",), ("and", "then"), (",",), (",", "and"), (",", "then"))
+#: marks that may end a command after the return ("and come back .")
+_TRAILING = frozenset({".", ",", "!", "?"})
+
+
+def _endings() -> tuple[tuple[str, ...], ...]:
+    """Every return ending as tokens, longest first so the longest one matches."""
+    found: set[tuple[str, ...]] = set()
+    for phrase in lx.COME_BACK:
+        words = tuple(phrase.split(" "))
+        found.add(words)
+        found.add((",", *words))
+    for phrase in lx.BACK_TO_START:
+        for connector in _CONNECTORS:
+            found.add((*connector, *phrase.split(" ")))
+    return tuple(sorted(found, key=lambda words: (-len(words), words)))
+
+
+RETURN_ENDINGS = _endings()
+
+
+@dataclass(frozen=True)
+class Return:
+    """A return ending taken off a command: what was typed, and the room it means."""
+
+    typed: str
+    start: Color
+
+    def correction(self) -> Correction:
+        return Correction(self.typed, f"then back to the {self.start.value} room")
+
+
+def split_return(tokens: Sequence[str], state: State) -> tuple[list[str], Return] | None:
+    """``tokens`` without a return ending, and the return; ``None`` if there is none, or if
+    the robot does not stand in a room that its colour alone names."""
+    words = list(tokens)
+    while words and words[-1] in _TRAILING:
+        words.pop()
+    ending = next((e for e in RETURN_ENDINGS if tuple(words[-len(e) :]) == e), None)
+    if ending is None or len(words) == len(ending):
+        return None
+    room = state.layout.room_at(state.agent.x, state.agent.y)
+    if room is None or len(state.layout.rooms_with_color(room.color)) != 1:
+        return None
+    kept = words[: -len(ending)]
+    return kept, Return(" ".join(token for token in ending if token != ","), room.color)
+
+
+def come_back_step(last: Step, start: Color) -> Step | None:
+    """The step that brings the robot back after ``last``: ``agentInRoom(start)``; ``None``
+    after a movement, where "come back" means the start cell, not the start room."""
+    if last.kind is not UnitKind.GOAL:
+        return None
+    return Step(CallableUnit.AGENT_IN_ROOM, (room_descriptor(start),))

@@ -1,0 +1,99 @@
+""" "... and come back": the return is taken off the command and added back as a step to the
+room the robot starts in, in any world."""
+
+from __future__ import annotations
+
+import random
+from dataclasses import replace
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from draggn.grounding.returns import RETURN_ENDINGS, come_back_step, split_return
+from draggn.language.schema import CallableUnit, Step, room_descriptor
+from draggn.world import State, classic_state
+from draggn.world.generate import random_world
+
+worlds = st.builds(
+    lambda seed, rooms: random_world(random.Random(seed), rooms, 1),
+    st.integers(0, 10_000),
+    st.integers(2, 5),
+)
+GOAL = ["go", "to", "the", "red", "room"]
+
+
+def _start_color(state: State):
+    room = state.layout.room_at(state.agent.x, state.agent.y)
+    if room is None or len(state.layout.rooms_with_color(room.color)) != 1:
+        return None
+    return room.color
+
+
+@settings(max_examples=60)
+@given(worlds, st.sampled_from(RETURN_ENDINGS), st.sampled_from([[], ["."], ["!", "!"]]))
+def test_an_ending_comes_off_and_names_the_room_the_robot_is_in(state, ending, marks) -> None:
+    split = split_return([*GOAL, *ending, *marks], state)
+    start = _start_color(state)
+    if start is None:
+        assert split is None
+        return
+    assert split is not None
+    kept, comes_back = split
+    assert kept == GOAL
+    assert comes_back.start is start
+    assert comes_back.typed == " ".join(t for t in ending if t != ",")
+
+
+@pytest.mark.parametrize(
+    "tokens",
+    [
+        [*GOAL, "and", "come", "back", "to", "the", "green", "room"],  # names its own room
+        ["and", "come", "back"],  # nothing to come back from
+        GOAL,
+        [*GOAL, "and", "come", "back", "to", "the", "basket"],
+    ],
+)
+def test_no_bare_ending_no_return(tokens: list[str]) -> None:
+    assert split_return(tokens, classic_state()) is None
+
+
+def test_in_a_doorway_there_is_no_start_room_to_name() -> None:
+    state = classic_state()
+    in_door = replace(state, agent=replace(state.agent, x=6, y=4))
+    assert state.layout.room_at(6, 4) is None
+    assert split_return([*GOAL, "and", "come", "back"], in_door) is None
+
+
+def test_the_return_follows_goals_not_movements() -> None:
+    start = classic_state()
+    blue = room_descriptor(_start_color(start))
+    goal = Step(CallableUnit.BLOCK_IN_ROOM, ("roomIsGreen",))
+    assert come_back_step(goal, _start_color(start)) == Step(CallableUnit.AGENT_IN_ROOM, (blue,))
+    assert come_back_step(Step(CallableUnit.GO_UP, ("2",)), _start_color(start)) is None
+
+
+@pytest.mark.xdist_group("default_model")
+@pytest.mark.parametrize(
+    ("command", "via"),
+    [
+        ("go to the red room and come back", "room0"),
+        ("walk into the green room, then come back.", "room1"),
+        ("take the basket to the green room and then return here", None),
+    ],
+)
+def test_the_robot_goes_and_comes_back(predictor, command: str, via: str | None) -> None:
+    result = predictor.run(command, classic_state())
+    assert result.success, result.message
+    rooms = [s.layout.room_at(s.agent.x, s.agent.y) for s in result.trace]
+    assert rooms[-1] is not None and rooms[-1].name == "room2"  # back in the blue room
+    if via is not None:
+        assert via in {room.name for room in rooms if room is not None}
+    assert any(c.typed.endswith(("come back", "return here")) for c in result.corrections)
+
+
+@pytest.mark.xdist_group("default_model")
+def test_come_back_after_a_movement_adds_no_step(predictor) -> None:
+    result = predictor.run("go down two steps and come back", classic_state())
+    assert [a.label for a in result.actions] == ["south", "south"]
+    assert not any("back to the" in c.read_as for c in result.corrections)
