@@ -110,9 +110,9 @@ def _check_replay(page: Page, trace: list[dict[str, Any]]) -> None:
     if n == 0:
         assert page.evaluate("document.getElementById('play').disabled") is True
         return
-    page.evaluate(
-        "const s = document.getElementById('speed'); s.value = '4';"
-        " s.dispatchEvent(new Event('change'))"
+    page.evaluate(  # a block: the page's console keeps top-level names between calls
+        "{ const s = document.getElementById('speed'); s.value = '4';"
+        " s.dispatchEvent(new Event('change')); }"
     )
     page.press("Home", "Home", 36)
     page.click("#play")
