@@ -18,7 +18,6 @@ import argparse
 import json
 import os
 import random
-import resource
 import subprocess
 import sys
 import tempfile
@@ -74,8 +73,10 @@ def corridor_case() -> Case:
     """A 100 x 100 grid of 1-cell-wide rooms in a serpentine: the longest walks there are."""
     state = random_world(random.Random(7), 99, 1, side=100)
     rooms = state.layout.rooms
-    return "random 100x100, 99 rooms, 1 block", world_to_dict(state), (
-        f"blockInRoom block0 {rooms[0].name} agentInRoom agent0 {rooms[-1].name}"
+    return (
+        "random 100x100, 99 rooms, 1 block",
+        world_to_dict(state),
+        (f"blockInRoom block0 {rooms[0].name} agentInRoom agent0 {rooms[-1].name}"),
     )
 
 
@@ -112,6 +113,8 @@ def in_process(name: str, world: dict[str, Any], goal_text: str, timeout: float)
 
 
 def temporal(world: dict[str, Any], timeout: float) -> None:
+    from draggn.grounding.temporal import bind_formula
+
     state = world_from_dict(world)
     counts: dict[str, int] = {}
     for room in state.layout.rooms:
@@ -120,14 +123,26 @@ def temporal(world: dict[str, Any], timeout: float) -> None:
     if len(colors) < 2:
         print("  ltl: no two colours with one room each here; skipped")
         return
-    formula_text = f"F {colors[0]} & G !{colors[1]}"
-    from draggn.grounding.temporal import bind_formula
-
-    formula = bind_formula(parse_formula(formula_text), state)
-    for label, budget in ((f"timeout={timeout}", {"timeout": timeout}), ("max_nodes=100", {"max_nodes": 100})):
+    text = f"F {colors[0]} & G !{colors[1]}"
+    formula = bind_formula(parse_formula(text), state)
+    budgets: list[tuple[str, dict[str, Any]]] = [
+        (f"timeout={timeout}", {"timeout": timeout}),
+        ("max_nodes=100", {"max_nodes": 100}),
+    ]
+    for label, budget in budgets:
         clear_cache()
-        took, result = seconds(lambda budget=budget: plan(state, formula, **budget))  # type: ignore[arg-type]
-        print(f"  ltl {formula_text!r} {label:<14} {took:7.3f} s  {result.status.value} ({result.expanded} nodes)")  # type: ignore[attr-defined]
+        took, result = seconds(lambda budget=budget: plan(state, formula, **budget))
+        status, expanded = result.status.value, result.expanded  # type: ignore[attr-defined]
+        print(f"  ltl {text!r} {label:<14} {took:7.3f} s  {status} ({expanded} nodes)")
+
+
+#: runs the CLI in a child and reports the child's own peak resident size (a fork's
+#: RUSAGE_CHILDREN would count the parent's pages the child had before exec)
+CHILD = (
+    "import resource, sys; from draggn.cli.main import main; code = main(sys.argv[1:]); "
+    "sys.stderr.write(f'maxrss_kb={resource.getrusage(resource.RUSAGE_SELF).ru_maxrss}'); "
+    "sys.exit(code)"
+)
 
 
 def cli(world: dict[str, Any], goal: str, timeout: float) -> None:
@@ -135,17 +150,19 @@ def cli(world: dict[str, Any], goal: str, timeout: float) -> None:
         path = Path(scratch) / "world.json"
         path.write_text(json.dumps(world), encoding="utf-8")
         command = [
-            sys.executable, "-m", "draggn.cli.main", "plan", "--layout", str(path),
-            "--goal", goal, "--timeout", str(timeout), "--max-nodes", "100", "--json",
+            sys.executable, "-c", CHILD, "plan", "--layout", str(path), "--goal", goal,
+            "--timeout", str(timeout), "--max-nodes", "100", "--json",
         ]  # fmt: skip
-        before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+        env = os.environ | {"OMP_NUM_THREADS": "1"}
         start = time.perf_counter()
-        done = subprocess.run(command, capture_output=True, text=True, env=os.environ | {"OMP_NUM_THREADS": "1"})
+        done = subprocess.run(command, capture_output=True, text=True, env=env)
         took = time.perf_counter() - start
-        peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-        status = json.loads(done.stdout)["status"] if done.returncode == 0 else done.stderr.strip()
-        rss = f"peak RSS {peak / 1024:.0f} MB" if peak > before else "peak RSS below an earlier child's"
-        print(f"  draggn plan --timeout {timeout} --max-nodes 100: {took:.2f} s wall, {rss}, {status}")
+        peak = int(done.stderr.rsplit("maxrss_kb=", 1)[-1]) / 1024
+        status = json.loads(done.stdout)["status"] if done.returncode == 0 else done.stderr
+        print(
+            f"  draggn plan --timeout {timeout} --max-nodes 100: {took:.2f} s wall "
+            f"(start-up included), peak RSS {peak:.0f} MB, {status}"
+        )
 
 
 def main() -> None:

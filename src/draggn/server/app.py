@@ -19,7 +19,9 @@ Requests go through the same :class:`~draggn.pipeline.Predictor` as the CLI. Eve
 
 * 400 — the body is not a JSON document (empty, not UTF-8, malformed, nested deeper than
   :data:`~draggn.server.guard.MAX_JSON_DEPTH`), or the world cannot take the request (an
-  unknown built-in layout, a layout JSON with a mistake, the CLI's messages);
+  unknown built-in layout, a layout JSON with a mistake, the CLI's messages; a disturbance
+  naming an unknown block, a wall or a cell taken when its step comes, for every kind of
+  command alike);
 * 404 — no such path; 405 — the path does not take that method;
 * 413 — the body is larger than :data:`~draggn.server.guard.MAX_BODY_BYTES` (refused while
   it arrives, never read whole);
@@ -50,8 +52,15 @@ from draggn.errors import DraggnError
 from draggn.models.storage import training_shortfall
 from draggn.models.understanding import MAX_COMMAND_CHARACTERS
 from draggn.pipeline import Predictor
-from draggn.planning.execute import Disturbance
-from draggn.server.guard import MAX_BODY_BYTES, MAX_JSON_DEPTH, BodyGuard
+from draggn.server.guard import (
+    MAX_BODY_BYTES,
+    MAX_JSON_DEPTH,
+    BodyGuard,
+    WindRefused,
+    check_gif_frames,
+    check_gif_world,
+    requested_disturbances,
+)
 from draggn.server.layouts import (
     EXAMPLES_DIR,
     LayoutSpec,
@@ -325,6 +334,10 @@ def create_app(
     async def user_error(_request: Request, error: DraggnError) -> JSONResponse:
         return JSONResponse({"error": str(error)}, status_code=400)
 
+    @app.exception_handler(WindRefused)
+    async def wind_refused(_request: Request, error: WindRefused) -> JSONResponse:
+        return JSONResponse({"error": str(error)}, status_code=400)
+
     @app.exception_handler(RequestValidationError)
     async def bad_request(_request: Request, error: RequestValidationError) -> JSONResponse:
         issues = error.errors()
@@ -393,9 +406,8 @@ def create_app(
 
     def execute(request: RunRequest) -> tuple[State, Any]:
         state = resolve_world(request.layout, examples)
-        disturbances = [
-            Disturbance(d.before_step, d.block, (d.x, d.y)) for d in request.disturbances
-        ]
+        wind = [(d.before_step, d.block, d.x, d.y) for d in request.disturbances]
+        disturbances = requested_disturbances(wind, state)  # 400 for any kind of command
         return state, holder.get().run(request.text, state, disturbances=disturbances)
 
     @app.post(
@@ -405,7 +417,9 @@ def create_app(
     )
     def run_gif(request: RunRequest) -> Response:
         """The same run as ``/api/run``, as the animated GIF ``draggn run --gif`` writes."""
-        _, result = execute(request)
+        check_gif_world(resolve_world(request.layout, examples))  # before any work
+        state, result = execute(request)
+        check_gif_frames(state, len(result.trace))
         with tempfile.TemporaryDirectory() as scratch:
             path = Path(scratch) / "run.gif"
             result.save_gif(path)

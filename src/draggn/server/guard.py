@@ -1,4 +1,5 @@
-"""The request body guard: a size cap enforced while the body arrives, then UTF-8 and JSON.
+"""The request guards: a body size cap enforced while the body arrives, then UTF-8 and JSON;
+and requested wind that the world cannot take, refused the same way for every command.
 
 Every ``POST`` body is read in chunks and refused with 413 as soon as it passes
 :data:`MAX_BODY_BYTES` (at once when its ``Content-Length`` says so), so an oversize body
@@ -6,15 +7,27 @@ is never held whole. A body within the cap must be a JSON document in UTF-8 nest
 :data:`MAX_JSON_DEPTH` deep; anything else is refused with 400 (415 when it is declared as
 something other than JSON). Refusals are ``{"error": message}`` like every other error of
 the API. A body that passes is handed on unchanged.
+
+A disturbance ("wind") the world cannot take is a 400 whatever the command: one naming a
+block the world lacks or a cell that is a wall or off the grid is refused before anything
+runs (:func:`requested_disturbances`); one whose cell is taken when its step comes (the
+agent or another block is there) stops the run with :class:`WindRefused`, which the API
+answers with 400 too. Before, a goal command turned either into a 200 "failed" result while
+a movement command answered 400.
 """
 
 from __future__ import annotations
 
 import json
-from collections.abc import Awaitable, Callable, MutableMapping
+from collections.abc import Awaitable, Callable, MutableMapping, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 from starlette.responses import JSONResponse
+
+from draggn.errors import DraggnError, LayoutError
+from draggn.planning.execute import Disturbance
+from draggn.world.state import State
 
 #: the largest request body the API reads (bytes); a layout JSON of a big world is ~20 KB
 MAX_BODY_BYTES = 256 * 1024
@@ -140,3 +153,90 @@ class BodyGuard:
             chunks.append(chunk)
             if not message.get("more_body", False):
                 return b"".join(chunks)
+
+
+# -- requested wind ---------------------------------------------------------------------------
+
+
+class WindRefused(Exception):
+    """A requested disturbance could not happen when its step came (its cell was taken).
+
+    Not a :class:`DraggnError` on purpose: the predictor turns those into a failed step of a
+    goal command, and this must reach the API as the same 400 for every kind of command.
+    """
+
+
+@dataclass(frozen=True, slots=True)
+class RequestedWind(Disturbance):
+    """A disturbance from a request, which says which one it was when it cannot happen."""
+
+    index: int = 0
+    requested_step: int = 0
+
+    def apply(self, state: State) -> State:
+        try:
+            return Disturbance.apply(self, state)
+        except LayoutError as error:
+            raise WindRefused(
+                f"disturbances[{self.index}] (before action {self.requested_step}): {error}"
+            ) from None
+
+
+def requested_disturbances(
+    items: Sequence[tuple[int, str, int, int]], state: State
+) -> list[Disturbance]:
+    """``(before_step, block, x, y)`` items as disturbances, checked against ``state``'s world.
+
+    Raises :class:`DraggnError` (400) for an unknown block or a cell that is a wall or off
+    the grid, whether or not the run would get that far.
+    """
+    names = [block.name for block in state.blocks]
+    layout = state.layout
+    wind: list[Disturbance] = []
+    for index, (step, block, x, y) in enumerate(items):
+        where = f"disturbances[{index}]"
+        if block not in names:
+            known = ", ".join(names) or "none"
+            raise DraggnError(f"{where}: no block named {block!r}; blocks: {known}")
+        if not layout.in_grid(x, y):
+            raise DraggnError(
+                f"{where}: ({x}, {y}) is outside the {layout.width} x {layout.height} grid"
+            )
+        if layout.is_wall(x, y):
+            raise DraggnError(f"{where}: cannot move {block} to ({x}, {y}): that cell is a wall")
+        wind.append(RequestedWind(step, block, (x, y), index=index, requested_step=step))
+    return wind
+
+
+# -- GIF size ---------------------------------------------------------------------------------
+
+#: the largest grid ``/api/run.gif`` draws (cells): the renderer supersamples every frame
+#: and keeps each layout's background, 12 KB per cell (a 100 x 100 world's is 123 MB)
+MAX_GIF_CELLS = 32 * 32
+#: the frames of one GIF together, at 32 pixels a cell, in RGB before encoding
+MAX_GIF_BYTES = 128 * 1024 * 1024
+#: bytes of one cell of one frame (32 x 32 pixels of RGB)
+GIF_CELL_BYTES = 32 * 32 * 3
+
+
+def check_gif_world(state: State) -> None:
+    """Refuse, before anything runs, a world too large to draw as a GIF (a 400)."""
+    layout = state.layout
+    cells = layout.width * layout.height
+    if cells > MAX_GIF_CELLS:
+        raise DraggnError(
+            f"a {layout.width} x {layout.height} world is too large to draw as a GIF "
+            f"(at most {MAX_GIF_CELLS} cells); POST /api/run answers its trace"
+        )
+
+
+def check_gif_frames(state: State, frames: int) -> None:
+    """Refuse a run with too many frames to draw within :data:`MAX_GIF_BYTES` (a 400)."""
+    layout = state.layout
+    size = frames * layout.width * layout.height * GIF_CELL_BYTES
+    if size > MAX_GIF_BYTES:
+        most = MAX_GIF_BYTES // (layout.width * layout.height * GIF_CELL_BYTES)
+        raise DraggnError(
+            f"the run has {frames} frames; a GIF of this world holds at most {most}; "
+            "POST /api/run answers its trace"
+        )
