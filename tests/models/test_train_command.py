@@ -18,7 +18,7 @@ def test_help_says_the_defaults_are_the_reproduction_recipe(capsys):
     assert "Defaults are the recipe draggn reproduce trains with" in text
     assert "default 0.001 as draggn reproduce" in text
     assert "--learning-rate 0.0001 is the rate the paper states" in text
-    assert "--stacked" in text
+    assert "--stack-seeds" in text
 
 
 @pytest.mark.parametrize("stacked", [False, True])
@@ -32,7 +32,7 @@ def test_train_leaves_out_aliased_rows_and_says_so(capsys, tmp_path, tiny_data_d
     train_file.write_text("\n".join([*rows, "go west three steps\tWest 3"]) + "\n")
     out = tmp_path / "model"
     argv = ["train", "--arch", "single-rnn", "--data", str(data), "--split", "unseen"]
-    argv += ["--epochs", "1", "--quiet", "--out", str(out)] + (["--stacked"] if stacked else [])
+    argv += ["--epochs", "1", "--quiet", "--out", str(out)] + (["--stack-seeds"] if stacked else [])
     assert main(argv) == 0
     err = capsys.readouterr().err
     assert f"left out training row {train_file}:{len(rows) + 1}" in err

@@ -2,7 +2,7 @@
 
 - ``draggn train --arch A (--data DIR --split S | --synthetic N) [--seed N] --out MODEL_DIR``
   (``--epochs``, ``--learning-rate``, ``--validation FRACTION``, ``--patience``,
-  ``--normalize-numbers``, ``--stacked``, ``--quiet``). Defaults are the reproduction's
+  ``--normalize-numbers``, ``--stack-seeds``, ``--quiet``). Defaults are the reproduction's
   recipe (:data:`TRAIN_RECIPE`); training rows whose label was read through an alias are
   left out, with a message. Ctrl-C stops training and exits with 130, keeping the last
   completed epoch: saved to MODEL_DIR if that holds no model yet, else beside it in
@@ -142,7 +142,7 @@ def _register_train(subparsers: argparse._SubParsersAction[argparse.ArgumentPars
     )  # fmt: skip
     _add_action_text_flag(parser, default=ACTION_TEXT_WORDS)
     parser.add_argument(
-        "--stacked", action="store_true",
+        "--stack-seeds", action="store_true",
         help="train on the stacked (batched) path instead of the network as written: the "
         "same model to float precision, for Single-RNN, J- and I-DRAGGN",
     )  # fmt: skip
@@ -167,7 +167,7 @@ def _train(args: argparse.Namespace) -> int:
         config = replace(config, normalize_numbers=True)
     training = TrainingConfig(
         epochs=args.epochs, learning_rate=args.learning_rate,
-        validation_fraction=args.validation, patience=args.patience, stack_seeds=args.stacked,
+        validation_fraction=args.validation, patience=args.patience, stack_seeds=args.stack_seeds,
     )  # fmt: skip
     model = train_model(
         arch, examples, seed=args.seed, config=config, training=training,
