@@ -163,9 +163,17 @@ def report(light: Tally, heavy: Tally, elapsed: float, clients: int) -> None:
     failed = sum(light.failures.values())
     print(f"failures: {failed}" + (f" {light.failures}" if failed else ""))
     if heavy.latencies or heavy.failures:
-        seconds = ", ".join(f"{v:.2f}" for v in heavy.latencies)
-        print(f"heavy requests (100 x 100): {len(heavy.latencies)} in flight in turn, "
-              f"seconds each: {seconds}; answers: {heavy.failures}")  # fmt: skip
+        seconds = sorted(heavy.latencies)
+        summary = (
+            f"first {heavy.latencies[0]:.2f} s (cold), median {statistics.median(seconds):.2f} s, "
+            f"max {seconds[-1]:.2f} s"
+            if seconds
+            else "none answered"
+        )
+        print(
+            f"heavy requests (100 x 100), one always in flight: {len(seconds)}, {summary}; "
+            f"answers: {heavy.failures}"
+        )
 
 
 def main() -> None:
