@@ -136,11 +136,12 @@ def temporal(world: dict[str, Any], timeout: float) -> None:
         print(f"  ltl {text!r} {label:<14} {took:7.3f} s  {status} ({expanded} nodes)")
 
 
-#: runs the CLI in a child and reports the child's own peak resident size (a fork's
-#: RUSAGE_CHILDREN would count the parent's pages the child had before exec)
+#: runs the CLI in a child and reports the child's own peak resident size, VmHWM of its
+#: address space (ru_maxrss would carry over the parent's peak through fork and exec)
 CHILD = (
-    "import resource, sys; from draggn.cli.main import main; code = main(sys.argv[1:]); "
-    "sys.stderr.write(f'maxrss_kb={resource.getrusage(resource.RUSAGE_SELF).ru_maxrss}'); "
+    "import re, sys; from draggn.cli.main import main; code = main(sys.argv[1:]); "
+    "status = open('/proc/self/status').read(); "
+    "sys.stderr.write('maxrss_kb=' + re.search(r'VmHWM:\\s+(\\d+)', status).group(1)); "
     "sys.exit(code)"
 )
 
