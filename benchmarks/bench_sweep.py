@@ -67,8 +67,29 @@ def part_time(data: Path, work: Path, epochs: int, jobs: int) -> None:
     print(f"identical numbers (every seed, column and curve point): {same}")
 
 
+def _parent(pid: int) -> int:
+    try:
+        status = Path(f"/proc/{pid}/status").read_text()
+    except OSError:
+        return 0
+    return int(next(line.split()[1] for line in status.splitlines() if line.startswith("PPid:")))
+
+
+def _descends_from_us(pid: int) -> bool:
+    """Whether ``pid`` was started by this process (the local Ray this benchmark started)."""
+    while pid > 1:
+        pid = _parent(pid)
+        if pid == os.getpid():
+            return True
+    return False
+
+
 def _busy_ray_workers() -> list[int]:
-    """Process ids of this user's Ray workers that are running a job right now."""
+    """Process ids of our own Ray's workers that are running a job right now.
+
+    Only descendants of this process count: another Ray on the machine (someone's test run)
+    is never touched.
+    """
     pids = []
     for entry in Path("/proc").iterdir():
         if not entry.name.isdigit():
@@ -77,7 +98,7 @@ def _busy_ray_workers() -> list[int]:
             command = (entry / "cmdline").read_bytes().replace(b"\0", b" ").decode()
         except OSError:
             continue
-        if command.startswith("ray::execute_job"):
+        if command.startswith("ray::execute_job") and _descends_from_us(int(entry.name)):
             pids.append(int(entry.name))
     return pids
 
