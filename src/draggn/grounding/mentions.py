@@ -15,7 +15,13 @@ from collections.abc import Sequence
 
 from draggn.constants import Color, Shape
 from draggn.grounding.module import BlockDescription
-from draggn.language.lexicon import COLOR_NAMES, OBJECT_NAMES, SHAPE_NAMES, SHAPE_OWN_NAMES
+from draggn.language.lexicon import (
+    COLOR_NAMES,
+    OBJECT_NAMES,
+    ROOM_NAMES,
+    SHAPE_NAMES,
+    SHAPE_OWN_NAMES,
+)
 from draggn.world.state import State
 
 
@@ -43,3 +49,20 @@ def world_words(state: State) -> tuple[str, ...]:
     colors += [block.color.value for block in state.blocks]
     shapes = [block.shape.value for block in state.blocks]
     return tuple(dict.fromkeys([*colors, *shapes]))
+
+
+def loose_room_words(tokens: Sequence[str], state: State) -> dict[str, tuple[Color, ...]]:
+    """Colour words naming a room ("the pink room", "the orange one") that this world makes
+    ambiguous: each with the colours of this world's rooms it may mean, when there are two
+    or more ("pink" where there are a red and a magenta room). The crowd's words are loose
+    ("pink" for red, "purple" for blue); in a world with one of those rooms they are clear,
+    in a world with both the robot must ask, not pick the likelier."""
+    rooms = {room.color for room in state.layout.rooms}
+    loose: dict[str, tuple[Color, ...]] = {}
+    for index, token in enumerate(tokens[:-1]):
+        following = tokens[index + 1]
+        if token in COLOR_NAMES and (following in ROOM_NAMES or following == "one"):
+            meant = tuple(sorted(COLOR_NAMES[token] & rooms, key=lambda c: c.value))
+            if len(meant) > 1:
+                loose[token] = meant
+    return loose

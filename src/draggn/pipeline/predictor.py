@@ -25,11 +25,12 @@ import random
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
-from draggn.constants import CommandKind, Outcome
+from draggn.constants import Color, CommandKind, Outcome
 from draggn.errors import DraggnError, GroundingError, ModelError
 from draggn.grounding import describe_block, ground_step
+from draggn.grounding.mentions import loose_room_words
 from draggn.grounding.temporal import bind_formula
-from draggn.language.schema import Step, Task, UnitKind
+from draggn.language.schema import DESCRIPTOR_COLOR, Step, Task, UnitKind, room_descriptor
 from draggn.language.tokenize import tokenize
 from draggn.models import GroundingModel, load_model
 from draggn.models.calibration import DEFAULT_MIN_CONFIDENCE
@@ -249,6 +250,9 @@ class Predictor:
                     self._ground(segment, state)
                 except GroundingError as error:
                     return _cannot_ground(segment, error)
+                loose = _loose_room(segment, state)
+                if loose is not None:
+                    return loose
         return None
 
     def _readings(self, segment: _Segment, state: State) -> tuple[Alternative, ...]:
@@ -369,6 +373,44 @@ def _cannot_ground(segment: _Segment, error: GroundingError) -> GroundedStep:
         segment.text, segment.step, segment.confidence, success=False, message=note,
         outcome=Outcome.REFUSED,
     )  # fmt: skip
+
+
+def _loose_room(segment: _Segment, state: State) -> GroundedStep | None:
+    """Unsure when the room a goal was grounded to was named by a colour word this world
+    makes ambiguous ("the pink room" beside a red and a magenta one): the readings offered
+    are the same goal with each room the word may mean."""
+    colors = [DESCRIPTOR_COLOR.get(argument) for argument in segment.step.arguments]
+    for word, meant in loose_room_words(segment.tokens, state).items():
+        chosen = next((c for c in colors if c in meant), None)
+        if chosen is None:
+            continue
+        readings = tuple(
+            Alternative(Task((step,)), segment.confidence / len(meant))
+            for step in _with_room(segment.step, chosen, meant)
+        )
+        rooms = " or ".join(f"the {color.value} room" for color in meant)
+        asked = " or ".join(f"'{r.step.surface()}'" for r in readings)
+        message = f"'{word}' could be {rooms} in this world: did you mean {asked}?"
+        return GroundedStep(
+            segment.text, segment.step, segment.confidence, success=False, message=message,
+            outcome=Outcome.UNSURE, alternatives=readings,
+        )  # fmt: skip
+    return None
+
+
+def _with_room(step: Step, chosen: Color, meant: tuple[Color, ...]) -> list[Step]:
+    """``step`` with the room ``chosen`` named instead by each of ``meant`` (those a step
+    can take: a temporal unit's rooms must differ)."""
+    steps = []
+    for color in meant:
+        arguments = tuple(
+            room_descriptor(color) if a == room_descriptor(chosen) else a for a in step.arguments
+        )
+        try:
+            steps.append(Step(step.unit, arguments))
+        except DraggnError:
+            continue
+    return steps
 
 
 def _holds_now(goal: GroundedGoal, state: State) -> bool:
