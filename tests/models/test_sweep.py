@@ -13,6 +13,7 @@ from hypothesis import strategies as st
 from draggn.cli.main import main
 from draggn.errors import DataError
 from draggn.language.readers import load_split
+from draggn.models.config import Architecture
 from draggn.models.sweep import (
     Grid,
     RunSpec,
@@ -257,3 +258,46 @@ def test_ray_missing_is_one_line_saying_what_to_install(
     code, _, err = sweep_cli(capsys, tiny_data_dir, tmp_path / "s", *TINY, "--ray")
     assert code == 2
     assert "pip install 'draggn[ray]'" in err
+
+
+CRASH_ONCE = '''
+import os
+from pathlib import Path
+
+from draggn.models.sweep import execute_job
+
+MARKER = Path({marker!r})
+
+
+def crash_once(job, split, source=""):
+    """The first job to start kills its worker process outright, as the OOM killer would."""
+    try:
+        MARKER.touch(exist_ok=False)
+    except FileExistsError:
+        return execute_job(job, split, source)
+    os._exit(1)
+'''
+
+
+def test_a_dead_pool_worker_costs_only_the_jobs_in_flight(monkeypatch, tiny_data_dir, tmp_path):
+    import draggn.models.backends as backends
+    from draggn.models.backends import ProcessPoolBackend
+    from draggn.models.sweep import numbers_of, sweep
+
+    helper = tmp_path / "helper"
+    helper.mkdir()
+    (helper / "crashy_jobs.py").write_text(CRASH_ONCE.format(marker=str(tmp_path / "crashed")))
+    monkeypatch.syspath_prepend(str(helper))  # spawned workers get the parent's sys.path
+    import crashy_jobs
+
+    grid = Grid(archs=(Architecture.SINGLE_RNN,), seeds=(0,), epochs=1,
+                data=tuple(data_points((0.5, 1.0))))  # fmt: skip
+    monkeypatch.setattr(backends, "execute_job", crashy_jobs.crash_once)
+    crashed = sweep(tiny_data_dir, tmp_path / "a", [grid], backend=ProcessPoolBackend(2),
+                    progress=False)  # fmt: skip
+    assert (tmp_path / "crashed").exists()  # a worker really died
+    monkeypatch.setattr(backends, "execute_job", crashy_jobs.execute_job)
+    calm = sweep(tiny_data_dir, tmp_path / "b", [grid], backend=ProcessPoolBackend(1),
+                 progress=False)  # fmt: skip
+    assert len(crashed["runs"]) == 2
+    assert numbers_of(crashed) == numbers_of(calm)
