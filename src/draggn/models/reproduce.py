@@ -7,9 +7,13 @@ Layout of the output directory::
     OUT/runs/<arch>/curve/n<size>-seed<N>/...       learning-curve runs (standard split subsets)
     OUT/table3.md, OUT/table3.json, OUT/table3.png, OUT/learning_curve.png
 
-A run counts as finished when its ``result.json`` exists, so a rerun after an interruption
-(Ctrl-C, a crash, a killed machine) trains only what is missing. Runs are independent
-processes (``jobs`` at a time, one torch thread each), longest first.
+Table 3 is one preset of the sweep engine (:mod:`draggn.models.sweep`, ``draggn sweep
+--preset table3``): :func:`table3_grids` are its runs, :func:`table3_layout` its folders, and
+this module adds only the table. A run counts as finished when its ``result.json`` exists
+with the same settings, so a rerun after an interruption (Ctrl-C, a crash, a killed machine)
+trains only what is missing. The seeds of one setting train together as one stacked job
+(``TrainingConfig.stack_seeds``, as the published reproduction always did), ``jobs`` processes
+at a time with one torch thread each, or on Ray (``backend``), longest first.
 
 Training rows whose label only parses through the alias table (the released data's one
 ``West 3`` row) are left out: in the authors' code ``West`` was a unit of its own that no test
