@@ -77,6 +77,10 @@ from draggn.language.tokenize import tokenize
         ),
         ("take the basket, then go up two", ["take the basket , then go up two"]),
         (
+            "go to the red room and pick up the basket",
+            ["go to the red room and pick up the basket"],
+        ),
+        (
             "move the bag to the red room and the backpack to the yellow room",
             ["move the bag to the red room", "and the backpack to the yellow room"],
         ),
@@ -111,3 +115,22 @@ def test_segments_keep_every_token_in_order(words: list[str]) -> None:
     assert all(piece.strip() for piece in pieces)
     if any(word.isalnum() for word in words):  # no piece is punctuation alone
         assert all(any(c.isalnum() for c in piece) for piece in pieces)
+
+
+@pytest.mark.parametrize(
+    ("text", "directions"),
+    [
+        ("pick up the chair", []),
+        ("pick the basket up", []),
+        ("pick it up and go up two", ["up"]),
+        ("lift up the bag then go left", ["left"]),
+        ("go up three steps", ["up"]),
+    ],
+)
+def test_the_up_of_pick_up_is_no_direction(text: str, directions: list[str]) -> None:
+    from draggn.language.anchors import direction_positions
+
+    tokens = text.split()
+    marked = zip(tokens, direction_positions(tokens), strict=True)
+    found = [token for token, is_direction in marked if is_direction]
+    assert found == directions

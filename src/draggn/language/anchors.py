@@ -36,6 +36,16 @@ def names_something(tokens: list[str]) -> bool:
     return any(is_anchor(token) for token in tokens)
 
 
+def direction_positions(tokens: list[str]) -> list[bool]:
+    """Which tokens are direction words; the particle of a verb is not one: "pick up the
+    chair", "pick it up", "pick the basket up" (a particle verb at most three words before)."""
+    return [
+        token in lx.HEADING
+        and not (token == "up" and lx.PARTICLE_VERBS.intersection(tokens[max(0, i - 3) : i]))
+        for i, token in enumerate(tokens)
+    ]
+
+
 def names_a_direction(tokens: list[str]) -> bool:
     """Whether the tokens say which way to move (what every movement instruction does).
 
@@ -43,7 +53,7 @@ def names_a_direction(tokens: list[str]) -> bool:
     "forward") only with a count ("step back two"), since "and come back" or "bring the chair
     back" say where to end up, not how to move.
     """
-    if any(token in lx.HEADING for token in tokens):
+    if any(direction_positions(tokens)):
         return True
     relative = any(token in lx.RELATIVE_DIRECTIONS for token in tokens)
     return relative and any(_is_count(token) for token in tokens)

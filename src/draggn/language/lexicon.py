@@ -373,6 +373,8 @@ SHAPE_NAMES: dict[str, frozenset[Shape]] = _inverted(SHAPE_WORDS)
 SHAPE_OWN_NAMES: dict[str, Shape] = {shape.value: shape for shape in SHAPE_WORDS}
 #: words for "a block" that say nothing about its shape ("the red one")
 OBJECT_NAMES: frozenset[str] = _single_words([GENERIC_OBJECTS]) | {"one", "objects", "items"}
+#: verbs whose "up" is a particle, not a direction ("pick up the chair")
+PARTICLE_VERBS: frozenset[str] = frozenset(("pick", "picks", "picking", "lift", "lifts", "lifting"))
 #: words that name a room ("space" is left out: "three spaces" are steps)
 ROOM_NAMES: frozenset[str] = (_single_words([ROOM_NOUNS]) - {"space"}) | {"rooms"}
 DOOR_NAMES: frozenset[str] = frozenset({"door", "doors", "doorway", "entrance", "exit"})

@@ -25,6 +25,7 @@ the reproduction notes (``draggn evaluate --file .../segmented_commands.tsv``).
 from __future__ import annotations
 
 from draggn.language import lexicon as lx
+from draggn.language.anchors import direction_positions
 from draggn.language.tokenize import NUMBER_WORDS, tokenize
 
 #: every one-word direction, and the compass heading of each (to tell a restatement of the
@@ -34,8 +35,6 @@ DIRECTION_WORDS = frozenset(HEADING)
 MOVEMENT_VERBS = frozenset(("go", "move", "walk", "head", "step", "travel", "proceed", "turn"))
 #: words that say how many steps and can open a movement ("another step south")
 COUNT_WORDS = frozenset({*NUMBER_WORDS, "another"})
-#: verbs whose "up" is a particle, not a direction ("pick up the chair")
-PARTICLE_VERBS = frozenset(("pick", "picks", "picking", "lift", "lifts", "lifting"))
 #: prepositions after which a direction restating the heading continues the movement
 TOWARDS = frozenset(("to", "towards", "toward"))
 PUNCTUATION = frozenset(",;.")
@@ -79,7 +78,7 @@ def _is_count(token: str) -> bool:
 
 def _counts_come_first(tokens: list[str]) -> bool:
     """Whether the run's first movement says its count before its direction."""
-    for token, direction in zip(tokens, _directions(tokens), strict=True):
+    for token, direction in zip(tokens, direction_positions(tokens), strict=True):
         if direction:
             return False
         if _is_count(token):
@@ -87,19 +86,12 @@ def _counts_come_first(tokens: list[str]) -> bool:
     return False
 
 
-def _directions(tokens: list[str]) -> list[bool]:
-    """Which tokens are direction words; the particle of a verb ("pick up") is not one."""
-    previous = ["", *tokens[:-1]]
-    return [
-        token in DIRECTION_WORDS and not (token == "up" and before in PARTICLE_VERBS)
-        for token, before in zip(tokens, previous, strict=True)
-    ]
-
-
 def _split_on_directions(piece: list[str], counts_first: bool) -> list[list[str]]:
     parts: list[list[str]] = [[]]
     heading: str | None = None  # the current part's latest direction
-    for position, (token, direction) in enumerate(zip(piece, _directions(piece), strict=True)):
+    for position, (token, direction) in enumerate(
+        zip(piece, direction_positions(piece), strict=True)
+    ):
         previous = piece[position - 1] if position else ""
         if heading is not None and (
             _starts_movement(token, previous, direction, heading)
@@ -126,7 +118,7 @@ def _merge_directionless(pieces: list[list[str]]) -> list[list[str]]:
     merged: list[list[str]] = []
     pending: list[str] = []  # direction-less words seen before the first direction
     for piece in pieces:
-        if any(_directions(piece)):
+        if any(direction_positions(piece)):
             merged.append(pending + piece)
             pending = []
         elif merged:
