@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import pytest
 
 from draggn.grounding.references import resolve_references
@@ -75,3 +77,34 @@ def test_annotated_segments_of_a_command_naming_a_room_by_contents(default_model
     )
     argv = ["evaluate", "--model", str(default_model_dir), "--file", str(tsv)]
     assert main([*argv, "--segments", "annotated", "--json"]) == 0
+
+
+@pytest.mark.parametrize(
+    ("text", "read"),
+    [
+        ("bring the basket here", "bring the basket to the blue room"),
+        ("push the red basket over here please", "push the red basket to the blue room please"),
+        ("take that thing here", "take that thing to the blue room"),
+        ("come here", "come here"),  # no block to bring
+        ("bring the sandwich here", "bring the sandwich here"),  # no block word
+    ],
+)
+def test_a_block_brought_here_goes_to_the_robots_room(text: str, read: str) -> None:
+    tokens, _ = resolve_references(text.split(), classic_state())
+    assert " ".join(tokens) == read
+
+
+def test_here_follows_the_robot() -> None:
+    state = classic_state()
+    in_red = replace(state, agent=replace(state.agent, x=6, y=2))
+    tokens, _ = resolve_references(["bring", "the", "basket", "here"], in_red)
+    assert tokens == ["bring", "the", "basket", "to", "the", "red", "room"]
+    in_door = replace(state, agent=replace(state.agent, x=6, y=4))
+    assert resolve_references(["bring", "the", "basket", "here"], in_door)[0][-1] == "here"
+
+
+@pytest.mark.xdist_group("default_model")
+def test_the_predictor_brings_the_block_here(predictor) -> None:
+    result = predictor.run("bring the basket here", classic_state())
+    assert result.success, result.message
+    assert result.grounded_goal == "blockInRoom block0 room2"

@@ -12,7 +12,9 @@ and reports each rewrite like a spelling correction:
   the OBJ is", "the room the OBJ is in" -> "the C room", where C is the colour of the room
   the one block matching OBJ ("basket", "yellow chair", "object") stands in. A description
   that matches no block, or several, or a block between rooms, is left as it is (the
-  Grounding Module or the model then says what is wrong).
+  Grounding Module or the model then says what is wrong);
+* here: "bring / take / push the OBJ (over) here" -> "... the OBJ to the C room", C the colour
+  of the room the robot stands in now.
 """
 
 from __future__ import annotations
@@ -23,7 +25,7 @@ from collections.abc import Sequence
 from draggn.errors import GroundingError
 from draggn.grounding.mentions import describe_block
 from draggn.grounding.module import resolve_block
-from draggn.language.lexicon import COLOR_NAMES, OBJECT_NAMES, SHAPE_NAMES
+from draggn.language.lexicon import CARRY, COLOR_NAMES, OBJECT_NAMES, SHAPE_NAMES
 from draggn.language.spelling import Correction
 from draggn.world.state import State
 
@@ -43,6 +45,13 @@ _CONTENTS = [
 ]
 
 
+#: a block brought "here": to the room the robot stands in ("bring the basket over here")
+_HERE = re.compile(
+    rf"\b(?P<verb>{'|'.join(w for w, _ in CARRY if ' ' not in w)}) (?P<object>(?:the|that|this) "
+    r"(?:[a-z]+ )?[a-z]+) (?:over )?here\b"
+)
+
+
 def resolve_references(tokens: Sequence[str], state: State) -> tuple[list[str], list[Correction]]:
     """``tokens`` with rooms named by looks or contents rewritten as "the C room"."""
     text = " ".join(tokens)
@@ -51,7 +60,20 @@ def resolve_references(tokens: Sequence[str], state: State) -> tuple[list[str], 
         text = pattern.sub(lambda m: _by_looks(m, rewrites), text)
     for pattern in _CONTENTS:
         text = pattern.sub(lambda m: _by_contents(m, state, rewrites), text)
+    text = _HERE.sub(lambda m: _to_here(m, state, rewrites), text)
     return (text.split(" ") if text else []), rewrites
+
+
+def _to_here(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
+    """ "bring the basket here" -> "bring the basket to the C room", C the robot's room."""
+    words = match.group("object").split(" ")
+    if words[-1] not in SHAPE_NAMES and words[-1] not in OBJECT_NAMES:
+        return match.group(0)
+    room = state.layout.room_at(state.agent.x, state.agent.y)
+    if room is None or len(state.layout.rooms_with_color(room.color)) != 1:
+        return match.group(0)
+    read_as = f"{match.group('verb')} {match.group('object')} to the {room.color.value} room"
+    return _rewrite(match, read_as, rewrites)
 
 
 def _by_looks(match: re.Match[str], rewrites: list[Correction]) -> str:
