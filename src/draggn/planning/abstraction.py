@@ -188,6 +188,7 @@ def delivery_values(
     walks_of: dict[int, dict[tuple[int, int], int]] = compiled.tables.get(walks_key) or {}
     while heap:
         if len(values) >= limit:
+            compiled.tables.put(walks_key, walks_of, 232 + len(walks_of) * WALKS_BYTES)
             return Delivery(values, heap[0][0])  # partial: not cached
         cost, block, agent = heapq.heappop(heap)
         if (block, agent) in values:
