@@ -57,3 +57,28 @@ def test_parser_for_help_has_every_command() -> None:
     parser = build_parser(["--help"])
     sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
     assert set(sub.choices) == set(COMMAND_MODULES)
+
+
+@pytest.mark.parametrize("command", [["show"], ["execute", "--actions", "south"]])
+def test_names_with_control_characters_reach_the_terminal_escaped(
+    tmp_path, capsys, command
+) -> None:
+    import json
+
+    from draggn.world import classic_state
+    from draggn.world.io import world_to_dict
+
+    document = world_to_dict(classic_state())
+    document["name"] = "evil\x1b[2J\u202e"
+    layout = tmp_path / "hostile.json"
+    layout.write_text(json.dumps(document))
+    assert main([*command, "--layout", str(layout)]) == 0
+    out, err = capsys.readouterr()
+    assert "\x1b" not in out + err and "\u202e" not in out + err
+    assert "evil\\x1b[2J\\u202e" in out
+
+
+def test_an_error_line_naming_a_hostile_path_is_escaped(tmp_path, capsys) -> None:
+    assert main(["show", "--layout", str(tmp_path / "no\x1b[2Jsuch.json")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: ") and "\x1b" not in err and "\\x1b[2J" in err

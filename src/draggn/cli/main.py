@@ -15,6 +15,7 @@ from collections.abc import Sequence
 from typing import TextIO
 
 from draggn import __version__
+from draggn.cli.output import print_text
 from draggn.errors import DraggnError, DraggnWarning
 
 #: module of each sub-command, in the order ``draggn --help`` lists them. Only the module of
@@ -76,7 +77,7 @@ def _run(arguments: list[str]) -> int:
     try:
         return int(args.handler(args) or 0)
     except DraggnError as error:
-        print(f"error: {error}", file=sys.stderr)
+        print_text(f"error: {error}", file=sys.stderr)
         return 2
     except BrokenPipeError:
         return 0
@@ -95,7 +96,7 @@ def _show_warning(
 ) -> None:
     """draggn's own warnings as one ``warning:`` line; any other as Python shows it."""
     if issubclass(category, DraggnWarning):
-        print(f"warning: {message}", file=sys.stderr)
+        print_text(f"warning: {message}", file=sys.stderr)
     else:
         _default_showwarning(message, category, filename, lineno, file, line)
 

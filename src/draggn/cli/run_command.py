@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 
 from draggn.cli.arguments import add_layout_flag, layout_limits
-from draggn.cli.output import add_json_flag, print_json
+from draggn.cli.output import add_json_flag, print_json, print_text
 from draggn.errors import DraggnError
 from draggn.planning.execute import Disturbance
 
@@ -52,7 +52,7 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print_json(result.to_dict())
     else:
-        print(describe_result(result))
+        print_text(describe_result(result))
     return 0 if result.success else 1
 
 

@@ -25,7 +25,7 @@ from draggn.cli.arguments import (
     positive_int,
     probability,
 )
-from draggn.cli.output import add_json_flag, print_json
+from draggn.cli.output import add_json_flag, print_json, print_text
 from draggn.constants import Action
 from draggn.errors import ActionError
 from draggn.world import (
@@ -154,11 +154,11 @@ def run_execute(args: argparse.Namespace) -> int:
         )
     else:
         listed = ", ".join(action.label for action in actions) or "(none)"
-        print(f"{state.layout.name}: {len(actions)} action(s): {listed}")
-        print(render_ascii(final))
+        print_text(f"{state.layout.name}: {len(actions)} action(s): {listed}")
+        print_text(render_ascii(final))
         _print_propositions(final)
     if args.gif is not None:
-        print(f"wrote {args.gif} ({len(trajectory)} frames)", file=sys.stderr)
+        print_text(f"wrote {args.gif} ({len(trajectory)} frames)", file=sys.stderr)
     return 0
 
 
@@ -171,19 +171,19 @@ def run_show(args: argparse.Namespace) -> int:
         print_json({"world": world_to_dict(state), "true_propositions": true_propositions(state)})
     else:
         layout = state.layout
-        print(
+        print_text(
             f"{layout.name}: {layout.width} x {layout.height}, {len(layout.rooms)} room(s), "
             f"{len(layout.doors)} door(s), {len(state.blocks)} block(s)"
         )
         for room in layout.rooms:
-            print(
+            print_text(
                 f"  {room.name} ({room.color.value}): top {room.top}, left {room.left}, "
                 f"bottom {room.bottom}, right {room.right}"
             )
-        print(render_ascii(state))
+        print_text(render_ascii(state))
         _print_propositions(state)
     if args.png is not None:
-        print(f"wrote {args.png}", file=sys.stderr)
+        print_text(f"wrote {args.png}", file=sys.stderr)
     return 0
 
 
@@ -198,10 +198,10 @@ def run_random_world(args: argparse.Namespace) -> int:
     if args.json:
         print_json(world_to_dict(state))
     else:
-        print(render_ascii(state))
+        print_text(render_ascii(state))
     for path in (args.out, args.png):
         if path is not None:
-            print(f"wrote {path}", file=sys.stderr)
+            print_text(f"wrote {path}", file=sys.stderr)
     return 0
 
 
@@ -219,9 +219,9 @@ def _run(state: State, actions: tuple[Action, ...], dynamics: Dynamics, seed: in
 
 
 def _print_propositions(state: State) -> None:
-    print("true propositions:")
+    print_text("true propositions:")
     for proposition in true_propositions(state):
-        print(f"  {proposition}")
+        print_text(f"  {proposition}")
 
 
 def _add_cell_flag(parser: argparse.ArgumentParser) -> None:
