@@ -37,6 +37,7 @@ from typing import TYPE_CHECKING, Any
 import torch
 from safetensors import SafetensorError, safe_open
 from safetensors.torch import load_file, save_file
+from torch.overrides import TorchFunctionMode
 
 from draggn.errors import DraggnError, ModelError, ModelWarning
 from draggn.fileio import parse_json, read_text_bounded
@@ -248,9 +249,23 @@ def _expected_shapes(
 ) -> dict[str, tuple[int, ...]]:
     """Every weight's shape in the network ``config`` describes, allocating nothing: the
     network is built on the ``meta`` device, whose tensors have shapes but no storage."""
-    with torch.device("meta"):
+    with torch.device("meta"), _SkipInitialisation():
         network = build_network(arch, config, vocabulary_size, space.head_sizes)
     return {name: tuple(tensor.shape) for name, tensor in network.state_dict().items()}
+
+
+class _SkipInitialisation(TorchFunctionMode):
+    """Turn ``torch.nn.init`` calls into no-ops while a network is built for its shapes.
+
+    Random initialisation of a ``meta`` tensor does no work, but PyTorch routes it through a
+    Python decomposition that imports ``torch._dynamo``: 1.7 s of every model load, more than
+    the rest of a warm ``draggn run``. The values are never read, so nothing is lost.
+    """
+
+    def __torch_function__(self, func, types, args=(), kwargs=None):  # type: ignore[no-untyped-def]
+        if getattr(func, "__module__", None) == "torch.nn.init":
+            return args[0] if args else next(iter((kwargs or {}).values()))
+        return func(*args, **(kwargs or {}))
 
 
 def _check_weights_header(
