@@ -153,7 +153,9 @@ def _init_ray(ray: Any, address: str | None, cpus: int | None) -> None:
     if address is None:
         options.update(num_cpus=cpus, include_dashboard=False, configure_logging=False)
     try:
-        ray.init(address=address, **options)
+        # "local" starts a Ray of our own even when `ray start` left a cluster on this machine
+        # (ray.init() alone would join that one, CPUs, other users' tasks and all)
+        ray.init(address=address or "local", **options)
     except (ConnectionError, ValueError, RuntimeError) as error:
         raise DataError(f"cannot start or reach Ray at {address or 'local'}: {error}") from None
 
