@@ -24,6 +24,7 @@ the reproduction notes (``draggn evaluate --file .../segmented_commands.tsv``).
 
 from __future__ import annotations
 
+from draggn.constants import Action
 from draggn.language import lexicon as lx
 from draggn.language.anchors import direction_positions
 from draggn.language.tokenize import NUMBER_WORDS, tokenize
@@ -88,7 +89,7 @@ def _counts_come_first(tokens: list[str]) -> bool:
 
 def _split_on_directions(piece: list[str], counts_first: bool) -> list[list[str]]:
     parts: list[list[str]] = [[]]
-    heading: str | None = None  # the current part's latest direction
+    heading: Action | None = None  # the current part's latest direction
     for position, (token, direction) in enumerate(
         zip(piece, direction_positions(piece), strict=True)
     ):
@@ -105,7 +106,7 @@ def _split_on_directions(piece: list[str], counts_first: bool) -> list[list[str]
     return [part for part in parts if part]
 
 
-def _starts_movement(token: str, previous: str, direction: bool, heading: str) -> bool:
+def _starts_movement(token: str, previous: str, direction: bool, heading: Action | None) -> bool:
     """Whether ``token`` opens a new movement in a part that already has ``heading``."""
     if token in MOVEMENT_VERBS:
         return True

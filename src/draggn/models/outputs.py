@@ -16,6 +16,7 @@ import itertools
 import math
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
+from functools import partial
 from typing import Any
 
 import torch
@@ -325,8 +326,7 @@ class PairSpace:
         self._same_unit = _pair_matrix(self.pairs, lambda a, b: a.unit is b.unit)  # (P, P)
         positions = max(len(step.arguments) for step in self.pairs)
         self._same_value = [
-            _pair_matrix(self.pairs, lambda a, b, k=k: _same_argument(a, b, k))
-            for k in range(positions)
+            _pair_matrix(self.pairs, partial(_same_argument, position=k)) for k in range(positions)
         ]
 
     @classmethod

@@ -262,7 +262,7 @@ class _SkipInitialisation(TorchFunctionMode):
     the rest of a warm ``draggn run``. The values are never read, so nothing is lost.
     """
 
-    def __torch_function__(self, func, types, args=(), kwargs=None):  # type: ignore[no-untyped-def]
+    def __torch_function__(self, func, types, args=(), kwargs=None):
         if getattr(func, "__module__", None) == "torch.nn.init":
             return args[0] if args else next(iter((kwargs or {}).values()))
         return func(*args, **(kwargs or {}))

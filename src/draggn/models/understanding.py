@@ -239,17 +239,17 @@ def understand(
         model.predict(flat_texts, allowed=allowed, tokens=flat_tokens) if flat_texts else []
     )
     for index, item in pending:
-        segments = tuple(
+        grounded = tuple(
             SegmentReading(segment, tuple(words_), next(predictions))
             for segment, words_ in zip(item.segments, item.tokens, strict=True)
         )
-        problem = next((p for p in map(_count_problem, segments) if p), None)
+        problem = next((p for p in map(_count_problem, grounded) if p), None)
         reading = item.reading
-        if item.comes_back is not None and (back := _with_return(segments, item.comes_back)):
-            segments = back
+        if item.comes_back is not None and (back := _with_return(grounded, item.comes_back)):
+            grounded = back
             corrections = (*reading.corrections, item.comes_back.correction())
             reading = replace(reading, corrections=corrections)
-        results[index] = Understanding(item.text, reading, segments, problem)
+        results[index] = Understanding(item.text, reading, grounded, problem)
     return [r for r in results if r is not None]
 
 

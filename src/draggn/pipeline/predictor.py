@@ -158,11 +158,12 @@ class Predictor:
         never moves the robot halfway.
         """
         reading = understanding.reading
-        notes = {"corrections": reading.corrections, "ignored": reading.ignored}
+        corrections, ignored = reading.corrections, reading.ignored
         if understanding.refusal is not None:
             return CommandResult(
-                understanding.text, None, (), (state,), False, understanding.refusal, **notes
-            )
+                understanding.text, None, (), (state,), False, understanding.refusal,
+                corrections=corrections, ignored=ignored,
+            )  # fmt: skip
         steps = [
             _Segment(
                 s.text,
@@ -177,12 +178,13 @@ class Predictor:
         if refused is not None:
             kind = _kind_of({s.step.kind for s in steps}, len(steps))
             return CommandResult(
-                understanding.text, kind, (refused,), (state,), False, refused.message, **notes
-            )
+                understanding.text, kind, (refused,), (state,), False, refused.message,
+                corrections=corrections, ignored=ignored,
+            )  # fmt: skip
         result = self._execute(
             understanding.text, steps, state, execute=execute, disturbances=disturbances
         )
-        return replace(result, **notes)
+        return replace(result, corrections=corrections, ignored=ignored)
 
     def execute_task(
         self,

@@ -165,7 +165,7 @@ def delivery_values(
     key = ("delivery_values", target, agent_target, blocked)
     cached = compiled.tables.get(key)
     if cached is not None and (cached.complete or max_states is None):
-        return cached  # type: ignore[no-any-return]
+        return cached
     check_deadline("building the heuristic")
     neighbour = compiled.neighbour
     near = compiled.near  # free neighbours: also guards ``behind`` against row wrap-around

@@ -109,7 +109,7 @@ class CompiledLayout:
         key = ("distances", sources, blocked)
         cached = self.tables.get(key)
         if cached is not None:
-            return cached  # type: ignore[no-any-return]
+            return cached
         check_deadline("computing distance tables")
         dist = [INF] * self.n_cells
         queue: deque[int] = deque()

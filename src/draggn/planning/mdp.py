@@ -191,7 +191,7 @@ def value_iteration(
     dead = ~_can_reach_goal(n, goal_mask, src // N_ACTIONS, dst)
     values = np.zeros(n)
     values[dead] = -dead_end_cost
-    q = np.zeros((n, N_ACTIONS))
+    q: np.ndarray = np.zeros((n, N_ACTIONS))
     converged = False
     iterations = 0
     for iterations in range(1, max_iterations + 1):  # noqa: B007 - count is reported

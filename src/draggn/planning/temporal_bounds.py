@@ -118,7 +118,7 @@ class CellTables:
         if table is None:
             check_deadline("building the temporal bounds")
             table = self.compiled.tables.put(key, self._need(formula, allowed))
-        return table  # type: ignore[return-value]
+        return table
 
     def _need(self, formula: Formula, allowed: frozenset[int]) -> Table:
         op = formula.op
@@ -168,7 +168,7 @@ class CellTables:
         if table is None:
             check_deadline("building the temporal bounds")
             table = self.compiled.tables.put(key, self._residual(formula))
-        return table  # type: ignore[return-value]
+        return table
 
     def _residual(self, formula: Formula) -> Table:
         n_cells = self.compiled.n_cells
@@ -245,4 +245,4 @@ class ResidualBounds:
             model = GoalModel(None, ((index, cells),), None)
             bound = make_heuristic(model, self.compiled, self.blocked)
             tables.put(key, bound, heuristic_bytes(self.compiled, 1))
-        return bound  # type: ignore[no-any-return]
+        return bound

@@ -232,7 +232,7 @@ def _documentation(app: FastAPI) -> None:
     try:
         import fastapi_offline
     except ImportError:
-        fastapi_offline = None
+        fastapi_offline = None  # type: ignore[assignment]
     if fastapi_offline is None:
         note = (
             "<!doctype html><title>draggn API</title><p>The interactive API documentation "

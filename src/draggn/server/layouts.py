@@ -79,7 +79,7 @@ def load_example(entry: Traversable) -> State:
 
 def layout_listing(directory: Traversable | None) -> dict[str, Any]:
     """What ``GET /api/layouts`` answers: the names a request's ``layout`` may take."""
-    examples = []
+    examples: list[dict[str, Any]] = []
     for name, path in example_layouts(directory).items():
         try:
             state = load_example(path)

@@ -25,6 +25,7 @@ import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 from urllib.parse import urlencode
 
 from draggn.server.cdp import CHROMIUM, Page
@@ -101,7 +102,7 @@ def _free_port() -> int:
 
 
 @contextlib.contextmanager
-def running_server(app: object) -> Iterator[str]:
+def running_server(app: Any) -> Iterator[str]:
     """Serves ``app`` on 127.0.0.1 in a thread; yields its URL (ending in ``/``)."""
     import uvicorn
 

@@ -13,6 +13,7 @@ so rendering every step of an episode (``render_mode="rgb_array"``) stays cheap.
 
 from __future__ import annotations
 
+import os
 from collections.abc import Sequence
 from functools import lru_cache
 from io import BytesIO
@@ -66,7 +67,9 @@ def render_image(
     agent = state.agent
     if state.layout.in_grid(agent.x, agent.y):
         _draw_agent(draw, _box(agent.x, agent.y, height, scale), agent.direction)
-    small = grid.resize((grid.width // SUPERSAMPLE, grid.height // SUPERSAMPLE), Image.LANCZOS)
+    small = grid.resize(
+        (grid.width // SUPERSAMPLE, grid.height // SUPERSAMPLE), Image.Resampling.LANCZOS
+    )
     if title is None and caption is None:
         return small
     return _with_bands(small, cell, title, caption)
@@ -93,7 +96,7 @@ def render_rgb(state: State, *, cell: int = 16) -> np.ndarray:
 
 def save_gif(
     states: Sequence[State],
-    path: str | Path,
+    path: str | os.PathLike[str],
     captions: Sequence[str] | None = None,
     ms_per_frame: int = 400,
     *,
@@ -112,7 +115,7 @@ def save_gif(
         raise ValueError(f"ms_per_frame must be at least 10, got {ms_per_frame}")
     frames = [
         render_image(state, cell=cell, title=title, caption=None if captions is None else text)
-        for state, text in zip(states, captions or [None] * len(states), strict=True)
+        for state, text in zip(states, captions or [None] * len(states), strict=True)  # type: ignore[list-item]
     ]
     target = Path(path)
     data = _encode(
