@@ -329,3 +329,28 @@ def test_run_as_a_gif(client: TestClient) -> None:
         .json()["error"]
         .startswith("unknown built-in layout")
     )
+
+
+def test_the_default_server_bounds_each_plan_tighter_than_the_command_line(
+    default_model_dir: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A web request at the layout limit must answer in about 2 s, not the CLI's 20."""
+    import draggn.pipeline.execution as execution
+    from draggn.pipeline.predictor import SERVER_SETTINGS, PredictorSettings
+
+    budgets: list[float | None] = []
+    original = execution.execute
+
+    def recording(*args, **kwargs):
+        budgets.append(kwargs.get("timeout"))
+        return original(*args, **kwargs)
+
+    monkeypatch.setattr(execution, "execute", recording)
+    trained = default_model_dir
+    monkeypatch.setattr(
+        "draggn.pipeline.default_model.ensure_default_model", lambda progress=True: trained
+    )
+    answer = TestClient(create_app()).post("/api/run", json={"text": "go to the red room"})
+    assert answer.status_code == 200
+    assert budgets == [SERVER_SETTINGS.plan_timeout]
+    assert SERVER_SETTINGS.plan_timeout < PredictorSettings().plan_timeout

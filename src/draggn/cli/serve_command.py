@@ -34,9 +34,10 @@ def serve(args: argparse.Namespace) -> int:
         ) from None
     from draggn.pipeline import Predictor
     from draggn.pipeline.default_model import default_model_dir
+    from draggn.pipeline.predictor import SERVER_SETTINGS
 
     # load (or train) the model once, before accepting requests
-    predictor = Predictor.load(args.model)
+    predictor = Predictor.load(args.model, SERVER_SETTINGS)
     app = create_app(lambda: predictor, model_directory=args.model or default_model_dir())
     print(f"draggn: serving on http://{args.host}:{args.port}/ (Ctrl-C to stop)")
     uvicorn.run(app, host=args.host, port=args.port, log_level="warning")

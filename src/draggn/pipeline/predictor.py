@@ -82,6 +82,11 @@ class PredictorSettings:
     max_steps: int = 500
 
 
+#: what a server's predictor may spend on one plan: a web request at the layout limit
+#: answers within about 2 s (then "planner timed out"), where a command line waits longer
+SERVER_SETTINGS = PredictorSettings(plan_timeout=2.0)
+
+
 class Predictor:
     """A grounding model plus the settings that turn its output into behaviour."""
 

@@ -52,6 +52,7 @@ from draggn.errors import DraggnError
 from draggn.models.storage import training_shortfall
 from draggn.models.understanding import MAX_COMMAND_CHARACTERS
 from draggn.pipeline import Predictor
+from draggn.pipeline.predictor import SERVER_SETTINGS
 from draggn.server.guard import (
     MAX_BODY_BYTES,
     MAX_JSON_DEPTH,
@@ -311,7 +312,9 @@ def create_app(
         from draggn.pipeline.default_model import default_model_dir
 
         model_directory = default_model_dir()
-    holder = PredictorHolder(factory or (lambda: Predictor.default(progress=False)))
+    holder = PredictorHolder(
+        factory or (lambda: Predictor.default(SERVER_SETTINGS, progress=False))
+    )
     app = FastAPI(
         title="draggn",
         summary="Command a robot in plain English (DRAGGN).",
