@@ -95,19 +95,6 @@ def table3_grids(
     return grids
 
 
-def plan_runs(
-    seeds: Sequence[int],
-    epochs: int,
-    curve_sizes: Sequence[int],
-    learning_rate: float,
-    action_text: str = ACTION_TEXT_CHARACTERS,
-    archs: Sequence[Architecture] = PAPER_ARCHITECTURES,
-) -> list[RunSpec]:
-    """Every model x split x seed, plus learning-curve subsets (first seed only)."""
-    grids = table3_grids(seeds, epochs, curve_sizes, learning_rate, action_text, archs)
-    return plan_specs(grids)
-
-
 def reproduce(
     data_dir: str | os.PathLike[str],
     out: str | os.PathLike[str],
