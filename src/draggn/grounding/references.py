@@ -22,6 +22,7 @@ from __future__ import annotations
 import re
 from collections.abc import Sequence
 
+from draggn.constants import Color
 from draggn.errors import GroundingError
 from draggn.grounding.mentions import describe_block
 from draggn.grounding.module import resolve_block
@@ -69,10 +70,10 @@ def _to_here(match: re.Match[str], state: State, rewrites: list[Correction]) -> 
     words = match.group("object").split(" ")
     if words[-1] not in SHAPE_NAMES and words[-1] not in OBJECT_NAMES:
         return match.group(0)
-    room = state.layout.room_at(state.agent.x, state.agent.y)
-    if room is None or len(state.layout.rooms_with_color(room.color)) != 1:
+    color = robots_room_color(state)
+    if color is None:
         return match.group(0)
-    read_as = f"{match.group('verb')} {match.group('object')} to the {room.color.value} room"
+    read_as = f"{match.group('verb')} {match.group('object')} to the {color.value} room"
     return _rewrite(match, read_as, rewrites)
 
 
@@ -95,6 +96,14 @@ def _by_contents(match: re.Match[str], state: State, rewrites: list[Correction])
     if room is None or len(state.layout.rooms_with_color(room.color)) != 1:
         return match.group(0)
     return _rewrite(match, f"the {room.color.value} room", rewrites)
+
+
+def robots_room_color(state: State) -> Color | None:
+    """The colour of the room the robot stands in, if that colour names it alone."""
+    room = state.layout.room_at(state.agent.x, state.agent.y)
+    if room is None or len(state.layout.rooms_with_color(room.color)) != 1:
+        return None
+    return room.color
 
 
 def _rewrite(match: re.Match[str], replacement: str, rewrites: list[Correction]) -> str:

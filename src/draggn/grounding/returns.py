@@ -22,6 +22,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from draggn.constants import Color
+from draggn.grounding.references import robots_room_color
 from draggn.language import lexicon as lx
 from draggn.language.schema import CallableUnit, Step, UnitKind, room_descriptor
 from draggn.language.spelling import Correction
@@ -69,11 +70,11 @@ def split_return(tokens: Sequence[str], state: State) -> tuple[list[str], Return
     ending = next((e for e in RETURN_ENDINGS if tuple(words[-len(e) :]) == e), None)
     if ending is None or len(words) == len(ending):
         return None
-    room = state.layout.room_at(state.agent.x, state.agent.y)
-    if room is None or len(state.layout.rooms_with_color(room.color)) != 1:
+    start = robots_room_color(state)
+    if start is None:
         return None
     kept = words[: -len(ending)]
-    return kept, Return(" ".join(token for token in ending if token != ","), room.color)
+    return kept, Return(" ".join(token for token in ending if token != ","), start)
 
 
 def come_back_step(last: Step, start: Color) -> Step | None:
