@@ -17,6 +17,7 @@ from draggn.grounding import (
     resolve_block,
     resolve_room,
 )
+from draggn.grounding.mentions import AFTER_OBJECT, DETERMINERS, unknown_objects
 from draggn.language.schema import CallableUnit, Step, room_descriptor
 from draggn.world import Goal, State, classic_state
 from draggn.world.generate import random_world
@@ -144,6 +145,42 @@ def test_describe_block(text: str, colors: set, shapes: set) -> None:
     description = describe_block(text.split())
     assert description.colors == frozenset(colors)
     assert description.shapes == frozenset(shapes)
+
+
+determiners = st.sampled_from(sorted(DETERMINERS))
+followers = st.sampled_from(sorted(AFTER_OBJECT))
+colour_words = st.sampled_from(["", "red ", "green ", "yellow "])
+
+
+@given(determiners, colour_words, followers, st.sampled_from(["quokka", "zorblat", "lamp"]))
+def test_an_unknown_word_where_a_block_is_named_is_found(determiner, colour, after, word):
+    tokens = f"take {determiner} {colour}{word} {after} the red room".split()
+    assert unknown_objects(tokens, {word}) == (f"{colour}{word}",)
+    description = describe_block([t for t in tokens if t != word], unknown_objects(tokens, {word}))
+    assert description.unknown_noun == f"{colour}{word}"
+    assert str(description) == f"{colour}{word}"
+    assert not description.matches(classic_state().blocks[0])
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "go to the red room xyzzy",  # not where a block is named
+        "please xyzzy go to the red room",
+        "take the xyzzy basket to the red room",  # a known shape follows: an adjective
+        "go up xyzzy",
+    ],
+)
+def test_unknown_words_elsewhere_are_not_taken_for_a_block(text: str) -> None:
+    assert unknown_objects(text.split(), {"xyzzy"}) == ()
+
+
+def test_a_shape_named_beside_an_unknown_word_still_describes_the_block() -> None:
+    tokens = ["take", "the", "basket", "and", "the", "xyzzy", "to", "the", "green", "room"]
+    found = unknown_objects(tokens, {"xyzzy"})
+    assert found == ("xyzzy",)
+    described = describe_block([t for t in tokens if t != "xyzzy"], found)
+    assert described.unknown_noun is None and described.shapes == {Shape.BASKET}
 
 
 def _bag_and_backpack_world() -> State:

@@ -81,6 +81,27 @@ def test_a_block_the_world_lacks_is_refused_before_anything_moves(predictor, tex
     assert "the only block is a red basket" in (result.message or "")
 
 
+@pytest.mark.parametrize(
+    ("text", "thing"),
+    [
+        ("take the quokka to the red room", "quokka"),
+        ("push the green zorblat into the blue room", "green zorblat"),
+        ("put the flumph in the green room", "flumph"),
+        ("walk two steps west then move the quokka to the green room", "quokka"),
+    ],
+)
+def test_an_object_the_model_has_no_word_for_is_not_taken_for_the_block(
+    predictor, text, thing
+) -> None:
+    """The model never reads unknown words: "take the quokka to ..." reaches it as "take
+    the to ...", which it grounds as moving *a* block; the robot must say it has no such
+    thing instead of moving the basket."""
+    result = predictor.run(text, classic_state())
+    assert result.outcome is Outcome.REFUSED, describe_result(result)
+    assert result.trace == (classic_state(),)
+    assert f"there is no {thing} here; the only block is a red basket" in (result.message or "")
+
+
 def test_more_steps_than_a_movement_takes_are_refused(predictor: Predictor) -> None:
     result = predictor.run("go north twenty steps", classic_state())
     assert result.outcome is Outcome.REFUSED

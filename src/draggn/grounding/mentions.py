@@ -11,12 +11,13 @@ every block, and the Grounding Module reports an ambiguity if that is more than 
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Container, Sequence
 
 from draggn.constants import Color, Shape
 from draggn.grounding.module import BlockDescription
 from draggn.language.lexicon import (
     COLOR_NAMES,
+    INTO,
     OBJECT_NAMES,
     ROOM_NAMES,
     SHAPE_NAMES,
@@ -24,9 +25,22 @@ from draggn.language.lexicon import (
 )
 from draggn.world.state import State
 
+#: words that introduce the block a command moves ("take *the* basket ...")
+DETERMINERS = frozenset({"the", "a", "an", "that", "this", "my", "your"})
+#: words that may follow a block's name: where it goes or comes from, or the clause's end
+AFTER_OBJECT = frozenset(
+    {w for w, _ in INTO if " " not in w}
+    | {"onto", "on", "toward", "over", "here", "there", "from", "out", "back", ",", "."}
+)
 
-def describe_block(tokens: Sequence[str]) -> BlockDescription:
-    """The block description in a tokenised, lower-cased command."""
+
+def describe_block(tokens: Sequence[str], unknown_objects: Sequence[str] = ()) -> BlockDescription:
+    """The block description in a tokenised, lower-cased command.
+
+    ``unknown_objects`` (:func:`unknown_objects` of the command as typed) name a block only
+    when ``tokens`` name no shape: then the description is of that unknown thing, which no
+    block matches ("take the lamp to the red room" in a world of one basket).
+    """
     shapes: frozenset[Shape] = frozenset()
     named: Shape | None = None
     colors: frozenset[Color] = frozenset()
@@ -37,7 +51,31 @@ def describe_block(tokens: Sequence[str]) -> BlockDescription:
             following = tokens[index + 1] if index + 1 < len(tokens) else ""
             if following in SHAPE_NAMES or following in OBJECT_NAMES:
                 colors = COLOR_NAMES[token]
+    if not shapes and unknown_objects:
+        return BlockDescription(colors=colors, unknown_noun=unknown_objects[0])
     return BlockDescription(colors=colors, shapes=shapes, named_shape=named)
+
+
+def unknown_objects(tokens: Sequence[str], unknown: Container[str]) -> tuple[str, ...]:
+    """The ``unknown`` words of ``tokens`` that stand where a command names a block: after a
+    determiner (and perhaps a colour, kept with it), before where it goes or the clause's
+    end ("take the lamp to the red room": "lamp"; "bring the green umbrella here": "green
+    umbrella").
+
+    The model never reads unknown words, so without this "take the lamp to the red room"
+    would read as "take the to the red room" and move whatever block there is.
+    """
+    found: list[str] = []
+    for index, token in enumerate(tokens):
+        if token not in unknown:
+            continue
+        before = index - 1
+        if before >= 1 and tokens[before] in COLOR_NAMES:
+            before -= 1
+        after = tokens[index + 1] if index + 1 < len(tokens) else "."
+        if before >= 0 and tokens[before] in DETERMINERS and after in AFTER_OBJECT:
+            found.append(" ".join(tokens[before + 1 : index + 1]))  # with its colour
+    return tuple(dict.fromkeys(found))
 
 
 def world_words(state: State) -> tuple[str, ...]:

@@ -36,17 +36,22 @@ class BlockDescription:
     #: the shape the command calls by its very name ("bag"), if any: among several blocks
     #: that match, a bag beside a backpack, the one of this shape is meant
     named_shape: Shape | None = None
+    #: a word nobody knows where the command names its block ("take the lamp to ..."): it
+    #: matches no block, so the robot says what the world has instead of moving another
+    unknown_noun: str | None = None
 
     def matches(self, block: Block) -> bool:
         return (
-            (not self.colors or block.color in self.colors)
+            self.unknown_noun is None
+            and (not self.colors or block.color in self.colors)
             and (not self.shapes or block.shape in self.shapes)
             and (self.name is None or block.name == self.name)
         )
 
     def __str__(self) -> str:
         words = ["/".join(sorted(c.value for c in self.colors))] if self.colors else []
-        words.append("/".join(sorted(s.value for s in self.shapes)) if self.shapes else "block")
+        shapes = "/".join(sorted(s.value for s in self.shapes)) if self.shapes else "block"
+        words.append(self.unknown_noun or shapes)
         if self.name:
             words.append(self.name)
         return " ".join(words)

@@ -27,7 +27,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, replace
 
-from draggn.grounding.mentions import world_words
+from draggn.grounding.mentions import unknown_objects, world_words
 from draggn.grounding.references import resolve_references
 from draggn.grounding.returns import Return, come_back_step, split_return
 from draggn.language import lexicon as lx
@@ -73,6 +73,9 @@ class Understanding:
     reading: Reading
     segments: tuple[SegmentReading, ...] = ()
     refusal: str | None = None
+    #: words the model does not know where the command names its block ("take the *lamp*
+    #: to the red room"): the Grounding Module finds no such block instead of another one
+    unknown_objects: tuple[str, ...] = ()
 
     @property
     def task(self) -> Task | None:
@@ -107,6 +110,17 @@ def read_command(model: GroundingModel, text: str, state: State | None = None) -
     if not rewrites:
         return reading
     return replace(reading, tokens=tuple(tokens), corrections=reading.corrections + tuple(rewrites))
+
+
+def unknown_object_words(model: GroundingModel, text: str, reading: Reading) -> tuple[str, ...]:
+    """The words of ``text`` its ``reading`` ignores that stand where a block is named
+    (:func:`~draggn.grounding.mentions.unknown_objects`), found in the text as typed, with
+    the reading's spelling corrections, since the reading itself no longer has them."""
+    if not reading.ignored:
+        return ()
+    read_as = {c.typed: c.read_as for c in reading.corrections}
+    typed = [read_as.get(token, token) for token in model.config.tokens(text)]
+    return unknown_objects(typed, frozenset(reading.ignored))
 
 
 # -- gates ----------------------------------------------------------------------------------
@@ -249,7 +263,8 @@ def understand(
             grounded = back
             corrections = (*reading.corrections, item.comes_back.correction())
             reading = replace(reading, corrections=corrections)
-        results[index] = Understanding(item.text, reading, grounded, problem)
+        objects = unknown_object_words(model, item.text, reading)
+        results[index] = Understanding(item.text, reading, grounded, problem, objects)
     return [r for r in results if r is not None]
 
 

@@ -176,6 +176,7 @@ class Predictor:
                 s.prediction.task.steps[0],
                 s.confidence,
                 s.prediction.alternatives,
+                understanding.unknown_objects,
             )
             for s in understanding.segments
         ]
@@ -292,7 +293,8 @@ class Predictor:
         return True
 
     def _ground(self, segment: _Segment, state: State) -> GroundedGoal:
-        block, lenient = describe_block(segment.tokens), self.settings.lenient_blocks
+        block = describe_block(segment.tokens, segment.unknown_objects)
+        lenient = self.settings.lenient_blocks
         if segment.step.unit.is_temporal:
             return bind_formula(segment.step.formula(), state, block, lenient=lenient)
         return ground_step(segment.step, state, block, lenient=lenient)
@@ -371,6 +373,8 @@ class _Segment:
     confidence: float
     #: the model's next readings with their probabilities
     alternatives: tuple[Alternative, ...] = ()
+    #: the command's unknown words where it names its block (``Understanding``'s)
+    unknown_objects: tuple[str, ...] = ()
 
 
 def _cannot_ground(segment: _Segment, error: GroundingError) -> GroundedStep:
