@@ -108,3 +108,25 @@ def test_the_predictor_brings_the_block_here(predictor) -> None:
     result = predictor.run("bring the basket here", classic_state())
     assert result.success, result.message
     assert result.grounded_goal == "blockInRoom block0 room2"
+
+
+@pytest.mark.parametrize(
+    ("text", "read"),
+    [
+        ("move the blue 1 to the red room", "move the blue backpack to the red room"),
+        ("push that yellow one into the green room", "push that yellow chair into the green room"),
+        ("take the green 1 to the blue room", "take the green bag to the blue room"),
+        ("move the white 1 to the red room", "move the white 1 to the red room"),  # no colour
+        ("take the red 1 to the green room", "take the red basket to the green room"),
+        ("go into the green one", "go into the green one"),  # a room: no verb moving a block
+        ("move the blue 1 step up", "move the blue 1 step up"),  # a count, not a block
+    ],
+)
+def test_the_colour_one_is_the_one_block_of_that_colour(text: str, read: str) -> None:
+    tokens, rewrites = resolve_references(text.split(), load_world(FIVE_ROOMS))
+    assert " ".join(tokens) == read
+    assert [str(r) for r in rewrites] == (
+        []
+        if read == text
+        else [f"read '{' '.join(text.split()[:3])} one' as '{' '.join(read.split()[:4])}'"]
+    )

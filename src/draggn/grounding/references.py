@@ -14,7 +14,8 @@ and reports each rewrite like a spelling correction:
   that matches no block, or several, or a block between rooms, is left as it is (the
   Grounding Module or the model then says what is wrong);
 * here: "bring / take / push the OBJ (over) here" -> "... the OBJ to the C room", C the colour
-  of the room the robot stands in now.
+  of the room the robot stands in now;
+* "move / take / push the C one" -> "... the C SHAPE", the one block of colour C.
 """
 
 from __future__ import annotations
@@ -26,7 +27,14 @@ from draggn.constants import Color
 from draggn.errors import GroundingError
 from draggn.grounding.mentions import describe_block
 from draggn.grounding.module import resolve_block
-from draggn.language.lexicon import CARRY, COLOR_NAMES, OBJECT_NAMES, SHAPE_NAMES
+from draggn.language.lexicon import (
+    CARRY,
+    COLOR_NAMES,
+    OBJECT_NAMES,
+    SHAPE_NAMES,
+    SINGULAR_NOUN,
+    STEP_NOUNS,
+)
 from draggn.language.spelling import Correction
 from draggn.world.state import State
 
@@ -53,6 +61,15 @@ _HERE = re.compile(
 )
 
 
+#: a block called "the blue one" by the verb that moves it ("move the blue one to ..."); the
+#: reader has made "one" the number 1 by then, as for every count
+_COLOR_ONE = re.compile(
+    rf"\b(?P<verb>{'|'.join(w for w, _ in CARRY if ' ' not in w)}) (?P<det>the|that|this) "
+    r"(?P<color>[a-z]+) (?:one|1)\b"
+    rf"(?! (?:{'|'.join(sorted({w for w, _ in STEP_NOUNS} | set(SINGULAR_NOUN.values())))})\b)"
+)
+
+
 def resolve_references(tokens: Sequence[str], state: State) -> tuple[list[str], list[Correction]]:
     """``tokens`` with rooms named by looks or contents rewritten as "the C room"."""
     text = " ".join(tokens)
@@ -62,6 +79,7 @@ def resolve_references(tokens: Sequence[str], state: State) -> tuple[list[str], 
     for pattern in _CONTENTS:
         text = pattern.sub(lambda m: _by_contents(m, state, rewrites), text)
     text = _HERE.sub(lambda m: _to_here(m, state, rewrites), text)
+    text = _COLOR_ONE.sub(lambda m: _by_color_one(m, state, rewrites), text)
     return (text.split(" ") if text else []), rewrites
 
 
@@ -75,6 +93,22 @@ def _to_here(match: re.Match[str], state: State, rewrites: list[Correction]) -> 
         return match.group(0)
     read_as = f"{match.group('verb')} {match.group('object')} to the {color.value} room"
     return _rewrite(match, read_as, rewrites)
+
+
+def _by_color_one(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
+    """ "move the blue one" -> "move the blue backpack", when one block is blue; the models
+    would read "one" as a count. Several such blocks, or none, are left to the Grounding
+    Module to report."""
+    color = match.group("color")
+    if color not in COLOR_NAMES:
+        return match.group(0)
+    try:
+        block = resolve_block(describe_block([color, "block"]), state)
+    except GroundingError:
+        return match.group(0)
+    said = f"{match.group('verb')} {match.group('det')} {color}"
+    rewrites.append(Correction(f"{said} one", f"{said} {block.shape.value}"))  # as typed
+    return f"{said} {block.shape.value}"
 
 
 def _by_looks(match: re.Match[str], rewrites: list[Correction]) -> str:
