@@ -37,3 +37,24 @@ def test_ray_and_the_process_pool_give_the_same_numbers(tiny_data_dir, tmp_path)
     again = sweep(tiny_data_dir, tmp_path / "ray", [GRID], backend=ProcessPoolBackend(1),
                   progress=False)  # fmt: skip
     assert numbers_of(again) == numbers_of(pool)
+
+
+def test_a_local_ray_runs_its_workers_at_the_niceness_of_the_pool() -> None:
+    """A local Ray started for a sweep must not nice its workers below everything else on
+    the cores (Ray's default, 15, made Table 3 29% slower than the process pool)."""
+    import ray
+
+    from draggn.models.backends import LOCAL_WORKER_NICENESS, _init_ray
+
+    _init_ray(ray, None, 1)
+    try:
+
+        @ray.remote(num_cpus=1)
+        def niceness() -> int:
+            import os
+
+            return os.nice(0)
+
+        assert ray.get(niceness.remote()) == LOCAL_WORKER_NICENESS == 0
+    finally:
+        ray.shutdown()

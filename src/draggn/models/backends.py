@@ -29,6 +29,8 @@ from draggn.models.sweep import Job, JobData, RunOutput, execute_job
 Finished = Callable[[Job, list[RunOutput]], None]
 #: how often a Ray task is tried again after its worker died
 DEFAULT_RAY_RETRIES = 3
+#: the niceness of the workers of a local Ray this backend starts (Ray's own default: 15)
+LOCAL_WORKER_NICENESS = 0
 #: seconds between checks of the Ray tasks (Ctrl-C is seen at least this often)
 _RAY_POLL_SECONDS = 0.5
 
@@ -152,6 +154,11 @@ def _init_ray(ray: Any, address: str | None, cpus: int | None) -> None:
     options: dict[str, Any] = {"log_to_driver": False}
     if address is None:
         options.update(num_cpus=cpus, include_dashboard=False, configure_logging=False)
+        # Ray runs task workers at niceness 15 so that its own daemons stay responsive on a
+        # shared node; on a Ray started just for this sweep the workers are the work, and at
+        # 15 every other process on the cores comes first (Table 3 at 125 epochs: 1578 s at
+        # 15, the process pool's 1224 s; the first jobs at 0 train as fast as the pool's)
+        options["_system_config"] = {"worker_niceness": LOCAL_WORKER_NICENESS}
     try:
         # "local" starts a Ray of our own even when `ray start` left a cluster on this machine
         # (ray.init() alone would join that one, CPUs, other users' tasks and all)
