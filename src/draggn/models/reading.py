@@ -46,6 +46,9 @@ class Reading:
     corrections: tuple[Correction, ...] = ()
     #: words the model does not know even after correction: they carry no meaning for it
     ignored: tuple[str, ...] = ()
+    #: every token as read, corrected, the ignored words still in place: where an unknown
+    #: word stood says what it was ("take the *lamp* to ...": an object)
+    read_words: tuple[str, ...] = ()
 
     @property
     def text(self) -> str:
@@ -72,10 +75,11 @@ def read_tokens(
     """``text`` as a model with ``config`` and ``vocabulary`` reads it."""
     tokens = config.tokens(text, kind)
     if not config.correct_spelling or (config.action_characters and kind is UnitKind.ACTION):
-        return Reading(tuple(tokens), (), _ignored(tokens, vocabulary))
+        return Reading(tuple(tokens), (), _ignored(tokens, vocabulary), tuple(tokens))
     corrected, corrections = _corrected(config, corrector_for(vocabulary, tuple(world)), tokens)
     ignored = _ignored(corrected, vocabulary)
-    return Reading(tuple(_known(corrected, vocabulary)), tuple(corrections), ignored)
+    known = tuple(_known(corrected, vocabulary))
+    return Reading(known, tuple(corrections), ignored, tuple(corrected))
 
 
 def _corrected(

@@ -112,17 +112,6 @@ def read_command(model: GroundingModel, text: str, state: State | None = None) -
     return replace(reading, tokens=tuple(tokens), corrections=reading.corrections + tuple(rewrites))
 
 
-def unknown_object_words(model: GroundingModel, text: str, reading: Reading) -> tuple[str, ...]:
-    """The words of ``text`` its ``reading`` ignores that stand where a block is named
-    (:func:`~draggn.grounding.mentions.unknown_objects`), found in the text as typed, with
-    the reading's spelling corrections, since the reading itself no longer has them."""
-    if not reading.ignored:
-        return ()
-    read_as = {c.typed: c.read_as for c in reading.corrections}
-    typed = [read_as.get(token, token) for token in model.config.tokens(text)]
-    return unknown_objects(typed, frozenset(reading.ignored))
-
-
 # -- gates ----------------------------------------------------------------------------------
 
 
@@ -263,7 +252,7 @@ def understand(
             grounded = back
             corrections = (*reading.corrections, item.comes_back.correction())
             reading = replace(reading, corrections=corrections)
-        objects = unknown_object_words(model, item.text, reading)
+        objects = unknown_objects(reading.read_words, frozenset(reading.ignored))
         results[index] = Understanding(item.text, reading, grounded, problem, objects)
     return [r for r in results if r is not None]
 
