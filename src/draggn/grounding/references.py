@@ -26,7 +26,7 @@ from collections.abc import Sequence
 from draggn.constants import Color
 from draggn.errors import GroundingError
 from draggn.grounding.mentions import describe_block
-from draggn.grounding.module import resolve_block
+from draggn.grounding.module import BlockDescription, resolve_block
 from draggn.language.lexicon import (
     CARRY,
     COLOR_NAMES,
@@ -54,9 +54,11 @@ _CONTENTS = [
 ]
 
 
+#: the one-word verbs that move a block ("push", "take", ...), as a regular alternation
+_CARRY_VERB = "|".join(w for w, _ in CARRY if " " not in w)
 #: a block brought "here": to the room the robot stands in ("bring the basket over here")
 _HERE = re.compile(
-    rf"\b(?P<verb>{'|'.join(w for w, _ in CARRY if ' ' not in w)}) (?P<object>(?:the|that|this) "
+    rf"\b(?P<verb>{_CARRY_VERB}) (?P<object>(?:the|that|this) "
     r"(?:[a-z]+ )?[a-z]+) (?:over )?here\b"
 )
 
@@ -64,7 +66,7 @@ _HERE = re.compile(
 #: a block called "the blue one" by the verb that moves it ("move the blue one to ..."); the
 #: reader has made "one" the number 1 by then, as for every count
 _COLOR_ONE = re.compile(
-    rf"\b(?P<verb>{'|'.join(w for w, _ in CARRY if ' ' not in w)}) (?P<det>the|that|this) "
+    rf"\b(?P<verb>{_CARRY_VERB}) (?P<det>the|that|this) "
     r"(?P<color>[a-z]+) (?:one|1)\b"
     rf"(?! (?:{'|'.join(sorted({w for w, _ in STEP_NOUNS} | set(SINGULAR_NOUN.values())))})\b)"
 )
@@ -103,12 +105,11 @@ def _by_color_one(match: re.Match[str], state: State, rewrites: list[Correction]
     if color not in COLOR_NAMES:
         return match.group(0)
     try:
-        block = resolve_block(describe_block([color, "block"]), state)
+        block = resolve_block(BlockDescription(colors=COLOR_NAMES[color]), state)
     except GroundingError:
         return match.group(0)
     said = f"{match.group('verb')} {match.group('det')} {color}"
-    rewrites.append(Correction(f"{said} one", f"{said} {block.shape.value}"))  # as typed
-    return f"{said} {block.shape.value}"
+    return _rewrite(match, f"{said} {block.shape.value}", rewrites, typed=f"{said} one")
 
 
 def _by_looks(match: re.Match[str], rewrites: list[Correction]) -> str:
@@ -140,6 +141,9 @@ def robots_room_color(state: State) -> Color | None:
     return room.color
 
 
-def _rewrite(match: re.Match[str], replacement: str, rewrites: list[Correction]) -> str:
-    rewrites.append(Correction(match.group(0), replacement))
+def _rewrite(
+    match: re.Match[str], replacement: str, rewrites: list[Correction], typed: str | None = None
+) -> str:
+    """``replacement``, recorded as a correction of ``typed`` (default: what matched)."""
+    rewrites.append(Correction(typed or match.group(0), replacement))
     return replacement
