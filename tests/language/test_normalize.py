@@ -52,6 +52,9 @@ def test_tokens_of_normal_text_survive_a_round_trip(text: str) -> None:
         ("push the chair & go back", "push the chair and go back"),
         ('go to the "red" room (please)', "go to the red room please"),
         ("go\u200b up\ttwo", "go up two"),
+        ("go to the room that isn t red", "go to the room that isn't red"),
+        ("you can t enter the green room", "you can't enter the green room"),
+        ("go to the chin t room", "go to the chin t room"),
     ],
 )
 def test_examples(typed: str, normal: str) -> None:

@@ -21,7 +21,7 @@ from draggn.language.tokenize import tokenize
         ),
         (
             "go to the red room then go to the green room",
-            ["go to the red room then go to the green room"],
+            ["go to the red room", "then go to the green room"],
         ),
         (
             "go up two steps, take the basket to the green room and then go left",
@@ -65,7 +65,7 @@ from draggn.language.tokenize import tokenize
         ),
         (
             "robot c, move to the red room and then move to the green room",
-            ["robot c , move to the red room and then move to the green room"],
+            ["robot c , move to the red room", "and then move to the green room"],
         ),
         (
             "move to the purple room and go to the laundry bin",
@@ -104,14 +104,78 @@ def test_names_a_room(text: str, expected: bool) -> None:
     assert names_a_room(tokenize(text)) is expected
 
 
+@pytest.mark.parametrize(
+    ("text", "segments"),
+    [
+        # a route of plain visits: one segment per room
+        (
+            "go to the yellow room, then to the green room",
+            "go to the yellow room | , then to the green room",
+        ),
+        (
+            "first go to the red room and then go to the blue room",
+            "go to the red room | and then go to the blue room",
+        ),
+        (
+            "go to the red room first then the green room",
+            "go to the red room | then the green room",
+        ),
+        (
+            "go to the red room, then the green room, then the blue room",
+            "go to the red room | , then the green room | , then the blue room",
+        ),
+        (
+            "can you go to the red room then the blue room please",
+            "can you go to the red room | then the blue room please",
+        ),
+        # one goal described by its way, or not a plain visit: kept whole
+        ("go to the red room and the green room", "go to the red room and the green room"),
+        (
+            "go to the red room and then to the red room",
+            "go to the red room and then to the red room",
+        ),
+        (
+            "from the green room go into the red room then into the blue room",
+            "from the green room go into the red room then into the blue room",
+        ),
+        (
+            "go through the yellow room and then into the red room",
+            "go through the yellow room and then into the red room",
+        ),
+        (
+            "enter the room that isn t yellow and then go to the green room",
+            "enter the room that isn t yellow and then go to the green room",
+        ),
+        (
+            "don't go to the red room, then go to the blue room",
+            "don't go to the red room , then go to the blue room",
+        ),
+        (
+            "go to the green room and stay there, then go to the red room",
+            "go to the green room and stay there , then go to the red room",
+        ),
+        (
+            "go to the red room then to the blue room and push the chair into the red room",
+            "go to the red room then to the blue room and push the chair into the red room",
+        ),
+    ],
+)
+def test_a_route_of_plain_visits_is_one_segment_per_room(text: str, segments: str) -> None:
+    """Rule 5 of the segmenter: a route is split only when every piece is a plain visit."""
+    assert segment_command(text) == segments.split(" | ")
+
+
 WORDS = ["go", "up", "down", "left", "two", "then", "and", ",", ".", "the", "red", "room", "chair"]
+ROUTE_WORDS = [*WORDS, "first", "green", "to", "through"]
 
 
-@given(st.lists(st.sampled_from(WORDS), max_size=30))
+@given(st.lists(st.sampled_from(ROUTE_WORDS), max_size=30))
 def test_segments_keep_every_token_in_order(words: list[str]) -> None:
+    """Every token, in order; only the "first" of a route split into rooms may go."""
     text = " ".join(words)
     pieces = segment_command(text)
-    assert [t for piece in pieces for t in tokenize(piece)] == tokenize(text)
+    kept = [t for piece in pieces for t in tokenize(piece)]
+    assert _only_firsts_dropped(kept, tokenize(text))
     assert all(piece.strip() for piece in pieces)
     if any(word.isalnum() for word in words):  # no piece is punctuation alone
         assert all(any(c.isalnum() for c in piece) for piece in pieces)
@@ -134,3 +198,14 @@ def test_the_up_of_pick_up_is_no_direction(text: str, directions: list[str]) -> 
     marked = zip(tokens, direction_positions(tokens), strict=True)
     found = [token for token, is_direction in marked if is_direction]
     assert found == directions
+
+
+def _only_firsts_dropped(kept: list[str], typed: list[str]) -> bool:
+    """Whether ``kept`` is ``typed`` with some "first" tokens left out."""
+    position = 0
+    for token in typed:
+        if position < len(kept) and kept[position] == token:
+            position += 1
+        elif token != "first":
+            return False
+    return position == len(kept)

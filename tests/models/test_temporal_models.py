@@ -13,6 +13,7 @@ from draggn.cli.main import main
 from draggn.language.schema import CallableUnit, Task, parse_label
 from draggn.models import load_model
 from draggn.models.evaluation import same_formula
+from draggn.world.ltl import equivalent, parse_formula
 
 COLORS = {"red": "R", "blue": "B", "green": "C", "yellow": "Y"}
 
@@ -78,8 +79,33 @@ def test_evaluate_ltl_file_scores_formulas_and_runs(
         ("F C", "F & B F C", False),  # a route is more than its end
         ("Left 2 | F & B F C", "Left 2 | F & B F C", True),
         ("Left 2 | F & B F C", "Left 3 | F & B F C", False),
+        # goals one after another mean the route through them
+        ("F & B F C", "F B | F C", True),
+        ("F & R F B | F C", "F R | F B | F C", True),
+        ("F & B F C", "F C | F B", False),
+        ("F B | F C", "& F B G ! R | F C", False),  # a constraint before "then": no route
     ],
 )
 def test_formula_column_compares_meanings(expected: str, predicted: str, same: bool) -> None:
     assert same_formula(parse_label(expected), parse_label(predicted)) is same
     assert isinstance(parse_label(expected), Task)
+
+
+@pytest.mark.parametrize(
+    ("label", "formula"),
+    [
+        ("F B", "F B"),
+        ("F B | F C", "F (B & F C)"),
+        ("F R | F B | F C", "F (R & F (B & F C))"),
+        ("F B | & F C G ! R", "F (B & (F C & G !R))"),  # then reach C, from there avoiding R
+        ("F & B F C | F R", "F (B & F (C & F R))"),
+        ("& F B G ! R | F C", None),
+        ("Left 2 | F C", None),
+    ],
+)
+def test_goals_one_after_another_are_one_formula(label: str, formula: str | None) -> None:
+    meaning = parse_label(label).formula()
+    if formula is None:
+        assert meaning is None
+    else:
+        assert meaning is not None and equivalent(meaning, parse_formula(formula))

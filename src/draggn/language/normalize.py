@@ -16,6 +16,9 @@ this function, in training and at inference alike:
    other punctuation (quotes, brackets, dashes, slashes, ``*``, ``#``) becomes a space;
    apostrophes inside words stay ("don't").
 4. Boundary marks at the start or end of the text carry no meaning and are removed.
+5. A negation typed with a space for its apostrophe ("isn t", as some data sets write
+   "isn't") is one word again: read as "isn" and "t", two words no model knows, the "not"
+   would be lost.
 
 Number words become digits in the tokeniser (``normalize_numbers``), which normalised models
 always use. The function is idempotent: normalising normalised text changes nothing.
@@ -38,6 +41,9 @@ _APOSTROPHES = frozenset("'’`´")
 
 _BOUNDARY_RUN = re.compile(r"[,.](?:\s*[,.])*")
 _SPACES = re.compile(r"\s+")
+_SPLIT_NEGATION = re.compile(
+    r"\b(is|are|was|were|do|does|did|has|have|had|ca|wo|should|could|would|must)n t\b"
+)
 
 
 def normalize_text(text: str) -> str:
@@ -53,6 +59,7 @@ def normalize_text(text: str) -> str:
     text = "".join(characters)
     text = _BOUNDARY_RUN.sub(_one_mark, text)
     text = _SPACES.sub(" ", text).strip()
+    text = _SPLIT_NEGATION.sub(r"\1n't", text)
     return _strip_edge_marks(text)
 
 

@@ -283,6 +283,16 @@ def _room_atom(descriptor: str, slot: Slot) -> ltl.RoomAtom:
     return ltl.RoomAtom(DESCRIPTOR_COLOR[descriptor], subject)
 
 
+def _followed_by(reach: ltl.Formula, rest: ltl.Formula) -> ltl.Formula:
+    """Reach goal ``reach`` (``F ...``), then ``rest`` from where it was reached: for
+    ``F (b & F c)`` that is where ``c`` is reached, so ``F (b & F (c & rest))``."""
+    (target,) = reach.args
+    if target.op is ltl.Op.AND and target.args[-1].op is ltl.Op.EVENTUALLY:
+        *others, later = target.args
+        return ltl.eventually(ltl.make_and([*others, _followed_by(later, rest)]))
+    return ltl.eventually(ltl.conj(target, rest))
+
+
 def _then(first: ltl.Formula, second: ltl.Formula) -> ltl.Formula:
     """``F (first & F second)``: first, and later second."""
     return ltl.eventually(ltl.conj(first, ltl.eventually(second)))
@@ -401,6 +411,23 @@ class Task:
         if UnitKind.GOAL in self.kinds:
             return None
         return tuple(a for step in self.steps for a in step.primitive_actions())
+
+    def formula(self) -> ltl.Formula | None:
+        """What the goal steps mean done one after another, as one formula: reach goals
+        ``F a``, ``F b`` then ``F c & G !d`` are ``F (a & F (b & (F c & G !d)))``, so that "go
+        to the red room, then to the green room" as two steps means the temporal data's
+        ``F (red & F green)``. ``None`` for a movement step, or when a step before the last
+        is not a reach goal (what "then" would mean after a constraint is no formula here).
+        """
+        if UnitKind.ACTION in self.kinds:
+            return None
+        *earlier, last = (step.formula() for step in self.steps)
+        route = last
+        for reach in reversed(earlier):
+            if reach.op is not ltl.Op.EVENTUALLY:
+                return None
+            route = _followed_by(reach, route)
+        return route
 
     def __str__(self) -> str:
         return " ; ".join(str(step) for step in self.steps)

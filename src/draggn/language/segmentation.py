@@ -16,13 +16,22 @@ go to the blue room" must reach them as two texts. The rules:
    "robot c") joins the goal description it follows or precedes: goal sentences in the data
    are full of such steps and asides, while every movement instruction says which way.
    Among movements it stays in the movement run, where the movement segmenter decides.
+5. Rule 2 has one exception: a plain visit of one room followed by "then" and a plain visit
+   of another ("go to the yellow room, then to the green room") is a route the user wants
+   walked, two goal segments. In the paper's classic world the first room lies on the way
+   to the second for every such sentence of its data, so ending in the last room was the
+   same run; in other worlds it is not, and the temporal data (Gopalan et al. 2018) labels
+   these sentences as a sequence. A clause with a block, a source ("from the red room"), a
+   constraint ("through", "avoid", "not") or more than one room stays in rule 2.
 """
 
 from __future__ import annotations
 
+from itertools import pairwise
+
 from draggn.constants import Shape
 from draggn.language.anchors import COLOR_WORDS, DOOR_WORDS, ROOM_WORDS, names_a_direction
-from draggn.language.lexicon import SHAPE_NAMES, SHAPE_OWN_NAMES
+from draggn.language.lexicon import OBJECT_NAMES, SHAPE_NAMES, SHAPE_OWN_NAMES
 from draggn.language.movements import segment_movements, split_on_boundaries
 from draggn.language.tokenize import tokenize
 
@@ -40,13 +49,13 @@ def segment_command(text: str) -> list[str]:
                 segments += segment_movements(" ".join(movement_run))
                 movement_run = []
             if goal_run and _moves_another_block(goal_run, undecided + clause):
-                segments.append(" ".join(goal_run))  # "... and the basket in the green room"
+                segments += _goal_segments(goal_run)  # "... and the basket in the green room"
                 goal_run = []
             goal_run += undecided + clause
             undecided = []
         elif not names_a_direction(clause):
             if goal_run and _moves_another_block(goal_run, clause):
-                segments.append(" ".join(goal_run))  # "..., then get the bag and ..."
+                segments += _goal_segments(goal_run)  # "..., then get the bag and ..."
                 goal_run = list(clause)
             elif goal_run:
                 goal_run += clause  # "..., take the basket": part of the goal it follows
@@ -54,7 +63,7 @@ def segment_command(text: str) -> list[str]:
                 undecided += clause
         else:
             if goal_run:
-                segments.append(" ".join(goal_run))
+                segments += _goal_segments(goal_run)
                 goal_run = []
             movement_run += undecided + clause
             undecided = []
@@ -62,8 +71,26 @@ def segment_command(text: str) -> list[str]:
     if movement_run:
         segments += segment_movements(" ".join(movement_run))
     if goal_run:
-        segments.append(" ".join(goal_run))
+        segments += _goal_segments(goal_run)
     return [s for s in segments if s.strip()]
+
+
+def _goal_segments(goal: list[str]) -> list[str]:
+    """One goal description as its segments: one, or one per room of a route (rule 5)."""
+    visits: list[list[str]] = []
+    for clause in split_on_boundaries(goal):
+        if visits and SEQUENCE_WORDS & set(clause) and names_a_room(clause):
+            visits.append(list(clause))
+        elif visits:
+            visits[-1] += clause
+        else:
+            visits.append(list(clause))
+    rooms = [_visited_room(visit) for visit in visits]
+    plain_route = all(rooms) and all(a != b for a, b in pairwise(rooms))
+    if len(visits) < 2 or not plain_route:
+        return [" ".join(goal)]
+    # "go to the red room first | , then ...": the order is now the segments'
+    return [" ".join(t for t in visit if t != "first") for visit in visits]
 
 
 def _moves_another_block(goal: list[str], clause: list[str]) -> bool:
@@ -76,6 +103,43 @@ def _moves_another_block(goal: list[str], clause: list[str]) -> bool:
     placed = _shapes_sent_to_a_room(goal)
     named = {shape for token in clause for shape in _shapes_meant(token)}
     return bool(placed) and bool(named) and not named & placed
+
+
+#: words that put one visit after another: "go to the red room, then to the green room"
+SEQUENCE_WORDS = frozenset(("then", "next", "afterwards", "finally", "after"))
+#: words that make a clause about a room more than a visit of it: a way to go or not to go,
+#: a room to leave, an object to move
+_MORE_THAN_A_VISIT = frozenset((
+    "through", "thru", "via", "passing", "past", "avoid", "avoiding", "without", "not",
+    "never", "no", "from", "out", "leave", "exit", "outside", "except", "around",
+    "it", "them", "stay", "staying", "keep", "while", "until", "before", "or",
+))  # fmt: skip
+
+
+#: negations as people type them: "isn't", "isnt", "isn t" (tokenised "isn", "t"), "dont"
+_NEGATIONS = frozenset(
+    [f"{stem}nt" for stem in ("is", "are", "do", "does", "was", "wo", "ca", "should", "must")]
+    + ["isn", "aren", "doesn", "wasn", "shouldn", "mustn"]
+)
+
+
+def _is_negation(token: str) -> bool:
+    return token.endswith("n't") or token in _NEGATIONS
+
+
+def _visited_room(tokens: list[str]) -> str | None:
+    """The colour of the one room ``tokens`` plainly go to, else None."""
+    if _MORE_THAN_A_VISIT & set(tokens) or any(
+        token in SHAPE_NAMES or token in OBJECT_NAMES - {"one"} or _is_negation(token)
+        for token in tokens
+    ):
+        return None
+    colours = [
+        token
+        for index, token in enumerate(tokens)
+        if token in COLOR_WORDS and not set(tokens[index + 1 : index + 2]) & DOOR_WORDS
+    ]
+    return colours[0] if len(colours) == 1 else None
 
 
 def _shapes_meant(token: str) -> frozenset[Shape]:
