@@ -133,9 +133,9 @@ def same_formula(expected: Task, predicted: Task) -> bool:
     """Goals done one after another whose formulas (:meth:`Task.formula`) are equivalent
     (one step ``reachThrough(red, green)`` and two steps "red room", "green room" are), or
     step by step: equal movements, and goals whose formulas are equivalent."""
-    wanted, said = expected.formula(), predicted.formula()
-    if wanted is not None and said is not None:
-        return equivalent(wanted, said)
+    expected_route, predicted_route = expected.formula(), predicted.formula()
+    if expected_route is not None and predicted_route is not None:
+        return equivalent(expected_route, predicted_route)
     if len(expected.steps) != len(predicted.steps):
         return False
     for wanted, said in zip(expected.steps, predicted.steps, strict=True):
