@@ -101,6 +101,27 @@ def test_most_everyday_temporal_commands_are_carried_out(predictor: Predictor) -
     assert done >= len(EVERYDAY) - 2
 
 
+@pytest.mark.parametrize(
+    ("text", "meant"),
+    [
+        ("walk to the yellow room and then to the green room", "F & Y F C"),
+        ("first head into the red room, then go to the yellow room", "F & R F Y"),
+        ("go to the yellow room first, then the red room, then the green room", "F & Y F & R F C"),
+    ],
+)
+def test_a_route_of_rooms_is_walked_room_by_room(
+    predictor: Predictor, text: str, meant: str
+) -> None:
+    """From the blue room the green and yellow rooms are next door: a route through another
+    room is a longer walk than its last room alone, and every room of it is visited."""
+    state = four_rooms_state()
+    result = predictor.run(text, state)
+    assert result.success, result.message
+    assert len(result.steps) == meant.count("F")
+    assert all(step.step.unit.value == "agentInRoom" for step in result.steps)
+    assert holds_on_run(parse_formula(meant), result.trace)
+
+
 def test_movement_then_constrained_goal(predictor: Predictor) -> None:
     result = predictor.run(
         "take one step up, then go to the green room without entering the red room",
