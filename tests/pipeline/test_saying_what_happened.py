@@ -88,18 +88,30 @@ def test_a_block_the_world_lacks_is_refused_before_anything_moves(predictor, tex
         ("push the green zorblat into the blue room", "green zorblat"),
         ("put the flumph in the green room", "flumph"),
         ("walk two steps west then move the quokka to the green room", "quokka"),
+        # read as the robot's own goal ("put a in the green room"), refused all the same
+        ("put a flumph in the green room", "flumph"),
+        ("carry a zorblat over to the blue room", "zorblat"),
     ],
 )
 def test_an_object_the_model_has_no_word_for_is_not_taken_for_the_block(
     predictor, text, thing
 ) -> None:
     """The model never reads unknown words: "take the quokka to ..." reaches it as "take
-    the to ...", which it grounds as moving *a* block; the robot must say it has no such
-    thing instead of moving the basket."""
+    the to ...", which it grounds as moving *a* block, or as going there itself; the robot
+    must say it has no such thing instead of moving the basket or itself."""
     result = predictor.run(text, classic_state())
     assert result.outcome is Outcome.REFUSED, describe_result(result)
     assert result.trace == (classic_state(),)
     assert f"there is no {thing} here; the only block is a red basket" in (result.message or "")
+
+
+@pytest.mark.parametrize("text", ["go to the red rm", "go into the green chamber"])
+def test_an_unknown_word_after_a_room_colour_is_no_object(predictor: Predictor, text) -> None:
+    """Where no block is moved, an unknown word after a colour may be the room's own noun
+    ("rm"): the robot goes there instead of looking for a "red rm" among its blocks."""
+    result = predictor.run(text, classic_state())
+    assert result.success, describe_result(result)
+    assert [s.step.unit.value for s in result.steps] == ["agentInRoom"]
 
 
 def test_more_steps_than_a_movement_takes_are_refused(predictor: Predictor) -> None:

@@ -27,10 +27,18 @@ from dataclasses import dataclass, replace
 
 from draggn.constants import Color, CommandKind, Outcome
 from draggn.errors import DraggnError, GroundingError, ModelError
-from draggn.grounding import describe_block, ground_step
+from draggn.grounding import describe_block, ground_step, resolve_block
 from draggn.grounding.mentions import loose_room_words
 from draggn.grounding.temporal import bind_formula
-from draggn.language.schema import DESCRIPTOR_COLOR, Step, Task, UnitKind, room_descriptor
+from draggn.language.lexicon import COLOR_NAMES
+from draggn.language.schema import (
+    DESCRIPTOR_COLOR,
+    Slot,
+    Step,
+    Task,
+    UnitKind,
+    room_descriptor,
+)
 from draggn.language.tokenize import tokenize
 from draggn.models import GroundingModel, load_model
 from draggn.models.calibration import DEFAULT_MIN_CONFIDENCE
@@ -246,6 +254,9 @@ class Predictor:
         """The first step that must not run: too unsure, or naming what the world lacks."""
         for segment in steps:
             text, step, confidence = segment.text, segment.step, segment.confidence
+            missing = self._missing_object(segment, state)
+            if missing is not None:
+                return missing
             if confidence < self.settings.min_confidence:
                 readings = self._readings(segment, state)
                 return GroundedStep(
@@ -261,6 +272,24 @@ class Predictor:
                 loose = _loose_room(segment, state)
                 if loose is not None:
                     return loose
+        return None
+
+    def _missing_object(self, segment: _Segment, state: State) -> GroundedStep | None:
+        """Refused when the command names an object by a word the model never read and no
+        block here is one: whatever the model made of "put a flumph in the green room"
+        without "flumph" (the robot's own goal, or a block's), it is a guess, and "there is
+        no flumph here" is what is known."""
+        nouns = segment.unknown_objects
+        if Slot.BLOCK_ROOM not in segment.step.unit.slots:
+            # no block moves: after a colour, the unknown word may be the room's ("red rm")
+            nouns = tuple(noun for noun in nouns if noun.split()[0] not in COLOR_NAMES)
+        block = describe_block(segment.tokens, nouns)
+        if block.unknown_noun is None:
+            return None
+        try:
+            resolve_block(block, state, lenient=self.settings.lenient_blocks)
+        except GroundingError as error:
+            return _cannot_ground(segment, error)
         return None
 
     def _readings(self, segment: _Segment, state: State) -> tuple[Alternative, ...]:
