@@ -128,6 +128,10 @@ def test_names_a_room(text: str, expected: bool) -> None:
             "can you go to the red room then the blue room please",
             "can you go to the red room | then the blue room please",
         ),
+        (
+            "go to the green room and come back to the blue room",
+            "go to the green room | and come back to the blue room",
+        ),
         # one goal described by its way, or not a plain visit: kept whole
         ("go to the red room and the green room", "go to the red room and the green room"),
         (

@@ -87,6 +87,12 @@ def test_annotated_segments_of_a_command_naming_a_room_by_contents(default_model
         ("take that thing here", "take that thing to the blue room"),
         ("come here", "come here"),  # no block to bring
         ("bring the sandwich here", "bring the sandwich here"),  # no block word
+        ("bring the chair over here", "bring the chair to the blue room"),
+        ("bring me the basket", "bring the basket to the blue room"),
+        ("get me the red basket please", "bring the red basket to the blue room please"),
+        ("take the basket to me", "take the basket to the blue room"),
+        ("push the basket for me", "push the basket to the blue room"),
+        ("tell me the way", "tell me the way"),  # no verb bringing a block
     ],
 )
 def test_a_block_brought_here_goes_to_the_robots_room(text: str, read: str) -> None:
@@ -130,3 +136,49 @@ def test_the_colour_one_is_the_one_block_of_that_colour(text: str, read: str) ->
         if read == text
         else [f"read '{' '.join(text.split()[:3])} one' as '{' '.join(read.split()[:4])}'"]
     )
+
+
+@pytest.mark.parametrize(
+    ("text", "read"),
+    [
+        (
+            "take the bag and the chair to the blue room",
+            "take the bag to the blue room and the chair to the blue room",
+        ),
+        (
+            "push the red basket and the yellow chair into the green room",
+            "push the red basket into the green room and the yellow chair into the green room",
+        ),
+        # one word for both: perhaps one block, left to the model and the Grounding Module
+        ("take the bag and the bag to the blue room", "take the bag and the bag to the blue room"),
+    ],
+)
+def test_two_blocks_sent_to_one_room_are_two_goals(text: str, read: str) -> None:
+    tokens, rewrites = resolve_references(text.split(), load_world(FIVE_ROOMS))
+    assert " ".join(tokens) == read
+    assert len(rewrites) == (text != read)
+
+
+@pytest.mark.parametrize(
+    ("text", "read"),
+    [
+        ("put the backpack where the basket is", "put the backpack to the red room"),
+        ("go where the yellow chair is", "go to the yellow room"),
+        ("go to the room where the bag is", "go to the magenta room"),  # the contents rule
+        ("go where the object is", "go where the object is"),  # four blocks: which?
+    ],
+)
+def test_where_a_block_is_names_its_room(text: str, read: str) -> None:
+    tokens, _ = resolve_references(text.split(), load_world(FIVE_ROOMS))
+    assert " ".join(tokens) == read
+
+
+@pytest.mark.xdist_group("default_model")
+def test_the_predictor_takes_both_blocks_to_the_room(predictor) -> None:
+    state = load_world(FIVE_ROOMS)
+    result = predictor.run("take the bag and the chair to the blue room", state)
+    assert result.success, result.message
+    final = result.final_state
+    assert {b.name: state.layout.room_at(b.x, b.y).color.value for b in final.blocks} == {
+        "block0": "red", "block1": "blue", "block2": "blue", "block3": "green",
+    }  # fmt: skip

@@ -13,8 +13,12 @@ and reports each rewrite like a spelling correction:
   the one block matching OBJ ("basket", "yellow chair", "object") stands in. A description
   that matches no block, or several, or a block between rooms, is left as it is (the
   Grounding Module or the model then says what is wrong);
-* here: "bring / take / push the OBJ (over) here" -> "... the OBJ to the C room", C the colour
-  of the room the robot stands in now;
+* here: "bring / take / push the OBJ (over) here", "... to me", "bring me the OBJ" -> "... the
+  OBJ to the C room", C the colour of the room the robot stands in now;
+* where: "put the backpack where the basket is" -> "put the backpack to the C room", C as for
+  contents;
+* two blocks, one room: "take the bag and the chair to the blue room" -> "take the bag to the
+  blue room and the chair to the blue room", two goals for the segmenter;
 * "move / take / push the C one" -> "... the C SHAPE", the one block of colour C.
 """
 
@@ -56,11 +60,28 @@ _CONTENTS = [
 
 #: the one-word verbs that move a block ("push", "take", ...), as a regular alternation
 _CARRY_VERB = "|".join(w for w, _ in CARRY if " " not in w)
-#: a block brought "here": to the room the robot stands in ("bring the basket over here")
-_HERE = re.compile(
-    rf"\b(?P<verb>{_CARRY_VERB}) (?P<object>(?:the|that|this) "
-    r"(?:[a-z]+ )?[a-z]+) (?:over )?here\b"
+#: verbs that bring a block to someone: the carrying ones, and "get me the basket"
+_BRING_VERB = f"{_CARRY_VERB}|get|grab"
+#: a block as a command names it: a determiner, perhaps a colour, a shape or object word
+_BLOCK = (
+    rf"(?:the|that|this) (?:(?:{'|'.join(sorted(COLOR_NAMES))}) )?"
+    rf"(?:{'|'.join(sorted(w for w in {*SHAPE_NAMES, *OBJECT_NAMES} if ' ' not in w))})"
 )
+#: a block brought "here" or to "me": to the room the robot stands in ("bring the basket
+#: over here", "bring me the basket", "take the basket to me")
+_HERE = [
+    re.compile(
+        rf"\b(?P<verb>{_BRING_VERB}) (?P<object>{_BLOCK}) (?:over )?(?:here|to me|for me)\b"
+    ),
+    re.compile(rf"\b(?P<verb>{_BRING_VERB}) me (?P<object>{_BLOCK})\b"),
+]
+#: two blocks sent to one room: "take the bag and the chair to the blue room"
+_TWO_BLOCKS = re.compile(
+    rf"\b(?P<verb>{_CARRY_VERB}) (?P<first>{_BLOCK}) and (?P<second>{_BLOCK}) "
+    r"(?P<room>(?:to|into|in|inside) the [a-z]+ room)\b"
+)
+#: a place named by a block without the word "room": "put the backpack where the basket is"
+_WHERE = re.compile(rf"(?<!\broom )\bwhere (?P<object>{_BLOCK}) is\b")
 
 
 #: a block called "the blue one" by the verb that moves it ("move the blue one to ..."); the
@@ -80,21 +101,41 @@ def resolve_references(tokens: Sequence[str], state: State) -> tuple[list[str], 
         text = pattern.sub(lambda m: _by_looks(m, rewrites), text)
     for pattern in _CONTENTS:
         text = pattern.sub(lambda m: _by_contents(m, state, rewrites), text)
-    text = _HERE.sub(lambda m: _to_here(m, state, rewrites), text)
+    text = _WHERE.sub(lambda m: _to_where(m, state, rewrites), text)
+    for pattern in _HERE:
+        text = pattern.sub(lambda m: _to_here(m, state, rewrites), text)
+    text = _TWO_BLOCKS.sub(lambda m: _each_to_the_room(m, rewrites), text)
     text = _COLOR_ONE.sub(lambda m: _by_color_one(m, state, rewrites), text)
     return (text.split(" ") if text else []), rewrites
 
 
 def _to_here(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
     """ "bring the basket here" -> "bring the basket to the C room", C the robot's room."""
-    words = match.group("object").split(" ")
-    if words[-1] not in SHAPE_NAMES and words[-1] not in OBJECT_NAMES:
-        return match.group(0)
     color = robots_room_color(state)
     if color is None:
         return match.group(0)
-    read_as = f"{match.group('verb')} {match.group('object')} to the {color.value} room"
+    verb = match.group("verb")
+    verb = "bring" if verb in ("get", "grab") else verb  # "get me the basket": bring it
+    read_as = f"{verb} {match.group('object')} to the {color.value} room"
     return _rewrite(match, read_as, rewrites)
+
+
+def _each_to_the_room(match: re.Match[str], rewrites: list[Correction]) -> str:
+    """ "take the bag and the chair to the blue room" -> "take the bag to the blue room and
+    the chair to the blue room": two goals, which the segmenter cuts apart, instead of one
+    for whichever block the model picks. Left alone when both words could be one block."""
+    first, second, room = match.group("first"), match.group("second"), match.group("room")
+    if first.split(" ")[-1] == second.split(" ")[-1]:
+        return match.group(0)
+    return _rewrite(match, f"{match.group('verb')} {first} {room} and {second} {room}", rewrites)
+
+
+def _to_where(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
+    """ "where the basket is" -> "to the C room", C the colour of the room it stands in."""
+    color = _room_of(match.group("object").split(" ")[1:], state)
+    if color is None:
+        return match.group(0)
+    return _rewrite(match, f"to the {color.value} room", rewrites)
 
 
 def _by_color_one(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
@@ -123,14 +164,23 @@ def _by_contents(match: re.Match[str], state: State, rewrites: list[Correction])
     words = match.group("object").split(" ")
     if words[-1] not in SHAPE_NAMES and words[-1] not in OBJECT_NAMES:
         return match.group(0)
+    color = _room_of(words, state)
+    if color is None:
+        return match.group(0)
+    return _rewrite(match, f"the {color.value} room", rewrites)
+
+
+def _room_of(words: list[str], state: State) -> Color | None:
+    """The colour of the room the one block ``words`` describe stands in, if that colour
+    names one room; None for no such block, several, or a block between rooms."""
     try:
         block = resolve_block(describe_block(words), state)
     except GroundingError:
-        return match.group(0)
+        return None
     room = state.layout.room_at(block.x, block.y)
     if room is None or len(state.layout.rooms_with_color(room.color)) != 1:
-        return match.group(0)
-    return _rewrite(match, f"the {room.color.value} room", rewrites)
+        return None
+    return room.color
 
 
 def robots_room_color(state: State) -> Color | None:

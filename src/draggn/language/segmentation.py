@@ -106,7 +106,7 @@ def _moves_another_block(goal: list[str], clause: list[str]) -> bool:
 
 
 #: words that put one visit after another: "go to the red room, then to the green room"
-SEQUENCE_WORDS = frozenset(("then", "next", "afterwards", "finally", "after"))
+SEQUENCE_WORDS = frozenset(("then", "next", "afterwards", "finally", "after", "back", "return"))
 #: words that make a clause about a room more than a visit of it: a way to go or not to go,
 #: a room to leave, an object to move
 _MORE_THAN_A_VISIT = frozenset((
