@@ -55,6 +55,8 @@ def test_tokens_of_normal_text_survive_a_round_trip(text: str) -> None:
         ("go to the room that isn t red", "go to the room that isn't red"),
         ("you can t enter the green room", "you can't enter the green room"),
         ("go to the chin t room", "go to the chin t room"),
+        ("go down a couple of steps", "go down two steps"),
+        ("turn left a couple times", "turn left two times"),
     ],
 )
 def test_examples(typed: str, normal: str) -> None:

@@ -122,6 +122,33 @@ def test_more_steps_than_a_movement_takes_are_refused(predictor: Predictor) -> N
     assert "go north 10 steps" in (result.message or "")
 
 
+@pytest.mark.parametrize(
+    "text",
+    ["go down several steps", "go down a bunch of steps", "walk left a few spaces", "go up steps"],
+)
+def test_steps_without_a_number_are_refused(predictor: Predictor, text: str) -> None:
+    """The model never reads "several" or "bunch": without a number it guessed one step,
+    and moved."""
+    result = predictor.run(text, classic_state())
+    assert result.outcome is Outcome.REFUSED, describe_result(result)
+    assert result.trace == (classic_state(),)
+    assert "says no number of them" in (result.message or "")
+
+
+@pytest.mark.parametrize(
+    ("text", "moves"),
+    [
+        ("go down 2 steps", 2),
+        ("step down twice", 2),
+        ("go down a step", 1),
+        ("go down a couple of steps", 2),
+    ],
+)
+def test_steps_with_a_number_are_taken(predictor: Predictor, text: str, moves: int) -> None:
+    result = predictor.run(text, classic_state())
+    assert result.success and len(result.actions) == moves, describe_result(result)
+
+
 def test_unknown_words_are_ignored_and_listed(predictor: Predictor) -> None:
     result = predictor.run("go to the red room xyzzy", classic_state())
     assert result.success

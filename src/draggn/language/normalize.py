@@ -41,6 +41,7 @@ _APOSTROPHES = frozenset("'’`´")
 
 _BOUNDARY_RUN = re.compile(r"[,.](?:\s*[,.])*")
 _SPACES = re.compile(r"\s+")
+_A_COUPLE = re.compile(r"\ba couple(?: of)?\b")
 _SPLIT_NEGATION = re.compile(
     r"\b(is|are|was|were|do|does|did|has|have|had|ca|wo|should|could|would|must)n t\b"
 )
@@ -60,6 +61,7 @@ def normalize_text(text: str) -> str:
     text = _BOUNDARY_RUN.sub(_one_mark, text)
     text = _SPACES.sub(" ", text).strip()
     text = _SPLIT_NEGATION.sub(r"\1n't", text)
+    text = _A_COUPLE.sub("two", text)
     return _strip_edge_marks(text)
 
 

@@ -34,7 +34,7 @@ from draggn.language import lexicon as lx
 from draggn.language.anchors import names_something
 from draggn.language.schema import MAX_STEPS, Task, UnitKind
 from draggn.language.segmentation import segment_command
-from draggn.language.tokenize import Vocabulary
+from draggn.language.tokenize import NUMBER_WORDS, Vocabulary
 from draggn.models.grounding_model import GroundingModel
 from draggn.models.outputs import Allowed, Prediction
 from draggn.models.reading import Reading, read_tokens
@@ -167,17 +167,32 @@ def _segments_problem(segments: list[str], tokens: list[list[str]]) -> str | Non
     return None
 
 
+#: nouns that count steps in the plural ("steps", "spaces", "times"): with one of them and no
+#: number, a movement says that it has a count but not which
+PLURAL_STEP_NOUNS = frozenset(noun for noun, one in lx.SINGULAR_NOUN.items() if noun != one)
+#: words that give a movement its count besides digits ("twice")
+_MULTIPLIER_WORDS = frozenset(w for words in lx.MULTIPLIERS.values() for w in words)
+
+
 def _count_problem(segment: SegmentReading) -> str | None:
-    """A movement whose words ask for more steps than a movement unit takes."""
+    """A movement whose words ask for more steps than a movement unit takes, or for steps
+    without saying how many ("go down several steps": the model never read "several")."""
     if segment.prediction.task.steps[0].kind is not UnitKind.ACTION:
         return None
     counts = [int(t) for t in segment.tokens if t.isdecimal() and t.isascii()]
-    too_many = [n for n in counts if n > MAX_STEPS]
-    if not too_many:
-        return None
     unit = segment.prediction.task.steps[0].unit
     typed = [t for t in segment.tokens if lx.HEADING.get(t) is unit.primitive]
     way = typed[0] if typed else lx.DIRECTION_WORDS[unit][0][0]
+    words = set(segment.tokens)
+    numbered = counts or words & NUMBER_WORDS.keys() or words & _MULTIPLIER_WORDS
+    if words & PLURAL_STEP_NOUNS and not numbered:  # also for a model reading number words
+        return (
+            f"not understood: '{segment.text}' asks for steps but says no number of them "
+            f"(say how many, e.g. 'go {way} 2 steps')"
+        )
+    too_many = [n for n in counts if n > MAX_STEPS]
+    if not too_many:
+        return None
     return (
         f"not understood: '{segment.text}' asks for {too_many[0]} steps; one movement takes "
         f"1 to {MAX_STEPS} (split it, e.g. 'go {way} {MAX_STEPS} steps then {way} "
