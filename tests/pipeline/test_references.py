@@ -93,6 +93,9 @@ def test_annotated_segments_of_a_command_naming_a_room_by_contents(default_model
         ("take the basket to me", "take the basket to the blue room"),
         ("push the basket for me", "push the basket to the blue room"),
         ("tell me the way", "tell me the way"),  # no verb bringing a block
+        # "fetch the basket for me" as the model reads it: "fetch" is no word it knows
+        ("the basket for me", "bring the basket to the blue room"),
+        ("go to the red room , the basket for me", "go to the red room , the basket for me"),
     ],
 )
 def test_a_block_brought_here_goes_to_the_robots_room(text: str, read: str) -> None:

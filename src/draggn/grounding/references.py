@@ -74,6 +74,8 @@ _HERE = [
         rf"\b(?P<verb>{_BRING_VERB}) (?P<object>{_BLOCK}) (?:over )?(?:here|to me|for me)\b"
     ),
     re.compile(rf"\b(?P<verb>{_BRING_VERB}) me (?P<object>{_BLOCK})\b"),
+    # the command's first words: its verb was one the model has no word for ("fetch")
+    re.compile(rf"^(?P<verb>)(?P<object>{_BLOCK}) (?:over )?(?:here|to me|for me)\b"),
 ]
 #: two blocks sent to one room: "take the bag and the chair to the blue room"
 _TWO_BLOCKS = re.compile(
@@ -115,7 +117,7 @@ def _to_here(match: re.Match[str], state: State, rewrites: list[Correction]) -> 
     if color is None:
         return match.group(0)
     verb = match.group("verb")
-    verb = "bring" if verb in ("get", "grab") else verb  # "get me the basket": bring it
+    verb = "bring" if verb in ("get", "grab", "") else verb  # "get me the basket": bring it
     read_as = f"{verb} {match.group('object')} to the {color.value} room"
     return _rewrite(match, read_as, rewrites)
 
