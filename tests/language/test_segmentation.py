@@ -132,7 +132,13 @@ def test_names_a_room(text: str, expected: bool) -> None:
             "go to the green room and come back to the blue room",
             "go to the green room | and come back to the blue room",
         ),
+        ("go to red room go to green room", "go to red room | go to green room"),
+        (
+            "enter the red room and proceed to the green room",
+            "enter the red room | and proceed to the green room",
+        ),
         # one goal described by its way, or not a plain visit: kept whole
+        ("go to the red room and enter it", "go to the red room and enter it"),
         ("go to the red room and the green room", "go to the red room and the green room"),
         (
             "go to the red room and then to the red room",

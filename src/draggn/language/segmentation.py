@@ -16,9 +16,10 @@ go to the blue room" must reach them as two texts. The rules:
    "robot c") joins the goal description it follows or precedes: goal sentences in the data
    are full of such steps and asides, while every movement instruction says which way.
    Among movements it stays in the movement run, where the movement segmenter decides.
-5. Rule 2 has one exception: a plain visit of one room followed by "then" and a plain visit
-   of another ("go to the yellow room, then to the green room") is a route the user wants
-   walked, two goal segments. In the paper's classic world the first room lies on the way
+5. Rule 2 has one exception: a plain visit of one room followed by "then" (or by a verb of
+   going of its own: "and go to the green room", "go to red room go to green room") and a
+   plain visit of another ("go to the yellow room, then to the green room") is a route the
+   user wants walked, two goal segments. In the paper's classic world the first room lies on the way
    to the second for every such sentence of its data, so ending in the last room was the
    same run; in other worlds it is not, and the temporal data (Gopalan et al. 2018) labels
    these sentences as a sequence. A clause with a block, a source ("from the red room"), a
@@ -31,8 +32,13 @@ from itertools import pairwise
 
 from draggn.constants import Shape
 from draggn.language.anchors import COLOR_WORDS, DOOR_WORDS, ROOM_WORDS, names_a_direction
-from draggn.language.lexicon import OBJECT_NAMES, SHAPE_NAMES, SHAPE_OWN_NAMES
-from draggn.language.movements import segment_movements, split_on_boundaries
+from draggn.language.lexicon import GO_TO, OBJECT_NAMES, SHAPE_NAMES, SHAPE_OWN_NAMES
+from draggn.language.movements import (
+    CONNECTIVES,
+    PUNCTUATION,
+    segment_movements,
+    split_on_boundaries,
+)
 from draggn.language.tokenize import tokenize
 
 
@@ -78,8 +84,8 @@ def segment_command(text: str) -> list[str]:
 def _goal_segments(goal: list[str]) -> list[str]:
     """One goal description as its segments: one, or one per room of a route (rule 5)."""
     visits: list[list[str]] = []
-    for clause in split_on_boundaries(goal):
-        if visits and SEQUENCE_WORDS & set(clause) and names_a_room(clause):
+    for clause in _clauses_of_a_route(goal):
+        if visits and names_a_room(visits[-1]) and _goes_on(clause) and names_a_room(clause):
             visits.append(list(clause))
         elif visits:
             visits[-1] += clause
@@ -91,6 +97,29 @@ def _goal_segments(goal: list[str]) -> list[str]:
         return [" ".join(goal)]
     # "go to the red room first | , then ...": the order is now the segments'
     return [" ".join(t for t in visit if t != "first") for visit in visits]
+
+
+def _clauses_of_a_route(goal: list[str]) -> list[list[str]]:
+    """The clauses of a goal description, also cut before a verb of going that follows a
+    room with no connective between ("go to red room | go to green room")."""
+    clauses: list[list[str]] = []
+    for clause in split_on_boundaries(goal):
+        start = 0
+        for index in range(1, len(clause)):
+            if clause[index] in GOING_VERBS and clause[index - 1] in ROOM_WORDS:
+                clauses.append(clause[start:index])
+                start = index
+        clauses.append(clause[start:])
+    return clauses
+
+
+def _goes_on(clause: list[str]) -> bool:
+    """Whether a clause continues a route: it says "then" (or "next", "back" ...), or it
+    has a verb of going of its own ("and go to the green room", "go to green room")."""
+    if SEQUENCE_WORDS & set(clause):
+        return True
+    words = [t for t in clause if t not in CONNECTIVES and t not in PUNCTUATION]
+    return bool(words) and words[0] in GOING_VERBS
 
 
 def _moves_another_block(goal: list[str], clause: list[str]) -> bool:
@@ -107,6 +136,8 @@ def _moves_another_block(goal: list[str], clause: list[str]) -> bool:
 
 #: words that put one visit after another: "go to the red room, then to the green room"
 SEQUENCE_WORDS = frozenset(("then", "next", "afterwards", "finally", "after", "back", "return"))
+#: the verbs that begin a way of saying "go to" ("go", "walk", "enter", "head", "proceed" ...)
+GOING_VERBS = frozenset(phrase.split(" ")[0] for phrase, _ in GO_TO) - {"pass", "stand"}
 #: words that make a clause about a room more than a visit of it: a way to go or not to go,
 #: a room to leave, an object to move
 _MORE_THAN_A_VISIT = frozenset((
