@@ -36,6 +36,10 @@ def test_classic_world(text: str, read: str) -> None:
         ("go to the room with the backpack", "go to the green room"),
         ("go to the room that has the bag", "go to the magenta room"),  # the bag, not the backpack
         ("go to the room with the object", "go to the room with the object"),  # four blocks
+        (
+            "go to the room with the basket then to the room with the bag",
+            "go to the red room then to the magenta room",
+        ),
     ],
 )
 def test_contents_resolve_only_to_one_block(text: str, read: str) -> None:
@@ -151,6 +155,10 @@ def test_the_colour_one_is_the_one_block_of_that_colour(text: str, read: str) ->
         (
             "push the red basket and the yellow chair into the green room",
             "push the red basket into the green room and the yellow chair into the green room",
+        ),
+        (
+            "bring the basket and the bag here",
+            "bring the basket to the blue room and the bag to the blue room",
         ),
         # one word for both: perhaps one block, left to the model and the Grounding Module
         ("take the bag and the bag to the blue room", "take the bag and the bag to the blue room"),

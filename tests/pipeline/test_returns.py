@@ -45,6 +45,13 @@ def test_an_ending_comes_off_and_names_the_room_the_robot_is_in(state, ending, m
     assert comes_back.typed == " ".join(t for t in ending if t != ",")
 
 
+@pytest.mark.parametrize("ending", ["then come back here", "and return here", ", then return"])
+def test_here_may_end_a_return(ending: str) -> None:
+    """ "... then come back here": "here" is the room it came from, like a bare return."""
+    split = split_return([*GOAL, *ending.split(" ")], classic_state())
+    assert split is not None and split[0] == GOAL
+
+
 @pytest.mark.parametrize(
     "tokens",
     [

@@ -49,7 +49,16 @@ _LOOKS = [
     re.compile(rf"\bthe {_COLOR} (?:floored|painted|colored|coloured) room\b"),
     re.compile(rf"\bthe room colou?red {_COLOR}\b"),
 ]
-_OBJECT = r"(?P<object>(?:[a-z]+ )?[a-z]+)"
+#: a block's own words: perhaps a colour, then a shape or object word ("yellow chair");
+#: matched as words, so "the room with the basket then ..." does not take "basket then"
+_BLOCK_WORDS = (
+    rf"(?:(?:{'|'.join(sorted(COLOR_NAMES))}) )?"
+    rf"(?:{'|'.join(sorted(w for w in {*SHAPE_NAMES, *OBJECT_NAMES} if ' ' not in w))})"
+)
+#: ... and not a floor's ("the room with the dog floor" names no block)
+_OBJECT = rf"(?P<object>{_BLOCK_WORDS})\b(?! floor\b)"
+#: a block as a command names it: a determiner, then its own words
+_BLOCK = rf"(?:the|that|this) {_BLOCK_WORDS}"
 _CONTENTS = [
     re.compile(rf"\bthe room with the {_OBJECT} in it\b"),
     re.compile(rf"\bthe room (?:with|that has) the {_OBJECT}\b"),
@@ -62,11 +71,6 @@ _CONTENTS = [
 _CARRY_VERB = "|".join(w for w, _ in CARRY if " " not in w)
 #: verbs that bring a block to someone: the carrying ones, and "get me the basket"
 _BRING_VERB = f"{_CARRY_VERB}|get|grab"
-#: a block as a command names it: a determiner, perhaps a colour, a shape or object word
-_BLOCK = (
-    rf"(?:the|that|this) (?:(?:{'|'.join(sorted(COLOR_NAMES))}) )?"
-    rf"(?:{'|'.join(sorted(w for w in {*SHAPE_NAMES, *OBJECT_NAMES} if ' ' not in w))})"
-)
 #: a block brought "here" or to "me": to the room the robot stands in ("bring the basket
 #: over here", "bring me the basket", "take the basket to me")
 _HERE = [
@@ -77,10 +81,11 @@ _HERE = [
     # the command's first words: its verb was one the model has no word for ("fetch")
     re.compile(rf"^(?P<verb>)(?P<object>{_BLOCK}) (?:over )?(?:here|to me|for me)\b"),
 ]
-#: two blocks sent to one room: "take the bag and the chair to the blue room"
+#: two blocks sent to one room: "take the bag and the chair to the blue room", "bring the
+#: basket and the bag here"
 _TWO_BLOCKS = re.compile(
-    rf"\b(?P<verb>{_CARRY_VERB}) (?P<first>{_BLOCK}) and (?P<second>{_BLOCK}) "
-    r"(?P<room>(?:to|into|in|inside) the [a-z]+ room)\b"
+    rf"\b(?P<verb>{_BRING_VERB}) (?P<first>{_BLOCK}) and (?P<second>{_BLOCK}) "
+    r"(?P<room>(?:to|into|in|inside) the [a-z]+ room|(?:over )?here|to me|for me)\b"
 )
 #: a place named by a block without the word "room": "put the backpack where the basket is"
 _WHERE = re.compile(rf"(?<!\broom )\bwhere (?P<object>{_BLOCK}) is\b")
@@ -106,7 +111,7 @@ def resolve_references(tokens: Sequence[str], state: State) -> tuple[list[str], 
     text = _WHERE.sub(lambda m: _to_where(m, state, rewrites), text)
     for pattern in _HERE:
         text = pattern.sub(lambda m: _to_here(m, state, rewrites), text)
-    text = _TWO_BLOCKS.sub(lambda m: _each_to_the_room(m, rewrites), text)
+    text = _TWO_BLOCKS.sub(lambda m: _each_to_the_room(m, state, rewrites), text)
     text = _COLOR_ONE.sub(lambda m: _by_color_one(m, state, rewrites), text)
     return (text.split(" ") if text else []), rewrites
 
@@ -122,14 +127,22 @@ def _to_here(match: re.Match[str], state: State, rewrites: list[Correction]) -> 
     return _rewrite(match, read_as, rewrites)
 
 
-def _each_to_the_room(match: re.Match[str], rewrites: list[Correction]) -> str:
+def _each_to_the_room(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
     """ "take the bag and the chair to the blue room" -> "take the bag to the blue room and
     the chair to the blue room": two goals, which the segmenter cuts apart, instead of one
-    for whichever block the model picks. Left alone when both words could be one block."""
+    for whichever block the model picks. "Here" is the robot's room. Left alone when both
+    words could be one block."""
     first, second, room = match.group("first"), match.group("second"), match.group("room")
     if first.split(" ")[-1] == second.split(" ")[-1]:
         return match.group(0)
-    return _rewrite(match, f"{match.group('verb')} {first} {room} and {second} {room}", rewrites)
+    if not room.endswith(" room"):
+        color = robots_room_color(state)
+        if color is None:
+            return match.group(0)
+        room = f"to the {color.value} room"
+    verb = match.group("verb")
+    verb = "bring" if verb in ("get", "grab") else verb
+    return _rewrite(match, f"{verb} {first} {room} and {second} {room}", rewrites)
 
 
 def _to_where(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:

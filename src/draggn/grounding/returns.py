@@ -39,8 +39,9 @@ def _endings() -> tuple[tuple[str, ...], ...]:
     found: set[tuple[str, ...]] = set()
     for phrase in lx.COME_BACK:
         words = tuple(phrase.split(" "))
-        found.add(words)
-        found.add((",", *words))
+        # "then come back" and "then come back here" alike: "here" is where it started
+        here = words if words[-1] in ("here", "me") else (*words, "here")
+        found |= {words, (",", *words), here, (",", *here)}
     for phrase in lx.BACK_TO_START:
         for connector in _CONNECTORS:
             found.add((*connector, *phrase.split(" ")))
