@@ -121,9 +121,7 @@ def _to_here(match: re.Match[str], state: State, rewrites: list[Correction]) -> 
     color = robots_room_color(state)
     if color is None:
         return match.group(0)
-    verb = match.group("verb")
-    verb = "bring" if verb in ("get", "grab", "") else verb  # "get me the basket": bring it
-    read_as = f"{verb} {match.group('object')} to the {color.value} room"
+    read_as = f"{_carrying(match.group('verb'))} {match.group('object')} to the {color.value} room"
     return _rewrite(match, read_as, rewrites)
 
 
@@ -140,9 +138,14 @@ def _each_to_the_room(match: re.Match[str], state: State, rewrites: list[Correct
         if color is None:
             return match.group(0)
         room = f"to the {color.value} room"
-    verb = match.group("verb")
-    verb = "bring" if verb in ("get", "grab") else verb
-    return _rewrite(match, f"{verb} {first} {room} and {second} {room}", rewrites)
+    read_as = f"{_carrying(match.group('verb'))} {first} {room} and {second} {room}"
+    return _rewrite(match, read_as, rewrites)
+
+
+def _carrying(verb: str) -> str:
+    """The verb a rewrite carries the block with: the typed one if it carries ("push"),
+    "bring" for "get me the basket" and where no verb the model knows was typed ("")."""
+    return "bring" if verb in ("get", "grab", "") else verb
 
 
 def _to_where(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
@@ -176,10 +179,7 @@ def _by_looks(match: re.Match[str], rewrites: list[Correction]) -> str:
 
 
 def _by_contents(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
-    words = match.group("object").split(" ")
-    if words[-1] not in SHAPE_NAMES and words[-1] not in OBJECT_NAMES:
-        return match.group(0)
-    color = _room_of(words, state)
+    color = _room_of(match.group("object").split(" "), state)
     if color is None:
         return match.group(0)
     return _rewrite(match, f"the {color.value} room", rewrites)

@@ -100,6 +100,12 @@ NUMBER_NAMES: tuple[str, ...] = (
     "zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
 )  # fmt: skip
 MULTIPLIERS: dict[int, tuple[str, ...]] = {1: ("once",), 2: ("twice",), 3: ("thrice",)}
+#: what comes before the "n't" of a negation ("is" of "isn't", "ca" of "can't", "wo" of
+#: "won't"): the normaliser joins "isn t" into "isn't", the segmenter knows "isnt" too
+NEGATION_STEMS: tuple[str, ...] = (
+    "is", "are", "was", "were", "do", "does", "did", "has", "have", "had", "ca", "wo",
+    "should", "could", "would", "must",
+)  # fmt: skip
 
 #: words that join the segments of a compound command, and open a segment cut out of one
 CONNECTORS: Bank = (

@@ -29,6 +29,8 @@ from __future__ import annotations
 import re
 import unicodedata
 
+from draggn.language.lexicon import NEGATION_STEMS
+
 #: clause punctuation that ends a sentence (kept as ".") or only joins clauses (kept as ",")
 SENTENCE_ENDS = frozenset(".!?")
 CLAUSE_MARKS = frozenset(",;:") | SENTENCE_ENDS
@@ -42,9 +44,7 @@ _APOSTROPHES = frozenset("'’`´")
 _BOUNDARY_RUN = re.compile(r"[,.](?:\s*[,.])*")
 _SPACES = re.compile(r"\s+")
 _A_COUPLE = re.compile(r"\ba couple(?: of)?\b")
-_SPLIT_NEGATION = re.compile(
-    r"\b(is|are|was|were|do|does|did|has|have|had|ca|wo|should|could|would|must)n t\b"
-)
+_SPLIT_NEGATION = re.compile(rf"\b({'|'.join(NEGATION_STEMS)})n t\b")
 
 
 def normalize_text(text: str) -> str:

@@ -19,10 +19,10 @@ go to the blue room" must reach them as two texts. The rules:
 5. Rule 2 has one exception: a plain visit of one room followed by "then" (or by a verb of
    going of its own: "and go to the green room", "go to red room go to green room") and a
    plain visit of another ("go to the yellow room, then to the green room") is a route the
-   user wants walked, two goal segments. In the paper's classic world the first room lies on the way
-   to the second for every such sentence of its data, so ending in the last room was the
-   same run; in other worlds it is not, and the temporal data (Gopalan et al. 2018) labels
-   these sentences as a sequence. A clause with a block, a source ("from the red room"), a
+   user wants walked, two goal segments. In the paper's classic world the first room lies
+   on the way to the second for every such sentence of its data, so ending in the last room
+   was the same run; in other worlds it is not, and the temporal data (Gopalan et al. 2018)
+   labels these sentences as a sequence. A clause with a block, a source ("from the red room"), a
    constraint ("through", "avoid", "not") or more than one room stays in rule 2.
 """
 
@@ -32,7 +32,13 @@ from itertools import pairwise
 
 from draggn.constants import Shape
 from draggn.language.anchors import COLOR_WORDS, DOOR_WORDS, ROOM_WORDS, names_a_direction
-from draggn.language.lexicon import GO_TO, OBJECT_NAMES, SHAPE_NAMES, SHAPE_OWN_NAMES
+from draggn.language.lexicon import (
+    GO_TO,
+    NEGATION_STEMS,
+    OBJECT_NAMES,
+    SHAPE_NAMES,
+    SHAPE_OWN_NAMES,
+)
 from draggn.language.movements import (
     CONNECTIVES,
     PUNCTUATION,
@@ -147,11 +153,13 @@ _MORE_THAN_A_VISIT = frozenset((
 ))  # fmt: skip
 
 
-#: negations as people type them: "isn't", "isnt", "isn t" (tokenised "isn", "t"), "dont"
-_NEGATIONS = frozenset(
-    [f"{stem}nt" for stem in ("is", "are", "do", "does", "was", "wo", "ca", "should", "must")]
-    + ["isn", "aren", "doesn", "wasn", "shouldn", "mustn"]
+#: negations as people type them without an apostrophe: "isnt", and "isn" of "isn t" in text
+#: the normaliser has not joined (not "can", "won", "don" or "haven": words of their own)
+_NEGATIONS = frozenset(f"{stem}nt" for stem in NEGATION_STEMS) | (
+    frozenset(f"{stem}n" for stem in NEGATION_STEMS) - {"can", "won", "don", "haven"}
 )
+#: words that name a block (its shape, or "the object"), which a plain visit never names
+_BLOCK_NAMES = frozenset(SHAPE_NAMES) | (OBJECT_NAMES - {"one"})
 
 
 def _is_negation(token: str) -> bool:
@@ -160,16 +168,10 @@ def _is_negation(token: str) -> bool:
 
 def _visited_room(tokens: list[str]) -> str | None:
     """The colour of the one room ``tokens`` plainly go to, else None."""
-    if _MORE_THAN_A_VISIT & set(tokens) or any(
-        token in SHAPE_NAMES or token in OBJECT_NAMES - {"one"} or _is_negation(token)
-        for token in tokens
-    ):
+    words = set(tokens)
+    if words & _MORE_THAN_A_VISIT or words & _BLOCK_NAMES or any(map(_is_negation, words)):
         return None
-    colours = [
-        token
-        for index, token in enumerate(tokens)
-        if token in COLOR_WORDS and not set(tokens[index + 1 : index + 2]) & DOOR_WORDS
-    ]
+    colours = _room_colours(tokens)
     return colours[0] if len(colours) == 1 else None
 
 
@@ -194,10 +196,13 @@ def names_a_room(tokens: list[str]) -> bool:
     Objects alone do not count ("go right pushing the chair" is a movement), and neither does
     a coloured door ("three steps down through the blue door").
     """
-    for index, token in enumerate(tokens):
-        if token in ROOM_WORDS:
-            return True
-        following = tokens[index + 1] if index + 1 < len(tokens) else ""
-        if token in COLOR_WORDS and following not in DOOR_WORDS:
-            return True
-    return False
+    return any(token in ROOM_WORDS for token in tokens) or bool(_room_colours(tokens))
+
+
+def _room_colours(tokens: list[str]) -> list[str]:
+    """The colour words of ``tokens`` that name a room, not a door ("the blue door")."""
+    return [
+        token
+        for token, following in pairwise([*tokens, ""])
+        if token in COLOR_WORDS and following not in DOOR_WORDS
+    ]

@@ -180,24 +180,29 @@ def _count_problem(segment: SegmentReading) -> str | None:
     if segment.prediction.task.steps[0].kind is not UnitKind.ACTION:
         return None
     counts = [int(t) for t in segment.tokens if t.isdecimal() and t.isascii()]
-    unit = segment.prediction.task.steps[0].unit
-    typed = [t for t in segment.tokens if lx.HEADING.get(t) is unit.primitive]
-    way = typed[0] if typed else lx.DIRECTION_WORDS[unit][0][0]
     words = set(segment.tokens)
     numbered = counts or words & NUMBER_WORDS.keys() or words & _MULTIPLIER_WORDS
     if words & PLURAL_STEP_NOUNS and not numbered:  # also for a model reading number words
         return (
             f"not understood: '{segment.text}' asks for steps but says no number of them "
-            f"(say how many, e.g. 'go {way} 2 steps')"
+            f"(say how many, e.g. 'go {_way(segment)} 2 steps')"
         )
     too_many = [n for n in counts if n > MAX_STEPS]
     if not too_many:
         return None
+    way = _way(segment)
     return (
         f"not understood: '{segment.text}' asks for {too_many[0]} steps; one movement takes "
         f"1 to {MAX_STEPS} (split it, e.g. 'go {way} {MAX_STEPS} steps then {way} "
         f"{min(too_many[0] - MAX_STEPS, MAX_STEPS)} steps')"
     )
+
+
+def _way(segment: SegmentReading) -> str:
+    """The direction word of a movement segment as typed, else its unit's own word."""
+    unit = segment.prediction.task.steps[0].unit
+    typed = [t for t in segment.tokens if lx.HEADING.get(t) is unit.primitive]
+    return typed[0] if typed else lx.DIRECTION_WORDS[unit][0][0]
 
 
 # -- understanding --------------------------------------------------------------------------

@@ -283,8 +283,10 @@ class Predictor:
         if Slot.BLOCK_ROOM not in segment.step.unit.slots:
             # no block moves: after a colour, the unknown word may be the room's ("red rm")
             nouns = tuple(noun for noun in nouns if noun.split()[0] not in COLOR_NAMES)
+        if not nouns:
+            return None
         block = describe_block(segment.tokens, nouns)
-        if block.unknown_noun is None:
+        if block.unknown_noun is None:  # a shape word was typed too: ground_step judges it
             return None
         try:
             resolve_block(block, state, lenient=self.settings.lenient_blocks)
