@@ -14,8 +14,9 @@ from hypothesis import strategies as st
 from draggn.cli.main import main
 from draggn.errors import ModelError
 from draggn.models import GroundingConfig, load_model, train_model
-from draggn.models.calibration import DEFAULT_MIN_CONFIDENCE, fit_temperature, reliability
-from draggn.models.layers import IGNORE
+from draggn.models.calibration import DEFAULT_MIN_CONFIDENCE, reliability
+from draggn.models.decoding import fit_temperature
+from draggn.models.outputs import IGNORE
 
 probability = st.floats(min_value=0.0, max_value=1.0, allow_nan=False)
 

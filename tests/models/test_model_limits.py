@@ -31,13 +31,16 @@ def saved(trained, tmp_path) -> Path:
 
 
 def _boom(*_: object, **__: object) -> None:
-    raise AssertionError("the real network was built before the config was checked")
+    raise AssertionError("weights were read or a network built before the config was checked")
 
 
 @contextmanager
 def no_real_network() -> Iterator[None]:
-    """Fail if loading builds the network it would fill (the meta-device copy is allowed)."""
-    with patch("draggn.models.grounding_model.build_network", _boom):
+    """Fail if loading reads the weights, or builds a network to fill, before the checks."""
+    with (
+        patch("draggn.models.storage._read_weights", _boom),
+        patch("draggn.models.grounding_model.GroundingModel._built_network", _boom),
+    ):
         yield
 
 

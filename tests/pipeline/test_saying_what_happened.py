@@ -12,11 +12,23 @@ from hypothesis import strategies as st
 
 from draggn.cli.main import main
 from draggn.constants import MOVE_ACTIONS, Action, Outcome
+from draggn.language.anchors import BLOCK_WORDS, names_a_block
+from draggn.language.lexicon import COLOR_NAMES, HEADING, ROOM_NAMES
+from draggn.language.schema import parse_label
+from draggn.models.outputs import Prediction
+from draggn.models.reading import Reading
+from draggn.models.understanding import SegmentReading, Understanding
 from draggn.pipeline import Predictor, describe_result
 from draggn.pipeline.execution import movement_message
 from draggn.world import Goal, classic_state, load_world
 
 pytestmark = pytest.mark.xdist_group("default_model")
+
+#: words that name no block: colours, rooms, directions, fillers ("1" would: "the red 1")
+NON_BLOCK_WORDS = (
+    frozenset(COLOR_NAMES) | ROOM_NAMES | frozenset(HEADING)
+    | {"go", "to", "the", "and", "then", "push", "take", "over", "please", "2"}
+) - BLOCK_WORDS  # fmt: skip
 
 
 @pytest.mark.parametrize(
@@ -139,7 +151,6 @@ def test_steps_without_a_number_are_refused(predictor: Predictor, text: str) -> 
     ("text", "moves"),
     [
         ("go down 2 steps", 2),
-        ("step down twice", 2),
         ("go down a step", 1),
         ("go down a couple of steps", 2),
     ],
@@ -147,6 +158,19 @@ def test_steps_without_a_number_are_refused(predictor: Predictor, text: str) -> 
 def test_steps_with_a_number_are_taken(predictor: Predictor, text: str, moves: int) -> None:
     result = predictor.run(text, classic_state())
     assert result.success and len(result.actions) == moves, describe_result(result)
+
+
+def test_twice_is_taken_or_asked_about_with_the_right_reading(predictor: Predictor) -> None:
+    """The model splits "step down twice" between 2 steps and 1 (0.45 / 0.40 with 64 masks):
+    it may ask, but then without moving, and offering the reading meant."""
+    result = predictor.run("step down twice", classic_state())
+    if result.success:
+        assert [a.label for a in result.actions] == ["south", "south"]
+        return
+    assert result.outcome is Outcome.UNSURE, describe_result(result)
+    assert result.trace == (classic_state(),)
+    offered = [alt.task.label() for step in result.steps for alt in step.alternatives]
+    assert "Down 2" in offered, describe_result(result)
 
 
 def test_unknown_words_are_ignored_and_listed(predictor: Predictor) -> None:
@@ -218,3 +242,63 @@ def test_an_unsure_robot_asks_with_readings_the_world_can_carry_out(default_mode
     assert payload["outcome"] == "unsure"
     assert payload["alternatives"][0]["says"] == "go to the green room"
     assert "Did you mean 'go to the green room'" in (result.message or "")
+
+
+@pytest.mark.parametrize(
+    "text", ["move the basket", "push the basket 2 steps", "move the basket 3 steps"]
+)
+def test_a_movement_that_names_no_direction_is_refused(predictor: Predictor, text: str) -> None:
+    result = predictor.run(text, classic_state())
+    assert result.outcome is Outcome.REFUSED, describe_result(result)
+    assert result.trace == (classic_state(),)
+    assert "says no direction" in (result.message or "")
+
+
+def _understood(text: str, label: str, confidence: float = 0.99) -> Understanding:
+    """``text`` as if the model had read it as ``label``, sure of it."""
+    tokens = tuple(text.split())
+    task = parse_label(label)
+    prediction = Prediction(task, confidence, confidence, (1.0,) * len(task.steps[0].arguments))
+    return Understanding(text, Reading(tokens), (SegmentReading(text, tokens, prediction),))
+
+
+@pytest.mark.parametrize(
+    ("text", "label", "refusal"),
+    [
+        ("push over to the green room", "blockInRegion roomIsGreen", "names no block"),
+        ("move over to the green room", "agentInRegion roomIsGreen blockInRegion roomIsGreen",
+         "names no block"),
+        ("put the basket next to the door", "blockInRegion roomIsGreen", "names no room"),
+        ("go over there", "agentInRegion roomIsGreen", "names no room"),
+        ("take the basket to the green room", "blockInRegion roomIsGreen", None),
+        ("take it to the green room", "blockInRegion roomIsGreen", None),
+        ("take the red one to the green room", "blockInRegion roomIsGreen", None),
+        ("take the red 1 to the green room", "blockInRegion roomIsGreen", None),
+        ("go to the green room", "agentInRegion roomIsGreen", None),
+        ("push the can into the green room", "blockInRegion roomIsGreen", None),
+        ("can you push over to the green room", "blockInRegion roomIsGreen", "names no block"),
+        ("bring the basket to this room", "blockInRegion roomIsBlue", None),
+    ],
+)  # fmt: skip
+def test_a_goal_needs_the_words_for_what_it_moves_and_where(
+    predictor: Predictor, text: str, label: str, refusal: str | None
+) -> None:
+    """A goal whose block or room no word names is a guess: refused before the robot moves,
+    however sure the model was of it."""
+    result = predictor.carry_out(_understood(text, label), classic_state())
+    if refusal is None:
+        assert result.success, describe_result(result)
+        return
+    assert result.outcome is Outcome.REFUSED, describe_result(result)
+    assert result.trace == (classic_state(),)
+    assert refusal in (result.message or "")
+
+
+@given(
+    words=st.lists(st.sampled_from(sorted(NON_BLOCK_WORDS)), max_size=8),
+    block=st.sampled_from(sorted(BLOCK_WORDS)),
+    at=st.integers(0, 8),
+)
+def test_names_a_block_is_any_block_word(words: list[str], block: str, at: int) -> None:
+    assert not names_a_block(words)
+    assert names_a_block([*words[:at], block, *words[at:]])

@@ -59,5 +59,30 @@ def names_a_direction(tokens: list[str]) -> bool:
     return relative and any(_is_count(token) for token in tokens)
 
 
+#: words that stand for a block already named ("push it into the red room")
+BLOCK_PRONOUNS = frozenset({"it", "them"})
+BLOCK_WORDS: frozenset[str] = lx.OBJECT_NAMES | frozenset(lx.SHAPE_NAMES) | BLOCK_PRONOUNS
+
+
+#: words that name a block only after a determiner: "the can" (the crowd's word for the
+#: basket, six times in the real train split's goals), never "can you ..."
+DETERMINED_BLOCK_WORDS = frozenset({"can"})
+DETERMINERS = frozenset({"the", "a", "that", "this"})
+
+
+def names_a_block(tokens: list[str]) -> bool:
+    """Whether the tokens name a block: an object or shape word, "it" or "them", "the can",
+    or "one" after a colour, which a model reading numbers as digits reads as "1" ("the red
+    1")."""
+    if BLOCK_WORDS.intersection(tokens):
+        return True
+    return any(
+        (t == "1" and tokens[i - 1] in COLOR_WORDS)
+        or (t in DETERMINED_BLOCK_WORDS and tokens[i - 1] in DETERMINERS)
+        for i, t in enumerate(tokens)
+        if i
+    )
+
+
 def _is_count(token: str) -> bool:
     return (token.isdecimal() and token.isascii()) or token in lx.NUMBER_NAMES

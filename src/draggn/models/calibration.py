@@ -7,33 +7,24 @@ Two tools:
 * :func:`reliability` bins predictions by confidence and compares each bin's mean confidence
   with its accuracy; the *expected calibration error* (ECE) is the count-weighted mean gap.
   :func:`plot_reliability` draws the diagram.
-* :func:`fit_temperature` finds the one softmax temperature that maximises the likelihood of
-  held-out labels (temperature scaling, Guo et al. 2017). Training fits it on the validation
-  split when there is one; it changes confidences only, never which task is predicted.
+* :func:`~draggn.models.decoding.fit_temperature` finds the one softmax temperature that
+  maximises the likelihood of held-out labels (temperature scaling, Guo et al. 2017).
+  Training fits it on the validation split when there is one; it changes confidences only,
+  never which task is predicted.
+
+Nothing here imports PyTorch: the predictor reads :data:`DEFAULT_MIN_CONFIDENCE`.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator, Sequence
-from contextlib import contextmanager
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import torch
-from torch import Tensor
-
 from draggn.errors import ModelError
-from draggn.models.config import GroundingConfig
 from draggn.models.figures import pyplot_agg, save_figure
-from draggn.models.layers import IGNORE, summed_cross_entropy
-from draggn.models.network import NetworkInput, run_network
-
-#: temperatures searched by :func:`fit_temperature` (log-uniform bounds)
-MIN_TEMPERATURE, MAX_TEMPERATURE = 0.05, 20.0
-_SEARCH_STEPS = 60
-_GOLDEN = (math.sqrt(5) - 1) / 2
 
 
 @dataclass(frozen=True)
@@ -170,43 +161,6 @@ def _mean(values: list[float]) -> float:
     return sum(values) / len(values) if values else 0.0
 
 
-def fit_temperature(logits: Sequence[Tensor], targets: Tensor) -> float:
-    """The temperature minimising the summed cross-entropy of ``targets`` under ``logits / T``.
-
-    ``logits`` are the heads' (N, V) outputs, ``targets`` (N, heads) with :data:`IGNORE` for a
-    head without a label. The loss is unimodal in log T in practice; a golden-section search
-    over [:data:`MIN_TEMPERATURE`, :data:`MAX_TEMPERATURE`] finds it deterministically.
-    """
-    if not (targets != IGNORE).any():
-        raise ModelError("fitting a temperature needs at least one labelled example")
-
-    def loss(log_temperature: float) -> float:
-        scale = math.exp(-log_temperature)
-        return float(summed_cross_entropy([head * scale for head in logits], targets))
-
-    low, high = math.log(MIN_TEMPERATURE), math.log(MAX_TEMPERATURE)
-    inner_low, inner_high = high - _GOLDEN * (high - low), low + _GOLDEN * (high - low)
-    loss_low, loss_high = loss(inner_low), loss(inner_high)
-    for _ in range(_SEARCH_STEPS):
-        if loss_low <= loss_high:
-            high, inner_high, loss_high = inner_high, inner_low, loss_low
-            inner_low = high - _GOLDEN * (high - low)
-            loss_low = loss(inner_low)
-        else:
-            low, inner_low, loss_low = inner_low, inner_high, loss_high
-            inner_high = low + _GOLDEN * (high - low)
-            loss_high = loss(inner_high)
-    return math.exp((low + high) / 2)
-
-
-def network_logits(network: torch.nn.Module, tokens: Tensor, lengths: Tensor) -> list[Tensor]:
-    """Every head's logits for padded ``tokens``, without dropout or gradients."""
-    network.eval()
-    with torch.inference_mode():
-        logits, _ = network(tokens, lengths)
-    return list(logits)
-
-
 def plot_reliability(report: Reliability, path: Path, title: str = "") -> None:
     """A reliability diagram: accuracy per confidence bin against the diagonal (Agg backend)."""
     plt = pyplot_agg()
@@ -257,80 +211,3 @@ def _plot_risk_coverage(axis: Any, report: Reliability) -> None:
 
 #: the seed of the dropout masks that Monte Carlo dropout draws: the same text always gets
 #: the same confidence
-MC_DROPOUT_SEED = 0
-
-
-def decoding_logits(
-    network: torch.nn.Module, inputs: NetworkInput, config: GroundingConfig
-) -> list[Tensor]:
-    """The per-head scores decoding reads: logits over the temperature, or, with
-    ``config.mc_samples``, the log of the softmax averaged over that many dropout masks
-    (Monte Carlo dropout, Gal and Ghahramani 2016) of the tempered logits.
-
-    Each text gets its own seeded masks (:data:`MC_DROPOUT_SEED`), drawn as if it were alone,
-    so a text's confidence does not depend on the batch it came in; the caller's random state
-    is kept. Run it on one thread (:func:`one_thread`), as ``GroundingModel.predict`` does.
-    """
-    if not config.mc_samples:
-        network.eval()
-        logits, _ = run_network(network, inputs)
-        if config.temperature != 1.0:
-            logits = [head / config.temperature for head in logits]
-        return logits
-    with _dropout_only(network):
-        rows = [_mc_row(network, inputs, row, config) for row in range(inputs.tokens.shape[0])]
-    return [torch.cat(heads) for heads in zip(*rows, strict=True)]
-
-
-@contextmanager
-def one_thread() -> Iterator[None]:
-    """Run torch on one intra-op thread, restoring the caller's count afterwards.
-
-    These networks are tiny: on two cores, waking a second thread for every small matrix
-    product made Monte Carlo dropout and decoding 30-50 times slower (90 ms instead of 1.4 ms
-    per command, measured with ``benchmarks/bench_pipeline.py``).
-    """
-    previous = torch.get_num_threads()
-    if previous == 1:
-        yield
-        return
-    torch.set_num_threads(1)
-    try:
-        yield
-    finally:
-        torch.set_num_threads(previous)
-
-
-@contextmanager
-def _dropout_only(network: torch.nn.Module) -> Iterator[None]:
-    """Dropout modules on (cheaper than ``network.train()`` and all that a network in eval
-    mode needs for Monte Carlo dropout), and the default generator's state restored after."""
-    dropouts = [m for m in network.modules() if isinstance(m, torch.nn.Dropout)]
-    saved = torch.get_rng_state()
-    try:
-        for module in dropouts:
-            module.train()
-        yield
-    finally:
-        for module in dropouts:
-            module.eval()
-        torch.set_rng_state(saved)
-
-
-def _mc_row(
-    network: torch.nn.Module, inputs: NetworkInput, row: int, config: GroundingConfig
-) -> list[Tensor]:
-    """One text's Monte Carlo dropout scores: [(1, V)] per head."""
-    samples, width = config.mc_samples, int(inputs.lengths[row])
-    alone = NetworkInput(
-        inputs.tokens[row : row + 1, :width].repeat(samples, 1),
-        inputs.lengths[row : row + 1].repeat(samples),
-        None if inputs.chars is None else inputs.chars[row : row + 1, :width].repeat(samples, 1, 1),
-    )
-    torch.default_generator.manual_seed(MC_DROPOUT_SEED)
-    logits, _ = run_network(network, alone)
-    averaged = []
-    for head in logits:  # (S, V)
-        mean = torch.softmax(head / config.temperature, dim=-1).mean(dim=0, keepdim=True)
-        averaged.append(torch.log(mean.clamp_min(1e-30)))  # (1, V)
-    return averaged

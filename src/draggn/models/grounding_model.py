@@ -8,26 +8,38 @@ directory and :func:`draggn.models.storage.load_model` reads one back.
 from __future__ import annotations
 
 import os
-from collections.abc import Sequence
-from typing import Any
+from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING, Any
 
-import torch
-from torch import nn
+import numpy as np
 
 from draggn.errors import GroundingError
 from draggn.language.schema import UnitKind
 from draggn.language.tokenize import Vocabulary
-from draggn.models.calibration import decoding_logits, one_thread
+from draggn.models import inference
 from draggn.models.config import Architecture, GroundingConfig
-from draggn.models.network import NetworkInput, build_network, network_input
+from draggn.models.layouts import layout_for
 from draggn.models.outputs import NO_LIMIT, Allowed, OutputSpace, Prediction
+
+if TYPE_CHECKING:
+    from torch import nn
+
+    from draggn.models.network import NetworkInput
 
 #: texts per forward pass when predicting (bounds memory on long inputs)
 PREDICT_BATCH = 512
 
 
 class GroundingModel:
-    """Everything needed to ground text: built by training or by loading a directory."""
+    """Everything needed to ground text: built by training or by loading a directory.
+
+    The weights live in one of two forms. Training hands over a PyTorch ``network``; loading
+    a model directory hands over the ``weights`` as NumPy arrays, and the PyTorch network is
+    built from them only when something asks for :attr:`network` (fine-tuning, H-DRAGGN).
+    A model with a layout (Single-RNN, J-, I-DRAGGN) grounds through the NumPy forward pass
+    of :mod:`draggn.models.inference` either way, so grounding a command never needs
+    PyTorch. Without either, a freshly initialised network is built.
+    """
 
     def __init__(
         self,
@@ -37,13 +49,69 @@ class GroundingModel:
         space: OutputSpace,
         network: nn.Module | None = None,
         metrics: dict[str, Any] | None = None,
+        *,
+        weights: Mapping[str, np.ndarray] | None = None,
     ):
         self.arch = arch
         self.config = config
         self.vocabulary = vocabulary
         self.space = space
-        self.network = network or build_network(arch, config, len(vocabulary), space.head_sizes)
         self.metrics: dict[str, Any] = metrics if metrics is not None else {}
+        self._network = network
+        self._weights = weights
+        self._reader: inference.LayoutNetwork | None = None
+        self._reader_version: tuple[tuple[int, int], ...] = ()
+        if network is None and weights is None:
+            self._network = self._built_network()
+
+    @property
+    def network(self) -> nn.Module:
+        """The PyTorch network (built from the loaded weights on first use)."""
+        if self._network is None:
+            import torch
+
+            network = self._built_network()
+            network.load_state_dict(
+                {k: torch.from_numpy(v) for k, v in self.weight_arrays().items()}
+            )
+            network.eval()
+            self._network, self._weights, self._reader = network, None, None
+        return self._network
+
+    def _built_network(self) -> nn.Module:
+        from draggn.models.network import build_network
+
+        return build_network(self.arch, self.config, len(self.vocabulary), self.space.head_sizes)
+
+    def weight_arrays(self) -> dict[str, np.ndarray]:
+        """Every weight by name as a float32 array (the PyTorch network's share its memory)."""
+        if self._network is not None:
+            return {k: v.detach().numpy() for k, v in self._network.state_dict().items()}
+        assert self._weights is not None
+        return dict(self._weights)
+
+    def _layout_reader(self) -> inference.LayoutNetwork | None:
+        """The NumPy reader of a network with a layout; None for one without (H-DRAGGN) or a
+        PyTorch network whose forward pass may differ from its class's (a subclass)."""
+        layout = layout_for(self.arch, len(self.space.head_sizes))
+        if layout is None:
+            return None
+        if self._network is not None:
+            from draggn.models.stacked import can_stack
+
+            if not can_stack(self._network):
+                return None
+            # training changes the tensors in place (their version counts up) or replaces them
+            tensors = self._network.state_dict()
+            version = tuple((id(t), t._version) for t in tensors.values())
+            if self._reader is None or version != self._reader_version:
+                arrays = {k: v.detach().numpy() for k, v in tensors.items()}
+                self._reader = inference.LayoutNetwork(layout, arrays)
+                self._reader_version = version
+            return self._reader
+        if self._reader is None:
+            self._reader = inference.LayoutNetwork(layout, self.weight_arrays())
+        return self._reader
 
     def __repr__(self) -> str:
         return f"GroundingModel({self.arch.value}, vocabulary={len(self.vocabulary)})"
@@ -61,9 +129,11 @@ class GroundingModel:
         return [self.vocabulary.encode(self.tokens(text, kind)) for text in texts]
 
     def network_input(self, token_lists: Sequence[Sequence[str]]) -> NetworkInput:
-        """The padded batch the network reads for tokenised texts (word ids, and characters
-        for a network that reads them: those come from the strings, so an unknown word keeps
-        its characters)."""
+        """The padded batch the PyTorch network reads for tokenised texts (word ids, and
+        characters for a network that reads them: those come from the strings, so an unknown
+        word keeps its characters)."""
+        from draggn.models.network import network_input
+
         ids = [self.vocabulary.encode(tokens) for tokens in token_lists]
         return network_input(self.arch, ids, token_lists)
 
@@ -93,15 +163,34 @@ class GroundingModel:
         # similar lengths together
         order = sorted(range(len(token_lists)), key=lambda i: len(token_lists[i]))
         results: list[Prediction | None] = [None] * len(token_lists)
-        self.network.eval()
-        with torch.inference_mode(), one_thread():  # tiny networks: one thread is fastest
-            for start in range(0, len(order), PREDICT_BATCH):
-                chunk = order[start : start + PREDICT_BATCH]
-                inputs = self.network_input([token_lists[i] for i in chunk])
-                logits = decoding_logits(self.network, inputs, self.config)
-                for i, prediction in zip(chunk, self.space.decode(logits, limit), strict=True):
-                    results[i] = prediction
+        scores = self._scores_of()
+        for start in range(0, len(order), PREDICT_BATCH):
+            chunk = order[start : start + PREDICT_BATCH]
+            logits = scores([token_lists[i] for i in chunk])
+            for i, prediction in zip(chunk, self.space.decode(logits, limit), strict=True):
+                results[i] = prediction
         return [r for r in results if r is not None]
+
+    def _scores_of(self) -> Any:
+        """A function from tokenised texts to the per-head scores decoding reads: the NumPy
+        reader's for a network with a layout, else the PyTorch network's."""
+        reader = self._layout_reader()
+        if reader is not None:
+            return lambda token_lists: inference.decoding_logits(
+                reader, [self.vocabulary.encode(tokens) for tokens in token_lists], self.config
+            )
+        import torch
+
+        from draggn.models.decoding import decoding_logits, one_thread
+
+        network = self.network
+        network.eval()
+
+        def scores(token_lists: Sequence[Sequence[str]]) -> list[Any]:
+            with torch.inference_mode(), one_thread():  # tiny networks: one thread is fastest
+                return decoding_logits(network, self.network_input(token_lists), self.config)
+
+        return scores
 
     def save(self, directory: str | os.PathLike[str]) -> None:
         """Write the model directory atomically (see :mod:`draggn.models.storage`)."""

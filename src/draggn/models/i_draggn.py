@@ -12,8 +12,9 @@ from __future__ import annotations
 
 from torch import Tensor, nn
 
-from draggn.models.config import IDraggnConfig
-from draggn.models.layers import Encoder, FeedForward, Layout, summed_cross_entropy
+from draggn.models.config import Architecture, IDraggnConfig
+from draggn.models.layers import Encoder, FeedForward, summed_cross_entropy
+from draggn.models.layouts import layout_for
 
 
 class IDraggn(nn.Module):
@@ -29,10 +30,7 @@ class IDraggn(nn.Module):
         self.argument_heads = nn.ModuleList(
             FeedForward(c.hidden_size, c.head_hidden_size, size, c.dropout) for size in slot_sizes
         )
-        slot_heads = tuple((f"argument_heads.{i}", 1) for i in range(len(slot_sizes)))
-        self.layout = Layout(
-            encoders=("unit_encoder", "argument_encoder"), heads=(("unit_head", 0), *slot_heads)
-        )
+        self.layout = layout_for(Architecture.I_DRAGGN, len(head_sizes))
 
     def forward(
         self, tokens: Tensor, lengths: Tensor, targets: Tensor | None = None

@@ -9,8 +9,9 @@ from __future__ import annotations
 
 from torch import Tensor, nn
 
-from draggn.models.config import JDraggnConfig
-from draggn.models.layers import Encoder, FeedForward, Layout, summed_cross_entropy
+from draggn.models.config import Architecture, JDraggnConfig
+from draggn.models.layers import Encoder, FeedForward, summed_cross_entropy
+from draggn.models.layouts import layout_for
 
 
 class JDraggn(nn.Module):
@@ -25,8 +26,7 @@ class JDraggn(nn.Module):
         self.argument_heads = nn.ModuleList(
             FeedForward(c.hidden_size, c.head_hidden_size, size, c.dropout) for size in slot_sizes
         )
-        slot_heads = tuple((f"argument_heads.{i}", 0) for i in range(len(slot_sizes)))
-        self.layout = Layout(encoders=("core",), heads=(("unit_head", 0), *slot_heads))
+        self.layout = layout_for(Architecture.J_DRAGGN, len(head_sizes))
 
     def forward(
         self, tokens: Tensor, lengths: Tensor, targets: Tensor | None = None

@@ -1,4 +1,4 @@
-"""Building blocks shared by the three grounding networks.
+"""Building blocks shared by the three grounding networks (PyTorch modules).
 
 Every network reads word ids through an :class:`Encoder` (embedding, dropout, GRU) and ends in
 :class:`FeedForward` heads; :func:`summed_cross_entropy` is the training objective of all of
@@ -7,27 +7,12 @@ them (the paper's summed cross-entropy over heads).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import torch
 from torch import Tensor, nn
 from torch.nn import functional as F
 
-#: target value meaning "this head has no label for this example" (a slot the unit lacks)
-IGNORE = -100
-
-
-@dataclass(frozen=True)
-class Layout:
-    """Which submodules a network is made of, for the stacked trainer (``stacked.py``).
-
-    ``encoders`` are the attribute paths of its :class:`Encoder` modules; ``heads`` the paths
-    of its :class:`FeedForward` heads, in output order, each with the index of the encoder
-    it reads.
-    """
-
-    encoders: tuple[str, ...]
-    heads: tuple[tuple[str, int], ...]
+from draggn.models.layouts import Layout
+from draggn.models.outputs import IGNORE
 
 
 class Dropout(nn.Dropout):
@@ -36,8 +21,9 @@ class Dropout(nn.Dropout):
     The trainer of :mod:`draggn.models.training` draws every dropout mask of a training step
     itself, from the run's own generator and in the layout the stacked trainer draws them
     (``stacked.draw_member_masks``), so that training the network as written and training it
-    stacked are the same computation. Without a mask (inference, Monte Carlo dropout, a
-    network the trainer has no layout for) this is plain ``nn.Dropout``. A mask is drawn for
+    stacked are the same computation; Monte Carlo dropout hands it the masks the NumPy reader
+    draws (``decoding._layout_masks``). Without a mask (inference, a network the trainer has
+    no layout for) this is plain ``nn.Dropout``. A mask is drawn for
     a full batch; a shorter batch uses its first rows. An input the mask does not fit (an
     edited ``forward`` that feeds this module something else) gets plain ``nn.Dropout``.
     """

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import torch
 from torch import Tensor, nn
+from torch.overrides import TorchFunctionMode
 
 from draggn.models.config import Architecture, GroundingConfig
 from draggn.models.h_draggn import HDraggn, pad_characters
@@ -74,3 +75,27 @@ def run_network(
     if inputs.chars is None:
         return network(inputs.tokens, inputs.lengths, targets)
     return network(inputs.tokens, inputs.lengths, targets, chars=inputs.chars)
+
+
+def network_weight_shapes(
+    arch: Architecture, config: GroundingConfig, vocab_size: int, head_sizes: tuple[int, ...]
+) -> dict[str, tuple[int, ...]]:
+    """Every weight's shape in the network ``config`` describes, allocating nothing: the
+    network is built on the ``meta`` device, whose tensors have shapes but no storage."""
+    with torch.device("meta"), _SkipInitialisation():
+        network = build_network(arch, config, vocab_size, head_sizes)
+    return {name: tuple(tensor.shape) for name, tensor in network.state_dict().items()}
+
+
+class _SkipInitialisation(TorchFunctionMode):
+    """Turn ``torch.nn.init`` calls into no-ops while a network is built for its shapes.
+
+    Random initialisation of a ``meta`` tensor does no work, but PyTorch routes it through a
+    Python decomposition that imports ``torch._dynamo``: 1.7 s of every model load, more than
+    the rest of a warm ``draggn run``. The values are never read, so nothing is lost.
+    """
+
+    def __torch_function__(self, func, types, args=(), kwargs=None):
+        if getattr(func, "__module__", None) == "torch.nn.init":
+            return args[0] if args else next(iter((kwargs or {}).values()))
+        return func(*args, **(kwargs or {}))

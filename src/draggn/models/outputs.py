@@ -19,8 +19,8 @@ from dataclasses import dataclass
 from functools import partial
 from typing import Any
 
-import torch
-from torch import Tensor
+import numpy as np
+from numpy.typing import ArrayLike
 
 from draggn.errors import DataError, GroundingError, ModelError
 from draggn.language.schema import (
@@ -35,8 +35,9 @@ from draggn.language.schema import (
     parse_label,
     room_descriptor,
 )
-from draggn.models.layers import IGNORE
 
+#: target value meaning "this head has no label for this example" (a slot the unit lacks)
+IGNORE = -100
 #: how many other readings a prediction keeps
 ALTERNATIVES = 2
 
@@ -197,19 +198,20 @@ class FactoredSpace:
             "slots": [slot.value for slot in self.slots],
         }
 
-    def decode(self, logits: Sequence[Tensor], allowed: Allowed) -> list[Prediction]:
-        unit_mask = torch.tensor([self._unit_permitted(u, allowed) for u in self.units])
-        if not bool(unit_mask.any()):
+    def decode(self, logits: Sequence[ArrayLike], allowed: Allowed) -> list[Prediction]:
+        """Predictions from every head's (B, V) scores (NumPy arrays or CPU tensors)."""
+        unit_mask = np.array([self._unit_permitted(u, allowed) for u in self.units])
+        if not unit_mask.any():
             raise GroundingError("no callable unit is allowed, so nothing can be predicted")
         unit_probs = _masked_softmax(logits[0], unit_mask)  # (B, U)
-        unit_best = unit_probs.argmax(dim=1)  # (B,)
+        unit_best = unit_probs.argmax(axis=1)  # (B,)
         slot_probs, slot_best = [], []
         for slot, slot_logits in zip(self.slots, logits[1:], strict=True):
             allowed_values = allowed.values(slot)
-            mask = torch.tensor([v in allowed_values for v in slot.values])
-            probs = _masked_softmax(slot_logits, mask) if bool(mask.any()) else slot_logits
+            mask = np.array([v in allowed_values for v in slot.values])
+            probs = _masked_softmax(slot_logits, mask) if mask.any() else _array(slot_logits)
             slot_probs.append(probs)
-            slot_best.append(probs.argmax(dim=1))
+            slot_best.append(probs.argmax(axis=1))
         predictions = []
         for row, unit_index in enumerate(unit_best.tolist()):
             unit = self.units[unit_index]
@@ -233,15 +235,14 @@ class FactoredSpace:
         self,
         row: int,
         chosen: Step,
-        unit_probs: Tensor,
-        slot_probs: list[Tensor],
-        slot_best: list[Tensor],
+        unit_probs: np.ndarray,
+        slot_probs: list[np.ndarray],
+        slot_best: list[np.ndarray],
     ) -> tuple[Alternative, ...]:
         """The best readings other than ``chosen``: each runner-up unit with its best values,
         and ``chosen``'s unit with one slot at its second-best value."""
         candidates: dict[Step, float] = {}
-        top_units = torch.topk(unit_probs[row], min(ALTERNATIVES + 1, len(self.units))).indices
-        for unit_index in top_units.tolist():
+        for unit_index in _top(unit_probs[row], ALTERNATIVES + 1):
             unit = self.units[unit_index]
             values = self._best_values(row, unit, slot_probs, slot_best)
             candidates[self._step(unit, values)] = self._joint(
@@ -251,7 +252,7 @@ class FactoredSpace:
             chosen.unit.slots[k].values.index(value) for k, value in enumerate(chosen.arguments)
         ]
         for position, slot in enumerate(chosen.unit.slots):
-            ranked = torch.topk(slot_probs[self.slots.index(slot)][row], 3).indices.tolist()
+            ranked = _top(slot_probs[self.slots.index(slot)][row], 3)
             for runner_up in (v for v in ranked if v != chosen_values[position]):
                 values = list(chosen_values)
                 values[position] = runner_up
@@ -267,8 +268,8 @@ class FactoredSpace:
         self,
         row: int,
         unit: CallableUnit,
-        slot_probs: list[Tensor],
-        slot_best: list[Tensor],
+        slot_probs: list[np.ndarray],
+        slot_best: list[np.ndarray],
     ) -> list[int]:
         """The most probable value of each of ``unit``'s slots; for a temporal unit the most
         probable assignment whose rooms all differ ("reach the green room, never entering
@@ -294,8 +295,8 @@ class FactoredSpace:
         row: int,
         unit: CallableUnit,
         values: list[int],
-        unit_probs: Tensor,
-        slot_probs: list[Tensor],
+        unit_probs: np.ndarray,
+        slot_probs: list[np.ndarray],
     ) -> float:
         p = float(unit_probs[row, self.units.index(unit)])
         for slot, value in zip(unit.slots, values, strict=True):
@@ -362,13 +363,14 @@ class PairSpace:
             steps.append(task.steps[0])
         return cls(steps)
 
-    def decode(self, logits: Sequence[Tensor], allowed: Allowed) -> list[Prediction]:
-        mask = torch.tensor([allowed.permits(step) for step in self.pairs])
-        if not bool(mask.any()):
+    def decode(self, logits: Sequence[ArrayLike], allowed: Allowed) -> list[Prediction]:
+        """Predictions from the pair head's (B, P) scores (a NumPy array or a CPU tensor)."""
+        mask = np.array([allowed.permits(step) for step in self.pairs])
+        if not mask.any():
             raise GroundingError("no unit-argument pair the model knows is allowed here")
         probs = _masked_softmax(logits[0], mask)  # (B, P)
-        best = probs.argmax(dim=1)  # (B,)
-        rows = torch.arange(probs.shape[0])
+        best = probs.argmax(axis=1)  # (B,)
+        rows = np.arange(probs.shape[0])
         joint = probs[rows, best]  # (B,)
         unit_marginal = (probs @ self._same_unit.T)[rows, best]  # P(unit of best) (B,)
         # per argument position: P(unit and value of best) (B,)
@@ -381,13 +383,10 @@ class PairSpace:
                 float(value_marginals[k][row]) / max(unit_p, 1e-30)
                 for k in range(len(step.arguments))
             )
-            runners_up = torch.topk(probs[row], min(ALTERNATIVES + 1, len(self.pairs)))
             others = tuple(
-                Alternative(Task((self.pairs[i],)), float(p))
-                for p, i in zip(
-                    runners_up.values.tolist(), runners_up.indices.tolist(), strict=True
-                )
-                if i != index and p > 0
+                Alternative(Task((self.pairs[i],)), float(probs[row, i]))
+                for i in _top(probs[row], ALTERNATIVES + 1)
+                if i != index and probs[row, i] > 0
             )[:ALTERNATIVES]
             predictions.append(
                 Prediction(Task((step,)), float(joint[row]), unit_p, argument_probs, others)
@@ -417,10 +416,23 @@ def _same_argument(a: Step, b: Step, position: int) -> bool:
     )
 
 
-def _pair_matrix(pairs: Sequence[Step], related: Callable[[Step, Step], bool]) -> Tensor:
-    return torch.tensor([[float(related(a, b)) for b in pairs] for a in pairs])
+def _pair_matrix(pairs: Sequence[Step], related: Callable[[Step, Step], bool]) -> np.ndarray:
+    return np.array([[float(related(a, b)) for b in pairs] for a in pairs], dtype=np.float32)
 
 
-def _masked_softmax(logits: Tensor, mask: Tensor) -> Tensor:
+def _array(scores: ArrayLike) -> np.ndarray:
+    """(B, V) scores as float32 NumPy (a CPU tensor shares its memory, nothing is copied)."""
+    return np.asarray(scores, dtype=np.float32)
+
+
+def _masked_softmax(logits: ArrayLike, mask: np.ndarray) -> np.ndarray:
     """Softmax over the allowed entries only (disallowed ones get probability 0)."""
-    return torch.softmax(logits.masked_fill(~mask, float("-inf")), dim=1)
+    masked = np.where(mask, _array(logits), np.float32(-np.inf))
+    shifted = np.exp(masked - masked.max(axis=1, keepdims=True))
+    return shifted / shifted.sum(axis=1, keepdims=True)
+
+
+def _top(probs: np.ndarray, count: int) -> list[int]:
+    """The indices of the ``count`` largest entries of a row, largest first (ties: lower
+    index first)."""
+    return [int(i) for i in np.argsort(-probs, kind="stable")[:count]]

@@ -8,8 +8,9 @@ from __future__ import annotations
 
 from torch import Tensor, nn
 
-from draggn.models.config import SingleRNNConfig
-from draggn.models.layers import Encoder, FeedForward, Layout, summed_cross_entropy
+from draggn.models.config import Architecture, SingleRNNConfig
+from draggn.models.layers import Encoder, FeedForward, summed_cross_entropy
+from draggn.models.layouts import layout_for
 
 
 class SingleRNN(nn.Module):
@@ -21,7 +22,7 @@ class SingleRNN(nn.Module):
         c = config
         self.encoder = Encoder(vocab_size, c.embedding_size, c.hidden_size, c.dropout)
         self.pair_head = FeedForward(c.hidden_size, c.head_hidden_size, num_pairs, c.dropout)
-        self.layout = Layout(encoders=("encoder",), heads=(("pair_head", 0),))
+        self.layout = layout_for(Architecture.SINGLE_RNN, len(head_sizes))
 
     def forward(
         self, tokens: Tensor, lengths: Tensor, targets: Tensor | None = None

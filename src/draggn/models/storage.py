@@ -11,10 +11,13 @@ A model directory holds four files::
 
 Loading rebuilds the config first (every size within
 :data:`~draggn.models.config.MAX_LAYER_SIZE`), then checks every weight name, shape and dtype
-in the safetensors *header* against a shapes-only copy of the network the config describes
-(built on PyTorch's ``meta`` device, which allocates nothing), and only then builds the real
-network and reads the numbers. So a config that asks for ``embedding_size: 1000000000``, or
-sizes that do not fit the weights, fails in milliseconds instead of allocating terabytes.
+in the safetensors *header* against the shapes the config implies (for the paper's networks
+:func:`~draggn.models.layouts.weight_shapes`; for H-DRAGGN a shapes-only copy of the network
+built on PyTorch's ``meta`` device, which allocates nothing), and only then reads the
+numbers, as NumPy arrays: a model with a layout grounds from them without PyTorch
+(:mod:`draggn.models.inference`), and its PyTorch network is built only when asked for. So
+a config that asks for ``embedding_size: 1000000000``, or sizes that do not fit the
+weights, fails in milliseconds instead of allocating terabytes.
 Weights are read with safetensors, which parses a JSON header and raw numbers: nothing in a
 model directory is ever executed (no pickle, no ``torch.load``). Every problem is a
 :class:`~draggn.errors.ModelError` naming the file.
@@ -34,16 +37,15 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-import torch
+import numpy as np
 from safetensors import SafetensorError, safe_open
-from safetensors.torch import load_file, save_file
-from torch.overrides import TorchFunctionMode
+from safetensors.numpy import load_file, save_file
 
 from draggn.errors import DraggnError, ModelError, ModelWarning
 from draggn.fileio import parse_json, read_text_bounded
 from draggn.language.tokenize import Vocabulary
 from draggn.models.config import CONFIG_CLASSES, Architecture
-from draggn.models.network import build_network
+from draggn.models.layouts import layout_for, weight_shapes
 from draggn.models.outputs import FactoredSpace, OutputSpace, PairSpace
 
 if TYPE_CHECKING:
@@ -85,7 +87,7 @@ def _save_into(model: GroundingModel, target: Path) -> None:
         staging.chmod(0o755)  # mkdtemp makes it private; a model directory is ordinary data
         _write_json(staging / CONFIG_FILE, _config_json(model))
         _write_json(staging / VOCABULARY_FILE, model.vocabulary.to_json())
-        state = {k: v.detach().contiguous().clone() for k, v in model.network.state_dict().items()}
+        state = {k: np.ascontiguousarray(v) for k, v in model.weight_arrays().items()}
         save_file(state, str(staging / WEIGHTS_FILE), metadata={"format": FORMAT})
         _write_json(staging / METRICS_FILE, model.metrics)
         (staging / WEIGHTS_FILE).chmod(0o644)
@@ -192,9 +194,8 @@ def load_model(directory: str | os.PathLike[str]) -> GroundingModel:
         raise ModelError(f"{root / METRICS_FILE}: must hold a JSON object")
     expected = _expected_shapes(arch, config, len(vocabulary), space)
     _check_weights_header(root / WEIGHTS_FILE, expected, arch)
-    model = GroundingModel(arch, config, vocabulary, space, metrics=metrics)
-    _load_weights(model, root / WEIGHTS_FILE)
-    model.network.eval()
+    weights = _read_weights(root / WEIGHTS_FILE)
+    model = GroundingModel(arch, config, vocabulary, space, metrics=metrics, weights=weights)
     shortfall = training_shortfall(metrics)
     if shortfall is not None:
         warnings.warn(
@@ -247,25 +248,13 @@ def _parse_outputs(arch: Architecture, data: Any) -> OutputSpace:
 def _expected_shapes(
     arch: Architecture, config: Any, vocabulary_size: int, space: OutputSpace
 ) -> dict[str, tuple[int, ...]]:
-    """Every weight's shape in the network ``config`` describes, allocating nothing: the
-    network is built on the ``meta`` device, whose tensors have shapes but no storage."""
-    with torch.device("meta"), _SkipInitialisation():
-        network = build_network(arch, config, vocabulary_size, space.head_sizes)
-    return {name: tuple(tensor.shape) for name, tensor in network.state_dict().items()}
+    """Every weight's shape in the network ``config`` describes, allocating nothing."""
+    layout = layout_for(arch, len(space.head_sizes))
+    if layout is not None:
+        return weight_shapes(layout, config, vocabulary_size, space.head_sizes)
+    from draggn.models.network import network_weight_shapes
 
-
-class _SkipInitialisation(TorchFunctionMode):
-    """Turn ``torch.nn.init`` calls into no-ops while a network is built for its shapes.
-
-    Random initialisation of a ``meta`` tensor does no work, but PyTorch routes it through a
-    Python decomposition that imports ``torch._dynamo``: 1.7 s of every model load, more than
-    the rest of a warm ``draggn run``. The values are never read, so nothing is lost.
-    """
-
-    def __torch_function__(self, func, types, args=(), kwargs=None):
-        if getattr(func, "__module__", None) == "torch.nn.init":
-            return args[0] if args else next(iter((kwargs or {}).values()))
-        return func(*args, **(kwargs or {}))
+    return network_weight_shapes(arch, config, vocabulary_size, space.head_sizes)
 
 
 def _check_weights_header(
@@ -274,7 +263,7 @@ def _check_weights_header(
     """Compare names, shapes and dtypes in the safetensors header with ``expected`` before
     any tensor is read or the real network allocated."""
     try:
-        with safe_open(str(path), framework="pt") as weights:
+        with safe_open(str(path), framework="numpy") as weights:
             slices = {name: weights.get_slice(name) for name in weights.keys()}  # noqa: SIM118
             found = {
                 name: (tuple(part.get_shape()), part.get_dtype()) for name, part in slices.items()
@@ -298,14 +287,14 @@ def _check_weights_header(
             raise ModelError(f"{path}: weight {name} is {dtype}, expected float32 (F32)")
 
 
-def _load_weights(model: GroundingModel, path: Path) -> None:
-    """Read the tensors into the network. Names, shapes and dtypes were checked against the
-    file's header by :func:`_check_weights_header`; only the values are new here."""
+def _read_weights(path: Path) -> dict[str, np.ndarray]:
+    """Read the weights. Names, shapes and dtypes were checked against the file's header by
+    :func:`_check_weights_header`; only the values are new here."""
     try:
-        tensors = load_file(str(path))
+        arrays = load_file(str(path))
     except (SafetensorError, OSError, ValueError, RuntimeError) as error:
         raise ModelError(f"{path}: not a readable safetensors file: {error}") from None
-    for name, tensor in tensors.items():
-        if not torch.isfinite(tensor).all():
+    for name, array in arrays.items():
+        if not np.isfinite(array).all():
             raise ModelError(f"{path}: weight {name} contains NaN or infinite values")
-    model.network.load_state_dict(tensors)
+    return arrays

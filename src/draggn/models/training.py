@@ -54,8 +54,8 @@ from tqdm import tqdm
 from draggn.errors import DataError, ModelError
 from draggn.language.readers import Example, explode_segments
 from draggn.language.schema import Step
-from draggn.models.calibration import fit_temperature
 from draggn.models.config import Architecture, GroundingConfig, default_config
+from draggn.models.decoding import fit_temperature
 from draggn.models.grounding_model import GroundingModel
 from draggn.models.layers import IGNORE, Dropout, layout_modules
 from draggn.models.network import NetworkInput, build_network, network_input, run_network

@@ -31,7 +31,7 @@ from draggn.grounding.mentions import unknown_objects, world_words
 from draggn.grounding.references import resolve_references
 from draggn.grounding.returns import Return, come_back_step, split_return
 from draggn.language import lexicon as lx
-from draggn.language.anchors import names_something
+from draggn.language.anchors import direction_positions, names_something
 from draggn.language.schema import MAX_STEPS, Task, UnitKind
 from draggn.language.segmentation import segment_command
 from draggn.language.tokenize import NUMBER_WORDS, Vocabulary
@@ -174,6 +174,11 @@ PLURAL_STEP_NOUNS = frozenset(noun for noun, one in lx.SINGULAR_NOUN.items() if 
 _MULTIPLIER_WORDS = frozenset(w for words in lx.MULTIPLIERS.values() for w in words)
 
 
+def _movement_problem(segment: SegmentReading) -> str | None:
+    """Why a movement segment cannot be carried out as read, if it cannot."""
+    return _direction_problem(segment) or _count_problem(segment)
+
+
 def _count_problem(segment: SegmentReading) -> str | None:
     """A movement whose words ask for more steps than a movement unit takes, or for steps
     without saying how many ("go down several steps": the model never read "several")."""
@@ -195,6 +200,25 @@ def _count_problem(segment: SegmentReading) -> str | None:
         f"not understood: '{segment.text}' asks for {too_many[0]} steps; one movement takes "
         f"1 to {MAX_STEPS} (split it, e.g. 'go {way} {MAX_STEPS} steps then {way} "
         f"{min(too_many[0] - MAX_STEPS, MAX_STEPS)} steps')"
+    )
+
+
+#: words that say which way without a direction of their own: "to the top", "to the bottom"
+_EDGE_WORDS = frozenset({"top", "bottom"})
+
+
+def _direction_problem(segment: SegmentReading) -> str | None:
+    """A movement whose words name no direction at all ("move the chair"): the model's
+    direction is a guess. On the real data's 5,910 action commands, one ("and two through
+    green door") names none."""
+    if segment.prediction.task.steps[0].kind is not UnitKind.ACTION:
+        return None
+    tokens = list(segment.tokens)
+    if any(direction_positions(tokens)) or set(tokens) & (lx.RELATIVE_DIRECTIONS | _EDGE_WORDS):
+        return None
+    return (
+        f"not understood: '{segment.text}' reads as a movement but says no direction "
+        f"(say which way, e.g. 'go {_way(segment)} 2 steps')"
     )
 
 
@@ -266,7 +290,7 @@ def understand(
             SegmentReading(segment, tuple(words_), next(predictions))
             for segment, words_ in zip(item.segments, item.tokens, strict=True)
         )
-        problem = next((p for p in map(_count_problem, grounded) if p), None)
+        problem = next((p for p in map(_movement_problem, grounded) if p), None)
         reading = item.reading
         if item.comes_back is not None and (back := _with_return(grounded, item.comes_back)):
             grounded = back
@@ -308,10 +332,8 @@ def _with_return(
         argument_probabilities=(1.0,),
         alternatives=(),
     )
-    return (
-        *segments,
-        SegmentReading(comes_back.typed, tuple(comes_back.typed.split()), prediction),
-    )
+    read_as = tuple(comes_back.correction().read_as.split())  # "then back to the blue room"
+    return (*segments, SegmentReading(comes_back.typed, read_as, prediction))
 
 
 def _segments_of(reading: Reading, segmenter: Segmenter | None) -> list[str]:

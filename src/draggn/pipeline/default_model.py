@@ -78,9 +78,12 @@ class DefaultRecipe:
     min_word_count: int = 3
     #: spelling correction against the vocabulary, in training and at inference
     correct_spelling: bool = True
-    #: confidence by Monte Carlo dropout over this many seeded masks: on the real train split
-    #: (never trained on) its ECE is 1.3% where the plain softmax's is 6.0%
-    mc_samples: int = 16
+    #: confidence by Monte Carlo dropout over this many seeded masks, the most that keep a
+    #: two-segment command within the predictor's 5 ms (4.1 ms measured): with 16 the mask
+    #: seed alone moved the ECE on the real train split (never trained on) from 0.4 to 2.1%
+    #: and the real standard tests' from 3.3 to 5.6%; with 64, 1.0-1.7% and 3.3-4.7% over
+    #: four seeds (the plain softmax: 6.0% on the train split); docs/language.md
+    mc_samples: int = 64
     #: trained on the stacked path (``TrainingConfig.stack_seeds``), as every default model
     #: measured in the docs was: the plain path agrees with it only to float precision, and
     #: 30 epochs of that drift would move the documented numbers

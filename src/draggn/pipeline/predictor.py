@@ -30,7 +30,8 @@ from draggn.errors import DraggnError, GroundingError, ModelError
 from draggn.grounding import describe_block, ground_step, resolve_block
 from draggn.grounding.mentions import loose_room_words
 from draggn.grounding.temporal import bind_formula
-from draggn.language.lexicon import COLOR_NAMES
+from draggn.language.anchors import names_a_block
+from draggn.language.lexicon import COLOR_NAMES, ROOM_NAMES
 from draggn.language.schema import (
     DESCRIPTOR_COLOR,
     Slot,
@@ -264,6 +265,9 @@ class Predictor:
                     readings, self.settings.min_confidence), outcome=Outcome.UNSURE,
                     alternatives=readings,
                 )  # fmt: skip
+            unnamed = _unnamed_block(segment) or _unnamed_room(segment)
+            if unnamed is not None:
+                return unnamed
             if step.kind is UnitKind.GOAL:
                 try:
                     self._ground(segment, state)
@@ -410,11 +414,51 @@ class _Segment:
 
 def _cannot_ground(segment: _Segment, error: GroundingError) -> GroundedStep:
     """A goal step refused because the world lacks what it names."""
-    note = f"cannot ground '{segment.text}' ({segment.step}) in this world: {error}"
+    return _refused(
+        segment, f"cannot ground '{segment.text}' ({segment.step}) in this world: {error}"
+    )
+
+
+def _refused(segment: _Segment, message: str) -> GroundedStep:
     return GroundedStep(
-        segment.text, segment.step, segment.confidence, success=False, message=note,
+        segment.text, segment.step, segment.confidence, success=False, message=message,
         outcome=Outcome.REFUSED,
     )  # fmt: skip
+
+
+#: the words that name a room: a goal whose words hold none names no room
+ROOM_OR_COLOR = frozenset(COLOR_NAMES) | ROOM_NAMES
+
+
+def _unnamed_block(segment: _Segment) -> GroundedStep | None:
+    """Refused when a goal moves a block but its words name none ("rush over to the yellow
+    room", corrected to "push over ..."): which block, and whether one should move at all,
+    are guesses. An object word the model does not know is :meth:`Predictor._missing_object`'s
+    to report."""
+    if Slot.BLOCK_ROOM not in segment.step.unit.slots or segment.unknown_objects:
+        return None
+    if names_a_block(segment.tokens):
+        return None
+    return _refused(
+        segment,
+        f"not understood: '{segment.text}' reads as moving a block ({segment.step}) but names "
+        "no block (say which, e.g. 'take the basket to the green room')",
+    )
+
+
+def _unnamed_room(segment: _Segment) -> GroundedStep | None:
+    """Refused when a goal's words name no room at all, neither a colour nor a room word
+    ("put the basket next to the door"): the room the model chose is a guess. Rooms named
+    another way ("here", "the room with the basket", "come back") were rewritten to their
+    colours before the model read them; "this room" or "the other room" name one, and on
+    the real train split (never trained on) the model reads them right more often than not."""
+    if segment.step.kind is not UnitKind.GOAL or set(segment.tokens) & ROOM_OR_COLOR:
+        return None
+    return _refused(
+        segment,
+        f"not understood: '{segment.text}' reads as a goal ({segment.step}) but names no "
+        "room (say which, e.g. 'the green room')",
+    )
 
 
 def _loose_room(segment: _Segment, state: State) -> GroundedStep | None:
