@@ -161,8 +161,9 @@ def test_steps_with_a_number_are_taken(predictor: Predictor, text: str, moves: i
 
 
 def test_twice_is_taken_or_asked_about_with_the_right_reading(predictor: Predictor) -> None:
-    """The model splits "step down twice" between 2 steps and 1 (0.45 / 0.40 with 64 masks):
-    it may ask, but then without moving, and offering the reading meant."""
+    """The model splits "step down twice" between 2 steps and 1 (goDown(2) at 0.45 with 16
+    NumPy masks, 0.59 with 32): it may ask, but then without moving, and offering the
+    reading meant."""
     result = predictor.run("step down twice", classic_state())
     if result.success:
         assert [a.label for a in result.actions] == ["south", "south"]

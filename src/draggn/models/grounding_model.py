@@ -8,7 +8,7 @@ directory and :func:`draggn.models.storage.load_model` reads one back.
 from __future__ import annotations
 
 import os
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -28,6 +28,8 @@ if TYPE_CHECKING:
 
 #: texts per forward pass when predicting (bounds memory on long inputs)
 PREDICT_BATCH = 512
+#: tokenised texts -> every head's (B, V) scores for decoding (NumPy arrays or tensors)
+Scores = Callable[[Sequence[Sequence[str]]], Sequence[Any]]
 
 
 class GroundingModel:
@@ -171,7 +173,7 @@ class GroundingModel:
                 results[i] = prediction
         return [r for r in results if r is not None]
 
-    def _scores_of(self) -> Any:
+    def _scores_of(self) -> Scores:
         """A function from tokenised texts to the per-head scores decoding reads: the NumPy
         reader's for a network with a layout, else the PyTorch network's."""
         reader = self._layout_reader()
@@ -186,7 +188,7 @@ class GroundingModel:
         network = self.network
         network.eval()
 
-        def scores(token_lists: Sequence[Sequence[str]]) -> list[Any]:
+        def scores(token_lists: Sequence[Sequence[str]]) -> Sequence[Any]:
             with torch.inference_mode(), one_thread():  # tiny networks: one thread is fastest
                 return decoding_logits(network, self.network_input(token_lists), self.config)
 

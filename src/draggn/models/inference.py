@@ -76,13 +76,19 @@ def _keep_mask(seed: list[int], shape: tuple[int, ...], keep: float) -> Array:
 class _Encoders:
     """The network's encoders (embedding + one-layer GRU each, ``torch.nn.GRU``'s equations,
     gates in r, z, n order) run as one recurrence: a time step is one batched matrix product
-    for all of them, as the networks are small enough that a step's cost is the calls."""
+    for all of them, as the networks are small enough that a step's cost is the calls.
+
+    Two rewrites save work in every step: the reset and update gates' hidden biases are added
+    to their input projections once (equal in exact arithmetic, not bit for bit), and their
+    weights and biases are halved (exact in binary floating point), so that ``sigmoid(x) =
+    0.5 + 0.5 * tanh(x / 2)`` needs no scaling of its own.
+    """
 
     embeddings: Array  # (K, V, E)
-    weight_ih: Array  # (K, E, 3H), transposed for x @ W
-    weight_hh: Array  # (K, H, 3H)
-    bias_ih: Array  # (K, 1, 1, 3H)
-    bias_hh: Array  # (K, 1, 3H)
+    weight_ih: Array  # (K, E, 3H), transposed for x @ W; r and z columns halved
+    weight_hh: Array  # (K, H, 3H); r and z columns halved
+    bias_i: Array  # (K, 1, 1, 3H): both biases of r and z (halved), the input bias of n
+    bias_hn: Array  # (K, 1, H): the hidden bias of n, which the reset gate scales
 
     def final_states(self, tokens: Array, lengths: Array, masks: Array | None) -> Array:
         """Each encoder's GRU state after each text's last real token: (K, B, H)."""
@@ -92,17 +98,19 @@ class _Encoders:
         count, batch, width, size = x.shape
         hidden = self.weight_hh.shape[1]
         gi = np.matmul(x.reshape(count, batch * width, size), self.weight_ih)
-        gi = gi.reshape(count, batch, width, 3 * hidden) + self.bias_ih  # (K, B, T, 3H)
+        gi = gi.reshape(count, batch, width, 3 * hidden) + self.bias_i  # (K, B, T, 3H)
         h = np.zeros((count, batch, hidden), dtype=np.float32)
         final = h
         last = lengths - 1
         ragged = bool((last != width - 1).any())  # else the final state is h at the end
         for t in range(width):
-            gh = np.matmul(h, self.weight_hh) + self.bias_hh  # (K, B, 3H)
+            gh = np.matmul(h, self.weight_hh)  # (K, B, 3H)
             step = gi[:, :, t]
-            rz = _sigmoid(step[..., : 2 * hidden] + gh[..., : 2 * hidden])
+            rz = np.tanh(step[..., : 2 * hidden] + gh[..., : 2 * hidden])
+            rz *= 0.5
+            rz += 0.5  # sigmoid of the unhalved pre-activation
             r, z = rz[..., :hidden], rz[..., hidden:]
-            n = np.tanh(step[..., 2 * hidden :] + r * gh[..., 2 * hidden :])
+            n = np.tanh(step[..., 2 * hidden :] + r * (gh[..., 2 * hidden :] + self.bias_hn))
             h = n + z * (h - n)  # (1 - z) * n + z * h
             if ragged:
                 final = np.where((last == t)[None, :, None], h, final)
@@ -127,10 +135,6 @@ class _Heads:
         if mask is not None:  # (B, n * F)
             hidden = hidden * mask
         return np.split(hidden @ self.out_weight + self.out_bias, self.splits, axis=1)
-
-
-def _sigmoid(x: Array) -> Array:
-    return 0.5 + 0.5 * np.tanh(0.5 * x)  # the logistic function, without exp overflow
 
 
 class LayoutNetwork:
@@ -199,12 +203,17 @@ def _weight(weights: Mapping[str, Array], name: str) -> Array:
 def _encoders(weights: Mapping[str, Array], paths: Sequence[str]) -> _Encoders:
     parts = [[_weight(weights, f"{path}.{n}") for n in ENCODER_WEIGHTS] for path in paths]
     embedding, w_ih, w_hh, b_ih, b_hh = (np.stack(column) for column in zip(*parts, strict=True))
+    gates = 2 * w_hh.shape[2]  # the r and z rows of (K, 3H, ...) weights
+    half = np.ones(w_ih.shape[1], dtype=np.float32)
+    half[:gates] = 0.5
+    bias_i = b_ih.copy()
+    bias_i[:, :gates] += b_hh[:, :gates]
     return _Encoders(
         embedding,
-        np.ascontiguousarray(w_ih.transpose(0, 2, 1)),
-        np.ascontiguousarray(w_hh.transpose(0, 2, 1)),
-        b_ih[:, None, None, :],
-        b_hh[:, None, :],
+        np.ascontiguousarray((w_ih * half[None, :, None]).transpose(0, 2, 1)),
+        np.ascontiguousarray((w_hh * half[None, :, None]).transpose(0, 2, 1)),
+        (bias_i * half)[:, None, None, :],
+        b_hh[:, None, gates:],
     )
 
 

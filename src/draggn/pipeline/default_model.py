@@ -78,12 +78,11 @@ class DefaultRecipe:
     min_word_count: int = 3
     #: spelling correction against the vocabulary, in training and at inference
     correct_spelling: bool = True
-    #: confidence by Monte Carlo dropout over this many seeded masks, the most that keep a
-    #: two-segment command within the predictor's 5 ms (4.1 ms measured): with 16 the mask
-    #: seed alone moved the ECE on the real train split (never trained on) from 0.4 to 2.1%
-    #: and the real standard tests' from 3.3 to 5.6%; with 64, 1.0-1.7% and 3.3-4.7% over
-    #: four seeds (the plain softmax: 6.0% on the train split); docs/language.md
-    mc_samples: int = 64
+    #: confidence by Monte Carlo dropout over this many seeded masks. With 16 the mask seed
+    #: alone moved the ECE on the real train split (never trained on) from 0.4 to 2.1%; with
+    #: 32, 0.7-1.6% over four seeds, and 64 or 128 spread no less (1.0-1.8%) for up to twice
+    #: the time of a command (the plain softmax: 6.0%); see docs/language.md
+    mc_samples: int = 32
     #: trained on the stacked path (``TrainingConfig.stack_seeds``), as every default model
     #: measured in the docs was: the plain path agrees with it only to float precision, and
     #: 30 epochs of that drift would move the documented numbers
