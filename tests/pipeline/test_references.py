@@ -116,6 +116,27 @@ def test_here_follows_the_robot() -> None:
     assert resolve_references(["bring", "the", "basket", "here"], in_door)[0][-1] == "here"
 
 
+@pytest.mark.parametrize(
+    ("text", "read"),
+    [
+        ("bring the basket to this room", "bring the basket to the {here} room"),
+        ("move it back into the current room", "move it back into the {here} room"),
+        ("push the basket into the room you are in", "push the basket into the {here} room"),
+        # another room is named: "this room" may be the one the robot reaches first
+        ("go to the red room and push the basket into this room",
+         "go to the red room and push the basket into this room"),
+        ("go to the other room", "go to the other room"),
+    ],
+)  # fmt: skip
+@pytest.mark.parametrize(("x", "y", "here"), [(6, 6, "blue"), (6, 2, "red"), (2, 6, "green")])
+def test_this_room_is_the_robots_room(text: str, read: str, x: int, y: int, here: str) -> None:
+    state = classic_state()
+    state = replace(state, agent=replace(state.agent, x=x, y=y))
+    tokens, rewrites = resolve_references(text.split(), state)
+    assert " ".join(tokens) == read.format(here=here)
+    assert bool(rewrites) == ("{here}" in read)
+
+
 @pytest.mark.xdist_group("default_model")
 def test_the_predictor_brings_the_block_here(predictor) -> None:
     result = predictor.run("bring the basket here", classic_state())

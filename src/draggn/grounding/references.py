@@ -15,6 +15,8 @@ and reports each rewrite like a spelling correction:
   Grounding Module or the model then says what is wrong);
 * here: "bring / take / push the OBJ (over) here", "... to me", "bring me the OBJ" -> "... the
   OBJ to the C room", C the colour of the room the robot stands in now;
+* this room: "this room", "the current room", "the room you are in" -> "the C room", C the
+  robot's room, in a command that names no colour (else a later room may be meant);
 * where: "put the backpack where the basket is" -> "put the backpack to the C room", C as for
   contents;
 * two blocks, one room: "take the bag and the chair to the blue room" -> "take the bag to the
@@ -87,6 +89,9 @@ _TWO_BLOCKS = re.compile(
     rf"\b(?P<verb>{_BRING_VERB}) (?P<first>{_BLOCK}) and (?P<second>{_BLOCK}) "
     r"(?P<room>(?:to|into|in|inside) the [a-z]+ room|(?:over )?here|to me|for me)\b"
 )
+COLOR_WORDS = frozenset(COLOR_NAMES)
+#: the robot's own room, named as such: "bring the chair to this room", "the current room"
+_THIS_ROOM = re.compile(r"\b(?:this|the current) room\b|\bthe room (?:you are|you're) in\b")
 #: a place named by a block without the word "room": "put the backpack where the basket is"
 _WHERE = re.compile(rf"(?<!\broom )\bwhere (?P<object>{_BLOCK}) is\b")
 
@@ -109,6 +114,8 @@ def resolve_references(tokens: Sequence[str], state: State) -> tuple[list[str], 
     for pattern in _CONTENTS:
         text = pattern.sub(lambda m: _by_contents(m, state, rewrites), text)
     text = _WHERE.sub(lambda m: _to_where(m, state, rewrites), text)
+    if not COLOR_WORDS.intersection(text.split(" ")):  # else "this room" may be a later one
+        text = _THIS_ROOM.sub(lambda m: _to_this_room(m, state, rewrites), text)
     for pattern in _HERE:
         text = pattern.sub(lambda m: _to_here(m, state, rewrites), text)
     text = _TWO_BLOCKS.sub(lambda m: _each_to_the_room(m, state, rewrites), text)
@@ -123,6 +130,15 @@ def _to_here(match: re.Match[str], state: State, rewrites: list[Correction]) -> 
         return match.group(0)
     read_as = f"{_carrying(match.group('verb'))} {match.group('object')} to the {color.value} room"
     return _rewrite(match, read_as, rewrites)
+
+
+def _to_this_room(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
+    """ "this room" -> "the C room", C the robot's room now; only in a command that names no
+    colour, where no other room can be the one meant."""
+    color = robots_room_color(state)
+    if color is None:
+        return match.group(0)
+    return _rewrite(match, f"the {color.value} room", rewrites)
 
 
 def _each_to_the_room(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
