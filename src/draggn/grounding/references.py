@@ -33,6 +33,7 @@ from draggn.constants import Color
 from draggn.errors import GroundingError
 from draggn.grounding.mentions import describe_block
 from draggn.grounding.module import BlockDescription, resolve_block
+from draggn.language.anchors import COLOR_WORDS
 from draggn.language.lexicon import (
     CARRY,
     COLOR_NAMES,
@@ -89,7 +90,6 @@ _TWO_BLOCKS = re.compile(
     rf"\b(?P<verb>{_BRING_VERB}) (?P<first>{_BLOCK}) and (?P<second>{_BLOCK}) "
     r"(?P<room>(?:to|into|in|inside) the [a-z]+ room|(?:over )?here|to me|for me)\b"
 )
-COLOR_WORDS = frozenset(COLOR_NAMES)
 #: the robot's own room, named as such: "bring the chair to this room", "the current room"
 _THIS_ROOM = re.compile(r"\b(?:this|the current) room\b|\bthe room (?:you are|you're) in\b")
 #: a place named by a block without the word "room": "put the backpack where the basket is"

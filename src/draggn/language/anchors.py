@@ -20,8 +20,10 @@ from draggn.language import lexicon as lx
 ROOM_WORDS = lx.ROOM_NAMES
 COLOR_WORDS = frozenset(lx.COLOR_NAMES)
 DOOR_WORDS = lx.DOOR_NAMES
+#: words that name a block (its shape, or "the object"); "one" alone names none
+BLOCK_NAMES: frozenset[str] = frozenset(lx.SHAPE_NAMES) | (lx.OBJECT_NAMES - {"one"})
 #: every word that can anchor a goal (rooms, colours, objects)
-GOAL_WORDS = ROOM_WORDS | COLOR_WORDS | lx.OBJECT_NAMES - {"one"} | frozenset(lx.SHAPE_NAMES)
+GOAL_WORDS = ROOM_WORDS | COLOR_WORDS | BLOCK_NAMES
 #: every word that says which way to move
 DIRECTION_ANCHORS: frozenset[str] = frozenset(lx.HEADING) | lx.RELATIVE_DIRECTIONS
 ANCHOR_WORDS: frozenset[str] = DIRECTION_ANCHORS | GOAL_WORDS
@@ -61,7 +63,7 @@ def names_a_direction(tokens: list[str]) -> bool:
 
 #: words that stand for a block already named ("push it into the red room")
 BLOCK_PRONOUNS = frozenset({"it", "them"})
-BLOCK_WORDS: frozenset[str] = lx.OBJECT_NAMES | frozenset(lx.SHAPE_NAMES) | BLOCK_PRONOUNS
+BLOCK_WORDS: frozenset[str] = BLOCK_NAMES | {"one"} | BLOCK_PRONOUNS
 
 
 #: words that name a block only after a determiner: "the can" (the crowd's word for the
@@ -81,6 +83,18 @@ def names_a_block(tokens: list[str]) -> bool:
         or (t in DETERMINED_BLOCK_WORDS and tokens[i - 1] in DETERMINERS)
         for i, t in enumerate(tokens)
         if i
+    )
+
+
+#: words that say which way without a direction of their own: "to the top", "to the bottom"
+EDGE_WORDS = frozenset({"top", "bottom"})
+
+
+def names_any_direction(tokens: list[str]) -> bool:
+    """Whether the tokens name a direction of any kind, a relative one without a count too
+    ("step forward", "go to the top"): what a movement needs to be more than a guess."""
+    return any(direction_positions(tokens)) or bool(
+        (lx.RELATIVE_DIRECTIONS | EDGE_WORDS).intersection(tokens)
     )
 
 

@@ -31,11 +31,16 @@ from __future__ import annotations
 from itertools import pairwise
 
 from draggn.constants import Shape
-from draggn.language.anchors import COLOR_WORDS, DOOR_WORDS, ROOM_WORDS, names_a_direction
+from draggn.language.anchors import (
+    BLOCK_NAMES,
+    COLOR_WORDS,
+    DOOR_WORDS,
+    ROOM_WORDS,
+    names_a_direction,
+)
 from draggn.language.lexicon import (
     GO_TO,
     NEGATION_STEMS,
-    OBJECT_NAMES,
     SHAPE_NAMES,
     SHAPE_OWN_NAMES,
 )
@@ -158,8 +163,6 @@ _MORE_THAN_A_VISIT = frozenset((
 _NEGATIONS = frozenset(f"{stem}nt" for stem in NEGATION_STEMS) | (
     frozenset(f"{stem}n" for stem in NEGATION_STEMS) - {"can", "won", "don", "haven"}
 )
-#: words that name a block (its shape, or "the object"), which a plain visit never names
-_BLOCK_NAMES = frozenset(SHAPE_NAMES) | (OBJECT_NAMES - {"one"})
 
 
 def _is_negation(token: str) -> bool:
@@ -169,7 +172,7 @@ def _is_negation(token: str) -> bool:
 def _visited_room(tokens: list[str]) -> str | None:
     """The colour of the one room ``tokens`` plainly go to, else None."""
     words = set(tokens)
-    if words & _MORE_THAN_A_VISIT or words & _BLOCK_NAMES or any(map(_is_negation, words)):
+    if words & _MORE_THAN_A_VISIT or words & BLOCK_NAMES or any(map(_is_negation, words)):
         return None
     colours = _room_colours(tokens)
     return colours[0] if len(colours) == 1 else None

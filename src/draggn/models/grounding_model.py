@@ -98,21 +98,17 @@ class GroundingModel:
         layout = layout_for(self.arch, len(self.space.head_sizes))
         if layout is None:
             return None
+        version: tuple[tuple[int, int], ...] = ()  # loaded arrays never change
         if self._network is not None:
             from draggn.models.stacked import can_stack
 
             if not can_stack(self._network):
                 return None
             # training changes the tensors in place (their version counts up) or replaces them
-            tensors = self._network.state_dict()
-            version = tuple((id(t), t._version) for t in tensors.values())
-            if self._reader is None or version != self._reader_version:
-                arrays = {k: v.detach().numpy() for k, v in tensors.items()}
-                self._reader = inference.LayoutNetwork(layout, arrays)
-                self._reader_version = version
-            return self._reader
-        if self._reader is None:
+            version = tuple((id(t), t._version) for t in self._network.state_dict().values())
+        if self._reader is None or version != self._reader_version:
             self._reader = inference.LayoutNetwork(layout, self.weight_arrays())
+            self._reader_version = version
         return self._reader
 
     def __repr__(self) -> str:

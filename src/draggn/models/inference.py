@@ -143,21 +143,14 @@ class LayoutNetwork:
     def __init__(self, layout: Layout, weights: Mapping[str, Array]):
         self.layout = layout
         self.encoders = _encoders(weights, layout.encoders)
-        sources = sorted({source for _, source in layout.heads})
         self.head_groups = [
-            _heads(
-                weights,
-                layout,
-                source,
-                tuple(i for i, (_, s) in enumerate(layout.heads) if s == source),
-            )
-            for source in sources
+            _heads(weights, layout, source, members) for source, members in _groups(layout)
         ]
         self.embedding_size = self.encoders.embeddings.shape[2]
         self.head_hidden_size = _weight(weights, f"{layout.heads[0][0]}.hidden.bias").shape[0]
 
     def logits(
-        self, tokens: Array, lengths: Array, masks: DropoutMasks | None = None
+        self, tokens: Array, lengths: Array, masks: _GroupedMasks | None = None
     ) -> list[Array]:
         """Every head's logits for padded ``tokens`` (B, T) of ``lengths`` (B,); ``masks``
         (from :meth:`masks`, B = the samples) turn dropout on."""
@@ -165,32 +158,50 @@ class LayoutNetwork:
             tokens, lengths, None if masks is None else masks.embedding
         )
         logits: list[Array] = [np.empty(0)] * len(self.layout.heads)
-        for group in self.head_groups:
-            mask = (
-                None
-                if masks is None
-                else np.concatenate([masks.heads[h] for h in group.members], axis=1)
-            )
+        for g, group in enumerate(self.head_groups):
+            mask = None if masks is None else masks.groups[g]
             for position, head_logits in zip(
                 group.members, group.logits(states[group.source], mask), strict=True
             ):
                 logits[position] = head_logits
         return logits
 
-    def masks(self, dropout: float, samples: int, width: int) -> DropoutMasks:
-        """The Monte Carlo masks of a text of ``width`` tokens (see :func:`dropout_masks`)."""
-        return _cached_masks(
+    def masks(self, dropout: float, samples: int, width: int) -> _GroupedMasks:
+        """The Monte Carlo masks of a text of ``width`` tokens (see :func:`dropout_masks`),
+        the heads' side by side as their groups read them."""
+        return _grouped_masks(
             self.layout, self.embedding_size, self.head_hidden_size, dropout, samples, width,
             MC_DROPOUT_SEED,
         )  # fmt: skip
 
 
+def _groups(layout: Layout) -> list[tuple[int, tuple[int, ...]]]:
+    """Each encoder that heads read, with the positions of the heads that read it."""
+    sources = sorted({source for _, source in layout.heads})
+    return [
+        (source, tuple(i for i, (_, s) in enumerate(layout.heads) if s == source))
+        for source in sources
+    ]
+
+
+@dataclass(frozen=True)
+class _GroupedMasks:
+    """:class:`DropoutMasks` as the reader applies them: per head group, side by side."""
+
+    embedding: Array  # (K, S, T, E)
+    groups: tuple[Array, ...]  # per head group (S, n * F)
+
+
 @lru_cache(maxsize=256)
-def _cached_masks(
+def _grouped_masks(
     layout: Layout, embedding_size: int, head_hidden_size: int, dropout: float,
     samples: int, width: int, seed: int,
-) -> DropoutMasks:  # fmt: skip
-    return dropout_masks(layout, embedding_size, head_hidden_size, dropout, samples, width, seed)
+) -> _GroupedMasks:  # fmt: skip
+    masks = dropout_masks(layout, embedding_size, head_hidden_size, dropout, samples, width, seed)
+    groups = tuple(
+        np.concatenate([masks.heads[h] for h in members], axis=1) for _, members in _groups(layout)
+    )
+    return _GroupedMasks(masks.embedding, groups)
 
 
 def _weight(weights: Mapping[str, Array], name: str) -> Array:
@@ -240,8 +251,8 @@ def _heads(
 
 
 def pad_ids(id_lists: Sequence[Sequence[int]]) -> tuple[Array, Array]:
-    """``(tokens (B, T), lengths (B,))`` padded at the end with 0; an empty list reads one pad
-    (as :func:`draggn.models.network.pad_batch`)."""
+    """``(tokens (B, T), lengths (B,))`` padded at the end with 0 (``Vocabulary.PAD``); an
+    empty list reads one pad."""
     lengths = np.array([max(1, len(ids)) for ids in id_lists], dtype=np.int64)
     tokens = np.zeros((len(id_lists), int(lengths.max(initial=1))), dtype=np.int64)
     for row, ids in enumerate(id_lists):

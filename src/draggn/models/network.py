@@ -19,6 +19,7 @@ from torch.overrides import TorchFunctionMode
 from draggn.models.config import Architecture, GroundingConfig
 from draggn.models.h_draggn import HDraggn, pad_characters
 from draggn.models.i_draggn import IDraggn
+from draggn.models.inference import pad_ids
 from draggn.models.j_draggn import JDraggn
 from draggn.models.single_rnn import SingleRNN
 
@@ -42,11 +43,10 @@ def reads_token_characters(arch: Architecture) -> bool:
 
 
 def pad_batch(id_lists: Sequence[Sequence[int]]) -> tuple[Tensor, Tensor]:
-    """Pad id lists into ``(tokens (B, T), lengths (B,))``; an empty list reads one pad."""
-    lengths = [max(1, len(ids)) for ids in id_lists]
-    width = max(lengths, default=1)
-    rows = [list(ids) + [0] * (width - len(ids)) for ids in id_lists]
-    return torch.tensor(rows, dtype=torch.long), torch.tensor(lengths, dtype=torch.long)
+    """Pad id lists into ``(tokens (B, T), lengths (B,))``; an empty list reads one pad
+    (:func:`draggn.models.inference.pad_ids`, as tensors)."""
+    tokens, lengths = pad_ids(id_lists)
+    return torch.from_numpy(tokens), torch.from_numpy(lengths)
 
 
 @dataclass(frozen=True)

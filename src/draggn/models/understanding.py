@@ -31,7 +31,7 @@ from draggn.grounding.mentions import unknown_objects, world_words
 from draggn.grounding.references import resolve_references
 from draggn.grounding.returns import Return, come_back_step, split_return
 from draggn.language import lexicon as lx
-from draggn.language.anchors import direction_positions, names_something
+from draggn.language.anchors import names_any_direction, names_something
 from draggn.language.schema import MAX_STEPS, Task, UnitKind
 from draggn.language.segmentation import segment_command
 from draggn.language.tokenize import NUMBER_WORDS, Vocabulary
@@ -175,15 +175,15 @@ _MULTIPLIER_WORDS = frozenset(w for words in lx.MULTIPLIERS.values() for w in wo
 
 
 def _movement_problem(segment: SegmentReading) -> str | None:
-    """Why a movement segment cannot be carried out as read, if it cannot."""
+    """Why a movement segment cannot be carried out as read, if it cannot (None for a goal)."""
+    if segment.prediction.task.steps[0].kind is not UnitKind.ACTION:
+        return None
     return _direction_problem(segment) or _count_problem(segment)
 
 
 def _count_problem(segment: SegmentReading) -> str | None:
     """A movement whose words ask for more steps than a movement unit takes, or for steps
     without saying how many ("go down several steps": the model never read "several")."""
-    if segment.prediction.task.steps[0].kind is not UnitKind.ACTION:
-        return None
     counts = [int(t) for t in segment.tokens if t.isdecimal() and t.isascii()]
     words = set(segment.tokens)
     numbered = counts or words & NUMBER_WORDS.keys() or words & _MULTIPLIER_WORDS
@@ -203,18 +203,11 @@ def _count_problem(segment: SegmentReading) -> str | None:
     )
 
 
-#: words that say which way without a direction of their own: "to the top", "to the bottom"
-_EDGE_WORDS = frozenset({"top", "bottom"})
-
-
 def _direction_problem(segment: SegmentReading) -> str | None:
     """A movement whose words name no direction at all ("move the chair"): the model's
     direction is a guess. On the real data's 5,910 action commands, one ("and two through
     green door") names none."""
-    if segment.prediction.task.steps[0].kind is not UnitKind.ACTION:
-        return None
-    tokens = list(segment.tokens)
-    if any(direction_positions(tokens)) or set(tokens) & (lx.RELATIVE_DIRECTIONS | _EDGE_WORDS):
+    if names_any_direction(list(segment.tokens)):
         return None
     return (
         f"not understood: '{segment.text}' reads as a movement but says no direction "

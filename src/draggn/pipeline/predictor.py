@@ -30,8 +30,8 @@ from draggn.errors import DraggnError, GroundingError, ModelError
 from draggn.grounding import describe_block, ground_step, resolve_block
 from draggn.grounding.mentions import loose_room_words
 from draggn.grounding.temporal import bind_formula
-from draggn.language.anchors import names_a_block
-from draggn.language.lexicon import COLOR_NAMES, ROOM_NAMES
+from draggn.language.anchors import COLOR_WORDS, ROOM_WORDS, names_a_block
+from draggn.language.lexicon import COLOR_NAMES
 from draggn.language.schema import (
     DESCRIPTOR_COLOR,
     Slot,
@@ -427,7 +427,7 @@ def _refused(segment: _Segment, message: str) -> GroundedStep:
 
 
 #: the words that name a room: a goal whose words hold none names no room
-ROOM_OR_COLOR = frozenset(COLOR_NAMES) | ROOM_NAMES
+ROOM_OR_COLOR = COLOR_WORDS | ROOM_WORDS
 
 
 def _unnamed_block(segment: _Segment) -> GroundedStep | None:
