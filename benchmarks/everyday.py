@@ -11,7 +11,7 @@ through ``Predictor.run`` with the default settings. Printed: the share carried 
 meant, per world, and how many commands whose meaning was missed still moved the robot
 (the target is none).
 
-    .venv/bin/python benchmarks/everyday.py [--model DIR] [--show-misses]
+    .venv/bin/python benchmarks/everyday.py [--model DIR] [--commands TSV] [--show-misses]
 """
 
 from __future__ import annotations
@@ -60,9 +60,12 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--model", help="a model directory (default: the embedded model)")
     parser.add_argument("--show-misses", action="store_true")
+    parser.add_argument(
+        "--commands", type=Path, default=COMMANDS, help="a TSV of layout, text, expect rows"
+    )
     args = parser.parse_args()
     predictor = Predictor.load(args.model, progress=False)
-    with COMMANDS.open(encoding="utf-8") as handle:
+    with args.commands.open(encoding="utf-8") as handle:
         rows = list(csv.DictReader(handle, delimiter="\t"))
     right: dict[str, list[bool]] = defaultdict(list)
     wrong_moves = 0

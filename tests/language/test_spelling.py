@@ -8,9 +8,10 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from draggn.language.lexicon import KEYWORD_SENSES, KEYWORDS
+from draggn.language.english import english_count
+from draggn.language.lexicon import FILLER_WORDS, KEYWORD_SENSES, KEYWORDS
 from draggn.language.noise import typo
-from draggn.language.spelling import Correction, SpellingCorrector
+from draggn.language.spelling import KEYWORD_RATIO, Correction, SpellingCorrector
 from draggn.models.reading import likely_typos
 
 VOCABULARY = ["the", "go", "to", "room", "take", "push", "into", "steps", "then", "goto", "it"]
@@ -40,12 +41,53 @@ def test_corrections_only_touch_unknown_words(tokens: list[str]) -> None:
     st.randoms(use_true_random=False),
 )
 def test_one_slip_of_a_long_keyword_is_read_as_a_keyword_one_edit_away(word, rng) -> None:
+    """...unless the slip is itself a word of English not many times rarer ("chai", "hair")."""
     slipped = typo(rng, word)
     read = CORRECTOR.correct_word(slipped)
-    if slipped == word or slipped in CORRECTOR.known:
-        assert read is None
+    real_word = english_count(slipped) * KEYWORD_RATIO > english_count(word)
+    if slipped == word or slipped in CORRECTOR.known or real_word:
+        assert read is None or (
+            real_word and english_count(read) >= KEYWORD_RATIO * english_count(slipped)
+        )
     else:
         assert read is not None and read in CORRECTOR.keywords
+
+
+@pytest.mark.parametrize(
+    ("typed", "meant"),
+    [("rush", "push"), ("like", "lime"), ("let", "left"), ("bed", "red"), ("moves", "move")],
+)
+def test_a_common_english_word_is_not_taken_for_a_slip_of_a_rarer_one(typed, meant) -> None:
+    """ "rush over to the yellow room" has no typo; "like" is no slip of "lime"."""
+    corrector = SpellingCorrector([*VOCABULARY, "move"], KEYWORDS, KEYWORD_SENSES)
+    assert corrector.correct_word(typed) is None
+    assert corrector.correct_word(typed, before_room=True) in (None, typed)
+    seeded = SpellingCorrector(
+        [*VOCABULARY, "move"], KEYWORDS, KEYWORD_SENSES, keep_english_words=False
+    )
+    assert seeded.correct_word(typed, before_room=typed == "bed") == meant
+
+
+@pytest.mark.parametrize(("typed", "read"), [("tow", "two"), ("rom", "room"), ("thee", "three")])
+def test_a_rare_english_word_next_to_a_much_commoner_keyword_is_a_slip(typed, read) -> None:
+    assert english_count(typed) > 0
+    assert CORRECTOR.correct_word(typed) == read
+
+
+@given(st.sampled_from(sorted(FILLER_WORDS)))
+def test_filler_words_are_never_changed(word: str) -> None:
+    corrector = SpellingCorrector(VOCABULARY, KEYWORDS, KEYWORD_SENSES, FILLER_WORDS)
+    assert corrector.correct_word(word) is None
+    assert corrector.correct_word(word, before_room=True) is None
+
+
+def test_a_real_word_is_split_only_into_keywords() -> None:
+    assert english_count("greenroom") > 0
+    assert CORRECTOR.correct_word("greenroom") == "green room"
+    assert english_count("within") > 0
+    corrector = SpellingCorrector(["with", "in", "the"], KEYWORDS, KEYWORD_SENSES)
+    assert corrector.correct_word("within") is None
+    assert corrector.correct_word("withthe") == "with the"
 
 
 @pytest.mark.parametrize(

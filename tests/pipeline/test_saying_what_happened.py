@@ -303,3 +303,44 @@ def test_a_goal_needs_the_words_for_what_it_moves_and_where(
 def test_names_a_block_is_any_block_word(words: list[str], block: str, at: int) -> None:
     assert not names_a_block(words)
     assert names_a_block([*words[:at], block, *words[at:]])
+
+
+@pytest.mark.parametrize(
+    ("text", "room"),
+    [
+        ("go to the white room", "white room"),
+        ("head over to the brown room real quick", "brown room"),
+        ("take the basket to the living room", "living room"),
+        ("go to the red room and then the grey room", "grey room"),
+    ],
+)
+def test_a_room_named_by_a_word_the_model_lacks_is_refused(predictor, text, room) -> None:
+    """The model reads "go to the white room" as "go to the room" and picks one; the robot
+    must say the world has no such room instead."""
+    result = predictor.run(text, classic_state())
+    assert result.outcome is Outcome.REFUSED, describe_result(result)
+    assert result.trace == (classic_state(),)
+    assert f"there is no {room} here; the rooms are red, green, blue" in (result.message or "")
+
+
+@pytest.mark.parametrize(
+    ("text", "goal"),
+    [
+        ("um, could you kindly go to the green room, thanks!", "agentInRoom agent0 room1"),
+        ("hey bot, basket to the green room plz", "blockInRoom block0 room1"),
+        ("red room, please & thank you :)", "agentInRoom agent0 room0"),
+        ("get the basket into the room you're in right now", "blockInRoom block0 room2"),
+        ("go into the green coloured room", "agentInRoom agent0 room1"),
+    ],
+)
+def test_words_that_only_wrap_a_request_do_not_stop_it(predictor, text, goal) -> None:
+    result = predictor.run(text, classic_state())
+    assert result.success, describe_result(result)
+    assert result.grounded_goal == goal
+
+
+@pytest.mark.parametrize("text", ["rush over to the yellow room", "i like the red room"])
+def test_real_words_are_not_corrected_into_others(predictor, text) -> None:
+    """ "rush" is not a slip of "push", nor "like" of "lime"."""
+    result = predictor.run(text, load_world("examples/layouts/four_rooms.json"))
+    assert not any(c.typed in ("rush", "like") for c in result.corrections)

@@ -78,6 +78,19 @@ def unknown_objects(tokens: Sequence[str], unknown: Container[str]) -> tuple[str
     return tuple(dict.fromkeys(found))
 
 
+def unknown_rooms(tokens: Sequence[str], unknown: Container[str]) -> tuple[str, ...]:
+    """Rooms a command names by a word the model does not know, with its room word: "the
+    *white* room", "the *brown* area", "the *living* room". Without it the model would read
+    "go to the white room" as "go to the room" and pick one; the robot should say that this
+    world has no such room instead."""
+    found: list[str] = []
+    for index, token in enumerate(tokens[:-1]):
+        after_color = index > 0 and tokens[index - 1] in COLOR_NAMES  # "green coloured room"
+        if token in unknown and tokens[index + 1] in ROOM_NAMES and not after_color:
+            found.append(f"{token} {tokens[index + 1]}")
+    return tuple(dict.fromkeys(found))
+
+
 def world_words(state: State) -> tuple[str, ...]:
     """The words that name this world's rooms and blocks: its colours and shapes.
 

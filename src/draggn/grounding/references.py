@@ -21,7 +21,9 @@ and reports each rewrite like a spelling correction:
   contents;
 * two blocks, one room: "take the bag and the chair to the blue room" -> "take the bag to the
   blue room and the chair to the blue room", two goals for the segmenter;
-* "move / take / push the C one" -> "... the C SHAPE", the one block of colour C.
+* "move / take / push the C one" -> "... the C SHAPE", the one block of colour C;
+* haste: "... room right now", "right away, go ..." -> "... room now", "now, go ...": "right"
+  there is no direction (only where it cannot be one: after a room, or opening the command).
 """
 
 from __future__ import annotations
@@ -38,6 +40,7 @@ from draggn.language.lexicon import (
     CARRY,
     COLOR_NAMES,
     OBJECT_NAMES,
+    ROOM_NAMES,
     SHAPE_NAMES,
     SINGULAR_NOUN,
     STEP_NOUNS,
@@ -105,6 +108,12 @@ _COLOR_ONE = re.compile(
 )
 
 
+#: "right now" / "right away" where "right" cannot be a direction
+_RIGHT_NOW = re.compile(
+    rf"(?P<before>\b(?:{'|'.join(sorted(ROOM_NAMES))}) |^)(?P<haste>right (?:now|away))\b"
+)
+
+
 def resolve_references(tokens: Sequence[str], state: State) -> tuple[list[str], list[Correction]]:
     """``tokens`` with rooms named by looks or contents rewritten as "the C room"."""
     text = " ".join(tokens)
@@ -120,7 +129,14 @@ def resolve_references(tokens: Sequence[str], state: State) -> tuple[list[str], 
         text = pattern.sub(lambda m: _to_here(m, state, rewrites), text)
     text = _TWO_BLOCKS.sub(lambda m: _each_to_the_room(m, state, rewrites), text)
     text = _COLOR_ONE.sub(lambda m: _by_color_one(m, state, rewrites), text)
+    text = _RIGHT_NOW.sub(lambda m: _now(m, rewrites), text)  # after "this room" is named
     return (text.split(" ") if text else []), rewrites
+
+
+def _now(match: re.Match[str], rewrites: list[Correction]) -> str:
+    """ "room right now" -> "room now": haste, not a direction."""
+    rewrites.append(Correction(match.group("haste"), "now"))
+    return f"{match.group('before')}now"
 
 
 def _to_here(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:

@@ -154,6 +154,43 @@ CLOSERS: Bank = (
     ("now", 0.2),
 )
 
+#: words people wrap a command in that ask for nothing: politeness, hedges, discourse markers,
+#: haste and addressing the robot ("um, could you kindly go to the red room asap, thanks").
+#: A model that does not know one drops it like any unknown word (and says so), but it is not
+#: a sign that the command is something else: the "most words unknown" gate does not count
+#: it. Words that could carry a request's content ("move", "room", "not") are never here.
+FILLER_WORDS: frozenset[str] = frozenset(
+    {
+        "please", "pls", "plz", "plse", "kindly", "thanks", "thank", "thx", "ty", "cheers",
+        "could", "would", "can", "will", "you", "u", "ya", "mind", "need", "needs", "want",
+        "wanna", "gonna", "gotta", "like", "maybe", "perhaps", "just", "actually", "really",
+        "basically", "kinda", "sorta", "so", "well", "um", "umm", "uh", "uhh", "erm", "er",
+        "hmm", "ok", "okay", "alright", "hey", "hi", "hello", "yo", "oh", "now",
+        "asap", "quickly", "quick", "fast", "immediately", "soon", "bot", "robot", "buddy",
+        "pal", "mate", "friend", "dear", "sir", "i", "me", "i'd", "id", "i'm", "im", "lol",
+    }
+)  # fmt: skip
+
+#: thanks, which end or follow a request and ask for nothing: dropped with the "and" or
+#: comma that joins them ("red room, please & thank you" is "red room, please")
+COURTESIES: tuple[str, ...] = (
+    "thank you very much", "thank you so much", "thanks a lot", "thanks so much",
+    "thank you", "thank u", "thanks", "thx", "ty", "cheers",
+)  # fmt: skip
+
+#: words that place a room on the map, by the side (or sides) of the map they mean: "the
+#: top left room", "the room in the bottom-right corner", "the northwest room"
+SIDE_WORDS: dict[str, tuple[str, ...]] = {
+    **dict.fromkeys(("top", "upper", "north", "northern"), ("top",)),
+    **dict.fromkeys(("bottom", "lower", "south", "southern"), ("bottom",)),
+    **dict.fromkeys(("left", "west", "western"), ("left",)),
+    **dict.fromkeys(("right", "east", "eastern"), ("right",)),
+    "northwest": ("top", "left"),
+    "northeast": ("top", "right"),
+    "southwest": ("bottom", "left"),
+    "southeast": ("bottom", "right"),
+}
+
 # -- goals ---------------------------------------------------------------------------------
 
 GO_TO: Bank = (

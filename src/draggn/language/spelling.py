@@ -19,9 +19,17 @@ direction and room words, and the current world's words. Rules, in order:
    ("redroom" -> "red room", "gotothe" -> "go to the").
 4. Otherwise it stays as typed and the model reads it as unknown.
 
+Two guards keep real words real. Words that only wrap a request ("like", "kindly", "um":
+:data:`~draggn.language.lexicon.FILLER_WORDS`) are never changed. And a word that is itself
+common English (:mod:`draggn.language.english`) is only taken for a slip of a word at least
+:data:`TYPO_RATIO` times as common in English, or :data:`KEYWORD_RATIO` times for a keyword
+("tow" -> "two", "rom" -> "room"): "rush" stays "rush", not "push", "like" not "lime"; nor is
+a real word split into pieces unless they are all keywords ("greenroom", but not "into").
+
 One rule looks at the next word: before "room" a word is almost surely a colour, so even a
 two- or three-letter slip ("the rd room", "the ref room") is read as the colour it is one
-edit from, when that colour is the only one.
+edit from, when that colour is the only one (and, for an English word, at least
+:data:`KEYWORD_RATIO` times as common: "the bed room" is not the red room).
 
 Every change is reported as a :class:`Correction`, so the user sees how the robot read them.
 The fuzzy search is rapidfuzz's (``process.extract`` with ``OSA.distance``).
@@ -35,6 +43,8 @@ from dataclasses import dataclass
 from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
+from draggn.language.english import english_count
+
 #: shorter words are left alone: one edit turns them into too many other words
 MIN_LENGTH = 3
 #: words at least this long may be two edits away from what was meant
@@ -42,6 +52,14 @@ TWO_EDIT_LENGTH = 8
 #: the kinds of :attr:`SpellingCorrector.senses` the corrector itself looks at
 COLOR_SENSE = "color"
 ROOM_SENSE = "room"
+#: a word this many times rarer than a word one edit away is taken for a slip of it: in the
+#: training corpus (counts of the corpus, :func:`~draggn.models.reading.likely_typos`) and
+#: in English (counts of English text) alike
+TYPO_RATIO = 20
+#: the same for a slip into a keyword (a colour, direction, room or shape word), which a
+#: command to the robot is full of: "rom" (English, 6 times rarer than "room") is "room",
+#: "ref" before "room" is "red"; "bed" (2 times rarer than "red") stays "bed"
+KEYWORD_RATIO = 5
 #: the most pieces a glued word is split into, and the shortest piece
 MAX_PIECES = 3
 MIN_PIECE = 2
@@ -75,8 +93,16 @@ class SpellingCorrector:
         vocabulary: Sequence[str],
         keywords: Iterable[str],
         senses: Mapping[str, tuple[str, object]] | None = None,
+        fillers: Iterable[str] = (),
+        *,
+        keep_english_words: bool = True,
     ):
         self.senses = dict(senses or {})
+        #: words never changed though unknown (see the module docs)
+        self.fillers = frozenset(fillers)
+        #: the English-frequency guard (see the module docs); off only where every slip is
+        #: known to be one, as in a corpus whose typos were seeded into clean text
+        self.keep_english_words = keep_english_words
         self._vocabulary = list(vocabulary)
         ranked = list(dict.fromkeys(keywords))
         self.keywords = frozenset(ranked)
@@ -99,7 +125,13 @@ class SpellingCorrector:
         if not preferred:
             return self
         keywords = [w for w in self._choices if w in self.keywords]
-        return SpellingCorrector(self._vocabulary, [*preferred, *keywords], self.senses)
+        return SpellingCorrector(
+            self._vocabulary,
+            [*preferred, *keywords],
+            self.senses,
+            self.fillers,
+            keep_english_words=self.keep_english_words,
+        )
 
     def correct(self, tokens: Sequence[str]) -> tuple[list[str], list[Correction]]:
         """The tokens with unknown words corrected, and the corrections made."""
@@ -123,17 +155,33 @@ class SpellingCorrector:
         a colour: then even a short one ("rd", "ref", "eed") is read as the one colour it is
         a slip of, if there is exactly one.
         """
-        if word in self.known or not word.isalpha():
+        if word in self.known or word in self.fillers or not word.isalpha():
             return None
         if word in self._unapostrophed:
             return self._unapostrophed[word]
         if before_room and len(word) >= MIN_PIECE:
             colour = self._colour(word)
-            if colour is not None:
+            if colour is not None and self._likely_slip(word, colour):
                 return colour
         if len(word) < MIN_LENGTH:
             return None
-        return self._closest(word) or self._split(word)
+        closest = self._closest(word)
+        if closest is not None:
+            return closest if self._likely_slip(word, closest) else None
+        split = self._split(word)
+        if split and self.keep_english_words and english_count(word):
+            # a real word is split only into keywords ("greenroom"), never "into" -> "in to"
+            return split if all(piece in self.keywords for piece in split.split(" ")) else None
+        return split
+
+    def _likely_slip(self, typed: str, word: str) -> bool:
+        """Whether ``typed`` is more likely a slip of ``word`` than a word in its own right:
+        it is no English word, or ``word`` is many times as common (see the module docs)."""
+        if not self.keep_english_words:
+            return True
+        typed_count = english_count(typed)
+        ratio = KEYWORD_RATIO if word in self.keywords else TYPO_RATIO
+        return typed_count == 0 or english_count(word) >= ratio * typed_count
 
     def _colour(self, word: str) -> str | None:
         found = process.extract(

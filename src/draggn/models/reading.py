@@ -10,6 +10,9 @@ times beside thousands of "green", and a vocabulary of every word seen three tim
 know "gren" as a word of its own. So :func:`training_vocabulary` leaves out every word that
 is one edit away from a word at least :data:`TYPO_RATIO` times as frequent (and never a
 lexicon word), and training reads its texts through the corrector built on that vocabulary.
+One difference: the corpus's typos were seeded into clean text, so there a slip that makes a
+real word ("let" for "left") is known to be one and is corrected; in a user's command such a
+word is kept (the corrector's English guard, :mod:`draggn.language.english`).
 
 Words that stay unknown after correction are dropped from what the model reads, in training
 and at inference alike, and reported as ignored: an unknown-word token carries no meaning,
@@ -18,6 +21,7 @@ yet at the end of a command ("..., please") it changes the state a GRU ends in.
 
 from __future__ import annotations
 
+import re
 from collections import Counter
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -28,14 +32,12 @@ from rapidfuzz.distance import OSA
 
 from draggn.language import lexicon as lx
 from draggn.language.schema import UnitKind
-from draggn.language.spelling import MIN_LENGTH, Correction, SpellingCorrector
+from draggn.language.spelling import MIN_LENGTH, TYPO_RATIO, Correction, SpellingCorrector
 from draggn.language.tokenize import Vocabulary, canonical_number
 from draggn.models.config import GroundingConfig
 
 #: the clause marks normalised text keeps (see :mod:`draggn.language.normalize`)
 CLAUSE_MARKS = frozenset({",", "."})
-#: a word this many times rarer than a word one edit away is taken for a slip of it
-TYPO_RATIO = 20
 
 
 @dataclass(frozen=True)
@@ -61,8 +63,14 @@ def corrector_for(vocabulary: Vocabulary, world: tuple[str, ...] = ()) -> Spelli
     return _corrector(vocabulary.tokens[2:]).with_words(world)
 
 
-def _corrector(words: Sequence[str]) -> SpellingCorrector:
-    return SpellingCorrector(words, lx.KEYWORDS, lx.KEYWORD_SENSES)
+def _corrector(words: Sequence[str], *, keep_english_words: bool = True) -> SpellingCorrector:
+    return SpellingCorrector(
+        words,
+        lx.KEYWORDS,
+        lx.KEYWORD_SENSES,
+        lx.FILLER_WORDS,
+        keep_english_words=keep_english_words,
+    )
 
 
 def read_tokens(
@@ -77,9 +85,24 @@ def read_tokens(
     if not config.correct_spelling or (config.action_characters and kind is UnitKind.ACTION):
         return Reading(tuple(tokens), (), _ignored(tokens, vocabulary), tuple(tokens))
     corrected, corrections = _corrected(config, corrector_for(vocabulary, tuple(world)), tokens)
+    corrected = without_courtesies(corrected)
     ignored = _ignored(corrected, vocabulary)
     known = tuple(_known(corrected, vocabulary))
     return Reading(known, tuple(corrections), ignored, tuple(corrected))
+
+
+def rewritten(
+    reading: Reading, words: Sequence[str], vocabulary: Vocabulary, rewrites: Sequence[Correction]
+) -> Reading:
+    """``reading`` with its words (as read, unknown ones still in place) replaced by
+    ``words``, as a rewrite of phrases against the world makes them, and the rewrites
+    reported after its corrections."""
+    return Reading(
+        tuple(_known(words, vocabulary)),
+        reading.corrections + tuple(rewrites),
+        _ignored(words, vocabulary),
+        tuple(words),
+    )
 
 
 def _corrected(
@@ -91,6 +114,17 @@ def _corrected(
     if config.normalize_text or config.normalize_numbers:
         corrected = [canonical_number(token) for token in corrected]
     return corrected, corrections
+
+
+_COURTESY = re.compile(rf"(?:(?:^| )(?:,|and))? (?:{'|'.join(lx.COURTESIES)})(?= |$)")
+
+
+def without_courtesies(words: Sequence[str]) -> list[str]:
+    """``words`` without thanks (:data:`~draggn.language.lexicon.COURTESIES`) and the "and"
+    or comma joining them: "thank" is no word the models read, but its "you" is, and "red
+    room , please and you" reads as some other room."""
+    text = _COURTESY.sub("", " " + " ".join(words)).strip()
+    return text.split(" ") if text else []
 
 
 def _ignored(tokens: Sequence[str], vocabulary: Vocabulary) -> tuple[str, ...]:
@@ -107,7 +141,9 @@ def training_vocabulary(
     slips = likely_typos(counts)
     clean = [[t for t in tokens if t not in slips] for tokens in token_lists]
     first = Vocabulary.build(clean, config.min_word_count)
-    corrector = _corrector(first.tokens[2:])
+    # the corpus's typos were seeded into clean text, so even one that makes a real word
+    # ("let" for "left") is known to be a slip: corrected, not learnt as a word
+    corrector = _corrector(first.tokens[2:], keep_english_words=False)
     read = [_corrected(config, corrector, tokens)[0] for tokens in token_lists]
     vocabulary = Vocabulary.build(read, config.min_word_count)
     return vocabulary, [_known(tokens, vocabulary) for tokens in read]

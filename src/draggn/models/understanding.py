@@ -27,7 +27,8 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, replace
 
-from draggn.grounding.mentions import unknown_objects, world_words
+from draggn.grounding.mentions import unknown_objects, unknown_rooms, world_words
+from draggn.grounding.positions import resolve_positions
 from draggn.grounding.references import resolve_references
 from draggn.grounding.returns import Return, come_back_step, split_return
 from draggn.language import lexicon as lx
@@ -37,7 +38,7 @@ from draggn.language.segmentation import segment_command
 from draggn.language.tokenize import NUMBER_WORDS, Vocabulary
 from draggn.models.grounding_model import GroundingModel
 from draggn.models.outputs import Allowed, Prediction
-from draggn.models.reading import Reading, read_tokens
+from draggn.models.reading import Reading, read_tokens, rewritten
 from draggn.world.state import State
 
 #: commands longer than this are refused rather than read (no command needs a page of text)
@@ -76,6 +77,9 @@ class Understanding:
     #: words the model does not know where the command names its block ("take the *lamp*
     #: to the red room"): the Grounding Module finds no such block instead of another one
     unknown_objects: tuple[str, ...] = ()
+    #: rooms named by a word the model does not know ("the *white* room"): no room of this
+    #: world is meant
+    unknown_rooms: tuple[str, ...] = ()
 
     @property
     def task(self) -> Task | None:
@@ -102,10 +106,14 @@ def read(model: GroundingModel, text: str, words: Iterable[str] = ()) -> Reading
 
 def read_command(model: GroundingModel, text: str, state: State | None = None) -> Reading:
     """A whole command as :func:`understand` reads it before segmenting: :func:`read` with
-    ``state``'s words, then rooms named by looks or contents resolved in ``state``."""
+    ``state``'s words, then rooms named by their place on the map, looks or contents resolved
+    in ``state``."""
     if state is None:
         return read(model, text)
     reading = read(model, text, world_words(state))
+    words, placed = resolve_positions(reading.read_words, state.layout)
+    if placed:
+        reading = rewritten(reading, words, model.vocabulary, placed)
     tokens, rewrites = resolve_references(reading.tokens, state)
     if not rewrites:
         return reading
@@ -139,11 +147,14 @@ def _unknown_words_problem(reading: Reading, vocabulary: Vocabulary) -> str | No
 
 def _mostly_unknown_problem(reading: Reading) -> str | None:
     """More words the model does not know than words it does: whatever it made of the rest
-    would be a guess ("the quick brown fox jumps left")."""
+    would be a guess ("the quick brown fox jumps left"). Words that only wrap a request
+    ("um", "kindly", "thanks": :data:`~draggn.language.lexicon.FILLER_WORDS`) are not counted:
+    "could you kindly step east once, thanks" is a command, not a riddle."""
     known = [t for t in reading.tokens if t.isalpha()]
-    if len(reading.ignored) <= max(1, len(known) // 2):
+    unknown = [w for w in reading.ignored if w not in lx.FILLER_WORDS]
+    if len(unknown) <= max(1, len(known) // 2):
         return None
-    shown = ", ".join(f"'{w}'" for w in reading.ignored[:6])
+    shown = ", ".join(f"'{w}'" for w in unknown[:6])
     return (
         f"not understood: most of its words are unknown to the model ({shown}); "
         "try e.g. 'go up two steps' or 'go to the red room'"
@@ -289,8 +300,10 @@ def understand(
             grounded = back
             corrections = (*reading.corrections, item.comes_back.correction())
             reading = replace(reading, corrections=corrections)
-        objects = unknown_objects(reading.read_words, frozenset(reading.ignored))
-        results[index] = Understanding(item.text, reading, grounded, problem, objects)
+        unknown = frozenset(reading.ignored)
+        objects = unknown_objects(reading.read_words, unknown)
+        rooms = unknown_rooms(reading.read_words, unknown)
+        results[index] = Understanding(item.text, reading, grounded, problem, objects, rooms)
     return [r for r in results if r is not None]
 
 

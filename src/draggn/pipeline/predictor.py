@@ -189,7 +189,9 @@ class Predictor:
             )
             for s in understanding.segments
         ]
-        refused = self._refusal(steps, state)
+        refused = _unknown_room(steps, understanding.unknown_rooms, state) or self._refusal(
+            steps, state
+        )
         if refused is not None:
             kind = _kind_of({s.step.kind for s in steps}, len(steps))
             return CommandResult(
@@ -443,6 +445,24 @@ def _unnamed_block(segment: _Segment) -> GroundedStep | None:
         segment,
         f"not understood: '{segment.text}' reads as moving a block ({segment.step}) but names "
         "no block (say which, e.g. 'take the basket to the green room')",
+    )
+
+
+def _unknown_room(
+    steps: list[_Segment], rooms: tuple[str, ...], state: State
+) -> GroundedStep | None:
+    """Refused when a goal command names a room by a word the model does not know ("go to
+    the white room"): whichever room the model picked from "go to the room", it is not the
+    one named, and the world has no such room."""
+    goal = next((s for s in steps if s.step.kind is UnitKind.GOAL), None)
+    if goal is None or not rooms:
+        return None
+    colors = ", ".join(dict.fromkeys(room.color.value for room in state.layout.rooms))
+    return _refused(
+        goal,
+        f"there is no {rooms[0]} here; the rooms are {colors}"
+        if colors
+        else f"there is no {rooms[0]} here; this world has no rooms",
     )
 
 

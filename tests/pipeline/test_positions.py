@@ -1,0 +1,107 @@
+"""Rooms named by where they lie on the map are resolved against the layout."""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from draggn.grounding.positions import is_place, resolve_positions, rooms_on
+from draggn.language.lexicon import SIDE_WORDS
+from draggn.world import classic_state, load_world
+from draggn.world.generate import random_world
+
+LAYOUTS = "examples/layouts"
+WORLDS = {
+    "classic": classic_state(),
+    "four": load_world(f"{LAYOUTS}/four_rooms.json"),
+    "five": load_world(f"{LAYOUTS}/five_rooms.json"),
+}
+
+
+@pytest.mark.parametrize(
+    ("world", "text", "read"),
+    [
+        ("classic", "take the basket to the top left room", "take the basket to the green room"),
+        ("classic", "go to the room in the bottom right corner", "go to the red room"),
+        ("classic", "go stand in the big red room along the bottom", "go stand in the red room"),
+        ("classic", "go to the northeast room", "go to the blue room"),
+        ("four", "go to the bottom right room", "go to the yellow room"),
+        ("four", "go to the upper left hand room", "go to the green room"),
+        ("four", "go to the room at the top right of the map", "go to the blue room"),
+        ("five", "and go to the top right 1", "and go to the magenta room"),
+        ("five", "go to the lower right room then the top left room",
+         "go to the yellow room then the green room"),
+    ],
+)  # fmt: skip
+def test_a_place_on_the_map_is_the_one_room_there(world: str, text: str, read: str) -> None:
+    words, rewrites = resolve_positions(text.split(), WORLDS[world].layout)
+    assert " ".join(words) == read
+    assert rewrites and all(r.read_as.endswith(" room") for r in rewrites)
+
+
+@pytest.mark.parametrize(
+    ("world", "text"),
+    [
+        ("classic", "go to the top room"),  # green and blue share the top
+        ("five", "go to the top room"),  # three rooms
+        ("classic", "go to the top red room"),  # the red room lies at the bottom
+        ("classic", "move the left 1 to the red room"),  # "the left one" may be a block
+        ("classic", "go to the right 1 step"),  # a count
+        ("classic", "go to the top"),  # a direction, no room
+        ("classic", "go to the top bottom room"),  # no place
+        ("classic", "go to the left right room"),
+    ],
+)
+def test_a_place_that_fits_no_one_room_is_left_alone(world: str, text: str) -> None:
+    assert resolve_positions(text.split(), WORLDS[world].layout) == (text.split(), [])
+
+
+@given(
+    st.integers(0, 10_000),
+    st.integers(2, 5),
+    st.sampled_from(sorted(SIDE_WORDS)),
+    st.sampled_from(sorted(SIDE_WORDS)),
+)
+def test_a_place_is_rewritten_exactly_when_one_room_lies_there(seed, n_rooms, first, second):
+    """In any layout, "the FIRST SECOND room" becomes the one room lying on all those sides,
+    if it is the only room of its colour; otherwise it is left as typed."""
+    layout = random_world(random.Random(seed), n_rooms, 1).layout
+    sides = (*SIDE_WORDS[first], *SIDE_WORDS[second])
+    fitting = rooms_on(sides, layout)
+    one = is_place(sides) and len(fitting) == 1
+    one = one and len(layout.rooms_with_color(fitting[0].color)) == 1
+    words, rewrites = resolve_positions(["go", "to", "the", first, second, "room"], layout)
+    if one:
+        assert words == ["go", "to", "the", fitting[0].color.value, "room"]
+    else:
+        assert rewrites == []
+
+
+@pytest.mark.xdist_group("default_model")
+@pytest.mark.parametrize(
+    ("world", "text", "goal"),
+    [
+        ("four", "go to the bottom-right room", "agentInRoom agent0 room1"),
+        ("five", "take the basket to the top right room", "blockInRoom block0 room4"),
+        ("classic", "go to the room in the top left corner", "agentInRoom agent0 room1"),
+    ],
+)
+def test_the_predictor_goes_to_the_room_at_that_place(predictor, world, text, goal) -> None:
+    result = predictor.run(text, WORLDS[world])
+    assert result.success, result.message
+    assert result.grounded_goal == goal
+
+
+@pytest.mark.parametrize("world", sorted(WORLDS))
+def test_rooms_on_a_side_touch_the_outermost_edge(world: str) -> None:
+    layout = WORLDS[world].layout
+    for side, edge, outer in (("top", "top", max), ("bottom", "bottom", min),
+                              ("left", "left", min), ("right", "right", max)):  # fmt: skip
+        found = rooms_on([side], layout)
+        assert found, side
+        extreme = outer(getattr(room, edge) for room in layout.rooms)
+        assert all(getattr(room, edge) == extreme for room in found)
+        assert all(getattr(r, edge) != extreme for r in layout.rooms if r not in found)
