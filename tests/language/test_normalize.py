@@ -57,6 +57,9 @@ def test_tokens_of_normal_text_survive_a_round_trip(text: str) -> None:
         ("go to the chin t room", "go to the chin t room"),
         ("go down a couple of steps", "go down two steps"),
         ("turn left a couple times", "turn left two times"),
+        ("get to red rm w/o going thru green", "get to red room without going thru green"),
+        ("go w/ the basket to the blue rm.", "go with the basket to the blue room"),
+        ("go to the farm room", "go to the farm room"),  # only whole words
     ],
 )
 def test_examples(typed: str, normal: str) -> None:

@@ -8,7 +8,13 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from draggn.grounding.positions import is_place, resolve_positions, rooms_on
+from draggn.grounding.positions import (
+    is_place,
+    resolve_positions,
+    rooms_beside,
+    rooms_on,
+    unresolved_places,
+)
 from draggn.language.lexicon import SIDE_WORDS
 from draggn.world import classic_state, load_world
 from draggn.world.generate import random_world
@@ -37,7 +43,7 @@ WORLDS = {
     ],
 )  # fmt: skip
 def test_a_place_on_the_map_is_the_one_room_there(world: str, text: str, read: str) -> None:
-    words, rewrites = resolve_positions(text.split(), WORLDS[world].layout)
+    words, rewrites = resolve_positions(text.split(), WORLDS[world])
     assert " ".join(words) == read
     assert rewrites and all(r.read_as.endswith(" room") for r in rewrites)
 
@@ -56,7 +62,7 @@ def test_a_place_on_the_map_is_the_one_room_there(world: str, text: str, read: s
     ],
 )
 def test_a_place_that_fits_no_one_room_is_left_alone(world: str, text: str) -> None:
-    assert resolve_positions(text.split(), WORLDS[world].layout) == (text.split(), [])
+    assert resolve_positions(text.split(), WORLDS[world]) == (text.split(), [])
 
 
 @given(
@@ -68,12 +74,13 @@ def test_a_place_that_fits_no_one_room_is_left_alone(world: str, text: str) -> N
 def test_a_place_is_rewritten_exactly_when_one_room_lies_there(seed, n_rooms, first, second):
     """In any layout, "the FIRST SECOND room" becomes the one room lying on all those sides,
     if it is the only room of its colour; otherwise it is left as typed."""
-    layout = random_world(random.Random(seed), n_rooms, 1).layout
+    world = random_world(random.Random(seed), n_rooms, 1)
+    layout = world.layout
     sides = (*SIDE_WORDS[first], *SIDE_WORDS[second])
     fitting = rooms_on(sides, layout)
     one = is_place(sides) and len(fitting) == 1
     one = one and len(layout.rooms_with_color(fitting[0].color)) == 1
-    words, rewrites = resolve_positions(["go", "to", "the", first, second, "room"], layout)
+    words, rewrites = resolve_positions(["go", "to", "the", first, second, "room"], world)
     if one:
         assert words == ["go", "to", "the", fitting[0].color.value, "room"]
     else:
@@ -105,3 +112,58 @@ def test_rooms_on_a_side_touch_the_outermost_edge(world: str) -> None:
         extreme = outer(getattr(room, edge) for room in layout.rooms)
         assert all(getattr(room, edge) == extreme for room in found)
         assert all(getattr(r, edge) != extreme for r in layout.rooms if r not in found)
+
+
+@pytest.mark.parametrize(
+    ("world", "text", "read"),
+    [
+        ("classic", "put it in the room to the left of this 1", "put it in the green room"),
+        ("classic", "go to the room below here", "go to the red room"),
+        ("four", "move the chair to the room east of the 1 it's in",
+         "move the chair to the yellow room"),
+        ("four", "take it to the room directly below this 1", "take it to the yellow room"),
+        ("four", "go to the room above the red room", "go to the green room"),
+        ("four", "go to the room that is to the right of the green room", "go to the blue room"),
+    ],
+)  # fmt: skip
+def test_a_room_beside_another_is_the_one_room_sharing_that_wall(world, text, read) -> None:
+    words, rewrites = resolve_positions(text.split(), WORLDS[world])
+    assert " ".join(words) == read
+    assert [r.read_as for r in rewrites] == [" ".join(read.split()[-3:])]
+    assert unresolved_places(text.split(), WORLDS[world]) == ()
+
+
+@pytest.mark.parametrize(
+    ("world", "text"),
+    [
+        ("classic", "go to the room above the red room"),  # green and blue
+        ("classic", "go to the room next to the green room"),  # red and blue
+        ("classic", "go to the room to the right of this 1"),  # nothing east of blue
+        ("five", "take the chair to the room next to the 1 it's in"),  # red and magenta
+    ],
+)
+def test_a_room_beside_no_one_room_is_reported_not_guessed(world: str, text: str) -> None:
+    words, rewrites = resolve_positions(text.split(), WORLDS[world])
+    assert words == text.split() and rewrites == []
+    assert len(unresolved_places(text.split(), WORLDS[world])) == 1
+
+
+@given(st.integers(0, 10_000), st.integers(2, 5))
+def test_rooms_beside_are_symmetric(seed: int, n_rooms: int) -> None:
+    """B lies left of A exactly when A lies right of B (and above / below alike)."""
+    layout = random_world(random.Random(seed), n_rooms, 1).layout
+    opposite = {"left": "right", "right": "left", "top": "bottom", "bottom": "top"}
+    for room in layout.rooms:
+        for side, other_side in opposite.items():
+            for other in rooms_beside(room, side, layout):
+                assert room in rooms_beside(other, other_side, layout)
+        assert set(rooms_beside(room, None, layout)) == {
+            r for side in opposite for r in rooms_beside(room, side, layout)
+        }
+
+
+@pytest.mark.xdist_group("default_model")
+def test_the_predictor_refuses_a_room_beside_no_one_room(predictor) -> None:
+    result = predictor.run("go to the room above the red room", classic_state())
+    assert not result.success and len(result.trace) == 1
+    assert "'the room above the red room' is no one room here" in (result.message or "")

@@ -35,6 +35,7 @@ def test_classic_world(text: str, read: str) -> None:
         ("go to the room the yellow chair is in", "go to the yellow room"),
         ("go to the room with the backpack", "go to the green room"),
         ("go to the room that has the bag", "go to the magenta room"),  # the bag, not the backpack
+        ("head for the room that has the green bag in it", "head for the magenta room"),
         ("go to the room with the object", "go to the room with the object"),  # four blocks
         (
             "go to the room with the basket then to the room with the bag",
@@ -122,6 +123,10 @@ def test_here_follows_the_robot() -> None:
         ("bring the basket to this room", "bring the basket to the {here} room"),
         ("move it back into the current room", "move it back into the {here} room"),
         ("push the basket into the room you are in", "push the basket into the {here} room"),
+        ("put it in the room where you are", "put it in the {here} room"),
+        ("bring the basket to the room you're in now", "bring the basket to the {here} room now"),
+        ("get the basket into the room you're in right now",
+         "get the basket into the {here} room now"),
         # another room is named: "this room" may be the one the robot reaches first
         ("go to the red room and push the basket into this room",
          "go to the red room and push the basket into this room"),
@@ -180,6 +185,10 @@ def test_the_colour_one_is_the_one_block_of_that_colour(text: str, read: str) ->
         (
             "bring the basket and the bag here",
             "bring the basket to the blue room and the bag to the blue room",
+        ),
+        (
+            "the chair and the basket to go to the blue room",  # "both need" dropped unread
+            "bring the chair to the blue room and the basket to the blue room",
         ),
         # one word for both: perhaps one block, left to the model and the Grounding Module
         ("take the bag and the bag to the blue room", "take the bag and the bag to the blue room"),

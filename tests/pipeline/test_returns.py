@@ -87,6 +87,8 @@ def test_the_return_follows_goals_not_movements() -> None:
         ("go to the red room and come back", "room0"),
         ("walk into the green room, then come back.", "room1"),
         ("take the basket to the green room and then return here", None),
+        ("go to the red room and back", "room0"),
+        ("would you mind going to the green room and then coming back?", "room1"),
     ],
 )
 def test_the_robot_goes_and_comes_back(predictor, command: str, via: str | None) -> None:
@@ -96,7 +98,7 @@ def test_the_robot_goes_and_comes_back(predictor, command: str, via: str | None)
     assert rooms[-1] is not None and rooms[-1].name == "room2"  # back in the blue room
     if via is not None:
         assert via in {room.name for room in rooms if room is not None}
-    assert any(c.typed.endswith(("come back", "return here")) for c in result.corrections)
+    assert any(c.typed.endswith(("come back", "return here", "back")) for c in result.corrections)
 
 
 @pytest.mark.xdist_group("default_model")

@@ -14,7 +14,7 @@ from draggn.cli.main import main
 from draggn.constants import MOVE_ACTIONS, Action, Outcome
 from draggn.language.anchors import BLOCK_WORDS, names_a_block
 from draggn.language.lexicon import COLOR_NAMES, HEADING, ROOM_NAMES
-from draggn.language.schema import parse_label
+from draggn.language.schema import Slot, parse_label
 from draggn.models.outputs import Prediction
 from draggn.models.reading import Reading
 from draggn.models.understanding import SegmentReading, Understanding
@@ -344,3 +344,42 @@ def test_real_words_are_not_corrected_into_others(predictor, text) -> None:
     """ "rush" is not a slip of "push", nor "like" of "lime"."""
     result = predictor.run(text, load_world("examples/layouts/four_rooms.json"))
     assert not any(c.typed in ("rush", "like") for c in result.corrections)
+
+
+@pytest.mark.parametrize(
+    ("world", "text", "goal"),
+    [
+        ("four", "Is it possible for you to go to the green room? I'd appreciate it.",
+         "agentInRoom agent0 room2"),
+        ("classic", "Can the robot go to the red room?", "agentInRoom agent0 room0"),
+        ("classic", "id like u to go to the green room thx", "agentInRoom agent0 room1"),
+        ("five", "The chair and the basket both need to go to the blue room.",
+         "blockInRoom block1 room3 blockInRoom block0 room3"),
+    ],
+)  # fmt: skip
+def test_requests_wrapped_in_frames_and_courtesies(predictor, world, text, goal) -> None:
+    """ "I'd appreciate *it*" is no block to move; "can the robot" moves no block either."""
+    state = (
+        classic_state()
+        if world == "classic"
+        else load_world(f"examples/layouts/{world}_rooms.json")
+    )
+    result = predictor.run(text, state)
+    assert result.success, describe_result(result)
+    assert Goal.parse(goal).holds(result.final_state)
+
+
+@pytest.mark.parametrize(
+    ("world", "text"),
+    [
+        ("four", "Go to the red room without passing through the green room or the yellow room."),
+        ("five", "Get to the yellow room without entering the red room or the magenta room."),
+    ],
+)
+def test_a_route_read_through_a_room_it_should_keep_out_of_is_asked(predictor, world, text):
+    """A route *through* a room, read from "without ... or ...": the one reading sure to be
+    wrong. The robot asks instead of walking through it."""
+    result = predictor.run(text, load_world(f"examples/layouts/{world}_rooms.json"))
+    assert len(result.trace) == 1, describe_result(result)
+    assert result.outcome in (Outcome.UNSURE, Outcome.REFUSED)
+    assert all(Slot.VIA_ROOM not in a.step.unit.slots for a in result.alternatives)

@@ -1,5 +1,7 @@
-"""Rooms named by where they lie on the map: "the top left room", "the bottom-right one", "the
-room in the northwest corner", "the red room along the bottom".
+"""Rooms named by where they lie on the map ("the top left room", "the bottom-right one", "the
+room in the northwest corner", "the red room along the bottom") or beside another room ("the
+room to the left of this one", "the room below the red room", "the room east of the one it's
+in").
 
 Which room is "the top left one" depends on the world, so no model can learn it from
 sentences; and a model that reads "go to the bottom right room" sees "right" and goes east.
@@ -13,6 +15,13 @@ room" where two rooms share the top edge), is left as it is, and the model reads
 written. A room already named by its colour and placed as well ("the red room along the
 bottom") keeps its colour; the placement is dropped when it fits that room.
 
+A room beside another shares a wall with it on that side: "the room below this one" is the
+one room whose top wall is the bottom wall of the robot's room. "This one", "here", "the one
+you're in" are the robot's room now; "the one it's in", the room of the block the command
+names; "the red room", the red room. Such a phrase that fits no one room is not left for the
+model to guess at: :func:`unresolved_places` finds it, and the robot says there is no such
+room instead of picking one.
+
 These phrases are read from every word of the command, known to the model or not: "upper",
 "lower", "corner" or "northwest" need not be in its vocabulary.
 """
@@ -22,10 +31,14 @@ from __future__ import annotations
 import re
 from collections.abc import Sequence
 
-from draggn.language.lexicon import COLOR_NAMES, ROOM_NAMES, SIDE_WORDS, STEP_NOUNS
+from draggn.errors import GroundingError
+from draggn.grounding.mentions import describe_block
+from draggn.grounding.module import resolve_block
+from draggn.language.lexicon import BESIDE_WORDS, COLOR_NAMES, ROOM_NAMES, SIDE_WORDS, STEP_NOUNS
 from draggn.language.spelling import Correction
 from draggn.world.layout import Layout
 from draggn.world.objects import Room
+from draggn.world.state import State
 
 _SIDE = "|".join(sorted(SIDE_WORDS, key=len, reverse=True))
 #: one or two side words, perhaps "hand" or "side" after them ("the right hand room")
@@ -46,10 +59,29 @@ _PLACED = re.compile(
 )
 
 
-def resolve_positions(words: Sequence[str], layout: Layout) -> tuple[list[str], list[Correction]]:
-    """``words`` with rooms named by their place on the map rewritten as "the C room"."""
+_BESIDE = "|".join(sorted(BESIDE_WORDS, key=len, reverse=True))
+#: what a room is beside: the robot's room, the block's, or a room named by its colour
+_REFERENCE = (
+    r"(?P<reference>this (?:1|room)|here|where you are"
+    r"|the (?:1|room) (?:you're|you are|it's|it is|you're standing) in"
+    rf"|the (?P<rcolor>{'|'.join(sorted(COLOR_NAMES))}) (?:room|1))"
+)
+#: "the room to the left of this one", "the room directly below the red room", "the room
+#: east of the one it's in", "the room next to this one"
+_NEXT_TO = re.compile(
+    rf"\bthe {_ROOM} (?:that is |that's |which is )?(?:directly |just |right |immediately )?"
+    rf"(?:(?:to|on) the )?(?:(?P<beside>{_BESIDE})(?: side)?(?: of| from)?|next to|beside)"
+    rf" {_REFERENCE}(?=$| )"
+)
+
+
+def resolve_positions(words: Sequence[str], state: State) -> tuple[list[str], list[Correction]]:
+    """``words`` with rooms named by their place on the map, or beside another room, rewritten
+    as "the C room"."""
+    layout = state.layout
     text = " ".join(words)
     rewrites: list[Correction] = []
+    text = _NEXT_TO.sub(lambda m: _beside(m, words, state, rewrites), text)
     text = _PLACED.sub(lambda m: _placed(m, layout, rewrites), text)
     text = _BEFORE.sub(lambda m: _placed(m, layout, rewrites), text)
     text = _AFTER.sub(lambda m: _placed(m, layout, rewrites), text)
@@ -94,3 +126,76 @@ def _placed(match: re.Match[str], layout: Layout, rewrites: list[Correction]) ->
     read_as = f"the {rooms[0].color.value} room"
     rewrites.append(Correction(match.group(0), read_as))
     return read_as
+
+
+def unresolved_places(words: Sequence[str], state: State) -> tuple[str, ...]:
+    """Rooms named beside another room that fit no one room of ``state`` ("the room below
+    this one" where nothing lies below): left for the robot to refuse, not for a model to
+    guess. (Places on the map that fit no one room are read as typed: "the top room" may
+    still name a room by its words, as "go to the top" names a direction.)"""
+    text = " ".join(words)
+    found = _NEXT_TO.finditer(text)
+    return tuple(m.group(0) for m in found if _beside_room(m, words, state) is None)
+
+
+def rooms_beside(room: Room, side: str | None, layout: Layout) -> list[Room]:
+    """The rooms sharing a wall with ``room`` on ``side`` ("left", "right", "top",
+    "bottom"; ``None``: any side)."""
+    sides = (side,) if side else ("left", "right", "top", "bottom")
+    return [
+        other
+        for other in layout.rooms
+        if other != room and any(_shares_wall(room, other, s) for s in sides)
+    ]
+
+
+def _shares_wall(room: Room, other: Room, side: str) -> bool:
+    """Whether ``other`` lies against ``room``'s wall on ``side``, along at least one cell
+    inside both (touching at a corner is not lying beside)."""
+    across_x = min(room.right, other.right) - max(room.left, other.left) >= 2
+    across_y = min(room.top, other.top) - max(room.bottom, other.bottom) >= 2
+    return {
+        "left": other.right == room.left and across_y,
+        "right": other.left == room.right and across_y,
+        "top": other.bottom == room.top and across_x,
+        "bottom": other.top == room.bottom and across_x,
+    }[side]
+
+
+def _beside(
+    match: re.Match[str], words: Sequence[str], state: State, rewrites: list[Correction]
+) -> str:
+    room = _beside_room(match, words, state)
+    if room is None:
+        return match.group(0)
+    read_as = f"the {room.color.value} room"
+    rewrites.append(Correction(match.group(0), read_as))
+    return read_as
+
+
+def _beside_room(match: re.Match[str], words: Sequence[str], state: State) -> Room | None:
+    """The one room a "the room beside ..." match names, if its colour names it alone."""
+    reference = _reference_room(match, words, state)
+    if reference is None:
+        return None
+    beside = match.group("beside")
+    found = rooms_beside(reference, BESIDE_WORDS[beside] if beside else None, state.layout)
+    if len(found) != 1 or len(state.layout.rooms_with_color(found[0].color)) != 1:
+        return None
+    return found[0]
+
+
+def _reference_room(match: re.Match[str], words: Sequence[str], state: State) -> Room | None:
+    """The room a room is said to be beside: by its colour, the block's ("the one it's
+    in"), or the robot's ("this one", "here")."""
+    layout = state.layout
+    if match.group("rcolor"):
+        rooms = [r for r in layout.rooms if r.color in COLOR_NAMES[match.group("rcolor")]]
+        return rooms[0] if len(rooms) == 1 else None
+    if re.search(r"\bit(?:'s| is)\b", match.group("reference")):
+        try:
+            block = resolve_block(describe_block(list(words)), state)
+        except GroundingError:
+            return None
+        return layout.room_at(block.x, block.y)
+    return layout.room_at(state.agent.x, state.agent.y)

@@ -15,12 +15,14 @@ and reports each rewrite like a spelling correction:
   Grounding Module or the model then says what is wrong);
 * here: "bring / take / push the OBJ (over) here", "... to me", "bring me the OBJ" -> "... the
   OBJ to the C room", C the colour of the room the robot stands in now;
-* this room: "this room", "the current room", "the room you are in" -> "the C room", C the
+* this room: "this room", "the current room", "the room you are in", "the room where you
+  are" -> "the C room", C the
   robot's room, in a command that names no colour (else a later room may be meant);
 * where: "put the backpack where the basket is" -> "put the backpack to the C room", C as for
   contents;
-* two blocks, one room: "take the bag and the chair to the blue room" -> "take the bag to the
-  blue room and the chair to the blue room", two goals for the segmenter;
+* two blocks, one room: "take the bag and the chair to the blue room" (or "the bag and the
+  chair need to go to the blue room") -> "take the bag to the blue room and the chair to the
+  blue room", two goals for the segmenter;
 * "move / take / push the C one" -> "... the C SHAPE", the one block of colour C;
 * haste: "... room right now", "right away, go ..." -> "... room now", "now, go ...": "right"
   there is no direction (only where it cannot be one: after a room, or opening the command).
@@ -66,7 +68,7 @@ _OBJECT = rf"(?P<object>{_BLOCK_WORDS})\b(?! floor\b)"
 #: a block as a command names it: a determiner, then its own words
 _BLOCK = rf"(?:the|that|this) {_BLOCK_WORDS}"
 _CONTENTS = [
-    re.compile(rf"\bthe room with the {_OBJECT} in it\b"),
+    re.compile(rf"\bthe room (?:with|that has) the {_OBJECT} in it\b"),
     re.compile(rf"\bthe room (?:with|that has) the {_OBJECT}\b"),
     re.compile(rf"\bthe room where the {_OBJECT} is\b"),
     re.compile(rf"\bthe room the {_OBJECT} is in\b"),
@@ -90,11 +92,16 @@ _HERE = [
 #: two blocks sent to one room: "take the bag and the chair to the blue room", "bring the
 #: basket and the bag here"
 _TWO_BLOCKS = re.compile(
-    rf"\b(?P<verb>{_BRING_VERB}) (?P<first>{_BLOCK}) and (?P<second>{_BLOCK}) "
+    rf"(?:\b(?P<verb>{_BRING_VERB}) |^)(?P<first>{_BLOCK}) and (?P<second>{_BLOCK}) "
+    # with no verb first, a few words may say that they go ("... both need to go to ...")
+    r"(?(verb)|(?:[a-z']+ ){0,3}?)"
     r"(?P<room>(?:to|into|in|inside) the [a-z]+ room|(?:over )?here|to me|for me)\b"
 )
 #: the robot's own room, named as such: "bring the chair to this room", "the current room"
-_THIS_ROOM = re.compile(r"\b(?:this|the current) room\b|\bthe room (?:you are|you're) in\b")
+_THIS_ROOM = re.compile(
+    r"\b(?:this|the current) room\b|\bthe room (?:you are|you're) in\b"
+    r"|\bthe room (?:where you are|where you're standing)\b"
+)
 #: a place named by a block without the word "room": "put the backpack where the basket is"
 _WHERE = re.compile(rf"(?<!\broom )\bwhere (?P<object>{_BLOCK}) is\b")
 
@@ -174,10 +181,10 @@ def _each_to_the_room(match: re.Match[str], state: State, rewrites: list[Correct
     return _rewrite(match, read_as, rewrites)
 
 
-def _carrying(verb: str) -> str:
+def _carrying(verb: str | None) -> str:
     """The verb a rewrite carries the block with: the typed one if it carries ("push"),
     "bring" for "get me the basket" and where no verb the model knows was typed ("")."""
-    return "bring" if verb in ("get", "grab", "") else verb
+    return "bring" if verb in ("get", "grab", "", None) else verb
 
 
 def _to_where(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:

@@ -37,7 +37,7 @@ _TRAILING = frozenset({".", ",", "!", "?"})
 def _endings() -> tuple[tuple[str, ...], ...]:
     """Every return ending as tokens, longest first so the longest one matches."""
     found: set[tuple[str, ...]] = set()
-    for phrase in lx.COME_BACK:
+    for phrase in (*lx.COME_BACK, *lx.BACK_AGAIN):
         words = tuple(phrase.split(" "))
         # "then come back" and "then come back here" alike: "here" is where it started
         here = words if words[-1] in ("here", "me") else (*words, "here")

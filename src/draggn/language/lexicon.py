@@ -171,11 +171,41 @@ FILLER_WORDS: frozenset[str] = frozenset(
     }
 )  # fmt: skip
 
+#: shorthand people type, and what it stands for: read before punctuation is ("w/o" is one
+#: word, not "w" and "o")
+ABBREVIATIONS: dict[str, str] = {"w/o": "without", "w/": "with", "rm": "room", "rms": "rooms"}
+#: words that place a room beside another, by the side of the other it lies on ("the room
+#: to the left of this one", "the room below the red room", "the room east of here")
+BESIDE_WORDS: dict[str, str] = {
+    **dict.fromkeys(("left", "west"), "left"),
+    **dict.fromkeys(("right", "east"), "right"),
+    **dict.fromkeys(("above", "over", "north", "up"), "top"),
+    **dict.fromkeys(("below", "under", "beneath", "underneath", "south", "down"), "bottom"),
+}
 #: thanks, which end or follow a request and ask for nothing: dropped with the "and" or
 #: comma that joins them ("red room, please & thank you" is "red room, please")
 COURTESIES: tuple[str, ...] = (
     "thank you very much", "thank you so much", "thanks a lot", "thanks so much",
     "thank you", "thank u", "thanks", "thx", "ty", "cheers",
+    "i'd appreciate it", "i would appreciate it", "i'd appreciate that", "much appreciated",
+    "when you get a chance", "when you get the chance", "when you have a moment",
+    "when you can", "if you can", "if you could", "if possible", "if you don't mind",
+    "if that's ok", "if that's okay",
+)  # fmt: skip
+#: the ways people open a request before saying what to do ("i'd like you to go ..."): they
+#: ask for nothing themselves, and words of them the models never read leave odd pieces
+#: ("id like u to go" reads as "to go"; "can the robot go" as if a block were moved)
+REQUEST_FRAMES: tuple[str, ...] = (
+    "i'd like you to", "i'd like u to", "id like you to", "id like u to",
+    "i would like you to", "i would like u to", "i want you to", "i want u to",
+    "i need you to", "i need u to", "i'd love it if you could", "i'd love for you to",
+    "it would be great if you could", "it'd be great if you could",
+    "is it possible for you to", "is it possible to", "would it be possible to",
+    "would you be able to", "could you please", "can you please", "would you please",
+    "would you kindly", "could you kindly", "can you", "could you", "would you", "will you",
+    "can u", "could u", "would u", "can the robot", "could the robot", "would the robot",
+    "the robot should", "you should", "you need to", "you have to", "you must",
+    "i'd like to ask you to", "please", "kindly",
 )  # fmt: skip
 
 #: words that place a room on the map, by the side (or sides) of the map they mean: "the
@@ -494,6 +524,12 @@ COME_BACK: tuple[str, ...] = (
     "and then return here",
     "and come back here",
 )
+#: more ways to end a visit with a return, read but not written into the corpus: "go to the
+#: red room and back", "... and then coming back" (where "coming" is a word the model lacks)
+BACK_AGAIN: tuple[str, ...] = (
+    "and back", "and back again", "then back", "and then back", "and then back again",
+    "and right back", "and straight back",
+)  # fmt: skip
 #: a room named by how it looks ("{c}": a colour word)
 ROOM_LOOKS: tuple[str, ...] = (
     "the room with the {c} floor",
@@ -546,6 +582,12 @@ AVOID: Bank = (
     ("don't go in", 0.4),
     ("steer clear of", 0.3),
     ("do not step into", 0.2),
+)
+#: single words that turn a route's room into one to keep out of ("without passing through
+#: the green room", "never the red one"): a route read as passing *through* that room is
+#: read backwards
+KEEP_OUT_WORDS: frozenset[str] = frozenset(
+    {"avoid", "avoiding", "avoids", "without", "never", "not", "don't", "dont", "nor"}
 )
 #: entering a room, after "without" or "never"
 ENTERING: Bank = (

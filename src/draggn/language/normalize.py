@@ -16,7 +16,9 @@ this function, in training and at inference alike:
    other punctuation (quotes, brackets, dashes, slashes, ``*``, ``#``) becomes a space;
    apostrophes inside words stay ("don't").
 4. Boundary marks at the start or end of the text carry no meaning and are removed.
-5. A negation typed with a space for its apostrophe ("isn t", as some data sets write
+5. Shorthand is spelled out (:data:`~draggn.language.lexicon.ABBREVIATIONS`): "w/o" is
+   "without", "rm" is "room".
+6. A negation typed with a space for its apostrophe ("isn t", as some data sets write
    "isn't") is one word again: read as "isn" and "t", two words no model knows, the "not"
    would be lost.
 
@@ -29,7 +31,7 @@ from __future__ import annotations
 import re
 import unicodedata
 
-from draggn.language.lexicon import NEGATION_STEMS
+from draggn.language.lexicon import ABBREVIATIONS, NEGATION_STEMS
 
 #: clause punctuation that ends a sentence (kept as ".") or only joins clauses (kept as ",")
 SENTENCE_ENDS = frozenset(".!?")
@@ -44,6 +46,10 @@ _APOSTROPHES = frozenset("'’`´")
 _BOUNDARY_RUN = re.compile(r"[,.](?:\s*[,.])*")
 _SPACES = re.compile(r"\s+")
 _A_COUPLE = re.compile(r"\ba couple(?: of)?\b")
+_SHORTHAND = re.compile(
+    rf"(?<![\w/])(?:{'|'.join(re.escape(a) for a in sorted(ABBREVIATIONS, key=len, reverse=True))})"
+    r"(?![\w/])"
+)
 _SPLIT_NEGATION = re.compile(rf"\b({'|'.join(NEGATION_STEMS)})n t\b")
 
 
@@ -56,6 +62,7 @@ def normalize_text(text: str) -> str:
     'go up 3 steps , then left two'
     """
     text = unicodedata.normalize("NFKC", text).lower()
+    text = _SHORTHAND.sub(lambda m: ABBREVIATIONS[m.group(0)], text)
     characters = [_replacement(text, i) for i in range(len(text))]
     text = "".join(characters)
     text = _BOUNDARY_RUN.sub(_one_mark, text)

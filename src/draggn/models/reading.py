@@ -85,7 +85,7 @@ def read_tokens(
     if not config.correct_spelling or (config.action_characters and kind is UnitKind.ACTION):
         return Reading(tuple(tokens), (), _ignored(tokens, vocabulary), tuple(tokens))
     corrected, corrections = _corrected(config, corrector_for(vocabulary, tuple(world)), tokens)
-    corrected = without_courtesies(corrected)
+    corrected = without_wrappers(corrected)
     ignored = _ignored(corrected, vocabulary)
     known = tuple(_known(corrected, vocabulary))
     return Reading(known, tuple(corrections), ignored, tuple(corrected))
@@ -116,14 +116,23 @@ def _corrected(
     return corrected, corrections
 
 
-_COURTESY = re.compile(rf"(?:(?:^| )(?:,|and))? (?:{'|'.join(lx.COURTESIES)})(?= |$)")
+def _phrases(phrases: Sequence[str]) -> str:
+    return "|".join(re.escape(p) for p in sorted(phrases, key=len, reverse=True))
 
 
-def without_courtesies(words: Sequence[str]) -> list[str]:
-    """``words`` without thanks (:data:`~draggn.language.lexicon.COURTESIES`) and the "and"
-    or comma joining them: "thank" is no word the models read, but its "you" is, and "red
-    room , please and you" reads as some other room."""
-    text = _COURTESY.sub("", " " + " ".join(words)).strip()
+_COURTESY = re.compile(rf"(?:(?:^| )(?:,|and))? (?:{_phrases(lx.COURTESIES)})(?= |$)")
+_REQUEST_FRAME = re.compile(rf"(?<= )(?:{_phrases(lx.REQUEST_FRAMES)})(?= |$)")
+
+
+def without_wrappers(words: Sequence[str]) -> list[str]:
+    """``words`` without the thanks and conditions a request is wrapped in
+    (:data:`~draggn.language.lexicon.COURTESIES`, with the "and" or comma joining them) and
+    without the frames it opens with (:data:`~draggn.language.lexicon.REQUEST_FRAMES`). Their
+    words ask for nothing, yet the ones the models do know are read: "red room , please & thank
+    you" is "red room , please and you", and "you" sways the reading to another room."""
+    text = _COURTESY.sub("", " " + " ".join(words))
+    text = _REQUEST_FRAME.sub("", text)
+    text = " ".join(text.split())
     return text.split(" ") if text else []
 
 

@@ -28,7 +28,7 @@ from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, replace
 
 from draggn.grounding.mentions import unknown_objects, unknown_rooms, world_words
-from draggn.grounding.positions import resolve_positions
+from draggn.grounding.positions import resolve_positions, unresolved_places
 from draggn.grounding.references import resolve_references
 from draggn.grounding.returns import Return, come_back_step, split_return
 from draggn.language import lexicon as lx
@@ -77,8 +77,8 @@ class Understanding:
     #: words the model does not know where the command names its block ("take the *lamp*
     #: to the red room"): the Grounding Module finds no such block instead of another one
     unknown_objects: tuple[str, ...] = ()
-    #: rooms named by a word the model does not know ("the *white* room"): no room of this
-    #: world is meant
+    #: rooms named by a word the model does not know ("the *white* room"), or beside a room
+    #: where no one room lies ("the room above the red room"): no room of this world is meant
     unknown_rooms: tuple[str, ...] = ()
 
     @property
@@ -111,7 +111,7 @@ def read_command(model: GroundingModel, text: str, state: State | None = None) -
     if state is None:
         return read(model, text)
     reading = read(model, text, world_words(state))
-    words, placed = resolve_positions(reading.read_words, state.layout)
+    words, placed = resolve_positions(reading.read_words, state)
     if placed:
         reading = rewritten(reading, words, model.vocabulary, placed)
     tokens, rewrites = resolve_references(reading.tokens, state)
@@ -303,6 +303,8 @@ def understand(
         unknown = frozenset(reading.ignored)
         objects = unknown_objects(reading.read_words, unknown)
         rooms = unknown_rooms(reading.read_words, unknown)
+        if state is not None:
+            rooms += unresolved_places(reading.read_words, state)
         results[index] = Understanding(item.text, reading, grounded, problem, objects, rooms)
     return [r for r in results if r is not None]
 

@@ -31,7 +31,7 @@ from draggn.grounding import describe_block, ground_step, resolve_block
 from draggn.grounding.mentions import loose_room_words
 from draggn.grounding.temporal import bind_formula
 from draggn.language.anchors import COLOR_WORDS, ROOM_WORDS, names_a_block
-from draggn.language.lexicon import COLOR_NAMES
+from draggn.language.lexicon import COLOR_NAMES, KEEP_OUT_WORDS
 from draggn.language.schema import (
     DESCRIPTOR_COLOR,
     Slot,
@@ -275,10 +275,33 @@ class Predictor:
                     self._ground(segment, state)
                 except GroundingError as error:
                     return _cannot_ground(segment, error)
-                loose = _loose_room(segment, state)
+                loose = _loose_room(segment, state) or self._route_backwards(segment, state)
                 if loose is not None:
                     return loose
         return None
+
+    def _route_backwards(self, segment: _Segment, state: State) -> GroundedStep | None:
+        """Unsure when a route through a room was read from words that keep out of rooms
+        ("go to the red room without passing through the green room or the yellow room",
+        read as through either): going through the room the user wants kept out of is the
+        one reading sure to be wrong. The readings offered are the others that fit."""
+        if Slot.VIA_ROOM not in segment.step.unit.slots:
+            return None
+        cues = [token for token in segment.tokens if token in KEEP_OUT_WORDS]
+        if not cues:
+            return None
+        others = self._readings(segment, state)
+        readings = tuple(r for r in others if Slot.VIA_ROOM not in r.step.unit.slots)
+        asked = " or ".join(f"'{r.step.surface()}' ({r.confidence:.2f})" for r in readings)
+        message = (
+            f"not sure what '{segment.text}' means: its best reading goes through a room "
+            f"({segment.step.surface()}), but '{cues[0]}' says to keep out of one"
+        )
+        return GroundedStep(
+            segment.text, segment.step, segment.confidence, success=False,
+            message=f"{message}. Did you mean {asked}?" if readings else message,
+            outcome=Outcome.UNSURE, alternatives=readings,
+        )  # fmt: skip
 
     def _missing_object(self, segment: _Segment, state: State) -> GroundedStep | None:
         """Refused when the command names an object by a word the model never read and no
@@ -452,17 +475,21 @@ def _unknown_room(
     steps: list[_Segment], rooms: tuple[str, ...], state: State
 ) -> GroundedStep | None:
     """Refused when a goal command names a room by a word the model does not know ("go to
-    the white room"): whichever room the model picked from "go to the room", it is not the
-    one named, and the world has no such room."""
+    the white room"), or beside another room where no one room lies ("the room above the red
+    room", two of them in the classic world): whichever room the model picked, it is a guess."""
     goal = next((s for s in steps if s.step.kind is UnitKind.GOAL), None)
     if goal is None or not rooms:
         return None
     colors = ", ".join(dict.fromkeys(room.color.value for room in state.layout.rooms))
+    named = rooms[0]
+    # "the room below this one" (grounding.positions.unresolved_places), or "white room"
+    said = (
+        f"'{named}' is no one room here"
+        if named.startswith("the ")
+        else f"there is no {named} here"
+    )
     return _refused(
-        goal,
-        f"there is no {rooms[0]} here; the rooms are {colors}"
-        if colors
-        else f"there is no {rooms[0]} here; this world has no rooms",
+        goal, f"{said}; the rooms are {colors}" if colors else f"{said}; there are no rooms"
     )
 
 
