@@ -10,7 +10,7 @@ command counts as wrong. Printed: exact match per perturbation and model, and th
 each perturbation against the clean text, in points.
 
     .venv/bin/python benchmarks/robustness.py [--data ../shared/data/draggn2017]
-        [--archs i-draggn] [--epochs 125] [--seed 0] [--json OUT.json]
+        [--archs i-draggn] [--epochs 125] [--seed 0] [--json OUT.json] [--on test|train]
 
 Models: the embedded default model (synthetic data only) and, per ``--archs``, a model of
 that architecture trained on the real standard train split (words, Adam 1e-3, batch 16, as
@@ -74,11 +74,22 @@ def main() -> None:
     parser.add_argument("--epochs", type=int, default=125)
     parser.add_argument("--seed", type=int, default=0, help="model and typo seed")
     parser.add_argument("--json", type=Path, help="also write the table as JSON here")
+    parser.add_argument(
+        "--on", choices=("test", "train"), default="test",
+        help="the standard split's test sets (the table in docs/), or its train sets: for "
+        "choosing a reading rule without looking at the tests (only with --archs '': the "
+        "real models train on them)",
+    )  # fmt: skip
     args = parser.parse_args()
     torch.set_num_threads(1)
 
     split = load_split(args.data, "standard")
-    examples = split.test_actions + split.test_goals
+    if args.on == "train" and args.archs:
+        parser.error("--on train scores the real models on their own training data: add --archs ''")
+    if args.on == "train":
+        examples = split.train_actions + split.train_goals
+    else:
+        examples = split.test_actions + split.test_goals
     texts = perturbed_texts(examples, args.seed)
     train = [e for e in split.train if e.aliased_from is None]  # the West 3 row, as reproduce
     models: dict[str, GroundingModel] = {}
@@ -98,7 +109,7 @@ def main() -> None:
         for label, model in models.items()
     }
     width = max(len(name) for name in PERTURBATIONS)
-    print(f"exact match (%) on the real standard test sets ({len(examples)} commands)")
+    print(f"exact match (%) on the real standard {args.on} sets ({len(examples)} commands)")
     print(f"{'perturbation':<{width}}  " + "  ".join(f"{label:>16}" for label in table))
     for name in PERTURBATIONS:
         cells = []

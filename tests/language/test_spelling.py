@@ -55,7 +55,7 @@ def test_one_slip_of_a_long_keyword_is_read_as_a_keyword_one_edit_away(word, rng
 
 @pytest.mark.parametrize(
     ("typed", "meant"),
-    [("rush", "push"), ("like", "lime"), ("let", "left"), ("bed", "red"), ("moves", "move")],
+    [("rush", "push"), ("like", "lime"), ("hair", "chair"), ("link", "pink"), ("moves", "move")],
 )
 def test_a_common_english_word_is_not_taken_for_a_slip_of_a_rarer_one(typed, meant) -> None:
     """ "rush over to the yellow room" has no typo; "like" is no slip of "lime"."""
@@ -65,10 +65,12 @@ def test_a_common_english_word_is_not_taken_for_a_slip_of_a_rarer_one(typed, mea
     seeded = SpellingCorrector(
         [*VOCABULARY, "move"], KEYWORDS, KEYWORD_SENSES, keep_english_words=False
     )
-    assert seeded.correct_word(typed, before_room=typed == "bed") == meant
+    assert seeded.correct_word(typed, before_room=typed == "link") == meant
 
 
-@pytest.mark.parametrize(("typed", "read"), [("tow", "two"), ("rom", "room"), ("thee", "three")])
+@pytest.mark.parametrize(
+    ("typed", "read"), [("tow", "two"), ("rom", "room"), ("thee", "three"), ("light", "right")]
+)
 def test_a_rare_english_word_next_to_a_much_commoner_keyword_is_a_slip(typed, read) -> None:
     assert english_count(typed) > 0
     assert CORRECTOR.correct_word(typed) == read

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import random
 from dataclasses import replace
 
 import pytest
@@ -13,8 +14,14 @@ from hypothesis import strategies as st
 
 from draggn.cli.main import main
 from draggn.errors import ModelError
+from draggn.language.schema import UnitKind
 from draggn.models import GroundingConfig, load_model, train_model
-from draggn.models.calibration import DEFAULT_MIN_CONFIDENCE, reliability
+from draggn.models.calibration import (
+    DEFAULT_MIN_CONFIDENCE,
+    fit_log_odds_scale,
+    reliability,
+    scaled_confidence,
+)
 from draggn.models.decoding import fit_temperature
 from draggn.models.outputs import IGNORE
 
@@ -173,3 +180,57 @@ def test_risk_and_coverage_match_a_count(pairs, thresholds) -> None:
         assert point.coverage == pytest.approx(len(acted) / len(pairs))
         wrong = acted.count(False)
         assert point.risk == pytest.approx(wrong / len(acted) if acted else 0.0)
+
+
+@given(probability, st.floats(min_value=0.05, max_value=5.0))
+def test_a_log_odds_scale_keeps_order_and_the_middle(confidence, scale):
+    scaled = scaled_confidence(confidence, scale)
+    assert 0.0 <= scaled <= 1.0
+    assert (scaled >= 0.5) == (confidence >= 0.5) or abs(confidence - 0.5) < 1e-9
+    assert scaled_confidence(confidence, 1.0) == confidence
+    higher = min(1.0, confidence + 0.1)
+    assert scaled_confidence(higher, scale) >= scaled - 1e-12
+
+
+@pytest.mark.parametrize("true_scale", [0.4, 1.0, 2.0])
+def test_fit_log_odds_scale_recovers_the_scale_outcomes_were_drawn_at(true_scale):
+    """Confidences said at one scale, outcomes drawn at another: the fit finds the factor."""
+    rng = random.Random(11)
+    said = [rng.uniform(0.02, 0.999) for _ in range(4000)]
+    right = [rng.random() < scaled_confidence(c, true_scale) for c in said]
+    assert fit_log_odds_scale(said, right) == pytest.approx(true_scale, rel=0.12)
+
+
+def test_fit_log_odds_scale_needs_outcomes():
+    with pytest.raises(ModelError, match="needs as many outcomes"):
+        fit_log_odds_scale([], [])
+    with pytest.raises(ModelError, match="needs as many outcomes"):
+        fit_log_odds_scale([0.5], [True, False])
+
+
+@pytest.mark.parametrize("value", [0, -1.0, math.nan, math.inf, "2", True])
+def test_goal_confidence_scale_must_be_a_positive_number(value):
+    with pytest.raises(ModelError, match="goal_confidence_scale must be a positive number"):
+        GroundingConfig(goal_confidence_scale=value)  # type: ignore[arg-type]
+
+
+def test_the_goal_scale_changes_goal_confidences_only(trained, train_examples):
+    """Movements keep their confidence, goals get theirs on the scale, alternatives too;
+    no reading changes, and none crosses 0.5."""
+    from draggn.models.grounding_model import GroundingModel
+
+    model = trained["i-draggn"]
+    config = replace(model.config, goal_confidence_scale=0.5)
+    scaled = GroundingModel(model.arch, config, model.vocabulary, model.space, model.network)
+    texts = [e.text for e in train_examples]
+    for plain, tempered in zip(model.predict(texts), scaled.predict(texts), strict=True):
+        assert plain.task == tempered.task
+        goal = plain.task.steps[0].kind is UnitKind.GOAL
+        expected = scaled_confidence(plain.confidence, 0.5) if goal else plain.confidence
+        assert tempered.confidence == pytest.approx(expected)
+        assert (tempered.confidence >= 0.5) == (plain.confidence >= 0.5)
+        for a, b in zip(plain.alternatives, tempered.alternatives, strict=True):
+            goal = a.task.steps[0].kind is UnitKind.GOAL
+            assert b.confidence == pytest.approx(
+                scaled_confidence(a.confidence, 0.5) if goal else a.confidence
+            )

@@ -6,7 +6,7 @@ from dataclasses import replace
 
 import pytest
 
-from draggn.grounding.references import resolve_references
+from draggn.grounding.references import resolve_references, resolve_this_room
 from draggn.world import classic_state, load_world
 
 FIVE_ROOMS = "examples/layouts/five_rooms.json"
@@ -137,9 +137,21 @@ def test_here_follows_the_robot() -> None:
 def test_this_room_is_the_robots_room(text: str, read: str, x: int, y: int, here: str) -> None:
     state = classic_state()
     state = replace(state, agent=replace(state.agent, x=x, y=y))
-    tokens, rewrites = resolve_references(text.split(), state)
+    words, here_rewrites = resolve_this_room(text.split(), state)
+    tokens, _ = resolve_references(words, state)  # in this order, as read_command does
     assert " ".join(tokens) == read.format(here=here)
-    assert bool(rewrites) == ("{here}" in read)
+    assert bool(here_rewrites) == ("{here}" in read)
+
+
+@pytest.mark.xdist_group("default_model")
+@pytest.mark.parametrize(
+    "text", ["push the basket into the current room", "bring the basket to the room where you are"]
+)
+def test_the_predictor_takes_this_room_to_be_the_robots(predictor, text: str) -> None:
+    """Even where the model has no word for "current", the phrase is the robot's room."""
+    result = predictor.run(text, classic_state())
+    assert result.success, result.message
+    assert result.grounded_goal == "blockInRoom block0 room2"
 
 
 @pytest.mark.xdist_group("default_model")

@@ -19,6 +19,7 @@ from draggn.language.lexicon import (
     COLOR_NAMES,
     INTO,
     OBJECT_NAMES,
+    RELATIONAL_ROOM_WORDS,
     ROOM_NAMES,
     SHAPE_NAMES,
     SHAPE_OWN_NAMES,
@@ -27,8 +28,11 @@ from draggn.world.state import State
 
 #: words that introduce the block a command moves ("take *the* basket ...")
 DETERMINERS = frozenset({"the", "a", "an", "that", "this", "my", "your"})
-#: words that say whose room, not which: "take the basket out of *its* room"
-POSSESSIVES = frozenset({"its", "their", "his", "her", "our", "my", "your", "whose", "own"})
+#: words before "room" that say whose room ("take the basket out of *its* room") or which by
+#: relation ("the *current* room"), not a room by a name this world lacks
+NOT_A_ROOM_NAME = RELATIONAL_ROOM_WORDS | {
+    "its", "their", "his", "her", "our", "my", "your", "whose", "own",
+}  # fmt: skip
 #: words that may follow a block's name: where it goes or comes from, or the clause's end
 AFTER_OBJECT = frozenset(
     {w for w, _ in INTO if " " not in w}
@@ -88,7 +92,7 @@ def unknown_rooms(tokens: Sequence[str], unknown: Container[str]) -> tuple[str, 
     found: list[str] = []
     for index, token in enumerate(tokens[:-1]):
         after_color = index > 0 and tokens[index - 1] in COLOR_NAMES  # "green coloured room"
-        named = token in unknown and token not in POSSESSIVES and not after_color
+        named = token in unknown and token not in NOT_A_ROOM_NAME and not after_color
         if named and tokens[index + 1] in ROOM_NAMES:
             found.append(f"{token} {tokens[index + 1]}")
     return tuple(dict.fromkeys(found))

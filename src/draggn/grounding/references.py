@@ -130,8 +130,6 @@ def resolve_references(tokens: Sequence[str], state: State) -> tuple[list[str], 
     for pattern in _CONTENTS:
         text = pattern.sub(lambda m: _by_contents(m, state, rewrites), text)
     text = _WHERE.sub(lambda m: _to_where(m, state, rewrites), text)
-    if not COLOR_WORDS.intersection(text.split(" ")):  # else "this room" may be a later one
-        text = _THIS_ROOM.sub(lambda m: _to_this_room(m, state, rewrites), text)
     for pattern in _HERE:
         text = pattern.sub(lambda m: _to_here(m, state, rewrites), text)
     text = _TWO_BLOCKS.sub(lambda m: _each_to_the_room(m, state, rewrites), text)
@@ -153,6 +151,18 @@ def _to_here(match: re.Match[str], state: State, rewrites: list[Correction]) -> 
         return match.group(0)
     read_as = f"{_carrying(match.group('verb'))} {match.group('object')} to the {color.value} room"
     return _rewrite(match, read_as, rewrites)
+
+
+def resolve_this_room(words: Sequence[str], state: State) -> tuple[list[str], list[Correction]]:
+    """``words`` with "this room", "the current room", "the room you are in" rewritten as the
+    robot's room, in a command that names no colour (else "this room" may be a later one).
+    Read from every word of the command, before the model's vocabulary drops any: a model
+    that lacks "current" would read "the current room" as "the room"."""
+    text = " ".join(words)
+    rewrites: list[Correction] = []
+    if not COLOR_WORDS.intersection(words):
+        text = _THIS_ROOM.sub(lambda m: _to_this_room(m, state, rewrites), text)
+    return (text.split(" ") if text else []), rewrites
 
 
 def _to_this_room(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:

@@ -174,6 +174,17 @@ FILLER_WORDS: frozenset[str] = frozenset(
 #: shorthand people type, and what it stands for: read before punctuation is ("w/o" is one
 #: word, not "w" and "o")
 ABBREVIATIONS: dict[str, str] = {"w/o": "without", "w/": "with", "rm": "room", "rms": "rooms"}
+#: words that name a room by how it relates to others or to the run, not by what it is
+#: called ("the current room", "the previous room", "the other room"): a model may read
+#: them, or the references resolve them; they are no room the world lacks
+RELATIONAL_ROOM_WORDS: frozenset[str] = frozenset(
+    {
+        "current", "previous", "other", "next", "last", "first", "second", "third", "same",
+        "original", "starting", "start", "initial", "final", "adjacent", "neighbouring",
+        "neighboring", "nearest", "closest", "nearby", "opposite", "new", "old", "former",
+        "prior", "present", "destination", "target", "goal", "correct", "right", "wrong",
+    }
+)  # fmt: skip
 #: words that place a room beside another, by the side of the other it lies on ("the room
 #: to the left of this one", "the room below the red room", "the room east of here")
 BESIDE_WORDS: dict[str, str] = {

@@ -22,14 +22,15 @@ direction and room words, and the current world's words. Rules, in order:
 Two guards keep real words real. Words that only wrap a request ("like", "kindly", "um":
 :data:`~draggn.language.lexicon.FILLER_WORDS`) are never changed. And a word that is itself
 common English (:mod:`draggn.language.english`) is only taken for a slip of a word at least
-:data:`TYPO_RATIO` times as common in English, or :data:`KEYWORD_RATIO` times for a keyword
-("tow" -> "two", "rom" -> "room"): "rush" stays "rush", not "push", "like" not "lime"; nor is
-a real word split into pieces unless they are all keywords ("greenroom", but not "into").
+:data:`TYPO_RATIO` times as common in English, or of a keyword at least as common
+(:data:`KEYWORD_RATIO`: "tow" -> "two", "rom" -> "room"): "rush" stays "rush", not "push",
+"like" not "lime"; nor is a real word split into pieces unless they are all keywords
+("greenroom", but not "into").
 
 One rule looks at the next word: before "room" a word is almost surely a colour, so even a
 two- or three-letter slip ("the rd room", "the ref room") is read as the colour it is one
-edit from, when that colour is the only one (and, for an English word, at least
-:data:`KEYWORD_RATIO` times as common: "the bed room" is not the red room).
+edit from, when that colour is the only one (and, for an English word, at least as common:
+"the link room" is not the pink one).
 
 Every change is reported as a :class:`Correction`, so the user sees how the robot read them.
 The fuzzy search is rapidfuzz's (``process.extract`` with ``OSA.distance``).
@@ -56,10 +57,13 @@ ROOM_SENSE = "room"
 #: training corpus (counts of the corpus, :func:`~draggn.models.reading.likely_typos`) and
 #: in English (counts of English text) alike
 TYPO_RATIO = 20
-#: the same for a slip into a keyword (a colour, direction, room or shape word), which a
-#: command to the robot is full of: "rom" (English, 6 times rarer than "room") is "room",
-#: "ref" before "room" is "red"; "bed" (2 times rarer than "red") stays "bed"
-KEYWORD_RATIO = 5
+#: for a slip into a keyword (a colour, direction, room or shape word), which a command to
+#: the robot is full of, the keyword need only be as common as the typed word: "bed" is
+#: "red", "rom" "room", "light" "right"; "like" (100 times commoner than "lime") stays
+#: "like", "link" is not "pink". Chosen on the real train split (never trained on) with a
+#: seeded typo in a key word: a factor of 5 cost 3.2 points of exact match, 1 costs 2.3
+#: (``benchmarks/robustness.py --archs '' --on train``)
+KEYWORD_RATIO = 1
 #: the most pieces a glued word is split into, and the shortest piece
 MAX_PIECES = 3
 MIN_PIECE = 2

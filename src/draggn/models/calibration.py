@@ -11,6 +11,13 @@ Two tools:
   maximises the likelihood of held-out labels (temperature scaling, Guo et al. 2017).
   Training fits it on the validation split when there is one; it changes confidences only,
   never which task is predicted.
+* :func:`fit_log_odds_scale` does the same for a reading's final confidence, per kind of
+  reading: the one factor on its log-odds that maximises the likelihood of held-out
+  right/wrong outcomes (Platt scaling with no offset). A model trained on clean synthetic
+  sentences is as sure of the crowd's goal sentences as of its own; the factor, fit on real
+  goal sentences it never trained on, says how much less sure it should be
+  (:attr:`~draggn.models.config.GroundingConfig.goal_confidence_scale`). With no offset the
+  factor leaves 0.5 where it is, so a threshold of 0.5 acts on the same readings.
 
 Nothing here imports PyTorch: the predictor reads :data:`DEFAULT_MIN_CONFIDENCE`.
 """
@@ -155,6 +162,43 @@ def risk_coverage(
         risk = 1.0 - sum(acted) / len(acted) if acted else 0.0
         points.append(RiskPoint(threshold, coverage, risk))
     return tuple(points)
+
+
+#: log-odds scales :func:`fit_log_odds_scale` searches, and how finely
+SCALE_RANGE = (0.05, 5.0)
+SCALE_STEPS = 2000
+#: confidences are clipped this far from 0 and 1 before taking log-odds
+_EPSILON = 1e-6
+
+
+def scaled_confidence(confidence: float, scale: float) -> float:
+    """``confidence`` with its log-odds multiplied by ``scale`` (1: unchanged; 0.5 stays
+    0.5 for any scale)."""
+    if scale == 1.0:
+        return confidence
+    clipped = min(max(confidence, _EPSILON), 1.0 - _EPSILON)
+    return 1.0 / (1.0 + math.exp(-scale * math.log(clipped / (1.0 - clipped))))
+
+
+def fit_log_odds_scale(confidences: Sequence[float], correct: Sequence[bool]) -> float:
+    """The factor on the log-odds of ``confidences`` that maximises the likelihood of
+    ``correct`` (a convex problem in one variable: a log-spaced search of
+    :data:`SCALE_STEPS` points over :data:`SCALE_RANGE`)."""
+    if len(confidences) != len(correct) or not confidences:
+        raise ModelError("fitting a log-odds scale needs as many outcomes as confidences (>0)")
+    low, high = (math.log(bound) for bound in SCALE_RANGE)
+    scales = [math.exp(low + (high - low) * i / (SCALE_STEPS - 1)) for i in range(SCALE_STEPS)]
+    return min(scales, key=lambda scale: _negative_log_likelihood(confidences, correct, scale))
+
+
+def _negative_log_likelihood(
+    confidences: Sequence[float], correct: Sequence[bool], scale: float
+) -> float:
+    total = 0.0
+    for confidence, right in zip(confidences, correct, strict=True):
+        p = min(max(scaled_confidence(confidence, scale), _EPSILON), 1.0 - _EPSILON)
+        total -= math.log(p if right else 1.0 - p)
+    return total
 
 
 def _mean(values: list[float]) -> float:

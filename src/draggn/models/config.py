@@ -77,6 +77,10 @@ class GroundingConfig:
     #: confidence by Monte Carlo dropout: the softmax averaged over this many seeded dropout
     #: masks (0: the plain softmax); see :func:`~draggn.models.calibration.decoding_logits`
     mc_samples: int = 0
+    #: a goal reading's confidence has its log-odds multiplied by this (1: as the model
+    #: says); fit on real goal sentences the model never trained on, since a model trained
+    #: on clean synthetic sentences is too sure of the crowd's (see ``calibration.py``)
+    goal_confidence_scale: float = 1.0
 
     def __post_init__(self) -> None:
         _check_positive_ints(
@@ -88,14 +92,15 @@ class GroundingConfig:
             raise ModelError(f"config mc_samples must be an integer in 0..256, got {samples!r}")
         if not isinstance(self.dropout, int | float) or not 0.0 <= self.dropout < 1.0:
             raise ModelError(f"config dropout must be in [0, 1), got {self.dropout!r}")
-        temperature = self.temperature
-        if (
-            not isinstance(temperature, int | float)
-            or isinstance(temperature, bool)
-            or not math.isfinite(temperature)
-            or temperature <= 0
-        ):
-            raise ModelError(f"config temperature must be a positive number, got {temperature!r}")
+        for name in ("temperature", "goal_confidence_scale"):
+            value = getattr(self, name)
+            if (
+                not isinstance(value, int | float)
+                or isinstance(value, bool)
+                or not math.isfinite(value)
+                or value <= 0
+            ):
+                raise ModelError(f"config {name} must be a positive number, got {value!r}")
         _check_flags(
             self, ("normalize_numbers", "action_characters", "normalize_text", "correct_spelling")
         )

@@ -9,14 +9,16 @@ from __future__ import annotations
 
 import os
 from collections.abc import Callable, Mapping, Sequence
+from dataclasses import replace
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from draggn.errors import GroundingError
-from draggn.language.schema import UnitKind
+from draggn.language.schema import Task, UnitKind
 from draggn.language.tokenize import Vocabulary
 from draggn.models import inference
+from draggn.models.calibration import scaled_confidence
 from draggn.models.config import Architecture, GroundingConfig
 from draggn.models.layouts import layout_for
 from draggn.models.outputs import NO_LIMIT, Allowed, OutputSpace, Prediction
@@ -166,8 +168,28 @@ class GroundingModel:
             chunk = order[start : start + PREDICT_BATCH]
             logits = scores([token_lists[i] for i in chunk])
             for i, prediction in zip(chunk, self.space.decode(logits, limit), strict=True):
-                results[i] = prediction
+                results[i] = self._calibrated(prediction)
         return [r for r in results if r is not None]
+
+    def _calibrated(self, prediction: Prediction) -> Prediction:
+        """``prediction`` with goal readings' confidences on the config's log-odds scale
+        (:attr:`GroundingConfig.goal_confidence_scale`): its own, and its alternatives'."""
+        scale = self.config.goal_confidence_scale
+        if scale == 1.0:
+            return prediction
+
+        def confidence(task: Task, value: float) -> float:
+            goal = task.steps[0].kind is UnitKind.GOAL
+            return scaled_confidence(value, scale) if goal else value
+
+        alternatives = tuple(
+            replace(a, confidence=confidence(a.task, a.confidence)) for a in prediction.alternatives
+        )
+        return replace(
+            prediction,
+            confidence=confidence(prediction.task, prediction.confidence),
+            alternatives=alternatives,
+        )
 
     def _scores_of(self) -> Scores:
         """A function from tokenised texts to the per-head scores decoding reads: the NumPy

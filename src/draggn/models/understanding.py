@@ -29,7 +29,7 @@ from dataclasses import dataclass, replace
 
 from draggn.grounding.mentions import unknown_objects, unknown_rooms, world_words
 from draggn.grounding.positions import resolve_positions, unresolved_places
-from draggn.grounding.references import resolve_references
+from draggn.grounding.references import resolve_references, resolve_this_room
 from draggn.grounding.returns import Return, come_back_step, split_return
 from draggn.language import lexicon as lx
 from draggn.language.anchors import names_any_direction, names_something
@@ -111,9 +111,10 @@ def read_command(model: GroundingModel, text: str, state: State | None = None) -
     if state is None:
         return read(model, text)
     reading = read(model, text, world_words(state))
-    words, placed = resolve_positions(reading.read_words, state)
-    if placed:
-        reading = rewritten(reading, words, model.vocabulary, placed)
+    words, here = resolve_this_room(reading.read_words, state)
+    words, placed = resolve_positions(words, state)
+    if here or placed:
+        reading = rewritten(reading, words, model.vocabulary, [*here, *placed])
     tokens, rewrites = resolve_references(reading.tokens, state)
     if not rewrites:
         return reading

@@ -83,6 +83,11 @@ class DefaultRecipe:
     #: 32, 0.7-1.6% over four seeds, and 64 or 128 spread no less (1.0-1.8%) for up to twice
     #: the time of a command (the plain softmax: 6.0%); see docs/language.md
     mc_samples: int = 32
+    #: the log-odds factor of goal readings' confidence, fit by maximum likelihood on the
+    #: paper's *train* split (never trained on) by ``benchmarks/calibrate_goals.py``: 0.54
+    #: over its 1,005 commands read as goals (their ECE 7.4% -> 4.5%). Movements are as
+    #: sure as they should be there (factor 0.97, ECE 0.5%), so they keep 1.
+    goal_confidence_scale: float = 0.54
     #: trained on the stacked path (``TrainingConfig.stack_seeds``), as every default model
     #: measured in the docs was: the plain path agrees with it only to float precision, and
     #: 30 epochs of that drift would move the documented numbers
@@ -259,6 +264,7 @@ def _train_default(recipe: DefaultRecipe, target: Path, *, progress: bool) -> No
         min_word_count=recipe.min_word_count,
         correct_spelling=recipe.correct_spelling,
         mc_samples=recipe.mc_samples,
+        goal_confidence_scale=recipe.goal_confidence_scale,
         embedding_size=recipe.embedding_size,
         hidden_size=recipe.hidden_size,
         head_hidden_size=recipe.head_hidden_size,
