@@ -11,9 +11,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from draggn.errors import ModelError
-from draggn.language.schema import all_steps
+from draggn.language.schema import UnitKind, all_steps
 from draggn.models import GroundingConfig, train_model, understand
-from draggn.models.reading import read_tokens, training_vocabulary
+from draggn.models.reading import read_as_going, read_tokens, training_vocabulary
 from draggn.models.understanding import MAX_SEGMENTS
 
 READING = {"normalize_text": True, "correct_spelling": True, "min_word_count": 1}
@@ -123,3 +123,34 @@ def test_punctuation_that_means_nothing_never_changes_the_answer(reader, text, t
     clean, noisy = understand(reader, [text, text.upper() + "".join(tail)])
     assert noisy.task == clean.task
     assert noisy.confidence == pytest.approx(clean.confidence)
+
+
+@given(
+    st.sampled_from(["up", "down", "left", "right", "north", "west"]),
+    st.sampled_from([("2", 2), ("three", 3), ("twice", 2), ("once", 1), ("4", 4)]),
+    st.sampled_from(["go {d} {c} steps", "go {c} steps {d}", "go {c} to the {d}", "{c} {d}"]),
+)
+@settings(max_examples=30)
+def test_a_movement_stating_one_count_takes_it(reader, direction, count, form) -> None:
+    """Whatever the model makes of the count, the one the words state is the one taken."""
+    word, number = count
+    (understood,) = understand(reader, [form.format(d=direction, c=word)])
+    if understood.task is None or (word not in reader.vocabulary and not word.isdecimal()):
+        return  # refused, or "twice" is no word this small model knows (number words are digits)
+    for step in understood.task.steps:
+        if step.kind is UnitKind.ACTION:
+            assert step.arguments == (str(number),)
+
+
+def test_verbs_of_going_the_vocabulary_lacks_are_read_as_go(reader) -> None:
+    words, corrections = read_as_going(["mosey", "to", "the", "hop", "pop"], reader.vocabulary)
+    assert words == ["go", "to", "the", "hop", "go"]  # "the hop" is a noun
+    assert [(c.typed, c.read_as) for c in corrections] == [("mosey", "go"), ("pop", "go")]
+    assert read_as_going(["go", "up"], reader.vocabulary) == (["go", "up"], [])
+
+
+def test_a_verb_whose_up_makes_it_going_is_read_as_go(reader) -> None:
+    """ "end up in the green room" has no way up in it."""
+    words, corrections = read_as_going(["end", "up", "in", "the", "room"], reader.vocabulary)
+    assert words == ["go", "in", "the", "room"]
+    assert [(c.typed, c.read_as) for c in corrections] == [("end up", "go")]

@@ -89,6 +89,7 @@ def test_the_return_follows_goals_not_movements() -> None:
         ("take the basket to the green room and then return here", None),
         ("go to the red room and back", "room0"),
         ("would you mind going to the green room and then coming back?", "room1"),
+        ("pop over to the red room and then come right back", "room0"),
     ],
 )
 def test_the_robot_goes_and_comes_back(predictor, command: str, via: str | None) -> None:

@@ -341,9 +341,11 @@ def test_words_that_only_wrap_a_request_do_not_stop_it(predictor, text, goal) ->
 
 @pytest.mark.parametrize("text", ["rush over to the yellow room", "i like the red room"])
 def test_real_words_are_not_corrected_into_others(predictor, text) -> None:
-    """ "rush" is not a slip of "push", nor "like" of "lime"."""
+    """ "rush" is not a slip of "push", nor "like" of "lime" (a verb of going may be read as
+    "go", which is what it means)."""
     result = predictor.run(text, load_world("examples/layouts/four_rooms.json"))
-    assert not any(c.typed in ("rush", "like") for c in result.corrections)
+    read = {c.typed: c.read_as for c in result.corrections}
+    assert read.get("rush", "go") == "go" and "like" not in read
 
 
 @pytest.mark.parametrize(
@@ -383,3 +385,54 @@ def test_a_route_read_through_a_room_it_should_keep_out_of_is_asked(predictor, w
     assert len(result.trace) == 1, describe_result(result)
     assert result.outcome in (Outcome.UNSURE, Outcome.REFUSED)
     assert all(Slot.VIA_ROOM not in a.step.unit.slots for a in result.alternatives)
+
+
+@pytest.mark.parametrize(
+    ("text", "moves"),
+    [
+        ("go twice to the west and then once to the north", ["west", "west", "north"]),
+        ("3x left", ["west", "west", "west"]),
+    ],
+)
+def test_a_count_in_the_words_is_the_count_taken(predictor, text, moves) -> None:
+    """The model read "go twice to the west" as one step; the words say two."""
+    result = predictor.run(text, load_world("examples/layouts/four_rooms.json"))
+    assert result.success, describe_result(result)
+    assert [a.label for a in result.actions] == moves
+
+
+@pytest.mark.parametrize(
+    ("text", "goal"),
+    [
+        ("rush over to the yellow room", "agentInRoom agent0 room1"),
+        ("why don't you pop into the yellow room", "agentInRoom agent0 room1"),
+        ("how about the green room?", "agentInRoom agent0 room2"),
+    ],
+)
+def test_verbs_of_going_the_model_lacks_read_as_go(predictor, text, goal) -> None:
+    result = predictor.run(text, load_world("examples/layouts/four_rooms.json"))
+    assert result.success, describe_result(result)
+    assert result.grounded_goal == goal
+
+
+def test_a_room_named_by_a_number_is_refused(predictor) -> None:
+    result = predictor.run("go to room 9", load_world("examples/layouts/five_rooms.json"))
+    assert result.outcome is Outcome.REFUSED and len(result.trace) == 1
+    assert "there is no room 9 here" in (result.message or "")
+
+
+def test_a_route_keeping_out_of_the_room_it_should_reach_is_asked(predictor) -> None:
+    """ "never enter the yellow room, but end up in the red room" read as reach yellow, avoid
+    red: the robot asks, offering the reading with the rooms the other way round."""
+    text = "never enter the yellow room, but do end up in the red room"
+    result = predictor.run(text, load_world("examples/layouts/five_rooms.json"))
+    assert result.outcome is Outcome.UNSURE and len(result.trace) == 1, describe_result(result)
+    swapped = [a.step for a in result.alternatives]
+    assert swapped and swapped[0].argument(Slot.AGENT_ROOM) == "roomIsRed"
+
+
+def test_two_blocks_then_put_them_are_two_goals(predictor) -> None:
+    text = "take the basket and the bag and put them both in the blue room"
+    result = predictor.run(text, load_world("examples/layouts/five_rooms.json"))
+    assert result.success, describe_result(result)
+    assert Goal.parse("blockInRoom block0 room3 blockInRoom block2 room3").holds(result.final_state)

@@ -86,15 +86,18 @@ def unknown_objects(tokens: Sequence[str], unknown: Container[str]) -> tuple[str
 
 def unknown_rooms(tokens: Sequence[str], unknown: Container[str]) -> tuple[str, ...]:
     """Rooms a command names by a word the model does not know, with its room word: "the
-    *white* room", "the *brown* area", "the *living* room". Without it the model would read
-    "go to the white room" as "go to the room" and pick one; the robot should say that this
-    world has no such room instead."""
+    *white* room", "the *brown* area", "the *living* room"; or by a number ("room 9").
+    Without it the model would read "go to the white room" as "go to the room" and pick
+    one; the robot should say that this world has no such room instead."""
     found: list[str] = []
     for index, token in enumerate(tokens[:-1]):
         after_color = index > 0 and tokens[index - 1] in COLOR_NAMES  # "green coloured room"
         named = token in unknown and token not in NOT_A_ROOM_NAME and not after_color
-        if named and tokens[index + 1] in ROOM_NAMES:
-            found.append(f"{token} {tokens[index + 1]}")
+        following = tokens[index + 1]
+        if named and following in ROOM_NAMES:
+            found.append(f"{token} {following}")
+        elif token in ROOM_NAMES and following.isdecimal() and not after_color:
+            found.append(f"{token} {following}")  # "go to room 9": rooms have colours here
     return tuple(dict.fromkeys(found))
 
 

@@ -93,8 +93,11 @@ _HERE = [
 #: basket and the bag here"
 _TWO_BLOCKS = re.compile(
     rf"(?:\b(?P<verb>{_BRING_VERB}) |^)(?P<first>{_BLOCK}) and (?P<second>{_BLOCK}) "
-    # with no verb first, a few words may say that they go ("... both need to go to ...")
-    r"(?(verb)|(?:[a-z']+ ){0,3}?)"
+    # with a verb first, a second may put them there ("take the basket and the bag and put
+    # them in ..."); with none, a few words may say that they go ("... both need to go to")
+    r"(?(verb)(?:and (?P<then>put|place|move|take|bring|push|drop|leave|set) "
+    r"(?:(?:them|both|all) )*)?"
+    r"|(?:[a-z']+ ){0,3}?)"
     r"(?P<room>(?:to|into|in|inside) the [a-z]+ room|(?:over )?here|to me|for me)\b"
 )
 #: the robot's own room, named as such: "bring the chair to this room", "the current room"
@@ -187,7 +190,8 @@ def _each_to_the_room(match: re.Match[str], state: State, rewrites: list[Correct
         if color is None:
             return match.group(0)
         room = f"to the {color.value} room"
-    read_as = f"{_carrying(match.group('verb'))} {first} {room} and {second} {room}"
+    verb = match.group("then") or match.group("verb")  # "... and put them in": put
+    read_as = f"{_carrying(verb)} {first} {room} and {second} {room}"
     return _rewrite(match, read_as, rewrites)
 
 

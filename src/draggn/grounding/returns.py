@@ -37,7 +37,12 @@ _TRAILING = frozenset({".", ",", "!", "?"})
 def _endings() -> tuple[tuple[str, ...], ...]:
     """Every return ending as tokens, longest first so the longest one matches."""
     found: set[tuple[str, ...]] = set()
-    for phrase in (*lx.COME_BACK, *lx.BACK_AGAIN):
+    phrases = [*lx.COME_BACK, *lx.BACK_AGAIN]
+    # "come right back", "and straight back"
+    phrases += [
+        p.replace(" back", f" {way} back") for p in phrases for way in ("right", "straight")
+    ]
+    for phrase in dict.fromkeys(phrases):
         words = tuple(phrase.split(" "))
         # "then come back" and "then come back here" alike: "here" is where it started
         here = words if words[-1] in ("here", "me") else (*words, "here")

@@ -193,6 +193,25 @@ BESIDE_WORDS: dict[str, str] = {
     **dict.fromkeys(("above", "over", "north", "up"), "top"),
     **dict.fromkeys(("below", "under", "beneath", "underneath", "south", "down"), "bottom"),
 }
+#: pronouns for blocks and people: never a slip of another word ("put *them* in the blue
+#: room" is not "put the in ...")
+PRONOUNS: frozenset[str] = frozenset(
+    {"it", "them", "they", "those", "these", "both", "all", "itself", "themselves"}
+)
+#: verbs of going the models may not know ("mosey down to the red room", "pop into the
+#: yellow room"): where one is not a noun (after "the", "a"), it is read as "go"
+GOING_VERBS: frozenset[str] = frozenset(
+    {
+        "scoot", "hop", "pop", "wander", "mosey", "stroll", "saunter", "amble", "dash", "run",
+        "hurry", "zip", "rush", "jog", "trot", "scurry", "drive", "travel", "proceed",
+        "venture", "glide", "sprint", "race", "hustle", "nip", "dart", "zoom", "shuffle",
+        "march", "stride", "meander", "cruise", "skedaddle", "scamper", "tiptoe", "sneak",
+        "creep", "roam", "trek", "journey", "pootle", "toddle", "waddle", "bolt", "scuttle",
+        "hike", "navigate", "relocate", "advance",
+    }
+)  # fmt: skip
+#: verbs whose "up" makes a verb of going ("end up in the green room"), read as "go" with it
+GOING_UP_VERBS: frozenset[str] = frozenset({"end", "wind", "finish", "hurry", "speed", "hop"})
 #: thanks, which end or follow a request and ask for nothing: dropped with the "and" or
 #: comma that joins them ("red room, please & thank you" is "red room, please")
 COURTESIES: tuple[str, ...] = (
@@ -201,7 +220,7 @@ COURTESIES: tuple[str, ...] = (
     "i'd appreciate it", "i would appreciate it", "i'd appreciate that", "much appreciated",
     "when you get a chance", "when you get the chance", "when you have a moment",
     "when you can", "if you can", "if you could", "if possible", "if you don't mind",
-    "if that's ok", "if that's okay",
+    "if that's ok", "if that's okay", "that's all i ask", "that is all", "that's all",
 )  # fmt: skip
 #: the ways people open a request before saying what to do ("i'd like you to go ..."): they
 #: ask for nothing themselves, and words of them the models never read leave odd pieces
@@ -216,7 +235,8 @@ REQUEST_FRAMES: tuple[str, ...] = (
     "would you kindly", "could you kindly", "can you", "could you", "would you", "will you",
     "can u", "could u", "would u", "can the robot", "could the robot", "would the robot",
     "the robot should", "you should", "you need to", "you have to", "you must",
-    "i'd like to ask you to", "please", "kindly",
+    "i'd like to ask you to", "why don't you", "why not", "how about", "what about",
+    "please", "kindly",
 )  # fmt: skip
 
 #: words that place a room on the map, by the side (or sides) of the map they mean: "the
@@ -539,7 +559,6 @@ COME_BACK: tuple[str, ...] = (
 #: red room and back", "... and then coming back" (where "coming" is a word the model lacks)
 BACK_AGAIN: tuple[str, ...] = (
     "and back", "and back again", "then back", "and then back", "and then back again",
-    "and right back", "and straight back",
 )  # fmt: skip
 #: a room named by how it looks ("{c}": a colour word)
 ROOM_LOOKS: tuple[str, ...] = (

@@ -20,7 +20,8 @@ direction and room words, and the current world's words. Rules, in order:
 4. Otherwise it stays as typed and the model reads it as unknown.
 
 Two guards keep real words real. Words that only wrap a request ("like", "kindly", "um":
-:data:`~draggn.language.lexicon.FILLER_WORDS`) are never changed. And a word that is itself
+:data:`~draggn.language.lexicon.FILLER_WORDS`) and pronouns ("them" is no slip of "the":
+:data:`~draggn.language.lexicon.PRONOUNS`) are never changed. And a word that is itself
 common English (:mod:`draggn.language.english`) is only taken for a slip of a word at least
 :data:`TYPO_RATIO` times as common in English, or of a keyword at least as common
 (:data:`KEYWORD_RATIO`: "tow" -> "two", "rom" -> "room"): "rush" stays "rush", not "push",
@@ -97,13 +98,13 @@ class SpellingCorrector:
         vocabulary: Sequence[str],
         keywords: Iterable[str],
         senses: Mapping[str, tuple[str, object]] | None = None,
-        fillers: Iterable[str] = (),
+        protected: Iterable[str] = (),
         *,
         keep_english_words: bool = True,
     ):
         self.senses = dict(senses or {})
         #: words never changed though unknown (see the module docs)
-        self.fillers = frozenset(fillers)
+        self.protected = frozenset(protected)
         #: the English-frequency guard (see the module docs); off only where every slip is
         #: known to be one, as in a corpus whose typos were seeded into clean text
         self.keep_english_words = keep_english_words
@@ -133,7 +134,7 @@ class SpellingCorrector:
             self._vocabulary,
             [*preferred, *keywords],
             self.senses,
-            self.fillers,
+            self.protected,
             keep_english_words=self.keep_english_words,
         )
 
@@ -159,7 +160,7 @@ class SpellingCorrector:
         a colour: then even a short one ("rd", "ref", "eed") is read as the one colour it is
         a slip of, if there is exactly one.
         """
-        if word in self.known or word in self.fillers or not word.isalpha():
+        if word in self.known or word in self.protected or not word.isalpha():
             return None
         if word in self._unapostrophed:
             return self._unapostrophed[word]

@@ -68,7 +68,8 @@ def _corrector(words: Sequence[str], *, keep_english_words: bool = True) -> Spel
         words,
         lx.KEYWORDS,
         lx.KEYWORD_SENSES,
-        lx.FILLER_WORDS,
+        # where every unknown word is a seeded slip, none is protected either
+        lx.FILLER_WORDS | lx.PRONOUNS if keep_english_words else (),
         keep_english_words=keep_english_words,
     )
 
@@ -85,7 +86,8 @@ def read_tokens(
     if not config.correct_spelling or (config.action_characters and kind is UnitKind.ACTION):
         return Reading(tuple(tokens), (), _ignored(tokens, vocabulary), tuple(tokens))
     corrected, corrections = _corrected(config, corrector_for(vocabulary, tuple(world)), tokens)
-    corrected = without_wrappers(corrected)
+    corrected, going = read_as_going(without_wrappers(corrected), vocabulary)
+    corrections = [*corrections, *going]
     ignored = _ignored(corrected, vocabulary)
     known = tuple(_known(corrected, vocabulary))
     return Reading(known, tuple(corrections), ignored, tuple(corrected))
@@ -134,6 +136,37 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _REQUEST_FRAME.sub("", text)
     text = " ".join(text.split())
     return text.split(" ") if text else []
+
+
+#: words after which a going verb is a noun ("the run", "a hop")
+_NOUN_BEFORE = frozenset({"the", "a", "an", "that", "this", "my", "your"})
+
+
+def read_as_going(
+    words: Sequence[str], vocabulary: Vocabulary
+) -> tuple[list[str], list[Correction]]:
+    """``words`` with verbs of going the vocabulary lacks read as "go" ("mosey down to the red
+    room", "pop into the yellow room": :data:`~draggn.language.lexicon.GOING_VERBS`; "end up
+    in", "hurry up": :data:`~draggn.language.lexicon.GOING_UP_VERBS`), unless a determiner
+    makes one a noun; each reported. Dropped as unknown, the verb would leave
+    "down to the red room", which reads as a movement."""
+    read: list[str] = []
+    corrections: list[Correction] = []
+    skip = False
+    for index, word in enumerate(words):
+        if skip:
+            skip = False
+            continue
+        noun = index > 0 and words[index - 1] in _NOUN_BEFORE
+        following = words[index + 1] if index + 1 < len(words) else ""
+        if word in lx.GOING_UP_VERBS and following == "up" and word not in vocabulary:
+            corrections.append(Correction(f"{word} up", "go"))  # "end up in": no way up
+            word, skip = "go", True
+        elif word in lx.GOING_VERBS and word not in vocabulary and not noun:
+            corrections.append(Correction(word, "go"))
+            word = "go"
+        read.append(word)
+    return read, corrections
 
 
 def _ignored(tokens: Sequence[str], vocabulary: Vocabulary) -> tuple[str, ...]:

@@ -33,8 +33,9 @@ from draggn.grounding.references import resolve_references, resolve_this_room
 from draggn.grounding.returns import Return, come_back_step, split_return
 from draggn.language import lexicon as lx
 from draggn.language.anchors import names_any_direction, names_something
-from draggn.language.schema import MAX_STEPS, Task, UnitKind
+from draggn.language.schema import MAX_STEPS, Step, Task, UnitKind
 from draggn.language.segmentation import segment_command
+from draggn.language.spelling import Correction
 from draggn.language.tokenize import NUMBER_WORDS, Vocabulary
 from draggn.models.grounding_model import GroundingModel
 from draggn.models.outputs import Allowed, Prediction
@@ -295,8 +296,11 @@ def understand(
             SegmentReading(segment, tuple(words_), next(predictions))
             for segment, words_ in zip(item.segments, item.tokens, strict=True)
         )
+        grounded, counted = _with_stated_counts(grounded)
         problem = next((p for p in map(_movement_problem, grounded) if p), None)
         reading = item.reading
+        if counted:
+            reading = replace(reading, corrections=(*reading.corrections, *counted))
         if item.comes_back is not None and (back := _with_return(grounded, item.comes_back)):
             grounded = back
             corrections = (*reading.corrections, item.comes_back.correction())
@@ -308,6 +312,47 @@ def understand(
             rooms += unresolved_places(reading.read_words, state)
         results[index] = Understanding(item.text, reading, grounded, problem, objects, rooms)
     return [r for r in results if r is not None]
+
+
+#: the count each multiplier word says ("twice": 2)
+_MULTIPLIER_COUNT = {word: n for n, words in lx.MULTIPLIERS.items() for word in words}
+
+
+def _with_stated_counts(
+    segments: tuple[SegmentReading, ...],
+) -> tuple[tuple[SegmentReading, ...], list[Correction]]:
+    """Movements whose words state one count ("go twice to the west", "3 steps left") take
+    that count where the model read another (it read "go twice to the west" as one step):
+    the count is in the words, the direction is the model's. Each change is reported."""
+    result: list[SegmentReading] = []
+    corrections: list[Correction] = []
+    for segment in segments:
+        step = segment.prediction.task.steps[0]
+        count = _stated_count(segment.tokens) if step.kind is UnitKind.ACTION else None
+        if count is None or step.arguments == (str(count),):
+            result.append(segment)
+            continue
+        counted = Step(step.unit, (str(count),))
+        # as sure as the model is of the direction: the count is read, not guessed
+        prediction = replace(
+            segment.prediction,
+            task=Task((counted,)),
+            confidence=segment.prediction.unit_probability,
+            argument_probabilities=(1.0,),
+        )
+        result.append(replace(segment, prediction=prediction))
+        corrections.append(Correction(segment.text, counted.surface()))
+    return tuple(result), corrections
+
+
+def _stated_count(tokens: Sequence[str]) -> int | None:
+    """The one step count a movement's words state (digits, "once", "twice"), if exactly one
+    and a movement can take it."""
+    counts = [int(t) for t in tokens if t.isdecimal() and t.isascii()]
+    counts += [_MULTIPLIER_COUNT[t] for t in tokens if t in _MULTIPLIER_COUNT]
+    if len(counts) != 1 or not 1 <= counts[0] <= MAX_STEPS:
+        return None
+    return counts[0]
 
 
 def _without_return(

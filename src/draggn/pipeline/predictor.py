@@ -281,22 +281,31 @@ class Predictor:
         return None
 
     def _route_backwards(self, segment: _Segment, state: State) -> GroundedStep | None:
-        """Unsure when a route through a room was read from words that keep out of rooms
-        ("go to the red room without passing through the green room or the yellow room",
-        read as through either): going through the room the user wants kept out of is the
-        one reading sure to be wrong. The readings offered are the others that fit."""
-        if Slot.VIA_ROOM not in segment.step.unit.slots:
-            return None
+        """Unsure when a route was read against the words that keep out of a room: through
+        a room from "go to the red room without passing through the green room or the
+        yellow room", or keeping out of the room the robot should reach from "never enter
+        the yellow room, but end up in the red room" (read as reach yellow, avoid red).
+        That reading is the one sure to be wrong; the readings offered are the others."""
+        step = segment.step
         cues = [token for token in segment.tokens if token in KEEP_OUT_WORDS]
         if not cues:
             return None
-        others = self._readings(segment, state)
-        readings = tuple(r for r in others if Slot.VIA_ROOM not in r.step.unit.slots)
+        if Slot.VIA_ROOM in step.unit.slots:
+            said = (
+                f"goes through a room ({step.surface()}), but '{cues[0]}' says to keep out of one"
+            )
+            others = self._readings(segment, state)
+            readings = tuple(r for r in others if Slot.VIA_ROOM not in r.step.unit.slots)
+        elif Slot.AVOID_ROOM in step.unit.slots and _avoids_the_wrong_room(segment):
+            said = f"keeps out of the wrong room ({step.surface()})"
+            swapped = Step(
+                step.unit, (step.argument(Slot.AVOID_ROOM), step.argument(Slot.AGENT_ROOM))
+            )
+            readings = (Alternative(Task((swapped,)), segment.confidence),)
+        else:
+            return None
         asked = " or ".join(f"'{r.step.surface()}' ({r.confidence:.2f})" for r in readings)
-        message = (
-            f"not sure what '{segment.text}' means: its best reading goes through a room "
-            f"({segment.step.surface()}), but '{cues[0]}' says to keep out of one"
-        )
+        message = f"not sure what '{segment.text}' means: its best reading {said}"
         return GroundedStep(
             segment.text, segment.step, segment.confidence, success=False,
             message=f"{message}. Did you mean {asked}?" if readings else message,
@@ -529,6 +538,26 @@ def _loose_room(segment: _Segment, state: State) -> GroundedStep | None:
             outcome=Outcome.UNSURE, alternatives=readings,
         )  # fmt: skip
     return None
+
+
+def _avoids_the_wrong_room(segment: _Segment) -> bool:
+    """Whether a reach-avoiding reading swapped its rooms: the room the words keep out of
+    (the first colour after "never", "avoid", "without"...) is the one it reaches."""
+    kept_out = _kept_out_colors(segment.tokens)
+    goal = DESCRIPTOR_COLOR.get(segment.step.argument(Slot.AGENT_ROOM))
+    avoided = DESCRIPTOR_COLOR.get(segment.step.argument(Slot.AVOID_ROOM))
+    return goal in kept_out and avoided not in kept_out
+
+
+def _kept_out_colors(tokens: Sequence[str]) -> frozenset[Color]:
+    """The colours of the first room named after a keep-out word ("never enter the *yellow*
+    room"), within a few words of it; empty if none."""
+    for index, token in enumerate(tokens):
+        if token in KEEP_OUT_WORDS:
+            named = [t for t in tokens[index + 1 : index + 6] if t in COLOR_NAMES]
+            if named:
+                return COLOR_NAMES[named[0]]
+    return frozenset()
 
 
 def _with_room(step: Step, chosen: Color, meant: tuple[Color, ...]) -> list[Step]:
