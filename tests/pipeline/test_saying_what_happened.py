@@ -14,7 +14,7 @@ from draggn.cli.main import main
 from draggn.constants import MOVE_ACTIONS, Action, Outcome
 from draggn.language.anchors import BLOCK_WORDS, names_a_block
 from draggn.language.lexicon import COLOR_NAMES, HEADING, ROOM_NAMES
-from draggn.language.schema import Slot, parse_label
+from draggn.language.schema import CallableUnit, Slot, Step, Task, parse_label
 from draggn.models.outputs import Prediction
 from draggn.models.reading import Reading
 from draggn.models.understanding import SegmentReading, Understanding
@@ -421,14 +421,27 @@ def test_a_room_named_by_a_number_is_refused(predictor) -> None:
     assert "there is no room 9 here" in (result.message or "")
 
 
-def test_a_route_keeping_out_of_the_room_it_should_reach_is_asked(predictor) -> None:
+@pytest.mark.parametrize(
+    ("reached", "avoided", "asked"),
+    [("roomIsYellow", "roomIsRed", True), ("roomIsRed", "roomIsYellow", False)],
+)
+def test_a_route_keeping_out_of_the_room_it_should_reach_is_asked(
+    predictor, reached, avoided, asked
+) -> None:
     """ "never enter the yellow room, but end up in the red room" read as reach yellow, avoid
-    red: the robot asks, offering the reading with the rooms the other way round."""
-    text = "never enter the yellow room, but do end up in the red room"
-    result = predictor.run(text, load_world("examples/layouts/five_rooms.json"))
+    red, however sure: the robot asks, offering the rooms the other way round."""
+    text = "never enter the yellow room , but do go in the red room"
+    step = Step(CallableUnit.REACH_AVOIDING, (reached, avoided))
+    prediction = Prediction(Task((step,)), 0.9, 0.9, (1.0, 1.0))
+    tokens = tuple(text.split())
+    understood = Understanding(text, Reading(tokens), (SegmentReading(text, tokens, prediction),))
+    world = load_world("examples/layouts/five_rooms.json")
+    result = predictor.carry_out(understood, world)
+    if not asked:
+        assert result.success, describe_result(result)
+        return
     assert result.outcome is Outcome.UNSURE and len(result.trace) == 1, describe_result(result)
-    swapped = [a.step for a in result.alternatives]
-    assert swapped and swapped[0].argument(Slot.AGENT_ROOM) == "roomIsRed"
+    assert [a.step.arguments for a in result.alternatives] == [(avoided, reached)]
 
 
 def test_two_blocks_then_put_them_are_two_goals(predictor) -> None:
