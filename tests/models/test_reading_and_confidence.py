@@ -13,7 +13,12 @@ from hypothesis import strategies as st
 from draggn.errors import ModelError
 from draggn.language.schema import UnitKind, all_steps
 from draggn.models import GroundingConfig, train_model, understand
-from draggn.models.reading import read_as_going, read_tokens, training_vocabulary
+from draggn.models.reading import (
+    read_as_going,
+    read_tokens,
+    training_vocabulary,
+    without_wrappers,
+)
 from draggn.models.understanding import MAX_SEGMENTS
 
 READING = {"normalize_text": True, "correct_spelling": True, "min_word_count": 1}
@@ -154,3 +159,57 @@ def test_a_verb_whose_up_makes_it_going_is_read_as_go(reader) -> None:
     words, corrections = read_as_going(["end", "up", "in", "the", "room"], reader.vocabulary)
     assert words == ["go", "in", "the", "room"]
     assert [(c.typed, c.read_as) for c in corrections] == [("end up", "go")]
+
+
+@pytest.mark.parametrize(
+    ("typed", "read"),
+    [
+        ("go to the red , no wait , the green room", "go to the green room"),
+        ("go to the yellow room , sorry , i meant the green 1", "go to the green 1"),
+        ("go to the yellow room , no wait , magenta", "go to magenta"),
+        ("take it to the red room , no , the blue room , then go up",
+         "take it to the blue room , then go up"),
+        ("go up , no wait , down", "go up , no wait , down"),  # no room taken back
+        ("head to the green room so i can see you from the window", "head to the green room"),
+        ("go to the red room so i can check it , then go up", "go to the red room , then go up"),
+        ("i need you in the green room to help me", "go in the green room"),
+        ("take it there and stay there with it", "take it there and stay there"),
+        ("i'd really love it if you went into the red room", "went into the red room"),
+    ],
+)  # fmt: skip
+def test_what_a_request_says_besides_what_to_do_is_taken_off(typed: str, read: str) -> None:
+    assert " ".join(without_wrappers(typed.split())) == read
+
+
+@given(
+    st.lists(
+        st.sampled_from(
+            [
+                "go",
+                "to",
+                "the",
+                "red",
+                "room",
+                ",",
+                "no",
+                "wait",
+                "up",
+                "so",
+                "i",
+                "can",
+                "see",
+                "you",
+                "please",
+                "thanks",
+                "with",
+                "it",
+            ]
+        ),
+        max_size=14,
+    )
+)
+def test_taking_wrappers_off_never_adds_words(words: list[str]) -> None:
+    """What is left is some of the words typed, in the order typed (only "I need you in"
+    brings in a word, "go", and these words cannot make it)."""
+    kept = iter(words)
+    assert all(word in kept for word in without_wrappers(words))  # a subsequence

@@ -355,6 +355,8 @@ def test_real_words_are_not_corrected_into_others(predictor, text) -> None:
          "agentInRoom agent0 room2"),
         ("classic", "Can the robot go to the red room?", "agentInRoom agent0 room0"),
         ("classic", "id like u to go to the green room thx", "agentInRoom agent0 room1"),
+        ("four", "bring the chair to the yellow room and remain there with it",
+         "blockInRoom block0 room1 agentInRoom agent0 room1"),
         ("five", "The chair and the basket both need to go to the blue room.",
          "blockInRoom block1 room3 blockInRoom block0 room3"),
     ],
@@ -449,3 +451,26 @@ def test_two_blocks_then_put_them_are_two_goals(predictor) -> None:
     result = predictor.run(text, load_world("examples/layouts/five_rooms.json"))
     assert result.success, describe_result(result)
     assert Goal.parse("blockInRoom block0 room3 blockInRoom block2 room3").holds(result.final_state)
+
+
+@pytest.mark.parametrize(
+    ("text", "goal"),
+    [
+        ("go to the red, no wait, the green room", "agentInRoom agent0 room1"),
+        (
+            "Hey robot! I'd really love it if you went into the room that's red. Thanks!!",
+            "agentInRoom agent0 room0",
+        ),
+    ],
+)
+def test_a_room_taken_back_and_a_past_tense_are_read_as_meant(predictor, text, goal) -> None:
+    result = predictor.run(text, classic_state())
+    assert result.success, describe_result(result)
+    assert result.grounded_goal == goal
+
+
+def test_a_colour_no_room_has_is_not_corrected_into_a_keyword(predictor) -> None:
+    """ "black" is one letter from "back"; the robot says there is no black room."""
+    result = predictor.run("go to the black room", load_world("examples/layouts/five_rooms.json"))
+    assert result.outcome is Outcome.REFUSED and len(result.trace) == 1
+    assert "there is no black room here" in (result.message or "")

@@ -207,11 +207,24 @@ GOING_VERBS: frozenset[str] = frozenset(
         "venture", "glide", "sprint", "race", "hustle", "nip", "dart", "zoom", "shuffle",
         "march", "stride", "meander", "cruise", "skedaddle", "scamper", "tiptoe", "sneak",
         "creep", "roam", "trek", "journey", "pootle", "toddle", "waddle", "bolt", "scuttle",
-        "hike", "navigate", "relocate", "advance",
+        "hike", "navigate", "relocate", "advance", "went", "gone", "goes", "walked",
+    }
+)  # fmt: skip
+#: colour words of no Cleanup World colour: a room called by one is a room the world lacks
+#: ("the black room"), never a slip of a keyword ("black" is not "back")
+OTHER_COLOR_WORDS: frozenset[str] = frozenset(
+    {
+        "black", "white", "brown", "grey", "gray", "silver", "beige", "cyan", "teal",
+        "turquoise", "lavender", "tan", "cream", "ivory", "indigo", "khaki", "crimson",
     }
 )  # fmt: skip
 #: verbs whose "up" makes a verb of going ("end up in the green room"), read as "go" with it
 GOING_UP_VERBS: frozenset[str] = frozenset({"end", "wind", "finish", "hurry", "speed", "hop"})
+#: the words that take back what was just said ("go to the red, no wait, the green room")
+SELF_CORRECTIONS: tuple[str, ...] = (
+    "no wait", "no , wait", "sorry , i meant", "sorry i meant", "sorry , i mean", "i meant",
+    "i mean", "no sorry", "no , sorry", "sorry", "actually", "or rather", "no",
+)  # fmt: skip
 #: thanks, which end or follow a request and ask for nothing: dropped with the "and" or
 #: comma that joins them ("red room, please & thank you" is "red room, please")
 COURTESIES: tuple[str, ...] = (
@@ -236,6 +249,8 @@ REQUEST_FRAMES: tuple[str, ...] = (
     "can u", "could u", "would u", "can the robot", "could the robot", "would the robot",
     "the robot should", "you should", "you need to", "you have to", "you must",
     "i'd like to ask you to", "why don't you", "why not", "how about", "what about",
+    "i'd really love it if you", "i'd love it if you", "i would love it if you",
+    "it would be great if you", "i'd really like you to", "i'd really like it if you",
     "please", "kindly",
 )  # fmt: skip
 

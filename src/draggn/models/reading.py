@@ -63,13 +63,18 @@ def corrector_for(vocabulary: Vocabulary, world: tuple[str, ...] = ()) -> Spelli
     return _corrector(vocabulary.tokens[2:]).with_words(world)
 
 
+#: words never "corrected" in a user's command: fillers, pronouns, colours no room here has
+#: ("black" is not "back"), and verbs of going, which are read as "go" instead ("went")
+_PROTECTED = lx.FILLER_WORDS | lx.PRONOUNS | lx.OTHER_COLOR_WORDS | lx.GOING_VERBS
+
+
 def _corrector(words: Sequence[str], *, keep_english_words: bool = True) -> SpellingCorrector:
     return SpellingCorrector(
         words,
         lx.KEYWORDS,
         lx.KEYWORD_SENSES,
         # where every unknown word is a seeded slip, none is protected either
-        lx.FILLER_WORDS | lx.PRONOUNS if keep_english_words else (),
+        _PROTECTED if keep_english_words else (),
         keep_english_words=keep_english_words,
     )
 
@@ -124,6 +129,16 @@ def _phrases(phrases: Sequence[str]) -> str:
 
 _COURTESY = re.compile(rf"(?:(?:^| )(?:,|and))? (?:{_phrases(lx.COURTESIES)})(?= |$)")
 _REQUEST_FRAME = re.compile(rf"(?<= )(?:{_phrases(lx.REQUEST_FRAMES)})(?= |$)")
+#: "stay there with it": the block is there already, "with it" says nothing more
+_THERE_WITH = re.compile(r"(?<= there) with (?:it|them)(?= |$)")
+#: why the user asks, which asks for nothing more: "... so I can see you", "... to help me"
+_PURPOSE = re.compile(r" (?:so (?:that )?(?:i|we) can|to help (?:me|us))\b[^,.]*?(?= ,| \.|$)")
+#: "I need you in the green room": go there
+_NEED_YOU_IN = re.compile(r"(?<= )(?:i|we) (?:need|want) (?:you|u) (?=in |at |inside )")
+_CORRECTION_MARK = re.compile(
+    rf" , (?:{_phrases(lx.SELF_CORRECTIONS)})(?: ,)? (?P<meant>(?:the )?[a-z]+(?: (?:room|1|one))?)"
+    r"(?= |$)"
+)
 
 
 def without_wrappers(words: Sequence[str]) -> list[str]:
@@ -133,9 +148,27 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     words ask for nothing, yet the ones the models do know are read: "red room , please & thank
     you" is "red room , please and you", and "you" sways the reading to another room."""
     text = _COURTESY.sub("", " " + " ".join(words))
+    text = _NEED_YOU_IN.sub("go ", text)
     text = _REQUEST_FRAME.sub("", text)
-    text = " ".join(text.split())
+    text = _THERE_WITH.sub("", text)
+    text = _PURPOSE.sub("", text)
+    text = _taking_back(" ".join(text.split()))
     return text.split(" ") if text else []
+
+
+def _taking_back(text: str) -> str:
+    """A room said and taken back: "go to the red , no wait , the green room" is "go to the
+    green room". Only where both the room taken back and the one meant are named by colour,
+    the one taken back in the words just before the mark."""
+    match = _CORRECTION_MARK.search(text)
+    if match is None or not any(w in lx.COLOR_NAMES for w in match.group("meant").split()):
+        return text
+    before = text[: match.start()].split(" ")
+    colors = [i for i, w in enumerate(before) if w in lx.COLOR_NAMES]
+    if not colors or len(before) - colors[-1] > 3:  # "the red room" at most, just before
+        return text
+    start = colors[-1] - (colors[-1] > 0 and before[colors[-1] - 1] == "the")
+    return " ".join([*before[:start], match.group("meant")]) + text[match.end() :]
 
 
 #: words after which a going verb is a noun ("the run", "a hop")
