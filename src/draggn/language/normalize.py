@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import re
 import unicodedata
+from collections.abc import Iterable
 
 from draggn.language.lexicon import ABBREVIATIONS, NEGATION_STEMS
 
@@ -46,10 +47,15 @@ _APOSTROPHES = frozenset("'’`´")
 _BOUNDARY_RUN = re.compile(r"[,.](?:\s*[,.])*")
 _SPACES = re.compile(r"\s+")
 _A_COUPLE = re.compile(r"\ba couple(?: of)?\b")
-_SHORTHAND = re.compile(
-    rf"(?<![\w/])(?:{'|'.join(re.escape(a) for a in sorted(ABBREVIATIONS, key=len, reverse=True))})"
-    r"(?![\w/])"
-)
+
+
+def phrase_alternation(phrases: Iterable[str]) -> str:
+    """A regular-expression alternation of ``phrases`` taken literally, longest first, so the
+    longest one that fits is the one matched ("sorry , i meant" before "sorry")."""
+    return "|".join(re.escape(p) for p in sorted(phrases, key=len, reverse=True))
+
+
+_SHORTHAND = re.compile(rf"(?<![\w/])(?:{phrase_alternation(ABBREVIATIONS)})(?![\w/])")
 _SPLIT_NEGATION = re.compile(rf"\b({'|'.join(NEGATION_STEMS)})n t\b")
 
 

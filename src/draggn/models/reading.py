@@ -31,6 +31,7 @@ from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
 from draggn.language import lexicon as lx
+from draggn.language.normalize import phrase_alternation
 from draggn.language.schema import UnitKind
 from draggn.language.spelling import MIN_LENGTH, TYPO_RATIO, Correction, SpellingCorrector
 from draggn.language.tokenize import Vocabulary, canonical_number
@@ -123,21 +124,18 @@ def _corrected(
     return corrected, corrections
 
 
-def _phrases(phrases: Sequence[str]) -> str:
-    return "|".join(re.escape(p) for p in sorted(phrases, key=len, reverse=True))
-
-
-_COURTESY = re.compile(rf"(?:(?:^| )(?:,|and))? (?:{_phrases(lx.COURTESIES)})(?= |$)")
-_REQUEST_FRAME = re.compile(rf"(?<= )(?:{_phrases(lx.REQUEST_FRAMES)})(?= |$)")
+_COURTESY = re.compile(rf"(?:(?:^| )(?:,|and))? (?:{phrase_alternation(lx.COURTESIES)})(?= |$)")
+_REQUEST_FRAME = re.compile(rf"(?<= )(?:{phrase_alternation(lx.REQUEST_FRAMES)})(?= |$)")
 #: "stay there with it": the block is there already, "with it" says nothing more
 _THERE_WITH = re.compile(r"(?<= there) with (?:it|them)(?= |$)")
 #: why the user asks, which asks for nothing more: "... so I can see you", "... to help me"
 _PURPOSE = re.compile(r" (?:so (?:that )?(?:i|we) can|to help (?:me|us))\b[^,.]*?(?= ,| \.|$)")
 #: "I need you in the green room": go there
 _NEED_YOU_IN = re.compile(r"(?<= )(?:i|we) (?:need|want) (?:you|u) (?=in |at |inside )")
+#: ", no wait , the green room": a mark taking back what was said, then what was meant
 _CORRECTION_MARK = re.compile(
-    rf" , (?:{_phrases(lx.SELF_CORRECTIONS)})(?: ,)? (?P<meant>(?:the )?[a-z]+(?: (?:room|1|one))?)"
-    r"(?= |$)"
+    rf" , (?:{phrase_alternation(lx.SELF_CORRECTIONS)})(?: ,)? "
+    r"(?P<meant>(?:the )?[a-z]+(?: (?:room|1|one))?)(?= |$)"
 )
 
 
