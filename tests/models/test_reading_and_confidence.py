@@ -16,6 +16,7 @@ from draggn.models import GroundingConfig, train_model, understand
 from draggn.models.reading import (
     read_as_going,
     read_tokens,
+    taking_back,
     training_vocabulary,
     without_wrappers,
 )
@@ -178,7 +179,23 @@ def test_a_verb_whose_up_makes_it_going_is_read_as_go(reader) -> None:
     ],
 )  # fmt: skip
 def test_what_a_request_says_besides_what_to_do_is_taken_off(typed: str, read: str) -> None:
-    assert " ".join(without_wrappers(typed.split())) == read
+    words, _ = taking_back(without_wrappers(typed.split()))
+    assert " ".join(words) == read
+
+
+@pytest.mark.parametrize(
+    ("typed", "taken_back", "meant"),
+    [
+        ("go to the red , no wait , the green room", "the red , no wait , the green room",
+         "the green room"),
+        ("go to the yellow room , no wait , magenta", "the yellow room , no wait , magenta",
+         "magenta"),
+    ],
+)  # fmt: skip
+def test_a_room_taken_back_is_reported(typed: str, taken_back: str, meant: str) -> None:
+    _, corrections = taking_back(typed.split())
+    assert [(c.typed, c.read_as) for c in corrections] == [(taken_back, meant)]
+    assert taking_back(["go", "up", ",", "no", "wait", ",", "down"])[1] == []
 
 
 @given(
@@ -212,4 +229,4 @@ def test_taking_wrappers_off_never_adds_words(words: list[str]) -> None:
     """What is left is some of the words typed, in the order typed (only "I need you in"
     brings in a word, "go", and these words cannot make it)."""
     kept = iter(words)
-    assert all(word in kept for word in without_wrappers(words))  # a subsequence
+    assert all(word in kept for word in taking_back(without_wrappers(words))[0])

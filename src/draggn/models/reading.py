@@ -92,8 +92,9 @@ def read_tokens(
     if not config.correct_spelling or (config.action_characters and kind is UnitKind.ACTION):
         return Reading(tuple(tokens), (), _ignored(tokens, vocabulary), tuple(tokens))
     corrected, corrections = _corrected(config, corrector_for(vocabulary, tuple(world)), tokens)
-    corrected, going = read_as_going(without_wrappers(corrected), vocabulary)
-    corrections = [*corrections, *going]
+    corrected, taken_back = taking_back(without_wrappers(corrected))
+    corrected, going = read_as_going(corrected, vocabulary)
+    corrections = [*corrections, *taken_back, *going]
     ignored = _ignored(corrected, vocabulary)
     known = tuple(_known(corrected, vocabulary))
     return Reading(known, tuple(corrections), ignored, tuple(corrected))
@@ -150,23 +151,27 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _REQUEST_FRAME.sub("", text)
     text = _THERE_WITH.sub("", text)
     text = _PURPOSE.sub("", text)
-    text = _taking_back(" ".join(text.split()))
+    text = " ".join(text.split())
     return text.split(" ") if text else []
 
 
-def _taking_back(text: str) -> str:
+def taking_back(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
     """A room said and taken back: "go to the red , no wait , the green room" is "go to the
-    green room". Only where both the room taken back and the one meant are named by colour,
-    the one taken back in the words just before the mark."""
+    green room", reported. Only where both the room taken back and the one meant are named
+    by colour, the one taken back in the words just before the mark."""
+    text = " ".join(words)
     match = _CORRECTION_MARK.search(text)
     if match is None or not any(w in lx.COLOR_NAMES for w in match.group("meant").split()):
-        return text
+        return list(words), []
     before = text[: match.start()].split(" ")
     colors = [i for i, w in enumerate(before) if w in lx.COLOR_NAMES]
     if not colors or len(before) - colors[-1] > 3:  # "the red room" at most, just before
-        return text
+        return list(words), []
     start = colors[-1] - (colors[-1] > 0 and before[colors[-1] - 1] == "the")
-    return " ".join([*before[:start], match.group("meant")]) + text[match.end() :]
+    meant = match.group("meant")
+    typed = " ".join(before[start:]) + text[match.start() : match.end()]
+    kept = " ".join([*before[:start], meant]) + text[match.end() :]
+    return kept.split(" "), [Correction(typed, meant)]
 
 
 #: words after which a going verb is a noun ("the run", "a hop")
