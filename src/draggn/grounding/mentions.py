@@ -17,6 +17,7 @@ from draggn.constants import Color, Shape
 from draggn.grounding.module import BlockDescription
 from draggn.language.lexicon import (
     COLOR_NAMES,
+    DETERMINERS,
     INTO,
     OBJECT_NAMES,
     RELATIONAL_ROOM_WORDS,
@@ -26,8 +27,6 @@ from draggn.language.lexicon import (
 )
 from draggn.world.state import State
 
-#: words that introduce the block a command moves ("take *the* basket ...")
-DETERMINERS = frozenset({"the", "a", "an", "that", "this", "my", "your"})
 #: words before "room" that say whose room ("take the basket out of *its* room") or which by
 #: relation ("the *current* room"), not a room by a name this world lacks
 NOT_A_ROOM_NAME = RELATIONAL_ROOM_WORDS | {

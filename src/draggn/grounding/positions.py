@@ -35,16 +35,18 @@ from draggn.errors import GroundingError
 from draggn.grounding.mentions import describe_block
 from draggn.grounding.module import resolve_block
 from draggn.language.lexicon import BESIDE_WORDS, COLOR_NAMES, ROOM_NAMES, SIDE_WORDS, STEP_NOUNS
+from draggn.language.normalize import phrase_alternation
 from draggn.language.spelling import Correction
 from draggn.world.layout import Layout
 from draggn.world.objects import Room
 from draggn.world.state import State
 
-_SIDE = "|".join(sorted(SIDE_WORDS, key=len, reverse=True))
+_SIDE = phrase_alternation(SIDE_WORDS)
+_COLORS = phrase_alternation(COLOR_NAMES)
 #: one or two side words, perhaps "hand" or "side" after them ("the right hand room")
 _PLACE = rf"(?P<place>(?:{_SIDE})(?: (?:{_SIDE}))?)(?: hand)?(?: side)?"
-_COLOR = rf"(?P<color>{'|'.join(sorted(COLOR_NAMES))})"
-_ROOM = rf"(?:{'|'.join(sorted(ROOM_NAMES))})"
+_COLOR = rf"(?P<color>{_COLORS})"
+_ROOM = rf"(?:{phrase_alternation(ROOM_NAMES)})"
 #: "one" as a room, read as the number 1 by then; never before a step noun ("the left 1 step")
 _ONE = rf"(?:one|1)\b(?! (?:{'|'.join(sorted({w for w, _ in STEP_NOUNS}))})\b)"
 _WHERE = r"(?: (?:corner|side|part|end|edge|half))?(?: of the (?:map|grid|world|house))?"
@@ -59,12 +61,12 @@ _PLACED = re.compile(
 )
 
 
-_BESIDE = "|".join(sorted(BESIDE_WORDS, key=len, reverse=True))
+_BESIDE = phrase_alternation(BESIDE_WORDS)
 #: what a room is beside: the robot's room, the block's, or a room named by its colour
 _REFERENCE = (
     r"(?P<reference>this (?:1|room)|here|where you are"
     r"|the (?:1|room) (?:you're|you are|it's|it is|you're standing) in"
-    rf"|the (?P<rcolor>{'|'.join(sorted(COLOR_NAMES))}) (?:room|1))"
+    rf"|the (?P<rcolor>{_COLORS}) (?:room|1))"
 )
 #: "the room to the left of this one", "the room directly below the red room", "the room
 #: east of the one it's in", "the room next to this one"

@@ -47,6 +47,7 @@ from draggn.language.lexicon import (
     SINGULAR_NOUN,
     STEP_NOUNS,
 )
+from draggn.language.normalize import phrase_alternation
 from draggn.language.spelling import Correction
 from draggn.world.state import State
 
@@ -120,7 +121,7 @@ _COLOR_ONE = re.compile(
 
 #: "right now" / "right away" where "right" cannot be a direction
 _RIGHT_NOW = re.compile(
-    rf"(?P<before>\b(?:{'|'.join(sorted(ROOM_NAMES))}) |^)(?P<haste>right (?:now|away))\b"
+    rf"(?P<before>\b(?:{phrase_alternation(ROOM_NAMES)}) |^)(?P<haste>right (?:now|away))\b"
 )
 
 

@@ -193,6 +193,8 @@ BESIDE_WORDS: dict[str, str] = {
     **dict.fromkeys(("above", "over", "north", "up"), "top"),
     **dict.fromkeys(("below", "under", "beneath", "underneath", "south", "down"), "bottom"),
 }
+#: words that make the next word a noun: "take *the* basket", "a hop" (no verb of going)
+DETERMINERS: frozenset[str] = frozenset({"the", "a", "an", "that", "this", "my", "your"})
 #: pronouns for blocks and people: never a slip of another word ("put *them* in the blue
 #: room" is not "put the in ...")
 PRONOUNS: frozenset[str] = frozenset(

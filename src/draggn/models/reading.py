@@ -174,10 +174,6 @@ def taking_back(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
     return kept.split(" "), [Correction(typed, meant)]
 
 
-#: words after which a going verb is a noun ("the run", "a hop")
-_NOUN_BEFORE = frozenset({"the", "a", "an", "that", "this", "my", "your"})
-
-
 def read_as_going(
     words: Sequence[str], vocabulary: Vocabulary
 ) -> tuple[list[str], list[Correction]]:
@@ -193,7 +189,7 @@ def read_as_going(
         if skip:
             skip = False
             continue
-        noun = index > 0 and words[index - 1] in _NOUN_BEFORE
+        noun = index > 0 and words[index - 1] in lx.DETERMINERS  # "the run", "a hop"
         following = words[index + 1] if index + 1 < len(words) else ""
         if word in lx.GOING_UP_VERBS and following == "up" and word not in vocabulary:
             corrections.append(Correction(f"{word} up", "go"))  # "end up in": no way up

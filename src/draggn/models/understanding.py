@@ -183,8 +183,8 @@ def _segments_problem(segments: list[str], tokens: list[list[str]]) -> str | Non
 #: nouns that count steps in the plural ("steps", "spaces", "times"): with one of them and no
 #: number, a movement says that it has a count but not which
 PLURAL_STEP_NOUNS = frozenset(noun for noun, one in lx.SINGULAR_NOUN.items() if noun != one)
-#: words that give a movement its count besides digits ("twice")
-_MULTIPLIER_WORDS = frozenset(w for words in lx.MULTIPLIERS.values() for w in words)
+#: the count each word that gives a movement its count besides digits says ("twice": 2)
+_MULTIPLIER_COUNT = {word: n for n, words in lx.MULTIPLIERS.items() for word in words}
 
 
 def _movement_problem(segment: SegmentReading) -> str | None:
@@ -197,9 +197,9 @@ def _movement_problem(segment: SegmentReading) -> str | None:
 def _count_problem(segment: SegmentReading) -> str | None:
     """A movement whose words ask for more steps than a movement unit takes, or for steps
     without saying how many ("go down several steps": the model never read "several")."""
-    counts = [int(t) for t in segment.tokens if t.isdecimal() and t.isascii()]
+    counts = _digit_counts(segment.tokens)
     words = set(segment.tokens)
-    numbered = counts or words & NUMBER_WORDS.keys() or words & _MULTIPLIER_WORDS
+    numbered = counts or words & NUMBER_WORDS.keys() or words & _MULTIPLIER_COUNT.keys()
     if words & PLURAL_STEP_NOUNS and not numbered:  # also for a model reading number words
         return (
             f"not understood: '{segment.text}' asks for steps but says no number of them "
@@ -214,6 +214,11 @@ def _count_problem(segment: SegmentReading) -> str | None:
         f"1 to {MAX_STEPS} (split it, e.g. 'go {way} {MAX_STEPS} steps then {way} "
         f"{min(too_many[0] - MAX_STEPS, MAX_STEPS)} steps')"
     )
+
+
+def _digit_counts(tokens: Sequence[str]) -> list[int]:
+    """The counts a movement's words write as digits (number words are digits by then)."""
+    return [int(t) for t in tokens if t.isdecimal() and t.isascii()]
 
 
 def _direction_problem(segment: SegmentReading) -> str | None:
@@ -314,10 +319,6 @@ def understand(
     return [r for r in results if r is not None]
 
 
-#: the count each multiplier word says ("twice": 2)
-_MULTIPLIER_COUNT = {word: n for n, words in lx.MULTIPLIERS.items() for word in words}
-
-
 def _with_stated_counts(
     segments: tuple[SegmentReading, ...],
 ) -> tuple[tuple[SegmentReading, ...], list[Correction]]:
@@ -348,8 +349,9 @@ def _with_stated_counts(
 def _stated_count(tokens: Sequence[str]) -> int | None:
     """The one step count a movement's words state (digits, "once", "twice"), if exactly one
     and a movement can take it."""
-    counts = [int(t) for t in tokens if t.isdecimal() and t.isascii()]
-    counts += [_MULTIPLIER_COUNT[t] for t in tokens if t in _MULTIPLIER_COUNT]
+    counts = _digit_counts(tokens) + [
+        _MULTIPLIER_COUNT[t] for t in tokens if t in _MULTIPLIER_COUNT
+    ]
     if len(counts) != 1 or not 1 <= counts[0] <= MAX_STEPS:
         return None
     return counts[0]

@@ -186,12 +186,11 @@ class Predictor:
                 s.confidence,
                 s.prediction.alternatives,
                 understanding.unknown_objects,
+                understanding.unknown_rooms,
             )
             for s in understanding.segments
         ]
-        refused = _unknown_room(steps, understanding.unknown_rooms, state) or self._refusal(
-            steps, state
-        )
+        refused = self._refusal(steps, state)
         if refused is not None:
             kind = _kind_of({s.step.kind for s in steps}, len(steps))
             return CommandResult(
@@ -255,6 +254,9 @@ class Predictor:
 
     def _refusal(self, steps: list[_Segment], state: State) -> GroundedStep | None:
         """The first step that must not run: too unsure, or naming what the world lacks."""
+        unknown_room = _unknown_room(steps, state)  # the command's, before any step's
+        if unknown_room is not None:
+            return unknown_room
         for segment in steps:
             text, step, confidence = segment.text, segment.step, segment.confidence
             missing = self._missing_object(segment, state)
@@ -275,9 +277,9 @@ class Predictor:
                     self._ground(segment, state)
                 except GroundingError as error:
                     return _cannot_ground(segment, error)
-                loose = _loose_room(segment, state) or self._route_backwards(segment, state)
-                if loose is not None:
-                    return loose
+                unsure = _loose_room(segment, state) or self._route_backwards(segment, state)
+                if unsure is not None:
+                    return unsure
         return None
 
     def _route_backwards(self, segment: _Segment, state: State) -> GroundedStep | None:
@@ -444,6 +446,8 @@ class _Segment:
     alternatives: tuple[Alternative, ...] = ()
     #: the command's unknown words where it names its block (``Understanding``'s)
     unknown_objects: tuple[str, ...] = ()
+    #: the command's rooms this world has none of (``Understanding``'s)
+    unknown_rooms: tuple[str, ...] = ()
 
 
 def _cannot_ground(segment: _Segment, error: GroundingError) -> GroundedStep:
@@ -480,15 +484,14 @@ def _unnamed_block(segment: _Segment) -> GroundedStep | None:
     )
 
 
-def _unknown_room(
-    steps: list[_Segment], rooms: tuple[str, ...], state: State
-) -> GroundedStep | None:
+def _unknown_room(steps: list[_Segment], state: State) -> GroundedStep | None:
     """Refused when a goal command names a room by a word the model does not know ("go to
     the white room"), or beside another room where no one room lies ("the room above the red
     room", two of them in the classic world): whichever room the model picked, it is a guess."""
     goal = next((s for s in steps if s.step.kind is UnitKind.GOAL), None)
-    if goal is None or not rooms:
+    if goal is None or not goal.unknown_rooms:
         return None
+    rooms = goal.unknown_rooms
     colors = ", ".join(dict.fromkeys(room.color.value for room in state.layout.rooms))
     named = rooms[0]
     # "the room below this one" (grounding.positions.unresolved_places), or "white room"
