@@ -14,6 +14,7 @@ from draggn.errors import ModelError
 from draggn.language.schema import UnitKind, all_steps
 from draggn.models import GroundingConfig, train_model, understand
 from draggn.models.reading import (
+    bare_colors,
     read_as_going,
     read_tokens,
     taking_back,
@@ -176,6 +177,14 @@ def test_a_verb_whose_up_makes_it_going_is_read_as_go(reader) -> None:
         ("i need you in the green room to help me", "go in the green room"),
         ("take it there and stay there with it", "take it there and stay there"),
         ("i'd really love it if you went into the red room", "went into the red room"),
+        ("go to green room , sorry i mean red room", "go to red room"),
+        ("go to the red room , no , wait , the green room", "go to the green room"),
+        ("would you mind going to the red room", "going to the red room"),
+        ("go to the red room , the big wide 1 , and wait there",
+         "go to the red room and wait there"),
+        ("go to the green room , not the red 1", "go to the green room"),
+        ("go to the green room , not through the red 1",
+         "go to the green room , not through the red 1"),
     ],
 )  # fmt: skip
 def test_what_a_request_says_besides_what_to_do_is_taken_off(typed: str, read: str) -> None:
@@ -230,3 +239,60 @@ def test_taking_wrappers_off_never_adds_words(words: list[str]) -> None:
     brings in a word, "go", and these words cannot make it)."""
     kept = iter(words)
     assert all(word in kept for word in taking_back(without_wrappers(words))[0])
+
+
+@pytest.mark.parametrize("verb", ["stay", "wait", "hang out", "remain", "sit tight", "chill"])
+@pytest.mark.parametrize("where", ["", " there", " here", " in it"])
+@pytest.mark.parametrize("tail", ["", " for a bit", " for me until i get back", " for now"])
+@pytest.mark.parametrize("joint", [" and", " , and just", " then"])
+def test_staying_after_a_goal_is_read_as_waiting_there(verb, where, tail, joint) -> None:
+    """However the stay is said after a goal, the model reads the corpus's "and wait there"."""
+    typed = f"go to the red room{joint} {verb}{where}{tail}"
+    assert " ".join(without_wrappers(typed.split())) == "go to the red room and wait there"
+
+
+@pytest.mark.parametrize(
+    "typed",
+    ["wait , go to the red room", "go to the red room and stay out of the green room",
+     "go to the red room and wait in the green room", "stay there"],
+)  # fmt: skip
+def test_staying_that_is_not_after_a_goal_is_left_as_typed(typed: str) -> None:
+    assert without_wrappers(typed.split()) == typed.split()
+
+
+@pytest.mark.parametrize("direction", ["up", "down", "north", "left", "east"])
+@pytest.mark.parametrize("to", ["to", "into", "towards"])
+def test_a_direction_on_the_way_to_a_room_is_left_to_the_room(direction: str, to: str) -> None:
+    typed = f"go {direction} {to} the red room , then {direction} 2 steps"
+    assert " ".join(without_wrappers(typed.split())) == (
+        f"go {to} the red room , then {direction} 2 steps"
+    )
+
+
+@pytest.mark.parametrize(
+    ("typed", "read"),
+    [
+        ("visit magenta , then yellow", "visit the magenta room , then the yellow room"),
+        ("go to red", "go to the red room"),
+        ("go to the red", "go to the red room"),
+        ("chair to yellow", "chair to the yellow room"),
+        ("red", "the red room"),
+        ("avoid red and go to the green room", "avoid the red room and go to the green room"),
+        ("take the red basket to the green room", "take the red basket to the green room"),
+        ("go to the red 1", "go to the red 1"),
+        ("go to the red one", "go to the red one"),
+        ("the room with the red floor", "the room with the red floor"),
+    ],
+)  # fmt: skip
+def test_a_colour_alone_after_a_way_there_is_a_room(typed: str, read: str) -> None:
+    words, corrections = bare_colors(typed.split())
+    assert " ".join(words) == read
+    added = read.split().count("room") - typed.split().count("room")
+    assert len(corrections) == added
+    assert all(c.read_as.startswith("the ") and c.read_as.endswith(" room") for c in corrections)
+
+
+@given(st.lists(st.sampled_from(["go", "to", "the", "red", "room", "basket", ",", "then", "up"])))
+def test_reading_colours_as_rooms_twice_changes_nothing_more(words: list[str]) -> None:
+    once, _ = bare_colors(words)
+    assert bare_colors(once) == (once, [])

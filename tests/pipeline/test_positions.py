@@ -12,6 +12,7 @@ from draggn.grounding.positions import (
     is_place,
     resolve_positions,
     rooms_beside,
+    rooms_diagonal,
     rooms_on,
     unresolved_places,
 )
@@ -124,6 +125,16 @@ def test_rooms_on_a_side_touch_the_outermost_edge(world: str) -> None:
         ("four", "take it to the room directly below this 1", "take it to the yellow room"),
         ("four", "go to the room above the red room", "go to the green room"),
         ("four", "go to the room that is to the right of the green room", "go to the blue room"),
+        ("classic", "drive into the room below you", "drive into the red room"),
+        ("four", "go to the room directly below you", "go to the yellow room"),
+        ("four", "go into the room on your left", "go into the green room"),
+        ("five", "go to the room to your right", "go to the magenta room"),
+        ("five", "move into the room to the left of you", "move into the green room"),
+        ("four", "take the chair to the room above it", "take the chair to the green room"),
+        ("four", "push it into the room just to the right of the chair",
+         "push it into the yellow room"),
+        ("four", "go to the room diagonally across from the 1 you're in", "go to the red room"),
+        ("four", "go to the room diagonally opposite the yellow room", "go to the green room"),
     ],
 )  # fmt: skip
 def test_a_room_beside_another_is_the_one_room_sharing_that_wall(world, text, read) -> None:
@@ -140,6 +151,9 @@ def test_a_room_beside_another_is_the_one_room_sharing_that_wall(world, text, re
         ("classic", "go to the room next to the green room"),  # red and blue
         ("classic", "go to the room to the right of this 1"),  # nothing east of blue
         ("five", "take the chair to the room next to the 1 it's in"),  # red and magenta
+        ("five", "go to the room diagonally opposite this 1"),  # none meets blue at a corner
+        ("five", "put the bag in the room below the chair"),  # the chair's room is at the bottom
+        ("classic", "go to the room to the left of it"),  # the basket's room spans the map
     ],
 )
 def test_a_room_beside_no_one_room_is_reported_not_guessed(world: str, text: str) -> None:
@@ -160,6 +174,15 @@ def test_rooms_beside_are_symmetric(seed: int, n_rooms: int) -> None:
         assert set(rooms_beside(room, None, layout)) == {
             r for side in opposite for r in rooms_beside(room, side, layout)
         }
+
+
+@given(st.integers(0, 10_000), st.integers(2, 5))
+def test_rooms_across_a_corner_share_no_wall_and_are_symmetric(seed: int, n_rooms: int) -> None:
+    layout = random_world(random.Random(seed), n_rooms, 1).layout
+    for room in layout.rooms:
+        for other in rooms_diagonal(room, layout):
+            assert other not in rooms_beside(room, None, layout)
+            assert room in rooms_diagonal(other, layout)
 
 
 @pytest.mark.xdist_group("default_model")

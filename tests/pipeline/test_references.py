@@ -6,7 +6,7 @@ from dataclasses import replace
 
 import pytest
 
-from draggn.grounding.references import resolve_references, resolve_this_room
+from draggn.grounding.references import resolve_holding, resolve_references, resolve_this_room
 from draggn.world import classic_state, load_world
 
 FIVE_ROOMS = "examples/layouts/five_rooms.json"
@@ -235,3 +235,33 @@ def test_the_predictor_takes_both_blocks_to_the_room(predictor) -> None:
     assert {b.name: state.layout.room_at(b.x, b.y).color.value for b in final.blocks} == {
         "block0": "red", "block1": "blue", "block2": "blue", "block3": "green",
     }  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    ("text", "read"),
+    [
+        ("head over to wherever the red basket is and wait there",
+         "head over to the red room and wait there"),
+        ("go to whichever room the backpack is in", "go to the green room"),
+        ("go stand in the same room as the chair", "go stand in the yellow room"),
+        ("go to the room containing the bag", "go to the magenta room"),  # the bag, by name
+        ("move the thing that's in the green room to the yellow room",
+         "move the blue backpack to the yellow room"),
+        ("take the object in the magenta room down to the red room",
+         "take the green bag down to the red room"),
+        ("take the thing in the blue room to the red room",
+         "take the thing in the blue room to the red room"),  # nothing stands in the blue room
+        ("go to wherever the object is", "go to wherever the object is"),  # four blocks
+    ],
+)  # fmt: skip
+def test_rooms_by_the_block_they_hold_and_blocks_by_their_room(text: str, read: str) -> None:
+    state = load_world(FIVE_ROOMS) if "basket" not in text else classic_state()
+    words, rewrites = resolve_holding(text.split(), state)
+    assert " ".join(words) == read
+    assert len(rewrites) == (read != text)
+
+
+def test_a_block_named_by_its_room_follows_the_block() -> None:
+    moved = load_world(FIVE_ROOMS).with_block_at("block3", 6, 7)  # the backpack, into blue
+    words, _ = resolve_holding(["take", "the", "thing", "in", "the", "blue", "room"], moved)
+    assert words == ["take", "the", "blue", "backpack"]

@@ -15,9 +15,10 @@ from draggn.constants import MOVE_ACTIONS, Action, Outcome
 from draggn.language.anchors import BLOCK_WORDS, names_a_block
 from draggn.language.lexicon import COLOR_NAMES, HEADING, ROOM_NAMES
 from draggn.language.schema import CallableUnit, Slot, Step, Task, parse_label
+from draggn.models.calibration import scaled_confidence
 from draggn.models.outputs import Prediction
 from draggn.models.reading import Reading
-from draggn.models.understanding import SegmentReading, Understanding
+from draggn.models.understanding import SegmentReading, Understanding, _with_stated_rooms
 from draggn.pipeline import Predictor, describe_result
 from draggn.pipeline.execution import movement_message
 from draggn.world import Goal, classic_state, load_world
@@ -474,3 +475,92 @@ def test_a_colour_no_room_has_is_not_corrected_into_a_keyword(predictor) -> None
     result = predictor.run("go to the black room", load_world("examples/layouts/five_rooms.json"))
     assert result.outcome is Outcome.REFUSED and len(result.trace) == 1
     assert "there is no black room here" in (result.message or "")
+
+
+AVOIDED = {
+    "never enter the yellow room , but do go in the red room": ("red", "yellow"),
+    "go to the green room , and don't go into the magenta room": ("green", "magenta"),
+    "reach the magenta room while clear of the green room": ("magenta", "green"),
+    "avoid the red room and head to the blue room": ("blue", "red"),
+    "stay out of the green room on the way to the yellow room": ("yellow", "green"),
+}
+
+
+@pytest.mark.parametrize("text", sorted(AVOIDED))
+@pytest.mark.parametrize("swapped", [False, True])
+@pytest.mark.parametrize("unit_probability", [0.3, 0.9])
+def test_the_words_say_which_room_a_route_keeps_out_of(text, swapped, unit_probability) -> None:
+    """Whichever way round the model read the rooms, and however sure of them, the room
+    after the keep-out words is avoided and the other reached; the confidence is the
+    unit's, on the goals' scale."""
+    reached, avoided = (f"roomIs{c.capitalize()}" for c in AVOIDED[text])
+    arguments = (avoided, reached) if swapped else (reached, avoided)
+    step = Step(CallableUnit.REACH_AVOIDING, arguments)
+    prediction = Prediction(Task((step,)), 0.2, unit_probability, (0.5, 0.4))
+    segment = SegmentReading(text, tuple(text.split()), prediction)
+    ((read,), corrections) = _with_stated_rooms((segment,), 0.54)
+    assert read.prediction.task.steps[0].arguments == (reached, avoided)
+    assert read.prediction.confidence == pytest.approx(scaled_confidence(unit_probability, 0.54))
+    assert len(corrections) == swapped
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "go to the red room then the green room",  # nothing kept out of
+        "avoid the red room and the green room and go to the blue room",  # three rooms
+        "go to the pink room but avoid the green room",  # "pink": the world decides
+    ],
+)
+def test_rooms_the_words_do_not_order_are_the_models(text: str) -> None:
+    step = Step(CallableUnit.REACH_AVOIDING, ("roomIsGreen", "roomIsRed"))
+    prediction = Prediction(Task((step,)), 0.4, 0.8, (0.7, 0.7))
+    segment = SegmentReading(text, tuple(text.split()), prediction)
+    assert _with_stated_rooms((segment,), 0.54) == ((segment,), [])
+
+
+@pytest.mark.parametrize(
+    ("text", "moved"),
+    [
+        ("put the purple bag in the red room", None),  # the bag is green: no such bag
+        ("put the blue bag in the red room", None),  # the backpack is no bag where a bag is
+        ("put the bag in the red room", "block2"),
+        ("put the blue backpack in the red room", "block3"),
+    ],
+)
+def test_a_shape_called_by_its_own_name_is_that_shape(predictor, text, moved) -> None:
+    world = load_world("examples/layouts/five_rooms.json")
+    result = predictor.run(text, world)
+    if moved is None:
+        assert not result.success and len(result.trace) == 1, describe_result(result)
+        assert "there is no" in (result.message or "")
+        return
+    assert result.success, describe_result(result)
+    assert result.grounded_goal == f"blockInRoom {moved} room0"
+
+
+@pytest.mark.parametrize(
+    ("world", "text", "goal"),
+    [
+        ("four", "go into the room on your left", "agentInRoom agent0 room2"),
+        ("five", "go to the room to your right", "agentInRoom agent0 room4"),
+        ("classic", "drive into the room below you", "agentInRoom agent0 room0"),
+        ("four", "take the chair to the room above it", "blockInRoom block0 room2"),
+        ("five", "go to whichever room the backpack is in", "agentInRoom agent0 room2"),
+        ("five", "take the object in the magenta room down to the red room",
+         "blockInRoom block2 room0"),
+        ("classic", "go to the green room, not the red one", "agentInRoom agent0 room1"),
+        ("classic", "Would you mind going down to the red room?", "agentInRoom agent0 room0"),
+        ("four", "go to red", "agentInRoom agent0 room0"),
+    ],
+)  # fmt: skip
+def test_everyday_ways_of_naming_the_room_meant(predictor, world, text, goal) -> None:
+    layouts = {"four": "four_rooms", "five": "five_rooms"}
+    state = (
+        classic_state()
+        if world == "classic"
+        else load_world(f"examples/layouts/{layouts[world]}.json")
+    )
+    result = predictor.run(text, state)
+    assert result.success, describe_result(result)
+    assert result.grounded_goal == goal

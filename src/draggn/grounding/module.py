@@ -89,9 +89,12 @@ def resolve_block(description: BlockDescription, state: State, *, lenient: bool 
     if lenient and len(state.blocks) == 1:
         return state.blocks[0]
     matches = [b for b in state.blocks if description.matches(b)]
-    if len(matches) > 1 and description.named_shape is not None:
-        exact = [b for b in matches if b.shape is description.named_shape]
-        matches = exact or matches
+    named = description.named_shape
+    if named is not None and (len(matches) > 1 or any(b.shape is named for b in state.blocks)):
+        # a shape called by its own name is that shape where the world has one: "the purple
+        # bag" beside a green bag and a blue backpack is no bag here, not the backpack
+        exact = [b for b in matches if b.shape is named]
+        matches = exact if exact or len(matches) <= 1 else matches
     if len(matches) == 1:
         return matches[0]
     if not state.blocks:

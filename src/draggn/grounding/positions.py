@@ -34,7 +34,14 @@ from collections.abc import Sequence
 from draggn.errors import GroundingError
 from draggn.grounding.mentions import describe_block
 from draggn.grounding.module import resolve_block
-from draggn.language.lexicon import BESIDE_WORDS, COLOR_NAMES, ROOM_NAMES, SIDE_WORDS, STEP_NOUNS
+from draggn.language.lexicon import (
+    BESIDE_WORDS,
+    COLOR_NAMES,
+    ROOM_NAMES,
+    SHAPE_NAMES,
+    SIDE_WORDS,
+    STEP_NOUNS,
+)
 from draggn.language.normalize import phrase_alternation
 from draggn.language.spelling import Correction
 from draggn.world.layout import Layout
@@ -43,6 +50,7 @@ from draggn.world.state import State
 
 _SIDE = phrase_alternation(SIDE_WORDS)
 _COLORS = phrase_alternation(COLOR_NAMES)
+_SHAPES = phrase_alternation(SHAPE_NAMES)
 #: one or two side words, perhaps "hand" or "side" after them ("the right hand room")
 _PLACE = rf"(?P<place>(?:{_SIDE})(?: (?:{_SIDE}))?)(?: hand)?(?: side)?"
 _COLOR = rf"(?P<color>{_COLORS})"
@@ -53,8 +61,13 @@ _WHERE = r"(?: (?:corner|side|part|end|edge|half))?(?: of the (?:map|grid|world|
 
 #: "the top left room", "the bottom right red room", "the top right one"
 _BEFORE = re.compile(rf"\bthe {_PLACE}(?: {_COLOR})? (?:{_ROOM}\b|(?P<one>{_ONE}))")
-#: "the room in the bottom left corner", "the room at the top"
-_AFTER = re.compile(rf"\bthe {_ROOM} (?:at|in|on|along) the {_PLACE}{_WHERE}\b")
+#: "top left room", as typed in a hurry: only before a room word ("go north 1" is a step)
+_BARE = re.compile(rf"\b{_PLACE}(?: {_COLOR})? {_ROOM}\b")
+#: "the room in the bottom left corner", "the room at the top", "room on top left", "the
+#: room of top left"
+_AFTER = re.compile(
+    rf"\b(?:the )?{_ROOM} (?:at|in|on|along|of) (?:the )?{_PLACE}{_WHERE}\b(?! of the {_ROOM})"
+)
 #: "the red room along the bottom", "the big green room in the top left corner"
 _PLACED = re.compile(
     rf"\bthe (?:[a-z]+ )?{_COLOR} {_ROOM} (?:at|in|on|along) the {_PLACE}{_WHERE}\b"
@@ -64,16 +77,21 @@ _PLACED = re.compile(
 _BESIDE = phrase_alternation(BESIDE_WORDS)
 #: what a room is beside: the robot's room, the block's, or a room named by its colour
 _REFERENCE = (
-    r"(?P<reference>this (?:1|room)|here|where you are"
+    r"(?P<reference>this (?:1|room)|here|where you are|you(?:rself)?(?: are| now)?"
     r"|the (?:1|room) (?:you're|you are|it's|it is|you're standing) in"
+    rf"|(?P<it>it(?! is| 's)|the (?:{_COLORS} )?(?:{_SHAPES}))"
     rf"|the (?P<rcolor>{_COLORS}) (?:room|1))"
 )
+_CLOSE = r"(?:that is |that's |which is )?(?:directly |just |right |immediately )?"
 #: "the room to the left of this one", "the room directly below the red room", "the room
-#: east of the one it's in", "the room next to this one"
+#: east of the one it's in", "the room next to this one", "the room below you", "the room
+#: on your left", "the room diagonally across from the one you're in"
 _NEXT_TO = re.compile(
-    rf"\bthe {_ROOM} (?:that is |that's |which is )?(?:directly |just |right |immediately )?"
-    rf"(?:(?:to|on) the )?(?:(?P<beside>{_BESIDE})(?: side)?(?: of| from)?|next to|beside)"
-    rf" {_REFERENCE}(?=$| )"
+    rf"\bthe {_ROOM} {_CLOSE}"
+    rf"(?:(?:(?:to|on) the )?(?:(?P<beside>{_BESIDE})(?: side)?(?: of| from| to)?|next to|beside"
+    r"|(?P<diagonal>diagonal(?:ly)? (?:across|opposite)(?: from| to| of)?"
+    r"|(?:across|opposite) diagonally(?: from| to)?))"
+    rf" {_REFERENCE}|(?:to|on) your (?P<yours>{_BESIDE})(?: side| hand side)?)(?=$| )"
 )
 
 
@@ -86,6 +104,7 @@ def resolve_positions(words: Sequence[str], state: State) -> tuple[list[str], li
     text = _NEXT_TO.sub(lambda m: _beside(m, words, state, rewrites), text)
     text = _PLACED.sub(lambda m: _placed(m, layout, rewrites), text)
     text = _BEFORE.sub(lambda m: _placed(m, layout, rewrites), text)
+    text = _BARE.sub(lambda m: _placed_bare(m, layout, rewrites), text)
     text = _AFTER.sub(lambda m: _placed(m, layout, rewrites), text)
     return (text.split(" ") if text else []), rewrites
 
@@ -130,6 +149,15 @@ def _placed(match: re.Match[str], layout: Layout, rewrites: list[Correction]) ->
     return read_as
 
 
+def _placed_bare(match: re.Match[str], layout: Layout, rewrites: list[Correction]) -> str:
+    """A place typed without "the", read only where it opens the phrase: not the end of "the
+    top bottom room", which fits no place."""
+    before = match.string[: match.start()].split()
+    if before and (before[-1] == "the" or before[-1] in SIDE_WORDS):
+        return match.group(0)
+    return _placed(match, layout, rewrites)
+
+
 def unresolved_places(words: Sequence[str], state: State) -> tuple[str, ...]:
     """Rooms named beside another room that fit no one room of ``state`` ("the room below
     this one" where nothing lies below): left for the robot to refuse, not for a model to
@@ -148,6 +176,22 @@ def rooms_beside(room: Room, side: str | None, layout: Layout) -> list[Room]:
         other
         for other in layout.rooms
         if other != room and any(_shares_wall(room, other, s) for s in sides)
+    ]
+
+
+def rooms_diagonal(room: Room, layout: Layout) -> list[Room]:
+    """The rooms touching ``room`` at a corner only: across one of its corners, sharing no
+    wall ("the room diagonally across from this one")."""
+
+    def meets(low: int, high: int, other_low: int, other_high: int) -> bool:
+        return other_high == low or other_low == high
+
+    return [
+        other
+        for other in layout.rooms
+        if other != room
+        and meets(room.left, room.right, other.left, other.right)
+        and meets(room.bottom, room.top, other.bottom, other.top)
     ]
 
 
@@ -180,8 +224,11 @@ def _beside_room(match: re.Match[str], words: Sequence[str], state: State) -> Ro
     reference = _reference_room(match, words, state)
     if reference is None:
         return None
-    beside = match.group("beside")
-    found = rooms_beside(reference, BESIDE_WORDS[beside] if beside else None, state.layout)
+    beside = match.group("beside") or match.group("yours")
+    if match.group("diagonal"):
+        found = rooms_diagonal(reference, state.layout)
+    else:
+        found = rooms_beside(reference, BESIDE_WORDS[beside] if beside else None, state.layout)
     if len(found) != 1 or len(state.layout.rooms_with_color(found[0].color)) != 1:
         return None
     return found[0]
@@ -194,9 +241,11 @@ def _reference_room(match: re.Match[str], words: Sequence[str], state: State) ->
     if match.group("rcolor"):
         rooms = [r for r in layout.rooms if r.color in COLOR_NAMES[match.group("rcolor")]]
         return rooms[0] if len(rooms) == 1 else None
-    if re.search(r"\bit(?:'s| is)\b", match.group("reference")):
+    reference = match.group("reference") or ""
+    if match.group("it") or re.search(r"\bit(?:'s| is)\b", reference):
+        named = reference.split(" ") if reference.startswith("the ") else list(words)
         try:
-            block = resolve_block(describe_block(list(words)), state)
+            block = resolve_block(describe_block(named), state)
         except GroundingError:
             return None
         return layout.room_at(block.x, block.y)

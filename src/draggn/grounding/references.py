@@ -57,6 +57,7 @@ _LOOKS = [
     re.compile(rf"\bthe room whose floor is {_COLOR}\b"),
     re.compile(rf"\bthe {_COLOR} (?:floored|painted|colored|coloured) room\b"),
     re.compile(rf"\bthe room colou?red {_COLOR}\b"),
+    re.compile(rf"\bthe room of (?:the )?(?:colou?r )?{_COLOR}\b(?! (?:room|1|one)\b)"),
 ]
 #: a block's own words: perhaps a colour, then a shape or object word ("yellow chair");
 #: matched as words, so "the room with the basket then ..." does not take "basket then"
@@ -110,6 +111,27 @@ _THIS_ROOM = re.compile(
 _WHERE = re.compile(rf"(?<!\broom )\bwhere (?P<object>{_BLOCK}) is\b")
 
 
+#: a room named by the block in it, in words a model may lack ("wherever", "same"), so read
+#: from every word the user typed: "go to wherever the basket is", "whichever room the
+#: backpack is in", "the same room as the chair", "the room containing the bag"
+_HOLDING = [
+    re.compile(rf"\bwherever the {_OBJECT} (?:is|sits)(?: (?:now|located|sitting|kept))?\b"),
+    re.compile(
+        rf"\b(?:whichever|whatever|which) room the {_OBJECT} is"
+        r"(?: (?:now|located|sitting|kept))? (?:in|inside)\b"
+    ),
+    re.compile(rf"\bthe same room as the {_OBJECT}(?: is(?: in)?)?(?= |$)"),
+    re.compile(rf"\bthe room (?:containing|holding|housing) the {_OBJECT}\b"),
+    re.compile(rf"\bthe room where is the {_OBJECT}\b"),  # as the word order of many tongues
+]
+#: a block named by the room it stands in: "the thing in the green room", "the object
+#: that's in the magenta room"
+_IN_THE_ROOM = re.compile(
+    r"\bthe (?:thing|object|item|block|one|1)(?: that's| that is| which is| sitting| lying"
+    rf"| located| standing)? in the (?P<color>{phrase_alternation(COLOR_NAMES)}) room\b"
+)
+
+
 #: a block called "the blue one" by the verb that moves it ("move the blue one to ..."); the
 #: reader has made "one" the number 1 by then, as for every count
 _COLOR_ONE = re.compile(
@@ -140,6 +162,31 @@ def resolve_references(tokens: Sequence[str], state: State) -> tuple[list[str], 
     text = _COLOR_ONE.sub(lambda m: _by_color_one(m, state, rewrites), text)
     text = _RIGHT_NOW.sub(lambda m: _now(m, rewrites), text)  # after "this room" is named
     return (text.split(" ") if text else []), rewrites
+
+
+def resolve_holding(words: Sequence[str], state: State) -> tuple[list[str], list[Correction]]:
+    """``words`` with rooms named by the block they hold and blocks named by the room they
+    stand in rewritten: "wherever the basket is" -> "the red room", "the thing in the green
+    room" -> "the blue backpack". Read from every word of the command (see
+    :data:`_HOLDING`); a description that fits no one block is left as typed."""
+    text = " ".join(words)
+    rewrites: list[Correction] = []
+    for pattern in _HOLDING:
+        text = pattern.sub(lambda m: _by_contents(m, state, rewrites), text)
+    text = _IN_THE_ROOM.sub(lambda m: _by_its_room(m, state, rewrites), text)
+    return (text.split(" ") if text else []), rewrites
+
+
+def _by_its_room(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
+    """ "the thing in the green room" -> "the blue backpack", the one block in that room."""
+    colors = COLOR_NAMES[match.group("color")]
+    rooms = [room for room in state.layout.rooms if room.color in colors]
+    layout = state.layout
+    inside = [b for b in state.blocks if len(rooms) == 1 and layout.room_at(b.x, b.y) == rooms[0]]
+    if len(inside) != 1:
+        return match.group(0)
+    block = inside[0]
+    return _rewrite(match, f"the {block.color.value} {block.shape.value}", rewrites)
 
 
 def _now(match: re.Match[str], rewrites: list[Correction]) -> str:

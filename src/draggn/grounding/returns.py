@@ -29,7 +29,10 @@ from draggn.language.spelling import Correction
 from draggn.world.state import State
 
 #: words that may join a return to what comes before ("..., and then come back")
-_CONNECTORS = (("and",), ("then",), ("and", "then"), (",",), (",", "and"), (",", "then"))
+_CONNECTORS = (
+    ("and",), ("then",), ("and", "then"), (",",), (",", "and"), (",", "then"), ("after",),
+    ("and", "after"), (",", "after"), ("and", "finally"), (",", "and", "then"),
+)  # fmt: skip
 #: marks that may end a command after the return ("and come back .")
 _TRAILING = frozenset({".", ",", "!", "?"})
 
@@ -47,7 +50,8 @@ def _endings() -> tuple[tuple[str, ...], ...]:
         # "then come back" and "then come back here" alike: "here" is where it started
         here = words if words[-1] in ("here", "me") else (*words, "here")
         found |= {words, (",", *words), here, (",", *here)}
-    for phrase in lx.BACK_TO_START:
+    said = [f"{verb} {place}".strip() for verb in lx.RETURN_VERBS for place in lx.START_PLACES]
+    for phrase in dict.fromkeys([*lx.BACK_TO_START, *said]):
         for connector in _CONNECTORS:
             found.add((*connector, *phrase.split(" ")))
     return tuple(sorted(found, key=lambda words: (-len(words), words)))

@@ -173,7 +173,10 @@ FILLER_WORDS: frozenset[str] = frozenset(
 
 #: shorthand people type, and what it stands for: read before punctuation is ("w/o" is one
 #: word, not "w" and "o")
-ABBREVIATIONS: dict[str, str] = {"w/o": "without", "w/": "with", "rm": "room", "rms": "rooms"}
+ABBREVIATIONS: dict[str, str] = {
+    "w/o": "without", "w/": "with", "rm": "room", "rms": "rooms", "n": "and", "grn": "green",
+    "yel": "yellow", "ylw": "yellow", "pls": "please", "plz": "please", "ur": "your",
+}  # fmt: skip
 #: words that name a room by how it relates to others or to the run, not by what it is
 #: called ("the current room", "the previous room", "the other room"): a model may read
 #: them, or the references resolve them; they are no room the world lacks
@@ -209,7 +212,7 @@ GOING_VERBS: frozenset[str] = frozenset(
         "venture", "glide", "sprint", "race", "hustle", "nip", "dart", "zoom", "shuffle",
         "march", "stride", "meander", "cruise", "skedaddle", "scamper", "tiptoe", "sneak",
         "creep", "roam", "trek", "journey", "pootle", "toddle", "waddle", "bolt", "scuttle",
-        "hike", "navigate", "relocate", "advance", "went", "gone", "goes", "walked",
+        "hike", "navigate", "relocate", "advance", "went", "gone", "goes", "walked", "finish",
     }
 )  # fmt: skip
 #: colour words of no Cleanup World colour: a room called by one is a room the world lacks
@@ -253,6 +256,7 @@ REQUEST_FRAMES: tuple[str, ...] = (
     "i'd like to ask you to", "why don't you", "why not", "how about", "what about",
     "i'd really love it if you", "i'd love it if you", "i would love it if you",
     "it would be great if you", "i'd really like you to", "i'd really like it if you",
+    "would you mind", "do you mind", "would u mind",
     "please", "kindly",
 )  # fmt: skip
 
@@ -572,11 +576,44 @@ COME_BACK: tuple[str, ...] = (
     "and then return here",
     "and come back here",
 )
+#: verbs of staying where a goal left the robot, typed more ways than the corpus writes:
+#: "... and hang out there for a bit", read as "and wait there" (see :data:`STAY_THERE`)
+STAYING_VERBS: tuple[str, ...] = (
+    "stay put", "stay", "wait", "remain", "hang out", "hang around", "hang about",
+    "chill out", "chill", "sit tight", "sit", "rest", "park yourself", "park", "hold on",
+)  # fmt: skip
+#: how long or for whom it stays, which asks for nothing more ("for a bit", "until I get
+#: back")
+STAYING_FOR: tuple[str, ...] = (
+    "for me", "for a bit", "for a while", "for a moment", "for a minute", "for a sec",
+    "for a second", "for now", "until i get back", "until i come back", "until i return",
+    "until i arrive", "until i say so", "until i tell you otherwise", "until i tell you",
+    "till i get back", "till i come back", "till i return", "until further notice",
+)  # fmt: skip
 #: more ways to end a visit with a return, read but not written into the corpus: "go to the
 #: red room and back", "... and then coming back" (where "coming" is a word the model lacks)
 BACK_AGAIN: tuple[str, ...] = (
     "and back", "and back again", "then back", "and then back", "and then back again",
 )  # fmt: skip
+#: more ways back to where the robot started, read but not written into the corpus: any of
+#: these verbs with any of these places ("come back to your starting room")
+RETURN_VERBS: tuple[str, ...] = (
+    "return", "return back", "go back", "come back", "head back", "get back", "walk back",
+    "move back",
+)  # fmt: skip
+START_PLACES: tuple[str, ...] = (
+    "to where you started", "to where you began", "to where you were", "to your starting room",
+    "to your starting point", "to your starting position", "to your start room",
+    "to the starting room", "to the start room", "to the start", "to the room you started in",
+    "to the original room", "to your original room", "to the room you began in", "here", "",
+)  # fmt: skip
+#: how people say "never" and "enter" that the corpus does not: read as those words
+SAYINGS: dict[str, str] = {
+    "under no circumstances": "never", "at no point": "never", "at no time": "never",
+    "on no account": "never", "set foot in": "enter", "set foot into": "enter",
+    "step foot in": "enter", "setting foot in": "entering", "that lies": "that is",
+    "which lies": "which is", "located": "", "situated": "", "in that order": "",
+}  # fmt: skip
 #: a room named by how it looks ("{c}": a colour word)
 ROOM_LOOKS: tuple[str, ...] = (
     "the room with the {c} floor",

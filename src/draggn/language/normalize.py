@@ -56,6 +56,8 @@ def phrase_alternation(phrases: Iterable[str]) -> str:
 
 
 _SHORTHAND = re.compile(rf"(?<![\w/])(?:{phrase_alternation(ABBREVIATIONS)})(?![\w/])")
+#: an arrow says where something goes: "chair -> yellow room" is "chair to yellow room"
+_ARROW = re.compile(r"\s*(?:-+>|=+>|[\u2192\u27f6])\s*")
 _SPLIT_NEGATION = re.compile(rf"\b({'|'.join(NEGATION_STEMS)})n t\b")
 
 
@@ -69,6 +71,7 @@ def normalize_text(text: str) -> str:
     """
     text = unicodedata.normalize("NFKC", text).lower()
     text = _SHORTHAND.sub(lambda m: ABBREVIATIONS[m.group(0)], text)
+    text = _ARROW.sub(" to ", text)
     characters = [_replacement(text, i) for i in range(len(text))]
     text = "".join(characters)
     text = _BOUNDARY_RUN.sub(_one_mark, text)

@@ -28,6 +28,7 @@ go to the blue room" must reach them as two texts. The rules:
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from itertools import pairwise
 
 from draggn.constants import Shape
@@ -90,6 +91,27 @@ def segment_command(text: str) -> list[str]:
     if goal_run:
         segments += _goal_segments(goal_run)
     return [s for s in segments if s.strip()]
+
+
+def split_errand(segment: str, block_room: Callable[[list[str]], str | None]) -> list[str]:
+    """A goal segment that first visits a room and then moves a block standing elsewhere,
+    as two: "go to the green room | and put the basket in the blue room" where the basket
+    is in the red room. Where the block stands in the room visited ("go to the red room and
+    push the basket to the green room"), the visit is the way to it, one goal, as the
+    paper's data labels it. ``block_room`` is the colour of the room the block that tokens
+    name stands in (None: unknown); the world decides, so the caller supplies it."""
+    tokens = segment.split(" ")
+    clauses = _clauses_of_a_route(tokens)
+    if len(clauses) < 2:
+        return [segment]
+    visit, rest = clauses[0], [t for clause in clauses[1:] for t in clause]
+    visited = _visited_room(visit)
+    if visited is None or not _shapes_sent_to_a_room(rest) or visited in _room_colours(rest):
+        return [segment]
+    stands_in = block_room(rest)
+    if stands_in is None or stands_in == visited:
+        return [segment]
+    return [" ".join(visit), " ".join(rest)]
 
 
 def _goal_segments(goal: list[str]) -> list[str]:

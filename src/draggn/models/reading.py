@@ -94,7 +94,8 @@ def read_tokens(
     corrected, corrections = _corrected(config, corrector_for(vocabulary, tuple(world)), tokens)
     corrected, taken_back = taking_back(without_wrappers(corrected))
     corrected, going = read_as_going(corrected, vocabulary)
-    corrections = [*corrections, *taken_back, *going]
+    corrected, rooms = bare_colors(corrected)
+    corrections = [*corrections, *taken_back, *going, *rooms]
     ignored = _ignored(corrected, vocabulary)
     known = tuple(_known(corrected, vocabulary))
     return Reading(known, tuple(corrections), ignored, tuple(corrected))
@@ -130,13 +131,44 @@ _REQUEST_FRAME = re.compile(rf"(?<= )(?:{phrase_alternation(lx.REQUEST_FRAMES)})
 #: "stay there with it": the block is there already, "with it" says nothing more
 _THERE_WITH = re.compile(r"(?<= there) with (?:it|them)(?= |$)")
 #: why the user asks, which asks for nothing more: "... so I can see you", "... to help me"
-_PURPOSE = re.compile(r" (?:so (?:that )?(?:i|we) can|to help (?:me|us))\b[^,.]*?(?= ,| \.|$)")
+_PURPOSE = re.compile(
+    r"(?: ,)? (?:so (?:that )?(?:i|we|you|it)|to help (?:me|us))\b[^,.]*?(?= ,| \.|$)"
+)
 #: "I need you in the green room": go there
 _NEED_YOU_IN = re.compile(r"(?<= )(?:i|we) (?:need|want) (?:you|u) (?=in |at |inside )")
 #: ", no wait , the green room": a mark taking back what was said, then what was meant
+#: the marks of a room taken back, each with or without commas between its words ("sorry i
+#: mean" as "sorry , i mean")
+_MARKS = sorted({m.replace(" ,", "") for m in lx.SELF_CORRECTIONS}, key=len, reverse=True)
 _CORRECTION_MARK = re.compile(
-    rf" , (?:{phrase_alternation(lx.SELF_CORRECTIONS)})(?: ,)? "
-    r"(?P<meant>(?:the )?[a-z]+(?: (?:room|1|one))?)(?= |$)"
+    r" , (?:" + "|".join(r"(?: ,)? ".join(map(re.escape, m.split(" "))) for m in _MARKS) + ")"
+    r"(?: ,)? (?P<meant>(?:the )?[a-z]+(?: (?:room|1|one))?)(?= |$)"
+)
+_COLORS = phrase_alternation(lx.COLOR_NAMES)
+#: how a robot stays where a goal left it, said more ways than the corpus has: "..., and
+#: just hang out there for a bit" is "... and wait there"
+_STAYING = re.compile(
+    rf"(?<= )(?:, )?(?:and |then |and then )(?:just )?(?:{phrase_alternation(lx.STAYING_VERBS)})"
+    r"(?: (?:there|here|in it|in there|inside))?"
+    rf"(?: (?:{phrase_alternation(lx.STAYING_FOR)}))*(?= ,| \.|$)"
+)
+#: a room set against the one meant, which asks for nothing: "go to the green room , not the
+#: red one" (with a verb, "not going into the red room" keeps out of it, and stays)
+_CONTRAST = re.compile(rf" , (?:and )?not the (?:{_COLORS}) (?:room|1|one)(?: one)?(?= ,| \.|$)")
+#: people's ways of saying "never" and "enter" that the corpus lacks ("set foot in")
+_SAYINGS = re.compile(rf"(?<= )(?:{phrase_alternation(lx.SAYINGS)})(?= |$)")
+#: what a room is like, said after it is named: "the red room , which is the wide room along
+#: the bottom" (the colour has said which room)
+_WHICH_IS = re.compile(r"(?<= room) , which (?:is|lies|sits)\b[^,.]*?(?= ,| \.|$)")
+#: "2" for "to", as phones type it: "drag it up 2 the blue room" (a count is no "2 the")
+_TWO_AS_TO = re.compile(rf"(?<= )2(?= the (?:[a-z]+ ){{0,2}}?(?:room|{_COLORS})\b)")
+#: a room said again in other words: "the bottom room , the big wide one , and ..."
+_APPOSITION = re.compile(r"(?<= room) , the (?:[a-z']+ ){0,3}?(?:1|one)(?= ,| and| \.|$)")
+#: a direction on the way to a room, which the room says better: "go *down* to the red
+#: room", "then *up* into the green room" (read as a movement, it wins over the room)
+_WAY_TO_ROOM = re.compile(
+    r"(?<= )(?:up|down|north|south|east|west|left|right|upstairs|downstairs) "
+    rf"(?=(?:to|into|towards?) (?:the )?(?:[a-z]+ )?(?:{_COLORS})\b)"
 )
 
 
@@ -151,6 +183,14 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _REQUEST_FRAME.sub("", text)
     text = _THERE_WITH.sub("", text)
     text = _PURPOSE.sub("", text)
+    text = _SAYINGS.sub(lambda m: lx.SAYINGS[m.group(0)], text)
+    text = _WHICH_IS.sub("", text)
+    text = _APPOSITION.sub("", text)
+    text = _CONTRAST.sub("", text)
+    text = _TWO_AS_TO.sub("to", text)
+    text = _WAY_TO_ROOM.sub("", text)
+    if re.search(rf"\b(?:{_COLORS})\b", text):  # after a goal: the robot stays there
+        text = _STAYING.sub(lambda m: "and wait there" if m.start() > 1 else m.group(0), text)
     text = " ".join(text.split())
     return text.split(" ") if text else []
 
@@ -160,8 +200,9 @@ def taking_back(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
     green room", reported. Only where both the room taken back and the one meant are named
     by colour, the one taken back in the words just before the mark."""
     text = " ".join(words)
-    match = _CORRECTION_MARK.search(text)
-    if match is None or not any(w in lx.COLOR_NAMES for w in match.group("meant").split()):
+    marks = _CORRECTION_MARK.finditer(text)
+    match = next((m for m in marks if lx.COLOR_NAMES.keys() & m.group("meant").split()), None)
+    if match is None:
         return list(words), []
     before = text[: match.start()].split(" ")
     colors = [i for i, w in enumerate(before) if w in lx.COLOR_NAMES]
@@ -172,6 +213,47 @@ def taking_back(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
     typed = " ".join(before[start:]) + text[match.start() : match.end()]
     kept = " ".join([*before[:start], meant]) + text[match.end() :]
     return kept.split(" "), [Correction(typed, meant)]
+
+
+#: words after which a colour alone names a room ("visit magenta", "go to red, then green")
+_BEFORE_A_ROOM = frozenset(
+    {"to", "into", "visit", "visiting", "reach", "enter", "via", "through", "thru", "past",
+     "then", ",", "and", "avoid", "avoiding", "from", "or", "first", "in", "inside", "go",
+     "walk", "head", "run"}
+)  # fmt: skip
+#: words after a colour that make it a block's, a floor's or a room's own ("red one")
+_COLORED_NOUNS = (
+    lx.ROOM_NAMES
+    | lx.SHAPE_NAMES.keys()
+    | lx.OBJECT_NAMES
+    | lx.DOOR_NAMES
+    | {"1", "floor", "floored", "colored", "coloured", "painted", "wall", "walls", "side"}
+)
+
+
+def bare_colors(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
+    """``words`` with a colour that stands alone for a room read as "the C room" ("visit
+    magenta , then yellow"), each reported: alone, the models read it less surely than the
+    room it names. Only after a word that leads to a place (:data:`_BEFORE_A_ROOM`) or at the
+    start, and never before a noun it colours ("the red basket")."""
+    read: list[str] = []
+    corrections: list[Correction] = []
+    for index, word in enumerate(words):
+        following = words[index + 1] if index + 1 < len(words) else ""
+        before = read[-1] if read else ""
+        led = before in _BEFORE_A_ROOM or (
+            before == "the" and (read[-2:-1] or [","])[0] in _BEFORE_A_ROOM | {","}
+        )
+        if word in lx.COLOR_NAMES and following not in _COLORED_NOUNS and (led or not read):
+            if before == "the":
+                read += [word, "room"]
+                corrections.append(Correction(f"the {word}", f"the {word} room"))
+            else:
+                read += ["the", word, "room"]
+                corrections.append(Correction(word, f"the {word} room"))
+            continue
+        read.append(word)
+    return read, corrections
 
 
 def read_as_going(

@@ -24,19 +24,25 @@ evaluation scores.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, replace
 
-from draggn.grounding.mentions import unknown_objects, unknown_rooms, world_words
+from draggn.constants import Color
+from draggn.errors import GroundingError
+from draggn.grounding.mentions import describe_block, unknown_objects, unknown_rooms, world_words
+from draggn.grounding.module import resolve_block
 from draggn.grounding.positions import resolve_positions, unresolved_places
-from draggn.grounding.references import resolve_references, resolve_this_room
+from draggn.grounding.references import resolve_holding, resolve_references, resolve_this_room
 from draggn.grounding.returns import Return, come_back_step, split_return
 from draggn.language import lexicon as lx
 from draggn.language.anchors import names_any_direction, names_something
-from draggn.language.schema import MAX_STEPS, Step, Task, UnitKind
-from draggn.language.segmentation import segment_command
+from draggn.language.normalize import phrase_alternation
+from draggn.language.schema import MAX_STEPS, CallableUnit, Step, Task, UnitKind, room_descriptor
+from draggn.language.segmentation import segment_command, split_errand
 from draggn.language.spelling import Correction
 from draggn.language.tokenize import NUMBER_WORDS, Vocabulary
+from draggn.models.calibration import scaled_confidence
 from draggn.models.grounding_model import GroundingModel
 from draggn.models.outputs import Allowed, Prediction
 from draggn.models.reading import Reading, read_tokens, rewritten
@@ -114,8 +120,9 @@ def read_command(model: GroundingModel, text: str, state: State | None = None) -
     reading = read(model, text, world_words(state))
     words, here = resolve_this_room(reading.read_words, state)
     words, placed = resolve_positions(words, state)
-    if here or placed:
-        reading = rewritten(reading, words, model.vocabulary, [*here, *placed])
+    words, held = resolve_holding(words, state)
+    if here or placed or held:
+        reading = rewritten(reading, words, model.vocabulary, [*here, *placed, *held])
     tokens, rewrites = resolve_references(reading.tokens, state)
     if not rewrites:
         return reading
@@ -160,6 +167,34 @@ def _mostly_unknown_problem(reading: Reading) -> str | None:
     return (
         f"not understood: most of its words are unknown to the model ({shown}); "
         "try e.g. 'go up two steps' or 'go to the red room'"
+    )
+
+
+#: words that ask for several things to hold together, at one moment
+_AT_ONCE = re.compile(r"\b(?:at the same time|simultaneously|at once|both at once)\b")
+
+
+def _two_rooms_at_once_problem(reading: Reading) -> str | None:
+    """One block asked to be in two rooms at the same moment ("put the bag in the red room
+    and in the yellow room at once"): no plan can do it, and any one room would be a guess."""
+    words = list(reading.read_words)
+    if not _AT_ONCE.search(" ".join(words)):
+        return None
+    shapes = {
+        lx.SHAPE_OWN_NAMES.get(w) or frozenset(lx.SHAPE_NAMES[w])
+        for w in words
+        if w in lx.SHAPE_NAMES
+    }
+    rooms = {
+        w
+        for w, after in zip(words, [*words[1:], ""], strict=True)
+        if w in lx.COLOR_NAMES and after not in lx.SHAPE_NAMES
+    }
+    if len(shapes) != 1 or len(rooms) < 2:
+        return None
+    return (
+        "cannot do: one block cannot be in two rooms at once "
+        f"({' and '.join(f'the {c} room' for c in sorted(rooms))}); say which room"
     )
 
 
@@ -279,11 +314,13 @@ def understand(
             results.append(Understanding(str(text), Reading(()), refusal=problem))
             continue
         reading = read_command(model, text, state)
-        problem = _unknown_words_problem(reading, model.vocabulary) or _mostly_unknown_problem(
-            reading
+        problem = (
+            _unknown_words_problem(reading, model.vocabulary)
+            or _mostly_unknown_problem(reading)
+            or _two_rooms_at_once_problem(reading)
         )
         reading, comes_back = _without_return(reading, state, segmenter)
-        segments = _segments_of(reading, segmenter) if problem is None else []
+        segments = _segments_of(reading, segmenter, state) if problem is None else []
         tokens = [list(read(model, segment, world).tokens) for segment in segments]
         problem = problem or _segments_problem(segments, tokens)
         if problem is not None:
@@ -302,6 +339,8 @@ def understand(
             for segment, words_ in zip(item.segments, item.tokens, strict=True)
         )
         grounded, counted = _with_stated_counts(grounded)
+        grounded, placed = _with_stated_rooms(grounded, model.config.goal_confidence_scale)
+        counted += placed
         problem = next((p for p in map(_movement_problem, grounded) if p), None)
         reading = item.reading
         if counted:
@@ -344,6 +383,70 @@ def _with_stated_counts(
         result.append(replace(segment, prediction=prediction))
         corrections.append(Correction(segment.text, counted.surface()))
     return tuple(result), corrections
+
+
+#: what keeps a route out of a room: "avoid", "never", "stay out of", "steer clear of"...
+_KEEP_OUT = re.compile(
+    r"(?:^| )(?:"
+    + phrase_alternation([*lx.KEEP_OUT_WORDS, *(w for w, _ in lx.AVOID), "clear of", "away from"])
+    + r")(?= |$)"
+)
+
+
+def _with_stated_rooms(
+    segments: tuple[SegmentReading, ...], scale: float
+) -> tuple[tuple[SegmentReading, ...], list[Correction]]:
+    """Reach-avoiding readings take their rooms from the words where the words say which is
+    which: of the two rooms named, the one right after "avoid", "never", "don't go into"...
+    is kept out of, the other reached. The model is surer of the unit than of the order
+    ("never enter the yellow room, but do end up in the red room" read as reach yellow). So,
+    as for stated counts, the unit is the model's, the rooms are read, and a change is
+    reported. The confidence is the unit's, on the goals' log-odds ``scale``: the rooms are
+    read, not guessed, even where the model read them the same."""
+    result: list[SegmentReading] = []
+    corrections: list[Correction] = []
+    for segment in segments:
+        step = segment.prediction.task.steps[0]
+        avoiding = step.unit is CallableUnit.REACH_AVOIDING
+        rooms = _stated_avoidance(segment.tokens) if avoiding else None
+        if rooms is None:
+            result.append(segment)
+            continue
+        stated = Step(step.unit, tuple(map(room_descriptor, rooms)))
+        prediction = replace(
+            segment.prediction,
+            task=Task((stated,)),
+            confidence=scaled_confidence(segment.prediction.unit_probability, scale),
+            argument_probabilities=(1.0, 1.0),
+        )
+        result.append(replace(segment, prediction=prediction))
+        if stated != step:
+            corrections.append(Correction(segment.text, stated.surface()))
+    return tuple(result), corrections
+
+
+def _stated_avoidance(tokens: Sequence[str]) -> tuple[Color, Color] | None:
+    """(room to reach, room to keep out of) when ``tokens`` name exactly two rooms, each by
+    a word of one colour, and a keep-out phrase stands a few words before one of them."""
+    colors: list[Color] = []
+    for token in tokens:
+        named = lx.COLOR_NAMES.get(token)
+        if named is None:
+            continue
+        if len(named) != 1:
+            return None  # "pink": which room it is, the rooms of the world decide
+        colors += [c for c in named if c not in colors]
+    if len(colors) != 2:
+        return None
+    text = " ".join(tokens)
+    for cue in _KEEP_OUT.finditer(text):
+        after = text[cue.end() :].split()[:6]
+        named = [next(iter(lx.COLOR_NAMES[w])) for w in after if w in lx.COLOR_NAMES]
+        if named:
+            kept_out = named[0]
+            reached = next(c for c in colors if c != kept_out)
+            return reached, kept_out
+    return None
 
 
 def _stated_count(tokens: Sequence[str]) -> int | None:
@@ -392,7 +495,22 @@ def _with_return(
     return (*segments, SegmentReading(comes_back.typed, read_as, prediction))
 
 
-def _segments_of(reading: Reading, segmenter: Segmenter | None) -> list[str]:
+def _segments_of(
+    reading: Reading, segmenter: Segmenter | None, state: State | None = None
+) -> list[str]:
     if segmenter is None:
         return [reading.text] if reading.tokens else []
-    return [s for s in segmenter(reading.text) if s.strip()]
+    segments = [s for s in segmenter(reading.text) if s.strip()]
+    if state is None:
+        return segments
+    return [part for s in segments for part in split_errand(s, lambda t: _block_room(t, state))]
+
+
+def _block_room(tokens: list[str], state: State) -> str | None:
+    """The colour of the room the one block ``tokens`` name stands in, if any."""
+    try:
+        block = resolve_block(describe_block(tokens), state)
+    except GroundingError:
+        return None
+    room = state.layout.room_at(block.x, block.y)
+    return room.color.value if room is not None else None

@@ -277,7 +277,11 @@ class Predictor:
                     self._ground(segment, state)
                 except GroundingError as error:
                     return _cannot_ground(segment, error)
-                unsure = _loose_room(segment, state) or self._route_backwards(segment, state)
+                unsure = (
+                    _loose_room(segment, state)
+                    or self._route_backwards(segment, state)
+                    or self._route_missing_a_room(segment, state)
+                )
                 if unsure is not None:
                     return unsure
         return None
@@ -298,7 +302,7 @@ class Predictor:
             )
             others = self._readings(segment, state)
             readings = tuple(r for r in others if Slot.VIA_ROOM not in r.step.unit.slots)
-        elif Slot.AVOID_ROOM in step.unit.slots and _avoids_the_wrong_room(segment):
+        elif Slot.AVOID_ROOM in step.unit.slots and _avoids_the_wrong_room(segment.tokens, step):
             said = f"keeps out of the wrong room ({step.surface()})"
             swapped = Step(
                 step.unit, (step.argument(Slot.AVOID_ROOM), step.argument(Slot.AGENT_ROOM))
@@ -310,6 +314,33 @@ class Predictor:
         message = f"not sure what '{segment.text}' means: its best reading {said}"
         return GroundedStep(
             segment.text, segment.step, segment.confidence, success=False,
+            message=f"{message}. Did you mean {asked}?" if readings else message,
+            outcome=Outcome.UNSURE, alternatives=readings,
+        )  # fmt: skip
+
+    def _route_missing_a_room(self, segment: _Segment, state: State) -> GroundedStep | None:
+        """Unsure when a route leaves out a room its words name: "go to the magenta room
+        without going in the yellow room and then go to the green room" read as reach green
+        avoiding yellow would skip magenta. A route's unit holds every room it is about, so
+        one left out is a part of the command not carried out (no unit says all of it)."""
+        step = segment.step
+        if not step.unit.is_temporal:
+            return None
+        named = {
+            c for w in segment.tokens if len(colors := COLOR_NAMES.get(w, ())) == 1 for c in colors
+        }
+        left_out = named - {DESCRIPTOR_COLOR.get(a) for a in step.arguments}
+        if not left_out:
+            return None
+        rooms = " and ".join(f"the {c.value} room" for c in sorted(left_out, key=str))
+        readings = self._readings(segment, state)
+        asked = " or ".join(f"'{r.step.surface()}' ({r.confidence:.2f})" for r in readings)
+        message = (
+            f"not sure what '{segment.text}' means: its best reading ({step.surface()}) "
+            f"leaves out {rooms}, which the command names"
+        )
+        return GroundedStep(
+            segment.text, step, segment.confidence, success=False,
             message=f"{message}. Did you mean {asked}?" if readings else message,
             outcome=Outcome.UNSURE, alternatives=readings,
         )  # fmt: skip
@@ -349,7 +380,9 @@ class Predictor:
         ]
         readings: dict[Step, Alternative] = {}
         for reading in candidates:
-            if reading.step not in readings and self._feasible(segment, reading.step, state):
+            if reading.step in readings or _against_the_words(segment.tokens, reading.step):
+                continue
+            if self._feasible(segment, reading.step, state):
                 readings[reading.step] = reading
         ranked = sorted(readings.values(), key=lambda reading: -reading.confidence)
         return tuple(ranked[:READINGS])
@@ -543,13 +576,24 @@ def _loose_room(segment: _Segment, state: State) -> GroundedStep | None:
     return None
 
 
-def _avoids_the_wrong_room(segment: _Segment) -> bool:
+def _avoids_the_wrong_room(tokens: Sequence[str], step: Step) -> bool:
     """Whether a reach-avoiding reading swapped its rooms: the room the words keep out of
     (the first colour after "never", "avoid", "without"...) is the one it reaches."""
-    kept_out = _kept_out_colors(segment.tokens)
-    goal = DESCRIPTOR_COLOR.get(segment.step.argument(Slot.AGENT_ROOM))
-    avoided = DESCRIPTOR_COLOR.get(segment.step.argument(Slot.AVOID_ROOM))
+    kept_out = _kept_out_colors(tokens)
+    goal = DESCRIPTOR_COLOR.get(step.argument(Slot.AGENT_ROOM))
+    avoided = DESCRIPTOR_COLOR.get(step.argument(Slot.AVOID_ROOM))
     return goal in kept_out and avoided not in kept_out
+
+
+def _against_the_words(tokens: Sequence[str], step: Step) -> bool:
+    """Whether ``step`` reads a route against the words that keep out of a room: through a
+    room, or keeping out of the one to reach. Never offered as what the user meant."""
+    if not any(token in KEEP_OUT_WORDS for token in tokens):
+        return False
+    slots = step.unit.slots
+    return Slot.VIA_ROOM in slots or (
+        Slot.AVOID_ROOM in slots and _avoids_the_wrong_room(tokens, step)
+    )
 
 
 def _kept_out_colors(tokens: Sequence[str]) -> frozenset[Color]:
