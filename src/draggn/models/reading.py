@@ -131,9 +131,10 @@ _REQUEST_FRAME = re.compile(rf"(?<= )(?:{phrase_alternation(lx.REQUEST_FRAMES)})
 #: "stay there with it": the block is there already, "with it" says nothing more
 _THERE_WITH = re.compile(r"(?<= there) with (?:it|them)(?= |$)")
 #: why the user asks, which asks for nothing more: "... so I can see you", "... to help me"
-_PURPOSE = re.compile(
-    r"(?: ,)? (?:so (?:that )?(?:i|we|you|it)|to help (?:me|us))\b[^,.]*?(?= ,| \.|$)"
-)
+_PURPOSE = re.compile(r" (?:so (?:that )?(?:i|we) can|to help (?:me|us))\b[^,.]*?(?= ,| \.|$)")
+#: where the robot ends up, said after a movement that says it already: "move seven steps
+#: west , so that you end up against the wall" (after "move the basket", it is the goal)
+_SO_THAT_YOU = re.compile(r"(?: ,)? so (?:that )?(?:you|it)\b[^,.]*?(?= ,| \.|$)")
 #: "I need you in the green room": go there
 _NEED_YOU_IN = re.compile(r"(?<= )(?:i|we) (?:need|want) (?:you|u) (?=in |at |inside )")
 #: ", no wait , the green room": a mark taking back what was said, then what was meant
@@ -183,6 +184,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _REQUEST_FRAME.sub("", text)
     text = _THERE_WITH.sub("", text)
     text = _PURPOSE.sub("", text)
+    text = _SO_THAT_YOU.sub(lambda m: "" if _says_where(text[: m.start()]) else m.group(0), text)
     text = _SAYINGS.sub(lambda m: lx.SAYINGS[m.group(0)], text)
     text = _WHICH_IS.sub("", text)
     text = _APPOSITION.sub("", text)
@@ -193,6 +195,13 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
         text = _STAYING.sub(lambda m: "and wait there" if m.start() > 1 else m.group(0), text)
     text = " ".join(text.split())
     return text.split(" ") if text else []
+
+
+def _says_where(text: str) -> bool:
+    """Whether ``text`` names a room or a direction: what a later "so you end up ..." adds
+    nothing to."""
+    words = text.split()
+    return any(w in lx.COLOR_NAMES or w in lx.HEADING for w in words)
 
 
 def taking_back(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
