@@ -21,7 +21,7 @@ from draggn.models.reading import Reading
 from draggn.models.understanding import SegmentReading, Understanding, _with_stated_rooms
 from draggn.pipeline import Predictor, describe_result
 from draggn.pipeline.execution import movement_message
-from draggn.world import Goal, classic_state, load_world
+from draggn.world import Goal, State, classic_state, load_world
 
 pytestmark = pytest.mark.xdist_group("default_model")
 
@@ -364,12 +364,7 @@ def test_real_words_are_not_corrected_into_others(predictor, text) -> None:
 )  # fmt: skip
 def test_requests_wrapped_in_frames_and_courtesies(predictor, world, text, goal) -> None:
     """ "I'd appreciate *it*" is no block to move; "can the robot" moves no block either."""
-    state = (
-        classic_state()
-        if world == "classic"
-        else load_world(f"examples/layouts/{world}_rooms.json")
-    )
-    result = predictor.run(text, state)
+    result = predictor.run(text, _world(world))
     assert result.success, describe_result(result)
     assert Goal.parse(goal).holds(result.final_state)
 
@@ -555,12 +550,13 @@ def test_a_shape_called_by_its_own_name_is_that_shape(predictor, text, moved) ->
     ],
 )  # fmt: skip
 def test_everyday_ways_of_naming_the_room_meant(predictor, world, text, goal) -> None:
-    layouts = {"four": "four_rooms", "five": "five_rooms"}
-    state = (
-        classic_state()
-        if world == "classic"
-        else load_world(f"examples/layouts/{layouts[world]}.json")
-    )
-    result = predictor.run(text, state)
+    result = predictor.run(text, _world(world))
     assert result.success, describe_result(result)
     assert result.grounded_goal == goal
+
+
+def _world(name: str) -> State:
+    """The classic world, or the four- or five-room one of ``examples/layouts``."""
+    return (
+        classic_state() if name == "classic" else load_world(f"examples/layouts/{name}_rooms.json")
+    )

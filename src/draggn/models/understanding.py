@@ -441,9 +441,9 @@ def _stated_avoidance(tokens: Sequence[str]) -> tuple[Color, Color] | None:
     text = " ".join(tokens)
     for cue in _KEEP_OUT.finditer(text):
         after = text[cue.end() :].split()[:6]
-        named = [next(iter(lx.COLOR_NAMES[w])) for w in after if w in lx.COLOR_NAMES]
-        if named:
-            kept_out = named[0]
+        kept = [next(iter(lx.COLOR_NAMES[w])) for w in after if w in lx.COLOR_NAMES]
+        if kept:
+            kept_out = kept[0]
             reached = next(c for c in colors if c != kept_out)
             return reached, kept_out
     return None
