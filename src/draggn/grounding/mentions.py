@@ -11,20 +11,24 @@ every block, and the Grounding Module reports an ambiguity if that is more than 
 
 from __future__ import annotations
 
+import re
 from collections.abc import Container, Sequence
 
 from draggn.constants import Color, Shape
 from draggn.grounding.module import BlockDescription
 from draggn.language.lexicon import (
+    AVOID,
     COLOR_NAMES,
     DETERMINERS,
     INTO,
+    KEEP_OUT_WORDS,
     OBJECT_NAMES,
     RELATIONAL_ROOM_WORDS,
     ROOM_NAMES,
     SHAPE_NAMES,
     SHAPE_OWN_NAMES,
 )
+from draggn.language.normalize import phrase_alternation
 from draggn.world.state import State
 
 #: words before "room" that say whose room ("take the basket out of *its* room") or which by
@@ -126,3 +130,23 @@ def loose_room_words(tokens: Sequence[str], state: State) -> dict[str, tuple[Col
             if len(meant) > 1:
                 loose[token] = meant
     return loose
+
+
+#: what keeps a route out of a room: "avoid", "never", "stay out of", "steer clear of"...
+_KEEP_OUT = re.compile(
+    r"(?:^| )(?:"
+    + phrase_alternation([*KEEP_OUT_WORDS, *(w for w, _ in AVOID), "clear of", "away from"])
+    + r")(?= |$)"
+)
+
+
+def kept_out_colors(tokens: Sequence[str]) -> frozenset[Color]:
+    """The colours of the first room named after a keep-out word or phrase ("never enter
+    the *yellow* room", "steer clear of the *green* room"), within five words of it; empty
+    if none."""
+    text = " ".join(tokens)
+    for cue in _KEEP_OUT.finditer(text):
+        named = [w for w in text[cue.end() :].split()[:5] if w in COLOR_NAMES]
+        if named:
+            return COLOR_NAMES[named[0]]
+    return frozenset()

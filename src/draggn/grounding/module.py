@@ -90,7 +90,7 @@ def resolve_block(description: BlockDescription, state: State, *, lenient: bool 
         return state.blocks[0]
     matches = [b for b in state.blocks if description.matches(b)]
     named = description.named_shape
-    if named is not None and (len(matches) > 1 or any(b.shape is named for b in state.blocks)):
+    if named is not None and any(b.shape is named for b in state.blocks):
         # a shape called by its own name is that shape where the world has one: "the purple
         # bag" beside a green bag and a blue backpack is no bag here, not the backpack
         exact = [b for b in matches if b.shape is named]

@@ -179,13 +179,12 @@ def resolve_holding(words: Sequence[str], state: State) -> tuple[list[str], list
 
 def _by_its_room(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
     """ "the thing in the green room" -> "the blue backpack", the one block in that room."""
-    colors = COLOR_NAMES[match.group("color")]
-    rooms = [room for room in state.layout.rooms if room.color in colors]
     layout = state.layout
-    inside = [b for b in state.blocks if len(rooms) == 1 and layout.room_at(b.x, b.y) == rooms[0]]
-    if len(inside) != 1:
+    rooms = [room for room in layout.rooms if room.color in COLOR_NAMES[match.group("color")]]
+    inside = [b for b in state.blocks if layout.room_at(b.x, b.y) in rooms]
+    if len(rooms) != 1 or len(inside) != 1:
         return match.group(0)
-    block = inside[0]
+    (block,) = inside
     return _rewrite(match, f"the {block.color.value} {block.shape.value}", rewrites)
 
 
@@ -251,7 +250,7 @@ def _carrying(verb: str | None) -> str:
 
 def _to_where(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
     """ "where the basket is" -> "to the C room", C the colour of the room it stands in."""
-    color = _room_of(match.group("object").split(" ")[1:], state)
+    color = room_of_block(match.group("object").split(" ")[1:], state)
     if color is None:
         return match.group(0)
     return _rewrite(match, f"to the {color.value} room", rewrites)
@@ -280,13 +279,13 @@ def _by_looks(match: re.Match[str], rewrites: list[Correction]) -> str:
 
 
 def _by_contents(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
-    color = _room_of(match.group("object").split(" "), state)
+    color = room_of_block(match.group("object").split(" "), state)
     if color is None:
         return match.group(0)
     return _rewrite(match, f"the {color.value} room", rewrites)
 
 
-def _room_of(words: list[str], state: State) -> Color | None:
+def room_of_block(words: list[str], state: State) -> Color | None:
     """The colour of the room the one block ``words`` describe stands in, if that colour
     names one room; None for no such block, several, or a block between rooms."""
     try:

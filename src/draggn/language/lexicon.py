@@ -225,10 +225,11 @@ OTHER_COLOR_WORDS: frozenset[str] = frozenset(
 )  # fmt: skip
 #: verbs whose "up" makes a verb of going ("end up in the green room"), read as "go" with it
 GOING_UP_VERBS: frozenset[str] = frozenset({"end", "wind", "finish", "hurry", "speed", "hop"})
-#: the words that take back what was just said ("go to the red, no wait, the green room")
+#: the words that take back what was just said ("go to the red, no wait, the green room"),
+#: read with or without commas between them ("no , wait")
 SELF_CORRECTIONS: tuple[str, ...] = (
-    "no wait", "no , wait", "sorry , i meant", "sorry i meant", "sorry , i mean", "i meant",
-    "i mean", "no sorry", "no , sorry", "sorry", "actually", "or rather", "no",
+    "no wait", "sorry i meant", "sorry i mean", "i meant", "i mean", "no sorry", "sorry",
+    "actually", "or rather", "no",
 )  # fmt: skip
 #: thanks, which end or follow a request and ask for nothing: dropped with the "and" or
 #: comma that joins them ("red room, please & thank you" is "red room, please")

@@ -163,7 +163,7 @@ def _moves_another_block(goal: list[str], clause: list[str]) -> bool:
     shape's very name means that shape ("the bag ... and the backpack ..." are two blocks).
     """
     placed = _shapes_sent_to_a_room(goal)
-    named = {shape for token in clause for shape in _shapes_meant(token)}
+    named = {shape for token in clause for shape in shapes_meant(token)}
     return bool(placed) and bool(named) and not named & placed
 
 
@@ -200,7 +200,7 @@ def _visited_room(tokens: list[str]) -> str | None:
     return colours[0] if len(colours) == 1 else None
 
 
-def _shapes_meant(token: str) -> frozenset[Shape]:
+def shapes_meant(token: str) -> frozenset[Shape]:
     """The shapes a word names: its own shape for a shape's name, else all it may mean."""
     own = SHAPE_OWN_NAMES.get(token)
     return frozenset({own}) if own is not None else SHAPE_NAMES.get(token, frozenset())
@@ -211,7 +211,7 @@ def _shapes_sent_to_a_room(tokens: list[str]) -> set[Shape]:
     shapes: set[Shape] = set()
     for index, token in enumerate(tokens):
         if token in SHAPE_NAMES and names_a_room(tokens[index + 1 :]):
-            shapes |= _shapes_meant(token)
+            shapes |= shapes_meant(token)
     return shapes
 
 

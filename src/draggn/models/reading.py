@@ -138,14 +138,14 @@ _SO_THAT_YOU = re.compile(r"(?: ,)? so (?:that )?(?:you|it)\b[^,.]*?(?= ,| \.|$)
 #: "I need you in the green room": go there
 _NEED_YOU_IN = re.compile(r"(?<= )(?:i|we) (?:need|want) (?:you|u) (?=in |at |inside )")
 #: ", no wait , the green room": a mark taking back what was said, then what was meant
-#: the marks of a room taken back, each with or without commas between its words ("sorry i
-#: mean" as "sorry , i mean")
-_MARKS = sorted({m.replace(" ,", "") for m in lx.SELF_CORRECTIONS}, key=len, reverse=True)
+#: (each mark with or without commas between its words: "sorry , i mean")
+_MARKS = sorted(lx.SELF_CORRECTIONS, key=len, reverse=True)
 _CORRECTION_MARK = re.compile(
     r" , (?:" + "|".join(r"(?: ,)? ".join(map(re.escape, m.split(" "))) for m in _MARKS) + ")"
     r"(?: ,)? (?P<meant>(?:the )?[a-z]+(?: (?:room|1|one))?)(?= |$)"
 )
 _COLORS = phrase_alternation(lx.COLOR_NAMES)
+_ANY_COLOR = re.compile(rf"\b(?:{_COLORS})\b")
 #: how a robot stays where a goal left it, said more ways than the corpus has: "..., and
 #: just hang out there for a bit" is "... and wait there"
 _STAYING = re.compile(
@@ -191,7 +191,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _CONTRAST.sub("", text)
     text = _TWO_AS_TO.sub("to", text)
     text = _WAY_TO_ROOM.sub("", text)
-    if re.search(rf"\b(?:{_COLORS})\b", text):  # after a goal: the robot stays there
+    if _ANY_COLOR.search(text):  # after a goal: the robot stays there
         text = _STAYING.sub(lambda m: "and wait there" if m.start() > 1 else m.group(0), text)
     text = " ".join(text.split())
     return text.split(" ") if text else []
@@ -249,12 +249,11 @@ def bare_colors(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
     corrections: list[Correction] = []
     for index, word in enumerate(words):
         following = words[index + 1] if index + 1 < len(words) else ""
-        before = read[-1] if read else ""
-        led = before in _BEFORE_A_ROOM or (
-            before == "the" and (read[-2:-1] or [","])[0] in _BEFORE_A_ROOM | {","}
-        )
-        if word in lx.COLOR_NAMES and following not in _COLORED_NOUNS and (led or not read):
-            if before == "the":
+        after_the = read[-1:] == ["the"]
+        lead = read[:-1] if after_the else read
+        led = not lead or lead[-1] in _BEFORE_A_ROOM
+        if word in lx.COLOR_NAMES and following not in _COLORED_NOUNS and led:
+            if after_the:
                 read += [word, "room"]
                 corrections.append(Correction(f"the {word}", f"the {word} room"))
             else:

@@ -29,17 +29,24 @@ from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, replace
 
 from draggn.constants import Color
-from draggn.errors import GroundingError
-from draggn.grounding.mentions import describe_block, unknown_objects, unknown_rooms, world_words
-from draggn.grounding.module import resolve_block
+from draggn.grounding.mentions import (
+    kept_out_colors,
+    unknown_objects,
+    unknown_rooms,
+    world_words,
+)
 from draggn.grounding.positions import resolve_positions, unresolved_places
-from draggn.grounding.references import resolve_holding, resolve_references, resolve_this_room
+from draggn.grounding.references import (
+    resolve_holding,
+    resolve_references,
+    resolve_this_room,
+    room_of_block,
+)
 from draggn.grounding.returns import Return, come_back_step, split_return
 from draggn.language import lexicon as lx
 from draggn.language.anchors import names_any_direction, names_something
-from draggn.language.normalize import phrase_alternation
 from draggn.language.schema import MAX_STEPS, CallableUnit, Step, Task, UnitKind, room_descriptor
-from draggn.language.segmentation import segment_command, split_errand
+from draggn.language.segmentation import segment_command, shapes_meant, split_errand
 from draggn.language.spelling import Correction
 from draggn.language.tokenize import NUMBER_WORDS, Vocabulary
 from draggn.models.calibration import scaled_confidence
@@ -180,11 +187,7 @@ def _two_rooms_at_once_problem(reading: Reading) -> str | None:
     words = list(reading.read_words)
     if not _AT_ONCE.search(" ".join(words)):
         return None
-    shapes = {
-        lx.SHAPE_OWN_NAMES.get(w) or frozenset(lx.SHAPE_NAMES[w])
-        for w in words
-        if w in lx.SHAPE_NAMES
-    }
+    shapes = {shapes_meant(w) for w in words if w in lx.SHAPE_NAMES}
     rooms = {
         w
         for w, after in zip(words, [*words[1:], ""], strict=True)
@@ -339,8 +342,8 @@ def understand(
             for segment, words_ in zip(item.segments, item.tokens, strict=True)
         )
         grounded, counted = _with_stated_counts(grounded)
-        grounded, placed = _with_stated_rooms(grounded, model.config.goal_confidence_scale)
-        counted += placed
+        grounded, rooms_read = _with_stated_rooms(grounded, model.config.goal_confidence_scale)
+        counted += rooms_read
         problem = next((p for p in map(_movement_problem, grounded) if p), None)
         reading = item.reading
         if counted:
@@ -374,23 +377,9 @@ def _with_stated_counts(
             continue
         counted = Step(step.unit, (str(count),))
         # as sure as the model is of the direction: the count is read, not guessed
-        prediction = replace(
-            segment.prediction,
-            task=Task((counted,)),
-            confidence=segment.prediction.unit_probability,
-            argument_probabilities=(1.0,),
-        )
-        result.append(replace(segment, prediction=prediction))
+        result.append(_stating(segment, counted, segment.prediction.unit_probability))
         corrections.append(Correction(segment.text, counted.surface()))
     return tuple(result), corrections
-
-
-#: what keeps a route out of a room: "avoid", "never", "stay out of", "steer clear of"...
-_KEEP_OUT = re.compile(
-    r"(?:^| )(?:"
-    + phrase_alternation([*lx.KEEP_OUT_WORDS, *(w for w, _ in lx.AVOID), "clear of", "away from"])
-    + r")(?= |$)"
-)
 
 
 def _with_stated_rooms(
@@ -413,16 +402,23 @@ def _with_stated_rooms(
             result.append(segment)
             continue
         stated = Step(step.unit, tuple(map(room_descriptor, rooms)))
-        prediction = replace(
-            segment.prediction,
-            task=Task((stated,)),
-            confidence=scaled_confidence(segment.prediction.unit_probability, scale),
-            argument_probabilities=(1.0, 1.0),
-        )
-        result.append(replace(segment, prediction=prediction))
+        confidence = scaled_confidence(segment.prediction.unit_probability, scale)
+        result.append(_stating(segment, stated, confidence))
         if stated != step:
             corrections.append(Correction(segment.text, stated.surface()))
     return tuple(result), corrections
+
+
+def _stating(segment: SegmentReading, stated: Step, confidence: float) -> SegmentReading:
+    """``segment`` read as ``stated``, whose arguments the words state: sure of them, and as
+    sure of the whole as ``confidence``."""
+    prediction = replace(
+        segment.prediction,
+        task=Task((stated,)),
+        confidence=confidence,
+        argument_probabilities=(1.0,) * len(stated.arguments),
+    )
+    return replace(segment, prediction=prediction)
 
 
 def _stated_avoidance(tokens: Sequence[str]) -> tuple[Color, Color] | None:
@@ -438,15 +434,11 @@ def _stated_avoidance(tokens: Sequence[str]) -> tuple[Color, Color] | None:
         colors += [c for c in named if c not in colors]
     if len(colors) != 2:
         return None
-    text = " ".join(tokens)
-    for cue in _KEEP_OUT.finditer(text):
-        after = text[cue.end() :].split()[:6]
-        kept = [next(iter(lx.COLOR_NAMES[w])) for w in after if w in lx.COLOR_NAMES]
-        if kept:
-            kept_out = kept[0]
-            reached = next(c for c in colors if c != kept_out)
-            return reached, kept_out
-    return None
+    kept_out = kept_out_colors(tokens)
+    if len(kept_out) != 1 or not kept_out <= set(colors):
+        return None
+    (avoided,) = kept_out
+    return next(c for c in colors if c != avoided), avoided
 
 
 def _stated_count(tokens: Sequence[str]) -> int | None:
@@ -507,10 +499,6 @@ def _segments_of(
 
 
 def _block_room(tokens: list[str], state: State) -> str | None:
-    """The colour of the room the one block ``tokens`` name stands in, if any."""
-    try:
-        block = resolve_block(describe_block(tokens), state)
-    except GroundingError:
-        return None
-    room = state.layout.room_at(block.x, block.y)
-    return room.color.value if room is not None else None
+    """The colour word of the room the one block ``tokens`` name stands in, if any."""
+    color = room_of_block(tokens, state)
+    return color.value if color is not None else None

@@ -28,7 +28,7 @@ from dataclasses import dataclass, replace
 from draggn.constants import Color, CommandKind, Outcome
 from draggn.errors import DraggnError, GroundingError, ModelError
 from draggn.grounding import describe_block, ground_step, resolve_block
-from draggn.grounding.mentions import loose_room_words
+from draggn.grounding.mentions import kept_out_colors, loose_room_words
 from draggn.grounding.temporal import bind_formula
 from draggn.language.anchors import COLOR_WORDS, ROOM_WORDS, names_a_block
 from draggn.language.lexicon import COLOR_NAMES, KEEP_OUT_WORDS
@@ -310,13 +310,7 @@ class Predictor:
             readings = (Alternative(Task((swapped,)), segment.confidence),)
         else:
             return None
-        asked = " or ".join(f"'{r.step.surface()}' ({r.confidence:.2f})" for r in readings)
-        message = f"not sure what '{segment.text}' means: its best reading {said}"
-        return GroundedStep(
-            segment.text, segment.step, segment.confidence, success=False,
-            message=f"{message}. Did you mean {asked}?" if readings else message,
-            outcome=Outcome.UNSURE, alternatives=readings,
-        )  # fmt: skip
+        return _asking(segment, said, readings)
 
     def _route_missing_a_room(self, segment: _Segment, state: State) -> GroundedStep | None:
         """Unsure when a route leaves out a room its words name: "go to the magenta room
@@ -333,17 +327,8 @@ class Predictor:
         if not left_out:
             return None
         rooms = " and ".join(f"the {c.value} room" for c in sorted(left_out, key=str))
-        readings = self._readings(segment, state)
-        asked = " or ".join(f"'{r.step.surface()}' ({r.confidence:.2f})" for r in readings)
-        message = (
-            f"not sure what '{segment.text}' means: its best reading ({step.surface()}) "
-            f"leaves out {rooms}, which the command names"
-        )
-        return GroundedStep(
-            segment.text, step, segment.confidence, success=False,
-            message=f"{message}. Did you mean {asked}?" if readings else message,
-            outcome=Outcome.UNSURE, alternatives=readings,
-        )  # fmt: skip
+        said = f"({step.surface()}) leaves out {rooms}, which the command names"
+        return _asking(segment, said, self._readings(segment, state))
 
     def _missing_object(self, segment: _Segment, state: State) -> GroundedStep | None:
         """Refused when the command names an object by a word the model never read and no
@@ -579,7 +564,7 @@ def _loose_room(segment: _Segment, state: State) -> GroundedStep | None:
 def _avoids_the_wrong_room(tokens: Sequence[str], step: Step) -> bool:
     """Whether a reach-avoiding reading swapped its rooms: the room the words keep out of
     (the first colour after "never", "avoid", "without"...) is the one it reaches."""
-    kept_out = _kept_out_colors(tokens)
+    kept_out = kept_out_colors(tokens)
     goal = DESCRIPTOR_COLOR.get(step.argument(Slot.AGENT_ROOM))
     avoided = DESCRIPTOR_COLOR.get(step.argument(Slot.AVOID_ROOM))
     return goal in kept_out and avoided not in kept_out
@@ -594,17 +579,6 @@ def _against_the_words(tokens: Sequence[str], step: Step) -> bool:
     return Slot.VIA_ROOM in slots or (
         Slot.AVOID_ROOM in slots and _avoids_the_wrong_room(tokens, step)
     )
-
-
-def _kept_out_colors(tokens: Sequence[str]) -> frozenset[Color]:
-    """The colours of the first room named after a keep-out word ("never enter the *yellow*
-    room"), within a few words of it; empty if none."""
-    for index, token in enumerate(tokens):
-        if token in KEEP_OUT_WORDS:
-            named = [t for t in tokens[index + 1 : index + 6] if t in COLOR_NAMES]
-            if named:
-                return COLOR_NAMES[named[0]]
-    return frozenset()
 
 
 def _with_room(step: Step, chosen: Color, meant: tuple[Color, ...]) -> list[Step]:
@@ -634,6 +608,22 @@ def _keeping(goal: Goal, placed: tuple[Proposition, ...]) -> Goal:
     return Goal(kept + goal.propositions) if kept else goal
 
 
+def _asking(segment: _Segment, said: str, readings: tuple[Alternative, ...]) -> GroundedStep:
+    """The robot unsure of ``segment`` because its best reading ``said`` something the words
+    do not: it asks about ``readings`` instead of moving."""
+    message = f"not sure what '{segment.text}' means: its best reading {said}"
+    return GroundedStep(
+        segment.text, segment.step, segment.confidence, success=False,
+        message=f"{message}. Did you mean {_did_you_mean(readings)}?" if readings else message,
+        outcome=Outcome.UNSURE, alternatives=readings,
+    )  # fmt: skip
+
+
+def _did_you_mean(readings: tuple[Alternative, ...]) -> str:
+    """ "'go to the green room' (0.42) or 'go left 1 step' (0.08)" """
+    return " or ".join(f"'{r.step.surface()}' ({r.confidence:.2f})" for r in readings)
+
+
 def _unsure_message(segment: _Segment, readings: tuple[Alternative, ...], threshold: float) -> str:
     """ "not sure what 'X' means (...): did you mean 'go to the green room' (0.42) or ...?" """
     head = (
@@ -642,8 +632,7 @@ def _unsure_message(segment: _Segment, readings: tuple[Alternative, ...], thresh
     )
     if not readings:
         return f"{head}; nothing this world can do fits it"
-    asked = " or ".join(f"'{r.step.surface()}' ({r.confidence:.2f})" for r in readings)
-    return f"{head}. Did you mean {asked}?"
+    return f"{head}. Did you mean {_did_you_mean(readings)}?"
 
 
 def _kind_of(kinds: set[UnitKind], steps: int) -> CommandKind | None:
