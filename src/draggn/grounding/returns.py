@@ -58,6 +58,12 @@ def _endings() -> tuple[tuple[str, ...], ...]:
 
 
 RETURN_ENDINGS = _endings()
+#: the endings by length, longest first: a command's last words are looked up, not compared
+#: with each of the endings in turn (there are over a thousand)
+_ENDINGS_BY_LENGTH = {
+    length: frozenset(e for e in RETURN_ENDINGS if len(e) == length)
+    for length in sorted({len(e) for e in RETURN_ENDINGS}, reverse=True)
+}
 
 
 @dataclass(frozen=True)
@@ -77,7 +83,14 @@ def split_return(tokens: Sequence[str], state: State) -> tuple[list[str], Return
     words = list(tokens)
     while words and words[-1] in _TRAILING:
         words.pop()
-    ending = next((e for e in RETURN_ENDINGS if tuple(words[-len(e) :]) == e), None)
+    ending = next(
+        (
+            tuple(words[-length:])
+            for length, endings in _ENDINGS_BY_LENGTH.items()
+            if length <= len(words) and tuple(words[-length:]) in endings
+        ),
+        None,
+    )
     if ending is None or len(words) == len(ending):
         return None
     start = robots_room_color(state)
