@@ -2,6 +2,7 @@
 
     .venv/bin/python benchmarks/dev_split.py --data ../shared/data/draggn2017 --arch h-draggn
         [--set field=value ...] [--seed 0] [--epochs 125] [--splits standard,unseen]
+        [--synthetic N]
 
 Two measurements, both from training data:
 
@@ -13,6 +14,10 @@ Two measurements, both from training data:
 
 Training as ``draggn reproduce --action-text words``: Adam, batch 16, learning rate 1e-3.
 ``--set`` overrides config fields (``--set dropout=0.2 --set shared_encoder=true``).
+``--synthetic N`` adds N synthetic commands of the paper's kinds, drawn as ``draggn sweep
+--synthetic`` draws them: none has a step that the dev set holds out (``Up 3``, ``Left 4``)
+or that the real unseen test holds out, so composition is still measured on pairs never
+trained on.
 """
 
 from __future__ import annotations
@@ -25,10 +30,11 @@ from typing import Any
 
 import torch
 
-from draggn.language.readers import Example, load_split
+from draggn.language.readers import Example, Split, load_split
 from draggn.language.schema import UnitKind
 from draggn.models import Architecture, GroundingModel, TrainingConfig, train_model
 from draggn.models.config import config_for_action_text
+from draggn.models.sweep import synthetic_examples
 
 DEV_FRACTION = 0.15
 UNSEEN_DEV_LABELS = ("Up 3", "Left 4")
@@ -50,6 +56,19 @@ def unseen_dev(data: str) -> tuple[list[Example], list[Example]]:
     train = _train(data, "unseen")
     held = [e for e in train if e.kind is UnitKind.ACTION and e.label in UNSEEN_DEV_LABELS]
     return [e for e in train if e not in held], held
+
+
+def with_synthetic(
+    data: str, train: list[Example], dev: list[Example], count: int
+) -> list[Example]:
+    """``train`` plus ``count`` synthetic commands, none with a step held out of ``train``.
+
+    The held-out steps are those of the dev set and of the real unseen test that ``train``
+    lacks; a split of these is what the sweep's synthetic draw reads them from.
+    """
+    unseen = load_split(data, "unseen")
+    held = Split("dev", train, [], [*dev, *unseen.test_actions], [])
+    return train + synthetic_examples(count, held)
 
 
 def accuracy(model: GroundingModel, examples: list[Example]) -> tuple[float, list[str]]:
@@ -78,15 +97,22 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--epochs", type=int, default=125)
     parser.add_argument("--splits", default="standard,unseen", help="which dev splits to run")
+    parser.add_argument("--synthetic", type=int, default=0, help="synthetic commands added")
     args = parser.parse_args()
     arch = Architecture(args.arch)
     overrides = {k: _value(v) for k, v in (item.split("=", 1) for item in args.set)}
     config = replace(config_for_action_text(arch, "words"), **overrides)
     training = TrainingConfig(epochs=args.epochs, learning_rate=1e-3)
-    row: dict[str, Any] = {"arch": arch.value, "seed": args.seed, "set": overrides}
+    row: dict[str, Any] = {
+        "arch": arch.value,
+        "seed": args.seed,
+        "set": overrides,
+        "synthetic": args.synthetic,
+    }
     carve = {"standard": standard_dev, "unseen": unseen_dev}
     for name in args.splits.split(","):
         train, dev = carve[name](args.data)
+        train = with_synthetic(args.data, train, dev, args.synthetic)
         model = train_model(arch, train, seed=args.seed, config=config, training=training)
         row[f"{name}_epoch_seconds"] = model.metrics["seconds"] / len(model.metrics["epochs"])
         for kind in UnitKind:

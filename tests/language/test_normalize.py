@@ -72,3 +72,44 @@ def test_examples(typed: str, normal: str) -> None:
 )
 def test_trailing_punctuation_never_changes_the_text(command: str, tail: list[str]) -> None:
     assert normalize_text(command + "".join(tail)) == command
+
+
+@pytest.mark.parametrize(
+    ("typed", "normal"),
+    [
+        ("N x3", "north 3"),
+        ("W x2, S x1", "west 2 , south 1"),
+        ("n n e", "north , north , east"),
+        ("n,n,w", "north , north , west"),
+        ("e 2 then n", "east 2 , north"),
+    ],
+)
+def test_a_route_of_compass_letters_is_spelled_out(typed: str, normal: str) -> None:
+    assert normalize_text(typed) == normal
+
+
+@given(
+    st.lists(st.sampled_from(["n", "s", "e", "w", "x2", "3", ","]), min_size=1, max_size=6),
+    st.sampled_from(["go", "the", "red", "room", "and", "please"]),
+)
+def test_compass_letters_among_other_words_are_left_to_the_reader(
+    letters: list[str], word: str
+) -> None:
+    """Only a whole command of compass letters is a route: with any other word in it, "n"
+    stays the shorthand it is elsewhere ("go up n then right"), and "e" or "w" stay as typed."""
+    text = " ".join([word, *letters])
+    assert not {"north", "south", "east", "west"} & set(normalize_text(text).split())
+
+
+@pytest.mark.parametrize(
+    ("typed", "normal"),
+    [
+        ("🪑➡️ green room", "chair to green room"),
+        ("🧺 to blue pls 🙏", "basket to blue please"),
+        ("🎒 → magenta 😊", "backpack to magenta"),
+        ("go ➡️ north 🙂", "go north"),
+        ("chair => yellow", "chair to yellow"),
+    ],
+)
+def test_pictures_of_objects_are_their_words_and_arrows_say_to(typed: str, normal: str) -> None:
+    assert normalize_text(typed) == normal

@@ -219,3 +219,34 @@ def _only_firsts_dropped(kept: list[str], typed: list[str]) -> bool:
         elif token != "first":
             return False
     return position == len(kept)
+
+
+@pytest.mark.parametrize(
+    ("text", "segments"),
+    [
+        ("go to the red room first , and after that go to the green room , never stepping "
+         "into the yellow room",
+         ["go to the red room", ", and after that go to the green room , never stepping into "
+          "the yellow room"]),
+        ("go to the red room and then go to the yellow room , avoiding the magenta room",
+         ["go to the red room", "and then go to the yellow room , avoiding the magenta room"]),
+        ("go to the green room , the red room and then the yellow room",
+         ["go to the green room", ", the red room", "and then the yellow room"]),
+    ],
+)  # fmt: skip
+def test_a_route_that_keeps_out_of_a_room_or_lists_rooms_is_its_visits(text, segments) -> None:
+    """The keep-out at its end is for the whole route (the Grounding Module applies it to
+    every goal), and a room listed after a visit is the next visit."""
+    assert segment_command(text) == segments
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "go to the green room , avoiding the red room",
+        "go to the red room , the big 1",
+        "take the basket to the red room , then go to the green room , avoiding the blue room",
+    ],
+)
+def test_one_goal_with_a_keep_out_or_an_aside_stays_one(text: str) -> None:
+    assert len(segment_command(text)) == 1

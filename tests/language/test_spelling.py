@@ -11,7 +11,14 @@ from hypothesis import strategies as st
 from draggn.language.english import english_count
 from draggn.language.lexicon import FILLER_WORDS, KEYWORD_SENSES, KEYWORDS
 from draggn.language.noise import typo
-from draggn.language.spelling import KEYWORD_RATIO, Correction, SpellingCorrector
+from draggn.language.spelling import (
+    KEYWORD_RATIO,
+    MAX_PIECES,
+    MIN_PIECE,
+    Correction,
+    SpellingCorrector,
+    _split_into,
+)
 from draggn.models.reading import likely_typos
 
 VOCABULARY = ["the", "go", "to", "room", "take", "push", "into", "steps", "then", "goto", "it"]
@@ -166,3 +173,46 @@ def test_a_known_word_typed_without_its_apostrophe_is_that_word(typed: str, read
 
 def test_without_the_apostrophe_word_in_the_vocabulary_nothing_is_invented() -> None:
     assert CORRECTOR.correct_word("dont") != "don't"
+
+
+def _split_reference(word: str, known: frozenset[str], limit: int) -> list[str] | None:
+    """The plain recursion the dynamic programme replaced: the first cut, shortest head
+    first, that leaves a split with the fewest pieces."""
+    if limit == 0:
+        return None
+    if word in known and limit < MAX_PIECES:
+        return [word]
+    best: list[str] | None = None
+    for cut in range(MIN_PIECE, len(word) - MIN_PIECE + 1):
+        if word[:cut] not in known:
+            continue
+        rest = _split_reference(word[cut:], known, limit - 1)
+        if rest is not None and (best is None or 1 + len(rest) < len(best)):
+            best = [word[:cut], *rest]
+    return best
+
+
+PIECES = ["go", "to", "the", "green", "room", "gr", "een", "ro", "om", "goto", "he", "it"]
+
+
+@given(
+    st.lists(st.sampled_from(PIECES), min_size=1, max_size=7),
+    st.sets(st.sampled_from(PIECES), min_size=1),
+)
+def test_glued_words_split_as_the_plain_recursion_splits_them(pieces, known) -> None:
+    """As the corrector asks: a word it does not know, at most :data:`MAX_PIECES` pieces."""
+    word = "".join(pieces)
+    words = frozenset(known) - {word}
+    assert _split_into(word, words, MAX_PIECES) == _split_reference(word, words, MAX_PIECES)
+
+
+def test_a_whole_command_typed_without_spaces_is_split() -> None:
+    corrector = SpellingCorrector(["go", "to", "the", "green", "room"], KEYWORDS, KEYWORD_SENSES)
+    assert corrector.correct_word("gotothegreenroom") == "go to the green room"
+
+
+@pytest.mark.parametrize(("typed", "read"), [("teh", "the"), ("hte", "the"), ("ot", None)])
+def test_two_swapped_letters_of_a_short_word_are_a_slip(typed: str, read: str | None) -> None:
+    """ "teh" is no English word and "the" with two letters swapped; a two-letter word is
+    too short to tell."""
+    assert CORRECTOR.correct_word(typed) == read

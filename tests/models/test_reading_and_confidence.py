@@ -16,6 +16,7 @@ from draggn.models import GroundingConfig, train_model, understand
 from draggn.models.reading import (
     bare_colors,
     read_as_going,
+    read_as_shapes,
     read_tokens,
     taking_back,
     training_vocabulary,
@@ -296,3 +297,63 @@ def test_a_colour_alone_after_a_way_there_is_a_room(typed: str, read: str) -> No
 def test_reading_colours_as_rooms_twice_changes_nothing_more(words: list[str]) -> None:
     once, _ = bare_colors(words)
     assert bare_colors(once) == (once, [])
+
+
+def test_names_of_a_shape_the_vocabulary_lacks_are_read_as_the_shape(reader) -> None:
+    """ "rucksack" is the backpack's, "tub" the basket's (the lexicon's shape words); a word
+    naming two shapes ("bag": bag or backpack) or none is left for the grounding to judge."""
+    vocabulary = reader.vocabulary
+    assert "basket" in vocabulary and "tub" not in vocabulary
+    words, corrections = read_as_shapes(["push", "the", "tub", "to", "red"], vocabulary)
+    assert words == ["push", "the", "basket", "to", "red"]
+    assert [(c.typed, c.read_as) for c in corrections] == [("tub", "basket")]
+    assert read_as_shapes(["the", "lamp"], vocabulary) == (["the", "lamp"], [])
+
+
+@pytest.mark.parametrize(
+    ("typed", "read"),
+    [
+        ("head over to the green zone . no wait i meant the red zone",
+         "head over to the red zone"),
+        ("go to the red room . oops , i meant the yellow room", "go to the yellow room"),
+        ("move the backpack to the magenta room no wait , the red room",
+         "move the backpack to the red room"),
+        ("put the bag in the yellow room . i mean the green bag , the 1 in the magenta room",
+         "put the green bag in the yellow room"),
+        ("take the basket to the green room . actually no , go to the red room",
+         "go to the red room"),
+        ("go to the red room . wait there", "go to the red room . wait there"),
+        ("go to the red room no the green room", "go to the red room no the green room"),
+    ],
+)  # fmt: skip
+def test_what_is_taken_back_is_replaced_by_what_was_meant(typed: str, read: str) -> None:
+    """A room, a block or a whole sentence; "no" alone takes nothing back without a comma
+    or a sentence's end before it."""
+    words, corrections = taking_back(typed.split())
+    assert " ".join(words) == read
+    assert bool(corrections) == (read != typed)
+
+
+@pytest.mark.parametrize(
+    ("typed", "read"),
+    [
+        ("leave the chair where it is and just go to the yellow room",
+         "just go to the yellow room"),
+        ("leave the chair alone , just go to the yellow room", "just go to the yellow room"),
+        ("basket to the green room , backpack stays put , then you go to the magenta room",
+         "basket to the green room , then you go to the magenta room"),
+        ("go to the red room and don't touch the basket", "go to the red room"),
+        ("don't move the chair into the red room", "don't move the chair into the red room"),
+        ("take the basket to the red room and leave it there",
+         "take the basket to the red room and leave it there"),
+        ("i need the chair in the red room for dinner , so please drag it over there",
+         "put the chair in the red room for dinner"),
+        ("the green bag should be in the green room . please move it",
+         "put the green bag in the green room"),
+        ("the basket belongs in the blue room", "put the basket in the blue room"),
+    ],
+)  # fmt: skip
+def test_blocks_left_be_and_wishes_for_where_a_block_is(typed: str, read: str) -> None:
+    """A block left as it is asks for nothing; a wish for where a block should be is the
+    errand, and the request to do it after the wish says nothing more."""
+    assert " ".join(without_wrappers(typed.split())) == read

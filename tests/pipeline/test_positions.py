@@ -135,6 +135,12 @@ def test_rooms_on_a_side_touch_the_outermost_edge(world: str) -> None:
          "push it into the yellow room"),
         ("four", "go to the room diagonally across from the 1 you're in", "go to the red room"),
         ("four", "go to the room diagonally opposite the yellow room", "go to the green room"),
+        ("four", "go to the room left of yellow", "go to the red room"),
+        ("four", "go to the room diagonally opposite your", "go to the red room"),
+        ("four", "go to the room right of the chair's room", "go to the yellow room"),
+        ("five", "move the chair into the room to its left", "move the chair into the red room"),
+        ("four", "go to the room where the chair is , then to the room to its right",
+         "go to the room where the chair is , then to the yellow room"),
     ],
 )  # fmt: skip
 def test_a_room_beside_another_is_the_one_room_sharing_that_wall(world, text, read) -> None:
@@ -190,3 +196,37 @@ def test_the_predictor_refuses_a_room_beside_no_one_room(predictor) -> None:
     result = predictor.run("go to the room above the red room", classic_state())
     assert not result.success and len(result.trace) == 1
     assert "'the room above the red room' is no one room here" in (result.message or "")
+
+
+@pytest.mark.parametrize(
+    ("world", "text", "read"),
+    [
+        ("four", "go to the room beneath the blue 1 and then to the room left of that",
+         "go to the yellow room and then to the red room"),
+        ("five", "go to the green room , then to the room right of that 1",
+         "go to the green room , then to the blue room"),
+    ],
+)  # fmt: skip
+def test_that_room_is_the_room_named_just_before(world: str, text: str, read: str) -> None:
+    """ "That" is the room the words name last before it, as earlier phrases left them: the
+    first phrase is resolved before the second is read."""
+    words, _ = resolve_positions(text.split(), WORLDS[world])
+    assert " ".join(words) == read
+
+
+def test_that_room_with_no_room_before_it_is_reported_not_guessed() -> None:
+    text = ["go", "to", "the", "room", "left", "of", "that"]
+    assert resolve_positions(text, WORLDS["four"]) == (text, [])
+    assert unresolved_places(text, WORLDS["four"]) == ("the room left of that",)
+
+
+@pytest.mark.parametrize(
+    ("world", "text", "read"),
+    [
+        ("five", "go to the bottom right corner room", "go to the yellow room"),
+        ("four", "take the chair to the top left corner room", "take the chair to the green room"),
+    ],
+)  # fmt: skip
+def test_a_corner_room_is_the_room_in_that_corner(world: str, text: str, read: str) -> None:
+    words, _ = resolve_positions(text.split(), WORLDS[world])
+    assert " ".join(words) == read

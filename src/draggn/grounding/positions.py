@@ -29,7 +29,7 @@ These phrases are read from every word of the command, known to the model or not
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 from draggn.errors import GroundingError
 from draggn.grounding.mentions import describe_block
@@ -51,8 +51,9 @@ from draggn.world.state import State
 _SIDE = phrase_alternation(SIDE_WORDS)
 _COLORS = phrase_alternation(COLOR_NAMES)
 _SHAPES = phrase_alternation(SHAPE_NAMES)
-#: one or two side words, perhaps "hand" or "side" after them ("the right hand room")
-_PLACE = rf"(?P<place>(?:{_SIDE})(?: (?:{_SIDE}))?)(?: hand)?(?: side)?"
+#: one or two side words, perhaps "hand", "side" or "corner" after them ("the right hand
+#: room", "the top left corner room")
+_PLACE = rf"(?P<place>(?:{_SIDE})(?: (?:{_SIDE}))?)(?: hand)?(?: side| corner)?"
 _COLOR = rf"(?P<color>{_COLORS})"
 _ROOM = rf"(?:{phrase_alternation(ROOM_NAMES)})"
 #: "one" as a room, read as the number 1 by then; never before a step noun ("the left 1 step")
@@ -78,9 +79,12 @@ _BESIDE = phrase_alternation(BESIDE_WORDS)
 #: what a room is beside: the robot's room, the block's, or a room named by its colour
 _REFERENCE = (
     r"(?P<reference>this (?:1|room)|here|where you are|you(?:rself)?(?: are| now)?"
+    r"|yours?(?: room| 1)?"
     r"|the (?:1|room) (?:you're|you are|it's|it is|you're standing) in"
+    rf"|the (?P<whose>(?:{_COLORS} )?(?:{_SHAPES}))'s (?:room|1)"
     rf"|(?P<it>it(?! is| 's)|the (?:{_COLORS} )?(?:{_SHAPES}))"
-    rf"|the (?P<rcolor>{_COLORS}) (?:room|1))"
+    r"|(?P<that>that(?: 1| room)?)"
+    rf"|(?:the )?(?P<rcolor>{_COLORS})(?: (?:room|1))?(?! (?:{_SHAPES})\b))"
 )
 _CLOSE = r"(?:that is |that's |which is )?(?:directly |just |right |immediately )?"
 #: "the room to the left of this one", "the room directly below the red room", "the room
@@ -91,7 +95,8 @@ _NEXT_TO = re.compile(
     rf"(?:(?:(?:to|on) the )?(?:(?P<beside>{_BESIDE})(?: side)?(?: of| from| to)?|next to|beside"
     r"|(?P<diagonal>diagonal(?:ly)? (?:across|opposite)(?: from| to| of)?"
     r"|(?:across|opposite) diagonally(?: from| to)?))"
-    rf" {_REFERENCE}|(?:to|on) your (?P<yours>{_BESIDE})(?: side| hand side)?)(?=$| )"
+    rf" {_REFERENCE}|(?:to|on) your (?P<yours>{_BESIDE})(?: side| hand side)?"
+    rf"|(?:to|on) its (?P<its>{_BESIDE})(?: side| hand side)?)(?=$| )"
 )
 
 
@@ -101,7 +106,7 @@ def resolve_positions(words: Sequence[str], state: State) -> tuple[list[str], li
     layout = state.layout
     text = " ".join(words)
     rewrites: list[Correction] = []
-    text = _NEXT_TO.sub(lambda m: _beside(m, words, state, rewrites), text)
+    text = _sub_in_turn(_NEXT_TO, text, lambda m, t: _beside(m, t, words, state, rewrites))
     text = _PLACED.sub(lambda m: _placed(m, layout, rewrites), text)
     text = _BEFORE.sub(lambda m: _placed(m, layout, rewrites), text)
     text = _BARE.sub(lambda m: _placed_bare(m, layout, rewrites), text)
@@ -165,7 +170,7 @@ def unresolved_places(words: Sequence[str], state: State) -> tuple[str, ...]:
     still name a room by its words, as "go to the top" names a direction.)"""
     text = " ".join(words)
     found = _NEXT_TO.finditer(text)
-    return tuple(m.group(0) for m in found if _beside_room(m, words, state) is None)
+    return tuple(m.group(0) for m in found if _beside_room(m, text, words, state) is None)
 
 
 def rooms_beside(room: Room, side: str | None, layout: Layout) -> list[Room]:
@@ -208,10 +213,28 @@ def _shares_wall(room: Room, other: Room, side: str) -> bool:
     }[side]
 
 
-def _beside(
-    match: re.Match[str], words: Sequence[str], state: State, rewrites: list[Correction]
+def _sub_in_turn(
+    pattern: re.Pattern[str], text: str, replace: Callable[[re.Match[str], str], str]
 ) -> str:
-    room = _beside_room(match, words, state)
+    """``pattern.sub`` that rewrites one match at a time, left to right, each seeing the
+    text as the ones before left it: "the room below the blue one and then the room left
+    of *that*" needs to know which room the first phrase was."""
+    position = 0
+    while (match := pattern.search(text, position)) is not None:
+        replacement = replace(match, text)
+        text = text[: match.start()] + replacement + text[match.end() :]
+        position = match.start() + max(len(replacement), 1)
+    return text
+
+
+def _beside(
+    match: re.Match[str],
+    text: str,
+    words: Sequence[str],
+    state: State,
+    rewrites: list[Correction],
+) -> str:
+    room = _beside_room(match, text, words, state)
     if room is None:
         return match.group(0)
     read_as = f"the {room.color.value} room"
@@ -219,12 +242,14 @@ def _beside(
     return read_as
 
 
-def _beside_room(match: re.Match[str], words: Sequence[str], state: State) -> Room | None:
+def _beside_room(
+    match: re.Match[str], text: str, words: Sequence[str], state: State
+) -> Room | None:
     """The one room a "the room beside ..." match names, if its colour names it alone."""
-    reference = _reference_room(match, words, state)
+    reference = _reference_room(match, text, words, state)
     if reference is None:
         return None
-    beside = match.group("beside") or match.group("yours")
+    beside = match.group("beside") or match.group("yours") or match.group("its")
     if match.group("diagonal"):
         found = rooms_diagonal(reference, state.layout)
     else:
@@ -234,15 +259,31 @@ def _beside_room(match: re.Match[str], words: Sequence[str], state: State) -> Ro
     return found[0]
 
 
-def _reference_room(match: re.Match[str], words: Sequence[str], state: State) -> Room | None:
+def _reference_room(
+    match: re.Match[str], text: str, words: Sequence[str], state: State
+) -> Room | None:
     """The room a room is said to be beside: by its colour, the block's ("the one it's
-    in"), or the robot's ("this one", "here")."""
+    in", "the chair's room", "its left"), the one named just before ("that one"), or the
+    robot's ("this one", "here")."""
     layout = state.layout
-    if match.group("rcolor"):
-        rooms = [r for r in layout.rooms if r.color in COLOR_NAMES[match.group("rcolor")]]
+    color = match.group("rcolor")
+    if match.group("that"):
+        named = re.findall(rf"\bthe ({_COLORS}) (?:room|1)\b", text[: match.start()])
+        color = named[-1] if named else None
+        if color is None:
+            return None
+    if color:
+        rooms = [r for r in layout.rooms if r.color in COLOR_NAMES[color]]
         return rooms[0] if len(rooms) == 1 else None
     reference = match.group("reference") or ""
-    if match.group("it") or re.search(r"\bit(?:'s| is)\b", reference):
+    if match.group("whose"):
+        reference = "the " + match.group("whose")
+    if (
+        match.group("it")
+        or match.group("its")
+        or match.group("whose")
+        or re.search(r"\bit(?:'s| is)\b", reference)
+    ):
         named = reference.split(" ") if reference.startswith("the ") else list(words)
         try:
             block = resolve_block(describe_block(named), state)

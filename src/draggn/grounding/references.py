@@ -37,15 +37,13 @@ from draggn.constants import Color
 from draggn.errors import GroundingError
 from draggn.grounding.mentions import describe_block
 from draggn.grounding.module import BlockDescription, resolve_block
-from draggn.language.anchors import COLOR_WORDS
+from draggn.language.anchors import COLOR_WORDS, STEP_WORDS
 from draggn.language.lexicon import (
     CARRY,
     COLOR_NAMES,
     OBJECT_NAMES,
     ROOM_NAMES,
     SHAPE_NAMES,
-    SINGULAR_NOUN,
-    STEP_NOUNS,
 )
 from draggn.language.normalize import phrase_alternation
 from draggn.language.spelling import Correction
@@ -124,6 +122,12 @@ _HOLDING = [
     re.compile(rf"\bthe room (?:containing|holding|housing) the {_OBJECT}\b"),
     re.compile(rf"\bthe room where is the {_OBJECT}\b"),  # as the word order of many tongues
 ]
+#: a question about where a block is, then "go there": "where's the basket ? go to that
+#: room" goes to the basket's room
+_ASKED_WHERE = re.compile(
+    rf"\b(?:where is|where's|wheres|where) the {_OBJECT} (?:\.|,) (?P<verb>(?:then |so |ok )?"
+    r"(?:go|head|walk|move|run|get))(?: to| into| over to)? (?:that room|there|that 1|it)\b"
+)
 #: a block named by the room it stands in: "the thing in the green room", "the object
 #: that's in the magenta room"
 _IN_THE_ROOM = re.compile(
@@ -137,7 +141,7 @@ _IN_THE_ROOM = re.compile(
 _COLOR_ONE = re.compile(
     rf"\b(?P<verb>{_CARRY_VERB}) (?P<det>the|that|this) "
     r"(?P<color>[a-z]+) (?:one|1)\b"
-    rf"(?! (?:{'|'.join(sorted({w for w, _ in STEP_NOUNS} | set(SINGULAR_NOUN.values())))})\b)"
+    rf"(?! (?:{'|'.join(sorted(STEP_WORDS))})\b)"
 )
 
 
@@ -174,7 +178,16 @@ def resolve_holding(words: Sequence[str], state: State) -> tuple[list[str], list
     for pattern in _HOLDING:
         text = pattern.sub(lambda m: _by_contents(m, state, rewrites), text)
     text = _IN_THE_ROOM.sub(lambda m: _by_its_room(m, state, rewrites), text)
+    text = _ASKED_WHERE.sub(lambda m: _going_where_it_is(m, state, rewrites), text)
     return (text.split(" ") if text else []), rewrites
+
+
+def _going_where_it_is(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
+    """ "where's the basket ? go to that room" -> "go to the red room"."""
+    color = room_of_block(match.group("object").split(" "), state)
+    if color is None:
+        return match.group(0)
+    return _rewrite(match, f"{match.group('verb')} to the {color.value} room", rewrites)
 
 
 def _by_its_room(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:

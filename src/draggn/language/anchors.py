@@ -19,6 +19,11 @@ from draggn.language import lexicon as lx
 #: words that name a room; a colour names a room too unless a door follows it ("blue door")
 ROOM_WORDS = lx.ROOM_NAMES
 COLOR_WORDS = frozenset(lx.COLOR_NAMES)
+#: the words that count steps, one or many ("steps", "step", "spaces", "times"); not
+#: "move", far more often the verb ("move the basket") than the noun ("two moves")
+STEP_WORDS = (frozenset(w for w, _ in lx.STEP_NOUNS) | frozenset(lx.SINGULAR_NOUN.values())) - {
+    "move"
+}
 DOOR_WORDS = lx.DOOR_NAMES
 #: words that name a block (its shape, or "the object"); "one" alone names none
 BLOCK_NAMES: frozenset[str] = frozenset(lx.SHAPE_NAMES) | (lx.OBJECT_NAMES - {"one"})

@@ -229,7 +229,8 @@ GOING_UP_VERBS: frozenset[str] = frozenset({"end", "wind", "finish", "hurry", "s
 #: read with or without commas between them ("no , wait")
 SELF_CORRECTIONS: tuple[str, ...] = (
     "no wait", "sorry i meant", "sorry i mean", "i meant", "i mean", "no sorry", "sorry",
-    "actually", "or rather", "no",
+    "actually", "or rather", "no", "oops", "whoops", "my bad", "scratch that", "make that",
+    "i meant to say",
 )  # fmt: skip
 #: thanks, which end or follow a request and ask for nothing: dropped with the "and" or
 #: comma that joins them ("red room, please & thank you" is "red room, please")
@@ -240,6 +241,8 @@ COURTESIES: tuple[str, ...] = (
     "when you get a chance", "when you get the chance", "when you have a moment",
     "when you can", "if you can", "if you could", "if possible", "if you don't mind",
     "if that's ok", "if that's okay", "that's all i ask", "that is all", "that's all",
+    "if it is not too much trouble", "if it's not too much trouble",
+    "if it isn't too much trouble", "if it's no trouble", "if you would",
 )  # fmt: skip
 #: the ways people open a request before saying what to do ("i'd like you to go ..."): they
 #: ask for nothing themselves, and words of them the models never read leave odd pieces
@@ -390,9 +393,22 @@ SHAPE_WORDS: dict[Shape, Bank] = {
         ("laundry basket", 0.1),
         ("baskets", 0.0),
         ("hamper", 0.0),
+        ("tub", 0.0),
     ),
-    Shape.CHAIR: (("chair", 5.0), ("seat", 0.3), ("stool", 0.2), ("chairs", 0.0)),
-    Shape.BAG: (("bag", 3.0), ("sack", 0.3), ("purse", 0.2), ("bags", 0.0)),
+    Shape.CHAIR: (
+        ("chair", 5.0),
+        ("seat", 0.3),
+        ("stool", 0.2),
+        ("chairs", 0.0),
+        ("armchair", 0.0),
+    ),
+    Shape.BAG: (
+        ("bag", 3.0),
+        ("sack", 0.3),
+        ("purse", 0.2),
+        ("bags", 0.0),
+        ("handbag", 0.0),
+    ),
     Shape.BACKPACK: (
         ("backpack", 3.0),
         ("bag", 1.0),
@@ -400,8 +416,17 @@ SHAPE_WORDS: dict[Shape, Bank] = {
         ("backpacks", 0.0),
         ("rucksack", 0.0),
         ("knapsack", 0.0),
+        ("daypack", 0.0),
     ),
 }
+
+#: pictures people type for the objects ("🪑 to the green room"): read as the object's word,
+#: where any other emoji says nothing and is dropped
+OBJECT_EMOJI: dict[str, str] = {
+    "\N{BASKET}": "basket", "\N{CHAIR}": "chair", "\N{SCHOOL SATCHEL}": "backpack",
+    "\N{HANDBAG}": "bag", "\N{POUCH}": "bag", "\N{SHOPPING BAGS}": "bag",
+    "\N{WASTEBASKET}": "bin",
+}  # fmt: skip
 
 #: what people call each colour: the colour's own word first, then words they also used
 COLOR_WORDS: dict[Color, Bank] = {
@@ -614,6 +639,7 @@ SAYINGS: dict[str, str] = {
     "on no account": "never", "set foot in": "enter", "set foot into": "enter",
     "step foot in": "enter", "setting foot in": "entering", "that lies": "that is",
     "which lies": "which is", "located": "", "situated": "", "in that order": "",
+    "whatever you do": "", "no matter what": "", "at all costs": "",
 }  # fmt: skip
 #: a room named by how it looks ("{c}": a colour word)
 ROOM_LOOKS: tuple[str, ...] = (

@@ -10,7 +10,8 @@ this function, in training and at inference alike:
    lower case.
 2. Emoji, pictographs, control and format characters (zero-width joiners, variation
    selectors), and symbols of every kind are dropped; ``&`` and ``+`` between words read as
-   "and".
+   "and", arrows as "to", and the pictures of objects as their words ("🪑" is "chair",
+   :data:`~draggn.language.lexicon.OBJECT_EMOJI`).
 3. Punctuation that ends or joins clauses (``, ; : . ! ?`` and runs of them, "...", "?!")
    becomes one boundary mark: ``.`` where the run holds a sentence end, else ``,``. Any
    other punctuation (quotes, brackets, dashes, slashes, ``*``, ``#``) becomes a space;
@@ -32,7 +33,7 @@ import re
 import unicodedata
 from collections.abc import Iterable
 
-from draggn.language.lexicon import ABBREVIATIONS, NEGATION_STEMS
+from draggn.language.lexicon import ABBREVIATIONS, HEADING, NEGATION_STEMS, OBJECT_EMOJI
 
 #: clause punctuation that ends a sentence (kept as ".") or only joins clauses (kept as ",")
 SENTENCE_ENDS = frozenset(".!?")
@@ -57,7 +58,17 @@ def phrase_alternation(phrases: Iterable[str]) -> str:
 
 _SHORTHAND = re.compile(rf"(?<![\w/])(?:{phrase_alternation(ABBREVIATIONS)})(?![\w/])")
 #: an arrow says where something goes: "chair -> yellow room" is "chair to yellow room"
-_ARROW = re.compile(r"\s*(?:-+>|=+>|[\u2192\u27f6])\s*")
+_ARROW = re.compile(r"\s*(?:-+>|=+>|[\u2192\u27f6\u27a1\u21d2\u279c\u2794]\ufe0f?)\s*")
+#: ... except before a direction, which says the way itself: "go ➡️ north" is "go north"
+_DIRECTION = re.compile(rf"(?:{phrase_alternation(HEADING)})\b")
+#: compass letters as terse people type a route: "n x3", "w x2 , s x1", "n n e", "n,n,w"
+_COMPASS = {"n": "north", "s": "south", "e": "east", "w": "west"}
+_COMPASS_ITEM = (
+    r"(?<![a-z])(?:north|south|east|west|[nsew])(?: ?x ?\d+(?!\w)| \d+(?!\w)|(?![a-z\d]))"
+)
+_COMPASS_ROUTE = re.compile(
+    rf"^\s*{_COMPASS_ITEM}(?:(?:\s*,\s*|\s+|\s*then\s*){_COMPASS_ITEM})*\s*$"
+)
 _SPLIT_NEGATION = re.compile(rf"\b({'|'.join(NEGATION_STEMS)})n t\b")
 
 
@@ -70,8 +81,9 @@ def normalize_text(text: str) -> str:
     'go up 3 steps , then left two'
     """
     text = unicodedata.normalize("NFKC", text).lower()
+    text = _compass_route(text)
     text = _SHORTHAND.sub(lambda m: ABBREVIATIONS[m.group(0)], text)
-    text = _ARROW.sub(" to ", text)
+    text = _ARROW.sub(lambda m: " " if _DIRECTION.match(text, m.end()) else " to ", text)
     characters = [_replacement(text, i) for i in range(len(text))]
     text = "".join(characters)
     text = _BOUNDARY_RUN.sub(_one_mark, text)
@@ -81,11 +93,32 @@ def normalize_text(text: str) -> str:
     return _strip_edge_marks(text)
 
 
+def _compass_route(text: str) -> str:
+    """A whole command of compass letters spelled out: "n x3" is "north 3", "w x2, s x1"
+    is "west 2 , south 1", "n n e" is "north , north , east". Only a whole command of them,
+    with a count or more than one: elsewhere "n" is "and", "e" and "w" anything."""
+    if not _COMPASS_ROUTE.match(text):
+        return text
+    items = re.findall(_COMPASS_ITEM, text)
+    letters = any(item[0] in _COMPASS and not item[1:2].isalpha() for item in items)
+    if not letters or (len(items) < 2 and not re.search(r"\d", text)):
+        return text
+    return " , ".join(_compass_item(item) for item in items)
+
+
+def _compass_item(item: str) -> str:
+    direction, count = re.fullmatch(r"([a-z]+) ?x? ?(\d*)", item).groups()  # type: ignore[union-attr]
+    direction = _COMPASS.get(direction, direction)
+    return f"{direction} {count}" if count else direction
+
+
 def _replacement(text: str, index: int) -> str:
     """What one character becomes: itself, a space, a boundary mark, or " and "."""
     character = text[index]
     if character.isalnum() or character.isspace():
         return character
+    if character in OBJECT_EMOJI:
+        return f" {OBJECT_EMOJI[character]} "
     if character in _APOSTROPHES:
         inside_word = 0 < index < len(text) - 1 and (
             text[index - 1].isalpha() and text[index + 1].isalpha()

@@ -385,6 +385,13 @@ def _color_word(descriptor: str) -> str:
     return DESCRIPTOR_COLOR[descriptor].value
 
 
+def said_keeping_out(step: Step, keep_out: tuple[Color, ...] = ()) -> str:
+    """The step said plainly, with the rooms it keeps out of besides what its unit says:
+    "take the block to the green room, never entering the yellow room"."""
+    kept = " or ".join(f"the {color.value} room" for color in keep_out)
+    return f"{step.surface()}, never entering {kept}" if kept else step.surface()
+
+
 @dataclass(frozen=True, slots=True)
 class Task:
     """A grounded-in-language task: one step, or several for a compound command."""

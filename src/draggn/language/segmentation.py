@@ -118,18 +118,50 @@ def _goal_segments(goal: list[str]) -> list[str]:
     """One goal description as its segments: one, or one per room of a route (rule 5)."""
     visits: list[list[str]] = []
     for clause in _clauses_of_a_route(goal):
-        if visits and names_a_room(visits[-1]) and _goes_on(clause) and names_a_room(clause):
+        listed = bool(visits) and _listed_room(clause) and _visited_room(visits[-1]) is not None
+        if visits and names_a_room(visits[-1]) and (_goes_on(clause) or listed):
             visits.append(list(clause))
         elif visits:
             visits[-1] += clause
         else:
             visits.append(list(clause))
     rooms = [_visited_room(visit) for visit in visits]
+    if len(rooms) > 1 and rooms[-1] is None:  # "..., then to the green room, avoiding red"
+        rooms[-1] = _visited_keeping_out(visits[-1])
     plain_route = all(rooms) and all(a != b for a, b in pairwise(rooms))
     if len(visits) < 2 or not plain_route:
         return [" ".join(goal)]
     # "go to the red room first | , then ...": the order is now the segments'
     return [" ".join(t for t in visit if t != "first") for visit in visits]
+
+
+def _listed_room(clause: list[str]) -> bool:
+    """Whether a clause is a room after a comma and nothing more: ", the red room" in a list
+    of rooms to go to ("go to the green room, the red room and then the yellow room"). Not
+    "and the green room", which may be both rooms at once."""
+    words = [t for t in clause if t not in CONNECTIVES and t not in PUNCTUATION and t != "the"]
+    bare = len(words) in (1, 2) and words[0] in COLOR_WORDS and words[1:] in ([], ["room"])
+    return bare and clause[0] == ","
+
+
+#: words that keep a way out of a room ("..., never stepping into yellow")
+_KEEPING_OUT = frozenset(("avoid", "avoiding", "without", "never", "not"))
+
+
+def _visited_keeping_out(visit: list[str]) -> str | None:
+    """The room of a visit that ends a route and keeps out of a room on the way: "then go to
+    the green room | , never stepping into the yellow room". The keep-out holds for the
+    whole route (the Grounding Module applies it to every goal), so the route is still a
+    sequence of visits."""
+    first, *rest = split_on_boundaries(visit)
+    kept_out = [clause for clause in rest if _KEEPING_OUT & set(clause) or _negates(clause)]
+    if not rest or len(kept_out) != len(rest):
+        return None
+    return _visited_room(first)
+
+
+def _negates(clause: list[str]) -> bool:
+    return any(map(_is_negation, clause))
 
 
 def _clauses_of_a_route(goal: list[str]) -> list[list[str]]:

@@ -66,7 +66,7 @@ TYPO_RATIO = 20
 #: (``benchmarks/robustness.py --archs '' --on train``)
 KEYWORD_RATIO = 1
 #: the most pieces a glued word is split into, and the shortest piece
-MAX_PIECES = 3
+MAX_PIECES = 5
 MIN_PIECE = 2
 
 
@@ -203,7 +203,13 @@ class SpellingCorrector:
             word, self._choices, scorer=OSA.distance, score_cutoff=edits, limit=None
         )
         if len(word) == MIN_LENGTH:  # "rde" -> "red", "lft" -> "left", never "fox" -> "box"
-            found = [f for f in found if f[0] in self.keywords and _short_slip(word, f[0])]
+            # ... and "teh" -> "the": two letters swapped in what is no English word
+            found = [
+                f
+                for f in found
+                if (f[0] in self.keywords and _short_slip(word, f[0]))
+                or (_swapped(word, f[0]) and not english_count(word))
+            ]
         if not found:
             return None
         best = min(distance for _, distance, _ in found)
@@ -241,17 +247,30 @@ def _swapped(typed: str, word: str) -> bool:
 
 
 def _split_into(word: str, known: frozenset[str], limit: int) -> list[str] | None:
-    """The fewest known pieces (each at least :data:`MIN_PIECE` long) that make ``word``."""
-    if limit == 0:
+    """The fewest known pieces (each at least :data:`MIN_PIECE` long, at most ``limit`` of
+    them, at least two) that make ``word``; among as few, the one whose first piece is the
+    shortest, and so on. Dynamic programming from the end of the word: what is left after
+    each cut is split once, however many ways lead there ("gotothegreenroom")."""
+    size = len(word)
+    # rest[i]: the fewest pieces of word[i:] and where its first piece ends
+    rest: list[tuple[int, int] | None] = [None] * (size + 1)
+    rest[size] = (0, size)
+    for start in range(size - MIN_PIECE, -1, -1):
+        for end in range(start + MIN_PIECE, size + 1):
+            after = rest[end]
+            if after is None or word[start:end] not in known:
+                continue
+            if start == 0 and end == size:
+                continue  # the word itself is no split of it
+            count = after[0] + 1
+            if rest[start] is None or count < rest[start][0]:  # type: ignore[index]
+                rest[start] = (count, end)
+    found = rest[0]
+    if found is None or found[0] > limit:
         return None
-    if word in known and limit < MAX_PIECES:
-        return [word]
-    best: list[str] | None = None
-    for cut in range(MIN_PIECE, len(word) - MIN_PIECE + 1):
-        head = word[:cut]
-        if head not in known:
-            continue
-        rest = _split_into(word[cut:], known, limit - 1)
-        if rest is not None and (best is None or 1 + len(rest) < len(best)):
-            best = [head, *rest]
-    return best
+    pieces, start = [], 0
+    while start < size:
+        end = rest[start][1]  # type: ignore[index]
+        pieces.append(word[start:end])
+        start = end
+    return pieces

@@ -94,8 +94,9 @@ def read_tokens(
     corrected, corrections = _corrected(config, corrector_for(vocabulary, tuple(world)), tokens)
     corrected, taken_back = taking_back(without_wrappers(corrected))
     corrected, going = read_as_going(corrected, vocabulary)
+    corrected, shapes = read_as_shapes(corrected, vocabulary)
     corrected, rooms = bare_colors(corrected)
-    corrections = [*corrections, *taken_back, *going, *rooms]
+    corrections = [*corrections, *taken_back, *going, *shapes, *rooms]
     ignored = _ignored(corrected, vocabulary)
     known = tuple(_known(corrected, vocabulary))
     return Reading(known, tuple(corrections), ignored, tuple(corrected))
@@ -138,11 +139,14 @@ _SO_THAT_YOU = re.compile(r"(?: ,)? so (?:that )?(?:you|it)\b[^,.]*?(?= ,| \.|$)
 #: "I need you in the green room": go there
 _NEED_YOU_IN = re.compile(r"(?<= )(?:i|we) (?:need|want) (?:you|u) (?=in |at |inside )")
 #: ", no wait , the green room": a mark taking back what was said, then what was meant
-#: (each mark with or without commas between its words: "sorry , i mean")
+#: (each mark with or without commas between its words: "sorry , i mean"; several in a row:
+#: "no wait , i meant"); after a comma or a sentence's end, or, for a mark of several words,
+#: after nothing ("the magenta room no wait , the red room")
 _MARKS = sorted(lx.SELF_CORRECTIONS, key=len, reverse=True)
+_MARK = "|".join(r"(?: ,)? ".join(map(re.escape, m.split(" "))) for m in _MARKS)
 _CORRECTION_MARK = re.compile(
-    r" , (?:" + "|".join(r"(?: ,)? ".join(map(re.escape, m.split(" "))) for m in _MARKS) + ")"
-    r"(?: ,)? (?P<meant>(?:the )?[a-z]+(?: (?:room|1|one))?)(?= |$)"
+    rf"(?P<end> ,| \.)?(?P<marks> (?:{_MARK})(?:(?: ,)? (?:{_MARK}))*)(?: ,)?"
+    r" (?P<meant>(?:the )?[a-z]+(?: (?:room|1|one))?)(?= |$)"
 )
 _COLORS = phrase_alternation(lx.COLOR_NAMES)
 _ANY_COLOR = re.compile(rf"\b(?:{_COLORS})\b")
@@ -173,6 +177,43 @@ _WAY_TO_ROOM = re.compile(
 )
 
 
+_OBJECT = phrase_alternation(lx.SHAPE_NAMES.keys() | lx.OBJECT_NAMES)
+#: a block named, or said again: "the chair", "the yellow chair", "it", "backpack"
+_A_BLOCK = rf"(?:(?:the |that |this )?(?:[a-z]+ )?(?:{_OBJECT})|it|them|that)"
+#: a block left as it is, which asks for nothing: "leave the chair where it is", "the
+#: backpack stays put", "don't touch the basket" (not "don't move the chair into ...",
+#: nor "... and leave it there", which ends an errand)
+_LEAVE_BE = re.compile(
+    r"(?:(?:^| )(?:,|and|but|then|\.))? (?:just )?"
+    rf"(?:(?:leave|let) {_A_BLOCK} (?:be|alone|where it is|where it's|as it is|in place"
+    r"|in peace|where they are)"
+    rf"|{_A_BLOCK} (?:stays?|remains?|can stay|should stay) (?:put|where it is|in place)"
+    rf"|(?:don't|dont|do not) (?:touch|move|bother with) {_A_BLOCK})(?= ,| and| then| \.|$)"
+)
+
+
+#: where a block should be, said as a wish: "i need the chair in the red room", "the bag
+#: should be in the green room", "the basket belongs in the blue room": put it there
+_WISH = re.compile(
+    rf"(?<= )(?:(?:i|we) (?:need|want|'d like|would like|d like) (?P<wished>{_A_BLOCK})"
+    r"(?: (?:moved|put|taken|brought))?"
+    rf"|(?P<owed>the (?:[a-z]+ )?(?:{_OBJECT})) (?:should|must|needs to|has to|ought to)"
+    r" (?:be|go|end up)|(?P<belongs>the (?:[a-z]+ )?(?:" + _OBJECT + r")) belongs)"
+    r" (?=(?:in|into|inside|to) )"
+)
+#: the request after a wish, which asks for what the wish said: "..., so please drag it
+#: over there", "... . could you move it"
+_DO_IT = re.compile(
+    r" (?:,|\.)(?: so)?(?: please)? (?:move|put|take|bring|shove|drag|push|get|carry|do)"
+    r" (?:it|that|them)(?: over)?(?: there)?(?: for me)?(?= ,| \.|$)"
+)
+
+
+def _granting(match: re.Match[str]) -> str:
+    block = match.group("wished") or match.group("owed") or match.group("belongs")
+    return f"put {block} "
+
+
 def without_wrappers(words: Sequence[str]) -> list[str]:
     """``words`` without the thanks and conditions a request is wrapped in
     (:data:`~draggn.language.lexicon.COURTESIES`, with the "and" or comma joining them) and
@@ -180,7 +221,12 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     words ask for nothing, yet the ones the models do know are read: "red room , please & thank
     you" is "red room , please and you", and "you" sways the reading to another room."""
     text = _COURTESY.sub("", " " + " ".join(words))
+    left_be = _LEAVE_BE.sub("", text)
+    if left_be != text:  # and what joined it to the rest: "leave it be | and go ..."
+        text = re.sub(r"^ (?:,|and|but|then|\.)(?= )", "", left_be)
     text = _NEED_YOU_IN.sub("go ", text)
+    wished = _WISH.sub(_granting, text)
+    text = wished if wished == text else _DO_IT.sub("", wished)
     text = _REQUEST_FRAME.sub("", text)
     text = _THERE_WITH.sub("", text)
     text = _PURPOSE.sub("", text)
@@ -205,23 +251,66 @@ def _says_where(text: str) -> bool:
 
 
 def taking_back(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
-    """A room said and taken back: "go to the red , no wait , the green room" is "go to the
-    green room", reported. Only where both the room taken back and the one meant are named
-    by colour, the one taken back in the words just before the mark."""
+    """What was said and taken back, replaced by what was meant, reported:
+
+    - a room: "go to the red , no wait , the green room" is "go to the green room" (the one
+      taken back named by colour in the words just before the mark);
+    - a block: "put the bag in the yellow room . i mean the green bag , the one in the
+      magenta room" is "put the green bag in the yellow room" (what follows the block meant,
+      which only said again which block, goes too);
+    - a whole sentence: "take the basket to the green room . actually no , just go to the
+      green room" is "just go to the green room".
+    """
     text = " ".join(words)
-    marks = _CORRECTION_MARK.finditer(text)
-    match = next((m for m in marks if lx.COLOR_NAMES.keys() & m.group("meant").split()), None)
-    if match is None:
-        return list(words), []
+    for match in _CORRECTION_MARK.finditer(text):
+        if match.group("end") is None and " " not in match.group("marks").strip():
+            continue  # "no", "sorry" alone take nothing back without a comma before
+        taken = _block_taken_back(text, match) or _room_taken_back(text, match)
+        if taken is None and match.group("end") == " .":
+            kept = re.sub(r"^(?:(?:,|and|then) )+", "", text[match.end("marks") :].lstrip())
+            taken = kept, Correction(text, kept)
+        if taken is not None:
+            kept, correction = taken
+            return kept.split(" "), [correction]
+    return list(words), []
+
+
+def _room_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:
+    meant = match.group("meant")
+    if not lx.COLOR_NAMES.keys() & meant.split():
+        return None
     before = text[: match.start()].split(" ")
     colors = [i for i, w in enumerate(before) if w in lx.COLOR_NAMES]
     if not colors or len(before) - colors[-1] > 3:  # "the red room" at most, just before
-        return list(words), []
+        return None
     start = colors[-1] - (colors[-1] > 0 and before[colors[-1] - 1] == "the")
-    meant = match.group("meant")
     typed = " ".join(before[start:]) + text[match.start() : match.end()]
     kept = " ".join([*before[:start], meant]) + text[match.end() :]
-    return kept.split(" "), [Correction(typed, meant)]
+    return kept, Correction(typed, meant)
+
+
+_SHAPE_WORDS = phrase_alternation(lx.SHAPE_NAMES)
+#: a block named by its colour and shape: "the green bag"
+_BLOCK_PHRASE = re.compile(rf"\bthe (?:(?:{_COLORS}) )?(?:{_SHAPE_WORDS})\b")
+#: what only says again which block was meant: ", the one in the magenta room"
+_BLOCK_AGAIN = re.compile(r"^ , the 1 [^,.]*")
+
+
+def _block_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:
+    """ "put the bag in the yellow room . i mean the green bag": the block said before the
+    mark is replaced by the one after it."""
+    after = text[match.start("meant") :]
+    meant = _BLOCK_PHRASE.match(after if after.startswith("the ") else "the " + after)
+    said = list(_BLOCK_PHRASE.finditer(text[: match.start()]))
+    if meant is None or not said:
+        return None
+    shift = 0 if after.startswith("the ") else len("the ")
+    rest = after[meant.end() - shift :]
+    rest = _BLOCK_AGAIN.sub("", rest)
+    last = said[-1]
+    kept = text[: last.start()] + meant.group(0) + text[last.end() : match.start()] + rest
+    typed = text[last.start() : match.start("meant") + meant.end() - shift]
+    return kept, Correction(typed, meant.group(0))
 
 
 #: words after which a colour alone names a room ("visit magenta", "go to red, then green")
@@ -287,6 +376,26 @@ def read_as_going(
         elif word in lx.GOING_VERBS and word not in vocabulary and not noun:
             corrections.append(Correction(word, "go"))
             word = "go"
+        read.append(word)
+    return read, corrections
+
+
+def read_as_shapes(
+    words: Sequence[str], vocabulary: Vocabulary
+) -> tuple[list[str], list[Correction]]:
+    """``words`` with names of a shape the vocabulary lacks read as the shape's own name
+    ("the rucksack" is "the backpack", "the tub" "the basket": the lexicon's
+    :data:`~draggn.language.lexicon.SHAPE_WORDS`), each reported. Dropped as unknown, the
+    word would leave a goal that names no block, or one the world is said to lack."""
+    read: list[str] = []
+    corrections: list[Correction] = []
+    for word in words:
+        shapes = lx.SHAPE_NAMES.get(word, frozenset())
+        if word not in vocabulary and len(shapes) == 1:
+            (shape,) = shapes
+            if shape.value in vocabulary:
+                corrections.append(Correction(word, shape.value))
+                word = shape.value
         read.append(word)
     return read, corrections
 

@@ -45,7 +45,16 @@ from draggn.grounding.references import (
 from draggn.grounding.returns import Return, come_back_step, split_return
 from draggn.language import lexicon as lx
 from draggn.language.anchors import names_any_direction, names_something
-from draggn.language.schema import MAX_STEPS, CallableUnit, Step, Task, UnitKind, room_descriptor
+from draggn.language.normalize import normalize_text, phrase_alternation
+from draggn.language.schema import (
+    MAX_STEPS,
+    CallableUnit,
+    Step,
+    Task,
+    UnitKind,
+    room_descriptor,
+    said_keeping_out,
+)
 from draggn.language.segmentation import segment_command, shapes_meant, split_errand
 from draggn.language.spelling import Correction
 from draggn.language.tokenize import NUMBER_WORDS, Vocabulary
@@ -71,6 +80,10 @@ class SegmentReading:
     text: str
     tokens: tuple[str, ...]
     prediction: Prediction
+    #: rooms the robot keeps out of while it carries the step out, where the command's
+    #: words keep out of a room that the step's unit cannot say ("put the chair in the
+    #: green room but stay out of the yellow room": a block's goal, kept out of a room)
+    keep_out: tuple[Color, ...] = ()
 
     @property
     def confidence(self) -> float:
@@ -151,6 +164,32 @@ def text_problem(text: object) -> str | None:
             "give one instruction at a time"
         )
     return None
+
+
+#: words a question opens with ("what colour is the room you're in?")
+_QUESTION_OPENERS = frozenset((
+    "what", "which", "who", "whose", "why", "when", "how", "where", "is", "are", "am", "was",
+    "were", "do", "does", "did", "has", "have",
+))  # fmt: skip
+_REQUEST_OPENING = re.compile(rf"^(?:{phrase_alternation(lx.REQUEST_FRAMES)})\b")
+
+
+def _question_problem(text: str) -> str | None:
+    """A question, not a command: one sentence that opens as a question does ("what", "is",
+    "how many") and ends with "?". The robot cannot answer, and whatever room or block the
+    question names is not one to go to. A request asked as a question ("could you go ...?",
+    "how about the green room?", "why don't you ...?") opens with a request frame instead."""
+    if not text.rstrip().rstrip("!").endswith("?"):
+        return None
+    words = normalize_text(text).split(" ")
+    if "." in words or words[0] not in _QUESTION_OPENERS:
+        return None
+    if _REQUEST_OPENING.match(" ".join(words)):
+        return None
+    return (
+        f"not a command: '{text.strip()}' is a question, and the robot only carries out "
+        "instructions (e.g. 'go to the red room')"
+    )
 
 
 def _unknown_words_problem(reading: Reading, vocabulary: Vocabulary) -> str | None:
@@ -318,7 +357,8 @@ def understand(
             continue
         reading = read_command(model, text, state)
         problem = (
-            _unknown_words_problem(reading, model.vocabulary)
+            _question_problem(text)
+            or _unknown_words_problem(reading, model.vocabulary)
             or _mostly_unknown_problem(reading)
             or _two_rooms_at_once_problem(reading)
         )
@@ -343,7 +383,9 @@ def understand(
         )
         grounded, counted = _with_stated_counts(grounded)
         grounded, rooms_read = _with_stated_rooms(grounded, model.config.goal_confidence_scale)
-        counted += rooms_read
+        grounded, kept_out = _with_kept_out(grounded, item.reading.tokens)
+        restated = {c.typed for c in kept_out}  # the last reading of a segment is reported
+        counted += [c for c in rooms_read if c.typed not in restated] + kept_out
         problem = next((p for p in map(_movement_problem, grounded) if p), None)
         reading = item.reading
         if counted:
@@ -409,13 +451,81 @@ def _with_stated_rooms(
     return tuple(result), corrections
 
 
-def _stating(segment: SegmentReading, stated: Step, confidence: float) -> SegmentReading:
+def _with_kept_out(
+    segments: tuple[SegmentReading, ...], command: Sequence[str]
+) -> tuple[tuple[SegmentReading, ...], list[Correction]]:
+    """Every goal of a command keeps out of the room its words keep out of, once the model
+    has read an avoidance in it: "go to the red room first, then to the green room, never
+    stepping into yellow" keeps out of yellow on the way to red too, and "put the chair in
+    the green room but stay out of the yellow room", which the model reads as the robot's
+    own reach-avoiding (no unit says a block's), is the chair's goal kept out of yellow.
+
+    A robot's goal becomes reach-avoiding (a unit of its own); a block's goal keeps its
+    unit and gets the room as :attr:`SegmentReading.keep_out`, which the predictor adds to
+    the goal's formula. Each change is reported."""
+    avoiding = [s for s in segments if s.prediction.task.steps[0].unit is _REACH_AVOIDING]
+    kept_out = kept_out_colors(command)
+    if not avoiding or len(kept_out) != 1:
+        return segments, []
+    (avoided,) = kept_out
+    result: list[SegmentReading] = []
+    corrections: list[Correction] = []
+    for segment in segments:
+        kept = _kept_out_of(segment, avoided)
+        result.append(kept)
+        if kept is not segment:
+            said = said_keeping_out(kept.prediction.task.steps[0], kept.keep_out)
+            corrections.append(Correction(segment.text, said))
+    return tuple(result), corrections
+
+
+_REACH_AVOIDING = CallableUnit.REACH_AVOIDING
+#: goal units a block's goal can keep out of a room with
+_BLOCK_GOALS = frozenset({CallableUnit.BLOCK_IN_ROOM, CallableUnit.AGENT_AND_BLOCK_IN_ROOM})
+
+
+def _kept_out_of(segment: SegmentReading, avoided: Color) -> SegmentReading:
+    """``segment`` keeping out of the ``avoided`` room (itself where it cannot, or does)."""
+    step = segment.prediction.task.steps[0]
+    avoid = room_descriptor(avoided)
+    if step.unit is _REACH_AVOIDING:
+        target = step.arguments[0]
+        if step.arguments[1] != avoid or not _moves_a_block(segment.tokens, target):
+            return segment
+        delivering = Step(CallableUnit.BLOCK_IN_ROOM, (target,))
+        return replace(_stating(segment, delivering, None), keep_out=(avoided,))
+    if step.kind is not UnitKind.GOAL or avoid in step.arguments:
+        return segment
+    if step.unit is CallableUnit.AGENT_IN_ROOM:
+        return _stating(segment, Step(_REACH_AVOIDING, (step.arguments[0], avoid)), None)
+    if step.unit in _BLOCK_GOALS:
+        return replace(segment, keep_out=(avoided,))
+    return segment
+
+
+def _moves_a_block(tokens: Sequence[str], target: str) -> bool:
+    """Whether an object or shape word stands before the first word of the ``target`` room
+    ("put the *chair* in the *green* room"): the room is the block's, not the robot's."""
+    colors = [i for i, t in enumerate(tokens) if _room_descriptor_of(t) == target]
+    objects = [i for i, t in enumerate(tokens) if t in lx.SHAPE_NAMES or t in lx.OBJECT_NAMES]
+    return bool(colors and objects and objects[0] < colors[0])
+
+
+def _room_descriptor_of(word: str) -> str | None:
+    """The room descriptor a colour word names alone ("roomIsRed" for "red"), or None."""
+    colors = lx.COLOR_NAMES.get(word)
+    if colors is None or len(colors) != 1:
+        return None
+    return room_descriptor(next(iter(colors)))
+
+
+def _stating(segment: SegmentReading, stated: Step, confidence: float | None) -> SegmentReading:
     """``segment`` read as ``stated``, whose arguments the words state: sure of them, and as
-    sure of the whole as ``confidence``."""
+    sure of the whole as ``confidence`` (``None``: as sure as the model was of its own)."""
     prediction = replace(
         segment.prediction,
         task=Task((stated,)),
-        confidence=confidence,
+        confidence=segment.confidence if confidence is None else confidence,
         argument_probabilities=(1.0,) * len(stated.arguments),
     )
     return replace(segment, prediction=prediction)

@@ -30,7 +30,7 @@ from draggn.errors import DraggnError, GroundingError, ModelError
 from draggn.grounding import describe_block, ground_step, resolve_block
 from draggn.grounding.mentions import kept_out_colors, loose_room_words
 from draggn.grounding.temporal import bind_formula
-from draggn.language.anchors import COLOR_WORDS, ROOM_WORDS, names_a_block
+from draggn.language.anchors import COLOR_WORDS, ROOM_WORDS, STEP_WORDS, names_a_block
 from draggn.language.lexicon import COLOR_NAMES, KEEP_OUT_WORDS
 from draggn.language.schema import (
     DESCRIPTOR_COLOR,
@@ -56,6 +56,7 @@ from draggn.pipeline.execution import (
 )
 from draggn.pipeline.result import CommandResult, GroundedStep
 from draggn.planning import Disturbance
+from draggn.world import ltl
 from draggn.world.classic import classic_state
 from draggn.world.dynamics import DETERMINISTIC, Dynamics
 from draggn.world.goals import Goal, Proposition, Relation
@@ -187,6 +188,7 @@ class Predictor:
                 s.prediction.alternatives,
                 understanding.unknown_objects,
                 understanding.unknown_rooms,
+                s.keep_out,
             )
             for s in understanding.segments
         ]
@@ -238,6 +240,8 @@ class Predictor:
         for segment in steps:
             coming = shifted(disturbances, len(trace) - 1)
             outcome = self._run_step(segment, trace, rng, execute, coming, tuple(placed))
+            if segment.keep_out:
+                outcome = replace(outcome, keep_out=segment.keep_out)
             grounded.append(outcome)
             if not outcome.success:
                 message = outcome.message
@@ -272,6 +276,9 @@ class Predictor:
             unnamed = _unnamed_block(segment) or _unnamed_room(segment)
             if unnamed is not None:
                 return unnamed
+            roomy = self._movement_about_a_room(segment, state)
+            if roomy is not None:
+                return roomy
             if step.kind is UnitKind.GOAL:
                 try:
                     self._ground(segment, state)
@@ -330,6 +337,19 @@ class Predictor:
         said = f"({step.surface()}) leaves out {rooms}, which the command names"
         return _asking(segment, said, self._readings(segment, state))
 
+    def _movement_about_a_room(self, segment: _Segment, state: State) -> GroundedStep | None:
+        """Unsure when a movement's words speak of a room but say neither which (no colour)
+        nor how far (no step word): "move the backpack one room over to the right", "to the
+        room down on the right side you must go". Read as "go right 1 step", the model has
+        kept the direction and lost what the direction was about."""
+        tokens = set(segment.tokens)
+        if segment.step.kind is not UnitKind.ACTION or not tokens & ROOM_WORDS:
+            return None
+        if tokens & COLOR_WORDS or tokens & STEP_WORDS:
+            return None
+        said = f"({segment.step.surface()}) is a movement, but the words speak of a room"
+        return _asking(segment, said, self._readings(segment, state))
+
     def _missing_object(self, segment: _Segment, state: State) -> GroundedStep | None:
         """Refused when the command names an object by a word the model never read and no
         block here is one: whatever the model made of "put a flumph in the green room"
@@ -384,6 +404,9 @@ class Predictor:
     def _ground(self, segment: _Segment, state: State) -> GroundedGoal:
         block = describe_block(segment.tokens, segment.unknown_objects)
         lenient = self.settings.lenient_blocks
+        if segment.keep_out:
+            formula = ltl.keeping_out(segment.step.formula(), segment.keep_out)
+            return bind_formula(formula, state, block, lenient=lenient)
         if segment.step.unit.is_temporal:
             return bind_formula(segment.step.formula(), state, block, lenient=lenient)
         return ground_step(segment.step, state, block, lenient=lenient)
@@ -466,6 +489,8 @@ class _Segment:
     unknown_objects: tuple[str, ...] = ()
     #: the command's rooms this world has none of (``Understanding``'s)
     unknown_rooms: tuple[str, ...] = ()
+    #: rooms kept out of on the way (``SegmentReading.keep_out``)
+    keep_out: tuple[Color, ...] = ()
 
 
 def _cannot_ground(segment: _Segment, error: GroundingError) -> GroundedStep:

@@ -12,8 +12,8 @@ from draggn.world.ascii import render_ascii
 def describe_step(index: int, step: GroundedStep) -> list[str]:
     kind = "goal" if step.kind is UnitKind.GOAL else "action"
     lines = [f'  {index}. "{step.text}" -> {step.step}  [{kind}, confidence {step.confidence:.2f}]']
-    if step.step.unit.is_temporal:
-        lines.append(f"     meaning: {step.step.surface()}")
+    if step.step.unit.is_temporal or step.keep_out:
+        lines.append(f"     meaning: {step.says}")
     if step.goal is not None:
         lines.append(f"     grounded goal: {describe_goal(step.goal)}")
     if step.actions:

@@ -6,10 +6,11 @@ import os
 from dataclasses import dataclass
 from typing import Any
 
-from draggn.constants import Action, CommandKind, Outcome
-from draggn.language.schema import Step, UnitKind
+from draggn.constants import Action, Color, CommandKind, Outcome
+from draggn.language.schema import Step, UnitKind, said_keeping_out
 from draggn.language.spelling import Correction
 from draggn.models.outputs import Alternative
+from draggn.world import ltl
 from draggn.world.goals import Goal
 from draggn.world.ltl import Formula
 from draggn.world.state import State
@@ -38,6 +39,9 @@ class GroundedStep:
     outcome: Outcome = Outcome.DONE
     #: an unsure step's best readings that the world can carry out ("did you mean ...?")
     alternatives: tuple[Alternative, ...] = ()
+    #: rooms the step kept out of on its way besides what its unit says ("put the chair in
+    #: the green room but stay out of the yellow room")
+    keep_out: tuple[Color, ...] = ()
 
     @property
     def kind(self) -> UnitKind:
@@ -47,7 +51,14 @@ class GroundedStep:
     def ltl(self) -> str | None:
         """A goal step's meaning as a formula in the temporal data's prefix syntax (every
         goal is one: ``agentInRoom(roomIsGreen)`` is ``F C``)."""
-        return self.step.formula().prefix() if self.kind is UnitKind.GOAL else None
+        if self.kind is not UnitKind.GOAL:
+            return None
+        return ltl.keeping_out(self.step.formula(), self.keep_out).prefix()
+
+    @property
+    def says(self) -> str:
+        """The step in words, with the rooms it keeps out of."""
+        return said_keeping_out(self.step, self.keep_out)
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -58,7 +69,7 @@ class GroundedStep:
             "lifted_goal": self.step.label() if self.kind is UnitKind.GOAL else None,
             "grounded_goal": _goal_text(self.goal),
             "ltl": self.ltl,
-            "says": self.step.surface(),
+            "says": self.says,
             "actions": [a.label for a in self.actions],
             "success": self.success,
             "outcome": self.outcome.value,

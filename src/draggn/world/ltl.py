@@ -183,6 +183,14 @@ def disj(first: Formula, second: Formula) -> Formula:
     return Formula(Op.OR, (first, second))
 
 
+def keeping_out(formula: Formula, colors: Iterable[Color]) -> Formula:
+    """``formula`` on a run that never enters a room of any of ``colors``: "put the chair in
+    the green room but stay out of the yellow room" is ``F X & G !yellow``."""
+    for color in colors:
+        formula = conj(formula, always(neg(atom(RoomAtom(color)))))
+    return formula
+
+
 # ---------------------------------------------------------------------------------- parsing
 
 #: readable-form words accepted for the connectives
