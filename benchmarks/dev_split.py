@@ -58,17 +58,13 @@ def unseen_dev(data: str) -> tuple[list[Example], list[Example]]:
     return [e for e in train if e not in held], held
 
 
-def with_synthetic(
-    data: str, train: list[Example], dev: list[Example], count: int
-) -> list[Example]:
-    """``train`` plus ``count`` synthetic commands, none with a step held out of ``train``.
-
-    The held-out steps are those of the dev set and of the real unseen test that ``train``
-    lacks; a split of these is what the sweep's synthetic draw reads them from.
-    """
-    unseen = load_split(data, "unseen")
-    held = Split("dev", train, [], [*dev, *unseen.test_actions], [])
-    return train + synthetic_examples(count, held)
+def with_synthetic(train: list[Example], held_out: list[Example], count: int) -> list[Example]:
+    """``train`` plus ``count`` synthetic commands, none with a step of ``held_out`` (the
+    dev set and the real unseen test) that ``train`` lacks; a split of these is what the
+    sweep's synthetic draw reads them from."""
+    if count == 0:
+        return train
+    return train + synthetic_examples(count, Split("dev", train, [], held_out, []))
 
 
 def accuracy(model: GroundingModel, examples: list[Example]) -> tuple[float, list[str]]:
@@ -110,9 +106,10 @@ def main() -> None:
         "synthetic": args.synthetic,
     }
     carve = {"standard": standard_dev, "unseen": unseen_dev}
+    unseen_test = load_split(args.data, "unseen").test_actions if args.synthetic else []
     for name in args.splits.split(","):
         train, dev = carve[name](args.data)
-        train = with_synthetic(args.data, train, dev, args.synthetic)
+        train = with_synthetic(train, [*dev, *unseen_test], args.synthetic)
         model = train_model(arch, train, seed=args.seed, config=config, training=training)
         row[f"{name}_epoch_seconds"] = model.metrics["seconds"] / len(model.metrics["epochs"])
         for kind in UnitKind:

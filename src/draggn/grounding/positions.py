@@ -81,7 +81,7 @@ _REFERENCE = (
     r"(?P<reference>this (?:1|room)|here|where you are|you(?:rself)?(?: are| now)?"
     r"|yours?(?: room| 1)?"
     r"|the (?:1|room) (?:you're|you are|it's|it is|you're standing) in"
-    rf"|the (?P<whose>(?:{_COLORS} )?(?:{_SHAPES}))'s (?:room|1)"
+    rf"|(?P<whose>the (?:{_COLORS} )?(?:{_SHAPES}))'s (?:room|1)"
     rf"|(?P<it>it(?! is| 's)|the (?:{_COLORS} )?(?:{_SHAPES}))"
     r"|(?P<that>that(?: 1| room)?)"
     rf"|(?:the )?(?P<rcolor>{_COLORS})(?: (?:room|1))?(?! (?:{_SHAPES})\b))"
@@ -269,21 +269,15 @@ def _reference_room(
     color = match.group("rcolor")
     if match.group("that"):
         named = re.findall(rf"\bthe ({_COLORS}) (?:room|1)\b", text[: match.start()])
-        color = named[-1] if named else None
-        if color is None:
+        if not named:
             return None
+        color = named[-1]
     if color:
         rooms = [r for r in layout.rooms if r.color in COLOR_NAMES[color]]
         return rooms[0] if len(rooms) == 1 else None
-    reference = match.group("reference") or ""
-    if match.group("whose"):
-        reference = "the " + match.group("whose")
-    if (
-        match.group("it")
-        or match.group("its")
-        or match.group("whose")
-        or re.search(r"\bit(?:'s| is)\b", reference)
-    ):
+    reference = match.group("whose") or match.group("reference") or ""
+    blocks = match.group("it") or match.group("its") or match.group("whose")
+    if blocks or re.search(r"\bit(?:'s| is)\b", reference):
         named = reference.split(" ") if reference.startswith("the ") else list(words)
         try:
             block = resolve_block(describe_block(named), state)

@@ -178,16 +178,8 @@ def resolve_holding(words: Sequence[str], state: State) -> tuple[list[str], list
     for pattern in _HOLDING:
         text = pattern.sub(lambda m: _by_contents(m, state, rewrites), text)
     text = _IN_THE_ROOM.sub(lambda m: _by_its_room(m, state, rewrites), text)
-    text = _ASKED_WHERE.sub(lambda m: _going_where_it_is(m, state, rewrites), text)
+    text = _ASKED_WHERE.sub(lambda m: _by_contents(m, state, rewrites), text)
     return (text.split(" ") if text else []), rewrites
-
-
-def _going_where_it_is(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
-    """ "where's the basket ? go to that room" -> "go to the red room"."""
-    color = room_of_block(match.group("object").split(" "), state)
-    if color is None:
-        return match.group(0)
-    return _rewrite(match, f"{match.group('verb')} to the {color.value} room", rewrites)
 
 
 def _by_its_room(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
@@ -292,10 +284,14 @@ def _by_looks(match: re.Match[str], rewrites: list[Correction]) -> str:
 
 
 def _by_contents(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
+    """The room that holds the block the match names, after the verb the match says it with
+    ("where's the basket ? go to that room" -> "go to the red room")."""
     color = room_of_block(match.group("object").split(" "), state)
     if color is None:
         return match.group(0)
-    return _rewrite(match, f"the {color.value} room", rewrites)
+    verb = match.groupdict().get("verb")
+    room = f"the {color.value} room"
+    return _rewrite(match, f"{verb} to {room}" if verb else room, rewrites)
 
 
 def room_of_block(words: list[str], state: State) -> Color | None:

@@ -107,7 +107,9 @@ def _compass_route(text: str) -> str:
 
 
 def _compass_item(item: str) -> str:
-    direction, count = re.fullmatch(r"([a-z]+) ?x? ?(\d*)", item).groups()  # type: ignore[union-attr]
+    """ "w x2" -> "west 2", "north" -> "north"."""
+    direction = item.rstrip("0123456789 x")
+    count = item[len(direction) :].strip(" x")
     direction = _COMPASS.get(direction, direction)
     return f"{direction} {count}" if count else direction
 

@@ -41,6 +41,7 @@ from draggn.language.anchors import (
 )
 from draggn.language.lexicon import (
     GO_TO,
+    KEEP_OUT_WORDS,
     NEGATION_STEMS,
     SHAPE_NAMES,
     SHAPE_OWN_NAMES,
@@ -144,24 +145,20 @@ def _listed_room(clause: list[str]) -> bool:
     return bare and clause[0] == ","
 
 
-#: words that keep a way out of a room ("..., never stepping into yellow")
-_KEEPING_OUT = frozenset(("avoid", "avoiding", "without", "never", "not"))
-
-
 def _visited_keeping_out(visit: list[str]) -> str | None:
     """The room of a visit that ends a route and keeps out of a room on the way: "then go to
     the green room | , never stepping into the yellow room". The keep-out holds for the
     whole route (the Grounding Module applies it to every goal), so the route is still a
     sequence of visits."""
     first, *rest = split_on_boundaries(visit)
-    kept_out = [clause for clause in rest if _KEEPING_OUT & set(clause) or _negates(clause)]
+    kept_out = [
+        clause
+        for clause in rest
+        if KEEP_OUT_WORDS.intersection(clause) or any(map(_is_negation, clause))
+    ]
     if not rest or len(kept_out) != len(rest):
         return None
     return _visited_room(first)
-
-
-def _negates(clause: list[str]) -> bool:
-    return any(map(_is_negation, clause))
 
 
 def _clauses_of_a_route(goal: list[str]) -> list[list[str]]:

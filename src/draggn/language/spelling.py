@@ -262,15 +262,14 @@ def _split_into(word: str, known: frozenset[str], limit: int) -> list[str] | Non
                 continue
             if start == 0 and end == size:
                 continue  # the word itself is no split of it
-            count = after[0] + 1
-            if rest[start] is None or count < rest[start][0]:  # type: ignore[index]
+            count, best = after[0] + 1, rest[start]
+            if best is None or count < best[0]:
                 rest[start] = (count, end)
     found = rest[0]
     if found is None or found[0] > limit:
         return None
     pieces, start = [], 0
-    while start < size:
-        end = rest[start][1]  # type: ignore[index]
-        pieces.append(word[start:end])
-        start = end
+    while (step := rest[start]) is not None and start < size:
+        pieces.append(word[start : step[1]])
+        start = step[1]
     return pieces

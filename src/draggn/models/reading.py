@@ -197,8 +197,8 @@ _LEAVE_BE = re.compile(
 _WISH = re.compile(
     rf"(?<= )(?:(?:i|we) (?:need|want|'d like|would like|d like) (?P<wished>{_A_BLOCK})"
     r"(?: (?:moved|put|taken|brought))?"
-    rf"|(?P<owed>the (?:[a-z]+ )?(?:{_OBJECT})) (?:should|must|needs to|has to|ought to)"
-    r" (?:be|go|end up)|(?P<belongs>the (?:[a-z]+ )?(?:" + _OBJECT + r")) belongs)"
+    rf"|(?P<owed>the (?:[a-z]+ )?(?:{_OBJECT}))"
+    r" (?:(?:should|must|needs to|has to|ought to) (?:be|go|end up)|belongs))"
     r" (?=(?:in|into|inside|to) )"
 )
 #: the request after a wish, which asks for what the wish said: "..., so please drag it
@@ -210,8 +210,7 @@ _DO_IT = re.compile(
 
 
 def _granting(match: re.Match[str]) -> str:
-    block = match.group("wished") or match.group("owed") or match.group("belongs")
-    return f"put {block} "
+    return f"put {match.group('wished') or match.group('owed')} "
 
 
 def without_wrappers(words: Sequence[str]) -> list[str]:
@@ -290,8 +289,10 @@ def _room_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] 
 
 
 _SHAPE_WORDS = phrase_alternation(lx.SHAPE_NAMES)
-#: a block named by its colour and shape: "the green bag"
+#: a block named by its colour and shape: "the green bag" (after a mark, "the" may be left
+#: out: "i mean green bag")
 _BLOCK_PHRASE = re.compile(rf"\bthe (?:(?:{_COLORS}) )?(?:{_SHAPE_WORDS})\b")
+_BLOCK_MEANT = re.compile(rf"(?:the )?((?:(?:{_COLORS}) )?(?:{_SHAPE_WORDS}))\b")
 #: what only says again which block was meant: ", the one in the magenta room"
 _BLOCK_AGAIN = re.compile(r"^ , the 1 [^,.]*")
 
@@ -299,18 +300,15 @@ _BLOCK_AGAIN = re.compile(r"^ , the 1 [^,.]*")
 def _block_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:
     """ "put the bag in the yellow room . i mean the green bag": the block said before the
     mark is replaced by the one after it."""
-    after = text[match.start("meant") :]
-    meant = _BLOCK_PHRASE.match(after if after.startswith("the ") else "the " + after)
-    said = list(_BLOCK_PHRASE.finditer(text[: match.start()]))
+    meant = _BLOCK_MEANT.match(text, match.start("meant"))
+    said = list(_BLOCK_PHRASE.finditer(text, 0, match.start()))
     if meant is None or not said:
         return None
-    shift = 0 if after.startswith("the ") else len("the ")
-    rest = after[meant.end() - shift :]
-    rest = _BLOCK_AGAIN.sub("", rest)
+    block = f"the {meant.group(1)}"
+    rest = _BLOCK_AGAIN.sub("", text[meant.end() :])
     last = said[-1]
-    kept = text[: last.start()] + meant.group(0) + text[last.end() : match.start()] + rest
-    typed = text[last.start() : match.start("meant") + meant.end() - shift]
-    return kept, Correction(typed, meant.group(0))
+    kept = text[: last.start()] + block + text[last.end() : match.start()] + rest
+    return kept, Correction(text[last.start() : meant.end()], block)
 
 
 #: words after which a colour alone names a room ("visit magenta", "go to red, then green")

@@ -45,8 +45,8 @@ from draggn.grounding.references import (
 from draggn.grounding.returns import Return, come_back_step, split_return
 from draggn.language import lexicon as lx
 from draggn.language.anchors import names_any_direction, names_something
-from draggn.language.normalize import normalize_text, phrase_alternation
 from draggn.language.schema import (
+    DESCRIPTOR_COLOR,
     MAX_STEPS,
     CallableUnit,
     Step,
@@ -171,20 +171,18 @@ _QUESTION_OPENERS = frozenset((
     "what", "which", "who", "whose", "why", "when", "how", "where", "is", "are", "am", "was",
     "were", "do", "does", "did", "has", "have",
 ))  # fmt: skip
-_REQUEST_OPENING = re.compile(rf"^(?:{phrase_alternation(lx.REQUEST_FRAMES)})\b")
 
 
-def _question_problem(text: str) -> str | None:
+def _question_problem(text: str, reading: Reading) -> str | None:
     """A question, not a command: one sentence that opens as a question does ("what", "is",
     "how many") and ends with "?". The robot cannot answer, and whatever room or block the
     question names is not one to go to. A request asked as a question ("could you go ...?",
-    "how about the green room?", "why don't you ...?") opens with a request frame instead."""
+    "how about the green room?", "why don't you ...?") opens with a request frame, which
+    the reading has taken off, and opens with what to do."""
     if not text.rstrip().rstrip("!").endswith("?"):
         return None
-    words = normalize_text(text).split(" ")
-    if "." in words or words[0] not in _QUESTION_OPENERS:
-        return None
-    if _REQUEST_OPENING.match(" ".join(words)):
+    words = reading.read_words
+    if not words or "." in words or words[0] not in _QUESTION_OPENERS:
         return None
     return (
         f"not a command: '{text.strip()}' is a question, and the robot only carries out "
@@ -357,7 +355,7 @@ def understand(
             continue
         reading = read_command(model, text, state)
         problem = (
-            _question_problem(text)
+            _question_problem(text, reading)
             or _unknown_words_problem(reading, model.vocabulary)
             or _mostly_unknown_problem(reading)
             or _two_rooms_at_once_problem(reading)
@@ -463,9 +461,10 @@ def _with_kept_out(
     A robot's goal becomes reach-avoiding (a unit of its own); a block's goal keeps its
     unit and gets the room as :attr:`SegmentReading.keep_out`, which the predictor adds to
     the goal's formula. Each change is reported."""
-    avoiding = [s for s in segments if s.prediction.task.steps[0].unit is _REACH_AVOIDING]
+    if not any(s.prediction.task.steps[0].unit is _REACH_AVOIDING for s in segments):
+        return segments, []
     kept_out = kept_out_colors(command)
-    if not avoiding or len(kept_out) != 1:
+    if len(kept_out) != 1:
         return segments, []
     (avoided,) = kept_out
     result: list[SegmentReading] = []
@@ -506,17 +505,10 @@ def _kept_out_of(segment: SegmentReading, avoided: Color) -> SegmentReading:
 def _moves_a_block(tokens: Sequence[str], target: str) -> bool:
     """Whether an object or shape word stands before the first word of the ``target`` room
     ("put the *chair* in the *green* room"): the room is the block's, not the robot's."""
-    colors = [i for i, t in enumerate(tokens) if _room_descriptor_of(t) == target]
+    color = {DESCRIPTOR_COLOR[target]}
+    colors = [i for i, t in enumerate(tokens) if lx.COLOR_NAMES.get(t) == color]
     objects = [i for i, t in enumerate(tokens) if t in lx.SHAPE_NAMES or t in lx.OBJECT_NAMES]
     return bool(colors and objects and objects[0] < colors[0])
-
-
-def _room_descriptor_of(word: str) -> str | None:
-    """The room descriptor a colour word names alone ("roomIsRed" for "red"), or None."""
-    colors = lx.COLOR_NAMES.get(word)
-    if colors is None or len(colors) != 1:
-        return None
-    return room_descriptor(next(iter(colors)))
 
 
 def _stating(segment: SegmentReading, stated: Step, confidence: float | None) -> SegmentReading:
