@@ -216,3 +216,48 @@ def test_two_swapped_letters_of_a_short_word_are_a_slip(typed: str, read: str | 
     """ "teh" is no English word and "the" with two letters swapped; a two-letter word is
     too short to tell."""
     assert CORRECTOR.correct_word(typed) == read
+
+
+HEARD = SpellingCorrector(
+    [*VOCABULARY, "one", "step", "move", "basket"], KEYWORDS, KEYWORD_SENSES
+).with_words(("red", "green", "blue", "yellow", "basket", "chair"))
+
+
+@pytest.mark.parametrize(
+    ("typed", "read"),
+    [
+        ("go to the read room", "go to the red room"),
+        ("go to the blew room", "go to the blue room"),
+        ("go to the grin room", "go to the green room"),
+        ("take the bask it to the yell oh room", "take the basket to the yellow room"),
+        ("move the cher to the red room", "move the chair to the red room"),
+        ("go one step rite", "go one step right"),
+        ("move the basket too the red room", "move the basket to the red room"),
+    ],
+)
+def test_words_that_sound_like_a_keyword_where_it_belongs_are_read_as_it(
+    typed: str, read: str
+) -> None:
+    corrected, corrections = HEARD.correct(typed.split())
+    assert " ".join(corrected) == read
+    assert corrections
+
+
+@pytest.mark.parametrize(
+    ("typed", "read"),
+    [
+        ("go to the right room", "go to the right room"),  # known, though it sounds like red
+        ("go to the reading room", "go to the reading room"),
+        ("the bga to the red room", "the bag to the red room"),  # one slip, not "bucket"
+        ("go rite", "go rite"),  # "right" or "red"? a direction only after a step
+    ],
+)
+def test_a_sound_alike_is_no_guess(typed: str, read: str) -> None:
+    assert " ".join(HEARD.correct(typed.split())[0]) == read
+
+
+def test_sounds_are_only_heard_in_a_users_command() -> None:
+    """A corpus whose slips were seeded (``keep_english_words=False``) is read as before."""
+    corpus = SpellingCorrector(VOCABULARY, KEYWORDS, KEYWORD_SENSES, keep_english_words=False)
+    words = ["go", "to", "the", "blew", "room"]
+    assert corpus.correct(words)[0] == words

@@ -100,6 +100,12 @@ NUMBER_NAMES: tuple[str, ...] = (
     "zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
 )  # fmt: skip
 MULTIPLIERS: dict[int, tuple[str, ...]] = {1: ("once",), 2: ("twice",), 3: ("thrice",)}
+#: words a speech recogniser (or a hurried typist) writes for a number, read as that number
+#: only right before a noun that counts steps ("take for steps down", "too steps left")
+NUMBER_SOUND_ALIKES: dict[str, str] = {
+    "for": "four", "fore": "four", "to": "two", "too": "two", "tu": "two", "won": "one",
+    "tree": "three", "free": "three", "ate": "eight",
+}  # fmt: skip
 #: what comes before the "n't" of a negation ("is" of "isn't", "ca" of "can't", "wo" of
 #: "won't"): the normaliser joins "isn t" into "isn't", the segmenter knows "isnt" too
 NEGATION_STEMS: tuple[str, ...] = (
@@ -175,6 +181,7 @@ FILLER_WORDS: frozenset[str] = frozenset(
 #: word, not "w" and "o")
 ABBREVIATIONS: dict[str, str] = {
     "w/o": "without", "w/": "with", "rm": "room", "rms": "rooms", "n": "and", "grn": "green",
+    "mv": "move",
     "yel": "yellow", "ylw": "yellow", "pls": "please", "plz": "please", "ur": "your",
 }  # fmt: skip
 #: words that name a room by how it relates to others or to the run, not by what it is
@@ -243,7 +250,19 @@ COURTESIES: tuple[str, ...] = (
     "if that's ok", "if that's okay", "that's all i ask", "that is all", "that's all",
     "if it is not too much trouble", "if it's not too much trouble",
     "if it isn't too much trouble", "if it's no trouble", "if you would",
+    "no rush", "no hurry", "no pressure", "no worries", "take your time", "just in case",
+    "and nothing more", "and nothing else", "nothing more", "that's it",
 )  # fmt: skip
+#: what people ask of a robot that can only walk and push blocks, by the verb that asks it,
+#: and how the robot says what it cannot do: such a command is refused, not read for the room
+#: or block it names ("open the door to the green room" is not "go to the green room")
+UNABLE_VERBS: dict[str, str] = {
+    **dict.fromkeys(("open", "close", "shut", "lock", "unlock", "knock"), "open or close doors"),
+    **dict.fromkeys(("hold", "throw", "toss"), "hold or throw things"),
+    **dict.fromkeys(("clean", "wash", "sweep", "vacuum", "mop", "dust"), "clean"),
+    **dict.fromkeys(("fly", "jump", "climb", "swim", "dance", "sing"), "do that"),
+    **dict.fromkeys(("cook", "paint", "break", "fix", "repair", "build"), "do that"),
+}
 #: the ways people open a request before saying what to do ("i'd like you to go ..."): they
 #: ask for nothing themselves, and words of them the models never read leave odd pieces
 #: ("id like u to go" reads as "to go"; "can the robot go" as if a block were moved)
@@ -261,6 +280,9 @@ REQUEST_FRAMES: tuple[str, ...] = (
     "i'd really love it if you", "i'd love it if you", "i would love it if you",
     "it would be great if you", "i'd really like you to", "i'd really like it if you",
     "would you mind", "do you mind", "would u mind",
+    "all i need is for you to", "all i need you to do is", "all i need is to",
+    "the only thing i need from you is to", "the only thing i need is for you to",
+    "what i need is for you to", "what i need you to do is",
     "please", "kindly",
 )  # fmt: skip
 
@@ -607,6 +629,7 @@ COME_BACK: tuple[str, ...] = (
 STAYING_VERBS: tuple[str, ...] = (
     "stay put", "stay", "wait", "remain", "hang out", "hang around", "hang about",
     "chill out", "chill", "sit tight", "sit", "rest", "park yourself", "park", "hold on",
+    "relax",
 )  # fmt: skip
 #: how long or for whom it stays, which asks for nothing more ("for a bit", "until I get
 #: back")
@@ -631,7 +654,8 @@ START_PLACES: tuple[str, ...] = (
     "to where you started", "to where you began", "to where you were", "to your starting room",
     "to your starting point", "to your starting position", "to your start room",
     "to the starting room", "to the start room", "to the start", "to the room you started in",
-    "to the original room", "to your original room", "to the room you began in", "here", "",
+    "to the original room", "to your original room", "to the room you began in",
+    "to where you are now", "to where you are right now", "to where you are", "here", "",
 )  # fmt: skip
 #: how people say "never" and "enter" that the corpus does not: read as those words
 SAYINGS: dict[str, str] = {
@@ -838,4 +862,21 @@ DELIVER_VIA: tuple[str, ...] = (
     "{go} {v} and move {obj} {into} {a}",
     "go into {v} , find {obj} and {push} it {into} {a}",
     "{go} {v} {fetch} {obj} {carry} it {into} {a}",
+)
+
+#: verbs that ask the robot for something it does ("go", "shove", "visit"): a sentence of a
+#: chatty message with one of them as a request is what it asks (see
+#: :mod:`draggn.language.requests`); the rest tell a story around it
+ASK_VERBS: frozenset[str] = (
+    (
+        frozenset(
+            phrase.split(" ")[0]
+            for bank in (MOVE_VERBS, GO_TO, RETURN_TO, LEAVE, PUSH, FETCH, CARRY, AVOID)
+            for phrase, _ in bank
+            if phrase
+        )
+        - {"back", "do", "then", "pushing", "make", "don't", "never"}
+    )
+    | (GOING_VERBS - {"goes", "gone", "went", "walked"})
+    | {"visit", "wait", "shove", "haul", "fetch", "park", "bring", "goto", "mv"}
 )

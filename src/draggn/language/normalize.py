@@ -56,7 +56,8 @@ def phrase_alternation(phrases: Iterable[str]) -> str:
     return "|".join(re.escape(p) for p in sorted(phrases, key=len, reverse=True))
 
 
-_SHORTHAND = re.compile(rf"(?<![\w/])(?:{phrase_alternation(ABBREVIATIONS)})(?![\w/])")
+#: ... also glued to a number ("rm0", a room named as the world file names it)
+_SHORTHAND = re.compile(rf"(?<![\w/])(?:{phrase_alternation(ABBREVIATIONS)})(?![^\W\d]|/)")
 #: an arrow says where something goes: "chair -> yellow room" is "chair to yellow room"
 _ARROW = re.compile(r"\s*(?:-+>|=+>|[\u2192\u27f6\u27a1\u21d2\u279c\u2794]\ufe0f?)\s*")
 #: ... except before a direction, which says the way itself: "go ➡️ north" is "go north"
@@ -64,7 +65,8 @@ _DIRECTION = re.compile(rf"(?:{phrase_alternation(HEADING)})\b")
 #: compass letters as terse people type a route: "n x3", "w x2 , s x1", "n n e", "n,n,w"
 _COMPASS = {"n": "north", "s": "south", "e": "east", "w": "west"}
 _COMPASS_ITEM = (
-    r"(?<![a-z])(?:north|south|east|west|[nsew])(?: ?x ?\d+(?!\w)| \d+(?!\w)|(?![a-z\d]))"
+    r"(?<![a-z\d])(?:\d+ ?(?:north|south|east|west|[nsew])(?![a-z\d])"
+    r"|(?:north|south|east|west|[nsew])(?: ?x ?\d+(?!\w)| \d+(?!\w)|(?![a-z\d])))"
 )
 _COMPASS_ROUTE = re.compile(
     rf"^\s*{_COMPASS_ITEM}(?:(?:\s*,\s*|\s+|\s*then\s*){_COMPASS_ITEM})*\s*$"
@@ -95,23 +97,32 @@ def normalize_text(text: str) -> str:
 
 def _compass_route(text: str) -> str:
     """A whole command of compass letters spelled out: "n x3" is "north 3", "w x2, s x1"
-    is "west 2 , south 1", "n n e" is "north , north , east". Only a whole command of them,
-    with a count or more than one: elsewhere "n" is "and", "e" and "w" anything."""
+    is "west 2 , south 1", "2n 1e" is "north 2 , east 1", "n n e" is "north , north ,
+    east". Only a whole command of them, with a count or more than one: elsewhere "n" is
+    "and", "e" and "w" anything."""
     if not _COMPASS_ROUTE.match(text):
         return text
     items = re.findall(_COMPASS_ITEM, text)
-    letters = any(item[0] in _COMPASS and not item[1:2].isalpha() for item in items)
+    letters = any(_compass_parts(item)[0] in _COMPASS for item in items)
     if not letters or (len(items) < 2 and not re.search(r"\d", text)):
         return text
     return " , ".join(_compass_item(item) for item in items)
 
 
 def _compass_item(item: str) -> str:
-    """ "w x2" -> "west 2", "north" -> "north"."""
-    direction = item.rstrip("0123456789 x")
-    count = item[len(direction) :].strip(" x")
+    """ "w x2" -> "west 2", "3s" -> "south 3", "north" -> "north"."""
+    direction, count = _compass_parts(item)
     direction = _COMPASS.get(direction, direction)
     return f"{direction} {count}" if count else direction
+
+
+def _compass_parts(item: str) -> tuple[str, str]:
+    """An item's direction as typed and its count (or ""), whichever comes first."""
+    if item[0].isdigit():
+        count = item.rstrip("nsewortha ")
+        return item[len(count) :].strip(), count.strip()
+    direction = item.rstrip("0123456789 x")
+    return direction, item[len(direction) :].strip(" x")
 
 
 def _replacement(text: str, index: int) -> str:

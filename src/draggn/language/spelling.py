@@ -33,6 +33,27 @@ two- or three-letter slip ("the rd room", "the ref room") is read as the colour 
 edit from, when that colour is the only one (and, for an English word, at least as common:
 "the link room" is not the pink one).
 
+Then words that *sound* like a keyword, as a speech recogniser writes them ("the read room",
+"the blew room", "the grin room", "the cher", "one step rite", "take for steps"). Two words
+sound alike when their Metaphone codes (jellyfish's ``metaphone``) are equal. These rules read
+a user's command only (``keep_english_words``), and only where a word has no other sense:
+
+5. Before a room or shape word, an unknown word (English or not) that sounds like exactly one
+   colour is that colour ("the read room", "the blew backpack"); so are an unknown word and a
+   short one after it, joined ("the yell oh room").
+6. After a noun that counts steps or a number, an unknown word that sounds like exactly one
+   direction is that direction ("one step rite"; "red" and "right" sound alike, so only here).
+7. "too" before "the" is "to" ("move the basket too the blue room").
+8. Anywhere, an unknown word and a short one after it that together sound like exactly one
+   shape word it begins are that shape ("the bask it"); a word of four letters or more that
+   sounds like exactly one shape word at least :data:`TYPO_RATIO` times as common in English
+   is it ("the cher"). A colour is only heard before a room or a shape: "rd" or "rite"
+   alone could be anything.
+
+Known words are never changed here, so two rules of the same kind that change them are the
+reader's (:func:`draggn.models.reading.without_wrappers`): a number heard before "steps"
+("take for steps down") and a shape word typed as two ("the back pack").
+
 Every change is reported as a :class:`Correction`, so the user sees how the robot read them.
 The fuzzy search is rapidfuzz's (``process.extract`` with ``OSA.distance``).
 """
@@ -41,11 +62,14 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 
+import jellyfish
 from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
 from draggn.language.english import english_count
+from draggn.language.lexicon import DETERMINERS, SINGULAR_NOUN
 
 #: shorter words are left alone: one edit turns them into too many other words
 MIN_LENGTH = 3
@@ -68,6 +92,12 @@ KEYWORD_RATIO = 1
 #: the most pieces a glued word is split into, and the shortest piece
 MAX_PIECES = 5
 MIN_PIECE = 2
+#: nouns that count steps ("one step rite", "3 squares"); "block" is left out: "to block 0"
+STEP_NOUNS = (frozenset(SINGULAR_NOUN) | frozenset(SINGULAR_NOUN.values())) - {"block", "blocks"}
+#: the kinds of keyword a word may sound like in each place (see the module docs)
+SHAPE_SENSE, HEADING_SENSE = "shape", "heading"
+#: the longest word read as the tail of a word cut in two by a speech recogniser ("bask it")
+MAX_TAIL = 3
 
 
 @dataclass(frozen=True)
@@ -116,6 +146,11 @@ class SpellingCorrector:
         self._rank = {word: rank for rank, word in enumerate(ordered)}
         self._choices = ordered
         self._colours = [w for w in ordered if self.senses.get(w, ("", None))[0] == COLOR_SENSE]
+        #: the keywords of each kind a word may sound like, in order of preference
+        self._sounds: dict[str, list[str]] = {
+            kind: [w for w in ordered if self.senses.get(w, ("", None))[0] == kind]
+            for kind in (COLOR_SENSE, SHAPE_SENSE, HEADING_SENSE)
+        }
         self.known = frozenset(vocabulary) | self.keywords
         #: known words with an apostrophe, by their letters: "dont" is "don't" typed without
         #: it, a slip that must not drop the word (and with it a negation)
@@ -142,16 +177,78 @@ class SpellingCorrector:
         """The tokens with unknown words corrected, and the corrections made."""
         result: list[str] = []
         corrections: list[Correction] = []
-        for index, token in enumerate(tokens):
+        index = 0
+        while index < len(tokens):
+            token = tokens[index]
             following = tokens[index + 1] if index + 1 < len(tokens) else ""
-            before_room = self.senses.get(following, ("", None))[0] == ROOM_SENSE
+            after = tokens[index + 2] if index + 2 < len(tokens) else ""
+            before_room = self._sense(following) == ROOM_SENSE
             replacement = self.correct_word(token, before_room=before_room)
+            # a colour or shape heard in two words beats another reading of the first ("the
+            # yell oh room" is no "cell", "the bask it" no "back"); a slip of a colour or a
+            # shape in one word beats a pair ("the bga to" is a bag)
+            named = self._sense(replacement or "") in (COLOR_SENSE, SHAPE_SENSE)
+            joined = None if named else self._joined(token, following, after)
+            if joined is not None:
+                result.append(joined)
+                corrections.append(Correction(f"{token} {following}", joined))
+                index += 2
+                continue
+            if replacement is None:
+                previous = tokens[index - 1] if index else ""
+                replacement = self._heard(token, previous, following)
+            index += 1
             if replacement is None:
                 result.append(token)
                 continue
             result += replacement.split(" ")
             corrections.append(Correction(token, replacement))
         return result, corrections
+
+    def _sense(self, word: str) -> str:
+        return self.senses.get(word, ("", None))[0]
+
+    def _heard(self, word: str, previous: str, following: str) -> str | None:
+        """What a word a speech recogniser may have written for a keyword is, where it sits
+        (rules 5 to 8 of the module docs), or ``None``."""
+        if not self.keep_english_words or not word.isalpha():
+            return None
+        if word == "too" and following in DETERMINERS:
+            return "to"
+        if word in self.known or word in self.protected:
+            return None
+        if self._sense(following) in (ROOM_SENSE, SHAPE_SENSE):
+            return self._sounding(word, COLOR_SENSE)
+        if previous in STEP_NOUNS or previous.isdigit():
+            return self._sounding(word, HEADING_SENSE)
+        heard = self._sounding(word, SHAPE_SENSE) if len(word) > MIN_LENGTH else None
+        if heard is not None and english_count(heard) >= TYPO_RATIO * english_count(word):
+            return heard
+        return None
+
+    def _joined(self, word: str, following: str, after: str) -> str | None:
+        """One word heard as two (rule 8: "the bask it"; rule 5: "the yell oh room"), or
+        ``None``."""
+        if not self.keep_english_words or not (word.isalpha() and following.isalpha()):
+            return None
+        whole = word + following
+        if word in self.known or word in self.protected or len(following) > MAX_TAIL:
+            return None
+        kind = COLOR_SENSE if self._sense(after) == ROOM_SENSE else SHAPE_SENSE
+        heard = self._sounding(whole, kind)
+        # the first word begins the keyword ("bask it", "yell oh"): never "bga to" -> "bucket"
+        return heard if heard is not None and heard.startswith(word[:MIN_LENGTH]) else None
+
+    def _sounding(self, word: str, kind: str) -> str | None:
+        """The one keyword of ``kind`` that ``word`` sounds like, preferring the world's
+        words, or ``None`` (none, or several meaning different things)."""
+        code = _metaphone(word)
+        if not code:
+            return None
+        alike = [w for w in self._sounds[kind] if _metaphone(w) == code]
+        if not alike or self._at_odds(alike):
+            return None
+        return min(alike, key=lambda choice: self._rank[choice])
 
     def correct_word(self, word: str, *, before_room: bool = False) -> str | None:
         """What an unknown ``word`` should be read as, or ``None`` to leave it as it is.
@@ -231,6 +328,12 @@ class SpellingCorrector:
     def _split(self, word: str) -> str | None:
         pieces = _split_into(word, self.known, MAX_PIECES)
         return " ".join(pieces) if pieces else None
+
+
+@lru_cache(maxsize=4096)
+def _metaphone(word: str) -> str:
+    """How ``word`` sounds, as Metaphone writes it: "read", "reed" and "red" are all "RT"."""
+    return jellyfish.metaphone(word)
 
 
 def _short_slip(typed: str, word: str) -> bool:

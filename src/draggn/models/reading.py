@@ -32,6 +32,7 @@ from rapidfuzz.distance import OSA
 
 from draggn.language import lexicon as lx
 from draggn.language.normalize import phrase_alternation
+from draggn.language.requests import asking_part
 from draggn.language.schema import UnitKind
 from draggn.language.spelling import MIN_LENGTH, TYPO_RATIO, Correction, SpellingCorrector
 from draggn.language.tokenize import Vocabulary, canonical_number
@@ -65,8 +66,11 @@ def corrector_for(vocabulary: Vocabulary, world: tuple[str, ...] = ()) -> Spelli
 
 
 #: words never "corrected" in a user's command: fillers, pronouns, colours no room here has
-#: ("black" is not "back"), and verbs of going, which are read as "go" instead ("went")
-_PROTECTED = lx.FILLER_WORDS | lx.PRONOUNS | lx.OTHER_COLOR_WORDS | lx.GOING_VERBS
+#: ("black" is not "back"), verbs of going, which are read as "go" instead ("went"), and
+#: verbs of what the robot cannot do ("hold" is not "gold": the command is refused)
+_PROTECTED = (
+    lx.FILLER_WORDS | lx.PRONOUNS | lx.OTHER_COLOR_WORDS | lx.GOING_VERBS | set(lx.UNABLE_VERBS)
+)
 
 
 def _corrector(words: Sequence[str], *, keep_english_words: bool = True) -> SpellingCorrector:
@@ -94,9 +98,10 @@ def read_tokens(
     corrected, corrections = _corrected(config, corrector_for(vocabulary, tuple(world)), tokens)
     corrected, taken_back = taking_back(without_wrappers(corrected))
     corrected, going = read_as_going(corrected, vocabulary)
+    corrected, asked = asking_part(corrected)
     corrected, shapes = read_as_shapes(corrected, vocabulary)
     corrected, rooms = bare_colors(corrected)
-    corrections = [*corrections, *taken_back, *going, *shapes, *rooms]
+    corrections = [*corrections, *taken_back, *going, *asked, *shapes, *rooms]
     ignored = _ignored(corrected, vocabulary)
     known = tuple(_known(corrected, vocabulary))
     return Reading(known, tuple(corrections), ignored, tuple(corrected))
@@ -122,9 +127,26 @@ def _corrected(
     """Spelling corrected, and number words that corrections brought back made digits again
     for a model that reads numbers as digits ("thre" -> "three" -> "3")."""
     corrected, corrections = corrector.correct(tokens)
+    corrected, heard = _heard_numbers(corrected)
+    corrections += heard
     if config.normalize_text or config.normalize_numbers:
         corrected = [canonical_number(token) for token in corrected]
     return corrected, corrections
+
+
+def _heard_numbers(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
+    """``words`` with numbers a speech recogniser wrote as other words read as numbers ("take
+    for steps down", :data:`_HEARD_NUMBER`), each reported. The spelling corrector never
+    changes a known word; "for" and "to" are known, and only here are they "four" and "two"."""
+    text = " " + " ".join(words)
+    corrections = [
+        Correction(m.group(0), lx.NUMBER_SOUND_ALIKES[m.group(0)])
+        for m in _HEARD_NUMBER.finditer(text)
+    ]
+    if not corrections:
+        return list(words), []
+    text = _HEARD_NUMBER.sub(lambda m: lx.NUMBER_SOUND_ALIKES[m.group(0)], text)
+    return text.split(), corrections
 
 
 _COURTESY = re.compile(rf"(?:(?:^| )(?:,|and))? (?:{phrase_alternation(lx.COURTESIES)})(?= |$)")
@@ -132,7 +154,10 @@ _REQUEST_FRAME = re.compile(rf"(?<= )(?:{phrase_alternation(lx.REQUEST_FRAMES)})
 #: "stay there with it": the block is there already, "with it" says nothing more
 _THERE_WITH = re.compile(r"(?<= there) with (?:it|them)(?= |$)")
 #: why the user asks, which asks for nothing more: "... so I can see you", "... to help me"
-_PURPOSE = re.compile(r" (?:so (?:that )?(?:i|we) can|to help (?:me|us))\b[^,.]*?(?= ,| \.|$)")
+_PURPOSE = re.compile(
+    r" (?:so (?:that )?(?:i|we) (?:can|could|know|see)|to help (?:me|us)|because|since)\b"
+    r"[^,.]*?(?= ,| \.|$)"
+)
 #: where the robot ends up, said after a movement that says it already: "move seven steps
 #: west , so that you end up against the wall" (after "move the basket", it is the goal)
 _SO_THAT_YOU = re.compile(r"(?: ,)? so (?:that )?(?:you|it)\b[^,.]*?(?= ,| \.|$)")
@@ -167,6 +192,27 @@ _SAYINGS = re.compile(rf"(?<= )(?:{phrase_alternation(lx.SAYINGS)})(?= |$)")
 _WHICH_IS = re.compile(r"(?<= room) , which (?:is|lies|sits)\b[^,.]*?(?= ,| \.|$)")
 #: "2" for "to", as phones type it: "drag it up 2 the blue room" (a count is no "2 the")
 _TWO_AS_TO = re.compile(rf"(?<= )2(?= the (?:[a-z]+ ){{0,2}}?(?:room|{_COLORS})\b)")
+#: a number as a speech recogniser writes it, before a count of steps: "take for steps down",
+#: "too steps left" (:data:`~draggn.language.lexicon.NUMBER_SOUND_ALIKES`); plural nouns only
+#: ("so kind as to step once" is no two)
+_PLURAL_STEPS = sorted(
+    noun for noun, one in lx.SINGULAR_NOUN.items() if noun not in (one, "blocks")
+)
+_HEARD_NUMBER = re.compile(
+    rf"(?<= )(?:{phrase_alternation(lx.NUMBER_SOUND_ALIKES)})(?= (?:{'|'.join(_PLURAL_STEPS)})\b)"
+)
+#: a shape word typed as two words, the second a shape word itself: "the back pack", "the
+#: hand bag" (never "be in" as "bin")
+_SHAPE_IN_TWO = re.compile(
+    r"(?<= )(?:"
+    + "|".join(
+        rf"{re.escape(word[:cut])} {re.escape(word[cut:])}"
+        for word in lx.SHAPE_NAMES
+        for cut in range(2, len(word) - 1)
+        if word[cut:] in lx.SHAPE_NAMES
+    )
+    + r")(?= |$)"
+)
 #: a room said again in other words: "the bottom room , the big wide one , and ..."
 _APPOSITION = re.compile(r"(?<= room) , the (?:[a-z']+ ){0,3}?(?:1|one)(?= ,| and| \.|$)")
 #: a direction on the way to a room, which the room says better: "go *down* to the red
@@ -235,6 +281,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _APPOSITION.sub("", text)
     text = _CONTRAST.sub("", text)
     text = _TWO_AS_TO.sub("to", text)
+    text = _SHAPE_IN_TWO.sub(lambda m: m.group(0).replace(" ", ""), text)
     text = _WAY_TO_ROOM.sub("", text)
     if _ANY_COLOR.search(text):  # after a goal: the robot stays there
         text = _STAYING.sub(lambda m: "and wait there" if m.start() > 1 else m.group(0), text)

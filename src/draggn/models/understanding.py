@@ -29,6 +29,7 @@ from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, replace
 
 from draggn.constants import Color
+from draggn.grounding.identifiers import resolve_identifiers
 from draggn.grounding.mentions import (
     kept_out_colors,
     unknown_objects,
@@ -138,11 +139,13 @@ def read_command(model: GroundingModel, text: str, state: State | None = None) -
     if state is None:
         return read(model, text)
     reading = read(model, text, world_words(state))
-    words, here = resolve_this_room(reading.read_words, state)
+    words, named = resolve_identifiers(reading.read_words, state)
+    words, here = resolve_this_room(words, state)
     words, placed = resolve_positions(words, state)
     words, held = resolve_holding(words, state)
-    if here or placed or held:
-        reading = rewritten(reading, words, model.vocabulary, [*here, *placed, *held])
+    if named or here or placed or held:
+        rewrites = [*named, *here, *placed, *held]
+        reading = rewritten(reading, words, model.vocabulary, rewrites)
     tokens, rewrites = resolve_references(reading.tokens, state)
     if not rewrites:
         return reading
@@ -188,6 +191,27 @@ def _question_problem(text: str, reading: Reading) -> str | None:
         f"not a command: '{text.strip()}' is a question, and the robot only carries out "
         "instructions (e.g. 'go to the red room')"
     )
+
+
+#: where a verb opens what is asked: the start, or after a clause mark, "and", "then", "to"
+_VERB_OPENERS = frozenset({",", ".", "and", "then", "to", "also", "first", "just", "n't", "not"})
+
+
+def _unable_problem(reading: Reading) -> str | None:
+    """Something the robot cannot do, asked by its verb (:data:`~draggn.language.lexicon.
+    UNABLE_VERBS`: "open the door to the green room", "pick up the basket and hold it"): the
+    room or block it names is not a goal, and acting on the rest would be a guess. "Hold on"
+    only asks to wait."""
+    words = reading.read_words
+    for index, word in enumerate(words):
+        opens = index == 0 or words[index - 1] in _VERB_OPENERS
+        following = words[index + 1] if index + 1 < len(words) else ""
+        if word in lx.UNABLE_VERBS and opens and following not in ("on", "off", ""):
+            return (
+                f"cannot do: the robot cannot {lx.UNABLE_VERBS[word]} ('{word}'); it can go "
+                "to rooms, take steps and push blocks (e.g. 'push the basket into the red room')"
+            )
+    return None
 
 
 def _unknown_words_problem(reading: Reading, vocabulary: Vocabulary) -> str | None:
@@ -356,6 +380,7 @@ def understand(
         reading = read_command(model, text, state)
         problem = (
             _question_problem(text, reading)
+            or _unable_problem(reading)
             or _unknown_words_problem(reading, model.vocabulary)
             or _mostly_unknown_problem(reading)
             or _two_rooms_at_once_problem(reading)

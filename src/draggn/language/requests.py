@@ -1,0 +1,180 @@
+"""The part of a chatty message that asks for something.
+
+People wrap a request in its story: "Hey, so I'm setting up for a game night and the yellow
+chair is stuck down in the red room. Could you shove it into the green room? That's where
+everyone hangs out." A model reads every word it knows, and the story's rooms and blocks sway
+it (here "the red room" and "that's where"), or its unknown words outnumber the known ones
+and the robot gives up. So a message of several sentences keeps only those that ask for
+something, and in each of them the clauses before the one that asks go too, when that one
+names where to go itself:
+
+- A sentence or clause *asks* when one of its verbs is a verb of the robot's
+  (:data:`~draggn.language.lexicon.ASK_VERBS`: "go", "shove", "visit"...) opening a request
+  (at a clause's start, after "and", "so", "to"...; "she is *visiting*", "I can *take* a
+  reading" are told, not asked), or when it counts steps ("one step north").
+- A sentence that asks nothing, and a clause before the asking one, go when they name no
+  room, block or direction, or tell a story (:data:`_STORY_WORDS` words or more, with a
+  subject or a verb of being); "red , avoid yellow" keeps its "red", "then west again" and
+  "and the bag to the blue room" go on from the request.
+- What is kept must say where to go (a colour or a direction), or nothing is dropped:
+  "yellow room . go" and "the chair is in the red room . take it there" stay whole.
+- What is said before in the story is what "it" and "there" after a verb may stand for:
+  "shove it into the green room" keeps the one block the dropped sentences name ("the yellow
+  chair"), "pop over there" the one room ("the green room").
+- A message none of whose sentences asks, or of one sentence that names nothing after its
+  asking clause, is left as it is.
+
+Words are the reader's (normalised, clause marks "," and "." as words). What was dropped is
+reported like a correction, so the user sees what the robot read.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+
+from draggn.language import lexicon as lx
+from draggn.language.normalize import phrase_alternation
+from draggn.language.spelling import Correction
+
+#: words after which a verb opens a request: a clause's start, a joining word, "to" ("all I
+#: need is to get ..."), a filler; after anything else ("she is visiting", "I can take a
+#: reading", "the whole place") the word is told, not asked
+_REQUEST_OPENERS = frozenset(
+    {
+        ",", "and", "then", "so", "just", "to", "now", "first", "also", "but", "please", "you",
+        "u", "go", "anyway", "ok", "okay", "simply", "pls", "next", "finally", "after", "that",
+    }
+)  # fmt: skip
+#: a verb of the robot's in an idiom that asks nothing of it ("take care of")
+_IDIOMS = frozenset({("take", "care"), ("get", "it"), ("find", "out")})
+#: a sentence or clause that asks nothing goes when it names nothing, or tells a story this
+#: long (with a subject, a verb of being or a possessive: "the yellow chair is stuck down in
+#: the red room", "my son left the chair in the red room"; not "basket to the green room")
+_STORY_WORDS = 5
+_TELLERS = frozenset(
+    {
+        "i", "he", "she", "we", "they", "is", "are", "was", "were", "be", "been", "i'm",
+        "we're", "they're", "he's", "she's", "it's", "i've", "we've", "there's", "that's",
+        "has", "have", "had", "lives", "belongs", "looks", "seems", "feels", "my", "our",
+        "his", "her", "their", "someone", "somebody",
+    }
+)  # fmt: skip
+#: words that open a sentence or clause going on from the request before it
+_GOING_ON = frozenset({"then", "and", "also", "after", "next", "finally", "afterwards"})
+_STEP_NOUNS = frozenset(lx.SINGULAR_NOUN) | frozenset(lx.SINGULAR_NOUN.values())
+_COLORS = phrase_alternation(lx.COLOR_NAMES)
+_SHAPES = phrase_alternation(lx.SHAPE_NAMES)
+_BLOCK_NAMED = re.compile(
+    rf"\b(?:the|a|my|his|her|our|their|your) ((?:(?:{_COLORS}) )?(?:{_SHAPES}))\b"
+)
+_ROOM_NAMED = re.compile(rf"\b({_COLORS}) (?:{phrase_alternation(lx.ROOM_NAMES)})\b")
+#: words after which "there" is where the verb goes ("go over there", "move it there")
+_THERE_AFTER = frozenset({"over", "it", "them"})
+
+
+def asking_part(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
+    """``words`` without the sentences and leading clauses that ask for nothing (see the
+    module docs), and the change reported; ``words`` unchanged if nothing is dropped."""
+    sentences = _split(list(words), ".")
+    if not any(_asks(s) for s in sentences):
+        return list(words), []
+    kept = [_from_asking_clause(s) for s in sentences if not _tells(s)]
+    dropped = " ".join(w for s in sentences if _tells(s) for w in s)
+    dropped += " " + " ".join(
+        w for s in sentences for w in s[: len(s) - len(_from_asking_clause(s))] if not _tells(s)
+    )
+    result = _with_antecedents(_join(kept, "."), dropped)
+    if result == list(words) or not _says_where(result):
+        return list(words), []
+    return result, [Correction(" ".join(words), " ".join(result))]
+
+
+def _tells(words: Sequence[str]) -> bool:
+    """Whether a sentence or clause only tells (see the module docs): it asks nothing, does
+    not go on from what was asked ("then west again"), and names no room, block or
+    direction, or tells a story of :data:`_STORY_WORDS` words or more."""
+    if _asks(words) or words[0] in _GOING_ON:
+        return False
+    story = len(words) >= _STORY_WORDS and any(w in _TELLERS for w in words)
+    return story or not _names_a_place(words)
+
+
+def _says_where(words: Sequence[str]) -> bool:
+    """Whether what is kept says where to go itself: a colour or a direction ("take the
+    chair there" with no room named before does not; "it" and "there" stay with their
+    story)."""
+    return any(w in lx.COLOR_NAMES or w in lx.HEADING for w in words)
+
+
+def _split(words: list[str], mark: str) -> list[list[str]]:
+    parts: list[list[str]] = [[]]
+    for word in words:
+        if word == mark:
+            parts.append([])
+        else:
+            parts[-1].append(word)
+    return [part for part in parts if part]
+
+
+def _join(parts: Sequence[Sequence[str]], mark: str) -> list[str]:
+    joined: list[str] = []
+    for part in parts:
+        if joined:
+            joined.append(mark)
+        joined.extend(part)
+    return joined
+
+
+def _asks(words: Sequence[str]) -> bool:
+    """Whether ``words`` ask the robot for something (see the module docs)."""
+    for index, word in enumerate(words):
+        following = words[index + 1] if index + 1 < len(words) else ""
+        opens = index == 0 or words[index - 1] in _REQUEST_OPENERS
+        if word in lx.ASK_VERBS and opens and (word, following) not in _IDIOMS:
+            return True
+        if word in _STEP_NOUNS and index and (words[index - 1].isdigit()):
+            return True
+    return False
+
+
+def _names_a_place(words: Sequence[str]) -> bool:
+    """Whether ``words`` say where to go or what to move themselves: a colour, a shape, or
+    a direction; not "go there"."""
+    return any(w in lx.COLOR_NAMES or w in lx.SHAPE_NAMES or w in lx.HEADING for w in words)
+
+
+def _from_asking_clause(sentence: list[str]) -> list[str]:
+    """The sentence from its first asking clause on, when that clause and what follows name a
+    place; else the whole sentence ("the green room , go there" needs its first clause)."""
+    clauses = _split(sentence, ",")
+    first = next((i for i, clause in enumerate(clauses) if _asks(clause)), 0)
+    rest = clauses[first:]
+    if first == 0 or not all(_tells(clause) for clause in clauses[:first]):
+        return sentence
+    return _join(rest, ",") if _says_where([w for c in rest for w in c]) else sentence
+
+
+def _with_antecedents(words: list[str], dropped: str) -> list[str]:
+    """``words`` with "it" and "there" after a verb read as the one block or room the dropped
+    words name, when ``words`` name none themselves."""
+    result = list(words)
+    blocks = {m.group(1) for m in _BLOCK_NAMED.finditer(dropped)}
+    shapes = {phrase.split(" ")[-1] for phrase in blocks}
+    if len(shapes) == 1 and not any(w in lx.SHAPE_NAMES for w in result):
+        block = max(blocks, key=len).split(" ")
+        for index, word in enumerate(result):
+            if word == "it" and index and result[index - 1] in lx.ASK_VERBS:
+                result[index : index + 1] = ["the", *block]
+                break
+    rooms = {m.group(1) for m in _ROOM_NAMED.finditer(dropped)}
+    if len(rooms) == 1:
+        (color,) = rooms
+        for index, word in enumerate(result):
+            if any(w in lx.COLOR_NAMES for w in result[:index]):
+                break
+            previous = result[index - 1] if index else ""
+            if word == "there" and (previous in lx.ASK_VERBS or previous in _THERE_AFTER):
+                result[index : index + 1] = ["to", "the", color, "room"]
+                break
+    return result
