@@ -87,6 +87,7 @@ def test_a_name_the_world_lacks_is_not_guessed(predictor: Predictor) -> None:
         ("five", "please open the door between blue and magenta"),
         ("classic", "pick up the basket and hold it while you wait"),
         ("four", "clean the red room"),
+        ("classic", "sing a song"),
     ],
 )
 def test_what_the_robot_cannot_do_is_refused(predictor: Predictor, world: str, text: str) -> None:
@@ -155,3 +156,22 @@ def test_what_the_request_needs_from_before_it_is_kept(
         assert holds_on_run(parse_formula("F red & G !yellow"), result.trace)
     else:
         assert result.grounded_goal == goal
+
+
+@pytest.mark.parametrize(
+    ("world", "text", "goal"),
+    [
+        ("classic", "please to go the room of the basket", "agentInRoom agent0 room0"),
+        ("five", "please you go to room where is the bag", "agentInRoom agent0 room4"),
+        ("four", "move to room top left", "agentInRoom agent0 room2"),
+        ("classic", "make basket be in the room top left", "blockInRoom block0 room1"),
+        ("classic", "i want that you are in green room", "agentInRoom agent0 room1"),
+        ("five", "put backpack on red room", "blockInRoom block3 room0"),
+    ],
+)
+def test_english_as_people_new_to_it_write_it(
+    predictor: Predictor, world: str, text: str, goal: str
+) -> None:
+    result = predictor.run(text, WORLDS[world])
+    assert result.success, result.message
+    assert result.grounded_goal == goal

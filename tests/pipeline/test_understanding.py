@@ -28,7 +28,7 @@ def test_real_commands_name_something(real_data_dir: Path) -> None:
 
 
 @pytest.mark.xdist_group("default_model")
-@pytest.mark.parametrize("text", ["the quick brown fox", "sing a song", "what is love", "go"])
+@pytest.mark.parametrize("text", ["the quick brown fox", "what is love", "go"])
 def test_nonsense_is_not_understood(predictor: Predictor, text: str) -> None:
     result = predictor.run(text, classic_state())
     assert not result.success

@@ -69,6 +69,12 @@ _BARE = re.compile(rf"\b{_PLACE}(?: {_COLOR})? {_ROOM}\b")
 _AFTER = re.compile(
     rf"\b(?:the )?{_ROOM} (?:at|in|on|along|of) (?:the )?{_PLACE}{_WHERE}\b(?! of the {_ROOM})"
 )
+#: "move to room top left", as people new to English say it: two side words right after the
+#: room word (one alone may begin "the room left of ...")
+_AFTER_BARE = re.compile(
+    rf"\b(?:the )?{_ROOM} (?P<place>(?:{_SIDE}) (?:{_SIDE}))(?: hand)?(?: side| corner)?"
+    rf"{_WHERE}\b(?! of\b)"
+)
 #: "the red room along the bottom", "the big green room in the top left corner"
 _PLACED = re.compile(
     rf"\bthe (?:[a-z]+ )?{_COLOR} {_ROOM} (?:at|in|on|along) the {_PLACE}{_WHERE}\b"
@@ -111,6 +117,7 @@ def resolve_positions(words: Sequence[str], state: State) -> tuple[list[str], li
     text = _BEFORE.sub(lambda m: _placed(m, layout, rewrites), text)
     text = _BARE.sub(lambda m: _placed_bare(m, layout, rewrites), text)
     text = _AFTER.sub(lambda m: _placed(m, layout, rewrites), text)
+    text = _AFTER_BARE.sub(lambda m: _placed(m, layout, rewrites), text)
     return (text.split(" ") if text else []), rewrites
 
 

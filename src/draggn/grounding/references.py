@@ -9,7 +9,8 @@ and reports each rewrite like a spelling correction:
 * looks: "the room with the/a X floor", "the room that has a X floor", "the room whose floor
   is X", "the X floored / painted / colored room", "the room colored X" -> "the X room";
 * contents: "the room with the OBJ (in it)", "the room that has the OBJ", "the room where
-  the OBJ is", "the room the OBJ is in" -> "the C room", where C is the colour of the room
+  the OBJ is", "the room the OBJ is in", "(the) room of the OBJ", "(the) room where is the
+  OBJ" -> "the C room", where C is the colour of the room
   the one block matching OBJ ("basket", "yellow chair", "object") stands in. A description
   that matches no block, or several, or a block between rooms, is left as it is (the
   Grounding Module or the model then says what is wrong);
@@ -72,6 +73,10 @@ _CONTENTS = [
     re.compile(rf"\bthe room (?:with|that has) the {_OBJECT}\b"),
     re.compile(rf"\bthe room where the {_OBJECT} is\b"),
     re.compile(rf"\bthe room the {_OBJECT} is in\b"),
+    # as people new to English say it, "the" perhaps left out: "go to room where is the
+    # bag", "the room of the basket"
+    re.compile(rf"\b(?:the )?room where is the {_OBJECT}"),
+    re.compile(rf"\b(?:the )?room of the {_OBJECT}"),
 ]
 
 

@@ -13,9 +13,10 @@ names where to go itself:
   (at a clause's start, after "and", "so", "to"...; "she is *visiting*", "I can *take* a
   reading" are told, not asked), or when it counts steps ("one step north").
 - A sentence that asks nothing, and a clause before the asking one, go when they name no
-  room, block or direction, or tell a story (:data:`_STORY_WORDS` words or more, with a
-  subject or a verb of being); "red , avoid yellow" keeps its "red", "then west again" and
-  "and the bag to the blue room" go on from the request.
+  room, block or direction (and are more than one word), or tell a story
+  (:data:`_STORY_WORDS` words or more, with a subject or a verb of being); "red , avoid
+  yellow" keeps its "red", "then west again" and "and the bag to the blue room" go on from
+  the request.
 - What is kept must say where to go (a colour or a direction), or nothing is dropped:
   "yellow room . go" and "the chair is in the red room . take it there" stay whole.
 - What is said before in the story is what "it" and "there" after a verb may stand for:
@@ -97,7 +98,9 @@ def _tells(words: Sequence[str]) -> bool:
     if _asks(words) or words[0] in _GOING_ON:
         return False
     story = len(words) >= _STORY_WORDS and any(w in _TELLERS for w in words)
-    return story or not _names_a_place(words)
+    # one word alone is kept, and read as any word is ("go up 3 steps !!! xyzzy": the model
+    # lacks it, and the robot says so)
+    return story or (len(words) > 1 and not _names_a_place(words))
 
 
 def _says_where(words: Sequence[str]) -> bool:

@@ -161,8 +161,12 @@ _PURPOSE = re.compile(
 #: where the robot ends up, said after a movement that says it already: "move seven steps
 #: west , so that you end up against the wall" (after "move the basket", it is the goal)
 _SO_THAT_YOU = re.compile(r"(?: ,)? so (?:that )?(?:you|it)\b[^,.]*?(?= ,| \.|$)")
-#: "I need you in the green room": go there
-_NEED_YOU_IN = re.compile(r"(?<= )(?:i|we) (?:need|want) (?:you|u) (?=in |at |inside )")
+#: "I need you in the green room", "I want that you are in green room": go there
+_NEED_YOU_IN = re.compile(
+    r"(?<= )(?:i|we) (?:need|want) (?:that )?(?:you|u) (?:are |be |to be )?(?=in |at |inside )"
+)
+#: a block "on" a room, as people new to English say it: "put chair on blue room" is in it
+_ON_A_ROOM = re.compile(rf"(?<= )on (?=(?:the )?(?:{phrase_alternation(lx.COLOR_NAMES)}) room\b)")
 #: ", no wait , the green room": a mark taking back what was said, then what was meant
 #: (each mark with or without commas between its words: "sorry , i mean"; several in a row:
 #: "no wait , i meant"); after a comma or a sentence's end, or, for a mark of several words,
@@ -247,6 +251,10 @@ _WISH = re.compile(
     r" (?:(?:should|must|needs to|has to|ought to) (?:be|go|end up)|belongs))"
     r" (?=(?:in|into|inside|to) )"
 )
+#: "make the basket be in the green room": put it there
+_MAKE_BE = re.compile(
+    rf"(?<= )make (?P<made>{_A_BLOCK}) (?:be|go|end up|stay) (?=(?:in|into|inside|to) )"
+)
 #: the request after a wish, which asks for what the wish said: "..., so please drag it
 #: over there", "... . could you move it"
 _DO_IT = re.compile(
@@ -270,6 +278,8 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     if left_be != text:  # and what joined it to the rest: "leave it be | and go ..."
         text = re.sub(r"^ (?:,|and|but|then|\.)(?= )", "", left_be)
     text = _NEED_YOU_IN.sub("go ", text)
+    text = _ON_A_ROOM.sub("in ", text)
+    text = _MAKE_BE.sub(lambda m: f"put {m.group('made')} ", text)
     wished = _WISH.sub(_granting, text)
     text = wished if wished == text else _DO_IT.sub("", wished)
     text = _REQUEST_FRAME.sub("", text)
