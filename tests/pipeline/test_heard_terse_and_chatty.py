@@ -58,23 +58,6 @@ def test_steps_heard_or_typed_tersely_are_taken(
     assert [a.name.lower() for a in result.actions] == actions
 
 
-@pytest.mark.parametrize(
-    ("world", "text", "goal"),
-    [
-        ("classic", "rm1 pls", "agentInRoom agent0 room1"),
-        ("five", "mv block3 room4", "blockInRoom block3 room4"),
-        ("five", "mv backpack rm0", "blockInRoom block3 room0"),
-        ("four", "goto room0", "agentInRoom agent0 room0"),
-    ],
-)
-def test_rooms_and_blocks_by_the_world_files_names(
-    predictor: Predictor, world: str, text: str, goal: str
-) -> None:
-    result = predictor.run(text, WORLDS[world])
-    assert result.success, result.message
-    assert result.grounded_goal == goal
-
-
 def test_a_name_the_world_lacks_is_not_guessed(predictor: Predictor) -> None:
     result = predictor.run("go to room 7", classic_state())
     assert len(result.trace) == 1
@@ -107,9 +90,21 @@ def test_what_the_robot_cannot_do_is_refused(predictor: Predictor, world: str, t
          "agentInRoom agent0 room1"),
         ("four", "I've been meaning to ask you for a while... the green room looks lonely. "
          "Could you pop over there and just hang out for a bit?", "agentInRoom agent0 room2"),
+        # the world file's names
+        ("classic", "rm1 pls", "agentInRoom agent0 room1"),
+        ("five", "mv block3 room4", "blockInRoom block3 room4"),
+        ("five", "mv backpack rm0", "blockInRoom block3 room0"),
+        ("four", "goto room0", "agentInRoom agent0 room0"),
+        # English as people new to it write it
+        ("classic", "please to go the room of the basket", "agentInRoom agent0 room0"),
+        ("five", "please you go to room where is the bag", "agentInRoom agent0 room4"),
+        ("four", "move to room top left", "agentInRoom agent0 room2"),
+        ("classic", "make basket be in the room top left", "blockInRoom block0 room1"),
+        ("classic", "i want that you are in green room", "agentInRoom agent0 room1"),
+        ("five", "put backpack on red room", "blockInRoom block3 room0"),
     ],
 )  # fmt: skip
-def test_a_request_wrapped_in_a_story_is_carried_out(
+def test_a_request_in_a_story_terse_or_in_new_english_is_carried_out(
     predictor: Predictor, world: str, text: str, goal: str
 ) -> None:
     result = predictor.run(text, WORLDS[world])
@@ -156,22 +151,3 @@ def test_what_the_request_needs_from_before_it_is_kept(
         assert holds_on_run(parse_formula("F red & G !yellow"), result.trace)
     else:
         assert result.grounded_goal == goal
-
-
-@pytest.mark.parametrize(
-    ("world", "text", "goal"),
-    [
-        ("classic", "please to go the room of the basket", "agentInRoom agent0 room0"),
-        ("five", "please you go to room where is the bag", "agentInRoom agent0 room4"),
-        ("four", "move to room top left", "agentInRoom agent0 room2"),
-        ("classic", "make basket be in the room top left", "blockInRoom block0 room1"),
-        ("classic", "i want that you are in green room", "agentInRoom agent0 room1"),
-        ("five", "put backpack on red room", "blockInRoom block3 room0"),
-    ],
-)
-def test_english_as_people_new_to_it_write_it(
-    predictor: Predictor, world: str, text: str, goal: str
-) -> None:
-    result = predictor.run(text, WORLDS[world])
-    assert result.success, result.message
-    assert result.grounded_goal == goal
