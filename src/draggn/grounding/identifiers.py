@@ -17,47 +17,43 @@ from __future__ import annotations
 import re
 from collections.abc import Sequence
 
-from draggn.language.lexicon import ROOM_NAMES, SHAPE_NAMES, SINGULAR_NOUN
+from draggn.grounding.positions import sub_in_turn
+from draggn.language.anchors import STEP_NOUN_FORMS
+from draggn.language.lexicon import ROOM_NAMES, SHAPE_NAMES
 from draggn.language.normalize import phrase_alternation
 from draggn.language.spelling import Correction
 from draggn.world.state import State
 
-_STEPS = phrase_alternation(frozenset(SINGULAR_NOUN) | frozenset(SINGULAR_NOUN.values()))
+_BLOCK_KINDS = ("block", "object")
 _NAME = re.compile(
     rf"(?<!\S)(?:the )?(?P<kind>{phrase_alternation(ROOM_NAMES - {'rooms'})}|block|object)"
-    rf" (?P<index>\d+)(?!\S)(?! (?:{_STEPS})\b)"
+    rf" (?P<index>\d+)(?!\S)(?! (?:{phrase_alternation(STEP_NOUN_FORMS)})\b)"
 )
 
 
 def resolve_identifiers(words: Sequence[str], state: State) -> tuple[list[str], list[Correction]]:
     """``words`` with "room N" and "block N" rewritten as the room or block of that name in
     ``state``, and the rewrites made."""
-    text = " ".join(words)
     rewrites: list[Correction] = []
-    pieces: list[str] = []
-    end = 0
-    for match in _NAME.finditer(text):
+
+    def rewrite(match: re.Match[str], text: str) -> str:
         meant = _named(match, state)
         if meant is None:
-            continue
-        before = " ".join(pieces) + text[end : match.start()]
-        if match.group("kind") != "block" and match.group("kind") != "object":
-            last = before.split()[-1] if before.split() else ""
-            if last in SHAPE_NAMES:  # "mv backpack rm4": where the backpack goes
-                meant = f"to {meant}"
+            return match.group(0)
+        before = text[: match.start()].split()
+        if match.group("kind") not in _BLOCK_KINDS and before and before[-1] in SHAPE_NAMES:
+            meant = f"to {meant}"  # "mv backpack rm4": where the backpack goes
         rewrites.append(Correction(match.group(0), meant))
-        pieces.append(text[end : match.start()] + meant)
-        end = match.end()
-    if not rewrites:
-        return list(words), []
-    text = "".join(pieces) + text[end:]
-    return text.split(), rewrites
+        return meant
+
+    text = sub_in_turn(_NAME, " ".join(words), rewrite)
+    return (text.split(), rewrites) if rewrites else (list(words), [])
 
 
 def _named(match: re.Match[str], state: State) -> str | None:
     """What "room N" or "block N" names in ``state``: "the green room", "the red basket"."""
     index = int(match.group("index"))
-    if match.group("kind") in ("block", "object"):
+    if match.group("kind") in _BLOCK_KINDS:
         block = next((b for b in state.blocks if b.name == f"block{index}"), None)
         return None if block is None else f"the {block.color.value} {block.shape.value}"
     room = next((r for r in state.layout.rooms if r.name == f"room{index}"), None)

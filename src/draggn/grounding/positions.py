@@ -112,7 +112,7 @@ def resolve_positions(words: Sequence[str], state: State) -> tuple[list[str], li
     layout = state.layout
     text = " ".join(words)
     rewrites: list[Correction] = []
-    text = _sub_in_turn(_NEXT_TO, text, lambda m, t: _beside(m, t, words, state, rewrites))
+    text = sub_in_turn(_NEXT_TO, text, lambda m, t: _beside(m, t, words, state, rewrites))
     text = _PLACED.sub(lambda m: _placed(m, layout, rewrites), text)
     text = _BEFORE.sub(lambda m: _placed(m, layout, rewrites), text)
     text = _BARE.sub(lambda m: _placed_bare(m, layout, rewrites), text)
@@ -220,7 +220,7 @@ def _shares_wall(room: Room, other: Room, side: str) -> bool:
     }[side]
 
 
-def _sub_in_turn(
+def sub_in_turn(
     pattern: re.Pattern[str], text: str, replace: Callable[[re.Match[str], str], str]
 ) -> str:
     """``pattern.sub`` that rewrites one match at a time, left to right, each seeing the

@@ -14,16 +14,21 @@ before any of these tests runs.
 
 from __future__ import annotations
 
+from collections.abc import Iterable
+
 from draggn.language import lexicon as lx
 
 #: words that name a room; a colour names a room too unless a door follows it ("blue door")
 ROOM_WORDS = lx.ROOM_NAMES
 COLOR_WORDS = frozenset(lx.COLOR_NAMES)
+#: every form of the nouns that count steps, one or many ("steps", "step", "moves")
+STEP_NOUN_FORMS = frozenset(lx.SINGULAR_NOUN) | frozenset(lx.SINGULAR_NOUN.values())
 #: the words that count steps, one or many ("steps", "step", "spaces", "times"); not
 #: "move", far more often the verb ("move the basket") than the noun ("two moves")
-STEP_WORDS = (frozenset(w for w, _ in lx.STEP_NOUNS) | frozenset(lx.SINGULAR_NOUN.values())) - {
-    "move"
-}
+STEP_WORDS = STEP_NOUN_FORMS - {"move"}
+#: nouns that count steps in the plural ("steps", "spaces", "times"): with one of them and no
+#: number, a movement says that it has a count but not which
+PLURAL_STEP_NOUNS = frozenset(noun for noun, one in lx.SINGULAR_NOUN.items() if noun != one)
 DOOR_WORDS = lx.DOOR_NAMES
 #: words that name a block (its shape, or "the object"); "one" alone names none
 BLOCK_NAMES: frozenset[str] = frozenset(lx.SHAPE_NAMES) | (lx.OBJECT_NAMES - {"one"})
@@ -105,3 +110,9 @@ def names_any_direction(tokens: list[str]) -> bool:
 
 def _is_count(token: str) -> bool:
     return (token.isdecimal() and token.isascii()) or token in lx.NUMBER_NAMES
+
+
+def says_where(words: Iterable[str]) -> bool:
+    """Whether ``words`` say where to go themselves: a colour or a direction (not "go
+    there", "take the chair")."""
+    return any(w in lx.COLOR_NAMES or w in lx.HEADING for w in words)

@@ -68,6 +68,8 @@ _COMPASS_ITEM = (
     r"(?<![a-z\d])(?:\d+ ?(?:north|south|east|west|[nsew])(?![a-z\d])"
     r"|(?:north|south|east|west|[nsew])(?: ?x ?\d+(?!\w)| \d+(?!\w)|(?![a-z\d])))"
 )
+_COUNT_FIRST = re.compile(r"(?P<count>\d+) ?(?P<direction>[a-z]+)")
+_DIRECTION_FIRST = re.compile(r"(?P<direction>[a-z]+)(?: ?x ?| )?(?P<count>\d+)?")
 _COMPASS_ROUTE = re.compile(
     rf"^\s*{_COMPASS_ITEM}(?:(?:\s*,\s*|\s+|\s*then\s*){_COMPASS_ITEM})*\s*$"
 )
@@ -118,11 +120,8 @@ def _compass_item(item: str) -> str:
 
 def _compass_parts(item: str) -> tuple[str, str]:
     """An item's direction as typed and its count (or ""), whichever comes first."""
-    if item[0].isdigit():
-        count = item.rstrip("nsewortha ")
-        return item[len(count) :].strip(), count.strip()
-    direction = item.rstrip("0123456789 x")
-    return direction, item[len(direction) :].strip(" x")
+    parts = _COUNT_FIRST.fullmatch(item) or _DIRECTION_FIRST.fullmatch(item)
+    return (parts.group("direction"), parts.group("count") or "") if parts else (item, "")
 
 
 def _replacement(text: str, index: int) -> str:

@@ -35,6 +35,7 @@ import re
 from collections.abc import Sequence
 
 from draggn.language import lexicon as lx
+from draggn.language.anchors import STEP_NOUN_FORMS, says_where
 from draggn.language.normalize import phrase_alternation
 from draggn.language.spelling import Correction
 
@@ -63,7 +64,6 @@ _TELLERS = frozenset(
 )  # fmt: skip
 #: words that open a sentence or clause going on from the request before it
 _GOING_ON = frozenset({"then", "and", "also", "after", "next", "finally", "afterwards"})
-_STEP_NOUNS = frozenset(lx.SINGULAR_NOUN) | frozenset(lx.SINGULAR_NOUN.values())
 _COLORS = phrase_alternation(lx.COLOR_NAMES)
 _SHAPES = phrase_alternation(lx.SHAPE_NAMES)
 _BLOCK_NAMED = re.compile(
@@ -80,13 +80,17 @@ def asking_part(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
     sentences = _split(list(words), ".")
     if not any(_asks(s) for s in sentences):
         return list(words), []
-    kept = [_from_asking_clause(s) for s in sentences if not _tells(s)]
-    dropped = " ".join(w for s in sentences if _tells(s) for w in s)
-    dropped += " " + " ".join(
-        w for s in sentences for w in s[: len(s) - len(_from_asking_clause(s))] if not _tells(s)
-    )
-    result = _with_antecedents(_join(kept, "."), dropped)
-    if result == list(words) or not _says_where(result):
+    kept: list[list[str]] = []
+    dropped: list[str] = []
+    for sentence in sentences:
+        if _tells(sentence):
+            dropped += sentence
+            continue
+        asking = _from_asking_clause(sentence)
+        dropped += sentence[: len(sentence) - len(asking)]
+        kept.append(asking)
+    result = _with_antecedents(_join(kept, "."), " ".join(dropped))
+    if result == list(words) or not says_where(result):
         return list(words), []
     return result, [Correction(" ".join(words), " ".join(result))]
 
@@ -101,13 +105,6 @@ def _tells(words: Sequence[str]) -> bool:
     # one word alone is kept, and read as any word is ("go up 3 steps !!! xyzzy": the model
     # lacks it, and the robot says so)
     return story or (len(words) > 1 and not _names_a_place(words))
-
-
-def _says_where(words: Sequence[str]) -> bool:
-    """Whether what is kept says where to go itself: a colour or a direction ("take the
-    chair there" with no room named before does not; "it" and "there" stay with their
-    story)."""
-    return any(w in lx.COLOR_NAMES or w in lx.HEADING for w in words)
 
 
 def _split(words: list[str], mark: str) -> list[list[str]]:
@@ -136,7 +133,7 @@ def _asks(words: Sequence[str]) -> bool:
         opens = index == 0 or words[index - 1] in _REQUEST_OPENERS
         if word in lx.ASK_VERBS and opens and (word, following) not in _IDIOMS:
             return True
-        if word in _STEP_NOUNS and index and (words[index - 1].isdigit()):
+        if word in STEP_NOUN_FORMS and index and words[index - 1].isdigit():
             return True
     return False
 
@@ -155,7 +152,7 @@ def _from_asking_clause(sentence: list[str]) -> list[str]:
     rest = clauses[first:]
     if first == 0 or not all(_tells(clause) for clause in clauses[:first]):
         return sentence
-    return _join(rest, ",") if _says_where([w for c in rest for w in c]) else sentence
+    return _join(rest, ",") if says_where(w for c in rest for w in c) else sentence
 
 
 def _with_antecedents(words: list[str], dropped: str) -> list[str]:

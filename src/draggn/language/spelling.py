@@ -68,8 +68,9 @@ import jellyfish
 from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
+from draggn.language.anchors import STEP_NOUN_FORMS
 from draggn.language.english import english_count
-from draggn.language.lexicon import DETERMINERS, SINGULAR_NOUN
+from draggn.language.lexicon import DETERMINERS
 
 #: shorter words are left alone: one edit turns them into too many other words
 MIN_LENGTH = 3
@@ -93,7 +94,7 @@ KEYWORD_RATIO = 1
 MAX_PIECES = 5
 MIN_PIECE = 2
 #: nouns that count steps ("one step rite", "3 squares"); "block" is left out: "to block 0"
-STEP_NOUNS = (frozenset(SINGULAR_NOUN) | frozenset(SINGULAR_NOUN.values())) - {"block", "blocks"}
+STEP_NOUNS = STEP_NOUN_FORMS - {"block", "blocks"}
 #: the kinds of keyword a word may sound like in each place (see the module docs)
 SHAPE_SENSE, HEADING_SENSE = "shape", "heading"
 #: the longest word read as the tail of a word cut in two by a speech recogniser ("bask it")
@@ -145,9 +146,8 @@ class SpellingCorrector:
         ordered = list(dict.fromkeys([*ranked, *words]))
         self._rank = {word: rank for rank, word in enumerate(ordered)}
         self._choices = ordered
-        self._colours = [w for w in ordered if self.senses.get(w, ("", None))[0] == COLOR_SENSE]
-        #: the keywords of each kind a word may sound like, in order of preference
-        self._sounds: dict[str, list[str]] = {
+        #: the keywords of each kind a slip or a sound may be of, in order of preference
+        self._of_kind: dict[str, list[str]] = {
             kind: [w for w in ordered if self.senses.get(w, ("", None))[0] == kind]
             for kind in (COLOR_SENSE, SHAPE_SENSE, HEADING_SENSE)
         }
@@ -245,7 +245,7 @@ class SpellingCorrector:
         code = _metaphone(word)
         if not code:
             return None
-        alike = [w for w in self._sounds[kind] if _metaphone(w) == code]
+        alike = [w for w in self._of_kind[kind] if _metaphone(w) == code]
         if not alike or self._at_odds(alike):
             return None
         return min(alike, key=lambda choice: self._rank[choice])
@@ -287,7 +287,7 @@ class SpellingCorrector:
 
     def _colour(self, word: str) -> str | None:
         found = process.extract(
-            word, self._colours, scorer=OSA.distance, score_cutoff=1, limit=None
+            word, self._of_kind[COLOR_SENSE], scorer=OSA.distance, score_cutoff=1, limit=None
         )
         tied = [choice for choice, _, _ in found]
         if not tied or self._at_odds(tied):

@@ -31,6 +31,7 @@ from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
 from draggn.language import lexicon as lx
+from draggn.language.anchors import PLURAL_STEP_NOUNS, says_where
 from draggn.language.normalize import phrase_alternation
 from draggn.language.requests import asking_part
 from draggn.language.schema import UnitKind
@@ -138,15 +139,14 @@ def _heard_numbers(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
     """``words`` with numbers a speech recogniser wrote as other words read as numbers ("take
     for steps down", :data:`_HEARD_NUMBER`), each reported. The spelling corrector never
     changes a known word; "for" and "to" are known, and only here are they "four" and "two"."""
-    text = " " + " ".join(words)
-    corrections = [
-        Correction(m.group(0), lx.NUMBER_SOUND_ALIKES[m.group(0)])
-        for m in _HEARD_NUMBER.finditer(text)
-    ]
-    if not corrections:
-        return list(words), []
-    text = _HEARD_NUMBER.sub(lambda m: lx.NUMBER_SOUND_ALIKES[m.group(0)], text)
-    return text.split(), corrections
+    corrections: list[Correction] = []
+
+    def heard(match: re.Match[str]) -> str:
+        corrections.append(Correction(match.group(0), lx.NUMBER_SOUND_ALIKES[match.group(0)]))
+        return corrections[-1].read_as
+
+    text = _HEARD_NUMBER.sub(heard, " " + " ".join(words))
+    return (text.split(), corrections) if corrections else (list(words), [])
 
 
 _COURTESY = re.compile(rf"(?:(?:^| )(?:,|and))? (?:{phrase_alternation(lx.COURTESIES)})(?= |$)")
@@ -199,11 +199,9 @@ _TWO_AS_TO = re.compile(rf"(?<= )2(?= the (?:[a-z]+ ){{0,2}}?(?:room|{_COLORS})\
 #: a number as a speech recogniser writes it, before a count of steps: "take for steps down",
 #: "too steps left" (:data:`~draggn.language.lexicon.NUMBER_SOUND_ALIKES`); plural nouns only
 #: ("so kind as to step once" is no two)
-_PLURAL_STEPS = sorted(
-    noun for noun, one in lx.SINGULAR_NOUN.items() if noun not in (one, "blocks")
-)
 _HEARD_NUMBER = re.compile(
-    rf"(?<= )(?:{phrase_alternation(lx.NUMBER_SOUND_ALIKES)})(?= (?:{'|'.join(_PLURAL_STEPS)})\b)"
+    rf"(?<= )(?:{phrase_alternation(lx.NUMBER_SOUND_ALIKES)})"
+    rf"(?= (?:{'|'.join(sorted(PLURAL_STEP_NOUNS - {'blocks'}))})\b)"
 )
 #: a shape word typed as two words, the second a shape word itself: "the back pack", "the
 #: hand bag" (never "be in" as "bin")
@@ -285,7 +283,9 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _REQUEST_FRAME.sub("", text)
     text = _THERE_WITH.sub("", text)
     text = _PURPOSE.sub("", text)
-    text = _SO_THAT_YOU.sub(lambda m: "" if _says_where(text[: m.start()]) else m.group(0), text)
+    text = _SO_THAT_YOU.sub(
+        lambda m: "" if says_where(text[: m.start()].split()) else m.group(0), text
+    )
     text = _SAYINGS.sub(lambda m: lx.SAYINGS[m.group(0)], text)
     text = _WHICH_IS.sub("", text)
     text = _APPOSITION.sub("", text)
@@ -297,13 +297,6 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
         text = _STAYING.sub(lambda m: "and wait there" if m.start() > 1 else m.group(0), text)
     text = " ".join(text.split())
     return text.split(" ") if text else []
-
-
-def _says_where(text: str) -> bool:
-    """Whether ``text`` names a room or a direction: what a later "so you end up ..." adds
-    nothing to."""
-    words = text.split()
-    return any(w in lx.COLOR_NAMES or w in lx.HEADING for w in words)
 
 
 def taking_back(words: Sequence[str]) -> tuple[list[str], list[Correction]]:

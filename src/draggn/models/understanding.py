@@ -45,7 +45,7 @@ from draggn.grounding.references import (
 )
 from draggn.grounding.returns import Return, come_back_step, split_return
 from draggn.language import lexicon as lx
-from draggn.language.anchors import names_any_direction, names_something
+from draggn.language.anchors import PLURAL_STEP_NOUNS, names_any_direction, names_something
 from draggn.language.schema import (
     DESCRIPTOR_COLOR,
     MAX_STEPS,
@@ -279,9 +279,6 @@ def _segments_problem(segments: list[str], tokens: list[list[str]]) -> str | Non
     return None
 
 
-#: nouns that count steps in the plural ("steps", "spaces", "times"): with one of them and no
-#: number, a movement says that it has a count but not which
-PLURAL_STEP_NOUNS = frozenset(noun for noun, one in lx.SINGULAR_NOUN.items() if noun != one)
 #: the count each word that gives a movement its count besides digits says ("twice": 2)
 _MULTIPLIER_COUNT = {word: n for n, words in lx.MULTIPLIERS.items() for word in words}
 

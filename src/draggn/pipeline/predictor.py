@@ -404,11 +404,9 @@ class Predictor:
     def _ground(self, segment: _Segment, state: State) -> GroundedGoal:
         block = describe_block(segment.tokens, segment.unknown_objects)
         lenient = self.settings.lenient_blocks
-        if segment.keep_out:
+        if segment.keep_out or segment.step.unit.is_temporal:
             formula = ltl.keeping_out(segment.step.formula(), segment.keep_out)
             return bind_formula(formula, state, block, lenient=lenient)
-        if segment.step.unit.is_temporal:
-            return bind_formula(segment.step.formula(), state, block, lenient=lenient)
         return ground_step(segment.step, state, block, lenient=lenient)
 
     def _run_step(
