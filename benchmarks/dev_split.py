@@ -78,7 +78,8 @@ def accuracy(model: GroundingModel, examples: list[Example]) -> tuple[float, lis
     return 100.0 * right / len(examples), [f"{k} ({n})" for k, n in wrong.most_common(4)]
 
 
-def _value(text: str) -> Any:
+def json_or_text(text: str) -> Any:
+    """A ``--set`` value: JSON where it parses (``true``, ``0.3``), else the text."""
     try:
         return json.loads(text)
     except json.JSONDecodeError:
@@ -96,7 +97,7 @@ def main() -> None:
     parser.add_argument("--synthetic", type=int, default=0, help="synthetic commands added")
     args = parser.parse_args()
     arch = Architecture(args.arch)
-    overrides = {k: _value(v) for k, v in (item.split("=", 1) for item in args.set)}
+    overrides = {k: json_or_text(v) for k, v in (item.split("=", 1) for item in args.set)}
     config = replace(config_for_action_text(arch, "words"), **overrides)
     training = TrainingConfig(epochs=args.epochs, learning_rate=1e-3)
     row: dict[str, Any] = {

@@ -11,7 +11,7 @@ from hypothesis import HealthCheck, settings
 
 from draggn.pipeline import Predictor
 from draggn.pipeline.default_model import HOME_VARIABLE, ensure_default_model
-from draggn.world import State, classic_state
+from draggn.world import State, classic_state, load_world
 
 # The machine is shared and noisy: Hypothesis must not fail a property on wall time.
 settings.register_profile(
@@ -19,7 +19,8 @@ settings.register_profile(
 )
 settings.load_profile("draggn")
 
-REAL_DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "draggn2017"
+ROOT = Path(__file__).resolve().parents[1]
+REAL_DATA = ROOT.parent / "shared" / "data" / "draggn2017"
 
 
 @pytest.fixture(scope="session")
@@ -33,6 +34,18 @@ def real_data_dir() -> Path:
 @pytest.fixture()
 def classic() -> State:
     return classic_state()
+
+
+@pytest.fixture()
+def worlds() -> dict[str, State]:
+    """The example worlds commands are written for: the classic one and the four- and
+    five-room layouts (``examples/layouts``), by the names the everyday benchmark gives them."""
+    layouts = ROOT / "examples" / "layouts"
+    return {
+        "classic": classic_state(),
+        "four": load_world(str(layouts / "four_rooms.json")),
+        "five": load_world(str(layouts / "five_rooms.json")),
+    }
 
 
 # -- the embedded default model, trained once per test run -----------------------------

@@ -45,7 +45,11 @@ def test_tokens_of_normal_text_survive_a_round_trip(text: str) -> None:
         ("go to the red room ??", "go to the red room"),
         ("GO UP 3 STEPS.", "go up 3 steps"),
         ("go up 3 steps,, then left", "go up 3 steps , then left"),
-        ("go up... then left?!", "go up . then left"),
+        ("go up... then left?!", "go up , then left"),  # an ellipsis is a pause
+        ("go to the red room — no, the green one", "go to the red room , no , the green one"),
+        ("left - no wait - right", "left , no wait , right"),
+        ("yellow room pls–oh wait", "yellow room please , oh wait"),
+        ("the top-left room", "the top left room"),  # a hyphen inside a word joins nothing
         ("ｇｏ ｕｐ ３", "go up 3"),
         ("go ➡️ north 🙂", "go north"),
         ("don't go 'left'", "don't go left"),

@@ -3,6 +3,7 @@ inference, Monte Carlo dropout confidence, alternatives, and the understanding g
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import replace
 
 import pytest
@@ -16,10 +17,12 @@ from draggn.models import GroundingConfig, train_model, understand
 from draggn.models.reading import (
     bare_colors,
     read_as_going,
-    read_as_shapes,
+    read_as_names,
     read_tokens,
+    said_again,
     taking_back,
     training_vocabulary,
+    without_pauses,
     without_wrappers,
 )
 from draggn.models.understanding import MAX_SEGMENTS
@@ -172,7 +175,7 @@ def test_a_verb_whose_up_makes_it_going_is_read_as_go(reader) -> None:
         ("go to the yellow room , no wait , magenta", "go to magenta"),
         ("take it to the red room , no , the blue room , then go up",
          "take it to the blue room , then go up"),
-        ("go up , no wait , down", "go up , no wait , down"),  # no room taken back
+        ("go up , no wait , down", "go down"),  # a way taken back as a room is
         ("head to the green room so i can see you from the window", "head to the green room"),
         ("go to the red room so i can check it , then go up", "go to the red room , then go up"),
         ("i need you in the green room to help me", "go in the green room"),
@@ -200,12 +203,14 @@ def test_what_a_request_says_besides_what_to_do_is_taken_off(typed: str, read: s
          "the green room"),
         ("go to the yellow room , no wait , magenta", "the yellow room , no wait , magenta",
          "magenta"),
+        ("go up , no wait , down", "go up , no wait , down", "go down"),
+        ("go left 1 , then up 2 , sorry , down 2", "up 2 , sorry , down 2", "down 2"),
     ],
 )  # fmt: skip
-def test_a_room_taken_back_is_reported(typed: str, taken_back: str, meant: str) -> None:
+def test_what_is_taken_back_is_reported(typed: str, taken_back: str, meant: str) -> None:
     _, corrections = taking_back(typed.split())
     assert [(c.typed, c.read_as) for c in corrections] == [(taken_back, meant)]
-    assert taking_back(["go", "up", ",", "no", "wait", ",", "down"])[1] == []
+    assert taking_back(["go", "up", ",", "no", "wait", ",", "there"])[1] == []
 
 
 @given(
@@ -304,10 +309,10 @@ def test_names_of_a_shape_the_vocabulary_lacks_are_read_as_the_shape(reader) -> 
     naming two shapes ("bag": bag or backpack) or none is left for the grounding to judge."""
     vocabulary = reader.vocabulary
     assert "basket" in vocabulary and "tub" not in vocabulary
-    words, corrections = read_as_shapes(["push", "the", "tub", "to", "red"], vocabulary)
+    words, corrections = read_as_names(["push", "the", "tub", "to", "red"], vocabulary)
     assert words == ["push", "the", "basket", "to", "red"]
     assert [(c.typed, c.read_as) for c in corrections] == [("tub", "basket")]
-    assert read_as_shapes(["the", "lamp"], vocabulary) == (["the", "lamp"], [])
+    assert read_as_names(["the", "lamp"], vocabulary) == (["the", "lamp"], [])
 
 
 @pytest.mark.parametrize(
@@ -322,6 +327,13 @@ def test_names_of_a_shape_the_vocabulary_lacks_are_read_as_the_shape(reader) -> 
          "put the green bag in the yellow room"),
         ("take the basket to the green room . actually no , go to the red room",
          "go to the red room"),
+        ("go up 1 , i mean down 1", "go down 1"),
+        ("move 2 steps left , no , right", "move 2 steps right"),
+        ("go west 1 , then north 2 , sorry , south 2", "go west 1 , then south 2"),
+        ("step left , no , right , 1 step right", "1 step right"),
+        ("visit red then green , wait no , green then red", "visit green then red"),
+        ("go to green , then blue , no , the other way round , blue first , then green",
+         "go to blue first , then green"),
         ("go to the red room . wait there", "go to the red room . wait there"),
         ("go to the red room no the green room", "go to the red room no the green room"),
     ],
@@ -357,3 +369,67 @@ def test_blocks_left_be_and_wishes_for_where_a_block_is(typed: str, read: str) -
     """A block left as it is asks for nothing; a wish for where a block should be is the
     errand, and the request to do it after the wish says nothing more."""
     assert " ".join(without_wrappers(typed.split())) == read
+
+
+@pytest.mark.parametrize(
+    ("typed", "read"),
+    [
+        ("don't go up , go down 1 step", "go down 1 step"),
+        ("not to the red room , take the chair to the green room",
+         "take the chair to the green room"),
+        ("instead of going left , just go up 1", "go up 1"),
+        ("skip the green room . the red room is where i want you", "go to the red room"),
+        ("never mind the basket , go to the blue room", "go to the blue room"),
+        # a way kept out of is no room set aside; nor is one with nothing meant after it
+        ("don't go through the red room , go to the green room",
+         "don't go through the red room , go to the green room"),
+        ("don't go into the red room , go to the green room",
+         "don't go into the red room , go to the green room"),
+        ("not the red room , please", "not the red room"),
+        ("go down 2 steps , not up", "go down 2 steps"),
+        ("go right twice , then up once", "go right 2 times , then up 1 time"),
+        ("the chair , the yellow 1 , in the green room", "the yellow chair in the green room"),
+        ("reach red . do not , under any circumstances , enter green",
+         "reach red . do not enter green"),
+    ],
+)  # fmt: skip
+def test_what_is_set_aside_for_what_is_meant_asks_for_nothing(typed: str, read: str) -> None:
+    assert " ".join(without_wrappers(typed.split())) == read
+
+
+@pytest.mark.parametrize(
+    ("typed", "read"),
+    [
+        ("go to the , um , the green room", "go to the green room"),
+        ("uh , so , the chair", "so , the chair"),
+        ("er , go left . um", "go left"),
+        ("take it to the , the red room", "take it to the red room"),
+        ("go in . take the chair", "go in . take the chair"),
+        ("go to the red room , then the blue room", "go to the red room , then the blue room"),
+    ],
+)
+def test_hesitations_and_the_pauses_they_leave_are_dropped(typed: str, read: str) -> None:
+    assert " ".join(without_pauses(typed.split())) == read
+
+
+@given(st.lists(st.sampled_from(["go", "to", "the", "red", "room", "um", "uh", ",", ".", "a"])))
+def test_without_pauses_leaves_no_hesitation_and_no_stray_mark(words: list[str]) -> None:
+    kept = without_pauses(words)
+    assert without_pauses(kept) == kept
+    assert not {"um", "uh"} & set(kept)
+    assert kept[:1] != [","] and kept[-1:] not in ([","], ["."])
+    assert all(not (a in ",." and b in ",.") for a, b in itertools.pairwise(kept))
+
+
+@pytest.mark.parametrize(
+    ("typed", "read"),
+    [
+        ("right , 1 square to the right", "1 square to the right"),
+        ("go up , 2 steps up", "go up , 2 steps up"),  # "go up" is no direction alone
+        ("left , left , left", "left , left , left"),
+        ("left , then 2 steps left", "left , then 2 steps left"),
+        ("left , 2 steps right", "left , 2 steps right"),
+    ],
+)
+def test_a_direction_said_again_as_a_movement_is_taken_once(typed: str, read: str) -> None:
+    assert " ".join(said_again(typed.split())) == read

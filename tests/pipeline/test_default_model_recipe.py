@@ -83,3 +83,19 @@ def test_a_change_to_any_source_changes_the_fingerprint(source, monkeypatch):
 def test_the_recipe_trains_on_the_stacked_path_it_was_measured_on():
     assert DEFAULT_RECIPE.stack_seeds
     assert replace(DEFAULT_RECIPE, stack_seeds=False).fingerprint() != DEFAULT_RECIPE.fingerprint()
+
+
+def test_the_recipe_trains_another_architecture_with_its_own_settings(tmp_path):
+    """What ``benchmarks/default_recipe.py`` trains: the recipe's data and sizes, another
+    architecture, and a setting of its config the recipe does not have."""
+    from draggn.models.storage import load_model
+
+    recipe = replace(TINY_RECIPE, arch="h-draggn")
+    target = tmp_path / "model"
+    default_model._train_default(
+        recipe, target, progress=False, config_overrides={"arguments_read_features": True}
+    )
+    model = load_model(target)
+    assert model.config.arguments_read_features is True
+    assert model.config.hidden_size == TINY_RECIPE.hidden_size
+    assert model.config.mc_samples == TINY_RECIPE.mc_samples

@@ -7,17 +7,10 @@ from __future__ import annotations
 import pytest
 
 from draggn.pipeline import Predictor
-from draggn.world import State, classic_state, load_world
+from draggn.world import State, classic_state
 from draggn.world.ltl import holds_on_run, parse_formula
 
 pytestmark = pytest.mark.xdist_group("default_model")
-
-LAYOUTS = "examples/layouts"
-WORLDS: dict[str, State] = {
-    "classic": classic_state(),
-    "four": load_world(f"{LAYOUTS}/four_rooms.json"),
-    "five": load_world(f"{LAYOUTS}/five_rooms.json"),
-}
 
 
 @pytest.mark.parametrize(
@@ -32,9 +25,9 @@ WORLDS: dict[str, State] = {
     ],
 )  # fmt: skip
 def test_words_heard_as_others_are_read_as_the_keyword_they_sound_like(
-    predictor: Predictor, world: str, text: str, goal: str
+    predictor: Predictor, world: str, text: str, goal: str, worlds: dict[str, State]
 ) -> None:
-    result = predictor.run(text, WORLDS[world])
+    result = predictor.run(text, worlds[world])
     assert result.success, result.message
     assert result.grounded_goal == goal
     assert result.corrections
@@ -51,9 +44,9 @@ def test_words_heard_as_others_are_read_as_the_keyword_they_sound_like(
     ],
 )
 def test_steps_heard_or_typed_tersely_are_taken(
-    predictor: Predictor, world: str, text: str, actions: list[str]
+    predictor: Predictor, world: str, text: str, actions: list[str], worlds: dict[str, State]
 ) -> None:
-    result = predictor.run(text, WORLDS[world])
+    result = predictor.run(text, worlds[world])
     assert result.success, result.message
     assert [a.name.lower() for a in result.actions] == actions
 
@@ -73,8 +66,10 @@ def test_a_name_the_world_lacks_is_not_guessed(predictor: Predictor) -> None:
         ("classic", "sing a song"),
     ],
 )
-def test_what_the_robot_cannot_do_is_refused(predictor: Predictor, world: str, text: str) -> None:
-    result = predictor.run(text, WORLDS[world])
+def test_what_the_robot_cannot_do_is_refused(
+    predictor: Predictor, world: str, text: str, worlds: dict[str, State]
+) -> None:
+    result = predictor.run(text, worlds[world])
     assert not result.success and len(result.trace) == 1
     assert "cannot do" in (result.message or "")
 
@@ -105,28 +100,32 @@ def test_what_the_robot_cannot_do_is_refused(predictor: Predictor, world: str, t
     ],
 )  # fmt: skip
 def test_a_request_in_a_story_terse_or_in_new_english_is_carried_out(
-    predictor: Predictor, world: str, text: str, goal: str
+    predictor: Predictor, world: str, text: str, goal: str, worlds: dict[str, State]
 ) -> None:
-    result = predictor.run(text, WORLDS[world])
+    result = predictor.run(text, worlds[world])
     assert result.success, result.message
     assert result.grounded_goal == goal
 
 
-def test_steps_asked_after_a_story_are_taken(predictor: Predictor) -> None:
+def test_steps_asked_after_a_story_are_taken(
+    predictor: Predictor, worlds: dict[str, State]
+) -> None:
     result = predictor.run(
         "We're testing your motors today. Nothing fancy: just one step north, then two steps "
         "west, and then stop so I can take a reading. Thanks, buddy.",
-        WORLDS["four"],
+        worlds["four"],
     )
     assert result.success, result.message
     assert [a.name.lower() for a in result.actions] == ["north", "west", "west"]
 
 
-def test_a_keep_out_said_with_a_reason_keeps_out(predictor: Predictor) -> None:
+def test_a_keep_out_said_with_a_reason_keeps_out(
+    predictor: Predictor, worlds: dict[str, State]
+) -> None:
     result = predictor.run(
         "I know this sounds odd, but I need you to go down to the red room, and please don't "
         "go through the yellow room because the floor there is still wet.",
-        WORLDS["four"],
+        worlds["four"],
     )
     assert result.success, result.message
     assert holds_on_run(parse_formula("F red & G !yellow"), result.trace)
@@ -141,11 +140,11 @@ def test_a_keep_out_said_with_a_reason_keeps_out(predictor: Predictor) -> None:
     ],
 )
 def test_what_the_request_needs_from_before_it_is_kept(
-    predictor: Predictor, world: str, text: str, goal: str | None
+    predictor: Predictor, world: str, text: str, goal: str | None, worlds: dict[str, State]
 ) -> None:
     """A sentence or clause that only tells is dropped only when what is left says where to
     go by itself."""
-    result = predictor.run(text, WORLDS[world])
+    result = predictor.run(text, worlds[world])
     assert result.success, result.message
     if goal is None:
         assert holds_on_run(parse_formula("F red & G !yellow"), result.trace)

@@ -7,17 +7,10 @@ import pytest
 
 from draggn.constants import Outcome
 from draggn.pipeline import Predictor
-from draggn.world import State, classic_state, load_world
+from draggn.world import State, classic_state
 from draggn.world.ltl import holds_on_run, parse_formula
 
 pytestmark = pytest.mark.xdist_group("default_model")
-
-LAYOUTS = "examples/layouts"
-WORLDS: dict[str, State] = {
-    "classic": classic_state(),
-    "four": load_world(f"{LAYOUTS}/four_rooms.json"),
-    "five": load_world(f"{LAYOUTS}/five_rooms.json"),
-}
 
 
 @pytest.mark.parametrize(
@@ -36,12 +29,12 @@ WORLDS: dict[str, State] = {
     ],
 )  # fmt: skip
 def test_a_room_kept_out_of_holds_for_every_goal_of_the_command(
-    predictor: Predictor, world: str, text: str, formula: str
+    predictor: Predictor, world: str, text: str, formula: str, worlds: dict[str, State]
 ) -> None:
     """A block's errand kept out of a room (no unit says it: the model reads the robot's
     own reach-avoiding) and a route that ends "..., avoiding magenta" keep out of the room
     the whole way, and say so."""
-    result = predictor.run(text, WORLDS[world])
+    result = predictor.run(text, worlds[world])
     assert result.success, result.message
     assert holds_on_run(parse_formula(formula), result.trace)
     assert any("keeping out of" in c.read_as or "never entering" in c.read_as
@@ -95,9 +88,11 @@ def test_a_question_where_a_block_is_then_go_there_goes_to_its_room(predictor) -
         ("four", "Please, to the room down on the right side you must go."),
     ],
 )
-def test_a_movement_whose_words_speak_of_a_room_asks(predictor, world: str, text: str) -> None:
+def test_a_movement_whose_words_speak_of_a_room_asks(
+    predictor, world: str, text: str, worlds: dict[str, State]
+) -> None:
     """Read as "go right 1 step", the words' room is lost: the robot asks, and moves not."""
-    result = predictor.run(text, WORLDS[world])
+    result = predictor.run(text, worlds[world])
     assert len(result.trace) == 1
     assert result.steps[-1].outcome is Outcome.UNSURE
     assert "speak of a room" in (result.message or "")

@@ -17,15 +17,8 @@ from draggn.grounding.positions import (
     unresolved_places,
 )
 from draggn.language.lexicon import SIDE_WORDS
-from draggn.world import classic_state, load_world
+from draggn.world import State, classic_state
 from draggn.world.generate import random_world
-
-LAYOUTS = "examples/layouts"
-WORLDS = {
-    "classic": classic_state(),
-    "four": load_world(f"{LAYOUTS}/four_rooms.json"),
-    "five": load_world(f"{LAYOUTS}/five_rooms.json"),
-}
 
 
 @pytest.mark.parametrize(
@@ -41,10 +34,17 @@ WORLDS = {
         ("five", "and go to the top right 1", "and go to the magenta room"),
         ("five", "go to the lower right room then the top left room",
          "go to the yellow room then the green room"),
+        ("five", "go to the top middle room", "go to the blue room"),
+        ("five", "take the bag to the room in the centre of the top row",
+         "take the bag to the blue room"),
+        ("four", "go to the green room , then the 1 at the bottom left",
+         "go to the green room , then the red room"),
     ],
 )  # fmt: skip
-def test_a_place_on_the_map_is_the_one_room_there(world: str, text: str, read: str) -> None:
-    words, rewrites = resolve_positions(text.split(), WORLDS[world])
+def test_a_place_on_the_map_is_the_one_room_there(
+    world: str, text: str, read: str, worlds: dict[str, State]
+) -> None:
+    words, rewrites = resolve_positions(text.split(), worlds[world])
     assert " ".join(words) == read
     assert rewrites and all(r.read_as.endswith(" room") for r in rewrites)
 
@@ -60,10 +60,16 @@ def test_a_place_on_the_map_is_the_one_room_there(world: str, text: str, read: s
         ("classic", "go to the top"),  # a direction, no room
         ("classic", "go to the top bottom room"),  # no place
         ("classic", "go to the left right room"),
+        ("classic", "go to the middle room"),  # no room lies between two
+        ("five", "go to the left middle room"),  # no place
+        ("five", "go to the middle room of the bottom row"),  # red and yellow only there
+        ("five", "take the 1 at the left to the red room"),  # a block, as likely
     ],
 )
-def test_a_place_that_fits_no_one_room_is_left_alone(world: str, text: str) -> None:
-    assert resolve_positions(text.split(), WORLDS[world]) == (text.split(), [])
+def test_a_place_that_fits_no_one_room_is_left_alone(
+    world: str, text: str, worlds: dict[str, State]
+) -> None:
+    assert resolve_positions(text.split(), worlds[world]) == (text.split(), [])
 
 
 @given(
@@ -97,15 +103,17 @@ def test_a_place_is_rewritten_exactly_when_one_room_lies_there(seed, n_rooms, fi
         ("classic", "go to the room in the top left corner", "agentInRoom agent0 room1"),
     ],
 )
-def test_the_predictor_goes_to_the_room_at_that_place(predictor, world, text, goal) -> None:
-    result = predictor.run(text, WORLDS[world])
+def test_the_predictor_goes_to_the_room_at_that_place(
+    predictor, world, text, goal, worlds: dict[str, State]
+) -> None:
+    result = predictor.run(text, worlds[world])
     assert result.success, result.message
     assert result.grounded_goal == goal
 
 
-@pytest.mark.parametrize("world", sorted(WORLDS))
-def test_rooms_on_a_side_touch_the_outermost_edge(world: str) -> None:
-    layout = WORLDS[world].layout
+@pytest.mark.parametrize("world", ["classic", "five", "four"])
+def test_rooms_on_a_side_touch_the_outermost_edge(world: str, worlds: dict[str, State]) -> None:
+    layout = worlds[world].layout
     for side, edge, outer in (("top", "top", max), ("bottom", "bottom", min),
                               ("left", "left", min), ("right", "right", max)):  # fmt: skip
         found = rooms_on([side], layout)
@@ -143,11 +151,13 @@ def test_rooms_on_a_side_touch_the_outermost_edge(world: str) -> None:
          "go to the room where the chair is , then to the yellow room"),
     ],
 )  # fmt: skip
-def test_a_room_beside_another_is_the_one_room_sharing_that_wall(world, text, read) -> None:
-    words, rewrites = resolve_positions(text.split(), WORLDS[world])
+def test_a_room_beside_another_is_the_one_room_sharing_that_wall(
+    world, text, read, worlds: dict[str, State]
+) -> None:
+    words, rewrites = resolve_positions(text.split(), worlds[world])
     assert " ".join(words) == read
     assert [r.read_as for r in rewrites] == [" ".join(read.split()[-3:])]
-    assert unresolved_places(text.split(), WORLDS[world]) == ()
+    assert unresolved_places(text.split(), worlds[world]) == ()
 
 
 @pytest.mark.parametrize(
@@ -162,10 +172,12 @@ def test_a_room_beside_another_is_the_one_room_sharing_that_wall(world, text, re
         ("classic", "go to the room to the left of it"),  # the basket's room spans the map
     ],
 )
-def test_a_room_beside_no_one_room_is_reported_not_guessed(world: str, text: str) -> None:
-    words, rewrites = resolve_positions(text.split(), WORLDS[world])
+def test_a_room_beside_no_one_room_is_reported_not_guessed(
+    world: str, text: str, worlds: dict[str, State]
+) -> None:
+    words, rewrites = resolve_positions(text.split(), worlds[world])
     assert words == text.split() and rewrites == []
-    assert len(unresolved_places(text.split(), WORLDS[world])) == 1
+    assert len(unresolved_places(text.split(), worlds[world])) == 1
 
 
 @given(st.integers(0, 10_000), st.integers(2, 5))
@@ -207,17 +219,19 @@ def test_the_predictor_refuses_a_room_beside_no_one_room(predictor) -> None:
          "go to the green room , then to the blue room"),
     ],
 )  # fmt: skip
-def test_that_room_is_the_room_named_just_before(world: str, text: str, read: str) -> None:
+def test_that_room_is_the_room_named_just_before(
+    world: str, text: str, read: str, worlds: dict[str, State]
+) -> None:
     """ "That" is the room the words name last before it, as earlier phrases left them: the
     first phrase is resolved before the second is read."""
-    words, _ = resolve_positions(text.split(), WORLDS[world])
+    words, _ = resolve_positions(text.split(), worlds[world])
     assert " ".join(words) == read
 
 
-def test_that_room_with_no_room_before_it_is_reported_not_guessed() -> None:
+def test_that_room_with_no_room_before_it_is_reported_not_guessed(worlds: dict[str, State]) -> None:
     text = ["go", "to", "the", "room", "left", "of", "that"]
-    assert resolve_positions(text, WORLDS["four"]) == (text, [])
-    assert unresolved_places(text, WORLDS["four"]) == ("the room left of that",)
+    assert resolve_positions(text, worlds["four"]) == (text, [])
+    assert unresolved_places(text, worlds["four"]) == ("the room left of that",)
 
 
 @pytest.mark.parametrize(
@@ -227,6 +241,8 @@ def test_that_room_with_no_room_before_it_is_reported_not_guessed() -> None:
         ("four", "take the chair to the top left corner room", "take the chair to the green room"),
     ],
 )  # fmt: skip
-def test_a_corner_room_is_the_room_in_that_corner(world: str, text: str, read: str) -> None:
-    words, _ = resolve_positions(text.split(), WORLDS[world])
+def test_a_corner_room_is_the_room_in_that_corner(
+    world: str, text: str, read: str, worlds: dict[str, State]
+) -> None:
+    words, _ = resolve_positions(text.split(), worlds[world])
     assert " ".join(words) == read

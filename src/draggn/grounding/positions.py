@@ -58,16 +58,20 @@ _COLOR = rf"(?P<color>{_COLORS})"
 _ROOM = rf"(?:{phrase_alternation(ROOM_NAMES)})"
 #: "one" as a room, read as the number 1 by then; never before a step noun ("the left 1 step")
 _ONE = rf"(?:one|1)\b(?! (?:{'|'.join(sorted({w for w, _ in STEP_NOUNS}))})\b)"
-_WHERE = r"(?: (?:corner|side|part|end|edge|half))?(?: of the (?:map|grid|world|house))?"
+#: the row a place lies in: "the middle room of the top row"
+_ROW = rf"(?: (?:of|on|in) the (?P<row>{_SIDE}) (?:row|line))?"
+_WHERE = rf"(?: (?:corner|side|part|end|edge|half))?(?: of the (?:map|grid|world|house))?{_ROW}"
 
-#: "the top left room", "the bottom right red room", "the top right one"
-_BEFORE = re.compile(rf"\bthe {_PLACE}(?: {_COLOR})? (?:{_ROOM}\b|(?P<one>{_ONE}))")
+#: "the top left room", "the bottom right red room", "the top right one", "the middle room
+#: of the top row"
+_BEFORE = re.compile(rf"\bthe {_PLACE}(?: {_COLOR})? (?:{_ROOM}\b|(?P<one>{_ONE})){_ROW}")
 #: "top left room", as typed in a hurry: only before a room word ("go north 1" is a step)
 _BARE = re.compile(rf"\b{_PLACE}(?: {_COLOR})? {_ROOM}\b")
 #: "the room in the bottom left corner", "the room at the top", "room on top left", "the
-#: room of top left"
+#: room of top left", "then the one at the bottom left"
 _AFTER = re.compile(
-    rf"\b(?:the )?{_ROOM} (?:at|in|on|along|of) (?:the )?{_PLACE}{_WHERE}\b(?! of the {_ROOM})"
+    rf"\b(?:(?:the )?{_ROOM}|the (?P<one>{_ONE})) (?:at|in|on|along|of) (?:the )?{_PLACE}"
+    rf"{_WHERE}\b(?! of the {_ROOM})"
 )
 #: "move to room top left", as people new to English say it: two side words right after the
 #: room word (one alone may begin "the room left of ...")
@@ -131,6 +135,9 @@ def rooms_on(sides: Sequence[str], layout: Layout) -> list[Room]:
         "bottom": lambda room: room.bottom == min(r.bottom for r in rooms),
         "left": lambda room: room.left == min(r.left for r in rooms),
         "right": lambda room: room.right == max(r.right for r in rooms),
+        "middle": lambda room: (
+            min(r.left for r in rooms) < room.left and room.right < max(r.right for r in rooms)
+        ),
     }
     return [room for room in rooms if all(outermost[side](room) for side in sides)]
 
@@ -139,12 +146,17 @@ def is_place(sides: Sequence[str]) -> bool:
     """Whether ``sides`` name a place: no side twice, no two opposite ones ("the top bottom
     room", "the left right room")."""
     return len(set(sides)) == len(sides) and not any(
-        {first, second} <= set(sides) for first, second in (("top", "bottom"), ("left", "right"))
-    )
+        {first, second} <= set(sides)
+        for first, second in (
+            ("top", "bottom"), ("left", "right"), ("left", "middle"), ("right", "middle")
+        )
+    )  # fmt: skip
 
 
 def _placed(match: re.Match[str], layout: Layout, rewrites: list[Correction]) -> str:
-    sides = tuple(side for word in match.group("place").split(" ") for side in SIDE_WORDS[word])
+    place = match.group("place").split(" ")
+    row = match.groupdict().get("row")  # "the middle of the top row"
+    sides = tuple(side for word in [*place, *([row] if row else [])] for side in SIDE_WORDS[word])
     if not is_place(sides):
         return match.group(0)
     groups = match.groupdict()

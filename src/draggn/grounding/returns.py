@@ -28,11 +28,14 @@ from draggn.language.schema import CallableUnit, Step, UnitKind, room_descriptor
 from draggn.language.spelling import Correction
 from draggn.world.state import State
 
-#: words that may join a return to what comes before ("..., and then come back")
-_CONNECTORS = (
-    ("and",), ("then",), ("and", "then"), (",",), (",", "and"), (",", "then"), ("after",),
-    ("and", "after"), (",", "after"), ("and", "finally"), (",", "and", "then"),
+#: words that may join a return to what comes before ("..., and then come back", "and ,
+#: after that , come back"): a joining word or mark, a word of what comes next, or both
+_JOINS = ((), ("and",), (",",), (",", "and"), ("and", ","))
+_NEXTS = (
+    (), ("then",), ("after",), ("after", "that"), ("after", "that", ","), ("afterwards",),
+    ("afterwards", ","), ("finally",), ("and", "then"),
 )  # fmt: skip
+_CONNECTORS = tuple((*join, *after) for join in _JOINS for after in _NEXTS if join or after)
 #: marks that may end a command after the return ("and come back .")
 _TRAILING = frozenset({".", ",", "!", "?"})
 

@@ -160,6 +160,12 @@ CLOSERS: Bank = (
     ("now", 0.2),
 )
 
+#: the sounds people type while they think ("go to the, um, the green room"): dropped with
+#: the commas around them, they leave what was meant ("go to the , the green room" is then
+#: read as "go to the green room")
+HESITATIONS: frozenset[str] = frozenset(
+    {"um", "umm", "uhm", "uh", "uhh", "er", "erm", "ehm", "hmm", "hmmm"}
+)
 #: words people wrap a command in that ask for nothing: politeness, hedges, discourse markers,
 #: haste and addressing the robot ("um, could you kindly go to the red room asap, thanks").
 #: A model that does not know one drops it like any unknown word (and says so), but it is not
@@ -170,18 +176,20 @@ FILLER_WORDS: frozenset[str] = frozenset(
         "please", "pls", "plz", "plse", "kindly", "thanks", "thank", "thx", "ty", "cheers",
         "could", "would", "can", "will", "you", "u", "ya", "mind", "need", "needs", "want",
         "wanna", "gonna", "gotta", "like", "maybe", "perhaps", "just", "actually", "really",
-        "basically", "kinda", "sorta", "so", "well", "um", "umm", "uh", "uhh", "erm", "er",
-        "hmm", "ok", "okay", "alright", "hey", "hi", "hello", "yo", "oh", "now",
+        "basically", "kinda", "sorta", "so", "well", "ok", "okay", "alright", "hey", "hi",
+        "hello", "yo", "oh", "now",
         "asap", "quickly", "quick", "fast", "immediately", "soon", "bot", "robot", "buddy",
         "pal", "mate", "friend", "dear", "sir", "i", "me", "i'd", "id", "i'm", "im", "lol",
+        "bother", "yeah",
     }
+    | HESITATIONS
 )  # fmt: skip
 
 #: shorthand people type, and what it stands for: read before punctuation is ("w/o" is one
 #: word, not "w" and "o")
 ABBREVIATIONS: dict[str, str] = {
     "w/o": "without", "w/": "with", "rm": "room", "rms": "rooms", "n": "and", "grn": "green",
-    "mv": "move",
+    "mv": "move", "gr8": "great",
     "yel": "yellow", "ylw": "yellow", "pls": "please", "plz": "please", "ur": "your",
 }  # fmt: skip
 #: words that name a room by how it relates to others or to the run, not by what it is
@@ -222,12 +230,21 @@ GOING_VERBS: frozenset[str] = frozenset(
         "hike", "navigate", "relocate", "advance", "went", "gone", "goes", "walked", "finish",
     }
 )  # fmt: skip
+#: verbs of moving a block the models may not know ("convey the basket to ...", "wheel the
+#: backpack over to ..."): read as "take" where the verb is not known (so is a verb of going
+#: before a block: "relocate the basket")
+MOVING_VERBS: frozenset[str] = frozenset(
+    {
+        "convey", "transport", "deposit", "wheel", "haul", "lug", "ferry", "cart", "shift",
+        "transfer", "tow", "roll", "nudge", "shunt", "heave",
+    }
+)  # fmt: skip
 #: colour words of no Cleanup World colour: a room called by one is a room the world lacks
 #: ("the black room"), never a slip of a keyword ("black" is not "back")
 OTHER_COLOR_WORDS: frozenset[str] = frozenset(
     {
         "black", "white", "brown", "grey", "gray", "silver", "beige", "cyan", "teal",
-        "turquoise", "lavender", "tan", "cream", "ivory", "indigo", "khaki", "crimson",
+        "turquoise", "lavender", "tan", "cream", "ivory", "indigo", "khaki",
     }
 )  # fmt: skip
 #: verbs whose "up" makes a verb of going ("end up in the green room"), read as "go" with it
@@ -237,7 +254,9 @@ GOING_UP_VERBS: frozenset[str] = frozenset({"end", "wind", "finish", "hurry", "s
 SELF_CORRECTIONS: tuple[str, ...] = (
     "no wait", "sorry i meant", "sorry i mean", "i meant", "i mean", "no sorry", "sorry",
     "actually", "or rather", "no", "oops", "whoops", "my bad", "scratch that", "make that",
-    "i meant to say",
+    "i meant to say", "wait no", "oh wait", "no no", "on second thought",
+    "on second thoughts", "change of plan", "change of plans", "other way round",
+    "the other way round", "other way around", "the other way around",
 )  # fmt: skip
 #: thanks, which end or follow a request and ask for nothing: dropped with the "and" or
 #: comma that joins them ("red room, please & thank you" is "red room, please")
@@ -252,6 +271,7 @@ COURTESIES: tuple[str, ...] = (
     "if it isn't too much trouble", "if it's no trouble", "if you would",
     "no rush", "no hurry", "no pressure", "no worries", "take your time", "just in case",
     "and nothing more", "and nothing else", "nothing more", "that's it",
+    "ok", "okay", "great", "got it",
 )  # fmt: skip
 #: what people ask of a robot that can only walk and push blocks, by the verb that asks it,
 #: and how the robot says what it cannot do: such a command is refused, not read for the room
@@ -287,7 +307,8 @@ REQUEST_FRAMES: tuple[str, ...] = (
 )  # fmt: skip
 
 #: words that place a room on the map, by the side (or sides) of the map they mean: "the
-#: top left room", "the room in the bottom-right corner", "the northwest room"
+#: top left room", "the room in the bottom-right corner", "the northwest room"; "middle" is
+#: between the left and the right ("the top middle room")
 SIDE_WORDS: dict[str, tuple[str, ...]] = {
     **dict.fromkeys(("top", "upper", "north", "northern"), ("top",)),
     **dict.fromkeys(("bottom", "lower", "south", "southern"), ("bottom",)),
@@ -297,6 +318,7 @@ SIDE_WORDS: dict[str, tuple[str, ...]] = {
     "northeast": ("top", "right"),
     "southwest": ("bottom", "left"),
     "southeast": ("bottom", "right"),
+    **dict.fromkeys(("middle", "center", "centre", "central"), ("middle",)),
 }
 
 # -- goals ---------------------------------------------------------------------------------
@@ -387,7 +409,10 @@ FETCH: Bank = (
     ("go underneath", 0.1),
     ("grasp", 0.1),
 )
-ROOM_NOUNS: Bank = (("room", 30.0), ("area", 0.5), ("region", 0.3), ("space", 0.1), ("zone", 0.1))
+ROOM_NOUNS: Bank = (
+    ("room", 30.0), ("area", 0.5), ("region", 0.3), ("space", 0.1), ("zone", 0.1),
+    ("chamber", 0.0),
+)  # fmt: skip
 
 #: generic words for "the block", whatever it looks like
 GENERIC_OBJECTS: Bank = (
@@ -450,14 +475,37 @@ OBJECT_EMOJI: dict[str, str] = {
     "\N{WASTEBASKET}": "bin",
 }  # fmt: skip
 
+
+def _shades(*names: str) -> tuple[tuple[str, float], ...]:
+    """Names of a shade of a colour ("crimson", "emerald"), read but never written into the
+    corpus (weight 0): a word the model lacks is read as the colour's own word."""
+    return tuple((name, 0.0) for name in names)
+
+
 #: what people call each colour: the colour's own word first, then words they also used
+#: (shades of weight 0 are read, never written: :func:`_shades`)
 COLOR_WORDS: dict[Color, Bank] = {
-    Color.RED: (("red", 10.0), ("pink", 2.5), ("orange", 0.3), ("peach", 0.1), ("maroon", 0.05)),
-    Color.GREEN: (("green", 10.0), ("lime", 0.05), ("light green", 0.05)),
-    Color.BLUE: (("blue", 10.0), ("purple", 1.5), ("violet", 0.2), ("navy", 0.05)),
-    Color.MAGENTA: (("magenta", 10.0), ("pink", 2.0), ("purple", 2.0), ("violet", 0.3)),
-    Color.YELLOW: (("yellow", 10.0), ("gold", 0.3), ("orange", 0.3), ("golden", 0.1)),
-}
+    Color.RED: (
+        ("red", 10.0), ("pink", 2.5), ("orange", 0.3), ("peach", 0.1), ("maroon", 0.05),
+        *_shades("scarlet", "crimson", "ruby", "vermilion", "vermillion", "cherry", "burgundy"),
+    ),
+    Color.GREEN: (
+        ("green", 10.0), ("lime", 0.05), ("light green", 0.05),
+        *_shades("emerald", "jade", "verdant", "olive", "mint"),
+    ),
+    Color.BLUE: (
+        ("blue", 10.0), ("purple", 1.5), ("violet", 0.2), ("navy", 0.05),
+        *_shades("sapphire", "cobalt", "cerulean", "azure"),
+    ),
+    Color.MAGENTA: (
+        ("magenta", 10.0), ("pink", 2.0), ("purple", 2.0), ("violet", 0.3),
+        *_shades("fuchsia", "lilac"),
+    ),
+    Color.YELLOW: (
+        ("yellow", 10.0), ("gold", 0.3), ("orange", 0.3), ("golden", 0.1),
+        *_shades("lemon", "mustard", "amber", "canary"),
+    ),
+}  # fmt: skip
 
 #: short noise phrases workers put into long goal descriptions without changing the goal
 DETOURS: tuple[str, ...] = (
@@ -664,6 +712,7 @@ SAYINGS: dict[str, str] = {
     "step foot in": "enter", "setting foot in": "entering", "that lies": "that is",
     "which lies": "which is", "located": "", "situated": "", "in that order": "",
     "whatever you do": "", "no matter what": "", "at all costs": "",
+    "under any circumstances": "", "for any reason": "", "at any point": "", "at any time": "",
 }  # fmt: skip
 #: a room named by how it looks ("{c}": a colour word)
 ROOM_LOOKS: tuple[str, ...] = (

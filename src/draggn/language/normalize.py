@@ -13,7 +13,8 @@ this function, in training and at inference alike:
    "and", arrows as "to", and the pictures of objects as their words ("🪑" is "chair",
    :data:`~draggn.language.lexicon.OBJECT_EMOJI`).
 3. Punctuation that ends or joins clauses (``, ; : . ! ?`` and runs of them, "...", "?!")
-   becomes one boundary mark: ``.`` where the run holds a sentence end, else ``,``. Any
+   becomes one boundary mark: ``.`` where the run holds a sentence end, else ``,`` (an
+   ellipsis, "...", is a pause: ``,``); a dash between words joins clauses too. Any
    other punctuation (quotes, brackets, dashes, slashes, ``*``, ``#``) becomes a space;
    apostrophes inside words stay ("don't").
 4. Boundary marks at the start or end of the text carry no meaning and are removed.
@@ -73,6 +74,9 @@ _DIRECTION_FIRST = re.compile(r"(?P<direction>[a-z]+)(?: ?x ?| )?(?P<count>\d+)?
 _COMPASS_ROUTE = re.compile(
     rf"^\s*{_COMPASS_ITEM}(?:(?:\s*,\s*|\s+|\s*then\s*){_COMPASS_ITEM})*\s*$"
 )
+#: a pause between words, which joins clauses and ends no sentence: an ellipsis ("go to
+#: the... the green room"), a dash ("the red room — no, the green one", "left - no, right")
+_PAUSE = re.compile(r"\.(?:\s*\.)+|\s*[\u2012-\u2015]\s*|\s+-+\s+|--+")
 _SPLIT_NEGATION = re.compile(rf"\b({'|'.join(NEGATION_STEMS)})n t\b")
 
 
@@ -88,13 +92,15 @@ def normalize_text(text: str) -> str:
     text = _compass_route(text)
     text = _SHORTHAND.sub(lambda m: ABBREVIATIONS[m.group(0)], text)
     text = _ARROW.sub(lambda m: " " if _DIRECTION.match(text, m.end()) else " to ", text)
+    text = _PAUSE.sub(" , ", text)
     characters = [_replacement(text, i) for i in range(len(text))]
     text = "".join(characters)
     text = _BOUNDARY_RUN.sub(_one_mark, text)
     text = _SPACES.sub(" ", text).strip()
     text = _SPLIT_NEGATION.sub(r"\1n't", text)
     text = _A_COUPLE.sub("two", text)
-    return _strip_edge_marks(text)
+    # again: a symbol dropped may have joined a count to a compass letter ("0<w" is "0w")
+    return _compass_route(_strip_edge_marks(text))
 
 
 def _compass_route(text: str) -> str:

@@ -62,6 +62,9 @@ _TELLERS = frozenset(
         "his", "her", "their", "someone", "somebody",
     }
 )  # fmt: skip
+#: words that forbid: a short clause with one ("do not , whatever happens , ...") is never
+#: taken for one that only tells
+_NEGATIONS = frozenset({"not", "don't", "dont", "never", "no", "avoid", "without", "nor"})
 #: words that open a sentence or clause going on from the request before it
 _GOING_ON = frozenset({"then", "and", "also", "after", "next", "finally", "afterwards"})
 _COLORS = phrase_alternation(lx.COLOR_NAMES)
@@ -103,8 +106,9 @@ def _tells(words: Sequence[str]) -> bool:
         return False
     story = len(words) >= _STORY_WORDS and any(w in _TELLERS for w in words)
     # one word alone is kept, and read as any word is ("go up 3 steps !!! xyzzy": the model
-    # lacks it, and the robot says so)
-    return story or (len(words) > 1 and not _names_a_place(words))
+    # lacks it, and the robot says so); so is a short clause that forbids ("do not , ...")
+    short = len(words) > 1 and not _names_a_place(words) and not _NEGATIONS.intersection(words)
+    return story or short
 
 
 def _split(words: list[str], mark: str) -> list[list[str]]:

@@ -21,23 +21,32 @@ yet at the end of a command ("..., please") it changes the state a GRU ends in.
 
 from __future__ import annotations
 
+import itertools
 import re
 from collections import Counter
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import TypeVar
 
 from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
 from draggn.language import lexicon as lx
-from draggn.language.anchors import PLURAL_STEP_NOUNS, says_where
+from draggn.language.anchors import (
+    BLOCK_PRONOUNS,
+    PLURAL_STEP_NOUNS,
+    STEP_NOUN_FORMS,
+    says_where,
+)
 from draggn.language.normalize import phrase_alternation
 from draggn.language.requests import asking_part
 from draggn.language.schema import UnitKind
 from draggn.language.spelling import MIN_LENGTH, TYPO_RATIO, Correction, SpellingCorrector
 from draggn.language.tokenize import Vocabulary, canonical_number
 from draggn.models.config import GroundingConfig
+
+T = TypeVar("T")
 
 #: the clause marks normalised text keeps (see :mod:`draggn.language.normalize`)
 CLAUSE_MARKS = frozenset({",", "."})
@@ -98,9 +107,10 @@ def read_tokens(
         return Reading(tuple(tokens), (), _ignored(tokens, vocabulary), tuple(tokens))
     corrected, corrections = _corrected(config, corrector_for(vocabulary, tuple(world)), tokens)
     corrected, taken_back = taking_back(without_wrappers(corrected))
+    corrected = said_again(corrected)
     corrected, going = read_as_going(corrected, vocabulary)
     corrected, asked = asking_part(corrected)
-    corrected, shapes = read_as_shapes(corrected, vocabulary)
+    corrected, shapes = read_as_names(corrected, vocabulary)
     corrected, rooms = bare_colors(corrected)
     corrections = [*corrections, *taken_back, *going, *asked, *shapes, *rooms]
     ignored = _ignored(corrected, vocabulary)
@@ -188,14 +198,51 @@ _STAYING = re.compile(
 )
 #: a room set against the one meant, which asks for nothing: "go to the green room , not the
 #: red one" (with a verb, "not going into the red room" keeps out of it, and stays)
-_CONTRAST = re.compile(rf" , (?:and )?not the (?:{_COLORS}) (?:room|1|one)(?: one)?(?= ,| \.|$)")
+_CONTRAST = re.compile(
+    rf" , (?:and )?not (?:to |into )?the (?:{_COLORS}) (?:room|1|one)(?: one)?(?= ,| \.|$)"
+)
 #: people's ways of saying "never" and "enter" that the corpus lacks ("set foot in")
 _SAYINGS = re.compile(rf"(?<= )(?:{phrase_alternation(lx.SAYINGS)})(?= |$)")
 #: what a room is like, said after it is named: "the red room , which is the wide room along
 #: the bottom" (the colour has said which room)
 _WHICH_IS = re.compile(r"(?<= room) , which (?:is|lies|sits)\b[^,.]*?(?= ,| \.|$)")
 #: "2" for "to", as phones type it: "drag it up 2 the blue room" (a count is no "2 the")
-_TWO_AS_TO = re.compile(rf"(?<= )2(?= the (?:[a-z]+ ){{0,2}}?(?:room|{_COLORS})\b)")
+_TWO_AS_TO = re.compile(
+    rf"(?<= )2(?= (?:the )?(?:[a-z]+ ){{0,2}}?(?:room|{_COLORS})\b)"
+    rf"(?! (?:{phrase_alternation(STEP_NOUN_FORMS)})\b)"
+)
+#: a room set aside before the one meant, which asks for nothing: "not to the blue room ,
+#: put the basket in the green room", "don't go up , go down one step", "instead of going
+#: left , just go up", "skip the red room ; ..." (not a way kept out of: "don't go through
+#: the red room , ..." keeps out of it, and stays)
+_SET_ASIDE = re.compile(
+    r"^ (?:not|don't|dont|do not|instead of|rather than|skip|forget about|forget"
+    r"|never mind)\b(?P<aside>[^,.]{0,40}?) (?:,|\.)(?= )"
+)
+_A_WAY_THROUGH = frozenset(
+    {"through", "thru", "via", "pass", "passing", "past", "enter", "entering", "cross",
+     "crossing", "into", "by", "anywhere", "near"}
+)  # fmt: skip
+#: a direction set against the one meant: "go down one step , not up"
+_NOT_THAT_WAY = re.compile(rf" , (?:and )?not (?:{phrase_alternation(lx.HEADING)})(?= ,| \.|$)")
+#: a count said as how many times, after the way it counts: "left twice" is "left 2 times"
+#: (which the models read far more surely)
+_TIMES_SAID = {
+    word: f"{n} time" if n == 1 else f"{n} times"
+    for n, words in lx.MULTIPLIERS.items()
+    for word in words
+}
+_TIMES = re.compile(
+    rf"(?<= )(?:{phrase_alternation(lx.HEADING)}) (?P<times>{'|'.join(_TIMES_SAID)})(?= |$)"
+)
+#: "yellow is where I want you", "the red room is where you should be": go there
+_WHERE_I_WANT = re.compile(
+    rf"(?<= )(?:the )?(?P<color>{_COLORS})(?: room| 1| one)? is where (?:i|we) "
+    r"(?:want|need|'d like|would like) (?:you|u)(?: to (?:be|go|end up))?(?= ,| \.|$)"
+)
+#: what ends a short forbidding word's phrase of emphasis ("do not , under any
+#: circumstances , pass through green"): its marks, once the phrase is gone
+_BARE_NEGATION_MARK = re.compile(r"(?<= )(not|never|don't|dont)\s+,(?:\s+,)*(?= )")
 #: a number as a speech recogniser writes it, before a count of steps: "take for steps down",
 #: "too steps left" (:data:`~draggn.language.lexicon.NUMBER_SOUND_ALIKES`); plural nouns only
 #: ("so kind as to step once" is no two)
@@ -217,6 +264,12 @@ _SHAPE_IN_TWO = re.compile(
 )
 #: a room said again in other words: "the bottom room , the big wide one , and ..."
 _APPOSITION = re.compile(r"(?<= room) , the (?:[a-z']+ ){0,3}?(?:1|one)(?= ,| and| \.|$)")
+#: a block said again by its colour: "the chair , the yellow one , in the green room" is
+#: "the yellow chair in the green room"
+_BLOCK_APPOSITION = re.compile(
+    rf"\bthe (?P<shape>{phrase_alternation(lx.SHAPE_NAMES)}) , the (?P<color>{_COLORS}) 1"
+    r"(?: ,)?(?= )"
+)
 #: a direction on the way to a room, which the room says better: "go *down* to the red
 #: room", "then *up* into the green room" (read as a movement, it wins over the room)
 _WAY_TO_ROOM = re.compile(
@@ -265,13 +318,70 @@ def _granting(match: re.Match[str]) -> str:
     return f"put {match.group('wished') or match.group('owed')} "
 
 
+#: words a pause may part from the words they lead ("go to the , um , the green room"): a
+#: mark after one of them is a pause, and the word said again after it is said once
+_LEADING_WORDS = frozenset({"the", "a", "an", "to", "into", "onto"})  # not "go in ."
+_MARKS_OF_CLAUSES = frozenset({",", "."})
+
+
+def without_pauses(words: Sequence[str]) -> list[str]:
+    """``words`` without hesitations (:data:`~draggn.language.lexicon.HESITATIONS`) and the
+    pauses they leave: "in the , um , the green room" is "in the green room", "uh , so ,
+    the chair" is "so , the chair". A mark after a mark is one mark (a sentence's end if
+    either ends one); none is left at the start or the end."""
+    kept: list[str] = []
+    for word in words:
+        if word in lx.HESITATIONS:
+            continue
+        if word in _MARKS_OF_CLAUSES:
+            if kept and kept[-1] in _MARKS_OF_CLAUSES:
+                kept[-1] = "." if "." in (word, kept[-1]) else ","
+            elif kept and kept[-1] not in _LEADING_WORDS:
+                kept.append(word)
+            continue
+        if kept[-1:] == [word] and word in _LEADING_WORDS:
+            continue  # "the the green room"
+        kept.append(word)
+    while kept and kept[-1] in _MARKS_OF_CLAUSES:
+        kept.pop()
+    return kept
+
+
+def said_again(words: list[str]) -> list[str]:
+    """``words`` without a direction said alone and then again as a movement of its own:
+    "right , 1 square to the right" is "1 square to the right" (read as two, the robot would
+    go right twice); "left , then 2 steps left" goes on, and stays."""
+    for index, word in enumerate(words):
+        alone = (index == 0 or words[index - 1] in _MARKS_OF_CLAUSES) and word in lx.HEADING
+        if not alone or words[index + 1 : index + 2] != [","]:
+            continue
+        clause = list(itertools.takewhile(lambda w: w not in _MARKS_OF_CLAUSES, words[index + 2 :]))
+        counted = any(w.isdigit() or w in STEP_NOUN_FORMS for w in clause)
+        if clause and clause[0] not in _CLAUSE_OPENERS and word in clause and counted:
+            return words[:index] + words[index + 2 :]
+    return words
+
+
+def _set_aside(text: str) -> str:
+    """``text`` without a leading clause that sets a room or way aside for the one meant
+    (:data:`_SET_ASIDE`), when what follows says where to go and the clause keeps out of no
+    way through."""
+    match = _SET_ASIDE.match(text)
+    if match is None or _A_WAY_THROUGH.intersection(match.group("aside").split()):
+        return text
+    rest = re.sub(r"^ (?:just |but |instead )+", " ", text[match.end() :])
+    return rest if says_where(rest.split()) else text
+
+
 def without_wrappers(words: Sequence[str]) -> list[str]:
     """``words`` without the thanks and conditions a request is wrapped in
     (:data:`~draggn.language.lexicon.COURTESIES`, with the "and" or comma joining them) and
     without the frames it opens with (:data:`~draggn.language.lexicon.REQUEST_FRAMES`). Their
     words ask for nothing, yet the ones the models do know are read: "red room , please & thank
     you" is "red room , please and you", and "you" sways the reading to another room."""
-    text = _COURTESY.sub("", " " + " ".join(words))
+    text = _COURTESY.sub("", " " + " ".join(without_pauses(words)))
+    text = _set_aside(text)
+    text = _WHERE_I_WANT.sub(lambda m: f"go to the {m.group('color')} room", text)
     left_be = _LEAVE_BE.sub("", text)
     if left_be != text:  # and what joined it to the rest: "leave it be | and go ..."
         text = re.sub(r"^ (?:,|and|but|then|\.)(?= )", "", left_be)
@@ -289,14 +399,22 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _SAYINGS.sub(lambda m: lx.SAYINGS[m.group(0)], text)
     text = _WHICH_IS.sub("", text)
     text = _APPOSITION.sub("", text)
+    text = _BLOCK_APPOSITION.sub(lambda m: f"the {m.group('color')} {m.group('shape')}", text)
     text = _CONTRAST.sub("", text)
+    text = _NOT_THAT_WAY.sub("", text)
+    text = _TIMES.sub(
+        lambda m: m.group(0)[: m.start("times") - m.start()] + _TIMES_SAID[m.group("times")], text
+    )
+    text = _BARE_NEGATION_MARK.sub(r"\1", re.sub(r" ,(?:\s+,)+", " ,", text))
     text = _TWO_AS_TO.sub("to", text)
     text = _SHAPE_IN_TWO.sub(lambda m: m.group(0).replace(" ", ""), text)
     text = _WAY_TO_ROOM.sub("", text)
     if _ANY_COLOR.search(text):  # after a goal: the robot stays there
         text = _STAYING.sub(lambda m: "and wait there" if m.start() > 1 else m.group(0), text)
-    text = " ".join(text.split())
-    return text.split(" ") if text else []
+    words = text.split()
+    while words and words[-1] in _MARKS_OF_CLAUSES:  # what ended there is gone
+        words.pop()
+    return words
 
 
 def taking_back(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
@@ -314,7 +432,11 @@ def taking_back(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
     for match in _CORRECTION_MARK.finditer(text):
         if match.group("end") is None and " " not in match.group("marks").strip():
             continue  # "no", "sorry" alone take nothing back without a comma before
-        taken = _block_taken_back(text, match) or _room_taken_back(text, match)
+        taken = (
+            _block_taken_back(text, match)
+            or _room_taken_back(text, match)
+            or _way_taken_back(text, match)
+        )
         if taken is None and match.group("end") == " .":
             kept = re.sub(r"^(?:(?:,|and|then) )+", "", text[match.end("marks") :].lstrip())
             taken = kept, Correction(text, kept)
@@ -332,10 +454,55 @@ def _room_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] 
     colors = [i for i, w in enumerate(before) if w in lx.COLOR_NAMES]
     if not colors or len(before) - colors[-1] > 3:  # "the red room" at most, just before
         return None
+    said = text[match.start("meant") :].split(" . ")[0]
+    sentence = 1 + max((i for i, w in enumerate(before) if w == "."), default=-1)
+    route = [i for i in colors if i >= sentence]
+    if len(route) > 1 and len([w for w in said.split(" ") if w in lx.COLOR_NAMES]) > 1:
+        # a route taken back: "go to red then green , no , green then red"
+        start = route[0] - (before[route[0] - 1] == "the")
+        typed = " ".join(before[start:]) + text[match.start() : match.end()] + said[len(meant) :]
+        kept = " ".join([*before[:start], said]) + text[match.start("meant") + len(said) :]
+        return kept, Correction(typed, said)
     start = colors[-1] - (colors[-1] > 0 and before[colors[-1] - 1] == "the")
     typed = " ".join(before[start:]) + text[match.start() : match.end()]
     kept = " ".join([*before[:start], meant]) + text[match.end() :]
     return kept, Correction(typed, meant)
+
+
+#: what opens a clause of its own in a route ("go up 2 , then left 1")
+_CLAUSE_OPENERS = frozenset({",", ".", "then", "and"})
+
+
+def _way_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:
+    """ "go up 1 , i mean down 1" is "go down 1", "move 1 step left , no , right" "move 1
+    step right": the direction in the clause just before the mark is replaced by the one
+    meant, with its count if it says one; when the one meant is said again as a movement of
+    its own ("..., no , right , 1 step right"), that movement replaces the clause."""
+    meant = match.group("meant").split(" ")
+    if meant[0] not in lx.HEADING:
+        return None
+    before = text[: match.start()].split(" ")
+    start = 1 + max((i for i, w in enumerate(before) if w in _CLAUSE_OPENERS), default=-1)
+    ways = [i for i in range(start, len(before)) if before[i] in lx.HEADING]
+    if not ways:
+        return None
+    rest = text[match.end() :]
+    count = re.match(r"^ (\d+)(?= |$)", rest)  # "..., sorry , south 2"
+    counted = ""
+    if count and len(meant) == 1:
+        meant, counted, rest = [*meant, count.group(1)], count.group(0), rest[count.end() :]
+    again = re.match(rf"^ , ([^,.]*\b{meant[0]}\b[^,.]*)", rest)
+    if again and any(w.isdigit() or w in STEP_NOUN_FORMS for w in again.group(1).split()):
+        clause = again.group(1).split(" ")
+        consumed, rest = rest[: again.end()], rest[again.end() :]
+    else:
+        consumed = ""
+        clause = [*before[start : ways[-1]], *meant]
+        if len(meant) == 1:  # "right" alone: the clause's count stays
+            clause += before[ways[-1] + 1 :]
+    kept = " ".join([*before[:start], *clause]) + rest
+    typed = " ".join(before[start:]) + text[match.start() : match.end()] + counted + consumed
+    return kept, Correction(typed, " ".join(clause))
 
 
 _SHAPE_WORDS = phrase_alternation(lx.SHAPE_NAMES)
@@ -408,7 +575,9 @@ def read_as_going(
     room", "pop into the yellow room": :data:`~draggn.language.lexicon.GOING_VERBS`; "end up
     in", "hurry up": :data:`~draggn.language.lexicon.GOING_UP_VERBS`), unless a determiner
     makes one a noun; each reported. Dropped as unknown, the verb would leave
-    "down to the red room", which reads as a movement."""
+    "down to the red room", which reads as a movement. Before a block, such a verb or one of
+    moving (:data:`~draggn.language.lexicon.MOVING_VERBS`: "convey", "wheel") is "take":
+    "relocate the basket to the blue room" moves the basket, not the robot."""
     read: list[str] = []
     corrections: list[Correction] = []
     skip = False
@@ -418,32 +587,60 @@ def read_as_going(
             continue
         noun = index > 0 and words[index - 1] in lx.DETERMINERS  # "the run", "a hop"
         following = words[index + 1] if index + 1 < len(words) else ""
+        verb = word in lx.GOING_VERBS or word in lx.MOVING_VERBS
         if word in lx.GOING_UP_VERBS and following == "up" and word not in vocabulary:
             corrections.append(Correction(f"{word} up", "go"))  # "end up in": no way up
             word, skip = "go", True
-        elif word in lx.GOING_VERBS and word not in vocabulary and not noun:
-            corrections.append(Correction(word, "go"))
-            word = "go"
+        elif verb and word not in vocabulary and not noun:
+            meant = "take" if _block_follows(words, index + 1) else "go"
+            corrections.append(Correction(word, meant))
+            word = meant
         read.append(word)
     return read, corrections
 
 
-def read_as_shapes(
+def _block_follows(words: Sequence[str], start: int) -> bool:
+    """Whether a block is named at ``start``: "it", or a determiner, at most two more words
+    (its colour) and an object or shape word ("the navy backpack", "the ruby coloured
+    basket")."""
+    ahead = list(words[start : start + 4])
+    if ahead[:1] and ahead[0] in BLOCK_PRONOUNS:
+        return True
+    if not ahead or ahead[0] not in lx.DETERMINERS:
+        return False
+    return any(w in lx.SHAPE_NAMES or w in lx.OBJECT_NAMES - {"one"} for w in ahead[1:])
+
+
+def _singles(names: dict[str, frozenset[T]]) -> list[tuple[str, tuple[T, ...]]]:
+    """The words of ``names`` with one meaning, each with it."""
+    return [(word, tuple(meanings)) for word, meanings in names.items() if len(meanings) == 1]
+
+
+#: the word each shape, colour and room noun the models may lack stands for: "the rucksack"
+#: is "the backpack", "the crimson room" "the red room", "the emerald chamber" "the green
+#: room" (:data:`~draggn.language.lexicon.SHAPE_WORDS`, ``COLOR_WORDS``, ``ROOM_NOUNS``); a
+#: word of two meanings ("purple": blue or magenta) is left to the world to decide
+_OWN_NAMES: dict[str, str] = {
+    **{word: shape.value for word, (shape,) in _singles(lx.SHAPE_NAMES)},
+    **{word: color.value for word, (color,) in _singles(lx.COLOR_NAMES)},
+    **dict.fromkeys(lx.ROOM_NAMES - {"rooms"}, "room"),
+}
+
+
+def read_as_names(
     words: Sequence[str], vocabulary: Vocabulary
 ) -> tuple[list[str], list[Correction]]:
-    """``words`` with names of a shape the vocabulary lacks read as the shape's own name
-    ("the rucksack" is "the backpack", "the tub" "the basket": the lexicon's
-    :data:`~draggn.language.lexicon.SHAPE_WORDS`), each reported. Dropped as unknown, the
-    word would leave a goal that names no block, or one the world is said to lack."""
+    """``words`` with names of a shape, a colour or a room the vocabulary lacks read as the
+    one word the models know for it (:data:`_OWN_NAMES`), each reported. Dropped as
+    unknown, the word would leave a goal that names no block or room, or one the world is
+    said to lack."""
     read: list[str] = []
     corrections: list[Correction] = []
     for word in words:
-        shapes = lx.SHAPE_NAMES.get(word, frozenset())
-        if word not in vocabulary and len(shapes) == 1:
-            (shape,) = shapes
-            if shape.value in vocabulary:
-                corrections.append(Correction(word, shape.value))
-                word = shape.value
+        meant = _OWN_NAMES.get(word)
+        if word not in vocabulary and meant is not None and meant in vocabulary:
+            corrections.append(Correction(word, meant))
+            word = meant
         read.append(word)
     return read, corrections
 

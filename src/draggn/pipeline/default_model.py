@@ -21,7 +21,7 @@ import re
 import sys
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from platformdirs import user_cache_dir
 
@@ -29,6 +29,8 @@ from draggn import __version__
 from draggn.errors import ModelError
 
 if TYPE_CHECKING:
+    from collections.abc import Mapping
+
     from draggn.language.readers import Example
 
 HOME_VARIABLE = "DRAGGN_HOME"
@@ -245,7 +247,16 @@ def default_corpus(recipe: DefaultRecipe = DEFAULT_RECIPE) -> list[Example]:
     return examples + generate_corpus(recipe.four_rooms, seed + 2000, four_rooms_state())
 
 
-def _train_default(recipe: DefaultRecipe, target: Path, *, progress: bool) -> None:
+def _train_default(
+    recipe: DefaultRecipe,
+    target: Path,
+    *,
+    progress: bool,
+    config_overrides: Mapping[str, Any] | None = None,
+) -> None:
+    """Train ``recipe``'s model into ``target``; ``config_overrides`` set fields of the
+    architecture's config the recipe does not (``arguments_read_features`` for H-DRAGGN), as
+    ``benchmarks/default_recipe.py`` does to try another architecture in the recipe."""
     from draggn.models.config import Architecture, default_config
     from draggn.models.training import TrainingConfig, train_model
 
@@ -269,6 +280,7 @@ def _train_default(recipe: DefaultRecipe, target: Path, *, progress: bool) -> No
         hidden_size=recipe.hidden_size,
         head_hidden_size=recipe.head_hidden_size,
     )
+    config = replace(config, **(config_overrides or {}))
     training = TrainingConfig(
         epochs=recipe.epochs,
         learning_rate=recipe.learning_rate,
