@@ -50,6 +50,13 @@ def test_tokens_of_normal_text_survive_a_round_trip(text: str) -> None:
         ("left - no wait - right", "left , no wait , right"),
         ("yellow room pls–oh wait", "yellow room please , oh wait"),
         ("the top-left room", "the top left room"),  # a hyphen inside a word joins nothing
+        ("press S 3 times", "go down 3 times"),  # a game's keys
+        ("tap A once then W once", "go left once then up once"),
+        ("go s then s then d", "go down then down then right"),
+        ("press the D key", "go right"),
+        ("press a 3x", "go left 3 times"),
+        ("take a basket to a room", "take a basket to a room"),  # "a" is no key unpressed
+        ("w x2 , s", "west 2 , south"),  # a compass route has no "a" or "d"
         ("ｇｏ ｕｐ ３", "go up 3"),
         ("go ➡️ north 🙂", "go north"),
         ("don't go 'left'", "don't go left"),

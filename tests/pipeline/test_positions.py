@@ -39,6 +39,8 @@ from draggn.world.generate import random_world
          "take the bag to the blue room"),
         ("four", "go to the green room , then the 1 at the bottom left",
          "go to the green room , then the red room"),
+        ("classic", "bring the basket into the left room at the top",
+         "bring the basket into the green room"),
     ],
 )  # fmt: skip
 def test_a_place_on_the_map_is_the_one_room_there(
@@ -63,6 +65,7 @@ def test_a_place_on_the_map_is_the_one_room_there(
         ("classic", "go to the middle room"),  # no room lies between two
         ("five", "go to the left middle room"),  # no place
         ("five", "go to the middle room of the bottom row"),  # red and yellow only there
+        ("classic", "go to the middle room of the bottom row"),  # not "the bottom" room
         ("five", "take the 1 at the left to the red room"),  # a block, as likely
     ],
 )

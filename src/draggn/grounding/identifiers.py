@@ -31,10 +31,60 @@ _NAME = re.compile(
 )
 
 
+#: a goal written as the state wanted, as engineers write it: "set goal : agent0 in room1 ,
+#: block0 in room2", "execute : agent0 -> room0" (the arrow read as "to"), "target
+#: configuration : agent0 inside the green room"
+_FRAME = re.compile(
+    r"^(?:set (?:the )?|the )?(?:goal(?: state)?|target(?: configuration| state)?"
+    r"|execute(?: plan)?|objective|task|plan|command)(?: is)? , "
+)
+_CLAUSE_START = r"(?:(?<=^)|(?<=, )|(?<=and )|(?<=\. ))"
+_AGENT = r"(?:the )?(?:agent|robot)(?: 0)?"
+_IN = r"(?:is )?(?:in|inside|into|to|at)"
+_AGENT_IN = re.compile(rf"{_CLAUSE_START}{_AGENT} {_IN} ")
+_BLOCK_IN = re.compile(rf"{_CLAUSE_START}(?P<block>(?:block|object) \d+) {_IN} ")
+#: what is left free: "agent final position unconstrained"
+_FREE = re.compile(
+    rf"(?:^|, |and ){_AGENT}(?:'s)? final position(?: is)? "
+    r"(?:unconstrained|free|any|anywhere|irrelevant|does not matter|doesn't matter)(?= ,| \.|$)"
+)
+#: the robot named as "the agent" after a verb: "navigate the agent to the green region"
+_AGENT_NAMED = re.compile(rf"(?<= ){_AGENT}(?= )")
+
+
+def as_requests(words: Sequence[str]) -> list[str]:
+    """``words`` with a goal written as the state wanted read as the request for it: "set goal
+    : agent0 in room1 , block0 in room2" is "go to room 1 , put block 0 in room 2" (whose
+    names :func:`resolve_identifiers` then reads); "the agent" after a verb is the robot,
+    which "navigate to" says already."""
+    text = " ".join(words)
+    text = _FREE.sub("", _FRAME.sub("", text))
+    stated = _AGENT_IN.sub("go to ", text)
+    stated = _BLOCK_IN.sub(lambda m: f"put {m.group('block')} in ", stated)
+    if stated != text:
+        stated = _robot_last(stated)
+    return _AGENT_NAMED.sub("", " " + stated).strip().split()
+
+
+def _robot_last(text: str) -> str:
+    """A state's parts as requests, the robot's own last: "agent0 in room0 , block1 in room3"
+    holds at the end only if the robot goes to room0 after pushing block1."""
+    parts = re.split(r" (?:,|and|;) ", text)
+    if not all(p.startswith(("go to ", "put ")) for p in parts):
+        return text
+    ordered = sorted(parts, key=lambda part: part.startswith("go to "))
+    return " , ".join(ordered)
+
+
 def resolve_identifiers(words: Sequence[str], state: State) -> tuple[list[str], list[Correction]]:
     """``words`` with "room N" and "block N" rewritten as the room or block of that name in
-    ``state``, and the rewrites made."""
+    ``state``, and the rewrites made; a goal written as a state is read as its request first
+    (:func:`as_requests`)."""
     rewrites: list[Correction] = []
+    asked = as_requests(words)
+    if asked != list(words):
+        rewrites.append(Correction(" ".join(words), " ".join(asked)))
+        words = asked
 
     def rewrite(match: re.Match[str], text: str) -> str:
         meant = _named(match, state)

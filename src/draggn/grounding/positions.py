@@ -58,8 +58,9 @@ _COLOR = rf"(?P<color>{_COLORS})"
 _ROOM = rf"(?:{phrase_alternation(ROOM_NAMES)})"
 #: "one" as a room, read as the number 1 by then; never before a step noun ("the left 1 step")
 _ONE = rf"(?:one|1)\b(?! (?:{'|'.join(sorted({w for w, _ in STEP_NOUNS}))})\b)"
-#: the row a place lies in: "the middle room of the top row"
-_ROW = rf"(?: (?:of|on|in) the (?P<row>{_SIDE}) (?:row|line))?"
+#: the row or side a place lies in: "the middle room of the top row", "the left room at the
+#: top"
+_ROW = rf"(?: (?:of|on|in|at) the (?P<row>{_SIDE})(?: row| line)?)?"
 _WHERE = rf"(?: (?:corner|side|part|end|edge|half))?(?: of the (?:map|grid|world|house))?{_ROW}"
 
 #: "the top left room", "the bottom right red room", "the top right one", "the middle room
@@ -71,7 +72,7 @@ _BARE = re.compile(rf"\b{_PLACE}(?: {_COLOR})? {_ROOM}\b")
 #: room of top left", "then the one at the bottom left"
 _AFTER = re.compile(
     rf"\b(?:(?:the )?{_ROOM}|the (?P<one>{_ONE})) (?:at|in|on|along|of) (?:the )?{_PLACE}"
-    rf"{_WHERE}\b(?! of the {_ROOM})"
+    rf"{_WHERE}\b(?! of the {_ROOM})(?! row\b| line\b)"
 )
 #: "move to room top left", as people new to English say it: two side words right after the
 #: room word (one alone may begin "the room left of ...")
@@ -96,7 +97,7 @@ _REFERENCE = (
     r"|(?P<that>that(?: 1| room)?)"
     rf"|(?:the )?(?P<rcolor>{_COLORS})(?: (?:room|1))?(?! (?:{_SHAPES})\b))"
 )
-_CLOSE = r"(?:that is |that's |which is )?(?:directly |just |right |immediately )?"
+_CLOSE = r"(?:that is |that's |which is )?(?:directly |just |right |immediately )?(?:next door )?"
 #: "the room to the left of this one", "the room directly below the red room", "the room
 #: east of the one it's in", "the room next to this one", "the room below you", "the room
 #: on your left", "the room diagonally across from the one you're in"
@@ -120,7 +121,7 @@ def resolve_positions(words: Sequence[str], state: State) -> tuple[list[str], li
     text = _PLACED.sub(lambda m: _placed(m, layout, rewrites), text)
     text = _BEFORE.sub(lambda m: _placed(m, layout, rewrites), text)
     text = _BARE.sub(lambda m: _placed_bare(m, layout, rewrites), text)
-    text = _AFTER.sub(lambda m: _placed(m, layout, rewrites), text)
+    text = _AFTER.sub(lambda m: _placed_bare(m, layout, rewrites), text)
     text = _AFTER_BARE.sub(lambda m: _placed(m, layout, rewrites), text)
     return (text.split(" ") if text else []), rewrites
 
@@ -174,8 +175,8 @@ def _placed(match: re.Match[str], layout: Layout, rewrites: list[Correction]) ->
 
 
 def _placed_bare(match: re.Match[str], layout: Layout, rewrites: list[Correction]) -> str:
-    """A place typed without "the", read only where it opens the phrase: not the end of "the
-    top bottom room", which fits no place."""
+    """A place read only where it opens the phrase: not the end of "the top bottom room",
+    which fits no place, nor "room of the bottom" in "the middle room of the bottom row"."""
     before = match.string[: match.start()].split()
     if before and (before[-1] == "the" or before[-1] in SIDE_WORDS):
         return match.group(0)

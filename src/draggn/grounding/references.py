@@ -105,10 +105,13 @@ _TWO_BLOCKS = re.compile(
     r"|(?:[a-z']+ ){0,3}?)"
     r"(?P<room>(?:to|into|in|inside) the [a-z]+ room|(?:over )?here|to me|for me)\b"
 )
-#: the robot's own room, named as such: "bring the chair to this room", "the current room"
+#: the robot's own room, named as such: "bring the chair to this room", "the current room",
+#: "to spawn" (a game's word for where it started, which is where it is)
 _THIS_ROOM = re.compile(
-    r"\b(?:this|the current) room\b|\bthe room (?:you are|you're) in\b"
+    r"\b(?:this|the current) room\b"
+    r"|\b(?:the|whichever|whatever) room (?:you are|you're)(?: standing| now)? in\b"
     r"|\bthe room (?:where you are|where you're standing)\b"
+    r"|(?<=to )(?:the |your )?(?:re)?spawn(?: point| room)?\b"
 )
 #: a place named by a block without the word "room": "put the backpack where the basket is"
 _WHERE = re.compile(rf"(?<!\broom )\bwhere (?P<object>{_BLOCK}) is\b")
@@ -127,6 +130,13 @@ _HOLDING = [
     re.compile(rf"\bthe room (?:containing|holding|housing) the {_OBJECT}\b"),
     re.compile(rf"\bthe room where is the {_OBJECT}\b"),  # as the word order of many tongues
 ]
+#: a room no block stands in: "the empty room", "the only room with no objects", "the other
+#: room with nothing in it" (other than the robot's)
+_EMPTY = re.compile(
+    r"\bthe (?:only |one )?(?P<other>other )?(?:empty room"
+    r"|room (?:with|that has|that's got) (?:no (?:objects?|blocks?|things?|stuff|items?)"
+    r"|nothing)(?: in it| inside)?|room that is empty|room that's empty)\b"
+)
 #: a question about where a block is, then "go there": "where's the basket ? go to that
 #: room" goes to the basket's room
 _ASKED_WHERE = re.compile(
@@ -184,7 +194,21 @@ def resolve_holding(words: Sequence[str], state: State) -> tuple[list[str], list
         text = pattern.sub(lambda m: _by_contents(m, state, rewrites), text)
     text = _IN_THE_ROOM.sub(lambda m: _by_its_room(m, state, rewrites), text)
     text = _ASKED_WHERE.sub(lambda m: _by_contents(m, state, rewrites), text)
+    text = _EMPTY.sub(lambda m: _by_emptiness(m, state, rewrites), text)
     return (text.split(" ") if text else []), rewrites
+
+
+def _by_emptiness(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
+    """ "the only room with no objects" -> the one room no block stands in ("the other ..."
+    : besides the robot's); left as typed where none or several are empty."""
+    held = {state.layout.room_at(block.x, block.y) for block in state.blocks}
+    rooms = [room for room in state.layout.rooms if room not in held]
+    if match.group("other"):
+        here = state.layout.room_at(state.agent.x, state.agent.y)
+        rooms = [room for room in rooms if room != here]
+    if len(rooms) != 1 or len(state.layout.rooms_with_color(rooms[0].color)) != 1:
+        return match.group(0)
+    return _rewrite(match, f"the {rooms[0].color.value} room", rewrites)
 
 
 def _by_its_room(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:

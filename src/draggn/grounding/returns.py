@@ -54,7 +54,7 @@ def _endings() -> tuple[tuple[str, ...], ...]:
         here = words if words[-1] in ("here", "me") else (*words, "here")
         found |= {words, (",", *words), here, (",", *here)}
     said = [f"{verb} {place}".strip() for verb in lx.RETURN_VERBS for place in lx.START_PLACES]
-    for phrase in dict.fromkeys([*lx.BACK_TO_START, *said]):
+    for phrase in dict.fromkeys([*lx.BACK_TO_START, *said, *lx.GOING_HOME]):
         for connector in _CONNECTORS:
             found.add((*connector, *phrase.split(" ")))
     return tuple(sorted(found, key=lambda words: (-len(words), words)))

@@ -189,7 +189,7 @@ FILLER_WORDS: frozenset[str] = frozenset(
 #: word, not "w" and "o")
 ABBREVIATIONS: dict[str, str] = {
     "w/o": "without", "w/": "with", "rm": "room", "rms": "rooms", "n": "and", "grn": "green",
-    "mv": "move", "gr8": "great",
+    "mv": "move", "gr8": "great", "da": "the", "rum": "room",
     "yel": "yellow", "ylw": "yellow", "pls": "please", "plz": "please", "ur": "your",
 }  # fmt: skip
 #: words that name a room by how it relates to others or to the run, not by what it is
@@ -228,6 +228,7 @@ GOING_VERBS: frozenset[str] = frozenset(
         "march", "stride", "meander", "cruise", "skedaddle", "scamper", "tiptoe", "sneak",
         "creep", "roam", "trek", "journey", "pootle", "toddle", "waddle", "bolt", "scuttle",
         "hike", "navigate", "relocate", "advance", "went", "gone", "goes", "walked", "finish",
+        "hit", "tp", "teleport", "warp",
     }
 )  # fmt: skip
 #: verbs of moving a block the models may not know ("convey the basket to ...", "wheel the
@@ -272,6 +273,12 @@ COURTESIES: tuple[str, ...] = (
     "no rush", "no hurry", "no pressure", "no worries", "take your time", "just in case",
     "and nothing more", "and nothing else", "nothing more", "that's it",
     "ok", "okay", "great", "got it",
+)  # fmt: skip
+#: how a sentence that says what is, not what to do, opens: "i see a yellow chair in the red
+#: room" is no request to put it there
+DESCRIPTION_OPENERS: tuple[str, ...] = (
+    "i see", "i can see", "i notice", "i noticed", "i saw", "i think", "there is", "there's",
+    "there are", "it looks like", "looks like", "it seems", "fyi", "just so you know",
 )  # fmt: skip
 #: what people ask of a robot that can only walk and push blocks, by the verb that asks it,
 #: and how the robot says what it cannot do: such a command is refused, not read for the room
@@ -704,6 +711,14 @@ START_PLACES: tuple[str, ...] = (
     "to the starting room", "to the start room", "to the start", "to the room you started in",
     "to the original room", "to your original room", "to the room you began in",
     "to where you are now", "to where you are right now", "to where you are", "here", "",
+    "to spawn", "to the spawn", "to your spawn", "to spawn point", "to the spawn point",
+    "to your spawn point", "to the respawn point", "to your respawn point", "home",
+)  # fmt: skip
+#: ways home without "back", read but not written into the corpus: "... then come home",
+#: "..., then respawn" (a game's word for the room it started in)
+GOING_HOME: tuple[str, ...] = (
+    "come home", "go home", "head home", "get home", "go to spawn", "head to spawn",
+    "go to your spawn", "respawn",
 )  # fmt: skip
 #: how people say "never" and "enter" that the corpus does not: read as those words
 SAYINGS: dict[str, str] = {
@@ -713,6 +728,7 @@ SAYINGS: dict[str, str] = {
     "which lies": "which is", "located": "", "situated": "", "in that order": "",
     "whatever you do": "", "no matter what": "", "at all costs": "",
     "under any circumstances": "", "for any reason": "", "at any point": "", "at any time": "",
+    "go go go": "", "gogogo": "", "all the way": "",
 }  # fmt: skip
 #: a room named by how it looks ("{c}": a colour word)
 ROOM_LOOKS: tuple[str, ...] = (

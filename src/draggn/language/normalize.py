@@ -77,6 +77,15 @@ _COMPASS_ROUTE = re.compile(
 #: a pause between words, which joins clauses and ends no sentence: an ellipsis ("go to
 #: the... the green room"), a dash ("the red room — no, the green one", "left - no, right")
 _PAUSE = re.compile(r"\.(?:\s*\.)+|\s*[\u2012-\u2015]\s*|\s+-+\s+|--+")
+#: a game's movement keys ("press s 3 times", "go s then s then a"), read as directions
+_KEYS = {"w": "up", "a": "left", "s": "down", "d": "right"}
+_KEY = re.compile(
+    r"(?<![\w'/])([wasd])(?![\w'/])(?= ?(?:\d|once|twice|thrice|times|then|and|,|x\b)|$)"
+)
+_KEY_CUE = re.compile(r"\b(?:press|pressing|tap|hit|keys?|wasd)\b")
+_PRESS = re.compile(r"\b(?:press|tap|hit)(?: the)?(?: key)? ([wasd])(?: key)?(?![\w'/])")
+_COMPASS_ONLY = re.compile(r"(?<![\w'/])[ne](?![\w'/])")
+_TIMES_X = re.compile(r"\b(\d+) ?x\b")
 _SPLIT_NEGATION = re.compile(rf"\b({'|'.join(NEGATION_STEMS)})n t\b")
 
 
@@ -90,6 +99,7 @@ def normalize_text(text: str) -> str:
     """
     text = unicodedata.normalize("NFKC", text).lower()
     text = _compass_route(text)
+    text = _game_keys(text)
     text = _SHORTHAND.sub(lambda m: ABBREVIATIONS[m.group(0)], text)
     text = _ARROW.sub(lambda m: " " if _DIRECTION.match(text, m.end()) else " to ", text)
     text = _PAUSE.sub(" , ", text)
@@ -101,6 +111,25 @@ def normalize_text(text: str) -> str:
     text = _A_COUPLE.sub("two", text)
     # again: a symbol dropped may have joined a count to a compass letter ("0<w" is "0w")
     return _compass_route(_strip_edge_marks(text))
+
+
+def _game_keys(text: str) -> str:
+    """A game's movement keys spelled out as directions: "press s 3 times" is "go down 3
+    times", "tap a once then s once" "go left once then down once", "go s then s then a" "go
+    down then down then left". Keys are read after a word of pressing ("press", "tap", "hit",
+    "key"), or in a route of lone letters with an "a" or a "d" (a compass has none: "s" is
+    south either way, but "w" is west on a compass). A lone letter is a key only before a
+    count, "then", "and", a mark or the end ("a basket" is no key); "3x" is "3 times"."""
+    keys = list(_KEY.finditer(text))
+    cued = bool(keys) and _KEY_CUE.search(text) is not None
+    route = (
+        len(keys) > 1 and any(k.group(1) in "ad" for k in keys) and not _COMPASS_ONLY.search(text)
+    )
+    if not (cued or route or _PRESS.search(text)):  # "hit the a key"
+        return text
+    text = _PRESS.sub(lambda m: f"go {_KEYS[m.group(1)]}", text)
+    text = _KEY.sub(lambda m: _KEYS[m.group(1)], text)
+    return _TIMES_X.sub(r"\1 times", text)
 
 
 def _compass_route(text: str) -> str:

@@ -81,7 +81,7 @@ def asking_part(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
     """``words`` without the sentences and leading clauses that ask for nothing (see the
     module docs), and the change reported; ``words`` unchanged if nothing is dropped."""
     sentences = _split(list(words), ".")
-    if not any(_asks(s) for s in sentences):
+    if not any(asks(s) for s in sentences):
         return list(words), []
     kept: list[list[str]] = []
     dropped: list[str] = []
@@ -102,7 +102,7 @@ def _tells(words: Sequence[str]) -> bool:
     """Whether a sentence or clause only tells (see the module docs): it asks nothing, does
     not go on from what was asked ("then west again"), and names no room, block or
     direction, or tells a story of :data:`_STORY_WORDS` words or more."""
-    if _asks(words) or words[0] in _GOING_ON:
+    if asks(words) or words[0] in _GOING_ON:
         return False
     story = len(words) >= _STORY_WORDS and any(w in _TELLERS for w in words)
     # one word alone is kept, and read as any word is ("go up 3 steps !!! xyzzy": the model
@@ -130,7 +130,7 @@ def _join(parts: Sequence[Sequence[str]], mark: str) -> list[str]:
     return joined
 
 
-def _asks(words: Sequence[str]) -> bool:
+def asks(words: Sequence[str]) -> bool:
     """Whether ``words`` ask the robot for something (see the module docs)."""
     for index, word in enumerate(words):
         following = words[index + 1] if index + 1 < len(words) else ""
@@ -152,7 +152,7 @@ def _from_asking_clause(sentence: list[str]) -> list[str]:
     """The sentence from its first asking clause on, when that clause and what follows name a
     place; else the whole sentence ("the green room , go there" needs its first clause)."""
     clauses = _split(sentence, ",")
-    first = next((i for i, clause in enumerate(clauses) if _asks(clause)), 0)
+    first = next((i for i, clause in enumerate(clauses) if asks(clause)), 0)
     rest = clauses[first:]
     if first == 0 or not all(_tells(clause) for clause in clauses[:first]):
         return sentence

@@ -105,7 +105,9 @@ def read_tokens(
     tokens = config.tokens(text, kind)
     if not config.correct_spelling or (config.action_characters and kind is UnitKind.ACTION):
         return Reading(tuple(tokens), (), _ignored(tokens, vocabulary), tuple(tokens))
+    tokens, unstretched = _unstretched(tokens, vocabulary)
     corrected, corrections = _corrected(config, corrector_for(vocabulary, tuple(world)), tokens)
+    corrections = [*unstretched, *corrections]
     corrected, taken_back = taking_back(without_wrappers(corrected))
     corrected = said_again(corrected)
     corrected, going = read_as_going(corrected, vocabulary)
@@ -116,6 +118,29 @@ def read_tokens(
     ignored = _ignored(corrected, vocabulary)
     known = tuple(_known(corrected, vocabulary))
     return Reading(known, tuple(corrections), ignored, tuple(corrected))
+
+
+#: a letter typed three times or more: "GOOOO to the REEEED room", "MAGENTAAAA ROOOM"
+_STRETCHED = re.compile(r"([a-z])\1{2,}")
+
+
+def _unstretched(
+    tokens: Sequence[str], vocabulary: Vocabulary
+) -> tuple[list[str], list[Correction]]:
+    """``tokens`` with letters stretched for emphasis typed once or twice, whichever makes a
+    word the vocabulary has ("rooom" is "room", "reeeed" "red"), else twice for the spelling
+    corrector to read; each reported. No English word has a letter three times in a row."""
+    read: list[str] = []
+    corrections: list[Correction] = []
+    for token in tokens:
+        if token in vocabulary or not _STRETCHED.search(token):
+            read.append(token)
+            continue
+        twice, once = _STRETCHED.sub(r"\1\1", token), _STRETCHED.sub(r"\1", token)
+        meant = next((w for w in (twice, once) if w in vocabulary), twice)
+        corrections.append(Correction(token, meant))
+        read.append(meant)
+    return read, corrections
 
 
 def rewritten(
@@ -206,9 +231,11 @@ _SAYINGS = re.compile(rf"(?<= )(?:{phrase_alternation(lx.SAYINGS)})(?= |$)")
 #: what a room is like, said after it is named: "the red room , which is the wide room along
 #: the bottom" (the colour has said which room)
 _WHICH_IS = re.compile(r"(?<= room) , which (?:is|lies|sits)\b[^,.]*?(?= ,| \.|$)")
-#: "2" for "to", as phones type it: "drag it up 2 the blue room" (a count is no "2 the")
+#: "2" for "to", as phones type it: "drag it up 2 the blue room", "chair 2 grn" (never
+#: before a count of steps, nor after a name's kind: "push block 2 into ...")
 _TWO_AS_TO = re.compile(
-    rf"(?<= )2(?= (?:the )?(?:[a-z]+ ){{0,2}}?(?:room|{_COLORS})\b)"
+    r"(?<= )(?<!block )(?<!object )(?<!room )2"  # "block 2" is a name
+    rf"(?= (?:the )?(?:[a-z]+ ){{0,2}}?(?:room|{_COLORS})\b)"
     rf"(?! (?:{phrase_alternation(STEP_NOUN_FORMS)})\b)"
 )
 #: a room set aside before the one meant, which asks for nothing: "not to the blue room ,
@@ -239,6 +266,12 @@ _TIMES = re.compile(
 _WHERE_I_WANT = re.compile(
     rf"(?<= )(?:the )?(?P<color>{_COLORS})(?: room| 1| one)? is where (?:i|we) "
     r"(?:want|need|'d like|would like) (?:you|u)(?: to (?:be|go|end up))?(?= ,| \.|$)"
+)
+#: a room as the floor a game says is lava: "green is lava , don't touch it" keeps out of it
+_LAVA = re.compile(
+    rf"(?<= )(?:the )?(?P<color>{_COLORS})(?: room)? is lava(?: ,)?"
+    r"(?: (?:so )?(?:don't|dont|do not|never) (?:touch|enter|step in|go in)(?: it| there)?)?"
+    r"(?= ,| \.|$)"
 )
 #: what ends a short forbidding word's phrase of emphasis ("do not , under any
 #: circumstances , pass through green"): its marks, once the phrase is gone
@@ -382,6 +415,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _COURTESY.sub("", " " + " ".join(without_pauses(words)))
     text = _set_aside(text)
     text = _WHERE_I_WANT.sub(lambda m: f"go to the {m.group('color')} room", text)
+    text = _LAVA.sub(lambda m: f"avoid the {m.group('color')} room", text)
     left_be = _LEAVE_BE.sub("", text)
     if left_be != text:  # and what joined it to the rest: "leave it be | and go ..."
         text = re.sub(r"^ (?:,|and|but|then|\.)(?= )", "", left_be)
@@ -532,7 +566,7 @@ def _block_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction]
 _BEFORE_A_ROOM = frozenset(
     {"to", "into", "visit", "visiting", "reach", "enter", "via", "through", "thru", "past",
      "then", ",", "and", "avoid", "avoiding", "from", "or", "first", "in", "inside", "go",
-     "walk", "head", "run"}
+     "walk", "head", "run", "hit"}
 )  # fmt: skip
 #: words after a colour that make it a block's, a floor's or a room's own ("red one")
 _COLORED_NOUNS = (

@@ -46,6 +46,7 @@ from draggn.grounding.references import (
 from draggn.grounding.returns import Return, come_back_step, split_return
 from draggn.language import lexicon as lx
 from draggn.language.anchors import PLURAL_STEP_NOUNS, names_any_direction, names_something
+from draggn.language.requests import asks
 from draggn.language.schema import (
     DESCRIPTOR_COLOR,
     MAX_STEPS,
@@ -195,6 +196,21 @@ def _question_problem(text: str, reading: Reading) -> str | None:
 
 #: where a verb opens what is asked: the start, or after a clause mark, "and", "then", "to"
 _VERB_OPENERS = frozenset({",", ".", "and", "then", "to", "also", "first", "just", "n't", "not"})
+
+
+def _telling_problem(reading: Reading) -> str | None:
+    """A command that says what is and asks nothing: it opens as a description does
+    (:data:`~draggn.language.lexicon.DESCRIPTION_OPENERS`: "i see a yellow chair in the red
+    room") and no verb of the robot's opens a request in it ("there's a chair in the red room
+    , bring it here" asks)."""
+    words = list(reading.read_words)
+    opener = next((o for o in lx.DESCRIPTION_OPENERS if words[: len(o.split())] == o.split()), None)
+    if opener is None or asks(words):
+        return None
+    return (
+        f"not a command: '{' '.join(words)}' says what is ('{opener} ...'), not what to do "
+        "(e.g. 'put the chair in the red room')"
+    )
 
 
 def _unable_problem(reading: Reading) -> str | None:
@@ -377,6 +393,7 @@ def understand(
         reading = read_command(model, text, state)
         problem = (
             _question_problem(text, reading)
+            or _telling_problem(reading)
             or _unable_problem(reading)
             or _unknown_words_problem(reading, model.vocabulary)
             or _mostly_unknown_problem(reading)
@@ -584,11 +601,25 @@ def _without_return(
     users' are."""
     if state is None or segmenter is None:
         return reading, None
-    split = split_return(reading.tokens, state)
+    split = split_return(reading.tokens, state) or _return_as_typed(reading, state)
     if split is None:
         return reading, None
     tokens, comes_back = split
     return replace(reading, tokens=tuple(tokens)), comes_back
+
+
+def _return_as_typed(reading: Reading, state: State) -> tuple[list[str], Return] | None:
+    """A return ending said with words the model lacks ("..., then come home"), found in the
+    words as typed: the known words it leaves are those before the ending's."""
+    split = split_return(reading.read_words, state)
+    if split is None:
+        return None
+    kept, comes_back = split
+    tokens = list(reading.tokens)
+    for word in reversed(reading.read_words[len(kept) :]):
+        if tokens and tokens[-1] == word:
+            tokens.pop()
+    return tokens, comes_back
 
 
 def _with_return(

@@ -1,10 +1,13 @@
 """Commands as people change their minds, hesitate, set one thing aside for another, text on a
-phone or name a colour by its shade: each must do what was finally meant, or not move."""
+phone, name a colour by its shade, play games, write goals as engineers do or spell by ear:
+each must do what was finally meant, or not move; and sentences that say what is rather than
+what to do, which must not move the robot."""
 
 from __future__ import annotations
 
 import pytest
 
+from draggn.grounding.identifiers import as_requests
 from draggn.pipeline import Predictor
 from draggn.world import State
 from draggn.world.ltl import holds_on_run, parse_formula
@@ -34,6 +37,21 @@ pytestmark = pytest.mark.xdist_group("default_model")
         # a room by its place in a row
         ("five", "bring the backpack to the room in the center of the top row",
          "blockInRoom block3 room3"),
+        # as gamers, engineers and children type it
+        # a goal written as the state wanted, the robot's own part last
+        ("five", "Goal: agent0 in room2; block3 in room4",
+         "agentInRoom agent0 room2 blockInRoom block3 room4"),
+        ("four", "set target state: block0 in room1", "blockInRoom block0 room1"),
+        ("classic", "command: the agent to room1", "agentInRoom agent0 room1"),
+        # a game's words for the room it started in
+        ("four", "drag the chair back to spawn", "blockInRoom block0 room3"),
+        # stretched letters, spelling by ear
+        ("classic", "PUSHHH the basket to the GREEEEN room", "blockInRoom block0 room1"),
+        ("five", "go 2 da magenta rum", "agentInRoom agent0 room4"),
+        # rooms by what they lack, where they lie, or whose they are
+        ("five", "take the chair to the empty room", "blockInRoom block1 room3"),
+        ("four", "go to the right room at the bottom", "agentInRoom agent0 room1"),
+        ("five", "bring the bag to whichever room you're standing in", "blockInRoom block2 room3"),
     ],
 )  # fmt: skip
 def test_what_was_finally_meant_is_done(
@@ -54,6 +72,11 @@ def test_what_was_finally_meant_is_done(
         ("four", "go left 1, not up", ["west"]),
         ("classic", "rather than going up, go down 2 steps", ["south", "south"]),
         ("four", "go down once and then left thrice", ["south", "west", "west", "west"]),
+        # a game's keys
+        ("classic", "press D twice", ["east", "east"]),
+        ("four", "tap S 2x then A once", ["south", "south", "west"]),
+        ("five", "go s then a then a", ["south", "west", "west"]),
+        ("classic", "hit the A key", ["west"]),
     ],
 )
 def test_a_movement_taken_back_or_said_again_is_taken_once(
@@ -71,6 +94,10 @@ def test_a_movement_taken_back_or_said_again_is_taken_once(
         ("classic", "go to the red room and, um, after that come back", "F (red & F blue)"),
         ("four", "Reach the yellow room. Do not, for any reason, enter the red room.",
          "F yellow & G !red"),
+        # in a game's words
+        ("four", "yellow then green, then go home", "F (yellow & F (green & F blue))"),
+        ("classic", "the green room is lava! get to the red room", "F red & G !green"),
+        ("four", "hit green then red, go go go", "F (green & F red)"),
     ],
 )  # fmt: skip
 def test_routes_said_with_second_thoughts_hold_on_the_run(
@@ -101,3 +128,48 @@ def test_a_shade_or_place_of_two_meanings_is_asked_about(
 ) -> None:
     result = predictor.run(text, worlds[world])
     assert len(result.trace) == 1
+
+
+@pytest.mark.parametrize(
+    ("world", "text"),
+    [
+        ("five", "I can see a green bag in the magenta room"),
+        ("four", "there's a yellow chair in the red room"),
+        ("classic", "looks like the basket is in the red room"),
+    ],
+)
+def test_a_sentence_saying_what_is_does_not_move_the_robot(
+    predictor: Predictor, world: str, text: str, worlds: dict[str, State]
+) -> None:
+    result = predictor.run(text, worlds[world])
+    assert not result.success and len(result.trace) == 1
+    assert "says what is" in (result.message or "")
+
+
+def test_a_description_then_a_request_is_carried_out(
+    predictor: Predictor, worlds: dict[str, State]
+) -> None:
+    result = predictor.run(
+        "there's a yellow chair in the red room, push it into the yellow room", worlds["four"]
+    )
+    assert result.success, result.message
+    assert result.grounded_goal == "blockInRoom block0 room1"
+
+
+@pytest.mark.parametrize(
+    ("typed", "read"),
+    [
+        ("set goal , block 1 in room 4 , agent 0 in room 2",
+         "put block 1 in room 4 , go to room 2"),
+        ("goal state , agent 0 in room 0 and block 0 in room 1",
+         "put block 0 in room 1 , go to room 0"),  # the robot's part last
+        ("execute , agent 0 to room 3", "go to room 3"),
+        ("execute plan , push block 0 into room 2 , agent final position unconstrained",
+         "push block 0 into room 2"),
+        ("navigate the agent to the green region", "navigate to the green region"),
+        ("the goal is to go to the red room", "the goal is to go to the red room"),
+        ("put the block 0 in room 1", "put the block 0 in room 1"),
+    ],
+)  # fmt: skip
+def test_a_goal_written_as_a_state_is_read_as_its_request(typed: str, read: str) -> None:
+    assert " ".join(as_requests(typed.split())) == read
