@@ -12,6 +12,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from draggn.errors import ModelError
+from draggn.language.rephrasing import said_again, taking_back, without_pauses, without_wrappers
 from draggn.language.schema import UnitKind, all_steps
 from draggn.models import GroundingConfig, train_model, understand
 from draggn.models.reading import (
@@ -19,11 +20,7 @@ from draggn.models.reading import (
     read_as_going,
     read_as_names,
     read_tokens,
-    said_again,
-    taking_back,
     training_vocabulary,
-    without_pauses,
-    without_wrappers,
 )
 from draggn.models.understanding import MAX_SEGMENTS
 

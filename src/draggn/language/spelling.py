@@ -51,8 +51,9 @@ a user's command only (``keep_english_words``), and only where a word has no oth
    alone could be anything.
 
 Known words are never changed here, so two rules of the same kind that change them are the
-reader's (:func:`draggn.models.reading.without_wrappers`): a number heard before "steps"
-("take for steps down") and a shape word typed as two ("the back pack").
+reader's: a number heard before "steps" ("take for steps down", in
+:mod:`draggn.models.reading`) and a shape word typed as two ("the back pack", in
+:func:`draggn.language.rephrasing.without_wrappers`).
 
 Every change is reported as a :class:`Correction`, so the user sees how the robot read them.
 The fuzzy search is rapidfuzz's (``process.extract`` with ``OSA.distance``).

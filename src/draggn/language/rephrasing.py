@@ -1,0 +1,395 @@
+"""What people say around and instead of what they ask, read as what they ask.
+
+A model reads every word it knows. The thanks and frames a request is wrapped in ("could you
+kindly ..., thanks"), what is taken back ("go to the red room, no wait, the green one"), the
+sounds people make while they think ("go to the, um, the green room"), what is set aside for
+what is meant ("not to the blue room, put the basket in the green room") and wishes for where a
+block should be ("I need the chair in the red room") all sway its reading, or leave it with
+pieces that mean something else. These functions rewrite the reader's words (normalised, with
+"," and "." as words) into the request they make, before a model reads them:
+:func:`without_wrappers` (and :func:`without_pauses`), :func:`taking_back` and
+:func:`said_again`. They read a user's command only; the training corpus is read as it is.
+"""
+
+from __future__ import annotations
+
+import itertools
+import re
+from collections.abc import Sequence
+
+from draggn.language import lexicon as lx
+from draggn.language.anchors import STEP_NOUN_FORMS, says_where
+from draggn.language.normalize import phrase_alternation
+from draggn.language.spelling import Correction
+
+#: the clause marks normalised text keeps (see :mod:`draggn.language.normalize`)
+CLAUSE_MARKS = frozenset({",", "."})
+
+_COURTESY = re.compile(rf"(?:(?:^| )(?:,|and))? (?:{phrase_alternation(lx.COURTESIES)})(?= |$)")
+_REQUEST_FRAME = re.compile(rf"(?<= )(?:{phrase_alternation(lx.REQUEST_FRAMES)})(?= |$)")
+#: "stay there with it": the block is there already, "with it" says nothing more
+_THERE_WITH = re.compile(r"(?<= there) with (?:it|them)(?= |$)")
+#: why the user asks, which asks for nothing more: "... so I can see you", "... to help me"
+_PURPOSE = re.compile(
+    r" (?:so (?:that )?(?:i|we) (?:can|could|know|see)|to help (?:me|us)|because|since)\b"
+    r"[^,.]*?(?= ,| \.|$)"
+)
+#: where the robot ends up, said after a movement that says it already: "move seven steps
+#: west , so that you end up against the wall" (after "move the basket", it is the goal)
+_SO_THAT_YOU = re.compile(r"(?: ,)? so (?:that )?(?:you|it)\b[^,.]*?(?= ,| \.|$)")
+#: "I need you in the green room", "I want that you are in green room": go there
+_NEED_YOU_IN = re.compile(
+    r"(?<= )(?:i|we) (?:need|want) (?:that )?(?:you|u) (?:are |be |to be )?(?=in |at |inside )"
+)
+#: a block "on" a room, as people new to English say it: "put chair on blue room" is in it
+_ON_A_ROOM = re.compile(rf"(?<= )on (?=(?:the )?(?:{phrase_alternation(lx.COLOR_NAMES)}) room\b)")
+#: ", no wait , the green room": a mark taking back what was said, then what was meant
+#: (each mark with or without commas between its words: "sorry , i mean"; several in a row:
+#: "no wait , i meant"); after a comma or a sentence's end, or, for a mark of several words,
+#: after nothing ("the magenta room no wait , the red room")
+_MARKS = sorted(lx.SELF_CORRECTIONS, key=len, reverse=True)
+_MARK = "|".join(r"(?: ,)? ".join(map(re.escape, m.split(" "))) for m in _MARKS)
+_CORRECTION_MARK = re.compile(
+    rf"(?P<end> ,| \.)?(?P<marks> (?:{_MARK})(?:(?: ,)? (?:{_MARK}))*)(?: ,)?"
+    r" (?P<meant>(?:the )?[a-z]+(?: (?:room|1|one))?)(?= |$)"
+)
+_COLORS = phrase_alternation(lx.COLOR_NAMES)
+_ANY_COLOR = re.compile(rf"\b(?:{_COLORS})\b")
+#: how a robot stays where a goal left it, said more ways than the corpus has: "..., and
+#: just hang out there for a bit" is "... and wait there"
+_STAYING = re.compile(
+    rf"(?<= )(?:, )?(?:and |then |and then )(?:just )?(?:{phrase_alternation(lx.STAYING_VERBS)})"
+    r"(?: (?:there|here|in it|in there|inside))?"
+    rf"(?: (?:{phrase_alternation(lx.STAYING_FOR)}))*(?= ,| \.|$)"
+)
+#: a room set against the one meant, which asks for nothing: "go to the green room , not the
+#: red one" (with a verb, "not going into the red room" keeps out of it, and stays)
+_CONTRAST = re.compile(
+    rf" , (?:and )?not (?:to |into )?the (?:{_COLORS}) (?:room|1|one)(?: one)?(?= ,| \.|$)"
+)
+#: people's ways of saying "never" and "enter" that the corpus lacks ("set foot in")
+_SAYINGS = re.compile(rf"(?<= )(?:{phrase_alternation(lx.SAYINGS)})(?= |$)")
+#: what a room is like, said after it is named: "the red room , which is the wide room along
+#: the bottom" (the colour has said which room)
+_WHICH_IS = re.compile(r"(?<= room) , which (?:is|lies|sits)\b[^,.]*?(?= ,| \.|$)")
+#: "2" for "to", as phones type it: "drag it up 2 the blue room", "chair 2 grn" (never
+#: before a count of steps, nor after a name's kind: "push block 2 into ...")
+_TWO_AS_TO = re.compile(
+    r"(?<= )(?<!block )(?<!object )(?<!room )2"  # "block 2" is a name
+    rf"(?= (?:the )?(?:[a-z]+ ){{0,2}}?(?:room|{_COLORS})\b)"
+    rf"(?! (?:{phrase_alternation(STEP_NOUN_FORMS)})\b)"
+)
+#: a room set aside before the one meant, which asks for nothing: "not to the blue room ,
+#: put the basket in the green room", "don't go up , go down one step", "instead of going
+#: left , just go up", "skip the red room ; ..." (not a way kept out of: "don't go through
+#: the red room , ..." keeps out of it, and stays)
+_SET_ASIDE = re.compile(
+    r"^ (?:not|don't|dont|do not|instead of|rather than|skip|forget about|forget"
+    r"|never mind)\b(?P<aside>[^,.]{0,40}?) (?:,|\.)(?= )"
+)
+_A_WAY_THROUGH = frozenset(
+    {"through", "thru", "via", "pass", "passing", "past", "enter", "entering", "cross",
+     "crossing", "into", "by", "anywhere", "near"}
+)  # fmt: skip
+#: a direction set against the one meant: "go down one step , not up"
+_NOT_THAT_WAY = re.compile(rf" , (?:and )?not (?:{phrase_alternation(lx.HEADING)})(?= ,| \.|$)")
+#: a count said as how many times, after the way it counts: "left twice" is "left 2 times"
+#: (which the models read far more surely)
+_TIMES_SAID = {
+    word: f"{n} time" if n == 1 else f"{n} times"
+    for n, words in lx.MULTIPLIERS.items()
+    for word in words
+}
+_TIMES = re.compile(
+    rf"(?<= )(?:{phrase_alternation(lx.HEADING)}) (?P<times>{'|'.join(_TIMES_SAID)})(?= |$)"
+)
+#: "yellow is where I want you", "the red room is where you should be": go there
+_WHERE_I_WANT = re.compile(
+    rf"(?<= )(?:the )?(?P<color>{_COLORS})(?: room| 1| one)? is where (?:i|we) "
+    r"(?:want|need|'d like|would like) (?:you|u)(?: to (?:be|go|end up))?(?= ,| \.|$)"
+)
+#: a room as the floor a game says is lava: "green is lava , don't touch it" keeps out of it
+_LAVA = re.compile(
+    rf"(?<= )(?:the )?(?P<color>{_COLORS})(?: room)? is lava(?: ,)?"
+    r"(?: (?:so )?(?:don't|dont|do not|never) (?:touch|enter|step in|go in)(?: it| there)?)?"
+    r"(?= ,| \.|$)"
+)
+#: what ends a short forbidding word's phrase of emphasis ("do not , under any
+#: circumstances , pass through green"): its marks, once the phrase is gone
+_BARE_NEGATION_MARK = re.compile(r"(?<= )(not|never|don't|dont)\s+,(?:\s+,)*(?= )")
+#: a shape word typed as two words, the second a shape word itself: "the back pack", "the
+#: hand bag" (never "be in" as "bin")
+_SHAPE_IN_TWO = re.compile(
+    r"(?<= )(?:"
+    + "|".join(
+        rf"{re.escape(word[:cut])} {re.escape(word[cut:])}"
+        for word in lx.SHAPE_NAMES
+        for cut in range(2, len(word) - 1)
+        if word[cut:] in lx.SHAPE_NAMES
+    )
+    + r")(?= |$)"
+)
+#: a room said again in other words: "the bottom room , the big wide one , and ..."
+_APPOSITION = re.compile(r"(?<= room) , the (?:[a-z']+ ){0,3}?(?:1|one)(?= ,| and| \.|$)")
+#: a block said again by its colour: "the chair , the yellow one , in the green room" is
+#: "the yellow chair in the green room"
+_BLOCK_APPOSITION = re.compile(
+    rf"\bthe (?P<shape>{phrase_alternation(lx.SHAPE_NAMES)}) , the (?P<color>{_COLORS}) 1"
+    r"(?: ,)?(?= )"
+)
+#: a direction on the way to a room, which the room says better: "go *down* to the red
+#: room", "then *up* into the green room" (read as a movement, it wins over the room)
+_WAY_TO_ROOM = re.compile(
+    r"(?<= )(?:up|down|north|south|east|west|left|right|upstairs|downstairs) "
+    rf"(?=(?:to|into|towards?) (?:the )?(?:[a-z]+ )?(?:{_COLORS})\b)"
+)
+
+
+_OBJECT = phrase_alternation(lx.SHAPE_NAMES.keys() | lx.OBJECT_NAMES)
+#: a block named, or said again: "the chair", "the yellow chair", "it", "backpack"
+_A_BLOCK = rf"(?:(?:the |that |this )?(?:[a-z]+ )?(?:{_OBJECT})|it|them|that)"
+#: a block left as it is, which asks for nothing: "leave the chair where it is", "the
+#: backpack stays put", "don't touch the basket" (not "don't move the chair into ...",
+#: nor "... and leave it there", which ends an errand)
+_LEAVE_BE = re.compile(
+    r"(?:(?:^| )(?:,|and|but|then|\.))? (?:just )?"
+    rf"(?:(?:leave|let) {_A_BLOCK} (?:be|alone|where it is|where it's|as it is|in place"
+    r"|in peace|where they are)"
+    rf"|{_A_BLOCK} (?:stays?|remains?|can stay|should stay) (?:put|where it is|in place)"
+    rf"|(?:don't|dont|do not) (?:touch|move|bother with) {_A_BLOCK})(?= ,| and| then| \.|$)"
+)
+
+
+#: where a block should be, said as a wish: "i need the chair in the red room", "the bag
+#: should be in the green room", "the basket belongs in the blue room": put it there
+_WISH = re.compile(
+    rf"(?<= )(?:(?:i|we) (?:need|want|'d like|would like|d like) (?P<wished>{_A_BLOCK})"
+    r"(?: (?:moved|put|taken|brought))?"
+    rf"|(?P<owed>the (?:[a-z]+ )?(?:{_OBJECT}))"
+    r" (?:(?:should|must|needs to|has to|ought to) (?:be|go|end up)|belongs))"
+    r" (?=(?:in|into|inside|to) )"
+)
+#: "make the basket be in the green room": put it there
+_MAKE_BE = re.compile(
+    rf"(?<= )make (?P<made>{_A_BLOCK}) (?:be|go|end up|stay) (?=(?:in|into|inside|to) )"
+)
+#: the request after a wish, which asks for what the wish said: "..., so please drag it
+#: over there", "... . could you move it"
+_DO_IT = re.compile(
+    r" (?:,|\.)(?: so)?(?: please)? (?:move|put|take|bring|shove|drag|push|get|carry|do)"
+    r" (?:it|that|them)(?: over)?(?: there)?(?: for me)?(?= ,| \.|$)"
+)
+
+
+def _granting(match: re.Match[str]) -> str:
+    return f"put {match.group('wished') or match.group('owed')} "
+
+
+#: words a pause may part from the words they lead ("go to the , um , the green room"): a
+#: mark after one of them is a pause, and the word said again after it is said once
+_LEADING_WORDS = frozenset({"the", "a", "an", "to", "into", "onto"})  # not "go in ."
+
+
+def without_pauses(words: Sequence[str]) -> list[str]:
+    """``words`` without hesitations (:data:`~draggn.language.lexicon.HESITATIONS`) and the
+    pauses they leave: "in the , um , the green room" is "in the green room", "uh , so ,
+    the chair" is "so , the chair". A mark after a mark is one mark (a sentence's end if
+    either ends one); none is left at the start or the end."""
+    kept: list[str] = []
+    for word in words:
+        if word in lx.HESITATIONS:
+            continue
+        if word in CLAUSE_MARKS:
+            if kept and kept[-1] in CLAUSE_MARKS:
+                kept[-1] = "." if "." in (word, kept[-1]) else ","
+            elif kept and kept[-1] not in _LEADING_WORDS:
+                kept.append(word)
+            continue
+        if kept[-1:] == [word] and word in _LEADING_WORDS:
+            continue  # "the the green room"
+        kept.append(word)
+    while kept and kept[-1] in CLAUSE_MARKS:
+        kept.pop()
+    return kept
+
+
+def said_again(words: list[str]) -> list[str]:
+    """``words`` without a direction said alone and then again as a movement of its own:
+    "right , 1 square to the right" is "1 square to the right" (read as two, the robot would
+    go right twice); "left , then 2 steps left" goes on, and stays."""
+    for index, word in enumerate(words):
+        alone = (index == 0 or words[index - 1] in CLAUSE_MARKS) and word in lx.HEADING
+        if not alone or words[index + 1 : index + 2] != [","]:
+            continue
+        clause = list(itertools.takewhile(lambda w: w not in CLAUSE_MARKS, words[index + 2 :]))
+        counted = any(w.isdigit() or w in STEP_NOUN_FORMS for w in clause)
+        if clause and clause[0] not in _CLAUSE_OPENERS and word in clause and counted:
+            return words[:index] + words[index + 2 :]
+    return words
+
+
+def _set_aside(text: str) -> str:
+    """``text`` without a leading clause that sets a room or way aside for the one meant
+    (:data:`_SET_ASIDE`), when what follows says where to go and the clause keeps out of no
+    way through."""
+    match = _SET_ASIDE.match(text)
+    if match is None or _A_WAY_THROUGH.intersection(match.group("aside").split()):
+        return text
+    rest = re.sub(r"^ (?:just |but |instead )+", " ", text[match.end() :])
+    return rest if says_where(rest.split()) else text
+
+
+def without_wrappers(words: Sequence[str]) -> list[str]:
+    """``words`` without the thanks and conditions a request is wrapped in
+    (:data:`~draggn.language.lexicon.COURTESIES`, with the "and" or comma joining them) and
+    without the frames it opens with (:data:`~draggn.language.lexicon.REQUEST_FRAMES`). Their
+    words ask for nothing, yet the ones the models do know are read: "red room , please & thank
+    you" is "red room , please and you", and "you" sways the reading to another room."""
+    text = _COURTESY.sub("", " " + " ".join(without_pauses(words)))
+    text = _set_aside(text)
+    text = _WHERE_I_WANT.sub(lambda m: f"go to the {m.group('color')} room", text)
+    text = _LAVA.sub(lambda m: f"avoid the {m.group('color')} room", text)
+    left_be = _LEAVE_BE.sub("", text)
+    if left_be != text:  # and what joined it to the rest: "leave it be | and go ..."
+        text = re.sub(r"^ (?:,|and|but|then|\.)(?= )", "", left_be)
+    text = _NEED_YOU_IN.sub("go ", text)
+    text = _ON_A_ROOM.sub("in ", text)
+    text = _MAKE_BE.sub(lambda m: f"put {m.group('made')} ", text)
+    wished = _WISH.sub(_granting, text)
+    text = wished if wished == text else _DO_IT.sub("", wished)
+    text = _REQUEST_FRAME.sub("", text)
+    text = _THERE_WITH.sub("", text)
+    text = _PURPOSE.sub("", text)
+    text = _SO_THAT_YOU.sub(
+        lambda m: "" if says_where(text[: m.start()].split()) else m.group(0), text
+    )
+    text = _SAYINGS.sub(lambda m: lx.SAYINGS[m.group(0)], text)
+    text = _WHICH_IS.sub("", text)
+    text = _APPOSITION.sub("", text)
+    text = _BLOCK_APPOSITION.sub(lambda m: f"the {m.group('color')} {m.group('shape')}", text)
+    text = _CONTRAST.sub("", text)
+    text = _NOT_THAT_WAY.sub("", text)
+    text = _TIMES.sub(
+        lambda m: m.group(0)[: m.start("times") - m.start()] + _TIMES_SAID[m.group("times")], text
+    )
+    text = _BARE_NEGATION_MARK.sub(r"\1", re.sub(r" ,(?:\s+,)+", " ,", text))
+    text = _TWO_AS_TO.sub("to", text)
+    text = _SHAPE_IN_TWO.sub(lambda m: m.group(0).replace(" ", ""), text)
+    text = _WAY_TO_ROOM.sub("", text)
+    if _ANY_COLOR.search(text):  # after a goal: the robot stays there
+        text = _STAYING.sub(lambda m: "and wait there" if m.start() > 1 else m.group(0), text)
+    words = text.split()
+    while words and words[-1] in CLAUSE_MARKS:  # what ended there is gone
+        words.pop()
+    return words
+
+
+def taking_back(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
+    """What was said and taken back, replaced by what was meant, reported:
+
+    - a room: "go to the red , no wait , the green room" is "go to the green room" (the one
+      taken back named by colour in the words just before the mark);
+    - a block: "put the bag in the yellow room . i mean the green bag , the one in the
+      magenta room" is "put the green bag in the yellow room" (what follows the block meant,
+      which only said again which block, goes too);
+    - a whole sentence: "take the basket to the green room . actually no , just go to the
+      green room" is "just go to the green room".
+    """
+    text = " ".join(words)
+    for match in _CORRECTION_MARK.finditer(text):
+        if match.group("end") is None and " " not in match.group("marks").strip():
+            continue  # "no", "sorry" alone take nothing back without a comma before
+        taken = (
+            _block_taken_back(text, match)
+            or _room_taken_back(text, match)
+            or _way_taken_back(text, match)
+        )
+        if taken is None and match.group("end") == " .":
+            kept = re.sub(r"^(?:(?:,|and|then) )+", "", text[match.end("marks") :].lstrip())
+            taken = kept, Correction(text, kept)
+        if taken is not None:
+            kept, correction = taken
+            return kept.split(" "), [correction]
+    return list(words), []
+
+
+def _room_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:
+    meant = match.group("meant")
+    if not lx.COLOR_NAMES.keys() & meant.split():
+        return None
+    before = text[: match.start()].split(" ")
+    colors = [i for i, w in enumerate(before) if w in lx.COLOR_NAMES]
+    if not colors or len(before) - colors[-1] > 3:  # "the red room" at most, just before
+        return None
+    said = text[match.start("meant") :].split(" . ")[0]
+    sentence = 1 + max((i for i, w in enumerate(before) if w == "."), default=-1)
+    route = [i for i in colors if i >= sentence]
+    if len(route) > 1 and len([w for w in said.split(" ") if w in lx.COLOR_NAMES]) > 1:
+        # a route taken back: "go to red then green , no , green then red"
+        start = route[0] - (before[route[0] - 1] == "the")
+        typed = " ".join(before[start:]) + text[match.start() : match.end()] + said[len(meant) :]
+        kept = " ".join([*before[:start], said]) + text[match.start("meant") + len(said) :]
+        return kept, Correction(typed, said)
+    start = colors[-1] - (colors[-1] > 0 and before[colors[-1] - 1] == "the")
+    typed = " ".join(before[start:]) + text[match.start() : match.end()]
+    kept = " ".join([*before[:start], meant]) + text[match.end() :]
+    return kept, Correction(typed, meant)
+
+
+#: what opens a clause of its own in a route ("go up 2 , then left 1")
+_CLAUSE_OPENERS = frozenset({",", ".", "then", "and"})
+
+
+def _way_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:
+    """ "go up 1 , i mean down 1" is "go down 1", "move 1 step left , no , right" "move 1
+    step right": the direction in the clause just before the mark is replaced by the one
+    meant, with its count if it says one; when the one meant is said again as a movement of
+    its own ("..., no , right , 1 step right"), that movement replaces the clause."""
+    meant = match.group("meant").split(" ")
+    if meant[0] not in lx.HEADING:
+        return None
+    before = text[: match.start()].split(" ")
+    start = 1 + max((i for i, w in enumerate(before) if w in _CLAUSE_OPENERS), default=-1)
+    ways = [i for i in range(start, len(before)) if before[i] in lx.HEADING]
+    if not ways:
+        return None
+    rest = text[match.end() :]
+    count = re.match(r"^ (\d+)(?= |$)", rest)  # "..., sorry , south 2"
+    counted = ""
+    if count and len(meant) == 1:
+        meant, counted, rest = [*meant, count.group(1)], count.group(0), rest[count.end() :]
+    again = re.match(rf"^ , ([^,.]*\b{meant[0]}\b[^,.]*)", rest)
+    if again and any(w.isdigit() or w in STEP_NOUN_FORMS for w in again.group(1).split()):
+        clause = again.group(1).split(" ")
+        consumed, rest = rest[: again.end()], rest[again.end() :]
+    else:
+        consumed = ""
+        clause = [*before[start : ways[-1]], *meant]
+        if len(meant) == 1:  # "right" alone: the clause's count stays
+            clause += before[ways[-1] + 1 :]
+    kept = " ".join([*before[:start], *clause]) + rest
+    typed = " ".join(before[start:]) + text[match.start() : match.end()] + counted + consumed
+    return kept, Correction(typed, " ".join(clause))
+
+
+_SHAPE_WORDS = phrase_alternation(lx.SHAPE_NAMES)
+#: a block named by its colour and shape: "the green bag" (after a mark, "the" may be left
+#: out: "i mean green bag")
+_BLOCK_PHRASE = re.compile(rf"\bthe (?:(?:{_COLORS}) )?(?:{_SHAPE_WORDS})\b")
+_BLOCK_MEANT = re.compile(rf"(?:the )?((?:(?:{_COLORS}) )?(?:{_SHAPE_WORDS}))\b")
+#: what only says again which block was meant: ", the one in the magenta room"
+_BLOCK_AGAIN = re.compile(r"^ , the 1 [^,.]*")
+
+
+def _block_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:
+    """ "put the bag in the yellow room . i mean the green bag": the block said before the
+    mark is replaced by the one after it."""
+    meant = _BLOCK_MEANT.match(text, match.start("meant"))
+    said = list(_BLOCK_PHRASE.finditer(text, 0, match.start()))
+    if meant is None or not said:
+        return None
+    block = f"the {meant.group(1)}"
+    rest = _BLOCK_AGAIN.sub("", text[meant.end() :])
+    last = said[-1]
+    kept = text[: last.start()] + block + text[last.end() : match.start()] + rest
+    return kept, Correction(text[last.start() : meant.end()], block)
