@@ -49,6 +49,10 @@ pytestmark = pytest.mark.xdist_group("default_model")
         ("classic", "PUSHHH the basket to the GREEEEN room", "blockInRoom block0 room1"),
         ("five", "go 2 da magenta rum", "agentInRoom agent0 room4"),
         # rooms by what they lack, where they lie, or whose they are
+        ("four", "put the chair in the room that is the same colour as it",
+         "blockInRoom block0 room1"),
+        ("five", "take the backpack to its own colour room", "blockInRoom block3 room3"),
+        ("classic", "walk to the other room on the top", "agentInRoom agent0 room1"),
         ("five", "take the chair to the empty room", "blockInRoom block1 room3"),
         ("four", "go to the right room at the bottom", "agentInRoom agent0 room1"),
         ("five", "bring the bag to whichever room you're standing in", "blockInRoom block2 room3"),
@@ -121,6 +125,8 @@ def test_a_way_kept_out_of_is_not_set_aside(predictor: Predictor, worlds: dict[s
     [
         ("five", "go to the violet room"),  # violet: the blue or the magenta room
         ("classic", "go to the middle room"),  # no room lies between two others
+        ("five", "put it in the room that's the same colour as it"),  # which of four blocks?
+        ("classic", "go to the other room on the left"),  # green and red lie there
     ],
 )
 def test_a_shade_or_place_of_two_meanings_is_asked_about(

@@ -41,6 +41,8 @@ from draggn.world.generate import random_world
          "go to the green room , then the red room"),
         ("classic", "bring the basket into the left room at the top",
          "bring the basket into the green room"),
+        ("four", "go to the other room on the top row", "go to the green room"),
+        ("classic", "go to the other top room", "go to the green room"),
     ],
 )  # fmt: skip
 def test_a_place_on_the_map_is_the_one_room_there(
@@ -66,6 +68,8 @@ def test_a_place_on_the_map_is_the_one_room_there(
         ("five", "go to the left middle room"),  # no place
         ("five", "go to the middle room of the bottom row"),  # red and yellow only there
         ("classic", "go to the middle room of the bottom row"),  # not "the bottom" room
+        ("five", "go to the other room on the top row"),  # green and magenta
+        ("classic", "go to the other room"),  # no place
         ("five", "take the 1 at the left to the red room"),  # a block, as likely
     ],
 )

@@ -80,6 +80,11 @@ _AFTER_BARE = re.compile(
     rf"\b(?:the )?{_ROOM} (?P<place>(?:{_SIDE}) (?:{_SIDE}))(?: hand)?(?: side| corner)?"
     rf"{_WHERE}\b(?! of\b)"
 )
+#: "the other room on the top row", "the other top room": on that side, and not the robot's
+_OTHER = re.compile(
+    rf"\bthe other (?:(?P<side>{_SIDE}) )?(?:{_ROOM}|(?P<one>{_ONE}))"
+    rf"(?: (?:on|in|at|along) the (?P<row>{_SIDE})(?: row| side| line)?)?(?= |$)"
+)
 #: "the red room along the bottom", "the big green room in the top left corner"
 _PLACED = re.compile(
     rf"\bthe (?:[a-z]+ )?{_COLOR} {_ROOM} (?:at|in|on|along) the {_PLACE}{_WHERE}\b"
@@ -118,6 +123,7 @@ def resolve_positions(words: Sequence[str], state: State) -> tuple[list[str], li
     text = " ".join(words)
     rewrites: list[Correction] = []
     text = sub_in_turn(_NEXT_TO, text, lambda m, t: _beside(m, t, words, state, rewrites))
+    text = _OTHER.sub(lambda m: _other_placed(m, state, rewrites), text)
     text = _PLACED.sub(lambda m: _placed(m, layout, rewrites), text)
     text = _BEFORE.sub(lambda m: _placed(m, layout, rewrites), text)
     text = _BARE.sub(lambda m: _placed_bare(m, layout, rewrites), text)
@@ -168,6 +174,21 @@ def _placed(match: re.Match[str], layout: Layout, rewrites: list[Correction]) ->
     if color is not None:  # named by its colour too: the colour must fit the place
         rooms = [room for room in rooms if room.color in COLOR_NAMES[color]]
     if len(rooms) != 1 or len(layout.rooms_with_color(rooms[0].color)) != 1:
+        return match.group(0)
+    read_as = f"the {rooms[0].color.value} room"
+    rewrites.append(Correction(match.group(0), read_as))
+    return read_as
+
+
+def _other_placed(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
+    """ "the other room on the top row": the one room on that side besides the robot's."""
+    words = [w for w in (match.group("side"), match.group("row")) if w]
+    sides = tuple(side for word in words for side in SIDE_WORDS[word])
+    if not sides or not is_place(sides):
+        return match.group(0)
+    here = state.layout.room_at(state.agent.x, state.agent.y)
+    rooms = [room for room in rooms_on(sides, state.layout) if room != here]
+    if len(rooms) != 1 or len(state.layout.rooms_with_color(rooms[0].color)) != 1:
         return match.group(0)
     read_as = f"the {rooms[0].color.value} room"
     rewrites.append(Correction(match.group(0), read_as))

@@ -137,6 +137,13 @@ _EMPTY = re.compile(
     r"|room (?:with|that has|that's got) (?:no (?:objects?|blocks?|things?|stuff|items?)"
     r"|nothing)(?: in it| inside)?|room that is empty|room that's empty)\b"
 )
+#: a room by the colour of the block: "the room that's the same colour as it", "its own
+#: colour room", "the room of the same colour as the chair"
+_SAME_COLOR = re.compile(
+    r"\b(?:the room (?:that's|that is|which is|of|with|in) the same colou?r as "
+    rf"(?:it|(?P<object>{_BLOCK}))|its (?:own |matching )?colou?r(?:ed)? room"
+    r"|the room of its (?:own )?colou?r|the room that matches it)\b"
+)
 #: a question about where a block is, then "go there": "where's the basket ? go to that
 #: room" goes to the basket's room
 _ASKED_WHERE = re.compile(
@@ -195,7 +202,24 @@ def resolve_holding(words: Sequence[str], state: State) -> tuple[list[str], list
     text = _IN_THE_ROOM.sub(lambda m: _by_its_room(m, state, rewrites), text)
     text = _ASKED_WHERE.sub(lambda m: _by_contents(m, state, rewrites), text)
     text = _EMPTY.sub(lambda m: _by_emptiness(m, state, rewrites), text)
+    text = _SAME_COLOR.sub(lambda m: _by_blocks_color(m, text, state, rewrites), text)
     return (text.split(" ") if text else []), rewrites
+
+
+def _by_blocks_color(
+    match: re.Match[str], text: str, state: State, rewrites: list[Correction]
+) -> str:
+    """ "the room that's the same colour as it" -> the room of the colour of the one block
+    the command names (by the words before the match, or the world's only block); left as
+    typed where no one room has that colour."""
+    named = match.group("object") or text[: match.start()]
+    try:
+        block = resolve_block(describe_block(named.split(" ")), state)
+    except GroundingError:
+        return match.group(0)
+    if len(state.layout.rooms_with_color(block.color)) != 1:
+        return match.group(0)
+    return _rewrite(match, f"the {block.color.value} room", rewrites)
 
 
 def _by_emptiness(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
