@@ -173,6 +173,14 @@ def _placed(match: re.Match[str], layout: Layout, rewrites: list[Correction]) ->
     color = groups.get("color")
     if color is not None:  # named by its colour too: the colour must fit the place
         rooms = [room for room in rooms if room.color in COLOR_NAMES[color]]
+    return the_one_room(match, rooms, layout, rewrites)
+
+
+def the_one_room(
+    match: re.Match[str], rooms: Sequence[Room], layout: Layout, rewrites: list[Correction]
+) -> str:
+    """ "the C room" for the one room of ``rooms``, whose colour names it alone, reported as
+    a rewrite of the match; the match as typed where ``rooms`` are none or several."""
     if len(rooms) != 1 or len(layout.rooms_with_color(rooms[0].color)) != 1:
         return match.group(0)
     read_as = f"the {rooms[0].color.value} room"
@@ -188,11 +196,7 @@ def _other_placed(match: re.Match[str], state: State, rewrites: list[Correction]
         return match.group(0)
     here = state.layout.room_at(state.agent.x, state.agent.y)
     rooms = [room for room in rooms_on(sides, state.layout) if room != here]
-    if len(rooms) != 1 or len(state.layout.rooms_with_color(rooms[0].color)) != 1:
-        return match.group(0)
-    read_as = f"the {rooms[0].color.value} room"
-    rewrites.append(Correction(match.group(0), read_as))
-    return read_as
+    return the_one_room(match, rooms, state.layout, rewrites)
 
 
 def _placed_bare(match: re.Match[str], layout: Layout, rewrites: list[Correction]) -> str:

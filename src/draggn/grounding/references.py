@@ -38,6 +38,7 @@ from draggn.constants import Color
 from draggn.errors import GroundingError
 from draggn.grounding.mentions import describe_block
 from draggn.grounding.module import BlockDescription, resolve_block
+from draggn.grounding.positions import the_one_room
 from draggn.language.anchors import COLOR_WORDS, STEP_WORDS
 from draggn.language.lexicon import (
     CARRY,
@@ -217,9 +218,7 @@ def _by_blocks_color(
         block = resolve_block(describe_block(named.split(" ")), state)
     except GroundingError:
         return match.group(0)
-    if len(state.layout.rooms_with_color(block.color)) != 1:
-        return match.group(0)
-    return _rewrite(match, f"the {block.color.value} room", rewrites)
+    return the_one_room(match, state.layout.rooms_with_color(block.color), state.layout, rewrites)
 
 
 def _by_emptiness(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
@@ -230,9 +229,7 @@ def _by_emptiness(match: re.Match[str], state: State, rewrites: list[Correction]
     if match.group("other"):
         here = state.layout.room_at(state.agent.x, state.agent.y)
         rooms = [room for room in rooms if room != here]
-    if len(rooms) != 1 or len(state.layout.rooms_with_color(rooms[0].color)) != 1:
-        return match.group(0)
-    return _rewrite(match, f"the {rooms[0].color.value} room", rewrites)
+    return the_one_room(match, rooms, state.layout, rewrites)
 
 
 def _by_its_room(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:

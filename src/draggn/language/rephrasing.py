@@ -101,7 +101,7 @@ _TIMES_SAID = {
     for word in words
 }
 _TIMES = re.compile(
-    rf"(?<= )(?:{phrase_alternation(lx.HEADING)}) (?P<times>{'|'.join(_TIMES_SAID)})(?= |$)"
+    rf"(?<= )(?P<way>{phrase_alternation(lx.HEADING)}) (?P<times>{'|'.join(_TIMES_SAID)})(?= |$)"
 )
 #: "yellow is where I want you", "the red room is where you should be": go there
 _WHERE_I_WANT = re.compile(
@@ -269,9 +269,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _BLOCK_APPOSITION.sub(lambda m: f"the {m.group('color')} {m.group('shape')}", text)
     text = _CONTRAST.sub("", text)
     text = _NOT_THAT_WAY.sub("", text)
-    text = _TIMES.sub(
-        lambda m: m.group(0)[: m.start("times") - m.start()] + _TIMES_SAID[m.group("times")], text
-    )
+    text = _TIMES.sub(lambda m: f"{m.group('way')} {_TIMES_SAID[m.group('times')]}", text)
     text = _BARE_NEGATION_MARK.sub(r"\1", re.sub(r" ,(?:\s+,)+", " ,", text))
     text = _TWO_AS_TO.sub("to", text)
     text = _SHAPE_IN_TWO.sub(lambda m: m.group(0).replace(" ", ""), text)

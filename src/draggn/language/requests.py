@@ -64,7 +64,7 @@ _TELLERS = frozenset(
 )  # fmt: skip
 #: words that forbid: a short clause with one ("do not , whatever happens , ...") is never
 #: taken for one that only tells
-_NEGATIONS = frozenset({"not", "don't", "dont", "never", "no", "avoid", "without", "nor"})
+_NEGATIONS = lx.KEEP_OUT_WORDS | {"no"}
 #: words that open a sentence or clause going on from the request before it
 _GOING_ON = frozenset({"then", "and", "also", "after", "next", "finally", "afterwards"})
 _COLORS = phrase_alternation(lx.COLOR_NAMES)

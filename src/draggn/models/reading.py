@@ -26,13 +26,13 @@ from collections import Counter
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import TypeVar
 
 from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
 from draggn.language import lexicon as lx
 from draggn.language.anchors import (
+    BLOCK_NAMES,
     BLOCK_PRONOUNS,
     PLURAL_STEP_NOUNS,
 )
@@ -43,8 +43,6 @@ from draggn.language.schema import UnitKind
 from draggn.language.spelling import MIN_LENGTH, TYPO_RATIO, Correction, SpellingCorrector
 from draggn.language.tokenize import Vocabulary, canonical_number
 from draggn.models.config import GroundingConfig
-
-T = TypeVar("T")
 
 
 @dataclass(frozen=True)
@@ -268,12 +266,7 @@ def _block_follows(words: Sequence[str], start: int) -> bool:
         return True
     if not ahead or ahead[0] not in lx.DETERMINERS:
         return False
-    return any(w in lx.SHAPE_NAMES or w in lx.OBJECT_NAMES - {"one"} for w in ahead[1:])
-
-
-def _singles(names: dict[str, frozenset[T]]) -> list[tuple[str, tuple[T, ...]]]:
-    """The words of ``names`` with one meaning, each with it."""
-    return [(word, tuple(meanings)) for word, meanings in names.items() if len(meanings) == 1]
+    return any(w in BLOCK_NAMES for w in ahead[1:])
 
 
 #: the word each shape, colour and room noun the models may lack stands for: "the rucksack"
@@ -281,10 +274,11 @@ def _singles(names: dict[str, frozenset[T]]) -> list[tuple[str, tuple[T, ...]]]:
 #: room" (:data:`~draggn.language.lexicon.SHAPE_WORDS`, ``COLOR_WORDS``, ``ROOM_NOUNS``); a
 #: word of two meanings ("purple": blue or magenta) is left to the world to decide
 _OWN_NAMES: dict[str, str] = {
-    **{word: shape.value for word, (shape,) in _singles(lx.SHAPE_NAMES)},
-    **{word: color.value for word, (color,) in _singles(lx.COLOR_NAMES)},
-    **dict.fromkeys(lx.ROOM_NAMES - {"rooms"}, "room"),
-}
+    word: next(iter(meanings)).value
+    for names in (lx.SHAPE_NAMES, lx.COLOR_NAMES)
+    for word, meanings in names.items()
+    if len(meanings) == 1
+} | dict.fromkeys(lx.ROOM_NAMES - {"rooms"}, "room")
 
 
 def read_as_names(

@@ -198,18 +198,22 @@ def _question_problem(text: str, reading: Reading) -> str | None:
 _VERB_OPENERS = frozenset({",", ".", "and", "then", "to", "also", "first", "just", "n't", "not"})
 
 
+#: the openers of a description, as words: :data:`~draggn.language.lexicon.DESCRIPTION_OPENERS`
+_DESCRIPTIONS = tuple(tuple(opener.split(" ")) for opener in lx.DESCRIPTION_OPENERS)
+
+
 def _telling_problem(reading: Reading) -> str | None:
     """A command that says what is and asks nothing: it opens as a description does
     (:data:`~draggn.language.lexicon.DESCRIPTION_OPENERS`: "i see a yellow chair in the red
     room") and no verb of the robot's opens a request in it ("there's a chair in the red room
     , bring it here" asks)."""
-    words = list(reading.read_words)
-    opener = next((o for o in lx.DESCRIPTION_OPENERS if words[: len(o.split())] == o.split()), None)
+    words = reading.read_words
+    opener = next((o for o in _DESCRIPTIONS if words[: len(o)] == o), None)
     if opener is None or asks(words):
         return None
     return (
-        f"not a command: '{' '.join(words)}' says what is ('{opener} ...'), not what to do "
-        "(e.g. 'put the chair in the red room')"
+        f"not a command: '{' '.join(words)}' says what is ('{' '.join(opener)} ...'), not "
+        "what to do (e.g. 'put the chair in the red room')"
     )
 
 
