@@ -124,3 +124,46 @@ def test_compass_letters_among_other_words_are_left_to_the_reader(
 )
 def test_pictures_of_objects_are_their_words_and_arrows_say_to(typed: str, normal: str) -> None:
     assert normalize_text(typed) == normal
+
+
+@pytest.mark.parametrize(
+    ("typed", "normal"),
+    [
+        ("1. green room 2. red room", "green room , then red room"),
+        ("1) go north 2 steps 2) then west 1", "go north 2 steps , then west 1"),
+        ("1/ south 2/ south 3/ south", "south , then south , then south"),
+        ("todo: (a) visit red (b) visit green", "todo , visit red , then visit green"),
+        ("Step 1 - go up. Step 2 - go left.", "go up . then go left"),
+        ("step one: go up; step two: go left", "go up , then go left"),
+    ],
+)
+def test_a_list_typed_in_one_line_is_its_items_in_turn(typed: str, normal: str) -> None:
+    assert normalize_text(typed) == normal
+
+
+@pytest.mark.parametrize(
+    "typed",
+    ["go left 1. then up 2.", "go up 2) then left", "put it in room 1. then room 2.",
+     "2) go up 3) go left", "go up 1 then go right 2 steps"],
+)  # fmt: skip
+def test_numbers_that_count_no_list_from_the_start_stay_counts(typed: str) -> None:
+    """A list counts on from 1 (or "a") and starts the command (or follows a heading's ":"):
+    elsewhere "1." ends "go left 1." and "2)" is a count in brackets."""
+    assert "then then" not in normalize_text(typed)
+    assert [w for w in normalize_text(typed).split() if w.isdigit()] == [
+        w
+        for w in tokenize(normalize_text(typed.replace(")", " ").replace(".", " ")))
+        if w.isdigit()
+    ]
+
+
+@given(
+    st.lists(
+        st.sampled_from(["go up", "go left 2", "green room", "take it to red"]),
+        min_size=2,
+        max_size=4,
+    )
+)
+def test_every_item_of_a_numbered_list_is_kept_in_its_order(items: list[str]) -> None:
+    typed = " ".join(f"{n}) {item}" for n, item in enumerate(items, start=1))
+    assert normalize_text(typed).split(" , then ") == items

@@ -9,7 +9,7 @@ import pytest
 
 from draggn.grounding.identifiers import as_requests
 from draggn.pipeline import Predictor
-from draggn.world import State
+from draggn.world import Goal, State
 from draggn.world.ltl import holds_on_run, parse_formula
 
 pytestmark = pytest.mark.xdist_group("default_model")
@@ -179,3 +179,100 @@ def test_a_description_then_a_request_is_carried_out(
 )  # fmt: skip
 def test_a_goal_written_as_a_state_is_read_as_its_request(typed: str, read: str) -> None:
     assert " ".join(as_requests(typed.split())) == read
+
+
+@pytest.mark.parametrize(
+    ("world", "text", "goal"),
+    [
+        # a state hoped for, wished, or said as where something belongs
+        ("classic", "it would be lovely if the basket were in the green room",
+         "blockInRoom block0 room1"),
+        ("five", "it'd be great if the chair and the basket were both in the blue room",
+         "blockInRoom block0 room3 blockInRoom block1 room3"),
+        ("classic", "ideally the robot would be sitting in the red room when I get back",
+         "agentInRoom agent0 room0"),
+        ("four", "The chair's place is the blue room.", "blockInRoom block0 room3"),
+        ("classic", "by the time I'm back I want you in the green room and the basket in the "
+         "blue room", "agentInRoom agent0 room1 blockInRoom block0 room2"),
+        # a list typed in one line
+        ("five", "1) bag -> yellow 2) backpack -> red",
+         "blockInRoom block2 room1 blockInRoom block3 room0"),
+        ("classic", "Tasks: 1. basket into blue room 2. that's it", "blockInRoom block0 room2"),
+        # rooms counted along a row, or beside one on a row
+        ("five", "go to the room on the far right of the top row", "agentInRoom agent0 room4"),
+        ("five", "go to the second room from the left on the bottom", "agentInRoom agent0 room1"),
+        ("five", "move the chair to the room two to the left of the magenta one",
+         "blockInRoom block1 room2"),
+        ("classic", "take the basket to the room beside yours on the top row",
+         "blockInRoom block0 room1"),
+        # blocks by what they are for or how they are made
+        ("five", "the thing you sit on, bring it to the blue room", "blockInRoom block1 room3"),
+        ("five", "the thing you wear on your back, put it in the red room",
+         "blockInRoom block3 room0"),
+        ("classic", "the woven thing, blue room please", "blockInRoom block0 room2"),
+        # feelings, greetings and reasons around the request
+        ("classic", "ugh fine. green room. go.", "agentInRoom agent0 room1"),
+        ("classic", "hey buddy how's it going! mind popping over to the green room?",
+         "agentInRoom agent0 room1"),
+        ("classic", "it's freezing in here, go warm up in the red room",
+         "agentInRoom agent0 room0"),
+        ("four", "the chair is wobbly and the toolbox is in the yellow room, so take it over "
+         "there", "blockInRoom block0 room1"),
+        ("five", "the backpack has my homework in it and I'm in the yellow room, bring it to me",
+         "blockInRoom block3 room1"),
+        # a learner's word order, and colours in other languages
+        ("classic", "robot, room red, you go there please", "agentInRoom agent0 room0"),
+        ("four", "chair, yellow room, put", "blockInRoom block0 room1"),
+        ("four", "go room of the green", "agentInRoom agent0 room2"),
+        ("four", "go to la chambre rouge", "agentInRoom agent0 room0"),
+        ("classic", "go in rojo room", "agentInRoom agent0 room0"),
+        ("five", "amarillo room go", "agentInRoom agent0 room1"),
+    ],
+)  # fmt: skip
+def test_what_people_hope_list_or_explain_is_done(
+    predictor: Predictor, world: str, text: str, goal: str, worlds: dict[str, State]
+) -> None:
+    result = predictor.run(text, worlds[world])
+    assert result.success, result.message
+    assert Goal.parse(goal).holds(result.final_state)
+
+
+@pytest.mark.parametrize(
+    ("world", "text", "formula"),
+    [
+        ("four", "Step 1 - go to the yellow room. Step 2 - go to the red room.",
+         "F (yellow & F red)"),
+        ("classic", "todo: (a) visit the red room (b) visit the green room (c) come back to blue",
+         "F (red & F (green & F blue))"),
+        ("five", "the robot will have been to the magenta room before it ends up in the red room",
+         "F (magenta & F red)"),
+        ("classic", "before you go to the red room, visit the green room", "F (green & F red)"),
+        ("four", "go to the yellow room, first stopping by the green room",
+         "F (green & F yellow)"),
+        ("four", "I'm vacuuming the yellow room, so stay out of it, but head down to red",
+         "F red & G !yellow"),
+        ("four", "first the yellow room you visit, then the green room", "F (yellow & F green)"),
+    ],
+)  # fmt: skip
+def test_orders_said_as_lists_or_with_before_hold_on_the_run(
+    predictor: Predictor, world: str, text: str, formula: str, worlds: dict[str, State]
+) -> None:
+    result = predictor.run(text, worlds[world])
+    assert result.success, result.message
+    assert holds_on_run(parse_formula(formula), result.trace)
+
+
+@pytest.mark.parametrize(
+    ("world", "text", "said"),
+    [
+        ("classic", "move the object in the green room to red", "no object in the green room"),
+        ("classic", "put the basket in the room above the left door", "is no one room here"),
+        ("classic", "for green room you must go, no to red room enter", "cannot be reached"),
+    ],
+)
+def test_a_block_or_room_not_there_or_a_way_not_open_does_not_move_the_robot(
+    predictor: Predictor, world: str, text: str, said: str, worlds: dict[str, State]
+) -> None:
+    result = predictor.run(text, worlds[world])
+    assert not result.success and len(result.trace) == 1
+    assert said in (result.message or "")

@@ -6,7 +6,8 @@ reads "room 1" as some room and "block 0" as nothing. The reader rewrites such a
 what it names in the current world, as :mod:`draggn.grounding.positions` does a room named by
 its place: "room 1" is "the green room", "block 0" "the red basket", each reported. A name
 the world does not have ("room 7") is left as it is. "Room" before a count of steps is no
-name ("the room 2 steps to the left").
+name ("the room 2 steps to the left"), nor before a way along ("the room two to the
+left of the magenta one").
 
 Typed that tersely, a room just after the block to move leaves out "to" ("mv block0 room1"):
 it is put back, so the room reads as where the block goes.
@@ -28,6 +29,7 @@ _BLOCK_KINDS = ("block", "object")
 _NAME = re.compile(
     rf"(?<!\S)(?:the )?(?P<kind>{phrase_alternation(ROOM_NAMES - {'rooms'})}|block|object)"
     rf" (?P<index>\d+)(?!\S)(?! (?:{phrase_alternation(STEP_NOUN_FORMS)})\b)"
+    r"(?! (?:rooms? )?(?:to|on) the (?:left|right)\b| (?:rooms? )?(?:over|up|down|along)\b)"
 )
 
 

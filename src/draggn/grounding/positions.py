@@ -103,25 +103,47 @@ _REFERENCE = (
     rf"|(?:the )?(?P<rcolor>{_COLORS})(?: (?:room|1))?(?! (?:{_SHAPES})\b))"
 )
 _CLOSE = r"(?:that is |that's |which is )?(?:directly |just |right |immediately )?(?:next door )?"
+#: how many rooms along: "the room two to the left of the magenta one"
+_ALONG = r"(?:(?P<along>2|3|4) (?:rooms? )?)?"
+#: the row the room beside lies in, where it has several: "the room beside yours on the top
+#: row"
+_BESIDE_ROW = rf"(?: (?:on|in|along|at) the (?P<brow>{_SIDE})(?: row| side| line)?)?"
 #: "the room to the left of this one", "the room directly below the red room", "the room
 #: east of the one it's in", "the room next to this one", "the room below you", "the room
 #: on your left", "the room diagonally across from the one you're in"
 _NEXT_TO = re.compile(
-    rf"\bthe {_ROOM} {_CLOSE}"
+    rf"\bthe {_ROOM} {_ALONG}{_CLOSE}"
     rf"(?:(?:(?:to|on) the )?(?:(?P<beside>{_BESIDE})(?: side)?(?: of| from| to)?|next to|beside"
     r"|(?P<diagonal>diagonal(?:ly)? (?:across|opposite)(?: from| to| of)?"
     r"|(?:across|opposite) diagonally(?: from| to)?))"
     rf" {_REFERENCE}|(?:to|on) your (?P<yours>{_BESIDE})(?: side| hand side)?"
-    rf"|(?:to|on) its (?P<its>{_BESIDE})(?: side| hand side)?)(?=$| )"
+    rf"|(?:to|on) its (?P<its>{_BESIDE})(?: side| hand side)?){_BESIDE_ROW}(?=$| )"
 )
+#: a room said to lie beside something that is no room the reader knows ("the room above
+#: the left door"): no one room, for the robot to refuse rather than the model to guess
+_BESIDE_ANYTHING = re.compile(
+    rf"\bthe {_ROOM} {_CLOSE}(?:(?:to|on) the )?(?:{_BESIDE}|next to|beside)(?: side)?"
+    r"(?: of| from| to)? the [a-z]+(?: [a-z]+)?"
+)
+#: the n-th room counted from a side, along a row: "the second room from the left on the
+#: bottom", "the first room from the right", "the last room on the top row"
+_NTH = re.compile(
+    r"\bthe (?P<nth>first|1st|second|2nd|third|3rd|last) (?:room|1) (?:from|on|at) the "
+    rf"(?P<start>left|right|west|east)(?: (?:on|in|of|along|at) the (?P<row>{_SIDE})"
+    r"(?: row| side| line)?)?(?= |$)"
+)
+_ORDINALS = {"first": 0, "1st": 0, "second": 1, "2nd": 1, "third": 2, "3rd": 2, "last": -1}
+#: "far" and the like before a side say no more than the side ("the far right room")
+_FAR = re.compile(rf"\b(?:far|very|extreme|outer|outermost) (?=(?:{_SIDE})\b)")
 
 
 def resolve_positions(words: Sequence[str], state: State) -> tuple[list[str], list[Correction]]:
     """``words`` with rooms named by their place on the map, or beside another room, rewritten
     as "the C room"."""
     layout = state.layout
-    text = " ".join(words)
+    text = _FAR.sub("", " ".join(words))
     rewrites: list[Correction] = []
+    text = _NTH.sub(lambda m: _counted_along(m, layout, rewrites), text)
     text = sub_in_turn(_NEXT_TO, text, lambda m, t: _beside(m, t, words, state, rewrites))
     text = _OTHER.sub(lambda m: _other_placed(m, state, rewrites), text)
     text = _PLACED.sub(lambda m: _placed(m, layout, rewrites), text)
@@ -199,6 +221,21 @@ def _other_placed(match: re.Match[str], state: State, rewrites: list[Correction]
     return the_one_room(match, rooms, state.layout, rewrites)
 
 
+def _counted_along(match: re.Match[str], layout: Layout, rewrites: list[Correction]) -> str:
+    """ "the second room from the left on the bottom": the rooms of that row (of the whole
+    map if none is said), ordered from that side; the one counted, if no two stand level."""
+    row = match.group("row")
+    sides = SIDE_WORDS[row] if row else ()
+    rooms = rooms_on(sides, layout) if sides else list(layout.rooms)
+    from_left = SIDE_WORDS[match.group("start")] == ("left",)
+    rooms.sort(key=lambda room: room.left if from_left else -room.right)
+    edges = [room.left if from_left else room.right for room in rooms]
+    index = _ORDINALS[match.group("nth")]
+    if len(set(edges)) != len(edges) or not -len(rooms) <= index < len(rooms):
+        return match.group(0)
+    return the_one_room(match, [rooms[index]], layout, rewrites)
+
+
 def _placed_bare(match: re.Match[str], layout: Layout, rewrites: list[Correction]) -> str:
     """A place read only where it opens the phrase: not the end of "the top bottom room",
     which fits no place, nor "room of the bottom" in "the middle room of the bottom row"."""
@@ -214,8 +251,13 @@ def unresolved_places(words: Sequence[str], state: State) -> tuple[str, ...]:
     guess. (Places on the map that fit no one room are read as typed: "the top room" may
     still name a room by its words, as "go to the top" names a direction.)"""
     text = " ".join(words)
-    found = _NEXT_TO.finditer(text)
-    return tuple(m.group(0) for m in found if _beside_room(m, text, words, state) is None)
+    found = list(_NEXT_TO.finditer(text))
+    unresolved = [m.group(0) for m in found if _beside_room(m, text, words, state) is None]
+    read = [(m.start(), m.end()) for m in found]
+    for match in _BESIDE_ANYTHING.finditer(text):
+        if not any(start <= match.start() < end for start, end in read):
+            unresolved.append(match.group(0))
+    return tuple(unresolved)
 
 
 def rooms_beside(room: Room, side: str | None, layout: Layout) -> list[Room]:
@@ -295,10 +337,16 @@ def _beside_room(
     if reference is None:
         return None
     beside = match.group("beside") or match.group("yours") or match.group("its")
+    side = BESIDE_WORDS[beside] if beside else None
     if match.group("diagonal"):
         found = rooms_diagonal(reference, state.layout)
     else:
-        found = rooms_beside(reference, BESIDE_WORDS[beside] if beside else None, state.layout)
+        found = rooms_beside(reference, side, state.layout)
+    for _ in range(int(match.group("along") or 1) - 1):  # "two to the left of"
+        found = rooms_beside(found[0], side, state.layout) if len(found) == 1 and side else []
+    if match.group("brow"):  # "... on the top row"
+        row = rooms_on(SIDE_WORDS[match.group("brow")], state.layout)
+        found = [room for room in found if room in row]
     if len(found) != 1 or len(state.layout.rooms_with_color(found[0].color)) != 1:
         return None
     return found[0]

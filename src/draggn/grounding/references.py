@@ -154,7 +154,7 @@ _ASKED_WHERE = re.compile(
 #: a block named by the room it stands in: "the thing in the green room", "the object
 #: that's in the magenta room"
 _IN_THE_ROOM = re.compile(
-    r"\bthe (?:thing|object|item|block|one|1)(?: that's| that is| which is| sitting| lying"
+    r"\bthe (?:thing|object|item|block|one|1|stuff)(?: that's| that is| which is| sitting| lying"
     rf"| located| standing)? in the (?P<color>{phrase_alternation(COLOR_NAMES)}) room\b"
 )
 
@@ -241,6 +241,19 @@ def _by_its_room(match: re.Match[str], state: State, rewrites: list[Correction])
         return match.group(0)
     (block,) = inside
     return _rewrite(match, f"the {block.color.value} {block.shape.value}", rewrites)
+
+
+def absent_blocks(words: Sequence[str], state: State) -> tuple[str, ...]:
+    """Blocks named by a room no block stands in ("move the object in the green room to
+    red" where the green room is empty): what the command names is not here, so the robot
+    refuses rather than move the block that is."""
+    layout = state.layout
+    found: list[str] = []
+    for match in _IN_THE_ROOM.finditer(" ".join(words)):
+        rooms = [room for room in layout.rooms if room.color in COLOR_NAMES[match.group("color")]]
+        if len(rooms) == 1 and not any(layout.room_at(b.x, b.y) == rooms[0] for b in state.blocks):
+            found.append(match.group(0).removeprefix("the "))
+    return tuple(found)
 
 
 def _now(match: re.Match[str], rewrites: list[Correction]) -> str:

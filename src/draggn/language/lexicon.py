@@ -166,6 +166,12 @@ CLOSERS: Bank = (
 HESITATIONS: frozenset[str] = frozenset(
     {"um", "umm", "uhm", "uh", "uhh", "er", "erm", "ehm", "hmm", "hmmm"}
 )
+#: words that only say how the speaker feels ("ugh, fine, green room", "sigh... one step
+#: up", "wow"): dropped with the pause after them, like a hesitation
+INTERJECTIONS: frozenset[str] = frozenset(
+    {"ugh", "ughh", "sigh", "whatever", "wow", "omg", "geez", "jeez", "meh", "argh", "gah",
+     "bruh", "smh", "welp", "yikes", "oof", "ffs", "duh", "pfft", "tsk", "ahem", "yay"}
+)  # fmt: skip
 #: words people wrap a command in that ask for nothing: politeness, hedges, discourse markers,
 #: haste and addressing the robot ("um, could you kindly go to the red room asap, thanks").
 #: A model that does not know one drops it like any unknown word (and says so), but it is not
@@ -180,9 +186,10 @@ FILLER_WORDS: frozenset[str] = frozenset(
         "hello", "yo", "oh", "now",
         "asap", "quickly", "quick", "fast", "immediately", "soon", "bot", "robot", "buddy",
         "pal", "mate", "friend", "dear", "sir", "i", "me", "i'd", "id", "i'm", "im", "lol",
-        "bother", "yeah",
+        "bother", "yeah", "wish", "ideally", "hopefully", "fine", "happy", "seriously",
     }
     | HESITATIONS
+    | INTERJECTIONS
 )  # fmt: skip
 
 #: shorthand people type, and what it stands for: read before punctuation is ("w/o" is one
@@ -191,6 +198,7 @@ ABBREVIATIONS: dict[str, str] = {
     "w/o": "without", "w/": "with", "rm": "room", "rms": "rooms", "n": "and", "grn": "green",
     "mv": "move", "gr8": "great", "da": "the", "rum": "room",
     "yel": "yellow", "ylw": "yellow", "pls": "please", "plz": "please", "ur": "your",
+    "al": "to the", "la": "the", "el": "the", "le": "the",
 }  # fmt: skip
 #: words that name a room by how it relates to others or to the run, not by what it is
 #: called ("the current room", "the previous room", "the other room"): a model may read
@@ -228,7 +236,8 @@ GOING_VERBS: frozenset[str] = frozenset(
         "march", "stride", "meander", "cruise", "skedaddle", "scamper", "tiptoe", "sneak",
         "creep", "roam", "trek", "journey", "pootle", "toddle", "waddle", "bolt", "scuttle",
         "hike", "navigate", "relocate", "advance", "went", "gone", "goes", "walked", "finish",
-        "hit", "tp", "teleport", "warp",
+        "hit", "tp", "teleport", "warp", "popping", "scooting", "hopping", "zipping",
+        "nipping", "dashing", "strolling", "wandering",
     }
 )  # fmt: skip
 #: verbs of moving a block the models may not know ("convey the basket to ...", "wheel the
@@ -249,7 +258,9 @@ OTHER_COLOR_WORDS: frozenset[str] = frozenset(
     }
 )  # fmt: skip
 #: verbs whose "up" makes a verb of going ("end up in the green room"), read as "go" with it
-GOING_UP_VERBS: frozenset[str] = frozenset({"end", "wind", "finish", "hurry", "speed", "hop"})
+GOING_UP_VERBS: frozenset[str] = frozenset(
+    {"end", "ends", "ended", "wind", "winds", "wound", "finish", "hurry", "speed", "hop"}
+)
 #: the words that take back what was just said ("go to the red, no wait, the green room"),
 #: read with or without commas between them ("no , wait")
 SELF_CORRECTIONS: tuple[str, ...] = (
@@ -273,6 +284,12 @@ COURTESIES: tuple[str, ...] = (
     "no rush", "no hurry", "no pressure", "no worries", "take your time", "just in case",
     "and nothing more", "and nothing else", "nothing more", "that's it",
     "ok", "okay", "great", "got it",
+    "when i get back", "when i'm back", "when i come back", "when i return",
+    "by the time i'm back", "by the time i get back", "by the time i come back",
+    "before i get back", "before i'm back", "i'm begging you", "i beg you", "i'm begging",
+    "i swear", "come on", "for real", "for the love of god",
+    "how's it going", "hows it going", "how are you", "how are you doing", "what's up",
+    "hope you're well", "hope you are well", "hope you're doing well",
 )  # fmt: skip
 #: how a sentence that says what is, not what to do, opens: "i see a yellow chair in the red
 #: room" is no request to put it there
@@ -317,10 +334,10 @@ REQUEST_FRAMES: tuple[str, ...] = (
 #: top left room", "the room in the bottom-right corner", "the northwest room"; "middle" is
 #: between the left and the right ("the top middle room")
 SIDE_WORDS: dict[str, tuple[str, ...]] = {
-    **dict.fromkeys(("top", "upper", "north", "northern"), ("top",)),
-    **dict.fromkeys(("bottom", "lower", "south", "southern"), ("bottom",)),
-    **dict.fromkeys(("left", "west", "western"), ("left",)),
-    **dict.fromkeys(("right", "east", "eastern"), ("right",)),
+    **dict.fromkeys(("top", "upper", "north", "northern", "topmost", "uppermost"), ("top",)),
+    **dict.fromkeys(("bottom", "lower", "south", "southern", "bottommost"), ("bottom",)),
+    **dict.fromkeys(("left", "west", "western", "leftmost", "westernmost"), ("left",)),
+    **dict.fromkeys(("right", "east", "eastern", "rightmost", "easternmost"), ("right",)),
     "northwest": ("top", "left"),
     "northeast": ("top", "right"),
     "southwest": ("bottom", "left"),
@@ -329,6 +346,31 @@ SIDE_WORDS: dict[str, tuple[str, ...]] = {
 }
 
 # -- goals ---------------------------------------------------------------------------------
+
+
+def _shades(*names: str) -> tuple[tuple[str, float], ...]:
+    """Names of a shade of a colour ("crimson", "emerald"), read but never written into the
+    corpus (weight 0): a word the model lacks is read as the colour's own word."""
+    return tuple((name, 0.0) for name in names)
+
+
+#: names of colours and rooms in Spanish, French, Italian and German, which people new to
+#: English mix in ("go to la chambre rouge", "amarillo room go"): read as typed, never as
+#: the spelling corrector's keywords (short as they are, "roo" and "blu" would be "rojo" and
+#: "blau" before "room" and "blue")
+FOREIGN_NAMES: frozenset[str] = frozenset(
+    {"rojo", "roja", "rouge", "rosso", "rossa", "rot", "rote", "verde", "vert", "verte",
+     "grün", "gruen", "grun", "azul", "bleu", "bleue", "blau", "amarillo", "amarilla",
+     "jaune", "gelb", "giallo", "gialla", "chambre", "cuarto", "habitacion", "habitación",
+     "zimmer", "stanza"}
+)  # fmt: skip
+
+
+def _foreign(*names: str) -> tuple[tuple[str, float], ...]:
+    """Other languages' names of a colour or a room (:data:`FOREIGN_NAMES`), weight 0."""
+    assert FOREIGN_NAMES.issuperset(names)
+    return _shades(*names)
+
 
 GO_TO: Bank = (
     ("go to", 10.0),
@@ -419,6 +461,7 @@ FETCH: Bank = (
 ROOM_NOUNS: Bank = (
     ("room", 30.0), ("area", 0.5), ("region", 0.3), ("space", 0.1), ("zone", 0.1),
     ("chamber", 0.0),
+    *_foreign("chambre", "cuarto", "habitacion", "habitación", "zimmer", "stanza"),
 )  # fmt: skip
 
 #: generic words for "the block", whatever it looks like
@@ -483,26 +526,24 @@ OBJECT_EMOJI: dict[str, str] = {
 }  # fmt: skip
 
 
-def _shades(*names: str) -> tuple[tuple[str, float], ...]:
-    """Names of a shade of a colour ("crimson", "emerald"), read but never written into the
-    corpus (weight 0): a word the model lacks is read as the colour's own word."""
-    return tuple((name, 0.0) for name in names)
-
-
 #: what people call each colour: the colour's own word first, then words they also used
-#: (shades of weight 0 are read, never written: :func:`_shades`)
+#: (shades of weight 0 are read, never written: :func:`_shades`; so are the colours' names
+#: in other languages: :func:`_foreign`)
 COLOR_WORDS: dict[Color, Bank] = {
     Color.RED: (
         ("red", 10.0), ("pink", 2.5), ("orange", 0.3), ("peach", 0.1), ("maroon", 0.05),
         *_shades("scarlet", "crimson", "ruby", "vermilion", "vermillion", "cherry", "burgundy"),
+        *_foreign("rojo", "roja", "rouge", "rosso", "rossa", "rot", "rote"),
     ),
     Color.GREEN: (
         ("green", 10.0), ("lime", 0.05), ("light green", 0.05),
         *_shades("emerald", "jade", "verdant", "olive", "mint"),
+        *_foreign("verde", "vert", "verte", "grün", "gruen", "grun"),
     ),
     Color.BLUE: (
         ("blue", 10.0), ("purple", 1.5), ("violet", 0.2), ("navy", 0.05),
         *_shades("sapphire", "cobalt", "cerulean", "azure"),
+        *_foreign("azul", "bleu", "bleue", "blau"),
     ),
     Color.MAGENTA: (
         ("magenta", 10.0), ("pink", 2.0), ("purple", 2.0), ("violet", 0.3),
@@ -511,6 +552,7 @@ COLOR_WORDS: dict[Color, Bank] = {
     Color.YELLOW: (
         ("yellow", 10.0), ("gold", 0.3), ("orange", 0.3), ("golden", 0.1),
         *_shades("lemon", "mustard", "amber", "canary"),
+        *_foreign("amarillo", "amarilla", "jaune", "gelb", "giallo", "gialla"),
     ),
 }  # fmt: skip
 
@@ -600,7 +642,44 @@ SHAPE_NAMES: dict[str, frozenset[Shape]] = _inverted(SHAPE_WORDS)
 #: backpack): where the world has blocks of both shapes, the one named exactly is meant
 SHAPE_OWN_NAMES: dict[str, Shape] = {shape.value: shape for shape in SHAPE_WORDS}
 #: words for "a block" that say nothing about its shape ("the red one")
-OBJECT_NAMES: frozenset[str] = _single_words([GENERIC_OBJECTS]) | {"one", "objects", "items"}
+OBJECT_NAMES: frozenset[str] = _single_words([GENERIC_OBJECTS]) | {
+    "one", "objects", "items", "stuff", "things",
+}  # fmt: skip
+#: a block called by what it is for ("the thing you sit on", "the one you keep laundry
+#: in"), by the words after "you" (or "we", "people"), or how it is made ("the woven thing")
+SHAPE_USES: dict[str, Shape] = {
+    **dict.fromkeys(("sit on", "sit in", "sit down on", "can sit on"), Shape.CHAIR),
+    **dict.fromkeys(
+        ("wear on your back", "carry on your back", "wear", "put on your back",
+         "take to school", "carry books in", "put books in", "keep books in"),
+        Shape.BACKPACK,
+    ),
+    **dict.fromkeys(
+        ("keep laundry in", "put laundry in", "carry laundry in", "put clothes in",
+         "keep clothes in", "throw trash in", "put trash in", "weave"),
+        Shape.BASKET,
+    ),
+    **dict.fromkeys(
+        ("carry groceries in", "put groceries in", "carry shopping in", "shop with"), Shape.BAG
+    ),
+}  # fmt: skip
+#: how a block is made, which names its shape: "the woven thing" is the basket
+SHAPE_MAKINGS: dict[str, Shape] = {"woven": Shape.BASKET, "wicker": Shape.BASKET}
+#: what the robot is to do in a room, said with an "up" that is no direction: "go warm up
+#: in the red room" is "go in the red room"
+IDLE_UP_VERBS: frozenset[str] = frozenset(
+    {"warm", "cool", "heat", "charge", "recharge", "power", "freshen", "settle", "rest",
+     "dry", "wake", "cheer", "loosen", "chill"}
+)  # fmt: skip
+#: names of colours, shapes and rooms read but never written into the corpus (weight 0:
+#: shades, other languages' words): a model that knows one learnt it only as a seeded slip
+#: of another word ("rojo" for "room", "bleu" for "blue"), so the lexicon's meaning wins
+UNWRITTEN_NAMES: frozenset[str] = frozenset(
+    word
+    for bank in (*COLOR_WORDS.values(), *SHAPE_WORDS.values(), ROOM_NOUNS)
+    for word, weight in bank
+    if weight == 0 and " " not in word
+)
 #: verbs whose "up" is a particle, not a direction ("pick up the chair")
 PARTICLE_VERBS: frozenset[str] = frozenset(("pick", "picks", "picking", "lift", "lifts", "lifting"))
 #: words that name a room ("space" is left out: "three spaces" are steps)
@@ -620,7 +699,8 @@ RELATIVE_DIRECTIONS: frozenset[str] = frozenset(
 #: every word the readers treat as meaning-bearing, the spelling corrector's keywords, in the
 #: order it prefers them when a typo is as close to several ("too": "two" before "toy")
 KEYWORDS: tuple[str, ...] = tuple(
-    dict.fromkeys(
+    word
+    for word in dict.fromkeys(
         [
             *COLOR_NAMES,
             *sorted(HEADING),
@@ -632,6 +712,7 @@ KEYWORDS: tuple[str, ...] = tuple(
             *sorted(OBJECT_NAMES),
         ]
     )
+    if word not in FOREIGN_NAMES
 )
 
 
@@ -728,7 +809,9 @@ SAYINGS: dict[str, str] = {
     "which lies": "which is", "located": "", "situated": "", "in that order": "",
     "whatever you do": "", "no matter what": "", "at all costs": "",
     "under any circumstances": "", "for any reason": "", "at any point": "", "at any time": "",
-    "go go go": "", "gogogo": "", "all the way": "",
+    "go go go": "", "gogogo": "", "all the way": "", "in the next minute": "",
+    "in a minute": "", "right now": "", "right away": "", "this instant": "",
+    "stop by": "go to", "swing by": "go to", "drop by": "go to",
 }  # fmt: skip
 #: a room named by how it looks ("{c}": a colour word)
 ROOM_LOOKS: tuple[str, ...] = (

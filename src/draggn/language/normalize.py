@@ -87,6 +87,14 @@ _PRESS = re.compile(r"\b(?:press|tap|hit)(?: the)?(?: key)? ([wasd])(?: key)?(?!
 _COMPASS_ONLY = re.compile(r"(?<![\w'/])[ne](?![\w'/])")
 _TIMES_X = re.compile(r"\b(\d+) ?x\b")
 _SPLIT_NEGATION = re.compile(rf"\b({'|'.join(NEGATION_STEMS)})n t\b")
+#: the items of a list typed in one line: "1) go north 2) go west", "1. green room 2. red
+#: room", "1/ south 2/ south", "(a) ... (b) ...", "step 1 - ... step 2 - ...", "step one:"
+_ITEM_NUMBERS = {w: str(v) for v, w in enumerate(["zero", "one", "two", "three", "four", "five"])}
+_ITEM_LETTERS = {letter: str(v) for v, letter in enumerate("abcdef", start=1)}
+_ITEM = re.compile(
+    r"(?<![^\s,;:>(])(?:\((?P<bracketed>[1-9]|[a-f])\)|(?P<numbered>[1-9]) ?[-).:/]"
+    r"|(?P<lettered>[a-f])\)|step (?P<step>[1-9]|one|two|three|four|five) ?[-).:]?)(?=\s)"
+)
 
 
 def normalize_text(text: str) -> str:
@@ -98,6 +106,7 @@ def normalize_text(text: str) -> str:
     'go up 3 steps , then left two'
     """
     text = unicodedata.normalize("NFKC", text).lower()
+    text = _list_items(text)
     text = _compass_route(text)
     text = _game_keys(text)
     text = _SHORTHAND.sub(lambda m: ABBREVIATIONS[m.group(0)], text)
@@ -111,6 +120,38 @@ def normalize_text(text: str) -> str:
     text = _A_COUPLE.sub("two", text)
     # again: a symbol dropped may have joined a count to a compass letter ("0<w" is "0w")
     return _compass_route(_strip_edge_marks(text))
+
+
+def _list_items(text: str) -> str:
+    """A list typed in one line read as its items, one after the other: "1) go north 2
+    steps 2) then west 1" is "go north 2 steps , then west 1", "todo: (a) visit the red
+    room (b) ..." "todo: visit the red room , then ...". Only numbers or letters that count
+    on from 1 or "a", the first at the start or after a heading's ":" or "->": elsewhere "2."
+    ends "go up 2." and "a)" is a letter in brackets. Read as counts, the numbers were steps."""
+    items = list(_ITEM.finditer(text))
+    if len(items) < 2 or not re.fullmatch(r"[^,.;!?]*[:>-]\s*|\s*", text[: items[0].start()]):
+        return text
+    run = [items[0]]
+    for item in items[1:]:
+        if _item_number(item) == _item_number(run[-1]) + 1:
+            run.append(item)
+    if _item_number(run[0]) != 1 or len(run) < 2:
+        return text
+    pieces, end = [], 0
+    for index, item in enumerate(run):
+        joined = not index or _ALREADY_JOINED.match(text, item.end())
+        pieces += [text[end : item.start()], " , " if joined else " , then "]
+        end = item.end()
+    return "".join([*pieces, text[end:]])
+
+
+_ALREADY_JOINED = re.compile(r"\s*(?:then|and|next|after|finally|last)\b")
+
+
+def _item_number(item: re.Match[str]) -> int:
+    """Where a list item stands: "2)" and "(b)" and "step two" are second."""
+    said = next(group for group in item.groups() if group)
+    return int(_ITEM_NUMBERS.get(said) or _ITEM_LETTERS.get(said) or said)
 
 
 def _game_keys(text: str) -> str:

@@ -169,6 +169,117 @@ _WISH = re.compile(
     r" (?:(?:should|must|needs to|has to|ought to) (?:be|go|end up)|belongs))"
     r" (?=(?:in|into|inside|to) )"
 )
+#: a state hoped for, which asks for it: "it would be lovely if the basket were in the
+#: green room", "i wish the chair was in ...", "ideally the robot would be sitting in the red
+#: room", "it'd be nice if you stopped by the red room": the frame goes, the state is asked
+_HOPE = re.compile(
+    r"(?:^| )(?:(?:it )?(?:would|'d|will|'ll) be (?:so |really |very )?"
+    r"(?:nice|lovely|great|good|awesome|cool|ideal|perfect|wonderful|amazing|helpful|best) if"
+    r"|it'd be (?:so |really |very )?(?:nice|lovely|great|good|awesome|cool|ideal|perfect"
+    r"|wonderful|amazing|helpful|best) if|i wish|i'd love it if|i would love it if|ideally"
+    r"|hopefully|i hope)(?= )"
+)
+_HOPED_BLOCKS = re.compile(
+    rf"^ (?P<blocks>{_A_BLOCK}(?: and {_A_BLOCK})*) (?:were|was|is|are|would be|could be"
+    r"|will be|got|ended up|end up|would end up)(?: both| all)? (?=(?:in|into|inside|at) )"
+)
+_HOPED_ROBOT = re.compile(
+    r"^ (?:you|u|the robot|it) (?:(?P<by>stopped by|dropped by|swung by|popped by|went to"
+    r"|came to|visited)|(?:were|was|are|is|would be|could be|will be|would end up|ended up"
+    r"|got|went|came)(?: (?:sitting|standing|waiting|parked|hanging out|sat|stood))?)"
+    r"(?= )"
+)
+#: "the chair's place is the blue room", "the basket's home is the green room": put it there
+_OWN_PLACE = re.compile(
+    rf"(?<= )(?P<block>the (?:[a-z]+ )?(?:{_OBJECT}))'s (?:place|home|spot|spot is|proper place)"
+    r" is (?:in )?(?=the )"
+)
+#: a threat, which asks for what it threatens the robot not to do: "i swear if you don't
+#: get to the green room ..." (only as the whole command: "if you don't ..., go ..." is a
+#: condition, not a threat)
+_THREAT = re.compile(r"^ if (?:you|u) (?:don't|dont|do not) (?=[^,.]*$)")
+#: where the robot and a block should be, said as one state with the robot first: "i want
+#: you in the green room and the basket in the blue room". Both must hold at the end, so the
+#: block is moved first and the robot goes last.
+_YOU_AND_BLOCK = re.compile(
+    rf"(?<= )go (?P<you>(?:in|to|into|inside) the [a-z]+ room)(?: ,)? and (?P<block>{_A_BLOCK})"
+    r" (?P<where>(?:in|into|inside) the [a-z]+ room)(?= ,| \.|$)"
+)
+#: a room to be in before another, said with "before": "go to the red room before the
+#: green room", "... before it ends up in the red room": the first, then the other
+_BEFORE_GOING = (
+    r" before (?:(?:you|it|the robot|going|you go|it goes) )?(?:(?:go|goes|going|head|heads"
+    r"|heading|end up|ends up|ending up|get|gets|getting|reach|reaches|reaching|visit|visits"
+    r"|visiting|enter|enters|entering) )?(?:to |in |into )?(?P<then>the [a-z]+ room)"
+)
+_BEFORE_ROOM = re.compile(rf"(?P<first>.*\broom\b.*?){_BEFORE_GOING}(?= ,| \.|$)")
+#: ... or said first: "before you go to the red room , visit the green room"
+_BEFORE_FIRST = re.compile(rf"^{_BEFORE_GOING} , (?P<first>[^,.]*\broom\b[^,.]*)$")
+#: the robot said to have been somewhere by then: "the robot will have been to the magenta
+#: room before ..." is "go to the magenta room"
+_BEEN = re.compile(
+    r"(?<= )(?:(?:the robot|you|it) )?(?:will |should |must )?have been (?:to|in)(?= )"
+)
+#: a block called by what it is for or how it is made: "the thing you sit on" is the chair
+#: (:data:`~draggn.language.lexicon.SHAPE_USES`), "the woven thing" the basket
+_THING = r"(?:thing|one|1|object|item|stuff)"
+_BY_USE = re.compile(
+    rf"(?<= )the {_THING} (?:that )?(?:you|we|people|u) (?:use to |can |usually |normally )?"
+    rf"(?P<use>{phrase_alternation(lx.SHAPE_USES)})(?= |$)"
+)
+_BY_MAKING = re.compile(rf"(?<= )the (?P<making>{phrase_alternation(lx.SHAPE_MAKINGS)}) {_THING}\b")
+#: "go warm up in the red room": in the room, where "up" is no direction
+_IDLE_UP = re.compile(
+    rf"(?<= )(?:go |come )?(?:{phrase_alternation(lx.IDLE_UP_VERBS)}) up(?= (?:in|inside|at) the )"
+)
+#: word orders of people new to English, read in the order the models know:
+#: "room red" and "room of the green" are "the red room", "the green room"
+_ROOM_THEN_COLOR = re.compile(
+    rf"(?<= )(?:the )?(?:room (?P<color>{_COLORS})(?! (?:room|1|{_OBJECT})\b)"
+    rf"|room of the (?P<of>{_COLORS})(?= ,| \.|$))(?= |$)"
+)
+#: the verb last: "the yellow room you visit", "green room go", "to green room go"
+_VERB_LAST = re.compile(
+    rf"(?<= )(?:for |to )?(?P<room>(?:the )?(?:{_COLORS}) room) (?:you |u )?"
+    r"(?:must |should |have to |need to )?(?P<verb>go|visit|enter|reach)(?= ,| \.|$)"
+)
+#: "robot , room red , you go there": the room, then the request to go there
+_ROOM_THEN_THERE = re.compile(
+    rf"^ (?:, )?(?P<room>the (?:{_COLORS}) room) , (?:you |u |now |just )?"
+    r"(?:go|head|move|walk|get) (?:over )?there$"
+)
+#: "chair , yellow room , put": the verb that ends the command moved to its start
+_PUT_LAST = re.compile(
+    rf"^ (?P<what>(?:the )?(?:[a-z]+ )?(?:{_OBJECT}) ,? (?:in |to |into )?(?:the )?"
+    rf"(?:{_COLORS}) room) ,? (?P<verb>put|take|bring|move|carry)(?: it)?$"
+)
+#: "no to red room enter": keep out of it
+_NO_ENTER = re.compile(
+    rf"(?<= )(?:no|not|never) (?:to |in |into )?(?:the )?(?P<color>{_COLORS}) room"
+    r" (?:enter|go|go in|go into)(?= ,| \.|$)"
+)
+#: a clause that only urges ("green room . go .", "red room . now"), after one that says
+#: where: it asks for nothing more
+_URGING = re.compile(
+    r" (?:,|\.) (?:go|now|go now|move|move it|hurry|hurry up|quick|asap|chop chop|already"
+    r"|go go|do it|do it now)(?= ,| \.|$)"
+)
+#: "mind popping over to the green room", the "would you" left out
+_MIND = re.compile(r"^ mind (?=[a-z]+ing )")
+#: a claim asked about, then a request on it: "the chair is in the yellow room , right .
+#: if so push it ..." is "if the chair is in the yellow room , push it ..." (for the reader
+#: of conditions to check)
+_IF_SO = re.compile(
+    r"^ (?P<claim>[^.,]+?)(?: ,)? (?:right|correct|yes|yeah|isn't it|is it|no)"
+    r" \. if so(?: ,)? "
+)
+#: the room to visit first, said after the goal: "go to the yellow room , first stopping by
+#: the green room", "take the basket to red , but first visit green"
+_FIRST_AFTER = re.compile(
+    rf"^ (?P<goal>[^,.]*\broom) , (?:but |and )?first (?:of all )?(?:stopping by|stop by"
+    r"|going to|go to|visiting|visit|passing through|pass through|going through|through)"
+    rf" (?P<via>the (?:{_COLORS}) room)$"
+)
 #: "make the basket be in the green room": put it there
 _MAKE_BE = re.compile(
     rf"(?<= )make (?P<made>{_A_BLOCK}) (?:be|go|end up|stay) (?=(?:in|into|inside|to) )"
@@ -181,6 +292,37 @@ _DO_IT = re.compile(
 )
 
 
+def _in_english_order(text: str) -> str:
+    """``text`` in the word order the models know where it is a learner's (see
+    :data:`_ROOM_THEN_COLOR`, :data:`_VERB_LAST`, :data:`_PUT_LAST`, :data:`_NO_ENTER`)."""
+    text = _ROOM_THEN_COLOR.sub(lambda m: f"the {m.group('color') or m.group('of')} room", text)
+    text = _NO_ENTER.sub(lambda m: f"never enter the {m.group('color')} room", text)
+    # ("first the yellow room you visit": the models know "go to" best)
+    text = _VERB_LAST.sub(lambda m: f"go to {m.group('room')}", text)
+    text = _ROOM_THEN_THERE.sub(lambda m: f" go to {m.group('room')}", text)
+    return _PUT_LAST.sub(lambda m: f" {m.group('verb')} {m.group('what')}", text)
+
+
+def _hoped_for(text: str) -> str:
+    """``text`` with a state hoped for (:data:`_HOPE`) asked for: "it would be great if the
+    chair and the basket were both in the blue room" is "put the chair and the basket in the
+    blue room", "ideally the robot would be sitting in the red room" "go in the red room",
+    "it'd be nice if you stopped by the red room" "go to the red room". A hope of no state
+    the robot can make is left as it was."""
+    match = _HOPE.search(text)
+    if match is None:
+        return text
+    rest = text[match.end() :]
+    blocks = _HOPED_BLOCKS.match(rest)
+    if blocks is not None:
+        return f"{text[: match.start()]} put {blocks.group('blocks')} {rest[blocks.end() :]}"
+    robot = _HOPED_ROBOT.match(rest)
+    if robot is not None:
+        going = "go to" if robot.group("by") else "go"
+        return f"{text[: match.start()]} {going}{rest[robot.end() :]}"
+    return text
+
+
 def _granting(match: re.Match[str]) -> str:
     return f"put {match.group('wished') or match.group('owed')} "
 
@@ -188,6 +330,8 @@ def _granting(match: re.Match[str]) -> str:
 #: words a pause may part from the words they lead ("go to the , um , the green room"): a
 #: mark after one of them is a pause, and the word said again after it is said once
 _LEADING_WORDS = frozenset({"the", "a", "an", "to", "into", "onto"})  # not "go in ."
+#: words that join what follows to what went before, left with nothing after them
+_DANGLING = frozenset({"then", "and"})
 
 
 def without_pauses(words: Sequence[str]) -> list[str]:
@@ -197,7 +341,7 @@ def without_pauses(words: Sequence[str]) -> list[str]:
     either ends one); none is left at the start or the end."""
     kept: list[str] = []
     for word in words:
-        if word in lx.HESITATIONS:
+        if word in lx.HESITATIONS or word in lx.INTERJECTIONS:
             continue
         if word in CLAUSE_MARKS:
             if kept and kept[-1] in CLAUSE_MARKS:
@@ -245,19 +389,32 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     without the frames it opens with (:data:`~draggn.language.lexicon.REQUEST_FRAMES`). Their
     words ask for nothing, yet the ones the models do know are read: "red room , please & thank
     you" is "red room , please and you", and "you" sways the reading to another room."""
-    text = _COURTESY.sub("", " " + " ".join(without_pauses(words)))
-    text = _set_aside(text)
+    text = _COURTESY.sub("", _hoped_for(" " + " ".join(without_pauses(words))))
+    text = _set_aside(_THREAT.sub(" ", _IF_SO.sub(lambda m: f" if {m.group('claim')} , ", text)))
+    text = _FIRST_AFTER.sub(lambda m: f" go to {m.group('via')} , then {m.group('goal')}", text)
+    text = _IDLE_UP.sub("go", text)
+    text = _BY_USE.sub(lambda m: f"the {lx.SHAPE_USES[m.group('use')].value}", text)
+    text = _BY_MAKING.sub(lambda m: f"the {lx.SHAPE_MAKINGS[m.group('making')].value}", text)
     text = _WHERE_I_WANT.sub(lambda m: f"go to the {m.group('color')} room", text)
     text = _LAVA.sub(lambda m: f"avoid the {m.group('color')} room", text)
     left_be = _LEAVE_BE.sub("", text)
     if left_be != text:  # and what joined it to the rest: "leave it be | and go ..."
         text = re.sub(r"^ (?:,|and|but|then|\.)(?= )", "", left_be)
     text = _NEED_YOU_IN.sub("go ", text)
+    text = _BEEN.sub("go to", text)
+    text = _BEFORE_FIRST.sub(lambda m: f" {m.group('first')} , then go to {m.group('then')}", text)
+    text = _BEFORE_ROOM.sub(lambda m: f"{m.group('first')} , then go to {m.group('then')}", text)
+    text = _YOU_AND_BLOCK.sub(
+        lambda m: f"put {m.group('block')} {m.group('where')} , then go {m.group('you')}", text
+    )
+    text = _OWN_PLACE.sub(lambda m: f"put {m.group('block')} in ", text)
     text = _ON_A_ROOM.sub("in ", text)
     text = _MAKE_BE.sub(lambda m: f"put {m.group('made')} ", text)
     wished = _WISH.sub(_granting, text)
     text = wished if wished == text else _DO_IT.sub("", wished)
-    text = _REQUEST_FRAME.sub("", text)
+    text = _REQUEST_FRAME.sub("", _MIND.sub(" ", text))
+    text = _URGING.sub(lambda m: "" if says_where(text[: m.start()].split()) else m.group(0), text)
+    text = _in_english_order(text)
     text = _THERE_WITH.sub("", text)
     text = _PURPOSE.sub("", text)
     text = _SO_THAT_YOU.sub(
@@ -277,8 +434,8 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     if _ANY_COLOR.search(text):  # after a goal: the robot stays there
         text = _STAYING.sub(lambda m: "and wait there" if m.start() > 1 else m.group(0), text)
     words = text.split()
-    while words and words[-1] in CLAUSE_MARKS:  # what ended there is gone
-        words.pop()
+    while words and (words[-1] in CLAUSE_MARKS or words[-1] in _DANGLING):  # what ended
+        words.pop()  # there is gone: "1. basket into blue room 2. that's it"
     return words
 
 

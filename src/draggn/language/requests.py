@@ -65,6 +65,9 @@ _TELLERS = frozenset(
 #: words that forbid: a short clause with one ("do not , whatever happens , ...") is never
 #: taken for one that only tells
 _NEGATIONS = lx.KEEP_OUT_WORDS | {"no"}
+#: words that open a condition on the request ("if the green room is empty , go there"):
+#: such a clause tells nothing that can go unread
+_CONDITIONS = frozenset({"if", "unless", "when", "once", "whenever"})
 #: words that open a sentence or clause going on from the request before it
 _GOING_ON = frozenset({"then", "and", "also", "after", "next", "finally", "afterwards"})
 _COLORS = phrase_alternation(lx.COLOR_NAMES)
@@ -75,6 +78,15 @@ _BLOCK_NAMED = re.compile(
 _ROOM_NAMED = re.compile(rf"\b({_COLORS}) (?:{phrase_alternation(lx.ROOM_NAMES)})\b")
 #: words after which "there" is where the verb goes ("go over there", "move it there")
 _THERE_AFTER = frozenset({"over", "it", "them"})
+#: ... and after which it is the room itself ("stand in there")
+_THERE_INSIDE = frozenset({"in", "inside", "into"})
+#: words after which "it" is a room kept out of, where the story names a room and no block
+#: ("i'm vacuuming the yellow room , so stay out of it")
+_ROOM_AVOIDED = frozenset({"of", "avoid", "enter", "entering", "avoiding"})
+#: where the speaker says they are, which "me" then stands for: "i'm in the yellow room ,
+#: bring it to me"
+_WHERE_I_AM = re.compile(rf"\b(?:i'm|im|i am|i'll be|i will be) in the ({_COLORS}) room\b")
+_TO_ME = re.compile(r"\b(?:to|over to) me\b")
 
 
 def asking_part(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
@@ -102,7 +114,7 @@ def _tells(words: Sequence[str]) -> bool:
     """Whether a sentence or clause only tells (see the module docs): it asks nothing, does
     not go on from what was asked ("then west again"), and names no room, block or
     direction, or tells a story of :data:`_STORY_WORDS` words or more."""
-    if asks(words) or words[0] in _GOING_ON:
+    if asks(words) or words[0] in _GOING_ON or words[0] in _CONDITIONS:
         return False
     story = len(words) >= _STORY_WORDS and any(w in _TELLERS for w in words)
     # one word alone is kept, and read as any word is ("go up 3 steps !!! xyzzy": the model
@@ -153,10 +165,11 @@ def _from_asking_clause(sentence: list[str]) -> list[str]:
     place; else the whole sentence ("the green room , go there" needs its first clause)."""
     clauses = _split(sentence, ",")
     first = next((i for i, clause in enumerate(clauses) if asks(clause)), 0)
-    rest = clauses[first:]
+    rest = _join(clauses[first:], ",")
     if first == 0 or not all(_tells(clause) for clause in clauses[:first]):
         return sentence
-    return _join(rest, ",") if says_where(w for c in rest for w in c) else sentence
+    told = " ".join(w for clause in clauses[:first] for w in clause)
+    return rest if says_where(_with_antecedents(rest, told)) else sentence
 
 
 def _with_antecedents(words: list[str], dropped: str) -> list[str]:
@@ -174,11 +187,28 @@ def _with_antecedents(words: list[str], dropped: str) -> list[str]:
     rooms = {m.group(1) for m in _ROOM_NAMED.finditer(dropped)}
     if len(rooms) == 1:
         (color,) = rooms
-        for index, word in enumerate(result):
-            if any(w in lx.COLOR_NAMES for w in result[:index]):
-                break
-            previous = result[index - 1] if index else ""
-            if word == "there" and (previous in lx.ASK_VERBS or previous in _THERE_AFTER):
-                result[index : index + 1] = ["to", "the", color, "room"]
-                break
+        _there_as(result, color, room_for_it=not blocks)
+    speaker = _WHERE_I_AM.search(dropped)
+    if speaker is not None:  # "i'm in the yellow room , bring it to me"
+        text = _TO_ME.sub(f"to the {speaker.group(1)} room", " ".join(result))
+        result = text.split(" ")
     return result
+
+
+def _there_as(words: list[str], color: str, *, room_for_it: bool) -> None:
+    """The first "there" after a verb ("go there", "move it over there", "stand in there")
+    read as the room of ``color``, before any colour the words name; with
+    ``room_for_it``, "it" after "out of" or "avoid" too ("stay out of it")."""
+    for index, word in enumerate(words):
+        if any(w in lx.COLOR_NAMES for w in words[:index]):
+            return
+        previous = words[index - 1] if index else ""
+        if word == "there" and (previous in lx.ASK_VERBS or previous in _THERE_AFTER):
+            words[index : index + 1] = ["to", "the", color, "room"]
+            return
+        if word == "there" and previous in _THERE_INSIDE:
+            words[index : index + 1] = ["the", color, "room"]
+            return
+        if word == "it" and room_for_it and previous in _ROOM_AVOIDED:
+            words[index : index + 1] = ["the", color, "room"]
+            return

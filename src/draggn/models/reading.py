@@ -284,15 +284,17 @@ _OWN_NAMES: dict[str, str] = {
 def read_as_names(
     words: Sequence[str], vocabulary: Vocabulary
 ) -> tuple[list[str], list[Correction]]:
-    """``words`` with names of a shape, a colour or a room the vocabulary lacks read as the
-    one word the models know for it (:data:`_OWN_NAMES`), each reported. Dropped as
+    """``words`` with names of a shape, a colour or a room the vocabulary lacks (or knows
+    only as a slip: :data:`~draggn.language.lexicon.UNWRITTEN_NAMES`) read as the one word
+    the models know for it (:data:`_OWN_NAMES`), each reported. Dropped as
     unknown, the word would leave a goal that names no block or room, or one the world is
     said to lack."""
     read: list[str] = []
     corrections: list[Correction] = []
     for word in words:
         meant = _OWN_NAMES.get(word)
-        if word not in vocabulary and meant is not None and meant in vocabulary:
+        unread = word not in vocabulary or word in lx.UNWRITTEN_NAMES
+        if unread and meant is not None and meant != word and meant in vocabulary:
             corrections.append(Correction(word, meant))
             word = meant
         read.append(word)

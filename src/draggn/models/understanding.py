@@ -29,6 +29,7 @@ from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, replace
 
 from draggn.constants import Color
+from draggn.grounding.conditions import check_condition
 from draggn.grounding.identifiers import resolve_identifiers
 from draggn.grounding.mentions import (
     kept_out_colors,
@@ -38,6 +39,7 @@ from draggn.grounding.mentions import (
 )
 from draggn.grounding.positions import resolve_positions, unresolved_places
 from draggn.grounding.references import (
+    absent_blocks,
     resolve_holding,
     resolve_references,
     resolve_this_room,
@@ -140,6 +142,10 @@ def read_command(model: GroundingModel, text: str, state: State | None = None) -
     if state is None:
         return read(model, text)
     reading = read(model, text, world_words(state))
+    condition = check_condition(reading.read_words, state)
+    if condition is not None and condition.request is not None:
+        asked = Correction(" ".join(reading.read_words), " ".join(condition.request))
+        reading = rewritten(reading, condition.request, model.vocabulary, [asked])
     words, named = resolve_identifiers(reading.read_words, state)
     words, here = resolve_this_room(words, state)
     words, placed = resolve_positions(words, state)
@@ -215,6 +221,29 @@ def _telling_problem(reading: Reading) -> str | None:
         f"not a command: '{' '.join(words)}' says what is ('{' '.join(opener)} ...'), not "
         "what to do (e.g. 'put the chair in the red room')"
     )
+
+
+def _condition_problem(reading: Reading, state: State | None) -> str | None:
+    """A command that still opens with a condition once :func:`read_command` has checked
+    it (:mod:`draggn.grounding.conditions`): one that does not hold, with nothing asked
+    otherwise, is nothing to do; one of a kind the reader does not check ("unless ...",
+    "if the door is open") would be a guess. ("... but only if it takes you through a green
+    room" says the way, and is read.)"""
+    words = reading.read_words
+    if not words or words[0] not in _CONDITION_OPENERS:
+        return None
+    checked = check_condition(words, state) if state is not None else None
+    said = f"{words[0]} {checked.said}" if checked is not None else " ".join(words)
+    if checked is not None and checked.holds is False:
+        return f"nothing to do: '{said}' does not hold here, and nothing else is asked"
+    return (
+        f"not sure what to do: '{said}' is a condition the robot cannot check yet; say "
+        "what to do (e.g. 'go to the green room')"
+    )
+
+
+#: words a condition opens with
+_CONDITION_OPENERS = frozenset({"if", "unless", "whenever"})
 
 
 def _unable_problem(reading: Reading) -> str | None:
@@ -398,6 +427,7 @@ def understand(
         problem = (
             _question_problem(text, reading)
             or _telling_problem(reading)
+            or _condition_problem(reading, state)
             or _unable_problem(reading)
             or _unknown_words_problem(reading, model.vocabulary)
             or _mostly_unknown_problem(reading)
@@ -440,6 +470,7 @@ def understand(
         rooms = unknown_rooms(reading.read_words, unknown)
         if state is not None:
             rooms += unresolved_places(reading.read_words, state)
+            objects += absent_blocks(reading.read_words, state)
         results[index] = Understanding(item.text, reading, grounded, problem, objects, rooms)
     return [r for r in results if r is not None]
 
