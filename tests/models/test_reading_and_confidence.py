@@ -8,7 +8,7 @@ from dataclasses import replace
 
 import pytest
 import torch
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from draggn.errors import ModelError
@@ -239,7 +239,9 @@ def test_what_is_taken_back_is_reported(typed: str, taken_back: str, meant: str)
 )
 def test_taking_wrappers_off_never_adds_words(words: list[str]) -> None:
     """What is left is some of the words typed, in the order typed (only "I need you in"
-    brings in a word, "go", and these words cannot make it)."""
+    brings in a word, "go", and these words cannot make it; and a learner's "room red" is put
+    in the order the models know, "the red room", so it is left out here)."""
+    assume(" ".join(words).find("room red") < 0)
     kept = iter(words)
     assert all(word in kept for word in taking_back(without_wrappers(words))[0])
 

@@ -133,6 +133,26 @@ _NTH = re.compile(
     r"(?: row| side| line)?)?(?= |$)"
 )
 _ORDINALS = {"first": 0, "1st": 0, "second": 1, "2nd": 1, "third": 2, "3rd": 2, "last": -1}
+#: a room by its size, against the others or one named: "the biggest room", "the room
+#: that's larger than the green one", "the other room that is the same size as the blue one"
+_ONE_ROOM = r"(?:room|1)"
+_NAMED = rf"(?:the )?(?P<rcolor>{_COLORS})(?: room| 1)?"
+_LARGEST = re.compile(
+    rf"\bthe (?P<most>biggest|largest|widest|smallest|tiniest|littlest) {_ONE_ROOM}\b"
+)
+_COMPARED = re.compile(
+    rf"\bthe (?:other )?{_ONE_ROOM} (?:that is |that's |which is )?(?:exactly )?"
+    rf"(?:(?P<more>larger|bigger|smaller|tinier) than|(?P<same>the same size as|as big as"
+    rf"|as large as|as small as)) {_NAMED}(?= |$)"
+)
+#: a room by the colours it is not: "the room that is neither red nor blue", "the room
+#: that isn't red or blue"
+_NEITHER = re.compile(
+    rf"\bthe {_ONE_ROOM} (?:that is |that's |which is |that isn't |which isn't )?(?:neither|not)?"
+    rf" ?(?:the )?(?P<first>{_COLORS})(?: room| 1)? (?:nor|or|and not) (?:the )?"
+    rf"(?P<second>{_COLORS})(?: room| 1)?(?= |$)"
+)
+_BIGGER = frozenset({"biggest", "largest", "widest", "larger", "bigger"})
 #: "far" and the like before a side say no more than the side ("the far right room")
 _FAR = re.compile(rf"\b(?:far|very|extreme|outer|outermost) (?=(?:{_SIDE})\b)")
 
@@ -144,6 +164,9 @@ def resolve_positions(words: Sequence[str], state: State) -> tuple[list[str], li
     text = _FAR.sub("", " ".join(words))
     rewrites: list[Correction] = []
     text = _NTH.sub(lambda m: _counted_along(m, layout, rewrites), text)
+    text = _LARGEST.sub(lambda m: _by_size(m, layout, rewrites), text)
+    text = _COMPARED.sub(lambda m: _by_size(m, layout, rewrites), text)
+    text = _NEITHER.sub(lambda m: _by_colours_not(m, layout, rewrites), text)
     text = sub_in_turn(_NEXT_TO, text, lambda m, t: _beside(m, t, words, state, rewrites))
     text = _OTHER.sub(lambda m: _other_placed(m, state, rewrites), text)
     text = _PLACED.sub(lambda m: _placed(m, layout, rewrites), text)
@@ -234,6 +257,42 @@ def _counted_along(match: re.Match[str], layout: Layout, rewrites: list[Correcti
     if len(set(edges)) != len(edges) or not -len(rooms) <= index < len(rooms):
         return match.group(0)
     return the_one_room(match, [rooms[index]], layout, rewrites)
+
+
+def floor_area(room: Room) -> int:
+    """How many floor cells ``room`` has (inside its walls)."""
+    return (room.right - room.left - 1) * (room.top - room.bottom - 1)
+
+
+def _by_size(match: re.Match[str], layout: Layout, rewrites: list[Correction]) -> str:
+    """The one room of the size said: the biggest or smallest of all, or bigger, smaller
+    or the same size as the room named (not that room); as typed where none or several are."""
+    groups = match.groupdict()
+    rooms = list(layout.rooms)
+    said = groups.get("most") or groups.get("more")
+    if groups.get("rcolor"):
+        named = [r for r in rooms if r.color in COLOR_NAMES[groups["rcolor"]]]
+        if len(named) != 1:
+            return match.group(0)
+        area = floor_area(named[0])
+        rooms = [r for r in rooms if r != named[0]]
+        if groups.get("same"):
+            fits = [r for r in rooms if floor_area(r) == area]
+        elif said in _BIGGER:
+            fits = [r for r in rooms if floor_area(r) > area]
+        else:
+            fits = [r for r in rooms if floor_area(r) < area]
+    else:
+        extreme = (max if said in _BIGGER else min)(floor_area(r) for r in rooms)
+        fits = [r for r in rooms if floor_area(r) == extreme]
+    return the_one_room(match, fits, layout, rewrites)
+
+
+def _by_colours_not(match: re.Match[str], layout: Layout, rewrites: list[Correction]) -> str:
+    """ "the room that is neither red nor blue": the one room of neither colour."""
+    colours = COLOR_NAMES[match.group("first")] | COLOR_NAMES[match.group("second")]
+    rooms = [room for room in layout.rooms if room.color not in colours]
+    return the_one_room(match, rooms, layout, rewrites)
 
 
 def _placed_bare(match: re.Match[str], layout: Layout, rewrites: list[Correction]) -> str:

@@ -38,7 +38,7 @@ from draggn.constants import Color
 from draggn.errors import GroundingError
 from draggn.grounding.mentions import describe_block
 from draggn.grounding.module import BlockDescription, resolve_block
-from draggn.grounding.positions import the_one_room
+from draggn.grounding.positions import sub_in_turn, the_one_room
 from draggn.language.anchors import COLOR_WORDS, STEP_WORDS
 from draggn.language.lexicon import (
     CARRY,
@@ -201,10 +201,60 @@ def resolve_holding(words: Sequence[str], state: State) -> tuple[list[str], list
     for pattern in _HOLDING:
         text = pattern.sub(lambda m: _by_contents(m, state, rewrites), text)
     text = _IN_THE_ROOM.sub(lambda m: _by_its_room(m, state, rewrites), text)
+    text = sub_in_turn(
+        _WHERE_IT_WAS, text, lambda m, t: _as_it_was(m, t[: m.start()], state, rewrites)
+    )
+    text = _WHERE_IT_LEFT.sub(
+        lambda m: _as_it_was(m, m.group("named"), state, rewrites, into=""), text
+    )
+    text = _WHERE_YOU_WERE.sub(lambda m: _as_you_were(m, state, rewrites), text)
     text = _ASKED_WHERE.sub(lambda m: _by_contents(m, state, rewrites), text)
     text = _EMPTY.sub(lambda m: _by_emptiness(m, state, rewrites), text)
     text = _SAME_COLOR.sub(lambda m: _by_blocks_color(m, text, state, rewrites), text)
     return (text.split(" ") if text else []), rewrites
+
+
+#: where a block was when the command began: "put it back where it was", "bring it back
+#: where you found it", "carry it back to the room it started in", "its original room"
+_WHERE_IT_WAS = re.compile(
+    r"\b(?:back )?(?:to )?(?:where (?:it was|it is now|you found it|it came from|it started"
+    r"|it used to be|you got it|you picked it up)|the room (?:it|where it) (?:started|was|came"
+    r" from|began|used to be)(?: in)?|the room where (?:you picked it up|you found it|it was"
+    r"|it started)|its (?:original|old|starting|first|former) (?:room|place|spot))(?= |$)"
+)
+#: where a block named in the phrase was when the command began: "the room the backpack
+#: just left"
+_WHERE_IT_LEFT = re.compile(
+    rf"\bthe room (?P<named>the (?:[a-z]+ )?{_OBJECT}) (?:just )?(?:left|came from|was in"
+    r"|started in)(?= |$)"
+)
+#: where the robot was when the command began: "then the room you just left", "go back to
+#: where you were"
+_WHERE_YOU_WERE = re.compile(
+    r"\b(?:back )?(?:to )?(?:where you (?:were|started|began|came from)|the room you (?:just )?"
+    r"(?:left|came from|started in|were in|began in))(?= |$)"
+)
+
+
+def _as_it_was(
+    match: re.Match[str], named: str, state: State, rewrites: list[Correction], into: str = "into "
+) -> str:
+    """ "back where it was" -> "into the C room", C the room the one block ``named``
+    describes (the words before the match, or the world's only block) stands in as the
+    command begins."""
+    color = room_of_block(named.split(" "), state)
+    if color is None:
+        return match.group(0)
+    return _rewrite(match, f"{into}the {color.value} room", rewrites)
+
+
+def _as_you_were(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
+    """ "the room you just left" -> "to the C room", the robot's room as the command begins
+    (the one it left when the command's first goal took it away)."""
+    color = robots_room_color(state)
+    if color is None:
+        return match.group(0)
+    return _rewrite(match, f"to the {color.value} room", rewrites)
 
 
 def _by_blocks_color(

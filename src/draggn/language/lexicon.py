@@ -39,6 +39,31 @@ MOVE_VERBS: Bank = (
     ("make your way", 0.1),
 )
 
+
+def _shades(*names: str) -> tuple[tuple[str, float], ...]:
+    """Names of a shade of a colour ("crimson", "emerald"), read but never written into the
+    corpus (weight 0): a word the model lacks is read as the colour's own word."""
+    return tuple((name, 0.0) for name in names)
+
+
+#: names of colours and rooms in Spanish, French, Italian and German, which people new to
+#: English mix in ("go to la chambre rouge", "amarillo room go"): read as typed, never as
+#: the spelling corrector's keywords (short as they are, "roo" and "blu" would be "rojo" and
+#: "blau" before "room" and "blue")
+FOREIGN_NAMES: frozenset[str] = frozenset(
+    {"rojo", "roja", "rouge", "rosso", "rossa", "rot", "rote", "verde", "vert", "verte",
+     "grün", "gruen", "grun", "azul", "bleu", "bleue", "blau", "amarillo", "amarilla",
+     "jaune", "gelb", "giallo", "gialla", "chambre", "cuarto", "habitacion", "habitación",
+     "zimmer", "stanza"}
+)  # fmt: skip
+
+
+def _foreign(*names: str) -> tuple[tuple[str, float], ...]:
+    """Other languages' names of a colour or a room (:data:`FOREIGN_NAMES`), weight 0."""
+    assert FOREIGN_NAMES.issuperset(names)
+    return _shades(*names)
+
+
 #: direction words per movement unit; compass words are as common as relative ones
 DIRECTION_WORDS: dict[CallableUnit, Bank] = {
     CallableUnit.GO_UP: (
@@ -47,6 +72,7 @@ DIRECTION_WORDS: dict[CallableUnit, Bank] = {
         ("upward", 0.3),
         ("upwards", 0.3),
         ("northward", 0.1),
+        *_shades("northwards", "northerly", "skyward", "skywards"),
     ),
     CallableUnit.GO_DOWN: (
         ("down", 6.0),
@@ -54,9 +80,20 @@ DIRECTION_WORDS: dict[CallableUnit, Bank] = {
         ("downward", 0.3),
         ("downwards", 0.3),
         ("southward", 0.1),
+        *_shades("southwards", "southerly"),
     ),
-    CallableUnit.GO_LEFT: (("left", 6.0), ("west", 3.0), ("westward", 0.1)),
-    CallableUnit.GO_RIGHT: (("right", 6.0), ("east", 3.0), ("eastward", 0.1)),
+    CallableUnit.GO_LEFT: (
+        ("left", 6.0),
+        ("west", 3.0),
+        ("westward", 0.1),
+        *_shades("westwards", "westerly", "leftward", "leftwards"),
+    ),
+    CallableUnit.GO_RIGHT: (
+        ("right", 6.0),
+        ("east", 3.0),
+        ("eastward", 0.1),
+        *_shades("eastwards", "easterly", "rightward", "rightwards"),
+    ),
 }
 
 #: phrases that name a direction with a preposition ("to the left", "towards the north")
@@ -187,6 +224,7 @@ FILLER_WORDS: frozenset[str] = frozenset(
         "asap", "quickly", "quick", "fast", "immediately", "soon", "bot", "robot", "buddy",
         "pal", "mate", "friend", "dear", "sir", "i", "me", "i'd", "id", "i'm", "im", "lol",
         "bother", "yeah", "wish", "ideally", "hopefully", "fine", "happy", "seriously",
+        "might", "probably", "guess", "suppose", "reckon", "believe", "wrong",
     }
     | HESITATIONS
     | INTERJECTIONS
@@ -288,6 +326,9 @@ COURTESIES: tuple[str, ...] = (
     "by the time i'm back", "by the time i get back", "by the time i come back",
     "before i get back", "before i'm back", "i'm begging you", "i beg you", "i'm begging",
     "i swear", "come on", "for real", "for the love of god",
+    "i might be wrong , but", "i might be wrong but", "i could be wrong , but",
+    "i could be wrong but", "i may be wrong , but", "i may be wrong but",
+    "correct me if i'm wrong , but", "correct me if i'm wrong but",
     "how's it going", "hows it going", "how are you", "how are you doing", "what's up",
     "hope you're well", "hope you are well", "hope you're doing well",
 )  # fmt: skip
@@ -327,6 +368,8 @@ REQUEST_FRAMES: tuple[str, ...] = (
     "all i need is for you to", "all i need you to do is", "all i need is to",
     "the only thing i need from you is to", "the only thing i need is for you to",
     "what i need is for you to", "what i need you to do is",
+    "if i were you i'd", "if i were you i would", "if i were you , i'd",
+    "if i were you , i would", "if i were you",
     "please", "kindly",
 )  # fmt: skip
 
@@ -346,30 +389,6 @@ SIDE_WORDS: dict[str, tuple[str, ...]] = {
 }
 
 # -- goals ---------------------------------------------------------------------------------
-
-
-def _shades(*names: str) -> tuple[tuple[str, float], ...]:
-    """Names of a shade of a colour ("crimson", "emerald"), read but never written into the
-    corpus (weight 0): a word the model lacks is read as the colour's own word."""
-    return tuple((name, 0.0) for name in names)
-
-
-#: names of colours and rooms in Spanish, French, Italian and German, which people new to
-#: English mix in ("go to la chambre rouge", "amarillo room go"): read as typed, never as
-#: the spelling corrector's keywords (short as they are, "roo" and "blu" would be "rojo" and
-#: "blau" before "room" and "blue")
-FOREIGN_NAMES: frozenset[str] = frozenset(
-    {"rojo", "roja", "rouge", "rosso", "rossa", "rot", "rote", "verde", "vert", "verte",
-     "grün", "gruen", "grun", "azul", "bleu", "bleue", "blau", "amarillo", "amarilla",
-     "jaune", "gelb", "giallo", "gialla", "chambre", "cuarto", "habitacion", "habitación",
-     "zimmer", "stanza"}
-)  # fmt: skip
-
-
-def _foreign(*names: str) -> tuple[tuple[str, float], ...]:
-    """Other languages' names of a colour or a room (:data:`FOREIGN_NAMES`), weight 0."""
-    assert FOREIGN_NAMES.issuperset(names)
-    return _shades(*names)
 
 
 GO_TO: Bank = (

@@ -49,6 +49,9 @@ _APOSTROPHES = frozenset("'’`´")
 _BOUNDARY_RUN = re.compile(r"[,.](?:\s*[,.])*")
 _SPACES = re.compile(r"\s+")
 _A_COUPLE = re.compile(r"\ba couple(?: of)?\b")
+#: counts said as words of a group: "a single step", "a pair of steps", "a trio of steps"
+_COUNTED = {"a single": "one", "a lone": "one", "a pair of": "two", "a trio of": "three"}
+_A_GROUP = re.compile(r"\b(?:a single|a lone|a pair of|a trio of)\b")
 
 
 def phrase_alternation(phrases: Iterable[str]) -> str:
@@ -118,6 +121,7 @@ def normalize_text(text: str) -> str:
     text = _SPACES.sub(" ", text).strip()
     text = _SPLIT_NEGATION.sub(r"\1n't", text)
     text = _A_COUPLE.sub("two", text)
+    text = _A_GROUP.sub(lambda m: _COUNTED[m.group(0)], text)
     # again: a symbol dropped may have joined a count to a compass letter ("0<w" is "0w")
     return _compass_route(_strip_edge_marks(text))
 

@@ -110,7 +110,9 @@ _WHERE_I_WANT = re.compile(
 )
 #: a room as the floor a game says is lava: "green is lava , don't touch it" keeps out of it
 _LAVA = re.compile(
-    rf"(?<= )(?:the )?(?P<color>{_COLORS})(?: room)? is lava(?: ,)?"
+    rf"(?<= )(?:the )?(?P<color>{_COLORS})(?: room)? is (?:lava|off limits|off-limits"
+    r"|a no-go(?: zone| area)?|a no go(?: zone| area)?|no-go|out of bounds|forbidden"
+    r"|closed to you|not allowed)(?: ,)?"
     r"(?: (?:so )?(?:don't|dont|do not|never) (?:touch|enter|step in|go in)(?: it| there)?)?"
     r"(?= ,| \.|$)"
 )
@@ -145,6 +147,7 @@ _WAY_TO_ROOM = re.compile(
 )
 
 
+_SHAPE_NAMES = phrase_alternation(lx.SHAPE_NAMES)
 _OBJECT = phrase_alternation(lx.SHAPE_NAMES.keys() | lx.OBJECT_NAMES)
 #: a block named, or said again: "the chair", "the yellow chair", "it", "backpack"
 _A_BLOCK = rf"(?:(?:the |that |this )?(?:[a-z]+ )?(?:{_OBJECT})|it|them|that)"
@@ -280,6 +283,16 @@ _FIRST_AFTER = re.compile(
     r"|going to|go to|visiting|visit|passing through|pass through|going through|through)"
     rf" (?P<via>the (?:{_COLORS}) room)$"
 )
+#: "the same direction" as the movement before: "2 steps south , then 3 more in the same
+#: direction"; and a count said again for emphasis (", precisely 2 ,") says no more
+_SAME_WAY = re.compile(
+    r"(?<= )(?:in the same direction|the same way|in that direction)(?= ,| \.|$)"
+)
+_SAID_EXACTLY = re.compile(r" , (?:precisely|exactly|just|only) \d+(?= ,)")
+#: two blocks and where they go, with no verb or article: "backpack and bag into blue"
+_TWO_BARE = re.compile(
+    rf"^ (?P<first>{_SHAPE_NAMES}) and (?P<second>{_SHAPE_NAMES}) (?:in|into|to|inside) "
+)
 #: "make the basket be in the green room": put it there
 _MAKE_BE = re.compile(
     rf"(?<= )make (?P<made>{_A_BLOCK}) (?:be|go|end up|stay) (?=(?:in|into|inside|to) )"
@@ -301,6 +314,13 @@ def _in_english_order(text: str) -> str:
     text = _VERB_LAST.sub(lambda m: f"go to {m.group('room')}", text)
     text = _ROOM_THEN_THERE.sub(lambda m: f" go to {m.group('room')}", text)
     return _PUT_LAST.sub(lambda m: f" {m.group('verb')} {m.group('what')}", text)
+
+
+def _way_before(text: str) -> str | None:
+    """The last direction word of ``text``, if any ("south" in "2 steps south , then 3
+    more")."""
+    ways = [word for word in text.split() if word in lx.HEADING]
+    return ways[-1] if ways else None
 
 
 def _hoped_for(text: str) -> str:
@@ -426,6 +446,11 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _BLOCK_APPOSITION.sub(lambda m: f"the {m.group('color')} {m.group('shape')}", text)
     text = _CONTRAST.sub("", text)
     text = _NOT_THAT_WAY.sub("", text)
+    text = _SAID_EXACTLY.sub("", text)
+    text = _SAME_WAY.sub(lambda m: _way_before(text[: m.start()]) or m.group(0), text)
+    text = _TWO_BARE.sub(
+        lambda m: f" put the {m.group('first')} and the {m.group('second')} into ", text
+    )
     text = _TIMES.sub(lambda m: f"{m.group('way')} {_TIMES_SAID[m.group('times')]}", text)
     text = _BARE_NEGATION_MARK.sub(r"\1", re.sub(r" ,(?:\s+,)+", " ,", text))
     text = _TWO_AS_TO.sub("to", text)

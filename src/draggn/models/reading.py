@@ -273,12 +273,21 @@ def _block_follows(words: Sequence[str], start: int) -> bool:
 #: is "the backpack", "the crimson room" "the red room", "the emerald chamber" "the green
 #: room" (:data:`~draggn.language.lexicon.SHAPE_WORDS`, ``COLOR_WORDS``, ``ROOM_NOUNS``); a
 #: word of two meanings ("purple": blue or magenta) is left to the world to decide
-_OWN_NAMES: dict[str, str] = {
-    word: next(iter(meanings)).value
-    for names in (lx.SHAPE_NAMES, lx.COLOR_NAMES)
-    for word, meanings in names.items()
-    if len(meanings) == 1
-} | dict.fromkeys(lx.ROOM_NAMES - {"rooms"}, "room")
+_OWN_NAMES: dict[str, str] = (
+    {
+        word: next(iter(meanings)).value
+        for names in (lx.SHAPE_NAMES, lx.COLOR_NAMES)
+        for word, meanings in names.items()
+        if len(meanings) == 1
+    }
+    | dict.fromkeys(lx.ROOM_NAMES - {"rooms"}, "room")
+    | {
+        word: bank[0][0]  # "rightward", "easterly": the direction's own word
+        for bank in lx.DIRECTION_WORDS.values()
+        for word, weight in bank
+        if weight == 0
+    }
+)
 
 
 def read_as_names(

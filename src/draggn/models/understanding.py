@@ -47,7 +47,12 @@ from draggn.grounding.references import (
 )
 from draggn.grounding.returns import Return, come_back_step, split_return
 from draggn.language import lexicon as lx
-from draggn.language.anchors import PLURAL_STEP_NOUNS, names_any_direction, names_something
+from draggn.language.anchors import (
+    PLURAL_STEP_NOUNS,
+    STEP_NOUN_FORMS,
+    names_any_direction,
+    names_something,
+)
 from draggn.language.requests import asks
 from draggn.language.schema import (
     DESCRIPTOR_COLOR,
@@ -242,6 +247,59 @@ def _condition_problem(reading: Reading, state: State | None) -> str | None:
     )
 
 
+def _vague_count_problem(reading: Reading) -> str | None:
+    """A movement of no whole number of steps: part of one ("half a step", "a quarter of a
+    step"), or as many as the walls allow ("head east until you can't go any further", "as
+    far as you can"): the robot moves in whole steps it is told."""
+    text = " ".join(reading.read_words)
+    if (match := _PART_OF_A_STEP.search(text)) is not None:
+        return (
+            f"not understood: '{match.group(0)}' is part of a step, and the robot moves in whole "
+            "steps (say how many, e.g. 'go up 1 step')"
+        )
+    if (match := _AS_FAR_AS.search(text)) is not None:
+        return (
+            f"not understood: '{match.group(0)}' says no number of steps (say how many, e.g. "
+            "'go right 3 steps', or name the room to go to)"
+        )
+    return None
+
+
+_PART_OF_A_STEP = re.compile(
+    rf"\b(?:half|quarter|third|fraction|bit)(?: of)?(?: a| an| 1)? "
+    rf"(?:{'|'.join(sorted(STEP_NOUN_FORMS))})\b"
+)
+_AS_FAR_AS = re.compile(
+    r"\b(?:until|till|til) (?:you|u) (?:can't|cannot|can not|hit|reach|bump)\b[^,.]*"
+    r"|\bas far as (?:you|u) (?:can|could|possibly can)\b"
+)
+
+
+def _many_blocks_problem(reading: Reading) -> str | None:
+    """A command that moves more blocks at once than a goal of the models holds (two):
+    "everything", "all the blocks", "the other three blocks", or three named in a row
+    ("the chair and the bag and the basket"). Read as one or two of them, the robot would
+    move some and leave the rest."""
+    text = " ".join(reading.read_words)
+    match = _ALL_BLOCKS.search(text) or _THREE_BLOCKS.search(text)
+    if match is None:
+        return None
+    return (
+        f"not sure what to do: '{match.group(0)}' is more blocks than the robot moves in one "
+        "request; name them one or two at a time (e.g. 'put the chair and the bag in the "
+        "yellow room, then the basket')"
+    )
+
+
+_BLOCK_NOUNS = "|".join(sorted(lx.SHAPE_NAMES.keys() | {"block", "blocks", "object", "objects"}))
+_ALL_BLOCKS = re.compile(
+    r"\b(?:put|move|take|bring|carry|push|get|place|drag|shove|collect|gather|haul) "
+    r"(?:everything|every (?:block|object|item|thing|one of them)|all (?:the |of the |4 |3 )?"
+    r"(?:blocks|objects|items|things)|all of them|the other (?:2|3) (?:blocks|objects|items"
+    r"|things|ones)|the rest of (?:them|the blocks))\b"
+)
+_MENTION = rf"(?:the |a |that )?(?:[a-z]+ )?(?:{_BLOCK_NOUNS})"
+_THREE_BLOCKS = re.compile(rf"\b{_MENTION}(?: ,)? (?:and )?{_MENTION}(?: ,)? and {_MENTION}\b")
 #: words a condition opens with
 _CONDITION_OPENERS = frozenset({"if", "unless", "whenever"})
 
@@ -428,6 +486,8 @@ def understand(
             _question_problem(text, reading)
             or _telling_problem(reading)
             or _condition_problem(reading, state)
+            or _vague_count_problem(reading)
+            or _many_blocks_problem(reading)
             or _unable_problem(reading)
             or _unknown_words_problem(reading, model.vocabulary)
             or _mostly_unknown_problem(reading)
