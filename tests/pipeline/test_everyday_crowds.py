@@ -81,6 +81,19 @@ def test_what_was_finally_meant_is_done(
         ("four", "tap S 2x then A once", ["south", "south", "west"]),
         ("five", "go s then a then a", ["south", "west", "west"]),
         ("classic", "hit the A key", ["west"]),
+        ("four", "a trio of steps westward", ["west", "west", "west"]),
+        ("four", "move a single square upward, then a single square rightward", ["north", "east"]),
+        ("classic", "a lone step in the easterly direction", ["east"]),
+        (
+            "classic",
+            "a couple of steps south, precisely two, then three more in the same direction",
+            ["south"] * 5,
+        ),
+        (
+            "classic",
+            "I might be wrong, but I think you should take a single step north?",
+            ["north"],
+        ),
     ],
 )
 def test_a_movement_taken_back_or_said_again_is_taken_once(
@@ -227,6 +240,22 @@ def test_a_goal_written_as_a_state_is_read_as_its_request(typed: str, read: str)
         ("four", "go to la chambre rouge", "agentInRoom agent0 room0"),
         ("classic", "go in rojo room", "agentInRoom agent0 room0"),
         ("five", "amarillo room go", "agentInRoom agent0 room1"),
+        # rooms by size, or by the colours they are not
+        ("classic", "the biggest room, please go there", "agentInRoom agent0 room0"),
+        ("classic", "go to the room that's larger than the green one", "agentInRoom agent0 room0"),
+        ("classic", "bring the basket to the other room that is exactly the same size as the "
+         "blue one", "blockInRoom block0 room1"),
+        ("classic", "go to the room that is neither red nor blue", "agentInRoom agent0 room1"),
+        # where a block or the robot was when the command began
+        ("classic", "take the basket to the blue room, then put it back where it was",
+         "blockInRoom block0 room0"),
+        ("classic", "put the basket in the green room and then go back to the room where you "
+         "picked it up", "blockInRoom block0 room1 agentInRoom agent0 room0"),
+        ("five", "take the backpack to the magenta room, then move the bag into the room the "
+         "backpack just left", "blockInRoom block3 room4 blockInRoom block2 room2"),
+        # two blocks said bare, a way said as off limits
+        ("five", "backpack and bag into blue, then go and stand in magenta",
+         "blockInRoom block3 room3 blockInRoom block2 room3 agentInRoom agent0 room4"),
     ],
 )  # fmt: skip
 def test_what_people_hope_list_or_explain_is_done(
@@ -252,6 +281,9 @@ def test_what_people_hope_list_or_explain_is_done(
         ("four", "I'm vacuuming the yellow room, so stay out of it, but head down to red",
          "F red & G !yellow"),
         ("four", "first the yellow room you visit, then the green room", "F (yellow & F green)"),
+        ("classic", "go to red, and the green room is off limits", "F red & G !green"),
+        ("four", "head to red, but yellow is a no-go zone", "F red & G !yellow"),
+        ("classic", "go to the red room, then the room you just left", "F (red & F blue)"),
     ],
 )  # fmt: skip
 def test_orders_said_as_lists_or_with_before_hold_on_the_run(
@@ -268,6 +300,17 @@ def test_orders_said_as_lists_or_with_before_hold_on_the_run(
         ("classic", "move the object in the green room to red", "no object in the green room"),
         ("classic", "put the basket in the room above the left door", "is no one room here"),
         ("classic", "for green room you must go, no to red room enter", "cannot be reached"),
+        ("four", "take a quarter of a step north", "part of a step"),
+        ("four", "head east until you can't go any further", "no number of steps"),
+        ("classic", "go down as far as you can", "no number of steps"),
+        ("five", "collect everything into the yellow room", "more blocks than"),
+        ("five", "put the chair and the bag and the basket in the red room", "more blocks than"),
+        (
+            "five",
+            "leave the basket alone but put the other three blocks in the green room",
+            "more blocks than",
+        ),
+        ("classic", "go to the smallest room", "smallest room"),  # green and blue tie
     ],
 )
 def test_a_block_or_room_not_there_or_a_way_not_open_does_not_move_the_robot(
@@ -276,90 +319,3 @@ def test_a_block_or_room_not_there_or_a_way_not_open_does_not_move_the_robot(
     result = predictor.run(text, worlds[world])
     assert not result.success and len(result.trace) == 1
     assert said in (result.message or "")
-
-
-@pytest.mark.parametrize(
-    ("world", "text", "goal"),
-    [
-        # rooms by size, or by the colours they are not
-        ("classic", "the biggest room, please go there", "agentInRoom agent0 room0"),
-        ("classic", "go to the room that's larger than the green one", "agentInRoom agent0 room0"),
-        ("classic", "bring the basket to the other room that is exactly the same size as the "
-         "blue one", "blockInRoom block0 room1"),
-        ("classic", "go to the room that is neither red nor blue", "agentInRoom agent0 room1"),
-        # where a block or the robot was when the command began
-        ("classic", "take the basket to the blue room, then put it back where it was",
-         "blockInRoom block0 room0"),
-        ("classic", "put the basket in the green room and then go back to the room where you "
-         "picked it up", "blockInRoom block0 room1 agentInRoom agent0 room0"),
-        ("five", "take the backpack to the magenta room, then move the bag into the room the "
-         "backpack just left", "blockInRoom block3 room4 blockInRoom block2 room2"),
-        # two blocks said bare, a way said as off limits
-        ("five", "backpack and bag into blue, then go and stand in magenta",
-         "blockInRoom block3 room3 blockInRoom block2 room3 agentInRoom agent0 room4"),
-    ],
-)  # fmt: skip
-def test_rooms_by_size_or_by_what_was_are_read_in_the_world(
-    predictor: Predictor, world: str, text: str, goal: str, worlds: dict[str, State]
-) -> None:
-    result = predictor.run(text, worlds[world])
-    assert result.success, result.message
-    assert Goal.parse(goal).holds(result.final_state)
-
-
-@pytest.mark.parametrize(
-    ("world", "text", "actions"),
-    [
-        ("four", "a trio of steps westward", ["west", "west", "west"]),
-        ("four", "move a single square upward, then a single square rightward",
-         ["north", "east"]),
-        ("classic", "a lone step in the easterly direction", ["east"]),
-        ("classic", "a couple of steps south, precisely two, then three more in the same "
-         "direction", ["south"] * 5),
-        ("classic", "I might be wrong, but I think you should take a single step north?",
-         ["north"]),
-    ],
-)  # fmt: skip
-def test_counts_and_ways_said_in_words_are_taken(
-    predictor: Predictor, world: str, text: str, actions: list[str], worlds: dict[str, State]
-) -> None:
-    result = predictor.run(text, worlds[world])
-    assert result.success, result.message
-    assert [a.name.lower() for a in result.actions] == actions
-
-
-@pytest.mark.parametrize(
-    ("world", "text", "said"),
-    [
-        ("four", "take a quarter of a step north", "part of a step"),
-        ("four", "head east until you can't go any further", "no number of steps"),
-        ("classic", "go down as far as you can", "no number of steps"),
-        ("five", "collect everything into the yellow room", "more blocks than"),
-        ("five", "put the chair and the bag and the basket in the red room", "more blocks than"),
-        ("five", "leave the basket alone but put the other three blocks in the green room",
-         "more blocks than"),
-        ("classic", "go to the smallest room", "smallest room"),  # green and blue tie
-    ],
-)  # fmt: skip
-def test_no_whole_count_or_too_many_blocks_does_not_move_the_robot(
-    predictor: Predictor, world: str, text: str, said: str, worlds: dict[str, State]
-) -> None:
-    result = predictor.run(text, worlds[world])
-    assert not result.success and len(result.trace) == 1
-    assert said in (result.message or "")
-
-
-@pytest.mark.parametrize(
-    ("world", "text", "formula"),
-    [
-        ("classic", "go to red, and the green room is off limits", "F red & G !green"),
-        ("four", "head to red, but yellow is a no-go zone", "F red & G !yellow"),
-        ("classic", "go to the red room, then the room you just left", "F (red & F blue)"),
-    ],
-)
-def test_ways_kept_out_of_or_back_hold_on_the_run(
-    predictor: Predictor, world: str, text: str, formula: str, worlds: dict[str, State]
-) -> None:
-    result = predictor.run(text, worlds[world])
-    assert result.success, result.message
-    assert holds_on_run(parse_formula(formula), result.trace)

@@ -285,9 +285,7 @@ _FIRST_AFTER = re.compile(
 )
 #: "the same direction" as the movement before: "2 steps south , then 3 more in the same
 #: direction"; and a count said again for emphasis (", precisely 2 ,") says no more
-_SAME_WAY = re.compile(
-    r"(?<= )(?:in the same direction|the same way|in that direction)(?= ,| \.|$)"
-)
+_SAME_WAY = re.compile(r"(?<= )(?:in the same direction|the same way)(?= ,| \.|$)")
 _SAID_EXACTLY = re.compile(r" , (?:precisely|exactly|just|only) \d+(?= ,)")
 #: two blocks and where they go, with no verb or article: "backpack and bag into blue"
 _TWO_BARE = re.compile(

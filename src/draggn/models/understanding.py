@@ -270,7 +270,7 @@ _PART_OF_A_STEP = re.compile(
     rf"(?:{'|'.join(sorted(STEP_NOUN_FORMS))})\b"
 )
 _AS_FAR_AS = re.compile(
-    r"\b(?:until|till|til) (?:you|u) (?:can't|cannot|can not|hit|reach|bump)\b[^,.]*"
+    r"\b(?:until|till|til) (?:you|u) (?:can't|cannot|can not)\b[^,.]*"
     r"|\bas far as (?:you|u) (?:can|could|possibly can)\b"
 )
 
