@@ -298,6 +298,8 @@ def test_orders_said_as_lists_or_with_before_hold_on_the_run(
     ("world", "text", "said"),
     [
         ("classic", "move the object in the green room to red", "no object in the green room"),
+        ("five", "put the sofa and the bag in the red room", "there is no sofa here"),
+        ("five", "take the chair and the lamp to the blue room", "there is no lamp here"),
         ("classic", "put the basket in the room above the left door", "is no one room here"),
         ("classic", "for green room you must go, no to red room enter", "cannot be reached"),
         ("four", "take a quarter of a step north", "part of a step"),

@@ -87,6 +87,27 @@ def unknown_objects(tokens: Sequence[str], unknown: Container[str]) -> tuple[str
     return tuple(dict.fromkeys(found))
 
 
+def unknown_beside_blocks(tokens: Sequence[str], unknown: Container[str]) -> tuple[str, ...]:
+    """The ``unknown`` words of ``tokens`` named as a block beside one it knows, joined by
+    "and": "put the *sofa* and the bag in the red room", "the chair and the *lamp*". Alone,
+    such a word is :func:`unknown_objects`'; beside a shape the block description is that
+    shape's, and the robot would move it and say nothing of the other."""
+    found: list[str] = []
+    for index, token in enumerate(tokens):
+        if token not in unknown or index == 0 or tokens[index - 1] not in DETERMINERS:
+            continue
+        after = list(tokens[index + 1 : index + 5])
+        if after[:1] and (after[0] in SHAPE_NAMES or after[0] in OBJECT_NAMES):
+            continue  # it names the block's colour or kind: "the yelo chair"
+        before = list(tokens[max(0, index - 3) : index - 1])
+        # "the sofa and the (red) bag", "the bag and the lamp": no verb between the two
+        named_after = after[:1] == ["and"] and len(after) > 1 and after[1] in DETERMINERS
+        named_before = before[-1:] == ["and"] and len(before) > 1 and before[-2] in SHAPE_NAMES
+        if (named_after and any(w in SHAPE_NAMES for w in after[2:4])) or named_before:
+            found.append(token)
+    return tuple(dict.fromkeys(found))
+
+
 def unknown_rooms(tokens: Sequence[str], unknown: Container[str]) -> tuple[str, ...]:
     """Rooms a command names by a word the model does not know, with its room word: "the
     *white* room", "the *brown* area", "the *living* room"; or by a number ("room 9").

@@ -29,14 +29,18 @@ from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, replace
 
 from draggn.constants import Color
+from draggn.errors import GroundingError
 from draggn.grounding.conditions import check_condition
 from draggn.grounding.identifiers import resolve_identifiers
 from draggn.grounding.mentions import (
+    describe_block,
     kept_out_colors,
+    unknown_beside_blocks,
     unknown_objects,
     unknown_rooms,
     world_words,
 )
+from draggn.grounding.module import resolve_block
 from draggn.grounding.positions import resolve_positions, unresolved_places
 from draggn.grounding.references import (
     absent_blocks,
@@ -531,8 +535,22 @@ def understand(
         if state is not None:
             rooms += unresolved_places(reading.read_words, state)
             objects += absent_blocks(reading.read_words, state)
+            beside = unknown_beside_blocks(reading.read_words, unknown)
+            problem = problem or _missing_beside_problem(beside, state)
         results[index] = Understanding(item.text, reading, grounded, problem, objects, rooms)
     return [r for r in results if r is not None]
+
+
+def _missing_beside_problem(nouns: Sequence[str], state: State) -> str | None:
+    """Why a command naming a block nobody has beside one the world has ("the sofa and the
+    bag") is not carried out: the Grounding Module's word for the missing one."""
+    if not nouns:
+        return None
+    try:
+        resolve_block(describe_block((), nouns[:1]), state)
+    except GroundingError as error:
+        return str(error)
+    return None
 
 
 def _with_stated_counts(
