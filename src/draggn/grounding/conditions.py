@@ -24,6 +24,7 @@ from dataclasses import dataclass
 from draggn.errors import GroundingError
 from draggn.grounding.mentions import describe_block
 from draggn.grounding.module import resolve_block
+from draggn.grounding.references import blocks_in
 from draggn.language import lexicon as lx
 from draggn.language.normalize import phrase_alternation
 from draggn.world.objects import Block
@@ -96,7 +97,6 @@ def _split_condition(words: list[str]) -> tuple[str, list[str]]:
 def _holds(said: str, state: State) -> tuple[bool, Block | None, str | None] | None:
     """Whether ``said`` holds in ``state``, with the block and the room colour it names;
     ``None`` if it is of no kind checked here."""
-    layout = state.layout
     if match := _IN_ROOM.match(said):
         block = _block(match.group("block"), state)
         color = match.group("color")
@@ -104,11 +104,8 @@ def _holds(said: str, state: State) -> tuple[bool, Block | None, str | None] | N
         return inside, block, color
     if match := _EMPTY.match(said):
         color = match.group("color")
-        rooms = [r for r in layout.rooms if r.color in lx.COLOR_NAMES[color]]
-        if len(rooms) != 1:
-            return None
-        empty = not any(layout.room_at(b.x, b.y) == rooms[0] for b in state.blocks)
-        return empty, None, color
+        standing = blocks_in(color, state)
+        return None if standing is None else (not standing, None, color)
     if match := _THERE_IS.match(said):
         block = _block(match.group("block"), state)
         return block is not None, block, None

@@ -49,6 +49,7 @@ from draggn.language.lexicon import (
 )
 from draggn.language.normalize import phrase_alternation
 from draggn.language.spelling import Correction
+from draggn.world.objects import Block
 from draggn.world.state import State
 
 _COLOR = r"(?P<color>[a-z]+)"
@@ -282,12 +283,20 @@ def _by_emptiness(match: re.Match[str], state: State, rewrites: list[Correction]
     return the_one_room(match, rooms, state.layout, rewrites)
 
 
+def blocks_in(color_word: str, state: State) -> list[Block] | None:
+    """The blocks standing in the one room ``color_word`` names in ``state``; ``None`` if
+    it names no room or several ("pink" where a red and a magenta room are)."""
+    layout = state.layout
+    rooms = [room for room in layout.rooms if room.color in COLOR_NAMES[color_word]]
+    if len(rooms) != 1:
+        return None
+    return [block for block in state.blocks if layout.room_at(block.x, block.y) == rooms[0]]
+
+
 def _by_its_room(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
     """ "the thing in the green room" -> "the blue backpack", the one block in that room."""
-    layout = state.layout
-    rooms = [room for room in layout.rooms if room.color in COLOR_NAMES[match.group("color")]]
-    inside = [b for b in state.blocks if layout.room_at(b.x, b.y) in rooms]
-    if len(rooms) != 1 or len(inside) != 1:
+    inside = blocks_in(match.group("color"), state)
+    if inside is None or len(inside) != 1:
         return match.group(0)
     (block,) = inside
     return _rewrite(match, f"the {block.color.value} {block.shape.value}", rewrites)
@@ -297,13 +306,12 @@ def absent_blocks(words: Sequence[str], state: State) -> tuple[str, ...]:
     """Blocks named by a room no block stands in ("move the object in the green room to
     red" where the green room is empty): what the command names is not here, so the robot
     refuses rather than move the block that is."""
-    layout = state.layout
-    found: list[str] = []
-    for match in _IN_THE_ROOM.finditer(" ".join(words)):
-        rooms = [room for room in layout.rooms if room.color in COLOR_NAMES[match.group("color")]]
-        if len(rooms) == 1 and not any(layout.room_at(b.x, b.y) == rooms[0] for b in state.blocks):
-            found.append(match.group(0).removeprefix("the "))
-    return tuple(found)
+    matches = _IN_THE_ROOM.finditer(" ".join(words))
+    return tuple(
+        match.group(0).removeprefix("the ")
+        for match in matches
+        if blocks_in(match.group("color"), state) == []
+    )
 
 
 def _now(match: re.Match[str], rewrites: list[Correction]) -> str:
