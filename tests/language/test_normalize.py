@@ -56,6 +56,15 @@ def test_tokens_of_normal_text_survive_a_round_trip(text: str) -> None:
         ("press the D key", "go right"),
         ("press a 3x", "go left 3 times"),
         ("take a basket to a room", "take a basket to a room"),  # "a" is no key unpressed
+        ("d", "right"),  # a command of nothing but keys, with an "a" or a "d"
+        ("a a a", "left , left , left"),
+        ("`s` `a`", "down , left"),
+        ("w", "w"),  # up as a key, west on a compass: left for the robot to ask about
+        ("thats the room", "that's the room"),  # contractions typed without the apostrophe
+        ("the room ur in", "the room you're in"),
+        ("whatever room its in", "whatever room it's in"),
+        ("go to its room", "go to its room"),
+        ("stay outta green", "stay out of green"),
         ("w x2 , s", "west 2 , south"),  # a compass route has no "a" or "d"
         ("ｇｏ ｕｐ ３", "go up 3"),
         ("go ➡️ north 🙂", "go north"),
@@ -93,6 +102,8 @@ def test_trailing_punctuation_never_changes_the_text(command: str, tail: list[st
         ("n n e", "north , north , east"),
         ("n,n,w", "north , north , west"),
         ("e 2 then n", "east 2 , north"),
+        ("move S x3", "south 3"),  # after a verb of going
+        ("go w x2, n", "west 2 , north"),
     ],
 )
 def test_a_route_of_compass_letters_is_spelled_out(typed: str, normal: str) -> None:
@@ -101,13 +112,14 @@ def test_a_route_of_compass_letters_is_spelled_out(typed: str, normal: str) -> N
 
 @given(
     st.lists(st.sampled_from(["n", "s", "e", "w", "x2", "3", ","]), min_size=1, max_size=6),
-    st.sampled_from(["go", "the", "red", "room", "and", "please"]),
+    st.sampled_from(["the", "red", "room", "and", "please", "push"]),
 )
 def test_compass_letters_among_other_words_are_left_to_the_reader(
     letters: list[str], word: str
 ) -> None:
-    """Only a whole command of compass letters is a route: with any other word in it, "n"
-    stays the shorthand it is elsewhere ("go up n then right"), and "e" or "w" stay as typed."""
+    """Only a whole command of compass letters is a route (a verb of going may open it): with
+    any other word in it, "n" stays the shorthand it is elsewhere ("go up n then right"), and
+    "e" or "w" stay as typed."""
     text = " ".join([word, *letters])
     assert not {"north", "south", "east", "west"} & set(normalize_text(text).split())
 

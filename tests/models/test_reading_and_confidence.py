@@ -211,6 +211,21 @@ def test_what_is_taken_back_is_reported(typed: str, taken_back: str, meant: str)
 
 
 @given(
+    st.sampled_from(["left", "go up", "walk right", "south"]),
+    st.integers(1, 9),
+    st.integers(1, 9),
+    st.sampled_from(["sorry", "no", "i mean", "no wait", "oops"]),
+    st.sampled_from([",", "."]),
+)
+def test_a_count_taken_back_replaces_the_count_it_follows(
+    way: str, said: int, meant: int, mark: str, pause: str
+) -> None:
+    """ "left 2 ... sorry , 3" moves 3 steps left, whatever the way, counts and mark."""
+    typed = f"{way} {said} {pause} {mark} , {meant}".split()
+    assert taking_back(typed)[0] == f"{way} {meant}".split()
+
+
+@given(
     st.lists(
         st.sampled_from(
             [
@@ -335,6 +350,10 @@ def test_names_of_a_shape_the_vocabulary_lacks_are_read_as_the_shape(reader) -> 
          "go to blue first , then green"),
         ("go to the red room . wait there", "go to the red room . wait there"),
         ("go to the red room no the green room", "go to the red room no the green room"),
+        ("left 2 , sorry , 3", "left 3"),  # a count taken back
+        ("go down 2 , left 1 , no 2", "go down 2 , left 2"),
+        ("go up 2 , no , 1 and then left 3", "go up 1 and then left 3"),
+        ("go to the red room , no , 2 steps up", "go to the red room , no , 2 steps up"),
     ],
 )  # fmt: skip
 def test_what_is_taken_back_is_replaced_by_what_was_meant(typed: str, read: str) -> None:

@@ -94,6 +94,13 @@ def test_what_was_finally_meant_is_done(
             "I might be wrong, but I think you should take a single step north?",
             ["north"],
         ),
+        # a count taken back; keys and compass letters typed bare
+        ("classic", "go down 3... sorry, 2", ["south", "south"]),
+        ("four", "left 1, no, 3", ["west"] * 3),
+        ("five", "move S x2", ["south", "south"]),
+        ("classic", "d", ["east"]),
+        ("four", "a a", ["west", "west"]),
+        ("five", "`s` `a`", ["south", "west"]),
     ],
 )
 def test_a_movement_taken_back_or_said_again_is_taken_once(
@@ -256,6 +263,19 @@ def test_a_goal_written_as_a_state_is_read_as_its_request(typed: str, read: str)
         # two blocks said bare, a way said as off limits
         ("five", "backpack and bag into blue, then go and stand in magenta",
          "blockInRoom block3 room3 blockInRoom block2 room3 agentInRoom agent0 room4"),
+        # a block brought up, then the room "it" is in; a question, then "there"
+        ("five", "somewhere there's a backpack; go to whatever room its in",
+         "agentInRoom agent0 room2"),
+        ("five", "locate the bag and go to its room", "agentInRoom agent0 room4"),
+        ("four", "what's the room below you? head there", "agentInRoom agent0 room1"),
+        # a room between two, the robot's own typed as a phone does, a reason after
+        ("five", "take the chair to the room between the green and magenta rooms",
+         "blockInRoom block1 room3"),
+        ("classic", "carry the basket to the room ur in", "blockInRoom block0 room2"),
+        ("four", "bring the chair to the green room, it has been in red all week",
+         "blockInRoom block0 room2"),
+        ("four", "drop the chair off in the blue room, and then relax in the green room",
+         "blockInRoom block0 room3 agentInRoom agent0 room2"),
     ],
 )  # fmt: skip
 def test_what_people_hope_list_or_explain_is_done(
@@ -284,6 +304,11 @@ def test_what_people_hope_list_or_explain_is_done(
         ("classic", "go to red, and the green room is off limits", "F red & G !green"),
         ("four", "head to red, but yellow is a no-go zone", "F red & G !yellow"),
         ("classic", "go to the red room, then the room you just left", "F (red & F blue)"),
+        ("four", "pop into the green room first and when you're finished there go to the red "
+         "room", "F (green & F red)"),
+        ("classic", "visit the red room, then the green room, then go back to the former",
+         "F (red & F (green & F red))"),
+        ("five", "go to the red room but stay outta the yellow one", "F red & G !yellow"),
     ],
 )  # fmt: skip
 def test_orders_said_as_lists_or_with_before_hold_on_the_run(
@@ -312,6 +337,9 @@ def test_orders_said_as_lists_or_with_before_hold_on_the_run(
             "leave the basket alone but put the other three blocks in the green room",
             "more blocks than",
         ),
+        ("classic", "move the basket anywhere except the red room", "is no one room here"),
+        ("four", "go to the room between the green and the yellow room", "is no one room here"),
+        ("four", "why is the chair in the red room", "is a question"),
         ("classic", "go to the smallest room", "smallest room"),  # green and blue tie
     ],
 )

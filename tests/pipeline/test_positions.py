@@ -43,6 +43,9 @@ from draggn.world.generate import random_world
          "bring the basket into the green room"),
         ("four", "go to the other room on the top row", "go to the green room"),
         ("classic", "go to the other top room", "go to the green room"),
+        ("five", "go to the room between green and magenta", "go to the blue room"),
+        ("five", "put the bag in the room in between the green 1 and the magenta 1",
+         "put the bag in the blue room"),
     ],
 )  # fmt: skip
 def test_a_place_on_the_map_is_the_one_room_there(
@@ -177,6 +180,9 @@ def test_a_room_beside_another_is_the_one_room_sharing_that_wall(
         ("five", "go to the room diagonally opposite this 1"),  # none meets blue at a corner
         ("five", "put the bag in the room below the chair"),  # the chair's room is at the bottom
         ("classic", "go to the room to the left of it"),  # the basket's room spans the map
+        ("four", "go to the room between green and yellow"),  # red and blue
+        ("five", "go to the room between the red room and the green room"),  # side by side
+        ("classic", "take the basket anywhere but the red room"),  # green or blue
     ],
 )
 def test_a_room_beside_no_one_room_is_reported_not_guessed(
@@ -185,6 +191,26 @@ def test_a_room_beside_no_one_room_is_reported_not_guessed(
     words, rewrites = resolve_positions(text.split(), worlds[world])
     assert words == text.split() and rewrites == []
     assert len(unresolved_places(text.split(), worlds[world])) == 1
+
+
+@given(st.integers(0, 10_000), st.integers(2, 5), st.integers(0, 4))
+def test_anywhere_but_one_room_is_the_other_room_only_where_one_is_left(
+    seed: int, n_rooms: int, which: int
+) -> None:
+    """ "go anywhere but the C room" is the one room of another colour, if there is one
+    (and its colour names it alone); with two or more to choose from it is refused."""
+    world = random_world(random.Random(seed), n_rooms, 1)
+    rooms = world.layout.rooms
+    color = rooms[which % len(rooms)].color.value
+    text = f"go anywhere but the {color} room".split()
+    others = [room for room in rooms if room.color.value != color]
+    one = len(others) == 1 and len(world.layout.rooms_with_color(others[0].color)) == 1
+    words, _ = resolve_positions(text, world)
+    if one:
+        assert words == f"go the {others[0].color.value} room".split()
+    else:
+        assert words == text
+        assert len(unresolved_places(text, world)) == (len(others) != 1)
 
 
 @given(st.integers(0, 10_000), st.integers(2, 5))

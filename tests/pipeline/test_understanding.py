@@ -28,10 +28,17 @@ def test_real_commands_name_something(real_data_dir: Path) -> None:
 
 
 @pytest.mark.xdist_group("default_model")
-@pytest.mark.parametrize("text", ["the quick brown fox", "what is love", "go"])
-def test_nonsense_is_not_understood(predictor: Predictor, text: str) -> None:
+@pytest.mark.parametrize(
+    ("text", "said"),
+    [
+        ("the quick brown fox", "not understood"),
+        ("what is love", "is a question"),  # asked without its "?"
+        ("go", "not understood"),
+    ],
+)
+def test_nonsense_is_not_understood(predictor: Predictor, text: str, said: str) -> None:
     result = predictor.run(text, classic_state())
     assert not result.success
-    assert "not understood" in (result.message or "")
+    assert said in (result.message or "")
     assert result.actions == ()
     assert result.final_state == classic_state()

@@ -122,7 +122,8 @@ _NEXT_TO = re.compile(
 #: a room said to lie beside something that is no room the reader knows ("the room above
 #: the left door"): no one room, for the robot to refuse rather than the model to guess
 _BESIDE_ANYTHING = re.compile(
-    rf"\bthe {_ROOM} {_CLOSE}(?:(?:to|on) the )?(?:{_BESIDE}|next to|beside)(?: side)?"
+    rf"\bthe {_ROOM} {_CLOSE}(?:(?:to|on) the )?(?:{_BESIDE}|next to|beside|(?:in )?between)"
+    r"(?: side)?"
     r"(?: of| from| to)? the [a-z]+(?: [a-z]+)?"
 )
 #: the n-th room counted from a side, along a row: "the second room from the left on the
@@ -152,6 +153,21 @@ _NEITHER = re.compile(
     rf" ?(?:the )?(?P<first>{_COLORS})(?: room| 1)? (?:nor|or|and not) (?:the )?"
     rf"(?P<second>{_COLORS})(?: room| 1)?(?= |$)"
 )
+#: a room between two others: "the room between green and magenta", "the one in between
+#: the red room and the blue one"
+_BETWEEN = re.compile(
+    rf"\bthe {_ONE_ROOM} (?:that is |that's |which is |right |directly )?(?:in )?between "
+    rf"(?:the )?(?P<first>{_COLORS})(?: room| 1| one)? and (?:the )?(?P<second>{_COLORS})"
+    rf"(?: rooms?| 1| one)?(?= |$)"
+)
+#: any room but one, where to go: "anywhere other than the red room", "to any room except
+#: the green one" (not a way: "walk through any room except the blue room" keeps out of it)
+_ANYWHERE_BUT = re.compile(
+    r"\b(?:anywhere|somewhere|(?:(?<=\bto )|(?<=\bin )|(?<=into ))(?:any|some) (?:other )?"
+    r"(?:room|1))"
+    r"(?: else)? (?:other than|but|except|besides|apart from|aside from|that isn't|not)"
+    rf" (?:for )?(?:the )?(?P<first>{_COLORS})(?: room| 1| one)?(?= |$)"
+)
 _BIGGER = frozenset({"biggest", "largest", "widest", "larger", "bigger"})
 #: "far" and the like before a side say no more than the side ("the far right room")
 _FAR = re.compile(rf"\b(?:far|very|extreme|outer|outermost) (?=(?:{_SIDE})\b)")
@@ -167,6 +183,10 @@ def resolve_positions(words: Sequence[str], state: State) -> tuple[list[str], li
     text = _LARGEST.sub(lambda m: _by_size(m, layout, rewrites), text)
     text = _COMPARED.sub(lambda m: _by_size(m, layout, rewrites), text)
     text = _NEITHER.sub(lambda m: _by_colours_not(m, layout, rewrites), text)
+    text = _BETWEEN.sub(lambda m: _between(m, layout, rewrites), text)
+    text = _ANYWHERE_BUT.sub(
+        lambda m: the_one_room(m, _rooms_but(m, layout), layout, rewrites), text
+    )
     text = sub_in_turn(_NEXT_TO, text, lambda m, t: _beside(m, t, words, state, rewrites))
     text = _OTHER.sub(lambda m: _other_placed(m, state, rewrites), text)
     text = _PLACED.sub(lambda m: _placed(m, layout, rewrites), text)
@@ -295,6 +315,35 @@ def _by_colours_not(match: re.Match[str], layout: Layout, rewrites: list[Correct
     return the_one_room(match, rooms, layout, rewrites)
 
 
+def _between(match: re.Match[str], layout: Layout, rewrites: list[Correction]) -> str:
+    """ "the room between green and magenta": the one room sharing a wall with both."""
+    return the_one_room(match, _rooms_between(match, layout), layout, rewrites)
+
+
+def _rooms_between(match: re.Match[str], layout: Layout) -> list[Room]:
+    """The rooms sharing a wall with both rooms a :data:`_BETWEEN` match names, when those
+    two lie apart (none lies "between" two rooms side by side)."""
+    named = []
+    for word in (match.group("first"), match.group("second")):
+        rooms = [room for room in layout.rooms if room.color in COLOR_NAMES[word]]
+        if len(rooms) != 1:
+            return []
+        named.append(rooms[0])
+    first, second = named
+    if first == second or second in rooms_beside(first, None, layout):
+        return []
+    return [
+        room
+        for room in rooms_beside(first, None, layout)
+        if room in rooms_beside(second, None, layout)
+    ]
+
+
+def _rooms_but(match: re.Match[str], layout: Layout) -> list[Room]:
+    """The rooms of another colour than the one an :data:`_ANYWHERE_BUT` match names."""
+    return [room for room in layout.rooms if room.color not in COLOR_NAMES[match.group("first")]]
+
+
 def _placed_bare(match: re.Match[str], layout: Layout, rewrites: list[Correction]) -> str:
     """A place read only where it opens the phrase: not the end of "the top bottom room",
     which fits no place, nor "room of the bottom" in "the middle room of the bottom row"."""
@@ -312,7 +361,12 @@ def unresolved_places(words: Sequence[str], state: State) -> tuple[str, ...]:
     text = " ".join(words)
     found = list(_NEXT_TO.finditer(text))
     unresolved = [m.group(0) for m in found if _beside_room(m, text, words, state) is None]
-    read = [(m.start(), m.end()) for m in found]
+    between = [m for m in _BETWEEN.finditer(text) if len(_rooms_between(m, state.layout)) != 1]
+    unresolved += [m.group(0) for m in between]
+    unresolved += [
+        m.group(0) for m in _ANYWHERE_BUT.finditer(text) if len(_rooms_but(m, state.layout)) != 1
+    ]
+    read = [(m.start(), m.end()) for m in [*found, *between]]
     for match in _BESIDE_ANYTHING.finditer(text):
         if not any(start <= match.start() < end for start, end in read):
             unresolved.append(match.group(0))

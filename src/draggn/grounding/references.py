@@ -209,6 +209,8 @@ def resolve_holding(words: Sequence[str], state: State) -> tuple[list[str], list
         lambda m: _as_it_was(m, m.group("named"), state, rewrites, into=""), text
     )
     text = _WHERE_YOU_WERE.sub(lambda m: _as_you_were(m, state, rewrites), text)
+    text = _by_antecedent(text, state, rewrites)
+    text = sub_in_turn(_ONE_OF_THOSE, text, lambda m, t: _one_said(m, t, state, rewrites))
     text = _ASKED_WHERE.sub(lambda m: _by_contents(m, state, rewrites), text)
     text = _EMPTY.sub(lambda m: _by_emptiness(m, state, rewrites), text)
     text = _SAME_COLOR.sub(lambda m: _by_blocks_color(m, text, state, rewrites), text)
@@ -235,6 +237,69 @@ _WHERE_YOU_WERE = re.compile(
     r"\b(?:back )?(?:to )?(?:where you (?:were|started|began|came from)|the room you (?:just )?"
     r"(?:left|came from|started in|were in|began in))(?= |$)"
 )
+
+
+#: a room named by the block "it" stands for, said before: "there's a chair somewhere , go
+#: to whatever room it's in", "find the bag and go to its room"
+_ITS_ROOM = re.compile(
+    r"\b(?:(?:the|whichever|whatever|which) room (?:it is|it's|it sits)(?: (?:now|located"
+    r"|sitting|kept))? (?:in|inside)|its room|wherever it is)(?= |$)"
+)
+
+
+#: a room named earlier in the command by its place in the list: "then go back to the
+#: first of those two", "the former", "back to the second one"
+_ONE_OF_THOSE = re.compile(
+    r"\b(?:the )?(?:(?P<nth>first|second|last|latter|former)(?: (?:one|1|room))? of (?:those"
+    r"|these|them|the|both)(?: (?:two|2|three|3))?(?: rooms?)?|(?P<said>former|latter)"
+    r"|(?<=back to the )(?P<back>first|second|last)(?: (?:one|1|room))?)(?= |$)"
+)
+_NTH_SAID = {"first": 0, "former": 0, "second": 1, "last": -1, "latter": -1}
+
+
+def _one_said(match: re.Match[str], text: str, state: State, rewrites: list[Correction]) -> str:
+    """ "the first of those two" -> the room of the colour named first before it (each room
+    counted once, in the order named); as typed where too few are named."""
+    named = re.findall(rf"\b({'|'.join(sorted(COLOR_NAMES))}) room\b", text[: match.start()])
+    colors = list(dict.fromkeys(color for word in named for color in COLOR_NAMES[word]))
+    nth = _NTH_SAID[match.group("nth") or match.group("said") or match.group("back")]
+    if len(colors) < 2 or not -len(colors) <= nth < len(colors):
+        return match.group(0)
+    color = colors[nth]
+    if len(state.layout.rooms_with_color(color)) != 1:
+        return match.group(0)
+    return _rewrite(match, f"the {color.value} room", rewrites)
+
+
+#: what ends the clause that only brought a block up ("there's a chair somewhere ,")
+_CLAUSE_ENDS = frozenset({",", ".", "and", "then", "so"})
+#: verbs that move a block: a clause with one asks for something of its own
+_MOVING = frozenset(w for w, _ in CARRY) | frozenset(_BRING_VERB.split("|"))
+
+
+def _by_antecedent(text: str, state: State, rewrites: list[Correction]) -> str:
+    """ "the room it's in" -> "the C room", C the room of the one block the words before
+    describe; the clause that only brought the block up goes with it ("there's a chair
+    somewhere , go to whatever room it's in" is "go to the yellow room"). Left as typed
+    where those words name a room (the block may be on its way there: "take the chair to
+    the red room and stay in the room it's in") or no one block."""
+    match = _ITS_ROOM.search(text)
+    if match is None:
+        return text
+    words = text[: match.start()].split()
+    if any(word in ROOM_NAMES or word in COLOR_NAMES for word in words):
+        return text
+    color = room_of_block(words, state)
+    if color is None:
+        return text
+    ends = [i for i, word in enumerate(words) if word in _CLAUSE_ENDS]
+    intro = words[: ends[-1] + 1] if ends else []
+    if not intro or _MOVING.intersection(intro):
+        intro = []
+    typed = " ".join([*intro, match.group(0)]) if intro else match.group(0)
+    rewrites.append(Correction(typed, f"the {color.value} room"))
+    kept = " ".join(words[len(intro) :])
+    return f"{kept} the {color.value} room{text[match.end() :]}".strip()
 
 
 def _as_it_was(

@@ -237,6 +237,10 @@ ABBREVIATIONS: dict[str, str] = {
     "mv": "move", "gr8": "great", "da": "the", "rum": "room",
     "yel": "yellow", "ylw": "yellow", "pls": "please", "plz": "please", "ur": "your",
     "al": "to the", "la": "the", "el": "the", "le": "the",
+    # contractions typed without their apostrophe, which are no other word
+    "thats": "that's", "theres": "there's", "youre": "you're", "whats": "what's",
+    "wheres": "where's", "heres": "here's", "isnt": "isn't", "arent": "aren't",
+    "outta": "out of", "outa": "out of", "u": "you",
 }  # fmt: skip
 #: words that name a room by how it relates to others or to the run, not by what it is
 #: called ("the current room", "the previous room", "the other room"): a model may read
@@ -257,6 +261,9 @@ BESIDE_WORDS: dict[str, str] = {
     **dict.fromkeys(("above", "over", "north", "up"), "top"),
     **dict.fromkeys(("below", "under", "beneath", "underneath", "south", "down"), "bottom"),
 }
+#: common words a keyword is one letter from, which people mean as typed: "once you're
+#: *done* there" is no "one", "you can *rest* in the green room" no "west"
+NEVER_SLIPS: frozenset[str] = frozenset({"done", "rest", "resting", "gone", "none", "lone"})
 #: words that make the next word a noun: "take *the* basket", "a hop" (no verb of going)
 DETERMINERS: frozenset[str] = frozenset({"the", "a", "an", "that", "this", "my", "your"})
 #: pronouns for blocks and people: never a slip of another word ("put *them* in the blue

@@ -75,7 +75,14 @@ _COMPASS_ITEM = (
 _COUNT_FIRST = re.compile(r"(?P<count>\d+) ?(?P<direction>[a-z]+)")
 _DIRECTION_FIRST = re.compile(r"(?P<direction>[a-z]+)(?: ?x ?| )?(?P<count>\d+)?")
 _COMPASS_ROUTE = re.compile(
-    rf"^\s*{_COMPASS_ITEM}(?:(?:\s*,\s*|\s+|\s*then\s*){_COMPASS_ITEM})*\s*$"
+    rf"^\s*(?:(?:go|move|walk|head|step|run)\s+)?{_COMPASS_ITEM}"
+    rf"(?:(?:\s*,\s*|\s+|\s*then\s*){_COMPASS_ITEM})*\s*$"
+)
+#: "its" and "your" where only "it's" and "you're" make sense: "whatever room its in", "its
+#: been sitting there", "the room your in" (never "its colour", "your room")
+_ITS = re.compile(r"\bits(?= (?:in|been|at|there|here|sitting|currently|now|still)\b)")
+_YOURE = re.compile(
+    r"(?:(?<=\broom )|(?<=\bone ))your(?= (?:in|at|standing|sitting|currently|now|inside)\b)"
 )
 #: a pause between words, which joins clauses and ends no sentence: an ellipsis ("go to
 #: the... the green room"), a dash ("the red room — no, the green one", "left - no, right")
@@ -88,6 +95,8 @@ _KEY = re.compile(
 _KEY_CUE = re.compile(r"\b(?:press|pressing|tap|hit|keys?|wasd)\b")
 _PRESS = re.compile(r"\b(?:press|tap|hit)(?: the)?(?: key)? ([wasd])(?: key)?(?![\w'/])")
 _COMPASS_ONLY = re.compile(r"(?<![\w'/])[ne](?![\w'/])")
+#: a whole command of nothing but keys, quoted or not: "d", "a a a", "`w` `d`", "s, a"
+_KEYS_ONLY = re.compile(r"[\W_]*[wasd](?:[\W_]+(?:then |and )?[wasd])*[\W_]*")
 _TIMES_X = re.compile(r"\b(\d+) ?x\b")
 _SPLIT_NEGATION = re.compile(rf"\b({'|'.join(NEGATION_STEMS)})n t\b")
 #: the items of a list typed in one line: "1) go north 2) go west", "1. green room 2. red
@@ -113,6 +122,7 @@ def normalize_text(text: str) -> str:
     text = _compass_route(text)
     text = _game_keys(text)
     text = _SHORTHAND.sub(lambda m: ABBREVIATIONS[m.group(0)], text)
+    text = _ITS.sub("it's", _YOURE.sub("you're", text))
     text = _ARROW.sub(lambda m: " " if _DIRECTION.match(text, m.end()) else " to ", text)
     text = _PAUSE.sub(" , ", text)
     characters = [_replacement(text, i) for i in range(len(text))]
@@ -123,7 +133,7 @@ def normalize_text(text: str) -> str:
     text = _A_COUPLE.sub("two", text)
     text = _A_GROUP.sub(lambda m: _COUNTED[m.group(0)], text)
     # again: a symbol dropped may have joined a count to a compass letter ("0<w" is "0w")
-    return _compass_route(_strip_edge_marks(text))
+    return _keys_only(_compass_route(_strip_edge_marks(text)))
 
 
 def _list_items(text: str) -> str:
@@ -164,7 +174,8 @@ def _game_keys(text: str) -> str:
     down then down then left". Keys are read after a word of pressing ("press", "tap", "hit",
     "key"), or in a route of lone letters with an "a" or a "d" (a compass has none: "s" is
     south either way, but "w" is west on a compass). A lone letter is a key only before a
-    count, "then", "and", a mark or the end ("a basket" is no key); "3x" is "3 times"."""
+    count, "then", "and", a mark or the end ("a basket" is no key); "3x" is "3 times". A
+    command of nothing but key letters is read at the end (:func:`_keys_only`)."""
     keys = list(_KEY.finditer(text))
     cued = bool(keys) and _KEY_CUE.search(text) is not None
     route = (
@@ -177,11 +188,19 @@ def _game_keys(text: str) -> str:
     return _TIMES_X.sub(r"\1 times", text)
 
 
+def _keys_only(text: str) -> str:
+    """A command of nothing but game keys spelled out ("a a" is "left , left"), when it has
+    an "a" or a "d": "w" alone is up as a key but west on a compass, for the robot to ask."""
+    if not _KEYS_ONLY.fullmatch(text) or not re.search("[ad]", text):
+        return text
+    return " , ".join(_KEYS[key] for key in re.findall("[wasd]", text))
+
+
 def _compass_route(text: str) -> str:
-    """A whole command of compass letters spelled out: "n x3" is "north 3", "w x2, s x1"
-    is "west 2 , south 1", "2n 1e" is "north 2 , east 1", "n n e" is "north , north ,
-    east". Only a whole command of them, with a count or more than one: elsewhere "n" is
-    "and", "e" and "w" anything."""
+    """A whole command of compass letters (after a verb of going, or none) spelled out: "n
+    x3" and "move n x3" are "north 3", "w x2, s x1" is "west 2 , south 1", "2n 1e" is
+    "north 2 , east 1", "n n e" is "north , north , east". Only a whole command of them,
+    with a count or more than one: elsewhere "n" is "and", "e" and "w" anything."""
     if not _COMPASS_ROUTE.match(text):
         return text
     items = re.findall(_COMPASS_ITEM, text)

@@ -34,6 +34,12 @@ _PURPOSE = re.compile(
     r" (?:so (?:that )?(?:i|we) (?:can|could|know|see)|to help (?:me|us)|because|since)\b"
     r"[^,.]*?(?= ,| \.|$)"
 )
+#: what the user tells about a block after the request, which asks for nothing more:
+#: "bring the basket to the green room , it's been sitting in red forever"
+_TOLD_AFTER = re.compile(
+    r" , (?:it's|it has|it is|it was|it's just|they've|they have|they are|they're)"
+    r"(?: been| just| always)* [^,.]*?(?= ,| \.|$)"
+)
 #: where the robot ends up, said after a movement that says it already: "move seven steps
 #: west , so that you end up against the wall" (after "move the basket", it is the goal)
 _SO_THAT_YOU = re.compile(r"(?: ,)? so (?:that )?(?:you|it)\b[^,.]*?(?= ,| \.|$)")
@@ -51,7 +57,7 @@ _MARKS = sorted(lx.SELF_CORRECTIONS, key=len, reverse=True)
 _MARK = "|".join(r"(?: ,)? ".join(map(re.escape, m.split(" "))) for m in _MARKS)
 _CORRECTION_MARK = re.compile(
     rf"(?P<end> ,| \.)?(?P<marks> (?:{_MARK})(?:(?: ,)? (?:{_MARK}))*)(?: ,)?"
-    r" (?P<meant>(?:the )?[a-z]+(?: (?:room|1|one))?)(?= |$)"
+    r" (?P<meant>(?:the )?[a-z]+(?: (?:room|1|one))?|\d+)(?= |$)"
 )
 _COLORS = phrase_alternation(lx.COLOR_NAMES)
 _ANY_COLOR = re.compile(rf"\b(?:{_COLORS})\b")
@@ -285,6 +291,18 @@ _FIRST_AFTER = re.compile(
 )
 #: "the same direction" as the movement before: "2 steps south , then 3 more in the same
 #: direction"; and a count said again for emphasis (", precisely 2 ,") says no more
+#: the end of one errand said as a time: "once you're done there , head over to ...",
+#: "and when you've finished with that , ..." is "and then ..."
+_ONCE_DONE = re.compile(
+    r"(?: ,)?(?: and)? (?:once|when|after) (?:you're|you are|you have|you've|youve|you)"
+    r" (?:done|finished|through)(?: there| here| with that| with it| in there)?(?: ,)?(?= )"
+)
+#: staying said in words the corpus lacks, before the room to stay in: "then you can rest
+#: in the green room", "chill in the red room" (read as "wait", which it has)
+_STAY_IN = re.compile(
+    rf"(?<= )(?:{phrase_alternation(set(lx.STAYING_VERBS) - {'stay', 'wait', 'remain'})})"
+    r" (?=(?:in|inside|at) the )"
+)
 _SAME_WAY = re.compile(r"(?<= )(?:in the same direction|the same way)(?= ,| \.|$)")
 _SAID_EXACTLY = re.compile(r" , (?:precisely|exactly|just|only) \d+(?= ,)")
 #: two blocks and where they go, with no verb or article: "backpack and bag into blue"
@@ -358,8 +376,10 @@ def without_pauses(words: Sequence[str]) -> list[str]:
     the chair" is "so , the chair". A mark after a mark is one mark (a sentence's end if
     either ends one); none is left at the start or the end."""
     kept: list[str] = []
-    for word in words:
-        if word in lx.HESITATIONS or word in lx.INTERJECTIONS:
+    for index, word in enumerate(words):
+        following = words[index + 1] if index + 1 < len(words) else ""
+        # "whatever room it's in" chooses a room: no interjection before a room's noun
+        if word in lx.HESITATIONS or (word in lx.INTERJECTIONS and following not in lx.ROOM_NAMES):
             continue
         if word in CLAUSE_MARKS:
             if kept and kept[-1] in CLAUSE_MARKS:
@@ -410,7 +430,8 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _COURTESY.sub("", _hoped_for(" " + " ".join(without_pauses(words))))
     text = _set_aside(_THREAT.sub(" ", _IF_SO.sub(lambda m: f" if {m.group('claim')} , ", text)))
     text = _FIRST_AFTER.sub(lambda m: f" go to {m.group('via')} , then {m.group('goal')}", text)
-    text = _IDLE_UP.sub("go", text)
+    text = _IDLE_UP.sub("go", _ONCE_DONE.sub(" and then", text))
+    text = _STAY_IN.sub("wait ", text)
     text = _BY_USE.sub(lambda m: f"the {lx.SHAPE_USES[m.group('use')].value}", text)
     text = _BY_MAKING.sub(lambda m: f"the {lx.SHAPE_MAKINGS[m.group('making')].value}", text)
     text = _WHERE_I_WANT.sub(lambda m: f"go to the {m.group('color')} room", text)
@@ -435,6 +456,9 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _in_english_order(text)
     text = _THERE_WITH.sub("", text)
     text = _PURPOSE.sub("", text)
+    text = _TOLD_AFTER.sub(
+        lambda m: "" if says_where(text[: m.start()].split()) else m.group(0), text
+    )
     text = _SO_THAT_YOU.sub(
         lambda m: "" if says_where(text[: m.start()].split()) else m.group(0), text
     )
@@ -479,6 +503,7 @@ def taking_back(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
             continue  # "no", "sorry" alone take nothing back without a comma before
         taken = (
             _block_taken_back(text, match)
+            or _count_taken_back(text, match)
             or _room_taken_back(text, match)
             or _way_taken_back(text, match)
         )
@@ -516,6 +541,24 @@ def _room_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] 
 
 #: what opens a clause of its own in a route ("go up 2 , then left 1")
 _CLAUSE_OPENERS = frozenset({",", ".", "then", "and"})
+
+
+def _count_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:
+    """ "left 2 ... sorry , 3" is "left 3": a number alone after the mark replaces the last
+    count of the clause just before it (nothing else said there can be what it corrects)."""
+    meant = match.group("meant")
+    if not meant.isdigit() or not re.match(r" *(?:[,.]|and |then |$)", text[match.end() :]):
+        return None
+    before = text[: match.start()].split(" ")
+    start = 1 + max((i for i, w in enumerate(before) if w in _CLAUSE_OPENERS), default=-1)
+    counts = [i for i in range(start, len(before)) if before[i].isdigit()]
+    if not counts:
+        return None
+    clause = before[start:]
+    clause[counts[-1] - start] = meant
+    kept = " ".join([*before[:start], *clause]) + text[match.end() :]
+    typed = " ".join(before[start:]) + text[match.start() : match.end()]
+    return kept, Correction(typed, " ".join(clause))
 
 
 def _way_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:

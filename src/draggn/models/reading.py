@@ -72,7 +72,12 @@ def corrector_for(vocabulary: Vocabulary, world: tuple[str, ...] = ()) -> Spelli
 #: ("black" is not "back"), verbs of going, which are read as "go" instead ("went"), and
 #: verbs of what the robot cannot do ("hold" is not "gold": the command is refused)
 _PROTECTED = (
-    lx.FILLER_WORDS | lx.PRONOUNS | lx.OTHER_COLOR_WORDS | lx.GOING_VERBS | set(lx.UNABLE_VERBS)
+    lx.FILLER_WORDS
+    | lx.PRONOUNS
+    | lx.OTHER_COLOR_WORDS
+    | lx.GOING_VERBS
+    | set(lx.UNABLE_VERBS)
+    | lx.NEVER_SLIPS
 )
 
 

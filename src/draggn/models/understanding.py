@@ -198,15 +198,31 @@ def _question_problem(text: str, reading: Reading) -> str | None:
     question names is not one to go to. A request asked as a question ("could you go ...?",
     "how about the green room?", "why don't you ...?") opens with a request frame, which
     the reading has taken off, and opens with what to do."""
-    if not text.rstrip().rstrip("!").endswith("?"):
-        return None
     words = reading.read_words
+    if not text.rstrip().rstrip("!").endswith("?") and not _asked_without_mark(text, words):
+        return None
     if not words or "." in words or words[0] not in _QUESTION_OPENERS:
         return None
     return (
         f"not a command: '{text.strip()}' is a question, and the robot only carries out "
         "instructions (e.g. 'go to the red room')"
     )
+
+
+#: words that open a question asked without its "?": "why is the chair yellow"
+_WH_WORDS = frozenset({"what", "which", "who", "whose", "why", "how", "where"})
+_QUESTION_VERBS = frozenset({"is", "are", "was", "were", "does", "do", "did", "isn't"})
+
+
+def _asked_without_mark(text: str, words: Sequence[str]) -> bool:
+    """Whether ``text`` is a question typed without a "?": a question word, then a verb of
+    being or doing ("why is the chair yellow", "what's in the red room"), asking the robot
+    for nothing."""
+    typed = text.lower().split()
+    if len(typed) < 2 or (typed[0] not in _WH_WORDS and not typed[0].endswith("'s")):
+        return False
+    opened = typed[1] in _QUESTION_VERBS or typed[0].removesuffix("'s") in _WH_WORDS
+    return opened and not asks(words)
 
 
 #: where a verb opens what is asked: the start, or after a clause mark, "and", "then", "to"

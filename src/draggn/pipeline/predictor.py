@@ -538,7 +538,7 @@ def _unknown_room(steps: list[_Segment], state: State) -> GroundedStep | None:
     # "the room below this one" (grounding.positions.unresolved_places), or "white room"
     said = (
         f"'{named}' is no one room here"
-        if named.startswith("the ")
+        if named.split(" ")[0] in ("the", "anywhere", "any", "somewhere", "some")
         else f"there is no {named} here"
     )
     return _refused(
