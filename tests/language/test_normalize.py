@@ -65,6 +65,10 @@ def test_tokens_of_normal_text_survive_a_round_trip(text: str) -> None:
         ("whatever room its in", "whatever room it's in"),
         ("go to its room", "go to its room"),
         ("stay outta green", "stay out of green"),
+        ("\u2b05\ufe0f\u2b05\ufe0f\u2b07\ufe0f", "left , left , down"),  # arrows that point a way
+        ("go \u2b05\ufe0f 4\ufe0f\u20e3", "go left 4"),
+        ("\u27a1\ufe0f\u27a1\ufe0f", "right , right"),  # alone, a rightward arrow points
+        ("\U0001f7e8 chair \u2192 \U0001f7e5", "yellow chair to red"),  # ... else it is "to"
         ("w x2 , s", "west 2 , south"),  # a compass route has no "a" or "d"
         ("ｇｏ ｕｐ ３", "go up 3"),
         ("go ➡️ north 🙂", "go north"),

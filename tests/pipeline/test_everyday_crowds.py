@@ -101,6 +101,16 @@ def test_what_was_finally_meant_is_done(
         ("classic", "d", ["east"]),
         ("four", "a a", ["west", "west"]),
         ("five", "`s` `a`", ["south", "west"]),
+        # arrows, a movement said once more, a count doubled
+        (
+            "four",
+            "\N{LEFTWARDS BLACK ARROW}\N{LEFTWARDS BLACK ARROW}\N{DOWNWARDS BLACK ARROW}",
+            ["west", "west", "south"],
+        ),
+        ("classic", "go \N{DOWNWARDS BLACK ARROW}\ufe0f 2", ["south", "south"]),
+        ("classic", "walk south once and then once more", ["south", "south"]),
+        ("four", "go left 1 step. no wait, double that", ["west", "west"]),
+        ("five", "go west 1 step, then do it again", ["west", "west"]),
     ],
 )
 def test_a_movement_taken_back_or_said_again_is_taken_once(
@@ -276,6 +286,21 @@ def test_a_goal_written_as_a_state_is_read_as_its_request(typed: str, read: str)
          "blockInRoom block0 room2"),
         ("four", "drop the chair off in the blue room, and then relax in the green room",
          "blockInRoom block0 room3 agentInRoom agent0 room2"),
+        # blocks trading rooms, several at once said tersely, a learner's order
+        ("five", "swap the bag and the backpack",
+         "blockInRoom block2 room2 blockInRoom block3 room4"),
+        ("five", "switch chair with basket", "blockInRoom block1 room0 blockInRoom block0 room1"),
+        ("five", "backpack and chair both go to red",
+         "blockInRoom block3 room0 blockInRoom block1 room0"),
+        ("four", "You go green room, chair you bring to yellow room.",
+         "agentInRoom agent0 room2 blockInRoom block0 room1"),
+        ("four", "move the chair to the green room and you remain in the yellow room",
+         "blockInRoom block0 room2 agentInRoom agent0 room1"),
+        ("five", "go where bag is", "agentInRoom agent0 room4"),
+        ("four", "take the chair to bottom right and you stay in top left",
+         "blockInRoom block0 room1 agentInRoom agent0 room2"),
+        ("four", "\N{LARGE YELLOW SQUARE} chair \N{RIGHTWARDS ARROW} \N{LARGE GREEN SQUARE}",
+         "blockInRoom block0 room2"),
     ],
 )  # fmt: skip
 def test_what_people_hope_list_or_explain_is_done(
@@ -309,6 +334,8 @@ def test_what_people_hope_list_or_explain_is_done(
         ("classic", "visit the red room, then the green room, then go back to the former",
          "F (red & F (green & F red))"),
         ("five", "go to the red room but stay outta the yellow one", "F red & G !yellow"),
+        ("four", "last of all go to the red room, but before anything else visit the green room",
+         "F (green & F red)"),
     ],
 )  # fmt: skip
 def test_orders_said_as_lists_or_with_before_hold_on_the_run(
@@ -340,6 +367,10 @@ def test_orders_said_as_lists_or_with_before_hold_on_the_run(
         ("classic", "move the basket anywhere except the red room", "is no one room here"),
         ("four", "go to the room between the green and the yellow room", "is no one room here"),
         ("four", "why is the chair in the red room", "is a question"),
+        ("classic", "go down 2-3 steps", "no one number of steps"),
+        ("four", "move a step or two to the left", "no one number of steps"),
+        ("four", "push the chair through the wall into the green room", "cannot pass walls"),
+        ("four", "move the chair and the table to the blue room", "there is no table here"),
         ("classic", "go to the smallest room", "smallest room"),  # green and blue tie
     ],
 )

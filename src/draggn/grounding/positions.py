@@ -80,6 +80,12 @@ _AFTER_BARE = re.compile(
     rf"\b(?:the )?{_ROOM} (?P<place>(?:{_SIDE}) (?:{_SIDE}))(?: hand)?(?: side| corner)?"
     rf"{_WHERE}\b(?! of\b)"
 )
+#: a corner said bare, where a room is meant: "and you stay in top right", "go to bottom
+#: left" (one side alone is a way: "go to the top")
+_IN_CORNER = re.compile(
+    rf"(?:(?<=\bin )|(?<=\bto )|(?<=into ))(?:the )?(?P<place>(?:{_SIDE}) (?:{_SIDE}))"
+    r"(?: corner)?(?= ,| \.| and | then |$)"
+)
 #: "the other room on the top row", "the other top room": on that side, and not the robot's
 _OTHER = re.compile(
     rf"\bthe other (?:(?P<side>{_SIDE}) )?(?:{_ROOM}|(?P<one>{_ONE}))"
@@ -194,6 +200,7 @@ def resolve_positions(words: Sequence[str], state: State) -> tuple[list[str], li
     text = _BARE.sub(lambda m: _placed_bare(m, layout, rewrites), text)
     text = _AFTER.sub(lambda m: _placed_bare(m, layout, rewrites), text)
     text = _AFTER_BARE.sub(lambda m: _placed(m, layout, rewrites), text)
+    text = _IN_CORNER.sub(lambda m: _placed(m, layout, rewrites), text)
     return (text.split(" ") if text else []), rewrites
 
 

@@ -70,10 +70,12 @@ _BLOCK_WORDS = (
 _OBJECT = rf"(?P<object>{_BLOCK_WORDS})\b(?! floor\b)"
 #: a block as a command names it: a determiner, then its own words
 _BLOCK = rf"(?:the|that|this) {_BLOCK_WORDS}"
+#: ... or as a terse one does, perhaps without the determiner ("chair and basket to blue")
+_SOME_BLOCK = rf"(?:(?:the|that|this) )?\b{_BLOCK_WORDS}"
 _CONTENTS = [
     re.compile(rf"\bthe room (?:with|that has) the {_OBJECT} in it\b"),
     re.compile(rf"\bthe room (?:with|that has) the {_OBJECT}\b"),
-    re.compile(rf"\bthe room where the {_OBJECT} is\b"),
+    re.compile(rf"\b(?:the )?room where (?:the )?{_OBJECT} is\b"),
     re.compile(rf"\bthe room the {_OBJECT} is in\b"),
     # as people new to English say it, "the" perhaps left out: "go to room where is the
     # bag", "the room of the basket"
@@ -99,7 +101,7 @@ _HERE = [
 #: two blocks sent to one room: "take the bag and the chair to the blue room", "bring the
 #: basket and the bag here"
 _TWO_BLOCKS = re.compile(
-    rf"(?:\b(?P<verb>{_BRING_VERB}) |^)(?P<first>{_BLOCK}) and (?P<second>{_BLOCK}) "
+    rf"(?:\b(?P<verb>{_BRING_VERB}) |^)(?P<first>{_SOME_BLOCK}) and (?P<second>{_SOME_BLOCK}) "
     # with a verb first, a second may put them there ("take the basket and the bag and put
     # them in ..."); with none, a few words may say that they go ("... both need to go to")
     r"(?(verb)(?:and (?P<then>put|place|move|take|bring|push|drop|leave|set) "
@@ -116,7 +118,7 @@ _THIS_ROOM = re.compile(
     r"|(?<=to )(?:the |your )?(?:re)?spawn(?: point| room)?\b"
 )
 #: a place named by a block without the word "room": "put the backpack where the basket is"
-_WHERE = re.compile(rf"(?<!\broom )\bwhere (?P<object>{_BLOCK}) is\b")
+_WHERE = re.compile(rf"(?<!\broom )\bwhere (?P<object>{_SOME_BLOCK}) is\b")
 
 
 #: a room named by the block in it, in words a model may lack ("wherever", "same"), so read
@@ -210,6 +212,7 @@ def resolve_holding(words: Sequence[str], state: State) -> tuple[list[str], list
     )
     text = _WHERE_YOU_WERE.sub(lambda m: _as_you_were(m, state, rewrites), text)
     text = _by_antecedent(text, state, rewrites)
+    text = _SWAP.sub(lambda m: _swapped(m, state, rewrites), text)
     text = sub_in_turn(_ONE_OF_THOSE, text, lambda m, t: _one_said(m, t, state, rewrites))
     text = _ASKED_WHERE.sub(lambda m: _by_contents(m, state, rewrites), text)
     text = _EMPTY.sub(lambda m: _by_emptiness(m, state, rewrites), text)
@@ -245,6 +248,29 @@ _ITS_ROOM = re.compile(
     r"\b(?:(?:the|whichever|whatever|which) room (?:it is|it's|it sits)(?: (?:now|located"
     r"|sitting|kept))? (?:in|inside)|its room|wherever it is)(?= |$)"
 )
+
+
+#: two blocks that trade rooms: "swap the chair and the basket", "switch the bag with the
+#: backpack", "exchange the places of the chair and the bag"
+_SWAP = re.compile(
+    r"\b(?:swap|switch|exchange|trade|interchange)(?: (?:the )?(?:places|positions|rooms|spots)"
+    rf" of)? (?P<first>{_SOME_BLOCK}) (?:and|with|for) (?P<second>{_SOME_BLOCK})"
+    r"(?: (?:around|round|over|places|positions|rooms))?(?= |$)"
+)
+
+
+def _swapped(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
+    """ "swap the chair and the basket" -> "take the chair to the C room and the basket to
+    the D room": each to the room the other stands in now; as typed where either block is not
+    one block in a room its colour names alone."""
+    first, second = match.group("first"), match.group("second")
+    rooms = [room_of_block(block.split(" "), state) for block in (first, second)]
+    if None in rooms or rooms[0] == rooms[1]:
+        return match.group(0)
+    there, here = rooms[1], rooms[0]
+    assert there is not None and here is not None
+    read_as = f"take {first} to the {there.value} room and {second} to the {here.value} room"
+    return _rewrite(match, read_as, rewrites)
 
 
 #: a room named earlier in the command by its place in the list: "then go back to the
@@ -379,6 +405,34 @@ def absent_blocks(words: Sequence[str], state: State) -> tuple[str, ...]:
     )
 
 
+#: two blocks named with "and": "the chair and the table", "bag and backpack"
+_AND_BLOCKS = re.compile(
+    rf"\b(?P<first>{_SOME_BLOCK})(?: (?:to|into|in|inside) the [a-z]+ room)? and"
+    rf" (?P<second>{_SOME_BLOCK})\b"
+)
+
+
+def doubled_blocks(words: Sequence[str], state: State) -> tuple[str, ...]:
+    """The second of two blocks named with "and" (each perhaps sent to its room already:
+    "the chair to the blue room and the table to the blue room") where both descriptions fit
+    the same one block ("move the chair and the table to blue" where the chair is the only
+    block): the world lacks the second, so the robot refuses rather than move the one it
+    has."""
+    found = []
+    for match in _AND_BLOCKS.finditer(" ".join(words)):
+        try:
+            first, second = (
+                resolve_block(describe_block(match.group(name).split(" ")), state)
+                for name in ("first", "second")
+            )
+        except GroundingError:
+            continue
+        named = match.group("second").split(" ")[-1]
+        if first == second and named != match.group("first").split(" ")[-1]:
+            found.append(named)
+    return tuple(found)
+
+
 def _now(match: re.Match[str], rewrites: list[Correction]) -> str:
     """ "room right now" -> "room now": haste, not a direction."""
     rewrites.append(Correction(match.group("haste"), "now"))
@@ -441,7 +495,8 @@ def _carrying(verb: str | None) -> str:
 
 def _to_where(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
     """ "where the basket is" -> "to the C room", C the colour of the room it stands in."""
-    color = room_of_block(match.group("object").split(" ")[1:], state)
+    words = match.group("object").split(" ")
+    color = room_of_block(words[1:] if words[0] in ("the", "that", "this") else words, state)
     if color is None:
         return match.group(0)
     return _rewrite(match, f"to the {color.value} room", rewrites)

@@ -263,7 +263,9 @@ BESIDE_WORDS: dict[str, str] = {
 }
 #: common words a keyword is one letter from, which people mean as typed: "once you're
 #: *done* there" is no "one", "you can *rest* in the green room" no "west"
-NEVER_SLIPS: frozenset[str] = frozenset({"done", "rest", "resting", "gone", "none", "lone"})
+NEVER_SLIPS: frozenset[str] = frozenset(
+    {"done", "rest", "resting", "gone", "none", "lone", "lift", "lifts"}
+)
 #: words that make the next word a noun: "take *the* basket", "a hop" (no verb of going)
 DETERMINERS: frozenset[str] = frozenset({"the", "a", "an", "that", "this", "my", "your"})
 #: pronouns for blocks and people: never a slip of another word ("put *them* in the blue
@@ -549,6 +551,12 @@ OBJECT_EMOJI: dict[str, str] = {
     "\N{BASKET}": "basket", "\N{CHAIR}": "chair", "\N{SCHOOL SATCHEL}": "backpack",
     "\N{HANDBAG}": "bag", "\N{POUCH}": "bag", "\N{SHOPPING BAGS}": "bag",
     "\N{WASTEBASKET}": "bin",
+    # squares and circles of a colour stand for it ("🟨 chair → 🟥")
+    "\N{LARGE RED SQUARE}": "red", "\N{LARGE GREEN SQUARE}": "green",
+    "\N{LARGE BLUE SQUARE}": "blue", "\N{LARGE YELLOW SQUARE}": "yellow",
+    "\N{LARGE PURPLE SQUARE}": "purple", "\N{LARGE RED CIRCLE}": "red",
+    "\N{LARGE GREEN CIRCLE}": "green", "\N{LARGE BLUE CIRCLE}": "blue",
+    "\N{LARGE YELLOW CIRCLE}": "yellow", "\N{LARGE PURPLE CIRCLE}": "purple",
 }  # fmt: skip
 
 

@@ -62,6 +62,16 @@ def phrase_alternation(phrases: Iterable[str]) -> str:
 
 #: ... also glued to a number ("rm0", a room named as the world file names it)
 _SHORTHAND = re.compile(rf"(?<![\w/])(?:{phrase_alternation(ABBREVIATIONS)})(?![^\W\d]|/)")
+#: arrows that point a way: "⬅️⬅️⬇️", "go ⬅️ 4️⃣" (a rightward arrow is "to" between words:
+#: "chair → red"; it points right only in a command of arrows and counts)
+_WAY_ARROWS = {
+    **dict.fromkeys("\u2b05\u2190", "left"),
+    **dict.fromkeys("\u2b06\u2191", "up"),
+    **dict.fromkeys("\u2b07\u2193", "down"),
+}
+_RIGHT_ARROWS = "\u27a1\u2192"
+_ARROWS_ONLY = re.compile(rf"[\s\ufe0f\u20e3\d,x{''.join(_WAY_ARROWS)}{_RIGHT_ARROWS}]*")
+_WAY_ARROW = re.compile(rf"[{''.join(_WAY_ARROWS)}{_RIGHT_ARROWS}]\ufe0f?")
 #: an arrow says where something goes: "chair -> yellow room" is "chair to yellow room"
 _ARROW = re.compile(r"\s*(?:-+>|=+>|[\u2192\u27f6\u27a1\u21d2\u279c\u2794]\ufe0f?)\s*")
 #: ... except before a direction, which says the way itself: "go ➡️ north" is "go north"
@@ -123,6 +133,7 @@ def normalize_text(text: str) -> str:
     text = _game_keys(text)
     text = _SHORTHAND.sub(lambda m: ABBREVIATIONS[m.group(0)], text)
     text = _ITS.sub("it's", _YOURE.sub("you're", text))
+    text = _arrow_ways(text)
     text = _ARROW.sub(lambda m: " " if _DIRECTION.match(text, m.end()) else " to ", text)
     text = _PAUSE.sub(" , ", text)
     characters = [_replacement(text, i) for i in range(len(text))]
@@ -186,6 +197,20 @@ def _game_keys(text: str) -> str:
     text = _PRESS.sub(lambda m: f"go {_KEYS[m.group(1)]}", text)
     text = _KEY.sub(lambda m: _KEYS[m.group(1)], text)
     return _TIMES_X.sub(r"\1 times", text)
+
+
+def _arrow_ways(text: str) -> str:
+    """Arrows that point a way spelled out (:data:`_WAY_ARROWS`): "go ⬅️ 4️⃣" is "go left 4";
+    in a command of nothing but arrows and counts each is a movement of its own, a rightward
+    one too ("⬅️⬅️⬇️" is "left , left , down")."""
+    if not _WAY_ARROW.search(text):
+        return text
+    if _ARROWS_ONLY.fullmatch(text):
+        ways = {**_WAY_ARROWS, **dict.fromkeys(_RIGHT_ARROWS, "right")}
+        return _WAY_ARROW.sub(lambda m: f" , {ways[m.group(0)[0]]} ", text).strip(" ,")
+    return re.sub(
+        f"[{''.join(_WAY_ARROWS)}]\ufe0f?", lambda m: f" {_WAY_ARROWS[m.group(0)[0]]} ", text
+    )
 
 
 def _keys_only(text: str) -> str:

@@ -321,6 +321,61 @@ _DO_IT = re.compile(
 )
 
 
+#: the block first, its verb after: "basket you bring to blue room", "the bag go out to
+#: blue", "the chair must go in the yellow room"
+_A_ROOM = rf"(?:the )?(?:{_COLORS}) room"
+_BLOCK_THEN_VERB = re.compile(
+    rf"(?<= )(?P<block>(?:the )?(?:[a-z]+ )?(?:{_OBJECT})) (?:(?:you|u) )?"
+    r"(?:(?P<verb>bring|take|put|move|carry|push)|(?:must |should |has to |needs to )?go(?:es)?"
+    rf"(?: out| over| back)?) (?P<where>(?:to|in|into) {_A_ROOM})(?= ,| \.|$)"
+)
+#: the robot's own part said first, with "you", before a block's: "you go red room , basket
+#: ...": the block's first, the robot's last, where it ends up
+_YOU_FIRST = re.compile(
+    rf"^ (?:you|u) go (?:to |into |in )?(?P<room>{_A_ROOM}) ,? (?:and )?(?:then )?"
+    rf"(?P<rest>(?:take|bring|put|move|carry|push) [^.]*\b(?:{_OBJECT})\b[^.]* {_A_ROOM})$"
+)
+#: where the robot is to stay, said after a block's errand: "... and you remain in the blue
+#: room", "... , and you stay in the green room"
+_YOU_STAY = re.compile(
+    r"(?: ,)? and (?:then )?(?:you|u) (?:remain|stay|wait|be|stand|end up|finish|go)"
+    rf" (?:in|at|inside|to|into) (?P<room>{_A_ROOM})(?= ,| \.|$)"
+)
+
+
+#: words that put a clause first or last whatever its place in the command ("last of all ,
+#: end up in the green room , but before anything else , pop into the red room")
+_FIRST_MARK = re.compile(
+    r"\b(?:before anything else|before all else|first of all|first thing|to begin with"
+    r"|to start with)\b"
+)
+_LAST_MARK = re.compile(r"\b(?:last of all|lastly|last thing|at the very end|to finish)\b")
+#: what joins a clause to the one before, dropped where clauses are put in their order
+_JOINERS = re.compile(r"^(?:(?:but|and|then|so|,)\s+)+")
+
+
+def _in_said_order(text: str) -> str:
+    """``text`` with its clauses in the order their words put them: those marked first
+    (:data:`_FIRST_MARK`), then the others as typed, then those marked last, each after
+    "then"; as typed where no clause is marked."""
+    if not (_FIRST_MARK.search(text) or _LAST_MARK.search(text)):
+        return text
+    clauses: list[tuple[int, str]] = []
+    rank = 1
+    for part in re.split(r" [,.] ", text.strip()):
+        part = _JOINERS.sub("", part.strip())
+        if _FIRST_MARK.search(part):
+            rank = 0
+        elif _LAST_MARK.search(part):
+            rank = 2
+        said = _JOINERS.sub("", _LAST_MARK.sub("", _FIRST_MARK.sub("", part)).strip())
+        if said:
+            clauses.append((rank, said))
+            rank = 1
+    ordered = [said for _, said in sorted(clauses, key=lambda clause: clause[0])]
+    return " " + " , then ".join(ordered)
+
+
 def _in_english_order(text: str) -> str:
     """``text`` in the word order the models know where it is a learner's (see
     :data:`_ROOM_THEN_COLOR`, :data:`_VERB_LAST`, :data:`_PUT_LAST`, :data:`_NO_ENTER`)."""
@@ -329,6 +384,13 @@ def _in_english_order(text: str) -> str:
     # ("first the yellow room you visit": the models know "go to" best)
     text = _VERB_LAST.sub(lambda m: f"go to {m.group('room')}", text)
     text = _ROOM_THEN_THERE.sub(lambda m: f" go to {m.group('room')}", text)
+    text = _BLOCK_THEN_VERB.sub(
+        lambda m: f"{m.group('verb') or 'take'} {m.group('block')} {m.group('where')}", text
+    )
+    stay = _YOU_STAY.search(text)
+    if stay is not None and re.search(rf"\b(?:{_OBJECT})\b", text[: stay.start()]):
+        text = text[: stay.start()] + f" , then go to {stay.group('room')}" + text[stay.end() :]
+    text = _YOU_FIRST.sub(lambda m: f" {m.group('rest')} , then go to {m.group('room')}", text)
     return _PUT_LAST.sub(lambda m: f" {m.group('verb')} {m.group('what')}", text)
 
 
@@ -337,6 +399,46 @@ def _way_before(text: str) -> str | None:
     more")."""
     ways = [word for word in text.split() if word in lx.HEADING]
     return ways[-1] if ways else None
+
+
+#: the last movement said once more: "walk south twice and then one more time", "go west 1
+#: step , then do it again" (the reader has made "one" the number 1 by then)
+_AGAIN = re.compile(
+    r"(?: ,| and| then| \.)+(?: (?:do|go|repeat) (?:it|that|the same))?"
+    r" (?:1 more time|1 time more|once more|1 more|again)(?= ,| \.|$)"
+)
+#: the last count doubled: "go 2 steps south ... no wait , double that"
+_DOUBLED = re.compile(
+    r"(?: ,| \.)(?: (?:no|wait|actually|sorry|,))* (?:double that|double it|make it double"
+    r"|twice that(?: many)?|twice as many)(?= ,| \.|$)"
+)
+
+
+def _once_more(match: re.Match[str], text: str) -> str:
+    """What :data:`_AGAIN` stands for: the movement before it said again, as many steps as
+    one doing of it took ("south 2 times" was two doings of one step, "west 2 steps" one of
+    two); as typed if no movement comes before."""
+    before = text[: match.start()].split()
+    ways = [i for i, word in enumerate(before) if word in lx.HEADING]
+    if not ways:
+        return match.group(0)
+    way = ways[-1]
+    near = before[max(0, way - 3) : way + 3]
+    counts = [word for word in near if word.isdigit()]
+    times = "times" in near or "time" in near
+    steps = "1" if times or not counts else counts[-1]
+    return f" , then {before[way]} {steps}"
+
+
+def _doubled(match: re.Match[str], text: str) -> str:
+    """ "go 2 steps south , no wait , double that" is "go 4 steps south": the last count
+    before it doubled; as typed if none."""
+    before = text[: match.start()].split()
+    counts = [i for i, word in enumerate(before) if word.isdigit()]
+    if not counts:
+        return match.group(0)
+    before[counts[-1]] = str(2 * int(before[counts[-1]]))
+    return " " + " ".join(before)
 
 
 def _hoped_for(text: str) -> str:
@@ -430,6 +532,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _COURTESY.sub("", _hoped_for(" " + " ".join(without_pauses(words))))
     text = _set_aside(_THREAT.sub(" ", _IF_SO.sub(lambda m: f" if {m.group('claim')} , ", text)))
     text = _FIRST_AFTER.sub(lambda m: f" go to {m.group('via')} , then {m.group('goal')}", text)
+    text = _in_said_order(text)
     text = _IDLE_UP.sub("go", _ONCE_DONE.sub(" and then", text))
     text = _STAY_IN.sub("wait ", text)
     text = _BY_USE.sub(lambda m: f"the {lx.SHAPE_USES[m.group('use')].value}", text)
@@ -474,6 +577,9 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
         lambda m: f" put the {m.group('first')} and the {m.group('second')} into ", text
     )
     text = _TIMES.sub(lambda m: f"{m.group('way')} {_TIMES_SAID[m.group('times')]}", text)
+    text = _AGAIN.sub(lambda m: _once_more(m, text), text)
+    if (doubled := _DOUBLED.search(text)) is not None:
+        text = _doubled(doubled, text) + text[doubled.end() :]
     text = _BARE_NEGATION_MARK.sub(r"\1", re.sub(r" ,(?:\s+,)+", " ,", text))
     text = _TWO_AS_TO.sub("to", text)
     text = _SHAPE_IN_TWO.sub(lambda m: m.group(0).replace(" ", ""), text)

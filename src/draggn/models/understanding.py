@@ -44,6 +44,7 @@ from draggn.grounding.module import resolve_block
 from draggn.grounding.positions import resolve_positions, unresolved_places
 from draggn.grounding.references import (
     absent_blocks,
+    doubled_blocks,
     resolve_holding,
     resolve_references,
     resolve_this_room,
@@ -277,6 +278,11 @@ def _vague_count_problem(reading: Reading) -> str | None:
             f"not understood: '{match.group(0)}' is part of a step, and the robot moves in whole "
             "steps (say how many, e.g. 'go up 1 step')"
         )
+    if (match := _a_range(text)) is not None:
+        return (
+            f"not sure how far: '{match.group(0)}' says no one number of steps (say how many, "
+            "e.g. 'go right 2 steps')"
+        )
     if (match := _AS_FAR_AS.search(text)) is not None:
         return (
             f"not understood: '{match.group(0)}' says no number of steps (say how many, e.g. "
@@ -289,6 +295,28 @@ _PART_OF_A_STEP = re.compile(
     rf"\b(?:half|quarter|third|fraction|bit)(?: of)?(?: a| an| 1)? "
     rf"(?:{'|'.join(sorted(STEP_NOUN_FORMS))})\b"
 )
+_STEPS = "|".join(sorted(STEP_NOUN_FORMS))
+#: a count said as a range: "2-3 steps" (the reader has "2 3 steps"), "a step or two", "1 or
+#: 2 steps" ("a few steps" says no number at all: :func:`_count_problem`)
+_A_RANGE = re.compile(
+    rf"\b(?P<low>\d+|a|an) (?:(?:or|to) )?(?P<high>\d+) (?:{_STEPS})\b"
+    rf"|\b(?:a|an|1) (?:{_STEPS}) or (?:\d+|so|more)\b"
+)
+
+
+def _a_range(text: str) -> re.Match[str] | None:
+    """The first count of :data:`_A_RANGE` in ``text`` that is a range: "2 3 steps" and "2
+    or 4 steps" rise ("six five units", as the paper's data has it, is a slip, not a range)."""
+    for match in _A_RANGE.finditer(text):
+        low, high = match.group("low"), match.group("high")
+        if low is None or not low.isdigit():
+            return match
+        rise = int(high) - int(low)
+        if rise > 0 and (rise <= 2 or " or " in match.group(0) or " to " in match.group(0)):
+            return match
+    return None
+
+
 _AS_FAR_AS = re.compile(
     r"\b(?:until|till|til) (?:you|u) (?:can't|cannot|can not)\b[^,.]*"
     r"|\bas far as (?:you|u) (?:can|could|possibly can)\b"
@@ -328,7 +356,8 @@ def _unable_problem(reading: Reading) -> str | None:
     """Something the robot cannot do, asked by its verb (:data:`~draggn.language.lexicon.
     UNABLE_VERBS`: "open the door to the green room", "pick up the basket and hold it"): the
     room or block it names is not a goal, and acting on the rest would be a guess. "Hold on"
-    only asks to wait."""
+    only asks to wait. Nor can it go through or over a wall ("lift the chair over the wall
+    into the yellow room")."""
     words = reading.read_words
     for index, word in enumerate(words):
         opens = index == 0 or words[index - 1] in _VERB_OPENERS
@@ -338,7 +367,16 @@ def _unable_problem(reading: Reading) -> str | None:
                 f"cannot do: the robot cannot {lx.UNABLE_VERBS[word]} ('{word}'); it can go "
                 "to rooms, take steps and push blocks (e.g. 'push the basket into the red room')"
             )
+    if (wall := _THROUGH_A_WALL.search(" ".join(words))) is not None:
+        return (
+            f"cannot do: '{wall.group(0)}': the robot cannot pass walls, nor lift a block "
+            "over one; it goes from room to room through the doors"
+        )
     return None
+
+
+#: a way through or over a wall, which no robot or block can take
+_THROUGH_A_WALL = re.compile(r"\b(?:over|through|thru) (?:the |a )?walls?\b")
 
 
 def _unknown_words_problem(reading: Reading, vocabulary: Vocabulary) -> str | None:
@@ -552,6 +590,7 @@ def understand(
             rooms += unresolved_places(reading.read_words, state)
             objects += absent_blocks(reading.read_words, state)
             beside = unknown_beside_blocks(reading.read_words, unknown)
+            beside += doubled_blocks(reading.read_words, state)
             problem = problem or _missing_beside_problem(beside, state)
         results[index] = Understanding(item.text, reading, grounded, problem, objects, rooms)
     return [r for r in results if r is not None]
