@@ -174,6 +174,9 @@ _ANYWHERE_BUT = re.compile(
     r"(?: else)? (?:other than|but|except|besides|apart from|aside from|that isn't|not)"
     rf" (?:for )?(?:the )?(?P<first>{_COLORS})(?: room| 1| one)?(?= |$)"
 )
+#: the words every phrase :func:`unresolved_places` reports opens with: "the room below
+#: this one", "anywhere but the red room" (so it can be told from a room's name, "white room")
+PLACE_OPENERS = frozenset({"the", "anywhere", "any", "somewhere", "some"})
 _BIGGER = frozenset({"biggest", "largest", "widest", "larger", "bigger"})
 #: "far" and the like before a side say no more than the side ("the far right room")
 _FAR = re.compile(rf"\b(?:far|very|extreme|outer|outermost) (?=(?:{_SIDE})\b)")
@@ -189,7 +192,9 @@ def resolve_positions(words: Sequence[str], state: State) -> tuple[list[str], li
     text = _LARGEST.sub(lambda m: _by_size(m, layout, rewrites), text)
     text = _COMPARED.sub(lambda m: _by_size(m, layout, rewrites), text)
     text = _NEITHER.sub(lambda m: _by_colours_not(m, layout, rewrites), text)
-    text = _BETWEEN.sub(lambda m: _between(m, layout, rewrites), text)
+    text = _BETWEEN.sub(
+        lambda m: the_one_room(m, _rooms_between(m, layout), layout, rewrites), text
+    )
     text = _ANYWHERE_BUT.sub(
         lambda m: the_one_room(m, _rooms_but(m, layout), layout, rewrites), text
     )
@@ -248,6 +253,13 @@ def _placed(match: re.Match[str], layout: Layout, rewrites: list[Correction]) ->
     return the_one_room(match, rooms, layout, rewrites)
 
 
+def room_named(color_word: str, layout: Layout) -> Room | None:
+    """The one room of ``layout`` that a colour word names; ``None`` for none or several
+    ("pink" where a red and a magenta room are)."""
+    rooms = [room for room in layout.rooms if room.color in COLOR_NAMES[color_word]]
+    return rooms[0] if len(rooms) == 1 else None
+
+
 def the_one_room(
     match: re.Match[str], rooms: Sequence[Room], layout: Layout, rewrites: list[Correction]
 ) -> str:
@@ -298,11 +310,11 @@ def _by_size(match: re.Match[str], layout: Layout, rewrites: list[Correction]) -
     rooms = list(layout.rooms)
     said = groups.get("most") or groups.get("more")
     if groups.get("rcolor"):
-        named = [r for r in rooms if r.color in COLOR_NAMES[groups["rcolor"]]]
-        if len(named) != 1:
+        named = room_named(groups["rcolor"], layout)
+        if named is None:
             return match.group(0)
-        area = floor_area(named[0])
-        rooms = [r for r in rooms if r != named[0]]
+        area = floor_area(named)
+        rooms = [r for r in rooms if r != named]
         if groups.get("same"):
             fits = [r for r in rooms if floor_area(r) == area]
         elif said in _BIGGER:
@@ -322,22 +334,14 @@ def _by_colours_not(match: re.Match[str], layout: Layout, rewrites: list[Correct
     return the_one_room(match, rooms, layout, rewrites)
 
 
-def _between(match: re.Match[str], layout: Layout, rewrites: list[Correction]) -> str:
-    """ "the room between green and magenta": the one room sharing a wall with both."""
-    return the_one_room(match, _rooms_between(match, layout), layout, rewrites)
-
-
 def _rooms_between(match: re.Match[str], layout: Layout) -> list[Room]:
-    """The rooms sharing a wall with both rooms a :data:`_BETWEEN` match names, when those
-    two lie apart (none lies "between" two rooms side by side)."""
-    named = []
-    for word in (match.group("first"), match.group("second")):
-        rooms = [room for room in layout.rooms if room.color in COLOR_NAMES[word]]
-        if len(rooms) != 1:
-            return []
-        named.append(rooms[0])
-    first, second = named
-    if first == second or second in rooms_beside(first, None, layout):
+    """The rooms sharing a wall with both rooms a :data:`_BETWEEN` match names ("the room
+    between green and magenta"), when those two lie apart (none lies "between" two rooms side
+    by side)."""
+    first, second = (room_named(match.group(name), layout) for name in ("first", "second"))
+    if first is None or second is None or first == second:
+        return []
+    if second in rooms_beside(first, None, layout):
         return []
     return [
         room
@@ -486,8 +490,7 @@ def _reference_room(
             return None
         color = named[-1]
     if color:
-        rooms = [r for r in layout.rooms if r.color in COLOR_NAMES[color]]
-        return rooms[0] if len(rooms) == 1 else None
+        return room_named(color, layout)
     reference = match.group("whose") or match.group("reference") or ""
     blocks = match.group("it") or match.group("its") or match.group("whose")
     if blocks or re.search(r"\bit(?:'s| is)\b", reference):

@@ -38,7 +38,7 @@ from draggn.constants import Color
 from draggn.errors import GroundingError
 from draggn.grounding.mentions import describe_block
 from draggn.grounding.module import BlockDescription, resolve_block
-from draggn.grounding.positions import sub_in_turn, the_one_room
+from draggn.grounding.positions import room_named, sub_in_turn, the_one_room
 from draggn.language.anchors import COLOR_WORDS, STEP_WORDS
 from draggn.language.lexicon import (
     CARRY,
@@ -264,11 +264,9 @@ def _swapped(match: re.Match[str], state: State, rewrites: list[Correction]) -> 
     the D room": each to the room the other stands in now; as typed where either block is not
     one block in a room its colour names alone."""
     first, second = match.group("first"), match.group("second")
-    rooms = [room_of_block(block.split(" "), state) for block in (first, second)]
-    if None in rooms or rooms[0] == rooms[1]:
+    here, there = (room_of_block(block.split(" "), state) for block in (first, second))
+    if here is None or there is None or here == there:
         return match.group(0)
-    there, here = rooms[1], rooms[0]
-    assert there is not None and here is not None
     read_as = f"take {first} to the {there.value} room and {second} to the {here.value} room"
     return _rewrite(match, read_as, rewrites)
 
@@ -300,7 +298,7 @@ def _one_said(match: re.Match[str], text: str, state: State, rewrites: list[Corr
 #: what ends the clause that only brought a block up ("there's a chair somewhere ,")
 _CLAUSE_ENDS = frozenset({",", ".", "and", "then", "so"})
 #: verbs that move a block: a clause with one asks for something of its own
-_MOVING = frozenset(w for w, _ in CARRY) | frozenset(_BRING_VERB.split("|"))
+_MOVING = frozenset(_BRING_VERB.split("|"))
 
 
 def _by_antecedent(text: str, state: State, rewrites: list[Correction]) -> str:
@@ -322,8 +320,7 @@ def _by_antecedent(text: str, state: State, rewrites: list[Correction]) -> str:
     intro = words[: ends[-1] + 1] if ends else []
     if not intro or _MOVING.intersection(intro):
         intro = []
-    typed = " ".join([*intro, match.group(0)]) if intro else match.group(0)
-    rewrites.append(Correction(typed, f"the {color.value} room"))
+    rewrites.append(Correction(" ".join([*intro, match.group(0)]), f"the {color.value} room"))
     kept = " ".join(words[len(intro) :])
     return f"{kept} the {color.value} room{text[match.end() :]}".strip()
 
@@ -377,11 +374,10 @@ def _by_emptiness(match: re.Match[str], state: State, rewrites: list[Correction]
 def blocks_in(color_word: str, state: State) -> list[Block] | None:
     """The blocks standing in the one room ``color_word`` names in ``state``; ``None`` if
     it names no room or several ("pink" where a red and a magenta room are)."""
-    layout = state.layout
-    rooms = [room for room in layout.rooms if room.color in COLOR_NAMES[color_word]]
-    if len(rooms) != 1:
+    room = room_named(color_word, state.layout)
+    if room is None:
         return None
-    return [block for block in state.blocks if layout.room_at(block.x, block.y) == rooms[0]]
+    return [block for block in state.blocks if state.layout.room_at(block.x, block.y) == room]
 
 
 def _by_its_room(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
@@ -495,8 +491,7 @@ def _carrying(verb: str | None) -> str:
 
 def _to_where(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
     """ "where the basket is" -> "to the C room", C the colour of the room it stands in."""
-    words = match.group("object").split(" ")
-    color = room_of_block(words[1:] if words[0] in ("the", "that", "this") else words, state)
+    color = room_of_block(match.group("object").split(" "), state)  # "the" describes nothing
     if color is None:
         return match.group(0)
     return _rewrite(match, f"to the {color.value} room", rewrites)

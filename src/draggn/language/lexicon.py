@@ -266,6 +266,9 @@ BESIDE_WORDS: dict[str, str] = {
 NEVER_SLIPS: frozenset[str] = frozenset(
     {"done", "rest", "resting", "gone", "none", "lone", "lift", "lifts"}
 )
+#: the words a question opens with ("why is the chair yellow", "what's the room under
+#: you?"); "what's" and the like are these with "'s"
+QUESTION_WORDS: frozenset[str] = frozenset({"what", "which", "who", "whose", "why", "how", "where"})
 #: words that make the next word a noun: "take *the* basket", "a hop" (no verb of going)
 DETERMINERS: frozenset[str] = frozenset({"the", "a", "an", "that", "this", "my", "your"})
 #: pronouns for blocks and people: never a slip of another word ("put *them* in the blue

@@ -70,8 +70,11 @@ _WAY_ARROWS = {
     **dict.fromkeys("\u2b07\u2193", "down"),
 }
 _RIGHT_ARROWS = "\u27a1\u2192"
-_ARROWS_ONLY = re.compile(rf"[\s\ufe0f\u20e3\d,x{''.join(_WAY_ARROWS)}{_RIGHT_ARROWS}]*")
-_WAY_ARROW = re.compile(rf"[{''.join(_WAY_ARROWS)}{_RIGHT_ARROWS}]\ufe0f?")
+#: ... and every arrow's way, where a command is nothing but arrows and counts
+_EVERY_ARROW_WAY = {**_WAY_ARROWS, **dict.fromkeys(_RIGHT_ARROWS, "right")}
+_ARROWS_ONLY = re.compile(rf"[\s\ufe0f\u20e3\d,x{''.join(_EVERY_ARROW_WAY)}]*")
+_ANY_ARROW = re.compile(rf"[{''.join(_EVERY_ARROW_WAY)}]\ufe0f?")
+_POINTING_ARROW = re.compile(rf"[{''.join(_WAY_ARROWS)}]\ufe0f?")
 #: an arrow says where something goes: "chair -> yellow room" is "chair to yellow room"
 _ARROW = re.compile(r"\s*(?:-+>|=+>|[\u2192\u27f6\u27a1\u21d2\u279c\u2794]\ufe0f?)\s*")
 #: ... except before a direction, which says the way itself: "go ➡️ north" is "go north"
@@ -203,14 +206,11 @@ def _arrow_ways(text: str) -> str:
     """Arrows that point a way spelled out (:data:`_WAY_ARROWS`): "go ⬅️ 4️⃣" is "go left 4";
     in a command of nothing but arrows and counts each is a movement of its own, a rightward
     one too ("⬅️⬅️⬇️" is "left , left , down")."""
-    if not _WAY_ARROW.search(text):
+    if not _ANY_ARROW.search(text):
         return text
     if _ARROWS_ONLY.fullmatch(text):
-        ways = {**_WAY_ARROWS, **dict.fromkeys(_RIGHT_ARROWS, "right")}
-        return _WAY_ARROW.sub(lambda m: f" , {ways[m.group(0)[0]]} ", text).strip(" ,")
-    return re.sub(
-        f"[{''.join(_WAY_ARROWS)}]\ufe0f?", lambda m: f" {_WAY_ARROWS[m.group(0)[0]]} ", text
-    )
+        return _ANY_ARROW.sub(lambda m: f" , {_EVERY_ARROW_WAY[m.group(0)[0]]} ", text).strip(" ,")
+    return _POINTING_ARROW.sub(lambda m: f" {_WAY_ARROWS[m.group(0)[0]]} ", text)
 
 
 def _keys_only(text: str) -> str:

@@ -289,8 +289,6 @@ _FIRST_AFTER = re.compile(
     r"|going to|go to|visiting|visit|passing through|pass through|going through|through)"
     rf" (?P<via>the (?:{_COLORS}) room)$"
 )
-#: "the same direction" as the movement before: "2 steps south , then 3 more in the same
-#: direction"; and a count said again for emphasis (", precisely 2 ,") says no more
 #: the end of one errand said as a time: "once you're done there , head over to ...",
 #: "and when you've finished with that , ..." is "and then ..."
 _ONCE_DONE = re.compile(
@@ -303,6 +301,8 @@ _STAY_IN = re.compile(
     rf"(?<= )(?:{phrase_alternation(set(lx.STAYING_VERBS) - {'stay', 'wait', 'remain'})})"
     r" (?=(?:in|inside|at) the )"
 )
+#: "the same direction" as the movement before: "2 steps south , then 3 more in the same
+#: direction"; and a count said again for emphasis (", precisely 2 ,") says no more
 _SAME_WAY = re.compile(r"(?<= )(?:in the same direction|the same way)(?= ,| \.|$)")
 _SAID_EXACTLY = re.compile(r" , (?:precisely|exactly|just|only) \d+(?= ,)")
 #: two blocks and where they go, with no verb or article: "backpack and bag into blue"
@@ -523,6 +523,12 @@ def _set_aside(text: str) -> str:
     return rest if says_where(rest.split()) else text
 
 
+def _after_where(pattern: re.Pattern[str], text: str) -> str:
+    """``text`` without the matches of ``pattern`` that follow words saying where to go
+    (they ask for nothing more: ". go", ", it's been there for ages"); others are kept."""
+    return pattern.sub(lambda m: "" if says_where(text[: m.start()].split()) else m.group(0), text)
+
+
 def without_wrappers(words: Sequence[str]) -> list[str]:
     """``words`` without the thanks and conditions a request is wrapped in
     (:data:`~draggn.language.lexicon.COURTESIES`, with the "and" or comma joining them) and
@@ -555,16 +561,11 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     wished = _WISH.sub(_granting, text)
     text = wished if wished == text else _DO_IT.sub("", wished)
     text = _REQUEST_FRAME.sub("", _MIND.sub(" ", text))
-    text = _URGING.sub(lambda m: "" if says_where(text[: m.start()].split()) else m.group(0), text)
+    text = _after_where(_URGING, text)
     text = _in_english_order(text)
     text = _THERE_WITH.sub("", text)
     text = _PURPOSE.sub("", text)
-    text = _TOLD_AFTER.sub(
-        lambda m: "" if says_where(text[: m.start()].split()) else m.group(0), text
-    )
-    text = _SO_THAT_YOU.sub(
-        lambda m: "" if says_where(text[: m.start()].split()) else m.group(0), text
-    )
+    text = _after_where(_SO_THAT_YOU, _after_where(_TOLD_AFTER, text))
     text = _SAYINGS.sub(lambda m: lx.SAYINGS[m.group(0)], text)
     text = _WHICH_IS.sub("", text)
     text = _APPOSITION.sub("", text)

@@ -62,11 +62,8 @@ _TELLERS = frozenset(
         "his", "her", "their", "someone", "somebody",
     }
 )  # fmt: skip
-#: words a question opens with: a question asks the robot for nothing it can do, but it
-#: may name what "there" or "it" is in the request after it
-_QUESTION_WORDS = frozenset(
-    {"what", "what's", "which", "where", "where's", "who", "whose", "why", "how"}
-)
+#: the words a question opens with, as a sentence's first word ("what", "what's")
+_ASKING_OPENERS = lx.QUESTION_WORDS | {"what's", "where's"}
 #: words that forbid: a short clause with one ("do not , whatever happens , ...") is never
 #: taken for one that only tells
 _NEGATIONS = lx.KEEP_OUT_WORDS | {"no"}
@@ -122,7 +119,9 @@ def _tells(words: Sequence[str]) -> bool:
     if asks(words) or words[0] in _GOING_ON or words[0] in _CONDITIONS:
         return False
     story = len(words) >= _STORY_WORDS and any(w in _TELLERS for w in words)
-    story = story or words[0] in _QUESTION_WORDS  # "what's the room under you ? go there"
+    # a question asks for nothing the robot can do, but may name what "there" is after it
+    # ("what's the room under you ? go there")
+    story = story or words[0] in _ASKING_OPENERS
     # one word alone is kept, and read as any word is ("go up 3 steps !!! xyzzy": the model
     # lacks it, and the robot says so); so is a short clause that forbids ("do not , ...")
     short = len(words) > 1 and not _names_a_place(words) and not _NEGATIONS.intersection(words)

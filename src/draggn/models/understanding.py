@@ -187,10 +187,9 @@ def text_problem(text: object) -> str | None:
 
 
 #: words a question opens with ("what colour is the room you're in?")
-_QUESTION_OPENERS = frozenset((
-    "what", "which", "who", "whose", "why", "when", "how", "where", "is", "are", "am", "was",
-    "were", "do", "does", "did", "has", "have",
-))  # fmt: skip
+_QUESTION_OPENERS = lx.QUESTION_WORDS | {
+    "when", "is", "are", "am", "was", "were", "do", "does", "did", "has", "have",
+}  # fmt: skip
 
 
 def _question_problem(text: str, reading: Reading) -> str | None:
@@ -210,19 +209,20 @@ def _question_problem(text: str, reading: Reading) -> str | None:
     )
 
 
-#: words that open a question asked without its "?": "why is the chair yellow"
-_WH_WORDS = frozenset({"what", "which", "who", "whose", "why", "how", "where"})
+#: verbs that follow a question word in a question asked without its "?": "why is the
+#: chair yellow"
 _QUESTION_VERBS = frozenset({"is", "are", "was", "were", "does", "do", "did", "isn't"})
 
 
 def _asked_without_mark(text: str, words: Sequence[str]) -> bool:
-    """Whether ``text`` is a question typed without a "?": a question word, then a verb of
-    being or doing ("why is the chair yellow", "what's in the red room"), asking the robot
-    for nothing."""
+    """Whether ``text`` is a question typed without a "?": it opens with a question word
+    ("why is the chair yellow", "what's in the red room"), asking the robot for nothing."""
     typed = text.lower().split()
-    if len(typed) < 2 or (typed[0] not in _WH_WORDS and not typed[0].endswith("'s")):
+    if len(typed) < 2:
         return False
-    opened = typed[1] in _QUESTION_VERBS or typed[0].removesuffix("'s") in _WH_WORDS
+    first = typed[0].removesuffix("'s")
+    # a question word, with or without its "'s"; or another word's "'s" before a verb
+    opened = first in lx.QUESTION_WORDS or (first != typed[0] and typed[1] in _QUESTION_VERBS)
     return opened and not asks(words)
 
 

@@ -29,6 +29,7 @@ from draggn.constants import Color, CommandKind, Outcome
 from draggn.errors import DraggnError, GroundingError, ModelError
 from draggn.grounding import describe_block, ground_step, resolve_block
 from draggn.grounding.mentions import kept_out_colors, loose_room_words
+from draggn.grounding.positions import PLACE_OPENERS
 from draggn.grounding.temporal import bind_formula
 from draggn.language.anchors import COLOR_WORDS, ROOM_WORDS, STEP_WORDS, names_a_block
 from draggn.language.lexicon import COLOR_NAMES, KEEP_OUT_WORDS
@@ -538,7 +539,7 @@ def _unknown_room(steps: list[_Segment], state: State) -> GroundedStep | None:
     # "the room below this one" (grounding.positions.unresolved_places), or "white room"
     said = (
         f"'{named}' is no one room here"
-        if named.split(" ")[0] in ("the", "anywhere", "any", "somewhere", "some")
+        if named.split(" ")[0] in PLACE_OPENERS
         else f"there is no {named} here"
     )
     return _refused(
