@@ -148,7 +148,7 @@ def test_pictures_of_objects_are_their_words_and_arrows_say_to(typed: str, norma
         ("1. green room 2. red room", "green room , then red room"),
         ("1) go north 2 steps 2) then west 1", "go north 2 steps , then west 1"),
         ("1/ south 2/ south 3/ south", "south , then south , then south"),
-        ("todo: (a) visit red (b) visit green", "todo , visit red , then visit green"),
+        ("todo: (a) visit red (b) visit green", "visit red , then visit green"),
         ("Step 1 - go up. Step 2 - go left.", "go up . then go left"),
         ("step one: go up; step two: go left", "go up , then go left"),
     ],
@@ -183,3 +183,18 @@ def test_numbers_that_count_no_list_from_the_start_stay_counts(typed: str) -> No
 def test_every_item_of_a_numbered_list_is_kept_in_its_order(items: list[str]) -> None:
     typed = " ".join(f"{n}) {item}" for n, item in enumerate(items, start=1))
     assert normalize_text(typed).split(" , then ") == items
+
+
+@pytest.mark.parametrize(
+    ("typed", "normal"),
+    [
+        ("[ ] visit red [ ] visit green", "visit red , then visit green"),
+        ("- [x] go up 1 - [ ] go left 2", "go up 1 , then go left 2"),
+        ("TODO: [ ] robot in red [ ] chair in yellow", "robot in red , then chair in yellow"),
+        ("steps: west, south", "west , south"),
+        ("Plan: go to the red room", "go to the red room"),
+        ("go to [the] red room", "go to the red room"),
+    ],
+)
+def test_a_checklist_and_a_heading_are_read_as_what_they_list(typed: str, normal: str) -> None:
+    assert normalize_text(typed) == normal

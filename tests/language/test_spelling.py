@@ -261,3 +261,55 @@ def test_sounds_are_only_heard_in_a_users_command() -> None:
     corpus = SpellingCorrector(VOCABULARY, KEYWORDS, KEYWORD_SENSES, keep_english_words=False)
     words = ["go", "to", "the", "blew", "room"]
     assert corpus.correct(words)[0] == words
+
+
+def _texted_by_scan(corrector: SpellingCorrector, word: str) -> list[str]:
+    """The reference for texted words: every known word scanned for the same first letter
+    and consonants (doubled ones once), most preferred first."""
+    vowels = set("aeiou")
+
+    def consonants(w: str) -> str:
+        kept = [c for c in w if c not in vowels]
+        return "".join(c for i, c in enumerate(kept) if not i or c != kept[i - 1])
+
+    if len(word) < 3 or vowels & set(word[:-1]) or len(consonants(word)) < 2:
+        return []
+    alike = [w for w in corrector.known if w[0] == word[0] and consonants(w) == consonants(word)]
+    return sorted(alike, key=lambda w: (w not in corrector.keywords, corrector._rank[w]))
+
+
+@given(st.text(alphabet="bcdfghlmnprstwyae", min_size=1, max_size=7))
+def test_a_texted_word_is_the_first_known_word_of_its_consonants(word: str) -> None:
+    """The texted-word lookup agrees with a plain scan of every known word: nothing where
+    the scan finds nothing, else the scan's first word (or nothing, where words of different
+    meaning tie or the typed word is the commoner English word)."""
+    if word in CORRECTOR.known:
+        return
+    texted = CORRECTOR._texted(word)
+    found = _texted_by_scan(CORRECTOR, word)
+    if not found:
+        assert texted is None
+    else:
+        assert texted in (None, found[0])
+
+
+@pytest.mark.parametrize(
+    ("typed", "read"),
+    [("grn", "green"), ("ylw", "yellow"), ("mgnta", "magenta"), ("chr", "chair"),
+     ("bskt", "basket"), ("sth", "south"), ("nrth", "north"), ("bckpck", "backpack")],
+)  # fmt: skip
+def test_words_texted_without_vowels_are_read(typed: str, read: str) -> None:
+    assert CORRECTOR.correct_word(typed) == read
+
+
+def test_two_texted_letters_are_read_only_along_a_route() -> None:
+    assert CORRECTOR.correct(["go", "green", "then", "rd"])[0] == ["go", "green", "then", "red"]
+    assert CORRECTOR.correct(["go", "rd", "now"])[0] == ["go", "rd", "now"]
+
+
+@pytest.mark.parametrize(
+    "tokens",
+    [["it's", "cold", "in", "here"], ["for", "a", "test", "run"], ["so", "cold", "today"]],
+)
+def test_an_english_word_that_describes_is_no_keyword(tokens: list[str]) -> None:
+    assert CORRECTOR.correct(tokens) == (tokens, [])

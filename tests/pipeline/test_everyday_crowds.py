@@ -111,6 +111,11 @@ def test_what_was_finally_meant_is_done(
         ("classic", "walk south once and then once more", ["south", "south"]),
         ("four", "go left 1 step. no wait, double that", ["west", "west"]),
         ("five", "go west 1 step, then do it again", ["west", "west"]),
+        # texted, a count said again in anger, a real word no slip of a way
+        ("classic", "go dwn 3x thn rite 1x", ["south", "south", "south", "east"]),
+        ("four", "GO WEST TWICE. TWO. WEST.", ["west", "west"]),
+        ("classic", "for a test run, go south 2 times", ["south", "south"]),
+        ("classic", "steps: `south`, `south`", ["south", "south"]),
     ],
 )
 def test_a_movement_taken_back_or_said_again_is_taken_once(
@@ -301,6 +306,46 @@ def test_a_goal_written_as_a_state_is_read_as_its_request(typed: str, read: str)
          "blockInRoom block0 room1 agentInRoom agent0 room2"),
         ("four", "\N{LARGE YELLOW SQUARE} chair \N{RIGHTWARDS ARROW} \N{LARGE GREEN SQUARE}",
          "blockInRoom block0 room2"),
+        # every block at once, to one room or each to the room of its colour
+        ("five", "move every block into the green room",
+         "blockInRoom block0 room2 blockInRoom block1 room2 blockInRoom block2 room2 "
+         "blockInRoom block3 room2"),
+        ("five", "collect everything into the yellow room",
+         "blockInRoom block0 room1 blockInRoom block1 room1 blockInRoom block2 room1 "
+         "blockInRoom block3 room1"),
+        ("five", "put each object in the room of its own colour",
+         "blockInRoom block0 room0 blockInRoom block1 room1 blockInRoom block2 room2 "
+         "blockInRoom block3 room3"),
+        ("four", "put all the blocks in the blue room", "blockInRoom block0 room3"),
+        # where things should end, said as a wish, an outcome or a checklist
+        ("classic", "I'd like to see you in the green room", "agentInRoom agent0 room1"),
+        ("five", "we'd love to see the chair and the bag together in the red room",
+         "blockInRoom block1 room0 blockInRoom block2 room0"),
+        ("classic", "in the end, you and the basket should both be in the blue room",
+         "agentInRoom agent0 room2 blockInRoom block0 room2"),
+        ("four", "the best outcome would be you in green with the chair in blue",
+         "agentInRoom agent0 room2 blockInRoom block0 room3"),
+        ("four", "the yellow room is where you should be", "agentInRoom agent0 room1"),
+        ("classic", "what we need is for the basket to be in the green room",
+         "blockInRoom block0 room1"),
+        ("classic", "I guess the basket should go to green, could you move it there?",
+         "blockInRoom block0 room1"),
+        ("five", "the backpack should be sitting in the room of the same colour",
+         "blockInRoom block3 room3"),
+        ("four", "TODO: [ ] robot in yellow [ ] chair in blue",
+         "agentInRoom agent0 room1 blockInRoom block0 room3"),
+        # someone else's wish, a feeling, the block left when the others are set aside
+        ("four", "my uncle wants to read in the green room, so please take the chair up there",
+         "blockInRoom block0 room2"),
+        ("classic", "it's so cold in here, go to the red room", "agentInRoom agent0 room0"),
+        ("five", "not the bag, not the backpack, not the chair: take the other block to the "
+         "blue room", "blockInRoom block0 room3"),
+        # texted without vowels, a learner's "room of"
+        ("five", "go 2 mgnta rm", "agentInRoom agent0 room4"),
+        ("classic", "take the bskt to grn", "blockInRoom block0 room1"),
+        ("classic", "you go to room of green please", "agentInRoom agent0 room1"),
+        ("four", "go to any room except blue, green or yellow", "agentInRoom agent0 room0"),
+        ("classic", "go to a room that isn't blue and isn't red", "agentInRoom agent0 room1"),
     ],
 )  # fmt: skip
 def test_what_people_hope_list_or_explain_is_done(
@@ -336,6 +381,11 @@ def test_what_people_hope_list_or_explain_is_done(
         ("five", "go to the red room but stay outta the yellow one", "F red & G !yellow"),
         ("four", "last of all go to the red room, but before anything else visit the green room",
          "F (green & F red)"),
+        ("classic", "go 2 grn b4 red", "F (green & F red)"),
+        ("four", "go ylw thn grn", "F (yellow & F green)"),
+        ("four", "ideally you'd visit the red room first and go to green after that",
+         "F (red & F green)"),
+        ("four", "first check on the red room, then head to green", "F (red & F green)"),
     ],
 )  # fmt: skip
 def test_orders_said_as_lists_or_with_before_hold_on_the_run(
@@ -357,7 +407,13 @@ def test_orders_said_as_lists_or_with_before_hold_on_the_run(
         ("four", "take a quarter of a step north", "part of a step"),
         ("four", "head east until you can't go any further", "no number of steps"),
         ("classic", "go down as far as you can", "no number of steps"),
-        ("five", "collect everything into the yellow room", "more blocks than"),
+        ("five", "put all of them in the yellow room", "more blocks than"),
+        (
+            "five",
+            "not the basket, not the chair: put the other block in the red room",
+            "not sure which block 'the other block' is",
+        ),
+        ("four", "go to any room except blue or green", "is no one room here"),
         ("five", "put the chair and the bag and the basket in the red room", "more blocks than"),
         (
             "five",

@@ -169,14 +169,18 @@ _BETWEEN = re.compile(
 #: any room but one, where to go: "anywhere other than the red room", "to any room except
 #: the green one" (not a way: "walk through any room except the blue room" keeps out of it)
 _ANYWHERE_BUT = re.compile(
-    r"\b(?:anywhere|somewhere|(?:(?<=\bto )|(?<=\bin )|(?<=into ))(?:any|some) (?:other )?"
+    r"\b(?:anywhere|somewhere|(?:(?<=\bto )|(?<=\bin )|(?<=into ))(?:any|some|a) (?:other )?"
     r"(?:room|1))"
-    r"(?: else)? (?:other than|but|except|besides|apart from|aside from|that isn't|not)"
-    rf" (?:for )?(?:the )?(?P<first>{_COLORS})(?: room| 1| one)?(?= |$)"
+    r"(?: else)? (?:other than|but|except|besides|apart from|aside from|that isn't|that is not"
+    r"|which isn't|not)"
+    rf" (?:for )?(?P<colours>(?:the )?(?:{_COLORS})(?: room| 1| one)?"
+    # ... or several: "except blue , green or yellow", "that isn't blue and isn't red"
+    rf"(?:(?: ,)? (?:or|nor|and|and not|and isn't|and is not|or not|,)(?: the)? (?:{_COLORS})"
+    r"(?: room| 1| one)?)*)(?= |$)"
 )
 #: the words every phrase :func:`unresolved_places` reports opens with: "the room below
 #: this one", "anywhere but the red room" (so it can be told from a room's name, "white room")
-PLACE_OPENERS = frozenset({"the", "anywhere", "any", "somewhere", "some"})
+PLACE_OPENERS = frozenset({"the", "a", "anywhere", "any", "somewhere", "some"})
 _BIGGER = frozenset({"biggest", "largest", "widest", "larger", "bigger"})
 #: "far" and the like before a side say no more than the side ("the far right room")
 _FAR = re.compile(rf"\b(?:far|very|extreme|outer|outermost) (?=(?:{_SIDE})\b)")
@@ -351,8 +355,10 @@ def _rooms_between(match: re.Match[str], layout: Layout) -> list[Room]:
 
 
 def _rooms_but(match: re.Match[str], layout: Layout) -> list[Room]:
-    """The rooms of another colour than the one an :data:`_ANYWHERE_BUT` match names."""
-    return [room for room in layout.rooms if room.color not in COLOR_NAMES[match.group("first")]]
+    """The rooms of another colour than those an :data:`_ANYWHERE_BUT` match names."""
+    words = match.group("colours").split(" ")
+    named = {colour for word in words for colour in COLOR_NAMES.get(word, ())}
+    return [room for room in layout.rooms if room.color not in named]
 
 
 def _placed_bare(match: re.Match[str], layout: Layout, rewrites: list[Correction]) -> str:

@@ -92,9 +92,14 @@ _BRING_VERB = f"{_CARRY_VERB}|get|grab"
 #: over here", "bring me the basket", "take the basket to me")
 _HERE = [
     re.compile(
-        rf"\b(?P<verb>{_BRING_VERB}) (?P<object>{_BLOCK}) (?:over )?(?:here|to me|for me)\b"
+        rf"\b(?P<verb>{_BRING_VERB}) (?P<object>{_BLOCK}) (?:over )?(?:here|to me|for me"
+        r"|(?:right )?where you are(?: standing)?(?: right)?(?: now)?)\b"
     ),
-    re.compile(rf"\b(?P<verb>{_BRING_VERB}) me (?P<object>{_BLOCK})\b"),
+    # (not where a room follows: "bring me the basket to the red room" is to that room)
+    re.compile(
+        rf"\b(?P<verb>{_BRING_VERB}) me (?P<object>{_BLOCK})\b"
+        r"(?! (?:to|into|in|inside) the [a-z]+ room\b)"
+    ),
     # the command's first words: its verb was one the model has no word for ("fetch")
     re.compile(rf"^(?P<verb>)(?P<object>{_BLOCK}) (?:over )?(?:here|to me|for me)\b"),
 ]
@@ -146,7 +151,7 @@ _EMPTY = re.compile(
 _SAME_COLOR = re.compile(
     r"\b(?:the room (?:that's|that is|which is|of|with|in) the same colou?r as "
     rf"(?:it|(?P<object>{_BLOCK}))|its (?:own |matching )?colou?r(?:ed)? room"
-    r"|the room of its (?:own )?colou?r|the room that matches it)\b"
+    r"|the room of (?:its (?:own )?|the same )colou?r(?! as)|the room that matches it)\b"
 )
 #: a question about where a block is, then "go there": "where's the basket ? go to that
 #: room" goes to the basket's room
@@ -213,6 +218,7 @@ def resolve_holding(words: Sequence[str], state: State) -> tuple[list[str], list
     text = _WHERE_YOU_WERE.sub(lambda m: _as_you_were(m, state, rewrites), text)
     text = _by_antecedent(text, state, rewrites)
     text = _SWAP.sub(lambda m: _swapped(m, state, rewrites), text)
+    text = _OTHER_BLOCK.sub(lambda m: _the_other(m, state, rewrites), text)
     text = sub_in_turn(_ONE_OF_THOSE, text, lambda m, t: _one_said(m, t, state, rewrites))
     text = _ASKED_WHERE.sub(lambda m: _by_contents(m, state, rewrites), text)
     text = _EMPTY.sub(lambda m: _by_emptiness(m, state, rewrites), text)
@@ -257,6 +263,38 @@ _SWAP = re.compile(
     rf" of)? (?P<first>{_SOME_BLOCK}) (?:and|with|for) (?P<second>{_SOME_BLOCK})"
     r"(?: (?:around|round|over|places|positions|rooms))?(?= |$)"
 )
+
+
+#: the one block left when the others are set aside first: "not the basket , not the chair ,
+#: not the bag , move the other block to the yellow room"
+_OTHER_BLOCK = re.compile(
+    rf"^(?P<aside>(?:(?:not|nor|neither) {_SOME_BLOCK} (?:, |and |or |nor )*)+)"
+    r"(?P<rest>.*?)\bthe (?:other|remaining|last|fourth|4th) (?:block|object|item|thing|one|1)\b"
+)
+
+
+def _the_other(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
+    """What :data:`_OTHER_BLOCK` asks, the blocks set aside gone and "the other block" named
+    as the one block none of them is; as typed where none or several are left."""
+    named = set()
+    for mention in re.finditer(_SOME_BLOCK, match.group("aside")):
+        try:
+            named.add(resolve_block(describe_block(mention.group(0).split(" ")), state))
+        except GroundingError:
+            return match.group(0)
+    left = [block for block in state.blocks if block not in named]
+    if len(left) != 1:
+        return match.group(0)
+    (block,) = left
+    read_as = f"{match.group('rest')}the {block.color.value} {block.shape.value}"
+    return _rewrite(match, read_as, rewrites)
+
+
+def unresolved_other(words: Sequence[str]) -> str | None:
+    """ "the other block" still in a command's words after blocks were set aside: more than
+    one block (or none) is left, so the robot asks which rather than move one of them."""
+    match = _OTHER_BLOCK.search(" ".join(words))
+    return None if match is None else match.group(0)[match.end("rest") - match.start() :]
 
 
 def _swapped(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:

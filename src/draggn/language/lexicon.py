@@ -241,7 +241,12 @@ ABBREVIATIONS: dict[str, str] = {
     "thats": "that's", "theres": "there's", "youre": "you're", "whats": "what's",
     "wheres": "where's", "heres": "here's", "isnt": "isn't", "arent": "aren't",
     "outta": "out of", "outa": "out of", "u": "you",
+    # texted words the spelling corrector cannot reach, not being letters alone
+    "b4": "before",
 }  # fmt: skip
+#: words typed as texters type them that the models know as typed (their corpus has such
+#: slips), read in a user's command as what they stand for ("go grn thn rd")
+TEXTED: dict[str, str] = {"thn": "then"}
 #: words that name a room by how it relates to others or to the run, not by what it is
 #: called ("the current room", "the previous room", "the other room"): a model may read
 #: them, or the references resolve them; they are no room the world lacks
@@ -849,6 +854,8 @@ SAYINGS: dict[str, str] = {
     "go go go": "", "gogogo": "", "all the way": "", "in the next minute": "",
     "in a minute": "", "right now": "", "right away": "", "this instant": "",
     "stop by": "go to", "swing by": "go to", "drop by": "go to",
+    "check on": "visit", "check out": "visit", "check in on": "visit", "look in on": "visit",
+    "peek into": "visit", "peek in on": "visit",
 }  # fmt: skip
 #: a room named by how it looks ("{c}": a colour word)
 ROOM_LOOKS: tuple[str, ...] = (

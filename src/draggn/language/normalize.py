@@ -20,7 +20,9 @@ this function, in training and at inference alike:
 4. Boundary marks at the start or end of the text carry no meaning and are removed.
 5. Shorthand is spelled out (:data:`~draggn.language.lexicon.ABBREVIATIONS`): "w/o" is
    "without", "rm" is "room".
-6. A negation typed with a space for its apostrophe ("isn t", as some data sets write
+6. A list or checklist typed in one line is its items in turn ("1) ... 2) ...", "[ ] ... [ ]
+   ..."), and a heading that opens the command before a ":" ("todo:", "steps:") goes.
+7. A negation typed with a space for its apostrophe ("isn t", as some data sets write
    "isn't") is one word again: read as "isn" and "t", two words no model knows, the "not"
    would be lost.
 
@@ -131,6 +133,7 @@ def normalize_text(text: str) -> str:
     'go up 3 steps , then left two'
     """
     text = unicodedata.normalize("NFKC", text).lower()
+    text = _HEADING.sub("", _checklist(text))
     text = _list_items(text)
     text = _compass_route(text)
     text = _game_keys(text)
@@ -148,6 +151,29 @@ def normalize_text(text: str) -> str:
     text = _A_GROUP.sub(lambda m: _COUNTED[m.group(0)], text)
     # again: a symbol dropped may have joined a count to a compass letter ("0<w" is "0w")
     return _keys_only(_compass_route(_strip_edge_marks(text)))
+
+
+#: a heading the command opens with, before a ":", which names what follows: "todo: ...",
+#: "steps: west, south" (read as a count, "steps" would ask how many)
+_HEADING = re.compile(
+    r"^\s*(?:to ?do|to-do|steps?|plan|tasks?|instructions?|directions?|route|path|moves?"
+    r"|goals?|objectives?|mission|orders?|commands?|checklist|list|request)\s*:\s*"
+)
+#: the boxes of a checklist typed in one line: "[ ] robot in red [ ] chair in yellow"
+_CHECKBOX = re.compile(r"(?:^|\s)-?\s*\[\s*[x✓✔]?\s*\]\s*|[☐☑✅]\s*")
+
+
+def _checklist(text: str) -> str:
+    """A checklist typed in one line read as its items one after the other: "[ ] visit red
+    [ ] visit green" is "visit red , then visit green"."""
+    boxes = list(_CHECKBOX.finditer(text))
+    if len(boxes) < 2:
+        return _CHECKBOX.sub(" ", text)
+    pieces, end = [], 0
+    for index, box in enumerate(boxes):
+        pieces += [text[end : box.start()], " " if not index else " , then "]
+        end = box.end()
+    return "".join([*pieces, text[end:]])
 
 
 def _list_items(text: str) -> str:

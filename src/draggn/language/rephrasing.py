@@ -26,6 +26,8 @@ from draggn.language.spelling import Correction
 CLAUSE_MARKS = frozenset({",", "."})
 
 _COURTESY = re.compile(rf"(?:(?:^| )(?:,|and))? (?:{phrase_alternation(lx.COURTESIES)})(?= |$)")
+#: "please" as the last word, which ends nothing a later rule reads to the end of the command
+_LAST_PLEASE = re.compile(r"(?: ,| \.)? please$")
 _REQUEST_FRAME = re.compile(rf"(?<= )(?:{phrase_alternation(lx.REQUEST_FRAMES)})(?= |$)")
 #: "stay there with it": the block is there already, "with it" says nothing more
 _THERE_WITH = re.compile(r"(?<= there) with (?:it|them)(?= |$)")
@@ -43,12 +45,22 @@ _TOLD_AFTER = re.compile(
 #: where the robot ends up, said after a movement that says it already: "move seven steps
 #: west , so that you end up against the wall" (after "move the basket", it is the goal)
 _SO_THAT_YOU = re.compile(r"(?: ,)? so (?:that )?(?:you|it)\b[^,.]*?(?= ,| \.|$)")
-#: "I need you in the green room", "I want that you are in green room": go there
+#: the ways of wanting something ("i need", "we'd love"), said before what is wanted
+_WANTING = (
+    r"(?:(?:i|we) (?:need|want|wanna|'d like|d like)|(?:i'd|we'd|i would|we would) (?:like"
+    r"|love|prefer))(?: to see)?"
+)
+#: "I need you in the green room", "I want that you are in green room", "I'd like to see you
+#: in the red room": go there
 _NEED_YOU_IN = re.compile(
-    r"(?<= )(?:i|we) (?:need|want) (?:that )?(?:you|u) (?:are |be |to be )?(?=in |at |inside )"
+    rf"(?<= ){_WANTING} (?:that )?(?:you|u) (?:are |be |to be |to end up |end up )?"
+    r"(?:standing |sitting |waiting )?(?=in |at |inside )"
 )
 #: a block "on" a room, as people new to English say it: "put chair on blue room" is in it
-_ON_A_ROOM = re.compile(rf"(?<= )on (?=(?:the )?(?:{phrase_alternation(lx.COLOR_NAMES)}) room\b)")
+#: ("check on the red room" is a saying: visit it)
+_ON_A_ROOM = re.compile(
+    rf"(?<= )(?<! check )on (?=(?:the )?(?:{phrase_alternation(lx.COLOR_NAMES)}) room\b)"
+)
 #: ", no wait , the green room": a mark taking back what was said, then what was meant
 #: (each mark with or without commas between its words: "sorry , i mean"; several in a row:
 #: "no wait , i meant"); after a comma or a sentence's end, or, for a mark of several words,
@@ -111,8 +123,9 @@ _TIMES = re.compile(
 )
 #: "yellow is where I want you", "the red room is where you should be": go there
 _WHERE_I_WANT = re.compile(
-    rf"(?<= )(?:the )?(?P<color>{_COLORS})(?: room| 1| one)? is where (?:i|we) "
-    r"(?:want|need|'d like|would like) (?:you|u)(?: to (?:be|go|end up))?(?= ,| \.|$)"
+    rf"(?<= )(?:the )?(?P<color>{_COLORS})(?: room| 1| one)? is where (?:(?:i|we) "
+    r"(?:want|need|'d like|would like) (?:you|u)(?: to (?:be|go|end up))?|(?:you|u) (?:should"
+    r"|must|need to|have to|ought to|are to|belong)(?: (?:be|go|end up|stay))?)(?= ,| \.|$)"
 )
 #: a room as the floor a game says is lava: "green is lava , don't touch it" keeps out of it
 _LAVA = re.compile(
@@ -172,10 +185,11 @@ _LEAVE_BE = re.compile(
 #: where a block should be, said as a wish: "i need the chair in the red room", "the bag
 #: should be in the green room", "the basket belongs in the blue room": put it there
 _WISH = re.compile(
-    rf"(?<= )(?:(?:i|we) (?:need|want|'d like|would like|d like) (?P<wished>{_A_BLOCK})"
-    r"(?: (?:moved|put|taken|brought))?"
+    rf"(?<= )(?:{_WANTING} (?P<wished>{_A_BLOCK}(?: and {_A_BLOCK})?)"
+    r"(?: (?:moved|put|taken|brought))?(?: (?:together|both))?"
     rf"|(?P<owed>the (?:[a-z]+ )?(?:{_OBJECT}))"
-    r" (?:(?:should|must|needs to|has to|ought to) (?:be|go|end up)|belongs))"
+    r" (?:(?:should|must|needs to|has to|ought to) (?:be|go|end up)|belongs)"
+    r"(?: (?:sitting|standing|lying|placed|kept))?)"
     r" (?=(?:in|into|inside|to) )"
 )
 #: a state hoped for, which asks for it: "it would be lovely if the basket were in the
@@ -186,17 +200,45 @@ _HOPE = re.compile(
     r"(?:nice|lovely|great|good|awesome|cool|ideal|perfect|wonderful|amazing|helpful|best) if"
     r"|it'd be (?:so |really |very )?(?:nice|lovely|great|good|awesome|cool|ideal|perfect"
     r"|wonderful|amazing|helpful|best) if|i wish|i'd love it if|i would love it if|ideally"
-    r"|hopefully|i hope)(?= )"
+    r"|hopefully|i hope|the (?:ideal|best|perfect|dream) (?:outcome|result|scenario|situation"
+    r"|ending|end state) (?:is|would be)(?: that| for)?|what (?:i|we) (?:want|need|'d like"
+    r"|would like) is(?: that| for)?|all (?:i|we) (?:want|need) is(?: that| for)?"
+    r"|(?:at|in|by) the end(?: of (?:it|this|all this|the day))?(?: ,)?)(?= )"
 )
 _HOPED_BLOCKS = re.compile(
     rf"^ (?P<blocks>{_A_BLOCK}(?: and {_A_BLOCK})*) (?:were|was|is|are|would be|could be"
-    r"|will be|got|ended up|end up|would end up)(?: both| all)? (?=(?:in|into|inside|at) )"
+    r"|will be|got|ended up|end up|would end up|to be|to end up)(?: both| all)?"
+    r"(?: (?:sitting|standing|lying|placed|put|kept))? (?=(?:in|into|inside|at|right where) )"
 )
 _HOPED_ROBOT = re.compile(
-    r"^ (?:you|u|the robot|it) (?:(?P<by>stopped by|dropped by|swung by|popped by|went to"
-    r"|came to|visited)|(?:were|was|are|is|would be|could be|will be|would end up|ended up"
-    r"|got|went|came)(?: (?:sitting|standing|waiting|parked|hanging out|sat|stood))?)"
-    r"(?= )"
+    r"^ (?:you|u|the robot|it)(?: (?P<by>stopped by|dropped by|swung by|popped by|went to"
+    r"|came to|visited)(?= )|(?: (?:were|was|are|is|would be|could be|will be|would end up"
+    r"|ended up|got|went|came|to be|to end up))?(?: (?:sitting|standing|waiting|parked"
+    r"|hanging out|sat|stood))?(?= (?:in|inside|at) ))"
+)
+#: a sentence that vouches for the one before, asking nothing: "... ? i think that's right"
+#: ("right" there is no direction)
+_VOUCHED = re.compile(
+    r" (?:,|\.)(?: (?:i think|i guess|i believe|i'm pretty sure|i'm sure|yes|yeah|yep))?"
+    r" (?:that's|that is|that should be) (?:right|correct)(?= ,| \.|$)"
+)
+#: one thing first and another "after that", said at the end: "pass through yellow first and
+#: end up in green after that" is "... , then ..."
+_FIRST_AND_AFTER = re.compile(
+    r" first(?: ,)? and (?:then )?(?P<then>[^,.]*?) (?:after that|afterwards|after|later"
+    r"|next)(?= ,| \.|$)"
+)
+#: a hedge before the request it softens: "i think put the basket in the blue room" (after a
+#: wish is read as a request), "maybe go to the green room"; before anything else ("i think
+#: the chair is red") it is kept, and the robot says the words tell rather than ask
+_HEDGE = re.compile(
+    r"(?<= )(?:i think|i guess|i suppose|i believe|i reckon|i'd say|maybe|perhaps|probably)"
+    rf"(?: that)?(?: ,)? (?=(?:{'|'.join(sorted(lx.ASK_VERBS | {'put'}))}) )"
+)
+#: ... or the robot doing something: "ideally you'd pass through yellow first"
+_HOPED_DOING = re.compile(
+    rf"^ (?:you'd|you would|u would|the robot would|it would|you will|you'll) "
+    rf"(?=(?:{'|'.join(sorted(lx.ASK_VERBS - {'be'}))}) )"
 )
 #: "the chair's place is the blue room", "the basket's home is the green room": put it there
 _OWN_PLACE = re.compile(
@@ -211,17 +253,26 @@ _THREAT = re.compile(r"^ if (?:you|u) (?:don't|dont|do not) (?=[^,.]*$)")
 #: you in the green room and the basket in the blue room". Both must hold at the end, so the
 #: block is moved first and the robot goes last.
 _YOU_AND_BLOCK = re.compile(
-    rf"(?<= )go (?P<you>(?:in|to|into|inside) the [a-z]+ room)(?: ,)? and (?P<block>{_A_BLOCK})"
+    rf"(?<= )go (?P<you>(?:in|to|into|inside) the [a-z]+ room)(?: ,)? (?:and|with) "
+    rf"(?P<block>{_A_BLOCK})(?: (?:sitting|standing|lying|placed|put|kept))?"
     r" (?P<where>(?:in|into|inside) the [a-z]+ room)(?= ,| \.|$)"
+)
+#: the robot and a block in one room, said as one state: "you and the basket should both be
+#: in the green room" (the block is taken there, and the robot stays)
+_YOU_BOTH = re.compile(
+    rf"(?<= )(?:you|u|the robot) and (?P<block>{_A_BLOCK}) (?:(?:should|must|need to|have to"
+    r"|will|would|could|are to) )?(?:both )?(?:be|are|end up|were|to be)(?: both)?"
+    r"(?: together)? (?P<where>(?:in|inside|at) the [a-z]+ room)(?= ,| \.|$)"
 )
 #: a room to be in before another, said with "before": "go to the red room before the
 #: green room", "... before it ends up in the red room": the first, then the other
 _BEFORE_GOING = (
     r" before (?:(?:you|it|the robot|going|you go|it goes) )?(?:(?:go|goes|going|head|heads"
     r"|heading|end up|ends up|ending up|get|gets|getting|reach|reaches|reaching|visit|visits"
-    r"|visiting|enter|enters|entering) )?(?:to |in |into )?(?P<then>the [a-z]+ room)"
+    r"|visiting|enter|enters|entering) )?(?:to |in |into )?(?P<then>the [a-z]+ room|(?:"
+    rf"{_COLORS})(?= ,| \.|$))"
 )
-_BEFORE_ROOM = re.compile(rf"(?P<first>.*\broom\b.*?){_BEFORE_GOING}(?= ,| \.|$)")
+_BEFORE_ROOM = re.compile(rf"(?P<first>.*\b(?:room|{_COLORS})\b.*?){_BEFORE_GOING}(?= ,| \.|$)")
 #: ... or said first: "before you go to the red room , visit the green room"
 _BEFORE_FIRST = re.compile(rf"^{_BEFORE_GOING} , (?P<first>[^,.]*\broom\b[^,.]*)$")
 #: the robot said to have been somewhere by then: "the robot will have been to the magenta
@@ -245,12 +296,12 @@ _IDLE_UP = re.compile(
 #: "room red" and "room of the green" are "the red room", "the green room"
 _ROOM_THEN_COLOR = re.compile(
     rf"(?<= )(?:the )?(?:room (?P<color>{_COLORS})(?! (?:room|1|{_OBJECT})\b)"
-    rf"|room of the (?P<of>{_COLORS})(?= ,| \.|$))(?= |$)"
+    rf"|room of (?:the )?(?P<of>{_COLORS})(?: colou?r)?(?= ,| \.|$))(?= |$)"
 )
 #: the verb last: "the yellow room you visit", "green room go", "to green room go"
 _VERB_LAST = re.compile(
-    rf"(?<= )(?:for |to )?(?P<room>(?:the )?(?:{_COLORS}) room) (?:you |u )?"
-    r"(?:must |should |have to |need to )?(?P<verb>go|visit|enter|reach)(?= ,| \.|$)"
+    rf"(?<= )(?:for |to |in |into )?(?P<room>(?:the )?(?:{_COLORS}) room) (?:you |u )?"
+    r"(?:must |should |have to |need to )?(?:to )?(?P<verb>go|visit|enter|reach)(?= ,| \.|$)"
 )
 #: "robot , room red , you go there": the room, then the request to go there
 _ROOM_THEN_THERE = re.compile(
@@ -316,7 +367,8 @@ _MAKE_BE = re.compile(
 #: the request after a wish, which asks for what the wish said: "..., so please drag it
 #: over there", "... . could you move it"
 _DO_IT = re.compile(
-    r" (?:,|\.)(?: so)?(?: please)? (?:move|put|take|bring|shove|drag|push|get|carry|do)"
+    r" (?:,|\.)(?: so)?(?: (?:could|can|would|will) you)?(?: (?:please|perhaps|maybe|just))*"
+    r" (?:move|put|take|bring|shove|drag|push|get|carry|do)"
     r" (?:it|that|them)(?: over)?(?: there)?(?: for me)?(?= ,| \.|$)"
 )
 
@@ -334,6 +386,14 @@ _BLOCK_THEN_VERB = re.compile(
 _YOU_FIRST = re.compile(
     rf"^ (?:you|u) go (?:to |into |in )?(?P<room>{_A_ROOM}) ,? (?:and )?(?:then )?"
     rf"(?P<rest>(?:take|bring|put|move|carry|push) [^.]*\b(?:{_OBJECT})\b[^.]* {_A_ROOM})$"
+)
+#: where things should end, listed with the robot first: "robot in red , then chair in
+#: yellow" (a checklist's boxes): the block's errand first, the robot's last, where it ends
+_SOME_ROOM = rf"(?:the )?(?:{_COLORS})(?: room)?"
+_STATES = re.compile(
+    rf"^ (?:the robot|robot|you|u|me|bot) (?:in|at|inside) (?P<room>{_SOME_ROOM}) ,"
+    rf"(?: then| and)? (?P<block>(?:the )?(?:[a-z]+ )?(?:{_OBJECT})) (?:in|at|inside)"
+    rf" (?P<where>{_SOME_ROOM})$"
 )
 #: where the robot is to stay, said after a block's errand: "... and you remain in the blue
 #: room", "... , and you stay in the green room"
@@ -390,6 +450,10 @@ def _in_english_order(text: str) -> str:
     stay = _YOU_STAY.search(text)
     if stay is not None and re.search(rf"\b(?:{_OBJECT})\b", text[: stay.start()]):
         text = text[: stay.start()] + f" , then go to {stay.group('room')}" + text[stay.end() :]
+    text = _STATES.sub(
+        lambda m: f" put {m.group('block')} in {m.group('where')} , then go to {m.group('room')}",
+        text,
+    )
     text = _YOU_FIRST.sub(lambda m: f" {m.group('rest')} , then go to {m.group('room')}", text)
     return _PUT_LAST.sub(lambda m: f" {m.group('verb')} {m.group('what')}", text)
 
@@ -454,6 +518,9 @@ def _hoped_for(text: str) -> str:
     blocks = _HOPED_BLOCKS.match(rest)
     if blocks is not None:
         return f"{text[: match.start()]} put {blocks.group('blocks')} {rest[blocks.end() :]}"
+    doing = _HOPED_DOING.match(rest)
+    if doing is not None:  # "ideally you'd pass through yellow first ...": pass through it
+        return f"{text[: match.start()]} {rest[doing.end() :]}"
     robot = _HOPED_ROBOT.match(rest)
     if robot is not None:
         going = "go to" if robot.group("by") else "go"
@@ -512,6 +579,25 @@ def said_again(words: list[str]) -> list[str]:
     return words
 
 
+_THE_OTHER = re.compile(r"\bthe (?:other|remaining)\b")
+
+
+def _without_emphasis(words: list[str]) -> list[str]:
+    """``words`` without sentences that only say again a counted movement's count or way:
+    "go west 4 times . 4 . west" is "go west 4 times" (the robot would go west once more);
+    "left . left ." says no count, and each is a step."""
+    kept: list[str] = []
+    said: set[str] = set()
+    for sentence in " ".join(words).split(" . "):
+        parts = sentence.split()
+        if said and parts and all(w in said for w in parts):
+            continue
+        counted = [w for w in parts if w.isdigit()]
+        said = {*counted, *(w for w in parts if w in lx.HEADING)} if counted else set()
+        kept += [".", *parts] if kept else parts
+    return kept
+
+
 def _set_aside(text: str) -> str:
     """``text`` without a leading clause that sets a room or way aside for the one meant
     (:data:`_SET_ASIDE`), when what follows says where to go and the clause keeps out of no
@@ -520,6 +606,8 @@ def _set_aside(text: str) -> str:
     if match is None or _A_WAY_THROUGH.intersection(match.group("aside").split()):
         return text
     rest = re.sub(r"^ (?:just |but |instead )+", " ", text[match.end() :])
+    if _THE_OTHER.search(rest):  # what was set aside says which is "the other"
+        return text
     return rest if says_where(rest.split()) else text
 
 
@@ -535,11 +623,13 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     without the frames it opens with (:data:`~draggn.language.lexicon.REQUEST_FRAMES`). Their
     words ask for nothing, yet the ones the models do know are read: "red room , please & thank
     you" is "red room , please and you", and "you" sways the reading to another room."""
-    text = _COURTESY.sub("", _hoped_for(" " + " ".join(without_pauses(words))))
+    texted = [lx.TEXTED.get(word, word) for word in without_pauses(words)]
+    text = _LAST_PLEASE.sub("", _COURTESY.sub("", _hoped_for(" " + " ".join(texted))))
     text = _set_aside(_THREAT.sub(" ", _IF_SO.sub(lambda m: f" if {m.group('claim')} , ", text)))
     text = _FIRST_AFTER.sub(lambda m: f" go to {m.group('via')} , then {m.group('goal')}", text)
     text = _in_said_order(text)
     text = _IDLE_UP.sub("go", _ONCE_DONE.sub(" and then", text))
+    text = _FIRST_AND_AFTER.sub(lambda m: f" , then {m.group('then')}", text)
     text = _STAY_IN.sub("wait ", text)
     text = _BY_USE.sub(lambda m: f"the {lx.SHAPE_USES[m.group('use')].value}", text)
     text = _BY_MAKING.sub(lambda m: f"the {lx.SHAPE_MAKINGS[m.group('making')].value}", text)
@@ -552,6 +642,9 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _BEEN.sub("go to", text)
     text = _BEFORE_FIRST.sub(lambda m: f" {m.group('first')} , then go to {m.group('then')}", text)
     text = _BEFORE_ROOM.sub(lambda m: f"{m.group('first')} , then go to {m.group('then')}", text)
+    text = _YOU_BOTH.sub(
+        lambda m: f"take {m.group('block')} {m.group('where')} , then go {m.group('where')}", text
+    )
     text = _YOU_AND_BLOCK.sub(
         lambda m: f"put {m.group('block')} {m.group('where')} , then go {m.group('you')}", text
     )
@@ -559,9 +652,9 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _ON_A_ROOM.sub("in ", text)
     text = _MAKE_BE.sub(lambda m: f"put {m.group('made')} ", text)
     wished = _WISH.sub(_granting, text)
-    text = wished if wished == text else _DO_IT.sub("", wished)
+    text = _HEDGE.sub("", wished if wished == text else _DO_IT.sub("", wished))
     text = _REQUEST_FRAME.sub("", _MIND.sub(" ", text))
-    text = _after_where(_URGING, text)
+    text = _after_where(_URGING, _VOUCHED.sub("", text))
     text = _in_english_order(text)
     text = _THERE_WITH.sub("", text)
     text = _PURPOSE.sub("", text)
@@ -587,7 +680,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _WAY_TO_ROOM.sub("", text)
     if _ANY_COLOR.search(text):  # after a goal: the robot stays there
         text = _STAYING.sub(lambda m: "and wait there" if m.start() > 1 else m.group(0), text)
-    words = text.split()
+    words = _without_emphasis(text.split())
     while words and (words[-1] in CLAUSE_MARKS or words[-1] in _DANGLING):  # what ended
         words.pop()  # there is gone: "1. basket into blue room 2. that's it"
     return words

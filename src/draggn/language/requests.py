@@ -48,6 +48,12 @@ _REQUEST_OPENERS = frozenset(
         "u", "go", "anyway", "ok", "okay", "simply", "pls", "next", "finally", "after", "that",
     }
 )  # fmt: skip
+#: what someone else wants, before "to" and a verb: told, not asked ("my grandma wants to
+#: sit in the blue room , so ...")
+_THEIR_WANTS = frozenset(
+    {"wants", "needs", "likes", "loves", "hopes", "plans", "prefers", "tries", "wanted",
+     "needed", "liked", "loved", "hoped", "planned", "tried", "decided", "used"}
+)  # fmt: skip
 #: a verb of the robot's in an idiom that asks nothing of it ("take care of")
 _IDIOMS = frozenset({("take", "care"), ("get", "it"), ("find", "out")})
 #: a sentence or clause that asks nothing goes when it names nothing, or tells a story this
@@ -79,7 +85,7 @@ _BLOCK_NAMED = re.compile(
 )
 _ROOM_NAMED = re.compile(rf"\b({_COLORS}) (?:{phrase_alternation(lx.ROOM_NAMES)})\b")
 #: words after which "there" is where the verb goes ("go over there", "move it there")
-_THERE_AFTER = frozenset({"over", "it", "them"})
+_THERE_AFTER = frozenset({"over", "it", "them", "up", "down", "back"})
 #: ... and after which it is the room itself ("stand in there")
 _THERE_INSIDE = frozenset({"in", "inside", "into"})
 #: words after which "it" is a room kept out of, where the story names a room and no block
@@ -152,6 +158,8 @@ def asks(words: Sequence[str]) -> bool:
     for index, word in enumerate(words):
         following = words[index + 1] if index + 1 < len(words) else ""
         opens = index == 0 or words[index - 1] in _REQUEST_OPENERS
+        if index > 1 and words[index - 1] == "to" and words[index - 2] in _THEIR_WANTS:
+            opens = False
         if word in lx.ASK_VERBS and opens and (word, following) not in _IDIOMS:
             return True
         if word in STEP_NOUN_FORMS and index and words[index - 1].isdigit():

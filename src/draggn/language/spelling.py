@@ -7,6 +7,10 @@ with the words the reader knows: the model's vocabulary, the lexicon's colour, s
 direction and room words, and the current world's words. Rules, in order:
 
 1. A known word, a number, or a word shorter than :data:`MIN_LENGTH` is never changed.
+   (In a user's command one exception comes first: a word texted without its vowels, but
+   perhaps its last letter, is the one keyword or vocabulary word with its first letter and
+   consonants: "grn", "ylw", "chr", "mgnta", "sth"; a two-letter one only after a word that
+   goes on along a route, "... thn rd".)
 2. The closest known word within the allowed edits (optimal string alignment distance:
    insertions, deletions, substitutions and swaps of neighbours) replaces it: one edit for
    words of up to seven letters, two for longer ones. A three-letter word may only become a
@@ -28,6 +32,10 @@ common English (:mod:`draggn.language.english`) is only taken for a slip of a wo
 "like" not "lime"; nor is a real word split into pieces unless they are all keywords
 ("greenroom", but not "into").
 
+A word of English where it describes ("it's *cold* in here", "for a *test* run": after "it's",
+"so", "a" and the like, with no room or block next) is meant as typed, and never read as a
+keyword.
+
 One rule looks at the next word: before "room" a word is almost surely a colour, so even a
 two- or three-letter slip ("the rd room", "the ref room") is read as the colour it is one
 edit from, when that colour is the only one (and, for an English word, at least as common:
@@ -41,8 +49,9 @@ a user's command only (``keep_english_words``), and only where a word has no oth
 5. Before a room or shape word, an unknown word (English or not) that sounds like exactly one
    colour is that colour ("the read room", "the blew backpack"); so are an unknown word and a
    short one after it, joined ("the yell oh room").
-6. After a noun that counts steps or a number, an unknown word that sounds like exactly one
-   direction is that direction ("one step rite"; "red" and "right" sound alike, so only here).
+6. After a noun that counts steps or a number, or before a number, an unknown word that
+   sounds like exactly one direction is that direction ("one step rite", "rite 2"; "red" and
+   "right" sound alike, so only here).
 7. "too" before "the" is "to" ("move the basket too the blue room").
 8. Anywhere, an unknown word and a short one after it that together sound like exactly one
    shape word it begins are that shape ("the bask it"); a word of four letters or more that
@@ -152,6 +161,10 @@ class SpellingCorrector:
             kind: [w for w in ordered if self.senses.get(w, ("", None))[0] == kind]
             for kind in (COLOR_SENSE, SHAPE_SENSE, HEADING_SENSE)
         }
+        #: the words by first letter and consonants, in order of preference (see _texted)
+        self._by_skeleton: dict[tuple[str, str], list[str]] = {}
+        for word in ordered:
+            self._by_skeleton.setdefault((word[0], _skeleton(word)), []).append(word)
         self.known = frozenset(vocabulary) | self.keywords
         #: known words with an apostrophe, by their letters: "dont" is "don't" typed without
         #: it, a slip that must not drop the word (and with it a negation)
@@ -184,7 +197,12 @@ class SpellingCorrector:
             following = tokens[index + 1] if index + 1 < len(tokens) else ""
             after = tokens[index + 2] if index + 2 < len(tokens) else ""
             before_room = self._sense(following) == ROOM_SENSE
-            replacement = self.correct_word(token, before_room=before_room)
+            previous = tokens[index - 1] if index else ""
+            replacement = self.correct_word(
+                token, before_room=before_room, in_a_route=previous in _ROUTE_WORDS
+            )
+            if replacement is not None and self._described(token, previous, following):
+                replacement = None  # "it's cold in here" is no gold, "a test run" no west
             # a colour or shape heard in two words beats another reading of the first ("the
             # yell oh room" is no "cell", "the bask it" no "back"); a slip of a colour or a
             # shape in one word beats a pair ("the bga to" is a bag)
@@ -196,7 +214,6 @@ class SpellingCorrector:
                 index += 2
                 continue
             if replacement is None:
-                previous = tokens[index - 1] if index else ""
                 replacement = self._heard(token, previous, following)
             index += 1
             if replacement is None:
@@ -205,6 +222,13 @@ class SpellingCorrector:
             result += replacement.split(" ")
             corrections.append(Correction(token, replacement))
         return result, corrections
+
+    def _described(self, word: str, previous: str, following: str) -> bool:
+        """Whether an English ``word`` stands where it describes (after "it's", "so", "a"
+        ...) and no room or block follows: there it is meant as typed, never as a keyword."""
+        if not self.keep_english_words or previous not in _DESCRIBING or not english_count(word):
+            return False
+        return self._sense(following) not in (ROOM_SENSE, SHAPE_SENSE)
 
     def _sense(self, word: str) -> str:
         return self.senses.get(word, ("", None))[0]
@@ -220,7 +244,7 @@ class SpellingCorrector:
             return None
         if self._sense(following) in (ROOM_SENSE, SHAPE_SENSE):
             return self._sounding(word, COLOR_SENSE)
-        if previous in STEP_NOUNS or previous.isdigit():
+        if previous in STEP_NOUNS or previous.isdigit() or following.isdigit():
             return self._sounding(word, HEADING_SENSE)
         heard = self._sounding(word, SHAPE_SENSE) if len(word) > MIN_LENGTH else None
         if heard is not None and english_count(heard) >= TYPO_RATIO * english_count(word):
@@ -251,17 +275,24 @@ class SpellingCorrector:
             return None
         return min(alike, key=lambda choice: self._rank[choice])
 
-    def correct_word(self, word: str, *, before_room: bool = False) -> str | None:
+    def correct_word(
+        self, word: str, *, before_room: bool = False, in_a_route: bool = False
+    ) -> str | None:
         """What an unknown ``word`` should be read as, or ``None`` to leave it as it is.
 
         ``before_room``: the next word is "room" (or "area"...), so the word is almost surely
         a colour: then even a short one ("rd", "ref", "eed") is read as the one colour it is
-        a slip of, if there is exactly one.
+        a slip of, if there is exactly one. ``in_a_route``: the word before goes on from one
+        place to the next ("then", "to"), so a two-letter texted word is read too ("... thn
+        rd").
         """
         if word in self.known or word in self.protected or not word.isalpha():
             return None
         if word in self._unapostrophed:
             return self._unapostrophed[word]
+        texted = self._texted(word, short=in_a_route) if self.keep_english_words else None
+        if texted is not None:
+            return texted
         if before_room and len(word) >= MIN_PIECE:
             colour = self._colour(word)
             if colour is not None and self._likely_slip(word, colour):
@@ -285,6 +316,31 @@ class SpellingCorrector:
         typed_count = english_count(typed)
         ratio = KEYWORD_RATIO if word in self.keywords else TYPO_RATIO
         return typed_count == 0 or english_count(word) >= ratio * typed_count
+
+    def _texted(self, word: str, *, short: bool = False) -> str | None:
+        """The word a texter wrote without its vowels ("grn", "ylw", "chr", "mgnta", "sth"):
+        the one keyword (or, for three letters or more, vocabulary word) with the same first
+        letter and the same consonants in order, doubled ones once ("yellow": y-l-w); a
+        final vowel may stay ("mgnta"). Two letters are read only where ``short`` says (a
+        colour, shape or way alone could be anything: "go rd now"). ``None`` for a word with
+        other vowels, one of too few letters, or several such words meaning different
+        things."""
+        if not word.isalpha() or len(word) < MIN_PIECE or _VOWELS.intersection(word[:-1]):
+            return None
+        if len(word) < MIN_LENGTH and not short:
+            return None
+        skeleton = _skeleton(word)
+        if len(skeleton) < MIN_PIECE:
+            return None
+        alike = [
+            w
+            for w in self._by_skeleton.get((word[0], skeleton), ())
+            if len(word) >= MIN_LENGTH or self._sense(w) in _TEXTED_SHORT
+        ]
+        if not alike or self._at_odds([w for w in alike if w in self.keywords]):
+            return None
+        best = min(alike, key=lambda choice: (choice not in self.keywords, self._rank[choice]))
+        return best if self._likely_slip(word, best) else None
 
     def _colour(self, word: str) -> str | None:
         found = process.extract(
@@ -329,6 +385,27 @@ class SpellingCorrector:
     def _split(self, word: str) -> str | None:
         pieces = _split_into(word, self.known, MAX_PIECES)
         return " ".join(pieces) if pieces else None
+
+
+_VOWELS = frozenset("aeiou")
+#: words after which an English word describes, as typed: "it's *cold* in here", "so *cold*",
+#: "for a *test* run" (a colour or a way there would name a room or block next)
+_DESCRIBING = frozenset(
+    {"it's", "its", "is", "was", "are", "were", "be", "been", "being", "so", "too", "very",
+     "really", "quite", "pretty", "a", "an", "feel", "feels", "felt", "getting", "looks"}
+)  # fmt: skip
+#: words after which a two-letter texted word is read: "go grn thn rd" (see _texted)
+_ROUTE_WORDS = frozenset({"then", "thn", "to", "and", ",", "via", "through", "thru", "2"})
+#: the kinds of keyword a two-letter texted word may be ("rd": red, "bg": bag)
+_TEXTED_SHORT = frozenset({COLOR_SENSE, SHAPE_SENSE, HEADING_SENSE})
+
+
+@lru_cache(maxsize=65536)
+def _skeleton(word: str) -> str:
+    """``word``'s consonants in order, a doubled one once: "yellow" -> "ylw", "mgnta" ->
+    "mgnt"."""
+    consonants = [ch for ch in word if ch not in _VOWELS]
+    return "".join(ch for i, ch in enumerate(consonants) if i == 0 or ch != consonants[i - 1])
 
 
 @lru_cache(maxsize=4096)

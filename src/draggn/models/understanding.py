@@ -31,6 +31,7 @@ from dataclasses import dataclass, replace
 from draggn.constants import Color
 from draggn.errors import GroundingError
 from draggn.grounding.conditions import check_condition
+from draggn.grounding.every_block import resolve_every_block
 from draggn.grounding.identifiers import resolve_identifiers
 from draggn.grounding.mentions import (
     describe_block,
@@ -49,6 +50,7 @@ from draggn.grounding.references import (
     resolve_references,
     resolve_this_room,
     room_of_block,
+    unresolved_other,
 )
 from draggn.grounding.returns import Return, come_back_step, split_return
 from draggn.language import lexicon as lx
@@ -160,8 +162,9 @@ def read_command(model: GroundingModel, text: str, state: State | None = None) -
     words, here = resolve_this_room(words, state)
     words, placed = resolve_positions(words, state)
     words, held = resolve_holding(words, state)
-    if named or here or placed or held:
-        rewrites = [*named, *here, *placed, *held]
+    words, every = resolve_every_block(words, state)
+    if named or here or placed or held or every:
+        rewrites = [*named, *here, *placed, *held, *every]
         reading = rewritten(reading, words, model.vocabulary, rewrites)
     tokens, rewrites = resolve_references(reading.tokens, state)
     if not rewrites:
@@ -592,8 +595,19 @@ def understand(
             beside = unknown_beside_blocks(reading.read_words, unknown)
             beside += doubled_blocks(reading.read_words, state)
             problem = problem or _missing_beside_problem(beside, state)
+            problem = problem or _other_block_problem(reading.read_words)
         results[index] = Understanding(item.text, reading, grounded, problem, objects, rooms)
     return [r for r in results if r is not None]
+
+
+def _other_block_problem(words: Sequence[str]) -> str | None:
+    other = unresolved_other(words)
+    if other is None:
+        return None
+    return (
+        f"not sure which block '{other}' is: the blocks set aside before it leave more than "
+        "one (or none); name it by its colour and shape (e.g. 'the blue backpack')"
+    )
 
 
 def _missing_beside_problem(nouns: Sequence[str], state: State) -> str | None:

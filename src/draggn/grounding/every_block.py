@@ -1,0 +1,130 @@
+"""Every block at once, rewritten as one errand per block of the world.
+
+"Put every block in the red room" asks for more blocks than a goal of the models holds, and
+no model trained on sentences naming one or two blocks reads "every" as all four. But the
+world says which blocks there are, so the reader spells the request out, one clause per
+block, which the segmenter cuts into goal steps and the predictor keeps together (a block
+an earlier step placed stays placed):
+
+* one room for all: "put every block in the red room", "all the objects should go to the
+  green room", "move everything into blue" (a room already read as "the C room") -> "put the
+  red basket in the red room and the yellow chair in the red room and ...";
+* each to the room of its own colour: "put each block in its own colour room", "every object
+  into the room whose colour matches its own" -> "put the green bag in the green room and
+  the blue backpack in the blue room and ...", for the blocks whose colour names one room.
+
+Nothing is guessed. The phrase is left as typed (and the robot says it moves one or two
+blocks at a time) where two blocks share a colour and shape, so that no words name either
+alone, or where a block's colour names no room or several. "All of them" and "the rest" need
+a list said before, and are left as typed too.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+
+from draggn.grounding.positions import room_named
+from draggn.language.lexicon import CARRY
+from draggn.language.spelling import Correction
+from draggn.world.objects import Block
+from draggn.world.state import State
+
+#: the one-word verbs that move a block, and those that gather several
+_VERB = "|".join([*(w for w, _ in CARRY if " " not in w), "get", "collect", "gather"])
+_NOUN = r"(?:blocks?|objects?|items?|things?|ones?|pieces?)"
+_COUNT = r"(?:2|3|4|5|6|7|8|9) "
+#: all the world's blocks, however they are counted out
+_EVERY = (
+    r"(?:everything|every (?:single )?"
+    + _NOUN
+    + r"|each (?:single )?"
+    + _NOUN
+    + r"|each of the (?:"
+    + _COUNT
+    + r")?"
+    + _NOUN
+    + r"|all (?:of )?(?:the )?(?:"
+    + _COUNT
+    + r")?"
+    + _NOUN
+    + r"|(?:the|both) "
+    + _COUNT.strip()
+    + r" "
+    + _NOUN
+    + r"|both "
+    + _NOUN
+    + r")"
+)
+#: what may stand between the blocks and where they go: "should go", "need to end up"
+_GO = (
+    r"(?:(?:should|must|shall|needs? to|has to|have to|ought to|are to|is to) )?"
+    r"(?:(?:go|end up|be|get|wind up|belong|goes|belongs) )?"
+)
+_INTO = r"(?:to|into|in|inside|over to|back to|back into)"
+_ONE_ROOM = re.compile(
+    rf"\b(?:(?P<verb>{_VERB}) )?{_EVERY} {_GO}{_INTO} the (?P<color>[a-z]+) room\b"
+)
+#: the room of each block's own colour, however it is said
+_OWN_ROOM = (
+    r"(?:(?:its|their) (?:own )?(?:matching )?(?:colou?r(?:ed)? )?rooms?"
+    r"|the (?:matching|right|correct) (?:colou?r(?:ed)? )?rooms?"
+    r"|the rooms? (?:of|with|in) (?:its|their) (?:own )?colou?rs?"
+    r"|the rooms? (?:of|with|in) the same colou?rs?(?: as (?:it|them|itself|themselves))?"
+    r"|the rooms? (?:that|which|whose colou?rs?) (?:match(?:es)?|is|are) "
+    r"(?:the same as )?(?:its|theirs?|it|them)(?: (?:own )?colou?rs?| own)?"
+    r"|the rooms? (?:that|which) (?:has|have|is|are) the same colou?rs? as (?:it|them))"
+)
+#: verbs said with "in" ("put the basket in ..."); the others with "to"
+_PLACING = frozenset({"put", "place", "set", "drop", "leave", "keep", "stick"})
+_OWN_ROOMS = re.compile(rf"\b(?:(?P<verb>{_VERB}) )?{_EVERY} {_GO}(?:{_INTO} )?{_OWN_ROOM}\b")
+
+
+def resolve_every_block(words: Sequence[str], state: State) -> tuple[list[str], list[Correction]]:
+    """``words`` with every block at once spelled out one block at a time (module docs)."""
+    text = " ".join(words)
+    rewrites: list[Correction] = []
+    text = _OWN_ROOMS.sub(lambda m: _each_to_its_own(m, state, rewrites), text)
+    text = _ONE_ROOM.sub(lambda m: _all_to_one(m, state, rewrites), text)
+    return (text.split(" ") if text else []), rewrites
+
+
+def _all_to_one(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
+    """ "put every block in the red room" -> one clause per block, all to the red room."""
+    room = f"the {match.group('color')} room"
+    return _spelled_out(match, [(block, room) for block in state.blocks], state, rewrites)
+
+
+def _each_to_its_own(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
+    """ "each block in its own colour room" -> one clause per block, to the one room its
+    colour names; as typed if some block's colour names no room or several."""
+    errands = []
+    for block in state.blocks:
+        room = room_named(block.color.value, state.layout)
+        if room is None:
+            return match.group(0)
+        errands.append((block, f"the {room.color.value} room"))
+    return _spelled_out(match, errands, state, rewrites)
+
+
+def _spelled_out(
+    match: re.Match[str],
+    errands: Sequence[tuple[Block, str]],
+    state: State,
+    rewrites: list[Correction],
+) -> str:
+    """ "VERB the C1 S1 in ROOM1 and the C2 S2 in ROOM2 ...", reported as a rewrite; the
+    match as typed when the world has no blocks or two blocks that no words tell apart."""
+    names = [_name(block) for block in state.blocks]
+    if not errands or len(set(names)) != len(names):
+        return match.group(0)
+    verb = match.group("verb") or "put"
+    into = "in" if verb in _PLACING else "to"
+    clauses = [f"{_name(block)} {into} {room}" for block, room in errands]
+    read_as = f"{verb} " + " and ".join(clauses)
+    rewrites.append(Correction(match.group(0), read_as))
+    return read_as
+
+
+def _name(block: Block) -> str:
+    return f"the {block.color.value} {block.shape.value}"
