@@ -28,6 +28,11 @@ pytestmark = pytest.mark.xdist_group("default_model")
         ("classic", "if the basket is red , go up", True),
         ("five", "if the bag is yellow , go up", False),
         ("five", "unless the chair is in the yellow room , go up", False),
+        # where the robot is
+        ("classic", "if you're in the blue room , go up", True),
+        ("four", "if the robot is standing in the blue room , go up", True),
+        ("five", "if you are still in the green room , go up", False),
+        ("five", "unless you're in the red room , go up", True),
     ],
 )  # fmt: skip
 def test_a_condition_on_the_world_is_checked_in_it(

@@ -116,6 +116,11 @@ def test_what_was_finally_meant_is_done(
         ("four", "GO WEST TWICE. TWO. WEST.", ["west", "west"]),
         ("classic", "for a test run, go south 2 times", ["south", "south"]),
         ("classic", "steps: `south`, `south`", ["south", "south"]),
+        ("four", "right, class: one step north, then one step west", ["north", "west"]),
+        ("four", "west west north, no, west west south", ["west", "west", "south"]),
+        ("four", "if you're standing in blue, take one step north", ["north"]),
+        ("four", "geh zwei Schritte nach Süden", ["south", "south"]),
+        ("five", "the agent shall take two (2) steps west", ["west", "west"]),
     ],
 )
 def test_a_movement_taken_back_or_said_again_is_taken_once(
@@ -346,6 +351,31 @@ def test_a_goal_written_as_a_state_is_read_as_its_request(typed: str, read: str)
         ("classic", "you go to room of green please", "agentInRoom agent0 room1"),
         ("four", "go to any room except blue, green or yellow", "agentInRoom agent0 room0"),
         ("classic", "go to a room that isn't blue and isn't red", "agentInRoom agent0 room1"),
+        # a radio operator, the legal register
+        ("four", "Charlie team, hold your position in the green room, over and out",
+         "agentInRoom agent0 room2"),
+        ("four", "roger that, fall back to yellow", "agentInRoom agent0 room1"),
+        ("four", "the unit shall proceed forthwith to the red room", "agentInRoom agent0 room0"),
+        ("four", "it is hereby requested that the chair be relocated to the blue room",
+         "blockInRoom block0 room3"),
+        ("five", "the robot is hereby directed to the yellow room", "agentInRoom agent0 room1"),
+        ("five", "the machine is enjoined to move both the chair and the bag to the green room",
+         "blockInRoom block1 room2 blockInRoom block2 room2"),
+        # conditions on where the robot is, a room taken back by what it is to be made
+        ("four", "if the robot is in the green room, go to red, otherwise go to yellow",
+         "agentInRoom agent0 room1"),
+        ("four", "bring the chair to green... no, make it yellow", "blockInRoom block0 room1"),
+        ("five", "move the chair to blue - no sorry, to green", "blockInRoom block1 room2"),
+        ("five", "take the bag to - actually the chair - to red", "blockInRoom block1 room0"),
+        # other languages
+        ("four", "geh in den gelben Raum", "agentInRoom agent0 room1"),
+        ("four", "ve al cuarto verde", "agentInRoom agent0 room2"),
+        ("five", "porte la chaise dans la salle verte", "blockInRoom block1 room2"),
+        ("four", "breng de stoel naar de blauwe kamer", "blockInRoom block0 room3"),
+        ("five", "aka no heya ni itte kudasai", "agentInRoom agent0 room0"),
+        # a checklist of where things end, written as a log
+        ("classic", "robot->green; basket->blue",
+         "agentInRoom agent0 room1 blockInRoom block0 room2"),
     ],
 )  # fmt: skip
 def test_what_people_hope_list_or_explain_is_done(
@@ -386,6 +416,13 @@ def test_what_people_hope_list_or_explain_is_done(
         ("four", "ideally you'd visit the red room first and go to green after that",
          "F (red & F green)"),
         ("four", "first check on the red room, then head to green", "F (red & F green)"),
+        ("four", "when you reach the yellow room, continue on to red", "F (yellow & F red)"),
+        ("four", "yellow to green", "F (yellow & F green)"),
+        ("classic", "Okay, go to green. Good. Now red. Good.", "F (green & F red)"),
+        ("four", "To start, visit red. When that's done, go to green.", "F (red & F green)"),
+        ("four", "be it resolved that the device shall first attend the red room and thereafter "
+         "the green room", "F (red & F green)"),
+        ("five", "hare kamre mein jao, lekin yellow mat jana", "F green & G !yellow"),
     ],
 )  # fmt: skip
 def test_orders_said_as_lists_or_with_before_hold_on_the_run(
@@ -414,6 +451,10 @@ def test_orders_said_as_lists_or_with_before_hold_on_the_run(
             "not sure which block 'the other block' is",
         ),
         ("four", "go to any room except blue or green", "is no one room here"),
+        ("four", "sing me a song, then go to red", "cannot do"),
+        ("four", "turn off the lights in the green room", "cannot do"),
+        ("classic", "recharge yourself at the wall socket, then go to green", "cannot do"),
+        ("classic", "grab the old lamp and haul it to red", "there is no old lamp here"),
         ("five", "put the chair and the bag and the basket in the red room", "more blocks than"),
         (
             "five",

@@ -4,11 +4,12 @@ People say "if the backpack is in the green room, take it to the yellow room", "
 room is empty, go there", "if there's a chair anywhere take it to red, otherwise just go to
 the green room". No model reads "if": dropped as an unknown word, the condition becomes a
 story the request is read through, and the robot acts whether or not it holds. The robot sees
-the whole world, though, so a condition on where a block is, whether a room is empty, whether
-there is such a block, or what colour a block is, is checked, not guessed: the command becomes
-the request whose condition holds (the one after the condition when it holds; the one after
-"otherwise", "else" or "if not" when it does not), and the reading reports it like a
-rewrite. "It" in the request is the block the condition names, "there" its room.
+the whole world, though, so a condition on where a block or the robot is, whether a room is
+empty, whether there is such a block, or what colour a block is, is checked, not guessed: the
+command becomes the request whose condition holds (the one after the condition when it
+holds; the one after "otherwise", "else" or "if not" when it does not), and the reading
+reports it like a rewrite. "It" in the request is the block the condition names, "there" its
+room.
 
 A condition that does not hold, with nothing asked otherwise, is nothing to do; a condition of
 another kind is left for :mod:`draggn.models.understanding` to refuse ("the robot cannot check
@@ -48,6 +49,12 @@ _THERE_IS = re.compile(
     rf"^there is (?:a|an|any) {_BLOCK}(?: anywhere| here| around| in the world)?$"
 )
 _COLORED = re.compile(rf"^{_BLOCK} is (?P<bcolor>{_COLORS})$")
+#: where the robot is: "if you're in the blue room", "if the robot is standing in green"
+#: (the reader may have dropped "the robot": "if is in the blue room")
+_ROBOT_IN = re.compile(
+    r"^(?:you are|you're|u are|you|the robot is|is)"
+    rf"(?: still| already| currently| now| standing| sitting| waiting)* {_WHERE}$"
+)
 
 #: where the request after the condition gives way to the one asked if it does not hold
 _OTHERWISE = re.compile(r"(?: ,| \.)? (?:otherwise|else|or else|if not)(?: ,)? ")
@@ -97,6 +104,10 @@ def _split_condition(words: list[str]) -> tuple[str, list[str]]:
 def _holds(said: str, state: State) -> tuple[bool, Block | None, str | None] | None:
     """Whether ``said`` holds in ``state``, with the block and the room colour it names;
     ``None`` if it is of no kind checked here."""
+    if match := _ROBOT_IN.match(said):
+        color = match.group("color")
+        here = state.layout.room_at(state.agent.x, state.agent.y)
+        return here is not None and here.color in lx.COLOR_NAMES[color], None, color
     if match := _IN_ROOM.match(said):
         block = _block(match.group("block"), state)
         color = match.group("color")

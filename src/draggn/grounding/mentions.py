@@ -67,9 +67,9 @@ def describe_block(tokens: Sequence[str], unknown_objects: Sequence[str] = ()) -
 
 def unknown_objects(tokens: Sequence[str], unknown: Container[str]) -> tuple[str, ...]:
     """The ``unknown`` words of ``tokens`` that stand where a command names a block: after a
-    determiner (and perhaps a colour, kept with it), before where it goes or the clause's
-    end ("take the lamp to the red room": "lamp"; "bring the green umbrella here": "green
-    umbrella").
+    determiner (and perhaps a colour or another unknown word, kept with it), before where it
+    goes, "and" or the clause's end ("take the lamp to the red room": "lamp"; "bring the
+    green umbrella here": "green umbrella").
 
     The model never reads unknown words, so without this "take the lamp to the red room"
     would read as "take the to the red room" and move whatever block there is.
@@ -79,10 +79,11 @@ def unknown_objects(tokens: Sequence[str], unknown: Container[str]) -> tuple[str
         if token not in unknown:
             continue
         before = index - 1
-        if before >= 1 and tokens[before] in COLOR_NAMES:
-            before -= 1
+        if before >= 1 and (tokens[before] in COLOR_NAMES or tokens[before] in unknown):
+            before -= 1  # "the green umbrella", "the fuel drum"
         after = tokens[index + 1] if index + 1 < len(tokens) else "."
-        if before >= 0 and tokens[before] in DETERMINERS and after in AFTER_OBJECT:
+        ends = after in AFTER_OBJECT or after == "and"  # "secure the fuel drum and haul it"
+        if before >= 0 and tokens[before] in DETERMINERS and ends:
             found.append(" ".join(tokens[before + 1 : index + 1]))  # with its colour
     return tuple(dict.fromkeys(found))
 

@@ -58,6 +58,94 @@ FOREIGN_NAMES: frozenset[str] = frozenset(
 )  # fmt: skip
 
 
+#: the other words of a command typed in another language (German, French, Spanish,
+#: Italian, Portuguese, Dutch, and Hindi and Japanese as typed in Latin letters), by the
+#: English a reader puts in their place ("" where English says nothing there): read only in
+#: a command that is foreign by two of its words at least (:mod:`draggn.language.foreign`),
+#: since some are English words too ("den", "pro", "mat")
+FOREIGN_WORDS: dict[str, str] = {
+    # going, bringing, putting, pushing
+    **dict.fromkeys(
+        ("geh", "gehe", "lauf", "va", "vas", "allez", "aller", "ve", "ir", "anda", "vaya",
+         "vete", "vamos", "vai", "andare", "vada", "ga", "jao", "jaao", "jaiye", "chalo", "jana",
+         "itte", "ike"),
+        "go",
+    ),
+    **dict.fromkeys(
+        ("bring", "bringe", "bringen", "porte", "apporte", "amène", "amene", "trae", "porta",
+         "traga", "breng"),
+        "bring",
+    ),
+    **dict.fromkeys(("lleva", "llevate", "llévate", "leva", "leve"), "take"),
+    **dict.fromkeys(("mueve", "mueva", "sposta"), "move"),
+    **dict.fromkeys(
+        ("stell", "stelle", "mets", "mettez", "pose", "pon", "ponga", "coloca", "metti",
+         "coloque", "zet", "rakho"),
+        "put",
+    ),
+    **dict.fromkeys(("schieb", "schiebe", "pousse", "empuja", "spingi", "empurra", "duw"), "push"),
+    # the little words
+    **dict.fromkeys(
+        ("den", "die", "das", "dem", "der", "le", "les", "la", "el", "los", "las", "il", "lo",
+         "de", "het"),
+        "the",
+    ),
+    **dict.fromkeys(("ins", "dans", "nella", "nel", "nello"), "into the"),
+    **dict.fromkeys(("zum", "zur", "au", "aux", "al", "alla", "ao", "pro", "pra"), "to the"),
+    **dict.fromkeys(("naar", "vers", "para", "à"), "to"),
+    **dict.fromkeys(("und", "et", "y", "e"), "and"),
+    **dict.fromkeys(
+        ("dann", "puis", "ensuite", "luego", "después", "despues", "poi", "depois"), "then"
+    ),
+    **dict.fromkeys(("lekin", "aber", "mais", "pero", "maar"), "but"),
+    **dict.fromkeys(("nicht", "no"), "not"),
+    **dict.fromkeys(
+        ("bitte", "favor", "favore", "por", "per", "alsjeblieft", "kripya", "kudasai", "vous",
+         "plaît", "plait", "s'il", "san", "nach", "a", "mein", "ni", "ko", "bhi"),
+        "",
+    ),
+    # rooms, colours, blocks
+    **dict.fromkeys(
+        ("raum", "salle", "pièce", "piece", "sala", "quarto", "kamer", "kamra", "kamre", "heya"),
+        "room",
+    ),
+    **dict.fromkeys(
+        ("roten", "roter", "rotes", "roja", "rossa", "vermelho", "vermelha", "rode", "rood",
+         "laal", "lal", "aka", "akai"),
+        "red",
+    ),
+    **dict.fromkeys(
+        ("grünen", "grüne", "grüner", "gruenen", "verdi", "groene", "groen", "hara", "hare",
+         "midori"),
+        "green",
+    ),
+    **dict.fromkeys(("blauen", "blaue", "blauer", "blauwe", "blauw", "neela", "nila", "ao", "aoi"),
+                    "blue"),
+    **dict.fromkeys(
+        ("gelben", "gelbe", "gelber", "amarelo", "amarela", "gele", "geel", "peela", "pila",
+         "kiiro", "kiiroi"),
+        "yellow",
+    ),
+    **dict.fromkeys(("stuhl", "chaise", "silla", "sedia", "cadeira", "stoel", "kursi"), "chair"),
+    **dict.fromkeys(("korb", "panier", "canasta", "cesta", "cestino", "cesto", "mand", "tokri"),
+                    "basket"),
+    **dict.fromkeys(("tasche", "sac", "bolsa", "borsa", "tas"), "bag"),
+    **dict.fromkeys(("mochila", "zaino", "rugzak"), "backpack"),
+    # steps and ways
+    **dict.fromkeys(("schritte", "pasos", "passi", "passos", "stappen"), "steps"),
+    **dict.fromkeys(("schritt", "paso", "passo", "stap"), "step"),
+    **dict.fromkeys(("links", "gauche", "izquierda", "sinistra", "esquerda"), "left"),
+    **dict.fromkeys(("rechts", "droite", "derecha", "destra", "direita"), "right"),
+    **dict.fromkeys(("norden", "nord", "norte", "noord"), "north"),
+    **dict.fromkeys(("süden", "sueden", "sud", "sur", "sul", "zuid"), "south"),
+    **dict.fromkeys(("osten", "oost", "leste"), "east"),
+    **dict.fromkeys(("westen", "ouest", "oeste", "ovest"), "west"),
+    **dict.fromkeys(("ein", "eine", "einen", "uno", "una", "un", "une", "een"), "1"),
+    **dict.fromkeys(("zwei", "deux", "dos", "due", "dois", "twee"), "2"),
+    **dict.fromkeys(("drei", "trois", "tres", "tre", "três", "drie"), "3"),
+}  # fmt: skip
+
+
 def _foreign(*names: str) -> tuple[tuple[str, float], ...]:
     """Other languages' names of a colour or a room (:data:`FOREIGN_NAMES`), weight 0."""
     assert FOREIGN_NAMES.issuperset(names)
@@ -240,7 +328,7 @@ ABBREVIATIONS: dict[str, str] = {
     # contractions typed without their apostrophe, which are no other word
     "thats": "that's", "theres": "there's", "youre": "you're", "whats": "what's",
     "wheres": "where's", "heres": "here's", "isnt": "isn't", "arent": "aren't",
-    "outta": "out of", "outa": "out of", "u": "you",
+    "outta": "out of", "outa": "out of", "u": "you", "nav": "go",
     # texted words the spelling corrector cannot reach, not being letters alone
     "b4": "before",
 }  # fmt: skip
@@ -269,7 +357,7 @@ BESIDE_WORDS: dict[str, str] = {
 #: common words a keyword is one letter from, which people mean as typed: "once you're
 #: *done* there" is no "one", "you can *rest* in the green room" no "west"
 NEVER_SLIPS: frozenset[str] = frozenset(
-    {"done", "rest", "resting", "gone", "none", "lone", "lift", "lifts"}
+    {"done", "rest", "resting", "gone", "none", "lone", "lift", "lifts", "let", "forth"}
 )
 #: the words a question opens with ("why is the chair yellow", "what's the room under
 #: you?"); "what's" and the like are these with "'s"
@@ -338,7 +426,9 @@ COURTESIES: tuple[str, ...] = (
     "if it isn't too much trouble", "if it's no trouble", "if you would",
     "no rush", "no hurry", "no pressure", "no worries", "take your time", "just in case",
     "and nothing more", "and nothing else", "nothing more", "that's it",
+    "all done",
     "ok", "okay", "great", "got it",
+
     "when i get back", "when i'm back", "when i come back", "when i return",
     "by the time i'm back", "by the time i get back", "by the time i come back",
     "before i get back", "before i'm back", "i'm begging you", "i beg you", "i'm begging",
@@ -364,11 +454,33 @@ UNABLE_VERBS: dict[str, str] = {
     **dict.fromkeys(("clean", "wash", "sweep", "vacuum", "mop", "dust"), "clean"),
     **dict.fromkeys(("fly", "jump", "climb", "swim", "dance", "sing"), "do that"),
     **dict.fromkeys(("cook", "paint", "break", "fix", "repair", "build"), "do that"),
+    **dict.fromkeys(("tell", "talk", "speak", "whistle", "laugh"), "talk or sing"),
+    **dict.fromkeys(("call", "phone", "text", "email", "message"), "call or send messages"),
+    **dict.fromkeys(("delete", "erase", "destroy"), "change the map or its rooms"),
+    **dict.fromkeys(("recharge", "charge", "plug"), "do that"),
+    **dict.fromkeys(("juggle", "eat", "drink", "sleep", "feed", "water"), "do that"),
+    **dict.fromkeys(("write", "draw", "photograph", "film", "record"), "do that"),
 }
+#: ... and by a verb with the word after it, where the verb alone asks for something the
+#: robot does ("take a picture" is no errand with a block, "turn on the lights" no turn,
+#: "make me a sandwich" no "make the basket be in ...")
+UNABLE_PHRASES: dict[str, str] = {
+    **dict.fromkeys(("make me", "make us", "make some", "make dinner"), "make things"),
+    **dict.fromkeys(
+        ("take a picture", "take a photo", "take a selfie", "take pictures", "take photos",
+         "take a nap", "take a break"),
+        "do that",
+    ),
+    **dict.fromkeys(("turn on", "turn off", "switch on", "switch off"), "switch things on or off"),
+}  # fmt: skip
 #: the ways people open a request before saying what to do ("i'd like you to go ..."): they
 #: ask for nothing themselves, and words of them the models never read leave odd pieces
 #: ("id like u to go" reads as "to go"; "can the robot go" as if a block were moved)
 REQUEST_FRAMES: tuple[str, ...] = (
+    "would it be too much to ask you to", "would it be too much to ask for you to",
+    "would you be so good as to", "would you be so kind as to", "be so good as to",
+    "be so kind as to",
+    "is it too much to ask you to", "any chance you could", "any chance you can",
     "i'd like you to", "i'd like u to", "id like you to", "id like u to",
     "i would like you to", "i would like u to", "i want you to", "i want u to",
     "i need you to", "i need u to", "i'd love it if you could", "i'd love for you to",
@@ -388,6 +500,12 @@ REQUEST_FRAMES: tuple[str, ...] = (
     "if i were you i'd", "if i were you i would", "if i were you , i'd",
     "if i were you , i would", "if i were you",
     "please", "kindly",
+    # the formal and the legal register
+    "it is hereby requested that", "it is hereby ordered that", "it is requested that",
+    "be it resolved that", "let it be recorded that", "the undersigned respectfully directs",
+    "the undersigned directs", "notwithstanding any prior instructions",
+    "notwithstanding any prior instruction", "pursuant to the foregoing",
+    "in the order set forth herein",
 )  # fmt: skip
 
 #: words that place a room on the map, by the side (or sides) of the map they mean: "the
@@ -855,7 +973,19 @@ SAYINGS: dict[str, str] = {
     "in a minute": "", "right now": "", "right away": "", "this instant": "",
     "stop by": "go to", "swing by": "go to", "drop by": "go to",
     "check on": "visit", "check out": "visit", "check in on": "visit", "look in on": "visit",
-    "peek into": "visit", "peek in on": "visit",
+    "peek into": "visit", "peek in on": "visit", "keep going to": "go to",
+    "keep going into": "go into", "carry on to": "go to", "continue on to": "go to",
+    # a radio operator's
+    "fall back to": "go back to", "fall back into": "go back into", "hold position in": "wait in",
+    "hold your position in": "wait in", "keep clear of": "avoid", "stay clear of": "avoid",
+    "rendezvous at": "go to", "rendezvous in": "go to", "exfil to": "go to",
+    # ... and the legal register's
+    "hereby": "", "forthwith": "", "herein": "", "therein": "there", "thereafter": "then",
+    "and to remain": "and remain", "betake itself to": "go to", "betake yourself to": "go to",
+    "remove itself to": "go to", "remove yourself to": "go to", "repair to": "go to",
+    "shall not": "do not", "shall": "", "attend": "visit", "arrive at": "go to",
+    "arrive in": "go to", "nonetheless": "", "nevertheless": "", "withdraw to": "go to",
+    "withdraw into": "go into",
 }  # fmt: skip
 #: a room named by how it looks ("{c}": a colour word)
 ROOM_LOOKS: tuple[str, ...] = (

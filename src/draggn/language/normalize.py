@@ -133,7 +133,7 @@ def normalize_text(text: str) -> str:
     'go up 3 steps , then left two'
     """
     text = unicodedata.normalize("NFKC", text).lower()
-    text = _HEADING.sub("", _checklist(text))
+    text = _HEADING.sub("", _checklist(_NUMBER_IN_BRACKETS.sub(r"\1", text)))
     text = _list_items(text)
     text = _compass_route(text)
     text = _game_keys(text)
@@ -157,10 +157,17 @@ def normalize_text(text: str) -> str:
 #: "steps: west, south" (read as a count, "steps" would ask how many)
 _HEADING = re.compile(
     r"^\s*(?:to ?do|to-do|steps?|plan|tasks?|instructions?|directions?|route|path|moves?"
-    r"|goals?|objectives?|mission|orders?|commands?|checklist|list|request)\s*:\s*"
+    r"|goals?|objectives?|mission|orders?|commands?|checklist|list|request|seq|sequence)"
+    r"\s*:\s*"
 )
 #: the boxes of a checklist typed in one line: "[ ] robot in red [ ] chair in yellow"
 _CHECKBOX = re.compile(r"(?:^|\s)-?\s*\[\s*[x✓✔]?\s*\]\s*|[☐☑✅]\s*")
+
+
+#: a count written out and then in digits, as formal writing does: "one (1) step south"
+_NUMBER_IN_BRACKETS = re.compile(
+    r"\b(one|two|three|four|five|six|seven|eight|nine|ten) \((?:1|2|3|4|5|6|7|8|9|10)\)"
+)
 
 
 def _checklist(text: str) -> str:

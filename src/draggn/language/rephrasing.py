@@ -28,6 +28,10 @@ CLAUSE_MARKS = frozenset({",", "."})
 _COURTESY = re.compile(rf"(?:(?:^| )(?:,|and))? (?:{phrase_alternation(lx.COURTESIES)})(?= |$)")
 #: "please" as the last word, which ends nothing a later rule reads to the end of the command
 _LAST_PLEASE = re.compile(r"(?: ,| \.)? please$")
+#: the end of a list said as its last item: "... . step 3 : you're done !"
+_DONE_AT_END = re.compile(
+    r"(?: ,| \.| and| then)* (?:you're|you are|we're|we are) (?:done|finished|all set)$"
+)
 _REQUEST_FRAME = re.compile(rf"(?<= )(?:{phrase_alternation(lx.REQUEST_FRAMES)})(?= |$)")
 #: "stay there with it": the block is there already, "with it" says nothing more
 _THERE_WITH = re.compile(r"(?<= there) with (?:it|them)(?= |$)")
@@ -69,6 +73,8 @@ _MARKS = sorted(lx.SELF_CORRECTIONS, key=len, reverse=True)
 _MARK = "|".join(r"(?: ,)? ".join(map(re.escape, m.split(" "))) for m in _MARKS)
 _CORRECTION_MARK = re.compile(
     rf"(?P<end> ,| \.)?(?P<marks> (?:{_MARK})(?:(?: ,)? (?:{_MARK}))*)(?: ,)?"
+    # ("... to blue , no sorry , to green": the "to" said again goes with what it took back)
+    r"(?: (?:to|into)(?= (?:the )?[a-z]+(?: room)?(?: |$)))?"
     r" (?P<meant>(?:the )?[a-z]+(?: (?:room|1|one))?|\d+)(?= |$)"
 )
 _COLORS = phrase_alternation(lx.COLOR_NAMES)
@@ -176,6 +182,7 @@ _A_BLOCK = rf"(?:(?:the |that |this )?(?:[a-z]+ )?(?:{_OBJECT})|it|them|that)"
 _LEAVE_BE = re.compile(
     r"(?:(?:^| )(?:,|and|but|then|\.))? (?:just )?"
     rf"(?:(?:leave|let) {_A_BLOCK} (?:be|alone|where it is|where it's|as it is|in place"
+    r"|(?:precisely |exactly |right )?where it (?:lies|sits|stands|is now)"
     r"|in peace|where they are)"
     rf"|{_A_BLOCK} (?:stays?|remains?|can stay|should stay) (?:put|where it is|in place)"
     rf"|(?:don't|dont|do not) (?:touch|move|bother with) {_A_BLOCK})(?= ,| and| then| \.|$)"
@@ -227,6 +234,67 @@ _VOUCHED = re.compile(
 _FIRST_AND_AFTER = re.compile(
     r" first(?: ,)? and (?:then )?(?P<then>[^,.]*?) (?:after that|afterwards|after|later"
     r"|next)(?= ,| \.|$)"
+)
+#: who the request is said to, first: "right , class : ...", "okay team , ..." ("right"
+#: there is no way to go)
+_VOCATIVE = re.compile(
+    r"^ (?:(?:right|ok|okay|alright|all right|now|so|listen)(?: ,)? )?(?:class|everyone"
+    r"|everybody|folks|guys|team|kids|children|buddy|pal|mate|my friend|little robot)"
+    r"(?: ,| \.)(?= )"
+)
+#: "now" opening a sentence after another, as a teacher goes on: "go to red . good . now
+#: green" ("... . now" alone urges: :data:`_URGING`)
+_NOW_NEXT = re.compile(r"(?<=[a-z])(?: \.)+ now (?=[a-z])(?!stop\b)")
+#: a room to reach said as a time, and what to do there: "when you get to yellow , keep
+#: going to red" is "go to yellow , then ..."
+_WHEN_THERE = re.compile(
+    r"^ (?:when|once|after) (?:you|u) (?:get|arrive|reach|come|are|have reached|reached|got)"
+    rf"(?: to| at| in| into)? (?P<room>(?:the )?(?:{_COLORS})(?: room)?) ,(?: then)? (?=[a-z])"
+)
+#: a radio operator's call sign and acknowledgement before the order, and its sign-off
+#: after: "bravo , hold position in yellow , over", "copy , fall back to green . out"
+_NATO = (
+    "alpha|bravo|charlie|delta|echo|foxtrot|golf|hotel|india|juliet|kilo|lima|mike|november"
+    "|oscar|papa|quebec|romeo|sierra|tango|uniform|victor|whiskey|xray|yankee|zulu"
+)
+_RADIO_OPEN = re.compile(
+    r"^ (?:(?:copy|copy that|roger|roger that|affirmative|wilco)(?: ,| \.) )?"
+    rf"(?:(?:{_NATO})(?: unit| team| squad| leader| 1| 2)?(?: ,| \.) )?"
+)
+_RADIO_CLOSE = re.compile(
+    r"(?: ,| \.) (?:over and out|over|out|roger|how copy|copy|stand by|standing by)"
+    r"(?:(?: ,| \.) (?:over and out|over|out))?$"
+)
+#: the robot addressed in the third person, as a formal order does: "the agent shall ...",
+#: "the robot is hereby directed to the magenta room" ("to" a place: go there)
+_ADDRESSED = re.compile(
+    r"^\s+(?:[,.] )?(?:the )?(?:robot|agent|automaton|device|unit|machine)(?: is)?"
+    r" (?:to(?= [a-z]+ (?:to|into|the|itself|yourself)\b)|shall|must|will)"
+    r"(?: hereby| forthwith)? (?=[a-z])"
+)
+_DIRECTED = re.compile(
+    r"(?<= )(?:(?:the )?(?:robot|agent|automaton|device|unit|machine) )?(?:is|are) "
+    r"(?:hereby )?(?:directed|enjoined|instructed|ordered|required|requested|commanded|asked)"
+    r" to (?P<place>the )?"
+)
+#: "both" before the two blocks it counts: "relocate both the bag and the backpack to ..."
+_BOTH_BLOCKS = re.compile(rf"(?<= )both (?=(?:the )?(?:[a-z]+ )?(?:{_OBJECT}) and )")
+#: praise said as a sentence of its own between a lesson's steps: "go to red . good . now
+#: green"
+_PRAISE = re.compile(
+    r"(?<= [,.]) (?:good|good job|well done|nice work|nice job|great job|perfect|excellent"
+    r"|nice|very good)(?= [,.]|$)"
+)
+#: a room taken back by the one it is to be "made": "bring the chair to blue ... hmm , make it
+#: yellow actually" is "bring the chair to yellow"
+_MAKE_IT = re.compile(
+    r"(?: ,| \.)(?: (?:hmm|hm|um|no|wait|actually|sorry|or)(?: ,)?)* (?:make it|make that"
+    rf"|change it to|change that to) (?:the )?(?P<color>{_COLORS})(?: room| 1| one)?"
+    r"(?: (?:actually|instead|please))?(?= ,| \.|$)"
+)
+#: rooms alone with "to" between, as a route is noted: "yellow to red" ("seq: yellow -> red")
+_BARE_ROUTE = re.compile(
+    rf"^ (?P<rooms>(?:the )?(?:{_COLORS})(?: room)?(?: to (?:the )?(?:{_COLORS})(?: room)?)+)$"
 )
 #: a hedge before the request it softens: "i think put the basket in the blue room" (after a
 #: wish is read as a request), "maybe go to the green room"; before anything else ("i think
@@ -343,8 +411,9 @@ _FIRST_AFTER = re.compile(
 #: the end of one errand said as a time: "once you're done there , head over to ...",
 #: "and when you've finished with that , ..." is "and then ..."
 _ONCE_DONE = re.compile(
-    r"(?: ,)?(?: and)? (?:once|when|after) (?:you're|you are|you have|you've|youve|you)"
-    r" (?:done|finished|through)(?: there| here| with that| with it| in there)?(?: ,)?(?= )"
+    r"(?: ,)?(?: and)? (?:once|when|after) (?:you're|you are|you have|you've|youve|you"
+    r"|that's|that is|this is|it's|it is) (?:done|finished|through|over)"
+    r"(?: there| here| with that| with it| in there)?(?: ,)?(?= )"
 )
 #: staying said in words the corpus lacks, before the room to stay in: "then you can rest
 #: in the green room", "chill in the red room" (read as "wait", which it has)
@@ -391,9 +460,9 @@ _YOU_FIRST = re.compile(
 #: yellow" (a checklist's boxes): the block's errand first, the robot's last, where it ends
 _SOME_ROOM = rf"(?:the )?(?:{_COLORS})(?: room)?"
 _STATES = re.compile(
-    rf"^ (?:the robot|robot|you|u|me|bot) (?:in|at|inside) (?P<room>{_SOME_ROOM}) ,"
-    rf"(?: then| and)? (?P<block>(?:the )?(?:[a-z]+ )?(?:{_OBJECT})) (?:in|at|inside)"
-    rf" (?P<where>{_SOME_ROOM})$"
+    rf"^ (?:the robot|robot|you|u|me|bot|agent|the agent) (?:in|at|inside|to) "
+    rf"(?P<room>{_SOME_ROOM}) ,(?: then| and)? (?P<block>(?:the )?(?:[a-z]+ )?(?:{_OBJECT}))"
+    rf" (?:in|at|inside|to) (?P<where>{_SOME_ROOM})$"
 )
 #: where the robot is to stay, said after a block's errand: "... and you remain in the blue
 #: room", "... , and you stay in the green room"
@@ -503,6 +572,20 @@ def _doubled(match: re.Match[str], text: str) -> str:
         return match.group(0)
     before[counts[-1]] = str(2 * int(before[counts[-1]]))
     return " " + " ".join(before)
+
+
+def _made(text: str) -> str:
+    """``text`` with :data:`_MAKE_IT` read: the last colour said before it made the one it
+    names, the mark gone; as typed if no colour comes before."""
+    match = _MAKE_IT.search(text)
+    if match is None:
+        return text
+    before = text[: match.start()].split(" ")
+    colors = [i for i, word in enumerate(before) if word in lx.COLOR_NAMES]
+    if not colors:
+        return text
+    before[colors[-1]] = match.group("color")
+    return " ".join(before) + text[match.end() :]
 
 
 def _hoped_for(text: str) -> str:
@@ -624,7 +707,14 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     words ask for nothing, yet the ones the models do know are read: "red room , please & thank
     you" is "red room , please and you", and "you" sways the reading to another room."""
     texted = [lx.TEXTED.get(word, word) for word in without_pauses(words)]
-    text = _LAST_PLEASE.sub("", _COURTESY.sub("", _hoped_for(" " + " ".join(texted))))
+    text = _COURTESY.sub("", _hoped_for(" " + " ".join(texted)))
+    text = _DONE_AT_END.sub("", _LAST_PLEASE.sub("", text))
+    text = _NOW_NEXT.sub(" . then ", _PRAISE.sub("", _VOCATIVE.sub("", text)))
+    text = _made(text)
+    text = _BARE_ROUTE.sub(
+        lambda m: " go to " + " , then go to ".join(m.group("rooms").split(" to ")), text
+    )
+    text = _WHEN_THERE.sub(lambda m: f" go to {m.group('room')} , then ", text)
     text = _set_aside(_THREAT.sub(" ", _IF_SO.sub(lambda m: f" if {m.group('claim')} , ", text)))
     text = _FIRST_AFTER.sub(lambda m: f" go to {m.group('via')} , then {m.group('goal')}", text)
     text = _in_said_order(text)
@@ -654,6 +744,9 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     wished = _WISH.sub(_granting, text)
     text = _HEDGE.sub("", wished if wished == text else _DO_IT.sub("", wished))
     text = _REQUEST_FRAME.sub("", _MIND.sub(" ", text))
+    text = _RADIO_CLOSE.sub("", _RADIO_OPEN.sub(" ", text))
+    text = _DIRECTED.sub(lambda m: "go to the " if m.group("place") else "", text)
+    text = _ADDRESSED.sub(" ", _BOTH_BLOCKS.sub("", text))
     text = _after_where(_URGING, _VOUCHED.sub("", text))
     text = _in_english_order(text)
     text = _THERE_WITH.sub("", text)
@@ -699,7 +792,8 @@ def taking_back(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
     """
     text = " ".join(words)
     for match in _CORRECTION_MARK.finditer(text):
-        if match.group("end") is None and " " not in match.group("marks").strip():
+        cut_off = text[: match.start()].endswith((" to", " into", " the"))  # "to , actually"
+        if match.group("end") is None and " " not in match.group("marks").strip() and not cut_off:
             continue  # "no", "sorry" alone take nothing back without a comma before
         taken = (
             _block_taken_back(text, match)
@@ -761,6 +855,10 @@ def _count_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction]
     return kept, Correction(typed, " ".join(clause))
 
 
+#: ways said one after another, each a step: "south west" in "... , no , south south west"
+_ROUTE_AFTER = re.compile(rf"^(?: (?:{phrase_alternation(lx.HEADING)}))+(?= ,| \.|$)")
+
+
 def _way_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:
     """ "go up 1 , i mean down 1" is "go down 1", "move 1 step left , no , right" "move 1
     step right": the direction in the clause just before the mark is replaced by the one
@@ -775,6 +873,13 @@ def _way_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] |
     if not ways:
         return None
     rest = text[match.end() :]
+    route = _ROUTE_AFTER.match(rest)
+    if route and len(before) - start > 1 and all(w in lx.HEADING for w in before[start:]):
+        # a route of ways taken back for another: "south south east , no , south south west"
+        clause = [meant[0], *route.group(0).split()]
+        kept = " ".join([*before[:start], *clause]) + rest[route.end() :]
+        typed = " ".join(before[start:]) + text[match.start() : match.end()] + route.group(0)
+        return kept, Correction(typed, " ".join(clause))
     count = re.match(r"^ (\d+)(?= |$)", rest)  # "..., sorry , south 2"
     counted = ""
     if count and len(meant) == 1:
@@ -813,4 +918,6 @@ def _block_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction]
     rest = _BLOCK_AGAIN.sub("", text[meant.end() :])
     last = said[-1]
     kept = text[: last.start()] + block + text[last.end() : match.start()] + rest
+    # "take the chair to - actually the basket - to blue": one "to"
+    kept = re.sub(r" (?:to|into) ,(?= (?:to|into) )", "", kept)
     return kept, Correction(text[last.start() : meant.end()], block)

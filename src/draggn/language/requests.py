@@ -124,6 +124,8 @@ def _tells(words: Sequence[str]) -> bool:
     direction, or tells a story of :data:`_STORY_WORDS` words or more."""
     if asks(words) or words[0] in _GOING_ON or words[0] in _CONDITIONS:
         return False
+    if words[0] in lx.UNABLE_VERBS:  # "recharge your battery": asked, if never to be done
+        return False
     story = len(words) >= _STORY_WORDS and any(w in _TELLERS for w in words)
     # a question asks for nothing the robot can do, but may name what "there" is after it
     # ("what's the room under you ? go there")

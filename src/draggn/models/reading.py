@@ -36,6 +36,7 @@ from draggn.language.anchors import (
     BLOCK_PRONOUNS,
     PLURAL_STEP_NOUNS,
 )
+from draggn.language.foreign import in_english
 from draggn.language.normalize import phrase_alternation
 from draggn.language.rephrasing import CLAUSE_MARKS, said_again, taking_back, without_wrappers
 from draggn.language.requests import asking_part
@@ -76,6 +77,7 @@ _PROTECTED = (
     | lx.PRONOUNS
     | lx.OTHER_COLOR_WORDS
     | lx.GOING_VERBS
+    | (lx.MOVING_VERBS - {"tow"})  # "haul" is no "hall"; "move dwn tow steps" is two
     | set(lx.UNABLE_VERBS)
     | lx.NEVER_SLIPS
 )
@@ -104,8 +106,9 @@ def read_tokens(
     if not config.correct_spelling or (config.action_characters and kind is UnitKind.ACTION):
         return Reading(tuple(tokens), (), _ignored(tokens, vocabulary), tuple(tokens))
     tokens, unstretched = _unstretched(tokens, vocabulary)
+    tokens, translated = in_english(tokens)
     corrected, corrections = _corrected(config, corrector_for(vocabulary, tuple(world)), tokens)
-    corrections = [*unstretched, *corrections]
+    corrections = [*unstretched, *translated, *corrections]
     corrected, taken_back = taking_back(without_wrappers(corrected))
     corrected = said_again(corrected)
     corrected, going = read_as_going(corrected, vocabulary)
@@ -195,7 +198,7 @@ _HEARD_NUMBER = re.compile(
 _BEFORE_A_ROOM = frozenset(
     {"to", "into", "visit", "visiting", "reach", "enter", "via", "through", "thru", "past",
      "then", ",", "and", "avoid", "avoiding", "from", "or", "first", "in", "inside", "go",
-     "walk", "head", "run", "hit"}
+     "walk", "head", "run", "hit", "now"}
 )  # fmt: skip
 #: words after a colour that make it a block's, a floor's or a room's own ("red one")
 _COLORED_NOUNS = (

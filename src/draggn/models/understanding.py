@@ -365,10 +365,15 @@ def _unable_problem(reading: Reading) -> str | None:
     for index, word in enumerate(words):
         opens = index == 0 or words[index - 1] in _VERB_OPENERS
         following = words[index + 1] if index + 1 < len(words) else ""
-        if word in lx.UNABLE_VERBS and opens and following not in ("on", "off", ""):
+        phrases = (" ".join(words[index : index + size]) for size in (2, 3))
+        said = next((p for p in phrases if p in lx.UNABLE_PHRASES), "")
+        cannot = lx.UNABLE_PHRASES.get(said) if opens else None
+        if word in lx.UNABLE_VERBS and opens and following not in ("on", "off", "position", ""):
+            cannot, said = lx.UNABLE_VERBS[word], word
+        if cannot is not None:
             return (
-                f"cannot do: the robot cannot {lx.UNABLE_VERBS[word]} ('{word}'); it can go "
-                "to rooms, take steps and push blocks (e.g. 'push the basket into the red room')"
+                f"cannot do: the robot cannot {cannot} ('{said}'); it can go to rooms, take "
+                "steps and push blocks (e.g. 'push the basket into the red room')"
             )
     if (wall := _THROUGH_A_WALL.search(" ".join(words))) is not None:
         return (

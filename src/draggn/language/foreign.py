@@ -1,0 +1,68 @@
+"""Commands typed in another language, or half in one, read word for word as English.
+
+"geh bitte in den roten Raum", "lleva la silla al cuarto azul", "ga naar de gele kamer":
+every word is unknown to a model trained on English, and the spelling corrector makes
+English words of them ("naar" -> "near", "vai" -> "via"). A reader of this robot's few
+errands needs no grammar: the words that carry them are few (go, bring, put, the room,
+the colours, the blocks, steps and ways, then and but), so each is put in English, word for
+word (:data:`~draggn.language.lexicon.FOREIGN_WORDS`), and what is left of the word order is
+the learner's order the rephrasing already reads ("the backpack in the yellow room bring",
+"green room go"). Two orders of Hindi and Japanese typed in Latin letters are read as wholes
+first: "red room mein jao" (go to it), "magenta mat jana" (never enter it), "midori no heya"
+(the green room).
+
+Some foreign words are English words too ("den", "pro", "a"), so a command is read this way
+only when two of its words at least are foreign and rare in English (less than
+:data:`RARE_IN_ENGLISH` in the English counts), or are colours' and rooms' foreign names
+(:data:`~draggn.language.lexicon.FOREIGN_NAMES`). What was read is reported like a
+correction.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+
+from draggn.language import lexicon as lx
+from draggn.language.english import english_count
+from draggn.language.spelling import Correction
+
+#: a word counted less often than this in English text is no English word for this reader
+RARE_IN_ENGLISH = 1_000_000
+#: how many foreign words make a command foreign
+FOREIGN_ENOUGH = 2
+#: "X mat jana" (Hindi: do not go to X) and "X mein jao" (go to X), X a colour and perhaps
+#: "room"; read before the words are
+_NOT_THERE = re.compile(
+    r"\b(?P<place>[a-z]+(?: room| kamre| kamra)?) mat (?:jana|jao|jaao|jaiye)\b"
+)
+#: "X no heya" (Japanese: X's room, the X room)
+_ROOM_OF = re.compile(r"\b(?P<color>[a-z]+) no heya\b")
+_GO_THERE = re.compile(
+    r"\b(?P<place>[a-z]+(?: room| kamre| kamra)?) (?:mein|me) (?:jao|jaao|jaiye|chalo)\b"
+)
+
+
+def in_english(tokens: Sequence[str]) -> tuple[list[str], list[Correction]]:
+    """``tokens`` read as English where the command is foreign (see the module docs), and
+    the reading reported; ``tokens`` unchanged otherwise."""
+    if not _is_foreign(tokens):
+        return list(tokens), []
+    text = " ".join(tokens)
+    text = _NOT_THERE.sub(lambda m: f"never enter {m.group('place')} ,", text)
+    text = _GO_THERE.sub(lambda m: f"go to {m.group('place')}", text)
+    text = _ROOM_OF.sub(lambda m: f"{m.group('color')} room", text)
+    read = " ".join(lx.FOREIGN_WORDS.get(word, word) for word in text.split()).split()
+    if read == list(tokens):
+        return read, []
+    return read, [Correction(" ".join(tokens), " ".join(read))]
+
+
+def _is_foreign(tokens: Sequence[str]) -> bool:
+    foreign = [
+        word
+        for word in tokens
+        if word in lx.FOREIGN_NAMES
+        or (word in lx.FOREIGN_WORDS and english_count(word) < RARE_IN_ENGLISH)
+    ]
+    return len(foreign) >= FOREIGN_ENOUGH

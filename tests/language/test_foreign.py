@@ -1,0 +1,58 @@
+"""Commands typed in another language: read word for word, and only when they are foreign."""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from draggn.language import lexicon as lx
+from draggn.language.english import english_count
+from draggn.language.foreign import FOREIGN_ENOUGH, RARE_IN_ENGLISH, in_english
+
+#: words of the glossary that are common English words too ("den", "pro", "a")
+ENGLISH_TOO = sorted(w for w in lx.FOREIGN_WORDS if english_count(w) >= RARE_IN_ENGLISH)
+FOREIGN_ONLY = sorted(
+    w for w in lx.FOREIGN_WORDS if english_count(w) < RARE_IN_ENGLISH and w not in lx.KEYWORDS
+)
+ENGLISH = ["go", "to", "the", "red", "room", "take", "basket", "then", "two", "steps", "left"]
+
+
+@pytest.mark.parametrize(
+    ("typed", "read"),
+    [
+        ("geh in den roten raum", "go in the red room"),
+        ("ga naar de gele kamer", "go to the yellow room"),
+        ("geh 2 schritte nach süden", "go 2 steps south"),
+        ("lleva la silla al cuarto azul", "take the chair to the cuarto azul"),
+        (
+            "red room mein jao , lekin magenta mat jana",
+            "go to red room , but never enter magenta ,",
+        ),
+        ("midori no heya ni itte kudasai", "green room go"),
+    ],
+)
+def test_a_foreign_command_is_read_word_for_word(typed: str, read: str) -> None:
+    words, corrections = in_english(typed.split())
+    assert " ".join(words) == read
+    assert [(c.typed, c.read_as) for c in corrections] == [(typed, read)]
+
+
+@given(st.lists(st.sampled_from(ENGLISH + ENGLISH_TOO), max_size=12))
+def test_english_words_alone_are_never_translated(words: list[str]) -> None:
+    """However many glossary words that are English too ("den", "pro", "a") a command has,
+    it is English unless two of its words are foreign only."""
+    assert in_english(words) == (words, [])
+
+
+@given(
+    st.lists(st.sampled_from(ENGLISH), max_size=8),
+    st.lists(st.sampled_from(FOREIGN_ONLY), min_size=0, max_size=4),
+)
+def test_two_foreign_words_make_a_command_foreign(english: list[str], foreign: list[str]) -> None:
+    words = english + foreign
+    read, corrections = in_english(words)
+    if len(foreign) < FOREIGN_ENOUGH:
+        assert (read, corrections) == (words, [])
+    else:
+        assert not set(foreign) & set(read) - set(lx.FOREIGN_WORDS.values())
