@@ -12,8 +12,9 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from draggn.errors import ModelError
-from draggn.language.rephrasing import said_again, taking_back, without_pauses, without_wrappers
+from draggn.language.rephrasing import said_again, without_pauses, without_wrappers
 from draggn.language.schema import UnitKind, all_steps
+from draggn.language.taking_back import taking_back
 from draggn.models import GroundingConfig, train_model, understand
 from draggn.models.reading import (
     bare_colors,

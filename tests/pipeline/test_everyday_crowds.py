@@ -121,6 +121,10 @@ def test_what_was_finally_meant_is_done(
         ("four", "if you're standing in blue, take one step north", ["north"]),
         ("four", "geh zwei Schritte nach Süden", ["south", "south"]),
         ("five", "the agent shall take two (2) steps west", ["west", "west"]),
+        ("four", "W2 S1", ["west", "west", "south"]),
+        ("classic", "move one step to the rite", ["east"]),
+        ("five", "my colleague says, quote, walk west two steps, unquote", ["west", "west"]),
+        ("four", "the log says you went west twice. do that again.", ["west", "west"]),
     ],
 )
 def test_a_movement_taken_back_or_said_again_is_taken_once(
@@ -376,6 +380,29 @@ def test_a_goal_written_as_a_state_is_read_as_its_request(typed: str, read: str)
         # a checklist of where things end, written as a log
         ("classic", "robot->green; basket->blue",
          "agentInRoom agent0 room1 blockInRoom block0 room2"),
+        # errands over sentences, follow-ups that name only another block or the robot
+        ("five", "Grab the chair and the bag. Put them both in green.",
+         "blockInRoom block1 room2 blockInRoom block2 room2"),
+        ("five", "put the chair in red. same for the basket.",
+         "blockInRoom block1 room0 blockInRoom block0 room0"),
+        ("five", "move the bag to yellow. the backpack as well.",
+         "blockInRoom block2 room1 blockInRoom block3 room1"),
+        ("four", "move the chair to blue. you as well.",
+         "agentInRoom agent0 room3 blockInRoom block0 room3"),
+        ("four", "go to green, and the chair too",
+         "agentInRoom agent0 room2 blockInRoom block0 room2"),
+        ("five", "That chair in yellow? It should go to red. The bag too.",
+         "blockInRoom block1 room0 blockInRoom block2 room0"),
+        # an order passed on, asked about first, or brought "to me"
+        ("four", "my manager says: take the chair to yellow", "blockInRoom block0 room1"),
+        ("five", "the note reads - backpack to red", "blockInRoom block3 room0"),
+        ("four", "the chair's in red, right? move it to green", "blockInRoom block0 room2"),
+        ("five", "is the bag in magenta? if so, move it to yellow", "blockInRoom block2 room1"),
+        ("four", "what room is yellow? head there", "agentInRoom agent0 room1"),
+        ("four", "where's the chair? bring it here", "blockInRoom block0 room3"),
+        ("five", "put the chair in the room without any block", "blockInRoom block1 room3"),
+        ("classic", "is the basket in red? then leave it and just go to green",
+         "agentInRoom agent0 room1 blockInRoom block0 room0"),
     ],
 )  # fmt: skip
 def test_what_people_hope_list_or_explain_is_done(
@@ -423,6 +450,9 @@ def test_what_people_hope_list_or_explain_is_done(
         ("four", "be it resolved that the device shall first attend the red room and thereafter "
          "the green room", "F (red & F green)"),
         ("five", "hare kamre mein jao, lekin yellow mat jana", "F green & G !yellow"),
+        ("five", "before you go to red, stop by green", "F (green & F red)"),
+        ("four", "go to green before you ever enter yellow", "F green & G !yellow"),
+        ("four", "the email says go to red but skip the green room", "F red & G !green"),
     ],
 )  # fmt: skip
 def test_orders_said_as_lists_or_with_before_hold_on_the_run(
@@ -455,6 +485,12 @@ def test_orders_said_as_lists_or_with_before_hold_on_the_run(
         ("four", "turn off the lights in the green room", "cannot do"),
         ("classic", "recharge yourself at the wall socket, then go to green", "cannot do"),
         ("classic", "grab the old lamp and haul it to red", "there is no old lamp here"),
+        ("classic", "go south zero steps", "no number of steps to take"),
+        ("four", "go minus two steps north", "no number of steps to take"),
+        ("classic", "move 3 meters south", "not in meters or feet"),
+        ("classic", "go to the red room yesterday", "in the past"),
+        ("classic", "go to green before you ever enter red", "cannot be reached"),
+        ("five", "go to the room next to the one with the bag", "is no one room here"),
         ("five", "put the chair and the bag and the basket in the red room", "more blocks than"),
         (
             "five",

@@ -58,6 +58,8 @@ _ROBOT_IN = re.compile(
 
 #: where the request after the condition gives way to the one asked if it does not hold
 _OTHERWISE = re.compile(r"(?: ,| \.)? (?:otherwise|else|or else|if not)(?: ,)? ")
+#: words that join the condition to its request, left between them with no comma
+_JOINING = frozenset({"and", "just", "then", "so", "please"})
 #: "'s" that is "is" in a condition: "the basket's still in the red room", "there's"
 _IS = re.compile(r"\b([a-z]+)'s\b")
 
@@ -97,7 +99,10 @@ def _split_condition(words: list[str]) -> tuple[str, list[str]]:
         if word in (",", ".", "then"):
             return " ".join(words[:index]), words[index + 1 :]
         if index and word in lx.ASK_VERBS:
-            return " ".join(words[:index]), words[index:]
+            said = words[:index]
+            while said and said[-1] in _JOINING:  # "if ... and just go": the "and just"
+                said.pop()
+            return " ".join(said), words[index:]
     return " ".join(words), []
 
 

@@ -104,6 +104,8 @@ _REFERENCE = (
     r"|yours?(?: room| 1)?"
     r"|the (?:1|room) (?:you're|you are|it's|it is|you're standing) in"
     rf"|(?P<whose>the (?:{_COLORS} )?(?:{_SHAPES}))'s (?:room|1)"
+    rf"|the (?:1|one|room) (?:with|that has|holding|containing) (?P<holding>the (?:{_COLORS} )?"
+    rf"(?:{_SHAPES}))"
     rf"|(?P<it>it(?! is| 's)|the (?:{_COLORS} )?(?:{_SHAPES}))"
     r"|(?P<that>that(?: 1| room)?)"
     rf"|(?:the )?(?P<rcolor>{_COLORS})(?: (?:room|1))?(?! (?:{_SHAPES})\b))"
@@ -486,8 +488,8 @@ def _reference_room(
     match: re.Match[str], text: str, words: Sequence[str], state: State
 ) -> Room | None:
     """The room a room is said to be beside: by its colour, the block's ("the one it's
-    in", "the chair's room", "its left"), the one named just before ("that one"), or the
-    robot's ("this one", "here")."""
+    in", "the chair's room", "its left", "the one with the bag"), the one named just before
+    ("that one"), or the robot's ("this one", "here")."""
     layout = state.layout
     color = match.group("rcolor")
     if match.group("that"):
@@ -497,8 +499,9 @@ def _reference_room(
         color = named[-1]
     if color:
         return room_named(color, layout)
-    reference = match.group("whose") or match.group("reference") or ""
+    reference = match.group("whose") or match.group("holding") or match.group("reference") or ""
     blocks = match.group("it") or match.group("its") or match.group("whose")
+    blocks = blocks or match.group("holding")  # "the room next to the one with the bag"
     if blocks or re.search(r"\bit(?:'s| is)\b", reference):
         named = reference.split(" ") if reference.startswith("the ") else list(words)
         try:

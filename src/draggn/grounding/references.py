@@ -93,7 +93,7 @@ _BRING_VERB = f"{_CARRY_VERB}|get|grab"
 _HERE = [
     re.compile(
         rf"\b(?P<verb>{_BRING_VERB}) (?P<object>{_BLOCK}) (?:over )?(?:here|to me|for me"
-        r"|(?:right )?where you are(?: standing)?(?: right)?(?: now)?)\b"
+        r"|(?:to )?(?:right )?where you are(?: standing)?(?: right)?(?: now)?)\b"
     ),
     # (not where a room follows: "bring me the basket to the red room" is to that room)
     re.compile(
@@ -108,8 +108,9 @@ _HERE = [
 _TWO_BLOCKS = re.compile(
     rf"(?:\b(?P<verb>{_BRING_VERB}) |^)(?P<first>{_SOME_BLOCK}) and (?P<second>{_SOME_BLOCK}) "
     # with a verb first, a second may put them there ("take the basket and the bag and put
-    # them in ..."); with none, a few words may say that they go ("... both need to go to")
-    r"(?(verb)(?:and (?P<then>put|place|move|take|bring|push|drop|leave|set) "
+    # them in ...", "take the bag and the backpack . put them both in red"); with none, a
+    # few words may say that they go ("... both need to go to")
+    r"(?(verb)(?:(?:and|\.|,) (?P<then>put|place|move|take|bring|push|drop|leave|set) "
     r"(?:(?:them|both|all) )*)?"
     r"|(?:[a-z']+ ){0,3}?)"
     r"(?P<room>(?:to|into|in|inside) the [a-z]+ room|(?:over )?here|to me|for me)\b"
@@ -140,11 +141,12 @@ _HOLDING = [
     re.compile(rf"\bthe room where is the {_OBJECT}\b"),  # as the word order of many tongues
 ]
 #: a room no block stands in: "the empty room", "the only room with no objects", "the other
-#: room with nothing in it" (other than the robot's)
+#: room with nothing in it" (other than the robot's), "the room without any block"
 _EMPTY = re.compile(
     r"\bthe (?:only |one )?(?P<other>other )?(?:empty room"
     r"|room (?:with|that has|that's got) (?:no (?:objects?|blocks?|things?|stuff|items?)"
-    r"|nothing)(?: in it| inside)?|room that is empty|room that's empty)\b"
+    r"|nothing)(?: in it| inside)?|room that is empty|room that's empty"
+    r"|room without (?:any )?(?:objects?|blocks?|things?|stuff|items?)(?: in it)?)\b"
 )
 #: a room by the colour of the block: "the room that's the same colour as it", "its own
 #: colour room", "the room of the same colour as the chair"

@@ -357,7 +357,7 @@ BESIDE_WORDS: dict[str, str] = {
 #: common words a keyword is one letter from, which people mean as typed: "once you're
 #: *done* there" is no "one", "you can *rest* in the green room" no "west"
 NEVER_SLIPS: frozenset[str] = frozenset(
-    {"done", "rest", "resting", "gone", "none", "lone", "lift", "lifts", "let", "forth"}
+    {"done", "rest", "resting", "gone", "none", "lone", "lift", "lifts", "forth"}
 )
 #: the words a question opens with ("why is the chair yellow", "what's the room under
 #: you?"); "what's" and the like are these with "'s"
@@ -458,7 +458,8 @@ UNABLE_VERBS: dict[str, str] = {
     **dict.fromkeys(("call", "phone", "text", "email", "message"), "call or send messages"),
     **dict.fromkeys(("delete", "erase", "destroy"), "change the map or its rooms"),
     **dict.fromkeys(("recharge", "charge", "plug"), "do that"),
-    **dict.fromkeys(("juggle", "eat", "drink", "sleep", "feed", "water"), "do that"),
+    # ("eat" is left out: a slip of "east" far more often than asked of a robot)
+    **dict.fromkeys(("juggle", "drink", "sleep", "feed", "water"), "do that"),
     **dict.fromkeys(("write", "draw", "photograph", "film", "record"), "do that"),
 }
 #: ... and by a verb with the word after it, where the verb alone asks for something the
@@ -985,7 +986,7 @@ SAYINGS: dict[str, str] = {
     "remove itself to": "go to", "remove yourself to": "go to", "repair to": "go to",
     "shall not": "do not", "shall": "", "attend": "visit", "arrive at": "go to",
     "arrive in": "go to", "nonetheless": "", "nevertheless": "", "withdraw to": "go to",
-    "withdraw into": "go into",
+    "withdraw into": "go into", "but skip": "but avoid", "and skip": "and avoid",
 }  # fmt: skip
 #: a room named by how it looks ("{c}": a colour word)
 ROOM_LOOKS: tuple[str, ...] = (

@@ -85,7 +85,7 @@ _DIRECTION = re.compile(rf"(?:{phrase_alternation(HEADING)})\b")
 _COMPASS = {"n": "north", "s": "south", "e": "east", "w": "west"}
 _COMPASS_ITEM = (
     r"(?<![a-z\d])(?:\d+ ?(?:north|south|east|west|[nsew])(?![a-z\d])"
-    r"|(?:north|south|east|west|[nsew])(?: ?x ?\d+(?!\w)| \d+(?!\w)|(?![a-z\d])))"
+    r"|(?:north|south|east|west|[nsew])(?: ?x ?\d+(?!\w)| ?\d+(?!\w)|(?![a-z\d])))"
 )
 _COUNT_FIRST = re.compile(r"(?P<count>\d+) ?(?P<direction>[a-z]+)")
 _DIRECTION_FIRST = re.compile(r"(?P<direction>[a-z]+)(?: ?x ?| )?(?P<count>\d+)?")
@@ -256,8 +256,8 @@ def _keys_only(text: str) -> str:
 
 def _compass_route(text: str) -> str:
     """A whole command of compass letters (after a verb of going, or none) spelled out: "n
-    x3" and "move n x3" are "north 3", "w x2, s x1" is "west 2 , south 1", "2n 1e" is
-    "north 2 , east 1", "n n e" is "north , north , east". Only a whole command of them,
+    x3" and "move n x3" are "north 3", "w x2, s x1" is "west 2 , south 1", "2n 1e" and "n2
+    e1" are "north 2 , east 1", "n n e" is "north , north , east". Only a whole command of them,
     with a count or more than one: elsewhere "n" is "and", "e" and "w" anything."""
     if not _COMPASS_ROUTE.match(text):
         return text

@@ -7,8 +7,9 @@ what is meant ("not to the blue room, put the basket in the green room") and wis
 block should be ("I need the chair in the red room") all sway its reading, or leave it with
 pieces that mean something else. These functions rewrite the reader's words (normalised, with
 "," and "." as words) into the request they make, before a model reads them:
-:func:`without_wrappers` (and :func:`without_pauses`), :func:`taking_back` and
-:func:`said_again`. They read a user's command only; the training corpus is read as it is.
+:func:`without_wrappers` (and :func:`without_pauses`) and :func:`said_again`; what is taken
+back is :mod:`draggn.language.taking_back`'s. They read a user's command only; the training
+corpus is read as it is.
 """
 
 from __future__ import annotations
@@ -20,7 +21,7 @@ from collections.abc import Sequence
 from draggn.language import lexicon as lx
 from draggn.language.anchors import STEP_NOUN_FORMS, says_where
 from draggn.language.normalize import phrase_alternation
-from draggn.language.spelling import Correction
+from draggn.language.taking_back import CLAUSE_OPENERS
 
 #: the clause marks normalised text keeps (see :mod:`draggn.language.normalize`)
 CLAUSE_MARKS = frozenset({",", "."})
@@ -35,6 +36,8 @@ _DONE_AT_END = re.compile(
 _REQUEST_FRAME = re.compile(rf"(?<= )(?:{phrase_alternation(lx.REQUEST_FRAMES)})(?= |$)")
 #: "stay there with it": the block is there already, "with it" says nothing more
 _THERE_WITH = re.compile(r"(?<= there) with (?:it|them)(?= |$)")
+#: ... nor after staying: "push the chair into yellow and stay with it" is "... wait there"
+_STAY_WITH = re.compile(r"(?<= )(?:stay|remain|wait) with (?:it|them)(?= ,| \.|$)")
 #: why the user asks, which asks for nothing more: "... so I can see you", "... to help me"
 _PURPOSE = re.compile(
     r" (?:so (?:that )?(?:i|we) (?:can|could|know|see)|to help (?:me|us)|because|since)\b"
@@ -43,8 +46,9 @@ _PURPOSE = re.compile(
 #: what the user tells about a block after the request, which asks for nothing more:
 #: "bring the basket to the green room , it's been sitting in red forever"
 _TOLD_AFTER = re.compile(
-    r" , (?:it's|it has|it is|it was|it's just|they've|they have|they are|they're)"
-    r"(?: been| just| always)* [^,.]*?(?= ,| \.|$)"
+    r" , (?:(?:it's|it has|it is|it was|it's just|they've|they have|they are|they're)"
+    r"(?: been| just| always)*|(?:she|he|they|i) (?:said|says|told me|mentioned)(?: so| that)?)"
+    r" [^,.]*?(?= ,| \.|$)"
 )
 #: where the robot ends up, said after a movement that says it already: "move seven steps
 #: west , so that you end up against the wall" (after "move the basket", it is the goal)
@@ -57,25 +61,14 @@ _WANTING = (
 #: "I need you in the green room", "I want that you are in green room", "I'd like to see you
 #: in the red room": go there
 _NEED_YOU_IN = re.compile(
-    rf"(?<= ){_WANTING} (?:that )?(?:you|u) (?:are |be |to be |to end up |end up )?"
+    rf"(?<= )(?:{_WANTING}|(?:he|she|they|the [a-z]+|my [a-z]+) (?:wants|needs|would like"
+    r"|'d like)) (?:that )?(?:you|u) (?:are |be |to be |to end up |end up )?"
     r"(?:standing |sitting |waiting )?(?=in |at |inside )"
 )
 #: a block "on" a room, as people new to English say it: "put chair on blue room" is in it
 #: ("check on the red room" is a saying: visit it)
 _ON_A_ROOM = re.compile(
     rf"(?<= )(?<! check )on (?=(?:the )?(?:{phrase_alternation(lx.COLOR_NAMES)}) room\b)"
-)
-#: ", no wait , the green room": a mark taking back what was said, then what was meant
-#: (each mark with or without commas between its words: "sorry , i mean"; several in a row:
-#: "no wait , i meant"); after a comma or a sentence's end, or, for a mark of several words,
-#: after nothing ("the magenta room no wait , the red room")
-_MARKS = sorted(lx.SELF_CORRECTIONS, key=len, reverse=True)
-_MARK = "|".join(r"(?: ,)? ".join(map(re.escape, m.split(" "))) for m in _MARKS)
-_CORRECTION_MARK = re.compile(
-    rf"(?P<end> ,| \.)?(?P<marks> (?:{_MARK})(?:(?: ,)? (?:{_MARK}))*)(?: ,)?"
-    # ("... to blue , no sorry , to green": the "to" said again goes with what it took back)
-    r"(?: (?:to|into)(?= (?:the )?[a-z]+(?: room)?(?: |$)))?"
-    r" (?P<meant>(?:the )?[a-z]+(?: (?:room|1|one))?|\d+)(?= |$)"
 )
 _COLORS = phrase_alternation(lx.COLOR_NAMES)
 _ANY_COLOR = re.compile(rf"\b(?:{_COLORS})\b")
@@ -89,7 +82,8 @@ _STAYING = re.compile(
 #: a room set against the one meant, which asks for nothing: "go to the green room , not the
 #: red one" (with a verb, "not going into the red room" keeps out of it, and stays)
 _CONTRAST = re.compile(
-    rf" , (?:and )?not (?:to |into )?the (?:{_COLORS}) (?:room|1|one)(?: one)?(?= ,| \.|$)"
+    rf" , (?:and )?not (?:to |into |in )?(?:the (?:{_COLORS}) (?:room|1|one)(?: one)?"
+    rf"|(?:{_COLORS}))(?= ,| \.|$)"
 )
 #: people's ways of saying "never" and "enter" that the corpus lacks ("set foot in")
 _SAYINGS = re.compile(rf"(?<= )(?:{phrase_alternation(lx.SAYINGS)})(?= |$)")
@@ -189,12 +183,28 @@ _LEAVE_BE = re.compile(
 )
 
 
+#: ... or "leave it" and nothing more, before what is asked instead, where no errand with the
+#: block comes before: "is the basket in red ? then leave it and just go to green" (after one,
+#: "push the chair in the red room . leave it and go to ..." ends it: the block stays placed)
+_LEAVE_ALONE = re.compile(
+    rf"(?:(?:^| )(?:,|then|\.))? (?:just )?leave {_A_BLOCK}"
+    r"(?= and (?:just |then )?(?:go|head|walk|come|return)\b)"
+)
+_AN_ERRAND = re.compile(r"\b(?:push|take|bring|put|move|carry|drag|shove|pull|get)\b")
+
+
+def _left_alone(match: re.Match[str], text: str) -> str:
+    """Nothing for a :data:`_LEAVE_ALONE` match, unless an errand comes before it in
+    ``text`` (the string matched)."""
+    return match.group(0) if _AN_ERRAND.search(text[: match.start()]) else ""
+
+
 #: where a block should be, said as a wish: "i need the chair in the red room", "the bag
 #: should be in the green room", "the basket belongs in the blue room": put it there
 _WISH = re.compile(
     rf"(?<= )(?:{_WANTING} (?P<wished>{_A_BLOCK}(?: and {_A_BLOCK})?)"
     r"(?: (?:moved|put|taken|brought))?(?: (?:together|both))?"
-    rf"|(?P<owed>the (?:[a-z]+ )?(?:{_OBJECT}))"
+    rf"|(?P<owed>the (?:[a-z]+ )?(?:{_OBJECT})|(?<=\. )it)"
     r" (?:(?:should|must|needs to|has to|ought to) (?:be|go|end up)|belongs)"
     r"(?: (?:sitting|standing|lying|placed|kept))?)"
     r" (?=(?:in|into|inside|to) )"
@@ -296,6 +306,30 @@ _MAKE_IT = re.compile(
 _BARE_ROUTE = re.compile(
     rf"^ (?P<rooms>(?:the )?(?:{_COLORS})(?: room)?(?: to (?:the )?(?:{_COLORS})(?: room)?)+)$"
 )
+#: an errand said again for another block or for the robot, by a follow-up that names only
+#: it: "move the bag to red . the backpack as well", "put the chair in blue . same for the
+#: bag", "basket to green . you too"
+_ALSO = re.compile(
+    rf"^(?P<errand>.*\b(?:to|into|in|inside) (?P<room>(?:the )?(?:{_COLORS})(?: room)?))"
+    r" (?:\.|,|and) (?:and )?(?:(?:the )?same (?:for|with) |also )?"
+    rf"(?P<who>(?:the )?(?:[a-z]+ )?(?:{_OBJECT})|you|u|yourself)"
+    r"(?: (?:too|as well|also))?$"
+)
+#: an order passed on from someone else: "my boss says : go to the green room", "the note
+#: reads - basket to blue", "sarah told me to tell you : ...", "... says , quote , walk west
+#: two steps , unquote"
+_REPORTED = re.compile(
+    r"^ (?:(?:my|the|our|your) )?(?:[a-z]+ ){0,2}?(?:says|said|told me(?: to tell you)?"
+    r"|asked me to tell you|wants me to tell you|wrote|writes|reads|read)(?: that)?(?: ,| :)?"
+    r"(?: quote)?(?: ,)? (?=[a-z])"
+)
+_UNQUOTE = re.compile(r"(?: ,)? (?:unquote|end quote)$")
+#: what the robot did before, told, then asked again: "(the log says) you went south 3 times
+#: . do that again" is "go south 3 times" (nothing was done in this command to repeat)
+_DONE_BEFORE = re.compile(
+    r"^ (?:you|u|it|the robot) (?:went|walked|moved|stepped|headed|ran)(?P<how> [^.]+?) \."
+    r"(?: (?:now|so|please|ok|okay))? (?:do (?:that|it|the same)|repeat (?:that|it))(?: again)?$"
+)
 #: a hedge before the request it softens: "i think put the basket in the blue room" (after a
 #: wish is read as a request), "maybe go to the green room"; before anything else ("i think
 #: the chair is red") it is kept, and the robot says the words tell rather than ask
@@ -335,14 +369,22 @@ _YOU_BOTH = re.compile(
 #: a room to be in before another, said with "before": "go to the red room before the
 #: green room", "... before it ends up in the red room": the first, then the other
 _BEFORE_GOING = (
-    r" before (?:(?:you|it|the robot|going|you go|it goes) )?(?:(?:go|goes|going|head|heads"
+    r" before (?:(?:you|it|the robot|going|you go|it goes) )?(?:ever |even )?(?:(?:go|goes"
+    r"|going|head|heads"
     r"|heading|end up|ends up|ending up|get|gets|getting|reach|reaches|reaching|visit|visits"
     r"|visiting|enter|enters|entering) )?(?:to |in |into )?(?P<then>the [a-z]+ room|(?:"
     rf"{_COLORS})(?= ,| \.|$))"
 )
+#: ... or as a way kept out of until then: "go to green before you ever enter red" is to
+#: reach green without entering red (the robot stops there)
+_BEFORE_EVER = re.compile(
+    rf"(?P<first>.*\b(?:room|{_COLORS})\b.*?) before (?:you|it|the robot) (?:ever|even) "
+    r"(?:go|goes|enter|enters|visit|visits|step|steps|walk|walks|set foot)"
+    rf"(?: to| into| in| inside)? (?P<then>(?:the )?(?:{_COLORS})(?: room)?)(?= ,| \.|$)"
+)
 _BEFORE_ROOM = re.compile(rf"(?P<first>.*\b(?:room|{_COLORS})\b.*?){_BEFORE_GOING}(?= ,| \.|$)")
 #: ... or said first: "before you go to the red room , visit the green room"
-_BEFORE_FIRST = re.compile(rf"^{_BEFORE_GOING} , (?P<first>[^,.]*\broom\b[^,.]*)$")
+_BEFORE_FIRST = re.compile(rf"^{_BEFORE_GOING} , (?P<first>[^,.]*\b(?:room|{_COLORS})\b[^,.]*)$")
 #: the robot said to have been somewhere by then: "the robot will have been to the magenta
 #: room before ..." is "go to the magenta room"
 _BEEN = re.compile(
@@ -373,7 +415,7 @@ _VERB_LAST = re.compile(
 )
 #: "robot , room red , you go there": the room, then the request to go there
 _ROOM_THEN_THERE = re.compile(
-    rf"^ (?:, )?(?P<room>the (?:{_COLORS}) room) , (?:you |u |now |just )?"
+    rf"^ (?:, )?(?P<room>the (?:{_COLORS}) room) (?:,|\.) (?:you |u |now |just )?"
     r"(?:go|head|move|walk|get) (?:over )?there$"
 )
 #: "chair , yellow room , put": the verb that ends the command moved to its start
@@ -399,7 +441,13 @@ _MIND = re.compile(r"^ mind (?=[a-z]+ing )")
 #: of conditions to check)
 _IF_SO = re.compile(
     r"^ (?P<claim>[^.,]+?)(?: ,)? (?:right|correct|yes|yeah|isn't it|is it|no)"
-    r" \. if so(?: ,)? "
+    r" \.(?: if so)?(?: ,)? "
+)
+#: ... or asked as a question: "is the basket in red ? if so , move it to green" ("if not":
+#: unless it is)
+_IS_IT_SO = re.compile(
+    r"^ (?:is|are) (?P<subject>(?:the |that |your )?[a-z]+(?: [a-z]+)?|you) (?P<where>(?:still )?"
+    r"(?:in|inside) [^.,]+) \. (?:(?P<so>if so|then)|(?P<not>if not|otherwise))(?: ,)? "
 )
 #: the room to visit first, said after the goal: "go to the yellow room , first stopping by
 #: the green room", "take the basket to red , but first visit green"
@@ -412,7 +460,8 @@ _FIRST_AFTER = re.compile(
 #: "and when you've finished with that , ..." is "and then ..."
 _ONCE_DONE = re.compile(
     r"(?: ,)?(?: and)? (?:once|when|after) (?:you're|you are|you have|you've|youve|you"
-    r"|that's|that is|this is|it's|it is) (?:done|finished|through|over)"
+    r"|that's|that is|this is|it's|it is) (?:done|finished|through|over|there|in there"
+    r"|arrived|get there)"
     r"(?: there| here| with that| with it| in there)?(?: ,)?(?= )"
 )
 #: staying said in words the corpus lacks, before the room to stay in: "then you can rest
@@ -574,6 +623,25 @@ def _doubled(match: re.Match[str], text: str) -> str:
     return " " + " ".join(before)
 
 
+def _also(match: re.Match[str]) -> str:
+    """What :data:`_ALSO` asks: the block taken to the same room too, or the robot going
+    there last."""
+    errand, room, who = match.group("errand"), match.group("room"), match.group("who")
+    if who in ("you", "u", "yourself"):
+        return f"{errand} , then go to {room}"
+    if not re.search(rf"\b(?:{_OBJECT})\b", errand):  # the robot's errand: the block's first
+        return f" take {who} to {room} , then{errand}"
+    return f"{errand} and {who} to {room}"
+
+
+def _as_condition(match: re.Match[str]) -> str:
+    """What :data:`_IS_IT_SO` asks: "if the basket is in red , ..." ("unless" for "if not")."""
+    subject = match.group("subject")
+    verb = "are" if subject == "you" else "is"
+    opener = "if" if match.group("so") else "unless"
+    return f" {opener} {subject} {verb} {match.group('where')} , "
+
+
 def _made(text: str) -> str:
     """``text`` with :data:`_MAKE_IT` read: the last colour said before it made the one it
     names, the mark gone; as typed if no colour comes before."""
@@ -657,7 +725,7 @@ def said_again(words: list[str]) -> list[str]:
             continue
         clause = list(itertools.takewhile(lambda w: w not in CLAUSE_MARKS, words[index + 2 :]))
         counted = any(w.isdigit() or w in STEP_NOUN_FORMS for w in clause)
-        if clause and clause[0] not in _CLAUSE_OPENERS and word in clause and counted:
+        if clause and clause[0] not in CLAUSE_OPENERS and word in clause and counted:
             return words[:index] + words[index + 2 :]
     return words
 
@@ -710,11 +778,16 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _COURTESY.sub("", _hoped_for(" " + " ".join(texted)))
     text = _DONE_AT_END.sub("", _LAST_PLEASE.sub("", text))
     text = _NOW_NEXT.sub(" . then ", _PRAISE.sub("", _VOCATIVE.sub("", text)))
+    if _REPORTED.match(text):
+        text = _UNQUOTE.sub("", _REPORTED.sub(" ", text))
+    text = _DONE_BEFORE.sub(lambda m: f" go{m.group('how')}", text)
     text = _made(text)
+    text = _ALSO.sub(_also, text)
     text = _BARE_ROUTE.sub(
         lambda m: " go to " + " , then go to ".join(m.group("rooms").split(" to ")), text
     )
     text = _WHEN_THERE.sub(lambda m: f" go to {m.group('room')} , then ", text)
+    text = _IS_IT_SO.sub(_as_condition, text)
     text = _set_aside(_THREAT.sub(" ", _IF_SO.sub(lambda m: f" if {m.group('claim')} , ", text)))
     text = _FIRST_AFTER.sub(lambda m: f" go to {m.group('via')} , then {m.group('goal')}", text)
     text = _in_said_order(text)
@@ -726,11 +799,13 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _WHERE_I_WANT.sub(lambda m: f"go to the {m.group('color')} room", text)
     text = _LAVA.sub(lambda m: f"avoid the {m.group('color')} room", text)
     left_be = _LEAVE_BE.sub("", text)
+    left_be = _LEAVE_ALONE.sub(lambda m: _left_alone(m, left_be), left_be)
     if left_be != text:  # and what joined it to the rest: "leave it be | and go ..."
         text = re.sub(r"^ (?:,|and|but|then|\.)(?= )", "", left_be)
     text = _NEED_YOU_IN.sub("go ", text)
     text = _BEEN.sub("go to", text)
     text = _BEFORE_FIRST.sub(lambda m: f" {m.group('first')} , then go to {m.group('then')}", text)
+    text = _BEFORE_EVER.sub(lambda m: f"{m.group('first')} avoiding {m.group('then')}", text)
     text = _BEFORE_ROOM.sub(lambda m: f"{m.group('first')} , then go to {m.group('then')}", text)
     text = _YOU_BOTH.sub(
         lambda m: f"take {m.group('block')} {m.group('where')} , then go {m.group('where')}", text
@@ -749,7 +824,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _ADDRESSED.sub(" ", _BOTH_BLOCKS.sub("", text))
     text = _after_where(_URGING, _VOUCHED.sub("", text))
     text = _in_english_order(text)
-    text = _THERE_WITH.sub("", text)
+    text = _STAY_WITH.sub("wait there", _THERE_WITH.sub("", text))
     text = _PURPOSE.sub("", text)
     text = _after_where(_SO_THAT_YOU, _after_where(_TOLD_AFTER, text))
     text = _SAYINGS.sub(lambda m: lx.SAYINGS[m.group(0)], text)
@@ -777,147 +852,3 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     while words and (words[-1] in CLAUSE_MARKS or words[-1] in _DANGLING):  # what ended
         words.pop()  # there is gone: "1. basket into blue room 2. that's it"
     return words
-
-
-def taking_back(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
-    """What was said and taken back, replaced by what was meant, reported:
-
-    - a room: "go to the red , no wait , the green room" is "go to the green room" (the one
-      taken back named by colour in the words just before the mark);
-    - a block: "put the bag in the yellow room . i mean the green bag , the one in the
-      magenta room" is "put the green bag in the yellow room" (what follows the block meant,
-      which only said again which block, goes too);
-    - a whole sentence: "take the basket to the green room . actually no , just go to the
-      green room" is "just go to the green room".
-    """
-    text = " ".join(words)
-    for match in _CORRECTION_MARK.finditer(text):
-        cut_off = text[: match.start()].endswith((" to", " into", " the"))  # "to , actually"
-        if match.group("end") is None and " " not in match.group("marks").strip() and not cut_off:
-            continue  # "no", "sorry" alone take nothing back without a comma before
-        taken = (
-            _block_taken_back(text, match)
-            or _count_taken_back(text, match)
-            or _room_taken_back(text, match)
-            or _way_taken_back(text, match)
-        )
-        if taken is None and match.group("end") == " .":
-            kept = re.sub(r"^(?:(?:,|and|then) )+", "", text[match.end("marks") :].lstrip())
-            taken = kept, Correction(text, kept)
-        if taken is not None:
-            kept, correction = taken
-            return kept.split(" "), [correction]
-    return list(words), []
-
-
-def _room_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:
-    meant = match.group("meant")
-    if not lx.COLOR_NAMES.keys() & meant.split():
-        return None
-    before = text[: match.start()].split(" ")
-    colors = [i for i, w in enumerate(before) if w in lx.COLOR_NAMES]
-    if not colors or len(before) - colors[-1] > 3:  # "the red room" at most, just before
-        return None
-    said = text[match.start("meant") :].split(" . ")[0]
-    sentence = 1 + max((i for i, w in enumerate(before) if w == "."), default=-1)
-    route = [i for i in colors if i >= sentence]
-    if len(route) > 1 and len([w for w in said.split(" ") if w in lx.COLOR_NAMES]) > 1:
-        # a route taken back: "go to red then green , no , green then red"
-        start = route[0] - (before[route[0] - 1] == "the")
-        typed = " ".join(before[start:]) + text[match.start() : match.end()] + said[len(meant) :]
-        kept = " ".join([*before[:start], said]) + text[match.start("meant") + len(said) :]
-        return kept, Correction(typed, said)
-    start = colors[-1] - (colors[-1] > 0 and before[colors[-1] - 1] == "the")
-    typed = " ".join(before[start:]) + text[match.start() : match.end()]
-    kept = " ".join([*before[:start], meant]) + text[match.end() :]
-    return kept, Correction(typed, meant)
-
-
-#: what opens a clause of its own in a route ("go up 2 , then left 1")
-_CLAUSE_OPENERS = frozenset({",", ".", "then", "and"})
-
-
-def _count_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:
-    """ "left 2 ... sorry , 3" is "left 3": a number alone after the mark replaces the last
-    count of the clause just before it (nothing else said there can be what it corrects)."""
-    meant = match.group("meant")
-    if not meant.isdigit() or not re.match(r" *(?:[,.]|and |then |$)", text[match.end() :]):
-        return None
-    before = text[: match.start()].split(" ")
-    start = 1 + max((i for i, w in enumerate(before) if w in _CLAUSE_OPENERS), default=-1)
-    counts = [i for i in range(start, len(before)) if before[i].isdigit()]
-    if not counts:
-        return None
-    clause = before[start:]
-    clause[counts[-1] - start] = meant
-    kept = " ".join([*before[:start], *clause]) + text[match.end() :]
-    typed = " ".join(before[start:]) + text[match.start() : match.end()]
-    return kept, Correction(typed, " ".join(clause))
-
-
-#: ways said one after another, each a step: "south west" in "... , no , south south west"
-_ROUTE_AFTER = re.compile(rf"^(?: (?:{phrase_alternation(lx.HEADING)}))+(?= ,| \.|$)")
-
-
-def _way_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:
-    """ "go up 1 , i mean down 1" is "go down 1", "move 1 step left , no , right" "move 1
-    step right": the direction in the clause just before the mark is replaced by the one
-    meant, with its count if it says one; when the one meant is said again as a movement of
-    its own ("..., no , right , 1 step right"), that movement replaces the clause."""
-    meant = match.group("meant").split(" ")
-    if meant[0] not in lx.HEADING:
-        return None
-    before = text[: match.start()].split(" ")
-    start = 1 + max((i for i, w in enumerate(before) if w in _CLAUSE_OPENERS), default=-1)
-    ways = [i for i in range(start, len(before)) if before[i] in lx.HEADING]
-    if not ways:
-        return None
-    rest = text[match.end() :]
-    route = _ROUTE_AFTER.match(rest)
-    if route and len(before) - start > 1 and all(w in lx.HEADING for w in before[start:]):
-        # a route of ways taken back for another: "south south east , no , south south west"
-        clause = [meant[0], *route.group(0).split()]
-        kept = " ".join([*before[:start], *clause]) + rest[route.end() :]
-        typed = " ".join(before[start:]) + text[match.start() : match.end()] + route.group(0)
-        return kept, Correction(typed, " ".join(clause))
-    count = re.match(r"^ (\d+)(?= |$)", rest)  # "..., sorry , south 2"
-    counted = ""
-    if count and len(meant) == 1:
-        meant, counted, rest = [*meant, count.group(1)], count.group(0), rest[count.end() :]
-    again = re.match(rf"^ , ([^,.]*\b{meant[0]}\b[^,.]*)", rest)
-    if again and any(w.isdigit() or w in STEP_NOUN_FORMS for w in again.group(1).split()):
-        clause = again.group(1).split(" ")
-        consumed, rest = rest[: again.end()], rest[again.end() :]
-    else:
-        consumed = ""
-        clause = [*before[start : ways[-1]], *meant]
-        if len(meant) == 1:  # "right" alone: the clause's count stays
-            clause += before[ways[-1] + 1 :]
-    kept = " ".join([*before[:start], *clause]) + rest
-    typed = " ".join(before[start:]) + text[match.start() : match.end()] + counted + consumed
-    return kept, Correction(typed, " ".join(clause))
-
-
-_SHAPE_WORDS = phrase_alternation(lx.SHAPE_NAMES)
-#: a block named by its colour and shape: "the green bag" (after a mark, "the" may be left
-#: out: "i mean green bag")
-_BLOCK_PHRASE = re.compile(rf"\bthe (?:(?:{_COLORS}) )?(?:{_SHAPE_WORDS})\b")
-_BLOCK_MEANT = re.compile(rf"(?:the )?((?:(?:{_COLORS}) )?(?:{_SHAPE_WORDS}))\b")
-#: what only says again which block was meant: ", the one in the magenta room"
-_BLOCK_AGAIN = re.compile(r"^ , the 1 [^,.]*")
-
-
-def _block_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:
-    """ "put the bag in the yellow room . i mean the green bag": the block said before the
-    mark is replaced by the one after it."""
-    meant = _BLOCK_MEANT.match(text, match.start("meant"))
-    said = list(_BLOCK_PHRASE.finditer(text, 0, match.start()))
-    if meant is None or not said:
-        return None
-    block = f"the {meant.group(1)}"
-    rest = _BLOCK_AGAIN.sub("", text[meant.end() :])
-    last = said[-1]
-    kept = text[: last.start()] + block + text[last.end() : match.start()] + rest
-    # "take the chair to - actually the basket - to blue": one "to"
-    kept = re.sub(r" (?:to|into) ,(?= (?:to|into) )", "", kept)
-    return kept, Correction(text[last.start() : meant.end()], block)

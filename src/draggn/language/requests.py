@@ -83,7 +83,11 @@ _SHAPES = phrase_alternation(lx.SHAPE_NAMES)
 _BLOCK_NAMED = re.compile(
     rf"\b(?:the|a|my|his|her|our|their|your) ((?:(?:{_COLORS}) )?(?:{_SHAPES}))\b"
 )
-_ROOM_NAMED = re.compile(rf"\b({_COLORS}) (?:{phrase_alternation(lx.ROOM_NAMES)})\b")
+_ROOM_NAMED = re.compile(
+    rf"\b({_COLORS}) (?:{phrase_alternation(lx.ROOM_NAMES)})\b"
+    # ... or by a question about it: "which room is green ? go there"
+    rf"|\b(?:which|what) (?:room|1) is (?:the )?({_COLORS})\b"
+)
 #: words after which "there" is where the verb goes ("go over there", "move it there")
 _THERE_AFTER = frozenset({"over", "it", "them", "up", "down", "back"})
 #: ... and after which it is the room itself ("stand in there")
@@ -95,6 +99,8 @@ _ROOM_AVOIDED = frozenset({"of", "avoid", "enter", "entering", "avoiding"})
 #: bring it to me"
 _WHERE_I_AM = re.compile(rf"\b(?:i'm|im|i am|i'll be|i will be) in the ({_COLORS}) room\b")
 _TO_ME = re.compile(r"\b(?:to|over to) me\b")
+#: a block brought to the robot's room says where too: "where's the chair ? bring it to me"
+_BROUGHT_HERE = re.compile(r"\b(?:bring|take|get|fetch) the [a-z ]+ (?:to me|here|over here)\b")
 
 
 def asking_part(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
@@ -113,7 +119,7 @@ def asking_part(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
         dropped += sentence[: len(sentence) - len(asking)]
         kept.append(asking)
     result = _with_antecedents(_join(kept, "."), " ".join(dropped))
-    if result == list(words) or not says_where(result):
+    if result == list(words) or not (says_where(result) or _BROUGHT_HERE.search(" ".join(result))):
         return list(words), []
     return result, [Correction(" ".join(words), " ".join(result))]
 
@@ -199,7 +205,7 @@ def _with_antecedents(words: list[str], dropped: str) -> list[str]:
             if word == "it" and index and result[index - 1] in lx.ASK_VERBS:
                 result[index : index + 1] = ["the", *block]
                 break
-    rooms = {m.group(1) for m in _ROOM_NAMED.finditer(dropped)}
+    rooms = {m.group(1) or m.group(2) for m in _ROOM_NAMED.finditer(dropped)}
     if len(rooms) == 1:
         (color,) = rooms
         _there_as(result, color, room_for_it=not blocks)

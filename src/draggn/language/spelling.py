@@ -49,9 +49,9 @@ a user's command only (``keep_english_words``), and only where a word has no oth
 5. Before a room or shape word, an unknown word (English or not) that sounds like exactly one
    colour is that colour ("the read room", "the blew backpack"); so are an unknown word and a
    short one after it, joined ("the yell oh room").
-6. After a noun that counts steps or a number, or before a number, an unknown word that
-   sounds like exactly one direction is that direction ("one step rite", "rite 2"; "red" and
-   "right" sound alike, so only here).
+6. After a noun that counts steps or a number (or "... step to the"), or before a number, an
+   unknown word that sounds like exactly one direction is that direction ("one step rite",
+   "rite 2", "one step to the rite"; "red" and "right" sound alike, so only here).
 7. "too" before "the" is "to" ("move the basket too the blue room").
 8. Anywhere, an unknown word and a short one after it that together sound like exactly one
    shape word it begins are that shape ("the bask it"); a word of four letters or more that
@@ -214,7 +214,10 @@ class SpellingCorrector:
                 index += 2
                 continue
             if replacement is None:
-                replacement = self._heard(token, previous, following)
+                counted = (  # "move 1 step to the rite"
+                    previous == "the" and index >= 3 and tokens[index - 2] == "to"
+                ) and tokens[index - 3] in STEP_NOUNS
+                replacement = self._heard(token, previous, following, counted=counted)
             index += 1
             if replacement is None:
                 result.append(token)
@@ -225,15 +228,20 @@ class SpellingCorrector:
 
     def _described(self, word: str, previous: str, following: str) -> bool:
         """Whether an English ``word`` stands where it describes (after "it's", "so", "a"
-        ...) and no room or block follows: there it is meant as typed, never as a keyword."""
-        if not self.keep_english_words or previous not in _DESCRIBING or not english_count(word):
+        ...) with no room or block next, or where it is a verb with its object next ("let it
+        be", "let me"): there it is meant as typed, never as a keyword."""
+        if not self.keep_english_words or not english_count(word):
             return False
-        return self._sense(following) not in (ROOM_SENSE, SHAPE_SENSE)
+        if following in _OBJECT_PRONOUNS:
+            return True
+        return previous in _DESCRIBING and self._sense(following) not in (ROOM_SENSE, SHAPE_SENSE)
 
     def _sense(self, word: str) -> str:
         return self.senses.get(word, ("", None))[0]
 
-    def _heard(self, word: str, previous: str, following: str) -> str | None:
+    def _heard(
+        self, word: str, previous: str, following: str, *, counted: bool = False
+    ) -> str | None:
         """What a word a speech recogniser may have written for a keyword is, where it sits
         (rules 5 to 8 of the module docs), or ``None``."""
         if not self.keep_english_words or not word.isalpha():
@@ -244,7 +252,7 @@ class SpellingCorrector:
             return None
         if self._sense(following) in (ROOM_SENSE, SHAPE_SENSE):
             return self._sounding(word, COLOR_SENSE)
-        if previous in STEP_NOUNS or previous.isdigit() or following.isdigit():
+        if counted or previous in STEP_NOUNS or previous.isdigit() or following.isdigit():
             return self._sounding(word, HEADING_SENSE)
         heard = self._sounding(word, SHAPE_SENSE) if len(word) > MIN_LENGTH else None
         if heard is not None and english_count(heard) >= TYPO_RATIO * english_count(word):
@@ -388,6 +396,8 @@ class SpellingCorrector:
 
 
 _VOWELS = frozenset("aeiou")
+#: pronouns that follow a verb, never a colour or a way: "*let* it be recorded", "*let* me"
+_OBJECT_PRONOUNS = frozenset({"it", "me", "us", "them", "him", "her"})
 #: words after which an English word describes, as typed: "it's *cold* in here", "so *cold*",
 #: "for a *test* run" (a colour or a way there would name a room or block next)
 _DESCRIBING = frozenset(

@@ -38,10 +38,11 @@ from draggn.language.anchors import (
 )
 from draggn.language.foreign import in_english
 from draggn.language.normalize import phrase_alternation
-from draggn.language.rephrasing import CLAUSE_MARKS, said_again, taking_back, without_wrappers
+from draggn.language.rephrasing import CLAUSE_MARKS, said_again, without_wrappers
 from draggn.language.requests import asking_part
 from draggn.language.schema import UnitKind
 from draggn.language.spelling import MIN_LENGTH, TYPO_RATIO, Correction, SpellingCorrector
+from draggn.language.taking_back import taking_back
 from draggn.language.tokenize import Vocabulary, canonical_number
 from draggn.models.config import GroundingConfig
 

@@ -291,6 +291,9 @@ def _vague_count_problem(reading: Reading) -> str | None:
             f"not understood: '{match.group(0)}' says no number of steps (say how many, e.g. "
             "'go right 3 steps', or name the room to go to)"
         )
+    for pattern, why in _NO_COUNT_OF_STEPS:
+        if (match := pattern.search(text)) is not None:
+            return why.format(said=match.group(0))
     return None
 
 
@@ -320,6 +323,38 @@ def _a_range(text: str) -> re.Match[str] | None:
     return None
 
 
+#: a count of no steps, or of fewer than none: "go south zero steps", "minus two steps"
+_NO_STEPS = re.compile(
+    rf"\b(?:(?:0|zero|no|minus|negative) (?:{_STEPS})|(?:minus|negative) \d+(?: (?:{_STEPS}))?)\b"
+)
+#: lengths the robot does not measure in: "move 3 meters south", "a few feet"
+_UNITS = re.compile(
+    r"\b(?:\d+|a|one|a few|few|some|several) (?:meters?|metres?|feet|foot|ft|inch(?:es)?|cm"
+    r"|centimeters?|centimetres?|yards?|km|kilometers?|kilometres?|miles?)\b"
+)
+#: a request placed in the past, which nothing now can carry out: "go to the red room
+#: yesterday"
+_IN_THE_PAST = re.compile(
+    r"\b(?:yesterday|last (?:night|week|month|year)|\d+ (?:days?|weeks?) ago)\b"
+)
+#: ... each with what the robot says of it
+_NO_COUNT_OF_STEPS = (
+    (
+        _NO_STEPS,
+        "not understood: '{said}' is no number of steps to take (say how many, from 1, e.g. "
+        "'go up 2 steps')",
+    ),
+    (
+        _UNITS,
+        "not understood: '{said}': the robot moves in steps of one grid cell, not in meters "
+        "or feet (say how many steps, e.g. 'go down 3 steps')",
+    ),
+    (
+        _IN_THE_PAST,
+        "not a command: '{said}' is in the past, and the robot can only do something now "
+        "(e.g. 'go to the red room')",
+    ),
+)
 _AS_FAR_AS = re.compile(
     r"\b(?:until|till|til) (?:you|u) (?:can't|cannot|can not)\b[^,.]*"
     r"|\bas far as (?:you|u) (?:can|could|possibly can)\b"

@@ -1,0 +1,176 @@
+"""What was said and taken back, replaced by what was meant.
+
+People correct themselves as they type: "go to the red, no wait, the green room", "left 2...
+sorry, 3", "put the bag in the yellow room. I mean the green bag", "south south east, no,
+south south west". Read as typed, the robot would do both, or whichever the model leans to.
+:func:`taking_back` finds the mark that takes something back (:data:`~draggn.language.
+lexicon.SELF_CORRECTIONS`) and what it takes back: a room, a count, a way, a block, or the
+whole sentence before it, and reports the change like a correction. It reads a user's
+command only, after :func:`~draggn.language.rephrasing.without_wrappers`.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+
+from draggn.language import lexicon as lx
+from draggn.language.anchors import STEP_NOUN_FORMS
+from draggn.language.normalize import phrase_alternation
+from draggn.language.spelling import Correction
+
+_COLORS = phrase_alternation(lx.COLOR_NAMES)
+#: what opens a clause of its own in a route ("go up 2 , then left 1")
+CLAUSE_OPENERS = frozenset({",", ".", "then", "and"})
+#: ", no wait , the green room": a mark taking back what was said, then what was meant
+#: (each mark with or without commas between its words: "sorry , i mean"; several in a row:
+#: "no wait , i meant"); after a comma or a sentence's end, or, for a mark of several words,
+#: after nothing ("the magenta room no wait , the red room")
+_MARKS = sorted(lx.SELF_CORRECTIONS, key=len, reverse=True)
+_MARK = "|".join(r"(?: ,)? ".join(map(re.escape, m.split(" "))) for m in _MARKS)
+_CORRECTION_MARK = re.compile(
+    rf"(?P<end> ,| \.)?(?P<marks> (?:{_MARK})(?:(?: ,)? (?:{_MARK}))*)(?: ,)?"
+    # ("... to blue , no sorry , to green": the "to" said again goes with what it took back)
+    r"(?: (?:to|into)(?= (?:the )?[a-z]+(?: room)?(?: |$)))?"
+    r" (?P<meant>(?:the )?[a-z]+(?: (?:room|1|one))?|\d+)(?= |$)"
+)
+
+
+def taking_back(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
+    """What was said and taken back, replaced by what was meant, reported:
+
+    - a room: "go to the red , no wait , the green room" is "go to the green room" (the one
+      taken back named by colour in the words just before the mark);
+    - a block: "put the bag in the yellow room . i mean the green bag , the one in the
+      magenta room" is "put the green bag in the yellow room" (what follows the block meant,
+      which only said again which block, goes too);
+    - a whole sentence: "take the basket to the green room . actually no , just go to the
+      green room" is "just go to the green room".
+    """
+    text = " ".join(words)
+    for match in _CORRECTION_MARK.finditer(text):
+        cut_off = text[: match.start()].endswith((" to", " into", " the"))  # "to , actually"
+        if match.group("end") is None and " " not in match.group("marks").strip() and not cut_off:
+            continue  # "no", "sorry" alone take nothing back without a comma before
+        taken = (
+            _block_taken_back(text, match)
+            or _count_taken_back(text, match)
+            or _room_taken_back(text, match)
+            or _way_taken_back(text, match)
+        )
+        if taken is None and match.group("end") == " .":
+            kept = re.sub(r"^(?:(?:,|and|then) )+", "", text[match.end("marks") :].lstrip())
+            taken = kept, Correction(text, kept)
+        if taken is not None:
+            kept, correction = taken
+            return kept.split(" "), [correction]
+    return list(words), []
+
+
+def _room_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:
+    meant = match.group("meant")
+    if not lx.COLOR_NAMES.keys() & meant.split():
+        return None
+    before = text[: match.start()].split(" ")
+    colors = [i for i, w in enumerate(before) if w in lx.COLOR_NAMES]
+    if not colors or len(before) - colors[-1] > 3:  # "the red room" at most, just before
+        return None
+    said = text[match.start("meant") :].split(" . ")[0]
+    sentence = 1 + max((i for i, w in enumerate(before) if w == "."), default=-1)
+    route = [i for i in colors if i >= sentence]
+    if len(route) > 1 and len([w for w in said.split(" ") if w in lx.COLOR_NAMES]) > 1:
+        # a route taken back: "go to red then green , no , green then red"
+        start = route[0] - (before[route[0] - 1] == "the")
+        typed = " ".join(before[start:]) + text[match.start() : match.end()] + said[len(meant) :]
+        kept = " ".join([*before[:start], said]) + text[match.start("meant") + len(said) :]
+        return kept, Correction(typed, said)
+    start = colors[-1] - (colors[-1] > 0 and before[colors[-1] - 1] == "the")
+    typed = " ".join(before[start:]) + text[match.start() : match.end()]
+    kept = " ".join([*before[:start], meant]) + text[match.end() :]
+    return kept, Correction(typed, meant)
+
+
+def _count_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:
+    """ "left 2 ... sorry , 3" is "left 3": a number alone after the mark replaces the last
+    count of the clause just before it (nothing else said there can be what it corrects)."""
+    meant = match.group("meant")
+    if not meant.isdigit() or not re.match(r" *(?:[,.]|and |then |$)", text[match.end() :]):
+        return None
+    before = text[: match.start()].split(" ")
+    start = 1 + max((i for i, w in enumerate(before) if w in CLAUSE_OPENERS), default=-1)
+    counts = [i for i in range(start, len(before)) if before[i].isdigit()]
+    if not counts:
+        return None
+    clause = before[start:]
+    clause[counts[-1] - start] = meant
+    kept = " ".join([*before[:start], *clause]) + text[match.end() :]
+    typed = " ".join(before[start:]) + text[match.start() : match.end()]
+    return kept, Correction(typed, " ".join(clause))
+
+
+#: ways said one after another, each a step: "south west" in "... , no , south south west"
+_ROUTE_AFTER = re.compile(rf"^(?: (?:{phrase_alternation(lx.HEADING)}))+(?= ,| \.|$)")
+
+
+def _way_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:
+    """ "go up 1 , i mean down 1" is "go down 1", "move 1 step left , no , right" "move 1
+    step right": the direction in the clause just before the mark is replaced by the one
+    meant, with its count if it says one; when the one meant is said again as a movement of
+    its own ("..., no , right , 1 step right"), that movement replaces the clause."""
+    meant = match.group("meant").split(" ")
+    if meant[0] not in lx.HEADING:
+        return None
+    before = text[: match.start()].split(" ")
+    start = 1 + max((i for i, w in enumerate(before) if w in CLAUSE_OPENERS), default=-1)
+    ways = [i for i in range(start, len(before)) if before[i] in lx.HEADING]
+    if not ways:
+        return None
+    rest = text[match.end() :]
+    route = _ROUTE_AFTER.match(rest)
+    if route and len(before) - start > 1 and all(w in lx.HEADING for w in before[start:]):
+        # a route of ways taken back for another: "south south east , no , south south west"
+        clause = [meant[0], *route.group(0).split()]
+        kept = " ".join([*before[:start], *clause]) + rest[route.end() :]
+        typed = " ".join(before[start:]) + text[match.start() : match.end()] + route.group(0)
+        return kept, Correction(typed, " ".join(clause))
+    count = re.match(r"^ (\d+)(?= |$)", rest)  # "..., sorry , south 2"
+    counted = ""
+    if count and len(meant) == 1:
+        meant, counted, rest = [*meant, count.group(1)], count.group(0), rest[count.end() :]
+    again = re.match(rf"^ , ([^,.]*\b{meant[0]}\b[^,.]*)", rest)
+    if again and any(w.isdigit() or w in STEP_NOUN_FORMS for w in again.group(1).split()):
+        clause = again.group(1).split(" ")
+        consumed, rest = rest[: again.end()], rest[again.end() :]
+    else:
+        consumed = ""
+        clause = [*before[start : ways[-1]], *meant]
+        if len(meant) == 1:  # "right" alone: the clause's count stays
+            clause += before[ways[-1] + 1 :]
+    kept = " ".join([*before[:start], *clause]) + rest
+    typed = " ".join(before[start:]) + text[match.start() : match.end()] + counted + consumed
+    return kept, Correction(typed, " ".join(clause))
+
+
+_SHAPE_WORDS = phrase_alternation(lx.SHAPE_NAMES)
+#: a block named by its colour and shape: "the green bag" (after a mark, "the" may be left
+#: out: "i mean green bag")
+_BLOCK_PHRASE = re.compile(rf"\bthe (?:(?:{_COLORS}) )?(?:{_SHAPE_WORDS})\b")
+_BLOCK_MEANT = re.compile(rf"(?:the )?((?:(?:{_COLORS}) )?(?:{_SHAPE_WORDS}))\b")
+#: what only says again which block was meant: ", the one in the magenta room"
+_BLOCK_AGAIN = re.compile(r"^ , the 1 [^,.]*")
+
+
+def _block_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:
+    """ "put the bag in the yellow room . i mean the green bag": the block said before the
+    mark is replaced by the one after it."""
+    meant = _BLOCK_MEANT.match(text, match.start("meant"))
+    said = list(_BLOCK_PHRASE.finditer(text, 0, match.start()))
+    if meant is None or not said:
+        return None
+    block = f"the {meant.group(1)}"
+    rest = _BLOCK_AGAIN.sub("", text[meant.end() :])
+    last = said[-1]
+    kept = text[: last.start()] + block + text[last.end() : match.start()] + rest
+    # "take the chair to - actually the basket - to blue": one "to"
+    kept = re.sub(r" (?:to|into) ,(?= (?:to|into) )", "", kept)
+    return kept, Correction(text[last.start() : meant.end()], block)
