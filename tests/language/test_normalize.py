@@ -198,3 +198,23 @@ def test_every_item_of_a_numbered_list_is_kept_in_its_order(items: list[str]) ->
 )
 def test_a_checklist_and_a_heading_are_read_as_what_they_list(typed: str, normal: str) -> None:
     assert normalize_text(typed) == normal
+
+
+@pytest.mark.parametrize(
+    ("typed", "normal"),
+    [
+        ("go to green (the one at the top left) and wait", "go to green and wait"),
+        ("take the basket - it's red - to blue", "take the basket to blue"),
+        ("take the chair to - actually the basket - to blue",
+         "take the chair to , actually the basket , to blue"),
+        ("todo: (a) visit red (b) visit green", "visit red , then visit green"),
+        ("goto(green)", "goto green"),
+        ("go left - then right - then up", "go left , then right , then up"),
+        ("R D", "right , down"),
+        ("DDDLL", "down , down , down , left , left"),
+        ("dull", "dull"),
+        ("blue > green > red", "blue to green to red"),
+    ],
+)  # fmt: skip
+def test_asides_letters_and_arrows_are_read_as_meant(typed: str, normal: str) -> None:
+    assert normalize_text(typed) == normal

@@ -125,6 +125,8 @@ def test_what_was_finally_meant_is_done(
         ("classic", "move one step to the rite", ["east"]),
         ("five", "my colleague says, quote, walk west two steps, unquote", ["west", "west"]),
         ("four", "the log says you went west twice. do that again.", ["west", "west"]),
+        ("classic", "R D", ["east", "south"]),
+        ("four", "LLD", ["west", "west", "south"]),
     ],
 )
 def test_a_movement_taken_back_or_said_again_is_taken_once(
@@ -403,6 +405,23 @@ def test_a_goal_written_as_a_state_is_read_as_its_request(typed: str, read: str)
         ("five", "put the chair in the room without any block", "blockInRoom block1 room3"),
         ("classic", "is the basket in red? then leave it and just go to green",
          "agentInRoom agent0 room1 blockInRoom block0 room0"),
+        # every block but one, asides, a courier, the room on the way
+        ("five", "move everything except the basket to green",
+         "blockInRoom block1 room2 blockInRoom block2 room2 blockInRoom block3 room2"),
+        ("five", "all the blocks but the chair go to red",
+         "blockInRoom block0 room0 blockInRoom block2 room0 blockInRoom block3 room0"),
+        ("four", "everything movable, which I think is just the chair, goes to blue",
+         "blockInRoom block0 room3"),
+        ("five", "bring the bag (the green one, over in magenta) to red",
+         "blockInRoom block2 room0"),
+        ("classic", "take the basket - it's the red one - to green", "blockInRoom block0 room1"),
+        ("four", "pickup: chair @ red, dropoff: green", "blockInRoom block0 room2"),
+        ("classic", "drop off the basket at green, then return to base",
+         "blockInRoom block0 room1 agentInRoom agent0 room2"),
+        ("four", "on your way to yellow, drop the chair in green",
+         "agentInRoom agent0 room1 blockInRoom block0 room2"),
+        ("five", "ok so I want the bag moved over to red, and meanwhile you end in green",
+         "blockInRoom block2 room0 agentInRoom agent0 room2"),
     ],
 )  # fmt: skip
 def test_what_people_hope_list_or_explain_is_done(
@@ -453,6 +472,13 @@ def test_what_people_hope_list_or_explain_is_done(
         ("five", "before you go to red, stop by green", "F (green & F red)"),
         ("four", "go to green before you ever enter yellow", "F green & G !yellow"),
         ("four", "the email says go to red but skip the green room", "F red & G !green"),
+        ("four", "route: blue > green > red, no stops in yellow", "F (green & F red) & G !yellow"),
+        ("four", "go to red, and on the way pass through green", "F (green & F red)"),
+        ("classic", "on your way to green, stop by red for a sec", "F (red & F green)"),
+        ("four", "visit yellow and green, green first", "F (green & F yellow)"),
+        ("five", "after you've been in green, head to magenta", "F (green & F magenta)"),
+        ("four", "first head to green, and while you're there have a look around, then go to red",
+         "F (green & F red)"),
     ],
 )  # fmt: skip
 def test_orders_said_as_lists_or_with_before_hold_on_the_run(
@@ -491,6 +517,11 @@ def test_orders_said_as_lists_or_with_before_hold_on_the_run(
         ("classic", "go to the red room yesterday", "in the past"),
         ("classic", "go to green before you ever enter red", "cannot be reached"),
         ("five", "go to the room next to the one with the bag", "is no one room here"),
+        ("four", "take the chair to the third room", "is no one room here"),
+        ("classic", "go to room B", "there is no room b here"),
+        ("four", "go to room 2, the red one", "not sure which room"),
+        ("classic", "move everything except the basket to green", "more blocks than"),
+        ("five", "everything but the lamp to red", "there is no lamp here"),
         ("five", "put the chair and the bag and the basket in the red room", "more blocks than"),
         (
             "five",

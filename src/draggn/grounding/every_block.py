@@ -24,19 +24,22 @@ from __future__ import annotations
 import re
 from collections.abc import Sequence
 
+from draggn.errors import GroundingError
+from draggn.grounding.mentions import describe_block
+from draggn.grounding.module import resolve_block
 from draggn.grounding.positions import room_named
-from draggn.language.lexicon import CARRY
+from draggn.language.lexicon import CARRY, OBJECT_NAMES, SHAPE_NAMES
 from draggn.language.spelling import Correction
 from draggn.world.objects import Block
 from draggn.world.state import State
 
 #: the one-word verbs that move a block, and those that gather several
 _VERB = "|".join([*(w for w, _ in CARRY if " " not in w), "get", "collect", "gather"])
-_NOUN = r"(?:blocks?|objects?|items?|things?|ones?|pieces?)"
+_NOUN = r"(?:blocks?|objects?|items?|things?|ones?|pieces?|stuff)"
 _COUNT = r"(?:2|3|4|5|6|7|8|9) "
 #: all the world's blocks, however they are counted out
 _EVERY = (
-    r"(?:everything|every (?:single )?"
+    r"(?:everything(?: movable| that moves| you can move)?|every (?:single )?"
     + _NOUN
     + r"|each (?:single )?"
     + _NOUN
@@ -62,8 +65,14 @@ _GO = (
     r"(?:(?:go|end up|be|get|wind up|belong|goes|belongs) )?"
 )
 _INTO = r"(?:to|into|in|inside|over to|back to|back into)"
+#: a block left out of them: "everything except the chair", "all the blocks but the bag"
+_BLOCK_WORDS = "|".join(sorted(w for w in {*SHAPE_NAMES, *OBJECT_NAMES} if " " not in w))
+_EXCEPT = (
+    r"(?:(?: ,)? (?:except|except for|but|apart from|other than|besides|save)"
+    rf" (?P<kept>(?:the )?(?:[a-z]+ )?(?:{_BLOCK_WORDS}))(?: ,)?)?"
+)
 _ONE_ROOM = re.compile(
-    rf"\b(?:(?P<verb>{_VERB}) )?{_EVERY} {_GO}{_INTO} the (?P<color>[a-z]+) room\b"
+    rf"\b(?:(?P<verb>{_VERB}) )?{_EVERY}{_EXCEPT} {_GO}{_INTO} the (?P<color>[a-z]+) room\b"
 )
 #: the room of each block's own colour, however it is said
 _OWN_ROOM = (
@@ -77,7 +86,9 @@ _OWN_ROOM = (
 )
 #: verbs said with "in" ("put the basket in ..."); the others with "to"
 _PLACING = frozenset({"put", "place", "set", "drop", "leave", "keep", "stick"})
-_OWN_ROOMS = re.compile(rf"\b(?:(?P<verb>{_VERB}) )?{_EVERY} {_GO}(?:{_INTO} )?{_OWN_ROOM}\b")
+_OWN_ROOMS = re.compile(
+    rf"\b(?:(?P<verb>{_VERB}) )?{_EVERY}{_EXCEPT} {_GO}(?:{_INTO} )?{_OWN_ROOM}\b"
+)
 
 
 def resolve_every_block(words: Sequence[str], state: State) -> tuple[list[str], list[Correction]]:
@@ -116,7 +127,15 @@ def _spelled_out(
     """ "VERB the C1 S1 in ROOM1 and the C2 S2 in ROOM2 ...", reported as a rewrite; the
     match as typed when the world has no blocks or two blocks that no words tell apart."""
     names = [_name(block) for block in state.blocks]
-    if not errands or len(set(names)) != len(names):
+    if len(set(names)) != len(names):
+        return match.group(0)
+    if match.group("kept"):  # "everything except the chair": the one block it names stays
+        try:
+            kept = resolve_block(describe_block(match.group("kept").split(" ")), state)
+        except GroundingError:
+            return match.group(0)
+        errands = [(block, room) for block, room in errands if block != kept]
+    if not errands:
         return match.group(0)
     verb = match.group("verb") or "put"
     into = "in" if verb in _PLACING else "to"

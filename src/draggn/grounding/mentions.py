@@ -111,7 +111,8 @@ def unknown_beside_blocks(tokens: Sequence[str], unknown: Container[str]) -> tup
 
 def unknown_rooms(tokens: Sequence[str], unknown: Container[str]) -> tuple[str, ...]:
     """Rooms a command names by a word the model does not know, with its room word: "the
-    *white* room", "the *brown* area", "the *living* room"; or by a number ("room 9").
+    *white* room", "the *brown* area", "the *living* room"; or by a number or a letter
+    ("room 9", "room B").
     Without it the model would read "go to the white room" as "go to the room" and pick
     one; the robot should say that this world has no such room instead."""
     found: list[str] = []
@@ -123,6 +124,10 @@ def unknown_rooms(tokens: Sequence[str], unknown: Container[str]) -> tuple[str, 
             found.append(f"{token} {following}")
         elif token in ROOM_NAMES and following.isdecimal() and not after_color:
             found.append(f"{token} {following}")  # "go to room 9": rooms have colours here
+        elif (
+            token in ROOM_NAMES and following in unknown and len(following) == 1 and not after_color
+        ):
+            found.append(f"{token} {following}")  # "room b": nor letters
     return tuple(dict.fromkeys(found))
 
 

@@ -180,6 +180,13 @@ _ANYWHERE_BUT = re.compile(
     rf"(?:(?: ,)? (?:or|nor|and|and not|and isn't|and is not|or not|,)(?: the)? (?:{_COLORS})"
     r"(?: room| 1| one)?)*)(?= |$)"
 )
+#: a room by its place in an order the command never gives: "take the chair to the third
+#: room" (the map has no order of rooms; "the second room from the left" has one)
+_BARE_ORDINAL = re.compile(
+    r"\bthe (?:first|second|third|fourth|fifth|1st|2nd|3rd|4th|5th) (?:room|1)\b"
+    r"(?! (?:from|on|in|along|of|to|counting|you|that|which)\b)"
+)
+_COLOR_WORD = re.compile(rf"\b(?:{_COLORS})\b")
 #: the words every phrase :func:`unresolved_places` reports opens with: "the room below
 #: this one", "anywhere but the red room" (so it can be told from a room's name, "white room")
 PLACE_OPENERS = frozenset({"the", "a", "anywhere", "any", "somewhere", "some"})
@@ -389,6 +396,11 @@ def unresolved_places(words: Sequence[str], state: State) -> tuple[str, ...]:
     for match in _BESIDE_ANYTHING.finditer(text):
         if not any(start <= match.start() < end for start, end in read):
             unresolved.append(match.group(0))
+    unresolved += [  # "the third room", where no room was named before to count along
+        m.group(0)
+        for m in _BARE_ORDINAL.finditer(text)
+        if not _COLOR_WORD.search(text[: m.start()])
+    ]
     return tuple(unresolved)
 
 

@@ -987,6 +987,11 @@ SAYINGS: dict[str, str] = {
     "shall not": "do not", "shall": "", "attend": "visit", "arrive at": "go to",
     "arrive in": "go to", "nonetheless": "", "nevertheless": "", "withdraw to": "go to",
     "withdraw into": "go into", "but skip": "but avoid", "and skip": "and avoid",
+    # a courier's
+    "no stops in": "avoid", "no stopping in": "avoid",
+    "return to base": "go back to where you started", "back to base": "back to where you started",
+    "return to depot": "go back to where you started", "for a sec": "", "for a second": "",
+    "for a moment": "", "meanwhile": "", "oh and": "and",
 }  # fmt: skip
 #: a room named by how it looks ("{c}": a colour word)
 ROOM_LOOKS: tuple[str, ...] = (

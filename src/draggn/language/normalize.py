@@ -36,6 +36,7 @@ import re
 import unicodedata
 from collections.abc import Iterable
 
+from draggn.language.english import english_count
 from draggn.language.lexicon import ABBREVIATIONS, HEADING, NEGATION_STEMS, OBJECT_EMOJI
 
 #: clause punctuation that ends a sentence (kept as ".") or only joins clauses (kept as ",")
@@ -134,6 +135,7 @@ def normalize_text(text: str) -> str:
     """
     text = unicodedata.normalize("NFKC", text).lower()
     text = _HEADING.sub("", _checklist(_NUMBER_IN_BRACKETS.sub(r"\1", text)))
+    text = _without_asides(text)
     text = _list_items(text)
     text = _compass_route(text)
     text = _game_keys(text)
@@ -141,6 +143,7 @@ def normalize_text(text: str) -> str:
     text = _ITS.sub("it's", _YOURE.sub("you're", text))
     text = _arrow_ways(text)
     text = _ARROW.sub(lambda m: " " if _DIRECTION.match(text, m.end()) else " to ", text)
+    text = _GREATER.sub(" to ", text)
     text = _PAUSE.sub(" , ", text)
     characters = [_replacement(text, i) for i in range(len(text))]
     text = "".join(characters)
@@ -150,7 +153,7 @@ def normalize_text(text: str) -> str:
     text = _A_COUPLE.sub("two", text)
     text = _A_GROUP.sub(lambda m: _COUNTED[m.group(0)], text)
     # again: a symbol dropped may have joined a count to a compass letter ("0<w" is "0w")
-    return _keys_only(_compass_route(_strip_edge_marks(text)))
+    return _udlr(_keys_only(_compass_route(_strip_edge_marks(text))))
 
 
 #: a heading the command opens with, before a ":", which names what follows: "todo: ...",
@@ -168,6 +171,44 @@ _CHECKBOX = re.compile(r"(?:^|\s)-?\s*\[\s*[x✓✔]?\s*\]\s*|[☐☑✅]\s*")
 _NUMBER_IN_BRACKETS = re.compile(
     r"\b(one|two|three|four|five|six|seven|eight|nine|ten) \((?:1|2|3|4|5|6|7|8|9|10)\)"
 )
+
+
+#: an aside in brackets, or between two dashes opened by words that describe: "go to green (the
+#: one at the top left)", "take the basket - it's red - to blue"; one that takes something
+#: back ("take the chair to - actually the basket - to blue") is what is meant, and stays, as
+#: do brackets of one word, or after a word ("(a) visit red", "goto(green)")
+_BRACKETED = re.compile(r"\s+\(([^()]*\s[^()]*|not|jk|lol)\)")
+_DASHED = re.compile(
+    r"\s+[-\u2013\u2014]\s+((?:it's|it is|its|the|that's|that is|which|yes|yeah|not|you're|as"
+    r"|i think|i guess|i believe)\b[^-\u2013\u2014]*?)\s+[-\u2013\u2014]\s+"
+)
+_TAKING_BACK = re.compile(r"^\s*(?:no|sorry|actually|i mean|wait|or rather|make that|oops)\b")
+#: a ">" between words, as a route is noted: "blue > green > red"
+_GREATER = re.compile(r"(?<=\w)\s*>\s*(?=\w)")
+#: a route of the letters U, D, L, R ("R D", "DDDLLLL", "d l l"): with an L, an R or a U,
+#: which no game's keys have (there "d" is right, :func:`_game_keys`)
+_UDLR_ONLY = re.compile(r"\s*[udlr]+(?:[\s,]+[udlr]+)*\s*")
+_UDLR = {"u": "up", "d": "down", "l": "left", "r": "right"}
+
+
+def _without_asides(text: str) -> str:
+    """``text`` without its asides (:data:`_BRACKETED`, :data:`_DASHED`), but for those that
+    take something back."""
+
+    def aside(match: re.Match[str]) -> str:
+        return match.group(0) if _TAKING_BACK.match(match.group(1)) else " "
+
+    return _DASHED.sub(aside, _BRACKETED.sub(aside, text))
+
+
+def _udlr(text: str) -> str:
+    """A whole command of U, D, L and R letters spelled out, one step a letter (see
+    :data:`_UDLR_ONLY`)."""
+    if not _UDLR_ONLY.fullmatch(text) or not re.search("[ulr]", text):
+        return text
+    if any(len(word) > 1 and english_count(word) for word in re.findall("[udlr]+", text)):
+        return text  # "dull" is a word, not down, up, left, left
+    return " , ".join(_UDLR[letter] for letter in re.findall("[udlr]", text))
 
 
 def _checklist(text: str) -> str:

@@ -90,6 +90,11 @@ _SAYINGS = re.compile(rf"(?<= )(?:{phrase_alternation(lx.SAYINGS)})(?= |$)")
 #: what a room is like, said after it is named: "the red room , which is the wide room along
 #: the bottom" (the colour has said which room)
 _WHICH_IS = re.compile(r"(?<= room) , which (?:is|lies|sits)\b[^,.]*?(?= ,| \.|$)")
+#: ... or what the blocks are, said between commas: "everything movable , which i think is
+#: only the chair , goes to green" (the commas go with it)
+_WHICH_ASIDE = re.compile(
+    r" , which (?:i think |i guess |i believe |probably )?(?:is|are)\b[^,.]*? ,(?= )"
+)
 #: "2" for "to", as phones type it: "drag it up 2 the blue room", "chair 2 grn" (never
 #: before a count of steps, nor after a name's kind: "push block 2 into ...")
 _TWO_AS_TO = re.compile(
@@ -203,7 +208,7 @@ def _left_alone(match: re.Match[str], text: str) -> str:
 #: should be in the green room", "the basket belongs in the blue room": put it there
 _WISH = re.compile(
     rf"(?<= )(?:{_WANTING} (?P<wished>{_A_BLOCK}(?: and {_A_BLOCK})?)"
-    r"(?: (?:moved|put|taken|brought))?(?: (?:together|both))?"
+    r"(?: (?:moved|put|taken|brought)(?: over| back)?)?(?: (?:together|both))?"
     rf"|(?P<owed>the (?:[a-z]+ )?(?:{_OBJECT})|(?<=\. )it)"
     r" (?:(?:should|must|needs to|has to|ought to) (?:be|go|end up)|belongs)"
     r"(?: (?:sitting|standing|lying|placed|kept))?)"
@@ -258,7 +263,8 @@ _NOW_NEXT = re.compile(r"(?<=[a-z])(?: \.)+ now (?=[a-z])(?!stop\b)")
 #: a room to reach said as a time, and what to do there: "when you get to yellow , keep
 #: going to red" is "go to yellow , then ..."
 _WHEN_THERE = re.compile(
-    r"^ (?:when|once|after) (?:you|u) (?:get|arrive|reach|come|are|have reached|reached|got)"
+    r"^ (?:when|once|after) (?:you|u|you've|you have) (?:get|arrive|reach|come|are|have reached"
+    r"|reached|got|been|been to|been in|visited)"
     rf"(?: to| at| in| into)? (?P<room>(?:the )?(?:{_COLORS})(?: room)?) ,(?: then)? (?=[a-z])"
 )
 #: a radio operator's call sign and acknowledgement before the order, and its sign-off
@@ -304,7 +310,30 @@ _MAKE_IT = re.compile(
 )
 #: rooms alone with "to" between, as a route is noted: "yellow to red" ("seq: yellow -> red")
 _BARE_ROUTE = re.compile(
-    rf"^ (?P<rooms>(?:the )?(?:{_COLORS})(?: room)?(?: to (?:the )?(?:{_COLORS})(?: room)?)+)$"
+    rf"^ (?P<rooms>(?:the )?(?:{_COLORS})(?: room)?(?: to (?:the )?(?:{_COLORS})(?: room)?)+)"
+    r"(?= ,|$)"
+)
+#: the room on the way said after or before the goal: "on your way to yellow , drop the chair
+#: in green", "go to red , and on the way pass through green": the one on the way first
+_ON_THE_WAY = re.compile(
+    rf"^ on (?:your|the) way (?:to|into) (?P<goal>(?:the )?(?:{_COLORS})(?: room)?) ,"
+    r" (?:please )?(?P<first>[^.]+)$"
+    rf"|^ (?P<goal2>(?:go|head|walk) to (?:the )?(?:{_COLORS})(?: room)?)(?: ,)? (?:and )?on the"
+    r" way(?: ,)? (?P<first2>[^,.]+)$"
+)
+#: two rooms to visit, and which first: "visit green and yellow , green first"
+_WHICH_FIRST = re.compile(
+    rf"^ (?:visit|go to) (?:the )?(?P<a>{_COLORS})(?: room)? and (?:the )?(?P<b>{_COLORS})"
+    rf"(?: rooms?)? , (?:the )?(?P<first>{_COLORS})(?: room| 1| one)? first$"
+)
+#: a courier's pick-up and drop-off: "pickup : basket red , dropoff : green" (normalised,
+#: with its "@" gone), "drop off the bag at red"
+_PICKUP = re.compile(
+    r"^ pick ?up ,? (?:the )?(?P<block>[a-z]+(?: [a-z]+)?) ,? drop ?off ,? (?:at |in |to )?"
+    rf"(?:the )?(?P<room>{_COLORS})(?: room)?(?= ,| \.|$)"
+)
+_DROP_OFF_AT = re.compile(
+    r"(?<= )drop off (?P<block>the [a-z]+(?: [a-z]+)?) at (?=(?:the )?[a-z]+)"
 )
 #: an errand said again for another block or for the robot, by a follow-up that names only
 #: it: "move the bag to red . the backpack as well", "put the chair in blue . same for the
@@ -329,6 +358,12 @@ _UNQUOTE = re.compile(r"(?: ,)? (?:unquote|end quote)$")
 _DONE_BEFORE = re.compile(
     r"^ (?:you|u|it|the robot) (?:went|walked|moved|stepped|headed|ran)(?P<how> [^.]+?) \."
     r"(?: (?:now|so|please|ok|okay))? (?:do (?:that|it|the same)|repeat (?:that|it))(?: again)?$"
+)
+#: something to do "while you're there" that is no errand of the robot's ("have a look
+#: around", "say hi", "tidy up a bit"): it asks for nothing the robot can do, so it goes
+_WHILE_THERE = re.compile(
+    r"(?: ,)?(?: and)?(?: also)? while (?:you're|you are) (?:there|at it|in there)(?: ,)?"
+    r"(?P<doing> [^,.]*?)(?= ,| \.|$)"
 )
 #: a hedge before the request it softens: "i think put the basket in the blue room" (after a
 #: wish is read as a request), "maybe go to the green room"; before anything else ("i think
@@ -623,6 +658,34 @@ def _doubled(match: re.Match[str], text: str) -> str:
     return " " + " ".join(before)
 
 
+def _on_the_way(match: re.Match[str]) -> str:
+    """What :data:`_ON_THE_WAY` asks: the errand on the way, then the room it was on the way
+    to ("pass through green" on the way is a visit)."""
+    goal = match.group("goal")
+    if goal is not None:
+        return f" {match.group('first')} , then go to {goal}"
+    first = re.sub(
+        r"^(?:pass through|go through|stop by|swing by|visit)\b", "go to", match.group("first2")
+    )
+    return f" {first} , then {match.group('goal2')}"
+
+
+def _which_first(match: re.Match[str]) -> str:
+    """ "visit green and yellow , green first" is "go to green , then go to yellow"."""
+    first, a, b = match.group("first"), match.group("a"), match.group("b")
+    if first not in (a, b):
+        return match.group(0)
+    other = b if first == a else a
+    return f" go to the {first} room , then go to the {other} room"
+
+
+def _shape_of(said: str) -> str:
+    """The block a courier's note names, without the room it was said to be in ("basket
+    red" is the basket)."""
+    words = said.split(" ")
+    return " ".join(w for w in words if w not in lx.COLOR_NAMES) if len(words) > 1 else said
+
+
 def _also(match: re.Match[str]) -> str:
     """What :data:`_ALSO` asks: the block taken to the same room too, or the robot going
     there last."""
@@ -776,16 +839,26 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     you" is "red room , please and you", and "you" sways the reading to another room."""
     texted = [lx.TEXTED.get(word, word) for word in without_pauses(words)]
     text = _COURTESY.sub("", _hoped_for(" " + " ".join(texted)))
+    text = _WHICH_ASIDE.sub("", text)
     text = _DONE_AT_END.sub("", _LAST_PLEASE.sub("", text))
     text = _NOW_NEXT.sub(" . then ", _PRAISE.sub("", _VOCATIVE.sub("", text)))
     if _REPORTED.match(text):
         text = _UNQUOTE.sub("", _REPORTED.sub(" ", text))
     text = _DONE_BEFORE.sub(lambda m: f" go{m.group('how')}", text)
     text = _made(text)
+    text = _WHILE_THERE.sub(
+        lambda m: "" if not says_where(m.group("doing").split()) else m.group(0), text
+    )
     text = _ALSO.sub(_also, text)
     text = _BARE_ROUTE.sub(
         lambda m: " go to " + " , then go to ".join(m.group("rooms").split(" to ")), text
     )
+    text = _ON_THE_WAY.sub(_on_the_way, text)
+    text = _WHICH_FIRST.sub(_which_first, text)
+    text = _PICKUP.sub(
+        lambda m: f" take the {_shape_of(m.group('block'))} to {m.group('room')}", text
+    )
+    text = _DROP_OFF_AT.sub(lambda m: f"take {m.group('block')} to ", text)
     text = _WHEN_THERE.sub(lambda m: f" go to {m.group('room')} , then ", text)
     text = _IS_IT_SO.sub(_as_condition, text)
     text = _set_aside(_THREAT.sub(" ", _IF_SO.sub(lambda m: f" if {m.group('claim')} , ", text)))

@@ -42,7 +42,7 @@ from draggn.grounding.mentions import (
     world_words,
 )
 from draggn.grounding.module import resolve_block
-from draggn.grounding.positions import resolve_positions, unresolved_places
+from draggn.grounding.positions import resolve_positions, room_named, unresolved_places
 from draggn.grounding.references import (
     absent_blocks,
     doubled_blocks,
@@ -60,6 +60,7 @@ from draggn.language.anchors import (
     names_any_direction,
     names_something,
 )
+from draggn.language.normalize import phrase_alternation
 from draggn.language.requests import asks
 from draggn.language.schema import (
     DESCRIPTOR_COLOR,
@@ -269,6 +270,28 @@ def _condition_problem(reading: Reading, state: State | None) -> str | None:
         f"not sure what to do: '{said}' is a condition the robot cannot check yet; say "
         "what to do (e.g. 'go to the green room')"
     )
+
+
+#: a room said again by another colour: "go to room 2 , the red one" where room 2 is green
+_SAID_AGAIN_AS = re.compile(
+    rf"\bthe (?P<said>{phrase_alternation(lx.COLOR_NAMES)}) room , the "
+    rf"(?P<again>{phrase_alternation(lx.COLOR_NAMES)}) (?:1|one)\b"
+)
+
+
+def _said_otherwise_problem(reading: Reading, state: State | None) -> str | None:
+    """A room named, then said again as a room of another colour ("room 2, the red one",
+    where room 2 is the green room): one of the two is wrong, and the robot asks which."""
+    if state is None:
+        return None
+    for match in _SAID_AGAIN_AS.finditer(" ".join(reading.read_words)):
+        said, again = (room_named(match.group(g), state.layout) for g in ("said", "again"))
+        if said is not None and again is not None and said != again:
+            return (
+                f"not sure which room: '{match.group(0)}' names the {said.color.value} room "
+                f"and then the {again.color.value} one; say which"
+            )
+    return None
 
 
 def _vague_count_problem(reading: Reading) -> str | None:
@@ -587,6 +610,7 @@ def understand(
             _question_problem(text, reading)
             or _telling_problem(reading)
             or _condition_problem(reading, state)
+            or _said_otherwise_problem(reading, state)
             or _vague_count_problem(reading)
             or _many_blocks_problem(reading)
             or _unable_problem(reading)
