@@ -705,6 +705,14 @@ def _as_condition(match: re.Match[str]) -> str:
     return f" {opener} {subject} {verb} {match.group('where')} , "
 
 
+def _in_order_before(text: str) -> str:
+    """``text`` with rooms said with "before" in the order they are to be reached
+    (:data:`_BEFORE_FIRST`, :data:`_BEFORE_EVER`, :data:`_BEFORE_ROOM`)."""
+    text = _BEFORE_FIRST.sub(lambda m: f" {m.group('first')} , then go to {m.group('then')}", text)
+    text = _BEFORE_EVER.sub(lambda m: f"{m.group('first')} avoiding {m.group('then')}", text)
+    return _BEFORE_ROOM.sub(lambda m: f"{m.group('first')} , then go to {m.group('then')}", text)
+
+
 def _made(text: str) -> str:
     """``text`` with :data:`_MAKE_IT` read: the last colour said before it made the one it
     names, the mark gone; as typed if no colour comes before."""
@@ -877,9 +885,8 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
         text = re.sub(r"^ (?:,|and|but|then|\.)(?= )", "", left_be)
     text = _NEED_YOU_IN.sub("go ", text)
     text = _BEEN.sub("go to", text)
-    text = _BEFORE_FIRST.sub(lambda m: f" {m.group('first')} , then go to {m.group('then')}", text)
-    text = _BEFORE_EVER.sub(lambda m: f"{m.group('first')} avoiding {m.group('then')}", text)
-    text = _BEFORE_ROOM.sub(lambda m: f"{m.group('first')} , then go to {m.group('then')}", text)
+    if " before " in text:  # (the patterns scan the whole text: only where they may match)
+        text = _in_order_before(text)
     text = _YOU_BOTH.sub(
         lambda m: f"take {m.group('block')} {m.group('where')} , then go {m.group('where')}", text
     )
