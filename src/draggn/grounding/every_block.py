@@ -11,12 +11,15 @@ an earlier step placed stays placed):
   red basket in the red room and the yellow chair in the red room and ...";
 * each to the room of its own colour: "put each block in its own colour room", "every object
   into the room whose colour matches its own" -> "put the green bag in the green room and
-  the blue backpack in the blue room and ...", for the blocks whose colour names one room.
+  the blue backpack in the blue room and ...", each block's colour naming one room;
+* either of them but one block: "move everything except the chair to red", "all the blocks
+  but the bag go to yellow" -> the errands of the other blocks.
 
 Nothing is guessed. The phrase is left as typed (and the robot says it moves one or two
 blocks at a time) where two blocks share a colour and shape, so that no words name either
-alone, or where a block's colour names no room or several. "All of them" and "the rest" need
-a list said before, and are left as typed too.
+alone, where a block's colour names no room or several, where the block left out is none of
+the world's, or where no block is left. "All of them" and "the rest" need a list said
+before, and are left as typed too.
 """
 
 from __future__ import annotations
