@@ -85,3 +85,25 @@ def test_a_list_said_before_or_no_blocks_at_all_is_not_spelled_out(
     text: str, worlds: dict[str, State]
 ) -> None:
     assert _said(text, worlds["five"]) == text
+
+
+@pytest.mark.parametrize("kept", ["chair", "bag", "basket", "backpack"])
+def test_every_block_but_one_leaves_that_one_out(kept: str, worlds: dict[str, State]) -> None:
+    state = worlds["five"]
+    said = _said(f"move everything except the {kept} to the red room", state)
+    for block in state.blocks:
+        named = f"the {block.color.value} {block.shape.value} "
+        assert (named in said) is (block.shape.value != kept)
+
+
+@pytest.mark.parametrize(
+    ("world", "text"),
+    [
+        ("five", "move everything except the lamp to the red room"),  # no lamp here
+        ("classic", "move everything except the basket to the green room"),  # nothing left
+    ],
+)
+def test_every_block_but_one_the_world_lacks_or_leaving_none_is_left_as_typed(
+    world: str, text: str, worlds: dict[str, State]
+) -> None:
+    assert _said(text, worlds[world]) == text
