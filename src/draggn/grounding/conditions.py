@@ -22,9 +22,7 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from draggn.errors import GroundingError
-from draggn.grounding.mentions import describe_block
-from draggn.grounding.module import resolve_block
+from draggn.grounding.mentions import named_block
 from draggn.grounding.references import blocks_in
 from draggn.language import lexicon as lx
 from draggn.language.normalize import phrase_alternation
@@ -111,12 +109,11 @@ def _holds(said: str, state: State) -> tuple[bool, Block | None, str | None] | N
     ``None`` if it is of no kind checked here."""
     if match := _ROBOT_IN.match(said):
         color = match.group("color")
-        here = state.layout.room_at(state.agent.x, state.agent.y)
-        return here is not None and here.color in lx.COLOR_NAMES[color], None, color
+        return _in_room_at(state.agent.x, state.agent.y, color, state), None, color
     if match := _IN_ROOM.match(said):
         block = _block(match.group("block"), state)
         color = match.group("color")
-        inside = block is not None and _in_room_of(block, color, state)
+        inside = block is not None and _in_room_at(block.x, block.y, color, state)
         return inside, block, color
     if match := _EMPTY.match(said):
         color = match.group("color")
@@ -138,14 +135,12 @@ def _block(words: str, state: State) -> Block | None:
     named = words.split()
     if not any(w in lx.SHAPE_NAMES or w in lx.OBJECT_NAMES for w in named):
         return None
-    try:
-        return resolve_block(describe_block(named), state)
-    except GroundingError:
-        return None
+    return named_block(named, state)
 
 
-def _in_room_of(block: Block, color: str, state: State) -> bool:
-    room = state.layout.room_at(block.x, block.y)
+def _in_room_at(x: int, y: int, color: str, state: State) -> bool:
+    """Whether cell (x, y) lies in a room of a colour ``color`` names."""
+    room = state.layout.room_at(x, y)
     return room is not None and room.color in lx.COLOR_NAMES[color]
 
 

@@ -27,9 +27,7 @@ from __future__ import annotations
 import re
 from collections.abc import Sequence
 
-from draggn.errors import GroundingError
-from draggn.grounding.mentions import describe_block
-from draggn.grounding.module import resolve_block
+from draggn.grounding.mentions import named_block
 from draggn.grounding.positions import room_named
 from draggn.language.lexicon import CARRY, OBJECT_NAMES, SHAPE_NAMES
 from draggn.language.spelling import Correction
@@ -133,9 +131,8 @@ def _spelled_out(
     if len(set(names)) != len(names):
         return match.group(0)
     if match.group("kept"):  # "everything except the chair": the one block it names stays
-        try:
-            kept = resolve_block(describe_block(match.group("kept").split(" ")), state)
-        except GroundingError:
+        kept = named_block(match.group("kept").split(" "), state)
+        if kept is None:
             return match.group(0)
         errands = [(block, room) for block, room in errands if block != kept]
     if not errands:

@@ -15,7 +15,8 @@ import re
 from collections.abc import Container, Sequence
 
 from draggn.constants import Color, Shape
-from draggn.grounding.module import BlockDescription
+from draggn.errors import GroundingError
+from draggn.grounding.module import BlockDescription, resolve_block
 from draggn.language.lexicon import (
     AVOID,
     COLOR_NAMES,
@@ -29,6 +30,7 @@ from draggn.language.lexicon import (
     SHAPE_OWN_NAMES,
 )
 from draggn.language.normalize import phrase_alternation
+from draggn.world.objects import Block
 from draggn.world.state import State
 
 #: words before "room" that say whose room ("take the basket out of *its* room") or which by
@@ -63,6 +65,16 @@ def describe_block(tokens: Sequence[str], unknown_objects: Sequence[str] = ()) -
     if not shapes and unknown_objects:
         return BlockDescription(colors=colors, unknown_noun=unknown_objects[0])
     return BlockDescription(colors=colors, shapes=shapes, named_shape=named)
+
+
+def named_block(words: Sequence[str], state: State) -> Block | None:
+    """The one block of ``state`` that ``words`` describe (:func:`describe_block`), or
+    ``None`` where they fit none or several: what the references and conditions read a block
+    by, which then leave the phrase as typed rather than guess."""
+    try:
+        return resolve_block(describe_block(words), state)
+    except GroundingError:
+        return None
 
 
 def unknown_objects(tokens: Sequence[str], unknown: Container[str]) -> tuple[str, ...]:

@@ -31,9 +31,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable, Sequence
 
-from draggn.errors import GroundingError
-from draggn.grounding.mentions import describe_block
-from draggn.grounding.module import resolve_block
+from draggn.grounding.mentions import named_block
 from draggn.language.lexicon import (
     BESIDE_WORDS,
     COLOR_NAMES,
@@ -516,9 +514,6 @@ def _reference_room(
     blocks = blocks or match.group("holding")  # "the room next to the one with the bag"
     if blocks or re.search(r"\bit(?:'s| is)\b", reference):
         named = reference.split(" ") if reference.startswith("the ") else list(words)
-        try:
-            block = resolve_block(describe_block(named), state)
-        except GroundingError:
-            return None
-        return layout.room_at(block.x, block.y)
+        block = named_block(named, state)
+        return None if block is None else layout.room_at(block.x, block.y)
     return layout.room_at(state.agent.x, state.agent.y)

@@ -36,7 +36,7 @@ from collections.abc import Sequence
 
 from draggn.constants import Color
 from draggn.errors import GroundingError
-from draggn.grounding.mentions import describe_block
+from draggn.grounding.mentions import named_block
 from draggn.grounding.module import BlockDescription, resolve_block
 from draggn.grounding.positions import room_named, sub_in_turn, the_one_room
 from draggn.language.anchors import COLOR_WORDS, STEP_WORDS
@@ -280,10 +280,10 @@ def _the_other(match: re.Match[str], state: State, rewrites: list[Correction]) -
     as the one block none of them is; as typed where none or several are left."""
     named = set()
     for mention in re.finditer(_SOME_BLOCK, match.group("aside")):
-        try:
-            named.add(resolve_block(describe_block(mention.group(0).split(" ")), state))
-        except GroundingError:
+        block = named_block(mention.group(0).split(" "), state)
+        if block is None:
             return match.group(0)
+        named.add(block)
     left = [block for block in state.blocks if block not in named]
     if len(left) != 1:
         return match.group(0)
@@ -393,9 +393,8 @@ def _by_blocks_color(
     the command names (by the words before the match, or the world's only block); left as
     typed where no one room has that colour."""
     named = match.group("object") or text[: match.start()]
-    try:
-        block = resolve_block(describe_block(named.split(" ")), state)
-    except GroundingError:
+    block = named_block(named.split(" "), state)
+    if block is None:
         return match.group(0)
     return the_one_room(match, state.layout.rooms_with_color(block.color), state.layout, rewrites)
 
@@ -456,12 +455,10 @@ def doubled_blocks(words: Sequence[str], state: State) -> tuple[str, ...]:
     has."""
     found = []
     for match in _AND_BLOCKS.finditer(" ".join(words)):
-        try:
-            first, second = (
-                resolve_block(describe_block(match.group(name).split(" ")), state)
-                for name in ("first", "second")
-            )
-        except GroundingError:
+        first, second = (
+            named_block(match.group(name).split(" "), state) for name in ("first", "second")
+        )
+        if first is None or second is None:
             continue
         named = match.group("second").split(" ")[-1]
         if first == second and named != match.group("first").split(" ")[-1]:
@@ -573,9 +570,8 @@ def _by_contents(match: re.Match[str], state: State, rewrites: list[Correction])
 def room_of_block(words: list[str], state: State) -> Color | None:
     """The colour of the room the one block ``words`` describe stands in, if that colour
     names one room; None for no such block, several, or a block between rooms."""
-    try:
-        block = resolve_block(describe_block(words), state)
-    except GroundingError:
+    block = named_block(words, state)
+    if block is None:
         return None
     room = state.layout.room_at(block.x, block.y)
     if room is None or len(state.layout.rooms_with_color(room.color)) != 1:

@@ -34,7 +34,7 @@ from __future__ import annotations
 
 import re
 import unicodedata
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable, Sequence
 
 from draggn.language.english import english_count
 from draggn.language.lexicon import ABBREVIATIONS, HEADING, NEGATION_STEMS, OBJECT_EMOJI
@@ -217,10 +217,21 @@ def _checklist(text: str) -> str:
     boxes = list(_CHECKBOX.finditer(text))
     if len(boxes) < 2:
         return _CHECKBOX.sub(" ", text)
+    return _in_turn(text, boxes, lambda i, _: " " if not i else None)
+
+
+def _in_turn(
+    text: str,
+    marks: Sequence[re.Match[str]],
+    joined: Callable[[int, re.Match[str]], str | None],
+) -> str:
+    """``text`` with each of ``marks`` (a list's numbers, a checklist's boxes) replaced by
+    what ``joined`` says joins its item to the one before, or by " , then " where it says
+    nothing."""
     pieces, end = [], 0
-    for index, box in enumerate(boxes):
-        pieces += [text[end : box.start()], " " if not index else " , then "]
-        end = box.end()
+    for index, mark in enumerate(marks):
+        pieces += [text[end : mark.start()], joined(index, mark) or " , then "]
+        end = mark.end()
     return "".join([*pieces, text[end:]])
 
 
@@ -239,12 +250,11 @@ def _list_items(text: str) -> str:
             run.append(item)
     if _item_number(run[0]) != 1 or len(run) < 2:
         return text
-    pieces, end = [], 0
-    for index, item in enumerate(run):
-        joined = not index or _ALREADY_JOINED.match(text, item.end())
-        pieces += [text[end : item.start()], " , " if joined else " , then "]
-        end = item.end()
-    return "".join([*pieces, text[end:]])
+    return _in_turn(
+        text,
+        run,
+        lambda i, item: " , " if not i or _ALREADY_JOINED.match(text, item.end()) else None,
+    )
 
 
 _ALREADY_JOINED = re.compile(r"\s*(?:then|and|next|after|finally|last)\b")

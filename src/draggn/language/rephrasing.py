@@ -173,6 +173,8 @@ _WAY_TO_ROOM = re.compile(
 
 _SHAPE_NAMES = phrase_alternation(lx.SHAPE_NAMES)
 _OBJECT = phrase_alternation(lx.SHAPE_NAMES.keys() | lx.OBJECT_NAMES)
+#: a block's word anywhere in a text ("... chair ...")
+_NAMES_A_BLOCK = re.compile(rf"\b(?:{_OBJECT})\b")
 #: a block named, or said again: "the chair", "the yellow chair", "it", "backpack"
 _A_BLOCK = rf"(?:(?:the |that |this )?(?:[a-z]+ )?(?:{_OBJECT})|it|them|that)"
 #: a block left as it is, which asks for nothing: "leave the chair where it is", "the
@@ -601,7 +603,7 @@ def _in_english_order(text: str) -> str:
         lambda m: f"{m.group('verb') or 'take'} {m.group('block')} {m.group('where')}", text
     )
     stay = _YOU_STAY.search(text)
-    if stay is not None and re.search(rf"\b(?:{_OBJECT})\b", text[: stay.start()]):
+    if stay is not None and _NAMES_A_BLOCK.search(text[: stay.start()]):
         text = text[: stay.start()] + f" , then go to {stay.group('room')}" + text[stay.end() :]
     text = _STATES.sub(
         lambda m: f" put {m.group('block')} in {m.group('where')} , then go to {m.group('room')}",
@@ -692,7 +694,7 @@ def _also(match: re.Match[str]) -> str:
     errand, room, who = match.group("errand"), match.group("room"), match.group("who")
     if who in ("you", "u", "yourself"):
         return f"{errand} , then go to {room}"
-    if not re.search(rf"\b(?:{_OBJECT})\b", errand):  # the robot's errand: the block's first
+    if not _NAMES_A_BLOCK.search(errand):  # the robot's errand: the block's first
         return f" take {who} to {room} , then{errand}"
     return f"{errand} and {who} to {room}"
 
