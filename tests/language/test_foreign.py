@@ -56,3 +56,27 @@ def test_two_foreign_words_make_a_command_foreign(english: list[str], foreign: l
         assert (read, corrections) == (words, [])
     else:
         assert not set(foreign) & set(read) - set(lx.FOREIGN_WORDS.values())
+
+
+@pytest.mark.parametrize(
+    ("typed", "read"),
+    [
+        ("hie thee to the crimson chamber", "go to the crimson chamber"),
+        ("go thou east one pace", "go east one pace"),
+        ("prithee bear the basket hither", "please bear the basket here"),
+        ("betake thyself unto yon green room", "go unto that green room"),
+        ("thou art in blue , go to red", "you are in blue , go to red"),
+        ("avast , two paces south", ", two paces south"),
+    ],
+)
+def test_older_english_is_read_as_todays(typed: str, read: str) -> None:
+    words, corrections = in_english(typed.split())
+    assert " ".join(words) == read
+    assert [(c.typed, c.read_as) for c in corrections] == [(typed, read)]
+
+
+@given(st.lists(st.sampled_from(sorted(lx.OLDER_ENGLISH)), min_size=1, max_size=6))
+def test_no_word_of_older_english_is_left_unread(words: list[str]) -> None:
+    read, corrections = in_english(["go", *words, "north"])
+    assert not set(read) & set(lx.OLDER_ENGLISH)
+    assert len(corrections) == 1

@@ -6,6 +6,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+from draggn.language.english import english_count
 from draggn.language.normalize import normalize_text
 from draggn.language.tokenize import tokenize
 
@@ -218,3 +219,53 @@ def test_a_checklist_and_a_heading_are_read_as_what_they_list(typed: str, normal
 )  # fmt: skip
 def test_asides_letters_and_arrows_are_read_as_meant(typed: str, normal: str) -> None:
     assert normalize_text(typed) == normal
+
+
+@pytest.mark.parametrize(
+    ("typed", "normal"),
+    [
+        ("goto yel low", "goto yellow"),
+        ("take the backpack to the mag enta room", "take the backpack to the magenta room"),
+        ("step e ast once", "step east once"),
+        ("push the ch air north", "push the chair north"),
+        ("walk int he yellow room", "walk in the yellow room"),
+        ("go tot he red room", "go to the red room"),
+        ("take the b\u0430g to the blu\u0435 room", "take the bag to the blue room"),
+        ("go to the gr\u0435\u0435n room", "go to the green room"),
+        # two English words stay two, and a word wholly in another alphabet stays in it
+        ("go back pack your things", "go back pack your things"),
+        ("the red dish", "the red dish"),
+        ("\u0438\u0434\u0438 \u0432 \u0437\u0435\u043b\u0451\u043d\u0443\u044e",
+         "\u0438\u0434\u0438 \u0432 \u0437\u0435\u043b\u0451\u043d\u0443\u044e"),
+    ],
+)  # fmt: skip
+def test_words_with_stray_spaces_or_look_alike_letters_are_mended(typed: str, normal: str) -> None:
+    assert normalize_text(typed) == normal
+
+
+@given(
+    st.sampled_from(
+        sorted(
+            {
+                "green",
+                "yellow",
+                "magenta",
+                "basket",
+                "chair",
+                "backpack",
+                "north",
+                "south",
+                "east",
+                "west",
+            }
+        )
+    ),
+    st.integers(1, 7),
+)
+def test_a_keyword_split_by_a_stray_space_is_one_word_again(word: str, cut: int) -> None:
+    """Split anywhere, a keyword is mended unless both pieces are English words themselves
+    ("back pack" may be meant so)."""
+    first, second = word[: cut % (len(word) - 1) + 1], word[cut % (len(word) - 1) + 1 :]
+    typed = f"go to the {first} {second} now"
+    both_english = bool(english_count(first)) and bool(english_count(second))
+    assert (word in normalize_text(typed).split()) != both_english

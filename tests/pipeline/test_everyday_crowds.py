@@ -127,6 +127,10 @@ def test_what_was_finally_meant_is_done(
         ("four", "the log says you went west twice. do that again.", ["west", "west"]),
         ("classic", "R D", ["east", "south"]),
         ("four", "LLD", ["west", "west", "south"]),
+        ("four", "go south, sorry, go west 3 steps", ["west", "west", "west"]),
+        ("classic", "move south, uh, move south twice", ["south", "south"]),
+        ("five", "first wait 10 seconds, then go east 1 step", ["east"]),
+        ("four", "go thou west two paces", ["west", "west"]),
     ],
 )
 def test_a_movement_taken_back_or_said_again_is_taken_once(
@@ -422,6 +426,27 @@ def test_a_goal_written_as_a_state_is_read_as_its_request(typed: str, read: str)
          "agentInRoom agent0 room1 blockInRoom block0 room2"),
         ("five", "ok so I want the bag moved over to red, and meanwhile you end in green",
          "blockInRoom block2 room0 agentInRoom agent0 room2"),
+        # older English, stray spaces, look-alike letters
+        ("four", "hie thee to the golden chamber", "agentInRoom agent0 room1"),
+        ("classic", "prithee take the basket unto the green room", "blockInRoom block0 room1"),
+        ("five", "go to the yel low room", "agentInRoom agent0 room1"),
+        ("four", "push the chair int he green room", "blockInRoom block0 room2"),
+        ("five", "take the b\u0430g to red", "blockInRoom block2 room0"),
+        # what not to do, or not to forget, and waits with no steps in them
+        ("classic", "no need to move the basket, just head to green", "agentInRoom agent0 room1"),
+        ("five", "don't forget the chair, it belongs in blue", "blockInRoom block1 room3"),
+        ("four", "wait 3 minutes, then go to green", "agentInRoom agent0 room2"),
+        ("five", "walk to magenta and bring the chair along",
+         "agentInRoom agent0 room4 blockInRoom block1 room4"),
+        # a story with its numbers and colours, before the request
+        ("four", "My 2 cats sleep all day; anyway, push the chair to green",
+         "blockInRoom block0 room2"),
+        ("classic", "When I was 7 I had a blue kite. Take the basket to green.",
+         "blockInRoom block0 room1"),
+        ("classic", "Alexa, tell the robot to take the basket to green",
+         "blockInRoom block0 room1"),
+        # rooms by distance
+        ("four", "go to the room furthest from the green room", "agentInRoom agent0 room1"),
     ],
 )  # fmt: skip
 def test_what_people_hope_list_or_explain_is_done(
@@ -536,6 +561,10 @@ def test_orders_said_as_lists_or_with_before_hold_on_the_run(
         ("four", "push the chair through the wall into the green room", "cannot pass walls"),
         ("four", "move the chair and the table to the blue room", "there is no table here"),
         ("classic", "go to the smallest room", "smallest room"),  # green and blue tie
+        ("four", "go to the room closest to you", "is no one room here"),  # green and yellow
+        ("five", "I wonder why the chair is in yellow", "says what is"),
+        ("classic", "wait ten minutes", "'wait' names no direction"),
+        ("four", "don't take the chair anywhere", "nothing to do"),
     ],
 )
 def test_a_block_or_room_not_there_or_a_way_not_open_does_not_move_the_robot(

@@ -30,6 +30,8 @@ _NAME = re.compile(
     rf"(?<!\S)(?:the )?(?P<kind>{phrase_alternation(ROOM_NAMES - {'rooms'})}|block|object)"
     rf" (?P<index>\d+)(?!\S)(?! (?:{phrase_alternation(STEP_NOUN_FORMS)})\b)"
     r"(?! (?:rooms? )?(?:to|on) the (?:left|right)\b| (?:rooms? )?(?:over|up|down|along)\b)"
+    # a count of doors or rooms: "the room 2 doors away"
+    r"(?! (?:doors?|doorways?|rooms?) away\b)"
 )
 
 

@@ -114,6 +114,11 @@ _ALONG = r"(?:(?P<along>2|3|4) (?:rooms? )?)?"
 #: the row the room beside lies in, where it has several: "the room beside yours on the top
 #: row"
 _BESIDE_ROW = rf"(?: (?:on|in|along|at) the (?P<brow>{_SIDE})(?: row| side| line)?)?"
+#: a room beside ruled out: "the room next to magenta that isn't yellow"
+_BESIDE_NOT = (
+    r"(?:(?: ,)? (?:that isn't|that is not|which isn't|which is not|other than|except|but not)"
+    rf" (?:the )?(?P<bnot>{_COLORS})(?: room| 1)?)?"
+)
 #: "the room to the left of this one", "the room directly below the red room", "the room
 #: east of the one it's in", "the room next to this one", "the room below you", "the room
 #: on your left", "the room diagonally across from the one you're in"
@@ -123,7 +128,7 @@ _NEXT_TO = re.compile(
     r"|(?P<diagonal>diagonal(?:ly)? (?:across|opposite)(?: from| to| of)?"
     r"|(?:across|opposite) diagonally(?: from| to)?))"
     rf" {_REFERENCE}|(?:to|on) your (?P<yours>{_BESIDE})(?: side| hand side)?"
-    rf"|(?:to|on) its (?P<its>{_BESIDE})(?: side| hand side)?){_BESIDE_ROW}(?=$| )"
+    rf"|(?:to|on) its (?P<its>{_BESIDE})(?: side| hand side)?){_BESIDE_ROW}{_BESIDE_NOT}(?=$| )"
 )
 #: a room said to lie beside something that is no room the reader knows ("the room above
 #: the left door"): no one room, for the robot to refuse rather than the model to guess
@@ -489,6 +494,8 @@ def _beside_room(
     if match.group("brow"):  # "... on the top row"
         row = rooms_on(SIDE_WORDS[match.group("brow")], state.layout)
         found = [room for room in found if room in row]
+    if match.group("bnot"):  # "... that isn't yellow"
+        found = [room for room in found if room.color not in COLOR_NAMES[match.group("bnot")]]
     if len(found) != 1 or len(state.layout.rooms_with_color(found[0].color)) != 1:
         return None
     return found[0]

@@ -16,6 +16,11 @@ only when two of its words at least are foreign and rare in English (less than
 :data:`RARE_IN_ENGLISH` in the English counts), or are colours' and rooms' foreign names
 (:data:`~draggn.language.lexicon.FOREIGN_NAMES`). What was read is reported like a
 correction.
+
+Older English is read the same way, but always: "hie thee to the crimson chamber", "go thou
+east one pace", "prithee bear the basket hither" (:data:`~draggn.language.lexicon.OLDER_ENGLISH`).
+No word of today's English is spelled as one of its words, and without this reading the
+spelling corrector takes "thee" for "three" and the robot goes three steps.
 """
 
 from __future__ import annotations
@@ -43,18 +48,36 @@ _GO_THERE = re.compile(
 )
 
 
+#: going said with the one who goes: "hie thee", "betake thyself", "get thee"
+_GO_THYSELF = re.compile(r"\b(?:hie|betake|get|take) (?:thee|thyself|ye|you|yourself)\b")
+#: "thou" said after the verb it is the subject of: "go thou east", "fetch ye the bag"
+_VERB_THOU = re.compile(r"(?<=[a-z] )(?<!\bto )(?<!\band )(?:thou|thee|ye)\b ?")
+
+
 def in_english(tokens: Sequence[str]) -> tuple[list[str], list[Correction]]:
-    """``tokens`` read as English where the command is foreign (see the module docs), and
-    the reading reported; ``tokens`` unchanged otherwise."""
+    """``tokens`` read as English where the command is foreign or in older English (see the
+    module docs), and the reading reported; ``tokens`` unchanged otherwise."""
+    tokens, older = _in_todays_english(tokens)
     if not _is_foreign(tokens):
-        return list(tokens), []
+        return list(tokens), older
     text = " ".join(tokens)
     text = _NOT_THERE.sub(lambda m: f"never enter {m.group('place')} ,", text)
     text = _GO_THERE.sub(lambda m: f"go to {m.group('place')}", text)
     text = _ROOM_OF.sub(lambda m: f"{m.group('color')} room", text)
     read = " ".join(lx.FOREIGN_WORDS.get(word, word) for word in text.split()).split()
     if read == list(tokens):
-        return read, []
+        return read, older
+    return read, [*older, Correction(" ".join(tokens), " ".join(read))]
+
+
+def _in_todays_english(tokens: Sequence[str]) -> tuple[list[str], list[Correction]]:
+    """``tokens`` with the words of older English put in today's, and that reported."""
+    if not any(word in lx.OLDER_ENGLISH for word in tokens):
+        return list(tokens), []
+    text = _GO_THYSELF.sub("go", " ".join(tokens))
+    text = re.sub(r"\bthou art\b", "you are", text)
+    text = _VERB_THOU.sub("", text)
+    read = " ".join(lx.OLDER_ENGLISH.get(word, word) for word in text.split()).split()
     return read, [Correction(" ".join(tokens), " ".join(read))]
 
 

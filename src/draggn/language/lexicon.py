@@ -144,6 +144,17 @@ FOREIGN_WORDS: dict[str, str] = {
     **dict.fromkeys(("zwei", "deux", "dos", "due", "dois", "twee"), "2"),
     **dict.fromkeys(("drei", "trois", "tres", "tre", "três", "drie"), "3"),
 }  # fmt: skip
+#: the words of older English (Shakespeare's, a pirate's in a film) by today's ("" for a word
+#: that only calls out): no word of today's English is spelled as one of them, so they are
+#: read so wherever they stand (:func:`draggn.language.foreign.in_english`)
+OLDER_ENGLISH: dict[str, str] = {
+    "thou": "you", "thee": "you", "ye": "you", "thy": "your", "thine": "your",
+    "thyself": "yourself", "shalt": "shall", "dost": "do", "doth": "does", "hath": "has",
+    "prithee": "please", "hie": "go", "betake": "go", "hither": "here", "thither": "there",
+    "whither": "where", "yon": "that", "yonder": "that", "ere": "before", "wherefore": "why",
+    "anon": "soon", "morrow": "tomorrow", "matey": "mate", "hark": "", "avast": "",
+    "ahoy": "", "forsooth": "", "verily": "", "arr": "", "arrr": "",
+}  # fmt: skip
 
 
 def _foreign(*names: str) -> tuple[tuple[str, float], ...]:
@@ -313,6 +324,7 @@ FILLER_WORDS: frozenset[str] = frozenset(
         "pal", "mate", "friend", "dear", "sir", "i", "me", "i'd", "id", "i'm", "im", "lol",
         "bother", "yeah", "wish", "ideally", "hopefully", "fine", "happy", "seriously",
         "might", "probably", "guess", "suppose", "reckon", "believe", "wrong",
+        "anyway", "anyways", "anyhow",
     }
     | HESITATIONS
     | INTERJECTIONS
@@ -334,7 +346,7 @@ ABBREVIATIONS: dict[str, str] = {
 }  # fmt: skip
 #: words typed as texters type them that the models know as typed (their corpus has such
 #: slips), read in a user's command as what they stand for ("go grn thn rd")
-TEXTED: dict[str, str] = {"thn": "then"}
+TEXTED: dict[str, str] = {"thn": "then", "goto": "go to"}
 #: words that name a room by how it relates to others or to the run, not by what it is
 #: called ("the current room", "the previous room", "the other room"): a model may read
 #: them, or the references resolve them; they are no room the world lacks
@@ -444,6 +456,8 @@ COURTESIES: tuple[str, ...] = (
 DESCRIPTION_OPENERS: tuple[str, ...] = (
     "i see", "i can see", "i notice", "i noticed", "i saw", "i think", "there is", "there's",
     "there are", "it looks like", "looks like", "it seems", "fyi", "just so you know",
+    "i wonder why", "i wonder how", "i wonder what", "i wonder where", "i wonder who",
+    "i wonder when",
 )  # fmt: skip
 #: what people ask of a robot that can only walk and push blocks, by the verb that asks it,
 #: and how the robot says what it cannot do: such a command is refused, not read for the room
@@ -501,6 +515,9 @@ REQUEST_FRAMES: tuple[str, ...] = (
     "if i were you i'd", "if i were you i would", "if i were you , i'd",
     "if i were you , i would", "if i were you",
     "please", "kindly",
+    # an assistant told to pass the order on: "alexa , tell the robot to go to red"
+    "tell the robot to", "ask the robot to", "get the robot to", "tell the bot to",
+    "ask the bot to", "get the bot to", "tell robot to", "ask robot to",
     # the formal and the legal register
     "it is hereby requested that", "it is hereby ordered that", "it is requested that",
     "be it resolved that", "let it be recorded that", "the undersigned respectfully directs",
@@ -992,6 +1009,9 @@ SAYINGS: dict[str, str] = {
     "return to base": "go back to where you started", "back to base": "back to where you started",
     "return to depot": "go back to where you started", "for a sec": "", "for a second": "",
     "for a moment": "", "meanwhile": "", "oh and": "and",
+    # ... and whoever says when: "without fail", "right after you finish"
+    "without fail": "", "and no more": "", "right after you finish": "",
+    "after you finish": "", "when you finish": "", "once you finish": "",
 }  # fmt: skip
 #: a room named by how it looks ("{c}": a colour word)
 ROOM_LOOKS: tuple[str, ...] = (

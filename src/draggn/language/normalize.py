@@ -7,7 +7,11 @@ model whose config asks for it (:attr:`GroundingConfig.normalize_text`) reads th
 this function, in training and at inference alike:
 
 1. Unicode NFKC (full-width letters, ligatures, compatibility digits become plain ones) and
-   lower case.
+   lower case. A Latin word with Cyrillic or Greek letters that look like Latin ones ("bаg"
+   with a Cyrillic "а", as pasted text or a spoofing keyboard has) is read in Latin letters.
+   Words typed with their spaces in the wrong place are mended: a keyword split in two
+   where one piece is no English word ("yel low", "mag enta"), and "the" that lost its "t"
+   to the word before ("int he", "tot he").
 2. Emoji, pictographs, control and format characters (zero-width joiners, variation
    selectors), and symbols of every kind are dropped; ``&`` and ``+`` between words read as
    "and", arrows as "to", and the pictures of objects as their words ("🪑" is "chair",
@@ -37,7 +41,15 @@ import unicodedata
 from collections.abc import Callable, Iterable, Sequence
 
 from draggn.language.english import english_count
-from draggn.language.lexicon import ABBREVIATIONS, HEADING, NEGATION_STEMS, OBJECT_EMOJI
+from draggn.language.lexicon import (
+    ABBREVIATIONS,
+    COLOR_NAMES,
+    HEADING,
+    NEGATION_STEMS,
+    OBJECT_EMOJI,
+    ROOM_NAMES,
+    SHAPE_NAMES,
+)
 
 #: clause punctuation that ends a sentence (kept as ".") or only joins clauses (kept as ",")
 SENTENCE_ENDS = frozenset(".!?")
@@ -64,7 +76,10 @@ def phrase_alternation(phrases: Iterable[str]) -> str:
 
 
 #: ... also glued to a number ("rm0", a room named as the world file names it)
-_SHORTHAND = re.compile(rf"(?<![\w/])(?:{phrase_alternation(ABBREVIATIONS)})(?![^\W\d]|/)")
+_SHORTHAND = re.compile(
+    # ("_" parts words as a space does: it becomes one)
+    rf"(?<![^\W_]|/)(?:{phrase_alternation(ABBREVIATIONS)})(?![^\W\d_]|/)"
+)
 #: arrows that point a way: "⬅️⬅️⬇️", "go ⬅️ 4️⃣" (a rightward arrow is "to" between words:
 #: "chair → red"; it points right only in a command of arrows and counts)
 _WAY_ARROWS = {
@@ -133,7 +148,7 @@ def normalize_text(text: str) -> str:
     >>> normalize_text("go up 3 steps , , then LEFT two?! 🙂")
     'go up 3 steps , then left two'
     """
-    text = unicodedata.normalize("NFKC", text).lower()
+    text = _respaced(_in_latin_letters(unicodedata.normalize("NFKC", text).lower()))
     text = _HEADING.sub("", _checklist(_NUMBER_IN_BRACKETS.sub(r"\1", text)))
     text = _without_asides(text)
     text = _list_items(text)
@@ -154,6 +169,46 @@ def normalize_text(text: str) -> str:
     text = _A_GROUP.sub(lambda m: _COUNTED[m.group(0)], text)
     # again: a symbol dropped may have joined a count to a compass letter ("0<w" is "0w")
     return _udlr(_keys_only(_compass_route(_strip_edge_marks(text))))
+
+
+#: Cyrillic and Greek letters drawn as Latin ones
+_LOOKALIKES = str.maketrans(
+    "аеорсухіјѕԁɡοαικνρτυ",
+    "aeopcyxijsdgoaikvpty",
+)
+_MIXED_WORD = re.compile(r"\w*[a-z]\w*")
+
+
+def _in_latin_letters(text: str) -> str:
+    """``text`` with look-alike letters read as Latin in words that have Latin letters too
+    (a word wholly in Cyrillic or Greek is left as it is)."""
+    if text.isascii():
+        return text
+    return _MIXED_WORD.sub(lambda m: m.group(0).translate(_LOOKALIKES), text)
+
+
+#: a keyword split in two by a stray space ("yel low", "mag enta", "e ast"), or "the" that
+#: lost its "t" to the word before it ("int he", "tot he", "ont he")
+_SHIFTED_THE = re.compile(r"\b(in|into|to|onto|on|at|of|from|through|towards?|past|by)t he\b")
+#: the keywords mended when split: colours, shapes, ways and rooms of four letters or more
+_SPLITTABLE = frozenset(
+    word
+    for word in (*COLOR_NAMES, *SHAPE_NAMES, *HEADING, *ROOM_NAMES)
+    if " " not in word and len(word) >= 4
+)
+
+
+def _respaced(text: str) -> str:
+    text = _SHIFTED_THE.sub(r"\1 the", text)
+    words = text.split(" ")
+    index = 0
+    while index < len(words) - 1:
+        first, second = words[index], words[index + 1]
+        whole = first + second
+        if whole in _SPLITTABLE and not (english_count(first) and english_count(second)):
+            words[index : index + 2] = [whole]
+        index += 1
+    return " ".join(words)
 
 
 #: a heading the command opens with, before a ":", which names what follows: "todo: ...",

@@ -177,6 +177,24 @@ _OBJECT = phrase_alternation(lx.SHAPE_NAMES.keys() | lx.OBJECT_NAMES)
 _NAMES_A_BLOCK = re.compile(rf"\b(?:{_OBJECT})\b")
 #: a block named, or said again: "the chair", "the yellow chair", "it", "backpack"
 _A_BLOCK = rf"(?:(?:the |that |this )?(?:[a-z]+ )?(?:{_OBJECT})|it|them|that)"
+#: a time to wait or to let pass, which the robot has no clock for: "first wait 5 seconds ,
+#: then ...", "in 10 minutes , ..." (its count is no count of steps); a wait with nothing
+#: after it stays a wait, without its time ("go to red and wait for a bit": it stays there)
+_A_WHILE = re.compile(
+    r"(?<= )(?:(?:first|just) )?(?:(?P<wait>wait|pause|hold on|hang on|stand by|sit tight)"
+    r"(?: for)?|in|after) (?:\d+|a few|a couple of|a|an|some|several)(?: more)? (?:seconds?"
+    r"|secs?|minutes?|mins?|moments?|hours?|hrs?|bit|while)(?P<next> ,| \.| then| and)?(?= |$)"
+)
+#: what not to forget, which is what to do: "don't forget the backpack , it goes to blue",
+#: "don't forget to take the chair"
+_DONT_FORGET = re.compile(
+    r"(?<= )(?:don't|dont|do not) forget (?:about (?=the )|to (?=[a-z])|(?=the ))"
+)
+#: a block named, then "it" as the subject after a comma: "the backpack , it goes to blue"
+_SUBJECT_AGAIN = re.compile(
+    rf"(?<= )(?P<block>the (?:[a-z]+ )?(?:{_OBJECT})) , it "
+    r"(?=(?:goes|go|belongs|should|needs|must|has to|can go)\b)"
+)
 #: a block left as it is, which asks for nothing: "leave the chair where it is", "the
 #: backpack stays put", "don't touch the basket" (not "don't move the chair into ...",
 #: nor "... and leave it there", which ends an errand)
@@ -186,7 +204,11 @@ _LEAVE_BE = re.compile(
     r"|(?:precisely |exactly |right )?where it (?:lies|sits|stands|is now)"
     r"|in peace|where they are)"
     rf"|{_A_BLOCK} (?:stays?|remains?|can stay|should stay) (?:put|where it is|in place)"
-    rf"|(?:don't|dont|do not) (?:touch|move|bother with) {_A_BLOCK})(?= ,| and| then| \.|$)"
+    rf"|(?:don't|dont|do not) (?:touch|move|bother with) {_A_BLOCK}"
+    # "no need to move the basket", "don't take the chair anywhere"
+    rf"|(?:there's |there is )?no need to (?:move|touch|take|bring|carry|push) {_A_BLOCK}"
+    rf"(?: anywhere)?|(?:don't|dont|do not) (?:take|bring|carry|push|move) {_A_BLOCK} anywhere"
+    rf"|(?:don't|dont|do not) bother (?:moving|taking|with) {_A_BLOCK})(?= ,| and| then| \.|$)"
 )
 
 
@@ -402,6 +424,12 @@ _YOU_BOTH = re.compile(
     rf"(?<= )(?:you|u|the robot) and (?P<block>{_A_BLOCK}) (?:(?:should|must|need to|have to"
     r"|will|would|could|are to) )?(?:both )?(?:be|are|end up|were|to be)(?: both)?"
     r"(?: together)? (?P<where>(?:in|inside|at) the [a-z]+ room)(?= ,| \.|$)"
+)
+#: a block the robot brings along where it goes: "go to red , and bring the chair with you"
+_ALONG_WITH_YOU = re.compile(
+    rf"(?<= )(?:go|head|walk|come|move) (?P<where>(?:to|into) (?:the )?(?:{_COLORS})(?: room)?)"
+    r"(?: ,)? (?:and )?(?:bring|take|taking|bringing|carry|carrying)"
+    rf" (?P<block>{_A_BLOCK}) (?:with you|along(?: with you)?)(?= ,| \.|$)"
 )
 #: a room to be in before another, said with "before": "go to the red room before the
 #: green room", "... before it ends up in the red room": the first, then the other
@@ -752,6 +780,13 @@ def _hoped_for(text: str) -> str:
     return text
 
 
+def _no_while(match: re.Match[str]) -> str:
+    """A wait before what comes next goes; one at the end stays, without its time."""
+    if match.group("wait") is not None and match.end() == len(match.string):
+        return match.group("wait")
+    return {" then": "then", " and": "and"}.get(match.group("next") or "", "")
+
+
 def _granting(match: re.Match[str]) -> str:
     return f"put {match.group('wished') or match.group('owed')} "
 
@@ -767,12 +802,15 @@ def without_pauses(words: Sequence[str]) -> list[str]:
     """``words`` without hesitations (:data:`~draggn.language.lexicon.HESITATIONS`) and the
     pauses they leave: "in the , um , the green room" is "in the green room", "uh , so ,
     the chair" is "so , the chair". A mark after a mark is one mark (a sentence's end if
-    either ends one); none is left at the start or the end."""
+    either ends one); none is left at the start or the end. A clause said again, longer,
+    after a hesitation was begun again: "go west , uh , go west once" is "go west once"."""
     kept: list[str] = []
+    hesitated: set[int] = set()  # where in ``kept`` a hesitation was dropped
     for index, word in enumerate(words):
         following = words[index + 1] if index + 1 < len(words) else ""
         # "whatever room it's in" chooses a room: no interjection before a room's noun
         if word in lx.HESITATIONS or (word in lx.INTERJECTIONS and following not in lx.ROOM_NAMES):
+            hesitated.add(len(kept))
             continue
         if word in CLAUSE_MARKS:
             if kept and kept[-1] in CLAUSE_MARKS:
@@ -785,7 +823,23 @@ def without_pauses(words: Sequence[str]) -> list[str]:
         kept.append(word)
     while kept and kept[-1] in CLAUSE_MARKS:
         kept.pop()
-    return kept
+    return _begun_again(kept, hesitated)
+
+
+def _begun_again(words: list[str], hesitated: set[int]) -> list[str]:
+    """``words`` without a clause that a hesitation cut off and the next clause says again,
+    from its first word, with more ("go west , uh , go west once": the robot goes once)."""
+    for at in sorted(hesitated, reverse=True):
+        mark = at if at < len(words) and words[at] in CLAUSE_MARKS else at - 1
+        if not 0 < mark < len(words) - 1 or words[mark] not in CLAUSE_MARKS:
+            continue
+        opened = max((i for i in range(mark) if words[i] in CLAUSE_MARKS), default=-1)
+        closed = next((i for i in range(mark + 1, len(words)) if words[i] in CLAUSE_MARKS), None)
+        cut_off, again = words[opened + 1 : mark], words[mark + 1 : closed]
+        longer = len(again) > len(cut_off) and set(cut_off) <= set(again)
+        if cut_off and longer and again[0] == cut_off[0]:
+            del words[opened + 1 : mark + 1]
+    return words
 
 
 def said_again(words: list[str]) -> list[str]:
@@ -848,7 +902,8 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     words ask for nothing, yet the ones the models do know are read: "red room , please & thank
     you" is "red room , please and you", and "you" sways the reading to another room."""
     texted = [lx.TEXTED.get(word, word) for word in without_pauses(words)]
-    text = _COURTESY.sub("", _hoped_for(" " + " ".join(texted)))
+    text = _DONT_FORGET.sub("", " " + " ".join(texted))
+    text = _COURTESY.sub("", _hoped_for(text))
     text = _WHICH_ASIDE.sub("", text)
     text = _DONE_AT_END.sub("", _LAST_PLEASE.sub("", text))
     text = _NOW_NEXT.sub(" . then ", _PRAISE.sub("", _VOCATIVE.sub("", text)))
@@ -892,6 +947,9 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _YOU_BOTH.sub(
         lambda m: f"take {m.group('block')} {m.group('where')} , then go {m.group('where')}", text
     )
+    text = _ALONG_WITH_YOU.sub(
+        lambda m: f"take {m.group('block')} {m.group('where')} , then go {m.group('where')}", text
+    )
     text = _YOU_AND_BLOCK.sub(
         lambda m: f"put {m.group('block')} {m.group('where')} , then go {m.group('you')}", text
     )
@@ -910,6 +968,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _PURPOSE.sub("", text)
     text = _after_where(_SO_THAT_YOU, _after_where(_TOLD_AFTER, text))
     text = _SAYINGS.sub(lambda m: lx.SAYINGS[m.group(0)], text)
+    text = _SUBJECT_AGAIN.sub(lambda m: f"{m.group('block')} ", _A_WHILE.sub(_no_while, text))
     text = _WHICH_IS.sub("", text)
     text = _APPOSITION.sub("", text)
     text = _BLOCK_APPOSITION.sub(lambda m: f"the {m.group('color')} {m.group('shape')}", text)

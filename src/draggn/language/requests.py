@@ -76,6 +76,8 @@ _NEGATIONS = lx.KEEP_OUT_WORDS | {"no"}
 #: words that open a condition on the request ("if the green room is empty , go there"):
 #: such a clause tells nothing that can go unread
 _CONDITIONS = frozenset({"if", "unless", "when", "once", "whenever"})
+#: a time long past that a condition word opens: a story ("when i was 10 i had a bike")
+_IN_THE_PAST = re.compile(r"^(?:when|once) (?:i|we|he|she|they) (?:was|were|had|used)\b")
 #: words that open a sentence or clause going on from the request before it
 _GOING_ON = frozenset({"then", "and", "also", "after", "next", "finally", "afterwards"})
 _COLORS = phrase_alternation(lx.COLOR_NAMES)
@@ -128,10 +130,14 @@ def _tells(words: Sequence[str]) -> bool:
     """Whether a sentence or clause only tells (see the module docs): it asks nothing, does
     not go on from what was asked ("then west again"), and names no room, block or
     direction, or tells a story of :data:`_STORY_WORDS` words or more."""
-    if asks(words) or words[0] in _GOING_ON or words[0] in _CONDITIONS:
+    if asks(words) or words[0] in _GOING_ON:
         return False
+    if words[0] in _CONDITIONS and not _IN_THE_PAST.match(" ".join(words)):
+        return False  # a condition, unless it is a time long past ("when i was 10 , ...")
     if words[0] in lx.UNABLE_VERBS:  # "recharge your battery": asked, if never to be done
         return False
+    if len(words) == 1 and words[0] in lx.FILLER_WORDS:  # "... , anyway , take it to red"
+        return True
     story = len(words) >= _STORY_WORDS and any(w in _TELLERS for w in words)
     # a question asks for nothing the robot can do, but may name what "there" is after it
     # ("what's the room under you ? go there")

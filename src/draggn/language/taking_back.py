@@ -57,6 +57,7 @@ def taking_back(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
             or _count_taken_back(text, match)
             or _room_taken_back(text, match)
             or _way_taken_back(text, match)
+            or _movement_taken_back(text, match)
         )
         if taken is None and match.group("end") == " .":
             kept = re.sub(r"^(?:(?:,|and|then) )+", "", text[match.end("marks") :].lstrip())
@@ -149,6 +150,46 @@ def _way_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] |
     kept = " ".join([*before[:start], *clause]) + rest
     typed = " ".join(before[start:]) + text[match.start() : match.end()] + counted + consumed
     return kept, Correction(typed, " ".join(clause))
+
+
+#: verbs that make a way said after a mark a movement of its own ("i mean go west")
+_MOVING = lx.GOING_VERBS | {"go", "move", "walk", "step", "head", "run", "take"}
+
+
+def _movement_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:
+    """ "go west , i mean go west 2 steps", "go east , sorry , go west 2 steps", "step north ,
+    north , sorry , 1 step north": a movement said in full after the mark (one way, with a
+    count or a verb) replaces the movement just before the mark, and the clauses before that
+    which went the way meant; none that names a room."""
+    after = text[match.start("meant") :]
+    end = re.search(r" [,.](?= |$)", after)
+    said = (after[: end.start()] if end else after).split(" ")
+    ways = {lx.HEADING[w] for w in said if w in lx.HEADING}
+    counted = any(w.isdigit() or w in STEP_NOUN_FORMS or w in _MOVING for w in said)
+    if len(ways) != 1 or not counted:
+        return None
+    before = text[: match.start()].split(" ")
+    start = end_of_clause = len(before)
+    while end_of_clause > 0:  # back over the clauses of this sentence going the same way
+        opened = max((i for i in range(end_of_clause) if before[i] in (",", ".")), default=-1)
+        clause = before[opened + 1 : end_of_clause]
+        clause_ways = {lx.HEADING[w] for w in clause if w in lx.HEADING}
+        # the clause just before is taken back if it goes any way; those before it, if
+        # they said the way meant ("north , north , sorry , 1 step north")
+        if not clause_ways or (clause_ways != ways and start < len(before)):
+            break
+        if any(w in lx.COLOR_NAMES for w in clause):
+            break
+        start = opened + 1
+        if opened < 0 or before[opened] == ".":
+            break
+        end_of_clause = opened
+    if start == len(before):
+        return None
+    joined = before[start:][:1] if before[start:][:1] in (["then"], ["and"]) else []
+    kept = " ".join([*before[:start], *joined, *said]) + (after[end.start() :] if end else "")
+    typed = " ".join(before[start:]) + text[match.start() : match.start("meant")] + " ".join(said)
+    return kept.strip(), Correction(typed.strip(), " ".join(said))
 
 
 _SHAPE_WORDS = phrase_alternation(lx.SHAPE_NAMES)

@@ -31,6 +31,7 @@ from dataclasses import dataclass, replace
 from draggn.constants import Color
 from draggn.errors import GroundingError
 from draggn.grounding.conditions import check_condition
+from draggn.grounding.distances import resolve_distances, unresolved_distances
 from draggn.grounding.every_block import resolve_every_block
 from draggn.grounding.identifiers import resolve_identifiers
 from draggn.grounding.mentions import (
@@ -161,7 +162,9 @@ def read_command(model: GroundingModel, text: str, state: State | None = None) -
         reading = rewritten(reading, condition.request, model.vocabulary, [asked])
     words, named = resolve_identifiers(reading.read_words, state)
     words, here = resolve_this_room(words, state)
+    words, measured = resolve_distances(words, state)
     words, placed = resolve_positions(words, state)
+    placed = measured + placed
     words, held = resolve_holding(words, state)
     words, every = resolve_every_block(words, state)
     if named or here or placed or held or every:
@@ -448,7 +451,12 @@ _THROUGH_A_WALL = re.compile(r"\b(?:over|through|thru) (?:the |a )?walls?\b")
 def _unknown_words_problem(reading: Reading, vocabulary: Vocabulary) -> str | None:
     if not any(any(ch.isalnum() for ch in t) for t in reading.tokens if t in vocabulary):
         typed = reading.tokens + tuple(w for w in reading.ignored if w not in reading.tokens)
-        shown = ", ".join(repr(t) for t in typed[:8]) or "(none)"
+        if not typed:  # every word read away: "wait five seconds", "leave the chair be"
+            return (
+                "nothing to do: the command asks for nothing the robot does (it goes to rooms, "
+                "takes steps and moves blocks, e.g. 'go to the red room')"
+            )
+        shown = ", ".join(repr(t) for t in typed[:8])
         return f"not understood: none of the words of the command are known ({shown})"
     return None
 
@@ -655,6 +663,7 @@ def understand(
         rooms = unknown_rooms(reading.read_words, unknown)
         if state is not None:
             rooms += unresolved_places(reading.read_words, state)
+            rooms += unresolved_distances(reading.read_words, state)
             objects += absent_blocks(reading.read_words, state)
             beside = unknown_beside_blocks(reading.read_words, unknown)
             beside += doubled_blocks(reading.read_words, state)

@@ -1,0 +1,204 @@
+"""Rooms named by how far they lie: "the room nearest to you", "the closest room to the chair
+that isn't yellow", "the room farthest from the red room", "whichever is closer to the chair,
+blue or green", "the room two doors away".
+
+How near a room is depends on the world and on where things stand in it, so no model can
+learn it; like :mod:`draggn.grounding.positions`, the reader rewrites such a phrase into the
+colour word of the one room it means, and reports it like a spelling correction.
+
+Near means few steps: the fewest moves from what is measured from to a floor cell of the
+room, through doors and around walls (blocks do not count: the robot pushes them or goes
+round). From the robot or a block, that is from its cell; from a room, from the nearest of its
+cells. The room the robot or the block stands in, or the room measured from, is never the
+answer: nobody asks for "the room nearest to you" meaning the one you are in. With nothing
+to measure from, the robot is meant ("go to the closest room"), unless the command names a
+block, which it may as well be measured from.
+
+A phrase that fits no one room (a tie: "the room nearest you" where two doors are as near) is
+not left for the model to guess: :func:`unresolved_distances` finds it, and the robot says
+there is no such room instead of picking one.
+"""
+
+from __future__ import annotations
+
+import re
+from collections import deque
+from collections.abc import Sequence
+
+from draggn.grounding.mentions import named_block
+from draggn.grounding.positions import room_named, the_one_room
+from draggn.language.lexicon import COLOR_NAMES, SHAPE_NAMES
+from draggn.language.normalize import phrase_alternation
+from draggn.language.spelling import Correction
+from draggn.world.objects import Cell, Room
+from draggn.world.state import State
+
+#: moves to a room no way leads to
+INF = 1 << 30
+_COLORS = phrase_alternation(COLOR_NAMES)
+_SHAPES = phrase_alternation(SHAPE_NAMES)
+_NEAR_WORDS = {"nearest": True, "closest": True, "nearer": True, "closer": True}
+_FAR_WORDS = {"farthest": False, "furthest": False, "farther": False, "further": False}
+_HOW_FAR = {**_NEAR_WORDS, **_FAR_WORDS, "most distant": False}
+_MOST = rf"(?P<most>{phrase_alternation(_HOW_FAR)})"
+_ROOM = r"(?:room|1)"
+#: what the distance is measured from: the robot, a block, or a room
+_FROM = (
+    r"(?P<from>(?P<robot>you(?:rself)?(?: are| now)?|here|where you are(?: now)?"
+    r"|your (?:position|spot|location))"
+    r"|(?P<block>it|where it is(?: now)?|where it's(?: now)?"
+    rf"|(?:the )?(?:{_COLORS} )?(?:{_SHAPES}))"
+    rf"|(?P<room>(?:the )?(?P<color>{_COLORS})(?: room| 1)?|this {_ROOM}|your {_ROOM}"
+    rf"|the {_ROOM} (?:you're|you are) in)"
+    # ... or something this reader does not know: "the closest room to the lamp"
+    r"|(?P<unknown>the [a-z]+))"
+)
+_FROM_SAID = rf"(?: (?:to|from) {_FROM})?"
+#: rooms ruled out after the phrase: "that isn't red", "other than the one you're in"
+_NOT = (
+    r"(?: ,)? (?:that isn't|that is not|which isn't|which is not|other than|except|but not"
+    rf"|besides|apart from|not) (?:(?:the )?(?P<not>{_COLORS})(?: room| 1)?|the 1 you're in"
+    r"|the 1 you are in|this 1|yours|the 1 it's in|its own)"
+)
+#: "the room nearest to you", "the room that is closest to the chair that isn't yellow", "the
+#: nearest room", "the farthest room from the red room", "the closest room that isn't blue"
+_BY_DISTANCE = re.compile(
+    # "the room nearest ..." or "the nearest room ...": the room word before or after
+    rf"\bthe (?P<lead>{_ROOM} (?:that is |that's |which is )?)?{_MOST}(?(lead)| {_ROOM})"
+    rf"{_FROM_SAID}"
+    rf"(?:{_NOT})?(?= |$)"
+)
+#: "whichever is closer to the chair , blue or green", "blue or green , whichever is nearer"
+_CHOICE = (
+    rf"(?:the )?(?P<first>{_COLORS})(?: room| 1)? or (?:the )?(?P<second>{_COLORS})(?: room| 1)?"
+)
+_WHICHEVER = rf"(?:whichever|whatever|the 1|the {_ROOM})(?: {_ROOM})? (?:is )?{_MOST}{_FROM_SAID}"
+_CHOICE_AFTER = re.compile(rf"\b{_WHICHEVER}(?: ,)?(?: of)? {_CHOICE}(?= |$)")
+_CHOICE_BEFORE = re.compile(rf"\b{_CHOICE}(?: ,)? {_WHICHEVER}(?= |$)")
+#: "the room two doors away", "the room that is 2 doorways away from you"
+_DOORS_AWAY = re.compile(
+    rf"\bthe {_ROOM} (?:that is |that's |which is )?(?P<doors>1|2|3) (?:doors?|doorways?|rooms?)"
+    rf" away{_FROM_SAID}(?= |$)"
+)
+
+
+_PATTERNS = (_CHOICE_AFTER, _CHOICE_BEFORE, _BY_DISTANCE, _DOORS_AWAY)
+
+
+def resolve_distances(words: Sequence[str], state: State) -> tuple[list[str], list[Correction]]:
+    """``words`` with rooms named by how near or far they lie rewritten as "the C room"."""
+    text = " ".join(words)
+    if not any(word in text for word in (*_HOW_FAR, "away")):
+        return list(words), []
+    rewrites: list[Correction] = []
+    for pattern in _PATTERNS:
+        text = pattern.sub(
+            lambda m: the_one_room(m, _rooms_meant(m, words, state), state.layout, rewrites), text
+        )
+    return (text.split(" ") if text else []), rewrites
+
+
+def unresolved_distances(words: Sequence[str], state: State) -> tuple[str, ...]:
+    """Rooms named by distance that fit no one room of ``state`` (a tie, or nothing to
+    measure from): for the robot to refuse, not for a model to guess."""
+    text = " ".join(words)
+    return tuple(
+        match.group(0)
+        for pattern in _PATTERNS
+        for match in pattern.finditer(text)
+        if len(_rooms_meant(match, words, state)) != 1
+    )
+
+
+def _rooms_meant(match: re.Match[str], words: Sequence[str], state: State) -> list[Room]:
+    """The rooms a match of one of the patterns fits: one, or several for a tie."""
+    start = _measured_from(match, words, state)
+    if start is None:
+        return []
+    cells, own_room = start
+    layout = state.layout
+    groups = match.groupdict()
+    if groups.get("first"):
+        named = [room_named(groups["first"], layout), room_named(groups["second"], layout)]
+        candidates = [room for room in named if room is not None]
+    else:
+        ruled_out = COLOR_NAMES.get(groups.get("not") or "", frozenset())
+        candidates = [r for r in layout.rooms if r != own_room and r.color not in ruled_out]
+    if groups.get("doors"):
+        return [r for r in candidates if doors_between(own_room, r, state) == int(groups["doors"])]
+    steps = {room: steps_to(room, cells, state) for room in candidates}
+    reachable = {room: n for room, n in steps.items() if n < INF}
+    if not reachable:
+        return []
+    nearest = _HOW_FAR[groups["most"]]
+    best = (min if nearest else max)(reachable.values())
+    return [room for room, n in reachable.items() if n == best]
+
+
+def _measured_from(
+    match: re.Match[str], words: Sequence[str], state: State
+) -> tuple[list[Cell], Room | None] | None:
+    """The cells a distance is measured from, and the room they lie in; ``None`` where that
+    names nothing of this world ("the closest room to the lamp"), or where the phrase says
+    nothing to measure from and the command names a block it may be measured from."""
+    layout = state.layout
+    groups = match.groupdict()
+    if groups.get("unknown"):
+        return None
+    if groups.get("room"):
+        color = groups.get("color")
+        room = room_named(color, layout) if color else layout.room_at(*state.agent.cell)
+        return None if room is None else (room.interior_cells(), room)
+    said = groups.get("block")
+    if said:
+        described = said.split(" ") if said.startswith("the ") or said in SHAPE_NAMES else words
+        block = named_block(described, state)
+        return None if block is None else ([block.cell], layout.room_at(*block.cell))
+    if not groups.get("robot") and _names_a_block(words):
+        return None
+    return [state.agent.cell], layout.room_at(*state.agent.cell)
+
+
+def _names_a_block(words: Sequence[str]) -> bool:
+    return any(word in SHAPE_NAMES or word in ("it", "them") for word in words)
+
+
+def steps_to(room: Room, cells: Sequence[Cell], state: State) -> int:
+    """The fewest moves from any of ``cells`` to a floor cell of ``room`` (walls in the way,
+    blocks not; a breadth-first search, stopped at the room); :data:`INF` where it cannot be
+    reached. (The planner's distance tables are the same numbers, kept for every cell: the
+    reader needs a few, and keeps out of the planner's caches.)"""
+    layout = state.layout
+    seen = set(cells)
+    frontier = deque((cell, 0) for cell in cells)
+    while frontier:
+        (x, y), moves = frontier.popleft()
+        if room.contains(x, y, boundary=False):
+            return moves
+        for step in ((x + 1, y), (x - 1, y), (x, y + 1), (x, y - 1)):
+            if step not in seen and not layout.is_wall(*step):
+                seen.add(step)
+                frontier.append((step, moves + 1))
+    return INF
+
+
+def doors_between(start: Room | None, end: Room, state: State) -> int | None:
+    """How many doors the robot passes at the fewest going from ``start`` to ``end`` (each
+    door joins the rooms on either side of it); ``None`` where no way leads there."""
+    if start is None:
+        return None
+    layout = state.layout
+    joined: dict[Room, set[Room]] = {room: set() for room in layout.rooms}
+    for door in layout.doors:
+        for x, y in door.cells():
+            walls = [room for room in layout.rooms if room.on_boundary(x, y)]
+            for room in walls:
+                joined[room].update(r for r in walls if r != room)
+    reached, frontier, doors = {start}, {start}, 0
+    while frontier:
+        if end in frontier:
+            return doors
+        frontier = {r for room in frontier for r in joined.get(room, ()) if r not in reached}
+        reached |= frontier
+        doors += 1
+    return None
