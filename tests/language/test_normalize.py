@@ -231,6 +231,12 @@ def test_asides_letters_and_arrows_are_read_as_meant(typed: str, normal: str) ->
         ("walk int he yellow room", "walk in the yellow room"),
         ("go tot he red room", "go to the red room"),
         ("take the b\u0430g to the blu\u0435 room", "take the bag to the blue room"),
+        # spelled out letter by letter
+        ("go to the g-r-e-e-n room", "go to the green room"),
+        ("move the B A C K P A C K to the R E D room", "move the backpack to the red room"),
+        ("take the c.h.a.i.r to blue", "take the chair to blue"),
+        ("bring the ch-ai-r here", "bring the chair here"),
+        ("go r d l", "go r d l"),
         ("go to the gr\u0435\u0435n room", "go to the green room"),
         # two English words stay two, and a word wholly in another alphabet stays in it
         ("go back pack your things", "go back pack your things"),

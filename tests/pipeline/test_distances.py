@@ -157,3 +157,42 @@ def test_the_predictor_refuses_a_room_by_distance_that_ties(
     assert not result.success and len(result.trace) == 1
     assert "'the room nearest" in (result.message or "")
     assert "is no one room here" in (result.message or "")
+
+
+@pytest.mark.parametrize(
+    ("text", "read"),
+    [
+        ("push the block nearest to you into red", "push the blue backpack into red"),
+        ("take the object farthest from you to yellow", "take the yellow chair to yellow"),
+        ("the second closest block should go to blue", "the green bag should go to blue"),
+        ("move the 3rd nearest object into magenta", "move the red basket into magenta"),
+        ("move the westernmost block into blue", "move the blue backpack into blue"),
+        ("bring the southernmost object up to green", "bring the red basket up to green"),
+        ("take the rightmost thing to red", "take the green bag to red"),
+    ],
+)
+def test_a_block_by_distance_or_side_is_the_one_block_there(
+    text: str, read: str, worlds: dict[str, State]
+) -> None:
+    words, rewrites = resolve_distances(text.split(), worlds["five"])
+    assert " ".join(words) == read
+    assert len(rewrites) == 1
+
+
+@given(st.integers(0, 10_000), st.integers(2, 5), st.integers(1, 4))
+def test_the_nearest_block_is_the_one_fewest_moves_away(
+    seed: int, n_rooms: int, n_blocks: int
+) -> None:
+    """ "the nearest block" is the block fewest moves from the robot, or left as typed for a
+    tie (a block counts as reached on its own cell)."""
+    world = random_world(random.Random(seed), n_rooms, n_blocks)
+    compiled = compile_layout(world.layout)
+    table = compiled.distances(compiled.region_indices([world.agent.cell]), frozenset())
+    moves = [table[compiled.index(block.cell)] for block in world.blocks]
+    text = ["take", "the", "nearest", "block", "to", "the", "red", "room"]
+    words, _ = resolve_distances(text, world)
+    if moves.count(min(moves)) == 1:
+        block = world.blocks[moves.index(min(moves))]
+        assert words[2:4] == [block.color.value, block.shape.value]
+    else:
+        assert words == text

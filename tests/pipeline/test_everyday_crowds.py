@@ -447,6 +447,16 @@ def test_a_goal_written_as_a_state_is_read_as_its_request(typed: str, read: str)
          "blockInRoom block0 room1"),
         # rooms by distance
         ("four", "go to the room furthest from the green room", "agentInRoom agent0 room1"),
+        # blocks said in the passive, by a place in the world, or by no words at all
+        ("four", "the chair is to be taken to the green room", "blockInRoom block0 room2"),
+        ("five", "the block nearest to you should go to red", "blockInRoom block3 room0"),
+        ("five", "carry the northernmost object to yellow", "blockInRoom block2 room1"),
+        ("classic", "move one of the blocks to green", "blockInRoom block0 room1"),
+        ("five", "bring something green to the red room", "blockInRoom block2 room0"),
+        ("five", "take the block from the green room to yellow", "blockInRoom block3 room1"),
+        ("four", "green room , that's where you ought to be heading", "agentInRoom agent0 room2"),
+        ("five", "<move obj='bag' dest='red'/>", "blockInRoom block2 room0"),
+        ("four", "go to the Y-E-L-L-O-W room", "agentInRoom agent0 room1"),
     ],
 )  # fmt: skip
 def test_what_people_hope_list_or_explain_is_done(
@@ -565,6 +575,9 @@ def test_orders_said_as_lists_or_with_before_hold_on_the_run(
         ("five", "I wonder why the chair is in yellow", "says what is"),
         ("classic", "wait ten minutes", "'wait' names no direction"),
         ("four", "don't take the chair anywhere", "nothing to do"),
+        ("classic", "put both blocks in green", "counts 2 blocks, but this world has 1"),
+        ("five", "take one of the blocks to red", "say which one"),
+        ("four", "a vase is to be taken to green", "there is no vase here"),
     ],
 )
 def test_a_block_or_room_not_there_or_a_way_not_open_does_not_move_the_robot(

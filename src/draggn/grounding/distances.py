@@ -17,20 +17,26 @@ block, which it may as well be measured from.
 A phrase that fits no one room (a tie: "the room nearest you" where two doors are as near) is
 not left for the model to guess: :func:`unresolved_distances` finds it, and the robot says
 there is no such room instead of picking one.
+
+Blocks are named so too, from the robot: "push the block nearest to you into red", "the
+second closest block", "the object farthest from you"; and by the side of the map they lie
+furthest towards ("the westernmost block", "the southernmost object"). Each becomes the one
+block's colour and shape ("the blue backpack"); a tie is left as typed, and the Grounding
+Module then asks which block is meant.
 """
 
 from __future__ import annotations
 
 import re
 from collections import deque
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 from draggn.grounding.mentions import named_block
 from draggn.grounding.positions import room_named, the_one_room
 from draggn.language.lexicon import COLOR_NAMES, SHAPE_NAMES
 from draggn.language.normalize import phrase_alternation
 from draggn.language.spelling import Correction
-from draggn.world.objects import Cell, Room
+from draggn.world.objects import Block, Cell, Room
 from draggn.world.state import State
 
 #: moves to a room no way leads to
@@ -83,19 +89,82 @@ _DOORS_AWAY = re.compile(
 
 
 _PATTERNS = (_CHOICE_AFTER, _CHOICE_BEFORE, _BY_DISTANCE, _DOORS_AWAY)
+_BLOCK = r"(?:block|object|thing|item|one)"
+_NTH = r"(?:(?P<nth>second|third|fourth|2nd|3rd|4th)(?: |-)?)?"
+_FROM_ROBOT = r"(?: away)?(?: (?:to|from) (?:you|here|the robot|where you are))?"
+#: "the block nearest to you", "the second closest object", "whatever block is furthest away
+#: from you", "the third-nearest object"
+_BLOCKS_BY_DISTANCE = (
+    re.compile(rf"\bthe {_NTH}{_MOST}(?: |-){_BLOCK}{_FROM_ROBOT}(?= |$)"),
+    re.compile(
+        rf"\b(?:the|whatever|whichever) {_BLOCK} (?:that is |that's |which is |is )?{_NTH}{_MOST}"
+        rf"{_FROM_ROBOT}(?= |$)"
+    ),
+)
+_SIDES = {
+    "westernmost": (0, -1), "leftmost": (0, -1), "easternmost": (0, 1), "rightmost": (0, 1),
+    "northernmost": (1, 1), "topmost": (1, 1), "uppermost": (1, 1), "highest": (1, 1),
+    "southernmost": (1, -1), "bottommost": (1, -1), "lowest": (1, -1),
+}  # fmt: skip
+#: "the westernmost block", "the southernmost object"
+_BLOCK_BY_SIDE = re.compile(rf"\bthe (?P<side>{'|'.join(_SIDES)}) {_BLOCK}(?= |$)")
+_ORDINAL = {"second": 1, "2nd": 1, "third": 2, "3rd": 2, "fourth": 3, "4th": 3}
 
 
 def resolve_distances(words: Sequence[str], state: State) -> tuple[list[str], list[Correction]]:
     """``words`` with rooms named by how near or far they lie rewritten as "the C room"."""
     text = " ".join(words)
-    if not any(word in text for word in (*_HOW_FAR, "away")):
+    if not any(word in text for word in (*_HOW_FAR, "away", "most", "highest", "lowest")):
         return list(words), []
     rewrites: list[Correction] = []
     for pattern in _PATTERNS:
         text = pattern.sub(
             lambda m: the_one_room(m, _rooms_meant(m, words, state), state.layout, rewrites), text
         )
+    for by_distance in _BLOCKS_BY_DISTANCE:
+        text = by_distance.sub(lambda m: _the_block(m, _by_distance(m, state), rewrites), text)
+    text = _BLOCK_BY_SIDE.sub(lambda m: _the_block(m, _by_side(m, state), rewrites), text)
     return (text.split(" ") if text else []), rewrites
+
+
+def _the_block(match: re.Match[str], block: Block | None, rewrites: list[Correction]) -> str:
+    """ "the C S" for ``block``, reported; the match as typed where it is ``None``."""
+    if block is None:
+        return match.group(0)
+    read_as = f"the {block.color.value} {block.shape.value}"
+    rewrites.append(Correction(match.group(0), read_as))
+    return read_as
+
+
+def _by_distance(match: re.Match[str], state: State) -> Block | None:
+    """The block at the place in order of walking distance from the robot that ``match``
+    says ("the nearest", "the second closest"); ``None`` where two stand level there."""
+    robot = [state.agent.cell]
+    walked = [(_walked(robot, block.cell.__eq__, state), block) for block in state.blocks]
+    nearest_first = _HOW_FAR[match.group("most")]
+    ranked = sorted(walked, key=_first, reverse=not nearest_first)
+    return _at_place(ranked, _ORDINAL.get(match.group("nth") or "", 0))
+
+
+def _by_side(match: re.Match[str], state: State) -> Block | None:
+    """The block lying furthest towards the side ``match`` names; ``None`` for a tie."""
+    axis, sign = _SIDES[match.group("side")]
+    ranked = sorted(((-sign * block.cell[axis], block) for block in state.blocks), key=_first)
+    return _at_place(ranked, 0)
+
+
+def _first(pair: tuple[int, Block]) -> int:
+    return pair[0]
+
+
+def _at_place(ranked: Sequence[tuple[int, Block]], place: int) -> Block | None:
+    """The block at ``place`` of ``ranked`` (by its number), unless one ranks level with it."""
+    if place >= len(ranked):
+        return None
+    number = ranked[place][0]
+    if sum(1 for n, _ in ranked if n == number) != 1:
+        return None
+    return ranked[place][1]
 
 
 def unresolved_distances(words: Sequence[str], state: State) -> tuple[str, ...]:
@@ -168,12 +237,18 @@ def steps_to(room: Room, cells: Sequence[Cell], state: State) -> int:
     blocks not; a breadth-first search, stopped at the room); :data:`INF` where it cannot be
     reached. (The planner's distance tables are the same numbers, kept for every cell: the
     reader needs a few, and keeps out of the planner's caches.)"""
+    return _walked(cells, lambda cell: room.contains(*cell, boundary=False), state)
+
+
+def _walked(cells: Sequence[Cell], reached: Callable[[Cell], bool], state: State) -> int:
+    """The fewest moves from any of ``cells`` to a cell where ``reached`` holds (breadth
+    first, walls in the way, blocks not); :data:`INF` where none can be reached."""
     layout = state.layout
     seen = set(cells)
     frontier = deque((cell, 0) for cell in cells)
     while frontier:
         (x, y), moves = frontier.popleft()
-        if room.contains(x, y, boundary=False):
+        if reached((x, y)):
             return moves
         for step in ((x + 1, y), (x - 1, y), (x, y + 1), (x, y - 1)):
             if step not in seen and not layout.is_wall(*step):

@@ -59,6 +59,9 @@ _EVERY = (
     + r"|both "
     + _NOUN
     + r")"
+    # "every block you can find", "all the objects in the world"
+    + r"(?: (?:you can find|you can see|you see|there is|there are|in (?:the|this) world"
+    + r"|around|here))?"
 )
 #: what may stand between the blocks and where they go: "should go", "need to end up"
 _GO = (
@@ -128,7 +131,7 @@ def _spelled_out(
     """ "VERB the C1 S1 in ROOM1 and the C2 S2 in ROOM2 ...", reported as a rewrite; the
     match as typed when the world has no blocks or two blocks that no words tell apart."""
     names = [_name(block) for block in state.blocks]
-    if len(set(names)) != len(names):
+    if len(set(names)) != len(names) or _counted_wrong(match.group(0), state):
         return match.group(0)
     if match.group("kept"):  # "everything except the chair": the one block it names stays
         kept = named_block(match.group("kept").split(" "), state)
@@ -143,6 +146,34 @@ def _spelled_out(
     read_as = f"{verb} " + " and ".join(clauses)
     rewrites.append(Correction(match.group(0), read_as))
     return read_as
+
+
+def _said_count(text: str) -> int | None:
+    """How many blocks a phrase counts ("both blocks": 2, "the 3 objects": 3), if any."""
+    words = text.split(" ")
+    if "both" in words:
+        return 2
+    return next((int(word) for word in words if word.isdigit()), None)
+
+
+def _counted_wrong(text: str, state: State) -> bool:
+    said = _said_count(text)
+    return said is not None and said != len(state.blocks)
+
+
+def miscount_problem(words: Sequence[str], state: State) -> str | None:
+    """Why "move both blocks to green" is not done where the world has one block, or three:
+    the blocks meant are not the world's."""
+    text = " ".join(words)
+    for pattern in (_OWN_ROOMS, _ONE_ROOM):
+        for match in pattern.finditer(text):
+            if _counted_wrong(match.group(0), state):
+                there = ", ".join(block.describe() for block in state.blocks) or "none"
+                return (
+                    f"not sure what to do: '{match.group(0)}' counts {_said_count(match.group(0))}"
+                    f" blocks, but this world has {len(state.blocks)} ({there})"
+                )
+    return None
 
 
 def _name(block: Block) -> str:

@@ -164,8 +164,9 @@ _ASKED_WHERE = re.compile(
 #: a block named by the room it stands in: "the thing in the green room", "the object
 #: that's in the magenta room"
 _IN_THE_ROOM = re.compile(
-    r"\bthe (?:thing|object|item|block|one|1|stuff)(?: that's| that is| which is| sitting| lying"
-    rf"| located| standing)? in the (?P<color>{phrase_alternation(COLOR_NAMES)}) room\b"
+    r"\b(?:the (?:thing|object|item|block|one|1|stuff)(?: that's| that is| which is| sitting"
+    r"| lying| located| standing)? (?:in|from)|whatever(?: block| object| thing)? (?:is|sits) in)"
+    rf" the (?P<color>{phrase_alternation(COLOR_NAMES)}) room\b"
 )
 
 

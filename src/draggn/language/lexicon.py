@@ -343,6 +343,8 @@ ABBREVIATIONS: dict[str, str] = {
     "outta": "out of", "outa": "out of", "u": "you", "nav": "go",
     # texted words the spelling corrector cannot reach, not being letters alone
     "b4": "before",
+    # a programmer's attribute names: "<move obj='chair' dest='blue'/>"
+    "obj": "the", "dest": "to",
 }  # fmt: skip
 #: words typed as texters type them that the models know as typed (their corpus has such
 #: slips), read in a user's command as what they stand for ("go grn thn rd")
@@ -369,8 +371,10 @@ BESIDE_WORDS: dict[str, str] = {
 #: common words a keyword is one letter from, which people mean as typed: "once you're
 #: *done* there" is no "one", "you can *rest* in the green room" no "west"
 NEVER_SLIPS: frozenset[str] = frozenset(
-    {"done", "rest", "resting", "gone", "none", "lone", "lift", "lifts", "forth"}
-)
+    {"done", "rest", "resting", "gone", "none", "lone", "lift", "lifts", "forth",
+     # a programmer's names of what goes where ("src" is no "sec")
+     "src", "tgt"}
+)  # fmt: skip
 #: the words a question opens with ("why is the chair yellow", "what's the room under
 #: you?"); "what's" and the like are these with "'s"
 QUESTION_WORDS: frozenset[str] = frozenset({"what", "which", "who", "whose", "why", "how", "where"})
@@ -1010,7 +1014,8 @@ SAYINGS: dict[str, str] = {
     "return to depot": "go back to where you started", "for a sec": "", "for a second": "",
     "for a moment": "", "meanwhile": "", "oh and": "and",
     # ... and whoever says when: "without fail", "right after you finish"
-    "without fail": "", "and no more": "", "right after you finish": "",
+    "without fail": "", "and no more": "", "till you've done": "", "until you've done": "",
+    "right after you finish": "",
     "after you finish": "", "when you finish": "", "once you finish": "",
 }  # fmt: skip
 #: a room named by how it looks ("{c}": a colour word)

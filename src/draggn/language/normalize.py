@@ -10,8 +10,9 @@ this function, in training and at inference alike:
    lower case. A Latin word with Cyrillic or Greek letters that look like Latin ones ("bаg"
    with a Cyrillic "а", as pasted text or a spoofing keyboard has) is read in Latin letters.
    Words typed with their spaces in the wrong place are mended: a keyword split in two
-   where one piece is no English word ("yel low", "mag enta"), and "the" that lost its "t"
-   to the word before ("int he", "tot he").
+   where one piece is no English word ("yel low", "mag enta"), a keyword spelled out letter
+   by letter ("g-r-e-e-n", "G R E E N", "b.a.s.k.e.t"), and "the" that lost its "t" to the
+   word before ("int he", "tot he").
 2. Emoji, pictographs, control and format characters (zero-width joiners, variation
    selectors), and symbols of every kind are dropped; ``&`` and ``+`` between words read as
    "and", arrows as "to", and the pictures of objects as their words ("🪑" is "chair",
@@ -198,8 +199,28 @@ _SPLITTABLE = frozenset(
 )
 
 
+#: a word spelled out letter by letter: "g-r-e-e-n", "G R E E N", "b.a.s.k.e.t", "ch-ai-r"
+#: (one letter at a time between spaces; one or two between dashes or dots)
+_SPELLED_OUT = re.compile(
+    r"(?<![\w'])(?:[a-z](?: [a-z]){2,}|[a-z]{1,2}(?:-[a-z]{1,2}){2,}"
+    r"|[a-z]{1,2}(?:\.[a-z]{1,2}){2,})(?![\w'-])"
+)
+#: the keywords spelled out: colours, shapes, ways and rooms of three letters or more
+_SPELLABLE = frozenset(
+    word
+    for word in (*COLOR_NAMES, *SHAPE_NAMES, *HEADING, *ROOM_NAMES)
+    if " " not in word and len(word) >= 3
+)
+
+
+def _spelled(match: re.Match[str]) -> str:
+    """The keyword spelled out in ``match``, else the match as typed ("r d l", "a-b-c")."""
+    word = re.sub(r"[-. ]", "", match.group(0))
+    return word if word in _SPELLABLE else match.group(0)
+
+
 def _respaced(text: str) -> str:
-    text = _SHIFTED_THE.sub(r"\1 the", text)
+    text = _SPELLED_OUT.sub(_spelled, _SHIFTED_THE.sub(r"\1 the", text))
     words = text.split(" ")
     index = 0
     while index < len(words) - 1:

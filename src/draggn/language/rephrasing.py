@@ -128,10 +128,24 @@ _TIMES = re.compile(
 )
 #: "yellow is where I want you", "the red room is where you should be": go there
 _WHERE_I_WANT = re.compile(
-    rf"(?<= )(?:the )?(?P<color>{_COLORS})(?: room| 1| one)? is where (?:(?:i|we) "
-    r"(?:want|need|'d like|would like) (?:you|u)(?: to (?:be|go|end up))?|(?:you|u) (?:should"
-    r"|must|need to|have to|ought to|are to|belong)(?: (?:be|go|end up|stay))?)(?= ,| \.|$)"
+    rf"(?<= )(?P<cleft>(?:it's|it is) )?(?:the )?(?P<color>{_COLORS})(?: room| 1| one)?"
+    # "green room is where ...", "green room , that's where ...", "it's the red room (that) ..."
+    r"(?(cleft)(?: that)?| (?:is where|, that's where|, that is where))"
+    r"(?: (?:i|we) (?:want|need|'d like|would like) (?:you|u)(?: to (?:be|go|end up))?"
+    r"|(?: (?:you|u|it|the robot))?(?: (?:should|must|need to|have to|ought to|are to|will))?"
+    r" (?:be going|be heading(?: for| to)?|be|go|end up|stay|head(?: for| to)?|belong))"
+    r"(?= ,| \.|$)"
 )
+#: a block to be moved, said in the passive: "the basket is to be taken to green", "a lamp is
+#: to be brought into red", "the chair needs moving to blue" (an unknown thing is then named
+#: where a block is, and found missing)
+_PASSIVE = re.compile(
+    r"(?<= )(?P<block>(?:the|a|an|that) (?:[a-z]+ )?[a-z]+) (?:is|are|needs|need|has|have)"
+    r" (?:to be |got to be )?(?:brought|taken|moved|moving|carried|pushed|put|placed|got|gotten)"
+    r"(?: over| back)?(?= (?:to|into|in|inside)\b)"
+)
+#: the robot wanted somewhere: "the robot is wanted down in the red room"
+_WANTED_IN = re.compile(r"(?<= )(?:is|are) (?:wanted|needed|expected) (?:down |up |over )?(?=in )")
 #: a room as the floor a game says is lava: "green is lava , don't touch it" keeps out of it
 _LAVA = re.compile(
     rf"(?<= )(?:the )?(?P<color>{_COLORS})(?: room)? is (?:lava|off limits|off-limits"
@@ -184,6 +198,15 @@ _A_WHILE = re.compile(
     r"(?<= )(?:(?:first|just) )?(?:(?P<wait>wait|pause|hold on|hang on|stand by|sit tight)"
     r"(?: for)?|in|after) (?:\d+|a few|a couple of|a|an|some|several)(?: more)? (?:seconds?"
     r"|secs?|minutes?|mins?|moments?|hours?|hrs?|bit|while)(?P<next> ,| \.| then| and)?(?= |$)"
+)
+#: a block no words describe, which is the one block of a world of one ("take a block to red",
+#: "move one of the blocks to green", "bring something to yellow"), or one to ask about in a
+#: world of more; "something yellow" is the yellow one
+_SOME_BLOCK = re.compile(
+    r"(?<= )(?P<verb>(?:bring|take|move|push|put|carry|get|shove|drag|place) )?"
+    r"(?:(?:one|1) of the (?:blocks|objects|things|items)|a block|an object|an item"
+    r"|any (?:old )?(?:block|object|thing|item)|something|anything|whatever (?:block|object))"
+    rf"(?: (?P<color>{_COLORS}))?(?= (?:to|into|in|over|up|down|back)\b)"
 )
 #: what not to forget, which is what to do: "don't forget the backpack , it goes to blue",
 #: "don't forget to take the chair"
@@ -780,6 +803,12 @@ def _hoped_for(text: str) -> str:
     return text
 
 
+def _the_block_meant(match: re.Match[str]) -> str:
+    """ "take a block" -> "take the block"; "something yellow" -> "the yellow block"."""
+    color = f"{match.group('color')} " if match.group("color") else ""
+    return f"{match.group('verb') or ''}the {color}block"
+
+
 def _no_while(match: re.Match[str]) -> str:
     """A wait before what comes next goes; one at the end stays, without its time."""
     if match.group("wait") is not None and match.end() == len(match.string):
@@ -794,6 +823,8 @@ def _granting(match: re.Match[str]) -> str:
 #: words a pause may part from the words they lead ("go to the , um , the green room"): a
 #: mark after one of them is a pause, and the word said again after it is said once
 _LEADING_WORDS = frozenset({"the", "a", "an", "to", "into", "onto"})  # not "go in ."
+#: words after "whatever" that make it name something: "whatever is in the red room"
+_WHATEVER_NAMES = frozenset({"is", "sits", "block", "object", "thing", "item"})
 #: words that join what follows to what went before, left with nothing after them
 _DANGLING = frozenset({"then", "and"})
 
@@ -809,7 +840,9 @@ def without_pauses(words: Sequence[str]) -> list[str]:
     for index, word in enumerate(words):
         following = words[index + 1] if index + 1 < len(words) else ""
         # "whatever room it's in" chooses a room: no interjection before a room's noun
-        if word in lx.HESITATIONS or (word in lx.INTERJECTIONS and following not in lx.ROOM_NAMES):
+        # ... nor before what it names: "push whatever is in the magenta room"
+        chooses = following in lx.ROOM_NAMES or following in _WHATEVER_NAMES
+        if word in lx.HESITATIONS or (word in lx.INTERJECTIONS and not chooses):
             hesitated.add(len(kept))
             continue
         if word in CLAUSE_MARKS:
@@ -903,6 +936,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     you" is "red room , please and you", and "you" sways the reading to another room."""
     texted = [lx.TEXTED.get(word, word) for word in without_pauses(words)]
     text = _DONT_FORGET.sub("", " " + " ".join(texted))
+    text = _SOME_BLOCK.sub(_the_block_meant, text)
     text = _COURTESY.sub("", _hoped_for(text))
     text = _WHICH_ASIDE.sub("", text)
     text = _DONE_AT_END.sub("", _LAST_PLEASE.sub("", text))
@@ -935,6 +969,8 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _BY_USE.sub(lambda m: f"the {lx.SHAPE_USES[m.group('use')].value}", text)
     text = _BY_MAKING.sub(lambda m: f"the {lx.SHAPE_MAKINGS[m.group('making')].value}", text)
     text = _WHERE_I_WANT.sub(lambda m: f"go to the {m.group('color')} room", text)
+    text = _WANTED_IN.sub("go ", text)
+    text = _PASSIVE.sub(lambda m: f"take {m.group('block')}", text)
     text = _LAVA.sub(lambda m: f"avoid the {m.group('color')} room", text)
     left_be = _LEAVE_BE.sub("", text)
     left_be = _LEAVE_ALONE.sub(lambda m: _left_alone(m, left_be), left_be)

@@ -32,7 +32,8 @@ from draggn.constants import Color
 from draggn.errors import GroundingError
 from draggn.grounding.conditions import check_condition
 from draggn.grounding.distances import resolve_distances, unresolved_distances
-from draggn.grounding.every_block import resolve_every_block
+from draggn.grounding.every_block import miscount_problem, resolve_every_block
+from draggn.grounding.facing import resolve_facing, turn_problem
 from draggn.grounding.identifiers import resolve_identifiers
 from draggn.grounding.mentions import (
     describe_block,
@@ -162,9 +163,10 @@ def read_command(model: GroundingModel, text: str, state: State | None = None) -
         reading = rewritten(reading, condition.request, model.vocabulary, [asked])
     words, named = resolve_identifiers(reading.read_words, state)
     words, here = resolve_this_room(words, state)
+    words, faced = resolve_facing(words, state)
     words, measured = resolve_distances(words, state)
     words, placed = resolve_positions(words, state)
-    placed = measured + placed
+    placed = faced + measured + placed
     words, held = resolve_holding(words, state)
     words, every = resolve_every_block(words, state)
     if named or here or placed or held or every:
@@ -622,6 +624,7 @@ def understand(
             or _vague_count_problem(reading)
             or _many_blocks_problem(reading)
             or _unable_problem(reading)
+            or turn_problem(reading.read_words)
             or _unknown_words_problem(reading, model.vocabulary)
             or _mostly_unknown_problem(reading)
             or _two_rooms_at_once_problem(reading)
@@ -669,6 +672,7 @@ def understand(
             beside += doubled_blocks(reading.read_words, state)
             problem = problem or _missing_beside_problem(beside, state)
             problem = problem or _other_block_problem(reading.read_words)
+            problem = problem or miscount_problem(reading.read_words, state)
         results[index] = Understanding(item.text, reading, grounded, problem, objects, rooms)
     return [r for r in results if r is not None]
 

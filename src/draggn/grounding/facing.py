@@ -1,0 +1,118 @@
+"""Ways said from where the robot faces: "go forward two steps", "walk straight ahead three
+steps", "step back once", "turn around and take one step forward".
+
+The robot faces a way (the example worlds start it facing south), and someone watching it
+says "forward" for that way and "back" for the way behind it. No model can know which way the
+robot faces, so the reader puts the compass word in their place, in the world as it is:
+forward is the way the robot faces, back the way behind it. "Turn around" turns that about;
+a compass way said on the way ("go west 2 steps , then 1 step forward") is the way the robot
+faces from then on. Each is reported like a spelling correction.
+
+"Back" is a way only where it counts steps: after a step noun ("1 step back", "two paces
+back"), or after a verb of moving with a count after it ("go back 2 steps", "step back
+once"). "Go back to the red room", "and then come back", "one step back down" are returns,
+read elsewhere. "Forward" or "straight" before where to go ("go straight to the green room")
+says no way.
+
+"Turn left" and "turn right" are left to the models, with a command that says them, or a way
+to face, or a way right after "forward": in the crowd's commands they are one step that way
+on the map ("turn right and move forward one space" is one step east, "face east and make one
+move forward", "take one step forward going north"), which the models learned from them.
+"Turn around" alone asks for nothing the robot can do (:func:`turn_problem`): it turns only
+by moving.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+
+from draggn.language.lexicon import HEADING, STEP_NOUNS
+from draggn.language.spelling import Correction
+from draggn.world.state import State
+
+_FORWARD = frozenset({"forward", "forwards", "ahead", "onward", "onwards", "straight"})
+_BACKWARD = frozenset({"backward", "backwards", "back"})
+#: words after which "forward" goes somewhere rather than a way: "go straight to green"
+_TOWARDS = frozenset({"to", "into", "for", "towards", "toward", "through", "back"})
+_STEP_WORDS = frozenset(
+    {noun for noun, _ in STEP_NOUNS} | {"step", "pace", "square", "cell", "move", "tile"}
+)
+_MOVING = frozenset({"go", "move", "walk", "step", "head", "run", "take", "stride", "roll"})
+_COUNTED = frozenset({"once", "twice", "thrice", "1", "2", "3", "4", "5", "6", "7", "8", "9"})
+_COMPASS = {"NORTH": "north", "SOUTH": "south", "EAST": "east", "WEST": "west"}
+_OPPOSITE = {"north": "south", "south": "north", "east": "west", "west": "east"}
+_TURN_AROUND = re.compile(
+    r"\b(?:turn (?:a)?round|do an? (?:about face|180|u turn|u-turn)|about face|turn 180"
+    r"(?: degrees)?)(?: ,| and| then| and then)*(?: |$)"
+)
+_TURN_SIDEWAYS = re.compile(r"\bturn (?:to the |to your )?(?P<side>left|right)\b")
+_STRAIGHT_ON = re.compile(r"\bstraight (?:ahead|on)\b")
+#: a turn to a side or a way to face, said with "forward": "face east and move forward", "turn
+#: yourself right and move one square forward"
+_TURN_OR_FACE = re.compile(r"\b(?:face|faces|facing|faced|turn(?! (?:a)?round\b))\b")
+#: a "turn around" as one word, kept where it stands so the reading knows where it turned
+_TURN = "\0turn"
+_WAYS = _FORWARD | _BACKWARD
+_CLAUSE_ENDS = frozenset({"", ",", ".", "and", "then"})
+
+
+def resolve_facing(words: Sequence[str], state: State) -> tuple[list[str], list[Correction]]:
+    """``words`` with "forward", "ahead" and "back" said as ways read as compass ways, from
+    where the robot faces (module docs), and "turn around" read into them."""
+    if not _WAYS.intersection(words):
+        return list(words), []
+    text = _STRAIGHT_ON.sub("ahead", " ".join(words))
+    if _TURN_OR_FACE.search(text):  # "turn right and move forward 1 space": the models' own
+        return list(words), []
+    turned = _TURN_AROUND.search(text)
+    tokens = _TURN_AROUND.sub(f"{_TURN} ", text).split()
+    facing = state.agent.direction.name.lower()
+    read: list[str] = []
+    rewrites = [Correction(turned.group(0).strip(), "")] if turned else []
+    for index, word in enumerate(tokens):
+        if word == _TURN:  # "turn around": the robot faces the other way from here on
+            facing = _OPPOSITE[facing]
+            continue
+        previous = read[-1] if read else ""
+        following = tokens[index + 1] if index + 1 < len(tokens) else ""
+        if word in HEADING:
+            facing = _COMPASS[HEADING[word].name]
+        said_after = set(tokens[index + 1 : index + 3]) & set(HEADING)  # "forward going north"
+        way = None if said_after else _way(word, previous, following, facing)
+        if way is not None:
+            rewrites.append(Correction(word, way))
+        read.append(way or word)
+    return read, rewrites
+
+
+def _way(word: str, previous: str, following: str, facing: str) -> str | None:
+    """The compass way ``word`` says where it stands, or ``None`` where it says none."""
+    ends = following in _CLAUSE_ENDS
+    if word == "straight":  # "walk straight 3 steps", not "go straight to green"
+        return facing if ends or following in _COUNTED or following in _STEP_WORDS else None
+    if word in _FORWARD:
+        return None if following in _TOWARDS else facing
+    if word in ("backward", "backwards"):
+        return None if following in _TOWARDS else _OPPOSITE[facing]
+    if word != "back":
+        return None
+    counted = previous in _STEP_WORDS or previous in _COUNTED  # "1 step back", "twice back"
+    moved = previous in _MOVING and (following in _COUNTED or following in _STEP_WORDS)
+    if (counted and (ends or following in _COUNTED)) or moved or (previous == "step" and ends):
+        return _OPPOSITE[facing]
+    return None
+
+
+def turn_problem(words: Sequence[str]) -> str | None:
+    """Why "turn around" alone is not done: the robot turns only by moving."""
+    text = " ".join(words)
+    turned = _TURN_AROUND.search(text)
+    if turned is None or _WAYS.intersection(words) or set(HEADING).intersection(words):
+        return None
+    if text[turned.end() :].strip():  # something to do after it: the models read it
+        return None
+    return (
+        f"cannot do: '{turned.group(0).strip()}': the robot turns only by moving; say where to "
+        "go (e.g. 'go north 2 steps')"
+    )
