@@ -43,9 +43,11 @@ from draggn.world.state import State
 INF = 1 << 30
 _COLORS = phrase_alternation(COLOR_NAMES)
 _SHAPES = phrase_alternation(SHAPE_NAMES)
-_NEAR_WORDS = {"nearest": True, "closest": True, "nearer": True, "closer": True}
-_FAR_WORDS = {"farthest": False, "furthest": False, "farther": False, "further": False}
-_HOW_FAR = {**_NEAR_WORDS, **_FAR_WORDS, "most distant": False}
+#: how far, by whether it is near ("the nearest") or far ("the farthest")
+_HOW_FAR = {
+    **dict.fromkeys(("nearest", "closest", "nearer", "closer"), True),
+    **dict.fromkeys(("farthest", "furthest", "farther", "further", "most distant"), False),
+}
 _MOST = rf"(?P<most>{phrase_alternation(_HOW_FAR)})"
 _ROOM = r"(?:room|1)"
 #: what the distance is measured from: the robot, a block, or a room
@@ -131,7 +133,7 @@ def _the_block(match: re.Match[str], block: Block | None, rewrites: list[Correct
     """ "the C S" for ``block``, reported; the match as typed where it is ``None``."""
     if block is None:
         return match.group(0)
-    read_as = f"the {block.color.value} {block.shape.value}"
+    read_as = f"the {block.describe()}"
     rewrites.append(Correction(match.group(0), read_as))
     return read_as
 

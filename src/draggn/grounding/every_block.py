@@ -177,4 +177,4 @@ def miscount_problem(words: Sequence[str], state: State) -> str | None:
 
 
 def _name(block: Block) -> str:
-    return f"the {block.color.value} {block.shape.value}"
+    return f"the {block.describe()}"

@@ -27,7 +27,9 @@ from __future__ import annotations
 import re
 from collections.abc import Sequence
 
-from draggn.language.lexicon import HEADING, STEP_NOUNS
+from draggn.constants import Direction
+from draggn.language.anchors import STEP_NOUN_FORMS
+from draggn.language.lexicon import HEADING
 from draggn.language.spelling import Correction
 from draggn.world.state import State
 
@@ -35,18 +37,13 @@ _FORWARD = frozenset({"forward", "forwards", "ahead", "onward", "onwards", "stra
 _BACKWARD = frozenset({"backward", "backwards", "back"})
 #: words after which "forward" goes somewhere rather than a way: "go straight to green"
 _TOWARDS = frozenset({"to", "into", "for", "towards", "toward", "through", "back"})
-_STEP_WORDS = frozenset(
-    {noun for noun, _ in STEP_NOUNS} | {"step", "pace", "square", "cell", "move", "tile"}
-)
 _MOVING = frozenset({"go", "move", "walk", "step", "head", "run", "take", "stride", "roll"})
 _COUNTED = frozenset({"once", "twice", "thrice", "1", "2", "3", "4", "5", "6", "7", "8", "9"})
-_COMPASS = {"NORTH": "north", "SOUTH": "south", "EAST": "east", "WEST": "west"}
-_OPPOSITE = {"north": "south", "south": "north", "east": "west", "west": "east"}
+_HEADING_WORDS = frozenset(HEADING)
 _TURN_AROUND = re.compile(
     r"\b(?:turn (?:a)?round|do an? (?:about face|180|u turn|u-turn)|about face|turn 180"
     r"(?: degrees)?)(?: ,| and| then| and then)*(?: |$)"
 )
-_TURN_SIDEWAYS = re.compile(r"\bturn (?:to the |to your )?(?P<side>left|right)\b")
 _STRAIGHT_ON = re.compile(r"\bstraight (?:ahead|on)\b")
 #: a turn to a side or a way to face, said with "forward": "face east and move forward", "turn
 #: yourself right and move one square forward"
@@ -67,18 +64,18 @@ def resolve_facing(words: Sequence[str], state: State) -> tuple[list[str], list[
         return list(words), []
     turned = _TURN_AROUND.search(text)
     tokens = _TURN_AROUND.sub(f"{_TURN} ", text).split()
-    facing = state.agent.direction.name.lower()
+    facing = state.agent.direction
     read: list[str] = []
     rewrites = [Correction(turned.group(0).strip(), "")] if turned else []
     for index, word in enumerate(tokens):
         if word == _TURN:  # "turn around": the robot faces the other way from here on
-            facing = _OPPOSITE[facing]
+            facing = facing.opposite
             continue
         previous = read[-1] if read else ""
         following = tokens[index + 1] if index + 1 < len(tokens) else ""
         if word in HEADING:
-            facing = _COMPASS[HEADING[word].name]
-        said_after = set(tokens[index + 1 : index + 3]) & set(HEADING)  # "forward going north"
+            facing = HEADING[word].direction or facing
+        said_after = _HEADING_WORDS.intersection(tokens[index + 1 : index + 3])  # "going north"
         way = None if said_after else _way(word, previous, following, facing)
         if way is not None:
             rewrites.append(Correction(word, way))
@@ -86,21 +83,22 @@ def resolve_facing(words: Sequence[str], state: State) -> tuple[list[str], list[
     return read, rewrites
 
 
-def _way(word: str, previous: str, following: str, facing: str) -> str | None:
+def _way(word: str, previous: str, following: str, facing: Direction) -> str | None:
     """The compass way ``word`` says where it stands, or ``None`` where it says none."""
+    ahead, behind = facing.name.lower(), facing.opposite.name.lower()
     ends = following in _CLAUSE_ENDS
     if word == "straight":  # "walk straight 3 steps", not "go straight to green"
-        return facing if ends or following in _COUNTED or following in _STEP_WORDS else None
+        return ahead if ends or following in _COUNTED or following in STEP_NOUN_FORMS else None
     if word in _FORWARD:
-        return None if following in _TOWARDS else facing
+        return None if following in _TOWARDS else ahead
     if word in ("backward", "backwards"):
-        return None if following in _TOWARDS else _OPPOSITE[facing]
+        return None if following in _TOWARDS else behind
     if word != "back":
         return None
-    counted = previous in _STEP_WORDS or previous in _COUNTED  # "1 step back", "twice back"
-    moved = previous in _MOVING and (following in _COUNTED or following in _STEP_WORDS)
+    counted = previous in STEP_NOUN_FORMS or previous in _COUNTED  # "1 step back", "twice back"
+    moved = previous in _MOVING and (following in _COUNTED or following in STEP_NOUN_FORMS)
     if (counted and (ends or following in _COUNTED)) or moved or (previous == "step" and ends):
-        return _OPPOSITE[facing]
+        return behind
     return None
 
 
@@ -108,7 +106,7 @@ def turn_problem(words: Sequence[str]) -> str | None:
     """Why "turn around" alone is not done: the robot turns only by moving."""
     text = " ".join(words)
     turned = _TURN_AROUND.search(text)
-    if turned is None or _WAYS.intersection(words) or set(HEADING).intersection(words):
+    if turned is None or _WAYS.intersection(words) or _HEADING_WORDS.intersection(words):
         return None
     if text[turned.end() :].strip():  # something to do after it: the models read it
         return None

@@ -109,6 +109,6 @@ def _named(match: re.Match[str], state: State) -> str | None:
     index = int(match.group("index"))
     if match.group("kind") in _BLOCK_KINDS:
         block = next((b for b in state.blocks if b.name == f"block{index}"), None)
-        return None if block is None else f"the {block.color.value} {block.shape.value}"
+        return None if block is None else f"the {block.describe()}"
     room = next((r for r in state.layout.rooms if r.name == f"room{index}"), None)
     return None if room is None else f"the {room.color.value} room"

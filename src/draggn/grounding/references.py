@@ -289,7 +289,7 @@ def _the_other(match: re.Match[str], state: State, rewrites: list[Correction]) -
     if len(left) != 1:
         return match.group(0)
     (block,) = left
-    read_as = f"{match.group('rest')}the {block.color.value} {block.shape.value}"
+    read_as = f"{match.group('rest')}the {block.describe()}"
     return _rewrite(match, read_as, rewrites)
 
 
@@ -426,7 +426,7 @@ def _by_its_room(match: re.Match[str], state: State, rewrites: list[Correction])
     if inside is None or len(inside) != 1:
         return match.group(0)
     (block,) = inside
-    return _rewrite(match, f"the {block.color.value} {block.shape.value}", rewrites)
+    return _rewrite(match, f"the {block.describe()}", rewrites)
 
 
 def absent_blocks(words: Sequence[str], state: State) -> tuple[str, ...]:

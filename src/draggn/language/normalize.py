@@ -191,12 +191,14 @@ def _in_latin_letters(text: str) -> str:
 #: a keyword split in two by a stray space ("yel low", "mag enta", "e ast"), or "the" that
 #: lost its "t" to the word before it ("int he", "tot he", "ont he")
 _SHIFTED_THE = re.compile(r"\b(in|into|to|onto|on|at|of|from|through|towards?|past|by)t he\b")
-#: the keywords mended when split: colours, shapes, ways and rooms of four letters or more
-_SPLITTABLE = frozenset(
+#: the keywords spelled out letter by letter when the letters make one: colours, shapes, ways
+#: and rooms of three letters or more; and those of four or more, mended when split in two
+_SPELLABLE = frozenset(
     word
     for word in (*COLOR_NAMES, *SHAPE_NAMES, *HEADING, *ROOM_NAMES)
-    if " " not in word and len(word) >= 4
+    if " " not in word and len(word) >= 3
 )
+_SPLITTABLE = frozenset(word for word in _SPELLABLE if len(word) >= 4)
 
 
 #: a word spelled out letter by letter: "g-r-e-e-n", "G R E E N", "b.a.s.k.e.t", "ch-ai-r"
@@ -204,12 +206,6 @@ _SPLITTABLE = frozenset(
 _SPELLED_OUT = re.compile(
     r"(?<![\w'])(?:[a-z](?: [a-z]){2,}|[a-z]{1,2}(?:-[a-z]{1,2}){2,}"
     r"|[a-z]{1,2}(?:\.[a-z]{1,2}){2,})(?![\w'-])"
-)
-#: the keywords spelled out: colours, shapes, ways and rooms of three letters or more
-_SPELLABLE = frozenset(
-    word
-    for word in (*COLOR_NAMES, *SHAPE_NAMES, *HEADING, *ROOM_NAMES)
-    if " " not in word and len(word) >= 3
 )
 
 

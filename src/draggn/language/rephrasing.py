@@ -803,6 +803,12 @@ def _hoped_for(text: str) -> str:
     return text
 
 
+def _both_there(match: re.Match[str]) -> str:
+    """The block taken where the robot and it are to be, then the robot going there too."""
+    where = match.group("where")
+    return f"take {match.group('block')} {where} , then go {where}"
+
+
 def _the_block_meant(match: re.Match[str]) -> str:
     """ "take a block" -> "take the block"; "something yellow" -> "the yellow block"."""
     color = f"{match.group('color')} " if match.group("color") else ""
@@ -980,12 +986,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _BEEN.sub("go to", text)
     if " before " in text:  # (the patterns scan the whole text: only where they may match)
         text = _in_order_before(text)
-    text = _YOU_BOTH.sub(
-        lambda m: f"take {m.group('block')} {m.group('where')} , then go {m.group('where')}", text
-    )
-    text = _ALONG_WITH_YOU.sub(
-        lambda m: f"take {m.group('block')} {m.group('where')} , then go {m.group('where')}", text
-    )
+    text = _ALONG_WITH_YOU.sub(_both_there, _YOU_BOTH.sub(_both_there, text))
     text = _YOU_AND_BLOCK.sub(
         lambda m: f"put {m.group('block')} {m.group('where')} , then go {m.group('you')}", text
     )

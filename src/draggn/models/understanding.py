@@ -166,11 +166,10 @@ def read_command(model: GroundingModel, text: str, state: State | None = None) -
     words, faced = resolve_facing(words, state)
     words, measured = resolve_distances(words, state)
     words, placed = resolve_positions(words, state)
-    placed = faced + measured + placed
     words, held = resolve_holding(words, state)
     words, every = resolve_every_block(words, state)
-    if named or here or placed or held or every:
-        rewrites = [*named, *here, *placed, *held, *every]
+    rewrites = [*named, *here, *faced, *measured, *placed, *held, *every]
+    if rewrites:
         reading = rewritten(reading, words, model.vocabulary, rewrites)
     tokens, rewrites = resolve_references(reading.tokens, state)
     if not rewrites:
