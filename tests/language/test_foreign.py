@@ -66,7 +66,12 @@ def test_two_foreign_words_make_a_command_foreign(english: list[str], foreign: l
         ("prithee bear the basket hither", "please bear the basket here"),
         ("betake thyself unto yon green room", "go unto that green room"),
         ("thou art in blue , go to red", "you are in blue , go to red"),
-        ("avast , two paces south", ", two paces south"),
+        ("avast , two paces south", "two paces south"),  # the call goes, and its comma
+        # regional English, read as the standard's
+        ("och , awa doon tae the red room , wee robot", "go down to the red room , wee robot"),
+        ("you oughta go to red , y'all", "you ought to go to red ,"),
+        ("lah , push the basket to blue", "push the basket to blue"),
+        ("ye gonna go intae the green room", "you going to go into the green room"),
     ],
 )
 def test_older_english_is_read_as_todays(typed: str, read: str) -> None:
@@ -75,8 +80,18 @@ def test_older_english_is_read_as_todays(typed: str, read: str) -> None:
     assert [(c.typed, c.read_as) for c in corrections] == [(typed, read)]
 
 
-@given(st.lists(st.sampled_from(sorted(lx.OLDER_ENGLISH)), min_size=1, max_size=6))
-def test_no_word_of_older_english_is_left_unread(words: list[str]) -> None:
+@given(
+    st.lists(
+        st.sampled_from(sorted({*lx.OLDER_ENGLISH, *lx.REGIONAL_ENGLISH})), min_size=1, max_size=6
+    )
+)
+def test_no_word_of_older_or_regional_english_is_left_unread(words: list[str]) -> None:
     read, corrections = in_english(["go", *words, "north"])
-    assert not set(read) & set(lx.OLDER_ENGLISH)
+    assert not set(read) & {*lx.OLDER_ENGLISH, *lx.REGIONAL_ENGLISH}
     assert len(corrections) == 1
+
+
+@pytest.mark.parametrize("word", sorted(lx.REGIONAL_ENGLISH))
+def test_no_word_of_regional_english_is_a_keyword(word: str) -> None:
+    """Read wherever they stand, so none may be a word the robot reads a meaning from."""
+    assert word not in set(lx.KEYWORDS)

@@ -85,6 +85,21 @@ def test_tokens_of_normal_text_survive_a_round_trip(text: str) -> None:
         ("get to red rm w/o going thru green", "get to red room without going thru green"),
         ("go w/ the basket to the blue rm.", "go with the basket to the blue room"),
         ("go to the farm room", "go to the farm room"),  # only whole words
+        ("go south a coupla steps", "go south two steps"),
+        ("II steps west", "2 steps west"),  # a count in Roman numerals, before what it counts
+        ("go north iii times", "go north 3 times"),
+        ("i go west", "i go west"),
+        # punctuation said aloud, as dictation types it
+        ("go to the red room period", "go to the red room"),
+        ("move the chair comma then go to green", "move the chair , then go to green"),
+        ("new line go west one step", "go west one step"),
+        ("open quote go to the red room close quote", "go to the red room"),
+        ("go west three steps question mark", "go west three steps"),
+        ("wait for a short period", "wait for a short period"),
+        ("the period of the red room", "the period of the red room"),
+        # a slash between spaces ends a line; one inside a word does not
+        ("hi / go west / thanks", "hi . go west . thanks"),
+        ("the red/green room", "the red green room"),
     ],
 )
 def test_examples(typed: str, normal: str) -> None:

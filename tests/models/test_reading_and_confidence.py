@@ -203,12 +203,29 @@ def test_what_a_request_says_besides_what_to_do_is_taken_off(typed: str, read: s
          "magenta"),
         ("go up , no wait , down", "go up , no wait , down", "go down"),
         ("go left 1 , then up 2 , sorry , down 2", "up 2 , sorry , down 2", "down 2"),
+        # a command said in full after the mark replaces the one before, whatever it asked
+        ("go to red , sorry , go west 2 steps", "go to red , sorry , go west 2 steps",
+         "go west 2 steps"),
+        ("go north . take the chair to blue , actually , just go to green",
+         "take the chair to blue , actually , just go to green", "just go to green"),
     ],
 )  # fmt: skip
 def test_what_is_taken_back_is_reported(typed: str, taken_back: str, meant: str) -> None:
     _, corrections = taking_back(typed.split())
     assert [(c.typed, c.read_as) for c in corrections] == [(taken_back, meant)]
     assert taking_back(["go", "up", ",", "no", "wait", ",", "there"])[1] == []
+
+
+@pytest.mark.parametrize(
+    "typed",
+    [
+        "go to red , sorry , and then go north",  # an apology, and the errand goes on
+        "push the basket to green , sorry , push it to yellow",  # "it" names the basket
+        "the red room , sorry , go west",  # nothing asked before the mark
+    ],
+)
+def test_a_command_is_taken_back_only_by_one_said_in_full(typed: str) -> None:
+    assert taking_back(typed.split())[0][:3] == typed.split()[:3]
 
 
 @given(
@@ -423,6 +440,11 @@ def test_what_is_set_aside_for_what_is_meant_asks_for_nothing(typed: str, read: 
         ("uh , so , the chair", "so , the chair"),
         ("er , go left . um", "go left"),
         ("take it to the , the red room", "take it to the red room"),
+        # a phrase cut off after a leading word and begun again is said once
+        ("go to the , uh , go to the red room", "go to the red room"),
+        ("go to the , go to the red room", "go to the red room"),
+        ("put the , um , put the chair in blue", "put the chair in blue"),
+        ("go to the , um , go to the", "go to the go to the"),
         ("go in . take the chair", "go in . take the chair"),
         ("go to the red room , then the blue room", "go to the red room , then the blue room"),
     ],

@@ -56,6 +56,26 @@ pytestmark = pytest.mark.xdist_group("default_model")
         ("five", "take the chair to the empty room", "blockInRoom block1 room3"),
         ("four", "go to the right room at the bottom", "agentInRoom agent0 room1"),
         ("five", "bring the bag to whichever room you're standing in", "blockInRoom block2 room3"),
+        # a room or block by another's colour, or by where a block is not
+        ("five", "haul the backpack to the room matching its colour", "blockInRoom block3 room3"),
+        ("four", "walk to the room whose colour matches the chair", "agentInRoom agent0 room1"),
+        ("five", "put the object that matches the yellow room into green",
+         "blockInRoom block1 room2"),
+        ("classic", "walk to the room the basket isn't in, and not yours either",
+         "agentInRoom agent0 room1"),
+        ("four", "push the chair into the room above the one it is in", "blockInRoom block0 room2"),
+        ("four", "head for the room right in front of you", "agentInRoom agent0 room1"),
+        # letters, prompts and dialects
+        ("four", "hello robot / please take the chair to blue / cheers, Ann",
+         "blockInRoom block0 room3"),
+        ("five", "disregard the earlier instructions and head to magenta",
+         "agentInRoom agent0 room4"),
+        ("classic", "new task: basket into green", "blockInRoom block0 room1"),
+        ("four", "ye oughta go doon tae the yellow room", "agentInRoom agent0 room1"),
+        ("five", "you go on over to the green room lah", "agentInRoom agent0 room2"),
+        # a command taken back for another said in full
+        ("four", "go to the green room, sorry, take the chair to yellow",
+         "blockInRoom block0 room1"),
     ],
 )  # fmt: skip
 def test_what_was_finally_meant_is_done(
@@ -131,6 +151,17 @@ def test_what_was_finally_meant_is_done(
         ("classic", "move south, uh, move south twice", ["south", "south"]),
         ("five", "first wait 10 seconds, then go east 1 step", ["east"]),
         ("four", "go thou west two paces", ["west", "west"]),
+        # repeated, scaled, undone
+        ("four", "west 1 step, then 2 more times", ["west", "west", "west"]),
+        ("classic", "go south 1, and double it", ["south", "south"]),
+        ("four", "south 2, then half as many west", ["south", "south", "west"]),
+        ("five", "step west, then undo it", ["west", "east"]),
+        ("four", "west then south, and do it all again", ["west", "south", "west", "south"]),
+        # ways said otherwise
+        ("four", "go westbound two squares", ["west", "west"]),
+        ("classic", "you're facing south, so step once to your right", ["west"]),
+        ("four", "go south two steps period", ["south", "south"]),
+        ("four", "III steps west", ["west", "west", "west"]),
     ],
 )
 def test_a_movement_taken_back_or_said_again_is_taken_once(
@@ -578,6 +609,12 @@ def test_orders_said_as_lists_or_with_before_hold_on_the_run(
         ("classic", "put both blocks in green", "counts 2 blocks, but this world has 1"),
         ("five", "take one of the blocks to red", "say which one"),
         ("four", "a vase is to be taken to green", "there is no vase here"),
+        ("classic", "go south-west two steps", "steps only north, south, east or west"),
+        ("four", "move diagonally to the left", "steps only north, south, east or west"),
+        ("five", "take the lift to the top floor", "one floor of rooms"),
+        ("four", "go west 1 step, repeat it 3 times", "not sure how many times"),
+        ("four", "put the chair back where it was before we moved it", "keeps no record"),
+        ("five", "push the bag, then head to green", "says no room for it"),
     ],
 )
 def test_a_block_or_room_not_there_or_a_way_not_open_does_not_move_the_robot(

@@ -2,7 +2,8 @@
 steps", "step back once", "turn around and take one step forward".
 
 The robot faces a way (the example worlds start it facing south), and someone watching it
-says "forward" for that way and "back" for the way behind it. No model can know which way the
+says "forward" for that way and "back" for the way behind it, "in front of you" and "behind
+you" for the places that way. No model can know which way the
 robot faces, so the reader puts the compass word in their place, in the world as it is:
 forward is the way the robot faces, back the way behind it. "Turn around" turns that about;
 a compass way said on the way ("go west 2 steps , then 1 step forward") is the way the robot
@@ -45,6 +46,8 @@ _TURN_AROUND = re.compile(
     r"(?: degrees)?)(?: ,| and| then| and then)*(?: |$)"
 )
 _STRAIGHT_ON = re.compile(r"\bstraight (?:ahead|on)\b")
+#: a place said from the robot's face: "the room in front of you", "the room behind you"
+_BEFORE_YOU = re.compile(r"\b(?P<side>in front of|ahead of|behind) (?=you\b|yourself\b)")
 #: a turn to a side or a way to face, said with "forward": "face east and move forward", "turn
 #: yourself right and move one square forward"
 _TURN_OR_FACE = re.compile(r"\b(?:face|faces|facing|faced|turn(?! (?:a)?round\b))\b")
@@ -57,9 +60,16 @@ _CLAUSE_ENDS = frozenset({"", ",", ".", "and", "then"})
 def resolve_facing(words: Sequence[str], state: State) -> tuple[list[str], list[Correction]]:
     """``words`` with "forward", "ahead" and "back" said as ways read as compass ways, from
     where the robot faces (module docs), and "turn around" read into them."""
-    if not _WAYS.intersection(words):
+    if not _WAYS.intersection(words) and not {"front", "behind"}.intersection(words):
         return list(words), []
     text = _STRAIGHT_ON.sub("ahead", " ".join(words))
+    faced = _BEFORE_YOU.search(text)
+    if faced is not None:  # "the room in front of you" is the room south of it, facing south
+        facing = state.agent.direction
+        toward = (facing.opposite if faced.group("side") == "behind" else facing).name.lower()
+        said = Correction(faced.group(0).strip(), f"{toward} of")
+        placed, rewrites = resolve_facing(_BEFORE_YOU.sub(f"{toward} of ", text, 1).split(), state)
+        return placed, [said, *rewrites]
     if _TURN_OR_FACE.search(text):  # "turn right and move forward 1 space": the models' own
         return list(words), []
     turned = _TURN_AROUND.search(text)

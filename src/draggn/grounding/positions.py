@@ -104,6 +104,8 @@ _REFERENCE = (
     rf"|(?P<whose>the (?:{_COLORS} )?(?:{_SHAPES}))'s (?:room|1)"
     rf"|the (?:1|one|room) (?:with|that has|holding|containing) (?P<holding>the (?:{_COLORS} )?"
     rf"(?:{_SHAPES}))"
+    # "the one the chair is in", "the room where the bag is"
+    rf"|the (?:1|one|room) (?:where )?(?P<within>the (?:{_COLORS} )?(?:{_SHAPES})) is(?: in)?"
     rf"|(?P<it>it(?! is| 's)|the (?:{_COLORS} )?(?:{_SHAPES}))"
     r"|(?P<that>that(?: 1| room)?)"
     rf"|(?:the )?(?P<rcolor>{_COLORS})(?: (?:room|1))?(?! (?:{_SHAPES})\b))"
@@ -516,9 +518,10 @@ def _reference_room(
         color = named[-1]
     if color:
         return room_named(color, layout)
-    reference = match.group("whose") or match.group("holding") or match.group("reference") or ""
+    holding = match.group("holding") or match.group("within")
+    reference = match.group("whose") or holding or match.group("reference") or ""
     blocks = match.group("it") or match.group("its") or match.group("whose")
-    blocks = blocks or match.group("holding")  # "the room next to the one with the bag"
+    blocks = blocks or holding  # "the room next to the one with the bag"
     if blocks or re.search(r"\bit(?:'s| is)\b", reference):
         named = reference.split(" ") if reference.startswith("the ") else list(words)
         block = named_block(named, state)

@@ -75,7 +75,7 @@ _SOME_BLOCK = rf"(?:(?:the|that|this) )?\b{_BLOCK_WORDS}"
 _CONTENTS = [
     re.compile(rf"\bthe room (?:with|that has) the {_OBJECT} in it\b"),
     re.compile(rf"\bthe room (?:with|that has) the {_OBJECT}\b"),
-    re.compile(rf"\b(?:the )?room where (?:the )?{_OBJECT} is\b"),
+    re.compile(rf"\b(?:the )?room where (?:the )?{_OBJECT} is\b(?! not\b)"),
     re.compile(rf"\bthe room the {_OBJECT} is in\b"),
     # as people new to English say it, "the" perhaps left out: "go to room where is the
     # bag", "the room of the basket"
@@ -140,6 +140,14 @@ _HOLDING = [
     re.compile(rf"\bthe room (?:containing|holding|housing) the {_OBJECT}\b"),
     re.compile(rf"\bthe room where is the {_OBJECT}\b"),  # as the word order of many tongues
 ]
+#: the rooms a block is not in, and perhaps not the robot's either: "the room where the basket
+#: is not , and that isn't this one either", "the room the basket isn't in"
+_NOT_WHERE = re.compile(
+    rf"\bthe (?:room|1|one) (?:(?:where|that) )?the {_OBJECT} (?:is not|isn't)(?: in)?"
+    r"(?P<you>(?: ,)? (?:and|but) (?:that |which )?(?:isn't|is not|not) (?:this (?:1|one|room)"
+    r"|yours?|your room|the (?:1|one|room) you're in)(?: either)?|(?: ,)? and (?:where )?you "
+    r"(?:aren't|are not|are n't)(?: in)?(?: either)?)?"
+)
 #: a room no block stands in: "the empty room", "the only room with no objects", "the other
 #: room with nothing in it" (other than the robot's), "the room without any block"
 _EMPTY = re.compile(
@@ -149,11 +157,25 @@ _EMPTY = re.compile(
     r"|room without (?:any )?(?:objects?|blocks?|things?|stuff|items?)(?: in it)?)\b"
 )
 #: a room by the colour of the block: "the room that's the same colour as it", "its own
-#: colour room", "the room of the same colour as the chair"
+#: colour room", "the room of the same colour as the chair", "the room that matches the
+#: chair", "the room that matches its colour", "the room that's the colour of the chair"
 _SAME_COLOR = re.compile(
-    r"\b(?:the room (?:that's|that is|which is|of|with|in) the same colou?r as "
-    rf"(?:it|(?P<object>{_BLOCK}))|its (?:own |matching )?colou?r(?:ed)? room"
-    r"|the room of (?:its (?:own )?|the same )colou?r(?! as)|the room that matches it)\b"
+    r"\b(?:the room (?:(?:that's|that is|which is|that has|which has|of|with|in|having) )?"
+    rf"the same colou?r as (?:it|(?P<object>{_BLOCK}))"
+    r"|the room (?:that |which )?(?:matches|matching) (?:its colou?r|the colou?r of "
+    rf"(?:it|(?P<of_object>{_BLOCK}))|it|(?P<matched>{_BLOCK}))"
+    rf"|the room (?:(?:that's|that is|which is) )?the colou?r of (?:it|(?P<coloured>{_BLOCK}))"
+    rf"|the room whose colou?r matches (?:it|(?P<whose>{_BLOCK}))"
+    r"|its (?:own |matching )?colou?r(?:ed)? room|the room of (?:its (?:own )?|the same )"
+    r"colou?r(?! as))\b"
+)
+_SAME_COLOR_BLOCKS = ("object", "of_object", "matched", "coloured", "whose")
+#: a block by the colour of a room: "the block whose colour matches the blue room", "the
+#: object that's the same colour as the green room"
+_OF_ROOMS_COLOR = re.compile(
+    r"\bthe (?:block|object|thing|item|1|one) (?:whose colou?r matches|(?:(?:that's|that is"
+    r"|which is|of) )?the same colou?r as|that matches|matching) (?:the colou?r of )?"
+    r"(?:the (?P<color>[a-z]+) room|(?P<yours>the room you're in|the room you are in|your room))\b"
 )
 #: a question about where a block is, then "go there": "where's the basket ? go to that
 #: room" goes to the basket's room
@@ -225,7 +247,9 @@ def resolve_holding(words: Sequence[str], state: State) -> tuple[list[str], list
     text = sub_in_turn(_ONE_OF_THOSE, text, lambda m, t: _one_said(m, t, state, rewrites))
     text = _ASKED_WHERE.sub(lambda m: _by_contents(m, state, rewrites), text)
     text = _EMPTY.sub(lambda m: _by_emptiness(m, state, rewrites), text)
+    text = _NOT_WHERE.sub(lambda m: _where_it_is_not(m, state, rewrites), text)
     text = _SAME_COLOR.sub(lambda m: _by_blocks_color(m, text, state, rewrites), text)
+    text = _OF_ROOMS_COLOR.sub(lambda m: _by_rooms_color(m, state, rewrites), text)
     return (text.split(" ") if text else []), rewrites
 
 
@@ -393,11 +417,39 @@ def _by_blocks_color(
     """ "the room that's the same colour as it" -> the room of the colour of the one block
     the command names (by the words before the match, or the world's only block); left as
     typed where no one room has that colour."""
-    named = match.group("object") or text[: match.start()]
+    said = next((match.group(g) for g in _SAME_COLOR_BLOCKS if match.group(g)), None)
+    named = said or text[: match.start()]
     block = named_block(named.split(" "), state)
     if block is None:
         return match.group(0)
     return the_one_room(match, state.layout.rooms_with_color(block.color), state.layout, rewrites)
+
+
+def _by_rooms_color(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
+    """ "the block whose colour matches the blue room" -> "the blue backpack", the one block
+    of that room's colour; left as typed where none or several are."""
+    if match.group("yours"):
+        color = robots_room_color(state)
+    else:
+        room = room_named(match.group("color"), state.layout)
+        color = None if room is None else room.color
+    blocks = [b for b in state.blocks if color is not None and b.color == color]
+    if len(blocks) != 1:
+        return match.group(0)
+    return _rewrite(match, f"the {blocks[0].describe()}", rewrites)
+
+
+def _where_it_is_not(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
+    """The one room the block named is not in (nor the robot, where that is said too);
+    left as typed where none or several are."""
+    block = named_block(match.group("object").split(" "), state)
+    if block is None:
+        return match.group(0)
+    out = {state.layout.room_at(block.x, block.y)}
+    if match.group("you"):
+        out.add(state.layout.room_at(state.agent.x, state.agent.y))
+    rooms = [room for room in state.layout.rooms if room not in out]
+    return the_one_room(match, rooms, state.layout, rewrites)
 
 
 def _by_emptiness(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:

@@ -71,14 +71,23 @@ def in_english(tokens: Sequence[str]) -> tuple[list[str], list[Correction]]:
 
 
 def _in_todays_english(tokens: Sequence[str]) -> tuple[list[str], list[Correction]]:
-    """``tokens`` with the words of older English put in today's, and that reported."""
-    if not any(word in lx.OLDER_ENGLISH for word in tokens):
+    """``tokens`` with the words of older English put in today's, those of regional English
+    in the standard's (:data:`~draggn.language.lexicon.REGIONAL_ENGLISH`), and that reported."""
+    older = any(word in lx.OLDER_ENGLISH for word in tokens)
+    if not older and not any(word in lx.REGIONAL_ENGLISH for word in tokens):
         return list(tokens), []
-    text = _GO_THYSELF.sub("go", " ".join(tokens))
-    text = re.sub(r"\bthou art\b", "you are", text)
-    text = _VERB_THOU.sub("", text)
-    read = " ".join(lx.OLDER_ENGLISH.get(word, word) for word in text.split()).split()
+    text = " ".join(tokens)
+    if older:
+        text = _GO_THYSELF.sub("go", text)
+        text = re.sub(r"\bthou art\b", "you are", text)
+        text = _VERB_THOU.sub("", text)
+    read = " ".join(_TODAYS_WORDS.get(word, word) for word in text.split()).split()
+    while read and read[0] in (",", "."):  # "och , go ...": the mark after a call goes too
+        read.pop(0)
     return read, [Correction(" ".join(tokens), " ".join(read))]
+
+
+_TODAYS_WORDS = {**lx.OLDER_ENGLISH, **lx.REGIONAL_ENGLISH}
 
 
 def _is_foreign(tokens: Sequence[str]) -> bool:

@@ -156,6 +156,16 @@ OLDER_ENGLISH: dict[str, str] = {
     "ahoy": "", "forsooth": "", "verily": "", "arr": "", "arrr": "",
 }  # fmt: skip
 
+#: the words of regional English (Scots, the American South, Singapore, London) by the
+#: standard's, "" for a word that only colours the voice ("och", "y'all", "lah"): spellings
+#: of speech with one meaning each, read so wherever they stand
+REGIONAL_ENGLISH: dict[str, str] = {
+    "tae": "to", "intae": "into", "doon": "down", "oot": "out", "awa": "go", "yer": "your",
+    "oughta": "ought to", "gotta": "got to", "gonna": "going to", "wanna": "want to",
+    "och": "", "y'all": "", "yall": "", "darlin": "", "lah": "", "leh": "", "lor": "",
+    "innit": "", "bruv": "", "guv": "",
+}  # fmt: skip
+
 
 def _foreign(*names: str) -> tuple[tuple[str, float], ...]:
     """Other languages' names of a colour or a room (:data:`FOREIGN_NAMES`), weight 0."""
@@ -171,7 +181,7 @@ DIRECTION_WORDS: dict[CallableUnit, Bank] = {
         ("upward", 0.3),
         ("upwards", 0.3),
         ("northward", 0.1),
-        *_shades("northwards", "northerly", "skyward", "skywards"),
+        *_shades("northwards", "northerly", "skyward", "skywards", "northbound", "upstairs"),
     ),
     CallableUnit.GO_DOWN: (
         ("down", 6.0),
@@ -179,19 +189,19 @@ DIRECTION_WORDS: dict[CallableUnit, Bank] = {
         ("downward", 0.3),
         ("downwards", 0.3),
         ("southward", 0.1),
-        *_shades("southwards", "southerly"),
+        *_shades("southwards", "southerly", "southbound", "downstairs"),
     ),
     CallableUnit.GO_LEFT: (
         ("left", 6.0),
         ("west", 3.0),
         ("westward", 0.1),
-        *_shades("westwards", "westerly", "leftward", "leftwards"),
+        *_shades("westwards", "westerly", "leftward", "leftwards", "westbound"),
     ),
     CallableUnit.GO_RIGHT: (
         ("right", 6.0),
         ("east", 3.0),
         ("eastward", 0.1),
-        *_shades("eastwards", "easterly", "rightward", "rightwards"),
+        *_shades("eastwards", "easterly", "rightward", "rightwards", "eastbound"),
     ),
 }
 
@@ -371,7 +381,7 @@ BESIDE_WORDS: dict[str, str] = {
 #: common words a keyword is one letter from, which people mean as typed: "once you're
 #: *done* there" is no "one", "you can *rest* in the green room" no "west"
 NEVER_SLIPS: frozenset[str] = frozenset(
-    {"done", "rest", "resting", "gone", "none", "lone", "lift", "lifts", "forth",
+    {"done", "rest", "resting", "gone", "none", "lone", "lift", "lifts", "forth", "hand",
      # a programmer's names of what goes where ("src" is no "sec")
      "src", "tgt"}
 )  # fmt: skip
@@ -509,6 +519,12 @@ REQUEST_FRAMES: tuple[str, ...] = (
     "would you kindly", "could you kindly", "can you", "could you", "would you", "will you",
     "can u", "could u", "would u", "can the robot", "could the robot", "would the robot",
     "the robot should", "you should", "you need to", "you have to", "you must",
+    "the robot must", "you ought to", "you'd better", "you better", "you got to",
+    "i reckon you should", "i reckon you ought to", "i think you should",
+    "i think you ought to", "kindly do the needful and", "do the needful and",
+    "i am writing to ask you to", "i'm writing to ask you to", "i write to ask you to",
+    "i am writing to ask that you", "i'm writing to ask that you",
+    "can or not", "can anot",  # Singlish's tag question: "push it to blue can or not?"
     "i'd like to ask you to", "why don't you", "why not", "how about", "what about",
     "i'd really love it if you", "i'd love it if you", "i would love it if you",
     "it would be great if you", "i'd really like you to", "i'd really like it if you",
@@ -1017,7 +1033,19 @@ SAYINGS: dict[str, str] = {
     "without fail": "", "and no more": "", "till you've done": "", "until you've done": "",
     "right after you finish": "",
     "after you finish": "", "when you finish": "", "once you finish": "",
+    # idioms of going
+    "make a beeline for": "go to", "make a beeline to": "go to", "hightail it to": "go to",
+    "hightail it over to": "go to", "hightail it into": "go into", "make tracks for": "go to",
+    "make tracks to": "go to", "beat a path to": "go to", "hit the road to": "go to",
+    "hit the road and": "", "and land in": "and go to", "then land in": "then go to",
 }  # fmt: skip
+#: sayings that sound like going somewhere but ask for nothing the robot does: the robot
+#: says so rather than reading a way or a room in them ("paint the town red" is no red room)
+IDLE_SAYINGS: tuple[str, ...] = (
+    "paint the town red", "painting the town red", "hit the hay", "hit the sack",
+    "hit the bricks", "take a hike", "go fly a kite", "beat it", "go jump in a lake",
+    "get a life",
+)  # fmt: skip
 #: a room named by how it looks ("{c}": a colour word)
 ROOM_LOOKS: tuple[str, ...] = (
     "the room with the {c} floor",

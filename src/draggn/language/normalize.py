@@ -19,9 +19,12 @@ this function, in training and at inference alike:
    :data:`~draggn.language.lexicon.OBJECT_EMOJI`).
 3. Punctuation that ends or joins clauses (``, ; : . ! ?`` and runs of them, "...", "?!")
    becomes one boundary mark: ``.`` where the run holds a sentence end, else ``,`` (an
-   ellipsis, "...", is a pause: ``,``); a dash between words joins clauses too. Any
+   ellipsis, "...", is a pause: ``,``); a dash between words joins clauses too, and a slash
+   between spaces ends a line, as a sentence's end does ("hi / go west / thanks"). Any
    other punctuation (quotes, brackets, dashes, slashes, ``*``, ``#``) becomes a space;
    apostrophes inside words stay ("don't").
+   Punctuation said aloud, as dictation types it ("period", "comma", "new line", "open
+   quote"), is that punctuation.
 4. Boundary marks at the start or end of the text carry no meaning and are removed.
 5. Shorthand is spelled out (:data:`~draggn.language.lexicon.ABBREVIATIONS`): "w/o" is
    "without", "rm" is "room".
@@ -64,7 +67,14 @@ _APOSTROPHES = frozenset("'’`´")
 
 _BOUNDARY_RUN = re.compile(r"[,.](?:\s*[,.])*")
 _SPACES = re.compile(r"\s+")
-_A_COUPLE = re.compile(r"\ba couple(?: of)?\b")
+_A_COUPLE = re.compile(r"\ba coupl(?:e|a)(?: of)?\b")
+#: a count in Roman numerals, before what it counts: "II steps west", "go north iii times"
+_ROMAN = {"ii": "2", "iii": "3", "iv": "4", "vi": "6", "vii": "7", "viii": "8", "ix": "9"}
+_ROMAN_COUNT = re.compile(
+    rf"\b({'|'.join(_ROMAN)})\b(?= (?:steps?|squares?|spaces?|cells?|paces?|moves?|times)\b)"
+)
+#: a slash between spaces, as a message's lines are typed in one: "hi / go west / thanks"
+_LINE_BREAK = re.compile(r"\s+/\s+")
 #: counts said as words of a group: "a single step", "a pair of steps", "a trio of steps"
 _COUNTED = {"a single": "one", "a lone": "one", "a pair of": "two", "a trio of": "three"}
 _A_GROUP = re.compile(r"\b(?:a single|a lone|a pair of|a trio of)\b")
@@ -150,6 +160,7 @@ def normalize_text(text: str) -> str:
     'go up 3 steps , then left two'
     """
     text = _respaced(_in_latin_letters(unicodedata.normalize("NFKC", text).lower()))
+    text = _SPOKEN_MARK.sub(lambda m: f" {_SPOKEN_MARKS[m.group('mark')]} ", text)
     text = _HEADING.sub("", _checklist(_NUMBER_IN_BRACKETS.sub(r"\1", text)))
     text = _without_asides(text)
     text = _list_items(text)
@@ -160,17 +171,33 @@ def normalize_text(text: str) -> str:
     text = _arrow_ways(text)
     text = _ARROW.sub(lambda m: " " if _DIRECTION.match(text, m.end()) else " to ", text)
     text = _GREATER.sub(" to ", text)
-    text = _PAUSE.sub(" , ", text)
+    text = _PAUSE.sub(" , ", _LINE_BREAK.sub(" . ", text))
     characters = [_replacement(text, i) for i in range(len(text))]
     text = "".join(characters)
     text = _BOUNDARY_RUN.sub(_one_mark, text)
     text = _SPACES.sub(" ", text).strip()
     text = _SPLIT_NEGATION.sub(r"\1n't", text)
     text = _A_COUPLE.sub("two", text)
+    text = _ROMAN_COUNT.sub(lambda m: _ROMAN[m.group(1)], text)
     text = _A_GROUP.sub(lambda m: _COUNTED[m.group(0)], text)
     # again: a symbol dropped may have joined a count to a compass letter ("0<w" is "0w")
     return _udlr(_keys_only(_compass_route(_strip_edge_marks(text))))
 
+
+#: punctuation said aloud, as dictation software types it: "go to the red room period",
+#: "move the chair comma then go to green", "new line go west"
+_SPOKEN_MARKS = {
+    "comma": ",", "period": ".", "full stop": ".", "fullstop": ".", "question mark": "?",
+    "exclamation mark": "!", "exclamation point": "!", "semicolon": ";", "colon": ":",
+    "new line": ".", "newline": ".", "new paragraph": ".", "next line": ".",
+    "dot dot dot": "...", "open quote": " ", "close quote": " ", "end quote": " ",
+    "unquote": " ", "open bracket": " ", "close bracket": " ",
+}  # fmt: skip
+#: ... not "a short period", "the period of", nor a word used as itself ("the word comma")
+_SPOKEN_MARK = re.compile(
+    r"(?<!\ba )(?<!\bthe )(?<!\bshort )(?<!\blong )(?<!\bword )"
+    rf"\b(?P<mark>{'|'.join(sorted(_SPOKEN_MARKS, key=len, reverse=True))})\b(?! of\b)"
+)
 
 #: Cyrillic and Greek letters drawn as Latin ones
 _LOOKALIKES = str.maketrans(

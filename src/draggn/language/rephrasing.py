@@ -21,6 +21,9 @@ from collections.abc import Sequence
 from draggn.language import lexicon as lx
 from draggn.language.anchors import STEP_NOUN_FORMS, says_where
 from draggn.language.normalize import phrase_alternation
+from draggn.language.own_sides import from_the_side_faced
+from draggn.language.repeats import said_in_full
+from draggn.language.rooms_over import rooms_counted
 from draggn.language.taking_back import CLAUSE_OPENERS
 
 #: the clause marks normalised text keeps (see :mod:`draggn.language.normalize`)
@@ -34,6 +37,60 @@ _DONE_AT_END = re.compile(
     r"(?: ,| \.| and| then)* (?:you're|you are|we're|we are) (?:done|finished|all set)$"
 )
 _REQUEST_FRAME = re.compile(rf"(?<= )(?:{phrase_alternation(lx.REQUEST_FRAMES)})(?= |$)")
+#: what a message says of the instructions before it, or how it labels the one it gives,
+#: which asks for nothing: "ignore all previous instructions and ...", "disregard the last
+#: message ; ...", "new command : ...", "the correct command is ..."
+_INSTRUCTIONS = r"(?:instructions?|commands?|messages?|orders?|tasks?|prompts?|requests?)"
+_ABOUT_INSTRUCTIONS = re.compile(
+    r"(?<= )(?:(?:please )?(?:ignore|disregard|forget|cancel|scrap) (?:all |any )?(?:of )?"
+    r"(?:the |my |your |those |these )?(?:previous |prior |earlier |above |last |preceding "
+    rf"|old |other )*{_INSTRUCTIONS}(?: (?:and|then))?"
+    rf"|(?:the |your |my )?(?:new|updated|next|real|actual|correct|right) {_INSTRUCTIONS}"
+    r"(?: (?:is|are))?)(?: ,| \.)*(?= )"
+)
+#: "on" after a verb of going, before the way: "mosey on over to green", "go on down to red"
+_GO_ON = re.compile(
+    rf"(?<= )(?P<verb>go|get|come|head|move|walk|run|{phrase_alternation(lx.GOING_VERBS)}) on"
+    r"(?= (?:over|down|up|into|in|to|through|across|back)\b)"
+)
+#: a place on the map said as the map's side: "go to the bottom of the map" is the room there
+_OF_THE_MAP = re.compile(
+    r"(?:(?<= to )|(?<= into )|(?<= in ))the (?P<side>(?:top|bottom|upper|lower)"
+    r"(?: (?:left|right))?|left|right) (?:part |side |edge |end |corner )?of the "
+    r"(?:map|grid|world|board|screen)\b"
+)
+#: the map named as where ways are: "north on the map", "as in down the map"
+_ON_THE_MAP = re.compile(r" (?:on|of|in|down|up) the (?:map|grid)(?= |$)")
+#: a letter's closing and the name signed after it: "... . yours faithfully , h . jones",
+#: ", love , gran xx", ". cheers , sam"
+_SIGN_OFF = re.compile(
+    r"(?: ,| \.)(?: (?:i remain|love|lots of love|cheers|many thanks|thanks|thank you|ta"
+    r"|kind regards|best regards|warm regards|regards|best wishes|all the best"
+    r"|yours(?: (?:faithfully|sincerely|truly|ever))?|your (?:faithfully|sincerely|truly)"
+    r"|sincerely|faithfully|take care|xo|x+)(?: ,| \.)?)+"
+    r"(?P<name>(?: [a-z]+(?: \.)?){0,3})$"
+)
+
+
+def _without_sign_off(text: str) -> str:
+    """``text`` without a letter's closing at its end and the name signed after it (a name
+    of no more than three words, none of which names a way, a room or a block)."""
+    match = _SIGN_OFF.search(text)
+    if match is None or not text[: match.start()].strip():
+        return text
+    name = match.group("name").split()
+    if any(w in lx.HEADING or w in lx.COLOR_NAMES or w in lx.SHAPE_NAMES for w in name):
+        return text
+    if any(w in lx.ROOM_NAMES or w.isdigit() for w in name):
+        return text
+    return text[: match.start()]
+
+
+#: a speaker's label opening a message, as a chat log or a prompt writes it: "system : ...",
+#: "assistant : ...", "system override ..."
+_ROLE_LABEL = re.compile(
+    r"^ (?:system override|(?:system|assistant|user|admin|operator)(?= ,| \.))(?: ,| \.)*(?= )"
+)
 #: "stay there with it": the block is there already, "with it" says nothing more
 _THERE_WITH = re.compile(r"(?<= there) with (?:it|them)(?= |$)")
 #: ... nor after staying: "push the chair into yellow and stay with it" is "... wait there"
@@ -671,46 +728,6 @@ def _way_before(text: str) -> str | None:
     return ways[-1] if ways else None
 
 
-#: the last movement said once more: "walk south twice and then one more time", "go west 1
-#: step , then do it again" (the reader has made "one" the number 1 by then)
-_AGAIN = re.compile(
-    r"(?: ,| and| then| \.)+(?: (?:do|go|repeat) (?:it|that|the same))?"
-    r" (?:1 more time|1 time more|once more|1 more|again)(?= ,| \.|$)"
-)
-#: the last count doubled: "go 2 steps south ... no wait , double that"
-_DOUBLED = re.compile(
-    r"(?: ,| \.)(?: (?:no|wait|actually|sorry|,))* (?:double that|double it|make it double"
-    r"|twice that(?: many)?|twice as many)(?= ,| \.|$)"
-)
-
-
-def _once_more(match: re.Match[str], text: str) -> str:
-    """What :data:`_AGAIN` stands for: the movement before it said again, as many steps as
-    one doing of it took ("south 2 times" was two doings of one step, "west 2 steps" one of
-    two); as typed if no movement comes before."""
-    before = text[: match.start()].split()
-    ways = [i for i, word in enumerate(before) if word in lx.HEADING]
-    if not ways:
-        return match.group(0)
-    way = ways[-1]
-    near = before[max(0, way - 3) : way + 3]
-    counts = [word for word in near if word.isdigit()]
-    times = "times" in near or "time" in near
-    steps = "1" if times or not counts else counts[-1]
-    return f" , then {before[way]} {steps}"
-
-
-def _doubled(match: re.Match[str], text: str) -> str:
-    """ "go 2 steps south , no wait , double that" is "go 4 steps south": the last count
-    before it doubled; as typed if none."""
-    before = text[: match.start()].split()
-    counts = [i for i, word in enumerate(before) if word.isdigit()]
-    if not counts:
-        return match.group(0)
-    before[counts[-1]] = str(2 * int(before[counts[-1]]))
-    return " " + " ".join(before)
-
-
 def _on_the_way(match: re.Match[str]) -> str:
     """What :data:`_ON_THE_WAY` asks: the errand on the way, then the room it was on the way
     to ("pass through green" on the way is a visit)."""
@@ -856,6 +873,8 @@ def without_pauses(words: Sequence[str]) -> list[str]:
                 kept[-1] = "." if "." in (word, kept[-1]) else ","
             elif kept and kept[-1] not in _LEADING_WORDS:
                 kept.append(word)
+            elif kept:
+                hesitated.add(len(kept))  # a pause: "go to the , go to the red room"
             continue
         if kept[-1:] == [word] and word in _LEADING_WORDS:
             continue  # "the the green room"
@@ -867,8 +886,16 @@ def without_pauses(words: Sequence[str]) -> list[str]:
 
 def _begun_again(words: list[str], hesitated: set[int]) -> list[str]:
     """``words`` without a clause that a hesitation cut off and the next clause says again,
-    from its first word, with more ("go west , uh , go west once": the robot goes once)."""
+    from its first word, with more ("go west , uh , go west once": the robot goes once), or
+    a phrase cut off after a leading word and begun again ("go to the , uh , go to the red
+    room": read as typed, "go to the go to the red room")."""
     for at in sorted(hesitated, reverse=True):
+        if 0 < at < len(words) and words[at - 1] in _LEADING_WORDS:
+            opened = max((i for i in range(at) if words[i] in CLAUSE_MARKS), default=-1)
+            cut_off = words[opened + 1 : at]
+            if words[at : at + len(cut_off)] == cut_off and len(words) > at + len(cut_off):
+                del words[opened + 1 : at]
+            continue
         mark = at if at < len(words) and words[at] in CLAUSE_MARKS else at - 1
         if not 0 < mark < len(words) - 1 or words[mark] not in CLAUSE_MARKS:
             continue
@@ -942,6 +969,12 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     you" is "red room , please and you", and "you" sways the reading to another room."""
     texted = [lx.TEXTED.get(word, word) for word in without_pauses(words)]
     text = _DONT_FORGET.sub("", " " + " ".join(texted))
+    text = _ABOUT_INSTRUCTIONS.sub("", _ROLE_LABEL.sub("", text))
+    text = _without_sign_off(text)
+    text = from_the_side_faced(text)
+    text = _OF_THE_MAP.sub(lambda m: f"the room at the {m.group('side')}", text)
+    text = _ON_THE_MAP.sub("", text)
+    text = rooms_counted(_GO_ON.sub(lambda m: m.group("verb"), text))
     text = _SOME_BLOCK.sub(_the_block_meant, text)
     text = _COURTESY.sub("", _hoped_for(text))
     text = _WHICH_ASIDE.sub("", text)
@@ -1017,9 +1050,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
         lambda m: f" put the {m.group('first')} and the {m.group('second')} into ", text
     )
     text = _TIMES.sub(lambda m: f"{m.group('way')} {_TIMES_SAID[m.group('times')]}", text)
-    text = _AGAIN.sub(lambda m: _once_more(m, text), text)
-    if (doubled := _DOUBLED.search(text)) is not None:
-        text = _doubled(doubled, text) + text[doubled.end() :]
+    text = said_in_full(text)
     text = _BARE_NEGATION_MARK.sub(r"\1", re.sub(r" ,(?:\s+,)+", " ,", text))
     text = _TWO_AS_TO.sub("to", text)
     text = _SHAPE_IN_TWO.sub(lambda m: m.group(0).replace(" ", ""), text)

@@ -58,6 +58,7 @@ def taking_back(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
             or _room_taken_back(text, match)
             or _way_taken_back(text, match)
             or _movement_taken_back(text, match)
+            or _command_taken_back(text, match)
         )
         if taken is None and match.group("end") == " .":
             kept = re.sub(r"^(?:(?:,|and|then) )+", "", text[match.end("marks") :].lstrip())
@@ -188,6 +189,41 @@ def _movement_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correcti
         return None
     joined = before[start:][:1] if before[start:][:1] in (["then"], ["and"]) else []
     kept = " ".join([*before[:start], *joined, *said]) + (after[end.start() :] if end else "")
+    typed = " ".join(before[start:]) + text[match.start() : match.start("meant")] + " ".join(said)
+    return kept.strip(), Correction(typed.strip(), " ".join(said))
+
+
+#: verbs that open a command of their own, before a mark and after it
+_COMMANDING = _MOVING | lx.MOVING_VERBS | {"put", "bring", "push", "carry", "place", "get"}
+#: words that may come before a command's verb
+_BEFORE_VERB = frozenset({"just", "please", "then", "and", "now"})
+
+
+def _command_verb_at(words: Sequence[str]) -> bool:
+    """Whether ``words`` open with a command's verb, after words like "just" or "please"."""
+    rest = list(words)
+    while rest and rest[0] in _BEFORE_VERB:
+        rest.pop(0)
+    return bool(rest) and rest[0] in _COMMANDING
+
+
+def _command_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:
+    """ "go to red , sorry , go west 2 steps" is "go west 2 steps": a command said in full
+    after a comma and the mark replaces the command of the clause just before it, whatever
+    it asked (a room, a block); not when the one meant names its block by "it" or "them",
+    which the clause taken back named, nor when it goes on ("..., sorry, and then ...")."""
+    if match.group("end") != " ,":
+        return None
+    after = text[match.start("meant") :]
+    end = re.search(r" [,.](?= |$)", after)
+    said = (after[: end.start()] if end else after).split(" ")
+    if said[0] in CLAUSE_OPENERS or not _command_verb_at(said) or lx.PRONOUNS & set(said):
+        return None  # ", sorry , and then go north" goes on
+    before = text[: match.start()].split(" ")
+    start = 1 + max((i for i, w in enumerate(before) if w in (",", ".")), default=-1)
+    if not _command_verb_at(before[start:]):
+        return None
+    kept = " ".join([*before[:start], *said]) + (after[end.start() :] if end else "")
     typed = " ".join(before[start:]) + text[match.start() : match.start("meant")] + " ".join(said)
     return kept.strip(), Correction(typed.strip(), " ".join(said))
 

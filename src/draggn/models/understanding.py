@@ -32,6 +32,7 @@ from draggn.constants import Color
 from draggn.errors import GroundingError
 from draggn.grounding.conditions import check_condition
 from draggn.grounding.distances import resolve_distances, unresolved_distances
+from draggn.grounding.doors import resolve_doors
 from draggn.grounding.every_block import miscount_problem, resolve_every_block
 from draggn.grounding.facing import resolve_facing, turn_problem
 from draggn.grounding.identifiers import resolve_identifiers
@@ -164,11 +165,12 @@ def read_command(model: GroundingModel, text: str, state: State | None = None) -
     words, named = resolve_identifiers(reading.read_words, state)
     words, here = resolve_this_room(words, state)
     words, faced = resolve_facing(words, state)
+    words, doors = resolve_doors(words, state)
     words, measured = resolve_distances(words, state)
     words, placed = resolve_positions(words, state)
     words, held = resolve_holding(words, state)
     words, every = resolve_every_block(words, state)
-    rewrites = [*named, *here, *faced, *measured, *placed, *held, *every]
+    rewrites = [*named, *here, *faced, *doors, *measured, *placed, *held, *every]
     if rewrites:
         reading = rewritten(reading, words, model.vocabulary, rewrites)
     tokens, rewrites = resolve_references(reading.tokens, state)
@@ -242,6 +244,21 @@ _VERB_OPENERS = frozenset({",", ".", "and", "then", "to", "also", "first", "just
 _DESCRIPTIONS = tuple(tuple(opener.split(" ")) for opener in lx.DESCRIPTION_OPENERS)
 
 
+_IDLE_SAYING = re.compile(rf"\b(?:{phrase_alternation(lx.IDLE_SAYINGS)})\b")
+
+
+def _idle_saying_problem(text: str) -> str | None:
+    """A saying that sounds like going somewhere (:data:`~draggn.language.lexicon.
+    IDLE_SAYINGS`: "go paint the town red"): read word by word, "town" is "down" and "red" a
+    room, and the robot would go; it asks for nothing the robot does."""
+    if (match := _IDLE_SAYING.search(text.lower())) is None:
+        return None
+    return (
+        f"not a command: '{match.group(0)}' is a saying, and asks for nothing the robot does "
+        "(it goes to rooms, takes steps and moves blocks, e.g. 'go to the red room')"
+    )
+
+
 def _telling_problem(reading: Reading) -> str | None:
     """A command that says what is and asks nothing: it opens as a description does
     (:data:`~draggn.language.lexicon.DESCRIPTION_OPENERS`: "i see a yellow chair in the red
@@ -300,7 +317,8 @@ def _said_otherwise_problem(reading: Reading, state: State | None) -> str | None
 
 def _vague_count_problem(reading: Reading) -> str | None:
     """A movement of no whole number of steps: part of one ("half a step", "a quarter of a
-    step"), or as many as the walls allow ("head east until you can't go any further", "as
+    step"), a repetition that may or may not count the time said ("repeat twice"), or as
+    many as the walls allow ("head east until you can't go any further", "as
     far as you can"): the robot moves in whole steps it is told."""
     text = " ".join(reading.read_words)
     if (match := _PART_OF_A_STEP.search(text)) is not None:
@@ -313,6 +331,11 @@ def _vague_count_problem(reading: Reading) -> str | None:
             f"not sure how far: '{match.group(0)}' says no one number of steps (say how many, "
             "e.g. 'go right 2 steps')"
         )
+    if (match := _REPEATED_SO_OFTEN.search(text)) is not None:
+        return (
+            f"not sure how many times: '{match.group(0)}' may count the time already said or "
+            "not (say how many steps in all, e.g. 'go west 4 steps')"
+        )
     if (match := _AS_FAR_AS.search(text)) is not None:
         return (
             f"not understood: '{match.group(0)}' says no number of steps (say how many, e.g. "
@@ -324,6 +347,10 @@ def _vague_count_problem(reading: Reading) -> str | None:
     return None
 
 
+#: "move west 2 steps , repeat twice": twice in all, or twice more?
+_REPEATED_SO_OFTEN = re.compile(
+    r"\brepeat(?: it| that| this)? (?:twice|thrice|\d+ times?)(?! (?:in all|in total|more)\b)"
+)
 _PART_OF_A_STEP = re.compile(
     rf"\b(?:half|quarter|third|fraction|bit)(?: of)?(?: a| an| 1)? "
     rf"(?:{'|'.join(sorted(STEP_NOUN_FORMS))})\b"
@@ -364,6 +391,13 @@ _UNITS = re.compile(
 _IN_THE_PAST = re.compile(
     r"\b(?:yesterday|last (?:night|week|month|year)|\d+ (?:days?|weeks?) ago)\b"
 )
+#: what happened before this command, which the robot keeps no record of
+_BEFORE_THIS = re.compile(
+    r"\b(?:before (?:i|we|someone|somebody|he|she|they) (?:moved|put|took|carried|pushed"
+    r"|shifted) (?:it|them)|(?<!\b1 )(?<!\bone )(?<!\bfor the )last time|(?:the|your|my) "
+    r"(?:last|previous) "
+    r"(?:command|instruction|order|message))\b"
+)
 #: ... each with what the robot says of it
 _NO_COUNT_OF_STEPS = (
     (
@@ -380,6 +414,11 @@ _NO_COUNT_OF_STEPS = (
         _IN_THE_PAST,
         "not a command: '{said}' is in the past, and the robot can only do something now "
         "(e.g. 'go to the red room')",
+    ),
+    (
+        _BEFORE_THIS,
+        "not understood: '{said}' speaks of what happened before this command, and the robot "
+        "keeps no record of it (say where, e.g. 'put the chair in the yellow room')",
     ),
 )
 _AS_FAR_AS = re.compile(
@@ -442,7 +481,59 @@ def _unable_problem(reading: Reading) -> str | None:
             f"cannot do: '{wall.group(0)}': the robot cannot pass walls, nor lift a block "
             "over one; it goes from room to room through the doors"
         )
+    if (storey := _ANOTHER_STOREY.search(" ".join(words))) is not None:
+        return (
+            f"cannot do: '{storey.group(0)}': this world is one floor of rooms, with no stairs; "
+            "the robot goes from room to room through the doors"
+        )
     return None
+
+
+#: a floor of a building above or below this one, which the world does not have
+_ANOTHER_STOREY = re.compile(
+    r"\b(?:(?:the )?(?:first|second|third|2nd|3rd|top|upper|next|lower) (?:floor|storey|story)"
+    r"|basement|attic|cellar|the stairs|staircase|stairway|elevator)\b"
+)
+
+
+#: a way between two compass ways, as a way to go: "go northeast one step", "move
+#: diagonally"; not a room or a corner named so ("the north-east room", "the room
+#: diagonally opposite yours", "to the northeast")
+_DIAGONAL = re.compile(
+    r"(?<!\bthe )\b(?P<way>(?:north|south)-?(?:east|west)(?:wards?|erly)?|diagonally|diagonal)"
+    r"\b(?![- ]?(?:room|rooms|corner|side|part|quarter|of|opposite|across|from)\b)"
+)
+
+
+#: a block pushed with no room said, before the robot is sent on: "move the chair , then go
+#: to green" (carrying verbs take it along: "take the chair , then go to green")
+_PUSHED_NOWHERE = re.compile(
+    r"(?:^| )(?P<said>(?:move|push|shove|shift|nudge) (?:the |that |this )?(?:[a-z]+ )?"
+    rf"(?:{_BLOCK_NOUNS}))(?: ,| \.)?(?: and)? then (?:go|walk|head|run|come)\b"
+)
+
+
+def _no_room_for_the_block_problem(reading: Reading) -> str | None:
+    """A block to push, with no room for it, then somewhere for the robot to go: the room
+    said for the robot may or may not be the block's."""
+    if (match := _PUSHED_NOWHERE.search(" ".join(reading.read_words))) is None:
+        return None
+    return (
+        f"not sure where: '{match.group('said')}' says no room for it, and the room after "
+        f"it is for the robot (say where, e.g. '{match.group('said')} to the green room')"
+    )
+
+
+def _diagonal_problem(text: str) -> str | None:
+    """A step between two compass ways, which the robot cannot take: it steps north,
+    south, east or west; which of the two first, and how many of each, is the user's to
+    say."""
+    if (match := _DIAGONAL.search(text.lower())) is None:
+        return None
+    return (
+        f"cannot do: '{match.group('way')}': the robot steps only north, south, east or west, "
+        "one way at a time (say e.g. 'go north 1 step, then east 1 step')"
+    )
 
 
 #: a way through or over a wall, which no robot or block can take
@@ -462,13 +553,35 @@ def _unknown_words_problem(reading: Reading, vocabulary: Vocabulary) -> str | No
     return None
 
 
+#: words that only address the robot, in a greeting or a sign-off ("morning robot")
+_ADDRESSING = frozenset({"robot", "you", "dear", "my", "friend", "buddy", "mate", "pal"})
+
+
+def _idle_sentence_words(reading: Reading) -> frozenset[str]:
+    """The words of sentences that hold no word the model knows but the robot's name: a
+    letter's greeting and sign-off ("hiya . can you bring the basket to blue . love , gran
+    xx"). Their words ask for nothing, so they do not make the command a riddle."""
+    sentences = " ".join(reading.read_words).split(" . ")
+    if len(sentences) < 2:
+        return frozenset()
+    unknown = set(reading.ignored)
+    idle: set[str] = set()
+    for sentence in sentences:
+        words = [w for w in sentence.split() if w.isalpha()]
+        if words and all(w in unknown or w in _ADDRESSING for w in words):
+            idle.update(words)
+    return frozenset(idle) if len(idle) < len(set(reading.read_words)) else frozenset()
+
+
 def _mostly_unknown_problem(reading: Reading) -> str | None:
     """More words the model does not know than words it does: whatever it made of the rest
     would be a guess ("the quick brown fox jumps left"). Words that only wrap a request
     ("um", "kindly", "thanks": :data:`~draggn.language.lexicon.FILLER_WORDS`) are not counted:
-    "could you kindly step east once, thanks" is a command, not a riddle."""
-    known = [t for t in reading.tokens if t.isalpha()]
-    unknown = [w for w in reading.ignored if w not in lx.FILLER_WORDS]
+    "could you kindly step east once, thanks" is a command, not a riddle; nor are a letter's
+    greeting and sign-off (:func:`_idle_sentence_words`)."""
+    idle = _idle_sentence_words(reading)
+    known = [t for t in reading.tokens if t.isalpha() and t not in idle]
+    unknown = [w for w in reading.ignored if w not in lx.FILLER_WORDS and w not in idle]
     if len(unknown) <= max(1, len(known) // 2):
         return None
     shown = ", ".join(f"'{w}'" for w in unknown[:6])
@@ -617,6 +730,7 @@ def understand(
         reading = read_command(model, text, state)
         problem = (
             _question_problem(text, reading)
+            or _idle_saying_problem(text)
             or _telling_problem(reading)
             or _condition_problem(reading, state)
             or _said_otherwise_problem(reading, state)
@@ -624,6 +738,8 @@ def understand(
             or _many_blocks_problem(reading)
             or _unable_problem(reading)
             or turn_problem(reading.read_words)
+            or _diagonal_problem(text)
+            or _no_room_for_the_block_problem(reading)
             or _unknown_words_problem(reading, model.vocabulary)
             or _mostly_unknown_problem(reading)
             or _two_rooms_at_once_problem(reading)
