@@ -100,6 +100,14 @@ def test_tokens_of_normal_text_survive_a_round_trip(text: str) -> None:
         # a slash between spaces ends a line; one inside a word does not
         ("hi / go west / thanks", "hi . go west . thanks"),
         ("the red/green room", "the red green room"),
+        # oaths censored with stars go; markdown's stars stay only as emphasis
+        ("go the h*ll to magenta", "go to magenta"),
+        ("just f***ing move the chair", "just move the chair"),
+        ("son of a b****, go", "son of a , go"),
+        ("*go to red*", "go to red"),
+        ("**red room** now", "red room now"),
+        ("go south half a dozen steps", "go south six steps"),
+        ("a dozen steps", "twelve steps"),
     ],
 )
 def test_examples(typed: str, normal: str) -> None:

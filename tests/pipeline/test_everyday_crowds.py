@@ -76,6 +76,18 @@ pytestmark = pytest.mark.xdist_group("default_model")
         # a command taken back for another said in full
         ("four", "go to the green room, sorry, take the chair to yellow",
          "blockInRoom block0 room1"),
+        # hopes, bets and oaths
+        ("five", "is there any way the bag could end up in red?", "blockInRoom block2 room0"),
+        ("four", "wouldn't it be cool if you went to green", "agentInRoom agent0 room2"),
+        ("classic", "my boss would love to see the basket end up in blue",
+         "blockInRoom block0 room2"),
+        ("five", "for crying out loud, get the h*ll to yellow", "agentInRoom agent0 room1"),
+        # a block taken to another, or kept clear of; a room as a translation says it
+        ("five", "carry the backpack over to the basket", "blockInRoom block3 room0"),
+        ("five", "move the chair to green without disturbing the bag", "blockInRoom block1 room2"),
+        ("four", "You are requested going at the room which has green colour",
+         "agentInRoom agent0 room2"),
+        ("classic", "make tracks for the green room", "agentInRoom agent0 room1"),
     ],
 )  # fmt: skip
 def test_what_was_finally_meant_is_done(
@@ -162,6 +174,8 @@ def test_what_was_finally_meant_is_done(
         ("classic", "you're facing south, so step once to your right", ["west"]),
         ("four", "go south two steps period", ["south", "south"]),
         ("four", "III steps west", ["west", "west", "west"]),
+        ("four", "oops, I meant south. go south two steps", ["south", "south"]),
+        ("four", "go south a half dozen steps", ["south"] * 6),
     ],
 )
 def test_a_movement_taken_back_or_said_again_is_taken_once(
@@ -615,6 +629,8 @@ def test_orders_said_as_lists_or_with_before_hold_on_the_run(
         ("four", "go west 1 step, repeat it 3 times", "not sure how many times"),
         ("four", "put the chair back where it was before we moved it", "keeps no record"),
         ("five", "push the bag, then head to green", "says no room for it"),
+        ("four", "take the chair to red and never touch the chair", "not to touch it"),
+        ("classic", "go hit the sack", "is a saying"),
     ],
 )
 def test_a_block_or_room_not_there_or_a_way_not_open_does_not_move_the_robot(

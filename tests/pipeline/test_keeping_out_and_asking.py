@@ -84,7 +84,8 @@ def test_a_question_where_a_block_is_then_go_there_goes_to_its_room(predictor) -
 @pytest.mark.parametrize(
     ("world", "text"),
     [
-        ("five", "move the backpack one room over to the right"),
+        # (a move counted in rooms is the room it reaches: tests/pipeline/
+        # test_doors_and_rooms_counted.py)
         ("four", "Please, to the room down on the right side you must go."),
     ],
 )

@@ -99,7 +99,8 @@ def _through(match: re.Match[str], text: str, state: State) -> str | None:
     the door, where none does; ``None`` where no one door is meant."""
     room = _owner(match, text, state)
     side = match.group("side") or match.group("your_side") or match.group("side_after")
-    beyond = _beyond(room, _SIDES[side] if side else None, state) if room else None
+    in_wall = match.group("side_after") is not None  # "the door on the right side of ..."
+    beyond = _beyond(room, _SIDES[side] if side else None, state, in_wall) if room else None
     if beyond is None:
         return None
     verb = "go " if match.group("how") == "take" else ""  # "take the left door into green"
@@ -151,15 +152,16 @@ def _owner(match: re.Match[str], text: str, state: State) -> Room | None:
     return here
 
 
-def _beyond(room: Room, side: str | None, state: State) -> Room | None:
+def _beyond(room: Room, side: str | None, state: State, in_wall: bool) -> Room | None:
     """The room on the other side of ``room``'s one door on ``side`` (of its one door, with
-    no side said); of the door furthest that way where that wall has none; ``None`` where
-    no one door is meant."""
+    no side said); of the door furthest that way where that wall has none ("the left door"
+    of two in the top wall), unless the door was said to be in that wall; ``None`` where no
+    one door is meant."""
     doors = _doors_of(room, state)
     if side is None:
         return doors[0][1] if len({other for _, other in doors}) == 1 else None
     on_side = [(cell, other) for cell, other in doors if _on_wall(room, cell, side)]
-    if not on_side:
+    if not on_side and not in_wall:
         on_side = _furthest(doors, side)
     rooms = {other for _, other in on_side}
     return rooms.pop() if len(rooms) == 1 else None

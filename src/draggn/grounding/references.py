@@ -59,6 +59,11 @@ _LOOKS = [
     re.compile(rf"\bthe {_COLOR} (?:floored|painted|colored|coloured) room\b"),
     re.compile(rf"\bthe room colou?red {_COLOR}\b"),
     re.compile(rf"\bthe room of (?:the )?(?:colou?r )?{_COLOR}\b(?! (?:room|1|one)\b)"),
+    # as a translation says it: "the room which has magenta colour" ("which" and "colour"
+    # are no words the models know, so only "the room has magenta" is left)
+    re.compile(
+        rf"\bthe room (?:which |that )?(?:has|having) (?:the |a )?{_COLOR}(?: colou?r)?(?=$| [,.])"
+    ),
 ]
 #: a block's own words: perhaps a colour, then a shape or object word ("yellow chair");
 #: matched as words, so "the room with the basket then ..." does not take "basket then"
@@ -73,8 +78,9 @@ _BLOCK = rf"(?:the|that|this) {_BLOCK_WORDS}"
 #: ... or as a terse one does, perhaps without the determiner ("chair and basket to blue")
 _SOME_BLOCK = rf"(?:(?:the|that|this) )?\b{_BLOCK_WORDS}"
 _CONTENTS = [
-    re.compile(rf"\bthe room (?:with|that has) the {_OBJECT} in it\b"),
-    re.compile(rf"\bthe room (?:with|that has) the {_OBJECT}\b"),
+    re.compile(rf"\bthe room (?:with|that has|has) the {_OBJECT} in it\b"),
+    # ("the room which has the basket": "which" is no word the models know)
+    re.compile(rf"\bthe room (?:with|that has|has) the {_OBJECT}\b"),
     re.compile(rf"\b(?:the )?room where (?:the )?{_OBJECT} is\b(?! not\b)"),
     re.compile(rf"\bthe room the {_OBJECT} is in\b"),
     # as people new to English say it, "the" perhaps left out: "go to room where is the
@@ -140,6 +146,13 @@ _HOLDING = [
     re.compile(rf"\bthe room (?:containing|holding|housing) the {_OBJECT}\b"),
     re.compile(rf"\bthe room where is the {_OBJECT}\b"),  # as the word order of many tongues
 ]
+#: a block taken to another block: "bring the basket to the chair", "put the backpack next to
+#: the bag" (to the room the other stands in)
+_TO_ANOTHER_BLOCK = re.compile(
+    rf"\b(?P<verb>{_BRING_VERB}|put|place|move|push|shove|set) (?P<moved>{_BLOCK}) (?:over )?"
+    r"(?P<to>to|next to|beside|by|near|alongside|up against|against|over by) "
+    rf"(?P<object>{_BLOCK})(?= ,| \.| and| then|$)"
+)
 #: the rooms a block is not in, and perhaps not the robot's either: "the room where the basket
 #: is not , and that isn't this one either", "the room the basket isn't in"
 _NOT_WHERE = re.compile(
@@ -248,6 +261,7 @@ def resolve_holding(words: Sequence[str], state: State) -> tuple[list[str], list
     text = _ASKED_WHERE.sub(lambda m: _by_contents(m, state, rewrites), text)
     text = _EMPTY.sub(lambda m: _by_emptiness(m, state, rewrites), text)
     text = _NOT_WHERE.sub(lambda m: _where_it_is_not(m, state, rewrites), text)
+    text = _TO_ANOTHER_BLOCK.sub(lambda m: _to_another_block(m, state, rewrites), text)
     text = _SAME_COLOR.sub(lambda m: _by_blocks_color(m, text, state, rewrites), text)
     text = _OF_ROOMS_COLOR.sub(lambda m: _by_rooms_color(m, state, rewrites), text)
     return (text.split(" ") if text else []), rewrites
@@ -437,6 +451,21 @@ def _by_rooms_color(match: re.Match[str], state: State, rewrites: list[Correctio
     if len(blocks) != 1:
         return match.group(0)
     return _rewrite(match, f"the {blocks[0].describe()}", rewrites)
+
+
+def _to_another_block(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
+    """ "bring the basket to the chair" -> "... to the yellow room", the other block's room;
+    as typed where either block is not one block of the world, or they are one."""
+    moved = named_block(match.group("moved").split(" "), state)
+    other = named_block(match.group("object").split(" "), state)
+    if moved is None or other is None or moved == other:
+        return match.group(0)
+    room = state.layout.room_at(other.x, other.y)
+    if room is None or len(state.layout.rooms_with_color(room.color)) != 1:
+        return match.group(0)
+    said = f"{match.group('to')} {match.group('object')}"
+    rewrites.append(Correction(said, f"to the {room.color.value} room"))
+    return f"{match.group('verb')} {match.group('moved')} to the {room.color.value} room"
 
 
 def _where_it_is_not(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:

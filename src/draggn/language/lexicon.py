@@ -382,6 +382,7 @@ BESIDE_WORDS: dict[str, str] = {
 #: *done* there" is no "one", "you can *rest* in the green room" no "west"
 NEVER_SLIPS: frozenset[str] = frozenset(
     {"done", "rest", "resting", "gone", "none", "lone", "lift", "lifts", "forth", "hand",
+     "sake",
      # a programmer's names of what goes where ("src" is no "sec")
      "src", "tgt"}
 )  # fmt: skip
@@ -524,6 +525,8 @@ REQUEST_FRAMES: tuple[str, ...] = (
     "i think you ought to", "kindly do the needful and", "do the needful and",
     "i am writing to ask you to", "i'm writing to ask you to", "i write to ask you to",
     "i am writing to ask that you", "i'm writing to ask that you",
+    "you are kindly requested to", "you are kindly requested", "you are requested to",
+    "you are requested", "you are kindly asked to", "you are asked to",
     "can or not", "can anot",  # Singlish's tag question: "push it to blue can or not?"
     "i'd like to ask you to", "why don't you", "why not", "how about", "what about",
     "i'd really love it if you", "i'd love it if you", "i would love it if you",
@@ -1038,6 +1041,10 @@ SAYINGS: dict[str, str] = {
     "hightail it over to": "go to", "hightail it into": "go into", "make tracks for": "go to",
     "make tracks to": "go to", "beat a path to": "go to", "hit the road to": "go to",
     "hit the road and": "", "and land in": "and go to", "then land in": "then go to",
+    # oaths, which ask for nothing
+    "for heaven's sake": "", "for god's sake": "", "for goodness sake": "",
+    "for goodness' sake": "", "for pete's sake": "", "for crying out loud": "",
+    "son of a": "", "achievement unlocked": "",
 }  # fmt: skip
 #: sayings that sound like going somewhere but ask for nothing the robot does: the robot
 #: says so rather than reading a way or a room in them ("paint the town red" is no red room)

@@ -76,8 +76,14 @@ _ROMAN_COUNT = re.compile(
 #: a slash between spaces, as a message's lines are typed in one: "hi / go west / thanks"
 _LINE_BREAK = re.compile(r"\s+/\s+")
 #: counts said as words of a group: "a single step", "a pair of steps", "a trio of steps"
-_COUNTED = {"a single": "one", "a lone": "one", "a pair of": "two", "a trio of": "three"}
-_A_GROUP = re.compile(r"\b(?:a single|a lone|a pair of|a trio of)\b")
+_COUNTED = {
+    "a single": "one", "a lone": "one", "a pair of": "two", "a trio of": "three",
+    "half a dozen": "six", "a half dozen": "six", "a dozen": "twelve",
+}  # fmt: skip
+_A_GROUP = re.compile(rf"\b(?:{'|'.join(sorted(_COUNTED, key=len, reverse=True))})\b")
+#: a word censored with stars, as people type an oath: "(the) h*ll", "f***ing", "b****" (not the
+#: stars of markdown's emphasis, "*red*", "**red room**")
+_CENSORED = re.compile(r"(?:\bthe )?\b(?:[a-z]+\*+[a-z]+|[a-z]\*{2,})(?![a-z*])")
 
 
 def phrase_alternation(phrases: Iterable[str]) -> str:
@@ -161,6 +167,7 @@ def normalize_text(text: str) -> str:
     """
     text = _respaced(_in_latin_letters(unicodedata.normalize("NFKC", text).lower()))
     text = _SPOKEN_MARK.sub(lambda m: f" {_SPOKEN_MARKS[m.group('mark')]} ", text)
+    text = _CENSORED.sub(" ", text)
     text = _HEADING.sub("", _checklist(_NUMBER_IN_BRACKETS.sub(r"\1", text)))
     text = _without_asides(text)
     text = _list_items(text)

@@ -128,6 +128,8 @@ _ON_A_ROOM = re.compile(
     rf"(?<= )(?<! check )on (?=(?:the )?(?:{phrase_alternation(lx.COLOR_NAMES)}) room\b)"
 )
 _COLORS = phrase_alternation(lx.COLOR_NAMES)
+#: "go at" a room, as a learner or a translation says "go to": "going at the magenta room"
+_GO_AT = re.compile(rf"(?<= )(?:go|going|goes) at (?=(?:the )?(?:{_COLORS})(?: room)?\b)")
 _ANY_COLOR = re.compile(rf"\b(?:{_COLORS})\b")
 #: how a robot stays where a goal left it, said more ways than the corpus has: "..., and
 #: just hang out there for a bit" is "... and wait there"
@@ -288,7 +290,14 @@ _LEAVE_BE = re.compile(
     # "no need to move the basket", "don't take the chair anywhere"
     rf"|(?:there's |there is )?no need to (?:move|touch|take|bring|carry|push) {_A_BLOCK}"
     rf"(?: anywhere)?|(?:don't|dont|do not) (?:take|bring|carry|push|move) {_A_BLOCK} anywhere"
-    rf"|(?:don't|dont|do not) bother (?:moving|taking|with) {_A_BLOCK})(?= ,| and| then| \.|$)"
+    rf"|(?:don't|dont|do not) bother (?:moving|taking|with) {_A_BLOCK}"
+    # "without touching anything else", "don't shove the basket out of red", "keep your hands
+    # off the backpack": it stays where it is, as it would
+    r"|without (?:touching|moving|pushing|disturbing|bumping(?: into)?) "
+    rf"(?:{_A_BLOCK}|anything else|anything|everything else|the other blocks?|the others)"
+    rf"|(?:don't|dont|do not|never) (?:push|shove|disturb|bump(?: into)?) {_A_BLOCK}"
+    r"(?: out of (?:the )?[a-z]+(?: room)?)?"
+    rf"|keep (?:your hands|away|clear) (?:off|from) {_A_BLOCK})(?= ,| and| then| \.|$)"
 )
 
 
@@ -329,11 +338,19 @@ _HOPE = re.compile(
     r"|hopefully|i hope|the (?:ideal|best|perfect|dream) (?:outcome|result|scenario|situation"
     r"|ending|end state) (?:is|would be)(?: that| for)?|what (?:i|we) (?:want|need|'d like"
     r"|would like) is(?: that| for)?|all (?:i|we) (?:want|need) is(?: that| for)?"
-    r"|(?:at|in|by) the end(?: of (?:it|this|all this|the day))?(?: ,)?)(?= )"
+    r"|(?:at|in|by) the end(?: of (?:it|this|all this|the day))?(?: ,)?"
+    # "wouldn't it be funny if ...", "how cool would it be if ...", "is there any way ...",
+    # "my kid would be thrilled to see ...", "you know what would make my day ? ..."
+    r"|(?:wouldn't|would|won't) it be (?:so |really |very |just )?(?:funny|fun|cool|great|nice"
+    r"|something|amazing|awesome|lovely|wonderful|hilarious|neat|sweet) if"
+    r"|how (?:cool|great|nice|fun|awesome|amazing|funny|neat) would it be if"
+    r"|is there (?:any|some) way(?: that)?"
+    r"|(?:i|we|(?:my|our) [a-z]+)(?: would|'d) (?:be [a-z]+|love|like|enjoy) to see"
+    r"|(?:you know )?what would (?:really )?make my (?:day|week|year)(?: is)?(?: ,| \.)?)(?= )"
 )
 _HOPED_BLOCKS = re.compile(
     rf"^ (?P<blocks>{_A_BLOCK}(?: and {_A_BLOCK})*) (?:were|was|is|are|would be|could be"
-    r"|will be|got|ended up|end up|would end up|to be|to end up)(?: both| all)?"
+    r"|will be|got|ended up|end up|would end up|could end up|to be|to end up)(?: both| all)?"
     r"(?: (?:sitting|standing|lying|placed|put|kept))? (?=(?:in|into|inside|at|right where) )"
 )
 _HOPED_ROBOT = re.compile(
@@ -477,8 +494,16 @@ _HEDGE = re.compile(
     rf"(?: that)?(?: ,)? (?=(?:{'|'.join(sorted(lx.ASK_VERBS | {'put'}))}) )"
 )
 #: ... or the robot doing something: "ideally you'd pass through yellow first"
+#: what the robot is hoped to have done: "... if you took one step east" (but "visited" and
+#: "went to", which say a room, are :data:`_HOPED_ROBOT`'s)
+_HOPED_PAST = {
+    "took": "take", "moved": "move", "walked": "walk", "stepped": "step", "pushed": "push",
+    "brought": "bring", "carried": "carry", "put": "put", "placed": "put", "dragged": "drag",
+}  # fmt: skip
+_HOPED_DONE = re.compile(rf"^ (?:you|u|the robot) (?P<verb>{'|'.join(_HOPED_PAST)})(?= )")
 _HOPED_DOING = re.compile(
-    rf"^ (?:you'd|you would|u would|the robot would|it would|you will|you'll) "
+    rf"^ (?:you'd|you would|u would|the robot would|it would|you will|you'll|you could"
+    r"|u could|you can|the robot could) "
     rf"(?=(?:{'|'.join(sorted(lx.ASK_VERBS - {'be'}))}) )"
 )
 #: "the chair's place is the blue room", "the basket's home is the green room": put it there
@@ -813,6 +838,9 @@ def _hoped_for(text: str) -> str:
     doing = _HOPED_DOING.match(rest)
     if doing is not None:  # "ideally you'd pass through yellow first ...": pass through it
         return f"{text[: match.start()]} {rest[doing.end() :]}"
+    done = _HOPED_DONE.match(rest)
+    if done is not None:  # "how cool would it be if you took one step east": take it
+        return f"{text[: match.start()]} {_HOPED_PAST[done.group('verb')]}{rest[done.end() :]}"
     robot = _HOPED_ROBOT.match(rest)
     if robot is not None:
         going = "go to" if robot.group("by") else "go"
@@ -865,6 +893,7 @@ def without_pauses(words: Sequence[str]) -> list[str]:
         # "whatever room it's in" chooses a room: no interjection before a room's noun
         # ... nor before what it names: "push whatever is in the magenta room"
         chooses = following in lx.ROOM_NAMES or following in _WHATEVER_NAMES
+        chooses = chooses or following == "you"  # "whatever you do", a saying read later
         if word in lx.HESITATIONS or (word in lx.INTERJECTIONS and not chooses):
             hesitated.add(len(kept))
             continue
@@ -910,11 +939,12 @@ def _begun_again(words: list[str], hesitated: set[int]) -> list[str]:
 
 def said_again(words: list[str]) -> list[str]:
     """``words`` without a direction said alone and then again as a movement of its own:
-    "right , 1 square to the right" is "1 square to the right" (read as two, the robot would
-    go right twice); "left , then 2 steps left" goes on, and stays."""
+    "right , 1 square to the right" and "west . go west 3 steps" are the movement said in
+    full (read as two, the robot would go once more); "left , then 2 steps left" goes on, and
+    stays."""
     for index, word in enumerate(words):
         alone = (index == 0 or words[index - 1] in CLAUSE_MARKS) and word in lx.HEADING
-        if not alone or words[index + 1 : index + 2] != [","]:
+        if not alone or words[index + 1 : index + 2] not in ([","], ["."]):
             continue
         clause = list(itertools.takewhile(lambda w: w not in CLAUSE_MARKS, words[index + 2 :]))
         counted = any(w.isdigit() or w in STEP_NOUN_FORMS for w in clause)
@@ -975,6 +1005,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _OF_THE_MAP.sub(lambda m: f"the room at the {m.group('side')}", text)
     text = _ON_THE_MAP.sub("", text)
     text = rooms_counted(_GO_ON.sub(lambda m: m.group("verb"), text))
+    text = _GO_AT.sub("go to ", text)
     text = _SOME_BLOCK.sub(_the_block_meant, text)
     text = _COURTESY.sub("", _hoped_for(text))
     text = _WHICH_ASIDE.sub("", text)

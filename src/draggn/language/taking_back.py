@@ -27,12 +27,22 @@ CLAUSE_OPENERS = frozenset({",", ".", "then", "and"})
 #: "no wait , i meant"); after a comma or a sentence's end, or, for a mark of several words,
 #: after nothing ("the magenta room no wait , the red room")
 _MARKS = sorted(lx.SELF_CORRECTIONS, key=len, reverse=True)
+#: one-word marks that take nothing back at the very start ("no , go to red" may refuse)
+_OPENING_WORDS = frozenset({"actually", "oops", "whoops", "sorry"})
 _MARK = "|".join(r"(?: ,)? ".join(map(re.escape, m.split(" "))) for m in _MARKS)
 _CORRECTION_MARK = re.compile(
     rf"(?P<end> ,| \.)?(?P<marks> (?:{_MARK})(?:(?: ,)? (?:{_MARK}))*)(?: ,)?"
     # ("... to blue , no sorry , to green": the "to" said again goes with what it took back)
     r"(?: (?:to|into)(?= (?:the )?[a-z]+(?: room)?(?: |$)))?"
     r" (?P<meant>(?:the )?[a-z]+(?: (?:room|1|one))?|\d+)(?= |$)"
+)
+
+
+#: a mark that would take back what was said, with nothing said before it: "(oops ,) i meant
+#: west . go west 3 steps"; it takes nothing back, and goes
+_OPENING_MARK = re.compile(
+    rf"^(?:(?:{'|'.join(re.escape(m) for m in _MARKS if ' ' in m or m in _OPENING_WORDS)})"
+    r"(?: ,)? )+"
 )
 
 
@@ -48,6 +58,10 @@ def taking_back(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
       green room" is "just go to the green room".
     """
     text = " ".join(words)
+    opening = _OPENING_MARK.match(text)
+    if opening is not None:  # "i meant west . go west 3 steps": nothing said before it
+        text = text[opening.end() :]
+        words = text.split(" ")
     for match in _CORRECTION_MARK.finditer(text):
         cut_off = text[: match.start()].endswith((" to", " into", " the"))  # "to , actually"
         if match.group("end") is None and " " not in match.group("marks").strip() and not cut_off:

@@ -524,6 +524,26 @@ def _no_room_for_the_block_problem(reading: Reading) -> str | None:
     )
 
 
+#: a block asked to be moved and not to be touched: "move the chair to blue but don't touch
+#: the chair"
+_MOVED_AND_NOT = re.compile(
+    r"\b(?:move|take|put|push|bring|carry|shove|drag) (?:the |that )?(?:[a-z]+ )?"
+    rf"(?P<shape>{_BLOCK_NOUNS})\b[^.]*?\b(?:don't|dont|do not|never|without) "
+    r"(?:touch|move|push|shove|disturb)(?:ing)? (?:the |that )?(?:[a-z]+ )?(?P=shape)\b"
+)
+
+
+def _moved_and_not_problem(text: str) -> str | None:
+    """One block asked to be moved and to be left untouched: whichever the robot did would
+    go against the other."""
+    if (match := _MOVED_AND_NOT.search(text.lower())) is None:
+        return None
+    return (
+        f"not sure what to do: '{match.group(0)}' asks both to move the {match.group('shape')} "
+        "and not to touch it; say which"
+    )
+
+
 def _diagonal_problem(text: str) -> str | None:
     """A step between two compass ways, which the robot cannot take: it steps north,
     south, east or west; which of the two first, and how many of each, is the user's to
@@ -740,6 +760,7 @@ def understand(
             or turn_problem(reading.read_words)
             or _diagonal_problem(text)
             or _no_room_for_the_block_problem(reading)
+            or _moved_and_not_problem(text)
             or _unknown_words_problem(reading, model.vocabulary)
             or _mostly_unknown_problem(reading)
             or _two_rooms_at_once_problem(reading)
