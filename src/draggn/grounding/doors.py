@@ -20,7 +20,7 @@ from collections.abc import Sequence
 
 from draggn.grounding.mentions import named_block
 from draggn.grounding.positions import room_named
-from draggn.language.lexicon import COLOR_NAMES, SHAPE_NAMES
+from draggn.language.lexicon import COLOR_NAMES, SHAPE_NAMES, SIDE_WORDS
 from draggn.language.normalize import phrase_alternation
 from draggn.language.spelling import Correction
 from draggn.world.objects import Cell, Room
@@ -28,12 +28,11 @@ from draggn.world.state import State
 
 _COLORS = phrase_alternation(COLOR_NAMES)
 #: the side of a room a door is in, by the words for it
+#: (the lexicon's sides of a map, and a hand's: "the right-hand door")
 _SIDES = {
-    **dict.fromkeys(("bottom", "lower", "south", "southern", "down"), "bottom"),
-    **dict.fromkeys(("top", "upper", "north", "northern", "up"), "top"),
-    **dict.fromkeys(("left", "west", "western", "left-hand", "left hand"), "left"),
-    **dict.fromkeys(("right", "east", "eastern", "right-hand", "right hand"), "right"),
-}
+    **{w: sides[0] for w, sides in SIDE_WORDS.items() if len(sides) == 1 and sides != ("middle",)},
+    "down": "bottom", "up": "top", "left hand": "left", "right hand": "right",
+}  # fmt: skip
 _SIDE = phrase_alternation(_SIDES)
 _DOOR = r"(?:door|doorway|exit|opening)"
 #: the room a door belongs to: the robot's, or one named by its colour

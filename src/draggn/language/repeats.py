@@ -83,7 +83,7 @@ def said_in_full(text: str) -> str:
     return text
 
 
-def _last_movement(before: str) -> tuple[str, int] | None:
+def last_movement(before: str) -> tuple[str, int] | None:
     """The way and the steps of one doing of the last movement in ``before``: "south 2
     times" was two doings of one step, "west 2 steps" one of two; ``None`` if none."""
     words = before.split()
@@ -100,7 +100,7 @@ def _last_movement(before: str) -> tuple[str, int] | None:
 def _more_times(match: re.Match[str], text: str) -> str:
     """What :data:`_AGAIN` and :data:`_MORE_TIMES` stand for: the movement before said again,
     as many more times as they say; as typed if no movement comes before."""
-    movement = _last_movement(text[: match.start()])
+    movement = last_movement(text[: match.start()])
     if movement is None:
         return match.group(0)
     said = match.groupdict().get("count")
@@ -112,7 +112,7 @@ def _more_times(match: re.Match[str], text: str) -> str:
 def _undone(match: re.Match[str], text: str) -> str:
     """The last movement before the match, the other way: "go east 2 , then undo that" goes
     back west 2; as typed if no movement comes before."""
-    movement = _last_movement(text[: match.start()])
+    movement = last_movement(text[: match.start()])
     if movement is None:
         return match.group(0)
     way, steps = movement

@@ -22,7 +22,7 @@ from draggn.language import lexicon as lx
 from draggn.language.anchors import STEP_NOUN_FORMS, says_where
 from draggn.language.normalize import phrase_alternation
 from draggn.language.own_sides import from_the_side_faced
-from draggn.language.repeats import said_in_full
+from draggn.language.repeats import last_movement, said_in_full
 from draggn.language.rooms_over import rooms_counted
 from draggn.language.taking_back import CLAUSE_OPENERS
 
@@ -746,11 +746,11 @@ def _in_english_order(text: str) -> str:
     return _PUT_LAST.sub(lambda m: f" {m.group('verb')} {m.group('what')}", text)
 
 
-def _way_before(text: str) -> str | None:
-    """The last direction word of ``text``, if any ("south" in "2 steps south , then 3
-    more")."""
-    ways = [word for word in text.split() if word in lx.HEADING]
-    return ways[-1] if ways else None
+def _way_before(text: str, typed: str) -> str:
+    """The way of the last movement of ``text`` ("south" in "2 steps south , then 3 more
+    the same way"); ``typed`` where there is none."""
+    movement = last_movement(text)
+    return typed if movement is None else movement[0]
 
 
 def _on_the_way(match: re.Match[str]) -> str:
@@ -1076,7 +1076,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _CONTRAST.sub("", text)
     text = _NOT_THAT_WAY.sub("", text)
     text = _SAID_EXACTLY.sub("", text)
-    text = _SAME_WAY.sub(lambda m: _way_before(text[: m.start()]) or m.group(0), text)
+    text = _SAME_WAY.sub(lambda m: _way_before(text[: m.start()], m.group(0)), text)
     text = _TWO_BARE.sub(
         lambda m: f" put the {m.group('first')} and the {m.group('second')} into ", text
     )
