@@ -213,7 +213,9 @@ def test_every_item_of_a_numbered_list_is_kept_in_its_order(items: list[str]) ->
     ("typed", "normal"),
     [
         ("[ ] visit red [ ] visit green", "visit red , then visit green"),
-        ("- [x] go up 1 - [ ] go left 2", "go up 1 , then go left 2"),
+        # a tick may mark what is done or what is chosen: a choice, which the robot asks about
+        ("- [x] go up 1 - [ ] go left 2", "go up 1 or go left 2"),
+        ("- [x] go up 1 - [x] go left 2", "go up 1 , then go left 2"),
         ("TODO: [ ] robot in red [ ] chair in yellow", "robot in red , then chair in yellow"),
         ("steps: west, south", "west , south"),
         ("Plan: go to the red room", "go to the red room"),

@@ -127,8 +127,8 @@ _BESIDE_NOT = (
 _NEXT_TO = re.compile(
     rf"\bthe {_ROOM} {_ALONG}{_CLOSE}"
     rf"(?:(?:(?:to|on) the )?(?:(?P<beside>{_BESIDE})(?: side)?(?: of| from| to)?|next to|beside"
-    r"|(?P<diagonal>diagonal(?:ly)? (?:across|opposite)(?: from| to| of)?"
-    r"|(?:across|opposite) diagonally(?: from| to)?))"
+    r"|(?P<diagonal>diagonal(?:l?y)? (?:across|opposite)(?: from| to| of)?"
+    r"|(?:across|opposite) diagonall?y(?: from| to)?))"
     rf" {_REFERENCE}|(?:to|on) your (?P<yours>{_BESIDE})(?: side| hand side)?"
     rf"|(?:to|on) its (?P<its>{_BESIDE})(?: side| hand side)?){_BESIDE_ROW}{_BESIDE_NOT}(?=$| )"
 )

@@ -382,7 +382,7 @@ BESIDE_WORDS: dict[str, str] = {
 #: *done* there" is no "one", "you can *rest* in the green room" no "west"
 NEVER_SLIPS: frozenset[str] = frozenset(
     {"done", "rest", "resting", "gone", "none", "lone", "lift", "lifts", "forth", "hand",
-     "sake",
+     "sake", "hero", "hover",
      # a programmer's names of what goes where ("src" is no "sec")
      "src", "tgt"}
 )  # fmt: skip
@@ -407,7 +407,7 @@ GOING_VERBS: frozenset[str] = frozenset(
         "creep", "roam", "trek", "journey", "pootle", "toddle", "waddle", "bolt", "scuttle",
         "hike", "navigate", "relocate", "advance", "went", "gone", "goes", "walked", "finish",
         "hit", "tp", "teleport", "warp", "popping", "scooting", "hopping", "zipping",
-        "nipping", "dashing", "strolling", "wandering",
+        "nipping", "dashing", "strolling", "wandering", "heads",
     }
 )  # fmt: skip
 #: verbs of moving a block the models may not know ("convey the basket to ...", "wheel the
@@ -419,6 +419,16 @@ MOVING_VERBS: frozenset[str] = frozenset(
         "transfer", "tow", "roll", "nudge", "shunt", "heave",
     }
 )  # fmt: skip
+#: colours as screens code them (red, green, blue from 0 to 255), by the word for each:
+#: "#00ff00" and "rgb(0, 0, 255)" are read as the word of the code nearest, and that word as
+#: any other ("orange" is a shade of red, "cyan" no colour of Cleanup World)
+COLOR_CODES: dict[str, tuple[tuple[int, int, int], ...]] = {
+    "red": ((255, 0, 0),), "green": ((0, 255, 0), (0, 128, 0)), "blue": ((0, 0, 255),),
+    "yellow": ((255, 255, 0),), "magenta": ((255, 0, 255),), "purple": ((128, 0, 128),),
+    "orange": ((255, 165, 0),), "pink": ((255, 192, 203),), "cyan": ((0, 255, 255),),
+    "black": ((0, 0, 0),), "white": ((255, 255, 255),), "grey": ((128, 128, 128),),
+    "brown": ((150, 75, 0),),
+}  # fmt: skip
 #: colour words of no Cleanup World colour: a room called by one is a room the world lacks
 #: ("the black room"), never a slip of a keyword ("black" is not "back")
 OTHER_COLOR_WORDS: frozenset[str] = frozenset(
@@ -490,6 +500,7 @@ UNABLE_VERBS: dict[str, str] = {
     # ("eat" is left out: a slip of "east" far more often than asked of a robot)
     **dict.fromkeys(("juggle", "drink", "sleep", "feed", "water"), "do that"),
     **dict.fromkeys(("write", "draw", "photograph", "film", "record"), "do that"),
+    **dict.fromkeys(("swipe", "scroll", "pinch"), "use a screen"),
 }
 #: ... and by a verb with the word after it, where the verb alone asks for something the
 #: robot does ("take a picture" is no errand with a block, "turn on the lights" no turn,
@@ -733,17 +744,18 @@ OBJECT_EMOJI: dict[str, str] = {
 COLOR_WORDS: dict[Color, Bank] = {
     Color.RED: (
         ("red", 10.0), ("pink", 2.5), ("orange", 0.3), ("peach", 0.1), ("maroon", 0.05),
-        *_shades("scarlet", "crimson", "ruby", "vermilion", "vermillion", "cherry", "burgundy"),
+        *_shades("scarlet", "crimson", "ruby", "vermilion", "vermillion", "cherry", "burgundy",
+                 "reddish"),
         *_foreign("rojo", "roja", "rouge", "rosso", "rossa", "rot", "rote"),
     ),
     Color.GREEN: (
         ("green", 10.0), ("lime", 0.05), ("light green", 0.05),
-        *_shades("emerald", "jade", "verdant", "olive", "mint"),
+        *_shades("emerald", "jade", "verdant", "olive", "mint", "greenish"),
         *_foreign("verde", "vert", "verte", "grün", "gruen", "grun"),
     ),
     Color.BLUE: (
         ("blue", 10.0), ("purple", 1.5), ("violet", 0.2), ("navy", 0.05),
-        *_shades("sapphire", "cobalt", "cerulean", "azure"),
+        *_shades("sapphire", "cobalt", "cerulean", "azure", "bluish", "blueish"),
         *_foreign("azul", "bleu", "bleue", "blau"),
     ),
     Color.MAGENTA: (
@@ -752,7 +764,7 @@ COLOR_WORDS: dict[Color, Bank] = {
     ),
     Color.YELLOW: (
         ("yellow", 10.0), ("gold", 0.3), ("orange", 0.3), ("golden", 0.1),
-        *_shades("lemon", "mustard", "amber", "canary"),
+        *_shades("lemon", "mustard", "amber", "canary", "yellowish"),
         *_foreign("amarillo", "amarilla", "jaune", "gelb", "giallo", "gialla"),
     ),
 }  # fmt: skip
@@ -1045,6 +1057,13 @@ SAYINGS: dict[str, str] = {
     "for heaven's sake": "", "for god's sake": "", "for goodness sake": "",
     "for goodness' sake": "", "for pete's sake": "", "for crying out loud": "",
     "son of a": "", "achievement unlocked": "",
+    # a screen's gestures, said of a room
+    "double click on": "go to", "double click": "go to", "hover over": "go to",
+    "and click it": "", "and click on it": "", "then click it": "",
+    # a sequence said so: "first go to green , after that red , and after that yellow"
+    "and after that": "and then", ", after that": ", then",
+    # a story's names for the robot
+    "our hero": "you", "our robot": "you", "our little robot": "you",
 }  # fmt: skip
 #: sayings that sound like going somewhere but ask for nothing the robot does: the robot
 #: says so rather than reading a way or a room in them ("paint the town red" is no red room)

@@ -47,6 +47,7 @@ from collections.abc import Callable, Iterable, Sequence
 from draggn.language.english import english_count
 from draggn.language.lexicon import (
     ABBREVIATIONS,
+    COLOR_CODES,
     COLOR_NAMES,
     HEADING,
     NEGATION_STEMS,
@@ -63,6 +64,8 @@ AND_SYMBOLS = frozenset("&+")
 #: Unicode categories dropped outright: symbols (emoji, arrows, math, currency, modifiers),
 #: control, format, private-use and unassigned characters
 _DROPPED_CATEGORIES = frozenset({"So", "Sm", "Sc", "Sk", "Cc", "Cf", "Co", "Cn", "Cs"})
+#: symbols that part the words on either side, as a space does
+_WORD_PARTING_SYMBOLS = frozenset("=|~^<>")
 _APOSTROPHES = frozenset("'’`´")
 
 _BOUNDARY_RUN = re.compile(r"[,.](?:\s*[,.])*")
@@ -81,6 +84,17 @@ _COUNTED = {
     "half a dozen": "six", "a half dozen": "six", "a dozen": "twelve",
 }  # fmt: skip
 _A_GROUP = re.compile(rf"\b(?:{'|'.join(sorted(_COUNTED, key=len, reverse=True))})\b")
+#: a colour as a screen codes it: "#00ff00", "#f00", "0x00FF00", "rgb(255, 0, 0)"
+_COLOR_CODE = re.compile(
+    r"(?:#|\b0x)(?P<hex>[0-9a-f]{6}|[0-9a-f]{3})\b"
+    r"|\brgb\s*\(\s*(?P<r>\d{1,3})\s*,\s*(?P<g>\d{1,3})\s*,\s*(?P<b>\d{1,3})\s*\)"
+)
+#: how far (in the 0-255 cube) a code may lie from a colour's to be read as it
+_NEAR_A_COLOR = 128
+#: faces and hearts typed in characters: "<3", ":)", ":-(", ";p", "xd", "^_^", "t_t", "-_-"
+_EMOTICON = re.compile(
+    r"(?<!\S)(?:<3+|</3|[:;=][-'o^]?[()\[\]dpo3/|*]+|xd+|\^_*\^|t_t|o_o|-_-|:3)(?!\S)"
+)
 #: a word censored with stars, as people type an oath: "(the) h*ll", "f***ing", "b****" (not the
 #: stars of markdown's emphasis, "*red*", "**red room**")
 _CENSORED = re.compile(r"(?:\bthe )?\b(?:[a-z]+\*+[a-z]+|[a-z]\*{2,})(?![a-z*])")
@@ -151,9 +165,26 @@ _SPLIT_NEGATION = re.compile(rf"\b({'|'.join(NEGATION_STEMS)})n t\b")
 #: room", "1/ south 2/ south", "(a) ... (b) ...", "step 1 - ... step 2 - ...", "step one:"
 _ITEM_NUMBERS = {w: str(v) for v, w in enumerate(["zero", "one", "two", "three", "four", "five"])}
 _ITEM_LETTERS = {letter: str(v) for v, letter in enumerate("abcdef", start=1)}
+#: ... and by ordinals: "first south , second east", "1st : north 2nd : south", "one - east ,
+#: two - north" (a word ordinal only after a mark or before one: "the second room" is none)
+_ORDINALS = {
+    word: str(place)
+    for place, words in enumerate(
+        [("first", "firstly", "1st"), ("second", "secondly", "2nd"), ("third", "thirdly", "3rd"),
+         ("fourth", "fourthly", "4th"), ("fifth", "fifthly", "5th"), ("sixth", "6th")],
+        start=1,
+    )
+    for word in words
+}  # fmt: skip
+_ITEM_NUMBERS.update(_ORDINALS)
 _ITEM = re.compile(
     r"(?<![^\s,;:>(])(?:\((?P<bracketed>[1-9]|[a-f])\)|(?P<numbered>[1-9]) ?[-).:/]"
-    r"|(?P<lettered>[a-f])\)|step (?P<step>[1-9]|one|two|three|four|five) ?[-).:]?)(?=\s)"
+    r"|(?P<lettered>[a-f])\)|step (?P<step>[1-9]|one|two|three|four|five) ?[-).:]?"
+    r"|(?P<spelled>one|two|three|four|five) [-:]"
+    r"|(?P<numeral>1st|2nd|3rd|4th|5th|6th) ?:?"
+    r"|(?:^|(?<=[,.;] ))(?P<ordinal>first|second|third|fourth|fifth|sixth|firstly|secondly"
+    r"|thirdly|fourthly|fifthly) ?[:,-]?"
+    r"|(?P<ordinal_marked>first|second|third|fourth|fifth|sixth) ?:)(?=\s)"
 )
 
 
@@ -167,7 +198,7 @@ def normalize_text(text: str) -> str:
     """
     text = _respaced(_in_latin_letters(unicodedata.normalize("NFKC", text).lower()))
     text = _SPOKEN_MARK.sub(lambda m: f" {_SPOKEN_MARKS[m.group('mark')]} ", text)
-    text = _CENSORED.sub(" ", text)
+    text = _CENSORED.sub(" ", _EMOTICON.sub(" ", _COLOR_CODE.sub(_color_of_code, text)))
     text = _HEADING.sub("", _checklist(_NUMBER_IN_BRACKETS.sub(r"\1", text)))
     text = _without_asides(text)
     text = _list_items(text)
@@ -212,6 +243,24 @@ _LOOKALIKES = str.maketrans(
     "aeopcyxijsdgoaikvpty",
 )
 _MIXED_WORD = re.compile(r"\w*[a-z]\w*")
+
+
+def _color_of_code(match: re.Match[str]) -> str:
+    """The colour word a colour code is nearest to (" green " for "#00ff00", " cyan " for
+    "#00ffff"), or a space where it is near none."""
+    if match.group("hex"):
+        code = match.group("hex")
+        if len(code) == 3:
+            code = "".join(c * 2 for c in code)
+        rgb = tuple(int(code[i : i + 2], 16) for i in (0, 2, 4))
+    else:
+        rgb = tuple(min(255, int(match.group(c))) for c in "rgb")
+    distance, word = min(
+        (sum((a - b) ** 2 for a, b in zip(rgb, code, strict=True)) ** 0.5, word)
+        for word, codes in COLOR_CODES.items()
+        for code in codes
+    )
+    return f" {word} " if distance <= _NEAR_A_COLOR else " "
 
 
 def _in_latin_letters(text: str) -> str:
@@ -269,6 +318,7 @@ _HEADING = re.compile(
     r"|goals?|objectives?|mission|orders?|commands?|checklist|list|request|seq|sequence)"
     r"\s*:\s*"
 )
+_TICK = re.compile(r"[x✓✔☑✅]")
 #: the boxes of a checklist typed in one line: "[ ] robot in red [ ] chair in yellow"
 _CHECKBOX = re.compile(r"(?:^|\s)-?\s*\[\s*[x✓✔]?\s*\]\s*|[☐☑✅]\s*")
 
@@ -289,6 +339,10 @@ _DASHED = re.compile(
     r"|i think|i guess|i believe)\b[^-\u2013\u2014]*?)\s+[-\u2013\u2014]\s+"
 )
 _TAKING_BACK = re.compile(r"^\s*(?:no|sorry|actually|i mean|wait|or rather|make that|oops)\b")
+#: an aside that says the colour of a room just named, or names a room: "the sky room (blue,
+#: where you are now)", "where it's warm (the red room)" (not a block's: "the backpack (the
+#: blue one)")
+_NAMING_A_COLOR = re.compile(rf"^\s*(?:the )?(?:{'|'.join(sorted(COLOR_NAMES))})\b")
 #: a ">" between words, as a route is noted: "blue > green > red"
 _GREATER = re.compile(r"(?<=\w)\s*>\s*(?=\w)")
 #: a route of the letters U, D, L, R ("R D", "DDDLLLL", "d l l"): with an L, an R or a U,
@@ -299,10 +353,19 @@ _UDLR = {"u": "up", "d": "down", "l": "left", "r": "right"}
 
 def _without_asides(text: str) -> str:
     """``text`` without its asides (:data:`_BRACKETED`, :data:`_DASHED`), but for those that
-    take something back."""
+    take something back, and those that say a colour, which are said as an apposition
+    ("the sky room (blue)" is "the sky room , blue ,")."""
 
     def aside(match: re.Match[str]) -> str:
-        return match.group(0) if _TAKING_BACK.match(match.group(1)) else " "
+        if _TAKING_BACK.match(match.group(1)):
+            return match.group(0)
+        before = text[: match.start()].split()[-1:]
+        of_a_room = ROOM_NAMES.intersection(match.group(1).split()) or ROOM_NAMES.intersection(
+            before
+        )
+        if _NAMING_A_COLOR.match(match.group(1)) and of_a_room:  # "where it's warm (the red room)"
+            return f" , {match.group(1)} , "
+        return " "
 
     return _DASHED.sub(aside, _BRACKETED.sub(aside, text))
 
@@ -319,10 +382,15 @@ def _udlr(text: str) -> str:
 
 def _checklist(text: str) -> str:
     """A checklist typed in one line read as its items one after the other: "[ ] visit red
-    [ ] visit green" is "visit red , then visit green"."""
+    [ ] visit green" is "visit red , then visit green". Where some boxes are ticked and some
+    not ("[x] go to magenta [ ] go to red"), a tick may mark what is done or what is chosen:
+    the items are read as a choice ("... or ..."), which the robot asks about."""
     boxes = list(_CHECKBOX.finditer(text))
     if len(boxes) < 2:
         return _CHECKBOX.sub(" ", text)
+    ticked = {bool(_TICK.search(box.group(0))) for box in boxes}
+    if len(ticked) == 2:
+        return _in_turn(text, boxes, lambda i, _: " " if not i else " or ")
     return _in_turn(text, boxes, lambda i, _: " " if not i else None)
 
 
@@ -452,6 +520,8 @@ def _replacement(text: str, index: int) -> str:
         return "'" if inside_word else " "
     if character in AND_SYMBOLS:
         return " and "
+    if character in _WORD_PARTING_SYMBOLS:  # "destination=green" is two words
+        return " "
     if character in CLAUSE_MARKS:
         return " . " if character in SENTENCE_ENDS else " , "
     category = unicodedata.category(character)

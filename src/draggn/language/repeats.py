@@ -60,6 +60,17 @@ _WHOLE_AGAIN = re.compile(
     r"|do (?:the whole thing|everything|all of (?:that|it)|all that|it all|that whole \w+"
     r"|the whole \w+)(?: all)? (?P<times>again|twice|thrice|\d+ times))(?= ,| \.|$)"
 )
+#: a way said as the opposite of another: "go the opposite of north , 2 steps"
+_OPPOSITE_OF = re.compile(
+    rf"(?<= )(?:the )?(?:opposite|reverse) (?:of|to|from) (?P<way>{_WAYS})(?: way| direction)?"
+    r"(?= |$)"
+)
+#: the way opposite the last movement's: "go west 1 , then the other way 1", "go south 2
+#: then reverse 1"
+_OTHER_WAY = re.compile(
+    r"(?<= )(?:(?:go |move |walk |step )?(?:the )?(?:other|opposite|reverse) (?:way|direction)"
+    r"|reverse(?= \d| ,| \.|$))(?= |$)"
+)
 #: the last movement undone: "go east , then undo that by going back the same way"
 _UNDONE = re.compile(
     rf"{_JOINED} (?:undo (?:that|it|the last (?:step|move|1))|take (?:that|it) back)"
@@ -75,6 +86,8 @@ def said_in_full(text: str) -> str:
     text = _MORE_THAT_WAY.sub(lambda m: f"{m.group('count')} ", text)
     text = _WHOLE_AGAIN.sub(lambda m: _all_again(m, text), text)
     text = _UNDONE.sub(lambda m: _undone(m, text), text)
+    text = _OPPOSITE_OF.sub(lambda m: _opposite(m.group("way")) or m.group(0), text)
+    text = _OTHER_WAY.sub(lambda m: _other_way(m, text), text)
     text = _MORE_TIMES.sub(lambda m: _more_times(m, text), text)
     text = _AGAIN.sub(lambda m: _more_times(m, text), text)
     text = _SCALED.sub(lambda m: _scaled(m, text), text)
@@ -120,6 +133,19 @@ def _undone(match: re.Match[str], text: str) -> str:
     if direction is None:
         return match.group(0)
     return f" , then {direction.opposite.name.lower()} {steps}"
+
+
+def _opposite(way: str) -> str | None:
+    """The compass word of the way opposite ``way`` ("south" for "up")."""
+    direction = lx.HEADING[way].direction
+    return None if direction is None else direction.opposite.name.lower()
+
+
+def _other_way(match: re.Match[str], text: str) -> str:
+    """The way opposite the last movement's before the match; as typed if there is none."""
+    movement = last_movement(text[: match.start()])
+    way = None if movement is None else _opposite(movement[0])
+    return match.group(0) if way is None else f"go {way}"
 
 
 def _all_again(match: re.Match[str], text: str) -> str:

@@ -72,6 +72,60 @@ _SIGN_OFF = re.compile(
 )
 
 
+#: a form's fields, by what they say: where to, what, and who (the robot, who needs no word)
+_FORM_KEYS = {
+    **dict.fromkeys(("destination", "where", "target", "goal", "dropoff"), "where"),
+    **dict.fromkeys(("object", "item", "block", "thing", "what", "package", "cargo"), "what"),
+    **dict.fromkeys(("who", "agent", "actor", "robot"), "who"),
+}  # fmt: skip
+_FORM_FIELD = re.compile(
+    rf"^(?P<key>{'|'.join(_FORM_KEYS)})(?: ,)? "
+    # (a value, not a question: "where is the basket" asks where it is)
+    r"(?!(?:is|are|was|were|does|do|did|can|could|should|would|will|has|have|'s)\b)"
+    r"(?P<value>[a-z']+(?: [a-z']+){0,2})$"  # a name of a few words: "the green room"
+)
+
+
+def _as_form(text: str) -> str:
+    """ "destination green , object bag" is "take the bag to green", "who you . where red"
+    "go to red": a command that is nothing but a form's fields, one of them where to."""
+    fields: dict[str, str] = {}
+    parts = [part.strip() for part in re.split(r" [,.] ", text.strip())]
+    while parts:
+        part = parts.pop(0)
+        if part in _FORM_KEYS and parts:  # "where , red": the key's mark parted it
+            part = f"{part} {parts.pop(0)}"
+        match = _FORM_FIELD.match(part)
+        if match is None or _FORM_KEYS[match.group("key")] in fields:
+            return text
+        fields[_FORM_KEYS[match.group("key")]] = match.group("value")
+    if "where" not in fields:
+        return text
+    where = fields["where"]
+    if "what" in fields:
+        block = fields["what"].removeprefix("the ")
+        return f" take the {block} to {where}"
+    return f" go to {where}"
+
+
+#: a question asked and answered in the command: "q : where does the chair go ? a : blue"
+_ANSWERED = re.compile(
+    r"^ q(?: ,)? where (?:does|should|do|will|must) (?P<who>(?:the )?[a-z]+|you|i)"
+    r" (?:go|be|end up) \. a(?: ,)? (?P<answer>[a-z' ]+)$"
+)
+
+
+def _answered(text: str) -> str:
+    """ "q : where does the chair go ? a : blue" is "take the chair to blue"."""
+    match = _ANSWERED.match(text)
+    if match is None:
+        return text
+    who, answer = match.group("who"), match.group("answer")
+    if who in ("you", "i"):
+        return f" go to {answer}"
+    return f" take the {who.removeprefix('the ')} to {answer}"
+
+
 def _without_sign_off(text: str) -> str:
     """``text`` without a letter's closing at its end and the name signed after it (a name
     of no more than three words, none of which names a way, a room or a block)."""
@@ -128,6 +182,15 @@ _ON_A_ROOM = re.compile(
     rf"(?<= )(?<! check )on (?=(?:the )?(?:{phrase_alternation(lx.COLOR_NAMES)}) room\b)"
 )
 _COLORS = phrase_alternation(lx.COLOR_NAMES)
+#: a place named by what it is like, then by its colour: "the room nobody likes , the green
+#: one", "the sky room , blue", "where it's warm , the red room": the colour names it
+_NOT_A_COLOR = rf"(?!(?:{_COLORS}|to|into|in|onto|the|and|then)\b)[a-z']+"
+_NAMED_AFTER = re.compile(
+    rf"(?<= )(?P<to>(?:to|into|in) )?(?:(?:the|a) (?:{_NOT_A_COLOR} ){{0,4}}?(?:room|1|one|place"
+    rf"|spot)(?: (?:{_NOT_A_COLOR}|the|in|of|on|at)){{0,6}}"
+    rf"|(?P<where>where)(?: {_NOT_A_COLOR}){{1,5}}) , (?:the )?"
+    rf"(?P<color>{_COLORS})(?: room| 1| one)?(?= ,| \.|$)"
+)
 #: "go at" a room, as a learner or a translation says "go to": "going at the magenta room"
 _GO_AT = re.compile(rf"(?<= )(?:go|going|goes) at (?=(?:the )?(?:{_COLORS})(?: room)?\b)")
 _ANY_COLOR = re.compile(rf"\b(?:{_COLORS})\b")
@@ -1000,12 +1063,18 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     texted = [lx.TEXTED.get(word, word) for word in without_pauses(words)]
     text = _DONT_FORGET.sub("", " " + " ".join(texted))
     text = _ABOUT_INSTRUCTIONS.sub("", _ROLE_LABEL.sub("", text))
-    text = _without_sign_off(text)
+    text = _without_sign_off(_as_form(_answered(text)))
     text = from_the_side_faced(text)
     text = _OF_THE_MAP.sub(lambda m: f"the room at the {m.group('side')}", text)
     text = _ON_THE_MAP.sub("", text)
     text = rooms_counted(_GO_ON.sub(lambda m: m.group("verb"), text))
     text = _GO_AT.sub("go to ", text)
+    text = _NAMED_AFTER.sub(
+        lambda m: (
+            f"{m.group('to') or ('to ' if m.group('where') else '')}the {m.group('color')} room"
+        ),
+        text,
+    )
     text = _SOME_BLOCK.sub(_the_block_meant, text)
     text = _COURTESY.sub("", _hoped_for(text))
     text = _WHICH_ASIDE.sub("", text)

@@ -30,6 +30,7 @@ from dataclasses import dataclass, replace
 
 from draggn.constants import Color
 from draggn.errors import GroundingError
+from draggn.grounding.cells import cell_problem, resolve_cells
 from draggn.grounding.conditions import check_condition
 from draggn.grounding.distances import resolve_distances, unresolved_distances
 from draggn.grounding.doors import resolve_doors
@@ -157,7 +158,10 @@ def read_command(model: GroundingModel, text: str, state: State | None = None) -
     in ``state``."""
     if state is None:
         return read(model, text)
+    text, cells = resolve_cells(text, state)
     reading = read(model, text, world_words(state))
+    if cells:
+        reading = replace(reading, corrections=(*cells, *reading.corrections))
     condition = check_condition(reading.read_words, state)
     if condition is not None and condition.request is not None:
         asked = Correction(" ".join(reading.read_words), " ".join(condition.request))
@@ -414,6 +418,20 @@ _NO_COUNT_OF_STEPS = (
         _IN_THE_PAST,
         "not a command: '{said}' is in the past, and the robot can only do something now "
         "(e.g. 'go to the red room')",
+    ),
+    (
+        # (of ways: "anywhere but the red room" is the other room, where there is one)
+        re.compile(
+            r"\b(?:anywhere|any way|any direction|somewhere) (?:but|except|other than) "
+            r"(?:the )?(?:north|south|east|west|up|down|left|right)\b"
+        ),
+        "not sure where: '{said}' leaves every other way open (say which, e.g. 'go south 2 "
+        "steps' or 'go to the red room')",
+    ),
+    (
+        re.compile(r"\bthe opposite (?:room|1|one)\b(?! (?:of|from|to)\b)"),
+        "not sure which room: '{said}' says opposite to nothing (say which, e.g. 'the room "
+        "opposite the red room', or its colour)",
     ),
     (
         _BEFORE_THIS,
@@ -750,6 +768,7 @@ def understand(
         reading = read_command(model, text, state)
         problem = (
             _question_problem(text, reading)
+            or (cell_problem(text, state) if state is not None else None)
             or _idle_saying_problem(text)
             or _telling_problem(reading)
             or _condition_problem(reading, state)
