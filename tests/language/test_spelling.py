@@ -36,10 +36,12 @@ def test_known_words_are_never_changed(tokens: list[str]) -> None:
 @given(st.lists(st.text(alphabet="abcdefghijklmnopqrstuvwxyz0123456789,", max_size=10)))
 def test_corrections_only_touch_unknown_words(tokens: list[str]) -> None:
     corrected, corrections = CORRECTOR.correct(tokens)
-    assert {c.typed for c in corrections} <= set(tokens) - CORRECTOR.known
+    # (a word heard as two, "the bask it", is corrected as the pair it begins)
+    assert {c.typed.split(" ")[0] for c in corrections} <= set(tokens) - CORRECTOR.known
     for correction in corrections:
         assert all(piece in CORRECTOR.known for piece in correction.read_as.split(" "))
-    unchanged = [t for t in tokens if t not in {c.typed for c in corrections}]
+    touched = {word for c in corrections for word in c.typed.split(" ")}
+    unchanged = [t for t in tokens if t not in touched]
     assert all(t in corrected for t in unchanged)
 
 

@@ -267,6 +267,8 @@ class SpellingCorrector:
         whole = word + following
         if word in self.known or word in self.protected or len(following) > MAX_TAIL:
             return None
+        if len(word) < MIN_LENGTH:  # "p g" is two letters, no "pack" (Hypothesis found it)
+            return None
         kind = COLOR_SENSE if self._sense(after) == ROOM_SENSE else SHAPE_SENSE
         heard = self._sounding(whole, kind)
         # the first word begins the keyword ("bask it", "yell oh"): never "bga to" -> "bucket"

@@ -507,9 +507,10 @@ def _unable_problem(reading: Reading) -> str | None:
     return None
 
 
-#: a floor of a building above or below this one, which the world does not have
+#: a floor of a building above or below this one, which the world does not have (not "the
+#: first floor", which may be this one)
 _ANOTHER_STOREY = re.compile(
-    r"\b(?:(?:the )?(?:first|second|third|2nd|3rd|top|upper|next|lower) (?:floor|storey|story)"
+    r"\b(?:(?:the )?(?:second|third|2nd|3rd|top|upper|next|lower) (?:floor|storey|story)"
     r"|basement|attic|cellar|the stairs|staircase|stairway|elevator)\b"
 )
 
