@@ -13,7 +13,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 from strategies_fuzz import commands
 
-from draggn.models.understanding import MAX_COMMAND_CHARACTERS
+from draggn.models.problems import MAX_COMMAND_CHARACTERS
 from draggn.pipeline import Predictor
 from draggn.pipeline.result import CommandResult
 from draggn.world import State, classic_state, random_world

@@ -6,7 +6,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from draggn.models.understanding import MAX_COMMAND_CHARACTERS
+from draggn.models.problems import MAX_COMMAND_CHARACTERS
 from draggn.pipeline import Predictor
 from draggn.world import classic_state
 

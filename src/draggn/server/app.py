@@ -49,8 +49,8 @@ from pydantic import BaseModel, Field
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from draggn.errors import DraggnError
+from draggn.models.problems import MAX_COMMAND_CHARACTERS
 from draggn.models.storage import training_shortfall
-from draggn.models.understanding import MAX_COMMAND_CHARACTERS
 from draggn.pipeline import Predictor
 from draggn.pipeline.predictor import SERVER_SETTINGS
 from draggn.server.guard import (

@@ -1,0 +1,524 @@
+"""Why a command, read, is not one the robot can carry out: the gates of the one grounding
+path (:mod:`draggn.models.understanding`, step 4).
+
+Each check reads the command as typed or as read (:class:`~draggn.models.reading.Reading`)
+and says, in words a user can act on, why the robot will not move: a question or a
+description rather than a request, a count of no whole steps, something the robot cannot do,
+a place that is no place, words the model does not know. :func:`command_problem` runs them in
+turn; the first that finds something speaks. A command none of them stops goes on to be
+segmented and grounded.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+
+from draggn.grounding.cells import cell_problem
+from draggn.grounding.conditions import check_condition
+from draggn.grounding.facing import turn_problem
+from draggn.grounding.positions import room_named
+from draggn.language import lexicon as lx
+from draggn.language.anchors import STEP_NOUN_FORMS
+from draggn.language.normalize import phrase_alternation
+from draggn.language.requests import asks
+from draggn.language.segmentation import shapes_meant
+from draggn.language.tokenize import Vocabulary
+from draggn.models.reading import Reading
+from draggn.world.state import State
+
+#: commands longer than this are refused rather than read (no command needs a page of text)
+MAX_COMMAND_CHARACTERS = 2000
+
+
+def command_problem(
+    text: str, reading: Reading, state: State | None, vocabulary: Vocabulary
+) -> str | None:
+    """Why the command ``text``, read as ``reading`` in ``state``, is not carried out (the
+    first check that finds a reason), or ``None``."""
+    return (
+        _question_problem(text, reading)
+        or (cell_problem(text, state) if state is not None else None)
+        or _idle_saying_problem(text)
+        or _telling_problem(reading)
+        or _condition_problem(reading, state)
+        or _said_otherwise_problem(reading, state)
+        or _vague_count_problem(reading)
+        or _many_blocks_problem(reading)
+        or _unable_problem(reading)
+        or turn_problem(reading.read_words)
+        or _diagonal_problem(text)
+        or _no_room_for_the_block_problem(reading)
+        or _moved_and_not_problem(text)
+        or _unknown_words_problem(reading, vocabulary)
+        or _mostly_unknown_problem(reading)
+        or _two_rooms_at_once_problem(reading)
+    )
+
+
+def text_problem(text: object) -> str | None:
+    """Why ``text`` cannot be a command at all, or ``None``."""
+    if not isinstance(text, str):
+        return f"a command must be text, got {type(text).__name__}"
+    if not text.strip():
+        return "empty command: say what the robot should do, e.g. 'go to the red room'"
+    if len(text) > MAX_COMMAND_CHARACTERS:
+        return (
+            f"command too long ({len(text)} characters; at most {MAX_COMMAND_CHARACTERS}): "
+            "give one instruction at a time"
+        )
+    return None
+
+
+#: words a question opens with ("what colour is the room you're in?")
+_QUESTION_OPENERS = lx.QUESTION_WORDS | {
+    "when", "is", "are", "am", "was", "were", "do", "does", "did", "has", "have",
+}  # fmt: skip
+
+
+def _question_problem(text: str, reading: Reading) -> str | None:
+    """A question, not a command: one sentence that opens as a question does ("what", "is",
+    "how many") and ends with "?". The robot cannot answer, and whatever room or block the
+    question names is not one to go to. A request asked as a question ("could you go ...?",
+    "how about the green room?", "why don't you ...?") opens with a request frame, which
+    the reading has taken off, and opens with what to do."""
+    words = reading.read_words
+    if not text.rstrip().rstrip("!").endswith("?") and not _asked_without_mark(text, words):
+        return None
+    if not words or "." in words or words[0] not in _QUESTION_OPENERS:
+        return None
+    return (
+        f"not a command: '{text.strip()}' is a question, and the robot only carries out "
+        "instructions (e.g. 'go to the red room')"
+    )
+
+
+#: verbs that follow a question word in a question asked without its "?": "why is the
+#: chair yellow"
+_QUESTION_VERBS = frozenset({"is", "are", "was", "were", "does", "do", "did", "isn't"})
+
+
+def _asked_without_mark(text: str, words: Sequence[str]) -> bool:
+    """Whether ``text`` is a question typed without a "?": it opens with a question word
+    ("why is the chair yellow", "what's in the red room"), asking the robot for nothing."""
+    typed = text.lower().split()
+    if len(typed) < 2:
+        return False
+    first = typed[0].removesuffix("'s")
+    # a question word, with or without its "'s"; or another word's "'s" before a verb
+    opened = first in lx.QUESTION_WORDS or (first != typed[0] and typed[1] in _QUESTION_VERBS)
+    return opened and not asks(words)
+
+
+#: where a verb opens what is asked: the start, or after a clause mark, "and", "then", "to"
+_VERB_OPENERS = frozenset({",", ".", "and", "then", "to", "also", "first", "just", "n't", "not"})
+
+
+#: the openers of a description, as words: :data:`~draggn.language.lexicon.DESCRIPTION_OPENERS`
+_DESCRIPTIONS = tuple(tuple(opener.split(" ")) for opener in lx.DESCRIPTION_OPENERS)
+
+
+_IDLE_SAYING = re.compile(rf"\b(?:{phrase_alternation(lx.IDLE_SAYINGS)})\b")
+
+
+def _idle_saying_problem(text: str) -> str | None:
+    """A saying that sounds like going somewhere (:data:`~draggn.language.lexicon.
+    IDLE_SAYINGS`: "go paint the town red"): read word by word, "town" is "down" and "red" a
+    room, and the robot would go; it asks for nothing the robot does."""
+    if (match := _IDLE_SAYING.search(text.lower())) is None:
+        return None
+    return (
+        f"not a command: '{match.group(0)}' is a saying, and asks for nothing the robot does "
+        "(it goes to rooms, takes steps and moves blocks, e.g. 'go to the red room')"
+    )
+
+
+def _telling_problem(reading: Reading) -> str | None:
+    """A command that says what is and asks nothing: it opens as a description does
+    (:data:`~draggn.language.lexicon.DESCRIPTION_OPENERS`: "i see a yellow chair in the red
+    room") and no verb of the robot's opens a request in it ("there's a chair in the red room
+    , bring it here" asks)."""
+    words = reading.read_words
+    opener = next((o for o in _DESCRIPTIONS if words[: len(o)] == o), None)
+    if opener is None or asks(words):
+        return None
+    return (
+        f"not a command: '{' '.join(words)}' says what is ('{' '.join(opener)} ...'), not "
+        "what to do (e.g. 'put the chair in the red room')"
+    )
+
+
+def _condition_problem(reading: Reading, state: State | None) -> str | None:
+    """A command that still opens with a condition once :func:`read_command` has checked
+    it (:mod:`draggn.grounding.conditions`): one that does not hold, with nothing asked
+    otherwise, is nothing to do; one of a kind the reader does not check ("unless ...",
+    "if the door is open") would be a guess. ("... but only if it takes you through a green
+    room" says the way, and is read.)"""
+    words = reading.read_words
+    if not words or words[0] not in _CONDITION_OPENERS:
+        return None
+    checked = check_condition(words, state) if state is not None else None
+    said = f"{words[0]} {checked.said}" if checked is not None else " ".join(words)
+    if checked is not None and checked.holds is False:
+        return f"nothing to do: '{said}' does not hold here, and nothing else is asked"
+    return (
+        f"not sure what to do: '{said}' is a condition the robot cannot check yet; say "
+        "what to do (e.g. 'go to the green room')"
+    )
+
+
+#: a room said again by another colour: "go to room 2 , the red one" where room 2 is green
+_SAID_AGAIN_AS = re.compile(
+    rf"\bthe (?P<said>{phrase_alternation(lx.COLOR_NAMES)}) room , the "
+    rf"(?P<again>{phrase_alternation(lx.COLOR_NAMES)}) (?:1|one)\b"
+)
+
+
+def _said_otherwise_problem(reading: Reading, state: State | None) -> str | None:
+    """A room named, then said again as a room of another colour ("room 2, the red one",
+    where room 2 is the green room): one of the two is wrong, and the robot asks which."""
+    if state is None:
+        return None
+    for match in _SAID_AGAIN_AS.finditer(" ".join(reading.read_words)):
+        said, again = (room_named(match.group(g), state.layout) for g in ("said", "again"))
+        if said is not None and again is not None and said != again:
+            return (
+                f"not sure which room: '{match.group(0)}' names the {said.color.value} room "
+                f"and then the {again.color.value} one; say which"
+            )
+    return None
+
+
+def _vague_count_problem(reading: Reading) -> str | None:
+    """A movement of no whole number of steps: part of one ("half a step", "a quarter of a
+    step"), a repetition that may or may not count the time said ("repeat twice"), or as
+    many as the walls allow ("head east until you can't go any further", "as
+    far as you can"): the robot moves in whole steps it is told."""
+    text = " ".join(reading.read_words)
+    if (match := _PART_OF_A_STEP.search(text)) is not None:
+        return (
+            f"not understood: '{match.group(0)}' is part of a step, and the robot moves in whole "
+            "steps (say how many, e.g. 'go up 1 step')"
+        )
+    if (match := _a_range(text)) is not None:
+        return (
+            f"not sure how far: '{match.group(0)}' says no one number of steps (say how many, "
+            "e.g. 'go right 2 steps')"
+        )
+    if (match := _REPEATED_SO_OFTEN.search(text)) is not None:
+        return (
+            f"not sure how many times: '{match.group(0)}' may count the time already said or "
+            "not (say how many steps in all, e.g. 'go west 4 steps')"
+        )
+    if (match := _AS_FAR_AS.search(text)) is not None:
+        return (
+            f"not understood: '{match.group(0)}' says no number of steps (say how many, e.g. "
+            "'go right 3 steps', or name the room to go to)"
+        )
+    for pattern, why in _NO_COUNT_OF_STEPS:
+        if (match := pattern.search(text)) is not None:
+            return why.format(said=match.group(0))
+    return None
+
+
+#: "move west 2 steps , repeat twice": twice in all, or twice more?
+_REPEATED_SO_OFTEN = re.compile(
+    r"\brepeat(?: it| that| this)? (?:twice|thrice|\d+ times?)(?! (?:in all|in total|more)\b)"
+)
+_PART_OF_A_STEP = re.compile(
+    rf"\b(?:half|quarter|third|fraction|bit)(?: of)?(?: a| an| 1)? "
+    rf"(?:{'|'.join(sorted(STEP_NOUN_FORMS))})\b"
+)
+_STEPS = "|".join(sorted(STEP_NOUN_FORMS))
+#: a count said as a range: "2-3 steps" (the reader has "2 3 steps"), "a step or two", "1 or
+#: 2 steps" ("a few steps" says no number at all: :func:`_count_problem`)
+_A_RANGE = re.compile(
+    rf"\b(?P<low>\d+|a|an) (?:(?:or|to) )?(?P<high>\d+) (?:{_STEPS})\b"
+    rf"|\b(?:a|an|1) (?:{_STEPS}) or (?:\d+|so|more)\b"
+)
+
+
+def _a_range(text: str) -> re.Match[str] | None:
+    """The first count of :data:`_A_RANGE` in ``text`` that is a range: "2 3 steps" and "2
+    or 4 steps" rise ("six five units", as the paper's data has it, is a slip, not a range)."""
+    for match in _A_RANGE.finditer(text):
+        low, high = match.group("low"), match.group("high")
+        if low is None or not low.isdigit():
+            return match
+        rise = int(high) - int(low)
+        if rise > 0 and (rise <= 2 or " or " in match.group(0) or " to " in match.group(0)):
+            return match
+    return None
+
+
+#: a count of no steps, or of fewer than none: "go south zero steps", "minus two steps"
+_NO_STEPS = re.compile(
+    rf"\b(?:(?:0|zero|no|minus|negative) (?:{_STEPS})|(?:minus|negative) \d+(?: (?:{_STEPS}))?)\b"
+)
+#: lengths the robot does not measure in: "move 3 meters south", "a few feet"
+_UNITS = re.compile(
+    r"\b(?:\d+|a|one|a few|few|some|several) (?:meters?|metres?|feet|foot|ft|inch(?:es)?|cm"
+    r"|centimeters?|centimetres?|yards?|km|kilometers?|kilometres?|miles?)\b"
+)
+#: a request placed in the past, which nothing now can carry out: "go to the red room
+#: yesterday"
+_IN_THE_PAST = re.compile(
+    r"\b(?:yesterday|last (?:night|week|month|year)|\d+ (?:days?|weeks?) ago)\b"
+)
+#: what happened before this command, which the robot keeps no record of
+_BEFORE_THIS = re.compile(
+    r"\b(?:before (?:i|we|someone|somebody|he|she|they) (?:moved|put|took|carried|pushed"
+    r"|shifted) (?:it|them)|(?<!\b1 )(?<!\bone )(?<!\bfor the )last time|(?:the|your|my) "
+    r"(?:last|previous) "
+    r"(?:command|instruction|order|message))\b"
+)
+#: ... each with what the robot says of it
+_NO_COUNT_OF_STEPS = (
+    (
+        _NO_STEPS,
+        "not understood: '{said}' is no number of steps to take (say how many, from 1, e.g. "
+        "'go up 2 steps')",
+    ),
+    (
+        _UNITS,
+        "not understood: '{said}': the robot moves in steps of one grid cell, not in meters "
+        "or feet (say how many steps, e.g. 'go down 3 steps')",
+    ),
+    (
+        _IN_THE_PAST,
+        "not a command: '{said}' is in the past, and the robot can only do something now "
+        "(e.g. 'go to the red room')",
+    ),
+    (
+        # (of ways: "anywhere but the red room" is the other room, where there is one)
+        re.compile(
+            r"\b(?:anywhere|any way|any direction|somewhere) (?:but|except|other than) "
+            r"(?:the )?(?:north|south|east|west|up|down|left|right)\b"
+        ),
+        "not sure where: '{said}' leaves every other way open (say which, e.g. 'go south 2 "
+        "steps' or 'go to the red room')",
+    ),
+    (
+        re.compile(r"\bthe opposite (?:room|1|one)\b(?! (?:of|from|to)\b)"),
+        "not sure which room: '{said}' says opposite to nothing (say which, e.g. 'the room "
+        "opposite the red room', or its colour)",
+    ),
+    (
+        _BEFORE_THIS,
+        "not understood: '{said}' speaks of what happened before this command, and the robot "
+        "keeps no record of it (say where, e.g. 'put the chair in the yellow room')",
+    ),
+)
+_AS_FAR_AS = re.compile(
+    r"\b(?:until|till|til) (?:you|u) (?:can't|cannot|can not)\b[^,.]*"
+    r"|\bas far as (?:you|u) (?:can|could|possibly can)\b"
+)
+
+
+def _many_blocks_problem(reading: Reading) -> str | None:
+    """A command that moves more blocks at once than a goal of the models holds (two):
+    "everything", "all the blocks", "the other three blocks", or three named in a row
+    ("the chair and the bag and the basket"). Read as one or two of them, the robot would
+    move some and leave the rest."""
+    text = " ".join(reading.read_words)
+    match = _ALL_BLOCKS.search(text) or _THREE_BLOCKS.search(text)
+    if match is None:
+        return None
+    return (
+        f"not sure what to do: '{match.group(0)}' is more blocks than the robot moves in one "
+        "request; name them one or two at a time (e.g. 'put the chair and the bag in the "
+        "yellow room, then the basket')"
+    )
+
+
+_BLOCK_NOUNS = "|".join(sorted(lx.SHAPE_NAMES.keys() | {"block", "blocks", "object", "objects"}))
+_ALL_BLOCKS = re.compile(
+    r"\b(?:put|move|take|bring|carry|push|get|place|drag|shove|collect|gather|haul) "
+    r"(?:everything|every (?:block|object|item|thing|one of them)|all (?:the |of the |4 |3 )?"
+    r"(?:blocks|objects|items|things)|all of them|the other (?:2|3) (?:blocks|objects|items"
+    r"|things|ones)|the rest of (?:them|the blocks))\b"
+)
+_MENTION = rf"(?:the |a |that )?(?:[a-z]+ )?(?:{_BLOCK_NOUNS})"
+_THREE_BLOCKS = re.compile(rf"\b{_MENTION}(?: ,)? (?:and )?{_MENTION}(?: ,)? and {_MENTION}\b")
+#: words a condition opens with
+_CONDITION_OPENERS = frozenset({"if", "unless", "whenever"})
+
+
+def _unable_problem(reading: Reading) -> str | None:
+    """Something the robot cannot do, asked by its verb (:data:`~draggn.language.lexicon.
+    UNABLE_VERBS`: "open the door to the green room", "pick up the basket and hold it"): the
+    room or block it names is not a goal, and acting on the rest would be a guess. "Hold on"
+    only asks to wait. Nor can it go through or over a wall ("lift the chair over the wall
+    into the yellow room")."""
+    words = reading.read_words
+    for index, word in enumerate(words):
+        opens = index == 0 or words[index - 1] in _VERB_OPENERS
+        following = words[index + 1] if index + 1 < len(words) else ""
+        phrases = (" ".join(words[index : index + size]) for size in (2, 3))
+        said = next((p for p in phrases if p in lx.UNABLE_PHRASES), "")
+        cannot = lx.UNABLE_PHRASES.get(said) if opens else None
+        if word in lx.UNABLE_VERBS and opens and following not in ("on", "off", "position", ""):
+            cannot, said = lx.UNABLE_VERBS[word], word
+        if cannot is not None:
+            return (
+                f"cannot do: the robot cannot {cannot} ('{said}'); it can go to rooms, take "
+                "steps and push blocks (e.g. 'push the basket into the red room')"
+            )
+    if (wall := _THROUGH_A_WALL.search(" ".join(words))) is not None:
+        return (
+            f"cannot do: '{wall.group(0)}': the robot cannot pass walls, nor lift a block "
+            "over one; it goes from room to room through the doors"
+        )
+    if (storey := _ANOTHER_STOREY.search(" ".join(words))) is not None:
+        return (
+            f"cannot do: '{storey.group(0)}': this world is one floor of rooms, with no stairs; "
+            "the robot goes from room to room through the doors"
+        )
+    return None
+
+
+#: a floor of a building above or below this one, which the world does not have (not "the
+#: first floor", which may be this one)
+_ANOTHER_STOREY = re.compile(
+    r"\b(?:(?:the )?(?:second|third|2nd|3rd|top|upper|next|lower) (?:floor|storey|story)"
+    r"|basement|attic|cellar|the stairs|staircase|stairway|elevator)\b"
+)
+
+
+#: a way between two compass ways, as a way to go: "go northeast one step", "move
+#: diagonally"; not a room or a corner named so ("the north-east room", "the room
+#: diagonally opposite yours", "to the northeast")
+_DIAGONAL = re.compile(
+    r"(?<!\bthe )\b(?P<way>(?:north|south)-?(?:east|west)(?:wards?|erly)?|diagonally|diagonal)"
+    r"\b(?![- ]?(?:room|rooms|corner|side|part|quarter|of|opposite|across|from)\b)"
+)
+
+
+#: a block pushed with no room said, before the robot is sent on: "move the chair , then go
+#: to green" (carrying verbs take it along: "take the chair , then go to green")
+_PUSHED_NOWHERE = re.compile(
+    r"(?:^| )(?P<said>(?:move|push|shove|shift|nudge) (?:the |that |this )?(?:[a-z]+ )?"
+    rf"(?:{_BLOCK_NOUNS}))(?: ,| \.)?(?: and)? then (?:go|walk|head|run|come)\b"
+)
+
+
+def _no_room_for_the_block_problem(reading: Reading) -> str | None:
+    """A block to push, with no room for it, then somewhere for the robot to go: the room
+    said for the robot may or may not be the block's."""
+    if (match := _PUSHED_NOWHERE.search(" ".join(reading.read_words))) is None:
+        return None
+    return (
+        f"not sure where: '{match.group('said')}' says no room for it, and the room after "
+        f"it is for the robot (say where, e.g. '{match.group('said')} to the green room')"
+    )
+
+
+#: a block asked to be moved and not to be touched: "move the chair to blue but don't touch
+#: the chair"
+_MOVED_AND_NOT = re.compile(
+    r"\b(?:move|take|put|push|bring|carry|shove|drag) (?:the |that )?(?:[a-z]+ )?"
+    rf"(?P<shape>{_BLOCK_NOUNS})\b[^.]*?\b(?:don't|dont|do not|never|without) "
+    r"(?:touch|move|push|shove|disturb)(?:ing)? (?:the |that )?(?:[a-z]+ )?(?P=shape)\b"
+)
+
+
+def _moved_and_not_problem(text: str) -> str | None:
+    """One block asked to be moved and to be left untouched: whichever the robot did would
+    go against the other."""
+    if (match := _MOVED_AND_NOT.search(text.lower())) is None:
+        return None
+    return (
+        f"not sure what to do: '{match.group(0)}' asks both to move the {match.group('shape')} "
+        "and not to touch it; say which"
+    )
+
+
+def _diagonal_problem(text: str) -> str | None:
+    """A step between two compass ways, which the robot cannot take: it steps north,
+    south, east or west; which of the two first, and how many of each, is the user's to
+    say."""
+    if (match := _DIAGONAL.search(text.lower())) is None:
+        return None
+    return (
+        f"cannot do: '{match.group('way')}': the robot steps only north, south, east or west, "
+        "one way at a time (say e.g. 'go north 1 step, then east 1 step')"
+    )
+
+
+#: a way through or over a wall, which no robot or block can take
+_THROUGH_A_WALL = re.compile(r"\b(?:over|through|thru) (?:the |a )?walls?\b")
+
+
+def _unknown_words_problem(reading: Reading, vocabulary: Vocabulary) -> str | None:
+    if not any(any(ch.isalnum() for ch in t) for t in reading.tokens if t in vocabulary):
+        typed = reading.tokens + tuple(w for w in reading.ignored if w not in reading.tokens)
+        if not typed:  # every word read away: "wait five seconds", "leave the chair be"
+            return (
+                "nothing to do: the command asks for nothing the robot does (it goes to rooms, "
+                "takes steps and moves blocks, e.g. 'go to the red room')"
+            )
+        shown = ", ".join(repr(t) for t in typed[:8])
+        return f"not understood: none of the words of the command are known ({shown})"
+    return None
+
+
+#: words that only address the robot, in a greeting or a sign-off ("morning robot")
+_ADDRESSING = frozenset({"robot", "you", "dear", "my", "friend", "buddy", "mate", "pal"})
+
+
+def _idle_sentence_words(reading: Reading) -> frozenset[str]:
+    """The words of sentences that hold no word the model knows but the robot's name: a
+    letter's greeting and sign-off ("hiya . can you bring the basket to blue . love , gran
+    xx"). Their words ask for nothing, so they do not make the command a riddle."""
+    sentences = " ".join(reading.read_words).split(" . ")
+    if len(sentences) < 2:
+        return frozenset()
+    unknown = set(reading.ignored)
+    idle: set[str] = set()
+    for sentence in sentences:
+        words = [w for w in sentence.split() if w.isalpha()]
+        if words and all(w in unknown or w in _ADDRESSING for w in words):
+            idle.update(words)
+    return frozenset(idle) if len(idle) < len(set(reading.read_words)) else frozenset()
+
+
+def _mostly_unknown_problem(reading: Reading) -> str | None:
+    """More words the model does not know than words it does: whatever it made of the rest
+    would be a guess ("the quick brown fox jumps left"). Words that only wrap a request
+    ("um", "kindly", "thanks": :data:`~draggn.language.lexicon.FILLER_WORDS`) are not counted:
+    "could you kindly step east once, thanks" is a command, not a riddle; nor are a letter's
+    greeting and sign-off (:func:`_idle_sentence_words`)."""
+    idle = _idle_sentence_words(reading)
+    known = [t for t in reading.tokens if t.isalpha() and t not in idle]
+    unknown = [w for w in reading.ignored if w not in lx.FILLER_WORDS and w not in idle]
+    if len(unknown) <= max(1, len(known) // 2):
+        return None
+    shown = ", ".join(f"'{w}'" for w in unknown[:6])
+    return (
+        f"not understood: most of its words are unknown to the model ({shown}); "
+        "try e.g. 'go up two steps' or 'go to the red room'"
+    )
+
+
+#: words that ask for several things to hold together, at one moment
+_AT_ONCE = re.compile(r"\b(?:at the same time|simultaneously|at once|both at once)\b")
+
+
+def _two_rooms_at_once_problem(reading: Reading) -> str | None:
+    """One block asked to be in two rooms at the same moment ("put the bag in the red room
+    and in the yellow room at once"): no plan can do it, and any one room would be a guess."""
+    words = list(reading.read_words)
+    if not _AT_ONCE.search(" ".join(words)):
+        return None
+    shapes = {shapes_meant(w) for w in words if w in lx.SHAPE_NAMES}
+    rooms = {
+        w
+        for w, after in zip(words, [*words[1:], ""], strict=True)
+        if w in lx.COLOR_NAMES and after not in lx.SHAPE_NAMES
+    }
+    if len(shapes) != 1 or len(rooms) < 2:
+        return None
+    return (
+        "cannot do: one block cannot be in two rooms at once "
+        f"({' and '.join(f'the {c} room' for c in sorted(rooms))}); say which room"
+    )
