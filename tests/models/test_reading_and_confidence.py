@@ -274,7 +274,8 @@ def test_taking_wrappers_off_never_adds_words(words: list[str]) -> None:
     """What is left is some of the words typed, in the order typed (only "I need you in"
     brings in a word, "go", and these words cannot make it; and a learner's "room red" is put
     in the order the models know, "the red room", so it is left out here)."""
-    assume(" ".join(words).find("room red") < 0)
+    # (nor where the thanks between them go: "room thanks red" is "room red" too)
+    assume(" ".join(w for w in words if w not in ("please", "thanks")).find("room red") < 0)
     kept = iter(words)
     assert all(word in kept for word in taking_back(without_wrappers(words))[0])
 

@@ -77,6 +77,6 @@ def _room_of(x: int, y: int, state: State) -> str | None:
     if not layout.in_grid(x, y) or layout.is_wall(x, y) or layout.door_at(x, y) is not None:
         return None
     room = layout.room_at(x, y)
-    if room is None or len(layout.rooms_with_color(room.color)) != 1:
+    if room is None or not layout.color_names_one_room(room.color):
         return None
     return room.color.value

@@ -31,6 +31,7 @@ import re
 from collections import deque
 from collections.abc import Callable, Sequence
 
+from draggn.grounding.doors import door_neighbours
 from draggn.grounding.mentions import named_block
 from draggn.grounding.positions import room_named, the_one_room
 from draggn.language.lexicon import COLOR_NAMES, SHAPE_NAMES
@@ -264,13 +265,7 @@ def doors_between(start: Room | None, end: Room, state: State) -> int | None:
     door joins the rooms on either side of it); ``None`` where no way leads there."""
     if start is None:
         return None
-    layout = state.layout
-    joined: dict[Room, set[Room]] = {room: set() for room in layout.rooms}
-    for door in layout.doors:
-        for x, y in door.cells():
-            walls = [room for room in layout.rooms if room.on_boundary(x, y)]
-            for room in walls:
-                joined[room].update(r for r in walls if r != room)
+    joined = {room: door_neighbours(room, state.layout) for room in state.layout.rooms}
     reached, frontier, doors = {start}, {start}, 0
     while frontier:
         if end in frontier:

@@ -23,6 +23,7 @@ from draggn.grounding.positions import room_named
 from draggn.language.lexicon import COLOR_NAMES, SHAPE_NAMES, SIDE_WORDS
 from draggn.language.normalize import phrase_alternation
 from draggn.language.spelling import Correction
+from draggn.world.layout import Layout
 from draggn.world.objects import Cell, Room
 from draggn.world.state import State
 
@@ -34,12 +35,19 @@ _SIDES = {
     "down": "bottom", "up": "top", "left hand": "left", "right hand": "right",
 }  # fmt: skip
 _SIDE = phrase_alternation(_SIDES)
-_DOOR = r"(?:door|doorway|exit|opening)"
-#: the room a door belongs to: the robot's, or one named by its colour
-_OWNER = (
-    r"(?:(?P<yours>your (?:room|1)|the (?:room|1) you're in|this room)"
-    rf"|(?:the )?(?P<color>{_COLORS})(?: room)?)"
-)
+_DOOR_WORDS = frozenset({"door", "doorway", "exit", "opening"})
+_DOOR = rf"(?:{phrase_alternation(_DOOR_WORDS)})"
+
+
+def _owner_pattern(tag: str = "") -> str:
+    """The room a door belongs to: the robot's (group ``yours``), or one named by its colour
+    (group ``color``), the groups' names ending in ``tag`` (a pattern may say it twice)."""
+    return (
+        rf"(?:(?P<yours{tag}>your (?:room|1)|the (?:room|1) you're in|this room)"
+        rf"|(?:the )?(?P<color{tag}>{_COLORS})(?: room)?)"
+    )
+
+
 #: "through the bottom door of your room", "via the left door", "through your door", "out of
 #: the blue room's bottom door", "through green's bottom door", "through the door at the
 #: bottom of your room", "out the door in the west wall of the blue room", "through the doorway
@@ -47,9 +55,9 @@ _OWNER = (
 _THROUGH = re.compile(
     r"(?:^|(?<= ))(?P<how>through|thru|via|by|out of|out|using|take) (?:"
     rf"the {_DOOR} (?:at|on|in) the (?P<side_after>{_SIDE})(?: (?:wall|side|end|edge))?"
-    rf"(?: of {_OWNER.replace('?P<yours>', '?P<yours2>').replace('?P<color>', '?P<color2>')})?"
+    rf"(?: of {_owner_pattern('2')})?"
     rf"|(?:the )?(?:other )?(?:(?P<owner_said>{_COLORS})(?: room)?'s )?(?:(?P<side>{_SIDE}) )?"
-    rf"{_DOOR}(?: (?:of|in|from) {_OWNER})?"
+    rf"{_DOOR}(?: (?:of|in|from) {_owner_pattern()})?"
     rf"|your (?:(?P<your_side>{_SIDE}) )?{_DOOR}"
     r")(?= |$)"
 )
@@ -73,7 +81,7 @@ _OTHER_SIDE = re.compile(
 def resolve_doors(words: Sequence[str], state: State) -> tuple[list[str], list[Correction]]:
     """``words`` with a door said as the way read as that way or the room beyond it (module
     docs)."""
-    if not {"door", "doorway", "exit", "opening"}.intersection(words):
+    if not _DOOR_WORDS.intersection(words):
         return list(words), []
     text = " ".join(words)
     rewrites: list[Correction] = []
@@ -115,23 +123,20 @@ def _via(match: re.Match[str], text: str, state: State) -> Room | None:
         room_named(match.group("one"), state.layout),
         room_named(match.group("other"), state.layout),
     )
-    if one is None or other is None or other not in _neighbours(one, state):
+    if one is None or other is None or other not in door_neighbours(one, state.layout):
         return None
-    elsewhere = set((text[: match.start()] + " " + text[match.end() :]).split(" "))
-    named = [
-        room
-        for room in (one, other)
-        if COLOR_NAMES.keys() & elsewhere
-        and any(room.color in COLOR_NAMES[w] for w in elsewhere if w in COLOR_NAMES)
+    elsewhere = [
+        w for w in f"{text[: match.start()]} {text[match.end() :]}".split() if w in COLOR_NAMES
     ]
+    named = [room for room in (one, other) if any(room.color in COLOR_NAMES[w] for w in elsewhere)]
     if len(named) != 1:
         return None
     return other if named[0] == one else one
 
 
-def _neighbours(room: Room, state: State) -> set[Room]:
+def door_neighbours(room: Room, layout: Layout) -> set[Room]:
     """The rooms a door of ``room`` leads to."""
-    return {other for _, other in _doors_of(room, state)}
+    return {other for _, other in doors_of(room, layout)}
 
 
 def _owner(match: re.Match[str], text: str, state: State) -> Room | None:
@@ -156,7 +161,7 @@ def _beyond(room: Room, side: str | None, state: State, in_wall: bool) -> Room |
     no side said); of the door furthest that way where that wall has none ("the left door"
     of two in the top wall), unless the door was said to be in that wall; ``None`` where no
     one door is meant."""
-    doors = _doors_of(room, state)
+    doors = doors_of(room, state.layout)
     if side is None:
         return doors[0][1] if len({other for _, other in doors}) == 1 else None
     on_side = [(cell, other) for cell, other in doors if _on_wall(room, cell, side)]
@@ -166,9 +171,8 @@ def _beyond(room: Room, side: str | None, state: State, in_wall: bool) -> Room |
     return rooms.pop() if len(rooms) == 1 else None
 
 
-def _doors_of(room: Room, state: State) -> list[tuple[Cell, Room]]:
+def doors_of(room: Room, layout: Layout) -> list[tuple[Cell, Room]]:
     """Each door cell in ``room``'s walls, with the room on its other side."""
-    layout = state.layout
     return [
         (cell, other)
         for door in layout.doors

@@ -30,7 +30,7 @@ from collections.abc import Sequence
 
 from draggn.constants import Direction
 from draggn.language.anchors import STEP_NOUN_FORMS
-from draggn.language.lexicon import HEADING
+from draggn.language.lexicon import HEADING, MOVEMENT_VERBS
 from draggn.language.spelling import Correction
 from draggn.world.state import State
 
@@ -38,7 +38,7 @@ _FORWARD = frozenset({"forward", "forwards", "ahead", "onward", "onwards", "stra
 _BACKWARD = frozenset({"backward", "backwards", "back"})
 #: words after which "forward" goes somewhere rather than a way: "go straight to green"
 _TOWARDS = frozenset({"to", "into", "for", "towards", "toward", "through", "back"})
-_MOVING = frozenset({"go", "move", "walk", "step", "head", "run", "take", "stride", "roll"})
+_MOVING = MOVEMENT_VERBS | {"stride", "roll"}
 _COUNTED = frozenset({"once", "twice", "thrice", "1", "2", "3", "4", "5", "6", "7", "8", "9"})
 _HEADING_WORDS = frozenset(HEADING)
 _TURN_AROUND = re.compile(

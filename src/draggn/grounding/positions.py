@@ -283,7 +283,7 @@ def the_one_room(
 ) -> str:
     """ "the C room" for the one room of ``rooms``, whose colour names it alone, reported as
     a rewrite of the match; the match as typed where ``rooms`` are none or several."""
-    if len(rooms) != 1 or len(layout.rooms_with_color(rooms[0].color)) != 1:
+    if len(rooms) != 1 or not layout.color_names_one_room(rooms[0].color):
         return match.group(0)
     read_as = f"the {rooms[0].color.value} room"
     rewrites.append(Correction(match.group(0), read_as))
@@ -498,7 +498,7 @@ def _beside_room(
         found = [room for room in found if room in row]
     if match.group("bnot"):  # "... that isn't yellow"
         found = [room for room in found if room.color not in COLOR_NAMES[match.group("bnot")]]
-    if len(found) != 1 or len(state.layout.rooms_with_color(found[0].color)) != 1:
+    if len(found) != 1 or not state.layout.color_names_one_room(found[0].color):
         return None
     return found[0]
 

@@ -369,7 +369,7 @@ def _one_said(match: re.Match[str], text: str, state: State, rewrites: list[Corr
     if len(colors) < 2 or not -len(colors) <= nth < len(colors):
         return match.group(0)
     color = colors[nth]
-    if len(state.layout.rooms_with_color(color)) != 1:
+    if not state.layout.color_names_one_room(color):
         return match.group(0)
     return _rewrite(match, f"the {color.value} room", rewrites)
 
@@ -461,7 +461,7 @@ def _to_another_block(match: re.Match[str], state: State, rewrites: list[Correct
     if moved is None or other is None or moved == other:
         return match.group(0)
     room = state.layout.room_at(other.x, other.y)
-    if room is None or len(state.layout.rooms_with_color(room.color)) != 1:
+    if room is None or not state.layout.color_names_one_room(room.color):
         return match.group(0)
     said = f"{match.group('to')} {match.group('object')}"
     rewrites.append(Correction(said, f"to the {room.color.value} room"))
@@ -656,7 +656,7 @@ def room_of_block(words: list[str], state: State) -> Color | None:
     if block is None:
         return None
     room = state.layout.room_at(block.x, block.y)
-    if room is None or len(state.layout.rooms_with_color(room.color)) != 1:
+    if room is None or not state.layout.color_names_one_room(room.color):
         return None
     return room.color
 
@@ -664,7 +664,7 @@ def room_of_block(words: list[str], state: State) -> Color | None:
 def robots_room_color(state: State) -> Color | None:
     """The colour of the room the robot stands in, if that colour names it alone."""
     room = state.layout.room_at(state.agent.x, state.agent.y)
-    if room is None or len(state.layout.rooms_with_color(room.color)) != 1:
+    if room is None or not state.layout.color_names_one_room(room.color):
         return None
     return room.color
 

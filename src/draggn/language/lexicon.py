@@ -410,6 +410,9 @@ GOING_VERBS: frozenset[str] = frozenset(
         "nipping", "dashing", "strolling", "wandering", "heads",
     }
 )  # fmt: skip
+#: the verbs a movement or an errand opens with most often, which every reader of movements
+#: knows ("go west 2", "take 1 step north")
+MOVEMENT_VERBS: frozenset[str] = frozenset({"go", "move", "walk", "step", "head", "run", "take"})
 #: verbs of moving a block the models may not know ("convey the basket to ...", "wheel the
 #: backpack over to ..."): read as "take" where the verb is not known (so is a verb of going
 #: before a block: "relocate the basket")

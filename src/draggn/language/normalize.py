@@ -163,7 +163,6 @@ _TIMES_X = re.compile(r"\b(\d+) ?x\b")
 _SPLIT_NEGATION = re.compile(rf"\b({'|'.join(NEGATION_STEMS)})n t\b")
 #: the items of a list typed in one line: "1) go north 2) go west", "1. green room 2. red
 #: room", "1/ south 2/ south", "(a) ... (b) ...", "step 1 - ... step 2 - ...", "step one:"
-_ITEM_NUMBERS = {w: str(v) for v, w in enumerate(["zero", "one", "two", "three", "four", "five"])}
 _ITEM_LETTERS = {letter: str(v) for v, letter in enumerate("abcdef", start=1)}
 #: ... and by ordinals: "first south , second east", "1st : north 2nd : south", "one - east ,
 #: two - north" (a word ordinal only after a mark or before one: "the second room" is none)
@@ -176,15 +175,20 @@ _ORDINALS = {
     )
     for word in words
 }  # fmt: skip
-_ITEM_NUMBERS.update(_ORDINALS)
+_ITEM_NUMBERS = {
+    **{w: str(v) for v, w in enumerate(["zero", "one", "two", "three", "four", "five"])},
+    **_ORDINALS,
+}
+_NUMERALS = "|".join(w for w in _ORDINALS if w[0].isdigit())  # "1st", "2nd"
+_ORDINAL_WORDS = "|".join(sorted((w for w in _ORDINALS if w.isalpha()), key=len, reverse=True))
+_PLAIN_ORDINALS = "|".join(w for w in _ORDINALS if w.isalpha() and not w.endswith("ly"))
 _ITEM = re.compile(
     r"(?<![^\s,;:>(])(?:\((?P<bracketed>[1-9]|[a-f])\)|(?P<numbered>[1-9]) ?[-).:/]"
     r"|(?P<lettered>[a-f])\)|step (?P<step>[1-9]|one|two|three|four|five) ?[-).:]?"
     r"|(?P<spelled>one|two|three|four|five) [-:]"
-    r"|(?P<numeral>1st|2nd|3rd|4th|5th|6th) ?:?"
-    r"|(?:^|(?<=[,.;] ))(?P<ordinal>first|second|third|fourth|fifth|sixth|firstly|secondly"
-    r"|thirdly|fourthly|fifthly) ?[:,-]?"
-    r"|(?P<ordinal_marked>first|second|third|fourth|fifth|sixth) ?:)(?=\s)"
+    rf"|(?P<numeral>{_NUMERALS}) ?:?"
+    rf"|(?:^|(?<=[,.;] ))(?P<ordinal>{_ORDINAL_WORDS}) ?[:,-]?"
+    rf"|(?P<ordinal_marked>{_PLAIN_ORDINALS}) ?:)(?=\s)"
 )
 
 

@@ -25,9 +25,11 @@ _BESIDE = {
     **dict.fromkeys(("down", "south"), "below"),
 }
 _WAY = "|".join(_BESIDE)
-_OWN_VERBS = {"go", "move", "walk", "head", "step", "run", "slide", "shove", "push", "take"}
 _VERB = phrase_alternation(
-    _OWN_VERBS | {"bring", "carry", "back"} | lx.GOING_VERBS | lx.MOVING_VERBS
+    lx.MOVEMENT_VERBS
+    | {"slide", "shove", "push", "bring", "carry", "back"}
+    | lx.GOING_VERBS
+    | lx.MOVING_VERBS
 )
 _BLOCK = rf"(?: (?:the |that )?(?:[a-z]+ )?(?:{phrase_alternation(lx.SHAPE_NAMES)}))"
 #: "go 1 room to the left", "move the chair 1 room over to the right", "hop over 1 room ,

@@ -168,7 +168,17 @@ def _way_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] |
 
 
 #: verbs that make a way said after a mark a movement of its own ("i mean go west")
-_MOVING = lx.GOING_VERBS | {"go", "move", "walk", "step", "head", "run", "take"}
+_MOVING = lx.GOING_VERBS | lx.MOVEMENT_VERBS
+
+
+def _said_after(text: str, match: re.Match[str]) -> tuple[list[str], str]:
+    """The words said after the mark, to the end of their clause, and the rest of the text
+    from that clause's end (its mark included)."""
+    after = text[match.start("meant") :]
+    end = re.search(r" [,.](?= |$)", after)
+    if end is None:
+        return after.split(" "), ""
+    return after[: end.start()].split(" "), after[end.start() :]
 
 
 def _movement_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:
@@ -176,9 +186,7 @@ def _movement_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correcti
     north , sorry , 1 step north": a movement said in full after the mark (one way, with a
     count or a verb) replaces the movement just before the mark, and the clauses before that
     which went the way meant; none that names a room."""
-    after = text[match.start("meant") :]
-    end = re.search(r" [,.](?= |$)", after)
-    said = (after[: end.start()] if end else after).split(" ")
+    said, rest = _said_after(text, match)
     ways = {lx.HEADING[w] for w in said if w in lx.HEADING}
     counted = any(w.isdigit() or w in STEP_NOUN_FORMS or w in _MOVING for w in said)
     if len(ways) != 1 or not counted:
@@ -202,7 +210,7 @@ def _movement_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correcti
     if start == len(before):
         return None
     joined = before[start:][:1] if before[start:][:1] in (["then"], ["and"]) else []
-    kept = " ".join([*before[:start], *joined, *said]) + (after[end.start() :] if end else "")
+    kept = " ".join([*before[:start], *joined, *said]) + rest
     typed = " ".join(before[start:]) + text[match.start() : match.start("meant")] + " ".join(said)
     return kept.strip(), Correction(typed.strip(), " ".join(said))
 
@@ -228,16 +236,14 @@ def _command_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correctio
     which the clause taken back named, nor when it goes on ("..., sorry, and then ...")."""
     if match.group("end") != " ,":
         return None
-    after = text[match.start("meant") :]
-    end = re.search(r" [,.](?= |$)", after)
-    said = (after[: end.start()] if end else after).split(" ")
+    said, rest = _said_after(text, match)
     if said[0] in CLAUSE_OPENERS or not _command_verb_at(said) or lx.PRONOUNS & set(said):
         return None  # ", sorry , and then go north" goes on
     before = text[: match.start()].split(" ")
     start = 1 + max((i for i, w in enumerate(before) if w in (",", ".")), default=-1)
     if not _command_verb_at(before[start:]):
         return None
-    kept = " ".join([*before[:start], *said]) + (after[end.start() :] if end else "")
+    kept = " ".join([*before[:start], *said]) + rest
     typed = " ".join(before[start:]) + text[match.start() : match.start("meant")] + " ".join(said)
     return kept.strip(), Correction(typed.strip(), " ".join(said))
 

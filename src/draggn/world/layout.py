@@ -83,6 +83,10 @@ class Layout:
     def rooms_with_color(self, color: Color) -> tuple[Room, ...]:
         return tuple(room for room in self.rooms if room.color is color)
 
+    def color_names_one_room(self, color: Color) -> bool:
+        """Whether ``color`` names one room alone here, so that "the C room" says which."""
+        return len(self.rooms_with_color(color)) == 1
+
     def free_cells(self) -> list[Cell]:
         """Every grid cell that is not a wall, in row-major order from the bottom left."""
         return [
