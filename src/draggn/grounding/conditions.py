@@ -31,13 +31,32 @@ from draggn.world.state import State
 
 _COLORS = phrase_alternation(lx.COLOR_NAMES)
 _ROOM = f"(?:{phrase_alternation(lx.ROOM_NAMES)})"
-_BLOCK = r"(?P<block>(?:the |a |an |that |this |your |my )?(?:[a-z]+ ){0,2}?[a-z]+)"
+
+
+def _block_pattern(name: str) -> str:
+    """A block's words, as the group ``name``: "the chair", "a blue backpack"."""
+    return rf"(?P<{name}>(?:the |a |an |that |this |your |my )?(?:[a-z]+ ){{0,2}}?[a-z]+)"
+
+
+_BLOCK = _block_pattern("block")
 _WHERE = rf"(?:in|inside) (?:the )?(?P<color>{_COLORS}) {_ROOM}"
 _NOTHING = r"(?:stuff|objects?|things?|blocks?|items?)"
 
 #: the conditions the reader checks, each with what makes it hold
 _IN_ROOM = re.compile(
-    rf"^{_BLOCK} is (?:still |sitting |already |currently |now |lying |standing )?{_WHERE}$"
+    rf"^{_BLOCK} (?P<is>is|isn't|is not|is no longer) (?:still |sitting |already |currently "
+    rf"|now |lying |standing )?{_WHERE}$"
+)
+#: ... said of the room ("if the green room has the chair in it") or of finding it there
+_HAS = re.compile(
+    rf"^(?:the )?(?P<color>{_COLORS}) {_ROOM} (?P<has>has|contains|holds|has got|doesn't have"
+    rf"|does not have|doesn't contain|does not contain) {_BLOCK}(?: in it| inside)?$"
+)
+_FOUND = re.compile(rf"^(?:you )?(?:find|see|spot|notice) {_BLOCK} {_WHERE}$")
+#: two blocks in one room or not: "if the basket and the chair are in the same room"
+_SAME_ROOM = re.compile(
+    rf"^{_block_pattern('first')} and {_block_pattern('second')} are (?P<not>not )?(?:both )?"
+    rf"(?:in the same {_ROOM}|(?P<apart>in different {_ROOM}s|in separate {_ROOM}s))$"
 )
 _EMPTY = re.compile(
     rf"^(?:the )?(?P<color>{_COLORS}) {_ROOM} (?:is empty|has nothing(?: in it)?"
@@ -55,9 +74,14 @@ _ROBOT_IN = re.compile(
 )
 
 #: where the request after the condition gives way to the one asked if it does not hold
-_OTHERWISE = re.compile(r"(?: ,| \.)? (?:otherwise|else|or else|if not)(?: ,)? ")
+_OTHERWISE = re.compile(
+    r"(?: ,| \.)? (?:otherwise|else|or else|if not|if (?:it is|it's|they are|they're)"
+    r" (?:elsewhere|somewhere else|not there|anywhere else))(?: ,)? "
+)
 #: words that join the condition to its request, left between them with no comma
 _JOINING = frozenset({"and", "just", "then", "so", "please"})
+#: who does what a condition says: "if you find ...", "if we see ..."
+_SUBJECTS = frozenset({"you", "u", "i", "we"})
 #: "'s" that is "is" in a condition: "the basket's still in the red room", "there's"
 _IS = re.compile(r"\b([a-z]+)'s\b")
 
@@ -96,7 +120,8 @@ def _split_condition(words: list[str]) -> tuple[str, list[str]]:
     for index, word in enumerate(words):
         if word in (",", ".", "then"):
             return " ".join(words[:index]), words[index + 1 :]
-        if index and word in lx.ASK_VERBS:
+        # (a verb after its subject is the condition's: "if you find the bag in red")
+        if index and word in lx.ASK_VERBS and words[index - 1] not in _SUBJECTS:
             said = words[:index]
             while said and said[-1] in _JOINING:  # "if ... and just go": the "and just"
                 said.pop()
@@ -110,15 +135,22 @@ def _holds(said: str, state: State) -> tuple[bool, Block | None, str | None] | N
     if match := _ROBOT_IN.match(said):
         color = match.group("color")
         return _in_room_at(state.agent.x, state.agent.y, color, state), None, color
-    if match := _IN_ROOM.match(said):
-        block = _block(match.group("block"), state)
-        color = match.group("color")
-        inside = block is not None and _in_room_at(block.x, block.y, color, state)
-        return inside, block, color
     if match := _EMPTY.match(said):
         color = match.group("color")
         standing = blocks_in(color, state)
         return None if standing is None else (not standing, None, color)
+    if match := _IN_ROOM.match(said) or _HAS.match(said) or _FOUND.match(said):
+        block = _block(match.group("block"), state)
+        color = match.group("color")
+        inside = block is not None and _in_room_at(block.x, block.y, color, state)
+        return inside != _said_not(match), block, color
+    if match := _SAME_ROOM.match(said):
+        first, second = (_block(match.group(n), state) for n in ("first", "second"))
+        if first is None or second is None or first == second:
+            return None
+        rooms = [state.layout.room_at(b.x, b.y) for b in (first, second)]
+        together = rooms[0] is not None and rooms[0] == rooms[1]
+        return together != bool(match.group("not") or match.group("apart")), None, None
     if match := _THERE_IS.match(said):
         block = _block(match.group("block"), state)
         return block is not None, block, None
@@ -128,6 +160,12 @@ def _holds(said: str, state: State) -> tuple[bool, Block | None, str | None] | N
             return None
         return block.color in lx.COLOR_NAMES[match.group("bcolor")], block, None
     return None
+
+
+def _said_not(match: re.Match[str]) -> bool:
+    """Whether a condition's verb says the opposite ("isn't", "doesn't have")."""
+    verb = match.groupdict().get("is") or match.groupdict().get("has") or ""
+    return any(word in ("not", "no") or word.endswith("n't") for word in verb.split())
 
 
 def _block(words: str, state: State) -> Block | None:

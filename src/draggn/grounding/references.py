@@ -198,6 +198,8 @@ _ASKED_WHERE = re.compile(
 )
 #: a block named by the room it stands in: "the thing in the green room", "the object
 #: that's in the magenta room"
+#: the verbs after which "the block in the green room", with nothing after, puts it there
+_PUTTING = frozenset({"put", "place", "drop", "leave", "set"})
 _IN_THE_ROOM = re.compile(
     r"\b(?:the (?:thing|object|item|block|one|1|stuff)(?: that's| that is| which is| sitting"
     r"| lying| located| standing)? (?:in|from)|whatever(?: block| object| thing)? (?:is|sits) in)"
@@ -256,6 +258,7 @@ def resolve_holding(words: Sequence[str], state: State) -> tuple[list[str], list
     text = _WHERE_YOU_WERE.sub(lambda m: _as_you_were(m, state, rewrites), text)
     text = _by_antecedent(text, state, rewrites)
     text = _SWAP.sub(lambda m: _swapped(m, state, rewrites), text)
+    text = _SWAP_AFTER.sub(lambda m: _swapped(m, state, rewrites), text)
     text = _OTHER_BLOCK.sub(lambda m: _the_other(m, state, rewrites), text)
     text = sub_in_turn(_ONE_OF_THOSE, text, lambda m, t: _one_said(m, t, state, rewrites))
     text = _ASKED_WHERE.sub(lambda m: _by_contents(m, state, rewrites), text)
@@ -303,6 +306,12 @@ _SWAP = re.compile(
     r"\b(?:swap|switch|exchange|trade|interchange)(?: (?:the )?(?:places|positions|rooms|spots)"
     rf" of)? (?P<first>{_SOME_BLOCK}) (?:and|with|for) (?P<second>{_SOME_BLOCK})"
     r"(?: (?:around|round|over|places|positions|rooms))?(?= |$)"
+)
+#: ... said of the two, verb after: "chair , basket swap rooms", "the bag and the backpack
+#: trade places"
+_SWAP_AFTER = re.compile(
+    rf"\b(?P<first>{_SOME_BLOCK}) (?:,|and) (?P<second>{_SOME_BLOCK}) (?:swap|switch|exchange"
+    r"|trade|interchange) (?:places|positions|rooms|spots)(?= |$)"
 )
 
 
@@ -502,7 +511,12 @@ def blocks_in(color_word: str, state: State) -> list[Block] | None:
 
 
 def _by_its_room(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
-    """ "the thing in the green room" -> "the blue backpack", the one block in that room."""
+    """ "the thing in the green room" -> "the blue backpack", the one block in that room;
+    not where the room is where the verb before puts the block ("put the block in the green
+    room", nothing after it: the room is the goal)."""
+    before, after = match.string[: match.start()].split(), match.string[match.end() :].split()
+    if before and before[-1] in _PUTTING and (not after or after[0] in (",", ".")):
+        return match.group(0)
     inside = blocks_in(match.group("color"), state)
     if inside is None or len(inside) != 1:
         return match.group(0)

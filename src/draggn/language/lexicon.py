@@ -1031,6 +1031,8 @@ SAYINGS: dict[str, str] = {
     "check on": "visit", "check out": "visit", "check in on": "visit", "look in on": "visit",
     "peek into": "visit", "peek in on": "visit", "keep going to": "go to",
     "keep going into": "go into", "carry on to": "go to", "continue on to": "go to",
+    "push on into": "go into", "push on to": "go to", "press on to": "go to",
+    "press on into": "go into", "push on through to": "go to",
     # a radio operator's
     "fall back to": "go back to", "fall back into": "go back into", "hold position in": "wait in",
     "hold your position in": "wait in", "keep clear of": "avoid", "stay clear of": "avoid",
@@ -1042,6 +1044,18 @@ SAYINGS: dict[str, str] = {
     "shall not": "do not", "shall": "", "attend": "visit", "arrive at": "go to",
     "arrive in": "go to", "nonetheless": "", "nevertheless": "", "withdraw to": "go to",
     "withdraw into": "go into", "but skip": "but avoid", "and skip": "and avoid",
+    "subsequently": "then", "report to": "go to", "report back to": "go back to",
+    "is directed to": "", "is instructed to": "", "is required to": "",
+    "its room of origin": "where you started", "your room of origin": "where you started",
+    "the room of origin": "where you started", "its original room": "where you started",
+    "your original room": "where you started", "at least once": "",
+    "conclude its business in": "go to", "conclude your business in": "go to",
+    "terminate in": "go to", "finish up in": "go to", "wind up in": "go to",
+    "no more , no less": "", "no more and no less": "", "no more no less": "",
+    "let it stand": "wait", "let it rest": "wait", "let it sit": "wait",
+    "tours": "visits", "tour": "visit", "shuns": "avoids", "shun": "avoid",
+    "ends day in": "go to", "ends the day in": "go to", "end the day in": "go to",
+    "route via": "go via", "route through": "go through", "routing via": "go via",
     # a courier's
     "no stops in": "avoid", "no stopping in": "avoid",
     "return to base": "go back to where you started", "back to base": "back to where you started",
@@ -1065,6 +1079,15 @@ SAYINGS: dict[str, str] = {
     "and click it": "", "and click on it": "", "then click it": "",
     # a sequence said so: "first go to green , after that red , and after that yellow"
     "and after that": "and then", ", after that": ", then",
+    "right after that": "then", "straight after that": "then", "immediately after that": "then",
+    "right after this": "then", "immediately afterwards": "then", "right afterwards": "then",
+    "after a short pause": "", "after a brief pause": "", "after a pause": "",
+    "after a short break": "", "after a moment": "",
+    # a coach's shouts, which urge and ask for nothing more
+    "keep it up": "", "keep up the good work": "", "let's go": "", "lets go": "",
+    "don't look back": "", "dont look back": "", "leave it all on the floor": "",
+    "you got this": "", "you've got this": "", "hold it there": "wait there",
+    "and hold there": "and wait there", "then hold there": "then wait there",
     # a story's names for the robot
     "our hero": "you", "our robot": "you", "our little robot": "you",
 }  # fmt: skip

@@ -80,7 +80,7 @@ from rapidfuzz.distance import OSA
 
 from draggn.language.anchors import STEP_NOUN_FORMS
 from draggn.language.english import english_count
-from draggn.language.lexicon import DETERMINERS
+from draggn.language.lexicon import ASK_VERBS, DETERMINERS, MOVEMENT_VERBS
 
 #: shorter words are left alone: one edit turns them into too many other words
 MIN_LENGTH = 3
@@ -201,7 +201,10 @@ class SpellingCorrector:
             replacement = self.correct_word(
                 token, before_room=before_room, in_a_route=previous in _ROUTE_WORDS
             )
-            if replacement is not None and self._described(token, previous, following):
+            if replacement is not None and (
+                self._described(token, previous, following)
+                or self._out_of_place(token, replacement, previous, following)
+            ):
                 replacement = None  # "it's cold in here" is no gold, "a test run" no west
             # a colour or shape heard in two words beats another reading of the first ("the
             # yell oh room" is no "cell", "the bask it" no "back"); a slip of a colour or a
@@ -235,6 +238,26 @@ class SpellingCorrector:
         if following in _OBJECT_PRONOUNS:
             return True
         return previous in _DESCRIBING and self._sense(following) not in (ROOM_SENSE, SHAPE_SENSE)
+
+    def _out_of_place(self, word: str, replacement: str, previous: str, following: str) -> bool:
+        """Whether an English ``word`` read as a direction or a colour stands where neither
+        can ("let it rest", "get past you", "at least once", "then fold in the flour"): a
+        slip of a keyword is typed where the keyword goes, so there it is meant as typed."""
+        if not self.keep_english_words or not english_count(word):
+            return False
+        kind = self._sense(replacement)
+        # a whole clause: "eft", ", dow ,", ", dow once", "red , blue , blur"
+        alone = previous in _CLAUSE_ENDS and (following in _CLAUSE_ENDS or following in _TIMES)
+        if kind == HEADING_SENSE:
+            counted = previous.isdigit() or following.isdigit() or following in _COUNTING
+            moved = self._sense(previous) == SHAPE_SENSE or previous in _OBJECT_PRONOUNS
+            fits = previous in _WAY_AFTER or previous in _ROUTE_WORDS or moved
+            return not (alone or counted or fits)
+        if kind == COLOR_SENSE:
+            named = self._sense(following) in (ROOM_SENSE, SHAPE_SENSE)
+            routed = previous in _ROUTE_WORDS and previous not in ("then", "and", ",")
+            return not (alone or named or previous in _COLOR_AFTER or routed)
+        return False
 
     def _sense(self, word: str) -> str:
         return self.senses.get(word, ("", None))[0]
@@ -406,6 +429,24 @@ _DESCRIBING = frozenset(
     {"it's", "its", "is", "was", "are", "were", "be", "been", "being", "so", "too", "very",
      "really", "quite", "pretty", "a", "an", "feel", "feels", "felt", "getting", "looks"}
 )  # fmt: skip
+#: verbs of the robot's that take a place, not a way ("get past you", "find", "reach")
+_NO_WAY_AFTER = frozenset(
+    {"get", "find", "locate", "hit", "pass", "keep", "reach", "visit", "enter", "exit", "avoid"}
+)
+#: words after which a direction may stand ("go let 2", "turn rigth", "to the lest", "2
+#: steps wst"): only there is a word of English read as one ("let it rest", "get past you",
+#: "at least once" name no way), see SpellingCorrector._out_of_place
+_WAY_AFTER = (ASK_VERBS - _NO_WAY_AFTER) | MOVEMENT_VERBS | STEP_NOUNS | frozenset(
+    {"turn", "face", "facing", "to", "the", "then", "and", ",", "towards", "toward", "due",
+     "more", "further", "back"}
+)  # fmt: skip
+#: where a clause ends (a word alone between them is a whole command: "eft", ", dow")
+_CLAUSE_ENDS = frozenset({"", ",", "."})
+#: words after a direction that count its steps ("lft 2 steps")
+_COUNTING = STEP_NOUNS
+_TIMES = frozenset({"once", "twice", "thrice"})
+#: ... and words after which a colour may stand with no room or shape next ("go to bed")
+_COLOR_AFTER = ASK_VERBS | {"to", "into", "the", "in"}
 #: words after which a two-letter texted word is read: "go grn thn rd" (see _texted)
 _ROUTE_WORDS = frozenset({"then", "thn", "to", "and", ",", "via", "through", "thru", "2"})
 #: the kinds of keyword a two-letter texted word may be ("rd": red, "bg": bag)

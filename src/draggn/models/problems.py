@@ -53,6 +53,7 @@ def command_problem(
         or _unknown_words_problem(reading, vocabulary)
         or _mostly_unknown_problem(reading)
         or _two_rooms_at_once_problem(reading)
+        or _unnamed_room_problem(reading, state)
     )
 
 
@@ -487,8 +488,9 @@ def _mostly_unknown_problem(reading: Reading) -> str | None:
     would be a guess ("the quick brown fox jumps left"). Words that only wrap a request
     ("um", "kindly", "thanks": :data:`~draggn.language.lexicon.FILLER_WORDS`) are not counted:
     "could you kindly step east once, thanks" is a command, not a riddle; nor are a letter's
-    greeting and sign-off (:func:`_idle_sentence_words`)."""
-    idle = _idle_sentence_words(reading)
+    greeting and sign-off (:func:`_idle_sentence_words`), nor the clauses after the request
+    that name nothing (``reading.idle``: "..., shake it off")."""
+    idle = _idle_sentence_words(reading) | frozenset(reading.idle)
     known = [t for t in reading.tokens if t.isalpha() and t not in idle]
     unknown = [w for w in reading.ignored if w not in lx.FILLER_WORDS and w not in idle]
     if len(unknown) <= max(1, len(known) // 2):
@@ -498,6 +500,22 @@ def _mostly_unknown_problem(reading: Reading) -> str | None:
         f"not understood: most of its words are unknown to the model ({shown}); "
         "try e.g. 'go up two steps' or 'go to the red room'"
     )
+
+
+#: a room said with no word of which: "go to the room", "take the chair to a room"
+_BARE_ROOM = re.compile(r"\b(?:to|into|in|inside) (?:the|a) room(?= ,| \.|$)")
+
+
+def _unnamed_room_problem(reading: Reading, state: State | None) -> str | None:
+    """A room to go to that no word names, in a world of several rooms: whichever the model
+    picked ("the room" is read as the one the robot stands in) would be a guess."""
+    words = reading.read_words
+    if state is None or len(state.layout.rooms) < 2 or any(w in lx.COLOR_NAMES for w in words):
+        return None
+    if (match := _BARE_ROOM.search(" ".join(words))) is None:
+        return None
+    colors = ", ".join(room.color.value for room in state.layout.rooms)
+    return f"not sure which room: '{match.group(0)}' names none (the rooms are {colors}); say which"
 
 
 #: words that ask for several things to hold together, at one moment

@@ -31,6 +31,7 @@ from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
 from draggn.language import lexicon as lx
+from draggn.language.afterthoughts import without_idle_tail
 from draggn.language.anchors import (
     BLOCK_NAMES,
     BLOCK_PRONOUNS,
@@ -58,6 +59,9 @@ class Reading:
     #: every token as read, corrected, the ignored words still in place: where an unknown
     #: word stood says what it was ("take the *lamp* to ...": an object)
     read_words: tuple[str, ...] = ()
+    #: the words of clauses after the request that name nothing ("..., shake it off"), not
+    #: read: reported where unknown, never a riddle (:mod:`draggn.language.afterthoughts`)
+    idle: tuple[str, ...] = ()
 
     @property
     def text(self) -> str:
@@ -110,16 +114,19 @@ def read_tokens(
     tokens, translated = in_english(tokens)
     corrected, corrections = _corrected(config, corrector_for(vocabulary, tuple(world)), tokens)
     corrections = [*unstretched, *translated, *corrections]
-    corrected, taken_back = taking_back(without_wrappers(corrected))
+    unwrapped = without_wrappers(corrected)
+    corrected = without_idle_tail(unwrapped)
+    idle = unwrapped[len(corrected) :]  # (its unknown words are still reported as ignored)
+    corrected, taken_back = taking_back(corrected)
     corrected = said_again(corrected)
     corrected, going = read_as_going(corrected, vocabulary)
     corrected, asked = asking_part(corrected)
     corrected, shapes = read_as_names(corrected, vocabulary)
     corrected, rooms = bare_colors(corrected)
     corrections = [*corrections, *taken_back, *going, *asked, *shapes, *rooms]
-    ignored = _ignored(corrected, vocabulary)
+    ignored = _ignored([*corrected, *idle], vocabulary)
     known = tuple(_known(corrected, vocabulary))
-    return Reading(known, tuple(corrections), ignored, tuple(corrected))
+    return Reading(known, tuple(corrections), ignored, tuple(corrected), tuple(idle))
 
 
 #: a letter typed three times or more: "GOOOO to the REEEED room", "MAGENTAAAA ROOOM"
@@ -154,8 +161,9 @@ def rewritten(
     return Reading(
         tuple(_known(words, vocabulary)),
         reading.corrections + tuple(rewrites),
-        _ignored(words, vocabulary),
+        _ignored([*words, *reading.idle], vocabulary),
         tuple(words),
+        reading.idle,
     )
 
 

@@ -174,7 +174,8 @@ class Predictor:
         never moves the robot halfway.
         """
         reading = understanding.reading
-        corrections, ignored = reading.corrections, reading.ignored
+        # (two rewrites may read one word the same way: "go to green and leave it there")
+        corrections, ignored = tuple(dict.fromkeys(reading.corrections)), reading.ignored
         if understanding.refusal is not None:
             return CommandResult(
                 understanding.text, None, (), (state,), False, understanding.refusal,
