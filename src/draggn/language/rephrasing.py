@@ -19,6 +19,7 @@ import re
 from collections.abc import Sequence
 
 from draggn.language import lexicon as lx
+from draggn.language import registers, steps_said
 from draggn.language.anchors import STEP_NOUN_FORMS, says_where
 from draggn.language.messages import message_body
 from draggn.language.normalize import phrase_alternation
@@ -77,23 +78,6 @@ _TOLD_AFTER = re.compile(
 #: where the robot ends up, said after a movement that says it already: "move seven steps
 #: west , so that you end up against the wall" (after "move the basket", it is the goal)
 _SO_THAT_YOU = re.compile(r"(?: ,)? so (?:that )?(?:you|it)\b[^,.]*?(?= ,| \.|$)")
-#: ... said as what follows counted steps: "four steps west , and you're in green" (the
-#: steps say it; without a count, "go west and you're in green" names the goal)
-_ENDS_UP_IN = re.compile(
-    r"(?: ,)? (?:and|then|and then) (?:you're|you are|you'll be|you will be|you'll end up"
-    r"|you end up|that puts you|that'll put you) (?:in|at|inside)\b[^,.]*?(?= ,| \.|$)"
-)
-_COUNTED = re.compile(rf"\b\d+ (?:{phrase_alternation(STEP_NOUN_FORMS)})\b")
-#: a manner of stepping, which asks for nothing more: "three hard steps south", ", big
-#: strides ,"
-_STEP_MANNER = (
-    r"(?:big|small|little|tiny|quick|hard|giant|long|short|baby|slow|fast|full|careful|brisk"
-    r"|huge|mighty|gentle|light|heavy|strong|good)"
-)
-_MANNER_OF_STEPS = re.compile(
-    rf"(?<= ){_STEP_MANNER} (?=(?:steps?|strides?|paces?)\b)"
-    rf"|(?<= ,) (?:{_STEP_MANNER} )+(?:steps|strides|paces)(?= ,| \.|$)"
-)
 #: the ways of wanting something ("i need", "we'd love"), said before what is wanted
 _WANTING = (
     r"(?:(?:i|we) (?:need|want|wanna|'d like|d like)|(?:i'd|we'd|i would|we would) (?:like"
@@ -106,64 +90,6 @@ _NEED_YOU_IN = re.compile(
     r"|'d like)) (?:that )?(?:you|u) (?:are |be |to be |to end up |end up )?"
     r"(?:standing |sitting |waiting )?(?=in |at |inside )"
 )
-#: the end state wished, with the robot in a room: "what i'd like to see at the end : you ,
-#: standing in the red room", "it would be nice if the robot were found in the red room at
-#: the end", "let the magenta room be where you end up": go there
-_END_STATE_FRAME = (
-    r"(?:what (?:i'd|i would|we'd|i) (?:like|want|love) to see(?: at the end| in the end)?"
-    r"(?: is)?|it (?:would|'d) be (?:nice|good|great|lovely|ideal) if|ideally ,?)"
-)
-_YOU_FOUND_IN = re.compile(
-    rf"^ (?:(?P<frame>{_END_STATE_FRAME}) (?:, )?)?(?P<who>(?:you|u|the robot|robot)(?: ,)? )?"
-    r"(?P<how>(?:were |was |are |is |be |being |would be |to be )?(?:found |seen |located "
-    r"|standing |sitting |waiting |positioned |placed |parked )?)"
-    rf"(?P<where>in (?:the )?(?:{phrase_alternation(lx.COLOR_NAMES)})(?: room)?)"
-    r"(?: at the end| in the end)?(?= ,| \.|$)"
-)
-_LET_BE_WHERE = re.compile(
-    rf"(?<= )let (?P<room>(?:the )?(?:{phrase_alternation(lx.COLOR_NAMES)})(?: room)?) be"
-    r" (?:where you (?:end up|finish|stop|go)|your (?:destination|goal|final stop|last stop))"
-    r"(?= ,| \.|$)"
-)
-
-
-#: the robot's verbs as a headline or a story says them, of it: "robot visits yellow",
-#: "LOCAL ROBOT WALKS SIX STEPS WEST" (the models know "visit" and "walk")
-def _third_person(verb: str) -> str:
-    if verb.endswith(("s", "sh", "ch", "x", "z", "o")):
-        return verb + "es"
-    if verb.endswith("y") and verb[-2:-1] not in "aeiou":
-        return verb[:-1] + "ies"
-    return verb + "s"
-
-
-#: (not a noun as well: "steps south" is no "step south", nor "places" or "strides")
-_PLURAL_NOUNS = frozenset({"places", "passes", "races", "strides", "parks", "hits", "drops"})
-_BY_THIRD_PERSON = {
-    _third_person(verb): verb
-    for verb in lx.ASK_VERBS
-    if verb.isalpha()
-    and len(verb) > 2
-    and not verb.endswith(("ing", "s"))
-    and verb != "goto"
-    and _third_person(verb) not in STEP_NOUN_FORMS | _PLURAL_NOUNS | lx.ASK_VERBS
-}
-_HEADLINE_VERB = re.compile(
-    rf"(?:(?<=^ )|(?<= , )|(?<= \. )|(?<= then )|(?<= and ))(?:(?:the |our |local |a |one )?"
-    rf"robot )?(?P<verb>{phrase_alternation(_BY_THIRD_PERSON)})(?= )"
-)
-#: a block or the robot leaving one room for another: "backpack leaves green room for
-#: magenta" is taking it there
-_LEAVES_FOR = re.compile(
-    rf"(?<= )(?P<block>(?:the )?(?:[a-z]+ )?(?:{phrase_alternation(lx.SHAPE_NAMES)}) )?"
-    r"(?:leaves|left|exits|departs|quits) (?:the )?[a-z]+(?: room)? for "
-    rf"(?P<room>(?:the )?(?:{phrase_alternation(lx.COLOR_NAMES)})(?: room)?)(?= ,| \.|$)"
-)
-
-
-def _left_for(match: re.Match[str]) -> str:
-    block = match.group("block")
-    return f"take {block}to {match.group('room')}" if block else f"go to {match.group('room')}"
 
 
 #: a block "on" a room, as people new to English say it: "put chair on blue room" is in it
@@ -181,21 +107,6 @@ _NAMED_AFTER = re.compile(
     rf"|(?P<where>where)(?: {_NOT_A_COLOR}){{1,5}}) , (?:the )?"
     rf"(?P<color>{_COLORS})(?: room| 1| one)?(?= ,| \.|$)"
 )
-#: a quiz answered by going: "show me you know where the red room is by going there", "you
-#: can reach the magenta room . prove it by going there"
-_BY_GOING_THERE = re.compile(
-    r" (?:by|through) (?:going|heading|walking|moving|getting) (?:there|to it|over there|into it)"
-    r"(?= ,| \.|$)"
-)
-
-
-def _shown_by_going(text: str) -> str:
-    """``text`` as going to the one room it names, where it asks to show something by going
-    there (:data:`_BY_GOING_THERE`); unchanged where it names no room or several."""
-    if not _BY_GOING_THERE.search(text):
-        return text
-    named = {m.group(1) for m in re.finditer(rf"\b({_COLORS}) room\b", text)}
-    return f" go to the {named.pop()} room" if len(named) == 1 else text
 
 
 #: "go at" a room, as a learner or a translation says "go to": "going at the magenta room"
@@ -220,11 +131,6 @@ _SAYINGS = re.compile(rf"(?<= )(?:{phrase_alternation(lx.SAYINGS)})(?= |$)")
 #: going there first ("go via green to red" is read as it is)
 _VIA_FIRST = re.compile(
     rf"(?<= )(?:go|head|move|walk|travel) via (?=(?:the )?(?:{_COLORS})(?: room)? , )"
-)
-#: stopping where counted steps end, which they do anyway: "..., then stop once golden"
-_STOP_THEN = re.compile(
-    r"(?<= )(?:, )?(?:and |then |and then )(?:just )?stop\b(?! (?:in|at|inside|by)\b)[^,.]*?"
-    r"(?= ,| \.|$)"
 )
 #: what a room is like, said after it is named: "the red room , which is the wide room along
 #: the bottom" (the colour has said which room)
@@ -291,15 +197,6 @@ _PASSIVE = re.compile(
     # to green room"
     rf"|(?<=^ )(?P<bare>(?:[a-z]+ )?(?:{phrase_alternation(lx.SHAPE_NAMES)})) {_MOVED}"
 )
-#: a block to stay in a room, said of it: "the basket shall remain in the red room" is its
-#: goal (already true or not, the planner sees)
-_BLOCK_REMAINS = re.compile(
-    r"(?<= )(?P<block>(?:the|that|this) (?:[a-z]+ )?(?:"
-    rf"{phrase_alternation(lx.SHAPE_NAMES.keys() | lx.OBJECT_NAMES)}))"
-    r" (?:(?:shall|should|must|will|is to|has to|needs to|is going to) )?"
-    r"(?:remain|stay|remains|stays|be kept|is kept)"
-    r" (?=(?:in|inside) (?:the )?[a-z]+ room(?= ,| \.|$))"
-)
 #: the robot wanted somewhere: "the robot is wanted down in the red room"
 _WANTED_IN = re.compile(r"(?<= )(?:is|are) (?:wanted|needed|expected) (?:down |up |over )?(?=in )")
 #: a room as the floor a game says is lava: "green is lava , don't touch it" keeps out of it
@@ -309,13 +206,6 @@ _LAVA = re.compile(
     r"|closed to you|not allowed)(?: ,)?"
     r"(?: (?:so )?(?:don't|dont|do not|never) (?:touch|enter|step in|go in)(?: it| there)?)?"
     r"(?= ,| \.|$)"
-)
-#: ... or the robot forbidden to enter it, as a rule says: "and is prohibited at all times
-#: from entering the green room"
-_FORBIDDEN_TO_ENTER = re.compile(
-    r"(?<= )(?:is |are )?(?:prohibited|forbidden|barred|banned|not permitted|not allowed)"
-    r"(?: at all times| at any time)? (?:from |to )(?:entering|enter|going into|go into"
-    r"|visiting|visit)(?= )"
 )
 #: what ends a short forbidding word's phrase of emphasis ("do not , under any
 #: circumstances , pass through green"): its marks, once the phrase is gone
@@ -346,33 +236,6 @@ _WAY_TO_ROOM = re.compile(
     r"(?<= )(?:up|down|north|south|east|west|left|right|upstairs|downstairs) "
     rf"(?=(?:to|into|towards?) (?:the )?(?:[a-z]+ )?(?:{_COLORS})\b)"
 )
-#: one way said twice in two words: "down south", "up north", "down , three steps south"
-#: (one way, not two movements; the same word twice, "up up", still counts steps)
-_HEADINGS = phrase_alternation(lx.HEADING)
-_WAY_SAID_TWICE = re.compile(
-    rf"(?<= )(?:straight )?(?P<first>{_HEADINGS})(?: ,)? (?=(?:\d+ (?:"
-    rf"{phrase_alternation(STEP_NOUN_FORMS)}) )?"
-    rf"(?P<second>{_HEADINGS})(?= |$))"
-)
-
-
-def _one_way(match: re.Match[str]) -> str:
-    """What :data:`_WAY_SAID_TWICE` matched, without its first word if it says the way the
-    second does."""
-    first, second = match.group("first"), match.group("second")
-    if first != second and lx.HEADING[first] == lx.HEADING[second]:
-        return ""
-    return match.group(0)
-
-
-#: ... or a way to keep to until a room is reached: "head south until you reach the red
-#: room" is going there (the steps it takes are the room's to say)
-_WAY_UNTIL_ROOM = re.compile(
-    r"(?<= )(?:up|down|north|south|east|west|left|right|straight|forward|onward|on)"
-    r"(?: (?:and )?(?:up|down|north|south|east|west|left|right))? (?:until|till|til|untill)"
-    r" (?:you|u|it) (?:reach|get to|get into|are in|arrive in|arrive at|come to|enter|hit|end"
-    rf" up in|find yourself in) (?=(?:the )?(?:{_COLORS})\b)"
-)
 
 
 _SHAPE_NAMES = phrase_alternation(lx.SHAPE_NAMES)
@@ -388,14 +251,6 @@ _A_WHILE = re.compile(
     r"(?<= )(?:(?:first|just) )?(?:(?P<wait>wait|pause|hold on|hang on|stand by|sit tight)"
     r"(?: for)?|in|after) (?:\d+|a few|a couple of|a|an|some|several)(?: more)? (?:seconds?"
     r"|secs?|minutes?|mins?|moments?|hours?|hrs?|bit|while)(?P<next> ,| \.| then| and)?(?= |$)"
-)
-#: the span of time a rule holds for, which the robot has no clock for and which asks for
-#: nothing: "during the term of this agreement", ", within the current session ,"
-_TIME_FRAME = re.compile(
-    r"(?<= )(?:during|within|throughout|for the duration of|by the end of|before the end of)"
-    r" (?:the |this |your |today's )?(?:current |present )?(?:term|duration|course|session"
-    r"|day|shift|agreement|contract|meeting)(?: of (?:this |the )?(?:agreement|contract|session"
-    r"|day|shift|meeting))?(?: ,)?(?= |$)"
 )
 #: a block no words describe, which is the one block of a world of one ("take a block to red",
 #: "move one of the blocks to green", "bring something to yellow"), or one to ask about in a
@@ -1154,7 +1009,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     texted = [lx.TEXTED.get(word, word) for word in without_pauses(words)]
     text = _DONT_FORGET.sub("", " " + " ".join(texted))
     text = message_body(text)
-    text = _shown_by_going(from_the_side_faced(text))
+    text = registers.shown_by_going(from_the_side_faced(text))
     text = _OF_THE_MAP.sub(lambda m: f"the room at the {m.group('side')}", text)
     text = _ON_THE_MAP.sub("", text)
     text = rooms_counted(_GO_ON.sub(lambda m: m.group("verb"), text))
@@ -1200,23 +1055,14 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _WHERE_I_WANT.sub(lambda m: f"go to the {m.group('color')} room", text)
     text = _WANTED_IN.sub("go ", text)
     text = _PASSIVE.sub(lambda m: f"take {m.group('block') or m.group('bare')}", text)
-    text = _BLOCK_REMAINS.sub(lambda m: f"put {m.group('block')} ", text)
+    text = registers.rules_said(text)
     text = _LAVA.sub(lambda m: f"avoid the {m.group('color')} room", text)
-    text = _FORBIDDEN_TO_ENTER.sub("never enter", text)
     left_be = _LEAVE_BE.sub("", text)
     left_be = _LEAVE_ALONE.sub(lambda m: _left_alone(m, left_be), left_be)
     if left_be != text:  # and what joined it to the rest: "leave it be | and go ..."
         text = re.sub(r"^ (?:,|and|but|then|\.)(?= )", "", left_be)
     text = _NEED_YOU_IN.sub("go ", text)
-    text = _YOU_FOUND_IN.sub(
-        lambda m: (
-            f" go {m.group('where')}"
-            if m.group("frame") or (m.group("who") and m.group("how"))
-            else m.group(0)
-        ),
-        text,
-    )
-    text = _LET_BE_WHERE.sub(lambda m: f"go to {m.group('room')}", text)
+    text = registers.end_state_wished(text)
     text = _BEEN.sub("go to", text)
     if " before " in text:  # (the patterns scan the whole text: only where they may match)
         text = _in_order_before(text)
@@ -1239,15 +1085,10 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _STAY_WITH.sub("wait there", _THERE_WITH.sub("", text))
     text = _PURPOSE.sub("", text)
     text = _after_where(_SO_THAT_YOU, _after_where(_TOLD_AFTER, text))
-    text = _ENDS_UP_IN.sub(
-        lambda m: "" if _COUNTED.search(text[: m.start()]) else m.group(0),
-        _MANNER_OF_STEPS.sub("", text),
-    )
+    text = steps_said.without_manner_and_end(text)
     text = _VIA_FIRST.sub("go to ", _SAYINGS.sub(lambda m: lx.SAYINGS[m.group(0)], text))
-    text = _HEADLINE_VERB.sub(
-        lambda m: _BY_THIRD_PERSON[m.group("verb")], _LEAVES_FOR.sub(_left_for, text)
-    )
-    text = _A_WHILE.sub(_no_while, _TIME_FRAME.sub("", text))
+    text = registers.headline_said(text)
+    text = _A_WHILE.sub(_no_while, registers.without_time_frame(text))
     text = _SUBJECT_AGAIN.sub(lambda m: f"{m.group('block')} ", text)
     text = _WHICH_IS.sub("", text)
     text = _APPOSITION.sub("", text)
@@ -1264,14 +1105,12 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _BARE_NEGATION_MARK.sub(r"\1", re.sub(r" ,(?:\s+,)+", " ,", text))
     text = _TWO_AS_TO.sub("to", text)
     text = _SHAPE_IN_TWO.sub(lambda m: m.group(0).replace(" ", ""), text)
-    text = _WAY_TO_ROOM.sub("", _WAY_UNTIL_ROOM.sub("to ", text))
-    text = _WAY_SAID_TWICE.sub(_one_way, text)
+    text = steps_said.said_once(_WAY_TO_ROOM.sub("", steps_said.until_a_room(text)))
     if _ANY_COLOR.search(text):  # after a goal: the robot stays there
         text = _STAYING.sub(lambda m: "and wait there" if m.start() > 1 else m.group(0), text)
-    elif _COUNTED.search(text):  # after counted steps: where they end ("..., and stay there")
+    elif steps_said.counts_steps(text):  # after counted steps: where they end (", stay there")
         text = _STAYING.sub(lambda m: "" if m.start() > 1 else m.group(0), text)
-    if _COUNTED.search(text):
-        text = _STOP_THEN.sub("", text)
+    text = steps_said.without_stop(text)
     words = _without_emphasis(text.split())
     while words and (words[-1] in CLAUSE_MARKS or words[-1] in _DANGLING):  # what ended
         words.pop()  # there is gone: "1. basket into blue room 2. that's it"
