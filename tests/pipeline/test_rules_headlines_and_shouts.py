@@ -8,6 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from draggn.grounding.conditions import check_condition
+from draggn.language import steps_said
 from draggn.language.afterthoughts import without_idle_tail
 from draggn.language.rephrasing import without_wrappers
 from draggn.models.reading import corrector_for
@@ -185,6 +186,96 @@ def _facts(goal: str | None) -> set[str]:
     ],
 )
 def test_a_room_or_block_no_word_names_is_asked_about(
+    predictor: Predictor, world: str, text: str, said: str, worlds: dict[str, State]
+) -> None:
+    result = predictor.run(text, worlds[world])
+    assert not result.success and len(result.trace) == 1
+    assert said in (result.message or "")
+
+
+@pytest.mark.parametrize(
+    ("typed", "read"),
+    [
+        (" bearing 180 , 3 paces", " south , 3 paces"),
+        (" heading 2 7 0 , 2 steps", " west , 2 steps"),
+        (" set your compass to 090 and walk 1 pace", " east and walk 1 pace"),
+        (" bearing 000 , 1 pace , then 90 , 1 pace", " north , 1 pace , then east , 1 pace"),
+        (" bearing 225 , 2 paces", " southwest , 2 paces"),  # between two ways: a diagonal
+        (" bearing 200 , 2 paces", " bearing 200 , 2 paces"),  # no way of the robot's
+        (" go 2 steps west , then 90 more", " go 2 steps west , then 90 more"),  # no bearing
+        (" 3 steps s , then 1 step e", " 3 steps south , then 1 step east"),
+        (" 1 step west , 1 step and", " 1 step west , 1 step north"),  # "n" read as "and"
+    ],
+)
+def test_bearings_and_compass_letters_are_ways(typed: str, read: str) -> None:
+    assert steps_said.bearings_said(typed) == read
+
+
+@given(st.integers(0, 7), st.integers(0, 3))
+@settings(max_examples=64, deadline=None)
+def test_a_bearing_is_its_compass_way(eighth: int, turns: int) -> None:
+    """Every bearing a multiple of 45 degrees (and the same plus whole turns) reads as the
+    way, or the diagonal, it points to; a right angle points where its compass word does."""
+    degrees = 45 * eighth + 360 * turns
+    if degrees > 999:
+        return
+    said = steps_said.bearings_said(f" bearing {degrees} , 1 step").split()[0]
+    ways = ["north", "northeast", "east", "southeast", "south", "southwest", "west", "northwest"]
+    assert said == ways[eighth]
+
+
+@pytest.mark.parametrize(
+    ("typed", "read"),
+    [
+        (" and a 5 , 6 , 7 , 8 . south , west", " south , west"),
+        (" on the 1 , step south , on the 2 , step south", " step south , step south"),
+        (" east on 1 , west on 2", " east , west"),  # each beat after its way goes
+        (" 1 , south , 3 and 4 , freeze", " 1 , south ,"),
+        (" shimmy south for 2 counts", " shimmy south for 2 steps"),
+        (" 1 count west", " 1 step west"),
+        (" 8 count combo , east", " east"),
+    ],
+)
+def test_a_dancers_counts_keep_time_and_ask_for_nothing(typed: str, read: str) -> None:
+    assert " ".join(steps_said.without_beats(typed).split()) == read.strip()
+
+
+@pytest.mark.xdist_group("default_model")
+@pytest.mark.parametrize(
+    ("world", "text", "actions"),
+    [
+        ("classic", "Bearing 180, three paces.", ["south"] * 3),
+        ("four", "Hx: pt was in blue. Plan: 1 step S, 1 step W, 1 step N.",
+         ["south", "west", "north"]),
+        ("classic", "Sidestep to your right once, then take one step forward.",
+         ["east", "south"]),
+        ("classic", "go down three squares. South.", ["south"] * 3),
+        ("five", "Take one step west and then come straight down to me, three steps south.",
+         ["west", "south", "south", "south"]),
+        ("classic", "go to the red room and don't step into green", ["south"] * 3),
+    ],
+)  # fmt: skip
+def test_the_predictor_takes_the_steps_said(
+    predictor: Predictor, world: str, text: str, actions: list[str], worlds: dict[str, State]
+) -> None:
+    result = predictor.run(text, worlds[world])
+    assert result.success, result.message
+    assert [a.name.lower() for a in result.actions] == actions
+
+
+@pytest.mark.xdist_group("default_model")
+@pytest.mark.parametrize(
+    ("world", "text", "said"),
+    [
+        ("five", "Move the robot to the room x such that x is both red and yellow.",
+         "no room is both"),
+        ("five", "transfer specimen from magenta to red", "specimen"),
+        ("classic", "go to the green room and the blue room at the same time",
+         "the robot cannot be in two rooms at once"),
+        ("four", "Let f(x) = 2x. Walk west f(1) steps.", "counts steps by a name"),
+    ],
+)  # fmt: skip
+def test_what_no_world_has_does_not_move_the_robot(
     predictor: Predictor, world: str, text: str, said: str, worlds: dict[str, State]
 ) -> None:
     result = predictor.run(text, worlds[world])

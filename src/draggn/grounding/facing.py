@@ -7,7 +7,8 @@ you" for the places that way. No model can know which way the
 robot faces, so the reader puts the compass word in their place, in the world as it is:
 forward is the way the robot faces, back the way behind it. "Turn around" turns that about;
 a compass way said on the way ("go west 2 steps , then 1 step forward") is the way the robot
-faces from then on. Each is reported like a spelling correction.
+faces from then on (not one said after "sidestep": "sidestep to your right , then step
+forward" steps east, then on the way it faced). Each is reported like a spelling correction.
 
 "Back" is a way only where it counts steps: after a step noun ("1 step back", "two paces
 back"), or after a verb of moving with a count after it ("go back 2 steps", "step back
@@ -54,6 +55,8 @@ _TURN_OR_FACE = re.compile(r"\b(?:face|faces|facing|faced|turn(?! (?:a)?round\b)
 #: a "turn around" as one word, kept where it stands so the reading knows where it turned
 _TURN = "\0turn"
 _WAYS = _FORWARD | _BACKWARD
+#: a step to a side without turning to it: "sidestep to your right once, then ... forward"
+_SIDESTEPS = frozenset({"sidestep", "sidesteps", "strafe", "sidestepping", "side-step"})
 _CLAUSE_ENDS = frozenset({"", ",", ".", "and", "then"})
 
 
@@ -83,7 +86,8 @@ def resolve_facing(words: Sequence[str], state: State) -> tuple[list[str], list[
             continue
         previous = read[-1] if read else ""
         following = tokens[index + 1] if index + 1 < len(tokens) else ""
-        if word in HEADING:
+        sidestep = _SIDESTEPS.intersection(tokens[max(0, index - 3) : index])
+        if word in HEADING and not sidestep:  # ("sidestep to your right": no turn)
             facing = HEADING[word].direction or facing
         said_after = _HEADING_WORDS.intersection(tokens[index + 1 : index + 3])  # "going north"
         way = None if said_after else _way(word, previous, following, facing)

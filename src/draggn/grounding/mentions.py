@@ -77,11 +77,25 @@ def named_block(words: Sequence[str], state: State) -> Block | None:
         return None
 
 
+#: verbs after which a bare word is the block taken ("take specimen from magenta to red")
+_TAKING = frozenset({"take", "move", "push", "bring", "carry", "put", "drag", "fetch"})
+
+
+#: what a verb asked of the robot comes after: the start, a mark, a joining word
+_ASKED_AFTER = frozenset({"", ",", ".", "and", "then", "please", "now", "just", "to", "so"})
+
+
+def _asked(tokens: Sequence[str], verb: int) -> bool:
+    """Whether the verb at ``verb`` asks (opens a clause), not tells ("you carry")."""
+    return (tokens[verb - 1] if verb else "") in _ASKED_AFTER
+
+
 def unknown_objects(tokens: Sequence[str], unknown: Container[str]) -> tuple[str, ...]:
     """The ``unknown`` words of ``tokens`` that stand where a command names a block: after a
     determiner (and perhaps a colour or another unknown word, kept with it), before where it
     goes, "and" or the clause's end ("take the lamp to the red room": "lamp"; "bring the
-    green umbrella here": "green umbrella").
+    green umbrella here": "green umbrella"), or bare right after a verb of taking ("take
+    specimen from magenta to red": "specimen").
 
     The model never reads unknown words, so without this "take the lamp to the red room"
     would read as "take the to the red room" and move whatever block there is.
@@ -97,6 +111,8 @@ def unknown_objects(tokens: Sequence[str], unknown: Container[str]) -> tuple[str
         ends = after in AFTER_OBJECT or after == "and"  # "secure the fuel drum and haul it"
         if before >= 0 and tokens[before] in DETERMINERS and ends:
             found.append(" ".join(tokens[before + 1 : index + 1]))  # with its colour
+        elif index and tokens[index - 1] in _TAKING and ends and _asked(tokens, index - 1):
+            found.append(token)  # "take specimen from ..." (not "the thing you carry stuff in")
     return tuple(dict.fromkeys(found))
 
 

@@ -44,10 +44,10 @@ def _endings() -> tuple[tuple[str, ...], ...]:
     """Every return ending as tokens, longest first so the longest one matches."""
     found: set[tuple[str, ...]] = set()
     phrases = [*lx.COME_BACK, *lx.BACK_AGAIN]
-    # "come right back", "and straight back"
+    # "come right back", "and straight back", "come back up here", "and then come back over"
     phrases += [
         p.replace(" back", f" {way} back") for p in phrases for way in ("right", "straight")
-    ]
+    ] + [p.replace(" back", f" back {way}") for p in phrases for way in ("up", "down", "over")]
     for phrase in dict.fromkeys(phrases):
         words = tuple(phrase.split(" "))
         # "then come back" and "then come back here" alike: "here" is where it started

@@ -21,7 +21,7 @@ _MARKS = frozenset({",", "."})
 _REQUEST_WORDS = frozenset(
     {
         "there", "here", "back", "again", "twice", "thrice", "once", "more", "less", "first",
-        "then", "last", "after", "before", "finally", "next", "too", "also", "both", "all",
+        "then", "last", "after", "before", "finally", "next", "too", "also", "all",
         "every", "each", "everything", "turn", "face", "stop", "hold", "no", "me", "us",
         "instead", "only", "same", "other", "opposite", "way", "if", "unless", "until", "when",
         "you", "u", "yourself", "robot", "forward", "forwards", "backward", "backwards",

@@ -1031,6 +1031,10 @@ SAYINGS: dict[str, str] = {
     "check on": "visit", "check out": "visit", "check in on": "visit", "look in on": "visit",
     "peek into": "visit", "peek in on": "visit", "keep going to": "go to",
     "keep going into": "go into", "carry on to": "go to", "continue on to": "go to",
+    # a learner's "no pass": "go to green but no pass for the red room"
+    "no pass for": "avoid", "no pass through": "avoid", "no pass by": "avoid",
+    "no passing for": "avoid", "no passing from": "avoid", "no passing through": "avoid",
+    "no pass from": "avoid", "no passing by": "avoid",
     "push on into": "go into", "push on to": "go to", "press on to": "go to",
     "press on into": "go into", "push on through to": "go to",
     # a radio operator's
@@ -1053,6 +1057,11 @@ SAYINGS: dict[str, str] = {
     "terminate in": "go to", "finish up in": "go to", "wind up in": "go to",
     "no more , no less": "", "no more and no less": "", "no more no less": "",
     "let it stand": "wait", "let it rest": "wait", "let it sit": "wait",
+    # a manager's words of closing, which are no way up: "back to red for the wrap-up"
+    "for the wrap up": "", "to wrap up": "", "to wrap things up": "", "wrap things up": "",
+    # a nurse's chart: "pt to ambulate from blue unit to red unit"
+    "pt to": "", "pt must not": "never", "pt must": "", "ambulate to": "walk to",
+    "ambulate": "walk",
     "tours": "visits", "tour": "visit", "shuns": "avoids", "shun": "avoid",
     "ends day in": "go to", "ends the day in": "go to", "end the day in": "go to",
     "route via": "go via", "route through": "go through", "routing via": "go via",

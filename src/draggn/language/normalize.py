@@ -336,8 +336,9 @@ _NUMBER_IN_BRACKETS = re.compile(
 #: an aside in brackets, or between two dashes opened by words that describe: "go to green (the
 #: one at the top left)", "take the basket - it's red - to blue"; one that takes something
 #: back ("take the chair to - actually the basket - to blue") is what is meant, and stays, as
-#: do brackets of one word, or after a word ("(a) visit red", "goto(green)")
-_BRACKETED = re.compile(r"\s+\(([^()]*\s[^()]*|not|jk|lol)\)")
+#: do brackets of one word, or after a word ("(a) visit red", "goto(green)"); a code in
+#: brackets is an aside too ("hit red (Q1), then green (Q2)": no count)
+_BRACKETED = re.compile(r"\s+\(([^()]*\s[^()]*|not|jk|lol|[a-z]{1,3}\d{1,3})\)", re.IGNORECASE)
 _DASHED = re.compile(
     r"\s+[-\u2013\u2014]\s+((?:it's|it is|its|the|that's|that is|which|yes|yeah|not|you're|as"
     r"|i think|i guess|i believe)\b[^-\u2013\u2014]*?)\s+[-\u2013\u2014]\s+"
@@ -355,6 +356,18 @@ _UDLR_ONLY = re.compile(r"\s*[udlr]+(?:[\s,]+[udlr]+)*\s*")
 _UDLR = {"u": "up", "d": "down", "l": "left", "r": "right"}
 
 
+#: an aside that is a block's name: "(green bag)", "(the chair)"
+_NAMING_A_BLOCK = re.compile(
+    rf"(?:the |a )?(?:(?:{'|'.join(sorted(COLOR_NAMES))}) )?(?:{'|'.join(sorted(SHAPE_NAMES))})",
+    re.IGNORECASE,
+)
+
+
+def _names_a_block(words: Sequence[str]) -> bool:
+    """Whether the last of ``words`` is a block's or a colour's word already."""
+    return bool(words) and (words[-1].lower() in SHAPE_NAMES or words[-1].lower() in COLOR_NAMES)
+
+
 def _without_asides(text: str) -> str:
     """``text`` without its asides (:data:`_BRACKETED`, :data:`_DASHED`), but for those that
     take something back, and those that say a colour, which are said as an apposition
@@ -369,6 +382,8 @@ def _without_asides(text: str) -> str:
         )
         if _NAMING_A_COLOR.match(match.group(1)) and of_a_room:  # "where it's warm (the red room)"
             return f" , {match.group(1)} , "
+        if _NAMING_A_BLOCK.fullmatch(match.group(1).strip()) and not _names_a_block(before):
+            return f" {match.group(1).strip()} "  # "transfer specimen (green bag)": the bag
         return " "
 
     return _DASHED.sub(aside, _BRACKETED.sub(aside, text))

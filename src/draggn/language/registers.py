@@ -101,6 +101,13 @@ _LET_BE_WHERE = re.compile(
     r"(?= ,| \.|$)"
 )
 
+#: a room called by another trade's word for one, after its colour: "the red ward", "the
+#: magenta suite", "the yellow valley" (the lexicon's room nouns are the corpus's; these
+#: are read as "room" where a colour names them)
+_OTHER_ROOM_NOUN = re.compile(
+    rf"(?<= )(?P<color>{_COLORS}) (?:unit|ward|lab|suite|wing|bay|clearing|valley|spotlight"
+    r"|quarter|quarters|sector|office|department|chambers|hall)(?= |$)"
+)
 #: a quiz answered by going there
 _BY_GOING_THERE = re.compile(
     r" (?:by|through) (?:going|heading|walking|moving|getting) (?:there|to it|over there|into it)"
@@ -131,6 +138,11 @@ def end_state_wished(text: str) -> str:
     """``text`` with the robot wished in a room as going there."""
     text = _YOU_FOUND_IN.sub(_going_where_found, text)
     return _LET_BE_WHERE.sub(lambda m: f"go to {m.group('room')}", text)
+
+
+def room_nouns_said(text: str) -> str:
+    """``text`` with another trade's word for a room, after a colour, as "room"."""
+    return _OTHER_ROOM_NOUN.sub(lambda m: f"{m.group('color')} room", text)
 
 
 def shown_by_going(text: str) -> str:

@@ -447,6 +447,14 @@ _PICKUP = re.compile(
     r"^ pick ?up ,? (?:the )?(?P<block>[a-z]+(?: [a-z]+)?) ,? drop ?off ,? (?:at |in |to )?"
     rf"(?:the )?(?P<room>{_COLORS})(?: room)?(?= ,| \.|$)"
 )
+#: a block picked up in one room and dropped in another: "pick up the chair in red and drop
+#: it in blue" is taking it there
+_PICK_AND_DROP = re.compile(
+    r"(?<= )pick ?up (?P<block>(?:the |that |this )?(?:[a-z]+ )?(?:"
+    rf"{phrase_alternation(lx.SHAPE_NAMES.keys() | lx.OBJECT_NAMES)})) (?:in|from) (?:the )?"
+    rf"(?:{_COLORS})(?: room)?(?: ,)? (?:and |then |and then )(?:drop|put|leave|place|set)"
+    r" (?:it|that) (?:down )?(?=(?:in|into|at|to|inside) )"
+)
 _DROP_OFF_AT = re.compile(
     r"(?<= )drop off (?P<block>the [a-z]+(?: [a-z]+)?) at (?=(?:the )?[a-z]+)"
 )
@@ -688,9 +696,9 @@ _YOU_FIRST = re.compile(
 #: yellow" (a checklist's boxes): the block's errand first, the robot's last, where it ends
 _SOME_ROOM = rf"(?:the )?(?:{_COLORS})(?: room)?"
 _STATES = re.compile(
-    rf"^ (?:the robot|robot|you|u|me|bot|agent|the agent) (?:in|at|inside|to) "
-    rf"(?P<room>{_SOME_ROOM}) ,(?: then| and)? (?P<block>(?:the )?(?:[a-z]+ )?(?:{_OBJECT}))"
-    rf" (?:in|at|inside|to) (?P<where>{_SOME_ROOM})$"
+    rf"(?:^|(?<= ,)|(?<= \.)) (?:the robot|robot|you|u|me|bot|agent|the agent) (?:in|at|inside"
+    rf"|to) (?P<room>{_SOME_ROOM}) ,(?: then| and)? (?P<block>(?:the )?(?:[a-z]+ )?(?:{_OBJECT}))"
+    rf" (?:in|at|inside|to) (?P<where>{_SOME_ROOM})(?= \.|$)"
 )
 #: where the robot is to stay, said after a block's errand: "... and you remain in the blue
 #: room", "... , and you stay in the green room"
@@ -1006,10 +1014,12 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     without the frames it opens with (:data:`~draggn.language.lexicon.REQUEST_FRAMES`). Their
     words ask for nothing, yet the ones the models do know are read: "red room , please & thank
     you" is "red room , please and you", and "you" sways the reading to another room."""
-    texted = [lx.TEXTED.get(word, word) for word in without_pauses(words)]
-    text = _DONT_FORGET.sub("", " " + " ".join(texted))
+    # (compass letters before texting's and the pauses': "1 step n" is north, not "and")
+    said = steps_said.bearings_said(steps_said.without_beats(" " + " ".join(words))).split()
+    text = " " + " ".join(lx.TEXTED.get(word, word) for word in without_pauses(said))
+    text = _DONT_FORGET.sub("", text)
     text = message_body(text)
-    text = registers.shown_by_going(from_the_side_faced(text))
+    text = registers.shown_by_going(from_the_side_faced(registers.room_nouns_said(text)))
     text = _OF_THE_MAP.sub(lambda m: f"the room at the {m.group('side')}", text)
     text = _ON_THE_MAP.sub("", text)
     text = rooms_counted(_GO_ON.sub(lambda m: m.group("verb"), text))
@@ -1042,6 +1052,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
         lambda m: f" take the {_shape_of(m.group('block'))} to {m.group('room')}", text
     )
     text = _DROP_OFF_AT.sub(lambda m: f"take {m.group('block')} to ", text)
+    text = _PICK_AND_DROP.sub(lambda m: f"put {m.group('block')} ", text)
     text = _WHEN_THERE.sub(lambda m: f" go to {m.group('room')} , then ", text)
     text = _IS_IT_SO.sub(_as_condition, text)
     text = _set_aside(_THREAT.sub(" ", _IF_SO.sub(lambda m: f" if {m.group('claim')} , ", text)))
@@ -1106,6 +1117,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _TWO_AS_TO.sub("to", text)
     text = _SHAPE_IN_TWO.sub(lambda m: m.group(0).replace(" ", ""), text)
     text = steps_said.said_once(_WAY_TO_ROOM.sub("", steps_said.until_a_room(text)))
+    text = steps_said.count_joined(text)
     if _ANY_COLOR.search(text):  # after a goal: the robot stays there
         text = _STAYING.sub(lambda m: "and wait there" if m.start() > 1 else m.group(0), text)
     elif steps_said.counts_steps(text):  # after counted steps: where they end (", stay there")

@@ -129,6 +129,9 @@ def _goal_segments(goal: list[str]) -> list[str]:
     rooms = [_visited_room(visit) for visit in visits]
     if len(rooms) > 1 and rooms[-1] is None:  # "..., then to the green room, avoiding red"
         rooms[-1] = _visited_keeping_out(visits[-1])
+    if len(rooms) > 2 and rooms[-1] is not None and rooms[-1] == rooms[-2]:
+        # the end said again: "blue , then green , then red . go in the red room"
+        visits, rooms = [*visits[:-2], visits[-2] + visits[-1]], rooms[:-1]
     plain_route = all(rooms) and all(a != b for a, b in pairwise(rooms))
     if len(visits) < 2 or not plain_route:
         return [" ".join(goal)]

@@ -31,8 +31,13 @@ _STEP_NOUNS = phrase_alternation(STEP_NOUN_FORMS)
 _COUNTED = re.compile(rf"\b\d+ (?:{_STEP_NOUNS})\b")
 #: one way said twice in two words, or around a count
 _WAY_SAID_TWICE = re.compile(
-    rf"(?<= )(?:straight )?(?P<first>{_HEADINGS})(?: ,)? (?=(?:\d+ (?:{_STEP_NOUNS}) )?"
-    rf"(?P<second>{_HEADINGS})(?= |$))"
+    rf"(?<= )(?:straight )?(?P<first>{_HEADINGS})(?: to me| here| over here)?(?: ,)? "
+    rf"(?=(?:\d+ (?:{_STEP_NOUNS}) )?(?P<second>{_HEADINGS})(?= |$))"
+)
+#: ... or said again after its count, alone: "go down 3 squares . south"
+_WAY_SAID_AGAIN = re.compile(
+    rf"(?<= )(?P<first>{_HEADINGS}) (?P<count>\d+ (?:{_STEP_NOUNS})) (?:,|\.) "
+    rf"(?P<second>{_HEADINGS})(?= ,| \.|$)"
 )
 #: a way to keep to until a room is reached (the steps it takes are the room's to say)
 _WAY_UNTIL_ROOM = re.compile(
@@ -63,14 +68,104 @@ _STOP_THEN = re.compile(
 )
 
 
+#: a compass bearing in degrees: "bearing 180", "heading 2 7 0", "set your compass to 090"
+_BEARING = re.compile(
+    r"(?<= )(?:(?:follow|take|on|at|with|a) )?(?:(?:compass )?(?:bearing|heading|course|azimuth)"
+    r"(?: of)?|set your compass to) (?P<degrees>\d \d \d|\d{1,3})(?: degrees?)?(?= |$)"
+)
+_NEXT_BEARING = re.compile(r"(?:(?<=then )|(?<=, ))(?P<degrees>\d{1,3})(?= ,| \.|$)")
+#: the way of each bearing a robot can take, and of those between two ways (refused as
+#: diagonal steps are: the order of the two is the user's to say)
+_BEARING_WAYS = {
+    0: "north", 90: "east", 180: "south", 270: "west",
+    45: "northeast", 135: "southeast", 225: "southwest", 315: "northwest",
+}  # fmt: skip
+#: a compass letter after counted steps: "3 steps S , then 1 step E"
+_COMPASS_LETTER = re.compile(
+    rf"(?P<counted>\b\d+ (?:{_STEP_NOUNS}) )(?:(?P<letter>[nsew])(?= ,| \.| then| and|$)"
+    # ... "n" being what the normaliser reads as a texted "and" ("rock n roll")
+    r"|(?P<texted>and)(?=(?: \.)?$))"
+)
+_COMPASS_WORDS = {"n": "north", "s": "south", "e": "east", "w": "west", "and": "north"}
+
+
+def bearings_said(text: str) -> str:
+    """``text`` with compass bearings and compass letters as ways ("bearing 180" is south,
+    "3 steps S" is "3 steps south"; a bearing between two ways is that diagonal, which the
+    robot refuses; one of no such angle stays as typed)."""
+    said = _BEARING.sub(_bearing_way, text)
+    if said != text:  # a list of bearings goes on without the word: "..., then 090 , ..."
+        said = _NEXT_BEARING.sub(_bearing_way, said)
+    return _COMPASS_LETTER.sub(
+        lambda m: m.group("counted") + _COMPASS_WORDS[m.group("letter") or m.group("texted")],
+        said,
+    )
+
+
+def _bearing_way(match: re.Match[str]) -> str:
+    degrees = int(match.group("degrees").replace(" ", "")) % 360
+    return _BEARING_WAYS.get(degrees, match.group(0))
+
+
+#: a dancer's counts, which keep time and ask for nothing: the count-in ("and a 5 , 6 , 7 ,
+#: 8"), the beat a step falls on ("on the 1 , step south", "east on 2"), the beats held ("3
+#: and 4 , freeze"); a count of beats is a count of steps ("south for 2 counts")
+_COUNT_IN = re.compile(
+    r"(?<= )(?:and )?(?:a )?5 ,? 6 ,? 7 ,? 8(?: ,| \.)?(?= |$)"
+    # ... and a routine named by its count, as a heading: "eight-count combo : ..."
+    rf"|^ \d+ count (?!(?:{_HEADINGS})\b)[a-z]+ (?:,|\.)(?= )"
+)
+_ON_THE_BEAT = re.compile(r"(?:(?<=^ )|(?<= , )|(?<= \. ))on (?:the )?\d+ ,(?= )")
+_WAY_ON_THE_BEAT = re.compile(rf"(?<= )(?P<way>{_HEADINGS}) on (?:the )?\d+(?= ,| \.|$)")
+_BEATS_HELD = re.compile(
+    r"(?<= )\d+ and \d+ ,? (?:freeze|hold|pause|rest|stop|hold it|pose)(?= ,| \.|$)"
+    r"|(?<= )(?:, )?(?:then |and )?(?:rest|hold|freeze|pause) for \d+ (?:through|to|till)"
+    r" \d+(?= ,| \.|$)"
+)
+_BEATS = re.compile(
+    rf"(?<= for )(?P<n>\d+) (?:counts?|beats?)(?= |$)"
+    rf"|(?<= )(?P<m>\d+) (?:counts?|beats?)(?= (?:{_HEADINGS})\b)"
+)
+
+
+def without_beats(text: str) -> str:
+    """``text`` without a dancer's counts, and its beats counted as steps."""
+    text = _BEATS_HELD.sub("", _ON_THE_BEAT.sub("", _COUNT_IN.sub("", text)))
+    text = _WAY_ON_THE_BEAT.sub(lambda m: m.group("way"), text)
+    return _BEATS.sub(_as_steps, text)
+
+
+def _as_steps(match: re.Match[str]) -> str:
+    n = match.group("n") or match.group("m")
+    return f"{n} {'step' if n == '1' else 'steps'}"
+
+
+#: a way, then its count on the next line: "then south / two steps , ..." (a poem's lines)
+_COUNT_ON_NEXT_LINE = re.compile(
+    rf"(?<= )(?<!\d )(?<!steps )(?<!step )(?P<way>{_HEADINGS}) \. (?P<count>\d+ (?:{_STEP_NOUNS}))"
+    r"(?= ,| \.|$)"
+)
+
+
+def count_joined(text: str) -> str:
+    """``text`` with a way's count said on the next line put with it ("south . 2 steps" ->
+    "south 2 steps")."""
+    return _COUNT_ON_NEXT_LINE.sub(lambda m: f"{m.group('way')} {m.group('count')}", text)
+
+
 def counts_steps(text: str) -> bool:
     """Whether ``text`` counts steps somewhere ("3 steps")."""
     return _COUNTED.search(text) is not None
 
 
 def said_once(text: str) -> str:
-    """``text`` with a way said twice in a row said once ("down south" -> "south")."""
-    return _WAY_SAID_TWICE.sub(_one_way, text)
+    """``text`` with a way said twice in a row said once ("down south" -> "south", "down 3
+    squares . south" -> "down 3 squares")."""
+    text = _WAY_SAID_TWICE.sub(_one_way, text)
+    return _WAY_SAID_AGAIN.sub(
+        lambda m: f"{m.group('first')} {m.group('count')}" if _one_way(m) == "" else m.group(0),
+        text,
+    )
 
 
 def until_a_room(text: str) -> str:

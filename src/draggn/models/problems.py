@@ -19,7 +19,7 @@ from draggn.grounding.conditions import check_condition
 from draggn.grounding.facing import turn_problem
 from draggn.grounding.positions import room_named
 from draggn.language import lexicon as lx
-from draggn.language.anchors import STEP_NOUN_FORMS
+from draggn.language.anchors import STEP_NOUN_FORMS, STEP_WORDS
 from draggn.language.normalize import phrase_alternation
 from draggn.language.requests import asks
 from draggn.language.segmentation import shapes_meant
@@ -54,6 +54,7 @@ def command_problem(
         or _mostly_unknown_problem(reading)
         or _two_rooms_at_once_problem(reading)
         or _unnamed_room_problem(reading, state)
+        or _two_coloured_room_problem(reading)
     )
 
 
@@ -309,6 +310,15 @@ _NO_COUNT_OF_STEPS = (
         "not understood: '{said}' speaks of what happened before this command, and the robot "
         "keeps no record of it (say where, e.g. 'put the chair in the yellow room')",
     ),
+    (
+        # a count worked out from a name: "walk west f(1) steps", "move south n times"
+        re.compile(
+            rf"(?:^|(?<= ))(?![ai]\b)[b-z](?: \d+)? (?:{'|'.join(sorted(STEP_WORDS))})\b"
+            r"|(?:^|(?<= ))(?![ai]\b)[b-z] - \d+ (?:times|steps)\b"
+        ),
+        "not sure how many: '{said}' counts steps by a name, which the robot cannot work out "
+        "(say the number, e.g. 'go west 2 steps')",
+    ),
 )
 _AS_FAR_AS = re.compile(
     r"\b(?:until|till|til) (?:you|u) (?:can't|cannot|can not)\b[^,.]*"
@@ -502,6 +512,24 @@ def _mostly_unknown_problem(reading: Reading) -> str | None:
     )
 
 
+#: a room said to be of two colours: "the room x such that x is both red and yellow"
+_TWO_COLOURED = re.compile(
+    rf"\b(?:is|are|be|being) both (?:the )?(?P<a>{phrase_alternation(lx.COLOR_NAMES)})(?: room)?"
+    rf" and (?:the )?(?P<b>{phrase_alternation(lx.COLOR_NAMES)})(?: room)?\b"
+)
+
+
+def _two_coloured_room_problem(reading: Reading) -> str | None:
+    """A room asked for that is of two colours at once: no room is."""
+    match = _TWO_COLOURED.search(" ".join(reading.read_words))
+    if match is None or lx.COLOR_NAMES[match.group("a")] == lx.COLOR_NAMES[match.group("b")]:
+        return None
+    return (
+        f"cannot do: no room is both {match.group('a')} and {match.group('b')} (each room has "
+        "one colour); say which room"
+    )
+
+
 #: a room said with no word of which: "go to the room", "take the chair to a room"
 _BARE_ROOM = re.compile(r"\b(?:to|into|in|inside) (?:the|a) room(?= ,| \.|$)")
 
@@ -523,8 +551,9 @@ _AT_ONCE = re.compile(r"\b(?:at the same time|simultaneously|at once|both at onc
 
 
 def _two_rooms_at_once_problem(reading: Reading) -> str | None:
-    """One block asked to be in two rooms at the same moment ("put the bag in the red room
-    and in the yellow room at once"): no plan can do it, and any one room would be a guess."""
+    """One block, or the robot, asked to be in two rooms at the same moment ("put the bag in
+    the red room and in the yellow room at once", "go to the green room and the blue room at
+    the same time"): no plan can do it, and any one room would be a guess."""
     words = list(reading.read_words)
     if not _AT_ONCE.search(" ".join(words)):
         return None
@@ -534,9 +563,8 @@ def _two_rooms_at_once_problem(reading: Reading) -> str | None:
         for w, after in zip(words, [*words[1:], ""], strict=True)
         if w in lx.COLOR_NAMES and after not in lx.SHAPE_NAMES
     }
-    if len(shapes) != 1 or len(rooms) < 2:
+    if len(shapes) > 1 or len(rooms) < 2:
         return None
-    return (
-        "cannot do: one block cannot be in two rooms at once "
-        f"({' and '.join(f'the {c} room' for c in sorted(rooms))}); say which room"
-    )
+    said = " and ".join(f"the {c} room" for c in sorted(rooms))
+    who = "one block" if shapes else "the robot"  # "go to green and blue at the same time"
+    return f"cannot do: {who} cannot be in two rooms at once ({said}); say which room"

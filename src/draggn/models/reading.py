@@ -267,11 +267,26 @@ def read_as_going(
             corrections.append(Correction(f"{word} up", "go"))  # "end up in": no way up
             word, skip = "go", True
         elif verb and word not in vocabulary and not noun:
-            meant = "take" if _block_follows(words, index + 1) else "go"
+            moves_a_thing = word in lx.MOVING_VERBS and _thing_follows(words, index + 1, vocabulary)
+            meant = "take" if _block_follows(words, index + 1) or moves_a_thing else "go"
             corrections.append(Correction(word, meant))
             word = meant
         read.append(word)
     return read, corrections
+
+
+def _thing_follows(words: Sequence[str], start: int, vocabulary: Vocabulary) -> bool:
+    """Whether a verb of moving things has a thing after it, named bare: a block's word
+    ("relocate chair to green") or a noun the model does not know ("transfer specimen from
+    magenta to red": then the unknown thing is looked for, and is not here)."""
+    following = words[start] if start < len(words) else ""
+    if following in BLOCK_NAMES:
+        return True
+    return following.isalpha() and following not in vocabulary and following not in _NO_THING
+
+
+#: words after a verb of moving that name no thing moved: "transfer yourself to red"
+_NO_THING = frozenset({"yourself", "urself", "itself", "robot", "bot", "over", "across"})
 
 
 def _block_follows(words: Sequence[str], start: int) -> bool:
@@ -279,7 +294,7 @@ def _block_follows(words: Sequence[str], start: int) -> bool:
     (its colour) and an object or shape word ("the navy backpack", "the ruby coloured
     basket")."""
     ahead = list(words[start : start + 4])
-    if ahead[:1] and ahead[0] in BLOCK_PRONOUNS:
+    if ahead[:1] and (ahead[0] in BLOCK_PRONOUNS or ahead[0] in BLOCK_NAMES):  # "relocate chair"
         return True
     if not ahead or ahead[0] not in lx.DETERMINERS:
         return False
