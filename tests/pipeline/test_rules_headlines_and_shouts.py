@@ -71,6 +71,9 @@ def test_dropping_an_idle_tail_keeps_a_prefix(words: list[str]) -> None:
         ("go to the green room and put the basket there", "take the basket to the green room "
          ", then go to the green room"),
         ("let the magenta room be where you end up", "go to the magenta room"),
+        ("put the basket in the room it is already in", "put the basket in the room the basket "
+         "is in"),
+        ("move the chair yellow", "move the chair to the yellow room"),
         ("what i'd like to see at the end , you , standing in the red room",
          "go in the red room"),
     ],
@@ -160,6 +163,10 @@ def test_the_branch_for_a_block_found_elsewhere_is_the_other(worlds: dict[str, S
          "agentInRoom agent0 room2 blockInRoom block0 room1"),
         ("five", "take the backpack to the room in the middle of the top row - blue",
          "blockInRoom block3 room3"),
+        ("four", "go to the yellow room and put the chair in the green room at the same time",
+         "agentInRoom agent0 room1 blockInRoom block0 room2"),
+        ("four", "mv chair yellow", "blockInRoom block0 room1"),
+        ("four", "Please go to the red room and do the needful", "agentInRoom agent0 room0"),
     ],
 )  # fmt: skip
 def test_the_predictor_carries_out_the_registers(
@@ -273,6 +280,8 @@ def test_the_predictor_takes_the_steps_said(
         ("classic", "go to the green room and the blue room at the same time",
          "the robot cannot be in two rooms at once"),
         ("four", "Let f(x) = 2x. Walk west f(1) steps.", "counts steps by a name"),
+        ("four", "put the chair in the red room and in the yellow room at once",
+         "one block cannot be in two rooms at once"),
     ],
 )  # fmt: skip
 def test_what_no_world_has_does_not_move_the_robot(

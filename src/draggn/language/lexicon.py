@@ -1062,6 +1062,7 @@ SAYINGS: dict[str, str] = {
     # a nurse's chart: "pt to ambulate from blue unit to red unit"
     "pt to": "", "pt must not": "never", "pt must": "", "ambulate to": "walk to",
     "ambulate": "walk",
+    "and do the needful": "", "do the needful": "",
     "tours": "visits", "tour": "visit", "shuns": "avoids", "shun": "avoid",
     "ends day in": "go to", "ends the day in": "go to", "end the day in": "go to",
     "route via": "go via", "route through": "go through", "routing via": "go via",

@@ -538,6 +538,27 @@ _BLOCK_AND_YOU_BOTH = re.compile(
     r"|have to|will|are to) )?(?:both )?(?:be|are|end up|go|were|to be)(?: both)?"
     r"(?: together)? (?P<where>(?:in|inside|at) (?:the )?[a-z]+ room)(?= ,| \.|$)"
 )
+#: a block put in the room "it" is in: "put the basket in the room it is already in" is the
+#: room the basket is in (read against the world later)
+_ITS_OWN_ROOM = re.compile(
+    rf"(?P<head>(?:put|leave|keep|move|take|push|bring) the (?P<block>(?:[a-z]+ )?(?:{_OBJECT}))"
+    r" (?:back )?(?:in|into|to) )the room (?:that )?it(?:'s| is| was) (?:already |currently "
+    r"|now )?in\b"
+)
+#: a bare colour after a block moved, where the room would be: "mv chair yellow"
+_BARE_COLOR_AFTER_BLOCK = re.compile(
+    rf"^ (?P<verb>move|put|take|push|bring|carry) (?P<block>(?:the )?(?:{_OBJECT}))"
+    rf" (?P<color>{_COLORS})$"
+)
+#: the robot in one room and a block in another, asked to hold at once: "go to yellow and
+#: put the chair in green at the same time" (the block's errand first, so both hold at the
+#: end)
+_BOTH_AT_ONCE = re.compile(
+    rf"^ (?:go|head|walk|move) (?P<you>(?:to|into|in) (?:the )?(?:{_COLORS})(?: room)?)"
+    r"(?: ,| \.)?(?: and)? (?P<errand>(?:put|leave|take|move|bring|place|push) "
+    rf"{_A_BLOCK} (?:in|into|to|inside) (?:the )?(?:{_COLORS})(?: room)?)(?: ,| \.)?"
+    r" (?:at the same time|at once|simultaneously|both at once|2 wishes at once)$"
+)
 #: a block the robot brings along where it goes: "go to red , and bring the chair with you"
 _ALONG_WITH_YOU = re.compile(
     rf"(?<= )(?:go|head|walk|come|move) (?P<where>(?:to|into) (?:the )?(?:{_COLORS})(?: room)?)"
@@ -1079,6 +1100,13 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
         text = _in_order_before(text)
     text = _ALONG_WITH_YOU.sub(_both_there, _YOU_BOTH.sub(_both_there, text))
     text = _GO_THEN_PUT_THERE.sub(_both_there, _BLOCK_AND_YOU_BOTH.sub(_both_there, text))
+    text = _BOTH_AT_ONCE.sub(lambda m: f" {m.group('errand')} , then go {m.group('you')}", text)
+    text = _ITS_OWN_ROOM.sub(
+        lambda m: f"{m.group('head')}the room the {m.group('block')} is in", text
+    )
+    text = _BARE_COLOR_AFTER_BLOCK.sub(
+        lambda m: f" {m.group('verb')} {m.group('block')} to the {m.group('color')} room", text
+    )
     text = _YOU_AND_BLOCK.sub(
         lambda m: f"put {m.group('block')} {m.group('where')} , then go {m.group('you')}", text
     )

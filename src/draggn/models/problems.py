@@ -558,9 +558,12 @@ def _two_rooms_at_once_problem(reading: Reading) -> str | None:
     if not _AT_ONCE.search(" ".join(words)):
         return None
     shapes = {shapes_meant(w) for w in words if w in lx.SHAPE_NAMES}
+    # a block's rooms are those said after it ("go to yellow and put the chair in green at
+    # once" asks the robot in one room and the chair in another, which a plan can do)
+    first_shape = next((i for i, w in enumerate(words) if w in lx.SHAPE_NAMES), 0)
     rooms = {
         w
-        for w, after in zip(words, [*words[1:], ""], strict=True)
+        for w, after in zip(words[first_shape:], [*words[first_shape + 1 :], ""], strict=True)
         if w in lx.COLOR_NAMES and after not in lx.SHAPE_NAMES
     }
     if len(shapes) > 1 or len(rooms) < 2:
