@@ -10,6 +10,7 @@ from hypothesis import strategies as st
 from draggn.grounding.conditions import check_condition
 from draggn.language import steps_said
 from draggn.language.afterthoughts import without_idle_tail
+from draggn.language.normalize import normalize_text
 from draggn.language.rephrasing import without_wrappers
 from draggn.models.reading import corrector_for
 from draggn.pipeline import Predictor
@@ -183,23 +184,6 @@ def _facts(goal: str | None) -> set[str]:
     return {" ".join(words[i : i + 3]) for i in range(0, len(words), 3)}
 
 
-@pytest.mark.xdist_group("default_model")
-@pytest.mark.parametrize(
-    ("world", "text", "said"),
-    [
-        ("four", "After lunch, go to the room.", "not sure which room"),
-        ("four", "take the chair to the room", "not sure which room"),
-        ("five", "At the end, the block should be in the green room.", "which"),
-    ],
-)
-def test_a_room_or_block_no_word_names_is_asked_about(
-    predictor: Predictor, world: str, text: str, said: str, worlds: dict[str, State]
-) -> None:
-    result = predictor.run(text, worlds[world])
-    assert not result.success and len(result.trace) == 1
-    assert said in (result.message or "")
-
-
 @pytest.mark.parametrize(
     ("typed", "read"),
     [
@@ -210,12 +194,22 @@ def test_a_room_or_block_no_word_names_is_asked_about(
         (" bearing 225 , 2 paces", " southwest , 2 paces"),  # between two ways: a diagonal
         (" bearing 200 , 2 paces", " bearing 200 , 2 paces"),  # no way of the robot's
         (" go 2 steps west , then 90 more", " go 2 steps west , then 90 more"),  # no bearing
-        (" 3 steps s , then 1 step e", " 3 steps south , then 1 step east"),
-        (" 1 step west , 1 step and", " 1 step west , 1 step north"),  # "n" read as "and"
     ],
 )
-def test_bearings_and_compass_letters_are_ways(typed: str, read: str) -> None:
+def test_bearings_are_ways(typed: str, read: str) -> None:
     assert steps_said.bearings_said(typed) == read
+
+
+@pytest.mark.parametrize(
+    ("typed", "read"),
+    [
+        ("3 steps S, then 1 step E", "3 steps south , then 1 step east"),
+        ("1 step W, 1 step N.", "1 step west , 1 step north"),  # "n" is no texted "and" here
+        ("rock n roll", "rock and roll"),
+    ],
+)
+def test_compass_letters_after_a_count_are_ways(typed: str, read: str) -> None:
+    assert normalize_text(typed) == read
 
 
 @given(st.integers(0, 7), st.integers(0, 3))
@@ -267,13 +261,18 @@ def test_the_predictor_takes_the_steps_said(
 ) -> None:
     result = predictor.run(text, worlds[world])
     assert result.success, result.message
-    assert [a.name.lower() for a in result.actions] == actions
+    assert [a.label for a in result.actions] == actions
 
 
 @pytest.mark.xdist_group("default_model")
 @pytest.mark.parametrize(
     ("world", "text", "said"),
     [
+        # a room or block no word names is asked about
+        ("four", "After lunch, go to the room.", "not sure which room"),
+        ("four", "take the chair to the room", "not sure which room"),
+        ("five", "At the end, the block should be in the green room.", "which"),
+        # what no world has, or no plan can do, is refused
         ("five", "Move the robot to the room x such that x is both red and yellow.",
          "no room is both"),
         ("five", "transfer specimen from magenta to red", "specimen"),
@@ -284,7 +283,7 @@ def test_the_predictor_takes_the_steps_said(
          "one block cannot be in two rooms at once"),
     ],
 )  # fmt: skip
-def test_what_no_world_has_does_not_move_the_robot(
+def test_what_is_unnamed_or_impossible_does_not_move_the_robot(
     predictor: Predictor, world: str, text: str, said: str, worlds: dict[str, State]
 ) -> None:
     result = predictor.run(text, worlds[world])

@@ -56,7 +56,7 @@ _TURN_OR_FACE = re.compile(r"\b(?:face|faces|facing|faced|turn(?! (?:a)?round\b)
 _TURN = "\0turn"
 _WAYS = _FORWARD | _BACKWARD
 #: a step to a side without turning to it: "sidestep to your right once, then ... forward"
-_SIDESTEPS = frozenset({"sidestep", "sidesteps", "strafe", "sidestepping", "side-step"})
+_SIDESTEPS = frozenset({"sidestep", "sidesteps", "strafe", "sidestepping"})
 _CLAUSE_ENDS = frozenset({"", ",", ".", "and", "then"})
 
 

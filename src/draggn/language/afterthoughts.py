@@ -28,7 +28,20 @@ _REQUEST_WORDS = frozenset(
         "ahead", "straight", "around", "round", "facing",
     }
 )  # fmt: skip
-_STAYING = frozenset(phrase.split(" ")[0] for phrase in lx.STAYING_VERBS)
+#: every word a request is made of: the lexicon's rooms, blocks, ways, verbs, forbidding and
+#: staying words, step nouns, and the words above
+_NAMING = (
+    frozenset(lx.COLOR_NAMES)
+    | frozenset(lx.HEADING)
+    | frozenset(lx.SHAPE_NAMES)
+    | lx.OBJECT_NAMES
+    | lx.ROOM_NAMES
+    | lx.ASK_VERBS
+    | lx.KEEP_OUT_WORDS
+    | STEP_NOUN_FORMS
+    | frozenset(phrase.split(" ")[0] for phrase in lx.STAYING_VERBS)
+    | _REQUEST_WORDS
+)
 #: the words after "keep" that make it the robot's ("keep out", "keep going"); "keep those
 #: legs pumping", "keep it up" ask for nothing
 _KEPT = frozenset({"out", "away", "clear", "off", "going", "moving", "walking", "to", "in", "on"})
@@ -61,22 +74,12 @@ def _clause_start(words: list[str], end: int) -> int:
 
 
 def _names_something(clause: list[str]) -> bool:
-    """Whether a clause holds a word a request is made of."""
-    if "keep" in clause:
-        following = clause[clause.index("keep") + 1 :]
-        if not following or following[0] not in _KEPT:
-            clause = [w for w in clause if w != "keep"]
-    return any(
-        word in lx.COLOR_NAMES
-        or word in lx.HEADING
-        or word in lx.SHAPE_NAMES
-        or word in lx.OBJECT_NAMES
-        or word in lx.ROOM_NAMES
-        or word in lx.ASK_VERBS
-        or word in lx.KEEP_OUT_WORDS
-        or word in STEP_NOUN_FORMS
-        or word in _STAYING
-        or word in _REQUEST_WORDS
-        or any(ch.isdigit() for ch in word)
-        for word in clause
-    )
+    """Whether a clause holds a word a request is made of (a count, or a word of
+    :data:`_NAMING`; "keep" only before one of :data:`_KEPT`)."""
+    for index, word in enumerate(clause):
+        if word == "keep":
+            if clause[index + 1 : index + 2] and clause[index + 1] in _KEPT:
+                return True
+        elif word in _NAMING or any(ch.isdigit() for ch in word):
+            return True
+    return False

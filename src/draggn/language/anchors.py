@@ -31,7 +31,7 @@ STEP_WORDS = STEP_NOUN_FORMS - {"move"}
 PLURAL_STEP_NOUNS = frozenset(noun for noun, one in lx.SINGULAR_NOUN.items() if noun != one)
 DOOR_WORDS = lx.DOOR_NAMES
 #: words that name a block (its shape, or "the object"); "one" alone names none
-BLOCK_NAMES: frozenset[str] = frozenset(lx.SHAPE_NAMES) | (lx.OBJECT_NAMES - {"one"})
+BLOCK_NAMES: frozenset[str] = lx.BLOCK_WORDS - {"one"}
 #: every word that can anchor a goal (rooms, colours, objects)
 GOAL_WORDS = ROOM_WORDS | COLOR_WORDS | BLOCK_NAMES
 #: every word that says which way to move

@@ -861,6 +861,8 @@ SHAPE_OWN_NAMES: dict[str, Shape] = {shape.value: shape for shape in SHAPE_WORDS
 OBJECT_NAMES: frozenset[str] = _single_words([GENERIC_OBJECTS]) | {
     "one", "objects", "items", "stuff", "things",
 }  # fmt: skip
+#: every word that names a block: its shape's words and the generic ones ("thing", "one")
+BLOCK_WORDS: frozenset[str] = frozenset(SHAPE_NAMES) | OBJECT_NAMES
 #: a block called by what it is for ("the thing you sit on", "the one you keep laundry
 #: in"), by the words after "you" (or "we", "people"), or how it is made ("the woven thing")
 SHAPE_USES: dict[str, Shape] = {
@@ -1060,8 +1062,7 @@ SAYINGS: dict[str, str] = {
     # a manager's words of closing, which are no way up: "back to red for the wrap-up"
     "for the wrap up": "", "to wrap up": "", "to wrap things up": "", "wrap things up": "",
     # a nurse's chart: "pt to ambulate from blue unit to red unit"
-    "pt to": "", "pt must not": "never", "pt must": "", "ambulate to": "walk to",
-    "ambulate": "walk",
+    "pt to": "", "pt must not": "never", "pt must": "", "ambulate": "walk",
     "and do the needful": "", "do the needful": "",
     "tours": "visits", "tour": "visit", "shuns": "avoids", "shun": "avoid",
     "ends day in": "go to", "ends the day in": "go to", "end the day in": "go to",

@@ -51,9 +51,11 @@ from draggn.language.lexicon import (
     COLOR_NAMES,
     HEADING,
     NEGATION_STEMS,
+    NUMBER_NAMES,
     OBJECT_EMOJI,
     ROOM_NAMES,
     SHAPE_NAMES,
+    SINGULAR_NOUN,
 )
 
 #: clause punctuation that ends a sentence (kept as ".") or only joins clauses (kept as ",")
@@ -134,6 +136,13 @@ _COMPASS_ITEM = (
     r"(?<![a-z\d])(?:\d+ ?(?:north|south|east|west|[nsew])(?![a-z\d])"
     r"|(?:north|south|east|west|[nsew])(?: ?x ?\d+(?!\w)| ?\d+(?!\w)|(?![a-z\d])))"
 )
+#: ... and a compass letter after counted steps, as a chart notes them: "3 steps S , then 1
+#: step E", "1 step N" (read before the shorthand, where "n" is "and")
+_COUNTED_COMPASS = re.compile(
+    rf"(?P<counted>\b(?:\d+|{'|'.join(NUMBER_NAMES)}|a|an) "
+    rf"(?:{'|'.join(sorted(SINGULAR_NOUN.keys() | set(SINGULAR_NOUN.values())))}) )"
+    r"(?P<letter>[nsew])(?![\w'/])(?!\.[a-z])"
+)
 _COUNT_FIRST = re.compile(r"(?P<count>\d+) ?(?P<direction>[a-z]+)")
 _DIRECTION_FIRST = re.compile(r"(?P<direction>[a-z]+)(?: ?x ?| )?(?P<count>\d+)?")
 _COMPASS_ROUTE = re.compile(
@@ -208,6 +217,7 @@ def normalize_text(text: str) -> str:
     text = _list_items(text)
     text = _compass_route(text)
     text = _game_keys(text)
+    text = _COUNTED_COMPASS.sub(lambda m: m.group("counted") + _COMPASS[m.group("letter")], text)
     text = _SHORTHAND.sub(lambda m: ABBREVIATIONS[m.group(0)], text)
     text = _ITS.sub("it's", _YOURE.sub("you're", text))
     text = _arrow_ways(text)
@@ -338,7 +348,7 @@ _NUMBER_IN_BRACKETS = re.compile(
 #: back ("take the chair to - actually the basket - to blue") is what is meant, and stays, as
 #: do brackets of one word, or after a word ("(a) visit red", "goto(green)"); a code in
 #: brackets is an aside too ("hit red (Q1), then green (Q2)": no count)
-_BRACKETED = re.compile(r"\s+\(([^()]*\s[^()]*|not|jk|lol|[a-z]{1,3}\d{1,3})\)", re.IGNORECASE)
+_BRACKETED = re.compile(r"\s+\(([^()]*\s[^()]*|not|jk|lol|[a-z]{1,3}\d{1,3})\)")
 _DASHED = re.compile(
     r"\s+[-\u2013\u2014]\s+((?:it's|it is|its|the|that's|that is|which|yes|yeah|not|you're|as"
     r"|i think|i guess|i believe)\b[^-\u2013\u2014]*?)\s+[-\u2013\u2014]\s+"
@@ -358,14 +368,8 @@ _UDLR = {"u": "up", "d": "down", "l": "left", "r": "right"}
 
 #: an aside that is a block's name: "(green bag)", "(the chair)"
 _NAMING_A_BLOCK = re.compile(
-    rf"(?:the |a )?(?:(?:{'|'.join(sorted(COLOR_NAMES))}) )?(?:{'|'.join(sorted(SHAPE_NAMES))})",
-    re.IGNORECASE,
+    rf"(?:the |a )?(?:(?:{phrase_alternation(COLOR_NAMES)}) )?(?:{phrase_alternation(SHAPE_NAMES)})"
 )
-
-
-def _names_a_block(words: Sequence[str]) -> bool:
-    """Whether the last of ``words`` is a block's or a colour's word already."""
-    return bool(words) and (words[-1].lower() in SHAPE_NAMES or words[-1].lower() in COLOR_NAMES)
 
 
 def _without_asides(text: str) -> str:
@@ -382,7 +386,8 @@ def _without_asides(text: str) -> str:
         )
         if _NAMING_A_COLOR.match(match.group(1)) and of_a_room:  # "where it's warm (the red room)"
             return f" , {match.group(1)} , "
-        if _NAMING_A_BLOCK.fullmatch(match.group(1).strip()) and not _names_a_block(before):
+        named = any(w in SHAPE_NAMES or w in COLOR_NAMES for w in before)  # "the bag (green)"
+        if _NAMING_A_BLOCK.fullmatch(match.group(1).strip()) and not named:
             return f" {match.group(1).strip()} "  # "transfer specimen (green bag)": the bag
         return " "
 

@@ -16,7 +16,9 @@ as it is:
 - :func:`end_state_wished`: the robot wished in a room (with a frame such as "it would be
   nice if", or a verb: "you, standing in the red room"), "let the magenta room be where you
   end up";
-- :func:`shown_by_going`: a quiz answered "by going there" is going to the one room named.
+- :func:`shown_by_going`: a quiz answered "by going there" is going to the one room named;
+- :func:`room_nouns_said`: another trade's word for a room after its colour ("the red ward",
+  "the magenta suite") is a room.
 """
 
 from __future__ import annotations
@@ -33,7 +35,7 @@ _A_ROOM = rf"(?:the )?(?:{_COLORS})(?: room)?"
 #: a block to stay in a room (already true or not, the planner sees)
 _BLOCK_REMAINS = re.compile(
     r"(?<= )(?P<block>(?:the|that|this) (?:[a-z]+ )?(?:"
-    rf"{phrase_alternation(lx.SHAPE_NAMES.keys() | lx.OBJECT_NAMES)}))"
+    rf"{phrase_alternation(lx.BLOCK_WORDS)}))"
     r" (?:(?:shall|should|must|will|is to|has to|needs to|is going to) )?"
     r"(?:remain|stay|remains|stays|be kept|is kept)"
     r" (?=(?:in|inside) (?:the )?[a-z]+ room(?= ,| \.|$))"
@@ -54,6 +56,7 @@ _TIME_FRAME = re.compile(
 
 
 def _third_person(verb: str) -> str:
+    """ "walk" -> "walks", "carry" -> "carries", "push" -> "pushes"."""
     if verb.endswith(("s", "sh", "ch", "x", "z", "o")):
         return verb + "es"
     if verb.endswith("y") and verb[-2:-1] not in "aeiou":

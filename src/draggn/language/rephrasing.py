@@ -98,6 +98,8 @@ _ON_A_ROOM = re.compile(
     rf"(?<= )(?<! check )on (?=(?:the )?(?:{phrase_alternation(lx.COLOR_NAMES)}) room\b)"
 )
 _COLORS = phrase_alternation(lx.COLOR_NAMES)
+#: a room by its colour, with "the" and "room" or without: "the red room", "red"
+_SOME_ROOM = rf"(?:the )?(?:{_COLORS})(?: room)?"
 #: a place named by what it is like, then by its colour: "the room nobody likes , the green
 #: one", "the sky room , blue", "where it's warm , the red room": the colour names it
 _NOT_A_COLOR = rf"(?!(?:{_COLORS}|to|into|in|onto|the|and|then)\b)[a-z']+"
@@ -110,7 +112,7 @@ _NAMED_AFTER = re.compile(
 
 
 #: "go at" a room, as a learner or a translation says "go to": "going at the magenta room"
-_GO_AT = re.compile(rf"(?<= )(?:go|going|goes) at (?=(?:the )?(?:{_COLORS})(?: room)?\b)")
+_GO_AT = re.compile(rf"(?<= )(?:go|going|goes) at (?={_SOME_ROOM}\b)")
 _ANY_COLOR = re.compile(rf"\b(?:{_COLORS})\b")
 #: how a robot stays where a goal left it, said more ways than the corpus has: "..., and
 #: just hang out there for a bit" is "... and wait there"
@@ -129,9 +131,7 @@ _CONTRAST = re.compile(
 _SAYINGS = re.compile(rf"(?<= )(?:{phrase_alternation(lx.SAYINGS)})(?= |$)")
 #: a route's first room said with "via" and a comma after it: "go via green , then red" is
 #: going there first ("go via green to red" is read as it is)
-_VIA_FIRST = re.compile(
-    rf"(?<= )(?:go|head|move|walk|travel) via (?=(?:the )?(?:{_COLORS})(?: room)? , )"
-)
+_VIA_FIRST = re.compile(rf"(?<= )(?:go|head|move|walk|travel) via (?={_SOME_ROOM} , )")
 #: what a room is like, said after it is named: "the red room , which is the wide room along
 #: the bottom" (the colour has said which room)
 _WHICH_IS = re.compile(r"(?<= room) , which (?:is|lies|sits)\b[^,.]*?(?= ,| \.|$)")
@@ -239,7 +239,7 @@ _WAY_TO_ROOM = re.compile(
 
 
 _SHAPE_NAMES = phrase_alternation(lx.SHAPE_NAMES)
-_OBJECT = phrase_alternation(lx.SHAPE_NAMES.keys() | lx.OBJECT_NAMES)
+_OBJECT = phrase_alternation(lx.BLOCK_WORDS)
 #: a block's word anywhere in a text ("... chair ...")
 _NAMES_A_BLOCK = re.compile(rf"\b(?:{_OBJECT})\b")
 #: a block named, or said again: "the chair", "the yellow chair", "it", "backpack"
@@ -380,7 +380,7 @@ _NOW_NEXT = re.compile(r"(?<=[a-z])(?: \.)+ now (?=[a-z])(?!stop\b)")
 _WHEN_THERE = re.compile(
     r"^ (?:when|once|after) (?:you|u|you've|you have) (?:get|arrive|reach|come|are|have reached"
     r"|reached|got|been|been to|been in|visited)"
-    rf"(?: to| at| in| into)? (?P<room>(?:the )?(?:{_COLORS})(?: room)?) ,(?: then)? (?=[a-z])"
+    rf"(?: to| at| in| into)? (?P<room>{_SOME_ROOM}) ,(?: then)? (?=[a-z])"
 )
 #: a radio operator's call sign and acknowledgement before the order, and its sign-off
 #: after: "bravo , hold position in yellow , over", "copy , fall back to green . out"
@@ -425,15 +425,15 @@ _MAKE_IT = re.compile(
 )
 #: rooms alone with "to" between, as a route is noted: "yellow to red" ("seq: yellow -> red")
 _BARE_ROUTE = re.compile(
-    rf"^ (?P<rooms>(?:the )?(?:{_COLORS})(?: room)?(?: to (?:the )?(?:{_COLORS})(?: room)?)+)"
+    rf"^ (?P<rooms>{_SOME_ROOM}(?: to {_SOME_ROOM})+)"
     r"(?= ,|$)"
 )
 #: the room on the way said after or before the goal: "on your way to yellow , drop the chair
 #: in green", "go to red , and on the way pass through green": the one on the way first
 _ON_THE_WAY = re.compile(
-    rf"^ on (?:your|the) way (?:to|into) (?P<goal>(?:the )?(?:{_COLORS})(?: room)?) ,"
+    rf"^ on (?:your|the) way (?:to|into) (?P<goal>{_SOME_ROOM}) ,"
     r" (?:please )?(?P<first>[^.]+)$"
-    rf"|^ (?P<goal2>(?:go|head|walk) to (?:the )?(?:{_COLORS})(?: room)?)(?: ,)? (?:and )?on the"
+    rf"|^ (?P<goal2>(?:go|head|walk) to {_SOME_ROOM})(?: ,)? (?:and )?on the"
     r" way(?: ,)? (?P<first2>[^,.]+)$"
 )
 #: two rooms to visit, and which first: "visit green and yellow , green first"
@@ -451,8 +451,8 @@ _PICKUP = re.compile(
 #: it in blue" is taking it there
 _PICK_AND_DROP = re.compile(
     r"(?<= )pick ?up (?P<block>(?:the |that |this )?(?:[a-z]+ )?(?:"
-    rf"{phrase_alternation(lx.SHAPE_NAMES.keys() | lx.OBJECT_NAMES)})) (?:in|from) (?:the )?"
-    rf"(?:{_COLORS})(?: room)?(?: ,)? (?:and |then |and then )(?:drop|put|leave|place|set)"
+    rf"{_OBJECT})) (?:in|from) {_SOME_ROOM}(?: ,)? (?:and |then |and then )"
+    r"(?:drop|put|leave|place|set)"
     r" (?:it|that) (?:down )?(?=(?:in|into|at|to|inside) )"
 )
 _DROP_OFF_AT = re.compile(
@@ -462,7 +462,7 @@ _DROP_OFF_AT = re.compile(
 #: it: "move the bag to red . the backpack as well", "put the chair in blue . same for the
 #: bag", "basket to green . you too"
 _ALSO = re.compile(
-    rf"^(?P<errand>.*\b(?:to|into|in|inside) (?P<room>(?:the )?(?:{_COLORS})(?: room)?))"
+    rf"^(?P<errand>.*\b(?:to|into|in|inside) (?P<room>{_SOME_ROOM}))"
     r" (?:\.|,|and) (?:and )?(?:(?:the )?same (?:for|with) |also )?"
     rf"(?P<who>(?:the )?(?:[a-z]+ )?(?:{_OBJECT})|you|u|yourself)"
     r"(?: (?:too|as well|also))?$"
@@ -554,14 +554,14 @@ _BARE_COLOR_AFTER_BLOCK = re.compile(
 #: put the chair in green at the same time" (the block's errand first, so both hold at the
 #: end)
 _BOTH_AT_ONCE = re.compile(
-    rf"^ (?:go|head|walk|move) (?P<you>(?:to|into|in) (?:the )?(?:{_COLORS})(?: room)?)"
+    rf"^ (?:go|head|walk|move) (?P<you>(?:to|into|in) {_SOME_ROOM})"
     r"(?: ,| \.)?(?: and)? (?P<errand>(?:put|leave|take|move|bring|place|push) "
-    rf"{_A_BLOCK} (?:in|into|to|inside) (?:the )?(?:{_COLORS})(?: room)?)(?: ,| \.)?"
+    rf"{_A_BLOCK} (?:in|into|to|inside) {_SOME_ROOM})(?: ,| \.)?"
     r" (?:at the same time|at once|simultaneously|both at once|2 wishes at once)$"
 )
 #: a block the robot brings along where it goes: "go to red , and bring the chair with you"
 _ALONG_WITH_YOU = re.compile(
-    rf"(?<= )(?:go|head|walk|come|move) (?P<where>(?:to|into) (?:the )?(?:{_COLORS})(?: room)?)"
+    rf"(?<= )(?:go|head|walk|come|move) (?P<where>(?:to|into) {_SOME_ROOM})"
     r"(?: ,)? (?:and )?(?:bring|take|taking|bringing|carry|carrying)"
     rf" (?P<block>{_A_BLOCK}) (?:with you|along(?: with you)?)(?= ,| \.|$)"
 )
@@ -588,7 +588,7 @@ _BEFORE_GOING = (
 _BEFORE_EVER = re.compile(
     rf"(?P<first>.*\b(?:room|{_COLORS})\b.*?) before (?:you|it|the robot) (?:ever|even) "
     r"(?:go|goes|enter|enters|visit|visits|step|steps|walk|walks|set foot)"
-    rf"(?: to| into| in| inside)? (?P<then>(?:the )?(?:{_COLORS})(?: room)?)(?= ,| \.|$)"
+    rf"(?: to| into| in| inside)? (?P<then>{_SOME_ROOM})(?= ,| \.|$)"
 )
 _BEFORE_ROOM = re.compile(rf"(?P<first>.*\b(?:room|{_COLORS})\b.*?){_BEFORE_GOING}(?= ,| \.|$)")
 #: ... or said first: "before you go to the red room , visit the green room"
@@ -715,7 +715,6 @@ _YOU_FIRST = re.compile(
 )
 #: where things should end, listed with the robot first: "robot in red , then chair in
 #: yellow" (a checklist's boxes): the block's errand first, the robot's last, where it ends
-_SOME_ROOM = rf"(?:the )?(?:{_COLORS})(?: room)?"
 _STATES = re.compile(
     rf"(?:^|(?<= ,)|(?<= \.)) (?:the robot|robot|you|u|me|bot|agent|the agent) (?:in|at|inside"
     rf"|to) (?P<room>{_SOME_ROOM}) ,(?: then| and)? (?P<block>(?:the )?(?:[a-z]+ )?(?:{_OBJECT}))"
@@ -1035,9 +1034,8 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     without the frames it opens with (:data:`~draggn.language.lexicon.REQUEST_FRAMES`). Their
     words ask for nothing, yet the ones the models do know are read: "red room , please & thank
     you" is "red room , please and you", and "you" sways the reading to another room."""
-    # (compass letters before texting's and the pauses': "1 step n" is north, not "and")
-    said = steps_said.bearings_said(steps_said.without_beats(" " + " ".join(words))).split()
-    text = " " + " ".join(lx.TEXTED.get(word, word) for word in without_pauses(said))
+    texted = [lx.TEXTED.get(word, word) for word in without_pauses(words)]
+    text = steps_said.bearings_said(steps_said.without_beats(" " + " ".join(texted)))
     text = _DONT_FORGET.sub("", text)
     text = message_body(text)
     text = registers.shown_by_going(from_the_side_faced(registers.room_nouns_said(text)))

@@ -80,7 +80,7 @@ from rapidfuzz.distance import OSA
 
 from draggn.language.anchors import STEP_NOUN_FORMS
 from draggn.language.english import english_count
-from draggn.language.lexicon import ASK_VERBS, DETERMINERS, MOVEMENT_VERBS
+from draggn.language.lexicon import ASK_VERBS, DETERMINERS
 
 #: shorter words are left alone: one edit turns them into too many other words
 MIN_LENGTH = 3
@@ -249,7 +249,7 @@ class SpellingCorrector:
         # a whole clause: "eft", ", dow ,", ", dow once", "red , blue , blur"
         alone = previous in _CLAUSE_ENDS and (following in _CLAUSE_ENDS or following in _TIMES)
         if kind == HEADING_SENSE:
-            counted = previous.isdigit() or following.isdigit() or following in _COUNTING
+            counted = previous.isdigit() or following.isdigit() or following in STEP_NOUNS
             moved = self._sense(previous) == SHAPE_SENSE or previous in _OBJECT_PRONOUNS
             fits = previous in _WAY_AFTER or previous in _ROUTE_WORDS or moved
             return not (alone or counted or fits)
@@ -436,14 +436,12 @@ _NO_WAY_AFTER = frozenset(
 #: words after which a direction may stand ("go let 2", "turn rigth", "to the lest", "2
 #: steps wst"): only there is a word of English read as one ("let it rest", "get past you",
 #: "at least once" name no way), see SpellingCorrector._out_of_place
-_WAY_AFTER = (ASK_VERBS - _NO_WAY_AFTER) | MOVEMENT_VERBS | STEP_NOUNS | frozenset(
+_WAY_AFTER = (ASK_VERBS - _NO_WAY_AFTER) | STEP_NOUNS | frozenset(
     {"turn", "face", "facing", "to", "the", "then", "and", ",", "towards", "toward", "due",
      "more", "further", "back"}
 )  # fmt: skip
 #: where a clause ends (a word alone between them is a whole command: "eft", ", dow")
 _CLAUSE_ENDS = frozenset({"", ",", "."})
-#: words after a direction that count its steps ("lft 2 steps")
-_COUNTING = STEP_NOUNS
 _TIMES = frozenset({"once", "twice", "thrice"})
 #: ... and words after which a colour may stand with no room or shape next ("go to bed")
 _COLOR_AFTER = ASK_VERBS | {"to", "into", "the", "in"}

@@ -5,9 +5,13 @@ steps west, big strides, and you're in green", someone "heads south until you re
 room". Read word by word, "down" and "south" are two movements, "hold it there" and "you're
 in green" a goal, "until you reach" a count the model never saw. Here:
 
-- one way said twice ("down south", "down , three steps south") is one way; the same word
-  twice ("up up") still counts steps (:func:`said_once`);
+- one way said twice ("down south", "down , three steps south", "down 3 squares . south")
+  is one way; the same word twice ("up up") still counts steps (:func:`said_once`); a way's
+  count on the next line goes with it ("then south / two steps": :func:`count_joined`);
 - a way kept to until a room is reached is going to that room (:func:`until_a_room`);
+- a compass bearing is its way ("bearing 180": :func:`bearings_said`), and a dancer's counts
+  keep time and ask for nothing ("and a five, six, seven, eight", "on the one":
+  :func:`without_beats`);
 - how the steps are taken ("three hard steps", ", big strides ,") goes, and so does where
   counted steps end, said after them ("..., and you're in green": the steps say it) and
   stopping there ("..., then stop": :func:`without_manner_and_end`, :func:`without_stop`).
@@ -80,26 +84,16 @@ _BEARING_WAYS = {
     0: "north", 90: "east", 180: "south", 270: "west",
     45: "northeast", 135: "southeast", 225: "southwest", 315: "northwest",
 }  # fmt: skip
-#: a compass letter after counted steps: "3 steps S , then 1 step E"
-_COMPASS_LETTER = re.compile(
-    rf"(?P<counted>\b\d+ (?:{_STEP_NOUNS}) )(?:(?P<letter>[nsew])(?= ,| \.| then| and|$)"
-    # ... "n" being what the normaliser reads as a texted "and" ("rock n roll")
-    r"|(?P<texted>and)(?=(?: \.)?$))"
-)
-_COMPASS_WORDS = {"n": "north", "s": "south", "e": "east", "w": "west", "and": "north"}
 
 
 def bearings_said(text: str) -> str:
-    """``text`` with compass bearings and compass letters as ways ("bearing 180" is south,
-    "3 steps S" is "3 steps south"; a bearing between two ways is that diagonal, which the
-    robot refuses; one of no such angle stays as typed)."""
+    """``text`` with compass bearings as ways ("bearing 180" is south; a bearing between
+    two ways is that diagonal, which the robot refuses; one of no such angle stays as typed).
+    Compass letters after a count ("3 steps S") are the normaliser's to read."""
     said = _BEARING.sub(_bearing_way, text)
     if said != text:  # a list of bearings goes on without the word: "..., then 090 , ..."
         said = _NEXT_BEARING.sub(_bearing_way, said)
-    return _COMPASS_LETTER.sub(
-        lambda m: m.group("counted") + _COMPASS_WORDS[m.group("letter") or m.group("texted")],
-        said,
-    )
+    return said
 
 
 def _bearing_way(match: re.Match[str]) -> str:
@@ -161,10 +155,9 @@ def counts_steps(text: str) -> bool:
 def said_once(text: str) -> str:
     """``text`` with a way said twice in a row said once ("down south" -> "south", "down 3
     squares . south" -> "down 3 squares")."""
-    text = _WAY_SAID_TWICE.sub(_one_way, text)
+    text = _WAY_SAID_TWICE.sub(lambda m: "" if _same_way(m) else m.group(0), text)
     return _WAY_SAID_AGAIN.sub(
-        lambda m: f"{m.group('first')} {m.group('count')}" if _one_way(m) == "" else m.group(0),
-        text,
+        lambda m: f"{m.group('first')} {m.group('count')}" if _same_way(m) else m.group(0), text
     )
 
 
@@ -185,10 +178,8 @@ def without_stop(text: str) -> str:
     return _STOP_THEN.sub("", text) if counts_steps(text) else text
 
 
-def _one_way(match: re.Match[str]) -> str:
-    """What :data:`_WAY_SAID_TWICE` matched, without its first word if it says the way the
-    second does."""
+def _same_way(match: re.Match[str]) -> bool:
+    """Whether a match's ``first`` and ``second`` ways are two words for one way ("down",
+    "south"); the same word twice counts steps."""
     first, second = match.group("first"), match.group("second")
-    if first != second and lx.HEADING[first] == lx.HEADING[second]:
-        return ""
-    return match.group(0)
+    return first != second and lx.HEADING[first] == lx.HEADING[second]

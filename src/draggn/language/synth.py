@@ -212,7 +212,7 @@ Generated = tuple[list[str], list[Step]]
 
 
 def _scene_of(state: State) -> _Scene:
-    colors = tuple(dict.fromkeys(room.color for room in state.layout.rooms))
+    colors = state.layout.colors()
     color_words = {color: _unambiguous_words(color, colors) for color in colors}
     shapes = tuple(dict.fromkeys(block.shape for block in state.blocks))
     object_banks = tuple(lx.SHAPE_WORDS[shape] for shape in shapes)

@@ -169,11 +169,9 @@ def _condition_problem(reading: Reading, state: State | None) -> str | None:
     )
 
 
+_COLOR = phrase_alternation(lx.COLOR_NAMES)
 #: a room said again by another colour: "go to room 2 , the red one" where room 2 is green
-_SAID_AGAIN_AS = re.compile(
-    rf"\bthe (?P<said>{phrase_alternation(lx.COLOR_NAMES)}) room , the "
-    rf"(?P<again>{phrase_alternation(lx.COLOR_NAMES)}) (?:1|one)\b"
-)
+_SAID_AGAIN_AS = re.compile(rf"\bthe (?P<said>{_COLOR}) room , the (?P<again>{_COLOR}) (?:1|one)\b")
 
 
 def _said_otherwise_problem(reading: Reading, state: State | None) -> str | None:
@@ -514,8 +512,8 @@ def _mostly_unknown_problem(reading: Reading) -> str | None:
 
 #: a room said to be of two colours: "the room x such that x is both red and yellow"
 _TWO_COLOURED = re.compile(
-    rf"\b(?:is|are|be|being) both (?:the )?(?P<a>{phrase_alternation(lx.COLOR_NAMES)})(?: room)?"
-    rf" and (?:the )?(?P<b>{phrase_alternation(lx.COLOR_NAMES)})(?: room)?\b"
+    rf"\b(?:is|are|be|being) both (?:the )?(?P<a>{_COLOR})(?: room)? and (?:the )?(?P<b>{_COLOR})"
+    r"(?: room)?\b"
 )
 
 
@@ -542,7 +540,7 @@ def _unnamed_room_problem(reading: Reading, state: State | None) -> str | None:
         return None
     if (match := _BARE_ROOM.search(" ".join(words))) is None:
         return None
-    colors = ", ".join(room.color.value for room in state.layout.rooms)
+    colors = ", ".join(color.value for color in state.layout.colors())
     return f"not sure which room: '{match.group(0)}' names none (the rooms are {colors}); say which"
 
 
@@ -561,9 +559,10 @@ def _two_rooms_at_once_problem(reading: Reading) -> str | None:
     # a block's rooms are those said after it ("go to yellow and put the chair in green at
     # once" asks the robot in one room and the chair in another, which a plan can do)
     first_shape = next((i for i, w in enumerate(words) if w in lx.SHAPE_NAMES), 0)
+    said_after = words[first_shape:]
     rooms = {
         w
-        for w, after in zip(words[first_shape:], [*words[first_shape + 1 :], ""], strict=True)
+        for w, after in zip(said_after, [*said_after[1:], ""], strict=True)
         if w in lx.COLOR_NAMES and after not in lx.SHAPE_NAMES
     }
     if len(shapes) > 1 or len(rooms) < 2:

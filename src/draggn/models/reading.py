@@ -276,12 +276,10 @@ def read_as_going(
 
 
 def _thing_follows(words: Sequence[str], start: int, vocabulary: Vocabulary) -> bool:
-    """Whether a verb of moving things has a thing after it, named bare: a block's word
-    ("relocate chair to green") or a noun the model does not know ("transfer specimen from
-    magenta to red": then the unknown thing is looked for, and is not here)."""
+    """Whether a verb of moving things has a noun the model does not know after it
+    ("transfer specimen from magenta to red": then the unknown thing is looked for, and is
+    not here; a block's own word, "relocate chair", is :func:`_block_follows`')."""
     following = words[start] if start < len(words) else ""
-    if following in BLOCK_NAMES:
-        return True
     return following.isalpha() and following not in vocabulary and following not in _NO_THING
 
 

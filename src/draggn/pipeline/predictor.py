@@ -535,7 +535,7 @@ def _unknown_room(steps: list[_Segment], state: State) -> GroundedStep | None:
     if goal is None or not goal.unknown_rooms:
         return None
     rooms = goal.unknown_rooms
-    colors = ", ".join(dict.fromkeys(room.color.value for room in state.layout.rooms))
+    colors = ", ".join(color.value for color in state.layout.colors())
     named = rooms[0]
     # "the room below this one" (grounding.positions.unresolved_places), or "white room"
     said = (

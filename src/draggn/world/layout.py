@@ -80,6 +80,10 @@ class Layout:
                 return index
         raise KeyError(name)
 
+    def colors(self) -> tuple[Color, ...]:
+        """The rooms' colours, each once, in the rooms' order (what a message lists)."""
+        return tuple(dict.fromkeys(room.color for room in self.rooms))
+
     def rooms_with_color(self, color: Color) -> tuple[Room, ...]:
         return tuple(room for room in self.rooms if room.color is color)
 
