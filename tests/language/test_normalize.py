@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pytest
-from hypothesis import given
+from hypothesis import example, given
 from hypothesis import strategies as st
 
 from draggn.language.english import english_count
@@ -17,6 +17,7 @@ COMMAND = st.text(
 
 
 @given(st.text(max_size=80))
+@example("A\x1bL")  # a control character joined "a l" into "al" after the shorthand had run
 def test_normalising_twice_changes_nothing(text: str) -> None:
     once = normalize_text(text)
     assert normalize_text(once) == once

@@ -209,7 +209,8 @@ def normalize_text(text: str) -> str:
     >>> normalize_text("go up 3 steps , , then LEFT two?! 🙂")
     'go up 3 steps , then left two'
     """
-    text = _respaced(_in_latin_letters(unicodedata.normalize("NFKC", text).lower()))
+    text = _visible(unicodedata.normalize("NFKC", text))
+    text = _respaced(_in_latin_letters(text.lower()))
     text = _SPOKEN_MARK.sub(lambda m: f" {_SPOKEN_MARKS[m.group('mark')]} ", text)
     text = _CENSORED.sub(" ", _EMOTICON.sub(" ", _COLOR_CODE.sub(_color_of_code, text)))
     text = _HEADING.sub("", _checklist(_NUMBER_IN_BRACKETS.sub(r"\1", text)))
@@ -275,6 +276,16 @@ def _color_of_code(match: re.Match[str]) -> str:
         for code in codes
     )
     return f" {word} " if distance <= _NEAR_A_COLOR else " "
+
+
+def _visible(text: str) -> str:
+    """``text`` without the characters nothing shows (controls, zero-width and format
+    characters; not whitespace), first: a word they split is one word to every rule after
+    ("gre\u200ben" is "green"), so normalising twice changes nothing ("a\x1bl" was "al" only
+    after the shorthand had read its words, and "to the" the second time)."""
+    if text.isprintable():
+        return text
+    return "".join(c for c in text if c.isspace() or unicodedata.category(c)[0] != "C")
 
 
 def _in_latin_letters(text: str) -> str:
