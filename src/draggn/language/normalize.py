@@ -43,6 +43,7 @@ from __future__ import annotations
 import re
 import unicodedata
 from collections.abc import Callable, Iterable, Sequence
+from functools import lru_cache
 
 from draggn.language.english import english_count
 from draggn.language.lexicon import (
@@ -201,14 +202,33 @@ _ITEM = re.compile(
 )
 
 
+#: the most passes :func:`normalize_text` makes before its text stops changing
+_MOST_PASSES = 4
+
+
+@lru_cache(maxsize=4096)  # (a command is read whole, then segment by segment: again the same)
 def normalize_text(text: str) -> str:
-    """The normalised form of ``text`` (see the module docs).
+    """The normalised form of ``text`` (see the module docs): one pass of the rules, again
+    until nothing changes. One pass is enough for nearly every text; where a mark one rule
+    drops parts or joins words another rule has already passed ("¡XD" is "xd", an emoticon
+    only once the "¡" is gone; "0/N0" is "0 n0", a texted "and" only once the "/" is), the
+    next pass reads them, so normalising a normal form changes nothing.
 
     >>> normalize_text("Go To The Red Room!!!")
     'go to the red room'
     >>> normalize_text("go up 3 steps , , then LEFT two?! 🙂")
     'go up 3 steps , then left two'
     """
+    for _ in range(_MOST_PASSES):
+        normal = _normalized_once(text)
+        if normal == text:
+            break
+        text = normal
+    return text
+
+
+def _normalized_once(text: str) -> str:
+    """One pass of the normaliser's rules over ``text``."""
     text = _visible(unicodedata.normalize("NFKC", text))
     text = _respaced(_in_latin_letters(text.lower()))
     text = _SPOKEN_MARK.sub(lambda m: f" {_SPOKEN_MARKS[m.group('mark')]} ", text)
