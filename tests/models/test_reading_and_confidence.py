@@ -250,7 +250,6 @@ def test_a_count_taken_back_replaces_the_count_it_follows(
                 "go",
                 "to",
                 "the",
-                "red",
                 "room",
                 ",",
                 "no",
@@ -271,11 +270,14 @@ def test_a_count_taken_back_replaces_the_count_it_follows(
     )
 )
 def test_taking_wrappers_off_never_adds_words(words: list[str]) -> None:
-    """What is left is some of the words typed, in the order typed (only "I need you in"
-    brings in a word, "go", and these words cannot make it; and a learner's "room red" is put
-    in the order the models know, "the red room", so it is left out here)."""
-    # (nor where the thanks between them go: "room thanks red" is "room red" too)
-    assume(" ".join(w for w in words if w not in ("please", "thanks")).find("room red") < 0)
+    """What is left is some of the words typed, in the order typed.
+
+    Only rewrites that restate a command bring in words, and these words cannot make one:
+    "I need you in" brings in "go"; every learner's order that is put in the order the models
+    know ("room red", "red room go", a bare route "red to green") needs a colour, so there is
+    none here; and "wait with it" is the corpus's "wait there", so it is left out (with any
+    thanks between its words)."""
+    assume("wait with it" not in " ".join(w for w in words if w not in ("please", "thanks")))
     kept = iter(words)
     assert all(word in kept for word in taking_back(without_wrappers(words))[0])
 
