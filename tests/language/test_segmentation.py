@@ -139,7 +139,9 @@ def test_names_a_room(text: str, expected: bool) -> None:
         ),
         # one goal described by its way, or not a plain visit: kept whole
         ("go to the red room and enter it", "go to the red room and enter it"),
-        ("go to the red room and the green room", "go to the red room and the green room"),
+        # rooms listed after a verb of going are visited in turn; both at once are one
+        ("go to the red room and the green room", "go to the red room | and the green room"),
+        ("be in the red room and the green room", "be in the red room and the green room"),
         (
             "go to the red room and then to the red room",
             "go to the red room and then to the red room",

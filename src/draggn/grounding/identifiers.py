@@ -52,8 +52,9 @@ _FREE = re.compile(
     rf"(?:^|, |and ){_AGENT}(?:'s)? final position(?: is)? "
     r"(?:unconstrained|free|any|anywhere|irrelevant|does not matter|doesn't matter)(?= ,| \.|$)"
 )
-#: the robot named as "the agent" after a verb: "navigate the agent to the green region"
-_AGENT_NAMED = re.compile(rf"(?<= ){_AGENT}(?= )")
+#: the robot named as "the agent" after a verb: "navigate the agent to the green region";
+#: not a subject beside a block ("robot and basket ...": both are meant)
+_AGENT_NAMED = re.compile(rf"(?<= ){_AGENT}(?= )(?! and\b)")
 
 
 def as_requests(words: Sequence[str]) -> list[str]:

@@ -77,6 +77,8 @@ FOREIGN_WORDS: dict[str, str] = {
         "bring",
     ),
     **dict.fromkeys(("lleva", "llevate", "llévate", "leva", "leve"), "take"),
+    **dict.fromkeys(("camina", "camine", "cammina", "marche", "marchez", "caminha"), "walk"),
+    **dict.fromkeys(("termina", "termine", "finisci"), "finish"),
     **dict.fromkeys(("mueve", "mueva", "sposta"), "move"),
     **dict.fromkeys(
         ("stell", "stelle", "mets", "mettez", "pose", "pon", "ponga", "coloca", "metti",
@@ -91,6 +93,7 @@ FOREIGN_WORDS: dict[str, str] = {
         "the",
     ),
     **dict.fromkeys(("ins", "dans", "nella", "nel", "nello"), "into the"),
+    **dict.fromkeys(("en", "dentro"), "in"),
     **dict.fromkeys(("zum", "zur", "au", "aux", "al", "alla", "ao", "pro", "pra"), "to the"),
     **dict.fromkeys(("naar", "vers", "para", "à"), "to"),
     **dict.fromkeys(("und", "et", "y", "e"), "and"),
@@ -101,7 +104,8 @@ FOREIGN_WORDS: dict[str, str] = {
     **dict.fromkeys(("nicht", "no"), "not"),
     **dict.fromkeys(
         ("bitte", "favor", "favore", "por", "per", "alsjeblieft", "kripya", "kudasai", "vous",
-         "plaît", "plait", "s'il", "san", "nach", "a", "mein", "ni", "ko", "bhi"),
+         "plaît", "plait", "s'il", "san", "nach", "a", "mein", "ni", "ko", "bhi", "ándale",
+         "andale", "órale"),
         "",
     ),
     # rooms, colours, blocks
@@ -1027,6 +1031,9 @@ SAYINGS: dict[str, str] = {
     "which lies": "which is", "located": "", "situated": "", "in that order": "",
     "whatever you do": "", "no matter what": "", "at all costs": "",
     "under any circumstances": "", "for any reason": "", "at any point": "", "at any time": "",
+    "at some point": "", "at one point": "", "sometime": "", "at some stage": "",
+    "clock off in": "finish in", "clock out in": "finish in", "clock off at": "finish in",
+    "start your rounds in": "go to", "start your round in": "go to",
     "go go go": "", "gogogo": "", "all the way": "", "in the next minute": "",
     "in a minute": "", "right now": "", "right away": "", "this instant": "",
     "stop by": "go to", "swing by": "go to", "drop by": "go to",

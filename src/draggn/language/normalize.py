@@ -148,7 +148,12 @@ _COUNT_FIRST = re.compile(r"(?P<count>\d+) ?(?P<direction>[a-z]+)")
 _DIRECTION_FIRST = re.compile(r"(?P<direction>[a-z]+)(?: ?x ?| )?(?P<count>\d+)?")
 _COMPASS_ROUTE = re.compile(
     rf"^\s*(?:(?:go|move|walk|head|step|run)\s+)?{_COMPASS_ITEM}"
-    rf"(?:(?:\s*,\s*|\s+|\s*then\s*){_COMPASS_ITEM})*\s*$"
+    rf"(?:(?:\s*,\s*|\s+|\s*then\s*){_COMPASS_ITEM})*[\s.!]*$"
+)
+#: a programmer's loop of one statement: "for i in range(2): robot.move('south')" is that
+#: statement twice (a loop of more is left as typed, and the robot asks)
+_CODE_LOOP = re.compile(
+    r"^\s*for [a-z_]\w* in range ?\( ?(?P<count>\d+) ?\) ?: ?(?P<body>[^;\n:]+?)\s*$"
 )
 #: "its" and "your" where only "it's" and "you're" make sense: "whatever room its in", "its
 #: been sitting there", "the room your in" (never "its colour", "your room")
@@ -231,6 +236,7 @@ def _normalized_once(text: str) -> str:
     """One pass of the normaliser's rules over ``text``."""
     text = _visible(unicodedata.normalize("NFKC", text))
     text = _respaced(_in_latin_letters(text.lower()))
+    text = _CODE_LOOP.sub(lambda m: f"{m.group('body')} {m.group('count')} times", text)
     text = _SPOKEN_MARK.sub(lambda m: f" {_SPOKEN_MARKS[m.group('mark')]} ", text)
     text = _CENSORED.sub(" ", _EMOTICON.sub(" ", _COLOR_CODE.sub(_color_of_code, text)))
     text = _HEADING.sub("", _checklist(_NUMBER_IN_BRACKETS.sub(r"\1", text)))

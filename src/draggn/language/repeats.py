@@ -22,10 +22,12 @@ _WAYS = phrase_alternation(lx.HEADING)
 #: what joins a repetition to the movement before it
 _JOINED = r"(?: ,| and| then| \.)+"
 #: the last movement said once more: "walk south twice and then one more time", "go west 1
-#: step , then do it again", "three steps west , then the same again"
+#: step , then do it again", "three steps west , then the same again", "a step down and
+#: then another 1" ("another step" is one step that way)
 _AGAIN = re.compile(
     rf"{_JOINED}(?: (?:do|go|repeat) (?:it|that|the same(?: thing)?)| the same(?: thing)?)?"
-    r" (?:1 more time|1 time more|once more|1 more|again)(?= ,| \.|$)"
+    r" (?:1 more time|1 time more|once more|1 more|again|another(?: 1)?(?: (?P<one>step)| time)?)"
+    r"(?= ,| \.|$)"
 )
 #: the last movement said more times: "go south , then twice more", "and 3 more times"
 _MORE_TIMES = re.compile(
@@ -119,6 +121,8 @@ def _more_times(match: re.Match[str], text: str) -> str:
     said = match.groupdict().get("count")
     times = 1 if said is None else _MULTIPLE.get(said) or int(said)
     way, steps = movement
+    if match.groupdict().get("one"):
+        steps = 1
     return f" , then {way} {steps * times}"
 
 

@@ -207,6 +207,15 @@ _LAVA = re.compile(
     r"(?: (?:so )?(?:don't|dont|do not|never) (?:touch|enter|step in|go in)(?: it| there)?)?"
     r"(?= ,| \.|$)"
 )
+#: a room "done", as a cleaner's round does it: "do the green room , then the red room"
+_ROOM_DONE = re.compile(rf"(?<= )do (?=the (?:{_COLORS}) room\b)")
+#: a room skipped is kept out of: "green then yellow , skip red", "the yellow room is mid ,
+#: skip it" ("skip to red" is a way of going, and is left alone)
+_SKIPPED = re.compile(
+    rf"(?:(?<= )(?:the )?(?P<color>{_COLORS})(?: room)? is (?:[a-z']+ ){{1,3}}?, skip it"
+    r"(?: fr| please| pls)?"
+    rf"|(?<= )skip (?:the )?(?P<named>{_COLORS})(?: room)?)(?= ,| \.| and| then|$)"
+)
 #: what ends a short forbidding word's phrase of emphasis ("do not , under any
 #: circumstances , pass through green"): its marks, once the phrase is gone
 _BARE_NEGATION_MARK = re.compile(r"(?<= )(not|never|don't|dont)\s+,(?:\s+,)*(?= )")
@@ -528,9 +537,15 @@ _YOU_AND_BLOCK = re.compile(
 #: the robot and a block in one room, said as one state: "you and the basket should both be
 #: in the green room" (the block is taken there, and the robot stays)
 _YOU_BOTH = re.compile(
-    rf"(?<= )(?:you|u|the robot) and (?P<block>{_A_BLOCK}) (?:(?:should|must|need to|have to"
-    r"|will|would|could|are to) )?(?:both )?(?:be|are|end up|were|to be)(?: both)?"
+    rf"(?<= )(?:you|u|the robot|robot) and (?P<block>{_A_BLOCK}) (?:(?:should|must|need to"
+    r"|have to|will|would|could|are to) )?(?:both )?(?:be|are|end up|were|to be"
+    r"|(?:end|finish)(?: up)?(?: the (?:scene|day|shift|night))?)(?: both)?"
     r"(?: together)? (?P<where>(?:in|inside|at) the [a-z]+ room)(?= ,| \.|$)"
+)
+#: ... said with no verb, as a note: "robot and basket to green"
+_YOU_AND_BLOCK_TO = re.compile(
+    rf"^ (?:you|u|the robot|robot) and (?P<block>{_A_BLOCK}) (?:both )?"
+    rf"(?P<where>(?:to|into) {_SOME_ROOM})(?= ,| \.|$)"
 )
 #: ... the block said first: "basket , robot both end up in blue room"
 _BLOCK_AND_YOU_BOTH = re.compile(
@@ -550,6 +565,14 @@ _BARE_COLOR_AFTER_BLOCK = re.compile(
     rf"^ (?P<verb>move|put|take|push|bring|carry) (?P<block>(?:the )?(?:{_OBJECT}))"
     rf" (?P<color>{_COLORS})$"
 )
+#: a state noted with bare colours, as a list of who goes where: "chair green , you red",
+#: "basket green , self red ." (the whole command, nothing else)
+_NOTED_WHO = rf"(?:the )?(?:(?:{_COLORS}) )?(?:{_OBJECT})|you|u|self|yourself|robot"
+_NOTED_PLACE = re.compile(rf"(?<= )(?P<who>{_NOTED_WHO}) (?P<color>{_COLORS})(?= |$)")
+_NOTED_STATE = re.compile(
+    rf"^ (?:{_NOTED_WHO}) (?:{_COLORS})"
+    rf"(?: (?:,|and|;|, and) (?:{_NOTED_WHO}) (?:{_COLORS}))+(?: \.)?$"
+)
 #: the robot in one room and a block in another, asked to hold at once: "go to yellow and
 #: put the chair in green at the same time" (the block's errand first, so both hold at the
 #: end)
@@ -564,6 +587,15 @@ _ALONG_WITH_YOU = re.compile(
     rf"(?<= )(?:go|head|walk|come|move) (?P<where>(?:to|into) {_SOME_ROOM})"
     r"(?: ,)? (?:and )?(?:bring|take|taking|bringing|carry|carrying)"
     rf" (?P<block>{_A_BLOCK}) (?:with you|along(?: with you)?)(?= ,| \.|$)"
+)
+#: ... or the block taken where it goes, the robot with it: "take the basket into the blue
+#: room and you ride along with it", "can the chair go to the blue room with you"
+_WITH_IT_ALONG = re.compile(
+    r"(?<= )(?:(?:take|bring|move|carry|push|load|get|haul|wheel) (?P<block>"
+    rf"{_A_BLOCK}) (?P<where>(?:to|into) {_SOME_ROOM})(?: ,)? (?:and )?(?:you )?"
+    r"(?:(?:go|come|ride|travel|stay|walk)(?: along)? )?with it"
+    rf"|(?P<subject>{_A_BLOCK}) (?:go|come|travel|ride) (?P<to>(?:to|into) {_SOME_ROOM})"
+    r" with you)(?= ,| \.| \?|$)"
 )
 #: the robot going to a room, then leaving a block "there" (or in that room again): both end
 #: up in it ("go to the green room and put the basket there", "... and bring the chair there
@@ -891,6 +923,20 @@ def _both_there(match: re.Match[str]) -> str:
     return f"take {match.group('block')} {where} , then go {where}"
 
 
+def _noted_place(match: re.Match[str]) -> str:
+    """ "chair green" -> "chair to the green room"; "self red" -> "you to the red room"."""
+    who = match.group("who")
+    who = "you" if who in ("u", "self", "yourself", "robot") else who
+    return f"{who} to the {match.group('color')} room"
+
+
+def _with_it_along(match: re.Match[str]) -> str:
+    """The block taken where it goes, then the robot going there too."""
+    block, where = match.group("block") or match.group("subject"), match.group("where")
+    where = where or match.group("to")
+    return f"take {block} {where} , then go {where}"
+
+
 def _the_block_meant(match: re.Match[str]) -> str:
     """ "take a block" -> "take the block"; "something yellow" -> "the yellow block"."""
     color = f"{match.group('color')} " if match.group("color") else ""
@@ -1087,6 +1133,8 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _PASSIVE.sub(lambda m: f"take {m.group('block') or m.group('bare')}", text)
     text = registers.rules_said(text)
     text = _LAVA.sub(lambda m: f"avoid the {m.group('color')} room", text)
+    text = _ROOM_DONE.sub("visit ", text)
+    text = _SKIPPED.sub(lambda m: f"avoid the {m.group('color') or m.group('named')} room", text)
     left_be = _LEAVE_BE.sub("", text)
     left_be = _LEAVE_ALONE.sub(lambda m: _left_alone(m, left_be), left_be)
     if left_be != text:  # and what joined it to the rest: "leave it be | and go ..."
@@ -1097,11 +1145,15 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     if " before " in text:  # (the patterns scan the whole text: only where they may match)
         text = _in_order_before(text)
     text = _ALONG_WITH_YOU.sub(_both_there, _YOU_BOTH.sub(_both_there, text))
+    text = _YOU_AND_BLOCK_TO.sub(_both_there, text)
+    text = _WITH_IT_ALONG.sub(_with_it_along, text)
     text = _GO_THEN_PUT_THERE.sub(_both_there, _BLOCK_AND_YOU_BOTH.sub(_both_there, text))
     text = _BOTH_AT_ONCE.sub(lambda m: f" {m.group('errand')} , then go {m.group('you')}", text)
     text = _ITS_OWN_ROOM.sub(
         lambda m: f"{m.group('head')}the room the {m.group('block')} is in", text
     )
+    if _NOTED_STATE.match(text):
+        text = _NOTED_PLACE.sub(_noted_place, text)
     text = _BARE_COLOR_AFTER_BLOCK.sub(
         lambda m: f" {m.group('verb')} {m.group('block')} to the {m.group('color')} room", text
     )

@@ -22,8 +22,11 @@ go to the blue room" must reach them as two texts. The rules:
    user wants walked, two goal segments. In the paper's classic world the first room lies
    on the way to the second for every such sentence of its data, so ending in the last room
    was the same run; in other worlds it is not, and the temporal data (Gopalan et al. 2018)
-   labels these sentences as a sequence. A clause with a block, a source ("from the red room"), a
-   constraint ("through", "avoid", "not") or more than one room stays in rule 2.
+   labels these sentences as a sequence. So is a list of rooms after one verb of going
+   ("visit the green room and the red room", "go to the green room, the red room"); "be in
+   the red room and the green room" is both at once, and stays one. A clause with a block,
+   a source ("from the red room"), a constraint ("through", "avoid", "not") or more than one
+   room stays in rule 2.
 """
 
 from __future__ import annotations
@@ -119,7 +122,11 @@ def _goal_segments(goal: list[str]) -> list[str]:
     """One goal description as its segments: one, or one per room of a route (rule 5)."""
     visits: list[list[str]] = []
     for clause in _clauses_of_a_route(goal):
-        listed = bool(visits) and _listed_room(clause) and _visited_room(visits[-1]) is not None
+        listed = (
+            bool(visits)
+            and _listed_room(clause, visits[0])
+            and _visited_room(visits[-1]) is not None
+        )
         if visits and names_a_room(visits[-1]) and (_goes_on(clause) or listed):
             visits.append(list(clause))
         elif visits:
@@ -139,13 +146,16 @@ def _goal_segments(goal: list[str]) -> list[str]:
     return [" ".join(t for t in visit if t != "first") for visit in visits]
 
 
-def _listed_room(clause: list[str]) -> bool:
+def _listed_room(clause: list[str], first_visit: list[str]) -> bool:
     """Whether a clause is a room after a comma and nothing more: ", the red room" in a list
-    of rooms to go to ("go to the green room, the red room and then the yellow room"). Not
-    "and the green room", which may be both rooms at once."""
+    of rooms to go to ("go to the green room, the red room and then the yellow room"); or
+    after "and" where the route opens with a verb of going ("visit the green room and the red
+    room": both, one after the other). Not "be in the red room and the green room", which is
+    both rooms at once."""
     words = [t for t in clause if t not in CONNECTIVES and t not in PUNCTUATION and t != "the"]
     bare = len(words) in (1, 2) and words[0] in COLOR_WORDS and words[1:] in ([], ["room"])
-    return bare and clause[0] == ","
+    going = bool(first_visit) and first_visit[0] in _VISITING_VERBS
+    return bare and (clause[0] == "," or (clause[0] == "and" and going))
 
 
 def _visited_keeping_out(visit: list[str]) -> str | None:
@@ -203,6 +213,8 @@ def _moves_another_block(goal: list[str], clause: list[str]) -> bool:
 SEQUENCE_WORDS = frozenset(("then", "next", "afterwards", "finally", "after", "back", "return"))
 #: the verbs that begin a way of saying "go to" ("go", "walk", "enter", "head", "proceed" ...)
 GOING_VERBS = frozenset(phrase.split(" ")[0] for phrase, _ in GO_TO) - {"pass", "stand"}
+#: verbs that open a visit of rooms, which "and" then lists: "visit red and green"
+_VISITING_VERBS = GOING_VERBS | {"visit", "pass", "tour", "check", "see", "hit"}
 #: words that make a clause about a room more than a visit of it: a way to go or not to go,
 #: a room to leave, an object to move
 _MORE_THAN_A_VISIT = frozenset((

@@ -56,8 +56,9 @@ a user's command only (``keep_english_words``), and only where a word has no oth
 8. Anywhere, an unknown word and a short one after it that together sound like exactly one
    shape word it begins are that shape ("the bask it"); a word of four letters or more that
    sounds like exactly one shape word at least :data:`TYPO_RATIO` times as common in English
-   is it ("the cher"). A colour is only heard before a room or a shape: "rd" or "rite"
-   alone could be anything.
+   is it, where a block is named: after a determiner or a verb, perhaps with a word between
+   ("the cher", "move cher", "the yelo chare"; "sudo" opening a command is no "seat"). A
+   colour is only heard before a room or a shape: "rd" or "rite" alone could be anything.
 
 Known words are never changed here, so two rules of the same kind that change them are the
 reader's: a number heard before "steps" ("take for steps down", in
@@ -80,7 +81,7 @@ from rapidfuzz.distance import OSA
 
 from draggn.language.anchors import STEP_NOUN_FORMS
 from draggn.language.english import english_count
-from draggn.language.lexicon import ASK_VERBS, DETERMINERS
+from draggn.language.lexicon import ASK_VERBS, BLOCK_WORDS, DETERMINERS
 
 #: shorter words are left alone: one edit turns them into too many other words
 MIN_LENGTH = 3
@@ -220,7 +221,13 @@ class SpellingCorrector:
                 counted = (  # "move 1 step to the rite"
                     previous == "the" and index >= 3 and tokens[index - 2] == "to"
                 ) and tokens[index - 3] in STEP_NOUNS
-                replacement = self._heard(token, previous, following, counted=counted)
+                # a block is named after a determiner or a verb, perhaps with a word between:
+                # "the cher", "move cher", "the yelo chare"; "sudo mv bag" opens with no seat
+                naming = previous in DETERMINERS or previous in ASK_VERBS
+                naming = naming or (index >= 2 and tokens[index - 2] in DETERMINERS)
+                replacement = self._heard(
+                    token, previous, following, counted=counted, naming=naming
+                )
             index += 1
             if replacement is None:
                 result.append(token)
@@ -240,19 +247,28 @@ class SpellingCorrector:
         return previous in _DESCRIBING and self._sense(following) not in (ROOM_SENSE, SHAPE_SENSE)
 
     def _out_of_place(self, word: str, replacement: str, previous: str, following: str) -> bool:
-        """Whether an English ``word`` read as a direction or a colour stands where neither
-        can ("let it rest", "get past you", "at least once", "then fold in the flour"): a
-        slip of a keyword is typed where the keyword goes, so there it is meant as typed."""
+        """Whether an English ``word`` read as a direction, a colour or a block stands where
+        none can ("let it rest", "get past you", "at least once", "then fold in the flour",
+        "and clock off"): a slip of a keyword is typed where the keyword goes, so there it
+        is meant as typed."""
         if not self.keep_english_words or not english_count(word):
             return False
         kind = self._sense(replacement)
-        # a whole clause: "eft", ", dow ,", ", dow once", "red , blue , blur"
+        # a whole clause: "eft", ", dow ,", ", dow once", "red , blue , blur"; but a word
+        # not many times rarer than the keyword is meant there as typed ("..., easy")
         alone = previous in _CLAUSE_ENDS and (following in _CLAUSE_ENDS or following in _TIMES)
+        rare = english_count(replacement) >= TYPO_RATIO * english_count(word)
+        if not rare and previous in _CLAUSE_OPENERS and following in _CLAUSE_ENDS:
+            return True
         if kind == HEADING_SENSE:
             counted = previous.isdigit() or following.isdigit() or following in STEP_NOUNS
             moved = self._sense(previous) == SHAPE_SENSE or previous in _OBJECT_PRONOUNS
             fits = previous in _WAY_AFTER or previous in _ROUTE_WORDS or moved
             return not (alone or counted or fits)
+        texted = not _VOWELS.intersection(word[:-1])  # "chr" is the chair wherever it stands
+        if replacement in BLOCK_WORDS and not texted:  # "the blok", "red chiar"; "clock off"
+            named = previous in DETERMINERS or previous in ASK_VERBS
+            return not (named or self._sense(previous) == COLOR_SENSE)
         if kind == COLOR_SENSE:
             named = self._sense(following) in (ROOM_SENSE, SHAPE_SENSE)
             routed = previous in _ROUTE_WORDS and previous not in ("then", "and", ",")
@@ -263,7 +279,13 @@ class SpellingCorrector:
         return self.senses.get(word, ("", None))[0]
 
     def _heard(
-        self, word: str, previous: str, following: str, *, counted: bool = False
+        self,
+        word: str,
+        previous: str,
+        following: str,
+        *,
+        counted: bool = False,
+        naming: bool,
     ) -> str | None:
         """What a word a speech recogniser may have written for a keyword is, where it sits
         (rules 5 to 8 of the module docs), or ``None``."""
@@ -277,7 +299,7 @@ class SpellingCorrector:
             return self._sounding(word, COLOR_SENSE)
         if counted or previous in STEP_NOUNS or previous.isdigit() or following.isdigit():
             return self._sounding(word, HEADING_SENSE)
-        heard = self._sounding(word, SHAPE_SENSE) if len(word) > MIN_LENGTH else None
+        heard = self._sounding(word, SHAPE_SENSE) if naming and len(word) > MIN_LENGTH else None
         if heard is not None and english_count(heard) >= TYPO_RATIO * english_count(word):
             return heard
         return None
@@ -443,6 +465,8 @@ _WAY_AFTER = (ASK_VERBS - _NO_WAY_AFTER) | STEP_NOUNS | frozenset(
 #: where a clause ends (a word alone between them is a whole command: "eft", ", dow")
 _CLAUSE_ENDS = frozenset({"", ",", "."})
 _TIMES = frozenset({"once", "twice", "thrice"})
+#: ... and words that open one
+_CLAUSE_OPENERS = _CLAUSE_ENDS | {"and", "then"}
 #: ... and words after which a colour may stand with no room or shape next ("go to bed")
 _COLOR_AFTER = ASK_VERBS | {"to", "into", "the", "in"}
 #: words after which a two-letter texted word is read: "go grn thn rd" (see _texted)

@@ -20,7 +20,7 @@ from draggn.grounding.facing import turn_problem
 from draggn.grounding.positions import room_named
 from draggn.language import lexicon as lx
 from draggn.language.anchors import STEP_NOUN_FORMS, STEP_WORDS
-from draggn.language.normalize import phrase_alternation
+from draggn.language.normalize import normalize_text, phrase_alternation
 from draggn.language.requests import asks
 from draggn.language.segmentation import shapes_meant
 from draggn.language.tokenize import Vocabulary
@@ -44,6 +44,7 @@ def command_problem(
         or _condition_problem(reading, state)
         or _said_otherwise_problem(reading, state)
         or _vague_count_problem(reading)
+        or _code_loop_problem(text)
         or _many_blocks_problem(reading)
         or _unable_problem(reading)
         or turn_problem(reading.read_words)
@@ -321,7 +322,21 @@ _NO_COUNT_OF_STEPS = (
 _AS_FAR_AS = re.compile(
     r"\b(?:until|till|til) (?:you|u) (?:can't|cannot|can not)\b[^,.]*"
     r"|\bas far as (?:you|u) (?:can|could|possibly can)\b"
+    r"|\b(?:north|south|east|west|up|down|left|right)(?: [a-z]+){0,2}"
+    r" (?:forever|indefinitely|endlessly|nonstop|non-stop)\b"
 )
+#: a programmer's loop the normaliser did not spell out, with no end or of several
+#: statements: "while true : ...", "for i in range(2): ...; ..."
+_CODE_LOOP = re.compile(r"\bwhile true\b|\bfor [a-z_]\w* in range\b")
+
+
+def _code_loop_problem(text: str) -> str | None:
+    if (match := _CODE_LOOP.search(normalize_text(text))) is None:
+        return None
+    return (
+        f"not sure how many times: '{match.group(0)}' loops over more than one step or "
+        "forever (say the steps in all, e.g. 'go south 2 steps, then west 1')"
+    )
 
 
 def _many_blocks_problem(reading: Reading) -> str | None:

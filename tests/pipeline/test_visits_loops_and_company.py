@@ -1,0 +1,153 @@
+"""Rooms listed after one verb of going, the robot going along with a block, rooms skipped,
+steps said once more, loops as programmers write them and words kept from being read as
+keywords: what batches forty and forty-one of everyday commands missed."""
+
+from __future__ import annotations
+
+import pytest
+
+from draggn.language.normalize import normalize_text
+from draggn.language.rephrasing import without_wrappers
+from draggn.language.segmentation import segment_command
+from draggn.models.reading import corrector_for
+from draggn.pipeline import Predictor
+from draggn.world import Goal, State
+from draggn.world.ltl import holds_on_run, parse_formula
+
+
+@pytest.mark.parametrize("verb", ["visit", "go to", "head to", "walk into", "check"])
+@pytest.mark.parametrize(("first", "second"), [("green", "red"), ("yellow", "blue")])
+def test_rooms_listed_after_a_verb_of_going_are_visited_in_turn(
+    verb: str, first: str, second: str
+) -> None:
+    text = f"{verb} the {first} room and the {second} room"
+    assert segment_command(text) == [f"{verb} the {first} room", f"and the {second} room"]
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["be in the red room and the green room", "put the basket in the red room and the green room",
+     "go to the red room and the green room at the same time"],
+)  # fmt: skip
+def test_rooms_listed_without_a_visit_stay_one_segment(text: str) -> None:
+    """Both rooms at once (refused later), or a block's: no route of visits."""
+    assert segment_command(text) == [text]
+
+
+@pytest.mark.parametrize(
+    ("typed", "read"),
+    [
+        ("robot and basket to green", "take basket to green , then go to green"),
+        ("robot and the basket both end the scene in the green room",
+         "take the basket in the green room , then go in the green room"),
+        ("load the basket into the blue room and you ride along with it",
+         "take the basket into the blue room , then go into the blue room"),
+        ("take the chair to red and come with it", "take the chair to red , then go to red"),
+        ("can the chair go to the blue room with you",
+         "can take the chair to the blue room , then go to the blue room"),
+        ("green then yellow , skip red", "green then yellow , avoid the red room"),
+        ("the yellow room is mid , skip it , get to the red room",
+         "avoid the yellow room , get to the red room"),
+        ("skip to the red room", "skip to the red room"),
+        ("go down , and then another 1", "go down , then down 1"),
+        ("go west 2 , then another step", "go west 2 , then west 1"),
+    ],
+)  # fmt: skip
+def test_everyday_phrasings_are_read_as_the_corpus_says_them(typed: str, read: str) -> None:
+    assert " ".join(without_wrappers(typed.split())) == read
+
+
+@pytest.mark.parametrize(
+    ("typed", "normal"),
+    [
+        ("for i in range(2): robot.move('south')", "robot . move south 2 times"),
+        ("for step in range(3): go_west()", "go west 3 times"),
+        ("N, E.", "north , east"),
+        ("n n e!", "north , north , east"),
+        ("for i in range(2): move south; move west", "for i in range 2 , move south , move west"),
+    ],
+)
+def test_loops_and_compass_letters_are_spelled_out(typed: str, normal: str) -> None:
+    assert normalize_text(typed) == normal
+
+
+@pytest.mark.xdist_group("default_model")
+@pytest.mark.parametrize(
+    ("typed", "kept"),
+    [
+        ("go 2 steps south and 1 west , easy", "easy"),  # as common as "east": meant
+        ("sudo move bag to green", "sudo"),  # sounds like "seat", but names no block here
+    ],
+)
+def test_words_where_no_keyword_stands_are_kept(
+    predictor: Predictor, typed: str, kept: str
+) -> None:
+    corrected, _ = corrector_for(predictor.model.vocabulary).correct(typed.split())
+    assert kept in corrected
+
+
+@pytest.mark.xdist_group("default_model")
+@pytest.mark.parametrize(
+    ("typed", "read"),
+    [("push the yelo chare to the yellow room", "chair"), ("move the cher", "chair")],
+)
+def test_a_block_heard_where_a_block_is_named_is_read(
+    predictor: Predictor, typed: str, read: str
+) -> None:
+    corrected, _ = corrector_for(predictor.model.vocabulary).correct(typed.split())
+    assert read in corrected
+
+
+@pytest.mark.xdist_group("default_model")
+@pytest.mark.parametrize(
+    ("world", "text", "meant"),
+    [
+        ("four", "visit the green room and the red room", "ltl:F (green & F red)"),
+        ("four", "at some point visit the green room and at some point the red room",
+         "ltl:F green & F red"),
+        ("five", "pasa por el magenta room y termina en el yellow room",
+         "ltl:F (magenta & F yellow)"),
+        ("four", "green then yellow, skip red.", "ltl:F (green & F yellow) & G !red"),
+        ("four", "the yellow room is mid, skip it fr, just get to the red room",
+         "ltl:F red & G !yellow"),
+        ("classic", "ROBOT and the basket both end the scene in the green room.",
+         "goal:agentInRoom agent0 room1 blockInRoom block0 room1"),
+        ("classic", "Load the basket into the blue room and you ride along with it.",
+         "goal:agentInRoom agent0 room2 blockInRoom block0 room2"),
+        ("four", "can the chair go to the blue room with you",
+         "goal:agentInRoom agent0 room3 blockInRoom block0 room3"),
+        ("classic", "for i in range(2): robot.move('south')", "actions:south,south"),
+        ("classic", "do a big step down and then another one", "actions:south,south"),
+        ("four", "just do two steps south and one west, easy", "actions:south,south,west"),
+        ("classic", "N, E.", "actions:north,east"),
+    ],
+)  # fmt: skip
+def test_the_predictor_carries_them_out(
+    predictor: Predictor, world: str, text: str, meant: str, worlds: dict[str, State]
+) -> None:
+    result = predictor.run(text, worlds[world])
+    assert result.success, result.message
+    kind, _, value = meant.partition(":")
+    if kind == "ltl":
+        assert holds_on_run(parse_formula(value), result.trace)
+    elif kind == "goal":
+        assert Goal.parse(value).holds(result.final_state)
+    else:
+        assert [action.label for action in result.actions] == value.split(",")
+
+
+@pytest.mark.xdist_group("default_model")
+@pytest.mark.parametrize(
+    ("text", "said"),
+    [
+        ("while True: robot.move('south')", "while true"),
+        ("for i in range(2): robot.move('south'); robot.move('west')", "for i in range"),
+        ("move south forever", "south forever"),
+    ],
+)
+def test_loops_without_an_end_are_refused_and_say_why(
+    predictor: Predictor, text: str, said: str, worlds: dict[str, State]
+) -> None:
+    result = predictor.run(text, worlds["classic"])
+    assert not result.success and len(result.trace) == 1
+    assert said in result.message
