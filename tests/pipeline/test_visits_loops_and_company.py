@@ -50,6 +50,11 @@ def test_rooms_listed_without_a_visit_stay_one_segment(text: str) -> None:
          "avoid the yellow room , get to the red room"),
         ("skip to the red room", "skip to the red room"),
         ("go down , and then another 1", "go down , then down 1"),
+        ("chair green , you red", "chair to the green room , you to the red room"),
+        ("the yellow chair green and self red .",
+         "the yellow chair to the green room and you to the red room"),
+        ("chair green", "chair green"),  # one bare colour: no list of places
+        ("do the green room , then the red room", "visit the green room , then the red room"),
         ("go west 2 , then another step", "go west 2 , then west 1"),
     ],
 )  # fmt: skip
@@ -77,6 +82,7 @@ def test_loops_and_compass_letters_are_spelled_out(typed: str, normal: str) -> N
     [
         ("go 2 steps south and 1 west , easy", "easy"),  # as common as "east": meant
         ("sudo move bag to green", "sudo"),  # sounds like "seat", but names no block here
+        ("put the chair in yellow and clock off in green", "clock"),  # no block stands there
     ],
 )
 def test_words_where_no_keyword_stands_are_kept(
@@ -89,8 +95,9 @@ def test_words_where_no_keyword_stands_are_kept(
 @pytest.mark.xdist_group("default_model")
 @pytest.mark.parametrize(
     ("typed", "read"),
-    [("push the yelo chare to the yellow room", "chair"), ("move the cher", "chair")],
-)
+    [("push the yelo chare to the yellow room", "chair"), ("move the cher", "chair"),
+     ("mv bag 2 ylw rm and chr 2 grn rm", "chair")],  # texted: the chair wherever it stands
+)  # fmt: skip
 def test_a_block_heard_where_a_block_is_named_is_read(
     predictor: Predictor, typed: str, read: str
 ) -> None:
@@ -120,6 +127,10 @@ def test_a_block_heard_where_a_block_is_named_is_read(
         ("classic", "do a big step down and then another one", "actions:south,south"),
         ("four", "just do two steps south and one west, easy", "actions:south,south,west"),
         ("classic", "N, E.", "actions:north,east"),
+        ("four", "chair green, you red", "goal:agentInRoom agent0 room0 blockInRoom block0 room2"),
+        ("classic", "camina dos pasos south, ándale", "actions:south,south"),
+        ("five", "Do the green room, then the red room, then finish in the yellow room.",
+         "ltl:F (green & F (red & F yellow))"),
     ],
 )  # fmt: skip
 def test_the_predictor_carries_them_out(
