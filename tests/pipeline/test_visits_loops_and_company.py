@@ -1,6 +1,6 @@
 """Rooms listed after one verb of going, the robot going along with a block, rooms skipped,
 steps said once more, loops as programmers write them and words kept from being read as
-keywords: what batches forty and forty-one of everyday commands missed."""
+keywords: what batches forty to forty-three of everyday commands missed."""
 
 from __future__ import annotations
 
@@ -54,6 +54,19 @@ def test_rooms_listed_without_a_visit_stay_one_segment(text: str) -> None:
         ("the yellow chair green and self red .",
          "the yellow chair to the green room and you to the red room"),
         ("chair green", "chair green"),  # one bare colour: no list of places
+        ("put the basket in the blue room and yourself in the green room",
+         "put the basket in the blue room , then go in the green room"),
+        ("have the red basket sent to the blue room , and wait for it there",
+         "take the red basket to the blue room , then go to the blue room"),
+        ("take the bag to the yellow room , and then rendezvous with it there",
+         "take the bag to the yellow room , then go to the yellow room"),
+        ("the magenta room is not for us today . go to yellow",
+         "avoid the magenta room . go to yellow"),
+        ("you in green and the chair in yellow",
+         "put the chair in yellow , then go to green"),
+        ("take us to the red room , and keep us out of the magenta room",
+         "go to the red room , and keep out of the magenta room"),
+        ("head south 2 and stop right there", "head south 2 and stop there"),
         ("do the green room , then the red room", "visit the green room , then the red room"),
         ("go west 2 , then another step", "go west 2 , then west 1"),
     ],
@@ -83,6 +96,7 @@ def test_loops_and_compass_letters_are_spelled_out(typed: str, normal: str) -> N
         ("go 2 steps south and 1 west , easy", "easy"),  # as common as "east": meant
         ("sudo move bag to green", "sudo"),  # sounds like "seat", but names no block here
         ("put the chair in yellow and clock off in green", "clock"),  # no block stands there
+        ("go to green and let the basket be", "let"),  # a verb before "the": no way left
     ],
 )
 def test_words_where_no_keyword_stands_are_kept(
@@ -128,6 +142,19 @@ def test_a_block_heard_where_a_block_is_named_is_read(
         ("four", "just do two steps south and one west, easy", "actions:south,south,west"),
         ("classic", "N, E.", "actions:north,east"),
         ("four", "chair green, you red", "goal:agentInRoom agent0 room0 blockInRoom block0 room2"),
+        ("classic", "I want the basket in the blue room and you in the green room.",
+         "goal:agentInRoom agent0 room1 blockInRoom block0 room2"),
+        ("four", "go to both the green room and the red room", "ltl:F green & F red"),
+        ("four", "Paddle out to the yellow room, then kick back in the green room, brah.",
+         "ltl:F (yellow & F green)"),
+        ("four", "make it so: robot.room == green && chair.room == yellow",
+         "goal:agentInRoom agent0 room2 blockInRoom block0 room1"),
+        ("four", "First we go to the green room, then we go to the red room, then we're all done!",
+         "ltl:F (green & F red)"),
+        ("five", "Shred over to the red room, dude, no detours through green.",
+         "ltl:F red & G !green"),
+        ("five", "Bro, hit up the green room, then the red room, then bail back to the blue room.",
+         "ltl:F (green & F (red & F blue))"),
         ("classic", "camina dos pasos south, ándale", "actions:south,south"),
         ("five", "Do the green room, then the red room, then finish in the yellow room.",
          "ltl:F (green & F (red & F yellow))"),
@@ -154,6 +181,8 @@ def test_the_predictor_carries_them_out(
         ("while True: robot.move('south')", "while true"),
         ("for i in range(2): robot.move('south'); robot.move('west')", "for i in range"),
         ("move south forever", "south forever"),
+        ("Put the basket in both the green room and the blue room.", "two rooms at once"),
+        ("leave the basket in the green room and the blue room", "two rooms at once"),
     ],
 )
 def test_loops_without_an_end_are_refused_and_say_why(

@@ -334,8 +334,9 @@ FILLER_WORDS: frozenset[str] = frozenset(
         "wanna", "gonna", "gotta", "like", "maybe", "perhaps", "just", "actually", "really",
         "basically", "kinda", "sorta", "so", "well", "ok", "okay", "alright", "hey", "hi",
         "hello", "yo", "oh", "now",
-        "asap", "quickly", "quick", "fast", "immediately", "soon", "bot", "robot", "buddy", "bestie",
-        "pal", "mate", "friend", "dear", "sir", "i", "me", "i'd", "id", "i'm", "im", "lol",
+        "asap", "quickly", "quick", "fast", "immediately", "soon", "bot", "robot", "buddy",
+        "bestie", "pal", "mate", "friend", "dear", "sir", "i", "me", "i'd", "id", "i'm", "im",
+        "lol",
         "bother", "yeah", "wish", "ideally", "hopefully", "fine", "happy", "seriously",
         "might", "probably", "guess", "suppose", "reckon", "believe", "wrong",
         "anyway", "anyways", "anyhow",
@@ -470,6 +471,7 @@ COURTESIES: tuple[str, ...] = (
     "if it isn't too much trouble", "if it's no trouble", "if you would",
     "no rush", "no hurry", "no pressure", "no worries", "take your time", "just in case",
     "and nothing more", "and nothing else", "nothing more", "that's it",
+    "then we're all done", "then we're done", "and we're done", "then you're all done",
     "all done",
     "ok", "okay", "great", "got it",
 
@@ -1032,7 +1034,7 @@ SAYINGS: dict[str, str] = {
     "whatever you do": "", "no matter what": "", "at all costs": "",
     "under any circumstances": "", "for any reason": "", "at any point": "", "at any time": "",
     "at some point": "", "at one point": "", "sometime": "", "at some stage": "",
-    "swing through": "go through", "no cap": "", "and that's it": "", "and thats it": "",
+    "swing through": "go through", "no cap": "",
     "clock off in": "finish in", "clock out in": "finish in", "clock off at": "finish in",
     "start your rounds in": "go to", "start your round in": "go to",
     "go go go": "", "gogogo": "", "all the way": "", "in the next minute": "",
@@ -1109,6 +1111,24 @@ SAYINGS: dict[str, str] = {
     "and hold there": "and wait there", "then hold there": "then wait there",
     # a story's names for the robot
     "our hero": "you", "our robot": "you", "our little robot": "you",
+    # a passenger's, a captain's and a carer's: the robot takes the speaker along
+    "take me to": "go to", "take us to": "go to", "drive me to": "go to",
+    "drive us to": "go to", "drop me off in": "go to", "drop me off at": "go to",
+    "drop me at": "go to", "keep us out of": "keep out of", "keep me out of": "keep out of",
+    "plot a course to": "go to", "plot a course for": "go to", "set a course for": "go to",
+    "chart a course to": "go to", "chart a course into": "go into", "chart a course for": "go to",
+    "warp factor 1": "", "make it so": "", "engage": "", "step on it": "",
+    "and step on it": "", "no detours through": "avoid", "no detour through": "avoid",
+    "no detours via": "avoid", "no detours into": "avoid", "cut through": "go through",
+    "hit up": "visit", "call on": "visit", "call in on": "visit", "line up at": "go to",
+    "line up in": "go to", "it's time to": "", "its time to": "", "no stress": "",
+    "double time": "", "on the double": "", "you there": "",
+    # a butler's master: the politeness around an errand
+    "be a good chap and": "", "be a dear and": "", "be a love and": "", "do be": "be",
+    "be so good as to": "", "be good enough to": "", "until summoned": "",
+    "until i call you": "", "until i call": "",
+    # "... and stop right there": the place reached, no way right
+    "right there": "there", "right here": "here", "and that's it": "", "and thats it": "",
 }  # fmt: skip
 #: sayings that sound like going somewhere but ask for nothing the robot does: the robot
 #: says so rather than reading a way or a room in them ("paint the town red" is no red room)

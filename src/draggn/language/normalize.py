@@ -155,6 +155,11 @@ _COMPASS_ROUTE = re.compile(
 _CODE_LOOP = re.compile(
     r"^\s*for [a-z_]\w* in range ?\( ?(?P<count>\d+) ?\) ?: ?(?P<body>[^;\n:]+?)\s*$"
 )
+#: a place as a programmer writes it: "robot.room == green", "chair.location = 'yellow'"
+_CODE_PLACE = re.compile(
+    r"\b(?P<who>[a-z]+)\.(?:room|location|loc|position|pos|place) ?={1,2} ?['\"]?"
+    r"(?P<where>[a-z]+)['\"]?"
+)
 #: "its" and "your" where only "it's" and "you're" make sense: "whatever room its in", "its
 #: been sitting there", "the room your in" (never "its colour", "your room")
 _ITS = re.compile(r"\bits(?= (?:in|been|at|there|here|sitting|currently|now|still)\b)")
@@ -237,6 +242,7 @@ def _normalized_once(text: str) -> str:
     text = _visible(unicodedata.normalize("NFKC", text))
     text = _respaced(_in_latin_letters(text.lower()))
     text = _CODE_LOOP.sub(lambda m: f"{m.group('body')} {m.group('count')} times", text)
+    text = _CODE_PLACE.sub(lambda m: f"{m.group('who')} in {m.group('where')}", text)
     text = _SPOKEN_MARK.sub(lambda m: f" {_SPOKEN_MARKS[m.group('mark')]} ", text)
     text = _CENSORED.sub(" ", _EMOTICON.sub(" ", _COLOR_CODE.sub(_color_of_code, text)))
     text = _HEADING.sub("", _checklist(_NUMBER_IN_BRACKETS.sub(r"\1", text)))

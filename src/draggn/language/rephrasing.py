@@ -203,6 +203,7 @@ _WANTED_IN = re.compile(r"(?<= )(?:is|are) (?:wanted|needed|expected) (?:down |u
 _LAVA = re.compile(
     rf"(?<= )(?:the )?(?P<color>{_COLORS})(?: room)? is (?:lava|off limits|off-limits"
     r"|a no-go(?: zone| area)?|a no go(?: zone| area)?|no-go|out of bounds|forbidden"
+    r"|not for (?:us|you)(?: today| now| tonight)?"
     r"|closed to you|not allowed)(?: ,)?"
     r"(?: (?:so )?(?:don't|dont|do not|never) (?:touch|enter|step in|go in)(?: it| there)?)?"
     r"(?= ,| \.|$)"
@@ -534,6 +535,12 @@ _YOU_AND_BLOCK = re.compile(
     rf"(?P<block>{_A_BLOCK})(?: (?:sitting|standing|lying|placed|put|kept))?"
     r" (?P<where>(?:in|into|inside) the [a-z]+ room)(?= ,| \.|$)"
 )
+#: ... the block said first: "i want the basket in the blue room and you in the green room"
+_BLOCK_AND_YOU_IN = re.compile(
+    rf"(?<= )(?:put|take|bring|move|place) (?P<block>{_A_BLOCK}) (?P<where>(?:in|into|to) the"
+    r" [a-z]+ room)(?: ,)? and (?:you|u|yourself|the robot|robot) (?P<you>(?:in|into|to) the"
+    r" [a-z]+ room)(?= ,| \.|$)"
+)
 #: the robot and a block in one room, said as one state: "you and the basket should both be
 #: in the green room" (the block is taken there, and the robot stays)
 _YOU_BOTH = re.compile(
@@ -587,6 +594,19 @@ _ALONG_WITH_YOU = re.compile(
     rf"(?<= )(?:go|head|walk|come|move) (?P<where>(?:to|into) {_SOME_ROOM})"
     r"(?: ,)? (?:and )?(?:bring|take|taking|bringing|carry|carrying)"
     rf" (?P<block>{_A_BLOCK}) (?:with you|along(?: with you)?)(?= ,| \.|$)"
+)
+#: a block had taken somewhere: "have the red basket sent to the blue room"
+_HAVE_IT_SENT = re.compile(
+    rf"(?<= )(?:have|get) (?P<block>{_A_BLOCK}) (?:sent|taken|moved|brought|delivered|carried"
+    r"|put|placed)(?= (?:to|into|in) )"
+)
+#: ... then the robot meeting it there: "take the bag to the yellow room , and then
+#: rendezvous with it there", "..., and wait for it there"
+_MEET_IT_THERE = re.compile(
+    rf"(?<= )(?P<errand>(?:take|bring|move|carry|push|put|{'|'.join(sorted(lx.MOVING_VERBS))})"
+    rf" {_A_BLOCK} (?P<where>(?:to|into|in)"
+    rf" {_SOME_ROOM}))(?: ,)?(?: and)?(?: then)? (?:wait for it|meet it|meet up with it"
+    r"|rendezvous with it|join it|catch up with it)(?: there| in that room)?(?= ,| \.|$)"
 )
 #: ... or the block taken where it goes, the robot with it: "take the basket into the blue
 #: room and you ride along with it", "can the chair go to the blue room with you"
@@ -746,10 +766,12 @@ _YOU_FIRST = re.compile(
     rf"(?P<rest>(?:take|bring|put|move|carry|push) [^.]*\b(?:{_OBJECT})\b[^.]* {_A_ROOM})$"
 )
 #: where things should end, listed with the robot first: "robot in red , then chair in
-#: yellow" (a checklist's boxes): the block's errand first, the robot's last, where it ends
+#: yellow", "you in green and the chair in yellow" (a checklist's boxes): the block's
+#: errand first, the robot's last, where it ends
 _STATES = re.compile(
     rf"(?:^|(?<= ,)|(?<= \.)) (?:the robot|robot|you|u|me|bot|agent|the agent) (?:in|at|inside"
-    rf"|to) (?P<room>{_SOME_ROOM}) ,(?: then| and)? (?P<block>(?:the )?(?:[a-z]+ )?(?:{_OBJECT}))"
+    rf"|to) (?P<room>{_SOME_ROOM}) (?:,(?: then| and)?|and) (?P<block>(?:the )?(?:[a-z]+ )?"
+    rf"(?:{_OBJECT}))"
     rf" (?:in|at|inside|to) (?P<where>{_SOME_ROOM})(?= \.|$)"
 )
 #: where the robot is to stay, said after a block's errand: "... and you remain in the blue
@@ -1146,6 +1168,8 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
         text = _in_order_before(text)
     text = _ALONG_WITH_YOU.sub(_both_there, _YOU_BOTH.sub(_both_there, text))
     text = _YOU_AND_BLOCK_TO.sub(_both_there, text)
+    text = _HAVE_IT_SENT.sub(lambda m: f"take {m.group('block')}", text)
+    text = _MEET_IT_THERE.sub(lambda m: f"{m.group('errand')} , then go {m.group('where')}", text)
     text = _WITH_IT_ALONG.sub(_with_it_along, text)
     text = _GO_THEN_PUT_THERE.sub(_both_there, _BLOCK_AND_YOU_BOTH.sub(_both_there, text))
     text = _BOTH_AT_ONCE.sub(lambda m: f" {m.group('errand')} , then go {m.group('you')}", text)
@@ -1158,6 +1182,9 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
         lambda m: f" {m.group('verb')} {m.group('block')} to the {m.group('color')} room", text
     )
     text = _YOU_AND_BLOCK.sub(
+        lambda m: f"put {m.group('block')} {m.group('where')} , then go {m.group('you')}", text
+    )
+    text = _BLOCK_AND_YOU_IN.sub(
         lambda m: f"put {m.group('block')} {m.group('where')} , then go {m.group('you')}", text
     )
     text = _OWN_PLACE.sub(lambda m: f"put {m.group('block')} in ", text)

@@ -236,8 +236,9 @@ def _is_negation(token: str) -> bool:
 
 
 def _visited_room(tokens: list[str]) -> str | None:
-    """The colour of the one room ``tokens`` plainly go to, else None."""
-    words = set(tokens)
+    """The colour of the one room ``tokens`` plainly go to, else None ("out to the yellow
+    room" goes to it; "out of" leaves)."""
+    words = {t for i, t in enumerate(tokens) if t != "out" or tokens[i + 1 : i + 2] == ["of"]}
     if words & _MORE_THAN_A_VISIT or words & BLOCK_NAMES or any(map(_is_negation, words)):
         return None
     colours = _room_colours(tokens)

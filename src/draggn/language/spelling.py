@@ -261,6 +261,8 @@ class SpellingCorrector:
         if not rare and previous in _CLAUSE_OPENERS and following in _CLAUSE_ENDS:
             return True
         if kind == HEADING_SENSE:
+            if following in DETERMINERS:  # "and let the basket settle": a verb, no way
+                return True
             counted = previous.isdigit() or following.isdigit() or following in STEP_NOUNS
             moved = self._sense(previous) == SHAPE_SENSE or previous in _OBJECT_PRONOUNS
             fits = previous in _WAY_AFTER or previous in _ROUTE_WORDS or moved

@@ -560,13 +560,22 @@ def _unnamed_room_problem(reading: Reading, state: State | None) -> str | None:
 
 
 #: words that ask for several things to hold together, at one moment
-_AT_ONCE = re.compile(r"\b(?:at the same time|simultaneously|at once|both at once)\b")
+_AT_ONCE = re.compile(
+    r"\b(?:at the same time|simultaneously|at once|both at once)\b"
+    # one block put in two rooms: "put the basket in both the green room and the blue room",
+    # "leave the chair in the red room and the green room"; or the robot: "be in both ..."
+    rf"|\b(?:put|place|leave|keep|set|stick|drop) (?:the |a )?(?:[a-z]+ )?(?:{_BLOCK_NOUNS})"
+    rf" (?:in|into|inside) (?:both )?(?:the )?(?:{_COLOR})(?: room)? and (?:in |into )?(?:the )?"
+    rf"(?:{_COLOR})(?: room)?(?= ,| \.| and|$)"
+    rf"|\bbe in both (?:the )?(?:{_COLOR})(?: room)? and\b"
+)
 
 
 def _two_rooms_at_once_problem(reading: Reading) -> str | None:
     """One block, or the robot, asked to be in two rooms at the same moment ("put the bag in
     the red room and in the yellow room at once", "go to the green room and the blue room at
-    the same time"): no plan can do it, and any one room would be a guess."""
+    the same time", "put the basket in both the green room and the blue room"): no plan can
+    do it, and any one room would be a guess."""
     words = list(reading.read_words)
     if not _AT_ONCE.search(" ".join(words)):
         return None
