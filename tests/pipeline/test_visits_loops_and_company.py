@@ -67,6 +67,18 @@ def test_rooms_listed_without_a_visit_stay_one_segment(text: str) -> None:
         ("take us to the red room , and keep us out of the magenta room",
          "go to the red room , and keep out of the magenta room"),
         ("head south 2 and stop right there", "head south 2 and stop there"),
+        ("go to the yellow room , but go to the magenta room first",
+         "go to the magenta room , then go to the yellow room"),
+        ("go to yellow , but first visit magenta", "go to magenta , then go to yellow"),
+        ("go to yellow but not magenta", "go to yellow but not magenta"),
+        ("step south 2 times and hold", "step south 2 times"),  # it stays where it ends
+        ("go to red and hold", "go to red and wait there"),  # the corpus says it so
+        ("let's count our steps , one step south , two steps south , three steps south",
+         "let's count our steps , 3 steps south"),
+        ("count with me , 1 step west , 3 steps west",
+         "count with me , 1 step west , 3 steps west"),
+        ("one step south , two steps south", "one step south , two steps south"),  # no count
+        ("pick up the basket and hold it", "pick up the basket and hold it"),  # a thing held
         ("do the green room , then the red room", "visit the green room , then the red room"),
         ("go west 2 , then another step", "go west 2 , then west 1"),
     ],
@@ -141,6 +153,13 @@ def test_a_block_heard_where_a_block_is_named_is_read(
         ("classic", "do a big step down and then another one", "actions:south,south"),
         ("four", "just do two steps south and one west, easy", "actions:south,south,west"),
         ("classic", "N, E.", "actions:north,east"),
+        ("classic", "Bro, shred down three and chill.", "actions:south,south,south"),
+        ("five", "Take me to the yellow room, but swing by the magenta room first.",
+         "ltl:F (magenta & F yellow)"),
+        ("classic", "Jeeves, do be a good chap and toddle off to the green room.",
+         "goal:agentInRoom agent0 room1"),
+        ("five", "Listen up: magenta room, then yellow room, and you do NOT set one foot in the "
+         "red room!", "ltl:F (magenta & F yellow) & G !red"),
         ("four", "chair green, you red", "goal:agentInRoom agent0 room0 blockInRoom block0 room2"),
         ("classic", "I want the basket in the blue room and you in the green room.",
          "goal:agentInRoom agent0 room1 blockInRoom block0 room2"),
@@ -181,6 +200,7 @@ def test_the_predictor_carries_them_out(
         ("while True: robot.move('south')", "while true"),
         ("for i in range(2): robot.move('south'); robot.move('west')", "for i in range"),
         ("move south forever", "south forever"),
+        ("Dude, just bounce to the room next door.", "no one room"),  # green or red?
         ("Put the basket in both the green room and the blue room.", "two rooms at once"),
         ("leave the basket in the green room and the blue room", "two rooms at once"),
     ],

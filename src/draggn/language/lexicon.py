@@ -335,8 +335,8 @@ FILLER_WORDS: frozenset[str] = frozenset(
         "basically", "kinda", "sorta", "so", "well", "ok", "okay", "alright", "hey", "hi",
         "hello", "yo", "oh", "now",
         "asap", "quickly", "quick", "fast", "immediately", "soon", "bot", "robot", "buddy",
-        "bestie", "pal", "mate", "friend", "dear", "sir", "i", "me", "i'd", "id", "i'm", "im",
-        "lol",
+        "bestie", "bro", "brah", "dude", "pal", "mate", "friend", "dear", "sir", "i", "me",
+        "i'd", "id", "i'm", "im", "lol",
         "bother", "yeah", "wish", "ideally", "hopefully", "fine", "happy", "seriously",
         "might", "probably", "guess", "suppose", "reckon", "believe", "wrong",
         "anyway", "anyways", "anyhow",
@@ -412,7 +412,8 @@ GOING_VERBS: frozenset[str] = frozenset(
         "creep", "roam", "trek", "journey", "pootle", "toddle", "waddle", "bolt", "scuttle",
         "hike", "navigate", "relocate", "advance", "went", "gone", "goes", "walked", "finish",
         "hit", "tp", "teleport", "warp", "popping", "scooting", "hopping", "zipping",
-        "nipping", "dashing", "strolling", "wandering", "heads",
+        "nipping", "dashing", "strolling", "wandering", "heads", "shred", "paddle", "skate",
+        "surf", "bounce",
     }
 )  # fmt: skip
 #: the verbs a movement or an errand opens with most often, which every reader of movements
@@ -1029,6 +1030,9 @@ GOING_HOME: tuple[str, ...] = (
 SAYINGS: dict[str, str] = {
     "under no circumstances": "never", "at no point": "never", "at no time": "never",
     "on no account": "never", "set foot in": "enter", "set foot into": "enter",
+    "set 1 foot in": "enter", "set a foot in": "enter", "put a foot in": "enter",
+    "take the scenic route through": "go through", "before i count to 10": "",
+    "before i count to 3": "", "let your body": "", "return to your mat in": "return to",
     "step foot in": "enter", "setting foot in": "entering", "that lies": "that is",
     "which lies": "which is", "located": "", "situated": "", "in that order": "",
     "whatever you do": "", "no matter what": "", "at all costs": "",
@@ -1122,9 +1126,10 @@ SAYINGS: dict[str, str] = {
     "no detours via": "avoid", "no detours into": "avoid", "cut through": "go through",
     "hit up": "visit", "call on": "visit", "call in on": "visit", "line up at": "go to",
     "line up in": "go to", "it's time to": "", "its time to": "", "no stress": "",
-    "double time": "", "on the double": "", "you there": "",
+    "double time": "", "on the double": "", "you there": "", "listen up": "", "heads up": "",
     # a butler's master: the politeness around an errand
-    "be a good chap and": "", "be a dear and": "", "be a love and": "", "do be": "be",
+    "be a good chap and": "", "do be a good chap and": "", "be a dear and": "",
+    "do be a dear and": "", "be a love and": "",
     "be so good as to": "", "be good enough to": "", "until summoned": "",
     "until i call you": "", "until i call": "",
     # "... and stop right there": the place reached, no way right

@@ -208,6 +208,12 @@ _LAVA = re.compile(
     r"(?: (?:so )?(?:don't|dont|do not|never) (?:touch|enter|step in|go in)(?: it| there)?)?"
     r"(?= ,| \.|$)"
 )
+#: "hold" where a movement ends is staying there, no holding of a thing: "step south twice
+#: and hold"
+_HOLD_THERE = re.compile(r"(?<= )(?:and |then |, )hold(?: still| position)?(?= ,| \.|$)")
+#: the room beside the robot's, said as a neighbour's house is: "bounce to the room next
+#: door" (which one, where there are several, the robot asks)
+_NEXT_DOOR = re.compile(r"(?<= )the (?:room|1) next door(?= ,| \.|$)")
 #: a room "done", as a cleaner's round does it: "do the green room , then the red room"
 _ROOM_DONE = re.compile(rf"(?<= )do (?=the (?:{_COLORS}) room\b)")
 #: a room skipped is kept out of: "green then yellow , skip red", "the yellow room is mid ,
@@ -643,6 +649,14 @@ _BEFORE_EVER = re.compile(
     rf"(?: to| into| in| inside)? (?P<then>{_SOME_ROOM})(?= ,| \.|$)"
 )
 _BEFORE_ROOM = re.compile(rf"(?P<first>.*\b(?:room|{_COLORS})\b.*?){_BEFORE_GOING}(?= ,| \.|$)")
+#: a visit asked for first, after the goal: "go to the yellow room , but go to the magenta
+#: room first", "... but first visit magenta"
+_VISITING = r"(?:(?:go|head|walk|get) (?:to|into|in) |visit |pass through |go through |stop in )?"
+_BUT_FIRST = re.compile(
+    rf"^ (?P<goal>(?:go|head|walk|move|get|run) (?:to|into) {_SOME_ROOM}) (?:, )?but"
+    rf" (?:first {_VISITING}(?P<said_first>{_SOME_ROOM})|{_VISITING}(?P<first>{_SOME_ROOM})"
+    r" first)(?= ,| \.|$)"
+)
 #: ... or said first: "before you go to the red room , visit the green room"
 _BEFORE_FIRST = re.compile(rf"^{_BEFORE_GOING} , (?P<first>[^,.]*\b(?:room|{_COLORS})\b[^,.]*)$")
 #: the robot said to have been somewhere by then: "the robot will have been to the magenta
@@ -1156,6 +1170,8 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = registers.rules_said(text)
     text = _LAVA.sub(lambda m: f"avoid the {m.group('color')} room", text)
     text = _ROOM_DONE.sub("visit ", text)
+    text = _HOLD_THERE.sub("and wait", text)
+    text = _NEXT_DOOR.sub("the room next to this room", text)
     text = _SKIPPED.sub(lambda m: f"avoid the {m.group('color') or m.group('named')} room", text)
     left_be = _LEAVE_BE.sub("", text)
     left_be = _LEAVE_ALONE.sub(lambda m: _left_alone(m, left_be), left_be)
@@ -1203,6 +1219,10 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _after_where(_SO_THAT_YOU, _after_where(_TOLD_AFTER, text))
     text = steps_said.without_manner_and_end(text)
     text = _VIA_FIRST.sub("go to ", _SAYINGS.sub(lambda m: lx.SAYINGS[m.group(0)], text))
+    text = _BUT_FIRST.sub(
+        lambda m: f" go to {m.group('first') or m.group('said_first')} , then {m.group('goal')}",
+        text,
+    )
     text = registers.headline_said(text)
     text = _A_WHILE.sub(_no_while, registers.without_time_frame(text))
     text = _SUBJECT_AGAIN.sub(lambda m: f"{m.group('block')} ", text)

@@ -122,8 +122,28 @@ _BEATS = re.compile(
 )
 
 
+#: steps counted aloud, one way: "let's count our steps : 1 step south , 2 steps south , 3
+#: steps south" is three steps in all (read so only where the text says it counts)
+_NUMBER = rf"(?:\d+|{'|'.join(lx.NUMBER_NAMES)})"
+_COUNTED_ALOUD = re.compile(
+    rf"(?<= )(?:1|one) steps? (?P<way>{_HEADINGS})"
+    rf"(?P<more>(?: ,? (?:and )?{_NUMBER} steps (?P=way))+)(?= ,| \.|$)"
+)
+
+
+def _counted_aloud(match: re.Match[str]) -> str:
+    said = re.findall(_NUMBER, match.group("more"))
+    counts = [int(n) if n.isdigit() else lx.NUMBER_NAMES.index(n) for n in said]
+    if counts != list(range(2, len(counts) + 2)):
+        return match.group(0)  # "1 step south , 3 steps south": steps, not a count
+    return f"{counts[-1]} steps {match.group('way')}"
+
+
 def without_beats(text: str) -> str:
-    """``text`` without a dancer's counts, and its beats counted as steps."""
+    """``text`` without a dancer's counts, and its beats counted as steps; steps counted
+    aloud are the last count."""
+    if " count" in text:
+        text = _COUNTED_ALOUD.sub(_counted_aloud, text)
     text = _BEATS_HELD.sub("", _ON_THE_BEAT.sub("", _COUNT_IN.sub("", text)))
     text = _WAY_ON_THE_BEAT.sub(lambda m: m.group("way"), text)
     return _BEATS.sub(_as_steps, text)
