@@ -255,13 +255,14 @@ class SpellingCorrector:
             return False
         kind = self._sense(replacement)
         # a whole clause: "eft", ", dow ,", ", dow once", "red , blue , blur"; but a word
-        # not many times rarer than the keyword is meant there as typed ("..., easy")
+        # not many times rarer than the keyword is meant as typed where it ends a command
+        # ("..., easy"; a command of one word, "don", "let", is still the way)
         alone = previous in _CLAUSE_ENDS and (following in _CLAUSE_ENDS or following in _TIMES)
         rare = english_count(replacement) >= TYPO_RATIO * english_count(word)
         if not rare and previous in _CLAUSE_OPENERS and following in _CLAUSE_ENDS:
             return True
         if kind == HEADING_SENSE:
-            if following in DETERMINERS:  # "and let the basket settle": a verb, no way
+            if following in _DEFINITE:  # "and let the basket settle": a verb, no way
                 return True
             counted = previous.isdigit() or following.isdigit() or following in STEP_NOUNS
             moved = self._sense(previous) == SHAPE_SENSE or previous in _OBJECT_PRONOUNS
@@ -445,6 +446,8 @@ class SpellingCorrector:
 
 
 _VOWELS = frozenset("aeiou")
+#: determiners no way stands before ("left a little" is a way, "let the basket" a verb)
+_DEFINITE = DETERMINERS - {"a", "an"}
 #: pronouns that follow a verb, never a colour or a way: "*let* it be recorded", "*let* me"
 _OBJECT_PRONOUNS = frozenset({"it", "me", "us", "them", "him", "her"})
 #: words after which an English word describes, as typed: "it's *cold* in here", "so *cold*",
@@ -467,8 +470,8 @@ _WAY_AFTER = (ASK_VERBS - _NO_WAY_AFTER) | STEP_NOUNS | frozenset(
 #: where a clause ends (a word alone between them is a whole command: "eft", ", dow")
 _CLAUSE_ENDS = frozenset({"", ",", "."})
 _TIMES = frozenset({"once", "twice", "thrice"})
-#: ... and words that open one
-_CLAUSE_OPENERS = _CLAUSE_ENDS | {"and", "then"}
+#: ... and the marks that open one after another ("..., easy")
+_CLAUSE_OPENERS = frozenset({",", "."})
 #: ... and words after which a colour may stand with no room or shape next ("go to bed")
 _COLOR_AFTER = ASK_VERBS | {"to", "into", "the", "in"}
 #: words after which a two-letter texted word is read: "go grn thn rd" (see _texted)
