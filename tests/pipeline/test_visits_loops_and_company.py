@@ -109,26 +109,17 @@ def test_loops_and_compass_letters_are_spelled_out(typed: str, normal: str) -> N
         ("sudo move bag to green", "sudo"),  # sounds like "seat", but names no block here
         ("put the chair in yellow and clock off in green", "clock"),  # no block stands there
         ("go to green and let the basket be", "let"),  # a verb before "the": no way left
+        # ... and a block heard or texted where a block is named is read
+        ("push the yelo chare to the yellow room", "chair"),
+        ("move the cher", "chair"),
+        ("mv bag 2 ylw rm and chr 2 grn rm", "chair"),  # texted: the chair wherever it stands
     ],
 )
-def test_words_where_no_keyword_stands_are_kept(
+def test_keywords_are_read_only_where_they_stand(
     predictor: Predictor, typed: str, kept: str
 ) -> None:
     corrected, _ = corrector_for(predictor.model.vocabulary).correct(typed.split())
     assert kept in corrected
-
-
-@pytest.mark.xdist_group("default_model")
-@pytest.mark.parametrize(
-    ("typed", "read"),
-    [("push the yelo chare to the yellow room", "chair"), ("move the cher", "chair"),
-     ("mv bag 2 ylw rm and chr 2 grn rm", "chair")],  # texted: the chair wherever it stands
-)  # fmt: skip
-def test_a_block_heard_where_a_block_is_named_is_read(
-    predictor: Predictor, typed: str, read: str
-) -> None:
-    corrected, _ = corrector_for(predictor.model.vocabulary).correct(typed.split())
-    assert read in corrected
 
 
 @pytest.mark.xdist_group("default_model")
