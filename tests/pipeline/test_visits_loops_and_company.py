@@ -81,6 +81,8 @@ def test_rooms_listed_without_a_visit_stay_one_segment(text: str) -> None:
         ("pick up the basket and hold it", "pick up the basket and hold it"),  # a thing held
         ("do the green room , then the red room", "visit the green room , then the red room"),
         ("go west 2 , then another step", "go west 2 , then west 1"),
+        ("go find the bag and stay there", "go to the room with the bag and stay there"),
+        ("find the chair and push it to red", "find the chair and push it to red"),  # "it"
     ],
 )  # fmt: skip
 def test_everyday_phrasings_are_read_as_the_corpus_says_them(typed: str, read: str) -> None:

@@ -260,6 +260,12 @@ _OBJECT = phrase_alternation(lx.BLOCK_WORDS)
 _NAMES_A_BLOCK = re.compile(rf"\b(?:{_OBJECT})\b")
 #: a block named, or said again: "the chair", "the yellow chair", "it", "backpack"
 _A_BLOCK = rf"(?:(?:the |that |this )?(?:[a-z]+ )?(?:{_OBJECT})|it|them|that)"
+#: a block to be found is a place to go, the room it stands in: "go find the basket" (at
+#: the end: "look for the chair . when you find it , ..." says what to do with it)
+_FIND_IT = re.compile(
+    rf"(?<= )(?:go |come )?(?:and )?(?:find|locate|look for|search for|track down)"
+    rf" (?P<block>(?:the |my |your )(?:[a-z]+ )?(?:{_OBJECT}))(?= and (?:stay|wait)\b| \.$|$)"
+)
 #: a time to wait or to let pass, which the robot has no clock for: "first wait 5 seconds ,
 #: then ...", "in 10 minutes , ..." (its count is no count of steps); a wait with nothing
 #: after it stays a wait, without its time ("go to red and wait for a bit": it stays there)
@@ -1172,6 +1178,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _ROOM_DONE.sub("visit ", text)
     text = _HOLD_THERE.sub("and wait", text)
     text = _NEXT_DOOR.sub("the room next to this room", text)
+    text = _FIND_IT.sub(lambda m: f"go to the room with {m.group('block')}", text)
     text = _SKIPPED.sub(lambda m: f"avoid the {m.group('color') or m.group('named')} room", text)
     left_be = _LEAVE_BE.sub("", text)
     left_be = _LEAVE_ALONE.sub(lambda m: _left_alone(m, left_be), left_be)
