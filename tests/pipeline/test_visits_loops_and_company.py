@@ -82,6 +82,8 @@ def test_rooms_listed_without_a_visit_stay_one_segment(text: str) -> None:
         ("do the green room , then the red room", "visit the green room , then the red room"),
         ("go west 2 , then another step", "go west 2 , then west 1"),
         ("go find the bag and stay there", "go to the room with the bag and stay there"),
+        ("go to the green room and let the basket rest there",
+         "take the basket to the green room , then go to the green room"),
         ("find the chair and push it to red", "find the chair and push it to red"),  # "it"
     ],
 )  # fmt: skip
@@ -147,6 +149,8 @@ def test_keywords_are_read_only_where_they_stand(
         ("four", "just do two steps south and one west, easy", "actions:south,south,west"),
         ("classic", "N, E.", "actions:north,east"),
         ("classic", "Bro, shred down three and chill.", "actions:south,south,south"),
+        ("classic", "Sink into the green room and let the red basket settle there with you.",
+         "goal:agentInRoom agent0 room1 blockInRoom block0 room1"),
         ("five", "Take me to the yellow room, but swing by the magenta room first.",
          "ltl:F (magenta & F yellow)"),
         ("classic", "Jeeves, do be a good chap and toddle off to the green room.",

@@ -413,7 +413,7 @@ GOING_VERBS: frozenset[str] = frozenset(
         "hike", "navigate", "relocate", "advance", "went", "gone", "goes", "walked", "finish",
         "hit", "tp", "teleport", "warp", "popping", "scooting", "hopping", "zipping",
         "nipping", "dashing", "strolling", "wandering", "heads", "shred", "paddle", "skate",
-        "surf", "bounce",
+        "surf", "bounce", "sink", "drift", "flow",
     }
 )  # fmt: skip
 #: the verbs a movement or an errand opens with most often, which every reader of movements

@@ -633,10 +633,16 @@ _WITH_IT_ALONG = re.compile(
 #: up in it ("go to the green room and put the basket there", "... and bring the chair there
 #: too", "go to the red room . put the basket in the red room")
 _GO_THEN_PUT_THERE = re.compile(
-    rf"(?<= )(?:go|head|walk|move|proceed) (?P<where>(?:to|into) (?:the )?(?P<color>{_COLORS})"
+    rf"(?<= )(?:go|head|walk|move|proceed|{'|'.join(sorted(lx.GOING_VERBS))})"
+    rf" (?P<where>(?:to|into) (?:the )?(?P<color>{_COLORS})"
     r"(?: room)?)(?: ,| \.)? (?:and |then |and then |, then )?(?:put|leave|drop|place|bring|move"
     rf"|take|get) (?P<block>{_A_BLOCK}) (?:(?:in )?there|(?:in|into|to|inside) (?:the )?"
     r"(?P=color)(?: room)?)(?: (?:too|to|as well|also))?(?= ,| \.|$)"
+)
+#: a block let be somewhere is put there: "... and let the red basket settle there with you"
+_LET_IT_BE_THERE = re.compile(
+    rf"(?<= )let (?P<block>{_A_BLOCK}) (?:settle|rest|sit|stay|be|stand)(?P<where> there"
+    r"| in (?:the )?[a-z]+(?: room)?)(?: with you| too| as well)?(?= ,| \.|$)"
 )
 #: a room to be in before another, said with "before": "go to the red room before the
 #: green room", "... before it ends up in the red room": the first, then the other
@@ -1194,6 +1200,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _HAVE_IT_SENT.sub(lambda m: f"take {m.group('block')}", text)
     text = _MEET_IT_THERE.sub(lambda m: f"{m.group('errand')} , then go {m.group('where')}", text)
     text = _WITH_IT_ALONG.sub(_with_it_along, text)
+    text = _LET_IT_BE_THERE.sub(lambda m: f"put {m.group('block')}{m.group('where')}", text)
     text = _GO_THEN_PUT_THERE.sub(_both_there, _BLOCK_AND_YOU_BOTH.sub(_both_there, text))
     text = _BOTH_AT_ONCE.sub(lambda m: f" {m.group('errand')} , then go {m.group('you')}", text)
     text = _ITS_OWN_ROOM.sub(
