@@ -73,11 +73,11 @@ def test_rooms_listed_without_a_visit_stay_one_segment(text: str) -> None:
         ("go to yellow but not magenta", "go to yellow but not magenta"),
         ("step south 2 times and hold", "step south 2 times"),  # it stays where it ends
         ("go to red and hold", "go to red and wait there"),  # the corpus says it so
-        ("let's count our steps , one step south , two steps south , three steps south",
+        ("let's count our steps , 1 step south , 2 steps south , 3 steps south",
          "let's count our steps , 3 steps south"),
         ("count with me , 1 step west , 3 steps west",
          "count with me , 1 step west , 3 steps west"),
-        ("one step south , two steps south", "one step south , two steps south"),  # no count
+        ("1 step south , 2 steps south", "1 step south , 2 steps south"),  # no count
         ("pick up the basket and hold it", "pick up the basket and hold it"),  # a thing held
         ("do the green room , then the red room", "visit the green room , then the red room"),
         ("go west 2 , then another step", "go west 2 , then west 1"),

@@ -140,8 +140,8 @@ _COMPASS_ITEM = (
 #: ... and a compass letter after counted steps, as a chart notes them: "3 steps S , then 1
 #: step E", "1 step N" (read before the shorthand, where "n" is "and")
 _COUNTED_COMPASS = re.compile(
-    rf"(?P<counted>\b(?:\d+|{'|'.join(NUMBER_NAMES)}|a|an) "
-    rf"(?:{'|'.join(sorted(SINGULAR_NOUN.keys() | set(SINGULAR_NOUN.values())))}) )"
+    rf"(?P<counted>\b(?:\d+|{phrase_alternation(NUMBER_NAMES)}|a|an) "
+    rf"(?:{phrase_alternation(SINGULAR_NOUN.keys() | set(SINGULAR_NOUN.values()))}) )"
     r"(?P<letter>[nsew])(?![\w'/])(?!\.[a-z])"
 )
 _COUNT_FIRST = re.compile(r"(?P<count>\d+) ?(?P<direction>[a-z]+)")

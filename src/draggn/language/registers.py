@@ -46,12 +46,14 @@ _FORBIDDEN_TO_ENTER = re.compile(
     r"(?: at all times| at any time)? (?:from |to )(?:entering|enter|going into|go into"
     r"|visiting|visit)(?= )"
 )
-#: the span of time a rule holds for, which the robot has no clock for
+#: the span of time a rule holds for, or a deadline, which the robot has no clock for
 _TIME_FRAME = re.compile(
     r"(?<= )(?:during|within|throughout|for the duration of|by the end of|before the end of)"
     r" (?:the |this |your |today's )?(?:current |present )?(?:term|duration|course|session"
     r"|day|shift|agreement|contract|meeting)(?: of (?:this |the )?(?:agreement|contract|session"
     r"|day|shift|meeting))?(?: ,)?(?= |$)"
+    # ... or a drill sergeant's deadline: "before i count to 10"
+    r"|(?<= )before i count to \d+(?= |$)"
 )
 
 
@@ -127,7 +129,7 @@ def rules_said(text: str) -> str:
 
 
 def without_time_frame(text: str) -> str:
-    """``text`` without the span of time a rule holds for."""
+    """``text`` without the span of time a rule holds for, or a deadline."""
     return _TIME_FRAME.sub("", text)
 
 

@@ -588,10 +588,8 @@ _BARE_COLOR_AFTER_BLOCK = re.compile(
 #: "basket green , self red ." (the whole command, nothing else)
 _NOTED_WHO = rf"(?:the )?(?:(?:{_COLORS}) )?(?:{_OBJECT})|you|u|self|yourself|robot"
 _NOTED_PLACE = re.compile(rf"(?<= )(?P<who>{_NOTED_WHO}) (?P<color>{_COLORS})(?= |$)")
-_NOTED_STATE = re.compile(
-    rf"^ (?:{_NOTED_WHO}) (?:{_COLORS})"
-    rf"(?: (?:,|and|;|, and) (?:{_NOTED_WHO}) (?:{_COLORS}))+(?: \.)?$"
-)
+_NOTED_ITEM = rf"(?:{_NOTED_WHO}) (?:{_COLORS})"
+_NOTED_STATE = re.compile(rf"^ {_NOTED_ITEM}(?: (?:,|and|;|, and) {_NOTED_ITEM})+(?: \.)?$")
 #: the robot in one room and a block in another, asked to hold at once: "go to yellow and
 #: put the chair in green at the same time" (the block's errand first, so both hold at the
 #: end)
@@ -615,7 +613,7 @@ _HAVE_IT_SENT = re.compile(
 #: ... then the robot meeting it there: "take the bag to the yellow room , and then
 #: rendezvous with it there", "..., and wait for it there"
 _MEET_IT_THERE = re.compile(
-    rf"(?<= )(?P<errand>(?:take|bring|move|carry|push|put|{'|'.join(sorted(lx.MOVING_VERBS))})"
+    rf"(?<= )(?P<errand>(?:take|bring|move|carry|push|put|{phrase_alternation(lx.MOVING_VERBS)})"
     rf" {_A_BLOCK} (?P<where>(?:to|into|in)"
     rf" {_SOME_ROOM}))(?: ,)?(?: and)?(?: then)? (?:wait for it|meet it|meet up with it"
     r"|rendezvous with it|join it|catch up with it)(?: there| in that room)?(?= ,| \.|$)"
@@ -623,17 +621,19 @@ _MEET_IT_THERE = re.compile(
 #: ... or the block taken where it goes, the robot with it: "take the basket into the blue
 #: room and you ride along with it", "can the chair go to the blue room with you"
 _WITH_IT_ALONG = re.compile(
-    r"(?<= )(?:(?:take|bring|move|carry|push|load|get|haul|wheel) (?P<block>"
+    r"(?<= )(?:take|bring|move|carry|push|load|get|haul|wheel) (?P<block>"
     rf"{_A_BLOCK}) (?P<where>(?:to|into) {_SOME_ROOM})(?: ,)? (?:and )?(?:you )?"
-    r"(?:(?:go|come|ride|travel|stay|walk)(?: along)? )?with it"
-    rf"|(?P<subject>{_A_BLOCK}) (?:go|come|travel|ride) (?P<to>(?:to|into) {_SOME_ROOM})"
-    r" with you)(?= ,| \.| \?|$)"
+    r"(?:(?:go|come|ride|travel|stay|walk)(?: along)? )?with it(?= ,| \.| \?|$)"
+)
+_GOES_WITH_YOU = re.compile(
+    rf"(?<= )(?P<block>{_A_BLOCK}) (?:go|come|travel|ride) (?P<where>(?:to|into) {_SOME_ROOM})"
+    r" with you(?= ,| \.| \?|$)"
 )
 #: the robot going to a room, then leaving a block "there" (or in that room again): both end
 #: up in it ("go to the green room and put the basket there", "... and bring the chair there
 #: too", "go to the red room . put the basket in the red room")
 _GO_THEN_PUT_THERE = re.compile(
-    rf"(?<= )(?:go|head|walk|move|proceed|{'|'.join(sorted(lx.GOING_VERBS))})"
+    rf"(?<= )(?:go|head|walk|move|proceed|{phrase_alternation(lx.GOING_VERBS)})"
     rf" (?P<where>(?:to|into) (?:the )?(?P<color>{_COLORS})"
     r"(?: room)?)(?: ,| \.)? (?:and |then |and then |, then )?(?:put|leave|drop|place|bring|move"
     rf"|take|get) (?P<block>{_A_BLOCK}) (?:(?:in )?there|(?:in|into|to|inside) (?:the )?"
@@ -971,18 +971,16 @@ def _both_there(match: re.Match[str]) -> str:
     return f"take {match.group('block')} {where} , then go {where}"
 
 
+def _block_then_you(match: re.Match[str]) -> str:
+    """The block put where it is to be, then the robot going where it is to be."""
+    return f"put {match.group('block')} {match.group('where')} , then go {match.group('you')}"
+
+
 def _noted_place(match: re.Match[str]) -> str:
     """ "chair green" -> "chair to the green room"; "self red" -> "you to the red room"."""
     who = match.group("who")
     who = "you" if who in ("u", "self", "yourself", "robot") else who
     return f"{who} to the {match.group('color')} room"
-
-
-def _with_it_along(match: re.Match[str]) -> str:
-    """The block taken where it goes, then the robot going there too."""
-    block, where = match.group("block") or match.group("subject"), match.group("where")
-    where = where or match.group("to")
-    return f"take {block} {where} , then go {where}"
 
 
 def _the_block_meant(match: re.Match[str]) -> str:
@@ -1199,7 +1197,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _YOU_AND_BLOCK_TO.sub(_both_there, text)
     text = _HAVE_IT_SENT.sub(lambda m: f"take {m.group('block')}", text)
     text = _MEET_IT_THERE.sub(lambda m: f"{m.group('errand')} , then go {m.group('where')}", text)
-    text = _WITH_IT_ALONG.sub(_with_it_along, text)
+    text = _GOES_WITH_YOU.sub(_both_there, _WITH_IT_ALONG.sub(_both_there, text))
     text = _LET_IT_BE_THERE.sub(lambda m: f"put {m.group('block')}{m.group('where')}", text)
     text = _GO_THEN_PUT_THERE.sub(_both_there, _BLOCK_AND_YOU_BOTH.sub(_both_there, text))
     text = _BOTH_AT_ONCE.sub(lambda m: f" {m.group('errand')} , then go {m.group('you')}", text)
@@ -1211,12 +1209,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _BARE_COLOR_AFTER_BLOCK.sub(
         lambda m: f" {m.group('verb')} {m.group('block')} to the {m.group('color')} room", text
     )
-    text = _YOU_AND_BLOCK.sub(
-        lambda m: f"put {m.group('block')} {m.group('where')} , then go {m.group('you')}", text
-    )
-    text = _BLOCK_AND_YOU_IN.sub(
-        lambda m: f"put {m.group('block')} {m.group('where')} , then go {m.group('you')}", text
-    )
+    text = _BLOCK_AND_YOU_IN.sub(_block_then_you, _YOU_AND_BLOCK.sub(_block_then_you, text))
     text = _OWN_PLACE.sub(lambda m: f"put {m.group('block')} in ", text)
     text = _ON_A_ROOM.sub("in ", text)
     text = _MAKE_BE.sub(lambda m: f"put {m.group('made')} ", text)

@@ -258,8 +258,8 @@ class SpellingCorrector:
         # not many times rarer than the keyword is meant as typed where it ends a command
         # ("..., easy"; a command of one word, "don", "let", is still the way)
         alone = previous in _CLAUSE_ENDS and (following in _CLAUSE_ENDS or following in _TIMES)
-        rare = english_count(replacement) >= TYPO_RATIO * english_count(word)
-        if not rare and previous in _CLAUSE_OPENERS and following in _CLAUSE_ENDS:
+        at_the_end = previous in _CLAUSE_OPENERS and following in _CLAUSE_ENDS
+        if at_the_end and english_count(replacement) < TYPO_RATIO * english_count(word):
             return True
         if kind == HEADING_SENSE:
             if following in _DEFINITE:  # "and let the basket settle": a verb, no way

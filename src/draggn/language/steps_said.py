@@ -123,17 +123,16 @@ _BEATS = re.compile(
 
 
 #: steps counted aloud, one way: "let's count our steps : 1 step south , 2 steps south , 3
-#: steps south" is three steps in all (read so only where the text says it counts)
-_NUMBER = rf"(?:\d+|{'|'.join(lx.NUMBER_NAMES)})"
+#: steps south" is three steps in all (read so only where the text says it counts; number
+#: words are digits here, as everywhere in the reader's rephrasing)
 _COUNTED_ALOUD = re.compile(
-    rf"(?<= )(?:1|one) steps? (?P<way>{_HEADINGS})"
-    rf"(?P<more>(?: ,? (?:and )?{_NUMBER} steps (?P=way))+)(?= ,| \.|$)"
+    rf"(?<= )1 steps? (?P<way>{_HEADINGS})(?P<more>(?: ,? (?:and )?\d+ steps (?P=way))+)"
+    r"(?= ,| \.|$)"
 )
 
 
 def _counted_aloud(match: re.Match[str]) -> str:
-    said = re.findall(_NUMBER, match.group("more"))
-    counts = [int(n) if n.isdigit() else lx.NUMBER_NAMES.index(n) for n in said]
+    counts = [int(n) for n in re.findall(r"\d+", match.group("more"))]
     if counts != list(range(2, len(counts) + 2)):
         return match.group(0)  # "1 step south , 3 steps south": steps, not a count
     return f"{counts[-1]} steps {match.group('way')}"

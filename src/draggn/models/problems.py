@@ -171,6 +171,8 @@ def _condition_problem(reading: Reading, state: State | None) -> str | None:
 
 
 _COLOR = phrase_alternation(lx.COLOR_NAMES)
+#: a room by its colour, with "the" and "room" or without
+_A_ROOM = rf"(?:the )?(?:{_COLOR})(?: room)?"
 #: a room said again by another colour: "go to room 2 , the red one" where room 2 is green
 _SAID_AGAIN_AS = re.compile(rf"\bthe (?P<said>{_COLOR}) room , the (?P<again>{_COLOR}) (?:1|one)\b")
 
@@ -312,7 +314,7 @@ _NO_COUNT_OF_STEPS = (
     (
         # a count worked out from a name: "walk west f(1) steps", "move south n times"
         re.compile(
-            rf"(?:^|(?<= ))(?![ai]\b)[b-z](?: \d+)? (?:{'|'.join(sorted(STEP_WORDS))})\b"
+            rf"(?:^|(?<= ))(?![ai]\b)[b-z](?: \d+)? (?:{phrase_alternation(STEP_WORDS)})\b"
             r"|(?:^|(?<= ))(?![ai]\b)[b-z] - \d+ (?:times|steps)\b"
         ),
         "not sure how many: '{said}' counts steps by a name, which the robot cannot work out "
@@ -327,11 +329,13 @@ _AS_FAR_AS = re.compile(
 )
 #: a programmer's loop the normaliser did not spell out, with no end or of several
 #: statements: "while true : ...", "for i in range(2): ...; ..."
-_CODE_LOOP = re.compile(r"\bwhile true\b|\bfor [a-z_]\w* in range\b")
+_LOOP_AS_TYPED = re.compile(r"\bwhile true\b|\bfor [a-z_]\w* in range\b")
 
 
 def _code_loop_problem(text: str) -> str | None:
-    if (match := _CODE_LOOP.search(normalize_text(text))) is None:
+    """A loop the normaliser left as typed (it spells out only a loop of one statement:
+    ``normalize._CODE_LOOP``); read in the whole text, as the reading may drop it."""
+    if (match := _LOOP_AS_TYPED.search(normalize_text(text))) is None:
         return None
     return (
         f"not sure how many times: '{match.group(0)}' loops over more than one step or "
@@ -565,9 +569,8 @@ _AT_ONCE = re.compile(
     # one block put in two rooms: "put the basket in both the green room and the blue room",
     # "leave the chair in the red room and the green room"; or the robot: "be in both ..."
     rf"|\b(?:put|place|leave|keep|set|stick|drop) (?:the |a )?(?:[a-z]+ )?(?:{_BLOCK_NOUNS})"
-    rf" (?:in|into|inside) (?:both )?(?:the )?(?:{_COLOR})(?: room)? and (?:in |into )?(?:the )?"
-    rf"(?:{_COLOR})(?: room)?(?= ,| \.| and|$)"
-    rf"|\bbe in both (?:the )?(?:{_COLOR})(?: room)? and\b"
+    rf" (?:in|into|inside) (?:both )?{_A_ROOM} and (?:in |into )?{_A_ROOM}(?= ,| \.| and|$)"
+    rf"|\bbe in both {_A_ROOM} and\b"
 )
 
 
