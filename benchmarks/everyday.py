@@ -21,10 +21,8 @@ import csv
 from collections import defaultdict
 from pathlib import Path
 
-from draggn.pipeline import Predictor, describe_result
-from draggn.pipeline.result import CommandResult
-from draggn.world import Goal, State, classic_state, load_world
-from draggn.world.ltl import holds_on_run, parse_formula
+from draggn.pipeline import Predictor, carried_out_as_meant, describe_result
+from draggn.world import State, classic_state, load_world
 
 HERE = Path(__file__).resolve().parent
 COMMANDS = HERE / "data" / "everyday_commands.tsv"
@@ -39,21 +37,6 @@ WORLDS = {
 def world(name: str) -> State:
     where = WORLDS[name]
     return classic_state() if where == "classic" else load_world(str(where))
-
-
-def meant(result: CommandResult, expect: str) -> bool:
-    """Whether the run did what the command means."""
-    moved = len(result.trace) > 1
-    if expect == "refuse":
-        return not moved and not result.success
-    if not result.success:
-        return False
-    kind, _, value = expect.partition(":")
-    if kind == "goal":
-        return Goal.parse(value).holds(result.final_state)
-    if kind == "ltl":
-        return holds_on_run(parse_formula(value), result.trace)
-    return [a.label for a in result.actions] == value.split(",")
 
 
 def main() -> None:
@@ -71,7 +54,7 @@ def main() -> None:
     wrong_moves = 0
     for row in rows:
         result = predictor.run(row["text"], world(row["layout"]))
-        ok = meant(result, row["expect"])
+        ok = carried_out_as_meant(result, row["expect"])
         right[row["layout"]].append(ok)
         if not ok and len(result.trace) > 1:
             wrong_moves += 1

@@ -123,7 +123,7 @@ def test_examples(typed: str, read: str) -> None:
     assert CORRECTOR.correct_word(typed) == read
 
 
-@pytest.mark.parametrize("typed", ["xyzzy", "qqqq", "ab", "3", "2x", "fox", "too", "est", "eest"])
+@pytest.mark.parametrize("typed", ["xyzzy", "qqqq", "ab", "3", "2x", "fox", "too", "est", "eset"])
 def test_words_far_from_anything_stay_as_typed(typed: str) -> None:
     assert CORRECTOR.correct_word(typed) is None
 

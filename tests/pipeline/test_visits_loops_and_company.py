@@ -10,9 +10,8 @@ from draggn.language.normalize import normalize_text
 from draggn.language.rephrasing import without_wrappers
 from draggn.language.segmentation import segment_command
 from draggn.models.reading import corrector_for
-from draggn.pipeline import Predictor
-from draggn.world import Goal, State
-from draggn.world.ltl import holds_on_run, parse_formula
+from draggn.pipeline import Predictor, carried_out_as_meant, describe_result
+from draggn.world import State
 
 
 @pytest.mark.parametrize("verb", ["visit", "go to", "head to", "walk into", "check"])
@@ -50,9 +49,9 @@ def test_rooms_listed_without_a_visit_stay_one_segment(text: str) -> None:
          "avoid the yellow room , get to the red room"),
         ("skip to the red room", "skip to the red room"),
         ("go down , and then another 1", "go down , then down 1"),
-        ("chair green , you red", "chair to the green room , you to the red room"),
+        ("chair green , you red", "put chair to the green room , then go to the red room"),
         ("the yellow chair green and self red .",
-         "the yellow chair to the green room and you to the red room"),
+         "put the yellow chair to the green room , then go to the red room"),
         ("chair green", "chair green"),  # one bare colour: no list of places
         ("put the basket in the blue room and yourself in the green room",
          "put the basket in the blue room , then go in the green room"),
@@ -181,13 +180,7 @@ def test_the_predictor_carries_them_out(
 ) -> None:
     result = predictor.run(text, worlds[world])
     assert result.success, result.message
-    kind, _, value = meant.partition(":")
-    if kind == "ltl":
-        assert holds_on_run(parse_formula(value), result.trace)
-    elif kind == "goal":
-        assert Goal.parse(value).holds(result.final_state)
-    else:
-        assert [action.label for action in result.actions] == value.split(",")
+    assert carried_out_as_meant(result, meant), describe_result(result)
 
 
 @pytest.mark.xdist_group("default_model")

@@ -353,7 +353,7 @@ ABBREVIATIONS: dict[str, str] = {
     "yel": "yellow", "ylw": "yellow", "pls": "please", "plz": "please", "ur": "your",
     "al": "to the", "la": "the", "el": "the", "le": "the",
     # contractions typed without their apostrophe, which are no other word
-    "thats": "that's", "theres": "there's", "youre": "you're", "whats": "what's",
+    "dnt": "don't", "thats": "that's", "theres": "there's", "youre": "you're", "whats": "what's",
     "wheres": "where's", "heres": "here's", "isnt": "isn't", "arent": "aren't",
     "outta": "out of", "outa": "out of", "u": "you", "nav": "go",
     # texted words the spelling corrector cannot reach, not being letters alone
@@ -363,7 +363,7 @@ ABBREVIATIONS: dict[str, str] = {
 }  # fmt: skip
 #: words typed as texters type them that the models know as typed (their corpus has such
 #: slips), read in a user's command as what they stand for ("go grn thn rd")
-TEXTED: dict[str, str] = {"thn": "then", "goto": "go to"}
+TEXTED: dict[str, str] = {"thn": "then", "goto": "go to", "thru": "through"}
 #: words that name a room by how it relates to others or to the run, not by what it is
 #: called ("the current room", "the previous room", "the other room"): a model may read
 #: them, or the references resolve them; they are no room the world lacks
@@ -413,7 +413,7 @@ GOING_VERBS: frozenset[str] = frozenset(
         "hike", "navigate", "relocate", "advance", "went", "gone", "goes", "walked", "finish",
         "hit", "tp", "teleport", "warp", "popping", "scooting", "hopping", "zipping",
         "nipping", "dashing", "strolling", "wandering", "heads", "shred", "paddle", "skate",
-        "surf", "bounce", "sink", "drift", "flow",
+        "surf", "bounce", "sink", "drift", "flow", "bear",
     }
 )  # fmt: skip
 #: the verbs a movement or an errand opens with most often, which every reader of movements
@@ -486,6 +486,22 @@ COURTESIES: tuple[str, ...] = (
     "how's it going", "hows it going", "how are you", "how are you doing", "what's up",
     "hope you're well", "hope you are well", "hope you're doing well",
 )  # fmt: skip
+#: how the robot is to do it alone, which it always does: dropped like a courtesy ("go on
+#: your own to the red room", "..., all by yourself")
+MANNERS: tuple[str, ...] = (
+    "all on your own",
+    "on your own",
+    "all by yourself",
+    "by yourself",
+    "by itself",
+    "without any help",
+    "without help",
+    "unaided",
+    "unassisted",
+    "under your own steam",
+    "under your own power",
+    "on your own steam",
+)
 #: how a sentence that says what is, not what to do, opens: "i see a yellow chair in the red
 #: room" is no request to put it there
 DESCRIPTION_OPENERS: tuple[str, ...] = (
@@ -1080,7 +1096,7 @@ SAYINGS: dict[str, str] = {
     "and do the needful": "", "do the needful": "",
     "tours": "visits", "tour": "visit", "shuns": "avoids", "shun": "avoid",
     "ends day in": "go to", "ends the day in": "go to", "end the day in": "go to",
-    "route via": "go via", "route through": "go through", "routing via": "go via",
+    "route via": "go via", "route through": "through", "routing via": "go via",
     # a courier's
     "no stops in": "avoid", "no stopping in": "avoid",
     "return to base": "go back to where you started", "back to base": "back to where you started",
@@ -1131,6 +1147,11 @@ SAYINGS: dict[str, str] = {
     "be a good chap and": "", "do be a good chap and": "", "be a dear and": "",
     "do be a dear and": "", "be a love and": "",
     "be so good as to": "", "be good enough to": "", "until summoned": "",
+    # a walker's and a scout's: a way to keep off, a way round, a route to follow
+    "keep off": "keep out of", "stay off": "keep out of",
+    "take the long way round to": "go to", "take the long way around to": "go to",
+    "the long way round": "", "the long way around": "", "the long way": "",
+    "leave no trace": "",
     "until i call you": "", "until i call": "",
     # "... and stop right there": the place reached, no way right
     "right there": "there", "right here": "here", "and that's it": "", "and thats it": "",

@@ -12,14 +12,8 @@ from __future__ import annotations
 import random
 from collections.abc import Callable
 
+from draggn.language.keyboard import NEIGHBOURS
 from draggn.language.lexicon import COLOR_NAMES, HEADING
-
-_KEYBOARD_NEIGHBOURS = {
-    "a": "qs", "b": "vn", "c": "xv", "d": "sf", "e": "wr", "f": "dg", "g": "fh", "h": "gj",
-    "i": "uo", "j": "hk", "k": "jl", "l": "k", "m": "n", "n": "bm", "o": "ip", "p": "o",
-    "q": "w", "r": "et", "s": "ad", "t": "ry", "u": "yi", "v": "cb", "w": "qe", "x": "zc",
-    "y": "tu", "z": "x",
-}  # fmt: skip
 
 #: words this short are left alone: a typo there would often make another word
 MIN_TYPO_LENGTH = 4
@@ -35,7 +29,7 @@ def typo(rng: random.Random, word: str) -> str:
         return word[:position] + word[position] + word[position:]
     if kind == 2 and position < len(word) - 1:
         return word[:position] + word[position + 1] + word[position] + word[position + 2 :]
-    neighbours = _KEYBOARD_NEIGHBOURS.get(word[position], "")
+    neighbours = NEIGHBOURS.get(word[position], "")
     if not neighbours:
         return word
     return word[:position] + rng.choice(neighbours) + word[position + 1 :]

@@ -46,6 +46,15 @@ _FORBIDDEN_TO_ENTER = re.compile(
     r"(?: at all times| at any time)? (?:from |to )(?:entering|enter|going into|go into"
     r"|visiting|visit)(?= )"
 )
+#: who comes and goes in a household, and how ("the baby wakes up", "i get home")
+_SOMEONE = (
+    r"(?:i|we|he|she|they|everyone|the (?:baby|kids?|children|guests?|family|boss)"
+    r"|my (?:husband|wife|partner|mum|mom|dad|kids?|son|daughter|boss|guests?))"
+)
+_COMES_HOME = (
+    r"(?:wakes? up|gets? (?:home|back|here|up|in)|comes? (?:home|back|down|in)|arrives?"
+    r"|returns?|leaves?|(?:is|am|are|'s|'m|'re) (?:back|home|up))"
+)
 #: the span of time a rule holds for, or a deadline, which the robot has no clock for
 _TIME_FRAME = re.compile(
     r"(?<= )(?:during|within|throughout|for the duration of|by the end of|before the end of)"
@@ -54,6 +63,12 @@ _TIME_FRAME = re.compile(
     r"|day|shift|meeting))?(?: ,)?(?= |$)"
     # ... or a drill sergeant's deadline: "before i count to 10"
     r"|(?<= )before i count to \d+(?= |$)"
+)
+#: ... or a household's, with the space before it: "before the baby wakes up", "until i come
+#: home" (so that what it follows ends the text: "and stay there until i come home")
+_HOUSEHOLD_DEADLINE = re.compile(
+    rf" (?:for (?:me|us) )?(?:before|until|till|til|by the time) {_SOMEONE} {_COMES_HOME}"
+    r"(?: from (?:work|school|the shops|the store))?(?= |$)"
 )
 
 
@@ -130,7 +145,7 @@ def rules_said(text: str) -> str:
 
 def without_time_frame(text: str) -> str:
     """``text`` without the span of time a rule holds for, or a deadline."""
-    return _TIME_FRAME.sub("", text)
+    return _HOUSEHOLD_DEADLINE.sub("", _TIME_FRAME.sub("", text))
 
 
 def headline_said(text: str) -> str:

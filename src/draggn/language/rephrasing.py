@@ -31,7 +31,9 @@ from draggn.language.taking_back import CLAUSE_OPENERS
 #: the clause marks normalised text keeps (see :mod:`draggn.language.normalize`)
 CLAUSE_MARKS = frozenset({",", "."})
 
-_COURTESY = re.compile(rf"(?:(?:^| )(?:,|and))? (?:{phrase_alternation(lx.COURTESIES)})(?= |$)")
+_COURTESY = re.compile(
+    rf"(?:(?:^| )(?:,|and))? (?:{phrase_alternation((*lx.COURTESIES, *lx.MANNERS))})(?= |$)"
+)
 #: "please" as the last word, which ends nothing a later rule reads to the end of the command
 _LAST_PLEASE = re.compile(r"(?: ,| \.)? please$")
 #: the end of a list said as its last item: "... . step 3 : you're done !"
@@ -199,14 +201,45 @@ _PASSIVE = re.compile(
 )
 #: the robot wanted somewhere: "the robot is wanted down in the red room"
 _WANTED_IN = re.compile(r"(?<= )(?:is|are) (?:wanted|needed|expected) (?:down |up |over )?(?=in )")
-#: a room as the floor a game says is lava: "green is lava , don't touch it" keeps out of it
+#: someone the robot must not wake or disturb, and where: "my husband is napping in the
+#: green room", "the kids are asleep in green" (a block "resting" somewhere is no one)
+_SOMEONE_IN = (
+    rf"(?:(?!(?:{phrase_alternation(lx.BLOCK_WORDS)})\b)[a-z']+ ){{1,2}}(?:is|are|'s)"
+    r" (?:asleep|sleeping|napping|taking a nap|having a nap|on a call|on the phone"
+    r"|in a meeting) in (?:the )?"
+    rf"(?P<slept>{_COLORS})(?: room)?"
+)
+#: ... and told not to wake them: "don't wake the baby in the green room" (read before a
+#: leading "don't" sets the room aside as no goal, :func:`_set_aside`)
+_DONT_WAKE = re.compile(
+    r"(?<= )(?:don't|dont|do not|never|try not to) (?:wake|disturb|bother|wake up)"
+    rf" (?:the |my |our )?[a-z']+ (?:up )?in (?:the )?(?P<color>{_COLORS})(?: room)?"
+    r"(?= ,| \.|$| so | and )"
+)
+#: a room as the floor a game says is lava: "green is lava , don't touch it" keeps out of
+#: it, and so does a room closed or someone asleep in it
 _LAVA = re.compile(
-    rf"(?<= )(?:the )?(?P<color>{_COLORS})(?: room)? is (?:lava|off limits|off-limits"
+    rf"(?<= )(?:{_SOMEONE_IN}|"
+    rf"(?:the )?(?P<color>{_COLORS})(?: room)? is (?:lava|off limits|off-limits"
     r"|a no-go(?: zone| area)?|a no go(?: zone| area)?|no-go|out of bounds|forbidden"
     r"|not for (?:us|you)(?: today| now| tonight)?"
-    r"|closed to you|not allowed)(?: ,)?"
+    r"|closed to you|not allowed"
+    # ... or shut for the day, as a room being cleaned or slept in is
+    r"|(?:closed|shut|locked)(?: for (?:cleaning|repairs?|the day|today))?(?: today| now)?"
+    r"|(?:being|still being|getting) (?:cleaned|mopped|painted|vacuumed|hoovered|scrubbed"
+    r"|repaired|renovated|decorated|fumigated)"
+    r"|(?:still )?wet|under (?:repair|construction)|out of order|occupied)"
+    r"(?: for (?:you|us|the robot|robots|now|today))?)(?: ,)?"
     r"(?: (?:so )?(?:don't|dont|do not|never) (?:touch|enter|step in|go in)(?: it| there)?)?"
-    r"(?= ,| \.|$)"
+    r"(?= ,| \.|$| so | and )"
+)
+#: a command opened by the room it goes through: "go via the green room and then to the red
+#: one" is "go through ..." (after the room gone to, "go to red via green", "..., but go via
+#: red", it stays)
+_VIA_FIRST = re.compile(
+    r"(?<=^ )(?P<verb>go|head|walk|move|travel|proceed|run) (?:via(?= the )"
+    # "over" as a German speaker's "über": "go over the red room in(to) the yellow room"
+    rf"|over(?= the (?:{_COLORS}) room (?:in|into|to) the (?:{_COLORS}) room))"
 )
 #: "hold" where a movement ends is staying there, no holding of a thing: "step south twice
 #: and hold"
@@ -249,7 +282,8 @@ _BLOCK_APPOSITION = re.compile(
 #: a direction on the way to a room, which the room says better: "go *down* to the red
 #: room", "then *up* into the green room" (read as a movement, it wins over the room)
 _WAY_TO_ROOM = re.compile(
-    r"(?<= )(?:up|down|north|south|east|west|left|right|upstairs|downstairs) "
+    r"(?<= )(?:up|down|north|south|east|west|left|right|upstairs|downstairs)"
+    r"(?: here| there)? "  # "then back up here to blue"
     rf"(?=(?:to|into|towards?) (?:the )?(?:[a-z]+ )?(?:{_COLORS})\b)"
 )
 
@@ -549,9 +583,9 @@ _YOU_AND_BLOCK = re.compile(
 )
 #: ... the block said first: "i want the basket in the blue room and you in the green room"
 _BLOCK_AND_YOU_IN = re.compile(
-    rf"(?<= )(?:put|take|bring|move|place) (?P<block>{_A_BLOCK}) (?P<where>(?:in|into|to) the"
-    r" [a-z]+ room)(?: ,)? and (?:you|u|yourself|the robot|robot) (?P<you>(?:in|into|to) the"
-    r" [a-z]+ room)(?= ,| \.|$)"
+    rf"(?:(?<= )(?:put|take|bring|move|place) |(?<=^ ))(?P<block>{_A_BLOCK})"
+    r" (?P<where>(?:in|into|to) (?:the )?[a-z]+ room)(?: ,(?: and| then)?| and)"
+    r" (?:you|u|yourself|the robot|robot) (?P<you>(?:in|into|to) the [a-z]+ room)(?= ,| \.|$)"
 )
 #: the robot and a block in one room, said as one state: "you and the basket should both be
 #: in the green room" (the block is taken there, and the robot stays)
@@ -635,7 +669,8 @@ _GOES_WITH_YOU = re.compile(
 _GO_THEN_PUT_THERE = re.compile(
     rf"(?<= )(?:go|head|walk|move|proceed|{phrase_alternation(lx.GOING_VERBS)})"
     rf" (?P<where>(?:to|into) (?:the )?(?P<color>{_COLORS})"
-    r"(?: room)?)(?: ,| \.)? (?:and |then |and then |, then )?(?:put|leave|drop|place|bring|move"
+    r"(?: room)?)(?: ,| \.)? (?:and |then |and then |, then )?(?:also )?(?:put|leave|drop|place"
+    r"|bring|move"
     rf"|take|get) (?P<block>{_A_BLOCK}) (?:(?:in )?there|(?:in|into|to|inside) (?:the )?"
     r"(?P=color)(?: room)?)(?: (?:too|to|as well|also))?(?= ,| \.|$)"
 )
@@ -1166,6 +1201,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _PICK_AND_DROP.sub(lambda m: f"put {m.group('block')} ", text)
     text = _WHEN_THERE.sub(lambda m: f" go to {m.group('room')} , then ", text)
     text = _IS_IT_SO.sub(_as_condition, text)
+    text = _DONT_WAKE.sub(lambda m: f"avoid the {m['color']} room", text)
     text = _set_aside(_THREAT.sub(" ", _IF_SO.sub(lambda m: f" if {m.group('claim')} , ", text)))
     text = _FIRST_AFTER.sub(lambda m: f" go to {m.group('via')} , then {m.group('goal')}", text)
     text = _in_said_order(text)
@@ -1178,8 +1214,8 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _WANTED_IN.sub("go ", text)
     text = _PASSIVE.sub(lambda m: f"take {m.group('block') or m.group('bare')}", text)
     text = registers.rules_said(text)
-    text = _LAVA.sub(lambda m: f"avoid the {m.group('color')} room", text)
-    text = _ROOM_DONE.sub("visit ", text)
+    text = _LAVA.sub(lambda m: f"avoid the {m['color'] or m['slept']} room", text)
+    text = _ROOM_DONE.sub("visit ", _VIA_FIRST.sub(r"\g<verb> through", text))
     text = _HOLD_THERE.sub("and wait", text)
     text = _NEXT_DOOR.sub("the room next to this room", text)
     text = _FIND_IT.sub(lambda m: f"go to the room with {m.group('block')}", text)

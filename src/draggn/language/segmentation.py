@@ -133,7 +133,10 @@ def _goal_segments(goal: list[str]) -> list[str]:
             visits[-1] += clause
         else:
             visits.append(list(clause))
-    rooms = [_visited_room(visit) for visit in visits]
+    # a way through one room opens a route of three rooms or more as a visit; of two ("go
+    # through the blue room and then into the green room") it is the models' reachThrough
+    opening = len(visits) > 2
+    rooms = [_route_room(visit, opening=opening and i == 0) for i, visit in enumerate(visits)]
     if len(rooms) > 1 and rooms[-1] is None:  # "..., then to the green room, avoiding red"
         rooms[-1] = _visited_keeping_out(visits[-1])
     if len(rooms) > 2 and rooms[-1] is not None and rooms[-1] == rooms[-2]:
@@ -143,7 +146,42 @@ def _goal_segments(goal: list[str]) -> list[str]:
     if len(visits) < 2 or not plain_route:
         return [" ".join(goal)]
     # "go to the red room first | , then ...": the order is now the segments'
-    return [" ".join(t for t in visit if t != "first") for visit in visits]
+    return [" ".join(t for t in _as_visit(visit) if t != "first") for visit in visits]
+
+
+def _route_room(visit: list[str], *, opening: bool) -> str | None:
+    """The room a visit of a route ends in: a plain visit's, or that of a plain way through
+    rooms: through one, where it opens a route (``opening``: "go thru the yellow room | then
+    to red | then to blue": yellow; "..., then go through yellow" is the way to the room
+    before, no visit after it), or
+    through one to another anywhere ("go to the red room via the green room | , then to
+    blue": red); else None. Nothing else may be said: "instead of going through the red
+    room", "to reach the blue go through the green" are no such visits."""
+    plain = _visited_room(visit)
+    if plain is not None:
+        return plain
+    through = [i for i, token in enumerate(visit) if token in _THROUGH]
+    colours = _room_colours(visit)
+    if len(through) != 1 or not set(visit) <= _PLAIN_WAY | set(colours):
+        return None
+    passed = [t for t in visit[through[0] + 1 : through[0] + 3] if t != "the"][:1]
+    if len(colours) == 1 and opening:
+        return colours[0]
+    if len(colours) == 2 and passed and passed[0] in colours and len(set(colours)) == 2:
+        return next(colour for colour in colours if colour != passed[0])
+    return None
+
+
+def _as_visit(visit: list[str]) -> list[str]:
+    """A visit as a segment: a way through one room alone is a visit of it ("then thru the
+    yellow room" -> "then go to the yellow room"; the models read a pass through one room
+    as a way to another); every other visit as it is."""
+    if _visited_room(visit) is not None or len(_room_colours(visit)) != 1:
+        return visit
+    opening = 0
+    while opening < len(visit) and (visit[opening] in CONNECTIVES or visit[opening] in PUNCTUATION):
+        opening += 1
+    return [*visit[:opening], "go", "to", "the", _room_colours(visit)[0], "room"]
 
 
 def _listed_room(clause: list[str], first_visit: list[str]) -> bool:
@@ -215,6 +253,18 @@ SEQUENCE_WORDS = frozenset(("then", "next", "afterwards", "finally", "after", "b
 GOING_VERBS = frozenset(phrase.split(" ")[0] for phrase, _ in GO_TO) - {"pass", "stand"}
 #: verbs that open a visit of rooms, which "and" then lists: "visit red and green"
 _VISITING_VERBS = GOING_VERBS | {"visit", "pass", "tour", "check", "see", "hit"}
+#: words that make a visit a way through a room
+_THROUGH = frozenset(("through", "thru", "via"))
+#: the words of a plain way through rooms: "go to the red room via the green room"
+_PLAIN_WAY = (
+    _THROUGH
+    | GOING_VERBS
+    | CONNECTIVES
+    | PUNCTUATION
+    | SEQUENCE_WORDS
+    | ROOM_WORDS
+    | {"to", "into", "the", "on"}
+)
 #: words that make a clause about a room more than a visit of it: a way to go or not to go,
 #: a room to leave, an object to move
 _MORE_THAN_A_VISIT = frozenset((
@@ -241,8 +291,8 @@ def _visited_room(tokens: list[str]) -> str | None:
     words = {t for i, t in enumerate(tokens) if t != "out" or tokens[i + 1 : i + 2] == ["of"]}
     if words & _MORE_THAN_A_VISIT or words & BLOCK_NAMES or any(map(_is_negation, words)):
         return None
-    colours = _room_colours(tokens)
-    return colours[0] if len(colours) == 1 else None
+    colours = set(_room_colours(tokens))  # "back to the blue room , in the blue room": one
+    return colours.pop() if len(colours) == 1 else None
 
 
 def shapes_meant(token: str) -> frozenset[Shape]:

@@ -16,8 +16,11 @@ direction and room words, and the current world's words. Rules, in order:
    words of up to seven letters, two for longer ones. A three-letter word may only become a
    lexicon word with two of its letters swapped or one letter put back ("rde" -> "red",
    "lft" -> "left"; "fox" stays a fox, not a box). Among equally close words a swap of
-   neighbours wins (the commonest slip); two lexicon words still tied ("est": east or west)
-   leave the word alone; otherwise lexicon words win, in the lexicon's order, then the more
+   neighbours wins (the commonest slip); in a user's command, two lexicon words meaning
+   different things are told apart by a key typed beside the one meant ("eest" is west,
+   "wast" east: :mod:`draggn.language.keyboard`; the training corpus keeps the reading its
+   models learnt from); two lexicon words still tied ("est": east or west) leave the word
+   alone; otherwise lexicon words win, in the lexicon's order, then the more
    frequent word of the vocabulary (its ids are in order of frequency).
 3. Otherwise, a word that is two or three known words glued together is split
    ("redroom" -> "red room", "gotothe" -> "go to the").
@@ -38,8 +41,8 @@ keyword.
 
 One rule looks at the next word: before "room" a word is almost surely a colour, so even a
 two- or three-letter slip ("the rd room", "the ref room") is read as the colour it is one
-edit from, when that colour is the only one (and, for an English word, at least as common:
-"the link room" is not the pink one).
+edit from, when that colour is the only one (and, for an English word of three letters or
+more, at least as common: "the link room" is not the pink one, but "the re room" is red).
 
 Then words that *sound* like a keyword, as a speech recogniser writes them ("the read room",
 "the blew room", "the grin room", "the cher", "one step rite", "take for steps"). Two words
@@ -81,6 +84,7 @@ from rapidfuzz.distance import OSA
 
 from draggn.language.anchors import STEP_NOUN_FORMS
 from draggn.language.english import english_count
+from draggn.language.keyboard import neighbouring_key_slip
 from draggn.language.lexicon import ASK_VERBS, BLOCK_WORDS, DETERMINERS
 
 #: shorter words are left alone: one edit turns them into too many other words
@@ -101,6 +105,14 @@ TYPO_RATIO = 20
 #: seeded typo in a key word: a factor of 5 cost 3.2 points of exact match, 1 costs 2.3
 #: (``benchmarks/robustness.py --archs '' --on train``)
 KEYWORD_RATIO = 1
+#: ... and for a slip into a way (only read where a way may stand: after a verb of going, a
+#: count, alone), half as common: "go own" and "one step own" are "down", though "own" is 3%
+#: commoner in English ("my own" stays, no way stands there). Only "own", "rights" and
+#: "upward" are words this lets through that 1 would not. On the real train split with a
+#: seeded typo in a key word (``benchmarks/robustness.py --archs '' --on train``) 66 commands
+#: read right when clean were lost at 1, 22 at 0.5 (key-word typo -0.6 points): the other 44
+#: all said "own", and the 22 left say "est" (east or west?) or "eight" (a number)
+HEADING_RATIO = 0.5
 #: the most pieces a glued word is split into, and the shortest piece
 MAX_PIECES = 5
 MIN_PIECE = 2
@@ -353,7 +365,9 @@ class SpellingCorrector:
             return texted
         if before_room and len(word) >= MIN_PIECE:
             colour = self._colour(word)
-            if colour is not None and self._likely_slip(word, colour):
+            # two letters before "room" name no kind of room: "the re room" is the red one
+            short = len(word) < MIN_LENGTH
+            if colour is not None and (short or self._likely_slip(word, colour)):
                 return colour
         if len(word) < MIN_LENGTH:
             return None
@@ -372,7 +386,9 @@ class SpellingCorrector:
         if not self.keep_english_words:
             return True
         typed_count = english_count(typed)
-        ratio = KEYWORD_RATIO if word in self.keywords else TYPO_RATIO
+        ratio: float = KEYWORD_RATIO if word in self.keywords else TYPO_RATIO
+        if self._sense(word) == HEADING_SENSE:
+            ratio = HEADING_RATIO
         return typed_count == 0 or english_count(word) >= ratio * typed_count
 
     def _texted(self, word: str, *, short: bool = False) -> str | None:
@@ -428,8 +444,12 @@ class SpellingCorrector:
         tied = [choice for choice, distance, _ in found if distance == best]
         if any(_swapped(word, choice) for choice in tied):  # the commonest slip wins a tie
             tied = [choice for choice in tied if _swapped(word, choice)]
-        if self._at_odds([choice for choice in tied if choice in self.keywords]):
-            return None  # "est": east or west? a guess would be a coin toss
+        keywords = [choice for choice in tied if choice in self.keywords]
+        if self._at_odds(keywords):  # "eest": a key beside w, so west; "est": a coin toss
+            keyed = [choice for choice in keywords if neighbouring_key_slip(word, choice)]
+            if not keyed or self._at_odds(keyed) or not self.keep_english_words:
+                return None
+            tied = keyed
         return min(tied, key=lambda choice: (choice not in self.keywords, self._rank[choice]))
 
     def _at_odds(self, keywords: list[str]) -> bool:

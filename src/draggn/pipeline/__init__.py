@@ -3,7 +3,7 @@
 from draggn.pipeline.predictor import Predictor, PredictorSettings
 from draggn.pipeline.report import describe_result
 from draggn.pipeline.result import CommandResult, GroundedStep
-from draggn.pipeline.success import ExecutionReport, execution_success
+from draggn.pipeline.success import ExecutionReport, carried_out_as_meant, execution_success
 
 __all__ = [
     "CommandResult",
@@ -11,6 +11,7 @@ __all__ = [
     "GroundedStep",
     "Predictor",
     "PredictorSettings",
+    "carried_out_as_meant",
     "describe_result",
     "execution_success",
 ]

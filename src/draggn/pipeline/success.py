@@ -39,7 +39,7 @@ from draggn.pipeline.predictor import Predictor
 from draggn.pipeline.result import CommandResult
 from draggn.world.classic import classic_state
 from draggn.world.goals import Goal, true_propositions
-from draggn.world.ltl import Formula, holds_on_run, say
+from draggn.world.ltl import Formula, holds_on_run, parse_formula, say
 from draggn.world.state import State
 
 
@@ -170,3 +170,25 @@ def _happened(run: CommandResult) -> str:
     where = [p for p in true_propositions(run.final_state) if "InRoom " in p]
     actions = ", ".join(a.label for a in run.actions) or "none"
     return f"actions: {actions}; ended with {' and '.join(where) or 'nothing in a room'}"
+
+
+def carried_out_as_meant(result: CommandResult, meant: str) -> bool:
+    """Whether a run did what a command means, said as the everyday benchmark's files say it
+    (``benchmarks/data/everyday_commands.tsv``): ``goal:`` facts that must hold when the robot
+    stops (``goal:agentInRoom agent0 room1``), ``ltl:`` a formula that must hold on the whole
+    run (``ltl:F red & G !green``), ``actions:`` the primitive actions it must take
+    (``actions:south,south``), or ``refuse``: the robot must not move. Raises ``ValueError``
+    for any other kind."""
+    moved = len(result.trace) > 1
+    if meant == "refuse":
+        return not moved and not result.success
+    kind, _, value = meant.partition(":")
+    if kind not in ("goal", "ltl", "actions"):
+        raise ValueError(f"unknown meaning {meant!r}: say goal:, ltl:, actions: or refuse")
+    if not result.success:
+        return False
+    if kind == "goal":
+        return Goal.parse(value).holds(result.final_state)
+    if kind == "ltl":
+        return holds_on_run(parse_formula(value), result.trace)
+    return [action.label for action in result.actions] == value.split(",")
