@@ -1,10 +1,12 @@
-"""Rooms closed or slept in, routes through three rooms, household deadlines and how the
-robot is to go: what batches forty-five and forty-six of everyday commands missed."""
+"""Rooms closed or slept in, routes through three rooms, household deadlines, how the robot
+is to go, rooms kept out of in a list and verbs the robot lacks: what batches forty-five to
+forty-eight of everyday commands missed."""
 
 from __future__ import annotations
 
 import pytest
 
+from draggn.grounding.mentions import more_rooms_kept_out
 from draggn.language.rephrasing import without_wrappers
 from draggn.language.segmentation import segment_command
 from draggn.pipeline import Predictor, carried_out_as_meant, describe_result
@@ -43,6 +45,13 @@ from draggn.world import State
         ("go over the red room in the yellow room", "go through the red room in the yellow room"),
         ("go over to the red room", "go over to the red room"),
         ("keep off the yellow room", "keep out of the yellow room"),
+        ("access to the green room is restricted , go to red", "avoid the green room , go to red"),
+        ("first go to red room , then from there go to green room",
+         "first go to red room , then go to green room"),
+        ("1 step west , then back east , and hold it", "1 step west , then back east"),
+        ("sprint to the red room . no stopping .", "sprint to the red room"),
+        ("go to red , no stopping in the green room", "go to red , avoid the green room"),
+        ("bring the bag up here", "bring the bag here"),
         ("take the long way round to the red room", "go to the red room"),
     ],
 )  # fmt: skip
@@ -113,6 +122,19 @@ def test_a_way_said_with_more_than_rooms_stays_one_goal(text: str) -> None:
         ("classic", "move eest 1", "actions:west"),
         ("classic", "go own 2", "actions:south,south"),
         ("classic", "go to the re room", "goal:agentInRoom agent0 room0"),
+        ("five", "Go to the red room, avoiding both the yellow room and the magenta room.",
+         "ltl:F red & G !yellow & G !magenta"),
+        ("five", "I want you in red, but stay away from green and from yellow",
+         "ltl:F red & G !green & G !yellow"),
+        ("five", "take the bag to the red room but avoid the yellow room and the green room",
+         "ltl:F block2:red & G !yellow & G !green"),
+        ("classic", "put the block in the green room", "goal:blockInRoom block0 room1"),
+        ("four", "put the object in the yellow room", "goal:blockInRoom block0 room1"),
+        ("five", "bring the basket and the chair up here",
+         "goal:blockInRoom block0 room3 blockInRoom block1 room3"),
+        ("classic", "Swing by the red room, then the green room, then you're off the clock.",
+         "ltl:F (red & F green)"),
+        ("classic", "tidy up: basket to the green room", "goal:blockInRoom block0 room1"),
     ],
 )  # fmt: skip
 def test_the_predictor_carries_them_out(
@@ -136,3 +158,44 @@ def test_a_meaning_is_judged_by_what_the_run_did(
     assert not carried_out_as_meant(walked, "ltl:F red")
     with pytest.raises(ValueError, match="goal:, ltl:, actions: or refuse"):
         carried_out_as_meant(walked, "south,south")
+
+
+@pytest.mark.parametrize(
+    ("text", "listed"),
+    [
+        ("avoid the yellow room and the magenta room", ["and", "the", "magenta", "room"]),
+        ("stay away from the green room and from the yellow room",
+         ["and", "from", "the", "yellow", "room"]),
+        ("never enter green or magenta , go to red", ["or", "magenta"]),
+        ("avoid the yellow room and go into the red room", None),  # red is reached
+        ("stay out of the yellow room and in the red room", None),
+        ("stay out of red , the red room", None),  # one room said twice
+        ("reach the yellow room while avoiding yellow and red", None),  # yellow: which?
+        ("avoid the yellow room", None),
+    ],
+)  # fmt: skip
+def test_the_rooms_a_keep_out_lists_after_its_first(text: str, listed: list[str] | None) -> None:
+    words = text.split()
+    found = more_rooms_kept_out(words)
+    assert (words[found[0] : found[1]] if found else None) == listed
+
+
+@pytest.mark.xdist_group("default_model")
+@pytest.mark.parametrize(
+    ("text", "said"),
+    [
+        ("Make the chair float up to the ceiling!", "'float up' is no way to go"),
+        ("Shake up a margarita for table four.", "'shake up' is no way to go"),
+        ("Could you take this luggage up to the fifth floor?", "'luggage up'"),
+        ("move the green bad to the red room", "there is no green bad here"),
+        ("Go to the green room but stay in the blue room.", "two rooms at once"),
+        ("move the clock to the red room", "there is no clock here"),
+        ("put the backpack in green and keep it out of green", "both in the green room and out"),
+    ],
+)
+def test_what_the_robot_cannot_know_it_refuses_and_says(
+    predictor: Predictor, text: str, said: str, worlds: dict[str, State]
+) -> None:
+    result = predictor.run(text, worlds["five"] if "ba" in text else worlds["four"])
+    assert not result.success and len(result.trace) == 1
+    assert said in result.message

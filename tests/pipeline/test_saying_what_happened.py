@@ -376,13 +376,16 @@ def test_requests_wrapped_in_frames_and_courtesies(predictor, world, text, goal)
         ("five", "Get to the yellow room without entering the red room or the magenta room."),
     ],
 )
-def test_a_route_read_through_a_room_it_should_keep_out_of_is_asked(predictor, world, text):
-    """A route *through* a room, read from "without ... or ...": the one reading sure to be
-    wrong. The robot asks instead of walking through it."""
+def test_a_route_kept_out_of_two_rooms_never_goes_through_one(predictor, world, text):
+    """ "without ... or ..." keeps out of both rooms (read once as a route *through* one, the
+    reading sure to be wrong). Here every way to the room passes one of them, so the robot
+    says so and stays."""
     result = predictor.run(text, load_world(f"examples/layouts/{world}_rooms.json"))
     assert len(result.trace) == 1, describe_result(result)
-    assert result.outcome in (Outcome.UNSURE, Outcome.REFUSED)
-    assert all(Slot.VIA_ROOM not in a.step.unit.slots for a in result.alternatives)
+    assert result.outcome is Outcome.FAILED
+    assert "cannot be reached from here" in result.message
+    assert all(Slot.VIA_ROOM not in step.step.unit.slots for step in result.steps)
+    assert all(len(step.keep_out) == 1 for step in result.steps)  # the second room kept out
 
 
 @pytest.mark.parametrize(

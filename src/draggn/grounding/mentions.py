@@ -77,8 +77,9 @@ def named_block(words: Sequence[str], state: State) -> Block | None:
         return None
 
 
-#: verbs after which a bare word is the block taken ("take specimen from magenta to red")
-_TAKING = frozenset({"take", "move", "push", "bring", "carry", "put", "drag", "fetch"})
+#: the verbs that take a block: a bare word after one is the block ("take specimen from
+#: magenta to red"), and so is a colour and an unknown word ("move the green bad to red")
+TAKING_VERBS = frozenset({"take", "move", "push", "bring", "carry", "put", "drag", "fetch"})
 
 
 #: what a verb asked of the robot comes after: the start, a mark, a joining word
@@ -111,7 +112,7 @@ def unknown_objects(tokens: Sequence[str], unknown: Container[str]) -> tuple[str
         ends = after in AFTER_OBJECT or after == "and"  # "secure the fuel drum and haul it"
         if before >= 0 and tokens[before] in DETERMINERS and ends:
             found.append(" ".join(tokens[before + 1 : index + 1]))  # with its colour
-        elif index and tokens[index - 1] in _TAKING and ends and _asked(tokens, index - 1):
+        elif index and tokens[index - 1] in TAKING_VERBS and ends and _asked(tokens, index - 1):
             found.append(token)  # "take specimen from ..." (not "the thing you carry stuff in")
     return tuple(dict.fromkeys(found))
 
@@ -193,6 +194,48 @@ _KEEP_OUT = re.compile(
     + phrase_alternation([*KEEP_OUT_WORDS, *(w for w, _ in AVOID), "clear of", "away from"])
     + r")(?= |$)"
 )
+
+
+#: the words that list one more room kept out of after the first: "avoid the yellow room *and
+#: the* magenta room", "stay away from green *and from* yellow", "*or* the green room"
+_LISTING = frozenset({"and", "or", "nor", ",", "the", "room", "rooms", "from", "either", "both"})
+# (no "in", "into" or "go": "avoid the yellow room and go into the red room" reaches red)
+
+
+def more_rooms_kept_out(tokens: Sequence[str]) -> tuple[int, int, tuple[Color, ...]] | None:
+    """Where a keep-out phrase lists more rooms than its first: ``(start, end, colours)``,
+    ``tokens[start:end]`` the words that list the others ("avoiding the yellow room | and the
+    magenta room |", "never enter green | or magenta |") and their colours, in order; None
+    for a phrase of one room, of a room whose colour word could be several ("pink"), or of
+    a room the command names elsewhere too ("reach the yellow place ... avoiding yellow and
+    red": which is meant, no list can say)."""
+    words = list(tokens)
+    text = " ".join(words)
+    for cue in _KEEP_OUT.finditer(text):
+        after = len(text[: cue.end()].split())
+        first = next(
+            (i for i in range(after, min(after + 5, len(words))) if words[i] in COLOR_NAMES), None
+        )
+        if first is None:
+            continue
+        colours: list[Color] = list(COLOR_NAMES[words[first]])
+        if len(colours) != 1:
+            return None
+        end = index = first + 1
+        while index < len(words) and (words[index] in _LISTING or words[index] in COLOR_NAMES):
+            named = COLOR_NAMES.get(words[index])
+            if named is not None:
+                if len(named) != 1:
+                    return None
+                colours += [c for c in named if c not in colours]  # "red , the red room": one
+                end = index + 1 + (words[index + 1 : index + 2] == ["room"])
+            index += 1
+        start = first + 1 + (words[first + 1 : first + 2] == ["room"])
+        elsewhere = {c for w in [*words[:first], *words[end:]] for c in COLOR_NAMES.get(w, ())}
+        if len(colours) < 2 or elsewhere & set(colours):  # "reach yellow ... avoiding yellow"
+            return None
+        return start, end, tuple(colours[1:])
+    return None
 
 
 def kept_out_colors(tokens: Sequence[str]) -> frozenset[Color]:

@@ -514,8 +514,7 @@ def _by_its_room(match: re.Match[str], state: State, rewrites: list[Correction])
     """ "the thing in the green room" -> "the blue backpack", the one block in that room;
     not where the room is where the verb before puts the block ("put the block in the green
     room", nothing after it: the room is the goal)."""
-    before, after = match.string[: match.start()].split(), match.string[match.end() :].split()
-    if before and before[-1] in _PUTTING and (not after or after[0] in (",", ".")):
+    if _puts_it_there(match):
         return match.group(0)
     inside = blocks_in(match.group("color"), state)
     if inside is None or len(inside) != 1:
@@ -524,15 +523,23 @@ def _by_its_room(match: re.Match[str], state: State, rewrites: list[Correction])
     return _rewrite(match, f"the {block.describe()}", rewrites)
 
 
+def _puts_it_there(match: re.Match[str]) -> bool:
+    """Whether the room of "the block in the green room" is where the verb before puts the
+    block, with nothing after it ("put the block in the green room"), not where it stands."""
+    before, after = match.string[: match.start()].split(), match.string[match.end() :].split()
+    return bool(before) and before[-1] in _PUTTING and (not after or after[0] in (",", "."))
+
+
 def absent_blocks(words: Sequence[str], state: State) -> tuple[str, ...]:
     """Blocks named by a room no block stands in ("move the object in the green room to
     red" where the green room is empty): what the command names is not here, so the robot
-    refuses rather than move the block that is."""
+    refuses rather than move the block that is. Not the room a block is put in ("put the
+    object in the green room")."""
     matches = _IN_THE_ROOM.finditer(" ".join(words))
     return tuple(
         match.group(0).removeprefix("the ")
         for match in matches
-        if blocks_in(match.group("color"), state) == []
+        if blocks_in(match.group("color"), state) == [] and not _puts_it_there(match)
     )
 
 

@@ -387,7 +387,7 @@ BESIDE_WORDS: dict[str, str] = {
 #: *done* there" is no "one", "you can *rest* in the green room" no "west"
 NEVER_SLIPS: frozenset[str] = frozenset(
     {"done", "rest", "resting", "gone", "none", "lone", "lift", "lifts", "forth", "hand",
-     "sake", "hero", "hover",
+     "sake", "hero", "hover", "clock", "clocks",
      # a programmer's names of what goes where ("src" is no "sec")
      "src", "tgt"}
 )  # fmt: skip
@@ -475,6 +475,9 @@ COURTESIES: tuple[str, ...] = (
     "then we're all done", "then we're done", "and we're done", "then you're all done",
     "all done",
     "ok", "okay", "great", "got it",
+    "and don't mess it up", "don't mess it up", "and don't mess this up", "don't mess this up",
+    "and don't screw it up", "don't screw it up",
+    "then you're off the clock", "and you're off the clock", "you're off the clock",
 
     "when i get back", "when i'm back", "when i come back", "when i return",
     "by the time i'm back", "by the time i get back", "by the time i come back",
@@ -501,6 +504,16 @@ MANNERS: tuple[str, ...] = (
     "under your own steam",
     "under your own power",
     "on your own steam",
+)
+#: ... and urged on where a clause ends, which it never needs: "sprint to the red room . no
+#: stopping !" ("no stopping in yellow" keeps out of yellow: only at a clause's end)
+URGINGS: tuple[str, ...] = (
+    "no stopping",
+    "no dawdling",
+    "no stops",
+    "no breaks",
+    "no messing about",
+    "no messing around",
 )
 #: how a sentence that says what is, not what to do, opens: "i see a yellow chair in the red
 #: room" is no request to put it there

@@ -220,12 +220,13 @@ _DONT_WAKE = re.compile(
 #: it, and so does a room closed or someone asleep in it
 _LAVA = re.compile(
     rf"(?<= )(?:{_SOMEONE_IN}|"
-    rf"(?:the )?(?P<color>{_COLORS})(?: room)? is (?:lava|off limits|off-limits"
+    rf"(?:access to )?(?:the )?(?P<color>{_COLORS})(?: room)? is (?:lava|off limits|off-limits"
     r"|a no-go(?: zone| area)?|a no go(?: zone| area)?|no-go|out of bounds|forbidden"
     r"|not for (?:us|you)(?: today| now| tonight)?"
-    r"|closed to you|not allowed"
+    r"|closed to you|not allowed|restricted|strictly restricted"
     # ... or shut for the day, as a room being cleaned or slept in is
-    r"|(?:closed|shut|locked)(?: for (?:cleaning|repairs?|the day|today))?(?: today| now)?"
+    r"|(?:closed|shut|locked)(?: for (?:cleaning|repairs?|maintenance|refurbishment|renovation"
+    r"|the day|today))?(?: today| now)?"
     r"|(?:being|still being|getting) (?:cleaned|mopped|painted|vacuumed|hoovered|scrubbed"
     r"|repaired|renovated|decorated|fumigated)"
     r"|(?:still )?wet|under (?:repair|construction)|out of order|occupied)"
@@ -233,6 +234,8 @@ _LAVA = re.compile(
     r"(?: (?:so )?(?:don't|dont|do not|never) (?:touch|enter|step in|go in)(?: it| there)?)?"
     r"(?= ,| \.|$| so | and )"
 )
+#: the way to where the robot is, which "here" says better: "bring the basket up here"
+_WAY_HERE = re.compile(r"(?<= )(?:up|down|over|back up|back down|back over) (?=here(?= ,| \.|$))")
 #: a command opened by the room it goes through: "go via the green room and then to the red
 #: one" is "go through ..." (after the room gone to, "go to red via green", "..., but go via
 #: red", it stays)
@@ -244,6 +247,11 @@ _VIA_FIRST = re.compile(
 #: "hold" where a movement ends is staying there, no holding of a thing: "step south twice
 #: and hold"
 _HOLD_THERE = re.compile(r"(?<= )(?:and |then |, )hold(?: still| position)?(?= ,| \.|$)")
+#: ... and "hold it" there too, where no block is named before it ("pick up the basket and
+#: hold it" holds the basket)
+_HOLD_IT = re.compile(r"(?<= )(?:and |then |, )hold it(?: there)?(?= ,| \.|$)")
+#: a route going on from where it got: "first go to red room , then from there go to green"
+_FROM_THERE = re.compile(r"(?<= )(?P<then>then|and then|next) from there(?= )")
 #: the room beside the robot's, said as a neighbour's house is: "bounce to the room next
 #: door" (which one, where there are several, the robot asks)
 _NEXT_DOOR = re.compile(r"(?<= )the (?:room|1) next door(?= ,| \.|$)")
@@ -753,7 +761,7 @@ _NO_ENTER = re.compile(
 #: where: it asks for nothing more
 _URGING = re.compile(
     r" (?:,|\.) (?:go|now|go now|move|move it|hurry|hurry up|quick|asap|chop chop|already"
-    r"|go go|do it|do it now)(?= ,| \.|$)"
+    rf"|go go|do it|do it now|{phrase_alternation(lx.URGINGS)})(?= ,| \.|$)"
 )
 #: "mind popping over to the green room", the "would you" left out
 _MIND = re.compile(r"^ mind (?=[a-z]+ing )")
@@ -1216,7 +1224,11 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = registers.rules_said(text)
     text = _LAVA.sub(lambda m: f"avoid the {m['color'] or m['slept']} room", text)
     text = _ROOM_DONE.sub("visit ", _VIA_FIRST.sub(r"\g<verb> through", text))
+    text = _FROM_THERE.sub(r"\g<then>", _WAY_HERE.sub("", text))
     text = _HOLD_THERE.sub("and wait", text)
+    text = _HOLD_IT.sub(
+        lambda m: m.group(0) if _NAMES_A_BLOCK.search(text[: m.start()]) else "and wait", text
+    )
     text = _NEXT_DOOR.sub("the room next to this room", text)
     text = _FIND_IT.sub(lambda m: f"go to the room with {m.group('block')}", text)
     text = _SKIPPED.sub(lambda m: f"avoid the {m.group('color') or m.group('named')} room", text)

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Sequence
+from itertools import pairwise
 
 from draggn.grounding.cells import cell_problem
 from draggn.grounding.conditions import check_condition
@@ -20,6 +21,7 @@ from draggn.grounding.facing import turn_problem
 from draggn.grounding.positions import room_named
 from draggn.language import lexicon as lx
 from draggn.language.anchors import STEP_NOUN_FORMS, STEP_WORDS
+from draggn.language.english import english_count
 from draggn.language.normalize import normalize_text, phrase_alternation
 from draggn.language.requests import asks
 from draggn.language.segmentation import shapes_meant
@@ -54,6 +56,7 @@ def command_problem(
         or _unknown_words_problem(reading, vocabulary)
         or _mostly_unknown_problem(reading)
         or _two_rooms_at_once_problem(reading)
+        or _in_and_out_problem(reading)
         or _unnamed_room_problem(reading, state)
         or _two_coloured_room_problem(reading)
     )
@@ -490,6 +493,41 @@ def _unknown_words_problem(reading: Reading, vocabulary: Vocabulary) -> str | No
     return None
 
 
+#: the directions a verb the robot does not know may take as its particle ("shake *up* a
+#: margarita", "make the chair float *up* to the ceiling"); "left", "south" after a word
+#: are other things ("my son left his basket", "due south")
+_PARTICLES = frozenset({"up", "down"})
+#: words of English before a direction that are no verb the robot lacks: its own verbs and
+#: ways of going, the wrappers of a request, counts
+_NO_STRANGE_VERB = (
+    lx.GOING_VERBS
+    | lx.MOVING_VERBS
+    | lx.GOING_UP_VERBS
+    | lx.IDLE_UP_VERBS
+    | lx.PARTICLE_VERBS
+    | lx.ASK_VERBS
+    | lx.FILLER_WORDS
+)
+
+
+def particle_problem(words: Sequence[str], vocabulary: Vocabulary) -> str | None:
+    """Why a command read as movements alone is not carried out when its "up" or "down" comes
+    right after a word of English the model does not know: the direction is that word's
+    particle, no way to go ("shake up a margarita for table four", "make the chair float up
+    to the ceiling", "take this luggage up to the fifth floor"). Read without the word, the
+    direction alone was a movement the command never asked for. (Where the command also has a
+    goal, "tidy up: bag to the green room", the particle asks for nothing.)"""
+    for word, following in pairwise(words):
+        if following not in _PARTICLES or word in vocabulary or word in _NO_STRANGE_VERB:
+            continue
+        if word.isalpha() and english_count(word):
+            return (
+                f"not understood: '{word} {following}' is no way to go the robot knows"
+                " (it goes to rooms, takes steps and moves blocks, e.g. 'go up two steps')"
+            )
+    return None
+
+
 #: words that only address the robot, in a greeting or a sign-off ("morning robot")
 _ADDRESSING = frozenset({"robot", "you", "dear", "my", "friend", "buddy", "mate", "pal"})
 
@@ -571,7 +609,28 @@ _AT_ONCE = re.compile(
     rf"|\b(?:put|place|leave|keep|set|stick|drop) (?:the |a )?(?:[a-z]+ )?(?:{_BLOCK_NOUNS})"
     rf" (?:in|into|inside) (?:both )?{_A_ROOM} and (?:in |into )?{_A_ROOM}(?= ,| \.| and|$)"
     rf"|\bbe in both {_A_ROOM} and\b"
+    # ... or to go to one room and stay in another: "go to the green room but stay in the blue"
+    rf"|\b(?:go|head|walk|move) (?:to|into) {_A_ROOM} (?:,? ?and|,? ?but) (?:also )?"
+    rf"(?:stay|remain) (?:in|inside) {_A_ROOM}(?= ,| \.|$)"
 )
+
+
+#: a block put in a room and kept out of it in one breath: "put the backpack in green and keep
+#: it out of green"
+_IN_AND_OUT = re.compile(
+    rf"\b(?:put|place|take|move|bring|leave) (?:the |a )?(?:[a-z]+ )?(?:{_BLOCK_NOUNS})"
+    r" (?:in|into|to|inside) (?:the )?(?P<room>[a-z]+)(?: room)?(?: ,)? (?:and|but)"
+    r" (?:also )?keep (?:it|them) out of (?:the )?(?P=room)\b"
+)
+
+
+def _in_and_out_problem(reading: Reading) -> str | None:
+    """A block asked into a room and out of it at once: any plan breaks one half."""
+    match = _IN_AND_OUT.search(" ".join(reading.read_words))
+    if match is None or match.group("room") not in lx.COLOR_NAMES:
+        return None
+    room = match.group("room")
+    return f"cannot do: a block cannot be both in the {room} room and out of it; say which"
 
 
 def _two_rooms_at_once_problem(reading: Reading) -> str | None:

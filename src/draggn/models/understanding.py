@@ -41,6 +41,7 @@ from draggn.grounding.identifiers import resolve_identifiers
 from draggn.grounding.mentions import (
     describe_block,
     kept_out_colors,
+    more_rooms_kept_out,
     unknown_beside_blocks,
     unknown_objects,
     unknown_rooms,
@@ -76,11 +77,11 @@ from draggn.language.schema import (
 )
 from draggn.language.segmentation import segment_command, split_errand
 from draggn.language.spelling import Correction
-from draggn.language.tokenize import NUMBER_WORDS
+from draggn.language.tokenize import NUMBER_WORDS, Vocabulary
 from draggn.models.calibration import scaled_confidence
 from draggn.models.grounding_model import GroundingModel
 from draggn.models.outputs import Allowed, Prediction
-from draggn.models.problems import command_problem, text_problem
+from draggn.models.problems import command_problem, particle_problem, text_problem
 from draggn.models.reading import Reading, read_tokens, rewritten
 from draggn.world.state import State
 
@@ -267,6 +268,9 @@ class _Pending:
     tokens: list[list[str]]
     #: "... and come back", taken off before segmenting; added back as a step after grounding
     comes_back: Return | None = None
+    #: the rooms a keep-out phrase lists after its first, taken off before segmenting; kept
+    #: out of by every goal after grounding
+    also_kept_out: tuple[Color, ...] = ()
 
 
 def understand(
@@ -295,13 +299,15 @@ def understand(
         reading = read_command(model, text, state)
         problem = command_problem(text, reading, state, model.vocabulary)
         reading, comes_back = _without_return(reading, state, segmenter)
+        reading, also_kept_out = _one_room_kept_out(reading, model.vocabulary)
         segments = _segments_of(reading, segmenter, state) if problem is None else []
         tokens = [list(read(model, segment, world).tokens) for segment in segments]
         problem = problem or _segments_problem(segments, tokens)
         if problem is not None:
             results.append(Understanding(text, reading, refusal=problem))
             continue
-        pending.append((len(results), _Pending(text, reading, segments, tokens, comes_back)))
+        waiting = _Pending(text, reading, segments, tokens, comes_back, also_kept_out)
+        pending.append((len(results), waiting))
         results.append(None)
     flat_texts = [s for _, p in pending for s in p.segments]
     flat_tokens = [t for _, p in pending for t in p.tokens]
@@ -316,9 +322,15 @@ def understand(
         grounded, counted = _with_stated_counts(grounded)
         grounded, rooms_read = _with_stated_rooms(grounded, model.config.goal_confidence_scale)
         grounded, kept_out = _with_kept_out(grounded, item.reading.tokens)
+        grounded, also = _with_more_kept_out(grounded, item.also_kept_out)
+        kept_out = [c for c in kept_out if c.typed not in {a.typed for a in also}] + also
         restated = {c.typed for c in kept_out}  # the last reading of a segment is reported
         counted += [c for c in rooms_read if c.typed not in restated] + kept_out
         problem = next((p for p in map(_movement_problem, grounded) if p), None)
+        if all(s.prediction.task.steps[0].kind is UnitKind.ACTION for s in grounded):
+            problem = problem or particle_problem(item.reading.read_words, model.vocabulary)
+        if item.also_kept_out and not also:
+            problem = problem or _UNKEPT_OUT
         reading = item.reading
         if counted:
             reading = replace(reading, corrections=(*reading.corrections, *counted))
@@ -442,6 +454,55 @@ def _with_kept_out(
 
 
 _REACH_AVOIDING = CallableUnit.REACH_AVOIDING
+
+
+def _one_room_kept_out(
+    reading: Reading, vocabulary: Vocabulary
+) -> tuple[Reading, tuple[Color, ...]]:
+    """``reading`` with the rooms a keep-out phrase lists after its first taken off, and
+    those rooms: "go to the red room, avoiding the yellow room and the magenta room" reaches
+    the models as "... avoiding the yellow room" (no unit keeps out of two rooms, and the
+    models, never taught two, read one of them as the room to reach); every goal keeps out of
+    the others after grounding (:func:`_with_more_kept_out`)."""
+    listed = more_rooms_kept_out(reading.read_words)
+    if listed is None:
+        return reading, ()
+    start, end, colours = listed
+    words = [*reading.read_words[:start], *reading.read_words[end:]]
+    return rewritten(reading, words, vocabulary, ()), colours
+
+
+def _with_more_kept_out(
+    segments: tuple[SegmentReading, ...], rooms: tuple[Color, ...]
+) -> tuple[tuple[SegmentReading, ...], list[Correction]]:
+    """Every goal keeps out of ``rooms`` too, once one keeps out of the first room listed
+    (the model read it so, or :func:`_with_kept_out` made it so); nothing changes, and
+    nothing is reported, where none does: the command is then not understood."""
+    goals = [s for s in segments if s.prediction.task.steps[0].kind is UnitKind.GOAL]
+    kept = [s for s in goals if s.keep_out or s.prediction.task.steps[0].unit is _REACH_AVOIDING]
+    if not rooms or not kept:
+        return segments, []
+    result: list[SegmentReading] = []
+    corrections: list[Correction] = []
+    for segment in segments:
+        step = segment.prediction.task.steps[0]
+        own = {DESCRIPTOR_COLOR.get(argument) for argument in step.arguments}
+        more = tuple(r for r in rooms if r not in segment.keep_out and r not in own)
+        if step.kind is not UnitKind.GOAL or not more:
+            result.append(segment)
+            continue
+        segment = replace(segment, keep_out=(*segment.keep_out, *more))
+        result.append(segment)
+        corrections.append(Correction(segment.text, said_keeping_out(step, segment.keep_out)))
+    return tuple(result), corrections
+
+
+#: why a command keeping out of several rooms is not carried out when no goal keeps out of one
+_UNKEPT_OUT = (
+    "not understood: the command keeps out of several rooms, but its reading keeps out of "
+    "none (say it again with one room to keep out of per clause, e.g. 'go to the red room, "
+    "avoid the yellow room, avoid the green room')"
+)
 #: goal units a block's goal can keep out of a room with
 _BLOCK_GOALS = frozenset({CallableUnit.BLOCK_IN_ROOM, CallableUnit.AGENT_AND_BLOCK_IN_ROOM})
 

@@ -28,7 +28,7 @@ from dataclasses import dataclass, replace
 from draggn.constants import Color, CommandKind, Outcome
 from draggn.errors import DraggnError, GroundingError, ModelError
 from draggn.grounding import describe_block, ground_step, resolve_block
-from draggn.grounding.mentions import kept_out_colors, loose_room_words
+from draggn.grounding.mentions import TAKING_VERBS, kept_out_colors, loose_room_words
 from draggn.grounding.positions import PLACE_OPENERS
 from draggn.grounding.temporal import bind_formula
 from draggn.language.anchors import COLOR_WORDS, ROOM_WORDS, STEP_WORDS, names_a_block
@@ -358,8 +358,10 @@ class Predictor:
         without "flumph" (the robot's own goal, or a block's), it is a guess, and "there is
         no flumph here" is what is known."""
         nouns = segment.unknown_objects
-        if Slot.BLOCK_ROOM not in segment.step.unit.slots:
-            # no block moves: after a colour, the unknown word may be the room's ("red rm")
+        taking = bool(segment.tokens) and segment.tokens[0] in TAKING_VERBS
+        if Slot.BLOCK_ROOM not in segment.step.unit.slots and not taking:
+            # no block moves: after a colour, the unknown word may be the room's ("red rm");
+            # not after a verb of taking ("move the green bad to the red room")
             nouns = tuple(noun for noun in nouns if noun.split()[0] not in COLOR_NAMES)
         if not nouns:
             return None
