@@ -190,7 +190,7 @@ def test_the_rooms_a_keep_out_lists_after_its_first(text: str, listed: list[str]
         ("move the green bad to the red room", "there is no green bad here"),
         ("Go to the green room but stay in the blue room.", "two rooms at once"),
         ("move the clock to the red room", "there is no clock here"),
-        ("put the backpack in green and keep it out of green", "both in the green room and out"),
+        ("put the backpack in green and keep it out of green", "keep it out of the green room"),
     ],
 )
 def test_what_the_robot_cannot_know_it_refuses_and_says(

@@ -56,7 +56,6 @@ def command_problem(
         or _unknown_words_problem(reading, vocabulary)
         or _mostly_unknown_problem(reading)
         or _two_rooms_at_once_problem(reading)
-        or _in_and_out_problem(reading)
         or _unnamed_room_problem(reading, state)
         or _two_coloured_room_problem(reading)
     )
@@ -453,14 +452,28 @@ _MOVED_AND_NOT = re.compile(
 )
 
 
+#: ... or put in a room and kept out of it in one breath: "put the backpack in green and keep
+#: it out of green"
+_IN_AND_OUT = re.compile(
+    r"\b(?:put|place|take|move|bring|leave) (?:the |that )?(?:[a-z]+ )?"
+    rf"(?P<shape>{_BLOCK_NOUNS}) (?:in|into|to|inside) (?:the )?(?P<room>[a-z]+)(?: room)?,?"
+    r" (?:and|but) (?:also )?keep (?:it|them) out of (?:the )?(?P=room)\b"
+)
+
+
 def _moved_and_not_problem(text: str) -> str | None:
-    """One block asked to be moved and to be left untouched: whichever the robot did would
-    go against the other."""
-    if (match := _MOVED_AND_NOT.search(text.lower())) is None:
+    """One block asked to be moved and to be left untouched, or put in a room and kept out
+    of it: whichever the robot did would go against the other."""
+    lowered = text.lower()
+    if (match := _MOVED_AND_NOT.search(lowered)) is not None:
+        said = "not to touch it"
+    elif (match := _IN_AND_OUT.search(lowered)) is not None and match["room"] in lx.COLOR_NAMES:
+        said = f"to keep it out of the {match['room']} room"
+    else:
         return None
     return (
         f"not sure what to do: '{match.group(0)}' asks both to move the {match.group('shape')} "
-        "and not to touch it; say which"
+        f"and {said}; say which"
     )
 
 
@@ -613,24 +626,6 @@ _AT_ONCE = re.compile(
     rf"|\b(?:go|head|walk|move) (?:to|into) {_A_ROOM} (?:,? ?and|,? ?but) (?:also )?"
     rf"(?:stay|remain) (?:in|inside) {_A_ROOM}(?= ,| \.|$)"
 )
-
-
-#: a block put in a room and kept out of it in one breath: "put the backpack in green and keep
-#: it out of green"
-_IN_AND_OUT = re.compile(
-    rf"\b(?:put|place|take|move|bring|leave) (?:the |a )?(?:[a-z]+ )?(?:{_BLOCK_NOUNS})"
-    r" (?:in|into|to|inside) (?:the )?(?P<room>[a-z]+)(?: room)?(?: ,)? (?:and|but)"
-    r" (?:also )?keep (?:it|them) out of (?:the )?(?P=room)\b"
-)
-
-
-def _in_and_out_problem(reading: Reading) -> str | None:
-    """A block asked into a room and out of it at once: any plan breaks one half."""
-    match = _IN_AND_OUT.search(" ".join(reading.read_words))
-    if match is None or match.group("room") not in lx.COLOR_NAMES:
-        return None
-    room = match.group("room")
-    return f"cannot do: a block cannot be both in the {room} room and out of it; say which"
 
 
 def _two_rooms_at_once_problem(reading: Reading) -> str | None:
