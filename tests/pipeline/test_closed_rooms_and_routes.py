@@ -52,6 +52,11 @@ from draggn.world import State
         ("sprint to the red room . no stopping .", "sprint to the red room"),
         ("go to red , no stopping in the green room", "go to red , avoid the green room"),
         ("bring the bag up here", "bring the bag here"),
+        ("3 steps south , 0 east , 0 west .", "3 steps south"),
+        ("skipping the red room tonight , straight through to yellow",
+         "avoid the red room , straight through to yellow"),
+        ("watch this , it goes to the green room", "goes to the green room"),
+        ("it goes in the green room", "it goes in the green room"),  # a block's place
         ("take the long way round to the red room", "go to the red room"),
     ],
 )  # fmt: skip
@@ -135,6 +140,20 @@ def test_a_way_said_with_more_than_rooms_stays_one_goal(text: str) -> None:
         ("classic", "Swing by the red room, then the green room, then you're off the clock.",
          "ltl:F (red & F green)"),
         ("classic", "tidy up: basket to the green room", "goal:blockInRoom block0 room1"),
+        ("five", "Backpack and basket, both to magenta room please",
+         "goal:blockInRoom block3 room4 blockInRoom block0 room4"),
+        ("five", "take the backpack and the basket to magenta room",
+         "goal:blockInRoom block3 room4 blockInRoom block0 room4"),
+        ("four", "Net movement: three steps south, zero east, zero west.",
+         "actions:south,south,south"),
+        ("classic", "watch this: it goes to the green room and then comes back",
+         "ltl:F (green & F blue)"),
+        ("five", "Skipping the red room tonight, straight through to the yellow room!",
+         "ltl:F yellow & G !red"),
+        ("five", "Post yourself to the green room and the bag to the red room.",
+         "goal:agentInRoom agent0 room2 blockInRoom block2 room0"),
+        ("classic", "Shove the basket up the stair intae the blue room an bide there yersel",
+         "goal:blockInRoom block0 room2 agentInRoom agent0 room2"),
     ],
 )  # fmt: skip
 def test_the_predictor_carries_them_out(

@@ -119,7 +119,7 @@ _TWO_BLOCKS = re.compile(
     r"(?(verb)(?:(?:and|\.|,) (?P<then>put|place|move|take|bring|push|drop|leave|set) "
     r"(?:(?:them|both|all) )*)?"
     r"|(?:[a-z']+ ){0,3}?)"
-    r"(?P<room>(?:to|into|in|inside) the [a-z]+ room|(?:over )?here|to me|for me)\b"
+    r"(?P<room>(?:to|into|in|inside) (?:the )?[a-z]+ room|(?:over )?here|to me|for me)\b"
 )
 #: the robot's own room, named as such: "bring the chair to this room", "the current room",
 #: "to spawn" (a game's word for where it started, which is where it is)

@@ -167,7 +167,8 @@ REGIONAL_ENGLISH: dict[str, str] = {
     "tae": "to", "intae": "into", "doon": "down", "oot": "out", "awa": "go", "yer": "your",
     "oughta": "ought to", "gotta": "got to", "gonna": "going to", "wanna": "want to",
     "och": "", "y'all": "", "yall": "", "darlin": "", "lah": "", "leh": "", "lor": "",
-    "innit": "", "bruv": "", "guv": "",
+    "innit": "", "bruv": "", "guv": "", "wi": "with", "yersel": "yourself",
+    "bide": "stay",
 }  # fmt: skip
 
 

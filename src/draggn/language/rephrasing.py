@@ -234,6 +234,21 @@ _LAVA = re.compile(
     r"(?: (?:so )?(?:don't|dont|do not|never) (?:touch|enter|step in|go in)(?: it| there)?)?"
     r"(?= ,| \.|$| so | and )"
 )
+#: the robot shown off as "it", opening a command where no block was named: "watch this : it
+#: goes to the green room and then comes back" ("it goes *in* the green room" is a block's)
+_IT_GOES = re.compile(
+    r"^ (?:watch this ,? |watch ,? |look ,? |see ,? )?it "
+    r"(?=(?:goes|go|will go|walks|walk|heads|head|drives|drive) (?:to|into|through|over to) )"
+)
+#: "an" for "and" before a verb, as a Scot types it: "get tae the green room an bring the bag"
+_AN_AND = re.compile(r"(?<= )an (?=(?:bring|take|go|put|move|come|stay|wait|push|get|bide)\b)")
+#: blocks listed and then said together: "backpack and basket , both to magenta room"
+_BOTH_TO = re.compile(r"(?<= and )(?P<last>[a-z]+) , (?:both|all) (?=(?:to|into|in) )")
+#: a movement of no steps, which asks for none: "3 steps south , 0 east , 0 west"
+_NO_STEPS = re.compile(
+    r"(?: ,| and| then)? 0 (?:(?:steps?|squares?|spaces?|paces?) )?"
+    r"(?:north|south|east|west|up|down|left|right)(?= ,| \.|$)"
+)
 #: the way to where the robot is, which "here" says better: "bring the basket up here"
 _WAY_HERE = re.compile(r"(?<= )(?:up|down|over|back up|back down|back over) (?=here(?= ,| \.|$))")
 #: a command opened by the room it goes through: "go via the green room and then to the red
@@ -262,7 +277,8 @@ _ROOM_DONE = re.compile(rf"(?<= )do (?=the (?:{_COLORS}) room\b)")
 _SKIPPED = re.compile(
     rf"(?:(?<= )(?:the )?(?P<color>{_COLORS})(?: room)? is (?:[a-z']+ ){{1,3}}?, skip it"
     r"(?: fr| please| pls)?"
-    rf"|(?<= )skip (?:the )?(?P<named>{_COLORS})(?: room)?)(?= ,| \.| and| then|$)"
+    rf"|(?<= )(?:skip|skipping) (?:the )?(?P<named>{_COLORS})(?: room)?)"
+    r"(?: tonight| today| this time)?(?= ,| \.| and| then|$)"
 )
 #: what ends a short forbidding word's phrase of emphasis ("do not , under any
 #: circumstances , pass through green"): its marks, once the phrase is gone
@@ -643,7 +659,7 @@ _BOTH_AT_ONCE = re.compile(
 )
 #: a block the robot brings along where it goes: "go to red , and bring the chair with you"
 _ALONG_WITH_YOU = re.compile(
-    rf"(?<= )(?:go|head|walk|come|move) (?P<where>(?:to|into) {_SOME_ROOM})"
+    rf"(?<= )(?:go|get|head|walk|come|move) (?P<where>(?:to|into) {_SOME_ROOM})"
     r"(?: ,)? (?:and )?(?:bring|take|taking|bringing|carry|carrying)"
     rf" (?P<block>{_A_BLOCK}) (?:with you|along(?: with you)?)(?= ,| \.|$)"
 )
@@ -838,7 +854,8 @@ _YOU_FIRST = re.compile(
 #: yellow", "you in green and the chair in yellow" (a checklist's boxes): the block's
 #: errand first, the robot's last, where it ends
 _STATES = re.compile(
-    rf"(?:^|(?<= ,)|(?<= \.)) (?:the robot|robot|you|u|me|bot|agent|the agent) (?:in|at|inside"
+    rf"(?:^|(?<= ,)|(?<= \.)) (?:(?:post|send|get|put|take|place) (?=yourself))?"
+    r"(?:the robot|robot|you|u|me|bot|agent|the agent|yourself) (?:in|at|inside"
     rf"|to) (?P<room>{_SOME_ROOM}) (?:,(?: then| and)?|and) (?P<block>(?:the )?(?:[a-z]+ )?"
     rf"(?:{_OBJECT}))"
     rf" (?:in|at|inside|to) (?P<where>{_SOME_ROOM})(?= \.|$)"
@@ -1225,6 +1242,8 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _LAVA.sub(lambda m: f"avoid the {m['color'] or m['slept']} room", text)
     text = _ROOM_DONE.sub("visit ", _VIA_FIRST.sub(r"\g<verb> through", text))
     text = _FROM_THERE.sub(r"\g<then>", _WAY_HERE.sub("", text))
+    text = _NO_STEPS.sub("", _BOTH_TO.sub(r"\g<last> ", _IT_GOES.sub(" ", text)))
+    text = _AN_AND.sub("and ", text)
     text = _HOLD_THERE.sub("and wait", text)
     text = _HOLD_IT.sub(
         lambda m: m.group(0) if _NAMES_A_BLOCK.search(text[: m.start()]) else "and wait", text
