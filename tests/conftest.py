@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 import os
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import pytest
 from hypothesis import HealthCheck, settings
 
-from draggn.pipeline import Predictor
+from draggn.pipeline import Predictor, carried_out_as_meant, describe_result
 from draggn.pipeline.default_model import HOME_VARIABLE, ensure_default_model
 from draggn.world import State, classic_state, load_world
 
@@ -75,3 +75,16 @@ def default_model_dir(draggn_home: Path) -> Path:
 @pytest.fixture(scope="session")
 def predictor(default_model_dir: Path) -> Predictor:
     return Predictor.from_directory(default_model_dir)
+
+
+@pytest.fixture()
+def carries_out(predictor: Predictor, worlds: dict[str, State]) -> Callable[[str, str, str], None]:
+    """Asserts that the default predictor carries out ``text`` in the world named ``world``
+    as ``meant`` says (the everyday benchmark's ``goal:``, ``ltl:`` or ``actions:``)."""
+
+    def check(world: str, text: str, meant: str) -> None:
+        result = predictor.run(text, worlds[world])
+        assert result.success, result.message
+        assert carried_out_as_meant(result, meant), describe_result(result)
+
+    return check

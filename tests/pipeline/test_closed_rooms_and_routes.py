@@ -4,12 +4,14 @@ forty-eight of everyday commands missed."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import pytest
 
 from draggn.grounding.mentions import more_rooms_kept_out
 from draggn.language.rephrasing import without_wrappers
 from draggn.language.segmentation import segment_command
-from draggn.pipeline import Predictor, carried_out_as_meant, describe_result
+from draggn.pipeline import Predictor, carried_out_as_meant
 from draggn.world import State
 
 
@@ -42,6 +44,9 @@ from draggn.world import State
         ("go via the green room and then to the red 1",
          "go through the green room and then to the red 1"),
         ("go to red but go via the green room", "go to red but go via the green room"),
+        # with a comma after the room, the route's first visit (as before batch forty-five)
+        ("go via the green room , then the red room", "go to the green room , then the red room"),
+        ("then go via the green room , then red", "then go to the green room , then red"),
         ("go over the red room in the yellow room", "go through the red room in the yellow room"),
         ("go over to the red room", "go over to the red room"),
         ("keep off the yellow room", "keep out of the yellow room"),
@@ -157,11 +162,9 @@ def test_a_way_said_with_more_than_rooms_stays_one_goal(text: str) -> None:
     ],
 )  # fmt: skip
 def test_the_predictor_carries_them_out(
-    predictor: Predictor, world: str, text: str, meant: str, worlds: dict[str, State]
+    carries_out: Callable[[str, str, str], None], world: str, text: str, meant: str
 ) -> None:
-    result = predictor.run(text, worlds[world])
-    assert result.success, result.message
-    assert carried_out_as_meant(result, meant), describe_result(result)
+    carries_out(world, text, meant)
 
 
 @pytest.mark.xdist_group("default_model")

@@ -4,13 +4,15 @@ keywords: what batches forty to forty-three of everyday commands missed."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import pytest
 
 from draggn.language.normalize import normalize_text
 from draggn.language.rephrasing import without_wrappers
 from draggn.language.segmentation import segment_command
 from draggn.models.reading import corrector_for
-from draggn.pipeline import Predictor, carried_out_as_meant, describe_result
+from draggn.pipeline import Predictor
 from draggn.world import State
 
 
@@ -176,11 +178,9 @@ def test_keywords_are_read_only_where_they_stand(
     ],
 )  # fmt: skip
 def test_the_predictor_carries_them_out(
-    predictor: Predictor, world: str, text: str, meant: str, worlds: dict[str, State]
+    carries_out: Callable[[str, str, str], None], world: str, text: str, meant: str
 ) -> None:
-    result = predictor.run(text, worlds[world])
-    assert result.success, result.message
-    assert carried_out_as_meant(result, meant), describe_result(result)
+    carries_out(world, text, meant)
 
 
 @pytest.mark.xdist_group("default_model")

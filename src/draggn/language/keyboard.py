@@ -5,12 +5,13 @@ A finger that lands one key off types the key beside the one it meant: "wast" fo
 benchmark add types such slips (:func:`draggn.language.noise.typo`), and the spelling
 corrector reads them back (:mod:`draggn.language.spelling`): a word one edit from two
 keywords, "eest" from "east" and from "west", is the one it is a neighbouring key from.
-Only the keys beside a key on its own row count; a key above or below is a rarer slip.
+The map is the one the noise has always typed: the keys beside a key on its row, and for
+"a" the "q" above it; other keys above or below are rarer slips.
 """
 
 from __future__ import annotations
 
-#: each letter's neighbours on its row of a QWERTY keyboard
+#: each letter's neighbours on a QWERTY keyboard, mostly on its row
 NEIGHBOURS: dict[str, str] = {
     "a": "qs", "b": "vn", "c": "xv", "d": "sf", "e": "wr", "f": "dg", "g": "fh", "h": "gj",
     "i": "uo", "j": "hk", "k": "jl", "l": "k", "m": "n", "n": "bm", "o": "ip", "p": "o",

@@ -476,9 +476,8 @@ COURTESIES: tuple[str, ...] = (
     "then we're all done", "then we're done", "and we're done", "then you're all done",
     "all done",
     "ok", "okay", "great", "got it",
-    "and don't mess it up", "don't mess it up", "and don't mess this up", "don't mess this up",
-    "and don't screw it up", "don't screw it up",
-    "then you're off the clock", "and you're off the clock", "you're off the clock",
+    "don't mess it up", "don't mess this up", "don't screw it up",  # (with "and" as well)
+    "then you're off the clock", "you're off the clock",
 
     "when i get back", "when i'm back", "when i come back", "when i return",
     "by the time i'm back", "by the time i get back", "by the time i come back",

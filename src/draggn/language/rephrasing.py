@@ -253,18 +253,20 @@ _NO_STEPS = re.compile(
 _WAY_HERE = re.compile(r"(?<= )(?:up|down|over|back up|back down|back over) (?=here(?= ,| \.|$))")
 #: a command opened by the room it goes through: "go via the green room and then to the red
 #: one" is "go through ..." (after the room gone to, "go to red via green", "..., but go via
-#: red", it stays)
-_VIA_FIRST = re.compile(
-    r"(?<=^ )(?P<verb>go|head|walk|move|travel|proceed|run) (?:via(?= the )"
+#: red", it stays; with a comma after the room, "go via green , then red", :data:`_VIA_FIRST`
+#: makes it the route's first visit)
+_THROUGH_FIRST = re.compile(
+    r"(?<=^ )(?P<verb>go|head|walk|move|travel|proceed|run)"
+    rf" (?:via(?= the (?:{_COLORS}) room(?! ,))"
     # "over" as a German speaker's "über": "go over the red room in(to) the yellow room"
     rf"|over(?= the (?:{_COLORS}) room (?:in|into|to) the (?:{_COLORS}) room))"
 )
 #: "hold" where a movement ends is staying there, no holding of a thing: "step south twice
-#: and hold"
-_HOLD_THERE = re.compile(r"(?<= )(?:and |then |, )hold(?: still| position)?(?= ,| \.|$)")
-#: ... and "hold it" there too, where no block is named before it ("pick up the basket and
+#: and hold", and "hold it" too where no block is named before it ("pick up the basket and
 #: hold it" holds the basket)
-_HOLD_IT = re.compile(r"(?<= )(?:and |then |, )hold it(?: there)?(?= ,| \.|$)")
+_HOLD_THERE = re.compile(
+    r"(?<= )(?:and |then |, )hold(?: still| position|(?P<it> it(?: there)?))?(?= ,| \.|$)"
+)
 #: a route going on from where it got: "first go to red room , then from there go to green"
 _FROM_THERE = re.compile(r"(?<= )(?P<then>then|and then|next) from there(?= )")
 #: the room beside the robot's, said as a neighbour's house is: "bounce to the room next
@@ -1240,13 +1242,13 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _PASSIVE.sub(lambda m: f"take {m.group('block') or m.group('bare')}", text)
     text = registers.rules_said(text)
     text = _LAVA.sub(lambda m: f"avoid the {m['color'] or m['slept']} room", text)
-    text = _ROOM_DONE.sub("visit ", _VIA_FIRST.sub(r"\g<verb> through", text))
+    text = _ROOM_DONE.sub("visit ", _THROUGH_FIRST.sub(r"\g<verb> through", text))
     text = _FROM_THERE.sub(r"\g<then>", _WAY_HERE.sub("", text))
     text = _NO_STEPS.sub("", _BOTH_TO.sub(r"\g<last> ", _IT_GOES.sub(" ", text)))
     text = _AN_AND.sub("and ", text)
-    text = _HOLD_THERE.sub("and wait", text)
-    text = _HOLD_IT.sub(
-        lambda m: m.group(0) if _NAMES_A_BLOCK.search(text[: m.start()]) else "and wait", text
+    text = _HOLD_THERE.sub(
+        lambda m: m[0] if m["it"] and _NAMES_A_BLOCK.search(text[: m.start()]) else "and wait",
+        text,
     )
     text = _NEXT_DOOR.sub("the room next to this room", text)
     text = _FIND_IT.sub(lambda m: f"go to the room with {m.group('block')}", text)

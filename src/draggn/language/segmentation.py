@@ -176,12 +176,12 @@ def _as_visit(visit: list[str]) -> list[str]:
     """A visit as a segment: a way through one room alone is a visit of it ("then thru the
     yellow room" -> "then go to the yellow room"; the models read a pass through one room
     as a way to another); every other visit as it is."""
-    if _visited_room(visit) is not None or len(_room_colours(visit)) != 1:
+    colours = _room_colours(visit)
+    if len(colours) != 1 or _visited_room(visit) is not None:
         return visit
-    opening = 0
-    while opening < len(visit) and (visit[opening] in CONNECTIVES or visit[opening] in PUNCTUATION):
-        opening += 1
-    return [*visit[:opening], "go", "to", "the", _room_colours(visit)[0], "room"]
+    joining = (t in CONNECTIVES or t in PUNCTUATION for t in visit)
+    opening = next((i for i, joins in enumerate(joining) if not joins), len(visit))
+    return [*visit[:opening], "go", "to", "the", colours[0], "room"]
 
 
 def _listed_room(clause: list[str], first_visit: list[str]) -> bool:

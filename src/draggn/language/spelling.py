@@ -386,9 +386,10 @@ class SpellingCorrector:
         if not self.keep_english_words:
             return True
         typed_count = english_count(typed)
-        ratio: float = KEYWORD_RATIO if word in self.keywords else TYPO_RATIO
         if self._sense(word) == HEADING_SENSE:
-            ratio = HEADING_RATIO
+            ratio: float = HEADING_RATIO
+        else:
+            ratio = KEYWORD_RATIO if word in self.keywords else TYPO_RATIO
         return typed_count == 0 or english_count(word) >= ratio * typed_count
 
     def _texted(self, word: str, *, short: bool = False) -> str | None:
@@ -446,8 +447,10 @@ class SpellingCorrector:
             tied = [choice for choice in tied if _swapped(word, choice)]
         keywords = [choice for choice in tied if choice in self.keywords]
         if self._at_odds(keywords):  # "eest": a key beside w, so west; "est": a coin toss
+            if not self.keep_english_words:  # the corpus: as its models learnt it
+                return None
             keyed = [choice for choice in keywords if neighbouring_key_slip(word, choice)]
-            if not keyed or self._at_odds(keyed) or not self.keep_english_words:
+            if not keyed or self._at_odds(keyed):
                 return None
             tied = keyed
         return min(tied, key=lambda choice: (choice not in self.keywords, self._rank[choice]))

@@ -323,7 +323,8 @@ def understand(
         grounded, rooms_read = _with_stated_rooms(grounded, model.config.goal_confidence_scale)
         grounded, kept_out = _with_kept_out(grounded, item.reading.tokens)
         grounded, also = _with_more_kept_out(grounded, item.also_kept_out)
-        kept_out = [c for c in kept_out if c.typed not in {a.typed for a in also}] + also
+        said_again = {c.typed for c in also}  # the last reading of a segment is reported
+        kept_out = [c for c in kept_out if c.typed not in said_again] + also
         restated = {c.typed for c in kept_out}  # the last reading of a segment is reported
         counted += [c for c in rooms_read if c.typed not in restated] + kept_out
         problem = next((p for p in map(_movement_problem, grounded) if p), None)
