@@ -145,6 +145,10 @@ def test_a_way_said_with_more_than_rooms_stays_one_goal(text: str) -> None:
         ("classic", "Swing by the red room, then the green room, then you're off the clock.",
          "ltl:F (red & F green)"),
         ("classic", "tidy up: basket to the green room", "goal:blockInRoom block0 room1"),
+        # slips of a known word before "up" or "down" are no verb the robot lacks
+        ("classic", "one sep down", "actions:south"),
+        ("classic", "them up", "actions:north"),
+        ("classic", "and com down once", "actions:south"),
         ("five", "Backpack and basket, both to magenta room please",
          "goal:blockInRoom block3 room4 blockInRoom block0 room4"),
         ("five", "take the backpack and the basket to magenta room",

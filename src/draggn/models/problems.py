@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import re
 from collections.abc import Sequence
-from itertools import pairwise
 
 from draggn.grounding.cells import cell_problem
 from draggn.grounding.conditions import check_condition
@@ -510,6 +509,9 @@ def _unknown_words_problem(reading: Reading, vocabulary: Vocabulary) -> str | No
 #: margarita", "make the chair float *up* to the ceiling"); "left", "south" after a word
 #: are other things ("my son left his basket", "due south")
 _PARTICLES = frozenset({"up", "down"})
+#: the shortest unknown word taken for a verb before its particle: shorter ones are likelier
+#: slips ("com down", "sep down")
+_SHORTEST_VERB = 4
 #: words of English before a direction that are no verb the robot lacks: its own verbs and
 #: ways of going, the wrappers of a request, counts
 _NO_STRANGE_VERB = (
@@ -529,9 +531,14 @@ def particle_problem(words: Sequence[str], vocabulary: Vocabulary) -> str | None
     particle, no way to go ("shake up a margarita for table four", "make the chair float up
     to the ceiling", "take this luggage up to the fifth floor"). Read without the word, the
     direction alone was a movement the command never asked for. (Where the command also has a
-    goal, "tidy up: bag to the green room", the particle asks for nothing.)"""
-    for word, following in pairwise(words):
+    goal, "tidy up: bag to the green room", the particle asks for nothing.) Slips of a known
+    word are no verb: a short word or a pronoun ("them up", "and com down once", the
+    robustness benchmark's typos of "then" and "come"), or what a count counts ("one sep
+    down")."""
+    for counted, word, following in zip(["", *words], words, words[1:], strict=False):
         if following not in _PARTICLES or word in vocabulary or word in _NO_STRANGE_VERB:
+            continue
+        if len(word) < _SHORTEST_VERB or word in lx.PRONOUNS or counted.isdigit():
             continue
         if word.isalpha() and english_count(word):
             return (
