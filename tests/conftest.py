@@ -88,3 +88,18 @@ def carries_out(predictor: Predictor, worlds: dict[str, State]) -> Callable[[str
         assert carried_out_as_meant(result, meant), describe_result(result)
 
     return check
+
+
+@pytest.fixture()
+def refuses(predictor: Predictor, worlds: dict[str, State]) -> Callable[[str, str, str], None]:
+    """Asserts that the default predictor refuses ``text`` in the world named ``world``
+    without moving the robot (its trace holds the starting state only), and that its
+    message says ``said``: a refusal should tell the user why."""
+
+    def check(world: str, text: str, said: str) -> None:
+        result = predictor.run(text, worlds[world])
+        assert not result.success, describe_result(result)
+        assert len(result.trace) == 1, describe_result(result)
+        assert result.message is not None and said in result.message, describe_result(result)
+
+    return check

@@ -4,6 +4,7 @@ ordinal lists, opposite ways, and a colour said after a room: each read as what 
 from __future__ import annotations
 
 import random
+from collections.abc import Callable
 
 import pytest
 from hypothesis import given, settings
@@ -139,8 +140,6 @@ def test_the_predictor_reads_places_codes_and_forms(
     ],
 )
 def test_places_that_are_none_or_open_do_not_move_the_robot(
-    predictor: Predictor, world: str, text: str, said: str, worlds: dict[str, State]
+    refuses: Callable[[str, str, str], None], world: str, text: str, said: str
 ) -> None:
-    result = predictor.run(text, worlds[world])
-    assert not result.success and len(result.trace) == 1
-    assert said in (result.message or "")
+    refuses(world, text, said)

@@ -220,8 +220,6 @@ def test_the_rooms_a_keep_out_lists_after_its_first(text: str, listed: list[str]
     ],
 )
 def test_what_the_robot_cannot_know_it_refuses_and_says(
-    predictor: Predictor, text: str, said: str, worlds: dict[str, State]
+    refuses: Callable[[str, str, str], None], text: str, said: str
 ) -> None:
-    result = predictor.run(text, worlds["five"] if "ba" in text else worlds["four"])
-    assert not result.success and len(result.trace) == 1
-    assert said in result.message
+    refuses("five" if "ba" in text else "four", text, said)

@@ -4,6 +4,8 @@ one that does not hold with nothing else asked, never moves the robot."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import pytest
 
 from draggn.grounding.conditions import check_condition
@@ -96,8 +98,6 @@ def test_the_request_whose_condition_holds_is_carried_out(
     ],
 )  # fmt: skip
 def test_a_condition_not_holding_or_not_checked_does_not_move_the_robot(
-    predictor: Predictor, world: str, text: str, said: str, worlds: dict[str, State]
+    refuses: Callable[[str, str, str], None], world: str, text: str, said: str
 ) -> None:
-    result = predictor.run(text, worlds[world])
-    assert not result.success and len(result.trace) == 1
-    assert said in (result.message or "")
+    refuses(world, text, said)

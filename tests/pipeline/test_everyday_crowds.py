@@ -5,6 +5,8 @@ what to do, which must not move the robot."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import pytest
 
 from draggn.grounding.identifiers import as_requests
@@ -240,11 +242,9 @@ def test_a_shade_or_place_of_two_meanings_is_asked_about(
     ],
 )
 def test_a_sentence_saying_what_is_does_not_move_the_robot(
-    predictor: Predictor, world: str, text: str, worlds: dict[str, State]
+    refuses: Callable[[str, str, str], None], world: str, text: str
 ) -> None:
-    result = predictor.run(text, worlds[world])
-    assert not result.success and len(result.trace) == 1
-    assert "says what is" in (result.message or "")
+    refuses(world, text, "says what is")
 
 
 def test_a_description_then_a_request_is_carried_out(
@@ -634,8 +634,6 @@ def test_orders_said_as_lists_or_with_before_hold_on_the_run(
     ],
 )
 def test_a_block_or_room_not_there_or_a_way_not_open_does_not_move_the_robot(
-    predictor: Predictor, world: str, text: str, said: str, worlds: dict[str, State]
+    refuses: Callable[[str, str, str], None], world: str, text: str, said: str
 ) -> None:
-    result = predictor.run(text, worlds[world])
-    assert not result.success and len(result.trace) == 1
-    assert said in (result.message or "")
+    refuses(world, text, said)

@@ -4,6 +4,8 @@ robot cannot do, and requests wrapped in a story."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import pytest
 
 from draggn.pipeline import Predictor
@@ -67,11 +69,9 @@ def test_a_name_the_world_lacks_is_not_guessed(predictor: Predictor) -> None:
     ],
 )
 def test_what_the_robot_cannot_do_is_refused(
-    predictor: Predictor, world: str, text: str, worlds: dict[str, State]
+    refuses: Callable[[str, str, str], None], world: str, text: str
 ) -> None:
-    result = predictor.run(text, worlds[world])
-    assert not result.success and len(result.trace) == 1
-    assert "cannot do" in (result.message or "")
+    refuses(world, text, "cannot do")
 
 
 @pytest.mark.parametrize(

@@ -3,6 +3,8 @@ questions that are no command, and movements whose words speak of a room."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import pytest
 
 from draggn.constants import Outcome
@@ -59,10 +61,8 @@ def test_a_block_kept_out_of_a_room_it_must_cross_is_not_moved(predictor: Predic
         "how many rooms are there?",
     ],
 )
-def test_a_question_is_no_command(predictor: Predictor, text: str) -> None:
-    result = predictor.run(text, classic_state())
-    assert not result.success and len(result.trace) == 1
-    assert "is a question" in (result.message or "")
+def test_a_question_is_no_command(refuses: Callable[[str, str, str], None], text: str) -> None:
+    refuses("classic", text, "is a question")
 
 
 @pytest.mark.parametrize(

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import random
+from collections.abc import Callable
 
 import pytest
 from hypothesis import given
@@ -17,7 +18,7 @@ from draggn.grounding.positions import (
     unresolved_places,
 )
 from draggn.language.lexicon import SIDE_WORDS
-from draggn.world import State, classic_state
+from draggn.world import State
 from draggn.world.generate import random_world
 
 
@@ -237,10 +238,14 @@ def test_rooms_across_a_corner_share_no_wall_and_are_symmetric(seed: int, n_room
 
 
 @pytest.mark.xdist_group("default_model")
-def test_the_predictor_refuses_a_room_beside_no_one_room(predictor) -> None:
-    result = predictor.run("go to the room above the red room", classic_state())
-    assert not result.success and len(result.trace) == 1
-    assert "'the room above the red room' is no one room here" in (result.message or "")
+def test_the_predictor_refuses_a_room_beside_no_one_room(
+    refuses: Callable[[str, str, str], None],
+) -> None:
+    refuses(
+        "classic",
+        "go to the room above the red room",
+        "'the room above the red room' is no one room here",
+    )
 
 
 @pytest.mark.parametrize(

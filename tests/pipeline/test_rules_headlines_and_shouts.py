@@ -3,6 +3,8 @@ read for the errand in it, and real words kept from being read as keywords."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -284,8 +286,6 @@ def test_the_predictor_takes_the_steps_said(
     ],
 )  # fmt: skip
 def test_what_is_unnamed_or_impossible_does_not_move_the_robot(
-    predictor: Predictor, world: str, text: str, said: str, worlds: dict[str, State]
+    refuses: Callable[[str, str, str], None], world: str, text: str, said: str
 ) -> None:
-    result = predictor.run(text, worlds[world])
-    assert not result.success and len(result.trace) == 1
-    assert said in (result.message or "")
+    refuses(world, text, said)

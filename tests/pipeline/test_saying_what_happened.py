@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import itertools
 import json
+from collections.abc import Callable
 
 import pytest
 from hypothesis import given
@@ -526,13 +527,13 @@ def test_rooms_the_words_do_not_order_are_the_models(text: str) -> None:
         ("put the blue backpack in the red room", "block3"),
     ],
 )
-def test_a_shape_called_by_its_own_name_is_that_shape(predictor, text, moved) -> None:
-    world = load_world("examples/layouts/five_rooms.json")
-    result = predictor.run(text, world)
+def test_a_shape_called_by_its_own_name_is_that_shape(
+    predictor, refuses: Callable[[str, str, str], None], worlds: dict[str, State], text, moved
+) -> None:
     if moved is None:
-        assert not result.success and len(result.trace) == 1, describe_result(result)
-        assert "there is no" in (result.message or "")
+        refuses("five", text, "there is no")
         return
+    result = predictor.run(text, worlds["five"])
     assert result.success, describe_result(result)
     assert result.grounded_goal == f"blockInRoom {moved} room0"
 

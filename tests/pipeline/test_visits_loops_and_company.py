@@ -13,7 +13,6 @@ from draggn.language.rephrasing import without_wrappers
 from draggn.language.segmentation import segment_command
 from draggn.models.reading import corrector_for
 from draggn.pipeline import Predictor
-from draggn.world import State
 
 
 @pytest.mark.parametrize("verb", ["visit", "go to", "head to", "walk into", "check"])
@@ -196,8 +195,6 @@ def test_the_predictor_carries_them_out(
     ],
 )
 def test_loops_without_an_end_are_refused_and_say_why(
-    predictor: Predictor, text: str, said: str, worlds: dict[str, State]
+    refuses: Callable[[str, str, str], None], text: str, said: str
 ) -> None:
-    result = predictor.run(text, worlds["classic"])
-    assert not result.success and len(result.trace) == 1
-    assert said in result.message
+    refuses("classic", text, said)

@@ -21,6 +21,7 @@ from draggn.language.lexicon import (
     AVOID,
     COLOR_NAMES,
     DETERMINERS,
+    HEADING,
     INTO,
     KEEP_OUT_WORDS,
     OBJECT_NAMES,
@@ -236,6 +237,49 @@ def more_rooms_kept_out(tokens: Sequence[str]) -> tuple[int, int, tuple[Color, .
             return None
         return start, end, tuple(colours[1:])
     return None
+
+
+def only_kept_out(tokens: Sequence[str]) -> tuple[Color, ...]:
+    """The rooms a command keeps out of, where it names no other room and no way to go:
+    "avoid green room , then avoid red room", "stay out of the yellow and the red room"; empty
+    where any room is named outside a keep-out list ("avoid the yellow room and go into the
+    red room") or a way is ("avoid red and go up 2 steps")."""
+    words = list(tokens)
+    if any(word in HEADING for word in words):
+        return ()
+    text = " ".join(words)
+    cues = {len(text[: cue.end()].split()) - 1 for cue in _KEEP_OUT.finditer(text)}
+    kept: list[Color] = []
+    cue: int | None = None  # the keep-out word whose first room is still to come
+    listing = False  # within the list of rooms a keep-out word named
+    for index, word in enumerate(words):
+        if index in cues:
+            cue, listing = index, False
+            continue
+        named = COLOR_NAMES.get(word)
+        if named is None and word not in ("room", "rooms"):
+            # a word that lists no room ends a list ("avoid blue | to reach green")
+            listing = listing and word in _LISTING
+            continue
+        if not listing and (cue is None or index - cue > 5):
+            return ()  # a room named to go to, or one with no colour ("the room with ...")
+        kept += [color for color in named or () if color not in kept]
+        cue, listing = None, True
+    return tuple(kept)
+
+
+def reached_and_kept_out(tokens: Sequence[str]) -> Color | None:
+    """The one room a command both names to go to and keeps out of ("taxi to red , remain
+    clear of red"); None where it names another room, or the room only once, or keeps to
+    it ("go to the red room and never leave it")."""
+    kept = kept_out_colors(tokens)
+    named = [COLOR_NAMES[word] for word in tokens if word in COLOR_NAMES]
+    if len(kept) != 1 or len(named) < 2 or any(colors != kept for colors in named):
+        return None
+    if {"leave", "leaving", "exit", "exiting", "until"}.intersection(tokens):
+        return None
+    (color,) = kept
+    return color
 
 
 def kept_out_colors(tokens: Sequence[str]) -> frozenset[Color]:

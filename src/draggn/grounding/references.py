@@ -92,8 +92,9 @@ _CONTENTS = [
 
 #: the one-word verbs that move a block ("push", "take", ...), as a regular alternation
 _CARRY_VERB = "|".join(w for w, _ in CARRY if " " not in w)
-#: verbs that bring a block to someone: the carrying ones, and "get me the basket"
-_BRING_VERB = f"{_CARRY_VERB}|get|grab"
+#: verbs that bring a block to someone: the carrying ones, "get me the basket", and the ones
+#: the models have no word for ("deliver the chair and the basket to the blue room")
+_BRING_VERB = f"{_CARRY_VERB}|get|grab|deliver|fetch|haul|shift|send|transport|relocate|wheel"
 #: a block brought "here" or to "me": to the room the robot stands in ("bring the basket
 #: over here", "bring me the basket", "take the basket to me")
 _HERE = [
@@ -150,7 +151,7 @@ _HOLDING = [
 #: the bag" (to the room the other stands in)
 _TO_ANOTHER_BLOCK = re.compile(
     rf"\b(?P<verb>{_BRING_VERB}|put|place|move|push|shove|set) (?P<moved>{_BLOCK}) (?:over )?"
-    r"(?P<to>to|next to|beside|by|near|alongside|up against|against|over by) "
+    r"(?P<to>to|next to|beside|by|near|alongside|up against|against|over by|in with|in beside) "
     rf"(?P<object>{_BLOCK})(?= ,| \.| and| then|$)"
 )
 #: the rooms a block is not in, and perhaps not the robot's either: "the room where the basket

@@ -168,7 +168,7 @@ REGIONAL_ENGLISH: dict[str, str] = {
     "oughta": "ought to", "gotta": "got to", "gonna": "going to", "wanna": "want to",
     "och": "", "y'all": "", "yall": "", "darlin": "", "lah": "", "leh": "", "lor": "",
     "innit": "", "bruv": "", "guv": "", "wi": "with", "yersel": "yourself",
-    "bide": "stay",
+    "bide": "stay", "hor": "", "meh": "", "sia": "", "liao": "", "oya": "",
 }  # fmt: skip
 
 
@@ -413,6 +413,7 @@ GOING_VERBS: frozenset[str] = frozenset(
         "creep", "roam", "trek", "journey", "pootle", "toddle", "waddle", "bolt", "scuttle",
         "hike", "navigate", "relocate", "advance", "went", "gone", "goes", "walked", "finish",
         "hit", "tp", "teleport", "warp", "popping", "scooting", "hopping", "zipping",
+        "taxi", "land", "tour", "downclimb", "abseil", "rappel",
         "nipping", "dashing", "strolling", "wandering", "heads", "shred", "paddle", "skate",
         "surf", "bounce", "sink", "drift", "flow", "bear",
     }
@@ -468,6 +469,7 @@ COURTESIES: tuple[str, ...] = (
     "i'd appreciate it", "i would appreciate it", "i'd appreciate that", "much appreciated",
     "when you get a chance", "when you get the chance", "when you have a moment",
     "when you can", "if you can", "if you could", "if possible", "if you don't mind",
+    "i am coming", "i'm coming", "i am on my way", "i'm on my way",
     "if that's ok", "if that's okay", "that's all i ask", "that is all", "that's all",
     "if it is not too much trouble", "if it's not too much trouble",
     "if it isn't too much trouble", "if it's no trouble", "if you would",
@@ -1168,6 +1170,13 @@ SAYINGS: dict[str, str] = {
     "until i call you": "", "until i call": "",
     # "... and stop right there": the place reached, no way right
     "right there": "there", "right here": "here", "and that's it": "", "and thats it": "",
+    # a Nigerian's hurry ("oya, move south sharp sharp"); a route's last stop, as a timetable
+    # or a parcel's tracking says it; "round by" a room, as a walker goes by it
+    "sharp sharp": "", "quick quick": "", "final destination": "go to",
+    "final stop": "go to", "last stop": "go to", "in transit via": "go through",
+    "round by": "through", "around by": "through", "round through": "through",
+    "let's see you": "", "lets see you": "", "and action": "", "ok and action": "",
+    "top out in": "finish in", "top out at": "finish in",
 }  # fmt: skip
 #: sayings that sound like going somewhere but ask for nothing the robot does: the robot
 #: says so rather than reading a way or a room in them ("paint the town red" is no red room)

@@ -77,6 +77,12 @@ _TOLD_AFTER = re.compile(
     rf"|(?:the|my|our) [a-z]+'s(?! (?:room|{phrase_alternation(lx.SHAPE_NAMES)})\b))"
     r" [^,.]*?(?= ,| \.|$)"
 )
+#: ... or what was just done there, which asks nothing of the robot: ", just hosed it down",
+#: ", i mopped it up" (a word of the past, and "it" or "them" with its particle)
+_JUST_DONE = re.compile(
+    r" , (?:(?:i|we|they|someone|he|she) )?(?:just |only )?[a-z]+ed (?:it|them|that)"
+    r"(?: down| up| out| off| over)?(?= ,| \.|$)"
+)
 #: where the robot ends up, said after a movement that says it already: "move seven steps
 #: west , so that you end up against the wall" (after "move the basket", it is the goal)
 _SO_THAT_YOU = re.compile(r"(?: ,)? so (?:that )?(?:you|it)\b[^,.]*?(?= ,| \.|$)")
@@ -265,9 +271,27 @@ _THROUGH_FIRST = re.compile(
 #: and hold", and "hold it" too where no block is named before it ("pick up the basket and
 #: hold it" holds the basket)
 _HOLD_THERE = re.compile(
-    r"(?<= )(?:and |then |, )hold(?: still| position|(?P<it> it(?: there)?))?(?= ,| \.|$)"
+    r"(?<= )(?:and |then |, )(?:hold(?: still| short| steady| fast| your position| position"
+    r"|(?P<it> it))?(?: there| here)?(?: on arrival)?|hit your marks?(?: there)?)(?= ,| \.|$)"
 )
 #: a route going on from where it got: "first go to red room , then from there go to green"
+#: "stay for the yellow room", as Nigerian English says "stay in": where to wait
+_STAY_FOR = re.compile(
+    rf"(?<= )(?P<verb>stay|wait|remain) for (?P<room>(?:the )?(?:{_COLORS})(?: room)?)"
+    r"(?= ,| \.| and| then|$)"  # not "wait for the red room to be cleaned"
+)
+#: where something is to end, said of the robot's run: "end the scene in yellow", "finish the
+#: tour in the green room" (the run is the robot's)
+_END_THE_RUN = re.compile(
+    r"(?<= )(?:end|finish|wrap up|wrap) (?:the|this|our|your) (?:scene|shot|take|day|tour|run"
+    r"|trip|route|session|lesson|show|walk|round)(?= (?:in|at|inside)\b)"
+)
+#: a room crossed is a room gone through: "cross red , then land in yellow"
+_CROSS = re.compile(rf"(?<= )(?:cross|traverse)(?: over| through)? (?=(?:the )?(?:{_COLORS})\b)")
+#: ... and "go and stay in the yellow room" is going there
+_GO_AND_STAY = re.compile(
+    rf"(?<= )(?:go|come|head) and (?:stay|wait|remain) (?:in|at) (?=(?:the )?(?:{_COLORS})\b)"
+)
 _FROM_THERE = re.compile(r"(?<= )(?P<then>then|and then|next) from there(?= )")
 #: the room beside the robot's, said as a neighbour's house is: "bounce to the room next
 #: door" (which one, where there are several, the robot asks)
@@ -694,11 +718,12 @@ _GOES_WITH_YOU = re.compile(
 #: too", "go to the red room . put the basket in the red room")
 _GO_THEN_PUT_THERE = re.compile(
     rf"(?<= )(?:go|head|walk|move|proceed|{phrase_alternation(lx.GOING_VERBS)})"
-    rf" (?P<where>(?:to|into) (?:the )?(?P<color>{_COLORS})"
-    r"(?: room)?)(?: ,| \.)? (?:and |then |and then |, then )?(?:also )?(?:put|leave|drop|place"
-    r"|bring|move"
+    rf" (?P<where>(?:to|into|in) (?:the )?(?P<color>{_COLORS})"
+    r"(?: room)?)(?: ,| \.)? (?:and |then |and then |, then )?(?:also )?"
+    r"(?:(?:i|we|you)(?:'ll| will) )?(?:put|leave|drop|place"
+    r"|bring|move|push|carry|drag|shove|wheel"
     rf"|take|get) (?P<block>{_A_BLOCK}) (?:(?:in )?there|(?:in|into|to|inside) (?:the )?"
-    r"(?P=color)(?: room)?)(?: (?:too|to|as well|also))?(?= ,| \.|$)"
+    r"(?P=color)(?: room)?)(?: (?:too|to|as well|also))?(?= ,| \.| as a\b| for\b|$)"
 )
 #: a block let be somewhere is put there: "... and let the red basket settle there with you"
 _LET_IT_BE_THERE = re.compile(
@@ -1163,12 +1188,22 @@ def _without_emphasis(words: list[str]) -> list[str]:
     return kept
 
 
+def _keeps_out(aside: Sequence[str]) -> bool:
+    """Whether a clause set aside keeps out of a way: a way through ("don't go through the
+    red room"), or going in ("don't go in the yellow room", "dont walk inside green"; "not in
+    the yellow room , in the green room" is only the room set aside)."""
+    if _A_WAY_THROUGH.intersection(aside):
+        return True
+    going = {"go", "walk", "step", "move", "head", "get", *lx.GOING_VERBS}
+    return bool(going.intersection(aside)) and bool({"in", "inside"}.intersection(aside))
+
+
 def _set_aside(text: str) -> str:
     """``text`` without a leading clause that sets a room or way aside for the one meant
     (:data:`_SET_ASIDE`), when what follows says where to go and the clause keeps out of no
     way through."""
     match = _SET_ASIDE.match(text)
-    if match is None or _A_WAY_THROUGH.intersection(match.group("aside").split()):
+    if match is None or _keeps_out(match.group("aside").split()):
         return text
     rest = re.sub(r"^ (?:just |but |instead )+", " ", text[match.end() :])
     if _THE_OTHER.search(rest):  # what was set aside says which is "the other"
@@ -1251,6 +1286,10 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
         text,
     )
     text = _NEXT_DOOR.sub("the room next to this room", text)
+    text = _STAY_FOR.sub(lambda m: f"{m['verb']} in {m['room']}", text)
+    text = _GO_AND_STAY.sub("go to ", text)
+    text = _END_THE_RUN.sub("finish", text)
+    text = _CROSS.sub("go through ", text)
     text = _FIND_IT.sub(lambda m: f"go to the room with {m.group('block')}", text)
     text = _SKIPPED.sub(lambda m: f"avoid the {m.group('color') or m.group('named')} room", text)
     left_be = _LEAVE_BE.sub("", text)
@@ -1292,7 +1331,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _in_english_order(text)
     text = _STAY_WITH.sub("wait there", _THERE_WITH.sub("", text))
     text = _PURPOSE.sub("", text)
-    text = _after_where(_SO_THAT_YOU, _after_where(_TOLD_AFTER, text))
+    text = _after_where(_SO_THAT_YOU, _after_where(_TOLD_AFTER, _after_where(_JUST_DONE, text)))
     text = steps_said.without_manner_and_end(text)
     text = _VIA_FIRST.sub("go to ", _SAYINGS.sub(lambda m: lx.SAYINGS[m.group(0)], text))
     text = _BUT_FIRST.sub(

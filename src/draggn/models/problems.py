@@ -14,9 +14,11 @@ from __future__ import annotations
 import re
 from collections.abc import Sequence
 
+from draggn.constants import Color
 from draggn.grounding.cells import cell_problem
 from draggn.grounding.conditions import check_condition
 from draggn.grounding.facing import turn_problem
+from draggn.grounding.mentions import only_kept_out, reached_and_kept_out
 from draggn.grounding.positions import room_named
 from draggn.language import lexicon as lx
 from draggn.language.anchors import STEP_NOUN_FORMS, STEP_WORDS
@@ -55,6 +57,8 @@ def command_problem(
         or _unknown_words_problem(reading, vocabulary)
         or _mostly_unknown_problem(reading)
         or _two_rooms_at_once_problem(reading)
+        or _only_kept_out_problem(reading)
+        or _reached_and_kept_out_problem(reading)
         or _unnamed_room_problem(reading, state)
         or _two_coloured_room_problem(reading)
     )
@@ -458,6 +462,37 @@ _IN_AND_OUT = re.compile(
     rf"(?P<shape>{_BLOCK_NOUNS}) (?:in|into|to|inside) (?:the )?(?P<room>[a-z]+)(?: room)?,?"
     r" (?:and|but) (?:also )?keep (?:it|them) out of (?:the )?(?P=room)\b"
 )
+
+
+def _only_kept_out_problem(reading: Reading) -> str | None:
+    """A command that only keeps out of rooms ("1) avoid green room 2) avoid red room")
+    asks for nothing to be done; a model reads one of them as the room to reach."""
+    kept = only_kept_out(reading.read_words)
+    if not kept:
+        return None
+    rooms = " and the ".join(f"{color.value}" for color in kept)
+    return (
+        f"not sure where to go: '{' '.join(reading.read_words)}' only says to keep out of the "
+        f"{rooms} room{'s' if len(kept) > 1 else ''}; say where to go too (e.g. 'go to the "
+        f"{_another(kept).value} room but avoid the {kept[0].value} room')"
+    )
+
+
+def _reached_and_kept_out_problem(reading: Reading) -> str | None:
+    """One room to go to and to keep out of: whatever the robot did would go against one."""
+    color = reached_and_kept_out(reading.read_words)
+    if color is None:
+        return None
+    return (
+        f"not sure what to do: '{' '.join(reading.read_words)}' asks both to go to the "
+        f"{color.value} room and to keep out of it; say which"
+    )
+
+
+def _another(kept: Sequence[Color]) -> Color:
+    """A colour for an example room that is not one of ``kept``."""
+    return next(color for color in (Color.RED, Color.GREEN, Color.BLUE, Color.YELLOW)
+                if color not in kept)  # fmt: skip
 
 
 def _moved_and_not_problem(text: str) -> str | None:

@@ -38,6 +38,7 @@ from draggn.grounding.doors import resolve_doors
 from draggn.grounding.every_block import miscount_problem, resolve_every_block
 from draggn.grounding.facing import resolve_facing
 from draggn.grounding.identifiers import resolve_identifiers
+from draggn.grounding.leaving import resolve_leaving
 from draggn.grounding.mentions import (
     describe_block,
     kept_out_colors,
@@ -171,8 +172,9 @@ def read_command(model: GroundingModel, text: str, state: State | None = None) -
     words, measured = resolve_distances(words, state)
     words, placed = resolve_positions(words, state)
     words, held = resolve_holding(words, state)
+    words, left = resolve_leaving(words, state)
     words, every = resolve_every_block(words, state)
-    rewrites = [*named, *here, *faced, *doors, *measured, *placed, *held, *every]
+    rewrites = [*named, *here, *faced, *doors, *measured, *placed, *held, *left, *every]
     if rewrites:
         reading = rewritten(reading, words, model.vocabulary, rewrites)
     tokens, rewrites = resolve_references(reading.tokens, state)
