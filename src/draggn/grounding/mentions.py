@@ -11,6 +11,7 @@ every block, and the Grounding Module reports an ambiguity if that is more than 
 
 from __future__ import annotations
 
+import itertools
 import re
 from collections.abc import Container, Sequence
 
@@ -197,6 +198,15 @@ _KEEP_OUT = re.compile(
 )
 
 
+#: what joins a keep-out clause to the rest of a command
+_JOINING = frozenset({",", ".", "and", "but", "while", "then", ";"})
+#: a way through a room, in a route
+_WAY_THROUGH = frozenset({"via", "through", "thru"})
+#: phrases after a keep-out that only stress it
+_KEEP_OUT_FILLERS = (
+    ("at", "all"), ("the", "whole", "time"), ("the", "whole", "way"), ("on", "the", "way"),
+    ("whatever", "you", "do"), ("either",),
+)  # fmt: skip
 #: the words that list one more room kept out of after the first: "avoid the yellow room *and
 #: the* magenta room", "stay away from green *and from* yellow", "*or* the green room"
 _LISTING = frozenset({"and", "or", "nor", ",", "the", "room", "rooms", "from", "either", "both"})
@@ -266,6 +276,59 @@ def only_kept_out(tokens: Sequence[str]) -> tuple[Color, ...]:
         kept += [color for color in named or () if color not in kept]
         cue, listing = None, True
     return tuple(kept)
+
+
+def route_kept_out(tokens: Sequence[str]) -> tuple[int, int, tuple[Color, ...]] | None:
+    """Where a route through a room keeps out of another: ``(start, end, colours)``,
+    ``tokens[start:end]`` the keep-out clause with the word joining it ("go to red via
+    yellow |, and don't go in green at all|") and the rooms it keeps out of. No unit says a
+    way through one room and not another, and the models read one of the two; taken off,
+    the rest is a route the models read, and every goal keeps out of the rooms after
+    grounding. None where the command has no way through ("via", "through", "thru", "by way
+    of") or names fewer than two rooms besides the clause, or one of them is kept out of."""
+    words = list(tokens)
+    text = " ".join(words)
+    cue = _KEEP_OUT.search(text)
+    if cue is None:
+        return None
+    first = len(text[: cue.start()].split())
+    end, kept, seen = first, [], False
+    for index in range(len(text[: cue.end()].split()), len(words)):
+        word = words[index]
+        named = COLOR_NAMES.get(word)
+        if named is not None:
+            if len(named) != 1:
+                return None
+            kept += [color for color in named if color not in kept]
+            end, seen = index + 1, True
+        elif word in ("room", "rooms") and seen:
+            end = index + 1
+        elif (seen and word not in _LISTING) or index - first > 6:
+            break
+    if not kept:
+        return None
+    end += _trailing_filler(words[end:])
+    start = first
+    while start > 0 and words[start - 1] in _JOINING:
+        start -= 1
+    if start == 0:  # the clause first: "avoiding green , go to red via yellow"
+        end += sum(1 for _ in itertools.takewhile(lambda w: w in _JOINING, words[end:]))
+    rest = [*words[:start], *words[end:]]
+    route = [c for word in rest for c in COLOR_NAMES.get(word, ())]
+    if not _WAY_THROUGH.intersection(rest) and "by way of" not in " ".join(rest):
+        return None
+    if len(set(route)) < 2 or set(route) & set(kept):
+        return None
+    return start, end, tuple(kept)
+
+
+def _trailing_filler(words: Sequence[str]) -> int:
+    """How many of ``words`` open with a phrase that only stresses a keep-out ("at all",
+    "the whole time")."""
+    for filler in _KEEP_OUT_FILLERS:
+        if tuple(words[: len(filler)]) == filler:
+            return len(filler)
+    return 0
 
 
 def reached_and_kept_out(tokens: Sequence[str]) -> Color | None:

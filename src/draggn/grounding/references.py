@@ -128,6 +128,9 @@ _THIS_ROOM = re.compile(
     r"\b(?:this|the current) room\b"
     r"|\b(?:the|whichever|whatever) room (?:you are|you're)(?: standing| now)? in\b"
     r"|\bthe room (?:where you are|where you're standing)\b"
+    # ... and by the robot in it: "the room of the robot", "the room that contains the robot"
+    r"|\bthe (?:room of (?:the robot|you)|robot's room|room (?:that|which) (?:currently |now )?"
+    r"(?:contains|has|holds) (?:the robot|you))\b"
     r"|(?<=to )(?:the |your )?(?:re)?spawn(?: point| room)?\b"
 )
 #: a place named by a block without the word "room": "put the backpack where the basket is"
@@ -529,6 +532,23 @@ def _puts_it_there(match: re.Match[str]) -> bool:
     block, with nothing after it ("put the block in the green room"), not where it stands."""
     before, after = match.string[: match.start()].split(), match.string[match.end() :].split()
     return bool(before) and before[-1] in _PUTTING and (not after or after[0] in (",", "."))
+
+
+#: a room described by a clause ("the room that rhymes with seen", "the room of envy"):
+#: what is left of one once every description this reader resolves is a colour
+_ROOM_CLAUSE = re.compile(r"\bthe (?:room|1|one) (?:that|which|whose|where|of)\b[^,.]*")
+
+
+def unresolved_room_clauses(tokens: Sequence[str]) -> tuple[str, ...]:
+    """The rooms of ``tokens`` (a command as the model reads it, references resolved)
+    described by a clause that names no colour: no description this reader knows made a
+    colour of it ("the room that rhymes with seen" is "the room that with" to the model),
+    so whichever room the model picked would be a guess."""
+    return tuple(
+        match.group(0).strip()
+        for match in _ROOM_CLAUSE.finditer(" ".join(tokens))
+        if not any(word in COLOR_NAMES for word in match.group(0).split())
+    )
 
 
 def absent_blocks(words: Sequence[str], state: State) -> tuple[str, ...]:

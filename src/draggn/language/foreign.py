@@ -43,6 +43,9 @@ _NOT_THERE = re.compile(
 )
 #: "X no heya" (Japanese: X's room, the X room)
 _ROOM_OF = re.compile(r"\b(?P<color>[a-z]+) no heya\b")
+#: Tagalog's "i-" before an English verb ("i-push mo yung chair"), parted from it by the
+#: normaliser: no "I" who pushes
+_TAGALOG_VERB = re.compile(r"\bi (?=(?:push|move|take|bring|put|drag|carry)\b)")
 _GO_THERE = re.compile(
     r"\b(?P<place>[a-z]+(?: room| kamre| kamra)?) (?:mein|me) (?:jao|jaao|jaiye|chalo)\b"
 )
@@ -64,6 +67,7 @@ def in_english(tokens: Sequence[str]) -> tuple[list[str], list[Correction]]:
     text = _NOT_THERE.sub(lambda m: f"never enter {m.group('place')} ,", text)
     text = _GO_THERE.sub(lambda m: f"go to {m.group('place')}", text)
     text = _ROOM_OF.sub(lambda m: f"{m.group('color')} room", text)
+    text = _TAGALOG_VERB.sub("", text)
     read = " ".join(lx.FOREIGN_WORDS.get(word, word) for word in text.split()).split()
     if read == list(tokens):
         return read, older

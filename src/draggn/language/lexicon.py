@@ -100,6 +100,7 @@ FOREIGN_WORDS: dict[str, str] = {
     **dict.fromkeys(
         ("dann", "puis", "ensuite", "luego", "después", "despues", "poi", "depois"), "then"
     ),
+    **dict.fromkeys(("primero", "primera", "primeiro", "zuerst", "eerst"), "first"),
     **dict.fromkeys(("lekin", "aber", "mais", "pero", "maar"), "but"),
     **dict.fromkeys(("nicht", "no"), "not"),
     **dict.fromkeys(
@@ -147,6 +148,20 @@ FOREIGN_WORDS: dict[str, str] = {
     **dict.fromkeys(("ein", "eine", "einen", "uno", "una", "un", "une", "een"), "1"),
     **dict.fromkeys(("zwei", "deux", "dos", "due", "dois", "twee"), "2"),
     **dict.fromkeys(("drei", "trois", "tres", "tre", "três", "drie"), "3"),
+    # Tagalog, as Filipinos mix it with English ("punta ka sa red room", "dalhin mo yung
+    # chair sa blue room", "south ka muna 4 steps tapos west 2")
+    **dict.fromkeys(("punta", "pumunta", "tara"), "go"),
+    **dict.fromkeys(("dalhin", "dalahin"), "bring"),
+    **dict.fromkeys(("ilagay", "lagay"), "put"),
+    "balik": "go back", "bumalik": "go back", "papasok": "enter", "pumasok": "enter",
+    "dadaan": "go through", "dumaan": "go through", "tapos": "then", "pagkatapos": "then",
+    "wag": "don't", "huwag": "don't", "yung": "the", "ang": "the", "sa": "to", "dito": "here",
+    "isa": "1", "dalawa": "2", "tatlo": "3",
+    **dict.fromkeys(
+        ("ka", "kang", "mo", "po", "naman", "lang", "na", "ha", "muna", "paki", "nga", "taas",
+         "bilisan", "yun"),
+        "",
+    ),
 }  # fmt: skip
 #: the words of older English (Shakespeare's, a pirate's in a film) by today's ("" for a word
 #: that only calls out): no word of today's English is spelled as one of them, so they are
@@ -353,6 +368,10 @@ ABBREVIATIONS: dict[str, str] = {
     "mv": "move", "gr8": "great", "da": "the", "rum": "room",
     "yel": "yellow", "ylw": "yellow", "pls": "please", "plz": "please", "ur": "your",
     "al": "to the", "la": "the", "el": "the", "le": "the",
+    # ordinals in figures, once list marks ("1st : north") are read: "the 2nd closest block",
+    # "on 2nd thought" (else "2nd" is a count and an unknown "nd")
+    "1st": "first", "2nd": "second", "3rd": "third", "4th": "fourth", "5th": "fifth",
+    "6th": "sixth",
     # contractions typed without their apostrophe, which are no other word
     "dnt": "don't", "thats": "that's", "theres": "there's", "youre": "you're", "whats": "what's",
     "wheres": "where's", "heres": "here's", "isnt": "isn't", "arent": "aren't",
@@ -468,6 +487,8 @@ COURTESIES: tuple[str, ...] = (
     "thank you", "thank u", "thanks", "thx", "ty", "cheers",
     "i'd appreciate it", "i would appreciate it", "i'd appreciate that", "much appreciated",
     "when you get a chance", "when you get the chance", "when you have a moment",
+    "when you get a sec", "when you get a second", "when you have a sec",
+    "when you have a second", "when you get a minute", "when you have a minute",
     "when you can", "if you can", "if you could", "if possible", "if you don't mind",
     "i am coming", "i'm coming", "i am on my way", "i'm on my way",
     "if that's ok", "if that's okay", "that's all i ask", "that is all", "that's all",
@@ -490,6 +511,9 @@ COURTESIES: tuple[str, ...] = (
     "correct me if i'm wrong , but", "correct me if i'm wrong but",
     "how's it going", "hows it going", "how are you", "how are you doing", "what's up",
     "hope you're well", "hope you are well", "hope you're doing well",
+    # a radio's sign-offs and an Irish speaker's "grand": they end a request
+    "copy", "copy that", "roger", "roger that", "over and out", "grand", "sound",
+    "not a step more", "not a step more now", "and not a step more",
 )  # fmt: skip
 #: how the robot is to do it alone, which it always does: dropped like a courtesy ("go on
 #: your own to the red room", "..., all by yourself")

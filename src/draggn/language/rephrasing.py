@@ -71,11 +71,22 @@ _PURPOSE = re.compile(
 #: what the user tells about a block after the request, which asks for nothing more:
 #: "bring the basket to the green room , it's been sitting in red forever"
 _TOLD_AFTER = re.compile(
-    r" , (?:(?:it's|it has|it is|it was|it's just|they've|they have|they are|they're)"
+    r" , (?:(?:it's|it has|it is|it was|it's just|they've|they have|they are|they're"
+    r"|there's|there is|there are)"
     r"(?: been| just| always)*|(?:she|he|they|i) (?:said|says|told me|mentioned)(?: so| that)?"
-    # ... or about something else, not a room or block of its: ", the sun's nicer there"
-    rf"|(?:the|my|our) [a-z]+'s(?! (?:room|{phrase_alternation(lx.SHAPE_NAMES)})\b))"
+    # ... or about something else, not a room or block of its: ", the sun's nicer there",
+    # ", the blue backpack's in there with my binoculars"
+    rf"|(?:the|my|our) (?:[a-z]+ )?[a-z]+'s(?! (?:room|{phrase_alternation(lx.SHAPE_NAMES)})\b))"
     r" [^,.]*?(?= ,| \.|$)"
+)
+#: ... or where the speaker is, or what someone there needs, when the command has said the
+#: room to go to: "go wait in the yellow room , i'm in a meeting in green", "put the chair in
+#: the green room , the client needs a seat there" (not a block's: ", the chair needs to go
+#: to yellow" is an errand)
+_SPEAKER_ASIDE = re.compile(
+    r" , (?:(?:i'm|im|i am|we're|we are) (?:in|at|with|on|busy|stuck)"
+    rf"|the (?!(?:{phrase_alternation(lx.SHAPE_NAMES)}|{phrase_alternation(lx.OBJECT_NAMES)})"
+    r"\b)[a-z]+ (?:needs|wants|is waiting|will need|would like))\b[^,.]*?(?= ,| \.|$)"
 )
 #: ... or what was just done there, which asks nothing of the robot: ", just hosed it down",
 #: ", i mopped it up" (a word of the past, and "it" or "them" with its particle)
@@ -272,7 +283,28 @@ _THROUGH_FIRST = re.compile(
 #: hold it" holds the basket)
 _HOLD_THERE = re.compile(
     r"(?<= )(?:and |then |, )(?:hold(?: still| short| steady| fast| your position| position"
-    r"|(?P<it> it))?(?: there| here)?(?: on arrival)?|hit your marks?(?: there)?)(?= ,| \.|$)"
+    r"|(?P<it> it))?(?: there| here| at the (?:door|doorway|gate))?(?: on arrival)?"
+    r"(?: for (?:a count of |a )?(?:\d+|[a-z]+)(?: seconds?| secs?| minutes?| counts?)?)?"
+    r"|hit your marks?(?: there)?|stage (?:there|here))(?= ,| \.|$)"
+)
+#: where the robot ends up, named after a movement that got it there: "head south 3 and stop ,
+#: that's your drop point", "go west 4 , that's the green yard"
+_THATS_THE_PLACE = re.compile(r" , (?:that's|thats|that is) (?:your|the|where) [^,.]*$")
+#: a likeness said after a command, which asks for nothing more: "hold still as a kestrel",
+#: ", like a woodpecker hopping up a trunk"
+_LIKENESS = re.compile(r"(?: ,)? (?:like|as) (?:a|an) [a-z]+(?: [a-z]+){0,5}$")
+#: a count of moves said again after them: "go down , down , down , down - that's 4 down"
+_SAID_AGAIN_COUNT = re.compile(
+    r" (?:,|\.|-)? ?(?:that's|that is|thats) (?:\d+|a total of \d+)(?: [a-z]+){0,2}$"
+)
+#: one step, then "another one": two ("take a step south , then another one")
+_ANOTHER_STEP = re.compile(
+    rf"(?<= )(?:a|1) step (?P<way>{phrase_alternation(lx.HEADING)}) , (?:then |and )+another"
+    r"(?: 1| step)?(?= ,| \.|$)"
+)
+#: a trucker's "back it up" before a way and a count: going, not reversing a block
+_BACK_IT_UP = re.compile(
+    r"(?<= )back (?:it|her|'er) up(?= (?:\d+|[a-z]+ (?:north|south|east|west)))"
 )
 #: a route going on from where it got: "first go to red room , then from there go to green"
 #: "stay for the yellow room", as Nigerian English says "stay in": where to wait
@@ -288,6 +320,14 @@ _END_THE_RUN = re.compile(
 )
 #: a room crossed is a room gone through: "cross red , then land in yellow"
 _CROSS = re.compile(rf"(?<= )(?:cross|traverse)(?: over| through)? (?=(?:the )?(?:{_COLORS})\b)")
+#: ... and waiting in a room after an errand is ending there: "chair to yellow room then
+#: wait in blue room" (read as surely as "then go to blue room")
+_THEN_WAIT_IN = re.compile(
+    rf"(?<= )(?P<then>then|and then|, then) (?:wait|stay|remain|hang out) in (?=(?:the )?"
+    rf"(?:{_COLORS})(?: room)?(?: ,| \.|$))"
+)
+#: a count taken back: "go down 3 , wait no , make it 2" ("make it to the red room" reaches)
+_MAKE_IT_COUNT = re.compile(r"(?<=[,.]) make it(?= \d+(?: |$))")
 #: ... and "go and stay in the yellow room" is going there
 _GO_AND_STAY = re.compile(
     rf"(?<= )(?:go|come|head) and (?:stay|wait|remain) (?:in|at) (?=(?:the )?(?:{_COLORS})\b)"
@@ -541,6 +581,14 @@ _ON_THE_WAY = re.compile(
     r" (?:please )?(?P<first>[^.]+)$"
     rf"|^ (?P<goal2>(?:go|head|walk) to {_SOME_ROOM})(?: ,)? (?:and )?on the"
     r" way(?: ,)? (?P<first2>[^,.]+)$"
+    # ... or after the room on the way: "get to the green room , swing by red on the way"
+    rf"|^ (?P<goal3>(?:go|head|walk|get) to {_SOME_ROOM})(?: ,)? (?:and )?(?P<first3>(?:go to"
+    rf"|pass through|go through|stop by|swing by|visit|stop at|pop into) {_SOME_ROOM})"
+    r" on (?:the|your) way(?: there)?$"
+    # ... or the way through it said after the goal: "proceed to green room , route via red"
+    # (with its verb: ", via the green room" alone is the models' way through, one goal)
+    rf"|^ (?P<goal4>(?:go|head|walk|get|proceed) to {_SOME_ROOM}) , (?:and )?(?:go|going"
+    rf"|route|routing) (?:via|through) (?P<first4>{_SOME_ROOM})$"
 )
 #: two rooms to visit, and which first: "visit green and yellow , green first"
 _WHICH_FIRST = re.compile(
@@ -963,10 +1011,12 @@ def _on_the_way(match: re.Match[str]) -> str:
     goal = match.group("goal")
     if goal is not None:
         return f" {match.group('first')} , then go to {goal}"
-    first = re.sub(
-        r"^(?:pass through|go through|stop by|swing by|visit)\b", "go to", match.group("first2")
-    )
-    return f" {first} , then {match.group('goal2')}"
+    if match.group("goal4") is not None:
+        return f" go to {match.group('first4')} , then {match.group('goal4')}"
+    said = match.group("first2") or match.group("first3")
+    first = re.sub(r"^(?:pass through|go through|stop by|swing by|visit|stop at|pop into)\b",
+                   "go to", said)  # fmt: skip
+    return f" {first} , then {match.group('goal2') or match.group('goal3')}"
 
 
 def _which_first(match: re.Match[str]) -> str:
@@ -1217,6 +1267,15 @@ def _after_where(pattern: re.Pattern[str], text: str) -> str:
     return pattern.sub(lambda m: "" if says_where(text[: m.start()].split()) else m.group(0), text)
 
 
+def _after_a_room(pattern: re.Pattern[str], text: str) -> str:
+    """``text`` without the matches of ``pattern`` that follow a room named by its colour
+    ("come to me , i'm in the green room" names where to go in the aside, and keeps it)."""
+    return pattern.sub(
+        lambda m: "" if any(w in lx.COLOR_NAMES for w in text[: m.start()].split()) else m[0],
+        text,
+    )
+
+
 def without_wrappers(words: Sequence[str]) -> list[str]:
     """``words`` without the thanks and conditions a request is wrapped in
     (:data:`~draggn.language.lexicon.COURTESIES`, with the "and" or comma joining them) and
@@ -1281,6 +1340,10 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _FROM_THERE.sub(r"\g<then>", _WAY_HERE.sub("", text))
     text = _NO_STEPS.sub("", _BOTH_TO.sub(r"\g<last> ", _IT_GOES.sub(" ", text)))
     text = _AN_AND.sub("and ", text)
+    text = _after_where(_SAID_AGAIN_COUNT, _after_where(_LIKENESS, text))
+    text = _after_where(_THATS_THE_PLACE, text)
+    text = _BACK_IT_UP.sub("go", text)
+    text = _ANOTHER_STEP.sub(lambda m: f"2 steps {m['way']}", text)
     text = _HOLD_THERE.sub(
         lambda m: m[0] if m["it"] and _NAMES_A_BLOCK.search(text[: m.start()]) else "and wait",
         text,
@@ -1288,6 +1351,8 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _NEXT_DOOR.sub("the room next to this room", text)
     text = _STAY_FOR.sub(lambda m: f"{m['verb']} in {m['room']}", text)
     text = _GO_AND_STAY.sub("go to ", text)
+    text = _MAKE_IT_COUNT.sub(" make that", text)
+    text = _THEN_WAIT_IN.sub(lambda m: f"{m['then']} go to ", text)
     text = _END_THE_RUN.sub("finish", text)
     text = _CROSS.sub("go through ", text)
     text = _FIND_IT.sub(lambda m: f"go to the room with {m.group('block')}", text)
@@ -1332,6 +1397,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _STAY_WITH.sub("wait there", _THERE_WITH.sub("", text))
     text = _PURPOSE.sub("", text)
     text = _after_where(_SO_THAT_YOU, _after_where(_TOLD_AFTER, _after_where(_JUST_DONE, text)))
+    text = _after_a_room(_SPEAKER_ASIDE, text)
     text = steps_said.without_manner_and_end(text)
     text = _VIA_FIRST.sub("go to ", _SAYINGS.sub(lambda m: lx.SAYINGS[m.group(0)], text))
     text = _BUT_FIRST.sub(

@@ -276,6 +276,8 @@ class SpellingCorrector:
         if kind == HEADING_SENSE:
             if following in _DEFINITE:  # "and let the basket settle": a verb, no way
                 return True
+            if previous in DETERMINERS and following in BLOCK_WORDS:
+                return True  # "move the nest box": a block described, no way
             counted = previous.isdigit() or following.isdigit() or following in STEP_NOUNS
             moved = self._sense(previous) == SHAPE_SENSE or previous in _OBJECT_PRONOUNS
             fits = previous in _WAY_AFTER or previous in _ROUTE_WORDS or moved

@@ -55,6 +55,7 @@ def command_problem(
         or _no_room_for_the_block_problem(reading)
         or _moved_and_not_problem(text)
         or _unknown_words_problem(reading, vocabulary)
+        or _unknown_verb_problem(reading, vocabulary)
         or _mostly_unknown_problem(reading)
         or _two_rooms_at_once_problem(reading)
         or _only_kept_out_problem(reading)
@@ -538,6 +539,29 @@ def _unknown_words_problem(reading: Reading, vocabulary: Vocabulary) -> str | No
         shown = ", ".join(repr(t) for t in typed[:8])
         return f"not understood: none of the words of the command are known ({shown})"
     return None
+
+
+def _unknown_verb_problem(reading: Reading, vocabulary: Vocabulary) -> str | None:
+    """A command that opens with a verb neither the model nor the reader knows, then a room
+    or a thing that is no block ("relight the blue room", Tagalog's "pakilinis yung red
+    room": clean it), and has no verb the robot knows: read without the verb, it is a room to
+    go to, which is not what was asked."""
+    words = reading.read_words
+    if len(words) < 3 or words[1] not in lx.DETERMINERS:
+        return None
+    verb = words[0]
+    if verb in vocabulary or verb in _NO_STRANGE_VERB or not verb.isalpha():
+        return None
+    if len(verb) < _SHORTEST_VERB or lx.ASK_VERBS.intersection(words):
+        return None
+    if sum(word in lx.COLOR_NAMES for word in words) > 1:
+        return None  # rooms in a list: "primero the red room , luego the green room"
+    if words[2] == "way" or any(word in lx.BLOCK_WORDS for word in words[2:4]):
+        return None  # "ease the chair into the yellow room": an errand, by a verb unknown
+    return (
+        f"cannot do: '{verb}' is nothing the robot knows how to do; it can go to rooms, take "
+        "steps and push blocks (e.g. 'push the basket into the red room')"
+    )
 
 
 #: the directions a verb the robot does not know may take as its particle ("shake *up* a

@@ -43,6 +43,7 @@ from draggn.grounding.mentions import (
     describe_block,
     kept_out_colors,
     more_rooms_kept_out,
+    route_kept_out,
     unknown_beside_blocks,
     unknown_objects,
     unknown_rooms,
@@ -58,6 +59,7 @@ from draggn.grounding.references import (
     resolve_this_room,
     room_of_block,
     unresolved_other,
+    unresolved_room_clauses,
 )
 from draggn.grounding.returns import Return, come_back_step, split_return
 from draggn.language import lexicon as lx
@@ -273,6 +275,9 @@ class _Pending:
     #: the rooms a keep-out phrase lists after its first, taken off before segmenting; kept
     #: out of by every goal after grounding
     also_kept_out: tuple[Color, ...] = ()
+    #: the rooms a route's keep-out clause names, taken off before segmenting; kept out of
+    #: by every goal after grounding
+    route_kept_out: tuple[Color, ...] = ()
 
 
 def understand(
@@ -301,6 +306,7 @@ def understand(
         reading = read_command(model, text, state)
         problem = command_problem(text, reading, state, model.vocabulary)
         reading, comes_back = _without_return(reading, state, segmenter)
+        reading, route_kept = _route_kept_out(reading, model.vocabulary)
         reading, also_kept_out = _one_room_kept_out(reading, model.vocabulary)
         segments = _segments_of(reading, segmenter, state) if problem is None else []
         tokens = [list(read(model, segment, world).tokens) for segment in segments]
@@ -308,7 +314,7 @@ def understand(
         if problem is not None:
             results.append(Understanding(text, reading, refusal=problem))
             continue
-        waiting = _Pending(text, reading, segments, tokens, comes_back, also_kept_out)
+        waiting = _Pending(text, reading, segments, tokens, comes_back, also_kept_out, route_kept)
         pending.append((len(results), waiting))
         results.append(None)
     flat_texts = [s for _, p in pending for s in p.segments]
@@ -325,6 +331,8 @@ def understand(
         grounded, rooms_read = _with_stated_rooms(grounded, model.config.goal_confidence_scale)
         grounded, kept_out = _with_kept_out(grounded, item.reading.tokens)
         grounded, also = _with_more_kept_out(grounded, item.also_kept_out)
+        grounded, routed = _keeping_out(grounded, item.route_kept_out)
+        also += routed
         said_again = {c.typed for c in also}  # the last reading of a segment is reported
         kept_out = [c for c in kept_out if c.typed not in said_again] + also
         restated = {c.typed for c in kept_out}  # the last reading of a segment is reported
@@ -347,6 +355,7 @@ def understand(
         if state is not None:
             rooms += unresolved_places(reading.read_words, state)
             rooms += unresolved_distances(reading.read_words, state)
+            rooms += unresolved_room_clauses(reading.tokens)
             objects += absent_blocks(reading.read_words, state)
             beside = unknown_beside_blocks(reading.read_words, unknown)
             beside += doubled_blocks(reading.read_words, state)
@@ -459,6 +468,20 @@ def _with_kept_out(
 _REACH_AVOIDING = CallableUnit.REACH_AVOIDING
 
 
+def _route_kept_out(reading: Reading, vocabulary: Vocabulary) -> tuple[Reading, tuple[Color, ...]]:
+    """``reading`` without the keep-out clause of a route through a room, and the rooms it
+    keeps out of: "go to the red room via the yellow room , and don't go in the green room"
+    reaches the models as "go to the red room via the yellow room" (no unit says a way
+    through one room and not another; the models read one of the two), and every goal
+    keeps out of green after grounding (:func:`_keeping_out`)."""
+    clause = route_kept_out(reading.read_words)
+    if clause is None:
+        return reading, ()
+    start, end, colours = clause
+    words = [*reading.read_words[:start], *reading.read_words[end:]]
+    return rewritten(reading, words, vocabulary, ()), colours
+
+
 def _one_room_kept_out(
     reading: Reading, vocabulary: Vocabulary
 ) -> tuple[Reading, tuple[Color, ...]]:
@@ -483,7 +506,16 @@ def _with_more_kept_out(
     nothing is reported, where none does: the command is then not understood."""
     goals = [s for s in segments if s.prediction.task.steps[0].kind is UnitKind.GOAL]
     kept = [s for s in goals if s.keep_out or s.prediction.task.steps[0].unit is _REACH_AVOIDING]
-    if not rooms or not kept:
+    if not kept:
+        return segments, []
+    return _keeping_out(segments, rooms)
+
+
+def _keeping_out(
+    segments: tuple[SegmentReading, ...], rooms: tuple[Color, ...]
+) -> tuple[tuple[SegmentReading, ...], list[Correction]]:
+    """Every goal keeping out of ``rooms`` as well (but its own), each change reported."""
+    if not rooms:
         return segments, []
     result: list[SegmentReading] = []
     corrections: list[Correction] = []
