@@ -358,7 +358,11 @@ def execute(
                     break
             action = queue.pop(0)
         predicted = _predict(current, action)
-        actual = sample(current, action, generator, dynamics)
+        # (the same one outcome where nothing slips or locks: drawn again, it is the same
+        # state, and the generator is not asked for a number either way)
+        actual = (
+            predicted if dynamics.deterministic else sample(current, action, generator, dynamics)
+        )
         steps.append(
             ExecutionStep(action, actual, disturbed, replanned, current if disturbed else None)
         )
@@ -366,7 +370,7 @@ def execute(
         if from_policy:
             queue, need_plan = [], False  # any fallback plan is stale once the policy acts
         else:
-            need_plan = _positions(actual) != _positions(predicted)
+            need_plan = actual is not predicted and _positions(actual) != _positions(predicted)
         current = actual
     trace = ExecutionResult(
         goal, state, tuple(steps), False, status, replans, tuple(plans), current, reason
