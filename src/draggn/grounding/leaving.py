@@ -64,13 +64,20 @@ _BLOCK_GOES_ELSEWHERE = re.compile(
     rf"\b(?P<verb>take|move|push|get|carry|bring|drag|put|place|shift|wheel|roll) {_BLOCK}"
     rf" {_ELSEWHERE}(?= |$)"
 )
+#: rooms set aside right after a leaving: "out of the red room , and not into the green room",
+#: "... but not to green or yellow"
+_A_ROOM_SET_ASIDE = rf"(?:(?:into|in|to) )?(?:the )?(?:{_COLORS})(?: room| 1| one)?"
+_SET_ASIDE = re.compile(
+    rf"(?: ,)? (?:and |but )?(?:not|never) {_A_ROOM_SET_ASIDE}"
+    rf"(?:(?: ,)? (?:or|nor|and) (?:not )?{_A_ROOM_SET_ASIDE})*(?= ,| \.|$)"
+)
 #: what may come before a leaving that is asked for: the start of a clause
 _ASKED_AFTER = frozenset(
     {"", ",", ".", ";", "and", "then", "now", "just", "so", "first", "quickly"}
 )
 #: what may come after it: the end of a clause
 _CLAUSE_ENDS = frozenset(
-    {"", ",", ".", ";", "!", "?", "and", "then", "now", "so", "please", "quickly", "for"}
+    {"", ",", ".", ";", "!", "?", "and", "but", "then", "now", "so", "please", "quickly", "for"}
 )
 #: what follows a block's colour ("the green bag") and not a room's ("the green one" may be)
 _BLOCK_WORDS = frozenset(SHAPE_NAMES) | OBJECT_NAMES
@@ -88,13 +95,26 @@ def resolve_leaving(words: Sequence[str], state: State) -> tuple[list[str], list
     rewrites: list[Correction] = []
     for pattern, rewrite in _LEAVINGS:
         match = next((m for m in pattern.finditer(text) if _is_asked(m, text)), None)
-        if match is None or _names_another_room(text, match):
+        if match is None:
             continue
-        read_as = rewrite(match, state)
+        end, avoided = _not_into(text, match.end())
+        if _names_another_room(text[: match.start()] + " " + text[end:]):
+            continue
+        read_as = rewrite(match, state, avoided)
         if read_as is not None:
-            rewrites.append(Correction(match.group(0), read_as))
-            text = text[: match.start()] + read_as + text[match.end() :]
+            rewrites.append(Correction(text[match.start() : end], read_as))
+            text = text[: match.start()] + read_as + text[end:]
     return (text.split(" ") if text else []), rewrites
+
+
+def _not_into(text: str, start: int) -> tuple[int, frozenset[Color]]:
+    """Where the rooms set aside right after a leaving end ("out of the red room |, and not
+    into the green room|"), and their colours; ``start`` and none where none follows."""
+    aside = _SET_ASIDE.match(text, start)
+    if aside is None:
+        return start, frozenset()
+    colors = {c for word in aside.group(0).split() for c in COLOR_NAMES.get(word, ())}
+    return aside.end(), frozenset(colors)
 
 
 def _is_asked(match: re.Match[str], text: str) -> bool:
@@ -106,11 +126,11 @@ def _is_asked(match: re.Match[str], text: str) -> bool:
     ) in _CLAUSE_ENDS - _NOT_LEAVING
 
 
-def _names_another_room(text: str, match: re.Match[str]) -> bool:
-    """Whether ``text`` names a room besides ``match``: a colour word that is not a block's
-    (one before a shape or object word other than "one", which may be a room's: "into the
-    green one"), or a room word with no colour."""
-    outside = (text[: match.start()] + " " + text[match.end() :]).split()
+def _names_another_room(outside_text: str) -> bool:
+    """Whether ``outside_text`` (the command but its leaving) names a room: a colour word
+    that is not a block's (one before a shape or object word other than "one", which may be
+    a room's: "into the green one"), or a room word with no colour."""
+    outside = outside_text.split()
     for index, word in enumerate(outside):
         following = outside[index + 1] if index + 1 < len(outside) else "one"
         if word in COLOR_NAMES and (following in _A_ROOMS or following not in _BLOCK_WORDS):
@@ -131,16 +151,19 @@ def _room_left(match: re.Match[str], state: State, own: Cell) -> Room | None:
     return room_named(said["color"], state.layout)
 
 
-def _room_to_end_in(left: Room, standing: Cell, state: State) -> Room | None:
+def _room_to_end_in(
+    left: Room, standing: Cell, state: State, avoided: frozenset[Color]
+) -> Room | None:
     """Where what stands at ``standing`` ends up out of ``left``: the room it stands in if
-    that is another, else the nearest other room (the first of the layout's on a tie);
-    ``None`` where no other room can be reached, or where colours would not say which."""
+    that is another (and not ``avoided``), else the nearest other room not ``avoided`` (the
+    first of the layout's on a tie); ``None`` where no such room can be reached, or where
+    colours would not say which."""
     layout = state.layout
     now = layout.room_at(*standing)
-    if now is not None and now != left:
+    if now is not None and now != left and now.color not in avoided:
         chosen: Room | None = now
     else:
-        others = [room for room in layout.rooms if room != left]
+        others = [room for room in layout.rooms if room != left and room.color not in avoided]
         distances = [steps_to(room, [standing], state) for room in others]
         nearest = min(distances, default=INF)
         chosen = others[distances.index(nearest)] if nearest < INF else None
@@ -149,16 +172,16 @@ def _room_to_end_in(left: Room, standing: Cell, state: State) -> Room | None:
     return chosen
 
 
-def _robot_goes(match: re.Match[str], state: State) -> str | None:
+def _robot_goes(match: re.Match[str], state: State, avoided: frozenset[Color]) -> str | None:
     standing = state.agent.cell
     left = _room_left(match, state, standing)
     if left is None:
         return None
-    goal = _room_to_end_in(left, standing, state)
+    goal = _room_to_end_in(left, standing, state, avoided)
     return None if goal is None else f"go to the {_color_word(goal.color)} room"
 
 
-def _block_goes(match: re.Match[str], state: State) -> str | None:
+def _block_goes(match: re.Match[str], state: State, avoided: frozenset[Color]) -> str | None:
     if match.groupdict().get("out") == "from" and match.group("verb") not in ("remove", "clear"):
         return None  # "take the basket from the red room" may be fetching it
     block = named_block(match.group("block").split(), state)
@@ -167,7 +190,7 @@ def _block_goes(match: re.Match[str], state: State) -> str | None:
     left = _room_left(match, state, block.cell)
     if left is None:
         return None
-    goal = _room_to_end_in(left, block.cell, state)
+    goal = _room_to_end_in(left, block.cell, state, avoided)
     if goal is None:
         return None
     return f"take {match.group('block')} to the {_color_word(goal.color)} room"

@@ -170,7 +170,7 @@ OLDER_ENGLISH: dict[str, str] = {
     "thou": "you", "thee": "you", "ye": "you", "thy": "your", "thine": "your",
     "thyself": "yourself", "shalt": "shall", "dost": "do", "doth": "does", "hath": "has",
     "prithee": "please", "hie": "go", "betake": "go", "hither": "here", "thither": "there",
-    "whither": "where", "yon": "that", "yonder": "that", "ere": "before", "wherefore": "why",
+    "whither": "where", "yon": "that", "yonder": "", "ere": "before", "wherefore": "why",
     "anon": "soon", "morrow": "tomorrow", "matey": "mate", "hark": "", "avast": "",
     "ahoy": "", "forsooth": "", "verily": "", "arr": "", "arrr": "",
 }  # fmt: skip
@@ -446,7 +446,7 @@ MOVEMENT_VERBS: frozenset[str] = frozenset({"go", "move", "walk", "step", "head"
 MOVING_VERBS: frozenset[str] = frozenset(
     {
         "convey", "transport", "deposit", "wheel", "haul", "lug", "ferry", "cart", "shift",
-        "transfer", "tow", "roll", "nudge", "shunt", "heave",
+        "transfer", "tow", "roll", "nudge", "shunt", "heave", "fetch", "evacuate",
     }
 )  # fmt: skip
 #: colours as screens code them (red, green, blue from 0 to 255), by the word for each:
@@ -513,6 +513,8 @@ COURTESIES: tuple[str, ...] = (
     "hope you're well", "hope you are well", "hope you're doing well",
     # a radio's sign-offs and an Irish speaker's "grand": they end a request
     "copy", "copy that", "roger", "roger that", "over and out", "grand", "sound",
+    # and the names a Southerner or a Northerner calls one by
+    "sugar", "hon", "honey", "darling", "darlin'", "our kid", "y'hear", "ya hear",
     "not a step more", "not a step more now", "and not a step more",
 )  # fmt: skip
 #: how the robot is to do it alone, which it always does: dropped like a courtesy ("go on
@@ -1201,6 +1203,8 @@ SAYINGS: dict[str, str] = {
     "round by": "through", "around by": "through", "round through": "through",
     "let's see you": "", "lets see you": "", "and action": "", "ok and action": "",
     "top out in": "finish in", "top out at": "finish in",
+    "down yonder": "down", "over yonder": "over", "up yonder": "up", "fixin to": "going to",
+    "fixing to": "going to",
 }  # fmt: skip
 #: sayings that sound like going somewhere but ask for nothing the robot does: the robot
 #: says so rather than reading a way or a room in them ("paint the town red" is no red room)

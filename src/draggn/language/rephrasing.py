@@ -146,6 +146,11 @@ _CONTRAST = re.compile(
     rf" , (?:and )?not (?:to |into |in )?(?:the (?:{_COLORS}) (?:room|1|one)(?: one)?"
     rf"|(?:{_COLORS}))(?= ,| \.|$)"
 )
+#: ... unless a room was left just before it: "get the basket out of the red room , and not
+#: into the green room" says where it is not to go (:mod:`draggn.grounding.leaving`)
+_LEFT_BEFORE = re.compile(
+    r"(?:out of|outside|away from|leave|exit|vacate) (?:the )?[a-z]+(?: room| 1| one)?$"
+)
 #: people's ways of saying "never" and "enter" that the corpus lacks ("set foot in")
 _SAYINGS = re.compile(rf"(?<= )(?:{phrase_alternation(lx.SAYINGS)})(?= |$)")
 #: a route's first room said with "via" and a comma after it: "go via green , then red" is
@@ -166,6 +171,8 @@ _TWO_AS_TO = re.compile(
     rf"(?= (?:the )?(?:[a-z]+ ){{0,2}}?(?:room|{_COLORS})\b)"
     rf"(?! (?:{phrase_alternation(STEP_NOUN_FORMS)})\b)"
 )
+#: ... but not "the block 2 the yellow room": a name has no "the" before it and one after
+_THE_BLOCK_TWO_THE = re.compile(r"(?<= the block )2(?= the )")
 #: a room set aside before the one meant, which asks for nothing: "not to the blue room ,
 #: put the basket in the green room", "don't go up , go down one step", "instead of going
 #: left , just go up", "skip the red room ; ..." (not a way kept out of: "don't go through
@@ -297,6 +304,21 @@ _LIKENESS = re.compile(r"(?: ,)? (?:like|as) (?:a|an) [a-z]+(?: [a-z]+){0,5}$")
 _SAID_AGAIN_COUNT = re.compile(
     r" (?:,|\.|-)? ?(?:that's|that is|thats) (?:\d+|a total of \d+)(?: [a-z]+){0,2}$"
 )
+#: a way said before a room with no "to": "go down the red room" is going down to it (else
+#: "down" is a step); and the robot carried, as a Southerner says it, goes ("carry yourself
+#: down to that yellow room")
+_WAY_TO_THE_ROOM = re.compile(
+    rf"(?<= )(?P<way>down|up|over) (?=the (?:{_COLORS}) room(?: ,| \.|$))"
+)
+_CARRY_YOURSELF = re.compile(
+    r"(?<= )(?:carry|haul|drag|bring|take|move|shift|park|hustle) yourself(?= )"
+)
+#: an urging opener ("go on , get yourself down to the yellow room") and a route's next leg
+#: said with "on" ("and then on over to the red one")
+_GO_ON_OPENER = re.compile(r"^ go on ,(?= )")
+_THEN_ON_TO = re.compile(r"(?<= )(?P<then>then|and then) on (?:over )?to (?=(?:the|that) )")
+#: a Northerner's "t'" for "the" before a room ("nip down t' red room"), its mark gone
+_NORTHERN_THE = re.compile(rf"(?<= )t'?(?= (?:{_COLORS}|room)\b)")
 #: one step, then "another one": two ("take a step south , then another one")
 _ANOTHER_STEP = re.compile(
     rf"(?<= )(?:a|1) step (?P<way>{phrase_alternation(lx.HEADING)}) , (?:then |and )+another"
@@ -736,6 +758,13 @@ _ALONG_WITH_YOU = re.compile(
     rf"(?<= )(?:go|get|head|walk|come|move) (?P<where>(?:to|into) {_SOME_ROOM})"
     r"(?: ,)? (?:and )?(?:bring|take|taking|bringing|carry|carrying)"
     rf" (?P<block>{_A_BLOCK}) (?:with you|along(?: with you)?)(?= ,| \.|$)"
+)
+#: ... or a block to be where the robot is to be with it: "i'd like the basket to end up in
+#: the blue room with you" (put there, the robot there too)
+_THERE_WITH_YOU = re.compile(
+    rf"(?<= )(?:put|take|bring|move|push|carry|get) (?P<block>{_A_BLOCK})"
+    rf" (?:to end up |to go |to be )?(?P<where>(?:in|into|to) {_SOME_ROOM}) with you"
+    r"(?= ,| \.|$)"
 )
 #: a block had taken somewhere: "have the red basket sent to the blue room"
 _HAVE_IT_SENT = re.compile(
@@ -1343,6 +1372,10 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _after_where(_SAID_AGAIN_COUNT, _after_where(_LIKENESS, text))
     text = _after_where(_THATS_THE_PLACE, text)
     text = _BACK_IT_UP.sub("go", text)
+    text = _NORTHERN_THE.sub("the", text)
+    text = _WAY_TO_THE_ROOM.sub(lambda m: f"{m['way']} to ", text)
+    text = _CARRY_YOURSELF.sub("go", text)
+    text = _THEN_ON_TO.sub(lambda m: f"{m['then']} go to ", _GO_ON_OPENER.sub("", text))
     text = _ANOTHER_STEP.sub(lambda m: f"2 steps {m['way']}", text)
     text = _HOLD_THERE.sub(
         lambda m: m[0] if m["it"] and _NAMES_A_BLOCK.search(text[: m.start()]) else "and wait",
@@ -1367,7 +1400,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     if " before " in text:  # (the patterns scan the whole text: only where they may match)
         text = _in_order_before(text)
     text = _ALONG_WITH_YOU.sub(_both_there, _YOU_BOTH.sub(_both_there, text))
-    text = _YOU_AND_BLOCK_TO.sub(_both_there, text)
+    text = _YOU_AND_BLOCK_TO.sub(_both_there, _THERE_WITH_YOU.sub(_both_there, text))
     text = _HAVE_IT_SENT.sub(lambda m: f"take {m.group('block')}", text)
     text = _MEET_IT_THERE.sub(lambda m: f"{m.group('errand')} , then go {m.group('where')}", text)
     text = _GOES_WITH_YOU.sub(_both_there, _WITH_IT_ALONG.sub(_both_there, text))
@@ -1410,7 +1443,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _WHICH_IS.sub("", text)
     text = _APPOSITION.sub("", text)
     text = _BLOCK_APPOSITION.sub(lambda m: f"the {m.group('color')} {m.group('shape')}", text)
-    text = _CONTRAST.sub("", text)
+    text = _CONTRAST.sub(lambda m: m[0] if _LEFT_BEFORE.search(text[: m.start()]) else "", text)
     text = _NOT_THAT_WAY.sub("", text)
     text = _SAID_EXACTLY.sub("", text)
     text = _SAME_WAY.sub(lambda m: _way_before(text[: m.start()], m.group(0)), text)
@@ -1420,7 +1453,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _TIMES.sub(lambda m: f"{m.group('way')} {_TIMES_SAID[m.group('times')]}", text)
     text = said_in_full(text)
     text = _BARE_NEGATION_MARK.sub(r"\1", re.sub(r" ,(?:\s+,)+", " ,", text))
-    text = _TWO_AS_TO.sub("to", text)
+    text = _THE_BLOCK_TWO_THE.sub("to", _TWO_AS_TO.sub("to", text))
     text = _SHAPE_IN_TWO.sub(lambda m: m.group(0).replace(" ", ""), text)
     text = steps_said.said_once(_WAY_TO_ROOM.sub("", steps_said.until_a_room(text)))
     text = steps_said.count_joined(text)

@@ -60,6 +60,14 @@ _IDIOMS = frozenset({("take", "care"), ("get", "it"), ("find", "out")})
 #: long (with a subject, a verb of being or a possessive: "the yellow chair is stuck down in
 #: the red room", "my son left the chair in the red room"; not "basket to the green room")
 _STORY_WORDS = 5
+#: verbs of being after a sentence's subject, within its first few words
+_BEING = frozenset({"is", "are", "am", "you're", "it's", "there's", "we're", "they're"})
+_SUBJECT_WORDS = 4
+#: words of a sentence of being that says what is wanted
+_WANTED = frozenset(
+    {"want", "wants", "need", "needs", "like", "should", "must", "destination", "target",
+     "goal", "objective", "wish", "hope", "supposed", "meant", "belongs", "goes", "to be"}
+)  # fmt: skip
 _TELLERS = frozenset(
     {
         "i", "he", "she", "we", "they", "is", "are", "was", "were", "be", "been", "i'm",
@@ -114,7 +122,7 @@ def asking_part(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
     kept: list[list[str]] = []
     dropped: list[str] = []
     for sentence in sentences:
-        if _tells(sentence):
+        if _tells(sentence) or _states(sentence):
             dropped += sentence
             continue
         asking = _from_asking_clause(sentence)
@@ -179,6 +187,26 @@ def asks(words: Sequence[str]) -> bool:
         if word in STEP_NOUN_FORMS and index and words[index - 1].isdigit():
             return True
     return False
+
+
+def _states(words: Sequence[str]) -> bool:
+    """Whether a sentence says what is, not what to do, though it names places and counts:
+    "you are at the right side of the blue room , and the west door is 3 cells to your
+    left", "the bag is in magenta" (a thing, then a verb of being within its first words;
+    not what is wanted: "the red room is where i want you", "green is your destination")."""
+    if not words or not _BEING.intersection(words[:_SUBJECT_WORDS]):
+        return False
+    # (not what is wanted, nor what asks after it: "it's cold in here , go to the red room")
+    return not (_WANTED.intersection(words) or _asks_by_verb(words))
+
+
+def _asks_by_verb(words: Sequence[str]) -> bool:
+    """Whether one of the robot's verbs opens a request in ``words`` (:func:`asks` without
+    its counted steps: "the west door is 3 cells to your left" counts, and asks nothing)."""
+    return any(
+        word in lx.ASK_VERBS and (index == 0 or words[index - 1] in _REQUEST_OPENERS)
+        for index, word in enumerate(words)
+    )
 
 
 def _names_a_place(words: Sequence[str]) -> bool:
