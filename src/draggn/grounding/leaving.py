@@ -26,14 +26,14 @@ from draggn.constants import Color
 from draggn.grounding.distances import INF, steps_to
 from draggn.grounding.mentions import named_block
 from draggn.grounding.positions import room_named
-from draggn.language.lexicon import COLOR_NAMES, OBJECT_NAMES, SHAPE_NAMES
+from draggn.language.lexicon import BLOCK_WORDS, COLOR_NAMES
 from draggn.language.normalize import phrase_alternation
 from draggn.language.spelling import Correction
 from draggn.world.objects import Cell, Room
 from draggn.world.state import State
 
 _COLORS = phrase_alternation(COLOR_NAMES)
-_BLOCK_NOUNS = phrase_alternation(w for w in {*SHAPE_NAMES, *OBJECT_NAMES} if " " not in w)
+_BLOCK_NOUNS = phrase_alternation(w for w in BLOCK_WORDS if " " not in w)
 #: the room left: by its colour, or the robot's own ("here", "this room", "the room")
 _ROOM_LEFT = (
     rf"(?:(?:the )?(?P<color>{_COLORS})(?: room| 1| one)?|(?P<here>here|this room|the room))"
@@ -79,8 +79,7 @@ _ASKED_AFTER = frozenset(
 _CLAUSE_ENDS = frozenset(
     {"", ",", ".", ";", "!", "?", "and", "but", "then", "now", "so", "please", "quickly", "for"}
 )
-#: what follows a block's colour ("the green bag") and not a room's ("the green one" may be)
-_BLOCK_WORDS = frozenset(SHAPE_NAMES) | OBJECT_NAMES
+#: what follows a block's colour ("the green bag") and may follow a room's ("the green one")
 _A_ROOMS = frozenset({"one", "1"})
 #: "leave the red room alone" is about the room, not about leaving it
 _NOT_LEAVING = frozenset({"alone", "be", "as", "untouched", "open", "closed", "clean", "tidy"})
@@ -133,7 +132,7 @@ def _names_another_room(outside_text: str) -> bool:
     outside = outside_text.split()
     for index, word in enumerate(outside):
         following = outside[index + 1] if index + 1 < len(outside) else "one"
-        if word in COLOR_NAMES and (following in _A_ROOMS or following not in _BLOCK_WORDS):
+        if word in COLOR_NAMES and (following in _A_ROOMS or following not in BLOCK_WORDS):
             return True
         if word in ("room", "rooms", "here", "there"):
             return True
@@ -178,7 +177,7 @@ def _robot_goes(match: re.Match[str], state: State, avoided: frozenset[Color]) -
     if left is None:
         return None
     goal = _room_to_end_in(left, standing, state, avoided)
-    return None if goal is None else f"go to the {_color_word(goal.color)} room"
+    return None if goal is None else f"go to the {goal.color.value} room"
 
 
 def _block_goes(match: re.Match[str], state: State, avoided: frozenset[Color]) -> str | None:
@@ -193,11 +192,7 @@ def _block_goes(match: re.Match[str], state: State, avoided: frozenset[Color]) -
     goal = _room_to_end_in(left, block.cell, state, avoided)
     if goal is None:
         return None
-    return f"take {match.group('block')} to the {_color_word(goal.color)} room"
-
-
-def _color_word(color: Color) -> str:
-    return color.value
+    return f"take {match.group('block')} to the {goal.color.value} room"
 
 
 #: the patterns, a block's first ("take the basket out of ...": not the robot leaving);

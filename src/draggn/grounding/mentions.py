@@ -14,6 +14,7 @@ from __future__ import annotations
 import itertools
 import re
 from collections.abc import Container, Sequence
+from functools import lru_cache
 
 from draggn.constants import Color, Shape
 from draggn.errors import GroundingError
@@ -221,9 +222,7 @@ def more_rooms_kept_out(tokens: Sequence[str]) -> tuple[int, int, tuple[Color, .
     a room the command names elsewhere too ("reach the yellow place ... avoiding yellow and
     red": which is meant, no list can say)."""
     words = list(tokens)
-    text = " ".join(words)
-    for cue in _KEEP_OUT.finditer(text):
-        after = len(text[: cue.end()].split())
+    for _, after in keep_out_cues(tuple(words)):
         first = next(
             (i for i in range(after, min(after + 5, len(words))) if words[i] in COLOR_NAMES), None
         )
@@ -257,8 +256,7 @@ def only_kept_out(tokens: Sequence[str]) -> tuple[Color, ...]:
     words = list(tokens)
     if any(word in HEADING for word in words):
         return ()
-    text = " ".join(words)
-    cues = {len(text[: cue.end()].split()) - 1 for cue in _KEEP_OUT.finditer(text)}
+    cues = {after - 1 for _, after in keep_out_cues(tuple(words))}
     kept: list[Color] = []
     cue: int | None = None  # the keep-out word whose first room is still to come
     listing = False  # within the list of rooms a keep-out word named
@@ -287,13 +285,12 @@ def route_kept_out(tokens: Sequence[str]) -> tuple[int, int, tuple[Color, ...]] 
     grounding. None where the command has no way through ("via", "through", "thru", "by way
     of") or names fewer than two rooms besides the clause, or one of them is kept out of."""
     words = list(tokens)
-    text = " ".join(words)
-    cue = _KEEP_OUT.search(text)
-    if cue is None:
+    cues = keep_out_cues(tuple(words))
+    if not cues:
         return None
-    first = len(text[: cue.start()].split())
+    first, after = cues[0]
     end, kept, seen = first, [], False
-    for index in range(len(text[: cue.end()].split()), len(words)):
+    for index in range(after, len(words)):
         word = words[index]
         named = COLOR_NAMES.get(word)
         if named is not None:
@@ -349,9 +346,22 @@ def kept_out_colors(tokens: Sequence[str]) -> frozenset[Color]:
     """The colours of the first room named after a keep-out word or phrase ("never enter
     the *yellow* room", "steer clear of the *green* room"), within five words of it; empty
     if none."""
-    text = " ".join(tokens)
-    for cue in _KEEP_OUT.finditer(text):
-        named = [w for w in text[cue.end() :].split()[:5] if w in COLOR_NAMES]
+    words = tuple(tokens)
+    for _, after in keep_out_cues(words):
+        named = [w for w in words[after : after + 5] if w in COLOR_NAMES]
         if named:
             return COLOR_NAMES[named[0]]
     return frozenset()
+
+
+@lru_cache(maxsize=1024)
+def keep_out_cues(words: tuple[str, ...]) -> tuple[tuple[int, int], ...]:
+    """Where the keep-out phrases of ``words`` stand, in order: ``(first word, word after)``
+    of each. Every reader of keep-outs (:func:`kept_out_colors`, :func:`more_rooms_kept_out`,
+    :func:`only_kept_out`, :func:`route_kept_out`) asks this of the same words, several
+    times a command: it is matched once."""
+    text = " ".join(words)
+    return tuple(
+        (len(text[: cue.start()].split()), len(text[: cue.end()].split()))
+        for cue in _KEEP_OUT.finditer(text)
+    )

@@ -1267,14 +1267,17 @@ def _without_emphasis(words: list[str]) -> list[str]:
     return kept
 
 
+#: verbs of going, which with "in" keep out of a room set aside
+_GOING_IN = frozenset({"go", "walk", "step", "move", "head", "get", *lx.GOING_VERBS})
+
+
 def _keeps_out(aside: Sequence[str]) -> bool:
     """Whether a clause set aside keeps out of a way: a way through ("don't go through the
     red room"), or going in ("don't go in the yellow room", "dont walk inside green"; "not in
     the yellow room , in the green room" is only the room set aside)."""
     if _A_WAY_THROUGH.intersection(aside):
         return True
-    going = {"go", "walk", "step", "move", "head", "get", *lx.GOING_VERBS}
-    return bool(going.intersection(aside)) and bool({"in", "inside"}.intersection(aside))
+    return bool(_GOING_IN.intersection(aside)) and bool({"in", "inside"}.intersection(aside))
 
 
 def _set_aside(text: str) -> str:
