@@ -68,7 +68,9 @@ def test_two_foreign_words_make_a_command_foreign(english: list[str], foreign: l
         ("thou art in blue , go to red", "you are in blue , go to red"),
         ("avast , two paces south", "two paces south"),  # the call goes, and its comma
         # regional English, read as the standard's
-        ("och , awa doon tae the red room , wee robot", "go down to the red room , wee robot"),
+        ("och , awa doon tae the red room , wee robot", "go down to the red room , robot"),
+        ("nuh badda go inna di green room", "don't go into the green room"),
+        ("dinnae gan near the magenta room", "don't go near the magenta room"),
         ("you oughta go to red , y'all", "you ought to go to red ,"),
         ("lah , push the basket to blue", "push the basket to blue"),
         ("ye gonna go intae the green room", "you going to go into the green room"),

@@ -14,7 +14,7 @@ from hypothesis import strategies as st
 from draggn.errors import ModelError
 from draggn.language.rephrasing import said_again, without_pauses, without_wrappers
 from draggn.language.schema import UnitKind, all_steps
-from draggn.language.taking_back import taking_back
+from draggn.language.taking_back import taken_back_entirely, taking_back
 from draggn.models import GroundingConfig, train_model, understand
 from draggn.models.reading import (
     bare_colors,
@@ -226,6 +226,58 @@ def test_what_is_taken_back_is_reported(typed: str, taken_back: str, meant: str)
 )
 def test_a_command_is_taken_back_only_by_one_said_in_full(typed: str) -> None:
     assert taking_back(typed.split())[0][:3] == typed.split()[:3]
+
+
+@pytest.mark.parametrize(
+    ("typed", "meant"),
+    [
+        # several things taken back in one command: each in turn
+        ("put the bag , i mean the green bag , in the blue room , no , the green room",
+         "put the green bag , in the green room"),
+        # a count said again with what it counts
+        ("5 steps , no , 4 steps south and then 1 step west",
+         "4 steps south and then 1 step west"),
+        ("go 8 , no , 7 steps south", "go 7 steps south"),
+        ("go south 5 steps , no , 4 steps , then west 1", "go south 4 steps , then west 1"),
+        ("move all 5 , no , 6 blocks to the red room", "move all 6 blocks to the red room"),
+        # a mark that takes back all that was said before it
+        ("go to the red room , then the green , no , scratch that , just stay put",
+         "just stay put"),
+        ("go to the red room , never mind , go to the green room", "go to the green room"),
+        ("go north . forget that , go south 1", "go south 1"),
+    ],
+)  # fmt: skip
+def test_what_is_meant_replaces_what_was_taken_back(typed: str, meant: str) -> None:
+    assert " ".join(taking_back(typed.split())[0]) == meant
+
+
+@pytest.mark.parametrize(
+    ("typed", "mark"),
+    [
+        ("go to the red room , scratch that", "scratch that"),
+        ("go to the red room . never mind", "never mind"),
+        ("take the basket to green , forget it , thanks", "forget it"),
+        ("go up 2 steps , actually no", "actually no"),
+        ("go to the red room , no", "no"),
+        ("go to the red room , nevermind .", "nevermind"),
+    ],
+)
+def test_a_command_that_ends_by_taking_all_back_asks_for_nothing(typed: str, mark: str) -> None:
+    assert taken_back_entirely(typed.split()) == mark
+
+
+@pytest.mark.parametrize(
+    "typed",
+    [
+        "go to the red room",
+        "go to the red room , no wait , the green room",
+        "never mind the basket , go to the red room",  # taken back at the start: nothing
+        "go north no",  # no comma: a typo, not a mark
+        "no",
+    ],
+)
+def test_a_command_that_asks_for_something_is_not_taken_back_entirely(typed: str) -> None:
+    assert taken_back_entirely(typed.split()) is None
 
 
 @given(

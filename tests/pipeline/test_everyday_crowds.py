@@ -584,7 +584,7 @@ def test_orders_said_as_lists_or_with_before_hold_on_the_run(
         (
             "five",
             "not the basket, not the chair: put the other block in the red room",
-            "not sure which block 'the other block' is",
+            "not sure which block is meant",
         ),
         ("four", "go to any room except blue or green", "is no one room here"),
         ("four", "sing me a song, then go to red", "cannot do"),

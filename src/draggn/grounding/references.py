@@ -210,6 +210,14 @@ _IN_THE_ROOM = re.compile(
     rf" the (?P<color>{phrase_alternation(COLOR_NAMES)}) room\b"
 )
 
+#: a block named by its shape and the room it stands in, then sent on: "move the basket in
+#: the red room to the blue room" (not "put the basket in the red room": the goal)
+_SHAPE_IN_THE_ROOM = re.compile(
+    rf"\bthe (?P<shape>{phrase_alternation(w for w in SHAPE_NAMES if ' ' not in w)})"
+    r"(?: that's| that is| which is| sitting| lying| located| standing)? in"
+    rf" the (?P<color>{phrase_alternation(COLOR_NAMES)}) room(?= (?:to|into|over|back|across)\b)"
+)
+
 
 #: a block called "the blue one" by the verb that moves it ("move the blue one to ..."); the
 #: reader has made "one" the number 1 by then, as for every count
@@ -253,6 +261,7 @@ def resolve_holding(words: Sequence[str], state: State) -> tuple[list[str], list
     for pattern in _HOLDING:
         text = pattern.sub(lambda m: _by_contents(m, state, rewrites), text)
     text = _IN_THE_ROOM.sub(lambda m: _by_its_room(m, state, rewrites), text)
+    text = _SHAPE_IN_THE_ROOM.sub(lambda m: _by_its_room(m, state, rewrites), text)
     text = sub_in_turn(
         _WHERE_IT_WAS, text, lambda m, t: _as_it_was(m, t[: m.start()], state, rewrites)
     )
@@ -263,7 +272,6 @@ def resolve_holding(words: Sequence[str], state: State) -> tuple[list[str], list
     text = _by_antecedent(text, state, rewrites)
     text = _SWAP.sub(lambda m: _swapped(m, state, rewrites), text)
     text = _SWAP_AFTER.sub(lambda m: _swapped(m, state, rewrites), text)
-    text = _OTHER_BLOCK.sub(lambda m: _the_other(m, state, rewrites), text)
     text = sub_in_turn(_ONE_OF_THOSE, text, lambda m, t: _one_said(m, t, state, rewrites))
     text = _ASKED_WHERE.sub(lambda m: _by_contents(m, state, rewrites), text)
     text = _EMPTY.sub(lambda m: _by_emptiness(m, state, rewrites), text)
@@ -317,38 +325,6 @@ _SWAP_AFTER = re.compile(
     rf"\b(?P<first>{_SOME_BLOCK}) (?:,|and) (?P<second>{_SOME_BLOCK}) (?:swap|switch|exchange"
     r"|trade|interchange) (?:places|positions|rooms|spots)(?= |$)"
 )
-
-
-#: the one block left when the others are set aside first: "not the basket , not the chair ,
-#: not the bag , move the other block to the yellow room"
-_OTHER_BLOCK = re.compile(
-    rf"^(?P<aside>(?:(?:not|nor|neither) {_SOME_BLOCK} (?:, |and |or |nor )*)+)"
-    r"(?P<rest>.*?)\bthe (?:other|remaining|last|fourth|4th) (?:block|object|item|thing|one|1)\b"
-)
-
-
-def _the_other(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
-    """What :data:`_OTHER_BLOCK` asks, the blocks set aside gone and "the other block" named
-    as the one block none of them is; as typed where none or several are left."""
-    named = set()
-    for mention in re.finditer(_SOME_BLOCK, match.group("aside")):
-        block = named_block(mention.group(0).split(" "), state)
-        if block is None:
-            return match.group(0)
-        named.add(block)
-    left = [block for block in state.blocks if block not in named]
-    if len(left) != 1:
-        return match.group(0)
-    (block,) = left
-    read_as = f"{match.group('rest')}the {block.describe()}"
-    return _rewrite(match, read_as, rewrites)
-
-
-def unresolved_other(words: Sequence[str]) -> str | None:
-    """ "the other block" still in a command's words after blocks were set aside: more than
-    one block (or none) is left, so the robot asks which rather than move one of them."""
-    match = _OTHER_BLOCK.search(" ".join(words))
-    return None if match is None else match.group(0)[match.end("rest") - match.start() :]
 
 
 def _swapped(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
@@ -520,11 +496,21 @@ def _by_its_room(match: re.Match[str], state: State, rewrites: list[Correction])
     room", nothing after it: the room is the goal)."""
     if _puts_it_there(match):
         return match.group(0)
-    inside = blocks_in(match.group("color"), state)
+    inside = _blocks_fitting(match, state)
     if inside is None or len(inside) != 1:
         return match.group(0)
     (block,) = inside
     return _rewrite(match, f"the {block.describe()}", rewrites)
+
+
+def _blocks_fitting(match: re.Match[str], state: State) -> list[Block] | None:
+    """The blocks in the room ``match`` names (of the shape it names, if it names one);
+    ``None`` where it names no one room."""
+    inside = blocks_in(match.group("color"), state)
+    shape = match.groupdict().get("shape")
+    if inside is None or shape is None:
+        return inside
+    return [block for block in inside if block.shape in SHAPE_NAMES[shape]]
 
 
 def _puts_it_there(match: re.Match[str]) -> bool:
@@ -562,6 +548,36 @@ def absent_blocks(words: Sequence[str], state: State) -> tuple[str, ...]:
         for match in matches
         if blocks_in(match.group("color"), state) == [] and not _puts_it_there(match)
     )
+
+
+def misplaced_block_problem(words: Sequence[str], state: State) -> str | None:
+    """Why a block named by its shape and a room no block of that shape stands in ("move
+    the basket in the green room to blue", the basket being in the red room) is not moved:
+    the command describes a block this world does not have, and moving the basket there is
+    would be a guess at which word was wrong. A shape no block here has is the readers' of
+    blocks the world lacks ("there is no chair here")."""
+    for match in _SHAPE_IN_THE_ROOM.finditer(" ".join(words)):
+        shapes = SHAPE_NAMES[match.group("shape")]
+        if _blocks_fitting(match, state) != [] or not any(b.shape in shapes for b in state.blocks):
+            continue
+        shape, color = match.group("shape"), match.group("color")
+        return (
+            f"cannot do: there is no {shape} in the {color} room here; "
+            f"{_where_blocks_are(state)}: say which block to move"
+        )
+    return None
+
+
+def _where_blocks_are(state: State) -> str:
+    """ "the only block is a red basket, in the red room" """
+    said = []
+    for block in state.blocks:
+        room = state.layout.room_at(*block.cell)
+        where = f", in the {room.color.value} room" if room is not None else ""
+        said.append(f"a {block.describe()}{where}")
+    if len(said) == 1:
+        return f"the only block is {said[0]}"
+    return "the blocks are " + "; ".join(said)
 
 
 #: two blocks named with "and": "the chair and the table", "bag and backpack"

@@ -39,15 +39,28 @@ FOREIGN_ENOUGH = 2
 #: "X mat jana" (Hindi: do not go to X) and "X mein jao" (go to X), X a colour and perhaps
 #: "room"; read before the words are
 _NOT_THERE = re.compile(
-    r"\b(?P<place>[a-z]+(?: room| kamre| kamra)?) mat (?:jana|jao|jaao|jaiye)\b"
+    r"\b(?P<place>[a-z]+(?: room| kamre| kamra)?)(?: mein| me)?(?: bilkul)? mat"
+    r" (?:jana|jao|jaao|jaiye|ghusna|ghuso|jaana)\b"
 )
+#: Hindi phrases of several words, by their English: stopping there, taking along, putting
+#: down, going through, "have to go", the "kar do" that makes an English verb Hindi
+_HINDI_PHRASES = {
+    "ruk jao": "and stay there", "ruk jaana": "and stay there", "ruko": "and stay there",
+    # (the normaliser has read "le" as French's "the" by then)
+    "the jao": "take", "the jaao": "take", "the chalo": "take", "rakh do": "put",
+    "rakh dena": "put", "rakh dijiye": "put", "daal do": "put", "daal dena": "put",
+    "se hoke": "through", "se hokar": "through", "se hote hue": "through",
+    "jaana hai": "go", "jana hai": "go", "jaldi se": "", "kar do": "", "kar dena": "",
+    "kar dijiye": "",
+}  # fmt: skip
+_HINDI_PHRASE = re.compile(rf"\b(?:{'|'.join(map(re.escape, _HINDI_PHRASES))})\b")
 #: "X no heya" (Japanese: X's room, the X room)
 _ROOM_OF = re.compile(r"\b(?P<color>[a-z]+) no heya\b")
 #: Tagalog's "i-" before an English verb ("i-push mo yung chair"), parted from it by the
 #: normaliser: no "I" who pushes
 _TAGALOG_VERB = re.compile(r"\bi (?=(?:push|move|take|bring|put|drag|carry)\b)")
 _GO_THERE = re.compile(
-    r"\b(?P<place>[a-z]+(?: room| kamre| kamra)?) (?:mein|me) (?:jao|jaao|jaiye|chalo)\b"
+    r"\b(?P<place>[a-z]+(?: room| kamre| kamra)?) (?:mein|me) (?:jao|jaao|jaiye|chalo|jaake)\b"
 )
 
 
@@ -65,6 +78,7 @@ def in_english(tokens: Sequence[str]) -> tuple[list[str], list[Correction]]:
         return list(tokens), older
     text = " ".join(tokens)
     text = _NOT_THERE.sub(lambda m: f"never enter {m.group('place')} ,", text)
+    text = _HINDI_PHRASE.sub(lambda m: _HINDI_PHRASES[m.group(0)], text)
     text = _GO_THERE.sub(lambda m: f"go to {m.group('place')}", text)
     text = _ROOM_OF.sub(lambda m: f"{m.group('color')} room", text)
     text = _TAGALOG_VERB.sub("", text)

@@ -157,9 +157,15 @@ FOREIGN_WORDS: dict[str, str] = {
     "dadaan": "go through", "dumaan": "go through", "tapos": "then", "pagkatapos": "then",
     "wag": "don't", "huwag": "don't", "yung": "the", "ang": "the", "sa": "to", "dito": "here",
     "isa": "1", "dalawa": "2", "tatlo": "3",
+    # Hindi as typed in Latin letters ("ek step upar jao", "teen steps south chalo , phir ek
+    # step east"); its phrases of several words are read first (:mod:`draggn.language.foreign`)
+    "phir": "then", "pehle": "first", "ek": "1", "teen": "3", "upar": "up", "neeche": "down",
+    "niche": "down", "daaye": "right", "daayen": "right", "baaye": "left", "baayen": "left",
+    "jaake": "go", "daal": "put", "daalo": "put", "woh": "that", "ghusna": "enter",
+    "ghuso": "enter",
     **dict.fromkeys(
         ("ka", "kang", "mo", "po", "naman", "lang", "na", "ha", "muna", "paki", "nga", "taas",
-         "bilisan", "yun"),
+         "bilisan", "yun", "bilkul", "yaar", "bhai", "kar", "karo", "se"),
         "",
     ),
 }  # fmt: skip
@@ -184,6 +190,12 @@ REGIONAL_ENGLISH: dict[str, str] = {
     "och": "", "y'all": "", "yall": "", "darlin": "", "lah": "", "leh": "", "lor": "",
     "innit": "", "bruv": "", "guv": "", "wi": "with", "yersel": "yourself",
     "bide": "stay", "hor": "", "meh": "", "sia": "", "liao": "", "oya": "",
+    # Scots and Geordie
+    "dinnae": "don't", "dinna": "don't", "mak": "make", "gan": "go", "wee": "", "haud": "hold",
+    "hoachin": "", "fower": "four", "guid": "good", "gie": "give",
+    # Jamaican English
+    "inna": "into", "di": "the", "nuh": "don't", "badda": "", "jus": "just", "tru": "through",
+    "fus": "first", "mek": "", "yuh": "", "shub": "push",
 }  # fmt: skip
 
 
@@ -404,10 +416,11 @@ BESIDE_WORDS: dict[str, str] = {
     **dict.fromkeys(("below", "under", "beneath", "underneath", "south", "down"), "bottom"),
 }
 #: common words a keyword is one letter from, which people mean as typed: "once you're
-#: *done* there" is no "one", "you can *rest* in the green room" no "west"
+#: *done* there" is no "one", "you can *rest* in the green room" no "west", "and then *halt*"
+#: no "hall", Jamaican "*den* one step south" (then) no "down"
 NEVER_SLIPS: frozenset[str] = frozenset(
     {"done", "rest", "resting", "gone", "none", "lone", "lift", "lifts", "forth", "hand",
-     "sake", "hero", "hover", "clock", "clocks",
+     "sake", "hero", "hover", "clock", "clocks", "halt", "halts", "den",
      # a programmer's names of what goes where ("src" is no "sec")
      "src", "tgt"}
 )  # fmt: skip
@@ -471,14 +484,28 @@ OTHER_COLOR_WORDS: frozenset[str] = frozenset(
 GOING_UP_VERBS: frozenset[str] = frozenset(
     {"end", "ends", "ended", "wind", "winds", "wound", "finish", "hurry", "speed", "hop"}
 )
+#: marks that take back all that was said before them: "go to the red room , scratch that"
+#: asks for nothing; "... , never mind , go to the green room" for what follows
+TAKE_ALL_BACK: tuple[str, ...] = (
+    "scratch that", "forget that", "forget it", "forget all that", "never mind", "nevermind",
+    "nvm", "cancel that", "cancel", "scrap that", "strike that", "belay that",
+    "disregard that", "ignore that", "undo that", "abort",
+)  # fmt: skip
+#: marks that take back what was said before them where nothing follows ("go to the red
+#: room , actually no"); with more after, what they take back depends on what follows
+TAKEN_BACK_AT_THE_END: tuple[str, ...] = (
+    *TAKE_ALL_BACK, "actually no", "actually don't", "no wait", "wait no", "no no",
+    "on second thought", "on second thoughts", "no",
+)  # fmt: skip
 #: the words that take back what was just said ("go to the red, no wait, the green room"),
 #: read with or without commas between them ("no , wait")
 SELF_CORRECTIONS: tuple[str, ...] = (
-    "no wait", "sorry i meant", "sorry i mean", "i meant", "i mean", "no sorry", "sorry",
-    "actually", "or rather", "no", "oops", "whoops", "my bad", "scratch that", "make that",
-    "i meant to say", "wait no", "oh wait", "no no", "on second thought",
+    "sorry i meant", "sorry i mean", "i meant", "i mean", "no sorry", "sorry",
+    "actually", "or rather", "no", "oops", "whoops", "my bad", "make that",
+    "no wait", "i meant to say", "wait no", "oh wait", "no no", "on second thought",
     "on second thoughts", "change of plan", "change of plans", "other way round",
     "the other way round", "other way around", "the other way around",
+    *TAKE_ALL_BACK,
 )  # fmt: skip
 #: thanks, which end or follow a request and ask for nothing: dropped with the "and" or
 #: comma that joins them ("red room, please & thank you" is "red room, please")
@@ -1113,6 +1140,7 @@ SAYINGS: dict[str, str] = {
     # a radio operator's
     "fall back to": "go back to", "fall back into": "go back into", "hold position in": "wait in",
     "hold your position in": "wait in", "keep clear of": "avoid", "stay clear of": "avoid",
+    "negative on": "avoid",
     "rendezvous at": "go to", "rendezvous in": "go to", "exfil to": "go to",
     # ... and the legal register's
     "hereby": "", "forthwith": "", "herein": "", "therein": "there", "thereafter": "then",
@@ -1205,6 +1233,12 @@ SAYINGS: dict[str, str] = {
     "top out in": "finish in", "top out at": "finish in",
     "down yonder": "down", "over yonder": "over", "up yonder": "up", "fixin to": "going to",
     "fixing to": "going to",
+    # keeping well away from a room, as anyone says it ("dinnae go near the green room")
+    "don't go near": "avoid", "do not go near": "avoid", "never go near": "avoid",
+    "don't go anywhere near": "avoid", "steer clear of": "avoid", "steer well clear of": "avoid",
+    # the legal register's end of a movement: nothing more to do
+    "and no further steps": "", "and no other movement": "", "and no other movements": "",
+    "and no further movement": "", "and shall then halt": "", "and then halt": "",
 }  # fmt: skip
 #: sayings that sound like going somewhere but ask for nothing the robot does: the robot
 #: says so rather than reading a way or a room in them ("paint the town red" is no red room)

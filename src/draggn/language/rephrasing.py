@@ -112,9 +112,10 @@ _NEED_YOU_IN = re.compile(
 
 
 #: a block "on" a room, as people new to English say it: "put chair on blue room" is in it
-#: ("check on the red room" is a saying: visit it)
+#: ("check on the red room" is a saying: visit it; "negative on the red room" a radio's no)
 _ON_A_ROOM = re.compile(
-    rf"(?<= )(?<! check )on (?=(?:the )?(?:{phrase_alternation(lx.COLOR_NAMES)}) room\b)"
+    r"(?<= )(?<! check )(?<! negative )on "
+    rf"(?=(?:the )?(?:{phrase_alternation(lx.COLOR_NAMES)}) room\b)"
 )
 _COLORS = phrase_alternation(lx.COLOR_NAMES)
 #: a room by its colour, with "the" and "room" or without: "the red room", "red"
@@ -300,6 +301,14 @@ _THATS_THE_PLACE = re.compile(r" , (?:that's|thats|that is) (?:your|the|where) [
 #: a likeness said after a command, which asks for nothing more: "hold still as a kestrel",
 #: ", like a woodpecker hopping up a trunk"
 _LIKENESS = re.compile(r"(?: ,)? (?:like|as) (?:a|an) [a-z]+(?: [a-z]+){0,5}$")
+#: ... and a longer one after a comma: ", like a bee working one patch then the next", ",
+#: same as moving a swarm into a new hive box", ", like putting a queen back in her colony"
+_SIMILE = re.compile(
+    r" , (?:just |much |kind of |sort of )?(?:like|as if|as though|same as|the same as|just as)"
+    r" [^,.]*$"
+)
+#: a count said out loud up to the one meant: "one , two , three , four , five steps south"
+_COUNTED_OUT = re.compile(r"(?<= )1 , 2(?: , \d+)+(?= )")
 #: a count of moves said again after them: "go down , down , down , down - that's 4 down"
 _SAID_AGAIN_COUNT = re.compile(
     r" (?:,|\.|-)? ?(?:that's|that is|thats) (?:\d+|a total of \d+)(?: [a-z]+){0,2}$"
@@ -854,7 +863,8 @@ _IDLE_UP = re.compile(
 #: word orders of people new to English, read in the order the models know:
 #: "room red" and "room of the green" are "the red room", "the green room"
 _ROOM_THEN_COLOR = re.compile(
-    rf"(?<= )(?:the )?(?:room (?P<color>{_COLORS})(?! (?:room|1|{_OBJECT})\b)"
+    r"(?<= )(?:the )?(?:room (?:designated |called |named |labelled |labeled |marked "
+    rf"|colou?red |painted )?(?P<color>{_COLORS})(?! (?:room|1|{_OBJECT})\b)"
     rf"|room of (?:the )?(?P<of>{_COLORS})(?: colou?r)?(?= ,| \.|$))(?= |$)"
 )
 #: the verb last: "the yellow room you visit", "green room go", "to green room go"
@@ -869,8 +879,8 @@ _ROOM_THEN_THERE = re.compile(
 )
 #: "chair , yellow room , put": the verb that ends the command moved to its start
 _PUT_LAST = re.compile(
-    rf"^ (?P<what>(?:the )?(?:[a-z]+ )?(?:{_OBJECT}) ,? (?:in |to |into )?(?:the )?"
-    rf"(?:{_COLORS}) room) ,? (?P<verb>put|take|bring|move|carry)(?: it)?$"
+    rf"^ (?P<what>(?:the )?(?:[a-z]+ )?(?:{_OBJECT})(?: ,)? (?:in |to |into )?(?:the )?"
+    rf"(?:{_COLORS}) room)(?: ,)? (?P<verb>put|take|bring|move|carry)(?: it)?$"
 )
 #: "no to red room enter": keep out of it
 _NO_ENTER = re.compile(
@@ -1293,6 +1303,13 @@ def _set_aside(text: str) -> str:
     return rest if says_where(rest.split()) else text
 
 
+def _last_counted(match: re.Match[str]) -> str:
+    """The last of numbers counted out one by one ("1 , 2 , 3"), as typed where they do not
+    count up by one."""
+    numbers = [int(n) for n in match.group(0).split(" , ")]
+    return str(numbers[-1]) if numbers == list(range(1, len(numbers) + 1)) else match.group(0)
+
+
 def _after_where(pattern: re.Pattern[str], text: str) -> str:
     """``text`` without the matches of ``pattern`` that follow words saying where to go
     (they ask for nothing more: ". go", ", it's been there for ages"); others are kept."""
@@ -1373,6 +1390,8 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _NO_STEPS.sub("", _BOTH_TO.sub(r"\g<last> ", _IT_GOES.sub(" ", text)))
     text = _AN_AND.sub("and ", text)
     text = _after_where(_SAID_AGAIN_COUNT, _after_where(_LIKENESS, text))
+    text = _after_where(_SIMILE, text)
+    text = _COUNTED_OUT.sub(_last_counted, text)
     text = _after_where(_THATS_THE_PLACE, text)
     text = _BACK_IT_UP.sub("go", text)
     text = _NORTHERN_THE.sub("the", text)

@@ -34,7 +34,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from itertools import pairwise
 
-from draggn.constants import Shape
+from draggn.constants import Color, Shape
 from draggn.language.anchors import (
     BLOCK_NAMES,
     COLOR_WORDS,
@@ -43,6 +43,7 @@ from draggn.language.anchors import (
     names_a_direction,
 )
 from draggn.language.lexicon import (
+    COLOR_NAMES,
     GO_TO,
     KEEP_OUT_WORDS,
     NEGATION_STEMS,
@@ -239,12 +240,18 @@ def _moves_another_block(goal: list[str], clause: list[str]) -> bool:
     """Whether ``clause`` sends a block other than the one ``goal`` already sent to a room:
     "put the chair in the blue room | and the basket in the green room" are two goals.
 
-    Blocks are told apart by shape words only ("it", "the object" could be either); a
-    shape's very name means that shape ("the bag ... and the backpack ..." are two blocks).
+    Blocks are told apart by shape words ("it", "the object" could be either); a shape's
+    very name means that shape ("the bag ... and the backpack ..." are two blocks). Where
+    the shapes do not tell them apart, colours sent to a room do: "put the red block in the
+    green room | and the yellow block in the magenta room".
     """
     placed = _shapes_sent_to_a_room(goal)
     named = {shape for token in clause for shape in shapes_meant(token)}
-    return bool(placed) and bool(named) and not named & placed
+    if placed and named and not named & placed:
+        return True
+    placed_colours = _block_colours_sent_to_a_room(goal)
+    named_colours = _block_colours_sent_to_a_room(clause)
+    return bool(placed_colours) and bool(named_colours) and not named_colours & placed_colours
 
 
 #: words that put one visit after another: "go to the red room, then to the green room"
@@ -308,6 +315,20 @@ def _shapes_sent_to_a_room(tokens: list[str]) -> set[Shape]:
         if token in SHAPE_NAMES and names_a_room(tokens[index + 1 :]):
             shapes |= shapes_meant(token)
     return shapes
+
+
+def _block_colours_sent_to_a_room(tokens: list[str]) -> set[Color]:
+    """The colours of blocks named by colour ("the red block", "the yellow one") before a
+    room word in ``tokens``."""
+    colours: set[Color] = set()
+    for index, (token, following) in enumerate(pairwise(tokens)):
+        if (
+            token in COLOR_NAMES
+            and (following in BLOCK_NAMES or following in ("one", "1"))
+            and names_a_room(tokens[index + 2 :])
+        ):
+            colours |= COLOR_NAMES[token]
+    return colours
 
 
 def names_a_room(tokens: list[str]) -> bool:

@@ -85,7 +85,7 @@ from rapidfuzz.distance import OSA
 from draggn.language.anchors import STEP_NOUN_FORMS
 from draggn.language.english import english_count
 from draggn.language.keyboard import neighbouring_key_slip
-from draggn.language.lexicon import ASK_VERBS, BLOCK_WORDS, DETERMINERS
+from draggn.language.lexicon import ASK_VERBS, BLOCK_WORDS, DETERMINERS, NUMBER_NAMES
 
 #: shorter words are left alone: one edit turns them into too many other words
 MIN_LENGTH = 3
@@ -122,6 +122,9 @@ STEP_NOUNS = STEP_NOUN_FORMS - {"block", "blocks"}
 SHAPE_SENSE, HEADING_SENSE = "shape", "heading"
 #: the longest word read as the tail of a word cut in two by a speech recogniser ("bask it")
 MAX_TAIL = 3
+#: counts a speech recogniser writes as words that sound the same but are spelled apart
+#: from them (the metaphone codes differ: "won" is WN, "one" ON), before a step
+_COUNTS_HEARD = {"won": "one", "wan": "one", "ate": "eight", "fore": "four"}
 
 
 @dataclass(frozen=True)
@@ -273,6 +276,8 @@ class SpellingCorrector:
         at_the_end = previous in _CLAUSE_OPENERS and following in _CLAUSE_ENDS
         if at_the_end and english_count(replacement) < TYPO_RATIO * english_count(word):
             return True
+        if replacement in NUMBER_NAMES and previous in DETERMINERS:
+            return True  # "you'll spook the hive": no count comes after "the"
         if kind == HEADING_SENSE:
             if following in _DEFINITE:  # "and let the basket settle": a verb, no way
                 return True
@@ -310,8 +315,12 @@ class SpellingCorrector:
             return None
         if word == "too" and following in DETERMINERS:
             return "to"
+        if word == "write" and (previous in STEP_NOUNS or previous.isdigit()):
+            return "right"  # "take won step write": no writing after a step
         if word in self.known or word in self.protected:
             return None
+        if following in STEP_NOUNS and word in _COUNTS_HEARD:  # "take won step write"
+            return _COUNTS_HEARD[word]
         if self._sense(following) in (ROOM_SENSE, SHAPE_SENSE):
             return self._sounding(word, COLOR_SENSE)
         if counted or previous in STEP_NOUNS or previous.isdigit() or following.isdigit():

@@ -62,6 +62,23 @@ def taking_back(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
     if opening is not None:  # "i meant west . go west 3 steps": nothing said before it
         text = text[opening.end() :]
         words = text.split(" ")
+    corrections: list[Correction] = []
+    for _ in range(_MOST_TAKEN_BACK):  # "put the bag , i mean the green bag , in the blue
+        taken = _first_taken_back(text)  # room , no , the green room": each in turn
+        if taken is None:
+            break
+        text, correction = taken
+        corrections.append(correction)
+    return (text.split(" ") if corrections else list(words)), corrections
+
+
+#: the most things taken back in one command (each mark takes back one)
+_MOST_TAKEN_BACK = 4
+
+
+def _first_taken_back(text: str) -> tuple[str, Correction] | None:
+    """``text`` with the first thing taken back replaced by what was meant, reported;
+    ``None`` where nothing is taken back."""
     for match in _CORRECTION_MARK.finditer(text):
         cut_off = text[: match.start()].endswith((" to", " into", " the"))  # "to , actually"
         if match.group("end") is None and " " not in match.group("marks").strip() and not cut_off:
@@ -74,13 +91,14 @@ def taking_back(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
             or _movement_taken_back(text, match)
             or _command_taken_back(text, match)
         )
+        if taken is None and match.group("end") is not None:
+            taken = _all_taken_back(text, match)
         if taken is None and match.group("end") == " .":
             kept = re.sub(r"^(?:(?:,|and|then) )+", "", text[match.end("marks") :].lstrip())
             taken = kept, Correction(text, kept)
         if taken is not None:
-            kept, correction = taken
-            return kept.split(" "), [correction]
-    return list(words), []
+            return taken
+    return None
 
 
 def _room_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:
@@ -108,20 +126,42 @@ def _room_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] 
 
 def _count_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:
     """ "left 2 ... sorry , 3" is "left 3": a number alone after the mark replaces the last
-    count of the clause just before it (nothing else said there can be what it corrects)."""
+    count of the clause just before it (nothing else said there can be what it corrects).
+    A number said again with what it counts replaces the count and what followed it: "5
+    steps , no , 4 steps south" is "4 steps south", "go 8 , no , 7 steps south" "go 7
+    steps south"."""
     meant = match.group("meant")
-    if not meant.isdigit() or not re.match(r" *(?:[,.]|and |then |$)", text[match.end() :]):
+    if not meant.isdigit():
         return None
     before = text[: match.start()].split(" ")
     start = 1 + max((i for i, w in enumerate(before) if w in CLAUSE_OPENERS), default=-1)
     counts = [i for i in range(start, len(before)) if before[i].isdigit()]
     if not counts:
         return None
+    if not re.match(r" *(?:[,.]|and |then |$)", text[match.end() :]):
+        return _counted_again(text, match, before, counts[-1])
     clause = before[start:]
     clause[counts[-1] - start] = meant
     kept = " ".join([*before[:start], *clause]) + text[match.end() :]
     typed = " ".join(before[start:]) + text[match.start() : match.end()]
     return kept, Correction(typed, " ".join(clause))
+
+
+def _counted_again(
+    text: str, match: re.Match[str], before: list[str], count: int
+) -> tuple[str, Correction] | None:
+    """The count at ``count`` of ``before`` (the words before the mark), and what it
+    counted, replaced by the number meant and the words after it, where those begin with
+    what the count counted ("5 steps , no , 4 steps south"), or the count counted nothing
+    yet ("go 8 , no , 7 steps")."""
+    counted = before[count + 1 :]
+    after = text[match.end() :].split()
+    if after[: len(counted)] != counted:
+        return None
+    said = " ".join([match.group("meant"), *after[: max(len(counted), 1)]])
+    kept = " ".join([*before[:count], match.group("meant"), *after])
+    typed = " ".join(before[count:]) + text[match.start() : match.end()]
+    return kept, Correction(f"{typed} {' '.join(after[: max(len(counted), 1)])}", said)
 
 
 #: ways said one after another, each a step: "south west" in "... , no , south south west"
@@ -246,6 +286,37 @@ def _command_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correctio
     kept = " ".join([*before[:start], *said]) + rest
     typed = " ".join(before[start:]) + text[match.start() : match.start("meant")] + " ".join(said)
     return kept.strip(), Correction(typed.strip(), " ".join(said))
+
+
+def _all_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:
+    """ "go to the red room , then the green , no , scratch that , just stay put" is "just
+    stay put": a mark that takes back all said before it (:data:`~draggn.language.lexicon.
+    TAKE_ALL_BACK`) leaves what follows it."""
+    if not _TAKES_ALL_BACK.search(match.group("marks")):
+        return None
+    kept = re.sub(r"^(?:(?:,|and|then) )+", "", text[match.end("marks") :].lstrip())
+    return kept, Correction(text, kept)
+
+
+_TAKES_ALL_BACK = re.compile(rf"\b(?:{'|'.join(map(re.escape, lx.TAKE_ALL_BACK))})\b")
+#: what may follow a mark that takes all back and still leave nothing asked
+_NOTHING_AFTER = frozenset({",", ".", "please", "thanks", "then", "ok", "okay", "sorry"})
+
+
+def taken_back_entirely(words: Sequence[str]) -> str | None:
+    """The mark that takes back every word before it, where nothing is asked after it: "go
+    to the red room , scratch that", "... . never mind", "... , no"; ``None`` otherwise.
+    Such a command asks for nothing, and the robot does not move."""
+    kept = list(words)
+    while kept and kept[-1] in _NOTHING_AFTER:
+        kept.pop()
+    text = " ".join(kept)
+    for mark in lx.TAKEN_BACK_AT_THE_END:
+        if text.endswith(f" , {mark}") or text.endswith(f" . {mark}"):
+            return mark
+        if " " in mark and text.endswith(f" {mark}") and len(text) > len(mark) + 1:
+            return mark
+    return None
 
 
 _SHAPE_WORDS = phrase_alternation(lx.SHAPE_NAMES)

@@ -17,6 +17,7 @@ from collections.abc import Sequence
 from draggn.constants import Color
 from draggn.grounding.cells import cell_problem
 from draggn.grounding.conditions import check_condition
+from draggn.grounding.elimination import elimination_problem
 from draggn.grounding.facing import turn_problem
 from draggn.grounding.mentions import only_kept_out, reached_and_kept_out
 from draggn.grounding.positions import room_named
@@ -26,6 +27,7 @@ from draggn.language.english import english_count
 from draggn.language.normalize import normalize_text, phrase_alternation
 from draggn.language.requests import asks
 from draggn.language.segmentation import shapes_meant
+from draggn.language.taking_back import taken_back_entirely
 from draggn.language.tokenize import Vocabulary
 from draggn.models.reading import Reading
 from draggn.world.state import State
@@ -42,7 +44,9 @@ def command_problem(
     return (
         _question_problem(text, reading)
         or (cell_problem(text, state) if state is not None else None)
+        or (elimination_problem(text, state) if state is not None else None)
         or _idle_saying_problem(text)
+        or _taken_back_problem(text, reading)
         or _telling_problem(reading)
         or _condition_problem(reading, state)
         or _said_otherwise_problem(reading, state)
@@ -181,6 +185,19 @@ _COLOR = phrase_alternation(lx.COLOR_NAMES)
 _A_ROOM = rf"(?:the )?(?:{_COLOR})(?: room)?"
 #: a room said again by another colour: "go to room 2 , the red one" where room 2 is green
 _SAID_AGAIN_AS = re.compile(rf"\bthe (?P<said>{_COLOR}) room , the (?P<again>{_COLOR}) (?:1|one)\b")
+
+
+def _taken_back_problem(text: str, reading: Reading) -> str | None:
+    """A command that ends by taking back all it said ("go to the red room , scratch
+    that"): it asks for nothing, and the robot does not move. Not a question's tag ("...
+    to the yellow room, no?"), which asks for what was said."""
+    mark = taken_back_entirely([*reading.read_words, *reading.idle])
+    if mark is None or (mark == "no" and text.rstrip().endswith("?")):
+        return None
+    return (
+        f"nothing to do: '{mark}' at the end takes back what was asked before it "
+        "(say what the robot should do)"
+    )
 
 
 def _said_otherwise_problem(reading: Reading, state: State | None) -> str | None:
@@ -378,6 +395,13 @@ _THREE_BLOCKS = re.compile(rf"\b{_MENTION}(?: ,)? (?:and )?{_MENTION}(?: ,)? and
 _CONDITION_OPENERS = frozenset({"if", "unless", "whenever"})
 
 
+#: a room or a block given a doing the robot cannot do: "give the red room a good clean"
+_GIVEN_A_DOING = re.compile(
+    r"\bgive (?:[a-z]+ ){1,3}a (?:good |quick |proper |thorough |little |)"
+    rf"(?P<doing>{phrase_alternation(lx.UNABLE_VERBS)})\b"
+)
+
+
 def _unable_problem(reading: Reading) -> str | None:
     """Something the robot cannot do, asked by its verb (:data:`~draggn.language.lexicon.
     UNABLE_VERBS`: "open the door to the green room", "pick up the basket and hold it"): the
@@ -398,6 +422,12 @@ def _unable_problem(reading: Reading) -> str | None:
                 f"cannot do: the robot cannot {cannot} ('{said}'); it can go to rooms, take "
                 "steps and push blocks (e.g. 'push the basket into the red room')"
             )
+    if (given := _GIVEN_A_DOING.search(" ".join(words))) is not None:
+        return (
+            f"cannot do: the robot cannot {lx.UNABLE_VERBS[given['doing']]} ('{given[0]}'); "
+            "it can go to rooms, take steps and push blocks (e.g. 'push the basket into the "
+            "red room')"
+        )
     if (wall := _THROUGH_A_WALL.search(" ".join(words))) is not None:
         return (
             f"cannot do: '{wall.group(0)}': the robot cannot pass walls, nor lift a block "
@@ -688,6 +718,11 @@ _AT_ONCE = re.compile(
     rf"|\b(?:put|place|leave|keep|set|stick|drop) (?:the |a )?(?:[a-z]+ )?(?:{_BLOCK_NOUNS})"
     rf" (?:in|into|inside) (?:both )?{_A_ROOM} and (?:in |into )?{_A_ROOM}(?= ,| \.| and|$)"
     rf"|\bbe in both {_A_ROOM} and\b"
+    # ... or the same block said again for another room: "place the red basket in the green
+    # room and the red basket in the yellow room"
+    rf"|\b(?:put|place|leave|set|move|take|push|bring|carry) (?P<block>(?:the |a )?"
+    rf"(?:[a-z]+ )?(?:{_BLOCK_NOUNS})) (?:in|into|inside|to) {_A_ROOM} and (?P=block)"
+    rf" (?:in|into|inside|to) {_A_ROOM}(?= ,| \.|$)"
     # ... or to go to one room and stay in another: "go to the green room but stay in the blue"
     rf"|\b(?:go|head|walk|move) (?:to|into) {_A_ROOM} (?:,? ?and|,? ?but) (?:also )?"
     rf"(?:stay|remain) (?:in|inside) {_A_ROOM}(?= ,| \.|$)"

@@ -35,6 +35,7 @@ from draggn.grounding.cells import resolve_cells
 from draggn.grounding.conditions import check_condition
 from draggn.grounding.distances import resolve_distances, unresolved_distances
 from draggn.grounding.doors import resolve_doors
+from draggn.grounding.elimination import resolve_elimination
 from draggn.grounding.every_block import miscount_problem, resolve_every_block
 from draggn.grounding.facing import resolve_facing
 from draggn.grounding.identifiers import resolve_identifiers
@@ -54,11 +55,11 @@ from draggn.grounding.positions import resolve_positions, unresolved_places
 from draggn.grounding.references import (
     absent_blocks,
     doubled_blocks,
+    misplaced_block_problem,
     resolve_holding,
     resolve_references,
     resolve_this_room,
     room_of_block,
-    unresolved_other,
     unresolved_room_clauses,
 )
 from draggn.grounding.returns import Return, come_back_step, split_return
@@ -160,9 +161,10 @@ def read_command(model: GroundingModel, text: str, state: State | None = None) -
     if state is None:
         return read(model, text)
     text, cells = resolve_cells(text, state)
+    text, eliminated = resolve_elimination(text, state)
     reading = read(model, text, world_words(state))
-    if cells:
-        reading = replace(reading, corrections=(*cells, *reading.corrections))
+    if cells or eliminated:
+        reading = replace(reading, corrections=(*cells, *eliminated, *reading.corrections))
     condition = check_condition(reading.read_words, state)
     if condition is not None and condition.request is not None:
         asked = Correction(" ".join(reading.read_words), " ".join(condition.request))
@@ -360,20 +362,10 @@ def understand(
             beside = unknown_beside_blocks(reading.read_words, unknown)
             beside += doubled_blocks(reading.read_words, state)
             problem = problem or _missing_beside_problem(beside, state)
-            problem = problem or _other_block_problem(reading.read_words)
             problem = problem or miscount_problem(reading.read_words, state)
+            problem = problem or misplaced_block_problem(reading.read_words, state)
         results[index] = Understanding(item.text, reading, grounded, problem, objects, rooms)
     return [r for r in results if r is not None]
-
-
-def _other_block_problem(words: Sequence[str]) -> str | None:
-    other = unresolved_other(words)
-    if other is None:
-        return None
-    return (
-        f"not sure which block '{other}' is: the blocks set aside before it leave more than "
-        "one (or none); name it by its colour and shape (e.g. 'the blue backpack')"
-    )
 
 
 def _missing_beside_problem(nouns: Sequence[str], state: State) -> str | None:

@@ -1,0 +1,155 @@
+"""Commands taken back in part or in full, blocks told apart by colour or by the room they
+stand in, and the voices of batches fifty-seven and fifty-eight (Scots, Jamaican English,
+Hindi typed in Latin letters, the legal register, counting out loud)."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import pytest
+
+from draggn.grounding.references import misplaced_block_problem, resolve_holding
+from draggn.language.rephrasing import without_wrappers
+from draggn.language.segmentation import segment_command
+from draggn.world import State
+
+
+@pytest.mark.parametrize(
+    ("text", "parts"),
+    [
+        # blocks told apart by their colours where the shape word says nothing
+        ("put the red block in the green room and the yellow block in the magenta room", 2),
+        ("move the red object to the green room and the yellow object to the magenta room", 2),
+        # ... and one block said twice is one goal (the readers of contradictions judge it)
+        ("put the red block in the green room and the red block in the magenta room", 1),
+        ("put the chair in the blue room and the basket in the green room", 2),
+    ],
+)
+def test_blocks_sent_to_rooms_are_told_apart_by_colour(text: str, parts: int) -> None:
+    assert len(segment_command(text)) == parts
+
+
+@pytest.mark.parametrize(
+    ("world", "text", "read"),
+    [
+        ("classic", "move the basket in the red room to the blue room",
+         "move the red basket to the blue room"),
+        ("five", "move the chair in the yellow room to the blue room",
+         "move the yellow chair to the blue room"),
+        # the room a block is put in is its goal, not where it stands
+        ("classic", "put the basket in the red room", "put the basket in the red room"),
+    ],
+)  # fmt: skip
+def test_a_block_named_by_its_shape_and_room_is_that_block(
+    world: str, text: str, read: str, worlds: dict[str, State]
+) -> None:
+    words, _ = resolve_holding(text.split(), worlds[world])
+    assert " ".join(words) == read
+
+
+@pytest.mark.parametrize(
+    ("world", "text", "said"),
+    [
+        ("classic", "move the basket in the green room to the blue room",
+         "no basket in the green room here; the only block is a red basket, in the red room"),
+        ("five", "move the chair in the red room to the blue room",
+         "a yellow chair, in the yellow room"),
+    ],
+)  # fmt: skip
+def test_a_block_named_by_a_room_it_is_not_in_is_not_here(
+    world: str, text: str, said: str, worlds: dict[str, State]
+) -> None:
+    problem = misplaced_block_problem(text.split(), worlds[world])
+    assert problem is not None and said in problem
+
+
+@pytest.mark.parametrize(
+    ("typed", "read"),
+    [
+        # a likeness after a comma, however long, asks for nothing
+        ("go through the green room and on to the red room , like a bee working one patch "
+         "then the next", "go through the green room and on to the red room"),
+        ("go to the red room , same as moving a swarm into a new box", "go to the red room"),
+        # a count said out loud up to the one meant
+        ("go south : 1 , 2 , 3 , 4 , 5 steps", "go south : 5 steps"),
+        ("go 1 , 2 , 3 steps west", "go 3 steps west"),
+        ("go 1 , 3 , 5 steps west", "go 1 , 3 , 5 steps west"),  # no count up by one
+        # a learner's verb last, with no comma before it
+        ("the chair red room take", "take the chair red room"),
+        # a room called by its colour
+        ("move the block to the room designated purple", "move the block to the purple room"),
+    ],
+)  # fmt: skip
+def test_what_asks_for_nothing_more_is_read_away(typed: str, read: str) -> None:
+    assert " ".join(without_wrappers(typed.split())) == read
+
+
+@pytest.mark.xdist_group("default_model")
+@pytest.mark.parametrize(
+    ("world", "text", "meant"),
+    [
+        # taken back in part, several times, or all but what follows
+        ("four", "Five steps, no, four steps south and then one step west",
+         "actions:south,south,south,south,west"),
+        ("four", "Go eight, no, seven steps south",
+         "actions:south,south,south,south,south,south,south"),
+        ("five", "Put the bag, I mean the green bag, in the blue room, no, the green room",
+         "goal:blockInRoom block2 room2"),
+        ("classic", "go to the red room, never mind, go to the green room",
+         "goal:agentInRoom agent0 room1"),
+        # two blocks by colour, and a block by its shape and room
+        ("five", "put the red block in the green room and the yellow block in the magenta room",
+         "goal:blockInRoom block0 room2 blockInRoom block1 room4"),
+        ("classic", "move the basket in the red room to the blue room",
+         "goal:blockInRoom block0 room2"),
+        # voices
+        ("classic", "Walk one step go east, den one step go south", "actions:east,south"),
+        ("classic", "Nuh badda go inna di green room, jus reach di red room",
+         "ltl:F red & G !green"),
+        ("four", "Shub di chair inna di yellow room", "goal:blockInRoom block0 room1"),
+        ("five", "Gan tae the yella room but dinnae go near the magenta room",
+         "ltl:F yellow & G !magenta"),
+        ("classic", "Teen steps south chalo, phir ek step west",
+         "actions:south,south,south,west"),
+        ("four", "Yellow room mein jaake ruk jao", "goal:agentInRoom agent0 room1"),
+        ("four", "Red room jao but yellow room mein bilkul mat ghusna", "ltl:F red & G !yellow"),
+        ("four", "Woh chair ko yellow room mein le jao", "goal:blockInRoom block0 room1"),
+        ("five", "Ek step upar jao", "actions:north"),
+        ("five", "The robot shall take one (1) step north, followed by one (1) step west, and "
+         "shall then halt.", "actions:north,west"),
+        ("four", "The robot shall execute precisely two (2) steps south, then one (1) step "
+         "west, and no other movement.", "actions:south,south,west"),
+        ("four", "steer clear of the yellow room and go to the red room", "ltl:F red & G !yellow"),
+        ("five", "Take one step east and then one south, slow, you'll spook the hive",
+         "actions:east,south"),
+    ],
+)  # fmt: skip
+def test_takings_back_and_voices_are_carried_out(
+    world: str, text: str, meant: str, carries_out: Callable[[str, str, str], None]
+) -> None:
+    carries_out(world, text, meant)
+
+
+@pytest.mark.xdist_group("default_model")
+@pytest.mark.parametrize(
+    ("world", "text", "said"),
+    [
+        ("classic", "go to the red room, scratch that", "takes back what was asked"),
+        ("classic", "Go to the red room... actually no", "takes back what was asked"),
+        ("four", "take the chair to the green room, forget it", "takes back what was asked"),
+        ("classic", "Awa an gie the red room a guid clean", "cannot clean"),
+        ("five", "The robot shall place the red basket in the green room and the red basket "
+         "in the yellow room.", "cannot be in two rooms at once"),
+        ("classic", "move the basket in the green room to the blue room", "no basket in the"),
+    ],
+)  # fmt: skip
+def test_what_asks_for_nothing_or_the_impossible_does_not_move_the_robot(
+    world: str, text: str, said: str, refuses: Callable[[str, str, str], None]
+) -> None:
+    refuses(world, text, said)
+
+
+@pytest.mark.xdist_group("default_model")
+def test_a_question_tag_takes_nothing_back(carries_out: Callable[[str, str, str], None]) -> None:
+    carries_out("five", "Please shift the red basket to yellow room, no?",
+                "goal:blockInRoom block0 room1")  # fmt: skip
