@@ -10,7 +10,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from draggn.grounding.returns import RETURN_ENDINGS, come_back_step, split_return
+from draggn.grounding.returns import RETURN_ENDINGS, come_back_steps, split_return
 from draggn.language.schema import CallableUnit, Step, room_descriptor
 from draggn.world import State, classic_state
 from draggn.world.generate import random_world
@@ -72,12 +72,33 @@ def test_in_a_doorway_there_is_no_start_room_to_name() -> None:
     assert split_return([*GOAL, "and", "come", "back"], in_door) is None
 
 
-def test_the_return_follows_goals_not_movements() -> None:
-    start = classic_state()
-    blue = room_descriptor(_start_color(start))
+def test_after_a_goal_the_return_is_to_the_start_room() -> None:
+    start = _start_color(classic_state())
     goal = Step(CallableUnit.BLOCK_IN_ROOM, ("roomIsGreen",))
-    assert come_back_step(goal, _start_color(start)) == Step(CallableUnit.AGENT_IN_ROOM, (blue,))
-    assert come_back_step(Step(CallableUnit.GO_UP, ("2",)), _start_color(start)) is None
+    back = Step(CallableUnit.AGENT_IN_ROOM, (room_descriptor(start),))
+    assert come_back_steps([goal], start) == (back,)
+    assert come_back_steps([Step(CallableUnit.GO_UP, ("2",)), goal], start) == (back,)
+    # movements after a goal: back to the start room, or to where the goal ended?
+    assert come_back_steps([goal, Step(CallableUnit.GO_UP, ("2",))], start) is None
+
+
+_MOVES = st.builds(
+    Step,
+    st.sampled_from([CallableUnit.GO_UP, CallableUnit.GO_DOWN, CallableUnit.GO_LEFT,
+                     CallableUnit.GO_RIGHT]),
+    st.tuples(st.sampled_from([str(n) for n in range(1, 8)])),
+)  # fmt: skip
+
+
+@given(st.lists(_MOVES, min_size=1, max_size=5))
+def test_after_movements_the_return_walks_them_back(moves: list[Step]) -> None:
+    """Each primitive step of the return undoes one of the movements', in reverse order:
+    on an open floor the robot ends where it started."""
+    back = come_back_steps(moves, _start_color(classic_state()))
+    assert back is not None
+    there = [a for m in moves for a in [m.unit.primitive] * int(m.arguments[0])]
+    again = [a for m in back for a in [m.unit.primitive] * int(m.arguments[0])]
+    assert [a.direction.opposite for a in reversed(there)] == [a.direction for a in again]
 
 
 @pytest.mark.xdist_group("default_model")
@@ -103,7 +124,9 @@ def test_the_robot_goes_and_comes_back(predictor, command: str, via: str | None)
 
 
 @pytest.mark.xdist_group("default_model")
-def test_come_back_after_a_movement_adds_no_step(predictor) -> None:
+def test_come_back_after_a_movement_walks_it_back(predictor) -> None:
+    """It ran "go down two steps" alone: the return was dropped without a word."""
     result = predictor.run("go down two steps and come back", classic_state())
-    assert [a.label for a in result.actions] == ["south", "south"]
-    assert not any("back to the" in c.read_as for c in result.corrections)
+    assert [a.label for a in result.actions] == ["south", "south", "north", "north"]
+    assert any("back the same way: go up 2" in c.read_as for c in result.corrections)
+    assert result.trace[-1].agent.cell == classic_state().agent.cell

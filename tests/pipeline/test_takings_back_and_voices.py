@@ -1,6 +1,7 @@
 """Commands taken back in part or in full, blocks told apart by colour or by the room they
-stand in, and the voices of batches fifty-seven and fifty-eight (Scots, Jamaican English,
-Hindi typed in Latin letters, the legal register, counting out loud)."""
+stand in, and the voices of batches fifty-seven to sixty (Scots, Jamaican English, Hindi
+typed in Latin letters, the legal register, counting out loud; Australians, Swahili and
+Sheng, Spanglish, estate agents, knitters)."""
 
 from __future__ import annotations
 
@@ -144,6 +145,70 @@ def test_takings_back_and_voices_are_carried_out(
     ],
 )  # fmt: skip
 def test_what_asks_for_nothing_or_the_impossible_does_not_move_the_robot(
+    world: str, text: str, said: str, refuses: Callable[[str, str, str], None]
+) -> None:
+    refuses(world, text, said)
+
+
+@pytest.mark.xdist_group("default_model")
+@pytest.mark.parametrize(
+    ("world", "text", "meant"),
+    [
+        # "right ," opening a request for a room or a block is no step right
+        ("classic", "Right, nip down to the red room, I'll need you there",
+         "actions:south,south,south"),
+        ("classic", "righto, shove the basket into the green room, no worries",
+         "goal:blockInRoom block0 room1"),
+        ("five", "right, down, right", "actions:east,south,east"),
+        # Australians
+        ("classic", "head south three steps mate, she'll be right", "actions:south,south,south"),
+        ("four", "go west four steps, easy as", "actions:west,west,west,west"),
+        # Swahili and Sheng, Spanglish, a child's spelling
+        ("classic", "enda red room lakini usiingie green room, buda", "ltl:F red & G !green"),
+        ("four", "songa west mara mbili alafu south mara mbili",
+         "actions:west,west,south,south"),
+        ("four", "sukuma ile chair mpaka blue room, si unajua", "goal:blockInRoom block0 room3"),
+        ("four", "camina south cuatro veces, like four steps",
+         "actions:south,south,south,south"),
+        ("four", "go norf one step", "actions:north"),
+        # estate agents and knitters
+        ("classic", "Head to the sun-drenched red room while bypassing the green room entirely",
+         "ltl:F red & G !green"),
+        ("four", "Make your way to the north-facing green room, bursting with potential",
+         "goal:agentInRoom agent0 room2"),
+        ("four", "pop along to the green room where my stash of wool is",
+         "goal:agentInRoom agent0 room2"),
+        ("five", "pop over to the yellow room, the quilting frame is in there",
+         "goal:agentInRoom agent0 room1"),
+        ("four", "three steps west, a bit like casting on three stitches",
+         "actions:west,west,west"),
+        ("five", "could you push my crafting bag, the green one, into the blue room",
+         "goal:blockInRoom block2 room3"),
+        # coming back after movements, and "coming back" after a goal
+        ("four", "go south 3 steps and come back",
+         "actions:south,south,south,north,north,north"),
+        ("four", "go to the yellow room then come back up here", "ltl:F (yellow & F blue)"),
+        ("four", "Cruise south seven, dude, then kick back.",
+         "actions:south,south,south,south,south,south,south"),
+    ],
+)  # fmt: skip
+def test_voices_of_batches_fifty_nine_and_sixty_are_carried_out(
+    world: str, text: str, meant: str, carries_out: Callable[[str, str, str], None]
+) -> None:
+    carries_out(world, text, meant)
+
+
+@pytest.mark.xdist_group("default_model")
+@pytest.mark.parametrize(
+    ("world", "text", "said"),
+    [
+        ("classic", "put the basket in the green room and also in the blue room",
+         "cannot be in two rooms at once"),
+        ("classic", "go to the red room, then 2 steps east and come back",
+         "not sure where 'and come back' returns to"),
+    ],
+)  # fmt: skip
+def test_a_block_in_two_rooms_or_an_unclear_return_does_not_move_the_robot(
     world: str, text: str, said: str, refuses: Callable[[str, str, str], None]
 ) -> None:
     refuses(world, text, said)

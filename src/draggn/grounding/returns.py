@@ -12,8 +12,9 @@ room, with any model (a paper-space one has no temporal units).
 
 An ending names no room of its own ("and come back", "then return here", "and go back to
 where you started"); "... and come back to the green room" names one and is left to the
-model, as the paper's data labels it. Movements are left alone too: "go up two steps and
-come back" means the start cell, not the start room.
+model, as the paper's data labels it. After movements the return is the way back: "go up two
+steps and come back" means the start cell, not the start room, so the movements are walked
+again backwards, each the other way (:func:`come_back_steps`).
 """
 
 from __future__ import annotations
@@ -76,8 +77,9 @@ class Return:
     typed: str
     start: Color
 
-    def correction(self) -> Correction:
-        return Correction(self.typed, f"then back to the {self.start.value} room")
+    def correction(self, read_as: str | None = None) -> Correction:
+        """The return reported: "then back to the C room", or ``read_as``."""
+        return Correction(self.typed, read_as or f"then back to the {self.start.value} room")
 
 
 def split_return(tokens: Sequence[str], state: State) -> tuple[list[str], Return] | None:
@@ -103,9 +105,23 @@ def split_return(tokens: Sequence[str], state: State) -> tuple[list[str], Return
     return kept, Return(" ".join(token for token in ending if token != ","), start)
 
 
-def come_back_step(last: Step, start: Color) -> Step | None:
-    """The step that brings the robot back after ``last``: ``agentInRoom(start)``; ``None``
-    after a movement, where "come back" means the start cell, not the start room."""
-    if last.kind is not UnitKind.GOAL:
+def come_back_steps(steps: Sequence[Step], start: Color) -> tuple[Step, ...] | None:
+    """The steps that bring the robot back after ``steps``: ``agentInRoom(start)`` after a
+    goal; after movements only, the movements backwards, each the other way ("go south 2 ,
+    then east 1 , and come back" ends with west 1, then north 2); ``None`` after
+    movements that follow a goal, where the way back could be to the start room or to
+    where the goal left the robot."""
+    if steps[-1].kind is UnitKind.GOAL:
+        return (Step(CallableUnit.AGENT_IN_ROOM, (room_descriptor(start),)),)
+    if any(step.kind is UnitKind.GOAL for step in steps):
         return None
-    return Step(CallableUnit.AGENT_IN_ROOM, (room_descriptor(start),))
+    return tuple(Step(_OPPOSITE[step.unit], step.arguments) for step in reversed(steps))
+
+
+#: each movement unit's opposite
+_OPPOSITE = {
+    CallableUnit.GO_UP: CallableUnit.GO_DOWN,
+    CallableUnit.GO_DOWN: CallableUnit.GO_UP,
+    CallableUnit.GO_LEFT: CallableUnit.GO_RIGHT,
+    CallableUnit.GO_RIGHT: CallableUnit.GO_LEFT,
+}

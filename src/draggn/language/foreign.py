@@ -42,9 +42,10 @@ _NOT_THERE = re.compile(
     r"\b(?P<place>[a-z]+(?: room| kamre| kamra)?)(?: mein| me)?(?: bilkul)? mat"
     r" (?:jana|jao|jaao|jaiye|ghusna|ghuso|jaana)\b"
 )
-#: Hindi phrases of several words, by their English: stopping there, taking along, putting
-#: down, going through, "have to go", the "kar do" that makes an English verb Hindi
-_HINDI_PHRASES = {
+#: phrases of several words, by their English: Hindi's stopping there, taking along, putting
+#: down, going through, "have to go", the "kar do" that makes an English verb Hindi;
+#: Swahili's times ("mara mbili": twice) and keeping away ("kaa mbali na")
+_PHRASES = {
     "ruk jao": "and stay there", "ruk jaana": "and stay there", "ruko": "and stay there",
     # (the normaliser has read "le" as French's "the" by then)
     "the jao": "take", "the jaao": "take", "the chalo": "take", "rakh do": "put",
@@ -52,8 +53,10 @@ _HINDI_PHRASES = {
     "se hoke": "through", "se hokar": "through", "se hote hue": "through",
     "jaana hai": "go", "jana hai": "go", "jaldi se": "", "kar do": "", "kar dena": "",
     "kar dijiye": "",
+    "mara moja": "once", "mara mbili": "twice", "mara tatu": "3 times", "mara nne": "4 times",
+    "kaa mbali na": "avoid", "si unajua": "", "toka hapo": "",
 }  # fmt: skip
-_HINDI_PHRASE = re.compile(rf"\b(?:{'|'.join(map(re.escape, _HINDI_PHRASES))})\b")
+_PHRASE = re.compile(rf"\b(?:{'|'.join(map(re.escape, _PHRASES))})\b")
 #: "X no heya" (Japanese: X's room, the X room)
 _ROOM_OF = re.compile(r"\b(?P<color>[a-z]+) no heya\b")
 #: Tagalog's "i-" before an English verb ("i-push mo yung chair"), parted from it by the
@@ -78,7 +81,7 @@ def in_english(tokens: Sequence[str]) -> tuple[list[str], list[Correction]]:
         return list(tokens), older
     text = " ".join(tokens)
     text = _NOT_THERE.sub(lambda m: f"never enter {m.group('place')} ,", text)
-    text = _HINDI_PHRASE.sub(lambda m: _HINDI_PHRASES[m.group(0)], text)
+    text = _PHRASE.sub(lambda m: _PHRASES[m.group(0)], text)
     text = _GO_THERE.sub(lambda m: f"go to {m.group('place')}", text)
     text = _ROOM_OF.sub(lambda m: f"{m.group('color')} room", text)
     text = _TAGALOG_VERB.sub("", text)

@@ -157,6 +157,18 @@ FOREIGN_WORDS: dict[str, str] = {
     "dadaan": "go through", "dumaan": "go through", "tapos": "then", "pagkatapos": "then",
     "wag": "don't", "huwag": "don't", "yung": "the", "ang": "the", "sa": "to", "dito": "here",
     "isa": "1", "dalawa": "2", "tatlo": "3",
+    # Swahili and Sheng, as Kenyans mix them with English ("enda red room lakini usiingie
+    # green room", "sukuma ile chair mpaka blue room", "songa west mara mbili")
+    "enda": "go", "uende": "go", "nenda": "go", "songa": "move", "sukuma": "push",
+    "peleka": "take", "pitia": "go through", "mpaka": "to", "hadi": "to", "kwanza": "first",
+    "alafu": "then", "halafu": "then", "kisha": "then", "lakini": "but", "usiingie": "don't enter",
+    "usiende": "don't go to", "moja": "1", "mbili": "2", "tatu": "3", "nne": "4", "tano": "5",
+    "hiyo": "the", "ile": "the", "hii": "the", "toka": "leave", "hapo": "", "sasa": "",
+    "msee": "", "buda": "", "niaje": "", "poa": "", "fiti": "", "haraka": "", "tafadhali": "",
+    "unajua": "", "si": "",
+    # Spanish numbers and times, as Spanglish mixes them ("camina south cuatro veces")
+    "cuatro": "4", "cinco": "5", "seis": "6", "veces": "times", "vez": "time", "porfa": "",
+    "oye": "",
     # Hindi as typed in Latin letters ("ek step upar jao", "teen steps south chalo , phir ek
     # step east"); its phrases of several words are read first (:mod:`draggn.language.foreign`)
     "phir": "then", "pehle": "first", "ek": "1", "teen": "3", "upar": "up", "neeche": "down",
@@ -196,6 +208,8 @@ REGIONAL_ENGLISH: dict[str, str] = {
     # Jamaican English
     "inna": "into", "di": "the", "nuh": "don't", "badda": "", "jus": "just", "tru": "through",
     "fus": "first", "mek": "", "yuh": "", "shub": "push",
+    # London's (and a child's) spelling of speech
+    "norf": "north", "souf": "south",
 }  # fmt: skip
 
 
@@ -348,7 +362,8 @@ HESITATIONS: frozenset[str] = frozenset(
 #: up", "wow"): dropped with the pause after them, like a hesitation
 INTERJECTIONS: frozenset[str] = frozenset(
     {"ugh", "ughh", "sigh", "whatever", "wow", "omg", "geez", "jeez", "meh", "argh", "gah",
-     "bruh", "smh", "welp", "yikes", "oof", "ffs", "duh", "pfft", "tsk", "ahem", "yay"}
+     "bruh", "smh", "welp", "yikes", "oof", "ffs", "duh", "pfft", "tsk", "ahem", "yay",
+     "righto", "rightio", "righty"}
 )  # fmt: skip
 #: words people wrap a command in that ask for nothing: politeness, hedges, discourse markers,
 #: haste and addressing the robot ("um, could you kindly go to the red room asap, thanks").
@@ -420,7 +435,7 @@ BESIDE_WORDS: dict[str, str] = {
 #: no "hall", Jamaican "*den* one step south" (then) no "down"
 NEVER_SLIPS: frozenset[str] = frozenset(
     {"done", "rest", "resting", "gone", "none", "lone", "lift", "lifts", "forth", "hand",
-     "sake", "hero", "hover", "clock", "clocks", "halt", "halts", "den",
+     "sake", "hero", "hover", "clock", "clocks", "halt", "halts", "den", "bypass", "bypassing",
      # a programmer's names of what goes where ("src" is no "sec")
      "src", "tgt"}
 )  # fmt: skip
@@ -1093,7 +1108,7 @@ BACK_AGAIN: tuple[str, ...] = (
 #: these verbs with any of these places ("come back to your starting room")
 RETURN_VERBS: tuple[str, ...] = (
     "return", "return back", "go back", "come back", "head back", "get back", "walk back",
-    "move back",
+    "move back", "coming back", "going back", "heading back", "returning", "getting back",
 )  # fmt: skip
 START_PLACES: tuple[str, ...] = (
     "to where you started", "to where you began", "to where you were", "to your starting room",
@@ -1239,6 +1254,11 @@ SAYINGS: dict[str, str] = {
     # the legal register's end of a movement: nothing more to do
     "and no further steps": "", "and no other movement": "", "and no other movements": "",
     "and no further movement": "", "and shall then halt": "", "and then halt": "",
+    # an Australian's "it'll be fine"; a room's aspect, as a listing gives it; going round a
+    # room is keeping out of it
+    "she'll be right": "", "she'll be apples": "", "too easy": "", "easy as": "",
+    "north facing": "", "south facing": "", "east facing": "", "west facing": "",
+    "bypassing": "avoiding", "bypass": "avoid",
 }  # fmt: skip
 #: sayings that sound like going somewhere but ask for nothing the robot does: the robot
 #: says so rather than reading a way or a room in them ("paint the town red" is no red room)

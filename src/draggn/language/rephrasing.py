@@ -86,7 +86,23 @@ _TOLD_AFTER = re.compile(
 _SPEAKER_ASIDE = re.compile(
     r" , (?:(?:i'm|im|i am|we're|we are) (?:in|at|with|on|busy|stuck)"
     rf"|the (?!(?:{phrase_alternation(lx.SHAPE_NAMES)}|{phrase_alternation(lx.OBJECT_NAMES)})"
-    r"\b)[a-z]+ (?:needs|wants|is waiting|will need|would like))\b[^,.]*?(?= ,| \.|$)"
+    r"\b)[a-z]+ (?:needs|wants|is waiting|will need|would like)"
+    # ... or what else is there: ", the quilting frame is in there"
+    rf"|the (?:(?!(?:{phrase_alternation(lx.BLOCK_WORDS)})\b)[a-z]+ ){{1,2}}(?:is|are) "
+    r"(?:in|over|up|down|out) there)\b[^,.]*?(?= ,| \.|$)"
+)
+#: a block said again by its colour, between commas: "push my crafting bag , the green one ,
+#: into the blue room" is the green bag
+_BLOCK_SAID_AGAIN = re.compile(
+    rf"\b(?P<noun>{phrase_alternation(w for w in lx.BLOCK_WORDS if ' ' not in w and w != 'one')})"
+    rf" , the (?P<color>{phrase_alternation(lx.COLOR_NAMES)}) (?:1|one) ,(?= )"
+)
+#: where something of the speaker's is, said of a room its colour names: "pop along to the
+#: green room where my stash of wool is"
+_WHERE_MINE_IS = re.compile(
+    rf"\b(?P<room>(?:{phrase_alternation(lx.COLOR_NAMES)}) room) where (?:my|our|your|his|her"
+    r"|their) [^,.]*? (?:is|are"
+    r"|lives|live|sits|sit|stays)(?= ,| \.|$)"
 )
 #: ... or what was just done there, which asks nothing of the robot: ", just hosed it down",
 #: ", i mopped it up" (a word of the past, and "it" or "them" with its particle)
@@ -274,8 +290,16 @@ _NO_STEPS = re.compile(
     r"(?: ,| and| then)? 0 (?:(?:steps?|squares?|spaces?|paces?) )?"
     r"(?:north|south|east|west|up|down|left|right)(?= ,| \.|$)"
 )
+#: "right ," opening a request for a room or a block, as the British say "well then": "right ,
+#: nip down to the red room" took a step right first ("right , down , right" are ways, and
+#: so is "right , then go to red")
+_RIGHT_OPENER = re.compile(
+    r"^ (?:right|alright|all right|righty|righto)(?: then| so| ok| okay)? (?:,|\.)"
+    r"(?! (?:then|and then|after that|next)\b)"
+    rf"(?=[^,.]*\b(?:room|rooms|{phrase_alternation(lx.BLOCK_WORDS)}|{_COLORS})\b)"
+)
 #: the way to where the robot is, which "here" says better: "bring the basket up here"
-_WAY_HERE = re.compile(r"(?<= )(?:up|down|over|back up|back down|back over) (?=here(?= ,| \.|$))")
+_WAY_HERE = re.compile(r"(?<= )(?P<back>back )?(?:up|down|over) (?=here(?= ,| \.|$))")
 #: a command opened by the room it goes through: "go via the green room and then to the red
 #: one" is "go through ..." (after the room gone to, "go to red via green", "..., but go via
 #: red", it stays; with a comma after the room, "go via green , then red", :data:`_VIA_FIRST`
@@ -304,7 +328,8 @@ _LIKENESS = re.compile(r"(?: ,)? (?:like|as) (?:a|an) [a-z]+(?: [a-z]+){0,5}$")
 #: ... and a longer one after a comma: ", like a bee working one patch then the next", ",
 #: same as moving a swarm into a new hive box", ", like putting a queen back in her colony"
 _SIMILE = re.compile(
-    r" , (?:just |much |kind of |sort of )?(?:like|as if|as though|same as|the same as|just as)"
+    r" , (?:just |much |kind of |sort of |a bit |a little |rather )?"
+    r"(?:like|as if|as though|same as|the same as|just as)"
     r" [^,.]*$"
 )
 #: a count said out loud up to the one meant: "one , two , three , four , five steps south"
@@ -1333,7 +1358,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     you" is "red room , please and you", and "you" sways the reading to another room."""
     texted = [lx.TEXTED.get(word, word) for word in without_pauses(words)]
     text = steps_said.bearings_said(steps_said.without_beats(" " + " ".join(texted)))
-    text = _DONT_FORGET.sub("", text)
+    text = _DONT_FORGET.sub("", _RIGHT_OPENER.sub("", text))
     text = message_body(text)
     text = registers.shown_by_going(from_the_side_faced(registers.room_nouns_said(text)))
     text = _OF_THE_MAP.sub(lambda m: f"the room at the {m.group('side')}", text)
@@ -1386,7 +1411,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = registers.rules_said(text)
     text = _LAVA.sub(lambda m: f"avoid the {m['color'] or m['slept']} room", text)
     text = _ROOM_DONE.sub("visit ", _THROUGH_FIRST.sub(r"\g<verb> through", text))
-    text = _FROM_THERE.sub(r"\g<then>", _WAY_HERE.sub("", text))
+    text = _FROM_THERE.sub(r"\g<then>", _WAY_HERE.sub(lambda m: m["back"] or "", text))
     text = _NO_STEPS.sub("", _BOTH_TO.sub(r"\g<last> ", _IT_GOES.sub(" ", text)))
     text = _AN_AND.sub("and ", text)
     text = _after_where(_SAID_AGAIN_COUNT, _after_where(_LIKENESS, text))
@@ -1452,7 +1477,8 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _STAY_WITH.sub("wait there", _THERE_WITH.sub("", text))
     text = _PURPOSE.sub("", text)
     text = _after_where(_SO_THAT_YOU, _after_where(_TOLD_AFTER, _after_where(_JUST_DONE, text)))
-    text = _after_a_room(_SPEAKER_ASIDE, text)
+    text = _WHERE_MINE_IS.sub(r"\g<room>", _after_a_room(_SPEAKER_ASIDE, text))
+    text = _BLOCK_SAID_AGAIN.sub(lambda m: f"{m['color']} {m['noun']}", text)
     text = steps_said.without_manner_and_end(text)
     text = _VIA_FIRST.sub("go to ", _SAYINGS.sub(lambda m: lx.SAYINGS[m.group(0)], text))
     text = _BUT_FIRST.sub(

@@ -278,6 +278,8 @@ class SpellingCorrector:
             return True
         if replacement in NUMBER_NAMES and previous in DETERMINERS:
             return True  # "you'll spook the hive": no count comes after "the"
+        if word == "easy" and following in ("as", "peasy", "does"):
+            return True  # "go west four steps , easy as": a saying, no way east
         if kind == HEADING_SENSE:
             if following in _DEFINITE:  # "and let the basket settle": a verb, no way
                 return True

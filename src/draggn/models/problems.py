@@ -716,7 +716,8 @@ _AT_ONCE = re.compile(
     # one block put in two rooms: "put the basket in both the green room and the blue room",
     # "leave the chair in the red room and the green room"; or the robot: "be in both ..."
     rf"|\b(?:put|place|leave|keep|set|stick|drop) (?:the |a )?(?:[a-z]+ )?(?:{_BLOCK_NOUNS})"
-    rf" (?:in|into|inside) (?:both )?{_A_ROOM} and (?:in |into )?{_A_ROOM}(?= ,| \.| and|$)"
+    rf" (?:in|into|inside) (?:both )?{_A_ROOM} and (?:also )?(?:in |into )?{_A_ROOM}"
+    r"(?: too| as well)?(?= ,| \.| and|$)"
     rf"|\bbe in both {_A_ROOM} and\b"
     # ... or the same block said again for another room: "place the red basket in the green
     # room and the red basket in the yellow room"

@@ -62,7 +62,7 @@ from draggn.grounding.references import (
     room_of_block,
     unresolved_room_clauses,
 )
-from draggn.grounding.returns import Return, come_back_step, split_return
+from draggn.grounding.returns import Return, come_back_steps, split_return
 from draggn.language import lexicon as lx
 from draggn.language.anchors import (
     PLURAL_STEP_NOUNS,
@@ -347,10 +347,13 @@ def understand(
         reading = item.reading
         if counted:
             reading = replace(reading, corrections=(*reading.corrections, *counted))
-        if item.comes_back is not None and (back := _with_return(grounded, item.comes_back)):
-            grounded = back
-            corrections = (*reading.corrections, item.comes_back.correction())
-            reading = replace(reading, corrections=corrections)
+        if item.comes_back is not None:
+            back = _with_return(grounded, item.comes_back)
+            if back is None:
+                problem = problem or _unclear_return(item.comes_back)
+            else:
+                grounded, returned = back
+                reading = replace(reading, corrections=(*reading.corrections, returned))
         unknown = frozenset(reading.ignored)
         objects = unknown_objects(reading.read_words, unknown)
         rooms = unknown_rooms(reading.read_words, unknown)
@@ -613,22 +616,35 @@ def _without_return(
     users' are."""
     if state is None or segmenter is None:
         return reading, None
-    split = split_return(reading.tokens, state) or _return_as_typed(reading, state)
+    split = _return_as_typed(reading, state)
     if split is None:
         return reading, None
     tokens, comes_back = split
     return replace(reading, tokens=tuple(tokens)), comes_back
 
 
+#: marks that may end a command
+_MARKS = frozenset({".", ",", "!", "?"})
+
+
 def _return_as_typed(reading: Reading, state: State) -> tuple[list[str], Return] | None:
-    """A return ending said with words the model lacks ("..., then come home"), found in the
-    words as typed: the known words it leaves are those before the ending's."""
-    split = split_return(reading.read_words, state)
+    """A return ending found in the words as typed, words the model lacks after it left off
+    ("... and come back dude"), and the known words it leaves: those before the ending's.
+    Not in the model's words alone, where a word it lacks inside the ending is gone ("then
+    kick back", relax, is no "then back")."""
+    words = list(reading.read_words)
+    split = split_return(words, state)  # ("then come home": "home" is the ending's)
+    ignored = set(reading.ignored)
+    while split is None and words and (words[-1] in ignored or words[-1] in _MARKS):
+        words.pop()
+        split = split_return(words, state)
     if split is None:
         return None
     kept, comes_back = split
     tokens = list(reading.tokens)
-    for word in reversed(reading.read_words[len(kept) :]):
+    while tokens and tokens[-1] not in words[len(kept) :]:  # a known word after the ending
+        tokens.pop()
+    for word in reversed(words[len(kept) :]):
         if tokens and tokens[-1] == word:
             tokens.pop()
     return tokens, comes_back
@@ -636,22 +652,47 @@ def _return_as_typed(reading: Reading, state: State) -> tuple[list[str], Return]
 
 def _with_return(
     segments: tuple[SegmentReading, ...], comes_back: Return
-) -> tuple[SegmentReading, ...]:
-    """``segments`` and, after a goal, the step back to the start room, as sure as the goal
-    (reported as a correction); empty after a movement, where the return does not apply."""
+) -> tuple[tuple[SegmentReading, ...], Correction] | None:
+    """``segments`` and the steps back (:func:`~draggn.grounding.returns.come_back_steps`),
+    as sure as what they follow, and the return as reported; ``None`` where the way back is
+    not clear (movements after a goal)."""
     last = segments[-1]
-    step = come_back_step(last.prediction.task.steps[0], comes_back.start)
-    if step is None:
-        return ()
-    prediction = replace(
-        last.prediction,
-        task=Task((step,)),
-        unit_probability=1.0,
-        argument_probabilities=(1.0,),
-        alternatives=(),
+    steps = come_back_steps([s.prediction.task.steps[0] for s in segments], comes_back.start)
+    if steps is None:
+        return None
+    said = [_said_as(step, comes_back) for step in steps]
+    back = tuple(
+        SegmentReading(
+            comes_back.typed,
+            tuple(words.split()),
+            replace(
+                last.prediction,
+                task=Task((step,)),
+                unit_probability=1.0,
+                argument_probabilities=(1.0,) * len(step.arguments),
+                alternatives=(),
+            ),
+        )
+        for step, words in zip(steps, said, strict=True)
     )
-    read_as = tuple(comes_back.correction().read_as.split())  # "then back to the blue room"
-    return (*segments, SegmentReading(comes_back.typed, read_as, prediction))
+    if steps[0].kind is UnitKind.GOAL:
+        return (*segments, *back), comes_back.correction()
+    return (*segments, *back), comes_back.correction("then back the same way: " + ", ".join(said))
+
+
+def _said_as(step: Step, comes_back: Return) -> str:
+    """A step back in words: "then back to the blue room", "go up 2"."""
+    if step.kind is UnitKind.GOAL:
+        return comes_back.correction().read_as
+    return f"go {lx.DIRECTION_WORDS[step.unit][0][0]} {step.arguments[0]}"
+
+
+def _unclear_return(comes_back: Return) -> str:
+    return (
+        f"not sure where '{comes_back.typed}' returns to after movements that follow a goal: "
+        "the room the robot started in, or where the goal left it (say which, e.g. 'then go "
+        f"back to the {comes_back.start.value} room')"
+    )
 
 
 def _segments_of(
