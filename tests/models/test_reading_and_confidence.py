@@ -251,6 +251,11 @@ def test_what_is_meant_replaces_what_was_taken_back(typed: str, meant: str) -> N
     assert " ".join(taking_back(typed.split())[0]) == meant
 
 
+@pytest.mark.parametrize("typed", ["go north 2 , no , 5 seconds", "go north 2 , sorry , 3 of them"])
+def test_a_number_that_counts_no_steps_takes_no_count_back(typed: str) -> None:
+    assert "2" in taking_back(typed.split())[0]
+
+
 @pytest.mark.parametrize(
     ("typed", "mark"),
     [

@@ -200,8 +200,41 @@ def test_voices_of_batches_fifty_nine_and_sixty_are_carried_out(
 
 @pytest.mark.xdist_group("default_model")
 @pytest.mark.parametrize(
+    ("world", "text", "meant"),
+    [
+        ("classic", "go to the green room... wait actually the red one",
+         "goal:agentInRoom agent0 room0"),
+        # learners' words and orders
+        ("five", "go to room where is backpack", "goal:agentInRoom agent0 room2"),
+        ("five", "Go to the room which have the chair.", "goal:agentInRoom agent0 room1"),
+        ("four", "Pass from the green room and after that go to the red room.",
+         "ltl:F (green & F red)"),
+        ("classic", "go to red room, green room not enter", "ltl:F red & G !green"),
+        ("four", "Drive to the green Room, but the yellow Room you must avoid.",
+         "ltl:F green & G !yellow"),
+        ("five", "Take the backbag to the blue room.", "goal:blockInRoom block3 room3"),
+        # pictures: arrows among smiles, a no-entry sign
+        ("five", "⬆️➡️ 😄", "actions:north,east"),
+        ("classic", "red room 🔴 but NO green 🚫💚", "ltl:F red & G !green"),
+        ("four", "🤖 ➡️ 🟥", "goal:agentInRoom agent0 room0"),
+        # a recipe's cue is no room; keeping well clear
+        ("five", "Step 1: one step west. Step 2: four steps south. Done when golden.",
+         "actions:west,south,south,south,south"),
+        ("four", "Make your way to the red room, keeping well clear of the yellow room "
+         "throughout.", "ltl:F red & G !yellow"),
+    ],
+)  # fmt: skip
+def test_voices_of_batches_sixty_one_and_sixty_two_are_carried_out(
+    world: str, text: str, meant: str, carries_out: Callable[[str, str, str], None]
+) -> None:
+    carries_out(world, text, meant)
+
+
+@pytest.mark.xdist_group("default_model")
+@pytest.mark.parametrize(
     ("world", "text", "said"),
     [
+        ("five", "Mow the magenta room.", "'mow' is nothing the robot knows how to do"),
         ("classic", "put the basket in the green room and also in the blue room",
          "cannot be in two rooms at once"),
         ("classic", "go to the red room, then 2 steps east and come back",

@@ -85,7 +85,7 @@ _CONTENTS = [
     re.compile(rf"\bthe room the {_OBJECT} is in\b"),
     # as people new to English say it, "the" perhaps left out: "go to room where is the
     # bag", "the room of the basket"
-    re.compile(rf"\b(?:the )?room where is the {_OBJECT}"),
+    re.compile(rf"\b(?:the )?room where is (?:the )?{_OBJECT}"),
     re.compile(rf"\b(?:the )?room of the {_OBJECT}"),
 ]
 

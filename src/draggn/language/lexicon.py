@@ -403,6 +403,8 @@ ABBREVIATIONS: dict[str, str] = {
     "dnt": "don't", "thats": "that's", "theres": "there's", "youre": "you're", "whats": "what's",
     "wheres": "where's", "heres": "here's", "isnt": "isn't", "arent": "aren't",
     "outta": "out of", "outa": "out of", "u": "you", "nav": "go",
+    # a learner's name of the backpack, which splits into a way and a bag ("back bag")
+    "backbag": "backpack", "bagpack": "backpack",
     # texted words the spelling corrector cannot reach, not being letters alone
     "b4": "before",
     # a programmer's attribute names: "<move obj='chair' dest='blue'/>"
@@ -515,7 +517,8 @@ TAKEN_BACK_AT_THE_END: tuple[str, ...] = (
 #: the words that take back what was just said ("go to the red, no wait, the green room"),
 #: read with or without commas between them ("no , wait")
 SELF_CORRECTIONS: tuple[str, ...] = (
-    "sorry i meant", "sorry i mean", "i meant", "i mean", "no sorry", "sorry",
+    "sorry i meant", "sorry i mean", "i meant", "i mean", "no sorry", "sorry", "wait actually",
+    "actually wait",
     "actually", "or rather", "no", "oops", "whoops", "my bad", "make that",
     "no wait", "i meant to say", "wait no", "oh wait", "no no", "on second thought",
     "on second thoughts", "change of plan", "change of plans", "other way round",
@@ -844,6 +847,8 @@ OBJECT_EMOJI: dict[str, str] = {
     "\N{LARGE PURPLE SQUARE}": "purple", "\N{LARGE RED CIRCLE}": "red",
     "\N{LARGE GREEN CIRCLE}": "green", "\N{LARGE BLUE CIRCLE}": "blue",
     "\N{LARGE YELLOW CIRCLE}": "yellow", "\N{LARGE PURPLE CIRCLE}": "purple",
+    # a no-entry sign says "no" ("red room 🔴 but 🚫 green")
+    "\N{NO ENTRY SIGN}": "no", "\N{NO ENTRY}": "no",
 }  # fmt: skip
 
 
@@ -1155,6 +1160,8 @@ SAYINGS: dict[str, str] = {
     # a radio operator's
     "fall back to": "go back to", "fall back into": "go back into", "hold position in": "wait in",
     "hold your position in": "wait in", "keep clear of": "avoid", "stay clear of": "avoid",
+    "keep well clear of": "avoid", "keeping clear of": "avoiding",
+    "keeping well clear of": "avoiding", "staying clear of": "avoiding",
     "negative on": "avoid",
     "rendezvous at": "go to", "rendezvous in": "go to", "exfil to": "go to",
     # ... and the legal register's
@@ -1259,6 +1266,10 @@ SAYINGS: dict[str, str] = {
     "she'll be right": "", "she'll be apples": "", "too easy": "", "easy as": "",
     "north facing": "", "south facing": "", "east facing": "", "west facing": "",
     "bypassing": "avoiding", "bypass": "avoid",
+    # a French or Arabic speaker's "pass by" ("passer par"): through the room
+    "pass from": "go through", "passing from": "going through", "pass by way of": "go through",
+    # a recipe's cue for when a step is done, no room ("golden" is a shade of yellow)
+    "done when golden": "", "until golden brown": "", "until golden": "", "when golden": "",
 }  # fmt: skip
 #: sayings that sound like going somewhere but ask for nothing the robot does: the robot
 #: says so rather than reading a way or a room in them ("paint the town red" is no red room)

@@ -533,9 +533,19 @@ def _arrow_ways(text: str) -> str:
     one too ("⬅️⬅️⬇️" is "left , left , down")."""
     if not _ANY_ARROW.search(text):
         return text
-    if _ARROWS_ONLY.fullmatch(text):
+    if _ARROWS_ONLY.fullmatch(_without_pictures(text)):  # ("⬆️➡️ 😄": a smile is no word)
         return _ANY_ARROW.sub(lambda m: f" , {_EVERY_ARROW_WAY[m.group(0)[0]]} ", text).strip(" ,")
     return _POINTING_ARROW.sub(lambda m: f" {_WAY_ARROWS[m.group(0)[0]]} ", text)
+
+
+def _without_pictures(text: str) -> str:
+    """``text`` without the pictures that are no arrow and no word (a smile, a robot; not
+    "🟥", which is red): what is left of a command of arrows is arrows."""
+    return "".join(
+        c
+        for c in text
+        if c in _EVERY_ARROW_WAY or c in OBJECT_EMOJI or unicodedata.category(c) != "So"
+    )
 
 
 def _keys_only(text: str) -> str:

@@ -290,6 +290,13 @@ _NO_STEPS = re.compile(
     r"(?: ,| and| then)? 0 (?:(?:steps?|squares?|spaces?|paces?) )?"
     r"(?:north|south|east|west|up|down|left|right)(?= ,| \.|$)"
 )
+#: a room that holds a block, said with a word the models lack: "the room which have the
+#: chair" (the readers of rooms by their contents know "that has")
+_ROOM_WHICH_HAS = re.compile(
+    r"(?<= room )(?:which|that|who) (?:have|has|contains|contain|holds|hold)(?= (?:the|a) )"
+)
+#: "no" before a room, after a request: "red room but no green" keeps out of green
+_BUT_NO = re.compile(rf"(?<= )(?P<but>but|and|just) no (?=(?:the )?(?:{_COLORS})\b)")
 #: "right ," opening a request for a room or a block, as the British say "well then": "right ,
 #: nip down to the red room" took a step right first ("right , down , right" are ways, and
 #: so is "right , then go to red")
@@ -907,6 +914,14 @@ _PUT_LAST = re.compile(
     rf"^ (?P<what>(?:the )?(?:[a-z]+ )?(?:{_OBJECT})(?: ,)? (?:in |to |into )?(?:the )?"
     rf"(?:{_COLORS}) room)(?: ,)? (?P<verb>put|take|bring|move|carry)(?: it)?$"
 )
+#: "green room not enter", "the yellow room you must avoid": keep out of it, the room said
+#: first (as German or Russian word order has it)
+_ROOM_NOT_ENTERED = re.compile(
+    rf"(?<= )(?:the )?(?P<color>{_COLORS}) room (?:(?:not|no|never|don't) (?:enter|go in|go into"
+    r"|visit)|(?:you (?:must|should|have to|need to) )?(?:avoid|not enter|never enter"
+    r"|stay out of))"
+    r"(?= ,| \.|$)"
+)
 #: "no to red room enter": keep out of it
 _NO_ENTER = re.compile(
     rf"(?<= )(?:no|not|never) (?:to |in |into )?(?:the )?(?P<color>{_COLORS}) room"
@@ -1045,6 +1060,7 @@ def _in_english_order(text: str) -> str:
     :data:`_ROOM_THEN_COLOR`, :data:`_VERB_LAST`, :data:`_PUT_LAST`, :data:`_NO_ENTER`)."""
     text = _ROOM_THEN_COLOR.sub(lambda m: f"the {m.group('color') or m.group('of')} room", text)
     text = _NO_ENTER.sub(lambda m: f"never enter the {m.group('color')} room", text)
+    text = _ROOM_NOT_ENTERED.sub(lambda m: f"never enter the {m.group('color')} room", text)
     # ("first the yellow room you visit": the models know "go to" best)
     text = _VERB_LAST.sub(lambda m: f"go to {m.group('room')}", text)
     text = _ROOM_THEN_THERE.sub(lambda m: f" go to {m.group('room')}", text)
@@ -1359,6 +1375,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     texted = [lx.TEXTED.get(word, word) for word in without_pauses(words)]
     text = steps_said.bearings_said(steps_said.without_beats(" " + " ".join(texted)))
     text = _DONT_FORGET.sub("", _RIGHT_OPENER.sub("", text))
+    text = _BUT_NO.sub(lambda m: f"{m['but']} not ", _ROOM_WHICH_HAS.sub("that has", text))
     text = message_body(text)
     text = registers.shown_by_going(from_the_side_faced(registers.room_nouns_said(text)))
     text = _OF_THE_MAP.sub(lambda m: f"the room at the {m.group('side')}", text)

@@ -139,7 +139,7 @@ def _count_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction]
     if not counts:
         return None
     if not re.match(r" *(?:[,.]|and |then |$)", text[match.end() :]):
-        return _counted_again(text, match, before, counts[-1])
+        return _counted_again(text, match, before, counts[-1])  # "5 steps , no , 4 steps"
     clause = before[start:]
     clause[counts[-1] - start] = meant
     kept = " ".join([*before[:start], *clause]) + text[match.end() :]
@@ -156,12 +156,16 @@ def _counted_again(
     yet ("go 8 , no , 7 steps")."""
     counted = before[count + 1 :]
     after = text[match.end() :].split()
-    if after[: len(counted)] != counted:
-        return None
+    if after[: len(counted)] != counted or not after or after[0] not in _COUNTED:
+        return None  # ("go north 2 , wait , 5 seconds" counts no steps)
     said = " ".join([match.group("meant"), *after[: max(len(counted), 1)]])
     kept = " ".join([*before[:count], match.group("meant"), *after])
     typed = " ".join(before[count:]) + text[match.start() : match.end()]
     return kept, Correction(f"{typed} {' '.join(after[: max(len(counted), 1)])}", said)
+
+
+#: what a count said again may count: steps, ways, blocks, times
+_COUNTED = STEP_NOUN_FORMS | frozenset(lx.HEADING) | lx.BLOCK_WORDS | {"blocks", "times"}
 
 
 #: ways said one after another, each a step: "south west" in "... , no , south south west"

@@ -582,8 +582,9 @@ def _unknown_verb_problem(reading: Reading, vocabulary: Vocabulary) -> str | Non
     verb = words[0]
     if verb in vocabulary or verb in _NO_STRANGE_VERB or not verb.isalpha():
         return None
-    if len(verb) < _SHORTEST_VERB or lx.ASK_VERBS.intersection(words):
-        return None
+    short = len(verb) < _SHORTEST_VERB and english_count(verb) < _SHORT_VERB_COUNT
+    if short or lx.ASK_VERBS.intersection(words):
+        return None  # ("mow the magenta room" is a verb of English, "mve" a slip)
     if sum(word in lx.COLOR_NAMES for word in words) > 1:
         return None  # rooms in a list: "primero the red room , luego the green room"
     if words[2] == "way" or any(word in lx.BLOCK_WORDS for word in words[2:4]):
@@ -601,6 +602,8 @@ _PARTICLES = frozenset({"up", "down"})
 #: the shortest unknown word taken for a verb before its particle: shorter ones are likelier
 #: slips ("com down", "sep down")
 _SHORTEST_VERB = 4
+#: ... unless they are words of English at least this common ("mow", "dig", "dye")
+_SHORT_VERB_COUNT = 250_000
 #: words of English before a direction that are no verb the robot lacks: its own verbs and
 #: ways of going, the wrappers of a request, counts
 _NO_STRANGE_VERB = (
