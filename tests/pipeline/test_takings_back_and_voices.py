@@ -222,6 +222,15 @@ def test_voices_of_batches_fifty_nine_and_sixty_are_carried_out(
          "actions:west,south,south,south,south"),
         ("four", "Make your way to the red room, keeping well clear of the yellow room "
          "throughout.", "ltl:F red & G !yellow"),
+        # batches sixty-three and sixty-four
+        ("five", "go right 2, no wait, just 1", "actions:east"),
+        ("classic", "put the block in the green room and stay there",
+         "goal:agentInRoom agent0 room1 blockInRoom block0 room1"),
+        ("classic", "take a trip to the green room", "goal:agentInRoom agent0 room1"),
+        ("four", "go red room but no pass yellow room", "ltl:F red & G !yellow"),
+        ("four", "b4 u go 2 red rm, stop by yellow rm", "ltl:F (yellow & F red)"),
+        ("five", "Once the basket is in the yellow room, you can call it a day.",
+         "goal:blockInRoom block0 room1"),
     ],
 )  # fmt: skip
 def test_voices_of_batches_sixty_one_and_sixty_two_are_carried_out(
@@ -235,6 +244,7 @@ def test_voices_of_batches_sixty_one_and_sixty_two_are_carried_out(
     ("world", "text", "said"),
     [
         ("five", "Mow the magenta room.", "'mow' is nothing the robot knows how to do"),
+        ("classic", "Please, you can clean the red room?", "cannot clean"),
         ("classic", "put the basket in the green room and also in the blue room",
          "cannot be in two rooms at once"),
         ("classic", "go to the red room, then 2 steps east and come back",

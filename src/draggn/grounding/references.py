@@ -517,7 +517,8 @@ def _puts_it_there(match: re.Match[str]) -> bool:
     """Whether the room of "the block in the green room" is where the verb before puts the
     block, with nothing after it ("put the block in the green room"), not where it stands."""
     before, after = match.string[: match.start()].split(), match.string[match.end() :].split()
-    return bool(before) and before[-1] in _PUTTING and (not after or after[0] in (",", "."))
+    ends = not after or after[0] in (",", ".", "and", "then")  # "... and stay there"
+    return bool(before) and before[-1] in _PUTTING and ends
 
 
 #: a room described by a clause ("the room that rhymes with seen", "the room of envy"):

@@ -1154,7 +1154,8 @@ SAYINGS: dict[str, str] = {
     # a learner's "no pass": "go to green but no pass for the red room"
     "no pass for": "avoid", "no pass through": "avoid", "no pass by": "avoid",
     "no passing for": "avoid", "no passing from": "avoid", "no passing through": "avoid",
-    "no pass from": "avoid", "no passing by": "avoid",
+    "no pass from": "avoid", "no passing by": "avoid", "no pass": "avoid",
+    "no passing": "avoiding",
     "push on into": "go into", "push on to": "go to", "press on to": "go to",
     "press on into": "go into", "push on through to": "go to",
     # a radio operator's
@@ -1270,6 +1271,12 @@ SAYINGS: dict[str, str] = {
     "pass from": "go through", "passing from": "going through", "pass by way of": "go through",
     # a recipe's cue for when a step is done, no room ("golden" is a shade of yellow)
     "done when golden": "", "until golden brown": "", "until golden": "", "when golden": "",
+    # ... and the end of the day's work, which asks for nothing more
+    "you can call it a day": "", "call it a day": "", "call it a night": "",
+    # a trip or a walk to a room is going there
+    "take a trip to": "go to", "take a trip over to": "go to", "make a trip to": "go to",
+    "make the trip to": "go to", "take a walk to": "go to", "take a stroll to": "go to",
+    "go on a trip to": "go to",
 }  # fmt: skip
 #: sayings that sound like going somewhere but ask for nothing the robot does: the robot
 #: says so rather than reading a way or a room in them ("paint the town red" is no red room)

@@ -865,6 +865,12 @@ _BEFORE_EVER = re.compile(
     rf"(?: to| into| in| inside)? (?P<then>{_SOME_ROOM})(?= ,| \.|$)"
 )
 _BEFORE_ROOM = re.compile(rf"(?P<first>.*\b(?:room|{_COLORS})\b.*?){_BEFORE_GOING}(?= ,| \.|$)")
+#: ... said first: "before you go to the red room , stop by the yellow room"
+_BEFORE_SAID_FIRST = re.compile(
+    r"^ before (?:you |u |it )?(?:go|goes|head|get|reach|enter)(?: to| into)?"
+    rf" (?P<then>(?:the )?(?:{_COLORS})(?: room)?) , (?P<first>[^,.]*\b(?:room|{_COLORS})\b"
+    r"[^,.]*)(?= \.|$)"
+)
 #: a visit asked for first, after the goal: "go to the yellow room , but go to the magenta
 #: room first", "... but first visit magenta"
 _VISITING = r"(?:(?:go|head|walk|get) (?:to|into|in) |visit |pass through |go through |stop in )?"
@@ -1138,6 +1144,7 @@ def _in_order_before(text: str) -> str:
     """``text`` with rooms said with "before" in the order they are to be reached
     (:data:`_BEFORE_FIRST`, :data:`_BEFORE_EVER`, :data:`_BEFORE_ROOM`)."""
     text = _BEFORE_FIRST.sub(lambda m: f" {m.group('first')} , then go to {m.group('then')}", text)
+    text = _BEFORE_SAID_FIRST.sub(lambda m: f" {m['first']} , then go to {m['then']}", text)
     text = _BEFORE_EVER.sub(lambda m: f"{m.group('first')} avoiding {m.group('then')}", text)
     return _BEFORE_ROOM.sub(lambda m: f"{m.group('first')} , then go to {m.group('then')}", text)
 

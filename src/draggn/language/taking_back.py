@@ -34,7 +34,7 @@ _CORRECTION_MARK = re.compile(
     rf"(?P<end> ,| \.)?(?P<marks> (?:{_MARK})(?:(?: ,)? (?:{_MARK}))*)(?: ,)?"
     # ("... to blue , no sorry , to green": the "to" said again goes with what it took back)
     r"(?: (?:to|into)(?= (?:the )?[a-z]+(?: room)?(?: |$)))?"
-    r" (?P<meant>(?:the )?[a-z]+(?: (?:room|1|one))?|\d+)(?= |$)"
+    r"(?: (?:just|only)(?= (?:\d|the )))? (?P<meant>(?:the )?[a-z]+(?: (?:room|1|one))?|\d+)(?= |$)"
 )
 
 

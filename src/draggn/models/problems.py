@@ -124,7 +124,10 @@ def _asked_without_mark(text: str, words: Sequence[str]) -> bool:
 
 
 #: where a verb opens what is asked: the start, or after a clause mark, "and", "then", "to"
-_VERB_OPENERS = frozenset({",", ".", "and", "then", "to", "also", "first", "just", "n't", "not"})
+_VERB_OPENERS = frozenset(
+    {",", ".", "and", "then", "to", "also", "first", "just", "n't", "not", "can", "could",
+     "will", "would", "please"}
+)  # fmt: skip
 
 
 #: the openers of a description, as words: :data:`~draggn.language.lexicon.DESCRIPTION_OPENERS`
