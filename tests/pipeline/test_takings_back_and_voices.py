@@ -231,6 +231,20 @@ def test_voices_of_batches_fifty_nine_and_sixty_are_carried_out(
         ("four", "b4 u go 2 red rm, stop by yellow rm", "ltl:F (yellow & F red)"),
         ("five", "Once the basket is in the yellow room, you can call it a day.",
          "goal:blockInRoom block0 room1"),
+        # batches sixty-five and sixty-six
+        ("four", "the chair in the red room needs to go to the yellow room",
+         "goal:blockInRoom block0 room1"),
+        ("four", "Route: via the green room, finish in the red room.", "ltl:F (green & F red)"),
+        ("classic", "Doh go in de green room at all, just reach in de red room.",
+         "ltl:F red & G !green"),
+        # a request buried in a long sentence of something else
+        ("classic", "So I was thinking about this earlier and honestly it's been bugging me all "
+         "morning because the last time I checked everything was fine but anyway what I "
+         "really need is for you to push the basket over into the green room if that's not "
+         "too much trouble and then we can all relax.", "goal:blockInRoom block0 room1"),
+        ("five", "Honestly it doesn't matter how long it takes and I'm in no rush at all but "
+         "I'd like you to pass through the yellow room at some point and then end up in the "
+         "magenta room when you're done.", "ltl:F (yellow & F magenta)"),
     ],
 )  # fmt: skip
 def test_voices_of_batches_sixty_one_and_sixty_two_are_carried_out(
@@ -245,6 +259,9 @@ def test_voices_of_batches_sixty_one_and_sixty_two_are_carried_out(
     [
         ("five", "Mow the magenta room.", "'mow' is nothing the robot knows how to do"),
         ("classic", "Please, you can clean the red room?", "cannot clean"),
+        ("classic", "Could you maybe open the door to the green room?", "cannot open"),
+        ("five", "carry the backpack down to the lobby", "there is no lobby here"),
+        ("five", "take the chair to the kitchen", "there is no kitchen here"),
         ("classic", "put the basket in the green room and also in the blue room",
          "cannot be in two rooms at once"),
         ("classic", "go to the red room, then 2 steps east and come back",

@@ -102,7 +102,8 @@ def _in_todays_english(tokens: Sequence[str]) -> tuple[list[str], list[Correctio
         text = _GO_THYSELF.sub("go", text)
         text = re.sub(r"\bthou art\b", "you are", text)
         text = _VERB_THOU.sub("", text)
-    read = " ".join(_TODAYS_WORDS.get(word, word) for word in text.split()).split()
+    todays = _TODAYS_WORDS if older else _TODAYS_WORDS | lx.REGIONAL_IN_COMPANY
+    read = " ".join(todays.get(word, word) for word in text.split()).split()
     while read and read[0] in (",", "."):  # "och , go ...": the mark after a call goes too
         read.pop(0)
     return read, [Correction(" ".join(tokens), " ".join(read))]

@@ -208,9 +208,17 @@ REGIONAL_ENGLISH: dict[str, str] = {
     # Jamaican English
     "inna": "into", "di": "the", "nuh": "don't", "badda": "", "jus": "just", "tru": "through",
     "fus": "first", "mek": "", "yuh": "", "shub": "push",
+    # Trinidadian English (and see REGIONAL_IN_COMPANY)
+    "doh": "don't", "allyuh": "",
     # London's (and a child's) spelling of speech
     "norf": "north", "souf": "south",
 }  # fmt: skip
+
+
+#: regional words that are other languages' words too ("de": German's and Dutch's "the"),
+#: read as the standard's only beside a word of :data:`REGIONAL_ENGLISH` ("wha yuh waiting
+#: for ? move de block by de green room")
+REGIONAL_IN_COMPANY: dict[str, str] = {"de": "the", "dem": "them"}
 
 
 def _foreign(*names: str) -> tuple[tuple[str, float], ...]:

@@ -172,7 +172,9 @@ _LEFT_BEFORE = re.compile(
 _SAYINGS = re.compile(rf"(?<= )(?:{phrase_alternation(lx.SAYINGS)})(?= |$)")
 #: a route's first room said with "via" and a comma after it: "go via green , then red" is
 #: going there first ("go via green to red" is read as it is)
-_VIA_FIRST = re.compile(rf"(?<= )(?:go|head|move|walk|travel) via (?={_SOME_ROOM} , )")
+_VIA_FIRST = re.compile(
+    rf"(?:(?<= )(?:go|head|move|walk|travel) via|(?<=^ )via) (?={_SOME_ROOM} , )"
+)
 #: what a room is like, said after it is named: "the red room , which is the wide room along
 #: the bottom" (the colour has said which room)
 _WHICH_IS = re.compile(r"(?<= room) , which (?:is|lies|sits)\b[^,.]*?(?= ,| \.|$)")
@@ -295,6 +297,32 @@ _NO_STEPS = re.compile(
 _ROOM_WHICH_HAS = re.compile(
     r"(?<= room )(?:which|that|who) (?:have|has|contains|contain|holds|hold)(?= (?:the|a) )"
 )
+#: a block said to need to go somewhere, which is asking to take it there: "the chair in the
+#: red room needs to go to the yellow room"
+_BLOCK_NEEDS_TO_GO = re.compile(
+    r"^ (?P<block>(?:the|that|this|my|our) "
+    rf"(?:(?:{_COLORS}) )?(?:{phrase_alternation(lx.BLOCK_WORDS)})"
+    rf"(?: (?:in|from) the (?:{_COLORS}) room)?) (?:needs|has|ought|wants|is going) to"
+    r" (?:go|get|be moved|be taken|be put|move) (?=(?:to|into|in|over to|back to) )"
+)
+#: a request buried in a long sentence of something else ("so I was thinking about this
+#: earlier ... but anyway what I really need is for you to push the basket over into the green
+#: room if that's not too much trouble and then we can all relax"): its frame, and where the
+#: explanation after it begins
+_BURIED_FRAME = re.compile(
+    r"\b(?:what (?:i|we) (?:really |actually )?(?:need|want|'d like|would like|'d love) is"
+    r"(?: for you)? to|what (?:i'd|we'd) (?:really )?(?:like|love) is(?: for you)? to"
+    r"|is for you to|(?:i'd|i would|we'd|we would) (?:like|love) you to"
+    r"|(?:i|we) (?:want|need) you to|(?:could|can|would) you(?: maybe| please| just)*"
+    r"|if you could|so please) "
+)
+_AFTER_THE_REQUEST = re.compile(
+    r" (?:because|so (?:that )?(?:i|we|it|they|people|she|he|everyone)\b|so it's|and then"
+    r" (?:hopefully|we|i|people)\b|that would be|and i'll|and i said|and that's|when you get"
+    r" the chance|when you're done|before (?:they|she|he|we|i)\b|if that's|for now)"
+)
+#: the fewest words of a sentence that buries its request
+_BURIED_LENGTH = 25
 #: "no" before a room, after a request: "red room but no green" keeps out of green
 _BUT_NO = re.compile(rf"(?<= )(?P<but>but|and|just) no (?=(?:the )?(?:{_COLORS})\b)")
 #: "right ," opening a request for a room or a block, as the British say "well then": "right ,
@@ -1351,6 +1379,25 @@ def _set_aside(text: str) -> str:
     return rest if says_where(rest.split()) else text
 
 
+def _buried_request(text: str) -> str:
+    """The request of a long sentence that buries it among other things (see
+    :data:`_BURIED_FRAME`): from after its last frame to where an explanation begins; the
+    text as typed where it is short, has a mark in it, or no frame past its opening."""
+    words = text.split()
+    if len(words) < _BURIED_LENGTH or any(w in (",", ".") for w in words):
+        return text
+    frames = [m for m in _BURIED_FRAME.finditer(text) if says_where(text[m.end() :].split())]
+    if not frames or len(text[: frames[-1].start()].split()) < _BURIED_FRAME_AFTER:
+        return text
+    request = text[frames[-1].end() :]
+    tail = _AFTER_THE_REQUEST.search(request)
+    return " " + (request[: tail.start()] if tail else request).strip()
+
+
+#: the fewest words before the frame of a buried request (one near the start is no burial)
+_BURIED_FRAME_AFTER = 6
+
+
 def _last_counted(match: re.Match[str]) -> str:
     """The last of numbers counted out one by one ("1 , 2 , 3"), as typed where they do not
     count up by one."""
@@ -1383,6 +1430,8 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = steps_said.bearings_said(steps_said.without_beats(" " + " ".join(texted)))
     text = _DONT_FORGET.sub("", _RIGHT_OPENER.sub("", text))
     text = _BUT_NO.sub(lambda m: f"{m['but']} not ", _ROOM_WHICH_HAS.sub("that has", text))
+    text = _BLOCK_NEEDS_TO_GO.sub(lambda m: f" take {m['block']} ", text)
+    text = _buried_request(text)
     text = message_body(text)
     text = registers.shown_by_going(from_the_side_faced(registers.room_nouns_said(text)))
     text = _OF_THE_MAP.sub(lambda m: f"the room at the {m.group('side')}", text)

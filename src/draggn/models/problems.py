@@ -58,6 +58,7 @@ def command_problem(
         or _diagonal_problem(text)
         or _no_room_for_the_block_problem(reading)
         or _moved_and_not_problem(text)
+        or _unknown_place_problem(reading, state)
         or _unknown_words_problem(reading, vocabulary)
         or _unknown_verb_problem(reading, vocabulary)
         or _mostly_unknown_problem(reading)
@@ -126,7 +127,7 @@ def _asked_without_mark(text: str, words: Sequence[str]) -> bool:
 #: where a verb opens what is asked: the start, or after a clause mark, "and", "then", "to"
 _VERB_OPENERS = frozenset(
     {",", ".", "and", "then", "to", "also", "first", "just", "n't", "not", "can", "could",
-     "will", "would", "please"}
+     "will", "would", "please", "maybe", "perhaps", "kindly"}
 )  # fmt: skip
 
 
@@ -571,6 +572,32 @@ def _unknown_words_problem(reading: Reading, vocabulary: Vocabulary) -> str | No
             )
         shown = ", ".join(repr(t) for t in typed[:8])
         return f"not understood: none of the words of the command are known ({shown})"
+    return None
+
+
+#: a place gone to that is named by a word the model does not know: "to the lobby"
+_TO_THE_PLACE = re.compile(
+    r"(?<!next )(?<!close )(?<!closer )(?<!up )\b(?:to|into|towards|toward) the (?P<place>[a-z]+)"
+    r"(?= ,| \.| and|$)"
+)
+
+
+def _unknown_place_problem(reading: Reading, state: State | None) -> str | None:
+    """A place to go to, or to take a block to, that no word the model knows names ("carry
+    the backpack down to the lobby", "take the chair to the kitchen"): read without it, the
+    command is a way or a room the model guesses, not what was asked."""
+    ignored = set(reading.ignored) - lx.FILLER_WORDS
+    text = " ".join(reading.read_words)
+    for match in _TO_THE_PLACE.finditer(text):
+        place = match.group("place")
+        if place not in ignored or lx.PRONOUNS.intersection(text[match.end() :].split()):
+            continue  # ("go over to the animal and push it ...": a thing, gone to)
+        rooms = (
+            ""
+            if state is None
+            else f"; the rooms are {', '.join(c.value for c in state.layout.colors())}"
+        )
+        return f"cannot do: there is no {place} here{rooms} (say which room, e.g. 'the red room')"
     return None
 
 
