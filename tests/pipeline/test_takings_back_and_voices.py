@@ -123,37 +123,6 @@ def test_what_asks_for_nothing_more_is_read_away(typed: str, read: str) -> None:
         ("four", "steer clear of the yellow room and go to the red room", "ltl:F red & G !yellow"),
         ("five", "Take one step east and then one south, slow, you'll spook the hive",
          "actions:east,south"),
-    ],
-)  # fmt: skip
-def test_takings_back_and_voices_are_carried_out(
-    world: str, text: str, meant: str, carries_out: Callable[[str, str, str], None]
-) -> None:
-    carries_out(world, text, meant)
-
-
-@pytest.mark.xdist_group("default_model")
-@pytest.mark.parametrize(
-    ("world", "text", "said"),
-    [
-        ("classic", "go to the red room, scratch that", "takes back what was asked"),
-        ("classic", "Go to the red room... actually no", "takes back what was asked"),
-        ("four", "take the chair to the green room, forget it", "takes back what was asked"),
-        ("classic", "Awa an gie the red room a guid clean", "cannot clean"),
-        ("five", "The robot shall place the red basket in the green room and the red basket "
-         "in the yellow room.", "cannot be in two rooms at once"),
-        ("classic", "move the basket in the green room to the blue room", "no basket in the"),
-    ],
-)  # fmt: skip
-def test_what_asks_for_nothing_or_the_impossible_does_not_move_the_robot(
-    world: str, text: str, said: str, refuses: Callable[[str, str, str], None]
-) -> None:
-    refuses(world, text, said)
-
-
-@pytest.mark.xdist_group("default_model")
-@pytest.mark.parametrize(
-    ("world", "text", "meant"),
-    [
         # "right ," opening a request for a room or a block is no step right
         ("classic", "Right, nip down to the red room, I'll need you there",
          "actions:south,south,south"),
@@ -190,18 +159,6 @@ def test_what_asks_for_nothing_or_the_impossible_does_not_move_the_robot(
         ("four", "go to the yellow room then come back up here", "ltl:F (yellow & F blue)"),
         ("four", "Cruise south seven, dude, then kick back.",
          "actions:south,south,south,south,south,south,south"),
-    ],
-)  # fmt: skip
-def test_voices_of_batches_fifty_nine_and_sixty_are_carried_out(
-    world: str, text: str, meant: str, carries_out: Callable[[str, str, str], None]
-) -> None:
-    carries_out(world, text, meant)
-
-
-@pytest.mark.xdist_group("default_model")
-@pytest.mark.parametrize(
-    ("world", "text", "meant"),
-    [
         ("classic", "go to the green room... wait actually the red one",
          "goal:agentInRoom agent0 room0"),
         # learners' words and orders
@@ -247,7 +204,7 @@ def test_voices_of_batches_fifty_nine_and_sixty_are_carried_out(
          "magenta room when you're done.", "ltl:F (yellow & F magenta)"),
     ],
 )  # fmt: skip
-def test_voices_of_batches_sixty_one_and_sixty_two_are_carried_out(
+def test_takings_back_and_voices_are_carried_out(
     world: str, text: str, meant: str, carries_out: Callable[[str, str, str], None]
 ) -> None:
     carries_out(world, text, meant)
@@ -257,6 +214,13 @@ def test_voices_of_batches_sixty_one_and_sixty_two_are_carried_out(
 @pytest.mark.parametrize(
     ("world", "text", "said"),
     [
+        ("classic", "go to the red room, scratch that", "takes back what was asked"),
+        ("classic", "Go to the red room... actually no", "takes back what was asked"),
+        ("four", "take the chair to the green room, forget it", "takes back what was asked"),
+        ("classic", "Awa an gie the red room a guid clean", "cannot clean"),
+        ("five", "The robot shall place the red basket in the green room and the red basket "
+         "in the yellow room.", "cannot be in two rooms at once"),
+        ("classic", "move the basket in the green room to the blue room", "no basket in the"),
         ("five", "Mow the magenta room.", "'mow' is nothing the robot knows how to do"),
         ("classic", "Please, you can clean the red room?", "cannot clean"),
         ("classic", "Could you maybe open the door to the green room?", "cannot open"),
@@ -268,7 +232,7 @@ def test_voices_of_batches_sixty_one_and_sixty_two_are_carried_out(
          "not sure where 'and come back' returns to"),
     ],
 )  # fmt: skip
-def test_a_block_in_two_rooms_or_an_unclear_return_does_not_move_the_robot(
+def test_what_asks_for_nothing_or_the_impossible_does_not_move_the_robot(
     world: str, text: str, said: str, refuses: Callable[[str, str, str], None]
 ) -> None:
     refuses(world, text, said)

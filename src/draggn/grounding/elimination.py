@@ -19,6 +19,7 @@ from __future__ import annotations
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import NamedTuple
 
 from draggn.constants import Action, Direction
@@ -94,12 +95,10 @@ def resolve_elimination(text: str, state: State) -> tuple[str, list[Correction]]
     """``text`` with a list of what is not meant dropped and what remains named: "the C
     room", "the <block>", or the way (normalised where it does so); as typed where nothing
     is named by elimination, or where a list would not leave one."""
-    if not _SAID.search(text.lower()):
-        return text, []
-    words = normalize_text(text).split(" ")
-    found = _eliminations(words, state)
+    said, found = _found(text, state)
     if not found or any(len(e.remaining) != 1 for e in found):
         return text, []
+    words = list(said)
     rewrites: list[Correction] = []
     for elimination in reversed(found):
         opens = all(word in _MARKS or word in _NO_REQUEST for word in words[: elimination.start])
@@ -113,10 +112,8 @@ def resolve_elimination(text: str, state: State) -> tuple[str, list[Correction]]
 def elimination_problem(text: str, state: State) -> str | None:
     """Why a thing named by elimination is not acted on: the list leaves several, or none,
     of its kind ("not the red room, the other one" where two other rooms are)."""
-    if not _SAID.search(text.lower()):
-        return None
-    words = normalize_text(text).split(" ")
-    for elimination in _eliminations(words, state):
+    words, found = _found(text, state)
+    for elimination in found:
         if len(elimination.remaining) == 1:
             continue
         said = " ".join(words[elimination.start : elimination.end])
@@ -128,6 +125,17 @@ def elimination_problem(text: str, state: State) -> str | None:
             f"{' or '.join(left)}; say which"
         )
     return None
+
+
+@lru_cache(maxsize=256)
+def _found(text: str, state: State) -> tuple[tuple[str, ...], tuple[_Elimination, ...]]:
+    """``text``'s words, normalised, and what it names by elimination: read once a command,
+    for both the rewrite (:func:`resolve_elimination`) and the question
+    (:func:`elimination_problem`)."""
+    if not _SAID.search(text.lower()):
+        return (), ()
+    words = normalize_text(text).split(" ")
+    return tuple(words), tuple(_eliminations(words, state))
 
 
 def _eliminations(words: list[str], state: State) -> list[_Elimination]:

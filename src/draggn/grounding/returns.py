@@ -38,7 +38,7 @@ _NEXTS = (
 )  # fmt: skip
 _CONNECTORS = tuple((*join, *after) for join in _JOINS for after in _NEXTS if join or after)
 #: marks that may end a command after the return ("and come back .")
-_TRAILING = frozenset({".", ",", "!", "?"})
+TRAILING_MARKS = frozenset({".", ",", "!", "?"})
 
 
 def _endings() -> tuple[tuple[str, ...], ...]:
@@ -86,7 +86,7 @@ def split_return(tokens: Sequence[str], state: State) -> tuple[list[str], Return
     """``tokens`` without a return ending, and the return; ``None`` if there is none, or if
     the robot does not stand in a room that its colour alone names."""
     words = list(tokens)
-    while words and words[-1] in _TRAILING:
+    while words and words[-1] in TRAILING_MARKS:
         words.pop()
     ending = next(
         (

@@ -62,7 +62,7 @@ from draggn.grounding.references import (
     room_of_block,
     unresolved_room_clauses,
 )
-from draggn.grounding.returns import Return, come_back_steps, split_return
+from draggn.grounding.returns import TRAILING_MARKS, Return, come_back_steps, split_return
 from draggn.language import lexicon as lx
 from draggn.language.anchors import (
     PLURAL_STEP_NOUNS,
@@ -623,10 +623,6 @@ def _without_return(
     return replace(reading, tokens=tuple(tokens)), comes_back
 
 
-#: marks that may end a command
-_MARKS = frozenset({".", ",", "!", "?"})
-
-
 def _return_as_typed(reading: Reading, state: State) -> tuple[list[str], Return] | None:
     """A return ending found in the words as typed, words the model lacks after it left off
     ("... and come back dude"), and the known words it leaves: those before the ending's.
@@ -635,7 +631,7 @@ def _return_as_typed(reading: Reading, state: State) -> tuple[list[str], Return]
     words = list(reading.read_words)
     split = split_return(words, state)  # ("then come home": "home" is the ending's)
     ignored = set(reading.ignored)
-    while split is None and words and (words[-1] in ignored or words[-1] in _MARKS):
+    while split is None and words and (words[-1] in ignored or words[-1] in TRAILING_MARKS):
         words.pop()
         split = split_return(words, state)
     if split is None:
