@@ -44,6 +44,7 @@ from draggn.language.lexicon import (
     CARRY,
     COLOR_NAMES,
     OBJECT_NAMES,
+    OTHER_COLOR_WORDS,
     ROOM_NAMES,
     SHAPE_NAMES,
 )
@@ -97,9 +98,12 @@ _CARRY_VERB = "|".join(w for w, _ in CARRY if " " not in w)
 _BRING_VERB = f"{_CARRY_VERB}|get|grab|deliver|fetch|haul|shift|send|transport|relocate|wheel"
 #: a block brought "here" or to "me": to the room the robot stands in ("bring the basket
 #: over here", "bring me the basket", "take the basket to me")
+#: what may come between a block brought and "here": "bring it on back over here"
+_HITHER = r"(?:on )?(?:right )?(?:back )?(?:over )?(?:to )?"
 _HERE = [
     re.compile(
-        rf"\b(?P<verb>{_BRING_VERB}) (?P<object>{_BLOCK}) (?:over )?(?:here|to me|for me"
+        rf"\b(?P<verb>{_BRING_VERB}) (?P<object>{_BLOCK}) {_HITHER}"
+        r"(?:here(?: to me)?|to me|for me"
         r"|(?:to )?(?:right )?where you are(?: standing)?(?: right)?(?: now)?)\b"
     ),
     # (not where a room follows: "bring me the basket to the red room" is to that room)
@@ -109,6 +113,13 @@ _HERE = [
     ),
     # the command's first words: its verb was one the model has no word for ("fetch")
     re.compile(rf"^(?P<verb>)(?P<object>{_BLOCK}) (?:over )?(?:here|to me|for me)\b"),
+    # ... or "it", the block just got: "get the chair and bring it to me"
+    re.compile(
+        rf"\b(?:get|grab|take|find) (?P<object>{_BLOCK}) (?:,|and|then|and then) "
+        rf"(?P<verb>bring|take|carry) it {_HITHER}(?:here(?: to me)?|to me|for me)\b"
+    ),
+    # ... or brought, no room said at all: "bring the basket" (to whoever asks)
+    re.compile(rf"^(?P<verb>bring) (?P<object>{_BLOCK})$"),
 ]
 #: two blocks sent to one room: "take the bag and the chair to the blue room", "bring the
 #: basket and the bag here"
@@ -156,6 +167,12 @@ _TO_ANOTHER_BLOCK = re.compile(
     rf"\b(?P<verb>{_BRING_VERB}|put|place|move|push|shove|set) (?P<moved>{_BLOCK}) (?:over )?"
     r"(?P<to>to|next to|beside|by|near|alongside|up against|against|over by|in with|in beside) "
     rf"(?P<object>{_BLOCK})(?= ,| \.| and| then|$)"
+)
+#: ... said after the room it goes to: "put the backpack in the red room next to the basket"
+#: (the room says it all where the other block stands in it)
+_BESIDE_IN_THE_ROOM = re.compile(
+    r"(?P<room>\b(?:in|into|to|inside) the (?P<color>[a-z]+) room)(?: ,)? (?:right )?"
+    rf"(?P<beside>(?:next to|beside|by|near|alongside) (?P<object>{_BLOCK}))(?= ,| \.| and| then|$)"
 )
 #: the rooms a block is not in, and perhaps not the robot's either: "the room where the basket
 #: is not , and that isn't this one either", "the room the basket isn't in"
@@ -212,10 +229,21 @@ _IN_THE_ROOM = re.compile(
 
 #: a block named by its shape and the room it stands in, then sent on: "move the basket in
 #: the red room to the blue room" (not "put the basket in the red room": the goal)
+_ONE_WORD_SHAPES = phrase_alternation(w for w in SHAPE_NAMES if " " not in w)
 _SHAPE_IN_THE_ROOM = re.compile(
-    rf"\bthe (?P<shape>{phrase_alternation(w for w in SHAPE_NAMES if ' ' not in w)})"
+    rf"\bthe (?P<shape>{_ONE_WORD_SHAPES})"
     r"(?: that's| that is| which is| sitting| lying| located| standing)? in"
     rf" the (?P<color>{phrase_alternation(COLOR_NAMES)}) room(?= (?:to|into|over|back|across)\b)"
+)
+
+
+#: ... named first, where it stands, then the errand: "backpack currently in green rm , pls
+#: move to magenta rm" (a handover's order) is "move the backpack in the green room to ..."
+_BLOCK_THEN_ERRAND = re.compile(
+    rf"(?:^|(?<=, )|(?<=\. ))(?:the )?(?P<shape>{_ONE_WORD_SHAPES})"
+    r"(?: is)?(?: currently| now| presently| still)?(?: sitting| located| standing)? in (?:the )?"
+    rf"(?P<color>{phrase_alternation(COLOR_NAMES)}) room , (?P<verb>move|take|bring|put|carry|send"
+    r"|shift|push)(?: it)? (?P<to>to|into)(?= )"
 )
 
 
@@ -260,6 +288,12 @@ def resolve_holding(words: Sequence[str], state: State) -> tuple[list[str], list
     rewrites: list[Correction] = []
     for pattern in _HOLDING:
         text = pattern.sub(lambda m: _by_contents(m, state, rewrites), text)
+    text = _BLOCK_THEN_ERRAND.sub(
+        lambda m: _rewrite(
+            m, f"{m['verb']} the {m['shape']} in the {m['color']} room {m['to']}", rewrites
+        ),
+        text,
+    )
     text = _IN_THE_ROOM.sub(lambda m: _by_its_room(m, state, rewrites), text)
     text = _SHAPE_IN_THE_ROOM.sub(lambda m: _by_its_room(m, state, rewrites), text)
     text = sub_in_turn(
@@ -268,7 +302,7 @@ def resolve_holding(words: Sequence[str], state: State) -> tuple[list[str], list
     text = _WHERE_IT_LEFT.sub(
         lambda m: _as_it_was(m, m.group("named"), state, rewrites, into=""), text
     )
-    text = _WHERE_YOU_WERE.sub(lambda m: _as_you_were(m, state, rewrites), text)
+    text = _WHERE_YOU_WERE.sub(lambda m: _as_you_were(m, text, state, rewrites), text)
     text = _by_antecedent(text, state, rewrites)
     text = _SWAP.sub(lambda m: _swapped(m, state, rewrites), text)
     text = _SWAP_AFTER.sub(lambda m: _swapped(m, state, rewrites), text)
@@ -277,6 +311,7 @@ def resolve_holding(words: Sequence[str], state: State) -> tuple[list[str], list
     text = _EMPTY.sub(lambda m: _by_emptiness(m, state, rewrites), text)
     text = _NOT_WHERE.sub(lambda m: _where_it_is_not(m, state, rewrites), text)
     text = _TO_ANOTHER_BLOCK.sub(lambda m: _to_another_block(m, state, rewrites), text)
+    text = _BESIDE_IN_THE_ROOM.sub(lambda m: _beside_in_its_room(m, state, rewrites), text)
     text = _SAME_COLOR.sub(lambda m: _by_blocks_color(m, text, state, rewrites), text)
     text = _OF_ROOMS_COLOR.sub(lambda m: _by_rooms_color(m, state, rewrites), text)
     return (text.split(" ") if text else []), rewrites
@@ -405,11 +440,21 @@ def _as_it_was(
     return _rewrite(match, f"{into}the {color.value} room", rewrites)
 
 
-def _as_you_were(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
+def _as_you_were(match: re.Match[str], text: str, state: State, rewrites: list[Correction]) -> str:
     """ "the room you just left" -> "to the C room", the robot's room as the command begins
-    (the one it left when the command's first goal took it away)."""
+    (the one it left when the command's first goal took it away). Left as typed where it
+    ends a return after movements alone ("go up 2 , then go back to where you started"):
+    that is the start cell, not the room, and :mod:`draggn.grounding.returns` walks back."""
+    from draggn.grounding.returns import split_return  # it reads the robot's room from here
+
     color = robots_room_color(state)
-    if color is None:
+    before = text[: match.start()].split(" ")
+    ends_a_return = (
+        not text[match.end() :].strip(" .,!?")
+        and not COLOR_WORDS.intersection(before)
+        and split_return(text.split(" "), state) is not None
+    )
+    if color is None or ends_a_return:
         return match.group(0)
     return _rewrite(match, f"to the {color.value} room", rewrites)
 
@@ -455,6 +500,16 @@ def _to_another_block(match: re.Match[str], state: State, rewrites: list[Correct
     said = f"{match.group('to')} {match.group('object')}"
     rewrites.append(Correction(said, f"to the {room.color.value} room"))
     return f"{match.group('verb')} {match.group('moved')} to the {room.color.value} room"
+
+
+def _beside_in_its_room(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
+    """ "in the red room next to the basket" -> "in the red room", where the basket stands in
+    the red room; as typed where it stands elsewhere (which of the two is meant?)."""
+    other = named_block(match.group("object").split(" "), state)
+    room = None if other is None else state.layout.room_at(other.x, other.y)
+    if room is None or room.color.value != match.group("color"):
+        return match.group(0)
+    return _rewrite(match, match.group("room"), rewrites)
 
 
 def _where_it_is_not(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
@@ -567,6 +622,25 @@ def misplaced_block_problem(words: Sequence[str], state: State) -> str | None:
             f"{_where_blocks_are(state)}: say which block to move"
         )
     return None
+
+
+#: a block called by a colour no Cleanup World block has: "bring me the black bag"
+_OTHER_COLORED_BLOCK = re.compile(
+    rf"\b(?P<color>{phrase_alternation(OTHER_COLOR_WORDS)})"
+    rf" (?P<shape>{phrase_alternation(SHAPE_NAMES)}|{phrase_alternation(OBJECT_NAMES)})\b"
+)
+
+
+def other_colored_block_problem(words: Sequence[str], state: State) -> str | None:
+    """Why a block called by a colour no block can have ("the black bag", "a white chair")
+    is not moved: the model never read the colour, and would move the bag there is."""
+    match = _OTHER_COLORED_BLOCK.search(" ".join(words))
+    if match is None:
+        return None
+    return (
+        f"cannot do: there is no {match.group('color')} {match.group('shape')} here; "
+        f"{_where_blocks_are(state)}: say which block to move"
+    )
 
 
 def _where_blocks_are(state: State) -> str:

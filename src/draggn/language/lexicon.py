@@ -530,7 +530,8 @@ SELF_CORRECTIONS: tuple[str, ...] = (
     "actually", "or rather", "no", "oops", "whoops", "my bad", "make that",
     "no wait", "i meant to say", "wait no", "oh wait", "no no", "on second thought",
     "on second thoughts", "change of plan", "change of plans", "other way round",
-    "the other way round", "other way around", "the other way around",
+    "the other way round", "other way around", "the other way around", "just kidding",
+    "kidding", "only kidding", "just joking", "only joking", "jk", "j/k",
     *TAKE_ALL_BACK,
 )  # fmt: skip
 #: thanks, which end or follow a request and ask for nothing: dropped with the "and" or
@@ -1141,7 +1142,10 @@ GOING_HOME: tuple[str, ...] = (
 #: how people say "never" and "enter" that the corpus does not: read as those words
 SAYINGS: dict[str, str] = {
     "under no circumstances": "never", "at no point": "never", "at no time": "never",
-    "on no account": "never", "set foot in": "enter", "set foot into": "enter",
+    "on no account": "never", "call into": "go into", "call in at": "go to",
+    "call in to": "go into", "refrain from": "avoid", "abstain from": "avoid",
+
+    "desist from": "avoid", "set foot in": "enter", "set foot into": "enter",
     "set 1 foot in": "enter", "set a foot in": "enter", "put a foot in": "enter",
     "take the scenic route through": "go through", "let your body": "",
     "return to your mat in": "return to",
@@ -1286,6 +1290,23 @@ SAYINGS: dict[str, str] = {
     "make the trip to": "go to", "take a walk to": "go to", "take a stroll to": "go to",
     "go on a trip to": "go to",
 }  # fmt: skip
+#: ... and the ways of forbidding a way in: "but you cannot go through magenta" is "but do not
+#: go through magenta" (dropped as unknown, "cannot" would leave the opposite)
+SAYINGS.update(
+    {
+        f"{forbidding} {way}": f"do not {way}"
+        for forbidding in (
+            "you cannot", "you can't", "you can not", "you must not", "you mustn't",
+            "you should not", "you shouldn't", "you may not", "you're not allowed to",
+            "you are not allowed to",
+        )
+        # (a way in, not "until you can't go any further")
+        for way in (
+            "go through", "go into", "go in", "go near", "go to", "enter", "pass through",
+            "step into", "walk through", "walk into", "set foot", "cross",
+        )
+    }
+)  # fmt: skip
 #: sayings that sound like going somewhere but ask for nothing the robot does: the robot
 #: says so rather than reading a way or a room in them ("paint the town red" is no red room)
 IDLE_SAYINGS: tuple[str, ...] = (

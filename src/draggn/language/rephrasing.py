@@ -335,6 +335,18 @@ _RIGHT_OPENER = re.compile(
 )
 #: the way to where the robot is, which "here" says better: "bring the basket up here"
 _WAY_HERE = re.compile(r"(?<= )(?P<back>back )?(?:up|down|over) (?=here(?= ,| \.|$))")
+#: "right back" before the way back is "at once", not a step right: "then step right back
+#: east", "right back to where you were"
+_RIGHT_BACK = re.compile(
+    r"(?<= )right (?=back (?:east|west|north|south|up|down|left|to where|where)\b)"
+)
+#: where counted steps back end, said after them: "then back east one to where you
+#: started" (the steps say it; without a way, "go back to where you were" names the room)
+_STEPS_BACK_WHERE = re.compile(
+    r"(?<= )(?P<steps>(?:east|west|north|south|up|down|left|right)"
+    rf"(?: \d+(?: (?:{phrase_alternation(STEP_NOUN_FORMS)}|times?))?)?)"
+    r" (?:to )?where you (?:were|started|began|came from)(?= ,| \.|$)"
+)
 #: a command opened by the room it goes through: "go via the green room and then to the red
 #: one" is "go through ..." (after the room gone to, "go to red via green", "..., but go via
 #: red", it stays; with a comma after the room, "go via green , then red", :data:`_VIA_FIRST`
@@ -358,8 +370,12 @@ _HOLD_THERE = re.compile(
 #: that's your drop point", "go west 4 , that's the green yard"
 _THATS_THE_PLACE = re.compile(r" , (?:that's|thats|that is) (?:your|the|where) [^,.]*$")
 #: a likeness said after a command, which asks for nothing more: "hold still as a kestrel",
-#: ", like a woodpecker hopping up a trunk"
-_LIKENESS = re.compile(r"(?: ,)? (?:like|as) (?:a|an) [a-z]+(?: [a-z]+){0,5}$")
+#: ", like a woodpecker hopping up a trunk", "avoid yellow like the plague"
+_LIKENESS = re.compile(
+    r"(?: ,)? (?:like|as) (?:a|an) [a-z]+(?: [a-z]+){0,5}$"
+    # ("like the plague", not "i'd like the chair")
+    r"|(?<!'d)(?<!would)(?<! i)(?<! we)(?<! you)(?<! they) like the [a-z]+$"
+)
 #: ... and a longer one after a comma: ", like a bee working one patch then the next", ",
 #: same as moving a swarm into a new hive box", ", like putting a queen back in her colony"
 _SIMILE = re.compile(
@@ -901,11 +917,14 @@ _BEFORE_SAID_FIRST = re.compile(
 )
 #: a visit asked for first, after the goal: "go to the yellow room , but go to the magenta
 #: room first", "... but first visit magenta"
-_VISITING = r"(?:(?:go|head|walk|get) (?:to|into|in) |visit |pass through |go through |stop in )?"
+_VISITING = (
+    r"(?:(?:go|head|walk|get) (?:(?:to|into|in) )?|visit |pass through |go through "
+    r"|stop (?:in|at|by) |drop by |swing by |pop into |call (?:in|into|at) )?"
+)
 _BUT_FIRST = re.compile(
     rf"^ (?P<goal>(?:go|head|walk|move|get|run) (?:to|into) {_SOME_ROOM}) (?:, )?but"
-    rf" (?:first {_VISITING}(?P<said_first>{_SOME_ROOM})|{_VISITING}(?P<first>{_SOME_ROOM})"
-    r" first)(?= ,| \.|$)"
+    rf" +(?:first {_VISITING}(?P<said_first>{_SOME_ROOM})|(?:(?:you )?(?:must|have to|need to) )?"
+    rf"{_VISITING}(?P<first>{_SOME_ROOM}) (?:first|before|beforehand))(?= ,| \.|$)"
 )
 #: ... or said first: "before you go to the red room , visit the green room"
 _BEFORE_FIRST = re.compile(rf"^{_BEFORE_GOING} , (?P<first>[^,.]*\b(?:room|{_COLORS})\b[^,.]*)$")
@@ -1485,6 +1504,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _LAVA.sub(lambda m: f"avoid the {m['color'] or m['slept']} room", text)
     text = _ROOM_DONE.sub("visit ", _THROUGH_FIRST.sub(r"\g<verb> through", text))
     text = _FROM_THERE.sub(r"\g<then>", _WAY_HERE.sub(lambda m: m["back"] or "", text))
+    text = _STEPS_BACK_WHERE.sub(r"\g<steps>", _RIGHT_BACK.sub("", text))
     text = _NO_STEPS.sub("", _BOTH_TO.sub(r"\g<last> ", _IT_GOES.sub(" ", text)))
     text = _AN_AND.sub("and ", text)
     text = _after_where(_SAID_AGAIN_COUNT, _after_where(_LIKENESS, text))

@@ -280,6 +280,8 @@ class SpellingCorrector:
             return True  # "you'll spook the hive": no count comes after "the"
         if word == "easy" and following in ("as", "peasy", "does"):
             return True  # "go west four steps , easy as": a saying, no way east
+        if word == "easy" and previous == "and" and following in _CLAUSE_ENDS:
+            return True  # "..., nice and easy": how, not a way after another
         if kind == HEADING_SENSE:
             if following in _DEFINITE:  # "and let the basket settle": a verb, no way
                 return True

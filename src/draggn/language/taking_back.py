@@ -31,7 +31,7 @@ _MARKS = sorted(lx.SELF_CORRECTIONS, key=len, reverse=True)
 _OPENING_WORDS = frozenset({"actually", "oops", "whoops", "sorry"})
 _MARK = "|".join(r"(?: ,)? ".join(map(re.escape, m.split(" "))) for m in _MARKS)
 _CORRECTION_MARK = re.compile(
-    rf"(?P<end> ,| \.)?(?P<marks> (?:{_MARK})(?:(?: ,)? (?:{_MARK}))*)(?: ,)?"
+    rf"(?P<end> ,| \.)?(?P<marks> (?:{_MARK})(?:(?: ,)? (?:{_MARK}))*)(?: ,| \.)?"
     # ("... to blue , no sorry , to green": the "to" said again goes with what it took back)
     r"(?: (?:to|into)(?= (?:the )?[a-z]+(?: room)?(?: |$)))?"
     r"(?: (?:just|only)(?= (?:\d|the )))? (?P<meant>(?:the )?[a-z]+(?: (?:room|1|one))?|\d+)(?= |$)"

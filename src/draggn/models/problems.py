@@ -577,15 +577,16 @@ def _unknown_words_problem(reading: Reading, vocabulary: Vocabulary) -> str | No
 
 #: a place gone to that is named by a word the model does not know: "to the lobby"
 _TO_THE_PLACE = re.compile(
-    r"(?<!next )(?<!close )(?<!closer )(?<!up )\b(?:to|into|towards|toward) the (?P<place>[a-z]+)"
+    r"(?<!next )(?<!close )(?<!closer )(?<!up )\b(?:to|into|towards|toward|out of) the"
+    r" (?P<place>[a-z]+)"
     r"(?= ,| \.| and|$)"
 )
 
 
 def _unknown_place_problem(reading: Reading, state: State | None) -> str | None:
     """A place to go to, or to take a block to, that no word the model knows names ("carry
-    the backpack down to the lobby", "take the chair to the kitchen"): read without it, the
-    command is a way or a room the model guesses, not what was asked."""
+    the backpack down to the lobby", "take the chair to the kitchen", "out of the house"):
+    read without it, the command is a way or a room the model guesses, not what was asked."""
     ignored = set(reading.ignored) - lx.FILLER_WORDS
     text = " ".join(reading.read_words)
     for match in _TO_THE_PLACE.finditer(text):

@@ -269,10 +269,17 @@ def read_as_going(
         elif verb and word not in vocabulary and not noun:
             moves_a_thing = word in lx.MOVING_VERBS and _thing_follows(words, index + 1, vocabulary)
             meant = "take" if _block_follows(words, index + 1) or moves_a_thing else "go"
+            if word in _BRINGING and (meant == "take" or following == "me"):
+                meant = "bring"  # "fetch the chair", "fetch me the bag": to whoever asks
             corrections.append(Correction(word, meant))
             word = meant
         read.append(word)
     return read, corrections
+
+
+#: verbs of moving a thing that bring it to whoever asks (the robot's room, where no room is
+#: said): read as "bring", not "take"
+_BRINGING = frozenset({"fetch"})
 
 
 def _thing_follows(words: Sequence[str], start: int, vocabulary: Vocabulary) -> bool:

@@ -29,7 +29,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, replace
 
-from draggn.constants import Color
+from draggn.constants import Action, Color
 from draggn.errors import GroundingError
 from draggn.grounding.cells import resolve_cells
 from draggn.grounding.conditions import check_condition
@@ -56,6 +56,7 @@ from draggn.grounding.references import (
     absent_blocks,
     doubled_blocks,
     misplaced_block_problem,
+    other_colored_block_problem,
     resolve_holding,
     resolve_references,
     resolve_this_room,
@@ -66,13 +67,16 @@ from draggn.grounding.returns import TRAILING_MARKS, Return, come_back_steps, sp
 from draggn.language import lexicon as lx
 from draggn.language.anchors import (
     PLURAL_STEP_NOUNS,
+    direction_positions,
     names_any_direction,
     names_something,
 )
 from draggn.language.schema import (
     DESCRIPTOR_COLOR,
     MAX_STEPS,
+    MOVEMENT_ACTION,
     CallableUnit,
+    Slot,
     Step,
     Task,
     UnitKind,
@@ -107,6 +111,10 @@ class SegmentReading:
     #: words keep out of a room that the step's unit cannot say ("put the chair in the
     #: green room but stay out of the yellow room": a block's goal, kept out of a room)
     keep_out: tuple[Color, ...] = ()
+    #: the movement, by its place among the command's segments, that this step walks back
+    #: ("go up 2 and come back"): it takes as many steps as that one really made, so a move
+    #: cut short by a wall is not overshot on the way back
+    walks_back: int | None = None
 
     @property
     def confidence(self) -> float:
@@ -329,7 +337,9 @@ def understand(
             SegmentReading(segment, tuple(words_), next(predictions))
             for segment, words_ in zip(item.segments, item.tokens, strict=True)
         )
+        grounded, directed = _with_stated_directions(grounded)
         grounded, counted = _with_stated_counts(grounded)
+        counted = directed + counted
         grounded, rooms_read = _with_stated_rooms(grounded, model.config.goal_confidence_scale)
         grounded, kept_out = _with_kept_out(grounded, item.reading.tokens)
         grounded, also = _with_more_kept_out(grounded, item.also_kept_out)
@@ -367,6 +377,7 @@ def understand(
             problem = problem or _missing_beside_problem(beside, state)
             problem = problem or miscount_problem(reading.read_words, state)
             problem = problem or misplaced_block_problem(reading.read_words, state)
+            problem = problem or other_colored_block_problem(reading.read_words, state)
         results[index] = Understanding(item.text, reading, grounded, problem, objects, rooms)
     return [r for r in results if r is not None]
 
@@ -402,6 +413,40 @@ def _with_stated_counts(
         result.append(_stating(segment, counted, segment.prediction.unit_probability))
         corrections.append(Correction(segment.text, counted.surface()))
     return tuple(result), corrections
+
+
+#: the movement unit that repeats each primitive action
+_MOVEMENT_UNIT = {action: unit for unit, action in MOVEMENT_ACTION.items()}
+
+
+def _with_stated_directions(
+    segments: tuple[SegmentReading, ...],
+) -> tuple[tuple[SegmentReading, ...], list[Correction]]:
+    """Movements whose words name one way only ("five steps west, non-stop, here we go")
+    take that way where the model read another (it read that one as going south): the way
+    is in the words, the count the model's. As sure as the model is of its count, since the
+    way is read, not guessed. Each change is reported."""
+    result: list[SegmentReading] = []
+    corrections: list[Correction] = []
+    for segment in segments:
+        step = segment.prediction.task.steps[0]
+        way = _stated_way(segment.tokens) if step.kind is UnitKind.ACTION else None
+        if way is None or step.unit.primitive is way:
+            result.append(segment)
+            continue
+        directed = Step(_MOVEMENT_UNIT[way], step.arguments)
+        sure_of_count = segment.prediction.argument_probabilities[0]
+        result.append(_stating(segment, directed, sure_of_count, keep_arguments=True))
+        corrections.append(Correction(segment.text, directed.surface()))
+    return tuple(result), corrections
+
+
+def _stated_way(tokens: Sequence[str]) -> Action | None:
+    """The one way a movement's words name (compass or grid words, each as often as said),
+    if they name exactly one."""
+    words = list(tokens)
+    ways = {lx.HEADING[t] for t, way in zip(words, direction_positions(words), strict=True) if way}
+    return next(iter(ways)) if len(ways) == 1 else None
 
 
 def _with_stated_rooms(
@@ -443,12 +488,13 @@ def _with_kept_out(
     A robot's goal becomes reach-avoiding (a unit of its own); a block's goal keeps its
     unit and gets the room as :attr:`SegmentReading.keep_out`, which the predictor adds to
     the goal's formula. Each change is reported."""
-    if not any(s.prediction.task.steps[0].unit is _REACH_AVOIDING for s in segments):
-        return segments, []
     kept_out = kept_out_colors(command)
     if len(kept_out) != 1:
         return segments, []
     (avoided,) = kept_out
+    segments = tuple(_avoiding_read_second(segment, avoided) for segment in segments)
+    if not any(s.prediction.task.steps[0].unit is _REACH_AVOIDING for s in segments):
+        return segments, []
     result: list[SegmentReading] = []
     corrections: list[Correction] = []
     for segment in segments:
@@ -461,6 +507,26 @@ def _with_kept_out(
 
 
 _REACH_AVOIDING = CallableUnit.REACH_AVOIDING
+
+
+def _avoiding_read_second(segment: SegmentReading, avoided: Color) -> SegmentReading:
+    """A block's errand kept out of a room that the model reads as the block's goal but,
+    nearly as sure, as the robot's reach-avoiding of the same room ("put the chair in the
+    green room but stay out of the yellow room": 0.39 and 0.41): both readings put the
+    block's room where the words put it, so it is read as the reach-avoiding, as sure as the
+    two together, and :func:`_kept_out_of` makes it the block's goal kept out of the room."""
+    step = segment.prediction.task.steps[0]
+    if step.unit not in _BLOCK_GOALS:
+        return segment
+    target = step.argument(Slot.BLOCK_ROOM)
+    if target == room_descriptor(avoided):
+        return segment
+    avoiding = Step(_REACH_AVOIDING, (target, room_descriptor(avoided)))
+    second = next((a for a in segment.prediction.alternatives if a.step == avoiding), None)
+    if second is None or not _moves_a_block(segment.tokens, target):
+        return segment
+    sure = min(1.0, segment.confidence + second.confidence)
+    return _stating(segment, avoiding, sure, keep_arguments=True)
 
 
 def _route_kept_out(reading: Reading, vocabulary: Vocabulary) -> tuple[Reading, tuple[Color, ...]]:
@@ -565,14 +631,29 @@ def _moves_a_block(tokens: Sequence[str], target: str) -> bool:
     return bool(colors and objects and objects[0] < colors[0])
 
 
-def _stating(segment: SegmentReading, stated: Step, confidence: float | None) -> SegmentReading:
+def _stating(
+    segment: SegmentReading,
+    stated: Step,
+    confidence: float | None,
+    *,
+    keep_arguments: bool = False,
+) -> SegmentReading:
     """``segment`` read as ``stated``, whose arguments the words state: sure of them, and as
-    sure of the whole as ``confidence`` (``None``: as sure as the model was of its own)."""
+    sure of the whole as ``confidence`` (``None``: as sure as the model was of its own).
+    With ``keep_arguments`` the words state the unit, not the arguments: the unit is sure and
+    the arguments are as sure as the model was of them."""
+    if keep_arguments:
+        unit_probability = 1.0
+        arguments = segment.prediction.argument_probabilities
+    else:
+        unit_probability = segment.prediction.unit_probability
+        arguments = (1.0,) * len(stated.arguments)
     prediction = replace(
         segment.prediction,
         task=Task((stated,)),
         confidence=segment.confidence if confidence is None else confidence,
-        argument_probabilities=(1.0,) * len(stated.arguments),
+        unit_probability=unit_probability,
+        argument_probabilities=arguments,
     )
     return replace(segment, prediction=prediction)
 
@@ -668,8 +749,9 @@ def _with_return(
                 argument_probabilities=(1.0,) * len(step.arguments),
                 alternatives=(),
             ),
+            walks_back=None if step.kind is UnitKind.GOAL else len(segments) - 1 - index,
         )
-        for step, words in zip(steps, said, strict=True)
+        for index, (step, words) in enumerate(zip(steps, said, strict=True))
     )
     if steps[0].kind is UnitKind.GOAL:
         return (*segments, *back), comes_back.correction()

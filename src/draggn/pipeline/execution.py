@@ -84,17 +84,27 @@ def movement_message(start: State, states: Sequence[State]) -> str | None:
     A move goes nowhere when the agent stays in its cell: a wall is ahead, or a block that
     cannot be pushed further.
     """
-    before = start
-    moved, blocker = 0, None
-    for after in states:
-        if (after.agent.x, after.agent.y) != (before.agent.x, before.agent.y):
-            moved += 1
-        elif blocker is None:
-            blocker = _what_blocks(before, after)
-        before = after
+    moved = moves_made(start, states)
     if moved == len(states):
         return None
+    before, blocker = start, None
+    for after in states:
+        if _stayed(before, after):
+            blocker = _what_blocks(before, after)
+            break
+        before = after
     return f"moved {moved} of {len(states)} step(s): blocked by {blocker}"
+
+
+def moves_made(start: State, states: Sequence[State]) -> int:
+    """How many of the moves from ``start`` through ``states`` took the agent to another
+    cell (a move into a wall, or against a block that cannot be pushed, takes it nowhere)."""
+    pairs = zip((start, *states), states, strict=False)
+    return sum(not _stayed(before, after) for before, after in pairs)
+
+
+def _stayed(before: State, after: State) -> bool:
+    return (after.agent.x, after.agent.y) == (before.agent.x, before.agent.y)
 
 
 def _what_blocks(before: State, after: State) -> str:

@@ -53,6 +53,7 @@ from draggn.pipeline.execution import (
     execute_goal,
     failure_message,
     movement_message,
+    moves_made,
     shifted,
 )
 from draggn.pipeline.result import CommandResult, GroundedStep
@@ -191,6 +192,7 @@ class Predictor:
                 understanding.unknown_objects,
                 understanding.unknown_rooms,
                 s.keep_out,
+                s.walks_back,
             )
             for s in understanding.segments
         ]
@@ -239,9 +241,15 @@ class Predictor:
         grounded: list[GroundedStep] = []
         message: str | None = None
         placed: list[Proposition] = []  # blocks earlier goal steps put in rooms stay there
+        moved: list[int] = []  # how many moves of each step took the robot to another cell
         for segment in steps:
             coming = shifted(disturbances, len(trace) - 1)
-            outcome = self._run_step(segment, trace, rng, execute, coming, tuple(placed))
+            start = len(trace) - 1
+            if segment.walks_back is not None and execute:
+                outcome = self._walk_back(segment, moved[segment.walks_back], trace, rng, coming)
+            else:
+                outcome = self._run_step(segment, trace, rng, execute, coming, tuple(placed))
+            moved.append(moves_made(trace[start], trace[start + 1 :]))
             if segment.keep_out:
                 outcome = replace(outcome, keep_out=segment.keep_out)
             grounded.append(outcome)
@@ -413,6 +421,28 @@ class Predictor:
             return bind_formula(formula, state, block, lenient=lenient)
         return ground_step(segment.step, state, block, lenient=lenient)
 
+    def _walk_back(
+        self,
+        segment: _Segment,
+        made: int,
+        trace: list[State],
+        rng: random.Random,
+        disturbances: Sequence[Disturbance],
+    ) -> GroundedStep:
+        """Walk back a movement that made ``made`` of its moves: as many steps the other way,
+        not the count it was told (a wall cut it short), and none if it went nowhere."""
+        if made == segment.step.steps:
+            return self._run_step(segment, trace, rng, True, disturbances)
+        note = f"walked back the {made} step(s) really made, not {segment.step.steps}"
+        if made == 0:
+            return GroundedStep(
+                segment.text, segment.step, segment.confidence,
+                message="nothing to walk back: that move went nowhere",
+            )  # fmt: skip
+        shorter = replace(segment, step=Step(segment.step.unit, (str(made),)))
+        outcome = self._run_step(shorter, trace, rng, True, disturbances)
+        return replace(outcome, message=outcome.message or note)
+
     def _run_step(
         self,
         segment: _Segment,
@@ -493,6 +523,8 @@ class _Segment:
     unknown_rooms: tuple[str, ...] = ()
     #: rooms kept out of on the way (``SegmentReading.keep_out``)
     keep_out: tuple[Color, ...] = ()
+    #: the earlier movement this one walks back (``SegmentReading.walks_back``)
+    walks_back: int | None = None
 
 
 def _cannot_ground(segment: _Segment, error: GroundingError) -> GroundedStep:
