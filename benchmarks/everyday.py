@@ -8,10 +8,14 @@ the whole run (``ltl:F red & G !green``: it reached the red room and never enter
 green one), or ``refuse`` (the command asks for something the world lacks, something
 impossible, or means nothing: the robot must not move). Every command runs
 through ``Predictor.run`` with the default settings. Printed: the share carried out as
-meant, per world, and how many commands whose meaning was missed still moved the robot
-(the target is none).
+meant, per world, how many commands whose meaning was missed still moved the robot (the
+target is none), and how many goal commands were carried out with more actions than a
+shortest plan to their goal takes: some say steps to take first ("take one step left, then
+go to the red room"), others hide a step nobody asked for ("robot , wake up" read as a step
+up before the goal); ``--show-extra`` lists them.
 
     .venv/bin/python benchmarks/everyday.py [--model DIR] [--commands TSV] [--show-misses]
+        [--show-extra]
 """
 
 from __future__ import annotations
@@ -21,8 +25,9 @@ import csv
 from collections import defaultdict
 from pathlib import Path
 
-from draggn.pipeline import Predictor, carried_out_as_meant, describe_result
-from draggn.world import State, classic_state, load_world
+from draggn.pipeline import CommandResult, Predictor, carried_out_as_meant, describe_result
+from draggn.planning import plan
+from draggn.world import Goal, State, classic_state, load_world
 
 HERE = Path(__file__).resolve().parent
 COMMANDS = HERE / "data" / "everyday_commands.tsv"
@@ -43,6 +48,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--model", help="a model directory (default: the embedded model)")
     parser.add_argument("--show-misses", action="store_true")
+    parser.add_argument("--show-extra", action="store_true", help="list goal rows done long")
     parser.add_argument(
         "--commands", type=Path, default=COMMANDS, help="a TSV of layout, text, expect rows"
     )
@@ -51,10 +57,15 @@ def main() -> None:
     with args.commands.open(encoding="utf-8") as handle:
         rows = list(csv.DictReader(handle, delimiter="\t"))
     right: dict[str, list[bool]] = defaultdict(list)
-    wrong_moves = 0
+    wrong_moves = extra = 0
     for row in rows:
-        result = predictor.run(row["text"], world(row["layout"]))
+        state = world(row["layout"])
+        result = predictor.run(row["text"], state)
         ok = carried_out_as_meant(result, row["expect"])
+        longer = ok and _longer_than_needed(result, state, row["expect"])
+        extra += longer
+        if longer and args.show_extra:
+            print(f"LONGER [{row['layout']}] {row['text']!r} ({len(result.actions)} actions)")
         right[row["layout"]].append(ok)
         if not ok and len(result.trace) > 1:
             wrong_moves += 1
@@ -67,6 +78,17 @@ def main() -> None:
         print(f"{name:<8} {share:5.1f}% carried out as meant ({sum(oks)}/{len(oks)})")
     print(f"{'all':<8} {100 * sum(total) / len(total):5.1f}% ({sum(total)}/{len(total)})")
     print(f"missed commands that still moved the robot: {wrong_moves}")
+    print(f"goal commands done with more actions than a shortest plan: {extra}")
+
+
+def _longer_than_needed(result: CommandResult, state: State, meant: str) -> bool:
+    """Whether a run that reached a ``goal:`` meaning took more actions than a shortest
+    plan to that goal from the start."""
+    kind, _, value = meant.partition(":")
+    if kind != "goal":
+        return False
+    shortest = plan(state, Goal.parse(value)).length
+    return shortest is not None and len(result.actions) > shortest
 
 
 if __name__ == "__main__":

@@ -12,9 +12,10 @@ from hypothesis import strategies as st
 
 from draggn.language import lexicon as lx
 from draggn.models.understanding import understand
-from draggn.pipeline import Predictor
+from draggn.pipeline import Predictor, carried_out_as_meant, describe_result
 from draggn.pipeline.execution import moves_made
-from draggn.world import classic_state
+from draggn.planning import plan
+from draggn.world import Goal, State, classic_state
 
 #: how each compass word is walked
 _WAYS = {"north": "north", "south": "south", "east": "east", "west": "west"}
@@ -114,6 +115,37 @@ def test_a_move_that_went_nowhere_is_not_walked_back(predictor: Predictor) -> No
 )  # fmt: skip
 def test_carried_out(carries_out: Callable[[str, str, str], None], world, text, meant) -> None:
     carries_out(world, text, meant)
+
+
+@pytest.mark.xdist_group("default_model")
+@pytest.mark.parametrize(
+    ("world", "text", "meant"),
+    [
+        # no step nobody asked for: "wake up", "tidy up", "pencils down", "I left", "the one
+        # on the left" ask for no step before or after the goal
+        ("five", "robot, wake up. take the bag to the red room", "goal:blockInRoom block2 room0"),
+        ("five", "tidy up: chair to the green room", "goal:blockInRoom block1 room2"),
+        ("four", "take the chair to the green room. pencils down.",
+         "goal:blockInRoom block0 room2"),
+        ("classic", "go to the red room please, I left my glasses there",
+         "goal:agentInRoom agent0 room0"),
+        ("classic", "head to the green room, the one on the left", "goal:agentInRoom agent0 room1"),
+        # an errand with a block taken back: the block stays where it is
+        ("four", "push the chair to the blue room, no, hang on, leave it, just go to the yellow "
+         "room yourself", "goal:agentInRoom agent0 room1 blockInRoom block0 room0"),
+        ("classic", "take the basket to - actually, scratch that - just go to the green room",
+         "goal:agentInRoom agent0 room1 blockInRoom block0 room0"),
+    ],
+)  # fmt: skip
+def test_carried_out_in_as_few_actions_as_the_goal_needs(
+    predictor: Predictor, worlds: dict[str, State], world: str, text: str, meant: str
+) -> None:
+    """Each reaches its goal by a shortest plan: no step before or after it."""
+    result = predictor.run(text, worlds[world])
+    assert result.success, result.message
+    assert carried_out_as_meant(result, meant), describe_result(result)
+    shortest = plan(worlds[world], Goal.parse(meant.removeprefix("goal:"))).length
+    assert len(result.actions) == shortest, describe_result(result)
 
 
 @pytest.mark.parametrize(

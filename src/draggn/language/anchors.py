@@ -50,10 +50,13 @@ def names_something(tokens: list[str]) -> bool:
 
 def direction_positions(tokens: list[str]) -> list[bool]:
     """Which tokens are direction words; the particle of a verb is not one: "pick up the
-    chair", "pick it up", "pick the basket up" (a particle verb at most three words before)."""
+    chair", "pick it up", "pick the basket up" (a particle verb at most three words before),
+    nor a word that the word just before makes idle ("I left my needles there":
+    :data:`~draggn.language.lexicon.IDLE_BEFORE_WAY`)."""
     return [
         token in lx.HEADING
         and not (token == "up" and lx.PARTICLE_VERBS.intersection(tokens[max(0, i - 3) : i]))
+        and not (i and tokens[i - 1] in lx.IDLE_BEFORE_WAY.get(token, ()))
         for i, token in enumerate(tokens)
     ]
 

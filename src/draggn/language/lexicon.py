@@ -515,6 +515,10 @@ TAKE_ALL_BACK: tuple[str, ...] = (
     "scratch that", "forget that", "forget it", "forget all that", "never mind", "nevermind",
     "nvm", "cancel that", "cancel", "scrap that", "strike that", "belay that",
     "disregard that", "ignore that", "undo that", "abort",
+    # "leave it" after a mark: the errand with the block is off ("..., no, hang on, leave
+    # it, just go to the green room yourself"); alone it may be "and leave it there"
+    "hang on leave it", "hold on leave it", "wait leave it", "no wait leave it", "no leave it",
+    "actually leave it",
 )  # fmt: skip
 #: marks that take back what was said before them where nothing follows ("go to the red
 #: room , actually no"); with more after, what they take back depends on what follows
@@ -1020,6 +1024,15 @@ UNWRITTEN_NAMES: frozenset[str] = frozenset(
 )
 #: verbs whose "up" is a particle, not a direction ("pick up the chair")
 PARTICLE_VERBS: frozenset[str] = frozenset(("pick", "picks", "picking", "lift", "lifts", "lifting"))
+#: words right before a direction word that make it no way to go: "left" as a verb after its
+#: subject ("I left my needles there"); phrases of words the models do not know ("wake up",
+#: "pencils down") are :data:`SAYINGS` that go
+IDLE_BEFORE_WAY: dict[str, frozenset[str]] = {
+    "left": frozenset(
+        {"i", "you", "we", "they", "he", "she", "someone", "somebody", "who", "i've", "you've",
+         "we've", "they've", "i'd", "you'd"}
+    ),
+}  # fmt: skip
 #: words that name a room ("space" is left out: "three spaces" are steps)
 ROOM_NAMES: frozenset[str] = (_single_words([ROOM_NOUNS]) - {"space"}) | {"rooms"}
 DOOR_NAMES: frozenset[str] = frozenset({"door", "doors", "doorway", "entrance", "exit"})
@@ -1142,7 +1155,8 @@ GOING_HOME: tuple[str, ...] = (
 #: how people say "never" and "enter" that the corpus does not: read as those words
 SAYINGS: dict[str, str] = {
     "under no circumstances": "never", "at no point": "never", "at no time": "never",
-    "on no account": "never", "call into": "go into", "call in at": "go to",
+    "on no account": "never", "wake up": "", "tidy up": "", "order up": "", "ey up": "",
+    "eh up": "", "pencils down": "", "call into": "go into", "call in at": "go to",
     "call in to": "go into", "refrain from": "avoid", "abstain from": "avoid",
 
     "desist from": "avoid", "set foot in": "enter", "set foot into": "enter",

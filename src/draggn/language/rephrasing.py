@@ -89,7 +89,10 @@ _SPEAKER_ASIDE = re.compile(
     r"\b)[a-z]+ (?:needs|wants|is waiting|will need|would like)"
     # ... or what else is there: ", the quilting frame is in there"
     rf"|the (?:(?!(?:{phrase_alternation(lx.BLOCK_WORDS)})\b)[a-z]+ ){{1,2}}(?:is|are) "
-    r"(?:in|over|up|down|out) there)\b[^,.]*?(?= ,| \.|$)"
+    r"(?:in|over|up|down|out) there"
+    # ... or what the speaker left there: ", i left my needles there"
+    r"|(?:i|we) (?:left|forgot|dropped) (?:my|our|the|a) (?:[a-z]+ ){1,2}(?:there|in there))"
+    r"\b[^,.]*?(?= ,| \.|$)"
 )
 #: a block said again by its colour, between commas: "push my crafting bag , the green one ,
 #: into the blue room" is the green bag
@@ -469,7 +472,12 @@ _SHAPE_IN_TWO = re.compile(
     + r")(?= |$)"
 )
 #: a room said again in other words: "the bottom room , the big wide one , and ..."
-_APPOSITION = re.compile(r"(?<= room) , the (?:[a-z']+ ){0,3}?(?:1|one)(?= ,| and| \.|$)")
+_APPOSITION = re.compile(
+    r"(?<= room) , the (?:[a-z']+ ){0,3}?(?:1|one)"
+    # ... or where it lies: "go to the green room , the one on the left , please"
+    r"(?: (?:on|to|at) the (?:left|right|top|bottom|far side|other side)| up top| down below)?"
+    r"(?= ,| and| \.|$)"
+)
 #: a block said again by its colour: "the chair , the yellow one , in the green room" is
 #: "the yellow chair in the green room"
 _BLOCK_APPOSITION = re.compile(

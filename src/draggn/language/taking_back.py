@@ -57,11 +57,13 @@ def taking_back(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
     - a whole sentence: "take the basket to the green room . actually no , just go to the
       green room" is "just go to the green room".
     """
+    typed = list(words)
+    words = [_COMMA_LIKE.get(word, word) for word in words]  # "to - actually , scratch that -"
     text = " ".join(words)
     opening = _OPENING_MARK.match(text)
     if opening is not None:  # "i meant west . go west 3 steps": nothing said before it
+        typed = typed[len(text[: opening.end()].split()) :]
         text = text[opening.end() :]
-        words = text.split(" ")
     corrections: list[Correction] = []
     for _ in range(_MOST_TAKEN_BACK):  # "put the bag , i mean the green bag , in the blue
         taken = _first_taken_back(text)  # room , no , the green room": each in turn
@@ -69,9 +71,11 @@ def taking_back(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
             break
         text, correction = taken
         corrections.append(correction)
-    return (text.split(" ") if corrections else list(words)), corrections
+    return (text.split(" ") if corrections else typed), corrections
 
 
+#: dashes typed as words, which set a mark off as commas do
+_COMMA_LIKE = {"-": ",", "--": ",", "\u2013": ",", "\u2014": ","}
 #: the most things taken back in one command (each mark takes back one)
 _MOST_TAKEN_BACK = 4
 
@@ -91,8 +95,8 @@ def _first_taken_back(text: str) -> tuple[str, Correction] | None:
             or _movement_taken_back(text, match)
             or _command_taken_back(text, match)
         )
-        if taken is None and match.group("end") is not None:
-            taken = _all_taken_back(text, match)
+        if taken is None and (match.group("end") is not None or cut_off):
+            taken = _all_taken_back(text, match)  # ("take the chair to actually , scratch that")
         if taken is None and match.group("end") == " .":
             kept = re.sub(r"^(?:(?:,|and|then) )+", "", text[match.end("marks") :].lstrip())
             taken = kept, Correction(text, kept)
