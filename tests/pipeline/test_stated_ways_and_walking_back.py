@@ -111,6 +111,13 @@ def test_a_move_that_went_nowhere_is_not_walked_back(predictor: Predictor) -> No
          "ltl:F red & G !yellow"),
         ("four", "move the chair to the green room but stay out of the yellow room",
          "ltl:F block0:green & G !yellow"),
+        ("five", "swing by the yellow room on the way to the magenta room",
+         "ltl:F (yellow & F magenta)"),
+        ("classic", "fetch the basket from the red room and bring it here",
+         "goal:blockInRoom block0 room2"),
+        ("four", "head over to the yellow room and park up", "goal:agentInRoom agent0 room1"),
+        ("four", "take the chair to the green room? sorry, only if it's no trouble",
+         "goal:blockInRoom block0 room2"),
     ],
 )  # fmt: skip
 def test_carried_out(carries_out: Callable[[str, str, str], None], world, text, meant) -> None:
@@ -163,6 +170,7 @@ def test_carried_out_in_as_few_actions_as_the_goal_needs(
             "no chair in the red",
         ),
         ("five", "put the bag in the yellow room next to the backpack", "not"),
+        ("five", "go to the green room... nah, forget it, doesn't matter", "takes back"),
     ],
 )
 def test_refused(refuses: Callable[[str, str, str], None], world, text, said) -> None:

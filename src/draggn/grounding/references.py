@@ -115,7 +115,9 @@ _HERE = [
     re.compile(rf"^(?P<verb>)(?P<object>{_BLOCK}) (?:over )?(?:here|to me|for me)\b"),
     # ... or "it", the block just got: "get the chair and bring it to me"
     re.compile(
-        rf"\b(?:get|grab|take|find) (?P<object>{_BLOCK}) (?:,|and|then|and then) "
+        rf"\b(?:get|grab|take|find|bring|collect) (?P<object>{_BLOCK})"
+        r"(?: (?:from|in|out of) the [a-z]+ room)?"
+        r" (?:,|and|then|and then) "
         rf"(?P<verb>bring|take|carry) it {_HITHER}(?:here(?: to me)?|to me|for me)\b"
     ),
     # ... or brought, no room said at all: "bring the basket" (to whoever asks)

@@ -552,6 +552,8 @@ COURTESIES: tuple[str, ...] = (
     "if that's ok", "if that's okay", "that's all i ask", "that is all", "that's all",
     "if it is not too much trouble", "if it's not too much trouble",
     "if it isn't too much trouble", "if it's no trouble", "if you would",
+    "only if it's no trouble", "only if it's not too much trouble", "only if you can",
+    "only if you have time", "sorry only if it's no trouble",
     "no rush", "no hurry", "no pressure", "no worries", "take your time", "just in case",
     "and nothing more", "and nothing else", "nothing more", "that's it",
     "then we're all done", "then we're done", "and we're done", "then you're all done",
@@ -1155,8 +1157,9 @@ GOING_HOME: tuple[str, ...] = (
 #: how people say "never" and "enter" that the corpus does not: read as those words
 SAYINGS: dict[str, str] = {
     "under no circumstances": "never", "at no point": "never", "at no time": "never",
-    "on no account": "never", "wake up": "", "tidy up": "", "order up": "", "ey up": "",
-    "eh up": "", "pencils down": "", "call into": "go into", "call in at": "go to",
+    "on no account": "never", "park up": "stay there", "wake up": "", "tidy up": "",
+    "order up": "", "ey up": "", "eh up": "", "pencils down": "", "call into": "go into",
+    "call in at": "go to",
     "call in to": "go into", "refrain from": "avoid", "abstain from": "avoid",
 
     "desist from": "avoid", "set foot in": "enter", "set foot into": "enter",

@@ -934,6 +934,11 @@ _BUT_FIRST = re.compile(
     rf" +(?:first {_VISITING}(?P<said_first>{_SOME_ROOM})|(?:(?:you )?(?:must|have to|need to) )?"
     rf"{_VISITING}(?P<first>{_SOME_ROOM}) (?:first|before|beforehand))(?= ,| \.|$)"
 )
+#: a visit on the way, said first: "stop by the green room on the way to the red room"
+_VISIT_ON_THE_WAY = re.compile(
+    rf"^ +(?:go|head|walk|get) (?:to|into) (?P<first>{_SOME_ROOM}) on (?:the|your) way (?:to|into)"
+    rf" (?P<then>{_SOME_ROOM})(?= ,| \.| \?| !|$)"
+)
 #: ... or said first: "before you go to the red room , visit the green room"
 _BEFORE_FIRST = re.compile(rf"^{_BEFORE_GOING} , (?P<first>[^,.]*\b(?:room|{_COLORS})\b[^,.]*)$")
 #: the robot said to have been somewhere by then: "the robot will have been to the magenta
@@ -1586,6 +1591,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
         lambda m: f" go to {m.group('first') or m.group('said_first')} , then {m.group('goal')}",
         text,
     )
+    text = _VISIT_ON_THE_WAY.sub(lambda m: f" go to {m['first']} , then go to {m['then']}", text)
     text = registers.headline_said(text)
     text = _A_WHILE.sub(_no_while, registers.without_time_frame(text))
     text = _SUBJECT_AGAIN.sub(lambda m: f"{m.group('block')} ", text)

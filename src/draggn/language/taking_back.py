@@ -308,7 +308,10 @@ def _all_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] |
 
 _TAKES_ALL_BACK = re.compile(rf"\b(?:{'|'.join(map(re.escape, lx.TAKE_ALL_BACK))})\b")
 #: what may follow a mark that takes all back and still leave nothing asked
-_NOTHING_AFTER = frozenset({",", ".", "please", "thanks", "then", "ok", "okay", "sorry"})
+_NOTHING_AFTER = frozenset(
+    {",", ".", "please", "thanks", "then", "ok", "okay", "sorry", "whatever", "anyway",
+     "anyways", "matter", "doesn't"}
+)  # fmt: skip
 
 
 def taken_back_entirely(words: Sequence[str]) -> str | None:
