@@ -171,6 +171,8 @@ def test_carried_out_in_as_few_actions_as_the_goal_needs(
         ),
         ("five", "put the bag in the yellow room next to the backpack", "not"),
         ("five", "go to the green room... nah, forget it, doesn't matter", "takes back"),
+        ("four", "move the two chairs into the yellow room", "this world has 1 chair"),
+        ("classic", "put both baskets in the green room", "this world has 1 basket"),
     ],
 )
 def test_refused(refuses: Callable[[str, str, str], None], world, text, said) -> None:

@@ -161,10 +161,28 @@ def _counted_wrong(text: str, state: State) -> bool:
     return said is not None and said != len(state.blocks)
 
 
+#: more blocks of one shape than one: "the 2 chairs", "both baskets", "3 bags"
+_SHAPES_COUNTED = re.compile(
+    r"\b(?P<count>[2-9]|both) (?P<shape>"
+    + "|".join(sorted((s for s in SHAPE_NAMES if " " not in s), key=len, reverse=True))
+    + r")(?:e?s)?\b"
+)
+
+
 def miscount_problem(words: Sequence[str], state: State) -> str | None:
-    """Why "move both blocks to green" is not done where the world has one block, or three:
-    the blocks meant are not the world's."""
+    """Why "move both blocks to green" is not done where the world has one block, or three,
+    nor "move the 2 chairs" where it has one chair: the blocks meant are not the world's."""
     text = " ".join(words)
+    for match in _SHAPES_COUNTED.finditer(text):
+        count = 2 if match.group("count") == "both" else int(match.group("count"))
+        shapes = SHAPE_NAMES[match.group("shape")]
+        have = [block for block in state.blocks if block.shape in shapes]
+        if count > len(have):
+            there = ", ".join(block.describe() for block in have) or "none"
+            return (
+                f"not sure what to do: '{match.group(0)}' counts {count}, but this world has"
+                f" {len(have)} {match.group('shape')} ({there})"
+            )
     for pattern in (_OWN_ROOMS, _ONE_ROOM):
         for match in pattern.finditer(text):
             if _counted_wrong(match.group(0), state):
