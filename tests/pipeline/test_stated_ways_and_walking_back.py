@@ -169,7 +169,7 @@ def test_carried_out_in_as_few_actions_as_the_goal_needs(
             "chair currently in the red room, move it to the blue room",
             "no chair in the red",
         ),
-        ("five", "put the bag in the yellow room next to the backpack", "not"),
+        ("five", "put the bag in the yellow room next to the backpack", "is in the green room"),
         ("five", "go to the green room... nah, forget it, doesn't matter", "takes back"),
         ("four", "move the two chairs into the yellow room", "this world has 1 chair"),
         ("classic", "put both baskets in the green room", "this world has 1 basket"),

@@ -514,6 +514,20 @@ def _beside_in_its_room(match: re.Match[str], state: State, rewrites: list[Corre
     return _rewrite(match, match.group("room"), rewrites)
 
 
+def beside_elsewhere_problem(words: Sequence[str], state: State) -> str | None:
+    """Why "put the bag in the yellow room next to the backpack" is not done where the
+    backpack stands in another room: which of the two places is meant is a guess."""
+    for match in _BESIDE_IN_THE_ROOM.finditer(" ".join(words)):
+        other = named_block(match.group("object").split(" "), state)
+        room = None if other is None else state.layout.room_at(other.x, other.y)
+        if room is not None and room.color.value != match.group("color"):
+            return (
+                f"not sure where: {match.group('object')} is in the {room.color.value} room, "
+                f"not the {match.group('color')} room (say one room, e.g. '{match.group('room')}')"
+            )
+    return None
+
+
 def _where_it_is_not(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
     """The one room the block named is not in (nor the robot, where that is said too);
     left as typed where none or several are."""

@@ -54,6 +54,7 @@ from draggn.grounding.module import resolve_block
 from draggn.grounding.positions import resolve_positions, unresolved_places
 from draggn.grounding.references import (
     absent_blocks,
+    beside_elsewhere_problem,
     doubled_blocks,
     misplaced_block_problem,
     other_colored_block_problem,
@@ -378,6 +379,7 @@ def understand(
             problem = problem or miscount_problem(reading.read_words, state)
             problem = problem or misplaced_block_problem(reading.read_words, state)
             problem = problem or other_colored_block_problem(reading.read_words, state)
+            problem = problem or beside_elsewhere_problem(reading.read_words, state)
         results[index] = Understanding(item.text, reading, grounded, problem, objects, rooms)
     return [r for r in results if r is not None]
 
