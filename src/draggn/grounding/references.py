@@ -507,9 +507,8 @@ def _to_another_block(match: re.Match[str], state: State, rewrites: list[Correct
 def _beside_in_its_room(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
     """ "in the red room next to the basket" -> "in the red room", where the basket stands in
     the red room; as typed where it stands elsewhere (which of the two is meant?)."""
-    other = named_block(match.group("object").split(" "), state)
-    room = None if other is None else state.layout.room_at(other.x, other.y)
-    if room is None or room.color.value != match.group("color"):
+    color = room_of_block(match.group("object").split(" "), state)
+    if color is None or color.value != match.group("color"):
         return match.group(0)
     return _rewrite(match, match.group("room"), rewrites)
 
@@ -518,11 +517,10 @@ def beside_elsewhere_problem(words: Sequence[str], state: State) -> str | None:
     """Why "put the bag in the yellow room next to the backpack" is not done where the
     backpack stands in another room: which of the two places is meant is a guess."""
     for match in _BESIDE_IN_THE_ROOM.finditer(" ".join(words)):
-        other = named_block(match.group("object").split(" "), state)
-        room = None if other is None else state.layout.room_at(other.x, other.y)
-        if room is not None and room.color.value != match.group("color"):
+        color = room_of_block(match.group("object").split(" "), state)
+        if color is not None and color.value != match.group("color"):
             return (
-                f"not sure where: {match.group('object')} is in the {room.color.value} room, "
+                f"not sure where: {match.group('object')} is in the {color.value} room, "
                 f"not the {match.group('color')} room (say one room, e.g. '{match.group('room')}')"
             )
     return None

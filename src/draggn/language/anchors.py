@@ -17,6 +17,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 from draggn.language import lexicon as lx
+from draggn.language.normalize import phrase_alternation
 
 #: words that name a room; a colour names a room too unless a door follows it ("blue door")
 ROOM_WORDS = lx.ROOM_NAMES
@@ -26,6 +27,11 @@ STEP_NOUN_FORMS = frozenset(lx.SINGULAR_NOUN) | frozenset(lx.SINGULAR_NOUN.value
 #: the words that count steps, one or many ("steps", "step", "spaces", "times"); not
 #: "move", far more often the verb ("move the basket") than the noun ("two moves")
 STEP_WORDS = STEP_NOUN_FORMS - {"move"}
+#: every one-word way ("west", "up", "northward"), as a regular alternation
+WAYS = phrase_alternation(lx.HEADING)
+#: a way and the count said after it, as the readers' text has it: "east", "east 1", "west 2
+#: steps", "south 3 times"
+COUNTED_WAY = rf"(?:{WAYS})(?: \d+(?: (?:{phrase_alternation(STEP_NOUN_FORMS)}|times?))?)?"
 #: nouns that count steps in the plural ("steps", "spaces", "times"): with one of them and no
 #: number, a movement says that it has a count but not which
 PLURAL_STEP_NOUNS = frozenset(noun for noun, one in lx.SINGULAR_NOUN.items() if noun != one)

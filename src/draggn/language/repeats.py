@@ -16,9 +16,8 @@ from __future__ import annotations
 import re
 
 from draggn.language import lexicon as lx
-from draggn.language.normalize import phrase_alternation
+from draggn.language.anchors import COUNTED_WAY, WAYS
 
-_WAYS = phrase_alternation(lx.HEADING)
 #: what joins a repetition to the movement before it
 _JOINED = r"(?: ,| and| then| \.)+"
 #: the last movement said once more: "walk south twice and then one more time", "go west 1
@@ -36,11 +35,9 @@ _MORE_TIMES = re.compile(
 )
 _MULTIPLE = {"twice": 2, "thrice": 3}
 #: "again" after a movement that says its way: "west , west again" is one step more
-_WAY_AGAIN = re.compile(
-    rf"(?<= )(?P<moved>(?:{_WAYS})(?: \d+(?: steps?| times?)?)?) again(?= ,| \.|$)"
-)
+_WAY_AGAIN = re.compile(rf"(?<= )(?P<moved>{COUNTED_WAY}) again(?= ,| \.|$)")
 #: "1 more west": one step more that way
-_MORE_THAT_WAY = re.compile(rf"(?<= )(?P<count>\d+) more (?=(?:steps? )?(?:{_WAYS})\b)")
+_MORE_THAT_WAY = re.compile(rf"(?<= )(?P<count>\d+) more (?=(?:steps? )?(?:{WAYS})\b)")
 #: why it is said again, which asks for nothing: "and once more for luck"
 _FOR_NOTHING = re.compile(
     r" (?:for luck|for good luck|for good measure|for fun|just because)(?= ,| \.|$)"
@@ -52,7 +49,7 @@ _DOUBLED = re.compile(
 )
 #: a count said as a share of the one before: "south 4 , then half as many west"
 _SCALED = re.compile(
-    rf"(?<= )(?P<share>half|twice|double|3 times) as many(?: steps)? (?P<way>{_WAYS})(?= ,| \.|$)"
+    rf"(?<= )(?P<share>half|twice|double|3 times) as many(?: steps)? (?P<way>{WAYS})(?= ,| \.|$)"
 )
 _SHARES = {"half": 0.5, "twice": 2.0, "double": 2.0, "3 times": 3.0}
 #: everything said before, done again: "south 2 , then repeat the whole thing", "step east
@@ -64,7 +61,7 @@ _WHOLE_AGAIN = re.compile(
 )
 #: a way said as the opposite of another: "go the opposite of north , 2 steps"
 _OPPOSITE_OF = re.compile(
-    rf"(?<= )(?:the )?(?:opposite|reverse) (?:of|to|from) (?P<way>{_WAYS})(?: way| direction)?"
+    rf"(?<= )(?:the )?(?:opposite|reverse) (?:of|to|from) (?P<way>{WAYS})(?: way| direction)?"
     r"(?= |$)"
 )
 #: the way opposite the last movement's: "go west 1 , then the other way 1", "go south 2
@@ -76,7 +73,7 @@ _OTHER_WAY = re.compile(
 #: the last movement undone: "go east , then undo that by going back the same way"
 _UNDONE = re.compile(
     rf"{_JOINED} (?:undo (?:that|it|the last (?:step|move|1))|take (?:that|it) back)"
-    rf"(?: by (?:going|coming|walking|stepping) back(?: the same way| (?:{_WAYS}))?)?"
+    rf"(?: by (?:going|coming|walking|stepping) back(?: the same way| (?:{WAYS}))?)?"
     r"(?= ,| \.|$)"
 )
 

@@ -20,7 +20,7 @@ from collections.abc import Sequence
 
 from draggn.language import lexicon as lx
 from draggn.language import registers, steps_said
-from draggn.language.anchors import STEP_NOUN_FORMS, says_where
+from draggn.language.anchors import COUNTED_WAY, STEP_NOUN_FORMS, WAYS, says_where
 from draggn.language.messages import message_body
 from draggn.language.normalize import phrase_alternation
 from draggn.language.own_sides import from_the_side_faced
@@ -208,7 +208,7 @@ _A_WAY_THROUGH = frozenset(
      "crossing", "into", "by", "anywhere", "near"}
 )  # fmt: skip
 #: a direction set against the one meant: "go down one step , not up"
-_NOT_THAT_WAY = re.compile(rf" , (?:and )?not (?:{phrase_alternation(lx.HEADING)})(?= ,| \.|$)")
+_NOT_THAT_WAY = re.compile(rf" , (?:and )?not (?:{WAYS})(?= ,| \.|$)")
 #: a count said as how many times, after the way it counts: "left twice" is "left 2 times"
 #: (which the models read far more surely)
 _TIMES_SAID = {
@@ -216,9 +216,7 @@ _TIMES_SAID = {
     for n, words in lx.MULTIPLIERS.items()
     for word in words
 }
-_TIMES = re.compile(
-    rf"(?<= )(?P<way>{phrase_alternation(lx.HEADING)}) (?P<times>{'|'.join(_TIMES_SAID)})(?= |$)"
-)
+_TIMES = re.compile(rf"(?<= )(?P<way>{WAYS}) (?P<times>{'|'.join(_TIMES_SAID)})(?= |$)")
 #: "yellow is where I want you", "the red room is where you should be": go there
 _WHERE_I_WANT = re.compile(
     rf"(?<= )(?P<cleft>(?:it's|it is) )?(?:the )?(?P<color>{_COLORS})(?: room| 1| one)?"
@@ -340,14 +338,11 @@ _RIGHT_OPENER = re.compile(
 _WAY_HERE = re.compile(r"(?<= )(?P<back>back )?(?:up|down|over) (?=here(?= ,| \.|$))")
 #: "right back" before the way back is "at once", not a step right: "then step right back
 #: east", "right back to where you were"
-_RIGHT_BACK = re.compile(
-    r"(?<= )right (?=back (?:east|west|north|south|up|down|left|to where|where)\b)"
-)
+_RIGHT_BACK = re.compile(rf"(?<= )right (?=back (?:{WAYS}|to where|where)\b)")
 #: where counted steps back end, said after them: "then back east one to where you
 #: started" (the steps say it; without a way, "go back to where you were" names the room)
 _STEPS_BACK_WHERE = re.compile(
-    r"(?<= )(?P<steps>(?:east|west|north|south|up|down|left|right)"
-    rf"(?: \d+(?: (?:{phrase_alternation(STEP_NOUN_FORMS)}|times?))?)?)"
+    rf"(?<= )(?P<steps>{COUNTED_WAY})"
     r" (?:to )?where you (?:were|started|began|came from)(?= ,| \.|$)"
 )
 #: a command opened by the room it goes through: "go via the green room and then to the red
@@ -409,7 +404,7 @@ _THEN_ON_TO = re.compile(r"(?<= )(?P<then>then|and then) on (?:over )?to (?=(?:t
 _NORTHERN_THE = re.compile(rf"(?<= )t'?(?= (?:{_COLORS}|room)\b)")
 #: one step, then "another one": two ("take a step south , then another one")
 _ANOTHER_STEP = re.compile(
-    rf"(?<= )(?:a|1) step (?P<way>{phrase_alternation(lx.HEADING)}) , (?:then |and )+another"
+    rf"(?<= )(?:a|1) step (?P<way>{WAYS}) , (?:then |and )+another"
     r"(?: 1| step)?(?= ,| \.|$)"
 )
 #: a trucker's "back it up" before a way and a count: going, not reversing a block

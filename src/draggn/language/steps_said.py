@@ -24,24 +24,23 @@ from __future__ import annotations
 import re
 
 from draggn.language import lexicon as lx
-from draggn.language.anchors import STEP_NOUN_FORMS
+from draggn.language.anchors import STEP_NOUN_FORMS, WAYS
 from draggn.language.normalize import phrase_alternation
 
 _COLORS = phrase_alternation(lx.COLOR_NAMES)
-_HEADINGS = phrase_alternation(lx.HEADING)
 _STEP_NOUNS = phrase_alternation(STEP_NOUN_FORMS)
 
 #: a count of steps: "3 steps", "1 space"
 _COUNTED = re.compile(rf"\b\d+ (?:{_STEP_NOUNS})\b")
 #: one way said twice in two words, or around a count
 _WAY_SAID_TWICE = re.compile(
-    rf"(?<= )(?:straight )?(?P<first>{_HEADINGS})(?: to me| here| over here)?(?: ,)? "
-    rf"(?=(?:\d+ (?:{_STEP_NOUNS}) )?(?P<second>{_HEADINGS})(?= |$))"
+    rf"(?<= )(?:straight )?(?P<first>{WAYS})(?: to me| here| over here)?(?: ,)? "
+    rf"(?=(?:\d+ (?:{_STEP_NOUNS}) )?(?P<second>{WAYS})(?= |$))"
 )
 #: ... or said again after its count, alone: "go down 3 squares . south"
 _WAY_SAID_AGAIN = re.compile(
-    rf"(?<= )(?P<first>{_HEADINGS}) (?P<count>\d+ (?:{_STEP_NOUNS})) (?:,|\.) "
-    rf"(?P<second>{_HEADINGS})(?= ,| \.|$)"
+    rf"(?<= )(?P<first>{WAYS}) (?P<count>\d+ (?:{_STEP_NOUNS})) (?:,|\.) "
+    rf"(?P<second>{WAYS})(?= ,| \.|$)"
 )
 #: a way to keep to until a room is reached (the steps it takes are the room's to say)
 _WAY_UNTIL_ROOM = re.compile(
@@ -107,10 +106,10 @@ def _bearing_way(match: re.Match[str]) -> str:
 _COUNT_IN = re.compile(
     r"(?<= )(?:and )?(?:a )?5 ,? 6 ,? 7 ,? 8(?: ,| \.)?(?= |$)"
     # ... and a routine named by its count, as a heading: "eight-count combo : ..."
-    rf"|^ \d+ count (?!(?:{_HEADINGS})\b)[a-z]+ (?:,|\.)(?= )"
+    rf"|^ \d+ count (?!(?:{WAYS})\b)[a-z]+ (?:,|\.)(?= )"
 )
 _ON_THE_BEAT = re.compile(r"(?:(?<=^ )|(?<= , )|(?<= \. ))on (?:the )?\d+ ,(?= )")
-_WAY_ON_THE_BEAT = re.compile(rf"(?<= )(?P<way>{_HEADINGS}) on (?:the )?\d+(?= ,| \.|$)")
+_WAY_ON_THE_BEAT = re.compile(rf"(?<= )(?P<way>{WAYS}) on (?:the )?\d+(?= ,| \.|$)")
 _BEATS_HELD = re.compile(
     r"(?<= )\d+ and \d+ ,? (?:freeze|hold|pause|rest|stop|hold it|pose)(?= ,| \.|$)"
     r"|(?<= )(?:, )?(?:then |and )?(?:rest|hold|freeze|pause) for \d+ (?:through|to|till)"
@@ -118,7 +117,7 @@ _BEATS_HELD = re.compile(
 )
 _BEATS = re.compile(
     rf"(?<= for )(?P<n>\d+) (?:counts?|beats?)(?= |$)"
-    rf"|(?<= )(?P<m>\d+) (?:counts?|beats?)(?= (?:{_HEADINGS})\b)"
+    rf"|(?<= )(?P<m>\d+) (?:counts?|beats?)(?= (?:{WAYS})\b)"
 )
 
 
@@ -126,7 +125,7 @@ _BEATS = re.compile(
 #: steps south" is three steps in all (read so only where the text says it counts; number
 #: words are digits here, as everywhere in the reader's rephrasing)
 _COUNTED_ALOUD = re.compile(
-    rf"(?<= )1 steps? (?P<way>{_HEADINGS})(?P<more>(?: ,? (?:and )?\d+ steps (?P=way))+)"
+    rf"(?<= )1 steps? (?P<way>{WAYS})(?P<more>(?: ,? (?:and )?\d+ steps (?P=way))+)"
     r"(?= ,| \.|$)"
 )
 
@@ -155,7 +154,7 @@ def _as_steps(match: re.Match[str]) -> str:
 
 #: a way, then its count on the next line: "then south / two steps , ..." (a poem's lines)
 _COUNT_ON_NEXT_LINE = re.compile(
-    rf"(?<= )(?<!\d )(?<!steps )(?<!step )(?P<way>{_HEADINGS}) \. (?P<count>\d+ (?:{_STEP_NOUNS}))"
+    rf"(?<= )(?<!\d )(?<!steps )(?<!step )(?P<way>{WAYS}) \. (?P<count>\d+ (?:{_STEP_NOUNS}))"
     r"(?= ,| \.|$)"
 )
 

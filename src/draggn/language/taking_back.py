@@ -15,7 +15,7 @@ import re
 from collections.abc import Sequence
 
 from draggn.language import lexicon as lx
-from draggn.language.anchors import STEP_NOUN_FORMS
+from draggn.language.anchors import STEP_NOUN_FORMS, WAYS
 from draggn.language.normalize import phrase_alternation
 from draggn.language.spelling import Correction
 
@@ -173,7 +173,7 @@ _COUNTED = STEP_NOUN_FORMS | frozenset(lx.HEADING) | lx.BLOCK_WORDS | {"blocks",
 
 
 #: ways said one after another, each a step: "south west" in "... , no , south south west"
-_ROUTE_AFTER = re.compile(rf"^(?: (?:{phrase_alternation(lx.HEADING)}))+(?= ,| \.|$)")
+_ROUTE_AFTER = re.compile(rf"^(?: (?:{WAYS}))+(?= ,| \.|$)")
 
 
 def _way_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:

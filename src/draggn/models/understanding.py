@@ -338,8 +338,8 @@ def understand(
             SegmentReading(segment, tuple(words_), next(predictions))
             for segment, words_ in zip(item.segments, item.tokens, strict=True)
         )
-        grounded, directed = _with_stated_directions(grounded)
-        grounded, counted = _with_stated_counts(grounded)
+        grounded, directed = _restated(grounded, _stated_direction)
+        grounded, counted = _restated(grounded, _stated_count_of)
         counted = directed + counted
         grounded, rooms_read = _with_stated_rooms(grounded, model.config.goal_confidence_scale)
         grounded, kept_out = _with_kept_out(grounded, item.reading.tokens)
@@ -396,51 +396,51 @@ def _missing_beside_problem(nouns: Sequence[str], state: State) -> str | None:
     return None
 
 
-def _with_stated_counts(
+def _restated(
     segments: tuple[SegmentReading, ...],
+    restate: Callable[[SegmentReading, Step], SegmentReading | None],
 ) -> tuple[tuple[SegmentReading, ...], list[Correction]]:
-    """Movements whose words state one count ("go twice to the west", "3 steps left") take
-    that count where the model read another (it read "go twice to the west" as one step):
-    the count is in the words, the direction is the model's. Each change is reported."""
+    """Each movement as ``restate`` reads it from its words where they say more than the
+    model read (``None``: as the model read it), each change reported."""
     result: list[SegmentReading] = []
     corrections: list[Correction] = []
     for segment in segments:
         step = segment.prediction.task.steps[0]
-        count = _stated_count(segment.tokens) if step.kind is UnitKind.ACTION else None
-        if count is None or step.arguments == (str(count),):
+        stated = restate(segment, step) if step.kind is UnitKind.ACTION else None
+        if stated is None:
             result.append(segment)
             continue
-        counted = Step(step.unit, (str(count),))
-        # as sure as the model is of the direction: the count is read, not guessed
-        result.append(_stating(segment, counted, segment.prediction.unit_probability))
-        corrections.append(Correction(segment.text, counted.surface()))
+        result.append(stated)
+        corrections.append(Correction(segment.text, stated.prediction.task.steps[0].surface()))
     return tuple(result), corrections
+
+
+def _stated_count_of(segment: SegmentReading, step: Step) -> SegmentReading | None:
+    """A movement whose words state one count ("go twice to the west", "3 steps left") takes
+    that count where the model read another (it read "go twice to the west" as one step):
+    the count is in the words, the direction is the model's, and the reading as sure as the
+    model is of the direction."""
+    count = _stated_count(segment.tokens)
+    if count is None or step.arguments == (str(count),):
+        return None
+    return _stating(segment, Step(step.unit, (str(count),)), segment.prediction.unit_probability)
 
 
 #: the movement unit that repeats each primitive action
 _MOVEMENT_UNIT = {action: unit for unit, action in MOVEMENT_ACTION.items()}
 
 
-def _with_stated_directions(
-    segments: tuple[SegmentReading, ...],
-) -> tuple[tuple[SegmentReading, ...], list[Correction]]:
-    """Movements whose words name one way only ("five steps west, non-stop, here we go")
-    take that way where the model read another (it read that one as going south): the way
-    is in the words, the count the model's. As sure as the model is of its count, since the
-    way is read, not guessed. Each change is reported."""
-    result: list[SegmentReading] = []
-    corrections: list[Correction] = []
-    for segment in segments:
-        step = segment.prediction.task.steps[0]
-        way = _stated_way(segment.tokens) if step.kind is UnitKind.ACTION else None
-        if way is None or step.unit.primitive is way:
-            result.append(segment)
-            continue
-        directed = Step(_MOVEMENT_UNIT[way], step.arguments)
-        sure_of_count = segment.prediction.argument_probabilities[0]
-        result.append(_stating(segment, directed, sure_of_count, keep_arguments=True))
-        corrections.append(Correction(segment.text, directed.surface()))
-    return tuple(result), corrections
+def _stated_direction(segment: SegmentReading, step: Step) -> SegmentReading | None:
+    """A movement whose words name one way only ("five steps west, non-stop, here we go")
+    takes that way where the model read another (it read that one as going south): the way
+    is in the words, the count the model's, and the reading as sure as the model is of its
+    count, since the way is read, not guessed."""
+    way = _stated_way(segment.tokens)
+    if way is None or step.unit.primitive is way:
+        return None
+    directed = Step(_MOVEMENT_UNIT[way], step.arguments)
+    sure_of_count = segment.prediction.argument_probabilities[0]
+    return _stating(segment, directed, sure_of_count, keep_arguments=True)
 
 
 def _stated_way(tokens: Sequence[str]) -> Action | None:
