@@ -101,13 +101,42 @@ def resolve_every_block(words: Sequence[str], state: State) -> tuple[list[str], 
     rewrites: list[Correction] = []
     text = _OWN_ROOMS.sub(lambda m: _each_to_its_own(m, state, rewrites), text)
     text = _ONE_ROOM.sub(lambda m: _all_to_one(m, state, rewrites), text)
+    text = _SHAPES_TO_ONE_ROOM.sub(lambda m: _shaped_to_one(m, state, rewrites), text)
     return (text.split(" ") if text else []), rewrites
 
 
 def _all_to_one(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
     """ "put every block in the red room" -> one clause per block, all to the red room."""
+    if _counted_wrong(match.group(0), state):
+        return match.group(0)
     room = f"the {match.group('color')} room"
     return _spelled_out(match, [(block, room) for block in state.blocks], state, rewrites)
+
+
+def _shaped_to_one(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
+    """ "put both chairs in the red room", "the 2 bags to green" -> one clause per block of
+    that shape, where the world has as many as counted; as typed otherwise (too few is
+    asked about by `miscount_problem`, too many leaves the model to ask which)."""
+    blocks = _blocks_counted(match, state)
+    if blocks is None:
+        return match.group(0)
+    room = f"the {match.group('color')} room"
+    return _spelled_out(match, [(block, room) for block in blocks], state, rewrites)
+
+
+def _blocks_counted(match: re.Match[str], state: State) -> list[Block] | None:
+    """The blocks "the 2 bags" counts: those of the shape named if as many, else of every
+    shape the word names ("bag" is also the backpack), else None."""
+    count = 2 if match.group("count").startswith("both") else int(match.group("count"))
+    word = match.group("shape")
+    for shapes in (
+        {shape for shape in SHAPE_NAMES[word] if shape.value == word},
+        SHAPE_NAMES[word],
+    ):
+        blocks = [block for block in state.blocks if block.shape in shapes]
+        if len(blocks) == count:
+            return blocks
+    return None
 
 
 def _each_to_its_own(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
@@ -116,7 +145,7 @@ def _each_to_its_own(match: re.Match[str], state: State, rewrites: list[Correcti
     errands = []
     for block in state.blocks:
         room = room_named(block.color.value, state.layout)
-        if room is None:
+        if room is None or _counted_wrong(match.group(0), state):
             return match.group(0)
         errands.append((block, f"the {room.color.value} room"))
     return _spelled_out(match, errands, state, rewrites)
@@ -131,9 +160,9 @@ def _spelled_out(
     """ "VERB the C1 S1 in ROOM1 and the C2 S2 in ROOM2 ...", reported as a rewrite; the
     match as typed when the world has no blocks or two blocks that no words tell apart."""
     names = [_name(block) for block in state.blocks]
-    if len(set(names)) != len(names) or _counted_wrong(match.group(0), state):
+    if len(set(names)) != len(names):
         return match.group(0)
-    if match.group("kept"):  # "everything except the chair": the one block it names stays
+    if match.groupdict().get("kept"):  # "everything except the chair": that block stays
         kept = named_block(match.group("kept").split(" "), state)
         if kept is None:
             return match.group(0)
@@ -161,11 +190,23 @@ def _counted_wrong(text: str, state: State) -> bool:
     return said is not None and said != len(state.blocks)
 
 
-#: more blocks of one shape than one: "the 2 chairs", "both baskets", "3 bags"
-_SHAPES_COUNTED = re.compile(
-    r"\b(?P<count>[2-9]|both) (?P<shape>"
-    + "|".join(sorted((s for s in SHAPE_NAMES if " " not in s), key=len, reverse=True))
-    + r")(?:e?s)?\b"
+#: more blocks of one shape than one: "the 2 chairs", "both baskets", "3 bags" (a plural
+#: is read as its singular's shapes, so "bags" counts the backpack as "bag" does)
+_COUNTED_SHAPE = (
+    r"(?P<count>[2-9]|both(?: the)?) (?P<shape>"
+    + "|".join(
+        sorted(
+            (s for s in SHAPE_NAMES if " " not in s and s[:-1] not in SHAPE_NAMES),
+            key=len,
+            reverse=True,
+        )
+    )
+    + r")(?:e?s)?"
+)
+_SHAPES_COUNTED = re.compile(rf"\b{_COUNTED_SHAPE}\b")
+_SHAPES_TO_ONE_ROOM = re.compile(
+    rf"\b(?:(?P<verb>{_VERB}) )?(?:all (?:of )?)?(?:the )?{_COUNTED_SHAPE} {_GO}{_INTO}"
+    r" the (?P<color>[a-z]+) room\b"
 )
 
 
@@ -174,7 +215,7 @@ def miscount_problem(words: Sequence[str], state: State) -> str | None:
     nor "move the 2 chairs" where it has one chair: the blocks meant are not the world's."""
     text = " ".join(words)
     for match in _SHAPES_COUNTED.finditer(text):
-        count = 2 if match.group("count") == "both" else int(match.group("count"))
+        count = 2 if match.group("count").startswith("both") else int(match.group("count"))
         shapes = SHAPE_NAMES[match.group("shape")]
         have = [block for block in state.blocks if block.shape in shapes]
         if count > len(have):

@@ -91,6 +91,18 @@ _CONTENTS = [
 ]
 
 
+#: the robot sent to stand by a block, which is being in its room: "go to the red room and
+#: wait next to the chair", "go stand by the basket" (a verb of staying, or of going with
+#: nothing after it, not "go next to the chair and push it ..."; not "go to the yellow box",
+#: which is a room where rooms are called boxes)
+_AT_BLOCK = re.compile(
+    r"\b(?:(?P<stay>wait|stand|stay|sit|park|hang out|hang around|linger|remain)"
+    r"|(?P<go>go|come|head|walk|move|get)) (?:right )?(?:over )?"
+    rf"(?:next to|beside|by|near|alongside|over by|close to) the {_OBJECT}"
+    r"(?=$| \.|(?(stay)(?: ,| and| then)|(?!)))"
+)
+
+
 #: the one-word verbs that move a block ("push", "take", ...), as a regular alternation
 _CARRY_VERB = "|".join(w for w, _ in CARRY if " " not in w)
 #: verbs that bring a block to someone: the carrying ones, "get me the basket", and the ones
@@ -314,6 +326,7 @@ def resolve_holding(words: Sequence[str], state: State) -> tuple[list[str], list
     text = _NOT_WHERE.sub(lambda m: _where_it_is_not(m, state, rewrites), text)
     text = _TO_ANOTHER_BLOCK.sub(lambda m: _to_another_block(m, state, rewrites), text)
     text = _BESIDE_IN_THE_ROOM.sub(lambda m: _beside_in_its_room(m, state, rewrites), text)
+    text = _AT_BLOCK.sub(lambda m: _at_block(m, state, rewrites), text)
     text = _SAME_COLOR.sub(lambda m: _by_blocks_color(m, text, state, rewrites), text)
     text = _OF_ROOMS_COLOR.sub(lambda m: _by_rooms_color(m, state, rewrites), text)
     return (text.split(" ") if text else []), rewrites
@@ -794,6 +807,17 @@ def _by_contents(match: re.Match[str], state: State, rewrites: list[Correction])
     verb = match.groupdict().get("verb")
     room = f"the {color.value} room"
     return _rewrite(match, f"{verb} to {room}" if verb else room, rewrites)
+
+
+def _at_block(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:
+    """Standing by a block is being in its room: "wait next to the chair" -> "wait in the
+    red room", "go stand by the basket" -> "go stand in ..." ("go to the chair": "go to")."""
+    color = room_of_block(match.group("object").split(" "), state)
+    if color is None:
+        return match.group(0)
+    verb = match.group("stay") or match.group("go")
+    into = "in" if match.group("stay") else "to"
+    return _rewrite(match, f"{verb} {into} the {color.value} room", rewrites)
 
 
 def room_of_block(words: list[str], state: State) -> Color | None:

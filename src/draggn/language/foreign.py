@@ -55,6 +55,9 @@ _PHRASES = {
     "kar dijiye": "",
     "mara moja": "once", "mara mbili": "twice", "mara tatu": "3 times", "mara nne": "4 times",
     "kaa mbali na": "avoid", "si unajua": "", "toka hapo": "",
+    # Spanish "este" is "this" too, but not after "al" (read as "to the" by then); "no
+    # espera" is a self-correction's "no, wait" (its "no" is no "not")
+    "to the este": "to the east", "no espera": "actually",
 }  # fmt: skip
 _PHRASE = re.compile(rf"\b(?:{'|'.join(map(re.escape, _PHRASES))})\b")
 #: "X no heya" (Japanese: X's room, the X room)

@@ -212,6 +212,19 @@ REGIONAL_ENGLISH: dict[str, str] = {
     "doh": "don't", "allyuh": "",
     # London's (and a child's) spelling of speech
     "norf": "north", "souf": "south",
+    # Yorkshire's ("tek t' basket int' green room then get thissen back 'ere"), Newfoundland's
+    # call ("b'y"), South Africa's sigh ("eish")
+    "tek": "take", "thissen": "yourself", "yersen": "yourself", "missen": "myself",
+    "b'y": "", "eish": "",
+}  # fmt: skip
+
+#: words typed with the sound speech drops marked by an apostrophe at their edge ("'ere",
+#: "t'", "int'"), which the normaliser would part from the word and leave as another word
+#: ("ere" is older English's "before", "int" no word at all); read before it does
+ELIDED_WORDS: dict[str, str] = {
+    "'ere": "here", "'em": "them", "'ome": "home", "'ead": "head", "'ave": "have",
+    "'alf": "half", "'ang": "hang", "t'": "the", "int'": "into the", "an'": "and",
+    "o'": "of", "wi'": "with", "fro'": "from", "ov'": "of",
 }  # fmt: skip
 
 
@@ -447,7 +460,9 @@ NEVER_SLIPS: frozenset[str] = frozenset(
     {"done", "rest", "resting", "gone", "none", "lone", "lift", "lifts", "forth", "hand",
      "sake", "hero", "hover", "clock", "clocks", "halt", "halts", "den", "bypass", "bypassing",
      # a programmer's names of what goes where ("src" is no "sec")
-     "src", "tgt"}
+     "src", "tgt",
+     # "don't you dare go into green" is a saying that forbids (no "are")
+     "dare"}
 )  # fmt: skip
 #: the words a question opens with ("why is the chair yellow", "what's the room under
 #: you?"); "what's" and the like are these with "'s"
@@ -1306,7 +1321,28 @@ SAYINGS: dict[str, str] = {
     "take a trip to": "go to", "take a trip over to": "go to", "make a trip to": "go to",
     "make the trip to": "go to", "take a walk to": "go to", "take a stroll to": "go to",
     "go on a trip to": "go to",
+    # an onlooker's "show us", a stage manager's and a walker's holding still, a dare that
+    # forbids, the British way through to a room; Jamaican "fi mi" (for me) and "come yah
+    # so" (come here)
+    "show us the": "go to the", "show me the": "go to the", "hold your place": "wait",
+    "hold your position": "wait", "hold position": "wait", "hold your ground": "wait",
+    "don't you dare": "do not", "dont you dare": "do not", "don't you even think of": "do not",
+    "go through to": "go to", "come through to": "come to", "head through to": "head to",
+    "walk through to": "walk to", "go on through to": "go to", "pop through to": "go to",
+    "fi mi": "for me", "come yah so": "here", "come yah": "here", "yah so": "here",
 }  # fmt: skip
+#: ... and how long a place is kept, which asks for nothing more: "wait in the blue room for a
+#: bit" (not after a wait alone: "wait for a bit , then go west" is a pause)
+SAYINGS.update(
+    {
+        f"{place} {span}": place
+        for place in ("room", "there", "here")
+        for span in (
+            "for a bit", "for a little bit", "for a while", "for a little while",
+            "for a minute", "for a few minutes", "for a spell", "for a wee while",
+        )
+    }
+)  # fmt: skip
 #: ... and the ways of forbidding a way in: "but you cannot go through magenta" is "but do not
 #: go through magenta" (dropped as unknown, "cannot" would leave the opposite)
 SAYINGS.update(

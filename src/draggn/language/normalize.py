@@ -50,6 +50,7 @@ from draggn.language.lexicon import (
     ABBREVIATIONS,
     COLOR_CODES,
     COLOR_NAMES,
+    ELIDED_WORDS,
     HEADING,
     NEGATION_STEMS,
     NUMBER_NAMES,
@@ -70,6 +71,15 @@ _DROPPED_CATEGORIES = frozenset({"So", "Sm", "Sc", "Sk", "Cc", "Cf", "Co", "Cn",
 #: symbols that part the words on either side, as a space does
 _WORD_PARTING_SYMBOLS = frozenset("=|~^<>")
 _APOSTROPHES = frozenset("'’`´")
+#: a word with its dropped sound marked at its edge, any apostrophe ("'ere", "int’")
+_ELIDED = re.compile(
+    r"(?<![\w'’`´])(?:"
+    + "|".join(
+        re.escape(word).replace("'", "['’`´]")
+        for word in sorted(ELIDED_WORDS, key=len, reverse=True)
+    )
+    + r")(?![\w'’`´])"
+)
 
 _BOUNDARY_RUN = re.compile(r"[,.](?:\s*[,.])*")
 _SPACES = re.compile(r"\s+")
@@ -253,6 +263,7 @@ def _normalized_once(text: str) -> str:
     text = _COUNTED_COMPASS.sub(lambda m: m.group("counted") + _COMPASS[m.group("letter")], text)
     text = _SHORTHAND.sub(lambda m: ABBREVIATIONS[m.group(0)], text)
     text = _ITS.sub("it's", _YOURE.sub("you're", text))
+    text = _ELIDED.sub(lambda m: ELIDED_WORDS[re.sub("['’`´]", "'", m.group(0))], text)
     text = _arrow_ways(text)
     text = _ARROW.sub(lambda m: " " if _DIRECTION.match(text, m.end()) else " to ", text)
     text = _GREATER.sub(" to ", text)

@@ -26,7 +26,7 @@ _JOINED = r"(?: ,| and| then| \.)+"
 _AGAIN = re.compile(
     rf"{_JOINED}(?: (?:do|go|repeat) (?:it|that|the same(?: thing)?)| the same(?: thing)?)?"
     r" (?:1 more time|1 time more|once more|1 more|again|another(?: 1)?(?: (?P<one>step)| time)?)"
-    r"(?= ,| \.|$)"
+    r"(?: after(?: that)?| too| as well| after it)?(?= ,| \.|$)"
 )
 #: the last movement said more times: "go south , then twice more", "and 3 more times"
 _MORE_TIMES = re.compile(

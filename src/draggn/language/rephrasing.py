@@ -91,7 +91,10 @@ _SPEAKER_ASIDE = re.compile(
     rf"|the (?:(?!(?:{phrase_alternation(lx.BLOCK_WORDS)})\b)[a-z]+ ){{1,2}}(?:is|are) "
     r"(?:in|over|up|down|out) there"
     # ... or what the speaker left there: ", i left my needles there"
-    r"|(?:i|we) (?:left|forgot|dropped) (?:my|our|the|a) (?:[a-z]+ ){1,2}(?:there|in there))"
+    r"|(?:i|we) (?:left|forgot|dropped) (?:my|our|the|a) (?:[a-z]+ ){1,2}(?:there|in there)"
+    # ... or when the speaker comes: ", i'll come fetch you just now"
+    r"|(?:i'll|i will|we'll|we will|i'm going to|i'm gonna) (?:come|be|see|catch|meet|find"
+    r"|fetch|collect|join))"
     r"\b[^,.]*?(?= ,| \.|$)"
 )
 #: a block said again by its colour, between commas: "push my crafting bag , the green one ,
@@ -373,6 +376,10 @@ _LIKENESS = re.compile(
     r"(?: ,)? (?:like|as) (?:a|an) [a-z]+(?: [a-z]+){0,5}$"
     # ("like the plague", not "i'd like the chair")
     r"|(?<!'d)(?<!would)(?<! i)(?<! we)(?<! you)(?<! they) like the [a-z]+$"
+)
+#: ... or said of the verb, before what it asks: "move like a knight : 2 squares south"
+_MOVE_LIKE = re.compile(
+    r"(?<= )(?P<verb>go|move|walk|run|step|head|travel|march) like (?:a|an) [a-z]+(?= , )"
 )
 #: ... and a longer one after a comma: ", like a bee working one patch then the next", ",
 #: same as moving a swarm into a new hive box", ", like putting a queen back in her colony"
@@ -758,6 +765,15 @@ _WHILE_THERE = re.compile(
 _HEDGE = re.compile(
     r"(?<= )(?:i think|i guess|i suppose|i believe|i reckon|i'd say|maybe|perhaps|probably)"
     rf"(?: that)?(?: ,)? (?=(?:{'|'.join(sorted(lx.ASK_VERBS | {'put'}))}) )"
+)
+#: someone who wants to watch the robot do it, which asks for it: "my daughter wants to watch
+#: you drive into the red room", "we'd love to see you push the chair to blue"
+_WATCHING = re.compile(
+    r"(?<= )(?:(?:i|we|everyone|everybody|they|he|she|(?:my|our|the) [a-z]+(?: [a-z]+)?)"
+    r" (?:really )?(?:wants?|wanna|would (?:really )?(?:like|love)|can't wait|is dying"
+    r"|are dying)|(?:i'd|we'd|they'd|he'd|she'd) (?:really )?(?:like|love))"
+    r" to (?:see|watch) (?:you|u) "
+    rf"(?=(?:{'|'.join(sorted(lx.ASK_VERBS | {'put'}))}) )"
 )
 #: ... or the robot doing something: "ideally you'd pass through yellow first"
 #: what the robot is hoped to have done: "... if you took one step east" (but "visited" and
@@ -1516,6 +1532,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _NO_STEPS.sub("", _BOTH_TO.sub(r"\g<last> ", _IT_GOES.sub(" ", text)))
     text = _AN_AND.sub("and ", text)
     text = _after_where(_SAID_AGAIN_COUNT, _after_where(_LIKENESS, text))
+    text = _MOVE_LIKE.sub(lambda m: m.group("verb"), text)
     text = _after_where(_SIMILE, text)
     text = _COUNTED_OUT.sub(_last_counted, text)
     text = _after_where(_THATS_THE_PLACE, text)
@@ -1569,6 +1586,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _MAKE_BE.sub(lambda m: f"put {m.group('made')} ", text)
     wished = _WISH.sub(_granting, text)
     text = _HEDGE.sub("", wished if wished == text else _DO_IT.sub("", wished))
+    text = _WATCHING.sub("", text)
     text = _REQUEST_FRAME.sub("", _MIND.sub(" ", text))
     text = _RADIO_CLOSE.sub("", _RADIO_OPEN.sub(" ", text))
     text = _DIRECTED.sub(lambda m: "go to the " if m.group("place") else "", text)

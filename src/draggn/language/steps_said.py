@@ -76,7 +76,10 @@ _BEARING = re.compile(
     r"(?<= )(?:(?:follow|take|on|at|with|a) )?(?:(?:compass )?(?:bearing|heading|course|azimuth)"
     r"(?: of)?|set your compass to) (?P<degrees>\d \d \d|\d{1,3})(?: degrees?)?(?= |$)"
 )
-_NEXT_BEARING = re.compile(r"(?:(?<=then )|(?<=, ))(?P<degrees>\d{1,3})(?= ,| \.|$)")
+_NEXT_BEARING = re.compile(
+    r"(?:(?<=then )|(?<=, )|(?<= on ))(?:bearing )?(?P<degrees>\d{1,3})"
+    r"(?= ,| \.|$| for\b| then\b| (?:steps?|paces?)\b)"
+)
 #: the way of each bearing a robot can take, and of those between two ways (refused as
 #: diagonal steps are: the order of the two is the user's to say)
 _BEARING_WAYS = {
