@@ -111,10 +111,10 @@ _BRING_VERB = f"{_CARRY_VERB}|get|grab|deliver|fetch|haul|shift|send|transport|r
 #: a block brought "here" or to "me": to the room the robot stands in ("bring the basket
 #: over here", "bring me the basket", "take the basket to me")
 #: what may come between a block brought and "here": "bring it on back over here"
-_HITHER = r"(?:on )?(?:right )?(?:back )?(?:over )?(?:to )?"
+_HITHER = r"(?:come )?(?:on )?(?:right )?(?:back )?(?:over )?(?:to )?"
 _HERE = [
     re.compile(
-        rf"\b(?P<verb>{_BRING_VERB}) (?P<object>{_BLOCK}) {_HITHER}"
+        rf"\b(?P<verb>{_BRING_VERB}) (?P<object>{_SOME_BLOCK}) {_HITHER}"
         r"(?:here(?: to me)?|to me|for me"
         r"|(?:to )?(?:right )?where you are(?: standing)?(?: right)?(?: now)?)\b"
     ),
@@ -144,8 +144,16 @@ _TWO_BLOCKS = re.compile(
     # few words may say that they go ("... both need to go to")
     r"(?(verb)(?:(?:and|\.|,) (?P<then>put|place|move|take|bring|push|drop|leave|set) "
     r"(?:(?:them|both|all) )*)?"
-    r"|(?:[a-z']+ ){0,3}?)"
-    r"(?P<room>(?:to|into|in|inside) (?:the )?[a-z]+ room|(?:over )?here|to me|for me)\b"
+    r"|(?:[a-z']+ ){0,3}?)(?:(?:both|together) )?"
+    r"(?P<room>(?:to|into|in|inside) (?:the )?[a-z]+ room|(?:come )?(?:over )?here|to me|for me)\b"
+)
+#: a second block added after the first's errand, its room left unsaid: "bring the yellow
+#: chair here , and the basket too" (the same room; "bring me the bag and the basket here"
+#: is read "bring the bag to the C room and the basket here" by then)
+_AND_THAT_TOO = re.compile(
+    rf"\b(?P<errand>(?:{_BRING_VERB}|put|place|move|push) {_BLOCK} (?P<into>to|into|in) the"
+    r" (?P<color>[a-z]+) room)(?: ,)? and (?:also )?"
+    rf"(?P<second>{_BLOCK})(?: (?:too|as well|also|here|over here))?(?= ,| \.|$)"
 )
 #: the robot's own room, named as such: "bring the chair to this room", "the current room",
 #: "to spawn" (a game's word for where it started, which is where it is)
@@ -173,6 +181,10 @@ _HOLDING = [
     ),
     re.compile(rf"\bthe same room as the {_OBJECT}(?: is(?: in)?)?(?= |$)"),
     re.compile(rf"\bthe room (?:containing|holding|housing) the {_OBJECT}\b"),
+    re.compile(
+        rf"\b(?:whichever|whatever) room (?:has|holds|contains|that has|with) the {_OBJECT}"
+        r"(?: in it)?\b"
+    ),
     re.compile(rf"\bthe room where is the {_OBJECT}\b"),  # as the word order of many tongues
 ]
 #: a block taken to another block: "bring the basket to the chair", "put the backpack next to
@@ -288,6 +300,14 @@ def resolve_references(tokens: Sequence[str], state: State) -> tuple[list[str], 
     for pattern in _HERE:
         text = pattern.sub(lambda m: _to_here(m, state, rewrites), text)
     text = _TWO_BLOCKS.sub(lambda m: _each_to_the_room(m, state, rewrites), text)
+    text = _AND_THAT_TOO.sub(
+        lambda m: _rewrite(
+            m,
+            f"{m['errand']} and {m['second']} {m['into']} the {m['color']} room",
+            rewrites,
+        ),
+        text,
+    )
     text = _COLOR_ONE.sub(lambda m: _by_color_one(m, state, rewrites), text)
     text = _RIGHT_NOW.sub(lambda m: _now(m, rewrites), text)  # after "this room" is named
     return (text.split(" ") if text else []), rewrites
@@ -310,6 +330,7 @@ def resolve_holding(words: Sequence[str], state: State) -> tuple[list[str], list
     )
     text = _IN_THE_ROOM.sub(lambda m: _by_its_room(m, state, rewrites), text)
     text = _SHAPE_IN_THE_ROOM.sub(lambda m: _by_its_room(m, state, rewrites), text)
+    text = _NAMED_THEN_WHERE.sub(r"\g<room>", text)
     text = sub_in_turn(
         _WHERE_IT_WAS, text, lambda m, t: _as_it_was(m, t[: m.start()], state, rewrites)
     )
@@ -339,6 +360,12 @@ _WHERE_IT_WAS = re.compile(
     r"|it used to be|you got it|you picked it up)|the room (?:it|where it) (?:started|was|came"
     r" from|began|used to be)(?: in)?|the room where (?:you picked it up|you found it|it was"
     r"|it started)|its (?:original|old|starting|first|former) (?:room|place|spot))(?= |$)"
+)
+#: ... said after the room named, which it only tells of: "brings it back to the blue room
+#: where it started"
+_NAMED_THEN_WHERE = re.compile(
+    rf"(?P<room>\b(?:{phrase_alternation(COLOR_NAMES)}) room)(?: ,)? (?:where|that) (?:it|you)"
+    r" (?:started|began|came from|started from)(?: (?:in|from))?(?= |$)"
 )
 #: where a block named in the phrase was when the command began: "the room the backpack
 #: just left"

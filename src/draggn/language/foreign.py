@@ -30,6 +30,7 @@ from collections.abc import Sequence
 
 from draggn.language import lexicon as lx
 from draggn.language.english import english_count
+from draggn.language.normalize import phrase_alternation
 from draggn.language.spelling import Correction
 
 #: a word counted less often than this in English text is no English word for this reader
@@ -81,7 +82,7 @@ def in_english(tokens: Sequence[str]) -> tuple[list[str], list[Correction]]:
     module docs), and the reading reported; ``tokens`` unchanged otherwise."""
     tokens, older = _in_todays_english(tokens)
     if not _is_foreign(tokens):
-        return list(tokens), older
+        return _with_blocks_named_abroad(tokens, older)
     text = " ".join(tokens)
     text = _NOT_THERE.sub(lambda m: f"never enter {m.group('place')} ,", text)
     text = _PHRASE.sub(lambda m: _PHRASES[m.group(0)], text)
@@ -94,13 +95,49 @@ def in_english(tokens: Sequence[str]) -> tuple[list[str], list[Correction]]:
     return read, [*older, Correction(" ".join(tokens), " ".join(read))]
 
 
+#: Caribbean English's "de" (the) before a block's or a room's words, and its "by de" (to
+#: the) before a room: "take de backpack and de basket both by de yellow room"; German's,
+#: Dutch's and French's "de" stand before words of their own, never these
+_BY_DE = re.compile(rf"\bby de (?=(?:{phrase_alternation(lx.COLOR_NAMES)}) room\b)")
+_DE = re.compile(
+    rf"\bde (?=(?:(?:{phrase_alternation(lx.COLOR_NAMES)}) )?"
+    rf"(?:{phrase_alternation(lx.BLOCK_WORDS)}|room)\b)"
+)
+
+
+#: other languages' names of the blocks ("stuhl", "chaise", "korb"), by the English name
+_BLOCKS_ABROAD = {
+    word: english
+    for word, english in lx.FOREIGN_WORDS.items()
+    if english in lx.SHAPE_NAMES and english_count(word) < RARE_IN_ENGLISH
+}
+
+
+def _with_blocks_named_abroad(
+    tokens: Sequence[str], corrections: list[Correction]
+) -> tuple[list[str], list[Correction]]:
+    """An English command's one foreign word for a block, after "the" or "a", in English:
+    "put the chaise in the blue room" (one foreign word does not make the command foreign,
+    yet no model knows "chaise"); each reported."""
+    read = list(tokens)
+    for index in range(1, len(read)):
+        if read[index] in _BLOCKS_ABROAD and read[index - 1] in lx.DETERMINERS:
+            english = _BLOCKS_ABROAD[read[index]]
+            corrections = [*corrections, Correction(read[index], english)]
+            read[index] = english
+    return read, corrections
+
+
 def _in_todays_english(tokens: Sequence[str]) -> tuple[list[str], list[Correction]]:
     """``tokens`` with the words of older English put in today's, those of regional English
     in the standard's (:data:`~draggn.language.lexicon.REGIONAL_ENGLISH`), and that reported."""
     older = any(word in lx.OLDER_ENGLISH for word in tokens)
-    if not older and not any(word in lx.REGIONAL_ENGLISH for word in tokens):
-        return list(tokens), []
     text = " ".join(tokens)
+    if "de" in tokens and not _is_foreign(tokens):
+        text = _DE.sub("the ", _BY_DE.sub("to the ", text))
+    if not older and not any(word in lx.REGIONAL_ENGLISH for word in tokens):
+        read = text.split()
+        return read, [] if read == list(tokens) else [Correction(" ".join(tokens), text)]
     if older:
         text = _GO_THYSELF.sub("go", text)
         text = re.sub(r"\bthou art\b", "you are", text)

@@ -216,6 +216,8 @@ REGIONAL_ENGLISH: dict[str, str] = {
     # call ("b'y"), South Africa's sigh ("eish")
     "tek": "take", "thissen": "yourself", "yersen": "yourself", "missen": "myself",
     "b'y": "", "eish": "",
+    # more Scots ("twa steps east , then twa sooth", "gonnae fetch the wee basket")
+    "sooth": "south", "twa": "two", "gonnae": "",
 }  # fmt: skip
 
 #: words typed with the sound speech drops marked by an apostrophe at their edge ("'ere",
@@ -422,6 +424,7 @@ ABBREVIATIONS: dict[str, str] = {
     "6th": "sixth",
     # contractions typed without their apostrophe, which are no other word
     "dnt": "don't", "thats": "that's", "theres": "there's", "youre": "you're", "whats": "what's",
+    "wats": "what's", "wots": "what's", "wuts": "what's",
     "wheres": "where's", "heres": "here's", "isnt": "isn't", "arent": "aren't",
     "outta": "out of", "outa": "out of", "u": "you", "nav": "go",
     # a learner's name of the backpack, which splits into a way and a bag ("back bag")
@@ -530,6 +533,10 @@ TAKE_ALL_BACK: tuple[str, ...] = (
     "scratch that", "forget that", "forget it", "forget all that", "never mind", "nevermind",
     "nvm", "cancel that", "cancel", "scrap that", "strike that", "belay that",
     "disregard that", "ignore that", "undo that", "abort",
+    # a radio operator's ("proceed yellow room ... negative , cancel that instruction")
+    "cancel that instruction", "cancel that order", "cancel that command",
+    "cancel that request", "disregard that instruction", "disregard that order",
+    "ignore that instruction", "cancel last instruction", "cancel my last instruction",
     # "leave it" after a mark: the errand with the block is off ("..., no, hang on, leave
     # it, just go to the green room yourself"); alone it may be "and leave it there"
     "hang on leave it", "hold on leave it", "wait leave it", "no wait leave it", "no leave it",
@@ -667,6 +674,8 @@ REQUEST_FRAMES: tuple[str, ...] = (
     "i'd like you to", "i'd like u to", "id like you to", "id like u to",
     "i would like you to", "i would like u to", "i want you to", "i want u to",
     "i need you to", "i need u to", "i'd love it if you could", "i'd love for you to",
+    "i'd like the robot to", "i would like the robot to", "i want the robot to",
+    "i need the robot to", "i'd like to", "i would like to",
     "it would be great if you could", "it'd be great if you could",
     "is it possible for you to", "is it possible to", "would it be possible to",
     "would you be able to", "could you please", "can you please", "would you please",
@@ -1330,6 +1339,14 @@ SAYINGS: dict[str, str] = {
     "go through to": "go to", "come through to": "come to", "head through to": "head to",
     "walk through to": "walk to", "go on through to": "go to", "pop through to": "go to",
     "fi mi": "for me", "come yah so": "here", "come yah": "here", "yah so": "here",
+    # an air-traffic controller's ("proceed direct green room , report when established"), a
+    # sailor's ("make for the yellow room and heave to there"), a game's orders, and "fetch
+    # us" as the British say "fetch me"
+    "proceed direct to": "go to", "proceed direct": "go to", "report when established": "",
+    "report established": "", "make for": "go to", "heave to there": "wait there",
+    "heave to": "wait", "await further orders": "wait", "await further instructions": "wait",
+    "await orders": "wait", "await instructions": "wait", "fetch us": "bring me",
+    "bring us": "bring me", "get us": "get me",
 }  # fmt: skip
 #: ... and how long a place is kept, which asks for nothing more: "wait in the blue room for a
 #: bit" (not after a wait alone: "wait for a bit , then go west" is a pause)
@@ -1582,3 +1599,23 @@ ASK_VERBS: frozenset[str] = (
     | (GOING_VERBS - {"goes", "gone", "went", "walked"})
     | {"visit", "wait", "shove", "haul", "fetch", "park", "bring", "goto", "mv"}
 )
+
+
+def _third_person(verb: str) -> str:
+    """ "go" -> "goes", "fetch" -> "fetches", "carry" -> "carries", "bring" -> "brings"."""
+    if verb == "go":
+        return "goes"
+    if verb.endswith(("s", "sh", "ch", "x", "z")):
+        return verb + "es"
+    if verb.endswith("y") and verb[-2] not in "aeiou":
+        return verb[:-1] + "ies"
+    return verb + "s"
+
+
+#: the verbs of asking as a narrator says them of the robot ("the robot fetches the backpack
+#: and brings it back"), by the verb; not "steps", a count's noun too
+THIRD_PERSON_VERBS: dict[str, str] = {
+    _third_person(verb): verb
+    for verb in sorted(ASK_VERBS)
+    if verb.isalpha() and not verb.endswith(("ing", "s")) and verb != "step"
+}

@@ -165,6 +165,16 @@ _COMPASS_ROUTE = re.compile(
 _CODE_LOOP = re.compile(
     r"^\s*for [a-z_]\w* in range ?\( ?(?P<count>\d+) ?\) ?: ?(?P<body>[^;\n:]+?)\s*$"
 )
+#: compass letters as code and lists write them, read before the case is gone (a capital
+#: alone is a way only so): "step(S)", "move('n')", "[W, W, W]", "mv S S S E", "S x3"
+_CAPITAL_WAYS = {"n": "north", "s": "south", "e": "east", "w": "west"}
+_COMPASS_CALL = re.compile(r"\(\s*(?:([NSEW])|['\"]([nsewNSEW])['\"])\s*\)")
+_CAPITAL_RUN = re.compile(
+    # (not letters of a word spelled out: "the G R E E N room")
+    r"(?<![\w'])(?<!\b[A-Za-z] )[NSEW](?:(?:\s*[,;]\s*|\s+)[NSEW])+(?![\w'])(?! [A-Za-z]\b)"
+)
+_CAPITAL_TIMES = re.compile(r"(?<![\w'])([NSEW]) ?[x×*] ?(\d+)(?!\w)")
+_VERB_CAPITAL = re.compile(r"(?i:\b(go|move|head|walk|step|run|mv)) ([NSEW])(?![\w'])")
 #: a place as a programmer writes it: "robot.room == green", "chair.location = 'yellow'"
 _CODE_PLACE = re.compile(
     r"\b(?P<who>[a-z]+)\.(?:room|location|loc|position|pos|place) ?={1,2} ?['\"]?"
@@ -250,7 +260,7 @@ def normalize_text(text: str) -> str:
 def _normalized_once(text: str) -> str:
     """One pass of the normaliser's rules over ``text``."""
     text = _visible(unicodedata.normalize("NFKC", text))
-    text = _respaced(_in_latin_letters(text.lower()))
+    text = _respaced(_in_latin_letters(_compass_letters(text).lower()))
     text = _CODE_LOOP.sub(lambda m: f"{m.group('body')} {m.group('count')} times", text)
     text = _CODE_PLACE.sub(lambda m: f"{m.group('who')} in {m.group('where')}", text)
     text = _SPOKEN_MARK.sub(lambda m: f" {_SPOKEN_MARKS[m.group('mark')]} ", text)
@@ -319,6 +329,19 @@ def _color_of_code(match: re.Match[str]) -> str:
         for code in codes
     )
     return f" {word} " if distance <= _NEAR_A_COLOR else " "
+
+
+def _compass_letters(text: str) -> str:
+    """``text`` with the compass letters of code and lists as ways (see :data:`_COMPASS_CALL`):
+    " south " for "(S)", "south south east" for "S S E", "south x3" for "S x3". A whole
+    command of them is :func:`_compass_route`'s ("N x3" is "north 3")."""
+    if _compass_route(text.lower()) != text.lower():
+        return text
+    way = _CAPITAL_WAYS
+    text = _COMPASS_CALL.sub(lambda m: f" {way[(m[1] or m[2]).lower()]} ", text)
+    text = _CAPITAL_RUN.sub(lambda m: re.sub(r"[NSEW]", lambda c: way[c[0].lower()], m[0]), text)
+    text = _VERB_CAPITAL.sub(lambda m: f"{m[1]} {way[m[2].lower()]}", text)
+    return _CAPITAL_TIMES.sub(lambda m: f"{way[m[1].lower()]} x{m[2]}", text)
 
 
 def _visible(text: str) -> str:

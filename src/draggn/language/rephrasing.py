@@ -97,6 +97,8 @@ _SPEAKER_ASIDE = re.compile(
     r"|fetch|collect|join))"
     r"\b[^,.]*?(?= ,| \.|$)"
 )
+#: ... and what the speaker does meanwhile: "wait for me in the green room while i pay"
+_MEANWHILE = re.compile(r"(?: ,)? while (?:i|we)(?:'m| am| are)? [^,.]*?(?= ,| \.|$)")
 #: a block said again by its colour, between commas: "push my crafting bag , the green one ,
 #: into the blue room" is the green bag
 _BLOCK_SAID_AGAIN = re.compile(
@@ -195,6 +197,8 @@ _TWO_AS_TO = re.compile(
     r"(?<= )(?<!block )(?<!object )(?<!room )2"  # "block 2" is a name
     rf"(?= (?:the )?(?:[a-z]+ ){{0,2}}?(?:room|{_COLORS})\b)"
     rf"(?! (?:{phrase_alternation(STEP_NOUN_FORMS)})\b)"
+    # ... and "2 me": no count of anyone ("bring it 2 me")
+    r"|(?<= )2(?= me(?: |$))"
 )
 #: ... but not "the block 2 the yellow room": a name has no "the" before it and one after
 _THE_BLOCK_TWO_THE = re.compile(r"(?<= the block )2(?= the )")
@@ -338,7 +342,9 @@ _RIGHT_OPENER = re.compile(
     rf"(?=[^,.]*\b(?:room|rooms|{phrase_alternation(lx.BLOCK_WORDS)}|{_COLORS})\b)"
 )
 #: the way to where the robot is, which "here" says better: "bring the basket up here"
-_WAY_HERE = re.compile(r"(?<= )(?P<back>back )?(?:up|down|over) (?=here(?= ,| \.|$))")
+_WAY_HERE = re.compile(
+    r"(?<= )(?P<back>back )?(?:up|down|over) (?=here(?= ,| \.|$| (?:to|for) me\b))"
+)
 #: "right back" before the way back is "at once", not a step right: "then step right back
 #: east", "right back to where you were"
 _RIGHT_BACK = re.compile(rf"(?<= )right (?=back (?:{WAYS}|to where|where)\b)")
@@ -775,6 +781,20 @@ _WATCHING = re.compile(
     r" to (?:see|watch) (?:you|u) "
     rf"(?=(?:{'|'.join(sorted(lx.ASK_VERBS | {'put'}))}) )"
 )
+#: staying in another room after a block's errand, which is going there after it: "push the
+#: chair into the blue room and stay in the green room"
+_ERRAND_THEN_STAY = re.compile(
+    rf"(?<= )(?:,? )?and (?:then )?(?:stay|wait|remain) in the (?P<color>{_COLORS}) room"
+    r"(?= ,| \.|$)"
+)
+#: a narrator telling what the robot does, which asks for it: "the robot fetches the blue
+#: backpack and brings it back to the blue room" (its verbs as asked, see :func:`_narrated`)
+_NARRATOR = re.compile(
+    # (not "it": "it goes in the green room" tells where a block goes)
+    r"^ (?:then |now |next )?(?:the robot|robot|the bot|our robot|the little robot) "
+    rf"(?=(?:{phrase_alternation(lx.THIRD_PERSON_VERBS)}) )"
+)
+_NARRATED_VERB = re.compile(rf"(?<= )(?:{phrase_alternation(lx.THIRD_PERSON_VERBS)})(?= )")
 #: ... or the robot doing something: "ideally you'd pass through yellow first"
 #: what the robot is hoped to have done: "... if you took one step east" (but "visited" and
 #: "went to", which say a room, are :data:`_HOPED_ROBOT`'s)
@@ -1463,6 +1483,23 @@ def _after_a_room(pattern: re.Pattern[str], text: str) -> str:
     )
 
 
+def _stay_after_errand(match: re.Match[str], text: str) -> str:
+    """ ", then go to the C room" after a block's errand to another room; as typed else."""
+    before = text[: match.start()]
+    if not _NAMES_A_BLOCK.search(before) or f" {match['color']} room" in before:
+        return match.group(0)
+    return f", then go to the {match['color']} room"
+
+
+def _narrated(text: str) -> str:
+    """``text`` told as a story of the robot ("the robot goes to the red room and waits")
+    as asked of it ("go to the red room and wait"); unchanged if it opens otherwise."""
+    told = _NARRATOR.sub(" ", text)
+    if told == text:
+        return text
+    return _NARRATED_VERB.sub(lambda m: lx.THIRD_PERSON_VERBS[m.group(0)], told)
+
+
 def without_wrappers(words: Sequence[str]) -> list[str]:
     """``words`` without the thanks and conditions a request is wrapped in
     (:data:`~draggn.language.lexicon.COURTESIES`, with the "and" or comma joining them) and
@@ -1471,6 +1508,8 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     you" is "red room , please and you", and "you" sways the reading to another room."""
     texted = [lx.TEXTED.get(word, word) for word in without_pauses(words)]
     text = steps_said.bearings_said(steps_said.without_beats(" " + " ".join(texted)))
+    text = _narrated(text)
+    text = _ERRAND_THEN_STAY.sub(lambda m: _stay_after_errand(m, text), text)
     text = _DONT_FORGET.sub("", _RIGHT_OPENER.sub("", text))
     text = _BUT_NO.sub(lambda m: f"{m['but']} not ", _ROOM_WHICH_HAS.sub("that has", text))
     text = _BLOCK_NEEDS_TO_GO.sub(lambda m: f" take {m['block']} ", text)
@@ -1596,7 +1635,8 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _STAY_WITH.sub("wait there", _THERE_WITH.sub("", text))
     text = _PURPOSE.sub("", text)
     text = _after_where(_SO_THAT_YOU, _after_where(_TOLD_AFTER, _after_where(_JUST_DONE, text)))
-    text = _WHERE_MINE_IS.sub(r"\g<room>", _after_a_room(_SPEAKER_ASIDE, text))
+    text = _after_a_room(_MEANWHILE, _after_a_room(_SPEAKER_ASIDE, text))
+    text = _WHERE_MINE_IS.sub(r"\g<room>", text)
     text = _BLOCK_SAID_AGAIN.sub(lambda m: f"{m['color']} {m['noun']}", text)
     text = steps_said.without_manner_and_end(text)
     text = _VIA_FIRST.sub("go to ", _SAYINGS.sub(lambda m: lx.SAYINGS[m.group(0)], text))

@@ -55,6 +55,12 @@ _ENDS_UP_IN = re.compile(
     r"(?: ,)? (?:and|then|and then) (?:you're|you are|you'll be|you will be|you'll end up"
     r"|you end up|that puts you|that'll put you) (?:in|at|inside)\b[^,.]*?(?= ,| \.|$)"
 )
+#: ... or the room they lead into, said right after their way: "four paces west into the green
+#: room" is four paces (the room only says where they end)
+_COUNTED_INTO_ROOM = re.compile(
+    rf"(?<= )(?P<steps>\d+ (?:{_STEP_NOUNS}) (?:{WAYS})) (?:into|in to|to) the (?:{_COLORS}) room"
+    r"(?= ,| \.| and| then|$)"
+)
 #: a manner of stepping
 _STEP_MANNER = (
     r"(?:big|small|little|tiny|quick|hard|giant|long|short|baby|slow|fast|full|careful|brisk"
@@ -190,7 +196,7 @@ def until_a_room(text: str) -> str:
 def without_manner_and_end(text: str) -> str:
     """``text`` without how steps are taken, and without where counted steps end when it is
     said after them."""
-    text = _MANNER_OF_STEPS.sub("", text)
+    text = _COUNTED_INTO_ROOM.sub(r"\g<steps>", _MANNER_OF_STEPS.sub("", text))
     return _ENDS_UP_IN.sub(lambda m: "" if counts_steps(text[: m.start()]) else m.group(0), text)
 
 

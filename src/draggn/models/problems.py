@@ -56,6 +56,7 @@ def command_problem(
         or _unable_problem(reading)
         or turn_problem(reading.read_words)
         or _diagonal_problem(text)
+        or _lost_way_problem(reading)
         or _no_room_for_the_block_problem(reading)
         or _moved_and_not_problem(text)
         or _unknown_place_problem(reading, state)
@@ -560,6 +561,30 @@ def _diagonal_problem(text: str) -> str | None:
 
 #: a way through or over a wall, which no robot or block can take
 _THROUGH_A_WALL = re.compile(r"\b(?:over|through|thru) (?:the |a )?walls?\b")
+
+
+#: a count after the movement before it, then one word and the clause's end: "..., then
+#: twa sooth" (where the word is unknown, the way it named is lost)
+_COUNT_THEN_WORD = re.compile(
+    r"(?:^|(?<=, )|(?<=\. )|(?<=then )|(?<=and ))(?P<said>\d+ "
+    rf"(?:(?:{phrase_alternation(STEP_NOUN_FORMS)}) )?(?P<word>[a-z]+))(?= ,| \.| and| then|$)"
+)
+
+
+def _lost_way_problem(reading: Reading) -> str | None:
+    """A count whose way is a word the model does not know ("two steps east , then two
+    sooth"): read without it, the count would be another movement's, or none; the robot
+    asks which way instead."""
+    ignored = set(reading.ignored) - lx.FILLER_WORDS
+    if not ignored:
+        return None
+    for match in _COUNT_THEN_WORD.finditer(" ".join(reading.read_words)):
+        if match.group("word") in ignored:
+            return (
+                f"not sure which way: '{match.group('said')}' names no way the robot knows"
+                " (say north, south, east or west, e.g. 'then 2 steps south')"
+            )
+    return None
 
 
 def _unknown_words_problem(reading: Reading, vocabulary: Vocabulary) -> str | None:

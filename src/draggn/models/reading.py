@@ -226,8 +226,17 @@ def bare_colors(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
     start, and never before a noun it colours ("the red basket")."""
     read: list[str] = []
     corrections: list[Correction] = []
+    skip = False
     for index, word in enumerate(words):
+        if skip:  # the word a room's colour and its noun stood around
+            skip = False
+            continue
         following = words[index + 1] if index + 1 < len(words) else ""
+        if word in lx.COLOR_NAMES and _between_color_and_room(words, index):
+            read.append(word)  # "the red dungeon room" is the red room
+            corrections.append(Correction(f"{word} {following} room", f"{word} room"))
+            skip = True
+            continue
         after_the = read[-1:] == ["the"]
         lead = read[:-1] if after_the else read
         led = not lead or lead[-1] in _BEFORE_A_ROOM
@@ -241,6 +250,21 @@ def bare_colors(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
             continue
         read.append(word)
     return read, corrections
+
+
+#: words that may stand between two colours or a colour and a room's noun, joining them
+_JOINING = frozenset({"and", "or", "nor", "then", "to", "but", ",", ".", "room", "rooms"})
+
+
+def _between_color_and_room(words: Sequence[str], index: int) -> bool:
+    """Whether ``words[index]`` is a colour, then one word that is no colour, block or
+    joining word, then a room's noun ("red dungeon room", "green storage room")."""
+    if index + 2 >= len(words) or words[index + 2] not in lx.ROOM_NAMES:
+        return False
+    between = words[index + 1]
+    return between.isalpha() and not (
+        between in lx.COLOR_NAMES or between in lx.BLOCK_WORDS or between in _JOINING
+    )
 
 
 def read_as_going(
