@@ -55,7 +55,8 @@ _PLACE = rf"(?P<place>(?:{_SIDE})(?: (?:{_SIDE}))?)(?: hand)?(?: side| corner)?"
 _COLOR = rf"(?P<color>{_COLORS})"
 _ROOM = rf"(?:{phrase_alternation(ROOM_NAMES)})"
 #: "one" as a room, read as the number 1 by then; never before a step noun ("the left 1 step")
-_ONE = rf"(?:one|1)\b(?! (?:{'|'.join(sorted({w for w, _ in STEP_NOUNS}))})\b)"
+#: or a count of times ("to the south 1 time")
+_ONE = rf"(?:one|1)\b(?! (?:{'|'.join(sorted({w for w, _ in STEP_NOUNS} | {'time', 'times'}))})\b)"
 #: the row or side a place lies in: "the middle room of the top row", "the left room at the
 #: top"
 _ROW = rf"(?: (?:of|on|in|at) the (?P<row>{_SIDE})(?: row| line)?)?"

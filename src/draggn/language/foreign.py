@@ -59,6 +59,9 @@ _PHRASES = {
     # Spanish "este" is "this" too, but not after "al" (read as "to the" by then); "no
     # espera" is a self-correction's "no, wait" (its "no" is no "not")
     "to the este": "to the east", "no espera": "actually",
+    # Irish and Welsh thanks and please ("go raibh maith agat": no "go")
+    "go raibh maith agat": "", "the do thoil": "please", "le do thoil": "please",
+    "diolch yn fawr": "",
 }  # fmt: skip
 _PHRASE = re.compile(rf"\b(?:{'|'.join(map(re.escape, _PHRASES))})\b")
 #: "X no heya" (Japanese: X's room, the X room)
@@ -113,15 +116,30 @@ _BLOCKS_ABROAD = {
 }
 
 
+#: ... and of the colours, where they are rooms' or blocks' names
+_COLORS_ABROAD = {
+    word: english
+    for word, english in lx.FOREIGN_WORDS.items()
+    if english in lx.COLOR_NAMES and word in lx.FOREIGN_NAMES
+}
+
+
 def _with_blocks_named_abroad(
     tokens: Sequence[str], corrections: list[Correction]
 ) -> tuple[list[str], list[Correction]]:
-    """An English command's one foreign word for a block, after "the" or "a", in English:
-    "put the chaise in the blue room" (one foreign word does not make the command foreign,
+    """An English command's one foreign word for a block, after "the" or "a", or for a
+    colour, before "room" or a block's word, in English: "put the chaise in the blue room",
+    "don't go through the coch room" (one foreign word does not make the command foreign,
     yet no model knows "chaise"); each reported."""
     read = list(tokens)
     for index in range(1, len(read)):
-        if read[index] in _BLOCKS_ABROAD and read[index - 1] in lx.DETERMINERS:
+        following = read[index + 1] if index + 1 < len(read) else ""
+        if read[index] in _COLORS_ABROAD and (
+            following in lx.ROOM_NAMES or following in lx.BLOCK_WORDS
+        ):
+            corrections = [*corrections, Correction(read[index], _COLORS_ABROAD[read[index]])]
+            read[index] = _COLORS_ABROAD[read[index]]
+        elif read[index] in _BLOCKS_ABROAD and read[index - 1] in lx.DETERMINERS:
             english = _BLOCKS_ABROAD[read[index]]
             corrections = [*corrections, Correction(read[index], english)]
             read[index] = english

@@ -54,7 +54,10 @@ FOREIGN_NAMES: frozenset[str] = frozenset(
     {"rojo", "roja", "rouge", "rosso", "rossa", "rot", "rote", "verde", "vert", "verte",
      "grün", "gruen", "grun", "azul", "bleu", "bleue", "blau", "amarillo", "amarilla",
      "jaune", "gelb", "giallo", "gialla", "chambre", "cuarto", "habitacion", "habitación",
-     "zimmer", "stanza"}
+     "zimmer", "stanza",
+     # Welsh (a colour's mutated form too: "ystafell goch") and Irish
+     "ystafell", "coch", "goch", "gwyrdd", "wyrdd", "melyn", "felen", "seomra", "dearg",
+     "gorm", "buí", "bui", "uaine"}
 )  # fmt: skip
 
 
@@ -166,6 +169,18 @@ FOREIGN_WORDS: dict[str, str] = {
     "hiyo": "the", "ile": "the", "hii": "the", "toka": "leave", "hapo": "", "sasa": "",
     "msee": "", "buda": "", "niaje": "", "poa": "", "fiti": "", "haraka": "", "tafadhali": "",
     "unajua": "", "si": "",
+    # Welsh and Irish, as their speakers mix a word or two into English ("go to the coch
+    # room", "ó dheas twice and then siar once"); not Welsh "de" (south, and others' "of") nor
+    # "glas" (Welsh blue, Irish green)
+    "ystafell": "room", "coch": "red", "goch": "red", "gwyrdd": "green", "wyrdd": "green",
+    "melyn": "yellow", "felen": "yellow", "cadair": "chair", "gadair": "chair",
+    "basged": "basket", "fasged": "basket", "gogledd": "north", "dwyrain": "east",
+    "gorllewin": "west", "nôl": "fetch", "diolch": "", "fawr": "", "plis": "",
+    "seomra": "room", "dearg": "red", "gorm": "blue", "buí": "yellow", "bui": "yellow",
+    "uaine": "green", "cathaoir": "chair", "ciseán": "basket", "cisean": "basket",
+    "mála": "bag", "suas": "up", "síos": "down", "sios": "down", "thuaidh": "north",
+    "dheas": "south", "soir": "east", "siar": "west", "ó": "", "thoil": "", "raibh": "",
+    "maith": "", "agat": "",
     # Spanish numbers and times, as Spanglish mixes them ("camina south cuatro veces")
     "cuatro": "4", "cinco": "5", "seis": "6", "veces": "times", "vez": "time", "porfa": "",
     "oye": "",
@@ -425,6 +440,8 @@ ABBREVIATIONS: dict[str, str] = {
     # contractions typed without their apostrophe, which are no other word
     "dnt": "don't", "thats": "that's", "theres": "there's", "youre": "you're", "whats": "what's",
     "wats": "what's", "wots": "what's", "wuts": "what's",
+    # a stenographer's clipped words ("BSKT → GRN RM. RBT RTN BLU.", "CHR TO MAG RM.")
+    "rtn": "return", "blu": "blue", "mag": "magenta",
     "wheres": "where's", "heres": "here's", "isnt": "isn't", "arent": "aren't",
     "outta": "out of", "outa": "out of", "u": "you", "nav": "go",
     # a learner's name of the backpack, which splits into a way and a bag ("back bag")
@@ -503,6 +520,7 @@ MOVING_VERBS: frozenset[str] = frozenset(
     {
         "convey", "transport", "deposit", "wheel", "haul", "lug", "ferry", "cart", "shift",
         "transfer", "tow", "roll", "nudge", "shunt", "heave", "fetch", "evacuate",
+        "stick", "plonk", "bung",
     }
 )  # fmt: skip
 #: colours as screens code them (red, green, blue from 0 to 255), by the word for each:
@@ -1162,6 +1180,8 @@ BACK_AGAIN: tuple[str, ...] = (
 RETURN_VERBS: tuple[str, ...] = (
     "return", "return back", "go back", "come back", "head back", "get back", "walk back",
     "move back", "coming back", "going back", "heading back", "returning", "getting back",
+    "slide back", "pop back", "nip back", "scoot back", "hop back", "zip back", "run back",
+    "hurry back", "wander back", "swing back",
 )  # fmt: skip
 START_PLACES: tuple[str, ...] = (
     "to where you started", "to where you began", "to where you were", "to your starting room",
@@ -1347,6 +1367,16 @@ SAYINGS: dict[str, str] = {
     "heave to": "wait", "await further orders": "wait", "await further instructions": "wait",
     "await orders": "wait", "await instructions": "wait", "fetch us": "bring me",
     "bring us": "bring me", "get us": "get me",
+    # African American English's "ain't finna" (is not going to), Welsh English's "by here"
+    "you ain't finna": "do not", "ain't finna": "do not", "finna": "going to",
+    "back by here": "back here",
+    # more of the legal register, and a yoga teacher's close
+    "upon completion thereof": "", "upon completion": "", "thereof": "",
+    "its original location": "where you started", "your original location": "where you started",
+    "its original position": "where you started", "its starting location": "where you started",
+    "subject to the terms herein": "", "subject to the terms": "", "without undue delay": "",
+    "without delay": "", "and return to stillness": "", "return to stillness": "",
+    "come back to stillness": "",
 }  # fmt: skip
 #: ... and how long a place is kept, which asks for nothing more: "wait in the blue room for a
 #: bit" (not after a wait alone: "wait for a bit , then go west" is a pause)

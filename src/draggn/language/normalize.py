@@ -171,7 +171,7 @@ _CAPITAL_WAYS = {"n": "north", "s": "south", "e": "east", "w": "west"}
 _COMPASS_CALL = re.compile(r"\(\s*(?:([NSEW])|['\"]([nsewNSEW])['\"])\s*\)")
 _CAPITAL_RUN = re.compile(
     # (not letters of a word spelled out: "the G R E E N room")
-    r"(?<![\w'])(?<!\b[A-Za-z] )[NSEW](?:(?:\s*[,;]\s*|\s+)[NSEW])+(?![\w'])(?! [A-Za-z]\b)"
+    r"(?<![\w'])(?<!\b[A-Za-z] )[NSEW](?:(?:\s*[,;.]\s*|\s+)[NSEW])+(?![\w'])(?! [A-Za-z]\b)"
 )
 _CAPITAL_TIMES = re.compile(r"(?<![\w'])([NSEW]) ?[x×*] ?(\d+)(?!\w)")
 _VERB_CAPITAL = re.compile(r"(?i:\b(go|move|head|walk|step|run|mv)) ([NSEW])(?![\w'])")

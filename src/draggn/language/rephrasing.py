@@ -92,6 +92,8 @@ _SPEAKER_ASIDE = re.compile(
     r"(?:in|over|up|down|out) there"
     # ... or what the speaker left there: ", i left my needles there"
     r"|(?:i|we) (?:left|forgot|dropped) (?:my|our|the|a) (?:[a-z]+ ){1,2}(?:there|in there)"
+    # ... or what others there are doing: ", the kids are building a fort in there"
+    rf"|the (?:(?!(?:{phrase_alternation(lx.BLOCK_WORDS)})\b)[a-z]+ ){{1,2}}(?:is|are) [a-z]+ing"
     # ... or when the speaker comes: ", i'll come fetch you just now"
     r"|(?:i'll|i will|we'll|we will|i'm going to|i'm gonna) (?:come|be|see|catch|meet|find"
     r"|fetch|collect|join))"
@@ -99,6 +101,18 @@ _SPEAKER_ASIDE = re.compile(
 )
 #: ... and what the speaker does meanwhile: "wait for me in the green room while i pay"
 _MEANWHILE = re.compile(r"(?: ,)? while (?:i|we)(?:'m| am| are)? [^,.]*?(?= ,| \.|$)")
+#: how the speaker feels, after the request: "bring me the chair , my feet are killing me"
+_FEELING = re.compile(
+    rf" , my (?:(?!(?:{phrase_alternation(lx.BLOCK_WORDS)})\b)[a-z]+ ){{1,2}}"
+    r"(?:is|are|hurts?|aches?)\b[^,.]*?(?= ,| \.|$)"
+)
+#: how long the robot stays where it was sent: "stay there till the pudding's ready", "wait
+#: in the green room until the speech is over" (not "until you reach ...", a way's end)
+_STAYING_VERB = phrase_alternation(lx.STAYING_VERBS)
+_STAYS_UNTIL = re.compile(
+    rf"(?P<stay>\b(?:{_STAYING_VERB})\b[^,.]*?) (?:until|till|til|'til)"
+    r" (?!you (?:reach|get|hit|come|arrive|see|find|bump)\b)[^,.]*?(?= ,| \.|$)"
+)
 #: a block said again by its colour, between commas: "push my crafting bag , the green one ,
 #: into the blue room" is the green bag
 _BLOCK_SAID_AGAIN = re.compile(
@@ -292,7 +306,11 @@ _IT_GOES = re.compile(
     r"(?=(?:goes|go|will go|walks|walk|heads|head|drives|drive) (?:to|into|through|over to) )"
 )
 #: "an" for "and" before a verb, as a Scot types it: "get tae the green room an bring the bag"
-_AN_AND = re.compile(r"(?<= )an (?=(?:bring|take|go|put|move|come|stay|wait|push|get|bide)\b)")
+_AN_AND = re.compile(
+    r"(?<= )an (?=(?:bring|take|go|put|move|come|stay|wait|push|get|bide|then)\b"
+    # ... or before a second block's errand: "the backpack in magenta an the basket in yellow"
+    rf"|the (?:(?:{_COLORS}) )?(?:{phrase_alternation(lx.SHAPE_NAMES)})\b)"
+)
 #: blocks listed and then said together: "backpack and basket , both to magenta room"
 _BOTH_TO = re.compile(r"(?<= and )(?P<last>[a-z]+) , (?:both|all) (?=(?:to|into|in) )")
 #: a movement of no steps, which asks for none: "3 steps south , 0 east , 0 west"
@@ -333,6 +351,9 @@ _AFTER_THE_REQUEST = re.compile(
 _BURIED_LENGTH = 25
 #: "no" before a room, after a request: "red room but no green" keeps out of green
 _BUT_NO = re.compile(rf"(?<= )(?P<but>but|and|just) no (?=(?:the )?(?:{_COLORS})\b)")
+#: ... or as a sentence of its own, a room and nothing more: "to red rm . no grn ." keeps
+#: out of green (with a mark after "no", "red . no , green" is a second thought)
+_SENTENCE_NO = re.compile(rf"(?<= \. )no (?=(?:the )?(?:{_COLORS})(?: room)?(?: \.|$))")
 #: "right ," opening a request for a room or a block, as the British say "well then": "right ,
 #: nip down to the red room" took a step right first ("right , down , right" are ways, and
 #: so is "right , then go to red")
@@ -781,6 +802,13 @@ _WATCHING = re.compile(
     r" to (?:see|watch) (?:you|u) "
     rf"(?=(?:{'|'.join(sorted(lx.ASK_VERBS | {'put'}))}) )"
 )
+#: a way said of a room gone to, "the" and no "to" after it: "go up the green room first ,
+#: then come back down the blue one" goes to those rooms (read as a way, "down the blue 1" was
+#: a step down); a room called "the C one" there is the C room
+_ALONG_TO_ROOM = re.compile(
+    rf"(?<= )(?P<verb>go|come|come back|head|walk|run|get|pop|nip) (?:up|down|over|along|across)"
+    rf" the (?P<color>{_COLORS}) (?:room|1|one)(?= ,| \.|$| first\b| then\b| and\b)"
+)
 #: staying in another room after a block's errand, which is going there after it: "push the
 #: chair into the blue room and stay in the green room"
 _ERRAND_THEN_STAY = re.compile(
@@ -961,9 +989,10 @@ _VISITING = (
     r"|stop (?:in|at|by) |drop by |swing by |pop into |call (?:in|into|at) )?"
 )
 _BUT_FIRST = re.compile(
-    rf"^ (?P<goal>(?:go|head|walk|move|get|run) (?:to|into) {_SOME_ROOM}) (?:, )?but"
+    rf"^ (?P<goal>(?:go|head|walk|move|get|run)(?: over)? (?:to|into) {_SOME_ROOM}) (?:, )?but"
     rf" +(?:first {_VISITING}(?P<said_first>{_SOME_ROOM})|(?:(?:you )?(?:must|have to|need to) )?"
-    rf"{_VISITING}(?P<first>{_SOME_ROOM}) (?:first|before|beforehand))(?= ,| \.|$)"
+    rf"{_VISITING}(?P<first>(?:the )?(?:{_COLORS})(?: room| 1| one)?) (?:first|before|beforehand))"
+    r"(?= ,| \.|$)"
 )
 #: a visit on the way, said first: "stop by the green room on the way to the red room"
 _VISIT_ON_THE_WAY = re.compile(
@@ -1510,8 +1539,10 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = steps_said.bearings_said(steps_said.without_beats(" " + " ".join(texted)))
     text = _narrated(text)
     text = _ERRAND_THEN_STAY.sub(lambda m: _stay_after_errand(m, text), text)
+    text = _ALONG_TO_ROOM.sub(lambda m: f"{m['verb']} to the {m['color']} room", text)
     text = _DONT_FORGET.sub("", _RIGHT_OPENER.sub("", text))
     text = _BUT_NO.sub(lambda m: f"{m['but']} not ", _ROOM_WHICH_HAS.sub("that has", text))
+    text = _SENTENCE_NO.sub("avoid ", text)
     text = _BLOCK_NEEDS_TO_GO.sub(lambda m: f" take {m['block']} ", text)
     text = _buried_request(text)
     text = message_body(text)
@@ -1636,12 +1667,19 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _PURPOSE.sub("", text)
     text = _after_where(_SO_THAT_YOU, _after_where(_TOLD_AFTER, _after_where(_JUST_DONE, text)))
     text = _after_a_room(_MEANWHILE, _after_a_room(_SPEAKER_ASIDE, text))
+    text = _STAYS_UNTIL.sub(
+        lambda m: m["stay"] if says_where(m.string[: m.end("stay")].split()) else m[0], text
+    )
+    text = _FEELING.sub("", text)
     text = _WHERE_MINE_IS.sub(r"\g<room>", text)
     text = _BLOCK_SAID_AGAIN.sub(lambda m: f"{m['color']} {m['noun']}", text)
     text = steps_said.without_manner_and_end(text)
     text = _VIA_FIRST.sub("go to ", _SAYINGS.sub(lambda m: lx.SAYINGS[m.group(0)], text))
     text = _BUT_FIRST.sub(
-        lambda m: f" go to {m.group('first') or m.group('said_first')} , then {m.group('goal')}",
+        lambda m: (
+            f" go to {re.sub(r' (?:1|one)$', ' room', m['first'] or m['said_first'])} ,"
+            f" then {m['goal']}"
+        ),
         text,
     )
     text = _VISIT_ON_THE_WAY.sub(lambda m: f" go to {m['first']} , then go to {m['then']}", text)

@@ -571,20 +571,32 @@ _COUNT_THEN_WORD = re.compile(
 )
 
 
+#: ... or the word before a count of times: "west 3 times then de once" (or a determiner
+#: left of it, a foreign word read as "the")
+_WORD_THEN_TIMES = re.compile(
+    r"(?:(?<=, )|(?<=then )|(?<=and ))(?P<said>(?P<word>[a-z]+) "
+    r"(?:once|twice|thrice|\d+ times?))(?= ,| \.| and| then|$)"
+)
+
+
 def _lost_way_problem(reading: Reading) -> str | None:
     """A count whose way is a word the model does not know ("two steps east , then two
-    sooth"): read without it, the count would be another movement's, or none; the robot
-    asks which way instead."""
+    sooth", "west 3 times then de once"): read without it, the count would be another
+    movement's, or none; the robot asks which way instead."""
     ignored = set(reading.ignored) - lx.FILLER_WORDS
-    if not ignored:
+    text = " ".join(reading.read_words)
+    lost = [
+        match
+        for pattern in (_COUNT_THEN_WORD, _WORD_THEN_TIMES)
+        for match in pattern.finditer(text)
+        if match.group("word") in ignored or match.group("word") in ("the", "a")
+    ]
+    if not lost:
         return None
-    for match in _COUNT_THEN_WORD.finditer(" ".join(reading.read_words)):
-        if match.group("word") in ignored:
-            return (
-                f"not sure which way: '{match.group('said')}' names no way the robot knows"
-                " (say north, south, east or west, e.g. 'then 2 steps south')"
-            )
-    return None
+    return (
+        f"not sure which way: '{lost[0].group('said')}' names no way the robot knows"
+        " (say north, south, east or west, e.g. 'then 2 steps south')"
+    )
 
 
 def _unknown_words_problem(reading: Reading, vocabulary: Vocabulary) -> str | None:
