@@ -38,11 +38,30 @@ def test_a_foreign_command_is_read_word_for_word(typed: str, read: str) -> None:
     assert [(c.typed, c.read_as) for c in corrections] == [(typed, read)]
 
 
-@given(st.lists(st.sampled_from(ENGLISH + ENGLISH_TOO), max_size=12))
+#: ... but "de", which before a block's or a room's word is Caribbean English's "the" (below)
+_ENGLISH_TOO_ALONE = [w for w in ENGLISH_TOO if w != "de"]
+
+
+@given(st.lists(st.sampled_from(ENGLISH + _ENGLISH_TOO_ALONE), max_size=12))
 def test_english_words_alone_are_never_translated(words: list[str]) -> None:
     """However many glossary words that are English too ("den", "pro", "a") a command has,
     it is English unless two of its words are foreign only."""
     assert in_english(words) == (words, [])
+
+
+@pytest.mark.parametrize(
+    ("typed", "read"),
+    [
+        ("take de basket to de red room", "take the basket to the red room"),
+        ("push de chair by de blue room", "push the chair to the blue room"),
+        ("go to de room", "go to the room"),
+        # "de" before no block's or room's word stays, as a name or another tongue's word
+        ("go to the red room , de luca said", "go to the red room , de luca said"),
+    ],
+)
+def test_caribbean_de_is_the_before_a_block_or_a_room(typed: str, read: str) -> None:
+    words, _ = in_english(typed.split())
+    assert " ".join(words) == read
 
 
 @given(

@@ -85,7 +85,7 @@ def in_english(tokens: Sequence[str]) -> tuple[list[str], list[Correction]]:
     module docs), and the reading reported; ``tokens`` unchanged otherwise."""
     tokens, older = _in_todays_english(tokens)
     if not _is_foreign(tokens):
-        return _with_blocks_named_abroad(tokens, older)
+        return _with_names_abroad(tokens, older)
     text = " ".join(tokens)
     text = _NOT_THERE.sub(lambda m: f"never enter {m.group('place')} ,", text)
     text = _PHRASE.sub(lambda m: _PHRASES[m.group(0)], text)
@@ -124,7 +124,7 @@ _COLORS_ABROAD = {
 }
 
 
-def _with_blocks_named_abroad(
+def _with_names_abroad(
     tokens: Sequence[str], corrections: list[Correction]
 ) -> tuple[list[str], list[Correction]]:
     """An English command's one foreign word for a block, after "the" or "a", or for a
@@ -133,15 +133,15 @@ def _with_blocks_named_abroad(
     yet no model knows "chaise"); each reported."""
     read = list(tokens)
     for index in range(1, len(read)):
+        word = read[index]
         following = read[index + 1] if index + 1 < len(read) else ""
-        if read[index] in _COLORS_ABROAD and (
-            following in lx.ROOM_NAMES or following in lx.BLOCK_WORDS
-        ):
-            corrections = [*corrections, Correction(read[index], _COLORS_ABROAD[read[index]])]
-            read[index] = _COLORS_ABROAD[read[index]]
-        elif read[index] in _BLOCKS_ABROAD and read[index - 1] in lx.DETERMINERS:
-            english = _BLOCKS_ABROAD[read[index]]
-            corrections = [*corrections, Correction(read[index], english)]
+        english = None
+        if word in _COLORS_ABROAD and (following in lx.ROOM_NAMES or following in lx.BLOCK_WORDS):
+            english = _COLORS_ABROAD[word]
+        elif word in _BLOCKS_ABROAD and read[index - 1] in lx.DETERMINERS:
+            english = _BLOCKS_ABROAD[word]
+        if english is not None:
+            corrections = [*corrections, Correction(word, english)]
             read[index] = english
     return read, corrections
 
