@@ -53,6 +53,8 @@ import pytest
             "ltl:F yellow & G !red",
         ),
         ("classic", "stick the basket in the green room", "goal:blockInRoom block0 room1"),
+        # "then" slipped to "ten" between two rooms, where ten counts nothing
+        ("four", "go to yellow tgen red", "ltl:F (yellow & F red)"),
     ],
 )
 def test_carried_out(carries_out: Callable[[str, str, str], None], world, text, meant) -> None:

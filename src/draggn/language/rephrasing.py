@@ -351,6 +351,11 @@ _AFTER_THE_REQUEST = re.compile(
 _BURIED_LENGTH = 25
 #: "no" before a room, after a request: "red room but no green" keeps out of green
 _BUT_NO = re.compile(rf"(?<= )(?P<but>but|and|just) no (?=(?:the )?(?:{_COLORS})\b)")
+#: "ten" between two rooms, which counts nothing there: "then" slipped ("go to yellow tgen
+#: red", where the corrector reads "tgen" as "ten", one letter from both)
+_TEN_BETWEEN_ROOMS = re.compile(
+    rf"(?P<room>\b(?:{_COLORS})(?: room)?) 10 (?=(?:the )?(?:{_COLORS})\b(?! \d))"
+)
 #: ... or as a sentence of its own, a room and nothing more: "to red rm . no grn ." keeps
 #: out of green (with a mark after "no", "red . no , green" is a second thought)
 _SENTENCE_NO = re.compile(rf"(?<= \. )no (?=(?:the )?(?:{_COLORS})(?: room)?(?: \.|$))")
@@ -1543,6 +1548,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _DONT_FORGET.sub("", _RIGHT_OPENER.sub("", text))
     text = _BUT_NO.sub(lambda m: f"{m['but']} not ", _ROOM_WHICH_HAS.sub("that has", text))
     text = _SENTENCE_NO.sub("avoid ", text)
+    text = _TEN_BETWEEN_ROOMS.sub(r"\g<room> then ", text)
     text = _BLOCK_NEEDS_TO_GO.sub(lambda m: f" take {m['block']} ", text)
     text = _buried_request(text)
     text = message_body(text)
