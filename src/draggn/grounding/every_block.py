@@ -127,7 +127,7 @@ def _shaped_to_one(match: re.Match[str], state: State, rewrites: list[Correction
 def _blocks_counted(match: re.Match[str], state: State) -> list[Block] | None:
     """The blocks "the 2 bags" counts: those of the shape named if as many, else of every
     shape the word names ("bag" is also the backpack), else None."""
-    count = 2 if match.group("count").startswith("both") else int(match.group("count"))
+    count = _said_count(match.group("count")) or 0
     word = match.group("shape")
     for shapes in (
         {shape for shape in SHAPE_NAMES[word] if shape.value == word},
@@ -215,7 +215,7 @@ def miscount_problem(words: Sequence[str], state: State) -> str | None:
     nor "move the 2 chairs" where it has one chair: the blocks meant are not the world's."""
     text = " ".join(words)
     for match in _SHAPES_COUNTED.finditer(text):
-        count = 2 if match.group("count").startswith("both") else int(match.group("count"))
+        count = _said_count(match.group("count")) or 0
         shapes = SHAPE_NAMES[match.group("shape")]
         have = [block for block in state.blocks if block.shape in shapes]
         if count > len(have):
