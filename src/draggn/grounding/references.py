@@ -112,17 +112,20 @@ _BRING_VERB = f"{_CARRY_VERB}|get|grab|deliver|fetch|haul|shift|send|transport|r
 #: over here", "bring me the basket", "take the basket to me")
 #: what may come between a block brought and "here": "bring it on back over here"
 _HITHER = r"(?:come )?(?:on )?(?:right )?(?:back )?(?:over )?(?:to )?"
+#: ... and the words for the robot's room after it ("here", "to me", "to where you are now")
+_TO_THE_SPEAKER = (
+    r"(?:here(?: to me)?|to me|for me"
+    r"|(?:to )?(?:right )?where you are(?: standing)?(?: right)?(?: now)?)\b"
+)
 _HERE = [
-    re.compile(
-        rf"\b(?P<verb>{_BRING_VERB}) (?P<object>{_SOME_BLOCK}) {_HITHER}"
-        r"(?:here(?: to me)?|to me|for me"
-        r"|(?:to )?(?:right )?where you are(?: standing)?(?: right)?(?: now)?)\b"
-    ),
+    re.compile(rf"\b(?P<verb>{_BRING_VERB}) (?P<object>{_SOME_BLOCK}) {_HITHER}{_TO_THE_SPEAKER}"),
     # (not where a room follows: "bring me the basket to the red room" is to that room)
     re.compile(
         rf"\b(?P<verb>{_BRING_VERB}) me (?P<object>{_BLOCK})\b"
         r"(?! (?:to|into|in|inside) the [a-z]+ room\b)"
     ),
+    # ... or "here" before the block, as older English has it ("bring hither the basket")
+    re.compile(rf"\b(?P<verb>{_BRING_VERB}) (?:over )?here (?P<object>{_BLOCK})\b"),
     # the command's first words: its verb was one the model has no word for ("fetch")
     re.compile(rf"^(?P<verb>)(?P<object>{_BLOCK}) (?:over )?(?:here|to me|for me)\b"),
     # ... or "it", the block just got: "get the chair and bring it to me"
@@ -130,7 +133,7 @@ _HERE = [
         rf"\b(?:get|grab|take|find|bring|collect) (?P<object>{_BLOCK})"
         r"(?: (?:from|in|out of) the [a-z]+ room)?"
         r" (?:,|and|then|and then) "
-        rf"(?P<verb>bring|take|carry) it {_HITHER}(?:here(?: to me)?|to me|for me)\b"
+        rf"(?P<verb>bring|take|carry) it {_HITHER}{_TO_THE_SPEAKER}"
     ),
     # ... or brought, no room said at all: "bring the basket" (to whoever asks)
     re.compile(rf"^(?P<verb>bring) (?P<object>{_BLOCK})$"),

@@ -205,7 +205,8 @@ OLDER_ENGLISH: dict[str, str] = {
     "prithee": "please", "hie": "go", "betake": "go", "hither": "here", "thither": "there",
     "whither": "where", "yon": "that", "yonder": "", "ere": "before", "wherefore": "why",
     "anon": "soon", "morrow": "tomorrow", "matey": "mate", "hark": "", "avast": "",
-    "ahoy": "", "forsooth": "", "verily": "", "arr": "", "arrr": "",
+    "ahoy": "", "forsooth": "", "verily": "", "arr": "", "arrr": "", "twain": "two",
+    "lieth": "is", "liest": "is", "standeth": "is", "goest": "go", "beseech": "ask",
 }  # fmt: skip
 
 #: the words of regional English (Scots, the American South, Singapore, London) by the
@@ -233,6 +234,10 @@ REGIONAL_ENGLISH: dict[str, str] = {
     "b'y": "", "eish": "",
     # more Scots ("twa steps east , then twa sooth", "gonnae fetch the wee basket")
     "sooth": "south", "twa": "two", "gonnae": "",
+    # Nigerian Pidgin ("abeg waka go yellow room", "the room wey get green bag"), Singlish's
+    # "can anot" (can or not), the American South's "fer"
+    "abeg": "please", "oga": "", "wetin": "what", "wey": "that", "anot": "or not",
+    "fer": "for",
 }  # fmt: skip
 
 #: words typed with the sound speech drops marked by an apostrophe at their edge ("'ere",
@@ -507,7 +512,7 @@ GOING_VERBS: frozenset[str] = frozenset(
         "hit", "tp", "teleport", "warp", "popping", "scooting", "hopping", "zipping",
         "taxi", "land", "tour", "downclimb", "abseil", "rappel",
         "nipping", "dashing", "strolling", "wandering", "heads", "shred", "paddle", "skate",
-        "surf", "bounce", "sink", "drift", "flow", "bear",
+        "surf", "bounce", "sink", "drift", "flow", "bear", "waka", "git",
     }
 )  # fmt: skip
 #: the verbs a movement or an errand opens with most often, which every reader of movements
@@ -520,7 +525,7 @@ MOVING_VERBS: frozenset[str] = frozenset(
     {
         "convey", "transport", "deposit", "wheel", "haul", "lug", "ferry", "cart", "shift",
         "transfer", "tow", "roll", "nudge", "shunt", "heave", "fetch", "evacuate",
-        "stick", "plonk", "bung",
+        "stick", "plonk", "bung", "yoink", "stash",
     }
 )  # fmt: skip
 #: colours as screens code them (red, green, blue from 0 to 255), by the word for each:
@@ -1366,7 +1371,17 @@ SAYINGS: dict[str, str] = {
     "report established": "", "make for": "go to", "heave to there": "wait there",
     "heave to": "wait", "await further orders": "wait", "await further instructions": "wait",
     "await orders": "wait", "await instructions": "wait", "fetch us": "bring me",
-    "bring us": "bring me", "get us": "get me",
+    "bring us": "bring me", "get us": "get me", "for us": "for me",
+    # a sequence said with "afterwards", and Pidgin's, Singlish's and the South's asides
+    "and afterwards": "and then", "and afterward": "and then", ", afterwards": ", then",
+    ", afterward": ", then", "no enter": "do not enter", "come meet me here": "here",
+    "come meet me": "here", "that get": "that has", "can or not": "", "or can not": "",
+    "and don't dawdle": "", "don't dawdle": "", "no dawdling": "", "i ask you": "",
+    "i ask": "", "batten down the hatches and": "", "batten down the hatches": "",
+    "heave ho": "", "yo ho ho": "", "yo ho": "", "go on then ,": "", "go on then": "go",
+    "off to": "go to", "back here to the": "back to the", "its the objective": "",
+    "it's the objective": "", "that's the objective": "", "thats the objective": "",
+    ", ez": "", ", gg": "",
     # African American English's "ain't finna" (is not going to), Welsh English's "by here"
     "you ain't finna": "do not", "ain't finna": "do not", "finna": "going to",
     "back by here": "back here",

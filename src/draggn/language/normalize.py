@@ -59,6 +59,7 @@ from draggn.language.lexicon import (
     SHAPE_NAMES,
     SINGULAR_NOUN,
 )
+from draggn.language.structured import as_sentence
 
 #: clause punctuation that ends a sentence (kept as ".") or only joins clauses (kept as ",")
 SENTENCE_ENDS = frozenset(".!?")
@@ -167,6 +168,9 @@ _CODE_LOOP = re.compile(
 )
 #: compass letters as code and lists write them, read before the case is gone (a capital
 #: alone is a way only so): "step(S)", "move('n')", "[W, W, W]", "mv S S S E", "S x3"
+#: a plural written as a choice, "3 step(s)", "the box(es)": a plural, no compass letter (a
+#: capital one after a word is code's call, "step(S)", read by _COMPASS_CALL first)
+_PLURAL_MARK = re.compile(r"(?<=[a-z])\((e?s)\)")
 _CAPITAL_WAYS = {"n": "north", "s": "south", "e": "east", "w": "west"}
 _COMPASS_CALL = re.compile(r"\(\s*(?:([NSEW])|['\"]([nsewNSEW])['\"])\s*\)")
 _CAPITAL_RUN = re.compile(
@@ -192,10 +196,12 @@ _PAUSE = re.compile(r"\.(?:\s*\.)+|\s*[\u2012-\u2015]\s*|\s+-+\s+|--+")
 #: a game's movement keys ("press s 3 times", "go s then s then a"), read as directions
 _KEYS = {"w": "up", "a": "left", "s": "down", "d": "right"}
 _KEY = re.compile(
-    r"(?<![\w'/])([wasd])(?![\w'/])(?= ?(?:\d|once|twice|thrice|times|then|and|,|x\b)|$)"
+    r"(?<![\w'/])([wasd])(?![\w'/])(?= ?(?:\d|once|twice|thrice|times|then|and|,|x\b|x ?\d)|$)"
 )
-_KEY_CUE = re.compile(r"\b(?:press|pressing|tap|hit|keys?|wasd)\b")
-_PRESS = re.compile(r"\b(?:press|tap|hit)(?: the)?(?: key)? ([wasd])(?: key)?(?![\w'/])")
+#: one key typed as often as it is pressed: "aaa then s", "ddd ss"
+_KEY_RUN = re.compile(r"(?<![\w'/])([wasd])\1+(?![\w'/])")
+_KEY_CUE = re.compile(r"\b(?:press|pressing|tap|hit|keys?|wasd|spam|spamming|mash)\b")
+_PRESS = re.compile(r"\b(?:press|tap|hit|spam|mash)(?: the)?(?: key)? ([wasd])(?: key)?(?![\w'/])")
 _COMPASS_ONLY = re.compile(r"(?<![\w'/])[ne](?![\w'/])")
 #: a whole command of nothing but keys, quoted or not: "d", "a a a", "`w` `d`", "s, a"
 _KEYS_ONLY = re.compile(r"[\W_]*[wasd](?:[\W_]+(?:then |and )?[wasd])*[\W_]*")
@@ -249,6 +255,7 @@ def normalize_text(text: str) -> str:
     >>> normalize_text("go up 3 steps , , then LEFT two?! 🙂")
     'go up 3 steps , then left two'
     """
+    text = as_sentence(text) or text
     for _ in range(_MOST_PASSES):
         normal = _normalized_once(text)
         if normal == text:
@@ -260,7 +267,8 @@ def normalize_text(text: str) -> str:
 def _normalized_once(text: str) -> str:
     """One pass of the normaliser's rules over ``text``."""
     text = _visible(unicodedata.normalize("NFKC", text))
-    text = _respaced(_in_latin_letters(_compass_letters(text).lower()))
+    text = _PLURAL_MARK.sub(r"\1", _compass_letters(text))
+    text = _respaced(_in_latin_letters(text.lower()))
     text = _CODE_LOOP.sub(lambda m: f"{m.group('body')} {m.group('count')} times", text)
     text = _CODE_PLACE.sub(lambda m: f"{m.group('who')} in {m.group('where')}", text)
     text = _SPOKEN_MARK.sub(lambda m: f" {_SPOKEN_MARKS[m.group('mark')]} ", text)
@@ -549,13 +557,15 @@ def _game_keys(text: str) -> str:
     south either way, but "w" is west on a compass). A lone letter is a key only before a
     count, "then", "and", a mark or the end ("a basket" is no key); "3x" is "3 times". A
     command of nothing but key letters is read at the end (:func:`_keys_only`)."""
+    typed = text
+    text = _KEY_RUN.sub(lambda m: f"{m[1]} {len(m[0])} times", text)
     keys = list(_KEY.finditer(text))
     cued = bool(keys) and _KEY_CUE.search(text) is not None
     route = (
         len(keys) > 1 and any(k.group(1) in "ad" for k in keys) and not _COMPASS_ONLY.search(text)
     )
     if not (cued or route or _PRESS.search(text)):  # "hit the a key"
-        return text
+        return typed
     text = _PRESS.sub(lambda m: f"go {_KEYS[m.group(1)]}", text)
     text = _KEY.sub(lambda m: _KEYS[m.group(1)], text)
     return _TIMES_X.sub(r"\1 times", text)

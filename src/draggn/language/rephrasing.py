@@ -43,7 +43,8 @@ _DONE_AT_END = re.compile(
 _REQUEST_FRAME = re.compile(rf"(?<= )(?:{phrase_alternation(lx.REQUEST_FRAMES)})(?= |$)")
 #: "on" after a verb of going, before the way: "mosey on over to green", "go on down to red"
 _GO_ON = re.compile(
-    rf"(?<= )(?P<verb>go|get|come|head|move|walk|run|{phrase_alternation(lx.GOING_VERBS)}) on"
+    rf"(?<= )(?P<verb>go|get|come|head|move|walk|run|{phrase_alternation(lx.GOING_VERBS)})"
+    r"(?: yourself)? on"
     r"(?= (?:over|down|up|into|in|to|through|across|back)\b)"
 )
 #: a place on the map said as the map's side: "go to the bottom of the map" is the room there
@@ -528,6 +529,32 @@ _WAY_TO_ROOM = re.compile(
 
 
 _SHAPE_NAMES = phrase_alternation(lx.SHAPE_NAMES)
+#: the block first, as Singapore's English puts it: "the yellow chair can bring come here or
+#: not?" is "bring the yellow chair come here" (the question's "or not" asks for nothing)
+_TOPIC_FIRST = re.compile(
+    rf"^ (?P<block>the (?:[a-z]+ )?(?:{phrase_alternation(lx.BLOCK_WORDS)})) can (?:you )?"
+    r"(?P<verb>bring|take|push|move|put|carry|send|fetch|get)(?= )"
+)
+_OR_NOT_ASKED = re.compile(r"^(?P<asked>.* can .*) or not(?= \.|$)")
+#: a block named without "the" after the room that has it: "the room that has green bag"
+_HAS_BARE_BLOCK = re.compile(
+    r"(?<= room )(?P<has>that has|which has|that contains|which contains|containing|with)"
+    rf" (?=(?:{_COLORS}) (?:{_SHAPE_NAMES})\b)"
+)
+#: "off to the yellow room with you": the robot sent off, no block with it (but "the basket
+#: to end up in the blue room with you" is both there)
+_OFF_WITH_YOU = re.compile(r"(?<= room) with you(?= \.$|$)")
+_A_BLOCK_SAID = re.compile(rf"\b(?:{phrase_alternation(lx.BLOCK_WORDS)}|it|them)\b")
+#: "go north but one pace": older English's "but" is "only" before a count after a way
+_BUT_A_COUNT = re.compile(
+    rf"(?<= )(?P<way>{WAYS}) but (?=(?:\d+|a) (?:{phrase_alternation(STEP_NOUN_FORMS)})\b)"
+)
+#: a block or a room named with its colour after it: "the basket of crimson hue" (crimson is
+#: red by then), "the room of a green colour", "the chair of blue": the colour's, as any
+_OF_A_COLOR = re.compile(
+    rf" the (?P<thing>{_SHAPE_NAMES}|room) of (?:an? |the )?(?P<color>{_COLORS})"
+    r"(?: (?:hue|colour|color|shade|tint|tone))?(?= |$)"
+)
 _OBJECT = phrase_alternation(lx.BLOCK_WORDS)
 #: a block's word anywhere in a text ("... chair ...")
 _NAMES_A_BLOCK = re.compile(rf"\b(?:{_OBJECT})\b")
@@ -1543,6 +1570,10 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     texted = [lx.TEXTED.get(word, word) for word in without_pauses(words)]
     text = steps_said.bearings_said(steps_said.without_beats(" " + " ".join(texted)))
     text = _narrated(text)
+    text = _OF_A_COLOR.sub(lambda m: f" the {m['color']} {m['thing']}", text)
+    text = _OR_NOT_ASKED.sub(r"\g<asked>", text)
+    text = _TOPIC_FIRST.sub(lambda m: f" {m['verb']} {m['block']} ", text)
+    text = _BUT_A_COUNT.sub(r"\g<way> ", text)
     text = _ERRAND_THEN_STAY.sub(lambda m: _stay_after_errand(m, text), text)
     text = _ALONG_TO_ROOM.sub(lambda m: f"{m['verb']} to the {m['color']} room", text)
     text = _DONT_FORGET.sub("", _RIGHT_OPENER.sub("", text))
@@ -1681,6 +1712,8 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _BLOCK_SAID_AGAIN.sub(lambda m: f"{m['color']} {m['noun']}", text)
     text = steps_said.without_manner_and_end(text)
     text = _VIA_FIRST.sub("go to ", _SAYINGS.sub(lambda m: lx.SAYINGS[m.group(0)], text))
+    text = _HAS_BARE_BLOCK.sub(r"\g<has> the ", text)
+    text = text if _A_BLOCK_SAID.search(text) else _OFF_WITH_YOU.sub("", text)
     text = _BUT_FIRST.sub(
         lambda m: (
             f" go to {re.sub(r' (?:1|one)$', ' room', m['first'] or m['said_first'])} ,"

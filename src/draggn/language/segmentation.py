@@ -26,7 +26,8 @@ go to the blue room" must reach them as two texts. The rules:
    ("visit the green room and the red room", "go to the green room, the red room"); "be in
    the red room and the green room" is both at once, and stays one. A clause with a block,
    a source ("from the red room"), a constraint ("through", "avoid", "not") or more than one
-   room stays in rule 2.
+    room stays in rule 2. So does a room after "and to" ("go to the green room and to the red
+   room": the second "to" is no place where both hold).
 """
 
 from __future__ import annotations
@@ -190,8 +191,10 @@ def _listed_room(clause: list[str], first_visit: list[str]) -> bool:
     of rooms to go to ("go to the green room, the red room and then the yellow room"); or
     after "and" where the route opens with a verb of going ("visit the green room and the red
     room": both, one after the other). Not "be in the red room and the green room", which is
-    both rooms at once."""
+    both rooms at once; nor is "and to the red room" (a second destination, one after the
+    other)."""
     words = [t for t in clause if t not in CONNECTIVES and t not in PUNCTUATION and t != "the"]
+    words = words[1:] if words[:1] in (["to"], ["into"]) else words
     bare = len(words) in (1, 2) and words[0] in COLOR_WORDS and words[1:] in ([], ["room"])
     going = bool(first_visit) and first_visit[0] in _VISITING_VERBS
     return bare and (clause[0] == "," or (clause[0] == "and" and going))

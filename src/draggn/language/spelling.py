@@ -319,8 +319,10 @@ class SpellingCorrector:
             return None
         if word == "too" and following in DETERMINERS:
             return "to"
-        if word == "write" and (previous in STEP_NOUNS or previous.isdigit()):
-            return "right"  # "take won step write": no writing after a step
+        if word == "write" and (
+            previous in STEP_NOUNS or previous.isdigit() or previous in _GOING_ON_FOOT
+        ):
+            return "right"  # "take won step write", "go write": no writing after a step
         if word in self.known or word in self.protected:
             return None
         if following in STEP_NOUNS and word in _COUNTS_HEARD:  # "take won step write"
@@ -484,6 +486,8 @@ class SpellingCorrector:
 
 
 _VOWELS = frozenset("aeiou")
+#: verbs after which a way is said, never a verb of writing ("go write too steps")
+_GOING_ON_FOOT = frozenset({"go", "turn", "move", "step", "walk", "head", "veer", "bear"})
 #: determiners no way stands before ("left a little" is a way, "let the basket" a verb)
 _DEFINITE = DETERMINERS - {"a", "an"}
 #: pronouns that follow a verb, never a colour or a way: "*let* it be recorded", "*let* me"
