@@ -66,6 +66,8 @@ _PHRASES = {
 _PHRASE = re.compile(rf"\b(?:{'|'.join(map(re.escape, _PHRASES))})\b")
 #: "X no heya" (Japanese: X's room, the X room)
 _ROOM_OF = re.compile(r"\b(?P<color>[a-z]+) no heya\b")
+#: French's "pas" after a count is steps ("trois pas vers l'est"); elsewhere it is "not"
+_PACES = re.compile(r"\b(?P<count>\d+) pas\b")
 #: Tagalog's "i-" before an English verb ("i-push mo yung chair"), parted from it by the
 #: normaliser: no "I" who pushes
 _TAGALOG_VERB = re.compile(r"\bi (?=(?:push|move|take|bring|put|drag|carry)\b)")
@@ -92,7 +94,8 @@ def in_english(tokens: Sequence[str]) -> tuple[list[str], list[Correction]]:
     text = _GO_THERE.sub(lambda m: f"go to {m.group('place')}", text)
     text = _ROOM_OF.sub(lambda m: f"{m.group('color')} room", text)
     text = _TAGALOG_VERB.sub("", text)
-    read = " ".join(lx.FOREIGN_WORDS.get(word, word) for word in text.split()).split()
+    english = " ".join(lx.FOREIGN_WORDS.get(word, word) for word in text.split())
+    read = _PACES.sub(r"\g<count> steps", english).split()
     if read == list(tokens):
         return read, older
     return read, [*older, Correction(" ".join(tokens), " ".join(read))]
@@ -114,6 +117,16 @@ _BLOCKS_ABROAD = {
     for word, english in lx.FOREIGN_WORDS.items()
     if english in lx.SHAPE_NAMES and english_count(word) < RARE_IN_ENGLISH
 }
+
+
+#: ... and of the compass's four ways, where a way stands: "one step to the noord", "three
+#: times to the zuid", "2 steps nord"
+_WAYS_ABROAD = {
+    word: english
+    for word, english in lx.FOREIGN_WORDS.items()
+    if english in ("north", "south", "east", "west") and english_count(word) < RARE_IN_ENGLISH
+}
+_BEFORE_A_WAY = frozenset({"the", "to", "towards", "go", "move", "step", "steps", "times"})
 
 
 #: ... and of the colours, where they are rooms' or blocks' names
@@ -140,6 +153,10 @@ def _with_names_abroad(
             english = _COLORS_ABROAD[word]
         elif word in _BLOCKS_ABROAD and read[index - 1] in lx.DETERMINERS:
             english = _BLOCKS_ABROAD[word]
+        elif word in _WAYS_ABROAD and (
+            read[index - 1] in _BEFORE_A_WAY or read[index - 1].isdigit() or following.isdigit()
+        ):
+            english = _WAYS_ABROAD[word]
         if english is not None:
             corrections = [*corrections, Correction(word, english)]
             read[index] = english

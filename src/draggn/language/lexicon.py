@@ -181,6 +181,12 @@ FOREIGN_WORDS: dict[str, str] = {
     "mála": "bag", "suas": "up", "síos": "down", "sios": "down", "thuaidh": "north",
     "dheas": "south", "soir": "east", "siar": "west", "ó": "", "thoil": "", "raibh": "",
     "maith": "", "agat": "",
+    # Quebec French as franglais mixes it ("bouge deux fois vers le sud pis une fois à
+    # l'ouest", "go dans le yellow room pis attends-moi là"), and a Swede's "nej, vänta"
+    "bouge": "move", "bougez": "move", "fois": "times", "pis": "then", "attends": "wait",
+    "attendez": "wait", "moi": "me", "là": "there", "merci": "", "euh": "", "fais": "take",
+    "faites": "take", "non": "no", "oublie": "forget", "oubliez": "forget", "l'est": "the east",
+    "l'ouest": "the west", "nej": "no", "vänta": "wait", "nei": "no",
     # Spanish numbers and times, as Spanglish mixes them ("camina south cuatro veces")
     "cuatro": "4", "cinco": "5", "seis": "6", "veces": "times", "vez": "time", "porfa": "",
     "oye": "",
@@ -700,7 +706,10 @@ REQUEST_FRAMES: tuple[str, ...] = (
     "i'd like the robot to", "i would like the robot to", "i want the robot to",
     "i need the robot to", "i'd like to", "i would like to",
     "it would be great if you could", "it'd be great if you could",
-    "is it possible for you to", "is it possible to", "would it be possible to",
+    "is it possible for you to", "is it possible to", "would it be possible for you to",
+    "would it be possible for the robot to", "would it be possible to",
+    # "is it ok if you ..." ("ok" is taken off as a courtesy before frames are read)
+    "is it if you", "would it be if you", "is it alright if you", "would it be alright if you",
     "would you be able to", "could you please", "can you please", "would you please",
     "would you kindly", "could you kindly", "can you", "could you", "would you", "will you",
     "can u", "could u", "would u", "can the robot", "could the robot", "would the robot",
@@ -1381,7 +1390,12 @@ SAYINGS: dict[str, str] = {
     "heave ho": "", "yo ho ho": "", "yo ho": "", "go on then ,": "", "go on then": "go",
     "off to": "go to", "back here to the": "back to the", "its the objective": "",
     "it's the objective": "", "that's the objective": "", "thats the objective": "",
-    ", ez": "", ", gg": "",
+    ", ez": "", ", gg": "", "heard , chef ,": "", "and don't move": "", "you go wait": "wait",
+    "yes , chef ,": "", "yes chef": "", "oui chef": "", "behind .": "", ", heard": "",
+    "i wait there on you": "", "i wait on you there": "", "i'll wait for you there": "",
+    "i will wait for you there": "", "i wait for you there": "",
+    "stay where you are in": "stay in", "stand in the": "wait in the",
+    "stay where you are": "stay here", "stay right where you are": "stay here",
     # African American English's "ain't finna" (is not going to), Welsh English's "by here"
     "you ain't finna": "do not", "ain't finna": "do not", "finna": "going to",
     "back by here": "back here",
@@ -1401,7 +1415,7 @@ SAYINGS.update(
         for place in ("room", "there", "here")
         for span in (
             "for a bit", "for a little bit", "for a while", "for a little while",
-            "for a minute", "for a few minutes", "for a spell", "for a wee while",
+            "for a minute", "for a few minutes", "for a spell", "for a wee while", "for me",
         )
     }
 )  # fmt: skip

@@ -545,6 +545,11 @@ _HAS_BARE_BLOCK = re.compile(
 #: to end up in the blue room with you" is both there)
 _OFF_WITH_YOU = re.compile(r"(?<= room) with you(?= \.$|$)")
 _A_BLOCK_SAID = re.compile(rf"\b(?:{phrase_alternation(lx.BLOCK_WORDS)}|it|them)\b")
+#: a learner's way back: ", after come back blue room" is ", then come back to the blue room"
+_AFTER_COMING_BACK = re.compile(r"(?<= ), after (?=(?:come|go|walk|get) back\b)")
+_BACK_ROOM = re.compile(
+    rf"(?<= )(?P<back>(?:come|go|walk|get) back )(?=(?:the )?(?:{_COLORS}) room\b)"
+)
 #: "go north but one pace": older English's "but" is "only" before a count after a way
 _BUT_A_COUNT = re.compile(
     rf"(?<= )(?P<way>{WAYS}) but (?=(?:\d+|a) (?:{phrase_alternation(STEP_NOUN_FORMS)})\b)"
@@ -573,6 +578,14 @@ _A_WHILE = re.compile(
     r"(?<= )(?:(?:first|just) )?(?:(?P<wait>wait|pause|hold on|hang on|stand by|sit tight)"
     r"(?: for)?|in|after) (?:\d+|a few|a couple of|a|an|some|several)(?: more)? (?:seconds?"
     r"|secs?|minutes?|mins?|moments?|hours?|hrs?|bit|while)(?P<next> ,| \.| then| and)?(?= |$)"
+)
+#: a deadline, which the robot has no clock for either: "... in under a minute", "by 5pm
+#: sharp", "within 2 minutes", "by lunchtime" (at a clause's end; "up by 5" is a count)
+_DEADLINE = re.compile(
+    r"(?<= )(?:(?:in (?:under|less than|no more than)|within|in|by|before) (?:\d+|a|an|one)"
+    r"(?: and a half)? (?:seconds?|secs?|minutes?|mins?|hours?|hrs?|pm|am|o'clock)"
+    r"|by (?:noon|midday|midnight|lunch|lunchtime|tonight|tomorrow|the end of the day|eod))"
+    r"(?: sharp| tops| max| flat)?(?= ,| \.|$)"
 )
 #: a block no words describe, which is the one block of a world of one ("take a block to red",
 #: "move one of the blocks to green", "bring something to yellow"), or one to ask about in a
@@ -765,6 +778,9 @@ _ON_THE_WAY = re.compile(
     # (with its verb: ", via the green room" alone is the models' way through, one goal)
     rf"|^ (?P<goal4>(?:go|head|walk|get|proceed) to {_SOME_ROOM}) , (?:and )?(?:go|going"
     rf"|route|routing) (?:via|through) (?P<first4>{_SOME_ROOM})$"
+    # ... or the room on the way said first: "pop into red on your way to yellow"
+    rf"|^ (?P<first5>[a-z]+(?: in| by| over)? (?:to|into|in|by|at) {_SOME_ROOM})"
+    rf" on (?:the|your) way (?:to|into|over to) (?P<goal5>{_SOME_ROOM})$"
 )
 #: two rooms to visit, and which first: "visit green and yellow , green first"
 _WHICH_FIRST = re.compile(
@@ -1017,12 +1033,13 @@ _BEFORE_SAID_FIRST = re.compile(
 #: a visit asked for first, after the goal: "go to the yellow room , but go to the magenta
 #: room first", "... but first visit magenta"
 _VISITING = (
-    r"(?:(?:go|head|walk|get) (?:(?:to|into|in) )?|visit |pass through |go through "
+    r"(?:(?:go|head|walk|get) (?:(?:to|into|in|by) )?|visit |pass through |go through "
     r"|stop (?:in|at|by) |drop by |swing by |pop into |call (?:in|into|at) )?"
 )
 _BUT_FIRST = re.compile(
     rf"^ (?P<goal>(?:go|head|walk|move|get|run)(?: over)? (?:to|into) {_SOME_ROOM}) (?:, )?but"
-    rf" +(?:first {_VISITING}(?P<said_first>{_SOME_ROOM})|(?:(?:you )?(?:must|have to|need to) )?"
+    rf" +(?:first (?:you )?{_VISITING}(?P<said_first>{_SOME_ROOM})"
+    r"|(?:(?:you )?(?:must|have to|need to) )?"
     rf"{_VISITING}(?P<first>(?:the )?(?:{_COLORS})(?: room| 1| one)?) (?:first|before|beforehand))"
     r"(?= ,| \.|$)"
 )
@@ -1060,7 +1077,8 @@ _ROOM_THEN_COLOR = re.compile(
 #: the verb last: "the yellow room you visit", "green room go", "to green room go"
 _VERB_LAST = re.compile(
     rf"(?<= )(?:for |to |in |into )?(?P<room>(?:the )?(?:{_COLORS}) room) (?:you |u )?"
-    r"(?:must |should |have to |need to )?(?:to )?(?P<verb>go|visit|enter|reach)(?= ,| \.|$)"
+    r"(?:must |should |have to |need to )?(?:to )?(?P<verb>go|visit|enter|reach|leave|exit)"
+    r"(?= ,| \.|$)"
 )
 #: "robot , room red , you go there": the room, then the request to go there
 _ROOM_THEN_THERE = re.compile(
@@ -1072,11 +1090,16 @@ _PUT_LAST = re.compile(
     rf"^ (?P<what>(?:the )?(?:[a-z]+ )?(?:{_OBJECT})(?: ,)? (?:in |to |into )?(?:the )?"
     rf"(?:{_COLORS}) room)(?: ,)? (?P<verb>put|take|bring|move|carry)(?: it)?$"
 )
+#: "basket here bring", "the red basket to me bring": the block brought, the verb last
+_HERE_LAST = re.compile(
+    rf"^ (?:[a-z]+ )?(?:, )?(?P<what>(?:the )?(?:[a-z]+ )?(?:{_OBJECT})) (?:here|to me|over here)"
+    r" (?:bring|take|carry|fetch|give)(?: please)?$"
+)
 #: "green room not enter", "the yellow room you must avoid": keep out of it, the room said
 #: first (as German or Russian word order has it)
 _ROOM_NOT_ENTERED = re.compile(
     rf"(?<= )(?:the )?(?P<color>{_COLORS}) room (?:(?:not|no|never|don't) (?:enter|go in|go into"
-    r"|visit)|(?:you (?:must|should|have to|need to) )?(?:avoid|not enter|never enter"
+    r"|visit|go)|(?:you (?:must|should|have to|need to) )?(?:avoid|not enter|never enter"
     r"|stay out of))"
     r"(?= ,| \.|$)"
 )
@@ -1220,7 +1243,12 @@ def _in_english_order(text: str) -> str:
     text = _NO_ENTER.sub(lambda m: f"never enter the {m.group('color')} room", text)
     text = _ROOM_NOT_ENTERED.sub(lambda m: f"never enter the {m.group('color')} room", text)
     # ("first the yellow room you visit": the models know "go to" best)
-    text = _VERB_LAST.sub(lambda m: f"go to {m.group('room')}", text)
+    text = _VERB_LAST.sub(
+        lambda m: f"{'leave' if m['verb'] in ('leave', 'exit') else 'go to'} {m['room']}", text
+    )
+    text = _HERE_LAST.sub(
+        lambda m: f" bring {'' if m['what'].startswith('the ') else 'the '}{m['what']} here", text
+    )
     text = _ROOM_THEN_THERE.sub(lambda m: f" go to {m.group('room')}", text)
     text = _BLOCK_THEN_VERB.sub(
         lambda m: f"{m.group('verb') or 'take'} {m.group('block')} {m.group('where')}", text
@@ -1251,6 +1279,9 @@ def _on_the_way(match: re.Match[str]) -> str:
         return f" {match.group('first')} , then go to {goal}"
     if match.group("goal4") is not None:
         return f" go to {match.group('first4')} , then {match.group('goal4')}"
+    if match.group("goal5") is not None:
+        first = re.sub(r"^.*? (?=(?:the )?[a-z]+(?: room)?$)", "", match.group("first5"))
+        return f" go to {first} , then go to {match.group('goal5')}"
     said = match.group("first2") or match.group("first3")
     first = re.sub(r"^(?:pass through|go through|stop by|swing by|visit|stop at|pop into)\b",
                    "go to", said)  # fmt: skip
@@ -1574,6 +1605,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _OR_NOT_ASKED.sub(r"\g<asked>", text)
     text = _TOPIC_FIRST.sub(lambda m: f" {m['verb']} {m['block']} ", text)
     text = _BUT_A_COUNT.sub(r"\g<way> ", text)
+    text = _BACK_ROOM.sub(r"\g<back>to ", _AFTER_COMING_BACK.sub(", then ", text))
     text = _ERRAND_THEN_STAY.sub(lambda m: _stay_after_errand(m, text), text)
     text = _ALONG_TO_ROOM.sub(lambda m: f"{m['verb']} to the {m['color']} room", text)
     text = _DONT_FORGET.sub("", _RIGHT_OPENER.sub("", text))
@@ -1723,7 +1755,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     )
     text = _VISIT_ON_THE_WAY.sub(lambda m: f" go to {m['first']} , then go to {m['then']}", text)
     text = registers.headline_said(text)
-    text = _A_WHILE.sub(_no_while, registers.without_time_frame(text))
+    text = _A_WHILE.sub(_no_while, registers.without_time_frame(_DEADLINE.sub("", text)))
     text = _SUBJECT_AGAIN.sub(lambda m: f"{m.group('block')} ", text)
     text = _WHICH_IS.sub("", text)
     text = _APPOSITION.sub("", text)

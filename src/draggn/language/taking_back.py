@@ -11,6 +11,7 @@ command only, after :func:`~draggn.language.rephrasing.without_wrappers`.
 
 from __future__ import annotations
 
+import itertools
 import re
 from collections.abc import Sequence
 
@@ -65,13 +66,59 @@ def taking_back(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
         typed = typed[len(text[: opening.end()].split()) :]
         text = text[opening.end() :]
     corrections: list[Correction] = []
+    forgotten = _instruction_forgotten(text)
+    if forgotten is not None:
+        text = forgotten.read_as
+        corrections.append(forgotten)
     for _ in range(_MOST_TAKEN_BACK):  # "put the bag , i mean the green bag , in the blue
         taken = _first_taken_back(text)  # room , no , the green room": each in turn
         if taken is None:
             break
         text, correction = taken
         corrections.append(correction)
+    if corrections:  # "..., non, la green, oublie le yellow": yellow was taken back already
+        text = _FORGOTTEN_ROOM.sub(lambda m: _forgotten(m, text), text)
     return (text.split(" ") if corrections else typed), corrections
+
+
+#: an instruction taken back by its place in a list: "firstly , bring the basket to green .
+#: secondly , forget the first one"
+_FORGET_NUMBERED = re.compile(
+    r"(?:^|(?<= , )|(?<= \. ))(?:then |and )?(?:forget|ignore|cancel|scratch|disregard|drop)"
+    r" (?:about )?the (?P<which>first|1st|previous|last) (?:1|one|instruction|thing|part|bit"
+    r"|step|command|order|request)(?= ,| \.| and| then|$)"
+)
+_CLAUSE_BREAK = re.compile(r" (?:,|\.) (?:then |and )?")
+
+
+def _instruction_forgotten(text: str) -> Correction | None:
+    """``text`` without the instruction a later one forgets by its place ("forget the first
+    one" the first, "the previous one" the one just before), and without the forgetting; or
+    ``None`` where none is forgotten, or nothing would be left."""
+    match = _FORGET_NUMBERED.search(text)
+    if match is None:
+        return None
+    clauses = [c for c in _CLAUSE_BREAK.split(text[: match.start()].rstrip(" ,.")) if c]
+    if not clauses:
+        return None
+    kept = clauses[1:] if match["which"] in ("first", "1st") else clauses[:-1]
+    rest = re.sub(r"^(?: ?(?:,|\.|and|then))+ ?", "", text[match.end() :])
+    read = " , then ".join([*kept, rest] if rest else kept)
+    return Correction(text, read) if read else None
+
+
+#: a room put out of mind after the one meant: "go into the green room , forget the yellow"
+_FORGOTTEN_ROOM = re.compile(
+    rf" (?:,|\.) (?:and )?(?:forget|forget about|never mind) (?:the )?(?P<color>{_COLORS})"
+    r"(?: room| 1| one)?(?= ,| \.|$)"
+)
+
+
+def _forgotten(match: re.Match[str], text: str) -> str:
+    """A room forgotten (:data:`_FORGOTTEN_ROOM`) once a taking back has left the rest of
+    ``text`` without it asks for nothing more; one the rest still names stays."""
+    rest = text[: match.start()] + text[match.end() :]
+    return match[0] if re.search(rf"\b{match['color']}\b", rest) else ""
 
 
 #: dashes typed as words, which set a mark off as commas do
@@ -160,6 +207,13 @@ def _counted_again(
     yet ("go 8 , no , 7 steps")."""
     counted = before[count + 1 :]
     after = text[match.end() :].split()
+    clause = list(itertools.takewhile(lambda word: word not in CLAUSE_OPENERS, after))
+    if clause and len(clause) < len(counted) and counted[: len(clause)] == clause:
+        # "3 steps east , i mean 2 steps": what it counts said in part, the rest still holds
+        kept = " ".join([*before[:count], match.group("meant"), *counted, *after[len(clause) :]])
+        typed = " ".join(before[count:]) + text[match.start() : match.end()]
+        said = " ".join([match.group("meant"), *counted])
+        return kept, Correction(f"{typed} {' '.join(clause)}", said)
     if after[: len(counted)] != counted or not after or after[0] not in _COUNTED:
         return None  # ("go north 2 , wait , 5 seconds" counts no steps)
     said = " ".join([match.group("meant"), *after[: max(len(counted), 1)]])
@@ -322,6 +376,11 @@ def taken_back_entirely(words: Sequence[str]) -> str | None:
     while kept and kept[-1] in _NOTHING_AFTER:
         kept.pop()
     text = " ".join(kept)
+    forgotten = _FORGET_NUMBERED.search(text)
+    if forgotten is not None and forgotten.end() == len(text):  # the one instruction forgotten
+        before = [c for c in _CLAUSE_BREAK.split(text[: forgotten.start()].rstrip(" ,.")) if c]
+        if len(before) == 1:
+            return forgotten[0].removeprefix("then ").removeprefix("and ")
     for mark in lx.TAKEN_BACK_AT_THE_END:
         if text.endswith(f" , {mark}") or text.endswith(f" . {mark}"):
             return mark

@@ -14,6 +14,8 @@ from __future__ import annotations
 import re
 from collections.abc import Sequence
 
+from rapidfuzz.distance import OSA
+
 from draggn.constants import Color
 from draggn.grounding.cells import cell_problem
 from draggn.grounding.conditions import check_condition
@@ -22,7 +24,7 @@ from draggn.grounding.facing import turn_problem
 from draggn.grounding.mentions import only_kept_out, reached_and_kept_out
 from draggn.grounding.positions import room_named
 from draggn.language import lexicon as lx
-from draggn.language.anchors import STEP_NOUN_FORMS, STEP_WORDS
+from draggn.language.anchors import STEP_NOUN_FORMS, STEP_WORDS, WAYS
 from draggn.language.english import english_count
 from draggn.language.normalize import normalize_text, phrase_alternation
 from draggn.language.requests import asks
@@ -57,6 +59,8 @@ def command_problem(
         or turn_problem(reading.read_words)
         or _diagonal_problem(text)
         or _lost_way_problem(reading)
+        or _either_way_problem(reading)
+        or _between_ways_problem(reading)
         or _no_room_for_the_block_problem(reading)
         or _moved_and_not_problem(text)
         or _unknown_place_problem(reading, state)
@@ -577,6 +581,35 @@ _WORD_THEN_TIMES = re.compile(
     r"(?:(?<=, )|(?<=then )|(?<=and ))(?P<said>(?P<word>[a-z]+) "
     r"(?:once|twice|thrice|\d+ times?))(?= ,| \.| and| then|$)"
 )
+
+
+#: two ways offered as a choice: "go left or right", "up or down, you pick"
+_EITHER_WAY = re.compile(rf"\b(?P<said>(?P<a>{WAYS}) or (?:go |maybe |perhaps )?(?P<b>{WAYS}))\b")
+
+
+def _either_way_problem(reading: Reading) -> str | None:
+    """Two ways offered as a choice ("go left or right", "north or south, surprise me"):
+    which one is the user's to say, not the robot's to guess."""
+    for match in _EITHER_WAY.finditer(" ".join(reading.read_words)):
+        if lx.HEADING[match.group("a")] != lx.HEADING[match.group("b")]:
+            return (
+                f"not sure which way: '{match.group('said')}' offers two; say one"
+                " (e.g. 'go left 2 steps')"
+            )
+    return None
+
+
+def _between_ways_problem(reading: Reading) -> str | None:
+    """A word one slip from two ways that differ ("est": east or west; "wast"), which the
+    spelling corrector leaves as typed: read without it, a movement would lose its way or
+    take the one before; the robot asks which way."""
+    for word in reading.read_words:
+        if word in lx.HEADING or not word.isalpha():
+            continue
+        near = sorted({way for way in lx.HEADING if OSA.distance(word, way) == 1})
+        if len({lx.HEADING[way] for way in near}) > 1:
+            return f"not sure which way: '{word}' could be {' or '.join(near)}; say which"
+    return None
 
 
 def _lost_way_problem(reading: Reading) -> str | None:
