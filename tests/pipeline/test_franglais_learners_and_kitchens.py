@@ -47,6 +47,10 @@ from draggn.language.lexicon import HEADING
          "goal:agentInRoom agent0 room1"),
         ("four", "robot, chair here bring", "goal:blockInRoom block0 room3"),
         ("five", "wait in the magenta room for me", "goal:agentInRoom agent0 room4"),
+        ("five", "my wife says take the bag to the red room", "goal:blockInRoom block2 room0"),
+        ("four", "the boss said go to the red room. no wait, she said yellow",
+         "goal:agentInRoom agent0 room1"),
+        ("classic", "two steps to the left on the screen", "actions:west,west"),
     ],
 )  # fmt: skip
 def test_carried_out(carries_out: Callable[[str, str, str], None], world, text, meant) -> None:

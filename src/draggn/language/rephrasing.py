@@ -54,9 +54,7 @@ _OF_THE_MAP = re.compile(
     r"(?:map|grid|world|board|screen)\b"
 )
 #: the map named as where ways are: "north on the map", "as in down the map"
-_ON_THE_MAP = re.compile(r" (?:on|of|in|down|up) the (?:map|grid)(?= |$)")
-
-
+_ON_THE_MAP = re.compile(r" (?:on|of|in|down|up) the (?:map|grid|screen|display)(?= |$)")
 #: "stay there with it": the block is there already, "with it" says nothing more
 _THERE_WITH = re.compile(r"(?<= there) with (?:it|them)(?= |$)")
 #: ... nor after staying: "push the chair into yellow and stay with it" is "... wait there"
@@ -553,6 +551,13 @@ _BACK_ROOM = re.compile(
 #: "go north but one pace": older English's "but" is "only" before a count after a way
 _BUT_A_COUNT = re.compile(
     rf"(?<= )(?P<way>{WAYS}) but (?=(?:\d+|a) (?:{phrase_alternation(STEP_NOUN_FORMS)})\b)"
+)
+#: someone else's words passed on before the request: "my son says go to the yellow room .
+#: no wait he says green" (the request is theirs; "no wait" still takes back)
+_PASSED_ON = re.compile(
+    r"(?:(?<=^)|(?<= \.)|(?<= ,)|(?<= wait)) (?:(?:my|our|the) [a-z]+|he|she|they)"
+    r" (?:says|said|wants|asks)(?: (?:to|that))?(?= (?:go|take|bring|put|move|push|get|walk"
+    rf"|head|visit|avoid|{_COLORS}|the)\b)"
 )
 #: a block or a room named with its colour after it: "the basket of crimson hue" (crimson is
 #: red by then), "the room of a green colour", "the chair of blue": the colour's, as any
@@ -1617,7 +1622,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = message_body(text)
     text = registers.shown_by_going(from_the_side_faced(registers.room_nouns_said(text)))
     text = _OF_THE_MAP.sub(lambda m: f"the room at the {m.group('side')}", text)
-    text = _ON_THE_MAP.sub("", text)
+    text = _ON_THE_MAP.sub("", _PASSED_ON.sub("", text))
     text = rooms_counted(_GO_ON.sub(lambda m: m.group("verb"), text))
     text = _GO_AT.sub("go to ", text)
     text = _NAMED_AFTER.sub(
