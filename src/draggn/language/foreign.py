@@ -48,6 +48,12 @@ _NOT_THERE = re.compile(
 #: Swahili's times ("mara mbili": twice) and keeping away ("kaa mbali na")
 _PHRASES = {
     "ruk jao": "and stay there", "ruk jaana": "and stay there", "ruko": "and stay there",
+    # coming back, bringing, and counts of times ("do baar": twice; "do" alone is English)
+    "wapas aa jao": "come back", "wapas aao": "come back", "wapas aa": "come back",
+    # ("le" is French's "the" by then)
+    "the aao": "bring", "the ao": "bring", "chale jana": "go", "chale jao": "go",
+    "ek baar": "1 time", "do baar": "2 times", "teen baar": "3 times", "char baar": "4 times",
+    "volta aqui": "come back here", "e espera lá": "and wait there",
     # (the normaliser has read "le" as French's "the" by then)
     "the jao": "take", "the jaao": "take", "the chalo": "take", "rakh do": "put",
     "rakh dena": "put", "rakh dijiye": "put", "daal do": "put", "daal dena": "put",
@@ -66,13 +72,20 @@ _PHRASES = {
 _PHRASE = re.compile(rf"\b(?:{'|'.join(map(re.escape, _PHRASES))})\b")
 #: "X no heya" (Japanese: X's room, the X room)
 _ROOM_OF = re.compile(r"\b(?P<color>[a-z]+) no heya\b")
+#: Portuguese's "no" and "na" (in the) before a room, in a command with a word only
+#: Portuguese has: "vai no yellow room mas não entra no red" (elsewhere "no" is "not")
+_PORTUGUESE = re.compile(r"\b(?:não|nao|vai|fica|coloca|leva|volta|depois|tá|pfv|beleza|pro|pra)\b")
+_PORTUGUESE_NO = re.compile(
+    rf"\b(?:no|na) (?=(?:{phrase_alternation(lx.COLOR_NAMES)})(?: room| quarto| sala)?\b)"
+)
 #: French's "pas" after a count is steps ("trois pas vers l'est"); elsewhere it is "not"
 _PACES = re.compile(r"\b(?P<count>\d+) pas\b")
 #: Tagalog's "i-" before an English verb ("i-push mo yung chair"), parted from it by the
 #: normaliser: no "I" who pushes
 _TAGALOG_VERB = re.compile(r"\bi (?=(?:push|move|take|bring|put|drag|carry)\b)")
 _GO_THERE = re.compile(
-    r"\b(?P<place>[a-z]+(?: room| kamre| kamra)?) (?:mein|me) (?:jao|jaao|jaiye|chalo|jaake)\b"
+    r"\b(?P<place>[a-z]+(?: room| kamre| kamra)?) (?:mein|me) (?:jao|jaao|jaiye|chalo|jaake"
+    r"|chale jana|chale jao)\b"
 )
 
 
@@ -94,6 +107,8 @@ def in_english(tokens: Sequence[str]) -> tuple[list[str], list[Correction]]:
     text = _GO_THERE.sub(lambda m: f"go to {m.group('place')}", text)
     text = _ROOM_OF.sub(lambda m: f"{m.group('color')} room", text)
     text = _TAGALOG_VERB.sub("", text)
+    if _PORTUGUESE.search(text):
+        text = _PORTUGUESE_NO.sub("in the ", text)
     english = " ".join(lx.FOREIGN_WORDS.get(word, word) for word in text.split())
     read = _PACES.sub(r"\g<count> steps", english).split()
     if read == list(tokens):

@@ -187,6 +187,12 @@ FOREIGN_WORDS: dict[str, str] = {
     "attendez": "wait", "moi": "me", "là": "there", "merci": "", "euh": "", "fais": "take",
     "faites": "take", "non": "no", "oublie": "forget", "oubliez": "forget", "l'est": "the east",
     "l'ouest": "the west", "nej": "no", "vänta": "wait", "nei": "no",
+    # Brazilian Portuguese ("leva a chair pro green room e volta aqui", "vai no yellow room mas
+    # não entra no red": its "no" is "in the" there, see foreign._PORTUGUESE_NO) and more
+    # Hinglish ("do baar south jao", "blue backpack ko yahan le aao")
+    "não": "not", "nao": "not", "entra": "enter", "fica": "stay", "lá": "there", "aqui": "here",
+    "volta": "come back", "beleza": "", "tá": "", "pfv": "", "mas": "but", "aur": "and",
+    "yahan": "here", "wahan": "there", "wapas": "back", "baar": "times", "arre": "", "bas": "",
     # Spanish numbers and times, as Spanglish mixes them ("camina south cuatro veces")
     "cuatro": "4", "cinco": "5", "seis": "6", "veces": "times", "vez": "time", "porfa": "",
     "oye": "",
@@ -431,7 +437,8 @@ FILLER_WORDS: frozenset[str] = frozenset(
         "i'd", "id", "i'm", "im", "lol",
         "bother", "yeah", "wish", "ideally", "hopefully", "fine", "happy", "seriously",
         "might", "probably", "guess", "suppose", "reckon", "believe", "wrong",
-        "anyway", "anyways", "anyhow",
+        "anyway", "anyways", "anyhow", "tiny", "teeny", "teensy", "sweetie", "sweetheart",
+        "sweetpea", "kiddo",
     }
     | HESITATIONS
     | INTERJECTIONS
@@ -582,7 +589,7 @@ TAKEN_BACK_AT_THE_END: tuple[str, ...] = (
 SELF_CORRECTIONS: tuple[str, ...] = (
     "sorry i meant", "sorry i mean", "i meant", "i mean", "no sorry", "sorry", "wait actually",
     "actually wait",
-    "actually", "or rather", "no", "oops", "whoops", "my bad", "make that",
+    "actually", "or rather", "no", "oops", "whoops", "my bad", "make that", "no make it",
     "no wait", "i meant to say", "wait no", "oh wait", "no no", "on second thought",
     "on second thoughts", "change of plan", "change of plans", "other way round",
     "the other way round", "other way around", "the other way around", "just kidding",
@@ -1390,6 +1397,7 @@ SAYINGS: dict[str, str] = {
     "heave ho": "", "yo ho ho": "", "yo ho": "", "go on then ,": "", "go on then": "go",
     "off to": "go to", "back here to the": "back to the", "its the objective": "",
     "it's the objective": "", "that's the objective": "", "thats the objective": "",
+    "tiny ones": "", "little ones": "", "good robot": "", "good boy": "", "good girl": "",
     ", ez": "", ", gg": "", "heard , chef ,": "", "and don't move": "", "you go wait": "wait",
     "yes , chef ,": "", "yes chef": "", "oui chef": "", "behind .": "", ", heard": "",
     "i wait there on you": "", "i wait on you there": "", "i'll wait for you there": "",

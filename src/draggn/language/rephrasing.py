@@ -543,6 +543,11 @@ _HAS_BARE_BLOCK = re.compile(
 #: to end up in the blue room with you" is both there)
 _OFF_WITH_YOU = re.compile(r"(?<= room) with you(?= \.$|$)")
 _A_BLOCK_SAID = re.compile(rf"\b(?:{phrase_alternation(lx.BLOCK_WORDS)}|it|them)\b")
+#: a second block named without "the" after a first with it: "the blue backpack and yellow
+#: chair both put into red room"
+_SECOND_BARE_BLOCK = re.compile(
+    rf"(?P<first>\bthe (?:[a-z]+ )?(?:{_SHAPE_NAMES})) and (?=(?:{_COLORS}) (?:{_SHAPE_NAMES})\b)"
+)
 #: a learner's way back: ", after come back blue room" is ", then come back to the blue room"
 _AFTER_COMING_BACK = re.compile(r"(?<= ), after (?=(?:come|go|walk|get) back\b)")
 _BACK_ROOM = re.compile(
@@ -1500,14 +1505,19 @@ _THE_OTHER = re.compile(r"\bthe (?:other|remaining)\b")
 def _without_emphasis(words: list[str]) -> list[str]:
     """``words`` without sentences that only say again a counted movement's count or way:
     "go west 4 times . 4 . west" is "go west 4 times" (the robot would go west once more);
-    "left . left ." says no count, and each is a step."""
+    "left . left ." says no count, and each is a step; "go west 2 times . west , west" cheers
+    the count on, as often as it said."""
     kept: list[str] = []
     said: set[str] = set()
+    most = 0
     for sentence in " ".join(words).split(" . "):
         parts = sentence.split()
-        if said and parts and all(w in said for w in parts):
+        ways = [w for w in parts if w in lx.HEADING]
+        echoed = all(w in said or w in CLAUSE_MARKS for w in parts) and len(ways) <= most
+        if said and parts and echoed:
             continue
         counted = [w for w in parts if w.isdigit()]
+        most = max(map(int, counted), default=0)
         said = {*counted, *(w for w in parts if w in lx.HEADING)} if counted else set()
         kept += [".", *parts] if kept else parts
     return kept
@@ -1750,6 +1760,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = steps_said.without_manner_and_end(text)
     text = _VIA_FIRST.sub("go to ", _SAYINGS.sub(lambda m: lx.SAYINGS[m.group(0)], text))
     text = _HAS_BARE_BLOCK.sub(r"\g<has> the ", text)
+    text = _SECOND_BARE_BLOCK.sub(r"\g<first> and the ", text)
     text = text if _A_BLOCK_SAID.search(text) else _OFF_WITH_YOU.sub("", text)
     text = _BUT_FIRST.sub(
         lambda m: (

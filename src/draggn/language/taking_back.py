@@ -175,13 +175,17 @@ def _room_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] 
     return kept, Correction(typed, meant)
 
 
+#: a count said again as how many times ("north 3 times , no sorry , twice")
+_TIMES_AS_COUNT = {"once": "1", "twice": "2", "thrice": "3"}
+
+
 def _count_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:
     """ "left 2 ... sorry , 3" is "left 3": a number alone after the mark replaces the last
     count of the clause just before it (nothing else said there can be what it corrects).
     A number said again with what it counts replaces the count and what followed it: "5
     steps , no , 4 steps south" is "4 steps south", "go 8 , no , 7 steps south" "go 7
     steps south"."""
-    meant = match.group("meant")
+    meant = _TIMES_AS_COUNT.get(match.group("meant"), match.group("meant"))
     if not meant.isdigit():
         return None
     before = text[: match.start()].split(" ")
@@ -217,8 +221,11 @@ def _counted_again(
     if after[: len(counted)] != counted or not after or after[0] not in _COUNTED:
         return None  # ("go north 2 , wait , 5 seconds" counts no steps)
     said = " ".join([match.group("meant"), *after[: max(len(counted), 1)]])
-    kept = " ".join([*before[:count], match.group("meant"), *after])
-    typed = " ".join(before[count:]) + text[match.start() : match.end()]
+    start = count
+    if not counted and count > 0 and before[count - 1] in lx.HEADING and after[0] in lx.HEADING:
+        start = count - 1  # "south 2 , no make it 1 south" (or "1 east"): the way said with it
+    kept = " ".join([*before[:start], match.group("meant"), *after])
+    typed = " ".join(before[start:]) + text[match.start() : match.end()]
     return kept, Correction(f"{typed} {' '.join(after[: max(len(counted), 1)])}", said)
 
 

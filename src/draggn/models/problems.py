@@ -61,6 +61,7 @@ def command_problem(
         or _lost_way_problem(reading)
         or _either_way_problem(reading)
         or _between_ways_problem(reading)
+        or _somewhere_problem(text, reading)
         or _no_room_for_the_block_problem(reading)
         or _moved_and_not_problem(text)
         or _unknown_place_problem(reading, state)
@@ -597,6 +598,30 @@ def _either_way_problem(reading: Reading) -> str | None:
                 " (e.g. 'go left 2 steps')"
             )
     return None
+
+
+#: a place left to the robot: "put the chair somewhere nice", "go somewhere warm" (not
+#: "somewhere else", which the reader takes as any other room)
+_SOMEWHERE = re.compile(r"\b(?P<said>(?:some|any) ?where(?! else\b)(?: [a-z]+)?)")
+_NOT_ANYWHERE = re.compile(r"\b(?:don't|dont|do not|never|not|nowhere)\b[^,.]*\banywhere\b")
+_A_ROOM_NAMED = re.compile(
+    rf"\b(?:to|into|in|inside) (?:the )?(?:{_COLOR})\b|\b(?:{_COLOR}) (?:room|1|one)\b"
+)
+
+
+def _somewhere_problem(text: str, reading: Reading) -> str | None:
+    """A place left to the robot and no room named: which room is the user's to say (read
+    from the words typed: the reader drops "somewhere" as a word it does not know)."""
+    typed = normalize_text(text)
+    match = _SOMEWHERE.search(typed)
+    if match is None or _A_ROOM_NAMED.search(" ".join(reading.read_words)):
+        return None
+    if _NOT_ANYWHERE.search(typed):  # "don't take the chair anywhere": nothing to do
+        return None
+    return (
+        f"not sure where: '{match.group('said')}' names no room; say which"
+        " (e.g. 'put the chair in the green room')"
+    )
 
 
 def _between_ways_problem(reading: Reading) -> str | None:
