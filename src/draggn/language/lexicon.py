@@ -1101,6 +1101,8 @@ IDLE_BEFORE_WAY: dict[str, frozenset[str]] = {
 #: words that name a room ("space" is left out: "three spaces" are steps)
 ROOM_NAMES: frozenset[str] = (_single_words([ROOM_NOUNS]) - {"space"}) | {"rooms"}
 DOOR_NAMES: frozenset[str] = frozenset({"door", "doors", "doorway", "entrance", "exit"})
+#: the compass's letters, as lists, code and shorthand write the four ways ("N", "S x3")
+COMPASS_LETTERS: dict[str, str] = {"n": "north", "s": "south", "e": "east", "w": "west"}
 #: compass heading of every one-word direction ("up", "northward" -> north)
 HEADING: dict[str, Action] = {
     word: MOVEMENT_ACTION[unit]

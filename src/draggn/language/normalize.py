@@ -50,6 +50,7 @@ from draggn.language.lexicon import (
     ABBREVIATIONS,
     COLOR_CODES,
     COLOR_NAMES,
+    COMPASS_LETTERS,
     ELIDED_WORDS,
     HEADING,
     NEGATION_STEMS,
@@ -143,7 +144,7 @@ _ARROW = re.compile(r"\s*(?:-+>|=+>|[\u2192\u27f6\u27a1\u21d2\u279c\u2794]\ufe0f
 #: ... except before a direction, which says the way itself: "go ➡️ north" is "go north"
 _DIRECTION = re.compile(rf"(?:{phrase_alternation(HEADING)})\b")
 #: compass letters as terse people type a route: "n x3", "w x2 , s x1", "n n e", "n,n,w"
-_COMPASS = {"n": "north", "s": "south", "e": "east", "w": "west"}
+_COMPASS = COMPASS_LETTERS
 _COMPASS_ITEM = (
     r"(?<![a-z\d])(?:\d+ ?(?:north|south|east|west|[nsew])(?![a-z\d])"
     r"|(?:north|south|east|west|[nsew])(?: ?x ?\d+(?!\w)| ?\d+(?!\w)|(?![a-z\d])))"
@@ -171,7 +172,6 @@ _CODE_LOOP = re.compile(
 #: a plural written as a choice, "3 step(s)", "the box(es)": a plural, no compass letter (a
 #: capital one after a word is code's call, "step(S)", read by _COMPASS_CALL first)
 _PLURAL_MARK = re.compile(r"(?<=[a-z])\((e?s)\)")
-_CAPITAL_WAYS = {"n": "north", "s": "south", "e": "east", "w": "west"}
 _COMPASS_CALL = re.compile(r"\(\s*(?:([NSEW])|['\"]([nsewNSEW])['\"])\s*\)")
 _CAPITAL_RUN = re.compile(
     # (not letters of a word spelled out: "the G R E E N room")
@@ -345,7 +345,7 @@ def _compass_letters(text: str) -> str:
     command of them is :func:`_compass_route`'s ("N x3" is "north 3")."""
     if _compass_route(text.lower()) != text.lower():
         return text
-    way = _CAPITAL_WAYS
+    way = _COMPASS
     text = _COMPASS_CALL.sub(lambda m: f" {way[(m[1] or m[2]).lower()]} ", text)
     text = _CAPITAL_RUN.sub(lambda m: re.sub(r"[NSEW]", lambda c: way[c[0].lower()], m[0]), text)
     text = _VERB_CAPITAL.sub(lambda m: f"{m[1]} {way[m[2].lower()]}", text)

@@ -542,7 +542,6 @@ _HAS_BARE_BLOCK = re.compile(
 #: "off to the yellow room with you": the robot sent off, no block with it (but "the basket
 #: to end up in the blue room with you" is both there)
 _OFF_WITH_YOU = re.compile(r"(?<= room) with you(?= \.$|$)")
-_A_BLOCK_SAID = re.compile(rf"\b(?:{phrase_alternation(lx.BLOCK_WORDS)}|it|them)\b")
 #: a second block named without "the" after a first with it: "the blue backpack and yellow
 #: chair both put into red room"
 _SECOND_BARE_BLOCK = re.compile(
@@ -573,6 +572,8 @@ _OF_A_COLOR = re.compile(
 _OBJECT = phrase_alternation(lx.BLOCK_WORDS)
 #: a block's word anywhere in a text ("... chair ...")
 _NAMES_A_BLOCK = re.compile(rf"\b(?:{_OBJECT})\b")
+#: ... or "it", "them" ("off to the room with you" sends no block: see _OFF_WITH_YOU)
+_A_BLOCK_SAID = re.compile(rf"\b(?:{_OBJECT}|it|them)\b")
 #: a block named, or said again: "the chair", "the yellow chair", "it", "backpack"
 _A_BLOCK = rf"(?:(?:the |that |this )?(?:[a-z]+ )?(?:{_OBJECT})|it|them|that)"
 #: a block to be found is a place to go, the room it stands in: "go find the basket" (at

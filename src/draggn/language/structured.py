@@ -20,7 +20,7 @@ import json
 import re
 from typing import Any
 
-from draggn.language.lexicon import BLOCK_WORDS, HEADING
+from draggn.language.lexicon import BLOCK_WORDS, COMPASS_LETTERS, HEADING
 
 #: longer texts are no command written as data (and are never parsed)
 MAX_LENGTH = 400
@@ -46,8 +46,6 @@ _ROLES: dict[str, str] = {
 _VERB_KEYS = frozenset(
     {"go", "goto", "move", "bring", "take", "fetch", "push", "put", "carry", "walk"}
 )
-#: compass letters as a list of moves writes them
-_COMPASS = {"n": "north", "s": "south", "e": "east", "w": "west"}
 #: the whole text: perhaps a name bound to it ("moves = [...]"), a literal, perhaps a ";"
 _LITERAL = re.compile(r"^\s*(?:[A-Za-z_]\w*\s*=\s*)?(?P<literal>[\[{].*[\]}])\s*;?\s*$", re.S)
 #: a bare word (or words) inside a literal, to be quoted: {goal: red}
@@ -99,7 +97,7 @@ def _said(value: Any) -> str:
         joint = " , then " if any(" " in item for item in items) else " , "
         return joint.join(items)
     word = str(value).strip()
-    return _COMPASS.get(word.lower(), word)
+    return COMPASS_LETTERS.get(word.lower(), word)
 
 
 def _errand(fields: dict[Any, Any]) -> str:
@@ -121,7 +119,7 @@ def _errand(fields: dict[Any, Any]) -> str:
 
 def _role_of_value(value: str) -> str:
     """What the value of a verb's own key names: a way, a block, or a room."""
-    if value in HEADING or value in _COMPASS:
+    if value in HEADING or value in COMPASS_LETTERS:
         return "way"
     return "object" if set(value.split()) & BLOCK_WORDS else "room"
 

@@ -91,6 +91,11 @@ _FORGET_NUMBERED = re.compile(
 _CLAUSE_BREAK = re.compile(r" (?:,|\.) (?:then |and )?")
 
 
+def _clauses_before(text: str, match: re.Match[str]) -> list[str]:
+    """The instructions said before ``match``, one per clause."""
+    return [c for c in _CLAUSE_BREAK.split(text[: match.start()].rstrip(" ,.")) if c]
+
+
 def _instruction_forgotten(text: str) -> Correction | None:
     """``text`` without the instruction a later one forgets by its place ("forget the first
     one" the first, "the previous one" the one just before), and without the forgetting; or
@@ -98,7 +103,7 @@ def _instruction_forgotten(text: str) -> Correction | None:
     match = _FORGET_NUMBERED.search(text)
     if match is None:
         return None
-    clauses = [c for c in _CLAUSE_BREAK.split(text[: match.start()].rstrip(" ,.")) if c]
+    clauses = _clauses_before(text, match)
     if not clauses:
         return None
     kept = clauses[1:] if match["which"] in ("first", "1st") else clauses[:-1]
@@ -384,10 +389,9 @@ def taken_back_entirely(words: Sequence[str]) -> str | None:
         kept.pop()
     text = " ".join(kept)
     forgotten = _FORGET_NUMBERED.search(text)
-    if forgotten is not None and forgotten.end() == len(text):  # the one instruction forgotten
-        before = [c for c in _CLAUSE_BREAK.split(text[: forgotten.start()].rstrip(" ,.")) if c]
-        if len(before) == 1:
-            return forgotten[0].removeprefix("then ").removeprefix("and ")
+    # the one instruction, forgotten at the end
+    if forgotten and forgotten.end() == len(text) and len(_clauses_before(text, forgotten)) == 1:
+        return forgotten[0].removeprefix("then ").removeprefix("and ")
     for mark in lx.TAKEN_BACK_AT_THE_END:
         if text.endswith(f" , {mark}") or text.endswith(f" . {mark}"):
             return mark

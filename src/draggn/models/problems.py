@@ -13,7 +13,9 @@ from __future__ import annotations
 
 import re
 from collections.abc import Sequence
+from functools import lru_cache
 
+from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
 from draggn.constants import Color
@@ -43,6 +45,7 @@ def command_problem(
 ) -> str | None:
     """Why the command ``text``, read as ``reading`` in ``state``, is not carried out (the
     first check that finds a reason), or ``None``."""
+    typed = normalize_text(text)
     return (
         _question_problem(text, reading)
         or (cell_problem(text, state) if state is not None else None)
@@ -53,7 +56,7 @@ def command_problem(
         or _condition_problem(reading, state)
         or _said_otherwise_problem(reading, state)
         or _vague_count_problem(reading)
-        or _code_loop_problem(text)
+        or _code_loop_problem(typed)
         or _many_blocks_problem(reading)
         or _unable_problem(reading)
         or turn_problem(reading.read_words)
@@ -61,7 +64,7 @@ def command_problem(
         or _lost_way_problem(reading)
         or _either_way_problem(reading)
         or _between_ways_problem(reading)
-        or _somewhere_problem(text, reading)
+        or _somewhere_problem(typed, reading)
         or _no_room_for_the_block_problem(reading)
         or _moved_and_not_problem(text)
         or _unknown_place_problem(reading, state)
@@ -365,10 +368,11 @@ _AS_FAR_AS = re.compile(
 _LOOP_AS_TYPED = re.compile(r"\bwhile true\b|\bfor [a-z_]\w* in range\b")
 
 
-def _code_loop_problem(text: str) -> str | None:
+def _code_loop_problem(typed: str) -> str | None:
     """A loop the normaliser left as typed (it spells out only a loop of one statement:
-    ``normalize._CODE_LOOP``); read in the whole text, as the reading may drop it."""
-    if (match := _LOOP_AS_TYPED.search(normalize_text(text))) is None:
+    ``normalize._CODE_LOOP``); read in the whole text normalised (``typed``), as the
+    reading may drop it."""
+    if (match := _LOOP_AS_TYPED.search(typed)) is None:
         return None
     return (
         f"not sure how many times: '{match.group(0)}' loops over more than one step or "
@@ -609,10 +613,10 @@ _A_ROOM_NAMED = re.compile(
 )
 
 
-def _somewhere_problem(text: str, reading: Reading) -> str | None:
+def _somewhere_problem(typed: str, reading: Reading) -> str | None:
     """A place left to the robot and no room named: which room is the user's to say (read
-    from the words typed: the reader drops "somewhere" as a word it does not know)."""
-    typed = normalize_text(text)
+    from the words typed, normalised: the reader drops "somewhere" as a word it does not
+    know)."""
     match = _SOMEWHERE.search(typed)
     if match is None or _A_ROOM_NAMED.search(" ".join(reading.read_words)):
         return None
@@ -629,12 +633,22 @@ def _between_ways_problem(reading: Reading) -> str | None:
     spelling corrector leaves as typed: read without it, a movement would lose its way or
     take the one before; the robot asks which way."""
     for word in reading.read_words:
-        if word in lx.HEADING or not word.isalpha():
-            continue
-        near = sorted({way for way in lx.HEADING if OSA.distance(word, way) == 1})
+        near = _ways_one_slip_from(word)
         if len({lx.HEADING[way] for way in near}) > 1:
             return f"not sure which way: '{word}' could be {' or '.join(near)}; say which"
     return None
+
+
+@lru_cache(maxsize=8192)
+def _ways_one_slip_from(word: str) -> tuple[str, ...]:
+    """The ways one edit from ``word`` (none for a way itself, or a word not of letters)."""
+    if word in lx.HEADING or not word.isalpha():
+        return ()
+    found = process.extract(word, _WAYS, scorer=OSA.distance, score_cutoff=1, limit=None)
+    return tuple(sorted(way for way, distance, _ in found if distance == 1))
+
+
+_WAYS = tuple(lx.HEADING)
 
 
 def _lost_way_problem(reading: Reading) -> str | None:
