@@ -427,7 +427,9 @@ def test_names_of_a_shape_the_vocabulary_lacks_are_read_as_the_shape(reader) -> 
         ("go to green , then blue , no , the other way round , blue first , then green",
          "go to blue first , then green"),
         ("go to the red room . wait there", "go to the red room . wait there"),
-        ("go to the red room no the green room", "go to the red room no the green room"),
+        # between two rooms, as speech is written with no commas, "no" takes one back
+        ("go to the red room no the green room", "go to the green room"),
+        ("go to the red room no rush", "go to the red room no rush"),
         ("left 2 , sorry , 3", "left 3"),  # a count taken back
         ("go down 2 , left 1 , no 2", "go down 2 , left 2"),
         ("go up 2 , no , 1 and then left 3", "go up 1 and then left 3"),
@@ -436,7 +438,7 @@ def test_names_of_a_shape_the_vocabulary_lacks_are_read_as_the_shape(reader) -> 
 )  # fmt: skip
 def test_what_is_taken_back_is_replaced_by_what_was_meant(typed: str, read: str) -> None:
     """A room, a block or a whole sentence; "no" alone takes nothing back without a comma
-    or a sentence's end before it."""
+    or a sentence's end before it, but between two rooms."""
     words, corrections = taking_back(typed.split())
     assert " ".join(words) == read
     assert bool(corrections) == (read != typed)

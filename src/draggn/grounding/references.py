@@ -138,6 +138,11 @@ _HERE = [
     # ... or brought, no room said at all: "bring the basket" (to whoever asks)
     re.compile(rf"^(?P<verb>bring) (?P<object>{_BLOCK})$"),
 ]
+#: "it" brought here with no block named before it: in a world of one block, that block
+#: ("bring it to me"); read only there (with more, "it" names none of them)
+_IT_HERE = re.compile(
+    rf"^(?P<verb>{_BRING_VERB}) (?P<object>it) {_HITHER}{_TO_THE_SPEAKER}(?= ,| \.|$)"
+)
 #: two blocks sent to one room: "take the bag and the chair to the blue room", "bring the
 #: basket and the bag here"
 _TWO_BLOCKS = re.compile(
@@ -253,7 +258,8 @@ _PUTTING = frozenset({"put", "place", "drop", "leave", "set"})
 _IN_THE_ROOM = re.compile(
     r"\b(?:the (?:thing|object|item|block|one|1|stuff)(?: that's| that is| which is| sitting"
     r"| lying| located| standing)? (?:in|from)|whatever(?: block| object| thing)? (?:is|sits) in)"
-    rf" the (?P<color>{phrase_alternation(COLOR_NAMES)}) room\b"
+    # ("the thing in magenta room": a learner's, with no article before the room)
+    rf" (?:the )?(?P<color>{phrase_alternation(COLOR_NAMES)}) room\b"
 )
 
 #: a block named by its shape and the room it stands in, then sent on: "move the basket in
@@ -302,6 +308,8 @@ def resolve_references(tokens: Sequence[str], state: State) -> tuple[list[str], 
     text = _WHERE.sub(lambda m: _to_where(m, state, rewrites), text)
     for pattern in _HERE:
         text = pattern.sub(lambda m: _to_here(m, state, rewrites), text)
+    if len(state.blocks) == 1:
+        text = _IT_HERE.sub(lambda m: _to_here(m, state, rewrites), text)
     text = _TWO_BLOCKS.sub(lambda m: _each_to_the_room(m, state, rewrites), text)
     text = _AND_THAT_TOO.sub(
         lambda m: _rewrite(

@@ -19,12 +19,14 @@ again backwards, each the other way (:func:`come_back_steps`).
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 
 from draggn.constants import Color
 from draggn.grounding.references import robots_room_color
 from draggn.language import lexicon as lx
+from draggn.language.anchors import phrase_alternation
 from draggn.language.schema import CallableUnit, Step, UnitKind, room_descriptor
 from draggn.language.spelling import Correction
 from draggn.world.state import State
@@ -103,6 +105,25 @@ def split_return(tokens: Sequence[str], state: State) -> tuple[list[str], Return
         return None
     kept = words[: -len(ending)]
     return kept, Return(" ".join(token for token in ending if token != ","), start)
+
+
+#: an errand that says only which block to get before the return, no room: "go get the
+#: basket and come back", "fetch the chair and come right back" (the block comes back too)
+_FETCHED = re.compile(
+    r"^(?:(?:go|come|just|please|now|and|then|run|quickly) )*"
+    r"(?:get|fetch|grab|bring|collect|pick up|retrieve) (?:the|that|this|my|our) "
+    rf"(?P<block>(?:[a-z]+ )?(?:{phrase_alternation(lx.BLOCK_WORDS)}))$"
+)
+
+
+def fetched_back(kept: Sequence[str], comes_back: Return) -> list[str] | None:
+    """The words before a return as an errand to the room returned to, where they only say
+    which block to fetch ("go get the basket" -> "bring the basket to the blue room");
+    ``None`` for any other words."""
+    match = _FETCHED.match(" ".join(kept))
+    if match is None:
+        return None
+    return f"bring the {match['block']} to the {comes_back.start.value} room".split(" ")
 
 
 def come_back_steps(steps: Sequence[Step], start: Color) -> tuple[Step, ...] | None:

@@ -415,6 +415,11 @@ HESITATIONS: frozenset[str] = frozenset(
 )
 #: words that only say how the speaker feels ("ugh, fine, green room", "sigh... one step
 #: up", "wow"): dropped with the pause after them, like a hesitation
+#: laughter typed in a chat, which ends what was said before it as a full stop does ("im on
+#: my lunch break lol just go to red room")
+LAUGHTER: frozenset[str] = frozenset(
+    {"lol", "lool", "lolol", "lmao", "lmfao", "rofl", "haha", "hahaha", "hehe", "heh", "xd"}
+)
 INTERJECTIONS: frozenset[str] = frozenset(
     {"ugh", "ughh", "sigh", "whatever", "wow", "omg", "geez", "jeez", "meh", "argh", "gah",
      "bruh", "smh", "welp", "yikes", "oof", "ffs", "duh", "pfft", "tsk", "ahem", "yay",
@@ -434,7 +439,7 @@ FILLER_WORDS: frozenset[str] = frozenset(
         "hello", "yo", "oh", "now",
         "asap", "quickly", "quick", "fast", "immediately", "soon", "bot", "robot", "buddy",
         "bestie", "bro", "brah", "dude", "pal", "mate", "friend", "dear", "sir", "i", "me",
-        "i'd", "id", "i'm", "im", "lol",
+        "i'd", "id", "i'm", "im",
         "bother", "yeah", "wish", "ideally", "hopefully", "fine", "happy", "seriously",
         "might", "probably", "guess", "suppose", "reckon", "believe", "wrong",
         "anyway", "anyways", "anyhow", "tiny", "teeny", "teensy", "sweetie", "sweetheart",
@@ -442,6 +447,7 @@ FILLER_WORDS: frozenset[str] = frozenset(
     }
     | HESITATIONS
     | INTERJECTIONS
+    | LAUGHTER
 )  # fmt: skip
 
 #: shorthand people type, and what it stands for: read before punctuation is ("w/o" is one

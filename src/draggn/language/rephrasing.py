@@ -59,6 +59,11 @@ _ON_THE_MAP = re.compile(r" (?:on|of|in|down|up) the (?:map|grid|screen|display)
 _THERE_WITH = re.compile(r"(?<= there) with (?:it|them)(?= |$)")
 #: ... nor after staying: "push the chair into yellow and stay with it" is "... wait there"
 _STAY_WITH = re.compile(r"(?<= )(?:stay|remain|wait) with (?:it|them)(?= ,| \.|$)")
+#: ... nor after staying in the room it names: "... and stay in green with it"
+_STAY_IN_WITH = re.compile(
+    r"(?<= )(?P<stay>(?:stay|remain|wait) (?:in|inside|at) the [a-z]+ room) with (?:it|them)"
+    r"(?= ,| \.|$)"
+)
 #: why the user asks, which asks for nothing more: "... so I can see you", "... to help me"
 _PURPOSE = re.compile(
     r" (?:so (?:that )?(?:i|we) (?:can|could|know|see)|to help (?:me|us)|because|since"
@@ -97,6 +102,12 @@ _SPEAKER_ASIDE = re.compile(
     r"|(?:i'll|i will|we'll|we will|i'm going to|i'm gonna) (?:come|be|see|catch|meet|find"
     r"|fetch|collect|join))"
     r"\b[^,.]*?(?= ,| \.|$)"
+)
+#: ... or that the room is the robot's own, which the colour has said: "bring the chair to
+#: the blue room , that's where you are"
+_YOURS_ALREADY = re.compile(
+    r"(?<= room)(?: ,)? (?:that's|thats|that is|which is|it's|where) where you are"
+    r"(?: standing| right now| now)?(?= ,| \.|$)"
 )
 #: ... and what the speaker does meanwhile: "wait for me in the green room while i pay"
 _MEANWHILE = re.compile(r"(?: ,)? while (?:i|we)(?:'m| am| are)? [^,.]*?(?= ,| \.|$)")
@@ -528,10 +539,14 @@ _WAY_TO_ROOM = re.compile(
 
 _SHAPE_NAMES = phrase_alternation(lx.SHAPE_NAMES)
 #: the block first, as Singapore's English puts it: "the yellow chair can bring come here or
-#: not?" is "bring the yellow chair come here" (the question's "or not" asks for nothing)
+#: not?" is "bring the yellow chair come here" (the question's "or not" asks for nothing);
+#: or with a comma after it, as a learner may: "chair , please bring to here"
 _TOPIC_FIRST = re.compile(
     rf"^ (?P<block>the (?:[a-z]+ )?(?:{phrase_alternation(lx.BLOCK_WORDS)})) can (?:you )?"
     r"(?P<verb>bring|take|push|move|put|carry|send|fetch|get)(?= )"
+    rf"|^ (?P<said>(?:the )?(?:[a-z]+ )?(?:{phrase_alternation(lx.BLOCK_WORDS)})) ,"
+    r" (?:please )?(?:can you )?(?:please )?(?P<then>bring|take|push|move|put|carry|fetch)"
+    r"(?= (?:to|into|in|here)\b)"
 )
 _OR_NOT_ASKED = re.compile(r"^(?P<asked>.* can .*) or not(?= \.|$)")
 #: a block named without "the" after the room that has it: "the room that has green bag"
@@ -572,6 +587,19 @@ _OF_A_COLOR = re.compile(
 _OBJECT = phrase_alternation(lx.BLOCK_WORDS)
 #: a block's word anywhere in a text ("... chair ...")
 _NAMES_A_BLOCK = re.compile(rf"\b(?:{_OBJECT})\b")
+#: laughter between words of a chat, a sentence's end: "im on my lunch break lol just go"
+_LAUGHED = re.compile(rf"(?<=[a-z]) (?:{phrase_alternation(lx.LAUGHTER)})(?: [,.])?(?= [a-z])")
+#: the block "it" meant, said after it: "bring it here . the basket i mean", "take it to
+#: green , i mean the chair"
+_IT_MEANT = re.compile(
+    r"(?<= )it(?P<said>(?: [a-z']+)+?) (?:\.|,) (?:(?P<first>i mean|i meant) )?"
+    rf"(?P<block>the (?:[a-z]+ )?(?:{_OBJECT}))(?(first)|(?: ,)? (?:i mean|i meant))(?= ,| \.|$)"
+)
+#: two blocks named with "and", each perhaps with its article and colour
+_PAIR = rf"(?:the )?(?:[a-z]+ )?(?:{_OBJECT}) and (?:the )?(?:[a-z]+ )?(?:{_OBJECT})"
+#: "both" or "together" said after the two blocks it counts, which adds nothing: "the
+#: backpack and the chair both put into red", "... together go to green"
+_PAIR_BOTH = re.compile(rf"(?<= )(?P<pair>{_PAIR}) (?:both|together)(?= [a-z])")
 #: ... or "it", "them" ("off to the room with you" sends no block: see _OFF_WITH_YOU)
 _A_BLOCK_SAID = re.compile(rf"\b(?:{_OBJECT}|it|them)\b")
 #: a block named, or said again: "the chair", "the yellow chair", "it", "backpack"
@@ -1186,7 +1214,7 @@ _DO_IT = re.compile(
 #: blue", "the chair must go in the yellow room"
 _A_ROOM = rf"(?:the )?(?:{_COLORS}) room"
 _BLOCK_THEN_VERB = re.compile(
-    rf"(?<= )(?P<block>(?:the )?(?:[a-z]+ )?(?:{_OBJECT})) (?:(?:you|u) )?"
+    rf"(?<= )(?P<block>{_PAIR}|(?:the )?(?:[a-z]+ )?(?:{_OBJECT})) (?:(?:you|u) )?"
     r"(?:(?P<verb>bring|take|put|move|carry|push)|(?:must |should |has to |needs to )?go(?:es)?"
     rf"(?: out| over| back)?) (?P<where>(?:to|in|into) {_A_ROOM})(?= ,| \.|$)"
 )
@@ -1616,10 +1644,12 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     you" is "red room , please and you", and "you" sways the reading to another room."""
     texted = [lx.TEXTED.get(word, word) for word in without_pauses(words)]
     text = steps_said.bearings_said(steps_said.without_beats(" " + " ".join(texted)))
-    text = _narrated(text)
+    text = _narrated(_LAUGHED.sub(" .", text))
     text = _OF_A_COLOR.sub(lambda m: f" the {m['color']} {m['thing']}", text)
+    text = _PAIR_BOTH.sub(r"\g<pair>", text)
+    text = _IT_MEANT.sub(lambda m: f"{m['block']}{m['said']}", text)
     text = _OR_NOT_ASKED.sub(r"\g<asked>", text)
-    text = _TOPIC_FIRST.sub(lambda m: f" {m['verb']} {m['block']} ", text)
+    text = _TOPIC_FIRST.sub(lambda m: f" {m['verb'] or m['then']} {m['block'] or m['said']} ", text)
     text = _BUT_A_COUNT.sub(r"\g<way> ", text)
     text = _BACK_ROOM.sub(r"\g<back>to ", _AFTER_COMING_BACK.sub(", then ", text))
     text = _ERRAND_THEN_STAY.sub(lambda m: _stay_after_errand(m, text), text)
@@ -1749,9 +1779,11 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _after_where(_URGING, _VOUCHED.sub("", text))
     text = _in_english_order(text)
     text = _STAY_WITH.sub("wait there", _THERE_WITH.sub("", text))
+    text = _STAY_IN_WITH.sub(r"\g<stay>", text)
     text = _PURPOSE.sub("", text)
     text = _after_where(_SO_THAT_YOU, _after_where(_TOLD_AFTER, _after_where(_JUST_DONE, text)))
     text = _after_a_room(_MEANWHILE, _after_a_room(_SPEAKER_ASIDE, text))
+    text = _YOURS_ALREADY.sub("", text)
     text = _STAYS_UNTIL.sub(
         lambda m: m["stay"] if says_where(m.string[: m.end("stay")].split()) else m[0], text
     )

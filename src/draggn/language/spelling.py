@@ -381,7 +381,7 @@ class SpellingCorrector:
         if texted is not None:
             return texted
         if before_room and len(word) >= MIN_PIECE:
-            colour = self._colour(word)
+            colour = self._colour(word) or self._colour_begun(word)
             # two letters before "room" name no kind of room: "the re room" is the red one
             short = len(word) < MIN_LENGTH
             if colour is not None and (short or self._likely_slip(word, colour)):
@@ -442,6 +442,20 @@ class SpellingCorrector:
         if not tied or self._at_odds(tied):
             return None
         return min(tied, key=lambda choice: self._rank[choice])
+
+    def _colour_begun(self, word: str) -> str | None:
+        """The one colour two edits from ``word`` that begins with the same three letters,
+        as a phone's autocorrect leaves one before "room" ("the grew room" for green), or
+        ``None``."""
+        if len(word) < MIN_LENGTH:
+            return None
+        found = process.extract(
+            word, self._of_kind[COLOR_SENSE], scorer=OSA.distance, score_cutoff=2, limit=None
+        )
+        begun = [choice for choice, _, _ in found if choice[:MIN_LENGTH] == word[:MIN_LENGTH]]
+        if not begun or self._at_odds(begun):
+            return None
+        return min(begun, key=lambda choice: self._rank[choice])
 
     def _closest(self, word: str) -> str | None:
         edits = 2 if len(word) >= TWO_EDIT_LENGTH else 1

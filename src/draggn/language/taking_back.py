@@ -137,7 +137,8 @@ def _first_taken_back(text: str) -> tuple[str, Correction] | None:
     ``None`` where nothing is taken back."""
     for match in _CORRECTION_MARK.finditer(text):
         cut_off = text[: match.start()].endswith((" to", " into", " the"))  # "to , actually"
-        if match.group("end") is None and " " not in match.group("marks").strip() and not cut_off:
+        alone = match.group("end") is None and " " not in match.group("marks").strip()
+        if alone and not cut_off and not _room_for_room(text, match):
             continue  # "no", "sorry" alone take nothing back without a comma before
         taken = (
             _block_taken_back(text, match)
@@ -155,6 +156,18 @@ def _first_taken_back(text: str) -> tuple[str, Correction] | None:
         if taken is not None:
             return taken
     return None
+
+
+def _room_for_room(text: str, match: re.Match[str]) -> bool:
+    """Whether a one-word mark with no comma stands between a room and another one, as
+    speech typed by a machine has it: "go to the green room no the magenta room"."""
+    meant = match.group("meant").split()
+    return (
+        text[: match.start()].endswith(" room")
+        and len(meant) == 3
+        and meant[1] in lx.COLOR_NAMES
+        and meant[2] == "room"
+    )
 
 
 def _room_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:
@@ -330,7 +343,11 @@ def _movement_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correcti
 
 
 #: verbs that open a command of their own, before a mark and after it
-_COMMANDING = _MOVING | lx.MOVING_VERBS | {"put", "bring", "push", "carry", "place", "get"}
+_COMMANDING = (
+    _MOVING
+    | lx.MOVING_VERBS
+    | {"put", "bring", "push", "carry", "place", "get", "come", "stay", "remain"}
+)
 #: words that may come before a command's verb
 _BEFORE_VERB = frozenset({"just", "please", "then", "and", "now"})
 
@@ -347,19 +364,36 @@ def _command_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correctio
     """ "go to red , sorry , go west 2 steps" is "go west 2 steps": a command said in full
     after a comma and the mark replaces the command of the clause just before it, whatever
     it asked (a room, a block); not when the one meant names its block by "it" or "them",
-    which the clause taken back named, nor when it goes on ("..., sorry, and then ...")."""
+    which the clause taken back named, nor when it goes on ("..., sorry, and then ...").
+    Where that clause joins two commands with "and", the second is the one taken back: "put
+    the basket in green and come back , no , stay in green with it" keeps the basket's
+    errand (which "it" names)."""
     if match.group("end") != " ,":
         return None
     said, rest = _said_after(text, match)
-    if said[0] in CLAUSE_OPENERS or not _command_verb_at(said) or lx.PRONOUNS & set(said):
+    if said[0] in CLAUSE_OPENERS or not _command_verb_at(said):
         return None  # ", sorry , and then go north" goes on
     before = text[: match.start()].split(" ")
     start = 1 + max((i for i, w in enumerate(before) if w in (",", ".")), default=-1)
     if not _command_verb_at(before[start:]):
         return None
+    joined = _second_command_at(before, start)
+    if joined is None and lx.PRONOUNS & set(said):
+        return None
+    start = start if joined is None else joined
     kept = " ".join([*before[:start], *said]) + rest
     typed = " ".join(before[start:]) + text[match.start() : match.start("meant")] + " ".join(said)
     return kept.strip(), Correction(typed.strip(), " ".join(said))
+
+
+def _second_command_at(words: Sequence[str], start: int) -> int | None:
+    """Where the last command joined by "and" (or "and then") begins in the clause of
+    ``words`` from ``start``, its first command kept before it; ``None`` where there is
+    none."""
+    for i in range(len(words) - 1, start, -1):
+        if words[i] == "and" and _command_verb_at(words[i + 1 :]):
+            return i + 1 + (words[i + 1] == "then")
+    return None
 
 
 def _all_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:
@@ -376,7 +410,9 @@ _TAKES_ALL_BACK = re.compile(rf"\b(?:{'|'.join(map(re.escape, lx.TAKE_ALL_BACK))
 #: what may follow a mark that takes all back and still leave nothing asked
 _NOTHING_AFTER = frozenset(
     {",", ".", "please", "thanks", "then", "ok", "okay", "sorry", "whatever", "anyway",
-     "anyways", "matter", "doesn't"}
+     "anyways", "matter", "doesn't",
+     # ("..., no, forget it, (do) nothing")
+     "nothing", "do"}
 )  # fmt: skip
 
 

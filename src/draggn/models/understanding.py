@@ -64,7 +64,13 @@ from draggn.grounding.references import (
     room_of_block,
     unresolved_room_clauses,
 )
-from draggn.grounding.returns import TRAILING_MARKS, Return, come_back_steps, split_return
+from draggn.grounding.returns import (
+    TRAILING_MARKS,
+    Return,
+    come_back_steps,
+    fetched_back,
+    split_return,
+)
 from draggn.language import lexicon as lx
 from draggn.language.anchors import (
     PLURAL_STEP_NOUNS,
@@ -703,7 +709,22 @@ def _without_return(
     if split is None:
         return reading, None
     tokens, comes_back = split
+    fetched = fetched_back(_before_return(reading, tokens), comes_back)
+    if fetched is not None:  # "go get the basket and come back": the basket comes too
+        fetching = Correction(" ".join(_before_return(reading, tokens)), " ".join(fetched))
+        corrections = (*reading.corrections, fetching)
+        return replace(reading, tokens=tuple(fetched), corrections=corrections), comes_back
     return replace(reading, tokens=tuple(tokens)), comes_back
+
+
+def _before_return(reading: Reading, tokens: Sequence[str]) -> list[str]:
+    """The words as read (known to the model or not) up to the last of ``tokens``, the
+    known words a return ending leaves."""
+    words = list(reading.read_words)
+    if not tokens:
+        return []
+    last = max((i for i, word in enumerate(words) if word == tokens[-1]), default=len(words) - 1)
+    return words[: last + 1]
 
 
 def _return_as_typed(reading: Reading, state: State) -> tuple[list[str], Return] | None:
