@@ -133,7 +133,10 @@ _HERE = [
         rf"\b(?:get|grab|take|find|bring|collect) (?P<object>{_BLOCK})"
         r"(?: (?:from|in|out of) the [a-z]+ room)?"
         r" (?:,|and|then|and then) "
-        rf"(?P<verb>bring|take|carry) it {_HITHER}{_TO_THE_SPEAKER}"
+        rf"(?:(?P<verb>bring|take|carry) it (?:{_HITHER}{_TO_THE_SPEAKER}|back"
+        r"(?P<with_you> with you)?(?= ,| \.|$))"
+        # ... or brought back by the robot coming back with it: "... and come back with it"
+        r"|(?P<along>(?:come|get) (?:right )?back (?:here )?with it)\b)"
     ),
     # ... or brought, no room said at all: "bring the basket" (to whoever asks)
     re.compile(rf"^(?P<verb>bring) (?P<object>{_BLOCK})$"),
@@ -141,7 +144,8 @@ _HERE = [
 #: "it" brought here with no block named before it: in a world of one block, that block
 #: ("bring it to me"); read only there (with more, "it" names none of them)
 _IT_HERE = re.compile(
-    rf"^(?P<verb>{_BRING_VERB}) (?P<object>it) {_HITHER}{_TO_THE_SPEAKER}(?= ,| \.|$)"
+    rf"^(?P<verb>{_BRING_VERB}) (?P<object>it) {_HITHER}{_TO_THE_SPEAKER}"
+    r"(?= ,| \.|$| now| please| right now| asap)"
 )
 #: two blocks sent to one room: "take the bag and the chair to the blue room", "bring the
 #: basket and the bag here"
@@ -758,6 +762,8 @@ def _to_here(match: re.Match[str], state: State, rewrites: list[Correction]) -> 
     if color is None:
         return match.group(0)
     read_as = f"{_carrying(match.group('verb'))} {match.group('object')} to the {color.value} room"
+    if "along" in match.re.groupindex and (match["along"] or match["with_you"]):
+        read_as += f" and go to the {color.value} room"  # the robot comes back with it
     return _rewrite(match, read_as, rewrites)
 
 

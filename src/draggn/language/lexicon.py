@@ -589,6 +589,8 @@ TAKE_ALL_BACK: tuple[str, ...] = (
 TAKEN_BACK_AT_THE_END: tuple[str, ...] = (
     *TAKE_ALL_BACK, "actually no", "actually don't", "no wait", "wait no", "no no",
     "on second thought", "on second thoughts", "no",
+    # ("..., wait, no, don't do anything")
+    "don't do anything", "do nothing", "don't do that", "don't do it", "don't bother",
 )  # fmt: skip
 #: the words that take back what was just said ("go to the red, no wait, the green room"),
 #: read with or without commas between them ("no , wait")
@@ -1411,6 +1413,7 @@ SAYINGS: dict[str, str] = {
     "i wait there on you": "", "i wait on you there": "", "i'll wait for you there": "",
     "i will wait for you there": "", "i wait for you there": "",
     "stay where you are in": "stay in", "stand in the": "wait in the",
+    "stay right where you are in": "stay in",
     "stay where you are": "stay here", "stay right where you are": "stay here",
     # African American English's "ain't finna" (is not going to), Welsh English's "by here"
     "you ain't finna": "do not", "ain't finna": "do not", "finna": "going to",

@@ -30,7 +30,9 @@ this function, in training and at inference alike:
    "without", "rm" is "room".
 6. A list or checklist typed in one line is its items in turn ("1) ... 2) ...", "[ ] ... [ ]
    ..."), and a heading that opens the command before a ":" ("todo:", "steps:") goes.
-7. A negation typed with a space for its apostrophe ("isn t", as some data sets write
+7. A way or room shouted again for emphasis ("go west. no, east. EAST!!") goes
+   (:mod:`draggn.language.emphasis`), read before case and marks are normalised.
+8. A negation typed with a space for its apostrophe ("isn t", as some data sets write
    "isn't") is one word again: read as "isn" and "t", two words no model knows, the "not"
    would be lost.
 
@@ -45,6 +47,7 @@ import unicodedata
 from collections.abc import Callable, Iterable, Sequence
 from functools import lru_cache
 
+from draggn.language.emphasis import without_shouted_echoes
 from draggn.language.english import english_count
 from draggn.language.lexicon import (
     ABBREVIATIONS,
@@ -255,7 +258,7 @@ def normalize_text(text: str) -> str:
     >>> normalize_text("go up 3 steps , , then LEFT two?! 🙂")
     'go up 3 steps , then left two'
     """
-    text = as_sentence(text) or text
+    text = without_shouted_echoes(as_sentence(text) or text)
     for _ in range(_MOST_PASSES):
         normal = _normalized_once(text)
         if normal == text:

@@ -100,7 +100,11 @@ _SPEAKER_ASIDE = re.compile(
     rf"|the (?:(?!(?:{phrase_alternation(lx.BLOCK_WORDS)})\b)[a-z]+ ){{1,2}}(?:is|are) [a-z]+ing"
     # ... or when the speaker comes: ", i'll come fetch you just now"
     r"|(?:i'll|i will|we'll|we will|i'm going to|i'm gonna) (?:come|be|see|catch|meet|find"
-    r"|fetch|collect|join))"
+    r"|fetch|collect|join)"
+    # ... or what someone named likes or wants there: ", grandma likes to sit in there"
+    rf"|(?:my |our )?(?!(?:{phrase_alternation(lx.BLOCK_WORDS)}|you|u|i|we|it|he|she|they"
+    r"|that|this|there|then|and|so)\b)[a-z]+ (?:wants|needs|likes|loves|prefers|would like)"
+    r"(?= (?:you|u|to|it|the|that|a) [^,.]*\b(?:there|in there|it)(?= ,| \.|$)))"
     r"\b[^,.]*?(?= ,| \.|$)"
 )
 #: ... or that the room is the robot's own, which the colour has said: "bring the chair to
@@ -190,9 +194,10 @@ _STAYING = re.compile(
     rf"(?: (?:{phrase_alternation(lx.STAYING_FOR)}))*(?= ,| \.|$)"
 )
 #: a room set against the one meant, which asks for nothing: "go to the green room , not the
-#: red one" (with a verb, "not going into the red room" keeps out of it, and stays)
+#: red one" (with a verb, "not going into the red room" keeps out of it, and stays); or as a
+#: sentence of its own: "the red room . red . not blue"
 _CONTRAST = re.compile(
-    rf" , (?:and )?not (?:to |into |in )?(?:the (?:{_COLORS}) (?:room|1|one)(?: one)?"
+    rf" [,.] (?:and )?not (?:to |into |in )?(?:the (?:{_COLORS}) (?:room|1|one)(?: one)?"
     rf"|(?:{_COLORS}))(?= ,| \.|$)"
 )
 #: ... unless a room was left just before it: "get the basket out of the red room , and not
@@ -248,6 +253,10 @@ _TIMES_SAID = {
     for word in words
 }
 _TIMES = re.compile(rf"(?<= )(?P<way>{WAYS}) (?P<times>{'|'.join(_TIMES_SAID)})(?= |$)")
+#: ... said before the way: "thrice west , then stop"
+_TIMES_FIRST = re.compile(
+    rf"(?<= )(?P<times>{'|'.join(_TIMES_SAID)}) (?P<way>{WAYS})(?= ,| \.| then| and|$)"
+)
 #: "yellow is where I want you", "the red room is where you should be": go there
 _WHERE_I_WANT = re.compile(
     rf"(?<= )(?P<cleft>(?:it's|it is) )?(?:the )?(?P<color>{_COLORS})(?: room| 1| one)?"
@@ -587,6 +596,62 @@ _OF_A_COLOR = re.compile(
 _OBJECT = phrase_alternation(lx.BLOCK_WORDS)
 #: a block's word anywhere in a text ("... chair ...")
 _NAMES_A_BLOCK = re.compile(rf"\b(?:{_OBJECT})\b")
+#: how long a room named by its colour alone is kept, which asks for nothing more: "hang out
+#: in magenta for a bit" (see :data:`~draggn.language.lexicon.SAYINGS` for "room for a bit")
+_COLOR_FOR_A_WHILE = re.compile(
+    rf"(?<= )(?P<color>{_COLORS}) for (?:a (?:little |wee )?(?:bit|while|minute|spell|sec)"
+    r"|a few minutes)(?= ,| \.| and| then|$)"
+)
+#: the other room asked for, then named: "not that one , the other room . the green one" is
+#: the green room (what the robot did before is no room to keep out of)
+_OTHER_NAMED = re.compile(
+    r"(?<= )(?:not (?:that|this) (?:1|one|room) , )?the other (?:room|1|one) [,.] (?:the )?"
+    rf"(?P<color>{_COLORS})(?: room| 1| one)?(?= ,| \.|$)"
+)
+#: a block said alone, then "here": "green bag . here . now" brings it here
+_BLOCK_HERE = re.compile(
+    rf"^ (?:the |my |that )?(?P<block>(?:[a-z]+ )?(?:{_OBJECT})) [,.] (?:over )?here(?= \.|$)"
+)
+#: where the speaker is, then "come here": "i'm in the yellow room , come here" is going there
+_COME_WHERE_I_AM = re.compile(
+    rf"^ (?:i'm|im|i am|we're|we are) (?:in|at) the (?P<color>{_COLORS}) room (?:,|\.|so|and)"
+    r"(?: so)? (?:please )?(?:come|get|get over) (?:over )?(?:here|to me)(?= ,| \.| now| please|$)"
+)
+#: staying "here" in the room it names: "stay right where you are in the blue room"
+_STAY_HERE_IN = re.compile(
+    r"(?<= )(?P<stay>stay|wait|remain) (?:right )?here (?=(?:in|inside) the [a-z]+ room\b)"
+)
+#: the next room of a route said with "after that" after it: "head to the green room , and
+#: the blue room after that"
+_ROOM_AFTER_THAT = re.compile(
+    rf"(?: ,)? and (?:then )?(?P<room>the (?:{_COLORS}) room|(?:{_COLORS})) after that"
+    r"(?= ,| \.|$)"
+)
+#: where the block fetched is now, said after the errand: "fetch my backpack please , it's in
+#: the green room" (where it is, not where it goes)
+_FETCHED_FROM = re.compile(
+    rf"(?P<errand>(?<= )(?:bring|fetch|get|grab) (?:the|my|our) (?:[a-z]+ )?(?:{_OBJECT}))"
+    r"(?: please)? , (?:it's|it is|its|that's) (?:in|over in|down in|up in|sitting in) the"
+    rf" (?:{_COLORS}) room(?= ,| \.|$)"
+)
+#: a block the speaker needs here: "i need the basket here" brings it
+_NEEDED_HERE = re.compile(
+    r"(?<= )(?:i|we) (?:need|want|'d like|would like|must have) "
+    rf"(?P<block>(?:the|my|our|that) (?:[a-z]+ )?(?:{_OBJECT})) (?=(?:over )?here\b)"
+)
+#: a question asked in frustration, which asks for nothing: "..., is that so hard ?", "...
+#: . are you even listening"
+_FRUSTRATED = re.compile(
+    r"(?: ,| \.)? (?:is (?:that|it|this) (?:so |really |that |too )?(?:hard|difficult"
+    r"|complicated|much to ask)|how hard (?:is|can) (?:that|it|this)(?: be)?"
+    r"|are you (?:even )?(?:listening|paying attention|deaf|serious|kidding me)"
+    r"|(?:do|did|can) you (?:even )?(?:hear|understand) me)(?= ,| \.|$)"
+)
+#: waiting for more orders, which is waiting: "... and wait for further instructions"
+_FURTHER_ORDERS = re.compile(
+    r"(?<= )(?P<wait>wait|stand by|hold) for (?:further|more|new|my next|the next)"
+    r"(?: instructions?| orders?| commands?| word)?(?= ,| \.|$)"
+)
 #: laughter between words of a chat, a sentence's end: "im on my lunch break lol just go"
 _LAUGHED = re.compile(rf"(?<=[a-z]) (?:{phrase_alternation(lx.LAUGHTER)})(?: [,.])?(?= [a-z])")
 #: the block "it" meant, said after it: "bring it here . the basket i mean", "take it to
@@ -1187,7 +1252,7 @@ _ONCE_DONE = re.compile(
 #: in the green room", "chill in the red room" (read as "wait", which it has)
 _STAY_IN = re.compile(
     rf"(?<= )(?:{phrase_alternation(set(lx.STAYING_VERBS) - {'stay', 'wait', 'remain'})})"
-    r" (?=(?:in|inside|at) the )"
+    rf" (?=(?:in|inside|at) (?:the |(?:{_COLORS})(?: |$)))"
 )
 #: "the same direction" as the movement before: "2 steps south , then 3 more in the same
 #: direction"; and a count said again for emphasis (", precisely 2 ,") says no more
@@ -1535,16 +1600,22 @@ def _without_emphasis(words: list[str]) -> list[str]:
     """``words`` without sentences that only say again a counted movement's count or way:
     "go west 4 times . 4 . west" is "go west 4 times" (the robot would go west once more);
     "left . left ." says no count, and each is a step; "go west 2 times . west , west" cheers
-    the count on, as often as it said."""
+    the count on, as often as it said. A room's colour said again alone after the sentence
+    that named it says no more either: "the green room . green" is the green room."""
     kept: list[str] = []
     said: set[str] = set()
     most = 0
+    named: set[str] = set()  # the colours of the sentence before
     for sentence in " ".join(words).split(" . "):
         parts = sentence.split()
         ways = [w for w in parts if w in lx.HEADING]
         echoed = all(w in said or w in CLAUSE_MARKS for w in parts) and len(ways) <= most
         if said and parts and echoed:
             continue
+        colors = {w for w in parts if w in lx.COLOR_NAMES}
+        if len(named) == 1 and colors == named and set(parts) <= {*colors, "the", "room"}:
+            continue
+        named = colors
         counted = [w for w in parts if w.isdigit()]
         most = max(map(int, counted), default=0)
         said = {*counted, *(w for w in parts if w in lx.HEADING)} if counted else set()
@@ -1645,6 +1716,16 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     texted = [lx.TEXTED.get(word, word) for word in without_pauses(words)]
     text = steps_said.bearings_said(steps_said.without_beats(" " + " ".join(texted)))
     text = _narrated(_LAUGHED.sub(" .", text))
+    text = _FRUSTRATED.sub("", _COLOR_FOR_A_WHILE.sub(r"\g<color>", text))
+    text = _FURTHER_ORDERS.sub(r"\g<wait>", text)
+    text = _ROOM_AFTER_THAT.sub(lambda m: f" , then go to {m['room']}", text)
+    text = _FETCHED_FROM.sub(
+        lambda m: re.sub(r"^\S+ (?:the|my|our) ", "bring the ", m["errand"]), text
+    )
+    text = _NEEDED_HERE.sub(lambda m: f"bring {m['block']} ", text)
+    text = _COME_WHERE_I_AM.sub(lambda m: f" go to the {m['color']} room", text)
+    text = _OTHER_NAMED.sub(lambda m: f"go to the {m['color']} room", text)
+    text = _BLOCK_HERE.sub(lambda m: f" bring the {m['block']} here", text)
     text = _OF_A_COLOR.sub(lambda m: f" the {m['color']} {m['thing']}", text)
     text = _PAIR_BOTH.sub(r"\g<pair>", text)
     text = _IT_MEANT.sub(lambda m: f"{m['block']}{m['said']}", text)
@@ -1792,7 +1873,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _BLOCK_SAID_AGAIN.sub(lambda m: f"{m['color']} {m['noun']}", text)
     text = steps_said.without_manner_and_end(text)
     text = _VIA_FIRST.sub("go to ", _SAYINGS.sub(lambda m: lx.SAYINGS[m.group(0)], text))
-    text = _HAS_BARE_BLOCK.sub(r"\g<has> the ", text)
+    text = _STAY_HERE_IN.sub(r"\g<stay> ", _HAS_BARE_BLOCK.sub(r"\g<has> the ", text))
     text = _SECOND_BARE_BLOCK.sub(r"\g<first> and the ", text)
     text = text if _A_BLOCK_SAID.search(text) else _OFF_WITH_YOU.sub("", text)
     text = _BUT_FIRST.sub(
@@ -1817,6 +1898,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
         lambda m: f" put the {m.group('first')} and the {m.group('second')} into ", text
     )
     text = _TIMES.sub(lambda m: f"{m.group('way')} {_TIMES_SAID[m.group('times')]}", text)
+    text = _TIMES_FIRST.sub(lambda m: f"{m['way']} {_TIMES_SAID[m['times']]}", text)
     text = said_in_full(text)
     text = _BARE_NEGATION_MARK.sub(r"\1", re.sub(r" ,(?:\s+,)+", " ,", text))
     text = _THE_BLOCK_TWO_THE.sub("to", _TWO_AS_TO.sub("to", text))

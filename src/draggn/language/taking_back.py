@@ -419,11 +419,19 @@ _NOTHING_AFTER = frozenset(
 def taken_back_entirely(words: Sequence[str]) -> str | None:
     """The mark that takes back every word before it, where nothing is asked after it: "go
     to the red room , scratch that", "... . never mind", "... , no"; ``None`` otherwise.
-    Such a command asks for nothing, and the robot does not move."""
+    Such a command asks for nothing, and the robot does not move. The words that may follow
+    such a mark are left off one by one, each time looking again ("..., actually, do
+    nothing" ends with a mark before "nothing" goes)."""
     kept = list(words)
-    while kept and kept[-1] in _NOTHING_AFTER:
+    while True:
+        mark = _mark_at_the_end(" ".join(kept))
+        if mark is not None or not kept or kept[-1] not in _NOTHING_AFTER:
+            return mark
         kept.pop()
-    text = " ".join(kept)
+
+
+def _mark_at_the_end(text: str) -> str | None:
+    """The mark that ``text`` ends with that takes back all before it, or ``None``."""
     forgotten = _FORGET_NUMBERED.search(text)
     # the one instruction, forgotten at the end
     if forgotten and forgotten.end() == len(text) and len(_clauses_before(text, forgotten)) == 1:
