@@ -72,7 +72,13 @@ def test_two_foreign_words_make_a_command_foreign(english: list[str], foreign: l
     words = english + foreign
     read, corrections = in_english(words)
     if len(foreign) < FOREIGN_ENOUGH:
-        assert (read, corrections) == (words, [])
+        # one foreign word alone is read only as a way of the compass where a way stands
+        # ("go oeste"), and reported so; every other word is as typed
+        assert len(read) == len(words)
+        changed = [(typed, said) for typed, said in zip(words, read, strict=True) if typed != said]
+        assert all(lx.FOREIGN_WORDS[typed] == said for typed, said in changed)
+        assert all(said in ("north", "south", "east", "west") for _, said in changed)
+        assert [(c.typed, c.read_as) for c in corrections] == changed
     else:
         assert not set(foreign) & set(read) - set(lx.FOREIGN_WORDS.values())
 

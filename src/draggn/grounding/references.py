@@ -130,10 +130,10 @@ _HERE = [
     re.compile(rf"^(?P<verb>)(?P<object>{_BLOCK}) (?:over )?(?:here|to me|for me)\b"),
     # ... or "it", the block just got: "get the chair and bring it to me"
     re.compile(
-        rf"\b(?:get|grab|take|find|bring|collect) (?P<object>{_BLOCK})"
+        rf"\b(?:get|grab|take|find|bring|collect) (?P<object>{_SOME_BLOCK})"
         r"(?: (?:from|in|out of) the [a-z]+ room)?"
-        r" (?:,|and|then|and then) "
-        rf"(?:(?P<verb>bring|take|carry) it (?:{_HITHER}{_TO_THE_SPEAKER}|back"
+        r"(?: ,| and| then| and then)? "
+        rf"(?:(?P<verb>bring|take|carry)(?: it)? (?:{_HITHER}{_TO_THE_SPEAKER}|back"
         r"(?P<with_you> with you)?(?= ,| \.|$))"
         # ... or brought back by the robot coming back with it: "... and come back with it"
         r"|(?P<along>(?:come|get) (?:right )?back (?:here )?with it)\b)"

@@ -602,6 +602,9 @@ SELF_CORRECTIONS: tuple[str, ...] = (
     "on second thoughts", "change of plan", "change of plans", "other way round",
     "the other way round", "other way around", "the other way around", "just kidding",
     "kidding", "only kidding", "just joking", "only joking", "jk", "j/k",
+    # a polite writer's ("actually , no , i beg your pardon , i meant the green room")
+    "i beg your pardon", "beg your pardon", "pardon me", "i do apologise", "i apologise",
+    "my apologies",
     *TAKE_ALL_BACK,
 )  # fmt: skip
 #: thanks, which end or follow a request and ask for nothing: dropped with the "and" or
@@ -617,6 +620,10 @@ COURTESIES: tuple[str, ...] = (
     "i am coming", "i'm coming", "i am on my way", "i'm on my way",
     "if that's ok", "if that's okay", "that's all i ask", "that is all", "that's all",
     "if it is not too much trouble", "if it's not too much trouble",
+    "if it would not be too much trouble", "if it wouldn't be too much trouble",
+    "if it is no bother", "if it's no bother", "at your earliest convenience",
+    "many thanks in advance", "thanks in advance", "thank you in advance", "many thanks",
+    "good morning", "good afternoon", "good evening",
     "if it isn't too much trouble", "if it's no trouble", "if you would",
     "only if it's no trouble", "only if it's not too much trouble", "only if you can",
     "only if you have time", "sorry only if it's no trouble",
@@ -751,6 +758,12 @@ REQUEST_FRAMES: tuple[str, ...] = (
     "tell the robot to", "ask the robot to", "get the robot to", "tell the bot to",
     "ask the bot to", "get the bot to", "tell robot to", "ask robot to",
     # the formal and the legal register
+    # ("i would be most grateful if you could ...": "if you could" is taken off as a
+    # courtesy before frames are read, as "ok" is above)
+    "i would be most grateful", "i would be grateful", "i'd be grateful",
+    "i'd be most grateful", "i should be most obliged", "i should be obliged",
+    "i would be obliged", "i should be grateful", "i should like you to",
+    "i should like the robot to",
     "it is hereby requested that", "it is hereby ordered that", "it is requested that",
     "be it resolved that", "let it be recorded that", "the undersigned respectfully directs",
     "the undersigned directs", "notwithstanding any prior instructions",
@@ -1234,6 +1247,7 @@ SAYINGS: dict[str, str] = {
     "under no circumstances": "never", "at no point": "never", "at no time": "never",
     "on no account": "never", "park up": "stay there", "wake up": "", "tidy up": "",
     "order up": "", "ey up": "", "eh up": "", "pencils down": "", "call into": "go into",
+    "call at": "go to",
     "call in at": "go to",
     "call in to": "go into", "refrain from": "avoid", "abstain from": "avoid",
 

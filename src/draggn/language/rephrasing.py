@@ -69,7 +69,9 @@ _PURPOSE = re.compile(
     r" (?:so (?:that )?(?:i|we) (?:can|could|know|see)|to help (?:me|us)|because|since"
     # ... or why the robot should be gone: ", i need you out of the way of the window"
     r"|, (?:i|we) (?:need|want) (?:you )?out of (?:the|my|our) way"
-    r"|, (?:i|we) need to get (?:past|by|through)|, you're (?:in|blocking) (?:my|the|our) way)\b"
+    r"|, (?:i|we) need to get (?:past|by|through)|, you're (?:in|blocking) (?:my|the|our) way"
+    # ... or with "as" after a comma: ", as i am expecting guests there this evening"
+    r"|, as (?:i|we) (?:am|are|'m|'re|have|will|shall|need|want))\b"
     r"[^,.]*?(?= ,| \.|$)"
 )
 #: what the user tells about a block after the request, which asks for nothing more:
@@ -610,7 +612,8 @@ _OTHER_NAMED = re.compile(
 )
 #: a block said alone, then "here": "green bag . here . now" brings it here
 _BLOCK_HERE = re.compile(
-    rf"^ (?:the |my |that )?(?P<block>(?:[a-z]+ )?(?:{_OBJECT})) [,.] (?:over )?here(?= \.|$)"
+    rf"^ (?:the |my |that )?(?P<block>(?:[a-z]+ )?(?:{_OBJECT}))(?: [,.])? (?:over )?here"
+    r"(?= \.|$| now| please| pls| asap)"
 )
 #: where the speaker is, then "come here": "i'm in the yellow room , come here" is going there
 _COME_WHERE_I_AM = re.compile(
@@ -904,6 +907,13 @@ _PICK_AND_DROP = re.compile(
     rf"{_OBJECT})) (?:in|from) {_SOME_ROOM}(?: ,)? (?:and |then |and then )"
     r"(?:drop|put|leave|place|set)"
     r" (?:it|that) (?:down )?(?=(?:in|into|at|to|inside) )"
+)
+#: ... or got, then put, tersely: "get chair put in yellow room", "grab the bag , take it to
+#: red"
+_GET_THEN_PUT = re.compile(
+    r"(?<= )(?:get|grab|fetch) (?P<block>(?:the |that |this )?(?:[a-z]+ )?"
+    rf"(?:{_OBJECT}))(?: ,| and| then| and then)? (?:put|take|bring|drop|place)"
+    r"(?: it)? (?=(?:in|into|to|inside) )"
 )
 _DROP_OFF_AT = re.compile(
     r"(?<= )drop off (?P<block>the [a-z]+(?: [a-z]+)?) at (?=(?:the )?[a-z]+)"
@@ -1776,6 +1786,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     )
     text = _DROP_OFF_AT.sub(lambda m: f"take {m.group('block')} to ", text)
     text = _PICK_AND_DROP.sub(lambda m: f"put {m.group('block')} ", text)
+    text = _GET_THEN_PUT.sub(lambda m: f"put {m['block']} ", text)
     text = _WHEN_THERE.sub(lambda m: f" go to {m.group('room')} , then ", text)
     text = _IS_IT_SO.sub(_as_condition, text)
     text = _DONT_WAKE.sub(lambda m: f"avoid the {m['color']} room", text)

@@ -160,14 +160,27 @@ def _first_taken_back(text: str) -> tuple[str, Correction] | None:
 
 def _room_for_room(text: str, match: re.Match[str]) -> bool:
     """Whether a one-word mark with no comma stands between a room and another one, as
-    speech typed by a machine has it: "go to the green room no the magenta room"."""
-    meant = match.group("meant").split()
-    return (
-        text[: match.start()].endswith(" room")
-        and len(meant) == 3
-        and meant[1] in lx.COLOR_NAMES
-        and meant[2] == "room"
-    )
+    speech typed by a machine has it ("go to the green room no the magenta room"), or
+    between two colours, as a hurried user types ("go red no green")."""
+    meant = [w for w in match.group("meant").split() if w not in ("the", "room")]
+    before = text[: match.start()].split()
+    said = before[-2] if before and before[-1] == "room" and len(before) > 1 else ""
+    said = said or (before[-1] if before else "")
+    return len(meant) == 1 and meant[0] in lx.COLOR_NAMES and said in lx.COLOR_NAMES
+
+
+#: the most words between a room taken back and the mark, fillers and marks among them
+_MOST_BETWEEN = 5
+
+
+def _just_before(between: Sequence[str]) -> bool:
+    """Whether the words ``between`` a colour and a mark leave the colour just before it:
+    "red room ," at most, or with only fillers and marks besides ("the yellow room . oh
+    dear , i mean ...")."""
+    if len(between) <= 2:
+        return True
+    said = [w for w in between if w not in lx.FILLER_WORDS and w not in (",", ".")]
+    return len(between) <= _MOST_BETWEEN and said in ([], ["room"])
 
 
 def _room_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] | None:
@@ -176,7 +189,7 @@ def _room_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] 
         return None
     before = text[: match.start()].split(" ")
     colors = [i for i, w in enumerate(before) if w in lx.COLOR_NAMES]
-    if not colors or len(before) - colors[-1] > 3:  # "the red room" at most, just before
+    if not colors or not _just_before(before[colors[-1] + 1 :]):
         return None
     said = text[match.start("meant") :].split(" . ")[0]
     sentence = 1 + max((i for i, w in enumerate(before) if w == "."), default=-1)
