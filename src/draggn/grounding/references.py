@@ -126,8 +126,11 @@ _HERE = [
     ),
     # ... or "here" before the block, as older English has it ("bring hither the basket")
     re.compile(rf"\b(?P<verb>{_BRING_VERB}) (?:over )?here (?P<object>{_BLOCK})\b"),
-    # the command's first words: its verb was one the model has no word for ("fetch")
-    re.compile(rf"^(?P<verb>)(?P<object>{_BLOCK}) (?:over )?(?:here|to me|for me)\b"),
+    # the command's first words: its verb was one the model has no word for ("fetch"), or
+    # none was said ("green bag . here . now", "basket here pls")
+    re.compile(
+        rf"^(?P<verb>)(?P<object>{_SOME_BLOCK})(?: [,.])? (?:over )?(?:here|to me|for me)\b"
+    ),
     # ... or "it", the block just got: "get the chair and bring it to me"
     re.compile(
         rf"\b(?:get|grab|take|find|bring|collect) (?P<object>{_SOME_BLOCK})"

@@ -610,11 +610,6 @@ _OTHER_NAMED = re.compile(
     r"(?<= )(?:not (?:that|this) (?:1|one|room) , )?the other (?:room|1|one) [,.] (?:the )?"
     rf"(?P<color>{_COLORS})(?: room| 1| one)?(?= ,| \.|$)"
 )
-#: a block said alone, then "here": "green bag . here . now" brings it here
-_BLOCK_HERE = re.compile(
-    rf"^ (?:the |my |that )?(?P<block>(?:[a-z]+ )?(?:{_OBJECT}))(?: [,.])? (?:over )?here"
-    r"(?= \.|$| now| please| pls| asap)"
-)
 #: where the speaker is, then "come here": "i'm in the yellow room , come here" is going there
 _COME_WHERE_I_AM = re.compile(
     rf"^ (?:i'm|im|i am|we're|we are) (?:in|at) the (?P<color>{_COLORS}) room (?:,|\.|so|and)"
@@ -1735,7 +1730,6 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _NEEDED_HERE.sub(lambda m: f"bring {m['block']} ", text)
     text = _COME_WHERE_I_AM.sub(lambda m: f" go to the {m['color']} room", text)
     text = _OTHER_NAMED.sub(lambda m: f"go to the {m['color']} room", text)
-    text = _BLOCK_HERE.sub(lambda m: f" bring the {m['block']} here", text)
     text = _OF_A_COLOR.sub(lambda m: f" the {m['color']} {m['thing']}", text)
     text = _PAIR_BOTH.sub(r"\g<pair>", text)
     text = _IT_MEANT.sub(lambda m: f"{m['block']}{m['said']}", text)
