@@ -21,6 +21,9 @@ import pytest
         ("five", "grab bag bring 2 me pls", "goal:blockInRoom block2 room3"),
         ("five", "get the basket put in green room", "goal:blockInRoom block0 room2"),
         ("four", "chair here asap", "goal:blockInRoom block0 room3"),
+        # a return with nothing joining it, right after the errand's room
+        ("five", "grab the bag put it in green room come back",
+         "goal:blockInRoom block2 room2 agentInRoom agent0 room3"),
         # the formal register
         ("four", "I would be most grateful if you could kindly proceed to the red room.",
          "goal:agentInRoom agent0 room0"),

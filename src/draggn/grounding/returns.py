@@ -97,7 +97,7 @@ def split_return(tokens: Sequence[str], state: State) -> tuple[list[str], Return
             if length <= len(words) and tuple(words[-length:]) in endings
         ),
         None,
-    )
+    ) or _bare_return(words)
     if ending is None or len(words) == len(ending):
         return None
     start = robots_room_color(state)
@@ -124,6 +124,21 @@ def fetched_back(kept: Sequence[str], comes_back: Return) -> list[str] | None:
     if match is None:
         return None
     return f"bring the {match['block']} to the {comes_back.start.value} room".split(" ")
+
+
+#: a return said with nothing joining it, as a hurried user types it right after the room
+#: of the errand: "get chair put in yellow room come back"
+_BARE_RETURNS = (("come", "back", "here"), ("come", "back"))
+
+
+def _bare_return(words: Sequence[str]) -> tuple[str, ...] | None:
+    """The return that ends ``words`` with nothing joining it, where a room's name comes just
+    before it; ``None`` otherwise."""
+    for ending in _BARE_RETURNS:
+        before = words[: -len(ending)]
+        if tuple(words[-len(ending) :]) == ending and before and before[-1] == "room":
+            return ending
+    return None
 
 
 def come_back_steps(steps: Sequence[Step], start: Color) -> tuple[Step, ...] | None:
