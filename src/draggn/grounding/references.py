@@ -765,7 +765,7 @@ def _to_here(match: re.Match[str], state: State, rewrites: list[Correction]) -> 
     if color is None:
         return match.group(0)
     read_as = f"{_carrying(match.group('verb'))} {match.group('object')} to the {color.value} room"
-    if "along" in match.re.groupindex and (match["along"] or match["with_you"]):
+    if match.groupdict().get("along") or match.groupdict().get("with_you"):
         read_as += f" and go to the {color.value} room"  # the robot comes back with it
     return _rewrite(match, read_as, rewrites)
 

@@ -61,16 +61,16 @@ def _shouted(sentence: str, mixed_case: bool) -> bool:
 
 #: the words that open a sentence setting something aside ("Not green."), which a shout
 #: after it does not say again
-_SETTING_ASIDE = frozenset({"not", "never"})
+_SETTING_ASIDE_OPENINGS = (["not"], ["never"])
 
 
 def _said_beside(said: set[str], index: int, words: list[list[str]], kept: list[int]) -> bool:
     """Whether the words ``said`` are all in the sentence kept before ``index`` (past any
     that set something aside: "Magenta room. Not green. MAGENTA.") or in the one just after
     it (which, shorter or shouted too, is read on its own turn)."""
-    asked = [i for i in kept if not (words[i] and words[i][0] in _SETTING_ASIDE)]
-    between = range(asked[-1] + 1, index) if asked else range(0)
-    beside = bool(asked) and all(i in kept and words[i][0] in _SETTING_ASIDE for i in between)
-    before = set(words[asked[-1]]) if beside else set()
+    before_index = index - 1
+    while before_index in kept and words[before_index][:1] in _SETTING_ASIDE_OPENINGS:
+        before_index -= 1  # (a sentence dropped, a shout, ends the looking back)
+    before = set(words[before_index]) if before_index in kept else set()
     after = set(words[index + 1]) if index + 1 < len(words) else set()
     return (bool(before) and said <= before) or (len(after) > len(said) and said <= after)

@@ -58,11 +58,10 @@ _ON_THE_MAP = re.compile(r" (?:on|of|in|down|up) the (?:map|grid|screen|display)
 #: "stay there with it": the block is there already, "with it" says nothing more
 _THERE_WITH = re.compile(r"(?<= there) with (?:it|them)(?= |$)")
 #: ... nor after staying: "push the chair into yellow and stay with it" is "... wait there"
-_STAY_WITH = re.compile(r"(?<= )(?:stay|remain|wait) with (?:it|them)(?= ,| \.|$)")
-#: ... nor after staying in the room it names: "... and stay in green with it"
-_STAY_IN_WITH = re.compile(
-    r"(?<= )(?P<stay>(?:stay|remain|wait) (?:in|inside|at) the [a-z]+ room) with (?:it|them)"
-    r"(?= ,| \.|$)"
+#: (nor after staying in the room it names: "... and stay in green with it")
+_STAY_WITH = re.compile(
+    r"(?<= )(?P<stay>(?:stay|remain|wait)(?P<room> (?:in|inside|at) the [a-z]+ room)?)"
+    r" with (?:it|them)(?= ,| \.|$)"
 )
 #: why the user asks, which asks for nothing more: "... so I can see you", "... to help me"
 _PURPOSE = re.compile(
@@ -1864,8 +1863,9 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _ADDRESSED.sub(" ", _BOTH_BLOCKS.sub("", text))
     text = _after_where(_URGING, _VOUCHED.sub("", text))
     text = _in_english_order(text)
-    text = _STAY_WITH.sub("wait there", _THERE_WITH.sub("", text))
-    text = _STAY_IN_WITH.sub(r"\g<stay>", text)
+    text = _STAY_WITH.sub(
+        lambda m: m["stay"] if m["room"] else "wait there", _THERE_WITH.sub("", text)
+    )
     text = _PURPOSE.sub("", text)
     text = _after_where(_SO_THAT_YOU, _after_where(_TOLD_AFTER, _after_where(_JUST_DONE, text)))
     text = _after_a_room(_MEANWHILE, _after_a_room(_SPEAKER_ASIDE, text))

@@ -435,13 +435,7 @@ class SpellingCorrector:
         return best if self._likely_slip(word, best) else None
 
     def _colour(self, word: str) -> str | None:
-        found = process.extract(
-            word, self._of_kind[COLOR_SENSE], scorer=OSA.distance, score_cutoff=1, limit=None
-        )
-        tied = [choice for choice, _, _ in found]
-        if not tied or self._at_odds(tied):
-            return None
-        return min(tied, key=lambda choice: self._rank[choice])
+        return self._one_colour(self._colours_within(word, 1))
 
     def _colour_begun(self, word: str) -> str | None:
         """The one colour two edits from ``word`` that begins with the same three letters,
@@ -449,13 +443,21 @@ class SpellingCorrector:
         ``None``."""
         if len(word) < MIN_LENGTH:
             return None
+        within = self._colours_within(word, 2)
+        return self._one_colour([c for c in within if c[:MIN_LENGTH] == word[:MIN_LENGTH]])
+
+    def _colours_within(self, word: str, edits: int) -> list[str]:
+        """The colour words at most ``edits`` edits from ``word``."""
         found = process.extract(
-            word, self._of_kind[COLOR_SENSE], scorer=OSA.distance, score_cutoff=2, limit=None
+            word, self._of_kind[COLOR_SENSE], scorer=OSA.distance, score_cutoff=edits, limit=None
         )
-        begun = [choice for choice, _, _ in found if choice[:MIN_LENGTH] == word[:MIN_LENGTH]]
-        if not begun or self._at_odds(begun):
+        return [choice for choice, _, _ in found]
+
+    def _one_colour(self, choices: list[str]) -> str | None:
+        """The commonest of ``choices`` where they all mean one colour, else ``None``."""
+        if not choices or self._at_odds(choices):
             return None
-        return min(begun, key=lambda choice: self._rank[choice])
+        return min(choices, key=lambda choice: self._rank[choice])
 
     def _closest(self, word: str) -> str | None:
         edits = 2 if len(word) >= TWO_EDIT_LENGTH else 1

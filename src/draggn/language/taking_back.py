@@ -164,8 +164,9 @@ def _room_for_room(text: str, match: re.Match[str]) -> bool:
     between two colours, as a hurried user types ("go red no green")."""
     meant = [w for w in match.group("meant").split() if w not in ("the", "room")]
     before = text[: match.start()].split()
-    said = before[-2] if before and before[-1] == "room" and len(before) > 1 else ""
-    said = said or (before[-1] if before else "")
+    if before[-1:] == ["room"]:
+        before.pop()
+    said = before[-1] if before else ""
     return len(meant) == 1 and meant[0] in lx.COLOR_NAMES and said in lx.COLOR_NAMES
 
 

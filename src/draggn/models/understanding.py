@@ -709,10 +709,10 @@ def _without_return(
     if split is None:
         return reading, None
     tokens, comes_back = split
-    fetched = fetched_back(_before_return(reading, tokens), comes_back)
+    before = _before_return(reading, tokens)
+    fetched = fetched_back(before, comes_back)
     if fetched is not None:  # "go get the basket and come back": the basket comes too
-        fetching = Correction(" ".join(_before_return(reading, tokens)), " ".join(fetched))
-        corrections = (*reading.corrections, fetching)
+        corrections = (*reading.corrections, Correction(" ".join(before), " ".join(fetched)))
         return replace(reading, tokens=tuple(fetched), corrections=corrections), comes_back
     return replace(reading, tokens=tuple(tokens)), comes_back
 
