@@ -32,7 +32,7 @@ from draggn.world import State
          "avoid the green room , take the bag to blue"),
         ("don't disturb the bag , take the chair to blue", "take the chair to blue"),
         ("the basket is sleeping in the green room", "the basket is sleeping in the green room"),
-        ("stay in green until i come home", "stay in green"),
+        ("stay in green until i come home", "wait in green"),
         ("take the bag to red before the baby wakes up", "take the bag to red"),
         ("go on your own to the red room", "go to the red room"),
         ("go to red , all by yourself", "go to red"),

@@ -121,7 +121,7 @@ _HERE = [
     re.compile(rf"\b(?P<verb>{_BRING_VERB}) (?P<object>{_SOME_BLOCK}) {_HITHER}{_TO_THE_SPEAKER}"),
     # (not where a room follows: "bring me the basket to the red room" is to that room)
     re.compile(
-        rf"\b(?P<verb>{_BRING_VERB}) me (?P<object>{_BLOCK})\b"
+        rf"\b(?P<verb>{_BRING_VERB}) (?:to )?me (?P<object>{_BLOCK})\b"
         r"(?! (?:to|into|in|inside) the [a-z]+ room\b)"
     ),
     # ... or "here" before the block, as older English has it ("bring hither the basket")
@@ -147,7 +147,8 @@ _HERE = [
 #: "it" brought here with no block named before it: in a world of one block, that block
 #: ("bring it to me"); read only there (with more, "it" names none of them)
 _IT_HERE = re.compile(
-    rf"^(?P<verb>{_BRING_VERB}) (?P<object>it) {_HITHER}{_TO_THE_SPEAKER}"
+    rf"^(?P<verb>{_BRING_VERB}) (?P<object>it)(?: (?:and|then|,|and then) (?:bring|carry|take)"
+    rf" it)? {_HITHER}{_TO_THE_SPEAKER}"
     r"(?= ,| \.|$| now| please| right now| asap)"
 )
 #: two blocks sent to one room: "take the bag and the chair to the blue room", "bring the
@@ -173,7 +174,7 @@ _AND_THAT_TOO = re.compile(
 #: the robot's own room, named as such: "bring the chair to this room", "the current room",
 #: "to spawn" (a game's word for where it started, which is where it is)
 _THIS_ROOM = re.compile(
-    r"\b(?:this|the current) room\b"
+    r"\b(?:this|the current) room\b|(?:(?<=to )|(?<=into )|(?<=in ))your (?:own )?room\b"
     r"|\b(?:the|whichever|whatever) room (?:you are|you're)(?: standing| now)? in\b"
     r"|\bthe room (?:where you are|where you're standing)\b"
     # ... and by the robot in it: "the room of the robot", "the room that contains the robot"
@@ -777,9 +778,22 @@ def resolve_this_room(words: Sequence[str], state: State) -> tuple[list[str], li
     that lacks "current" would read "the current room" as "the room"."""
     text = " ".join(words)
     rewrites: list[Correction] = []
-    if not COLOR_WORDS.intersection(words):
+    if not _rooms_coloured(words):
         text = _THIS_ROOM.sub(lambda m: _to_this_room(m, state, rewrites), text)
     return (text.split(" ") if text else []), rewrites
+
+
+def _rooms_coloured(words: Sequence[str]) -> bool:
+    """Whether ``words`` say a colour that may be a room's: any colour but one that says
+    which block ("bring the red basket to the room where you are now")."""
+    return any(
+        word in COLOR_WORDS and (index + 1 == len(words) or words[index + 1] not in _BLOCK_NOUNS)
+        for index, word in enumerate(words)
+    )
+
+
+#: the nouns of blocks ("red basket": the red is the block's)
+_BLOCK_NOUNS = frozenset(SHAPE_NAMES) | OBJECT_NAMES
 
 
 def _to_this_room(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:

@@ -90,14 +90,9 @@ def split_return(tokens: Sequence[str], state: State) -> tuple[list[str], Return
     words = list(tokens)
     while words and words[-1] in TRAILING_MARKS:
         words.pop()
-    ending = next(
-        (
-            tuple(words[-length:])
-            for length, endings in _ENDINGS_BY_LENGTH.items()
-            if length <= len(words) and tuple(words[-length:]) in endings
-        ),
-        None,
-    ) or _bare_return(words)
+    when = next((t for t in _WHEN_DONE if tuple(words[-len(t) :]) == t), ())
+    ending = _ending(words[: len(words) - len(when)]) if when else None
+    ending = (*ending, *when) if ending is not None else _ending(words)
     if ending is None or len(words) == len(ending):
         return None
     start = robots_room_color(state)
@@ -105,6 +100,27 @@ def split_return(tokens: Sequence[str], state: State) -> tuple[list[str], Return
         return None
     kept = words[: -len(ending)]
     return kept, Return(" ".join(token for token in ending if token != ","), start)
+
+
+#: words after a return that only say when ("... and come back after", "... and come back
+#: when you're done"): the return is the same, and "after" would sway the model's reading
+_WHEN_DONE = (
+    ("when", "you're", "done"), ("when", "you", "are", "done"), ("when", "youre", "done"),
+    ("when", "you're", "finished"), ("when", "done"), ("when", "finished"), ("after", "that"),
+    ("afterwards",), ("afterward",), ("after",), ("later",),
+)  # fmt: skip
+
+
+def _ending(words: Sequence[str]) -> tuple[str, ...] | None:
+    """The return ending that ends ``words``, the longest; ``None`` where none does."""
+    return next(
+        (
+            tuple(words[-length:])
+            for length, endings in _ENDINGS_BY_LENGTH.items()
+            if length <= len(words) and tuple(words[-length:]) in endings
+        ),
+        None,
+    ) or _bare_return(words)
 
 
 #: an errand that says only which block to get before the return, no room: "go get the

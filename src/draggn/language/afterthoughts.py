@@ -42,6 +42,23 @@ _NAMING = (
     | frozenset(phrase.split(" ")[0] for phrase in lx.STAYING_VERBS)
     | _REQUEST_WORDS
 )
+#: the words that open a clause about the speaker ("..., I am counting", "..., my neighbour
+#: says you can't"): what follows is about them, unless it names a place, a block or a count
+_SPEAKER = frozenset({"i", "i'm", "im", "i've", "ive", "i'll", "i'd", "my", "we", "we're", "our"})
+#: the words that make such a clause part of the request after all: "..., i want it there",
+#: "..., i'll be in the red room", "..., i need you back", "..., i mean 3"
+_PLACED = (
+    frozenset(lx.COLOR_NAMES)
+    | frozenset(lx.SHAPE_NAMES)
+    | lx.OBJECT_NAMES
+    | lx.ROOM_NAMES
+    | frozenset({"here", "there", "back", "too", "also", "then", "first", "twice", "once"})
+)
+#: the words before "right" that make it "correct", not a way: "i hope i got that right"
+_NOT_A_WAY = frozenset({"that", "it", "this", "all", "everything", "you're", "youre"})
+#: the words the robot is asked to do in, which a clause about the speaker may still hold
+_DOING = frozenset(lx.HEADING) - {"right"}
+
 #: the words after "keep" that make it the robot's ("keep out", "keep going"); "keep those
 #: legs pumping", "keep it up" ask for nothing
 _KEPT = frozenset({"out", "away", "clear", "off", "going", "moving", "walking", "to", "in", "on"})
@@ -55,7 +72,8 @@ def without_idle_tail(words: list[str]) -> list[str]:
         start = _clause_start(words, end)
         clause = [w for w in words[start:end] if w not in _MARKS]
         before = words[:start]
-        if start == 0 or not clause or _names_something(clause) or not says_where(before):
+        idle = not _names_something(clause) or _about_the_speaker(clause) or _opinion(clause)
+        if start == 0 or not clause or not idle or not says_where(before):
             break
         end = start
         while end and words[end - 1] in _MARKS:
@@ -71,6 +89,39 @@ def _clause_start(words: list[str], end: int) -> int:
     while index and words[index - 1] not in _MARKS:
         index -= 1
     return index
+
+
+def _about_the_speaker(clause: list[str]) -> bool:
+    """Whether a clause only tells about the speaker: it opens with "I", "my" or "we", and
+    names no place, block, count or way ("right" after "that" is "correct", as in "I hope I
+    got that right", not a way)."""
+    if clause[0] not in _SPEAKER:
+        return False
+    for index, word in enumerate(clause):
+        if word in _PLACED or word in _DOING or any(ch.isdigit() for ch in word):
+            return False
+        if word == "right" and (index == 0 or clause[index - 1] not in _NOT_A_WAY):
+            return False
+    return True
+
+
+#: how a clause giving an opinion of what was asked opens: "..., it matches better there
+#: don't you think", "..., it seems the right place for it"
+_OPINION_OPENERS = frozenset(
+    f"{subject} {verb}"
+    for subject in ("it", "that", "this")
+    for verb in ("seems", "looks", "matches", "fits", "suits", "sounds", "feels")
+)
+
+
+def _opinion(clause: list[str]) -> bool:
+    """Whether a clause only gives an opinion of what was asked ("it seems the right place
+    for it"): it opens as one does, and names no room, block or count ("there" is where the
+    request said)."""
+    if " ".join(clause[:2]) not in _OPINION_OPENERS:
+        return False
+    named = _PLACED - {"there", "too", "also"}
+    return not any(w in named or any(ch.isdigit() for ch in w) for w in clause)
 
 
 def _names_something(clause: list[str]) -> bool:

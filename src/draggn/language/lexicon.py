@@ -444,6 +444,9 @@ FILLER_WORDS: frozenset[str] = frozenset(
         "might", "probably", "guess", "suppose", "reckon", "believe", "wrong",
         "anyway", "anyways", "anyhow", "tiny", "teeny", "teensy", "sweetie", "sweetheart",
         "sweetpea", "kiddo",
+        # how an older user addresses the robot ("east twice please young man")
+        "young", "man", "lady", "madam", "ma'am", "maam", "sonny", "lad", "laddie", "dearie",
+        "darling", "honey", "hun",
     }
     | HESITATIONS
     | INTERJECTIONS
@@ -591,6 +594,9 @@ TAKEN_BACK_AT_THE_END: tuple[str, ...] = (
     "on second thought", "on second thoughts", "no",
     # ("..., wait, no, don't do anything")
     "don't do anything", "do nothing", "don't do that", "don't do it", "don't bother",
+    # ("go to red ... jk", "go to red , don't")
+    "don't", "do not", "just kidding", "kidding", "only kidding", "just joking", "only joking",
+    "jk", "j/k",
 )  # fmt: skip
 #: the words that take back what was just said ("go to the red, no wait, the green room"),
 #: read with or without commas between them ("no , wait")
@@ -683,6 +689,8 @@ DESCRIPTION_OPENERS: tuple[str, ...] = (
     "there are", "it looks like", "looks like", "it seems", "fyi", "just so you know",
     "i wonder why", "i wonder how", "i wonder what", "i wonder where", "i wonder who",
     "i wonder when",
+    # a taste, said to the robot ("i like the magenta room"; "i'd like" asks)
+    "i like", "i love", "i hate", "i really like", "i really love", "i quite like",
 )  # fmt: skip
 #: what people ask of a robot that can only walk and push blocks, by the verb that asks it,
 #: and how the robot says what it cannot do: such a command is refused, not read for the room
@@ -1213,6 +1221,10 @@ STAYING_FOR: tuple[str, ...] = (
     "for a second", "for now", "until i get back", "until i come back", "until i return",
     "until i arrive", "until i say so", "until i tell you otherwise", "until i tell you",
     "till i get back", "till i come back", "till i return", "until further notice",
+    "for a little bit", "for a little while", "for a few minutes", "for a spell",
+    "for a wee while", "until i say", "till i say so", "till i say", "til i say so",
+    "till further notice", "till i tell you", "until i call you", "till i call you",
+    "until i'm back", "till i'm back",
 )  # fmt: skip
 #: more ways to end a visit with a return, read but not written into the corpus: "go to the
 #: red room and back", "... and then coming back" (where "coming" is a word the model lacks)
@@ -1247,6 +1259,8 @@ SAYINGS: dict[str, str] = {
     "under no circumstances": "never", "at no point": "never", "at no time": "never",
     "on no account": "never", "park up": "stay there", "wake up": "", "tidy up": "",
     "order up": "", "ey up": "", "eh up": "", "pencils down": "", "call into": "go into",
+    # a gamer's ways of staying ("afk in the green room", "camp in the blue room")
+    "go afk in": "stay in", "afk in": "stay in", "camp out in": "stay in", "camp in": "stay in",
     "call at": "go to",
     "call in at": "go to",
     "call in to": "go into", "refrain from": "avoid", "abstain from": "avoid",
@@ -1440,18 +1454,6 @@ SAYINGS: dict[str, str] = {
     "without delay": "", "and return to stillness": "", "return to stillness": "",
     "come back to stillness": "",
 }  # fmt: skip
-#: ... and how long a place is kept, which asks for nothing more: "wait in the blue room for a
-#: bit" (not after a wait alone: "wait for a bit , then go west" is a pause)
-SAYINGS.update(
-    {
-        f"{place} {span}": place
-        for place in ("room", "there", "here")
-        for span in (
-            "for a bit", "for a little bit", "for a while", "for a little while",
-            "for a minute", "for a few minutes", "for a spell", "for a wee while", "for me",
-        )
-    }
-)  # fmt: skip
 #: ... and the ways of forbidding a way in: "but you cannot go through magenta" is "but do not
 #: go through magenta" (dropped as unknown, "cannot" would leave the opposite)
 SAYINGS.update(

@@ -289,6 +289,7 @@ def _normalized_once(text: str) -> str:
     text = _ARROW.sub(lambda m: " " if _DIRECTION.match(text, m.end()) else " to ", text)
     text = _GREATER.sub(" to ", text)
     text = _PAUSE.sub(" , ", _LINE_BREAK.sub(" . ", text))
+    text = _without_pictures_said(text)
     characters = [_replacement(text, i) for i in range(len(text))]
     text = "".join(characters)
     text = _BOUNDARY_RUN.sub(_one_mark, text)
@@ -628,6 +629,20 @@ def _compass_parts(item: str) -> tuple[str, str]:
     """An item's direction as typed and its count (or ""), whichever comes first."""
     parts = _COUNT_FIRST.fullmatch(item) or _DIRECTION_FIRST.fullmatch(item)
     return (parts.group("direction"), parts.group("count") or "") if parts else (item, "")
+
+
+def _without_pictures_said(text: str) -> str:
+    """``text`` without the pictures of objects whose word it has said before them: "push
+    the chair into blue 🪑" (read as a word, "blue chair", a block the world lacks); the
+    first picture of an object stays ("🪑 to the green room")."""
+    kept: list[str] = []
+    for index, character in enumerate(text):
+        word = OBJECT_EMOJI.get(character)
+        said_before = word is not None and word not in COLOR_NAMES
+        if said_before and re.search(rf"\b{word}\b", text[:index]):
+            continue
+        kept.append(character)
+    return "".join(kept)
 
 
 def _replacement(text: str, index: int) -> str:

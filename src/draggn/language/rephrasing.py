@@ -18,6 +18,7 @@ import itertools
 import re
 from collections.abc import Sequence
 
+from draggn.constants import Action
 from draggn.language import lexicon as lx
 from draggn.language import registers, steps_said
 from draggn.language.anchors import COUNTED_WAY, STEP_NOUN_FORMS, WAYS, says_where
@@ -70,7 +71,12 @@ _PURPOSE = re.compile(
     r"|, (?:i|we) (?:need|want) (?:you )?out of (?:the|my|our) way"
     r"|, (?:i|we) need to get (?:past|by|through)|, you're (?:in|blocking) (?:my|the|our) way"
     # ... or with "as" after a comma: ", as i am expecting guests there this evening"
-    r"|, as (?:i|we) (?:am|are|'m|'re|have|will|shall|need|want))\b"
+    r"|, as (?:i|we) (?:am|are|'m|'re|have|will|shall|need|want)"
+    # ... or to show someone: ", just to show me how it works", "for my grandson to find"
+    r"|, (?:just |only )?to (?:show|prove|see|test|check|try)"
+    r"|(?<=room )for (?:my|our|the) [a-z]+ to (?:find|see|use|have)"
+    # ... or what the room is to the user: "... green room please that is where i keep ..."
+    r"|(?<=room ) ?(?:please )?(?:that's|that is|thats) where (?:i|we) )\b"
     r"[^,.]*?(?= ,| \.|$)"
 )
 #: what the user tells about a block after the request, which asks for nothing more:
@@ -114,6 +120,63 @@ _YOURS_ALREADY = re.compile(
     r"(?<= room)(?: ,)? (?:that's|thats|that is|which is|it's|where) where you are"
     r"(?: standing| right now| now)?(?= ,| \.|$)"
 )
+#: the way a user sees the map from, after a way: "left on my screen", "left as i look at
+#: it" (the robot's left and right are the map's already)
+_VIEWPOINT = (
+    r"(?: (?:(?:on|of|in|from) (?:my|the|your) (?:screen|picture|map|display|monitor|image"
+    r"|page|drawing|side|point of view)|as i (?:look at|see|view) (?:it|this|the screen"
+    r"|the picture|the map)|from where i (?:sit|stand|am|'m sitting)))+"
+)
+_WAY_WORDS = phrase_alternation(lx.HEADING)
+#: a way said again from the user's side, after the movement that said it: "move to the left
+#: 3 times , left on my screen i mean not your left" (read as typed, one more step)
+_WAY_FROM_MY_SIDE = re.compile(
+    rf"(?P<before> [,.]| please) (?P<way>{_WAY_WORDS}){_VIEWPOINT}(?: (?:i mean|that is))?"
+    rf"(?: ,)?(?: not (?:your|its|the robot's) (?:{_WAY_WORDS}))?(?= ,| \.|$)"
+)
+#: ... or right after the way: "go left on the screen 2 steps"
+_SEEN_FROM = re.compile(rf"(?<= )(?P<way>{_WAY_WORDS}){_VIEWPOINT}(?= |$)")
+#: the top or bottom of the map the user looks at, a way: "towards the bottom of the picture"
+_EDGE_OF_THE_MAP = re.compile(
+    r"\btowards? the (?P<edge>top|bottom)(?: of the (?:screen|picture|map|grid|page|image"
+    r"|display|drawing))?\b"
+)
+
+
+def _from_my_side(text: str) -> str:
+    """``text`` with the ways a user says from where they see the map read as the robot's:
+    said again after the movement, they go; right after a way, the way stays."""
+    text = _WAY_FROM_MY_SIDE.sub(
+        lambda m: (
+            m["before"].replace(",", "").replace(".", "")
+            if re.search(rf"\b{m['way']}\b", m.string[: m.start()])
+            else m[0]
+        ),
+        text,
+    )
+    return _EDGE_OF_THE_MAP.sub(_edge_as_way, _SEEN_FROM.sub(r"\g<way>", text))
+
+
+def _edge_as_way(match: re.Match[str]) -> str:
+    """The map's top or bottom as the way there ("towards the bottom of the picture" is
+    "down"), or nothing after that way ("5 steps down towards the bottom" is "5 steps down");
+    "to the bottom of the map" is a room there (:data:`_OF_THE_MAP`)."""
+    way = "up" if match["edge"] == "top" else "down"
+    before = match.string[: match.start()].split()
+    clause = list(itertools.takewhile(lambda w: w not in CLAUSE_MARKS, reversed(before)))
+    after = match.string[match.end() :].split()[:1]
+    if not clause and after in ([], [","], ["."]):  # ", towards the bottom": said again
+        clause = list(itertools.takewhile(lambda w: w not in CLAUSE_MARKS, reversed(before[:-1])))
+    said_so = any(lx.HEADING.get(w) == lx.HEADING[way] for w in clause)
+    return "" if said_so else way
+
+
+#: ... or that it is where the robot began, which the colour has said: "come back to the blue
+#: room where you started"
+_WHERE_YOU_BEGAN = re.compile(
+    r"(?<= room) (?:where|that|which) you (?:started|began|started from|started in|came from"
+    r"|were before|were at first)(?= ,| \.|$)"
+)
 #: ... and what the speaker does meanwhile: "wait for me in the green room while i pay"
 _MEANWHILE = re.compile(r"(?: ,)? while (?:i|we)(?:'m| am| are)? [^,.]*?(?= ,| \.|$)")
 #: how the speaker feels, after the request: "bring me the chair , my feet are killing me"
@@ -125,7 +188,7 @@ _FEELING = re.compile(
 #: in the green room until the speech is over" (not "until you reach ...", a way's end)
 _STAYING_VERB = phrase_alternation(lx.STAYING_VERBS)
 _STAYS_UNTIL = re.compile(
-    rf"(?P<stay>\b(?:{_STAYING_VERB})\b[^,.]*?) (?:until|till|til|'til)"
+    rf"(?P<stay>\b(?:{_STAYING_VERB})\b[^,.]*?)(?: ,)? (?:until|till|til|'til)"
     r" (?!you (?:reach|get|hit|come|arrive|see|find|bump)\b)[^,.]*?(?= ,| \.|$)"
 )
 #: a block said again by its colour, between commas: "push my crafting bag , the green one ,
@@ -152,8 +215,8 @@ _JUST_DONE = re.compile(
 _SO_THAT_YOU = re.compile(r"(?: ,)? so (?:that )?(?:you|it)\b[^,.]*?(?= ,| \.|$)")
 #: the ways of wanting something ("i need", "we'd love"), said before what is wanted
 _WANTING = (
-    r"(?:(?:i|we) (?:need|want|wanna|'d like|d like)|(?:i'd|we'd|i would|we would) (?:like"
-    r"|love|prefer))(?: to see)?"
+    r"(?:(?:i|we) (?:need|want|wanna|'d like|d like|have need of)|(?:i'd|we'd|i would|we would)"
+    r" (?:like|love|prefer))(?: to see)?"
 )
 #: "I need you in the green room", "I want that you are in green room", "I'd like to see you
 #: in the red room": go there
@@ -193,6 +256,18 @@ _STAYING = re.compile(
     rf"(?<= )(?:, )?(?:and |then |and then )(?:just )?(?:{phrase_alternation(lx.STAYING_VERBS)})"
     r"(?: (?:there|here|in it|in there|inside))?"
     rf"(?: (?:{phrase_alternation(lx.STAYING_FOR)}))*(?= ,| \.|$)"
+)
+#: a stay said again as not leaving: "stay in the blue room , don't move from here", "camp in
+#: the blue room don't leave" (read as it is, "don't leave" keeps the robot out of a room)
+_NOT_LEAVING = re.compile(
+    rf"(?P<stay>\b(?:{_STAYING_VERB})\b[^,.]*?\b(?:room|here|there|{_COLORS}))(?: ,| \.)?"
+    r"(?: and)? (?:don't|do not|never) (?:move|leave|budge|go anywhere|wander off|get out)"
+    r"(?: (?:from|out of) (?:here|there|it|the room))?(?= ,| \.|$)"
+)
+#: staying in a room, said as the corpus says it: "stay in the yellow room" is "wait in ..."
+#: (the models, taught "stay there", read "stay in" unsurely)
+_STAY_IN_ROOM = re.compile(
+    rf"(?<= )(?:stay|remain) (?=(?:in|inside) (?:the )?(?:{_COLORS})(?: room| 1| one)?(?= |$))"
 )
 #: a room set against the one meant, which asks for nothing: "go to the green room , not the
 #: red one" (with a verb, "not going into the red room" keeps out of it, and stays); or as a
@@ -379,6 +454,10 @@ _TEN_BETWEEN_ROOMS = re.compile(
 #: ... or as a sentence of its own, a room and nothing more: "to red rm . no grn ." keeps
 #: out of green (with a mark after "no", "red . no , green" is a second thought)
 _SENTENCE_NO = re.compile(rf"(?<= \. )no (?=(?:the )?(?:{_COLORS})(?: room)?(?: \.|$))")
+#: ... or said as a sign says it: "red room , no green allowed" (else "no" takes back the red)
+_NONE_ALLOWED = re.compile(
+    rf"(?<= )no (?P<room>(?:the )?(?:{_COLORS})(?: room)?) (?:allowed|permitted|zone)(?= ,| \.|$)"
+)
 #: "right ," opening a request for a room or a block, as the British say "well then": "right ,
 #: nip down to the red room" took a step right first ("right , down , right" are ways, and
 #: so is "right , then go to red")
@@ -597,11 +676,12 @@ _OF_A_COLOR = re.compile(
 _OBJECT = phrase_alternation(lx.BLOCK_WORDS)
 #: a block's word anywhere in a text ("... chair ...")
 _NAMES_A_BLOCK = re.compile(rf"\b(?:{_OBJECT})\b")
-#: how long a room named by its colour alone is kept, which asks for nothing more: "hang out
-#: in magenta for a bit" (see :data:`~draggn.language.lexicon.SAYINGS` for "room for a bit")
-_COLOR_FOR_A_WHILE = re.compile(
-    rf"(?<= )(?P<color>{_COLORS}) for (?:a (?:little |wee )?(?:bit|while|minute|spell|sec)"
-    r"|a few minutes)(?= ,| \.| and| then|$)"
+#: how long a room is kept, which asks for nothing more: "hang out in magenta for a bit",
+#: "stay in the green room , until i say", "wait there for now" (the spans of
+#: :data:`~draggn.language.lexicon.STAYING_FOR`)
+_KEPT_FOR = re.compile(
+    rf"(?<= )(?P<place>{_COLORS}|room|there|here)(?: (?:,|\.))?(?: (?:"
+    rf"{phrase_alternation(lx.STAYING_FOR)}))+(?= ,| \.| and| then|$)"
 )
 #: the other room asked for, then named: "not that one , the other room . the green one" is
 #: the green room (what the robot did before is no room to keep out of)
@@ -623,6 +703,19 @@ _STAY_HERE_IN = re.compile(
 _ROOM_AFTER_THAT = re.compile(
     rf"(?: ,)? and (?:then )?(?P<room>the (?:{_COLORS}) room|(?:{_COLORS})) after that"
     r"(?= ,| \.|$)"
+)
+#: the robot named as who stays at the end: "... then you wait in the yellow room", "... but
+#: you stay in red" (the robot ends there: "and wait in red"; "and you go to ..." the models
+#: know)
+_YOU_NEXT = re.compile(
+    r"(?<= )(?P<join>and then|then|and|but) (?:you|u) (?P<verb>stay|wait|remain)\b"
+)
+#: a room said over and over with nothing between: "yellow room yellow room yellow room"
+_ROOM_OVER_AND_OVER = re.compile(rf"(?<= )(?P<room>(?:the )?(?:{_COLORS}) room)(?: (?P=room))+\b")
+#: ... or with "after" before it, as a learner says "and then": "first visit the magenta room
+#: and after the yellow one"
+_AND_AFTER = re.compile(
+    rf"(?: ,)? and after (?P<room>(?:the )?(?:{_COLORS})(?: room| 1| one)?)(?= ,| \.|$)"
 )
 #: where the block fetched is now, said after the errand: "fetch my backpack please , it's in
 #: the green room" (where it is, not where it goes)
@@ -1437,7 +1530,15 @@ def _in_order_before(text: str) -> str:
     text = _BEFORE_FIRST.sub(lambda m: f" {m.group('first')} , then go to {m.group('then')}", text)
     text = _BEFORE_SAID_FIRST.sub(lambda m: f" {m['first']} , then go to {m['then']}", text)
     text = _BEFORE_EVER.sub(lambda m: f"{m.group('first')} avoiding {m.group('then')}", text)
-    return _BEFORE_ROOM.sub(lambda m: f"{m.group('first')} , then go to {m.group('then')}", text)
+    return _BEFORE_ROOM.sub(lambda m: _first_then(m["first"], m["then"]), text)
+
+
+def _first_then(first: str, then: str) -> str:
+    """A room to reach after ``first``: ", then go to" it, or, after a room passed through,
+    "to reach" it ("pass through green before you reach red" as the corpus says it)."""
+    if first.split()[:2] == ["pass", "through"]:
+        return f"{first} to reach {then}"
+    return f"{first} , then go to {then}"
 
 
 def _made(text: str) -> str:
@@ -1576,9 +1677,23 @@ def _begun_again(words: list[str], hesitated: set[int]) -> list[str]:
         closed = next((i for i in range(mark + 1, len(words)) if words[i] in CLAUSE_MARKS), None)
         cut_off, again = words[opened + 1 : mark], words[mark + 1 : closed]
         longer = len(again) > len(cut_off) and set(cut_off) <= set(again)
-        if cut_off and longer and again[0] == cut_off[0]:
+        if cut_off and ((longer and again[0] == cut_off[0]) or _recounted(cut_off, again)):
             del words[opened + 1 : mark + 1]
     return words
+
+
+def _recounted(cut_off: Sequence[str], again: Sequence[str]) -> bool:
+    """Whether ``again``, said after a hesitation, counts again the movement ``cut_off`` made:
+    the same one way, another count ("2 cells right , er , 1 cell right" is one cell; with
+    no hesitation, two movements)."""
+
+    def way_and_count(clause: Sequence[str]) -> tuple[set[Action], list[str]]:
+        ways = {lx.HEADING[w] for w in clause if w in lx.HEADING}
+        return ways, [w for w in clause if w.isdigit()]
+
+    (ways, counts), (ways_again, counts_again) = way_and_count(cut_off), way_and_count(again)
+    one_count = len(counts) == len(counts_again) == 1 and counts != counts_again
+    return len(ways) == 1 and ways == ways_again and one_count
 
 
 def said_again(words: list[str]) -> list[str]:
@@ -1719,10 +1834,14 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     you" is "red room , please and you", and "you" sways the reading to another room."""
     texted = [lx.TEXTED.get(word, word) for word in without_pauses(words)]
     text = steps_said.bearings_said(steps_said.without_beats(" " + " ".join(texted)))
+    text = _from_my_side(text)
     text = _narrated(_LAUGHED.sub(" .", text))
-    text = _FRUSTRATED.sub("", _COLOR_FOR_A_WHILE.sub(r"\g<color>", text))
+    text = _FRUSTRATED.sub("", _KEPT_FOR.sub(r"\g<place>", text))
     text = _FURTHER_ORDERS.sub(r"\g<wait>", text)
     text = _ROOM_AFTER_THAT.sub(lambda m: f" , then go to {m['room']}", text)
+    text = _AND_AFTER.sub(lambda m: f" , then go to {m['room']}", text)
+    text = _ROOM_OVER_AND_OVER.sub(r"\g<room>", text)
+    text = _YOU_NEXT.sub(lambda m: f"{m['join'].replace('but', 'and')} {m['verb']}", text)
     text = _FETCHED_FROM.sub(
         lambda m: re.sub(r"^\S+ (?:the|my|our) ", "bring the ", m["errand"]), text
     )
@@ -1740,7 +1859,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _ALONG_TO_ROOM.sub(lambda m: f"{m['verb']} to the {m['color']} room", text)
     text = _DONT_FORGET.sub("", _RIGHT_OPENER.sub("", text))
     text = _BUT_NO.sub(lambda m: f"{m['but']} not ", _ROOM_WHICH_HAS.sub("that has", text))
-    text = _SENTENCE_NO.sub("avoid ", text)
+    text = _NONE_ALLOWED.sub(r"avoid \g<room>", _SENTENCE_NO.sub("avoid ", text))
     text = _TEN_BETWEEN_ROOMS.sub(r"\g<room> then ", text)
     text = _BLOCK_NEEDS_TO_GO.sub(lambda m: f" take {m['block']} ", text)
     text = _buried_request(text)
@@ -1869,7 +1988,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _PURPOSE.sub("", text)
     text = _after_where(_SO_THAT_YOU, _after_where(_TOLD_AFTER, _after_where(_JUST_DONE, text)))
     text = _after_a_room(_MEANWHILE, _after_a_room(_SPEAKER_ASIDE, text))
-    text = _YOURS_ALREADY.sub("", text)
+    text = _WHERE_YOU_BEGAN.sub("", _YOURS_ALREADY.sub("", text))
     text = _STAYS_UNTIL.sub(
         lambda m: m["stay"] if says_where(m.string[: m.end("stay")].split()) else m[0], text
     )
@@ -1878,6 +1997,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _BLOCK_SAID_AGAIN.sub(lambda m: f"{m['color']} {m['noun']}", text)
     text = steps_said.without_manner_and_end(text)
     text = _VIA_FIRST.sub("go to ", _SAYINGS.sub(lambda m: lx.SAYINGS[m.group(0)], text))
+    text = _STAY_IN_ROOM.sub("wait ", _NOT_LEAVING.sub(r"\g<stay>", text))
     text = _STAY_HERE_IN.sub(r"\g<stay> ", _HAS_BARE_BLOCK.sub(r"\g<has> the ", text))
     text = _SECOND_BARE_BLOCK.sub(r"\g<first> and the ", text)
     text = text if _A_BLOCK_SAID.search(text) else _OFF_WITH_YOU.sub("", text)

@@ -34,7 +34,7 @@ _MARK = "|".join(r"(?: ,)? ".join(map(re.escape, m.split(" "))) for m in _MARKS)
 _CORRECTION_MARK = re.compile(
     rf"(?P<end> ,| \.)?(?P<marks> (?:{_MARK})(?:(?: ,)? (?:{_MARK}))*)(?: ,| \.)?"
     # ("... to blue , no sorry , to green": the "to" said again goes with what it took back)
-    r"(?: (?:to|into)(?= (?:the )?[a-z]+(?: room)?(?: |$)))?"
+    r"(?: (?:to|into|in)(?= (?:the )?[a-z]+(?: room)?(?: |$)))?"
     r"(?: (?:just|only)(?= (?:\d|the )))? (?P<meant>(?:the )?[a-z]+(?: (?:room|1|one))?|\d+)(?= |$)"
 )
 
@@ -426,7 +426,7 @@ _NOTHING_AFTER = frozenset(
     {",", ".", "please", "thanks", "then", "ok", "okay", "sorry", "whatever", "anyway",
      "anyways", "matter", "doesn't",
      # ("..., no, forget it, (do) nothing")
-     "nothing", "do"}
+     "nothing", "do", "don't"}
 )  # fmt: skip
 
 
@@ -455,6 +455,10 @@ def _mark_at_the_end(text: str) -> str | None:
             return mark
         if " " in mark and text.endswith(f" {mark}") and len(text) > len(mark) + 1:
             return mark
+    for mark in lx.TAKEN_BACK_AT_THE_END:  # several in a row: "go to red . jk nvm"
+        before = _mark_at_the_end(text[: -len(mark) - 1]) if text.endswith(f" {mark}") else None
+        if before is not None:
+            return f"{before} {mark}"
     return None
 
 

@@ -869,7 +869,7 @@ _AT_ONCE = re.compile(
     rf" (?:in|into|inside|to) {_A_ROOM}(?= ,| \.|$)"
     # ... or to go to one room and stay in another: "go to the green room but stay in the blue"
     rf"|\b(?:go|head|walk|move) (?:to|into) {_A_ROOM} (?:,? ?and|,? ?but) (?:also )?"
-    rf"(?:stay|remain) (?:in|inside) {_A_ROOM}(?= ,| \.|$)"
+    rf"(?:stay|remain|wait) (?:in|inside) {_A_ROOM}(?= ,| \.|$)"
 )
 
 
