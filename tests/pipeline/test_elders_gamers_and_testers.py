@@ -59,6 +59,15 @@ import pytest
         # a room said over and over, a picture of an object said again
         ("five", "MAGENTA ROOM MAGENTA ROOM", "goal:agentInRoom agent0 room4"),
         ("four", "move the chair to yellow \N{CHAIR}", "goal:blockInRoom block0 room1"),
+        # a room called "one" by where it is on the map, said first or after the verb
+        ("five", "head to the small one on the bottom left please", "goal:agentInRoom agent0 room0"),
+        ("five", "the greenish one in the top left, walk in there", "goal:agentInRoom agent0 room2"),
+        ("four", "the room on the top left, go in it", "goal:agentInRoom agent0 room2"),
+        # a way kept when the screen is named after it
+        ("four", "go up the screen 2 steps", "actions:north,north"),
+        # "bags" where a bag and a backpack are both bags
+        ("five", "put both bags in the red room",
+         "goal:blockInRoom block2 room0 blockInRoom block3 room0"),
     ],
 )  # fmt: skip
 def test_carried_out(carries_out: Callable[[str, str, str], None], world, text, meant) -> None:
@@ -73,6 +82,10 @@ def test_carried_out(carries_out: Callable[[str, str, str], None], world, text, 
         ("classic", "go to the red room, jk nvm", "takes back"),
         ("four", "go left twice, don't", "takes back"),
         ("five", "I love the yellow room", "not a command"),
+        # two of a shape asked for where the world has one
+        ("classic", "pick up both baskets and take them to green", "this world has 1 basket"),
+        ("four", "move the two chairs to the red room", "this world has 1 chair"),
+        ("five", "go to the yellow room... no, forget I said anything", "takes back"),
     ],
 )
 def test_refused(refuses: Callable[[str, str, str], None], world, text, said) -> None:

@@ -578,6 +578,7 @@ TAKE_ALL_BACK: tuple[str, ...] = (
     "scratch that", "forget that", "forget it", "forget all that", "never mind", "nevermind",
     "nvm", "cancel that", "cancel", "scrap that", "strike that", "belay that",
     "disregard that", "ignore that", "undo that", "abort",
+    "forget i said anything", "forget i said that", "forget what i said", "forget i asked",
     # a radio operator's ("proceed yellow room ... negative , cancel that instruction")
     "cancel that instruction", "cancel that order", "cancel that command",
     "cancel that request", "disregard that instruction", "disregard that order",

@@ -55,7 +55,10 @@ _OF_THE_MAP = re.compile(
     r"(?:map|grid|world|board|screen)\b"
 )
 #: the map named as where ways are: "north on the map", "as in down the map"
-_ON_THE_MAP = re.compile(r" (?:on|of|in|down|up) the (?:map|grid|screen|display)(?= |$)")
+_ON_THE_MAP = re.compile(r" (?:on|of|in|(?P<way>down|up)) the (?:map|grid|screen|display)(?= |$)")
+#: the words after which the way of "down the map" is the movement's ("go down the screen 4
+#: steps", "3 steps up the screen"; not "downstairs , as in down the map")
+_MOVED_ON_THE_MAP = frozenset({"go", "move", "walk", "head", "run", "step", "steps", "squares"})
 #: "stay there with it": the block is there already, "with it" says nothing more
 _THERE_WITH = re.compile(r"(?<= there) with (?:it|them)(?= |$)")
 #: ... nor after staying: "push the chair into yellow and stay with it" is "... wait there"
@@ -141,6 +144,12 @@ _EDGE_OF_THE_MAP = re.compile(
     r"\btowards? the (?P<edge>top|bottom)(?: of the (?:screen|picture|map|grid|page|image"
     r"|display|drawing))?\b"
 )
+
+
+def _way_on_the_map(match: re.Match[str]) -> str:
+    """The map named where ways are: nothing, or its way after a verb or a count of steps."""
+    said = match.string[: match.start()].split()[-1:]
+    return f" {match['way']}" if match["way"] and said and said[0] in _MOVED_ON_THE_MAP else ""
 
 
 def _from_my_side(text: str) -> str:
@@ -709,6 +718,23 @@ _ROOM_AFTER_THAT = re.compile(
 #: know)
 _YOU_NEXT = re.compile(
     r"(?<= )(?P<join>and then|then|and|but) (?:you|u) (?P<verb>stay|wait|remain)\b"
+)
+#: a room called "one" by where it is on the map: "the little one up top", "the reddish one at
+#: the bottom", "the big one along the bottom on the left" (read word by word, "top" and
+#: "left" are ways, and the robot stepped: the room's place, read as the map's)
+_SIDE = r"(?:top|bottom|left|right|upper|lower|middle|centre|center|far)"
+_SIZE = r"(?:big|little|small|long|large|tiny|wee|narrow|wide|other|tall)"
+_ONE_AT_A_SIDE = re.compile(
+    rf"(?<= )(?<!room , )the (?:(?P<color>{_COLORS}) (?:(?:{_COLORS}) )?|{_SIZE} )?(?:1|one)"
+    rf"(?= (?:at|on|in|along) (?:the )?{_SIDE}\b| up top\b)"
+)
+_UP_TOP = re.compile(r"(?<= room) up top\b")
+#: ... said first, then gone into: "the room on the bottom left , go in there would you"
+_PLACE_FIRST = re.compile(
+    r"^ (?P<room>the (?:[a-z]+ )?room(?: (?:at|on|in|along) the [a-z]+(?: [a-z]+)?)?)"
+    r"(?: please)? [,.] (?:please |can you |could you |would you |now )?(?:go|get|head|walk)"
+    r"(?: and stand)?(?: in| into| inside)? (?:there|in there|in it|it)(?: would you| please)?"
+    r"(?= ,| \.|$)"
 )
 #: a room said over and over with nothing between: "yellow room yellow room yellow room"
 _ROOM_OVER_AND_OVER = re.compile(rf"(?<= )(?P<room>(?:the )?(?:{_COLORS}) room)(?: (?P=room))+\b")
@@ -1841,6 +1867,8 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _ROOM_AFTER_THAT.sub(lambda m: f" , then go to {m['room']}", text)
     text = _AND_AFTER.sub(lambda m: f" , then go to {m['room']}", text)
     text = _ROOM_OVER_AND_OVER.sub(r"\g<room>", text)
+    text = _ONE_AT_A_SIDE.sub(lambda m: f"the {m['color'] + ' ' if m['color'] else ''}room", text)
+    text = _PLACE_FIRST.sub(r" go to \g<room>", _UP_TOP.sub(" at the top", text))
     text = _YOU_NEXT.sub(lambda m: f"{m['join'].replace('but', 'and')} {m['verb']}", text)
     text = _FETCHED_FROM.sub(
         lambda m: re.sub(r"^\S+ (?:the|my|our) ", "bring the ", m["errand"]), text
@@ -1866,7 +1894,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = message_body(text)
     text = registers.shown_by_going(from_the_side_faced(registers.room_nouns_said(text)))
     text = _OF_THE_MAP.sub(lambda m: f"the room at the {m.group('side')}", text)
-    text = _ON_THE_MAP.sub("", _PASSED_ON.sub("", text))
+    text = _ON_THE_MAP.sub(_way_on_the_map, _PASSED_ON.sub("", text))
     text = rooms_counted(_GO_ON.sub(lambda m: m.group("verb"), text))
     text = _GO_AT.sub("go to ", text)
     text = _NAMED_AFTER.sub(
