@@ -60,8 +60,10 @@ import pytest
         ("five", "MAGENTA ROOM MAGENTA ROOM", "goal:agentInRoom agent0 room4"),
         ("four", "move the chair to yellow \N{CHAIR}", "goal:blockInRoom block0 room1"),
         # a room called "one" by where it is on the map, said first or after the verb
-        ("five", "head to the small one on the bottom left please", "goal:agentInRoom agent0 room0"),
-        ("five", "the greenish one in the top left, walk in there", "goal:agentInRoom agent0 room2"),
+        ("five", "head to the small one on the bottom left please",
+         "goal:agentInRoom agent0 room0"),
+        ("five", "the greenish one in the top left, walk in there",
+         "goal:agentInRoom agent0 room2"),
         ("four", "the room on the top left, go in it", "goal:agentInRoom agent0 room2"),
         # a way kept when the screen is named after it
         ("four", "go up the screen 2 steps", "actions:north,north"),
