@@ -41,6 +41,7 @@ from draggn.grounding.module import BlockDescription, resolve_block
 from draggn.grounding.positions import room_named, sub_in_turn, the_one_room
 from draggn.language.anchors import COLOR_WORDS, STEP_WORDS
 from draggn.language.lexicon import (
+    BLOCK_WORDS,
     CARRY,
     COLOR_NAMES,
     OBJECT_NAMES,
@@ -787,13 +788,9 @@ def _rooms_coloured(words: Sequence[str]) -> bool:
     """Whether ``words`` say a colour that may be a room's: any colour but one that says
     which block ("bring the red basket to the room where you are now")."""
     return any(
-        word in COLOR_WORDS and (index + 1 == len(words) or words[index + 1] not in _BLOCK_NOUNS)
+        word in COLOR_WORDS and (index + 1 == len(words) or words[index + 1] not in BLOCK_WORDS)
         for index, word in enumerate(words)
     )
-
-
-#: the nouns of blocks ("red basket": the red is the block's)
-_BLOCK_NOUNS = frozenset(SHAPE_NAMES) | OBJECT_NAMES
 
 
 def _to_this_room(match: re.Match[str], state: State, rewrites: list[Correction]) -> str:

@@ -90,9 +90,7 @@ def split_return(tokens: Sequence[str], state: State) -> tuple[list[str], Return
     words = list(tokens)
     while words and words[-1] in TRAILING_MARKS:
         words.pop()
-    when = next((t for t in _WHEN_DONE if tuple(words[-len(t) :]) == t), ())
-    ending = _ending(words[: len(words) - len(when)]) if when else None
-    ending = (*ending, *when) if ending is not None else _ending(words)
+    ending = _ending_said_when(words) or _ending(words)
     if ending is None or len(words) == len(ending):
         return None
     start = robots_room_color(state)
@@ -109,6 +107,14 @@ _WHEN_DONE = (
     ("when", "you're", "finished"), ("when", "done"), ("when", "finished"), ("after", "that"),
     ("afterwards",), ("afterward",), ("after",), ("later",),
 )  # fmt: skip
+
+
+def _ending_said_when(words: Sequence[str]) -> tuple[str, ...] | None:
+    """The return ending that ends ``words`` with one of :data:`_WHEN_DONE` after it, the two
+    together; ``None`` where none does."""
+    when = next((t for t in _WHEN_DONE if tuple(words[-len(t) :]) == t), None)
+    ending = _ending(words[: -len(when)]) if when else None
+    return (*ending, *when) if ending and when else None
 
 
 def _ending(words: Sequence[str]) -> tuple[str, ...] | None:

@@ -58,6 +58,7 @@ _PLACED = (
 _NOT_A_WAY = frozenset({"that", "it", "this", "all", "everything", "you're", "youre"})
 #: the words the robot is asked to do in, which a clause about the speaker may still hold
 _DOING = frozenset(lx.HEADING) - {"right"}
+_PLACED_OR_DONE = _PLACED | _DOING
 
 #: the words after "keep" that make it the robot's ("keep out", "keep going"); "keep those
 #: legs pumping", "keep it up" ask for nothing
@@ -95,14 +96,13 @@ def _about_the_speaker(clause: list[str]) -> bool:
     """Whether a clause only tells about the speaker: it opens with "I", "my" or "we", and
     names no place, block, count or way ("right" after "that" is "correct", as in "I hope I
     got that right", not a way)."""
-    if clause[0] not in _SPEAKER:
+    if clause[0] not in _SPEAKER or _holds_any(clause, _PLACED_OR_DONE):
         return False
-    for index, word in enumerate(clause):
-        if word in _PLACED or word in _DOING or any(ch.isdigit() for ch in word):
-            return False
-        if word == "right" and (index == 0 or clause[index - 1] not in _NOT_A_WAY):
-            return False
-    return True
+    return all(
+        index > 0 and clause[index - 1] in _NOT_A_WAY
+        for index, word in enumerate(clause)
+        if word == "right"
+    )
 
 
 #: how a clause giving an opinion of what was asked opens: "..., it matches better there
@@ -118,10 +118,16 @@ def _opinion(clause: list[str]) -> bool:
     """Whether a clause only gives an opinion of what was asked ("it seems the right place
     for it"): it opens as one does, and names no room, block or count ("there" is where the
     request said)."""
-    if " ".join(clause[:2]) not in _OPINION_OPENERS:
-        return False
-    named = _PLACED - {"there", "too", "also"}
-    return not any(w in named or any(ch.isdigit() for ch in w) for w in clause)
+    return " ".join(clause[:2]) in _OPINION_OPENERS and not _holds_any(clause, _NAMED)
+
+
+#: what an opinion may not name: a room or a block ("there" is the request's place)
+_NAMED = _PLACED - {"there", "too", "also"}
+
+
+def _holds_any(clause: list[str], words: frozenset[str]) -> bool:
+    """Whether ``clause`` holds one of ``words`` or a count."""
+    return any(word in words or any(ch.isdigit() for ch in word) for word in clause)
 
 
 def _names_something(clause: list[str]) -> bool:

@@ -572,6 +572,16 @@ OTHER_COLOR_WORDS: frozenset[str] = frozenset(
 GOING_UP_VERBS: frozenset[str] = frozenset(
     {"end", "ends", "ended", "wind", "winds", "wound", "finish", "hurry", "speed", "hop"}
 )
+#: a request said in jest, taken back: "go to red ... jk", "go left , no , just kidding , right"
+JOKED: tuple[str, ...] = (
+    "just kidding",
+    "kidding",
+    "only kidding",
+    "just joking",
+    "only joking",
+    "jk",
+    "j/k",
+)
 #: marks that take back all that was said before them: "go to the red room , scratch that"
 #: asks for nothing; "... , never mind , go to the green room" for what follows
 TAKE_ALL_BACK: tuple[str, ...] = (
@@ -595,9 +605,8 @@ TAKEN_BACK_AT_THE_END: tuple[str, ...] = (
     "on second thought", "on second thoughts", "no",
     # ("..., wait, no, don't do anything")
     "don't do anything", "do nothing", "don't do that", "don't do it", "don't bother",
-    # ("go to red ... jk", "go to red , don't")
-    "don't", "do not", "just kidding", "kidding", "only kidding", "just joking", "only joking",
-    "jk", "j/k",
+    # ("go to red , don't", "go to red ... jk")
+    "don't", "do not", *JOKED,
 )  # fmt: skip
 #: the words that take back what was just said ("go to the red, no wait, the green room"),
 #: read with or without commas between them ("no , wait")
@@ -607,8 +616,7 @@ SELF_CORRECTIONS: tuple[str, ...] = (
     "actually", "or rather", "no", "oops", "whoops", "my bad", "make that", "no make it",
     "no wait", "i meant to say", "wait no", "oh wait", "no no", "on second thought",
     "on second thoughts", "change of plan", "change of plans", "other way round",
-    "the other way round", "other way around", "the other way around", "just kidding",
-    "kidding", "only kidding", "just joking", "only joking", "jk", "j/k",
+    "the other way round", "other way around", "the other way around", *JOKED,
     # a polite writer's ("actually , no , i beg your pardon , i meant the green room")
     "i beg your pardon", "beg your pardon", "pardon me", "i do apologise", "i apologise",
     "my apologies",

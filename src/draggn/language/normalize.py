@@ -635,14 +635,16 @@ def _without_pictures_said(text: str) -> str:
     """``text`` without the pictures of objects whose word it has said before them: "push
     the chair into blue 🪑" (read as a word, "blue chair", a block the world lacks); the
     first picture of an object stays ("🪑 to the green room")."""
-    kept: list[str] = []
-    for index, character in enumerate(text):
-        word = OBJECT_EMOJI.get(character)
-        said_before = word is not None and word not in COLOR_NAMES
-        if said_before and re.search(rf"\b{word}\b", text[:index]):
-            continue
-        kept.append(character)
-    return "".join(kept)
+    return _OBJECT_PICTURE.sub(
+        lambda m: "" if re.search(rf"\b{OBJECT_EMOJI[m[0]]}\b", text[: m.start()]) else m[0],
+        text,
+    )
+
+
+#: a picture of an object (not of a colour, "🟥", which says no word said before)
+_OBJECT_PICTURE = re.compile(
+    "|".join(re.escape(c) for c, word in OBJECT_EMOJI.items() if word not in COLOR_NAMES)
+)
 
 
 def _replacement(text: str, index: int) -> str:

@@ -130,15 +130,14 @@ _VIEWPOINT = (
     r"|page|drawing|side|point of view)|as i (?:look at|see|view) (?:it|this|the screen"
     r"|the picture|the map)|from where i (?:sit|stand|am|'m sitting)))+"
 )
-_WAY_WORDS = phrase_alternation(lx.HEADING)
 #: a way said again from the user's side, after the movement that said it: "move to the left
 #: 3 times , left on my screen i mean not your left" (read as typed, one more step)
 _WAY_FROM_MY_SIDE = re.compile(
-    rf"(?P<before> [,.]| please) (?P<way>{_WAY_WORDS}){_VIEWPOINT}(?: (?:i mean|that is))?"
-    rf"(?: ,)?(?: not (?:your|its|the robot's) (?:{_WAY_WORDS}))?(?= ,| \.|$)"
+    rf"(?P<before> [,.]| please) (?P<way>{WAYS}){_VIEWPOINT}(?: (?:i mean|that is))?"
+    rf"(?: ,)?(?: not (?:your|its|the robot's) (?:{WAYS}))?(?= ,| \.|$)"
 )
 #: ... or right after the way: "go left on the screen 2 steps"
-_SEEN_FROM = re.compile(rf"(?<= )(?P<way>{_WAY_WORDS}){_VIEWPOINT}(?= |$)")
+_SEEN_FROM = re.compile(rf"(?<= )(?P<way>{WAYS}){_VIEWPOINT}(?= |$)")
 #: the top or bottom of the map the user looks at, a way: "towards the bottom of the picture"
 _EDGE_OF_THE_MAP = re.compile(
     r"\btowards? the (?P<edge>top|bottom)(?: of the (?:screen|picture|map|grid|page|image"
@@ -172,12 +171,17 @@ def _edge_as_way(match: re.Match[str]) -> str:
     "to the bottom of the map" is a room there (:data:`_OF_THE_MAP`)."""
     way = "up" if match["edge"] == "top" else "down"
     before = match.string[: match.start()].split()
-    clause = list(itertools.takewhile(lambda w: w not in CLAUSE_MARKS, reversed(before)))
+    clause = _last_clause(before)
     after = match.string[match.end() :].split()[:1]
     if not clause and after in ([], [","], ["."]):  # ", towards the bottom": said again
-        clause = list(itertools.takewhile(lambda w: w not in CLAUSE_MARKS, reversed(before[:-1])))
+        clause = _last_clause(before[:-1])
     said_so = any(lx.HEADING.get(w) == lx.HEADING[way] for w in clause)
     return "" if said_so else way
+
+
+def _last_clause(words: Sequence[str]) -> list[str]:
+    """The words of the clause ``words`` end with, last first."""
+    return list(itertools.takewhile(lambda w: w not in CLAUSE_MARKS, reversed(words)))
 
 
 #: ... or that it is where the robot began, which the colour has said: "come back to the blue
@@ -964,7 +968,10 @@ _DIRECTED = re.compile(
     r" to (?P<place>the )?"
 )
 #: "both" before the two blocks it counts: "relocate both the bag and the backpack to ..."
-_BOTH_BLOCKS = re.compile(rf"(?<= )both (?=(?:the )?(?:[a-z]+ )?(?:{_OBJECT}) and )")
+_BOTH_BLOCKS = re.compile(
+    rf"(?<= )both (?=(?:the )?(?:[a-z]+ )?(?:{_OBJECT}) and (?:the |a |my )?(?:[a-z]+ )?"
+    rf"(?:{_OBJECT})\b)"
+)  # (not "both baskets and bring them": what it counts is one shape, for the count's check)
 #: praise said as a sentence of its own between a lesson's steps: "go to red . good . now
 #: green"
 _PRAISE = re.compile(

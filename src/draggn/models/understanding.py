@@ -78,7 +78,6 @@ from draggn.language.anchors import (
     names_any_direction,
     names_something,
 )
-from draggn.language.normalize import normalize_text
 from draggn.language.schema import (
     DESCRIPTOR_COLOR,
     MAX_STEPS,
@@ -384,7 +383,6 @@ def understand(
             beside += doubled_blocks(reading.read_words, state)
             problem = problem or _missing_beside_problem(beside, state)
             problem = problem or miscount_problem(reading.read_words, state)
-            problem = problem or _miscounted_as_typed(item.text, state)
             problem = problem or misplaced_block_problem(reading.read_words, state)
             problem = problem or other_colored_block_problem(reading.read_words, state)
             problem = problem or beside_elsewhere_problem(reading.read_words, state)
@@ -686,14 +684,6 @@ def _stated_avoidance(tokens: Sequence[str]) -> tuple[Color, Color] | None:
         return None
     (avoided,) = kept_out
     return next(c for c in colors if c != avoided), avoided
-
-
-def _miscounted_as_typed(text: str, state: State) -> str | None:
-    """:func:`miscount_problem` on the words as typed, where they count a shape in the plural
-    ("grab both baskets": the reading, which drops "both", has one basket)."""
-    typed = normalize_text(text).split()
-    plural = any(word.endswith("s") and word[:-1] in lx.SHAPE_NAMES for word in typed)
-    return miscount_problem(typed, state) if plural else None
 
 
 def _stated_count(tokens: Sequence[str]) -> int | None:
