@@ -184,7 +184,10 @@ _THIS_ROOM = re.compile(
     r"|(?<=to )(?:the |your )?(?:re)?spawn(?: point| room)?\b"
 )
 #: a place named by a block without the word "room": "put the backpack where the basket is"
-_WHERE = re.compile(rf"(?<!\broom )\bwhere (?P<object>{_SOME_BLOCK}) is\b")
+_WHERE = re.compile(
+    r"(?<!\broom )\bwhere (?:(?:the|that|this) )?(?:(?:little|small|big|large|tiny|wee|old) )?"
+    rf"(?P<object>{_BLOCK_WORDS}) is(?: (?:now|sitting|lying|standing|kept|located))?\b"
+)
 
 
 #: a room named by the block in it, in words a model may lack ("wherever", "same"), so read

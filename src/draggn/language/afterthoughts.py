@@ -68,7 +68,7 @@ _KEPT = frozenset({"out", "away", "clear", "off", "going", "moving", "walking", 
 def without_idle_tail(words: list[str]) -> list[str]:
     """``words`` without the trailing clauses that name nothing (see the module docs), once
     what comes before them says where to go; ``words`` unchanged otherwise."""
-    end = len(words)
+    end = _aside_start(words)
     while True:
         start = _clause_start(words, end)
         clause = [w for w in words[start:end] if w not in _MARKS]
@@ -80,6 +80,47 @@ def without_idle_tail(words: list[str]) -> list[str]:
         while end and words[end - 1] in _MARKS:
             end -= 1
     return words if end == len(words) else words[:end]
+
+
+#: apologies that open an aside typed with no comma before it ("go north sorry was muting
+#: myself", "magneta room sorry autocorrect")
+_APOLOGIES = frozenset({"sorry", "sry", "soz", "srry"})
+#: the words after "i'm" that say what the speaker is busy with: "... im on a call", "...
+#: pls im watching the match" (or a verb ending in "-ing")
+_BUSY_WITH = frozenset({"on", "busy", "driving", "cooking", "eating", "working", "typing"})
+#: the verbs that make "my ..." a clause of its own: "my hands are floury"
+_BEING = frozenset({"is", "are", "was", "were", "isn't", "aren't", "has", "have"})
+#: courtesies an aside may follow with no comma ("go left 2 please my hands are floury")
+_COURTESY_FIRST = frozenset({"please", "pls", "plz"})
+
+
+def _aside_start(words: list[str]) -> int:
+    """Where a trailing aside about the speaker begins though no comma marks it off (an
+    apology, "while i ...", "im on a call", "please my hands are ..."), once the words
+    before it say where to go and it names no place, block, count or way; else the end."""
+    for index in range(len(words) - 1, 0, -1):
+        if not _opens_an_aside(words, index):
+            continue
+        aside = [w for w in words[index:] if w not in _MARKS]
+        if _holds_any(aside, _PLACED_OR_DONE) or not says_where(words[:index]):
+            return len(words)
+        return index - (words[index - 1] in _COURTESY_FIRST)
+    return len(words)
+
+
+def _opens_an_aside(words: list[str], index: int) -> bool:
+    """Whether ``words[index]`` opens an aside about the speaker (see :func:`_aside_start`)."""
+    word, following = words[index], words[index + 1] if index + 1 < len(words) else ""
+    if word in _APOLOGIES:
+        return bool(following) and following not in _MARKS
+    if word == "while":
+        return following in ("i", "im", "i'm")
+    if word in ("im", "i'm"):
+        return following in _BUSY_WITH or (len(following) > 4 and following.endswith("ing"))
+    if word != "my":
+        return False
+    # ("... please my hands are floury", "go left 2 my hands are full")
+    return words[index - 1] in _COURTESY_FIRST or bool(_BEING & set(words[index + 2 : index + 4]))
 
 
 def _clause_start(words: list[str], end: int) -> int:

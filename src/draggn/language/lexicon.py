@@ -202,6 +202,13 @@ FOREIGN_WORDS: dict[str, str] = {
     "niche": "down", "daaye": "right", "daayen": "right", "baaye": "left", "baayen": "left",
     "jaake": "go", "daal": "put", "daalo": "put", "woh": "that", "ghusna": "enter",
     "ghuso": "enter",
+    # Indonesian and Malay ("tolong bawa chair ke yellow room", "ambil backpack , bawa ke
+    # sini ya") and Swahili ("nenda chumba cha red sasa hivi")
+    "bawa": "bring", "ambil": "take", "pergi": "go", "masuk": "enter", "ke": "to",
+    "sini": "here", "sana": "there", "ruang": "room", "kamar": "room", "lalu": "then",
+    "kembali": "come back", "jangan": "don't", "chumba": "room", "lete": "bring",
+    "rudi": "come back",
+    **dict.fromkeys(("tolong", "dong", "sekarang", "hivi", "cha"), ""),
     **dict.fromkeys(
         ("ka", "kang", "mo", "po", "naman", "lang", "na", "ha", "muna", "paki", "nga", "taas",
          "bilisan", "yun", "bilkul", "yaar", "bhai", "kar", "karo", "se"),
@@ -423,7 +430,7 @@ LAUGHTER: frozenset[str] = frozenset(
 INTERJECTIONS: frozenset[str] = frozenset(
     {"ugh", "ughh", "sigh", "whatever", "wow", "omg", "geez", "jeez", "meh", "argh", "gah",
      "bruh", "smh", "welp", "yikes", "oof", "ffs", "duh", "pfft", "tsk", "ahem", "yay",
-     "righto", "rightio", "righty"}
+     "righto", "rightio", "righty", "ah", "ahh", "aah"}
 )  # fmt: skip
 #: words people wrap a command in that ask for nothing: politeness, hedges, discourse markers,
 #: haste and addressing the robot ("um, could you kindly go to the red room asap, thanks").
@@ -477,6 +484,7 @@ ABBREVIATIONS: dict[str, str] = {
     "b4": "before",
     # a programmer's attribute names: "<move obj='chair' dest='blue'/>"
     "obj": "the", "dest": "to",
+    "nope": "no",
 }  # fmt: skip
 #: words typed as texters type them that the models know as typed (their corpus has such
 #: slips), read in a user's command as what they stand for ("go grn thn rd")
@@ -596,7 +604,7 @@ TAKE_ALL_BACK: tuple[str, ...] = (
     # "leave it" after a mark: the errand with the block is off ("..., no, hang on, leave
     # it, just go to the green room yourself"); alone it may be "and leave it there"
     "hang on leave it", "hold on leave it", "wait leave it", "no wait leave it", "no leave it",
-    "actually leave it",
+    "actually leave it", "nah leave it",
 )  # fmt: skip
 #: marks that take back what was said before them where nothing follows ("go to the red
 #: room , actually no"); with more after, what they take back depends on what follows
@@ -614,7 +622,7 @@ SELF_CORRECTIONS: tuple[str, ...] = (
     "sorry i meant", "sorry i mean", "i meant", "i mean", "no sorry", "sorry", "wait actually",
     "actually wait",
     "actually", "or rather", "no", "oops", "whoops", "my bad", "make that", "no make it",
-    "no wait", "i meant to say", "wait no", "oh wait", "no no", "on second thought",
+    "no wait", "i meant to say", "wait no", "no i said", "oh wait", "no no", "on second thought",
     "on second thoughts", "change of plan", "change of plans", "other way round",
     "the other way round", "other way around", "the other way around", *JOKED,
     # a polite writer's ("actually , no , i beg your pardon , i meant the green room")

@@ -271,11 +271,17 @@ _STAYING = re.compile(
     rf"(?: (?:{phrase_alternation(lx.STAYING_FOR)}))*(?= ,| \.|$)"
 )
 #: a stay said again as not leaving: "stay in the blue room , don't move from here", "camp in
-#: the blue room don't leave" (read as it is, "don't leave" keeps the robot out of a room)
+#: the blue room don't leave", "go inside the green room and don't go out" (read as it is,
+#: "don't leave" keeps the robot out of a room)
 _NOT_LEAVING = re.compile(
-    rf"(?P<stay>\b(?:{_STAYING_VERB})\b[^,.]*?\b(?:room|here|there|{_COLORS}))(?: ,| \.)?"
-    r"(?: and)? (?:don't|do not|never) (?:move|leave|budge|go anywhere|wander off|get out)"
-    r"(?: (?:from|out of) (?:here|there|it|the room))?(?= ,| \.|$)"
+    rf"(?P<stay>\b(?:(?P<staying>{_STAYING_VERB})|go|get|head|walk)\b[^,.]*?"
+    rf"\b(?:room|here|there|{_COLORS}))"
+    # (after going, only joined by "and": "go inside the green room and don't go out")
+    r"(?(staying)(?: ,| \.)?(?: and)?| and) (?:don't|do not|never) (?:move|leave|budge"
+    r"|go anywhere|wander off"
+    r"|get out|go out|come out)(?: (?:from|out of) (?:here|there|it|the room)| else)?"
+    r"(?: until i (?:say|say so|tell you|come back|get back)| till i (?:say|say so|tell you))?"
+    r"(?= ,| \.|$)"
 )
 #: staying in a room, said as the corpus says it: "stay in the yellow room" is "wait in ..."
 #: (the models, taught "stay there", read "stay in" unsurely)
@@ -729,13 +735,26 @@ _YOU_NEXT = re.compile(
 _SIDE = r"(?:top|bottom|left|right|upper|lower|middle|centre|center|far)"
 _SIZE = r"(?:big|little|small|long|large|tiny|wee|narrow|wide|other|tall)"
 _ONE_AT_A_SIDE = re.compile(
-    rf"(?<= )(?<!room , )the (?:(?P<color>{_COLORS}) (?:(?:{_COLORS}) )?|{_SIZE} )?(?:1|one)"
+    rf"(?<= )(?<!room , )the (?:(?P<color>{_COLORS}) (?:(?:{_COLORS}) )?|{_SIZE} |[a-z]+ish )?"
+    rf"(?:1|one)(?: (?:down|up|over)(?= (?:at|on|in) ))?"
     rf"(?= (?:at|on|in|along) (?:the )?{_SIDE}\b| up top\b)"
 )
 _UP_TOP = re.compile(r"(?<= room) up top\b")
+#: a room named by colour, then said to be the robot's: "the blue room where you are" (which
+#: the colour already says; the robot's room would be read as where it ends up too)
+_WHERE_YOU_ARE = re.compile(
+    rf"(?P<room>(?:{_COLORS}) room) where (?:you|u|the robot) (?:are|is)"
+    r"(?: (?:now|right now|standing))?(?= ,| \.|$)"
+)
+#: the way to a room's place said before it, which is no step: "the yellow room down in
+#: the bottom right", "... up in the top right corner"
+_THITHER = re.compile(
+    rf"(?P<room>(?:{_COLORS})(?: [a-z]+)? room) (?:down|up|over)"
+    rf"(?= (?:at|on|in) (?:the )?{_SIDE}\b)"
+)
 #: ... said first, then gone into: "the room on the bottom left , go in there would you"
 _PLACE_FIRST = re.compile(
-    r"^ (?P<room>the (?:[a-z]+ )?room(?: (?:at|on|in|along) the [a-z]+(?: [a-z]+)?)?)"
+    r"^ (?P<room>the (?:[a-z]+ ){0,2}room(?: (?:at|on|in|along) the [a-z]+(?: [a-z]+)?)?)"
     r"(?: please)? [,.] (?:please |can you |could you |would you |now )?(?:go|get|head|walk)"
     r"(?: and stand)?(?: in| into| inside)? (?:there|in there|in it|it)(?: would you| please)?"
     r"(?= ,| \.|$)"
@@ -874,11 +893,11 @@ def _left_alone(match: re.Match[str], text: str) -> str:
 #: should be in the green room", "the basket belongs in the blue room": put it there
 _WISH = re.compile(
     rf"(?<= )(?:{_WANTING} (?P<wished>{_A_BLOCK}(?: and {_A_BLOCK})?)"
-    r"(?: (?:moved|put|taken|brought)(?: over| back)?)?(?: (?:together|both))?"
+    r"(?: (?:moved|put|taken|brought)(?: over| back)?)?(?: (?:together|both))?(?: up| down)?"
     rf"|(?P<owed>the (?:[a-z]+ )?(?:{_OBJECT})|(?<=\. )it)"
     r" (?:(?:should|must|needs to|has to|ought to) (?:be|go|end up)|belongs)"
     r"(?: (?:sitting|standing|lying|placed|kept))?)"
-    r" (?=(?:in|into|inside|to) )"
+    r" (?=(?:in|into|inside|to) |(?:over )?here(?: |$))"
 )
 #: a state hoped for, which asks for it: "it would be lovely if the basket were in the
 #: green room", "i wish the chair was in ...", "ideally the robot would be sitting in the red
@@ -993,12 +1012,14 @@ _BARE_ROUTE = re.compile(
 #: the room on the way said after or before the goal: "on your way to yellow , drop the chair
 #: in green", "go to red , and on the way pass through green": the one on the way first
 _ON_THE_WAY = re.compile(
-    rf"^ on (?:your|the) way (?:to|into) (?P<goal>{_SOME_ROOM}) ,"
+    rf"^ on (?:your|the) way (?:to|into) (?P<goal>{_SOME_ROOM})(?: ,)?"
     r" (?:please )?(?P<first>[^.]+)$"
     rf"|^ (?P<goal2>(?:go|head|walk) to {_SOME_ROOM})(?: ,)? (?:and )?on the"
     r" way(?: ,)? (?P<first2>[^,.]+)$"
     # ... or after the room on the way: "get to the green room , swing by red on the way"
-    rf"|^ (?P<goal3>(?:go|head|walk|get) to {_SOME_ROOM})(?: ,)? (?:and )?(?P<first3>(?:go to"
+    rf"|^ (?P<goal3>(?:i want you to |i'd like you to )?(?:go|head|walk|get|end up)"
+    rf" (?:to|in|into) {_SOME_ROOM})(?: ,| \.)? (?:and )?"
+    r"(?P<first3>(?:go to"
     rf"|pass through|go through|stop by|swing by|visit|stop at|pop into) {_SOME_ROOM})"
     r" on (?:the|your) way(?: there)?$"
     # ... or the way through it said after the goal: "proceed to green room , route via red"
@@ -1042,7 +1063,7 @@ _DROP_OFF_AT = re.compile(
 #: it: "move the bag to red . the backpack as well", "put the chair in blue . same for the
 #: bag", "basket to green . you too"
 _ALSO = re.compile(
-    rf"^(?P<errand>.*\b(?:to|into|in|inside) (?P<room>{_SOME_ROOM}))"
+    rf"^(?P<errand>.*(?:\b(?:to|into|in|inside) (?P<room>{_SOME_ROOM})|(?<= )here))"
     r" (?:\.|,|and) (?:and )?(?:(?:the )?same (?:for|with) |also )?"
     rf"(?P<who>(?:the )?(?:[a-z]+ )?(?:{_OBJECT})|you|u|yourself)"
     r"(?: (?:too|as well|also))?$"
@@ -1068,6 +1089,89 @@ _WHILE_THERE = re.compile(
     r"(?: ,)?(?: and)?(?: also)? while (?:you're|you are) (?:there|at it|in there)(?: ,)?"
     r"(?P<doing> [^,.]*?)(?= ,| \.|$)"
 )
+#: a block named first, then what to do with "it": "chair , bring it here", "i want the
+#: backpack , bring it here"
+_NAMED_THEN_IT = re.compile(
+    r"^ (?:(?:i want|i need|i'd like|get me|fetch me) )?"
+    rf"(?P<block>(?:the |that |this |my )?(?:[a-z]+ )?(?:{_OBJECT})) ,"
+    r" (?:please |just |can you |could you )?(?P<verb>bring|take|put|move|carry|fetch|get"
+    r"|push|drag) it(?P<rest> [^,.]+)"
+)
+#: a second block put "there", the room the first went to: "put the basket in the magenta
+#: room , and put the chair in there too"
+_PUT_THERE_TOO = re.compile(
+    rf"(?P<before>(?:in|into|to) (?:the )?(?P<color>{_COLORS})(?: room)?)"
+    r"(?P<between>(?: ,| \.)?(?: and| then| and then)?(?: also)?)"
+    r" (?P<verb>put|leave|drop|place|bring|take|move|push|carry)"
+    rf" (?P<block>(?:the |that |this )?(?:[a-z]+ )?(?:{_OBJECT}))"
+    r" (?:in |into |in to )?there(?: (?:too|as well|also))?(?= ,| \.|$)"
+)
+#: a moment asked for before the request, by someone busy with something else: "hang on...
+#: ok go into the green room", "one sec . ok . red room"
+_PAUSED_FIRST = re.compile(
+    r"^ (?:hang on|hold on|one sec|one second|just a sec|just a second|wait a sec"
+    r"|wait a second|one moment|just a moment|give me a sec|gimme a sec|1 sec|1 second)"
+    r"(?: [,.])+(?: (?:ok|okay|right|alright|so)(?: [,.])*)?(?= [a-z])"
+)
+#: someone beside the user who wants something done, said by the user: "my son wants the
+#: robot to bring the red basket over to him", "my daughter wants it to visit the red room"
+_ON_BEHALF = re.compile(
+    r"^ (?:my|our) (?:little |youngest |eldest |older |younger )?(?:son|daughter|kid|kids|child"
+    r"|children|boy|girl|grandson|granddaughter|grandkids|nephew|niece|brother|sister"
+    r"|husband|wife|partner|friend|mum|mom|dad|mother|father|grandma|grandpa)"
+    r" (?:wants|would like|would love|wishes|asks|is asking|says)(?: for)?"
+    r"(?: (?P<doer>the robot|it|you|robot) to)?(?= )"
+)
+#: ... a thing wanted, with no one said to do it: "my son wants the basket in the green room"
+#: (not "my grandma wants to sit in the blue room")
+_A_THING_WANTED = re.compile(r" (?:the|a|an|that|this|his|her|their|both|all|every)\b")
+#: the one wanting, with the user, named after such a start: "... over to him", "bring her"
+_FOR_THEM = re.compile(r"(?<= )(?:(?P<to>to|for) )?(?:him|her|them)(?= |$)")
+
+
+def _on_behalf(text: str) -> str:
+    """A wish of someone beside the user as the user's own: "my son wants the robot to bring
+    the basket to him" is "i want you to bring the basket to me" (the one who wants it is
+    where the user is)."""
+    said = _ON_BEHALF.match(text)
+    if said is None or not (said["doer"] or _A_THING_WANTED.match(text, said.end())):
+        return text
+    rest = _FOR_THEM.sub(lambda m: f"{m['to']} me" if m["to"] else "me", text[said.end() :])
+    return (" i want you to" if said["doer"] else " i want") + rest
+
+
+#: the user's leave to start, which is no condition the robot must check: "whenever ur ready
+#: go to the green room", "when you're ready , ..."
+_WHEN_READY = re.compile(
+    r"^ (?:when|whenever|once) (?:you're|youre|you are|your|ur|u r|u are|you)"
+    r" (?:ready|like|want|can)(?: ,)?(?= [a-z])"
+)
+#: "up here", "down here", "over here": here, where the way is the user's view of it ("bring
+#: the basket up here and then ...")
+_UP_HERE = re.compile(r"(?<= )(?:up|down|over) here(?= |$)")
+#: waiting for the user in a room is being in it: "wait for me at red room"
+_WAIT_FOR_ME = re.compile(
+    rf"(?<= )wait for (?:me|us) (?:at|in|inside) (?=(?:the )?(?:{_COLORS})(?: room)?(?: |$))"
+)
+#: an insistence before what is asked on the way: "make sure you pass through red"
+_MAKE_SURE = re.compile(
+    r"(?<= )make sure (?:that )?(?:you |u )?(?:to )?"
+    r"(?=(?:pass|visit|stop by|swing by)\b)"
+)
+#: the robot wanted back with the user: "and then i need you back in here with me"
+_BACK_WITH_ME = re.compile(
+    r"(?<= )(?:i need|i want|i'd like) (?:you|u) back(?: in| over)?(?: here)?(?: with me)?"
+    r"(?= ,| \.|$)"
+)
+#: a block got, then brought somewhere as "it": "get the block !! bring it to me"
+_GOT_THEN_BROUGHT = re.compile(
+    rf"(?<= )(?:get|grab|fetch|find|pick up) (?P<block>(?:the |that |this )?(?:[a-z]+ )?"
+    rf"(?:{_OBJECT}))(?: up)? (?:\.|,|and|and then|then)(?: then)? (?:bring|take|carry) it"
+    r"(?P<rest> (?:to me|here|back here|back to me|to (?:the )?[a-z]+ room))(?= ,| \.|$)"
+)
+#: a room called a square of its colour, as a map shows it: "go to the green square on the
+#: upper left" (a square alone, with a count, is a step: "2 squares left")
+_COLOR_SQUARE = re.compile(rf"(?<= the )(?P<color>{_COLORS}) square(?= |$)(?! room\b)")
 #: a hedge before the request it softens: "i think put the basket in the blue room" (after a
 #: wish is read as a request), "maybe go to the green room"; before anything else ("i think
 #: the chair is red") it is kept, and the robot says the words tell rather than ask
@@ -1197,7 +1301,7 @@ _ALONG_WITH_YOU = re.compile(
 #: the blue room with you" (put there, the robot there too)
 _THERE_WITH_YOU = re.compile(
     rf"(?<= )(?:put|take|bring|move|push|carry|get) (?P<block>{_A_BLOCK})"
-    rf" (?:to end up |to go |to be )?(?P<where>(?:in|into|to) {_SOME_ROOM}) with you"
+    rf" (?:to end up |to go |to be |back )?(?P<where>(?:in|into|to) {_SOME_ROOM}) with you"
     r"(?= ,| \.|$)"
 )
 #: a block had taken somewhere: "have the red basket sent to the blue room"
@@ -1505,20 +1609,32 @@ def _way_before(text: str, typed: str) -> str:
     return typed if movement is None else movement[0]
 
 
+#: a block taken along where the robot goes: "(on your way to yellow) pick up the chair and
+#: take it with you"
+_CARRIED_ALONG = re.compile(
+    rf"(?:pick up|pick|get|grab|take|fetch|collect) (?P<block>{_A_BLOCK})(?: up)?(?: ,)?"
+    r" (?:and )?(?:take|bring|carry) it (?:with you|along(?: with you)?)"
+)
+
+
+#: a room visited on the way, said as the corpus says a visit
+_VISITED = re.compile(r"^(?:pass through|go through|stop by|swing by|visit|stop at|pop into)\b")
+
+
 def _on_the_way(match: re.Match[str]) -> str:
     """What :data:`_ON_THE_WAY` asks: the errand on the way, then the room it was on the way
     to ("pass through green" on the way is a visit)."""
     goal = match.group("goal")
     if goal is not None:
-        return f" {match.group('first')} , then go to {goal}"
+        if carried := _CARRIED_ALONG.fullmatch(match.group("first")):
+            return f" take {carried.group('block')} to {goal} and wait there"
+        return f" {_VISITED.sub('go to', match.group('first'))} , then go to {goal}"
     if match.group("goal4") is not None:
         return f" go to {match.group('first4')} , then {match.group('goal4')}"
     if match.group("goal5") is not None:
         first = re.sub(r"^.*? (?=(?:the )?[a-z]+(?: room)?$)", "", match.group("first5"))
         return f" go to {first} , then go to {match.group('goal5')}"
-    said = match.group("first2") or match.group("first3")
-    first = re.sub(r"^(?:pass through|go through|stop by|swing by|visit|stop at|pop into)\b",
-                   "go to", said)  # fmt: skip
+    first = _VISITED.sub("go to", match.group("first2") or match.group("first3"))
     return f" {first} , then {match.group('goal2') or match.group('goal3')}"
 
 
@@ -1538,10 +1654,32 @@ def _shape_of(said: str) -> str:
     return " ".join(w for w in words if w not in lx.COLOR_NAMES) if len(words) > 1 else said
 
 
+def _while_there(match: re.Match[str]) -> str:
+    """What :data:`_WHILE_THERE` leaves: an errand said with "while you're at it" ("...
+    while you're at it , put the chair in there too") joins the request; anything else the
+    robot cannot do goes, and what names a place stays as typed."""
+    doing = match.group("doing")
+    if says_where(doing.split()):
+        return match.group(0)
+    if match.group(0).find(" at it") >= 0 and _NAMES_A_BLOCK.search(doing):
+        return f" and{doing}"
+    return ""
+
+
+def _put_there_too(match: re.Match[str]) -> str:
+    """What :data:`_PUT_THERE_TOO` asks: the second block put in the room named."""
+    return (
+        f"{match.group('before')}{match.group('between')} {match.group('verb')}"
+        f" {match.group('block')} in the {match.group('color')} room"
+    )
+
+
 def _also(match: re.Match[str]) -> str:
     """What :data:`_ALSO` asks: the block taken to the same room too, or the robot going
     there last."""
-    errand, room, who = match.group("errand"), match.group("room"), match.group("who")
+    errand, room, who = match.group("errand"), match.group("room") or "here", match.group("who")
+    if room == "here":  # "bring the basket here . the chair too"
+        return f"{errand} and {who} here" if _NAMES_A_BLOCK.search(who) else match.group(0)
     if who in ("you", "u", "yourself"):
         return f"{errand} , then go to {room}"
     if not _NAMES_A_BLOCK.search(errand):  # the robot's errand: the block's first
@@ -1867,6 +2005,11 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     you" is "red room , please and you", and "you" sways the reading to another room."""
     texted = [lx.TEXTED.get(word, word) for word in without_pauses(words)]
     text = steps_said.bearings_said(steps_said.without_beats(" " + " ".join(texted)))
+    text = _PAUSED_FIRST.sub(" ", _COLOR_SQUARE.sub(r"\g<color> room", text))
+    text = _on_behalf(_WHEN_READY.sub(" ", text))
+    text = _MAKE_SURE.sub("", _WAIT_FOR_ME.sub("wait in ", _UP_HERE.sub("here", text)))
+    text = _BACK_WITH_ME.sub("come back here", text)
+    text = _GOT_THEN_BROUGHT.sub(lambda m: f" bring {m['block']}{m['rest']}", text)
     text = _from_my_side(text)
     text = _narrated(_LAUGHED.sub(" .", text))
     text = _FRUSTRATED.sub("", _KEPT_FOR.sub(r"\g<place>", text))
@@ -1875,7 +2018,9 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _AND_AFTER.sub(lambda m: f" , then go to {m['room']}", text)
     text = _ROOM_OVER_AND_OVER.sub(r"\g<room>", text)
     text = _ONE_AT_A_SIDE.sub(lambda m: f"the {m['color'] + ' ' if m['color'] else ''}room", text)
-    text = _PLACE_FIRST.sub(r" go to \g<room>", _UP_TOP.sub(" at the top", text))
+    text = _THITHER.sub(r"\g<room>", _UP_TOP.sub(" at the top", text))
+    text = _WHERE_YOU_ARE.sub(r"\g<room>", text)
+    text = _PLACE_FIRST.sub(r" go to \g<room>", text)
     text = _YOU_NEXT.sub(lambda m: f"{m['join'].replace('but', 'and')} {m['verb']}", text)
     text = _FETCHED_FROM.sub(
         lambda m: re.sub(r"^\S+ (?:the|my|our) ", "bring the ", m["errand"]), text
@@ -1919,9 +2064,9 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
         text = _UNQUOTE.sub("", _REPORTED.sub(" ", text))
     text = _DONE_BEFORE.sub(lambda m: f" go{m.group('how')}", text)
     text = _made(text)
-    text = _WHILE_THERE.sub(
-        lambda m: "" if not says_where(m.group("doing").split()) else m.group(0), text
-    )
+    text = _NAMED_THEN_IT.sub(lambda m: f" {m['verb']} {m['block']}{m['rest']}", text)
+    text = _WHILE_THERE.sub(_while_there, text)
+    text = _PUT_THERE_TOO.sub(_put_there_too, text)
     text = _ALSO.sub(_also, text)
     text = _BARE_ROUTE.sub(
         lambda m: " go to " + " , then go to ".join(m.group("rooms").split(" to ")), text

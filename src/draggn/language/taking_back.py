@@ -35,7 +35,8 @@ _CORRECTION_MARK = re.compile(
     rf"(?P<end> ,| \.)?(?P<marks> (?:{_MARK})(?:(?: ,)? (?:{_MARK}))*)(?: ,| \.)?"
     # ("... to blue , no sorry , to green": the "to" said again goes with what it took back)
     r"(?: (?:to|into|in)(?= (?:the )?[a-z]+(?: room)?(?: |$)))?"
-    r"(?: (?:just|only)(?= (?:\d|the )))? (?P<meant>(?:the )?[a-z]+(?: (?:room|1|one))?|\d+)(?= |$)"
+    r"(?: (?:just|only)(?= (?:\d|the |once|twice|thrice)))?"
+    r" (?P<meant>(?:the )?[a-z]+(?: (?:room|1|one))?|\d+)(?= |$)"
 )
 
 
@@ -138,7 +139,7 @@ def _first_taken_back(text: str) -> tuple[str, Correction] | None:
     for match in _CORRECTION_MARK.finditer(text):
         cut_off = text[: match.start()].endswith((" to", " into", " the"))  # "to , actually"
         alone = match.group("end") is None and " " not in match.group("marks").strip()
-        if alone and not cut_off and not _room_for_room(text, match):
+        if alone and not cut_off and not _alike_for_alike(text, match):
             continue  # "no", "sorry" alone take nothing back without a comma before
         taken = (
             _block_taken_back(text, match)
@@ -158,16 +159,22 @@ def _first_taken_back(text: str) -> tuple[str, Correction] | None:
     return None
 
 
-def _room_for_room(text: str, match: re.Match[str]) -> bool:
+_ROOM_AFTER_COLOR = frozenset({"the", "room", "1", "one"})
+
+
+def _alike_for_alike(text: str, match: re.Match[str]) -> bool:
     """Whether a one-word mark with no comma stands between a room and another one, as
-    speech typed by a machine has it ("go to the green room no the magenta room"), or
-    between two colours, as a hurried user types ("go red no green")."""
-    meant = [w for w in match.group("meant").split() if w not in ("the", "room")]
+    speech typed by a machine has it ("go to the green room no the magenta room", "the
+    green one no the yellow one"), between two colours, as a hurried user types ("go red no
+    green"), or between two ways ("go east no west")."""
+    meant = [w for w in match.group("meant").split() if w not in _ROOM_AFTER_COLOR]
     before = text[: match.start()].split()
-    if before[-1:] == ["room"]:
+    if before[-1:] and before[-1] in _ROOM_AFTER_COLOR:
         before.pop()
     said = before[-1] if before else ""
-    return len(meant) == 1 and meant[0] in lx.COLOR_NAMES and said in lx.COLOR_NAMES
+    return len(meant) == 1 and any(
+        meant[0] in names and said in names for names in (lx.COLOR_NAMES, lx.HEADING)
+    )
 
 
 #: the most words between a room taken back and the mark, fillers and marks among them
@@ -444,16 +451,23 @@ def taken_back_entirely(words: Sequence[str]) -> str | None:
         kept.pop()
 
 
+#: the pause before the last two words of a text at most
+_LAST_PAUSE = re.compile(r" , (?=(?:\S+ )?\S+$)")
+
+
 def _mark_at_the_end(text: str) -> str | None:
     """The mark that ``text`` ends with that takes back all before it, or ``None``."""
     forgotten = _FORGET_NUMBERED.search(text)
     # the one instruction, forgotten at the end
     if forgotten and forgotten.end() == len(text) and len(_clauses_before(text, forgotten)) == 1:
         return forgotten[0].removeprefix("then ").removeprefix("and ")
+    unpaused = _LAST_PAUSE.sub(" ", text)  # "..., no, leave it" ends with "no leave it"
     for mark in lx.TAKEN_BACK_AT_THE_END:
         if text.endswith(f" , {mark}") or text.endswith(f" . {mark}"):
             return mark
-        if " " in mark and text.endswith(f" {mark}") and len(text) > len(mark) + 1:
+        if " " in mark and any(
+            said.endswith(f" {mark}") and len(said) > len(mark) + 1 for said in (text, unpaused)
+        ):
             return mark
     for mark in lx.TAKEN_BACK_AT_THE_END:  # several in a row: "go to red . jk nvm"
         before = _mark_at_the_end(text[: -len(mark) - 1]) if text.endswith(f" {mark}") else None

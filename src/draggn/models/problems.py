@@ -56,6 +56,7 @@ def command_problem(
         or _condition_problem(reading, state)
         or _said_otherwise_problem(reading, state)
         or _vague_count_problem(reading)
+        or _to_the_wall_problem(typed, reading)
         or _code_loop_problem(typed)
         or _many_blocks_problem(reading)
         or _unable_problem(reading)
@@ -363,6 +364,31 @@ _AS_FAR_AS = re.compile(
     r"|\b(?:north|south|east|west|up|down|left|right)(?: [a-z]+){0,2}"
     r" (?:forever|indefinitely|endlessly|nonstop|non-stop)\b"
 )
+#: a way walked until a wall stops it, said with no count: "go all the way down", "head
+#: left till you hit the wall" (the reader drops "all the way" as a manner of speaking)
+_TO_THE_WALL = re.compile(
+    rf"\ball the way (?:{WAYS})\b"
+    r"|\b(?:until|till|til|to) (?:you|u) (?:hit|reach|get to|touch|bump into|run into)"
+    r" (?:the |a )?(?:[a-z]+ )?wall\b"
+)
+
+
+def _to_the_wall_problem(typed: str, reading: Reading) -> str | None:
+    """A movement as far as a wall, with no count of steps and no room to go to: read
+    without it the robot would take one step; how many are free is the user's to count
+    (as "as far as you can" in :func:`_vague_count_problem`)."""
+    match = _TO_THE_WALL.search(typed)
+    if match is None or any(
+        word.isdigit() or word in lx.ROOM_NAMES or word in lx.COLOR_NAMES
+        for word in reading.read_words
+    ):
+        return None
+    return (
+        f"not understood: '{match.group(0)}' says no number of steps (say how many, e.g. "
+        "'go down 4 steps', or name the room to go to)"
+    )
+
+
 #: a programmer's loop the normaliser did not spell out, with no end or of several
 #: statements: "while true : ...", "for i in range(2): ...; ..."
 _LOOP_AS_TYPED = re.compile(r"\bwhile true\b|\bfor [a-z_]\w* in range\b")
