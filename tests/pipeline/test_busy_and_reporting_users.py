@@ -75,9 +75,6 @@ def test_carried_out(carries_out: Callable[[str, str, str], None], world, text, 
     [
         ("five", "take the bag to the red room... actually nah, leave it", "takes back"),
         ("classic", "go to the green room... ah no, forget it", "takes back"),
-        # as far as the wall, with no count: how many steps is the user's to say
-        ("classic", "go all the way up", "says no number of steps"),
-        ("four", "walk left till you hit the wall", "says no number of steps"),
     ],
 )
 def test_refused(refuses: Callable[[str, str, str], None], world, text, said) -> None:

@@ -56,7 +56,6 @@ def command_problem(
         or _condition_problem(reading, state)
         or _said_otherwise_problem(reading, state)
         or _vague_count_problem(reading)
-        or _to_the_wall_problem(typed, reading)
         or _code_loop_problem(typed)
         or _many_blocks_problem(reading)
         or _unable_problem(reading)
@@ -367,25 +366,27 @@ _AS_FAR_AS = re.compile(
 #: a way walked until a wall stops it, said with no count: "go all the way down", "head
 #: left till you hit the wall" (the reader drops "all the way" as a manner of speaking)
 _TO_THE_WALL = re.compile(
-    rf"\ball the way (?:{WAYS})\b"
+    rf"\ball the way (?:{WAYS})\b(?! (?:to|into|in|towards?|till|until) (?!you\b|u\b))"
     r"|\b(?:until|till|til|to) (?:you|u) (?:hit|reach|get to|touch|bump into|run into)"
     r" (?:the |a )?(?:[a-z]+ )?wall\b"
 )
 
 
-def _to_the_wall_problem(typed: str, reading: Reading) -> str | None:
-    """A movement as far as a wall, with no count of steps and no room to go to: read
-    without it the robot would take one step; how many are free is the user's to count
-    (as "as far as you can" in :func:`_vague_count_problem`)."""
-    match = _TO_THE_WALL.search(typed)
-    if match is None or any(
-        word.isdigit() or word in lx.ROOM_NAMES or word in lx.COLOR_NAMES
-        for word in reading.read_words
-    ):
-        return None
+def to_the_wall_said(text: str) -> str | None:
+    """The words of ``text`` that ask for a movement as far as a wall ("go all the way
+    down", "head left till you hit the wall", not "all the way down to the red room"), or
+    ``None``. Read without them the robot would take one step: the predictor counts the
+    steps from where the movement starts (``SegmentReading.to_the_wall``)."""
+    match = _TO_THE_WALL.search(normalize_text(text))
+    return None if match is None else match.group(0)
+
+
+def to_the_wall_problem(said: str) -> str:
+    """Why a movement as far as a wall is not carried out where the command holds more than
+    one movement: which of them goes to the wall is not clear."""
     return (
-        f"not understood: '{match.group(0)}' says no number of steps (say how many, e.g. "
-        "'go down 4 steps', or name the room to go to)"
+        f"not sure which movement: '{said}' goes as far as the wall, and the command has "
+        "several (say how many steps, e.g. 'go down 4 steps')"
     )
 
 

@@ -96,7 +96,13 @@ from draggn.language.tokenize import NUMBER_WORDS, Vocabulary
 from draggn.models.calibration import scaled_confidence
 from draggn.models.grounding_model import GroundingModel
 from draggn.models.outputs import Allowed, Prediction
-from draggn.models.problems import command_problem, particle_problem, text_problem
+from draggn.models.problems import (
+    command_problem,
+    particle_problem,
+    text_problem,
+    to_the_wall_problem,
+    to_the_wall_said,
+)
 from draggn.models.reading import Reading, read_tokens, rewritten
 from draggn.world.state import State
 
@@ -122,6 +128,9 @@ class SegmentReading:
     #: ("go up 2 and come back"): it takes as many steps as that one really made, so a move
     #: cut short by a wall is not overshot on the way back
     walks_back: int | None = None
+    #: a movement as far as the wall ("go all the way down"): as many steps as are free
+    #: where it starts, counted when it is carried out, whatever count the model read
+    to_the_wall: bool = False
 
     @property
     def confidence(self) -> float:
@@ -361,6 +370,8 @@ def understand(
             problem = problem or particle_problem(item.reading.read_words, model.vocabulary)
         if item.also_kept_out and not also:
             problem = problem or _UNKEPT_OUT
+        grounded, walled = _as_far_as_the_wall(grounded, item.text)
+        problem = problem or walled
         reading = item.reading
         if counted:
             reading = replace(reading, corrections=(*reading.corrections, *counted))
@@ -388,6 +399,28 @@ def understand(
             problem = problem or beside_elsewhere_problem(reading.read_words, state)
         results[index] = Understanding(item.text, reading, grounded, problem, objects, rooms)
     return [r for r in results if r is not None]
+
+
+def _as_far_as_the_wall(
+    grounded: tuple[SegmentReading, ...], text: str
+) -> tuple[tuple[SegmentReading, ...], str | None]:
+    """``grounded`` with its one movement said with no count marked as going as far as the
+    wall, where the command says so (:func:`~draggn.models.problems.to_the_wall_said`); a
+    refusal where several movements have no count (which one goes to the wall?)."""
+    said = to_the_wall_said(text)
+    if said is None:
+        return grounded, None
+    moving = [
+        i
+        for i, s in enumerate(grounded)
+        if s.prediction.task.steps[0].kind is UnitKind.ACTION
+        and not any(word.isdigit() for word in s.tokens)
+    ]
+    if len(moving) != 1:
+        return grounded, to_the_wall_problem(said) if moving else None
+    [index] = moving
+    marked = replace(grounded[index], to_the_wall=True)
+    return (*grounded[:index], marked, *grounded[index + 1 :]), None
 
 
 def _missing_beside_problem(nouns: Sequence[str], state: State) -> str | None:

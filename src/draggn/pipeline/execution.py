@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING
 
 from draggn.constants import DIRECTION_DELTAS, Action
 from draggn.planning import Disturbance, ExecutionResult, ExecutionStatus, execute, run_actions
+from draggn.world.dynamics import step
 from draggn.world.goals import Goal
 from draggn.world.ltl import Formula, say
 from draggn.world.state import State
@@ -94,6 +95,19 @@ def movement_message(start: State, states: Sequence[State]) -> str | None:
             break
         before = after
     return f"moved {moved} of {len(states)} step(s): blocked by {blocker}"
+
+
+def steps_to_the_wall(state: State, action: Action) -> int:
+    """How many times ``action`` moves the agent to another cell from ``state`` before a
+    wall (or a block it cannot push) stops it, under deterministic dynamics: the count of
+    "go down until you hit the wall". Bounded by the grid, since every move changes cell."""
+    count, current = 0, state
+    for _ in range(state.layout.width * state.layout.height):
+        after = step(current, action)
+        if _stayed(current, after):
+            break
+        count, current = count + 1, after
+    return count
 
 
 def moves_made(start: State, states: Sequence[State]) -> int:

@@ -55,6 +55,7 @@ from draggn.pipeline.execution import (
     movement_message,
     moves_made,
     shifted,
+    steps_to_the_wall,
 )
 from draggn.pipeline.result import CommandResult, GroundedStep
 from draggn.planning import Disturbance
@@ -193,6 +194,7 @@ class Predictor:
                 understanding.unknown_rooms,
                 s.keep_out,
                 s.walks_back,
+                s.to_the_wall,
             )
             for s in understanding.segments
         ]
@@ -462,7 +464,10 @@ class Predictor:
         text, step, confidence = segment.text, segment.step, segment.confidence
         current = trace[-1]
         if step.kind is UnitKind.ACTION:
-            actions = step.primitive_actions()
+            actions, walled = step.primitive_actions(), ""
+            if segment.to_the_wall and execute:  # counted from here, however many were read
+                free = steps_to_the_wall(current, step.unit.primitive)
+                actions, walled = (step.unit.primitive,) * free, _as_far_as_the_wall(free)
             if not execute:
                 return GroundedStep(text, step, confidence, actions=actions)
             states = execute_actions(current, actions, settings, rng, disturbances)
@@ -470,8 +475,9 @@ class Predictor:
             note = movement_message(current, states)
             outcome = Outcome.DONE if note is None else Outcome.CUT_SHORT
             return GroundedStep(
-                text, step, confidence, actions=actions, message=note, outcome=outcome
-            )
+                text, step, confidence, actions=actions, message=note or walled or None,
+                outcome=outcome,
+            )  # fmt: skip
         try:
             goal = self._ground(segment, current)
         except GroundingError as error:
@@ -525,6 +531,15 @@ class _Segment:
     keep_out: tuple[Color, ...] = ()
     #: the earlier movement this one walks back (``SegmentReading.walks_back``)
     walks_back: int | None = None
+    #: a movement as far as the wall, counted where it starts (``SegmentReading.to_the_wall``)
+    to_the_wall: bool = False
+
+
+def _as_far_as_the_wall(free: int) -> str:
+    """What a movement as far as the wall did, for the user."""
+    if free == 0:
+        return "already against the wall: no step to take"
+    return f"as far as the wall: {free} step(s)"
 
 
 def _cannot_ground(segment: _Segment, error: GroundingError) -> GroundedStep:
