@@ -1661,7 +1661,7 @@ def _while_there(match: re.Match[str]) -> str:
     doing = match.group("doing")
     if says_where(doing.split()):
         return match.group(0)
-    if match.group(0).find(" at it") >= 0 and _NAMES_A_BLOCK.search(doing):
+    if " at it" in match.group(0) and _NAMES_A_BLOCK.search(doing):
         return f" and{doing}"
     return ""
 
