@@ -59,6 +59,9 @@ import pytest
         ("four", "move the chair to green and then i want you back here with me",
          "goal:blockInRoom block0 room2 agentInRoom agent0 room3"),
         ("five", "when you're ready head to the yellow room", "goal:agentInRoom agent0 room1"),
+        # a block fetched with nowhere said, then the robot elsewhere: brought here first
+        ("four", "fetch the chair and then head to the green room",
+         "goal:blockInRoom block0 room3 agentInRoom agent0 room2"),
         ("four", "wait for me in the green room", "goal:agentInRoom agent0 room2"),
         ("four", "walk into the red room and don't come out", "goal:agentInRoom agent0 room0"),
         # learners of English from Indonesia and Kenya

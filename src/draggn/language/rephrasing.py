@@ -1097,6 +1097,13 @@ _NAMED_THEN_IT = re.compile(
     r" (?:please |just |can you |could you )?(?P<verb>bring|take|put|move|carry|fetch|get"
     r"|push|drag) it(?P<rest> [^,.]+)"
 )
+#: a block fetched, with nowhere said, before the robot goes on: "fetch the yellow chair and
+#: then go to the red room" is the chair brought here, then the robot to the red room (read
+#: as it is, the models take the chair along to the red room)
+_FETCHED_THEN = re.compile(
+    rf"(?<= )(?:fetch|bring) (?P<block>(?:the |that |this )(?:[a-z]+ )?(?:{_OBJECT}))"
+    r"(?= (?:and then|then|, then|, and then) (?:go|head|walk) (?:to|into) )"
+)
 #: a second block put "there", the room the first went to: "put the basket in the magenta
 #: room , and put the chair in there too"
 _PUT_THERE_TOO = re.compile(
@@ -2065,6 +2072,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _DONE_BEFORE.sub(lambda m: f" go{m.group('how')}", text)
     text = _made(text)
     text = _NAMED_THEN_IT.sub(lambda m: f" {m['verb']} {m['block']}{m['rest']}", text)
+    text = _FETCHED_THEN.sub(lambda m: f"bring {m['block']} here", text)
     text = _WHILE_THERE.sub(_while_there, text)
     text = _PUT_THERE_TOO.sub(_put_there_too, text)
     text = _ALSO.sub(_also, text)
