@@ -159,6 +159,7 @@ def _first_taken_back(text: str) -> tuple[str, Correction] | None:
     return None
 
 
+#: the words around a colour that say it is a room's ("the green one", "the red room")
 _ROOM_AFTER_COLOR = frozenset({"the", "room", "1", "one"})
 
 

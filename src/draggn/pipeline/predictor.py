@@ -464,10 +464,10 @@ class Predictor:
         text, step, confidence = segment.text, segment.step, segment.confidence
         current = trace[-1]
         if step.kind is UnitKind.ACTION:
-            actions, walled = step.primitive_actions(), ""
+            actions, walled = step.primitive_actions(), None
             if segment.to_the_wall and execute:  # counted from here, however many were read
                 free = steps_to_the_wall(current, step.unit.primitive)
-                actions, walled = (step.unit.primitive,) * free, _as_far_as_the_wall(free)
+                actions, walled = (step.unit.primitive,) * free, _wall_note(free)
             if not execute:
                 return GroundedStep(text, step, confidence, actions=actions)
             states = execute_actions(current, actions, settings, rng, disturbances)
@@ -475,7 +475,7 @@ class Predictor:
             note = movement_message(current, states)
             outcome = Outcome.DONE if note is None else Outcome.CUT_SHORT
             return GroundedStep(
-                text, step, confidence, actions=actions, message=note or walled or None,
+                text, step, confidence, actions=actions, message=note or walled,
                 outcome=outcome,
             )  # fmt: skip
         try:
@@ -535,7 +535,7 @@ class _Segment:
     to_the_wall: bool = False
 
 
-def _as_far_as_the_wall(free: int) -> str:
+def _wall_note(free: int) -> str:
     """What a movement as far as the wall did, for the user."""
     if free == 0:
         return "already against the wall: no step to take"
