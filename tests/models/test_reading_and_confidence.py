@@ -181,7 +181,7 @@ def test_a_verb_whose_up_makes_it_going_is_read_as_go(reader) -> None:
         ("i'd really love it if you went into the red room", "went into the red room"),
         ("go to green room , sorry i mean red room", "go to red room"),
         ("go to the red room , no , wait , the green room", "go to the green room"),
-        ("would you mind going to the red room", "going to the red room"),
+        ("would you mind going to the red room", "go to the red room"),
         ("go to the red room , the big wide 1 , and wait there",
          "go to the red room and wait there"),
         ("go to the green room , not the red 1", "go to the green room"),

@@ -26,10 +26,10 @@ from draggn.grounding.mentions import named_block
 from draggn.grounding.references import blocks_in
 from draggn.language import lexicon as lx
 from draggn.language.normalize import phrase_alternation
+from draggn.language.patterns import COLORS
 from draggn.world.objects import Block
 from draggn.world.state import State
 
-_COLORS = phrase_alternation(lx.COLOR_NAMES)
 _ROOM = f"(?:{phrase_alternation(lx.ROOM_NAMES)})"
 
 
@@ -39,7 +39,7 @@ def _block_pattern(name: str) -> str:
 
 
 _BLOCK = _block_pattern("block")
-_WHERE = rf"(?:in|inside) (?:the )?(?P<color>{_COLORS}) {_ROOM}"
+_WHERE = rf"(?:in|inside) (?:the )?(?P<color>{COLORS}) {_ROOM}"
 _NOTHING = r"(?:stuff|objects?|things?|blocks?|items?)"
 
 #: the conditions the reader checks, each with what makes it hold
@@ -49,7 +49,7 @@ _IN_ROOM = re.compile(
 )
 #: ... said of the room ("if the green room has the chair in it") or of finding it there
 _HAS = re.compile(
-    rf"^(?:the )?(?P<color>{_COLORS}) {_ROOM} (?P<has>has|contains|holds|has got|doesn't have"
+    rf"^(?:the )?(?P<color>{COLORS}) {_ROOM} (?P<has>has|contains|holds|has got|doesn't have"
     rf"|does not have|doesn't contain|does not contain) {_BLOCK}(?: in it| inside)?$"
 )
 _FOUND = re.compile(rf"^(?:you )?(?:find|see|spot|notice) {_BLOCK} {_WHERE}$")
@@ -59,13 +59,13 @@ _SAME_ROOM = re.compile(
     rf"(?:in the same {_ROOM}|(?P<apart>in different {_ROOM}s|in separate {_ROOM}s))$"
 )
 _EMPTY = re.compile(
-    rf"^(?:the )?(?P<color>{_COLORS}) {_ROOM} (?:is empty|has nothing(?: in it)?"
+    rf"^(?:the )?(?P<color>{COLORS}) {_ROOM} (?:is empty|has nothing(?: in it)?"
     rf"|has no {_NOTHING}(?: in it)?|is free)$"
 )
 _THERE_IS = re.compile(
     rf"^there is (?:a|an|any) {_BLOCK}(?: anywhere| here| around| in the world)?$"
 )
-_COLORED = re.compile(rf"^{_BLOCK} is (?P<bcolor>{_COLORS})$")
+_COLORED = re.compile(rf"^{_BLOCK} is (?P<bcolor>{COLORS})$")
 #: where the robot is: "if you're in the blue room", "if the robot is standing in green"
 #: (the reader may have dropped "the robot": "if is in the blue room")
 _ROBOT_IN = re.compile(

@@ -36,13 +36,13 @@ from draggn.grounding.mentions import named_block
 from draggn.grounding.positions import room_named, the_one_room
 from draggn.language.lexicon import COLOR_NAMES, SHAPE_NAMES
 from draggn.language.normalize import phrase_alternation
+from draggn.language.patterns import COLORS
 from draggn.language.spelling import Correction
 from draggn.world.objects import Block, Cell, Room
 from draggn.world.state import State
 
 #: moves to a room no way leads to
 INF = 1 << 30
-_COLORS = phrase_alternation(COLOR_NAMES)
 _SHAPES = phrase_alternation(SHAPE_NAMES)
 #: how far, by whether it is near ("the nearest") or far ("the farthest")
 _HOW_FAR = {
@@ -56,8 +56,8 @@ _FROM = (
     r"(?P<from>(?P<robot>you(?:rself)?(?: are| now)?|here|where you are(?: now)?"
     r"|your (?:position|spot|location))"
     r"|(?P<block>it|where it is(?: now)?|where it's(?: now)?"
-    rf"|(?:the )?(?:{_COLORS} )?(?:{_SHAPES}))"
-    rf"|(?P<room>(?:the )?(?P<color>{_COLORS})(?: room| 1)?|this {_ROOM}|your {_ROOM}"
+    rf"|(?:the )?(?:{COLORS} )?(?:{_SHAPES}))"
+    rf"|(?P<room>(?:the )?(?P<color>{COLORS})(?: room| 1)?|this {_ROOM}|your {_ROOM}"
     rf"|the {_ROOM} (?:you're|you are) in)"
     # ... or something this reader does not know: "the closest room to the lamp"
     r"|(?P<unknown>the [a-z]+))"
@@ -66,7 +66,7 @@ _FROM_SAID = rf"(?: (?:to|from) {_FROM})?"
 #: rooms ruled out after the phrase: "that isn't red", "other than the one you're in"
 _NOT = (
     r"(?: ,)? (?:that isn't|that is not|which isn't|which is not|other than|except|but not"
-    rf"|besides|apart from|not) (?:(?:the )?(?P<not>{_COLORS})(?: room| 1)?|the 1 you're in"
+    rf"|besides|apart from|not) (?:(?:the )?(?P<not>{COLORS})(?: room| 1)?|the 1 you're in"
     r"|the 1 you are in|this 1|yours|the 1 it's in|its own)"
 )
 #: "the room nearest to you", "the room that is closest to the chair that isn't yellow", "the
@@ -79,7 +79,7 @@ _BY_DISTANCE = re.compile(
 )
 #: "whichever is closer to the chair , blue or green", "blue or green , whichever is nearer"
 _CHOICE = (
-    rf"(?:the )?(?P<first>{_COLORS})(?: room| 1)? or (?:the )?(?P<second>{_COLORS})(?: room| 1)?"
+    rf"(?:the )?(?P<first>{COLORS})(?: room| 1)? or (?:the )?(?P<second>{COLORS})(?: room| 1)?"
 )
 _WHICHEVER = rf"(?:whichever|whatever|the 1|the {_ROOM})(?: {_ROOM})? (?:is )?{_MOST}{_FROM_SAID}"
 _CHOICE_AFTER = re.compile(rf"\b{_WHICHEVER}(?: ,)?(?: of)? {_CHOICE}(?= |$)")

@@ -22,12 +22,12 @@ from draggn.grounding.mentions import named_block
 from draggn.grounding.positions import room_named
 from draggn.language.lexicon import COLOR_NAMES, SHAPE_NAMES, SIDE_WORDS
 from draggn.language.normalize import phrase_alternation
+from draggn.language.patterns import COLORS
 from draggn.language.spelling import Correction
 from draggn.world.layout import Layout
 from draggn.world.objects import Cell, Room
 from draggn.world.state import State
 
-_COLORS = phrase_alternation(COLOR_NAMES)
 #: the side of a room a door is in, by the words for it
 #: (the lexicon's sides of a map, and a hand's: "the right-hand door")
 _SIDES = {
@@ -44,7 +44,7 @@ def _owner_pattern(tag: str = "") -> str:
     (group ``color``), the groups' names ending in ``tag`` (a pattern may say it twice)."""
     return (
         rf"(?:(?P<yours{tag}>your (?:room|1)|the (?:room|1) you're in|this room)"
-        rf"|(?:the )?(?P<color{tag}>{_COLORS})(?: room)?)"
+        rf"|(?:the )?(?P<color{tag}>{COLORS})(?: room)?)"
     )
 
 
@@ -56,7 +56,7 @@ _THROUGH = re.compile(
     r"(?:^|(?<= ))(?P<how>through|thru|via|by|out of|out|using|take) (?:"
     rf"the {_DOOR} (?:at|on|in) the (?P<side_after>{_SIDE})(?: (?:wall|side|end|edge))?"
     rf"(?: of {_owner_pattern('2')})?"
-    rf"|(?:the )?(?:other )?(?:(?P<owner_said>{_COLORS})(?: room)?'s )?(?:(?P<side>{_SIDE}) )?"
+    rf"|(?:the )?(?:other )?(?:(?P<owner_said>{COLORS})(?: room)?'s )?(?:(?P<side>{_SIDE}) )?"
     rf"{_DOOR}(?: (?:of|in|from) {_owner_pattern()})?"
     rf"|your (?:(?P<your_side>{_SIDE}) )?{_DOOR}"
     r")(?= |$)"
@@ -65,12 +65,12 @@ _THROUGH = re.compile(
 #: is not where the command goes
 _BETWEEN = re.compile(
     rf"(?:^|(?<= ))(?:through|via|by way of|by|using) the {_DOOR} between (?:the )?"
-    rf"(?P<one>{_COLORS})(?: room)? and (?:the )?(?P<other>{_COLORS})(?: room)?(?= |$)"
+    rf"(?P<one>{COLORS})(?: room)? and (?:the )?(?P<other>{COLORS})(?: room)?(?= |$)"
 )
 #: what follows the door when it is the way to a room said after it: "... and into the red
 #: room", "... into yellow", "... to green"
 _THEN_A_ROOM = re.compile(
-    rf"^(?: and| then| ,)*(?: go| walk| head)? (?:into|to|in) (?:the )?(?:{_COLORS})\b"
+    rf"^(?: and| then| ,)*(?: go| walk| head)? (?:into|to|in) (?:the )?(?:{COLORS})\b"
 )
 #: "wait on the other side", "stop in the next room": there, past the door
 _OTHER_SIDE = re.compile(

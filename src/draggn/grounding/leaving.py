@@ -28,15 +28,15 @@ from draggn.grounding.mentions import named_block
 from draggn.grounding.positions import room_named
 from draggn.language.lexicon import BLOCK_WORDS, COLOR_NAMES
 from draggn.language.normalize import phrase_alternation
+from draggn.language.patterns import COLORS
 from draggn.language.spelling import Correction
 from draggn.world.objects import Cell, Room
 from draggn.world.state import State
 
-_COLORS = phrase_alternation(COLOR_NAMES)
 _BLOCK_NOUNS = phrase_alternation(w for w in BLOCK_WORDS if " " not in w)
 #: the room left: by its colour, or the robot's own ("here", "this room", "the room")
 _ROOM_LEFT = (
-    rf"(?:(?:the )?(?P<color>{_COLORS})(?: room| 1| one)?|(?P<here>here|this room|the room))"
+    rf"(?:(?:the )?(?P<color>{COLORS})(?: room| 1| one)?|(?P<here>here|this room|the room))"
 )
 _OUT_OF = r"(?:out of|outside(?: of)?|outta|away from)"
 #: any room but the one it is in: "another room", "somewhere else"
@@ -54,7 +54,7 @@ _ROBOT_GOES_ELSEWHERE = re.compile(
     rf"\b(?P<verb>go|move|head|walk|run|wander|get) {_ELSEWHERE}(?= |$)"
 )
 #: a block taken out: "take the basket out of X", "remove the chair from X"
-_BLOCK = rf"(?P<block>(?:(?:the|that|this) )?(?:(?:{_COLORS}) )?(?:{_BLOCK_NOUNS}))"
+_BLOCK = rf"(?P<block>(?:(?:the|that|this) )?(?:(?:{COLORS}) )?(?:{_BLOCK_NOUNS}))"
 _BLOCK_LEAVES = re.compile(
     r"\b(?P<verb>take|move|push|get|carry|bring|drag|haul|pull|shove|wheel|roll|remove|clear)"
     rf" {_BLOCK}"
@@ -66,7 +66,7 @@ _BLOCK_GOES_ELSEWHERE = re.compile(
 )
 #: rooms set aside right after a leaving: "out of the red room , and not into the green room",
 #: "... but not to green or yellow"
-_A_ROOM_SET_ASIDE = rf"(?:(?:into|in|to) )?(?:the )?(?:{_COLORS})(?: room| 1| one)?"
+_A_ROOM_SET_ASIDE = rf"(?:(?:into|in|to) )?(?:the )?(?:{COLORS})(?: room| 1| one)?"
 _SET_ASIDE = re.compile(
     rf"(?: ,)? (?:and |but )?(?:not|never) {_A_ROOM_SET_ASIDE}"
     rf"(?:(?: ,)? (?:or|nor|and) (?:not )?{_A_ROOM_SET_ASIDE})*(?= ,| \.|$)"

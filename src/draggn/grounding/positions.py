@@ -41,18 +41,18 @@ from draggn.language.lexicon import (
     STEP_NOUNS,
 )
 from draggn.language.normalize import phrase_alternation
+from draggn.language.patterns import COLORS
 from draggn.language.spelling import Correction
 from draggn.world.layout import Layout
 from draggn.world.objects import Room
 from draggn.world.state import State
 
 _SIDE = phrase_alternation(SIDE_WORDS)
-_COLORS = phrase_alternation(COLOR_NAMES)
 _SHAPES = phrase_alternation(SHAPE_NAMES)
 #: one or two side words, perhaps "hand", "side" or "corner" after them ("the right hand
 #: room", "the top left corner room")
 _PLACE = rf"(?P<place>(?:{_SIDE})(?: (?:{_SIDE}))?)(?: hand)?(?: side| corner)?"
-_COLOR = rf"(?P<color>{_COLORS})"
+_COLOR = rf"(?P<color>{COLORS})"
 _ROOM = rf"(?:{phrase_alternation(ROOM_NAMES)})"
 #: "one" as a room, read as the number 1 by then; never before a step noun ("the left 1 step")
 #: or a count of times ("to the south 1 time")
@@ -102,14 +102,14 @@ _REFERENCE = (
     r"(?P<reference>this (?:1|room)|here|where you are|you(?:rself)?(?: are| now)?"
     r"|yours?(?: room| 1)?"
     r"|the (?:1|room) (?:you're|you are|it's|it is|you're standing) in"
-    rf"|(?P<whose>the (?:{_COLORS} )?(?:{_SHAPES}))'s (?:room|1)"
-    rf"|the (?:1|one|room) (?:with|that has|holding|containing) (?P<holding>the (?:{_COLORS} )?"
+    rf"|(?P<whose>the (?:{COLORS} )?(?:{_SHAPES}))'s (?:room|1)"
+    rf"|the (?:1|one|room) (?:with|that has|holding|containing) (?P<holding>the (?:{COLORS} )?"
     rf"(?:{_SHAPES}))"
     # "the one the chair is in", "the room where the bag is"
-    rf"|the (?:1|one|room) (?:where )?(?P<within>the (?:{_COLORS} )?(?:{_SHAPES})) is(?: in)?"
-    rf"|(?P<it>it(?! is| 's)|the (?:{_COLORS} )?(?:{_SHAPES}))"
+    rf"|the (?:1|one|room) (?:where )?(?P<within>the (?:{COLORS} )?(?:{_SHAPES})) is(?: in)?"
+    rf"|(?P<it>it(?! is| 's)|the (?:{COLORS} )?(?:{_SHAPES}))"
     r"|(?P<that>that(?: 1| room)?)"
-    rf"|(?:the )?(?P<rcolor>{_COLORS})(?: (?:room|1))?(?! (?:{_SHAPES})\b))"
+    rf"|(?:the )?(?P<rcolor>{COLORS})(?: (?:room|1))?(?! (?:{_SHAPES})\b))"
 )
 _CLOSE = r"(?:that is |that's |which is )?(?:directly |just |right |immediately )?(?:next door )?"
 #: how many rooms along: "the room two to the left of the magenta one"
@@ -120,7 +120,7 @@ _BESIDE_ROW = rf"(?: (?:on|in|along|at) the (?P<brow>{_SIDE})(?: row| side| line
 #: a room beside ruled out: "the room next to magenta that isn't yellow"
 _BESIDE_NOT = (
     r"(?:(?: ,)? (?:that isn't|that is not|which isn't|which is not|other than|except|but not)"
-    rf" (?:the )?(?P<bnot>{_COLORS})(?: room| 1)?)?"
+    rf" (?:the )?(?P<bnot>{COLORS})(?: room| 1)?)?"
 )
 #: "the room to the left of this one", "the room directly below the red room", "the room
 #: east of the one it's in", "the room next to this one", "the room below you", "the room
@@ -151,7 +151,7 @@ _ORDINALS = {"first": 0, "1st": 0, "second": 1, "2nd": 1, "third": 2, "3rd": 2, 
 #: a room by its size, against the others or one named: "the biggest room", "the room
 #: that's larger than the green one", "the other room that is the same size as the blue one"
 _ONE_ROOM = r"(?:room|1)"
-_NAMED = rf"(?:the )?(?P<rcolor>{_COLORS})(?: room| 1)?"
+_NAMED = rf"(?:the )?(?P<rcolor>{COLORS})(?: room| 1)?"
 _LARGEST = re.compile(
     rf"\bthe (?P<most>biggest|largest|widest|smallest|tiniest|littlest) {_ONE_ROOM}\b"
 )
@@ -164,14 +164,14 @@ _COMPARED = re.compile(
 #: that isn't red or blue"
 _NEITHER = re.compile(
     rf"\bthe {_ONE_ROOM} (?:that is |that's |which is |that isn't |which isn't )?(?:neither|not)?"
-    rf" ?(?:the )?(?P<first>{_COLORS})(?: room| 1)? (?:nor|or|and not) (?:the )?"
-    rf"(?P<second>{_COLORS})(?: room| 1)?(?= |$)"
+    rf" ?(?:the )?(?P<first>{COLORS})(?: room| 1)? (?:nor|or|and not) (?:the )?"
+    rf"(?P<second>{COLORS})(?: room| 1)?(?= |$)"
 )
 #: a room between two others: "the room between green and magenta", "the one in between
 #: the red room and the blue one"
 _BETWEEN = re.compile(
     rf"\bthe {_ONE_ROOM} (?:that is |that's |which is |right |directly )?(?:in )?between "
-    rf"(?:the )?(?P<first>{_COLORS})(?: room| 1| one)? and (?:the )?(?P<second>{_COLORS})"
+    rf"(?:the )?(?P<first>{COLORS})(?: room| 1| one)? and (?:the )?(?P<second>{COLORS})"
     rf"(?: rooms?| 1| one)?(?= |$)"
 )
 #: any room but one, where to go: "anywhere other than the red room", "to any room except
@@ -181,9 +181,9 @@ _ANYWHERE_BUT = re.compile(
     r"(?:room|1))"
     r"(?: else)? (?:other than|but|except|besides|apart from|aside from|that isn't|that is not"
     r"|which isn't|not)"
-    rf" (?:for )?(?P<colours>(?:the )?(?:{_COLORS})(?: room| 1| one)?"
+    rf" (?:for )?(?P<colours>(?:the )?(?:{COLORS})(?: room| 1| one)?"
     # ... or several: "except blue , green or yellow", "that isn't blue and isn't red"
-    rf"(?:(?: ,)? (?:or|nor|and|and not|and isn't|and is not|or not|,)(?: the)? (?:{_COLORS})"
+    rf"(?:(?: ,)? (?:or|nor|and|and not|and isn't|and is not|or not|,)(?: the)? (?:{COLORS})"
     r"(?: room| 1| one)?)*)(?= |$)"
 )
 #: a room by its place in an order the command never gives: "take the chair to the third
@@ -192,7 +192,7 @@ _BARE_ORDINAL = re.compile(
     r"\bthe (?:first|second|third|fourth|fifth|1st|2nd|3rd|4th|5th) (?:room|1)\b"
     r"(?! (?:from|on|in|along|of|to|counting|you|that|which)\b)"
 )
-_COLOR_WORD = re.compile(rf"\b(?:{_COLORS})\b")
+_COLOR_WORD = re.compile(rf"\b(?:{COLORS})\b")
 #: the words every phrase :func:`unresolved_places` reports opens with: "the room below
 #: this one", "anywhere but the red room" (so it can be told from a room's name, "white room")
 PLACE_OPENERS = frozenset({"the", "a", "anywhere", "any", "somewhere", "some"})
@@ -513,7 +513,7 @@ def _reference_room(
     layout = state.layout
     color = match.group("rcolor")
     if match.group("that"):
-        named = re.findall(rf"\bthe ({_COLORS}) (?:room|1)\b", text[: match.start()])
+        named = re.findall(rf"\bthe ({COLORS}) (?:room|1)\b", text[: match.start()])
         if not named:
             return None
         color = named[-1]

@@ -112,17 +112,21 @@ _BRING_VERB = f"{_CARRY_VERB}|get|grab|deliver|fetch|haul|shift|send|transport|r
 #: a block brought "here" or to "me": to the room the robot stands in ("bring the basket
 #: over here", "bring me the basket", "take the basket to me")
 #: what may come between a block brought and "here": "bring it on back over here"
-_HITHER = r"(?:come )?(?:on )?(?:right )?(?:back )?(?:over )?(?:to )?"
+_HITHER = r"(?:come )?(?:on )?(?:right )?(?:back )?(?:over )?(?:to |in |into )?"
 #: ... and the words for the robot's room after it ("here", "to me", "to where you are now")
 _TO_THE_SPEAKER = (
-    r"(?:here(?: to me)?|to me|for me"
+    r"(?:here(?: to me| with (?:you|me|us))?|to me|for me"
     r"|(?:to )?(?:right )?where you are(?: standing)?(?: right)?(?: now)?)\b"
 )
 _HERE = [
     re.compile(rf"\b(?P<verb>{_BRING_VERB}) (?P<object>{_SOME_BLOCK}) {_HITHER}{_TO_THE_SPEAKER}"),
     # (not where a room follows: "bring me the basket to the red room" is to that room)
+    # ... with the room it is in said after it, kept before "to": "bring me the backpack
+    # from the green room" (read "... to the blue room from the green room", the models
+    # took the green room for where it goes)
     re.compile(
-        rf"\b(?P<verb>{_BRING_VERB}) (?:to )?me (?P<object>{_BLOCK})\b"
+        rf"\b(?P<verb>{_BRING_VERB}) (?:to )?me (?P<object>{_BLOCK}"
+        r"(?: (?:from|out of) (?:the )?[a-z]+ room)?)\b"
         r"(?! (?:to|into|in|inside) the [a-z]+ room\b)"
     ),
     # ... or "here" before the block, as older English has it ("bring hither the basket")

@@ -65,6 +65,88 @@ _PLACED_OR_DONE = _PLACED | _DOING
 _KEPT = frozenset({"out", "away", "clear", "off", "going", "moving", "walking", "to", "in", "on"})
 
 
+#: the words that join a clause to the one before ("..., but could you ...", "..., so ...")
+_JOINERS = frozenset({"but", "so", "and"})
+
+
+def without_idle_head(words: list[str]) -> list[str]:
+    """``words`` without the clauses before the request that name nothing or only tell about
+    the speaker ("sorry to be fussy , but ...", "i hope i'm not interrupting , but ...",
+    "apologies , this is probably a silly request , but ..."), with the word that joined
+    them to it, once what follows names something; ``words`` unchanged otherwise."""
+    start = 0
+    while True:
+        end = next((i for i in range(start, len(words)) if words[i] in _MARKS), len(words))
+        clause = _without_joiners(words[start:end])
+        after = words[end:]
+        idle = bool(clause) and (
+            _about_the_speaker(clause)
+            or _greeting(clause)
+            or (clause[0] in _IDLE_OPENERS and not _names_something(clause))
+        )
+        if end == len(words) or not idle or not _names_something(after):
+            break
+        start = end
+        while start < len(words) and words[start] in _MARKS:
+            start += 1
+    return words if start == 0 else _without_joiners(words[start:])
+
+
+#: apologies that open an aside typed with no comma before it ("go north sorry was muting
+#: myself", "magneta room sorry autocorrect")
+_APOLOGIES = frozenset({"sorry", "sry", "soz", "srry"})
+#: the words an apology opens with
+_SORRY = _APOLOGIES | {"apologies", "apology", "forgive", "pardon", "excuse"}
+#: the words an idle clause before the request opens with: an apology ("sorry to be fussy"),
+#: "this is probably a silly request", a filler ("well", "so", "possibly"); not a verb the
+#: robot cannot obey ("recharge your battery , then go to green" is refused)
+_IDLE_OPENERS = _APOLOGIES | frozenset(
+    {"apologies", "apology", "forgive", "pardon", "excuse", "terribly", "awfully", "very",
+     "really", "this", "that", "it", "it's", "well", "so", "ok", "okay", "alright", "possibly",
+     "perhaps", "oh", "ah", "hmm", "um", "please", "pls", "plz"}
+)  # fmt: skip
+#: the words a greeting opens with: "hello there ." names no place ("there")
+_GREETINGS = frozenset({"hello", "hi", "hey", "hiya", "howdy", "greetings", "morning", "evening"})
+
+
+def _apology(clause: list[str]) -> bool:
+    """Whether a clause only apologises: "sorry to have troubled you", "apologies for the
+    muddle" (it names no place, block, count or way)."""
+    return clause[0] in _SORRY and not _holds_any(clause, _PLACED_OR_DONE)
+
+
+def _greeting(clause: list[str]) -> bool:
+    """Whether a clause only greets: "hello there", "hi there robot", "morning all"."""
+    short = clause[0] in _GREETINGS and len(clause) <= 3
+    return short and not _holds_any(clause, _PLACED - {"there"})
+
+
+def _without_joiners(words: list[str]) -> list[str]:
+    """``words`` without the joining words they open with ("but so could you" is "could
+    you")."""
+    start = 0
+    while start < len(words) and words[start] in _JOINERS:
+        start += 1
+    return words[start:]
+
+
+def without_asides_between(words: list[str]) -> list[str]:
+    """``words`` without the clauses about the speaker between two parts of the request
+    ("go west , i always mix them up , 2 steps"), once the words before say where to go."""
+    kept: list[str] = []
+    start = 0
+    while start < len(words):
+        end = next((i for i in range(start, len(words)) if words[i] in _MARKS), len(words))
+        clause = words[start:end]
+        between = end < len(words) and bool(kept) and says_where(kept)
+        if not (between and clause and _about_the_speaker(clause)):
+            kept += words[start:end]
+            if end < len(words):
+                kept.append(words[end])
+        start = end + 1
+    return kept
+
+
 def without_idle_tail(words: list[str]) -> list[str]:
     """``words`` without the trailing clauses that name nothing (see the module docs), once
     what comes before them says where to go; ``words`` unchanged otherwise."""
@@ -74,6 +156,7 @@ def without_idle_tail(words: list[str]) -> list[str]:
         clause = [w for w in words[start:end] if w not in _MARKS]
         before = words[:start]
         idle = not _names_something(clause) or _about_the_speaker(clause) or _opinion(clause)
+        idle = idle or _apology(clause)
         if start == 0 or not clause or not idle or not says_where(before):
             break
         end = start
@@ -82,9 +165,6 @@ def without_idle_tail(words: list[str]) -> list[str]:
     return words if end == len(words) else words[:end]
 
 
-#: apologies that open an aside typed with no comma before it ("go north sorry was muting
-#: myself", "magneta room sorry autocorrect")
-_APOLOGIES = frozenset({"sorry", "sry", "soz", "srry"})
 #: the words after "i'm" that say what the speaker is busy with: "... im on a call", "...
 #: pls im watching the match" (or a verb ending in "-ing")
 _BUSY_WITH = frozenset({"on", "busy", "driving", "cooking", "eating", "working", "typing"})
@@ -111,8 +191,8 @@ def _aside_start(words: list[str]) -> int:
 def _opens_an_aside(words: list[str], index: int) -> bool:
     """Whether ``words[index]`` opens an aside about the speaker (see :func:`_aside_start`)."""
     word, following = words[index], words[index + 1] if index + 1 < len(words) else ""
-    if word in _APOLOGIES:
-        return bool(following) and following not in _MARKS
+    if word in _APOLOGIES:  # (or the last word: "... wait no dont do anything sry")
+        return following not in _MARKS
     if word == "while":
         return following in ("i", "im", "i'm")
     if word in ("im", "i'm"):
@@ -133,11 +213,40 @@ def _clause_start(words: list[str], end: int) -> int:
     return index
 
 
+#: prepositions that make "room" a place the speaker names: "i'll be in the next room" (not
+#: "i'm measuring the room")
+_TO_A_ROOM = frozenset({"in", "into", "to", "at", "inside", "from", "through", "out", "of"})
+#: the words that make "here" or "there" a place the speaker wants: "i want it there", "i'll
+#: be there" (not "my grandson says it's lovely in there")
+_WANTING_THERE = frozenset({"want", "wants", "need", "needs", "like", "be", "you", "u", "meet"})
+#: ways that are a verb's particle after its object, "up" in "mix them up", "mess it up"
+_PARTICLES = frozenset({"up", "down"})
+_PARTICLE_OBJECTS = frozenset({"them", "it", "that", "this", "things", "everything"})
+#: the words that make a number no count: "i always get those two muddled"
+_NOT_COUNTED_AFTER = frozenset({"those", "these", "the", "them", "all", "of"})
+
+
+def _places(clause: list[str], index: int) -> bool:
+    """Whether ``clause[index]`` places the request in a clause about the speaker: a colour,
+    a block, a way, a count, a room after a preposition, "there" with a want ("i want it
+    there")."""
+    word = clause[index]
+    if any(ch.isdigit() for ch in word):
+        return not index or clause[index - 1] not in _NOT_COUNTED_AFTER
+    if word in lx.ROOM_NAMES:
+        return bool(_TO_A_ROOM.intersection(clause[max(0, index - 3) : index]))
+    if word in ("here", "there"):
+        return bool(_WANTING_THERE.intersection(clause))
+    if word in _PARTICLES and index and clause[index - 1] in _PARTICLE_OBJECTS:
+        return False  # "i always mix them up"
+    return word in _PLACED_OR_DONE
+
+
 def _about_the_speaker(clause: list[str]) -> bool:
     """Whether a clause only tells about the speaker: it opens with "I", "my" or "we", and
     names no place, block, count or way ("right" after "that" is "correct", as in "I hope I
     got that right", not a way)."""
-    if clause[0] not in _SPEAKER or _holds_any(clause, _PLACED_OR_DONE):
+    if clause[0] not in _SPEAKER or any(_places(clause, i) for i in range(len(clause))):
         return False
     return all(
         index > 0 and clause[index - 1] in _NOT_A_WAY
@@ -151,8 +260,8 @@ def _about_the_speaker(clause: list[str]) -> bool:
 _OPINION_OPENERS = frozenset(
     f"{subject} {verb}"
     for subject in ("it", "that", "this")
-    for verb in ("seems", "looks", "matches", "fits", "suits", "sounds", "feels")
-)
+    for verb in ("seems", "looks", "matches", "fits", "suits", "sounds", "feels", "belongs")
+) | {"it's for", "its for", "that's for", "they belong", "they're for"}
 
 
 def _opinion(clause: list[str]) -> bool:

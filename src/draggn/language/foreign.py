@@ -134,12 +134,27 @@ _BLOCKS_ABROAD = {
 }
 
 
+#: ... all of them, English words too, for where a foreign colour follows
+_ANY_BLOCK_ABROAD = {
+    word: english for word, english in lx.FOREIGN_WORDS.items() if english in lx.SHAPE_NAMES
+}
+#: the colours' words, English and foreign
+_A_COLOR = frozenset(lx.COLOR_NAMES) | lx.FOREIGN_NAMES
+
+
 #: ... and of the compass's four ways, where a way stands: "one step to the noord", "three
 #: times to the zuid", "2 steps nord"
 _WAYS_ABROAD = {
     word: english
     for word, english in lx.FOREIGN_WORDS.items()
     if english in ("north", "south", "east", "west") and english_count(word) < RARE_IN_ENGLISH
+}
+#: ... and those seen in English text too, as names ("sud"), but far less than "est" or "sur"
+#: are: read so beside a word that is foreign only ("go to sud twice and to nord once")
+_WAYS_ABROAD_IN_COMPANY = {
+    word: english
+    for word, english in lx.FOREIGN_WORDS.items()
+    if english in ("north", "south", "east", "west") and english_count(word) < 10 * RARE_IN_ENGLISH
 }
 _BEFORE_A_WAY = frozenset({"the", "to", "towards", "go", "move", "step", "steps", "times"})
 
@@ -160,22 +175,52 @@ def _with_names_abroad(
     "don't go through the coch room" (one foreign word does not make the command foreign,
     yet no model knows "chaise"); each reported."""
     read = list(tokens)
-    for index in range(1, len(read)):
-        word = read[index]
+    abroad = any(w in lx.FOREIGN_WORDS and english_count(w) < RARE_IN_ENGLISH for w in read)
+    ways = _WAYS_ABROAD_IN_COMPANY if abroad else _WAYS_ABROAD
+    glossed: set[int] = set()  # where a way read in English is said again in English
+    counted: set[int] = set()  # where a foreign count was read, before foreign steps
+    for index, word in enumerate(read):
+        previous = read[index - 1] if index else ""
         following = read[index + 1] if index + 1 < len(read) else ""
         english = None
-        if word in _COLORS_ABROAD and (following in lx.ROOM_NAMES or following in lx.BLOCK_WORDS):
+        if not index:
+            english = lx.FOREIGN_WORDS[word] if _counted_abroad(read, index) else None
+            counted.update([index] if english else [])
+        elif word in _COLORS_ABROAD and (following in lx.ROOM_NAMES or following in lx.BLOCK_WORDS):
             english = _COLORS_ABROAD[word]
-        elif word in _BLOCKS_ABROAD and read[index - 1] in lx.DETERMINERS:
+        elif word in _BLOCKS_ABROAD and previous in lx.DETERMINERS:
             english = _BLOCKS_ABROAD[word]
-        elif word in _WAYS_ABROAD and (
-            read[index - 1] in _BEFORE_A_WAY or read[index - 1].isdigit() or following.isdigit()
+        elif word in _ANY_BLOCK_ABROAD and previous in lx.DETERMINERS and following in _A_COLOR:
+            english = _ANY_BLOCK_ABROAD[word]  # "the sac vert" ("sac" is English too)
+        elif word in ways and (
+            previous in _BEFORE_A_WAY or previous.isdigit() or following.isdigit()
         ):
-            english = _WAYS_ABROAD[word]
+            english = ways[word]
+        elif _counted_abroad(read, index):
+            english = lx.FOREIGN_WORDS[word]
+            counted.add(index)
+        elif word in _STEPS_ABROAD and word != "steps" and index - 1 in counted:
+            english = "steps"
         if english is not None:
             corrections = [*corrections, Correction(word, english)]
             read[index] = english
-    return read, corrections
+            if english in _GLOSSED and following == english:
+                glossed.add(index + 1)  # "go to sul (south) three times": glossed by the learner
+    return [w for i, w in enumerate(read) if i not in glossed], corrections
+
+
+#: the English ways a learner glosses a foreign way with
+_GLOSSED = frozenset(_WAYS_ABROAD_IN_COMPANY.values())
+#: the steps after a foreign count: "deux pas to the west" (French's "pas" is steps there)
+_STEPS_ABROAD = frozenset({"pas", "passi", "pasos", "passos", "schritte", "stappen", "steps"})
+
+
+def _counted_abroad(words: Sequence[str], index: int) -> bool:
+    """Whether ``words[index]`` is a foreign count before foreign steps: "deux pas", "drei
+    Schritte" (not "dos steps": "dos" is English too)."""
+    english = lx.FOREIGN_WORDS.get(words[index], "")
+    following = words[index + 1] if index + 1 < len(words) else ""
+    return english.isdigit() and following in _STEPS_ABROAD and following != "steps"
 
 
 def _in_todays_english(tokens: Sequence[str]) -> tuple[list[str], list[Correction]]:

@@ -54,7 +54,7 @@ FOREIGN_NAMES: frozenset[str] = frozenset(
     {"rojo", "roja", "rouge", "rosso", "rossa", "rot", "rote", "verde", "vert", "verte",
      "grün", "gruen", "grun", "azul", "bleu", "bleue", "blau", "amarillo", "amarilla",
      "jaune", "gelb", "giallo", "gialla", "chambre", "cuarto", "habitacion", "habitación",
-     "zimmer", "stanza",
+     "zimmer", "stanza", "vermelho", "vermelha", "amarelo", "amarela",
      # Welsh (a colour's mutated form too: "ystafell goch") and Irish
      "ystafell", "coch", "goch", "gwyrdd", "wyrdd", "melyn", "felen", "seomra", "dearg",
      "gorm", "buí", "bui", "uaine"}
@@ -71,7 +71,7 @@ FOREIGN_WORDS: dict[str, str] = {
     **dict.fromkeys(
         ("geh", "gehe", "lauf", "va", "vas", "allez", "aller", "ve", "ir", "anda", "vaya",
          "vete", "vamos", "vai", "andare", "vada", "ga", "jao", "jaao", "jaiye", "chalo", "jana",
-         "itte", "ike"),
+         "itte", "ike", "avanza", "avance", "avanzar", "avanti", "avancez"),
         "go",
     ),
     **dict.fromkeys(
@@ -209,6 +209,12 @@ FOREIGN_WORDS: dict[str, str] = {
     "kembali": "come back", "jangan": "don't", "chumba": "room", "lete": "bring",
     "rudi": "come back",
     **dict.fromkeys(("tolong", "dong", "sekarang", "hivi", "cha"), ""),
+    # Vietnamese, as learners mix it with English ("đi đến the green room", "robot go to room
+    # màu vàng": the room of yellow colour, "đi một step to east")
+    "đi": "go", "đến": "to", "tới": "to", "vào": "into", "phòng": "room", "vàng": "yellow",
+    "đỏ": "red", "lên": "up", "xuống": "down", "trái": "left", "phải": "right",
+    "bước": "step", "mang": "bring", "đẩy": "push", "một": "1", "hai": "2",
+    **dict.fromkeys(("màu", "nhé", "ạ", "ơn", "làm", "vui", "lòng"), ""),
     **dict.fromkeys(
         ("ka", "kang", "mo", "po", "naman", "lang", "na", "ha", "muna", "paki", "nga", "taas",
          "bilisan", "yun", "bilkul", "yaar", "bhai", "kar", "karo", "se"),
@@ -640,6 +646,9 @@ COURTESIES: tuple[str, ...] = (
     "when you get a sec", "when you get a second", "when you have a sec",
     "when you have a second", "when you get a minute", "when you have a minute",
     "when you can", "if you can", "if you could", "if possible", "if you don't mind",
+    # ... and in the words of other languages, which learners of English keep
+    "por favor", "per favore", "s'il vous plaît", "s'il vous plait", "bitte", "onegai",
+    "onegaishimasu", "kudasai", "obrigado", "obrigada", "gracias", "merci", "grazie", "danke",
     "i am coming", "i'm coming", "i am on my way", "i'm on my way",
     "if that's ok", "if that's okay", "that's all i ask", "that is all", "that's all",
     "if it is not too much trouble", "if it's not too much trouble",
@@ -651,6 +660,7 @@ COURTESIES: tuple[str, ...] = (
     "only if it's no trouble", "only if it's not too much trouble", "only if you can",
     "only if you have time", "sorry only if it's no trouble",
     "no rush", "no hurry", "no pressure", "no worries", "take your time", "just in case",
+    "final answer", "that's my final answer", "do you know what", "you know what",
     "and nothing more", "and nothing else", "nothing more", "that's it",
     "then we're all done", "then we're done", "and we're done", "then you're all done",
     "all done",
@@ -1241,7 +1251,7 @@ STAYING_FOR: tuple[str, ...] = (
     "for a little bit", "for a little while", "for a few minutes", "for a spell",
     "for a wee while", "until i say", "till i say so", "till i say", "til i say so",
     "till further notice", "till i tell you", "until i call you", "till i call you",
-    "until i'm back", "till i'm back",
+    "until i'm back", "till i'm back", "for the time being", "for the moment",
 )  # fmt: skip
 #: more ways to end a visit with a return, read but not written into the corpus: "go to the
 #: red room and back", "... and then coming back" (where "coming" is a word the model lacks)
@@ -1312,6 +1322,11 @@ SAYINGS: dict[str, str] = {
     "hold your position in": "wait in", "keep clear of": "avoid", "stay clear of": "avoid",
     "keep well clear of": "avoid", "keeping clear of": "avoiding",
     "keeping well clear of": "avoiding", "staying clear of": "avoiding",
+    "steering clear of": "avoiding", "steering well clear of": "avoiding",
+    "the whole time": "", "the entire time": "",
+    "don't even think about going into": "avoid", "don't even think about going to": "avoid",
+    "don't even think about going in": "avoid", "don't even think about": "avoid",
+    "don't you dare go into": "avoid", "don't you dare go in": "avoid",
     "negative on": "avoid",
     "rendezvous at": "go to", "rendezvous in": "go to", "exfil to": "go to",
     # ... and the legal register's

@@ -159,6 +159,9 @@ _COUNTED_COMPASS = re.compile(
     rf"(?:{phrase_alternation(SINGULAR_NOUN.keys() | set(SINGULAR_NOUN.values()))}) )"
     r"(?P<letter>[nsew])(?![\w'/])(?!\.[a-z])"
 )
+#: "n" for "and" between a counted way and a way in words, as texted: "go south 1 n east 3"
+#: (among ways in letters, "n" is north: "s 1 n e 3")
+_TEXTED_AND = re.compile(r"(?<=\d) n (?=(?:north|south|east|west)\b)")
 _COUNT_FIRST = re.compile(r"(?P<count>\d+) ?(?P<direction>[a-z]+)")
 _DIRECTION_FIRST = re.compile(r"(?P<direction>[a-z]+)(?: ?x ?| )?(?P<count>\d+)?")
 _COMPASS_ROUTE = re.compile(
@@ -279,7 +282,7 @@ def _normalized_once(text: str) -> str:
     text = _HEADING.sub("", _checklist(_NUMBER_IN_BRACKETS.sub(r"\1", text)))
     text = _without_asides(text)
     text = _list_items(text)
-    text = _compass_route(text)
+    text = _compass_route(_TEXTED_AND.sub(" and ", text))
     text = _game_keys(text)
     text = _COUNTED_COMPASS.sub(lambda m: m.group("counted") + _COMPASS[m.group("letter")], text)
     text = _SHORTHAND.sub(lambda m: ABBREVIATIONS[m.group(0)], text)

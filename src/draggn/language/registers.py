@@ -28,9 +28,9 @@ import re
 from draggn.language import lexicon as lx
 from draggn.language.anchors import STEP_NOUN_FORMS
 from draggn.language.normalize import phrase_alternation
+from draggn.language.patterns import COLORS
 
-_COLORS = phrase_alternation(lx.COLOR_NAMES)
-_A_ROOM = rf"(?:the )?(?:{_COLORS})(?: room)?"
+_A_ROOM = rf"(?:the )?(?:{COLORS})(?: room)?"
 
 #: a block to stay in a room (already true or not, the planner sees)
 _BLOCK_REMAINS = re.compile(
@@ -125,7 +125,7 @@ _LET_BE_WHERE = re.compile(
 #: magenta suite", "the yellow valley" (the lexicon's room nouns are the corpus's; these
 #: are read as "room" where a colour names them)
 _OTHER_ROOM_NOUN = re.compile(
-    rf"(?<= )(?P<color>{_COLORS}) (?:unit|ward|lab|suite|wing|bay|clearing|valley|spotlight"
+    rf"(?<= )(?P<color>{COLORS}) (?:unit|ward|lab|suite|wing|bay|clearing|valley|spotlight"
     r"|quarter|quarters|sector|office|department|chambers|hall)(?= |$)"
 )
 #: a quiz answered by going there
@@ -133,7 +133,7 @@ _BY_GOING_THERE = re.compile(
     r" (?:by|through) (?:going|heading|walking|moving|getting) (?:there|to it|over there|into it)"
     r"(?= ,| \.|$)"
 )
-_ROOM_NAMED = re.compile(rf"\b({_COLORS}) room\b")
+_ROOM_NAMED = re.compile(rf"\b({COLORS}) room\b")
 
 
 def rules_said(text: str) -> str:

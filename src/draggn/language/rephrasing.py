@@ -19,18 +19,23 @@ import re
 from collections.abc import Sequence
 
 from draggn.constants import Action
+from draggn.language import errands, places, politeness, registers, steps_said
 from draggn.language import lexicon as lx
-from draggn.language import registers, steps_said
 from draggn.language.anchors import COUNTED_WAY, STEP_NOUN_FORMS, WAYS, says_where
 from draggn.language.messages import message_body
 from draggn.language.normalize import phrase_alternation
 from draggn.language.own_sides import from_the_side_faced
+from draggn.language.patterns import (
+    A_BLOCK,
+    COLORS,
+    NAMES_A_BLOCK,
+    OBJECTS,
+    READ_MARKS,
+    SOME_ROOM,
+)
 from draggn.language.repeats import last_movement, said_in_full
 from draggn.language.rooms_over import rooms_counted
 from draggn.language.taking_back import CLAUSE_OPENERS
-
-#: the clause marks normalised text keeps (see :mod:`draggn.language.normalize`)
-CLAUSE_MARKS = frozenset({",", "."})
 
 _COURTESY = re.compile(
     rf"(?:(?:^| )(?:,|and))? (?:{phrase_alternation((*lx.COURTESIES, *lx.MANNERS))})(?= |$)"
@@ -48,24 +53,13 @@ _GO_ON = re.compile(
     r"(?: yourself)? on"
     r"(?= (?:over|down|up|into|in|to|through|across|back)\b)"
 )
-#: a place on the map said as the map's side: "go to the bottom of the map" is the room there
-_OF_THE_MAP = re.compile(
-    r"(?:(?<= to )|(?<= into )|(?<= in ))the (?P<side>(?:top|bottom|upper|lower)"
-    r"(?: (?:left|right))?|left|right) (?:part |side |edge |end |corner )?of the "
-    r"(?:map|grid|world|board|screen)\b"
-)
-#: the map named as where ways are: "north on the map", "as in down the map"
-_ON_THE_MAP = re.compile(r" (?:on|of|in|(?P<way>down|up)) the (?:map|grid|screen|display)(?= |$)")
-#: the words after which the way of "down the map" is the movement's ("go down the screen 4
-#: steps", "3 steps up the screen"; not "downstairs , as in down the map")
-_MOVED_ON_THE_MAP = frozenset({"go", "move", "walk", "head", "run", "step", "steps", "squares"})
-#: "stay there with it": the block is there already, "with it" says nothing more
-_THERE_WITH = re.compile(r"(?<= there) with (?:it|them)(?= |$)")
+#: "stay there with it" ("beside it"): the block is there already, "with it" says no more
+_THERE_WITH = re.compile(rf"(?<= there) (?:with|beside|next to|by) {A_BLOCK}(?= |$)")
 #: ... nor after staying: "push the chair into yellow and stay with it" is "... wait there"
 #: (nor after staying in the room it names: "... and stay in green with it")
 _STAY_WITH = re.compile(
     r"(?<= )(?P<stay>(?:stay|remain|wait)(?P<room> (?:in|inside|at) the [a-z]+ room)?)"
-    r" with (?:it|them)(?= ,| \.|$)"
+    rf" with {A_BLOCK}(?= ,| \.|$)"
 )
 #: why the user asks, which asks for nothing more: "... so I can see you", "... to help me"
 _PURPOSE = re.compile(
@@ -123,65 +117,6 @@ _YOURS_ALREADY = re.compile(
     r"(?<= room)(?: ,)? (?:that's|thats|that is|which is|it's|where) where you are"
     r"(?: standing| right now| now)?(?= ,| \.|$)"
 )
-#: the way a user sees the map from, after a way: "left on my screen", "left as i look at
-#: it" (the robot's left and right are the map's already)
-_VIEWPOINT = (
-    r"(?: (?:(?:on|of|in|from) (?:my|the|your) (?:screen|picture|map|display|monitor|image"
-    r"|page|drawing|side|point of view)|as i (?:look at|see|view) (?:it|this|the screen"
-    r"|the picture|the map)|from where i (?:sit|stand|am|'m sitting)))+"
-)
-#: a way said again from the user's side, after the movement that said it: "move to the left
-#: 3 times , left on my screen i mean not your left" (read as typed, one more step)
-_WAY_FROM_MY_SIDE = re.compile(
-    rf"(?P<before> [,.]| please) (?P<way>{WAYS}){_VIEWPOINT}(?: (?:i mean|that is))?"
-    rf"(?: ,)?(?: not (?:your|its|the robot's) (?:{WAYS}))?(?= ,| \.|$)"
-)
-#: ... or right after the way: "go left on the screen 2 steps"
-_SEEN_FROM = re.compile(rf"(?<= )(?P<way>{WAYS}){_VIEWPOINT}(?= |$)")
-#: the top or bottom of the map the user looks at, a way: "towards the bottom of the picture"
-_EDGE_OF_THE_MAP = re.compile(
-    r"\btowards? the (?P<edge>top|bottom)(?: of the (?:screen|picture|map|grid|page|image"
-    r"|display|drawing))?\b"
-)
-
-
-def _way_on_the_map(match: re.Match[str]) -> str:
-    """The map named where ways are: nothing, or its way after a verb or a count of steps."""
-    said = match.string[: match.start()].split()[-1:]
-    return f" {match['way']}" if match["way"] and said and said[0] in _MOVED_ON_THE_MAP else ""
-
-
-def _from_my_side(text: str) -> str:
-    """``text`` with the ways a user says from where they see the map read as the robot's:
-    said again after the movement, they go; right after a way, the way stays."""
-    text = _WAY_FROM_MY_SIDE.sub(
-        lambda m: (
-            m["before"].replace(",", "").replace(".", "")
-            if re.search(rf"\b{m['way']}\b", m.string[: m.start()])
-            else m[0]
-        ),
-        text,
-    )
-    return _EDGE_OF_THE_MAP.sub(_edge_as_way, _SEEN_FROM.sub(r"\g<way>", text))
-
-
-def _edge_as_way(match: re.Match[str]) -> str:
-    """The map's top or bottom as the way there ("towards the bottom of the picture" is
-    "down"), or nothing after that way ("5 steps down towards the bottom" is "5 steps down");
-    "to the bottom of the map" is a room there (:data:`_OF_THE_MAP`)."""
-    way = "up" if match["edge"] == "top" else "down"
-    before = match.string[: match.start()].split()
-    clause = _last_clause(before)
-    after = match.string[match.end() :].split()[:1]
-    if not clause and after in ([], [","], ["."]):  # ", towards the bottom": said again
-        clause = _last_clause(before[:-1])
-    said_so = any(lx.HEADING.get(w) == lx.HEADING[way] for w in clause)
-    return "" if said_so else way
-
-
-def _last_clause(words: Sequence[str]) -> list[str]:
-    """The words of the clause ``words`` end with, last first."""
-    return list(itertools.takewhile(lambda w: w not in CLAUSE_MARKS, reversed(words)))
 
 
 #: ... or that it is where the robot began, which the colour has said: "come back to the blue
@@ -246,23 +181,20 @@ _ON_A_ROOM = re.compile(
     r"(?<= )(?<! check )(?<! negative )on "
     rf"(?=(?:the )?(?:{phrase_alternation(lx.COLOR_NAMES)}) room\b)"
 )
-_COLORS = phrase_alternation(lx.COLOR_NAMES)
-#: a room by its colour, with "the" and "room" or without: "the red room", "red"
-_SOME_ROOM = rf"(?:the )?(?:{_COLORS})(?: room)?"
 #: a place named by what it is like, then by its colour: "the room nobody likes , the green
 #: one", "the sky room , blue", "where it's warm , the red room": the colour names it
-_NOT_A_COLOR = rf"(?!(?:{_COLORS}|to|into|in|onto|the|and|then)\b)[a-z']+"
+_NOT_A_COLOR = rf"(?!(?:{COLORS}|to|into|in|onto|the|and|then)\b)[a-z']+"
 _NAMED_AFTER = re.compile(
     rf"(?<= )(?P<to>(?:to|into|in) )?(?:(?:the|a) (?:{_NOT_A_COLOR} ){{0,4}}?(?:room|1|one|place"
     rf"|spot)(?: (?:{_NOT_A_COLOR}|the|in|of|on|at)){{0,8}}"
     rf"|(?P<where>where)(?: {_NOT_A_COLOR}){{1,5}}) , (?:the )?"
-    rf"(?P<color>{_COLORS})(?: room| 1| one)?(?= ,| \.|$)"
+    rf"(?P<color>{COLORS})(?: room| 1| one)?(?= ,| \.|$)"
 )
 
 
 #: "go at" a room, as a learner or a translation says "go to": "going at the magenta room"
-_GO_AT = re.compile(rf"(?<= )(?:go|going|goes) at (?={_SOME_ROOM}\b)")
-_ANY_COLOR = re.compile(rf"\b(?:{_COLORS})\b")
+_GO_AT = re.compile(rf"(?<= )(?:go|going|goes) at (?={SOME_ROOM}\b)")
+_ANY_COLOR = re.compile(rf"\b(?:{COLORS})\b")
 #: how a robot stays where a goal left it, said more ways than the corpus has: "..., and
 #: just hang out there for a bit" is "... and wait there"
 _STAYING = re.compile(
@@ -275,7 +207,7 @@ _STAYING = re.compile(
 #: "don't leave" keeps the robot out of a room)
 _NOT_LEAVING = re.compile(
     rf"(?P<stay>\b(?:(?P<staying>{_STAYING_VERB})|go|get|head|walk)\b[^,.]*?"
-    rf"\b(?:room|here|there|{_COLORS}))"
+    rf"\b(?:room|here|there|{COLORS}))"
     # (after going, only joined by "and": "go inside the green room and don't go out")
     r"(?(staying)(?: ,| \.)?(?: and)?| and) (?:don't|do not|never) (?:move|leave|budge"
     r"|go anywhere|wander off"
@@ -286,14 +218,14 @@ _NOT_LEAVING = re.compile(
 #: staying in a room, said as the corpus says it: "stay in the yellow room" is "wait in ..."
 #: (the models, taught "stay there", read "stay in" unsurely)
 _STAY_IN_ROOM = re.compile(
-    rf"(?<= )(?:stay|remain) (?=(?:in|inside) (?:the )?(?:{_COLORS})(?: room| 1| one)?(?= |$))"
+    rf"(?<= )(?:stay|remain) (?=(?:in|inside) (?:the )?(?:{COLORS})(?: room| 1| one)?(?= |$))"
 )
 #: a room set against the one meant, which asks for nothing: "go to the green room , not the
 #: red one" (with a verb, "not going into the red room" keeps out of it, and stays); or as a
 #: sentence of its own: "the red room . red . not blue"
 _CONTRAST = re.compile(
-    rf" [,.] (?:and )?not (?:to |into |in )?(?:the (?:{_COLORS}) (?:room|1|one)(?: one)?"
-    rf"|(?:{_COLORS}))(?= ,| \.|$)"
+    rf" [,.] (?:and )?not (?:to |into |in )?(?:the (?:{COLORS}) (?:room|1|one)(?: one)?"
+    rf"|(?:{COLORS}))(?= ,| \.|$)"
 )
 #: ... unless a room was left just before it: "get the basket out of the red room , and not
 #: into the green room" says where it is not to go (:mod:`draggn.grounding.leaving`)
@@ -305,7 +237,7 @@ _SAYINGS = re.compile(rf"(?<= )(?:{phrase_alternation(lx.SAYINGS)})(?= |$)")
 #: a route's first room said with "via" and a comma after it: "go via green , then red" is
 #: going there first ("go via green to red" is read as it is)
 _VIA_FIRST = re.compile(
-    rf"(?:(?<= )(?:go|head|move|walk|travel) via|(?<=^ )via) (?={_SOME_ROOM} , )"
+    rf"(?:(?<= )(?:go|head|move|walk|travel) via|(?<=^ )via) (?={SOME_ROOM} , )"
 )
 #: what a room is like, said after it is named: "the red room , which is the wide room along
 #: the bottom" (the colour has said which room)
@@ -319,7 +251,7 @@ _WHICH_ASIDE = re.compile(
 #: before a count of steps, nor after a name's kind: "push block 2 into ...")
 _TWO_AS_TO = re.compile(
     r"(?<= )(?<!block )(?<!object )(?<!room )2"  # "block 2" is a name
-    rf"(?= (?:the )?(?:[a-z]+ ){{0,2}}?(?:room|{_COLORS})\b)"
+    rf"(?= (?:the )?(?:[a-z]+ ){{0,2}}?(?:room|{COLORS})\b)"
     rf"(?! (?:{phrase_alternation(STEP_NOUN_FORMS)})\b)"
     # ... and "2 me": no count of anyone ("bring it 2 me")
     r"|(?<= )2(?= me(?: |$))"
@@ -338,8 +270,14 @@ _A_WAY_THROUGH = frozenset(
     {"through", "thru", "via", "pass", "passing", "past", "enter", "entering", "cross",
      "crossing", "into", "by", "anywhere", "near"}
 )  # fmt: skip
-#: a direction set against the one meant: "go down one step , not up"
-_NOT_THAT_WAY = re.compile(rf" , (?:and )?not (?:{WAYS})(?= ,| \.|$)")
+#: a direction set against the one meant, after a movement: "go down one step , not up", "go
+#: south two times but not east", "..., dont go east"
+_NOT_THAT_WAY = re.compile(
+    r"(?: ,)? (?:and |but )?(?:not|don't|do not|never)(?: go| move| step| walk| head)?"
+    rf"(?: to the| the)? (?:{WAYS})(?= ,| \.|$)"
+    # (not before the way meant instead: "..., but not the east , do west instead")
+    rf"(?! , (?:do |go |make it |just )?(?:the )?(?:{WAYS})\b)"
+)
 #: a count said as how many times, after the way it counts: "left twice" is "left 2 times"
 #: (which the models read far more surely)
 _TIMES_SAID = {
@@ -354,7 +292,7 @@ _TIMES_FIRST = re.compile(
 )
 #: "yellow is where I want you", "the red room is where you should be": go there
 _WHERE_I_WANT = re.compile(
-    rf"(?<= )(?P<cleft>(?:it's|it is) )?(?:the )?(?P<color>{_COLORS})(?: room| 1| one)?"
+    rf"(?<= )(?P<cleft>(?:it's|it is) )?(?:the )?(?P<color>{COLORS})(?: room| 1| one)?"
     # "green room is where ...", "green room , that's where ...", "it's the red room (that) ..."
     r"(?(cleft)(?: that)?| (?:is where|, that's where|, that is where))"
     r"(?: (?:i|we) (?:want|need|'d like|would like) (?:you|u)(?: to (?:be|go|end up))?"
@@ -386,20 +324,20 @@ _SOMEONE_IN = (
     rf"(?:(?!(?:{phrase_alternation(lx.BLOCK_WORDS)})\b)[a-z']+ ){{1,2}}(?:is|are|'s)"
     r" (?:asleep|sleeping|napping|taking a nap|having a nap|on a call|on the phone"
     r"|in a meeting) in (?:the )?"
-    rf"(?P<slept>{_COLORS})(?: room)?"
+    rf"(?P<slept>{COLORS})(?: room)?"
 )
 #: ... and told not to wake them: "don't wake the baby in the green room" (read before a
 #: leading "don't" sets the room aside as no goal, :func:`_set_aside`)
 _DONT_WAKE = re.compile(
     r"(?<= )(?:don't|dont|do not|never|try not to) (?:wake|disturb|bother|wake up)"
-    rf" (?:the |my |our )?[a-z']+ (?:up )?in (?:the )?(?P<color>{_COLORS})(?: room)?"
+    rf" (?:the |my |our )?[a-z']+ (?:up )?in (?:the )?(?P<color>{COLORS})(?: room)?"
     r"(?= ,| \.|$| so | and )"
 )
 #: a room as the floor a game says is lava: "green is lava , don't touch it" keeps out of
 #: it, and so does a room closed or someone asleep in it
 _LAVA = re.compile(
     rf"(?<= )(?:{_SOMEONE_IN}|"
-    rf"(?:access to )?(?:the )?(?P<color>{_COLORS})(?: room)? is (?:lava|off limits|off-limits"
+    rf"(?:access to )?(?:the )?(?P<color>{COLORS})(?: room)? is (?:lava|off limits|off-limits"
     r"|a no-go(?: zone| area)?|a no go(?: zone| area)?|no-go|out of bounds|forbidden"
     r"|not for (?:us|you)(?: today| now| tonight)?"
     r"|closed to you|not allowed|restricted|strictly restricted"
@@ -423,7 +361,7 @@ _IT_GOES = re.compile(
 _AN_AND = re.compile(
     r"(?<= )an (?=(?:bring|take|go|put|move|come|stay|wait|push|get|bide|then)\b"
     # ... or before a second block's errand: "the backpack in magenta an the basket in yellow"
-    rf"|the (?:(?:{_COLORS}) )?(?:{phrase_alternation(lx.SHAPE_NAMES)})\b)"
+    rf"|the (?:(?:{COLORS}) )?(?:{phrase_alternation(lx.SHAPE_NAMES)})\b)"
 )
 #: blocks listed and then said together: "backpack and basket , both to magenta room"
 _BOTH_TO = re.compile(r"(?<= and )(?P<last>[a-z]+) , (?:both|all) (?=(?:to|into|in) )")
@@ -441,8 +379,8 @@ _ROOM_WHICH_HAS = re.compile(
 #: red room needs to go to the yellow room"
 _BLOCK_NEEDS_TO_GO = re.compile(
     r"^ (?P<block>(?:the|that|this|my|our) "
-    rf"(?:(?:{_COLORS}) )?(?:{phrase_alternation(lx.BLOCK_WORDS)})"
-    rf"(?: (?:in|from) the (?:{_COLORS}) room)?) (?:needs|has|ought|wants|is going) to"
+    rf"(?:(?:{COLORS}) )?(?:{phrase_alternation(lx.BLOCK_WORDS)})"
+    rf"(?: (?:in|from) the (?:{COLORS}) room)?) (?:needs|has|ought|wants|is going) to"
     r" (?:go|get|be moved|be taken|be put|move) (?=(?:to|into|in|over to|back to) )"
 )
 #: a request buried in a long sentence of something else ("so I was thinking about this
@@ -464,18 +402,29 @@ _AFTER_THE_REQUEST = re.compile(
 #: the fewest words of a sentence that buries its request
 _BURIED_LENGTH = 25
 #: "no" before a room, after a request: "red room but no green" keeps out of green
-_BUT_NO = re.compile(rf"(?<= )(?P<but>but|and|just) no (?=(?:the )?(?:{_COLORS})\b)")
+_BUT_NO = re.compile(rf"(?<= )(?P<but>but|and|just) no (?=(?:the )?(?:{COLORS})\b)")
 #: "ten" between two rooms, which counts nothing there: "then" slipped ("go to yellow tgen
 #: red", where the corrector reads "tgen" as "ten", one letter from both)
 _TEN_BETWEEN_ROOMS = re.compile(
-    rf"(?P<room>\b(?:{_COLORS})(?: room)?) 10 (?=(?:the )?(?:{_COLORS})\b(?! \d))"
+    rf"(?P<room>\b(?:{COLORS})(?: room)?) 10 (?=(?:the )?(?:{COLORS})\b(?! \d))"
 )
 #: ... or as a sentence of its own, a room and nothing more: "to red rm . no grn ." keeps
 #: out of green (with a mark after "no", "red . no , green" is a second thought)
-_SENTENCE_NO = re.compile(rf"(?<= \. )no (?=(?:the )?(?:{_COLORS})(?: room)?(?: \.|$))")
+_SENTENCE_NO = re.compile(rf"(?<= \. )no (?=(?:the )?(?:{COLORS})(?: room)?(?: \.|$))")
+#: what says the user is correcting as they go, before such a sentence: "magenta . no actually
+#: red . no magenta" goes back to magenta
+_CORRECTING = re.compile(r"\b(?:no|actually|i mean|i meant|wait)\b")
+
+
+def _kept_out_of(match: re.Match[str]) -> str:
+    """ "no" read as keeping out of the room it names (:data:`_SENTENCE_NO`), unless the user
+    was correcting themselves before, when it is one more correction."""
+    return match[0] if _CORRECTING.search(match.string[: match.start()]) else "avoid "
+
+
 #: ... or said as a sign says it: "red room , no green allowed" (else "no" takes back the red)
 _NONE_ALLOWED = re.compile(
-    rf"(?<= )no (?P<room>(?:the )?(?:{_COLORS})(?: room)?) (?:allowed|permitted|zone)(?= ,| \.|$)"
+    rf"(?<= )no (?P<room>(?:the )?(?:{COLORS})(?: room)?) (?:allowed|permitted|zone)(?= ,| \.|$)"
 )
 #: "right ," opening a request for a room or a block, as the British say "well then": "right ,
 #: nip down to the red room" took a step right first ("right , down , right" are ways, and
@@ -483,7 +432,7 @@ _NONE_ALLOWED = re.compile(
 _RIGHT_OPENER = re.compile(
     r"^ (?:right|alright|all right|righty|righto)(?: then| so| ok| okay)? (?:,|\.)"
     r"(?! (?:then|and then|after that|next)\b)"
-    rf"(?=[^,.]*\b(?:room|rooms|{phrase_alternation(lx.BLOCK_WORDS)}|{_COLORS})\b)"
+    rf"(?=[^,.]*\b(?:room|rooms|{phrase_alternation(lx.BLOCK_WORDS)}|{COLORS})\b)"
 )
 #: the way to where the robot is, which "here" says better: "bring the basket up here"
 _WAY_HERE = re.compile(
@@ -504,9 +453,9 @@ _STEPS_BACK_WHERE = re.compile(
 #: makes it the route's first visit)
 _THROUGH_FIRST = re.compile(
     r"(?<=^ )(?P<verb>go|head|walk|move|travel|proceed|run)"
-    rf" (?:via(?= the (?:{_COLORS}) room(?! ,))"
+    rf" (?:via(?= the (?:{COLORS}) room(?! ,))"
     # "over" as a German speaker's "über": "go over the red room in(to) the yellow room"
-    rf"|over(?= the (?:{_COLORS}) room (?:in|into|to) the (?:{_COLORS}) room))"
+    rf"|over(?= the (?:{COLORS}) room (?:in|into|to) the (?:{COLORS}) room))"
 )
 #: "hold" where a movement ends is staying there, no holding of a thing: "step south twice
 #: and hold", and "hold it" too where no block is named before it ("pick up the basket and
@@ -547,9 +496,7 @@ _SAID_AGAIN_COUNT = re.compile(
 #: a way said before a room with no "to": "go down the red room" is going down to it (else
 #: "down" is a step); and the robot carried, as a Southerner says it, goes ("carry yourself
 #: down to that yellow room")
-_WAY_TO_THE_ROOM = re.compile(
-    rf"(?<= )(?P<way>down|up|over) (?=the (?:{_COLORS}) room(?: ,| \.|$))"
-)
+_WAY_TO_THE_ROOM = re.compile(rf"(?<= )(?P<way>down|up|over) (?=the (?:{COLORS}) room(?: ,| \.|$))")
 _CARRY_YOURSELF = re.compile(
     r"(?<= )(?:carry|haul|drag|bring|take|move|shift|park|hustle) yourself(?= )"
 )
@@ -558,7 +505,7 @@ _CARRY_YOURSELF = re.compile(
 _GO_ON_OPENER = re.compile(r"^ go on ,(?= )")
 _THEN_ON_TO = re.compile(r"(?<= )(?P<then>then|and then) on (?:over )?to (?=(?:the|that) )")
 #: a Northerner's "t'" for "the" before a room ("nip down t' red room"), its mark gone
-_NORTHERN_THE = re.compile(rf"(?<= )t'?(?= (?:{_COLORS}|room)\b)")
+_NORTHERN_THE = re.compile(rf"(?<= )t'?(?= (?:{COLORS}|room)\b)")
 #: one step, then "another one": two ("take a step south , then another one")
 _ANOTHER_STEP = re.compile(
     rf"(?<= )(?:a|1) step (?P<way>{WAYS}) , (?:then |and )+another"
@@ -571,7 +518,7 @@ _BACK_IT_UP = re.compile(
 #: a route going on from where it got: "first go to red room , then from there go to green"
 #: "stay for the yellow room", as Nigerian English says "stay in": where to wait
 _STAY_FOR = re.compile(
-    rf"(?<= )(?P<verb>stay|wait|remain) for (?P<room>(?:the )?(?:{_COLORS})(?: room)?)"
+    rf"(?<= )(?P<verb>stay|wait|remain) for (?P<room>(?:the )?(?:{COLORS})(?: room)?)"
     r"(?= ,| \.| and| then|$)"  # not "wait for the red room to be cleaned"
 )
 #: where something is to end, said of the robot's run: "end the scene in yellow", "finish the
@@ -581,31 +528,33 @@ _END_THE_RUN = re.compile(
     r"|trip|route|session|lesson|show|walk|round)(?= (?:in|at|inside)\b)"
 )
 #: a room crossed is a room gone through: "cross red , then land in yellow"
-_CROSS = re.compile(rf"(?<= )(?:cross|traverse)(?: over| through)? (?=(?:the )?(?:{_COLORS})\b)")
+_CROSS = re.compile(rf"(?<= )(?:cross|traverse)(?: over| through)? (?=(?:the )?(?:{COLORS})\b)")
 #: ... and waiting in a room after an errand is ending there: "chair to yellow room then
 #: wait in blue room" (read as surely as "then go to blue room")
 _THEN_WAIT_IN = re.compile(
     rf"(?<= )(?P<then>then|and then|, then) (?:wait|stay|remain|hang out) in (?=(?:the )?"
-    rf"(?:{_COLORS})(?: room)?(?: ,| \.|$))"
+    rf"(?:{COLORS})(?: room)?(?: ,| \.|$))"
 )
 #: a count taken back: "go down 3 , wait no , make it 2" ("make it to the red room" reaches)
-_MAKE_IT_COUNT = re.compile(r"(?<=[,.]) make it(?= \d+(?: |$))")
+_MAKE_IT_COUNT = re.compile(
+    r"(?<=[,.]) make it(?= (?:just |only )?(?:\d+|once|twice|thrice)(?: |$))"
+)
 #: ... and "go and stay in the yellow room" is going there
 _GO_AND_STAY = re.compile(
-    rf"(?<= )(?:go|come|head) and (?:stay|wait|remain) (?:in|at) (?=(?:the )?(?:{_COLORS})\b)"
+    rf"(?<= )(?:go|come|head) and (?:stay|wait|remain) (?:in|at) (?=(?:the )?(?:{COLORS})\b)"
 )
 _FROM_THERE = re.compile(r"(?<= )(?P<then>then|and then|next) from there(?= )")
 #: the room beside the robot's, said as a neighbour's house is: "bounce to the room next
 #: door" (which one, where there are several, the robot asks)
-_NEXT_DOOR = re.compile(r"(?<= )the (?:room|1) next door(?= ,| \.|$)")
+_NEXT_DOOR = re.compile(r"(?<= )the (?:room|1) next door(?! to\b)(?= |$)")
 #: a room "done", as a cleaner's round does it: "do the green room , then the red room"
-_ROOM_DONE = re.compile(rf"(?<= )do (?=the (?:{_COLORS}) room\b)")
+_ROOM_DONE = re.compile(rf"(?<= )do (?=the (?:{COLORS}) room\b)")
 #: a room skipped is kept out of: "green then yellow , skip red", "the yellow room is mid ,
 #: skip it" ("skip to red" is a way of going, and is left alone)
 _SKIPPED = re.compile(
-    rf"(?:(?<= )(?:the )?(?P<color>{_COLORS})(?: room)? is (?:[a-z']+ ){{1,3}}?, skip it"
+    rf"(?:(?<= )(?:the )?(?P<color>{COLORS})(?: room)? is (?:[a-z']+ ){{1,3}}?, skip it"
     r"(?: fr| please| pls)?"
-    rf"|(?<= )(?:skip|skipping) (?:the )?(?P<named>{_COLORS})(?: room)?)"
+    rf"|(?<= )(?:skip|skipping) (?:the )?(?P<named>{COLORS})(?: room)?)"
     r"(?: tonight| today| this time)?(?= ,| \.| and| then|$)"
 )
 #: what ends a short forbidding word's phrase of emphasis ("do not , under any
@@ -633,7 +582,7 @@ _APPOSITION = re.compile(
 #: a block said again by its colour: "the chair , the yellow one , in the green room" is
 #: "the yellow chair in the green room"
 _BLOCK_APPOSITION = re.compile(
-    rf"\bthe (?P<shape>{phrase_alternation(lx.SHAPE_NAMES)}) , the (?P<color>{_COLORS}) 1"
+    rf"\bthe (?P<shape>{phrase_alternation(lx.SHAPE_NAMES)}) , the (?P<color>{COLORS}) 1"
     r"(?: ,)?(?= )"
 )
 #: a direction on the way to a room, which the room says better: "go *down* to the red
@@ -641,7 +590,7 @@ _BLOCK_APPOSITION = re.compile(
 _WAY_TO_ROOM = re.compile(
     r"(?<= )(?:up|down|north|south|east|west|left|right|upstairs|downstairs)"
     r"(?: here| there)? "  # "then back up here to blue"
-    rf"(?=(?:to|into|towards?) (?:the )?(?:[a-z]+ )?(?:{_COLORS})\b)"
+    rf"(?=(?:to|into|towards?) (?:the )?(?:[a-z]+ )?(?:{COLORS})\b)"
 )
 
 
@@ -660,7 +609,7 @@ _OR_NOT_ASKED = re.compile(r"^(?P<asked>.* can .*) or not(?= \.|$)")
 #: a block named without "the" after the room that has it: "the room that has green bag"
 _HAS_BARE_BLOCK = re.compile(
     r"(?<= room )(?P<has>that has|which has|that contains|which contains|containing|with)"
-    rf" (?=(?:{_COLORS}) (?:{_SHAPE_NAMES})\b)"
+    rf" (?=(?:{COLORS}) (?:{_SHAPE_NAMES})\b)"
 )
 #: "off to the yellow room with you": the robot sent off, no block with it (but "the basket
 #: to end up in the blue room with you" is both there)
@@ -668,12 +617,12 @@ _OFF_WITH_YOU = re.compile(r"(?<= room) with you(?= \.$|$)")
 #: a second block named without "the" after a first with it: "the blue backpack and yellow
 #: chair both put into red room"
 _SECOND_BARE_BLOCK = re.compile(
-    rf"(?P<first>\bthe (?:[a-z]+ )?(?:{_SHAPE_NAMES})) and (?=(?:{_COLORS}) (?:{_SHAPE_NAMES})\b)"
+    rf"(?P<first>\bthe (?:[a-z]+ )?(?:{_SHAPE_NAMES})) and (?=(?:{COLORS}) (?:{_SHAPE_NAMES})\b)"
 )
 #: a learner's way back: ", after come back blue room" is ", then come back to the blue room"
 _AFTER_COMING_BACK = re.compile(r"(?<= ), after (?=(?:come|go|walk|get) back\b)")
 _BACK_ROOM = re.compile(
-    rf"(?<= )(?P<back>(?:come|go|walk|get) back )(?=(?:the )?(?:{_COLORS}) room\b)"
+    rf"(?<= )(?P<back>(?:come|go|walk|get) back )(?=(?:the )?(?:{COLORS}) room\b)"
 )
 #: "go north but one pace": older English's "but" is "only" before a count after a way
 _BUT_A_COUNT = re.compile(
@@ -684,33 +633,30 @@ _BUT_A_COUNT = re.compile(
 _PASSED_ON = re.compile(
     r"(?:(?<=^)|(?<= \.)|(?<= ,)|(?<= wait)) (?:(?:my|our|the) [a-z]+|he|she|they)"
     r" (?:says|said|wants|asks)(?: (?:to|that))?(?= (?:go|take|bring|put|move|push|get|walk"
-    rf"|head|visit|avoid|{_COLORS}|the)\b)"
+    rf"|head|visit|avoid|{COLORS}|the)\b)"
 )
 #: a block or a room named with its colour after it: "the basket of crimson hue" (crimson is
 #: red by then), "the room of a green colour", "the chair of blue": the colour's, as any
 _OF_A_COLOR = re.compile(
-    rf" the (?P<thing>{_SHAPE_NAMES}|room) of (?:an? |the )?(?P<color>{_COLORS})"
+    rf" the (?P<thing>{_SHAPE_NAMES}|room) of (?:an? |the )?(?P<color>{COLORS})"
     r"(?: (?:hue|colour|color|shade|tint|tone))?(?= |$)"
 )
-_OBJECT = phrase_alternation(lx.BLOCK_WORDS)
-#: a block's word anywhere in a text ("... chair ...")
-_NAMES_A_BLOCK = re.compile(rf"\b(?:{_OBJECT})\b")
 #: how long a room is kept, which asks for nothing more: "hang out in magenta for a bit",
 #: "stay in the green room , until i say", "wait there for now" (the spans of
 #: :data:`~draggn.language.lexicon.STAYING_FOR`)
 _KEPT_FOR = re.compile(
-    rf"(?<= )(?P<place>{_COLORS}|room|there|here)(?: (?:,|\.))?(?: (?:"
+    rf"(?<= )(?P<place>{COLORS}|room|there|here)(?: (?:,|\.))?(?: (?:"
     rf"{phrase_alternation(lx.STAYING_FOR)}))+(?= ,| \.| and| then|$)"
 )
 #: the other room asked for, then named: "not that one , the other room . the green one" is
 #: the green room (what the robot did before is no room to keep out of)
 _OTHER_NAMED = re.compile(
     r"(?<= )(?:not (?:that|this) (?:1|one|room) , )?the other (?:room|1|one) [,.] (?:the )?"
-    rf"(?P<color>{_COLORS})(?: room| 1| one)?(?= ,| \.|$)"
+    rf"(?P<color>{COLORS})(?: room| 1| one)?(?= ,| \.|$)"
 )
 #: where the speaker is, then "come here": "i'm in the yellow room , come here" is going there
 _COME_WHERE_I_AM = re.compile(
-    rf"^ (?:i'm|im|i am|we're|we are) (?:in|at) the (?P<color>{_COLORS}) room (?:,|\.|so|and)"
+    rf"^ (?:i'm|im|i am|we're|we are) (?:in|at) the (?P<color>{COLORS}) room (?:,|\.|so|and)"
     r"(?: so)? (?:please )?(?:come|get|get over) (?:over )?(?:here|to me)(?= ,| \.| now| please|$)"
 )
 #: staying "here" in the room it names: "stay right where you are in the blue room"
@@ -720,7 +666,7 @@ _STAY_HERE_IN = re.compile(
 #: the next room of a route said with "after that" after it: "head to the green room , and
 #: the blue room after that"
 _ROOM_AFTER_THAT = re.compile(
-    rf"(?: ,)? and (?:then )?(?P<room>the (?:{_COLORS}) room|(?:{_COLORS})) after that"
+    rf"(?: ,)? and (?:then )?(?P<room>the (?:{COLORS}) room|(?:{COLORS})) after that"
     r"(?= ,| \.|$)"
 )
 #: the robot named as who stays at the end: "... then you wait in the yellow room", "... but
@@ -729,54 +675,24 @@ _ROOM_AFTER_THAT = re.compile(
 _YOU_NEXT = re.compile(
     r"(?<= )(?P<join>and then|then|and|but) (?:you|u) (?P<verb>stay|wait|remain)\b"
 )
-#: a room called "one" by where it is on the map: "the little one up top", "the reddish one at
-#: the bottom", "the big one along the bottom on the left" (read word by word, "top" and
-#: "left" are ways, and the robot stepped: the room's place, read as the map's)
-_SIDE = r"(?:top|bottom|left|right|upper|lower|middle|centre|center|far)"
-_SIZE = r"(?:big|little|small|long|large|tiny|wee|narrow|wide|other|tall)"
-_ONE_AT_A_SIDE = re.compile(
-    rf"(?<= )(?<!room , )the (?:(?P<color>{_COLORS}) (?:(?:{_COLORS}) )?|{_SIZE} |[a-z]+ish )?"
-    rf"(?:1|one)(?: (?:down|up|over)(?= (?:at|on|in) ))?"
-    rf"(?= (?:at|on|in|along) (?:the )?{_SIDE}\b| up top\b)"
-)
-_UP_TOP = re.compile(r"(?<= room) up top\b")
-#: a room named by colour, then said to be the robot's: "the blue room where you are" (which
-#: the colour already says; the robot's room would be read as where it ends up too)
-_WHERE_YOU_ARE = re.compile(
-    rf"(?P<room>(?:{_COLORS}) room) where (?:you|u|the robot) (?:are|is)"
-    r"(?: (?:now|right now|standing))?(?= ,| \.|$)"
-)
-#: the way to a room's place said before it, which is no step: "the yellow room down in
-#: the bottom right", "... up in the top right corner"
-_THITHER = re.compile(
-    rf"(?P<room>(?:{_COLORS})(?: [a-z]+)? room) (?:down|up|over)"
-    rf"(?= (?:at|on|in) (?:the )?{_SIDE}\b)"
-)
-#: ... said first, then gone into: "the room on the bottom left , go in there would you"
-_PLACE_FIRST = re.compile(
-    r"^ (?P<room>the (?:[a-z]+ ){0,2}room(?: (?:at|on|in|along) the [a-z]+(?: [a-z]+)?)?)"
-    r"(?: please)? [,.] (?:please |can you |could you |would you |now )?(?:go|get|head|walk)"
-    r"(?: and stand)?(?: in| into| inside)? (?:there|in there|in it|it)(?: would you| please)?"
-    r"(?= ,| \.|$)"
-)
 #: a room said over and over with nothing between: "yellow room yellow room yellow room"
-_ROOM_OVER_AND_OVER = re.compile(rf"(?<= )(?P<room>(?:the )?(?:{_COLORS}) room)(?: (?P=room))+\b")
+_ROOM_OVER_AND_OVER = re.compile(rf"(?<= )(?P<room>(?:the )?(?:{COLORS}) room)(?: (?P=room))+\b")
 #: ... or with "after" before it, as a learner says "and then": "first visit the magenta room
 #: and after the yellow one"
 _AND_AFTER = re.compile(
-    rf"(?: ,)? and after (?P<room>(?:the )?(?:{_COLORS})(?: room| 1| one)?)(?= ,| \.|$)"
+    rf"(?: ,)? and after (?P<room>(?:the )?(?:{COLORS})(?: room| 1| one)?)(?= ,| \.|$)"
 )
 #: where the block fetched is now, said after the errand: "fetch my backpack please , it's in
 #: the green room" (where it is, not where it goes)
 _FETCHED_FROM = re.compile(
-    rf"(?P<errand>(?<= )(?:bring|fetch|get|grab) (?:the|my|our) (?:[a-z]+ )?(?:{_OBJECT}))"
+    rf"(?P<errand>(?<= )(?:bring|fetch|get|grab) (?:the|my|our) (?:[a-z]+ )?(?:{OBJECTS}))"
     r"(?: please)? , (?:it's|it is|its|that's) (?:in|over in|down in|up in|sitting in) the"
-    rf" (?:{_COLORS}) room(?= ,| \.|$)"
+    rf" (?:{COLORS}) room(?= ,| \.|$)"
 )
 #: a block the speaker needs here: "i need the basket here" brings it
 _NEEDED_HERE = re.compile(
     r"(?<= )(?:i|we) (?:need|want|'d like|would like|must have) "
-    rf"(?P<block>(?:the|my|our|that) (?:[a-z]+ )?(?:{_OBJECT})) (?=(?:over )?here\b)"
+    rf"(?P<block>(?:the|my|our|that) (?:[a-z]+ )?(?:{OBJECTS})) (?=(?:over )?here\b)"
 )
 #: a question asked in frustration, which asks for nothing: "..., is that so hard ?", "...
 #: . are you even listening"
@@ -797,22 +713,20 @@ _LAUGHED = re.compile(rf"(?<=[a-z]) (?:{phrase_alternation(lx.LAUGHTER)})(?: [,.
 #: green , i mean the chair"
 _IT_MEANT = re.compile(
     r"(?<= )it(?P<said>(?: [a-z']+)+?) (?:\.|,) (?:(?P<first>i mean|i meant) )?"
-    rf"(?P<block>the (?:[a-z]+ )?(?:{_OBJECT}))(?(first)|(?: ,)? (?:i mean|i meant))(?= ,| \.|$)"
+    rf"(?P<block>the (?:[a-z]+ )?(?:{OBJECTS}))(?(first)|(?: ,)? (?:i mean|i meant))(?= ,| \.|$)"
 )
 #: two blocks named with "and", each perhaps with its article and colour
-_PAIR = rf"(?:the )?(?:[a-z]+ )?(?:{_OBJECT}) and (?:the )?(?:[a-z]+ )?(?:{_OBJECT})"
+_PAIR = rf"(?:the )?(?:[a-z]+ )?(?:{OBJECTS}) and (?:the )?(?:[a-z]+ )?(?:{OBJECTS})"
 #: "both" or "together" said after the two blocks it counts, which adds nothing: "the
 #: backpack and the chair both put into red", "... together go to green"
 _PAIR_BOTH = re.compile(rf"(?<= )(?P<pair>{_PAIR}) (?:both|together)(?= [a-z])")
 #: ... or "it", "them" ("off to the room with you" sends no block: see _OFF_WITH_YOU)
-_A_BLOCK_SAID = re.compile(rf"\b(?:{_OBJECT}|it|them)\b")
-#: a block named, or said again: "the chair", "the yellow chair", "it", "backpack"
-_A_BLOCK = rf"(?:(?:the |that |this )?(?:[a-z]+ )?(?:{_OBJECT})|it|them|that)"
+_A_BLOCK_SAID = re.compile(rf"\b(?:{OBJECTS}|it|them)\b")
 #: a block to be found is a place to go, the room it stands in: "go find the basket" (at
 #: the end: "look for the chair . when you find it , ..." says what to do with it)
 _FIND_IT = re.compile(
     rf"(?<= )(?:go |come )?(?:and )?(?:find|locate|look for|search for|track down)"
-    rf" (?P<block>(?:the |my |your )(?:[a-z]+ )?(?:{_OBJECT}))(?= and (?:stay|wait)\b| \.$|$)"
+    rf" (?P<block>(?:the |my |your )(?:[a-z]+ )?(?:{OBJECTS}))(?= and (?:stay|wait)\b| \.$|$)"
 )
 #: a time to wait or to let pass, which the robot has no clock for: "first wait 5 seconds ,
 #: then ...", "in 10 minutes , ..." (its count is no count of steps); a wait with nothing
@@ -837,7 +751,7 @@ _SOME_BLOCK = re.compile(
     r"(?<= )(?P<verb>(?:bring|take|move|push|put|carry|get|shove|drag|place) )?"
     r"(?:(?:one|1) of the (?:blocks|objects|things|items)|a block|an object|an item"
     r"|any (?:old )?(?:block|object|thing|item)|something|anything|whatever (?:block|object))"
-    rf"(?: (?P<color>{_COLORS}))?(?= (?:to|into|in|over|up|down|back)\b)"
+    rf"(?: (?P<color>{COLORS}))?(?= (?:to|into|in|over|up|down|back)\b)"
 )
 #: what not to forget, which is what to do: "don't forget the backpack , it goes to blue",
 #: "don't forget to take the chair"
@@ -846,56 +760,19 @@ _DONT_FORGET = re.compile(
 )
 #: a block named, then "it" as the subject after a comma: "the backpack , it goes to blue"
 _SUBJECT_AGAIN = re.compile(
-    rf"(?<= )(?P<block>the (?:[a-z]+ )?(?:{_OBJECT})) , it "
+    rf"(?<= )(?P<block>the (?:[a-z]+ )?(?:{OBJECTS})) , it "
     r"(?=(?:goes|go|belongs|should|needs|must|has to|can go)\b)"
 )
-#: a block left as it is, which asks for nothing: "leave the chair where it is", "the
-#: backpack stays put", "don't touch the basket" (not "don't move the chair into ...",
-#: nor "... and leave it there", which ends an errand)
-_LEAVE_BE = re.compile(
-    r"(?:(?:^| )(?:,|and|but|then|\.))? (?:just )?"
-    rf"(?:(?:leave|let) {_A_BLOCK} (?:be|alone|where it is|where it's|as it is|in place"
-    r"|(?:precisely |exactly |right )?where it (?:lies|sits|stands|is now)"
-    r"|in peace|where they are)"
-    rf"|{_A_BLOCK} (?:stays?|remains?|can stay|should stay) (?:put|where it is|in place)"
-    rf"|(?:don't|dont|do not) (?:touch|move|bother with) {_A_BLOCK}"
-    # "no need to move the basket", "don't take the chair anywhere"
-    rf"|(?:there's |there is )?no need to (?:move|touch|take|bring|carry|push) {_A_BLOCK}"
-    rf"(?: anywhere)?|(?:don't|dont|do not) (?:take|bring|carry|push|move) {_A_BLOCK} anywhere"
-    rf"|(?:don't|dont|do not) bother (?:moving|taking|with) {_A_BLOCK}"
-    # "without touching anything else", "don't shove the basket out of red", "keep your hands
-    # off the backpack": it stays where it is, as it would
-    r"|without (?:touching|moving|pushing|disturbing|bumping(?: into)?) "
-    rf"(?:{_A_BLOCK}|anything else|anything|everything else|the other blocks?|the others)"
-    rf"|(?:don't|dont|do not|never) (?:push|shove|disturb|bump(?: into)?) {_A_BLOCK}"
-    r"(?: out of (?:the )?[a-z]+(?: room)?)?"
-    rf"|keep (?:your hands|away|clear) (?:off|from) {_A_BLOCK})(?= ,| and| then| \.|$)"
-)
-
-
-#: ... or "leave it" and nothing more, before what is asked instead, where no errand with the
-#: block comes before: "is the basket in red ? then leave it and just go to green" (after one,
-#: "push the chair in the red room . leave it and go to ..." ends it: the block stays placed)
-_LEAVE_ALONE = re.compile(
-    rf"(?:(?:^| )(?:,|then|\.))? (?:just )?leave {_A_BLOCK}"
-    r"(?= and (?:just |then )?(?:go|head|walk|come|return)\b)"
-)
-_AN_ERRAND = re.compile(r"\b(?:push|take|bring|put|move|carry|drag|shove|pull|get)\b")
-
-
-def _left_alone(match: re.Match[str], text: str) -> str:
-    """Nothing for a :data:`_LEAVE_ALONE` match, unless an errand comes before it in
-    ``text`` (the string matched)."""
-    return match.group(0) if _AN_ERRAND.search(text[: match.start()]) else ""
 
 
 #: where a block should be, said as a wish: "i need the chair in the red room", "the bag
 #: should be in the green room", "the basket belongs in the blue room": put it there
 _WISH = re.compile(
-    rf"(?<= )(?:{_WANTING} (?P<wished>{_A_BLOCK}(?: and {_A_BLOCK})?)"
+    rf"(?<= )(?:{_WANTING} (?P<wished>{A_BLOCK}(?: and {A_BLOCK})?)"
     r"(?: (?:moved|put|taken|brought)(?: over| back)?)?(?: (?:together|both))?(?: up| down)?"
-    rf"|(?P<owed>the (?:[a-z]+ )?(?:{_OBJECT})|(?<=\. )it)"
-    r" (?:(?:should|must|needs to|has to|ought to) (?:be|go|end up)|belongs)"
+    rf"|(?P<owed>the (?:[a-z]+ )?(?:{OBJECTS})|(?<=\. )it)"
+    # ("it belongs to young thomas" is whose it is)
+    r" (?:(?:should|must|needs to|has to|ought to) (?:be|go|end up)|belongs(?! to ))"
     r"(?: (?:sitting|standing|lying|placed|kept))?)"
     r" (?=(?:in|into|inside|to) |(?:over )?here(?: |$))"
 )
@@ -921,7 +798,7 @@ _HOPE = re.compile(
     r"|(?:you know )?what would (?:really )?make my (?:day|week|year)(?: is)?(?: ,| \.)?)(?= )"
 )
 _HOPED_BLOCKS = re.compile(
-    rf"^ (?P<blocks>{_A_BLOCK}(?: and {_A_BLOCK})*) (?:were|was|is|are|would be|could be"
+    rf"^ (?P<blocks>{A_BLOCK}(?: and {A_BLOCK})*) (?:were|was|is|are|would be|could be"
     r"|will be|got|ended up|end up|would end up|could end up|to be|to end up)(?: both| all)?"
     r"(?: (?:sitting|standing|lying|placed|put|kept))? (?=(?:in|into|inside|at|right where) )"
 )
@@ -958,7 +835,7 @@ _NOW_NEXT = re.compile(r"(?<=[a-z])(?: \.)+ now (?=[a-z])(?!stop\b)")
 _WHEN_THERE = re.compile(
     r"^ (?:when|once|after) (?:you|u|you've|you have) (?:get|arrive|reach|come|are|have reached"
     r"|reached|got|been|been to|been in|visited)"
-    rf"(?: to| at| in| into)? (?P<room>{_SOME_ROOM}) ,(?: then)? (?=[a-z])"
+    rf"(?: to| at| in| into)? (?P<room>{SOME_ROOM}) ,(?: then)? (?=[a-z])"
 )
 #: a radio operator's call sign and acknowledgement before the order, and its sign-off
 #: after: "bravo , hold position in yellow , over", "copy , fall back to green . out"
@@ -988,8 +865,8 @@ _DIRECTED = re.compile(
 )
 #: "both" before the two blocks it counts: "relocate both the bag and the backpack to ..."
 _BOTH_BLOCKS = re.compile(
-    rf"(?<= )both (?=(?:the )?(?:[a-z]+ )?(?:{_OBJECT}) and (?:the |a |my )?(?:[a-z]+ )?"
-    rf"(?:{_OBJECT})\b)"
+    rf"(?<= )both (?=(?:the )?(?:[a-z]+ )?(?:{OBJECTS}) and (?:the |a |my )?(?:[a-z]+ )?"
+    rf"(?:{OBJECTS})\b)"
 )  # (not "both baskets and bring them": what it counts is one shape, for the count's check)
 #: praise said as a sentence of its own between a lesson's steps: "go to red . good . now
 #: green"
@@ -1001,72 +878,39 @@ _PRAISE = re.compile(
 #: yellow actually" is "bring the chair to yellow"
 _MAKE_IT = re.compile(
     r"(?: ,| \.)(?: (?:hmm|hm|um|no|wait|actually|sorry|or)(?: ,)?)* (?:make it|make that"
-    rf"|change it to|change that to) (?:the )?(?P<color>{_COLORS})(?: room| 1| one)?"
+    rf"|change it to|change that to) (?:the )?(?P<color>{COLORS})(?: room| 1| one)?"
     r"(?: (?:actually|instead|please))?(?= ,| \.|$)"
 )
 #: rooms alone with "to" between, as a route is noted: "yellow to red" ("seq: yellow -> red")
 _BARE_ROUTE = re.compile(
-    rf"^ (?P<rooms>{_SOME_ROOM}(?: to {_SOME_ROOM})+)"
+    rf"^ (?P<rooms>{SOME_ROOM}(?: to {SOME_ROOM})+)"
     r"(?= ,|$)"
 )
 #: the room on the way said after or before the goal: "on your way to yellow , drop the chair
 #: in green", "go to red , and on the way pass through green": the one on the way first
 _ON_THE_WAY = re.compile(
-    rf"^ on (?:your|the) way (?:to|into) (?P<goal>{_SOME_ROOM})(?: ,)?"
+    rf"^ on (?:your|the) way (?:to|into) (?P<goal>{SOME_ROOM})(?: ,)?"
     r" (?:please )?(?P<first>[^.]+)$"
-    rf"|^ (?P<goal2>(?:go|head|walk) to {_SOME_ROOM})(?: ,)? (?:and )?on the"
+    rf"|^ (?P<goal2>(?:go|head|walk) to {SOME_ROOM})(?: ,)? (?:and )?on the"
     r" way(?: ,)? (?P<first2>[^,.]+)$"
     # ... or after the room on the way: "get to the green room , swing by red on the way"
     rf"|^ (?P<goal3>(?:i want you to |i'd like you to )?(?:go|head|walk|get|end up)"
-    rf" (?:to|in|into) {_SOME_ROOM})(?: ,| \.)? (?:and )?"
+    rf" (?:to|in|into) {SOME_ROOM})(?: ,| \.)? (?:and )?"
     r"(?P<first3>(?:go to"
-    rf"|pass through|go through|stop by|swing by|visit|stop at|pop into) {_SOME_ROOM})"
+    rf"|pass through|go through|stop by|swing by|visit|stop at|pop into) {SOME_ROOM})"
     r" on (?:the|your) way(?: there)?$"
     # ... or the way through it said after the goal: "proceed to green room , route via red"
     # (with its verb: ", via the green room" alone is the models' way through, one goal)
-    rf"|^ (?P<goal4>(?:go|head|walk|get|proceed) to {_SOME_ROOM}) , (?:and )?(?:go|going"
-    rf"|route|routing) (?:via|through) (?P<first4>{_SOME_ROOM})$"
+    rf"|^ (?P<goal4>(?:go|head|walk|get|proceed) to {SOME_ROOM}) , (?:and )?(?:go|going"
+    rf"|route|routing) (?:via|through) (?P<first4>{SOME_ROOM})$"
     # ... or the room on the way said first: "pop into red on your way to yellow"
-    rf"|^ (?P<first5>[a-z]+(?: in| by| over)? (?:to|into|in|by|at) {_SOME_ROOM})"
-    rf" on (?:the|your) way (?:to|into|over to) (?P<goal5>{_SOME_ROOM})$"
+    rf"|^ (?P<first5>[a-z]+(?: in| by| over)? (?:to|into|in|by|at) {SOME_ROOM})"
+    rf" on (?:the|your) way (?:to|into|over to) (?P<goal5>{SOME_ROOM})$"
 )
 #: two rooms to visit, and which first: "visit green and yellow , green first"
 _WHICH_FIRST = re.compile(
-    rf"^ (?:visit|go to) (?:the )?(?P<a>{_COLORS})(?: room)? and (?:the )?(?P<b>{_COLORS})"
-    rf"(?: rooms?)? , (?:the )?(?P<first>{_COLORS})(?: room| 1| one)? first$"
-)
-#: a courier's pick-up and drop-off: "pickup : basket red , dropoff : green" (normalised,
-#: with its "@" gone), "drop off the bag at red"
-_PICKUP = re.compile(
-    r"^ pick ?up ,? (?:the )?(?P<block>[a-z]+(?: [a-z]+)?) ,? drop ?off ,? (?:at |in |to )?"
-    rf"(?:the )?(?P<room>{_COLORS})(?: room)?(?= ,| \.|$)"
-)
-#: a block picked up in one room and dropped in another: "pick up the chair in red and drop
-#: it in blue" is taking it there
-_PICK_AND_DROP = re.compile(
-    r"(?<= )pick ?up (?P<block>(?:the |that |this )?(?:[a-z]+ )?(?:"
-    rf"{_OBJECT})) (?:in|from) {_SOME_ROOM}(?: ,)? (?:and |then |and then )"
-    r"(?:drop|put|leave|place|set)"
-    r" (?:it|that) (?:down )?(?=(?:in|into|at|to|inside) )"
-)
-#: ... or got, then put, tersely: "get chair put in yellow room", "grab the bag , take it to
-#: red"
-_GET_THEN_PUT = re.compile(
-    r"(?<= )(?:get|grab|fetch) (?P<block>(?:the |that |this )?(?:[a-z]+ )?"
-    rf"(?:{_OBJECT}))(?: ,| and| then| and then)? (?:put|take|bring|drop|place)"
-    r"(?: it)? (?=(?:in|into|to|inside) )"
-)
-_DROP_OFF_AT = re.compile(
-    r"(?<= )drop off (?P<block>the [a-z]+(?: [a-z]+)?) at (?=(?:the )?[a-z]+)"
-)
-#: an errand said again for another block or for the robot, by a follow-up that names only
-#: it: "move the bag to red . the backpack as well", "put the chair in blue . same for the
-#: bag", "basket to green . you too"
-_ALSO = re.compile(
-    rf"^(?P<errand>.*(?:\b(?:to|into|in|inside) (?P<room>{_SOME_ROOM})|(?<= )here))"
-    r" (?:\.|,|and) (?:and )?(?:(?:the )?same (?:for|with) |also )?"
-    rf"(?P<who>(?:the )?(?:[a-z]+ )?(?:{_OBJECT})|you|u|yourself)"
-    r"(?: (?:too|as well|also))?$"
+    rf"^ (?:visit|go to) (?:the )?(?P<a>{COLORS})(?: room)? and (?:the )?(?P<b>{COLORS})"
+    rf"(?: rooms?)? , (?:the )?(?P<first>{COLORS})(?: room| 1| one)? first$"
 )
 #: an order passed on from someone else: "my boss says : go to the green room", "the note
 #: reads - basket to blue", "sarah told me to tell you : ...", "... says , quote , walk west
@@ -1083,36 +927,6 @@ _DONE_BEFORE = re.compile(
     r"^ (?:you|u|it|the robot) (?:went|walked|moved|stepped|headed|ran)(?P<how> [^.]+?) \."
     r"(?: (?:now|so|please|ok|okay))? (?:do (?:that|it|the same)|repeat (?:that|it))(?: again)?$"
 )
-#: something to do "while you're there" that is no errand of the robot's ("have a look
-#: around", "say hi", "tidy up a bit"): it asks for nothing the robot can do, so it goes
-_WHILE_THERE = re.compile(
-    r"(?: ,)?(?: and)?(?: also)? while (?:you're|you are) (?:there|at it|in there)(?: ,)?"
-    r"(?P<doing> [^,.]*?)(?= ,| \.|$)"
-)
-#: a block named first, then what to do with "it": "chair , bring it here", "i want the
-#: backpack , bring it here"
-_NAMED_THEN_IT = re.compile(
-    r"^ (?:(?:i want|i need|i'd like|get me|fetch me) )?"
-    rf"(?P<block>(?:the |that |this |my )?(?:[a-z]+ )?(?:{_OBJECT})) ,"
-    r" (?:please |just |can you |could you )?(?P<verb>bring|take|put|move|carry|fetch|get"
-    r"|push|drag) it(?P<rest> [^,.]+)"
-)
-#: a block fetched, with nowhere said, before the robot goes on: "fetch the yellow chair and
-#: then go to the red room" is the chair brought here, then the robot to the red room (read
-#: as it is, the models take the chair along to the red room)
-_FETCHED_THEN = re.compile(
-    rf"(?<= )(?:fetch|bring) (?P<block>(?:the |that |this )(?:[a-z]+ )?(?:{_OBJECT}))"
-    r"(?= (?:and then|then|, then|, and then) (?:go|head|walk) (?:to|into) )"
-)
-#: a second block put "there", the room the first went to: "put the basket in the magenta
-#: room , and put the chair in there too"
-_PUT_THERE_TOO = re.compile(
-    rf"(?P<before>(?:in|into|to) (?:the )?(?P<color>{_COLORS})(?: room)?)"
-    r"(?P<between>(?: ,| \.)?(?: and| then| and then)?(?: also)?)"
-    r" (?P<verb>put|leave|drop|place|bring|take|move|push|carry)"
-    rf" (?P<block>(?:the |that |this )?(?:[a-z]+ )?(?:{_OBJECT}))"
-    r" (?:in |into |in to )?there(?: (?:too|as well|also))?(?= ,| \.|$)"
-)
 #: a moment asked for before the request, by someone busy with something else: "hang on...
 #: ok go into the green room", "one sec . ok . red room"
 _PAUSED_FIRST = re.compile(
@@ -1120,6 +934,77 @@ _PAUSED_FIRST = re.compile(
     r"|wait a second|one moment|just a moment|give me a sec|gimme a sec|1 sec|1 second)"
     r"(?: [,.])+(?: (?:ok|okay|right|alright|so)(?: [,.])*)?(?= [a-z])"
 )
+#: the robot told it is already where it was sent, as an aside: "go to the blue room ... ah
+#: you are already there , ok stay in blue room"
+_ALREADY_THERE = re.compile(
+    r"(?: ,| \.)? (?:you're|you are|youre|ur|u r|you're already|you are already)"
+    r"(?: already)? (?:there|here|in it|in there|in that room)(?= ,| \.|$)"
+)
+#: a room or a thing found missing while typing, then another meant: "go to the pink room ,
+#: oh there isnt one , ok the red one then" is "..., no , the red one" (a correction)
+_NONE_THERE = re.compile(
+    r" [,.] (?:wait |hmm |hm |ah |oh )*there (?:is no|'s no|isn't|is not|isnt|are no|aren't)"
+    r"(?: a| an| any)?(?: [a-z]+)?(?: room| one| 1| rooms)?(?: here)?(?: [,.])"
+    r"(?: (?:ok|okay|so|then|i mean|just|well|hmm))*(?= (?:the |go |to |into )?[a-z])"
+)
+#: two rooms, the first said "first" and the second "after that": "green room first ,
+#: magenta after that" is a route
+_FIRST_THEN_AFTER = re.compile(
+    rf"^ (?:(?P<lead>first) )?(?:go to |visit )?(?P<first>{SOME_ROOM})(?(lead)| first)"
+    r"(?: ,| \.)? (?:and )?(?:then )?"
+    rf"(?:go to |visit )?(?P<then>{SOME_ROOM}) (?:after that|afterwards|next|second|after)"
+    r"(?= ,| \.|$)"
+)
+#: a block asked for as something to have: "can i have the chair" is "bring me the chair"
+_CAN_I_HAVE = re.compile(
+    r"^ (?:can|could|may) (?:i|we) (?:please )?(?:have|get|borrow)(?: back)?"
+    r" (?=(?:the|that|this|my) )"
+)
+#: a block fetched, and nothing more said: "fetch basket", "bring the chair pls" is to here
+_FETCHED_ALONE = re.compile(
+    rf"^ (?:fetch|bring) (?:the |that |my )?(?P<block>(?:[a-z]+ )?(?:{OBJECTS}))"
+    r"(?: (?:please|pls|plz|now))?$"
+)
+#: a block's colour said after its noun, as Romance languages order them, before where it
+#: goes: "bring the chair yellow here" is the yellow chair ("move the chair green" alone is
+#: to the green room)
+_NOUN_THEN_COLOR = re.compile(
+    rf"(?<= the )(?P<shape>{_SHAPE_NAMES}) (?P<color>{COLORS})"
+    r"(?= (?:here|to|into|over|back|for)\b| , (?:put|take|bring|move|push|carry) it\b)"
+    # ... or brought to the user, which says where it goes: "bring me the bag verde and ..."
+    rf"|(?<= me the )(?P<shape2>{_SHAPE_NAMES}) (?P<color2>{COLORS})(?= and\b| ,|$)"
+)
+#: where a block moved is now, said after its errand: "put the yellow chair in the green room ,
+#: the chair is very ugly there in red" (a reason, not a second room)
+_WHERE_IT_IS_NOW = re.compile(
+    rf"(?: ,| \.) (?:the|that|this) (?P<noun>{OBJECTS}) (?:is|looks|'s|seems|sits|stands)"
+    rf"(?: [a-z']+)*? in (?:the )?(?:{COLORS})(?: room)?(?: [a-z']+)*$"
+)
+
+
+#: a block set aside at the end that no errand named: "put the chair in the blue room , the
+#: bag too , but not the basket" asks nothing of the basket
+_NOT_THAT_BLOCK = re.compile(
+    rf"(?: ,)? (?:but|and) not (?:the |that )?(?P<noun>{OBJECTS})(?: though| please)?$"
+)
+
+
+def _not_that_block(match: re.Match[str]) -> str:
+    """Nothing for a block set aside (:data:`_NOT_THAT_BLOCK`) that the words before it do
+    not name, where they name another; the words as typed otherwise."""
+    before = match.string[: match.start()]
+    named = NAMES_A_BLOCK.search(before) is not None
+    return "" if named and not re.search(rf"\b{match['noun']}\b", before) else match[0]
+
+
+def _where_it_is_now(match: re.Match[str]) -> str:
+    """Nothing for a block's place said after its errand (:data:`_WHERE_IT_IS_NOW`); the
+    words as typed where no errand before it names that block."""
+    before = match.string[: match.start()]
+    errand = re.search(rf"\b(?:put|take|move|bring|push|carry|get)\b.*\b{match['noun']}\b", before)
+    return "" if errand else match[0]
+
+
 #: someone beside the user who wants something done, said by the user: "my son wants the
 #: robot to bring the red basket over to him", "my daughter wants it to visit the red room"
 _ON_BEHALF = re.compile(
@@ -1158,7 +1043,7 @@ _WHEN_READY = re.compile(
 _UP_HERE = re.compile(r"(?<= )(?:up|down|over) here(?= |$)")
 #: waiting for the user in a room is being in it: "wait for me at red room"
 _WAIT_FOR_ME = re.compile(
-    rf"(?<= )wait for (?:me|us) (?:at|in|inside) (?=(?:the )?(?:{_COLORS})(?: room)?(?: |$))"
+    rf"(?<= )wait for (?:me|us) (?:at|in|inside) (?=(?:the )?(?:{COLORS})(?: room)?(?: |$))"
 )
 #: an insistence before what is asked on the way: "make sure you pass through red"
 _MAKE_SURE = re.compile(
@@ -1169,16 +1054,21 @@ _MAKE_SURE = re.compile(
 _BACK_WITH_ME = re.compile(
     r"(?<= )(?:i need|i want|i'd like) (?:you|u) back(?: in| over)?(?: here)?(?: with me)?"
     r"(?= ,| \.|$)"
+    # ... or told to come back to the user: "and then come back up to me"
+    r"|(?<= )come back (?:up |down |over )?to me(?= ,| \.|$)"
 )
+#: the robot asked to join the user somewhere: "and come down to join me there" is going
+#: there ("down" is no step: read as one, the robot stepped down)
+_JOIN_ME = re.compile(r"(?<= )(?:come|go|head)(?: down| up| over)? to join (?:me|us)(?= there\b)")
 #: a block got, then brought somewhere as "it": "get the block !! bring it to me"
 _GOT_THEN_BROUGHT = re.compile(
     rf"(?<= )(?:get|grab|fetch|find|pick up) (?P<block>(?:the |that |this )?(?:[a-z]+ )?"
-    rf"(?:{_OBJECT}))(?: up)? (?:\.|,|and|and then|then)(?: then)? (?:bring|take|carry) it"
+    rf"(?:{OBJECTS}))(?: up)? (?:\.|,|and|and then|then)(?: then)? (?:bring|take|carry) it"
     r"(?P<rest> (?:to me|here|back here|back to me|to (?:the )?[a-z]+ room))(?= ,| \.|$)"
 )
 #: a room called a square of its colour, as a map shows it: "go to the green square on the
 #: upper left" (a square alone, with a count, is a step: "2 squares left")
-_COLOR_SQUARE = re.compile(rf"(?<= the )(?P<color>{_COLORS}) square(?= |$)(?! room\b)")
+_COLOR_SQUARE = re.compile(rf"(?<= the )(?P<color>{COLORS}) square(?= |$)(?! room\b)")
 #: a hedge before the request it softens: "i think put the basket in the blue room" (after a
 #: wish is read as a request), "maybe go to the green room"; before anything else ("i think
 #: the chair is red") it is kept, and the robot says the words tell rather than ask
@@ -1200,12 +1090,12 @@ _WATCHING = re.compile(
 #: a step down); a room called "the C one" there is the C room
 _ALONG_TO_ROOM = re.compile(
     rf"(?<= )(?P<verb>go|come|come back|head|walk|run|get|pop|nip) (?:up|down|over|along|across)"
-    rf" the (?P<color>{_COLORS}) (?:room|1|one)(?= ,| \.|$| first\b| then\b| and\b)"
+    rf" the (?P<color>{COLORS}) (?:room|1|one)(?= ,| \.|$| first\b| then\b| and\b)"
 )
 #: staying in another room after a block's errand, which is going there after it: "push the
 #: chair into the blue room and stay in the green room"
 _ERRAND_THEN_STAY = re.compile(
-    rf"(?<= )(?:,? )?and (?:then )?(?:stay|wait|remain) in the (?P<color>{_COLORS}) room"
+    rf"(?<= )(?:,? )?and (?:then )?(?:stay|wait|remain) in the (?P<color>{COLORS}) room"
     r"(?= ,| \.|$)"
 )
 #: a narrator telling what the robot does, which asks for it: "the robot fetches the blue
@@ -1229,150 +1119,32 @@ _HOPED_DOING = re.compile(
     r"|u could|you can|the robot could) "
     rf"(?=(?:{'|'.join(sorted(lx.ASK_VERBS - {'be'}))}) )"
 )
-#: "the chair's place is the blue room", "the basket's home is the green room": put it there
-_OWN_PLACE = re.compile(
-    rf"(?<= )(?P<block>the (?:[a-z]+ )?(?:{_OBJECT}))'s (?:place|home|spot|spot is|proper place)"
-    r" is (?:in )?(?=the )"
-)
 #: a threat, which asks for what it threatens the robot not to do: "i swear if you don't
 #: get to the green room ..." (only as the whole command: "if you don't ..., go ..." is a
 #: condition, not a threat)
 _THREAT = re.compile(r"^ if (?:you|u) (?:don't|dont|do not) (?=[^,.]*$)")
-#: where the robot and a block should be, said as one state with the robot first: "i want
-#: you in the green room and the basket in the blue room". Both must hold at the end, so the
-#: block is moved first and the robot goes last.
-_YOU_AND_BLOCK = re.compile(
-    rf"(?<= )go (?P<you>(?:in|to|into|inside) the [a-z]+ room)(?: ,)? (?:and|with) "
-    rf"(?P<block>{_A_BLOCK})(?: (?:sitting|standing|lying|placed|put|kept))?"
-    r" (?P<where>(?:in|into|inside) the [a-z]+ room)(?= ,| \.|$)"
-)
-#: ... the block said first: "i want the basket in the blue room and you in the green room"
-_BLOCK_AND_YOU_IN = re.compile(
-    rf"(?:(?<= )(?:put|take|bring|move|place) |(?<=^ ))(?P<block>{_A_BLOCK})"
-    r" (?P<where>(?:in|into|to) (?:the )?[a-z]+ room)(?: ,(?: and| then)?| and)"
-    r" (?:you|u|yourself|the robot|robot) (?P<you>(?:in|into|to) the [a-z]+ room)(?= ,| \.|$)"
-)
-#: the robot and a block in one room, said as one state: "you and the basket should both be
-#: in the green room" (the block is taken there, and the robot stays)
-_YOU_BOTH = re.compile(
-    rf"(?<= )(?:you|u|the robot|robot) and (?P<block>{_A_BLOCK}) (?:(?:should|must|need to"
-    r"|have to|will|would|could|are to) )?(?:both )?(?:be|are|end up|were|to be"
-    r"|(?:end|finish)(?: up)?(?: the (?:scene|day|shift|night))?)(?: both)?"
-    r"(?: together)? (?P<where>(?:in|inside|at) the [a-z]+ room)(?= ,| \.|$)"
-)
-#: ... said with no verb, as a note: "robot and basket to green"
-_YOU_AND_BLOCK_TO = re.compile(
-    rf"^ (?:you|u|the robot|robot) and (?P<block>{_A_BLOCK}) (?:both )?"
-    rf"(?P<where>(?:to|into) {_SOME_ROOM})(?= ,| \.|$)"
-)
-#: ... the block said first: "basket , robot both end up in blue room"
-_BLOCK_AND_YOU_BOTH = re.compile(
-    rf"(?<= )(?P<block>{_A_BLOCK}) (?:,|and) (?:you|u|the robot|robot) (?:(?:should|must|need to"
-    r"|have to|will|are to) )?(?:both )?(?:be|are|end up|go|were|to be)(?: both)?"
-    r"(?: together)? (?P<where>(?:in|inside|at) (?:the )?[a-z]+ room)(?= ,| \.|$)"
-)
-#: a block put in the room "it" is in: "put the basket in the room it is already in" is the
-#: room the basket is in (read against the world later)
-_ITS_OWN_ROOM = re.compile(
-    rf"(?P<head>(?:put|leave|keep|move|take|push|bring) the (?P<block>(?:[a-z]+ )?(?:{_OBJECT}))"
-    r" (?:back )?(?:in|into|to) )the room (?:that )?it(?:'s| is| was) (?:already |currently "
-    r"|now )?in\b"
-)
-#: a bare colour after a block moved, where the room would be: "mv chair yellow"
-_BARE_COLOR_AFTER_BLOCK = re.compile(
-    rf"^ (?P<verb>move|put|take|push|bring|carry) (?P<block>(?:the )?(?:{_OBJECT}))"
-    rf" (?P<color>{_COLORS})$"
-)
-#: a state noted with bare colours, as a list of who goes where: "chair green , you red",
-#: "basket green , self red ." (the whole command, nothing else)
-_NOTED_WHO = rf"(?:the )?(?:(?:{_COLORS}) )?(?:{_OBJECT})|you|u|self|yourself|robot"
-_NOTED_PLACE = re.compile(rf"(?<= )(?P<who>{_NOTED_WHO}) (?P<color>{_COLORS})(?= |$)")
-_NOTED_ITEM = rf"(?:{_NOTED_WHO}) (?:{_COLORS})"
-_NOTED_STATE = re.compile(rf"^ {_NOTED_ITEM}(?: (?:,|and|;|, and) {_NOTED_ITEM})+(?: \.)?$")
-#: the robot in one room and a block in another, asked to hold at once: "go to yellow and
-#: put the chair in green at the same time" (the block's errand first, so both hold at the
-#: end)
-_BOTH_AT_ONCE = re.compile(
-    rf"^ (?:go|head|walk|move) (?P<you>(?:to|into|in) {_SOME_ROOM})"
-    r"(?: ,| \.)?(?: and)? (?P<errand>(?:put|leave|take|move|bring|place|push) "
-    rf"{_A_BLOCK} (?:in|into|to|inside) {_SOME_ROOM})(?: ,| \.)?"
-    r" (?:at the same time|at once|simultaneously|both at once|2 wishes at once)$"
-)
-#: a block the robot brings along where it goes: "go to red , and bring the chair with you"
-_ALONG_WITH_YOU = re.compile(
-    rf"(?<= )(?:go|get|head|walk|come|move) (?P<where>(?:to|into) {_SOME_ROOM})"
-    r"(?: ,)? (?:and )?(?:bring|take|taking|bringing|carry|carrying)"
-    rf" (?P<block>{_A_BLOCK}) (?:with you|along(?: with you)?)(?= ,| \.|$)"
-)
-#: ... or a block to be where the robot is to be with it: "i'd like the basket to end up in
-#: the blue room with you" (put there, the robot there too)
-_THERE_WITH_YOU = re.compile(
-    rf"(?<= )(?:put|take|bring|move|push|carry|get) (?P<block>{_A_BLOCK})"
-    rf" (?:to end up |to go |to be |back )?(?P<where>(?:in|into|to) {_SOME_ROOM}) with you"
-    r"(?= ,| \.|$)"
-)
-#: a block had taken somewhere: "have the red basket sent to the blue room"
-_HAVE_IT_SENT = re.compile(
-    rf"(?<= )(?:have|get) (?P<block>{_A_BLOCK}) (?:sent|taken|moved|brought|delivered|carried"
-    r"|put|placed)(?= (?:to|into|in) )"
-)
-#: ... then the robot meeting it there: "take the bag to the yellow room , and then
-#: rendezvous with it there", "..., and wait for it there"
-_MEET_IT_THERE = re.compile(
-    rf"(?<= )(?P<errand>(?:take|bring|move|carry|push|put|{phrase_alternation(lx.MOVING_VERBS)})"
-    rf" {_A_BLOCK} (?P<where>(?:to|into|in)"
-    rf" {_SOME_ROOM}))(?: ,)?(?: and)?(?: then)? (?:wait for it|meet it|meet up with it"
-    r"|rendezvous with it|join it|catch up with it)(?: there| in that room)?(?= ,| \.|$)"
-)
-#: ... or the block taken where it goes, the robot with it: "take the basket into the blue
-#: room and you ride along with it", "can the chair go to the blue room with you"
-_WITH_IT_ALONG = re.compile(
-    r"(?<= )(?:take|bring|move|carry|push|load|get|haul|wheel) (?P<block>"
-    rf"{_A_BLOCK}) (?P<where>(?:to|into) {_SOME_ROOM})(?: ,)? (?:and )?(?:you )?"
-    r"(?:(?:go|come|ride|travel|stay|walk)(?: along)? )?with it(?= ,| \.| \?|$)"
-)
-_GOES_WITH_YOU = re.compile(
-    rf"(?<= )(?P<block>{_A_BLOCK}) (?:go|come|travel|ride) (?P<where>(?:to|into) {_SOME_ROOM})"
-    r" with you(?= ,| \.| \?|$)"
-)
-#: the robot going to a room, then leaving a block "there" (or in that room again): both end
-#: up in it ("go to the green room and put the basket there", "... and bring the chair there
-#: too", "go to the red room . put the basket in the red room")
-_GO_THEN_PUT_THERE = re.compile(
-    rf"(?<= )(?:go|head|walk|move|proceed|{phrase_alternation(lx.GOING_VERBS)})"
-    rf" (?P<where>(?:to|into|in) (?:the )?(?P<color>{_COLORS})"
-    r"(?: room)?)(?: ,| \.)? (?:and |then |and then |, then )?(?:also )?"
-    r"(?:(?:i|we|you)(?:'ll| will) )?(?:put|leave|drop|place"
-    r"|bring|move|push|carry|drag|shove|wheel"
-    rf"|take|get) (?P<block>{_A_BLOCK}) (?:(?:in )?there|(?:in|into|to|inside) (?:the )?"
-    r"(?P=color)(?: room)?)(?: (?:too|to|as well|also))?(?= ,| \.| as a\b| for\b|$)"
-)
-#: a block let be somewhere is put there: "... and let the red basket settle there with you"
-_LET_IT_BE_THERE = re.compile(
-    rf"(?<= )let (?P<block>{_A_BLOCK}) (?:settle|rest|sit|stay|be|stand)(?P<where> there"
-    r"| in (?:the )?[a-z]+(?: room)?)(?: with you| too| as well)?(?= ,| \.|$)"
-)
 #: a room to be in before another, said with "before": "go to the red room before the
 #: green room", "... before it ends up in the red room": the first, then the other
 _BEFORE_GOING = (
     r" before (?:(?:you|it|the robot|going|you go|it goes) )?(?:ever |even )?(?:(?:go|goes"
     r"|going|head|heads"
     r"|heading|end up|ends up|ending up|get|gets|getting|reach|reaches|reaching|visit|visits"
-    r"|visiting|enter|enters|entering) )?(?:to |in |into )?(?P<then>the [a-z]+ room|(?:"
-    rf"{_COLORS})(?= ,| \.|$))"
+    r"|visiting|enter|enters|entering|arrive|arrives|arriving) )?(?:to |in |into |at )?"
+    r"(?P<then>the [a-z]+ room|(?:"
+    rf"{COLORS})(?= ,| \.|$))"
 )
 #: ... or as a way kept out of until then: "go to green before you ever enter red" is to
 #: reach green without entering red (the robot stops there)
 _BEFORE_EVER = re.compile(
-    rf"(?P<first>.*\b(?:room|{_COLORS})\b.*?) before (?:you|it|the robot) (?:ever|even) "
+    rf"(?P<first>.*\b(?:room|{COLORS})\b.*?) before (?:you|it|the robot) (?:ever|even) "
     r"(?:go|goes|enter|enters|visit|visits|step|steps|walk|walks|set foot)"
-    rf"(?: to| into| in| inside)? (?P<then>{_SOME_ROOM})(?= ,| \.|$)"
+    rf"(?: to| into| in| inside)? (?P<then>{SOME_ROOM})(?= ,| \.|$)"
 )
-_BEFORE_ROOM = re.compile(rf"(?P<first>.*\b(?:room|{_COLORS})\b.*?){_BEFORE_GOING}(?= ,| \.|$)")
+_BEFORE_ROOM = re.compile(rf"(?P<first>.*\b(?:room|{COLORS})\b.*?){_BEFORE_GOING}(?= ,| \.|$)")
 #: ... said first: "before you go to the red room , stop by the yellow room"
 _BEFORE_SAID_FIRST = re.compile(
     r"^ before (?:you |u |it )?(?:go|goes|head|get|reach|enter)(?: to| into)?"
-    rf" (?P<then>(?:the )?(?:{_COLORS})(?: room)?) , (?P<first>[^,.]*\b(?:room|{_COLORS})\b"
+    rf" (?P<then>(?:the )?(?:{COLORS})(?: room)?) , (?P<first>[^,.]*\b(?:room|{COLORS})\b"
     r"[^,.]*)(?= \.|$)"
 )
 #: a visit asked for first, after the goal: "go to the yellow room , but go to the magenta
@@ -1382,19 +1154,19 @@ _VISITING = (
     r"|stop (?:in|at|by) |drop by |swing by |pop into |call (?:in|into|at) )?"
 )
 _BUT_FIRST = re.compile(
-    rf"^ (?P<goal>(?:go|head|walk|move|get|run)(?: over)? (?:to|into) {_SOME_ROOM}) (?:, )?but"
-    rf" +(?:first (?:you )?{_VISITING}(?P<said_first>{_SOME_ROOM})"
+    rf"^ (?P<goal>(?:go|head|walk|move|get|run)(?: over)? (?:to|into) {SOME_ROOM}) (?:, )?but"
+    rf" +(?:first (?:you )?{_VISITING}(?P<said_first>{SOME_ROOM})"
     r"|(?:(?:you )?(?:must|have to|need to) )?"
-    rf"{_VISITING}(?P<first>(?:the )?(?:{_COLORS})(?: room| 1| one)?) (?:first|before|beforehand))"
+    rf"{_VISITING}(?P<first>(?:the )?(?:{COLORS})(?: room| 1| one)?) (?:first|before|beforehand))"
     r"(?= ,| \.|$)"
 )
 #: a visit on the way, said first: "stop by the green room on the way to the red room"
 _VISIT_ON_THE_WAY = re.compile(
-    rf"^ +(?:go|head|walk|get) (?:to|into) (?P<first>{_SOME_ROOM}) on (?:the|your) way (?:to|into)"
-    rf" (?P<then>{_SOME_ROOM})(?= ,| \.| \?| !|$)"
+    rf"^ +(?:go|head|walk|get) (?:to|into) (?P<first>{SOME_ROOM}) on (?:the|your) way (?:to|into)"
+    rf" (?P<then>{SOME_ROOM})(?= ,| \.| \?| !|$)"
 )
 #: ... or said first: "before you go to the red room , visit the green room"
-_BEFORE_FIRST = re.compile(rf"^{_BEFORE_GOING} , (?P<first>[^,.]*\b(?:room|{_COLORS})\b[^,.]*)$")
+_BEFORE_FIRST = re.compile(rf"^{_BEFORE_GOING} , (?P<first>[^,.]*\b(?:room|{COLORS})\b[^,.]*)$")
 #: the robot said to have been somewhere by then: "the robot will have been to the magenta
 #: room before ..." is "go to the magenta room"
 _BEEN = re.compile(
@@ -1416,41 +1188,41 @@ _IDLE_UP = re.compile(
 #: "room red" and "room of the green" are "the red room", "the green room"
 _ROOM_THEN_COLOR = re.compile(
     r"(?<= )(?:the )?(?:room (?:designated |called |named |labelled |labeled |marked "
-    rf"|colou?red |painted )?(?P<color>{_COLORS})(?! (?:room|1|{_OBJECT})\b)"
-    rf"|room of (?:the )?(?P<of>{_COLORS})(?: colou?r)?(?= ,| \.|$))(?= |$)"
+    rf"|colou?red |painted )?(?P<color>{COLORS})(?! (?:room|1|{OBJECTS})\b)"
+    rf"|room of (?:the )?(?P<of>{COLORS})(?: colou?r)?(?= ,| \.|$))(?= |$)"
 )
 #: the verb last: "the yellow room you visit", "green room go", "to green room go"
 _VERB_LAST = re.compile(
-    rf"(?<= )(?:for |to |in |into )?(?P<room>(?:the )?(?:{_COLORS}) room) (?:you |u )?"
+    rf"(?<= )(?:for |to |in |into )?(?P<room>(?:the )?(?:{COLORS}) room) (?:you |u )?"
     r"(?:must |should |have to |need to )?(?:to )?(?P<verb>go|visit|enter|reach|leave|exit)"
     r"(?= ,| \.|$)"
 )
 #: "robot , room red , you go there": the room, then the request to go there
 _ROOM_THEN_THERE = re.compile(
-    rf"^ (?:, )?(?P<room>the (?:{_COLORS}) room) (?:,|\.) (?:you |u |now |just )?"
+    rf"^ (?:, )?(?P<room>the (?:{COLORS}) room) (?:,|\.) (?:you |u |now |just )?"
     r"(?:go|head|move|walk|get) (?:over )?there$"
 )
 #: "chair , yellow room , put": the verb that ends the command moved to its start
 _PUT_LAST = re.compile(
-    rf"^ (?P<what>(?:the )?(?:[a-z]+ )?(?:{_OBJECT})(?: ,)? (?:in |to |into )?(?:the )?"
-    rf"(?:{_COLORS}) room)(?: ,)? (?P<verb>put|take|bring|move|carry)(?: it)?$"
+    rf"^ (?P<what>(?:the )?(?:[a-z]+ )?(?:{OBJECTS})(?: ,)? (?:in |to |into )?(?:the )?"
+    rf"(?:{COLORS}) room)(?: ,)? (?P<verb>put|take|bring|move|carry)(?: it)?$"
 )
 #: "basket here bring", "the red basket to me bring": the block brought, the verb last
 _HERE_LAST = re.compile(
-    rf"^ (?:[a-z]+ )?(?:, )?(?P<what>(?:the )?(?:[a-z]+ )?(?:{_OBJECT})) (?:here|to me|over here)"
+    rf"^ (?:[a-z]+ )?(?:, )?(?P<what>(?:the )?(?:[a-z]+ )?(?:{OBJECTS})) (?:here|to me|over here)"
     r" (?:bring|take|carry|fetch|give)(?: please)?$"
 )
 #: "green room not enter", "the yellow room you must avoid": keep out of it, the room said
 #: first (as German or Russian word order has it)
 _ROOM_NOT_ENTERED = re.compile(
-    rf"(?<= )(?:the )?(?P<color>{_COLORS}) room (?:(?:not|no|never|don't) (?:enter|go in|go into"
+    rf"(?<= )(?:the )?(?P<color>{COLORS}) room (?:(?:not|no|never|don't) (?:enter|go in|go into"
     r"|visit|go)|(?:you (?:must|should|have to|need to) )?(?:avoid|not enter|never enter"
     r"|stay out of))"
     r"(?= ,| \.|$)"
 )
 #: "no to red room enter": keep out of it
 _NO_ENTER = re.compile(
-    rf"(?<= )(?:no|not|never) (?:to |in |into )?(?:the )?(?P<color>{_COLORS}) room"
+    rf"(?<= )(?:no|not|never) (?:to |in |into )?(?:the )?(?P<color>{COLORS}) room"
     r" (?:enter|go|go in|go into)(?= ,| \.|$)"
 )
 #: a clause that only urges ("green room . go .", "red room . now"), after one that says
@@ -1479,7 +1251,7 @@ _IS_IT_SO = re.compile(
 _FIRST_AFTER = re.compile(
     rf"^ (?P<goal>[^,.]*\broom) , (?:but |and )?first (?:of all )?(?:stopping by|stop by"
     r"|going to|go to|visiting|visit|passing through|pass through|going through|through)"
-    rf" (?P<via>the (?:{_COLORS}) room)$"
+    rf" (?P<via>the (?:{COLORS}) room)$"
 )
 #: the end of one errand said as a time: "once you're done there , head over to ...",
 #: "and when you've finished with that , ..." is "and then ..."
@@ -1493,7 +1265,7 @@ _ONCE_DONE = re.compile(
 #: in the green room", "chill in the red room" (read as "wait", which it has)
 _STAY_IN = re.compile(
     rf"(?<= )(?:{phrase_alternation(set(lx.STAYING_VERBS) - {'stay', 'wait', 'remain'})})"
-    rf" (?=(?:in|inside|at) (?:the |(?:{_COLORS})(?: |$)))"
+    rf" (?=(?:in|inside|at) (?:the |(?:{COLORS})(?: |$)))"
 )
 #: "the same direction" as the movement before: "2 steps south , then 3 more in the same
 #: direction"; and a count said again for emphasis (", precisely 2 ,") says no more
@@ -1505,7 +1277,7 @@ _TWO_BARE = re.compile(
 )
 #: "make the basket be in the green room": put it there
 _MAKE_BE = re.compile(
-    rf"(?<= )make (?P<made>{_A_BLOCK}) (?:be|go|end up|stay) (?=(?:in|into|inside|to) )"
+    rf"(?<= )make (?P<made>{A_BLOCK}) (?:be|go|end up|stay) (?=(?:in|into|inside|to) )"
 )
 #: the request after a wish, which asks for what the wish said: "..., so please drag it
 #: over there", "... . could you move it"
@@ -1518,9 +1290,9 @@ _DO_IT = re.compile(
 
 #: the block first, its verb after: "basket you bring to blue room", "the bag go out to
 #: blue", "the chair must go in the yellow room"
-_A_ROOM = rf"(?:the )?(?:{_COLORS}) room"
+_A_ROOM = rf"(?:the )?(?:{COLORS}) room"
 _BLOCK_THEN_VERB = re.compile(
-    rf"(?<= )(?P<block>{_PAIR}|(?:the )?(?:[a-z]+ )?(?:{_OBJECT})) (?:(?:you|u) )?"
+    rf"(?<= )(?P<block>{_PAIR}|(?:the )?(?:[a-z]+ )?(?:{OBJECTS})) (?:(?:you|u) )?"
     r"(?:(?P<verb>bring|take|put|move|carry|push)|(?:must |should |has to |needs to )?go(?:es)?"
     rf"(?: out| over| back)?) (?P<where>(?:to|in|into) {_A_ROOM})(?= ,| \.|$)"
 )
@@ -1528,7 +1300,7 @@ _BLOCK_THEN_VERB = re.compile(
 #: ...": the block's first, the robot's last, where it ends up
 _YOU_FIRST = re.compile(
     rf"^ (?:you|u) go (?:to |into |in )?(?P<room>{_A_ROOM}) ,? (?:and )?(?:then )?"
-    rf"(?P<rest>(?:take|bring|put|move|carry|push) [^.]*\b(?:{_OBJECT})\b[^.]* {_A_ROOM})$"
+    rf"(?P<rest>(?:take|bring|put|move|carry|push) [^.]*\b(?:{OBJECTS})\b[^.]* {_A_ROOM})$"
 )
 #: where things should end, listed with the robot first: "robot in red , then chair in
 #: yellow", "you in green and the chair in yellow" (a checklist's boxes): the block's
@@ -1536,9 +1308,9 @@ _YOU_FIRST = re.compile(
 _STATES = re.compile(
     rf"(?:^|(?<= ,)|(?<= \.)) (?:(?:post|send|get|put|take|place) (?=yourself))?"
     r"(?:the robot|robot|you|u|me|bot|agent|the agent|yourself) (?:in|at|inside"
-    rf"|to) (?P<room>{_SOME_ROOM}) (?:,(?: then| and)?|and) (?P<block>(?:the )?(?:[a-z]+ )?"
-    rf"(?:{_OBJECT}))"
-    rf" (?:in|at|inside|to) (?P<where>{_SOME_ROOM})(?= \.|$)"
+    rf"|to) (?P<room>{SOME_ROOM}) (?:,(?: then| and)?|and) (?P<block>(?:the )?(?:[a-z]+ )?"
+    rf"(?:{OBJECTS}))"
+    rf" (?:in|at|inside|to) (?P<where>{SOME_ROOM})(?= \.|$)"
 )
 #: where the robot is to stay, said after a block's errand: "... and you remain in the blue
 #: room", "... , and you stay in the green room"
@@ -1599,7 +1371,7 @@ def _in_english_order(text: str) -> str:
         lambda m: f"{m.group('verb') or 'take'} {m.group('block')} {m.group('where')}", text
     )
     stay = _YOU_STAY.search(text)
-    if stay is not None and _NAMES_A_BLOCK.search(text[: stay.start()]):
+    if stay is not None and NAMES_A_BLOCK.search(text[: stay.start()]):
         text = text[: stay.start()] + f" , then go to {stay.group('room')}" + text[stay.end() :]
     text = _STATES.sub(
         lambda m: f" put {m.group('block')} in {m.group('where')} , then go to {m.group('room')}",
@@ -1619,7 +1391,7 @@ def _way_before(text: str, typed: str) -> str:
 #: a block taken along where the robot goes: "(on your way to yellow) pick up the chair and
 #: take it with you"
 _CARRIED_ALONG = re.compile(
-    rf"(?:pick up|pick|get|grab|take|fetch|collect) (?P<block>{_A_BLOCK})(?: up)?(?: ,)?"
+    rf"(?:pick up|pick|get|grab|take|fetch|collect) (?P<block>{A_BLOCK})(?: up)?(?: ,)?"
     r" (?:and )?(?:take|bring|carry) it (?:with you|along(?: with you)?)"
 )
 
@@ -1652,46 +1424,6 @@ def _which_first(match: re.Match[str]) -> str:
         return match.group(0)
     other = b if first == a else a
     return f" go to the {first} room , then go to the {other} room"
-
-
-def _shape_of(said: str) -> str:
-    """The block a courier's note names, without the room it was said to be in ("basket
-    red" is the basket)."""
-    words = said.split(" ")
-    return " ".join(w for w in words if w not in lx.COLOR_NAMES) if len(words) > 1 else said
-
-
-def _while_there(match: re.Match[str]) -> str:
-    """What :data:`_WHILE_THERE` leaves: an errand said with "while you're at it" ("...
-    while you're at it , put the chair in there too") joins the request; anything else the
-    robot cannot do goes, and what names a place stays as typed."""
-    doing = match.group("doing")
-    if says_where(doing.split()):
-        return match.group(0)
-    if " at it" in match.group(0) and _NAMES_A_BLOCK.search(doing):
-        return f" and{doing}"
-    return ""
-
-
-def _put_there_too(match: re.Match[str]) -> str:
-    """What :data:`_PUT_THERE_TOO` asks: the second block put in the room named."""
-    return (
-        f"{match.group('before')}{match.group('between')} {match.group('verb')}"
-        f" {match.group('block')} in the {match.group('color')} room"
-    )
-
-
-def _also(match: re.Match[str]) -> str:
-    """What :data:`_ALSO` asks: the block taken to the same room too, or the robot going
-    there last."""
-    errand, room, who = match.group("errand"), match.group("room") or "here", match.group("who")
-    if room == "here":  # "bring the basket here . the chair too"
-        return f"{errand} and {who} here" if _NAMES_A_BLOCK.search(who) else match.group(0)
-    if who in ("you", "u", "yourself"):
-        return f"{errand} , then go to {room}"
-    if not _NAMES_A_BLOCK.search(errand):  # the robot's errand: the block's first
-        return f" take {who} to {room} , then{errand}"
-    return f"{errand} and {who} to {room}"
 
 
 def _as_condition(match: re.Match[str]) -> str:
@@ -1759,24 +1491,6 @@ def _hoped_for(text: str) -> str:
     return text
 
 
-def _both_there(match: re.Match[str]) -> str:
-    """The block taken where the robot and it are to be, then the robot going there too."""
-    where = match.group("where")
-    return f"take {match.group('block')} {where} , then go {where}"
-
-
-def _block_then_you(match: re.Match[str]) -> str:
-    """The block put where it is to be, then the robot going where it is to be."""
-    return f"put {match.group('block')} {match.group('where')} , then go {match.group('you')}"
-
-
-def _noted_place(match: re.Match[str]) -> str:
-    """ "chair green" -> "chair to the green room"; "self red" -> "you to the red room"."""
-    who = match.group("who")
-    who = "you" if who in ("u", "self", "yourself", "robot") else who
-    return f"{who} to the {match.group('color')} room"
-
-
 def _the_block_meant(match: re.Match[str]) -> str:
     """ "take a block" -> "take the block"; "something yellow" -> "the yellow block"."""
     color = f"{match.group('color')} " if match.group("color") else ""
@@ -1820,8 +1534,8 @@ def without_pauses(words: Sequence[str]) -> list[str]:
         if word in lx.HESITATIONS or (word in lx.INTERJECTIONS and not chooses):
             hesitated.add(len(kept))
             continue
-        if word in CLAUSE_MARKS:
-            if kept and kept[-1] in CLAUSE_MARKS:
+        if word in READ_MARKS:
+            if kept and kept[-1] in READ_MARKS:
                 kept[-1] = "." if "." in (word, kept[-1]) else ","
             elif kept and kept[-1] not in _LEADING_WORDS:
                 kept.append(word)
@@ -1831,7 +1545,7 @@ def without_pauses(words: Sequence[str]) -> list[str]:
         if kept[-1:] == [word] and word in _LEADING_WORDS:
             continue  # "the the green room"
         kept.append(word)
-    while kept and kept[-1] in CLAUSE_MARKS:
+    while kept and kept[-1] in READ_MARKS:
         kept.pop()
     return _begun_again(kept, hesitated)
 
@@ -1843,16 +1557,16 @@ def _begun_again(words: list[str], hesitated: set[int]) -> list[str]:
     room": read as typed, "go to the go to the red room")."""
     for at in sorted(hesitated, reverse=True):
         if 0 < at < len(words) and words[at - 1] in _LEADING_WORDS:
-            opened = max((i for i in range(at) if words[i] in CLAUSE_MARKS), default=-1)
+            opened = max((i for i in range(at) if words[i] in READ_MARKS), default=-1)
             cut_off = words[opened + 1 : at]
             if words[at : at + len(cut_off)] == cut_off and len(words) > at + len(cut_off):
                 del words[opened + 1 : at]
             continue
-        mark = at if at < len(words) and words[at] in CLAUSE_MARKS else at - 1
-        if not 0 < mark < len(words) - 1 or words[mark] not in CLAUSE_MARKS:
+        mark = at if at < len(words) and words[at] in READ_MARKS else at - 1
+        if not 0 < mark < len(words) - 1 or words[mark] not in READ_MARKS:
             continue
-        opened = max((i for i in range(mark) if words[i] in CLAUSE_MARKS), default=-1)
-        closed = next((i for i in range(mark + 1, len(words)) if words[i] in CLAUSE_MARKS), None)
+        opened = max((i for i in range(mark) if words[i] in READ_MARKS), default=-1)
+        closed = next((i for i in range(mark + 1, len(words)) if words[i] in READ_MARKS), None)
         cut_off, again = words[opened + 1 : mark], words[mark + 1 : closed]
         longer = len(again) > len(cut_off) and set(cut_off) <= set(again)
         if cut_off and ((longer and again[0] == cut_off[0]) or _recounted(cut_off, again)):
@@ -1874,16 +1588,21 @@ def _recounted(cut_off: Sequence[str], again: Sequence[str]) -> bool:
     return len(ways) == 1 and ways == ways_again and one_count
 
 
+#: where the movement said after a direction alone ends: "south , south and then north 1
+#: time" says "south" again with no count of its own
+_A_CLAUSE_ENDS = READ_MARKS | {"and", "then"}
+
+
 def said_again(words: list[str]) -> list[str]:
     """``words`` without a direction said alone and then again as a movement of its own:
     "right , 1 square to the right" and "west . go west 3 steps" are the movement said in
     full (read as two, the robot would go once more); "left , then 2 steps left" goes on, and
     stays."""
     for index, word in enumerate(words):
-        alone = (index == 0 or words[index - 1] in CLAUSE_MARKS) and word in lx.HEADING
+        alone = (index == 0 or words[index - 1] in READ_MARKS) and word in lx.HEADING
         if not alone or words[index + 1 : index + 2] not in ([","], ["."]):
             continue
-        clause = list(itertools.takewhile(lambda w: w not in CLAUSE_MARKS, words[index + 2 :]))
+        clause = list(itertools.takewhile(lambda w: w not in _A_CLAUSE_ENDS, words[index + 2 :]))
         counted = any(w.isdigit() or w in STEP_NOUN_FORMS for w in clause)
         if clause and clause[0] not in CLAUSE_OPENERS and word in clause and counted:
             return words[:index] + words[index + 2 :]
@@ -1906,7 +1625,7 @@ def _without_emphasis(words: list[str]) -> list[str]:
     for sentence in " ".join(words).split(" . "):
         parts = sentence.split()
         ways = [w for w in parts if w in lx.HEADING]
-        echoed = all(w in said or w in CLAUSE_MARKS for w in parts) and len(ways) <= most
+        echoed = all(w in said or w in READ_MARKS for w in parts) and len(ways) <= most
         if said and parts and echoed:
             continue
         colors = {w for w in parts if w in lx.COLOR_NAMES}
@@ -1931,6 +1650,11 @@ def _keeps_out(aside: Sequence[str]) -> bool:
     if _A_WAY_THROUGH.intersection(aside):
         return True
     return bool(_GOING_IN.intersection(aside)) and bool({"in", "inside"}.intersection(aside))
+
+
+def _moves(text: str) -> bool:
+    """Whether ``text`` says a way to move ("go south 2 times", before "but not east")."""
+    return any(word in lx.HEADING for word in text.split())
 
 
 def _set_aside(text: str) -> str:
@@ -1990,7 +1714,7 @@ def _after_a_room(pattern: re.Pattern[str], text: str) -> str:
 def _stay_after_errand(match: re.Match[str], text: str) -> str:
     """ ", then go to the C room" after a block's errand to another room; as typed else."""
     before = text[: match.start()]
-    if not _NAMES_A_BLOCK.search(before) or f" {match['color']} room" in before:
+    if not NAMES_A_BLOCK.search(before) or f" {match['color']} room" in before:
         return match.group(0)
     return f", then go to the {match['color']} room"
 
@@ -2013,21 +1737,26 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     texted = [lx.TEXTED.get(word, word) for word in without_pauses(words)]
     text = steps_said.bearings_said(steps_said.without_beats(" " + " ".join(texted)))
     text = _PAUSED_FIRST.sub(" ", _COLOR_SQUARE.sub(r"\g<color> room", text))
+    text = _ALREADY_THERE.sub("", _NONE_THERE.sub(" , no ,", text))
+    text = _FIRST_THEN_AFTER.sub(lambda m: f" go to {m['first']} , then go to {m['then']}", text)
+    text = _CAN_I_HAVE.sub(" bring me ", text)
+    text = _FETCHED_ALONE.sub(lambda m: f" bring the {m['block']} here", text)
+    text = _NOT_THAT_BLOCK.sub(_not_that_block, _WHERE_IT_IS_NOW.sub(_where_it_is_now, text))
+    text = _NOUN_THEN_COLOR.sub(
+        lambda m: f"{m['color'] or m['color2']} {m['shape'] or m['shape2']}", text
+    )
     text = _on_behalf(_WHEN_READY.sub(" ", text))
     text = _MAKE_SURE.sub("", _WAIT_FOR_ME.sub("wait in ", _UP_HERE.sub("here", text)))
-    text = _BACK_WITH_ME.sub("come back here", text)
+    text = _JOIN_ME.sub("go", _BACK_WITH_ME.sub("come back here", text))
     text = _GOT_THEN_BROUGHT.sub(lambda m: f" bring {m['block']}{m['rest']}", text)
-    text = _from_my_side(text)
+    text = places.from_my_side(text)
     text = _narrated(_LAUGHED.sub(" .", text))
     text = _FRUSTRATED.sub("", _KEPT_FOR.sub(r"\g<place>", text))
     text = _FURTHER_ORDERS.sub(r"\g<wait>", text)
     text = _ROOM_AFTER_THAT.sub(lambda m: f" , then go to {m['room']}", text)
     text = _AND_AFTER.sub(lambda m: f" , then go to {m['room']}", text)
     text = _ROOM_OVER_AND_OVER.sub(r"\g<room>", text)
-    text = _ONE_AT_A_SIDE.sub(lambda m: f"the {m['color'] + ' ' if m['color'] else ''}room", text)
-    text = _THITHER.sub(r"\g<room>", _UP_TOP.sub(" at the top", text))
-    text = _WHERE_YOU_ARE.sub(r"\g<room>", text)
-    text = _PLACE_FIRST.sub(r" go to \g<room>", text)
+    text = places.rooms_as_seen(text)
     text = _YOU_NEXT.sub(lambda m: f"{m['join'].replace('but', 'and')} {m['verb']}", text)
     text = _FETCHED_FROM.sub(
         lambda m: re.sub(r"^\S+ (?:the|my|our) ", "bring the ", m["errand"]), text
@@ -2046,14 +1775,13 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _ALONG_TO_ROOM.sub(lambda m: f"{m['verb']} to the {m['color']} room", text)
     text = _DONT_FORGET.sub("", _RIGHT_OPENER.sub("", text))
     text = _BUT_NO.sub(lambda m: f"{m['but']} not ", _ROOM_WHICH_HAS.sub("that has", text))
-    text = _NONE_ALLOWED.sub(r"avoid \g<room>", _SENTENCE_NO.sub("avoid ", text))
+    text = _NONE_ALLOWED.sub(r"avoid \g<room>", _SENTENCE_NO.sub(_kept_out_of, text))
     text = _TEN_BETWEEN_ROOMS.sub(r"\g<room> then ", text)
     text = _BLOCK_NEEDS_TO_GO.sub(lambda m: f" take {m['block']} ", text)
     text = _buried_request(text)
     text = message_body(text)
     text = registers.shown_by_going(from_the_side_faced(registers.room_nouns_said(text)))
-    text = _OF_THE_MAP.sub(lambda m: f"the room at the {m.group('side')}", text)
-    text = _ON_THE_MAP.sub(_way_on_the_map, _PASSED_ON.sub("", text))
+    text = places.the_map_named(_PASSED_ON.sub("", text))
     text = rooms_counted(_GO_ON.sub(lambda m: m.group("verb"), text))
     text = _GO_AT.sub("go to ", text)
     text = _NAMED_AFTER.sub(
@@ -2063,7 +1791,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
         text,
     )
     text = _SOME_BLOCK.sub(_the_block_meant, text)
-    text = _COURTESY.sub("", _hoped_for(text))
+    text = _COURTESY.sub("", _hoped_for(politeness.without_courtesy(text)))
     text = _WHICH_ASIDE.sub("", text)
     text = _DONE_AT_END.sub("", _LAST_PLEASE.sub("", text))
     text = _NOW_NEXT.sub(" . then ", _PRAISE.sub("", _VOCATIVE.sub("", text)))
@@ -2071,22 +1799,13 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
         text = _UNQUOTE.sub("", _REPORTED.sub(" ", text))
     text = _DONE_BEFORE.sub(lambda m: f" go{m.group('how')}", text)
     text = _made(text)
-    text = _NAMED_THEN_IT.sub(lambda m: f" {m['verb']} {m['block']}{m['rest']}", text)
-    text = _FETCHED_THEN.sub(lambda m: f"bring {m['block']} here", text)
-    text = _WHILE_THERE.sub(_while_there, text)
-    text = _PUT_THERE_TOO.sub(_put_there_too, text)
-    text = _ALSO.sub(_also, text)
+    text = errands.said_again_or_there(text)
     text = _BARE_ROUTE.sub(
         lambda m: " go to " + " , then go to ".join(m.group("rooms").split(" to ")), text
     )
     text = _ON_THE_WAY.sub(_on_the_way, text)
     text = _WHICH_FIRST.sub(_which_first, text)
-    text = _PICKUP.sub(
-        lambda m: f" take the {_shape_of(m.group('block'))} to {m.group('room')}", text
-    )
-    text = _DROP_OFF_AT.sub(lambda m: f"take {m.group('block')} to ", text)
-    text = _PICK_AND_DROP.sub(lambda m: f"put {m.group('block')} ", text)
-    text = _GET_THEN_PUT.sub(lambda m: f"put {m['block']} ", text)
+    text = errands.picked_and_dropped(text)
     text = _WHEN_THERE.sub(lambda m: f" go to {m.group('room')} , then ", text)
     text = _IS_IT_SO.sub(_as_condition, text)
     text = _DONT_WAKE.sub(lambda m: f"avoid the {m['color']} room", text)
@@ -2120,7 +1839,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _THEN_ON_TO.sub(lambda m: f"{m['then']} go to ", _GO_ON_OPENER.sub("", text))
     text = _ANOTHER_STEP.sub(lambda m: f"2 steps {m['way']}", text)
     text = _HOLD_THERE.sub(
-        lambda m: m[0] if m["it"] and _NAMES_A_BLOCK.search(text[: m.start()]) else "and wait",
+        lambda m: m[0] if m["it"] and NAMES_A_BLOCK.search(text[: m.start()]) else "and wait",
         text,
     )
     text = _NEXT_DOOR.sub("the room next to this room", text)
@@ -2132,33 +1851,13 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _CROSS.sub("go through ", text)
     text = _FIND_IT.sub(lambda m: f"go to the room with {m.group('block')}", text)
     text = _SKIPPED.sub(lambda m: f"avoid the {m.group('color') or m.group('named')} room", text)
-    left_be = _LEAVE_BE.sub("", text)
-    left_be = _LEAVE_ALONE.sub(lambda m: _left_alone(m, left_be), left_be)
-    if left_be != text:  # and what joined it to the rest: "leave it be | and go ..."
-        text = re.sub(r"^ (?:,|and|but|then|\.)(?= )", "", left_be)
+    text = errands.without_blocks_left_be(text)
     text = _NEED_YOU_IN.sub("go ", text)
     text = registers.end_state_wished(text)
     text = _BEEN.sub("go to", text)
     if " before " in text:  # (the patterns scan the whole text: only where they may match)
         text = _in_order_before(text)
-    text = _ALONG_WITH_YOU.sub(_both_there, _YOU_BOTH.sub(_both_there, text))
-    text = _YOU_AND_BLOCK_TO.sub(_both_there, _THERE_WITH_YOU.sub(_both_there, text))
-    text = _HAVE_IT_SENT.sub(lambda m: f"take {m.group('block')}", text)
-    text = _MEET_IT_THERE.sub(lambda m: f"{m.group('errand')} , then go {m.group('where')}", text)
-    text = _GOES_WITH_YOU.sub(_both_there, _WITH_IT_ALONG.sub(_both_there, text))
-    text = _LET_IT_BE_THERE.sub(lambda m: f"put {m.group('block')}{m.group('where')}", text)
-    text = _GO_THEN_PUT_THERE.sub(_both_there, _BLOCK_AND_YOU_BOTH.sub(_both_there, text))
-    text = _BOTH_AT_ONCE.sub(lambda m: f" {m.group('errand')} , then go {m.group('you')}", text)
-    text = _ITS_OWN_ROOM.sub(
-        lambda m: f"{m.group('head')}the room the {m.group('block')} is in", text
-    )
-    if _NOTED_STATE.match(text):
-        text = _NOTED_PLACE.sub(_noted_place, text)
-    text = _BARE_COLOR_AFTER_BLOCK.sub(
-        lambda m: f" {m.group('verb')} {m.group('block')} to the {m.group('color')} room", text
-    )
-    text = _BLOCK_AND_YOU_IN.sub(_block_then_you, _YOU_AND_BLOCK.sub(_block_then_you, text))
-    text = _OWN_PLACE.sub(lambda m: f"put {m.group('block')} in ", text)
+    text = errands.with_the_robot(text)
     text = _ON_A_ROOM.sub("in ", text)
     text = _MAKE_BE.sub(lambda m: f"put {m.group('made')} ", text)
     wished = _WISH.sub(_granting, text)
@@ -2204,7 +1903,7 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
     text = _APPOSITION.sub("", text)
     text = _BLOCK_APPOSITION.sub(lambda m: f"the {m.group('color')} {m.group('shape')}", text)
     text = _CONTRAST.sub(lambda m: m[0] if _LEFT_BEFORE.search(text[: m.start()]) else "", text)
-    text = _NOT_THAT_WAY.sub("", text)
+    text = _NOT_THAT_WAY.sub(lambda m: "" if _moves(text[: m.start()]) else m[0], text)
     text = _SAID_EXACTLY.sub("", text)
     text = _SAME_WAY.sub(lambda m: _way_before(text[: m.start()], m.group(0)), text)
     text = _TWO_BARE.sub(
@@ -2224,6 +1923,6 @@ def without_wrappers(words: Sequence[str]) -> list[str]:
         text = _STAYING.sub(lambda m: "" if m.start() > 1 else m.group(0), text)
     text = steps_said.without_stop(text)
     words = _without_emphasis(text.split())
-    while words and (words[-1] in CLAUSE_MARKS or words[-1] in _DANGLING):  # what ended
+    while words and (words[-1] in READ_MARKS or words[-1] in _DANGLING):  # what ended
         words.pop()  # there is gone: "1. basket into blue room 2. that's it"
     return words

@@ -37,6 +37,7 @@ from collections.abc import Sequence
 from draggn.language import lexicon as lx
 from draggn.language.anchors import STEP_NOUN_FORMS, says_where
 from draggn.language.normalize import phrase_alternation
+from draggn.language.patterns import COLORS
 from draggn.language.spelling import Correction
 
 #: words after which a verb opens a request: a clause's start, a joining word, "to" ("all I
@@ -88,15 +89,14 @@ _CONDITIONS = frozenset({"if", "unless", "when", "once", "whenever"})
 _IN_THE_PAST = re.compile(r"^(?:when|once) (?:i|we|he|she|they) (?:was|were|had|used)\b")
 #: words that open a sentence or clause going on from the request before it
 _GOING_ON = frozenset({"then", "and", "also", "after", "next", "finally", "afterwards"})
-_COLORS = phrase_alternation(lx.COLOR_NAMES)
 _SHAPES = phrase_alternation(lx.SHAPE_NAMES)
 _BLOCK_NAMED = re.compile(
-    rf"\b(?:the|a|my|his|her|our|their|your) ((?:(?:{_COLORS}) )?(?:{_SHAPES}))\b"
+    rf"\b(?:the|a|my|his|her|our|their|your) ((?:(?:{COLORS}) )?(?:{_SHAPES}))\b"
 )
 _ROOM_NAMED = re.compile(
-    rf"\b({_COLORS}) (?:{phrase_alternation(lx.ROOM_NAMES)})\b"
+    rf"\b({COLORS}) (?:{phrase_alternation(lx.ROOM_NAMES)})\b"
     # ... or by a question about it: "which room is green ? go there"
-    rf"|\b(?:which|what) (?:room|1) is (?:the )?({_COLORS})\b"
+    rf"|\b(?:which|what) (?:room|1) is (?:the )?({COLORS})\b"
 )
 #: words after which "there" is where the verb goes ("go over there", "move it there")
 _THERE_AFTER = frozenset({"over", "it", "them", "up", "down", "back"})
@@ -107,7 +107,7 @@ _THERE_INSIDE = frozenset({"in", "inside", "into"})
 _ROOM_AVOIDED = frozenset({"of", "avoid", "enter", "entering", "avoiding"})
 #: where the speaker says they are, which "me" then stands for: "i'm in the yellow room ,
 #: bring it to me"
-_WHERE_I_AM = re.compile(rf"\b(?:i'm|im|i am|i'll be|i will be) in the ({_COLORS}) room\b")
+_WHERE_I_AM = re.compile(rf"\b(?:i'm|im|i am|i'll be|i will be) in the ({COLORS}) room\b")
 _TO_ME = re.compile(r"\b(?:to|over to) me\b")
 #: a block brought to the robot's room says where too: "where's the chair ? bring it to me"
 _BROUGHT_HERE = re.compile(r"\b(?:bring|take|get|fetch) the [a-z ]+ (?:to me|here|over here)\b")

@@ -26,8 +26,8 @@ import re
 from draggn.language import lexicon as lx
 from draggn.language.anchors import STEP_NOUN_FORMS, WAYS
 from draggn.language.normalize import phrase_alternation
+from draggn.language.patterns import COLORS
 
-_COLORS = phrase_alternation(lx.COLOR_NAMES)
 _STEP_NOUNS = phrase_alternation(STEP_NOUN_FORMS)
 
 #: a count of steps: "3 steps", "1 space"
@@ -47,7 +47,7 @@ _WAY_UNTIL_ROOM = re.compile(
     r"(?<= )(?:up|down|north|south|east|west|left|right|straight|forward|onward|on)"
     r"(?: (?:and )?(?:up|down|north|south|east|west|left|right))? (?:until|till|til|untill)"
     r" (?:you|u|it) (?:reach|get to|get into|are in|arrive in|arrive at|come to|enter|hit|end"
-    rf" up in|find yourself in) (?=(?:the )?(?:{_COLORS})\b)"
+    rf" up in|find yourself in) (?=(?:the )?(?:{COLORS})\b)"
 )
 #: where counted steps end, said after them ("without a count, "go west and you're in
 #: green" names the goal)
@@ -58,7 +58,7 @@ _ENDS_UP_IN = re.compile(
 #: ... or the room they lead into, said right after their way: "four paces west into the green
 #: room" is four paces (the room only says where they end)
 _COUNTED_INTO_ROOM = re.compile(
-    rf"(?<= )(?P<steps>\d+ (?:{_STEP_NOUNS}) (?:{WAYS})) (?:into|in to|to) the (?:{_COLORS}) room"
+    rf"(?<= )(?P<steps>\d+ (?:{_STEP_NOUNS}) (?:{WAYS})) (?:into|in to|to) the (?:{COLORS}) room"
     r"(?= ,| \.| and| then|$)"
 )
 #: a manner of stepping

@@ -17,10 +17,11 @@ from collections.abc import Sequence
 
 from draggn.language import lexicon as lx
 from draggn.language.anchors import STEP_NOUN_FORMS, WAYS
+from draggn.language.named_back import named_taken_back
 from draggn.language.normalize import phrase_alternation
+from draggn.language.patterns import COLORS
 from draggn.language.spelling import Correction
 
-_COLORS = phrase_alternation(lx.COLOR_NAMES)
 #: what opens a clause of its own in a route ("go up 2 , then left 1")
 CLAUSE_OPENERS = frozenset({",", ".", "then", "and"})
 #: ", no wait , the green room": a mark taking back what was said, then what was meant
@@ -67,10 +68,11 @@ def taking_back(words: Sequence[str]) -> tuple[list[str], list[Correction]]:
         typed = typed[len(text[: opening.end()].split()) :]
         text = text[opening.end() :]
     corrections: list[Correction] = []
-    forgotten = _instruction_forgotten(text)
-    if forgotten is not None:
-        text = forgotten.read_as
-        corrections.append(forgotten)
+    for forgetting in (_instruction_forgotten, named_taken_back):
+        forgotten = forgetting(text)
+        if forgotten is not None:
+            text = forgotten.read_as
+            corrections.append(forgotten)
     for _ in range(_MOST_TAKEN_BACK):  # "put the bag , i mean the green bag , in the blue
         taken = _first_taken_back(text)  # room , no , the green room": each in turn
         if taken is None:
@@ -115,7 +117,7 @@ def _instruction_forgotten(text: str) -> Correction | None:
 
 #: a room put out of mind after the one meant: "go into the green room , forget the yellow"
 _FORGOTTEN_ROOM = re.compile(
-    rf" (?:,|\.) (?:and )?(?:forget|forget about|never mind) (?:the )?(?P<color>{_COLORS})"
+    rf" (?:,|\.) (?:and )?(?:forget|forget about|never mind) (?:the )?(?P<color>{COLORS})"
     r"(?: room| 1| one)?(?= ,| \.|$)"
 )
 
@@ -283,6 +285,8 @@ def _way_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] |
     meant, with its count if it says one; when the one meant is said again as a movement of
     its own ("..., no , right , 1 step right"), that movement replaces the clause."""
     meant = match.group("meant").split(" ")
+    if meant[0] == "the" and meant[1:2] and meant[1] in lx.HEADING:
+        meant = meant[1:]  # "a step to the south , actually no , to the west"
     if meant[0] not in lx.HEADING:
         return None
     before = text[: match.start()].split(" ")
@@ -431,7 +435,8 @@ def _all_taken_back(text: str, match: re.Match[str]) -> tuple[str, Correction] |
 _TAKES_ALL_BACK = re.compile(rf"\b(?:{'|'.join(map(re.escape, lx.TAKE_ALL_BACK))})\b")
 #: what may follow a mark that takes all back and still leave nothing asked
 _NOTHING_AFTER = frozenset(
-    {",", ".", "please", "thanks", "then", "ok", "okay", "sorry", "whatever", "anyway",
+    {",", ".", "please", "thanks", "then", "ok", "okay", "sorry", "sry", "soz", "srry",
+     "whatever", "anyway",
      "anyways", "matter", "doesn't",
      # ("..., no, forget it, (do) nothing")
      "nothing", "do", "don't"}
@@ -480,8 +485,8 @@ def _mark_at_the_end(text: str) -> str | None:
 _SHAPE_WORDS = phrase_alternation(lx.SHAPE_NAMES)
 #: a block named by its colour and shape: "the green bag" (after a mark, "the" may be left
 #: out: "i mean green bag")
-_BLOCK_PHRASE = re.compile(rf"\bthe (?:(?:{_COLORS}) )?(?:{_SHAPE_WORDS})\b")
-_BLOCK_MEANT = re.compile(rf"(?:the )?((?:(?:{_COLORS}) )?(?:{_SHAPE_WORDS}))\b")
+_BLOCK_PHRASE = re.compile(rf"\bthe (?:(?:{COLORS}) )?(?:{_SHAPE_WORDS})\b")
+_BLOCK_MEANT = re.compile(rf"(?:the )?((?:(?:{COLORS}) )?(?:{_SHAPE_WORDS}))\b")
 #: what only says again which block was meant: ", the one in the magenta room"
 _BLOCK_AGAIN = re.compile(r"^ , the 1 [^,.]*")
 

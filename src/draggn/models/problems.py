@@ -29,6 +29,7 @@ from draggn.language import lexicon as lx
 from draggn.language.anchors import STEP_NOUN_FORMS, STEP_WORDS, WAYS
 from draggn.language.english import english_count
 from draggn.language.normalize import normalize_text, phrase_alternation
+from draggn.language.patterns import COLORS
 from draggn.language.requests import asks
 from draggn.language.segmentation import shapes_meant
 from draggn.language.taking_back import taken_back_entirely
@@ -193,18 +194,21 @@ def _condition_problem(reading: Reading, state: State | None) -> str | None:
     )
 
 
-_COLOR = phrase_alternation(lx.COLOR_NAMES)
 #: a room by its colour, with "the" and "room" or without
-_A_ROOM = rf"(?:the )?(?:{_COLOR})(?: room)?"
+_A_ROOM = rf"(?:the )?(?:{COLORS})(?: room)?"
 #: a room said again by another colour: "go to room 2 , the red one" where room 2 is green
-_SAID_AGAIN_AS = re.compile(rf"\bthe (?P<said>{_COLOR}) room , the (?P<again>{_COLOR}) (?:1|one)\b")
+_SAID_AGAIN_AS = re.compile(rf"\bthe (?P<said>{COLORS}) room , the (?P<again>{COLORS}) (?:1|one)\b")
 
 
 def _taken_back_problem(text: str, reading: Reading) -> str | None:
     """A command that ends by taking back all it said ("go to the red room , scratch
     that"): it asks for nothing, and the robot does not move. Not a question's tag ("...
     to the yellow room, no?"), which asks for what was said."""
-    mark = taken_back_entirely([*reading.read_words, *reading.idle])
+    # (with the idle tail, which may hold the mark: "..., scratch that"; or without it, where
+    # an apology follows the mark: "..., forget it , don't bother , sorry to have troubled you")
+    mark = taken_back_entirely([*reading.read_words, *reading.idle]) or taken_back_entirely(
+        reading.read_words
+    )
     if mark is None or (mark == "no" and text.rstrip().endswith("?")):
         return None
     return (
@@ -636,7 +640,7 @@ def _either_way_problem(reading: Reading) -> str | None:
 _SOMEWHERE = re.compile(r"\b(?P<said>(?:some|any) ?where(?! else\b)(?: [a-z]+)?)")
 _NOT_ANYWHERE = re.compile(r"\b(?:don't|dont|do not|never|not|nowhere)\b[^,.]*\banywhere\b")
 _A_ROOM_NAMED = re.compile(
-    rf"\b(?:to|into|in|inside) (?:the )?(?:{_COLOR})\b|\b(?:{_COLOR}) (?:room|1|one)\b"
+    rf"\b(?:to|into|in|inside) (?:the )?(?:{COLORS})\b|\b(?:{COLORS}) (?:room|1|one)\b"
 )
 
 
@@ -833,8 +837,9 @@ def _mostly_unknown_problem(reading: Reading) -> str | None:
     ("um", "kindly", "thanks": :data:`~draggn.language.lexicon.FILLER_WORDS`) are not counted:
     "could you kindly step east once, thanks" is a command, not a riddle; nor are a letter's
     greeting and sign-off (:func:`_idle_sentence_words`), nor the clauses after the request
-    that name nothing (``reading.idle``: "..., shake it off")."""
-    idle = _idle_sentence_words(reading) | frozenset(reading.idle)
+    that name nothing (``reading.idle``: "..., shake it off"), nor what was set aside before
+    the request (``reading.set_aside``: "sorry to be a pest , but ...")."""
+    idle = _idle_sentence_words(reading) | frozenset(reading.idle) | frozenset(reading.set_aside)
     known = [t for t in reading.tokens if t.isalpha() and t not in idle]
     unknown = [w for w in reading.ignored if w not in lx.FILLER_WORDS and w not in idle]
     if len(unknown) <= max(1, len(known) // 2):
@@ -848,7 +853,7 @@ def _mostly_unknown_problem(reading: Reading) -> str | None:
 
 #: a room said to be of two colours: "the room x such that x is both red and yellow"
 _TWO_COLOURED = re.compile(
-    rf"\b(?:is|are|be|being) both (?:the )?(?P<a>{_COLOR})(?: room)? and (?:the )?(?P<b>{_COLOR})"
+    rf"\b(?:is|are|be|being) both (?:the )?(?P<a>{COLORS})(?: room)? and (?:the )?(?P<b>{COLORS})"
     r"(?: room)?\b"
 )
 

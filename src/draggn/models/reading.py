@@ -31,7 +31,11 @@ from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
 from draggn.language import lexicon as lx
-from draggn.language.afterthoughts import without_idle_tail
+from draggn.language.afterthoughts import (
+    without_asides_between,
+    without_idle_head,
+    without_idle_tail,
+)
 from draggn.language.anchors import (
     BLOCK_NAMES,
     BLOCK_PRONOUNS,
@@ -39,7 +43,8 @@ from draggn.language.anchors import (
 )
 from draggn.language.foreign import in_english
 from draggn.language.normalize import phrase_alternation
-from draggn.language.rephrasing import CLAUSE_MARKS, said_again, without_wrappers
+from draggn.language.patterns import READ_MARKS
+from draggn.language.rephrasing import said_again, without_wrappers
 from draggn.language.requests import asking_part
 from draggn.language.schema import UnitKind
 from draggn.language.spelling import MIN_LENGTH, TYPO_RATIO, Correction, SpellingCorrector
@@ -62,6 +67,9 @@ class Reading:
     #: the words of clauses after the request that name nothing ("..., shake it off"), not
     #: read: reported where unknown, never a riddle (:mod:`draggn.language.afterthoughts`)
     idle: tuple[str, ...] = ()
+    #: ... and of clauses before the request or between its parts that only greet, apologise
+    #: or tell about the speaker ("sorry to be fussy , but ...", "..., i always mix them up ,")
+    set_aside: tuple[str, ...] = ()
 
     @property
     def text(self) -> str:
@@ -115,8 +123,10 @@ def read_tokens(
     corrected, corrections = _corrected(config, corrector_for(vocabulary, tuple(world)), tokens)
     corrections = [*unstretched, *translated, *corrections]
     unwrapped = without_wrappers(corrected)
-    corrected = without_idle_tail(unwrapped)
-    idle = unwrapped[len(corrected) :]  # (its unknown words are still reported as ignored)
+    headless = without_asides_between(without_idle_head(unwrapped))
+    corrected = without_idle_tail(headless)
+    idle = headless[len(corrected) :]  # the tail (its unknown words still reported as ignored)
+    set_aside = _dropped(unwrapped, headless)  # ... and what went before and between
     corrected, taken_back = taking_back(corrected)
     corrected = said_again(corrected)
     corrected, going = read_as_going(corrected, vocabulary)
@@ -124,9 +134,23 @@ def read_tokens(
     corrected, shapes = read_as_names(corrected, vocabulary)
     corrected, rooms = bare_colors(corrected)
     corrections = [*corrections, *taken_back, *going, *asked, *shapes, *rooms]
-    ignored = _ignored([*corrected, *idle], vocabulary)
+    ignored = _ignored([*corrected, *idle, *set_aside], vocabulary)
     known = tuple(_known(corrected, vocabulary))
-    return Reading(known, tuple(corrections), ignored, tuple(corrected), tuple(idle))
+    return Reading(
+        known, tuple(corrections), ignored, tuple(corrected), tuple(idle), tuple(set_aside)
+    )
+
+
+def _dropped(words: Sequence[str], kept: Sequence[str]) -> list[str]:
+    """The words of ``words`` that ``kept`` (``words`` with some left out, in order) lacks."""
+    left = Counter(kept)
+    dropped = []
+    for word in words:
+        if left[word]:
+            left[word] -= 1
+        else:
+            dropped.append(word)
+    return dropped
 
 
 #: a letter typed three times or more: "GOOOO to the REEEED room", "MAGENTAAAA ROOOM"
@@ -161,9 +185,10 @@ def rewritten(
     return Reading(
         tuple(_known(words, vocabulary)),
         reading.corrections + tuple(rewrites),
-        _ignored([*words, *reading.idle], vocabulary),
+        _ignored([*words, *reading.idle, *reading.set_aside], vocabulary),
         tuple(words),
         reading.idle,
+        reading.set_aside,
     )
 
 
@@ -400,10 +425,10 @@ def _known(tokens: Sequence[str], vocabulary: Vocabulary) -> list[str]:
     kept = [t for t in tokens if t in vocabulary or not t.isalpha()]
     tidy: list[str] = []
     for token in kept:
-        if token in CLAUSE_MARKS and (not tidy or tidy[-1] in CLAUSE_MARKS):
+        if token in READ_MARKS and (not tidy or tidy[-1] in READ_MARKS):
             continue
         tidy.append(token)
-    while tidy and tidy[-1] in CLAUSE_MARKS:
+    while tidy and tidy[-1] in READ_MARKS:
         tidy.pop()
     return tidy
 
