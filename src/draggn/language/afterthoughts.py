@@ -13,9 +13,8 @@ from __future__ import annotations
 
 from draggn.language import lexicon as lx
 from draggn.language.anchors import STEP_NOUN_FORMS, says_where
+from draggn.language.patterns import READ_MARKS
 
-#: the marks that end a clause, as the reader writes them
-_MARKS = frozenset({",", "."})
 #: words that make a clause part of the request, besides the lexicon's rooms, blocks, ways,
 #: verbs and forbidding words: where, how often, in what order, who with
 _REQUEST_WORDS = frozenset(
@@ -76,7 +75,7 @@ def without_idle_head(words: list[str]) -> list[str]:
     them to it, once what follows names something; ``words`` unchanged otherwise."""
     start = 0
     while True:
-        end = next((i for i in range(start, len(words)) if words[i] in _MARKS), len(words))
+        end = _clause_end(words, start)
         clause = _without_joiners(words[start:end])
         after = words[end:]
         idle = bool(clause) and (
@@ -87,7 +86,7 @@ def without_idle_head(words: list[str]) -> list[str]:
         if end == len(words) or not idle or not _names_something(after):
             break
         start = end
-        while start < len(words) and words[start] in _MARKS:
+        while start < len(words) and words[start] in READ_MARKS:
             start += 1
     return words if start == 0 else _without_joiners(words[start:])
 
@@ -100,10 +99,9 @@ _SORRY = _APOLOGIES | {"apologies", "apology", "forgive", "pardon", "excuse"}
 #: the words an idle clause before the request opens with: an apology ("sorry to be fussy"),
 #: "this is probably a silly request", a filler ("well", "so", "possibly"); not a verb the
 #: robot cannot obey ("recharge your battery , then go to green" is refused)
-_IDLE_OPENERS = _APOLOGIES | frozenset(
-    {"apologies", "apology", "forgive", "pardon", "excuse", "terribly", "awfully", "very",
-     "really", "this", "that", "it", "it's", "well", "so", "ok", "okay", "alright", "possibly",
-     "perhaps", "oh", "ah", "hmm", "um", "please", "pls", "plz"}
+_IDLE_OPENERS = _SORRY | frozenset(
+    {"terribly", "awfully", "very", "really", "this", "that", "it", "it's", "well", "so", "ok",
+     "okay", "alright", "possibly", "perhaps", "oh", "ah", "hmm", "um", "please", "pls", "plz"}
 )  # fmt: skip
 #: the words a greeting opens with: "hello there ." names no place ("there")
 _GREETINGS = frozenset({"hello", "hi", "hey", "hiya", "howdy", "greetings", "morning", "evening"})
@@ -136,7 +134,7 @@ def without_asides_between(words: list[str]) -> list[str]:
     kept: list[str] = []
     start = 0
     while start < len(words):
-        end = next((i for i in range(start, len(words)) if words[i] in _MARKS), len(words))
+        end = _clause_end(words, start)
         clause = words[start:end]
         between = end < len(words) and bool(kept) and says_where(kept)
         if not (between and clause and _about_the_speaker(clause)):
@@ -153,14 +151,14 @@ def without_idle_tail(words: list[str]) -> list[str]:
     end = _aside_start(words)
     while True:
         start = _clause_start(words, end)
-        clause = [w for w in words[start:end] if w not in _MARKS]
+        clause = [w for w in words[start:end] if w not in READ_MARKS]
         before = words[:start]
         idle = not _names_something(clause) or _about_the_speaker(clause) or _opinion(clause)
         idle = idle or _apology(clause)
         if start == 0 or not clause or not idle or not says_where(before):
             break
         end = start
-        while end and words[end - 1] in _MARKS:
+        while end and words[end - 1] in READ_MARKS:
             end -= 1
     return words if end == len(words) else words[:end]
 
@@ -181,7 +179,7 @@ def _aside_start(words: list[str]) -> int:
     for index in range(len(words) - 1, 0, -1):
         if not _opens_an_aside(words, index):
             continue
-        aside = [w for w in words[index:] if w not in _MARKS]
+        aside = [w for w in words[index:] if w not in READ_MARKS]
         if _holds_any(aside, _PLACED_OR_DONE) or not says_where(words[:index]):
             return len(words)
         return index - (words[index - 1] in _COURTESY_FIRST)
@@ -192,7 +190,7 @@ def _opens_an_aside(words: list[str], index: int) -> bool:
     """Whether ``words[index]`` opens an aside about the speaker (see :func:`_aside_start`)."""
     word, following = words[index], words[index + 1] if index + 1 < len(words) else ""
     if word in _APOLOGIES:  # (or the last word: "... wait no dont do anything sry")
-        return following not in _MARKS
+        return following not in READ_MARKS
     if word == "while":
         return following in ("i", "im", "i'm")
     if word in ("im", "i'm"):
@@ -203,12 +201,17 @@ def _opens_an_aside(words: list[str], index: int) -> bool:
     return words[index - 1] in _COURTESY_FIRST or bool(_BEING & set(words[index + 2 : index + 4]))
 
 
+def _clause_end(words: list[str], start: int) -> int:
+    """Where the clause beginning at ``start`` ends: its mark, or the end of ``words``."""
+    return next((i for i in range(start, len(words)) if words[i] in READ_MARKS), len(words))
+
+
 def _clause_start(words: list[str], end: int) -> int:
     """Where the clause ending at ``end`` (its marks after it included) begins."""
     index = end
-    while index and words[index - 1] in _MARKS:
+    while index and words[index - 1] in READ_MARKS:
         index -= 1
-    while index and words[index - 1] not in _MARKS:
+    while index and words[index - 1] not in READ_MARKS:
         index -= 1
     return index
 

@@ -138,6 +138,9 @@ _BLOCKS_ABROAD = {
 _ANY_BLOCK_ABROAD = {
     word: english for word, english in lx.FOREIGN_WORDS.items() if english in lx.SHAPE_NAMES
 }
+#: the words after a foreign colour that make it a room's or a block's: "the coch room", "the
+#: verde bag"
+_NAMED_AFTER_A_COLOR = lx.ROOM_NAMES | lx.BLOCK_WORDS
 #: the colours' words, English and foreign
 _A_COLOR = frozenset(lx.COLOR_NAMES) | lx.FOREIGN_NAMES
 
@@ -183,22 +186,21 @@ def _with_names_abroad(
         previous = read[index - 1] if index else ""
         following = read[index + 1] if index + 1 < len(read) else ""
         english = None
-        if not index:
-            english = lx.FOREIGN_WORDS[word] if _counted_abroad(read, index) else None
-            counted.update([index] if english else [])
-        elif word in _COLORS_ABROAD and (following in lx.ROOM_NAMES or following in lx.BLOCK_WORDS):
+        if _counted_abroad(read, index):  # (the first word too: "deux pas to the west")
+            english = lx.FOREIGN_WORDS[word]
+            counted.add(index)
+        elif index and word in _COLORS_ABROAD and following in _NAMED_AFTER_A_COLOR:
             english = _COLORS_ABROAD[word]
         elif word in _BLOCKS_ABROAD and previous in lx.DETERMINERS:
             english = _BLOCKS_ABROAD[word]
         elif word in _ANY_BLOCK_ABROAD and previous in lx.DETERMINERS and following in _A_COLOR:
             english = _ANY_BLOCK_ABROAD[word]  # "the sac vert" ("sac" is English too)
-        elif word in ways and (
-            previous in _BEFORE_A_WAY or previous.isdigit() or following.isdigit()
+        elif (
+            index
+            and word in ways
+            and (previous in _BEFORE_A_WAY or previous.isdigit() or following.isdigit())
         ):
             english = ways[word]
-        elif _counted_abroad(read, index):
-            english = lx.FOREIGN_WORDS[word]
-            counted.add(index)
         elif word in _STEPS_ABROAD and word != "steps" and index - 1 in counted:
             english = "steps"
         if english is not None:

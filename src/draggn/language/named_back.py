@@ -21,7 +21,7 @@ import re
 from draggn.language import lexicon as lx
 from draggn.language.anchors import WAYS
 from draggn.language.normalize import phrase_alternation
-from draggn.language.patterns import COLORS
+from draggn.language.patterns import CLAUSE_OPENERS, COLORS, READ_MARKS
 from draggn.language.spelling import Correction
 
 _SHAPES = phrase_alternation(lx.SHAPE_NAMES)
@@ -52,12 +52,10 @@ _NOT_THE_BLOCK = re.compile(
     rf"(?P<mark> [,.]){_OPENING}(?: ,)? (?:but )?not (?:the |that )?(?P<named>{_SHAPES})"
     r"(?: (?:though|please|thanks))?$"
 )
-#: what opens a piece of a route: a mark, "then", "and"
-_OPENERS = frozenset({",", ".", "then", "and"})
-#: the words after a piece's word that are still the piece: its count, "steps", "again"
-_MARKS = frozenset({",", "."})
 #: words of a rest that only say again to do what is left: "just do the chair"
-_IDLE_REST = frozenset({"just", "only", "do", "the", "part", "bit", "now", ",", "."})
+_IDLE_REST = (
+    frozenset({"just", "only", "do", "the", "part", "bit", "now", ",", "."}) | lx.BLOCK_WORDS
+)
 
 
 def named_taken_back(text: str) -> Correction | None:
@@ -91,11 +89,11 @@ def _forgotten(text: str) -> str | None:
     at = _last(words, match["named"])
     if at is None:
         return None
-    start = max((i for i in range(at) if words[i] in _OPENERS), default=-1)
-    end = next((i for i in range(at + 1, len(words)) if words[i] in _MARKS), len(words))
+    start = max((i for i in range(at) if words[i] in CLAUSE_OPENERS), default=-1)
+    end = next((i for i in range(at + 1, len(words)) if words[i] in READ_MARKS), len(words))
     kept = words[:start] + words[end:] if start >= 0 else words[end + 1 :]
     rest = match["rest"]
-    if set(rest.split()) <= _IDLE_REST | lx.BLOCK_WORDS:
+    if set(rest.split()) <= _IDLE_REST:
         rest = ""  # ". never mind the red room bit , just do the chair"
     return " ".join(kept).rstrip(" ,.") + rest
 

@@ -15,6 +15,8 @@ from draggn.language.normalize import phrase_alternation
 
 #: the clause marks normalised text keeps (see :mod:`draggn.language.normalize`)
 READ_MARKS = frozenset({",", "."})
+#: what opens a clause of its own in a route ("go up 2 , then left 1")
+CLAUSE_OPENERS = READ_MARKS | {"then", "and"}
 
 #: any colour word, as a regular alternation
 COLORS = phrase_alternation(lx.COLOR_NAMES)

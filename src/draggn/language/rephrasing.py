@@ -27,6 +27,7 @@ from draggn.language.normalize import phrase_alternation
 from draggn.language.own_sides import from_the_side_faced
 from draggn.language.patterns import (
     A_BLOCK,
+    CLAUSE_OPENERS,
     COLORS,
     NAMES_A_BLOCK,
     OBJECTS,
@@ -35,7 +36,6 @@ from draggn.language.patterns import (
 )
 from draggn.language.repeats import last_movement, said_in_full
 from draggn.language.rooms_over import rooms_counted
-from draggn.language.taking_back import CLAUSE_OPENERS
 
 _COURTESY = re.compile(
     rf"(?:(?:^| )(?:,|and))? (?:{phrase_alternation((*lx.COURTESIES, *lx.MANNERS))})(?= |$)"
@@ -1588,11 +1588,6 @@ def _recounted(cut_off: Sequence[str], again: Sequence[str]) -> bool:
     return len(ways) == 1 and ways == ways_again and one_count
 
 
-#: where the movement said after a direction alone ends: "south , south and then north 1
-#: time" says "south" again with no count of its own
-_A_CLAUSE_ENDS = READ_MARKS | {"and", "then"}
-
-
 def said_again(words: list[str]) -> list[str]:
     """``words`` without a direction said alone and then again as a movement of its own:
     "right , 1 square to the right" and "west . go west 3 steps" are the movement said in
@@ -1602,7 +1597,7 @@ def said_again(words: list[str]) -> list[str]:
         alone = (index == 0 or words[index - 1] in READ_MARKS) and word in lx.HEADING
         if not alone or words[index + 1 : index + 2] not in ([","], ["."]):
             continue
-        clause = list(itertools.takewhile(lambda w: w not in _A_CLAUSE_ENDS, words[index + 2 :]))
+        clause = list(itertools.takewhile(lambda w: w not in CLAUSE_OPENERS, words[index + 2 :]))
         counted = any(w.isdigit() or w in STEP_NOUN_FORMS for w in clause)
         if clause and clause[0] not in CLAUSE_OPENERS and word in clause and counted:
             return words[:index] + words[index + 2 :]

@@ -19,11 +19,9 @@ from draggn.language import lexicon as lx
 from draggn.language.anchors import STEP_NOUN_FORMS, WAYS
 from draggn.language.named_back import named_taken_back
 from draggn.language.normalize import phrase_alternation
-from draggn.language.patterns import COLORS
+from draggn.language.patterns import CLAUSE_OPENERS, COLORS
 from draggn.language.spelling import Correction
 
-#: what opens a clause of its own in a route ("go up 2 , then left 1")
-CLAUSE_OPENERS = frozenset({",", ".", "then", "and"})
 #: ", no wait , the green room": a mark taking back what was said, then what was meant
 #: (each mark with or without commas between its words: "sorry , i mean"; several in a row:
 #: "no wait , i meant"); after a comma or a sentence's end, or, for a mark of several words,
